@@ -1,0 +1,1 @@
+"""X-rudder fin allocation: cores and node."""

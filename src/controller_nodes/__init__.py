@@ -1,0 +1,1 @@
+"""Controllers (sliding-mode laws and baselines) and disturbance observers: cores and nodes."""

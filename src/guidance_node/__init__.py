@@ -1,0 +1,1 @@
+"""LOS guidance and reference generators: cores and nodes."""

@@ -1,0 +1,1 @@
+"""Bag tooling: the recorder node, MCAP writing with crash safety, reading and recovery."""

@@ -1,0 +1,257 @@
+"""numpy/tuple <-> message converters for the SPEC 3 types, with input validation.
+
+Every ``*_from_*message`` reader checks what a core must never see: NaN/Inf, wrong frames,
+non-unit quaternions, wrong sizes or unknown names.  It raises :class:`MessageRejected` with a
+reason; nodes count and report it and keep their last valid input.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Iterable, Sequence
+
+from builtin_interfaces.msg import Time
+from geometry_msgs.msg import TwistStamped, Vector3Stamped, WrenchStamped
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import JointState
+
+from marine_msgs_py.errors import MessageRejected
+from marine_msgs_py.frames import (
+    euler_from_quaternion,
+    flu_to_frd,
+    frd_to_flu,
+    enu_to_ned,
+    ned_to_enu,
+    quaternion_enu_flu_to_ned_frd,
+    quaternion_from_euler,
+    quaternion_ned_frd_to_enu_flu,
+)
+from marine_msgs_py.timeutil import NS_PER_S
+from marine_msgs_py.topics import BODY_FRAME, WORLD_FRAME
+
+__all__ = [
+    "frd_from_twist_stamped", "frd_from_wrench_stamped", "joint_state_from_values",
+    "joint_values_from_message", "ned_from_odometry", "ns_from_time", "odometry_from_ned",
+    "odometry_from_xauv_state", "time_from_ns", "twist_stamped_from_frd",
+    "values_from_vector3_stamped", "vector3_stamped_from_values", "wrench_stamped_from_frd",
+    "xauv_state_from_odometry",
+]
+
+QUATERNION_NORM_TOLERANCE = 1e-3
+
+
+def time_from_ns(ns: int) -> Time:
+    """Integer nanoseconds -> builtin_interfaces/Time."""
+    if ns < 0:
+        msg = f"stamp {ns} ns is negative"
+        raise MessageRejected(msg)
+    return Time(sec=ns // NS_PER_S, nanosec=ns % NS_PER_S)
+
+
+def ns_from_time(stamp: Time) -> int:
+    """builtin_interfaces/Time -> integer nanoseconds."""
+    return stamp.sec * NS_PER_S + stamp.nanosec
+
+
+def _check_finite(values: Iterable[float], what: str) -> None:
+    for v in values:
+        if not math.isfinite(v):
+            msg = f"{what} contains a non-finite value ({v})"
+            raise MessageRejected(msg)
+
+
+def _check_frame(actual: str, expected: str, what: str) -> None:
+    if actual != expected:
+        msg = f"{what} has frame_id '{actual}', expected '{expected}'"
+        raise MessageRejected(msg)
+
+
+# --- Odometry ---------------------------------------------------------------------------------
+
+def odometry_from_ned(
+    stamp_ns: int,
+    position_ned: Sequence[float],
+    euler_ned: Sequence[float],
+    linear_frd: Sequence[float],
+    angular_frd: Sequence[float],
+    *,
+    frame_id: str = WORLD_FRAME,
+    child_frame_id: str = BODY_FRAME,
+) -> Odometry:
+    """Odometry with pose in ENU ``map`` and twist in FLU ``base_link`` from NED/FRD values."""
+    msg = Odometry()
+    msg.header.stamp = time_from_ns(stamp_ns)
+    msg.header.frame_id = frame_id
+    msg.child_frame_id = child_frame_id
+    px, py, pz = ned_to_enu(position_ned)
+    msg.pose.pose.position.x, msg.pose.pose.position.y, msg.pose.pose.position.z = px, py, pz
+    qw, qx, qy, qz = quaternion_ned_frd_to_enu_flu(quaternion_from_euler(*euler_ned))
+    o = msg.pose.pose.orientation
+    o.w, o.x, o.y, o.z = qw, qx, qy, qz
+    lx, ly, lz = frd_to_flu(linear_frd)
+    ax, ay, az = frd_to_flu(angular_frd)
+    t = msg.twist.twist
+    t.linear.x, t.linear.y, t.linear.z = lx, ly, lz
+    t.angular.x, t.angular.y, t.angular.z = ax, ay, az
+    return msg
+
+
+def ned_from_odometry(
+    msg: Odometry,
+    *,
+    frame_id: str = WORLD_FRAME,
+    child_frame_id: str = BODY_FRAME,
+) -> tuple[tuple[float, float, float], tuple[float, float, float], tuple[float, float, float], tuple[float, float, float]]:
+    """(position NED, Euler zyx in NED, linear FRD, angular FRD) of a validated Odometry."""
+    _check_frame(msg.header.frame_id, frame_id, "odometry")
+    _check_frame(msg.child_frame_id, child_frame_id, "odometry child")
+    p = msg.pose.pose.position
+    o = msg.pose.pose.orientation
+    t = msg.twist.twist
+    raw = (p.x, p.y, p.z, o.w, o.x, o.y, o.z, t.linear.x, t.linear.y, t.linear.z,
+           t.angular.x, t.angular.y, t.angular.z)
+    _check_finite(raw, "odometry")
+    norm = math.sqrt(o.w * o.w + o.x * o.x + o.y * o.y + o.z * o.z)
+    if abs(norm - 1.0) > QUATERNION_NORM_TOLERANCE:
+        text = f"odometry orientation quaternion has norm {norm:.6g}, expected 1"
+        raise MessageRejected(text)
+    q = quaternion_enu_flu_to_ned_frd((o.w / norm, o.x / norm, o.y / norm, o.z / norm))
+    return (
+        enu_to_ned((p.x, p.y, p.z)),
+        euler_from_quaternion(q),
+        flu_to_frd((t.linear.x, t.linear.y, t.linear.z)),
+        flu_to_frd((t.angular.x, t.angular.y, t.angular.z)),
+    )
+
+
+def odometry_from_xauv_state(stamp_ns: int, state: Sequence[float]) -> Odometry:
+    """Odometry of a 5-DOF state [x, y, z, theta, psi, u, v, w, q, r] (roll = p = 0)."""
+    return odometry_from_ned(
+        stamp_ns,
+        state[0:3],
+        (0.0, state[3], state[4]),
+        state[5:8],
+        (0.0, state[8], state[9]),
+    )
+
+
+def xauv_state_from_odometry(msg: Odometry) -> tuple[float, ...]:
+    """5-DOF state [x, y, z, theta, psi, u, v, w, q, r] of a validated Odometry (roll dropped)."""
+    pos, euler, lin, ang = ned_from_odometry(msg)
+    return (*pos, euler[1], euler[2], *lin, ang[1], ang[2])
+
+
+# --- Wrench and twist -------------------------------------------------------------------------
+
+def wrench_stamped_from_frd(
+    stamp_ns: int, force_frd: Sequence[float], torque_frd: Sequence[float], *, frame_id: str = BODY_FRAME
+) -> WrenchStamped:
+    """WrenchStamped in FLU ``base_link`` from FRD force (N) and torque (N m)."""
+    msg = WrenchStamped()
+    msg.header.stamp = time_from_ns(stamp_ns)
+    msg.header.frame_id = frame_id
+    f, t = msg.wrench.force, msg.wrench.torque
+    f.x, f.y, f.z = frd_to_flu(force_frd)
+    t.x, t.y, t.z = frd_to_flu(torque_frd)
+    return msg
+
+
+def frd_from_wrench_stamped(
+    msg: WrenchStamped, *, frame_id: str = BODY_FRAME
+) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
+    """(force FRD, torque FRD) of a validated WrenchStamped."""
+    _check_frame(msg.header.frame_id, frame_id, "wrench")
+    f, t = msg.wrench.force, msg.wrench.torque
+    _check_finite((f.x, f.y, f.z, t.x, t.y, t.z), "wrench")
+    return flu_to_frd((f.x, f.y, f.z)), flu_to_frd((t.x, t.y, t.z))
+
+
+def twist_stamped_from_frd(
+    stamp_ns: int, linear_frd: Sequence[float], angular_frd: Sequence[float], *, frame_id: str = BODY_FRAME
+) -> TwistStamped:
+    """TwistStamped in FLU ``base_link`` from FRD linear and angular velocities."""
+    msg = TwistStamped()
+    msg.header.stamp = time_from_ns(stamp_ns)
+    msg.header.frame_id = frame_id
+    lin, ang = msg.twist.linear, msg.twist.angular
+    lin.x, lin.y, lin.z = frd_to_flu(linear_frd)
+    ang.x, ang.y, ang.z = frd_to_flu(angular_frd)
+    return msg
+
+
+def frd_from_twist_stamped(
+    msg: TwistStamped, *, frame_id: str = BODY_FRAME
+) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
+    """(linear FRD, angular FRD) of a validated TwistStamped."""
+    _check_frame(msg.header.frame_id, frame_id, "twist")
+    lin, ang = msg.twist.linear, msg.twist.angular
+    _check_finite((lin.x, lin.y, lin.z, ang.x, ang.y, ang.z), "twist")
+    return flu_to_frd((lin.x, lin.y, lin.z)), flu_to_frd((ang.x, ang.y, ang.z))
+
+
+# --- Vector3Stamped ---------------------------------------------------------------------------
+
+def vector3_stamped_from_values(stamp_ns: int, values: Sequence[float], *, frame_id: str = BODY_FRAME) -> Vector3Stamped:
+    """Vector3Stamped carrying three raw values (no frame rotation: the topic documents them)."""
+    msg = Vector3Stamped()
+    msg.header.stamp = time_from_ns(stamp_ns)
+    msg.header.frame_id = frame_id
+    msg.vector.x, msg.vector.y, msg.vector.z = float(values[0]), float(values[1]), float(values[2])
+    return msg
+
+
+def values_from_vector3_stamped(msg: Vector3Stamped, *, frame_id: str = BODY_FRAME) -> tuple[float, float, float]:
+    """The three raw values of a validated Vector3Stamped."""
+    _check_frame(msg.header.frame_id, frame_id, "vector")
+    v = (msg.vector.x, msg.vector.y, msg.vector.z)
+    _check_finite(v, "vector")
+    return v
+
+
+# --- JointState -------------------------------------------------------------------------------
+
+def joint_state_from_values(
+    stamp_ns: int,
+    names: Sequence[str],
+    *,
+    positions: Sequence[float] = (),
+    velocities: Sequence[float] = (),
+    efforts: Sequence[float] = (),
+    frame_id: str = "",
+) -> JointState:
+    """JointState with the given names and fields (empty fields stay empty, as REP 105 allows)."""
+    msg = JointState()
+    msg.header.stamp = time_from_ns(stamp_ns)
+    msg.header.frame_id = frame_id
+    msg.name = list(names)
+    msg.position = [float(x) for x in positions]
+    msg.velocity = [float(x) for x in velocities]
+    msg.effort = [float(x) for x in efforts]
+    return msg
+
+
+def joint_values_from_message(msg: JointState, field: str, names: Sequence[str]) -> dict[str, float]:
+    """Values of ``field`` ('position', 'velocity' or 'effort') for the joints present in ``names``.
+
+    Every name in the message must be known and appear once; the field must have one value per
+    name; values must be finite.  Joints of ``names`` absent from the message are absent from the
+    result (a partial command), so the caller decides what a missing joint means.
+    """
+    values = list(getattr(msg, field))
+    if len(values) != len(msg.name):
+        text = f"joint state '{field}' has {len(values)} values for {len(msg.name)} names"
+        raise MessageRejected(text)
+    known = set(names)
+    out: dict[str, float] = {}
+    for name, value in zip(msg.name, values):
+        if name not in known:
+            text = f"joint state names unknown joint '{name}' (expected some of {list(names)})"
+            raise MessageRejected(text)
+        if name in out:
+            text = f"joint state names '{name}' twice"
+            raise MessageRejected(text)
+        if not math.isfinite(value):
+            text = f"joint state '{field}' of '{name}' is not finite ({value})"
+            raise MessageRejected(text)
+        out[name] = float(value)
+    return out

@@ -1,0 +1,126 @@
+"""Parameter schemas shared by nodes (declared as ROS parameters) and in-process runs.
+
+A core declares its parameters once as a tuple of :class:`ParameterSpec`.  The node declares
+them with descriptors and ranges; the in-process runner reads the same names from the scenario
+file.  Both end with a flat ``{dotted.name: value}`` mapping that the core's ``from_parameters``
+turns into a validated, frozen config.  Nothing here imports rclpy.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Iterable, Mapping, Sequence
+
+from marine_msgs_py.errors import ParameterError
+
+__all__ = [
+    "ParameterSpec", "check_in_open_unit_interval", "check_positive", "flatten_parameters",
+    "resolve_parameters", "unknown_parameters",
+]
+
+
+@dataclass(frozen=True)
+class ParameterSpec:
+    """One parameter: dotted name, default (its type fixes the ROS type), text, optional range."""
+
+    name: str
+    default: Any
+    description: str
+    minimum: float | None = None
+    maximum: float | None = None
+
+
+def flatten_parameters(tree: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
+    """Nested params-file mapping -> ``{dotted.name: value}`` (what rcl does with a params file)."""
+    flat: dict[str, Any] = {}
+    for key, value in tree.items():
+        name = f"{prefix}{key}"
+        if isinstance(value, Mapping):
+            flat.update(flatten_parameters(value, f"{name}."))
+        else:
+            flat[name] = value
+    return flat
+
+
+def unknown_parameters(given: Iterable[str], specs: Sequence[ParameterSpec], ignored: Iterable[str] = ()) -> list[str]:
+    """Names in ``given`` that no spec declares (``use_sim_time`` and ``ignored`` excepted)."""
+    known = {s.name for s in specs} | {"use_sim_time", *ignored}
+    return sorted(name for name in given if name not in known)
+
+
+def _coerce(spec: ParameterSpec, value: Any) -> Any:
+    default = spec.default
+    if isinstance(default, bool):
+        if not isinstance(value, bool):
+            msg = f"parameter '{spec.name}' = {value!r} must be a bool"
+            raise ParameterError(msg)
+        return value
+    if isinstance(default, (int, float)):
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            msg = f"parameter '{spec.name}' = {value!r} must be a number"
+            raise ParameterError(msg)
+        number = float(value) if isinstance(default, float) else value
+        if isinstance(default, int) and not isinstance(value, int):
+            msg = f"parameter '{spec.name}' = {value!r} must be an integer"
+            raise ParameterError(msg)
+        if not math.isfinite(float(number)):
+            msg = f"parameter '{spec.name}' = {value!r} must be finite"
+            raise ParameterError(msg)
+        if spec.minimum is not None and number < spec.minimum:
+            msg = f"parameter '{spec.name}' = {value!r} must be >= {spec.minimum}"
+            raise ParameterError(msg)
+        if spec.maximum is not None and number > spec.maximum:
+            msg = f"parameter '{spec.name}' = {value!r} must be <= {spec.maximum}"
+            raise ParameterError(msg)
+        return number
+    if isinstance(default, str):
+        if not isinstance(value, str):
+            msg = f"parameter '{spec.name}' = {value!r} must be a string"
+            raise ParameterError(msg)
+        return value
+    if isinstance(default, (list, tuple)):
+        if not isinstance(value, (list, tuple)):
+            msg = f"parameter '{spec.name}' = {value!r} must be a list"
+            raise ParameterError(msg)
+        items = list(value)
+        if default and isinstance(default[0], str):
+            if not all(isinstance(x, str) for x in items):
+                msg = f"parameter '{spec.name}' = {value!r} must be a list of strings"
+                raise ParameterError(msg)
+            return tuple(items)
+        try:
+            numbers = tuple(float(x) for x in items if not isinstance(x, bool))
+        except (TypeError, ValueError):
+            numbers = ()
+        if len(numbers) != len(items) or not all(math.isfinite(x) for x in numbers):
+            msg = f"parameter '{spec.name}' = {value!r} must be a list of finite numbers"
+            raise ParameterError(msg)
+        return numbers
+    msg = f"parameter '{spec.name}' has an unsupported default {default!r}"
+    raise ParameterError(msg)
+
+
+def resolve_parameters(specs: Sequence[ParameterSpec], given: Mapping[str, Any]) -> dict[str, Any]:
+    """Defaults overlaid with ``given``, each value type- and range-checked."""
+    out: dict[str, Any] = {}
+    for spec in specs:
+        value = given.get(spec.name, spec.default)
+        out[spec.name] = _coerce(spec, value)
+    return out
+
+
+def check_positive(name: str, value: float) -> float:
+    """Raise unless value > 0 (a gain's rule)."""
+    if not value > 0.0:
+        msg = f"parameter '{name}' = {value} breaks the rule {name} > 0"
+        raise ParameterError(msg)
+    return value
+
+
+def check_in_open_unit_interval(name: str, value: float) -> float:
+    """Raise unless 0 < value < 1 (the exponents r_i of the finite-time laws)."""
+    if not 0.0 < value < 1.0:
+        msg = f"parameter '{name}' = {value} breaks the rule 0 < {name} < 1"
+        raise ParameterError(msg)
+    return value

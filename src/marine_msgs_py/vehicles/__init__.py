@@ -1,0 +1,1 @@
+"""Vehicle description files shipped with the package (one YAML file per vehicle)."""

@@ -1,0 +1,104 @@
+"""XAUV 5-DOF model of seed 002, eq. (7)-(10), with the signs of SPEC 8.1.
+
+Written with plain floats: one RK4 step costs about a fifth of a numpy small-array version.
+The plant integrates :meth:`XAUVModel.state_derivative`; controllers and observers use the
+split ``nu_dot = f(nu) + g * tau + D`` of eq. (9) through :meth:`XAUVModel.drift` and
+:attr:`XAUVModel.input_gains`.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Sequence
+
+from marine_msgs_py.description import XAUVDescription
+
+__all__ = ["XAUVModel"]
+
+State = Sequence[float]  # [x, y, z, theta, psi, u, v, w, q, r]
+
+
+class XAUVModel:
+    """Kinematics eq. (7), dynamics eq. (8)/(9) and X-rudder forces eq. (10) of the XAUV."""
+
+    def __init__(self, description: XAUVDescription) -> None:
+        self.description = description
+        h = description.hydro
+        m = description.mass
+        self._h = h
+        self._m = m
+        self.input_gains: tuple[float, float, float, float, float] = tuple(
+            1.0 / inertia for inertia in description.inertias
+        )  # g_u, g_v, g_w, g_q, g_r of eq. (9)
+        self._x_wq = h["X_wq"] - m
+        self._x_vr = h["X_vr"] + m
+        self._y_ur = h["Y_ur"] - m
+        self._z_uq = h["Z_uq"] + m
+        self._fin_rows = description.fins.effectiveness_per_u2()
+
+    def drift(self, nu: State) -> tuple[float, float, float, float, float]:
+        """f(nu) of eq. (9): the accelerations with no actuator and no disturbance."""
+        u, v, w, q, r = nu[0], nu[1], nu[2], nu[3], nu[4]
+        h = self._h
+        gu, gv, gw, gq, gr = self.input_gains
+        f_u = gu * (h["X_uabsu"] * u * abs(u) + self._x_wq * w * q + h["X_qq"] * q * q
+                    + h["X_rr"] * r * r + self._x_vr * v * r)
+        f_v = gv * (h["Y_vabsv"] * v * abs(v) + h["Y_rabsr"] * r * abs(r) + self._y_ur * u * r
+                    + h["Y_uv"] * u * v)
+        f_w = gw * (h["Z_wabsw"] * w * abs(w) + h["Z_qabsq"] * q * abs(q) + self._z_uq * u * q
+                    + h["Z_uw"] * u * w)
+        f_q = gq * (h["M_wabsw"] * w * abs(w) + h["M_qabsq"] * q * abs(q) + h["M_uq"] * u * q
+                    + h["M_uw"] * u * w)
+        f_r = gr * (h["N_vabsv"] * v * abs(v) + h["N_rabsr"] * r * abs(r) + h["N_ur"] * u * r
+                    + h["N_uv"] * u * v)
+        return (f_u, f_v, f_w, f_q, f_r)
+
+    def fin_forces(self, u: float, fins: Sequence[float]) -> tuple[float, float, float, float]:
+        """(tau_v, tau_w, tau_q, tau_r) of eq. (10) for fin angles ``fins`` (rad) at surge ``u``."""
+        u2 = u * u
+        d1, d2, d3, d4 = fins[0], fins[1], fins[2], fins[3]
+        out = []
+        for row in self._fin_rows:
+            out.append(u2 * (row[0] * d1 + row[1] * d2 + row[2] * d3 + row[3] * d4))
+        return (out[0], out[1], out[2], out[3])
+
+    def fin_moment_matrix(self, u: float) -> tuple[tuple[float, ...], tuple[float, ...]]:
+        """Rows (tau_q, tau_r) of eq. (10) at surge ``u``: the allocator's 2x4 matrix B(u)."""
+        u2 = u * u
+        return (tuple(u2 * c for c in self._fin_rows[2]), tuple(u2 * c for c in self._fin_rows[3]))
+
+    @staticmethod
+    def kinematics(eta: State, nu: State) -> tuple[float, float, float, float, float]:
+        """eta_dot of eq. (7) (NED, roll neglected)."""
+        th, ps = eta[3], eta[4]
+        u, v, w, q, r = nu[0], nu[1], nu[2], nu[3], nu[4]
+        ct, st, cp, sp = math.cos(th), math.sin(th), math.cos(ps), math.sin(ps)
+        return (
+            u * ct * cp - v * sp + w * st * cp,
+            u * ct * sp + v * cp + w * st * sp,
+            -u * st + w * ct,
+            q,
+            r / ct,
+        )
+
+    def state_derivative(
+        self,
+        state: State,
+        thrust: float,
+        fins: Sequence[float],
+        disturbance: Sequence[float],
+    ) -> tuple[float, ...]:
+        """Time derivative of [eta, nu] for thrust X_T, fin angles and disturbance D (accelerations)."""
+        nu = state[5:10]
+        f = self.drift(nu)
+        g = self.input_gains
+        tv, tw, tq, tr = self.fin_forces(nu[0], fins)
+        eta_dot = self.kinematics(state, nu)
+        return (
+            *eta_dot,
+            f[0] + g[0] * thrust + disturbance[0],
+            f[1] + g[1] * tv + disturbance[1],
+            f[2] + g[2] * tw + disturbance[2],
+            f[3] + g[3] * tq + disturbance[3],
+            f[4] + g[4] * tr + disturbance[4],
+        )

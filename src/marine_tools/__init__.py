@@ -1,0 +1,1 @@
+"""Tools above the node packages: scenario loading, in-process runs, evaluation, replay."""

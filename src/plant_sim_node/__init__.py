@@ -1,0 +1,1 @@
+"""Plant simulators (cores without rclpy) and their ROS 2 nodes."""

@@ -1,0 +1,241 @@
+"""XAUV plant core: seed 002 model, fin angle/rate limits, thrust saturation, scenario
+disturbances (seed 002 Table 5 and Case 2), fixed-step RK4 with zero-order-hold commands.
+
+No rclpy here: the node (``xauv_node``) and the in-process runner both drive this class.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Mapping, Sequence
+
+from marine_msgs_py.description import XAUVDescription, load_xauv_description
+from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
+from marine_msgs_py.timeutil import ns_from_seconds
+from marine_msgs_py.xauv_model import XAUVModel
+
+__all__ = [
+    "DisturbanceChannel", "PLANT_PARAMETERS", "XAUVDisturbance", "XAUVPlant", "XAUVPlantConfig",
+]
+
+CHANNELS = ("u", "v", "w", "q", "r")
+
+
+def _channel_specs(ch: str) -> tuple[ParameterSpec, ...]:
+    p = f"disturbance.{ch}."
+    return (
+        ParameterSpec(p + "coefficient", [0.0], f"force coefficient of D_{ch} per segment (N or N m per unit bracket)"),
+        ParameterSpec(p + "constant", 0.0, f"constant term of the D_{ch} bracket"),
+        ParameterSpec(p + "sin_amplitude", 0.0, f"amplitude of the sin term of the D_{ch} bracket"),
+        ParameterSpec(p + "sin_frequency", 0.0, f"angular frequency of the sin term of D_{ch} (rad/s)"),
+        ParameterSpec(p + "cos_amplitude", 0.0, f"amplitude of the cos term of the D_{ch} bracket"),
+        ParameterSpec(p + "cos_frequency", 0.0, f"angular frequency of the cos term of D_{ch} (rad/s)"),
+        ParameterSpec(p + "square_amplitude", 0.0, f"gain of the state-squared term of the D_{ch} bracket"),
+        ParameterSpec(p + "square_state", ch, f"velocity squared in the D_{ch} bracket (one of u v w q r)"),
+    )
+
+
+PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
+    ParameterSpec("vehicle_file", "", "vehicle description YAML; empty: the shipped xauv.yaml"),
+    ParameterSpec("control_period", 0.02, "control period (s): commands are held over it", 1e-4, 10.0),
+    ParameterSpec("integration_step", 0.02, "RK4 step (s); must divide the control period", 1e-5, 10.0),
+    ParameterSpec("duration", 300.0, "simulated time (s) after which the run ends", 0.0, 1e6),
+    ParameterSpec("initial_state", [0.0] * 10, "[x y z theta psi u v w q r] in NED/FRD, SI"),
+    ParameterSpec("initial_fins", [0.0] * 4, "initial fin angles (rad)"),
+    ParameterSpec("disturbance.segment_ends", [1e9], "end time (s) of each disturbance segment; the last holds after"),
+    *(spec for ch in CHANNELS for spec in _channel_specs(ch)),
+)
+
+
+@dataclass(frozen=True)
+class DisturbanceChannel:
+    """D_i(t) = coefficient[seg(t)] / inertia_i * (c0 + a_s sin(w_s t) + a_c cos(w_c t) + a_q x^2)."""
+
+    coefficients: tuple[float, ...]
+    constant: float
+    sin_amplitude: float
+    sin_frequency: float
+    cos_amplitude: float
+    cos_frequency: float
+    square_amplitude: float
+    square_index: int   # index of the squared velocity in nu = [u v w q r]
+
+
+@dataclass(frozen=True)
+class XAUVDisturbance:
+    """The five lumped disturbance accelerations (D_u, D_v, D_w, D_q, D_r) of a scenario."""
+
+    segment_ends: tuple[float, ...]
+    channels: tuple[DisturbanceChannel, ...]
+    inertias: tuple[float, ...]
+
+    def segment(self, t: float) -> int:
+        """Index of the segment that holds at time t (0 < t <= end_0 is segment 0, ...)."""
+        for i, end in enumerate(self.segment_ends):
+            if t <= end:
+                return i
+        return len(self.segment_ends) - 1
+
+    def accelerations(self, t: float, nu: Sequence[float]) -> tuple[float, ...]:
+        """(D_u, D_v, D_w, D_q, D_r) at time t and velocity nu."""
+        seg = self.segment(t)
+        out = []
+        for ch, inertia in zip(self.channels, self.inertias):
+            coefficient = ch.coefficients[min(seg, len(ch.coefficients) - 1)]
+            if coefficient == 0.0:
+                out.append(0.0)
+                continue
+            x = nu[ch.square_index]
+            bracket = (ch.constant + ch.sin_amplitude * math.sin(ch.sin_frequency * t)
+                       + ch.cos_amplitude * math.cos(ch.cos_frequency * t) + ch.square_amplitude * x * x)
+            out.append(coefficient / inertia * bracket)
+        return tuple(out)
+
+    def forces(self, t: float, nu: Sequence[float]) -> tuple[float, ...]:
+        """The same disturbance as body forces and moments (N, N m): inertia times acceleration."""
+        return tuple(a * i for a, i in zip(self.accelerations(t, nu), self.inertias))
+
+
+@dataclass(frozen=True)
+class XAUVPlantConfig:
+    """Validated plant parameters."""
+
+    description: XAUVDescription
+    control_period_ns: int
+    substeps: int
+    duration_ns: int
+    initial_state: tuple[float, ...]
+    initial_fins: tuple[float, ...]
+    disturbance: XAUVDisturbance
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVPlantConfig":
+        """Build from a flat parameter mapping (node parameters or a scenario section)."""
+        p = resolve_parameters(PLANT_PARAMETERS, given)
+        description = load_xauv_description(p["vehicle_file"] or None)
+        period_ns = ns_from_seconds(p["control_period"])
+        step_ns = ns_from_seconds(p["integration_step"])
+        if period_ns % step_ns != 0:
+            msg = (f"parameter 'integration_step' = {p['integration_step']} must divide "
+                   f"'control_period' = {p['control_period']}")
+            raise ParameterError(msg)
+        state = p["initial_state"]
+        if len(state) != 10:
+            msg = f"parameter 'initial_state' has {len(state)} values, expected 10 [x y z theta psi u v w q r]"
+            raise ParameterError(msg)
+        if abs(state[3]) >= 0.5 * math.pi - 1e-3:
+            msg = f"parameter 'initial_state' pitch {state[3]} must satisfy |theta| < pi/2 (eq. (7) is singular)"
+            raise ParameterError(msg)
+        fins = p["initial_fins"]
+        if len(fins) != 4 or any(abs(f) > description.fins.max_angle for f in fins):
+            msg = f"parameter 'initial_fins' = {fins} must be 4 angles within +-{description.fins.max_angle:.4f} rad"
+            raise ParameterError(msg)
+        ends = p["disturbance.segment_ends"]
+        if not ends or any(b <= a for a, b in zip(ends, ends[1:])):
+            msg = f"parameter 'disturbance.segment_ends' = {ends} must be non-empty and increasing"
+            raise ParameterError(msg)
+        channels = []
+        for ch in CHANNELS:
+            q = f"disturbance.{ch}."
+            square_state = p[q + "square_state"]
+            if square_state not in CHANNELS:
+                msg = f"parameter '{q}square_state' = {square_state!r} must be one of {CHANNELS}"
+                raise ParameterError(msg)
+            coefficients = p[q + "coefficient"]
+            if not coefficients:
+                msg = f"parameter '{q}coefficient' must hold at least one value"
+                raise ParameterError(msg)
+            channels.append(DisturbanceChannel(
+                coefficients=coefficients,
+                constant=p[q + "constant"],
+                sin_amplitude=p[q + "sin_amplitude"],
+                sin_frequency=p[q + "sin_frequency"],
+                cos_amplitude=p[q + "cos_amplitude"],
+                cos_frequency=p[q + "cos_frequency"],
+                square_amplitude=p[q + "square_amplitude"],
+                square_index=CHANNELS.index(square_state),
+            ))
+        return cls(
+            description=description,
+            control_period_ns=period_ns,
+            substeps=period_ns // step_ns,
+            duration_ns=ns_from_seconds(p["duration"]),
+            initial_state=tuple(state),
+            initial_fins=tuple(fins),
+            disturbance=XAUVDisturbance(tuple(ends), tuple(channels), description.inertias),
+        )
+
+
+class XAUVPlant:
+    """Integrates the XAUV one control period at a time with the command held (zero-order hold).
+
+    Commanded fin angles are clipped to the angle limit; each applied fin then moves toward its
+    command at no more than the rate limit, so within a period it is piecewise linear in time and
+    RK4 sees its exact value at every stage.  Thrust is clipped to +-max_thrust.
+    """
+
+    def __init__(self, config: XAUVPlantConfig) -> None:
+        self.config = config
+        self.model = XAUVModel(config.description)
+        self._fins_limits = config.description.fins
+        self._max_thrust = config.description.max_thrust
+        self._step = 0
+        self.state: tuple[float, ...] = config.initial_state
+        self.fins: tuple[float, ...] = config.initial_fins
+        self.thrust: float = 0.0
+
+    @property
+    def time_ns(self) -> int:
+        """Sim time of the current state, in integer nanoseconds."""
+        return self._step * self.config.control_period_ns
+
+    @property
+    def time(self) -> float:
+        """Sim time of the current state, in seconds."""
+        return self.time_ns * 1e-9
+
+    @property
+    def finished(self) -> bool:
+        """True once the scenario duration is reached."""
+        return self.time_ns >= self.config.duration_ns
+
+    def disturbance_forces(self) -> tuple[float, ...]:
+        """Disturbance of the current time and state as forces/moments (N, N m)."""
+        return self.config.disturbance.forces(self.time, self.state[5:10])
+
+    def step(self, fin_commands: Sequence[float], thrust_command: float) -> None:
+        """Advance one control period holding ``fin_commands`` (rad) and ``thrust_command`` (N)."""
+        limits = self._fins_limits
+        max_angle, max_rate = limits.max_angle, limits.max_rate
+        targets = [min(max(c, -max_angle), max_angle) for c in fin_commands]
+        start = self.fins
+        deltas = [t - s for t, s in zip(targets, start)]
+        thrust = min(max(thrust_command, -self._max_thrust), self._max_thrust)
+        period = self.config.control_period_ns * 1e-9
+        h = period / self.config.substeps
+        t0 = self.time
+        model = self.model
+        disturbance = self.config.disturbance
+
+        def fins_at(tau: float) -> list[float]:
+            reach = max_rate * tau
+            return [s + (d if -reach <= d <= reach else math.copysign(reach, d)) for s, d in zip(start, deltas)]
+
+        def deriv(tau: float, x: Sequence[float]) -> tuple[float, ...]:
+            return model.state_derivative(x, thrust, fins_at(tau), disturbance.accelerations(t0 + tau, x[5:10]))
+
+        x = self.state
+        for j in range(self.config.substeps):
+            tau = j * h
+            k1 = deriv(tau, x)
+            k2 = deriv(tau + 0.5 * h, [xi + 0.5 * h * ki for xi, ki in zip(x, k1)])
+            k3 = deriv(tau + 0.5 * h, [xi + 0.5 * h * ki for xi, ki in zip(x, k2)])
+            k4 = deriv(tau + h, [xi + h * ki for xi, ki in zip(x, k3)])
+            x = tuple(xi + h / 6.0 * (a + 2.0 * b + 2.0 * c + d)
+                      for xi, a, b, c, d in zip(x, k1, k2, k3, k4))
+        self.state = x
+        self.fins = tuple(fins_at(period))
+        self.thrust = thrust
+        self._step += 1
