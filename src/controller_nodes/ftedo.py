@@ -1,0 +1,230 @@
+"""Finite-time extended disturbance observers (FTEDO) of seed 002 eq. (17) and Table A1.
+
+Each channel is Levant's second-order robust differentiator wrapped around a known model part
+(eq. (17))::
+
+    Z0_dot = F(x) + B U(x) + P0,   P0 = -lambda0 sig^(2/3)(Z0 - X) + Z1
+    Z1_dot = P1,                   P1 = -lambda1 sig^(1/2)(Z1 - P0) + Z2
+    Z2_dot = -lambda2 sign(Z2 - P1);          Z1 = D_hat, Z2 = D_hat_dot
+
+Channels (Table A1; the surge row is missing from the table and written like the q and r rows):
+
+====  ==================  ======================================================
+D     measured X          known part F + B U
+====  ==================  ======================================================
+D_u   u                   f_u(nu) + g_u X_T
+D_q   q                   f_q(nu) + g_q tau_q(u, delta)
+D_r   r                   f_r(nu) + g_r tau_r(u, delta)
+D_a   theta_b = theta-a   q
+D_b   psi_b = psi + b     r / cos(theta)
+====  ==================  ======================================================
+
+Table A1 writes the kinematic rows on theta_e with known part q - theta_d_dot (and psi_e with
+r / cos(theta) - psi_d_dot).  theta_e = theta_b - theta_d, so the observer on theta_b with known
+part q is the same observer with theta_d cancelled: the observer node then needs no reference.
+D_alpha = theta_b_dot - q and D_beta = psi_b_dot - r / cos(theta) exactly as in eq. (15).  The
+psi_b channel takes the innovation Z0 - X through ``ssa``.
+
+Gains (Levant 2003, Int. J. Control 76(9/10), recursive form): for |D_ddot| <= L,
+lambda0 = 3 L^(1/3), lambda1 = 1.5 L^(1/2), lambda2 = 1.1 L (factors ``lambda_factors``).
+One Lipschitz constant L per channel (``lipschitz.<ch>``), justified in docs/DEVIATIONS.md.
+
+Discretisation (dt from consecutive input stamps).  At step k the observer gets x_k and the
+actuators the plant applied: fin angles at t_k and the thrust held over [t_{k-1}, t_k].  It first
+propagates Z from t_{k-1} to t_k by explicit Euler on the corrections P0, P1 and sign term
+computed at t_{k-1}, with the known part integrated by the trapezoid rule between
+(nu_{k-1}, delta_{k-1}, X_T) and (nu_k, delta_k, X_T) (the fins move linearly under the rate
+limit, so this is exact for them up to the u^2 factor); then it computes the corrections with
+x_k and outputs Z1, Z2.  The first call only initialises (Z0 = X, Z1 = Z2 = 0).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Mapping, NamedTuple, Sequence
+
+from marine_msgs_py.description import XAUVDescription, load_xauv_description
+from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.mathutils import ssa
+from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters
+from marine_msgs_py.serret_frenet import MIN_SURGE_FOR_ANGLES
+from marine_msgs_py.xauv_model import XAUVModel
+
+__all__ = [
+    "FTEDOChannel", "OBSERVER_CHANNELS", "OBSERVER_PARAMETERS", "ObserverOutput", "XAUVObserver",
+    "XAUVObserverConfig", "levant_gains",
+]
+
+OBSERVER_CHANNELS = ("u", "q", "r", "alpha", "beta")
+
+OBSERVER_PARAMETERS: tuple[ParameterSpec, ...] = (
+    ParameterSpec("vehicle_file", "", "vehicle description YAML; empty: the shipped xauv.yaml"),
+    ParameterSpec("lambda_factors", [3.0, 1.5, 1.1], "Levant factors (a0, a1, a2): lambda_i = a_i L^((i+1)/3 or 1/2 or 1)"),
+    ParameterSpec("lipschitz.u", 0.5, "L of D_u: bound of |D_u_ddot| (m/s^4)"),
+    ParameterSpec("lipschitz.q", 2.0, "L of D_q: bound of |D_q_ddot| (rad/s^4)"),
+    ParameterSpec("lipschitz.r", 2.0, "L of D_r: bound of |D_r_ddot| (rad/s^4)"),
+    ParameterSpec("lipschitz.alpha", 0.002, "L of D_alpha: bound of |D_alpha_ddot| (rad/s^3); small on purpose"),
+    ParameterSpec("lipschitz.beta", 0.002, "L of D_beta: bound of |D_beta_ddot| (rad/s^3); small on purpose"),
+)
+
+
+def levant_gains(lipschitz: float, factors: Sequence[float] = (3.0, 1.5, 1.1)) -> tuple[float, float, float]:
+    """(lambda0, lambda1, lambda2) = (a0 L^(1/3), a1 L^(1/2), a2 L) for |D_ddot| <= L."""
+    return (factors[0] * lipschitz ** (1.0 / 3.0), factors[1] * math.sqrt(lipschitz), factors[2] * lipschitz)
+
+
+class FTEDOChannel:
+    """One scalar FTEDO of eq. (17), discretised as described in the module docstring."""
+
+    __slots__ = ("lambda0", "lambda1", "lambda2", "wrap", "z0", "z1", "z2", "p0", "p1", "started")
+
+    def __init__(self, lambda0: float, lambda1: float, lambda2: float, *, wrap: bool = False) -> None:
+        self.lambda0, self.lambda1, self.lambda2 = lambda0, lambda1, lambda2
+        self.wrap = wrap
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget everything: the next :meth:`update` initialises."""
+        self.z0 = self.z1 = self.z2 = 0.0
+        self.p0 = self.p1 = 0.0
+        self.started = False
+
+    def update(self, dt: float, known: float, measurement: float) -> tuple[float, float]:
+        """Propagate over dt with the known part ``known`` (its mean over the interval), correct
+        with ``measurement``; return (D_hat, D_hat_dot)."""
+        if not self.started:
+            self.z0 = measurement
+            self.started = True
+        else:
+            s = 1.0 if self.z2 - self.p1 >= 0.0 else -1.0
+            self.z0 += dt * (known + self.p0)
+            if self.wrap:
+                self.z0 = ssa(self.z0)
+            self.z1 += dt * self.p1
+            self.z2 -= dt * self.lambda2 * s
+        e = self.z0 - measurement
+        if self.wrap:
+            e = ssa(e)
+        p0 = self.z1 - self.lambda0 * math.copysign(abs(e) ** (2.0 / 3.0), e) if e != 0.0 else self.z1
+        d = self.z1 - p0
+        p1 = self.z2 - self.lambda1 * math.copysign(math.sqrt(abs(d)), d) if d != 0.0 else self.z2
+        self.p0, self.p1 = p0, p1
+        return self.z1, self.z2
+
+
+@dataclass(frozen=True)
+class XAUVObserverConfig:
+    """Validated observer parameters: gains per channel and the vehicle model."""
+
+    PARAMETERS = OBSERVER_PARAMETERS
+
+    description: XAUVDescription
+    lipschitz: tuple[float, float, float, float, float]   # u, q, r, alpha, beta
+    gains: tuple[tuple[float, float, float], ...]        # (lambda0, lambda1, lambda2) per channel
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVObserverConfig":
+        """Build from a flat parameter mapping; refuses non-positive gains (eq. (17): lambda_i > 0)."""
+        p = resolve_parameters(OBSERVER_PARAMETERS, given)
+        factors = p["lambda_factors"]
+        if len(factors) != 3:
+            msg = f"parameter 'lambda_factors' = {list(factors)} must hold 3 values"
+            raise ParameterError(msg)
+        for i, a in enumerate(factors):
+            check_positive(f"lambda_factors[{i}]", a)   # eq. (17): lambda_i > 0
+        lips = tuple(check_positive(f"lipschitz.{ch}", p[f"lipschitz.{ch}"]) for ch in OBSERVER_CHANNELS)
+        description = load_xauv_description(p["vehicle_file"] or None)
+        return cls(
+            description=description,
+            lipschitz=lips,  # type: ignore[arg-type]
+            gains=tuple(levant_gains(L, factors) for L in lips),
+        )
+
+
+class ObserverOutput(NamedTuple):
+    """Estimates at one stamp: accelerations D, the same as forces (inertia D), kinematic D."""
+
+    stamp_ns: int
+    d_u: float
+    d_q: float
+    d_r: float
+    force_u: float     # (m - X_udot) D_u, N       -> disturbance/estimate force.x
+    moment_q: float    # (I_yy - M_qdot) D_q, N m  -> disturbance/estimate torque.y (FRD)
+    moment_r: float    # (I_zz - N_rdot) D_r, N m  -> disturbance/estimate torque.z (FRD)
+    d_alpha: float     # -> disturbance/kinematic_estimate x
+    d_beta: float      # -> disturbance/kinematic_estimate y
+    d_u_dot: float
+    d_q_dot: float
+    d_r_dot: float
+    d_alpha_dot: float
+    d_beta_dot: float
+
+
+class XAUVObserver:
+    """The five FTEDOs of Table A1 driven by odometry and the applied actuators."""
+
+    def __init__(self, config: XAUVObserverConfig) -> None:
+        self.config = config
+        self.model = XAUVModel(config.description)
+        self._inertias = config.description.inertias
+        rows = config.description.fins.effectiveness_per_u2()
+        self._bq, self._br = rows[2], rows[3]
+        self.channels = tuple(FTEDOChannel(*g, wrap=(ch == "beta"))
+                              for ch, g in zip(OBSERVER_CHANNELS, config.gains))
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget the stamps and every observer state."""
+        for ch in self.channels:
+            ch.reset()
+        self._last_ns: int | None = None
+        self._prev_known: tuple[float, float, float, float, float] | None = None   # at t_{k-1}, thrust-free
+        self._prev_thrust_gain = 0.0
+
+    def step(
+        self, stamp_ns: int, state: Sequence[float], fins: Sequence[float], thrust: float,
+    ) -> ObserverOutput:
+        """Estimates at ``stamp_ns`` from the state and the actuators the plant applied (fins at
+        t_k, thrust held over the last period).  Raises :class:`MessageRejected` (state unchanged)
+        on non-finite inputs or a stamp not later than the previous one."""
+        for v in (*state, *fins, thrust):
+            if not math.isfinite(v):
+                msg = f"observer input contains a non-finite value ({v})"
+                raise MessageRejected(msg)
+        if len(state) != 10 or len(fins) != 4:
+            msg = f"observer input has {len(state)} state values and {len(fins)} fins, expected 10 and 4"
+            raise MessageRejected(msg)
+        if self._last_ns is not None and stamp_ns <= self._last_ns:
+            msg = f"observer stamp {stamp_ns} ns is not later than the previous one ({self._last_ns} ns)"
+            raise MessageRejected(msg)
+        theta, psi, u, v, w, q, r = state[3], state[4], state[5], state[6], state[7], state[8], state[9]
+        f = self.model.drift(state[5:10])
+        gu, _, _, gq, gr = self.model.input_gains
+        bq, br = self._bq, self._br
+        u2 = u * u
+        tq = u2 * (bq[0] * fins[0] + bq[1] * fins[1] + bq[2] * fins[2] + bq[3] * fins[3])
+        tr = u2 * (br[0] * fins[0] + br[1] * fins[1] + br[2] * fins[2] + br[3] * fins[3])
+        # known parts at t_k without the thrust (thrust is the same at both ends of the interval)
+        known = (f[0], f[3] + gq * tq, f[4] + gr * tr, q, r / math.cos(theta))
+        u_pos = u if u > MIN_SURGE_FOR_ANGLES else MIN_SURGE_FOR_ANGLES
+        theta_b = theta - math.atan(w / u_pos)
+        psi_b = ssa(psi + math.atan(v / math.sqrt(u_pos * u_pos + w * w)))
+        measured = (u, q, r, theta_b, psi_b)
+        prev = self._prev_known
+        if prev is None:
+            dt = 0.0
+            means = known
+        else:
+            dt = (stamp_ns - self._last_ns) * 1e-9  # type: ignore[operator]
+            means = tuple(0.5 * (a + b) for a, b in zip(prev, known))
+        thrust_part = gu * thrust
+        out = []
+        for i, ch in enumerate(self.channels):
+            mean = means[i] + thrust_part if i == 0 else means[i]
+            out.append(ch.update(dt, mean, measured[i]))
+        self._prev_known = known  # type: ignore[assignment]
+        self._last_ns = stamp_ns
+        iu, _, _, iq, ir = self._inertias
+        (du, ddu), (dq, ddq), (dr, ddr), (da, dda), (db, ddb) = out
+        return ObserverOutput(stamp_ns, du, dq, dr, iu * du, iq * dq, ir * dr, da, db, ddu, ddq, ddr, dda, ddb)

@@ -1,0 +1,189 @@
+"""In-process closed loop of seed 002: plant + reference + FTEDOs + guidance + FTTSMC + allocator.
+
+The same core objects the nodes wrap, chained without DDS (SPEC 4, in-process mode), in the order
+and with the arithmetic of the lock-step ROS run, so both give the same trajectories:
+
+per control step k (stamp t_k, integer ns)
+
+1. plant publishes ``odom`` (t_k) and ``actuators/applied`` (fins at t_k, thrust held over the
+   last period).  The state every other core sees is the odometry round trip
+   ``xauv_state_from_odometry(odometry_from_xauv_state(t_k, state))`` (ENU quaternion: not
+   bit-exact, so it is really called here);
+2. guidance node samples the reference at ``seconds_from_ns(t_k)``;
+3. observer: ``XAUVObserver.step(t_k, state, fins, thrust)`` -> ``disturbance/estimate`` (forces
+   inertia * D) and ``disturbance/kinematic_estimate`` (D_alpha, D_beta);
+4. guidance: ``XAUVGuidance.step(t_k, state, reference, D_alpha, D_beta)`` -> ``guidance/command``
+   (u_d, q_d, r_d) and the command derivatives (a second message);
+5. controller: ``XAUVFTTSMC.step(t_k, state, command, rates, forces)`` -> ``wrench/command``;
+6. allocator: ``XAUVAllocator.allocate(t_k, tau_q, tau_r, u, |p - p_d|)`` -> ``actuators/command``
+   (fins, thrust passed through);
+7. plant steps to t_{k+1}.
+
+Messages other than Odometry are not built here: their conversions (TwistStamped, WrenchStamped,
+Vector3Stamped, JointState) only flip signs between FRD and FLU and store float64, which is exact
+(``tests/test_xauv_loop.py`` checks this on the real conversion functions), while the force
+<-> acceleration conversion of the estimate is arithmetic that both runs do in the same cores.
+
+``python -m marine_tools.xauv_loop scenarios/xauv_case2.yaml`` runs a scenario and prints the
+steady-state MAE of the tracking errors and the observer errors.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+import numpy as np
+import yaml
+
+from allocator_node.xauv_allocation import XAUVAllocator, XAUVAllocatorConfig
+from controller_nodes.ftedo import XAUVObserver, XAUVObserverConfig
+from controller_nodes.xauv_fttsmc import XAUVFTTSMC, XAUVFTTSMCConfig
+from guidance_node.xauv_guidance import XAUVGuidance, XAUVGuidanceConfig
+from guidance_node.xauv_reference import XAUVReference, XAUVReferenceConfig
+from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from_odometry
+from marine_msgs_py.parameters import flatten_parameters
+from marine_msgs_py.timeutil import seconds_from_ns
+from plant_sim_node.xauv_plant import XAUVPlant, XAUVPlantConfig
+
+__all__ = ["LoopRecord", "XAUVLoop", "load_scenario", "main"]
+
+NODE_SECTIONS = ("plant", "guidance", "observer", "controller", "allocator", "recorder")
+
+
+def load_scenario(path: str | Path) -> dict[str, dict[str, Any]]:
+    """Scenario file -> ``{section: {dotted.name: value}}`` (the ``ros__parameters`` of each)."""
+    tree = yaml.safe_load(Path(path).read_text())
+    out: dict[str, dict[str, Any]] = {}
+    for section, body in tree.items():
+        params = (body or {}).get("ros__parameters", {})
+        out[section] = flatten_parameters(params)
+    return out
+
+
+@dataclass
+class LoopRecord:
+    """Per-step samples of a run (lists while running; :meth:`arrays` gives numpy arrays)."""
+
+    t: list[float] = field(default_factory=list)
+    errors: list[tuple[float, ...]] = field(default_factory=list)       # x_e y_e z_e theta_e psi_e
+    disturbance: list[tuple[float, ...]] = field(default_factory=list)  # true D_u D_q D_r
+    estimate: list[tuple[float, ...]] = field(default_factory=list)     # D_u D_q D_r D_alpha D_beta
+    command: list[tuple[float, ...]] = field(default_factory=list)      # u_d q_d r_d
+    control: list[tuple[float, ...]] = field(default_factory=list)      # X_T tau_q tau_r
+    fins: list[tuple[float, ...]] = field(default_factory=list)         # applied fins at t_k
+    thrust: list[float] = field(default_factory=list)                   # applied thrust at t_k
+    state: list[tuple[float, ...]] = field(default_factory=list)        # true plant state at t_k
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        """The record as numpy arrays keyed by field name."""
+        return {name: np.asarray(getattr(self, name)) for name in self.__dataclass_fields__}
+
+
+class XAUVLoop:
+    """Chains the cores of one scenario; :meth:`step` is one control period."""
+
+    def __init__(self, sections: Mapping[str, Mapping[str, Any]]) -> None:
+        self.sections = sections
+        self.plant = XAUVPlant(XAUVPlantConfig.from_parameters(sections.get("plant", {})))
+        g = sections.get("guidance", {})
+        self.reference = XAUVReference(XAUVReferenceConfig.from_parameters(g))
+        self.guidance = XAUVGuidance(XAUVGuidanceConfig.from_parameters(g))
+        self.observer = XAUVObserver(XAUVObserverConfig.from_parameters(sections.get("observer", {})))
+        self.controller = XAUVFTTSMC(XAUVFTTSMCConfig.from_parameters(sections.get("controller", {})))
+        alloc = dict(sections.get("allocator", {}))
+        alloc.setdefault("initial_fins", list(self.plant.fins))
+        alloc.setdefault("control_period", self.plant.config.control_period_ns * 1e-9)
+        self.allocator = XAUVAllocator(XAUVAllocatorConfig.from_parameters(alloc))
+        self.record = LoopRecord()
+
+    @classmethod
+    def from_file(cls, path: str | Path, **overrides: Mapping[str, Any]) -> "XAUVLoop":
+        """Loop of a scenario file; ``overrides`` = {section: {name: value}} on top of it."""
+        sections = load_scenario(path)
+        for section, values in overrides.items():
+            sections.setdefault(section, {}).update(values)
+        return cls(sections)
+
+    def step(self, *, record: bool = True) -> None:
+        """One control step at the plant's current stamp (see the module docstring)."""
+        plant = self.plant
+        t_ns = plant.time_ns
+        truth = plant.state
+        applied_fins, applied_thrust = plant.fins, plant.thrust
+        state = xauv_state_from_odometry(odometry_from_xauv_state(t_ns, truth))
+        ref = self.reference.sample(seconds_from_ns(t_ns))
+        obs = self.observer.step(t_ns, state, applied_fins, applied_thrust)
+        gd = self.guidance.step(t_ns, state, ref, obs.d_alpha, obs.d_beta)
+        ctrl = self.controller.step(t_ns, state, (gd.u_d, gd.q_d, gd.r_d), (gd.u_d_dot, gd.q_d_dot, gd.r_d_dot),
+                                    (obs.force_u, obs.moment_q, obs.moment_r))
+        alloc = self.allocator.allocate(t_ns, ctrl.tau_q, ctrl.tau_r, state[5], gd.errors.position_error_norm)
+        if record:
+            rec = self.record
+            e = gd.errors
+            d = plant.config.disturbance.accelerations(plant.time, truth[5:10])
+            rec.t.append(seconds_from_ns(t_ns))
+            rec.errors.append((e.x_e, e.y_e, e.z_e, e.theta_e, e.psi_e))
+            rec.disturbance.append((d[0], d[3], d[4]))
+            rec.estimate.append((obs.d_u, obs.d_q, obs.d_r, obs.d_alpha, obs.d_beta))
+            rec.command.append((gd.u_d, gd.q_d, gd.r_d))
+            rec.control.append((ctrl.thrust, ctrl.tau_q, ctrl.tau_r))
+            rec.fins.append(applied_fins)
+            rec.thrust.append(applied_thrust)
+            rec.state.append(truth)
+        plant.step(alloc.fins, ctrl.thrust)
+
+    def run(self, duration: float | None = None, *, record: bool = True) -> LoopRecord:
+        """Step until ``duration`` (s; default: the plant's scenario duration) is reached."""
+        end_ns = self.plant.config.duration_ns if duration is None else int(round(duration * 1e9))
+        while self.plant.time_ns < end_ns:
+            self.step(record=record)
+        return self.record
+
+
+def steady_state_mae(rec: LoopRecord, start: float, end: float) -> tuple[float, float, float]:
+    """MAE of (x_e, y_e, z_e) over start <= t <= end (seed 002's steady-state window)."""
+    a = rec.arrays()
+    mask = (a["t"] >= start) & (a["t"] <= end)
+    err = np.abs(a["errors"][mask, :3])
+    return tuple(float(v) for v in err.mean(axis=0))  # type: ignore[return-value]
+
+
+def observer_errors(rec: LoopRecord, start: float) -> tuple[float, float, float]:
+    """Max |D_hat - D| for (D_u, D_q, D_r) after ``start`` seconds."""
+    a = rec.arrays()
+    mask = a["t"] >= start
+    diff = np.abs(a["estimate"][mask, :3] - a["disturbance"][mask])
+    return tuple(float(v) for v in diff.max(axis=0))  # type: ignore[return-value]
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run a scenario in-process and print its steady-state figures."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("scenario")
+    parser.add_argument("--duration", type=float, default=None)
+    parser.add_argument("--window", type=float, nargs=2, default=None, help="MAE window (s)")
+    args = parser.parse_args(argv)
+    loop = XAUVLoop.from_file(args.scenario)
+    wall = time.perf_counter()
+    rec = loop.run(args.duration)
+    wall = time.perf_counter() - wall
+    n = len(rec.t)
+    window = args.window or ((50.0, 300.0) if "case2" in Path(args.scenario).stem else (40.0, 150.0))
+    mae = steady_state_mae(rec, *window)
+    obs = observer_errors(rec, 20.0)
+    a = rec.arrays()
+    print(f"{Path(args.scenario).stem}: {n} steps, {wall / n * 1e6:.1f} us/step, sim/wall {rec.t[-1] / wall:.0f}")
+    print(f"MAE x_e y_e z_e over {window}: {mae[0]:.5f} {mae[1]:.5f} {mae[2]:.5f} m")
+    print(f"max |D_hat - D| after 20 s (u, q, r): {obs[0]:.2e} {obs[1]:.2e} {obs[2]:.2e}")
+    print(f"max |fin| {math.degrees(np.abs(a['fins']).max()):.2f} deg, max |thrust| {np.abs(a['thrust']).max():.3f} N")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
