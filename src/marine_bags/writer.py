@@ -1,0 +1,356 @@
+"""Crash-safe rosbag2 writer: a bag directory with ``metadata.yaml`` and ``<name>_0.mcap``.
+
+The ``.mcap`` is written with the ``mcap`` library: profile ``ros2``, ``ros2msg`` schemas as
+``ros2 bag record`` stores them, ``cdr`` channels with ``offered_qos_profiles`` and
+``topic_type_hash`` metadata, chunks of ``chunk_size`` bytes (64-256 KiB) compressed with zstd
+(or lz4) and each carrying the CRC-32 of its uncompressed content, a data-section CRC and a
+summary CRC.  Every finished chunk is handed to the operating system at once (no user-space
+buffer), so a SIGKILL loses only the chunk being filled; ``fsync=True`` also survives power loss.
+
+``metadata.yaml`` (rosbag2 version 9, the Jazzy layout) is written when the bag opens (with
+``custom_data["marine.state"] = "open"`` and zero counts) and again on :meth:`BagWriter.close`
+with the counts.  The scenario file content, package version and git commit go into
+``custom_data`` and into an MCAP metadata record ``marine`` written at open, so they survive a
+crash too.  :func:`install_stop_handlers` turns SIGINT/SIGTERM into a flag the writing loop polls,
+so the bag is closed outside the signal handler.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import threading
+from importlib.metadata import PackageNotFoundError, version
+from pathlib import Path
+from types import FrameType, TracebackType
+from typing import Any, Iterable, Mapping
+
+import yaml
+from mcap.writer import CompressionType, Writer
+
+from marine_bags.errors import BagError
+from marine_bags.msgdefs import message_definition, type_hash
+
+__all__ = [
+    "DEFAULT_CHUNK_SIZE", "MAX_CHUNK_SIZE", "MIN_CHUNK_SIZE", "BagWriter", "default_qos",
+    "install_stop_handlers", "metadata_info", "provenance", "write_metadata_yaml",
+]
+
+MIN_CHUNK_SIZE = 64 * 1024
+MAX_CHUNK_SIZE = 256 * 1024
+DEFAULT_CHUNK_SIZE = 128 * 1024
+ROSBAG2_VERSION = 9          # metadata.yaml version written by rosbag2 on Jazzy
+PACKAGE_NAME = "marine-robust-control"
+
+_COMPRESSION = {"zstd": CompressionType.ZSTD, "lz4": CompressionType.LZ4, "none": CompressionType.NONE}
+
+
+class _DirectFile:
+    """Write-through file for :class:`mcap.writer.Writer`: every write reaches the OS at once.
+
+    The mcap writer writes one finished chunk (or one group of small records) per call, so this
+    costs a few system calls per chunk.  Not a ``RawIOBase``, so the writer does not wrap it in
+    a ``BufferedWriter`` (whose buffer a SIGKILL would lose).
+    """
+
+    def __init__(self, path: Path, *, fsync: bool) -> None:
+        self._fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
+        self._pos = 0
+        self._fsync = fsync
+
+    def write(self, data: bytes | bytearray | memoryview) -> int:
+        view = memoryview(data)
+        while view:
+            written = os.write(self._fd, view)
+            view = view[written:]
+            self._pos += written
+        return len(data)
+
+    def tell(self) -> int:
+        return self._pos
+
+    def flush(self) -> None:
+        if self._fsync:
+            os.fsync(self._fd)
+
+    def close(self) -> None:
+        if self._fd >= 0:
+            self.flush()
+            os.close(self._fd)
+            self._fd = -1
+
+
+def default_qos(depth: int = 1000) -> dict[str, Any]:
+    """rosbag2 v9 QoS entry: reliable, keep-last ``depth``, volatile, default durations."""
+    zero = {"sec": 0, "nsec": 0}
+    return {
+        "history": "keep_last", "depth": depth, "reliability": "reliable", "durability": "volatile",
+        "deadline": dict(zero), "lifespan": dict(zero), "liveliness": "automatic",
+        "liveliness_lease_duration": dict(zero), "avoid_ros_namespace_conventions": False,
+    }
+
+
+def _git_commit() -> str:
+    env = os.environ.get("MARINE_GIT_COMMIT")
+    if env:
+        return env
+    root = Path(__file__).resolve().parents[2]
+    if not (root / ".git").exists():
+        return "unknown"
+    try:
+        commit = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True,
+                                text=True, timeout=5, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True, timeout=5, check=True).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return f"{commit}-dirty" if dirty else commit
+
+
+def provenance(*, scenario_file: str | os.PathLike[str] | None = None,
+               scenario_text: str | None = None) -> dict[str, str]:
+    """``custom_data`` entries: package version, git commit, scenario file path and content."""
+    try:
+        pkg_version = version(PACKAGE_NAME)
+    except PackageNotFoundError:
+        pkg_version = "0+unknown"
+    data = {"marine.package_version": pkg_version, "marine.git_commit": _git_commit()}
+    if scenario_file is not None and str(scenario_file):
+        path = Path(scenario_file)
+        try:
+            text = path.read_text(encoding="utf-8") if scenario_text is None else scenario_text
+        except OSError as exc:
+            msg = f"{path}: cannot read the scenario file to store in the bag: {exc.strerror}"
+            raise BagError(msg) from exc
+        data["marine.scenario_file"] = str(path)
+        data["marine.scenario"] = text
+    elif scenario_text is not None:
+        data["marine.scenario"] = scenario_text
+    return data
+
+
+def metadata_info(*, mcap_name: str, topics: Iterable[Mapping[str, Any]], counts: Mapping[str, int],
+                  start_ns: int, end_ns: int, custom_data: Mapping[str, str]) -> dict[str, Any]:
+    """The ``rosbag2_bagfile_information`` mapping (rosbag2 version 9).
+
+    ``topics`` holds ``{"name", "type", "qos" (list of v9 dicts), "type_description_hash"}``.
+    """
+    total = sum(counts.values())
+    duration = max(0, end_ns - start_ns) if total else 0
+    start = start_ns if total else 0
+    info = {
+        "version": ROSBAG2_VERSION,
+        "storage_identifier": "mcap",
+        "duration": {"nanoseconds": duration},
+        "starting_time": {"nanoseconds_since_epoch": start},
+        "message_count": total,
+        "topics_with_message_count": [
+            {
+                "topic_metadata": {
+                    "name": t["name"], "type": t["type"], "serialization_format": "cdr",
+                    "offered_qos_profiles": list(t["qos"]),
+                    "type_description_hash": t["type_description_hash"],
+                },
+                "message_count": int(counts.get(t["name"], 0)),
+            }
+            for t in topics
+        ],
+        "compression_format": "",
+        "compression_mode": "",
+        "relative_file_paths": [mcap_name],
+        "files": [{
+            "path": mcap_name, "starting_time": {"nanoseconds_since_epoch": start},
+            "duration": {"nanoseconds": duration}, "message_count": total,
+        }],
+        "custom_data": dict(custom_data),
+        "ros_distro": "jazzy",
+    }
+    return info
+
+
+def write_metadata_yaml(bag_dir: Path, info: Mapping[str, Any]) -> None:
+    """Write ``bag_dir/metadata.yaml`` atomically (tmp file + rename)."""
+    text = yaml.safe_dump({"rosbag2_bagfile_information": dict(info)}, sort_keys=False, allow_unicode=True)
+    tmp = bag_dir / "metadata.yaml.tmp"
+    tmp.write_text(text, encoding="utf-8")
+    tmp.replace(bag_dir / "metadata.yaml")
+
+
+class BagWriter:
+    """Write pre-serialized CDR messages into a rosbag2 MCAP bag directory.
+
+    Usage::
+
+        with BagWriter(path, scenario_file="scenarios/xauv_case1_1.yaml") as bag:
+            bag.add_topic("odom", "nav_msgs/msg/Odometry")
+            bag.write("odom", cdr_bytes, log_time_ns)
+
+    ``path`` must not exist; the ``.mcap`` is ``<path.name>_0.mcap`` as rosbag2 names it.
+    """
+
+    def __init__(self, path: str | os.PathLike[str], *, chunk_size: int = DEFAULT_CHUNK_SIZE,
+                 compression: str = "zstd", scenario_file: str | os.PathLike[str] | None = None,
+                 scenario_text: str | None = None, custom_data: Mapping[str, str] | None = None,
+                 fsync: bool = False) -> None:
+        if not MIN_CHUNK_SIZE <= int(chunk_size) <= MAX_CHUNK_SIZE:
+            msg = f"chunk_size = {chunk_size} must lie in [{MIN_CHUNK_SIZE}, {MAX_CHUNK_SIZE}] bytes"
+            raise BagError(msg)
+        if compression not in _COMPRESSION:
+            msg = f"compression = {compression!r} must be one of {sorted(_COMPRESSION)}"
+            raise BagError(msg)
+        self.path = Path(path)
+        self.mcap_path = self.path / f"{self.path.name}_0.mcap"
+        self.chunk_size = int(chunk_size)
+        self.compression = compression
+        self.custom_data: dict[str, str] = provenance(scenario_file=scenario_file, scenario_text=scenario_text)
+        for key, value in (custom_data or {}).items():
+            if not isinstance(value, str):
+                msg = f"custom_data[{key!r}] = {value!r} must be a string"
+                raise BagError(msg)
+            self.custom_data[key] = value
+        self._fsync = fsync
+        self._file: _DirectFile | None = None
+        self._writer: Writer | None = None
+        self._schemas: dict[str, int] = {}
+        self._channels: dict[str, int] = {}
+        self._topics: list[dict[str, Any]] = []
+        self.counts: dict[str, int] = {}
+        self._start_ns = 2**63 - 1
+        self._end_ns = 0
+        self._lock = threading.Lock()
+        self.closed = False
+
+    # -- life cycle -------------------------------------------------------------------------
+    def open(self) -> BagWriter:
+        """Create the directory, start the ``.mcap`` and write the provisional ``metadata.yaml``."""
+        if self._writer is not None or self.closed:
+            msg = f"{self.path}: bag writer already opened"
+            raise BagError(msg)
+        try:
+            self.path.mkdir(parents=True, exist_ok=False)
+        except FileExistsError:
+            msg = f"{self.path}: exists already, not overwriting"
+            raise BagError(msg) from None
+        self._file = _DirectFile(self.mcap_path, fsync=self._fsync)
+        self._writer = Writer(self._file, chunk_size=self.chunk_size,  # type: ignore[arg-type]
+                              compression=_COMPRESSION[self.compression], enable_crcs=True,
+                              enable_data_crcs=True)
+        self._writer.start(profile="ros2", library=f"marine_bags/{self.custom_data['marine.package_version']}")
+        self._writer.add_metadata("marine", {**self.custom_data, "marine.state": "open"})
+        self._file.flush()
+        self._write_metadata(state="open")
+        return self
+
+    def __enter__(self) -> BagWriter:
+        return self.open() if self._writer is None else self
+
+    def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
+                 tb: TracebackType | None) -> None:
+        self.close()
+
+    def close(self) -> None:
+        """Finish the ``.mcap`` (last chunk, indexes, summary, footer) and rewrite ``metadata.yaml``."""
+        with self._lock:
+            if self.closed or self._writer is None or self._file is None:
+                self.closed = True
+                return
+            # rosbag2 keeps a copy of metadata.yaml in the .mcap (metadata record "rosbag2")
+            meta = yaml.safe_dump(self._metadata_info(state="closed"), sort_keys=False, allow_unicode=True)
+            self._writer.add_metadata("rosbag2", {"serialized_metadata": meta})
+            self._writer.finish()
+            self._file.close()
+            self._writer = None
+            self.closed = True
+            self._write_metadata(state="closed")
+
+    # -- topics and messages ----------------------------------------------------------------
+    def add_topic(self, topic: str, msgtype: str, *, qos: Iterable[Mapping[str, Any]] | None = None) -> int:
+        """Register ``topic`` of type ``msgtype`` (``pkg/msg/Name``); return its channel id."""
+        writer = self._require_open()
+        if topic in self._channels:
+            msg = f"{self.path}: topic {topic!r} added twice"
+            raise BagError(msg)
+        if msgtype.count("/") == 1:
+            pkg, name = msgtype.split("/")
+            msgtype = f"{pkg}/msg/{name}"
+        qos_list = [dict(q) for q in qos] if qos is not None else [default_qos()]
+        digest = type_hash(msgtype)
+        with self._lock:
+            if msgtype not in self._schemas:
+                self._schemas[msgtype] = writer.register_schema(
+                    name=msgtype, encoding="ros2msg", data=message_definition(msgtype).encode())
+            metadata = {"offered_qos_profiles": yaml.safe_dump(qos_list, sort_keys=False).strip()}
+            if digest:
+                metadata["topic_type_hash"] = digest
+            channel = writer.register_channel(topic=topic, message_encoding="cdr",
+                                              schema_id=self._schemas[msgtype], metadata=metadata)
+            self._channels[topic] = channel
+            self._topics.append({"name": topic, "type": msgtype, "qos": qos_list, "type_description_hash": digest})
+            self.counts[topic] = 0
+        self._write_metadata(state="open")
+        return channel
+
+    @property
+    def topics(self) -> dict[str, str]:
+        """``{topic: msgtype}`` of the registered topics."""
+        return {t["name"]: t["type"] for t in self._topics}
+
+    @property
+    def message_count(self) -> int:
+        return sum(self.counts.values())
+
+    def write(self, topic: str, data: bytes | bytearray | memoryview, log_time_ns: int,
+              publish_time_ns: int | None = None) -> None:
+        """Append one serialized (CDR) message; ``log_time_ns`` orders it in the bag."""
+        writer = self._require_open()
+        channel = self._channels.get(topic)
+        if channel is None:
+            msg = f"{self.path}: topic {topic!r} was not added (add_topic first)"
+            raise BagError(msg)
+        log_time_ns = int(log_time_ns)
+        with self._lock:
+            writer.add_message(channel_id=channel, log_time=log_time_ns, data=bytes(data),
+                               publish_time=log_time_ns if publish_time_ns is None else int(publish_time_ns),
+                               sequence=self.counts[topic] & 0xFFFFFFFF)
+            self.counts[topic] += 1
+            self._start_ns = min(self._start_ns, log_time_ns)
+            self._end_ns = max(self._end_ns, log_time_ns)
+
+    def flush(self) -> None:
+        """Close the chunk being filled now (it becomes crash-safe; compression suffers if frequent)."""
+        writer = self._require_open()
+        with self._lock:
+            writer.flush()
+
+    # -- internals --------------------------------------------------------------------------
+    def _require_open(self) -> Writer:
+        if self._writer is None:
+            msg = f"{self.path}: bag is not open" + (" (already closed)" if self.closed else "")
+            raise BagError(msg)
+        return self._writer
+
+    def _metadata_info(self, *, state: str) -> dict[str, Any]:
+        return metadata_info(mcap_name=self.mcap_path.name, topics=self._topics, counts=self.counts,
+                             start_ns=self._start_ns, end_ns=self._end_ns,
+                             custom_data={**self.custom_data, "marine.state": state})
+
+    def _write_metadata(self, *, state: str) -> None:
+        write_metadata_yaml(self.path, self._metadata_info(state=state))
+
+
+def install_stop_handlers(signals: Iterable[int] = (signal.SIGINT, signal.SIGTERM)) -> threading.Event:
+    """Replace the handlers of ``signals`` by one that only sets the returned event.
+
+    The writing loop polls the event and closes the bag itself; nothing is written from inside
+    the signal handler, so a signal arriving mid-write cannot leave a half-updated chunk.
+    """
+    event = threading.Event()
+
+    def _handler(signum: int, frame: FrameType | None) -> None:
+        event.set()
+
+    for sig in signals:
+        signal.signal(sig, _handler)
+    return event
+
