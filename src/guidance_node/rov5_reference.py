@@ -1,0 +1,93 @@
+"""Reference generator core for seed 004: eta_r(t) of eq. (46) with analytic derivatives.
+
+Each channel i of eta_r = [x, y, z, theta, psi] is
+``offset_i + a_i sin(w_i t) + b_i cos(v_i t)``; eq. (46) is the default:
+x = sin(0.02 t), y = cos(0.01 t), z = sin(0.01 t) + 2 cos(0.01 t),
+theta = -0.1 cos(0.01 t) + 0.2 sin(0.01 t), psi = 0.1 cos(0.01 t) - 0.1 sin(0.01 t).
+Velocity and acceleration are the exact derivatives (no differencing).  No rclpy here.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Mapping
+
+from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
+from marine_msgs_py.rov5_model import Vector5
+
+__all__ = ["REFERENCE_PARAMETERS", "ROV5Reference", "ROV5ReferenceConfig", "ReferenceSample"]
+
+REFERENCE_PARAMETERS: tuple[ParameterSpec, ...] = (
+    ParameterSpec("offset", [0.0] * 5, "constant term per channel [x y z theta psi] (m, rad)"),
+    ParameterSpec("sin_amplitude", [1.0, 0.0, 1.0, 0.2, -0.1], "amplitude of sin(w t) per channel"),
+    ParameterSpec("sin_frequency", [0.02, 0.01, 0.01, 0.01, 0.01], "w per channel (rad/s)"),
+    ParameterSpec("cos_amplitude", [0.0, 1.0, 2.0, -0.1, 0.1], "amplitude of cos(v t) per channel"),
+    ParameterSpec("cos_frequency", [0.01, 0.01, 0.01, 0.01, 0.01], "v per channel (rad/s)"),
+)
+
+_FIELDS = ("offset", "sin_amplitude", "sin_frequency", "cos_amplitude", "cos_frequency")
+
+
+@dataclass(frozen=True)
+class ReferenceSample:
+    """eta_r, eta_r_dot, eta_r_ddot at one stamp (world NED, rad)."""
+
+    stamp_ns: int
+    eta: Vector5
+    eta_dot: Vector5
+    eta_ddot: Vector5
+
+
+@dataclass(frozen=True)
+class ROV5ReferenceConfig:
+    """Validated reference parameters (one 5-vector per term)."""
+
+    offset: Vector5
+    sin_amplitude: Vector5
+    sin_frequency: Vector5
+    cos_amplitude: Vector5
+    cos_frequency: Vector5
+
+    PARAMETERS = REFERENCE_PARAMETERS
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> "ROV5ReferenceConfig":
+        """Build from a flat parameter mapping."""
+        p = resolve_parameters(REFERENCE_PARAMETERS, given)
+        values = []
+        for name in _FIELDS:
+            if len(p[name]) != 5:
+                msg = f"parameter '{name}' has {len(p[name])} values, expected 5 [x y z theta psi]"
+                raise ParameterError(msg)
+            values.append(tuple(float(x) for x in p[name]))
+        pitch_bound = abs(values[0][3]) + abs(values[1][3]) + abs(values[3][3])
+        if pitch_bound >= 0.5 * math.pi - 1e-3:
+            msg = (f"parameters 'offset/sin_amplitude/cos_amplitude' allow |theta_r| up to {pitch_bound:.4f}, "
+                   "breaking the rule |theta_r| < pi/2 (J of eq. (2) is singular)")
+            raise ParameterError(msg)
+        return cls(*values)  # type: ignore[arg-type]
+
+
+class ROV5Reference:
+    """Samples eta_r(t) and its first two derivatives at integer-nanosecond stamps."""
+
+    def __init__(self, config: ROV5ReferenceConfig) -> None:
+        self.config = config
+
+    def step(self, stamp_ns: int) -> ReferenceSample:
+        """The reference at ``stamp_ns`` (any non-negative stamp; the generator keeps no state)."""
+        if not isinstance(stamp_ns, int) or stamp_ns < 0:
+            msg = f"stamp {stamp_ns!r} must be a non-negative integer of nanoseconds"
+            raise MessageRejected(msg)
+        c = self.config
+        t = stamp_ns * 1e-9
+        eta, vel, acc = [], [], []
+        for i in range(5):
+            a, w, b, v = c.sin_amplitude[i], c.sin_frequency[i], c.cos_amplitude[i], c.cos_frequency[i]
+            sw, cw, sv, cv = math.sin(w * t), math.cos(w * t), math.sin(v * t), math.cos(v * t)
+            eta.append(c.offset[i] + a * sw + b * cv)
+            vel.append(a * w * cw - b * v * sv)
+            acc.append(-a * w * w * sw - b * v * v * cv)
+        return ReferenceSample(stamp_ns, tuple(eta), tuple(vel), tuple(acc))  # type: ignore[arg-type]

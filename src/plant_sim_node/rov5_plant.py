@@ -1,0 +1,211 @@
+"""Plant core of the fully actuated 5-DOF vehicle of seed 004, eq. (1)-(8) and section 4.
+
+The true plant is the nominal model of ``marine_msgs_py.rov5_model`` with the uncertainty of
+section 4 (Delta C = -0.2 C, Delta D = 0.2 D, Delta g = 0.1 g, as parameters) and the external
+disturbance tau_ex(t) of eq. (45) as data (per-channel constant + sin + cos terms).  It takes a
+body wrench (X, Y, Z, M, N), clips it to a configurable limit, holds it over the control period
+(zero-order hold) and integrates with fixed-step RK4.  Time is an integer count of nanoseconds.
+
+No rclpy here: a node and the in-process loop both drive this class.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Mapping, Sequence
+
+from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
+from marine_msgs_py.rov5_model import ROV5Description, ROV5Model, Vector5, load_rov5_description
+from marine_msgs_py.timeutil import ns_from_seconds
+
+__all__ = ["PLANT_PARAMETERS", "ROV5Disturbance", "ROV5Plant", "ROV5PlantConfig"]
+
+_PI = math.pi
+
+PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
+    ParameterSpec("vehicle_file", "", "vehicle description YAML; empty: the shipped rov5.yaml"),
+    ParameterSpec("control_period", 0.01, "control period (s): the wrench is held over it", 1e-4, 10.0),
+    ParameterSpec("integration_step", 0.005, "RK4 step (s); must divide the control period", 1e-5, 10.0),
+    ParameterSpec("duration", 200.0 * _PI, "simulated time (s) after which the run ends", 0.0, 1e7),
+    ParameterSpec("initial_state", [0.0, 1.0, 1.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                  "[x y z theta psi u v w q r] in NED/FRD, SI (seed 004: eta(0) = [0 1 1.5 0 0], nu(0) = 0)"),
+    ParameterSpec("max_wrench", [0.0] * 5,
+                  "|X| |Y| |Z| |M| |N| limits (N, N m) of the applied wrench; 0 = no limit"),
+    ParameterSpec("uncertainty.coriolis", -0.2, "Delta C / C of the true plant (seed 004: -0.2)", -1.0, 10.0),
+    ParameterSpec("uncertainty.damping", 0.2, "Delta D / D of the true plant (seed 004: 0.2)", -1.0, 10.0),
+    ParameterSpec("uncertainty.restoring", 0.1, "Delta g / g of the true plant (seed 004: 0.1)", -1.0, 10.0),
+    ParameterSpec("disturbance.constant", [3.0, 2.0, 4.0, 5.0, 2.0], "eq. (45) constant term per DOF (N, N m)"),
+    ParameterSpec("disturbance.sin_amplitude", [5.0, 0.0, 7.0, 0.0, 2.0], "eq. (45) sin amplitude per DOF"),
+    ParameterSpec("disturbance.sin_frequency", [4.0, 0.0, 3.0, 0.0, 0.5], "eq. (45) sin frequency per DOF (rad/s)"),
+    ParameterSpec("disturbance.sin_phase", [-_PI / 3.0, 0.0, -_PI / 4.0, 0.0, _PI / 6.0],
+                  "eq. (45) sin phase per DOF (rad)"),
+    ParameterSpec("disturbance.cos_amplitude", [0.0, 3.0, 0.0, 2.0, 0.0], "eq. (45) cos amplitude per DOF"),
+    ParameterSpec("disturbance.cos_frequency", [0.0, 2.0, 0.0, 0.5, 0.0], "eq. (45) cos frequency per DOF (rad/s)"),
+    ParameterSpec("disturbance.cos_phase", [0.0, -_PI / 6.0, 0.0, -_PI / 4.0, 0.0],
+                  "eq. (45) cos phase per DOF (rad)"),
+)
+
+_DISTURBANCE_FIELDS = ("constant", "sin_amplitude", "sin_frequency", "sin_phase",
+                       "cos_amplitude", "cos_frequency", "cos_phase")
+
+
+def _five(p: Mapping[str, Any], name: str) -> Vector5:
+    value = p[name]
+    if len(value) != 5:
+        msg = f"parameter '{name}' has {len(value)} values, expected 5 (X Y Z M N / u v w q r)"
+        raise ParameterError(msg)
+    return tuple(float(x) for x in value)  # type: ignore[return-value]
+
+
+@dataclass(frozen=True)
+class ROV5Disturbance:
+    """tau_ex,i(t) = c_i + a_i sin(w_i t + phi_i) + b_i cos(v_i t + chi_i), eq. (45)."""
+
+    constant: Vector5
+    sin_amplitude: Vector5
+    sin_frequency: Vector5
+    sin_phase: Vector5
+    cos_amplitude: Vector5
+    cos_frequency: Vector5
+    cos_phase: Vector5
+
+    def at(self, t: float) -> Vector5:
+        """tau_ex(t) (N, N m)."""
+        return tuple(  # type: ignore[return-value]
+            self.constant[i]
+            + self.sin_amplitude[i] * math.sin(self.sin_frequency[i] * t + self.sin_phase[i])
+            + self.cos_amplitude[i] * math.cos(self.cos_frequency[i] * t + self.cos_phase[i])
+            for i in range(5)
+        )
+
+
+@dataclass(frozen=True)
+class ROV5PlantConfig:
+    """Validated plant parameters."""
+
+    description: ROV5Description
+    control_period_ns: int
+    substeps: int
+    duration_ns: int
+    initial_state: tuple[float, ...]
+    max_wrench: Vector5
+    coriolis_uncertainty: float
+    damping_uncertainty: float
+    restoring_uncertainty: float
+    disturbance: ROV5Disturbance
+
+    PARAMETERS = PLANT_PARAMETERS
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> "ROV5PlantConfig":
+        """Build from a flat parameter mapping (node parameters or a scenario section)."""
+        p = resolve_parameters(PLANT_PARAMETERS, given)
+        description = load_rov5_description(p["vehicle_file"] or None)
+        period_ns = ns_from_seconds(p["control_period"])
+        step_ns = ns_from_seconds(p["integration_step"])
+        if step_ns <= 0 or period_ns % step_ns != 0:
+            msg = (f"parameter 'integration_step' = {p['integration_step']} must divide "
+                   f"'control_period' = {p['control_period']}")
+            raise ParameterError(msg)
+        state = p["initial_state"]
+        if len(state) != 10:
+            msg = f"parameter 'initial_state' has {len(state)} values, expected 10 [x y z theta psi u v w q r]"
+            raise ParameterError(msg)
+        if abs(state[3]) >= 0.5 * _PI - 1e-3:
+            msg = f"parameter 'initial_state' pitch {state[3]} must satisfy |theta| < pi/2 (J of eq. (2) is singular)"
+            raise ParameterError(msg)
+        limits = _five(p, "max_wrench")
+        if any(x < 0.0 for x in limits):
+            msg = f"parameter 'max_wrench' = {limits} breaks the rule max_wrench >= 0 (0 = no limit)"
+            raise ParameterError(msg)
+        disturbance = ROV5Disturbance(*(_five(p, f"disturbance.{f}") for f in _DISTURBANCE_FIELDS))
+        return cls(
+            description=description,
+            control_period_ns=period_ns,
+            substeps=period_ns // step_ns,
+            duration_ns=ns_from_seconds(p["duration"]),
+            initial_state=tuple(float(x) for x in state),
+            max_wrench=tuple(math.inf if x == 0.0 else x for x in limits),  # type: ignore[arg-type]
+            coriolis_uncertainty=p["uncertainty.coriolis"],
+            damping_uncertainty=p["uncertainty.damping"],
+            restoring_uncertainty=p["uncertainty.restoring"],
+            disturbance=disturbance,
+        )
+
+
+class ROV5Plant:
+    """The true vehicle: M nu_dot + (C + dC) nu + (D + dD) nu + (g + dg) = sat(tau) + tau_ex(t)."""
+
+    def __init__(self, config: ROV5PlantConfig) -> None:
+        self.config = config
+        self.model = ROV5Model(config.description)
+        self._c = 1.0 + config.coriolis_uncertainty
+        self._d = 1.0 + config.damping_uncertainty
+        self._g = 1.0 + config.restoring_uncertainty
+        self._step = 0
+        self.state: tuple[float, ...] = config.initial_state
+        self.applied_wrench: Vector5 = (0.0, 0.0, 0.0, 0.0, 0.0)
+
+    @property
+    def time_ns(self) -> int:
+        """Sim time of the current state, in integer nanoseconds."""
+        return self._step * self.config.control_period_ns
+
+    @property
+    def time(self) -> float:
+        """Sim time of the current state, in seconds."""
+        return self.time_ns * 1e-9
+
+    @property
+    def finished(self) -> bool:
+        """True once the scenario duration is reached."""
+        return self.time_ns >= self.config.duration_ns
+
+    def external_disturbance(self) -> Vector5:
+        """tau_ex of eq. (45) at the current time (N, N m)."""
+        return self.config.disturbance.at(self.time)
+
+    def lumped_disturbance(self) -> Vector5:
+        """tau_d = tau_ex - dC nu - dD nu - dg of eq. (9b) at the current time and state: the NDO's target."""
+        cfg = self.config
+        eta, nu = self.state[0:5], self.state[5:10]
+        delta = self.model.n_vector(eta, nu, c_scale=cfg.coriolis_uncertainty, d_scale=cfg.damping_uncertainty,
+                                    g_scale=cfg.restoring_uncertainty)
+        ex = self.external_disturbance()
+        return tuple(ex[i] - delta[i] for i in range(5))  # type: ignore[return-value]
+
+    def derivative(self, t: float, x: Sequence[float], tau: Sequence[float]) -> tuple[float, ...]:
+        """[eta_dot, nu_dot] of the true plant at time t, state x, applied wrench tau (``update(t, x, u)``)."""
+        model = self.model
+        eta, nu = x[0:5], x[5:10]
+        n = model.n_vector(eta, nu, c_scale=self._c, d_scale=self._d, g_scale=self._g)
+        ex = self.config.disturbance.at(t)
+        minv = model.inverse_inertia
+        return (*model.kinematics(eta, nu), *((tau[i] + ex[i] - n[i]) * minv[i] for i in range(5)))
+
+    def step(self, wrench: Sequence[float]) -> None:
+        """Advance one control period holding ``wrench`` = (X, Y, Z, M, N), clipped to ``max_wrench``."""
+        if len(wrench) != 5:
+            msg = f"wrench has {len(wrench)} values, expected 5 (X Y Z M N)"
+            raise MessageRejected(msg)
+        if not all(math.isfinite(w) for w in wrench):
+            msg = f"wrench {tuple(wrench)} contains a non-finite value"
+            raise MessageRejected(msg)
+        lim = self.config.max_wrench
+        tau = tuple(min(max(float(wrench[i]), -lim[i]), lim[i]) for i in range(5))
+        h = self.config.control_period_ns * 1e-9 / self.config.substeps
+        t0 = self.time
+        f = self.derivative
+        x = self.state
+        for j in range(self.config.substeps):
+            t = t0 + j * h
+            k1 = f(t, x, tau)
+            k2 = f(t + 0.5 * h, [xi + 0.5 * h * ki for xi, ki in zip(x, k1)], tau)
+            k3 = f(t + 0.5 * h, [xi + 0.5 * h * ki for xi, ki in zip(x, k2)], tau)
+            k4 = f(t + h, [xi + h * ki for xi, ki in zip(x, k3)], tau)
+            x = tuple(xi + h / 6.0 * (a + 2.0 * b + 2.0 * c + d) for xi, a, b, c, d in zip(x, k1, k2, k3, k4))
+        self.state = x
+        self.applied_wrench = tau  # type: ignore[assignment]
+        self._step += 1
