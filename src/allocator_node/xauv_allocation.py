@@ -141,7 +141,13 @@ def solve_box_qp(
     # Per-solve constants: |b_i|^2 and the 2x2 minors m_ij = bq_i br_j - br_i bq_j (Cauchy-Binet).
     nb = [bq[0] * bq[0] + br[0] * br[0], bq[1] * bq[1] + br[1] * br[1],
           bq[2] * bq[2] + br[2] * br[2], bq[3] * bq[3] + br[3] * br[3]]
-    minor = [[bq[i] * br[j] - br[i] * bq[j] for j in _FINS] for i in _FINS]
+    m01 = bq[0] * br[1] - br[0] * bq[1]
+    m02 = bq[0] * br[2] - br[0] * bq[2]
+    m03 = bq[0] * br[3] - br[0] * bq[3]
+    m12 = bq[1] * br[2] - br[1] * bq[2]
+    m13 = bq[1] * br[3] - br[1] * bq[3]
+    m23 = bq[2] * br[3] - br[2] * bq[3]
+    minor = [[0.0, m01, m02, m03], [-m01, 0.0, m12, m13], [-m02, -m12, 0.0, m23], [-m03, -m13, -m23, 0.0]]
     # Tolerances relative to the problem's scale.
     tol_x = 1e-13 * (1.0 + max(map(abs, lo)) + max(map(abs, hi)))
     nb_max = max(nb)
@@ -149,20 +155,40 @@ def solve_box_qp(
     fixed = [hi[i] - lo[i] <= tol_x for i in _FINS]
     active = [-1 if f else 0 for f in fixed]
     if start is None:
-        x = _candidate(bq, br, tq, tr, xi, c, nb, minor, active, lo, hi)
+        if any(fixed):
+            x = _candidate(bq, br, tq, tr, xi, c, nb, minor, active, lo, hi)
+        else:   # all fins free: _candidate unrolled (the common first guess)
+            k0, k1, k2, k3 = (br[0] * tq - bq[0] * tr, br[1] * tq - bq[1] * tr,
+                              br[2] * tq - bq[2] * tr, br[3] * tq - bq[3] * tr)
+            scale = xi / (c * c + c * xi * (nb[0] + nb[1] + nb[2] + nb[3])
+                          + xi * xi * (m01 * m01 + m02 * m02 + m03 * m03 + m12 * m12 + m13 * m13 + m23 * m23))
+            x = [scale * (c * (bq[0] * tq + br[0] * tr) + xi * (m01 * k1 + m02 * k2 + m03 * k3)),
+                 scale * (c * (bq[1] * tq + br[1] * tr) + xi * (-m01 * k0 + m12 * k2 + m13 * k3)),
+                 scale * (c * (bq[2] * tq + br[2] * tr) + xi * (-m02 * k0 - m12 * k1 + m23 * k3)),
+                 scale * (c * (bq[3] * tq + br[3] * tr) + xi * (-m03 * k0 - m13 * k1 - m23 * k2))]
+        clipped = False
         for i in _FINS:
+            if active[i]:
+                continue
             if x[i] <= lo[i]:
                 x[i] = lo[i]
                 active[i] = -1
+                clipped = True
             elif x[i] >= hi[i]:
                 x[i] = hi[i]
                 active[i] = 1
+                clipped = True
+        if not clipped and not any(fixed):
+            return x, active, 1   # the unconstrained optimum is inside the box
     else:
         x = [lo[i] if fixed[i] else min(max(float(start[i]), lo[i]), hi[i]) for i in _FINS]
     iterations = 0
     while iterations < _MAX_ITERATIONS:
         iterations += 1
-        cand = _candidate(bq, br, tq, tr, xi, c, nb, minor, active, lo, hi)
+        if active[0] and active[1] and active[2] and active[3]:
+            cand = x   # every fin on a bound (common under the rate bound): nothing to solve
+        else:
+            cand = _candidate(bq, br, tq, tr, xi, c, nb, minor, active, lo, hi)
         # Step toward the candidate, stopping at the first bound crossed.
         alpha = 1.0
         block = -1
@@ -228,6 +254,7 @@ def _candidate(
     eq, er = tq, tr
     cand = [0.0, 0.0, 0.0, 0.0]
     free = []
+    trace = 0.0
     for i in _FINS:
         a = active[i]
         if a:
@@ -237,18 +264,18 @@ def _candidate(
             er -= br[i] * xa
         else:
             free.append(i)
-    trace = 0.0
+            trace += nb[i]
+    cross = [br[0] * eq - bq[0] * er, br[1] * eq - bq[1] * er, br[2] * eq - bq[2] * er, br[3] * eq - bq[3] * er]
     sum_m2 = 0.0
-    cross = [0.0, 0.0, 0.0, 0.0]
-    for k, i in enumerate(free):
-        trace += nb[i]
-        cross[i] = br[i] * eq - bq[i] * er
-        row = minor[i]
-        for j in free[k + 1:]:
-            sum_m2 += row[j] * row[j]
-    scale = xi / (c * c + c * xi * trace + xi * xi * sum_m2)
+    rows = []
     for i in free:
         row = minor[i]
+        rows.append(row)
+        for j in free:
+            if j > i:
+                sum_m2 += row[j] * row[j]
+    scale = xi / (c * c + c * xi * trace + xi * xi * sum_m2)
+    for i, row in zip(free, rows):
         acc = 0.0
         for j in free:
             acc += row[j] * cross[j]
