@@ -1,0 +1,111 @@
+"""Nonlinear disturbance observer of seed 004, eq. (12)-(17), without acceleration measurement.
+
+    epsilon_dot = -L epsilon + L (N(eta, nu) - tau - p),   p = L M nu,   tau_hat_d = epsilon + p   (17)
+
+With M nu_dot = tau + tau_d - N (eq. (9b)) this gives tau_hat_d_dot = L (tau_d - tau_hat_d), so the
+estimate follows the lumped disturbance tau_d = tau_ex - Delta C nu - Delta D nu - Delta g
+(SPEC 8.2b).  N is the nominal N(eta, nu) = C0 nu + D0 nu + g0 of eq. (13), from
+``marine_msgs_py.rov5_model`` (the plant's own formulas at scale 1).
+
+Discretisation: epsilon is advanced by forward Euler from one odometry sample to the next with the
+wrench held over that interval.  Euler is the consistent choice here: the p part is differenced
+exactly (p_k+1 - p_k = L M (nu_k+1 - nu_k)), so the cancellation of M nu_dot that makes the observer
+acceleration-free survives discretisation and the fixed point is unbiased; an exact exponential
+update of epsilon alone would scale the two halves differently and bias the estimate by
+(L h / (1 - exp(-L h)) - 1) M nu_dot.  Stability needs l_i h < 2 (checked per step).
+
+No rclpy here.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Mapping, Sequence
+
+from controller_nodes.rov5_common import StampClock, finite_vector, positive_vector, vector5
+from marine_msgs_py.errors import MessageRejected
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
+from marine_msgs_py.rov5_model import ROV5Description, ROV5Model, Vector5, load_rov5_description
+
+__all__ = ["NDO", "NDOConfig", "NDO_PARAMETERS"]
+
+NDO_PARAMETERS: tuple[ParameterSpec, ...] = (
+    ParameterSpec("vehicle_file", "", "vehicle description YAML; empty: the shipped rov5.yaml"),
+    ParameterSpec("gain", [80.0] * 5, "L = diag(l1..l5) of eq. (12) (1/s), one value or five; seed 004: 80"),
+    ParameterSpec("initial_estimate", [0.0] * 5, "tau_hat_d at the first sample (N, N m); sets epsilon(0)"),
+)
+
+
+@dataclass(frozen=True)
+class NDOConfig:
+    """Validated NDO parameters."""
+
+    description: ROV5Description
+    gain: Vector5
+    initial_estimate: Vector5
+
+    PARAMETERS = NDO_PARAMETERS
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> "NDOConfig":
+        """Build from a flat parameter mapping; refuses l_i <= 0 (L must be positive definite)."""
+        p = resolve_parameters(NDO_PARAMETERS, given)
+        return cls(
+            description=load_rov5_description(p["vehicle_file"] or None),
+            gain=positive_vector(p, "gain"),
+            initial_estimate=vector5(p, "initial_estimate"),
+        )
+
+
+class NDO:
+    """Observer state epsilon; one :meth:`step` per odometry sample."""
+
+    def __init__(self, config: NDOConfig) -> None:
+        self.config = config
+        self.model = ROV5Model(config.description)
+        self._clock = StampClock()
+        self.epsilon: Vector5 = (0.0, 0.0, 0.0, 0.0, 0.0)
+        self.estimate: Vector5 = config.initial_estimate
+        self._last_rate: Vector5 | None = None   # L (N - p) at the previous sample, tau still to subtract
+
+    def auxiliary(self, nu: Sequence[float]) -> Vector5:
+        """p(nu) = L M nu of eq. (15)."""
+        lg, m = self.config.gain, self.model.inertia
+        return tuple(lg[i] * m[i] * nu[i] for i in range(5))  # type: ignore[return-value]
+
+    def step(
+        self,
+        stamp_ns: int,
+        eta: Sequence[float],
+        nu: Sequence[float],
+        wrench: Sequence[float],
+    ) -> Vector5:
+        """tau_hat_d at ``stamp_ns`` from the sample (eta, nu) and the wrench held since the previous sample.
+
+        ``wrench`` = (X, Y, Z, M, N) applied over [previous stamp, stamp); ignored on the first call.
+        Raises MessageRejected on a non-finite input or a stamp that is not after the previous one,
+        leaving the observer unchanged.
+        """
+        h = self._clock.check(stamp_ns)
+        eta = finite_vector("eta", eta)
+        nu = finite_vector("nu", nu)
+        lg = self.config.gain
+        p = self.auxiliary(nu)
+        if h is None:
+            eps = tuple(self.config.initial_estimate[i] - p[i] for i in range(5))
+        else:
+            tau = finite_vector("wrench", wrench)
+            worst = max(lg) * h
+            if worst >= 2.0:
+                msg = f"step {h} s gives l h = {worst:.3g} >= 2: the forward-Euler NDO would be unstable"
+                raise MessageRejected(msg)
+            rate = self._last_rate
+            assert rate is not None
+            e0 = self.epsilon
+            eps = tuple(e0[i] + h * (rate[i] - lg[i] * (e0[i] + tau[i])) for i in range(5))
+        n = self.model.n_vector(eta, nu)
+        self._clock.accept(stamp_ns)
+        self._last_rate = tuple(lg[i] * (n[i] - p[i]) for i in range(5))  # type: ignore[assignment]
+        self.epsilon = eps  # type: ignore[assignment]
+        self.estimate = tuple(eps[i] + p[i] for i in range(5))  # type: ignore[assignment]
+        return self.estimate
