@@ -46,10 +46,12 @@ guidance:
     delta_z: 5.267
     position_weight: 0.01
     command_filter_time_constant: 0.05
+    u_d_min: 1.0
+    u_d_max: 2.0
 observer:
   ros__parameters:
     lambda_factors: [3.0, 1.5, 1.1]
-    lipschitz: {u: 0.5, q: 2.0, r: 2.0, alpha: 0.002, beta: 0.002}
+    lipschitz: {u: 0.05, q: 0.05, r: 0.05, alpha: 0.002, beta: 0.002}
 controller:
   ros__parameters:
     c1: 0.01

@@ -26,6 +26,13 @@ the k14 term being the gradient step on the compensator's own error DeltaX_tilde
 controller: it knows its last command and X_max).  Weights are clipped to |W_j| <= weight_limit
 (projection), so the estimate cannot wind up while the propeller stays saturated.
 
+Anti-windup (ours, docs/DEVIATIONS.md), conditional integration: the integrals of a surface are
+held while the previous |s| exceeds ``integration_band`` (reaching phase: the fins or the
+propeller are saturated, and the integral would otherwise wind up and then decay at the
+sliding-phase rate c1 + c2 ~ 0.02 1/s of Table 4), and the surge integrals also while the previous
+command was beyond +-X_max and z_u asks for still more thrust of that sign.  In the sliding phase
+(|s| small) the laws are the paper's.
+
 Discretisation: dt from consecutive stamps; integrals and W by explicit (rectangle) steps with the
 current error, dt = 0 on the first call (integrals start at 0).
 """
@@ -77,6 +84,8 @@ CONTROLLER_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("rbf.centres", [-3.0, -2.0, -1.0, 0.0, 1.0, 2.0, 3.0], "eq. (48) centres c_j of X_nom / X_max"),
     ParameterSpec("rbf.width", 1.0, "eq. (48) Gaussian width b (units of X_nom / X_max)"),
     ParameterSpec("rbf.weight_limit", 6.48, "projection bound |W_j| (N)"),
+    ParameterSpec("integration_band", [0.05, 0.02, 0.02],
+                  "anti-windup (ours): integrate the surface integrals of (u, q, r) only while the previous |s| <= band"),
     ParameterSpec("use_rbf", True, "enable the RBFNN compensator (DeltaX_hat = 0 when false)"),
 )
 
@@ -92,6 +101,7 @@ class XAUVFTTSMCConfig:
     centres: tuple[float, ...]
     width: float
     weight_limit: float
+    integration_band: tuple[float, float, float]
     use_rbf: bool
 
     @classmethod
@@ -114,12 +124,19 @@ class XAUVFTTSMCConfig:
             raise ParameterError(msg)
         check_positive("rbf.width", p["rbf.width"])
         check_positive("rbf.weight_limit", p["rbf.weight_limit"])
+        band = p["integration_band"]
+        if len(band) != 3:
+            msg = f"parameter 'integration_band' = {list(band)} must hold 3 values (u, q, r)"
+            raise ParameterError(msg)
+        for i, b in enumerate(band):
+            check_positive(f"integration_band[{i}]", b)
         return cls(
             description=load_xauv_description(p["vehicle_file"] or None),
             gains={name: p[name] for name in (*_GAINS, *_EXPONENTS)},
             centres=tuple(centres),
             width=p["rbf.width"],
             weight_limit=p["rbf.weight_limit"],
+            integration_band=(band[0], band[1], band[2]),
             use_rbf=p["use_rbf"],
         )
 
@@ -159,6 +176,8 @@ class XAUVFTTSMC:
         self.weights = [0.0] * len(self.config.centres)
         self._prev_phi: list[float] | None = None
         self._prev_compensator_error = 0.0   # DeltaX_hat - DeltaX_T of the previous command
+        self._prev_thrust = 0.0
+        self._prev_surfaces = (0.0, 0.0, 0.0)
 
     def _phi(self, x: float) -> list[float]:
         k = self._inv_two_b2
@@ -191,27 +210,36 @@ class XAUVFTTSMC:
         gu, _, _, gq, gr = self.model.input_gains
         iu, _, _, iq, ir = self._inertias
         I = self._integrals
+        band_u, band_q, band_r = self.config.integration_band
+        s_prev = self._prev_surfaces
         # yaw, eq. (29)-(33)
         z_r = r - command[2]
         sz_r = sig(z_r, r6)
-        I[4] += dt * z_r
-        I[5] += dt * sz_r
+        if abs(s_prev[2]) <= band_r:
+            I[4] += dt * z_r
+            I[5] += dt * sz_r
         s_r = z_r + c1 * I[4] + c2 * I[5]
         tau_r = ir * (-f[4] - gr * estimate_forces[2] + command_rates[2] - c1 * z_r - c2 * sz_r
                       - k7 * s_r - k8 * sig(s_r, r7))
         # pitch, eq. (40)-(43)
         z_q = q - command[1]
         sz_q = sig(z_q, r8)
-        I[2] += dt * z_q
-        I[3] += dt * sz_q
+        if abs(s_prev[1]) <= band_q:
+            I[2] += dt * z_q
+            I[3] += dt * sz_q
         s_q = z_q + c3 * I[2] + c4 * I[3]
         tau_q = iq * (-f[3] - gq * estimate_forces[1] + command_rates[1] - c3 * z_q - c4 * sz_q
                       - k9 * s_q - k10 * sig(s_q, r9))
         # surge, eq. (44)-(47)
         z_u = u - command[0]
         sz_u = sig(z_u, r10)
-        I[0] += dt * z_u
-        I[1] += dt * sz_u
+        # conditional integration (anti-windup, ours): hold the surge integrals while the last
+        # command was saturated and z_u asks for more of the same sign
+        prev = self._prev_thrust
+        if abs(s_prev[0]) <= band_u and not (
+                (prev >= self._max_thrust and z_u < 0.0) or (prev <= -self._max_thrust and z_u > 0.0)):
+            I[0] += dt * z_u
+            I[1] += dt * sz_u
         s_u = z_u + c5 * I[0] + c6 * I[1]
         x_nom = iu * (-f[0] - gu * estimate_forces[0] + command_rates[0] - c5 * z_u - c6 * sz_u
                       - k11 * s_u - k12 * sig(s_u, r11))
@@ -236,5 +264,7 @@ class XAUVFTTSMC:
         else:
             dx_hat = 0.0
             thrust = x_nom
+        self._prev_thrust = thrust
+        self._prev_surfaces = (s_u, s_q, s_r)
         self._last_ns = stamp_ns
         return ControlOutput(stamp_ns, thrust, tau_q, tau_r, s_u, s_q, s_r, dx_hat)

@@ -1,0 +1,84 @@
+# Seed 002 Case 1.1: straight line x_d = 1.2 t, y_d = 10, z_d = 20, time-varying disturbance (Table 5),
+# initial position (5.0, 16.0, 24.0) m as printed in section 4.2; pitch, heading 0 and nu = [1, 0, 0, 0, 0] are our choice
+# (docs/DEVIATIONS.md "Seed 002").  D = coefficient / inertia * (bracket), Table 5 reading.
+scenario:
+  ros__parameters:
+    name: xauv_case1_1
+    executables: [xauv_plant, xauv_guidance, xauv_observer, xauv_controller, xauv_allocator, bag_recorder]
+    description: "Seed 002 Case 1.1, proposed method (FTLOS + FTTSMC + FTEDO + RBFNN + optimal allocation)"
+plant:
+  ros__parameters:
+    control_period: 0.02
+    integration_step: 0.02
+    duration: 150.0
+    initial_state: [5.0, 16.0, 24.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0]
+    initial_fins: [0.0, 0.0, 0.0, 0.0]
+    disturbance:
+      segment_ends: [1000000000.0]
+      u: {coefficient: [31.41], constant: 0.01, sin_amplitude: 0.1, sin_frequency: 0.3}
+      v: {coefficient: [32.99], constant: 0.01, sin_amplitude: 0.01, sin_frequency: 0.3}
+      w: {coefficient: [32.99], constant: 0.01, sin_amplitude: 0.01, sin_frequency: 0.3}
+      q: {coefficient: [8.33], constant: 0.01, cos_amplitude: 0.1, cos_frequency: 0.3}
+      r: {coefficient: [8.33], constant: 0.01, cos_amplitude: 0.1, cos_frequency: 0.3}
+guidance:
+  ros__parameters:
+    reference:
+      type: parametric
+      origin: [0.0, 10.0, 20.0]
+      velocity: [1.2, 0.0, 0.0]
+      amplitude: [0.0, 0.0, 0.0]
+      frequency: [0.0, 0.0, 0.0]
+      phase: [0.0, 0.0, 0.0]
+    los_law: ftlos
+    k1: 0.05
+    k2: 0.105
+    k3: 0.1225
+    k4: 0.0228
+    k5: 0.0168
+    k6: 0.031
+    r1: 0.95
+    r2: 0.95
+    r3: 0.95
+    r4: 0.98
+    r5: 0.98
+    delta_y: 9.702
+    delta_z: 5.267
+    position_weight: 0.01
+    command_filter_time_constant: 0.05
+    u_d_min: 1.0
+    u_d_max: 2.0
+observer:
+  ros__parameters:
+    lambda_factors: [3.0, 1.5, 1.1]
+    lipschitz: {u: 0.05, q: 0.05, r: 0.05, alpha: 0.002, beta: 0.002}
+controller:
+  ros__parameters:
+    c1: 0.01
+    c2: 0.008
+    c3: 0.01
+    c4: 0.008
+    c5: 0.01
+    c6: 0.5
+    k7: 0.01
+    k8: 4.5
+    k9: 0.01
+    k10: 4.5
+    k11: 0.01
+    k12: 4.5
+    k13: 0.5
+    k14: 1.2
+    r6: 0.95
+    r7: 0.95
+    r8: 0.98
+    r9: 0.98
+    r10: 0.98
+    r11: 0.98
+allocator:
+  ros__parameters:
+    method: optimal
+    xi_min: 0.5
+    xi_max: 0.99
+    varpi: 1.0
+recorder:
+  ros__parameters:
+    bag_directory: bags/xauv_case1_1
