@@ -22,6 +22,11 @@ import time
 from functools import lru_cache
 from pathlib import Path
 
+# no DDS traffic here, but keep any rclpy use local and on the fast RMW
+os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+os.environ.setdefault("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
+os.environ.setdefault("ROS_DOMAIN_ID", str(1 + os.getpid() % 100))
+
 N_MESSAGES = 5000
 FLIPS = 150
 

@@ -1,0 +1,142 @@
+"""Recorder node (console script ``recorder``): every SPEC 3 topic into a crash-safe MCAP bag.
+
+Subscriptions are raw (the CDR bytes go to the bag without deserialization), reliable,
+volatile (compatible with every publisher), keep-last ``qos_depth`` (1000 by default, far above
+what lock-step ever queues).  Log time is the receive time on the node's clock (sim time when
+``use_sim_time`` is true, like ``ros2 bag record --use-sim-time``); publish time is the DDS source
+timestamp; header stamps are untouched.  SIGINT and SIGTERM only set a flag; the spin loop then
+closes the bag (last chunk, index, metadata.yaml counts) outside the signal handler.
+
+Parameters: ``output_dir`` (bag directory, must not exist; default ``bags/run_<UTC time>``),
+``scenario_file`` (its content goes into the bag metadata), ``topics`` (default all of SPEC 3,
+relative names resolve in the node's namespace), ``chunk_size`` (bytes, 64-256 KiB),
+``compression`` (zstd, lz4, none), ``qos_depth``.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any, Sequence
+
+import rclpy
+import rclpy.logging
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.signals import SignalHandlerOptions
+
+from marine_bags.msgdefs import import_message_type
+from marine_bags.writer import DEFAULT_CHUNK_SIZE, MAX_CHUNK_SIZE, MIN_CHUNK_SIZE, BagWriter, default_qos, install_stop_handlers
+from marine_msgs_py.errors import MarineError, ParameterError
+from marine_msgs_py.node_base import MarineNode
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
+from marine_msgs_py.topics import ALL_TOPICS, TOPIC_TYPES
+
+__all__ = ["RECORDER_PARAMETERS", "RecorderNode", "drain", "main"]
+
+RECORDER_PARAMETERS: tuple[ParameterSpec, ...] = (
+    ParameterSpec("output_dir", "", "bag directory to create (empty: bags/run_<UTC time>)"),
+    ParameterSpec("scenario_file", "", "scenario YAML whose content is stored in the bag metadata"),
+    ParameterSpec("topics", tuple(ALL_TOPICS), "topics to record (SPEC 3 names; relative ones resolve in the namespace)"),
+    ParameterSpec("chunk_size", DEFAULT_CHUNK_SIZE, "MCAP chunk size in bytes (a crash loses at most one chunk)",
+                  minimum=MIN_CHUNK_SIZE, maximum=MAX_CHUNK_SIZE),
+    ParameterSpec("compression", "zstd", "chunk compression: zstd, lz4 or none"),
+    ParameterSpec("qos_depth", 1000, "keep-last depth of every subscription", minimum=1, maximum=100000),
+)
+
+
+class RecorderNode(MarineNode):
+    """Subscribe raw to the configured topics and write every message to a :class:`BagWriter`."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__("recorder", RECORDER_PARAMETERS, **kwargs)
+        params = resolve_parameters(RECORDER_PARAMETERS, self.parameters)
+        for topic in params["topics"]:
+            if topic not in TOPIC_TYPES:
+                msg = f"parameter 'topics' = {list(params['topics'])!r}: {topic!r} is not a SPEC 3 topic ({list(ALL_TOPICS)})"
+                raise ParameterError(msg)
+        output = params["output_dir"] or time.strftime("bags/run_%Y%m%dT%H%M%SZ", time.gmtime())
+        depth = int(params["qos_depth"])
+        self.qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=depth,
+                              reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
+        self.writer = BagWriter(output, chunk_size=int(params["chunk_size"]), compression=params["compression"],
+                                scenario_file=params["scenario_file"] or None,
+                                custom_data={"marine.recorder_node": self.get_fully_qualified_name()})
+        self.writer.open()
+        self._subscriptions_by_topic: dict[str, Any] = {}
+        for topic in params["topics"]:
+            msgtype = TOPIC_TYPES[topic]
+            sub = self.create_subscription(import_message_type(msgtype), topic, self._callback_for(topic),
+                                           self.qos, raw=True)
+            name = sub.topic_name  # fully qualified, as ros2 bag stores it
+            self.writer.add_topic(name, msgtype, qos=[default_qos(depth)])
+            self._subscriptions_by_topic[topic] = (sub, name)
+        self.get_logger().info(f"recording {len(self._subscriptions_by_topic)} topics to {self.writer.path}")
+
+    def _callback_for(self, topic: str) -> Any:
+        def callback(data: bytes, info: Any) -> None:
+            self.on_message(topic, data, info)
+        return callback
+
+    def on_message(self, topic: str, data: bytes, info: Any = None) -> None:
+        """Write one serialized message of SPEC 3 ``topic`` (public so tests can call it)."""
+        log_time = self.get_clock().now().nanoseconds
+        publish_time = None
+        if isinstance(info, dict):
+            publish_time = info.get("source_timestamp")
+        self.writer.write(self._subscriptions_by_topic[topic][1], data, log_time, publish_time)
+
+    def close_bag(self) -> None:
+        """Finish the bag (idempotent)."""
+        if not self.writer.closed:
+            self.writer.close()
+            self.get_logger().info(f"closed {self.writer.path}: {self.writer.message_count} messages")
+
+    def destroy_node(self) -> None:
+        self.close_bag()
+        super().destroy_node()
+
+
+def drain(executor: SingleThreadedExecutor, node: RecorderNode, *, quiet_s: float = 0.2, limit_s: float = 2.0) -> None:
+    """After a stop request, take what the subscriptions already hold: spin until no message
+    arrived for ``quiet_s`` (at most ``limit_s``), so a SIGINT right after the last publish
+    loses nothing that DDS had delivered."""
+    deadline = time.monotonic() + limit_s
+    quiet_since = time.monotonic()
+    last = node.writer.message_count
+    while rclpy.ok() and time.monotonic() < deadline and time.monotonic() - quiet_since < quiet_s:
+        executor.spin_once(timeout_sec=0.02)
+        if node.writer.message_count != last:
+            last = node.writer.message_count
+            quiet_since = time.monotonic()
+
+
+def main(args: Sequence[str] | None = None) -> int:
+    """Console script ``recorder``; returns the exit code (2 for invalid parameters)."""
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    stop = install_stop_handlers()
+    node: RecorderNode | None = None
+    code = 0
+    try:
+        node = RecorderNode()
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        while not stop.is_set() and rclpy.ok():
+            executor.spin_once(timeout_sec=0.1)
+        drain(executor, node)
+    except ParameterError as exc:
+        rclpy.logging.get_logger("recorder").fatal(f"invalid parameter: {exc}")
+        code = 2
+    except MarineError as exc:
+        rclpy.logging.get_logger("recorder").fatal(str(exc))
+        code = 1
+    except (KeyboardInterrupt, ExternalShutdownException):
+        code = 0
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return code
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
