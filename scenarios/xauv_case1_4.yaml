@@ -50,7 +50,7 @@ guidance:
 observer:
   ros__parameters:
     lambda_factors: [3.0, 1.5, 1.1]
-    lipschitz: {u: 0.05, q: 0.05, r: 0.05, alpha: 0.002, beta: 0.002}
+    lipschitz: {u: 0.05, q: 0.05, r: 0.05, alpha: 0.0005, beta: 0.0005}
 controller:
   ros__parameters:
     c1: 0.01
@@ -60,9 +60,9 @@ controller:
     c5: 0.01
     c6: 0.5
     k7: 0.01
-    k8: 4.5
+    k8: 2.0
     k9: 0.01
-    k10: 4.5
+    k10: 2.0
     k11: 0.01
     k12: 4.5
     k13: 0.5

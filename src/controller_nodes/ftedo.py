@@ -19,6 +19,14 @@ D_a   theta_b = theta-a   q
 D_b   psi_b = psi + b     r / cos(theta)
 ====  ==================  ======================================================
 
+Option ``kinematic_fin_feedthrough`` (ours, default off; docs/DEVIATIONS.md): the known parts of the
+kinematic rows also hold the fins' direct effect on alpha_dot and beta_dot (heave and sway lift
+g_w tau_w, g_v tau_v through alpha_dot = (u w_dot - w u_dot)/(u^2 + w^2) and beta_dot), so D_alpha
+and D_beta are what the fins do not cause.  Fed back into q_d and r_d, the fin part closes a
+positive loop tau_q -> D_alpha -> q_d -> tau_q (loop gain about 0.02 rad/s per N m times
+I_qq k10 = 37 N m per rad/s, i.e. 0.74 at low frequency), which with the 10 deg/s fin rate limit
+sustained a 6 s limit cycle after large transients (Case 1.3, 1.4).
+
 Table A1 writes the kinematic rows on theta_e with known part q - theta_d_dot (and psi_e with
 r / cos(theta) - psi_d_dot).  theta_e = theta_b - theta_d, so the observer on theta_b with known
 part q is the same observer with theta_d cancelled: the observer node then needs no reference.
@@ -61,6 +69,8 @@ OBSERVER_CHANNELS = ("u", "q", "r", "alpha", "beta")
 OBSERVER_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("vehicle_file", "", "vehicle description YAML; empty: the shipped xauv.yaml"),
     ParameterSpec("lambda_factors", [3.0, 1.5, 1.1], "Levant factors (a0, a1, a2): lambda_i = a_i L^((i+1)/3 or 1/2 or 1)"),
+    ParameterSpec("kinematic_fin_feedthrough", False,
+                  "D_alpha, D_beta exclude the fins' direct effect on alpha_dot, beta_dot (ours; false: Table A1 literal)"),
     ParameterSpec("lipschitz.u", 0.5, "L of D_u: bound of |D_u_ddot| (m/s^4)"),
     ParameterSpec("lipschitz.q", 2.0, "L of D_q: bound of |D_q_ddot| (rad/s^4)"),
     ParameterSpec("lipschitz.r", 2.0, "L of D_r: bound of |D_r_ddot| (rad/s^4)"),
@@ -121,6 +131,7 @@ class XAUVObserverConfig:
 
     description: XAUVDescription
     lipschitz: tuple[float, float, float, float, float]   # u, q, r, alpha, beta
+    kinematic_fin_feedthrough: bool
     gains: tuple[tuple[float, float, float], ...]        # (lambda0, lambda1, lambda2) per channel
 
     @classmethod
@@ -138,6 +149,7 @@ class XAUVObserverConfig:
         return cls(
             description=description,
             lipschitz=lips,  # type: ignore[arg-type]
+            kinematic_fin_feedthrough=p["kinematic_fin_feedthrough"],
             gains=tuple(levant_gains(L, factors) for L in lips),
         )
 
@@ -169,7 +181,7 @@ class XAUVObserver:
         self.model = XAUVModel(config.description)
         self._inertias = config.description.inertias
         rows = config.description.fins.effectiveness_per_u2()
-        self._bq, self._br = rows[2], rows[3]
+        self._bv, self._bw, self._bq, self._br = rows
         self.channels = tuple(FTEDOChannel(*g, wrap=(ch == "beta"))
                               for ch, g in zip(OBSERVER_CHANNELS, config.gains))
         self.reset()
@@ -206,8 +218,20 @@ class XAUVObserver:
         tq = u2 * (bq[0] * fins[0] + bq[1] * fins[1] + bq[2] * fins[2] + bq[3] * fins[3])
         tr = u2 * (br[0] * fins[0] + br[1] * fins[1] + br[2] * fins[2] + br[3] * fins[3])
         # known parts at t_k without the thrust (thrust is the same at both ends of the interval)
-        known = (f[0], f[3] + gq * tq, f[4] + gr * tr, q, r / math.cos(theta))
         u_pos = u if u > MIN_SURGE_FOR_ANGLES else MIN_SURGE_FOR_ANGLES
+        known_alpha, known_beta = q, r / math.cos(theta)
+        if self.config.kinematic_fin_feedthrough:
+            # fins' direct part of alpha_dot and beta_dot: w_dot_fin = g_w tau_w, v_dot_fin = g_v tau_v
+            _, gv, gw, _, _ = self.model.input_gains
+            bv, bw = self._bv, self._bw
+            w_dot = gw * u2 * (bw[0] * fins[0] + bw[1] * fins[1] + bw[2] * fins[2] + bw[3] * fins[3])
+            v_dot = gv * u2 * (bv[0] * fins[0] + bv[1] * fins[1] + bv[2] * fins[2] + bv[3] * fins[3])
+            h2 = u_pos * u_pos + w * w
+            h = math.sqrt(h2)
+            vt2 = h2 + v * v
+            known_alpha -= u_pos * w_dot / h2
+            known_beta += (v_dot * h - v * w * w_dot / h) / vt2
+        known = (f[0], f[3] + gq * tq, f[4] + gr * tr, known_alpha, known_beta)
         theta_b = theta - math.atan(w / u_pos)
         psi_b = ssa(psi + math.atan(v / math.sqrt(u_pos * u_pos + w * w)))
         measured = (u, q, r, theta_b, psi_b)
