@@ -30,7 +30,10 @@ from mcap.stream_reader import breakup_chunk
 from marine_bags.errors import BagError
 from marine_bags.msgdefs import import_message_type
 
-__all__ = ["BagMessage", "BagReader", "CheckReport", "McapScan", "check_bag", "find_mcap", "scan_mcap", "stamp_ns"]
+__all__ = [
+    "BagMessage", "BagReader", "CheckReport", "McapScan", "check_bag", "find_mcap", "load_metadata", "scan_mcap",
+    "stamp_ns",
+]
 
 MAGIC = b"\x89MCAP0\r\n"
 _RECOVER_HINT = "run `marine-bag-recover {bag}` to rewrite it from its complete chunks, or read with allow_truncated=True"
@@ -67,7 +70,7 @@ def find_mcap(path: str | os.PathLike[str]) -> Path:
     if not p.is_dir():
         msg = f"{p}: no such bag directory or .mcap file"
         raise BagError(msg)
-    meta = _load_metadata(p, required=False)
+    meta = load_metadata(p, required=False)
     files = meta.get("relative_file_paths") or []
     if len(files) > 1:
         msg = f"{p}: split bags ({len(files)} files) are not supported"
@@ -85,7 +88,8 @@ def find_mcap(path: str | os.PathLike[str]) -> Path:
     return found[0]
 
 
-def _load_metadata(bag_dir: Path, *, required: bool) -> dict[str, Any]:
+def load_metadata(bag_dir: Path, *, required: bool) -> dict[str, Any]:
+    """``rosbag2_bagfile_information`` of ``bag_dir/metadata.yaml`` ({} if absent and not ``required``)."""
     path = bag_dir / "metadata.yaml"
     if not path.is_file():
         if required:
@@ -265,7 +269,7 @@ def check_bag(path: str | os.PathLike[str], *, require_crcs: bool = True) -> Che
     ``require_crcs`` also rejects chunks stored without CRC (other writers).
     """
     p = Path(path)
-    meta = _load_metadata(p, required=True) if p.is_dir() else {}
+    meta = load_metadata(p, required=True) if p.is_dir() else {}
     mcap_path = find_mcap(p)
     scan = scan_mcap(mcap_path)
     if require_crcs and scan.chunks_without_crc:
@@ -326,7 +330,7 @@ class BagReader:
     def __init__(self, path: str | os.PathLike[str], *, topic_map: Mapping[str, str] | None = None,
                  allow_truncated: bool = False, require_metadata: bool = True) -> None:
         self.path = Path(path)
-        self.metadata: dict[str, Any] = (_load_metadata(self.path, required=require_metadata)
+        self.metadata: dict[str, Any] = (load_metadata(self.path, required=require_metadata)
                                          if self.path.is_dir() else {})
         self.mcap_path = find_mcap(self.path)
         self._scan = scan_mcap(self.mcap_path, allow_truncated=allow_truncated)

@@ -21,7 +21,7 @@ import yaml
 from mcap.writer import CompressionType, Writer
 
 from marine_bags.errors import BagError
-from marine_bags.reader import _load_metadata, check_bag, find_mcap, scan_mcap
+from marine_bags.reader import load_metadata, check_bag, find_mcap, scan_mcap
 from marine_bags.writer import DEFAULT_CHUNK_SIZE, _DirectFile, default_qos, metadata_info, write_metadata_yaml
 
 __all__ = ["RecoveryReport", "check_main", "main", "recover_bag"]
@@ -66,7 +66,7 @@ def recover_bag(bag_dir: str | os.PathLike[str], *, backup: bool = True, force: 
     if not bag.is_dir():
         msg = f"{bag}: not a bag directory (give the directory holding metadata.yaml and the .mcap)"
         raise BagError(msg)
-    meta = _load_metadata(bag, required=False)
+    meta = load_metadata(bag, required=False)
     try:
         mcap_path = find_mcap(bag)
     except BagError:
