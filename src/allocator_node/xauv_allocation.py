@@ -413,7 +413,7 @@ class AllocationResult:
     achieved: tuple[float, float]                    # (tau_q, tau_r) = B(u) fins, N m
     unallocated: tuple[float, float]                 # demand - achieved, N m
     saturated: tuple[int, int, int, int]             # -1 / +1 on lower / upper bound, 0 free
-    xi: float                                        # weight of eq. (51) used
+    xi: float                                        # weight of eq. (51) used (1.0 for the pseudo-inverse)
     dt: float                                        # s, of the rate bound
     iterations: int                                  # active-set iterations (0: pseudo-inverse)
 
