@@ -1,0 +1,128 @@
+"""Base class and ``main`` helper of every node (imports rclpy: nodes only).
+
+A node declares its core's :class:`~marine_msgs_py.parameters.ParameterSpec` tuple in one block,
+reads them into a flat mapping that the core's ``from_parameters`` validates, counts rejected
+inputs and reports them on ``diagnostics``.  :func:`run_node` is the jazzy demo ``main()``:
+an EventsExecutor, clean shutdown on SIGINT/SIGTERM, exit code 2 for invalid parameters.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Callable, Sequence
+
+import rclpy
+import rclpy.logging
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rclpy.executors import ExternalShutdownException
+from rclpy.experimental import EventsExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.task import Future
+
+from marine_msgs_py.conversions import time_from_ns
+from marine_msgs_py.diagnostics import HealthCounters
+from marine_msgs_py.errors import MarineError, ParameterError
+from marine_msgs_py.parameters import ParameterSpec, unknown_parameters
+from marine_msgs_py.qos import diagnostics_qos
+from marine_msgs_py.topics import DIAGNOSTICS
+
+__all__ = ["MarineNode", "run_node"]
+
+
+def _describe(spec: ParameterSpec) -> str:
+    text = spec.description
+    if spec.minimum is not None or spec.maximum is not None:
+        text += f" [range {spec.minimum}, {spec.maximum}]"
+    return text
+
+
+class MarineNode(Node):
+    """Node with declared parameters, input rejection counters and a diagnostics publisher.
+
+    Subclasses set :attr:`done` (a Future) when their run is over; :func:`run_node` then exits.
+    """
+
+    def __init__(self, node_name: str, specs: Sequence[ParameterSpec], **kwargs: Any) -> None:
+        super().__init__(node_name, **kwargs)
+        self.health = HealthCounters()
+        self.done: Future = Future()
+        self._specs = tuple(specs)
+        self.parameters: dict[str, Any] = self._declare(self._specs)
+        unknown = unknown_parameters(self._parameter_overrides.keys(), self._specs)
+        for name in unknown:
+            self.get_logger().warning(f"unknown parameter '{name}' in the parameters given to this node: ignored")
+        self.health.flags["unknown_parameters"] = ",".join(unknown)
+        self._diagnostics_pub = self.create_publisher(DiagnosticArray, DIAGNOSTICS, diagnostics_qos())
+        self.add_on_set_parameters_callback(self._refuse_runtime_change)
+
+    def _declare(self, specs: Sequence[ParameterSpec]) -> dict[str, Any]:
+        values: dict[str, Any] = {}
+        for spec in specs:
+            default = list(spec.default) if isinstance(spec.default, (list, tuple)) else spec.default
+            descriptor = ParameterDescriptor(description=_describe(spec), dynamic_typing=True)
+            param = self.declare_parameter(spec.name, default, descriptor)
+            values[spec.name] = param.value
+        return values
+
+    def _refuse_runtime_change(self, params: list[Parameter]) -> SetParametersResult:
+        names = [p.name for p in params if p.name != "use_sim_time"]
+        if not names:
+            return SetParametersResult(successful=True)
+        return SetParametersResult(
+            successful=False,
+            reason=f"{names}: gains and limits are fixed at start-up (restart the node to change them)",
+        )
+
+    def reject(self, source: str, reason: str) -> None:
+        """Count and log a rejected input; the caller keeps its last valid state."""
+        self.health.reject(source, reason)
+        self.get_logger().warning(f"rejected {source}: {reason}", throttle_duration_sec=1.0)
+
+    def publish_diagnostics(self, stamp_ns: int, *, level: bytes | None = None, message: str = "") -> None:
+        """Publish the health counters as one DiagnosticStatus."""
+        status = DiagnosticStatus()
+        status.name = self.get_fully_qualified_name()
+        status.hardware_id = self.get_name()
+        if level is None:
+            level = DiagnosticStatus.WARN if self.health.total_rejected else DiagnosticStatus.OK
+        status.level = level
+        status.message = message or (f"{self.health.total_rejected} inputs rejected" if self.health.total_rejected else "ok")
+        status.values = [KeyValue(key=k, value=v) for k, v in self.health.key_values()]
+        array = DiagnosticArray()
+        array.header.stamp = time_from_ns(stamp_ns)
+        array.status = [status]
+        self._diagnostics_pub.publish(array)
+
+    def finish(self, result: int = 0) -> None:
+        """Mark the run as over with exit code ``result``."""
+        if not self.done.done():
+            self.done.set_result(result)
+
+
+def run_node(factory: Callable[[], MarineNode], args: list[str] | None = None) -> int:
+    """Create the node, spin it until it is done or shut down, clean up; return the exit code."""
+    rclpy.init(args=args)
+    node: MarineNode | None = None
+    code = 0
+    try:
+        node = factory()
+        executor = EventsExecutor()
+        executor.add_node(node)
+        while rclpy.ok(context=executor.context) and not node.done.done():
+            executor.spin_once(timeout_sec=0.1)
+        code = int(node.done.result()) if node.done.done() else 0
+    except ParameterError as exc:
+        rclpy.logging.get_logger("marine").fatal(f"invalid parameter: {exc}")
+        code = 2
+    except MarineError as exc:
+        rclpy.logging.get_logger("marine").fatal(str(exc))
+        code = 1
+    except (KeyboardInterrupt, ExternalShutdownException):
+        code = 0
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return code
+

@@ -1,0 +1,29 @@
+"""QoS profiles of SPEC 3 (imports rclpy: for nodes only, never for cores)."""
+
+from __future__ import annotations
+
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+__all__ = ["diagnostics_qos", "lockstep_qos"]
+
+
+def lockstep_qos(depth: int = 10) -> QoSProfile:
+    """Reliable, keep-last ``depth``, transient-local: nothing is dropped in lock-step, and a
+    subscriber that matches late (start-up race) still receives the first samples.  Volatile
+    subscribers of other stacks (RViz, ``ros2 bag``) are compatible with it."""
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST,
+        depth=depth,
+        reliability=ReliabilityPolicy.RELIABLE,
+        durability=DurabilityPolicy.TRANSIENT_LOCAL,
+    )
+
+
+def diagnostics_qos() -> QoSProfile:
+    """Reliable, volatile, keep-last 10 for ``diagnostics``."""
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST,
+        depth=10,
+        reliability=ReliabilityPolicy.RELIABLE,
+        durability=DurabilityPolicy.VOLATILE,
+    )
