@@ -11,7 +11,7 @@ import math
 from typing import Iterable, Sequence
 
 from builtin_interfaces.msg import Time
-from geometry_msgs.msg import TwistStamped, Vector3Stamped, WrenchStamped
+from geometry_msgs.msg import AccelStamped, TwistStamped, Vector3Stamped, WrenchStamped
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
 
@@ -31,7 +31,8 @@ from marine_msgs_py.topics import BODY_FRAME, WORLD_FRAME
 
 __all__ = [
     "frd_from_twist_stamped", "frd_from_wrench_stamped", "joint_state_from_values",
-    "joint_values_from_message", "ned_from_odometry", "ns_from_time", "odometry_from_ned",
+    "joint_values_from_message", "ned_from_odometry", "ned_from_reference",
+    "ned_from_reference_acceleration", "reference_messages_from_ned", "ns_from_time", "odometry_from_ned",
     "odometry_from_xauv_state", "time_from_ns", "twist_stamped_from_frd",
     "values_from_vector3_stamped", "vector3_stamped_from_values", "wrench_stamped_from_frd",
     "xauv_state_from_odometry",
@@ -255,3 +256,54 @@ def joint_values_from_message(msg: JointState, field: str, names: Sequence[str])
             raise MessageRejected(text)
         out[name] = float(value)
     return out
+
+
+# --- Reference (desired pose, velocity, acceleration) ---------------------------------------
+
+def _euler_rates_to_enu(rates: Sequence[float]) -> tuple[float, float, float]:
+    """NED Euler-angle rates (roll, pitch, yaw) -> ENU ones: ENU pitch = -theta, ENU yaw = pi/2 - psi."""
+    return (rates[0], -rates[1], -rates[2])
+
+
+def reference_messages_from_ned(
+    stamp_ns: int, eta: Sequence[float], eta_dot: Sequence[float], eta_ddot: Sequence[float]
+) -> tuple[Odometry, AccelStamped]:
+    """(``reference`` Odometry, ``reference/acceleration``) of a 5-DOF reference sample.
+
+    eta = [x, y, z, theta, psi] (NED); eta_dot and eta_ddot are its time derivatives.  Both
+    messages are in ``map``: the Odometry pose is the desired pose (ENU/FLU), its twist the desired
+    world velocity (ENU) and Euler-angle rates in the ENU convention; child_frame_id is ``map``
+    to say so.  The AccelStamped carries the second derivatives the same way.
+    """
+    odom = odometry_from_ned(stamp_ns, eta[0:3], (0.0, eta[3], eta[4]), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0),
+                             child_frame_id=WORLD_FRAME)
+    t = odom.twist.twist
+    t.linear.x, t.linear.y, t.linear.z = ned_to_enu(eta_dot[0:3])
+    t.angular.x, t.angular.y, t.angular.z = _euler_rates_to_enu((0.0, eta_dot[3], eta_dot[4]))
+    accel = AccelStamped()
+    accel.header.stamp = time_from_ns(stamp_ns)
+    accel.header.frame_id = WORLD_FRAME
+    a = accel.accel
+    a.linear.x, a.linear.y, a.linear.z = ned_to_enu(eta_ddot[0:3])
+    a.angular.x, a.angular.y, a.angular.z = _euler_rates_to_enu((0.0, eta_ddot[3], eta_ddot[4]))
+    return odom, accel
+
+
+def ned_from_reference(msg: Odometry) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """(eta, eta_dot) of a validated ``reference`` Odometry (see :func:`reference_messages_from_ned`)."""
+    pos, euler, _, _ = ned_from_odometry(msg, child_frame_id=WORLD_FRAME)
+    t = msg.twist.twist
+    vel = enu_to_ned((t.linear.x, t.linear.y, t.linear.z))
+    rates = _euler_rates_to_enu((t.angular.x, t.angular.y, t.angular.z))  # the map is self-inverse
+    return (*pos, euler[1], euler[2]), (*vel, rates[1], rates[2])
+
+
+def ned_from_reference_acceleration(msg: AccelStamped) -> tuple[float, ...]:
+    """eta_ddot of a validated ``reference/acceleration``."""
+    _check_frame(msg.header.frame_id, WORLD_FRAME, "reference acceleration")
+    a = msg.accel
+    raw = (a.linear.x, a.linear.y, a.linear.z, a.angular.x, a.angular.y, a.angular.z)
+    _check_finite(raw, "reference acceleration")
+    lin = enu_to_ned(raw[0:3])
+    rates = _euler_rates_to_enu(raw[3:6])
+    return (*lin, rates[1], rates[2])
