@@ -18,7 +18,7 @@ from marine_msgs_py.description import load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.lockstep import StampOrder
 from marine_msgs_py.node_base import MarineNode, run_node
-from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.parameters import QOS_DEPTH_PARAMETER, ParameterSpec
 from marine_msgs_py.qos import lockstep_qos
 from marine_msgs_py.topics import ACTUATORS_COMMAND, ODOM
 
@@ -28,7 +28,7 @@ STANDIN_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("thrust", 3.86, "propeller thrust command (N)"),
     ParameterSpec("fins", [0.0, 0.0, 0.0, 0.0], "fin angle commands fin1..fin4 (rad)"),
     ParameterSpec("vehicle_file", "", "vehicle description YAML; empty: the shipped xauv.yaml"),
-    ParameterSpec("qos_depth", 10, "history depth of the lock-step topics", 1, 10000),
+    QOS_DEPTH_PARAMETER,
 )
 
 

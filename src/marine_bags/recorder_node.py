@@ -1,8 +1,11 @@
 """Recorder node (console script ``recorder``): every SPEC 3 topic into a crash-safe MCAP bag.
 
 Subscriptions are raw (the CDR bytes go to the bag without deserialization), reliable,
-volatile (compatible with every publisher), keep-last ``qos_depth`` (1000 by default, far above
-what lock-step ever queues).  Log time is the receive time on the node's clock (sim time when
+keep-last ``qos_depth`` (1000 by default, far above what lock-step ever queues).  Durability is
+transient-local by default, as our lock-step publishers offer: a subscription that DDS matches a
+few steps after a publisher started still receives those first samples from the publisher's
+history.  Set ``durability`` to ``volatile`` to record a stack whose publishers are volatile
+(``diagnostics`` is always volatile).  Log time is the receive time on the node's clock (sim time when
 ``use_sim_time`` is true, like ``ros2 bag record --use-sim-time``); publish time is the DDS source
 timestamp; header stamps are untouched.  SIGINT and SIGTERM only set a flag; the spin loop then
 closes the bag (last chunk, index, metadata.yaml counts) outside the signal handler.
@@ -29,7 +32,7 @@ from marine_bags.writer import DEFAULT_CHUNK_SIZE, MAX_CHUNK_SIZE, MIN_CHUNK_SIZ
 from marine_msgs_py.errors import MarineError, ParameterError
 from marine_msgs_py.node_base import MarineNode
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
-from marine_msgs_py.topics import ALL_TOPICS, TOPIC_TYPES
+from marine_msgs_py.topics import ALL_TOPICS, DIAGNOSTICS, TOPIC_TYPES
 
 __all__ = ["RECORDER_PARAMETERS", "RecorderNode", "drain", "main"]
 
@@ -41,6 +44,7 @@ RECORDER_PARAMETERS: tuple[ParameterSpec, ...] = (
                   minimum=MIN_CHUNK_SIZE, maximum=MAX_CHUNK_SIZE),
     ParameterSpec("compression", "zstd", "chunk compression: zstd, lz4 or none"),
     ParameterSpec("qos_depth", 1000, "keep-last depth of every subscription", minimum=1, maximum=100000),
+    ParameterSpec("durability", "transient_local", "subscription durability: transient_local or volatile"),
 )
 
 
@@ -56,8 +60,14 @@ class RecorderNode(MarineNode):
                 raise ParameterError(msg)
         output = params["output_dir"] or time.strftime("bags/run_%Y%m%dT%H%M%SZ", time.gmtime())
         depth = int(params["qos_depth"])
+        durabilities = {"transient_local": DurabilityPolicy.TRANSIENT_LOCAL, "volatile": DurabilityPolicy.VOLATILE}
+        if params["durability"] not in durabilities:
+            msg = f"parameter 'durability' = {params['durability']!r} must be one of {list(durabilities)}"
+            raise ParameterError(msg)
         self.qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=depth,
-                              reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
+                              reliability=ReliabilityPolicy.RELIABLE, durability=durabilities[params["durability"]])
+        volatile_qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=depth,
+                                  reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
         self.writer = BagWriter(output, chunk_size=int(params["chunk_size"]), compression=params["compression"],
                                 scenario_file=params["scenario_file"] or None,
                                 custom_data={"marine.recorder_node": self.get_fully_qualified_name()})
@@ -66,7 +76,7 @@ class RecorderNode(MarineNode):
         for topic in params["topics"]:
             msgtype = TOPIC_TYPES[topic]
             sub = self.create_subscription(import_message_type(msgtype), topic, self._callback_for(topic),
-                                           self.qos, raw=True)
+                                           volatile_qos if topic == DIAGNOSTICS else self.qos, raw=True)
             name = sub.topic_name  # fully qualified, as ros2 bag stores it
             self.writer.add_topic(name, msgtype, qos=[default_qos(depth)])
             self._subscriptions_by_topic[topic] = (sub, name)

@@ -15,7 +15,7 @@ from typing import Any, Iterable, Mapping, Sequence
 from marine_msgs_py.errors import ParameterError
 
 __all__ = [
-    "ParameterSpec", "check_in_open_unit_interval", "check_positive", "flatten_parameters",
+    "DIAGNOSTICS_PERIOD_PARAMETER", "ParameterSpec", "QOS_DEPTH_PARAMETER", "check_in_open_unit_interval", "check_positive", "flatten_parameters",
     "resolve_parameters", "unknown_parameters",
 ]
 
@@ -29,6 +29,15 @@ class ParameterSpec:
     description: str
     minimum: float | None = None
     maximum: float | None = None
+
+
+#: History depth of every lock-step topic, shared by all nodes.  Deep on purpose: a subscriber
+#: that DDS matches late (start-up) still gets the first samples from the transient-local
+#: history, and a reliable writer only retransmits within its history.
+QOS_DEPTH_PARAMETER = ParameterSpec("qos_depth", 1000, "history depth of the lock-step topics", 1, 100000)
+
+#: Sim seconds between two ``diagnostics`` messages of a node.
+DIAGNOSTICS_PERIOD_PARAMETER = ParameterSpec("diagnostics_period", 1.0, "sim seconds between diagnostics messages", 1e-3, 3600.0)
 
 
 def flatten_parameters(tree: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:

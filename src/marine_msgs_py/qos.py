@@ -7,7 +7,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 __all__ = ["diagnostics_qos", "lockstep_qos"]
 
 
-def lockstep_qos(depth: int = 10) -> QoSProfile:
+def lockstep_qos(depth: int = 1000) -> QoSProfile:
     """Reliable, keep-last ``depth``, transient-local: nothing is dropped in lock-step, and a
     subscriber that matches late (start-up race) still receives the first samples.  Volatile
     subscribers of other stacks (RViz, ``ros2 bag``) are compatible with it."""

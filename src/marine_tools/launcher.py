@@ -1,0 +1,307 @@
+"""Run a scenario as one OS process per node (what ``scripts/run_scenario.sh`` calls).
+
+Each ``package/executable`` of the scenario starts with ``ros2 run`` when the ros2 CLI and an
+ament install of the package exist, otherwise as the console script of this environment.  The
+launcher sets ``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST`` and a run-unique ``ROS_DOMAIN_ID``
+(unless one is given), shows progress from ``/clock``, waits for the plant to finish, stops every
+other node with SIGINT (the recorder last), and exits non-zero if any node failed.  Children get
+SIGTERM if the launcher itself dies, so no orphan is left.
+"""
+
+from __future__ import annotations
+
+import argparse
+import ctypes
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from dataclasses import dataclass, field
+from importlib import metadata
+from pathlib import Path
+from typing import Any, Mapping
+
+import yaml
+
+from marine_msgs_py.errors import MarineError, ParameterError
+from marine_tools.scenario import Scenario, load_scenario
+
+__all__ = ["RunResult", "executable_command", "main", "run_scenario", "ros_environment"]
+
+PLANT_PACKAGE = "plant_sim_node"
+RECORDER = "marine_bags/recorder"
+STOP_TIMEOUT_S = 15.0
+
+
+@dataclass
+class RunResult:
+    """What a run did: the launcher's exit code, each node's exit code, where the bag went."""
+
+    returncode: int
+    exit_codes: dict[str, int]
+    bag_dir: Path | None
+    log_dir: Path
+    wall_time: float
+    sim_time: float = 0.0
+    failures: list[str] = field(default_factory=list)
+
+
+def ros_environment(domain_id: int | None = None) -> dict[str, str]:
+    """The environment of every node: loopback discovery, a run-unique domain, Fast DDS."""
+    env = dict(os.environ)
+    env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    env.setdefault("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
+    if domain_id is not None:
+        env["ROS_DOMAIN_ID"] = str(domain_id)
+    elif "ROS_DOMAIN_ID" not in env:
+        env["ROS_DOMAIN_ID"] = str(10 + os.getpid() % 90)
+    env["PYTHONUNBUFFERED"] = "1"
+    return env
+
+
+def _ament_has(package: str) -> bool:
+    try:
+        from ament_index_python.packages import get_package_prefix
+        get_package_prefix(package)
+    except Exception:  # noqa: BLE001 - any failure means "not an ament install"
+        return False
+    return True
+
+
+def executable_command(package: str, executable: str) -> list[str]:
+    """The command that starts ``package/executable`` here."""
+    if shutil.which("ros2") and _ament_has(package):
+        return ["ros2", "run", package, executable]
+    script = Path(sys.executable).parent / executable
+    if script.is_file() and os.access(script, os.X_OK):
+        return [str(script)]
+    for ep in metadata.entry_points(group="console_scripts"):
+        if ep.name == executable:
+            module, _, func = ep.value.partition(":")
+            return [sys.executable, "-c", f"import sys; from {module} import {func} as main; sys.exit(main())"]
+    msg = f"executable '{package}/{executable}' not found (no ros2 CLI, no console script '{executable}')"
+    raise ParameterError(msg)
+
+
+def _die_with_parent() -> None:
+    """preexec_fn: SIGTERM this child when the launcher dies (Linux prctl PR_SET_PDEATHSIG)."""
+    try:
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)
+    except OSError:
+        pass
+
+
+def _merged_scenario(scenario: Scenario, overrides: Mapping[str, Mapping[str, Any]], directory: Path) -> Path:
+    data = yaml.safe_load(scenario.path.read_text())
+    for node, params in overrides.items():
+        section = data.setdefault(node, {"ros__parameters": {}})["ros__parameters"]
+        for dotted, value in params.items():
+            target = section
+            *parents, leaf = dotted.split(".")
+            for key in parents:
+                target = target.setdefault(key, {})
+            target[leaf] = value
+    path = directory / f"{scenario.name}.yaml"
+    path.write_text(f"# {scenario.path} with the run's overrides\n" + yaml.safe_dump(data, sort_keys=False))
+    return path
+
+
+class _Progress:
+    """Follows ``/clock`` in a background thread and prints sim time reached and the sim/wall rate."""
+
+    def __init__(self, name: str, total: float, env: Mapping[str, str], stream: Any) -> None:
+        self.name, self.total, self.stream = name, total, stream
+        self.sim_time = 0.0
+        self._stop = threading.Event()
+        self._env = env
+        self._thread = threading.Thread(target=self._run, daemon=True)
+
+    def start(self) -> None:
+        self._thread.start()
+
+    def _run(self) -> None:
+        os.environ["ROS_DOMAIN_ID"] = self._env["ROS_DOMAIN_ID"]
+        os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+        import rclpy
+        from rclpy.qos import qos_profile_sensor_data
+        from rosgraph_msgs.msg import Clock
+
+        context = rclpy.Context()
+        rclpy.init(context=context, signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
+        node = rclpy.create_node("run_scenario_progress", context=context)
+
+        def on_clock(msg: Clock) -> None:
+            self.sim_time = msg.clock.sec + msg.clock.nanosec * 1e-9
+
+        node.create_subscription(Clock, "/clock", on_clock, qos_profile_sensor_data)
+        executor = rclpy.executors.SingleThreadedExecutor(context=context)
+        executor.add_node(node)
+        start = time.monotonic()
+        next_print = start + 1.0
+        while not self._stop.is_set():
+            executor.spin_once(timeout_sec=0.1)
+            now = time.monotonic()
+            if now >= next_print:
+                next_print = now + (1.0 if self.stream.isatty() else 5.0)
+                share = 100.0 * self.sim_time / self.total if self.total > 0 else 0.0
+                rate = self.sim_time / (now - start)
+                print(f"[{self.name}] sim {self.sim_time:8.2f} / {self.total:.2f} s ({share:5.1f} %)  "
+                      f"sim/wall {rate:6.2f}x", file=self.stream, flush=True)
+        node.destroy_node()
+        rclpy.try_shutdown(context=context)
+
+    def stop(self) -> None:
+        self._stop.set()
+        self._thread.join(timeout=5.0)
+
+
+def _stop(proc: subprocess.Popen[bytes], timeout: float) -> None:
+    if proc.poll() is not None:
+        return
+    proc.send_signal(signal.SIGINT)
+    try:
+        proc.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
+
+
+def run_scenario(
+    scenario_name: str | os.PathLike[str],
+    *,
+    bag_dir: str | os.PathLike[str] | None = None,
+    realtime: bool = False,
+    overrides: Mapping[str, Mapping[str, Any]] | None = None,
+    domain_id: int | None = None,
+    log_dir: str | os.PathLike[str] | None = None,
+    progress: bool = True,
+    stream: Any = None,
+) -> RunResult:
+    """Start every node of the scenario as its own process, wait for the plant, stop the rest."""
+    stream = stream or sys.stderr
+    scenario = load_scenario(scenario_name)
+    logs = Path(log_dir) if log_dir else Path(tempfile.mkdtemp(prefix=f"{scenario.name}-logs-"))
+    logs.mkdir(parents=True, exist_ok=True)
+    all_overrides: dict[str, dict[str, Any]] = {k: dict(v) for k, v in (overrides or {}).items()}
+    executables = list(scenario.executables)
+    if realtime:
+        all_overrides.setdefault("plant", {})["mode"] = "realtime"
+    bag = Path(bag_dir).resolve() if bag_dir else None
+    if bag is None:
+        executables = [e for e in executables if e != RECORDER]
+    else:
+        if bag.exists():
+            msg = f"bag directory {bag} exists already: choose a new one"
+            raise ParameterError(msg)
+        bag.parent.mkdir(parents=True, exist_ok=True)
+        all_overrides.setdefault("recorder", {})["output_dir"] = str(bag)
+        if RECORDER not in executables:
+            executables.append(RECORDER)
+    # every other node of a scenario subscribes odom: the plant starts when all of them are up
+    all_overrides.setdefault("plant", {}).setdefault("min_subscribers", len(executables) - 1)
+    params_file = _merged_scenario(scenario, all_overrides, logs)
+    if bag is not None:
+        all_overrides["recorder"]["scenario_file"] = str(params_file)
+        params_file = _merged_scenario(scenario, all_overrides, logs)
+    env = ros_environment(domain_id)
+    commands = {exe: executable_command(*exe.split("/")) + ["--ros-args", "--params-file", str(params_file)]
+                for exe in executables}
+    plants = [e for e in executables if e.startswith(PLANT_PACKAGE + "/")]
+    if len(plants) != 1:
+        msg = f"scenario {scenario.path}: needs exactly one {PLANT_PACKAGE} executable, has {plants}"
+        raise ParameterError(msg)
+    plant = plants[0]
+    order = [e for e in executables if e == RECORDER] + [e for e in executables if e not in (RECORDER, plant)] + [plant]
+    procs: dict[str, subprocess.Popen[bytes]] = {}
+    log_files = {}
+    interrupted = False
+    duration = float(all_overrides.get("plant", {}).get("duration", scenario.duration))
+    watcher = _Progress(scenario.name, duration, env, stream)
+    previous = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+
+    def on_signal(signum: int, _frame: Any) -> None:
+        nonlocal interrupted
+        interrupted = True
+
+    for s in previous:
+        signal.signal(s, on_signal)
+    start = time.monotonic()
+    failures: list[str] = []
+    try:
+        if progress:
+            watcher.start()
+        for exe in order:
+            log_files[exe] = (logs / f"{exe.replace('/', '__')}.log").open("wb")
+            procs[exe] = subprocess.Popen(commands[exe], env=env, stdout=log_files[exe], stderr=subprocess.STDOUT,
+                                          stdin=subprocess.DEVNULL, preexec_fn=_die_with_parent)
+        while not interrupted:
+            if procs[plant].poll() is not None:
+                break
+            died = [e for e, p in procs.items() if e != plant and p.poll() is not None]
+            if died:
+                failures += [f"{e} exited early with code {procs[e].returncode}" for e in died]
+                break
+            time.sleep(0.05)
+        # stop: the plant first (if still running), then the loop nodes, the recorder last
+        for exe in [plant] + [e for e in order if e not in (plant, RECORDER)]:
+            _stop(procs[exe], STOP_TIMEOUT_S)
+        if RECORDER in procs:
+            time.sleep(0.3)   # let the recorder take what DDS has already delivered
+            _stop(procs[RECORDER], STOP_TIMEOUT_S)
+    finally:
+        for p in procs.values():
+            if p.poll() is None:
+                p.kill()
+                p.wait()
+        for f in log_files.values():
+            f.close()
+        if progress:
+            watcher.stop()
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+    codes = {e: p.returncode for e, p in procs.items()}
+    ok_codes = (0, -signal.SIGINT, 130)
+    if codes.get(plant) not in (0,) and not interrupted:
+        failures.append(f"{plant} exited with code {codes.get(plant)}")
+    failures += [f"{e} exited with code {c}" for e, c in codes.items() if e != plant and c not in ok_codes
+                 and f"{e} exited early with code {c}" not in failures]
+    returncode = 130 if interrupted else (1 if failures else 0)
+    return RunResult(returncode=returncode, exit_codes=codes, bag_dir=bag, log_dir=logs,
+                     wall_time=time.monotonic() - start, sim_time=watcher.sim_time, failures=failures)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``run_scenario.sh <scenario> [--bag DIR] [--realtime]``."""
+    parser = argparse.ArgumentParser(prog="run_scenario.sh", description=__doc__.split("\n\n")[0])
+    parser.add_argument("scenario", help="scenario name (e.g. xauv_case2) or path to a scenario YAML")
+    parser.add_argument("--bag", help="record every topic into this new bag directory")
+    parser.add_argument("--realtime", action="store_true", help="plant on a wall timer instead of lock-step")
+    parser.add_argument("--duration", type=float, help="override the plant's duration (s)")
+    parser.add_argument("--log-dir", help="where each node's log goes (default: a new temporary folder)")
+    parser.add_argument("--domain-id", type=int, help="ROS_DOMAIN_ID (default: the environment's, else run-unique)")
+    args = parser.parse_args(argv)
+    overrides = {"plant": {"duration": args.duration}} if args.duration is not None else {}
+    try:
+        result = run_scenario(args.scenario, bag_dir=args.bag, realtime=args.realtime, overrides=overrides,
+                              domain_id=args.domain_id, log_dir=args.log_dir)
+    except MarineError as exc:
+        print(f"run_scenario: {exc}", file=sys.stderr)
+        return 2
+    print(f"run_scenario: {'ok' if result.returncode == 0 else 'FAILED'} in {result.wall_time:.1f} s wall; "
+          f"node logs in {result.log_dir}" + (f"; bag {result.bag_dir}" if result.bag_dir else ""), file=sys.stderr)
+    for failure in result.failures:
+        print(f"run_scenario: {failure}", file=sys.stderr)
+        exe = failure.split(" ")[0]
+        log = result.log_dir / f"{exe.replace('/', '__')}.log"
+        if log.is_file():
+            tail = log.read_text(errors="replace").splitlines()[-15:]
+            print("\n".join(f"    {line}" for line in tail), file=sys.stderr)
+    return result.returncode
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,94 @@
+"""Scenario files: ROS 2 params-file YAML with one section per node (SPEC 5).
+
+A scenario is found by path, or by name in the shipped ``scenarios/`` folder (the source tree's,
+or ``share/marine_tools/scenarios`` of the install prefix).  The ``scenario`` section names it and
+lists its executables as ``package/executable``.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Mapping
+
+import yaml
+
+from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.parameters import flatten_parameters
+
+__all__ = ["Scenario", "find_scenario", "load_scenario", "scenario_dirs"]
+
+
+def scenario_dirs() -> list[Path]:
+    """Where scenario names are looked up, in order."""
+    dirs = []
+    if os.environ.get("MARINE_SCENARIO_PATH"):
+        dirs += [Path(p) for p in os.environ["MARINE_SCENARIO_PATH"].split(os.pathsep) if p]
+    dirs.append(Path(__file__).resolve().parents[2] / "scenarios")   # source tree / editable install
+    dirs.append(Path(sys.prefix) / "share" / "marine_tools" / "scenarios")
+    return dirs
+
+
+def find_scenario(name_or_path: str | os.PathLike[str]) -> Path:
+    """Resolve a scenario name (``xauv_case2``) or a path to its YAML file."""
+    path = Path(name_or_path)
+    if path.is_file():
+        return path.resolve()
+    for directory in scenario_dirs():
+        candidate = directory / f"{path.name.removesuffix('.yaml')}.yaml"
+        if candidate.is_file():
+            return candidate.resolve()
+    known = sorted({p.stem for d in scenario_dirs() if d.is_dir() for p in d.glob("*.yaml")})
+    msg = f"unknown scenario '{name_or_path}': not a file, and not one of {known}"
+    raise ParameterError(msg)
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A parsed scenario file."""
+
+    path: Path
+    name: str
+    executables: tuple[str, ...]
+    sections: Mapping[str, Mapping[str, Any]]   # node name -> nested ros__parameters
+
+    def parameters(self, node: str) -> dict[str, Any]:
+        """Flat ``{dotted.name: value}`` parameters of one node section ('/**' applied first)."""
+        flat = flatten_parameters(self.sections.get("/**", {}))
+        flat.update(flatten_parameters(self.sections.get(node, {})))
+        return flat
+
+    @property
+    def duration(self) -> float:
+        """The plant's ``duration`` parameter (s)."""
+        return float(self.parameters("plant").get("duration", 0.0))
+
+
+def load_scenario(name_or_path: str | os.PathLike[str]) -> Scenario:
+    """Load and check a scenario file."""
+    path = find_scenario(name_or_path)
+    data = yaml.safe_load(path.read_text())
+    if not isinstance(data, dict):
+        msg = f"scenario {path}: not a mapping of node sections"
+        raise ParameterError(msg)
+    sections: dict[str, Mapping[str, Any]] = {}
+    for node, body in data.items():
+        if not isinstance(body, dict) or "ros__parameters" not in body:
+            msg = f"scenario {path}: section '{node}' has no 'ros__parameters'"
+            raise ParameterError(msg)
+        sections[node] = body["ros__parameters"] or {}
+    meta = sections.get("scenario")
+    if meta is None:
+        msg = f"scenario {path}: missing section 'scenario' (name, executables)"
+        raise ParameterError(msg)
+    executables = tuple(meta.get("executables", ()))
+    for exe in executables:
+        if not isinstance(exe, str) or exe.count("/") != 1:
+            msg = f"scenario {path}: executable {exe!r} must be written 'package/executable'"
+            raise ParameterError(msg)
+    if not executables:
+        msg = f"scenario {path}: 'scenario.executables' is empty"
+        raise ParameterError(msg)
+    return Scenario(path=path, name=str(meta.get("name", path.stem)), executables=executables, sections=sections)
