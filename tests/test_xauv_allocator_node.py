@@ -19,7 +19,7 @@ from sensor_msgs.msg import JointState  # noqa: E402
 from allocator_node.xauv_allocation import XAUVAllocator, XAUVAllocatorConfig  # noqa: E402
 from allocator_node.xauv_allocator_node import XAUVAllocatorNode  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
-    ns_from_time, odometry_from_ned, odometry_from_xauv_state, wrench_stamped_from_frd,
+    ns_from_time, odometry_from_xauv_state, reference_messages_from_ned, wrench_stamped_from_frd,
 )
 from marine_msgs_py.errors import ParameterError  # noqa: E402
 from marine_msgs_py.qos import lockstep_qos  # noqa: E402
@@ -53,7 +53,7 @@ def capture(node):
 def feed(node, stamp_ns, thrust, tau_q, tau_r, state=STATE, p_d=P_D):
     node.on_wrench(wrench_stamped_from_frd(stamp_ns, (thrust, 0.0, 0.0), (0.0, tau_q, tau_r)))
     node.on_odom(odometry_from_xauv_state(stamp_ns, state))
-    node.on_reference(odometry_from_ned(stamp_ns, p_d, (0.0, 0.0, 0.0), (1.5, 0.0, 0.0), (0.0, 0.0, 0.0)))
+    node.on_reference(reference_messages_from_ned(stamp_ns, (*p_d, 0.0, 0.0), (1.5, 0.0, 0.0, 0.0, 0.0), (0.0,) * 5)[0])
 
 
 def test_command_matches_core_and_carries_input_stamp(context):
@@ -112,7 +112,7 @@ def test_rejections_are_counted_and_get_no_answer(context):
         bad.wrench.torque.z = math.nan
         node.on_wrench(bad)
         node.on_odom(odometry_from_xauv_state(0, STATE))
-        node.on_reference(odometry_from_ned(0, P_D, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)))
+        node.on_reference(reference_messages_from_ned(0, (*P_D, 0.0, 0.0), (0.0,) * 5, (0.0,) * 5)[0])
         assert sent == []
         assert node.health.rejected["wrench/command"] == 1
         feed(node, 20_000_000, 1.0, 0.1, 0.1)

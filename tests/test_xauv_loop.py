@@ -69,3 +69,21 @@ def test_loop_is_deterministic() -> None:
     r1 = XAUVLoop.from_file(SCENARIOS / "xauv_case1_3.yaml").run(3.0)
     r2 = XAUVLoop.from_file(SCENARIOS / "xauv_case1_3.yaml").run(3.0)
     assert r1.state == r2.state and r1.control == r2.control
+
+
+def test_plant_states_include_the_final_step() -> None:
+    """``plant_states`` is what a lock-step run's ``odom`` carries: t_0 .. t_N, N + 1 rows."""
+    loop = XAUVLoop.from_file(SCENARIOS / "xauv_case2.yaml")
+    rec = loop.run(0.2)
+    t, states = rec.plant_states()
+    assert states.shape == (11, 10)
+    assert t[0] == 0.0 and t[-1] == pytest.approx(0.2)
+    assert tuple(states[-1]) == loop.plant.state
+    assert tuple(states[0]) == (1.4, 10.0, 10.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0)
+
+
+def test_allocator_section_must_agree_with_the_plant() -> None:
+    """The allocator node reads only its own section, so the loop does too, and checks it."""
+    from marine_msgs_py.errors import ParameterError
+    with pytest.raises(ParameterError, match="initial_fins"):
+        XAUVLoop.from_file(SCENARIOS / "xauv_case2.yaml", plant={"initial_fins": [0.1, 0.0, 0.0, 0.0]})

@@ -27,7 +27,7 @@ from sensor_msgs.msg import JointState
 
 from allocator_node.xauv_allocation import ALLOCATION_PARAMETERS, AllocationResult, XAUVAllocator, XAUVAllocatorConfig
 from marine_msgs_py.conversions import (
-    frd_from_wrench_stamped, joint_state_from_values, ned_from_odometry, ns_from_time, xauv_state_from_odometry,
+    frd_from_wrench_stamped, joint_state_from_values, ned_from_reference, ns_from_time, xauv_state_from_odometry,
 )
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.lockstep import InputSynchronizer
@@ -92,10 +92,11 @@ class XAUVAllocatorNode(MarineNode):
         self._add("odom", ODOM, stamp_ns, state)
 
     def on_reference(self, msg: Odometry) -> None:
-        """Reference sample: desired NED position."""
+        """Reference sample (``reference_messages_from_ned`` layout, child frame ``map``): desired NED position."""
         try:
             stamp_ns = ns_from_time(msg.header.stamp)
-            position, _, _, _ = ned_from_odometry(msg)
+            eta, _ = ned_from_reference(msg)
+            position = eta[0:3]
         except MessageRejected as exc:
             self.reject(REFERENCE, str(exc))
             return

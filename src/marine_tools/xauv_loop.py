@@ -1,7 +1,8 @@
 """In-process closed loop of seed 002: plant + reference + FTEDOs + guidance + FTTSMC + allocator.
 
 The same core objects the nodes wrap, chained without DDS (SPEC 4, in-process mode), in the order
-and with the arithmetic of the lock-step ROS run, so both give the same trajectories:
+and with the arithmetic of the lock-step ROS run, so both give the same trajectories
+(``tests/test_xauv_lockstep.py`` compares them: bit-exact):
 
 per control step k (stamp t_k, integer ns)
 
@@ -13,16 +14,24 @@ per control step k (stamp t_k, integer ns)
 3. observer: ``XAUVObserver.step(t_k, state, fins, thrust)`` -> ``disturbance/estimate`` (forces
    inertia * D) and ``disturbance/kinematic_estimate`` (D_alpha, D_beta);
 4. guidance: ``XAUVGuidance.step(t_k, state, reference, D_alpha, D_beta)`` -> ``guidance/command``
-   (u_d, q_d, r_d) and the command derivatives (a second message);
-5. controller: ``XAUVFTTSMC.step(t_k, state, command, rates, forces)`` -> ``wrench/command``;
+   (u_d, q_d, r_d) and the command derivatives (a second message), and ``reference``;
+5. controller: the law of ``controller.method`` (:data:`controller_nodes.xauv_laws.XAUV_LAWS`)
+   ``.step(t_k, state, command, rates, forces)`` -> ``wrench/command``;
 6. allocator: ``XAUVAllocator.allocate(t_k, tau_q, tau_r, u, |p - p_d|)`` -> ``actuators/command``
-   (fins, thrust passed through);
+   (fins, thrust passed through); p_d is the ``reference`` message's position, which the
+   allocator node gets through ``ned_from_reference`` (an ENU/NED swap: exact), so
+   ``position_error_norm`` of the guidance errors is the same number;
 7. plant steps to t_{k+1}.
 
 Messages other than Odometry are not built here: their conversions (TwistStamped, WrenchStamped,
-Vector3Stamped, JointState) only flip signs between FRD and FLU and store float64, which is exact
-(``tests/test_xauv_loop.py`` checks this on the real conversion functions), while the force
-<-> acceleration conversion of the estimate is arithmetic that both runs do in the same cores.
+Vector3Stamped, JointState, and the position of ``reference``) only swap axes or flip signs
+between NED/FRD and ENU/FLU and store float64, which is exact (``tests/test_xauv_loop.py`` checks
+this on the real conversion functions), while the force <-> acceleration conversion of the
+estimate is arithmetic that both runs do in the same cores.
+
+Every core is configured from its own scenario section only, as its node is: the allocator's
+``initial_fins`` and ``control_period`` are not copied from the plant section (its node cannot see
+that section) but checked against it.
 
 ``python -m marine_tools.xauv_loop scenarios/xauv_case2.yaml`` runs a scenario and prints the
 steady-state MAE of the tracking errors and the observer errors.
@@ -43,10 +52,11 @@ import yaml
 
 from allocator_node.xauv_allocation import XAUVAllocator, XAUVAllocatorConfig
 from controller_nodes.ftedo import XAUVObserver, XAUVObserverConfig
-from controller_nodes.xauv_fttsmc import XAUVFTTSMC, XAUVFTTSMCConfig
+from controller_nodes.xauv_laws import make_law
 from guidance_node.xauv_guidance import XAUVGuidance, XAUVGuidanceConfig
 from guidance_node.xauv_reference import XAUVReference, XAUVReferenceConfig
 from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from_odometry
+from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import flatten_parameters
 from marine_msgs_py.timeutil import seconds_from_ns
 from plant_sim_node.xauv_plant import XAUVPlant, XAUVPlantConfig
@@ -79,10 +89,23 @@ class LoopRecord:
     fins: list[tuple[float, ...]] = field(default_factory=list)         # applied fins at t_k
     thrust: list[float] = field(default_factory=list)                   # applied thrust at t_k
     state: list[tuple[float, ...]] = field(default_factory=list)        # true plant state at t_k
+    final_t: float | None = None                                        # plant time after the last step
+    final_state: tuple[float, ...] | None = None                        # true plant state then
 
     def arrays(self) -> dict[str, np.ndarray]:
         """The record as numpy arrays keyed by field name."""
-        return {name: np.asarray(getattr(self, name)) for name in self.__dataclass_fields__}
+        return {name: np.asarray(getattr(self, name)) for name in self.__dataclass_fields__
+                if not name.startswith("final_")}
+
+    def plant_states(self) -> tuple[np.ndarray, np.ndarray]:
+        """(t, state) of every step the plant published, the final one included: what ``odom``
+        of a lock-step run carries (t_0 .. t_N, N + 1 rows; state [x, y, z, theta, psi, u, v, w,
+        q, r] NED/FRD)."""
+        t, states = list(self.t), list(self.state)
+        if self.final_state is not None:
+            t.append(self.final_t)  # type: ignore[arg-type]
+            states.append(self.final_state)
+        return np.asarray(t), np.asarray(states)
 
 
 class XAUVLoop:
@@ -95,11 +118,16 @@ class XAUVLoop:
         self.reference = XAUVReference(XAUVReferenceConfig.from_parameters(g))
         self.guidance = XAUVGuidance(XAUVGuidanceConfig.from_parameters(g))
         self.observer = XAUVObserver(XAUVObserverConfig.from_parameters(sections.get("observer", {})))
-        self.controller = XAUVFTTSMC(XAUVFTTSMCConfig.from_parameters(sections.get("controller", {})))
-        alloc = dict(sections.get("allocator", {}))
-        alloc.setdefault("initial_fins", list(self.plant.fins))
-        alloc.setdefault("control_period", self.plant.config.control_period_ns * 1e-9)
-        self.allocator = XAUVAllocator(XAUVAllocatorConfig.from_parameters(alloc))
+        ctrl = sections.get("controller", {})
+        self.controller = make_law(ctrl.get("method", "fttsmc"), ctrl)
+        alloc = XAUVAllocatorConfig.from_parameters(sections.get("allocator", {}))
+        plant_cfg = self.plant.config
+        if alloc.initial_fins != tuple(self.plant.fins) or alloc.control_period_ns != plant_cfg.control_period_ns:
+            msg = (f"scenario: allocator initial_fins {alloc.initial_fins} / control_period "
+                   f"{alloc.control_period_ns} ns break the rule: equal to the plant's {tuple(self.plant.fins)} / "
+                   f"{plant_cfg.control_period_ns} ns (the allocator node reads only its own section)")
+            raise ParameterError(msg)
+        self.allocator = XAUVAllocator(alloc)
         self.record = LoopRecord()
 
     @classmethod
@@ -143,6 +171,9 @@ class XAUVLoop:
         end_ns = self.plant.config.duration_ns if duration is None else int(round(duration * 1e9))
         while self.plant.time_ns < end_ns:
             self.step(record=record)
+        if record:
+            self.record.final_t = self.plant.time
+            self.record.final_state = self.plant.state
         return self.record
 
 

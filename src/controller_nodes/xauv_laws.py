@@ -1,0 +1,76 @@
+"""Registry of the XAUV dynamics laws (seed 002), keyed by the controller's ``method`` parameter.
+
+Every law is a pure core with the same interface, so the controller node and the in-process loop
+pick one by name and never know which:
+
+* a frozen config class with ``PARAMETERS`` (a :class:`~marine_msgs_py.parameters.ParameterSpec`
+  tuple) and ``from_parameters(mapping)`` raising ParameterError that names the rule broken;
+* a core class built from that config, with
+  ``step(stamp_ns, state, command, command_rates, estimate_forces)`` returning an object with
+  ``thrust`` (X_T, N), ``tau_q`` and ``tau_r`` (N m, FRD), raising MessageRejected (state
+  unchanged) on NaN/Inf inputs or a stamp not later than the previous one.
+
+``state`` = [x, y, z, theta, psi, u, v, w, q, r] (NED/FRD), ``command`` = (u_d, q_d, r_d),
+``command_rates`` = their time derivatives, ``estimate_forces`` = (F_u, M_q, M_r) of
+``disturbance/estimate``.  To add a baseline (ISMC, fuzzy PID, backstepping), put its core in its
+own module and add one entry to :data:`XAUV_LAWS`.  No rclpy here.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Mapping, NamedTuple, Protocol, Sequence
+
+from controller_nodes.xauv_fttsmc import XAUVFTTSMC, XAUVFTTSMCConfig
+from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.parameters import ParameterSpec
+
+__all__ = ["LawOutput", "LawSpec", "XAUVLaw", "XAUV_LAWS", "law_spec", "make_law"]
+
+
+class LawOutput(Protocol):
+    """What every law's ``step`` returns (at least)."""
+
+    thrust: float
+    tau_q: float
+    tau_r: float
+
+
+class XAUVLaw(Protocol):
+    """The common step signature of the XAUV dynamics laws."""
+
+    def step(self, stamp_ns: int, state: Sequence[float], command: Sequence[float],
+             command_rates: Sequence[float], estimate_forces: Sequence[float]) -> LawOutput: ...
+
+
+class LawSpec(NamedTuple):
+    """One registry entry: the config class (with ``PARAMETERS``) and the core class."""
+
+    config_class: Any
+    core_class: Any
+    description: str
+
+    @property
+    def parameters(self) -> tuple[ParameterSpec, ...]:
+        """The law's parameter schema."""
+        return tuple(self.config_class.PARAMETERS)
+
+
+#: method name -> law.  Baselines of seed 002 are added here by their own modules' authors.
+XAUV_LAWS: dict[str, LawSpec] = {
+    "fttsmc": LawSpec(XAUVFTTSMCConfig, XAUVFTTSMC, "FTTSMC + RBFNN, eq. (29)-(49) (proposed method)"),
+}
+
+
+def law_spec(method: str) -> LawSpec:
+    """Registry entry of ``method``; ParameterError naming the known methods otherwise."""
+    try:
+        return XAUV_LAWS[method]
+    except KeyError:
+        msg = f"parameter 'method' = {method!r} breaks the rule method in {tuple(XAUV_LAWS)}"
+        raise ParameterError(msg) from None
+
+
+def make_law(method: str, parameters: Mapping[str, Any]) -> XAUVLaw:
+    """A fresh core of ``method`` configured from the flat ``parameters`` mapping."""
+    spec = law_spec(method)
+    return spec.core_class(spec.config_class.from_parameters(parameters))  # type: ignore[no-any-return]

@@ -1,0 +1,188 @@
+"""``xauv_guidance``: reference generator + FTLOS guidance of seed 002 as a ROS 2 node (node ``guidance``).
+
+A thin wrapper around :class:`~guidance_node.xauv_reference.XAUVReference` and
+:class:`~guidance_node.xauv_guidance.XAUVGuidance`, doing per stamp exactly what
+:mod:`marine_tools.xauv_loop` does (steps 2 and 4 there):
+
+* inputs, synchronised on the exact stamp (:class:`~marine_msgs_py.lockstep.InputSynchronizer`):
+  ``odom`` (the 5-DOF state) and ``disturbance/kinematic_estimate`` (Vector3Stamped, x = D_alpha,
+  y = D_beta);
+* for each complete stamp t_k: ``ref = XAUVReference.sample(t_k)``,
+  ``out = XAUVGuidance.step(t_k, state, ref, D_alpha, D_beta)``, then, all stamped t_k:
+
+  - ``reference`` (Odometry, :func:`~marine_msgs_py.conversions.reference_messages_from_ned`):
+    desired position, the path angles (theta_d, psi_d of eq. (12)) as pitch and yaw, the desired
+    world velocity and the path-angle rates;
+  - ``guidance/command`` (TwistStamped, ``base_link``): linear.x = u_d, angular = FRD (0, q_d, r_d)
+    in FLU;
+  - ``guidance/command_rate``: the same for (u_d_dot, q_d_dot, r_d_dot).
+
+* optional ``guidance/path`` (nav_msgs/Path in ``map``, ENU): its poses' positions, converted to
+  NED, replace the waypoints (:meth:`XAUVReference.set_path`; only with ``reference.type`` =
+  'path').  A path stamped 0 starts at ``reference.path_start_time``, any other stamp at that time.
+
+Rejected inputs (NaN/Inf, wrong frames, repeated or backward stamps, a rejected guidance step) are
+counted on ``diagnostics`` and get no answer: nothing is published for that stamp, the last valid
+outputs stand, no NaN ever leaves the node.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from typing import Any
+
+from geometry_msgs.msg import TwistStamped, Vector3Stamped
+from nav_msgs.msg import Odometry, Path
+
+from guidance_node.xauv_guidance import GUIDANCE_PARAMETERS, GuidanceOutput, XAUVGuidance, XAUVGuidanceConfig
+from guidance_node.xauv_reference import REFERENCE_PARAMETERS, XAUVReference, XAUVReferenceConfig
+from marine_msgs_py.conversions import (
+    ns_from_time, reference_messages_from_ned, twist_stamped_from_frd, values_from_vector3_stamped,
+    xauv_state_from_odometry,
+)
+from marine_msgs_py.errors import MessageRejected
+from marine_msgs_py.frames import enu_to_ned
+from marine_msgs_py.lockstep import InputSynchronizer
+from marine_msgs_py.node_base import MarineNode, run_node
+from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.qos import lockstep_qos
+from marine_msgs_py.timeutil import ns_from_seconds, seconds_from_ns
+from marine_msgs_py.topics import (
+    DISTURBANCE_KINEMATIC_ESTIMATE, GUIDANCE_COMMAND, GUIDANCE_COMMAND_RATE, ODOM, REFERENCE, WORLD_FRAME,
+)
+
+__all__ = ["GUIDANCE_PATH", "NODE_PARAMETERS", "XAUVGuidanceNode", "main", "waypoints_from_path"]
+
+#: nav_msgs/Path of waypoints (``map``, ENU) for ``reference.type`` = 'path' (not in topics.py yet).
+GUIDANCE_PATH = "guidance/path"
+
+NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
+    ParameterSpec("qos_depth", 10, "history depth of the lock-step topics", 1, 10000),
+    ParameterSpec("diagnostics_period", 1.0, "sim seconds between diagnostics messages", 1e-3, 3600.0),
+)
+
+
+def waypoints_from_path(msg: Path) -> list[tuple[float, float, float]]:
+    """NED waypoints of a validated nav_msgs/Path in ``map`` (ENU); orientations are ignored."""
+    if msg.header.frame_id != WORLD_FRAME:
+        text = f"path has frame_id '{msg.header.frame_id}', expected '{WORLD_FRAME}'"
+        raise MessageRejected(text)
+    points = []
+    for i, pose in enumerate(msg.poses):
+        if pose.header.frame_id not in ("", WORLD_FRAME):
+            text = f"path pose {i} has frame_id '{pose.header.frame_id}', expected '{WORLD_FRAME}' or empty"
+            raise MessageRejected(text)
+        p = pose.pose.position
+        if not all(math.isfinite(c) for c in (p.x, p.y, p.z)):
+            text = f"path pose {i} position ({p.x}, {p.y}, {p.z}) is not finite"
+            raise MessageRejected(text)
+        points.append(enu_to_ned((p.x, p.y, p.z)))
+    return points
+
+
+class XAUVGuidanceNode(MarineNode):
+    """The seed 002 guidance node; see the module docstring for the protocol."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__("guidance", (*REFERENCE_PARAMETERS, *GUIDANCE_PARAMETERS, *NODE_PARAMETERS), **kwargs)
+        p = self.parameters
+        self.reference_config = XAUVReferenceConfig.from_parameters(p)
+        self.config = XAUVGuidanceConfig.from_parameters(p)
+        self.reference = XAUVReference(self.reference_config)
+        self.guidance = XAUVGuidance(self.config)
+        self._sync = InputSynchronizer(("odom", "kinematic"))
+        self._diagnostics_period_ns = ns_from_seconds(p["diagnostics_period"])
+        self._next_diagnostics_ns = 0
+        self.last_output: GuidanceOutput | None = None
+        qos = lockstep_qos(int(p["qos_depth"]))
+        self._reference_pub = self.create_publisher(Odometry, REFERENCE, qos)
+        self._command_pub = self.create_publisher(TwistStamped, GUIDANCE_COMMAND, qos)
+        self._rate_pub = self.create_publisher(TwistStamped, GUIDANCE_COMMAND_RATE, qos)
+        self.create_subscription(Odometry, ODOM, self.on_odom, qos)
+        self.create_subscription(Vector3Stamped, DISTURBANCE_KINEMATIC_ESTIMATE, self.on_kinematic_estimate, qos)
+        self.create_subscription(Path, GUIDANCE_PATH, self.on_path, qos)
+        self.health.flags["reference_type"] = self.reference_config.kind
+        self.health.flags["los_law"] = self.config.los_law
+
+    # --- inputs -----------------------------------------------------------------------------
+    def on_odom(self, msg: Odometry) -> None:
+        """Vehicle state [x, y, z, theta, psi, u, v, w, q, r] (NED/FRD)."""
+        try:
+            stamp_ns = ns_from_time(msg.header.stamp)
+            state = xauv_state_from_odometry(msg)
+        except MessageRejected as exc:
+            self.reject(ODOM, str(exc))
+            return
+        self._add("odom", ODOM, stamp_ns, state)
+
+    def on_kinematic_estimate(self, msg: Vector3Stamped) -> None:
+        """(D_alpha_hat, D_beta_hat) of the kinematic FTEDOs."""
+        try:
+            stamp_ns = ns_from_time(msg.header.stamp)
+            values = values_from_vector3_stamped(msg)
+        except MessageRejected as exc:
+            self.reject(DISTURBANCE_KINEMATIC_ESTIMATE, str(exc))
+            return
+        self._add("kinematic", DISTURBANCE_KINEMATIC_ESTIMATE, stamp_ns, (values[0], values[1]))
+
+    def on_path(self, msg: Path) -> None:
+        """New waypoints for the 'path' reference (the path in use stays on any rejection)."""
+        try:
+            if self.reference_config.kind != "path":
+                text = f"a path needs reference.type 'path', this node runs '{self.reference_config.kind}'"
+                raise MessageRejected(text)
+            points = waypoints_from_path(msg)
+            stamp_ns = ns_from_time(msg.header.stamp)
+            self.reference.set_path(points, start_time=seconds_from_ns(stamp_ns) if stamp_ns else None)
+        except MessageRejected as exc:
+            self.reject(GUIDANCE_PATH, str(exc))
+            return
+        self.health.flags["path_waypoints"] = str(len(points))
+
+    def _add(self, name: str, topic: str, stamp_ns: int, value: Any) -> None:
+        try:
+            inputs = self._sync.add(name, stamp_ns, value)
+        except MessageRejected as exc:
+            self.reject(topic, str(exc))
+            return
+        self.health.flags["dropped_incomplete_steps"] = str(self._sync.dropped_incomplete)
+        if inputs is not None:
+            self.step(stamp_ns, inputs)
+
+    # --- one guidance step ------------------------------------------------------------------
+    def step(self, stamp_ns: int, inputs: dict[str, Any]) -> None:
+        """Reference sample + guidance law for the complete input set of ``stamp_ns``; publish."""
+        state = inputs["odom"]
+        d_alpha, d_beta = inputs["kinematic"]
+        try:
+            ref = self.reference.sample(seconds_from_ns(stamp_ns))
+            out = self.guidance.step(stamp_ns, state, ref, d_alpha, d_beta)
+        except MessageRejected as exc:
+            self.reject(ODOM, str(exc))
+            return
+        e = out.errors
+        reference, _ = reference_messages_from_ned(
+            stamp_ns, (ref.x, ref.y, ref.z, e.theta_d, e.psi_d),
+            (ref.x_dot, ref.y_dot, ref.z_dot, e.theta_d_dot, e.psi_d_dot),
+            (ref.x_ddot, ref.y_ddot, ref.z_ddot, 0.0, 0.0))
+        self._reference_pub.publish(reference)
+        self._command_pub.publish(twist_stamped_from_frd(stamp_ns, (out.u_d, 0.0, 0.0), (0.0, out.q_d, out.r_d)))
+        self._rate_pub.publish(twist_stamped_from_frd(
+            stamp_ns, (out.u_d_dot, 0.0, 0.0), (0.0, out.q_d_dot, out.r_d_dot)))
+        self.last_output = out
+        if stamp_ns >= self._next_diagnostics_ns:
+            self._next_diagnostics_ns = stamp_ns + self._diagnostics_period_ns
+            flags = self.health.flags
+            flags["x_e"], flags["y_e"], flags["z_e"] = (f"{v:.6g}" for v in (e.x_e, e.y_e, e.z_e))
+            flags["u_d"] = f"{out.u_d:.6g}"
+            self.publish_diagnostics(stamp_ns)
+
+
+def main(args: list[str] | None = None) -> None:
+    """Console-script entry point ``xauv_guidance``."""
+    sys.exit(run_node(XAUVGuidanceNode, args))
+
+
+if __name__ == "__main__":
+    main()
