@@ -1,0 +1,227 @@
+"""Base node of every plant: the SPEC 4 time protocol written once (lock-step and real-time).
+
+A plant node owns the simulation clock.  :class:`LockstepPlantNode` owns everything that is the
+same for every vehicle:
+
+* ``/clock`` and the diagnostics cadence (every ``diagnostics_period`` sim seconds);
+* lock-step (``mode: lockstep``, default): wait until ``min_subscribers`` nodes subscribe to
+  ``odom``, publish step k, accept only the command stamped t_k (:class:`CommandGate`), integrate
+  to t_k+1, repeat; abort with exit code 3 when no valid command arrives within
+  ``lockstep_timeout`` wall seconds; after the last step flush every output and finish with 0;
+* real-time (``mode: realtime``): a wall timer steps the core with the latest valid command held;
+  commands from the future or with repeated / backward stamps are rejected; after
+  ``command_timeout`` wall seconds without a valid command the plant enters fail-safe (the
+  subclass's fail-safe command), reported as the ``fail_safe`` flag and an ERROR diagnostics level.
+
+A subclass builds its core and publishers (with :meth:`create_output_publisher`, so they are
+flushed at the end), then calls :meth:`start_protocol`, and implements the hooks:
+:meth:`parse_command` (message -> command, raising MessageRejected), :meth:`hold_command`,
+:meth:`hold_fail_safe`, :meth:`step_core`, :meth:`publish_outputs`, and the properties
+:attr:`sim_time_ns`, :attr:`sim_finished`.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any, Sequence
+
+from diagnostic_msgs.msg import DiagnosticStatus
+from rclpy.duration import Duration
+from rclpy.publisher import Publisher
+from rosgraph_msgs.msg import Clock
+
+from marine_msgs_py.conversions import ns_from_time, time_from_ns
+from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.lockstep import CommandGate, StampOrder
+from marine_msgs_py.node_base import MarineNode
+from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.qos import lockstep_qos
+from marine_msgs_py.timeutil import ns_from_seconds
+from marine_msgs_py.topics import CLOCK, ODOM
+
+__all__ = ["LOCKSTEP_PLANT_PARAMETERS", "LockstepPlantNode"]
+
+LOCKSTEP_PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
+    ParameterSpec("mode", "lockstep", "'lockstep' (plant-owned clock, waits for each command) or 'realtime'"),
+    ParameterSpec("command_timeout", 0.5, "real-time: wall seconds without a valid command before fail-safe", 1e-3, 60.0),
+    ParameterSpec("lockstep_timeout", 20.0, "lock-step: wall seconds waiting for one command before aborting (0: never)", 0.0, 3600.0),
+    ParameterSpec("min_subscribers", 1, "lock-step: odom subscribers to wait for before step 0", 0, 100),
+    ParameterSpec("qos_depth", 10, "history depth of the lock-step topics", 1, 10000),
+    ParameterSpec("diagnostics_period", 1.0, "sim seconds between diagnostics messages", 1e-3, 3600.0),
+)
+
+MODES = ("lockstep", "realtime")
+
+
+class LockstepPlantNode(MarineNode):
+    """Clock, command gate, subscriber wait, lock-step timeout and real-time fail-safe of a plant."""
+
+    #: What the fail-safe command does, for the log line (subclasses override).
+    FAIL_SAFE_TEXT = "zero command"
+    #: How a command is named in rejection reasons.
+    COMMAND_LABEL = "command"
+
+    def __init__(self, node_name: str, specs: Sequence[ParameterSpec], **kwargs: Any) -> None:
+        super().__init__(node_name, (*specs, *LOCKSTEP_PLANT_PARAMETERS), **kwargs)
+        p = self.parameters
+        self.mode: str = p["mode"]
+        if self.mode not in MODES:
+            msg = f"parameter 'mode' = {self.mode!r} must be 'lockstep' or 'realtime'"
+            raise ParameterError(msg)
+        self.qos = lockstep_qos(int(p["qos_depth"]))
+        self._gate = CommandGate()
+        self._stamp_order = StampOrder()
+        self._awaiting_since = 0.0
+        self._last_command_wall: float | None = None
+        self.fail_safe = False
+        self._next_diagnostics_ns = 0
+        self._diagnostics_period_ns = ns_from_seconds(p["diagnostics_period"])
+        self._outputs: list[Publisher] = []
+        self._clock_pub = self.create_output_publisher(Clock, CLOCK)
+        self._command_topic = ""
+        self._after_end = 0
+
+    # --- for subclasses ---------------------------------------------------------------------
+    def create_output_publisher(self, msg_type: Any, topic: str) -> Publisher:
+        """A lock-step-QoS publisher that is flushed (all acked) before the run finishes."""
+        pub = self.create_publisher(msg_type, topic, self.qos)
+        self._outputs.append(pub)
+        return pub
+
+    def start_protocol(self, command_type: Any, command_topic: str, control_period_ns: int) -> None:
+        """Subscribe the command and start the lock-step or real-time machinery (call last in __init__)."""
+        self._command_topic = command_topic
+        self.create_subscription(command_type, command_topic, self.on_command, self.qos)
+        p = self.parameters
+        if self.mode == "lockstep":
+            self._min_subscribers = int(p["min_subscribers"])
+            self._lockstep_timeout = float(p["lockstep_timeout"])
+            self._start_timer = self.create_timer(0.01, self._start_when_subscribed)
+            self.create_timer(0.1, self._check_lockstep_timeout)
+        else:
+            self._command_timeout = float(p["command_timeout"])
+            self.create_timer(control_period_ns * 1e-9, self.on_realtime_tick)
+            self.publish_step()
+
+    @property
+    def sim_time_ns(self) -> int:
+        """Sim time of the core's current state (integer ns)."""
+        raise NotImplementedError
+
+    @property
+    def sim_finished(self) -> bool:
+        """True once the core has reached the scenario duration."""
+        raise NotImplementedError
+
+    def parse_command(self, msg: Any) -> Any:
+        """Validated command of a message; raise MessageRejected (nothing changes) if invalid."""
+        raise NotImplementedError
+
+    def hold_command(self, command: Any) -> None:
+        """Make ``command`` the one held over the next step(s)."""
+        raise NotImplementedError
+
+    def hold_fail_safe(self) -> None:
+        """Hold the fail-safe command (real-time mode, no valid command within the timeout)."""
+        raise NotImplementedError
+
+    def step_core(self) -> None:
+        """Advance the core one control period with the held command."""
+        raise NotImplementedError
+
+    def publish_outputs(self, stamp_ns: int) -> None:
+        """Publish the vehicle outputs of the current step (``/clock`` is already out)."""
+        raise NotImplementedError
+
+    # --- publishing -------------------------------------------------------------------------
+    def publish_step(self) -> None:
+        """Publish ``/clock``, the outputs and (at the diagnostics cadence) the health of this step."""
+        t_ns = self.sim_time_ns
+        clock = Clock()
+        clock.clock = time_from_ns(t_ns)
+        self._clock_pub.publish(clock)
+        self.publish_outputs(t_ns)
+        if t_ns >= self._next_diagnostics_ns:
+            self._next_diagnostics_ns = t_ns + self._diagnostics_period_ns
+            level = DiagnosticStatus.ERROR if self.fail_safe else None
+            self.publish_diagnostics(t_ns, level=level, message="fail-safe: no valid command" if self.fail_safe else "")
+
+    # --- lock-step --------------------------------------------------------------------------
+    def _start_when_subscribed(self) -> None:
+        if self.count_subscribers(ODOM) < self._min_subscribers:
+            return
+        self._start_timer.cancel()
+        self._publish_and_await()
+
+    def _publish_and_await(self) -> None:
+        self.publish_step()
+        self._gate.await_stamp(self.sim_time_ns)
+        self._awaiting_since = time.monotonic()
+
+    def _check_lockstep_timeout(self) -> None:
+        if self._gate.awaited_ns is None or self._lockstep_timeout <= 0.0:
+            return
+        waited = time.monotonic() - self._awaiting_since
+        if waited > self._lockstep_timeout:
+            self.get_logger().error(
+                f"lock-step: no valid '{self._command_topic}' stamped {self._gate.awaited_ns} ns "
+                f"within {self._lockstep_timeout} s: aborting the run")
+            self.finish(3)
+
+    # --- commands ---------------------------------------------------------------------------
+    def on_command(self, msg: Any) -> None:
+        """Validate a command; in lock-step, step the plant when it is the awaited one.
+
+        After the last step the run is over: the controller's answer to the final ``odom`` is
+        expected and only counted (flag ``commands_after_end``), not rejected.
+        """
+        if self.sim_finished:
+            self._after_end += 1
+            self.health.flags["commands_after_end"] = str(self._after_end)
+            return
+        try:
+            stamp_ns = ns_from_time(msg.header.stamp)
+            command = self.parse_command(msg)
+            if self.mode == "lockstep":
+                self._gate.accept(stamp_ns)
+            else:
+                if stamp_ns > self.sim_time_ns:
+                    text = f"command stamped {stamp_ns} ns lies in the future (plant at {self.sim_time_ns} ns)"
+                    raise MessageRejected(text)
+                self._stamp_order.check(stamp_ns, self.COMMAND_LABEL)
+        except MessageRejected as exc:
+            self.reject(self._command_topic, str(exc))
+            return
+        self.hold_command(command)
+        self._last_command_wall = time.monotonic()
+        if self.mode == "lockstep":
+            self.step_core()
+            if self.sim_finished:
+                self.publish_step()
+                self._flush_and_finish()
+            else:
+                self._publish_and_await()
+
+    def _flush_and_finish(self) -> None:
+        for pub in self._outputs:
+            pub.wait_for_all_acked(Duration(seconds=2.0))
+        self.finish(0)
+
+    # --- real-time --------------------------------------------------------------------------
+    def on_realtime_tick(self) -> None:
+        """Real-time step: zero-order hold of the latest command, fail-safe after the timeout."""
+        now = time.monotonic()
+        stale = self._last_command_wall is None or now - self._last_command_wall > self._command_timeout
+        if stale and not self.fail_safe:
+            self.get_logger().error(f"no valid {self.COMMAND_LABEL} within the timeout: fail-safe ({self.FAIL_SAFE_TEXT})")
+            self.health.flags["fail_safe"] = "true"
+        elif not stale and self.fail_safe:
+            self.get_logger().info(f"valid {self.COMMAND_LABEL}s again: leaving fail-safe")
+            self.health.flags["fail_safe"] = "false"
+        self.fail_safe = stale
+        if stale:
+            self.hold_fail_safe()
+        self.step_core()
+        self.publish_step()
+        if self.sim_finished:
+            self._flush_and_finish()

@@ -1,0 +1,120 @@
+"""The shared plant protocol (``plant_sim_node.lockstep_plant``) through both plant nodes, XAUV and
+seed 004: lock-step gate, end of run, real-time zero-order hold, fail-safe and stamp checks.
+Own rclpy Context per test; callbacks and timer callbacks are called directly."""
+
+from __future__ import annotations
+
+import pytest
+
+rclpy = pytest.importorskip("rclpy")
+
+from rclpy.context import Context  # noqa: E402
+from rclpy.parameter import Parameter  # noqa: E402
+
+from marine_msgs_py.conversions import joint_state_from_values, ns_from_time, xauv_state_from_odometry  # noqa: E402
+from marine_msgs_py.errors import ParameterError  # noqa: E402
+from marine_msgs_py.rov5_messages import wrench_message_from_5  # noqa: E402
+from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402
+from plant_sim_node.xauv_node import XAUVPlantNode  # noqa: E402
+from plant_sim_node.xauv_plant import XAUVPlant, XAUVPlantConfig  # noqa: E402
+
+pytestmark = pytest.mark.ros
+
+NAMES = ("fin1", "fin2", "fin3", "fin4", "propeller")
+
+
+@pytest.fixture
+def context():
+    ctx = Context()
+    rclpy.init(context=ctx)
+    yield ctx
+    rclpy.try_shutdown(context=ctx)
+
+
+def actuators(stamp_ns, fins, thrust):
+    return joint_state_from_values(stamp_ns, NAMES, positions=(*fins, 0.0), efforts=(0.0, 0.0, 0.0, 0.0, thrust))
+
+
+def test_xauv_lockstep_equals_core_and_finishes(context):
+    node = XAUVPlantNode(context=context, parameter_overrides=[Parameter("duration", value=0.1)])
+    try:
+        odoms = []
+        node._odom_pub.publish = odoms.append
+        node._applied_pub.publish = lambda m: None
+        node._truth_pub.publish = lambda m: None
+        core = XAUVPlant(XAUVPlantConfig.from_parameters({"duration": 0.1}))
+        node._publish_and_await()
+        period = node.config.control_period_ns
+        k = 0
+        while not node.done.done():
+            fins, thrust = (0.05, -0.05, 0.02 * k, 0.0), 100.0 + k
+            node.on_command(actuators(k * period, fins, thrust))
+            core.step(fins, thrust)
+            assert node.plant.state == core.state
+            k += 1
+        assert node.done.result() == 0
+        assert [ns_from_time(m.header.stamp) for m in odoms] == [i * period for i in range(k + 1)]
+        assert xauv_state_from_odometry(odoms[-1]) == pytest.approx(core.state, abs=1e-9)
+        node.on_command(actuators(k * period, (0.0,) * 4, 0.0))     # the answer to the last odom
+        assert node.health.total_rejected == 0 and node.health.flags["commands_after_end"] == "1"
+    finally:
+        node.destroy_node()
+
+
+def test_xauv_gate_rejects_wrong_stamps_and_partial_names(context):
+    node = XAUVPlantNode(context=context)
+    try:
+        for pub in (node._odom_pub, node._applied_pub, node._truth_pub):
+            pub.publish = lambda m: None
+        node._publish_and_await()
+        period = node.config.control_period_ns
+        node.on_command(actuators(period, (0.0,) * 4, 1.0))          # future
+        bad = actuators(0, (0.0,) * 4, 1.0)
+        bad.name[0] = "rudder"
+        node.on_command(bad)                                          # unknown joint
+        assert node.plant.time_ns == 0 and node.health.rejected["actuators/command"] == 2
+        node.on_command(actuators(0, (0.0,) * 4, 1.0))
+        assert node.plant.time_ns == period
+    finally:
+        node.destroy_node()
+
+
+@pytest.mark.parametrize("factory", [XAUVPlantNode, ROV5PlantNode])
+def test_realtime_fail_safe_and_recovery(context, factory):
+    node = factory(context=context, parameter_overrides=[Parameter("mode", value="realtime"),
+                                                         Parameter("command_timeout", value=0.05)])
+    try:
+        node.on_realtime_tick()                                      # nothing received yet
+        assert node.fail_safe and node.health.flags["fail_safe"] == "true"
+        stamp = node.sim_time_ns
+        if factory is XAUVPlantNode:
+            node.on_command(actuators(stamp, (0.1, 0.1, 0.1, 0.1), 50.0))
+        else:
+            node.on_command(wrench_message_from_5(stamp, (10.0, 0.0, 0.0, 0.0, 0.0)))
+        node.on_command(wrench_message_from_5(stamp, (1.0,) * 5) if factory is ROV5PlantNode
+                        else actuators(stamp, (0.0,) * 4, 1.0))       # repeated stamp
+        future = node.sim_time_ns + 10**9
+        node.on_command(wrench_message_from_5(future, (1.0,) * 5) if factory is ROV5PlantNode
+                        else actuators(future, (0.0,) * 4, 1.0))      # from the future
+        assert node.health.total_rejected == 2
+        node.on_realtime_tick()
+        assert not node.fail_safe and node.health.flags["fail_safe"] == "false"
+        if factory is ROV5PlantNode:
+            assert node.plant.applied_wrench == (10.0, 0.0, 0.0, 0.0, 0.0)
+        else:
+            assert node._thrust_command == 50.0
+        node._last_command_wall -= 1.0                               # command now older than the timeout
+        node.on_realtime_tick()
+        assert node.fail_safe
+        if factory is ROV5PlantNode:
+            assert node.plant.applied_wrench == (0.0,) * 5
+        else:
+            assert node._thrust_command == 0.0 and node._fin_command == [0.0] * 4
+    finally:
+        node.destroy_node()
+
+
+@pytest.mark.parametrize("factory", [XAUVPlantNode, ROV5PlantNode])
+def test_mode_must_be_known(context, factory):
+    with pytest.raises(ParameterError, match="'lockstep' or 'realtime'"):
+        factory(context=context, parameter_overrides=[Parameter("mode", value="turbo")])
