@@ -1,0 +1,62 @@
+"""`ros2 run <package> <executable>` resolution against a real install prefix (STYLE: packaging)."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import sysconfig
+import tomllib
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_generated_ros_layout_is_up_to_date():
+    result = subprocess.run([sys.executable, str(ROOT / "ros" / "generate_layout.py"), "--check"],
+                            capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout + result.stderr
+
+
+def test_every_console_script_imports():
+    scripts = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["scripts"]
+    import importlib
+    for name, target in scripts.items():
+        module, _, func = target.partition(":")
+        assert callable(getattr(importlib.import_module(module), func)), name
+
+
+@pytest.fixture(scope="module")
+def prefix(tmp_path_factory) -> Path:
+    """A real (non-editable) install of the project into a fresh prefix."""
+    target = tmp_path_factory.mktemp("prefix")
+    subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps", "--no-build-isolation", "--ignore-installed",
+                    "--prefix", str(target), str(ROOT)], check=True, capture_output=True)
+    return target
+
+
+def test_ament_index_resolves_every_node_executable(prefix, monkeypatch):
+    from ament_index_python.packages import get_package_prefix, get_package_share_directory
+    monkeypatch.setenv("AMENT_PREFIX_PATH", str(prefix))
+    scripts = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["scripts"]
+    nodes = {(t.split(".")[0], n) for n, t in scripts.items() if not n.startswith("marine-")}
+    assert ("plant_sim_node", "xauv_plant") in nodes
+    for package, exe in sorted(nodes):
+        assert Path(get_package_prefix(package)) == prefix
+        assert (Path(get_package_share_directory(package)) / "package.xml").is_file()
+        launcher = prefix / "lib" / package / exe
+        assert launcher.is_file() and os.access(launcher, os.X_OK), launcher
+    assert (prefix / "share" / "marine_tools" / "scenarios" / "xauv_case2.yaml").is_file()
+
+
+def test_lib_launcher_starts_the_node(prefix):
+    """What `ros2 run plant_sim_node xauv_plant` executes: invalid parameter -> exit code 2 with the name."""
+    site = sysconfig.get_path("purelib", vars={"base": str(prefix), "platbase": str(prefix)})
+    env = dict(os.environ, PYTHONPATH=site, ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
+               ROS_DOMAIN_ID=str(40 + os.getpid() % 50), RMW_IMPLEMENTATION="rmw_fastrtps_cpp")
+    result = subprocess.run([str(prefix / "lib" / "plant_sim_node" / "xauv_plant"), "--ros-args",
+                             "-p", "control_period:=-1.0"], env=env, capture_output=True, text=True, timeout=60)
+    assert result.returncode == 2, result.stdout + result.stderr
+    assert "control_period" in result.stdout + result.stderr
