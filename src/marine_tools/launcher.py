@@ -199,6 +199,7 @@ def run_scenario(
             raise ParameterError(msg)
         bag.parent.mkdir(parents=True, exist_ok=True)
         all_overrides.setdefault("recorder", {})["output_dir"] = str(bag)
+        all_overrides.setdefault("plant", {}).setdefault("min_subscribers_per_output", 1)
         if RECORDER not in executables:
             executables.append(RECORDER)
     # every other node of a scenario subscribes odom: the plant starts when all of them are up

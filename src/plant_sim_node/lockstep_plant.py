@@ -34,7 +34,7 @@ from marine_msgs_py.conversions import ns_from_time, time_from_ns
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.lockstep import CommandGate, StampOrder
 from marine_msgs_py.node_base import MarineNode
-from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.parameters import QOS_DEPTH_PARAMETER, ParameterSpec
 from marine_msgs_py.qos import lockstep_qos
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_msgs_py.topics import CLOCK, ODOM
@@ -45,8 +45,10 @@ LOCKSTEP_PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("mode", "lockstep", "'lockstep' (plant-owned clock, waits for each command) or 'realtime'"),
     ParameterSpec("command_timeout", 0.5, "real-time: wall seconds without a valid command before fail-safe", 1e-3, 60.0),
     ParameterSpec("lockstep_timeout", 20.0, "lock-step: wall seconds waiting for one command before aborting (0: never)", 0.0, 3600.0),
-    ParameterSpec("min_subscribers", 1, "lock-step: odom subscribers to wait for before step 0", 0, 100),
-    ParameterSpec("qos_depth", 10, "history depth of the lock-step topics", 1, 10000),
+    ParameterSpec("min_subscribers", 1, "lock-step: odom subscriptions DDS must have matched before step 0", 0, 100),
+    ParameterSpec("min_subscribers_per_output", 0,
+                  "lock-step: matched subscriptions every other output needs before step 0 (1 with a recorder)", 0, 100),
+    QOS_DEPTH_PARAMETER,
     ParameterSpec("diagnostics_period", 1.0, "sim seconds between diagnostics messages", 1e-3, 3600.0),
 )
 
@@ -95,6 +97,7 @@ class LockstepPlantNode(MarineNode):
         p = self.parameters
         if self.mode == "lockstep":
             self._min_subscribers = int(p["min_subscribers"])
+            self._min_per_output = int(p["min_subscribers_per_output"])
             self._lockstep_timeout = float(p["lockstep_timeout"])
             self._start_timer = self.create_timer(0.01, self._start_when_subscribed)
             self.create_timer(0.1, self._check_lockstep_timeout)
@@ -148,8 +151,11 @@ class LockstepPlantNode(MarineNode):
 
     # --- lock-step --------------------------------------------------------------------------
     def _start_when_subscribed(self) -> None:
-        if self.count_subscribers(ODOM) < self._min_subscribers:
-            return
+        # matched counts come from DDS itself (not the ROS graph), so step 0 reaches every reader
+        for pub in self._outputs:
+            needed = self._min_subscribers if pub.topic_name.endswith("/" + ODOM) else self._min_per_output
+            if pub.get_subscription_count() < needed:
+                return
         self._start_timer.cancel()
         self._publish_and_await()
 
