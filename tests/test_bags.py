@@ -19,6 +19,7 @@ from marine_bags.msgdefs import message_definition, type_hash
 from marine_bags.reader import BagReader, check_bag, stamp_ns
 from marine_bags.writer import BagWriter
 from marine_msgs_py.errors import MarineError
+from marine_msgs_py.topics import ALL_TOPICS
 
 SRC = Path(__file__).resolve().parents[1] / "src"
 CHUNK = 64 * 1024
@@ -314,4 +315,4 @@ def test_recorder_node_records_a_publisher(tmp_path: Path, monkeypatch: pytest.M
     with BagReader(bag_dir) as bag:
         assert [m.pose.pose.position.x for _, m in bag.read_topic("odom")] == [float(i) for i in range(100)]
         assert bag.custom_data["marine.scenario"] == scenario.read_text(encoding="utf-8")
-        assert "/diagnostics" in bag.topics and len(bag.topics) == 15
+        assert "/diagnostics" in bag.topics and len(bag.topics) == len(ALL_TOPICS)
