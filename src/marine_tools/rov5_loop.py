@@ -8,8 +8,11 @@ WrenchStamped, FLU), which the plant applies over [t_k, t_k+1) and the observer 
 Every hop goes through the ``marine_msgs_py.conversions`` functions a node uses, so a multi-process
 run of the same scenario sees bit-identical numbers.
 
-The reference sample (eta_r, eta_r_dot, eta_r_ddot) is handed over directly: nav_msgs/Odometry
-has no field for the acceleration (open item for the ROS wiring).
+The reference sample goes the same way: ``reference`` (nav_msgs/Odometry, through the quaternion
+of the desired attitude) and ``reference/acceleration`` (geometry_msgs/AccelStamped), built by
+``reference_messages_from_ned`` and read back by ``ned_from_reference`` /
+``ned_from_reference_acceleration``, as the guidance and controller nodes do.  The recorded
+``eta``/``nu`` (:attr:`LoopResult.states`) are the plant's states at t_k, what its ``odom`` carries.
 """
 
 from __future__ import annotations
@@ -25,16 +28,22 @@ import numpy as np
 import yaml
 
 from controller_nodes.ndo import NDO, NDOConfig
+from controller_nodes.rov5_controller_node import NODE_PARAMETERS as CONTROLLER_NODE_PARAMETERS
+from controller_nodes.rov5_ndo_node import NODE_PARAMETERS as OBSERVER_NODE_PARAMETERS
 from controller_nodes.rov5_smc import ROV5Controller, ROV5ControllerConfig
 from guidance_node.rov5_reference import ROV5Reference, ROV5ReferenceConfig
+from guidance_node.rov5_reference_node import NODE_PARAMETERS as GUIDANCE_NODE_PARAMETERS
 from marine_msgs_py.conversions import (
-    frd_from_wrench_stamped,
+    ned_from_reference,
+    ned_from_reference_acceleration,
     odometry_from_xauv_state,
-    wrench_stamped_from_frd,
+    reference_messages_from_ned,
     xauv_state_from_odometry,
 )
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import flatten_parameters, unknown_parameters
+from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5
+from plant_sim_node.lockstep_plant import LOCKSTEP_PLANT_PARAMETERS
 from plant_sim_node.rov5_plant import ROV5Plant, ROV5PlantConfig
 
 __all__ = [
@@ -42,26 +51,15 @@ __all__ = [
     "save_result", "scenario_from_mapping", "wrench5_from_message", "wrench_message_from_5",
 ]
 
-#: Node section of the scenario file -> executable name of that node (for ``scenario.executables``).
+#: Node section of the scenario file -> ``package/executable`` of that node (``scenario.executables``).
 EXECUTABLES = {
-    "plant": "rov5_plant",
-    "guidance": "rov5_reference",
-    "observer": "rov5_ndo",
-    "controller": "rov5_controller",
-    "recorder": "recorder",
+    "plant": "plant_sim_node/rov5_plant",
+    "guidance": "guidance_node/rov5_reference",
+    "observer": "controller_nodes/rov5_ndo",
+    "controller": "controller_nodes/rov5_controller",
+    "recorder": "marine_bags/recorder",
 }
 SCENARIO_DIR = Path(__file__).resolve().parents[2] / "scenarios"
-
-
-def wrench_message_from_5(stamp_ns: int, tau: Sequence[float]) -> Any:
-    """WrenchStamped (FLU) of a 5-DOF body wrench (X, Y, Z, M, N) in FRD; roll moment K = 0."""
-    return wrench_stamped_from_frd(stamp_ns, (tau[0], tau[1], tau[2]), (0.0, tau[3], tau[4]))
-
-
-def wrench5_from_message(msg: Any) -> tuple[float, float, float, float, float]:
-    """(X, Y, Z, M, N) in FRD of a validated WrenchStamped (the roll moment is dropped)."""
-    force, torque = frd_from_wrench_stamped(msg)
-    return (force[0], force[1], force[2], torque[1], torque[2])
 
 
 @dataclass(frozen=True)
@@ -92,11 +90,11 @@ def scenario_from_mapping(tree: Mapping[str, Any], *, source: str = "<mapping>")
         if key not in meta:
             msg = f"scenario {source}: 'scenario.ros__parameters.{key}' is missing"
             raise ParameterError(msg)
-    specs = {
-        "plant": ROV5PlantConfig.PARAMETERS,
-        "guidance": ROV5ReferenceConfig.PARAMETERS,
-        "observer": NDOConfig.PARAMETERS,
-        "controller": ROV5ControllerConfig.PARAMETERS,
+    specs = {   # the core's parameters and the node's own (protocol, QoS, diagnostics)
+        "plant": (*ROV5PlantConfig.PARAMETERS, *LOCKSTEP_PLANT_PARAMETERS),
+        "guidance": (*ROV5ReferenceConfig.PARAMETERS, *GUIDANCE_NODE_PARAMETERS),
+        "observer": (*NDOConfig.PARAMETERS, *OBSERVER_NODE_PARAMETERS),
+        "controller": (*ROV5ControllerConfig.PARAMETERS, *CONTROLLER_NODE_PARAMETERS),
     }
     for node, node_specs in specs.items():
         extra = unknown_parameters(sections.get(node, {}), node_specs)
@@ -143,6 +141,11 @@ class LoopResult:
     step_ns: dict[str, np.ndarray] = field(default_factory=dict)   # wall time per step of each core
 
     @property
+    def states(self) -> np.ndarray:
+        """(n, 10) plant states [x y z theta psi u v w q r] at t_k (NED/FRD), as ``odom`` carries them."""
+        return np.hstack([self.eta, self.nu])
+
+    @property
     def error(self) -> np.ndarray:
         """e1 = eta - eta_r, angles wrapped."""
         e = self.eta - self.eta_r
@@ -167,7 +170,7 @@ def run_loop(scenario: ROV5Scenario, *, duration: float | None = None) -> LoopRe
     rec = {k: np.zeros((n, 5)) for k in ("eta", "nu", "eta_r", "wrench", "estimate", "truth")}
     t = np.zeros(n)
     clocks = {k: np.zeros(n, dtype=np.int64) for k in ("plant", "reference", "observer", "controller")}
-    zero_estimate = wrench_message_from_5(0, (0.0,) * 5)
+    zero_estimate = (0.0,) * 5
     command_msg = None
     perf = time.perf_counter_ns
     k = 0
@@ -180,6 +183,7 @@ def run_loop(scenario: ROV5Scenario, *, duration: float | None = None) -> LoopRe
         c0 = perf()
         ref = reference.step(stamp)
         c1 = perf()
+        ref_msg, ref_accel_msg = reference_messages_from_ned(stamp, ref.eta, ref.eta_dot, ref.eta_ddot)
         # observer node: odom at t_k and the wrench held over [t_k-1, t_k)
         if observer is not None:
             state = xauv_state_from_odometry(odom)
@@ -190,19 +194,21 @@ def run_loop(scenario: ROV5Scenario, *, duration: float | None = None) -> LoopRe
             estimate_msg = wrench_message_from_5(stamp, est)
         else:
             c2 = c3 = 0
-            estimate_msg = zero_estimate
-        # controller node
+            estimate_msg = None
+        # controller node: odom, reference, reference/acceleration (+ disturbance/estimate) of t_k
         state = xauv_state_from_odometry(odom)
-        est_in = wrench5_from_message(estimate_msg)
+        eta_r, eta_r_dot = ned_from_reference(ref_msg)
+        eta_r_ddot = ned_from_reference_acceleration(ref_accel_msg)
+        est_in = wrench5_from_message(estimate_msg) if estimate_msg is not None else zero_estimate
         c4 = perf()
-        tau = controller.step(stamp, state[0:5], state[5:10], eta_r=ref.eta, eta_r_dot=ref.eta_dot,
-                              eta_r_ddot=ref.eta_ddot, disturbance_estimate=est_in)
+        tau = controller.step(stamp, state[0:5], state[5:10], eta_r=eta_r, eta_r_dot=eta_r_dot,
+                              eta_r_ddot=eta_r_ddot, disturbance_estimate=est_in)
         c5 = perf()
         command_msg = wrench_message_from_5(stamp, tau)
         t[k] = stamp * 1e-9
         rec["eta"][k] = plant.state[0:5]
         rec["nu"][k] = plant.state[5:10]
-        rec["eta_r"][k] = ref.eta
+        rec["eta_r"][k] = eta_r
         rec["wrench"][k] = tau
         rec["estimate"][k] = est_in
         rec["truth"][k] = truth

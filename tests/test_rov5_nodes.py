@@ -1,0 +1,411 @@
+"""Node tests of the seed 004 nodes (``rov5_plant``, ``rov5_reference``, ``rov5_ndo``,
+``rov5_controller``), each with its own rclpy Context; callbacks are called directly.
+
+The four nodes are wired through an in-memory FIFO bus (publish -> the subscribers' callbacks, in
+the order a lock-step run delivers them) and must reproduce the in-process loop exactly.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from typing import Any, Callable
+
+import numpy as np
+import pytest
+
+rclpy = pytest.importorskip("rclpy")
+
+from rclpy.context import Context  # noqa: E402
+from rclpy.parameter import Parameter  # noqa: E402
+
+from controller_nodes.ndo import NDO, NDOConfig  # noqa: E402
+from controller_nodes.rov5_controller_node import ROV5ControllerNode  # noqa: E402
+from controller_nodes.rov5_ndo_node import ROV5NDONode  # noqa: E402
+from controller_nodes.rov5_smc import ROV5Controller, ROV5ControllerConfig  # noqa: E402
+from guidance_node.rov5_reference import ROV5Reference, ROV5ReferenceConfig  # noqa: E402
+from guidance_node.rov5_reference_node import ROV5ReferenceNode  # noqa: E402
+from marine_msgs_py.conversions import (  # noqa: E402
+    ned_from_reference, ned_from_reference_acceleration, ns_from_time, odometry_from_xauv_state,
+    reference_messages_from_ned,
+)
+from marine_msgs_py.errors import ParameterError  # noqa: E402
+from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5  # noqa: E402
+from marine_tools.rov5_loop import load_scenario, run_loop  # noqa: E402
+from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402
+from plant_sim_node.rov5_plant import ROV5Plant, ROV5PlantConfig  # noqa: E402
+
+pytestmark = pytest.mark.ros
+
+STATE = (0.1, 1.2, 1.4, 0.05, -0.1, 0.3, -0.1, 0.2, 0.01, -0.02)
+DT = 10_000_000
+
+
+@pytest.fixture
+def context():
+    ctx = Context()
+    rclpy.init(context=ctx)
+    yield ctx
+    rclpy.try_shutdown(context=ctx)
+
+
+def overrides(params: dict[str, Any]) -> list[Parameter]:
+    return [Parameter(k, value=list(v) if isinstance(v, (list, tuple)) else v) for k, v in params.items()]
+
+
+def capture(pub: Any) -> list[Any]:
+    sent: list[Any] = []
+    pub.publish = sent.append
+    return sent
+
+
+class Bus:
+    """In-memory topics: every publish is queued and delivered FIFO to the topic's callbacks."""
+
+    def __init__(self) -> None:
+        self.queue: deque[tuple[str, Any]] = deque()
+        self.subscribers: dict[str, list[Callable[[Any], None]]] = {}
+        self.log: dict[str, list[Any]] = {}
+
+    def attach(self, pub: Any, topic: str) -> None:
+        def publish(msg: Any) -> None:
+            self.queue.append((topic, msg))
+            self.log.setdefault(topic, []).append(msg)
+        pub.publish = publish
+
+    def subscribe(self, topic: str, callback: Callable[[Any], None]) -> None:
+        self.subscribers.setdefault(topic, []).append(callback)
+
+    def pump(self, limit: int = 1_000_000) -> None:
+        n = 0
+        while self.queue:
+            topic, msg = self.queue.popleft()
+            for cb in self.subscribers.get(topic, []):
+                cb(msg)
+            n += 1
+            assert n < limit
+
+
+def section(name: str, node: str) -> dict[str, Any]:
+    return {k: v for k, v in load_scenario(name).sections[node].items() if k != "use_sim_time"}
+
+
+def wire(context: Context, scenario: str, duration: float) -> tuple[Bus, dict[str, Any]]:
+    """The scenario's nodes on one Bus (plant in lock-step; nothing spins)."""
+    sc = load_scenario(scenario)
+    plant_params = section(scenario, "plant")
+    plant_params["duration"] = duration
+    nodes: dict[str, Any] = {
+        "plant": ROV5PlantNode(context=context, parameter_overrides=overrides(plant_params)),
+        "guidance": ROV5ReferenceNode(context=context, parameter_overrides=overrides(section(scenario, "guidance"))),
+        "controller": ROV5ControllerNode(context=context, parameter_overrides=overrides(section(scenario, "controller"))),
+    }
+    if sc.uses_observer:
+        nodes["observer"] = ROV5NDONode(context=context, parameter_overrides=overrides(section(scenario, "observer")))
+    bus = Bus()
+    plant, guidance, controller = nodes["plant"], nodes["guidance"], nodes["controller"]
+    bus.attach(plant._odom_pub, "odom")
+    bus.attach(plant._truth_pub, "disturbance/truth")
+    bus.attach(plant._clock_pub, "/clock")
+    bus.attach(guidance._reference_pub, "reference")
+    bus.attach(guidance._acceleration_pub, "reference/acceleration")
+    bus.attach(controller._pub, "wrench/command")
+    bus.subscribe("odom", guidance.on_odom)
+    if "observer" in nodes:
+        observer = nodes["observer"]
+        bus.attach(observer._pub, "disturbance/estimate")
+        bus.subscribe("odom", observer.on_odom)
+        bus.subscribe("wrench/command", observer.on_wrench)
+        bus.subscribe("disturbance/estimate", controller.on_estimate)
+    bus.subscribe("odom", controller.on_odom)
+    bus.subscribe("reference", controller.on_reference)
+    bus.subscribe("reference/acceleration", controller.on_reference_acceleration)
+    bus.subscribe("wrench/command", plant.on_command)
+    return bus, nodes
+
+
+def destroy(nodes: dict[str, Any]) -> None:
+    for node in nodes.values():
+        node.destroy_node()
+
+
+# --- the four nodes together equal the in-process loop ---------------------------------------------
+
+@pytest.mark.parametrize("scenario", ["rov5_ndob", "rov5_bftsmc", "rov5_smc", "rov5_afsmc"])
+def test_nodes_chained_equal_in_process_loop(context, scenario):
+    duration = 0.5
+    bus, nodes = wire(context, scenario, duration)
+    try:
+        nodes["plant"]._publish_and_await()          # step 0 (what the subscriber wait would do)
+        bus.pump()
+        assert nodes["plant"].done.done() and nodes["plant"].done.result() == 0
+        odoms = bus.log["odom"]
+        states = np.array([odom_state(m) for m in odoms])
+        result = run_loop(load_scenario(scenario), duration=duration)
+        assert len(odoms) == len(result.t) == 51
+        assert [ns_from_time(m.header.stamp) for m in odoms] == [round(t * 1e9) for t in result.t]
+        np.testing.assert_array_equal(states, np.array([odom_state(odometry_from_xauv_state(0, s))
+                                                        for s in result.states]))
+        wrenches = np.array([wrench5_from_message(m) for m in bus.log["wrench/command"]])
+        np.testing.assert_array_equal(wrenches, result.wrench)
+        assert nodes["plant"].plant.state == tuple(result.states[-1])
+        if "observer" in nodes:
+            est = np.array([wrench5_from_message(m) for m in bus.log["disturbance/estimate"]])
+            np.testing.assert_array_equal(est, result.estimate)
+        for node in nodes.values():
+            assert node.health.total_rejected == 0, (node.get_name(), node.health.last_reason)
+    finally:
+        destroy(nodes)
+
+
+def odom_state(msg: Any) -> tuple[float, ...]:
+    from marine_msgs_py.conversions import xauv_state_from_odometry
+    return xauv_state_from_odometry(msg)
+
+
+# --- each node equals its core ----------------------------------------------------------------
+
+def test_reference_node_publishes_core_sample_at_odom_stamp(context):
+    node = ROV5ReferenceNode(context=context)
+    try:
+        refs, accels = capture(node._reference_pub), capture(node._acceleration_pub)
+        core = ROV5Reference(ROV5ReferenceConfig.from_parameters({}))
+        for k in range(3):
+            stamp = 1_000_000_000 + k * DT
+            node.on_odom(odometry_from_xauv_state(stamp, STATE))
+            sample = core.step(stamp)
+            eta, eta_dot = ned_from_reference(refs[-1])
+            assert ns_from_time(refs[-1].header.stamp) == ns_from_time(accels[-1].header.stamp) == stamp
+            np.testing.assert_allclose(eta, sample.eta, atol=1e-15)
+            np.testing.assert_allclose(eta_dot, sample.eta_dot, atol=1e-15)
+            np.testing.assert_allclose(ned_from_reference_acceleration(accels[-1]), sample.eta_ddot, atol=1e-15)
+        assert len(refs) == len(accels) == 3
+    finally:
+        node.destroy_node()
+
+
+def test_ndo_node_waits_for_previous_wrench_and_equals_core(context):
+    node = ROV5NDONode(context=context)
+    try:
+        sent = capture(node._pub)
+        core = NDO(NDOConfig.from_parameters({}))
+        taus = [(10.0, -5.0, 20.0, 1.0, -2.0), (11.0, -4.0, 19.0, 0.5, -1.0)]
+        node.on_odom(odometry_from_xauv_state(0, STATE))
+        assert len(sent) == 1                      # k = 0: zero wrench, no wait
+        s1 = tuple(x + 0.01 for x in STATE)
+        node.on_odom(odometry_from_xauv_state(DT, s1))  # odom(t1) before wrench(t0): must wait
+        assert len(sent) == 1
+        node.on_wrench(wrench_message_from_5(0, taus[0]))
+        assert len(sent) == 2
+        expected0 = core.step(0, STATE[:5], STATE[5:], (0.0,) * 5)
+        held = wrench5_from_message(wrench_message_from_5(0, taus[0]))
+        expected1 = core.step(DT, s1[:5], s1[5:], held)
+        state0 = odom_state(odometry_from_xauv_state(0, STATE))
+        assert wrench5_from_message(sent[0]) == pytest.approx(expected0, abs=1e-9)
+        assert ns_from_time(sent[1].header.stamp) == DT
+        assert wrench5_from_message(sent[1]) == pytest.approx(expected1, rel=1e-12, abs=1e-9)
+        # exact equality on the values after the same conversions
+        core2 = NDO(NDOConfig.from_parameters({}))
+        core2.step(0, state0[:5], state0[5:], (0.0,) * 5)
+        s1c = odom_state(odometry_from_xauv_state(DT, s1))
+        assert wrench5_from_message(sent[1]) == wrench5_from_message(
+            wrench_message_from_5(DT, core2.step(DT, s1c[:5], s1c[5:], held)))
+        assert node.health.total_rejected == 0
+    finally:
+        node.destroy_node()
+
+
+def test_controller_node_equals_core(context):
+    node = ROV5ControllerNode(context=context)
+    try:
+        sent = capture(node._pub)
+        core = ROV5Controller(ROV5ControllerConfig.from_parameters({}))
+        ref = ROV5Reference(ROV5ReferenceConfig.from_parameters({}))
+        est = (1.0, 2.0, -3.0, 0.5, 0.1)
+        for k in range(3):
+            stamp = k * DT
+            odom = odometry_from_xauv_state(stamp, STATE)
+            s = ref.step(stamp)
+            rmsg, amsg = reference_messages_from_ned(stamp, s.eta, s.eta_dot, s.eta_ddot)
+            emsg = wrench_message_from_5(stamp, est)
+            node.on_estimate(emsg)
+            node.on_reference(rmsg)
+            node.on_odom(odom)
+            assert len(sent) == k
+            node.on_reference_acceleration(amsg)
+            assert len(sent) == k + 1
+            x = odom_state(odom)
+            eta_r, eta_r_dot = ned_from_reference(rmsg)
+            tau = core.step(stamp, x[:5], x[5:], eta_r=eta_r, eta_r_dot=eta_r_dot,
+                            eta_r_ddot=ned_from_reference_acceleration(amsg),
+                            disturbance_estimate=wrench5_from_message(emsg))
+            assert wrench5_from_message(sent[-1]) == wrench5_from_message(wrench_message_from_5(stamp, tau))
+            assert sent[-1].wrench.torque.x == 0.0
+            assert ns_from_time(sent[-1].header.stamp) == stamp
+    finally:
+        node.destroy_node()
+
+
+@pytest.mark.parametrize("method", ["bftsmc", "smc", "afsmc"])
+def test_controller_without_observer_needs_no_estimate(context, method):
+    node = ROV5ControllerNode(context=context, parameter_overrides=[Parameter("method", value=method)])
+    try:
+        sent = capture(node._pub)
+        assert not node.uses_estimate
+        s = ROV5Reference(ROV5ReferenceConfig.from_parameters({})).step(0)
+        rmsg, amsg = reference_messages_from_ned(0, s.eta, s.eta_dot, s.eta_ddot)
+        node.on_odom(odometry_from_xauv_state(0, STATE))
+        node.on_reference(rmsg)
+        node.on_reference_acceleration(amsg)
+        assert len(sent) == 1 and all(math.isfinite(x) for x in wrench5_from_message(sent[0]))
+    finally:
+        node.destroy_node()
+
+
+def test_plant_node_applies_command_and_publishes_eq45_truth(context):
+    node = ROV5PlantNode(context=context, parameter_overrides=[Parameter("max_wrench", value=[0.0, 0.0, 50.0, 0.0, 0.0])])
+    try:
+        odoms, truths = capture(node._odom_pub), capture(node._truth_pub)
+        core = ROV5Plant(ROV5PlantConfig.from_parameters({"max_wrench": [0.0, 0.0, 50.0, 0.0, 0.0]}))
+        node._publish_and_await()
+        tau = (100.0, -20.0, 300.0, 4.0, -3.0)
+        cmd = wrench_message_from_5(0, tau)
+        cmd.wrench.torque.x = 7.0                   # roll moment: ignored, counted
+        node.on_command(cmd)
+        core.step(wrench5_from_message(wrench_message_from_5(0, tau)))
+        assert node.plant.state == core.state
+        assert node.plant.applied_wrench[2] == 50.0
+        assert node.health.flags["ignored_roll_moment"] == "1"
+        assert node.health.flags["saturated_steps"] == "1"
+        assert [ns_from_time(m.header.stamp) for m in odoms] == [0, DT]
+        assert wrench5_from_message(truths[1]) == pytest.approx(core.external_disturbance(), abs=1e-12)
+        assert odom_state(odoms[1]) == pytest.approx(core.state, abs=1e-12)
+    finally:
+        node.destroy_node()
+
+
+# --- rejection: counted, last valid output kept, never NaN out ----------------------------------
+
+def test_plant_rejects_bad_commands(context):
+    node = ROV5PlantNode(context=context)
+    try:
+        odoms = capture(node._odom_pub)
+        capture(node._truth_pub)
+        node._publish_and_await()
+        bad = wrench_message_from_5(0, (1.0, 0.0, 0.0, 0.0, 0.0))
+        bad.wrench.force.y = math.inf
+        node.on_command(bad)
+        wrong = wrench_message_from_5(0, (1.0, 0.0, 0.0, 0.0, 0.0))
+        wrong.header.frame_id = "map"
+        node.on_command(wrong)
+        node.on_command(wrench_message_from_5(DT, (1.0, 0.0, 0.0, 0.0, 0.0)))      # from the future
+        assert len(odoms) == 1 and node.plant.time_ns == 0
+        node.on_command(wrench_message_from_5(0, (1.0, 0.0, 0.0, 0.0, 0.0)))
+        node.on_command(wrench_message_from_5(0, (1.0, 0.0, 0.0, 0.0, 0.0)))       # stale now
+        assert len(odoms) == 2
+        assert node.health.rejected["wrench/command"] == 4
+    finally:
+        node.destroy_node()
+
+
+def test_reference_rejects_bad_odometry(context):
+    node = ROV5ReferenceNode(context=context)
+    try:
+        refs = capture(node._reference_pub)
+        capture(node._acceleration_pub)
+        nan = odometry_from_xauv_state(0, STATE)
+        nan.pose.pose.position.x = math.nan
+        node.on_odom(nan)
+        wrong = odometry_from_xauv_state(0, STATE)
+        wrong.header.frame_id = "odom"
+        node.on_odom(wrong)
+        node.on_odom(odometry_from_xauv_state(DT, STATE))
+        node.on_odom(odometry_from_xauv_state(DT, STATE))          # repeated
+        node.on_odom(odometry_from_xauv_state(0, STATE))           # backwards
+        assert len(refs) == 1
+        assert node.health.rejected["odom"] == 4
+    finally:
+        node.destroy_node()
+
+
+def test_ndo_rejects_bad_inputs(context):
+    node = ROV5NDONode(context=context)
+    try:
+        sent = capture(node._pub)
+        node.on_odom(odometry_from_xauv_state(DT, STATE))
+        nan = wrench_message_from_5(DT, (1.0,) * 5)
+        nan.wrench.torque.z = math.nan
+        node.on_wrench(nan)
+        node.on_wrench(wrench_message_from_5(0, (1.0,) * 5))             # stale: before the last step
+        bad = odometry_from_xauv_state(2 * DT, STATE)
+        bad.pose.pose.orientation.w = 3.0                                # non-unit quaternion
+        node.on_odom(bad)
+        node.on_odom(odometry_from_xauv_state(DT, STATE))                # repeated
+        assert len(sent) == 1
+        assert node.health.rejected["wrench/command"] == 2 and node.health.rejected["odom"] == 2
+        node.on_wrench(wrench_message_from_5(DT, (1.0,) * 5))
+        node.on_odom(odometry_from_xauv_state(2 * DT, STATE))
+        assert len(sent) == 2 and all(math.isfinite(x) for x in wrench5_from_message(sent[-1]))
+    finally:
+        node.destroy_node()
+
+
+def test_controller_rejects_bad_inputs_and_keeps_last_wrench(context):
+    node = ROV5ControllerNode(context=context)
+    try:
+        sent = capture(node._pub)
+        ref = ROV5Reference(ROV5ReferenceConfig.from_parameters({}))
+
+        def feed(stamp, state=STATE, est=(0.0,) * 5):
+            s = ref.step(stamp)
+            rmsg, amsg = reference_messages_from_ned(stamp, s.eta, s.eta_dot, s.eta_ddot)
+            node.on_odom(odometry_from_xauv_state(stamp, state))
+            node.on_reference(rmsg)
+            node.on_reference_acceleration(amsg)
+            node.on_estimate(wrench_message_from_5(stamp, est))
+        feed(0)
+        first = node.last_wrench
+        assert len(sent) == 1
+        feed(0)                                                   # repeated stamp: 4 rejections
+        est = wrench_message_from_5(DT, (0.0,) * 5)
+        est.header.frame_id = "map"
+        node.on_estimate(est)                                     # wrong frame
+        s = ref.step(DT)
+        rmsg, amsg = reference_messages_from_ned(DT, s.eta, s.eta_dot, s.eta_ddot)
+        amsg.accel.linear.z = math.inf
+        node.on_reference_acceleration(amsg)                      # non-finite
+        assert len(sent) == 1 and node.last_wrench == first
+        assert node.health.total_rejected == 6
+        feed(2 * DT, state=(*STATE[:3], 1.57, *STATE[4:]))         # pitch at the singularity of J
+        assert len(sent) == 1 and node.health.rejected["odom"] == 2
+        feed(3 * DT)
+        assert len(sent) == 2
+    finally:
+        node.destroy_node()
+
+
+# --- invalid parameters are refused at start-up, naming the rule ----------------------------------
+
+@pytest.mark.parametrize(("factory", "params", "match"), [
+    (ROV5ControllerNode, {"bftsmc.k": [30.0, 30.0, -1.0, 30.0, 30.0]}, r"bftsmc\.k\[2\].*> 0"),
+    (ROV5ControllerNode, {"method": "pid"}, "one of"),
+    (ROV5ControllerNode, {"method": "smc", "smc.boundary_layer": -0.1}, "boundary_layer >= 0"),
+    (ROV5NDONode, {"gain": [0.0]}, r"gain\[0\].*> 0"),
+    (ROV5NDONode, {"mode": "fast"}, "'lockstep' or 'realtime'"),
+    (ROV5PlantNode, {"max_wrench": [-1.0, 0.0, 0.0, 0.0, 0.0]}, "max_wrench >= 0"),
+    (ROV5PlantNode, {"integration_step": 0.003}, "must divide"),
+    (ROV5PlantNode, {"mode": "batch"}, "'lockstep' or 'realtime'"),
+    (ROV5ReferenceNode, {"sin_amplitude": [1.0, 0.0, 1.0, 1.6, -0.1]}, r"\|theta_r\| < pi/2"),
+])
+def test_invalid_parameters_refused(context, factory, params, match):
+    with pytest.raises(ParameterError, match=match):
+        factory(context=context, parameter_overrides=overrides(params))
+
+
+def test_runtime_parameter_change_refused(context):
+    node = ROV5ControllerNode(context=context)
+    try:
+        result = node.set_parameters([Parameter("bftsmc.mu_eta", value=0.1)])[0]
+        assert not result.successful and "fixed at start-up" in result.reason
+    finally:
+        node.destroy_node()
