@@ -4,7 +4,7 @@ scenario:
   ros__parameters:
     name: rov5_afsmc
     description: "AFSMC baseline: adaptive fuzzy SMC, rule base and gains ours (seed 004 prints none)"
-    executables: [rov5_plant, rov5_reference, rov5_controller, recorder]
+    executables: [plant_sim_node/rov5_plant, guidance_node/rov5_reference, controller_nodes/rov5_controller, marine_bags/recorder]
 plant:
   ros__parameters:
     use_sim_time: false
@@ -56,6 +56,4 @@ controller:
 recorder:
   ros__parameters:
     use_sim_time: true
-    output: bags/rov5_afsmc
-    storage: mcap
-    topics: [odom, reference, disturbance/truth, wrench/command]
+    topics: [/clock, odom, reference, reference/acceleration, disturbance/truth, wrench/command, diagnostics]

@@ -4,7 +4,7 @@ scenario:
   ros__parameters:
     name: rov5_bftsmc
     description: "BFTSMC baseline: eq. (26)-(31) without the NDO (tau_hat_d = 0), same gains"
-    executables: [rov5_plant, rov5_reference, rov5_controller, recorder]
+    executables: [plant_sim_node/rov5_plant, guidance_node/rov5_reference, controller_nodes/rov5_controller, marine_bags/recorder]
 plant:
   ros__parameters:
     use_sim_time: false
@@ -50,6 +50,4 @@ controller:
 recorder:
   ros__parameters:
     use_sim_time: true
-    output: bags/rov5_bftsmc
-    storage: mcap
-    topics: [odom, reference, disturbance/truth, wrench/command]
+    topics: [/clock, odom, reference, reference/acceleration, disturbance/truth, wrench/command, diagnostics]

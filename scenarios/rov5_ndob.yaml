@@ -4,7 +4,7 @@ scenario:
   ros__parameters:
     name: rov5_ndob
     description: "Seed 004 NDOB-BFTSMC (eq. (25)-(31)) with the NDO of eq. (17); 200 pi s, Table 1"
-    executables: [rov5_plant, rov5_reference, rov5_ndo, rov5_controller, recorder]
+    executables: [plant_sim_node/rov5_plant, guidance_node/rov5_reference, controller_nodes/rov5_ndo, controller_nodes/rov5_controller, marine_bags/recorder]
 plant:
   ros__parameters:
     use_sim_time: false
@@ -56,6 +56,4 @@ controller:
 recorder:
   ros__parameters:
     use_sim_time: true
-    output: bags/rov5_ndob
-    storage: mcap
-    topics: [odom, reference, disturbance/estimate, disturbance/truth, wrench/command]
+    topics: [/clock, odom, reference, reference/acceleration, disturbance/estimate, disturbance/truth, wrench/command, diagnostics]
