@@ -32,7 +32,7 @@ from marine_msgs_py.conversions import (
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.lockstep import InputSynchronizer
 from marine_msgs_py.node_base import MarineNode, run_node
-from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.parameters import DIAGNOSTICS_PERIOD_PARAMETER, QOS_DEPTH_PARAMETER, ParameterSpec
 from marine_msgs_py.qos import lockstep_qos
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_msgs_py.topics import ACTUATORS_COMMAND, ODOM, REFERENCE, WRENCH_COMMAND
@@ -40,8 +40,8 @@ from marine_msgs_py.topics import ACTUATORS_COMMAND, ODOM, REFERENCE, WRENCH_COM
 __all__ = ["NODE_PARAMETERS", "XAUVAllocatorNode", "main"]
 
 NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("qos_depth", 10, "history depth of the lock-step topics", 1, 10000),
-    ParameterSpec("diagnostics_period", 1.0, "sim seconds between diagnostics messages", 1e-3, 3600.0),
+    QOS_DEPTH_PARAMETER,
+    DIAGNOSTICS_PERIOD_PARAMETER,
 )
 
 

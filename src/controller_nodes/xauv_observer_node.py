@@ -34,7 +34,7 @@ from marine_msgs_py.conversions import (
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.lockstep import InputSynchronizer
 from marine_msgs_py.node_base import MarineNode, run_node
-from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.parameters import DIAGNOSTICS_PERIOD_PARAMETER, QOS_DEPTH_PARAMETER, ParameterSpec
 from marine_msgs_py.qos import lockstep_qos
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_msgs_py.topics import ACTUATORS_APPLIED, DISTURBANCE_ESTIMATE, DISTURBANCE_KINEMATIC_ESTIMATE, ODOM
@@ -42,8 +42,8 @@ from marine_msgs_py.topics import ACTUATORS_APPLIED, DISTURBANCE_ESTIMATE, DISTU
 __all__ = ["NODE_PARAMETERS", "XAUVObserverNode", "applied_actuators", "main"]
 
 NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("qos_depth", 10, "history depth of the lock-step topics", 1, 10000),
-    ParameterSpec("diagnostics_period", 1.0, "sim seconds between diagnostics messages", 1e-3, 3600.0),
+    QOS_DEPTH_PARAMETER,
+    DIAGNOSTICS_PERIOD_PARAMETER,
 )
 
 

@@ -45,7 +45,7 @@ from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.frames import enu_to_ned
 from marine_msgs_py.lockstep import InputSynchronizer
 from marine_msgs_py.node_base import MarineNode, run_node
-from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.parameters import DIAGNOSTICS_PERIOD_PARAMETER, QOS_DEPTH_PARAMETER, ParameterSpec
 from marine_msgs_py.qos import lockstep_qos
 from marine_msgs_py.timeutil import ns_from_seconds, seconds_from_ns
 from marine_msgs_py.topics import (
@@ -58,8 +58,8 @@ __all__ = ["GUIDANCE_PATH", "NODE_PARAMETERS", "XAUVGuidanceNode", "main", "wayp
 GUIDANCE_PATH = "guidance/path"
 
 NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("qos_depth", 10, "history depth of the lock-step topics", 1, 10000),
-    ParameterSpec("diagnostics_period", 1.0, "sim seconds between diagnostics messages", 1e-3, 3600.0),
+    QOS_DEPTH_PARAMETER,
+    DIAGNOSTICS_PERIOD_PARAMETER,
 )
 
 
