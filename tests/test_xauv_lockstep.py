@@ -45,9 +45,11 @@ def _odometry_fields(msg):
 
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
-    """The six-process run (bag) and the in-process run of the same scenario and duration."""
+    """The six-process run (bag) and the in-process run of the same scenario and duration.
+
+    The launcher gives every node ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST, Fast DDS unless set, and
+    this test's own ROS_DOMAIN_ID (from the pid)."""
     base = tmp_path_factory.mktemp("xauv_lockstep")
-    os.environ.setdefault("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
     result = run_scenario(CASE2, bag_dir=base / "bag", overrides={"plant": {"duration": DURATION}},
                           domain_id=130 + os.getpid() % 100, log_dir=base / "logs", progress=False)
     if result.returncode != 0:
