@@ -80,5 +80,4 @@ allocator:
     xi_max: 0.99
     varpi: 1.0
 recorder:
-  ros__parameters:
-    bag_directory: bags/xauv_case1_3
+  ros__parameters: {}

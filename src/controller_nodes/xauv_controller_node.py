@@ -67,17 +67,9 @@ class XAUVControllerNode(MarineNode):
         self.create_subscription(WrenchStamped, DISTURBANCE_ESTIMATE, self.on_estimate, qos)
         self.health.flags["method"] = self.method
 
-    def _declare(self, specs: Sequence[ParameterSpec]) -> dict[str, Any]:
-        """Declare the node's parameters, then those of the law ``method`` names.
-
-        MarineNode checks the given parameters against ``self._specs`` after this returns, so the
-        law's specs are appended there (a ParameterError on an unknown method stops the node).
-        """
-        values = super()._declare(specs)
-        law = law_spec(values["method"])
-        values.update(super()._declare(law.parameters))
-        self._specs = (*specs, *law.parameters)
-        return values
+    def more_parameters(self, declared: dict[str, Any]) -> Sequence[ParameterSpec]:
+        """The parameters of the law that ``method`` names (ParameterError if it names none)."""
+        return law_spec(declared["method"]).parameters
 
     # --- inputs -----------------------------------------------------------------------------
     def on_odom(self, msg: Odometry) -> None:

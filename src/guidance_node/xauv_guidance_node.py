@@ -49,13 +49,12 @@ from marine_msgs_py.parameters import DIAGNOSTICS_PERIOD_PARAMETER, QOS_DEPTH_PA
 from marine_msgs_py.qos import lockstep_qos
 from marine_msgs_py.timeutil import ns_from_seconds, seconds_from_ns
 from marine_msgs_py.topics import (
-    DISTURBANCE_KINEMATIC_ESTIMATE, GUIDANCE_COMMAND, GUIDANCE_COMMAND_RATE, ODOM, REFERENCE, WORLD_FRAME,
+    DISTURBANCE_KINEMATIC_ESTIMATE, GUIDANCE_COMMAND, GUIDANCE_COMMAND_RATE, GUIDANCE_PATH, ODOM, REFERENCE, WORLD_FRAME,
 )
 
-__all__ = ["GUIDANCE_PATH", "NODE_PARAMETERS", "XAUVGuidanceNode", "main", "waypoints_from_path"]
+__all__ = ["NODE_PARAMETERS", "XAUVGuidanceNode", "main", "waypoints_from_path"]
 
 #: nav_msgs/Path of waypoints (``map``, ENU) for ``reference.type`` = 'path' (not in topics.py yet).
-GUIDANCE_PATH = "guidance/path"
 
 NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
     QOS_DEPTH_PARAMETER,

@@ -49,12 +49,19 @@ class MarineNode(Node):
         self.done: Future = Future()
         self._specs = tuple(specs)
         self.parameters: dict[str, Any] = self._declare(self._specs)
+        more = tuple(self.more_parameters(self.parameters))
+        self.parameters.update(self._declare(more))
+        self._specs += more
         unknown = unknown_parameters(self._parameter_overrides.keys(), self._specs)
         for name in unknown:
             self.get_logger().warning(f"unknown parameter '{name}' in the parameters given to this node: ignored")
         self.health.flags["unknown_parameters"] = ",".join(unknown)
         self._diagnostics_pub = self.create_publisher(DiagnosticArray, DIAGNOSTICS, diagnostics_qos())
         self.add_on_set_parameters_callback(self._refuse_runtime_change)
+
+    def more_parameters(self, declared: dict[str, Any]) -> Sequence[ParameterSpec]:
+        """Hook: specs that depend on a declared parameter (e.g. a law chosen by ``method``)."""
+        return ()
 
     def _declare(self, specs: Sequence[ParameterSpec]) -> dict[str, Any]:
         values: dict[str, Any] = {}

@@ -1,8 +1,9 @@
 """Topic names of SPEC 3 (relative, so a namespace per vehicle works) and frame ids.
 
-Two topics beyond SPEC 3's table, both of standard types:
+Three topics beyond SPEC 3's table, both of standard types:
 * ``guidance/command_rate`` (TwistStamped, ``base_link``): time derivatives of the virtual
   commands on ``guidance/command`` (u_d_dot, q_d_dot, r_d_dot), which the FTTSMC laws need.
+* ``guidance/path`` (nav_msgs/Path, ``map``): waypoints an existing stack sends to guidance.
 * ``reference/acceleration`` (AccelStamped, ``map``): second derivative of the reference, for the
   laws that feed it forward (seed 004).  ``reference`` itself carries the desired pose and, in
   its twist, the desired world velocity (ENU) and Euler-angle rates; see ``conversions``.
@@ -13,7 +14,7 @@ from __future__ import annotations
 __all__ = [
     "ACTUATORS_APPLIED", "ACTUATORS_COMMAND", "ALL_TOPICS", "BODY_FRAME", "CLOCK", "DIAGNOSTICS",
     "DISTURBANCE_ESTIMATE", "DISTURBANCE_KINEMATIC_ESTIMATE", "DISTURBANCE_TRUTH",
-    "GUIDANCE_COMMAND", "GUIDANCE_COMMAND_RATE", "JOINT_COMMANDS", "JOINT_REFERENCE", "JOINT_STATES", "ODOM", "REFERENCE", "REFERENCE_ACCELERATION",
+    "GUIDANCE_COMMAND", "GUIDANCE_COMMAND_RATE", "GUIDANCE_PATH", "JOINT_COMMANDS", "JOINT_REFERENCE", "JOINT_STATES", "ODOM", "REFERENCE", "REFERENCE_ACCELERATION",
     "TARGET_ODOM", "TOPIC_TYPES", "WORLD_FRAME", "WRENCH_COMMAND",
 ]
 
@@ -27,6 +28,7 @@ REFERENCE_ACCELERATION = "reference/acceleration"
 TARGET_ODOM = "target/odom"
 GUIDANCE_COMMAND = "guidance/command"
 GUIDANCE_COMMAND_RATE = "guidance/command_rate"
+GUIDANCE_PATH = "guidance/path"
 DISTURBANCE_ESTIMATE = "disturbance/estimate"
 DISTURBANCE_KINEMATIC_ESTIMATE = "disturbance/kinematic_estimate"
 DISTURBANCE_TRUTH = "disturbance/truth"
@@ -47,6 +49,7 @@ TOPIC_TYPES: dict[str, str] = {
     TARGET_ODOM: "nav_msgs/msg/Odometry",
     GUIDANCE_COMMAND: "geometry_msgs/msg/TwistStamped",
     GUIDANCE_COMMAND_RATE: "geometry_msgs/msg/TwistStamped",
+    GUIDANCE_PATH: "nav_msgs/msg/Path",
     DISTURBANCE_ESTIMATE: "geometry_msgs/msg/WrenchStamped",
     DISTURBANCE_KINEMATIC_ESTIMATE: "geometry_msgs/msg/Vector3Stamped",
     DISTURBANCE_TRUTH: "geometry_msgs/msg/WrenchStamped",
