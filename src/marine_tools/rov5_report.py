@@ -23,6 +23,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from marine_tools.paper_tables import SEED004_TABLE1, SEED004_TIME_MS
 from marine_tools.rov5_loop import LoopResult, load_result, load_scenario, run_loop, save_result
 
 __all__ = ["METHOD_SCENARIOS", "PAPER_TABLE1", "error_metrics", "format_report", "main", "plot_ndo_error"]
@@ -37,28 +38,9 @@ METHOD_SCENARIOS: dict[str, str] = {
 CHANNELS = ("e1,1 x", "e1,2 y", "e1,3 z", "e1,4 theta", "e1,5 psi")
 DOFS = ("X", "Y", "Z", "M", "N")
 
-#: Seed 004 Table 1 (SPEC 9): metric -> method -> (e1,1 .. e1,5); computation time in ms.
-PAPER_TABLE1: dict[str, dict[str, tuple[float, ...]]] = {
-    "IAE": {
-        "SMC": (6.17896, 0.08343, 61.87908, 0.24909, 0.46998),
-        "BFTSMC": (1.81943, 0.42633, 15.16351, 3.76569, 3.98120),
-        "AFSMC": (47.15735, 19.68233, 121.03432, 15.34152, 11.85191),
-        "NDOB-BFTSMC": (0.54927, 0.10454, 7.2905, 0.68086, 0.71812),
-    },
-    "ISE": {
-        "SMC": (0.35888, 0.00003, 16.81229, 0.00140, 0.00338),
-        "BFTSMC": (0.02260, 0.00035, 5.27161, 0.17486, 0.19674),
-        "AFSMC": (4.52796, 0.81758, 31.73684, 0.76993, 0.57654),
-        "NDOB-BFTSMC": (0.00641, 0.00003, 2.59959, 0.04092, 0.04398),
-    },
-    "RMSE": {
-        "SMC": (0.02389, 0.00022, 0.16349, 0.00149, 0.00232),
-        "BFTSMC": (0.00599, 0.00075, 0.09155, 0.01667, 0.01769),
-        "AFSMC": (0.08484, 0.03605, 0.22462, 0.03499, 0.03028),
-        "NDOB-BFTSMC": (0.00319, 0.00022, 0.06429, 0.00807, 0.00836),
-    },
-}
-PAPER_TIME_MS = {"SMC": 45.74, "BFTSMC": 43.15, "AFSMC": 129.37, "NDOB-BFTSMC": 48.29}
+#: Seed 004 Table 1 (SPEC 9): metric -> method -> (e1,1 .. e1,5); computation time in ms (data in paper_tables).
+PAPER_TABLE1: Mapping[str, Mapping[str, tuple[float, ...]]] = SEED004_TABLE1
+PAPER_TIME_MS: Mapping[str, float] = SEED004_TIME_MS
 TRANSIENT_S = 5.0
 
 
