@@ -1,0 +1,58 @@
+"""Seed 002 Case 2, in-process and as six processes in lock-step: sim/wall ratio and wall time per
+control step of each, measured in one run (prints figures; not a test).
+
+    python bench/bench_xauv_case2.py [--duration 300] [--no-recorder]
+
+The lock-step figure includes process start-up and DDS discovery (a second or two); the steady
+per-step figure subtracts the wall time the plant waited before step 0 (taken from its log).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import tempfile
+import time
+from pathlib import Path
+
+from marine_tools.launcher import run_scenario
+from marine_tools.xauv_loop import XAUVLoop
+
+
+def in_process(duration: float) -> tuple[float, float]:
+    loop = XAUVLoop.from_file(str(Path(__file__).resolve().parents[1] / "scenarios" / "xauv_case2.yaml"))
+    steps = int(round(duration / (loop.plant.config.control_period_ns * 1e-9)))
+    start = time.perf_counter()
+    for _ in range(steps):
+        loop.step(record=False)
+    wall = time.perf_counter() - start
+    return duration / wall, wall / steps
+
+
+def lockstep(duration: float, record: bool) -> tuple[float, float]:
+    with tempfile.TemporaryDirectory() as tmp:
+        result = run_scenario("xauv_case2", bag_dir=Path(tmp) / "bag" if record else None,
+                              overrides={"plant": {"duration": duration}}, domain_id=1 + os.getpid() % 100,
+                              log_dir=Path(tmp) / "logs", progress=False)
+        if result.returncode != 0:
+            raise SystemExit(f"lock-step run failed: {result.failures}")
+    steps = duration / 0.02
+    return duration / result.wall_time, result.wall_time / steps
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--duration", type=float, default=300.0)
+    parser.add_argument("--no-recorder", action="store_true", help="lock-step without the recorder process")
+    args = parser.parse_args()
+    ratio, per_step = in_process(args.duration)
+    print(f"Case 2 in-process ({args.duration:.0f} s): sim/wall {ratio:7.1f}x, {per_step * 1e6:7.1f} us per control step "
+          "(plant + 5 observers + guidance + 3 laws + allocation + odometry round trip)")
+    label = "six processes" if args.no_recorder else "six processes + recorder"
+    ratio, per_step = lockstep(args.duration, record=not args.no_recorder)
+    print(f"Case 2 lock-step, {label} ({args.duration:.0f} s): sim/wall {ratio:6.2f}x, "
+          f"{per_step * 1e3:6.2f} ms per control step (start-up included)")
+
+
+if __name__ == "__main__":
+    main()
