@@ -108,15 +108,23 @@ def main() -> None:
             total = reader.message_count
             counts = reader.counts()
         needed = sum(n for topic, n in counts.items() if topic.lstrip("/") in NEEDED)
-        walls = []
-        for _ in range(args.repeat):
-            t0 = time.perf_counter()
-            res = evaluate_bag(bag)
-            walls.append(time.perf_counter() - t0)
-        wall = statistics.median(walls)
-        print(f"evaluate_bag: median {wall:.3f} s over {args.repeat} (min {min(walls):.3f}, max {max(walls):.3f}); "
-              f"{total} messages in the bag -> {total / wall:,.0f} msgs/s; {needed} of them decoded "
-              f"({needed / wall:,.0f} msgs/s); {len(res.run.t)} samples")
+        import os
+
+        load = os.getloadavg()[0]
+        for label, dist in (("metrics only (as marine-eval without --plots)", False),
+                            ("with disturbance topics (as with --plots)", True)):
+            walls, cpus = [], []
+            for _ in range(args.repeat):
+                t0, c0 = time.perf_counter(), time.process_time()
+                res = evaluate_bag(bag, disturbances=dist)
+                walls.append(time.perf_counter() - t0)
+                cpus.append(time.process_time() - c0)
+            wall = statistics.median(walls)
+            print(f"evaluate_bag, {label}: median wall {wall:.3f} s (min {min(walls):.3f}, max {max(walls):.3f}), "
+                  f"CPU {statistics.median(cpus):.3f} s over {args.repeat}; {total / wall:,.0f} bag msgs/s; "
+                  f"{len(res.run.t)} samples")
+        print(f"  bag: {total} messages, {needed} on the topics evaluation reads; load average {load:.1f} "
+              f"on {os.cpu_count()} CPUs at the start")
         t0 = time.perf_counter()
         with BagReader(bag) as reader:
             t_open = time.perf_counter() - t0

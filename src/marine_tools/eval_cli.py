@@ -242,8 +242,12 @@ def _interp_rows(t: np.ndarray, tr: np.ndarray, values: np.ndarray, angle_column
 
 def load_run(path: str | Path, *, topic_map: Mapping[str, str] | None = None, allow_truncated: bool = False,
              kind: str = "auto", scenario: str | None = None, frames: tuple[str, str] = (T.WORLD_FRAME, T.BODY_FRAME),
-             path_topic: str | None = None, description: XAUVDescription | None = None) -> RunData:
-    """Read the topics the evaluation needs from one bag (BagError names the file on any problem)."""
+             path_topic: str | None = None, description: XAUVDescription | None = None,
+             disturbances: bool = True) -> RunData:
+    """Read the topics the evaluation needs from one bag (BagError names the file on any problem).
+
+    ``disturbances=False`` skips ``disturbance/truth`` and ``disturbance/estimate`` (only plotted).
+    """
     desc = description or load_xauv_description()
     with BagReader(path, topic_map=topic_map, allow_truncated=allow_truncated) as bag:
         name, tree = _scenario_of(bag)
@@ -319,8 +323,8 @@ def load_run(path: str | Path, *, topic_map: Mapping[str, str] | None = None, al
             method=_method_of(kind, name, tree), truncated=bag.truncated, t=t, state=state, ref_eta=ref_eta,
             ref_vel=ref_vel, reference_source=source, applied=applied, command=command,
             wrench=_wrench_series(bag, T.WRENCH_COMMAND, base),
-            disturbance_truth=_wrench_series(bag, T.DISTURBANCE_TRUTH, base),
-            disturbance_estimate=_wrench_series(bag, T.DISTURBANCE_ESTIMATE, base),
+            disturbance_truth=_wrench_series(bag, T.DISTURBANCE_TRUTH, base) if disturbances else None,
+            disturbance_estimate=_wrench_series(bag, T.DISTURBANCE_ESTIMATE, base) if disturbances else None,
         )
 
 
@@ -454,6 +458,8 @@ def format_result(res: RunResult) -> str:
     """Human-readable report of one run."""
     run = res.run
     win = "whole run" if res.window is None else f"{res.window[0]:g}-{res.window[1]:g} s"
+    if res.window is not None and (res.window[1] > run.t[-1] or res.window[0] < run.t[0]):
+        win += f" (data only {max(res.window[0], run.t[0]):.2f}-{min(res.window[1], run.t[-1]):.2f} s)"
     lines = [f"== {run.path}  scenario {run.scenario or '?'}  ({run.kind}, method {run.method}"
              f"{', case ' + run.case if run.case else ''}){'  [TRUNCATED: readable part only]' if run.truncated else ''}",
              f"   {len(run.t)} samples, {run.t[0]:.2f}-{run.t[-1]:.2f} s, reference from {run.reference_source}; "
@@ -694,7 +700,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             res = evaluate_bag(bag, topic_map=topic_map, allow_truncated=args.allow_truncated, kind=args.kind,
                                scenario=args.scenario, frames=tuple(args.frames), path_topic=args.path_topic,
                                window=tuple(args.window) if args.window else None, band=args.band, tail=args.tail,
-                               description=desc)
+                               description=desc, disturbances=bool(args.plots))
         except MarineError as exc:
             print(f"marine-eval: {bag}: {exc}", file=sys.stderr)
             failed += 1

@@ -78,7 +78,7 @@ def window_mask(t: np.ndarray, window: tuple[float, float] | None) -> np.ndarray
     mask = (t >= t0) & (t <= t1)
     if not mask.any():
         span = f"{t[0]:.3f}-{t[-1]:.3f} s" if t.size else "empty"
-        msg = f"window {t0}-{t1} s holds no samples (the run covers {span})"
+        msg = f"window {t0}-{t1} s holds no samples (the run covers {span}); choose one with --window T0 T1"
         raise EvaluationError(msg)
     return mask
 
