@@ -23,6 +23,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
+from marine_tools import evaluation
 from marine_tools.paper_tables import SEED004_TABLE1, SEED004_TIME_MS
 from marine_tools.rov5_loop import LoopResult, load_result, load_scenario, run_loop, save_result
 
@@ -45,14 +46,8 @@ TRANSIENT_S = 5.0
 
 
 def error_metrics(t: np.ndarray, e: np.ndarray) -> dict[str, np.ndarray]:
-    """IAE, ISE (trapezoid rule over the samples) and RMSE = sqrt(ISE / T) per column of ``e``."""
-    if t.size < 2:
-        msg = "error_metrics needs at least two samples"
-        raise ValueError(msg)
-    span = float(t[-1] - t[0])
-    iae = np.trapezoid(np.abs(e), t, axis=0)
-    ise = np.trapezoid(e * e, t, axis=0)
-    return {"IAE": iae, "ISE": ise, "RMSE": np.sqrt(ise / span) if span > 0 else np.zeros(e.shape[1])}
+    """IAE, ISE and RMSE per column of ``e`` (the definitions of ``marine_tools.evaluation``)."""
+    return {"IAE": evaluation.iae(t, e), "ISE": evaluation.ise(t, e), "RMSE": evaluation.rmse(t, e)}
 
 
 def _run_one(args: tuple[str, float | None, float, float]) -> LoopResult:

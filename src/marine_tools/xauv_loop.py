@@ -59,6 +59,7 @@ from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import flatten_parameters
 from marine_msgs_py.timeutil import seconds_from_ns
+from marine_tools import evaluation
 from plant_sim_node.xauv_plant import XAUVPlant, XAUVPlantConfig
 
 __all__ = ["LoopRecord", "XAUVLoop", "load_scenario", "main"]
@@ -180,9 +181,7 @@ class XAUVLoop:
 def steady_state_mae(rec: LoopRecord, start: float, end: float) -> tuple[float, float, float]:
     """MAE of (x_e, y_e, z_e) over start <= t <= end (seed 002's steady-state window)."""
     a = rec.arrays()
-    mask = (a["t"] >= start) & (a["t"] <= end)
-    err = np.abs(a["errors"][mask, :3])
-    return tuple(float(v) for v in err.mean(axis=0))  # type: ignore[return-value]
+    return tuple(float(v) for v in evaluation.mae(a["t"], a["errors"][:, :3], (start, end)))  # type: ignore[return-value]
 
 
 def observer_errors(rec: LoopRecord, start: float) -> tuple[float, float, float]:
