@@ -1,0 +1,450 @@
+"""Node-level regression replay: feed a node its recorded inputs, compare its outputs with the bag.
+
+``marine-replay BAG --node NAME`` builds the node ``NAME`` (``plant``, ``guidance``, ``observer``,
+``controller``, ``allocator``) of the scenario the bag was recorded from (the recorder stores the
+merged scenario YAML as ``custom_data['marine.scenario']``), with the parameters of the section
+named like the node, in its own :class:`rclpy.Context`.  No DDS traffic is used: every publisher's
+``publish`` is replaced by a capture, and the recorded inputs (the bag's messages on the node's
+subscribed topics) are handed to the subscription callbacks directly, in stamp order (ties in the
+order they were published, the DDS source timestamp).  A plant is started without waiting for
+subscribers (``min_subscribers: 0``) and then stepped by the recorded commands.
+
+Each captured output is compared, as it is published, with the recorded message of the same topic
+and stamp (``/clock``: its ``clock``; ``diagnostics``: only this node's statuses).  Field values are
+compared bit for bit by default (floats by their IEEE-754 bits: NaN equals NaN, -0.0 differs from
+0.0); ``--tolerance T`` accepts floats with ``|actual - expected| <= T * max(1, |expected|)``.
+Raw CDR bytes are never compared: rclpy leaves padding bytes uninitialised (docs/BAGS.md).
+
+A divergence is a field that differs, a recorded output the node did not reproduce, or an output
+the bag does not have (except on ``diagnostics``, which is volatile and may lose samples, and after
+the last recorded stamp of a topic, which the recorder may not have received before it stopped).
+The earliest one is reported with topic, stamp, field path, expected and actual value.
+
+``--param gain=1.01`` overrides one parameter of the node (repeatable; the value is YAML), so a
+changed gain shows up as a divergence.
+"""
+
+from __future__ import annotations
+
+import argparse
+import array
+import importlib
+import math
+import struct
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Iterable, Mapping, Sequence
+
+import numpy as np
+import yaml
+
+from marine_bags import BagReader
+from marine_bags.errors import BagError
+from marine_msgs_py.errors import MarineError, ParameterError
+from marine_tools.scenario import Scenario, load_scenario
+
+__all__ = [
+    "NODE_CLASSES", "Divergence", "ReplayError", "ReplayResult", "compare_messages", "main", "node_class",
+    "replayable_nodes", "replay_node", "scenario_of_bag",
+]
+
+#: ``package/executable`` -> (node name, ``module:Class``) of every node replay knows.
+NODE_CLASSES: dict[str, tuple[str, str]] = {
+    "plant_sim_node/xauv_plant": ("plant", "plant_sim_node.xauv_node:XAUVPlantNode"),
+    "plant_sim_node/rov5_plant": ("plant", "plant_sim_node.rov5_node:ROV5PlantNode"),
+    "guidance_node/xauv_guidance": ("guidance", "guidance_node.xauv_guidance_node:XAUVGuidanceNode"),
+    "guidance_node/rov5_reference": ("guidance", "guidance_node.rov5_reference_node:ROV5ReferenceNode"),
+    "controller_nodes/standin_controller": ("controller", "controller_nodes.standin_node:StandinControllerNode"),
+    "controller_nodes/xauv_observer": ("observer", "controller_nodes.xauv_observer_node:XAUVObserverNode"),
+    "controller_nodes/xauv_controller": ("controller", "controller_nodes.xauv_controller_node:XAUVControllerNode"),
+    "controller_nodes/rov5_ndo": ("observer", "controller_nodes.rov5_ndo_node:ROV5NDONode"),
+    "controller_nodes/rov5_controller": ("controller", "controller_nodes.rov5_controller_node:ROV5ControllerNode"),
+    "allocator_node/xauv_allocator": ("allocator", "allocator_node.xauv_allocator_node:XAUVAllocatorNode"),
+}
+
+#: Parameters a replayed plant always gets: lock-step, started at once, never timing out.
+PLANT_REPLAY_OVERRIDES: dict[str, Any] = {
+    "mode": "lockstep", "min_subscribers": 0, "min_subscribers_per_output": 0, "lockstep_timeout": 0.0,
+}
+
+#: Outputs whose samples may be missing from a bag (volatile QoS): extra replayed ones are not divergences.
+LOSSY_TOPICS = frozenset({"/diagnostics"})
+DIAGNOSTICS_TOPIC = "/diagnostics"
+CLOCK_TOPIC = "/clock"
+
+
+class ReplayError(MarineError):
+    """A bag or node that cannot be replayed (no scenario, unknown node, invalid parameter)."""
+
+
+@dataclass(frozen=True)
+class Divergence:
+    """Where the replayed output first differs from the recorded one."""
+
+    topic: str
+    stamp_ns: int
+    field: str            # dotted field path, '' for a missing / extra message
+    expected: Any
+    actual: Any
+    kind: str = "value"   # 'value', 'missing' (recorded, not reproduced), 'extra' (reproduced, not recorded)
+
+    def describe(self) -> str:
+        t = f"{self.stamp_ns / 1e9:.9f} s"
+        if self.kind == "missing":
+            return f"{self.topic} @ {t}: recorded output not reproduced"
+        if self.kind == "extra":
+            return f"{self.topic} @ {t}: output not in the bag"
+        return f"{self.topic} @ {t}: field '{self.field}' expected {self.expected!r}, got {self.actual!r}"
+
+
+@dataclass(frozen=True)
+class ReplayResult:
+    """Outcome of one node replay (nothing accumulates across calls: one result per replay)."""
+
+    bag: Path
+    node: str
+    executable: str
+    inputs_fed: int
+    compared: Mapping[str, int]        # topic -> outputs compared with a recorded message
+    mismatched: int                    # outputs that differ in a field
+    missing: int                       # recorded outputs not reproduced
+    extra: int                         # reproduced outputs the bag does not have (lossy topics excluded)
+    unrecorded_tail: int               # outputs after a topic's last recorded stamp (not divergences)
+    first: Divergence | None
+    wall_time: float
+
+    @property
+    def ok(self) -> bool:
+        return self.first is None
+
+    @property
+    def messages(self) -> int:
+        """Messages handled: inputs fed plus outputs compared."""
+        return self.inputs_fed + sum(self.compared.values())
+
+    def summary(self) -> str:
+        outputs = ", ".join(f"{t} {n}" for t, n in sorted(self.compared.items())) or "none"
+        head = (f"{self.node} ({self.executable}) on {self.bag}: {self.inputs_fed} inputs fed, "
+                f"outputs compared: {outputs}; {self.wall_time:.2f} s")
+        if self.ok:
+            tail = f" ({self.unrecorded_tail} after the bag's end)" if self.unrecorded_tail else ""
+            return f"PASS {head}{tail}"
+        return (f"FAIL {head}\n  {self.mismatched} mismatched, {self.missing} missing, {self.extra} extra; "
+                f"first divergence: {self.first.describe() if self.first else ''}")
+
+
+# --- field comparison ------------------------------------------------------------------------
+_DOUBLE = struct.Struct("<d")
+
+
+def _float_equal(a: float, b: float, tolerance: float) -> bool:
+    if tolerance > 0.0:
+        if a == b:
+            return True
+        if math.isnan(a) or math.isnan(b):
+            return math.isnan(a) and math.isnan(b)
+        return abs(a - b) <= tolerance * max(1.0, abs(b))
+    return _DOUBLE.pack(a) == _DOUBLE.pack(b)
+
+
+_FIELDS: dict[type, tuple[str, ...]] = {}
+
+
+def _fields(cls: type) -> tuple[str, ...]:
+    names = _FIELDS.get(cls)
+    if names is None:
+        names = tuple(cls.get_fields_and_field_types())
+        _FIELDS[cls] = names
+    return names
+
+
+def _compare(expected: Any, actual: Any, path: str, tolerance: float) -> tuple[str, Any, Any] | None:
+    if hasattr(expected, "get_fields_and_field_types"):
+        if type(expected) is not type(actual):
+            return path, type(expected).__name__, type(actual).__name__
+        for name in _fields(type(expected)):
+            found = _compare(getattr(expected, name), getattr(actual, name), f"{path}.{name}" if path else name,
+                             tolerance)
+            if found is not None:
+                return found
+        return None
+    if isinstance(expected, float) or isinstance(actual, float):
+        if not isinstance(expected, (int, float)) or not isinstance(actual, (int, float)):
+            return path, expected, actual
+        return None if _float_equal(float(expected), float(actual), tolerance) else (path, expected, actual)
+    if isinstance(expected, (array.array, np.ndarray, list, tuple)):
+        if len(expected) != len(actual):
+            return f"{path} (length)", len(expected), len(actual)
+        if tolerance == 0.0 and isinstance(expected, (array.array, np.ndarray)) and \
+                isinstance(actual, (array.array, np.ndarray)) and expected.tobytes() == actual.tobytes():
+            return None
+        for i, (e, a) in enumerate(zip(expected, actual)):
+            item = e.item() if isinstance(e, np.generic) else e
+            got = a.item() if isinstance(a, np.generic) else a
+            found = _compare(item, got, f"{path}[{i}]", tolerance)
+            if found is not None:
+                return found
+        return None
+    if isinstance(expected, np.generic):
+        return _compare(expected.item(), actual.item() if isinstance(actual, np.generic) else actual, path, tolerance)
+    return None if expected == actual else (path, expected, actual)
+
+
+def compare_messages(expected: Any, actual: Any, *, tolerance: float = 0.0) -> tuple[str, Any, Any] | None:
+    """``(field path, expected, actual)`` of the first differing field, or None if they agree."""
+    return _compare(expected, actual, "", tolerance)
+
+
+# --- scenario and node -------------------------------------------------------------------------
+def scenario_of_bag(reader: BagReader) -> Scenario:
+    """The scenario stored in the bag (``custom_data['marine.scenario']``)."""
+    text = reader.custom_data.get("marine.scenario", "")
+    if not text.strip():
+        msg = f"{reader.path}: the bag stores no scenario (custom_data 'marine.scenario'): not a recorder bag"
+        raise ReplayError(msg)
+    with tempfile.TemporaryDirectory(prefix="marine-replay-") as tmp:
+        path = Path(tmp) / "scenario.yaml"
+        path.write_text(text)
+        try:
+            return load_scenario(path)
+        except ParameterError as exc:
+            msg = f"{reader.path}: stored scenario: {exc}"
+            raise ReplayError(msg) from None
+
+
+def replayable_nodes(scenario: Scenario) -> dict[str, str]:
+    """``{node name: package/executable}`` of the scenario's nodes that replay knows."""
+    return {NODE_CLASSES[e][0]: e for e in scenario.executables if e in NODE_CLASSES}
+
+
+def node_class(scenario: Scenario, node: str) -> tuple[str, type]:
+    """``(package/executable, class)`` of the node named ``node`` in ``scenario``."""
+    nodes = replayable_nodes(scenario)
+    if node not in nodes:
+        msg = (f"scenario '{scenario.name}' has no replayable node '{node}' (its nodes: {sorted(nodes)}; "
+               f"executables: {list(scenario.executables)})")
+        raise ReplayError(msg)
+    exe = nodes[node]
+    module, _, cls = NODE_CLASSES[exe][1].partition(":")
+    return exe, getattr(importlib.import_module(module), cls)
+
+
+def _parameters(scenario: Scenario, node: str, cls: type, params: Mapping[str, Any] | None) -> list[Any]:
+    from rclpy.parameter import Parameter
+
+    from plant_sim_node.lockstep_plant import LockstepPlantNode
+
+    values = scenario.parameters(node)
+    if issubclass(cls, LockstepPlantNode):
+        values.update(PLANT_REPLAY_OVERRIDES)
+    values.update(params or {})
+    out = []
+    for name, value in values.items():
+        try:
+            out.append(Parameter(name, value=value))
+        except (TypeError, ValueError) as exc:
+            msg = f"parameter '{name}' = {value!r} of node '{node}': {exc}"
+            raise ReplayError(msg) from None
+    return out
+
+
+# --- messages ------------------------------------------------------------------------------------
+def _stamp(topic: str, msg: Any) -> int | None:
+    t = msg.clock if topic == CLOCK_TOPIC else getattr(getattr(msg, "header", None), "stamp", None)
+    if t is None:
+        return None
+    return int(t.sec) * 1_000_000_000 + int(t.nanosec)
+
+
+def _own_diagnostics(msg: Any, node_fqn: str) -> Any | None:
+    statuses = [s for s in msg.status if s.name == node_fqn]
+    if not statuses:
+        return None
+    if len(statuses) != len(msg.status):
+        msg.status = statuses
+    return msg
+
+
+class _Capture:
+    """Compares each published output with the recorded one as it comes (first divergence kept)."""
+
+    def __init__(self, expected: dict[str, dict[int, list[Any]]], tolerance: float) -> None:
+        self.expected = expected
+        self.tolerance = tolerance
+        self.last_stamp = {t: max(by_stamp) if by_stamp else -1 for t, by_stamp in expected.items()}
+        self.seen: dict[tuple[str, int], int] = {}
+        self.compared: dict[str, int] = {t: 0 for t in expected}
+        self.mismatched = self.extra = self.tail = 0
+        self.divergences: list[tuple[int, int, Divergence]] = []   # (stamp, order, divergence)
+        self._order = 0
+
+    def _note(self, d: Divergence) -> None:
+        self._order += 1
+        if len(self.divergences) < 100:
+            self.divergences.append((d.stamp_ns, self._order, d))
+
+    def publisher(self, topic: str, node_fqn: str) -> Callable[[Any], None]:
+        recorded = self.expected.get(topic)
+
+        def publish(msg: Any) -> None:
+            if recorded is None or isinstance(msg, bytes):
+                return
+            if topic == DIAGNOSTICS_TOPIC and _own_diagnostics(msg, node_fqn) is None:
+                return
+            stamp = _stamp(topic, msg)
+            key = (topic, -1 if stamp is None else stamp)
+            index = self.seen.get(key, 0)
+            self.seen[key] = index + 1
+            candidates = recorded.get(key[1], [])
+            if index >= len(candidates):
+                if key[1] > self.last_stamp[topic]:
+                    self.tail += 1
+                elif topic not in LOSSY_TOPICS:
+                    self.extra += 1
+                    self._note(Divergence(topic, key[1], "", None, msg, kind="extra"))
+                return
+            self.compared[topic] += 1
+            found = compare_messages(candidates[index], msg, tolerance=self.tolerance)
+            if found is not None:
+                self.mismatched += 1
+                self._note(Divergence(topic, key[1], *found))
+
+        return publish
+
+    def missing(self) -> int:
+        count = 0
+        for topic, by_stamp in self.expected.items():
+            for stamp, msgs in by_stamp.items():
+                short = len(msgs) - self.seen.get((topic, stamp), 0)
+                if short > 0:
+                    count += short
+                    self._note(Divergence(topic, stamp, "", msgs[-1], None, kind="missing"))
+        return count
+
+    def first(self) -> Divergence | None:
+        return min(self.divergences, key=lambda x: (x[0], x[1]))[2] if self.divergences else None
+
+
+def _start_plant(node: Any) -> None:
+    """Publish step 0 of a lock-step plant at once (its subscriber wait is 0 in replay)."""
+    start = getattr(node, "start_lockstep", None) or getattr(node, "_start_when_subscribed", None)
+    if start is None:
+        msg = f"plant node {type(node).__name__} has no lock-step start hook"
+        raise ReplayError(msg)
+    start()
+
+
+def replay_node(bag: str | Path | BagReader, node: str, *, tolerance: float = 0.0,
+                params: Mapping[str, Any] | None = None) -> ReplayResult:
+    """Replay the recorded inputs of ``node`` through a fresh instance and compare its outputs."""
+    import rclpy
+    from rclpy.signals import SignalHandlerOptions
+
+    from plant_sim_node.lockstep_plant import LockstepPlantNode
+
+    start_wall = time.perf_counter()
+    reader = bag if isinstance(bag, BagReader) else BagReader(bag)
+    scenario = scenario_of_bag(reader)
+    exe, cls = node_class(scenario, node)
+    overrides = _parameters(scenario, node, cls, params)
+    context = rclpy.Context()
+    rclpy.init(context=context, signal_handler_options=SignalHandlerOptions.NO)
+    instance = None
+    try:
+        try:
+            instance = cls(context=context, parameter_overrides=overrides)
+        except ParameterError as exc:
+            msg = f"node '{node}' ({exe}) refuses its parameters: {exc}"
+            raise ReplayError(msg) from None
+        fqn = instance.get_fully_qualified_name()
+        topics = set(reader.topics)
+        callbacks: dict[str, list[Callable[[Any], None]]] = {}
+        for sub in instance.subscriptions:
+            if sub.topic_name in topics:
+                callbacks.setdefault(sub.topic_name, []).append(sub.callback)
+        outputs = sorted({pub.topic_name for pub in instance.publishers} & topics - set(callbacks))
+        expected: dict[str, dict[int, list[Any]]] = {t: {} for t in outputs}
+        inputs: list[tuple[int, int, str, Any]] = []
+        wanted = sorted(set(callbacks) | set(outputs))
+        for m, msg in reader.deserialized(wanted) if wanted else ():
+            stamp = _stamp(m.topic, msg)
+            if m.topic in callbacks:
+                inputs.append((-1 if stamp is None else stamp, m.publish_time_ns, m.topic, msg))
+                continue
+            if m.topic == DIAGNOSTICS_TOPIC and _own_diagnostics(msg, fqn) is None:
+                continue
+            expected[m.topic].setdefault(-1 if stamp is None else stamp, []).append(msg)
+        inputs.sort(key=lambda x: (x[0], x[1]))
+        capture = _Capture(expected, tolerance)
+        for pub in instance.publishers:
+            pub.publish = capture.publisher(pub.topic_name, fqn)   # type: ignore[method-assign]
+        if isinstance(instance, LockstepPlantNode):
+            _start_plant(instance)
+        for _, _, topic, msg in inputs:
+            for callback in callbacks[topic]:
+                callback(msg)
+        missing = capture.missing()
+        return ReplayResult(
+            bag=reader.path, node=node, executable=exe, inputs_fed=len(inputs), compared=dict(capture.compared),
+            mismatched=capture.mismatched, missing=missing, extra=capture.extra, unrecorded_tail=capture.tail,
+            first=capture.first(), wall_time=time.perf_counter() - start_wall)
+    finally:
+        if instance is not None:
+            instance.destroy_node()
+        rclpy.try_shutdown(context=context)
+        if not isinstance(bag, BagReader):
+            reader.close()
+
+
+# --- command line --------------------------------------------------------------------------------
+def parse_param(text: str) -> tuple[str, Any]:
+    """``name=value`` (value parsed as YAML: ``1.01``, ``[1, 2]``, ``true``, ``optimal``)."""
+    name, sep, value = text.partition("=")
+    if not sep or not name:
+        msg = f"--param {text!r}: expected name=value"
+        raise ReplayError(msg)
+    try:
+        return name.strip(), yaml.safe_load(value)
+    except yaml.YAMLError as exc:
+        msg = f"--param {text!r}: value is not YAML ({exc})"
+        raise ReplayError(msg) from None
+
+
+def _nodes_arg(reader: BagReader, names: Sequence[str]) -> list[str]:
+    if names == ["all"]:
+        return sorted(replayable_nodes(scenario_of_bag(reader)))
+    return list(names)
+
+
+def main(argv: Iterable[str] | None = None) -> int:
+    """``marine-replay BAG --node NAME [--tolerance T] [--param name=value ...]``; exit 1 on divergence."""
+    parser = argparse.ArgumentParser(prog="marine-replay", description=__doc__.split("\n\n")[0])
+    parser.add_argument("bag", help="rosbag2 directory written by the recorder")
+    parser.add_argument("--node", action="append", required=True,
+                        help="node to replay (plant, guidance, observer, controller, allocator; 'all': every "
+                             "node of the bag's scenario); repeatable")
+    parser.add_argument("--tolerance", type=float, default=0.0,
+                        help="float tolerance T: |actual - expected| <= T * max(1, |expected|) (default 0: bit-exact)")
+    parser.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                        help="override one parameter of the node (YAML value); repeatable")
+    args = parser.parse_args(None if argv is None else list(argv))
+    try:
+        params = dict(parse_param(p) for p in args.param)
+        reader = BagReader(args.bag)
+        code = 0
+        for name in _nodes_arg(reader, args.node):
+            result = replay_node(reader, name, tolerance=args.tolerance, params=params)
+            print(result.summary())
+            if not result.ok:
+                code = 1
+    except (MarineError, BagError) as exc:
+        print(f"marine-replay: {exc}", file=sys.stderr)
+        return 2
+    return code
+
+
+if __name__ == "__main__":
+    sys.exit(main())
