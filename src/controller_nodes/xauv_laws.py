@@ -20,7 +20,10 @@ from __future__ import annotations
 
 from typing import Any, Mapping, NamedTuple, Protocol, Sequence
 
+from controller_nodes.xauv_backstepping import XAUVBackstepping, XAUVBacksteppingConfig
 from controller_nodes.xauv_fttsmc import XAUVFTTSMC, XAUVFTTSMCConfig
+from controller_nodes.xauv_fuzzy_pid import XAUVFuzzyPID, XAUVFuzzyPIDConfig
+from controller_nodes.xauv_ismc import XAUVISMC, XAUVISMCConfig
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import ParameterSpec
 
@@ -58,6 +61,9 @@ class LawSpec(NamedTuple):
 #: method name -> law.  Baselines of seed 002 are added here by their own modules' authors.
 XAUV_LAWS: dict[str, LawSpec] = {
     "fttsmc": LawSpec(XAUVFTTSMCConfig, XAUVFTTSMC, "FTTSMC + RBFNN, eq. (29)-(49) (proposed method)"),
+    "ismc": LawSpec(XAUVISMCConfig, XAUVISMC, "adaptive integral SMC, Method 1 of Table 7 (ref. [39])"),
+    "fuzzy_pid": LawSpec(XAUVFuzzyPIDConfig, XAUVFuzzyPID, "fuzzy PID, Method 2 of Table 7 (ref. [40])"),
+    "backstepping": LawSpec(XAUVBacksteppingConfig, XAUVBackstepping, "backstepping, Method 3 of Table 7 (ref. [41])"),
 }
 
 

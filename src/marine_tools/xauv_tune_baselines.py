@@ -1,0 +1,218 @@
+"""Fair tuning of the seed 002 baselines (Table 7) on Case 2: one criterion, one search, all three.
+
+Criterion (docs/DEVIATIONS.md "Seed 002 baselines"): minimise J = MAE(x_e) + MAE(y_e) + MAE(z_e) over
+50-300 s of the baseline's Case 2 scenario (in process), among the gains whose run is *feasible*:
+it completes, |p - p_d| stays below 1 m over 50-300 s, and it uses no more actuator than the
+proposed method on the same case: fin energy int delta^T delta dt and peak applied |X_T| over the
+whole run no larger than the proposed method's (``scenarios/xauv_case2.yaml``).  An infeasible
+point is ranked after every feasible one, by its relative constraint violation.
+
+Search: coordinate descent from the scenario's gains; each coordinate (a per-axis gain, or a
+gain shared by the axes, or a switch) is tried at a few candidate values (x 1/4, 1/2, 2, 4 of the
+current value for gains, the listed set for switches and gains that may be 0), the best kept;
+``--sweeps`` passes over all coordinates.  Ties between gains of one tie group (e.g. the fuzzy
+ranges that follow the nominal gains) are kept.
+
+``python -m marine_tools.xauv_tune_baselines ismc fuzzy_pid backstepping --sweeps 2 --jobs 2``
+prints each evaluation and the best gains as YAML for the scenario's controller section.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable, Mapping, Sequence
+
+import numpy as np
+
+from marine_tools.xauv_loop import XAUVLoop, load_scenario
+
+__all__ = ["Evaluation", "SEARCH_SPACES", "evaluate", "main", "run_metrics"]
+
+SCENARIO_DIR = Path(__file__).resolve().parents[2] / "scenarios"
+PROPOSED = "xauv_case2"
+BASELINE_SCENARIOS = {"ismc": "xauv_case2_ismc", "fuzzy_pid": "xauv_case2_fpid",
+                      "backstepping": "xauv_case2_backstepping"}
+WINDOW = (50.0, 300.0)
+MAX_POSITION_ERROR = 1.0
+GAIN_FACTORS = (0.25, 0.5, 2.0, 4.0)
+
+
+def run_metrics(scenario: str | Path, controller: Mapping[str, Any] | None = None) -> dict[str, Any]:
+    """Run a scenario (controller section overridden by ``controller``) and measure the criterion's terms."""
+    loop = XAUVLoop.from_file(scenario, controller=dict(controller or {}))
+    try:
+        rec = loop.run()
+        completed = True
+    except Exception as exc:  # noqa: BLE001 - a diverging run is a result, not a crash of the search
+        rec = loop.record
+        completed = False
+        reason = f"{type(exc).__name__}: {exc}"
+    a = rec.arrays()
+    t = a["t"]
+    out: dict[str, Any] = {"completed": completed}
+    if not completed:
+        out["reason"] = reason
+    dt = float(np.median(np.diff(t))) if len(t) > 1 else 0.0
+    mask = (t >= WINDOW[0]) & (t <= WINDOW[1])
+    err = a["errors"][:, :3] if len(t) else np.zeros((0, 3))
+    if completed and mask.any() and np.all(np.isfinite(err)):
+        out["mae"] = np.abs(err[mask]).mean(axis=0).tolist()
+        out["var"] = err[mask].var(axis=0).tolist()
+        out["max_position_error"] = float(np.linalg.norm(err[mask], axis=1).max())
+    fins, thrust, u = a["fins"], a["thrust"], a["state"][:, 5] if len(t) else np.zeros(0)
+    out["fin_energy"] = float((fins ** 2).sum() * dt) if len(t) else math.inf
+    out["propulsion_energy"] = float(np.abs(thrust * u).sum() * dt) if len(t) else math.inf
+    out["peak_thrust"] = float(np.abs(thrust).max()) if len(t) else math.inf
+    return out
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """One point of the search: gains, measured terms, feasibility and rank key."""
+
+    params: dict[str, Any]
+    metrics: dict[str, Any]
+    J: float
+    violation: float
+
+    @property
+    def feasible(self) -> bool:
+        """All constraints hold."""
+        return self.violation == 0.0
+
+    def key(self) -> tuple[float, float]:
+        """Sort key: feasible points by J, then infeasible ones by violation."""
+        return (0.0, self.J) if self.feasible else (1.0, self.violation)
+
+
+def evaluate(scenario: str | Path, params: Mapping[str, Any], budget: Mapping[str, float]) -> Evaluation:
+    """Run and score one gain set against the proposed method's actuator budget."""
+    m = run_metrics(scenario, params)
+    if "mae" not in m:
+        return Evaluation(dict(params), m, math.inf, math.inf)
+    J = float(sum(m["mae"]))
+    violation = 0.0
+    if m["max_position_error"] >= MAX_POSITION_ERROR:
+        violation += m["max_position_error"] / MAX_POSITION_ERROR
+    for name in ("fin_energy", "peak_thrust"):
+        excess = m[name] / budget[name] - 1.0
+        if excess > 1e-9:
+            violation += excess
+    return Evaluation(dict(params), m, J, violation)
+
+
+# --- search spaces: coordinate -> how to read and write it in the controller section -------------
+
+Coordinate = tuple[str, Callable[[dict[str, Any]], Any], Callable[[dict[str, Any], Any], None], Sequence[Any] | None]
+
+
+def _axis(name: str, i: int, ties: Sequence[tuple[str, float]] = ()) -> Coordinate:
+    def get(p: dict[str, Any]) -> Any:
+        return p[name][i]
+
+    def put(p: dict[str, Any], v: Any) -> None:
+        p[name] = list(p[name])
+        p[name][i] = v
+        for tied, ratio in ties:
+            p[tied] = list(p[tied])
+            p[tied][i] = ratio * v
+    return (f"{name}[{'uqr'[i]}]", get, put, None)
+
+
+def _shared(name: str, candidates: Sequence[Any] | None = None) -> Coordinate:
+    def get(p: dict[str, Any]) -> Any:
+        v = p[name]
+        return v[0] if isinstance(v, list) else v
+
+    def put(p: dict[str, Any], v: Any) -> None:
+        p[name] = [v, v, v] if isinstance(p[name], list) else v
+    return (name, get, put, candidates)
+
+
+def _per_axis(name: str, ties: Sequence[tuple[str, float]] = ()) -> list[Coordinate]:
+    return [_axis(name, i, ties) for i in range(3)]
+
+
+SEARCH_SPACES: dict[str, list[Coordinate]] = {
+    "ismc": [*_per_axis("k"), *_per_axis("lambda"), *_per_axis("phi"), _shared("gamma"), _shared("rho_max"),
+             _shared("use_disturbance_estimate", (True, False))],
+    "backstepping": [*_per_axis("k"), _shared("eta", (0.0, 0.005, 0.02, 0.05)), _shared("epsilon"),
+                     _shared("use_disturbance_estimate", (True, False))],
+    "fuzzy_pid": [*_per_axis("kp0", (("kp_range", 0.5),)), *_per_axis("ki0", (("ki_range", 0.5),)),
+                  _shared("kd0", (0.0, 0.02, 0.05, 0.1, 0.2)), _shared("e_scale"), _shared("ec_scale")],
+}
+
+
+def _start(method: str, scenario: Path) -> dict[str, Any]:
+    from controller_nodes.xauv_laws import law_spec
+    spec = law_spec(method)
+    given = load_scenario(scenario).get("controller", {})
+    out: dict[str, Any] = {}
+    for s in spec.parameters:
+        if s.name in ("vehicle_file", "rules_file"):
+            continue
+        v = given.get(s.name, s.default)
+        out[s.name] = list(v) if isinstance(v, (list, tuple)) else v
+    if method == "fuzzy_pid":   # ranges follow the nominal gains (tie group)
+        for k in ("kp", "ki", "kd"):
+            out[f"{k}_range"] = [0.5 * x for x in out[f"{k}0"]]
+    out["method"] = method
+    return out
+
+
+def _candidates(coord: Coordinate, current: Any) -> list[Any]:
+    listed = coord[3]
+    if listed is not None:
+        return [v for v in listed if v != current]
+    return [current * f for f in GAIN_FACTORS]
+
+
+def search(method: str, *, sweeps: int, jobs: int, log: Callable[[str], None]) -> Evaluation:
+    """Coordinate descent of :data:`SEARCH_SPACES` [method] under the criterion of the module docstring."""
+    proposed = run_metrics(SCENARIO_DIR / f"{PROPOSED}.yaml")
+    budget = {"fin_energy": proposed["fin_energy"], "peak_thrust": proposed["peak_thrust"]}
+    log(f"# budget from {PROPOSED}: {json.dumps(budget)}; proposed MAE {proposed['mae']}")
+    scenario = SCENARIO_DIR / f"{BASELINE_SCENARIOS[method]}.yaml"
+    best = evaluate(scenario, _start(method, scenario), budget)
+    log(f"{method} start J={best.J:.6f} viol={best.violation:.4f} {json.dumps(best.metrics)}")
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        for sweep in range(sweeps):
+            for coord in SEARCH_SPACES[method]:
+                name, get, put, _ = coord
+                trials = []
+                for v in _candidates(coord, get(best.params)):
+                    p = json.loads(json.dumps(best.params))
+                    put(p, v)
+                    trials.append(p)
+                futures = [pool.submit(evaluate, scenario, p, budget) for p in trials]
+                for fut in futures:
+                    ev = fut.result()
+                    log(f"{method} sweep {sweep} {name}={get(ev.params)} J={ev.J:.6f} viol={ev.violation:.4f} "
+                        f"finE={ev.metrics.get('fin_energy', math.nan):.4f} peakT={ev.metrics.get('peak_thrust', math.nan):.3f}")
+                    if ev.key() < best.key():
+                        best = ev
+                log(f"{method} after {name}: {get(best.params)} J={best.J:.6f} viol={best.violation:.4f}")
+    log(f"{method} BEST J={best.J:.6f} feasible={best.feasible} {json.dumps(best.params)} {json.dumps(best.metrics)}")
+    return best
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Tune the named baselines and print their best gains."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("methods", nargs="+", choices=sorted(SEARCH_SPACES))
+    parser.add_argument("--sweeps", type=int, default=2)
+    parser.add_argument("--jobs", type=int, default=2)
+    args = parser.parse_args(argv)
+    for method in args.methods:
+        search(method, sweeps=args.sweeps, jobs=args.jobs, log=lambda s: print(s, flush=True))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
