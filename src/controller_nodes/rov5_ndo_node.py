@@ -28,10 +28,12 @@ from nav_msgs.msg import Odometry
 
 from controller_nodes.ndo import NDO, NDO_PARAMETERS, NDOConfig
 from marine_msgs_py.conversions import ns_from_time, xauv_state_from_odometry
-from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.lockstep import StampOrder
 from marine_msgs_py.node_base import MarineNode, run_node
-from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.parameters import (
+    DIAGNOSTICS_PERIOD_PARAMETER, MODE_PARAMETER, QOS_DEPTH_PARAMETER, ParameterSpec, check_mode,
+)
 from marine_msgs_py.qos import lockstep_qos
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5
 from marine_msgs_py.rov5_model import Vector5
@@ -41,10 +43,10 @@ from marine_msgs_py.topics import DISTURBANCE_ESTIMATE, ODOM, WRENCH_COMMAND
 __all__ = ["NODE_PARAMETERS", "ROV5NDONode", "main"]
 
 NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("mode", "lockstep", "'lockstep' (wait for the wrench of the previous odom stamp) or 'realtime' (latest wrench)"),
-    ParameterSpec("qos_depth", 10, "history depth of the lock-step topics", 1, 10000),
+    MODE_PARAMETER,   # lockstep: the wrench of the previous odom stamp; realtime: the latest wrench
+    QOS_DEPTH_PARAMETER,
     ParameterSpec("max_pending", 64, "odometry samples buffered while waiting for their wrench", 1, 100000),
-    ParameterSpec("diagnostics_period", 1.0, "sim seconds between diagnostics messages", 1e-3, 3600.0),
+    DIAGNOSTICS_PERIOD_PARAMETER,
 )
 
 _ZERO5: Vector5 = (0.0, 0.0, 0.0, 0.0, 0.0)
@@ -56,10 +58,7 @@ class ROV5NDONode(MarineNode):
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("observer", (*NDO_PARAMETERS, *NODE_PARAMETERS), **kwargs)
         p = self.parameters
-        self.mode = p["mode"]
-        if self.mode not in ("lockstep", "realtime"):
-            msg = f"parameter 'mode' = {self.mode!r} must be 'lockstep' or 'realtime'"
-            raise ParameterError(msg)
+        self.mode = check_mode(p["mode"])
         self.config = NDOConfig.from_parameters(p)
         self.observer = NDO(self.config)
         self.last_estimate: Vector5 | None = None

@@ -7,32 +7,32 @@ controller.  Invalid odometry is rejected and counted, and gets no answer.
 
 from __future__ import annotations
 
+import math
 import sys
-from typing import Any
+from typing import Any, Mapping
 
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
 
-from marine_msgs_py.conversions import joint_state_from_values, ns_from_time, xauv_state_from_odometry
+from marine_msgs_py.conversions import joint_state_from_values, xauv_state_from_odometry
 from marine_msgs_py.description import load_xauv_description
-from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.lockstep import StampOrder
-from marine_msgs_py.node_base import MarineNode, run_node
-from marine_msgs_py.parameters import QOS_DEPTH_PARAMETER, ParameterSpec
-from marine_msgs_py.qos import lockstep_qos
+from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.node_base import run_node
+from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.sync_node import SynchronizedNode
 from marine_msgs_py.topics import ACTUATORS_COMMAND, ODOM
 
 __all__ = ["STANDIN_PARAMETERS", "StandinControllerNode", "main"]
 
+#: The constant command (time mode, watchdog, QoS depth and diagnostics cadence come from ``sync_node``).
 STANDIN_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("thrust", 3.86, "propeller thrust command (N)"),
+    ParameterSpec("thrust", 3.86, "propeller thrust command (N; the plant saturates it)", -1e3, 1e3),
     ParameterSpec("fins", [0.0, 0.0, 0.0, 0.0], "fin angle commands fin1..fin4 (rad)"),
     ParameterSpec("vehicle_file", "", "vehicle description YAML; empty: the shipped xauv.yaml"),
-    QOS_DEPTH_PARAMETER,
 )
 
 
-class StandinControllerNode(MarineNode):
+class StandinControllerNode(SynchronizedNode):
     """Answers each odometry with a constant actuator command."""
 
     def __init__(self, **kwargs: Any) -> None:
@@ -43,25 +43,30 @@ class StandinControllerNode(MarineNode):
         if len(fins) != 4:
             msg = f"parameter 'fins' = {list(fins)} must hold 4 angles"
             raise ParameterError(msg)
+        limit = description.fins.max_angle
+        for i, angle in enumerate(fins):
+            if not (math.isfinite(angle) and abs(angle) <= limit):
+                msg = f"parameter 'fins' = {list(fins)}: fins[{i}] breaks the rule |fin| <= {limit:.6g} rad"
+                raise ParameterError(msg)
         self._names = description.actuator_names
         self._positions = (*fins, 0.0)
         self._efforts = (0.0, 0.0, 0.0, 0.0, float(p["thrust"]))
-        self._order = StampOrder()
-        qos = lockstep_qos(int(p["qos_depth"]))
-        self._pub = self.create_publisher(JointState, ACTUATORS_COMMAND, qos)
-        self.create_subscription(Odometry, ODOM, self.on_odom, qos)
+        self._pub = self.create_publisher(JointState, ACTUATORS_COMMAND, self.qos)
+        self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)
 
     def on_odom(self, msg: Odometry) -> None:
         """Validate the odometry and answer with the constant command at its stamp."""
-        try:
-            stamp_ns = ns_from_time(msg.header.stamp)
-            xauv_state_from_odometry(msg)
-            self._order.check(stamp_ns, "odometry")
-        except MessageRejected as exc:
-            self.reject(ODOM, str(exc))
-            return
+        self.receive("odom", msg)
+
+    def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> None:
+        """The constant command, stamped ``stamp_ns``."""
         self._pub.publish(joint_state_from_values(
             stamp_ns, self._names, positions=self._positions, efforts=self._efforts))
+
+    def publish_safe_output(self, stamp_ns: int) -> bool:
+        """Fins neutral, zero thrust."""
+        self._pub.publish(joint_state_from_values(stamp_ns, self._names, positions=(0.0,) * 5, efforts=(0.0,) * 5))
+        return True
 
 
 def main(args: list[str] | None = None) -> None:

@@ -20,7 +20,7 @@ are counted on ``diagnostics`` and get no answer; the observer state is untouche
 from __future__ import annotations
 
 import sys
-from typing import Any
+from typing import Any, Mapping
 
 from geometry_msgs.msg import Vector3Stamped, WrenchStamped
 from nav_msgs.msg import Odometry
@@ -28,23 +28,18 @@ from sensor_msgs.msg import JointState
 
 from controller_nodes.ftedo import OBSERVER_PARAMETERS, ObserverOutput, XAUVObserver, XAUVObserverConfig
 from marine_msgs_py.conversions import (
-    joint_values_from_message, ns_from_time, vector3_stamped_from_values, wrench_stamped_from_frd,
-    xauv_state_from_odometry,
+    joint_values_from_message, vector3_stamped_from_values, wrench_stamped_from_frd, xauv_state_from_odometry,
 )
 from marine_msgs_py.errors import MessageRejected
-from marine_msgs_py.lockstep import InputSynchronizer
-from marine_msgs_py.node_base import MarineNode, run_node
-from marine_msgs_py.parameters import DIAGNOSTICS_PERIOD_PARAMETER, QOS_DEPTH_PARAMETER, ParameterSpec
-from marine_msgs_py.qos import lockstep_qos
-from marine_msgs_py.timeutil import ns_from_seconds
+from marine_msgs_py.node_base import run_node
+from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS, SynchronizedNode
 from marine_msgs_py.topics import ACTUATORS_APPLIED, DISTURBANCE_ESTIMATE, DISTURBANCE_KINEMATIC_ESTIMATE, ODOM
 
 __all__ = ["NODE_PARAMETERS", "XAUVObserverNode", "applied_actuators", "main"]
 
-NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
-    QOS_DEPTH_PARAMETER,
-    DIAGNOSTICS_PERIOD_PARAMETER,
-)
+#: Time mode, watchdog, QoS depth and diagnostics cadence (owned by :mod:`marine_msgs_py.sync_node`).
+NODE_PARAMETERS: tuple[ParameterSpec, ...] = SYNC_NODE_PARAMETERS
 
 
 def applied_actuators(msg: JointState, fin_names: tuple[str, ...], propeller_name: str) -> tuple[tuple[float, ...], float]:
@@ -61,78 +56,49 @@ def applied_actuators(msg: JointState, fin_names: tuple[str, ...], propeller_nam
     return tuple(positions[n] for n in fin_names), efforts[propeller_name]
 
 
-class XAUVObserverNode(MarineNode):
+class XAUVObserverNode(SynchronizedNode):
     """The seed 002 disturbance observer node; see the module docstring for the protocol."""
 
     def __init__(self, **kwargs: Any) -> None:
-        super().__init__("observer", (*OBSERVER_PARAMETERS, *NODE_PARAMETERS), **kwargs)
-        p = self.parameters
-        self.config = XAUVObserverConfig.from_parameters(p)
+        super().__init__("observer", OBSERVER_PARAMETERS, **kwargs)
+        self.config = XAUVObserverConfig.from_parameters(self.parameters)
         self.observer = XAUVObserver(self.config)
         description = self.config.description
         self._fin_names = description.fins.names
         self._propeller = description.propeller_name
-        self._sync = InputSynchronizer(("odom", "applied"))
-        self._diagnostics_period_ns = ns_from_seconds(p["diagnostics_period"])
-        self._next_diagnostics_ns = 0
         self.last_output: ObserverOutput | None = None
-        qos = lockstep_qos(int(p["qos_depth"]))
-        self._estimate_pub = self.create_publisher(WrenchStamped, DISTURBANCE_ESTIMATE, qos)
-        self._kinematic_pub = self.create_publisher(Vector3Stamped, DISTURBANCE_KINEMATIC_ESTIMATE, qos)
-        self.create_subscription(Odometry, ODOM, self.on_odom, qos)
-        self.create_subscription(JointState, ACTUATORS_APPLIED, self.on_applied, qos)
+        self._estimate_pub = self.create_publisher(WrenchStamped, DISTURBANCE_ESTIMATE, self.qos)
+        self._kinematic_pub = self.create_publisher(Vector3Stamped, DISTURBANCE_KINEMATIC_ESTIMATE, self.qos)
+        self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)
+        self.add_input("applied", JointState, ACTUATORS_APPLIED,
+                       lambda msg: applied_actuators(msg, self._fin_names, self._propeller), self.on_applied)
 
     # --- inputs -----------------------------------------------------------------------------
     def on_odom(self, msg: Odometry) -> None:
         """Vehicle state [x, y, z, theta, psi, u, v, w, q, r] (NED/FRD)."""
-        try:
-            stamp_ns = ns_from_time(msg.header.stamp)
-            state = xauv_state_from_odometry(msg)
-        except MessageRejected as exc:
-            self.reject(ODOM, str(exc))
-            return
-        self._add("odom", ODOM, stamp_ns, state)
+        self.receive("odom", msg)
 
     def on_applied(self, msg: JointState) -> None:
         """Fin angles and thrust the plant applied."""
-        try:
-            stamp_ns = ns_from_time(msg.header.stamp)
-            value = applied_actuators(msg, self._fin_names, self._propeller)
-        except MessageRejected as exc:
-            self.reject(ACTUATORS_APPLIED, str(exc))
-            return
-        self._add("applied", ACTUATORS_APPLIED, stamp_ns, value)
-
-    def _add(self, name: str, topic: str, stamp_ns: int, value: Any) -> None:
-        try:
-            inputs = self._sync.add(name, stamp_ns, value)
-        except MessageRejected as exc:
-            self.reject(topic, str(exc))
-            return
-        self.health.flags["dropped_incomplete_steps"] = str(self._sync.dropped_incomplete)
-        if inputs is not None:
-            self.step(stamp_ns, inputs)
+        self.receive("applied", msg)
 
     # --- one observer step ------------------------------------------------------------------
-    def step(self, stamp_ns: int, inputs: dict[str, Any]) -> None:
+    def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> ObserverOutput:
         """Observer update for the complete input set of ``stamp_ns``; publish both estimates."""
-        fins, thrust = inputs["applied"]
-        try:
-            out = self.observer.step(stamp_ns, inputs["odom"], fins, thrust)
-        except MessageRejected as exc:
-            self.reject(ODOM, str(exc))
-            return
+        fins, thrust = values["applied"]
+        out = self.observer.step(stamp_ns, values["odom"], fins, thrust)
+        self.require_finite((out.force_u, out.moment_q, out.moment_r, out.d_alpha, out.d_beta), "estimate")
         self._estimate_pub.publish(wrench_stamped_from_frd(
             stamp_ns, (out.force_u, 0.0, 0.0), (0.0, out.moment_q, out.moment_r)))
         self._kinematic_pub.publish(vector3_stamped_from_values(stamp_ns, (out.d_alpha, out.d_beta, 0.0)))
         self.last_output = out
-        if stamp_ns >= self._next_diagnostics_ns:
-            self._next_diagnostics_ns = stamp_ns + self._diagnostics_period_ns
-            flags = self.health.flags
-            for key, v in (("d_u", out.d_u), ("d_q", out.d_q), ("d_r", out.d_r),
-                           ("d_alpha", out.d_alpha), ("d_beta", out.d_beta)):
-                flags[key] = f"{v:.6g}"
-            self.publish_diagnostics(stamp_ns)
+        return out
+
+    def report(self, output: ObserverOutput) -> None:
+        flags = self.health.flags
+        for key, v in (("d_u", output.d_u), ("d_q", output.d_q), ("d_r", output.d_r),
+                       ("d_alpha", output.d_alpha), ("d_beta", output.d_beta)):
+            flags[key] = f"{v:.6g}"
 
 
 def main(args: list[str] | None = None) -> None:

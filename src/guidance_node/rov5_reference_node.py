@@ -12,63 +12,49 @@ answer; the last published reference stands.
 from __future__ import annotations
 
 import sys
-from typing import Any
+from typing import Any, Mapping
 
 from geometry_msgs.msg import AccelStamped
 from nav_msgs.msg import Odometry
 
 from guidance_node.rov5_reference import REFERENCE_PARAMETERS, ROV5Reference, ROV5ReferenceConfig, ReferenceSample
-from marine_msgs_py.conversions import ns_from_time, reference_messages_from_ned, xauv_state_from_odometry
-from marine_msgs_py.errors import MessageRejected
-from marine_msgs_py.lockstep import StampOrder
-from marine_msgs_py.node_base import MarineNode, run_node
+from marine_msgs_py.conversions import reference_messages_from_ned, xauv_state_from_odometry
+from marine_msgs_py.node_base import run_node
 from marine_msgs_py.parameters import ParameterSpec
-from marine_msgs_py.qos import lockstep_qos
-from marine_msgs_py.timeutil import ns_from_seconds
+from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS, SynchronizedNode
 from marine_msgs_py.topics import ODOM, REFERENCE, REFERENCE_ACCELERATION
 
 __all__ = ["NODE_PARAMETERS", "ROV5ReferenceNode", "main"]
 
-NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("qos_depth", 10, "history depth of the lock-step topics", 1, 10000),
-    ParameterSpec("diagnostics_period", 1.0, "sim seconds between diagnostics messages", 1e-3, 3600.0),
-)
+#: Time mode, watchdog, QoS depth and diagnostics cadence (owned by :mod:`marine_msgs_py.sync_node`).
+NODE_PARAMETERS: tuple[ParameterSpec, ...] = SYNC_NODE_PARAMETERS
 
 
-class ROV5ReferenceNode(MarineNode):
+class ROV5ReferenceNode(SynchronizedNode):
     """Reference generator node; see the module docstring."""
 
     def __init__(self, **kwargs: Any) -> None:
-        super().__init__("guidance", (*REFERENCE_PARAMETERS, *NODE_PARAMETERS), **kwargs)
-        p = self.parameters
-        self.config = ROV5ReferenceConfig.from_parameters(p)
+        super().__init__("guidance", REFERENCE_PARAMETERS, **kwargs)
+        self.config = ROV5ReferenceConfig.from_parameters(self.parameters)
         self.reference = ROV5Reference(self.config)
         self.last_sample: ReferenceSample | None = None
-        self._order = StampOrder()
-        self._diagnostics_period_ns = ns_from_seconds(p["diagnostics_period"])
-        self._next_diagnostics_ns = 0
-        qos = lockstep_qos(int(p["qos_depth"]))
-        self._reference_pub = self.create_publisher(Odometry, REFERENCE, qos)
-        self._acceleration_pub = self.create_publisher(AccelStamped, REFERENCE_ACCELERATION, qos)
-        self.create_subscription(Odometry, ODOM, self.on_odom, qos)
+        self._reference_pub = self.create_publisher(Odometry, REFERENCE, self.qos)
+        self._acceleration_pub = self.create_publisher(AccelStamped, REFERENCE_ACCELERATION, self.qos)
+        self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)   # validation only
 
     def on_odom(self, msg: Odometry) -> None:
         """Publish the reference sample at the stamp of a valid odometry message."""
-        try:
-            stamp_ns = ns_from_time(msg.header.stamp)
-            xauv_state_from_odometry(msg)           # validation only
-            self._order.check(stamp_ns, "odometry")
-            sample = self.reference.step(stamp_ns)
-        except MessageRejected as exc:
-            self.reject(ODOM, str(exc))
-            return
+        self.receive("odom", msg)
+
+    def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> ReferenceSample:
+        """Sample the reference at ``stamp_ns`` and publish it."""
+        sample = self.reference.step(stamp_ns)
+        self.require_finite((*sample.eta, *sample.eta_dot, *sample.eta_ddot), "reference")
         reference, acceleration = reference_messages_from_ned(stamp_ns, sample.eta, sample.eta_dot, sample.eta_ddot)
         self._reference_pub.publish(reference)
         self._acceleration_pub.publish(acceleration)
         self.last_sample = sample
-        if stamp_ns >= self._next_diagnostics_ns:
-            self._next_diagnostics_ns = stamp_ns + self._diagnostics_period_ns
-            self.publish_diagnostics(stamp_ns)
+        return sample
 
 
 def main(args: list[str] | None = None) -> None:

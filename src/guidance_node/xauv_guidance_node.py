@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import math
 import sys
-from typing import Any
+from typing import Any, Mapping
 
 from geometry_msgs.msg import TwistStamped, Vector3Stamped
 from nav_msgs.msg import Odometry, Path
@@ -43,23 +43,23 @@ from marine_msgs_py.conversions import (
 )
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.frames import enu_to_ned
-from marine_msgs_py.lockstep import InputSynchronizer
-from marine_msgs_py.node_base import MarineNode, run_node
-from marine_msgs_py.parameters import DIAGNOSTICS_PERIOD_PARAMETER, QOS_DEPTH_PARAMETER, ParameterSpec
-from marine_msgs_py.qos import lockstep_qos
-from marine_msgs_py.timeutil import ns_from_seconds, seconds_from_ns
+from marine_msgs_py.node_base import run_node
+from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS, SynchronizedNode
+from marine_msgs_py.timeutil import seconds_from_ns
 from marine_msgs_py.topics import (
     DISTURBANCE_KINEMATIC_ESTIMATE, GUIDANCE_COMMAND, GUIDANCE_COMMAND_RATE, GUIDANCE_PATH, ODOM, REFERENCE, WORLD_FRAME,
 )
 
 __all__ = ["NODE_PARAMETERS", "XAUVGuidanceNode", "main", "waypoints_from_path"]
 
-#: nav_msgs/Path of waypoints (``map``, ENU) for ``reference.type`` = 'path' (not in topics.py yet).
+#: Time mode, watchdog, QoS depth and diagnostics cadence (owned by :mod:`marine_msgs_py.sync_node`).
+NODE_PARAMETERS: tuple[ParameterSpec, ...] = SYNC_NODE_PARAMETERS
 
-NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
-    QOS_DEPTH_PARAMETER,
-    DIAGNOSTICS_PERIOD_PARAMETER,
-)
+
+def _kinematic_estimate(msg: Vector3Stamped) -> tuple[float, float]:
+    values = values_from_vector3_stamped(msg)
+    return (values[0], values[1])
 
 
 def waypoints_from_path(msg: Path) -> list[tuple[float, float, float]]:
@@ -80,50 +80,35 @@ def waypoints_from_path(msg: Path) -> list[tuple[float, float, float]]:
     return points
 
 
-class XAUVGuidanceNode(MarineNode):
+class XAUVGuidanceNode(SynchronizedNode):
     """The seed 002 guidance node; see the module docstring for the protocol."""
 
     def __init__(self, **kwargs: Any) -> None:
-        super().__init__("guidance", (*REFERENCE_PARAMETERS, *GUIDANCE_PARAMETERS, *NODE_PARAMETERS), **kwargs)
+        super().__init__("guidance", (*REFERENCE_PARAMETERS, *GUIDANCE_PARAMETERS), **kwargs)
         p = self.parameters
         self.reference_config = XAUVReferenceConfig.from_parameters(p)
         self.config = XAUVGuidanceConfig.from_parameters(p)
         self.reference = XAUVReference(self.reference_config)
         self.guidance = XAUVGuidance(self.config)
-        self._sync = InputSynchronizer(("odom", "kinematic"))
-        self._diagnostics_period_ns = ns_from_seconds(p["diagnostics_period"])
-        self._next_diagnostics_ns = 0
         self.last_output: GuidanceOutput | None = None
-        qos = lockstep_qos(int(p["qos_depth"]))
-        self._reference_pub = self.create_publisher(Odometry, REFERENCE, qos)
-        self._command_pub = self.create_publisher(TwistStamped, GUIDANCE_COMMAND, qos)
-        self._rate_pub = self.create_publisher(TwistStamped, GUIDANCE_COMMAND_RATE, qos)
-        self.create_subscription(Odometry, ODOM, self.on_odom, qos)
-        self.create_subscription(Vector3Stamped, DISTURBANCE_KINEMATIC_ESTIMATE, self.on_kinematic_estimate, qos)
-        self.create_subscription(Path, GUIDANCE_PATH, self.on_path, qos)
+        self._reference_pub = self.create_publisher(Odometry, REFERENCE, self.qos)
+        self._command_pub = self.create_publisher(TwistStamped, GUIDANCE_COMMAND, self.qos)
+        self._rate_pub = self.create_publisher(TwistStamped, GUIDANCE_COMMAND_RATE, self.qos)
+        self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)
+        self.add_input("kinematic", Vector3Stamped, DISTURBANCE_KINEMATIC_ESTIMATE, _kinematic_estimate,
+                       self.on_kinematic_estimate)
+        self.create_subscription(Path, GUIDANCE_PATH, self.on_path, self.qos)
         self.health.flags["reference_type"] = self.reference_config.kind
         self.health.flags["los_law"] = self.config.los_law
 
     # --- inputs -----------------------------------------------------------------------------
     def on_odom(self, msg: Odometry) -> None:
         """Vehicle state [x, y, z, theta, psi, u, v, w, q, r] (NED/FRD)."""
-        try:
-            stamp_ns = ns_from_time(msg.header.stamp)
-            state = xauv_state_from_odometry(msg)
-        except MessageRejected as exc:
-            self.reject(ODOM, str(exc))
-            return
-        self._add("odom", ODOM, stamp_ns, state)
+        self.receive("odom", msg)
 
     def on_kinematic_estimate(self, msg: Vector3Stamped) -> None:
         """(D_alpha_hat, D_beta_hat) of the kinematic FTEDOs."""
-        try:
-            stamp_ns = ns_from_time(msg.header.stamp)
-            values = values_from_vector3_stamped(msg)
-        except MessageRejected as exc:
-            self.reject(DISTURBANCE_KINEMATIC_ESTIMATE, str(exc))
-            return
-        self._add("kinematic", DISTURBANCE_KINEMATIC_ESTIMATE, stamp_ns, (values[0], values[1]))
+        self.receive("kinematic", msg)
 
     def on_path(self, msg: Path) -> None:
         """New waypoints for the 'path' reference (the path in use stays on any rejection)."""
@@ -139,28 +124,18 @@ class XAUVGuidanceNode(MarineNode):
             return
         self.health.flags["path_waypoints"] = str(len(points))
 
-    def _add(self, name: str, topic: str, stamp_ns: int, value: Any) -> None:
-        try:
-            inputs = self._sync.add(name, stamp_ns, value)
-        except MessageRejected as exc:
-            self.reject(topic, str(exc))
-            return
-        self.health.flags["dropped_incomplete_steps"] = str(self._sync.dropped_incomplete)
-        if inputs is not None:
-            self.step(stamp_ns, inputs)
-
     # --- one guidance step ------------------------------------------------------------------
-    def step(self, stamp_ns: int, inputs: dict[str, Any]) -> None:
+    def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> GuidanceOutput:
         """Reference sample + guidance law for the complete input set of ``stamp_ns``; publish."""
-        state = inputs["odom"]
-        d_alpha, d_beta = inputs["kinematic"]
-        try:
-            ref = self.reference.sample(seconds_from_ns(stamp_ns))
-            out = self.guidance.step(stamp_ns, state, ref, d_alpha, d_beta)
-        except MessageRejected as exc:
-            self.reject(ODOM, str(exc))
-            return
+        state = values["odom"]
+        d_alpha, d_beta = values["kinematic"]
+        ref = self.reference.sample(seconds_from_ns(stamp_ns))
+        out = self.guidance.step(stamp_ns, state, ref, d_alpha, d_beta)
         e = out.errors
+        self.require_finite((out.u_d, out.q_d, out.r_d, out.u_d_dot, out.q_d_dot, out.r_d_dot, e.theta_d, e.psi_d,
+                             e.theta_d_dot, e.psi_d_dot, ref.x, ref.y, ref.z, ref.x_dot, ref.y_dot, ref.z_dot,
+                             ref.x_ddot, ref.y_ddot, ref.z_ddot),
+                            "guidance output")
         reference, _ = reference_messages_from_ned(
             stamp_ns, (ref.x, ref.y, ref.z, e.theta_d, e.psi_d),
             (ref.x_dot, ref.y_dot, ref.z_dot, e.theta_d_dot, e.psi_d_dot),
@@ -170,12 +145,13 @@ class XAUVGuidanceNode(MarineNode):
         self._rate_pub.publish(twist_stamped_from_frd(
             stamp_ns, (out.u_d_dot, 0.0, 0.0), (0.0, out.q_d_dot, out.r_d_dot)))
         self.last_output = out
-        if stamp_ns >= self._next_diagnostics_ns:
-            self._next_diagnostics_ns = stamp_ns + self._diagnostics_period_ns
-            flags = self.health.flags
-            flags["x_e"], flags["y_e"], flags["z_e"] = (f"{v:.6g}" for v in (e.x_e, e.y_e, e.z_e))
-            flags["u_d"] = f"{out.u_d:.6g}"
-            self.publish_diagnostics(stamp_ns)
+        return out
+
+    def report(self, output: GuidanceOutput) -> None:
+        e = output.errors
+        flags = self.health.flags
+        flags["x_e"], flags["y_e"], flags["z_e"] = (f"{v:.6g}" for v in (e.x_e, e.y_e, e.z_e))
+        flags["u_d"] = f"{output.u_d:.6g}"
 
 
 def main(args: list[str] | None = None) -> None:

@@ -2,12 +2,15 @@
 
 A node declares its core's :class:`~marine_msgs_py.parameters.ParameterSpec` tuple in one block,
 reads them into a flat mapping that the core's ``from_parameters`` validates, counts rejected
-inputs and reports them on ``diagnostics``.  :func:`run_node` is the jazzy demo ``main()``:
-an EventsExecutor, clean shutdown on SIGINT/SIGTERM, exit code 2 for invalid parameters.
+inputs and reports them on ``diagnostics``.  Every subscription and timer callback is guarded:
+an unexpected exception is logged and counted (flag ``callback_exceptions``) and the node keeps
+running.  :func:`run_node` is the jazzy demo ``main()``: an EventsExecutor, clean shutdown on
+SIGINT/SIGTERM, exit code 2 for invalid parameters.
 """
 
 from __future__ import annotations
 
+import functools
 from typing import Any, Callable, Sequence
 
 import rclpy
@@ -46,6 +49,7 @@ class MarineNode(Node):
     def __init__(self, node_name: str, specs: Sequence[ParameterSpec], **kwargs: Any) -> None:
         super().__init__(node_name, **kwargs)
         self.health = HealthCounters()
+        self.callback_exceptions = 0
         self.done: Future = Future()
         self._specs = tuple(specs)
         self.parameters: dict[str, Any] = self._declare(self._specs)
@@ -58,6 +62,32 @@ class MarineNode(Node):
         self.health.flags["unknown_parameters"] = ",".join(unknown)
         self._diagnostics_pub = self.create_publisher(DiagnosticArray, DIAGNOSTICS, diagnostics_qos())
         self.add_on_set_parameters_callback(self._refuse_runtime_change)
+
+    # --- guarded callbacks ------------------------------------------------------------------
+    def create_subscription(self, msg_type: Any, topic: str, callback: Callable[..., None], qos_profile: Any,
+                            **kwargs: Any) -> Any:
+        """``Node.create_subscription`` with the callback guarded (see :meth:`guard`)."""
+        return super().create_subscription(msg_type, topic, self.guard(callback, topic), qos_profile, **kwargs)
+
+    def create_timer(self, timer_period_sec: float, callback: Callable[[], None] | None, *args: Any,
+                     **kwargs: Any) -> Any:
+        """``Node.create_timer`` with the callback guarded (see :meth:`guard`)."""
+        guarded = self.guard(callback, "timer") if callback is not None else None
+        return super().create_timer(timer_period_sec, guarded, *args, **kwargs)
+
+    def guard(self, callback: Callable[..., Any], source: str) -> Callable[..., Any]:
+        """``callback`` that logs and counts any exception instead of ending the node (same signature)."""
+        @functools.wraps(callback)
+        def guarded(*args: Any) -> Any:
+            try:
+                return callback(*args)
+            except Exception as exc:  # noqa: BLE001 - no exception may end a node (issue 7)
+                self.callback_exceptions += 1
+                self.health.flags["callback_exceptions"] = str(self.callback_exceptions)
+                self.get_logger().error(f"callback of {source} raised {type(exc).__name__}: {exc} (ignored)",
+                                        throttle_duration_sec=1.0)
+                return None
+        return guarded
 
     def more_parameters(self, declared: dict[str, Any]) -> Sequence[ParameterSpec]:
         """Hook: specs that depend on a declared parameter (e.g. a law chosen by ``method``)."""

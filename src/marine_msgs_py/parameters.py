@@ -15,8 +15,9 @@ from typing import Any, Iterable, Mapping, Sequence
 from marine_msgs_py.errors import ParameterError
 
 __all__ = [
-    "DIAGNOSTICS_PERIOD_PARAMETER", "ParameterSpec", "QOS_DEPTH_PARAMETER", "check_in_open_unit_interval", "check_positive", "flatten_parameters",
-    "resolve_parameters", "unknown_parameters",
+    "DIAGNOSTICS_PERIOD_PARAMETER", "INPUT_TIMEOUT_PARAMETER", "MAX_STAMP_LEAD_PARAMETER", "MODES", "MODE_PARAMETER",
+    "ParameterSpec", "QOS_DEPTH_PARAMETER", "check_in_open_unit_interval", "check_mode", "check_positive",
+    "flatten_parameters", "resolve_parameters", "unknown_parameters",
 ]
 
 
@@ -38,6 +39,32 @@ QOS_DEPTH_PARAMETER = ParameterSpec("qos_depth", 1000, "history depth of the loc
 
 #: Sim seconds between two ``diagnostics`` messages of a node.
 DIAGNOSTICS_PERIOD_PARAMETER = ParameterSpec("diagnostics_period", 1.0, "sim seconds between diagnostics messages", 1e-3, 3600.0)
+
+
+#: The two time modes of SPEC 4 (every node of a run is in the same one).
+MODES = ("lockstep", "realtime")
+
+#: Time mode of a node: lock-step (plant-owned clock, nothing may be missed) or real-time (wall clock,
+#: watchdogs on the inputs).
+MODE_PARAMETER = ParameterSpec("mode", "lockstep", "'lockstep' (plant-owned clock, runs on message arrival) or 'realtime'")
+
+#: Real-time watchdog of the loop nodes: wall seconds an input may be silent before the safe output.
+INPUT_TIMEOUT_PARAMETER = ParameterSpec(
+    "input_timeout", 0.5, "real-time: wall seconds without a valid input before the safe output", 1e-3, 60.0)
+
+#: How far ahead an input stamp may lie: of the node's clock (real-time) or of the last complete step
+#: (lock-step).  Later stamps are rejected as coming from the future.
+MAX_STAMP_LEAD_PARAMETER = ParameterSpec(
+    "max_stamp_lead", 10.0, "sim seconds an input stamp may lie ahead of the node's time before it is rejected",
+    0.0, 1e6)
+
+
+def check_mode(value: str) -> str:
+    """Raise unless ``value`` is one of :data:`MODES`."""
+    if value not in MODES:
+        msg = f"parameter 'mode' = {value!r} must be 'lockstep' or 'realtime'"
+        raise ParameterError(msg)
+    return value
 
 
 def flatten_parameters(tree: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:

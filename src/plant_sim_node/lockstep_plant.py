@@ -22,6 +22,7 @@ flushed at the end), then calls :meth:`start_protocol`, and implements the hooks
 
 from __future__ import annotations
 
+import abc
 import time
 from typing import Any, Sequence
 
@@ -31,10 +32,10 @@ from rclpy.publisher import Publisher
 from rosgraph_msgs.msg import Clock
 
 from marine_msgs_py.conversions import ns_from_time, time_from_ns
-from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.lockstep import CommandGate, StampOrder
 from marine_msgs_py.node_base import MarineNode
-from marine_msgs_py.parameters import QOS_DEPTH_PARAMETER, ParameterSpec
+from marine_msgs_py.parameters import DIAGNOSTICS_PERIOD_PARAMETER, MODE_PARAMETER, QOS_DEPTH_PARAMETER, ParameterSpec, check_mode
 from marine_msgs_py.qos import lockstep_qos
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_msgs_py.topics import CLOCK, ODOM
@@ -42,20 +43,18 @@ from marine_msgs_py.topics import CLOCK, ODOM
 __all__ = ["LOCKSTEP_PLANT_PARAMETERS", "LockstepPlantNode"]
 
 LOCKSTEP_PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("mode", "lockstep", "'lockstep' (plant-owned clock, waits for each command) or 'realtime'"),
+    MODE_PARAMETER,
     ParameterSpec("command_timeout", 0.5, "real-time: wall seconds without a valid command before fail-safe", 1e-3, 60.0),
     ParameterSpec("lockstep_timeout", 20.0, "lock-step: wall seconds waiting for one command before aborting (0: never)", 0.0, 3600.0),
     ParameterSpec("min_subscribers", 1, "lock-step: odom subscriptions DDS must have matched before step 0", 0, 100),
     ParameterSpec("min_subscribers_per_output", 0,
                   "lock-step: matched subscriptions every other output needs before step 0 (1 with a recorder)", 0, 100),
     QOS_DEPTH_PARAMETER,
-    ParameterSpec("diagnostics_period", 1.0, "sim seconds between diagnostics messages", 1e-3, 3600.0),
+    DIAGNOSTICS_PERIOD_PARAMETER,
 )
 
-MODES = ("lockstep", "realtime")
 
-
-class LockstepPlantNode(MarineNode):
+class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
     """Clock, command gate, subscriber wait, lock-step timeout and real-time fail-safe of a plant."""
 
     #: What the fail-safe command does, for the log line (subclasses override).
@@ -66,10 +65,7 @@ class LockstepPlantNode(MarineNode):
     def __init__(self, node_name: str, specs: Sequence[ParameterSpec], **kwargs: Any) -> None:
         super().__init__(node_name, (*specs, *LOCKSTEP_PLANT_PARAMETERS), **kwargs)
         p = self.parameters
-        self.mode: str = p["mode"]
-        if self.mode not in MODES:
-            msg = f"parameter 'mode' = {self.mode!r} must be 'lockstep' or 'realtime'"
-            raise ParameterError(msg)
+        self.mode: str = check_mode(p["mode"])
         self.qos = lockstep_qos(int(p["qos_depth"]))
         self._gate = CommandGate()
         self._stamp_order = StampOrder()
@@ -107,34 +103,34 @@ class LockstepPlantNode(MarineNode):
             self.publish_step()
 
     @property
+    @abc.abstractmethod
     def sim_time_ns(self) -> int:
         """Sim time of the core's current state (integer ns)."""
-        raise NotImplementedError
 
     @property
+    @abc.abstractmethod
     def sim_finished(self) -> bool:
         """True once the core has reached the scenario duration."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def parse_command(self, msg: Any) -> Any:
         """Validated command of a message; raise MessageRejected (nothing changes) if invalid."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def hold_command(self, command: Any) -> None:
         """Make ``command`` the one held over the next step(s)."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def hold_fail_safe(self) -> None:
         """Hold the fail-safe command (real-time mode, no valid command within the timeout)."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def step_core(self) -> None:
         """Advance the core one control period with the held command."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def publish_outputs(self, stamp_ns: int) -> None:
         """Publish the vehicle outputs of the current step (``/clock`` is already out)."""
-        raise NotImplementedError
 
     # --- publishing -------------------------------------------------------------------------
     def publish_step(self) -> None:

@@ -1,0 +1,205 @@
+"""Base class of every node that runs on a synchronised set of inputs (imports rclpy: nodes only).
+
+The guidance, observer, controller and allocator nodes all do the same thing per message:
+
+1. read the stamp and parse the message into what the core takes (a ``parse`` function that
+   raises :class:`~marine_msgs_py.errors.MessageRejected`);
+2. reject stamps from the future (more than ``max_stamp_lead`` ahead of the node's clock in
+   real-time mode, of the last complete step in lock-step mode);
+3. add the value to an exact-stamp :class:`~marine_msgs_py.lockstep.InputSynchronizer`;
+4. when the set of a stamp is complete, call the core (:meth:`SynchronizedNode.on_inputs`) and
+   publish, stamped with that stamp; a MessageRejected from the core is counted, any other
+   exception is logged and counted (``core_exceptions``), and the node keeps its last valid output;
+5. publish ``diagnostics`` every ``diagnostics_period`` sim seconds.
+
+:class:`SynchronizedNode` writes that once.  A subclass declares its inputs with
+:meth:`~SynchronizedNode.add_input` and implements :meth:`~SynchronizedNode.on_inputs` (and,
+optionally, :meth:`~SynchronizedNode.report` and :meth:`~SynchronizedNode.publish_safe_output`).
+
+Real-time mode (``mode: realtime``) adds a watchdog: when any input has been silent for
+``input_timeout`` wall seconds, the node reports the stale inputs (flag ``stale_inputs``, ERROR
+level) and publishes its safe output (:meth:`publish_safe_output`: zero thrust, fins neutral for
+the controller and the allocator) stamped with the newest stamp it has seen, each time a newer one
+arrives, until every input is fresh again.
+"""
+
+from __future__ import annotations
+
+import abc
+import math
+import time
+from dataclasses import dataclass
+from functools import partial
+from typing import Any, Callable, Iterable, Mapping, Sequence
+
+from diagnostic_msgs.msg import DiagnosticStatus
+
+from marine_msgs_py.conversions import ns_from_time
+from marine_msgs_py.errors import MessageRejected
+from marine_msgs_py.lockstep import InputSynchronizer
+from marine_msgs_py.node_base import MarineNode
+from marine_msgs_py.parameters import (
+    DIAGNOSTICS_PERIOD_PARAMETER, INPUT_TIMEOUT_PARAMETER, MAX_STAMP_LEAD_PARAMETER, MODE_PARAMETER,
+    QOS_DEPTH_PARAMETER, ParameterSpec, check_mode,
+)
+from marine_msgs_py.qos import lockstep_qos
+from marine_msgs_py.timeutil import ns_from_seconds
+from marine_msgs_py.topics import ODOM
+
+__all__ = ["SYNC_NODE_PARAMETERS", "SynchronizedNode"]
+
+#: The parameters every synchronised node has (time mode, watchdog, QoS depth, diagnostics cadence).
+SYNC_NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
+    MODE_PARAMETER,
+    INPUT_TIMEOUT_PARAMETER,
+    MAX_STAMP_LEAD_PARAMETER,
+    QOS_DEPTH_PARAMETER,
+    DIAGNOSTICS_PERIOD_PARAMETER,
+)
+
+
+@dataclass(frozen=True)
+class _Input:
+    topic: str
+    parse: Callable[[Any], Any]
+
+
+class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
+    """Parse -> synchronise per stamp -> core -> publish, with rejection counts, diagnostics and watchdog."""
+
+    #: Where a MessageRejected of the core is counted (the state input, as the cores reject states).
+    CORE_SOURCE = ODOM
+
+    def __init__(self, node_name: str, specs: Sequence[ParameterSpec], **kwargs: Any) -> None:
+        super().__init__(node_name, (*specs, *SYNC_NODE_PARAMETERS), **kwargs)
+        p = self.parameters
+        self.mode: str = check_mode(p["mode"])
+        self.qos = lockstep_qos(int(p["qos_depth"]))
+        self.input_timeout = float(p["input_timeout"])
+        self._max_lead_ns = ns_from_seconds(p["max_stamp_lead"])
+        self._diagnostics_period_ns = ns_from_seconds(p["diagnostics_period"])
+        self._next_diagnostics_ns = 0
+        self._inputs: dict[str, _Input] = {}
+        self._sync: InputSynchronizer | None = None
+        self._started_wall = time.monotonic()
+        self.last_input_wall: dict[str, float] = {}
+        self.newest_stamp_ns: int | None = None
+        self.last_output_ns: int | None = None
+        self.stale_inputs: tuple[str, ...] = ()
+        self.safe_outputs = 0
+        self.core_exceptions = 0
+        if self.mode == "realtime":
+            self.create_timer(min(0.1, self.input_timeout / 5.0), self.check_inputs)
+
+    # --- for subclasses ---------------------------------------------------------------------
+    def add_input(self, name: str, msg_type: Any, topic: str, parse: Callable[[Any], Any],
+                  callback: Callable[[Any], None] | None = None) -> None:
+        """Require input ``name`` from ``topic``; ``parse(msg)`` gives the core's value or raises MessageRejected.
+
+        ``callback`` is the node's public callback (which calls :meth:`receive`), so tests can call it.
+        """
+        self._inputs[name] = _Input(topic, parse)
+        self._sync = InputSynchronizer(tuple(self._inputs))
+        self.create_subscription(msg_type, topic, callback or partial(self.receive, name), self.qos)
+
+    @abc.abstractmethod
+    def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> Any:
+        """Run the core on the complete input set of ``stamp_ns`` and publish; return what was published.
+
+        Raise MessageRejected (nothing published, the core's state untouched) when the core refuses.
+        """
+
+    def report(self, output: Any) -> None:
+        """Put the last output into ``self.health.flags`` before a diagnostics message (default: nothing)."""
+
+    def publish_safe_output(self, stamp_ns: int) -> bool:
+        """Publish the safe output stamped ``stamp_ns`` (real-time watchdog); return False if the node has none."""
+        return False
+
+    @staticmethod
+    def require_finite(values: Iterable[float], what: str) -> None:
+        """Raise MessageRejected unless every value is finite (no output ever carries a NaN)."""
+        for v in values:
+            if not math.isfinite(v):
+                msg = f"{what} is not finite ({v}): not published"
+                raise MessageRejected(msg)
+
+    # --- inputs -----------------------------------------------------------------------------
+    def receive(self, name: str, msg: Any) -> None:
+        """Parse, check and synchronise one message of input ``name``; run the core when its set is complete."""
+        spec = self._inputs[name]
+        assert self._sync is not None
+        try:
+            stamp_ns = ns_from_time(msg.header.stamp)
+            value = spec.parse(msg)
+            self._check_lead(stamp_ns)
+            inputs = self._sync.add(name, stamp_ns, value)
+        except MessageRejected as exc:
+            self.reject(spec.topic, str(exc))
+            return
+        self.last_input_wall[name] = time.monotonic()
+        if self.newest_stamp_ns is None or stamp_ns > self.newest_stamp_ns:
+            self.newest_stamp_ns = stamp_ns
+        self.health.flags["dropped_incomplete_steps"] = str(self._sync.dropped_incomplete)
+        if inputs is not None:
+            self._run_core(stamp_ns, inputs)
+
+    def _check_lead(self, stamp_ns: int) -> None:
+        if self.mode == "realtime":
+            now_ns = self.get_clock().now().nanoseconds
+            reference = now_ns if now_ns > 0 else None      # sim time not received yet: no check
+        else:
+            reference = self._sync.last_completed_ns if self._sync is not None else None
+        if reference is not None and stamp_ns > reference + self._max_lead_ns:
+            msg = (f"stamp {stamp_ns} ns lies in the future: more than max_stamp_lead "
+                   f"{self._max_lead_ns * 1e-9:g} s after {reference} ns")
+            raise MessageRejected(msg)
+
+    def _run_core(self, stamp_ns: int, inputs: Mapping[str, Any]) -> None:
+        try:
+            output = self.on_inputs(stamp_ns, inputs)
+        except MessageRejected as exc:
+            self.reject(self.CORE_SOURCE, str(exc))
+            return
+        except Exception as exc:  # noqa: BLE001 - no exception may end a node (issue 7)
+            self.core_exceptions += 1
+            self.health.flags["core_exceptions"] = str(self.core_exceptions)
+            self.get_logger().error(f"core raised {type(exc).__name__} at {stamp_ns} ns: {exc} "
+                                    "(step skipped, last output stands)", throttle_duration_sec=1.0)
+            return
+        self.last_output_ns = stamp_ns
+        if stamp_ns >= self._next_diagnostics_ns:
+            self._next_diagnostics_ns = stamp_ns + self._diagnostics_period_ns
+            self.report(output)
+            self.publish_health(stamp_ns)
+
+    def publish_health(self, stamp_ns: int) -> None:
+        """Diagnostics with ERROR level while inputs are stale (real-time), else the counters' level."""
+        if self.stale_inputs:
+            self.publish_diagnostics(stamp_ns, level=DiagnosticStatus.ERROR,
+                                     message=f"stale inputs {list(self.stale_inputs)}: safe output")
+        else:
+            self.publish_diagnostics(stamp_ns)
+
+    # --- real-time watchdog -----------------------------------------------------------------
+    def check_inputs(self) -> None:
+        """Watchdog tick (real-time): safe output while any input is older than ``input_timeout``."""
+        now = time.monotonic()
+        stale = tuple(n for n in self._inputs
+                      if now - self.last_input_wall.get(n, self._started_wall) > self.input_timeout)
+        if stale and not self.stale_inputs:
+            self.get_logger().error(f"inputs {list(stale)} silent for more than {self.input_timeout} s: safe output")
+        elif not stale and self.stale_inputs:
+            self.get_logger().info("every input is fresh again: leaving the safe output")
+        self.stale_inputs = stale
+        self.health.flags["stale_inputs"] = ",".join(stale)
+        if not stale:
+            return
+        stamp = self.newest_stamp_ns
+        if stamp is None or (self.last_output_ns is not None and stamp <= self.last_output_ns):
+            return
+        if self.publish_safe_output(stamp):
+            self.last_output_ns = stamp
+            self.safe_outputs += 1
+            self.health.flags["safe_outputs"] = str(self.safe_outputs)
+            self.publish_health(stamp)
