@@ -115,6 +115,8 @@ class ReplayResult:
     unrecorded_tail: int               # outputs after a topic's last recorded stamp (not divergences)
     first: Divergence | None
     wall_time: float
+    rejected: int = 0                  # inputs the node rejected during the replay
+    last_rejection: str = ""
 
     @property
     def ok(self) -> bool:
@@ -132,8 +134,9 @@ class ReplayResult:
         if self.ok:
             tail = f" ({self.unrecorded_tail} after the bag's end)" if self.unrecorded_tail else ""
             return f"PASS {head}{tail}"
+        rejected = f"; the node rejected {self.rejected} inputs (last: {self.last_rejection})" if self.rejected else ""
         return (f"FAIL {head}\n  {self.mismatched} mismatched, {self.missing} missing, {self.extra} extra; "
-                f"first divergence: {self.first.describe() if self.first else ''}")
+                f"first divergence: {self.first.describe() if self.first else ''}{rejected}")
 
 
 # --- field comparison ------------------------------------------------------------------------
@@ -390,7 +393,8 @@ def replay_node(bag: str | Path | BagReader, node: str, *, tolerance: float = 0.
         return ReplayResult(
             bag=reader.path, node=node, executable=exe, inputs_fed=len(inputs), compared=dict(capture.compared),
             mismatched=capture.mismatched, missing=missing, extra=capture.extra, unrecorded_tail=capture.tail,
-            first=capture.first(), wall_time=time.perf_counter() - start_wall)
+            first=capture.first(), wall_time=time.perf_counter() - start_wall,
+            rejected=instance.health.total_rejected, last_rejection=instance.health.last_reason)
     finally:
         if instance is not None:
             instance.destroy_node()
