@@ -43,6 +43,7 @@ from marine_msgs_py.conversions import (
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import flatten_parameters, unknown_parameters
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5
+from marine_tools.scenario import find_scenario
 from plant_sim_node.lockstep_plant import LOCKSTEP_PLANT_PARAMETERS
 from plant_sim_node.rov5_plant import ROV5Plant, ROV5PlantConfig
 
@@ -59,7 +60,6 @@ EXECUTABLES = {
     "controller": "controller_nodes/rov5_controller",
     "recorder": "marine_bags/recorder",
 }
-SCENARIO_DIR = Path(__file__).resolve().parents[2] / "scenarios"
 
 
 @dataclass(frozen=True)
@@ -110,15 +110,9 @@ def scenario_from_mapping(tree: Mapping[str, Any], *, source: str = "<mapping>")
 
 
 def load_scenario(path: str | Path) -> ROV5Scenario:
-    """Load a scenario file; a bare name (``rov5_ndob``) is looked up in the repository's ``scenarios/``."""
-    p = Path(path)
-    if not p.exists() and not p.suffix:
-        p = SCENARIO_DIR / f"{path}.yaml"
-    try:
-        tree = yaml.safe_load(p.read_text())
-    except OSError as exc:
-        msg = f"scenario: cannot read '{path}': {exc}"
-        raise ParameterError(msg) from None
+    """Load a scenario by name (``rov5_ndob``) or file (found by ``marine_tools.scenario``) and validate it."""
+    p = find_scenario(path)
+    tree = yaml.safe_load(p.read_text())
     if not isinstance(tree, Mapping):
         msg = f"scenario '{p}' is not a mapping"
         raise ParameterError(msg)

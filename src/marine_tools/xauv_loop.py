@@ -48,7 +48,6 @@ from pathlib import Path
 from typing import Any, Mapping
 
 import numpy as np
-import yaml
 
 from allocator_node.xauv_allocation import XAUVAllocator, XAUVAllocatorConfig
 from controller_nodes.ftedo import XAUVObserver, XAUVObserverConfig
@@ -57,9 +56,9 @@ from guidance_node.xauv_guidance import XAUVGuidance, XAUVGuidanceConfig
 from guidance_node.xauv_reference import XAUVReference, XAUVReferenceConfig
 from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from_odometry
 from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.parameters import flatten_parameters
 from marine_msgs_py.timeutil import seconds_from_ns
 from marine_tools import evaluation
+from marine_tools import scenario as scenario_file
 from plant_sim_node.xauv_plant import XAUVPlant, XAUVPlantConfig
 
 __all__ = ["LoopRecord", "XAUVLoop", "load_scenario", "main"]
@@ -68,13 +67,9 @@ NODE_SECTIONS = ("plant", "guidance", "observer", "controller", "allocator", "re
 
 
 def load_scenario(path: str | Path) -> dict[str, dict[str, Any]]:
-    """Scenario file -> ``{section: {dotted.name: value}}`` (the ``ros__parameters`` of each)."""
-    tree = yaml.safe_load(Path(path).read_text())
-    out: dict[str, dict[str, Any]] = {}
-    for section, body in tree.items():
-        params = (body or {}).get("ros__parameters", {})
-        out[section] = flatten_parameters(params)
-    return out
+    """Scenario (name or file) -> ``{section: {dotted.name: value}}`` (the ``ros__parameters`` of each)."""
+    scenario = scenario_file.load_scenario(path)
+    return {section: scenario.parameters(section) for section in scenario.sections if section != "/**"}
 
 
 @dataclass

@@ -30,11 +30,11 @@ from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
 
+from marine_tools.scenario import find_scenario
 from marine_tools.xauv_loop import XAUVLoop, load_scenario
 
 __all__ = ["Evaluation", "SEARCH_SPACES", "evaluate", "main", "run_metrics"]
 
-SCENARIO_DIR = Path(__file__).resolve().parents[2] / "scenarios"
 PROPOSED = "xauv_case2"
 BASELINE_SCENARIOS = {"ismc": "xauv_case2_ismc", "fuzzy_pid": "xauv_case2_fpid",
                       "backstepping": "xauv_case2_backstepping"}
@@ -175,10 +175,10 @@ def _candidates(coord: Coordinate, current: Any) -> list[Any]:
 
 def search(method: str, *, sweeps: int, jobs: int, log: Callable[[str], None]) -> Evaluation:
     """Coordinate descent of :data:`SEARCH_SPACES` [method] under the criterion of the module docstring."""
-    proposed = run_metrics(SCENARIO_DIR / f"{PROPOSED}.yaml")
+    proposed = run_metrics(find_scenario(PROPOSED))
     budget = {"fin_energy": proposed["fin_energy"], "peak_thrust": proposed["peak_thrust"]}
     log(f"# budget from {PROPOSED}: {json.dumps(budget)}; proposed MAE {proposed['mae']}")
-    scenario = SCENARIO_DIR / f"{BASELINE_SCENARIOS[method]}.yaml"
+    scenario = find_scenario(BASELINE_SCENARIOS[method])
     best = evaluate(scenario, _start(method, scenario), budget)
     log(f"{method} start J={best.J:.6f} viol={best.violation:.4f} {json.dumps(best.metrics)}")
     with ProcessPoolExecutor(max_workers=jobs) as pool:
