@@ -1,7 +1,8 @@
 """numpy/tuple <-> message converters for the SPEC 3 types, with input validation.
 
 Every ``*_from_*message`` reader checks what a core must never see: NaN/Inf, wrong frames,
-non-unit quaternions, wrong sizes or unknown names.  It raises :class:`MessageRejected` with a
+non-unit quaternions, covariances that are not symmetric positive semidefinite (all zeros, "unknown",
+is allowed), wrong sizes or unknown names.  It raises :class:`MessageRejected` with a
 reason; nodes count and report it and keep their last valid input.
 """
 
@@ -10,6 +11,7 @@ from __future__ import annotations
 import math
 from typing import Iterable, Sequence
 
+import numpy as np
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import AccelStamped, TwistStamped, Vector3Stamped, WrenchStamped
 from nav_msgs.msg import Odometry
@@ -30,7 +32,7 @@ from marine_msgs_py.timeutil import NS_PER_S
 from marine_msgs_py.topics import BODY_FRAME, WORLD_FRAME
 
 __all__ = [
-    "frd_from_twist_stamped", "frd_from_wrench_stamped", "joint_state_from_values",
+    "check_covariance", "frd_from_twist_stamped", "frd_from_wrench_stamped", "joint_state_from_values",
     "joint_values_from_message", "ned_from_odometry", "ned_from_reference",
     "ned_from_reference_acceleration", "reference_messages_from_ned", "ns_from_time", "odometry_from_ned",
     "odometry_from_xauv_state", "time_from_ns", "twist_stamped_from_frd",
@@ -39,6 +41,8 @@ __all__ = [
 ]
 
 QUATERNION_NORM_TOLERANCE = 1e-3
+#: Relative tolerance of the covariance checks (symmetry, smallest eigenvalue).
+COVARIANCE_TOLERANCE = 1e-9
 
 
 def time_from_ns(ns: int) -> Time:
@@ -64,6 +68,29 @@ def _check_finite(values: Iterable[float], what: str) -> None:
 def _check_frame(actual: str, expected: str, what: str) -> None:
     if actual != expected:
         msg = f"{what} has frame_id '{actual}', expected '{expected}'"
+        raise MessageRejected(msg)
+
+
+def check_covariance(values: Sequence[float], what: str, size: int = 6) -> None:
+    """Raise MessageRejected unless ``values`` is a symmetric positive semidefinite size x size matrix
+    (row-major), or all zeros (unknown, REP 145)."""
+    m = np.asarray(values, dtype=float)
+    if m.shape != (size * size,):
+        msg = f"{what} has {m.size} values, expected {size * size}"
+        raise MessageRejected(msg)
+    if not m.any():
+        return
+    if not np.isfinite(m).all():
+        msg = f"{what} contains a non-finite value"
+        raise MessageRejected(msg)
+    m = m.reshape(size, size)
+    scale = max(1.0, float(np.abs(m).max()))
+    if float(np.abs(m - m.T).max()) > COVARIANCE_TOLERANCE * scale:
+        msg = f"{what} is not symmetric"
+        raise MessageRejected(msg)
+    smallest = float(np.linalg.eigvalsh(m).min())
+    if smallest < -COVARIANCE_TOLERANCE * scale:
+        msg = f"{what} is not positive semidefinite (smallest eigenvalue {smallest:.6g})"
         raise MessageRejected(msg)
 
 
@@ -116,6 +143,8 @@ def ned_from_odometry(
     if abs(norm - 1.0) > QUATERNION_NORM_TOLERANCE:
         text = f"odometry orientation quaternion has norm {norm:.6g}, expected 1"
         raise MessageRejected(text)
+    check_covariance(msg.pose.covariance, "odometry pose covariance")
+    check_covariance(msg.twist.covariance, "odometry twist covariance")
     q = quaternion_enu_flu_to_ned_frd((o.w / norm, o.x / norm, o.y / norm, o.z / norm))
     return (
         enu_to_ned((p.x, p.y, p.z)),

@@ -26,7 +26,7 @@ from rclpy.task import Future
 from marine_msgs_py.conversions import time_from_ns
 from marine_msgs_py.diagnostics import HealthCounters
 from marine_msgs_py.errors import MarineError, ParameterError
-from marine_msgs_py.parameters import ParameterSpec, unknown_parameters
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, unknown_parameters
 from marine_msgs_py.qos import diagnostics_qos
 from marine_msgs_py.topics import DIAGNOSTICS
 
@@ -56,6 +56,8 @@ class MarineNode(Node):
         more = tuple(self.more_parameters(self.parameters))
         self.parameters.update(self._declare(more))
         self._specs += more
+        # type and range of every declared parameter, before any core sees them (ParameterError: exit 2)
+        self.parameters = resolve_parameters(self._specs, self.parameters)
         unknown = unknown_parameters(self._parameter_overrides.keys(), self._specs)
         for name in unknown:
             self.get_logger().warning(f"unknown parameter '{name}' in the parameters given to this node: ignored")

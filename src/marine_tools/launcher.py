@@ -4,7 +4,9 @@ Each ``package/executable`` of the scenario starts with ``ros2 run`` when the ro
 ament install of the package exist, otherwise as the console script of this environment.  The
 launcher sets ``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST`` and a run-unique ``ROS_DOMAIN_ID``
 (unless one is given), shows progress from ``/clock``, waits for the plant to finish, stops every
-other node with SIGINT (the recorder last), and exits non-zero if any node failed.  Children get
+other node with SIGINT (the recorder last), and exits non-zero if any node failed.  A node that dies
+stops a lock-step run at once; in real time the run goes on (the plant holds its fail-safe, a
+restarted node can take over) and the death is reported at the end.  Children get
 SIGTERM if the launcher itself dies, so no orphan is left.
 """
 
@@ -188,8 +190,10 @@ def run_scenario(
     logs.mkdir(parents=True, exist_ok=True)
     all_overrides: dict[str, dict[str, Any]] = {k: dict(v) for k, v in (overrides or {}).items()}
     executables = list(scenario.executables)
-    if realtime:
-        all_overrides.setdefault("plant", {})["mode"] = "realtime"
+    if realtime:   # every node of the loop (not the recorder) switches: plant timer, watchdogs
+        sections = [k for k in (yaml.safe_load(scenario.path.read_text()) or {}) if k not in ("scenario", "recorder")]
+        for section in {"plant", *sections}:
+            all_overrides.setdefault(section, {})["mode"] = "realtime"
     bag = Path(bag_dir).resolve() if bag_dir else None
     if bag is None:
         executables = [e for e in executables if e != RECORDER]
@@ -242,10 +246,15 @@ def run_scenario(
         while not interrupted:
             if procs[plant].poll() is not None:
                 break
-            died = [e for e, p in procs.items() if e != plant and p.poll() is not None]
+            died = [e for e, p in procs.items() if e != plant and p.poll() is not None
+                    and f"{e} exited early with code {p.returncode}" not in failures]
             if died:
                 failures += [f"{e} exited early with code {procs[e].returncode}" for e in died]
-                break
+                if not realtime:
+                    break
+                # real time: the plant holds its fail-safe and a restarted node may take over
+                print(f"[{scenario.name}] {', '.join(died)} died: the plant goes fail-safe, the run goes on",
+                      file=stream, flush=True)
             time.sleep(0.05)
         # stop: the plant first (if still running), then the loop nodes, the recorder last
         for exe in [plant] + [e for e in order if e not in (plant, RECORDER)]:

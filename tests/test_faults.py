@@ -1,0 +1,251 @@
+"""Process faults of a multi-process run (issue 7), through ``scripts/run_scenario.sh``:
+
+* real time, seed 002 Case 2 closed loop: ``kill -9`` of the controller -> the plant applies zero
+  thrust within the command timeout (measured), a restarted controller takes over again;
+* lock-step: a hung controller (SIGSTOP) -> the plant aborts with exit code 3 after
+  ``lockstep_timeout`` and the launcher reports it;
+* lock-step with a bag: ``kill -9`` of the recorder -> the launcher reports it, and
+  ``marine-bag-recover`` makes the bag readable up to its last flush (a contiguous prefix of steps);
+* SIGINT to ``run_scenario.sh`` -> every process ends (checked in /proc by the run's unique log
+  directory) and the bag is closed (metadata.yaml counts match the messages).
+
+The measured figures are printed (``-s``) and written up in docs/FAULTS.md.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import threading
+import time
+from pathlib import Path
+from typing import Any, Callable
+
+import pytest
+import yaml
+
+rclpy = pytest.importorskip("rclpy")
+
+from rclpy.context import Context  # noqa: E402
+from rclpy.executors import SingleThreadedExecutor  # noqa: E402
+from rclpy.qos import QoSProfile, ReliabilityPolicy  # noqa: E402
+from sensor_msgs.msg import JointState  # noqa: E402
+from rosgraph_msgs.msg import Clock  # noqa: E402
+
+from marine_bags.reader import BagReader, check_bag  # noqa: E402
+
+pytestmark = pytest.mark.ros
+
+ROOT = Path(__file__).resolve().parents[1]
+SCRIPT = ROOT / "scripts" / "run_scenario.sh"
+DOMAIN = int(os.environ["ROS_DOMAIN_ID"])
+
+
+def wait_for(predicate: Callable[[], Any], timeout: float, what: str) -> Any:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(0.02)
+    raise AssertionError(f"timed out after {timeout} s waiting for {what}")
+
+
+def processes_with(marker: str) -> dict[int, str]:
+    """pid -> command line of every live process whose command line contains ``marker``."""
+    found = {}
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            cmdline = (entry / "cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
+            state = (entry / "stat").read_text().rsplit(")", 1)[1].split()[0]
+        except OSError:
+            continue
+        if marker in cmdline and state != "Z":
+            found[int(entry.name)] = cmdline
+    return found
+
+
+def node_pid(marker: str, executable: str) -> int:
+    pids = [p for p, c in processes_with(marker).items() if any(Path(a).name == executable for a in c.split(" ")[:2])]
+    assert len(pids) == 1, pids
+    return pids[0]
+
+
+class Probe:
+    """A node of the test process following ``actuators/applied`` and ``/clock`` (wall time of arrival)."""
+
+    def __init__(self) -> None:
+        self.context = Context()
+        rclpy.init(context=self.context)
+        self.node = rclpy.create_node("fault_probe", context=self.context)
+        self.applied: list[tuple[float, float, int]] = []      # (wall, thrust, stamp ns)
+        self.clock = 0.0
+        qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+        self.node.create_subscription(JointState, "actuators/applied", self._on_applied, qos)
+        self.node.create_subscription(Clock, "/clock", self._on_clock, qos)
+        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._spin, daemon=True)
+        self._thread.start()
+
+    def _on_applied(self, msg: JointState) -> None:
+        self.applied.append((time.monotonic(), msg.effort[-1], msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec))
+
+    def _on_clock(self, msg: Clock) -> None:
+        self.clock = msg.clock.sec + msg.clock.nanosec * 1e-9
+
+    def _spin(self) -> None:
+        while not self._stop.is_set():
+            self.executor.spin_once(timeout_sec=0.05)
+
+    def close(self) -> None:
+        self._stop.set()
+        self._thread.join(timeout=5)
+        self.node.destroy_node()
+        rclpy.try_shutdown(context=self.context)
+
+
+def start(scenario: Path | str, logs: Path, *args: str) -> subprocess.Popen[str]:
+    return subprocess.Popen(["bash", str(SCRIPT), str(scenario), "--domain-id", str(DOMAIN), "--log-dir", str(logs),
+                             *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+
+
+def scenario_copy(tmp_path: Path, name: str, changes: dict[str, dict[str, Any]]) -> Path:
+    data = yaml.safe_load((ROOT / "scenarios" / f"{name}.yaml").read_text())
+    for node, params in changes.items():
+        data.setdefault(node, {"ros__parameters": {}})["ros__parameters"].update(params)
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    return path
+
+
+@pytest.fixture
+def probe():
+    p = Probe()
+    yield p
+    p.close()
+
+
+def test_realtime_controller_kill_fail_safe_and_restart(tmp_path, probe):
+    logs = tmp_path / "logs"
+    scenario = scenario_copy(tmp_path, "xauv_case2", {"plant": {"command_timeout": 0.5}})
+    proc = start(scenario, logs, "--realtime", "--duration", "14")
+    restarted: subprocess.Popen[bytes] | None = None
+    try:
+        wait_for(lambda: sum(1 for _, thrust, _ in probe.applied if thrust > 0.5) > 50, 30, "closed-loop thrust")
+        pid = node_pid(str(logs), "xauv_controller")
+        cmdline = (Path(f"/proc/{pid}/cmdline").read_bytes().split(b"\0"))[:-1]
+        environ = dict(kv.split(b"=", 1) for kv in Path(f"/proc/{pid}/environ").read_bytes().split(b"\0") if b"=" in kv)
+        t_kill = time.monotonic()
+        os.kill(pid, signal.SIGKILL)
+        zero = wait_for(lambda: next((a for a in probe.applied if a[0] > t_kill and a[1] == 0.0), None), 5,
+                        "zero thrust after the kill")
+        latency = zero[0] - t_kill
+        last_live = max(s for w, t, s in probe.applied if w <= t_kill)
+        print(f"\nfail-safe latency after kill -9 of the controller: {latency * 1e3:.0f} ms "
+              f"(command_timeout 0.5 s); last commanded step {last_live * 1e-9:.2f} s")
+        assert latency < 0.5 + 0.3
+        time.sleep(1.0)
+        t_restart = time.monotonic()
+        restarted = subprocess.Popen(cmdline, env={k.decode(): v.decode() for k, v in environ.items()},
+                                     stdout=(tmp_path / "restarted.log").open("wb"), stderr=subprocess.STDOUT)
+        back = wait_for(lambda: next((a for a in probe.applied if a[0] > t_restart and a[1] > 0.5), None), 20,
+                        "thrust after the restart")
+        print(f"restarted controller took over after {back[0] - t_restart:.2f} s (process start included)")
+        time.sleep(1.0)
+        tail = [t for w, t, _ in probe.applied if w > back[0] + 0.5]
+        assert tail and sum(1 for t in tail if t > 0.5) > 0.8 * len(tail)   # the loop runs again
+        out, _ = proc.communicate(timeout=40)
+        assert proc.returncode == 1, out
+        assert "controller_nodes/xauv_controller exited early with code -9" in out
+        assert "the run goes on" in out
+    finally:
+        if restarted is not None:
+            restarted.send_signal(signal.SIGINT)
+            restarted.wait(timeout=15)
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+
+
+def test_lockstep_hung_controller_aborts_plant_with_3(tmp_path, probe):
+    logs = tmp_path / "logs"
+    scenario = scenario_copy(tmp_path, "xauv_open_loop", {"plant": {"lockstep_timeout": 1.5, "duration": 600.0}})
+    proc = start(scenario, logs)
+    pid = None
+    try:
+        wait_for(lambda: probe.clock > 2.0, 30, "the run to start")
+        pid = node_pid(str(logs), "standin_controller")
+        os.kill(pid, signal.SIGSTOP)
+        t_stop = time.monotonic()
+        plant = node_pid(str(logs), "xauv_plant")
+        wait_for(lambda: plant not in processes_with(str(logs)), 10, "the plant to abort")
+        print(f"\nlock-step abort {time.monotonic() - t_stop:.2f} s after the controller hung (timeout 1.5 s)")
+        os.kill(pid, signal.SIGCONT)       # lets it take the launcher's SIGINT
+        out, _ = proc.communicate(timeout=30)
+        assert proc.returncode == 1
+        assert "plant_sim_node/xauv_plant exited with code 3" in out, out
+        plant_log = (logs / "plant_sim_node__xauv_plant.log").read_text()
+        assert "no valid 'actuators/command'" in plant_log and "aborting the run" in plant_log
+        assert not processes_with(str(logs))
+    finally:
+        if pid is not None and pid in processes_with(str(logs)):
+            os.kill(pid, signal.SIGKILL)
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+
+
+def test_recorder_sigkill_bag_recovers_to_last_flush(tmp_path, probe):
+    logs, bag = tmp_path / "logs", tmp_path / "bag"
+    scenario = scenario_copy(tmp_path, "xauv_open_loop", {"plant": {"duration": 600.0},
+                                                          "recorder": {"chunk_size": 65536}})
+    proc = start(scenario, logs, "--bag", str(bag))
+    try:
+        wait_for(lambda: probe.clock > 20.0, 40, "20 s of sim time")
+        os.kill(node_pid(str(logs), "recorder"), signal.SIGKILL)
+        steps_sent = int(probe.clock / 0.02) + 1
+        out, _ = proc.communicate(timeout=30)
+        assert proc.returncode == 1 and "marine_bags/recorder exited early with code -9" in out, out
+        assert not processes_with(str(logs))
+        rec = subprocess.run([str(Path(os.environ.get("VIRTUAL_ENV", "")) / "bin" / "marine-bag-recover"), str(bag)],
+                             capture_output=True, text=True, timeout=60)
+        assert rec.returncode == 0, rec.stdout + rec.stderr
+        with BagReader(bag) as reader:
+            stamps = [m.header.stamp.sec * 10**9 + m.header.stamp.nanosec for _, m in reader.read_topic("/odom")]
+        assert stamps == [k * 20_000_000 for k in range(len(stamps))]     # a contiguous prefix from step 0
+        print(f"\nrecorder killed at ~{steps_sent} steps: {len(stamps)} odometry steps recovered "
+              f"(lost {steps_sent - len(stamps)}, the unflushed tail)")
+        assert len(stamps) > 0.5 * steps_sent
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+
+
+def test_sigint_to_run_scenario_stops_everything_and_closes_the_bag(tmp_path, probe):
+    logs, bag = tmp_path / "logs", tmp_path / "bag"
+    scenario = scenario_copy(tmp_path, "xauv_open_loop", {"plant": {"duration": 600.0}})
+    proc = start(scenario, logs, "--bag", str(bag))
+    try:
+        wait_for(lambda: probe.clock > 5.0, 40, "5 s of sim time")
+        assert len(processes_with(str(logs))) >= 4        # bash -> python launcher, plant, controller, recorder
+        proc.send_signal(signal.SIGINT)
+        out, _ = proc.communicate(timeout=40)
+        assert proc.returncode == 130, out
+        assert not processes_with(str(logs))               # no orphan
+        report = check_bag(bag)
+        assert report.metadata_counts_match and report.messages > 0
+        meta = yaml.safe_load((bag / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
+        with BagReader(bag) as reader:
+            odom = [m.header.stamp for _, m in reader.read_topic("/odom")]
+        counts = {t["topic_metadata"]["name"]: t["message_count"] for t in meta["topics_with_message_count"]}
+        assert counts["/odom"] == len(odom) > 200
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
