@@ -43,6 +43,7 @@ from typing import Any, Mapping, Sequence
 
 from marine_msgs_py.description import FinGeometry, load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.mathutils import finite_scalar, stamp_ns_of
 from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_msgs_py.xauv_model import XAUVModel
@@ -459,11 +460,11 @@ class XAUVAllocator:
         Raises :class:`MessageRejected` (state unchanged) on NaN/Inf inputs, a negative error norm, or
         a stamp not later than the previous call's.
         """
-        for name, value in (("tau_q_d", tau_q_d), ("tau_r_d", tau_r_d), ("u", u),
-                            ("position_error_norm", position_error_norm)):
-            if not math.isfinite(value):
-                msg = f"allocation input {name} = {value} is not finite"
-                raise MessageRejected(msg)
+        stamp_ns = stamp_ns_of(stamp_ns)
+        tau_q_d = finite_scalar("allocation input tau_q_d", tau_q_d)
+        tau_r_d = finite_scalar("allocation input tau_r_d", tau_r_d)
+        u = finite_scalar("allocation input u", u)
+        position_error_norm = finite_scalar("allocation input position_error_norm", position_error_norm)
         if position_error_norm < 0.0:
             msg = f"allocation input position_error_norm = {position_error_norm} must be >= 0"
             raise MessageRejected(msg)

@@ -54,7 +54,7 @@ from typing import Any, Mapping, NamedTuple, Sequence
 
 from marine_msgs_py.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.mathutils import ssa
+from marine_msgs_py.mathutils import finite_scalar, finite_vector, ssa, stamp_ns_of
 from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters
 from marine_msgs_py.serret_frenet import MIN_SURGE_FOR_ANGLES
 from marine_msgs_py.xauv_model import XAUVModel
@@ -200,13 +200,10 @@ class XAUVObserver:
         """Estimates at ``stamp_ns`` from the state and the actuators the plant applied (fins at
         t_k, thrust held over the last period).  Raises :class:`MessageRejected` (state unchanged)
         on non-finite inputs or a stamp not later than the previous one."""
-        for v in (*state, *fins, thrust):
-            if not math.isfinite(v):
-                msg = f"observer input contains a non-finite value ({v})"
-                raise MessageRejected(msg)
-        if len(state) != 10 or len(fins) != 4:
-            msg = f"observer input has {len(state)} state values and {len(fins)} fins, expected 10 and 4"
-            raise MessageRejected(msg)
+        stamp_ns = stamp_ns_of(stamp_ns)
+        state = finite_vector("observer input state", state, 10)
+        fins = finite_vector("observer input fins", fins, 4)
+        thrust = finite_scalar("observer input thrust", thrust)
         if self._last_ns is not None and stamp_ns <= self._last_ns:
             msg = f"observer stamp {stamp_ns} ns is not later than the previous one ({self._last_ns} ns)"
             raise MessageRejected(msg)

@@ -10,6 +10,7 @@ import math
 from typing import Any, Mapping, Sequence
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.mathutils import finite_vector as _finite_vector
 from marine_msgs_py.parameters import check_positive
 from marine_msgs_py.rov5_model import Vector5
 
@@ -17,16 +18,8 @@ __all__ = ["StampClock", "finite_vector", "positive_vector", "vector5"]
 
 
 def finite_vector(name: str, values: Sequence[float], size: int = 5) -> tuple[float, ...]:
-    """``values`` as a float tuple of length ``size``; MessageRejected if the size is wrong or one is NaN/Inf."""
-    if len(values) != size:
-        msg = f"{name} has {len(values)} values, expected {size}"
-        raise MessageRejected(msg)
-    out = tuple(float(v) for v in values)
-    for v in out:
-        if not math.isfinite(v):
-            msg = f"{name} contains a non-finite value ({v})"
-            raise MessageRejected(msg)
-    return out
+    """``values`` as a float tuple of length ``size`` (default 5); see :func:`marine_msgs_py.mathutils.finite_vector`."""
+    return _finite_vector(name, values, size)
 
 
 def vector5(p: Mapping[str, Any], name: str) -> Vector5:

@@ -45,7 +45,7 @@ from typing import Any, Mapping, NamedTuple, Sequence
 
 from marine_msgs_py.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.mathutils import sig
+from marine_msgs_py.mathutils import finite_vector, sig, stamp_ns_of
 from marine_msgs_py.parameters import (
     ParameterSpec, check_in_open_unit_interval, check_positive, resolve_parameters,
 )
@@ -194,10 +194,11 @@ class XAUVFTTSMC:
         """(X_T, tau_q_d, tau_r_d) at ``stamp_ns`` for command (u_d, q_d, r_d), its derivatives and
         the estimate (F_u, M_q, M_r).  Raises :class:`MessageRejected` (state unchanged) on
         non-finite inputs or a stamp not later than the previous one."""
-        for v in (*state, *command, *command_rates, *estimate_forces):
-            if not math.isfinite(v):
-                msg = f"controller input contains a non-finite value ({v})"
-                raise MessageRejected(msg)
+        stamp_ns = stamp_ns_of(stamp_ns)
+        state = finite_vector("controller input state", state, 10)
+        command = finite_vector("controller input command", command, 3)
+        command_rates = finite_vector("controller input command rates", command_rates, 3)
+        estimate_forces = finite_vector("controller input estimate", estimate_forces, 3)
         if self._last_ns is not None and stamp_ns <= self._last_ns:
             msg = f"controller stamp {stamp_ns} ns is not later than the previous one ({self._last_ns} ns)"
             raise MessageRejected(msg)

@@ -39,7 +39,7 @@ from dataclasses import dataclass
 from typing import Any, Mapping, NamedTuple, Sequence
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.mathutils import sig, ssa
+from marine_msgs_py.mathutils import finite_scalar, finite_vector, sig, ssa, stamp_ns_of
 from marine_msgs_py.parameters import (
     ParameterSpec, check_in_open_unit_interval, check_positive, resolve_parameters,
 )
@@ -202,9 +202,14 @@ class XAUVGuidance:
         Raises :class:`MessageRejected` (state unchanged) on non-finite inputs or a stamp not later
         than the previous one.
         """
-        _check_finite(state, "guidance state")
+        stamp_ns = stamp_ns_of(stamp_ns)
+        state = finite_vector("guidance state", state, 10)
+        if not isinstance(ref, PathSample):
+            msg = f"guidance reference {ref!r} is not a PathSample"
+            raise MessageRejected(msg)
         _check_finite(ref, "guidance reference")
-        _check_finite((d_alpha, d_beta), "kinematic disturbance estimate")
+        d_alpha = finite_scalar("kinematic disturbance estimate D_alpha", d_alpha)
+        d_beta = finite_scalar("kinematic disturbance estimate D_beta", d_beta)
         if self._last_ns is not None and stamp_ns <= self._last_ns:
             msg = f"guidance stamp {stamp_ns} ns is not later than the previous one ({self._last_ns} ns)"
             raise MessageRejected(msg)

@@ -143,8 +143,10 @@ def ned_from_odometry(
     if abs(norm - 1.0) > QUATERNION_NORM_TOLERANCE:
         text = f"odometry orientation quaternion has norm {norm:.6g}, expected 1"
         raise MessageRejected(text)
-    check_covariance(msg.pose.covariance, "odometry pose covariance")
-    check_covariance(msg.twist.covariance, "odometry twist covariance")
+    for part, what in ((msg.pose, "odometry pose covariance"), (msg.twist, "odometry twist covariance")):
+        covariance = getattr(part, "covariance", None)    # absent in column views of bags (evaluation)
+        if covariance is not None:
+            check_covariance(covariance, what)
     q = quaternion_enu_flu_to_ned_frd((o.w / norm, o.x / norm, o.y / norm, o.z / norm))
     return (
         enu_to_ned((p.x, p.y, p.z)),

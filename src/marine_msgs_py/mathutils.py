@@ -1,10 +1,15 @@
-"""Scalar helpers shared by laws and observers (seed 002 section 2.1 notation)."""
+"""Scalar helpers shared by laws and observers (seed 002 section 2.1 notation), and the input
+checks every core applies before it computes (:func:`finite_vector`, :func:`finite_scalar`,
+:func:`stamp_ns_of`: anything else than finite numbers of the right count is a MessageRejected)."""
 
 from __future__ import annotations
 
 import math
+from typing import Any, SupportsFloat
 
-__all__ = ["sat", "sig", "sign", "ssa"]
+from marine_msgs_py.errors import MessageRejected
+
+__all__ = ["finite_scalar", "finite_vector", "sat", "sig", "sign", "ssa", "stamp_ns_of"]
 
 
 def sign(x: float) -> float:
@@ -31,3 +36,42 @@ def sat(x: float, limit: float) -> float:
 def ssa(angle: float) -> float:
     """Smallest signed angle: wrap to [-pi, pi) (Fossen's ``ssa``)."""
     return (angle + math.pi) % (2.0 * math.pi) - math.pi
+
+
+# --- input validation shared by every core (NaN/Inf, wrong sizes, wrong types -> MessageRejected) ---
+
+def finite_vector(name: str, values: Any, size: int) -> tuple[float, ...]:
+    """``values`` as a float tuple of length ``size``; MessageRejected on a wrong size or type, or a NaN/Inf."""
+    try:
+        n = len(values)
+    except TypeError:
+        msg = f"{name} = {values!r} is not a sequence of {size} numbers"
+        raise MessageRejected(msg) from None
+    if n != size:
+        msg = f"{name} has {n} values, expected {size}"
+        raise MessageRejected(msg)
+    return tuple(finite_scalar(f"{name}[{i}]", v) for i, v in enumerate(values))
+
+
+def finite_scalar(name: str, value: Any) -> float:
+    """``value`` as a finite float; MessageRejected on a NaN/Inf or a value that is not a real number."""
+    if isinstance(value, (bool, str, bytes)) or not isinstance(value, (int, float, SupportsFloat)):
+        msg = f"{name} = {value!r} is not a number"
+        raise MessageRejected(msg)
+    try:
+        out = float(value)
+    except (TypeError, ValueError, OverflowError):
+        msg = f"{name} = {value!r} is not a number"
+        raise MessageRejected(msg) from None
+    if not math.isfinite(out):
+        msg = f"{name} contains a non-finite value ({out})"
+        raise MessageRejected(msg)
+    return out
+
+
+def stamp_ns_of(value: Any) -> int:
+    """``value`` as a stamp in integer nanoseconds >= 0; MessageRejected otherwise."""
+    if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+        msg = f"stamp {value!r} is not a non-negative integer of nanoseconds"
+        raise MessageRejected(msg)
+    return int(value)

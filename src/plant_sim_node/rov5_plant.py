@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from typing import Any, Mapping, Sequence
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.mathutils import finite_vector
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
 from marine_msgs_py.rov5_model import ROV5Description, ROV5Model, Vector5, load_rov5_description
 from marine_msgs_py.timeutil import ns_from_seconds
@@ -187,12 +188,7 @@ class ROV5Plant:
 
     def step(self, wrench: Sequence[float]) -> None:
         """Advance one control period holding ``wrench`` = (X, Y, Z, M, N), clipped to ``max_wrench``."""
-        if len(wrench) != 5:
-            msg = f"wrench has {len(wrench)} values, expected 5 (X Y Z M N)"
-            raise MessageRejected(msg)
-        if not all(math.isfinite(w) for w in wrench):
-            msg = f"wrench {tuple(wrench)} contains a non-finite value"
-            raise MessageRejected(msg)
+        wrench = finite_vector("wrench (X Y Z M N)", wrench, 5)
         lim = self.config.max_wrench
         tau = tuple(min(max(float(wrench[i]), -lim[i]), lim[i]) for i in range(5))
         h = self.config.control_period_ns * 1e-9 / self.config.substeps

@@ -12,6 +12,7 @@ from typing import Any, Mapping, Sequence
 
 from marine_msgs_py.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.mathutils import finite_scalar, finite_vector
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_msgs_py.xauv_model import XAUVModel
@@ -206,7 +207,11 @@ class XAUVPlant:
         return self.config.disturbance.forces(self.time, self.state[5:10])
 
     def step(self, fin_commands: Sequence[float], thrust_command: float) -> None:
-        """Advance one control period holding ``fin_commands`` (rad) and ``thrust_command`` (N)."""
+        """Advance one control period holding ``fin_commands`` (rad) and ``thrust_command`` (N).
+
+        MessageRejected (state unchanged) unless there are 4 finite fin commands and a finite thrust."""
+        fin_commands = finite_vector("fin commands", fin_commands, 4)
+        thrust_command = finite_scalar("thrust command", thrust_command)
         limits = self._fins_limits
         max_angle, max_rate = limits.max_angle, limits.max_rate
         targets = [min(max(c, -max_angle), max_angle) for c in fin_commands]
