@@ -237,14 +237,7 @@ def test_xauv_law_fuzz(method):
     finite_inputs()
 
 
-#: The baselines' shared input gate (controller_nodes/xauv_baseline_common.StepGate, another issue's
-#: file) lets TypeError through for wrong types (None, a float where a vector belongs).
-_GATE_TYPES = pytest.mark.xfail(reason="StepGate.check raises TypeError on wrong types", raises=TypeError,
-                                strict=False)
-
-
-@pytest.mark.parametrize("method", [m if m == "fttsmc" else pytest.param(m, marks=_GATE_TYPES)
-                                    for m in sorted(XAUV_LAWS)])
+@pytest.mark.parametrize("method", sorted(XAUV_LAWS))
 def test_xauv_law_garbage(method):
     spec = law_spec(method)
     config = spec.config_class.from_parameters({})

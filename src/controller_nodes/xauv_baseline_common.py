@@ -25,7 +25,8 @@ import math
 from typing import Any, Mapping, NamedTuple, Sequence
 
 from controller_nodes.rov5_common import StampClock
-from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.mathutils import finite_vector, stamp_ns_of
 from marine_msgs_py.parameters import check_positive
 from marine_msgs_py.xauv_model import XAUVModel
 
@@ -110,16 +111,11 @@ class StepGate:
         self, stamp_ns: int, state: Sequence[float], command: Sequence[float],
         command_rates: Sequence[float], estimate_forces: Sequence[float],
     ) -> float:
-        """Step length (s, 0 on the first call); MessageRejected on NaN/Inf, wrong sizes or stale stamps."""
+        """Step length (s, 0 on the first call); MessageRejected on NaN/Inf, wrong sizes or types, stale stamps."""
+        stamp_ns_of(stamp_ns)
         for name, values, size in (("state", state, 10), ("command", command, 3),
                                    ("command_rates", command_rates, 3), ("estimate_forces", estimate_forces, 3)):
-            if len(values) != size:
-                msg = f"controller input {name} has {len(values)} values, expected {size}"
-                raise MessageRejected(msg)
-            for v in values:
-                if not math.isfinite(v):
-                    msg = f"controller input {name} contains a non-finite value ({v})"
-                    raise MessageRejected(msg)
+            finite_vector(f"controller input {name}", values, size)
         dt = self._clock.check(stamp_ns)
         return 0.0 if dt is None else dt
 
