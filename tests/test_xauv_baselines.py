@@ -343,3 +343,17 @@ def test_compare_core_table_energy_and_plots(tmp_path):
         assert (tmp_path / name).stat().st_size > 0
     with pytest.raises(ValueError, match="fins"):
         RunArrays("x", t, runs[0].errors, np.zeros((t.size, 3)), runs[0].thrust, runs[0].u)
+
+
+def test_compare_reads_a_recorded_bag_and_replays_its_sliding_surfaces():
+    """The bag front end of marine-compare on the golden Case 2 bags (topics are stored as /odom)."""
+    from pathlib import Path
+
+    from marine_tools.compare_cli import run_from_bag
+    bags = Path(__file__).resolve().parents[1] / "bags"
+    proposed = run_from_bag(bags / "xauv_case2")
+    ismc = run_from_bag(bags / "xauv_case2_ismc")
+    assert proposed.label == "proposed" and ismc.label == "LOS+ISMC"
+    for run in (proposed, ismc):
+        assert run.surfaces is not None and run.surfaces.shape == (run.t.size, 3)
+        assert np.all(np.isfinite(run.surfaces[1:]))

@@ -258,7 +258,7 @@ def _replay_surfaces(path: str | Path, t_odom_ns: np.ndarray) -> tuple[np.ndarra
         if not isinstance(tree, dict) or "controller" not in tree:
             return None, "no scenario with a controller section in the bag metadata"
         needed = (T.ODOM, T.GUIDANCE_COMMAND, T.GUIDANCE_COMMAND_RATE, T.DISTURBANCE_ESTIMATE)
-        missing = [tp for tp in needed if tp not in bag.topics]
+        missing = [tp for tp in needed if tp not in bag.topics and "/" + tp not in bag.topics]
         if missing:
             return None, f"topics {missing} not recorded"
         params = flatten_parameters((tree["controller"] or {}).get("ros__parameters", {}))
