@@ -29,7 +29,6 @@ rclpy = pytest.importorskip("rclpy")
 from geometry_msgs.msg import AccelStamped, TwistStamped, Vector3Stamped, WrenchStamped  # noqa: E402
 from nav_msgs.msg import Odometry  # noqa: E402
 from nav_msgs.msg import Path as PathMsg  # noqa: E402
-from rclpy.context import Context  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 from sensor_msgs.msg import JointState  # noqa: E402
 
@@ -88,14 +87,6 @@ NODES: list[tuple[str, Any, Callable[[], dict[str, Any]]]] = [
     ("rov5_controller", ROV5ControllerNode, lambda: rov5("controller")),
 ]
 SYNC_NODES = [n for n in NODES if n[0] not in ("xauv_plant", "rov5_plant", "rov5_ndo")]
-
-
-@pytest.fixture
-def context():
-    ctx = Context()
-    rclpy.init(context=ctx)
-    yield ctx
-    rclpy.try_shutdown(context=ctx)
 
 
 def make(cls: Any, context: Context, params: dict[str, Any]) -> Any:

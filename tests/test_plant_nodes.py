@@ -8,7 +8,6 @@ import pytest
 
 rclpy = pytest.importorskip("rclpy")
 
-from rclpy.context import Context  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 
 from marine_msgs_py.conversions import joint_state_from_values, ns_from_time, xauv_state_from_odometry  # noqa: E402
@@ -21,14 +20,6 @@ from plant_sim_node.xauv_plant import XAUVPlant, XAUVPlantConfig  # noqa: E402
 pytestmark = pytest.mark.ros
 
 NAMES = ("fin1", "fin2", "fin3", "fin4", "propeller")
-
-
-@pytest.fixture
-def context():
-    ctx = Context()
-    rclpy.init(context=ctx)
-    yield ctx
-    rclpy.try_shutdown(context=ctx)
 
 
 def actuators(stamp_ns, fins, thrust):

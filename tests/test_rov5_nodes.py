@@ -16,7 +16,6 @@ import pytest
 
 rclpy = pytest.importorskip("rclpy")
 
-from rclpy.context import Context  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 
 from controller_nodes.ndo import NDO, NDOConfig  # noqa: E402
@@ -39,14 +38,6 @@ pytestmark = pytest.mark.ros
 
 STATE = (0.1, 1.2, 1.4, 0.05, -0.1, 0.3, -0.1, 0.2, 0.01, -0.02)
 DT = 10_000_000
-
-
-@pytest.fixture
-def context():
-    ctx = Context()
-    rclpy.init(context=ctx)
-    yield ctx
-    rclpy.try_shutdown(context=ctx)
 
 
 def overrides(params: dict[str, Any]) -> list[Parameter]:

@@ -11,7 +11,6 @@ import pytest
 
 rclpy = pytest.importorskip("rclpy")
 
-from rclpy.context import Context  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 from sensor_msgs.msg import JointState  # noqa: E402
@@ -29,14 +28,6 @@ pytestmark = pytest.mark.ros
 
 STATE = (10.0, 2.0, 5.0, 0.05, 0.3, 1.5, 0.02, -0.01, 0.01, -0.02)
 P_D = (11.0, 2.5, 4.0)
-
-
-@pytest.fixture
-def context():
-    ctx = Context()
-    rclpy.init(context=ctx)
-    yield ctx
-    rclpy.try_shutdown(context=ctx)
 
 
 def make_node(context, **params):

@@ -17,7 +17,6 @@ rclpy = pytest.importorskip("rclpy")
 
 from geometry_msgs.msg import PoseStamped  # noqa: E402
 from nav_msgs.msg import Path as PathMsg  # noqa: E402
-from rclpy.context import Context  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 
 from allocator_node.xauv_allocator_node import XAUVAllocatorNode  # noqa: E402
@@ -53,14 +52,6 @@ STATES = [
     (1.49, 9.96, 10.006, 0.007, -0.03, 1.07, 0.005, -0.004, 0.011, -0.035),
 ]
 FINS = [(0.0, 0.0, 0.0, 0.0), (0.003, -0.002, 0.001, 0.0), (0.006, -0.004, 0.002, 0.001), (0.009, -0.006, 0.003, 0.0)]
-
-
-@pytest.fixture
-def context():
-    ctx = Context()
-    rclpy.init(context=ctx)
-    yield ctx
-    rclpy.try_shutdown(context=ctx)
 
 
 def make(cls, context, **params):

@@ -16,7 +16,7 @@ import yaml
 
 from marine_msgs_py.errors import ParameterError
 
-__all__ = ["FinGeometry", "XAUVDescription", "load_xauv_description"]
+__all__ = ["FinGeometry", "XAUVDescription", "load_xauv_description", "finite_entry", "read_description_table"]
 
 _HYDRO_KEYS = (
     "X_udot", "Y_vdot", "Z_wdot", "M_qdot", "N_rdot",
@@ -35,7 +35,8 @@ def _require(table: Mapping[str, Any], key: str, where: str) -> Any:
     return table[key]
 
 
-def _finite(value: Any, name: str) -> float:
+def finite_entry(value: Any, name: str) -> float:
+    """A finite number of a description table; ParameterError naming the entry otherwise."""
     try:
         number = float(value)
     except (TypeError, ValueError):
@@ -48,7 +49,7 @@ def _finite(value: Any, name: str) -> float:
 
 
 def _positive(value: Any, name: str) -> float:
-    number = _finite(value, name)
+    number = finite_entry(value, name)
     if number <= 0.0:
         msg = f"vehicle description: '{name}' = {number} must be > 0"
         raise ParameterError(msg)
@@ -134,21 +135,21 @@ def xauv_description_from_mapping(table: Mapping[str, Any]) -> XAUVDescription:
     iyy = _positive(_require(table, "inertia_yy", ""), "inertia_yy")
     izz = _positive(_require(table, "inertia_zz", ""), "inertia_zz")
     hydro_in = _require(table, "hydrodynamics", "")
-    hydro = {k: _finite(_require(hydro_in, k, "hydrodynamics."), f"hydrodynamics.{k}") for k in _HYDRO_KEYS}
+    hydro = {k: finite_entry(_require(hydro_in, k, "hydrodynamics."), f"hydrodynamics.{k}") for k in _HYDRO_KEYS}
     unknown = sorted(set(hydro_in) - set(_HYDRO_KEYS))
     if unknown:
         msg = f"vehicle description: unknown hydrodynamic coefficients {unknown}"
         raise ParameterError(msg)
     fins_in = _require(table, "fins", "")
     names = tuple(str(n) for n in _require(fins_in, "names", "fins."))
-    angles = tuple(math.radians(_finite(a, "fins.roll_angles_deg")) for a in _require(fins_in, "roll_angles_deg", "fins."))
+    angles = tuple(math.radians(finite_entry(a, "fins.roll_angles_deg")) for a in _require(fins_in, "roll_angles_deg", "fins."))
     if len(names) != 4 or len(angles) != 4 or len(set(names)) != 4:
         msg = f"vehicle description: 'fins' needs 4 distinct names and 4 roll angles, got {names} and {len(angles)}"
         raise ParameterError(msg)
     fins = FinGeometry(
         names=names,
         roll_angles=angles,
-        x_position=_finite(_require(fins_in, "x_position", "fins."), "fins.x_position"),
+        x_position=finite_entry(_require(fins_in, "x_position", "fins."), "fins.x_position"),
         lift_coefficient=_positive(_require(fins_in, "lift_coefficient", "fins."), "fins.lift_coefficient"),
         max_angle=math.radians(_positive(_require(fins_in, "max_angle_deg", "fins."), "fins.max_angle_deg")),
         max_rate=math.radians(_positive(_require(fins_in, "max_rate_deg_s", "fins."), "fins.max_rate_deg_s")),
@@ -170,10 +171,10 @@ def xauv_description_from_mapping(table: Mapping[str, Any]) -> XAUVDescription:
     return description
 
 
-def load_xauv_description(path: str | Path | None = None) -> XAUVDescription:
-    """Load the XAUV description: the shipped ``vehicles/xauv.yaml`` unless ``path`` is given."""
+def read_description_table(path: str | Path | None, shipped: str) -> Mapping[str, Any]:
+    """Parsed YAML of a vehicle description: the shipped ``vehicles/<shipped>`` unless ``path`` is given."""
     if path is None or str(path) == "":
-        text = resources.files("marine_msgs_py.vehicles").joinpath("xauv.yaml").read_text()
+        text = resources.files("marine_msgs_py.vehicles").joinpath(shipped).read_text()
     else:
         try:
             text = Path(path).read_text()
@@ -182,6 +183,11 @@ def load_xauv_description(path: str | Path | None = None) -> XAUVDescription:
             raise ParameterError(msg) from None
     table = yaml.safe_load(text)
     if not isinstance(table, dict):
-        msg = f"vehicle description '{path}' is not a mapping"
+        msg = f"vehicle description '{path or shipped}' is not a mapping"
         raise ParameterError(msg)
-    return xauv_description_from_mapping(table)
+    return table
+
+
+def load_xauv_description(path: str | Path | None = None) -> XAUVDescription:
+    """Load the XAUV description: the shipped ``vehicles/xauv.yaml`` unless ``path`` is given."""
+    return xauv_description_from_mapping(read_description_table(path, "xauv.yaml"))

@@ -13,12 +13,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
-import yaml
 
+from marine_msgs_py.description import finite_entry, read_description_table
 from marine_msgs_py.errors import ParameterError
 
 __all__ = [
@@ -32,18 +31,6 @@ _LINEAR = ("X_u", "Y_v", "Z_w", "M_q", "N_r")
 _QUADRATIC = ("X_absu_u", "Y_absv_v", "Z_absw_w", "M_absq_q", "N_absr_r")
 
 
-def _number(value: Any, name: str) -> float:
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
-        msg = f"vehicle description: '{name}' = {value!r} is not a number"
-        raise ParameterError(msg) from None
-    if not math.isfinite(number):
-        msg = f"vehicle description: '{name}' = {value!r} must be finite"
-        raise ParameterError(msg)
-    return number
-
-
 def _section(table: Mapping[str, Any], section: str, keys: Sequence[str]) -> tuple[float, ...]:
     if section not in table or not isinstance(table[section], Mapping):
         msg = f"vehicle description: missing mapping '{section}'"
@@ -54,7 +41,7 @@ def _section(table: Mapping[str, Any], section: str, keys: Sequence[str]) -> tup
     if missing or unknown:
         msg = f"vehicle description: '{section}' missing {missing}, unknown {unknown}"
         raise ParameterError(msg)
-    return tuple(_number(given[k], f"{section}.{k}") for k in keys)
+    return tuple(finite_entry(given[k], f"{section}.{k}") for k in keys)
 
 
 @dataclass(frozen=True)
@@ -94,7 +81,7 @@ def rov5_description_from_mapping(table: Mapping[str, Any]) -> ROV5Description:
         if key not in table:
             msg = f"vehicle description: missing key '{key}'"
             raise ParameterError(msg)
-        value = _number(table[key], key)
+        value = finite_entry(table[key], key)
         if value <= 0.0:
             msg = f"vehicle description: '{key}' = {value} must be > 0"
             raise ParameterError(msg)
@@ -104,7 +91,7 @@ def rov5_description_from_mapping(table: Mapping[str, Any]) -> ROV5Description:
         if key not in table:
             msg = f"vehicle description: missing key '{key}'"
             raise ParameterError(msg)
-        return _number(table[key], key)
+        return finite_entry(table[key], key)
 
     description = ROV5Description(
         mass=positive("mass"),
@@ -130,19 +117,7 @@ def rov5_description_from_mapping(table: Mapping[str, Any]) -> ROV5Description:
 
 def load_rov5_description(path: str | Path | None = None) -> ROV5Description:
     """Load the seed 004 vehicle: the shipped ``vehicles/rov5.yaml`` unless ``path`` is given."""
-    if path is None or str(path) == "":
-        text = resources.files("marine_msgs_py.vehicles").joinpath("rov5.yaml").read_text()
-    else:
-        try:
-            text = Path(path).read_text()
-        except OSError as exc:
-            msg = f"vehicle description: cannot read '{path}': {exc}"
-            raise ParameterError(msg) from None
-    table = yaml.safe_load(text)
-    if not isinstance(table, dict):
-        msg = f"vehicle description '{path}' is not a mapping"
-        raise ParameterError(msg)
-    return rov5_description_from_mapping(table)
+    return rov5_description_from_mapping(read_description_table(path, "rov5.yaml"))
 
 
 class ROV5Model:

@@ -20,6 +20,7 @@ from marine_msgs_py.mathutils import finite_vector
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
 from marine_msgs_py.rov5_model import ROV5Description, ROV5Model, Vector5, load_rov5_description
 from marine_msgs_py.timeutil import ns_from_seconds
+from plant_sim_node.sim_clock import SimClock
 
 __all__ = ["PLANT_PARAMETERS", "ROV5Disturbance", "ROV5Plant", "ROV5PlantConfig"]
 
@@ -136,33 +137,18 @@ class ROV5PlantConfig:
         )
 
 
-class ROV5Plant:
+class ROV5Plant(SimClock):
     """The true vehicle: M nu_dot + (C + dC) nu + (D + dD) nu + (g + dg) = sat(tau) + tau_ex(t)."""
 
     def __init__(self, config: ROV5PlantConfig) -> None:
+        super().__init__(config.control_period_ns, config.duration_ns)
         self.config = config
         self.model = ROV5Model(config.description)
         self._c = 1.0 + config.coriolis_uncertainty
         self._d = 1.0 + config.damping_uncertainty
         self._g = 1.0 + config.restoring_uncertainty
-        self._step = 0
         self.state: tuple[float, ...] = config.initial_state
         self.applied_wrench: Vector5 = (0.0, 0.0, 0.0, 0.0, 0.0)
-
-    @property
-    def time_ns(self) -> int:
-        """Sim time of the current state, in integer nanoseconds."""
-        return self._step * self.config.control_period_ns
-
-    @property
-    def time(self) -> float:
-        """Sim time of the current state, in seconds."""
-        return self.time_ns * 1e-9
-
-    @property
-    def finished(self) -> bool:
-        """True once the scenario duration is reached."""
-        return self.time_ns >= self.config.duration_ns
 
     def external_disturbance(self) -> Vector5:
         """tau_ex of eq. (45) at the current time (N, N m)."""
@@ -204,4 +190,4 @@ class ROV5Plant:
             x = tuple(xi + h / 6.0 * (a + 2.0 * b + 2.0 * c + d) for xi, a, b, c, d in zip(x, k1, k2, k3, k4))
         self.state = x
         self.applied_wrench = tau  # type: ignore[assignment]
-        self._step += 1
+        self.advance()

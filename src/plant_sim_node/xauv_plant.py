@@ -16,6 +16,7 @@ from marine_msgs_py.mathutils import finite_scalar, finite_vector
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_msgs_py.xauv_model import XAUVModel
+from plant_sim_node.sim_clock import SimClock
 
 __all__ = [
     "DisturbanceChannel", "PLANT_PARAMETERS", "XAUVDisturbance", "XAUVPlant", "XAUVPlantConfig",
@@ -169,7 +170,7 @@ class XAUVPlantConfig:
         )
 
 
-class XAUVPlant:
+class XAUVPlant(SimClock):
     """Integrates the XAUV one control period at a time with the command held (zero-order hold).
 
     Commanded fin angles are clipped to the angle limit; each applied fin then moves toward its
@@ -178,29 +179,14 @@ class XAUVPlant:
     """
 
     def __init__(self, config: XAUVPlantConfig) -> None:
+        super().__init__(config.control_period_ns, config.duration_ns)
         self.config = config
         self.model = XAUVModel(config.description)
         self._fins_limits = config.description.fins
         self._max_thrust = config.description.max_thrust
-        self._step = 0
         self.state: tuple[float, ...] = config.initial_state
         self.fins: tuple[float, ...] = config.initial_fins
         self.thrust: float = 0.0
-
-    @property
-    def time_ns(self) -> int:
-        """Sim time of the current state, in integer nanoseconds."""
-        return self._step * self.config.control_period_ns
-
-    @property
-    def time(self) -> float:
-        """Sim time of the current state, in seconds."""
-        return self.time_ns * 1e-9
-
-    @property
-    def finished(self) -> bool:
-        """True once the scenario duration is reached."""
-        return self.time_ns >= self.config.duration_ns
 
     def disturbance_forces(self) -> tuple[float, ...]:
         """Disturbance of the current time and state as forces/moments (N, N m)."""
@@ -243,4 +229,4 @@ class XAUVPlant:
         self.state = x
         self.fins = tuple(fins_at(period))
         self.thrust = thrust
-        self._step += 1
+        self.advance()

@@ -1,0 +1,36 @@
+"""The sim clock every plant core owns: integer steps of the control period (SPEC 4)."""
+
+from __future__ import annotations
+
+__all__ = ["SimClock"]
+
+
+class SimClock:
+    """Step counter k with sim time t_k = k * control period (integer ns, never drifts) and the run's end.
+
+    Plant cores inherit it and call :meth:`advance` once per integrated control period.
+    """
+
+    def __init__(self, control_period_ns: int, duration_ns: int) -> None:
+        self._control_period_ns = control_period_ns
+        self._duration_ns = duration_ns
+        self._step = 0
+
+    @property
+    def time_ns(self) -> int:
+        """Sim time of the current state, in integer nanoseconds."""
+        return self._step * self._control_period_ns
+
+    @property
+    def time(self) -> float:
+        """Sim time of the current state, in seconds."""
+        return self.time_ns * 1e-9
+
+    @property
+    def finished(self) -> bool:
+        """True once the scenario duration is reached."""
+        return self.time_ns >= self._duration_ns
+
+    def advance(self) -> None:
+        """One control period has been integrated."""
+        self._step += 1
