@@ -50,6 +50,8 @@ def finite_vector(name: str, values: Any, size: int) -> tuple[float, ...]:
     if n != size:
         msg = f"{name} has {n} values, expected {size}"
         raise MessageRejected(msg)
+    if all(type(v) is float for v in values) and all(map(math.isfinite, values)):
+        return tuple(values)   # the common case, checked without building a name per element
     return tuple(finite_scalar(f"{name}[{i}]", v) for i, v in enumerate(values))
 
 

@@ -25,7 +25,6 @@ class XAUVModel:
         self.description = description
         h = description.hydro
         m = description.mass
-        self._h = h
         self._m = m
         self.input_gains: tuple[float, float, float, float, float] = tuple(
             1.0 / inertia for inertia in description.inertias
@@ -35,22 +34,26 @@ class XAUVModel:
         self._y_ur = h["Y_ur"] - m
         self._z_uq = h["Z_uq"] + m
         self._fin_rows = description.fins.effectiveness_per_u2()
+        self._coefficients = tuple(h[k] for k in (
+            "X_uabsu", "X_qq", "X_rr", "Y_vabsv", "Y_rabsr", "Y_uv", "Z_wabsw", "Z_qabsq", "Z_uw",
+            "M_wabsw", "M_qabsq", "M_uq", "M_uw", "N_vabsv", "N_rabsr", "N_ur", "N_uv"))
 
     def drift(self, nu: State) -> tuple[float, float, float, float, float]:
         """f(nu) of eq. (9): the accelerations with no actuator and no disturbance."""
         u, v, w, q, r = nu[0], nu[1], nu[2], nu[3], nu[4]
-        h = self._h
         gu, gv, gw, gq, gr = self.input_gains
-        f_u = gu * (h["X_uabsu"] * u * abs(u) + self._x_wq * w * q + h["X_qq"] * q * q
-                    + h["X_rr"] * r * r + self._x_vr * v * r)
-        f_v = gv * (h["Y_vabsv"] * v * abs(v) + h["Y_rabsr"] * r * abs(r) + self._y_ur * u * r
-                    + h["Y_uv"] * u * v)
-        f_w = gw * (h["Z_wabsw"] * w * abs(w) + h["Z_qabsq"] * q * abs(q) + self._z_uq * u * q
-                    + h["Z_uw"] * u * w)
-        f_q = gq * (h["M_wabsw"] * w * abs(w) + h["M_qabsq"] * q * abs(q) + h["M_uq"] * u * q
-                    + h["M_uw"] * u * w)
-        f_r = gr * (h["N_vabsv"] * v * abs(v) + h["N_rabsr"] * r * abs(r) + h["N_ur"] * u * r
-                    + h["N_uv"] * u * v)
+        (x_uu, x_qq, x_rr, y_vv, y_rr, y_uv, z_ww, z_qq, z_uw,
+         m_ww, m_qq, m_uq, m_uw, n_vv, n_rr, n_ur, n_uv) = self._coefficients
+        f_u = gu * (x_uu * u * abs(u) + self._x_wq * w * q + x_qq * q * q
+                    + x_rr * r * r + self._x_vr * v * r)
+        f_v = gv * (y_vv * v * abs(v) + y_rr * r * abs(r) + self._y_ur * u * r
+                    + y_uv * u * v)
+        f_w = gw * (z_ww * w * abs(w) + z_qq * q * abs(q) + self._z_uq * u * q
+                    + z_uw * u * w)
+        f_q = gq * (m_ww * w * abs(w) + m_qq * q * abs(q) + m_uq * u * q
+                    + m_uw * u * w)
+        f_r = gr * (n_vv * v * abs(v) + n_rr * r * abs(r) + n_ur * u * r
+                    + n_uv * u * v)
         return (f_u, f_v, f_w, f_q, f_r)
 
     def fin_forces(self, u: float, fins: Sequence[float]) -> tuple[float, float, float, float]:
