@@ -3,8 +3,8 @@ control step of each, measured in one run (prints figures; not a test).
 
     python bench/bench_xauv_case2.py [--duration 300] [--no-recorder]
 
-The lock-step figure includes process start-up and DDS discovery (a second or two); the steady
-per-step figure subtracts the wall time the plant waited before step 0 (taken from its log).
+The launcher's figure includes process start-up and DDS discovery (a second or two); the plant's
+own count (from its log) runs from step 0 to the last step.
 """
 
 from __future__ import annotations
@@ -29,15 +29,17 @@ def in_process(duration: float) -> tuple[float, float]:
     return duration / wall, wall / steps
 
 
-def lockstep(duration: float, record: bool) -> tuple[float, float]:
+def lockstep(duration: float, record: bool) -> tuple[float, float, str]:
     with tempfile.TemporaryDirectory() as tmp:
         result = run_scenario("xauv_case2", bag_dir=Path(tmp) / "bag" if record else None,
                               overrides={"plant": {"duration": duration}}, domain_id=1 + os.getpid() % 100,
                               log_dir=Path(tmp) / "logs", progress=False)
         if result.returncode != 0:
             raise SystemExit(f"lock-step run failed: {result.failures}")
+        plant_log = (Path(tmp) / "logs" / "plant_sim_node__xauv_plant.log").read_text()
+    steady = [line.split("lock-step: ", 1)[1] for line in plant_log.splitlines() if "lock-step: " in line]
     steps = duration / 0.02
-    return duration / result.wall_time, result.wall_time / steps
+    return duration / result.wall_time, result.wall_time / steps, steady[-1] if steady else "n/a"
 
 
 def main() -> None:
@@ -49,9 +51,9 @@ def main() -> None:
     print(f"Case 2 in-process ({args.duration:.0f} s): sim/wall {ratio:7.1f}x, {per_step * 1e6:7.1f} us per control step "
           "(plant + 5 observers + guidance + 3 laws + allocation + odometry round trip)")
     label = "six processes" if args.no_recorder else "six processes + recorder"
-    ratio, per_step = lockstep(args.duration, record=not args.no_recorder)
+    ratio, per_step, steady = lockstep(args.duration, record=not args.no_recorder)
     print(f"Case 2 lock-step, {label} ({args.duration:.0f} s): sim/wall {ratio:6.2f}x, "
-          f"{per_step * 1e3:6.2f} ms per control step (start-up included)")
+          f"{per_step * 1e3:6.2f} ms per control step (start-up included); plant's own count: {steady}")
 
 
 if __name__ == "__main__":

@@ -70,6 +70,7 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
         self._gate = CommandGate()
         self._stamp_order = StampOrder()
         self._awaiting_since = 0.0
+        self._started_wall: float | None = None
         self._last_command_wall: float | None = None
         self.fail_safe = False
         self._next_diagnostics_ns = 0
@@ -89,6 +90,7 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
     def start_protocol(self, command_type: Any, command_topic: str, control_period_ns: int) -> None:
         """Subscribe the command and start the lock-step or real-time machinery (call last in __init__)."""
         self._command_topic = command_topic
+        self._control_period_ns = control_period_ns
         self.create_subscription(command_type, command_topic, self.on_command, self.qos)
         p = self.parameters
         if self.mode == "lockstep":
@@ -153,6 +155,7 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
             if pub.get_subscription_count() < needed:
                 return
         self._start_timer.cancel()
+        self._started_wall = time.monotonic()
         self._publish_and_await()
 
     def _publish_and_await(self) -> None:
@@ -207,6 +210,12 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
     def _flush_and_finish(self) -> None:
         for pub in self._outputs:
             pub.wait_for_all_acked(Duration(seconds=2.0))
+        if self.mode == "lockstep" and self._started_wall is not None:
+            wall = time.monotonic() - self._started_wall
+            steps = self.sim_time_ns // self._control_period_ns
+            self.get_logger().info(
+                f"lock-step: {steps} steps in {wall:.3f} s wall from step 0: "
+                f"{1e3 * wall / max(steps, 1):.3f} ms per step, sim/wall {self.sim_time_ns * 1e-9 / wall:.2f}x")
         self.finish(0)
 
     # --- real-time --------------------------------------------------------------------------
