@@ -88,9 +88,10 @@ class XAUVObserverNode(SynchronizedNode):
         fins, thrust = values["applied"]
         out = self.observer.step(stamp_ns, values["odom"], fins, thrust)
         self.require_finite((out.force_u, out.moment_q, out.moment_r, out.d_alpha, out.d_beta), "estimate")
+        # the kinematic estimate first: guidance waits for it, the controller only later for the other
+        self._kinematic_pub.publish(vector3_stamped_from_values(stamp_ns, (out.d_alpha, out.d_beta, 0.0)))
         self._estimate_pub.publish(wrench_stamped_from_frd(
             stamp_ns, (out.force_u, 0.0, 0.0), (0.0, out.moment_q, out.moment_r)))
-        self._kinematic_pub.publish(vector3_stamped_from_values(stamp_ns, (out.d_alpha, out.d_beta, 0.0)))
         self.last_output = out
         return out
 

@@ -74,12 +74,12 @@ def _check_frame(actual: str, expected: str, what: str) -> None:
 def check_covariance(values: Sequence[float], what: str, size: int = 6) -> None:
     """Raise MessageRejected unless ``values`` is a symmetric positive semidefinite size x size matrix
     (row-major), or all zeros (unknown, REP 145)."""
+    if len(values) == size * size and not any(values):
+        return   # unknown (all zeros): the common case, decided without numpy
     m = np.asarray(values, dtype=float)
     if m.shape != (size * size,):
         msg = f"{what} has {m.size} values, expected {size * size}"
         raise MessageRejected(msg)
-    if not m.any():
-        return
     if not np.isfinite(m).all():
         msg = f"{what} contains a non-finite value"
         raise MessageRejected(msg)

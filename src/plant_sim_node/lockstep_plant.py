@@ -136,12 +136,16 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
 
     # --- publishing -------------------------------------------------------------------------
     def publish_step(self) -> None:
-        """Publish ``/clock``, the outputs and (at the diagnostics cadence) the health of this step."""
+        """Publish the outputs, ``/clock`` and (at the diagnostics cadence) the health of this step.
+
+        The outputs go first: the loop nodes compute from them, and a ``/clock`` sample queued ahead
+        of ``odom`` would only delay every node's step (they stamp from their inputs, not the clock).
+        """
         t_ns = self.sim_time_ns
+        self.publish_outputs(t_ns)
         clock = Clock()
         clock.clock = time_from_ns(t_ns)
         self._clock_pub.publish(clock)
-        self.publish_outputs(t_ns)
         if t_ns >= self._next_diagnostics_ns:
             self._next_diagnostics_ns = t_ns + self._diagnostics_period_ns
             level = DiagnosticStatus.ERROR if self.fail_safe else None
