@@ -460,3 +460,19 @@ def test_realtime_watchdog_publishes_the_safe_output(context, cls, section, sile
         assert len(sent) == 2
     finally:
         node.destroy_node()
+
+
+@pytest.mark.parametrize(("name", "cls", "params"), [
+    ("xauv_controller", XAUVControllerNode, lambda: {**xauv("controller"), "mode": "realtime"}),
+    ("xauv_plant", XAUVPlantNode, lambda: {**xauv("plant"), "mode": "realtime"}),
+    ("xauv_plant_lockstep", XAUVPlantNode, lambda: xauv("plant")),
+])
+def test_watchdog_timers_run_on_wall_time_even_with_sim_time(context, name, cls, params):
+    """With use_sim_time the node clock stops when the plant stops: the watchdogs must not."""
+    from rclpy.clock import ClockType
+    node = make(cls, context, {**params(), "use_sim_time": True})
+    try:
+        assert node.timers, name
+        assert all(t.clock.clock_type == ClockType.STEADY_TIME for t in node.timers), name
+    finally:
+        node.destroy_node()

@@ -33,6 +33,7 @@ from functools import partial
 from typing import Any, Callable, Iterable, Mapping, Sequence
 
 from diagnostic_msgs.msg import DiagnosticStatus
+from rclpy.clock import Clock, ClockType
 
 from marine_msgs_py.conversions import ns_from_time
 from marine_msgs_py.errors import MessageRejected
@@ -89,7 +90,9 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
         self.safe_outputs = 0
         self.core_exceptions = 0
         if self.mode == "realtime":
-            self.create_timer(min(0.1, self.input_timeout / 5.0), self.check_inputs)
+            # a wall (steady) clock: with use_sim_time the node clock stops when the plant does
+            self.create_timer(min(0.1, self.input_timeout / 5.0), self.check_inputs,
+                              clock=Clock(clock_type=ClockType.STEADY_TIME))
 
     # --- for subclasses ---------------------------------------------------------------------
     def add_input(self, name: str, msg_type: Any, topic: str, parse: Callable[[Any], Any],

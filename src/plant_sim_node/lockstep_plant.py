@@ -27,6 +27,7 @@ import time
 from typing import Any, Sequence
 
 from diagnostic_msgs.msg import DiagnosticStatus
+from rclpy.clock import Clock as WallClock, ClockType
 from rclpy.duration import Duration
 from rclpy.publisher import Publisher
 from rosgraph_msgs.msg import Clock
@@ -97,11 +98,13 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
             self._min_subscribers = int(p["min_subscribers"])
             self._min_per_output = int(p["min_subscribers_per_output"])
             self._lockstep_timeout = float(p["lockstep_timeout"])
-            self._start_timer = self.create_timer(0.01, self._start_when_subscribed)
-            self.create_timer(0.1, self._check_lockstep_timeout)
+            wall = WallClock(clock_type=ClockType.STEADY_TIME)   # the plant owns sim time; its timers are wall time
+            self._start_timer = self.create_timer(0.01, self._start_when_subscribed, clock=wall)
+            self.create_timer(0.1, self._check_lockstep_timeout, clock=wall)
         else:
             self._command_timeout = float(p["command_timeout"])
-            self.create_timer(control_period_ns * 1e-9, self.on_realtime_tick)
+            self.create_timer(control_period_ns * 1e-9, self.on_realtime_tick,
+                              clock=WallClock(clock_type=ClockType.STEADY_TIME))
             self.publish_step()
 
     @property
