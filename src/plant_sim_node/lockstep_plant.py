@@ -16,8 +16,8 @@ same for every vehicle:
 A subclass builds its core and publishers (with :meth:`create_output_publisher`, so they are
 flushed at the end), then calls :meth:`start_protocol`, and implements the hooks:
 :meth:`parse_command` (message -> command, raising MessageRejected), :meth:`hold_command`,
-:meth:`hold_fail_safe`, :meth:`step_core`, :meth:`publish_outputs`, and the properties
-:attr:`sim_time_ns`, :attr:`sim_finished`.
+:meth:`hold_fail_safe`, :meth:`step_core`, :meth:`publish_outputs`; it sets ``self.plant`` to its
+core, a :class:`~plant_sim_node.sim_clock.SimClock`, whose time and end the protocol follows.
 """
 
 from __future__ import annotations
@@ -40,6 +40,7 @@ from marine_msgs_py.parameters import DIAGNOSTICS_PERIOD_PARAMETER, MODE_PARAMET
 from marine_msgs_py.qos import lockstep_qos
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_msgs_py.topics import CLOCK, ODOM
+from plant_sim_node.sim_clock import SimClock
 
 __all__ = ["LOCKSTEP_PLANT_PARAMETERS", "LockstepPlantNode"]
 
@@ -57,6 +58,9 @@ LOCKSTEP_PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
 
 class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
     """Clock, command gate, subscriber wait, lock-step timeout and real-time fail-safe of a plant."""
+
+    #: The subclass's plant core (set before :meth:`start_protocol`).
+    plant: SimClock
 
     #: What the fail-safe command does, for the log line (subclasses override).
     FAIL_SAFE_TEXT = "zero command"
@@ -108,14 +112,14 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
             self.publish_step()
 
     @property
-    @abc.abstractmethod
     def sim_time_ns(self) -> int:
         """Sim time of the core's current state (integer ns)."""
+        return self.plant.time_ns
 
     @property
-    @abc.abstractmethod
     def sim_finished(self) -> bool:
         """True once the core has reached the scenario duration."""
+        return self.plant.finished
 
     @abc.abstractmethod
     def parse_command(self, msg: Any) -> Any:

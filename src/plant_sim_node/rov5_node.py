@@ -59,14 +59,6 @@ class ROV5PlantNode(LockstepPlantNode):
         self.start_protocol(WrenchStamped, WRENCH_COMMAND, self.config.control_period_ns)
 
     # --- hooks of LockstepPlantNode ---------------------------------------------------------
-    @property
-    def sim_time_ns(self) -> int:
-        return self.plant.time_ns
-
-    @property
-    def sim_finished(self) -> bool:
-        return self.plant.finished
-
     def parse_command(self, msg: WrenchStamped) -> Vector5:
         """(X, Y, Z, M, N) FRD of a ``wrench/command``; NaN/Inf and frames other than base_link rejected."""
         tau = wrench5_from_message(msg)

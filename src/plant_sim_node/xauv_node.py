@@ -74,14 +74,6 @@ class XAUVPlantNode(LockstepPlantNode):
         self.start_protocol(JointState, ACTUATORS_COMMAND, self.config.control_period_ns)
 
     # --- hooks of LockstepPlantNode ---------------------------------------------------------
-    @property
-    def sim_time_ns(self) -> int:
-        return self.plant.time_ns
-
-    @property
-    def sim_finished(self) -> bool:
-        return self.plant.finished
-
     def parse_command(self, msg: JointState) -> tuple[dict[int, float], float | None]:
         return parse_actuator_command(msg, self._fin_names, self._propeller)
 
