@@ -1,0 +1,30 @@
+"""The launcher's refusals: unknown scenario, malformed scenario files, an existing bag directory."""
+
+from __future__ import annotations
+
+import pytest
+
+from marine_msgs_py.errors import ParameterError
+from marine_tools.launcher import main, run_scenario
+from marine_tools.scenario import load_scenario
+
+
+def test_unknown_scenario_is_named_with_the_known_ones(capsys):
+    assert main(["no_such_case"]) == 2
+    err = capsys.readouterr().err
+    assert "unknown scenario 'no_such_case'" in err and "xauv_case2" in err
+
+
+def test_scenario_without_executables_or_sections_is_refused(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("plant:\n  ros__parameters: {duration: 1.0}\n")
+    with pytest.raises(ParameterError, match="missing section 'scenario'"):
+        load_scenario(bad)
+    bad.write_text("scenario:\n  ros__parameters: {name: x, executables: [xauv_plant]}\n")
+    with pytest.raises(ParameterError, match="'package/executable'"):
+        load_scenario(bad)
+
+
+def test_existing_bag_directory_is_refused(tmp_path):
+    with pytest.raises(ParameterError, match="exists already"):
+        run_scenario("xauv_open_loop", bag_dir=tmp_path, progress=False)
