@@ -30,6 +30,7 @@ rclpy = pytest.importorskip("rclpy")
 from rclpy.context import Context  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 from rclpy.qos import QoSProfile, ReliabilityPolicy  # noqa: E402
+from geometry_msgs.msg import WrenchStamped  # noqa: E402
 from sensor_msgs.msg import JointState  # noqa: E402
 from rosgraph_msgs.msg import Clock  # noqa: E402
 
@@ -86,6 +87,10 @@ class Probe:
         qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
         self.node.create_subscription(JointState, "actuators/applied", self._on_applied, qos)
         self.node.create_subscription(Clock, "/clock", self._on_clock, qos)
+        self.estimate: dict[int, float] = {}    # stamp ns -> estimated surge disturbance force (N)
+        self.truth: dict[int, float] = {}       # stamp ns -> applied surge disturbance force (N)
+        self.node.create_subscription(WrenchStamped, "disturbance/estimate", self._on_estimate, qos)
+        self.node.create_subscription(WrenchStamped, "disturbance/truth", self._on_truth, qos)
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
         self._stop = threading.Event()
@@ -94,6 +99,12 @@ class Probe:
 
     def _on_applied(self, msg: JointState) -> None:
         self.applied.append((time.monotonic(), msg.effort[-1], msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec))
+
+    def _on_estimate(self, msg: WrenchStamped) -> None:
+        self.estimate[msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec] = msg.wrench.force.x
+
+    def _on_truth(self, msg: WrenchStamped) -> None:
+        self.truth[msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec] = msg.wrench.force.x
 
     def _on_clock(self, msg: Clock) -> None:
         self.clock = msg.clock.sec + msg.clock.nanosec * 1e-9
@@ -159,6 +170,13 @@ def test_realtime_controller_kill_fail_safe_and_restart(tmp_path, probe):
         time.sleep(1.0)
         tail = [t for w, t, _ in probe.applied if w > back[0] + 0.5]
         assert tail and sum(1 for t in tail if t > 0.5) > 0.8 * len(tail)   # the loop runs again
+        # the observer kept estimating through the fault: after the restart its surge estimate
+        # matches the applied disturbance (about 1.5 N, swinging by 0.6 N) as closely as before
+        after = sorted(s for s in probe.estimate if s in probe.truth and s > back[2])
+        errors = [abs(probe.estimate[s] - probe.truth[s]) for s in after[-50:]]
+        print(f"surge disturbance estimate error over the last {len(errors)} steps after the restart: "
+              f"max {max(errors):.4f} N")
+        assert len(errors) >= 20 and max(errors) < 0.03
         out, _ = proc.communicate(timeout=40)
         assert proc.returncode == 1, out
         assert "controller_nodes/xauv_controller exited early with code -9" in out
