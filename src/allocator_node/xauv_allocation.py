@@ -44,7 +44,7 @@ from typing import Any, Mapping, Sequence
 from marine_msgs_py.description import FinGeometry, load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_scalar, stamp_ns_of
-from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters
+from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_msgs_py.xauv_model import XAUVModel
 
@@ -63,7 +63,7 @@ _MAX_ITERATIONS = 40
 _FINS = (0, 1, 2, 3)
 
 ALLOCATION_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("vehicle_file", "", "vehicle description YAML (fin geometry and limits); empty: the shipped xauv.yaml"),
+    vehicle_file_parameter("xauv.yaml", "fin geometry and limits"),
     ParameterSpec("method", "optimal", "allocation method: 'optimal' (eq. (50)) or 'pseudo_inverse' (baselines, clipped)"),
     ParameterSpec("xi_min", 0.5, "eq. (51): weight of the torque error at zero tracking error", 0.0, 1.0),
     ParameterSpec("xi_max", 0.99, "eq. (51): weight of the torque error at large tracking error", 0.0, 1.0),

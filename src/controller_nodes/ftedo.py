@@ -55,7 +55,7 @@ from typing import Any, Mapping, NamedTuple, Sequence
 from marine_msgs_py.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_scalar, finite_vector, ssa, stamp_ns_of
-from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters
+from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.serret_frenet import MIN_SURGE_FOR_ANGLES
 from marine_msgs_py.xauv_model import XAUVModel
 
@@ -67,7 +67,7 @@ __all__ = [
 OBSERVER_CHANNELS = ("u", "q", "r", "alpha", "beta")
 
 OBSERVER_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("vehicle_file", "", "vehicle description YAML; empty: the shipped xauv.yaml"),
+    vehicle_file_parameter("xauv.yaml"),
     ParameterSpec("lambda_factors", [3.0, 1.5, 1.1], "Levant factors (a0, a1, a2): lambda_i = a_i L^((i+1)/3 or 1/2 or 1)"),
     ParameterSpec("kinematic_fin_feedthrough", False,
                   "D_alpha, D_beta exclude the fins' direct effect on alpha_dot, beta_dot (ours; false: Table A1 literal)"),

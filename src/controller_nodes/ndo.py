@@ -24,13 +24,13 @@ from typing import Any, Mapping, Sequence
 
 from controller_nodes.rov5_common import StampClock, finite_vector, positive_vector, vector5
 from marine_msgs_py.errors import MessageRejected
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.rov5_model import ROV5Description, ROV5Model, Vector5, load_rov5_description
 
 __all__ = ["NDO", "NDOConfig", "NDO_PARAMETERS"]
 
 NDO_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("vehicle_file", "", "vehicle description YAML; empty: the shipped rov5.yaml"),
+    vehicle_file_parameter("rov5.yaml"),
     ParameterSpec("gain", [80.0] * 5, "L = diag(l1..l5) of eq. (12) (1/s), one value or five; seed 004: 80"),
     ParameterSpec("initial_estimate", [0.0] * 5, "tau_hat_d at the first sample (N, N m); sets epsilon(0)"),
 )

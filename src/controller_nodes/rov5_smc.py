@@ -26,7 +26,7 @@ from typing import Any, Mapping, Sequence
 from controller_nodes.rov5_common import StampClock, finite_vector, positive_vector, vector5
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import ssa
-from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters
+from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.rov5_model import ROV5Description, ROV5Model, Vector5, load_rov5_description
 
 __all__ = [
@@ -372,7 +372,7 @@ class AFSMCLaw:
 # --- the selectable controller ----------------------------------------------------------------------
 
 CONTROLLER_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("vehicle_file", "", "vehicle description YAML; empty: the shipped rov5.yaml"),
+    vehicle_file_parameter("rov5.yaml"),
     ParameterSpec("method", "ndob_bftsmc", f"tracking law, one of {', '.join(METHODS)}"),
     ParameterSpec("max_wrench", [0.0] * 5, "|X| |Y| |Z| |M| |N| limits of the demanded wrench (N, N m); 0 = none"),
     *BFTSMC_PARAMETERS,

@@ -18,7 +18,7 @@ from marine_msgs_py.conversions import joint_state_from_values, xauv_state_from_
 from marine_msgs_py.description import load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.node_base import run_node
-from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.parameters import ParameterSpec, vehicle_file_parameter
 from marine_msgs_py.sync_node import SynchronizedNode
 from marine_msgs_py.topics import ACTUATORS_COMMAND, ODOM
 
@@ -28,7 +28,7 @@ __all__ = ["STANDIN_PARAMETERS", "StandinControllerNode", "main"]
 STANDIN_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("thrust", 3.86, "propeller thrust command (N; the plant saturates it)", -1e3, 1e3),
     ParameterSpec("fins", [0.0, 0.0, 0.0, 0.0], "fin angle commands fin1..fin4 (rad)"),
-    ParameterSpec("vehicle_file", "", "vehicle description YAML; empty: the shipped xauv.yaml"),
+    vehicle_file_parameter("xauv.yaml"),
 )
 
 

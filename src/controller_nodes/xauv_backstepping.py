@@ -30,13 +30,13 @@ from controller_nodes.xauv_baseline_common import (
 )
 from controller_nodes.xauv_fttsmc import ControlOutput
 from marine_msgs_py.description import XAUVDescription, load_xauv_description
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.xauv_model import XAUVModel
 
 __all__ = ["BACKSTEPPING_PARAMETERS", "XAUVBackstepping", "XAUVBacksteppingConfig"]
 
 BACKSTEPPING_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("vehicle_file", "", "vehicle description YAML; empty: the shipped xauv.yaml"),
+    vehicle_file_parameter("xauv.yaml"),
     ParameterSpec("k", [1.0, 1.0, 1.0], "step-2 gain k of -k z (u, q, r) (1/s)"),
     ParameterSpec("eta", [0.0, 0.0, 0.0], "robust term gain eta of -eta tanh(z / epsilon) (u, q, r) (m/s^2, rad/s^2)"),
     ParameterSpec("epsilon", [0.05, 0.05, 0.05], "width epsilon of tanh(z / epsilon) (u, q, r) (m/s, rad/s)"),

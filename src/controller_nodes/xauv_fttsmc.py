@@ -47,7 +47,7 @@ from marine_msgs_py.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_vector, sig, stamp_ns_of
 from marine_msgs_py.parameters import (
-    ParameterSpec, check_in_open_unit_interval, check_positive, resolve_parameters,
+    ParameterSpec, check_in_open_unit_interval, check_positive, resolve_parameters, vehicle_file_parameter,
 )
 from marine_msgs_py.xauv_model import XAUVModel
 
@@ -57,7 +57,7 @@ _GAINS = ("c1", "c2", "c3", "c4", "c5", "c6", "k7", "k8", "k9", "k10", "k11", "k
 _EXPONENTS = ("r6", "r7", "r8", "r9", "r10", "r11")
 
 CONTROLLER_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("vehicle_file", "", "vehicle description YAML; empty: the shipped xauv.yaml"),
+    vehicle_file_parameter("xauv.yaml"),
     ParameterSpec("c1", 0.01, "eq. (30) yaw surface: gain of int z_r (Table 4)"),
     ParameterSpec("c2", 0.008, "eq. (30) yaw surface: gain of int sig^r6(z_r) (Table 4)"),
     ParameterSpec("c3", 0.01, "eq. (41) pitch surface: gain of int z_q (Table 4)"),

@@ -39,7 +39,7 @@ from controller_nodes.xauv_fttsmc import ControlOutput
 from marine_msgs_py.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import sat
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.xauv_model import XAUVModel
 
 __all__ = [
@@ -50,7 +50,7 @@ __all__ = [
 GAIN_OUTPUTS = ("kp", "ki", "kd")
 
 FUZZY_PID_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("vehicle_file", "", "vehicle description YAML; empty: the shipped xauv.yaml"),
+    vehicle_file_parameter("xauv.yaml"),
     ParameterSpec("rules_file", "", "fuzzy rule base YAML; empty: controller_nodes/fuzzy_pid_rules.yaml"),
     ParameterSpec("kp0", [1.0, 1.0, 1.0], "nominal proportional gain Kp0 (u, q, r) (1/s)"),
     ParameterSpec("ki0", [0.2, 0.2, 0.2], "nominal integral gain Ki0 (u, q, r) (1/s^2)"),

@@ -36,13 +36,13 @@ from controller_nodes.xauv_fttsmc import ControlOutput
 from marine_msgs_py.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import sat
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.xauv_model import XAUVModel
 
 __all__ = ["ISMC_PARAMETERS", "XAUVISMC", "XAUVISMCConfig"]
 
 ISMC_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("vehicle_file", "", "vehicle description YAML; empty: the shipped xauv.yaml"),
+    vehicle_file_parameter("xauv.yaml"),
     ParameterSpec("lambda", [0.2, 0.5, 0.5], "integral gain of s = z + lambda int z (u, q, r) (1/s)"),
     ParameterSpec("k", [1.0, 1.0, 1.0], "linear reaching gain k of -k s (u, q, r) (1/s)"),
     ParameterSpec("rho0", [0.0, 0.0, 0.0], "initial switching gain rho(0) (u, q, r) (m/s^2, rad/s^2)"),

@@ -67,6 +67,12 @@ def check_mode(value: str) -> str:
     return value
 
 
+def vehicle_file_parameter(shipped: str, what: str = "") -> ParameterSpec:
+    """The ``vehicle_file`` parameter every vehicle core takes (empty: the shipped ``shipped``)."""
+    detail = f" ({what})" if what else ""
+    return ParameterSpec("vehicle_file", "", f"vehicle description YAML{detail}; empty: the shipped {shipped}")
+
+
 def flatten_parameters(tree: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
     """Nested params-file mapping -> ``{dotted.name: value}`` (what rcl does with a params file)."""
     flat: dict[str, Any] = {}

@@ -17,17 +17,17 @@ from typing import Any, Mapping, Sequence
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_vector
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.rov5_model import ROV5Description, ROV5Model, Vector5, load_rov5_description
 from marine_msgs_py.timeutil import ns_from_seconds
-from plant_sim_node.sim_clock import SimClock
+from plant_sim_node.sim_clock import SimClock, substeps_per_period
 
 __all__ = ["PLANT_PARAMETERS", "ROV5Disturbance", "ROV5Plant", "ROV5PlantConfig"]
 
 _PI = math.pi
 
 PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("vehicle_file", "", "vehicle description YAML; empty: the shipped rov5.yaml"),
+    vehicle_file_parameter("rov5.yaml"),
     ParameterSpec("control_period", 0.01, "control period (s): the wrench is held over it", 1e-4, 10.0),
     ParameterSpec("integration_step", 0.005, "RK4 step (s); must divide the control period", 1e-5, 10.0),
     ParameterSpec("duration", 200.0 * _PI, "simulated time (s) after which the run ends", 0.0, 1e7),
@@ -105,12 +105,7 @@ class ROV5PlantConfig:
         """Build from a flat parameter mapping (node parameters or a scenario section)."""
         p = resolve_parameters(PLANT_PARAMETERS, given)
         description = load_rov5_description(p["vehicle_file"] or None)
-        period_ns = ns_from_seconds(p["control_period"])
-        step_ns = ns_from_seconds(p["integration_step"])
-        if step_ns <= 0 or period_ns % step_ns != 0:
-            msg = (f"parameter 'integration_step' = {p['integration_step']} must divide "
-                   f"'control_period' = {p['control_period']}")
-            raise ParameterError(msg)
+        period_ns, substeps = substeps_per_period(p["control_period"], p["integration_step"])
         state = p["initial_state"]
         if len(state) != 10:
             msg = f"parameter 'initial_state' has {len(state)} values, expected 10 [x y z theta psi u v w q r]"
@@ -126,7 +121,7 @@ class ROV5PlantConfig:
         return cls(
             description=description,
             control_period_ns=period_ns,
-            substeps=period_ns // step_ns,
+            substeps=substeps,
             duration_ns=ns_from_seconds(p["duration"]),
             initial_state=tuple(float(x) for x in state),
             max_wrench=tuple(math.inf if x == 0.0 else x for x in limits),  # type: ignore[arg-type]

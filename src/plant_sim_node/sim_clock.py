@@ -2,7 +2,21 @@
 
 from __future__ import annotations
 
-__all__ = ["SimClock"]
+from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.timeutil import ns_from_seconds
+
+__all__ = ["SimClock", "substeps_per_period"]
+
+
+def substeps_per_period(control_period: float, integration_step: float) -> tuple[int, int]:
+    """(control period in ns, RK4 substeps per period); ParameterError unless the step divides the period."""
+    period_ns = ns_from_seconds(control_period)
+    step_ns = ns_from_seconds(integration_step)
+    if step_ns <= 0 or period_ns % step_ns != 0:
+        msg = (f"parameter 'integration_step' = {integration_step} must divide "
+               f"'control_period' = {control_period}")
+        raise ParameterError(msg)
+    return period_ns, period_ns // step_ns
 
 
 class SimClock:

@@ -13,10 +13,10 @@ from typing import Any, Mapping, Sequence
 from marine_msgs_py.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_scalar, finite_vector
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_msgs_py.xauv_model import XAUVModel
-from plant_sim_node.sim_clock import SimClock
+from plant_sim_node.sim_clock import SimClock, substeps_per_period
 
 __all__ = [
     "DisturbanceChannel", "PLANT_PARAMETERS", "XAUVDisturbance", "XAUVPlant", "XAUVPlantConfig",
@@ -40,7 +40,7 @@ def _channel_specs(ch: str) -> tuple[ParameterSpec, ...]:
 
 
 PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("vehicle_file", "", "vehicle description YAML; empty: the shipped xauv.yaml"),
+    vehicle_file_parameter("xauv.yaml"),
     ParameterSpec("control_period", 0.02, "control period (s): commands are held over it", 1e-4, 10.0),
     ParameterSpec("integration_step", 0.02, "RK4 step (s); must divide the control period", 1e-5, 10.0),
     ParameterSpec("duration", 300.0, "simulated time (s) after which the run ends", 0.0, 1e6),
@@ -117,12 +117,7 @@ class XAUVPlantConfig:
         """Build from a flat parameter mapping (node parameters or a scenario section)."""
         p = resolve_parameters(PLANT_PARAMETERS, given)
         description = load_xauv_description(p["vehicle_file"] or None)
-        period_ns = ns_from_seconds(p["control_period"])
-        step_ns = ns_from_seconds(p["integration_step"])
-        if period_ns % step_ns != 0:
-            msg = (f"parameter 'integration_step' = {p['integration_step']} must divide "
-                   f"'control_period' = {p['control_period']}")
-            raise ParameterError(msg)
+        period_ns, substeps = substeps_per_period(p["control_period"], p["integration_step"])
         state = p["initial_state"]
         if len(state) != 10:
             msg = f"parameter 'initial_state' has {len(state)} values, expected 10 [x y z theta psi u v w q r]"
@@ -162,7 +157,7 @@ class XAUVPlantConfig:
         return cls(
             description=description,
             control_period_ns=period_ns,
-            substeps=period_ns // step_ns,
+            substeps=substeps,
             duration_ns=ns_from_seconds(p["duration"]),
             initial_state=tuple(state),
             initial_fins=tuple(fins),
