@@ -30,6 +30,7 @@ from geometry_msgs.msg import AccelStamped, TwistStamped, Vector3Stamped, Wrench
 from nav_msgs.msg import Odometry  # noqa: E402
 from nav_msgs.msg import Path as PathMsg  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
+from rclpy.serialization import serialize_message  # noqa: E402
 from sensor_msgs.msg import JointState  # noqa: E402
 
 from allocator_node.xauv_allocator_node import XAUVAllocatorNode  # noqa: E402
@@ -105,8 +106,11 @@ def capture_all(node: Any) -> list[Any]:
 
 
 def callbacks(node: Any) -> dict[str, Callable[[Any], None]]:
-    """Topic (relative name) -> the subscription's callback, as DDS would call it."""
-    return {sub.topic_name.lstrip("/"): sub.callback for sub in node.subscriptions}
+    """Topic (relative name) -> the subscription's callback, as DDS would call it (serialized
+    bytes for a raw subscription, so its decoder runs too)."""
+    def as_dds(sub: Any) -> Callable[[Any], None]:
+        return (lambda msg: sub.callback(serialize_message(msg))) if sub.raw else sub.callback
+    return {sub.topic_name.lstrip("/"): as_dds(sub) for sub in node.subscriptions}
 
 
 # --- parameters ---------------------------------------------------------------------------------

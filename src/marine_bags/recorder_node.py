@@ -1,23 +1,30 @@
 """Recorder node (console script ``recorder``): every SPEC 3 topic into a crash-safe MCAP bag.
 
 Subscriptions are raw (the CDR bytes go to the bag without deserialization), reliable,
-keep-last ``qos_depth`` (1000 by default, far above what lock-step ever queues).  Durability is
+keep-last ``qos_depth`` (1000 by default, far above what a poll period ever queues).  Durability is
 transient-local by default, as our lock-step publishers offer: a subscription that DDS matches a
 few steps after a publisher started still receives those first samples from the publisher's
 history.  Set ``durability`` to ``volatile`` to record a stack whose publishers are volatile
-(``diagnostics`` is always volatile).  Log time is the receive time on the node's clock (sim time when
-``use_sim_time`` is true, like ``ros2 bag record --use-sim-time``); publish time is the DDS source
-timestamp; header stamps are untouched.  SIGINT and SIGTERM only set a flag; the spin loop then
-closes the bag (last chunk, index, metadata.yaml counts) outside the signal handler.
+(``diagnostics`` is always volatile).
+
+The node does not hand each message to an executor callback: every ``poll_period`` it takes what
+all subscriptions hold, sorts that batch by receive time and writes it (11 messages per lock-step
+step would otherwise cost Python's executor about one core).  Log time is the DDS receive time
+(system clock), or the node's clock when ``use_sim_time`` is true (sim time at the take, like
+``ros2 bag record --use-sim-time``); publish time is the DDS source timestamp; header stamps are
+untouched.  Between polls an executor serves the node's parameter services.  SIGINT and SIGTERM
+only set a flag; the loop then takes what DDS still delivers and closes the bag (last chunk,
+index, metadata.yaml counts) outside the signal handler.
 
 Parameters: ``output_dir`` (bag directory, must not exist; default ``bags/run_<UTC time>``),
 ``scenario_file`` (its content goes into the bag metadata), ``topics`` (default all of SPEC 3,
 relative names resolve in the node's namespace), ``chunk_size`` (bytes, 64-256 KiB),
-``compression`` (zstd, lz4, none), ``qos_depth``.
+``compression`` (zstd, lz4, none), ``qos_depth``, ``durability``, ``poll_period`` (s).
 """
 
 from __future__ import annotations
 
+import threading
 import time
 from typing import Any, Sequence
 
@@ -34,7 +41,10 @@ from marine_msgs_py.node_base import MarineNode
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
 from marine_msgs_py.topics import ALL_TOPICS, DIAGNOSTICS, TOPIC_TYPES
 
-__all__ = ["RECORDER_PARAMETERS", "RecorderNode", "drain", "main"]
+__all__ = ["RECORDER_PARAMETERS", "RecorderNode", "drain", "main", "record"]
+
+#: How often the main loop lets the executor serve parameter services (wall seconds).
+SERVICE_PERIOD_S = 0.2
 
 RECORDER_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("output_dir", "", "bag directory to create (empty: bags/run_<UTC time>)"),
@@ -45,6 +55,8 @@ RECORDER_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("compression", "zstd", "chunk compression: zstd, lz4 or none"),
     ParameterSpec("qos_depth", 1000, "keep-last depth of every subscription", minimum=1, maximum=100000),
     ParameterSpec("durability", "transient_local", "subscription durability: transient_local or volatile"),
+    ParameterSpec("poll_period", 0.005, "wall seconds between takes of every subscription's queue",
+                  minimum=0.0005, maximum=0.1),
 )
 
 
@@ -60,6 +72,7 @@ class RecorderNode(MarineNode):
                 raise ParameterError(msg)
         output = params["output_dir"] or time.strftime("bags/run_%Y%m%dT%H%M%SZ", time.gmtime())
         depth = int(params["qos_depth"])
+        self.poll_period = float(params["poll_period"])
         durabilities = {"transient_local": DurabilityPolicy.TRANSIENT_LOCAL, "volatile": DurabilityPolicy.VOLATILE}
         if params["durability"] not in durabilities:
             msg = f"parameter 'durability' = {params['durability']!r} must be one of {list(durabilities)}"
@@ -73,9 +86,11 @@ class RecorderNode(MarineNode):
                                 custom_data={"marine.recorder_node": self.get_fully_qualified_name()})
         self.writer.open()
         self._subscriptions_by_topic: dict[str, Any] = {}
+        self._message_types: dict[str, Any] = {}
         for topic in params["topics"]:
             msgtype = TOPIC_TYPES[topic]
-            sub = self.create_subscription(import_message_type(msgtype), topic, self._callback_for(topic),
+            self._message_types[topic] = import_message_type(msgtype)
+            sub = self.create_subscription(self._message_types[topic], topic, self._callback_for(topic),
                                            volatile_qos if topic == DIAGNOSTICS else self.qos, raw=True)
             name = sub.topic_name  # fully qualified, as ros2 bag stores it
             self.writer.add_topic(name, msgtype, qos=[default_qos(depth)])
@@ -87,13 +102,30 @@ class RecorderNode(MarineNode):
             self.on_message(topic, data, info)
         return callback
 
+    def _log_time(self, info: Any) -> int:
+        """DDS receive time (system clock), or the node's clock with use_sim_time (see module docstring)."""
+        if not self.get_clock().ros_time_is_active and isinstance(info, dict) and info.get("received_timestamp"):
+            return int(info["received_timestamp"])
+        return self.get_clock().now().nanoseconds
+
     def on_message(self, topic: str, data: bytes, info: Any = None) -> None:
         """Write one serialized message of SPEC 3 ``topic`` (public so tests can call it)."""
-        log_time = self.get_clock().now().nanoseconds
-        publish_time = None
-        if isinstance(info, dict):
-            publish_time = info.get("source_timestamp")
-        self.writer.write(self._subscriptions_by_topic[topic][1], data, log_time, publish_time)
+        publish_time = info.get("source_timestamp") if isinstance(info, dict) else None
+        self.writer.write(self._subscriptions_by_topic[topic][1], data, self._log_time(info), publish_time)
+
+    def take_available(self) -> int:
+        """Take every message the subscriptions hold, write them in receive-time order; return the count."""
+        batch: list[tuple[int, int, str, bytes, Any]] = []
+        for topic, (sub, name) in self._subscriptions_by_topic.items():
+            msg_type = self._message_types[topic]
+            with sub.handle:
+                while (taken := sub.handle.take_message(msg_type, True)) is not None:
+                    data, info = taken
+                    batch.append((self._log_time(info), len(batch), name, data, info))
+        batch.sort()
+        for log_time, _, name, data, info in batch:
+            self.writer.write(name, data, log_time, info.get("source_timestamp") if isinstance(info, dict) else None)
+        return len(batch)
 
     def close_bag(self) -> None:
         """Finish the bag (idempotent)."""
@@ -106,18 +138,27 @@ class RecorderNode(MarineNode):
         super().destroy_node()
 
 
-def drain(executor: SingleThreadedExecutor, node: RecorderNode, *, quiet_s: float = 0.2, limit_s: float = 2.0) -> None:
-    """After a stop request, take what the subscriptions already hold: spin until no message
-    arrived for ``quiet_s`` (at most ``limit_s``), so a SIGINT right after the last publish
-    loses nothing that DDS had delivered."""
+def record(executor: SingleThreadedExecutor, node: RecorderNode, stop: threading.Event) -> None:
+    """Until ``stop``: take and write every ``poll_period``; let the executor serve services between."""
+    next_service = time.monotonic()
+    while not stop.is_set() and rclpy.ok():
+        node.take_available()
+        if time.monotonic() >= next_service:
+            executor.spin_once(timeout_sec=0.0)
+            next_service = time.monotonic() + SERVICE_PERIOD_S
+        stop.wait(node.poll_period)
+
+
+def drain(node: RecorderNode, *, quiet_s: float = 0.2, limit_s: float = 2.0) -> None:
+    """After a stop request, take what the subscriptions still receive until nothing arrived for
+    ``quiet_s`` (at most ``limit_s``), so a SIGINT right after the last publish loses nothing
+    that DDS delivers."""
     deadline = time.monotonic() + limit_s
     quiet_since = time.monotonic()
-    last = node.writer.message_count
     while rclpy.ok() and time.monotonic() < deadline and time.monotonic() - quiet_since < quiet_s:
-        executor.spin_once(timeout_sec=0.02)
-        if node.writer.message_count != last:
-            last = node.writer.message_count
+        if node.take_available():
             quiet_since = time.monotonic()
+        time.sleep(node.poll_period)
 
 
 def main(args: Sequence[str] | None = None) -> int:
@@ -130,9 +171,8 @@ def main(args: Sequence[str] | None = None) -> int:
         node = RecorderNode()
         executor = SingleThreadedExecutor()
         executor.add_node(node)
-        while not stop.is_set() and rclpy.ok():
-            executor.spin_once(timeout_sec=0.1)
-        drain(executor, node)
+        record(executor, node, stop)
+        drain(node)
     except ParameterError as exc:
         rclpy.logging.get_logger("recorder").fatal(f"invalid parameter: {exc}")
         code = 2

@@ -4,7 +4,9 @@ A node declares its core's :class:`~marine_msgs_py.parameters.ParameterSpec` tup
 reads them into a flat mapping that the core's ``from_parameters`` validates, counts rejected
 inputs and reports them on ``diagnostics``.  Every subscription and timer callback is guarded:
 an unexpected exception is logged and counted (flag ``callback_exceptions``) and the node keeps
-running.  :func:`run_node` is the jazzy demo ``main()``: an EventsExecutor, clean shutdown on
+running.  :meth:`MarineNode.create_decoded_subscription` receives the types of
+:mod:`marine_msgs_py.cdr` raw and decodes them into attribute views (an order of magnitude cheaper
+than rclpy's message objects).  :func:`run_node` is the jazzy demo ``main()``: an EventsExecutor, clean shutdown on
 SIGINT/SIGTERM, exit code 2 for invalid parameters.
 """
 
@@ -21,11 +23,13 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.serialization import deserialize_message
 from rclpy.task import Future
 
+from marine_msgs_py.cdr import UnsupportedEncapsulation, decoder_for
 from marine_msgs_py.conversions import time_from_ns
 from marine_msgs_py.diagnostics import HealthCounters
-from marine_msgs_py.errors import MarineError, ParameterError
+from marine_msgs_py.errors import MarineError, MessageRejected, ParameterError
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, unknown_parameters
 from marine_msgs_py.qos import diagnostics_qos
 from marine_msgs_py.topics import DIAGNOSTICS
@@ -70,6 +74,26 @@ class MarineNode(Node):
                             **kwargs: Any) -> Any:
         """``Node.create_subscription`` with the callback guarded (see :meth:`guard`)."""
         return super().create_subscription(msg_type, topic, self.guard(callback, topic), qos_profile, **kwargs)
+
+    def create_decoded_subscription(self, msg_type: Any, topic: str, callback: Callable[[Any], None],
+                                    qos_profile: Any) -> Any:
+        """Subscription whose ``callback`` gets a :mod:`~marine_msgs_py.cdr` view of each message
+        (the message object itself for types without a fast decoder, or bytes in another encoding);
+        undecodable bytes are rejected (counted on ``diagnostics``), never passed on."""
+        decode = decoder_for(msg_type)
+        if decode is None:
+            return self.create_subscription(msg_type, topic, callback, qos_profile)
+
+        def on_data(data: bytes) -> None:
+            try:
+                msg = decode(data)
+            except UnsupportedEncapsulation:
+                msg = deserialize_message(data, msg_type)
+            except MessageRejected as exc:
+                self.reject(topic, str(exc))
+                return
+            callback(msg)
+        return self.create_subscription(msg_type, topic, on_data, qos_profile, raw=True)
 
     def create_timer(self, timer_period_sec: float, callback: Callable[[], None] | None, *args: Any,
                      **kwargs: Any) -> Any:

@@ -103,7 +103,7 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
         """
         self._inputs[name] = _Input(topic, parse)
         self._sync = InputSynchronizer(tuple(self._inputs))
-        self.create_subscription(msg_type, topic, callback or partial(self.receive, name), self.qos)
+        self.create_decoded_subscription(msg_type, topic, callback or partial(self.receive, name), self.qos)
 
     @abc.abstractmethod
     def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> Any:

@@ -364,10 +364,10 @@ def replay_node(bag: str | Path | BagReader, node: str, *, tolerance: float = 0.
             raise ReplayError(msg) from None
         fqn = instance.get_fully_qualified_name()
         topics = set(reader.topics)
-        callbacks: dict[str, list[Callable[[Any], None]]] = {}
+        callbacks: dict[str, list[tuple[Callable[[Any], None], bool]]] = {}
         for sub in instance.subscriptions:
-            if sub.topic_name in topics:
-                callbacks.setdefault(sub.topic_name, []).append(sub.callback)
+            if sub.topic_name in topics:   # a raw subscription takes the recorded bytes
+                callbacks.setdefault(sub.topic_name, []).append((sub.callback, sub.raw))
         outputs = sorted({pub.topic_name for pub in instance.publishers} & topics - set(callbacks))
         expected: dict[str, dict[int, list[Any]]] = {t: {} for t in outputs}
         inputs: list[tuple[int, int, str, Any]] = []
@@ -375,7 +375,7 @@ def replay_node(bag: str | Path | BagReader, node: str, *, tolerance: float = 0.
         for m, msg in reader.deserialized(wanted) if wanted else ():
             stamp = _stamp(m.topic, msg)
             if m.topic in callbacks:
-                inputs.append((-1 if stamp is None else stamp, m.publish_time_ns, m.topic, msg))
+                inputs.append((-1 if stamp is None else stamp, m.publish_time_ns, m.topic, (msg, m.data)))
                 continue
             if m.topic == DIAGNOSTICS_TOPIC and _own_diagnostics(msg, fqn) is None:
                 continue
@@ -386,9 +386,9 @@ def replay_node(bag: str | Path | BagReader, node: str, *, tolerance: float = 0.
             pub.publish = capture.publisher(pub.topic_name, fqn)   # type: ignore[method-assign]
         if isinstance(instance, LockstepPlantNode):
             _start_plant(instance)
-        for _, _, topic, msg in inputs:
-            for callback in callbacks[topic]:
-                callback(msg)
+        for _, _, topic, (msg, data) in inputs:
+            for callback, raw in callbacks[topic]:
+                callback(data if raw else msg)
         missing = capture.missing()
         return ReplayResult(
             bag=reader.path, node=node, executable=exe, inputs_fed=len(inputs), compared=dict(capture.compared),

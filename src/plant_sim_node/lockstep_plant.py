@@ -96,7 +96,7 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
         """Subscribe the command and start the lock-step or real-time machinery (call last in __init__)."""
         self._command_topic = command_topic
         self._control_period_ns = control_period_ns
-        self.create_subscription(command_type, command_topic, self.on_command, self.qos)
+        self.create_decoded_subscription(command_type, command_topic, self.on_command, self.qos)
         p = self.parameters
         if self.mode == "lockstep":
             self._min_subscribers = int(p["min_subscribers"])

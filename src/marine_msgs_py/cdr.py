@@ -1,0 +1,175 @@
+"""Fast decoding of serialized (CDR) messages of the types the lock-step loop exchanges.
+
+rclpy turns every received message into generated Python message objects, whose constructors
+and checked setters cost about 60 us for one ``nav_msgs/Odometry`` on the 2-vCPU machines this
+project targets, and an Odometry reaches four nodes per control step.  The decoders here read the
+same bytes with :mod:`struct` into plain attribute views (:class:`types.SimpleNamespace`) with
+the field names of the message, so every ``*_from_*message`` reader of
+:mod:`marine_msgs_py.conversions` takes a view exactly as it takes the message (about 6 us for
+an Odometry).  Nodes subscribe raw and call :func:`decoder_for`; a type without a decoder here
+goes through rclpy as before.
+
+Format: the 4-byte encapsulation header then plain CDR (XCDR1) little endian, which is what
+rmw_fastrtps writes on the machines we support: primitives aligned to their size relative to the
+end of the header, strings as uint32 length (terminating NUL included) + bytes, sequences as
+uint32 count + elements.  Any other encapsulation raises :class:`UnsupportedEncapsulation` (the
+node then falls back to rclpy); truncated or malformed bytes raise
+:class:`~marine_msgs_py.errors.MessageRejected`.  Arrays come back as tuples of floats.
+"""
+
+from __future__ import annotations
+
+import struct
+from types import SimpleNamespace
+from typing import Any, Callable
+
+from marine_msgs_py.errors import MessageRejected
+
+__all__ = ["DECODERS", "UnsupportedEncapsulation", "decode", "decoder_for", "ros_type_name"]
+
+#: Encapsulation identifier of plain CDR, little endian (followed by two option bytes).
+CDR_LE = b"\x00\x01"
+_HEADER_SIZE = 4
+
+_UINT32 = struct.Struct("<I")
+_TIME = struct.Struct("<iI")
+_VECTOR3 = struct.Struct("<3d")
+_TWIST = struct.Struct("<6d")
+_ODOMETRY_BODY = struct.Struct("<85d")   # pose 3 + 4, covariance 36, twist 6, covariance 36
+
+
+class UnsupportedEncapsulation(ValueError):
+    """The bytes are not little-endian plain CDR; decode them with rclpy instead."""
+
+
+def _aligned(pos: int, size: int) -> int:
+    """``pos`` (relative to the end of the encapsulation header) rounded up to a multiple of ``size``."""
+    return (pos + size - 1) // size * size
+
+
+def _string(data: bytes, pos: int) -> tuple[str, int]:
+    pos = _aligned(pos, 4)
+    (length,) = _UINT32.unpack_from(data, _HEADER_SIZE + pos)
+    start = _HEADER_SIZE + pos + 4
+    end = start + length
+    if end > len(data):
+        msg = f"string of {length} bytes runs past the end of the {len(data)}-byte message"
+        raise MessageRejected(msg)
+    text = data[start:end - 1].decode("utf-8") if length else ""
+    return text, pos + 4 + length
+
+
+def _header(data: bytes, pos: int) -> tuple[SimpleNamespace, int]:
+    sec, nanosec = _TIME.unpack_from(data, _HEADER_SIZE + pos)
+    frame_id, pos = _string(data, pos + 8)
+    return SimpleNamespace(stamp=SimpleNamespace(sec=sec, nanosec=nanosec), frame_id=frame_id), pos
+
+
+def _vector3(x: float, y: float, z: float) -> SimpleNamespace:
+    return SimpleNamespace(x=x, y=y, z=z)
+
+
+def _double_sequence(data: bytes, pos: int) -> tuple[tuple[float, ...], int]:
+    pos = _aligned(pos, 4)
+    (count,) = _UINT32.unpack_from(data, _HEADER_SIZE + pos)
+    pos += 4
+    if count:
+        pos = _aligned(pos, 8)
+        if _HEADER_SIZE + pos + 8 * count > len(data):
+            msg = f"sequence of {count} doubles runs past the end of the {len(data)}-byte message"
+            raise MessageRejected(msg)
+        values = struct.unpack_from(f"<{count}d", data, _HEADER_SIZE + pos)
+        return values, pos + 8 * count
+    return (), pos
+
+
+def _odometry(data: bytes) -> SimpleNamespace:
+    header, pos = _header(data, 0)
+    child_frame_id, pos = _string(data, pos)
+    v = _ODOMETRY_BODY.unpack_from(data, _HEADER_SIZE + _aligned(pos, 8))
+    pose = SimpleNamespace(position=_vector3(v[0], v[1], v[2]),
+                           orientation=SimpleNamespace(x=v[3], y=v[4], z=v[5], w=v[6]))
+    twist = SimpleNamespace(linear=_vector3(v[43], v[44], v[45]), angular=_vector3(v[46], v[47], v[48]))
+    return SimpleNamespace(header=header, child_frame_id=child_frame_id,
+                           pose=SimpleNamespace(pose=pose, covariance=v[7:43]),
+                           twist=SimpleNamespace(twist=twist, covariance=v[49:85]))
+
+
+def _six(data: bytes) -> tuple[SimpleNamespace, tuple[float, ...]]:
+    header, pos = _header(data, 0)
+    return header, _TWIST.unpack_from(data, _HEADER_SIZE + _aligned(pos, 8))
+
+
+def _twist_stamped(data: bytes) -> SimpleNamespace:
+    header, v = _six(data)
+    return SimpleNamespace(header=header, twist=SimpleNamespace(linear=_vector3(*v[0:3]), angular=_vector3(*v[3:6])))
+
+
+def _accel_stamped(data: bytes) -> SimpleNamespace:
+    header, v = _six(data)
+    return SimpleNamespace(header=header, accel=SimpleNamespace(linear=_vector3(*v[0:3]), angular=_vector3(*v[3:6])))
+
+
+def _wrench_stamped(data: bytes) -> SimpleNamespace:
+    header, v = _six(data)
+    return SimpleNamespace(header=header, wrench=SimpleNamespace(force=_vector3(*v[0:3]), torque=_vector3(*v[3:6])))
+
+
+def _vector3_stamped(data: bytes) -> SimpleNamespace:
+    header, pos = _header(data, 0)
+    return SimpleNamespace(header=header, vector=_vector3(*_VECTOR3.unpack_from(data, _HEADER_SIZE + _aligned(pos, 8))))
+
+
+def _joint_state(data: bytes) -> SimpleNamespace:
+    header, pos = _header(data, 0)
+    pos = _aligned(pos, 4)
+    (count,) = _UINT32.unpack_from(data, _HEADER_SIZE + pos)
+    pos += 4
+    if count > len(data):
+        msg = f"joint state claims {count} names in a {len(data)}-byte message"
+        raise MessageRejected(msg)
+    names = []
+    for _ in range(count):
+        name, pos = _string(data, pos)
+        names.append(name)
+    position, pos = _double_sequence(data, pos)
+    velocity, pos = _double_sequence(data, pos)
+    effort, pos = _double_sequence(data, pos)
+    return SimpleNamespace(header=header, name=names, position=position, velocity=velocity, effort=effort)
+
+
+#: Decoder of each supported ROS 2 type name.
+DECODERS: dict[str, Callable[[bytes], SimpleNamespace]] = {
+    "nav_msgs/msg/Odometry": _odometry,
+    "geometry_msgs/msg/TwistStamped": _twist_stamped,
+    "geometry_msgs/msg/AccelStamped": _accel_stamped,
+    "geometry_msgs/msg/WrenchStamped": _wrench_stamped,
+    "geometry_msgs/msg/Vector3Stamped": _vector3_stamped,
+    "sensor_msgs/msg/JointState": _joint_state,
+}
+
+
+def ros_type_name(msg_type: Any) -> str:
+    """'pkg/msg/Name' of a generated message class (its module is ``pkg.msg._name``)."""
+    package = msg_type.__module__.split(".", 1)[0]
+    return f"{package}/msg/{msg_type.__name__}"
+
+
+def decode(type_name: str, data: bytes) -> SimpleNamespace:
+    """View of serialized message ``data`` of ROS 2 type ``type_name`` (one of :data:`DECODERS`)."""
+    if data[:2] != CDR_LE:
+        msg = f"encapsulation {bytes(data[:2]).hex()} is not little-endian plain CDR"
+        raise UnsupportedEncapsulation(msg)
+    try:
+        return DECODERS[type_name](data)
+    except (struct.error, UnicodeDecodeError) as exc:
+        msg = f"malformed {type_name} ({len(data)} bytes): {exc}"
+        raise MessageRejected(msg) from exc
+
+
+def decoder_for(msg_type: Any) -> Callable[[bytes], SimpleNamespace] | None:
+    """``data -> view`` for the generated message class ``msg_type``, or None if it has no fast decoder."""
+    name = ros_type_name(msg_type)
+    if name not in DECODERS:
+        return None
+    return lambda data: decode(name, data)
