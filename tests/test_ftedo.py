@@ -125,3 +125,22 @@ def test_nan_and_out_of_order_stamps_are_rejected_and_leave_the_state() -> None:
     assert obs.step(2 * DT_NS, state, fins, 3.2) == ref.step(2 * DT_NS, state, fins, 3.2)
     obs.reset()
     assert obs.step(0, state, fins, 3.0).d_u == 0.0
+
+
+def test_predict_gives_the_next_step_outputs_bit_for_bit_and_changes_nothing() -> None:
+    plant = _plant({"disturbance.u.constant": 0.2, "disturbance.q.sin_amplitude": 0.1,
+                    "disturbance.q.sin_frequency": 0.3})
+    obs = XAUVObserver(XAUVObserverConfig.from_parameters({}))
+    assert obs.predict(0) is None                                      # nothing to propagate yet
+    for k in range(300):
+        t = k * 0.02
+        ahead = obs.predict(plant.time_ns)
+        state_before = [(ch.z0, ch.z1, ch.z2, ch.p0, ch.p1) for ch in obs.channels]
+        assert obs.predict(plant.time_ns) == ahead                     # no side effect
+        assert [(ch.z0, ch.z1, ch.z2, ch.p0, ch.p1) for ch in obs.channels] == state_before
+        out = obs.step(plant.time_ns, plant.state, plant.fins, plant.thrust)
+        if k > 0:
+            assert ahead == out                                        # whatever x_k turned out to be
+        assert obs.predict(plant.time_ns) is None                      # not later than the last step
+        plant.step((0.1 * math.sin(0.5 * t), -0.05, 0.1 * math.sin(0.7 * t), 0.05), 3.0 + math.sin(0.2 * t))
+    assert out.d_u != 0.0 and out.d_q_dot != 0.0

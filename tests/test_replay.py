@@ -84,6 +84,8 @@ def test_unmodified_node_reproduces_the_bag(bags: dict[str, Path], scenario: str
     assert result.ok, result.summary()
     assert result.inputs_fed > 0
     steps = int(round(RUNS[scenario] / (0.01 if scenario.startswith("rov5") else 0.02))) + 1
+    if (scenario, node) == ("xauv_case2", "observer"):
+        steps += 1      # it publishes each stamp's estimates one step ahead, the last one too
     main_outputs = {t: n for t, n in result.compared.items() if t != "/diagnostics"}
     assert main_outputs and all(n == steps for n in main_outputs.values()), result.compared
     assert result.mismatched == result.missing == result.extra == 0

@@ -72,12 +72,15 @@ def test_every_step_present_once_in_order(run):
     assert odom_stamps == [k * PERIOD_NS for k in range(STEPS + 1)]          # no gap, no duplicate
     assert len(set(odom_stamps)) == len(odom_stamps)
     assert [ns_from_time(m.header.stamp) for _, m in topics["actuators/applied"]] == odom_stamps
-    for name in ("actuators/command", "wrench/command", "guidance/command", "guidance/command_rate", "reference",
-                 "disturbance/estimate", "disturbance/kinematic_estimate"):
+    for name in ("actuators/command", "wrench/command", "guidance/command", "guidance/command_rate", "reference"):
         stamps = [ns_from_time(m.header.stamp) for _, m in topics[name]]
         # the nodes also answer the plant's final odometry (t_N), which nothing waits for: the
         # launcher may stop them before that answer reaches the bag
         assert stamps in (odom_stamps, odom_stamps[:STEPS]), name
+    for name in ("disturbance/estimate", "disturbance/kinematic_estimate"):
+        stamps = [ns_from_time(m.header.stamp) for _, m in topics[name]]
+        # published one step ahead, so also for t_N+1 (which the plant never reaches)
+        assert stamps in (odom_stamps + [(STEPS + 1) * PERIOD_NS], odom_stamps), name
 
 
 def test_odometry_equals_the_in_process_run(run):

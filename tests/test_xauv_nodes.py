@@ -10,6 +10,7 @@ import os
 import subprocess
 import sys
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -192,6 +193,13 @@ def test_guidance_invalid_gain_refused_with_the_rule(context):
 
 # --- observer --------------------------------------------------------------------------------
 
+def stamped(messages: list[Any], stamp_ns: int) -> Any:
+    """The one message of ``messages`` stamped ``stamp_ns``."""
+    found = [m for m in messages if ns_from_time(m.header.stamp) == stamp_ns]
+    assert len(found) == 1, (stamp_ns, [ns_from_time(m.header.stamp) for m in messages])
+    return found[0]
+
+
 def test_observer_outputs_equal_the_core(context):
     params = case2("observer")
     node = make(XAUVObserverNode, context, **params)
@@ -204,11 +212,15 @@ def test_observer_outputs_equal_the_core(context):
             node.on_odom(odom(stamp, state))
             node.on_applied(applied(stamp, fins, thrust))
             out = core.step(stamp, xauv_state_from_odometry(odom(stamp, state)), fins, thrust)
-            assert ns_from_time(wrenches[-1].header.stamp) == ns_from_time(kins[-1].header.stamp) == stamp
-            assert frd_from_wrench_stamped(wrenches[-1]) == ((out.force_u, 0.0, 0.0), (0.0, out.moment_q, out.moment_r))
-            assert wrenches[-1].wrench.torque.y == -out.moment_q                       # FLU on the topic
-            assert values_from_vector3_stamped(kins[-1]) == (out.d_alpha, out.d_beta, 0.0)
-        assert len(wrenches) == len(kins) == len(STATES)
+            # stamp k was published after step k (k < 2) or, from k = 2 on, ahead after step k-1
+            wrench, kin = stamped(wrenches, stamp), stamped(kins, stamp)
+            assert frd_from_wrench_stamped(wrench) == ((out.force_u, 0.0, 0.0), (0.0, out.moment_q, out.moment_r))
+            assert wrench.wrench.torque.y == -out.moment_q                       # FLU on the topic
+            assert values_from_vector3_stamped(kin) == (out.d_alpha, out.d_beta, 0.0)
+            if k >= 1:   # the period is known from two stamps: the next stamp's estimates are out already
+                assert ns_from_time(wrenches[-1].header.stamp) == ns_from_time(kins[-1].header.stamp) == stamp + DT
+        assert [ns_from_time(m.header.stamp) for m in wrenches] == [k * DT for k in range(len(STATES) + 1)]
+        assert len(kins) == len(STATES) + 1
         assert out.force_u != 0.0 and out.d_alpha != 0.0                                # not trivially zero
     finally:
         node.destroy_node()
@@ -360,11 +372,11 @@ def test_node_chain_reproduces_the_in_process_loop(context):
             observer.on_odom(o)
             observer.on_applied(applied(t, plant.fins, plant.thrust))
             guidance.on_odom(o)
-            guidance.on_kinematic_estimate(kins[-1])
+            guidance.on_kinematic_estimate(stamped(kins, t))
             controller.on_odom(o)
             controller.on_command(cmds[-1])
             controller.on_command_rate(rates[-1])
-            controller.on_estimate(estimates[-1])
+            controller.on_estimate(stamped(estimates, t))
             allocator.on_odom(o)
             allocator.on_reference(refs[-1])
             allocator.on_wrench(wrenches[-1])

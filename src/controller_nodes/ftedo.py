@@ -44,6 +44,10 @@ computed at t_{k-1}, with the known part integrated by the trapezoid rule betwee
 (nu_{k-1}, delta_{k-1}, X_T) and (nu_k, delta_k, X_T) (the fins move linearly under the rate
 limit, so this is exact for them up to the u^2 factor); then it computes the corrections with
 x_k and outputs Z1, Z2.  The first call only initialises (Z0 = X, Z1 = Z2 = 0).
+
+So the outputs at t_k depend on nothing measured at t_k: :meth:`XAUVObserver.predict` gives them,
+bit for bit, as soon as step k-1 is done.  In lock-step the observer node publishes them then,
+which takes the observer off the critical path of a control step.
 """
 
 from __future__ import annotations
@@ -100,6 +104,13 @@ class FTEDOChannel:
         self.p0 = self.p1 = 0.0
         self.started = False
 
+    def predict(self, dt: float) -> tuple[float, float]:
+        """(D_hat, D_hat_dot) after propagating over dt (explicit Euler on Z1, Z2); state untouched."""
+        if not self.started:
+            return self.z1, self.z2
+        s = 1.0 if self.z2 - self.p1 >= 0.0 else -1.0
+        return self.z1 + dt * self.p1, self.z2 - dt * self.lambda2 * s
+
     def update(self, dt: float, known: float, measurement: float) -> tuple[float, float]:
         """Propagate over dt with the known part ``known`` (its mean over the interval), correct
         with ``measurement``; return (D_hat, D_hat_dot)."""
@@ -107,12 +118,11 @@ class FTEDOChannel:
             self.z0 = measurement
             self.started = True
         else:
-            s = 1.0 if self.z2 - self.p1 >= 0.0 else -1.0
+            z1, z2 = self.predict(dt)
             self.z0 += dt * (known + self.p0)
             if self.wrap:
                 self.z0 = ssa(self.z0)
-            self.z1 += dt * self.p1
-            self.z2 -= dt * self.lambda2 * s
+            self.z1, self.z2 = z1, z2
         e = self.z0 - measurement
         if self.wrap:
             e = ssa(e)
@@ -233,12 +243,8 @@ class XAUVObserver:
         psi_b = ssa(psi + math.atan(v / math.sqrt(u_pos * u_pos + w * w)))
         measured = (u, q, r, theta_b, psi_b)
         prev = self._prev_known
-        if prev is None:
-            dt = 0.0
-            means = known
-        else:
-            dt = (stamp_ns - self._last_ns) * 1e-9  # type: ignore[operator]
-            means = tuple(0.5 * (a + b) for a, b in zip(prev, known))
+        dt = self._interval(stamp_ns)
+        means = known if prev is None else tuple(0.5 * (a + b) for a, b in zip(prev, known))
         thrust_part = gu * thrust
         out = []
         for i, ch in enumerate(self.channels):
@@ -246,6 +252,22 @@ class XAUVObserver:
             out.append(ch.update(dt, mean, measured[i]))
         self._prev_known = known  # type: ignore[assignment]
         self._last_ns = stamp_ns
+        return self._output(stamp_ns, out)
+
+    def predict(self, stamp_ns: int) -> ObserverOutput | None:
+        """The outputs :meth:`step` will give at ``stamp_ns`` (equal bit for bit, whatever the state
+        measured then), or None before the first step or for a stamp not later than the last one."""
+        stamp_ns = stamp_ns_of(stamp_ns)
+        if self._last_ns is None or stamp_ns <= self._last_ns:
+            return None
+        dt = self._interval(stamp_ns)
+        return self._output(stamp_ns, [ch.predict(dt) for ch in self.channels])
+
+    def _interval(self, stamp_ns: int) -> float:
+        """Seconds from the last step to ``stamp_ns`` (0 before the first step)."""
+        return 0.0 if self._last_ns is None else (stamp_ns - self._last_ns) * 1e-9
+
+    def _output(self, stamp_ns: int, channel_outputs: Sequence[tuple[float, float]]) -> ObserverOutput:
         iu, _, _, iq, ir = self._inertias
-        (du, ddu), (dq, ddq), (dr, ddr), (da, dda), (db, ddb) = out
+        (du, ddu), (dq, ddq), (dr, ddr), (da, dda), (db, ddb) = channel_outputs
         return ObserverOutput(stamp_ns, du, dq, dr, iu * du, iq * dq, ir * dr, da, db, ddu, ddq, ddr, dda, ddb)

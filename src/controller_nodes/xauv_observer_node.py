@@ -13,12 +13,21 @@ A thin wrapper around :class:`~controller_nodes.ftedo.XAUVObserver`, doing per s
   - ``disturbance/kinematic_estimate`` (Vector3Stamped, ``base_link``): x = D_alpha, y = D_beta,
     z = 0.
 
+Publishing ahead (lock-step mode).  The estimates at t_k depend on nothing measured at t_k
+(:meth:`~controller_nodes.ftedo.XAUVObserver.predict`), so once step k is done the node publishes
+those of t_k+1 = t_k + (t_k - t_k-1), the lock-step period: guidance and controller then hold them
+when ``odom`` arrives, and a control step waits for four nodes instead of five.  When the set of
+a stamp that was published ahead completes, the step only updates the observer (its outputs are
+those published); any other stamp is published after its step as in real-time mode.  The stamp
+after the run's last step is published too (one estimate more than the plant's steps).
+
 Rejected inputs (NaN/Inf, wrong frames, missing or unknown joints, repeated or backward stamps)
 are counted on ``diagnostics`` and get no answer; the observer state is untouched by them.
 """
 
 from __future__ import annotations
 
+import math
 import sys
 from typing import Any, Mapping
 
@@ -56,6 +65,10 @@ def applied_actuators(msg: JointState, fin_names: tuple[str, ...], propeller_nam
     return tuple(positions[n] for n in fin_names), efforts[propeller_name]
 
 
+def _published_values(out: ObserverOutput) -> tuple[float, ...]:
+    return (out.force_u, out.moment_q, out.moment_r, out.d_alpha, out.d_beta)
+
+
 class XAUVObserverNode(SynchronizedNode):
     """The seed 002 disturbance observer node; see the module docstring for the protocol."""
 
@@ -67,6 +80,8 @@ class XAUVObserverNode(SynchronizedNode):
         self._fin_names = description.fins.names
         self._propeller = description.propeller_name
         self.last_output: ObserverOutput | None = None
+        self._previous_ns: int | None = None        # stamp of the step before the last one
+        self._published_ahead_ns: int | None = None
         self._estimate_pub = self.create_publisher(WrenchStamped, DISTURBANCE_ESTIMATE, self.qos)
         self._kinematic_pub = self.create_publisher(Vector3Stamped, DISTURBANCE_KINEMATIC_ESTIMATE, self.qos)
         self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)
@@ -87,13 +102,23 @@ class XAUVObserverNode(SynchronizedNode):
         """Observer update for the complete input set of ``stamp_ns``; publish both estimates."""
         fins, thrust = values["applied"]
         out = self.observer.step(stamp_ns, values["odom"], fins, thrust)
-        self.require_finite((out.force_u, out.moment_q, out.moment_r, out.d_alpha, out.d_beta), "estimate")
-        # the kinematic estimate first: guidance waits for it, the controller only later for the other
-        self._kinematic_pub.publish(vector3_stamped_from_values(stamp_ns, (out.d_alpha, out.d_beta, 0.0)))
-        self._estimate_pub.publish(wrench_stamped_from_frd(
-            stamp_ns, (out.force_u, 0.0, 0.0), (0.0, out.moment_q, out.moment_r)))
+        self.require_finite(_published_values(out), "estimate")
+        if stamp_ns != self._published_ahead_ns:
+            self._publish(out)
         self.last_output = out
+        if self.mode == "lockstep" and self._previous_ns is not None:
+            ahead = self.observer.predict(2 * stamp_ns - self._previous_ns)
+            if ahead is not None and all(math.isfinite(v) for v in _published_values(ahead)):
+                self._publish(ahead)
+                self._published_ahead_ns = ahead.stamp_ns
+        self._previous_ns = stamp_ns
         return out
+
+    def _publish(self, out: ObserverOutput) -> None:
+        # the kinematic estimate first: guidance waits for it, the controller only later for the other
+        self._kinematic_pub.publish(vector3_stamped_from_values(out.stamp_ns, (out.d_alpha, out.d_beta, 0.0)))
+        self._estimate_pub.publish(wrench_stamped_from_frd(
+            out.stamp_ns, (out.force_u, 0.0, 0.0), (0.0, out.moment_q, out.moment_r)))
 
     def report(self, output: ObserverOutput) -> None:
         flags = self.health.flags

@@ -37,7 +37,7 @@ from rclpy.signals import SignalHandlerOptions
 from marine_bags.msgdefs import import_message_type
 from marine_bags.writer import DEFAULT_CHUNK_SIZE, MAX_CHUNK_SIZE, MIN_CHUNK_SIZE, BagWriter, default_qos, install_stop_handlers
 from marine_msgs_py.errors import MarineError, ParameterError
-from marine_msgs_py.node_base import MarineNode
+from marine_msgs_py.node_base import MarineNode, log_cpu_time
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
 from marine_msgs_py.topics import ALL_TOPICS, DIAGNOSTICS, TOPIC_TYPES
 
@@ -183,6 +183,7 @@ def main(args: Sequence[str] | None = None) -> int:
         code = 0
     finally:
         if node is not None:
+            log_cpu_time(node.get_logger())
             node.destroy_node()
         rclpy.try_shutdown()
     return code

@@ -13,6 +13,7 @@ SIGINT/SIGTERM, exit code 2 for invalid parameters.
 from __future__ import annotations
 
 import functools
+import resource
 from typing import Any, Callable, Sequence
 
 import rclpy
@@ -34,7 +35,7 @@ from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, unknown
 from marine_msgs_py.qos import diagnostics_qos
 from marine_msgs_py.topics import DIAGNOSTICS
 
-__all__ = ["MarineNode", "run_node"]
+__all__ = ["MarineNode", "log_cpu_time", "run_node"]
 
 
 def _describe(spec: ParameterSpec) -> str:
@@ -185,7 +186,14 @@ def run_node(factory: Callable[[], MarineNode], args: list[str] | None = None) -
         code = 0
     finally:
         if node is not None:
+            log_cpu_time(node.get_logger())
             node.destroy_node()
         rclpy.try_shutdown()
     return code
+
+
+def log_cpu_time(logger: Any) -> None:
+    """Log the CPU time this process used (benchmarks read the line from the node logs)."""
+    usage = resource.getrusage(resource.RUSAGE_SELF)
+    logger.info(f"CPU time: {usage.ru_utime:.3f} s user, {usage.ru_stime:.3f} s system")
 

@@ -8,12 +8,22 @@ other node with SIGINT (the recorder last), and exits non-zero if any node faile
 stops a lock-step run at once; in real time the run goes on (the plant holds its fail-safe, a
 restarted node can take over) and the death is reported at the end.  Children get
 SIGTERM if the launcher itself dies, so no orphan is left.
+
+CPU scheduling in lock-step (Linux; any user may lower priorities, so no privilege is needed):
+every node runs under ``SCHED_BATCH``, so a node woken by a message waits for the running one to
+finish its callback instead of preempting it (on a 2-core machine a woken reader used to interrupt
+the publisher between two of its messages, and the control step waited for both), and the recorder
+and the scenario's ``background_executables`` (off the control step's critical path, e.g. an
+observer that publishes one step ahead) run at nice +10.  In an interleaved A/B on the 2-vCPU
+machine this took the six-process seed 002 step from 2.80 to 2.39 ms (batch) and from 2.20 to
+1.91 ms (nice on top), medians of 8 pairs.  Real-time runs keep the default policy.
 """
 
 from __future__ import annotations
 
 import argparse
 import ctypes
+import functools
 import os
 import shutil
 import signal
@@ -89,12 +99,28 @@ def executable_command(package: str, executable: str) -> list[str]:
     raise ParameterError(msg)
 
 
+#: Nice increment of the nodes off the critical path of a lock-step control step.
+BACKGROUND_NICE = 10
+
+
 def _die_with_parent() -> None:
     """preexec_fn: SIGTERM this child when the launcher dies (Linux prctl PR_SET_PDEATHSIG)."""
     try:
         ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)
     except OSError:
         pass
+
+
+def _lockstep_child(background: bool) -> None:
+    """preexec_fn of a lock-step node: die with the launcher, SCHED_BATCH, nice +10 if ``background``."""
+    _die_with_parent()
+    if hasattr(os, "sched_setscheduler"):
+        try:
+            os.sched_setscheduler(0, os.SCHED_BATCH, os.sched_param(0))
+        except OSError:
+            pass
+    if background:
+        os.nice(BACKGROUND_NICE)
 
 
 def _merged_scenario(scenario: Scenario, overrides: Mapping[str, Mapping[str, Any]], directory: Path) -> Path:
@@ -241,8 +267,10 @@ def run_scenario(
             watcher.start()
         for exe in order:
             log_files[exe] = (logs / f"{exe.replace('/', '__')}.log").open("wb")
+            background = exe == RECORDER or exe in scenario.background_executables
+            preexec = _die_with_parent if realtime else functools.partial(_lockstep_child, background)
             procs[exe] = subprocess.Popen(commands[exe], env=env, stdout=log_files[exe], stderr=subprocess.STDOUT,
-                                          stdin=subprocess.DEVNULL, preexec_fn=_die_with_parent)
+                                          stdin=subprocess.DEVNULL, preexec_fn=preexec)
         while not interrupted:
             if procs[plant].poll() is not None:
                 break
