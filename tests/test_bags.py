@@ -316,3 +316,8 @@ def test_recorder_node_records_a_publisher(tmp_path: Path, monkeypatch: pytest.M
         assert [m.pose.pose.position.x for _, m in bag.read_topic("odom")] == [float(i) for i in range(100)]
         assert bag.custom_data["marine.scenario"] == scenario.read_text(encoding="utf-8")
         assert "/diagnostics" in bag.topics and len(bag.topics) == len(ALL_TOPICS)
+        # taken in batches, stamped with the DDS receive time: each topic in its publish order
+        assert [m.clock.sec for _, m in bag.read_topic("/clock")] == list(range(100))
+        assert [m.position[0] for _, m in bag.read_topic("joint_states")] == [float(i) for i in range(100)]
+        recorded = list(bag.messages(["/clock", "odom", "joint_states"]))
+        assert all(0 < m.publish_time_ns <= m.log_time_ns for m in recorded)

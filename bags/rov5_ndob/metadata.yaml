@@ -2,9 +2,9 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 1750000000
+    nanoseconds: 220000000
   starting_time:
-    nanoseconds_since_epoch: 250000000
+    nanoseconds_since_epoch: 0
   message_count: 1415
   topics_with_message_count:
   - topic_metadata:
@@ -190,14 +190,14 @@ rosbag2_bagfile_information:
   files:
   - path: rov5_ndob_0.mcap
     starting_time:
-      nanoseconds_since_epoch: 250000000
+      nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 1750000000
+      nanoseconds: 220000000
     message_count: 1415
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 229a67534f2f8d6c85acf10d5862f16925c1ac0b-dirty
-    marine.scenario_file: /tmp/golden-rov5_ndob-9765mdmm/logs/rov5_ndob.yaml
+    marine.git_commit: 74365c3b87562db66a84cdacce1705d76b21b6e5-dirty
+    marine.scenario_file: /tmp/golden-rov5_ndob-q1167__d/logs/rov5_ndob.yaml
     marine.scenario: "# /work/main/scenarios/rov5_ndob.yaml with the run's overrides\n\
       scenario:\n  ros__parameters:\n    name: rov5_ndob\n    description: Seed 004\
       \ NDOB-BFTSMC (eq. (25)-(31)) with the NDO of eq. (17); 200\n      pi s, Table\
@@ -239,7 +239,7 @@ rosbag2_bagfile_information:
       \ true\n    topics:\n    - /clock\n    - odom\n    - reference\n    - reference/acceleration\n\
       \    - disturbance/estimate\n    - disturbance/truth\n    - wrench/command\n\
       \    - diagnostics\n    output_dir: /work/main/bags/rov5_ndob\n    scenario_file:\
-      \ /tmp/golden-rov5_ndob-9765mdmm/logs/rov5_ndob.yaml\n"
+      \ /tmp/golden-rov5_ndob-q1167__d/logs/rov5_ndob.yaml\n"
     marine.recorder_node: /recorder
     marine.state: closed
   ros_distro: jazzy

@@ -2,10 +2,10 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 2000000000
+    nanoseconds: 300000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1213
+  message_count: 1212
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -160,7 +160,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 7
+    message_count: 6
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -170,12 +170,12 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 2000000000
-    message_count: 1213
+      nanoseconds: 300000000
+    message_count: 1212
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 229a67534f2f8d6c85acf10d5862f16925c1ac0b-dirty
-    marine.scenario_file: /tmp/golden-rov5_smc-ueo_txfn/logs/rov5_smc.yaml
+    marine.git_commit: 74365c3b87562db66a84cdacce1705d76b21b6e5-dirty
+    marine.scenario_file: /tmp/golden-rov5_smc-xdqbyptn/logs/rov5_smc.yaml
     marine.scenario: "# /work/main/scenarios/rov5_smc.yaml with the run's overrides\n\
       scenario:\n  ros__parameters:\n    name: rov5_smc\n    description: 'SMC baseline:\
       \ first-order SMC on e2 = nu - J^-1 (eta_r_dot - Lambda\n      e1); gains ours\
@@ -211,7 +211,7 @@ rosbag2_bagfile_information:
       \ 0.0\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n    topics:\n\
       \    - /clock\n    - odom\n    - reference\n    - reference/acceleration\n \
       \   - disturbance/truth\n    - wrench/command\n    - diagnostics\n    output_dir:\
-      \ /work/main/bags/rov5_smc\n    scenario_file: /tmp/golden-rov5_smc-ueo_txfn/logs/rov5_smc.yaml\n"
+      \ /work/main/bags/rov5_smc\n    scenario_file: /tmp/golden-rov5_smc-xdqbyptn/logs/rov5_smc.yaml\n"
     marine.recorder_node: /recorder
     marine.state: closed
   ros_distro: jazzy

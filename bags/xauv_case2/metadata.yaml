@@ -2,10 +2,10 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 1638320886
+    nanoseconds: 513918314
   starting_time:
-    nanoseconds_since_epoch: 1797100823290146465
-  message_count: 3337
+    nanoseconds_since_epoch: 1797109434801377049
+  message_count: 3343
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -204,7 +204,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
-    message_count: 301
+    message_count: 302
   - topic_metadata:
       name: /disturbance/kinematic_estimate
       type: geometry_msgs/msg/Vector3Stamped
@@ -226,7 +226,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_d4829622288cbb443886e7ea94ea5671a3b1be6bab4ad04224432a65f7d7887a
-    message_count: 301
+    message_count: 302
   - topic_metadata:
       name: /disturbance/truth
       type: geometry_msgs/msg/WrenchStamped
@@ -402,7 +402,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 26
+    message_count: 30
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -410,26 +410,27 @@ rosbag2_bagfile_information:
   files:
   - path: xauv_case2_0.mcap
     starting_time:
-      nanoseconds_since_epoch: 1797100823290146465
+      nanoseconds_since_epoch: 1797109434801377049
     duration:
-      nanoseconds: 1638320886
-    message_count: 3337
+      nanoseconds: 513918314
+    message_count: 3343
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 2f18cb574b681ccf1cb0a66f8d22fca8614e442b-dirty
-    marine.scenario_file: /tmp/golden-xauv_case2-mvpqo2eq/logs/xauv_case2.yaml
+    marine.git_commit: 74365c3b87562db66a84cdacce1705d76b21b6e5-dirty
+    marine.scenario_file: /tmp/golden-xauv_case2-6ibkj66w/logs/xauv_case2.yaml
     marine.scenario: "# /work/main/scenarios/xauv_case2.yaml with the run's overrides\n\
       scenario:\n  ros__parameters:\n    name: xauv_case2\n    executables:\n    -\
       \ plant_sim_node/xauv_plant\n    - guidance_node/xauv_guidance\n    - controller_nodes/xauv_observer\n\
       \    - controller_nodes/xauv_controller\n    - allocator_node/xauv_allocator\n\
-      \    - marine_bags/recorder\n    description: Seed 002 Case 2, proposed method\
-      \ (FTLOS + FTTSMC + FTEDO + RBFNN\n      + optimal allocation)\nplant:\n  ros__parameters:\n\
-      \    control_period: 0.02\n    integration_step: 0.02\n    duration: 6.0\n \
-      \   initial_state:\n    - 1.4\n    - 10.0\n    - 10.0\n    - 0.0\n    - 0.0\n\
-      \    - 1.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    initial_fins:\n\
-      \    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    disturbance:\n      segment_ends:\n\
-      \      - 1.0e9\n      u:\n        coefficient:\n        - 31.41\n        constant:\
-      \ 0.01\n        sin_amplitude: 0.01\n        sin_frequency: 0.3\n        cos_amplitude:\
+      \    - marine_bags/recorder\n    background_executables:\n    - controller_nodes/xauv_observer\n\
+      \    description: Seed 002 Case 2, proposed method (FTLOS + FTTSMC + FTEDO +\
+      \ RBFNN\n      + optimal allocation)\nplant:\n  ros__parameters:\n    control_period:\
+      \ 0.02\n    integration_step: 0.02\n    duration: 6.0\n    initial_state:\n\
+      \    - 1.4\n    - 10.0\n    - 10.0\n    - 0.0\n    - 0.0\n    - 1.0\n    - 0.0\n\
+      \    - 0.0\n    - 0.0\n    - 0.0\n    initial_fins:\n    - 0.0\n    - 0.0\n\
+      \    - 0.0\n    - 0.0\n    disturbance:\n      segment_ends:\n      - 1.0e9\n\
+      \      u:\n        coefficient:\n        - 31.41\n        constant: 0.01\n \
+      \       sin_amplitude: 0.01\n        sin_frequency: 0.3\n        cos_amplitude:\
       \ 0.01\n        cos_frequency: 0.2\n        square_amplitude: 0.01\n       \
       \ square_state: u\n      v:\n        coefficient:\n        - 13.2\n        constant:\
       \ -0.01\n        sin_amplitude: 0.01\n        sin_frequency: 0.3\n        cos_amplitude:\
@@ -462,7 +463,7 @@ rosbag2_bagfile_information:
       \    r8: 0.98\n    r9: 0.98\n    r10: 0.98\n    r11: 0.98\nallocator:\n  ros__parameters:\n\
       \    method: optimal\n    xi_min: 0.5\n    xi_max: 0.99\n    varpi: 1.0\nrecorder:\n\
       \  ros__parameters:\n    output_dir: /work/main/bags/xauv_case2\n    scenario_file:\
-      \ /tmp/golden-xauv_case2-mvpqo2eq/logs/xauv_case2.yaml\n"
+      \ /tmp/golden-xauv_case2-6ibkj66w/logs/xauv_case2.yaml\n"
     marine.recorder_node: /recorder
     marine.state: closed
   ros_distro: jazzy
