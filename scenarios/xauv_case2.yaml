@@ -10,6 +10,7 @@ scenario:
     description: "Seed 002 Case 2, proposed method (FTLOS + FTTSMC + FTEDO + RBFNN + optimal allocation)"
 plant:
   ros__parameters:
+    use_sim_time: false
     control_period: 0.02
     integration_step: 0.02
     duration: 300.0
@@ -24,6 +25,7 @@ plant:
       r: {coefficient: [8.33], constant: 0.01, sin_amplitude: 0.01, sin_frequency: 0.2, cos_amplitude: 0.01, cos_frequency: 0.3, square_amplitude: 0.01, square_state: r}
 guidance:
   ros__parameters:
+    use_sim_time: true
     reference:
       type: parametric
       origin: [0.0, 0.0, 10.0]
@@ -51,10 +53,12 @@ guidance:
     u_d_max: 2.0
 observer:
   ros__parameters:
+    use_sim_time: true
     lambda_factors: [3.0, 1.5, 1.1]
     lipschitz: {u: 0.05, q: 0.05, r: 0.05, alpha: 0.0005, beta: 0.0005}
 controller:
   ros__parameters:
+    use_sim_time: true
     c1: 0.01
     c2: 0.008
     c3: 0.01
@@ -77,9 +81,11 @@ controller:
     r11: 0.98
 allocator:
   ros__parameters:
+    use_sim_time: true
     method: optimal
     xi_min: 0.5
     xi_max: 0.99
     varpi: 1.0
 recorder:
-  ros__parameters: {}
+  ros__parameters:
+    use_sim_time: true

@@ -13,6 +13,7 @@ scenario:
     description: "Seed 002 Case 2, Method 1 of Table 7: LOS + adaptive integral SMC (ref. [39]) + pseudo-inverse allocation"
 plant:
   ros__parameters:
+    use_sim_time: false
     control_period: 0.02
     integration_step: 0.02
     duration: 300.0
@@ -27,6 +28,7 @@ plant:
       r: {coefficient: [8.33], constant: 0.01, sin_amplitude: 0.01, sin_frequency: 0.2, cos_amplitude: 0.01, cos_frequency: 0.3, square_amplitude: 0.01, square_state: r}
 guidance:
   ros__parameters:
+    use_sim_time: true
     reference:
       type: parametric
       origin: [0.0, 0.0, 10.0]
@@ -54,10 +56,12 @@ guidance:
     u_d_max: 2.0
 observer:
   ros__parameters:
+    use_sim_time: true
     lambda_factors: [3.0, 1.5, 1.1]
     lipschitz: {u: 0.05, q: 0.05, r: 0.05, alpha: 0.0005, beta: 0.0005}
 controller:
   ros__parameters:
+    use_sim_time: true
     method: ismc
     lambda: [0.8, 0.25, 0.125]
     k: [1.0, 1.0, 0.5]
@@ -68,9 +72,11 @@ controller:
     use_disturbance_estimate: true
 allocator:
   ros__parameters:
+    use_sim_time: true
     method: pseudo_inverse
     xi_min: 0.5
     xi_max: 0.99
     varpi: 1.0
 recorder:
-  ros__parameters: {}
+  ros__parameters:
+    use_sim_time: true

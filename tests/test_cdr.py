@@ -13,13 +13,14 @@ from hypothesis import strategies as st
 from geometry_msgs.msg import AccelStamped, TwistStamped, Vector3Stamped, WrenchStamped
 from nav_msgs.msg import Odometry, Path
 from rclpy.serialization import deserialize_message, serialize_message
+from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 
 from marine_msgs_py.cdr import DECODERS, UnsupportedEncapsulation, decode, decoder_for, ros_type_name
 from marine_msgs_py.conversions import xauv_state_from_odometry
 from marine_msgs_py.errors import MessageRejected
 
-TYPES = (Odometry, TwistStamped, AccelStamped, WrenchStamped, Vector3Stamped, JointState)
+TYPES = (Odometry, TwistStamped, AccelStamped, WrenchStamped, Vector3Stamped, JointState, Clock)
 
 doubles = st.floats(allow_nan=True, allow_infinity=True, width=64)
 texts = st.text(max_size=12)   # any unicode: lengths shift every later field's alignment

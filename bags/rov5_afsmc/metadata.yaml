@@ -2,9 +2,9 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 0
+    nanoseconds: 2000000000
   starting_time:
-    nanoseconds_since_epoch: 340000000
+    nanoseconds_since_epoch: 0
   message_count: 1212
   topics_with_message_count:
   - topic_metadata:
@@ -168,14 +168,14 @@ rosbag2_bagfile_information:
   files:
   - path: rov5_afsmc_0.mcap
     starting_time:
-      nanoseconds_since_epoch: 340000000
+      nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 0
+      nanoseconds: 2000000000
     message_count: 1212
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 74365c3b87562db66a84cdacce1705d76b21b6e5-dirty
-    marine.scenario_file: /tmp/golden-rov5_afsmc-uxzm8jvr/logs/rov5_afsmc.yaml
+    marine.git_commit: 3e86186382c0e46a739c161f7c41f1e6eb7a49f5-dirty
+    marine.scenario_file: /tmp/golden-rov5_afsmc-fjjp_ohc/logs/rov5_afsmc.yaml
     marine.scenario: "# /work/main/scenarios/rov5_afsmc.yaml with the run's overrides\n\
       scenario:\n  ros__parameters:\n    name: rov5_afsmc\n    description: 'AFSMC\
       \ baseline: adaptive fuzzy SMC, rule base and gains ours (seed\n      004 prints\
@@ -219,7 +219,7 @@ rosbag2_bagfile_information:
       \ 0.1\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n    topics:\n\
       \    - /clock\n    - odom\n    - reference\n    - reference/acceleration\n \
       \   - disturbance/truth\n    - wrench/command\n    - diagnostics\n    output_dir:\
-      \ /work/main/bags/rov5_afsmc\n    scenario_file: /tmp/golden-rov5_afsmc-uxzm8jvr/logs/rov5_afsmc.yaml\n"
+      \ /work/main/bags/rov5_afsmc\n    scenario_file: /tmp/golden-rov5_afsmc-fjjp_ohc/logs/rov5_afsmc.yaml\n"
     marine.recorder_node: /recorder
     marine.state: closed
   ros_distro: jazzy

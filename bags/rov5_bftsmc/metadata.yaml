@@ -2,10 +2,10 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 440000000
+    nanoseconds: 2000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1212
+  message_count: 1215
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -160,7 +160,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 6
+    message_count: 9
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -170,12 +170,12 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 440000000
-    message_count: 1212
+      nanoseconds: 2000000000
+    message_count: 1215
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 74365c3b87562db66a84cdacce1705d76b21b6e5-dirty
-    marine.scenario_file: /tmp/golden-rov5_bftsmc-msegrwnf/logs/rov5_bftsmc.yaml
+    marine.git_commit: 3e86186382c0e46a739c161f7c41f1e6eb7a49f5-dirty
+    marine.scenario_file: /tmp/golden-rov5_bftsmc-wzgxyau6/logs/rov5_bftsmc.yaml
     marine.scenario: "# /work/main/scenarios/rov5_bftsmc.yaml with the run's overrides\n\
       scenario:\n  ros__parameters:\n    name: rov5_bftsmc\n    description: 'BFTSMC\
       \ baseline: eq. (26)-(31) without the NDO (tau_hat_d = 0),\n      same gains'\n\
@@ -212,7 +212,7 @@ rosbag2_bagfile_information:
       \      - 30.0\n      - 30.0\nrecorder:\n  ros__parameters:\n    use_sim_time:\
       \ true\n    topics:\n    - /clock\n    - odom\n    - reference\n    - reference/acceleration\n\
       \    - disturbance/truth\n    - wrench/command\n    - diagnostics\n    output_dir:\
-      \ /work/main/bags/rov5_bftsmc\n    scenario_file: /tmp/golden-rov5_bftsmc-msegrwnf/logs/rov5_bftsmc.yaml\n"
+      \ /work/main/bags/rov5_bftsmc\n    scenario_file: /tmp/golden-rov5_bftsmc-wzgxyau6/logs/rov5_bftsmc.yaml\n"
     marine.recorder_node: /recorder
     marine.state: closed
   ros_distro: jazzy

@@ -2,7 +2,7 @@ rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
   duration:
-    nanoseconds: 220000000
+    nanoseconds: 2000000000
   starting_time:
     nanoseconds_since_epoch: 0
   message_count: 1415
@@ -192,12 +192,12 @@ rosbag2_bagfile_information:
     starting_time:
       nanoseconds_since_epoch: 0
     duration:
-      nanoseconds: 220000000
+      nanoseconds: 2000000000
     message_count: 1415
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 74365c3b87562db66a84cdacce1705d76b21b6e5-dirty
-    marine.scenario_file: /tmp/golden-rov5_ndob-q1167__d/logs/rov5_ndob.yaml
+    marine.git_commit: 3e86186382c0e46a739c161f7c41f1e6eb7a49f5-dirty
+    marine.scenario_file: /tmp/golden-rov5_ndob-quiey0r5/logs/rov5_ndob.yaml
     marine.scenario: "# /work/main/scenarios/rov5_ndob.yaml with the run's overrides\n\
       scenario:\n  ros__parameters:\n    name: rov5_ndob\n    description: Seed 004\
       \ NDOB-BFTSMC (eq. (25)-(31)) with the NDO of eq. (17); 200\n      pi s, Table\
@@ -239,7 +239,7 @@ rosbag2_bagfile_information:
       \ true\n    topics:\n    - /clock\n    - odom\n    - reference\n    - reference/acceleration\n\
       \    - disturbance/estimate\n    - disturbance/truth\n    - wrench/command\n\
       \    - diagnostics\n    output_dir: /work/main/bags/rov5_ndob\n    scenario_file:\
-      \ /tmp/golden-rov5_ndob-q1167__d/logs/rov5_ndob.yaml\n"
+      \ /tmp/golden-rov5_ndob-quiey0r5/logs/rov5_ndob.yaml\n"
     marine.recorder_node: /recorder
     marine.state: closed
   ros_distro: jazzy

@@ -10,9 +10,10 @@ history.  Set ``durability`` to ``volatile`` to record a stack whose publishers 
 The node does not hand each message to an executor callback: every ``poll_period`` it takes what
 all subscriptions hold, sorts that batch by receive time and writes it (11 messages per lock-step
 step would otherwise cost Python's executor about one core).  Log time is the DDS receive time
-(system clock), or the node's clock when ``use_sim_time`` is true (sim time at the take, like
-``ros2 bag record --use-sim-time``); publish time is the DDS source timestamp; header stamps are
-untouched.  Between polls an executor serves the node's parameter services.  SIGINT and SIGTERM
+(system clock), like ``ros2 bag record``; publish time is the DDS source timestamp; header stamps are
+untouched.  With ``use_sim_time`` the log time is the sim time of the reception: the last
+``/clock`` sample received before the message (the node's own clock only before the first).
+Between polls an executor serves the node's parameter services.  SIGINT and SIGTERM
 only set a flag; the loop then takes what DDS still delivers and closes the bag (last chunk,
 index, metadata.yaml counts) outside the signal handler.
 
@@ -39,7 +40,9 @@ from marine_bags.writer import DEFAULT_CHUNK_SIZE, MAX_CHUNK_SIZE, MIN_CHUNK_SIZ
 from marine_msgs_py.errors import MarineError, ParameterError
 from marine_msgs_py.node_base import MarineNode, log_cpu_time
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
-from marine_msgs_py.topics import ALL_TOPICS, DIAGNOSTICS, TOPIC_TYPES
+from marine_msgs_py.cdr import decode
+from marine_msgs_py.conversions import ns_from_time
+from marine_msgs_py.topics import ALL_TOPICS, CLOCK, DIAGNOSTICS, TOPIC_TYPES
 
 __all__ = ["RECORDER_PARAMETERS", "RecorderNode", "drain", "main", "record"]
 
@@ -87,6 +90,7 @@ class RecorderNode(MarineNode):
         self.writer.open()
         self._subscriptions_by_topic: dict[str, Any] = {}
         self._message_types: dict[str, Any] = {}
+        self._sim_time_ns: int | None = None   # last /clock received (log time with use_sim_time)
         for topic in params["topics"]:
             msgtype = TOPIC_TYPES[topic]
             self._message_types[topic] = import_message_type(msgtype)
@@ -103,28 +107,37 @@ class RecorderNode(MarineNode):
         return callback
 
     def _log_time(self, info: Any) -> int:
-        """DDS receive time (system clock), or the node's clock with use_sim_time (see module docstring)."""
-        if not self.get_clock().ros_time_is_active and isinstance(info, dict) and info.get("received_timestamp"):
+        """DDS receive time (system clock); with use_sim_time the sim time of the reception: the
+        last ``/clock`` sample received before it (the node's clock until the first one)."""
+        if self.get_clock().ros_time_is_active:
+            return self._sim_time_ns if self._sim_time_ns is not None else self.get_clock().now().nanoseconds
+        if isinstance(info, dict) and info.get("received_timestamp"):
             return int(info["received_timestamp"])
         return self.get_clock().now().nanoseconds
 
     def on_message(self, topic: str, data: bytes, info: Any = None) -> None:
         """Write one serialized message of SPEC 3 ``topic`` (public so tests can call it)."""
+        if topic == CLOCK:
+            try:
+                self._sim_time_ns = ns_from_time(decode(TOPIC_TYPES[CLOCK], data).clock)
+            except ValueError:   # MessageRejected, UnsupportedEncapsulation: recorded as is, clock kept
+                pass
         publish_time = info.get("source_timestamp") if isinstance(info, dict) else None
         self.writer.write(self._subscriptions_by_topic[topic][1], data, self._log_time(info), publish_time)
 
     def take_available(self) -> int:
-        """Take every message the subscriptions hold, write them in receive-time order; return the count."""
+        """Take every message the subscriptions hold and write them in DDS receive order; return the count."""
         batch: list[tuple[int, int, str, bytes, Any]] = []
-        for topic, (sub, name) in self._subscriptions_by_topic.items():
+        for topic, (sub, _) in self._subscriptions_by_topic.items():
             msg_type = self._message_types[topic]
             with sub.handle:
                 while (taken := sub.handle.take_message(msg_type, True)) is not None:
                     data, info = taken
-                    batch.append((self._log_time(info), len(batch), name, data, info))
+                    received = info.get("received_timestamp", 0) if isinstance(info, dict) else 0
+                    batch.append((received, len(batch), topic, data, info))
         batch.sort()
-        for log_time, _, name, data, info in batch:
-            self.writer.write(name, data, log_time, info.get("source_timestamp") if isinstance(info, dict) else None)
+        for _, _, topic, data, info in batch:
+            self.on_message(topic, data, info)
         return len(batch)
 
     def close_bag(self) -> None:

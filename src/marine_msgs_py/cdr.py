@@ -120,6 +120,11 @@ def _vector3_stamped(data: bytes) -> SimpleNamespace:
     return SimpleNamespace(header=header, vector=_vector3(*_VECTOR3.unpack_from(data, _HEADER_SIZE + _aligned(pos, 8))))
 
 
+def _clock(data: bytes) -> SimpleNamespace:
+    sec, nanosec = _TIME.unpack_from(data, _HEADER_SIZE)
+    return SimpleNamespace(clock=SimpleNamespace(sec=sec, nanosec=nanosec))
+
+
 def _joint_state(data: bytes) -> SimpleNamespace:
     header, pos = _header(data, 0)
     pos = _aligned(pos, 4)
@@ -146,6 +151,7 @@ DECODERS: dict[str, Callable[[bytes], SimpleNamespace]] = {
     "geometry_msgs/msg/WrenchStamped": _wrench_stamped,
     "geometry_msgs/msg/Vector3Stamped": _vector3_stamped,
     "sensor_msgs/msg/JointState": _joint_state,
+    "rosgraph_msgs/msg/Clock": _clock,
 }
 
 

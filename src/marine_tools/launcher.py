@@ -14,9 +14,10 @@ every node runs under ``SCHED_BATCH``, so a node woken by a message waits for th
 finish its callback instead of preempting it (on a 2-core machine a woken reader used to interrupt
 the publisher between two of its messages, and the control step waited for both), and the recorder
 and the scenario's ``background_executables`` (off the control step's critical path, e.g. an
-observer that publishes one step ahead) run at nice +10.  In an interleaved A/B on the 2-vCPU
-machine this took the six-process seed 002 step from 2.80 to 2.39 ms (batch) and from 2.20 to
-1.91 ms (nice on top), medians of 8 pairs.  Real-time runs keep the default policy.
+observer that publishes one step ahead) run at nice +10.  In interleaved A/B runs on the 2-vCPU
+machine (8 pairs of 20 s of seed 002 Case 2, six processes, ``use_sim_time`` false) this took the
+median step from 2.80 to 2.39 ms (batch) and from 2.20 to 1.91 ms (nice on top of batch).
+Real-time runs keep the default policy.
 """
 
 from __future__ import annotations
