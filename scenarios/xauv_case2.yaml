@@ -6,7 +6,6 @@ scenario:
   ros__parameters:
     name: xauv_case2
     executables: [plant_sim_node/xauv_plant, guidance_node/xauv_guidance, controller_nodes/xauv_observer, controller_nodes/xauv_controller, allocator_node/xauv_allocator, marine_bags/recorder]
-    background_executables: [controller_nodes/xauv_observer]   # publishes one step ahead
     description: "Seed 002 Case 2, proposed method (FTLOS + FTTSMC + FTEDO + RBFNN + optimal allocation)"
 plant:
   ros__parameters:

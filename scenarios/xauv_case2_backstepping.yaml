@@ -9,7 +9,6 @@ scenario:
   ros__parameters:
     name: xauv_case2_backstepping
     executables: [plant_sim_node/xauv_plant, guidance_node/xauv_guidance, controller_nodes/xauv_observer, controller_nodes/xauv_controller, allocator_node/xauv_allocator, marine_bags/recorder]
-    background_executables: [controller_nodes/xauv_observer]   # publishes one step ahead
     description: "Seed 002 Case 2, Method 3 of Table 7: LOS + backstepping (ref. [41]) + pseudo-inverse allocation"
 plant:
   ros__parameters:

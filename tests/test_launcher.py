@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import functools
 import os
 import subprocess
 import sys
@@ -10,7 +9,7 @@ import sys
 import pytest
 
 from marine_msgs_py.errors import ParameterError
-from marine_tools.launcher import BACKGROUND_NICE, _lockstep_child, main, run_scenario
+from marine_tools.launcher import _lockstep_child, main, run_scenario
 from marine_tools.scenario import load_scenario
 
 
@@ -35,22 +34,9 @@ def test_existing_bag_directory_is_refused(tmp_path):
         run_scenario("xauv_open_loop", bag_dir=tmp_path, progress=False)
 
 
-def test_background_executables_must_be_executables_of_the_scenario(tmp_path):
-    bad = tmp_path / "bad.yaml"
-    bad.write_text("scenario:\n  ros__parameters: {name: x, executables: [plant_sim_node/xauv_plant],"
-                   " background_executables: [controller_nodes/xauv_observer]}\n")
-    with pytest.raises(ParameterError, match="not in 'scenario.executables'"):
-        load_scenario(bad)
-    assert load_scenario("xauv_case2").background_executables == ("controller_nodes/xauv_observer",)
-    assert load_scenario("rov5_ndob").background_executables == ()
-
-
 @pytest.mark.skipif(not hasattr(os, "sched_getscheduler"), reason="Linux scheduling policies")
-@pytest.mark.parametrize("background", [False, True])
-def test_lockstep_children_run_batch_and_background_ones_nicer(background):
-    probe = "import os; print(os.sched_getscheduler(0), os.nice(0))"
-    base = os.nice(0)
+def test_lockstep_children_run_under_sched_batch():
+    probe = "import os; print(os.sched_getscheduler(0))"
     out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True,
-                         preexec_fn=functools.partial(_lockstep_child, background)).stdout.split()
-    assert int(out[0]) == os.SCHED_BATCH
-    assert int(out[1]) == min(19, base + (BACKGROUND_NICE if background else 0))
+                         preexec_fn=_lockstep_child).stdout
+    assert int(out) == os.SCHED_BATCH

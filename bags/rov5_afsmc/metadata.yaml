@@ -174,8 +174,8 @@ rosbag2_bagfile_information:
     message_count: 1212
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 3e86186382c0e46a739c161f7c41f1e6eb7a49f5-dirty
-    marine.scenario_file: /tmp/golden-rov5_afsmc-fjjp_ohc/logs/rov5_afsmc.yaml
+    marine.git_commit: ec0f9dd757505d67cf7d81754604ef64e7111367-dirty
+    marine.scenario_file: /tmp/golden-rov5_afsmc-k5ysaugn/logs/rov5_afsmc.yaml
     marine.scenario: "# /work/main/scenarios/rov5_afsmc.yaml with the run's overrides\n\
       scenario:\n  ros__parameters:\n    name: rov5_afsmc\n    description: 'AFSMC\
       \ baseline: adaptive fuzzy SMC, rule base and gains ours (seed\n      004 prints\
@@ -219,7 +219,7 @@ rosbag2_bagfile_information:
       \ 0.1\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n    topics:\n\
       \    - /clock\n    - odom\n    - reference\n    - reference/acceleration\n \
       \   - disturbance/truth\n    - wrench/command\n    - diagnostics\n    output_dir:\
-      \ /work/main/bags/rov5_afsmc\n    scenario_file: /tmp/golden-rov5_afsmc-fjjp_ohc/logs/rov5_afsmc.yaml\n"
+      \ /work/main/bags/rov5_afsmc\n    scenario_file: /tmp/golden-rov5_afsmc-k5ysaugn/logs/rov5_afsmc.yaml\n"
     marine.recorder_node: /recorder
     marine.state: closed
   ros_distro: jazzy

@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 2000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1215
+  message_count: 1212
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -160,7 +160,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 9
+    message_count: 6
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -171,11 +171,11 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 2000000000
-    message_count: 1215
+    message_count: 1212
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 3e86186382c0e46a739c161f7c41f1e6eb7a49f5-dirty
-    marine.scenario_file: /tmp/golden-rov5_bftsmc-wzgxyau6/logs/rov5_bftsmc.yaml
+    marine.git_commit: ec0f9dd757505d67cf7d81754604ef64e7111367-dirty
+    marine.scenario_file: /tmp/golden-rov5_bftsmc-5wam85lo/logs/rov5_bftsmc.yaml
     marine.scenario: "# /work/main/scenarios/rov5_bftsmc.yaml with the run's overrides\n\
       scenario:\n  ros__parameters:\n    name: rov5_bftsmc\n    description: 'BFTSMC\
       \ baseline: eq. (26)-(31) without the NDO (tau_hat_d = 0),\n      same gains'\n\
@@ -212,7 +212,7 @@ rosbag2_bagfile_information:
       \      - 30.0\n      - 30.0\nrecorder:\n  ros__parameters:\n    use_sim_time:\
       \ true\n    topics:\n    - /clock\n    - odom\n    - reference\n    - reference/acceleration\n\
       \    - disturbance/truth\n    - wrench/command\n    - diagnostics\n    output_dir:\
-      \ /work/main/bags/rov5_bftsmc\n    scenario_file: /tmp/golden-rov5_bftsmc-wzgxyau6/logs/rov5_bftsmc.yaml\n"
+      \ /work/main/bags/rov5_bftsmc\n    scenario_file: /tmp/golden-rov5_bftsmc-5wam85lo/logs/rov5_bftsmc.yaml\n"
     marine.recorder_node: /recorder
     marine.state: closed
   ros_distro: jazzy

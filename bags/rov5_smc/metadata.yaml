@@ -174,8 +174,8 @@ rosbag2_bagfile_information:
     message_count: 1212
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 3e86186382c0e46a739c161f7c41f1e6eb7a49f5-dirty
-    marine.scenario_file: /tmp/golden-rov5_smc-3pt70qlc/logs/rov5_smc.yaml
+    marine.git_commit: ec0f9dd757505d67cf7d81754604ef64e7111367-dirty
+    marine.scenario_file: /tmp/golden-rov5_smc-m2eemn0o/logs/rov5_smc.yaml
     marine.scenario: "# /work/main/scenarios/rov5_smc.yaml with the run's overrides\n\
       scenario:\n  ros__parameters:\n    name: rov5_smc\n    description: 'SMC baseline:\
       \ first-order SMC on e2 = nu - J^-1 (eta_r_dot - Lambda\n      e1); gains ours\
@@ -211,7 +211,7 @@ rosbag2_bagfile_information:
       \ 0.0\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n    topics:\n\
       \    - /clock\n    - odom\n    - reference\n    - reference/acceleration\n \
       \   - disturbance/truth\n    - wrench/command\n    - diagnostics\n    output_dir:\
-      \ /work/main/bags/rov5_smc\n    scenario_file: /tmp/golden-rov5_smc-3pt70qlc/logs/rov5_smc.yaml\n"
+      \ /work/main/bags/rov5_smc\n    scenario_file: /tmp/golden-rov5_smc-m2eemn0o/logs/rov5_smc.yaml\n"
     marine.recorder_node: /recorder
     marine.state: closed
   ros_distro: jazzy

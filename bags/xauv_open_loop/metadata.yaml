@@ -416,8 +416,8 @@ rosbag2_bagfile_information:
     message_count: 1513
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 3e86186382c0e46a739c161f7c41f1e6eb7a49f5-dirty
-    marine.scenario_file: /tmp/golden-xauv_open_loop-looc9n1k/logs/xauv_open_loop.yaml
+    marine.git_commit: ec0f9dd757505d67cf7d81754604ef64e7111367-dirty
+    marine.scenario_file: /tmp/golden-xauv_open_loop-2pux3lcb/logs/xauv_open_loop.yaml
     marine.scenario: "# /work/main/scenarios/xauv_open_loop.yaml with the run's overrides\n\
       scenario:\n  ros__parameters:\n    name: xauv_open_loop\n    executables:\n\
       \    - plant_sim_node/xauv_plant\n    - controller_nodes/standin_controller\n\
@@ -429,7 +429,7 @@ rosbag2_bagfile_information:
       \ 2\ncontroller:\n  ros__parameters:\n    use_sim_time: true\n    thrust: 3.86\n\
       \    fins:\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\nrecorder:\n  ros__parameters:\n\
       \    use_sim_time: true\n    output_dir: /work/main/bags/xauv_open_loop\n  \
-      \  scenario_file: /tmp/golden-xauv_open_loop-looc9n1k/logs/xauv_open_loop.yaml\n"
+      \  scenario_file: /tmp/golden-xauv_open_loop-2pux3lcb/logs/xauv_open_loop.yaml\n"
     marine.recorder_node: /recorder
     marine.state: closed
   ros_distro: jazzy

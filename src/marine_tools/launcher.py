@@ -9,14 +9,14 @@ stops a lock-step run at once; in real time the run goes on (the plant holds its
 restarted node can take over) and the death is reported at the end.  Children get
 SIGTERM if the launcher itself dies, so no orphan is left.
 
-CPU scheduling in lock-step (Linux; any user may lower priorities, so no privilege is needed):
-every node runs under ``SCHED_BATCH``, so a node woken by a message waits for the running one to
-finish its callback instead of preempting it (on a 2-core machine a woken reader used to interrupt
-the publisher between two of its messages, and the control step waited for both), and the recorder
-and the scenario's ``background_executables`` (off the control step's critical path, e.g. an
-observer that publishes one step ahead) run at nice +10.  In interleaved A/B runs on the 2-vCPU
-machine (8 pairs of 20 s of seed 002 Case 2, six processes, ``use_sim_time`` false) this took the
-median step from 2.80 to 2.39 ms (batch) and from 2.20 to 1.91 ms (nice on top of batch).
+CPU scheduling in lock-step (Linux; any user may choose it, no privilege needed): every node runs
+under ``SCHED_BATCH``, so a node woken by a message waits for the running one to finish its
+callback instead of preempting it (on a 2-core machine a woken reader used to interrupt the
+publisher between two of its messages, and the control step waited for both).  In interleaved A/B
+runs on the 2-vCPU machine (8 pairs of 20 s of seed 002 Case 2, six processes, ``use_sim_time``
+false) it took the median step from 2.80 to 2.39 ms.  Lowering the priority (nice +10) of the
+nodes off the critical path gained more (2.20 -> 1.91 ms) but starved their DDS threads: the
+recorder then matched some publishers so late that a test bag lacked the first 263 estimates.
 Real-time runs keep the default policy.
 """
 
@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import argparse
 import ctypes
-import functools
 import os
 import shutil
 import signal
@@ -100,10 +99,6 @@ def executable_command(package: str, executable: str) -> list[str]:
     raise ParameterError(msg)
 
 
-#: Nice increment of the nodes off the critical path of a lock-step control step.
-BACKGROUND_NICE = 10
-
-
 def _die_with_parent() -> None:
     """preexec_fn: SIGTERM this child when the launcher dies (Linux prctl PR_SET_PDEATHSIG)."""
     try:
@@ -112,16 +107,14 @@ def _die_with_parent() -> None:
         pass
 
 
-def _lockstep_child(background: bool) -> None:
-    """preexec_fn of a lock-step node: die with the launcher, SCHED_BATCH, nice +10 if ``background``."""
+def _lockstep_child() -> None:
+    """preexec_fn of a lock-step node: die with the launcher, run under SCHED_BATCH."""
     _die_with_parent()
     if hasattr(os, "sched_setscheduler"):
         try:
             os.sched_setscheduler(0, os.SCHED_BATCH, os.sched_param(0))
         except OSError:
             pass
-    if background:
-        os.nice(BACKGROUND_NICE)
 
 
 def _merged_scenario(scenario: Scenario, overrides: Mapping[str, Mapping[str, Any]], directory: Path) -> Path:
@@ -268,8 +261,7 @@ def run_scenario(
             watcher.start()
         for exe in order:
             log_files[exe] = (logs / f"{exe.replace('/', '__')}.log").open("wb")
-            background = exe == RECORDER or exe in scenario.background_executables
-            preexec = _die_with_parent if realtime else functools.partial(_lockstep_child, background)
+            preexec = _die_with_parent if realtime else _lockstep_child
             procs[exe] = subprocess.Popen(commands[exe], env=env, stdout=log_files[exe], stderr=subprocess.STDOUT,
                                           stdin=subprocess.DEVNULL, preexec_fn=preexec)
         while not interrupted:

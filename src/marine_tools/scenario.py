@@ -2,9 +2,7 @@
 
 A scenario is found by path, or by name in the shipped ``scenarios/`` folder (the source tree's,
 or ``share/marine_tools/scenarios`` of the install prefix).  The ``scenario`` section names it and
-lists its executables as ``package/executable``; optional ``background_executables`` (a subset)
-names those off the critical path of a lock-step control step, which the launcher starts at a
-lower CPU priority (:mod:`marine_tools.launcher`).
+lists its executables as ``package/executable``.
 """
 
 from __future__ import annotations
@@ -55,7 +53,6 @@ class Scenario:
     name: str
     executables: tuple[str, ...]
     sections: Mapping[str, Mapping[str, Any]]   # node name -> nested ros__parameters
-    background_executables: tuple[str, ...] = ()
 
     def parameters(self, node: str) -> dict[str, Any]:
         """Flat ``{dotted.name: value}`` parameters of one node section ('/**' applied first)."""
@@ -94,10 +91,4 @@ def load_scenario(name_or_path: str | os.PathLike[str]) -> Scenario:
     if not executables:
         msg = f"scenario {path}: 'scenario.executables' is empty"
         raise ParameterError(msg)
-    background = tuple(meta.get("background_executables", ()))
-    strays = [exe for exe in background if exe not in executables]
-    if strays:
-        msg = f"scenario {path}: background_executables {strays} are not in 'scenario.executables'"
-        raise ParameterError(msg)
-    return Scenario(path=path, name=str(meta.get("name", path.stem)), executables=executables, sections=sections,
-                    background_executables=background)
+    return Scenario(path=path, name=str(meta.get("name", path.stem)), executables=executables, sections=sections)
