@@ -34,7 +34,6 @@ def test_existing_bag_directory_is_refused(tmp_path):
         run_scenario("xauv_open_loop", bag_dir=tmp_path, progress=False)
 
 
-@pytest.mark.skipif(not hasattr(os, "sched_getscheduler"), reason="Linux scheduling policies")
 def test_lockstep_children_run_under_sched_batch():
     probe = "import os; print(os.sched_getscheduler(0))"
     out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True,

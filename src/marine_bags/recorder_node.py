@@ -30,18 +30,16 @@ import time
 from typing import Any, Sequence
 
 import rclpy
-import rclpy.logging
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import SingleThreadedExecutor
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-from rclpy.signals import SignalHandlerOptions
 
 from marine_bags.msgdefs import import_message_type
 from marine_bags.writer import DEFAULT_CHUNK_SIZE, MAX_CHUNK_SIZE, MIN_CHUNK_SIZE, BagWriter, default_qos, install_stop_handlers
-from marine_msgs_py.errors import MarineError, ParameterError
-from marine_msgs_py.node_base import MarineNode, log_cpu_time
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
 from marine_msgs_py.cdr import decode
 from marine_msgs_py.conversions import ns_from_time
+from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.node_base import MarineNode, run_node
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
 from marine_msgs_py.topics import ALL_TOPICS, CLOCK, DIAGNOSTICS, TOPIC_TYPES
 
 __all__ = ["RECORDER_PARAMETERS", "RecorderNode", "drain", "main", "record"]
@@ -176,30 +174,15 @@ def drain(node: RecorderNode, *, quiet_s: float = 0.2, limit_s: float = 2.0) -> 
 
 def main(args: Sequence[str] | None = None) -> int:
     """Console script ``recorder``; returns the exit code (2 for invalid parameters)."""
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     stop = install_stop_handlers()
-    node: RecorderNode | None = None
-    code = 0
-    try:
-        node = RecorderNode()
+
+    def spin(node: RecorderNode) -> int:
         executor = SingleThreadedExecutor()
         executor.add_node(node)
         record(executor, node, stop)
         drain(node)
-    except ParameterError as exc:
-        rclpy.logging.get_logger("recorder").fatal(f"invalid parameter: {exc}")
-        code = 2
-    except MarineError as exc:
-        rclpy.logging.get_logger("recorder").fatal(str(exc))
-        code = 1
-    except (KeyboardInterrupt, ExternalShutdownException):
-        code = 0
-    finally:
-        if node is not None:
-            log_cpu_time(node.get_logger())
-            node.destroy_node()
-        rclpy.try_shutdown()
-    return code
+        return 0
+    return run_node(RecorderNode, args, spin=spin, ros_signal_handlers=False)
 
 
 if __name__ == "__main__":

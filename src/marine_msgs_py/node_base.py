@@ -25,6 +25,7 @@ from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.serialization import deserialize_message
+from rclpy.signals import SignalHandlerOptions
 from rclpy.task import Future
 
 from marine_msgs_py.cdr import UnsupportedEncapsulation, decoder_for
@@ -164,18 +165,22 @@ class MarineNode(Node):
             self.done.set_result(result)
 
 
-def run_node(factory: Callable[[], MarineNode], args: list[str] | None = None) -> int:
-    """Create the node, spin it until it is done or shut down, clean up; return the exit code."""
-    rclpy.init(args=args)
+def run_node(factory: Callable[[], MarineNode], args: Sequence[str] | None = None, *,
+             spin: Callable[[MarineNode], int] | None = None, ros_signal_handlers: bool = True) -> int:
+    """Create the node, ``spin`` it (default: an EventsExecutor until the node is done or shut
+    down; returns the exit code), clean up; return the exit code (2 for invalid parameters).
+
+    ``ros_signal_handlers=False`` leaves SIGINT/SIGTERM to handlers the caller installed.
+    """
+    if ros_signal_handlers:
+        rclpy.init(args=args)
+    else:
+        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     node: MarineNode | None = None
     code = 0
     try:
         node = factory()
-        executor = EventsExecutor()
-        executor.add_node(node)
-        while rclpy.ok(context=executor.context) and not node.done.done():
-            executor.spin_once(timeout_sec=0.1)
-        code = int(node.done.result()) if node.done.done() else 0
+        code = (spin or _spin_until_done)(node)
     except ParameterError as exc:
         rclpy.logging.get_logger("marine").fatal(f"invalid parameter: {exc}")
         code = 2
@@ -190,6 +195,14 @@ def run_node(factory: Callable[[], MarineNode], args: list[str] | None = None) -
             node.destroy_node()
         rclpy.try_shutdown()
     return code
+
+
+def _spin_until_done(node: MarineNode) -> int:
+    executor = EventsExecutor()
+    executor.add_node(node)
+    while rclpy.ok(context=executor.context) and not node.done.done():
+        executor.spin_once(timeout_sec=0.1)
+    return int(node.done.result()) if node.done.done() else 0
 
 
 def log_cpu_time(logger: Any) -> None:

@@ -110,11 +110,10 @@ def _die_with_parent() -> None:
 def _lockstep_child() -> None:
     """preexec_fn of a lock-step node: die with the launcher, run under SCHED_BATCH."""
     _die_with_parent()
-    if hasattr(os, "sched_setscheduler"):
-        try:
-            os.sched_setscheduler(0, os.SCHED_BATCH, os.sched_param(0))
-        except OSError:
-            pass
+    try:
+        os.sched_setscheduler(0, os.SCHED_BATCH, os.sched_param(0))
+    except OSError:
+        pass
 
 
 def _merged_scenario(scenario: Scenario, overrides: Mapping[str, Mapping[str, Any]], directory: Path) -> Path:
