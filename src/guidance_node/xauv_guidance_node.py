@@ -10,7 +10,7 @@ A thin wrapper around :class:`~guidance_node.xauv_reference.XAUVReference` and
 * for each complete stamp t_k: ``ref = XAUVReference.sample(t_k)``,
   ``out = XAUVGuidance.step(t_k, state, ref, D_alpha, D_beta)``, then, all stamped t_k:
 
-  - ``reference`` (Odometry, :func:`~marine_msgs_py.conversions.reference_messages_from_ned`):
+  - ``reference`` (Odometry, :func:`~marine_msgs_py.conversions.reference_odometry_from_ned`):
     desired position, the path angles (theta_d, psi_d of eq. (12)) as pitch and yaw, the desired
     world velocity and the path-angle rates;
   - ``guidance/command`` (TwistStamped, ``base_link``): linear.x = u_d, angular = FRD (0, q_d, r_d)
@@ -38,7 +38,7 @@ from nav_msgs.msg import Odometry, Path
 from guidance_node.xauv_guidance import GUIDANCE_PARAMETERS, GuidanceOutput, XAUVGuidance, XAUVGuidanceConfig
 from guidance_node.xauv_reference import REFERENCE_PARAMETERS, XAUVReference, XAUVReferenceConfig
 from marine_msgs_py.conversions import (
-    ns_from_time, reference_messages_from_ned, twist_stamped_from_frd, values_from_vector3_stamped,
+    ns_from_time, reference_odometry_from_ned, twist_stamped_from_frd, values_from_vector3_stamped,
     xauv_state_from_odometry,
 )
 from marine_msgs_py.errors import MessageRejected
@@ -136,10 +136,9 @@ class XAUVGuidanceNode(SynchronizedNode):
                              e.theta_d_dot, e.psi_d_dot, ref.x, ref.y, ref.z, ref.x_dot, ref.y_dot, ref.z_dot,
                              ref.x_ddot, ref.y_ddot, ref.z_ddot),
                             "guidance output")
-        reference, _ = reference_messages_from_ned(
+        reference = reference_odometry_from_ned(
             stamp_ns, (ref.x, ref.y, ref.z, e.theta_d, e.psi_d),
-            (ref.x_dot, ref.y_dot, ref.z_dot, e.theta_d_dot, e.psi_d_dot),
-            (ref.x_ddot, ref.y_ddot, ref.z_ddot, 0.0, 0.0))
+            (ref.x_dot, ref.y_dot, ref.z_dot, e.theta_d_dot, e.psi_d_dot))
         # the controller's inputs first (it is next in the chain); the allocator needs reference later
         self._command_pub.publish(twist_stamped_from_frd(stamp_ns, (out.u_d, 0.0, 0.0), (0.0, out.q_d, out.r_d)))
         self._rate_pub.publish(twist_stamped_from_frd(

@@ -34,7 +34,7 @@ from marine_msgs_py.topics import BODY_FRAME, WORLD_FRAME
 __all__ = [
     "check_covariance", "frd_from_twist_stamped", "frd_from_wrench_stamped", "joint_state_from_values",
     "joint_values_from_message", "ned_from_odometry", "ned_from_reference",
-    "ned_from_reference_acceleration", "reference_messages_from_ned", "ns_from_time", "odometry_from_ned",
+    "ned_from_reference_acceleration", "reference_messages_from_ned", "reference_odometry_from_ned", "ns_from_time", "odometry_from_ned",
     "odometry_from_xauv_state", "time_from_ns", "twist_stamped_from_frd",
     "values_from_vector3_stamped", "vector3_stamped_from_values", "wrench_stamped_from_frd",
     "xauv_state_from_odometry",
@@ -296,6 +296,16 @@ def _euler_rates_to_enu(rates: Sequence[float]) -> tuple[float, float, float]:
     return (rates[0], -rates[1], -rates[2])
 
 
+def reference_odometry_from_ned(stamp_ns: int, eta: Sequence[float], eta_dot: Sequence[float]) -> Odometry:
+    """``reference`` Odometry of a 5-DOF reference sample (see :func:`reference_messages_from_ned`)."""
+    odom = odometry_from_ned(stamp_ns, eta[0:3], (0.0, eta[3], eta[4]), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0),
+                             child_frame_id=WORLD_FRAME)
+    t = odom.twist.twist
+    t.linear.x, t.linear.y, t.linear.z = ned_to_enu(eta_dot[0:3])
+    t.angular.x, t.angular.y, t.angular.z = _euler_rates_to_enu((0.0, eta_dot[3], eta_dot[4]))
+    return odom
+
+
 def reference_messages_from_ned(
     stamp_ns: int, eta: Sequence[float], eta_dot: Sequence[float], eta_ddot: Sequence[float]
 ) -> tuple[Odometry, AccelStamped]:
@@ -306,18 +316,13 @@ def reference_messages_from_ned(
     world velocity (ENU) and Euler-angle rates in the ENU convention; child_frame_id is ``map``
     to say so.  The AccelStamped carries the second derivatives the same way.
     """
-    odom = odometry_from_ned(stamp_ns, eta[0:3], (0.0, eta[3], eta[4]), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0),
-                             child_frame_id=WORLD_FRAME)
-    t = odom.twist.twist
-    t.linear.x, t.linear.y, t.linear.z = ned_to_enu(eta_dot[0:3])
-    t.angular.x, t.angular.y, t.angular.z = _euler_rates_to_enu((0.0, eta_dot[3], eta_dot[4]))
     accel = AccelStamped()
     accel.header.stamp = time_from_ns(stamp_ns)
     accel.header.frame_id = WORLD_FRAME
     a = accel.accel
     a.linear.x, a.linear.y, a.linear.z = ned_to_enu(eta_ddot[0:3])
     a.angular.x, a.angular.y, a.angular.z = _euler_rates_to_enu((0.0, eta_ddot[3], eta_ddot[4]))
-    return odom, accel
+    return reference_odometry_from_ned(stamp_ns, eta, eta_dot), accel
 
 
 def ned_from_reference(msg: Odometry) -> tuple[tuple[float, ...], tuple[float, ...]]:
