@@ -321,3 +321,32 @@ def test_recorder_node_records_a_publisher(tmp_path: Path, monkeypatch: pytest.M
         assert [m.position[0] for _, m in bag.read_topic("joint_states")] == [float(i) for i in range(100)]
         recorded = list(bag.messages(["/clock", "odom", "joint_states"]))
         assert all(0 < m.publish_time_ns <= m.log_time_ns for m in recorded)
+
+
+def test_recorder_with_sim_time_takes_its_clock_from_the_recorded_clock(tmp_path: Path) -> None:
+    import rclpy
+    from rclpy.parameter import Parameter
+    from rosgraph_msgs.msg import Clock
+
+    from marine_bags.recorder_node import RecorderNode
+
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx, domain_id=_domain())
+    try:
+        node = RecorderNode(context=ctx, parameter_overrides=[
+            Parameter("use_sim_time", value=True), Parameter("output_dir", value=str(tmp_path / "bag"))])
+        try:
+            assert node.get_clock().ros_time_is_active
+            # one /clock subscription (the recorded one), not a second for rclpy's time source
+            assert [s.topic_name for s in node.subscriptions].count("/clock") == 1
+            clock = Clock()
+            clock.clock.sec, clock.clock.nanosec = 12, 340_000_000
+            node.on_message("/clock", serialize_message(clock))
+            node.on_message("odom", serialize_message(_odom(3)))
+            assert node.get_clock().now().nanoseconds == 12_340_000_000
+        finally:
+            node.destroy_node()
+    finally:
+        rclpy.try_shutdown(context=ctx)
+    with BagReader(tmp_path / "bag") as bag:
+        assert [m.log_time_ns for m in bag.messages(["/clock", "odom"])] == [12_340_000_000] * 2

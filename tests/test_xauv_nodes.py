@@ -114,6 +114,22 @@ def test_guidance_outputs_equal_the_cores(context):
         node.destroy_node()
 
 
+@pytest.mark.parametrize("mode", ["lockstep", "realtime"])
+def test_sim_time_clock_follows_completed_steps_in_lockstep_and_clock_topic_in_realtime(context, mode):
+    node = make(XAUVGuidanceNode, context, use_sim_time=True, mode=mode)
+    try:
+        assert node.get_clock().ros_time_is_active                          # use_sim_time stays true
+        clock_subscriptions = [s for s in node.subscriptions if s.topic_name == "/clock"]
+        assert len(clock_subscriptions) == (0 if mode == "lockstep" else 1)
+        stamp = 7 * DT
+        node.on_kinematic_estimate(kinematic(stamp, 0.0, 0.0))
+        assert node.get_clock().now().nanoseconds == 0                      # the step is not complete yet
+        node.on_odom(odom(stamp, STATES[0]))
+        assert node.get_clock().now().nanoseconds == (stamp if mode == "lockstep" else 0)
+    finally:
+        node.destroy_node()
+
+
 def test_guidance_rejections_are_counted_and_get_no_answer(context):
     node = make(XAUVGuidanceNode, context)
     try:

@@ -12,7 +12,8 @@ all subscriptions hold, sorts that batch by receive time and writes it (11 messa
 step would otherwise cost Python's executor about one core).  Log time is the DDS receive time
 (system clock), like ``ros2 bag record``; publish time is the DDS source timestamp; header stamps are
 untouched.  With ``use_sim_time`` the log time is the sim time of the reception: the last
-``/clock`` sample received before the message (the node's own clock only before the first).
+``/clock`` sample received before the message (the node's own clock only before the first); the
+recorded ``/clock`` also sets the node clock, so rclpy's time source needs no subscription of its own.
 Between polls an executor serves the node's parameter services.  SIGINT and SIGTERM
 only set a flag; the loop then takes what DDS still delivers and closes the bag (last chunk,
 index, metadata.yaml counts) outside the signal handler.
@@ -97,6 +98,8 @@ class RecorderNode(MarineNode):
             name = sub.topic_name  # fully qualified, as ros2 bag stores it
             self.writer.add_topic(name, msgtype, qos=[default_qos(depth)])
             self._subscriptions_by_topic[topic] = (sub, name)
+        # the recorded /clock drives the node clock: no second /clock subscription for rclpy's time source
+        self._clock_follows_recorded = CLOCK in self._subscriptions_by_topic and self.clock_from_received_stamps()
         self.get_logger().info(f"recording {len(self._subscriptions_by_topic)} topics to {self.writer.path}")
 
     def _callback_for(self, topic: str) -> Any:
@@ -118,6 +121,8 @@ class RecorderNode(MarineNode):
         if topic == CLOCK:
             try:
                 self._sim_time_ns = ns_from_time(decode(TOPIC_TYPES[CLOCK], data).clock)
+                if self._clock_follows_recorded:
+                    self.set_sim_time(self._sim_time_ns)
             except ValueError:   # MessageRejected, UnsupportedEncapsulation: recorded as is, clock kept
                 pass
         publish_time = info.get("source_timestamp") if isinstance(info, dict) else None

@@ -20,6 +20,7 @@ import rclpy
 import rclpy.logging
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rclpy.clock import ClockType
 from rclpy.executors import ExternalShutdownException
 from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
@@ -27,6 +28,7 @@ from rclpy.parameter import Parameter
 from rclpy.serialization import deserialize_message
 from rclpy.signals import SignalHandlerOptions
 from rclpy.task import Future
+from rclpy.time import Time
 
 from marine_msgs_py.cdr import UnsupportedEncapsulation, decoder_for
 from marine_msgs_py.conversions import time_from_ns
@@ -70,6 +72,24 @@ class MarineNode(Node):
         self.health.flags["unknown_parameters"] = ",".join(unknown)
         self._diagnostics_pub = self.create_publisher(DiagnosticArray, DIAGNOSTICS, diagnostics_qos())
         self.add_on_set_parameters_callback(self._refuse_runtime_change)
+
+    # --- sim time from stamps the node already receives --------------------------------------
+    def clock_from_received_stamps(self) -> bool:
+        """With ``use_sim_time``: drop rclpy's own ``/clock`` subscription; the node sets its clock
+        itself with :meth:`set_sim_time` from stamps it receives anyway.  Returns whether it did
+        (False without ``use_sim_time``: the clock stays the system clock).
+
+        The clock still reads sim time and ``use_sim_time`` stays true; only the second delivery
+        per step, to rclpy's time source, is saved (docs/DEVIATIONS.md, time protocol).
+        """
+        if not self.get_clock().ros_time_is_active:
+            return False
+        self._time_source.detach_node()   # rclpy's TimeSource of this node: its /clock subscription goes
+        return True
+
+    def set_sim_time(self, stamp_ns: int) -> None:
+        """Set the node's ROS clock to ``stamp_ns`` (what rclpy's time source does on each /clock)."""
+        self.get_clock().set_ros_time_override(Time(nanoseconds=stamp_ns, clock_type=ClockType.ROS_TIME))
 
     # --- guarded callbacks ------------------------------------------------------------------
     def create_subscription(self, msg_type: Any, topic: str, callback: Callable[..., None], qos_profile: Any,

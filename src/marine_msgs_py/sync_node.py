@@ -12,6 +12,10 @@ The guidance, observer, controller and allocator nodes all do the same thing per
    exception is logged and counted (``core_exceptions``), and the node keeps its last valid output;
 5. publish ``diagnostics`` every ``diagnostics_period`` sim seconds.
 
+In lock-step mode with ``use_sim_time`` the node clock is set to the stamp of each complete input
+set (step k's stamp is the /clock of step k, SPEC 4) instead of by a ``/clock`` subscription: one
+DDS delivery per node and step less (docs/DEVIATIONS.md).
+
 :class:`SynchronizedNode` writes that once.  A subclass declares its inputs with
 :meth:`~SynchronizedNode.add_input` and implements :meth:`~SynchronizedNode.on_inputs` (and,
 optionally, :meth:`~SynchronizedNode.report` and :meth:`~SynchronizedNode.publish_safe_output`).
@@ -89,6 +93,9 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
         self.stale_inputs: tuple[str, ...] = ()
         self.safe_outputs = 0
         self.core_exceptions = 0
+        # lock-step: a complete input set of stamp t_k is step k, whose /clock the plant published
+        # with it (SPEC 4), so the node clock follows the completed stamps, not a /clock subscription
+        self._clock_follows_steps = self.mode == "lockstep" and self.clock_from_received_stamps()
         if self.mode == "realtime":
             # a wall (steady) clock: with use_sim_time the node clock stops when the plant does
             self.create_timer(min(0.1, self.input_timeout / 5.0), self.check_inputs,
@@ -145,6 +152,8 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
             self.newest_stamp_ns = stamp_ns
         self.health.flags["dropped_incomplete_steps"] = str(self._sync.dropped_incomplete)
         if inputs is not None:
+            if self._clock_follows_steps:
+                self.set_sim_time(stamp_ns)
             self._run_core(stamp_ns, inputs)
 
     def _check_lead(self, stamp_ns: int) -> None:
