@@ -123,3 +123,62 @@ def test_nan_survives_decoding_so_validation_sees_it() -> None:
     w.wrench.torque.z = math.nan
     view = decode("geometry_msgs/msg/WrenchStamped", serialize_message(w))
     assert math.isnan(view.wrench.torque.z)
+
+
+# --- encoders: every builder's serialized=True bytes are the message rclpy would publish ---------
+
+stamps = st.integers(0, 2**31 * 10**9 - 1)
+finite = st.floats(allow_nan=False, allow_infinity=False, width=64)   # the builders take a core's finite output
+triples = st.tuples(finite, finite, finite)
+names = st.lists(texts, max_size=5)
+
+
+def _builders(draw: Any) -> list[tuple[str, Any, tuple[Any, ...], dict[str, Any]]]:
+    from marine_msgs_py import conversions as c
+    stamp, frame = draw(stamps), draw(texts)
+    joints = draw(names)
+    sequences = [tuple(draw(st.lists(doubles, min_size=n, max_size=n))) for n in   # NaN/Inf: passed through
+                 (draw(st.sampled_from([0, len(joints)])), draw(st.integers(0, 3)), len(joints))]
+    return [
+        ("nav_msgs/msg/Odometry", c.odometry_from_ned,
+         (stamp, draw(triples), draw(triples), draw(triples), draw(triples)),
+         {"frame_id": frame, "child_frame_id": draw(texts)}),
+        ("nav_msgs/msg/Odometry", c.odometry_from_xauv_state,
+         (stamp, tuple(draw(st.lists(finite, min_size=10, max_size=10)))), {}),
+        ("nav_msgs/msg/Odometry", c.reference_odometry_from_ned,
+         (stamp, tuple(draw(st.lists(finite, min_size=5, max_size=5))),
+          tuple(draw(st.lists(finite, min_size=5, max_size=5)))), {}),
+        ("geometry_msgs/msg/WrenchStamped", c.wrench_stamped_from_frd, (stamp, draw(triples), draw(triples)),
+         {"frame_id": frame}),
+        ("geometry_msgs/msg/TwistStamped", c.twist_stamped_from_frd, (stamp, draw(triples), draw(triples)),
+         {"frame_id": frame}),
+        ("geometry_msgs/msg/Vector3Stamped", c.vector3_stamped_from_values, (stamp, draw(triples)),
+         {"frame_id": frame}),
+        ("sensor_msgs/msg/JointState", c.joint_state_from_values, (stamp, joints),
+         {"positions": sequences[0], "velocities": sequences[1], "efforts": sequences[2], "frame_id": frame}),
+        ("rosgraph_msgs/msg/Clock", c.clock_from_ns, (stamp,), {}),
+    ]
+
+
+@settings(max_examples=60, deadline=None)
+@given(data=st.data())
+def test_serialized_builders_write_the_message_rclpy_writes_with_zero_padding(data: Any) -> None:
+    for type_name, build, args, kwargs in _builders(data.draw):
+        msg = build(*args, **kwargs)
+        raw = build(*args, **kwargs, serialized=True)
+        assert isinstance(raw, bytes) and raw[:4] == b"\x00\x01\x00\x00"
+        reference = serialize_message(msg)     # rclpy: same field bytes, padding left uninitialised
+        delivered = _fields(deserialize_message(reference, type(msg)))   # what a subscriber of msg gets
+        assert _fields(deserialize_message(raw, type(msg))) == delivered, build.__name__
+        assert _fields(decode(type_name, raw)) == delivered, build.__name__
+        assert len(raw) <= len(reference)
+        assert all(ours == theirs or ours == 0 for ours, theirs in zip(raw, reference)), build.__name__
+
+
+def test_serialized_builders_reject_a_negative_stamp_like_the_message_builders() -> None:
+    from marine_msgs_py.conversions import clock_from_ns, twist_stamped_from_frd
+    for serialized in (False, True):
+        with pytest.raises(MessageRejected, match="negative"):
+            twist_stamped_from_frd(-1, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), serialized=serialized)
+        with pytest.raises(MessageRejected, match="negative"):
+            clock_from_ns(-5, serialized=serialized)

@@ -42,6 +42,7 @@ from controller_nodes.xauv_observer_node import XAUVObserverNode  # noqa: E402
 from guidance_node.rov5_reference_node import ROV5ReferenceNode  # noqa: E402
 from guidance_node.xauv_guidance_node import XAUVGuidanceNode  # noqa: E402
 from marine_bags.recorder_node import RecorderNode  # noqa: E402
+from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
     joint_state_from_values, ns_from_time, odometry_from_xauv_state, reference_messages_from_ned, time_from_ns,
     twist_stamped_from_frd, vector3_stamped_from_values, wrench_stamped_from_frd,
@@ -101,7 +102,7 @@ def capture_all(node: Any) -> list[Any]:
     for pub in node.publishers:
         if pub.topic_name.endswith("/diagnostics") or pub.topic_name.endswith("/rosout"):
             continue
-        pub.publish = lambda msg, _topic=pub.topic_name: sent.append((_topic, msg))
+        pub.publish = lambda msg, _pub=pub: sent.append((_pub.topic_name, published_message(_pub, msg)))
     return sent
 
 

@@ -10,6 +10,7 @@ rclpy = pytest.importorskip("rclpy")
 
 from rclpy.parameter import Parameter  # noqa: E402
 
+from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.conversions import joint_state_from_values, ns_from_time, xauv_state_from_odometry  # noqa: E402
 from marine_msgs_py.errors import ParameterError  # noqa: E402
 from marine_msgs_py.rov5_messages import wrench_message_from_5  # noqa: E402
@@ -30,7 +31,7 @@ def test_xauv_lockstep_equals_core_and_finishes(context):
     node = XAUVPlantNode(context=context, parameter_overrides=[Parameter("duration", value=0.1)])
     try:
         odoms = []
-        node._odom_pub.publish = odoms.append
+        node._odom_pub.publish = lambda msg: odoms.append(published_message(node._odom_pub, msg))
         node._applied_pub.publish = lambda m: None
         node._truth_pub.publish = lambda m: None
         core = XAUVPlant(XAUVPlantConfig.from_parameters({"duration": 0.1}))

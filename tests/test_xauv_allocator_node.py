@@ -17,6 +17,7 @@ from sensor_msgs.msg import JointState  # noqa: E402
 
 from allocator_node.xauv_allocation import XAUVAllocator, XAUVAllocatorConfig  # noqa: E402
 from allocator_node.xauv_allocator_node import XAUVAllocatorNode  # noqa: E402
+from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
     ns_from_time, odometry_from_xauv_state, reference_messages_from_ned, wrench_stamped_from_frd,
 )
@@ -37,7 +38,7 @@ def make_node(context, **params):
 
 def capture(node):
     sent = []
-    node._pub.publish = sent.append   # the node's only output besides diagnostics
+    node._pub.publish = lambda msg: sent.append(published_message(node._pub, msg))   # the node's only output besides diagnostics
     return sent
 
 

@@ -29,6 +29,7 @@ from controller_nodes.xauv_observer_node import XAUVObserverNode  # noqa: E402
 from guidance_node.xauv_guidance import XAUVGuidance, XAUVGuidanceConfig  # noqa: E402
 from guidance_node.xauv_guidance_node import XAUVGuidanceNode  # noqa: E402
 from guidance_node.xauv_reference import XAUVReference, XAUVReferenceConfig  # noqa: E402
+from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
     frd_from_twist_stamped, frd_from_wrench_stamped, joint_state_from_values, ned_from_reference, ns_from_time,
     odometry_from_xauv_state, twist_stamped_from_frd, values_from_vector3_stamped, vector3_stamped_from_values,
@@ -61,7 +62,7 @@ def make(cls, context, **params):
 
 def capture(publisher):
     sent: list = []
-    publisher.publish = sent.append
+    publisher.publish = lambda msg: sent.append(published_message(publisher, msg))
     return sent
 
 

@@ -100,7 +100,8 @@ class XAUVAllocatorNode(SynchronizedNode):
         self.require_finite(result.fins, "fin command")
         self.last_result = result
         self._pub.publish(joint_state_from_values(
-            stamp_ns, self._names, positions=(*result.fins, 0.0), efforts=(0.0, 0.0, 0.0, 0.0, thrust)))
+            stamp_ns, self._names, positions=(*result.fins, 0.0), efforts=(0.0, 0.0, 0.0, 0.0, thrust),
+            serialized=True))
         self._steps += 1
         if any(result.saturated):
             self._saturated_steps += 1
@@ -118,7 +119,7 @@ class XAUVAllocatorNode(SynchronizedNode):
     def publish_safe_output(self, stamp_ns: int) -> bool:
         """Fins neutral, zero thrust."""
         self._pub.publish(joint_state_from_values(
-            stamp_ns, self._names, positions=(0.0,) * 5, efforts=(0.0,) * 5))
+            stamp_ns, self._names, positions=(0.0,) * 5, efforts=(0.0,) * 5, serialized=True))
         return True
 
 

@@ -98,7 +98,7 @@ class XAUVControllerNode(SynchronizedNode):
         """Law step for the complete input set of ``stamp_ns``; publish ``wrench/command``."""
         out = self.law.step(stamp_ns, values["odom"], values["command"], values["rate"], values["estimate"])
         self.require_finite((out.thrust, out.tau_q, out.tau_r), "wrench")
-        self._pub.publish(wrench_stamped_from_frd(stamp_ns, (out.thrust, 0.0, 0.0), (0.0, out.tau_q, out.tau_r)))
+        self._pub.publish(wrench_stamped_from_frd(stamp_ns, (out.thrust, 0.0, 0.0), (0.0, out.tau_q, out.tau_r), serialized=True))
         self.last_output = out
         return out
 
@@ -108,7 +108,7 @@ class XAUVControllerNode(SynchronizedNode):
 
     def publish_safe_output(self, stamp_ns: int) -> bool:
         """Zero thrust and zero moments (the allocator then holds the fins neutral)."""
-        self._pub.publish(wrench_stamped_from_frd(stamp_ns, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)))
+        self._pub.publish(wrench_stamped_from_frd(stamp_ns, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), serialized=True))
         return True
 
 

@@ -138,11 +138,12 @@ class XAUVGuidanceNode(SynchronizedNode):
                             "guidance output")
         reference = reference_odometry_from_ned(
             stamp_ns, (ref.x, ref.y, ref.z, e.theta_d, e.psi_d),
-            (ref.x_dot, ref.y_dot, ref.z_dot, e.theta_d_dot, e.psi_d_dot))
+            (ref.x_dot, ref.y_dot, ref.z_dot, e.theta_d_dot, e.psi_d_dot), serialized=True)
         # the controller's inputs first (it is next in the chain); the allocator needs reference later
-        self._command_pub.publish(twist_stamped_from_frd(stamp_ns, (out.u_d, 0.0, 0.0), (0.0, out.q_d, out.r_d)))
+        self._command_pub.publish(twist_stamped_from_frd(stamp_ns, (out.u_d, 0.0, 0.0), (0.0, out.q_d, out.r_d),
+                                                         serialized=True))
         self._rate_pub.publish(twist_stamped_from_frd(
-            stamp_ns, (out.u_d_dot, 0.0, 0.0), (0.0, out.q_d_dot, out.r_d_dot)))
+            stamp_ns, (out.u_d_dot, 0.0, 0.0), (0.0, out.q_d_dot, out.r_d_dot), serialized=True))
         self._reference_pub.publish(reference)
         self.last_output = out
         return out

@@ -1,4 +1,4 @@
-"""Fast decoding of serialized (CDR) messages of the types the lock-step loop exchanges.
+"""Fast decoding and encoding of serialized (CDR) messages of the types the lock-step loop exchanges.
 
 rclpy turns every received message into generated Python message objects, whose constructors
 and checked setters cost about 60 us for one ``nav_msgs/Odometry`` on the 2-vCPU machines this
@@ -8,6 +8,12 @@ the field names of the message, so every ``*_from_*message`` reader of
 :mod:`marine_msgs_py.conversions` takes a view exactly as it takes the message (about 6 us for
 an Odometry).  Nodes subscribe raw and call :func:`decoder_for`; a type without a decoder here
 goes through rclpy as before.
+
+The encoders (``encode_*``) go the other way for the publishers of the loop: the conversions'
+``serialized=True`` builders pass them the message's values and publish the bytes
+(``Publisher.publish`` takes bytes), which skips building the message objects and rclpy's
+conversion and serialization (about 40 us for an Odometry).  They write what rclpy writes, but
+with zero padding bytes (rclpy leaves them uninitialised), so equal messages give equal bytes.
 
 Format: the 4-byte encapsulation header then plain CDR (XCDR1) little endian, which is what
 rmw_fastrtps writes on the machines we support: primitives aligned to their size relative to the
@@ -25,10 +31,15 @@ from typing import Any, Callable
 
 from marine_msgs_py.errors import MessageRejected
 
-__all__ = ["DECODERS", "UnsupportedEncapsulation", "decode", "decoder_for", "ros_type_name"]
+__all__ = [
+    "DECODERS", "UnsupportedEncapsulation", "decode", "decoder_for", "encode_clock", "encode_joint_state",
+    "encode_odometry", "encode_twist_stamped", "encode_vector3_stamped", "encode_wrench_stamped", "ros_type_name",
+]
 
 #: Encapsulation identifier of plain CDR, little endian (followed by two option bytes).
 CDR_LE = b"\x00\x01"
+_ENCAPSULATION = CDR_LE + b"\x00\x00"
+_NS_PER_S = 1_000_000_000
 _HEADER_SIZE = 4
 
 _UINT32 = struct.Struct("<I")
@@ -36,6 +47,7 @@ _TIME = struct.Struct("<iI")
 _VECTOR3 = struct.Struct("<3d")
 _TWIST = struct.Struct("<6d")
 _ODOMETRY_BODY = struct.Struct("<85d")   # pose 3 + 4, covariance 36, twist 6, covariance 36
+_ZERO_COVARIANCE = (0.0,) * 36
 
 
 class UnsupportedEncapsulation(ValueError):
@@ -179,3 +191,102 @@ def decoder_for(msg_type: Any) -> Callable[[bytes], SimpleNamespace] | None:
     if name not in DECODERS:
         return None
     return lambda data: decode(name, data)
+
+
+
+# --- encoders -------------------------------------------------------------------------------------
+
+def _pad(buf: bytearray, size: int) -> None:
+    """Zero bytes up to the next multiple of ``size`` (relative to the end of the encapsulation header)."""
+    buf += bytes(-(len(buf) - _HEADER_SIZE) % size)
+
+
+def _put_string(buf: bytearray, text: str) -> None:
+    data = text.encode("utf-8").partition(b"\x00")[0]   # a C string, as rclpy sends it
+    _pad(buf, 4)
+    buf += _UINT32.pack(len(data) + 1)
+    buf += data
+    buf += b"\x00"
+
+
+def _put_time(buf: bytearray, stamp_ns: int) -> None:
+    if stamp_ns < 0:
+        msg = f"stamp {stamp_ns} ns is negative"
+        raise MessageRejected(msg)
+    buf += _TIME.pack(stamp_ns // _NS_PER_S, stamp_ns % _NS_PER_S)
+
+
+def _start(stamp_ns: int, frame_id: str) -> bytearray:
+    """Encapsulation header and std_msgs/Header."""
+    buf = bytearray(_ENCAPSULATION)
+    _put_time(buf, stamp_ns)
+    _put_string(buf, frame_id)
+    return buf
+
+
+def _put_double_sequence(buf: bytearray, values: tuple[float, ...]) -> None:
+    _pad(buf, 4)
+    buf += _UINT32.pack(len(values))
+    if values:
+        _pad(buf, 8)
+        buf += struct.pack(f"<{len(values)}d", *values)
+
+
+def encode_odometry(stamp_ns: int, frame_id: str, child_frame_id: str, position: tuple[float, float, float],
+                    orientation_xyzw: tuple[float, float, float, float], linear: tuple[float, float, float],
+                    angular: tuple[float, float, float], pose_covariance: tuple[float, ...] = _ZERO_COVARIANCE,
+                    twist_covariance: tuple[float, ...] = _ZERO_COVARIANCE) -> bytes:
+    """nav_msgs/Odometry (quaternion in the message's x, y, z, w order; covariances of 36)."""
+    buf = _start(stamp_ns, frame_id)
+    _put_string(buf, child_frame_id)
+    _pad(buf, 8)
+    buf += _ODOMETRY_BODY.pack(*position, *orientation_xyzw, *pose_covariance, *linear, *angular, *twist_covariance)
+    return bytes(buf)
+
+
+def _encode_six(stamp_ns: int, frame_id: str, first: tuple[float, float, float],
+                second: tuple[float, float, float]) -> bytes:
+    buf = _start(stamp_ns, frame_id)
+    _pad(buf, 8)
+    buf += _TWIST.pack(*first, *second)
+    return bytes(buf)
+
+
+def encode_twist_stamped(stamp_ns: int, frame_id: str, linear: tuple[float, float, float],
+                         angular: tuple[float, float, float]) -> bytes:
+    """geometry_msgs/TwistStamped."""
+    return _encode_six(stamp_ns, frame_id, linear, angular)
+
+
+def encode_wrench_stamped(stamp_ns: int, frame_id: str, force: tuple[float, float, float],
+                          torque: tuple[float, float, float]) -> bytes:
+    """geometry_msgs/WrenchStamped."""
+    return _encode_six(stamp_ns, frame_id, force, torque)
+
+
+def encode_vector3_stamped(stamp_ns: int, frame_id: str, vector: tuple[float, float, float]) -> bytes:
+    """geometry_msgs/Vector3Stamped."""
+    buf = _start(stamp_ns, frame_id)
+    _pad(buf, 8)
+    buf += _VECTOR3.pack(*vector)
+    return bytes(buf)
+
+
+def encode_joint_state(stamp_ns: int, frame_id: str, names: tuple[str, ...], position: tuple[float, ...],
+                       velocity: tuple[float, ...], effort: tuple[float, ...]) -> bytes:
+    """sensor_msgs/JointState."""
+    buf = _start(stamp_ns, frame_id)
+    _pad(buf, 4)
+    buf += _UINT32.pack(len(names))
+    for name in names:
+        _put_string(buf, name)
+    for values in (position, velocity, effort):
+        _put_double_sequence(buf, values)
+    return bytes(buf)
+
+
+def encode_clock(stamp_ns: int) -> bytes:
+    """rosgraph_msgs/Clock."""
+    buf = bytearray(_ENCAPSULATION)
+    _put_time(buf, stamp_ns)
+    return bytes(buf)

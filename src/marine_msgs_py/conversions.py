@@ -4,6 +4,10 @@ Every ``*_from_*message`` reader checks what a core must never see: NaN/Inf, wro
 non-unit quaternions, covariances that are not symmetric positive semidefinite (all zeros, "unknown",
 is allowed), wrong sizes or unknown names.  It raises :class:`MessageRejected` with a
 reason; nodes count and report it and keep their last valid input.
+
+Every builder (``*_from_*`` returning a message) takes ``serialized=True`` to return the same
+message as CDR bytes instead (:mod:`marine_msgs_py.cdr` encoders; ``Publisher.publish`` takes
+them): the lock-step publishers use it, as it skips rclpy's message objects and serializer.
 """
 
 from __future__ import annotations
@@ -15,8 +19,10 @@ import numpy as np
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import AccelStamped, TwistStamped, Vector3Stamped, WrenchStamped
 from nav_msgs.msg import Odometry
+from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 
+from marine_msgs_py import cdr
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.frames import (
     euler_from_quaternion,
@@ -32,7 +38,7 @@ from marine_msgs_py.timeutil import NS_PER_S
 from marine_msgs_py.topics import BODY_FRAME, WORLD_FRAME
 
 __all__ = [
-    "check_covariance", "frd_from_twist_stamped", "frd_from_wrench_stamped", "joint_state_from_values",
+    "check_covariance", "clock_from_ns", "frd_from_twist_stamped", "frd_from_wrench_stamped", "joint_state_from_values",
     "joint_values_from_message", "ned_from_odometry", "ned_from_reference",
     "ned_from_reference_acceleration", "reference_messages_from_ned", "reference_odometry_from_ned", "ns_from_time", "odometry_from_ned",
     "odometry_from_xauv_state", "time_from_ns", "twist_stamped_from_frd",
@@ -56,6 +62,13 @@ def time_from_ns(ns: int) -> Time:
 def ns_from_time(stamp: Time) -> int:
     """builtin_interfaces/Time -> integer nanoseconds."""
     return stamp.sec * NS_PER_S + stamp.nanosec
+
+
+def clock_from_ns(stamp_ns: int, *, serialized: bool = False) -> Clock | bytes:
+    """rosgraph_msgs/Clock of sim time ``stamp_ns``."""
+    if serialized:
+        return cdr.encode_clock(stamp_ns)
+    return Clock(clock=time_from_ns(stamp_ns))
 
 
 def _check_finite(values: Iterable[float], what: str) -> None:
@@ -105,22 +118,33 @@ def odometry_from_ned(
     *,
     frame_id: str = WORLD_FRAME,
     child_frame_id: str = BODY_FRAME,
-) -> Odometry:
+    serialized: bool = False,
+) -> Odometry | bytes:
     """Odometry with pose in ENU ``map`` and twist in FLU ``base_link`` from NED/FRD values."""
+    return _odometry(stamp_ns, frame_id, child_frame_id, ned_to_enu(position_ned),
+                     quaternion_ned_frd_to_enu_flu(quaternion_from_euler(*euler_ned)),
+                     frd_to_flu(linear_frd), frd_to_flu(angular_frd), serialized)
+
+
+def _odometry(stamp_ns: int, frame_id: str, child_frame_id: str, position: Sequence[float],
+              quaternion_wxyz: Sequence[float], linear: Sequence[float], angular: Sequence[float],
+              serialized: bool) -> Odometry | bytes:
+    """Odometry (or its CDR bytes) with the given ENU/FLU values and zero covariances."""
+    qw, qx, qy, qz = quaternion_wxyz
+    if serialized:
+        return cdr.encode_odometry(stamp_ns, frame_id, child_frame_id, tuple(position), (qx, qy, qz, qw),
+                                   tuple(linear), tuple(angular))
     msg = Odometry()
     msg.header.stamp = time_from_ns(stamp_ns)
     msg.header.frame_id = frame_id
     msg.child_frame_id = child_frame_id
-    px, py, pz = ned_to_enu(position_ned)
-    msg.pose.pose.position.x, msg.pose.pose.position.y, msg.pose.pose.position.z = px, py, pz
-    qw, qx, qy, qz = quaternion_ned_frd_to_enu_flu(quaternion_from_euler(*euler_ned))
+    p = msg.pose.pose.position
+    p.x, p.y, p.z = position
     o = msg.pose.pose.orientation
     o.w, o.x, o.y, o.z = qw, qx, qy, qz
-    lx, ly, lz = frd_to_flu(linear_frd)
-    ax, ay, az = frd_to_flu(angular_frd)
     t = msg.twist.twist
-    t.linear.x, t.linear.y, t.linear.z = lx, ly, lz
-    t.angular.x, t.angular.y, t.angular.z = ax, ay, az
+    t.linear.x, t.linear.y, t.linear.z = linear
+    t.angular.x, t.angular.y, t.angular.z = angular
     return msg
 
 
@@ -156,7 +180,7 @@ def ned_from_odometry(
     )
 
 
-def odometry_from_xauv_state(stamp_ns: int, state: Sequence[float]) -> Odometry:
+def odometry_from_xauv_state(stamp_ns: int, state: Sequence[float], *, serialized: bool = False) -> Odometry | bytes:
     """Odometry of a 5-DOF state [x, y, z, theta, psi, u, v, w, q, r] (roll = p = 0)."""
     return odometry_from_ned(
         stamp_ns,
@@ -164,6 +188,7 @@ def odometry_from_xauv_state(stamp_ns: int, state: Sequence[float]) -> Odometry:
         (0.0, state[3], state[4]),
         state[5:8],
         (0.0, state[8], state[9]),
+        serialized=serialized,
     )
 
 
@@ -176,9 +201,12 @@ def xauv_state_from_odometry(msg: Odometry) -> tuple[float, ...]:
 # --- Wrench and twist -------------------------------------------------------------------------
 
 def wrench_stamped_from_frd(
-    stamp_ns: int, force_frd: Sequence[float], torque_frd: Sequence[float], *, frame_id: str = BODY_FRAME
-) -> WrenchStamped:
+    stamp_ns: int, force_frd: Sequence[float], torque_frd: Sequence[float], *, frame_id: str = BODY_FRAME,
+    serialized: bool = False,
+) -> WrenchStamped | bytes:
     """WrenchStamped in FLU ``base_link`` from FRD force (N) and torque (N m)."""
+    if serialized:
+        return cdr.encode_wrench_stamped(stamp_ns, frame_id, frd_to_flu(force_frd), frd_to_flu(torque_frd))
     msg = WrenchStamped()
     msg.header.stamp = time_from_ns(stamp_ns)
     msg.header.frame_id = frame_id
@@ -199,9 +227,12 @@ def frd_from_wrench_stamped(
 
 
 def twist_stamped_from_frd(
-    stamp_ns: int, linear_frd: Sequence[float], angular_frd: Sequence[float], *, frame_id: str = BODY_FRAME
-) -> TwistStamped:
+    stamp_ns: int, linear_frd: Sequence[float], angular_frd: Sequence[float], *, frame_id: str = BODY_FRAME,
+    serialized: bool = False,
+) -> TwistStamped | bytes:
     """TwistStamped in FLU ``base_link`` from FRD linear and angular velocities."""
+    if serialized:
+        return cdr.encode_twist_stamped(stamp_ns, frame_id, frd_to_flu(linear_frd), frd_to_flu(angular_frd))
     msg = TwistStamped()
     msg.header.stamp = time_from_ns(stamp_ns)
     msg.header.frame_id = frame_id
@@ -223,12 +254,16 @@ def frd_from_twist_stamped(
 
 # --- Vector3Stamped ---------------------------------------------------------------------------
 
-def vector3_stamped_from_values(stamp_ns: int, values: Sequence[float], *, frame_id: str = BODY_FRAME) -> Vector3Stamped:
+def vector3_stamped_from_values(stamp_ns: int, values: Sequence[float], *, frame_id: str = BODY_FRAME,
+                                serialized: bool = False) -> Vector3Stamped | bytes:
     """Vector3Stamped carrying three raw values (no frame rotation: the topic documents them)."""
+    vector = (float(values[0]), float(values[1]), float(values[2]))
+    if serialized:
+        return cdr.encode_vector3_stamped(stamp_ns, frame_id, vector)
     msg = Vector3Stamped()
     msg.header.stamp = time_from_ns(stamp_ns)
     msg.header.frame_id = frame_id
-    msg.vector.x, msg.vector.y, msg.vector.z = float(values[0]), float(values[1]), float(values[2])
+    msg.vector.x, msg.vector.y, msg.vector.z = vector
     return msg
 
 
@@ -250,15 +285,21 @@ def joint_state_from_values(
     velocities: Sequence[float] = (),
     efforts: Sequence[float] = (),
     frame_id: str = "",
-) -> JointState:
+    serialized: bool = False,
+) -> JointState | bytes:
     """JointState with the given names and fields (empty fields stay empty, as REP 105 allows)."""
+    position = [float(x) for x in positions]
+    velocity = [float(x) for x in velocities]
+    effort = [float(x) for x in efforts]
+    if serialized:
+        return cdr.encode_joint_state(stamp_ns, frame_id, tuple(names), tuple(position), tuple(velocity), tuple(effort))
     msg = JointState()
     msg.header.stamp = time_from_ns(stamp_ns)
     msg.header.frame_id = frame_id
     msg.name = list(names)
-    msg.position = [float(x) for x in positions]
-    msg.velocity = [float(x) for x in velocities]
-    msg.effort = [float(x) for x in efforts]
+    msg.position = position
+    msg.velocity = velocity
+    msg.effort = effort
     return msg
 
 
@@ -296,14 +337,12 @@ def _euler_rates_to_enu(rates: Sequence[float]) -> tuple[float, float, float]:
     return (rates[0], -rates[1], -rates[2])
 
 
-def reference_odometry_from_ned(stamp_ns: int, eta: Sequence[float], eta_dot: Sequence[float]) -> Odometry:
+def reference_odometry_from_ned(stamp_ns: int, eta: Sequence[float], eta_dot: Sequence[float], *,
+                                serialized: bool = False) -> Odometry | bytes:
     """``reference`` Odometry of a 5-DOF reference sample (see :func:`reference_messages_from_ned`)."""
-    odom = odometry_from_ned(stamp_ns, eta[0:3], (0.0, eta[3], eta[4]), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0),
-                             child_frame_id=WORLD_FRAME)
-    t = odom.twist.twist
-    t.linear.x, t.linear.y, t.linear.z = ned_to_enu(eta_dot[0:3])
-    t.angular.x, t.angular.y, t.angular.z = _euler_rates_to_enu((0.0, eta_dot[3], eta_dot[4]))
-    return odom
+    return _odometry(stamp_ns, WORLD_FRAME, WORLD_FRAME, ned_to_enu(eta[0:3]),
+                     quaternion_ned_frd_to_enu_flu(quaternion_from_euler(0.0, eta[3], eta[4])),
+                     ned_to_enu(eta_dot[0:3]), _euler_rates_to_enu((0.0, eta_dot[3], eta_dot[4])), serialized)
 
 
 def reference_messages_from_ned(

@@ -38,7 +38,7 @@ from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, unknown
 from marine_msgs_py.qos import diagnostics_qos
 from marine_msgs_py.topics import DIAGNOSTICS
 
-__all__ = ["MarineNode", "log_cpu_time", "run_node"]
+__all__ = ["MarineNode", "log_cpu_time", "published_message", "run_node"]
 
 
 def _describe(spec: ParameterSpec) -> str:
@@ -223,6 +223,15 @@ def _spin_until_done(node: MarineNode) -> int:
     while rclpy.ok(context=executor.context) and not node.done.done():
         executor.spin_once(timeout_sec=0.1)
     return int(node.done.result()) if node.done.done() else 0
+
+
+def published_message(publisher: Any, published: Any) -> Any:
+    """The message object of what ``publisher.publish`` was given: the CDR bytes of a
+    ``serialized=True`` builder deserialized into the publisher's type, a message as is
+    (replay and tests read published outputs through this)."""
+    if isinstance(published, bytes):
+        return deserialize_message(published, publisher.msg_type)
+    return published
 
 
 def log_cpu_time(logger: Any) -> None:

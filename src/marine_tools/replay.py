@@ -289,12 +289,16 @@ class _Capture:
         if len(self.divergences) < 100:
             self.divergences.append((d.stamp_ns, self._order, d))
 
-    def publisher(self, topic: str, node_fqn: str) -> Callable[[Any], None]:
+    def publisher(self, pub: Any, node_fqn: str) -> Callable[[Any], None]:
+        from marine_msgs_py.node_base import published_message
+
+        topic = pub.topic_name
         recorded = self.expected.get(topic)
 
         def publish(msg: Any) -> None:
-            if recorded is None or isinstance(msg, bytes):
+            if recorded is None:
                 return
+            msg = published_message(pub, msg)
             if topic == DIAGNOSTICS_TOPIC and _own_diagnostics(msg, node_fqn) is None:
                 return
             stamp = _stamp(topic, msg)
@@ -383,7 +387,7 @@ def replay_node(bag: str | Path | BagReader, node: str, *, tolerance: float = 0.
         inputs.sort(key=lambda x: (x[0], x[1]))
         capture = _Capture(expected, tolerance)
         for pub in instance.publishers:
-            pub.publish = capture.publisher(pub.topic_name, fqn)   # type: ignore[method-assign]
+            pub.publish = capture.publisher(pub, fqn)   # type: ignore[method-assign]
         if isinstance(instance, LockstepPlantNode):
             _start_plant(instance)
         for _, _, topic, (msg, data) in inputs:

@@ -7,9 +7,10 @@ and with the arithmetic of the lock-step ROS run, so both give the same trajecto
 per control step k (stamp t_k, integer ns)
 
 1. plant publishes ``odom`` (t_k) and ``actuators/applied`` (fins at t_k, thrust held over the
-   last period).  The state every other core sees is the odometry round trip
-   ``xauv_state_from_odometry(odometry_from_xauv_state(t_k, state))`` (ENU quaternion: not
-   bit-exact, so it is really called here);
+   last period).  The state every other core sees is the odometry round trip of the nodes: the
+   plant's CDR bytes ``odometry_from_xauv_state(t_k, state, serialized=True)`` decoded by
+   :func:`~marine_msgs_py.cdr.decode` and read by ``xauv_state_from_odometry`` (ENU quaternion:
+   not bit-exact, so it is really done here);
 2. guidance node samples the reference at ``seconds_from_ns(t_k)``;
 3. observer: ``XAUVObserver.step(t_k, state, fins, thrust)`` -> ``disturbance/estimate`` (forces
    inertia * D) and ``disturbance/kinematic_estimate`` (D_alpha, D_beta);
@@ -54,7 +55,9 @@ from controller_nodes.ftedo import XAUVObserver, XAUVObserverConfig
 from controller_nodes.xauv_laws import make_law
 from guidance_node.xauv_guidance import XAUVGuidance, XAUVGuidanceConfig
 from guidance_node.xauv_reference import XAUVReference, XAUVReferenceConfig
+from marine_msgs_py.cdr import decode
 from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from_odometry
+from marine_msgs_py.topics import ODOM, TOPIC_TYPES
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.timeutil import seconds_from_ns
 from marine_tools import evaluation
@@ -140,7 +143,7 @@ class XAUVLoop:
         t_ns = plant.time_ns
         truth = plant.state
         applied_fins, applied_thrust = plant.fins, plant.thrust
-        state = xauv_state_from_odometry(odometry_from_xauv_state(t_ns, truth))
+        state = xauv_state_from_odometry(decode(TOPIC_TYPES[ODOM], odometry_from_xauv_state(t_ns, truth, serialized=True)))
         ref = self.reference.sample(seconds_from_ns(t_ns))
         obs = self.observer.step(t_ns, state, applied_fins, applied_thrust)
         gd = self.guidance.step(t_ns, state, ref, obs.d_alpha, obs.d_beta)

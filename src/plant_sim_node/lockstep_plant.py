@@ -32,7 +32,7 @@ from rclpy.duration import Duration
 from rclpy.publisher import Publisher
 from rosgraph_msgs.msg import Clock
 
-from marine_msgs_py.conversions import ns_from_time, time_from_ns
+from marine_msgs_py.conversions import clock_from_ns, ns_from_time
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.lockstep import CommandGate, StampOrder
 from marine_msgs_py.node_base import MarineNode
@@ -150,9 +150,7 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
         """
         t_ns = self.sim_time_ns
         self.publish_outputs(t_ns)
-        clock = Clock()
-        clock.clock = time_from_ns(t_ns)
-        self._clock_pub.publish(clock)
+        self._clock_pub.publish(clock_from_ns(t_ns, serialized=True))
         if t_ns >= self._next_diagnostics_ns:
             self._next_diagnostics_ns = t_ns + self._diagnostics_period_ns
             level = DiagnosticStatus.ERROR if self.fail_safe else None

@@ -95,15 +95,16 @@ class XAUVPlantNode(LockstepPlantNode):
     def publish_outputs(self, stamp_ns: int) -> None:
         """``odom``, ``actuators/applied`` (fin positions and rates, thrust) and ``disturbance/truth``."""
         plant = self.plant
-        self._odom_pub.publish(odometry_from_xauv_state(stamp_ns, plant.state))
+        self._odom_pub.publish(odometry_from_xauv_state(stamp_ns, plant.state, serialized=True))
         period = self.config.control_period_ns * 1e-9
         rates = [(a - b) / period for a, b in zip(plant.fins, self._previous_fins)]
         self._applied_pub.publish(joint_state_from_values(
             stamp_ns, self._actuator_names,
             positions=(*plant.fins, 0.0), velocities=(*rates, 0.0), efforts=(0.0, 0.0, 0.0, 0.0, plant.thrust),
+            serialized=True,
         ))
         d = plant.disturbance_forces()
-        self._truth_pub.publish(wrench_stamped_from_frd(stamp_ns, d[0:3], (0.0, d[3], d[4])))
+        self._truth_pub.publish(wrench_stamped_from_frd(stamp_ns, d[0:3], (0.0, d[3], d[4]), serialized=True))
 
 
 def main(args: list[str] | None = None) -> None:
