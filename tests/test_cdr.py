@@ -157,7 +157,15 @@ def _builders(draw: Any) -> list[tuple[str, Any, tuple[Any, ...], dict[str, Any]
         ("sensor_msgs/msg/JointState", c.joint_state_from_values, (stamp, joints),
          {"positions": sequences[0], "velocities": sequences[1], "efforts": sequences[2], "frame_id": frame}),
         ("rosgraph_msgs/msg/Clock", c.clock_from_ns, (stamp,), {}),
+        ("geometry_msgs/msg/AccelStamped", _reference_acceleration,
+         (stamp, *(tuple(draw(st.lists(finite, min_size=5, max_size=5))) for _ in range(3))), {}),
     ]
+
+
+def _reference_acceleration(*args: Any, **kwargs: Any) -> Any:
+    """The AccelStamped of ``reference_messages_from_ned`` (its Odometry goes the way of the others)."""
+    from marine_msgs_py.conversions import reference_messages_from_ned
+    return reference_messages_from_ned(*args, **kwargs)[1]
 
 
 @settings(max_examples=60, deadline=None)

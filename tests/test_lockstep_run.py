@@ -1,8 +1,8 @@
 """Multi-process lock-step: plant, stand-in controller and recorder as separate processes.
 
 20 s of sim time; the bag must hold every step with no gap and no duplicate stamp, and a second
-run must give identical message payloads (compared deserialized: rclpy's CDR serializer leaves
-padding bytes uninitialised, docs/BAGS.md).
+run must give byte-identical message payloads (SPEC 4: the nodes publish the CDR bytes of
+``marine_msgs_py.cdr``, whose padding is zero; rclpy's serializer leaves it uninitialised).
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ import os
 import pytest
 
 from marine_bags.reader import BagReader, stamp_ns
-from marine_msgs_py.conversions import xauv_state_from_odometry
+from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from_odometry
 from marine_tools.launcher import run_scenario
 from marine_tools.scenario import load_scenario
 from plant_sim_node.xauv_plant import XAUVPlant, XAUVPlantConfig
@@ -30,7 +30,8 @@ def record(tmp_path, name: str):
                           domain_id=1 + (os.getpid() + len(name)) % 100, log_dir=tmp_path / f"{name}-logs", progress=False)
     assert result.returncode == 0, (result.failures, result.exit_codes)
     reader = BagReader(tmp_path / name)
-    return {topic: [m for _, m in reader.read_topic(topic)] for topic in TOPICS}
+    return {topic: [m for _, m in reader.read_topic(topic)] for topic in TOPICS}, \
+        {topic: [m.data for m in reader.messages([topic])] for topic in TOPICS}
 
 
 @pytest.fixture(scope="module")
@@ -40,7 +41,7 @@ def two_runs(tmp_path_factory):
 
 
 def test_every_step_recorded_without_gap_or_duplicate(two_runs):
-    run, _ = two_runs
+    (run, _), _ = two_runs
     steps = int(DURATION * 1e9 // PERIOD_NS)
     for topic in ("/clock", "/odom", "/actuators/applied", "/disturbance/truth"):
         stamps = [m.clock.sec * 10**9 + m.clock.nanosec for m in run[topic]] if topic == "/clock" \
@@ -50,27 +51,26 @@ def test_every_step_recorded_without_gap_or_duplicate(two_runs):
     assert command_stamps[:steps] == [k * PERIOD_NS for k in range(steps)]
 
 
-def test_second_run_gives_identical_payloads(two_runs):
-    first, second = two_runs
+def test_second_run_gives_byte_identical_payloads(two_runs):
+    (_, first), (_, second) = two_runs
+    steps = int(DURATION / 0.02)
     for topic in TOPICS:
-        a = first[topic] if topic != "/actuators/command" else first[topic][: int(DURATION / 0.02)]
-        b = second[topic] if topic != "/actuators/command" else second[topic][: int(DURATION / 0.02)]
-        assert len(a) == len(b), topic
-        assert all(x == y for x, y in zip(a, b)), topic
+        a = first[topic] if topic != "/actuators/command" else first[topic][:steps]
+        b = second[topic] if topic != "/actuators/command" else second[topic][:steps]
+        assert len(a) == len(b) >= steps, topic
+        assert a == b, topic
 
 
 def test_ros_run_equals_the_in_process_plant(two_runs):
-    run, _ = two_runs
+    (run, _), _ = two_runs
     params = load_scenario("xauv_open_loop").parameters("plant")
     params["duration"] = DURATION
     plant = XAUVPlant(XAUVPlantConfig.from_parameters(params))
     worst = 0.0
     for msg in run["/odom"]:
         ros_state = xauv_state_from_odometry(msg)
-        expected = xauv_state_from_odometry(type(msg)()) if False else None  # noqa: F841 (keeps linters calm)
         assert stamp_ns(msg) == plant.time_ns
         # the node publishes the state through the same conversion
-        from marine_msgs_py.conversions import odometry_from_xauv_state
         own = xauv_state_from_odometry(odometry_from_xauv_state(plant.time_ns, plant.state))
         worst = max(worst, max(abs(a - b) for a, b in zip(ros_state[:3], own[:3])))
         if not plant.finished:

@@ -42,12 +42,12 @@ from controller_nodes.xauv_observer_node import XAUVObserverNode  # noqa: E402
 from guidance_node.rov5_reference_node import ROV5ReferenceNode  # noqa: E402
 from guidance_node.xauv_guidance_node import XAUVGuidanceNode  # noqa: E402
 from marine_bags.recorder_node import RecorderNode  # noqa: E402
-from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
     joint_state_from_values, ns_from_time, odometry_from_xauv_state, reference_messages_from_ned, time_from_ns,
     twist_stamped_from_frd, vector3_stamped_from_values, wrench_stamped_from_frd,
 )
 from marine_msgs_py.errors import ParameterError  # noqa: E402
+from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.rov5_messages import wrench_message_from_5  # noqa: E402
 from marine_msgs_py.topics import (  # noqa: E402
     ACTUATORS_APPLIED, ACTUATORS_COMMAND, DISTURBANCE_ESTIMATE, DISTURBANCE_KINEMATIC_ESTIMATE, GUIDANCE_COMMAND,

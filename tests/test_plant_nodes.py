@@ -10,9 +10,9 @@ rclpy = pytest.importorskip("rclpy")
 
 from rclpy.parameter import Parameter  # noqa: E402
 
-from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.conversions import joint_state_from_values, ns_from_time, xauv_state_from_odometry  # noqa: E402
 from marine_msgs_py.errors import ParameterError  # noqa: E402
+from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.rov5_messages import wrench_message_from_5  # noqa: E402
 from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402
 from plant_sim_node.xauv_node import XAUVPlantNode  # noqa: E402

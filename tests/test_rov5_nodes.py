@@ -29,6 +29,7 @@ from marine_msgs_py.conversions import (  # noqa: E402
     reference_messages_from_ned,
 )
 from marine_msgs_py.errors import ParameterError  # noqa: E402
+from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5  # noqa: E402
 from marine_tools.rov5_loop import load_scenario, run_loop  # noqa: E402
 from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402
@@ -46,7 +47,7 @@ def overrides(params: dict[str, Any]) -> list[Parameter]:
 
 def capture(pub: Any) -> list[Any]:
     sent: list[Any] = []
-    pub.publish = sent.append
+    pub.publish = lambda msg: sent.append(published_message(pub, msg))
     return sent
 
 
@@ -60,6 +61,7 @@ class Bus:
 
     def attach(self, pub: Any, topic: str) -> None:
         def publish(msg: Any) -> None:
+            msg = published_message(pub, msg)
             self.queue.append((topic, msg))
             self.log.setdefault(topic, []).append(msg)
         pub.publish = publish

@@ -87,7 +87,7 @@ class ROV5ControllerNode(SynchronizedNode):
                                    eta_r_ddot=values["acceleration"], disturbance_estimate=estimate)
         self.require_finite(tau, f"wrench at {stamp_ns} ns")
         self.last_wrench = tau
-        self._pub.publish(wrench_message_from_5(stamp_ns, tau))
+        self._pub.publish(wrench_message_from_5(stamp_ns, tau, serialized=True))
         return tau
 
     def report(self, output: Vector5) -> None:
@@ -95,7 +95,7 @@ class ROV5ControllerNode(SynchronizedNode):
 
     def publish_safe_output(self, stamp_ns: int) -> bool:
         """Zero wrench."""
-        self._pub.publish(wrench_message_from_5(stamp_ns, _ZERO5))
+        self._pub.publish(wrench_message_from_5(stamp_ns, _ZERO5, serialized=True))
         return True
 
 

@@ -147,7 +147,7 @@ class ROV5NDONode(MarineNode):
         for s in older:
             del self._wrenches[s]
         self.last_estimate = estimate
-        self._pub.publish(wrench_message_from_5(stamp_ns, estimate))
+        self._pub.publish(wrench_message_from_5(stamp_ns, estimate, serialized=True))
         if stamp_ns >= self._next_diagnostics_ns:
             self._next_diagnostics_ns = stamp_ns + self._diagnostics_period_ns
             self.health.flags["estimate"] = " ".join(f"{x:.6g}" for x in estimate)

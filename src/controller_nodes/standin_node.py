@@ -61,11 +61,12 @@ class StandinControllerNode(SynchronizedNode):
     def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> None:
         """The constant command, stamped ``stamp_ns``."""
         self._pub.publish(joint_state_from_values(
-            stamp_ns, self._names, positions=self._positions, efforts=self._efforts))
+            stamp_ns, self._names, positions=self._positions, efforts=self._efforts, serialized=True))
 
     def publish_safe_output(self, stamp_ns: int) -> bool:
         """Fins neutral, zero thrust."""
-        self._pub.publish(joint_state_from_values(stamp_ns, self._names, positions=(0.0,) * 5, efforts=(0.0,) * 5))
+        self._pub.publish(joint_state_from_values(stamp_ns, self._names, positions=(0.0,) * 5, efforts=(0.0,) * 5,
+                                                  serialized=True))
         return True
 
 

@@ -50,7 +50,8 @@ class ROV5ReferenceNode(SynchronizedNode):
         """Sample the reference at ``stamp_ns`` and publish it."""
         sample = self.reference.step(stamp_ns)
         self.require_finite((*sample.eta, *sample.eta_dot, *sample.eta_ddot), "reference")
-        reference, acceleration = reference_messages_from_ned(stamp_ns, sample.eta, sample.eta_dot, sample.eta_ddot)
+        reference, acceleration = reference_messages_from_ned(stamp_ns, sample.eta, sample.eta_dot, sample.eta_ddot,
+                                                             serialized=True)
         self._reference_pub.publish(reference)
         self._acceleration_pub.publish(acceleration)
         self.last_sample = sample

@@ -32,7 +32,7 @@ from typing import Any, Callable
 from marine_msgs_py.errors import MessageRejected
 
 __all__ = [
-    "DECODERS", "UnsupportedEncapsulation", "decode", "decoder_for", "encode_clock", "encode_joint_state",
+    "DECODERS", "UnsupportedEncapsulation", "decode", "decoder_for", "encode_accel_stamped", "encode_clock", "encode_joint_state",
     "encode_odometry", "encode_twist_stamped", "encode_vector3_stamped", "encode_wrench_stamped", "ros_type_name",
 ]
 
@@ -255,6 +255,12 @@ def _encode_six(stamp_ns: int, frame_id: str, first: tuple[float, float, float],
 def encode_twist_stamped(stamp_ns: int, frame_id: str, linear: tuple[float, float, float],
                          angular: tuple[float, float, float]) -> bytes:
     """geometry_msgs/TwistStamped."""
+    return _encode_six(stamp_ns, frame_id, linear, angular)
+
+
+def encode_accel_stamped(stamp_ns: int, frame_id: str, linear: tuple[float, float, float],
+                         angular: tuple[float, float, float]) -> bytes:
+    """geometry_msgs/AccelStamped."""
     return _encode_six(stamp_ns, frame_id, linear, angular)
 
 

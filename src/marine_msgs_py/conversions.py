@@ -346,8 +346,9 @@ def reference_odometry_from_ned(stamp_ns: int, eta: Sequence[float], eta_dot: Se
 
 
 def reference_messages_from_ned(
-    stamp_ns: int, eta: Sequence[float], eta_dot: Sequence[float], eta_ddot: Sequence[float]
-) -> tuple[Odometry, AccelStamped]:
+    stamp_ns: int, eta: Sequence[float], eta_dot: Sequence[float], eta_ddot: Sequence[float], *,
+    serialized: bool = False,
+) -> tuple[Odometry | bytes, AccelStamped | bytes]:
     """(``reference`` Odometry, ``reference/acceleration``) of a 5-DOF reference sample.
 
     eta = [x, y, z, theta, psi] (NED); eta_dot and eta_ddot are its time derivatives.  Both
@@ -355,13 +356,17 @@ def reference_messages_from_ned(
     world velocity (ENU) and Euler-angle rates in the ENU convention; child_frame_id is ``map``
     to say so.  The AccelStamped carries the second derivatives the same way.
     """
+    linear, angular = ned_to_enu(eta_ddot[0:3]), _euler_rates_to_enu((0.0, eta_ddot[3], eta_ddot[4]))
+    reference = reference_odometry_from_ned(stamp_ns, eta, eta_dot, serialized=serialized)
+    if serialized:
+        return reference, cdr.encode_accel_stamped(stamp_ns, WORLD_FRAME, linear, angular)
     accel = AccelStamped()
     accel.header.stamp = time_from_ns(stamp_ns)
     accel.header.frame_id = WORLD_FRAME
     a = accel.accel
-    a.linear.x, a.linear.y, a.linear.z = ned_to_enu(eta_ddot[0:3])
-    a.angular.x, a.angular.y, a.angular.z = _euler_rates_to_enu((0.0, eta_ddot[3], eta_ddot[4]))
-    return reference_odometry_from_ned(stamp_ns, eta, eta_dot), accel
+    a.linear.x, a.linear.y, a.linear.z = linear
+    a.angular.x, a.angular.y, a.angular.z = angular
+    return reference, accel
 
 
 def ned_from_reference(msg: Odometry) -> tuple[tuple[float, ...], tuple[float, ...]]:

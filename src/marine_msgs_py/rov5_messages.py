@@ -17,9 +17,9 @@ from marine_msgs_py.conversions import frd_from_wrench_stamped, wrench_stamped_f
 __all__ = ["wrench5_from_message", "wrench_message_from_5"]
 
 
-def wrench_message_from_5(stamp_ns: int, tau: Sequence[float]) -> WrenchStamped:
+def wrench_message_from_5(stamp_ns: int, tau: Sequence[float], *, serialized: bool = False) -> WrenchStamped | bytes:
     """WrenchStamped (FLU) of a 5-DOF body wrench (X, Y, Z, M, N) in FRD; roll moment K = 0."""
-    return wrench_stamped_from_frd(stamp_ns, (tau[0], tau[1], tau[2]), (0.0, tau[3], tau[4]))
+    return wrench_stamped_from_frd(stamp_ns, (tau[0], tau[1], tau[2]), (0.0, tau[3], tau[4]), serialized=serialized)
 
 
 def wrench5_from_message(msg: WrenchStamped) -> tuple[float, float, float, float, float]:

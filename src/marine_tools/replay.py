@@ -13,7 +13,8 @@ Each captured output is compared, as it is published, with the recorded message 
 and stamp (``/clock``: its ``clock``; ``diagnostics``: only this node's statuses).  Field values are
 compared bit for bit by default (floats by their IEEE-754 bits: NaN equals NaN, -0.0 differs from
 0.0); ``--tolerance T`` accepts floats with ``|actual - expected| <= T * max(1, |expected|)``.
-Raw CDR bytes are never compared: rclpy leaves padding bytes uninitialised (docs/BAGS.md).
+Raw CDR bytes are never compared: rclpy leaves padding bytes uninitialised (docs/BAGS.md), and a
+node's ``serialized=True`` bytes are deserialized like its messages before the comparison.
 
 A divergence is a field that differs, a recorded output the node did not reproduce, or an output
 the bag does not have (except on ``diagnostics``, which is volatile and may lose samples, and after

@@ -90,8 +90,8 @@ class ROV5PlantNode(LockstepPlantNode):
             self.get_logger().fatal(f"plant state became non-finite at {stamp_ns} ns: aborting the run")
             self.finish(1)
             return
-        self._odom_pub.publish(odometry_from_xauv_state(stamp_ns, state))
-        self._truth_pub.publish(wrench_message_from_5(stamp_ns, plant.external_disturbance()))
+        self._odom_pub.publish(odometry_from_xauv_state(stamp_ns, state, serialized=True))
+        self._truth_pub.publish(wrench_message_from_5(stamp_ns, plant.external_disturbance(), serialized=True))
 
 
 def main(args: list[str] | None = None) -> None:
