@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 2000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1212
+  message_count: 1215
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -160,7 +160,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 6
+    message_count: 9
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -171,11 +171,11 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 2000000000
-    message_count: 1212
+    message_count: 1215
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: ec0f9dd757505d67cf7d81754604ef64e7111367-dirty
-    marine.scenario_file: /tmp/golden-rov5_afsmc-k5ysaugn/logs/rov5_afsmc.yaml
+    marine.git_commit: dfc3f33cf2c640622b55a33a28791b08c44b0198-dirty
+    marine.scenario_file: /tmp/golden-rov5_afsmc-ju9l5wcz/logs/rov5_afsmc.yaml
     marine.scenario: "# /work/main/scenarios/rov5_afsmc.yaml with the run's overrides\n\
       scenario:\n  ros__parameters:\n    name: rov5_afsmc\n    description: 'AFSMC\
       \ baseline: adaptive fuzzy SMC, rule base and gains ours (seed\n      004 prints\
@@ -219,7 +219,7 @@ rosbag2_bagfile_information:
       \ 0.1\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n    topics:\n\
       \    - /clock\n    - odom\n    - reference\n    - reference/acceleration\n \
       \   - disturbance/truth\n    - wrench/command\n    - diagnostics\n    output_dir:\
-      \ /work/main/bags/rov5_afsmc\n    scenario_file: /tmp/golden-rov5_afsmc-k5ysaugn/logs/rov5_afsmc.yaml\n"
+      \ /work/main/bags/rov5_afsmc\n    scenario_file: /tmp/golden-rov5_afsmc-ju9l5wcz/logs/rov5_afsmc.yaml\n"
     marine.recorder_node: /recorder
     marine.state: closed
   ros_distro: jazzy

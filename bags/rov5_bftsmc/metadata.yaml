@@ -174,8 +174,8 @@ rosbag2_bagfile_information:
     message_count: 1212
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: ec0f9dd757505d67cf7d81754604ef64e7111367-dirty
-    marine.scenario_file: /tmp/golden-rov5_bftsmc-5wam85lo/logs/rov5_bftsmc.yaml
+    marine.git_commit: dfc3f33cf2c640622b55a33a28791b08c44b0198-dirty
+    marine.scenario_file: /tmp/golden-rov5_bftsmc-ph40tqur/logs/rov5_bftsmc.yaml
     marine.scenario: "# /work/main/scenarios/rov5_bftsmc.yaml with the run's overrides\n\
       scenario:\n  ros__parameters:\n    name: rov5_bftsmc\n    description: 'BFTSMC\
       \ baseline: eq. (26)-(31) without the NDO (tau_hat_d = 0),\n      same gains'\n\
@@ -212,7 +212,7 @@ rosbag2_bagfile_information:
       \      - 30.0\n      - 30.0\nrecorder:\n  ros__parameters:\n    use_sim_time:\
       \ true\n    topics:\n    - /clock\n    - odom\n    - reference\n    - reference/acceleration\n\
       \    - disturbance/truth\n    - wrench/command\n    - diagnostics\n    output_dir:\
-      \ /work/main/bags/rov5_bftsmc\n    scenario_file: /tmp/golden-rov5_bftsmc-5wam85lo/logs/rov5_bftsmc.yaml\n"
+      \ /work/main/bags/rov5_bftsmc\n    scenario_file: /tmp/golden-rov5_bftsmc-ph40tqur/logs/rov5_bftsmc.yaml\n"
     marine.recorder_node: /recorder
     marine.state: closed
   ros_distro: jazzy

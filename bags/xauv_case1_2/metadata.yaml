@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 6000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 3343
+  message_count: 3339
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -402,7 +402,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 30
+    message_count: 26
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -413,11 +413,11 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 6000000000
-    message_count: 3343
+    message_count: 3339
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: ec0f9dd757505d67cf7d81754604ef64e7111367-dirty
-    marine.scenario_file: /tmp/golden-xauv_case1_2-4je3xnwf/logs/xauv_case1_2.yaml
+    marine.git_commit: dfc3f33cf2c640622b55a33a28791b08c44b0198-dirty
+    marine.scenario_file: /tmp/golden-xauv_case1_2-r5e03iw2/logs/xauv_case1_2.yaml
     marine.scenario: "# /work/main/scenarios/xauv_case1_2.yaml with the run's overrides\n\
       scenario:\n  ros__parameters:\n    name: xauv_case1_2\n    executables:\n  \
       \  - plant_sim_node/xauv_plant\n    - guidance_node/xauv_guidance\n    - controller_nodes/xauv_observer\n\
@@ -456,7 +456,7 @@ rosbag2_bagfile_information:
       \    r8: 0.98\n    r9: 0.98\n    r10: 0.98\n    r11: 0.98\nallocator:\n  ros__parameters:\n\
       \    use_sim_time: true\n    method: optimal\n    xi_min: 0.5\n    xi_max: 0.99\n\
       \    varpi: 1.0\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n   \
-      \ output_dir: /work/main/bags/xauv_case1_2\n    scenario_file: /tmp/golden-xauv_case1_2-4je3xnwf/logs/xauv_case1_2.yaml\n"
+      \ output_dir: /work/main/bags/xauv_case1_2\n    scenario_file: /tmp/golden-xauv_case1_2-r5e03iw2/logs/xauv_case1_2.yaml\n"
     marine.recorder_node: /recorder
     marine.state: closed
   ros_distro: jazzy

@@ -416,8 +416,8 @@ rosbag2_bagfile_information:
     message_count: 3343
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: ec0f9dd757505d67cf7d81754604ef64e7111367-dirty
-    marine.scenario_file: /tmp/golden-xauv_case1_3-rx3ly772/logs/xauv_case1_3.yaml
+    marine.git_commit: dfc3f33cf2c640622b55a33a28791b08c44b0198-dirty
+    marine.scenario_file: /tmp/golden-xauv_case1_3-06f86u6c/logs/xauv_case1_3.yaml
     marine.scenario: "# /work/main/scenarios/xauv_case1_3.yaml with the run's overrides\n\
       scenario:\n  ros__parameters:\n    name: xauv_case1_3\n    executables:\n  \
       \  - plant_sim_node/xauv_plant\n    - guidance_node/xauv_guidance\n    - controller_nodes/xauv_observer\n\
@@ -457,7 +457,7 @@ rosbag2_bagfile_information:
       \    r8: 0.98\n    r9: 0.98\n    r10: 0.98\n    r11: 0.98\nallocator:\n  ros__parameters:\n\
       \    use_sim_time: true\n    method: optimal\n    xi_min: 0.5\n    xi_max: 0.99\n\
       \    varpi: 1.0\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n   \
-      \ output_dir: /work/main/bags/xauv_case1_3\n    scenario_file: /tmp/golden-xauv_case1_3-rx3ly772/logs/xauv_case1_3.yaml\n"
+      \ output_dir: /work/main/bags/xauv_case1_3\n    scenario_file: /tmp/golden-xauv_case1_3-06f86u6c/logs/xauv_case1_3.yaml\n"
     marine.recorder_node: /recorder
     marine.state: closed
   ros_distro: jazzy

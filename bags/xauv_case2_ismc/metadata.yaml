@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 6000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 3343
+  message_count: 3348
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -402,7 +402,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 30
+    message_count: 35
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -413,11 +413,11 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 6000000000
-    message_count: 3343
+    message_count: 3348
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: ec0f9dd757505d67cf7d81754604ef64e7111367-dirty
-    marine.scenario_file: /tmp/golden-xauv_case2_ismc-hvkrzntz/logs/xauv_case2_ismc.yaml
+    marine.git_commit: dfc3f33cf2c640622b55a33a28791b08c44b0198-dirty
+    marine.scenario_file: /tmp/golden-xauv_case2_ismc-r5r2wku0/logs/xauv_case2_ismc.yaml
     marine.scenario: "# /work/main/scenarios/xauv_case2_ismc.yaml with the run's overrides\n\
       scenario:\n  ros__parameters:\n    name: xauv_case2_ismc\n    executables:\n\
       \    - plant_sim_node/xauv_plant\n    - guidance_node/xauv_guidance\n    - controller_nodes/xauv_observer\n\
@@ -464,7 +464,7 @@ rosbag2_bagfile_information:
       \ true\nallocator:\n  ros__parameters:\n    use_sim_time: true\n    method:\
       \ pseudo_inverse\n    xi_min: 0.5\n    xi_max: 0.99\n    varpi: 1.0\nrecorder:\n\
       \  ros__parameters:\n    use_sim_time: true\n    output_dir: /work/main/bags/xauv_case2_ismc\n\
-      \    scenario_file: /tmp/golden-xauv_case2_ismc-hvkrzntz/logs/xauv_case2_ismc.yaml\n"
+      \    scenario_file: /tmp/golden-xauv_case2_ismc-r5r2wku0/logs/xauv_case2_ismc.yaml\n"
     marine.recorder_node: /recorder
     marine.state: closed
   ros_distro: jazzy
