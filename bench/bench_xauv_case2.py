@@ -3,9 +3,11 @@ control step of each, measured in one run (prints figures; not a test).
 
     python bench/bench_xauv_case2.py [--duration 300] [--no-recorder]
 
-The launcher's figure includes process start-up and DDS discovery (a second or two); the plant's
-own count (from its log) runs from step 0 to the last step.  Each node logs its CPU time at exit;
-the figures per control step include start-up (about 0.5 s per process).
+The launcher's figure includes process start-up and DDS discovery (a second or two) and the end
+of the run; the plant's own count (from its log) runs from step 0 to the last step's outputs (the
+wait for the readers' last acknowledgments, 0-3 s with Fast DDS's heartbeat period, is logged
+apart).  Each node logs its CPU time at exit; the figures per control step include start-up
+(about 0.5 s per process).
 """
 
 from __future__ import annotations
