@@ -14,9 +14,8 @@ import statistics
 import time
 from pathlib import Path
 
-from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from_odometry
 from marine_msgs_py.timeutil import seconds_from_ns
-from marine_tools.xauv_loop import XAUVLoop
+from marine_tools.xauv_loop import XAUVLoop, state_through_odometry
 
 STAGES = ("odometry", "reference", "observer", "guidance", "controller", "allocator", "plant")
 
@@ -46,7 +45,7 @@ def main() -> None:
     for _ in range(steps):
         t_ns = p.time_ns
         c0 = clock()
-        state = xauv_state_from_odometry(odometry_from_xauv_state(t_ns, p.state))
+        state = state_through_odometry(t_ns, p.state)
         c1 = clock()
         ref = loop.reference.sample(seconds_from_ns(t_ns))
         c2 = clock()

@@ -46,7 +46,7 @@ import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 
@@ -64,7 +64,7 @@ from marine_tools import evaluation
 from marine_tools import scenario as scenario_file
 from plant_sim_node.xauv_plant import XAUVPlant, XAUVPlantConfig
 
-__all__ = ["LoopRecord", "XAUVLoop", "load_scenario", "main"]
+__all__ = ["LoopRecord", "XAUVLoop", "load_scenario", "main", "state_through_odometry"]
 
 NODE_SECTIONS = ("plant", "guidance", "observer", "controller", "allocator", "recorder")
 
@@ -107,6 +107,11 @@ class LoopRecord:
         return np.asarray(t), np.asarray(states)
 
 
+def state_through_odometry(t_ns: int, state: Sequence[float]) -> tuple[float, ...]:
+    """The state the nodes read (step 1 above): the plant's ``odom`` CDR bytes, decoded and read."""
+    return xauv_state_from_odometry(decode(TOPIC_TYPES[ODOM], odometry_from_xauv_state(t_ns, state, serialized=True)))
+
+
 class XAUVLoop:
     """Chains the cores of one scenario; :meth:`step` is one control period."""
 
@@ -143,7 +148,7 @@ class XAUVLoop:
         t_ns = plant.time_ns
         truth = plant.state
         applied_fins, applied_thrust = plant.fins, plant.thrust
-        state = xauv_state_from_odometry(decode(TOPIC_TYPES[ODOM], odometry_from_xauv_state(t_ns, truth, serialized=True)))
+        state = state_through_odometry(t_ns, truth)
         ref = self.reference.sample(seconds_from_ns(t_ns))
         obs = self.observer.step(t_ns, state, applied_fins, applied_thrust)
         gd = self.guidance.step(t_ns, state, ref, obs.d_alpha, obs.d_beta)

@@ -7,6 +7,7 @@ No rclpy here: the node (``xauv_node``) and the in-process runner both drive thi
 from __future__ import annotations
 
 import math
+from functools import cached_property
 from dataclasses import dataclass
 from typing import Any, Mapping, Sequence
 
@@ -80,19 +81,28 @@ class XAUVDisturbance:
                 return i
         return len(self.segment_ends) - 1
 
+    @cached_property
+    def _terms_per_segment(self) -> tuple[tuple[tuple[float, float, float, float, float, float, float, int] | None, ...], ...]:
+        """Per segment and channel: (coefficient / inertia, c0, a_s, w_s, a_c, w_c, a_q, square index),
+        None where the coefficient is 0 (the plant's RK4 asks for D four times a step)."""
+        return tuple(
+            tuple(None if (c := ch.coefficients[min(seg, len(ch.coefficients) - 1)]) == 0.0 else
+                  (c / inertia, ch.constant, ch.sin_amplitude, ch.sin_frequency, ch.cos_amplitude,
+                   ch.cos_frequency, ch.square_amplitude, ch.square_index)
+                  for ch, inertia in zip(self.channels, self.inertias))
+            for seg in range(len(self.segment_ends)))
+
     def accelerations(self, t: float, nu: Sequence[float]) -> tuple[float, ...]:
         """(D_u, D_v, D_w, D_q, D_r) at time t and velocity nu."""
-        seg = self.segment(t)
         out = []
-        for ch, inertia in zip(self.channels, self.inertias):
-            coefficient = ch.coefficients[min(seg, len(ch.coefficients) - 1)]
-            if coefficient == 0.0:
+        for term in self._terms_per_segment[self.segment(t)]:
+            if term is None:
                 out.append(0.0)
                 continue
-            x = nu[ch.square_index]
-            bracket = (ch.constant + ch.sin_amplitude * math.sin(ch.sin_frequency * t)
-                       + ch.cos_amplitude * math.cos(ch.cos_frequency * t) + ch.square_amplitude * x * x)
-            out.append(coefficient / inertia * bracket)
+            gain, constant, sin_amplitude, sin_frequency, cos_amplitude, cos_frequency, square_amplitude, i = term
+            x = nu[i]
+            out.append(gain * (constant + sin_amplitude * math.sin(sin_frequency * t)
+                               + cos_amplitude * math.cos(cos_frequency * t) + square_amplitude * x * x))
         return tuple(out)
 
     def forces(self, t: float, nu: Sequence[float]) -> tuple[float, ...]:
