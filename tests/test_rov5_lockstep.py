@@ -3,8 +3,8 @@ separate processes (``marine_tools.launcher``), 10 s of sim time, recorded and r
 
 The bag must hold every step with no gap or duplicate stamp, and the run must agree with the
 in-process loop (``marine_tools.rov5_loop``): positions to < 1e-9 m (in fact bit-identical, since
-every hop goes through the same conversions).  Messages are compared deserialized, never as raw
-bytes: rclpy's CDR serializer leaves padding bytes uninitialised (docs/BAGS.md).
+every hop goes through the same conversions).  Messages are compared deserialized (the in-process
+loop builds no messages to compare bytes with).
 """
 
 from __future__ import annotations

@@ -1,8 +1,8 @@
 """Six-process lock-step run of seed 002 Case 2 (plant, guidance, observer, controller, allocator,
 recorder, each its own OS process via :mod:`marine_tools.launcher`) against the in-process loop.
 
-30 s of Case 2 (1500 control steps).  From the bag (deserialized messages: rclpy's CDR leaves
-padding bytes uninitialised, so raw payloads are not compared):
+30 s of Case 2 (1500 control steps).  From the bag (deserialized messages; the in-process loop
+builds no messages to compare bytes with):
 (a) ``odom`` has every step t_0 .. t_N once, in order, no gap, no duplicate stamp; so do the
     other loop topics for t_0 .. t_{N-1} (the answer to the final odometry t_N may be missing);
 (b) the odometry equals the in-process run's (:class:`marine_tools.xauv_loop.XAUVLoop`): positions
