@@ -5,8 +5,8 @@ control step of each, measured in one run (prints figures; not a test).
 
 The launcher's figure includes process start-up and DDS discovery (a second or two) and the end
 of the run; the plant's own count (from its log) runs from step 0 to the last step's outputs (the
-wait for the readers' last acknowledgments, 0-3 s with Fast DDS's heartbeat period, is logged
-apart).  Each node logs its CPU time at exit; the figures per control step include start-up
+wait for the readers' last acknowledgments is logged apart: with the launcher's Fast DDS profile
+about 0.1 s at most, with Fast DDS's 3 s heartbeat up to 3 s).  Each node logs its CPU time at exit; the figures per control step include start-up
 (about 0.5 s per process).
 """
 

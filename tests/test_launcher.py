@@ -39,3 +39,17 @@ def test_lockstep_children_run_under_sched_batch():
     out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True,
                          preexec_fn=_lockstep_child).stdout
     assert int(out) == os.SCHED_BATCH
+
+
+def test_nodes_get_our_fast_dds_profile_unless_one_is_set(monkeypatch):
+    import xml.etree.ElementTree as ET
+
+    from marine_tools.launcher import ros_environment
+    monkeypatch.delenv("FASTRTPS_DEFAULT_PROFILES_FILE", raising=False)
+    profile = ros_environment(7)["FASTRTPS_DEFAULT_PROFILES_FILE"]
+    ns = {"f": "http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles"}
+    writer = ET.parse(profile).getroot().find("f:data_writer", ns)
+    assert writer.get("is_default_profile") == "true"
+    assert writer.find("f:times/f:heartbeatPeriod/f:nanosec", ns).text == "100000000"
+    monkeypatch.setenv("FASTRTPS_DEFAULT_PROFILES_FILE", "/etc/mine.xml")
+    assert ros_environment(7)["FASTRTPS_DEFAULT_PROFILES_FILE"] == "/etc/mine.xml"

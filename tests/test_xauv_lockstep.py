@@ -117,3 +117,14 @@ def test_applied_actuators_within_limits(run):
     assert np.abs(np.diff(fins, axis=0)).max() <= d.fins.max_rate * PERIOD_NS * 1e-9 + 1e-12
     assert np.abs(thrust).max() <= d.max_thrust + 1e-12
     assert np.abs(fins).max() > 0.01 and np.abs(thrust).max() > 1.0      # the actuators were used
+
+
+def test_every_reader_acknowledges_the_plants_last_outputs(tmp_path):
+    """A short run ends about when the first periodic heartbeat is due: with Fast DDS's 3 s period
+    the plant's end-of-run wait for acknowledgments timed out on /clock (2 s); with the launcher's
+    profile (0.1 s) every reader confirms it has the last outputs before the plant exits."""
+    result = run_scenario(CASE2, bag_dir=tmp_path / "bag", overrides={"plant": {"duration": 6.0}},
+                          domain_id=30 + os.getpid() % 100, log_dir=tmp_path / "logs", progress=False)
+    assert result.returncode == 0, result.failures
+    plant_log = next(result.log_dir.glob("*xauv_plant.log")).read_text()
+    assert "every reader acknowledged the last outputs" in plant_log, plant_log[-2000:]

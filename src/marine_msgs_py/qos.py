@@ -2,9 +2,14 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
-__all__ = ["diagnostics_qos", "lockstep_qos"]
+__all__ = ["FASTDDS_PROFILES_FILE", "diagnostics_qos", "lockstep_qos"]
+
+#: Fast DDS XML defaults the launcher gives every node (writer heartbeat period 0.1 s; see the file).
+FASTDDS_PROFILES_FILE = Path(__file__).with_name("fastdds_profiles.xml")
 
 
 def lockstep_qos(depth: int = 1000) -> QoSProfile:

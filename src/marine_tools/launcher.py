@@ -63,10 +63,14 @@ class RunResult:
 
 
 def ros_environment(domain_id: int | None = None) -> dict[str, str]:
-    """The environment of every node: loopback discovery, a run-unique domain, Fast DDS."""
+    """The environment of every node: loopback discovery, a run-unique domain, Fast DDS with our
+    XML defaults (:data:`~marine_msgs_py.qos.FASTDDS_PROFILES_FILE`) unless a profile file is set."""
     env = dict(os.environ)
     env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
     env.setdefault("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
+    if "FASTRTPS_DEFAULT_PROFILES_FILE" not in env:    # Fast DDS 2.x's name for it
+        from marine_msgs_py.qos import FASTDDS_PROFILES_FILE   # imports rclpy: only when nodes start
+        env["FASTRTPS_DEFAULT_PROFILES_FILE"] = str(FASTDDS_PROFILES_FILE)
     if domain_id is not None:
         env["ROS_DOMAIN_ID"] = str(domain_id)
     elif "ROS_DOMAIN_ID" not in env:

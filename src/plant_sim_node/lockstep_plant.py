@@ -220,15 +220,19 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
         """Log the lock-step timing (step 0 to the last step's outputs), wait until every reader
         has acknowledged those outputs (at most 2 s per topic), end the run."""
         last_step_wall = time.monotonic()
-        for pub in self._outputs:
-            pub.wait_for_all_acked(Duration(seconds=2.0))
+        unacknowledged = [pub.topic_name for pub in self._outputs if not pub.wait_for_all_acked(Duration(seconds=2.0))]
+        flush = time.monotonic() - last_step_wall
         if self.mode == "lockstep" and self._started_wall is not None:
             wall = last_step_wall - self._started_wall
             steps = self.sim_time_ns // self._control_period_ns
             self.get_logger().info(
                 f"lock-step: {steps} steps in {wall:.3f} s wall from step 0: "
-                f"{1e3 * wall / max(steps, 1):.3f} ms per step, sim/wall {self.sim_time_ns * 1e-9 / wall:.2f}x; "
-                f"then {time.monotonic() - last_step_wall:.3f} s until every reader acknowledged the last outputs")
+                f"{1e3 * wall / max(steps, 1):.3f} ms per step, sim/wall {self.sim_time_ns * 1e-9 / wall:.2f}x")
+        if unacknowledged:
+            self.get_logger().warning(f"last outputs on {unacknowledged} not acknowledged by every reader "
+                                      f"within 2 s each (a reader may lack them)")
+        else:
+            self.get_logger().info(f"every reader acknowledged the last outputs ({flush:.3f} s)")
         self.finish(0)
 
     # --- real-time --------------------------------------------------------------------------
