@@ -116,7 +116,8 @@ class XAUVObserverNode(SynchronizedNode):
 
     def _publish(self, out: ObserverOutput) -> None:
         # the kinematic estimate first: guidance waits for it, the controller only later for the other
-        self._kinematic_pub.publish(vector3_stamped_from_values(out.stamp_ns, (out.d_alpha, out.d_beta, 0.0), serialized=True))
+        self._kinematic_pub.publish(vector3_stamped_from_values(
+            out.stamp_ns, (out.d_alpha, out.d_beta, 0.0), serialized=True))
         self._estimate_pub.publish(wrench_stamped_from_frd(
             out.stamp_ns, (out.force_u, 0.0, 0.0), (0.0, out.moment_q, out.moment_r), serialized=True))
 

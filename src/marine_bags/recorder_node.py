@@ -88,12 +88,10 @@ class RecorderNode(MarineNode):
                                 custom_data={"marine.recorder_node": self.get_fully_qualified_name()})
         self.writer.open()
         self._subscriptions_by_topic: dict[str, Any] = {}
-        self._message_types: dict[str, Any] = {}
         self._sim_time_ns: int | None = None   # last /clock received (log time with use_sim_time)
         for topic in params["topics"]:
             msgtype = TOPIC_TYPES[topic]
-            self._message_types[topic] = import_message_type(msgtype)
-            sub = self.create_subscription(self._message_types[topic], topic, self._callback_for(topic),
+            sub = self.create_subscription(import_message_type(msgtype), topic, self._callback_for(topic),
                                            volatile_qos if topic == DIAGNOSTICS else self.qos, raw=True)
             name = sub.topic_name  # fully qualified, as ros2 bag stores it
             self.writer.add_topic(name, msgtype, qos=[default_qos(depth)])
@@ -132,9 +130,8 @@ class RecorderNode(MarineNode):
         """Take every message the subscriptions hold and write them in DDS receive order; return the count."""
         batch: list[tuple[int, int, str, bytes, Any]] = []
         for topic, (sub, _) in self._subscriptions_by_topic.items():
-            msg_type = self._message_types[topic]
             with sub.handle:
-                while (taken := sub.handle.take_message(msg_type, True)) is not None:
+                while (taken := sub.handle.take_message(sub.msg_type, True)) is not None:
                     data, info = taken
                     received = info.get("received_timestamp", 0) if isinstance(info, dict) else 0
                     batch.append((received, len(batch), topic, data, info))

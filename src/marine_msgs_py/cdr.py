@@ -30,6 +30,7 @@ from types import SimpleNamespace
 from typing import Any, Callable
 
 from marine_msgs_py.errors import MessageRejected
+from marine_msgs_py.timeutil import sec_nanosec_from_ns
 
 __all__ = [
     "DECODERS", "UnsupportedEncapsulation", "decode", "decoder_for", "encode_accel_stamped", "encode_clock", "encode_joint_state",
@@ -39,7 +40,6 @@ __all__ = [
 #: Encapsulation identifier of plain CDR, little endian (followed by two option bytes).
 CDR_LE = b"\x00\x01"
 _ENCAPSULATION = CDR_LE + b"\x00\x00"
-_NS_PER_S = 1_000_000_000
 _HEADER_SIZE = 4
 
 _UINT32 = struct.Struct("<I")
@@ -193,7 +193,6 @@ def decoder_for(msg_type: Any) -> Callable[[bytes], SimpleNamespace] | None:
     return lambda data: decode(name, data)
 
 
-
 # --- encoders -------------------------------------------------------------------------------------
 
 def _pad(buf: bytearray, size: int) -> None:
@@ -210,10 +209,7 @@ def _put_string(buf: bytearray, text: str) -> None:
 
 
 def _put_time(buf: bytearray, stamp_ns: int) -> None:
-    if stamp_ns < 0:
-        msg = f"stamp {stamp_ns} ns is negative"
-        raise MessageRejected(msg)
-    buf += _TIME.pack(stamp_ns // _NS_PER_S, stamp_ns % _NS_PER_S)
+    buf += _TIME.pack(*sec_nanosec_from_ns(stamp_ns))
 
 
 def _start(stamp_ns: int, frame_id: str) -> bytearray:

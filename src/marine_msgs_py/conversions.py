@@ -34,7 +34,7 @@ from marine_msgs_py.frames import (
     quaternion_from_euler,
     quaternion_ned_frd_to_enu_flu,
 )
-from marine_msgs_py.timeutil import NS_PER_S
+from marine_msgs_py.timeutil import NS_PER_S, sec_nanosec_from_ns
 from marine_msgs_py.topics import BODY_FRAME, WORLD_FRAME
 
 __all__ = [
@@ -53,10 +53,8 @@ COVARIANCE_TOLERANCE = 1e-9
 
 def time_from_ns(ns: int) -> Time:
     """Integer nanoseconds -> builtin_interfaces/Time."""
-    if ns < 0:
-        msg = f"stamp {ns} ns is negative"
-        raise MessageRejected(msg)
-    return Time(sec=ns // NS_PER_S, nanosec=ns % NS_PER_S)
+    sec, nanosec = sec_nanosec_from_ns(ns)
+    return Time(sec=sec, nanosec=nanosec)
 
 
 def ns_from_time(stamp: Time) -> int:

@@ -57,9 +57,9 @@ from guidance_node.xauv_guidance import XAUVGuidance, XAUVGuidanceConfig
 from guidance_node.xauv_reference import XAUVReference, XAUVReferenceConfig
 from marine_msgs_py.cdr import decode
 from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from_odometry
-from marine_msgs_py.topics import ODOM, TOPIC_TYPES
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.timeutil import seconds_from_ns
+from marine_msgs_py.topics import ODOM, TOPIC_TYPES
 from marine_tools import evaluation
 from marine_tools import scenario as scenario_file
 from plant_sim_node.xauv_plant import XAUVPlant, XAUVPlantConfig

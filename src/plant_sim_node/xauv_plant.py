@@ -7,8 +7,8 @@ No rclpy here: the node (``xauv_node``) and the in-process runner both drive thi
 from __future__ import annotations
 
 import math
-from functools import cached_property
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any, Mapping, Sequence
 
 from marine_msgs_py.description import XAUVDescription, load_xauv_description
@@ -85,12 +85,16 @@ class XAUVDisturbance:
     def _terms_per_segment(self) -> tuple[tuple[tuple[float, float, float, float, float, float, float, int] | None, ...], ...]:
         """Per segment and channel: (coefficient / inertia, c0, a_s, w_s, a_c, w_c, a_q, square index),
         None where the coefficient is 0 (the plant's RK4 asks for D four times a step)."""
-        return tuple(
-            tuple(None if (c := ch.coefficients[min(seg, len(ch.coefficients) - 1)]) == 0.0 else
-                  (c / inertia, ch.constant, ch.sin_amplitude, ch.sin_frequency, ch.cos_amplitude,
-                   ch.cos_frequency, ch.square_amplitude, ch.square_index)
-                  for ch, inertia in zip(self.channels, self.inertias))
-            for seg in range(len(self.segment_ends)))
+        segments = []
+        for seg in range(len(self.segment_ends)):
+            terms = []
+            for ch, inertia in zip(self.channels, self.inertias):
+                coefficient = ch.coefficients[min(seg, len(ch.coefficients) - 1)]
+                terms.append(None if coefficient == 0.0 else (
+                    coefficient / inertia, ch.constant, ch.sin_amplitude, ch.sin_frequency,
+                    ch.cos_amplitude, ch.cos_frequency, ch.square_amplitude, ch.square_index))
+            segments.append(tuple(terms))
+        return tuple(segments)
 
     def accelerations(self, t: float, nu: Sequence[float]) -> tuple[float, ...]:
         """(D_u, D_v, D_w, D_q, D_r) at time t and velocity nu."""
