@@ -86,7 +86,7 @@ def child(kind: str, out: Path, count: int) -> None:
 
 
 def run_and_kill(kind: str, out: Path, count: int, *, after_s: float | None = None) -> None:
-    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1] / "src")}
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1])}
     proc = subprocess.Popen([sys.executable, __file__, "--child", kind, str(out), str(count)],
                             stdout=subprocess.PIPE, text=True, env=env)
     assert proc.stdout is not None

@@ -21,7 +21,7 @@ from marine_bags.writer import BagWriter
 from marine_msgs_py.errors import MarineError
 from marine_msgs_py.topics import ALL_TOPICS
 
-SRC = Path(__file__).resolve().parents[1] / "src"
+SRC = Path(__file__).resolve().parents[1]
 CHUNK = 64 * 1024
 
 

@@ -356,7 +356,7 @@ def test_controller_declares_only_its_laws_parameters(context):
 ])
 def test_invalid_parameter_stops_the_process_with_exit_2(module, args, rule):
     env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", RMW_IMPLEMENTATION="rmw_fastrtps_cpp",
-               ROS_DOMAIN_ID=str(100 + os.getpid() % 100), PYTHONPATH=str(ROOT / "src"))
+               ROS_DOMAIN_ID=str(100 + os.getpid() % 100), PYTHONPATH=str(ROOT))
     proc = subprocess.run([sys.executable, "-m", module, "--ros-args", *args], env=env,
                           capture_output=True, text=True, timeout=60)
     assert proc.returncode == 2, proc.stderr

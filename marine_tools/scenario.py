@@ -26,7 +26,7 @@ def scenario_dirs() -> list[Path]:
     dirs = []
     if os.environ.get("MARINE_SCENARIO_PATH"):
         dirs += [Path(p) for p in os.environ["MARINE_SCENARIO_PATH"].split(os.pathsep) if p]
-    dirs.append(Path(__file__).resolve().parents[2] / "scenarios")   # source tree / editable install
+    dirs.append(Path(__file__).resolve().parents[1] / "scenarios")   # source tree / editable install
     dirs.append(Path(sys.prefix) / "share" / "marine_tools" / "scenarios")
     return dirs
 

@@ -95,7 +95,7 @@ def _git_commit() -> str:
     env = os.environ.get("MARINE_GIT_COMMIT")
     if env:
         return env
-    root = Path(__file__).resolve().parents[2]
+    root = Path(__file__).resolve().parents[1]
     if not (root / ".git").exists():
         return "unknown"
     try:
