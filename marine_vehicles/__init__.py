@@ -1,0 +1,1 @@
+"""Vehicle homes: each vehicle's description table, model and plant core (no rclpy here)."""

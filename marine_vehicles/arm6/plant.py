@@ -1,0 +1,239 @@
+"""Plant core of the SPEC 8.4 arm: ``derivative(t, x, u, params)`` and fixed-step RK4.
+
+State layout (named, :data:`STATE_NAMES`): x = [q1..q6, qdot1..qdot6] (rad, rad/s); input u = the
+saturated joint torque command (N m), held over the control period (zero-order hold).  The joint
+torque that drives the arm is u - tau_f(qdot) + d(t) (SPEC 8.4): Stribeck + viscous friction
+tau_f = (Fc + (Fs - Fc) exp(-(qdot / v_s)^2)) tanh(qdot / v_t) + Fv qdot and the disturbance
+d_i(t) = A_i (sin(t + 0.5 (i - 1)) + 0.3 sin 5t).  Angles are wrapped to [-pi, pi) after each
+control period (joint limits +-pi).  No rclpy here: the plant node and the in-process loop drive it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Callable, Mapping, Sequence
+
+import numpy as np
+
+from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.mathutils import finite_vector
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.timeutil import ns_from_seconds
+from marine_vehicles.arm6.description import Arm6Description, load_arm6_description
+from marine_vehicles.arm6.model import ADDED_MASS_MODES, Arm6Dynamics
+
+__all__ = [
+    "ARM6_PLANT_PARAMETERS", "Arm6Plant", "Arm6PlantConfig", "Arm6PlantParams", "POSITION", "STATE_NAMES",
+    "VELOCITY", "derivative", "disturbance_torque", "friction_torque", "rk4_step", "wrap_angles",
+]
+
+#: Named state layout: positions then velocities.
+STATE_NAMES: tuple[str, ...] = (*(f"q{i}" for i in range(1, 7)), *(f"qdot{i}" for i in range(1, 7)))
+POSITION = slice(0, 6)
+VELOCITY = slice(6, 12)
+
+ARM6_PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
+    vehicle_file_parameter("marine_vehicles/arm6/arm6.yaml"),
+    ParameterSpec("control_period", 0.001, "control period (s): the torque is held over it (SPEC 8.4: 1 kHz)", 1e-4, 1.0),
+    ParameterSpec("integration_step", 0.001, "RK4 step (s), <= 1 ms (SPEC 8.4); must divide the control period", 1e-5, 0.001),
+    ParameterSpec("duration", 3.0, "simulated time (s) after which the run ends", 0.0, 1e6),
+    ParameterSpec("initial_position", [0.0] * 6, "q(0) joint1..joint6 (rad)"),
+    ParameterSpec("initial_velocity", [0.0] * 6, "qdot(0) joint1..joint6 (rad/s)"),
+    ParameterSpec("added_mass", "exact", "'exact' (M = CRBA + sum J^T A J, reference) or 'augmented' (fast variant)"),
+    ParameterSpec("drag", True, "Morison drag on"),
+    ParameterSpec("friction", True, "Stribeck + viscous joint friction on"),
+    ParameterSpec("disturbance", True, "time-varying joint disturbance d(t) on"),
+)
+
+
+def wrap_angles(q: np.ndarray) -> np.ndarray:
+    """Angles wrapped to [-pi, pi) (Fossen's ssa, element-wise)."""
+    return (q + math.pi) % (2.0 * math.pi) - math.pi
+
+
+@dataclass(frozen=True)
+class Arm6PlantParams:
+    """What ``derivative`` needs: the dynamics and the joint-space coefficient arrays."""
+
+    dynamics: Arm6Dynamics
+    coulomb: np.ndarray
+    static_minus_coulomb: np.ndarray
+    viscous: np.ndarray
+    stribeck_velocity: float
+    tanh_velocity: float
+    amplitude: np.ndarray
+    phases: np.ndarray
+    harmonic_ratio: float
+    harmonic_frequency: float
+    friction_on: bool
+    disturbance_on: bool
+
+    @classmethod
+    def build(cls, description: Arm6Description, *, added_mass: str = "exact", drag: bool = True,
+              friction: bool = True, disturbance: bool = True) -> "Arm6PlantParams":
+        """Precompute the arrays of ``description``."""
+        d = description
+        coulomb = np.asarray(d.coulomb, dtype=float)
+        return cls(
+            dynamics=Arm6Dynamics(d, added_mass=added_mass, drag=drag),  # type: ignore[arg-type]
+            coulomb=coulomb,
+            static_minus_coulomb=(d.static_ratio - 1.0) * coulomb,
+            viscous=np.asarray(d.viscous, dtype=float),
+            stribeck_velocity=d.stribeck_velocity,
+            tanh_velocity=d.tanh_velocity,
+            amplitude=np.asarray(d.disturbance_amplitude, dtype=float),
+            phases=d.disturbance_phase_step * np.arange(6.0),
+            harmonic_ratio=d.disturbance_harmonic_ratio,
+            harmonic_frequency=d.disturbance_harmonic_frequency,
+            friction_on=friction,
+            disturbance_on=disturbance,
+        )
+
+
+def friction_torque(qdot: np.ndarray, params: Arm6PlantParams) -> np.ndarray:
+    """tau_f = (Fc + (Fs - Fc) exp(-(qdot / v_s)^2)) tanh(qdot / v_t) + Fv qdot (SPEC 8.4)."""
+    p = params
+    r = qdot / p.stribeck_velocity
+    return (p.coulomb + p.static_minus_coulomb * np.exp(-r * r)) * np.tanh(qdot / p.tanh_velocity) + p.viscous * qdot
+
+
+def disturbance_torque(t: float, params: Arm6PlantParams) -> np.ndarray:
+    """d_i(t) = A_i (sin(t + 0.5 (i - 1)) + 0.3 sin 5t) (SPEC 8.4), N m."""
+    p = params
+    return p.amplitude * (np.sin(t + p.phases) + p.harmonic_ratio * math.sin(p.harmonic_frequency * t))
+
+
+def derivative(t: float, x: np.ndarray, u: np.ndarray, params: Arm6PlantParams) -> np.ndarray:
+    """x_dot = [qdot, q_ddot] for the saturated torque command ``u`` held at time ``t``."""
+    q, qdot = x[POSITION], x[VELOCITY]
+    tau = u
+    if params.friction_on:
+        tau = tau - friction_torque(qdot, params)
+    if params.disturbance_on:
+        tau = tau + disturbance_torque(t, params)
+    return np.concatenate((qdot, params.dynamics.acceleration(q, qdot, tau)))
+
+
+def rk4_step(f: Callable[[float, np.ndarray, Any, Any], np.ndarray], t: float, x: np.ndarray, u: Any, h: float,
+             params: Any) -> np.ndarray:
+    """One classical RK4 step of x_dot = f(t, x, u, params) with u held (zero-order hold).
+
+    Same signature as the shared ``marine_vehicles.integration.rk4_step``: swapping is one import.
+    """
+    k1 = f(t, x, u, params)
+    k2 = f(t + 0.5 * h, x + (0.5 * h) * k1, u, params)
+    k3 = f(t + 0.5 * h, x + (0.5 * h) * k2, u, params)
+    k4 = f(t + h, x + h * k3, u, params)
+    return x + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
+
+
+def _six(p: Mapping[str, Any], name: str) -> np.ndarray:
+    value = p[name]
+    if len(value) != 6:
+        msg = f"parameter '{name}' has {len(value)} values, expected 6 (joint1..joint6)"
+        raise ParameterError(msg)
+    return np.array(value, dtype=float)
+
+
+@dataclass(frozen=True)
+class Arm6PlantConfig:
+    """Validated plant parameters."""
+
+    description: Arm6Description
+    control_period_ns: int
+    substeps: int
+    duration_ns: int
+    initial_state: np.ndarray
+    added_mass: str
+    drag: bool
+    friction: bool
+    disturbance: bool
+
+    PARAMETERS = ARM6_PLANT_PARAMETERS
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> "Arm6PlantConfig":
+        """Build from a flat parameter mapping (node parameters or a scenario section)."""
+        p = resolve_parameters(ARM6_PLANT_PARAMETERS, given)
+        description = load_arm6_description(p["vehicle_file"] or None)
+        period_ns = ns_from_seconds(p["control_period"])
+        step_ns = ns_from_seconds(p["integration_step"])
+        if step_ns <= 0 or period_ns % step_ns != 0:
+            msg = (f"parameter 'integration_step' = {p['integration_step']} must divide "
+                   f"'control_period' = {p['control_period']}")
+            raise ParameterError(msg)
+        if p["added_mass"] not in ADDED_MASS_MODES:
+            msg = f"parameter 'added_mass' = {p['added_mass']!r} breaks the rule added_mass in {ADDED_MASS_MODES}"
+            raise ParameterError(msg)
+        q0, v0 = _six(p, "initial_position"), _six(p, "initial_velocity")
+        if np.any(np.abs(q0) > description.joint_limit):
+            msg = f"parameter 'initial_position' = {q0.tolist()} breaks the rule |q| <= {description.joint_limit}"
+            raise ParameterError(msg)
+        return cls(description=description, control_period_ns=period_ns, substeps=period_ns // step_ns,
+                   duration_ns=ns_from_seconds(p["duration"]), initial_state=np.concatenate((q0, v0)),
+                   added_mass=p["added_mass"], drag=p["drag"], friction=p["friction"], disturbance=p["disturbance"])
+
+
+class Arm6Plant:
+    """The true arm; :meth:`step` clips the command to the torque limits and integrates one period."""
+
+    def __init__(self, config: Arm6PlantConfig) -> None:
+        self.config = config
+        self.params = Arm6PlantParams.build(config.description, added_mass=config.added_mass, drag=config.drag,
+                                            friction=config.friction, disturbance=config.disturbance)
+        self.torque_limit = np.asarray(config.description.torque_limit, dtype=float)
+        self.state = config.initial_state.copy()
+        self.applied_torque = np.zeros(6)
+        self.saturated_steps = 0
+        self._step = 0
+
+    # --- sim clock (integer steps of the control period, SPEC 4) -----------------------------
+    @property
+    def time_ns(self) -> int:
+        """Sim time of the current state (integer ns)."""
+        return self._step * self.config.control_period_ns
+
+    @property
+    def time(self) -> float:
+        """Sim time of the current state (s)."""
+        return self.time_ns * 1e-9
+
+    @property
+    def finished(self) -> bool:
+        """True once the scenario duration is reached."""
+        return self.time_ns >= self.config.duration_ns
+
+    # --- outputs ----------------------------------------------------------------------------
+    @property
+    def position(self) -> np.ndarray:
+        """q (rad)."""
+        return self.state[POSITION]
+
+    @property
+    def velocity(self) -> np.ndarray:
+        """qdot (rad/s)."""
+        return self.state[VELOCITY]
+
+    def disturbance(self) -> np.ndarray:
+        """d(t) at the current time (zeros when off), N m."""
+        if not self.config.disturbance:
+            return np.zeros(6)
+        return disturbance_torque(self.time, self.params)
+
+    # --- stepping ---------------------------------------------------------------------------
+    def step(self, command: Sequence[float]) -> None:
+        """Advance one control period holding ``command`` (N m), clipped to the torque limits."""
+        tau = np.array(finite_vector("joint torque command", tuple(command), 6))
+        applied = np.clip(tau, -self.torque_limit, self.torque_limit)
+        if np.any(applied != tau):
+            self.saturated_steps += 1
+        h = self.config.control_period_ns * 1e-9 / self.config.substeps
+        t0 = self.time
+        x = self.state
+        for j in range(self.config.substeps):
+            x = rk4_step(derivative, t0 + j * h, x, applied, h, self.params)
+        x[POSITION] = wrap_angles(x[POSITION])
+        self.state = x
+        self.applied_torque = applied
+        self._step += 1
