@@ -14,12 +14,11 @@ from typing import Any, Mapping
 
 import yaml
 
+from marine_msgs_py.arm6_messages import ARM6_JOINTS
 from marine_msgs_py.errors import ParameterError
 
 __all__ = ["ARM6_JOINTS", "Arm6Description", "load_arm6_description"]
 
-#: Joint names of SPEC 2 (``joint1`` .. ``joint6``).
-ARM6_JOINTS: tuple[str, ...] = tuple(f"joint{i}" for i in range(1, 7))
 
 Vector6 = tuple[float, float, float, float, float, float]
 _AXES = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}

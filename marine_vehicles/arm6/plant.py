@@ -21,6 +21,7 @@ from marine_msgs_py.mathutils import finite_vector
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_vehicles.arm6.description import Arm6Description, load_arm6_description
+from marine_vehicles.arm6.kinematics import Arm6Kinematics, quaternion_from_rotation
 from marine_vehicles.arm6.model import ADDED_MASS_MODES, Arm6Dynamics
 
 __all__ = [
@@ -186,6 +187,7 @@ class Arm6Plant:
         self.state = config.initial_state.copy()
         self.applied_torque = np.zeros(6)
         self.saturated_steps = 0
+        self.kinematics = Arm6Kinematics(config.description)
         self._step = 0
 
     # --- sim clock (integer steps of the control period, SPEC 4) -----------------------------
@@ -220,6 +222,11 @@ class Arm6Plant:
         if not self.config.disturbance:
             return np.zeros(6)
         return disturbance_torque(self.time, self.params)
+
+    def tool_pose(self) -> tuple[tuple[float, float, float], tuple[float, float, float, float]]:
+        """Tool-frame position (m) and quaternion (x, y, z, w) in the arm base frame."""
+        position, rotation = self.kinematics.tool_pose(self.position)
+        return tuple(position.tolist()), quaternion_from_rotation(rotation)  # type: ignore[return-value]
 
     # --- stepping ---------------------------------------------------------------------------
     def step(self, command: Sequence[float]) -> None:

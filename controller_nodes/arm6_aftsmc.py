@@ -1,0 +1,124 @@
+"""AFTSMC baseline of seed 000 (ref. [28] family: adaptive fast terminal SMC), SPEC 8.4 form.
+
+Per joint, e = q - q_d (wrapped)::
+
+    s        = e_dot + l1 f(e) + l2 sig^g(e)                        (l1 = 3, l2 = 1, g = 1.5)
+    f(e)     = sig^r(e) for |e| >= eps_f, else a1 e + a2 e|e|  (C1 non-singular patch:
+               a1 = (2 - r) eps_f^(r - 1), a2 = (r - 1) eps_f^(r - 2))
+    K_hat'   = gamma |s|, clipped to [0, K_max]                     (adaptive switching gain)
+    e_ddot   = -l1 f'(e) e_dot - l2 g |e|^(g - 1) e_dot - c s - K_hat sw(s)
+    tau      = M0 (qddot_d + e_ddot) + n0,  clipped to the torque limits
+
+sw(s) = sign(s) (``boundary`` = 0, the [28] family's discontinuous switching: it chatters) or
+tanh(s / boundary).  K_hat advances by an explicit Euler step of dt with the previous |s|.
+The paper gives neither f, r nor the gains: ours (docs/deviations/seed000_arm6.md).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+from controller_nodes.arm6_common import (
+    Arm6LawOutput, StepClock, check_inputs, non_negative_six, sig_array, torque_limits, wrapped_error,
+)
+from marine_msgs_py.errors import MessageRejected
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_vehicles.arm6.description import load_arm6_description
+from marine_vehicles.arm6.nominal import NominalArm6
+
+__all__ = ["AFTSMC", "AFTSMCConfig", "AFTSMC_PARAMETERS"]
+
+_P = "aftsmc."
+AFTSMC_PARAMETERS: tuple[ParameterSpec, ...] = (
+    vehicle_file_parameter("marine_vehicles/arm6/arm6.yaml", "for the nominal model and the torque limits"),
+    ParameterSpec(_P + "l1", 3.0, "l1 of l1 f(e)", 0.0, 1e4),
+    ParameterSpec(_P + "r", 0.5, "r of f(e) = sig^r(e), in (0, 1)", 0.01, 0.99),
+    ParameterSpec(_P + "eps_f", 0.01, "|e| below which f is the C1 patch (rad)", 1e-6, 1.0),
+    ParameterSpec(_P + "l2", 1.0, "l2 of l2 sig^g(e)", 0.0, 1e4),
+    ParameterSpec(_P + "g", 1.5, "g of sig^g(e), > 1", 1.0, 10.0),
+    ParameterSpec(_P + "c", [10.0] * 6, "linear reaching gain per joint (1/s)"),
+    ParameterSpec(_P + "gamma", [50.0] * 6, "adaptation rate of K_hat' = gamma |s| per joint"),
+    ParameterSpec(_P + "initial_gain", [1.0] * 6, "K_hat(0) per joint (rad/s^2)"),
+    ParameterSpec(_P + "max_gain", [50.0] * 6, "K_max per joint (rad/s^2)"),
+    ParameterSpec(_P + "boundary", 0.0, "eps of tanh(s / eps); 0: sign(s)", 0.0, 10.0),
+)
+
+
+@dataclass(frozen=True)
+class AFTSMCConfig:
+    """Validated AFTSMC gains."""
+
+    vehicle_file: str
+    l1: float
+    r: float
+    eps_f: float
+    l2: float
+    g: float
+    c: np.ndarray
+    gamma: np.ndarray
+    initial_gain: np.ndarray
+    max_gain: np.ndarray
+    boundary: float
+
+    PARAMETERS = AFTSMC_PARAMETERS
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> "AFTSMCConfig":
+        """Build from a flat mapping; ParameterError names the rule broken."""
+        p = resolve_parameters(AFTSMC_PARAMETERS, given)
+        return cls(vehicle_file=p["vehicle_file"], l1=p[_P + "l1"], r=p[_P + "r"], eps_f=p[_P + "eps_f"],
+                   l2=p[_P + "l2"], g=p[_P + "g"], c=non_negative_six(p, _P + "c"),
+                   gamma=non_negative_six(p, _P + "gamma"), initial_gain=non_negative_six(p, _P + "initial_gain"),
+                   max_gain=non_negative_six(p, _P + "max_gain"), boundary=p[_P + "boundary"])
+
+
+class AFTSMC:
+    """The AFTSMC baseline; see the module docstring."""
+
+    def __init__(self, config: AFTSMCConfig) -> None:
+        self.config = config
+        description = load_arm6_description(config.vehicle_file or None)
+        self.nominal = NominalArm6(description)
+        self.limit = torque_limits(description)
+        self.clock = StepClock()
+        self.gain = np.minimum(config.initial_gain, config.max_gain)
+        self._last_abs_s = np.zeros(6)
+        eps, r = config.eps_f, config.r
+        self._a1, self._a2 = (2.0 - r) * eps ** (r - 1.0), (r - 1.0) * eps ** (r - 2.0)
+
+    def fast_term(self, e: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(f(e), f'(e)) with the non-singular patch below eps_f."""
+        c = self.config
+        ae = np.abs(e)
+        x = np.maximum(ae, c.eps_f)
+        outer, outer_slope = np.sign(e) * x ** c.r, c.r * x ** (c.r - 1.0)
+        inner = ae < c.eps_f
+        return (np.where(inner, self._a1 * e + self._a2 * e * ae, outer),
+                np.where(inner, self._a1 + 2.0 * self._a2 * ae, outer_slope))
+
+    def step(self, stamp_ns: int, *, position: Sequence[float], velocity: Sequence[float],
+             reference_position: Sequence[float], reference_velocity: Sequence[float],
+             reference_acceleration: Sequence[float]) -> Arm6LawOutput:
+        """One control step at ``stamp_ns``; MessageRejected (state unchanged) on bad inputs."""
+        c = self.config
+        _, dt = self.clock.peek(stamp_ns)
+        x = check_inputs(position, velocity, reference_position, reference_velocity, reference_acceleration)
+        e = wrapped_error(x.q, x.q_d)
+        edot = x.qdot - x.qdot_d
+        gain = np.clip(self.gain + dt * c.gamma * self._last_abs_s, 0.0, c.max_gain)
+        f, df = self.fast_term(e)
+        s = edot + c.l1 * f + c.l2 * sig_array(e, c.g)
+        switch = np.tanh(s / c.boundary) if c.boundary > 0.0 else np.sign(s)
+        eddot = -c.l1 * df * edot - c.l2 * c.g * np.abs(e) ** (c.g - 1.0) * edot - c.c * s - gain * switch
+        mass, bias = self.nominal.mass_and_bias(x.q, x.qdot)
+        demanded = mass @ (x.qddot_d + eddot) + bias
+        torque = np.clip(demanded, -self.limit, self.limit)
+        if not np.all(np.isfinite(torque)):
+            msg = f"AFTSMC produced a non-finite torque at {stamp_ns} ns: step rejected"
+            raise MessageRejected(msg)
+        self.clock.commit(stamp_ns)
+        self.gain, self._last_abs_s = gain, np.abs(s)
+        return Arm6LawOutput(tuple(torque.tolist()), tuple(demanded.tolist()), tuple(s.tolist()), None, None, None)

@@ -1,0 +1,119 @@
+"""What the three seed 000 arm laws share: the step inputs and their checks, the output, the
+torque limits and the nominal model (SPEC 8.4), the element-wise ``sig`` of arrays.
+
+Every law's ``step(stamp_ns, *, position, velocity, reference_position, reference_velocity,
+reference_acceleration)`` validates its inputs here (six finite values each, a stamp later than
+the previous one: MessageRejected otherwise, nothing changed) and returns an :class:`Arm6LawOutput`.
+The torque it returns is already clipped to the arm's limits (actuator limits on the command
+itself); ``demanded`` keeps the unclipped value.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Mapping, NamedTuple, Sequence
+
+import numpy as np
+
+from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.mathutils import finite_vector, stamp_ns_of
+from marine_vehicles.arm6.description import Arm6Description
+
+__all__ = [
+    "Arm6LawOutput", "StepInputs", "StepClock", "check_inputs", "non_negative_six", "positive_six", "sig_array",
+    "six", "torque_limits", "wrapped_error",
+]
+
+
+def sig_array(x: np.ndarray, r: float) -> np.ndarray:
+    """sig^r(x) = |x|^r sign(x) element-wise (the array form of ``marine_msgs_py.mathutils.sig``)."""
+    return np.sign(x) * np.abs(x) ** r
+
+
+def wrapped_error(q: np.ndarray, q_d: np.ndarray) -> np.ndarray:
+    """e = q - q_d wrapped to [-pi, pi) (joint limits +-pi, SPEC 8.4)."""
+    return (q - q_d + np.pi) % (2.0 * np.pi) - np.pi
+
+
+class Arm6LawOutput(NamedTuple):
+    """One control step.  ``lower`` / ``upper`` / ``auxiliary`` are None for laws without them."""
+
+    torque: tuple[float, ...]        # clipped to the torque limits (what is published)
+    demanded: tuple[float, ...]      # before clipping
+    surface: tuple[float, ...]       # sliding variable s per joint
+    lower: tuple[float, ...] | None  # funnel: e must stay above -lower (rad)
+    upper: tuple[float, ...] | None  # funnel: e must stay below upper (rad)
+    auxiliary: tuple[float, ...] | None   # anti-windup state zeta
+
+
+class StepInputs(NamedTuple):
+    """Validated step inputs as arrays."""
+
+    q: np.ndarray
+    qdot: np.ndarray
+    q_d: np.ndarray
+    qdot_d: np.ndarray
+    qddot_d: np.ndarray
+
+
+def check_inputs(position: Sequence[float], velocity: Sequence[float], reference_position: Sequence[float],
+                 reference_velocity: Sequence[float], reference_acceleration: Sequence[float]) -> StepInputs:
+    """Six finite values each (MessageRejected naming the input otherwise)."""
+    return StepInputs(*(np.array(finite_vector(name, tuple(values), 6)) for name, values in (
+        ("joint position", position), ("joint velocity", velocity), ("reference position", reference_position),
+        ("reference velocity", reference_velocity), ("reference acceleration", reference_acceleration))))
+
+
+class StepClock:
+    """Stamps of one law: t since the first step and dt since the previous one (0 on the first)."""
+
+    def __init__(self) -> None:
+        self.first_ns: int | None = None
+        self.last_ns: int | None = None
+
+    def peek(self, stamp_ns: int) -> tuple[float, float]:
+        """(t, dt) of ``stamp_ns`` without committing; MessageRejected unless it is later than the last."""
+        stamp = stamp_ns_of(stamp_ns)
+        if self.last_ns is not None and stamp <= self.last_ns:
+            msg = f"law step stamp {stamp} ns is not after the previous {self.last_ns} ns"
+            raise MessageRejected(msg)
+        first = stamp if self.first_ns is None else self.first_ns
+        dt = 0.0 if self.last_ns is None else (stamp - self.last_ns) * 1e-9
+        return (stamp - first) * 1e-9, dt
+
+    def commit(self, stamp_ns: int) -> None:
+        """The step of ``stamp_ns`` went through."""
+        if self.first_ns is None:
+            self.first_ns = stamp_ns
+        self.last_ns = stamp_ns
+
+
+def six(p: Mapping[str, Any], name: str) -> np.ndarray:
+    """Parameter ``name`` as 6 floats (ParameterError otherwise)."""
+    value = p[name]
+    if len(value) != 6:
+        msg = f"parameter '{name}' has {len(value)} values, expected 6 (joint1..joint6)"
+        raise ParameterError(msg)
+    return np.array(value, dtype=float)
+
+
+def positive_six(p: Mapping[str, Any], name: str) -> np.ndarray:
+    """6 floats, each > 0."""
+    values = six(p, name)
+    if np.any(values <= 0.0):
+        msg = f"parameter '{name}' = {values.tolist()} breaks the rule {name} > 0"
+        raise ParameterError(msg)
+    return values
+
+
+def non_negative_six(p: Mapping[str, Any], name: str) -> np.ndarray:
+    """6 floats, each >= 0."""
+    values = six(p, name)
+    if np.any(values < 0.0):
+        msg = f"parameter '{name}' = {values.tolist()} breaks the rule {name} >= 0"
+        raise ParameterError(msg)
+    return values
+
+
+def torque_limits(description: Arm6Description) -> np.ndarray:
+    """The arm's joint torque limits (N m)."""
+    return np.asarray(description.torque_limit, dtype=float)

@@ -1,0 +1,265 @@
+"""FT-PP-SMC-IS of seed 000 (fixed-time prescribed-performance SMC with input saturation), as
+reconstructed by SPEC 8.4 (the paper lost its equations; the numbers are SPEC's).  Per joint,
+e = q - q_d (wrapped):
+
+* PPF (paper's prescribed performance function): rho(t) = (rho0 - rho_inf)(1 - t/T)^kappa
+  (1 + kappa t/T) + rho_inf for t < T, rho_inf after (zero slope at 0 and T for kappa >= 2);
+  rho0 = max(|e(0)| / r0, rho_inf).  Leading side rho, overshoot side rho_inf + delta (rho - rho_inf),
+  the leading side the one e(0) starts on (sign(e(0)), the paper's switching term).  Funnel:
+  -b_L(t) < e < b_U(t).
+* Unconstrained mapping with conservatism c: z = 1/2 [ln(1 + e / (c b_L)) - ln(1 - e / (c b_U))],
+  e clipped to (1 - ``error_clip``) of c b first; z_dot = G e_dot + r(t, e), G = dz/de.
+* BHP fixed-time surface s = z_dot + psi(z), psi = sig(alpha |z|^p + beta |z|^q)^k for |z| >= phi
+  and the non-singular patch l1 z + l2 z|z| + l3 z^3 below phi (value, slope and curvature match).
+* Reaching law s_dot = -k1 sig^r1(s) - k2 sig^r2(s) + k_zeta zeta; equivalent control on the
+  nominal model tau_eq = M0 (qddot_d + e_ddot) + n0 with e_ddot from s_dot; robust term
+  -D_bar tanh(s / (G0 phi_q)), G0 = G at e = 0.
+* Fixed-time anti-windup auxiliary system zeta_dot = -a1 sig^r1(zeta) - a2 sig^r2(zeta) - chi zeta
+  + Delta_s, Delta_s = G0 M0^-1 (sat(tau) - tau), zeta clipped to +-``auxiliary.limit``;
+  ``auxiliary.enabled: false`` removes it (zeta stays 0).
+
+Discretisation: t from the first stamp, dt from consecutive stamps; zeta advances by one explicit
+Euler step of dt with the Delta_s of the previous step before the current torque is computed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+from controller_nodes.arm6_common import (
+    Arm6LawOutput, StepClock, check_inputs, positive_six, sig_array, torque_limits, wrapped_error,
+)
+from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_vehicles.arm6.description import load_arm6_description
+from marine_vehicles.arm6.nominal import NominalArm6
+
+__all__ = ["BHPSurface", "FTPPSMCConfig", "FTPPSMCIS", "FTPPSMC_PARAMETERS", "funnel", "mapping", "ppf"]
+
+_P = "ftppsmc."
+FTPPSMC_PARAMETERS: tuple[ParameterSpec, ...] = (
+    vehicle_file_parameter("marine_vehicles/arm6/arm6.yaml", "for the nominal model and the torque limits"),
+    ParameterSpec(_P + "ppf.rho_inf", [0.01] * 6, "rho_inf per joint (rad)"),
+    ParameterSpec(_P + "ppf.settling_time", 2.0, "T of the PPF (s)", 1e-3, 1e4),
+    ParameterSpec(_P + "ppf.kappa", 3.0, "kappa of the PPF (>= 2: zero slope at 0 and T)", 2.0, 20.0),
+    ParameterSpec(_P + "ppf.delta", 0.1, "overshoot side = rho_inf + delta (rho - rho_inf)", 0.0, 1.0),
+    ParameterSpec(_P + "ppf.initial_ratio", 0.63, "rho0 = |e(0)| / initial_ratio (at least rho_inf)", 1e-3, 1.0),
+    ParameterSpec(_P + "ppf.conservatism", 0.9, "c: the mapping works inside c times the funnel", 1e-3, 1.0),
+    ParameterSpec(_P + "error_clip", 1e-3, "e is clipped to (1 - error_clip) c b before the mapping", 1e-9, 0.5),
+    ParameterSpec(_P + "surface.alpha", 4.0, "alpha of psi", 0.0, 1e4),
+    ParameterSpec(_P + "surface.beta", 2.0, "beta of psi", 0.0, 1e4),
+    ParameterSpec(_P + "surface.p", 0.75, "p of psi (k p < 1)", 1e-3, 10.0),
+    ParameterSpec(_P + "surface.q", 2.0, "q of psi (k q > 1)", 1e-3, 10.0),
+    ParameterSpec(_P + "surface.k", 0.8, "k of psi", 1e-3, 10.0),
+    ParameterSpec(_P + "surface.phi", 0.05, "|z| below which the non-singular patch replaces psi", 1e-6, 10.0),
+    ParameterSpec(_P + "reaching.k1", 6.0, "k1 of -k1 sig^r1(s)", 0.0, 1e5),
+    ParameterSpec(_P + "reaching.r1", 0.6, "r1 in (0, 1)", 1e-3, 0.999),
+    ParameterSpec(_P + "reaching.k2", 2.0, "k2 of -k2 sig^r2(s)", 0.0, 1e5),
+    ParameterSpec(_P + "reaching.r2", 1.4, "r2 > 1", 1.001, 10.0),
+    ParameterSpec(_P + "reaching.k_zeta", 2.0, "gain of + k_zeta zeta in the reaching law", 0.0, 1e5),
+    ParameterSpec(_P + "robust.d_bar", [30.0, 40.0, 25.0, 8.0, 8.0, 4.0], "D_bar per joint (N m)"),
+    ParameterSpec(_P + "robust.phi_q", [0.01, 0.01, 0.02, 0.08, 0.08, 0.08], "boundary layer phi_q per joint (rad/s)"),
+    ParameterSpec(_P + "auxiliary.enabled", True, "run the anti-windup auxiliary system (false: zeta = 0)"),
+    ParameterSpec(_P + "auxiliary.k1", 5.0, "a1 of -a1 sig^r1(zeta)", 0.0, 1e5),
+    ParameterSpec(_P + "auxiliary.r1", 0.6, "r1 in (0, 1)", 1e-3, 0.999),
+    ParameterSpec(_P + "auxiliary.k2", 2.0, "a2 of -a2 sig^r2(zeta)", 0.0, 1e5),
+    ParameterSpec(_P + "auxiliary.r2", 1.4, "r2 > 1", 1.001, 10.0),
+    ParameterSpec(_P + "auxiliary.chi", 1.0, "chi of -chi zeta", 0.0, 1e5),
+    ParameterSpec(_P + "auxiliary.limit", 20.0, "|zeta| clip", 1e-6, 1e6),
+)
+
+
+def ppf(t: float, rho0: np.ndarray, rho_inf: np.ndarray, settling_time: float,
+        kappa: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(rho, rho_dot, rho_ddot) of the PPF at time t (SPEC 8.4)."""
+    if t >= settling_time:
+        zero = np.zeros_like(rho_inf)
+        return rho_inf.copy(), zero, zero.copy()
+    tau = t / settling_time
+    one = 1.0 - tau
+    span = rho0 - rho_inf
+    rho = span * one ** kappa * (1.0 + kappa * tau) + rho_inf
+    gain = kappa * (kappa + 1.0) / settling_time
+    rho_dot = -span * gain * tau * one ** (kappa - 1.0)
+    rho_ddot = -span * gain / settling_time * (one ** (kappa - 1.0) - (kappa - 1.0) * tau * one ** (kappa - 2.0))
+    return rho, rho_dot, rho_ddot
+
+
+def funnel(rho: np.ndarray, rho_dot: np.ndarray, rho_ddot: np.ndarray, rho_inf: np.ndarray, delta: float,
+           side: np.ndarray) -> tuple[tuple[np.ndarray, ...], tuple[np.ndarray, ...]]:
+    """((b_L, b_L', b_L''), (b_U, b_U', b_U'')): leading side rho on the side of e(0) (``side`` +1:
+    e(0) >= 0, upper), overshoot side rho_inf + delta (rho - rho_inf) on the other."""
+    over = (rho_inf + delta * (rho - rho_inf), delta * rho_dot, delta * rho_ddot)
+    lead = (rho, rho_dot, rho_ddot)
+    up = side > 0
+    lower = tuple(np.where(up, o, l) for o, l in zip(over, lead))
+    upper = tuple(np.where(up, l, o) for o, l in zip(over, lead))
+    return lower, upper   # type: ignore[return-value]
+
+
+def mapping(e: np.ndarray, beta_lower: np.ndarray, beta_upper: np.ndarray) -> np.ndarray:
+    """z = 1/2 [ln(1 + e / beta_L) - ln(1 - e / beta_U)] (beta = c b)."""
+    return 0.5 * (np.log1p(e / beta_lower) - np.log1p(-e / beta_upper))
+
+
+class BHPSurface:
+    """psi(z) = sig(alpha |z|^p + beta |z|^q)^k for |z| >= phi, l1 z + l2 z|z| + l3 z^3 below."""
+
+    def __init__(self, alpha: float, beta: float, p: float, q: float, k: float, phi: float) -> None:
+        self.alpha, self.beta, self.p, self.q, self.k, self.phi = alpha, beta, p, q, k, phi
+        f, df, ddf = self._outer(phi)
+        system = np.array([[phi, phi ** 2, phi ** 3], [1.0, 2.0 * phi, 3.0 * phi ** 2], [0.0, 2.0, 6.0 * phi]])
+        self.l1, self.l2, self.l3 = (float(x) for x in np.linalg.solve(system, [f, df, ddf]))
+
+    def _outer(self, x: float) -> tuple[float, float, float]:
+        """f, f', f'' of f(x) = (alpha x^p + beta x^q)^k at x > 0."""
+        a, b, p, q, k = self.alpha, self.beta, self.p, self.q, self.k
+        g = a * x ** p + b * x ** q
+        dg = a * p * x ** (p - 1.0) + b * q * x ** (q - 1.0)
+        ddg = a * p * (p - 1.0) * x ** (p - 2.0) + b * q * (q - 1.0) * x ** (q - 2.0)
+        return g ** k, k * g ** (k - 1.0) * dg, k * (k - 1.0) * g ** (k - 2.0) * dg * dg + k * g ** (k - 1.0) * ddg
+
+    def value_and_slope(self, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(psi(z), psi'(z)) element-wise."""
+        a, b, p, q, k = self.alpha, self.beta, self.p, self.q, self.k
+        x = np.maximum(np.abs(z), self.phi)          # the outer branch only where |z| >= phi
+        g = a * x ** p + b * x ** q
+        dg = a * p * x ** (p - 1.0) + b * q * x ** (q - 1.0)
+        outer_value = np.sign(z) * g ** k
+        outer_slope = k * g ** (k - 1.0) * dg
+        az = np.abs(z)
+        patch_value = self.l1 * z + self.l2 * z * az + self.l3 * z ** 3
+        patch_slope = self.l1 + 2.0 * self.l2 * az + 3.0 * self.l3 * z * z
+        inner = az < self.phi
+        return np.where(inner, patch_value, outer_value), np.where(inner, patch_slope, outer_slope)
+
+
+@dataclass(frozen=True)
+class FTPPSMCConfig:
+    """Validated FT-PP-SMC-IS gains (SPEC 8.4 starting values by default)."""
+
+    vehicle_file: str
+    rho_inf: np.ndarray
+    settling_time: float
+    kappa: float
+    delta: float
+    initial_ratio: float
+    conservatism: float
+    error_clip: float
+    surface: tuple[float, float, float, float, float, float]   # alpha, beta, p, q, k, phi
+    reaching: tuple[float, float, float, float, float]         # k1, r1, k2, r2, k_zeta
+    d_bar: np.ndarray
+    phi_q: np.ndarray
+    auxiliary_enabled: bool
+    auxiliary: tuple[float, float, float, float, float, float]  # a1, r1, a2, r2, chi, limit
+
+    PARAMETERS = FTPPSMC_PARAMETERS
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> "FTPPSMCConfig":
+        """Build from a flat mapping; ParameterError names the rule broken."""
+        p = resolve_parameters(FTPPSMC_PARAMETERS, given)
+        surface = tuple(p[_P + "surface." + n] for n in ("alpha", "beta", "p", "q", "k", "phi"))
+        alpha, beta, sp, sq, sk, _ = surface
+        if alpha <= 0.0 or beta <= 0.0:
+            msg = f"parameters '{_P}surface.alpha' = {alpha} / 'beta' = {beta} break the rule alpha, beta > 0"
+            raise ParameterError(msg)
+        if not sk * sp < 1.0 < sk * sq:
+            msg = f"parameters '{_P}surface.p/q/k' = {sp}/{sq}/{sk} break the fixed-time rule k p < 1 < k q"
+            raise ParameterError(msg)
+        d_bar = np.array(p[_P + "robust.d_bar"], dtype=float)
+        if d_bar.shape != (6,) or np.any(d_bar < 0.0):
+            msg = f"parameter '{_P}robust.d_bar' = {d_bar.tolist()} breaks the rule 6 values >= 0"
+            raise ParameterError(msg)
+        return cls(
+            vehicle_file=p["vehicle_file"],
+            rho_inf=positive_six(p, _P + "ppf.rho_inf"),
+            settling_time=p[_P + "ppf.settling_time"], kappa=p[_P + "ppf.kappa"], delta=p[_P + "ppf.delta"],
+            initial_ratio=p[_P + "ppf.initial_ratio"], conservatism=p[_P + "ppf.conservatism"],
+            error_clip=p[_P + "error_clip"],
+            surface=surface,  # type: ignore[arg-type]
+            reaching=tuple(p[_P + "reaching." + n] for n in ("k1", "r1", "k2", "r2", "k_zeta")),  # type: ignore[arg-type]
+            d_bar=d_bar, phi_q=positive_six(p, _P + "robust.phi_q"),
+            auxiliary_enabled=p[_P + "auxiliary.enabled"],
+            auxiliary=tuple(p[_P + "auxiliary." + n] for n in ("k1", "r1", "k2", "r2", "chi", "limit")),  # type: ignore[arg-type]
+        )
+
+
+class FTPPSMCIS:
+    """The FT-PP-SMC-IS law; see the module docstring."""
+
+    def __init__(self, config: FTPPSMCConfig) -> None:
+        self.config = config
+        description = load_arm6_description(config.vehicle_file or None)
+        self.nominal = NominalArm6(description)
+        self.limit = torque_limits(description)
+        self.surface = BHPSurface(*config.surface)
+        self.clock = StepClock()
+        self.rho0: np.ndarray | None = None
+        self.side: np.ndarray | None = None
+        self.zeta = np.zeros(6)
+        self._delta_s = np.zeros(6)
+
+    def bounds(self, t: float) -> tuple[np.ndarray, np.ndarray]:
+        """(b_L(t), b_U(t)) of the funnel (after the first step fixed rho0 and the side)."""
+        if self.rho0 is None or self.side is None:
+            msg = "the funnel is defined by the first step"
+            raise RuntimeError(msg)
+        c = self.config
+        lower, upper = funnel(*ppf(t, self.rho0, c.rho_inf, c.settling_time, c.kappa), c.rho_inf, c.delta, self.side)
+        return lower[0], upper[0]
+
+    def step(self, stamp_ns: int, *, position: Sequence[float], velocity: Sequence[float],
+             reference_position: Sequence[float], reference_velocity: Sequence[float],
+             reference_acceleration: Sequence[float]) -> Arm6LawOutput:
+        """One control step at ``stamp_ns``; MessageRejected (state unchanged) on bad inputs."""
+        c = self.config
+        t, dt = self.clock.peek(stamp_ns)
+        x = check_inputs(position, velocity, reference_position, reference_velocity, reference_acceleration)
+        e = wrapped_error(x.q, x.q_d)
+        edot = x.qdot - x.qdot_d
+        rho0 = self.rho0 if self.rho0 is not None else np.maximum(np.abs(e) / c.initial_ratio, c.rho_inf)
+        side = self.side if self.side is not None else np.where(e >= 0.0, 1.0, -1.0)
+        zeta = self.zeta
+        if c.auxiliary_enabled and dt > 0.0:
+            a1, r1, a2, r2, chi, limit = c.auxiliary
+            zeta_dot = -a1 * sig_array(zeta, r1) - a2 * sig_array(zeta, r2) - chi * zeta + self._delta_s
+            zeta = np.clip(zeta + dt * zeta_dot, -limit, limit)
+        (b_l, db_l, ddb_l), (b_u, db_u, ddb_u) = funnel(*ppf(t, rho0, c.rho_inf, c.settling_time, c.kappa),
+                                                        c.rho_inf, c.delta, side)
+        cc = c.conservatism
+        beta_l, dbeta_l, ddbeta_l = cc * b_l, cc * db_l, cc * ddb_l
+        beta_u, dbeta_u, ddbeta_u = cc * b_u, cc * db_u, cc * ddb_u
+        keep = 1.0 - c.error_clip
+        e_c = np.clip(e, -keep * beta_l, keep * beta_u)
+        u_l, u_u = beta_l + e_c, beta_u - e_c
+        z = mapping(e_c, beta_l, beta_u)
+        gain = 0.5 * (1.0 / u_l + 1.0 / u_u)
+        gain0 = 0.5 * (1.0 / beta_l + 1.0 / beta_u)
+        r = 0.5 * (dbeta_l / u_l - dbeta_l / beta_l - dbeta_u / u_u + dbeta_u / beta_u)
+        du_l, du_u = dbeta_l + edot, dbeta_u - edot
+        dgain = -0.5 * (du_l / u_l ** 2 + du_u / u_u ** 2)
+        dr = 0.5 * (ddbeta_l / u_l - dbeta_l * du_l / u_l ** 2 - ddbeta_l / beta_l + (dbeta_l / beta_l) ** 2
+                    - ddbeta_u / u_u + dbeta_u * du_u / u_u ** 2 + ddbeta_u / beta_u - (dbeta_u / beta_u) ** 2)
+        zdot = gain * edot + r
+        psi, dpsi = self.surface.value_and_slope(z)
+        s = zdot + psi
+        k1, r1, k2, r2, k_zeta = c.reaching
+        sdot = -k1 * sig_array(s, r1) - k2 * sig_array(s, r2) + k_zeta * zeta
+        eddot = (sdot - dgain * edot - dr - dpsi * zdot) / gain
+        mass, bias = self.nominal.mass_and_bias(x.q, x.qdot)
+        demanded = mass @ (x.qddot_d + eddot) + bias - c.d_bar * np.tanh(s / (gain0 * c.phi_q))
+        torque = np.clip(demanded, -self.limit, self.limit)
+        if not (np.all(np.isfinite(torque)) and np.all(np.isfinite(zeta))):
+            msg = f"FT-PP-SMC-IS produced a non-finite torque at {stamp_ns} ns (e = {e.tolist()}): step rejected"
+            raise MessageRejected(msg)
+        clipped = torque - demanded
+        delta_s = gain0 * (self.nominal.inverse_mass(x.q) @ clipped) if np.any(clipped != 0.0) else np.zeros(6)
+        self.clock.commit(stamp_ns)
+        self.rho0, self.side, self.zeta, self._delta_s = rho0, side, zeta, delta_s
+        return Arm6LawOutput(tuple(torque.tolist()), tuple(demanded.tolist()), tuple(s.tolist()),
+                             tuple(b_l.tolist()), tuple(b_u.tolist()), tuple(zeta.tolist()))
+

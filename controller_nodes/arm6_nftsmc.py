@@ -1,0 +1,105 @@
+"""NFTSMC baseline of seed 000 (ref. [27] family: non-singular fast terminal SMC), SPEC 8.4 form.
+
+Per joint, e = q - q_d (wrapped), e_dot = qdot - qdot_d::
+
+    s        = e + k1 sig^g1(e) + k2 sig^g2(e_dot)                  (k1 = 1, g1 = 2, k2 = 0.5, g2 = 1.5)
+    e_ddot   = -sig^(2 - g2)(e_dot) (1 + k1 g1 |e|^(g1 - 1)) / (k2 g2) - c1 s - c2 sig^rho(s) - K sw(s)
+    tau      = M0 (qddot_d + e_ddot) + n0,  clipped to the torque limits
+
+so s_dot = k2 g2 |e_dot|^(g2 - 1) (e_ddot - e_ddot_eq) has the sign of the reaching terms.
+sw(s) = tanh(s / eps) (eps = ``boundary`` > 0) or sign(s) (eps = 0).  The gains live in the
+scenario files (the paper prints none); M0, n0 are the 0.8-scaled nominal model of SPEC 8.4.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+from controller_nodes.arm6_common import (
+    Arm6LawOutput, StepClock, check_inputs, non_negative_six, sig_array, torque_limits, wrapped_error,
+)
+from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_vehicles.arm6.description import load_arm6_description
+from marine_vehicles.arm6.nominal import NominalArm6
+
+__all__ = ["NFTSMC", "NFTSMCConfig", "NFTSMC_PARAMETERS"]
+
+_P = "nftsmc."
+NFTSMC_PARAMETERS: tuple[ParameterSpec, ...] = (
+    vehicle_file_parameter("marine_vehicles/arm6/arm6.yaml", "for the nominal model and the torque limits"),
+    ParameterSpec(_P + "k1", 1.0, "k1 of k1 sig^g1(e)", 0.0, 1e4),
+    ParameterSpec(_P + "g1", 2.0, "g1 > g2", 1.0, 10.0),
+    ParameterSpec(_P + "k2", 0.5, "k2 of k2 sig^g2(e_dot)", 1e-6, 1e4),
+    ParameterSpec(_P + "g2", 1.5, "g2 in (1, 2)", 1.001, 1.999),
+    ParameterSpec(_P + "c1", [20.0] * 6, "linear reaching gain per joint (1/s^2 units of e_ddot per s)"),
+    ParameterSpec(_P + "c2", [10.0] * 6, "power reaching gain per joint"),
+    ParameterSpec(_P + "rho", 0.5, "power of the reaching term sig^rho(s)", 0.0, 1.0),
+    ParameterSpec(_P + "switching", [5.0] * 6, "switching gain K per joint (rad/s^2)"),
+    ParameterSpec(_P + "boundary", 0.0, "eps of tanh(s / eps); 0: sign(s)", 0.0, 10.0),
+)
+
+
+@dataclass(frozen=True)
+class NFTSMCConfig:
+    """Validated NFTSMC gains."""
+
+    vehicle_file: str
+    k1: float
+    g1: float
+    k2: float
+    g2: float
+    c1: np.ndarray
+    c2: np.ndarray
+    rho: float
+    switching: np.ndarray
+    boundary: float
+
+    PARAMETERS = NFTSMC_PARAMETERS
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> "NFTSMCConfig":
+        """Build from a flat mapping; ParameterError names the rule broken."""
+        p = resolve_parameters(NFTSMC_PARAMETERS, given)
+        if not p[_P + "g1"] > p[_P + "g2"]:
+            msg = f"parameters '{_P}g1' = {p[_P + 'g1']} / '{_P}g2' = {p[_P + 'g2']} break the rule g1 > g2"
+            raise ParameterError(msg)
+        return cls(vehicle_file=p["vehicle_file"], k1=p[_P + "k1"], g1=p[_P + "g1"], k2=p[_P + "k2"], g2=p[_P + "g2"],
+                   c1=non_negative_six(p, _P + "c1"), c2=non_negative_six(p, _P + "c2"), rho=p[_P + "rho"],
+                   switching=non_negative_six(p, _P + "switching"), boundary=p[_P + "boundary"])
+
+
+class NFTSMC:
+    """The NFTSMC baseline; see the module docstring."""
+
+    def __init__(self, config: NFTSMCConfig) -> None:
+        self.config = config
+        description = load_arm6_description(config.vehicle_file or None)
+        self.nominal = NominalArm6(description)
+        self.limit = torque_limits(description)
+        self.clock = StepClock()
+
+    def step(self, stamp_ns: int, *, position: Sequence[float], velocity: Sequence[float],
+             reference_position: Sequence[float], reference_velocity: Sequence[float],
+             reference_acceleration: Sequence[float]) -> Arm6LawOutput:
+        """One control step at ``stamp_ns``; MessageRejected (state unchanged) on bad inputs."""
+        c = self.config
+        self.clock.peek(stamp_ns)
+        x = check_inputs(position, velocity, reference_position, reference_velocity, reference_acceleration)
+        e = wrapped_error(x.q, x.q_d)
+        edot = x.qdot - x.qdot_d
+        s = e + c.k1 * sig_array(e, c.g1) + c.k2 * sig_array(edot, c.g2)
+        switch = np.tanh(s / c.boundary) if c.boundary > 0.0 else np.sign(s)
+        equivalent = -sig_array(edot, 2.0 - c.g2) * (1.0 + c.k1 * c.g1 * np.abs(e) ** (c.g1 - 1.0)) / (c.k2 * c.g2)
+        eddot = equivalent - c.c1 * s - c.c2 * sig_array(s, c.rho) - c.switching * switch
+        mass, bias = self.nominal.mass_and_bias(x.q, x.qdot)
+        demanded = mass @ (x.qddot_d + eddot) + bias
+        torque = np.clip(demanded, -self.limit, self.limit)
+        if not np.all(np.isfinite(torque)):
+            msg = f"NFTSMC produced a non-finite torque at {stamp_ns} ns: step rejected"
+            raise MessageRejected(msg)
+        self.clock.commit(stamp_ns)
+        return Arm6LawOutput(tuple(torque.tolist()), tuple(demanded.tolist()), tuple(s.tolist()), None, None, None)

@@ -1,0 +1,172 @@
+"""Reference generator of the seed 000 arm (SPEC 8.4 cases), no rclpy.
+
+Two modes, chosen by ``mode``:
+
+* ``joint_step``: q_d = ``step.target`` from t = 0 (``arm6_step``: all joints 0 -> 0.8 rad),
+  qdot_d = qddot_d = 0;
+* ``ee_helix``: the end-effector helix x = cx + R cos(wt), y = cy + R sin(wt),
+  z = cz + A_z sin(w t / 2), tool orientation fixed (``helix.rpy``; default tool z pointing down),
+  joint references by damped-least-squares IK on Pinocchio (warm-started from the previous
+  solution, angles wrapped, clipped to ``joint_lower`` / ``joint_upper``), qdot_d = J^+ V_d and
+  qddot_d = J^+ (A_d - Jdot qdot_d).  A target the IK does not reach within ``ik.tolerance`` is
+  reported (``reachable`` False, ``unreachable_count``) and the last reached joint reference is
+  held with zero rate and acceleration.
+
+Every sample also carries the desired tool pose (FK of q_d in ``joint_step``, the helix point in
+``ee_helix``) for the ``ee_pose/desired`` topic.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Mapping, NamedTuple
+
+import numpy as np
+
+from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.mathutils import stamp_ns_of
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_vehicles.arm6.description import load_arm6_description
+from marine_vehicles.arm6.kinematics import Arm6Kinematics, quaternion_from_rotation, rotation_from_rpy
+
+__all__ = ["ARM6_REFERENCE_PARAMETERS", "Arm6Reference", "Arm6ReferenceConfig", "Arm6ReferenceSample"]
+
+_PI = math.pi
+MODES = ("joint_step", "ee_helix")
+
+ARM6_REFERENCE_PARAMETERS: tuple[ParameterSpec, ...] = (
+    vehicle_file_parameter("marine_vehicles/arm6/arm6.yaml"),
+    ParameterSpec("mode", "joint_step", f"reference mode, one of {MODES}"),
+    ParameterSpec("step.target", [0.8] * 6, "joint_step: q_d joint1..joint6 (rad)"),
+    ParameterSpec("helix.centre", [0.75, 0.0, -0.20], "ee_helix: (cx, cy, cz) in the arm base frame (m)"),
+    ParameterSpec("helix.radius", 0.15, "ee_helix: R (m)", 0.0, 2.0),
+    ParameterSpec("helix.z_amplitude", 0.10, "ee_helix: A_z (m)", 0.0, 2.0),
+    ParameterSpec("helix.omega", 2.0 * _PI / 5.0, "ee_helix: w (rad/s)", 0.0, 100.0),
+    ParameterSpec("helix.rpy", [_PI, 0.0, 0.0], "ee_helix: tool orientation roll, pitch, yaw (rad); default: z down"),
+    ParameterSpec("ik.seed", [0.0, 0.3, 1.8, 0.0, 0.6, 0.0], "ee_helix: IK start at t = 0 (picks the elbow-up branch)"),
+    ParameterSpec("ik.damping", 1e-3, "DLS damping lambda", 0.0, 10.0),
+    ParameterSpec("ik.tolerance", 1e-9, "IK residual |log6| below which the target is reached", 1e-14, 1.0),
+    ParameterSpec("ik.max_iterations", 50, "IK iterations per sample", 1, 10000),
+    ParameterSpec("joint_lower", [-_PI] * 6, "lower joint limits (rad), within [-pi, pi]"),
+    ParameterSpec("joint_upper", [_PI] * 6, "upper joint limits (rad), within [-pi, pi]"),
+)
+
+
+class Arm6ReferenceSample(NamedTuple):
+    """One reference sample at a stamp."""
+
+    position: tuple[float, ...]
+    velocity: tuple[float, ...]
+    acceleration: tuple[float, ...]
+    ee_position: tuple[float, float, float]
+    ee_orientation: tuple[float, float, float, float]   # quaternion (x, y, z, w)
+    reachable: bool
+    ik_residual: float
+
+
+def _vector(p: Mapping[str, Any], name: str, size: int) -> np.ndarray:
+    value = p[name]
+    if len(value) != size:
+        msg = f"parameter '{name}' has {len(value)} values, expected {size}"
+        raise ParameterError(msg)
+    return np.array(value, dtype=float)
+
+
+@dataclass(frozen=True)
+class Arm6ReferenceConfig:
+    """Validated reference parameters."""
+
+    vehicle_file: str
+    mode: str
+    target: np.ndarray
+    centre: np.ndarray
+    radius: float
+    z_amplitude: float
+    omega: float
+    rotation: np.ndarray
+    seed: np.ndarray
+    damping: float
+    tolerance: float
+    max_iterations: int
+    lower: np.ndarray
+    upper: np.ndarray
+
+    PARAMETERS = ARM6_REFERENCE_PARAMETERS
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> "Arm6ReferenceConfig":
+        """Build from a flat parameter mapping; ParameterError names the broken rule."""
+        p = resolve_parameters(ARM6_REFERENCE_PARAMETERS, given)
+        if p["mode"] not in MODES:
+            msg = f"parameter 'mode' = {p['mode']!r} breaks the rule mode in {MODES}"
+            raise ParameterError(msg)
+        lower, upper = _vector(p, "joint_lower", 6), _vector(p, "joint_upper", 6)
+        if np.any(lower >= upper) or np.any(lower < -_PI) or np.any(upper > _PI):
+            msg = f"parameters 'joint_lower' {lower.tolist()} / 'joint_upper' {upper.tolist()} break -pi <= lower < upper <= pi"
+            raise ParameterError(msg)
+        target = _vector(p, "step.target", 6)
+        if np.any(target < lower) or np.any(target > upper):
+            msg = f"parameter 'step.target' = {target.tolist()} lies outside the joint limits"
+            raise ParameterError(msg)
+        rpy = _vector(p, "helix.rpy", 3)
+        return cls(vehicle_file=p["vehicle_file"], mode=p["mode"], target=target,
+                   centre=_vector(p, "helix.centre", 3), radius=p["helix.radius"], z_amplitude=p["helix.z_amplitude"],
+                   omega=p["helix.omega"], rotation=rotation_from_rpy(*rpy), seed=_vector(p, "ik.seed", 6),
+                   damping=p["ik.damping"], tolerance=p["ik.tolerance"], max_iterations=int(p["ik.max_iterations"]),
+                   lower=lower, upper=upper)
+
+
+class Arm6Reference:
+    """Samples the reference at a stamp; see the module docstring."""
+
+    def __init__(self, config: Arm6ReferenceConfig) -> None:
+        self.config = config
+        self.kinematics = Arm6Kinematics(load_arm6_description(config.vehicle_file or None))
+        self._last_q = config.seed.copy()
+        self._last_stamp: int | None = None
+        self.unreachable_count = 0
+        self._quaternion = quaternion_from_rotation(config.rotation)
+
+    def helix(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Desired tool position, velocity and acceleration of the helix at time t."""
+        c = self.config
+        w, r, az = c.omega, c.radius, c.z_amplitude
+        cw, sw = math.cos(w * t), math.sin(w * t)
+        ch, sh = math.cos(0.5 * w * t), math.sin(0.5 * w * t)
+        position = c.centre + np.array([r * cw, r * sw, az * sh])
+        velocity = np.array([-r * w * sw, r * w * cw, 0.5 * az * w * ch])
+        acceleration = np.array([-r * w * w * cw, -r * w * w * sw, -0.25 * az * w * w * sh])
+        return position, velocity, acceleration
+
+    def step(self, stamp_ns: int) -> Arm6ReferenceSample:
+        """The reference at ``stamp_ns``; MessageRejected for a stamp not after the previous one."""
+        stamp = stamp_ns_of(stamp_ns)
+        if self._last_stamp is not None and stamp <= self._last_stamp:
+            msg = f"reference stamp {stamp} ns is not after {self._last_stamp} ns"
+            raise MessageRejected(msg)
+        self._last_stamp = stamp
+        t = stamp * 1e-9
+        c = self.config
+        if c.mode == "joint_step":
+            position, rotation = self.kinematics.tool_pose(c.target)
+            zero = (0.0,) * 6
+            return Arm6ReferenceSample(tuple(c.target.tolist()), zero, zero, tuple(position.tolist()),
+                                       quaternion_from_rotation(rotation), True, 0.0)
+        return self._helix_sample(t)
+
+    def _helix_sample(self, t: float) -> Arm6ReferenceSample:
+        c = self.config
+        position, velocity, acceleration = self.helix(t)
+        result = self.kinematics.solve(position, c.rotation, self._last_q, lower=c.lower, upper=c.upper,
+                                       damping=c.damping, tolerance=c.tolerance, max_iterations=c.max_iterations)
+        ee = tuple(position.tolist())
+        if not result.converged:
+            self.unreachable_count += 1
+            zero = (0.0,) * 6
+            return Arm6ReferenceSample(tuple(self._last_q.tolist()), zero, zero, ee, self._quaternion, False, result.residual)
+        self._last_q = result.q
+        zero3 = np.zeros(3)
+        qdot, qddot = self.kinematics.rates(result.q, velocity, zero3, acceleration, zero3, c.damping * 1e-3)
+        return Arm6ReferenceSample(tuple(result.q.tolist()), tuple(qdot.tolist()), tuple(qddot.tolist()), ee,
+                                   self._quaternion, True, result.residual)

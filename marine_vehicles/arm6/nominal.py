@@ -1,0 +1,34 @@
+"""The nominal model every arm controller knows (SPEC 8.4): rigid body with masses, inertias and
+armature scaled by ``nominal_scale`` (0.8), reduced gravity; no added mass, drag, friction or
+disturbance knowledge.  A thin Pinocchio wrapper so the laws never import Pinocchio themselves.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+
+from marine_vehicles.arm6.description import Arm6Description
+from marine_vehicles.arm6.model import nominal_model
+
+__all__ = ["NominalArm6"]
+
+
+class NominalArm6:
+    """M_0(q) and n_0(q, qdot) = C_0 qdot + g_0 of the nominal arm."""
+
+    def __init__(self, description: Arm6Description) -> None:
+        self.model = nominal_model(description)
+        self.data = self.model.createData()
+
+    def mass_and_bias(self, q: np.ndarray, qdot: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(M_0(q) symmetric, n_0(q, qdot)): CRBA and the nonlinear effects (Coriolis + gravity)."""
+        model, data = self.model, self.data
+        mass = np.array(pin.crba(model, data, q))
+        mass = 0.5 * (mass + mass.T)      # 4.x fills M fully, 3.x only its upper triangle (SPEC 8.4)
+        return mass, np.array(pin.nonLinearEffects(model, data, q, qdot))
+
+    def inverse_mass(self, q: np.ndarray) -> np.ndarray:
+        """M_0(q)^-1 (symmetric)."""
+        inv = np.array(pin.computeMinverse(self.model, self.data, q))
+        return np.triu(inv) + np.triu(inv, 1).T

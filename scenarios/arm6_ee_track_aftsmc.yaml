@@ -1,0 +1,56 @@
+# Seed 000 end-effector 3-D tracking case, baseline AFTSMC as fixed by SPEC 8.4: 10 s helix x = 0.75 + 0.15 cos wt, y = 0.15 sin wt,
+# z = -0.20 + 0.10 sin(wt/2), w = 2 pi / 5, tool down, joint references by DLS IK, initial joint error +-0.05 rad; on
+# the 0.8-scaled nominal model; exact plant (Morison drag, anisotropic added mass, friction, d(t)).
+# ROS 2 params-file layout: one section per node; the in-process loop reads the same file.
+scenario:
+  ros__parameters:
+    name: arm6_ee_track_aftsmc
+    description: "Seed 000 end-effector helix, 10 s (SPEC 8.4), baseline AFTSMC"
+    executables: [plant_sim_node/arm6_plant, guidance_node/arm6_reference, controller_nodes/arm6_controller, marine_bags/recorder]
+plant:
+  ros__parameters:
+    use_sim_time: false
+    vehicle_file: ""
+    control_period: 0.001
+    integration_step: 0.001
+    duration: 10.0
+    initial_position: [0.05, -0.037222546175, 0.812745786409, -0.05, -0.725523240213, -0.05]   # IK at t = 0 +- 0.05 rad
+    initial_velocity: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    added_mass: exact
+    drag: true
+    friction: true
+    disturbance: true
+guidance:
+  ros__parameters:
+    use_sim_time: true
+    mode: ee_helix
+    helix:
+      centre: [0.75, 0.0, -0.20]
+      radius: 0.15
+      z_amplitude: 0.10
+      omega: 1.2566370614359172      # 2 pi / 5
+      rpy: [3.141592653589793, 0.0, 0.0]   # tool z pointing down
+    ik:
+      seed: [0.0, 0.3, 1.8, 0.0, 0.6, 0.0]
+      damping: 0.001
+      tolerance: 1.0e-09
+      max_iterations: 50
+controller:
+  ros__parameters:
+    use_sim_time: true
+    method: aftsmc
+    aftsmc:                 # ref. [28] family, SPEC 8.4 surface; gains ours (the paper prints none)
+      l1: 3.0
+      r: 0.5
+      eps_f: 0.01
+      l2: 1.0
+      g: 1.5
+      c: [10.0, 10.0, 10.0, 10.0, 10.0, 10.0]
+      gamma: [5.0, 5.0, 10.0, 200.0, 200.0, 200.0]
+      initial_gain: [1.0, 1.0, 2.0, 20.0, 20.0, 20.0]
+      max_gain: [5.0, 5.0, 15.0, 150.0, 150.0, 150.0]   # rad/s^2: friction + d over the wrist's small inertia
+      boundary: 0.0
+recorder:
+  ros__parameters:
+    use_sim_time: true
+    topics: [/clock, joint_states, joint_reference, joint_commands, disturbance/truth, ee_pose, ee_pose/desired, controller/funnel, controller/auxiliary, diagnostics]

@@ -1,0 +1,48 @@
+# Seed 000 joint step case as fixed by SPEC 8.4: every joint 0 -> 0.8 rad, 3 s, FT-PP-SMC-IS on
+# the 0.8-scaled nominal model; exact plant (Morison drag, anisotropic added mass, friction, d(t)).
+# ROS 2 params-file layout: one section per node; the in-process loop reads the same file.
+scenario:
+  ros__parameters:
+    name: arm6_step
+    description: "Seed 000 joint step 0 -> 0.8 rad (SPEC 8.4), FT-PP-SMC-IS"
+    executables: [plant_sim_node/arm6_plant, guidance_node/arm6_reference, controller_nodes/arm6_controller, marine_bags/recorder]
+plant:
+  ros__parameters:
+    use_sim_time: false
+    vehicle_file: ""
+    control_period: 0.001
+    integration_step: 0.001
+    duration: 3.0
+    initial_position: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    initial_velocity: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    added_mass: exact
+    drag: true
+    friction: true
+    disturbance: true
+guidance:
+  ros__parameters:
+    use_sim_time: true
+    mode: joint_step
+    step:
+      target: [0.8, 0.8, 0.8, 0.8, 0.8, 0.8]
+controller:
+  ros__parameters:
+    use_sim_time: true
+    method: ftppsmc_is
+    ftppsmc:
+      ppf:
+        rho_inf: [0.01, 0.01, 0.01, 0.01, 0.01, 0.01]
+        settling_time: 2.0
+        kappa: 3.0
+        delta: 0.1
+        initial_ratio: 0.63
+        conservatism: 0.9
+      robust:
+        d_bar: [30.0, 40.0, 25.0, 8.0, 8.0, 4.0]
+        phi_q: [0.01, 0.01, 0.02, 0.08, 0.08, 0.08]
+      auxiliary:
+        enabled: true
+recorder:
+  ros__parameters:
+    use_sim_time: true
+    topics: [/clock, joint_states, joint_reference, joint_commands, disturbance/truth, ee_pose, ee_pose/desired, controller/funnel, controller/auxiliary, diagnostics]
