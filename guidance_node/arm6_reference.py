@@ -1,6 +1,6 @@
 """Reference generator of the seed 000 arm (SPEC 8.4 cases), no rclpy.
 
-Two modes, chosen by ``mode``:
+Two trajectories, chosen by ``trajectory``:
 
 * ``joint_step``: q_d = ``step.target`` from t = 0 (``arm6_step``: all joints 0 -> 0.8 rad),
   qdot_d = qddot_d = 0;
@@ -37,7 +37,7 @@ MODES = ("joint_step", "ee_helix")
 
 ARM6_REFERENCE_PARAMETERS: tuple[ParameterSpec, ...] = (
     vehicle_file_parameter("marine_vehicles/arm6/arm6.yaml"),
-    ParameterSpec("mode", "joint_step", f"reference mode, one of {MODES}"),
+    ParameterSpec("trajectory", "joint_step", f"reference trajectory, one of {MODES}"),
     ParameterSpec("step.target", [0.8] * 6, "joint_step: q_d joint1..joint6 (rad)"),
     ParameterSpec("helix.centre", [0.75, 0.0, -0.20], "ee_helix: (cx, cy, cz) in the arm base frame (m)"),
     ParameterSpec("helix.radius", 0.15, "ee_helix: R (m)", 0.0, 2.0),
@@ -78,7 +78,7 @@ class Arm6ReferenceConfig:
     """Validated reference parameters."""
 
     vehicle_file: str
-    mode: str
+    trajectory: str
     target: np.ndarray
     centre: np.ndarray
     radius: float
@@ -98,8 +98,8 @@ class Arm6ReferenceConfig:
     def from_parameters(cls, given: Mapping[str, Any]) -> "Arm6ReferenceConfig":
         """Build from a flat parameter mapping; ParameterError names the broken rule."""
         p = resolve_parameters(ARM6_REFERENCE_PARAMETERS, given)
-        if p["mode"] not in MODES:
-            msg = f"parameter 'mode' = {p['mode']!r} breaks the rule mode in {MODES}"
+        if p["trajectory"] not in MODES:
+            msg = f"parameter 'trajectory' = {p['trajectory']!r} breaks the rule trajectory in {MODES}"
             raise ParameterError(msg)
         lower, upper = _vector(p, "joint_lower", 6), _vector(p, "joint_upper", 6)
         if np.any(lower >= upper) or np.any(lower < -_PI) or np.any(upper > _PI):
@@ -110,7 +110,7 @@ class Arm6ReferenceConfig:
             msg = f"parameter 'step.target' = {target.tolist()} lies outside the joint limits"
             raise ParameterError(msg)
         rpy = _vector(p, "helix.rpy", 3)
-        return cls(vehicle_file=p["vehicle_file"], mode=p["mode"], target=target,
+        return cls(vehicle_file=p["vehicle_file"], trajectory=p["trajectory"], target=target,
                    centre=_vector(p, "helix.centre", 3), radius=p["helix.radius"], z_amplitude=p["helix.z_amplitude"],
                    omega=p["helix.omega"], rotation=rotation_from_rpy(*rpy), seed=_vector(p, "ik.seed", 6),
                    damping=p["ik.damping"], tolerance=p["ik.tolerance"], max_iterations=int(p["ik.max_iterations"]),
@@ -148,7 +148,7 @@ class Arm6Reference:
         self._last_stamp = stamp
         t = stamp * 1e-9
         c = self.config
-        if c.mode == "joint_step":
+        if c.trajectory == "joint_step":
             position, rotation = self.kinematics.tool_pose(c.target)
             zero = (0.0,) * 6
             return Arm6ReferenceSample(tuple(c.target.tolist()), zero, zero, tuple(position.tolist()),

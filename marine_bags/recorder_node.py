@@ -20,7 +20,8 @@ index, metadata.yaml counts) outside the signal handler.
 
 Parameters: ``output_dir`` (bag directory, must not exist; default ``bags/run_<UTC time>``),
 ``scenario_file`` (its content goes into the bag metadata), ``topics`` (default all of SPEC 3,
-relative names resolve in the node's namespace), ``chunk_size`` (bytes, 64-256 KiB),
+relative names resolve in the node's namespace), ``topic_types`` (``topic=pkg/msg/Type`` entries for
+topics beyond SPEC 3 or of another type, e.g. the arm's), ``chunk_size`` (bytes, 64-256 KiB),
 ``compression`` (zstd, lz4, none), ``qos_depth``, ``durability``, ``poll_period`` (s).
 """
 
@@ -52,6 +53,8 @@ RECORDER_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("output_dir", "", "bag directory to create (empty: bags/run_<UTC time>)"),
     ParameterSpec("scenario_file", "", "scenario YAML whose content is stored in the bag metadata"),
     ParameterSpec("topics", tuple(ALL_TOPICS), "topics to record (SPEC 3 names; relative ones resolve in the namespace)"),
+    ParameterSpec("topic_types", ("",), "extra or changed topic types as 'topic=pkg/msg/Type' (e.g. the arm's, "
+                  "marine_msgs_py.arm6_topics); empty entries ignored"),
     ParameterSpec("chunk_size", DEFAULT_CHUNK_SIZE, "MCAP chunk size in bytes (a crash loses at most one chunk)",
                   minimum=MIN_CHUNK_SIZE, maximum=MAX_CHUNK_SIZE),
     ParameterSpec("compression", "zstd", "chunk compression: zstd, lz4 or none"),
@@ -62,15 +65,31 @@ RECORDER_PARAMETERS: tuple[ParameterSpec, ...] = (
 )
 
 
+def _topic_types(entries: Sequence[str]) -> dict[str, str]:
+    """``{topic: type}`` of ``topic=pkg/msg/Type`` entries (ParameterError on a malformed one)."""
+    out = {}
+    for entry in entries:
+        if not entry:
+            continue
+        topic, sep, msgtype = entry.partition("=")
+        if not sep or not topic or msgtype.count("/") != 2:
+            msg = f"parameter 'topic_types' entry {entry!r} must read 'topic=pkg/msg/Type'"
+            raise ParameterError(msg)
+        out[topic] = msgtype
+    return out
+
+
 class RecorderNode(MarineNode):
     """Subscribe raw to the configured topics and write every message to a :class:`BagWriter`."""
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("recorder", RECORDER_PARAMETERS, **kwargs)
         params = resolve_parameters(RECORDER_PARAMETERS, self.parameters)
+        self.topic_types = {**TOPIC_TYPES, **_topic_types(params["topic_types"])}
         for topic in params["topics"]:
-            if topic not in TOPIC_TYPES:
-                msg = f"parameter 'topics' = {list(params['topics'])!r}: {topic!r} is not a SPEC 3 topic ({list(ALL_TOPICS)})"
+            if topic not in self.topic_types:
+                msg = (f"parameter 'topics' = {list(params['topics'])!r}: {topic!r} is neither a SPEC 3 topic "
+                       f"({list(ALL_TOPICS)}) nor given in 'topic_types'")
                 raise ParameterError(msg)
         output = params["output_dir"] or time.strftime("bags/run_%Y%m%dT%H%M%SZ", time.gmtime())
         depth = int(params["qos_depth"])
@@ -90,7 +109,7 @@ class RecorderNode(MarineNode):
         self._subscriptions_by_topic: dict[str, Any] = {}
         self._sim_time_ns: int | None = None   # last /clock received (log time with use_sim_time)
         for topic in params["topics"]:
-            msgtype = TOPIC_TYPES[topic]
+            msgtype = self.topic_types[topic]
             sub = self.create_subscription(import_message_type(msgtype), topic, self._callback_for(topic),
                                            volatile_qos if topic == DIAGNOSTICS else self.qos, raw=True)
             name = sub.topic_name  # fully qualified, as ros2 bag stores it

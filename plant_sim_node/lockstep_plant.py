@@ -5,7 +5,7 @@ same for every vehicle:
 
 * ``/clock`` and the diagnostics cadence (every ``diagnostics_period`` sim seconds);
 * lock-step (``mode: lockstep``, default): wait until ``min_subscribers`` nodes subscribe to
-  ``odom``, publish step k, accept only the command stamped t_k (:class:`CommandGate`), integrate
+  ``odom`` (:attr:`~LockstepPlantNode.PRIMARY_OUTPUT`: ``joint_states`` for the arm), publish step k, accept only the command stamped t_k (:class:`CommandGate`), integrate
   to t_k+1, repeat; abort with exit code 3 when no valid command arrives within
   ``lockstep_timeout`` wall seconds; after the last step flush every output and finish with 0;
 * real-time (``mode: realtime``): a wall timer steps the core with the latest valid command held;
@@ -66,6 +66,8 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
     FAIL_SAFE_TEXT = "zero command"
     #: How a command is named in rejection reasons.
     COMMAND_LABEL = "command"
+    #: The output every loop node subscribes (lock-step waits for ``min_subscribers`` of it).
+    PRIMARY_OUTPUT = ODOM
 
     def __init__(self, node_name: str, specs: Sequence[ParameterSpec], **kwargs: Any) -> None:
         super().__init__(node_name, (*specs, *LOCKSTEP_PLANT_PARAMETERS), **kwargs)
@@ -160,7 +162,7 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
     def _start_when_subscribed(self) -> None:
         # matched counts come from DDS itself (not the ROS graph), so step 0 reaches every reader
         for pub in self._outputs:
-            needed = self._min_subscribers if pub.topic_name.endswith("/" + ODOM) else self._min_per_output
+            needed = self._min_subscribers if pub.topic_name.endswith("/" + self.PRIMARY_OUTPUT) else self._min_per_output
             if pub.get_subscription_count() < needed:
                 return
         self._start_timer.cancel()

@@ -23,7 +23,7 @@ plant:
 guidance:
   ros__parameters:
     use_sim_time: true
-    mode: ee_helix
+    trajectory: ee_helix
     helix:
       centre: [0.75, 0.0, -0.20]
       radius: 0.15
@@ -56,3 +56,9 @@ recorder:
   ros__parameters:
     use_sim_time: true
     topics: [/clock, joint_states, joint_reference, joint_commands, disturbance/truth, ee_pose, ee_pose/desired, controller/funnel, controller/auxiliary, diagnostics]
+    topic_types:            # the arm's topics (marine_msgs_py.arm6_topics.ARM6_TOPIC_TYPES)
+      - disturbance/truth=sensor_msgs/msg/JointState
+      - ee_pose=geometry_msgs/msg/PoseStamped
+      - ee_pose/desired=geometry_msgs/msg/PoseStamped
+      - controller/funnel=sensor_msgs/msg/JointState
+      - controller/auxiliary=sensor_msgs/msg/JointState

@@ -22,7 +22,7 @@ plant:
 guidance:
   ros__parameters:
     use_sim_time: true
-    mode: joint_step
+    trajectory: joint_step
     step:
       target: [0.8, 0.8, 0.8, 0.8, 0.8, 0.8]
 controller:
@@ -44,3 +44,9 @@ recorder:
   ros__parameters:
     use_sim_time: true
     topics: [/clock, joint_states, joint_reference, joint_commands, disturbance/truth, ee_pose, ee_pose/desired, controller/funnel, controller/auxiliary, diagnostics]
+    topic_types:            # the arm's topics (marine_msgs_py.arm6_topics.ARM6_TOPIC_TYPES)
+      - disturbance/truth=sensor_msgs/msg/JointState
+      - ee_pose=geometry_msgs/msg/PoseStamped
+      - ee_pose/desired=geometry_msgs/msg/PoseStamped
+      - controller/funnel=sensor_msgs/msg/JointState
+      - controller/auxiliary=sensor_msgs/msg/JointState

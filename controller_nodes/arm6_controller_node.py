@@ -1,0 +1,108 @@
+"""``arm6_controller``: the seed 000 arm laws as a ROS 2 node (node ``controller``).
+
+A thin wrapper around the law that parameter ``method`` picks from
+:data:`controller_nodes.arm6_laws.ARM6_LAWS` (``ftppsmc_is``, ``nftsmc``, ``aftsmc``); the law's own
+parameters are declared after ``method`` is read.  Per stamp t_k, on ``joint_states`` (q, qdot) and
+``joint_reference`` (q_d, qdot_d, qddot_d in ``effort``) synchronised on the exact stamp, it runs one
+law step and publishes ``joint_commands`` (JointState, torques in ``effort``, already clipped to the
+limits) stamped t_k; FT-PP-SMC-IS also publishes ``controller/funnel`` (-b_L in ``position``, b_U
+in ``effort``) and ``controller/auxiliary`` (s in ``position``, zeta in ``effort``), so a bag holds
+them (:mod:`marine_msgs_py.arm6_topics`).
+
+Rejected inputs (NaN/Inf, wrong joint names or counts, repeated, backward or future stamps, a
+rejected law step) are counted on ``diagnostics`` and get no answer; the law's state is untouched.
+The node has no safe output of its own in real time: zero torque would drop the arm, so it stays
+silent and the plant's fail-safe holds the position.
+"""
+
+from __future__ import annotations
+
+import sys
+from typing import Any, Mapping, Sequence
+
+from sensor_msgs.msg import JointState
+
+from controller_nodes.arm6_common import Arm6LawOutput
+from controller_nodes.arm6_laws import ARM6_LAWS, Arm6Law, law_spec
+from marine_msgs_py.arm6_messages import (
+    funnel_message, joint_command_message, joint_effort_message, joint_reference_from_message,
+    joint_states_from_message,
+)
+from marine_msgs_py.arm6_topics import AUXILIARY, FUNNEL
+from marine_msgs_py.node_base import run_node
+from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS, SynchronizedNode
+from marine_msgs_py.topics import JOINT_COMMANDS, JOINT_REFERENCE, JOINT_STATES
+
+__all__ = ["Arm6ControllerNode", "NODE_PARAMETERS", "main"]
+
+#: ``method``, then the time mode, watchdog, QoS depth and diagnostics cadence.
+NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
+    ParameterSpec("method", "ftppsmc_is", f"arm law, one of {tuple(ARM6_LAWS)} (its gains are declared after it)"),
+    *SYNC_NODE_PARAMETERS,
+)
+
+
+class Arm6ControllerNode(SynchronizedNode):
+    """The seed 000 controller node; see the module docstring."""
+
+    CORE_SOURCE = JOINT_STATES
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__("controller", NODE_PARAMETERS[:1], **kwargs)
+        p = self.parameters
+        self.method: str = p["method"]
+        spec = law_spec(self.method)
+        self.config = spec.config_class.from_parameters(p)
+        self.law: Arm6Law = spec.core_class(self.config)
+        self.last_output: Arm6LawOutput | None = None
+        self.clipped_commands = 0
+        self._pub = self.create_publisher(JointState, JOINT_COMMANDS, self.qos)
+        self._funnel_pub = self.create_publisher(JointState, FUNNEL, self.qos)
+        self._auxiliary_pub = self.create_publisher(JointState, AUXILIARY, self.qos)
+        self.add_input("joint_states", JointState, JOINT_STATES, joint_states_from_message, self.on_joint_states)
+        self.add_input("reference", JointState, JOINT_REFERENCE, joint_reference_from_message, self.on_reference)
+        self.health.flags["method"] = self.method
+
+    def more_parameters(self, declared: dict[str, Any]) -> Sequence[ParameterSpec]:
+        """The parameters of the law that ``method`` names (ParameterError if it names none)."""
+        return law_spec(declared["method"]).parameters
+
+    def on_joint_states(self, msg: JointState) -> None:
+        """Measured (q, qdot)."""
+        self.receive("joint_states", msg)
+
+    def on_reference(self, msg: JointState) -> None:
+        """(q_d, qdot_d, qddot_d)."""
+        self.receive("reference", msg)
+
+    def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> Arm6LawOutput:
+        """Law step for the complete input set of ``stamp_ns``; publish the command (and funnel)."""
+        q, qdot = values["joint_states"]
+        q_d, qdot_d, qddot_d = values["reference"]
+        out = self.law.step(stamp_ns, position=q, velocity=qdot, reference_position=q_d, reference_velocity=qdot_d,
+                            reference_acceleration=qddot_d)
+        self.require_finite(out.torque, f"joint torque at {stamp_ns} ns")
+        self._pub.publish(joint_command_message(stamp_ns, out.torque, serialized=True))
+        if out.lower is not None and out.upper is not None:
+            self._funnel_pub.publish(funnel_message(stamp_ns, out.lower, out.upper, serialized=True))
+        if out.auxiliary is not None:
+            self._auxiliary_pub.publish(joint_effort_message(stamp_ns, out.auxiliary, position=out.surface,
+                                                             serialized=True))
+        if out.torque != out.demanded:
+            self.clipped_commands += 1
+        self.last_output = out
+        return out
+
+    def report(self, output: Arm6LawOutput) -> None:
+        self.health.flags["torque"] = " ".join(f"{x:.6g}" for x in output.torque)
+        self.health.flags["clipped_commands"] = str(self.clipped_commands)
+
+
+def main(args: list[str] | None = None) -> None:
+    """Console-script entry point ``arm6_controller``."""
+    sys.exit(run_node(Arm6ControllerNode, args))
+
+
+if __name__ == "__main__":
+    main()
