@@ -49,7 +49,7 @@ controller:
         conservatism: 0.9
       robust:
         d_bar: [30.0, 40.0, 25.0, 8.0, 8.0, 4.0]
-        phi_q: [0.01, 0.01, 0.02, 0.08, 0.08, 0.08]
+        phi_q: [0.01, 0.01, 0.02, 0.08, 0.12, 0.2]   # wrists wider than SPEC's start: D_bar h / (phi_q M) < 2 on the moving arm
       auxiliary:
         enabled: true
 recorder:

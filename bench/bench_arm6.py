@@ -1,0 +1,100 @@
+"""Benchmark of the seed 000 arm cores (prints figures; no assertions).
+
+    python bench/bench_arm6.py [--steps 2000] [--case arm6_ee_track] [--no-case]
+
+Prints the median wall time of: one plant step (1 ms = one RK4 step, four dynamics evaluations)
+for the exact and the fast (augmented-inertia) added-mass variants, one controller step per law,
+one reference (IK) step of the helix, and the in-process wall time of a 10 s case against the
+seed's MATLAB figure (76.5 s for 10 s with FT-PP-SMC-IS, SPEC 9).  Goals (SPEC 8.4 / issue 15):
+exact plant step < 150 us, controller step < 100 us.  The VM's speed drifts: the calibration line
+(numpy ``a * 2.0 + a`` on 5 floats) says how fast the machine was during the run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+import timeit
+
+import numpy as np
+
+from controller_nodes.arm6_laws import ARM6_LAWS, make_law
+from guidance_node.arm6_reference import Arm6Reference, Arm6ReferenceConfig
+from marine_tools.arm6_loop import load_sections, run_loop
+from marine_vehicles.arm6.plant import Arm6Plant, Arm6PlantConfig
+
+MATLAB_SECONDS_PER_10S = {"ftppsmc_is": 76.5, "nftsmc": 74.9, "aftsmc": 71.4}
+
+
+def _median_us(samples: list[int]) -> float:
+    return float(np.median(samples)) * 1e-3
+
+
+def bench_plant(added_mass: str, steps: int) -> float:
+    plant = Arm6Plant(Arm6PlantConfig.from_parameters(
+        {"added_mass": added_mass, "duration": 1e3, "initial_position": [0.3, 0.8, -0.5, 0.4, 0.9, 0.2],
+         "initial_velocity": [0.5, -0.5, 0.8, 1.0, -1.0, 1.0]}))
+    torque = np.array([20.0, 60.0, 10.0, 1.0, 1.0, 0.5])
+    times = []
+    for _ in range(steps):
+        t0 = time.perf_counter_ns()
+        plant.step(torque)
+        times.append(time.perf_counter_ns() - t0)
+    return _median_us(times)
+
+
+def bench_law(method: str, steps: int) -> float:
+    law = make_law(method, {})
+    rng = np.random.default_rng(1)
+    q = rng.uniform(-1.0, 1.0, 6)
+    zero = [0.0] * 6
+    times = []
+    for k in range(steps):
+        qk = (q + 0.01 * np.sin(0.01 * k)).tolist()
+        t0 = time.perf_counter_ns()
+        law.step(k * 1_000_000, position=qk, velocity=zero, reference_position=zero, reference_velocity=zero,
+                 reference_acceleration=zero)
+        times.append(time.perf_counter_ns() - t0)
+    return _median_us(times)
+
+
+def bench_ik(steps: int) -> float:
+    reference = Arm6Reference(Arm6ReferenceConfig.from_parameters({"trajectory": "ee_helix"}))
+    times = []
+    for k in range(steps):
+        t0 = time.perf_counter_ns()
+        reference.step(k * 1_000_000)
+        times.append(time.perf_counter_ns() - t0)
+    return _median_us(times)
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--steps", type=int, default=2000, help="samples per micro-benchmark")
+    parser.add_argument("--case", default="arm6_ee_track", help="scenario of the 10 s case (its three methods)")
+    parser.add_argument("--no-case", action="store_true", help="skip the 10 s cases")
+    args = parser.parse_args()
+    a = np.ones(5)
+    calibration = min(timeit.repeat(lambda: a * 2.0 + a, number=10000, repeat=5)) / 10000 * 1e6
+    print(f"calibration: numpy a * 2.0 + a (5 floats) {calibration:.2f} us")
+    print(f"plant step, exact added mass   : {bench_plant('exact', args.steps):8.1f} us (goal < 150 us)")
+    print(f"plant step, augmented (fast)   : {bench_plant('augmented', args.steps):8.1f} us")
+    for method in ARM6_LAWS:
+        print(f"controller step, {method:<14}: {bench_law(method, args.steps):8.1f} us (goal < 100 us)")
+    print(f"reference step, helix IK       : {bench_ik(args.steps):8.1f} us")
+    if not args.no_case:
+        for suffix in ("", "_nftsmc", "_aftsmc"):
+            name = args.case + suffix
+            sections = load_sections(name)
+            start = time.perf_counter()
+            run = run_loop(sections, duration=10.0)
+            wall = time.perf_counter() - start
+            stages = {k: float(np.median(v)) * 1e-3 for k, v in run.step_ns.items()}
+            print(f"10 s case {name:<22}: {wall:6.1f} s wall in process (sim/wall {10.0 / wall:.2f}x; MATLAB "
+                  f"{MATLAB_SECONDS_PER_10S[run.method]} s); median per step: plant {stages['plant']:.0f} us, "
+                  f"reference {stages['reference']:.0f} us, controller {stages['controller']:.0f} us")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
