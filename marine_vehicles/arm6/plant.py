@@ -26,7 +26,7 @@ from marine_vehicles.arm6.model import ADDED_MASS_MODES, Arm6Dynamics
 
 __all__ = [
     "ARM6_PLANT_PARAMETERS", "Arm6Plant", "Arm6PlantConfig", "Arm6PlantParams", "POSITION", "STATE_NAMES",
-    "VELOCITY", "derivative", "disturbance_torque", "friction_torque", "rk4_step", "wrap_angles",
+    "VELOCITY", "derivative", "disturbance_torque", "friction_torque", "joint_torque", "rk4_step", "wrap_angles",
 ]
 
 #: Named state layout: positions then velocities.
@@ -55,16 +55,18 @@ def wrap_angles(q: np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Arm6PlantParams:
-    """What ``derivative`` needs: the dynamics and the joint-space coefficient arrays."""
+    """What ``derivative`` needs: the dynamics and the joint-space coefficients (as float tuples:
+    the friction and disturbance of six joints cost a third in plain floats of what numpy's
+    per-call overhead costs)."""
 
     dynamics: Arm6Dynamics
-    coulomb: np.ndarray
-    static_minus_coulomb: np.ndarray
-    viscous: np.ndarray
+    coulomb: tuple[float, ...]
+    static_minus_coulomb: tuple[float, ...]
+    viscous: tuple[float, ...]
     stribeck_velocity: float
     tanh_velocity: float
-    amplitude: np.ndarray
-    phases: np.ndarray
+    amplitude: tuple[float, ...]
+    phases: tuple[float, ...]
     harmonic_ratio: float
     harmonic_frequency: float
     friction_on: bool
@@ -73,18 +75,17 @@ class Arm6PlantParams:
     @classmethod
     def build(cls, description: Arm6Description, *, added_mass: str = "exact", drag: bool = True,
               friction: bool = True, disturbance: bool = True) -> "Arm6PlantParams":
-        """Precompute the arrays of ``description``."""
+        """Precompute the coefficients of ``description``."""
         d = description
-        coulomb = np.asarray(d.coulomb, dtype=float)
         return cls(
             dynamics=Arm6Dynamics(d, added_mass=added_mass, drag=drag),  # type: ignore[arg-type]
-            coulomb=coulomb,
-            static_minus_coulomb=(d.static_ratio - 1.0) * coulomb,
-            viscous=np.asarray(d.viscous, dtype=float),
+            coulomb=tuple(d.coulomb),
+            static_minus_coulomb=tuple((d.static_ratio - 1.0) * fc for fc in d.coulomb),
+            viscous=tuple(d.viscous),
             stribeck_velocity=d.stribeck_velocity,
             tanh_velocity=d.tanh_velocity,
-            amplitude=np.asarray(d.disturbance_amplitude, dtype=float),
-            phases=d.disturbance_phase_step * np.arange(6.0),
+            amplitude=tuple(d.disturbance_amplitude),
+            phases=tuple(d.disturbance_phase_step * i for i in range(6)),
             harmonic_ratio=d.disturbance_harmonic_ratio,
             harmonic_frequency=d.disturbance_harmonic_frequency,
             friction_on=friction,
@@ -92,27 +93,44 @@ class Arm6PlantParams:
         )
 
 
-def friction_torque(qdot: np.ndarray, params: Arm6PlantParams) -> np.ndarray:
+def _friction(qdot: Sequence[float], p: Arm6PlantParams) -> list[float]:
+    vs, vt, exp, tanh = p.stribeck_velocity, p.tanh_velocity, math.exp, math.tanh
+    out = []
+    for fc, fsc, fv, w in zip(p.coulomb, p.static_minus_coulomb, p.viscous, qdot):
+        r = w / vs
+        out.append((fc + fsc * exp(-r * r)) * tanh(w / vt) + fv * w)
+    return out
+
+
+def _disturbance(t: float, p: Arm6PlantParams) -> list[float]:
+    harmonic = p.harmonic_ratio * math.sin(p.harmonic_frequency * t)
+    return [a * (math.sin(t + phase) + harmonic) for a, phase in zip(p.amplitude, p.phases)]
+
+
+def friction_torque(qdot: Sequence[float], params: Arm6PlantParams) -> np.ndarray:
     """tau_f = (Fc + (Fs - Fc) exp(-(qdot / v_s)^2)) tanh(qdot / v_t) + Fv qdot (SPEC 8.4)."""
-    p = params
-    r = qdot / p.stribeck_velocity
-    return (p.coulomb + p.static_minus_coulomb * np.exp(-r * r)) * np.tanh(qdot / p.tanh_velocity) + p.viscous * qdot
+    return np.array(_friction(qdot, params))
 
 
 def disturbance_torque(t: float, params: Arm6PlantParams) -> np.ndarray:
     """d_i(t) = A_i (sin(t + 0.5 (i - 1)) + 0.3 sin 5t) (SPEC 8.4), N m."""
-    p = params
-    return p.amplitude * (np.sin(t + p.phases) + p.harmonic_ratio * math.sin(p.harmonic_frequency * t))
+    return np.array(_disturbance(t, params))
+
+
+def joint_torque(t: float, qdot: Sequence[float], u: Sequence[float], params: Arm6PlantParams) -> np.ndarray:
+    """The torque that drives the joints: u - tau_f(qdot) + d(t) (terms switched off are 0)."""
+    tau = [float(x) for x in u]
+    if params.friction_on:
+        tau = [a - f for a, f in zip(tau, _friction(qdot, params))]
+    if params.disturbance_on:
+        tau = [a + d for a, d in zip(tau, _disturbance(t, params))]
+    return np.array(tau)
 
 
 def derivative(t: float, x: np.ndarray, u: np.ndarray, params: Arm6PlantParams) -> np.ndarray:
     """x_dot = [qdot, q_ddot] for the saturated torque command ``u`` held at time ``t``."""
     q, qdot = x[POSITION], x[VELOCITY]
-    tau = u
-    if params.friction_on:
-        tau = tau - friction_torque(qdot, params)
-    if params.disturbance_on:
-        tau = tau + disturbance_torque(t, params)
+    tau = joint_torque(t, qdot.tolist(), u, params)
     return np.concatenate((qdot, params.dynamics.acceleration(q, qdot, tau)))
 
 
