@@ -2,8 +2,8 @@
 pseudo-inverse with clipping.  Pure Python, no rclpy: the node and the in-process runner drive it.
 
 Problem (eq. (50)), for the fin moment matrix B(u) of eq. (10) (rows tau_q, tau_r; read from the
-same :class:`~marine_msgs_py.description.FinGeometry` as the plant, through
-:meth:`~marine_msgs_py.xauv_model.XAUVModel.fin_moment_matrix`)::
+same :class:`~marine_vehicles.xauv.description.FinGeometry` as the plant, through
+:meth:`~marine_vehicles.xauv.model.XAUVModel.fin_moment_matrix`)::
 
     min_delta  xi (tau_r - tau_r_d)^2 + xi (tau_q - tau_q_d)^2 + (1 - xi) delta^T delta
     s.t.       |delta_i| <= delta_max,   |delta_i - delta_prev_i| <= rate_max dt
@@ -41,12 +41,12 @@ import math
 from dataclasses import dataclass
 from typing import Any, Mapping, Sequence
 
-from marine_msgs_py.description import FinGeometry, load_xauv_description
+from marine_vehicles.xauv.description import FinGeometry, load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_scalar, stamp_ns_of
 from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.timeutil import ns_from_seconds
-from marine_msgs_py.xauv_model import XAUVModel
+from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = [
     "ALLOCATION_PARAMETERS", "AllocationResult", "MIN_ENERGY_WEIGHT", "METHODS", "PARAMETERS",

@@ -15,7 +15,7 @@ from pathlib import Path
 
 from marine_tools.launcher import run_scenario
 from marine_tools.scenario import load_scenario
-from plant_sim_node.xauv_plant import XAUVPlant, XAUVPlantConfig
+from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig
 
 
 def in_process(duration: float) -> tuple[float, float]:

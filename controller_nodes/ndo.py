@@ -5,7 +5,7 @@
 With M nu_dot = tau + tau_d - N (eq. (9b)) this gives tau_hat_d_dot = L (tau_d - tau_hat_d), so the
 estimate follows the lumped disturbance tau_d = tau_ex - Delta C nu - Delta D nu - Delta g
 (SPEC 8.2b).  N is the nominal N(eta, nu) = C0 nu + D0 nu + g0 of eq. (13), from
-``marine_msgs_py.rov5_model`` (the plant's own formulas at scale 1).
+``marine_vehicles.rov5.model`` (the plant's own formulas at scale 1).
 
 Discretisation: epsilon is advanced by forward Euler from one odometry sample to the next with the
 wrench held over that interval.  Euler is the consistent choice here: the p part is differenced
@@ -25,7 +25,7 @@ from typing import Any, Mapping, Sequence
 from controller_nodes.rov5_common import StampClock, finite_vector, positive_vector, vector5
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
-from marine_msgs_py.rov5_model import ROV5Description, ROV5Model, Vector5, load_rov5_description
+from marine_vehicles.rov5.model import ROV5Description, ROV5Model, Vector5, load_rov5_description
 
 __all__ = ["NDO", "NDOConfig", "NDO_PARAMETERS"]
 

@@ -12,7 +12,7 @@ from typing import Any, Mapping, Sequence
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_vector as _finite_vector
 from marine_msgs_py.parameters import check_positive
-from marine_msgs_py.rov5_model import Vector5
+from marine_vehicles.rov5.model import Vector5
 
 __all__ = ["StampClock", "finite_vector", "positive_vector", "vector5"]
 

@@ -36,7 +36,7 @@ from marine_msgs_py.parameters import (
 )
 from marine_msgs_py.qos import lockstep_qos
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5
-from marine_msgs_py.rov5_model import Vector5
+from marine_vehicles.rov5.model import Vector5
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_msgs_py.topics import DISTURBANCE_ESTIMATE, ODOM, WRENCH_COMMAND
 

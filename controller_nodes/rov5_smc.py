@@ -27,7 +27,7 @@ from controller_nodes.rov5_common import StampClock, finite_vector, positive_vec
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import ssa
 from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters, vehicle_file_parameter
-from marine_msgs_py.rov5_model import ROV5Description, ROV5Model, Vector5, load_rov5_description
+from marine_vehicles.rov5.model import ROV5Description, ROV5Model, Vector5, load_rov5_description
 
 __all__ = [
     "AFSMCGains", "AFSMCLaw", "BFTSMCGains", "BFTSMCLaw", "CONTROLLER_PARAMETERS", "FuzzyRuleBase",

@@ -15,7 +15,7 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
 
 from marine_msgs_py.conversions import joint_state_from_values, xauv_state_from_odometry
-from marine_msgs_py.description import load_xauv_description
+from marine_vehicles.xauv.description import load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.parameters import ParameterSpec, vehicle_file_parameter

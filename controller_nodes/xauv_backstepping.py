@@ -4,7 +4,7 @@ Miao et al. (ISA Trans. 2017, 67, 107-130) follow a spatial path with a two-step
 (kinematics) gives virtual velocities, step 2 (dynamics) makes the velocities track them through
 the vehicle model.  Seed 002 gives neither the law nor the gains.  Here step 1 is the guidance core
 (classical LOS + kinematic law, ``guidance/command`` = (u_d, q_d, r_d) = alpha), and step 2, per axis
-a in (u, q, r), with z_a = nu_a - alpha_a and f, g of eq. (9) from :mod:`marine_msgs_py.xauv_model`::
+a in (u, q, r), with z_a = nu_a - alpha_a and f, g of eq. (9) from :mod:`marine_vehicles.xauv.model`::
 
     V2      = V1 + 1/2 sum_a z_a^2
     a_cmd   = -f_a - D_hat_a + alpha_dot_a - k_a z_a - eta_a tanh(z_a / epsilon_a)
@@ -29,9 +29,9 @@ from controller_nodes.xauv_baseline_common import (
     StepGate, Triple, axis_inputs, non_negative_triple, positive_triple,
 )
 from controller_nodes.xauv_fttsmc import ControlOutput
-from marine_msgs_py.description import XAUVDescription, load_xauv_description
+from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
-from marine_msgs_py.xauv_model import XAUVModel
+from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = ["BACKSTEPPING_PARAMETERS", "XAUVBackstepping", "XAUVBacksteppingConfig"]
 

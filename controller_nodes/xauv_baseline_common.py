@@ -28,7 +28,7 @@ from controller_nodes.rov5_common import StampClock
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_vector, stamp_ns_of
 from marine_msgs_py.parameters import check_positive
-from marine_msgs_py.xauv_model import XAUVModel
+from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = [
     "AXES", "AxisInputs", "RateErrorIntegral", "StepGate", "Triple", "actuator_limits", "axis_inputs",
@@ -88,7 +88,7 @@ def axis_inputs(
     model: XAUVModel, state: Sequence[float], command: Sequence[float],
     command_rates: Sequence[float], estimate_forces: Sequence[float],
 ) -> AxisInputs:
-    """Split the step inputs per axis; f and g from the one model home (:mod:`marine_msgs_py.xauv_model`)."""
+    """Split the step inputs per axis; f and g from the one model home (:mod:`marine_vehicles.xauv.model`)."""
     f = model.drift(state[5:10])
     gu, _, _, gq, gr = model.input_gains
     return AxisInputs(

@@ -43,13 +43,13 @@ import math
 from dataclasses import dataclass
 from typing import Any, Mapping, NamedTuple, Sequence
 
-from marine_msgs_py.description import XAUVDescription, load_xauv_description
+from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_vector, sig, stamp_ns_of
 from marine_msgs_py.parameters import (
     ParameterSpec, check_in_open_unit_interval, check_positive, resolve_parameters, vehicle_file_parameter,
 )
-from marine_msgs_py.xauv_model import XAUVModel
+from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = ["CONTROLLER_PARAMETERS", "ControlOutput", "XAUVFTTSMC", "XAUVFTTSMCConfig"]
 

@@ -36,11 +36,11 @@ from controller_nodes.xauv_baseline_common import (
     RateErrorIntegral, StepGate, Triple, actuator_limits, axis_inputs, non_negative_triple, positive_triple,
 )
 from controller_nodes.xauv_fttsmc import ControlOutput
-from marine_msgs_py.description import XAUVDescription, load_xauv_description
+from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import sat
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
-from marine_msgs_py.xauv_model import XAUVModel
+from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = [
     "FUZZY_PID_PARAMETERS", "FuzzyRuleBase", "XAUVFuzzyPID", "XAUVFuzzyPIDConfig", "load_rule_base",

@@ -15,7 +15,7 @@ from typing import Any, Mapping
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
-from marine_msgs_py.rov5_model import Vector5
+from marine_vehicles.rov5.model import Vector5
 
 __all__ = ["REFERENCE_PARAMETERS", "ROV5Reference", "ROV5ReferenceConfig", "ReferenceSample"]
 

@@ -40,7 +40,7 @@ from marine_msgs_py.conversions import (
     ned_from_odometry,
     ned_from_reference,
 )
-from marine_msgs_py.description import XAUVDescription, load_xauv_description
+from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import MarineError, MessageRejected
 from marine_msgs_py import topics as T
 from marine_tools import evaluation as ev

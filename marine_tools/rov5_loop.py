@@ -45,7 +45,7 @@ from marine_msgs_py.parameters import flatten_parameters, unknown_parameters
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5
 from marine_tools.scenario import find_scenario
 from plant_sim_node.lockstep_plant import LOCKSTEP_PLANT_PARAMETERS
-from plant_sim_node.rov5_plant import ROV5Plant, ROV5PlantConfig
+from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig
 
 __all__ = [
     "EXECUTABLES", "LoopResult", "ROV5Scenario", "load_result", "load_scenario", "main", "run_loop",

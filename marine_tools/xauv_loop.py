@@ -62,7 +62,7 @@ from marine_msgs_py.timeutil import seconds_from_ns
 from marine_msgs_py.topics import ODOM, TOPIC_TYPES
 from marine_tools import evaluation
 from marine_tools import scenario as scenario_file
-from plant_sim_node.xauv_plant import XAUVPlant, XAUVPlantConfig
+from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig
 
 __all__ = ["LoopRecord", "XAUVLoop", "load_scenario", "main", "state_through_odometry"]
 

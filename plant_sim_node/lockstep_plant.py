@@ -17,7 +17,7 @@ A subclass builds its core and publishers (with :meth:`create_output_publisher`,
 flushed at the end), then calls :meth:`start_protocol`, and implements the hooks:
 :meth:`parse_command` (message -> command, raising MessageRejected), :meth:`hold_command`,
 :meth:`hold_fail_safe`, :meth:`step_core`, :meth:`publish_outputs`; it sets ``self.plant`` to its
-core, a :class:`~plant_sim_node.sim_clock.SimClock`, whose time and end the protocol follows.
+core, a :class:`~marine_vehicles.sim_clock.SimClock`, whose time and end the protocol follows.
 """
 
 from __future__ import annotations
@@ -40,7 +40,7 @@ from marine_msgs_py.parameters import DIAGNOSTICS_PERIOD_PARAMETER, MODE_PARAMET
 from marine_msgs_py.qos import lockstep_qos
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_msgs_py.topics import CLOCK, ODOM
-from plant_sim_node.sim_clock import SimClock
+from marine_vehicles.sim_clock import SimClock
 
 __all__ = ["LOCKSTEP_PLANT_PARAMETERS", "LockstepPlantNode"]
 

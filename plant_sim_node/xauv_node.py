@@ -24,7 +24,7 @@ from marine_msgs_py.node_base import run_node
 from marine_msgs_py.parameters import ParameterSpec
 from marine_msgs_py.topics import ACTUATORS_APPLIED, ACTUATORS_COMMAND, DISTURBANCE_TRUTH, ODOM
 from plant_sim_node.lockstep_plant import LOCKSTEP_PLANT_PARAMETERS, LockstepPlantNode
-from plant_sim_node.xauv_plant import PLANT_PARAMETERS, XAUVPlant, XAUVPlantConfig
+from marine_vehicles.xauv.plant import PLANT_PARAMETERS, XAUVPlant, XAUVPlantConfig
 
 __all__ = ["NODE_PARAMETERS", "XAUVPlantNode", "main", "parse_actuator_command"]
 

@@ -9,7 +9,7 @@ from numpy.testing import assert_allclose
 
 from controller_nodes.ftedo import FTEDOChannel, XAUVObserver, XAUVObserverConfig, levant_gains
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from plant_sim_node.xauv_plant import XAUVPlant, XAUVPlantConfig
+from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig
 
 DT_NS = 20_000_000
 

@@ -23,8 +23,8 @@ from controller_nodes.xauv_laws import XAUV_LAWS, law_spec
 from guidance_node.xauv_guidance import XAUVGuidance, XAUVGuidanceConfig
 from guidance_node.xauv_reference import XAUVReference, XAUVReferenceConfig
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from plant_sim_node.rov5_plant import ROV5Plant, ROV5PlantConfig
-from plant_sim_node.xauv_plant import XAUVPlant, XAUVPlantConfig
+from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig
+from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig
 
 FUZZ = settings(derandomize=True, max_examples=60, deadline=None, database=None,
                 suppress_health_check=[HealthCheck.too_slow])

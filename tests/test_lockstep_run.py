@@ -15,7 +15,7 @@ from marine_bags.reader import BagReader, stamp_ns
 from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from_odometry
 from marine_tools.launcher import run_scenario
 from marine_tools.scenario import load_scenario
-from plant_sim_node.xauv_plant import XAUVPlant, XAUVPlantConfig
+from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig
 
 DURATION = 20.0
 PERIOD_NS = 20_000_000

@@ -41,7 +41,7 @@ def bags(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
 def _heavier_xauv(tmp: Path) -> str:
     """The shipped XAUV description with the mass 1 % higher."""
     from importlib import resources
-    table = yaml.safe_load(resources.files("marine_msgs_py.vehicles").joinpath("xauv.yaml").read_text())
+    table = yaml.safe_load(resources.files("marine_vehicles.xauv").joinpath("xauv.yaml").read_text())
     table["mass"] = table["mass"] * 1.01
     path = tmp / "xauv_heavier.yaml"
     path.write_text(yaml.safe_dump(table))

@@ -18,8 +18,9 @@ from controller_nodes.ndo import NDO, NDOConfig
 from controller_nodes.rov5_smc import ROV5Controller, ROV5ControllerConfig
 from guidance_node.rov5_reference import ROV5Reference, ROV5ReferenceConfig
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.rov5_model import ROV5Model, load_rov5_description
-from plant_sim_node.rov5_plant import ROV5Plant, ROV5PlantConfig
+from marine_vehicles.rov5.model import ROV5Model, load_rov5_description
+from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig
+from marine_vehicles.rov5.plant import derivative as rov5_derivative
 
 # --- independent numpy model of eq. (1)-(8), SPEC 8.2 numbers ----------------------------------
 
@@ -123,7 +124,7 @@ def test_plant_derivative_and_lumped_disturbance() -> None:
     x = np.concatenate([ETA, NU])
     n_true = 0.8 * c_matrix(NU) @ NU + 1.2 * d_matrix(NU) @ NU + 1.1 * g_vector(ETA)
     expected = np.concatenate([j_matrix(ETA) @ NU, (tau + tau_ex(t) - n_true) / M_DIAG])
-    assert_allclose(plant.derivative(t, x, tau), expected, rtol=1e-12, atol=1e-12)
+    assert_allclose(rov5_derivative(t, x, tau, plant.params), expected, rtol=1e-12, atol=1e-12)
     plant.state = tuple(x)
     lumped = tau_ex(0.0) + 0.2 * c_matrix(NU) @ NU - 0.2 * d_matrix(NU) @ NU - 0.1 * g_vector(ETA)
     assert_allclose(plant.lumped_disturbance(), lumped, rtol=1e-12, atol=1e-12)
@@ -138,7 +139,7 @@ def test_plant_rk4_matches_scipy_and_saturates() -> None:
         plant.step(tau)
     assert plant.time_ns == 1_000_000_000
     assert plant.applied_wrench == (50.0, -30.0, 100.0, 10.0, -10.0)
-    sol = solve_ivp(lambda t, x: plant.derivative(t, x, plant.applied_wrench), (0.0, 1.0),
+    sol = solve_ivp(lambda t, x: rov5_derivative(t, x, plant.applied_wrench, plant.params), (0.0, 1.0),
                     list(plant.config.initial_state), rtol=1e-11, atol=1e-12)
     assert_allclose(plant.state, sol.y[:, -1], atol=1e-8)
     with pytest.raises(MessageRejected):

@@ -33,7 +33,7 @@ from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5  # noqa: E402
 from marine_tools.rov5_loop import load_scenario, run_loop  # noqa: E402
 from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402
-from plant_sim_node.rov5_plant import ROV5Plant, ROV5PlantConfig  # noqa: E402
+from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig  # noqa: E402
 
 pytestmark = pytest.mark.ros
 

@@ -24,7 +24,7 @@ from allocator_node.xauv_allocation import (
     pseudo_inverse_allocation,
     solve_box_qp,
 )
-from marine_msgs_py.description import load_xauv_description
+from marine_vehicles.xauv.description import load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
 
 CONFIG = XAUVAllocatorConfig.from_parameters({})

@@ -20,9 +20,9 @@ from controller_nodes.xauv_fuzzy_pid import (
 )
 from controller_nodes.xauv_ismc import XAUVISMC, XAUVISMCConfig
 from controller_nodes.xauv_laws import XAUV_LAWS, make_law
-from marine_msgs_py.description import load_xauv_description
+from marine_vehicles.xauv.description import load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.xauv_model import XAUVModel
+from marine_vehicles.xauv.model import XAUVModel
 
 ROOT = Path(__file__).resolve().parents[1]
 MODEL = XAUVModel(load_xauv_description())

@@ -8,7 +8,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from controller_nodes.xauv_fttsmc import XAUVFTTSMC, XAUVFTTSMCConfig
-from marine_msgs_py.description import load_xauv_description
+from marine_vehicles.xauv.description import load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
 
 DT_NS = 20_000_000

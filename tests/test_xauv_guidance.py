@@ -13,7 +13,7 @@ from guidance_node.xauv_guidance import XAUVGuidance, XAUVGuidanceConfig, sin_di
 from guidance_node.xauv_reference import XAUVReference, XAUVReferenceConfig
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.serret_frenet import PathSample, tracking_errors
-from marine_msgs_py.xauv_model import XAUVModel
+from marine_vehicles.xauv.model import XAUVModel
 
 CASE2 = {
     "reference.origin": [0.0, 0.0, 10.0], "reference.velocity": [1.5, 0.0, 0.075],

@@ -24,7 +24,7 @@ from marine_bags.reader import BagReader  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
     frd_from_wrench_stamped, ned_from_odometry, ns_from_time, odometry_from_xauv_state,
 )
-from marine_msgs_py.description import load_xauv_description  # noqa: E402
+from marine_vehicles.xauv.description import load_xauv_description  # noqa: E402
 from marine_tools.launcher import run_scenario  # noqa: E402
 from marine_tools.xauv_loop import XAUVLoop  # noqa: E402
 

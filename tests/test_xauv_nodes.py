@@ -39,7 +39,7 @@ from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.timeutil import seconds_from_ns  # noqa: E402
 from marine_tools.xauv_loop import XAUVLoop, load_scenario  # noqa: E402
 from plant_sim_node.xauv_node import parse_actuator_command  # noqa: E402
-from plant_sim_node.xauv_plant import XAUVPlant, XAUVPlantConfig  # noqa: E402
+from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig  # noqa: E402
 
 pytestmark = pytest.mark.ros
 

@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import math
+from importlib import resources
 
 import pytest
 
-from marine_msgs_py.description import load_xauv_description
+from marine_vehicles.xauv.description import load_xauv_description
 from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.xauv_model import XAUVModel
-from plant_sim_node.xauv_plant import XAUVPlant, XAUVPlantConfig
+from marine_vehicles.xauv.model import XAUVModel
+from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig
 from marine_tools.scenario import load_scenario
 
 A, B = 3.4083, 2.1744   # SPEC 8.1 per-fin coefficients
@@ -117,7 +118,7 @@ def test_invalid_parameters_name_the_parameter(params, match):
 
 
 def test_negative_mass_in_a_vehicle_file_is_refused(tmp_path):
-    text = load_xauv_description.__globals__["resources"].files("marine_msgs_py.vehicles").joinpath("xauv.yaml").read_text()
+    text = resources.files("marine_vehicles.xauv").joinpath("xauv.yaml").read_text()
     bad = tmp_path / "bad.yaml"
     bad.write_text(text.replace("mass: 30.48", "mass: -30.48"))
     with pytest.raises(ParameterError, match="'mass' = -30.48 must be > 0"):

@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 from typing import Sequence
 
-from marine_msgs_py.description import XAUVDescription
+from marine_vehicles.xauv.description import XAUVDescription
 
 __all__ = ["XAUVModel"]
 

@@ -1,6 +1,6 @@
 """Plant core of the fully actuated 5-DOF vehicle of seed 004, eq. (1)-(8) and section 4.
 
-The true plant is the nominal model of ``marine_msgs_py.rov5_model`` with the uncertainty of
+The true plant is the nominal model of ``marine_vehicles.rov5.model`` with the uncertainty of
 section 4 (Delta C = -0.2 C, Delta D = 0.2 D, Delta g = 0.1 g, as parameters) and the external
 disturbance tau_ex(t) of eq. (45) as data (per-channel constant + sin + cos terms).  It takes a
 body wrench (X, Y, Z, M, N), clips it to a configurable limit, holds it over the control period
@@ -13,16 +13,17 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any, Mapping, NamedTuple, Sequence
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_vector
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
-from marine_msgs_py.rov5_model import ROV5Description, ROV5Model, Vector5, load_rov5_description
+from marine_vehicles.rov5.model import ROV5Description, ROV5Model, Vector5, load_rov5_description
 from marine_msgs_py.timeutil import ns_from_seconds
-from plant_sim_node.sim_clock import SimClock, substeps_per_period
+from marine_vehicles.integration import rk4_integrate
+from marine_vehicles.sim_clock import SimClock, substeps_per_period
 
-__all__ = ["PLANT_PARAMETERS", "ROV5Disturbance", "ROV5Plant", "ROV5PlantConfig"]
+__all__ = ["PLANT_PARAMETERS", "ROV5Disturbance", "ROV5Plant", "ROV5PlantConfig", "ROV5PlantParams", "derivative"]
 
 _PI = math.pi
 
@@ -132,6 +133,26 @@ class ROV5PlantConfig:
         )
 
 
+class ROV5PlantParams(NamedTuple):
+    """The fixed data of :func:`derivative`: the model, the true plant's uncertainty scales, tau_ex."""
+
+    model: ROV5Model
+    c_scale: float      # 1 + Delta C / C
+    d_scale: float      # 1 + Delta D / D
+    g_scale: float      # 1 + Delta g / g
+    disturbance: ROV5Disturbance
+
+
+def derivative(t: float, x: Sequence[float], u: Sequence[float], params: ROV5PlantParams) -> tuple[float, ...]:
+    """[eta_dot, nu_dot] of the true plant at time t, state x, applied wrench u (eq. (1)-(8), section 4)."""
+    model = params.model
+    eta, nu = x[0:5], x[5:10]
+    n = model.n_vector(eta, nu, c_scale=params.c_scale, d_scale=params.d_scale, g_scale=params.g_scale)
+    ex = params.disturbance.at(t)
+    minv = model.inverse_inertia
+    return (*model.kinematics(eta, nu), *((u[i] + ex[i] - n[i]) * minv[i] for i in range(5)))
+
+
 class ROV5Plant(SimClock):
     """The true vehicle: M nu_dot + (C + dC) nu + (D + dD) nu + (g + dg) = sat(tau) + tau_ex(t)."""
 
@@ -139,9 +160,8 @@ class ROV5Plant(SimClock):
         super().__init__(config.control_period_ns, config.duration_ns)
         self.config = config
         self.model = ROV5Model(config.description)
-        self._c = 1.0 + config.coriolis_uncertainty
-        self._d = 1.0 + config.damping_uncertainty
-        self._g = 1.0 + config.restoring_uncertainty
+        self.params = ROV5PlantParams(self.model, 1.0 + config.coriolis_uncertainty, 1.0 + config.damping_uncertainty,
+                                      1.0 + config.restoring_uncertainty, config.disturbance)
         self.state: tuple[float, ...] = config.initial_state
         self.applied_wrench: Vector5 = (0.0, 0.0, 0.0, 0.0, 0.0)
 
@@ -158,31 +178,13 @@ class ROV5Plant(SimClock):
         ex = self.external_disturbance()
         return tuple(ex[i] - delta[i] for i in range(5))  # type: ignore[return-value]
 
-    def derivative(self, t: float, x: Sequence[float], tau: Sequence[float]) -> tuple[float, ...]:
-        """[eta_dot, nu_dot] of the true plant at time t, state x, applied wrench tau (``update(t, x, u)``)."""
-        model = self.model
-        eta, nu = x[0:5], x[5:10]
-        n = model.n_vector(eta, nu, c_scale=self._c, d_scale=self._d, g_scale=self._g)
-        ex = self.config.disturbance.at(t)
-        minv = model.inverse_inertia
-        return (*model.kinematics(eta, nu), *((tau[i] + ex[i] - n[i]) * minv[i] for i in range(5)))
-
     def step(self, wrench: Sequence[float]) -> None:
         """Advance one control period holding ``wrench`` = (X, Y, Z, M, N), clipped to ``max_wrench``."""
         wrench = finite_vector("wrench (X Y Z M N)", wrench, 5)
         lim = self.config.max_wrench
         tau = tuple(min(max(float(wrench[i]), -lim[i]), lim[i]) for i in range(5))
-        h = self.config.control_period_ns * 1e-9 / self.config.substeps
-        t0 = self.time
-        f = self.derivative
-        x = self.state
-        for j in range(self.config.substeps):
-            t = t0 + j * h
-            k1 = f(t, x, tau)
-            k2 = f(t + 0.5 * h, [xi + 0.5 * h * ki for xi, ki in zip(x, k1)], tau)
-            k3 = f(t + 0.5 * h, [xi + 0.5 * h * ki for xi, ki in zip(x, k2)], tau)
-            k4 = f(t + h, [xi + h * ki for xi, ki in zip(x, k3)], tau)
-            x = tuple(xi + h / 6.0 * (a + 2.0 * b + 2.0 * c + d) for xi, a, b, c, d in zip(x, k1, k2, k3, k4))
-        self.state = x
+        self.state = rk4_integrate(derivative, self.time, self.state, tau, self.params,
+                                   step=self.config.control_period_ns * 1e-9 / self.config.substeps,
+                                   steps=self.config.substeps)
         self.applied_wrench = tau  # type: ignore[assignment]
         self.advance()

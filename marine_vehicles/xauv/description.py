@@ -1,22 +1,21 @@
-"""Vehicle descriptions: one validated, frozen parameter table per vehicle.
+"""XAUV description (seed 002): the validated, frozen parameter table of ``xauv.yaml`` beside this file.
 
-The XAUV table is read from ``vehicles/xauv.yaml``.  The fin effectiveness matrix (seed 002
-eq. (10)) is derived here from the fin geometry, so the plant and the allocator share it.
+The fin effectiveness matrix (seed 002 eq. (10)) is derived here from the fin geometry, so the
+plant and the allocator share it.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 from typing import Any, Mapping
 
-import yaml
 
 from marine_msgs_py.errors import ParameterError
+from marine_vehicles.description import finite_entry, positive_entry, read_description_table, required_entry
 
-__all__ = ["FinGeometry", "XAUVDescription", "load_xauv_description", "finite_entry", "read_description_table"]
+__all__ = ["FinGeometry", "XAUVDescription", "load_xauv_description", "xauv_description_from_mapping"]
 
 _HYDRO_KEYS = (
     "X_udot", "Y_vdot", "Z_wdot", "M_qdot", "N_rdot",
@@ -26,34 +25,6 @@ _HYDRO_KEYS = (
     "M_wabsw", "M_qabsq", "M_uq", "M_uw",
     "N_vabsv", "N_rabsr", "N_ur", "N_uv",
 )
-
-
-def _require(table: Mapping[str, Any], key: str, where: str) -> Any:
-    if key not in table:
-        msg = f"vehicle description: missing key '{where}{key}'"
-        raise ParameterError(msg)
-    return table[key]
-
-
-def finite_entry(value: Any, name: str) -> float:
-    """A finite number of a description table; ParameterError naming the entry otherwise."""
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
-        msg = f"vehicle description: '{name}' = {value!r} is not a number"
-        raise ParameterError(msg) from None
-    if not math.isfinite(number):
-        msg = f"vehicle description: '{name}' = {value!r} must be finite"
-        raise ParameterError(msg)
-    return number
-
-
-def _positive(value: Any, name: str) -> float:
-    number = finite_entry(value, name)
-    if number <= 0.0:
-        msg = f"vehicle description: '{name}' = {number} must be > 0"
-        raise ParameterError(msg)
-    return number
 
 
 @dataclass(frozen=True)
@@ -131,38 +102,38 @@ class XAUVDescription:
 
 def xauv_description_from_mapping(table: Mapping[str, Any]) -> XAUVDescription:
     """Validate a parsed description table and build the frozen description."""
-    mass = _positive(_require(table, "mass", ""), "mass")
-    iyy = _positive(_require(table, "inertia_yy", ""), "inertia_yy")
-    izz = _positive(_require(table, "inertia_zz", ""), "inertia_zz")
-    hydro_in = _require(table, "hydrodynamics", "")
-    hydro = {k: finite_entry(_require(hydro_in, k, "hydrodynamics."), f"hydrodynamics.{k}") for k in _HYDRO_KEYS}
+    mass = positive_entry(required_entry(table, "mass", ""), "mass")
+    iyy = positive_entry(required_entry(table, "inertia_yy", ""), "inertia_yy")
+    izz = positive_entry(required_entry(table, "inertia_zz", ""), "inertia_zz")
+    hydro_in = required_entry(table, "hydrodynamics", "")
+    hydro = {k: finite_entry(required_entry(hydro_in, k, "hydrodynamics."), f"hydrodynamics.{k}") for k in _HYDRO_KEYS}
     unknown = sorted(set(hydro_in) - set(_HYDRO_KEYS))
     if unknown:
         msg = f"vehicle description: unknown hydrodynamic coefficients {unknown}"
         raise ParameterError(msg)
-    fins_in = _require(table, "fins", "")
-    names = tuple(str(n) for n in _require(fins_in, "names", "fins."))
-    angles = tuple(math.radians(finite_entry(a, "fins.roll_angles_deg")) for a in _require(fins_in, "roll_angles_deg", "fins."))
+    fins_in = required_entry(table, "fins", "")
+    names = tuple(str(n) for n in required_entry(fins_in, "names", "fins."))
+    angles = tuple(math.radians(finite_entry(a, "fins.roll_angles_deg")) for a in required_entry(fins_in, "roll_angles_deg", "fins."))
     if len(names) != 4 or len(angles) != 4 or len(set(names)) != 4:
         msg = f"vehicle description: 'fins' needs 4 distinct names and 4 roll angles, got {names} and {len(angles)}"
         raise ParameterError(msg)
     fins = FinGeometry(
         names=names,
         roll_angles=angles,
-        x_position=finite_entry(_require(fins_in, "x_position", "fins."), "fins.x_position"),
-        lift_coefficient=_positive(_require(fins_in, "lift_coefficient", "fins."), "fins.lift_coefficient"),
-        max_angle=math.radians(_positive(_require(fins_in, "max_angle_deg", "fins."), "fins.max_angle_deg")),
-        max_rate=math.radians(_positive(_require(fins_in, "max_rate_deg_s", "fins."), "fins.max_rate_deg_s")),
+        x_position=finite_entry(required_entry(fins_in, "x_position", "fins."), "fins.x_position"),
+        lift_coefficient=positive_entry(required_entry(fins_in, "lift_coefficient", "fins."), "fins.lift_coefficient"),
+        max_angle=math.radians(positive_entry(required_entry(fins_in, "max_angle_deg", "fins."), "fins.max_angle_deg")),
+        max_rate=math.radians(positive_entry(required_entry(fins_in, "max_rate_deg_s", "fins."), "fins.max_rate_deg_s")),
     )
-    prop = _require(table, "propeller", "")
+    prop = required_entry(table, "propeller", "")
     description = XAUVDescription(
         mass=mass,
         inertia_yy=iyy,
         inertia_zz=izz,
         hydro=hydro,
         fins=fins,
-        propeller_name=str(_require(prop, "name", "propeller.")),
-        max_thrust=_positive(_require(prop, "max_thrust", "propeller."), "propeller.max_thrust"),
+        propeller_name=str(required_entry(prop, "name", "propeller.")),
+        max_thrust=positive_entry(required_entry(prop, "max_thrust", "propeller."), "propeller.max_thrust"),
     )
     for name, inertia in zip("uvwqr", description.inertias):
         if inertia <= 0.0:
@@ -171,23 +142,6 @@ def xauv_description_from_mapping(table: Mapping[str, Any]) -> XAUVDescription:
     return description
 
 
-def read_description_table(path: str | Path | None, shipped: str) -> Mapping[str, Any]:
-    """Parsed YAML of a vehicle description: the shipped ``vehicles/<shipped>`` unless ``path`` is given."""
-    if path is None or str(path) == "":
-        text = resources.files("marine_msgs_py.vehicles").joinpath(shipped).read_text()
-    else:
-        try:
-            text = Path(path).read_text()
-        except OSError as exc:
-            msg = f"vehicle description: cannot read '{path}': {exc}"
-            raise ParameterError(msg) from None
-    table = yaml.safe_load(text)
-    if not isinstance(table, dict):
-        msg = f"vehicle description '{path or shipped}' is not a mapping"
-        raise ParameterError(msg)
-    return table
-
-
 def load_xauv_description(path: str | Path | None = None) -> XAUVDescription:
-    """Load the XAUV description: the shipped ``vehicles/xauv.yaml`` unless ``path`` is given."""
-    return xauv_description_from_mapping(read_description_table(path, "xauv.yaml"))
+    """Load the XAUV description: the shipped ``xauv.yaml`` unless ``path`` is given."""
+    return xauv_description_from_mapping(read_description_table(path, __package__, "xauv.yaml"))

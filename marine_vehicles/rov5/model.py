@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 
-from marine_msgs_py.description import finite_entry, read_description_table
+from marine_vehicles.description import finite_entry, read_description_table
 from marine_msgs_py.errors import ParameterError
 
 __all__ = [
@@ -116,8 +116,8 @@ def rov5_description_from_mapping(table: Mapping[str, Any]) -> ROV5Description:
 
 
 def load_rov5_description(path: str | Path | None = None) -> ROV5Description:
-    """Load the seed 004 vehicle: the shipped ``vehicles/rov5.yaml`` unless ``path`` is given."""
-    return rov5_description_from_mapping(read_description_table(path, "rov5.yaml"))
+    """Load the seed 004 vehicle: the shipped ``rov5.yaml`` unless ``path`` is given."""
+    return rov5_description_from_mapping(read_description_table(path, __package__, "rov5.yaml"))
 
 
 class ROV5Model:

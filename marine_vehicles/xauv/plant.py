@@ -9,18 +9,20 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Any, Mapping, Sequence
+from typing import Any, Mapping, NamedTuple, Sequence
 
-from marine_msgs_py.description import XAUVDescription, load_xauv_description
+from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_scalar, finite_vector
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.timeutil import ns_from_seconds
-from marine_msgs_py.xauv_model import XAUVModel
-from plant_sim_node.sim_clock import SimClock, substeps_per_period
+from marine_vehicles.xauv.model import XAUVModel
+from marine_vehicles.integration import rk4_integrate
+from marine_vehicles.sim_clock import SimClock, substeps_per_period
 
 __all__ = [
-    "DisturbanceChannel", "PLANT_PARAMETERS", "XAUVDisturbance", "XAUVPlant", "XAUVPlantConfig",
+    "DisturbanceChannel", "HeldCommand", "PLANT_PARAMETERS", "XAUVDisturbance", "XAUVPlant", "XAUVPlantConfig",
+    "XAUVPlantParams", "derivative",
 ]
 
 CHANNELS = ("u", "v", "w", "q", "r")
@@ -179,6 +181,40 @@ class XAUVPlantConfig:
         )
 
 
+class HeldCommand(NamedTuple):
+    """The XAUV input over one control period: fins clipped to the angle limit, moving from their
+    applied angles toward it at no more than the rate limit, and the clipped thrust (zero-order hold)."""
+
+    start_time: float                 # s: sim time at which the command took effect
+    fins_start: tuple[float, ...]     # rad: applied fin angles then
+    fin_deltas: tuple[float, ...]     # rad: clipped command minus fins_start
+    max_rate: float                   # rad/s
+    thrust: float                     # N
+
+    def fins_at(self, tau: float) -> list[float]:
+        """Applied fin angles ``tau`` seconds after the command took effect (piecewise linear)."""
+        reach = self.max_rate * tau
+        return [s + (d if -reach <= d <= reach else math.copysign(reach, d))
+                for s, d in zip(self.fins_start, self.fin_deltas)]
+
+
+class XAUVPlantParams(NamedTuple):
+    """The fixed data of :func:`derivative`: the model and the scenario's disturbance."""
+
+    model: XAUVModel
+    disturbance: XAUVDisturbance
+
+
+def derivative(tau: float, x: Sequence[float], u: HeldCommand, params: XAUVPlantParams) -> tuple[float, ...]:
+    """x_dot of eq. (7)-(10) ``tau`` seconds into the period of the held command ``u``.
+
+    Time is counted from the command's start so the fin ramp is exact at every RK4 stage; the
+    disturbance is evaluated at the absolute time ``u.start_time + tau``.
+    """
+    return params.model.state_derivative(x, u.thrust, u.fins_at(tau),
+                                         params.disturbance.accelerations(u.start_time + tau, x[5:10]))
+
+
 class XAUVPlant(SimClock):
     """Integrates the XAUV one control period at a time with the command held (zero-order hold).
 
@@ -191,6 +227,7 @@ class XAUVPlant(SimClock):
         super().__init__(config.control_period_ns, config.duration_ns)
         self.config = config
         self.model = XAUVModel(config.description)
+        self.params = XAUVPlantParams(self.model, config.disturbance)
         self._fins_limits = config.description.fins
         self._max_thrust = config.description.max_thrust
         self.state: tuple[float, ...] = config.initial_state
@@ -208,34 +245,15 @@ class XAUVPlant(SimClock):
         fin_commands = finite_vector("fin commands", fin_commands, 4)
         thrust_command = finite_scalar("thrust command", thrust_command)
         limits = self._fins_limits
-        max_angle, max_rate = limits.max_angle, limits.max_rate
+        max_angle = limits.max_angle
         targets = [min(max(c, -max_angle), max_angle) for c in fin_commands]
         start = self.fins
-        deltas = [t - s for t, s in zip(targets, start)]
-        thrust = min(max(thrust_command, -self._max_thrust), self._max_thrust)
+        held = HeldCommand(
+            start_time=self.time, fins_start=start, fin_deltas=tuple(t - s for t, s in zip(targets, start)),
+            max_rate=limits.max_rate, thrust=min(max(thrust_command, -self._max_thrust), self._max_thrust))
         period = self.config.control_period_ns * 1e-9
-        h = period / self.config.substeps
-        t0 = self.time
-        model = self.model
-        disturbance = self.config.disturbance
-
-        def fins_at(tau: float) -> list[float]:
-            reach = max_rate * tau
-            return [s + (d if -reach <= d <= reach else math.copysign(reach, d)) for s, d in zip(start, deltas)]
-
-        def deriv(tau: float, x: Sequence[float]) -> tuple[float, ...]:
-            return model.state_derivative(x, thrust, fins_at(tau), disturbance.accelerations(t0 + tau, x[5:10]))
-
-        x = self.state
-        for j in range(self.config.substeps):
-            tau = j * h
-            k1 = deriv(tau, x)
-            k2 = deriv(tau + 0.5 * h, [xi + 0.5 * h * ki for xi, ki in zip(x, k1)])
-            k3 = deriv(tau + 0.5 * h, [xi + 0.5 * h * ki for xi, ki in zip(x, k2)])
-            k4 = deriv(tau + h, [xi + h * ki for xi, ki in zip(x, k3)])
-            x = tuple(xi + h / 6.0 * (a + 2.0 * b + 2.0 * c + d)
-                      for xi, a, b, c, d in zip(x, k1, k2, k3, k4))
-        self.state = x
-        self.fins = tuple(fins_at(period))
-        self.thrust = thrust
+        self.state = rk4_integrate(derivative, 0.0, self.state, held, self.params,
+                                   step=period / self.config.substeps, steps=self.config.substeps)
+        self.fins = tuple(held.fins_at(period))
+        self.thrust = held.thrust
         self.advance()

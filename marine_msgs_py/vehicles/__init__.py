@@ -1,1 +1,0 @@
-"""Vehicle description files shipped with the package (one YAML file per vehicle)."""
