@@ -1,4 +1,4 @@
-"""``rov5_controller``: the seed 004 tracking laws (:class:`ROV5Controller`) as a ROS 2 node.
+"""``rov5_controller``: the seed 004 tracking laws (:mod:`controller_nodes.rov5_laws`) as a ROS 2 node.
 
 Node name ``controller``; parameter ``method`` selects ``ndob_bftsmc``, ``bftsmc``, ``smc`` or
 ``afsmc`` (gains ``bftsmc.*``, ``smc.*``, ``afsmc.*``; only the selected method's are validated).
@@ -25,7 +25,7 @@ from typing import Any, Mapping
 from geometry_msgs.msg import AccelStamped, WrenchStamped
 from nav_msgs.msg import Odometry
 
-from controller_nodes.rov5_smc import CONTROLLER_PARAMETERS, ROV5Controller, ROV5ControllerConfig
+from controller_nodes.rov5_laws import CONTROLLER_PARAMETERS, controller_config, make_controller
 from marine_msgs_py.conversions import ned_from_reference, ned_from_reference_acceleration, xauv_state_from_odometry
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.parameters import ParameterSpec
@@ -47,8 +47,8 @@ class ROV5ControllerNode(SynchronizedNode):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("controller", CONTROLLER_PARAMETERS, **kwargs)
-        self.config = ROV5ControllerConfig.from_parameters(self.parameters)
-        self.controller = ROV5Controller(self.config)
+        self.config = controller_config(self.parameters)
+        self.controller = make_controller(self.config)
         self.uses_estimate = self.controller.uses_estimate
         self.last_wrench: Vector5 | None = None
         self.health.flags["method"] = self.config.method
@@ -83,8 +83,8 @@ class ROV5ControllerNode(SynchronizedNode):
         state = values["odom"]
         eta_r, eta_r_dot = values["reference"]
         estimate = values.get("estimate", _ZERO5)
-        tau = self.controller.step(stamp_ns, state[0:5], state[5:10], eta_r=eta_r, eta_r_dot=eta_r_dot,
-                                   eta_r_ddot=values["acceleration"], disturbance_estimate=estimate)
+        tau = self.controller.step(stamp_ns, eta=state[0:5], nu=state[5:10], eta_r=eta_r, eta_r_dot=eta_r_dot,
+                                   eta_r_ddot=values["acceleration"], disturbance_estimate=estimate).wrench
         self.require_finite(tau, f"wrench at {stamp_ns} ns")
         self.last_wrench = tau
         self._pub.publish(wrench_message_from_5(stamp_ns, tau, serialized=True))

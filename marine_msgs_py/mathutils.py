@@ -13,8 +13,12 @@ __all__ = ["finite_scalar", "finite_vector", "sat", "sig", "sign", "ssa", "stamp
 
 
 def sign(x: float) -> float:
-    """Seed 002's sign: 1 for x >= 0, -1 for x < 0."""
-    return 1.0 if x >= 0.0 else -1.0
+    """The signum of every paper here: 1 for x > 0, -1 for x < 0 and sign(0) = 0.
+
+    Seed 004 writes it sgn (eq. (31)); seed 002's sig^r(x) = |x|^r sign(x) (section 2.1) has
+    sig^r(0) = 0 with it.  The one home of the sign function (no other sgn in the project).
+    """
+    return 1.0 if x > 0.0 else (-1.0 if x < 0.0 else 0.0)
 
 
 def sig(x: float, r: float) -> float:

@@ -30,7 +30,7 @@ import yaml
 from controller_nodes.ndo import NDO, NDOConfig
 from controller_nodes.rov5_controller_node import NODE_PARAMETERS as CONTROLLER_NODE_PARAMETERS
 from controller_nodes.rov5_ndo_node import NODE_PARAMETERS as OBSERVER_NODE_PARAMETERS
-from controller_nodes.rov5_smc import ROV5Controller, ROV5ControllerConfig
+from controller_nodes.rov5_laws import CONTROLLER_PARAMETERS, controller_config, make_controller
 from guidance_node.rov5_reference import ROV5Reference, ROV5ReferenceConfig
 from guidance_node.rov5_reference_node import NODE_PARAMETERS as GUIDANCE_NODE_PARAMETERS
 from marine_msgs_py.conversions import (
@@ -94,7 +94,7 @@ def scenario_from_mapping(tree: Mapping[str, Any], *, source: str = "<mapping>")
         "plant": (*ROV5PlantConfig.PARAMETERS, *LOCKSTEP_PLANT_PARAMETERS),
         "guidance": (*ROV5ReferenceConfig.PARAMETERS, *GUIDANCE_NODE_PARAMETERS),
         "observer": (*NDOConfig.PARAMETERS, *OBSERVER_NODE_PARAMETERS),
-        "controller": (*ROV5ControllerConfig.PARAMETERS, *CONTROLLER_NODE_PARAMETERS),
+        "controller": (*CONTROLLER_PARAMETERS, *CONTROLLER_NODE_PARAMETERS),
     }
     for node, node_specs in specs.items():
         extra = unknown_parameters(sections.get(node, {}), node_specs)
@@ -154,7 +154,7 @@ def run_loop(scenario: ROV5Scenario, *, duration: float | None = None) -> LoopRe
         plant_params["duration"] = duration
     plant = ROV5Plant(ROV5PlantConfig.from_parameters(plant_params))
     reference = ROV5Reference(ROV5ReferenceConfig.from_parameters(scenario.sections.get("guidance", {})))
-    controller = ROV5Controller(ROV5ControllerConfig.from_parameters(scenario.sections.get("controller", {})))
+    controller = make_controller(controller_config(scenario.sections.get("controller", {})))
     observer = NDO(NDOConfig.from_parameters(scenario.sections.get("observer", {}))) if scenario.uses_observer else None
     if controller.uses_estimate and observer is None:
         msg = f"scenario {scenario.name}: method 'ndob_bftsmc' needs the observer executable"
@@ -195,8 +195,8 @@ def run_loop(scenario: ROV5Scenario, *, duration: float | None = None) -> LoopRe
         eta_r_ddot = ned_from_reference_acceleration(ref_accel_msg)
         est_in = wrench5_from_message(estimate_msg) if estimate_msg is not None else zero_estimate
         c4 = perf()
-        tau = controller.step(stamp, state[0:5], state[5:10], eta_r=eta_r, eta_r_dot=eta_r_dot,
-                              eta_r_ddot=eta_r_ddot, disturbance_estimate=est_in)
+        tau = controller.step(stamp, eta=state[0:5], nu=state[5:10], eta_r=eta_r, eta_r_dot=eta_r_dot,
+                              eta_r_ddot=eta_r_ddot, disturbance_estimate=est_in).wrench
         c5 = perf()
         command_msg = wrench_message_from_5(stamp, tau)
         t[k] = stamp * 1e-9

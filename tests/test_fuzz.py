@@ -18,7 +18,7 @@ from hypothesis import strategies as st
 from allocator_node.xauv_allocation import XAUVAllocator, XAUVAllocatorConfig
 from controller_nodes.ftedo import XAUVObserver, XAUVObserverConfig
 from controller_nodes.ndo import NDO, NDOConfig
-from controller_nodes.rov5_smc import ROV5Controller, ROV5ControllerConfig
+from controller_nodes.rov5_laws import controller_config, make_controller
 from controller_nodes.xauv_laws import XAUV_LAWS, law_spec
 from guidance_node.xauv_guidance import XAUVGuidance, XAUVGuidanceConfig
 from guidance_node.xauv_reference import XAUVReference, XAUVReferenceConfig
@@ -257,19 +257,20 @@ def test_xauv_law_garbage(method):
 
 @pytest.mark.parametrize("method", ["ndob_bftsmc", "bftsmc", "smc", "afsmc"])
 def test_rov5_controller_fuzz(method):
-    config = ROV5ControllerConfig.from_parameters({"method": method})
+    config = controller_config({"method": method})
     name = f"ROV5Controller[{method}]"
 
     @FUZZ
     @given(st.lists(st.tuples(state10(), vector(5, small), vector(5, small), vector(5, small), vector(5, st.floats(-1e3, 1e3))),
                     min_size=1, max_size=3))
     def finite_inputs(steps):
-        controller = ROV5Controller(config)
+        controller = make_controller(config)
         for k, (state, eta_r, eta_r_dot, eta_r_ddot, estimate) in enumerate(steps):
-            tau = expect_validation(lambda: controller.step(
-                (k + 1) * DT // 2, state[:5], state[5:], eta_r=eta_r, eta_r_dot=eta_r_dot, eta_r_ddot=eta_r_ddot,
-                disturbance_estimate=estimate), name)
-            if tau is not None:
+            out = expect_validation(lambda: controller.step(
+                (k + 1) * DT // 2, eta=state[:5], nu=state[5:], eta_r=eta_r, eta_r_dot=eta_r_dot,
+                eta_r_ddot=eta_r_ddot, disturbance_estimate=estimate), name)
+            if out is not None:
+                tau = out.wrench
                 assert all_finite(tau)
                 if config.max_wrench is not None:
                     assert all(abs(t) <= m + 1e-9 for t, m in zip(tau, config.max_wrench))
@@ -277,8 +278,8 @@ def test_rov5_controller_fuzz(method):
     @FUZZ
     @given(scalar_garbage, garbage_vector(5), garbage_vector(5), garbage_vector(5), garbage_vector(5), garbage_vector(5))
     def garbage(stamp, eta, nu, eta_r, eta_r_dot, estimate):
-        controller = ROV5Controller(config)
-        expect_validation(lambda: controller.step(stamp, eta, nu, eta_r=eta_r, eta_r_dot=eta_r_dot, eta_r_ddot=eta_r,
+        controller = make_controller(config)
+        expect_validation(lambda: controller.step(stamp, eta=eta, nu=nu, eta_r=eta_r, eta_r_dot=eta_r_dot, eta_r_ddot=eta_r,
                                                   disturbance_estimate=estimate), name)
 
     finite_inputs()

@@ -15,7 +15,8 @@ from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 from controller_nodes.ndo import NDO, NDOConfig
-from controller_nodes.rov5_smc import ROV5Controller, ROV5ControllerConfig
+from controller_nodes.rov5_laws import ROV5_LAWS, controller_config, make_controller
+from controller_nodes.rov5_tracking import ROV5TrackingLaw
 from guidance_node.rov5_reference import ROV5Reference, ROV5ReferenceConfig
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_vehicles.rov5.model import ROV5Model, load_rov5_description
@@ -230,13 +231,15 @@ def _alpha_and_rate(phi) -> tuple[np.ndarray, np.ndarray]:
     return _alpha(ETA, REF_T, phi), (a_plus - a_minus) / (2 * d)
 
 
-def _controller(method: str, **extra) -> ROV5Controller:
-    return ROV5Controller(ROV5ControllerConfig.from_parameters({"method": method, **extra}))
+def _controller(method: str, **extra) -> ROV5TrackingLaw:
+    return make_controller(controller_config({"method": method, **extra}))
 
 
-def _step(ctrl: ROV5Controller, stamp: int, est=EST):
-    return np.array(ctrl.step(stamp, ETA, NU, eta_r=REF.eta, eta_r_dot=REF.eta_dot, eta_r_ddot=REF.eta_ddot,
-                              disturbance_estimate=est))
+def _step(ctrl: ROV5TrackingLaw, stamp: int, est=EST):
+    out = ctrl.step(stamp, eta=ETA, nu=NU, eta_r=REF.eta, eta_r_dot=REF.eta_dot, eta_r_ddot=REF.eta_ddot,
+                    disturbance_estimate=est)
+    assert out.stamp_ns == stamp and out.surface == ctrl.surface
+    return np.array(out.wrench)
 
 
 @pytest.mark.parametrize("method", ["ndob_bftsmc", "bftsmc"])
@@ -251,14 +254,14 @@ def test_bftsmc_two_steps_by_hand(method: str) -> None:
     assert_allclose(tau0, expected0, rtol=1e-5, atol=1e-4)
     s1 = NU - alpha
     sigma0 = lam * s1                                                     # eq. (29) at t = 0
-    assert_allclose(ctrl.law.sigma, sigma0, rtol=1e-6)
+    assert_allclose(ctrl.surface, sigma0, rtol=1e-6)
     h = 0.01
     tau_s = h * (-gam * lam * s1 - rho * np.sign(sigma0) - k * sigma0)    # eq. (31), s2 = 0
     integral = h * lam * s1
     tau1 = _step(ctrl, 10_000_000)
     assert_allclose(tau1, M_DIAG * (alpha_dot + tau_s) + n_nominal(ETA, NU) - (EST if use else 0),
                     rtol=1e-5, atol=1e-3)
-    assert_allclose(ctrl.law.sigma, tau_s + lam * s1 + gam * integral, rtol=1e-6)
+    assert_allclose(ctrl.surface, tau_s + lam * s1 + gam * integral, rtol=1e-6)
 
 
 def test_smc_by_hand() -> None:
@@ -315,20 +318,29 @@ def test_afsmc_by_hand() -> None:
 ])
 def test_invalid_controller_parameters_refused(given: dict, rule: str) -> None:
     with pytest.raises(ParameterError, match=rule):
-        ROV5ControllerConfig.from_parameters(given)
+        controller_config(given)
+
+
+def test_law_registry_builds_each_method_and_refuses_unknown() -> None:
+    for method, entry in ROV5_LAWS.items():
+        ctrl = _controller(method)
+        assert type(ctrl) is entry.core_class and ctrl.config.method == method
+        assert ctrl.uses_estimate == (method == "ndob_bftsmc")
+    with pytest.raises(ParameterError, match="'ndob_bftsmc', 'bftsmc', 'smc', 'afsmc'"):
+        controller_config({"method": "pid"})
 
 
 def test_controller_rejects_bad_messages() -> None:
     ctrl = _controller("ndob_bftsmc")
     _step(ctrl, 100)
-    state = (tuple(ctrl.law.tau_s), tuple(ctrl.law.integral))
+    state = (tuple(ctrl.tau_s), tuple(ctrl.integral))
     with pytest.raises(MessageRejected, match="not after"):
         _step(ctrl, 50)
     with pytest.raises(MessageRejected, match="non-finite"):
         _step(ctrl, 200, est=[0, math.nan, 0, 0, 0])
     with pytest.raises(MessageRejected, match="integer"):
         _step(ctrl, 2.5e8)
-    assert (tuple(ctrl.law.tau_s), tuple(ctrl.law.integral)) == state
+    assert (tuple(ctrl.tau_s), tuple(ctrl.integral)) == state
 
 
 def test_controller_clips_wrench() -> None:
@@ -346,7 +358,7 @@ def test_scenarios_load(name: str) -> None:
     assert sc.name == name
     assert set(sc.sections) >= {"scenario", "plant", "guidance", "controller", "recorder"}
     assert sc.uses_observer == (name == "rov5_ndob")
-    ROV5ControllerConfig.from_parameters(sc.sections["controller"])
+    controller_config(sc.sections["controller"])
 
 
 def test_scenario_unknown_parameter_refused() -> None:

@@ -21,7 +21,7 @@ from rclpy.parameter import Parameter  # noqa: E402
 from controller_nodes.ndo import NDO, NDOConfig  # noqa: E402
 from controller_nodes.rov5_controller_node import ROV5ControllerNode  # noqa: E402
 from controller_nodes.rov5_ndo_node import ROV5NDONode  # noqa: E402
-from controller_nodes.rov5_smc import ROV5Controller, ROV5ControllerConfig  # noqa: E402
+from controller_nodes.rov5_laws import controller_config, make_controller  # noqa: E402
 from guidance_node.rov5_reference import ROV5Reference, ROV5ReferenceConfig  # noqa: E402
 from guidance_node.rov5_reference_node import ROV5ReferenceNode  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
@@ -212,7 +212,7 @@ def test_controller_node_equals_core(context):
     node = ROV5ControllerNode(context=context)
     try:
         sent = capture(node._pub)
-        core = ROV5Controller(ROV5ControllerConfig.from_parameters({}))
+        core = make_controller(controller_config({}))
         ref = ROV5Reference(ROV5ReferenceConfig.from_parameters({}))
         est = (1.0, 2.0, -3.0, 0.5, 0.1)
         for k in range(3):
@@ -229,9 +229,9 @@ def test_controller_node_equals_core(context):
             assert len(sent) == k + 1
             x = odom_state(odom)
             eta_r, eta_r_dot = ned_from_reference(rmsg)
-            tau = core.step(stamp, x[:5], x[5:], eta_r=eta_r, eta_r_dot=eta_r_dot,
+            tau = core.step(stamp, eta=x[:5], nu=x[5:], eta_r=eta_r, eta_r_dot=eta_r_dot,
                             eta_r_ddot=ned_from_reference_acceleration(amsg),
-                            disturbance_estimate=wrench5_from_message(emsg))
+                            disturbance_estimate=wrench5_from_message(emsg)).wrench
             assert wrench5_from_message(sent[-1]) == wrench5_from_message(wrench_message_from_5(stamp, tau))
             assert sent[-1].wrench.torque.x == 0.0
             assert ns_from_time(sent[-1].header.stamp) == stamp

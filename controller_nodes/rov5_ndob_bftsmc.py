@@ -1,0 +1,109 @@
+"""NDO-based backstepping finite-time SMC of seed 004, eq. (25)-(31): methods ``ndob_bftsmc`` and ``bftsmc``.
+
+``bftsmc`` is the same law without the disturbance estimate (tau_hat_d = 0).
+
+e2_dot is not measured (no accelerometer, as for the NDO): under eq. (30) e2_dot = tau_s + G
+(tau_d - tau_hat_d), so the law takes s2 = tau_s and leaves the estimation error as the G tau~_d
+term of eq. (32).  tau_s of eq. (31) and the integral of eq. (29) are advanced by forward Euler
+between stamps.  No rclpy here.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Mapping
+
+from controller_nodes.rov5_common import positive_vector
+from controller_nodes.rov5_tracking import (
+    ROV5ControllerConfig, ROV5TrackingLaw, TrackingSample, inverse_dynamics, tracking_error, virtual_input,
+)
+from marine_msgs_py.mathutils import sign
+from marine_msgs_py.parameters import ParameterSpec, check_positive
+from marine_vehicles.rov5.model import Vector5
+
+__all__ = ["BFTSMCGains", "BFTSMCLaw", "BFTSMC_PARAMETERS"]
+
+BFTSMC_PARAMETERS: tuple[ParameterSpec, ...] = (
+    ParameterSpec("bftsmc.kappa_eta", [2.0, 2.0, 2.0, 1.1, 1.1], "kappa_eta of eq. (26) (m/s, rad/s)"),
+    ParameterSpec("bftsmc.mu_eta", 0.05, "mu_eta of eq. (26) (m, rad)"),
+    ParameterSpec("bftsmc.lambda", [3.0] * 5, "lambda of eq. (29) (1/s)"),
+    ParameterSpec("bftsmc.gamma", [30.0] * 5, "gamma of eq. (29) (1/s)"),
+    ParameterSpec("bftsmc.rho", [5.0] * 5, "rho of eq. (31) (m/s^3, rad/s^3)"),
+    ParameterSpec("bftsmc.k", [30.0] * 5, "K of eq. (31) (1/s)"),
+)
+
+
+@dataclass(frozen=True)
+class BFTSMCGains:
+    """Gains of eq. (26)-(31) (seed 004 section 4 defaults); every diagonal must be positive definite."""
+
+    kappa_eta: Vector5
+    mu_eta: float
+    lam: Vector5
+    gamma: Vector5
+    rho: Vector5
+    k: Vector5
+
+    PARAMETERS = BFTSMC_PARAMETERS
+
+    @classmethod
+    def from_resolved(cls, p: Mapping[str, Any]) -> "BFTSMCGains":
+        """From resolved ``bftsmc.*`` parameters."""
+        return cls(
+            kappa_eta=positive_vector(p, "bftsmc.kappa_eta"),
+            mu_eta=check_positive("bftsmc.mu_eta", p["bftsmc.mu_eta"]),
+            lam=positive_vector(p, "bftsmc.lambda"),
+            gamma=positive_vector(p, "bftsmc.gamma"),
+            rho=positive_vector(p, "bftsmc.rho"),
+            k=positive_vector(p, "bftsmc.k"),
+        )
+
+
+class BFTSMCLaw(ROV5TrackingLaw):
+    """Eq. (26)-(31) with states tau_s and the integral of (s2 + lambda s1); ``surface`` is sigma of eq. (29)."""
+
+    def __init__(self, config: ROV5ControllerConfig) -> None:
+        super().__init__(config)
+        self.gains: BFTSMCGains = config.gains
+        self.tau_s: list[float] = [0.0] * 5
+        self.integral: list[float] = [0.0] * 5
+        self._rates: tuple[tuple[float, float], ...] | None = None
+
+    @property
+    def uses_estimate(self) -> bool:
+        """True for ``ndob_bftsmc`` (tau = ... - tau_hat_d, eq. (30)); ``bftsmc`` ignores the estimate."""
+        return self.config.method == "ndob_bftsmc"
+
+    def compute(self, sample: TrackingSample) -> tuple[Vector5, Vector5]:
+        """Advance tau_s and the integral over ``sample.h`` (not on the first sample); tau of eq. (30)."""
+        g = self.gains
+        h = sample.h
+        if h is not None and self._rates is not None:
+            for i, (d_int, d_tau) in enumerate(self._rates):
+                self.integral[i] += h * d_int
+                self.tau_s[i] += h * d_tau
+        eta, nu = sample.eta, sample.nu
+        e1, e1_dot, eta_dot = tracking_error(self.model, eta, nu, sample.eta_r, sample.eta_r_dot)
+        mu = g.mu_eta
+        th = [math.tanh(e / mu) for e in e1]
+        phi = [g.kappa_eta[i] * th[i] for i in range(5)]
+        phi_dot = [g.kappa_eta[i] / mu * (1.0 - th[i] * th[i]) * e1_dot[i] for i in range(5)]   # eq. (28)
+        alpha, alpha_dot = virtual_input(self.model, eta, eta_dot, sample.eta_r_dot, sample.eta_r_ddot, phi, phi_dot)
+        rates = []
+        sigma = []
+        for i in range(5):
+            s1 = nu[i] - alpha[i]                                   # e2 = nu - alpha
+            s2 = self.tau_s[i]                                      # e2_dot under eq. (30)
+            inner = s2 + g.lam[i] * s1
+            sig = inner + g.gamma[i] * self.integral[i]             # eq. (29)
+            d_tau = -g.lam[i] * s2 - g.rho[i] * sign(sig) - g.gamma[i] * inner - g.k[i] * sig   # eq. (31)
+            rates.append((inner, d_tau))
+            sigma.append(sig)
+        self._rates = tuple(rates)
+        tau = inverse_dynamics(self.model, eta, nu, alpha_dot, self.tau_s)
+        if self.uses_estimate:
+            est = sample.disturbance_estimate
+            tau = tuple(tau[i] - est[i] for i in range(5))  # type: ignore[assignment]
+        return tau, tuple(sigma)  # type: ignore[return-value]
+
