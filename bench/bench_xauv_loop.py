@@ -49,12 +49,13 @@ def main() -> None:
         c1 = clock()
         ref = loop.reference.sample(seconds_from_ns(t_ns))
         c2 = clock()
-        obs = loop.observer.step(t_ns, state, p.fins, p.thrust)
+        obs = loop.observer.step(t_ns, state=state, fins=p.fins, thrust=p.thrust)
         c3 = clock()
         gd = loop.guidance.step(t_ns, state, ref, obs.d_alpha, obs.d_beta)
         c4 = clock()
-        ctrl = loop.controller.step(t_ns, state, (gd.u_d, gd.q_d, gd.r_d), (gd.u_d_dot, gd.q_d_dot, gd.r_d_dot),
-                                    (obs.force_u, obs.moment_q, obs.moment_r))
+        ctrl = loop.controller.step(t_ns, state=state, command=(gd.u_d, gd.q_d, gd.r_d),
+                                    command_rates=(gd.u_d_dot, gd.q_d_dot, gd.r_d_dot),
+                                    estimate_forces=(obs.force_u, obs.moment_q, obs.moment_r))
         c5 = clock()
         alloc = loop.allocator.allocate(t_ns, ctrl.tau_q, ctrl.tau_r, state[5], gd.errors.position_error_norm)
         c6 = clock()

@@ -54,8 +54,9 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Mapping, NamedTuple, Sequence
+from typing import Any, Mapping, Sequence
 
+from controller_nodes.contracts import ObserverOutput
 from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_scalar, finite_vector, ssa, stamp_ns_of
@@ -64,7 +65,7 @@ from marine_msgs_py.serret_frenet import MIN_SURGE_FOR_ANGLES
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = [
-    "FTEDOChannel", "OBSERVER_CHANNELS", "OBSERVER_PARAMETERS", "ObserverOutput", "XAUVObserver",
+    "FTEDOChannel", "OBSERVER_CHANNELS", "OBSERVER_PARAMETERS", "XAUVObserver",
     "XAUVObserverConfig", "levant_gains",
 ]
 
@@ -164,25 +165,6 @@ class XAUVObserverConfig:
         )
 
 
-class ObserverOutput(NamedTuple):
-    """Estimates at one stamp: accelerations D, the same as forces (inertia D), kinematic D."""
-
-    stamp_ns: int
-    d_u: float
-    d_q: float
-    d_r: float
-    force_u: float     # (m - X_udot) D_u, N       -> disturbance/estimate force.x
-    moment_q: float    # (I_yy - M_qdot) D_q, N m  -> disturbance/estimate torque.y (FRD)
-    moment_r: float    # (I_zz - N_rdot) D_r, N m  -> disturbance/estimate torque.z (FRD)
-    d_alpha: float     # -> disturbance/kinematic_estimate x
-    d_beta: float      # -> disturbance/kinematic_estimate y
-    d_u_dot: float
-    d_q_dot: float
-    d_r_dot: float
-    d_alpha_dot: float
-    d_beta_dot: float
-
-
 class XAUVObserver:
     """The five FTEDOs of Table A1 driven by odometry and the applied actuators."""
 
@@ -205,7 +187,7 @@ class XAUVObserver:
         self._prev_thrust_gain = 0.0
 
     def step(
-        self, stamp_ns: int, state: Sequence[float], fins: Sequence[float], thrust: float,
+        self, stamp_ns: int, *, state: Sequence[float], fins: Sequence[float], thrust: float,
     ) -> ObserverOutput:
         """Estimates at ``stamp_ns`` from the state and the actuators the plant applied (fins at
         t_k, thrust held over the last period).  Raises :class:`MessageRejected` (state unchanged)

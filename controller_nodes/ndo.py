@@ -22,6 +22,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Mapping, Sequence
 
+from controller_nodes.contracts import NDOOutput
 from controller_nodes.rov5_common import StampClock, finite_vector, positive_vector, vector5
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
@@ -76,10 +77,11 @@ class NDO:
     def step(
         self,
         stamp_ns: int,
+        *,
         eta: Sequence[float],
         nu: Sequence[float],
         wrench: Sequence[float],
-    ) -> Vector5:
+    ) -> NDOOutput:
         """tau_hat_d at ``stamp_ns`` from the sample (eta, nu) and the wrench held since the previous sample.
 
         ``wrench`` = (X, Y, Z, M, N) applied over [previous stamp, stamp); ignored on the first call.
@@ -108,4 +110,4 @@ class NDO:
         self._last_rate = tuple(lg[i] * (n[i] - p[i]) for i in range(5))  # type: ignore[assignment]
         self.epsilon = eps  # type: ignore[assignment]
         self.estimate = tuple(eps[i] + p[i] for i in range(5))  # type: ignore[assignment]
-        return self.estimate
+        return NDOOutput(stamp_ns, self.estimate)

@@ -133,7 +133,7 @@ class ROV5NDONode(MarineNode):
     def step(self, stamp_ns: int, state: tuple[float, ...], held: Vector5) -> None:
         """One NDO step at ``stamp_ns`` with the odometry ``state`` and the ``held`` wrench; publish."""
         try:
-            estimate = self.observer.step(stamp_ns, state[0:5], state[5:10], held)
+            estimate = self.observer.step(stamp_ns, eta=state[0:5], nu=state[5:10], wrench=held).estimate
         except MessageRejected as exc:
             self.reject(ODOM, str(exc))
             return

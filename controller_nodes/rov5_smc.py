@@ -13,7 +13,11 @@ from typing import Any, Mapping
 
 from controller_nodes.rov5_common import positive_vector
 from controller_nodes.rov5_tracking import (
-    ROV5ControllerConfig, ROV5TrackingLaw, TrackingSample, inverse_dynamics, linear_virtual_input,
+    ROV5ControllerConfig,
+    ROV5TrackingLaw,
+    TrackingSample,
+    inverse_dynamics,
+    linear_virtual_input,
 )
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import sign

@@ -6,7 +6,8 @@
   The paper writes alpha = J^T(...); J of eq. (2) is not orthogonal (the 1/cos(theta) yaw entry),
   so J^-1 is used (SPEC 8.2).
 * :class:`ROV5ControllerConfig`: what every law is built from (vehicle, method, wrench limits and
-  the gains of that method); :class:`ROV5ControlOutput`: what every law's ``step`` returns.
+  the gains of that method); every law's ``step`` returns a
+  :class:`~controller_nodes.contracts.ROV5ControlOutput` (the :class:`~controller_nodes.contracts.ROV5Law` contract).
 * :class:`ROV5TrackingLaw`: the checked step every law shares (NaN/Inf, sizes, pitch singularity,
   stamp order, wrench limits); a law implements :meth:`ROV5TrackingLaw.compute` only.
 
@@ -20,13 +21,14 @@ import math
 from dataclasses import dataclass
 from typing import Any, NamedTuple, Sequence
 
+from controller_nodes.contracts import ROV5ControlOutput
 from controller_nodes.rov5_common import StampClock, finite_vector
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import ssa
 from marine_vehicles.rov5.model import ROV5Description, ROV5Model, Vector5
 
 __all__ = [
-    "ROV5ControlOutput", "ROV5ControllerConfig", "ROV5TrackingLaw", "TrackingSample", "ZERO5",
+    "ROV5ControllerConfig", "ROV5TrackingLaw", "TrackingSample", "ZERO5",
     "inverse_dynamics", "linear_virtual_input", "tracking_error", "virtual_input",
 ]
 
@@ -112,14 +114,6 @@ class ROV5ControllerConfig:
         if len(self.max_wrench) != 5 or any(not x > 0.0 for x in self.max_wrench):
             msg = f"max_wrench = {self.max_wrench} breaks the rule: five limits > 0 (inf = none)"
             raise ParameterError(msg)
-
-
-class ROV5ControlOutput(NamedTuple):
-    """One control step of a seed 004 law."""
-
-    stamp_ns: int
-    wrench: Vector5    # (X, Y, Z, M, N) FRD, clipped to max_wrench
-    surface: Vector5   # the law's sliding variable: sigma of eq. (29) (BFTSMC), s = nu - alpha (SMC, AFSMC)
 
 
 class ROV5TrackingLaw(abc.ABC):

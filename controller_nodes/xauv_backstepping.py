@@ -25,10 +25,10 @@ import math
 from dataclasses import dataclass
 from typing import Any, Mapping, Sequence
 
+from controller_nodes.contracts import ControlOutput
 from controller_nodes.xauv_baseline_common import (
     StepGate, Triple, axis_inputs, non_negative_triple, positive_triple,
 )
-from controller_nodes.xauv_fttsmc import ControlOutput
 from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_vehicles.xauv.model import XAUVModel
@@ -82,7 +82,7 @@ class XAUVBackstepping:
         self._gate = StepGate()
 
     def step(
-        self, stamp_ns: int, state: Sequence[float], command: Sequence[float],
+        self, stamp_ns: int, *, state: Sequence[float], command: Sequence[float],
         command_rates: Sequence[float], estimate_forces: Sequence[float],
     ) -> ControlOutput:
         """(X_T, tau_q_d, tau_r_d) at ``stamp_ns``; MessageRejected (state unchanged) on bad inputs."""

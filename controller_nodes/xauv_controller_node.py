@@ -9,7 +9,8 @@ of its law.  Per stamp it does exactly what :mod:`marine_tools.xauv_loop` does (
   (TwistStamped: linear.x = u_d, angular FRD (0, q_d, r_d)), ``guidance/command_rate`` (their
   derivatives, the same way) and ``disturbance/estimate`` (WrenchStamped: force.x = F_u, torque
   FRD (0, M_q, M_r));
-* ``out = law.step(t_k, state, (u_d, q_d, r_d), (u_d_dot, q_d_dot, r_d_dot), (F_u, M_q, M_r))``;
+* ``out = law.step(t_k, state=..., command=(u_d, q_d, r_d), command_rates=(u_d_dot, q_d_dot, r_d_dot),
+  estimate_forces=(F_u, M_q, M_r))``;
 * ``wrench/command`` stamped t_k: force FRD (X_T, 0, 0), torque FRD (0, tau_q, tau_r), in FLU.
 
 Rejected inputs (NaN/Inf, wrong frames, repeated, backward or future stamps, a rejected law step)
@@ -26,7 +27,8 @@ from typing import Any, Mapping, Sequence
 from geometry_msgs.msg import TwistStamped, WrenchStamped
 from nav_msgs.msg import Odometry
 
-from controller_nodes.xauv_laws import XAUV_LAWS, LawOutput, XAUVLaw, law_spec
+from controller_nodes.contracts import ControlOutput, XAUVLaw
+from controller_nodes.xauv_laws import XAUV_LAWS, law_spec
 from marine_msgs_py.conversions import (
     frd_from_twist_stamped, frd_from_wrench_stamped, wrench_stamped_from_frd, xauv_state_from_odometry,
 )
@@ -64,7 +66,7 @@ class XAUVControllerNode(SynchronizedNode):
         spec = law_spec(self.method)
         self.config = spec.config_class.from_parameters(p)
         self.law: XAUVLaw = spec.core_class(self.config)
-        self.last_output: LawOutput | None = None
+        self.last_output: ControlOutput | None = None
         self._pub = self.create_publisher(WrenchStamped, WRENCH_COMMAND, self.qos)
         self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)
         self.add_input("command", TwistStamped, GUIDANCE_COMMAND, _surge_pitch_yaw_twist, self.on_command)
@@ -94,15 +96,16 @@ class XAUVControllerNode(SynchronizedNode):
         self.receive("estimate", msg)
 
     # --- one control step -------------------------------------------------------------------
-    def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> LawOutput:
+    def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> ControlOutput:
         """Law step for the complete input set of ``stamp_ns``; publish ``wrench/command``."""
-        out = self.law.step(stamp_ns, values["odom"], values["command"], values["rate"], values["estimate"])
+        out = self.law.step(stamp_ns, state=values["odom"], command=values["command"], command_rates=values["rate"],
+                            estimate_forces=values["estimate"])
         self.require_finite((out.thrust, out.tau_q, out.tau_r), "wrench")
         self._pub.publish(wrench_stamped_from_frd(stamp_ns, (out.thrust, 0.0, 0.0), (0.0, out.tau_q, out.tau_r), serialized=True))
         self.last_output = out
         return out
 
-    def report(self, output: LawOutput) -> None:
+    def report(self, output: ControlOutput) -> None:
         flags = self.health.flags
         flags["thrust"], flags["tau_q"], flags["tau_r"] = (f"{v:.6g}" for v in (output.thrust, output.tau_q, output.tau_r))
 

@@ -41,8 +41,9 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Mapping, NamedTuple, Sequence
+from typing import Any, Mapping, Sequence
 
+from controller_nodes.contracts import ControlOutput
 from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_vector, sig, stamp_ns_of
@@ -51,7 +52,7 @@ from marine_msgs_py.parameters import (
 )
 from marine_vehicles.xauv.model import XAUVModel
 
-__all__ = ["CONTROLLER_PARAMETERS", "ControlOutput", "XAUVFTTSMC", "XAUVFTTSMCConfig"]
+__all__ = ["CONTROLLER_PARAMETERS", "XAUVFTTSMC", "XAUVFTTSMCConfig"]
 
 _GAINS = ("c1", "c2", "c3", "c4", "c5", "c6", "k7", "k8", "k9", "k10", "k11", "k12", "k13", "k14")
 _EXPONENTS = ("r6", "r7", "r8", "r9", "r10", "r11")
@@ -141,19 +142,6 @@ class XAUVFTTSMCConfig:
         )
 
 
-class ControlOutput(NamedTuple):
-    """One control step: the demanded thrust and rudder moments, and the surfaces."""
-
-    stamp_ns: int
-    thrust: float      # X_T, N (unsaturated; the plant clips to +-X_max)
-    tau_q: float       # tau_q_d, N m (FRD)
-    tau_r: float       # tau_r_d, N m (FRD)
-    s_u: float
-    s_q: float
-    s_r: float
-    delta_thrust_hat: float   # DeltaX_hat of eq. (48), N
-
-
 class XAUVFTTSMC:
     """Surge, pitch and yaw FTTSMC laws; keeps the surface integrals and the RBFNN weights."""
 
@@ -186,6 +174,7 @@ class XAUVFTTSMC:
     def step(
         self,
         stamp_ns: int,
+        *,
         state: Sequence[float],
         command: Sequence[float],
         command_rates: Sequence[float],

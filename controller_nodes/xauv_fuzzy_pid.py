@@ -32,10 +32,10 @@ from typing import Any, Mapping, Sequence
 
 import yaml
 
+from controller_nodes.contracts import ControlOutput
 from controller_nodes.xauv_baseline_common import (
     RateErrorIntegral, StepGate, Triple, actuator_limits, axis_inputs, non_negative_triple, positive_triple,
 )
-from controller_nodes.xauv_fttsmc import ControlOutput
 from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import sat
@@ -246,7 +246,7 @@ class XAUVFuzzyPID:
         self.gains: tuple[Triple, Triple, Triple] = self.config.k0   # last scheduled (Kp, Ki, Kd) per axis
 
     def step(
-        self, stamp_ns: int, state: Sequence[float], command: Sequence[float],
+        self, stamp_ns: int, *, state: Sequence[float], command: Sequence[float],
         command_rates: Sequence[float], estimate_forces: Sequence[float],
     ) -> ControlOutput:
         """(X_T, tau_q_d, tau_r_d) at ``stamp_ns``; MessageRejected (state unchanged) on bad inputs."""

@@ -5,10 +5,11 @@ pick one by name and never know which:
 
 * a frozen config class with ``PARAMETERS`` (a :class:`~marine_msgs_py.parameters.ParameterSpec`
   tuple) and ``from_parameters(mapping)`` raising ParameterError that names the rule broken;
-* a core class built from that config, with
-  ``step(stamp_ns, state, command, command_rates, estimate_forces)`` returning an object with
-  ``thrust`` (X_T, N), ``tau_q`` and ``tau_r`` (N m, FRD), raising MessageRejected (state
-  unchanged) on NaN/Inf inputs or a stamp not later than the previous one.
+* a core class built from that config, following :class:`controller_nodes.contracts.XAUVLaw`:
+  ``step(stamp_ns, *, state, command, command_rates, estimate_forces)`` returning a
+  :class:`~controller_nodes.contracts.ControlOutput` (``thrust`` X_T in N, ``tau_q`` and ``tau_r``
+  in N m FRD, the surfaces), raising MessageRejected (state unchanged) on NaN/Inf inputs or a
+  stamp not later than the previous one.
 
 ``state`` = [x, y, z, theta, psi, u, v, w, q, r] (NED/FRD), ``command`` = (u_d, q_d, r_d),
 ``command_rates`` = their time derivatives, ``estimate_forces`` = (F_u, M_q, M_r) of
@@ -18,8 +19,9 @@ own module and add one entry to :data:`XAUV_LAWS`.  No rclpy here.
 
 from __future__ import annotations
 
-from typing import Any, Mapping, NamedTuple, Protocol, Sequence
+from typing import Any, Mapping, NamedTuple
 
+from controller_nodes.contracts import XAUVLaw
 from controller_nodes.xauv_backstepping import XAUVBackstepping, XAUVBacksteppingConfig
 from controller_nodes.xauv_fttsmc import XAUVFTTSMC, XAUVFTTSMCConfig
 from controller_nodes.xauv_fuzzy_pid import XAUVFuzzyPID, XAUVFuzzyPIDConfig
@@ -27,22 +29,7 @@ from controller_nodes.xauv_ismc import XAUVISMC, XAUVISMCConfig
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import ParameterSpec
 
-__all__ = ["LawOutput", "LawSpec", "XAUVLaw", "XAUV_LAWS", "law_spec", "make_law"]
-
-
-class LawOutput(Protocol):
-    """What every law's ``step`` returns (at least)."""
-
-    thrust: float
-    tau_q: float
-    tau_r: float
-
-
-class XAUVLaw(Protocol):
-    """The common step signature of the XAUV dynamics laws."""
-
-    def step(self, stamp_ns: int, state: Sequence[float], command: Sequence[float],
-             command_rates: Sequence[float], estimate_forces: Sequence[float]) -> LawOutput: ...
+__all__ = ["LawSpec", "XAUV_LAWS", "law_spec", "make_law"]
 
 
 class LawSpec(NamedTuple):

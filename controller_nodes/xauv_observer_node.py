@@ -35,7 +35,8 @@ from geometry_msgs.msg import Vector3Stamped, WrenchStamped
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
 
-from controller_nodes.ftedo import OBSERVER_PARAMETERS, ObserverOutput, XAUVObserver, XAUVObserverConfig
+from controller_nodes.contracts import ObserverOutput
+from controller_nodes.ftedo import OBSERVER_PARAMETERS, XAUVObserver, XAUVObserverConfig
 from marine_msgs_py.conversions import (
     joint_values_from_message, vector3_stamped_from_values, wrench_stamped_from_frd, xauv_state_from_odometry,
 )
@@ -101,7 +102,7 @@ class XAUVObserverNode(SynchronizedNode):
     def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> ObserverOutput:
         """Observer update for the complete input set of ``stamp_ns``; publish both estimates."""
         fins, thrust = values["applied"]
-        out = self.observer.step(stamp_ns, values["odom"], fins, thrust)
+        out = self.observer.step(stamp_ns, state=values["odom"], fins=fins, thrust=thrust)
         self.require_finite(_published_values(out), "estimate")
         if stamp_ns != self._published_ahead_ns:
             self._publish(out)

@@ -212,8 +212,8 @@ class _SurfaceRecorder:
         self.law = law
         self.surfaces: list[tuple[float, float, float]] = []
 
-    def step(self, *args: Any) -> Any:
-        out = self.law.step(*args)
+    def step(self, stamp_ns: int, **inputs: Any) -> Any:
+        out = self.law.step(stamp_ns, **inputs)
         self.surfaces.append((out.s_u, out.s_q, out.s_r))
         return out
 
@@ -280,7 +280,8 @@ def _replay_surfaces(path: str | Path, t_odom_ns: np.ndarray) -> tuple[np.ndarra
     for stamp in sorted(rows):
         slot = rows[stamp]
         if len(slot) == 4:
-            out = law.step(stamp, slot["state"], slot["command"], slot["rates"], slot["estimate"])
+            out = law.step(stamp, state=slot["state"], command=slot["command"], command_rates=slot["rates"],
+                           estimate_forces=slot["estimate"])
             surfaces[stamp] = (out.s_u, out.s_q, out.s_r)
     if not surfaces:
         return None, "no stamp with all four controller inputs"

@@ -183,7 +183,7 @@ def run_loop(scenario: ROV5Scenario, *, duration: float | None = None) -> LoopRe
             state = xauv_state_from_odometry(odom)
             held = wrench5_from_message(command_msg) if command_msg is not None else (0.0,) * 5
             c2 = perf()
-            est = observer.step(stamp, state[0:5], state[5:10], held)
+            est = observer.step(stamp, eta=state[0:5], nu=state[5:10], wrench=held).estimate
             c3 = perf()
             estimate_msg = wrench_message_from_5(stamp, est)
         else:

@@ -150,10 +150,11 @@ class XAUVLoop:
         applied_fins, applied_thrust = plant.fins, plant.thrust
         state = state_through_odometry(t_ns, truth)
         ref = self.reference.sample(seconds_from_ns(t_ns))
-        obs = self.observer.step(t_ns, state, applied_fins, applied_thrust)
+        obs = self.observer.step(t_ns, state=state, fins=applied_fins, thrust=applied_thrust)
         gd = self.guidance.step(t_ns, state, ref, obs.d_alpha, obs.d_beta)
-        ctrl = self.controller.step(t_ns, state, (gd.u_d, gd.q_d, gd.r_d), (gd.u_d_dot, gd.q_d_dot, gd.r_d_dot),
-                                    (obs.force_u, obs.moment_q, obs.moment_r))
+        ctrl = self.controller.step(t_ns, state=state, command=(gd.u_d, gd.q_d, gd.r_d),
+                                    command_rates=(gd.u_d_dot, gd.q_d_dot, gd.r_d_dot),
+                                    estimate_forces=(obs.force_u, obs.moment_q, obs.moment_r))
         alloc = self.allocator.allocate(t_ns, ctrl.tau_q, ctrl.tau_r, state[5], gd.errors.position_error_norm)
         if record:
             rec = self.record

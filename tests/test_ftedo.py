@@ -66,7 +66,7 @@ def test_observer_converges_on_the_open_loop_plant_case1_disturbance() -> None:
     worst = [0.0, 0.0, 0.0]
     for k in range(int(40 / 0.02)):
         t = k * 0.02
-        out = obs.step(plant.time_ns, plant.state, plant.fins, plant.thrust)
+        out = obs.step(plant.time_ns, state=plant.state, fins=plant.fins, thrust=plant.thrust)
         truth = plant.config.disturbance.accelerations(plant.time, plant.state[5:10])
         if t >= 20.0:
             for i, j in enumerate((0, 3, 4)):
@@ -88,7 +88,7 @@ def test_kinematic_observers_see_alpha_and_beta_rates() -> None:
     fins = (0.05, 0.01, -0.05, -0.01)
     samples = []
     for k in range(int(4 / 0.02)):
-        out = obs.step(plant.time_ns, plant.state, plant.fins, plant.thrust)
+        out = obs.step(plant.time_ns, state=plant.state, fins=plant.fins, thrust=plant.thrust)
         u, v, w = plant.state[5:8]
         samples.append((plant.state[3] - math.atan(w / u), plant.state[4] + math.atan(v / math.hypot(u, w)),
                         plant.state[8], plant.state[9] / math.cos(plant.state[3]), out.d_alpha, out.d_beta))
@@ -114,17 +114,18 @@ def test_nan_and_out_of_order_stamps_are_rejected_and_leave_the_state() -> None:
     obs = XAUVObserver(XAUVObserverConfig.from_parameters({}))
     state = (0.0, 0.0, 10.0, 0.0, 0.0, 1.3, 0.0, 0.0, 0.0, 0.0)
     fins = (0.0, 0.0, 0.0, 0.0)
-    obs.step(DT_NS, state, fins, 3.0)
+    obs.step(DT_NS, state=state, fins=fins, thrust=3.0)
     ref = XAUVObserver(obs.config)
-    ref.step(DT_NS, state, fins, 3.0)
+    ref.step(DT_NS, state=state, fins=fins, thrust=3.0)
     for bad in ((DT_NS, state, fins, 3.0), (0, state, fins, 3.0),
                 (2 * DT_NS, (math.nan, *state[1:]), fins, 3.0), (2 * DT_NS, state, (math.inf, 0, 0, 0), 3.0),
                 (2 * DT_NS, state, fins, math.nan)):
         with pytest.raises(MessageRejected):
-            obs.step(*bad)
-    assert obs.step(2 * DT_NS, state, fins, 3.2) == ref.step(2 * DT_NS, state, fins, 3.2)
+            obs.step(bad[0], state=bad[1], fins=bad[2], thrust=bad[3])
+    assert (obs.step(2 * DT_NS, state=state, fins=fins, thrust=3.2)
+            == ref.step(2 * DT_NS, state=state, fins=fins, thrust=3.2))
     obs.reset()
-    assert obs.step(0, state, fins, 3.0).d_u == 0.0
+    assert obs.step(0, state=state, fins=fins, thrust=3.0).d_u == 0.0
 
 
 def test_predict_gives_the_next_step_outputs_bit_for_bit_and_changes_nothing() -> None:
@@ -138,7 +139,7 @@ def test_predict_gives_the_next_step_outputs_bit_for_bit_and_changes_nothing() -
         state_before = [(ch.z0, ch.z1, ch.z2, ch.p0, ch.p1) for ch in obs.channels]
         assert obs.predict(plant.time_ns) == ahead                     # no side effect
         assert [(ch.z0, ch.z1, ch.z2, ch.p0, ch.p1) for ch in obs.channels] == state_before
-        out = obs.step(plant.time_ns, plant.state, plant.fins, plant.thrust)
+        out = obs.step(plant.time_ns, state=plant.state, fins=plant.fins, thrust=plant.thrust)
         if k > 0:
             assert ahead == out                                        # whatever x_k turned out to be
         assert obs.predict(plant.time_ns) is None                      # not later than the last step

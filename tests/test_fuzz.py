@@ -180,14 +180,16 @@ def test_xauv_observer_fuzz():
     def finite_inputs(steps):
         observer = XAUVObserver(config)
         for k, (state, fins, thrust) in enumerate(steps):
-            out = expect_validation(lambda: observer.step((k + 1) * DT, state, fins, thrust), "XAUVObserver")
+            out = expect_validation(lambda: observer.step((k + 1) * DT, state=state, fins=fins, thrust=thrust),
+                                    "XAUVObserver")
             if out is not None:
                 assert all_finite((out.force_u, out.moment_q, out.moment_r, out.d_alpha, out.d_beta))
 
     @FUZZ
     @given(scalar_garbage, garbage_vector(10), garbage_vector(4), scalar_garbage)
     def garbage(stamp, state, fins, thrust):
-        expect_validation(lambda: XAUVObserver(config).step(stamp, state, fins, thrust), "XAUVObserver")
+        expect_validation(lambda: XAUVObserver(config).step(stamp, state=state, fins=fins, thrust=thrust),
+                          "XAUVObserver")
 
     finite_inputs()
     garbage()
@@ -201,16 +203,17 @@ def test_ndo_fuzz():
     def finite_inputs(steps):
         ndo = NDO(config)
         for k, (state, wrench) in enumerate(steps):
-            out = expect_validation(lambda: ndo.step((k + 1) * DT // 2, state[:5], state[5:], wrench), "NDO")
+            out = expect_validation(lambda: ndo.step((k + 1) * DT // 2, eta=state[:5], nu=state[5:], wrench=wrench),
+                                    "NDO")
             if out is not None:
-                assert all_finite(out)
+                assert all_finite(out.estimate)
 
     @FUZZ
     @given(scalar_garbage, garbage_vector(5), garbage_vector(5), garbage_vector(5))
     def garbage(stamp, eta, nu, wrench):
         ndo = NDO(config)
-        expect_validation(lambda: ndo.step(0, [0.0] * 5, [0.0] * 5, [0.0] * 5), "NDO")
-        expect_validation(lambda: ndo.step(stamp, eta, nu, wrench), "NDO")
+        expect_validation(lambda: ndo.step(0, eta=[0.0] * 5, nu=[0.0] * 5, wrench=[0.0] * 5), "NDO")
+        expect_validation(lambda: ndo.step(stamp, eta=eta, nu=nu, wrench=wrench), "NDO")
 
     finite_inputs()
     garbage()
@@ -230,7 +233,8 @@ def test_xauv_law_fuzz(method):
     def finite_inputs(steps):
         law = spec.core_class(config)
         for k, (state, command, rates, estimate) in enumerate(steps):
-            out = expect_validation(lambda: law.step((k + 1) * DT, state, command, rates, estimate), name)
+            out = expect_validation(lambda: law.step((k + 1) * DT, state=state, command=command, command_rates=rates,
+                                                     estimate_forces=estimate), name)
             if out is not None:
                 assert all_finite((out.thrust, out.tau_q, out.tau_r))   # a demand: the plant saturates thrust
 
@@ -247,7 +251,8 @@ def test_xauv_law_garbage(method):
     @given(scalar_garbage, garbage_vector(10), garbage_vector(3), garbage_vector(3), garbage_vector(3))
     def garbage(stamp, state, command, rates, estimate):
         law = spec.core_class(config)
-        expect_validation(lambda: law.step(stamp, state, command, rates, estimate), name)
+        expect_validation(lambda: law.step(stamp, state=state, command=command, command_rates=rates,
+                                           estimate_forces=estimate), name)
 
     try:
         garbage()

@@ -165,7 +165,7 @@ def test_reference_eq46_and_derivatives() -> None:
 def test_ndo_steps_match_eq17_by_hand() -> None:
     ndo = NDO(NDOConfig.from_parameters({"initial_estimate": [1.0, 2.0, 3.0, 4.0, 5.0]}))
     lg = 80.0
-    est0 = ndo.step(0, ETA, NU, (0.0,) * 5)
+    est0 = ndo.step(0, eta=ETA, nu=NU, wrench=(0.0,) * 5).estimate
     assert_allclose(est0, [1, 2, 3, 4, 5], rtol=1e-12)
     eps0 = np.array([1.0, 2, 3, 4, 5]) - lg * M_DIAG * NU                      # eq. (14) with p = L M nu
     tau = np.array([10.0, -5, 20, 3, -2])
@@ -173,7 +173,7 @@ def test_ndo_steps_match_eq17_by_hand() -> None:
     eta1 = ETA + 0.01 * j_matrix(ETA) @ NU
     h = 0.01
     eps1 = eps0 + h * (-lg * eps0 + lg * (n_nominal(ETA, NU) - tau - lg * M_DIAG * NU))   # eq. (17)
-    est1 = ndo.step(10_000_000, eta1, nu1, tau)
+    est1 = ndo.step(10_000_000, eta=eta1, nu=nu1, wrench=tau).estimate
     assert_allclose(est1, eps1 + lg * M_DIAG * nu1, rtol=1e-10)
 
 
@@ -184,7 +184,7 @@ def test_ndo_tracks_known_lumped_disturbance_with_l80() -> None:
     tau = (0.0,) * 5
     worst = np.zeros(5)
     while plant.time < 8.0:
-        est = ndo.step(plant.time_ns, plant.state[0:5], plant.state[5:10], tau)
+        est = ndo.step(plant.time_ns, eta=plant.state[0:5], nu=plant.state[5:10], wrench=tau).estimate
         if plant.time >= 5.0:
             worst = np.maximum(worst, np.abs(np.array(est) - plant.lumped_disturbance()))
         t = plant.time
@@ -195,14 +195,14 @@ def test_ndo_tracks_known_lumped_disturbance_with_l80() -> None:
 
 def test_ndo_rejects_bad_input_and_gain() -> None:
     ndo = NDO(NDOConfig.from_parameters({}))
-    ndo.step(5, ETA, NU, (0.0,) * 5)
+    ndo.step(5, eta=ETA, nu=NU, wrench=(0.0,) * 5)
     before = ndo.epsilon
     with pytest.raises(MessageRejected, match="not after"):
-        ndo.step(5, ETA, NU, (0.0,) * 5)
+        ndo.step(5, eta=ETA, nu=NU, wrench=(0.0,) * 5)
     with pytest.raises(MessageRejected, match="non-finite"):
-        ndo.step(10, ETA, [math.inf, 0, 0, 0, 0], (0.0,) * 5)
+        ndo.step(10, eta=ETA, nu=[math.inf, 0, 0, 0, 0], wrench=(0.0,) * 5)
     with pytest.raises(MessageRejected, match="unstable"):
-        ndo.step(100_000_000, ETA, NU, (0.0,) * 5)     # l h = 8
+        ndo.step(100_000_000, eta=ETA, nu=NU, wrench=(0.0,) * 5)     # l h = 8
     assert ndo.epsilon == before
     with pytest.raises(ParameterError, match=r"gain\[2\] > 0"):
         NDOConfig.from_parameters({"gain": [80.0, 80.0, 0.0, 80.0, 80.0]})

@@ -190,19 +190,19 @@ def test_ndo_node_waits_for_previous_wrench_and_equals_core(context):
         assert len(sent) == 1
         node.on_wrench(wrench_message_from_5(0, taus[0]))
         assert len(sent) == 2
-        expected0 = core.step(0, STATE[:5], STATE[5:], (0.0,) * 5)
+        expected0 = core.step(0, eta=STATE[:5], nu=STATE[5:], wrench=(0.0,) * 5).estimate
         held = wrench5_from_message(wrench_message_from_5(0, taus[0]))
-        expected1 = core.step(DT, s1[:5], s1[5:], held)
+        expected1 = core.step(DT, eta=s1[:5], nu=s1[5:], wrench=held).estimate
         state0 = odom_state(odometry_from_xauv_state(0, STATE))
         assert wrench5_from_message(sent[0]) == pytest.approx(expected0, abs=1e-9)
         assert ns_from_time(sent[1].header.stamp) == DT
         assert wrench5_from_message(sent[1]) == pytest.approx(expected1, rel=1e-12, abs=1e-9)
         # exact equality on the values after the same conversions
         core2 = NDO(NDOConfig.from_parameters({}))
-        core2.step(0, state0[:5], state0[5:], (0.0,) * 5)
+        core2.step(0, eta=state0[:5], nu=state0[5:], wrench=(0.0,) * 5)
         s1c = odom_state(odometry_from_xauv_state(DT, s1))
         assert wrench5_from_message(sent[1]) == wrench5_from_message(
-            wrench_message_from_5(DT, core2.step(DT, s1c[:5], s1c[5:], held)))
+            wrench_message_from_5(DT, core2.step(DT, eta=s1c[:5], nu=s1c[5:], wrench=held).estimate))
         assert node.health.total_rejected == 0
     finally:
         node.destroy_node()

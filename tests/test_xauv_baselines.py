@@ -60,7 +60,7 @@ def test_ismc_two_steps_by_hand():
     g = ISMC_GAINS
     nu1 = (S1[5], S1[8], S1[9])
     nu2 = (S2[5], S2[8], S2[9])
-    out1 = law.step(T1, S1, CMD1, RATE1, EST1)
+    out1 = law.step(T1, state=S1, command=CMD1, command_rates=RATE1, estimate_forces=EST1)
     f1, d1 = _terms(S1, EST1)
     inertia = (I_U, I_Q, I_R)
     taus1 = []
@@ -76,7 +76,7 @@ def test_ismc_two_steps_by_hand():
     limits = actuator_limits(MODEL, nu1[0])
     assert all(abs(t) < lim for t, lim in zip(taus1, limits))    # so the integral runs at step 2
 
-    out2 = law.step(T2, S2, CMD2, RATE2, EST2)
+    out2 = law.step(T2, state=S2, command=CMD2, command_rates=RATE2, estimate_forces=EST2)
     f2, d2 = _terms(S2, EST2)
     for i, got in enumerate((out2.thrust, out2.tau_q, out2.tau_r)):
         z2 = nu2[i] - CMD2[i]
@@ -95,7 +95,8 @@ def test_ismc_two_steps_by_hand():
 def test_ismc_without_estimate_ignores_it():
     a = XAUVISMC(XAUVISMCConfig.from_parameters({**ISMC_GAINS, "use_disturbance_estimate": False}))
     b = XAUVISMC(XAUVISMCConfig.from_parameters({**ISMC_GAINS, "use_disturbance_estimate": False}))
-    assert a.step(T1, S1, CMD1, RATE1, EST1) == b.step(T1, S1, CMD1, RATE1, (0.0, 0.0, 0.0))
+    inputs = {"state": S1, "command": CMD1, "command_rates": RATE1}
+    assert a.step(T1, **inputs, estimate_forces=EST1) == b.step(T1, **inputs, estimate_forces=(0.0, 0.0, 0.0))
 
 
 @pytest.mark.parametrize(("change", "words"), [
@@ -118,7 +119,7 @@ def test_ismc_refuses_invalid_gains(change, words):
 def test_backstepping_by_hand():
     gains = {"k": [0.8, 1.5, 2.5], "eta": [0.01, 0.02, 0.03], "epsilon": [0.05, 0.02, 0.04]}
     law = XAUVBackstepping(XAUVBacksteppingConfig.from_parameters(gains))
-    out = law.step(T1, S1, CMD1, RATE1, EST1)
+    out = law.step(T1, state=S1, command=CMD1, command_rates=RATE1, estimate_forces=EST1)
     f, d = _terms(S1, EST1)
     nu = (S1[5], S1[8], S1[9])
     inertia = (I_U, I_Q, I_R)
@@ -187,8 +188,8 @@ def test_fuzzy_pid_two_steps_by_hand(tmp_path):
          "kd_range": [0.05, 0.1, 0.1], "e_scale": [0.1, 0.05, 0.05], "ec_scale": [0.5, 0.5, 0.5],
          "integral_limit": [5.0, 1.0, 1.0], "derivative_filter_time_constant": 0.1}
     law = XAUVFuzzyPID(XAUVFuzzyPIDConfig.from_parameters(p))
-    out1 = law.step(T1, S1, CMD1, RATE1, EST1)
-    out2 = law.step(T2, S2, CMD2, RATE2, EST2)
+    out1 = law.step(T1, state=S1, command=CMD1, command_rates=RATE1, estimate_forces=EST1)
+    out2 = law.step(T2, state=S2, command=CMD2, command_rates=RATE2, estimate_forces=EST2)
     inertia = (I_U, I_Q, I_R)
     nu1 = (S1[5], S1[8], S1[9])
     nu2 = (S2[5], S2[8], S2[9])
@@ -263,19 +264,20 @@ def test_fuzzy_pid_refuses_invalid_gains(change, words):
 def test_rejects_nan_and_stale_stamps_without_changing_state(method):
     law = make_law(method, {})
     ref = make_law(method, {})
-    law.step(T1, S1, CMD1, RATE1, EST1)
-    ref.step(T1, S1, CMD1, RATE1, EST1)
+    law.step(T1, state=S1, command=CMD1, command_rates=RATE1, estimate_forces=EST1)
+    ref.step(T1, state=S1, command=CMD1, command_rates=RATE1, estimate_forces=EST1)
     bad_state = list(S2)
     bad_state[8] = math.nan
     with pytest.raises(MessageRejected):
-        law.step(T2, bad_state, CMD2, RATE2, EST2)
+        law.step(T2, state=bad_state, command=CMD2, command_rates=RATE2, estimate_forces=EST2)
     with pytest.raises(MessageRejected):
-        law.step(T2, S2, CMD2, RATE2, (0.0, math.inf, 0.0))
+        law.step(T2, state=S2, command=CMD2, command_rates=RATE2, estimate_forces=(0.0, math.inf, 0.0))
     with pytest.raises(MessageRejected):
-        law.step(T1, S2, CMD2, RATE2, EST2)            # repeated stamp
+        law.step(T1, state=S2, command=CMD2, command_rates=RATE2, estimate_forces=EST2)            # repeated stamp
     with pytest.raises(MessageRejected):
-        law.step(T1 - 1, S2, CMD2, RATE2, EST2)        # out of order
-    assert law.step(T2, S2, CMD2, RATE2, EST2) == ref.step(T2, S2, CMD2, RATE2, EST2)
+        law.step(T1 - 1, state=S2, command=CMD2, command_rates=RATE2, estimate_forces=EST2)        # out of order
+    inputs = {"state": S2, "command": CMD2, "command_rates": RATE2, "estimate_forces": EST2}
+    assert law.step(T2, **inputs) == ref.step(T2, **inputs)
 
 
 def test_conditional_integration_holds_while_winding_up():
@@ -292,7 +294,7 @@ def test_registry_has_every_baseline_with_the_common_interface():
     for method in ("fttsmc", "ismc", "fuzzy_pid", "backstepping"):
         spec = XAUV_LAWS[method]
         assert all(hasattr(s, "name") for s in spec.config_class.PARAMETERS)
-        out = make_law(method, {}).step(T1, S1, CMD1, RATE1, EST1)
+        out = make_law(method, {}).step(T1, state=S1, command=CMD1, command_rates=RATE1, estimate_forces=EST1)
         assert all(math.isfinite(v) for v in out[1:])
     with pytest.raises(ParameterError, match="method"):
         make_law("pid", {})

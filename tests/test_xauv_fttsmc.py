@@ -12,6 +12,7 @@ from marine_vehicles.xauv.description import load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
 
 DT_NS = 20_000_000
+AT_REST = {"command_rates": (0.0, 0.0, 0.0), "estimate_forces": (0.0, 0.0, 0.0)}   # constant command, no estimate
 DESC = load_xauv_description()
 H = DESC.hydro
 M = DESC.mass
@@ -45,7 +46,7 @@ def test_first_and_second_step_by_hand() -> None:
     iu, iq, ir = M - H["X_udot"], DESC.inertia_yy - H["M_qdot"], DESC.inertia_zz - H["N_rdot"]
     u, v, w, q, r = STATE[5:]
     fu, fq, fr = _drift(u, v, w, q, r)
-    out = ctrl.step(0, STATE, CMD, RATES, FORCES)
+    out = ctrl.step(0, state=STATE, command=CMD, command_rates=RATES, estimate_forces=FORCES)
     # first call: integrals 0, s = z
     zr, zq, zu = r - CMD[2], q - CMD[1], u - CMD[0]
     tau_r = ir * (-fr - FORCES[2] / ir + RATES[2] - 0.01 * zr - 0.008 * _sigr(zr, 0.95) - 0.01 * zr - 2.0 * _sigr(zr, 0.95))
@@ -54,7 +55,7 @@ def test_first_and_second_step_by_hand() -> None:
     assert_allclose((out.s_u, out.s_q, out.s_r), (zu, zq, zr), rtol=1e-15)
     assert_allclose((out.thrust, out.tau_q, out.tau_r), (x_t, tau_q, tau_r), rtol=1e-12)
     # second call 0.02 s later, same inputs: s = z + c dt z + c' dt sig(z)
-    out2 = ctrl.step(DT_NS, STATE, CMD, RATES, FORCES)
+    out2 = ctrl.step(DT_NS, state=STATE, command=CMD, command_rates=RATES, estimate_forces=FORCES)
     s_r = zr + 0.01 * 0.02 * zr + 0.008 * 0.02 * _sigr(zr, 0.95)
     s_u = zu + 0.01 * 0.02 * zu + 0.5 * 0.02 * _sigr(zu, 0.98)
     assert_allclose((out2.s_r, out2.s_u), (s_r, s_u), rtol=1e-14)
@@ -66,9 +67,9 @@ def test_rbfnn_compensator_by_hand_and_bounded_under_saturation() -> None:
     cfg = XAUVFTTSMCConfig.from_parameters({"rbf.centres": [0.0, 1.0], "rbf.width": 0.5, "rbf.weight_limit": 2.0})
     ctrl = XAUVFTTSMC(cfg)
     slow = (0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0)   # far below u_d: thrust saturates
-    first = ctrl.step(0, slow, (1.5, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
+    first = ctrl.step(0, state=slow, command=(1.5, 0.0, 0.0), **AT_REST)
     assert first.delta_thrust_hat == 0.0                        # dt = 0, weights still 0
-    second = ctrl.step(DT_NS, slow, (1.5, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
+    second = ctrl.step(DT_NS, state=slow, command=(1.5, 0.0, 0.0), **AT_REST)
     # W_dot = k13 g_u s_u phi - k14 (DeltaX_hat - DeltaX_T) phi_prev, phi of X_nom / X_max
     g_u = 1.0 / (M - H["X_udot"])
     x_nom1 = first.thrust
@@ -79,7 +80,7 @@ def test_rbfnn_compensator_by_hand_and_bounded_under_saturation() -> None:
     w = [min(max(0.02 * (0.5 * g_u * second.s_u * p2 - 1.2 * err1 * p1), -2.0), 2.0) for p1, p2 in zip(phi1, phi2)]
     assert_allclose(second.delta_thrust_hat, w[0] * phi2[0] + w[1] * phi2[1], rtol=1e-12)
     for k in range(2, 3000):
-        out = ctrl.step(k * DT_NS, slow, (1.5, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
+        out = ctrl.step(k * DT_NS, state=slow, command=(1.5, 0.0, 0.0), **AT_REST)
     assert all(abs(x) <= 2.0 for x in ctrl.weights)
     assert abs(out.delta_thrust_hat) <= 2.0 * 2
 
@@ -88,12 +89,12 @@ def test_conditional_integration_holds_the_integrals_outside_the_band() -> None:
     ctrl = XAUVFTTSMC(XAUVFTTSMCConfig.from_parameters({"use_rbf": False}))
     far = (0.0, 0.0, 0.0, 0.0, 0.0, 1.2, 0.0, 0.0, 0.5, 0.0)     # q - q_d = 0.5 rad/s >> band 0.02
     for k in range(100):
-        out = ctrl.step(k * DT_NS, far, (1.2, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
+        out = ctrl.step(k * DT_NS, state=far, command=(1.2, 0.0, 0.0), **AT_REST)
     assert out.s_q == 0.5                                          # integrals never moved
     near = (0.0, 0.0, 0.0, 0.0, 0.0, 1.2, 0.0, 0.0, 0.01, 0.0)
     ctrl.reset()
     for k in range(100):
-        out = ctrl.step(k * DT_NS, near, (1.2, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
+        out = ctrl.step(k * DT_NS, state=near, command=(1.2, 0.0, 0.0), **AT_REST)
     assert out.s_q > 0.01                                          # inside the band they integrate
 
 
@@ -113,12 +114,13 @@ def test_invalid_gains_are_refused_naming_the_rule() -> None:
 def test_nan_and_out_of_order_stamps_are_rejected_and_leave_the_state() -> None:
     cfg = XAUVFTTSMCConfig.from_parameters({})
     ctrl, twin = XAUVFTTSMC(cfg), XAUVFTTSMC(cfg)
-    ctrl.step(DT_NS, STATE, CMD, RATES, FORCES)
-    twin.step(DT_NS, STATE, CMD, RATES, FORCES)
+    ctrl.step(DT_NS, state=STATE, command=CMD, command_rates=RATES, estimate_forces=FORCES)
+    twin.step(DT_NS, state=STATE, command=CMD, command_rates=RATES, estimate_forces=FORCES)
     for bad in ((DT_NS, STATE, CMD, RATES, FORCES), (0, STATE, CMD, RATES, FORCES),
                 (2 * DT_NS, STATE, (math.nan, 0.0, 0.0), RATES, FORCES),
                 (2 * DT_NS, STATE, CMD, RATES, (0.0, math.inf, 0.0)),
                 (2 * DT_NS, (*STATE[:9], math.nan), CMD, RATES, FORCES)):
         with pytest.raises(MessageRejected):
-            ctrl.step(*bad)
-    assert ctrl.step(2 * DT_NS, STATE, CMD, RATES, FORCES) == twin.step(2 * DT_NS, STATE, CMD, RATES, FORCES)
+            ctrl.step(bad[0], state=bad[1], command=bad[2], command_rates=bad[3], estimate_forces=bad[4])
+    inputs = {"state": STATE, "command": CMD, "command_rates": RATES, "estimate_forces": FORCES}
+    assert ctrl.step(2 * DT_NS, **inputs) == twin.step(2 * DT_NS, **inputs)

@@ -228,7 +228,7 @@ def test_observer_outputs_equal_the_core(context):
             thrust = 3.0 + 0.1 * k
             node.on_odom(odom(stamp, state))
             node.on_applied(applied(stamp, fins, thrust))
-            out = core.step(stamp, xauv_state_from_odometry(odom(stamp, state)), fins, thrust)
+            out = core.step(stamp, state=xauv_state_from_odometry(odom(stamp, state)), fins=fins, thrust=thrust)
             # stamp k was published after step k (k < 2) or, from k = 2 on, ahead after step k-1
             wrench, kin = stamped(wrenches, stamp), stamped(kins, stamp)
             assert frd_from_wrench_stamped(wrench) == ((out.force_u, 0.0, 0.0), (0.0, out.moment_q, out.moment_r))
@@ -298,7 +298,8 @@ def test_controller_output_equals_the_core(context):
             rates = (0.001 * k, -0.002 * k, 0.003)
             forces = (0.1 * k, -0.02, 0.03 * k)
             feed_controller(node, stamp, state, command, rates, forces)
-            out = core.step(stamp, xauv_state_from_odometry(odom(stamp, state)), command, rates, forces)
+            out = core.step(stamp, state=xauv_state_from_odometry(odom(stamp, state)), command=command, command_rates=rates,
+                            estimate_forces=forces)
             msg = sent[-1]
             assert ns_from_time(msg.header.stamp) == stamp
             assert frd_from_wrench_stamped(msg) == ((out.thrust, 0.0, 0.0), (0.0, out.tau_q, out.tau_r))

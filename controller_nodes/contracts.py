@@ -1,0 +1,112 @@
+"""The core contract of the laws and observers of this package: small Protocols and their named results.
+
+Every law and observer core is a plain class with ``step(stamp_ns, *, ...)``: the stamp (integer ns)
+positional, every input keyword-only, a NamedTuple returned.  A core raises
+:class:`~marine_msgs_py.errors.MessageRejected` and keeps its state on NaN/Inf, wrong sizes or a stamp
+not later than its previous one.  Nodes, the in-process loops, replay and tests program against these
+Protocols, never against a concrete law:
+
+* :class:`XAUVLaw` (seed 002 dynamics laws: fttsmc, ismc, fuzzy_pid, backstepping; registry
+  :mod:`controller_nodes.xauv_laws`) -> :class:`ControlOutput`;
+* :class:`XAUVDisturbanceObserver` (the FTEDOs, :mod:`controller_nodes.ftedo`) -> :class:`ObserverOutput`;
+* :class:`ROV5Law` (seed 004 tracking laws; registry :mod:`controller_nodes.rov5_laws`) -> :class:`ROV5ControlOutput`;
+* :class:`ROV5DisturbanceObserver` (the NDO, :mod:`controller_nodes.ndo`) -> :class:`NDOOutput`.
+
+State layouts: XAUV ``state`` = [x, y, z, theta, psi, u, v, w, q, r] (NED/FRD); rov5 ``eta`` =
+(x, y, z, theta, psi), ``nu`` = (u, v, w, q, r); wrenches (X, Y, Z, M, N) FRD.  No rclpy here.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple, Protocol, Sequence
+
+__all__ = [
+    "ControlOutput", "NDOOutput", "ObserverOutput", "ROV5ControlOutput", "ROV5DisturbanceObserver", "ROV5Law",
+    "XAUVDisturbanceObserver", "XAUVLaw",
+]
+
+Vector5 = tuple[float, float, float, float, float]
+_ZERO5: Vector5 = (0.0, 0.0, 0.0, 0.0, 0.0)
+
+
+class ControlOutput(NamedTuple):
+    """One XAUV control step: the demanded thrust and rudder moments, and the surfaces (0 if the law has none)."""
+
+    stamp_ns: int
+    thrust: float      # X_T, N (unsaturated; the plant clips to +-X_max)
+    tau_q: float       # tau_q_d, N m (FRD)
+    tau_r: float       # tau_r_d, N m (FRD)
+    s_u: float
+    s_q: float
+    s_r: float
+    delta_thrust_hat: float   # DeltaX_hat of seed 002 eq. (48), N (0 without the RBFNN)
+
+
+class ObserverOutput(NamedTuple):
+    """FTEDO estimates at one stamp: accelerations D, the same as forces (inertia D), kinematic D."""
+
+    stamp_ns: int
+    d_u: float
+    d_q: float
+    d_r: float
+    force_u: float     # (m - X_udot) D_u, N       -> disturbance/estimate force.x
+    moment_q: float    # (I_yy - M_qdot) D_q, N m  -> disturbance/estimate torque.y (FRD)
+    moment_r: float    # (I_zz - N_rdot) D_r, N m  -> disturbance/estimate torque.z (FRD)
+    d_alpha: float     # -> disturbance/kinematic_estimate x
+    d_beta: float      # -> disturbance/kinematic_estimate y
+    d_u_dot: float
+    d_q_dot: float
+    d_r_dot: float
+    d_alpha_dot: float
+    d_beta_dot: float
+
+
+class ROV5ControlOutput(NamedTuple):
+    """One control step of a seed 004 law."""
+
+    stamp_ns: int
+    wrench: Vector5    # (X, Y, Z, M, N) FRD, clipped to max_wrench
+    surface: Vector5   # the law's sliding variable: sigma of eq. (29) (BFTSMC), s = nu - alpha (SMC, AFSMC)
+
+
+class NDOOutput(NamedTuple):
+    """The NDO's estimate at one stamp (seed 004 eq. (17))."""
+
+    stamp_ns: int
+    estimate: Vector5  # tau_hat_d (X, Y, Z, M, N) FRD -> disturbance/estimate
+
+
+class XAUVLaw(Protocol):
+    """A seed 002 dynamics law: (X_T, tau_q_d, tau_r_d) from the state, guidance command and FTEDO forces."""
+
+    def step(self, stamp_ns: int, *, state: Sequence[float], command: Sequence[float],
+             command_rates: Sequence[float], estimate_forces: Sequence[float]) -> ControlOutput:
+        """``command`` = (u_d, q_d, r_d), ``command_rates`` their derivatives, ``estimate_forces`` = (F_u, M_q, M_r)."""
+
+
+class XAUVDisturbanceObserver(Protocol):
+    """The seed 002 disturbance observers, driven by the state and the actuators the plant applied."""
+
+    def step(self, stamp_ns: int, *, state: Sequence[float], fins: Sequence[float], thrust: float) -> ObserverOutput:
+        """``fins`` applied at t_k (four angles, rad), ``thrust`` (N) held over the last period."""
+
+
+class ROV5Law(Protocol):
+    """A seed 004 tracking law: a wrench from the measured (eta, nu), the reference and the NDO estimate."""
+
+    @property
+    def uses_estimate(self) -> bool:
+        """True if the law subtracts ``disturbance_estimate`` (so its node subscribes to it)."""
+
+    def step(self, stamp_ns: int, *, eta: Sequence[float], nu: Sequence[float], eta_r: Sequence[float],
+             eta_r_dot: Sequence[float], eta_r_ddot: Sequence[float],
+             disturbance_estimate: Sequence[float] = _ZERO5) -> ROV5ControlOutput:
+        """The wrench for the sample at ``stamp_ns``."""
+
+
+class ROV5DisturbanceObserver(Protocol):
+    """The seed 004 disturbance observer: tau_hat_d from (eta, nu) and the wrench applied since the last sample."""
+
+    def step(self, stamp_ns: int, *, eta: Sequence[float], nu: Sequence[float],
+             wrench: Sequence[float]) -> NDOOutput:
+        """``wrench`` held over [previous stamp, stamp_ns) (ignored on the first call)."""

@@ -1,0 +1,65 @@
+"""The core contract (controller_nodes.contracts): every law and observer takes the stamp positionally and
+every other input by keyword, with the names of its Protocol, and returns the Protocol's named result."""
+
+from __future__ import annotations
+
+import inspect
+
+import pytest
+
+from controller_nodes import contracts
+from controller_nodes.ftedo import XAUVObserver, XAUVObserverConfig
+from controller_nodes.ndo import NDO, NDOConfig
+from controller_nodes.rov5_laws import ROV5_LAWS, controller_config, make_controller
+from controller_nodes.xauv_laws import XAUV_LAWS, make_law
+
+STATE10 = (0.0, 0.0, 10.0, 0.0, 0.0, 1.2, 0.0, 0.0, 0.0, 0.0)
+ZERO3 = (0.0, 0.0, 0.0)
+ZERO5 = (0.0,) * 5
+
+
+def _keyword_inputs(step) -> list[str]:
+    """Names after ``stamp_ns``; fails unless stamp_ns is the one positional input and the rest keyword-only."""
+    params = list(inspect.signature(step).parameters.values())
+    if params[0].name == "self":
+        params = params[1:]
+    assert params[0].name == "stamp_ns" and params[0].kind is inspect.Parameter.POSITIONAL_OR_KEYWORD
+    assert all(p.kind is inspect.Parameter.KEYWORD_ONLY for p in params[1:]), params
+    return [p.name for p in params[1:]]
+
+
+@pytest.mark.parametrize(("protocol", "cores"), [
+    (contracts.XAUVLaw, [entry.core_class for entry in XAUV_LAWS.values()]),
+    (contracts.XAUVDisturbanceObserver, [XAUVObserver]),
+    (contracts.ROV5Law, sorted({entry.core_class for entry in ROV5_LAWS.values()}, key=lambda c: c.__name__)),
+    (contracts.ROV5DisturbanceObserver, [NDO]),
+])
+def test_every_core_has_its_protocols_keyword_only_step(protocol, cores) -> None:
+    expected = _keyword_inputs(protocol.step)
+    for core in cores:
+        assert _keyword_inputs(core.step) == expected, core
+
+
+@pytest.mark.parametrize("method", list(XAUV_LAWS))
+def test_xauv_laws_return_control_output(method: str) -> None:
+    out = make_law(method, {}).step(5, state=STATE10, command=(1.2, 0.0, 0.0), command_rates=ZERO3,
+                                    estimate_forces=ZERO3)
+    assert isinstance(out, contracts.ControlOutput) and out.stamp_ns == 5
+
+
+@pytest.mark.parametrize("method", list(ROV5_LAWS))
+def test_rov5_laws_return_rov5_control_output(method: str) -> None:
+    law = make_controller(controller_config({"method": method}))
+    behind = {"eta": ZERO5, "nu": ZERO5, "eta_r": (1.0, 0.0, 0.0, 0.0, 0.0), "eta_r_dot": ZERO5, "eta_r_ddot": ZERO5}
+    law.step(5, **behind)
+    out = law.step(10_000_005, **behind)
+    assert isinstance(out, contracts.ROV5ControlOutput) and out.stamp_ns == 10_000_005
+    # 1 m behind the reference in x: every law pushes forward (X > 0; the BFTSMC's tau_s from its second sample)
+    assert out.wrench[0] > 0.0 and out.surface[0] < 0.0
+
+
+def test_observers_return_named_results() -> None:
+    obs = XAUVObserver(XAUVObserverConfig.from_parameters({})).step(5, state=STATE10, fins=(0.0,) * 4, thrust=3.0)
+    assert isinstance(obs, contracts.ObserverOutput) and obs.stamp_ns == 5
+    ndo = NDO(NDOConfig.from_parameters({})).step(5, eta=ZERO5, nu=ZERO5, wrench=ZERO5)
+    assert isinstance(ndo, contracts.NDOOutput) and ndo.stamp_ns == 5 and ndo.estimate == ZERO5
