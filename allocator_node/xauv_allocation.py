@@ -43,8 +43,9 @@ from typing import Any, Mapping, Sequence
 
 from marine_vehicles.xauv.description import FinGeometry, load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.mathutils import finite_scalar, stamp_ns_of
+from marine_msgs_py.mathutils import finite_scalar
 from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.stamps import StampOrder
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_vehicles.xauv.model import XAUVModel
 
@@ -427,7 +428,7 @@ class XAUVAllocator:
         self._max_angle = config.fins.max_angle
         self._max_rate = config.fins.max_rate
         self._previous: tuple[float, float, float, float] = config.initial_fins
-        self._stamp_ns: int | None = None
+        self._stamps = StampOrder("allocation")
 
     @property
     def previous_fins(self) -> tuple[float, float, float, float]:
@@ -445,7 +446,7 @@ class XAUVAllocator:
                 raise ParameterError(msg)
             start = (values[0], values[1], values[2], values[3])
         self._previous = start
-        self._stamp_ns = None
+        self._stamps.reset()
 
     def weight(self, position_error_norm: float) -> float:
         """xi of eq. (51) with the configured xi_min, xi_max, varpi."""
@@ -460,7 +461,7 @@ class XAUVAllocator:
         Raises :class:`MessageRejected` (state unchanged) on NaN/Inf inputs, a negative error norm, or
         a stamp not later than the previous call's.
         """
-        stamp_ns = stamp_ns_of(stamp_ns)
+        interval = self._stamps.check(stamp_ns)
         tau_q_d = finite_scalar("allocation input tau_q_d", tau_q_d)
         tau_r_d = finite_scalar("allocation input tau_r_d", tau_r_d)
         u = finite_scalar("allocation input u", u)
@@ -468,14 +469,7 @@ class XAUVAllocator:
         if position_error_norm < 0.0:
             msg = f"allocation input position_error_norm = {position_error_norm} must be >= 0"
             raise MessageRejected(msg)
-        if self._stamp_ns is None:
-            dt_ns = self.config.control_period_ns
-        else:
-            dt_ns = stamp_ns - self._stamp_ns
-            if dt_ns <= 0:
-                msg = f"allocation stamp {stamp_ns} ns is not later than the previous one ({self._stamp_ns} ns)"
-                raise MessageRejected(msg)
-        dt = dt_ns * 1e-9
+        dt = self.config.control_period_ns * 1e-9 if interval is None else interval
         lo, hi = fin_box(self._previous, self._max_angle, self._max_rate, dt, rate_limit=self.config.rate_limit)
         B = self.config.model.fin_moment_matrix(u)
         tau_d = (tau_q_d, tau_r_d)
@@ -491,7 +485,7 @@ class XAUVAllocator:
         achieved_q = bq[0] * x[0] + bq[1] * x[1] + bq[2] * x[2] + bq[3] * x[3]
         achieved_r = br[0] * x[0] + br[1] * x[1] + br[2] * x[2] + br[3] * x[3]
         self._previous = fins
-        self._stamp_ns = stamp_ns
+        self._stamps.accept(stamp_ns)
         return AllocationResult(
             stamp_ns=stamp_ns,
             fins=fins,

@@ -62,6 +62,7 @@ from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_scalar, finite_vector, ssa, stamp_ns_of
 from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.serret_frenet import MIN_SURGE_FOR_ANGLES
+from marine_msgs_py.stamps import StampOrder
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = [
@@ -182,7 +183,7 @@ class XAUVObserver:
         """Forget the stamps and every observer state."""
         for ch in self.channels:
             ch.reset()
-        self._last_ns: int | None = None
+        self._stamps = StampOrder("observer")
         self._prev_known: tuple[float, float, float, float, float] | None = None   # at t_{k-1}, thrust-free
         self._prev_thrust_gain = 0.0
 
@@ -192,13 +193,10 @@ class XAUVObserver:
         """Estimates at ``stamp_ns`` from the state and the actuators the plant applied (fins at
         t_k, thrust held over the last period).  Raises :class:`MessageRejected` (state unchanged)
         on non-finite inputs or a stamp not later than the previous one."""
-        stamp_ns = stamp_ns_of(stamp_ns)
+        interval = self._stamps.check(stamp_ns)
         state = finite_vector("observer input state", state, 10)
         fins = finite_vector("observer input fins", fins, 4)
         thrust = finite_scalar("observer input thrust", thrust)
-        if self._last_ns is not None and stamp_ns <= self._last_ns:
-            msg = f"observer stamp {stamp_ns} ns is not later than the previous one ({self._last_ns} ns)"
-            raise MessageRejected(msg)
         theta, psi, u, v, w, q, r = state[3], state[4], state[5], state[6], state[7], state[8], state[9]
         f = self.model.drift(state[5:10])
         gu, _, _, gq, gr = self.model.input_gains
@@ -225,7 +223,7 @@ class XAUVObserver:
         psi_b = ssa(psi + math.atan(v / math.sqrt(u_pos * u_pos + w * w)))
         measured = (u, q, r, theta_b, psi_b)
         prev = self._prev_known
-        dt = self._interval(stamp_ns)
+        dt = 0.0 if interval is None else interval
         means = known if prev is None else tuple(0.5 * (a + b) for a, b in zip(prev, known))
         thrust_part = gu * thrust
         out = []
@@ -233,21 +231,20 @@ class XAUVObserver:
             mean = means[i] + thrust_part if i == 0 else means[i]
             out.append(ch.update(dt, mean, measured[i]))
         self._prev_known = known  # type: ignore[assignment]
-        self._last_ns = stamp_ns
+        self._stamps.accept(stamp_ns)
         return self._output(stamp_ns, out)
 
     def predict(self, stamp_ns: int) -> ObserverOutput | None:
         """The outputs :meth:`step` will give at ``stamp_ns`` (equal bit for bit, whatever the state
         measured then), or None before the first step or for a stamp not later than the last one."""
         stamp_ns = stamp_ns_of(stamp_ns)
-        if self._last_ns is None or stamp_ns <= self._last_ns:
+        try:
+            dt = self._stamps.check(stamp_ns)
+        except MessageRejected:      # not later than the last step
             return None
-        dt = self._interval(stamp_ns)
+        if dt is None:               # before the first step
+            return None
         return self._output(stamp_ns, [ch.predict(dt) for ch in self.channels])
-
-    def _interval(self, stamp_ns: int) -> float:
-        """Seconds from the last step to ``stamp_ns`` (0 before the first step)."""
-        return 0.0 if self._last_ns is None else (stamp_ns - self._last_ns) * 1e-9
 
     def _output(self, stamp_ns: int, channel_outputs: Sequence[tuple[float, float]]) -> ObserverOutput:
         iu, _, _, iq, ir = self._inertias

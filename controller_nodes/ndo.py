@@ -23,9 +23,10 @@ from dataclasses import dataclass
 from typing import Any, Mapping, Sequence
 
 from controller_nodes.contracts import NDOOutput
-from controller_nodes.rov5_common import StampClock, finite_vector, positive_vector, vector5
 from marine_msgs_py.errors import MessageRejected
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.mathutils import finite_vector
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter, vehicle_file_parameter
+from marine_msgs_py.stamps import StampOrder
 from marine_vehicles.rov5.model import ROV5Description, ROV5Model, Vector5, load_rov5_description
 
 __all__ = ["NDO", "NDOConfig", "NDO_PARAMETERS"]
@@ -53,8 +54,8 @@ class NDOConfig:
         p = resolve_parameters(NDO_PARAMETERS, given)
         return cls(
             description=load_rov5_description(p["vehicle_file"] or None),
-            gain=positive_vector(p, "gain"),
-            initial_estimate=vector5(p, "initial_estimate"),
+            gain=vector_parameter(p, "gain", 5, rule="> 0"),
+            initial_estimate=vector_parameter(p, "initial_estimate", 5),
         )
 
 
@@ -64,7 +65,7 @@ class NDO:
     def __init__(self, config: NDOConfig) -> None:
         self.config = config
         self.model = ROV5Model(config.description)
-        self._clock = StampClock()
+        self._stamps = StampOrder("observer")
         self.epsilon: Vector5 = (0.0, 0.0, 0.0, 0.0, 0.0)
         self.estimate: Vector5 = config.initial_estimate
         self._last_rate: Vector5 | None = None   # L (N - p) at the previous sample, tau still to subtract
@@ -88,15 +89,15 @@ class NDO:
         Raises MessageRejected on a non-finite input or a stamp that is not after the previous one,
         leaving the observer unchanged.
         """
-        h = self._clock.check(stamp_ns)
-        eta = finite_vector("eta", eta)
-        nu = finite_vector("nu", nu)
+        h = self._stamps.check(stamp_ns)
+        eta = finite_vector("eta", eta, 5)
+        nu = finite_vector("nu", nu, 5)
         lg = self.config.gain
         p = self.auxiliary(nu)
         if h is None:
             eps = tuple(self.config.initial_estimate[i] - p[i] for i in range(5))
         else:
-            tau = finite_vector("wrench", wrench)
+            tau = finite_vector("wrench", wrench, 5)
             worst = max(lg) * h
             if worst >= 2.0:
                 msg = f"step {h} s gives l h = {worst:.3g} >= 2: the forward-Euler NDO would be unstable"
@@ -106,7 +107,7 @@ class NDO:
             e0 = self.epsilon
             eps = tuple(e0[i] + h * (rate[i] - lg[i] * (e0[i] + tau[i])) for i in range(5))
         n = self.model.n_vector(eta, nu)
-        self._clock.accept(stamp_ns)
+        self._stamps.accept(stamp_ns)
         self._last_rate = tuple(lg[i] * (n[i] - p[i]) for i in range(5))  # type: ignore[assignment]
         self.epsilon = eps  # type: ignore[assignment]
         self.estimate = tuple(eps[i] + p[i] for i in range(5))  # type: ignore[assignment]

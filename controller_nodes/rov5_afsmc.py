@@ -13,7 +13,6 @@ import math
 from dataclasses import dataclass
 from typing import Any, Mapping
 
-from controller_nodes.rov5_common import positive_vector
 from controller_nodes.rov5_tracking import (
     ROV5ControllerConfig,
     ROV5TrackingLaw,
@@ -22,7 +21,7 @@ from controller_nodes.rov5_tracking import (
     linear_virtual_input,
 )
 from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.parameters import ParameterSpec, check_positive
+from marine_msgs_py.parameters import ParameterSpec, check_positive, vector_parameter
 from marine_vehicles.rov5.model import Vector5
 
 __all__ = ["AFSMCGains", "AFSMCLaw", "AFSMC_PARAMETERS", "FuzzyRuleBase"]
@@ -111,11 +110,11 @@ class AFSMCGains:
             msg = f"parameter 'afsmc.leakage' = {leakage} breaks the rule leakage >= 0"
             raise ParameterError(msg)
         return cls(
-            lam=positive_vector(p, "afsmc.lambda"),
-            k=positive_vector(p, "afsmc.k"),
-            input_scale=positive_vector(p, "afsmc.input_scale"),
-            rho=positive_vector(p, "afsmc.rho"),
-            adaptation_rate=positive_vector(p, "afsmc.adaptation_rate"),
+            lam=vector_parameter(p, "afsmc.lambda", 5, rule="> 0"),
+            k=vector_parameter(p, "afsmc.k", 5, rule="> 0"),
+            input_scale=vector_parameter(p, "afsmc.input_scale", 5, rule="> 0"),
+            rho=vector_parameter(p, "afsmc.rho", 5, rule="> 0"),
+            adaptation_rate=vector_parameter(p, "afsmc.adaptation_rate", 5, rule="> 0"),
             leakage=leakage,
             rules=FuzzyRuleBase(labels, centres, widths, tuple(table[c] for c in consequent_labels)),
         )

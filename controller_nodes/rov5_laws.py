@@ -19,12 +19,11 @@ import math
 from typing import Any, Mapping, NamedTuple
 
 from controller_nodes.rov5_afsmc import AFSMCGains, AFSMCLaw
-from controller_nodes.rov5_common import vector5
 from controller_nodes.rov5_ndob_bftsmc import BFTSMCGains, BFTSMCLaw
 from controller_nodes.rov5_smc import SMCGains, SMCLaw
 from controller_nodes.rov5_tracking import ROV5ControllerConfig, ROV5TrackingLaw
 from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter, vehicle_file_parameter
 from marine_vehicles.rov5.model import load_rov5_description
 
 __all__ = ["CONTROLLER_PARAMETERS", "LawSpec", "ROV5_LAWS", "controller_config", "law_spec", "make_controller"]
@@ -68,7 +67,7 @@ def controller_config(given: Mapping[str, Any]) -> ROV5ControllerConfig:
     """The validated config of a flat parameter mapping; only the selected method's gains are validated."""
     p = resolve_parameters(CONTROLLER_PARAMETERS, given)
     spec = law_spec(p["method"])
-    limits = vector5(p, "max_wrench")
+    limits = vector_parameter(p, "max_wrench", 5)
     if any(x < 0.0 for x in limits):
         msg = f"parameter 'max_wrench' = {limits} breaks the rule max_wrench >= 0 (0 = no limit)"
         raise ParameterError(msg)

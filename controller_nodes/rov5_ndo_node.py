@@ -29,12 +29,12 @@ from nav_msgs.msg import Odometry
 from controller_nodes.ndo import NDO, NDO_PARAMETERS, NDOConfig
 from marine_msgs_py.conversions import ns_from_time, xauv_state_from_odometry
 from marine_msgs_py.errors import MessageRejected
-from marine_msgs_py.lockstep import StampOrder
 from marine_msgs_py.node_base import MarineNode, run_node
 from marine_msgs_py.parameters import (
     DIAGNOSTICS_PERIOD_PARAMETER, MODE_PARAMETER, QOS_DEPTH_PARAMETER, ParameterSpec, check_mode,
 )
 from marine_msgs_py.qos import lockstep_qos
+from marine_msgs_py.stamps import StampOrder
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5
 from marine_vehicles.rov5.model import Vector5
 from marine_msgs_py.timeutil import ns_from_seconds
@@ -63,7 +63,7 @@ class ROV5NDONode(MarineNode):
         self.observer = NDO(self.config)
         self.last_estimate: Vector5 | None = None
         self.last_step_ns: int | None = None        # stamp of the last odometry the NDO stepped on
-        self._odom_order = StampOrder()
+        self._odom_order = StampOrder("odometry")
         self._pending_odom: dict[int, tuple[float, ...]] = {}
         self._wrenches: dict[int, Vector5] = {}     # wrench/command by stamp, not yet consumed
         self._max_pending = int(p["max_pending"])
@@ -80,7 +80,7 @@ class ROV5NDONode(MarineNode):
         try:
             stamp_ns = ns_from_time(msg.header.stamp)
             state = xauv_state_from_odometry(msg)
-            self._odom_order.check(stamp_ns, "odometry")
+            self._odom_order.admit(stamp_ns)
         except MessageRejected as exc:
             self.reject(ODOM, str(exc))
             return

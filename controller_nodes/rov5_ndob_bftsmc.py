@@ -14,7 +14,6 @@ import math
 from dataclasses import dataclass
 from typing import Any, Mapping
 
-from controller_nodes.rov5_common import positive_vector
 from controller_nodes.rov5_tracking import (
     ROV5ControllerConfig,
     ROV5TrackingLaw,
@@ -24,7 +23,7 @@ from controller_nodes.rov5_tracking import (
     virtual_input,
 )
 from marine_msgs_py.mathutils import sign
-from marine_msgs_py.parameters import ParameterSpec, check_positive
+from marine_msgs_py.parameters import ParameterSpec, check_positive, vector_parameter
 from marine_vehicles.rov5.model import Vector5
 
 __all__ = ["BFTSMCGains", "BFTSMCLaw", "BFTSMC_PARAMETERS"]
@@ -56,12 +55,12 @@ class BFTSMCGains:
     def from_resolved(cls, p: Mapping[str, Any]) -> "BFTSMCGains":
         """From resolved ``bftsmc.*`` parameters."""
         return cls(
-            kappa_eta=positive_vector(p, "bftsmc.kappa_eta"),
+            kappa_eta=vector_parameter(p, "bftsmc.kappa_eta", 5, rule="> 0"),
             mu_eta=check_positive("bftsmc.mu_eta", p["bftsmc.mu_eta"]),
-            lam=positive_vector(p, "bftsmc.lambda"),
-            gamma=positive_vector(p, "bftsmc.gamma"),
-            rho=positive_vector(p, "bftsmc.rho"),
-            k=positive_vector(p, "bftsmc.k"),
+            lam=vector_parameter(p, "bftsmc.lambda", 5, rule="> 0"),
+            gamma=vector_parameter(p, "bftsmc.gamma", 5, rule="> 0"),
+            rho=vector_parameter(p, "bftsmc.rho", 5, rule="> 0"),
+            k=vector_parameter(p, "bftsmc.k", 5, rule="> 0"),
         )
 
 

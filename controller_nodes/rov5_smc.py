@@ -11,7 +11,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Mapping
 
-from controller_nodes.rov5_common import positive_vector
 from controller_nodes.rov5_tracking import (
     ROV5ControllerConfig,
     ROV5TrackingLaw,
@@ -21,7 +20,7 @@ from controller_nodes.rov5_tracking import (
 )
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import sign
-from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.parameters import ParameterSpec, vector_parameter
 from marine_vehicles.rov5.model import Vector5
 
 __all__ = ["SMCGains", "SMCLaw", "SMC_PARAMETERS"]
@@ -53,7 +52,7 @@ class SMCGains:
         if width < 0.0:
             msg = f"parameter 'smc.boundary_layer' = {width} breaks the rule boundary_layer >= 0"
             raise ParameterError(msg)
-        return cls(positive_vector(p, "smc.lambda"), positive_vector(p, "smc.k"), positive_vector(p, "smc.rho"), width)
+        return cls(vector_parameter(p, "smc.lambda", 5, rule="> 0"), vector_parameter(p, "smc.k", 5, rule="> 0"), vector_parameter(p, "smc.rho", 5, rule="> 0"), width)
 
 
 class SMCLaw(ROV5TrackingLaw):

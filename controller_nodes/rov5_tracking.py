@@ -22,9 +22,9 @@ from dataclasses import dataclass
 from typing import Any, NamedTuple, Sequence
 
 from controller_nodes.contracts import ROV5ControlOutput
-from controller_nodes.rov5_common import StampClock, finite_vector
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.mathutils import ssa
+from marine_msgs_py.mathutils import finite_vector, ssa
+from marine_msgs_py.stamps import StampOrder
 from marine_vehicles.rov5.model import ROV5Description, ROV5Model, Vector5
 
 __all__ = [
@@ -122,7 +122,7 @@ class ROV5TrackingLaw(abc.ABC):
     def __init__(self, config: ROV5ControllerConfig) -> None:
         self.config = config
         self.model = ROV5Model(config.description)
-        self._clock = StampClock()
+        self._stamps = StampOrder("controller")
         self.surface: Vector5 = ZERO5
 
     @property
@@ -146,17 +146,17 @@ class ROV5TrackingLaw(abc.ABC):
         Raises MessageRejected (and changes nothing) on NaN/Inf, wrong sizes or a stamp that is not
         after the previous one.
         """
-        h = self._clock.check(stamp_ns)
-        eta = finite_vector("eta", eta)
+        h = self._stamps.check(stamp_ns)
+        eta = finite_vector("eta", eta, 5)
         if abs(eta[3]) >= 0.5 * math.pi - 1e-3:
             msg = f"pitch {eta[3]} rad is at the singularity of J (|theta| must be < pi/2)"
             raise MessageRejected(msg)
         sample = TrackingSample(
-            h, eta, finite_vector("nu", nu), finite_vector("eta_r", eta_r),  # type: ignore[arg-type]
-            finite_vector("eta_r_dot", eta_r_dot), finite_vector("eta_r_ddot", eta_r_ddot),  # type: ignore[arg-type]
-            finite_vector("disturbance_estimate", disturbance_estimate),  # type: ignore[arg-type]
+            h, eta, finite_vector("nu", nu, 5), finite_vector("eta_r", eta_r, 5),  # type: ignore[arg-type]
+            finite_vector("eta_r_dot", eta_r_dot, 5), finite_vector("eta_r_ddot", eta_r_ddot, 5),  # type: ignore[arg-type]
+            finite_vector("disturbance_estimate", disturbance_estimate, 5),  # type: ignore[arg-type]
         )
-        self._clock.accept(stamp_ns)
+        self._stamps.accept(stamp_ns)
         tau, self.surface = self.compute(sample)
         lim = self.config.max_wrench
         wrench = tuple(min(max(tau[i], -lim[i]), lim[i]) for i in range(5))

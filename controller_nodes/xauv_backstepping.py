@@ -26,11 +26,9 @@ from dataclasses import dataclass
 from typing import Any, Mapping, Sequence
 
 from controller_nodes.contracts import ControlOutput
-from controller_nodes.xauv_baseline_common import (
-    StepGate, Triple, axis_inputs, non_negative_triple, positive_triple,
-)
+from controller_nodes.xauv_baseline_common import AXES, StepGate, Triple, axis_inputs
 from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter, vehicle_file_parameter
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = ["BACKSTEPPING_PARAMETERS", "XAUVBackstepping", "XAUVBacksteppingConfig"]
@@ -62,9 +60,9 @@ class XAUVBacksteppingConfig:
         p = resolve_parameters(BACKSTEPPING_PARAMETERS, given)
         return cls(
             load_xauv_description(p["vehicle_file"] or None),
-            positive_triple(p, "k"),           # V2' <= -k z^2 + ...: k > 0
-            non_negative_triple(p, "eta"),     # robust term: eta >= 0
-            positive_triple(p, "epsilon"),     # tanh width: epsilon > 0
+            vector_parameter(p, "k", AXES, rule="> 0"),           # V2' <= -k z^2 + ...: k > 0
+            vector_parameter(p, "eta", AXES, rule=">= 0"),     # robust term: eta >= 0
+            vector_parameter(p, "epsilon", AXES, rule="> 0"),     # tanh width: epsilon > 0
             p["use_disturbance_estimate"],
         )
 

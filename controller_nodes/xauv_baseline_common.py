@@ -3,8 +3,8 @@
 One home each for what the three laws (``xauv_ismc``, ``xauv_fuzzy_pid``, ``xauv_backstepping``)
 have in common, so no law copies another:
 
-* :func:`gain_triple` / :func:`positive_triple` / :func:`non_negative_triple`: per-axis gains
-  (u, q, r) read from a resolved parameter mapping, refused with the rule they break;
+* :data:`AXES`: the axis labels (u, q, r) of the per-axis gains, read with
+  :func:`marine_msgs_py.parameters.vector_parameter`;
 * :class:`AxisInputs` and :func:`axis_inputs`: the checked step inputs split per axis (surge, pitch,
   yaw) with the model terms of eq. (9), ``nu_dot = f(nu) + g tau + D``;
 * :class:`StepGate`: MessageRejected on NaN/Inf inputs and on stamps not later than the previous
@@ -22,50 +22,19 @@ I_zz - N_rdot), so ``tau = inertia * acceleration``.  No rclpy here.
 from __future__ import annotations
 
 import math
-from typing import Any, Mapping, NamedTuple, Sequence
+from typing import NamedTuple, Sequence
 
-from controller_nodes.rov5_common import StampClock
-from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.mathutils import finite_vector, stamp_ns_of
-from marine_msgs_py.parameters import check_positive
+from marine_msgs_py.mathutils import finite_vector
+from marine_msgs_py.stamps import StampOrder
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = [
     "AXES", "AxisInputs", "RateErrorIntegral", "StepGate", "Triple", "actuator_limits", "axis_inputs",
-    "gain_triple", "non_negative_triple", "positive_triple", "winding_up",
+    "winding_up",
 ]
 
 AXES = ("u", "q", "r")
 Triple = tuple[float, float, float]
-
-
-def gain_triple(p: Mapping[str, Any], name: str) -> Triple:
-    """Parameter ``name`` as a (u, q, r) triple; a single value is broadcast to the three axes."""
-    value = tuple(p[name])
-    if len(value) == 1:
-        value = value * 3
-    if len(value) != 3:
-        msg = f"parameter '{name}' has {len(value)} values, expected 1 or 3 (u, q, r)"
-        raise ParameterError(msg)
-    return (float(value[0]), float(value[1]), float(value[2]))
-
-
-def positive_triple(p: Mapping[str, Any], name: str) -> Triple:
-    """A (u, q, r) gain whose every entry must be > 0."""
-    value = gain_triple(p, name)
-    for axis, x in zip(AXES, value):
-        check_positive(f"{name}[{axis}]", x)
-    return value
-
-
-def non_negative_triple(p: Mapping[str, Any], name: str) -> Triple:
-    """A (u, q, r) gain whose every entry must be >= 0."""
-    value = gain_triple(p, name)
-    for axis, x in zip(AXES, value):
-        if not x >= 0.0:
-            msg = f"parameter '{name}[{axis}]' = {x} breaks the rule {name} >= 0"
-            raise ParameterError(msg)
-    return value
 
 
 class AxisInputs(NamedTuple):
@@ -105,28 +74,27 @@ class StepGate:
     """Input and stamp checks of a law's ``step`` (state untouched when a message is rejected)."""
 
     def __init__(self) -> None:
-        self._clock = StampClock()
+        self._stamps = StampOrder("controller")
 
     def check(
         self, stamp_ns: int, state: Sequence[float], command: Sequence[float],
         command_rates: Sequence[float], estimate_forces: Sequence[float],
     ) -> float:
         """Step length (s, 0 on the first call); MessageRejected on NaN/Inf, wrong sizes or types, stale stamps."""
-        stamp_ns_of(stamp_ns)
+        dt = self._stamps.check(stamp_ns)
         for name, values, size in (("state", state, 10), ("command", command, 3),
                                    ("command_rates", command_rates, 3), ("estimate_forces", estimate_forces, 3)):
             finite_vector(f"controller input {name}", values, size)
-        dt = self._clock.check(stamp_ns)
         return 0.0 if dt is None else dt
 
     def accept(self, stamp_ns: int) -> None:
         """Record the stamp once the step has been computed."""
-        self._clock.accept(stamp_ns)
+        self._stamps.accept(stamp_ns)
 
     @property
     def last_ns(self) -> int | None:
         """The last accepted stamp (None before the first step)."""
-        return self._clock.last_ns
+        return self._stamps.last_ns
 
 
 def actuator_limits(model: XAUVModel, u: float) -> Triple:

@@ -45,11 +45,12 @@ from typing import Any, Mapping, Sequence
 
 from controller_nodes.contracts import ControlOutput
 from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
-from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.mathutils import finite_vector, sig, stamp_ns_of
+from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.mathutils import finite_vector, sig
 from marine_msgs_py.parameters import (
     ParameterSpec, check_in_open_unit_interval, check_positive, resolve_parameters, vehicle_file_parameter,
 )
+from marine_msgs_py.stamps import StampOrder
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = ["CONTROLLER_PARAMETERS", "XAUVFTTSMC", "XAUVFTTSMCConfig"]
@@ -159,7 +160,7 @@ class XAUVFTTSMC:
 
     def reset(self) -> None:
         """Zero the integrals and the RBFNN weights; forget the stamps."""
-        self._last_ns: int | None = None
+        self._stamps = StampOrder("controller")
         self._integrals = [0.0] * 6    # int z_u, int sig(z_u), int z_q, int sig(z_q), int z_r, int sig(z_r)
         self.weights = [0.0] * len(self.config.centres)
         self._prev_phi: list[float] | None = None
@@ -183,15 +184,12 @@ class XAUVFTTSMC:
         """(X_T, tau_q_d, tau_r_d) at ``stamp_ns`` for command (u_d, q_d, r_d), its derivatives and
         the estimate (F_u, M_q, M_r).  Raises :class:`MessageRejected` (state unchanged) on
         non-finite inputs or a stamp not later than the previous one."""
-        stamp_ns = stamp_ns_of(stamp_ns)
+        interval = self._stamps.check(stamp_ns)
         state = finite_vector("controller input state", state, 10)
         command = finite_vector("controller input command", command, 3)
         command_rates = finite_vector("controller input command rates", command_rates, 3)
         estimate_forces = finite_vector("controller input estimate", estimate_forces, 3)
-        if self._last_ns is not None and stamp_ns <= self._last_ns:
-            msg = f"controller stamp {stamp_ns} ns is not later than the previous one ({self._last_ns} ns)"
-            raise MessageRejected(msg)
-        dt = 0.0 if self._last_ns is None else (stamp_ns - self._last_ns) * 1e-9
+        dt = 0.0 if interval is None else interval
         c1, c2, c3, c4, c5, c6 = self._c
         k7, k8, k9, k10, k11, k12, k13, k14 = self._k
         r6, r7, r8, r9, r10, r11 = self._r
@@ -256,5 +254,5 @@ class XAUVFTTSMC:
             thrust = x_nom
         self._prev_thrust = thrust
         self._prev_surfaces = (s_u, s_q, s_r)
-        self._last_ns = stamp_ns
+        self._stamps.accept(stamp_ns)
         return ControlOutput(stamp_ns, thrust, tau_q, tau_r, s_u, s_q, s_r, dx_hat)

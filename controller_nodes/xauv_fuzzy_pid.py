@@ -33,13 +33,11 @@ from typing import Any, Mapping, Sequence
 import yaml
 
 from controller_nodes.contracts import ControlOutput
-from controller_nodes.xauv_baseline_common import (
-    RateErrorIntegral, StepGate, Triple, actuator_limits, axis_inputs, non_negative_triple, positive_triple,
-)
+from controller_nodes.xauv_baseline_common import AXES, RateErrorIntegral, StepGate, Triple, actuator_limits, axis_inputs
 from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import sat
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter, vehicle_file_parameter
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = [
@@ -202,10 +200,10 @@ class XAUVFuzzyPIDConfig:
         """Build from a flat parameter mapping; refuses gains that break the law's rules."""
         p = resolve_parameters(FUZZY_PID_PARAMETERS, given)
         rules = load_rule_base(p["rules_file"] or None)
-        kp0 = positive_triple(p, "kp0")
-        ki0 = non_negative_triple(p, "ki0")
-        kd0 = non_negative_triple(p, "kd0")
-        ranges = tuple(non_negative_triple(p, f"{k}_range") for k in GAIN_OUTPUTS)
+        kp0 = vector_parameter(p, "kp0", AXES, rule="> 0")
+        ki0 = vector_parameter(p, "ki0", AXES, rule=">= 0")
+        kd0 = vector_parameter(p, "kd0", AXES, rule=">= 0")
+        ranges = tuple(vector_parameter(p, f"{k}_range", AXES, rule=">= 0") for k in GAIN_OUTPUTS)
         for name, k0, rng, table in zip(GAIN_OUTPUTS, (kp0, ki0, kd0), ranges, GAIN_OUTPUTS):
             lowest = min(min(row) for row in rules.tables[table])
             for axis, base, r in zip("uqr", k0, rng):
@@ -221,9 +219,9 @@ class XAUVFuzzyPIDConfig:
             rules=rules,
             k0=(kp0, ki0, kd0),
             k_range=(ranges[0], ranges[1], ranges[2]),
-            e_scale=positive_triple(p, "e_scale"),
-            ec_scale=positive_triple(p, "ec_scale"),
-            integral_limit=positive_triple(p, "integral_limit"),
+            e_scale=vector_parameter(p, "e_scale", AXES, rule="> 0"),
+            ec_scale=vector_parameter(p, "ec_scale", AXES, rule="> 0"),
+            integral_limit=vector_parameter(p, "integral_limit", AXES, rule="> 0"),
             derivative_filter_time_constant=p["derivative_filter_time_constant"],
         )
 

@@ -30,13 +30,12 @@ from typing import Any, Mapping, Sequence
 
 from controller_nodes.contracts import ControlOutput
 from controller_nodes.xauv_baseline_common import (
-    AxisInputs, RateErrorIntegral, StepGate, Triple, actuator_limits, axis_inputs, non_negative_triple,
-    positive_triple,
+    AXES, AxisInputs, RateErrorIntegral, StepGate, Triple, actuator_limits, axis_inputs,
 )
 from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import sat
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter, vehicle_file_parameter
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = ["ISMC_PARAMETERS", "XAUVISMC", "XAUVISMCConfig"]
@@ -72,12 +71,12 @@ class XAUVISMCConfig:
     def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVISMCConfig":
         """Build from a flat parameter mapping; refuses gains that break the law's rules."""
         p = resolve_parameters(ISMC_PARAMETERS, given)
-        lam = positive_triple(p, "lambda")       # s = z + lambda int z: Hurwitz sliding dynamics
-        k = positive_triple(p, "k")              # exponential reaching
-        phi = positive_triple(p, "phi")          # boundary layer
-        rho0 = non_negative_triple(p, "rho0")
-        gamma = non_negative_triple(p, "gamma")
-        rho_max = non_negative_triple(p, "rho_max")
+        lam = vector_parameter(p, "lambda", AXES, rule="> 0")       # s = z + lambda int z: Hurwitz sliding dynamics
+        k = vector_parameter(p, "k", AXES, rule="> 0")              # exponential reaching
+        phi = vector_parameter(p, "phi", AXES, rule="> 0")          # boundary layer
+        rho0 = vector_parameter(p, "rho0", AXES, rule=">= 0")
+        gamma = vector_parameter(p, "gamma", AXES, rule=">= 0")
+        rho_max = vector_parameter(p, "rho_max", AXES, rule=">= 0")
         for axis, r0, rm in zip("uqr", rho0, rho_max):
             if not r0 <= rm:
                 msg = f"parameters 'rho0[{axis}]' = {r0}, 'rho_max[{axis}]' = {rm} break the rule rho0 <= rho_max"

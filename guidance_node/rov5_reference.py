@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from typing import Any, Mapping
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter
 from marine_vehicles.rov5.model import Vector5
 
 __all__ = ["REFERENCE_PARAMETERS", "ROV5Reference", "ROV5ReferenceConfig", "ReferenceSample"]
@@ -56,12 +56,7 @@ class ROV5ReferenceConfig:
     def from_parameters(cls, given: Mapping[str, Any]) -> "ROV5ReferenceConfig":
         """Build from a flat parameter mapping."""
         p = resolve_parameters(REFERENCE_PARAMETERS, given)
-        values = []
-        for name in _FIELDS:
-            if len(p[name]) != 5:
-                msg = f"parameter '{name}' has {len(p[name])} values, expected 5 [x y z theta psi]"
-                raise ParameterError(msg)
-            values.append(tuple(float(x) for x in p[name]))
+        values = [vector_parameter(p, name, ("x", "y", "z", "theta", "psi"), broadcast=False) for name in _FIELDS]
         pitch_bound = abs(values[0][3]) + abs(values[1][3]) + abs(values[3][3])
         if pitch_bound >= 0.5 * math.pi - 1e-3:
             msg = (f"parameters 'offset/sin_amplitude/cos_amplitude' allow |theta_r| up to {pitch_bound:.4f}, "

@@ -39,11 +39,12 @@ from dataclasses import dataclass
 from typing import Any, Mapping, NamedTuple, Sequence
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.mathutils import finite_scalar, finite_vector, sig, ssa, stamp_ns_of
+from marine_msgs_py.mathutils import finite_scalar, finite_vector, sig, ssa
 from marine_msgs_py.parameters import (
     ParameterSpec, check_in_open_unit_interval, check_positive, resolve_parameters,
 )
 from marine_msgs_py.serret_frenet import PathSample, TrackingErrors, tracking_errors
+from marine_msgs_py.stamps import StampOrder
 
 __all__ = ["GUIDANCE_PARAMETERS", "GuidanceOutput", "LOS_LAWS", "XAUVGuidance", "XAUVGuidanceConfig", "sin_difference_quotient"]
 
@@ -179,7 +180,7 @@ class XAUVGuidance:
 
     def reset(self) -> None:
         """Forget the last stamp and the command filter state."""
-        self._last_ns: int | None = None
+        self._stamps = StampOrder("guidance")
         self._lagged: tuple[float, float, float] | None = None
 
     def _los(self, e: float, e_dot: float, r: float, delta: float) -> tuple[float, float]:
@@ -202,7 +203,7 @@ class XAUVGuidance:
         Raises :class:`MessageRejected` (state unchanged) on non-finite inputs or a stamp not later
         than the previous one.
         """
-        stamp_ns = stamp_ns_of(stamp_ns)
+        interval = self._stamps.check(stamp_ns)
         state = finite_vector("guidance state", state, 10)
         if not isinstance(ref, PathSample):
             msg = f"guidance reference {ref!r} is not a PathSample"
@@ -210,9 +211,6 @@ class XAUVGuidance:
         _check_finite(ref, "guidance reference")
         d_alpha = finite_scalar("kinematic disturbance estimate D_alpha", d_alpha)
         d_beta = finite_scalar("kinematic disturbance estimate D_beta", d_beta)
-        if self._last_ns is not None and stamp_ns <= self._last_ns:
-            msg = f"guidance stamp {stamp_ns} ns is not later than the previous one ({self._last_ns} ns)"
-            raise MessageRejected(msg)
         c = self.config
         e = tracking_errors(state, ref)
         theta_los, theta_los_dot = self._los(e.z_e, e.z_e_dot, c.r4, c.delta_z)
@@ -238,17 +236,17 @@ class XAUVGuidance:
             -d_beta + e.cs1 * e.U_p + psi_los_dot - c.k5 * e_ps - c.k6 * sig(e_ps, c.r3)
             - eps * e.y_e * e.v_t * math.cos(e.theta_e) * sin_difference_quotient(e.psi_e, psi_los))
         # command derivatives through the first-order lag
-        if self._lagged is None:
+        if self._lagged is None or interval is None:
             lagged = (u_d, q_d, r_d)
             rates = (0.0, 0.0, 0.0)
         else:
-            dt = (stamp_ns - self._last_ns) * 1e-9  # type: ignore[operator]
+            dt = interval
             T = c.command_filter_time_constant
             gain = 1.0 - math.exp(-dt / T) if T > 0.0 else 1.0
             y0, y1, y2 = self._lagged
             lagged = (y0 + gain * (u_d - y0), y1 + gain * (q_d - y1), y2 + gain * (r_d - y2))
             rates = ((lagged[0] - y0) / dt, (lagged[1] - y1) / dt, (lagged[2] - y2) / dt)
         self._lagged = lagged
-        self._last_ns = stamp_ns
+        self._stamps.accept(stamp_ns)
         return GuidanceOutput(stamp_ns, u_d, q_d, r_d, rates[0], rates[1], rates[2],
                               e.theta_d + theta_los, e.psi_d + psi_los, e)

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from typing import Any, Mapping, Sequence
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters
+from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters, vector_parameter
 from marine_msgs_py.serret_frenet import PathSample
 
 __all__ = ["REFERENCE_PARAMETERS", "REFERENCE_TYPES", "XAUVReference", "XAUVReferenceConfig"]
@@ -44,14 +44,6 @@ REFERENCE_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("reference.path_speed", 1.5, "path: nominal speed along the waypoints (m/s)", 0.0, 100.0),
     ParameterSpec("reference.path_start_time", 0.0, "path: time (s) at which the first waypoint is passed", 0.0, 1e9),
 )
-
-
-def _triple(p: Mapping[str, Any], name: str) -> tuple[float, float, float]:
-    value = p[name]
-    if len(value) != 3:
-        msg = f"parameter '{name}' = {list(value)} must hold 3 values (NED x y z)"
-        raise ParameterError(msg)
-    return (value[0], value[1], value[2])
 
 
 def _check_waypoints(points: Sequence[Sequence[float]], what: str) -> tuple[tuple[float, float, float], ...]:
@@ -106,11 +98,11 @@ class XAUVReferenceConfig:
             check_positive("reference.path_speed", speed)
         cfg = cls(
             kind=kind,
-            origin=_triple(p, "reference.origin"),
-            velocity=_triple(p, "reference.velocity"),
-            amplitude=_triple(p, "reference.amplitude"),
-            frequency=_triple(p, "reference.frequency"),
-            phase=_triple(p, "reference.phase"),
+            origin=vector_parameter(p, "reference.origin", ("x", "y", "z"), broadcast=False),
+            velocity=vector_parameter(p, "reference.velocity", ("x", "y", "z"), broadcast=False),
+            amplitude=vector_parameter(p, "reference.amplitude", ("x", "y", "z"), broadcast=False),
+            frequency=vector_parameter(p, "reference.frequency", ("x", "y", "z"), broadcast=False),
+            phase=vector_parameter(p, "reference.phase", ("x", "y", "z"), broadcast=False),
             waypoints=waypoints,
             path_speed=speed,
             path_start_time=p["reference.path_start_time"],

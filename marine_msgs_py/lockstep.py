@@ -12,26 +12,7 @@ from typing import Any, Iterable
 
 from marine_msgs_py.errors import MessageRejected
 
-__all__ = ["CommandGate", "InputSynchronizer", "StampOrder"]
-
-
-class StampOrder:
-    """Rejects stamps that repeat or go backwards on one input (real-time and lock-step)."""
-
-    def __init__(self) -> None:
-        self.last_ns: int | None = None
-
-    def check(self, stamp_ns: int, what: str) -> None:
-        """Raise MessageRejected unless ``stamp_ns`` is later than every stamp seen before."""
-        if self.last_ns is not None and stamp_ns <= self.last_ns:
-            kind = "repeats" if stamp_ns == self.last_ns else "goes backwards from"
-            msg = f"{what} stamp {stamp_ns} ns {kind} {self.last_ns} ns"
-            raise MessageRejected(msg)
-        self.last_ns = stamp_ns
-
-    def reset(self) -> None:
-        """Forget the last stamp (after a restart of the sender)."""
-        self.last_ns = None
+__all__ = ["CommandGate", "InputSynchronizer"]
 
 
 class InputSynchronizer:

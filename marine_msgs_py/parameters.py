@@ -10,14 +10,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Iterable, Mapping, Sequence
+from typing import Any, Iterable, Literal, Mapping, Sequence, overload
 
 from marine_msgs_py.errors import ParameterError
 
 __all__ = [
     "DIAGNOSTICS_PERIOD_PARAMETER", "INPUT_TIMEOUT_PARAMETER", "MAX_STAMP_LEAD_PARAMETER", "MODES", "MODE_PARAMETER",
     "ParameterSpec", "QOS_DEPTH_PARAMETER", "check_in_open_unit_interval", "check_mode", "check_positive",
-    "flatten_parameters", "resolve_parameters", "unknown_parameters",
+    "flatten_parameters", "resolve_parameters", "unknown_parameters", "vector_parameter", "vehicle_file_parameter",
 ]
 
 
@@ -149,6 +149,46 @@ def resolve_parameters(specs: Sequence[ParameterSpec], given: Mapping[str, Any])
     for spec in specs:
         value = given.get(spec.name, spec.default)
         out[spec.name] = _coerce(spec, value)
+    return out
+
+
+@overload
+def vector_parameter(p: Mapping[str, Any], name: str, axes: Literal[3] | tuple[str, str, str], *,
+                     broadcast: bool = ..., rule: str = ...) -> tuple[float, float, float]: ...
+@overload
+def vector_parameter(p: Mapping[str, Any], name: str, axes: Literal[5] | tuple[str, str, str, str, str], *,
+                     broadcast: bool = ..., rule: str = ...) -> tuple[float, float, float, float, float]: ...
+@overload
+def vector_parameter(p: Mapping[str, Any], name: str, axes: int | Sequence[str], *,
+                     broadcast: bool = ..., rule: str = ...) -> tuple[float, ...]: ...
+def vector_parameter(
+    p: Mapping[str, Any], name: str, axes: int | Sequence[str], *, broadcast: bool = True, rule: str = "",
+) -> tuple[float, ...]:
+    """Parameter ``name`` of a resolved mapping as one float per axis (a per-axis gain, a per-DOF limit).
+
+    ``axes`` is the axis count or their labels (``("u", "q", "r")``), which name the entries in the
+    errors (``name[q]``; by index ``name[2]`` for a count).  With ``broadcast`` a single value is
+    repeated on every axis.  ``rule`` ``"> 0"`` (a positive definite diagonal) or ``">= 0"`` is
+    checked on every entry.  The one home of per-axis vector parameters.
+    """
+    labels = tuple(str(i) for i in range(axes)) if isinstance(axes, int) else tuple(axes)
+    value = tuple(p[name])
+    if broadcast and len(value) == 1:
+        value = value * len(labels)
+    if len(value) != len(labels):
+        expected = f"1 or {len(labels)}" if broadcast else str(len(labels))
+        axes_text = "" if isinstance(axes, int) else f" ({' '.join(labels)})"
+        msg = f"parameter '{name}' has {len(value)} values, expected {expected}{axes_text}"
+        raise ParameterError(msg)
+    out = tuple(float(x) for x in value)
+    if rule not in ("", "> 0", ">= 0"):
+        msg = f"vector_parameter: unknown rule {rule!r} (use '> 0' or '>= 0')"
+        raise ValueError(msg)
+    for label, x in zip(labels, out):
+        if (rule == "> 0" and not x > 0.0) or (rule == ">= 0" and not x >= 0.0):
+            entry = f"{name}[{label}]"
+            msg = f"parameter '{entry}' = {x} breaks the rule {entry} {rule}"
+            raise ParameterError(msg)
     return out
 
 

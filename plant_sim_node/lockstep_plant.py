@@ -34,10 +34,11 @@ from rosgraph_msgs.msg import Clock
 
 from marine_msgs_py.conversions import clock_from_ns, ns_from_time
 from marine_msgs_py.errors import MessageRejected
-from marine_msgs_py.lockstep import CommandGate, StampOrder
+from marine_msgs_py.lockstep import CommandGate
 from marine_msgs_py.node_base import MarineNode
 from marine_msgs_py.parameters import DIAGNOSTICS_PERIOD_PARAMETER, MODE_PARAMETER, QOS_DEPTH_PARAMETER, ParameterSpec, check_mode
 from marine_msgs_py.qos import lockstep_qos
+from marine_msgs_py.stamps import StampOrder
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_msgs_py.topics import CLOCK, ODOM
 from marine_vehicles.sim_clock import SimClock
@@ -73,7 +74,7 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
         self.mode: str = check_mode(p["mode"])
         self.qos = lockstep_qos(int(p["qos_depth"]))
         self._gate = CommandGate()
-        self._stamp_order = StampOrder()
+        self._stamp_order = StampOrder(self.COMMAND_LABEL)
         self._awaiting_since = 0.0
         self._started_wall: float | None = None
         self._last_command_wall: float | None = None
@@ -202,7 +203,7 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
                 if stamp_ns > self.sim_time_ns:
                     text = f"command stamped {stamp_ns} ns lies in the future (plant at {self.sim_time_ns} ns)"
                     raise MessageRejected(text)
-                self._stamp_order.check(stamp_ns, self.COMMAND_LABEL)
+                self._stamp_order.admit(stamp_ns)
         except MessageRejected as exc:
             self.reject(self._command_topic, str(exc))
             return

@@ -5,8 +5,11 @@ from __future__ import annotations
 import pytest
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.lockstep import CommandGate, InputSynchronizer, StampOrder
-from marine_msgs_py.parameters import ParameterSpec, flatten_parameters, resolve_parameters, unknown_parameters
+from marine_msgs_py.lockstep import CommandGate, InputSynchronizer
+from marine_msgs_py.parameters import (
+    ParameterSpec, flatten_parameters, resolve_parameters, unknown_parameters, vector_parameter,
+)
+from marine_msgs_py.stamps import StampOrder
 
 
 def test_synchronizer_completes_per_stamp_in_any_arrival_order():
@@ -40,12 +43,20 @@ def test_synchronizer_drops_incomplete_older_stamps_when_a_later_one_completes()
 
 
 def test_stamp_order():
-    order = StampOrder()
-    order.check(5, "x")
-    with pytest.raises(MessageRejected, match="repeats"):
-        order.check(5, "x")
+    order = StampOrder("x")
+    assert order.check(5) is None               # nothing accepted yet: no step length
+    order.accept(5)
+    assert order.check(25_000_005) == 25_000_000 * 1e-9
+    order.admit(10)
+    with pytest.raises(MessageRejected, match="x stamp 10 ns is not later .* repeats"):
+        order.check(10)
     with pytest.raises(MessageRejected, match="backwards"):
-        order.check(4, "x")
+        order.check(4)
+    with pytest.raises(MessageRejected, match="integer"):
+        order.check(11.0)
+    assert order.last_ns == 10
+    order.reset()
+    assert order.check(4) is None
 
 
 def test_command_gate_accepts_only_the_awaited_step():
@@ -84,3 +95,15 @@ def test_flatten_and_unknown_parameters():
     flat = flatten_parameters({"a": {"b": 1, "c": {"d": 2}}, "e": 3})
     assert flat == {"a.b": 1, "a.c.d": 2, "e": 3}
     assert unknown_parameters(["gain", "gian", "use_sim_time"], SPECS) == ["gian"]
+
+
+def test_vector_parameter_broadcasts_checks_size_and_rule():
+    p = {"k": (2.0,), "lim": (1.0, 0.0, 3.0), "short": (1.0, 2.0)}
+    assert vector_parameter(p, "k", 3) == (2.0, 2.0, 2.0)
+    assert vector_parameter(p, "lim", ("u", "q", "r"), rule=">= 0") == (1.0, 0.0, 3.0)
+    with pytest.raises(ParameterError, match=r"'lim\[q\]' = 0.0 breaks the rule lim\[q\] > 0"):
+        vector_parameter(p, "lim", ("u", "q", "r"), rule="> 0")
+    with pytest.raises(ParameterError, match=r"'short' has 2 values, expected 1 or 3"):
+        vector_parameter(p, "short", 3)
+    with pytest.raises(ParameterError, match=r"'k' has 1 values, expected 5 \(X Y Z M N\)"):
+        vector_parameter(p, "k", ("X", "Y", "Z", "M", "N"), broadcast=False)

@@ -197,7 +197,7 @@ def test_ndo_rejects_bad_input_and_gain() -> None:
     ndo = NDO(NDOConfig.from_parameters({}))
     ndo.step(5, eta=ETA, nu=NU, wrench=(0.0,) * 5)
     before = ndo.epsilon
-    with pytest.raises(MessageRejected, match="not after"):
+    with pytest.raises(MessageRejected, match="not later"):
         ndo.step(5, eta=ETA, nu=NU, wrench=(0.0,) * 5)
     with pytest.raises(MessageRejected, match="non-finite"):
         ndo.step(10, eta=ETA, nu=[math.inf, 0, 0, 0, 0], wrench=(0.0,) * 5)
@@ -334,7 +334,7 @@ def test_controller_rejects_bad_messages() -> None:
     ctrl = _controller("ndob_bftsmc")
     _step(ctrl, 100)
     state = (tuple(ctrl.tau_s), tuple(ctrl.integral))
-    with pytest.raises(MessageRejected, match="not after"):
+    with pytest.raises(MessageRejected, match="not later"):
         _step(ctrl, 50)
     with pytest.raises(MessageRejected, match="non-finite"):
         _step(ctrl, 200, est=[0, math.nan, 0, 0, 0])
@@ -395,3 +395,10 @@ def test_baselines_short_run_bounded(name: str) -> None:
     e = np.abs(result.error)
     assert np.all(np.isfinite(result.wrench))
     assert e[-1, 2] < 0.05 and np.all(e[-1] < 0.1), e[-1]
+
+
+def test_sign_is_the_papers_signum() -> None:
+    """sgn of seed 004 eq. (31) and sign of seed 002 section 2.1: sign(0) = 0 (no switching at rest)."""
+    from marine_msgs_py.mathutils import sig, sign
+    assert (sign(-2.5), sign(0.0), sign(-0.0), sign(1e-300)) == (-1.0, 0.0, 0.0, 1.0)
+    assert sig(0.0, 0.5) == 0.0 and sig(-4.0, 0.5) == -2.0

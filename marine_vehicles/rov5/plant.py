@@ -15,9 +15,9 @@ import math
 from dataclasses import dataclass
 from typing import Any, Mapping, NamedTuple, Sequence
 
-from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_vector
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter, vehicle_file_parameter
 from marine_vehicles.rov5.model import ROV5Description, ROV5Model, Vector5, load_rov5_description
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_vehicles.integration import rk4_integrate
@@ -52,14 +52,6 @@ PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
 
 _DISTURBANCE_FIELDS = ("constant", "sin_amplitude", "sin_frequency", "sin_phase",
                        "cos_amplitude", "cos_frequency", "cos_phase")
-
-
-def _five(p: Mapping[str, Any], name: str) -> Vector5:
-    value = p[name]
-    if len(value) != 5:
-        msg = f"parameter '{name}' has {len(value)} values, expected 5 (X Y Z M N / u v w q r)"
-        raise ParameterError(msg)
-    return tuple(float(x) for x in value)  # type: ignore[return-value]
 
 
 @dataclass(frozen=True)
@@ -114,11 +106,11 @@ class ROV5PlantConfig:
         if abs(state[3]) >= 0.5 * _PI - 1e-3:
             msg = f"parameter 'initial_state' pitch {state[3]} must satisfy |theta| < pi/2 (J of eq. (2) is singular)"
             raise ParameterError(msg)
-        limits = _five(p, "max_wrench")
+        limits = vector_parameter(p, "max_wrench", ("X", "Y", "Z", "M", "N"), broadcast=False)
         if any(x < 0.0 for x in limits):
             msg = f"parameter 'max_wrench' = {limits} breaks the rule max_wrench >= 0 (0 = no limit)"
             raise ParameterError(msg)
-        disturbance = ROV5Disturbance(*(_five(p, f"disturbance.{f}") for f in _DISTURBANCE_FIELDS))
+        disturbance = ROV5Disturbance(*(vector_parameter(p, f"disturbance.{f}", ("X", "Y", "Z", "M", "N"), broadcast=False) for f in _DISTURBANCE_FIELDS))
         return cls(
             description=description,
             control_period_ns=period_ns,

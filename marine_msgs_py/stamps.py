@@ -1,0 +1,58 @@
+"""The stamp-order rule of every core and node input, written once (no rclpy).
+
+A stamp is an integer number of nanoseconds >= 0, and each one must be later than the last
+accepted one: a repeated or backward stamp is a :class:`~marine_msgs_py.errors.MessageRejected`
+that leaves the caller's state unchanged.  :class:`StampOrder` checks that and gives the step
+length in seconds, ``(t_k - t_k-1) * 1e-9`` (the one formula of every fixed-step core here).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from marine_msgs_py.errors import MessageRejected
+from marine_msgs_py.mathutils import stamp_ns_of
+
+__all__ = ["StampOrder"]
+
+
+class StampOrder:
+    """Integer-ns stamps that must strictly increase; ``what`` names the input in the error messages.
+
+    A core calls :meth:`check` before it computes and :meth:`accept` once the step has been taken
+    (so a step refused for another reason does not consume the stamp); a node input that needs no
+    step length calls :meth:`admit`.
+    """
+
+    def __init__(self, what: str = "") -> None:
+        self.what = what
+        self.last_ns: int | None = None
+
+    def check(self, stamp_ns: Any) -> float | None:
+        """Seconds since the last accepted stamp (None before the first); accepts nothing.
+
+        MessageRejected if ``stamp_ns`` is not an integer >= 0 or not later than the last accepted one.
+        """
+        stamp_ns = stamp_ns_of(stamp_ns)
+        last = self.last_ns
+        if last is None:
+            return None
+        if stamp_ns <= last:
+            kind = "repeats it" if stamp_ns == last else "goes backwards"
+            prefix = f"{self.what} " if self.what else ""
+            msg = f"{prefix}stamp {stamp_ns} ns is not later than the previous one ({last} ns): it {kind}"
+            raise MessageRejected(msg)
+        return (stamp_ns - last) * 1e-9
+
+    def accept(self, stamp_ns: int) -> None:
+        """Record ``stamp_ns`` as the last accepted stamp (after every other check of the step passed)."""
+        self.last_ns = stamp_ns
+
+    def admit(self, stamp_ns: Any) -> None:
+        """:meth:`check` and :meth:`accept` in one (an input whose only rule is the order)."""
+        self.check(stamp_ns)
+        self.accept(stamp_ns)
+
+    def reset(self) -> None:
+        """Forget the last stamp (a restart)."""
+        self.last_ns = None
