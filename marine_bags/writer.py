@@ -33,6 +33,7 @@ from marine_bags.errors import BagError
 from marine_bags.msgdefs import message_definition, type_hash
 
 __all__ = [
+    "scenario_identity",
     "DEFAULT_CHUNK_SIZE", "MAX_CHUNK_SIZE", "MIN_CHUNK_SIZE", "BagWriter", "default_qos",
     "install_stop_handlers", "metadata_info", "provenance", "write_metadata_yaml",
 ]
@@ -127,7 +128,28 @@ def provenance(*, scenario_file: str | os.PathLike[str] | None = None,
         data["marine.scenario"] = text
     elif scenario_text is not None:
         data["marine.scenario"] = scenario_text
+    data.update(scenario_identity(data.get("marine.scenario", "")))
     return data
+
+
+def scenario_identity(scenario_text: str) -> dict[str, str]:
+    """``marine.vehicle`` and ``marine.scenario_name`` of a scenario text (its ``scenario`` section), where given.
+
+    The tools look the vehicle up in the registry by this name instead of guessing it from a file name.
+    """
+    try:
+        tree = yaml.safe_load(scenario_text) if scenario_text.strip() else None
+    except yaml.YAMLError:
+        return {}
+    meta = ((tree or {}).get("scenario") or {}).get("ros__parameters") if isinstance(tree, dict) else None
+    if not isinstance(meta, dict):
+        return {}
+    out = {}
+    if meta.get("vehicle"):
+        out["marine.vehicle"] = str(meta["vehicle"])
+    if meta.get("name"):
+        out["marine.scenario_name"] = str(meta["name"])
+    return out
 
 
 def metadata_info(*, mcap_name: str, topics: Iterable[Mapping[str, Any]], counts: Mapping[str, int],

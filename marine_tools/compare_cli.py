@@ -40,17 +40,14 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from marine_tools.evaluation import fin_energy, mae, propulsion_energy, serret_frenet_errors, variance
+from marine_tools.registry import get_vehicle
 from marine_tools.paper_tables import SEED002_CHANNELS, SEED002_CASE_WINDOWS, SEED002_METHODS, SEED002_TABLE8
 
 __all__ = [
-    "METHOD_LABELS", "RunArrays", "Table8Row", "compare", "energy_table", "format_table8", "main",
+    "RunArrays", "Table8Row", "compare", "energy_table", "format_table8", "main",
     "run_from_bag", "run_inprocess", "table8", "write_energy_plot", "write_surface_plot",
 ]
 
-#: controller ``method`` -> Table 8 column.
-METHOD_LABELS: Mapping[str, str] = {
-    "fttsmc": "proposed", "ismc": "LOS+ISMC", "fuzzy_pid": "LOS+FPID", "backstepping": "LOS+backstepping",
-}
 WINDOW = SEED002_CASE_WINDOWS["2"]
 
 
@@ -233,7 +230,7 @@ def run_inprocess(scenario: str | Path, *, duration: float | None = None) -> Run
     e = serret_frenet_errors(state, refs[:, 0:3], refs[:, 3:6], refs[:, 6:9])
     method = str(loop.sections.get("controller", {}).get("method", "fttsmc"))
     return RunArrays(
-        label=METHOD_LABELS.get(method, method), t=t, errors=np.column_stack([e["x_e"], e["y_e"], e["z_e"]]),
+        label=get_vehicle("xauv").method_label(method), t=t, errors=np.column_stack([e["x_e"], e["y_e"], e["z_e"]]),
         fins=a["fins"], thrust=a["thrust"], u=state[:, 5], surfaces=np.asarray(recorder.surfaces),
         source=str(path),
     )

@@ -6,14 +6,12 @@ ENU/FLU <-> NED/FRD rules; every sample goes through the converters on a light r
 the metrics of :mod:`marine_tools.evaluation` and prints them beside the paper's figures of
 :mod:`marine_tools.paper_tables`.  Times are header stamps (sim time), never log times.
 
-What is evaluated depends on the run (``--kind``, default from the scenario stored in the bag):
-
-* ``xauv`` (seed 002): Serret-Frenet errors x_e, y_e, z_e of ``odom`` against ``reference`` (or a
-  ``nav_msgs/Path``, interpolated); MAE/VAR over the paper's window (Case 1: 40-150 s, Case 2:
-  50-300 s, else the whole run), actuator peaks, total variation, energies and the limit check
-  against ``vehicles/xauv.yaml``; Table 6 (Case 1.x) or Table 8 (Case 2, the bag's method column);
-* ``rov5`` (seed 004): e = eta - eta_r for x, y, z, theta, psi; IAE/ISE/RMSE beside Table 1 (the
-  bag's controller method column), wrench peaks, TV, energy.
+What is evaluated is the vehicle's business: the bag names its vehicle (``custom_data
+['marine.vehicle']``, else the ``scenario.vehicle`` of the stored scenario; ``--vehicle`` for bags of
+other stacks), and :func:`marine_tools.registry.get_vehicle` gives its entry, whose ``evaluate``
+returns the error channels, the paper's table figures and the actuator figures (seed 002: Serret-Frenet
+x_e, y_e, z_e beside Table 6 / 8 over the paper's window; seed 004: e = eta - eta_r beside Table 1).
+The paper column is the entry's label of the scenario's ``controller.method``.
 
 Sim time: stamps are used as they are when the first odometry stamp is below one hour (our sim-time
 runs start at 0), else relative to the first odometry stamp (a run recorded on wall time).
@@ -40,24 +38,14 @@ from marine_msgs_py.conversions import (
     ned_from_odometry,
     ned_from_reference,
 )
-from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
-from marine_msgs_py.errors import MarineError, MessageRejected
+from marine_msgs_py.errors import MarineError, MessageRejected, ParameterError
 from marine_msgs_py import topics as T
 from marine_tools import evaluation as ev
-from marine_tools.paper_tables import (
-    SEED002_CASE_WINDOWS,
-    SEED002_CHANNELS,
-    SEED002_TABLE6,
-    SEED002_TABLE8,
-    SEED004_CHANNELS,
-    SEED004_TABLE1,
-)
+from marine_tools.registry import VehicleSpec, get_vehicle, known_vehicles
 
 __all__ = ["RunData", "RunResult", "evaluate_bag", "evaluate_run", "load_run", "main", "write_plots"]
 
 SIM_TIME_LIMIT_NS = 3600 * 1_000_000_000
-ROV5_METHODS = {"smc": "SMC", "bftsmc": "BFTSMC", "afsmc": "AFSMC", "ndob_bftsmc": "NDOB-BFTSMC", "ndob": "NDOB-BFTSMC"}
-XAUV_BASELINES = (("ismc", "LOS+ISMC"), ("fpid", "LOS+FPID"), ("fuzzy", "LOS+FPID"), ("backstepping", "LOS+backstepping"))
 
 
 # --- reading a bag ---------------------------------------------------------------------------
@@ -118,8 +106,8 @@ class RunData:
 
     path: Path
     scenario: str
-    kind: str                          # "xauv" or "rov5"
-    case: str | None                   # seed 002 case "1.1" .. "2"
+    vehicle: str                       # registry name (marine_tools.registry)
+    case: str | None                   # the paper's case of the scenario (seed 002 "1.1" .. "2"), if any
     method: str                        # Table 8 / Table 1 column
     truncated: bool
     t: np.ndarray                      # odometry stamps (s)
@@ -150,27 +138,20 @@ def _scenario_of(bag: BagReader) -> tuple[str, dict[str, Any]]:
     return name, tree
 
 
-def _case_of(name: str) -> str | None:
-    n = name.lower()
-    for case in ("1_1", "1_2", "1_3", "1_4"):
-        if f"case{case}" in n:
-            return case.replace("_", ".")
-    return "2" if "case2" in n else None
+def vehicle_of_bag(custom_data: Mapping[str, str], tree: Mapping[str, Any], explicit: str | None = None) -> VehicleSpec:
+    """The registry entry of the bag's vehicle: ``explicit`` if given, else what the bag records."""
+    name = explicit or custom_data.get("marine.vehicle") or str(
+        ((tree.get("scenario") or {}).get("ros__parameters") or {}).get("vehicle", ""))
+    if not name:
+        msg = (f"the bag does not say which vehicle it holds (no custom_data 'marine.vehicle', no scenario.vehicle): "
+               f"pass --vehicle, one of {list(known_vehicles())}")
+        raise ParameterError(msg)
+    return get_vehicle(name)
 
 
-def _method_of(kind: str, name: str, tree: Mapping[str, Any]) -> str:
+def _method_of(spec: VehicleSpec, tree: Mapping[str, Any]) -> str:
     params = ((tree.get("controller") or {}).get("ros__parameters") or {})
-    method = str(params.get("method", "")).lower()
-    if kind == "rov5":
-        if method in ROV5_METHODS:
-            return ROV5_METHODS[method]
-        suffix = name.lower().removeprefix("rov5_")
-        return ROV5_METHODS.get(suffix, "NDOB-BFTSMC")
-    text = f"{name.lower()} {method}"
-    for key, label in XAUV_BASELINES:
-        if key in text:
-            return label
-    return "proposed"
+    return spec.method_label(str(params.get("method", "")))
 
 
 def _time_base(stamps_ns: np.ndarray) -> int:
@@ -241,19 +222,20 @@ def _interp_rows(t: np.ndarray, tr: np.ndarray, values: np.ndarray, angle_column
 
 
 def load_run(path: str | Path, *, topic_map: Mapping[str, str] | None = None, allow_truncated: bool = False,
-             kind: str = "auto", scenario: str | None = None, frames: tuple[str, str] = (T.WORLD_FRAME, T.BODY_FRAME),
-             path_topic: str | None = None, description: XAUVDescription | None = None,
-             disturbances: bool = True) -> RunData:
+             vehicle: str | None = None, scenario: str | None = None, frames: tuple[str, str] = (T.WORLD_FRAME, T.BODY_FRAME),
+             path_topic: str | None = None, disturbances: bool = True) -> RunData:
     """Read the topics the evaluation needs from one bag (BagError names the file on any problem).
 
     ``disturbances=False`` skips ``disturbance/truth`` and ``disturbance/estimate`` (only plotted).
     """
-    desc = description or load_xauv_description()
     with BagReader(path, topic_map=topic_map, allow_truncated=allow_truncated) as bag:
         name, tree = _scenario_of(bag)
         name = scenario or name or Path(path).name
-        if kind == "auto":
-            kind = "rov5" if name.lower().startswith("rov5") else "xauv"
+        try:
+            spec = vehicle_of_bag(bag.custom_data, tree, vehicle)
+        except ParameterError as exc:
+            msg = f"{bag.mcap_path}: {exc}"
+            raise BagError(msg) from None
         if not _has(bag, T.ODOM):
             msg = f"{bag.mcap_path}: no '{T.ODOM}' topic (topics: {sorted(bag.topics)}); use --topic-map OLD=odom"
             raise BagError(msg)
@@ -315,12 +297,17 @@ def load_run(path: str | Path, *, topic_map: Mapping[str, str] | None = None, al
                 raise BagError(msg)
             ref_pos, ref_vel, ref_eta = _reference_from_path_topic(bag, ptopic, t, state, base, world)
             source = f"path {ptopic}"
-        names = desc.actuator_names
-        applied = _joint_series(bag, T.ACTUATORS_APPLIED, names, base) if _has(bag, T.ACTUATORS_APPLIED) else {}
-        command = _joint_series(bag, T.ACTUATORS_COMMAND, names, base) if _has(bag, T.ACTUATORS_COMMAND) else {}
+        names = spec.actuator_names
+        applied = _joint_series(bag, T.ACTUATORS_APPLIED, names, base) if names and _has(bag, T.ACTUATORS_APPLIED) else {}
+        command = _joint_series(bag, T.ACTUATORS_COMMAND, names, base) if names and _has(bag, T.ACTUATORS_COMMAND) else {}
+        try:
+            method = _method_of(spec, tree)
+        except ParameterError as exc:
+            msg = f"{bag.mcap_path}: {exc}"
+            raise BagError(msg) from None
         return RunData(
-            path=Path(path), scenario=name, kind=kind, case=_case_of(name) if kind == "xauv" else None,
-            method=_method_of(kind, name, tree), truncated=bag.truncated, t=t, state=state, ref_eta=ref_eta,
+            path=Path(path), scenario=name, vehicle=spec.name, case=spec.cases(name),
+            method=method, truncated=bag.truncated, t=t, state=state, ref_eta=ref_eta,
             ref_vel=ref_vel, reference_source=source, applied=applied, command=command,
             wrench=_wrench_series(bag, T.WRENCH_COMMAND, base),
             disturbance_truth=_wrench_series(bag, T.DISTURBANCE_TRUTH, base) if disturbances else None,
@@ -373,74 +360,20 @@ class RunResult:
     seconds: float = 0.0
 
 
-def _window_for(run: RunData, window: tuple[float, float] | None) -> tuple[float, float] | None:
-    if window is not None:
-        return window
-    if run.kind == "xauv" and run.case in SEED002_CASE_WINDOWS:
-        return SEED002_CASE_WINDOWS[run.case]
-    return None
-
-
-def evaluate_run(run: RunData, *, window: tuple[float, float] | None = None, band: float = 0.05, tail: float = 10.0,
-                 description: XAUVDescription | None = None) -> RunResult:
-    """Metrics of a loaded run (see the module docstring)."""
-    desc = description or load_xauv_description()
-    win = _window_for(run, window)
-    if run.kind == "rov5":
-        errors = ev.pose_errors(run.state[:, 0:5], run.ref_eta)
-        paper = {(metric, ch): SEED004_TABLE1[metric][run.method][i]
-                 for metric in ("IAE", "ISE", "RMSE") for i, ch in enumerate(SEED004_CHANNELS)}
-        label = f"seed 004 Table 1, {run.method}"
-    else:
-        full = ev.serret_frenet_errors(run.state, run.ref_eta[:, 0:3], run.ref_vel)
-        errors = {ch: full[ch] for ch in SEED002_CHANNELS}
-        if run.case == "2":
-            paper = dict(SEED002_TABLE8[run.method])
-            label = f"seed 002 Table 8, {run.method}"
-        elif run.case in SEED002_TABLE6:
-            paper = dict(SEED002_TABLE6[run.case])
-            label = f"seed 002 Table 6, Case {run.case}"
-        else:
-            paper, label = {}, "no paper table for this run"
-    channels = ev.channel_metrics(run.t, errors, window=win, band=band, tail=tail)
-    act: dict[str, float] = {}
-    limits = None
-    fins, thrust, rates = run.applied.get("fins"), run.applied.get("thrust"), run.applied.get("fin_rates")
-    if fins is not None:
-        act["fin_peak_deg"] = math.degrees(float(np.max(np.abs(fins.values))))
-        act["fin_tv_deg_s"] = math.degrees(float(np.max(ev.total_variation_rate(fins.t, fins.values))))
-        act["fin_energy_rad2s"] = ev.fin_energy(fins.t, fins.values)
-    if thrust is not None:
-        x = thrust.values[:, 0]
-        act["thrust_peak_N"] = float(np.max(np.abs(x)))
-        act["thrust_tv_N_s"] = float(ev.total_variation_rate(thrust.t, x))
-        u = np.interp(thrust.t, run.t, run.state[:, 5])
-        act["propulsion_energy_J"] = ev.propulsion_energy(thrust.t, x, u)
-    if fins is not None and thrust is not None and len(fins.t) == len(thrust.t):
-        limits = ev.actuator_limits_check(
-            fins.t, fins.values, thrust.values[:, 0], fin_angle_limit=desc.fins.max_angle,
-            fin_rate_limit=desc.fins.max_rate, thrust_limit=desc.max_thrust,
-            fin_rates=None if rates is None else rates.values)
-    if run.wrench is not None:
-        w = run.wrench
-        peaks = np.max(np.abs(w.values), axis=0)
-        tv = ev.total_variation_rate(w.t, w.values)
-        for i, dof in enumerate(w.names):
-            act[f"wrench_peak_{dof}"] = float(peaks[i])
-            act[f"wrench_tv_{dof}"] = float(tv[i])
-        if run.kind == "rov5":
-            nu = np.stack([np.interp(w.t, run.t, run.state[:, k]) for k in range(5, 10)], axis=1)
-            act["wrench_energy_J"] = ev.wrench_energy(w.t, w.values, nu)
-            act["wrench_effort"] = float(np.sum(ev.wrench_effort(w.t, w.values)))
-    return RunResult(run=run, window=win, errors=errors, channels=channels, actuators=act, limits=limits,
-                     paper=paper, paper_label=label)
+def evaluate_run(run: RunData, *, window: tuple[float, float] | None = None, band: float = 0.05,
+                 tail: float = 10.0) -> RunResult:
+    """Metrics of a loaded run: the vehicle entry's channels and figures, then SPEC 6's channel metrics."""
+    parts = get_vehicle(run.vehicle).evaluate(run, window=window)
+    channels = ev.channel_metrics(run.t, parts.errors, window=parts.window, band=band, tail=tail)
+    return RunResult(run=run, window=parts.window, errors=parts.errors, channels=channels, actuators=parts.actuators,
+                     limits=parts.limits, paper=parts.paper, paper_label=parts.paper_label)
 
 
 def evaluate_bag(path: str | Path, **kwargs: Any) -> RunResult:
     """:func:`load_run` then :func:`evaluate_run` (keyword arguments split between them)."""
-    eval_keys = {"window", "band", "tail", "description"}
+    eval_keys = {"window", "band", "tail"}
     t0 = time.perf_counter()
-    run = load_run(path, **{k: v for k, v in kwargs.items() if k not in eval_keys or k == "description"})
+    run = load_run(path, **{k: v for k, v in kwargs.items() if k not in eval_keys})
     result = evaluate_run(run, **{k: v for k, v in kwargs.items() if k in eval_keys})
     result.seconds = time.perf_counter() - t0
     return result
@@ -460,7 +393,7 @@ def format_result(res: RunResult) -> str:
     win = "whole run" if res.window is None else f"{res.window[0]:g}-{res.window[1]:g} s"
     if res.window is not None and (res.window[1] > run.t[-1] or res.window[0] < run.t[0]):
         win += f" (data only {max(res.window[0], run.t[0]):.2f}-{min(res.window[1], run.t[-1]):.2f} s)"
-    lines = [f"== {run.path}  scenario {run.scenario or '?'}  ({run.kind}, method {run.method}"
+    lines = [f"== {run.path}  scenario {run.scenario or '?'}  ({run.vehicle}, method {run.method}"
              f"{', case ' + run.case if run.case else ''}){'  [TRUNCATED: readable part only]' if run.truncated else ''}",
              f"   {len(run.t)} samples, {run.t[0]:.2f}-{run.t[-1]:.2f} s, reference from {run.reference_source}; "
              f"MAE/VAR over {win}; paper: {res.paper_label}"]
@@ -498,7 +431,7 @@ def format_result(res: RunResult) -> str:
 def table_rows(results: Sequence[RunResult]) -> tuple[list[str], list[list[str]]]:
     """One row per run: identification, every channel metric (ours, paper), actuator figures."""
     metric_names = ("MAE", "VAR", "IAE", "ISE", "RMSE", "T_conv", "SSE")
-    head = ["bag", "scenario", "kind", "case", "method", "window", "samples", "truncated"]
+    head = ["bag", "scenario", "vehicle", "case", "method", "window", "samples", "truncated"]
     chan_cols: list[tuple[str, str]] = []
     act_cols: list[str] = []
     for r in results:
@@ -512,7 +445,7 @@ def table_rows(results: Sequence[RunResult]) -> tuple[list[str], list[list[str]]
     rows = []
     for r in results:
         win = "" if r.window is None else f"{r.window[0]:g}-{r.window[1]:g}"
-        row = [str(r.run.path), r.run.scenario, r.run.kind, r.run.case or "", r.run.method, win, str(len(r.run.t)),
+        row = [str(r.run.path), r.run.scenario, r.run.vehicle, r.run.case or "", r.run.method, win, str(len(r.run.t)),
                str(r.run.truncated)]
         row += [_fmt(r.channels[ch].as_dict()[m]) if ch in r.channels else "" for ch, m in chan_cols]
         row += [_fmt(r.paper[(m, ch)]) if (m, ch) in r.paper else "" for ch, m in chan_cols]
@@ -539,14 +472,13 @@ def write_markdown(results: Sequence[RunResult], path: str | Path) -> None:
 
 # --- plots -----------------------------------------------------------------------------------
 
-def write_plots(res: RunResult, directory: str | Path, *, description: XAUVDescription | None = None) -> list[Path]:
+def write_plots(res: RunResult, directory: str | Path) -> list[Path]:
     """PNG plots of one run (matplotlib Agg): trajectory, errors, disturbance, actuators."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    desc = description or load_xauv_description()
     out_dir = Path(directory)
     out_dir.mkdir(parents=True, exist_ok=True)
     stem = res.run.path.name or "run"
@@ -619,9 +551,10 @@ def write_plots(res: RunResult, directory: str | Path, *, description: XAUVDescr
         if fins is not None:
             for k, n in enumerate(fins.names):
                 axes[0].plot(fins.t, np.degrees(fins.values[:, k]), lw=1, label=n)
-            lim = math.degrees(desc.fins.max_angle)
-            axes[0].axhline(lim, color="k", ls=":")
-            axes[0].axhline(-lim, color="k", ls=":")
+            if res.limits is not None:
+                lim = math.degrees(res.limits.fin_angle_limit)
+                axes[0].axhline(lim, color="k", ls=":")
+                axes[0].axhline(-lim, color="k", ls=":")
             axes[0].set_ylabel("fin angle (deg)")
             axes[0].legend(ncol=4)
             axes[0].grid(True)
@@ -630,8 +563,9 @@ def write_plots(res: RunResult, directory: str | Path, *, description: XAUVDescr
             cmd = run.command.get("thrust")
             if cmd is not None:
                 axes[1].plot(cmd.t, cmd.values[:, 0], "r--", lw=0.8, label="command")
-            axes[1].axhline(desc.max_thrust, color="k", ls=":")
-            axes[1].axhline(-desc.max_thrust, color="k", ls=":")
+            if res.limits is not None:
+                axes[1].axhline(res.limits.thrust_limit, color="k", ls=":")
+                axes[1].axhline(-res.limits.thrust_limit, color="k", ls=":")
             axes[1].set_ylabel("thrust X_T (N)")
             axes[1].legend()
             axes[1].grid(True)
@@ -675,8 +609,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--markdown", metavar="F", help="write a Markdown table, one row per run")
     p.add_argument("--topic-map", nargs="+", default=[], metavar="OLD=NEW", help="rename topics of other stacks")
     p.add_argument("--allow-truncated", action="store_true", help="evaluate the readable part of a truncated bag")
-    p.add_argument("--kind", choices=("auto", "xauv", "rov5"), default="auto",
-                   help="seed 002 Serret-Frenet errors (xauv) or seed 004 pose errors (rov5); default from the scenario")
+    p.add_argument("--vehicle", choices=known_vehicles(), default=None,
+                   help="the vehicle of bags that do not record one (other stacks' bags); default: the bag's")
     p.add_argument("--scenario", help="scenario name to assume (overrides the bag's custom_data)")
     p.add_argument("--frames", nargs=2, default=[T.WORLD_FRAME, T.BODY_FRAME], metavar=("WORLD", "BODY"),
                    help="frame ids of the odometry (ENU world, FLU body; default map base_link)")
@@ -692,15 +626,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         topic_map = _topic_map(args.topic_map)
     except argparse.ArgumentTypeError as exc:
         parser.error(str(exc))
-    desc = load_xauv_description()
     results: list[RunResult] = []
     failed = 0
     for bag in args.bags:
         try:
-            res = evaluate_bag(bag, topic_map=topic_map, allow_truncated=args.allow_truncated, kind=args.kind,
+            res = evaluate_bag(bag, topic_map=topic_map, allow_truncated=args.allow_truncated, vehicle=args.vehicle,
                                scenario=args.scenario, frames=tuple(args.frames), path_topic=args.path_topic,
                                window=tuple(args.window) if args.window else None, band=args.band, tail=args.tail,
-                               description=desc, disturbances=bool(args.plots))
+                               disturbances=bool(args.plots))
         except MarineError as exc:
             print(f"marine-eval: {bag}: {exc}", file=sys.stderr)
             failed += 1
@@ -708,7 +641,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         results.append(res)
         print(format_result(res))
         if args.plots:
-            for p in write_plots(res, args.plots, description=desc):
+            for p in write_plots(res, args.plots):
                 print(f"   wrote {p}")
     if results and args.csv:
         write_csv(results, args.csv)

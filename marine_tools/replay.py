@@ -29,7 +29,6 @@ from __future__ import annotations
 
 import argparse
 import array
-import importlib
 import math
 import struct
 import sys
@@ -45,26 +44,13 @@ import yaml
 from marine_bags import BagReader
 from marine_bags.errors import BagError
 from marine_msgs_py.errors import MarineError, ParameterError
+from marine_tools.registry import get_vehicle, resolve
 from marine_tools.scenario import Scenario, load_scenario
 
 __all__ = [
-    "NODE_CLASSES", "Divergence", "ReplayError", "ReplayResult", "compare_messages", "main", "node_class",
+    "Divergence", "ReplayError", "ReplayResult", "compare_messages", "main", "node_class",
     "replayable_nodes", "replay_node", "scenario_of_bag",
 ]
-
-#: ``package/executable`` -> (node name, ``module:Class``) of every node replay knows.
-NODE_CLASSES: dict[str, tuple[str, str]] = {
-    "plant_sim_node/xauv_plant": ("plant", "plant_sim_node.xauv_node:XAUVPlantNode"),
-    "plant_sim_node/rov5_plant": ("plant", "plant_sim_node.rov5_node:ROV5PlantNode"),
-    "guidance_node/xauv_guidance": ("guidance", "guidance_node.xauv_guidance_node:XAUVGuidanceNode"),
-    "guidance_node/rov5_reference": ("guidance", "guidance_node.rov5_reference_node:ROV5ReferenceNode"),
-    "controller_nodes/standin_controller": ("controller", "controller_nodes.standin_node:StandinControllerNode"),
-    "controller_nodes/xauv_observer": ("observer", "controller_nodes.xauv_observer_node:XAUVObserverNode"),
-    "controller_nodes/xauv_controller": ("controller", "controller_nodes.xauv_controller_node:XAUVControllerNode"),
-    "controller_nodes/rov5_ndo": ("observer", "controller_nodes.rov5_ndo_node:ROV5NDONode"),
-    "controller_nodes/rov5_controller": ("controller", "controller_nodes.rov5_controller_node:ROV5ControllerNode"),
-    "allocator_node/xauv_allocator": ("allocator", "allocator_node.xauv_allocator_node:XAUVAllocatorNode"),
-}
 
 #: Parameters a replayed plant always gets: lock-step, started at once, never timing out.
 PLANT_REPLAY_OVERRIDES: dict[str, Any] = {
@@ -220,8 +206,9 @@ def scenario_of_bag(reader: BagReader) -> Scenario:
 
 
 def replayable_nodes(scenario: Scenario) -> dict[str, str]:
-    """``{node name: package/executable}`` of the scenario's nodes that replay knows."""
-    return {NODE_CLASSES[e][0]: e for e in scenario.executables if e in NODE_CLASSES}
+    """``{node name: package/executable}`` of the scenario's nodes (its vehicle's registry entry names them)."""
+    nodes = get_vehicle(scenario.vehicle).nodes
+    return {nodes[e].section: e for e in scenario.executables if e in nodes}
 
 
 def node_class(scenario: Scenario, node: str) -> tuple[str, type]:
@@ -232,8 +219,7 @@ def node_class(scenario: Scenario, node: str) -> tuple[str, type]:
                f"executables: {list(scenario.executables)})")
         raise ReplayError(msg)
     exe = nodes[node]
-    module, _, cls = NODE_CLASSES[exe][1].partition(":")
-    return exe, getattr(importlib.import_module(module), cls)
+    return exe, resolve(get_vehicle(scenario.vehicle).node(exe).node_class)
 
 
 def _parameters(scenario: Scenario, node: str, cls: type, params: Mapping[str, Any] | None) -> list[Any]:

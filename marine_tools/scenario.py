@@ -1,8 +1,8 @@
 """Scenario files: ROS 2 params-file YAML with one section per node (SPEC 5).
 
 A scenario is found by path, or by name in the shipped ``scenarios/`` folder (the source tree's,
-or ``share/marine_tools/scenarios`` of the install prefix).  The ``scenario`` section names it and
-lists its executables as ``package/executable``.
+or ``share/marine_tools/scenarios`` of the install prefix).  The ``scenario`` section names it, its
+vehicle (a :mod:`marine_tools.registry` name) and lists its executables as ``package/executable``.
 """
 
 from __future__ import annotations
@@ -17,8 +17,12 @@ import yaml
 
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import flatten_parameters
+from marine_tools.registry import get_vehicle, known_vehicles
 
-__all__ = ["Scenario", "find_scenario", "load_scenario", "scenario_dirs"]
+__all__ = ["RECORDER_EXECUTABLE", "Scenario", "find_scenario", "load_scenario", "scenario_dirs"]
+
+#: The recorder every scenario may start beside its vehicle's nodes.
+RECORDER_EXECUTABLE = "marine_bags/recorder"
 
 
 def scenario_dirs() -> list[Path]:
@@ -51,6 +55,7 @@ class Scenario:
 
     path: Path
     name: str
+    vehicle: str
     executables: tuple[str, ...]
     sections: Mapping[str, Mapping[str, Any]]   # node name -> nested ros__parameters
 
@@ -91,4 +96,14 @@ def load_scenario(name_or_path: str | os.PathLike[str]) -> Scenario:
     if not executables:
         msg = f"scenario {path}: 'scenario.executables' is empty"
         raise ParameterError(msg)
-    return Scenario(path=path, name=str(meta.get("name", path.stem)), executables=executables, sections=sections)
+    if "vehicle" not in meta:
+        msg = f"scenario {path}: 'scenario.vehicle' is missing (one of {list(known_vehicles())})"
+        raise ParameterError(msg)
+    vehicle = get_vehicle(str(meta["vehicle"]))
+    foreign = [exe for exe in executables if exe not in vehicle.nodes and exe != RECORDER_EXECUTABLE]
+    if foreign:
+        msg = (f"scenario {path}: executables {foreign} are not nodes of vehicle {vehicle.name!r} "
+               f"(its nodes: {sorted(vehicle.nodes)}, and {RECORDER_EXECUTABLE})")
+        raise ParameterError(msg)
+    return Scenario(path=path, name=str(meta.get("name", path.stem)), vehicle=vehicle.name, executables=executables,
+                    sections=sections)

@@ -3,6 +3,7 @@
 scenario:
   ros__parameters:
     name: rov5_afsmc
+    vehicle: rov5
     description: "AFSMC baseline: adaptive fuzzy SMC, rule base and gains ours (seed 004 prints none)"
     executables: [plant_sim_node/rov5_plant, guidance_node/rov5_reference, controller_nodes/rov5_controller, marine_bags/recorder]
 plant:

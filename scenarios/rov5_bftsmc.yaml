@@ -3,6 +3,7 @@
 scenario:
   ros__parameters:
     name: rov5_bftsmc
+    vehicle: rov5
     description: "BFTSMC baseline: eq. (26)-(31) without the NDO (tau_hat_d = 0), same gains"
     executables: [plant_sim_node/rov5_plant, guidance_node/rov5_reference, controller_nodes/rov5_controller, marine_bags/recorder]
 plant:

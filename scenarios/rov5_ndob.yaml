@@ -3,6 +3,7 @@
 scenario:
   ros__parameters:
     name: rov5_ndob
+    vehicle: rov5
     description: "Seed 004 NDOB-BFTSMC (eq. (25)-(31)) with the NDO of eq. (17); 200 pi s, Table 1"
     executables: [plant_sim_node/rov5_plant, guidance_node/rov5_reference, controller_nodes/rov5_ndo, controller_nodes/rov5_controller, marine_bags/recorder]
 plant:

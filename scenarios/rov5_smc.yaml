@@ -3,6 +3,7 @@
 scenario:
   ros__parameters:
     name: rov5_smc
+    vehicle: rov5
     description: "SMC baseline: first-order SMC on e2 = nu - J^-1 (eta_r_dot - Lambda e1); gains ours (seed 004 prints none)"
     executables: [plant_sim_node/rov5_plant, guidance_node/rov5_reference, controller_nodes/rov5_controller, marine_bags/recorder]
 plant:

@@ -5,6 +5,7 @@
 scenario:
   ros__parameters:
     name: xauv_case2
+    vehicle: xauv
     executables: [plant_sim_node/xauv_plant, guidance_node/xauv_guidance, controller_nodes/xauv_observer, controller_nodes/xauv_controller, allocator_node/xauv_allocator, marine_bags/recorder]
     description: "Seed 002 Case 2, proposed method (FTLOS + FTTSMC + FTEDO + RBFNN + optimal allocation)"
 plant:

@@ -8,6 +8,7 @@
 scenario:
   ros__parameters:
     name: xauv_case2_ismc
+    vehicle: xauv
     executables: [plant_sim_node/xauv_plant, guidance_node/xauv_guidance, controller_nodes/xauv_observer, controller_nodes/xauv_controller, allocator_node/xauv_allocator, marine_bags/recorder]
     description: "Seed 002 Case 2, Method 1 of Table 7: LOS + adaptive integral SMC (ref. [39]) + pseudo-inverse allocation"
 plant:

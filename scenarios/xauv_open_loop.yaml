@@ -3,6 +3,7 @@
 scenario:
   ros__parameters:
     name: xauv_open_loop
+    vehicle: xauv
     executables: [plant_sim_node/xauv_plant, controller_nodes/standin_controller, marine_bags/recorder]
     description: "XAUV open loop: 3.86 N thrust, neutral fins, no disturbance"
 plant:

@@ -134,13 +134,15 @@ def _serialize(msg: object) -> bytes:
 
 def write_line_bag(path: Path, *, scenario: str = "xauv_case1_1", duration: float = 150.0, rate: float = 2.0,
                    compression: str = "zstd", reference: bool = True, odom_topic: str = T.ODOM,
-                   path_topic: str | None = None) -> int:
-    """Straight reference x_d = 1.5 t (north), y_d = 0, z_d = 10 m; vehicle offset by OFFSET, u = 1.5 m/s."""
+                   path_topic: str | None = None, vehicle: str | None = "xauv") -> int:
+    """Straight reference x_d = 1.5 t (north), y_d = 0, z_d = 10 m; vehicle offset by OFFSET, u = 1.5 m/s.
+
+    ``vehicle=None`` writes a scenario without ``vehicle``, as another stack's bag would not say it."""
     from nav_msgs.msg import Path as PathMsg
     from geometry_msgs.msg import PoseStamped
 
     n = int(duration * rate) + 1
-    text = f"scenario:\n  ros__parameters:\n    name: {scenario}\n"
+    text = f"scenario:\n  ros__parameters:\n    name: {scenario}\n" + (f"    vehicle: {vehicle}\n" if vehicle else "")
     with BagWriter(path, scenario_text=text, compression=compression, chunk_size=64 * 1024) as bag:
         bag.add_topic(odom_topic, "nav_msgs/msg/Odometry")
         if reference:
@@ -230,20 +232,24 @@ def test_cli_outputs_and_window_option(line_bag: Path, tmp_path: Path, capsys: p
 def test_foreign_bag_with_path_and_topic_map(tmp_path: Path) -> None:
     bag = tmp_path / "foreign"
     write_line_bag(bag, scenario="other_stack", duration=20.0, rate=5.0, reference=False,
-                   odom_topic="/auv/odometry", path_topic="/planned_path")
-    res = eval_cli.evaluate_bag(bag, topic_map={"/auv/odometry": "odom"})
+                   odom_topic="/auv/odometry", path_topic="/planned_path", vehicle=None)
+    with pytest.raises(BagError, match="does not say which vehicle.*--vehicle"):
+        eval_cli.evaluate_bag(bag, topic_map={"/auv/odometry": "odom"})
+    with pytest.raises(BagError, match="unknown vehicle 'sub'.*'xauv', 'rov5'"):
+        eval_cli.evaluate_bag(bag, topic_map={"/auv/odometry": "odom"}, vehicle="sub")
+    res = eval_cli.evaluate_bag(bag, topic_map={"/auv/odometry": "odom"}, vehicle="xauv")
     assert res.run.reference_source == "path /planned_path" and res.window is None
     assert_allclose(res.errors["x_e"], 0.0, atol=1e-9)        # nearest point of the path
     assert_allclose(res.errors["y_e"], OFFSET[1], atol=1e-9)
     assert_allclose(res.errors["z_e"], OFFSET[2], atol=1e-9)
     with pytest.raises(BagError, match="no 'odom' topic"):
-        eval_cli.evaluate_bag(bag)
+        eval_cli.evaluate_bag(bag, vehicle="xauv")
 
 
 def test_seed004_bag_pose_errors(tmp_path: Path) -> None:
     bag = tmp_path / "rov5"
     e0 = (0.1, 0.0, -0.2, 0.0, 0.05)
-    text = ("scenario:\n  ros__parameters:\n    name: rov5_smc\n"
+    text = ("scenario:\n  ros__parameters:\n    name: rov5_smc\n    vehicle: rov5\n"
             "controller:\n  ros__parameters:\n    method: smc\n")
     with BagWriter(bag, scenario_text=text) as w:
         w.add_topic(T.ODOM, "nav_msgs/msg/Odometry")
@@ -259,7 +265,7 @@ def test_seed004_bag_pose_errors(tmp_path: Path) -> None:
             w.write(T.REFERENCE, _serialize(ref), ns)
             w.write(T.WRENCH_COMMAND, _serialize(wrench_stamped_from_frd(ns, (2.0, 0.0, 0.0), (0.0, 0.0, 0.0))), ns)
     res = eval_cli.evaluate_bag(bag)
-    assert res.run.kind == "rov5" and res.run.method == "SMC" and res.window is None
+    assert res.run.vehicle == "rov5" and res.run.method == "SMC" and res.window is None
     for ch, value in zip(("x", "y", "z", "theta", "psi"), e0):
         assert_allclose(res.channels[ch].iae, abs(value) * 10.0, atol=1e-6)
         assert_allclose(res.channels[ch].rmse, abs(value), atol=1e-6)

@@ -1,0 +1,100 @@
+"""The vehicle registry: every tool looks a vehicle up here, never guesses it from a file or bag name.
+
+A vehicle is one entry (:class:`VehicleSpec`) in its own module ``marine_tools.vehicles.<name>``,
+which declares where its home is (``marine_vehicles.<name>``: description file, model, plant core),
+the nodes of its scenarios (``package/executable`` -> scenario section and node class, for the
+launcher and replay), the in-process runner, how its runs are evaluated (channels, metrics, paper
+tables), the golden-bag duration and the report.  Scenario files name their vehicle
+(``scenario.ros__parameters.vehicle``) and the recorder stores it in the bag (``custom_data
+['marine.vehicle']``), so eval, compare, replay, golden and reports read it from there.
+
+Adding a vehicle: write its home and its entry module, and add one line to :data:`VEHICLE_MODULES`.
+An unknown vehicle is a :class:`~marine_msgs_py.errors.ParameterError` that lists the known ones.
+"""
+
+from __future__ import annotations
+
+import importlib
+from dataclasses import dataclass, field
+from typing import Any, Callable, Mapping
+
+from marine_msgs_py.errors import ParameterError
+
+__all__ = ["NodeEntry", "VEHICLE_MODULES", "VehicleSpec", "get_vehicle", "known_vehicles", "resolve"]
+
+#: vehicle name -> module holding its ``VEHICLE`` entry (imported on first use).
+VEHICLE_MODULES: dict[str, str] = {
+    "xauv": "marine_tools.vehicles.xauv",
+    "rov5": "marine_tools.vehicles.rov5",
+}
+
+
+@dataclass(frozen=True)
+class NodeEntry:
+    """One node a vehicle's scenarios start: its scenario section and its class (``module:Class``)."""
+
+    section: str
+    node_class: str
+
+
+@dataclass(frozen=True)
+class VehicleSpec:
+    """What the tools need to know about one vehicle (see the module docstring)."""
+
+    name: str
+    title: str
+    home: str                                    # package of the vehicle home (marine_vehicles.<name>)
+    description_file: str                        # YAML table in the home
+    nodes: Mapping[str, NodeEntry]               # "package/executable" -> section, class
+    golden_duration: float                       # sim seconds of its golden bags
+    method_labels: Mapping[str, str]             # controller ``method`` -> paper table column
+    default_method: str                          # the method a scenario without ``controller.method`` runs
+    evaluate: Callable[..., Any]                 # (RunData, *, window, band, tail) -> VehicleEvaluation
+    in_process: str                              # ``module:function`` running a scenario without DDS
+    actuator_names: tuple[str, ...] = ()         # names in actuators/command and actuators/applied
+    report: str = ""                             # console script of its paper report, if any
+    cases: Callable[[str], str | None] = field(default=lambda name: None)   # scenario name -> paper case
+
+    def method_label(self, method: str) -> str:
+        """The paper's column of ``method`` (the default method's where the scenario names none)."""
+        key = method or self.default_method
+        try:
+            return self.method_labels[key]
+        except KeyError:
+            msg = f"vehicle {self.name!r}: controller method {key!r} is not one of {sorted(self.method_labels)}"
+            raise ParameterError(msg) from None
+
+    def node(self, executable: str) -> NodeEntry:
+        """The entry of ``package/executable``; ParameterError listing this vehicle's nodes otherwise."""
+        try:
+            return self.nodes[executable]
+        except KeyError:
+            msg = f"vehicle {self.name!r} has no node {executable!r} (known: {sorted(self.nodes)})"
+            raise ParameterError(msg) from None
+
+
+def known_vehicles() -> tuple[str, ...]:
+    """Names of every registered vehicle."""
+    return tuple(VEHICLE_MODULES)
+
+
+def get_vehicle(name: str) -> VehicleSpec:
+    """The registry entry of vehicle ``name``; ParameterError listing the known vehicles otherwise."""
+    module = VEHICLE_MODULES.get(name)
+    if module is None:
+        msg = f"unknown vehicle {name!r}: known vehicles are {list(VEHICLE_MODULES)}"
+        raise ParameterError(msg)
+    spec = importlib.import_module(module).VEHICLE
+    if not isinstance(spec, VehicleSpec) or spec.name != name:
+        msg = f"{module}.VEHICLE is not the VehicleSpec of {name!r}"
+        raise ParameterError(msg)
+    return spec
+
+
+def resolve(target: str) -> Any:
+    """The object named ``module:attribute`` (node classes and runners are imported only when used)."""
+    module, sep, attribute = target.partition(":")
+    if not sep:
+        msg = f"{target!r} is not written 'module:attribute'"
+        raise ParameterError(msg)
+    return getattr(importlib.import_module(module), attribute)

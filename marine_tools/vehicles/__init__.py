@@ -1,0 +1,1 @@
+"""Registry entries, one module per vehicle (``VEHICLE``: a :class:`marine_tools.registry.VehicleSpec`)."""

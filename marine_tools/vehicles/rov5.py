@@ -1,0 +1,55 @@
+"""Registry entry of the seed 004 fully actuated 5-DOF vehicle: nodes, pose errors beside Table 1, golden bags."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from marine_tools import evaluation as ev
+from marine_tools.paper_tables import SEED004_CHANNELS, SEED004_TABLE1
+from marine_tools.registry import NodeEntry, VehicleSpec
+from marine_tools.vehicles.common import VehicleEvaluation
+
+__all__ = ["VEHICLE", "evaluate"]
+
+
+def evaluate(run: Any, *, window: tuple[float, float] | None, **_: Any) -> VehicleEvaluation:
+    """e = eta - eta_r for x, y, z, theta, psi (IAE/ISE/RMSE beside Table 1); wrench peaks, TV and energy."""
+    errors = ev.pose_errors(run.state[:, 0:5], run.ref_eta)
+    paper = {(metric, ch): SEED004_TABLE1[metric][run.method][i]
+             for metric in ("IAE", "ISE", "RMSE") for i, ch in enumerate(SEED004_CHANNELS)}
+    act: dict[str, float] = {}
+    if run.wrench is not None:
+        w = run.wrench
+        peaks = np.max(np.abs(w.values), axis=0)
+        tv = ev.total_variation_rate(w.t, w.values)
+        for i, dof in enumerate(w.names):
+            act[f"wrench_peak_{dof}"] = float(peaks[i])
+            act[f"wrench_tv_{dof}"] = float(tv[i])
+        nu = np.stack([np.interp(w.t, run.t, run.state[:, k]) for k in range(5, 10)], axis=1)
+        act["wrench_energy_J"] = ev.wrench_energy(w.t, w.values, nu)
+        act["wrench_effort"] = float(np.sum(ev.wrench_effort(w.t, w.values)))
+    return VehicleEvaluation(window=window, errors=errors, paper=paper,
+                             paper_label=f"seed 004 Table 1, {run.method}", actuators=act)
+
+
+VEHICLE = VehicleSpec(
+    name="rov5",
+    title="seed 004 fully actuated 5-DOF underwater vehicle (m = 390 kg)",
+    home="marine_vehicles.rov5",
+    description_file="rov5.yaml",
+    nodes={
+        "plant_sim_node/rov5_plant": NodeEntry("plant", "plant_sim_node.rov5_node:ROV5PlantNode"),
+        "guidance_node/rov5_reference": NodeEntry("guidance", "guidance_node.rov5_reference_node:ROV5ReferenceNode"),
+        "controller_nodes/rov5_ndo": NodeEntry("observer", "controller_nodes.rov5_ndo_node:ROV5NDONode"),
+        "controller_nodes/rov5_controller": NodeEntry(
+            "controller", "controller_nodes.rov5_controller_node:ROV5ControllerNode"),
+    },
+    golden_duration=2.0,       # 201 steps: the initial error is closed within about a second
+    method_labels={"smc": "SMC", "bftsmc": "BFTSMC", "afsmc": "AFSMC", "ndob_bftsmc": "NDOB-BFTSMC"},
+    default_method="ndob_bftsmc",
+    evaluate=evaluate,
+    in_process="marine_tools.rov5_loop:run_loop",
+    report="marine-rov5-report",
+)
