@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Mapping
 
 from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.parameters import ParameterSpec
 
 __all__ = ["NodeEntry", "VEHICLE_MODULES", "VehicleSpec", "get_vehicle", "known_vehicles", "resolve"]
 
@@ -31,10 +32,13 @@ VEHICLE_MODULES: dict[str, str] = {
 
 @dataclass(frozen=True)
 class NodeEntry:
-    """One node a vehicle's scenarios start: its scenario section and its class (``module:Class``)."""
+    """One node a vehicle's scenarios start: its scenario section, its class (``module:Class``) and
+    the parameters it declares given its section's values (the scenario loader refuses any other name;
+    ``tests/test_registry.py`` checks that the node declares exactly these)."""
 
     section: str
     node_class: str
+    parameters: Callable[[Mapping[str, Any]], tuple[ParameterSpec, ...]]
 
 
 @dataclass(frozen=True)

@@ -16,10 +16,13 @@ from typing import Any, Mapping
 import yaml
 
 from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.parameters import flatten_parameters
+from marine_msgs_py.parameters import ParameterSpec, flatten_parameters, unknown_parameters
 from marine_tools.registry import get_vehicle, known_vehicles
 
-__all__ = ["RECORDER_EXECUTABLE", "Scenario", "find_scenario", "load_scenario", "scenario_dirs"]
+__all__ = [
+    "RECORDER_EXECUTABLE", "Scenario", "check_section_parameters", "find_scenario", "load_scenario", "scenario_dirs",
+    "section_parameters",
+]
 
 #: The recorder every scenario may start beside its vehicle's nodes.
 RECORDER_EXECUTABLE = "marine_bags/recorder"
@@ -105,5 +108,43 @@ def load_scenario(name_or_path: str | os.PathLike[str]) -> Scenario:
         msg = (f"scenario {path}: executables {foreign} are not nodes of vehicle {vehicle.name!r} "
                f"(its nodes: {sorted(vehicle.nodes)}, and {RECORDER_EXECUTABLE})")
         raise ParameterError(msg)
-    return Scenario(path=path, name=str(meta.get("name", path.stem)), vehicle=vehicle.name, executables=executables,
-                    sections=sections)
+    scenario = Scenario(path=path, name=str(meta.get("name", path.stem)), vehicle=vehicle.name,
+                        executables=executables, sections=sections)
+    check_section_parameters(scenario)
+    return scenario
+
+
+def section_parameters(scenario: Scenario) -> dict[str, tuple[ParameterSpec, ...]]:
+    """``{section: parameters its node declares}`` for every node the scenario starts."""
+    vehicle = get_vehicle(scenario.vehicle)
+    out: dict[str, tuple[ParameterSpec, ...]] = {}
+    for exe in scenario.executables:
+        if exe == RECORDER_EXECUTABLE:
+            from marine_bags.recorder_node import RECORDER_PARAMETERS
+            out["recorder"] = RECORDER_PARAMETERS
+        else:
+            entry = vehicle.node(exe)
+            out[entry.section] = entry.parameters(scenario.parameters(entry.section))
+    return out
+
+
+def check_section_parameters(scenario: Scenario) -> None:
+    """ParameterError naming the section and the names unless every section configures a started node
+    with parameters that node declares (``/**`` may hold names any node declares)."""
+    declared = section_parameters(scenario)
+    for section, body in scenario.sections.items():
+        if section in ("scenario", "/**"):
+            continue
+        if section not in declared:
+            msg = (f"scenario {scenario.path}: section '{section}' configures no node of the scenario "
+                   f"(its nodes: {sorted(declared)})")
+            raise ParameterError(msg)
+        extra = unknown_parameters(flatten_parameters(body), declared[section])
+        if extra:
+            msg = f"scenario {scenario.path}: section '{section}' has unknown parameters {extra}"
+            raise ParameterError(msg)
+    everyone = {spec.name for specs in declared.values() for spec in specs}
+    extra = sorted(set(flatten_parameters(scenario.sections.get("/**", {}))) - everyone - {"use_sim_time"})
+    if extra:
+        msg = f"scenario {scenario.path}: section '/**' has parameters no node declares: {extra}"
+        raise ParameterError(msg)

@@ -174,22 +174,23 @@ rosbag2_bagfile_information:
     message_count: 1212
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: dfc3f33cf2c640622b55a33a28791b08c44b0198-dirty
-    marine.scenario_file: /tmp/golden-rov5_bftsmc-ph40tqur/logs/rov5_bftsmc.yaml
+    marine.git_commit: 0b74d02e20b41ab9272e9f95c22a368702799823-dirty
+    marine.scenario_file: /tmp/golden-rov5_bftsmc-dla0f_3p/logs/rov5_bftsmc.yaml
     marine.scenario: "# /work/main/scenarios/rov5_bftsmc.yaml with the run's overrides\n\
-      scenario:\n  ros__parameters:\n    name: rov5_bftsmc\n    description: 'BFTSMC\
-      \ baseline: eq. (26)-(31) without the NDO (tau_hat_d = 0),\n      same gains'\n\
-      \    executables:\n    - plant_sim_node/rov5_plant\n    - guidance_node/rov5_reference\n\
-      \    - controller_nodes/rov5_controller\n    - marine_bags/recorder\nplant:\n\
-      \  ros__parameters:\n    use_sim_time: false\n    vehicle_file: ''\n    control_period:\
-      \ 0.01\n    integration_step: 0.005\n    duration: 2.0\n    initial_state:\n\
-      \    - 0.0\n    - 1.0\n    - 1.5\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n\
-      \    - 0.0\n    - 0.0\n    - 0.0\n    max_wrench:\n    - 0.0\n    - 0.0\n  \
-      \  - 0.0\n    - 0.0\n    - 0.0\n    uncertainty:\n      coriolis: -0.2\n   \
-      \   damping: 0.2\n      restoring: 0.1\n    disturbance:\n      constant:\n\
-      \      - 3.0\n      - 2.0\n      - 4.0\n      - 5.0\n      - 2.0\n      sin_amplitude:\n\
-      \      - 5.0\n      - 0.0\n      - 7.0\n      - 0.0\n      - 2.0\n      sin_frequency:\n\
-      \      - 4.0\n      - 0.0\n      - 3.0\n      - 0.0\n      - 0.5\n      sin_phase:\n\
+      scenario:\n  ros__parameters:\n    name: rov5_bftsmc\n    vehicle: rov5\n  \
+      \  description: 'BFTSMC baseline: eq. (26)-(31) without the NDO (tau_hat_d =\
+      \ 0),\n      same gains'\n    executables:\n    - plant_sim_node/rov5_plant\n\
+      \    - guidance_node/rov5_reference\n    - controller_nodes/rov5_controller\n\
+      \    - marine_bags/recorder\nplant:\n  ros__parameters:\n    use_sim_time: false\n\
+      \    vehicle_file: ''\n    control_period: 0.01\n    integration_step: 0.005\n\
+      \    duration: 2.0\n    initial_state:\n    - 0.0\n    - 1.0\n    - 1.5\n  \
+      \  - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n\
+      \    max_wrench:\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n  \
+      \  uncertainty:\n      coriolis: -0.2\n      damping: 0.2\n      restoring:\
+      \ 0.1\n    disturbance:\n      constant:\n      - 3.0\n      - 2.0\n      -\
+      \ 4.0\n      - 5.0\n      - 2.0\n      sin_amplitude:\n      - 5.0\n      -\
+      \ 0.0\n      - 7.0\n      - 0.0\n      - 2.0\n      sin_frequency:\n      -\
+      \ 4.0\n      - 0.0\n      - 3.0\n      - 0.0\n      - 0.5\n      sin_phase:\n\
       \      - -1.0471975511965976\n      - 0.0\n      - -0.7853981633974483\n   \
       \   - 0.0\n      - 0.5235987755982988\n      cos_amplitude:\n      - 0.0\n \
       \     - 3.0\n      - 0.0\n      - 2.0\n      - 0.0\n      cos_frequency:\n \
@@ -212,7 +213,9 @@ rosbag2_bagfile_information:
       \      - 30.0\n      - 30.0\nrecorder:\n  ros__parameters:\n    use_sim_time:\
       \ true\n    topics:\n    - /clock\n    - odom\n    - reference\n    - reference/acceleration\n\
       \    - disturbance/truth\n    - wrench/command\n    - diagnostics\n    output_dir:\
-      \ /work/main/bags/rov5_bftsmc\n    scenario_file: /tmp/golden-rov5_bftsmc-ph40tqur/logs/rov5_bftsmc.yaml\n"
+      \ /work/main/bags/rov5_bftsmc\n    scenario_file: /tmp/golden-rov5_bftsmc-dla0f_3p/logs/rov5_bftsmc.yaml\n"
+    marine.vehicle: rov5
+    marine.scenario_name: rov5_bftsmc
     marine.recorder_node: /recorder
     marine.state: closed
   ros_distro: jazzy

@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 2000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1213
+  message_count: 1212
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -160,7 +160,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 7
+    message_count: 6
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -171,15 +171,15 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 2000000000
-    message_count: 1213
+    message_count: 1212
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: dfc3f33cf2c640622b55a33a28791b08c44b0198-dirty
-    marine.scenario_file: /tmp/golden-rov5_smc-bu9mskp1/logs/rov5_smc.yaml
+    marine.git_commit: 0b74d02e20b41ab9272e9f95c22a368702799823-dirty
+    marine.scenario_file: /tmp/golden-rov5_smc-l64jvdva/logs/rov5_smc.yaml
     marine.scenario: "# /work/main/scenarios/rov5_smc.yaml with the run's overrides\n\
-      scenario:\n  ros__parameters:\n    name: rov5_smc\n    description: 'SMC baseline:\
-      \ first-order SMC on e2 = nu - J^-1 (eta_r_dot - Lambda\n      e1); gains ours\
-      \ (seed 004 prints none)'\n    executables:\n    - plant_sim_node/rov5_plant\n\
+      scenario:\n  ros__parameters:\n    name: rov5_smc\n    vehicle: rov5\n    description:\
+      \ 'SMC baseline: first-order SMC on e2 = nu - J^-1 (eta_r_dot - Lambda\n   \
+      \   e1); gains ours (seed 004 prints none)'\n    executables:\n    - plant_sim_node/rov5_plant\n\
       \    - guidance_node/rov5_reference\n    - controller_nodes/rov5_controller\n\
       \    - marine_bags/recorder\nplant:\n  ros__parameters:\n    use_sim_time: false\n\
       \    vehicle_file: ''\n    control_period: 0.01\n    integration_step: 0.005\n\
@@ -211,7 +211,9 @@ rosbag2_bagfile_information:
       \ 0.0\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n    topics:\n\
       \    - /clock\n    - odom\n    - reference\n    - reference/acceleration\n \
       \   - disturbance/truth\n    - wrench/command\n    - diagnostics\n    output_dir:\
-      \ /work/main/bags/rov5_smc\n    scenario_file: /tmp/golden-rov5_smc-bu9mskp1/logs/rov5_smc.yaml\n"
+      \ /work/main/bags/rov5_smc\n    scenario_file: /tmp/golden-rov5_smc-l64jvdva/logs/rov5_smc.yaml\n"
+    marine.vehicle: rov5
+    marine.scenario_name: rov5_smc
     marine.recorder_node: /recorder
     marine.state: closed
   ros_distro: jazzy

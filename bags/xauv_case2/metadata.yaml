@@ -416,27 +416,28 @@ rosbag2_bagfile_information:
     message_count: 3343
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: dfc3f33cf2c640622b55a33a28791b08c44b0198-dirty
-    marine.scenario_file: /tmp/golden-xauv_case2-o1pmgb3v/logs/xauv_case2.yaml
+    marine.git_commit: 0b74d02e20b41ab9272e9f95c22a368702799823-dirty
+    marine.scenario_file: /tmp/golden-xauv_case2-jr4fd8zw/logs/xauv_case2.yaml
     marine.scenario: "# /work/main/scenarios/xauv_case2.yaml with the run's overrides\n\
-      scenario:\n  ros__parameters:\n    name: xauv_case2\n    executables:\n    -\
-      \ plant_sim_node/xauv_plant\n    - guidance_node/xauv_guidance\n    - controller_nodes/xauv_observer\n\
-      \    - controller_nodes/xauv_controller\n    - allocator_node/xauv_allocator\n\
-      \    - marine_bags/recorder\n    description: Seed 002 Case 2, proposed method\
-      \ (FTLOS + FTTSMC + FTEDO + RBFNN\n      + optimal allocation)\nplant:\n  ros__parameters:\n\
-      \    use_sim_time: false\n    control_period: 0.02\n    integration_step: 0.02\n\
-      \    duration: 6.0\n    initial_state:\n    - 1.4\n    - 10.0\n    - 10.0\n\
-      \    - 0.0\n    - 0.0\n    - 1.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n\
-      \    initial_fins:\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    disturbance:\n\
-      \      segment_ends:\n      - 1.0e9\n      u:\n        coefficient:\n      \
-      \  - 31.41\n        constant: 0.01\n        sin_amplitude: 0.01\n        sin_frequency:\
-      \ 0.3\n        cos_amplitude: 0.01\n        cos_frequency: 0.2\n        square_amplitude:\
-      \ 0.01\n        square_state: u\n      v:\n        coefficient:\n        - 13.2\n\
-      \        constant: -0.01\n        sin_amplitude: 0.01\n        sin_frequency:\
-      \ 0.3\n        cos_amplitude: 0.01\n        cos_frequency: 0.2\n        square_amplitude:\
-      \ 0.01\n        square_state: v\n      w:\n        coefficient:\n        - 16.49\n\
-      \        constant: -0.01\n        sin_amplitude: 0.01\n        sin_frequency:\
-      \ 0.3\n        cos_amplitude: 0.01\n        cos_frequency: 0.2\n        square_amplitude:\
+      scenario:\n  ros__parameters:\n    name: xauv_case2\n    vehicle: xauv\n   \
+      \ executables:\n    - plant_sim_node/xauv_plant\n    - guidance_node/xauv_guidance\n\
+      \    - controller_nodes/xauv_observer\n    - controller_nodes/xauv_controller\n\
+      \    - allocator_node/xauv_allocator\n    - marine_bags/recorder\n    description:\
+      \ Seed 002 Case 2, proposed method (FTLOS + FTTSMC + FTEDO + RBFNN\n      +\
+      \ optimal allocation)\nplant:\n  ros__parameters:\n    use_sim_time: false\n\
+      \    control_period: 0.02\n    integration_step: 0.02\n    duration: 6.0\n \
+      \   initial_state:\n    - 1.4\n    - 10.0\n    - 10.0\n    - 0.0\n    - 0.0\n\
+      \    - 1.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    initial_fins:\n\
+      \    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    disturbance:\n      segment_ends:\n\
+      \      - 1.0e9\n      u:\n        coefficient:\n        - 31.41\n        constant:\
+      \ 0.01\n        sin_amplitude: 0.01\n        sin_frequency: 0.3\n        cos_amplitude:\
+      \ 0.01\n        cos_frequency: 0.2\n        square_amplitude: 0.01\n       \
+      \ square_state: u\n      v:\n        coefficient:\n        - 13.2\n        constant:\
+      \ -0.01\n        sin_amplitude: 0.01\n        sin_frequency: 0.3\n        cos_amplitude:\
+      \ 0.01\n        cos_frequency: 0.2\n        square_amplitude: 0.01\n       \
+      \ square_state: v\n      w:\n        coefficient:\n        - 16.49\n       \
+      \ constant: -0.01\n        sin_amplitude: 0.01\n        sin_frequency: 0.3\n\
+      \        cos_amplitude: 0.01\n        cos_frequency: 0.2\n        square_amplitude:\
       \ 0.01\n        square_state: w\n      q:\n        coefficient:\n        - 8.33\n\
       \        constant: 0.01\n        sin_amplitude: 0.01\n        sin_frequency:\
       \ 0.2\n        cos_amplitude: 0.01\n        cos_frequency: 0.3\n        square_amplitude:\
@@ -463,7 +464,9 @@ rosbag2_bagfile_information:
       \    r10: 0.98\n    r11: 0.98\nallocator:\n  ros__parameters:\n    use_sim_time:\
       \ true\n    method: optimal\n    xi_min: 0.5\n    xi_max: 0.99\n    varpi: 1.0\n\
       recorder:\n  ros__parameters:\n    use_sim_time: true\n    output_dir: /work/main/bags/xauv_case2\n\
-      \    scenario_file: /tmp/golden-xauv_case2-o1pmgb3v/logs/xauv_case2.yaml\n"
+      \    scenario_file: /tmp/golden-xauv_case2-jr4fd8zw/logs/xauv_case2.yaml\n"
+    marine.vehicle: xauv
+    marine.scenario_name: xauv_case2
     marine.recorder_node: /recorder
     marine.state: closed
   ros_distro: jazzy

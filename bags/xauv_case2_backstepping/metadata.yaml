@@ -416,12 +416,12 @@ rosbag2_bagfile_information:
     message_count: 3343
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: dfc3f33cf2c640622b55a33a28791b08c44b0198-dirty
-    marine.scenario_file: /tmp/golden-xauv_case2_backstepping-pzcwz8a5/logs/xauv_case2_backstepping.yaml
+    marine.git_commit: 0b74d02e20b41ab9272e9f95c22a368702799823-dirty
+    marine.scenario_file: /tmp/golden-xauv_case2_backstepping-odikksqa/logs/xauv_case2_backstepping.yaml
     marine.scenario: "# /work/main/scenarios/xauv_case2_backstepping.yaml with the\
       \ run's overrides\nscenario:\n  ros__parameters:\n    name: xauv_case2_backstepping\n\
-      \    executables:\n    - plant_sim_node/xauv_plant\n    - guidance_node/xauv_guidance\n\
-      \    - controller_nodes/xauv_observer\n    - controller_nodes/xauv_controller\n\
+      \    vehicle: xauv\n    executables:\n    - plant_sim_node/xauv_plant\n    -\
+      \ guidance_node/xauv_guidance\n    - controller_nodes/xauv_observer\n    - controller_nodes/xauv_controller\n\
       \    - allocator_node/xauv_allocator\n    - marine_bags/recorder\n    description:\
       \ 'Seed 002 Case 2, Method 3 of Table 7: LOS + backstepping (ref. [41])\n  \
       \    + pseudo-inverse allocation'\nplant:\n  ros__parameters:\n    use_sim_time:\
@@ -463,7 +463,9 @@ rosbag2_bagfile_information:
       \ true\nallocator:\n  ros__parameters:\n    use_sim_time: true\n    method:\
       \ pseudo_inverse\n    xi_min: 0.5\n    xi_max: 0.99\n    varpi: 1.0\nrecorder:\n\
       \  ros__parameters:\n    use_sim_time: true\n    output_dir: /work/main/bags/xauv_case2_backstepping\n\
-      \    scenario_file: /tmp/golden-xauv_case2_backstepping-pzcwz8a5/logs/xauv_case2_backstepping.yaml\n"
+      \    scenario_file: /tmp/golden-xauv_case2_backstepping-odikksqa/logs/xauv_case2_backstepping.yaml\n"
+    marine.vehicle: xauv
+    marine.scenario_name: xauv_case2_backstepping
     marine.recorder_node: /recorder
     marine.state: closed
   ros_distro: jazzy

@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 6000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1519
+  message_count: 1515
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -402,7 +402,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 14
+    message_count: 10
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -413,14 +413,14 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 6000000000
-    message_count: 1519
+    message_count: 1515
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: dfc3f33cf2c640622b55a33a28791b08c44b0198-dirty
-    marine.scenario_file: /tmp/golden-xauv_open_loop-qk57aakw/logs/xauv_open_loop.yaml
+    marine.git_commit: 0b74d02e20b41ab9272e9f95c22a368702799823-dirty
+    marine.scenario_file: /tmp/golden-xauv_open_loop-fpmoya8b/logs/xauv_open_loop.yaml
     marine.scenario: "# /work/main/scenarios/xauv_open_loop.yaml with the run's overrides\n\
-      scenario:\n  ros__parameters:\n    name: xauv_open_loop\n    executables:\n\
-      \    - plant_sim_node/xauv_plant\n    - controller_nodes/standin_controller\n\
+      scenario:\n  ros__parameters:\n    name: xauv_open_loop\n    vehicle: xauv\n\
+      \    executables:\n    - plant_sim_node/xauv_plant\n    - controller_nodes/standin_controller\n\
       \    - marine_bags/recorder\n    description: 'XAUV open loop: 3.86 N thrust,\
       \ neutral fins, no disturbance'\nplant:\n  ros__parameters:\n    control_period:\
       \ 0.02\n    integration_step: 0.02\n    duration: 6.0\n    initial_state:\n\
@@ -429,7 +429,9 @@ rosbag2_bagfile_information:
       \ 2\ncontroller:\n  ros__parameters:\n    use_sim_time: true\n    thrust: 3.86\n\
       \    fins:\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\nrecorder:\n  ros__parameters:\n\
       \    use_sim_time: true\n    output_dir: /work/main/bags/xauv_open_loop\n  \
-      \  scenario_file: /tmp/golden-xauv_open_loop-qk57aakw/logs/xauv_open_loop.yaml\n"
+      \  scenario_file: /tmp/golden-xauv_open_loop-fpmoya8b/logs/xauv_open_loop.yaml\n"
+    marine.vehicle: xauv
+    marine.scenario_name: xauv_open_loop
     marine.recorder_node: /recorder
     marine.state: closed
   ros_distro: jazzy

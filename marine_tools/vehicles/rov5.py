@@ -2,16 +2,41 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Mapping
 
 import numpy as np
 
+from marine_msgs_py.parameters import ParameterSpec
 from marine_tools import evaluation as ev
 from marine_tools.paper_tables import SEED004_CHANNELS, SEED004_TABLE1
 from marine_tools.registry import NodeEntry, VehicleSpec
 from marine_tools.vehicles.common import VehicleEvaluation
 
 __all__ = ["VEHICLE", "evaluate"]
+
+
+def _plant(_: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
+    from marine_vehicles.rov5.plant import PLANT_PARAMETERS
+    from plant_sim_node.lockstep_plant import LOCKSTEP_PLANT_PARAMETERS
+    return (*PLANT_PARAMETERS, *LOCKSTEP_PLANT_PARAMETERS)
+
+
+def _reference(_: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
+    from guidance_node.rov5_reference import REFERENCE_PARAMETERS
+    from guidance_node.rov5_reference_node import NODE_PARAMETERS
+    return (*REFERENCE_PARAMETERS, *NODE_PARAMETERS)
+
+
+def _observer(_: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
+    from controller_nodes.ndo import NDO_PARAMETERS
+    from controller_nodes.rov5_ndo_node import NODE_PARAMETERS
+    return (*NDO_PARAMETERS, *NODE_PARAMETERS)
+
+
+def _controller(_: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
+    from controller_nodes.rov5_controller_node import NODE_PARAMETERS
+    from controller_nodes.rov5_smc import CONTROLLER_PARAMETERS
+    return (*CONTROLLER_PARAMETERS, *NODE_PARAMETERS)
 
 
 def evaluate(run: Any, *, window: tuple[float, float] | None, **_: Any) -> VehicleEvaluation:
@@ -40,11 +65,12 @@ VEHICLE = VehicleSpec(
     home="marine_vehicles.rov5",
     description_file="rov5.yaml",
     nodes={
-        "plant_sim_node/rov5_plant": NodeEntry("plant", "plant_sim_node.rov5_node:ROV5PlantNode"),
-        "guidance_node/rov5_reference": NodeEntry("guidance", "guidance_node.rov5_reference_node:ROV5ReferenceNode"),
-        "controller_nodes/rov5_ndo": NodeEntry("observer", "controller_nodes.rov5_ndo_node:ROV5NDONode"),
+        "plant_sim_node/rov5_plant": NodeEntry("plant", "plant_sim_node.rov5_node:ROV5PlantNode", _plant),
+        "guidance_node/rov5_reference": NodeEntry(
+            "guidance", "guidance_node.rov5_reference_node:ROV5ReferenceNode", _reference),
+        "controller_nodes/rov5_ndo": NodeEntry("observer", "controller_nodes.rov5_ndo_node:ROV5NDONode", _observer),
         "controller_nodes/rov5_controller": NodeEntry(
-            "controller", "controller_nodes.rov5_controller_node:ROV5ControllerNode"),
+            "controller", "controller_nodes.rov5_controller_node:ROV5ControllerNode", _controller),
     },
     golden_duration=2.0,       # 201 steps: the initial error is closed within about a second
     method_labels={"smc": "SMC", "bftsmc": "BFTSMC", "afsmc": "AFSMC", "ndob_bftsmc": "NDOB-BFTSMC"},

@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, Mapping
 
 import numpy as np
 
+from marine_msgs_py.parameters import ParameterSpec
 from marine_tools import evaluation as ev
 from marine_tools.paper_tables import SEED002_CASE_WINDOWS, SEED002_CHANNELS, SEED002_TABLE6, SEED002_TABLE8
 from marine_tools.registry import NodeEntry, VehicleSpec
@@ -14,6 +15,43 @@ from marine_tools.vehicles.common import VehicleEvaluation
 from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 
 __all__ = ["VEHICLE", "case_of", "evaluate"]
+
+
+def _plant(_: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
+    from marine_vehicles.xauv.plant import PLANT_PARAMETERS
+    from plant_sim_node.xauv_node import NODE_PARAMETERS
+    return (*PLANT_PARAMETERS, *NODE_PARAMETERS)
+
+
+def _guidance(_: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
+    from guidance_node.xauv_guidance import GUIDANCE_PARAMETERS
+    from guidance_node.xauv_guidance_node import NODE_PARAMETERS
+    from guidance_node.xauv_reference import REFERENCE_PARAMETERS
+    return (*REFERENCE_PARAMETERS, *GUIDANCE_PARAMETERS, *NODE_PARAMETERS)
+
+
+def _observer(_: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
+    from controller_nodes.ftedo import OBSERVER_PARAMETERS
+    from controller_nodes.xauv_observer_node import NODE_PARAMETERS
+    return (*OBSERVER_PARAMETERS, *NODE_PARAMETERS)
+
+
+def _controller(values: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
+    from controller_nodes.xauv_controller_node import NODE_PARAMETERS
+    from controller_nodes.xauv_laws import law_spec
+    return (*NODE_PARAMETERS, *law_spec(str(values.get("method", NODE_PARAMETERS[0].default))).parameters)
+
+
+def _standin(_: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
+    from controller_nodes.standin_node import STANDIN_PARAMETERS
+    from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS
+    return (*STANDIN_PARAMETERS, *SYNC_NODE_PARAMETERS)
+
+
+def _allocator(_: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
+    from allocator_node.xauv_allocation import ALLOCATION_PARAMETERS
+    from allocator_node.xauv_allocator_node import NODE_PARAMETERS
+    return (*ALLOCATION_PARAMETERS, *NODE_PARAMETERS)
 
 
 def case_of(scenario: str) -> str | None:
@@ -65,14 +103,17 @@ VEHICLE = VehicleSpec(
     home="marine_vehicles.xauv",
     description_file="xauv.yaml",
     nodes={
-        "plant_sim_node/xauv_plant": NodeEntry("plant", "plant_sim_node.xauv_node:XAUVPlantNode"),
-        "guidance_node/xauv_guidance": NodeEntry("guidance", "guidance_node.xauv_guidance_node:XAUVGuidanceNode"),
-        "controller_nodes/xauv_observer": NodeEntry("observer", "controller_nodes.xauv_observer_node:XAUVObserverNode"),
+        "plant_sim_node/xauv_plant": NodeEntry("plant", "plant_sim_node.xauv_node:XAUVPlantNode", _plant),
+        "guidance_node/xauv_guidance": NodeEntry(
+            "guidance", "guidance_node.xauv_guidance_node:XAUVGuidanceNode", _guidance),
+        "controller_nodes/xauv_observer": NodeEntry(
+            "observer", "controller_nodes.xauv_observer_node:XAUVObserverNode", _observer),
         "controller_nodes/xauv_controller": NodeEntry(
-            "controller", "controller_nodes.xauv_controller_node:XAUVControllerNode"),
+            "controller", "controller_nodes.xauv_controller_node:XAUVControllerNode", _controller),
         "controller_nodes/standin_controller": NodeEntry(
-            "controller", "controller_nodes.standin_node:StandinControllerNode"),
-        "allocator_node/xauv_allocator": NodeEntry("allocator", "allocator_node.xauv_allocator_node:XAUVAllocatorNode"),
+            "controller", "controller_nodes.standin_node:StandinControllerNode", _standin),
+        "allocator_node/xauv_allocator": NodeEntry(
+            "allocator", "allocator_node.xauv_allocator_node:XAUVAllocatorNode", _allocator),
     },
     golden_duration=6.0,       # 301 steps: past the start-up transient, replayed in seconds
     method_labels={"fttsmc": "proposed", "ismc": "LOS+ISMC", "fuzzy_pid": "LOS+FPID",
