@@ -13,26 +13,25 @@ of the desired attitude) and ``reference/acceleration`` (geometry_msgs/AccelStam
 ``reference_messages_from_ned`` and read back by ``ned_from_reference`` /
 ``ned_from_reference_acceleration``, as the guidance and controller nodes do.  The recorded
 ``eta``/``nu`` (:attr:`LoopResult.states`) are the plant's states at t_k, what its ``odom`` carries.
+
+The nodes' cores run on the one chain of :mod:`marine_tools.chain` (stages below); scenarios are
+read by the one loader, :func:`marine_tools.scenario.load_scenario`.
 """
 
 from __future__ import annotations
 
 import argparse
 import math
-import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 import numpy as np
-import yaml
 
 from controller_nodes.ndo import NDO, NDOConfig
-from controller_nodes.rov5_controller_node import NODE_PARAMETERS as CONTROLLER_NODE_PARAMETERS
-from controller_nodes.rov5_ndo_node import NODE_PARAMETERS as OBSERVER_NODE_PARAMETERS
-from controller_nodes.rov5_laws import CONTROLLER_PARAMETERS, controller_config, make_controller
+from controller_nodes.rov5_laws import controller_config, make_controller
 from guidance_node.rov5_reference import ROV5Reference, ROV5ReferenceConfig
-from guidance_node.rov5_reference_node import NODE_PARAMETERS as GUIDANCE_NODE_PARAMETERS
+from marine_msgs_py import topics as T
 from marine_msgs_py.conversions import (
     ned_from_reference,
     ned_from_reference_acceleration,
@@ -41,82 +40,104 @@ from marine_msgs_py.conversions import (
     xauv_state_from_odometry,
 )
 from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.parameters import flatten_parameters, unknown_parameters
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5
-from marine_tools.scenario import find_scenario
-from plant_sim_node.lockstep_plant import LOCKSTEP_PLANT_PARAMETERS
+from marine_tools.chain import Bus, Chain, StageTimes
+from marine_tools.scenario import Scenario, load_scenario
 from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig
 
-__all__ = [
-    "EXECUTABLES", "LoopResult", "ROV5Scenario", "load_result", "load_scenario", "main", "run_loop",
-    "save_result", "scenario_from_mapping", "wrench5_from_message", "wrench_message_from_5",
-]
+__all__ = ["LoopResult", "load_result", "load_scenario", "main", "run_loop", "save_result", "uses_observer"]
 
-#: Node section of the scenario file -> ``package/executable`` of that node (``scenario.executables``).
-EXECUTABLES = {
-    "plant": "plant_sim_node/rov5_plant",
-    "guidance": "guidance_node/rov5_reference",
-    "observer": "controller_nodes/rov5_ndo",
-    "controller": "controller_nodes/rov5_controller",
-    "recorder": "marine_bags/recorder",
-}
+OBSERVER_EXECUTABLE = "controller_nodes/rov5_ndo"
+_ZERO5 = (0.0,) * 5
 
 
-@dataclass(frozen=True)
-class ROV5Scenario:
-    """A parsed scenario: name, per-node flat parameters and the executables to start."""
+def uses_observer(scenario: Scenario) -> bool:
+    """True if the scenario starts the NDO."""
+    return OBSERVER_EXECUTABLE in scenario.executables
 
-    name: str
-    description: str
-    executables: tuple[str, ...]
-    sections: Mapping[str, Mapping[str, Any]]
+
+class PlantStage:
+    """``rov5_plant``: publishes ``odom`` (the message the nodes read) and applies ``wrench/command``."""
+
+    name = "plant"
+    outputs = (T.ODOM,)
+    inputs = (T.WRENCH_COMMAND,)
+
+    def __init__(self, plant: ROV5Plant) -> None:
+        self.plant = plant
 
     @property
-    def uses_observer(self) -> bool:
-        """True if the scenario starts the NDO."""
-        return EXECUTABLES["observer"] in self.executables
+    def time_ns(self) -> int:
+        return self.plant.time_ns
+
+    @property
+    def finished(self) -> bool:
+        return self.plant.finished
+
+    def publish(self, bus: Bus) -> None:
+        bus[T.ODOM] = odometry_from_xauv_state(self.plant.time_ns, self.plant.state)
+
+    def apply(self, bus: Bus) -> None:
+        self.plant.step(wrench5_from_message(bus[T.WRENCH_COMMAND]))
 
 
-def scenario_from_mapping(tree: Mapping[str, Any], *, source: str = "<mapping>") -> ROV5Scenario:
-    """Validate a params-file tree ``{node: {ros__parameters: {...}}}`` (unknown names are refused)."""
-    sections: dict[str, dict[str, Any]] = {}
-    for node, body in tree.items():
-        if not isinstance(body, Mapping) or "ros__parameters" not in body:
-            msg = f"scenario {source}: section '{node}' has no 'ros__parameters'"
-            raise ParameterError(msg)
-        sections[node] = flatten_parameters(body["ros__parameters"] or {})
-    meta = sections.get("scenario", {})
-    for key in ("name", "executables"):
-        if key not in meta:
-            msg = f"scenario {source}: 'scenario.ros__parameters.{key}' is missing"
-            raise ParameterError(msg)
-    specs = {   # the core's parameters and the node's own (protocol, QoS, diagnostics)
-        "plant": (*ROV5PlantConfig.PARAMETERS, *LOCKSTEP_PLANT_PARAMETERS),
-        "guidance": (*ROV5ReferenceConfig.PARAMETERS, *GUIDANCE_NODE_PARAMETERS),
-        "observer": (*NDOConfig.PARAMETERS, *OBSERVER_NODE_PARAMETERS),
-        "controller": (*CONTROLLER_PARAMETERS, *CONTROLLER_NODE_PARAMETERS),
-    }
-    for node, node_specs in specs.items():
-        extra = unknown_parameters(sections.get(node, {}), node_specs)
-        if extra:
-            msg = f"scenario {source}: section '{node}' has unknown parameters {extra}"
-            raise ParameterError(msg)
-    executables = tuple(str(x) for x in meta["executables"])
-    unknown_exe = sorted(set(executables) - set(EXECUTABLES.values()))
-    if unknown_exe:
-        msg = f"scenario {source}: unknown executables {unknown_exe} (known {sorted(EXECUTABLES.values())})"
-        raise ParameterError(msg)
-    return ROV5Scenario(str(meta["name"]), str(meta.get("description", "")), executables, sections)
+class ReferenceStage:
+    """``rov5_reference``: the sample of eq. (46) at t_k as ``reference`` and ``reference/acceleration``."""
+
+    name = "reference"
+    inputs = ()
+    held_inputs = ()
+    outputs = (T.REFERENCE, T.REFERENCE_ACCELERATION)
+
+    def __init__(self, reference: ROV5Reference) -> None:
+        self.reference = reference
+
+    def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
+        ref = self.reference.step(stamp_ns)
+        bus[T.REFERENCE], bus[T.REFERENCE_ACCELERATION] = reference_messages_from_ned(
+            stamp_ns, ref.eta, ref.eta_dot, ref.eta_ddot)
 
 
-def load_scenario(path: str | Path) -> ROV5Scenario:
-    """Load a scenario by name (``rov5_ndob``) or file (found by ``marine_tools.scenario``) and validate it."""
-    p = find_scenario(path)
-    tree = yaml.safe_load(p.read_text())
-    if not isinstance(tree, Mapping):
-        msg = f"scenario '{p}' is not a mapping"
-        raise ParameterError(msg)
-    return scenario_from_mapping(tree, source=str(p))
+class ObserverStage:
+    """``rov5_ndo``: the NDO on ``odom`` of t_k and the wrench held over [t_k-1, t_k)."""
+
+    name = "observer"
+    inputs = (T.ODOM,)
+    held_inputs = (T.WRENCH_COMMAND,)
+    outputs = (T.DISTURBANCE_ESTIMATE,)
+
+    def __init__(self, observer: NDO) -> None:
+        self.observer = observer
+
+    def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
+        state = xauv_state_from_odometry(bus[T.ODOM])
+        previous = held.get(T.WRENCH_COMMAND)
+        wrench = wrench5_from_message(previous) if previous is not None else _ZERO5
+        est = self.observer.step(stamp_ns, eta=state[0:5], nu=state[5:10], wrench=wrench).estimate
+        bus[T.DISTURBANCE_ESTIMATE] = wrench_message_from_5(stamp_ns, est)
+
+
+class ControllerStage:
+    """``rov5_controller``: the law of ``method`` on ``odom``, the reference (and the estimate, if any)."""
+
+    name = "controller"
+    held_inputs = ()
+    outputs = (T.WRENCH_COMMAND,)
+
+    def __init__(self, law: Any, *, with_estimate: bool) -> None:
+        self.law = law
+        estimate = (T.DISTURBANCE_ESTIMATE,) if with_estimate else ()
+        self.inputs = (T.ODOM, T.REFERENCE, T.REFERENCE_ACCELERATION, *estimate)
+
+    def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
+        state = xauv_state_from_odometry(bus[T.ODOM])
+        eta_r, eta_r_dot = ned_from_reference(bus[T.REFERENCE])
+        eta_r_ddot = ned_from_reference_acceleration(bus[T.REFERENCE_ACCELERATION])
+        estimate = bus.get(T.DISTURBANCE_ESTIMATE)
+        est_in = wrench5_from_message(estimate) if estimate is not None else _ZERO5
+        tau = self.law.step(stamp_ns, eta=state[0:5], nu=state[5:10], eta_r=eta_r, eta_r_dot=eta_r_dot,
+                            eta_r_ddot=eta_r_ddot, disturbance_estimate=est_in).wrench
+        bus[T.WRENCH_COMMAND] = wrench_message_from_5(stamp_ns, tau)
 
 
 @dataclass
@@ -147,79 +168,46 @@ class LoopResult:
         return e
 
 
-def run_loop(scenario: ROV5Scenario, *, duration: float | None = None) -> LoopResult:
-    """Run the scenario in process; ``duration`` (s) overrides the plant's."""
-    plant_params = dict(scenario.sections.get("plant", {}))
+def run_loop(scenario: Scenario, *, duration: float | None = None) -> LoopResult:
+    """Run the scenario in process on the one chain; ``duration`` (s) overrides the plant's."""
+    plant_params = scenario.parameters("plant")
     if duration is not None:
         plant_params["duration"] = duration
     plant = ROV5Plant(ROV5PlantConfig.from_parameters(plant_params))
-    reference = ROV5Reference(ROV5ReferenceConfig.from_parameters(scenario.sections.get("guidance", {})))
-    controller = make_controller(controller_config(scenario.sections.get("controller", {})))
-    observer = NDO(NDOConfig.from_parameters(scenario.sections.get("observer", {}))) if scenario.uses_observer else None
-    if controller.uses_estimate and observer is None:
+    reference = ROV5Reference(ROV5ReferenceConfig.from_parameters(scenario.parameters("guidance")))
+    controller = make_controller(controller_config(scenario.parameters("controller")))
+    with_observer = uses_observer(scenario)
+    if controller.uses_estimate and not with_observer:
         msg = f"scenario {scenario.name}: method 'ndob_bftsmc' needs the observer executable"
         raise ParameterError(msg)
+    stages: list[Any] = [ReferenceStage(reference)]
+    if with_observer:
+        stages.append(ObserverStage(NDO(NDOConfig.from_parameters(scenario.parameters("observer")))))
+    stages.append(ControllerStage(controller, with_estimate=with_observer))
+    times = StageTimes()
+    chain = Chain(PlantStage(plant), stages, times=times)
 
     n = int(math.ceil(plant.config.duration_ns / plant.config.control_period_ns)) + 1
     rec = {k: np.zeros((n, 5)) for k in ("eta", "nu", "eta_r", "wrench", "estimate", "truth")}
     t = np.zeros(n)
-    clocks = {k: np.zeros(n, dtype=np.int64) for k in ("plant", "reference", "observer", "controller")}
-    zero_estimate = (0.0,) * 5
-    command_msg = None
-    perf = time.perf_counter_ns
     k = 0
     while True:
-        stamp = plant.time_ns
-        # plant node: publish odom (and disturbance/truth) for step k
-        odom = odometry_from_xauv_state(stamp, plant.state)
         truth = plant.lumped_disturbance()
-        # reference node
-        c0 = perf()
-        ref = reference.step(stamp)
-        c1 = perf()
-        ref_msg, ref_accel_msg = reference_messages_from_ned(stamp, ref.eta, ref.eta_dot, ref.eta_ddot)
-        # observer node: odom at t_k and the wrench held over [t_k-1, t_k)
-        if observer is not None:
-            state = xauv_state_from_odometry(odom)
-            held = wrench5_from_message(command_msg) if command_msg is not None else (0.0,) * 5
-            c2 = perf()
-            est = observer.step(stamp, eta=state[0:5], nu=state[5:10], wrench=held).estimate
-            c3 = perf()
-            estimate_msg = wrench_message_from_5(stamp, est)
-        else:
-            c2 = c3 = 0
-            estimate_msg = None
-        # controller node: odom, reference, reference/acceleration (+ disturbance/estimate) of t_k
-        state = xauv_state_from_odometry(odom)
-        eta_r, eta_r_dot = ned_from_reference(ref_msg)
-        eta_r_ddot = ned_from_reference_acceleration(ref_accel_msg)
-        est_in = wrench5_from_message(estimate_msg) if estimate_msg is not None else zero_estimate
-        c4 = perf()
-        tau = controller.step(stamp, eta=state[0:5], nu=state[5:10], eta_r=eta_r, eta_r_dot=eta_r_dot,
-                              eta_r_ddot=eta_r_ddot, disturbance_estimate=est_in).wrench
-        c5 = perf()
-        command_msg = wrench_message_from_5(stamp, tau)
-        t[k] = stamp * 1e-9
+        bus = chain.compute()
+        estimate = bus.get(T.DISTURBANCE_ESTIMATE)
+        t[k] = plant.time_ns * 1e-9
         rec["eta"][k] = plant.state[0:5]
         rec["nu"][k] = plant.state[5:10]
-        rec["eta_r"][k] = eta_r
-        rec["wrench"][k] = tau
-        rec["estimate"][k] = est_in
+        rec["eta_r"][k] = ned_from_reference(bus[T.REFERENCE])[0]
+        rec["wrench"][k] = wrench5_from_message(bus[T.WRENCH_COMMAND])   # FLU <-> FRD sign flips: exact
+        rec["estimate"][k] = wrench5_from_message(estimate) if estimate is not None else _ZERO5
         rec["truth"][k] = truth
-        clocks["reference"][k] = c1 - c0
-        clocks["observer"][k] = c3 - c2
-        clocks["controller"][k] = c5 - c4
         if plant.finished or k == n - 1:
             break
-        # plant node: apply wrench/command stamped t_k and integrate to t_k+1
-        applied = wrench5_from_message(command_msg)
-        c6 = perf()
-        plant.step(applied)
-        clocks["plant"][k] = perf() - c6
+        chain.apply()
         k += 1
     m = k + 1
-    step_ns = {name: v[:m] for name, v in clocks.items() if name != "observer" or observer is not None}
-    step_ns["plant"] = clocks["plant"][: max(m - 1, 1)]
+    step_ns = {name: np.asarray(v[:m], dtype=np.int64) for name, v in times.per_stage.items()}
     return LoopResult(
         scenario=scenario.name,
         method=controller.config.method,

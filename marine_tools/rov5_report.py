@@ -14,12 +14,11 @@ the bag-based evaluation of SPEC 6 will read the same channels from a recorded r
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import math
 import sys
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
-from typing import Mapping, Sequence
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 
@@ -54,18 +53,17 @@ def _run_one(args: tuple[str, float | None, float, float]) -> LoopResult:
     """One run; ``saturation`` > 0 clips plant and controller, ``kappa_scale`` != 1 scales kappa_eta."""
     name, duration, saturation, kappa_scale = args
     scenario = load_scenario(name)
-    sections = {k: dict(v) for k, v in scenario.sections.items()}
+    overrides: dict[str, dict[str, Any]] = {}
     tag = name
     if saturation > 0.0:
         for node in ("plant", "controller"):
-            sections.setdefault(node, {})["max_wrench"] = [saturation] * 5
+            overrides.setdefault(node, {})["max_wrench"] = [saturation] * 5
         tag += f"_sat{saturation:g}"
     if kappa_scale != 1.0:
-        ctrl = sections.setdefault("controller", {})
-        kappa = ctrl.get("bftsmc.kappa_eta", [2.0, 2.0, 2.0, 1.1, 1.1])
-        ctrl["bftsmc.kappa_eta"] = [kappa_scale * k for k in kappa]
+        kappa = scenario.parameters("controller").get("bftsmc.kappa_eta", [2.0, 2.0, 2.0, 1.1, 1.1])
+        overrides.setdefault("controller", {})["bftsmc.kappa_eta"] = [kappa_scale * k for k in kappa]
         tag += f"_kappa{kappa_scale:g}"
-    return run_loop(dataclasses.replace(scenario, name=tag, sections=sections), duration=duration)
+    return run_loop(scenario.with_overrides(overrides, name=tag), duration=duration)
 
 
 def _fmt(x: float) -> str:

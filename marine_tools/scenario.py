@@ -7,6 +7,7 @@ vehicle (a :mod:`marine_tools.registry` name) and lists its executables as ``pac
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import sys
 from dataclasses import dataclass
@@ -68,10 +69,29 @@ class Scenario:
         flat.update(flatten_parameters(self.sections.get(node, {})))
         return flat
 
+    def with_overrides(self, overrides: Mapping[str, Mapping[str, Any]], *, name: str | None = None) -> "Scenario":
+        """A copy with ``{section: {dotted.name: value}}`` set on top (and renamed), checked like a file."""
+        sections = {section: _nested_copy(body) for section, body in self.sections.items()}
+        for section, values in overrides.items():
+            body = sections.setdefault(section, {})
+            for dotted, value in values.items():
+                *parents, leaf = dotted.split(".")
+                node = body
+                for key in parents:
+                    node = node.setdefault(key, {})
+                node[leaf] = value
+        scenario = dataclasses.replace(self, name=name or self.name, sections=sections)
+        check_section_parameters(scenario)
+        return scenario
+
     @property
     def duration(self) -> float:
         """The plant's ``duration`` parameter (s)."""
         return float(self.parameters("plant").get("duration", 0.0))
+
+
+def _nested_copy(body: Mapping[str, Any]) -> dict[str, Any]:
+    return {k: _nested_copy(v) if isinstance(v, Mapping) else v for k, v in body.items()}
 
 
 def load_scenario(name_or_path: str | os.PathLike[str]) -> Scenario:

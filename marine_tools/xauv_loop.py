@@ -1,6 +1,8 @@
 """In-process closed loop of seed 002: plant + reference + FTEDOs + guidance + FTTSMC + allocator.
 
-The same core objects the nodes wrap, chained without DDS (SPEC 4, in-process mode), in the order
+The same core objects the nodes wrap, as stages of the one chain (:mod:`marine_tools.chain`: each
+stage declares the topics it reads and writes, the chain orders them), without DDS (SPEC 4,
+in-process mode), in the order
 and with the arithmetic of the lock-step ROS run, so both give the same trajectories
 (``tests/test_xauv_lockstep.py`` compares them: bit-exact):
 
@@ -59,8 +61,10 @@ from marine_msgs_py.cdr import decode
 from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from_odometry
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.timeutil import seconds_from_ns
+from marine_msgs_py import topics as T
 from marine_msgs_py.topics import ODOM, TOPIC_TYPES
 from marine_tools import evaluation
+from marine_tools.chain import Bus, Chain, StageTimes
 from marine_tools import scenario as scenario_file
 from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig
 
@@ -112,10 +116,113 @@ def state_through_odometry(t_ns: int, state: Sequence[float]) -> tuple[float, ..
     return xauv_state_from_odometry(decode(TOPIC_TYPES[ODOM], odometry_from_xauv_state(t_ns, state, serialized=True)))
 
 
-class XAUVLoop:
-    """Chains the cores of one scenario; :meth:`step` is one control period."""
+class PlantStage:
+    """The XAUV plant: publishes ``odom`` (the nodes' odometry round trip) and ``actuators/applied``
+    (fins at t_k, thrust held over the last period); applies ``actuators/command``."""
 
-    def __init__(self, sections: Mapping[str, Mapping[str, Any]]) -> None:
+    name = "plant"
+    outputs = (T.ODOM, T.ACTUATORS_APPLIED)
+    inputs = (T.ACTUATORS_COMMAND,)
+
+    def __init__(self, plant: XAUVPlant) -> None:
+        self.plant = plant
+
+    @property
+    def time_ns(self) -> int:
+        return self.plant.time_ns
+
+    @property
+    def finished(self) -> bool:
+        return self.plant.finished
+
+    def publish(self, bus: Bus) -> None:
+        plant = self.plant
+        bus[T.ODOM] = state_through_odometry(plant.time_ns, plant.state)
+        bus[T.ACTUATORS_APPLIED] = (plant.fins, plant.thrust)
+
+    def apply(self, bus: Bus) -> None:
+        fins, thrust = bus[T.ACTUATORS_COMMAND]
+        self.plant.step(fins, thrust)
+
+
+class ObserverStage:
+    """``xauv_observer``: FTEDOs on the state and the applied actuators (estimates of t_k)."""
+
+    name = "observer"
+    inputs = (T.ODOM, T.ACTUATORS_APPLIED)
+    held_inputs = ()
+    outputs = (T.DISTURBANCE_ESTIMATE, T.DISTURBANCE_KINEMATIC_ESTIMATE)
+
+    def __init__(self, observer: XAUVObserver) -> None:
+        self.observer = observer
+
+    def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
+        fins, thrust = bus[T.ACTUATORS_APPLIED]
+        out = self.observer.step(stamp_ns, state=bus[T.ODOM], fins=fins, thrust=thrust)
+        bus[T.DISTURBANCE_ESTIMATE] = out
+        bus[T.DISTURBANCE_KINEMATIC_ESTIMATE] = (out.d_alpha, out.d_beta)
+
+
+class GuidanceStage:
+    """``xauv_guidance``: the reference sample of t_k and the FTLOS kinematic law."""
+
+    name = "guidance"
+    inputs = (T.ODOM, T.DISTURBANCE_KINEMATIC_ESTIMATE)
+    held_inputs = ()
+    outputs = (T.REFERENCE, T.GUIDANCE_COMMAND)
+
+    def __init__(self, reference: XAUVReference, guidance: XAUVGuidance) -> None:
+        self.reference = reference
+        self.guidance = guidance
+
+    def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
+        ref = self.reference.sample(seconds_from_ns(stamp_ns))
+        d_alpha, d_beta = bus[T.DISTURBANCE_KINEMATIC_ESTIMATE]
+        bus[T.REFERENCE] = ref
+        bus[T.GUIDANCE_COMMAND] = self.guidance.step(stamp_ns, bus[T.ODOM], ref, d_alpha, d_beta)
+
+
+class ControllerStage:
+    """``xauv_controller``: the law of ``controller.method`` on the guidance commands and the estimates."""
+
+    name = "controller"
+    inputs = (T.ODOM, T.GUIDANCE_COMMAND, T.DISTURBANCE_ESTIMATE)
+    held_inputs = ()
+    outputs = (T.WRENCH_COMMAND,)
+
+    def __init__(self, law: Any) -> None:
+        self.law = law
+
+    def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
+        gd, obs = bus[T.GUIDANCE_COMMAND], bus[T.DISTURBANCE_ESTIMATE]
+        bus[T.WRENCH_COMMAND] = self.law.step(stamp_ns, state=bus[T.ODOM], command=(gd.u_d, gd.q_d, gd.r_d),
+                                              command_rates=(gd.u_d_dot, gd.q_d_dot, gd.r_d_dot),
+                                              estimate_forces=(obs.force_u, obs.moment_q, obs.moment_r))
+
+
+class AllocatorStage:
+    """``xauv_allocator``: fins from (tau_q, tau_r); the thrust passed through to ``actuators/command``."""
+
+    name = "allocator"
+    inputs = (T.ODOM, T.WRENCH_COMMAND, T.GUIDANCE_COMMAND)
+    held_inputs = ()
+    outputs = (T.ACTUATORS_COMMAND,)
+
+    def __init__(self, allocator: XAUVAllocator) -> None:
+        self.allocator = allocator
+
+    def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
+        ctrl = bus[T.WRENCH_COMMAND]
+        distance = bus[T.GUIDANCE_COMMAND].errors.position_error_norm   # |p - p_d| of the reference
+        alloc = self.allocator.allocate(stamp_ns, ctrl.tau_q, ctrl.tau_r, bus[T.ODOM][5], distance)
+        bus[T.ACTUATORS_COMMAND] = (alloc.fins, ctrl.thrust)
+
+
+class XAUVLoop:
+    """The cores of one scenario on the one chain (:class:`marine_tools.chain.Chain`); :meth:`step`
+    is one control period."""
+
+    def __init__(self, sections: Mapping[str, Mapping[str, Any]], *, times: StageTimes | None = None) -> None:
         self.sections = sections
         self.plant = XAUVPlant(XAUVPlantConfig.from_parameters(sections.get("plant", {})))
         g = sections.get("guidance", {})
@@ -133,34 +240,30 @@ class XAUVLoop:
             raise ParameterError(msg)
         self.allocator = XAUVAllocator(alloc)
         self.record = LoopRecord()
+        self.chain = Chain(PlantStage(self.plant), (
+            GuidanceStage(self.reference, self.guidance), ObserverStage(self.observer),
+            ControllerStage(self.controller), AllocatorStage(self.allocator)), times=times)
 
     @classmethod
-    def from_file(cls, path: str | Path, **overrides: Mapping[str, Any]) -> "XAUVLoop":
+    def from_file(cls, path: str | Path, *, times: StageTimes | None = None,
+                  **overrides: Mapping[str, Any]) -> "XAUVLoop":
         """Loop of a scenario file; ``overrides`` = {section: {name: value}} on top of it."""
         sections = load_scenario(path)
         for section, values in overrides.items():
             sections.setdefault(section, {}).update(values)
-        return cls(sections)
+        return cls(sections, times=times)
 
     def step(self, *, record: bool = True) -> None:
         """One control step at the plant's current stamp (see the module docstring)."""
         plant = self.plant
-        t_ns = plant.time_ns
-        truth = plant.state
-        applied_fins, applied_thrust = plant.fins, plant.thrust
-        state = state_through_odometry(t_ns, truth)
-        ref = self.reference.sample(seconds_from_ns(t_ns))
-        obs = self.observer.step(t_ns, state=state, fins=applied_fins, thrust=applied_thrust)
-        gd = self.guidance.step(t_ns, state, ref, obs.d_alpha, obs.d_beta)
-        ctrl = self.controller.step(t_ns, state=state, command=(gd.u_d, gd.q_d, gd.r_d),
-                                    command_rates=(gd.u_d_dot, gd.q_d_dot, gd.r_d_dot),
-                                    estimate_forces=(obs.force_u, obs.moment_q, obs.moment_r))
-        alloc = self.allocator.allocate(t_ns, ctrl.tau_q, ctrl.tau_r, state[5], gd.errors.position_error_norm)
+        truth, applied_fins, applied_thrust = plant.state, plant.fins, plant.thrust
+        bus = self.chain.compute()
         if record:
             rec = self.record
+            gd, obs, ctrl = bus[T.GUIDANCE_COMMAND], bus[T.DISTURBANCE_ESTIMATE], bus[T.WRENCH_COMMAND]
             e = gd.errors
             d = plant.config.disturbance.accelerations(plant.time, truth[5:10])
-            rec.t.append(seconds_from_ns(t_ns))
+            rec.t.append(seconds_from_ns(plant.time_ns))
             rec.errors.append((e.x_e, e.y_e, e.z_e, e.theta_e, e.psi_e))
             rec.disturbance.append((d[0], d[3], d[4]))
             rec.estimate.append((obs.d_u, obs.d_q, obs.d_r, obs.d_alpha, obs.d_beta))
@@ -169,7 +272,7 @@ class XAUVLoop:
             rec.fins.append(applied_fins)
             rec.thrust.append(applied_thrust)
             rec.state.append(truth)
-        plant.step(alloc.fins, ctrl.thrust)
+        self.chain.apply()
 
     def run(self, duration: float | None = None, *, record: bool = True) -> LoopRecord:
         """Step until ``duration`` (s; default: the plant's scenario duration) is reached."""

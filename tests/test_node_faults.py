@@ -71,7 +71,7 @@ def xauv(section: str) -> dict[str, Any]:
 
 
 def rov5(section: str) -> dict[str, Any]:
-    return {k: v for k, v in rov5_loop.load_scenario("rov5_ndob").sections[section].items() if k != "use_sim_time"}
+    return {k: v for k, v in rov5_loop.load_scenario("rov5_ndob").parameters(section).items() if k != "use_sim_time"}
 
 
 #: (id, node class, scenario section parameters) of every node of the project.

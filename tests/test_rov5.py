@@ -354,20 +354,20 @@ def test_controller_clips_wrench() -> None:
 def test_scenarios_load(name: str) -> None:
     from marine_tools.rov5_loop import load_scenario
 
+    from marine_tools.rov5_loop import uses_observer
+
     sc = load_scenario(name)
-    assert sc.name == name
+    assert sc.name == name and sc.vehicle == "rov5"
     assert set(sc.sections) >= {"scenario", "plant", "guidance", "controller", "recorder"}
-    assert sc.uses_observer == (name == "rov5_ndob")
-    controller_config(sc.sections["controller"])
+    assert uses_observer(sc) == (name == "rov5_ndob")
+    controller_config(sc.parameters("controller"))
 
 
 def test_scenario_unknown_parameter_refused() -> None:
-    from marine_tools.rov5_loop import scenario_from_mapping
+    from marine_tools.rov5_loop import load_scenario
 
-    tree = {"scenario": {"ros__parameters": {"name": "x", "executables": ["rov5_plant"]}},
-            "controller": {"ros__parameters": {"bftsmc": {"kapa_eta": [1.0]}}}}
-    with pytest.raises(ParameterError, match="kapa_eta"):
-        scenario_from_mapping(tree)
+    with pytest.raises(ParameterError, match=r"section 'controller' has unknown parameters \['bftsmc.kapa_eta'\]"):
+        load_scenario("rov5_bftsmc").with_overrides({"controller": {"bftsmc.kapa_eta": [1.0]}})
 
 
 def test_closed_loop_ndob_converges_and_routes_messages() -> None:

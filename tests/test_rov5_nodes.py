@@ -31,7 +31,7 @@ from marine_msgs_py.conversions import (  # noqa: E402
 from marine_msgs_py.errors import ParameterError  # noqa: E402
 from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5  # noqa: E402
-from marine_tools.rov5_loop import load_scenario, run_loop  # noqa: E402
+from marine_tools.rov5_loop import load_scenario, run_loop, uses_observer  # noqa: E402
 from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402
 from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig  # noqa: E402
 
@@ -80,7 +80,7 @@ class Bus:
 
 
 def section(name: str, node: str) -> dict[str, Any]:
-    return {k: v for k, v in load_scenario(name).sections[node].items() if k != "use_sim_time"}
+    return {k: v for k, v in load_scenario(name).parameters(node).items() if k != "use_sim_time"}
 
 
 def wire(context: Context, scenario: str, duration: float) -> tuple[Bus, dict[str, Any]]:
@@ -93,7 +93,7 @@ def wire(context: Context, scenario: str, duration: float) -> tuple[Bus, dict[st
         "guidance": ROV5ReferenceNode(context=context, parameter_overrides=overrides(section(scenario, "guidance"))),
         "controller": ROV5ControllerNode(context=context, parameter_overrides=overrides(section(scenario, "controller"))),
     }
-    if sc.uses_observer:
+    if uses_observer(sc):
         nodes["observer"] = ROV5NDONode(context=context, parameter_overrides=overrides(section(scenario, "observer")))
     bus = Bus()
     plant, guidance, controller = nodes["plant"], nodes["guidance"], nodes["controller"]

@@ -1,0 +1,162 @@
+"""The one in-process chain: a vehicle's cores stepped without DDS, in the order of a lock-step run.
+
+SPEC 4's in-process mode.  A vehicle wires its nodes' cores as :class:`Stage` objects that declare
+the topics they read and write, and its plant as a :class:`PlantStage`; :class:`Chain` orders the
+stages so that every topic is written before it is read (the plant's outputs first), then per
+control step k
+
+1. the plant publishes its outputs for t_k (``odom``, what it applied, ...) onto the bus;
+2. every stage runs once, in that order, reading its inputs of t_k from the bus and its *held*
+   inputs (lag-one: the value of step k-1, such as the wrench applied over [t_k-1, t_k)) from the
+   previous step's bus, and writing its outputs;
+3. an optional recorder sees the complete bus;
+4. the plant applies its command inputs over [t_k, t_k+1).
+
+Bus values are what the consuming node's message parser returns, produced through the same message
+conversions the nodes use, so a lock-step ROS run of the same scenario gives the same numbers bit for
+bit (``tests/test_xauv_lockstep.py``, ``tests/test_rov5_lockstep.py``).  Each vehicle's wiring
+lives in its loop module (``marine_tools.<vehicle>_loop``), named by its registry entry.  No rclpy.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Mapping, MutableMapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+from marine_msgs_py.errors import ParameterError
+
+__all__ = ["Bus", "Chain", "PlantStage", "Stage", "StageTimes", "order_stages"]
+
+#: topic -> value, as the consuming node's parser would return it.
+Bus = MutableMapping[str, Any]
+
+
+class Stage(Protocol):
+    """One node's core in the chain."""
+
+    name: str
+    inputs: tuple[str, ...]         # topics of this step, written by the plant or an earlier stage
+    held_inputs: tuple[str, ...]    # topics read as they were at the previous step (lag-one)
+    outputs: tuple[str, ...]
+
+    def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
+        """Read this step's inputs from ``bus`` and the held ones from ``held``; write the outputs to ``bus``."""
+
+
+class PlantStage(Protocol):
+    """The plant in the chain: it owns the clock (integer-ns stamps of its control period)."""
+
+    name: str
+    outputs: tuple[str, ...]        # what it publishes at t_k
+    inputs: tuple[str, ...]         # the commands it applies over [t_k, t_k+1)
+
+    @property
+    def time_ns(self) -> int:
+        """The stamp t_k of the current step."""
+
+    @property
+    def finished(self) -> bool:
+        """True once the scenario's duration is reached."""
+
+    def publish(self, bus: Bus) -> None:
+        """Write the outputs of the current step to ``bus``."""
+
+    def apply(self, bus: Bus) -> None:
+        """Integrate to the next step holding the command inputs read from ``bus``."""
+
+
+def order_stages(plant: PlantStage, stages: Sequence[Stage]) -> list[Stage]:
+    """``stages`` ordered so each topic is written before it is read (declared order among equals).
+
+    ParameterError when a topic is read but nobody writes it, two stages write one topic, or the
+    stages wait on each other (a cycle: one of them must take that input held).
+    """
+    writers: dict[str, str] = {topic: plant.name for topic in plant.outputs}
+    for stage in stages:
+        for topic in stage.outputs:
+            if topic in writers:
+                msg = f"chain: topic '{topic}' is written by both '{writers[topic]}' and '{stage.name}'"
+                raise ParameterError(msg)
+            writers[topic] = stage.name
+    for stage in (*stages, plant):
+        held = getattr(stage, "held_inputs", ())
+        for topic in (*stage.inputs, *held):
+            if topic not in writers:
+                msg = f"chain: '{stage.name}' reads '{topic}', which no stage writes (writers: {sorted(writers)})"
+                raise ParameterError(msg)
+    done = set(plant.outputs)
+    ordered: list[Stage] = []
+    pending = list(stages)
+    while pending:
+        ready = next((s for s in pending if all(t in done for t in s.inputs)), None)
+        if ready is None:
+            msg = f"chain: the stages {[s.name for s in pending]} wait on each other (make one input held)"
+            raise ParameterError(msg)
+        ordered.append(ready)
+        done.update(ready.outputs)
+        pending.remove(ready)
+    return ordered
+
+
+@dataclass
+class StageTimes:
+    """Wall nanoseconds each stage (and the plant's integration) took, one entry per step."""
+
+    per_stage: dict[str, list[int]] = field(default_factory=dict)
+
+    def add(self, name: str, ns: int) -> None:
+        """Append one step's time of ``name``."""
+        self.per_stage.setdefault(name, []).append(ns)
+
+
+class Chain:
+    """Steps a plant and its stages in lock-step order (see the module docstring)."""
+
+    def __init__(self, plant: PlantStage, stages: Sequence[Stage], *,
+                 recorder: Callable[[int, Mapping[str, Any]], None] | None = None,
+                 times: StageTimes | None = None) -> None:
+        self.plant = plant
+        self.stages = order_stages(plant, stages)
+        self.recorder = recorder
+        self.times = times
+        self.bus: dict[str, Any] = {}
+        self._held_topics = tuple(dict.fromkeys(t for s in self.stages for t in s.held_inputs))
+        self.held: dict[str, Any] = {}
+
+    def compute(self) -> dict[str, Any]:
+        """Steps 1-3 of the module docstring for the current stamp; returns the bus."""
+        stamp = self.plant.time_ns
+        bus = self.bus
+        held = self.held
+        self.plant.publish(bus)
+        times = self.times
+        if times is None:
+            for stage in self.stages:
+                stage.step(stamp, bus, held)
+        else:
+            clock = time.perf_counter_ns
+            for stage in self.stages:
+                t0 = clock()
+                stage.step(stamp, bus, held)
+                times.add(stage.name, clock() - t0)
+        if self.recorder is not None:
+            self.recorder(stamp, bus)
+        return bus
+
+    def apply(self) -> None:
+        """Step 4: the plant integrates to the next stamp; held inputs keep this step's values."""
+        if self.times is None:
+            self.plant.apply(self.bus)
+        else:
+            t0 = time.perf_counter_ns()
+            self.plant.apply(self.bus)
+            self.times.add(self.plant.name, time.perf_counter_ns() - t0)
+        for topic in self._held_topics:
+            self.held[topic] = self.bus[topic]
+
+    def step(self) -> None:
+        """One control period: :meth:`compute` then :meth:`apply`."""
+        self.compute()
+        self.apply()
