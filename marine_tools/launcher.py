@@ -42,7 +42,7 @@ import yaml
 from marine_msgs_py.errors import MarineError, ParameterError
 from marine_tools.scenario import Scenario, load_scenario
 
-__all__ = ["RunResult", "executable_command", "main", "run_scenario", "ros_environment"]
+__all__ = ["LaunchResult", "executable_command", "main", "run_scenario", "ros_environment"]
 
 PLANT_PACKAGE = "plant_sim_node"
 RECORDER = "marine_bags/recorder"
@@ -50,7 +50,7 @@ STOP_TIMEOUT_S = 15.0
 
 
 @dataclass
-class RunResult:
+class LaunchResult:
     """What a run did: the launcher's exit code, each node's exit code, where the bag went."""
 
     returncode: int
@@ -205,7 +205,7 @@ def run_scenario(
     log_dir: str | os.PathLike[str] | None = None,
     progress: bool = True,
     stream: Any = None,
-) -> RunResult:
+) -> LaunchResult:
     """Start every node of the scenario as its own process, wait for the plant, stop the rest."""
     stream = stream or sys.stderr
     scenario = load_scenario(scenario_name)
@@ -304,7 +304,7 @@ def run_scenario(
     failures += [f"{e} exited with code {c}" for e, c in codes.items() if e != plant and c not in ok_codes
                  and f"{e} exited early with code {c}" not in failures]
     returncode = 130 if interrupted else (1 if failures else 0)
-    return RunResult(returncode=returncode, exit_codes=codes, bag_dir=bag, log_dir=logs,
+    return LaunchResult(returncode=returncode, exit_codes=codes, bag_dir=bag, log_dir=logs,
                      wall_time=time.monotonic() - start, sim_time=watcher.sim_time, failures=failures)
 
 
