@@ -23,13 +23,11 @@ try:
 except ImportError:  # optional reference
     daqp = None
 
+from allocator_node.xauv_box_qp import MIN_ENERGY_WEIGHT, allocation_cost, solve_box_qp
 from allocator_node.xauv_allocation import (
-    MIN_ENERGY_WEIGHT,
     XAUVAllocatorConfig,
-    allocation_cost,
     fin_box,
     pseudo_inverse_allocation,
-    solve_box_qp,
 )
 
 

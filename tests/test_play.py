@@ -15,7 +15,7 @@ import pytest
 from marine_bags import BagReader
 from marine_tools.launcher import executable_command, run_scenario
 from marine_tools.play import cdr_stamp_ns, main, play_bag, playback_schedule
-from marine_tools.replay import compare_messages
+from marine_tools.message_compare import compare_messages
 
 pytestmark = pytest.mark.ros
 

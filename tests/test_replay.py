@@ -16,9 +16,8 @@ import yaml
 
 from marine_bags import BagReader, BagWriter
 from marine_tools.launcher import run_scenario
-from marine_tools.replay import (
-    ReplayError, compare_messages, main, replay_node, replayable_nodes, scenario_of_bag,
-)
+from marine_tools.message_compare import compare_messages
+from marine_tools.replay import ReplayError, main, replay_node, replayable_nodes, scenario_of_bag
 
 pytestmark = pytest.mark.ros
 

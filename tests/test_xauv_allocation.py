@@ -13,17 +13,13 @@ from numpy.testing import assert_allclose
 from scipy.optimize import minimize
 
 from allocator_node.xauv_allocation import (
-    MIN_ENERGY_WEIGHT,
     XAUVAllocator,
     XAUVAllocatorConfig,
-    _candidate,
-    _enumerate,
     adaptive_weight,
-    allocation_cost,
     fin_box,
     pseudo_inverse_allocation,
-    solve_box_qp,
 )
+from allocator_node.xauv_box_qp import MIN_ENERGY_WEIGHT, _candidate, _enumerate, allocation_cost, solve_box_qp
 from marine_vehicles.xauv.description import load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
 
