@@ -35,7 +35,7 @@ def _observer(_: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
 
 def _controller(_: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
     from controller_nodes.rov5_controller_node import NODE_PARAMETERS
-    from controller_nodes.rov5_smc import CONTROLLER_PARAMETERS
+    from controller_nodes.rov5_laws import CONTROLLER_PARAMETERS
     return (*CONTROLLER_PARAMETERS, *NODE_PARAMETERS)
 
 
