@@ -12,6 +12,12 @@ The guidance, observer, controller and allocator nodes all do the same thing per
    exception is logged and counted (``core_exceptions``), and the node keeps its last valid output;
 5. publish ``diagnostics`` every ``diagnostics_period`` sim seconds.
 
+A *lag-one* input (``add_input(..., lag_one=True, initial=...)``) is one whose value at stamp t_k
+is the message stamped t_k-1, the previous step's stamp (e.g. the wrench the plant applied over the
+last period): a complete set of the same-stamp inputs waits until that message is there (lock-step;
+``initial`` at the first step); in real-time mode the latest one stamped before t_k is held.
+Lag-one messages older than the last step or repeated are rejected.
+
 In lock-step mode with ``use_sim_time`` the node clock is set to the stamp of each complete input
 set (step k's stamp is the /clock of step k, SPEC 4) instead of by a ``/clock`` subscription: one
 DDS delivery per node and step less (docs/DEVIATIONS.md).
@@ -67,6 +73,12 @@ SYNC_NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
 class _Input:
     topic: str
     parse: Callable[[Any], Any]
+    lag_one: bool = False
+    initial: Any = None
+
+
+#: Complete same-stamp sets (and lag-one messages per input) kept while a lag-one input is missing.
+MAX_WAITING_STEPS = 64
 
 
 class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
@@ -86,6 +98,9 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
         self._next_diagnostics_ns = 0
         self._inputs: dict[str, _Input] = {}
         self._sync: InputSynchronizer | None = None
+        self._waiting: dict[int, dict[str, Any]] = {}     # complete sets waiting for a lag-one input
+        self._lagged: dict[str, dict[int, Any]] = {}      # lag-one messages by input and stamp
+        self.last_step_ns: int | None = None               # stamp of the last step the core took
         self._started_wall = time.monotonic()
         self.last_input_wall: dict[str, float] = {}
         self.newest_stamp_ns: int | None = None
@@ -103,13 +118,17 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
 
     # --- for subclasses ---------------------------------------------------------------------
     def add_input(self, name: str, msg_type: Any, topic: str, parse: Callable[[Any], Any],
-                  callback: Callable[[Any], None] | None = None) -> None:
+                  callback: Callable[[Any], None] | None = None, *, lag_one: bool = False,
+                  initial: Any = None) -> None:
         """Require input ``name`` from ``topic``; ``parse(msg)`` gives the core's value or raises MessageRejected.
 
         ``callback`` is the node's public callback (which calls :meth:`receive`), so tests can call it.
+        ``lag_one``: the value at step t_k is the message stamped t_k-1 (``initial`` at the first step).
         """
-        self._inputs[name] = _Input(topic, parse)
-        self._sync = InputSynchronizer(tuple(self._inputs))
+        self._inputs[name] = _Input(topic, parse, lag_one, initial)
+        if lag_one:
+            self._lagged[name] = {}
+        self._sync = InputSynchronizer(tuple(n for n, spec in self._inputs.items() if not spec.lag_one))
         self.create_decoded_subscription(msg_type, topic, callback or partial(self.receive, name), self.qos)
 
     @abc.abstractmethod
@@ -143,7 +162,11 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
             stamp_ns = ns_from_time(msg.header.stamp)
             value = spec.parse(msg)
             self._check_lead(stamp_ns)
-            inputs = self._sync.add(name, stamp_ns, value)
+            if spec.lag_one:
+                self._store_lagged(name, stamp_ns, value)
+                inputs = None
+            else:
+                inputs = self._sync.add(name, stamp_ns, value)
         except MessageRejected as exc:
             self.reject(spec.topic, str(exc))
             return
@@ -152,9 +175,64 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
             self.newest_stamp_ns = stamp_ns
         self.health.flags["dropped_incomplete_steps"] = str(self._sync.dropped_incomplete)
         if inputs is not None:
+            self._waiting[stamp_ns] = inputs
+            if len(self._waiting) > MAX_WAITING_STEPS:
+                oldest = min(self._waiting)
+                del self._waiting[oldest]
+                self.reject(spec.topic, f"step {oldest} ns dropped: its lag-one inputs never arrived")
+        self._advance()
+
+    # --- lag-one inputs ---------------------------------------------------------------------
+    def _store_lagged(self, name: str, stamp_ns: int, value: Any) -> None:
+        stored = self._lagged[name]
+        if self.last_step_ns is not None and stamp_ns < self.last_step_ns:
+            msg = f"{name} stamped {stamp_ns} ns is stale: the node is at {self.last_step_ns} ns"
+            raise MessageRejected(msg)
+        if stamp_ns in stored:
+            msg = f"{name} stamped {stamp_ns} ns arrived twice"
+            raise MessageRejected(msg)
+        stored[stamp_ns] = value
+        if len(stored) > MAX_WAITING_STEPS:
+            del stored[min(stored)]
+
+    def _held_values(self, stamp_ns: int) -> dict[str, Any] | None:
+        """The lag-one values of step ``stamp_ns``, or None while one has not arrived."""
+        held: dict[str, Any] = {}
+        last = self.last_step_ns
+        for name, stored in self._lagged.items():
+            if last is None:
+                held[name] = self._inputs[name].initial
+            elif self.mode == "lockstep":
+                if last not in stored:
+                    return None
+                held[name] = stored[last]
+            else:
+                earlier = [s for s in stored if s < stamp_ns]
+                if not earlier:
+                    return None
+                held[name] = stored[max(earlier)]
+        return held
+
+    def _advance(self) -> None:
+        """Run the core on every waiting set, in stamp order, as far as the lag-one inputs allow."""
+        while self._waiting:
+            stamp_ns = min(self._waiting)
+            held = self._held_values(stamp_ns)
+            if held is None:
+                return
+            inputs = self._waiting.pop(stamp_ns)
+            inputs.update(held)
             if self._clock_follows_steps:
                 self.set_sim_time(stamp_ns)
             self._run_core(stamp_ns, inputs)
+
+    def _forget_lagged_before(self, stamp_ns: int) -> None:
+        for stored in self._lagged.values():
+            older = [s for s in stored if s < stamp_ns]
+            if self.mode == "realtime" and older:
+                older.remove(max(older))          # still the held one until a newer arrives
+            for s in older:
+                del stored[s]
 
     def _check_lead(self, stamp_ns: int) -> None:
         if self.mode == "realtime":
@@ -180,6 +258,8 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
                                     "(step skipped, last output stands)", throttle_duration_sec=1.0)
             return
         self.last_output_ns = stamp_ns
+        self.last_step_ns = stamp_ns
+        self._forget_lagged_before(stamp_ns)
         if stamp_ns >= self._next_diagnostics_ns:
             self._next_diagnostics_ns = stamp_ns + self._diagnostics_period_ns
             self.report(output)

@@ -5,7 +5,9 @@ Three topics beyond SPEC 3's table, both of standard types:
   commands on ``guidance/command`` (u_d_dot, q_d_dot, r_d_dot), which the FTTSMC laws need.
 * ``guidance/path`` (nav_msgs/Path, ``map``): waypoints an existing stack sends to guidance.
 * ``reference/acceleration`` (AccelStamped, ``map``): second derivative of the reference, for the
-  laws that feed it forward (seed 004).  ``reference`` itself carries the desired pose and, in
+  laws that feed it forward (seed 004).
+* ``wrench/applied`` (WrenchStamped, ``base_link``): the wrench a wrench-driven plant applies from
+  the stamp t_k to t_k+1, after its own limits (seed 004: what the NDO must see, saturation included).  ``reference`` itself carries the desired pose and, in
   its twist, the desired world velocity (ENU) and Euler-angle rates; see ``conversions``.
 """
 
@@ -15,7 +17,7 @@ __all__ = [
     "ACTUATORS_APPLIED", "ACTUATORS_COMMAND", "ALL_TOPICS", "BODY_FRAME", "CLOCK", "DIAGNOSTICS",
     "DISTURBANCE_ESTIMATE", "DISTURBANCE_KINEMATIC_ESTIMATE", "DISTURBANCE_TRUTH",
     "GUIDANCE_COMMAND", "GUIDANCE_COMMAND_RATE", "GUIDANCE_PATH", "JOINT_COMMANDS", "JOINT_REFERENCE", "JOINT_STATES", "ODOM", "REFERENCE", "REFERENCE_ACCELERATION",
-    "TARGET_ODOM", "TOPIC_TYPES", "WORLD_FRAME", "WRENCH_COMMAND",
+    "TARGET_ODOM", "TOPIC_TYPES", "WORLD_FRAME", "WRENCH_APPLIED", "WRENCH_COMMAND",
 ]
 
 WORLD_FRAME = "map"        # ENU
@@ -33,6 +35,7 @@ DISTURBANCE_ESTIMATE = "disturbance/estimate"
 DISTURBANCE_KINEMATIC_ESTIMATE = "disturbance/kinematic_estimate"
 DISTURBANCE_TRUTH = "disturbance/truth"
 WRENCH_COMMAND = "wrench/command"
+WRENCH_APPLIED = "wrench/applied"
 ACTUATORS_COMMAND = "actuators/command"
 ACTUATORS_APPLIED = "actuators/applied"
 JOINT_STATES = "joint_states"
@@ -54,6 +57,7 @@ TOPIC_TYPES: dict[str, str] = {
     DISTURBANCE_KINEMATIC_ESTIMATE: "geometry_msgs/msg/Vector3Stamped",
     DISTURBANCE_TRUTH: "geometry_msgs/msg/WrenchStamped",
     WRENCH_COMMAND: "geometry_msgs/msg/WrenchStamped",
+    WRENCH_APPLIED: "geometry_msgs/msg/WrenchStamped",
     ACTUATORS_COMMAND: "sensor_msgs/msg/JointState",
     ACTUATORS_APPLIED: "sensor_msgs/msg/JointState",
     JOINT_STATES: "sensor_msgs/msg/JointState",

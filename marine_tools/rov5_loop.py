@@ -4,7 +4,8 @@ Each core does its whole per-sample computation in one ``step`` call, in the ord
 run has (SPEC 4): the plant's state at t_k goes out as ``odom`` (nav_msgs/Odometry, ENU/FLU) and is
 read back by the observer and the controller; the observer's estimate goes out as
 ``disturbance/estimate`` and the controller's demand as ``wrench/command`` (geometry_msgs/
-WrenchStamped, FLU), which the plant applies over [t_k, t_k+1) and the observer uses at t_k+1.
+WrenchStamped, FLU), which the plant clips to its limits and applies over [t_k, t_k+1); what it
+applied goes out as ``wrench/applied`` stamped t_k, which the observer uses at t_k+1.
 Every hop goes through the ``marine_msgs_py.conversions`` functions a node uses, so a multi-process
 run of the same scenario sees bit-identical numbers.
 
@@ -166,6 +167,7 @@ def run_loop(scenario: ROV5Scenario, *, duration: float | None = None) -> LoopRe
     clocks = {k: np.zeros(n, dtype=np.int64) for k in ("plant", "reference", "observer", "controller")}
     zero_estimate = (0.0,) * 5
     command_msg = None
+    applied_msg = None
     perf = time.perf_counter_ns
     k = 0
     while True:
@@ -178,10 +180,10 @@ def run_loop(scenario: ROV5Scenario, *, duration: float | None = None) -> LoopRe
         ref = reference.step(stamp)
         c1 = perf()
         ref_msg, ref_accel_msg = reference_messages_from_ned(stamp, ref.eta, ref.eta_dot, ref.eta_ddot)
-        # observer node: odom at t_k and the wrench held over [t_k-1, t_k)
+        # observer node: odom at t_k and the wrench/applied held over [t_k-1, t_k) (stamped t_k-1)
         if observer is not None:
             state = xauv_state_from_odometry(odom)
-            held = wrench5_from_message(command_msg) if command_msg is not None else (0.0,) * 5
+            held = wrench5_from_message(applied_msg) if applied_msg is not None else (0.0,) * 5
             c2 = perf()
             est = observer.step(stamp, eta=state[0:5], nu=state[5:10], wrench=held).estimate
             c3 = perf()
@@ -211,11 +213,12 @@ def run_loop(scenario: ROV5Scenario, *, duration: float | None = None) -> LoopRe
         clocks["controller"][k] = c5 - c4
         if plant.finished or k == n - 1:
             break
-        # plant node: apply wrench/command stamped t_k and integrate to t_k+1
-        applied = wrench5_from_message(command_msg)
+        # plant node: apply wrench/command stamped t_k, integrate to t_k+1, publish wrench/applied (t_k)
+        commanded = wrench5_from_message(command_msg)
         c6 = perf()
-        plant.step(applied)
+        plant.step(commanded)
         clocks["plant"][k] = perf() - c6
+        applied_msg = wrench_message_from_5(stamp, plant.applied_wrench)
         k += 1
     m = k + 1
     step_ns = {name: v[:m] for name, v in clocks.items() if name != "observer" or observer is not None}

@@ -1,16 +1,19 @@
 """``rov5_plant``: the fully actuated 5-DOF vehicle of seed 004 as a ROS 2 node (wraps :class:`ROV5Plant`).
 
 Node name ``plant``.  Publishes ``/clock``, ``odom`` (pose in ``map`` ENU, twist in ``base_link``
-FLU; roll and roll rate 0), ``disturbance/truth`` and ``diagnostics``; subscribes
-``wrench/command``.  The time protocol (lock-step by default, real-time with fail-safe) is the one
+FLU; roll and roll rate 0), ``wrench/applied``, ``disturbance/truth`` and ``diagnostics``;
+subscribes ``wrench/command``.  The time protocol (lock-step by default, real-time with fail-safe) is the one
 of :mod:`plant_sim_node.lockstep_plant`, shared with the XAUV plant.
 
 * ``wrench/command`` (WrenchStamped, ``base_link`` FLU) is read as the 5-DOF wrench
   (X, Y, Z, M, N) in FRD.  The vehicle has no roll DOF: the roll moment K (``torque.x``) is
   ignored, whatever its value (it must still be finite); the count of commands that carried a
   non-zero K is the diagnostics flag ``ignored_roll_moment``.  The plant clips the wrench to its
-  ``max_wrench``; the wrench it actually applied over the last step is reported on diagnostics
-  (``applied_wrench``, and ``saturated_steps``), not on a topic of its own.
+  ``max_wrench``.
+* ``wrench/applied`` (WrenchStamped, ``base_link`` FLU, K = 0, stamped t_k): the clipped wrench the
+  plant holds from t_k to t_k+1, published when it integrates that step (before ``odom`` of t_k+1).
+  The NDO reads it as its lag-one input, so it sees the saturation; the count of steps whose
+  command was clipped is the diagnostics flag ``saturated_steps``.
 * ``disturbance/truth`` (WrenchStamped, FLU, stamped t_k) is what the plant applies from outside:
   the external disturbance tau_ex(t_k) of eq. (45), K = 0.  It is *not* the NDO's target, the
   lumped tau_d = tau_ex - Delta C nu - Delta D nu - Delta g of eq. (9b), which depends on the
@@ -32,7 +35,7 @@ from marine_msgs_py.conversions import odometry_from_xauv_state
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5
 from marine_vehicles.rov5.model import Vector5
-from marine_msgs_py.topics import DISTURBANCE_TRUTH, ODOM, WRENCH_COMMAND
+from marine_msgs_py.topics import DISTURBANCE_TRUTH, ODOM, WRENCH_APPLIED, WRENCH_COMMAND
 from plant_sim_node.lockstep_plant import LockstepPlantNode
 from marine_vehicles.rov5.plant import PLANT_PARAMETERS, ROV5Plant, ROV5PlantConfig
 
@@ -55,6 +58,7 @@ class ROV5PlantNode(LockstepPlantNode):
         self.ignored_roll_moments = 0
         self.saturated_steps = 0
         self._odom_pub = self.create_output_publisher(Odometry, ODOM)
+        self._applied_pub = self.create_output_publisher(WrenchStamped, WRENCH_APPLIED)
         self._truth_pub = self.create_output_publisher(WrenchStamped, DISTURBANCE_TRUTH)
         self.start_protocol(WrenchStamped, WRENCH_COMMAND, self.config.control_period_ns)
 
@@ -74,13 +78,14 @@ class ROV5PlantNode(LockstepPlantNode):
         self.command = _ZERO5
 
     def step_core(self) -> None:
+        """Integrate one period holding the command; publish the wrench applied over it (``wrench/applied``)."""
+        stamp_ns = self.plant.time_ns
         self.plant.step(self.command)
         applied = self.plant.applied_wrench
+        self._applied_pub.publish(wrench_message_from_5(stamp_ns, applied, serialized=True))
         if applied != tuple(self.command):
             self.saturated_steps += 1
-        flags = self.health.flags
-        flags["applied_wrench"] = " ".join(f"{x:.6g}" for x in applied)
-        flags["saturated_steps"] = str(self.saturated_steps)
+        self.health.flags["saturated_steps"] = str(self.saturated_steps)
 
     def publish_outputs(self, stamp_ns: int) -> None:
         """``odom`` of the current state and ``disturbance/truth`` = tau_ex(t_k) of eq. (45)."""

@@ -57,4 +57,4 @@ controller:
 recorder:
   ros__parameters:
     use_sim_time: true
-    topics: [/clock, odom, reference, reference/acceleration, disturbance/truth, wrench/command, diagnostics]
+    topics: [/clock, odom, reference, reference/acceleration, disturbance/truth, wrench/command, wrench/applied, diagnostics]

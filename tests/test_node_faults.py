@@ -51,7 +51,7 @@ from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.rov5_messages import wrench_message_from_5  # noqa: E402
 from marine_msgs_py.topics import (  # noqa: E402
     ACTUATORS_APPLIED, ACTUATORS_COMMAND, DISTURBANCE_ESTIMATE, DISTURBANCE_KINEMATIC_ESTIMATE, GUIDANCE_COMMAND,
-    GUIDANCE_COMMAND_RATE, ODOM, REFERENCE, REFERENCE_ACCELERATION, WRENCH_COMMAND,
+    GUIDANCE_COMMAND_RATE, ODOM, REFERENCE, REFERENCE_ACCELERATION, WRENCH_APPLIED, WRENCH_COMMAND,
 )
 from marine_tools import rov5_loop, xauv_loop  # noqa: E402
 from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402
@@ -370,11 +370,11 @@ def test_ndo_node_bad_inputs(context):
         for kind, fault in VECTOR_FAULTS[WrenchStamped].items():
             bad = wrench_message_from_5(0, (1.0, 0.0, 0.0, 0.0, 0.0))
             fault(bad)
-            subs[WRENCH_COMMAND](bad)
+            subs[WRENCH_APPLIED](bad)
             FED[f"WrenchStamped:{kind}"] = FED.get(f"WrenchStamped:{kind}", 0) + 1
         subs[ODOM](odometry_from_xauv_state(0, STATE))        # repeated stamp
         assert node.health.rejected[ODOM] == n + 1
-        assert node.health.rejected[WRENCH_COMMAND] == len(VECTOR_FAULTS[WrenchStamped])
+        assert node.health.rejected[WRENCH_APPLIED] == len(VECTOR_FAULTS[WrenchStamped])
         assert len(sent) == 1 and node.callback_exceptions == 0
     finally:
         node.destroy_node()

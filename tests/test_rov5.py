@@ -402,3 +402,20 @@ def test_sign_is_the_papers_signum() -> None:
     from marine_msgs_py.mathutils import sig, sign
     assert (sign(-2.5), sign(0.0), sign(-0.0), sign(1e-300)) == (-1.0, 0.0, 0.0, 1.0)
     assert sig(0.0, 0.5) == 0.0 and sig(-4.0, 0.5) == -2.0
+
+
+def test_ndo_sees_the_plants_saturation_through_wrench_applied() -> None:
+    """With the plant clipping the demand, the NDO (fed wrench/applied, not wrench/command) still tracks the
+    lumped disturbance: an observer fed the demand would be off by the clipped part (kN here)."""
+    import yaml
+
+    from marine_tools.rov5_loop import run_loop, scenario_from_mapping
+    from marine_tools.scenario import find_scenario
+    tree = yaml.safe_load(find_scenario("rov5_ndob").read_text())
+    limits = np.array([60.0, 60.0, 60.0, 20.0, 20.0])
+    tree["plant"]["ros__parameters"]["max_wrench"] = limits.tolist()
+    r = run_loop(scenario_from_mapping(tree), duration=2.0)
+    late = r.t > 1.0
+    clipped = np.abs(r.wrench) - np.minimum(np.abs(r.wrench), limits)
+    assert clipped[late].max() > 1000.0                               # heavily saturated
+    assert np.abs(r.estimate - r.truth)[late].max() < 0.5             # N, N m

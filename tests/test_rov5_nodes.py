@@ -98,6 +98,7 @@ def wire(context: Context, scenario: str, duration: float) -> tuple[Bus, dict[st
     bus = Bus()
     plant, guidance, controller = nodes["plant"], nodes["guidance"], nodes["controller"]
     bus.attach(plant._odom_pub, "odom")
+    bus.attach(plant._applied_pub, "wrench/applied")
     bus.attach(plant._truth_pub, "disturbance/truth")
     bus.attach(plant._clock_pub, "/clock")
     bus.attach(guidance._reference_pub, "reference")
@@ -108,7 +109,7 @@ def wire(context: Context, scenario: str, duration: float) -> tuple[Bus, dict[st
         observer = nodes["observer"]
         bus.attach(observer._pub, "disturbance/estimate")
         bus.subscribe("odom", observer.on_odom)
-        bus.subscribe("wrench/command", observer.on_wrench)
+        bus.subscribe("wrench/applied", observer.on_wrench)
         bus.subscribe("disturbance/estimate", controller.on_estimate)
     bus.subscribe("odom", controller.on_odom)
     bus.subscribe("reference", controller.on_reference)
@@ -177,7 +178,7 @@ def test_reference_node_publishes_core_sample_at_odom_stamp(context):
         node.destroy_node()
 
 
-def test_ndo_node_waits_for_previous_wrench_and_equals_core(context):
+def test_ndo_node_waits_for_previous_applied_wrench_and_equals_core(context):
     node = ROV5NDONode(context=context)
     try:
         sent = capture(node._pub)
@@ -186,7 +187,7 @@ def test_ndo_node_waits_for_previous_wrench_and_equals_core(context):
         node.on_odom(odometry_from_xauv_state(0, STATE))
         assert len(sent) == 1                      # k = 0: zero wrench, no wait
         s1 = tuple(x + 0.01 for x in STATE)
-        node.on_odom(odometry_from_xauv_state(DT, s1))  # odom(t1) before wrench(t0): must wait
+        node.on_odom(odometry_from_xauv_state(DT, s1))  # odom(t1) before wrench/applied(t0): must wait
         assert len(sent) == 1
         node.on_wrench(wrench_message_from_5(0, taus[0]))
         assert len(sent) == 2
@@ -258,7 +259,7 @@ def test_controller_without_observer_needs_no_estimate(context, method):
 def test_plant_node_applies_command_and_publishes_eq45_truth(context):
     node = ROV5PlantNode(context=context, parameter_overrides=[Parameter("max_wrench", value=[0.0, 0.0, 50.0, 0.0, 0.0])])
     try:
-        odoms, truths = capture(node._odom_pub), capture(node._truth_pub)
+        odoms, truths, applied = capture(node._odom_pub), capture(node._truth_pub), capture(node._applied_pub)
         core = ROV5Plant(ROV5PlantConfig.from_parameters({"max_wrench": [0.0, 0.0, 50.0, 0.0, 0.0]}))
         node._publish_and_await()
         tau = (100.0, -20.0, 300.0, 4.0, -3.0)
@@ -270,6 +271,10 @@ def test_plant_node_applies_command_and_publishes_eq45_truth(context):
         assert node.plant.applied_wrench[2] == 50.0
         assert node.health.flags["ignored_roll_moment"] == "1"
         assert node.health.flags["saturated_steps"] == "1"
+        # wrench/applied stamped t_0: the clipped wrench held over [t_0, t_1), what the NDO must see
+        assert [ns_from_time(m.header.stamp) for m in applied] == [0]
+        assert wrench5_from_message(applied[0]) == (100.0, -20.0, 50.0, 4.0, -3.0)
+        assert applied[0].wrench.torque.x == 0.0
         assert [ns_from_time(m.header.stamp) for m in odoms] == [0, DT]
         assert wrench5_from_message(truths[1]) == pytest.approx(core.external_disturbance(), abs=1e-12)
         assert odom_state(odoms[1]) == pytest.approx(core.state, abs=1e-12)
@@ -321,6 +326,27 @@ def test_reference_rejects_bad_odometry(context):
         node.destroy_node()
 
 
+def test_ndo_node_realtime_holds_the_latest_applied_wrench(context):
+    node = ROV5NDONode(context=context, parameter_overrides=[Parameter("mode", value="realtime")])
+    try:
+        sent = capture(node._pub)
+        core = NDO(NDOConfig.from_parameters({}))
+        node.on_odom(odometry_from_xauv_state(DT, STATE))                 # first step: zero wrench
+        assert len(sent) == 1
+        node.on_wrench(wrench_message_from_5(DT, (5.0,) * 5))
+        node.on_wrench(wrench_message_from_5(2 * DT, (7.0,) * 5))         # stamped t_2: not held over [t_1, t_2)
+        node.on_odom(odometry_from_xauv_state(2 * DT, STATE))
+        node.on_odom(odometry_from_xauv_state(3 * DT, STATE))
+        state = odom_state(odometry_from_xauv_state(0, STATE))
+        expected = [core.step(k * DT, eta=state[:5], nu=state[5:], wrench=w).estimate
+                    for k, w in ((1, (0.0,) * 5), (2, (5.0,) * 5), (3, (7.0,) * 5))]
+        assert [wrench5_from_message(m) for m in sent] == [
+            wrench5_from_message(wrench_message_from_5(0, e)) for e in expected]
+        assert node.health.total_rejected == 0
+    finally:
+        node.destroy_node()
+
+
 def test_ndo_rejects_bad_inputs(context):
     node = ROV5NDONode(context=context)
     try:
@@ -335,7 +361,7 @@ def test_ndo_rejects_bad_inputs(context):
         node.on_odom(bad)
         node.on_odom(odometry_from_xauv_state(DT, STATE))                # repeated
         assert len(sent) == 1
-        assert node.health.rejected["wrench/command"] == 2 and node.health.rejected["odom"] == 2
+        assert node.health.rejected["wrench/applied"] == 2 and node.health.rejected["odom"] == 2
         node.on_wrench(wrench_message_from_5(DT, (1.0,) * 5))
         node.on_odom(odometry_from_xauv_state(2 * DT, STATE))
         assert len(sent) == 2 and all(math.isfinite(x) for x in wrench5_from_message(sent[-1]))
