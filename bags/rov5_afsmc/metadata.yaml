@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 2000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1212
+  message_count: 1415
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -140,6 +140,28 @@ rosbag2_bagfile_information:
       type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
     message_count: 201
   - topic_metadata:
+      name: /wrench/applied
+      type: geometry_msgs/msg/WrenchStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
+    message_count: 200
+  - topic_metadata:
       name: /diagnostics
       type: diagnostic_msgs/msg/DiagnosticArray
       serialization_format: cdr
@@ -160,7 +182,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 6
+    message_count: 9
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -171,12 +193,12 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 2000000000
-    message_count: 1212
+    message_count: 1415
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 0b74d02e20b41ab9272e9f95c22a368702799823-dirty
-    marine.scenario_file: /tmp/golden-rov5_afsmc-dlxzsbmt/logs/rov5_afsmc.yaml
-    marine.scenario: "# /work/main/scenarios/rov5_afsmc.yaml with the run's overrides\n\
+    marine.git_commit: 0623e02e70957632342a05c56c8ba5cbec1c33ab-dirty
+    marine.scenario_file: /tmp/golden-rov5_afsmc-wlz7hdze/logs/rov5_afsmc.yaml
+    marine.scenario: "# /work/wt/laws/scenarios/rov5_afsmc.yaml with the run's overrides\n\
       scenario:\n  ros__parameters:\n    name: rov5_afsmc\n    vehicle: rov5\n   \
       \ description: 'AFSMC baseline: adaptive fuzzy SMC, rule base and gains ours\
       \ (seed\n      004 prints none)'\n    executables:\n    - plant_sim_node/rov5_plant\n\
@@ -219,8 +241,8 @@ rosbag2_bagfile_information:
       \      - 2.0\n      - 2.0\n      - 2.0\n      - 2.0\n      - 2.0\n      leakage:\
       \ 0.1\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n    topics:\n\
       \    - /clock\n    - odom\n    - reference\n    - reference/acceleration\n \
-      \   - disturbance/truth\n    - wrench/command\n    - diagnostics\n    output_dir:\
-      \ /work/main/bags/rov5_afsmc\n    scenario_file: /tmp/golden-rov5_afsmc-dlxzsbmt/logs/rov5_afsmc.yaml\n"
+      \   - disturbance/truth\n    - wrench/command\n    - wrench/applied\n    - diagnostics\n\
+      \    output_dir: /work/wt/laws/bags/rov5_afsmc\n    scenario_file: /tmp/golden-rov5_afsmc-wlz7hdze/logs/rov5_afsmc.yaml\n"
     marine.vehicle: rov5
     marine.scenario_name: rov5_afsmc
     marine.recorder_node: /recorder

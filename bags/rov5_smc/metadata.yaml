@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 2000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1212
+  message_count: 1412
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -140,6 +140,28 @@ rosbag2_bagfile_information:
       type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
     message_count: 201
   - topic_metadata:
+      name: /wrench/applied
+      type: geometry_msgs/msg/WrenchStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
+    message_count: 200
+  - topic_metadata:
       name: /diagnostics
       type: diagnostic_msgs/msg/DiagnosticArray
       serialization_format: cdr
@@ -171,12 +193,12 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 2000000000
-    message_count: 1212
+    message_count: 1412
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 0b74d02e20b41ab9272e9f95c22a368702799823-dirty
-    marine.scenario_file: /tmp/golden-rov5_smc-l64jvdva/logs/rov5_smc.yaml
-    marine.scenario: "# /work/main/scenarios/rov5_smc.yaml with the run's overrides\n\
+    marine.git_commit: 0623e02e70957632342a05c56c8ba5cbec1c33ab-dirty
+    marine.scenario_file: /tmp/golden-rov5_smc-ay9wnivl/logs/rov5_smc.yaml
+    marine.scenario: "# /work/wt/laws/scenarios/rov5_smc.yaml with the run's overrides\n\
       scenario:\n  ros__parameters:\n    name: rov5_smc\n    vehicle: rov5\n    description:\
       \ 'SMC baseline: first-order SMC on e2 = nu - J^-1 (eta_r_dot - Lambda\n   \
       \   e1); gains ours (seed 004 prints none)'\n    executables:\n    - plant_sim_node/rov5_plant\n\
@@ -210,8 +232,8 @@ rosbag2_bagfile_information:
       \     - 0.1\n      - 0.1\n      - 0.1\n      - 0.1\n      - 0.1\n      boundary_layer:\
       \ 0.0\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n    topics:\n\
       \    - /clock\n    - odom\n    - reference\n    - reference/acceleration\n \
-      \   - disturbance/truth\n    - wrench/command\n    - diagnostics\n    output_dir:\
-      \ /work/main/bags/rov5_smc\n    scenario_file: /tmp/golden-rov5_smc-l64jvdva/logs/rov5_smc.yaml\n"
+      \   - disturbance/truth\n    - wrench/command\n    - wrench/applied\n    - diagnostics\n\
+      \    output_dir: /work/wt/laws/bags/rov5_smc\n    scenario_file: /tmp/golden-rov5_smc-ay9wnivl/logs/rov5_smc.yaml\n"
     marine.vehicle: rov5
     marine.scenario_name: rov5_smc
     marine.recorder_node: /recorder
