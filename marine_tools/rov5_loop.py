@@ -4,7 +4,8 @@ Each core does its whole per-sample computation in one ``step`` call, in the ord
 run has (SPEC 4): the plant's state at t_k goes out as ``odom`` (nav_msgs/Odometry, ENU/FLU) and is
 read back by the observer and the controller; the observer's estimate goes out as
 ``disturbance/estimate`` and the controller's demand as ``wrench/command`` (geometry_msgs/
-WrenchStamped, FLU), which the plant applies over [t_k, t_k+1) and the observer uses at t_k+1.
+WrenchStamped, FLU), which the plant clips to its limits and applies over [t_k, t_k+1); what it
+applied goes out as ``wrench/applied`` stamped t_k, which the observer uses at t_k+1.
 Every hop goes through the ``marine_msgs_py.conversions`` functions a node uses, so a multi-process
 run of the same scenario sees bit-identical numbers.
 
@@ -57,10 +58,11 @@ def uses_observer(scenario: Scenario) -> bool:
 
 
 class PlantStage:
-    """``rov5_plant``: publishes ``odom`` (the message the nodes read) and applies ``wrench/command``."""
+    """``rov5_plant``: publishes ``odom`` (the message the nodes read) at t_k, applies ``wrench/command``
+    and then publishes what it applied over [t_k, t_k+1), after its limits, as ``wrench/applied`` (t_k)."""
 
     name = "plant"
-    outputs = (T.ODOM,)
+    outputs = (T.ODOM, T.WRENCH_APPLIED)
     inputs = (T.WRENCH_COMMAND,)
 
     def __init__(self, plant: ROV5Plant) -> None:
@@ -78,7 +80,9 @@ class PlantStage:
         bus[T.ODOM] = odometry_from_xauv_state(self.plant.time_ns, self.plant.state)
 
     def apply(self, bus: Bus) -> None:
+        stamp = self.plant.time_ns
         self.plant.step(wrench5_from_message(bus[T.WRENCH_COMMAND]))
+        bus[T.WRENCH_APPLIED] = wrench_message_from_5(stamp, self.plant.applied_wrench)
 
 
 class ReferenceStage:
@@ -99,11 +103,11 @@ class ReferenceStage:
 
 
 class ObserverStage:
-    """``rov5_ndo``: the NDO on ``odom`` of t_k and the wrench held over [t_k-1, t_k)."""
+    """``rov5_ndo``: the NDO on ``odom`` of t_k and the ``wrench/applied`` of t_k-1 (held over [t_k-1, t_k))."""
 
     name = "observer"
     inputs = (T.ODOM,)
-    held_inputs = (T.WRENCH_COMMAND,)
+    held_inputs = (T.WRENCH_APPLIED,)
     outputs = (T.DISTURBANCE_ESTIMATE,)
 
     def __init__(self, observer: NDO) -> None:
@@ -111,7 +115,7 @@ class ObserverStage:
 
     def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
         state = xauv_state_from_odometry(bus[T.ODOM])
-        previous = held.get(T.WRENCH_COMMAND)
+        previous = held.get(T.WRENCH_APPLIED)
         wrench = wrench5_from_message(previous) if previous is not None else _ZERO5
         est = self.observer.step(stamp_ns, eta=state[0:5], nu=state[5:10], wrench=wrench).estimate
         bus[T.DISTURBANCE_ESTIMATE] = wrench_message_from_5(stamp_ns, est)
