@@ -5,7 +5,7 @@
 With M nu_dot = tau + tau_d - N (eq. (9b)) this gives tau_hat_d_dot = L (tau_d - tau_hat_d), so the
 estimate follows the lumped disturbance tau_d = tau_ex - Delta C nu - Delta D nu - Delta g
 (SPEC 8.2b).  N is the nominal N(eta, nu) = C0 nu + D0 nu + g0 of eq. (13), from
-``marine_msgs_py.rov5_model`` (the plant's own formulas at scale 1).
+``marine_vehicles.rov5.model`` (the plant's own formulas at scale 1).
 
 Discretisation: epsilon is advanced by forward Euler from one odometry sample to the next with the
 wrench held over that interval.  Euler is the consistent choice here: the p part is differenced
@@ -22,10 +22,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Mapping, Sequence
 
-from controller_nodes.rov5_common import StampClock, finite_vector, positive_vector, vector5
+from controller_nodes.contracts import NDOOutput
 from marine_msgs_py.errors import MessageRejected
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
-from marine_msgs_py.rov5_model import ROV5Description, ROV5Model, Vector5, load_rov5_description
+from marine_msgs_py.mathutils import finite_vector
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter, vehicle_file_parameter
+from marine_msgs_py.stamps import StampOrder
+from marine_vehicles.rov5.model import ROV5Description, ROV5Model, Vector5, load_rov5_description
 
 __all__ = ["NDO", "NDOConfig", "NDO_PARAMETERS"]
 
@@ -52,8 +54,8 @@ class NDOConfig:
         p = resolve_parameters(NDO_PARAMETERS, given)
         return cls(
             description=load_rov5_description(p["vehicle_file"] or None),
-            gain=positive_vector(p, "gain"),
-            initial_estimate=vector5(p, "initial_estimate"),
+            gain=vector_parameter(p, "gain", 5, rule="> 0"),
+            initial_estimate=vector_parameter(p, "initial_estimate", 5),
         )
 
 
@@ -63,7 +65,7 @@ class NDO:
     def __init__(self, config: NDOConfig) -> None:
         self.config = config
         self.model = ROV5Model(config.description)
-        self._clock = StampClock()
+        self._stamps = StampOrder("observer")
         self.epsilon: Vector5 = (0.0, 0.0, 0.0, 0.0, 0.0)
         self.estimate: Vector5 = config.initial_estimate
         self._last_rate: Vector5 | None = None   # L (N - p) at the previous sample, tau still to subtract
@@ -76,25 +78,26 @@ class NDO:
     def step(
         self,
         stamp_ns: int,
+        *,
         eta: Sequence[float],
         nu: Sequence[float],
         wrench: Sequence[float],
-    ) -> Vector5:
+    ) -> NDOOutput:
         """tau_hat_d at ``stamp_ns`` from the sample (eta, nu) and the wrench held since the previous sample.
 
         ``wrench`` = (X, Y, Z, M, N) applied over [previous stamp, stamp); ignored on the first call.
         Raises MessageRejected on a non-finite input or a stamp that is not after the previous one,
         leaving the observer unchanged.
         """
-        h = self._clock.check(stamp_ns)
-        eta = finite_vector("eta", eta)
-        nu = finite_vector("nu", nu)
+        h = self._stamps.check(stamp_ns)
+        eta = finite_vector("eta", eta, 5)
+        nu = finite_vector("nu", nu, 5)
         lg = self.config.gain
         p = self.auxiliary(nu)
         if h is None:
             eps = tuple(self.config.initial_estimate[i] - p[i] for i in range(5))
         else:
-            tau = finite_vector("wrench", wrench)
+            tau = finite_vector("wrench", wrench, 5)
             worst = max(lg) * h
             if worst >= 2.0:
                 msg = f"step {h} s gives l h = {worst:.3g} >= 2: the forward-Euler NDO would be unstable"
@@ -104,8 +107,8 @@ class NDO:
             e0 = self.epsilon
             eps = tuple(e0[i] + h * (rate[i] - lg[i] * (e0[i] + tau[i])) for i in range(5))
         n = self.model.n_vector(eta, nu)
-        self._clock.accept(stamp_ns)
+        self._stamps.accept(stamp_ns)
         self._last_rate = tuple(lg[i] * (n[i] - p[i]) for i in range(5))  # type: ignore[assignment]
         self.epsilon = eps  # type: ignore[assignment]
         self.estimate = tuple(eps[i] + p[i] for i in range(5))  # type: ignore[assignment]
-        return self.estimate
+        return NDOOutput(stamp_ns, self.estimate)

@@ -17,7 +17,7 @@ A subclass builds its core and publishers (with :meth:`create_output_publisher`,
 flushed at the end), then calls :meth:`start_protocol`, and implements the hooks:
 :meth:`parse_command` (message -> command, raising MessageRejected), :meth:`hold_command`,
 :meth:`hold_fail_safe`, :meth:`step_core`, :meth:`publish_outputs`; it sets ``self.plant`` to its
-core, a :class:`~plant_sim_node.sim_clock.SimClock`, whose time and end the protocol follows.
+core, a :class:`~marine_vehicles.sim_clock.SimClock`, whose time and end the protocol follows.
 """
 
 from __future__ import annotations
@@ -34,13 +34,14 @@ from rosgraph_msgs.msg import Clock
 
 from marine_msgs_py.conversions import clock_from_ns, ns_from_time
 from marine_msgs_py.errors import MessageRejected
-from marine_msgs_py.lockstep import CommandGate, StampOrder
+from marine_msgs_py.lockstep import CommandGate
 from marine_msgs_py.node_base import MarineNode
 from marine_msgs_py.parameters import DIAGNOSTICS_PERIOD_PARAMETER, MODE_PARAMETER, QOS_DEPTH_PARAMETER, ParameterSpec, check_mode
 from marine_msgs_py.qos import lockstep_qos
+from marine_msgs_py.stamps import StampOrder
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_msgs_py.topics import CLOCK, ODOM
-from plant_sim_node.sim_clock import SimClock
+from marine_vehicles.sim_clock import SimClock
 
 __all__ = ["LOCKSTEP_PLANT_PARAMETERS", "LockstepPlantNode"]
 
@@ -75,7 +76,7 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
         self.mode: str = check_mode(p["mode"])
         self.qos = lockstep_qos(int(p["qos_depth"]))
         self._gate = CommandGate()
-        self._stamp_order = StampOrder()
+        self._stamp_order = StampOrder(self.COMMAND_LABEL)
         self._awaiting_since = 0.0
         self._started_wall: float | None = None
         self._last_command_wall: float | None = None
@@ -204,7 +205,7 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
                 if stamp_ns > self.sim_time_ns:
                     text = f"command stamped {stamp_ns} ns lies in the future (plant at {self.sim_time_ns} ns)"
                     raise MessageRejected(text)
-                self._stamp_order.check(stamp_ns, self.COMMAND_LABEL)
+                self._stamp_order.admit(stamp_ns)
         except MessageRejected as exc:
             self.reject(self._command_topic, str(exc))
             return

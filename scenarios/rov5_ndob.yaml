@@ -3,6 +3,7 @@
 scenario:
   ros__parameters:
     name: rov5_ndob
+    vehicle: rov5
     description: "Seed 004 NDOB-BFTSMC (eq. (25)-(31)) with the NDO of eq. (17); 200 pi s, Table 1"
     executables: [plant_sim_node/rov5_plant, guidance_node/rov5_reference, controller_nodes/rov5_ndo, controller_nodes/rov5_controller, marine_bags/recorder]
 plant:
@@ -56,4 +57,4 @@ controller:
 recorder:
   ros__parameters:
     use_sim_time: true
-    topics: [/clock, odom, reference, reference/acceleration, disturbance/estimate, disturbance/truth, wrench/command, diagnostics]
+    topics: [/clock, odom, reference, reference/acceleration, disturbance/estimate, disturbance/truth, wrench/command, wrench/applied, diagnostics]

@@ -16,9 +16,8 @@ import yaml
 
 from marine_bags import BagReader, BagWriter
 from marine_tools.launcher import run_scenario
-from marine_tools.replay import (
-    ReplayError, compare_messages, main, replay_node, replayable_nodes, scenario_of_bag,
-)
+from marine_tools.message_compare import compare_messages
+from marine_tools.replay import ReplayError, main, replay_node, replayable_nodes, scenario_of_bag
 
 pytestmark = pytest.mark.ros
 
@@ -41,7 +40,7 @@ def bags(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
 def _heavier_xauv(tmp: Path) -> str:
     """The shipped XAUV description with the mass 1 % higher."""
     from importlib import resources
-    table = yaml.safe_load(resources.files("marine_msgs_py.vehicles").joinpath("xauv.yaml").read_text())
+    table = yaml.safe_load(resources.files("marine_vehicles.xauv").joinpath("xauv.yaml").read_text())
     table["mass"] = table["mass"] * 1.01
     path = tmp / "xauv_heavier.yaml"
     path.write_text(yaml.safe_dump(table))

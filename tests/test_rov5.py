@@ -15,11 +15,13 @@ from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 from controller_nodes.ndo import NDO, NDOConfig
-from controller_nodes.rov5_smc import ROV5Controller, ROV5ControllerConfig
+from controller_nodes.rov5_laws import ROV5_LAWS, controller_config, make_controller
+from controller_nodes.rov5_tracking import ROV5TrackingLaw
 from guidance_node.rov5_reference import ROV5Reference, ROV5ReferenceConfig
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.rov5_model import ROV5Model, load_rov5_description
-from plant_sim_node.rov5_plant import ROV5Plant, ROV5PlantConfig
+from marine_vehicles.rov5.model import ROV5Model, load_rov5_description
+from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig
+from marine_vehicles.rov5.plant import derivative as rov5_derivative
 
 # --- independent numpy model of eq. (1)-(8), SPEC 8.2 numbers ----------------------------------
 
@@ -123,7 +125,7 @@ def test_plant_derivative_and_lumped_disturbance() -> None:
     x = np.concatenate([ETA, NU])
     n_true = 0.8 * c_matrix(NU) @ NU + 1.2 * d_matrix(NU) @ NU + 1.1 * g_vector(ETA)
     expected = np.concatenate([j_matrix(ETA) @ NU, (tau + tau_ex(t) - n_true) / M_DIAG])
-    assert_allclose(plant.derivative(t, x, tau), expected, rtol=1e-12, atol=1e-12)
+    assert_allclose(rov5_derivative(t, x, tau, plant.params), expected, rtol=1e-12, atol=1e-12)
     plant.state = tuple(x)
     lumped = tau_ex(0.0) + 0.2 * c_matrix(NU) @ NU - 0.2 * d_matrix(NU) @ NU - 0.1 * g_vector(ETA)
     assert_allclose(plant.lumped_disturbance(), lumped, rtol=1e-12, atol=1e-12)
@@ -138,7 +140,7 @@ def test_plant_rk4_matches_scipy_and_saturates() -> None:
         plant.step(tau)
     assert plant.time_ns == 1_000_000_000
     assert plant.applied_wrench == (50.0, -30.0, 100.0, 10.0, -10.0)
-    sol = solve_ivp(lambda t, x: plant.derivative(t, x, plant.applied_wrench), (0.0, 1.0),
+    sol = solve_ivp(lambda t, x: rov5_derivative(t, x, plant.applied_wrench, plant.params), (0.0, 1.0),
                     list(plant.config.initial_state), rtol=1e-11, atol=1e-12)
     assert_allclose(plant.state, sol.y[:, -1], atol=1e-8)
     with pytest.raises(MessageRejected):
@@ -163,7 +165,7 @@ def test_reference_eq46_and_derivatives() -> None:
 def test_ndo_steps_match_eq17_by_hand() -> None:
     ndo = NDO(NDOConfig.from_parameters({"initial_estimate": [1.0, 2.0, 3.0, 4.0, 5.0]}))
     lg = 80.0
-    est0 = ndo.step(0, ETA, NU, (0.0,) * 5)
+    est0 = ndo.step(0, eta=ETA, nu=NU, wrench=(0.0,) * 5).estimate
     assert_allclose(est0, [1, 2, 3, 4, 5], rtol=1e-12)
     eps0 = np.array([1.0, 2, 3, 4, 5]) - lg * M_DIAG * NU                      # eq. (14) with p = L M nu
     tau = np.array([10.0, -5, 20, 3, -2])
@@ -171,7 +173,7 @@ def test_ndo_steps_match_eq17_by_hand() -> None:
     eta1 = ETA + 0.01 * j_matrix(ETA) @ NU
     h = 0.01
     eps1 = eps0 + h * (-lg * eps0 + lg * (n_nominal(ETA, NU) - tau - lg * M_DIAG * NU))   # eq. (17)
-    est1 = ndo.step(10_000_000, eta1, nu1, tau)
+    est1 = ndo.step(10_000_000, eta=eta1, nu=nu1, wrench=tau).estimate
     assert_allclose(est1, eps1 + lg * M_DIAG * nu1, rtol=1e-10)
 
 
@@ -182,7 +184,7 @@ def test_ndo_tracks_known_lumped_disturbance_with_l80() -> None:
     tau = (0.0,) * 5
     worst = np.zeros(5)
     while plant.time < 8.0:
-        est = ndo.step(plant.time_ns, plant.state[0:5], plant.state[5:10], tau)
+        est = ndo.step(plant.time_ns, eta=plant.state[0:5], nu=plant.state[5:10], wrench=tau).estimate
         if plant.time >= 5.0:
             worst = np.maximum(worst, np.abs(np.array(est) - plant.lumped_disturbance()))
         t = plant.time
@@ -193,14 +195,14 @@ def test_ndo_tracks_known_lumped_disturbance_with_l80() -> None:
 
 def test_ndo_rejects_bad_input_and_gain() -> None:
     ndo = NDO(NDOConfig.from_parameters({}))
-    ndo.step(5, ETA, NU, (0.0,) * 5)
+    ndo.step(5, eta=ETA, nu=NU, wrench=(0.0,) * 5)
     before = ndo.epsilon
-    with pytest.raises(MessageRejected, match="not after"):
-        ndo.step(5, ETA, NU, (0.0,) * 5)
+    with pytest.raises(MessageRejected, match="not later"):
+        ndo.step(5, eta=ETA, nu=NU, wrench=(0.0,) * 5)
     with pytest.raises(MessageRejected, match="non-finite"):
-        ndo.step(10, ETA, [math.inf, 0, 0, 0, 0], (0.0,) * 5)
+        ndo.step(10, eta=ETA, nu=[math.inf, 0, 0, 0, 0], wrench=(0.0,) * 5)
     with pytest.raises(MessageRejected, match="unstable"):
-        ndo.step(100_000_000, ETA, NU, (0.0,) * 5)     # l h = 8
+        ndo.step(100_000_000, eta=ETA, nu=NU, wrench=(0.0,) * 5)     # l h = 8
     assert ndo.epsilon == before
     with pytest.raises(ParameterError, match=r"gain\[2\] > 0"):
         NDOConfig.from_parameters({"gain": [80.0, 80.0, 0.0, 80.0, 80.0]})
@@ -229,13 +231,15 @@ def _alpha_and_rate(phi) -> tuple[np.ndarray, np.ndarray]:
     return _alpha(ETA, REF_T, phi), (a_plus - a_minus) / (2 * d)
 
 
-def _controller(method: str, **extra) -> ROV5Controller:
-    return ROV5Controller(ROV5ControllerConfig.from_parameters({"method": method, **extra}))
+def _controller(method: str, **extra) -> ROV5TrackingLaw:
+    return make_controller(controller_config({"method": method, **extra}))
 
 
-def _step(ctrl: ROV5Controller, stamp: int, est=EST):
-    return np.array(ctrl.step(stamp, ETA, NU, eta_r=REF.eta, eta_r_dot=REF.eta_dot, eta_r_ddot=REF.eta_ddot,
-                              disturbance_estimate=est))
+def _step(ctrl: ROV5TrackingLaw, stamp: int, est=EST):
+    out = ctrl.step(stamp, eta=ETA, nu=NU, eta_r=REF.eta, eta_r_dot=REF.eta_dot, eta_r_ddot=REF.eta_ddot,
+                    disturbance_estimate=est)
+    assert out.stamp_ns == stamp and out.surface == ctrl.surface
+    return np.array(out.wrench)
 
 
 @pytest.mark.parametrize("method", ["ndob_bftsmc", "bftsmc"])
@@ -250,14 +254,14 @@ def test_bftsmc_two_steps_by_hand(method: str) -> None:
     assert_allclose(tau0, expected0, rtol=1e-5, atol=1e-4)
     s1 = NU - alpha
     sigma0 = lam * s1                                                     # eq. (29) at t = 0
-    assert_allclose(ctrl.law.sigma, sigma0, rtol=1e-6)
+    assert_allclose(ctrl.surface, sigma0, rtol=1e-6)
     h = 0.01
     tau_s = h * (-gam * lam * s1 - rho * np.sign(sigma0) - k * sigma0)    # eq. (31), s2 = 0
     integral = h * lam * s1
     tau1 = _step(ctrl, 10_000_000)
     assert_allclose(tau1, M_DIAG * (alpha_dot + tau_s) + n_nominal(ETA, NU) - (EST if use else 0),
                     rtol=1e-5, atol=1e-3)
-    assert_allclose(ctrl.law.sigma, tau_s + lam * s1 + gam * integral, rtol=1e-6)
+    assert_allclose(ctrl.surface, tau_s + lam * s1 + gam * integral, rtol=1e-6)
 
 
 def test_smc_by_hand() -> None:
@@ -314,20 +318,29 @@ def test_afsmc_by_hand() -> None:
 ])
 def test_invalid_controller_parameters_refused(given: dict, rule: str) -> None:
     with pytest.raises(ParameterError, match=rule):
-        ROV5ControllerConfig.from_parameters(given)
+        controller_config(given)
+
+
+def test_law_registry_builds_each_method_and_refuses_unknown() -> None:
+    for method, entry in ROV5_LAWS.items():
+        ctrl = _controller(method)
+        assert type(ctrl) is entry.core_class and ctrl.config.method == method
+        assert ctrl.uses_estimate == (method == "ndob_bftsmc")
+    with pytest.raises(ParameterError, match="'ndob_bftsmc', 'bftsmc', 'smc', 'afsmc'"):
+        controller_config({"method": "pid"})
 
 
 def test_controller_rejects_bad_messages() -> None:
     ctrl = _controller("ndob_bftsmc")
     _step(ctrl, 100)
-    state = (tuple(ctrl.law.tau_s), tuple(ctrl.law.integral))
-    with pytest.raises(MessageRejected, match="not after"):
+    state = (tuple(ctrl.tau_s), tuple(ctrl.integral))
+    with pytest.raises(MessageRejected, match="not later"):
         _step(ctrl, 50)
     with pytest.raises(MessageRejected, match="non-finite"):
         _step(ctrl, 200, est=[0, math.nan, 0, 0, 0])
     with pytest.raises(MessageRejected, match="integer"):
         _step(ctrl, 2.5e8)
-    assert (tuple(ctrl.law.tau_s), tuple(ctrl.law.integral)) == state
+    assert (tuple(ctrl.tau_s), tuple(ctrl.integral)) == state
 
 
 def test_controller_clips_wrench() -> None:
@@ -341,20 +354,20 @@ def test_controller_clips_wrench() -> None:
 def test_scenarios_load(name: str) -> None:
     from marine_tools.rov5_loop import load_scenario
 
+    from marine_tools.rov5_loop import uses_observer
+
     sc = load_scenario(name)
-    assert sc.name == name
+    assert sc.name == name and sc.vehicle == "rov5"
     assert set(sc.sections) >= {"scenario", "plant", "guidance", "controller", "recorder"}
-    assert sc.uses_observer == (name == "rov5_ndob")
-    ROV5ControllerConfig.from_parameters(sc.sections["controller"])
+    assert uses_observer(sc) == (name == "rov5_ndob")
+    controller_config(sc.parameters("controller"))
 
 
 def test_scenario_unknown_parameter_refused() -> None:
-    from marine_tools.rov5_loop import scenario_from_mapping
+    from marine_tools.rov5_loop import load_scenario
 
-    tree = {"scenario": {"ros__parameters": {"name": "x", "executables": ["rov5_plant"]}},
-            "controller": {"ros__parameters": {"bftsmc": {"kapa_eta": [1.0]}}}}
-    with pytest.raises(ParameterError, match="kapa_eta"):
-        scenario_from_mapping(tree)
+    with pytest.raises(ParameterError, match=r"section 'controller' has unknown parameters \['bftsmc.kapa_eta'\]"):
+        load_scenario("rov5_bftsmc").with_overrides({"controller": {"bftsmc.kapa_eta": [1.0]}})
 
 
 def test_closed_loop_ndob_converges_and_routes_messages() -> None:
@@ -382,3 +395,27 @@ def test_baselines_short_run_bounded(name: str) -> None:
     e = np.abs(result.error)
     assert np.all(np.isfinite(result.wrench))
     assert e[-1, 2] < 0.05 and np.all(e[-1] < 0.1), e[-1]
+
+
+def test_sign_is_the_papers_signum() -> None:
+    """sgn of seed 004 eq. (31) and sign of seed 002 section 2.1: sign(0) = 0 (no switching at rest)."""
+    from marine_msgs_py.mathutils import sig, sign
+    assert (sign(-2.5), sign(0.0), sign(-0.0), sign(1e-300)) == (-1.0, 0.0, 0.0, 1.0)
+    assert sig(0.0, 0.5) == 0.0 and sig(-4.0, 0.5) == -2.0
+
+
+def test_ndo_sees_the_plants_saturation_through_wrench_applied() -> None:
+    """With the plant clipping the demand, the NDO (fed wrench/applied, not wrench/command) still tracks the
+    lumped disturbance: an observer fed the demand would be off by the clipped part (kN here)."""
+    import yaml
+
+    from marine_tools.rov5_loop import run_loop, scenario_from_mapping
+    from marine_tools.scenario import find_scenario
+    tree = yaml.safe_load(find_scenario("rov5_ndob").read_text())
+    limits = np.array([60.0, 60.0, 60.0, 20.0, 20.0])
+    tree["plant"]["ros__parameters"]["max_wrench"] = limits.tolist()
+    r = run_loop(scenario_from_mapping(tree), duration=2.0)
+    late = r.t > 1.0
+    clipped = np.abs(r.wrench) - np.minimum(np.abs(r.wrench), limits)
+    assert clipped[late].max() > 1000.0                               # heavily saturated
+    assert np.abs(r.estimate - r.truth)[late].max() < 0.5             # N, N m

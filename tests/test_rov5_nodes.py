@@ -21,7 +21,7 @@ from rclpy.parameter import Parameter  # noqa: E402
 from controller_nodes.ndo import NDO, NDOConfig  # noqa: E402
 from controller_nodes.rov5_controller_node import ROV5ControllerNode  # noqa: E402
 from controller_nodes.rov5_ndo_node import ROV5NDONode  # noqa: E402
-from controller_nodes.rov5_smc import ROV5Controller, ROV5ControllerConfig  # noqa: E402
+from controller_nodes.rov5_laws import controller_config, make_controller  # noqa: E402
 from guidance_node.rov5_reference import ROV5Reference, ROV5ReferenceConfig  # noqa: E402
 from guidance_node.rov5_reference_node import ROV5ReferenceNode  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
@@ -31,9 +31,9 @@ from marine_msgs_py.conversions import (  # noqa: E402
 from marine_msgs_py.errors import ParameterError  # noqa: E402
 from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5  # noqa: E402
-from marine_tools.rov5_loop import load_scenario, run_loop  # noqa: E402
+from marine_tools.rov5_loop import load_scenario, run_loop, uses_observer  # noqa: E402
 from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402
-from plant_sim_node.rov5_plant import ROV5Plant, ROV5PlantConfig  # noqa: E402
+from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig  # noqa: E402
 
 pytestmark = pytest.mark.ros
 
@@ -80,7 +80,7 @@ class Bus:
 
 
 def section(name: str, node: str) -> dict[str, Any]:
-    return {k: v for k, v in load_scenario(name).sections[node].items() if k != "use_sim_time"}
+    return {k: v for k, v in load_scenario(name).parameters(node).items() if k != "use_sim_time"}
 
 
 def wire(context: Context, scenario: str, duration: float) -> tuple[Bus, dict[str, Any]]:
@@ -93,11 +93,12 @@ def wire(context: Context, scenario: str, duration: float) -> tuple[Bus, dict[st
         "guidance": ROV5ReferenceNode(context=context, parameter_overrides=overrides(section(scenario, "guidance"))),
         "controller": ROV5ControllerNode(context=context, parameter_overrides=overrides(section(scenario, "controller"))),
     }
-    if sc.uses_observer:
+    if uses_observer(sc):
         nodes["observer"] = ROV5NDONode(context=context, parameter_overrides=overrides(section(scenario, "observer")))
     bus = Bus()
     plant, guidance, controller = nodes["plant"], nodes["guidance"], nodes["controller"]
     bus.attach(plant._odom_pub, "odom")
+    bus.attach(plant._applied_pub, "wrench/applied")
     bus.attach(plant._truth_pub, "disturbance/truth")
     bus.attach(plant._clock_pub, "/clock")
     bus.attach(guidance._reference_pub, "reference")
@@ -108,7 +109,7 @@ def wire(context: Context, scenario: str, duration: float) -> tuple[Bus, dict[st
         observer = nodes["observer"]
         bus.attach(observer._pub, "disturbance/estimate")
         bus.subscribe("odom", observer.on_odom)
-        bus.subscribe("wrench/command", observer.on_wrench)
+        bus.subscribe("wrench/applied", observer.on_wrench)
         bus.subscribe("disturbance/estimate", controller.on_estimate)
     bus.subscribe("odom", controller.on_odom)
     bus.subscribe("reference", controller.on_reference)
@@ -177,7 +178,7 @@ def test_reference_node_publishes_core_sample_at_odom_stamp(context):
         node.destroy_node()
 
 
-def test_ndo_node_waits_for_previous_wrench_and_equals_core(context):
+def test_ndo_node_waits_for_previous_applied_wrench_and_equals_core(context):
     node = ROV5NDONode(context=context)
     try:
         sent = capture(node._pub)
@@ -186,23 +187,23 @@ def test_ndo_node_waits_for_previous_wrench_and_equals_core(context):
         node.on_odom(odometry_from_xauv_state(0, STATE))
         assert len(sent) == 1                      # k = 0: zero wrench, no wait
         s1 = tuple(x + 0.01 for x in STATE)
-        node.on_odom(odometry_from_xauv_state(DT, s1))  # odom(t1) before wrench(t0): must wait
+        node.on_odom(odometry_from_xauv_state(DT, s1))  # odom(t1) before wrench/applied(t0): must wait
         assert len(sent) == 1
         node.on_wrench(wrench_message_from_5(0, taus[0]))
         assert len(sent) == 2
-        expected0 = core.step(0, STATE[:5], STATE[5:], (0.0,) * 5)
+        expected0 = core.step(0, eta=STATE[:5], nu=STATE[5:], wrench=(0.0,) * 5).estimate
         held = wrench5_from_message(wrench_message_from_5(0, taus[0]))
-        expected1 = core.step(DT, s1[:5], s1[5:], held)
+        expected1 = core.step(DT, eta=s1[:5], nu=s1[5:], wrench=held).estimate
         state0 = odom_state(odometry_from_xauv_state(0, STATE))
         assert wrench5_from_message(sent[0]) == pytest.approx(expected0, abs=1e-9)
         assert ns_from_time(sent[1].header.stamp) == DT
         assert wrench5_from_message(sent[1]) == pytest.approx(expected1, rel=1e-12, abs=1e-9)
         # exact equality on the values after the same conversions
         core2 = NDO(NDOConfig.from_parameters({}))
-        core2.step(0, state0[:5], state0[5:], (0.0,) * 5)
+        core2.step(0, eta=state0[:5], nu=state0[5:], wrench=(0.0,) * 5)
         s1c = odom_state(odometry_from_xauv_state(DT, s1))
         assert wrench5_from_message(sent[1]) == wrench5_from_message(
-            wrench_message_from_5(DT, core2.step(DT, s1c[:5], s1c[5:], held)))
+            wrench_message_from_5(DT, core2.step(DT, eta=s1c[:5], nu=s1c[5:], wrench=held).estimate))
         assert node.health.total_rejected == 0
     finally:
         node.destroy_node()
@@ -212,7 +213,7 @@ def test_controller_node_equals_core(context):
     node = ROV5ControllerNode(context=context)
     try:
         sent = capture(node._pub)
-        core = ROV5Controller(ROV5ControllerConfig.from_parameters({}))
+        core = make_controller(controller_config({}))
         ref = ROV5Reference(ROV5ReferenceConfig.from_parameters({}))
         est = (1.0, 2.0, -3.0, 0.5, 0.1)
         for k in range(3):
@@ -229,9 +230,9 @@ def test_controller_node_equals_core(context):
             assert len(sent) == k + 1
             x = odom_state(odom)
             eta_r, eta_r_dot = ned_from_reference(rmsg)
-            tau = core.step(stamp, x[:5], x[5:], eta_r=eta_r, eta_r_dot=eta_r_dot,
+            tau = core.step(stamp, eta=x[:5], nu=x[5:], eta_r=eta_r, eta_r_dot=eta_r_dot,
                             eta_r_ddot=ned_from_reference_acceleration(amsg),
-                            disturbance_estimate=wrench5_from_message(emsg))
+                            disturbance_estimate=wrench5_from_message(emsg)).wrench
             assert wrench5_from_message(sent[-1]) == wrench5_from_message(wrench_message_from_5(stamp, tau))
             assert sent[-1].wrench.torque.x == 0.0
             assert ns_from_time(sent[-1].header.stamp) == stamp
@@ -258,7 +259,7 @@ def test_controller_without_observer_needs_no_estimate(context, method):
 def test_plant_node_applies_command_and_publishes_eq45_truth(context):
     node = ROV5PlantNode(context=context, parameter_overrides=[Parameter("max_wrench", value=[0.0, 0.0, 50.0, 0.0, 0.0])])
     try:
-        odoms, truths = capture(node._odom_pub), capture(node._truth_pub)
+        odoms, truths, applied = capture(node._odom_pub), capture(node._truth_pub), capture(node._applied_pub)
         core = ROV5Plant(ROV5PlantConfig.from_parameters({"max_wrench": [0.0, 0.0, 50.0, 0.0, 0.0]}))
         node._publish_and_await()
         tau = (100.0, -20.0, 300.0, 4.0, -3.0)
@@ -270,6 +271,10 @@ def test_plant_node_applies_command_and_publishes_eq45_truth(context):
         assert node.plant.applied_wrench[2] == 50.0
         assert node.health.flags["ignored_roll_moment"] == "1"
         assert node.health.flags["saturated_steps"] == "1"
+        # wrench/applied stamped t_0: the clipped wrench held over [t_0, t_1), what the NDO must see
+        assert [ns_from_time(m.header.stamp) for m in applied] == [0]
+        assert wrench5_from_message(applied[0]) == (100.0, -20.0, 50.0, 4.0, -3.0)
+        assert applied[0].wrench.torque.x == 0.0
         assert [ns_from_time(m.header.stamp) for m in odoms] == [0, DT]
         assert wrench5_from_message(truths[1]) == pytest.approx(core.external_disturbance(), abs=1e-12)
         assert odom_state(odoms[1]) == pytest.approx(core.state, abs=1e-12)
@@ -321,6 +326,27 @@ def test_reference_rejects_bad_odometry(context):
         node.destroy_node()
 
 
+def test_ndo_node_realtime_holds_the_latest_applied_wrench(context):
+    node = ROV5NDONode(context=context, parameter_overrides=[Parameter("mode", value="realtime")])
+    try:
+        sent = capture(node._pub)
+        core = NDO(NDOConfig.from_parameters({}))
+        node.on_odom(odometry_from_xauv_state(DT, STATE))                 # first step: zero wrench
+        assert len(sent) == 1
+        node.on_wrench(wrench_message_from_5(DT, (5.0,) * 5))
+        node.on_wrench(wrench_message_from_5(2 * DT, (7.0,) * 5))         # stamped t_2: not held over [t_1, t_2)
+        node.on_odom(odometry_from_xauv_state(2 * DT, STATE))
+        node.on_odom(odometry_from_xauv_state(3 * DT, STATE))
+        state = odom_state(odometry_from_xauv_state(0, STATE))
+        expected = [core.step(k * DT, eta=state[:5], nu=state[5:], wrench=w).estimate
+                    for k, w in ((1, (0.0,) * 5), (2, (5.0,) * 5), (3, (7.0,) * 5))]
+        assert [wrench5_from_message(m) for m in sent] == [
+            wrench5_from_message(wrench_message_from_5(0, e)) for e in expected]
+        assert node.health.total_rejected == 0
+    finally:
+        node.destroy_node()
+
+
 def test_ndo_rejects_bad_inputs(context):
     node = ROV5NDONode(context=context)
     try:
@@ -335,7 +361,7 @@ def test_ndo_rejects_bad_inputs(context):
         node.on_odom(bad)
         node.on_odom(odometry_from_xauv_state(DT, STATE))                # repeated
         assert len(sent) == 1
-        assert node.health.rejected["wrench/command"] == 2 and node.health.rejected["odom"] == 2
+        assert node.health.rejected["wrench/applied"] == 2 and node.health.rejected["odom"] == 2
         node.on_wrench(wrench_message_from_5(DT, (1.0,) * 5))
         node.on_odom(odometry_from_xauv_state(2 * DT, STATE))
         assert len(sent) == 2 and all(math.isfinite(x) for x in wrench5_from_message(sent[-1]))
