@@ -22,33 +22,19 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from controller_nodes.arm6_laws import law_spec, make_law
+from controller_nodes.arm6_laws import make_law
 from guidance_node.arm6_reference import Arm6Reference, Arm6ReferenceConfig
 from marine_msgs_py.arm6_messages import (
     joint_command_from_message, joint_command_message, joint_reference_from_message, joint_reference_message,
     joint_states_from_message, joint_states_message,
 )
 from marine_msgs_py.cdr import decode
-from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.parameters import unknown_parameters
-from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS
 from marine_tools import scenario as scenario_file
-from plant_sim_node.arm6_failsafe import ARM6_FAIL_SAFE_PARAMETERS
-from plant_sim_node.lockstep_plant import LOCKSTEP_PLANT_PARAMETERS
 from marine_vehicles.arm6.plant import Arm6Plant, Arm6PlantConfig
 
-__all__ = ["Arm6Run", "EXECUTABLES", "load_sections", "main", "run_loop", "through_cdr"]
+__all__ = ["Arm6Run", "load_sections", "main", "run_loop", "run_scenario", "sections_of", "through_cdr"]
 
 _JOINT_STATE = "sensor_msgs/msg/JointState"
-
-#: Node section of the scenario file -> ``package/executable`` of that node.
-EXECUTABLES = {
-    "plant": "plant_sim_node/arm6_plant",
-    "guidance": "guidance_node/arm6_reference",
-    "controller": "controller_nodes/arm6_controller",
-    "recorder": "marine_bags/recorder",
-}
-
 
 def through_cdr(data: bytes) -> Any:
     """What a node reads of JointState CDR bytes a node published (the decoder the nodes use)."""
@@ -56,21 +42,13 @@ def through_cdr(data: bytes) -> Any:
 
 
 def load_sections(name: str | Path) -> dict[str, dict[str, Any]]:
-    """Scenario (name or file) -> ``{section: {dotted.name: value}}``, unknown parameters refused."""
-    scenario = scenario_file.load_scenario(name)
-    sections = {s: scenario.parameters(s) for s in scenario.sections if s != "/**"}
-    method = sections.get("controller", {}).get("method", "ftppsmc_is")
-    specs = {
-        "plant": (*Arm6PlantConfig.PARAMETERS, *LOCKSTEP_PLANT_PARAMETERS, *ARM6_FAIL_SAFE_PARAMETERS),
-        "guidance": (*Arm6ReferenceConfig.PARAMETERS, *SYNC_NODE_PARAMETERS),
-        "controller": (*law_spec(method).parameters, *SYNC_NODE_PARAMETERS),
-    }
-    for node, node_specs in specs.items():
-        extra = unknown_parameters(sections.get(node, {}), node_specs, ignored=("method",) if node == "controller" else ())
-        if extra:
-            msg = f"scenario {scenario.path}: section '{node}' has unknown parameters {extra}"
-            raise ParameterError(msg)
-    return sections
+    """Scenario (name or file) -> ``{section: {dotted.name: value}}`` (the loader refuses unknown names)."""
+    return sections_of(scenario_file.load_scenario(name))
+
+
+def sections_of(scenario: scenario_file.Scenario) -> dict[str, dict[str, Any]]:
+    """The flat parameters of every node section of a loaded scenario."""
+    return {s: scenario.parameters(s) for s in scenario.sections if s not in ("/**", "scenario")}
 
 
 @dataclass
@@ -173,6 +151,11 @@ def run_loop(sections: Mapping[str, Mapping[str, Any]], *, duration: float | Non
                  "controller": clocks["controller"][:m]},
         **optional,
     )
+
+
+def run_scenario(scenario: scenario_file.Scenario, *, duration: float | None = None) -> Arm6Run:
+    """The registry's in-process runner: :func:`run_loop` on a loaded scenario."""
+    return run_loop(sections_of(scenario), duration=duration)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -4,6 +4,7 @@
 # ROS 2 params-file layout: one section per node; the in-process loop reads the same file.
 scenario:
   ros__parameters:
+    vehicle: arm6
     name: arm6_ee_track_aftsmc
     description: "Seed 000 end-effector helix, 10 s (SPEC 8.4), baseline AFTSMC"
     executables: [plant_sim_node/arm6_plant, guidance_node/arm6_reference, controller_nodes/arm6_controller, marine_bags/recorder]

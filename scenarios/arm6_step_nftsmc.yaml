@@ -3,6 +3,7 @@
 # ROS 2 params-file layout: one section per node; the in-process loop reads the same file.
 scenario:
   ros__parameters:
+    vehicle: arm6
     name: arm6_step_nftsmc
     description: "Seed 000 joint step 0 -> 0.8 rad (SPEC 8.4), baseline NFTSMC"
     executables: [plant_sim_node/arm6_plant, guidance_node/arm6_reference, controller_nodes/arm6_controller, marine_bags/recorder]

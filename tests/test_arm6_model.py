@@ -189,7 +189,7 @@ def test_plant_clips_and_counts_saturated_commands_and_rejects_nan():
     plant.step([500.0, -500.0, 0.0, 0.0, 0.0, 0.0])
     assert plant.applied_torque.tolist() == [150.0, -200.0, 0.0, 0.0, 0.0, 0.0]
     assert plant.saturated_steps == 1
-    state = plant.state.copy()
+    state = plant.state
     with pytest.raises(MessageRejected):
         plant.step([math.nan, 0.0, 0.0, 0.0, 0.0, 0.0])
     with pytest.raises(MessageRejected):
@@ -296,7 +296,7 @@ def test_plant_against_independent_newton_euler():
     for k, (q, v) in enumerate(STATES):
         u = RNG.uniform(-20.0, 20.0, 6)
         t = 0.37 * k
-        xdot = derivative(t, np.concatenate([q, v]), u, params)
+        xdot = np.array(derivative(t, tuple(np.concatenate([q, v]).tolist()), u.tolist(), params))
         np.testing.assert_array_equal(xdot[:6], v)
         applied = u - friction_torque(v, params) + disturbance_torque(t, params)
         tau_ne = _newton_euler(q, v, xdot[6:], t)

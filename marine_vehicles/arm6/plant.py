@@ -1,4 +1,5 @@
-"""Plant core of the SPEC 8.4 arm: ``derivative(t, x, u, params)`` and fixed-step RK4.
+"""Plant core of the SPEC 8.4 arm: ``derivative(t, x, u, params)`` stepped by the shared RK4
+(:func:`marine_vehicles.integration.rk4_integrate`).
 
 State layout (named, :data:`STATE_NAMES`): x = [q1..q6, qdot1..qdot6] (rad, rad/s); input u = the
 saturated joint torque command (N m), held over the control period (zero-order hold).  The joint
@@ -12,7 +13,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Callable, Mapping, Sequence
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 
@@ -20,13 +21,15 @@ from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_vector
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.timeutil import ns_from_seconds
+from marine_vehicles.integration import rk4_integrate
+from marine_vehicles.sim_clock import SimClock, substeps_per_period
 from marine_vehicles.arm6.description import Arm6Description, load_arm6_description
 from marine_vehicles.arm6.kinematics import Arm6Kinematics, quaternion_from_rotation
 from marine_vehicles.arm6.model import ADDED_MASS_MODES, Arm6Dynamics
 
 __all__ = [
     "ARM6_PLANT_PARAMETERS", "Arm6Plant", "Arm6PlantConfig", "Arm6PlantParams", "POSITION", "STATE_NAMES",
-    "VELOCITY", "derivative", "disturbance_torque", "friction_torque", "joint_torque", "rk4_step", "wrap_angles",
+    "VELOCITY", "derivative", "disturbance_torque", "friction_torque", "joint_torque",
 ]
 
 #: Named state layout: positions then velocities.
@@ -46,11 +49,6 @@ ARM6_PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("friction", True, "Stribeck + viscous joint friction on"),
     ParameterSpec("disturbance", True, "time-varying joint disturbance d(t) on"),
 )
-
-
-def wrap_angles(q: np.ndarray) -> np.ndarray:
-    """Angles wrapped to [-pi, pi) (Fossen's ssa, element-wise)."""
-    return (q + math.pi) % (2.0 * math.pi) - math.pi
 
 
 @dataclass(frozen=True)
@@ -127,24 +125,12 @@ def joint_torque(t: float, qdot: Sequence[float], u: Sequence[float], params: Ar
     return np.array(tau)
 
 
-def derivative(t: float, x: np.ndarray, u: np.ndarray, params: Arm6PlantParams) -> np.ndarray:
+def derivative(t: float, x: Sequence[float], u: Sequence[float], params: Arm6PlantParams) -> tuple[float, ...]:
     """x_dot = [qdot, q_ddot] for the saturated torque command ``u`` held at time ``t``."""
-    q, qdot = x[POSITION], x[VELOCITY]
-    tau = joint_torque(t, qdot.tolist(), u, params)
-    return np.concatenate((qdot, params.dynamics.acceleration(q, qdot, tau)))
-
-
-def rk4_step(f: Callable[[float, np.ndarray, Any, Any], np.ndarray], t: float, x: np.ndarray, u: Any, h: float,
-             params: Any) -> np.ndarray:
-    """One classical RK4 step of x_dot = f(t, x, u, params) with u held (zero-order hold).
-
-    Same signature as the shared ``marine_vehicles.integration.rk4_step``: swapping is one import.
-    """
-    k1 = f(t, x, u, params)
-    k2 = f(t + 0.5 * h, x + (0.5 * h) * k1, u, params)
-    k3 = f(t + 0.5 * h, x + (0.5 * h) * k2, u, params)
-    k4 = f(t + h, x + h * k3, u, params)
-    return x + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
+    qdot = x[VELOCITY]
+    tau = joint_torque(t, qdot, u, params)
+    qddot = params.dynamics.acceleration(np.array(x[POSITION]), np.array(qdot), tau)
+    return (*qdot, *qddot.tolist())
 
 
 def _six(p: Mapping[str, Any], name: str) -> np.ndarray:
@@ -163,7 +149,7 @@ class Arm6PlantConfig:
     control_period_ns: int
     substeps: int
     duration_ns: int
-    initial_state: np.ndarray
+    initial_state: tuple[float, ...]
     added_mass: str
     drag: bool
     friction: bool
@@ -176,12 +162,7 @@ class Arm6PlantConfig:
         """Build from a flat parameter mapping (node parameters or a scenario section)."""
         p = resolve_parameters(ARM6_PLANT_PARAMETERS, given)
         description = load_arm6_description(p["vehicle_file"] or None)
-        period_ns = ns_from_seconds(p["control_period"])
-        step_ns = ns_from_seconds(p["integration_step"])
-        if step_ns <= 0 or period_ns % step_ns != 0:
-            msg = (f"parameter 'integration_step' = {p['integration_step']} must divide "
-                   f"'control_period' = {p['control_period']}")
-            raise ParameterError(msg)
+        period_ns, substeps = substeps_per_period(p["control_period"], p["integration_step"])
         if p["added_mass"] not in ADDED_MASS_MODES:
             msg = f"parameter 'added_mass' = {p['added_mass']!r} breaks the rule added_mass in {ADDED_MASS_MODES}"
             raise ParameterError(msg)
@@ -189,51 +170,35 @@ class Arm6PlantConfig:
         if np.any(np.abs(q0) > description.joint_limit):
             msg = f"parameter 'initial_position' = {q0.tolist()} breaks the rule |q| <= {description.joint_limit}"
             raise ParameterError(msg)
-        return cls(description=description, control_period_ns=period_ns, substeps=period_ns // step_ns,
-                   duration_ns=ns_from_seconds(p["duration"]), initial_state=np.concatenate((q0, v0)),
+        return cls(description=description, control_period_ns=period_ns, substeps=substeps,
+                   duration_ns=ns_from_seconds(p["duration"]), initial_state=(*q0.tolist(), *v0.tolist()),
                    added_mass=p["added_mass"], drag=p["drag"], friction=p["friction"], disturbance=p["disturbance"])
 
 
-class Arm6Plant:
+class Arm6Plant(SimClock):
     """The true arm; :meth:`step` clips the command to the torque limits and integrates one period."""
 
     def __init__(self, config: Arm6PlantConfig) -> None:
+        super().__init__(config.control_period_ns, config.duration_ns)
         self.config = config
         self.params = Arm6PlantParams.build(config.description, added_mass=config.added_mass, drag=config.drag,
                                             friction=config.friction, disturbance=config.disturbance)
         self.torque_limit = np.asarray(config.description.torque_limit, dtype=float)
-        self.state = config.initial_state.copy()
+        self.state: tuple[float, ...] = config.initial_state
         self.applied_torque = np.zeros(6)
         self.saturated_steps = 0
         self.kinematics = Arm6Kinematics(config.description)
-        self._step = 0
-
-    # --- sim clock (integer steps of the control period, SPEC 4) -----------------------------
-    @property
-    def time_ns(self) -> int:
-        """Sim time of the current state (integer ns)."""
-        return self._step * self.config.control_period_ns
-
-    @property
-    def time(self) -> float:
-        """Sim time of the current state (s)."""
-        return self.time_ns * 1e-9
-
-    @property
-    def finished(self) -> bool:
-        """True once the scenario duration is reached."""
-        return self.time_ns >= self.config.duration_ns
 
     # --- outputs ----------------------------------------------------------------------------
     @property
     def position(self) -> np.ndarray:
         """q (rad)."""
-        return self.state[POSITION]
+        return np.array(self.state[POSITION])
 
     @property
     def velocity(self) -> np.ndarray:
         """qdot (rad/s)."""
-        return self.state[VELOCITY]
+        return np.array(self.state[VELOCITY])
 
     def disturbance(self) -> np.ndarray:
         """d(t) at the current time (zeros when off), N m."""
@@ -254,11 +219,9 @@ class Arm6Plant:
         if np.any(applied != tau):
             self.saturated_steps += 1
         h = self.config.control_period_ns * 1e-9 / self.config.substeps
-        t0 = self.time
-        x = self.state
-        for j in range(self.config.substeps):
-            x = rk4_step(derivative, t0 + j * h, x, applied, h, self.params)
-        x[POSITION] = wrap_angles(x[POSITION])
-        self.state = x
+        x = rk4_integrate(derivative, self.time, self.state, applied.tolist(), self.params, step=h,
+                          steps=self.config.substeps)
+        q = [(qi + math.pi) % (2.0 * math.pi) - math.pi for qi in x[POSITION]]
+        self.state = (*q, *x[VELOCITY])
         self.applied_torque = applied
-        self._step += 1
+        self.advance()
