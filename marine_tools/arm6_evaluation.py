@@ -28,7 +28,7 @@ import numpy as np
 from marine_tools.arm6_loop import Arm6Run
 
 __all__ = [
-    "Arm6Metrics", "evaluate_run", "format_metrics", "funnel_violations", "overshoot", "plot_run", "run_from_bag",
+    "Arm6Metrics", "evaluate_run", "format_metrics", "funnel_violations", "main", "overshoot", "plot_run", "run_from_bag",
     "saturated_time", "settling_time", "steady_error", "torque_variation",
 ]
 
@@ -142,7 +142,8 @@ def format_metrics(m: Arm6Metrics) -> str:
 
 
 def run_from_bag(bag_dir: str | Path, method: str = "") -> Arm6Run:
-    """The samples of a recorded arm run, stamp-aligned on ``joint_states`` (SPEC 6: from the bag)."""
+    """The samples of a recorded arm run, stamp-aligned on ``joint_states`` (SPEC 6: from the bag);
+    ``method`` defaults to the controller's of the scenario the bag stores."""
     from marine_bags.reader import BagReader, stamp_ns
     from marine_msgs_py.arm6_messages import (
         funnel_from_message, joint_command_from_message, joint_efforts_from_message, joint_reference_from_message,
@@ -156,6 +157,9 @@ def run_from_bag(bag_dir: str | Path, method: str = "") -> Arm6Run:
         return {stamp_ns(m): m for _, m in reader.read_topic(topic)}
 
     with BagReader(bag_dir) as reader:
+        if not method:
+            from marine_tools.replay import scenario_of_bag
+            method = str(scenario_of_bag(reader).parameters("controller").get("method", "ftppsmc_is"))
         states = by_stamp(reader, "/joint_states")
         reference = by_stamp(reader, "/joint_reference")
         commands = by_stamp(reader, "/joint_commands")
@@ -237,3 +241,24 @@ def plot_run(run: Arm6Run, directory: str | Path, name: str) -> list[Path]:
     fig.savefig(paths[-1], dpi=90)
     plt.close(fig)
     return paths
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m marine_tools.arm6_evaluation BAG [--plots DIR]``: the metrics of an arm bag."""
+    import argparse
+
+    parser = argparse.ArgumentParser(description=main.__doc__)
+    parser.add_argument("bag", type=Path, help="rosbag2 directory of an arm run")
+    parser.add_argument("--plots", type=Path, default=None, help="write PNG plots into this directory")
+    args = parser.parse_args(argv)
+    run = run_from_bag(args.bag)
+    print(f"{args.bag} ({run.method}): {len(run.t)} samples to t = {run.t[-1]:.3f} s")
+    print(format_metrics(evaluate_run(run)))
+    if args.plots is not None:
+        for path in plot_run(run, args.plots, args.bag.name):
+            print(f"wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -311,3 +311,22 @@ def test_fast_variant_differs_from_exact_by_a_bounded_amount():
         assert not np.allclose(a_exact, a_fast)
         ratio = np.diag(fast.mass_matrix(q)) / np.diag(exact.mass_matrix(q))
         assert np.all(ratio > 1.0) and np.all(ratio < 1.2)
+
+
+def test_urdf_export_gives_the_same_kinematics_and_inertia(tmp_path):
+    from marine_vehicles.arm6.urdf import urdf_text
+
+    path = tmp_path / "arm6.urdf"
+    path.write_text(urdf_text(DESC))
+    exported = pin.buildModelFromUrdf(str(path))
+    ours = build_model(DESC)
+    assert exported.nq == 6
+    de, do = exported.createData(), ours.createData()
+    for q, _ in STATES:
+        pin.framesForwardKinematics(exported, de, q)
+        pin.framesForwardKinematics(ours, do, q)
+        tool_e, tool_o = de.oMf[exported.getFrameId("tool")], do.oMf[ours.getFrameId("tool")]
+        np.testing.assert_allclose(tool_e.translation, tool_o.translation, atol=1e-12)
+        np.testing.assert_allclose(tool_e.rotation, tool_o.rotation, atol=1e-12)
+        m_e = pin.crba(exported, de, q) + np.diag(DESC.armature)     # URDF has no armature
+        np.testing.assert_allclose(m_e, pin.crba(ours, do, q), atol=1e-10)

@@ -1,0 +1,276 @@
+rosbag2_bagfile_information:
+  version: 9
+  storage_identifier: mcap
+  duration:
+    nanoseconds: 300000000
+  starting_time:
+    nanoseconds_since_epoch: 0
+  message_count: 2110
+  topics_with_message_count:
+  - topic_metadata:
+      name: /clock
+      type: rosgraph_msgs/msg/Clock
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_692f7a66e93a3c83e71765d033b60349ba68023a8c689a79e48078bcb5c58564
+    message_count: 301
+  - topic_metadata:
+      name: /joint_states
+      type: sensor_msgs/msg/JointState
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+    message_count: 301
+  - topic_metadata:
+      name: /joint_reference
+      type: sensor_msgs/msg/JointState
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+    message_count: 301
+  - topic_metadata:
+      name: /joint_commands
+      type: sensor_msgs/msg/JointState
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+    message_count: 301
+  - topic_metadata:
+      name: /disturbance/truth
+      type: sensor_msgs/msg/JointState
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+    message_count: 301
+  - topic_metadata:
+      name: /ee_pose
+      type: geometry_msgs/msg/PoseStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
+    message_count: 301
+  - topic_metadata:
+      name: /ee_pose/desired
+      type: geometry_msgs/msg/PoseStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
+    message_count: 301
+  - topic_metadata:
+      name: /controller/funnel
+      type: sensor_msgs/msg/JointState
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+    message_count: 0
+  - topic_metadata:
+      name: /controller/auxiliary
+      type: sensor_msgs/msg/JointState
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+    message_count: 0
+  - topic_metadata:
+      name: /diagnostics
+      type: diagnostic_msgs/msg/DiagnosticArray
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
+    message_count: 3
+  compression_format: ''
+  compression_mode: ''
+  relative_file_paths:
+  - arm6_step_nftsmc_0.mcap
+  files:
+  - path: arm6_step_nftsmc_0.mcap
+    starting_time:
+      nanoseconds_since_epoch: 0
+    duration:
+      nanoseconds: 300000000
+    message_count: 2110
+  custom_data:
+    marine.package_version: 0.1.0
+    marine.git_commit: c6a7af64a377998ab2250b6684d6dec77e881a44-dirty
+    marine.scenario_file: /tmp/golden-arm6_step_nftsmc-17iil5f7/logs/arm6_step_nftsmc.yaml
+    marine.scenario: "# /work/wt/arm6/scenarios/arm6_step_nftsmc.yaml with the run's\
+      \ overrides\nscenario:\n  ros__parameters:\n    vehicle: arm6\n    name: arm6_step_nftsmc\n\
+      \    description: Seed 000 joint step 0 -> 0.8 rad (SPEC 8.4), baseline NFTSMC\n\
+      \    executables:\n    - plant_sim_node/arm6_plant\n    - guidance_node/arm6_reference\n\
+      \    - controller_nodes/arm6_controller\n    - marine_bags/recorder\nplant:\n\
+      \  ros__parameters:\n    use_sim_time: false\n    vehicle_file: ''\n    control_period:\
+      \ 0.001\n    integration_step: 0.001\n    duration: 0.3\n    initial_position:\n\
+      \    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    initial_velocity:\n\
+      \    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    added_mass:\
+      \ exact\n    drag: true\n    friction: true\n    disturbance: true\n    min_subscribers_per_output:\
+      \ 1\n    min_subscribers: 3\nguidance:\n  ros__parameters:\n    use_sim_time:\
+      \ true\n    trajectory: joint_step\n    step:\n      target:\n      - 0.8\n\
+      \      - 0.8\n      - 0.8\n      - 0.8\n      - 0.8\n      - 0.8\ncontroller:\n\
+      \  ros__parameters:\n    use_sim_time: true\n    method: nftsmc\n    nftsmc:\n\
+      \      k1: 1.0\n      g1: 2.0\n      k2: 0.5\n      g2: 1.5\n      c1:\n   \
+      \   - 20.0\n      - 20.0\n      - 20.0\n      - 20.0\n      - 20.0\n      -\
+      \ 20.0\n      c2:\n      - 10.0\n      - 10.0\n      - 10.0\n      - 10.0\n\
+      \      - 10.0\n      - 10.0\n      rho: 0.5\n      switching:\n      - 5.0\n\
+      \      - 5.0\n      - 15.0\n      - 150.0\n      - 150.0\n      - 150.0\n  \
+      \    boundary: 0.0\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n\
+      \    topics:\n    - /clock\n    - joint_states\n    - joint_reference\n    -\
+      \ joint_commands\n    - disturbance/truth\n    - ee_pose\n    - ee_pose/desired\n\
+      \    - controller/funnel\n    - controller/auxiliary\n    - diagnostics\n  \
+      \  topic_types:\n    - disturbance/truth=sensor_msgs/msg/JointState\n    - ee_pose=geometry_msgs/msg/PoseStamped\n\
+      \    - ee_pose/desired=geometry_msgs/msg/PoseStamped\n    - controller/funnel=sensor_msgs/msg/JointState\n\
+      \    - controller/auxiliary=sensor_msgs/msg/JointState\n    output_dir: /work/wt/arm6/bags/arm6_step_nftsmc\n\
+      \    scenario_file: /tmp/golden-arm6_step_nftsmc-17iil5f7/logs/arm6_step_nftsmc.yaml\n"
+    marine.vehicle: arm6
+    marine.scenario_name: arm6_step_nftsmc
+    marine.recorder_node: /recorder
+    marine.state: closed
+  ros_distro: jazzy
