@@ -24,15 +24,15 @@ Euler step of dt with the Delta_s of the previous step before the current torque
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from controller_nodes.arm6_common import (
-    Arm6LawOutput, StepClock, check_inputs, positive_six, sig_array, torque_limits, wrapped_error,
-)
+from controller_nodes.arm6_common import Arm6LawOutput, StepClock, check_inputs, positive_six, torque_limits, wrapped_error
 from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.mathutils import sig
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_vehicles.arm6.description import load_arm6_description
 from marine_vehicles.arm6.nominal import NominalArm6
@@ -72,37 +72,32 @@ FTPPSMC_PARAMETERS: tuple[ParameterSpec, ...] = (
 )
 
 
-def ppf(t: float, rho0: np.ndarray, rho_inf: np.ndarray, settling_time: float,
-        kappa: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(rho, rho_dot, rho_ddot) of the PPF at time t (SPEC 8.4)."""
+def ppf(t: float, rho0: float, rho_inf: float, settling_time: float, kappa: float) -> tuple[float, float, float]:
+    """(rho, rho_dot, rho_ddot) of the PPF at time t for one joint (SPEC 8.4)."""
     if t >= settling_time:
-        zero = np.zeros_like(rho_inf)
-        return rho_inf.copy(), zero, zero.copy()
+        return rho_inf, 0.0, 0.0
     tau = t / settling_time
     one = 1.0 - tau
     span = rho0 - rho_inf
-    rho = span * one ** kappa * (1.0 + kappa * tau) + rho_inf
     gain = kappa * (kappa + 1.0) / settling_time
+    rho = span * one ** kappa * (1.0 + kappa * tau) + rho_inf
     rho_dot = -span * gain * tau * one ** (kappa - 1.0)
     rho_ddot = -span * gain / settling_time * (one ** (kappa - 1.0) - (kappa - 1.0) * tau * one ** (kappa - 2.0))
     return rho, rho_dot, rho_ddot
 
 
-def funnel(rho: np.ndarray, rho_dot: np.ndarray, rho_ddot: np.ndarray, rho_inf: np.ndarray, delta: float,
-           side: np.ndarray) -> tuple[tuple[np.ndarray, ...], tuple[np.ndarray, ...]]:
-    """((b_L, b_L', b_L''), (b_U, b_U', b_U'')): leading side rho on the side of e(0) (``side`` +1:
-    e(0) >= 0, upper), overshoot side rho_inf + delta (rho - rho_inf) on the other."""
+def funnel(rho: float, rho_dot: float, rho_ddot: float, rho_inf: float, delta: float,
+           side: float) -> tuple[float, float, float, float, float, float]:
+    """(b_L, b_L', b_L'', b_U, b_U', b_U'') of one joint: leading side rho on the side e(0) starts
+    (``side`` +1: e(0) >= 0, the upper bound leads), overshoot side rho_inf + delta (rho - rho_inf)."""
     over = (rho_inf + delta * (rho - rho_inf), delta * rho_dot, delta * rho_ddot)
     lead = (rho, rho_dot, rho_ddot)
-    up = side > 0
-    lower = tuple(np.where(up, o, l) for o, l in zip(over, lead))
-    upper = tuple(np.where(up, l, o) for o, l in zip(over, lead))
-    return lower, upper   # type: ignore[return-value]
+    return (*over, *lead) if side > 0.0 else (*lead, *over)
 
 
-def mapping(e: np.ndarray, beta_lower: np.ndarray, beta_upper: np.ndarray) -> np.ndarray:
+def mapping(e: float, beta_lower: float, beta_upper: float) -> float:
     """z = 1/2 [ln(1 + e / beta_L) - ln(1 - e / beta_U)] (beta = c b)."""
-    return 0.5 * (np.log1p(e / beta_lower) - np.log1p(-e / beta_upper))
+    return 0.5 * (math.log1p(e / beta_lower) - math.log1p(-e / beta_upper))
 
 
 class BHPSurface:
@@ -122,19 +117,15 @@ class BHPSurface:
         ddg = a * p * (p - 1.0) * x ** (p - 2.0) + b * q * (q - 1.0) * x ** (q - 2.0)
         return g ** k, k * g ** (k - 1.0) * dg, k * (k - 1.0) * g ** (k - 2.0) * dg * dg + k * g ** (k - 1.0) * ddg
 
-    def value_and_slope(self, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(psi(z), psi'(z)) element-wise."""
+    def value_and_slope(self, z: float) -> tuple[float, float]:
+        """(psi(z), psi'(z))."""
+        az = abs(z)
+        if az < self.phi:
+            return self.l1 * z + self.l2 * z * az + self.l3 * z * z * z, self.l1 + 2.0 * self.l2 * az + 3.0 * self.l3 * z * z
         a, b, p, q, k = self.alpha, self.beta, self.p, self.q, self.k
-        x = np.maximum(np.abs(z), self.phi)          # the outer branch only where |z| >= phi
-        g = a * x ** p + b * x ** q
-        dg = a * p * x ** (p - 1.0) + b * q * x ** (q - 1.0)
-        outer_value = np.sign(z) * g ** k
-        outer_slope = k * g ** (k - 1.0) * dg
-        az = np.abs(z)
-        patch_value = self.l1 * z + self.l2 * z * az + self.l3 * z ** 3
-        patch_slope = self.l1 + 2.0 * self.l2 * az + 3.0 * self.l3 * z * z
-        inner = az < self.phi
-        return np.where(inner, patch_value, outer_value), np.where(inner, patch_slope, outer_slope)
+        g = a * az ** p + b * az ** q
+        dg = a * p * az ** (p - 1.0) + b * q * az ** (q - 1.0)
+        return math.copysign(g ** k, z), k * g ** (k - 1.0) * dg
 
 
 @dataclass(frozen=True)
@@ -142,7 +133,7 @@ class FTPPSMCConfig:
     """Validated FT-PP-SMC-IS gains (SPEC 8.4 starting values by default)."""
 
     vehicle_file: str
-    rho_inf: np.ndarray
+    rho_inf: tuple[float, ...]
     settling_time: float
     kappa: float
     delta: float
@@ -151,8 +142,8 @@ class FTPPSMCConfig:
     error_clip: float
     surface: tuple[float, float, float, float, float, float]   # alpha, beta, p, q, k, phi
     reaching: tuple[float, float, float, float, float]         # k1, r1, k2, r2, k_zeta
-    d_bar: np.ndarray
-    phi_q: np.ndarray
+    d_bar: tuple[float, ...]
+    phi_q: tuple[float, ...]
     auxiliary_enabled: bool
     auxiliary: tuple[float, float, float, float, float, float]  # a1, r1, a2, r2, chi, limit
 
@@ -176,13 +167,13 @@ class FTPPSMCConfig:
             raise ParameterError(msg)
         return cls(
             vehicle_file=p["vehicle_file"],
-            rho_inf=positive_six(p, _P + "ppf.rho_inf"),
+            rho_inf=tuple(positive_six(p, _P + "ppf.rho_inf").tolist()),
             settling_time=p[_P + "ppf.settling_time"], kappa=p[_P + "ppf.kappa"], delta=p[_P + "ppf.delta"],
             initial_ratio=p[_P + "ppf.initial_ratio"], conservatism=p[_P + "ppf.conservatism"],
             error_clip=p[_P + "error_clip"],
             surface=surface,  # type: ignore[arg-type]
             reaching=tuple(p[_P + "reaching." + n] for n in ("k1", "r1", "k2", "r2", "k_zeta")),  # type: ignore[arg-type]
-            d_bar=d_bar, phi_q=positive_six(p, _P + "robust.phi_q"),
+            d_bar=tuple(d_bar.tolist()), phi_q=tuple(positive_six(p, _P + "robust.phi_q").tolist()),
             auxiliary_enabled=p[_P + "auxiliary.enabled"],
             auxiliary=tuple(p[_P + "auxiliary." + n] for n in ("k1", "r1", "k2", "r2", "chi", "limit")),  # type: ignore[arg-type]
         )
@@ -198,68 +189,83 @@ class FTPPSMCIS:
         self.limit = torque_limits(description)
         self.surface = BHPSurface(*config.surface)
         self.clock = StepClock()
-        self.rho0: np.ndarray | None = None
-        self.side: np.ndarray | None = None
-        self.zeta = np.zeros(6)
-        self._delta_s = np.zeros(6)
+        self.rho0: tuple[float, ...] | None = None
+        self.side: tuple[float, ...] | None = None
+        self.zeta: tuple[float, ...] = (0.0,) * 6
+        self._delta_s: tuple[float, ...] = (0.0,) * 6
 
-    def bounds(self, t: float) -> tuple[np.ndarray, np.ndarray]:
-        """(b_L(t), b_U(t)) of the funnel (after the first step fixed rho0 and the side)."""
+    def bounds(self, t: float) -> tuple[tuple[float, ...], tuple[float, ...]]:
+        """(b_L(t), b_U(t)) per joint (after the first step fixed rho0 and the side)."""
         if self.rho0 is None or self.side is None:
             msg = "the funnel is defined by the first step"
             raise RuntimeError(msg)
         c = self.config
-        lower, upper = funnel(*ppf(t, self.rho0, c.rho_inf, c.settling_time, c.kappa), c.rho_inf, c.delta, self.side)
-        return lower[0], upper[0]
+        rows = [funnel(*ppf(t, r0, ri, c.settling_time, c.kappa), ri, c.delta, sd)
+                for r0, ri, sd in zip(self.rho0, c.rho_inf, self.side)]
+        return tuple(r[0] for r in rows), tuple(r[3] for r in rows)
 
     def step(self, stamp_ns: int, *, position: Sequence[float], velocity: Sequence[float],
              reference_position: Sequence[float], reference_velocity: Sequence[float],
              reference_acceleration: Sequence[float]) -> Arm6LawOutput:
-        """One control step at ``stamp_ns``; MessageRejected (state unchanged) on bad inputs."""
+        """One control step at ``stamp_ns``; MessageRejected (state unchanged) on bad inputs.
+
+        The per-joint arithmetic runs on plain floats (six joints: numpy's per-call overhead would
+        cost several times the arithmetic); only M0 and n0 are matrices.
+        """
         c = self.config
         t, dt = self.clock.peek(stamp_ns)
         x = check_inputs(position, velocity, reference_position, reference_velocity, reference_acceleration)
-        e = wrapped_error(x.q, x.q_d)
-        edot = x.qdot - x.qdot_d
-        rho0 = self.rho0 if self.rho0 is not None else np.maximum(np.abs(e) / c.initial_ratio, c.rho_inf)
-        side = self.side if self.side is not None else np.where(e >= 0.0, 1.0, -1.0)
+        e_all = wrapped_error(x.q, x.q_d).tolist()
+        edot_all = (x.qdot - x.qdot_d).tolist()
+        rho_inf = c.rho_inf
+        rho0 = self.rho0 if self.rho0 is not None else tuple(
+            max(abs(e) / c.initial_ratio, ri) for e, ri in zip(e_all, rho_inf))
+        side = self.side if self.side is not None else tuple(1.0 if e >= 0.0 else -1.0 for e in e_all)
         zeta = self.zeta
         if c.auxiliary_enabled and dt > 0.0:
             a1, r1, a2, r2, chi, limit = c.auxiliary
-            zeta_dot = -a1 * sig_array(zeta, r1) - a2 * sig_array(zeta, r2) - chi * zeta + self._delta_s
-            zeta = np.clip(zeta + dt * zeta_dot, -limit, limit)
-        (b_l, db_l, ddb_l), (b_u, db_u, ddb_u) = funnel(*ppf(t, rho0, c.rho_inf, c.settling_time, c.kappa),
-                                                        c.rho_inf, c.delta, side)
-        cc = c.conservatism
-        beta_l, dbeta_l, ddbeta_l = cc * b_l, cc * db_l, cc * ddb_l
-        beta_u, dbeta_u, ddbeta_u = cc * b_u, cc * db_u, cc * ddb_u
-        keep = 1.0 - c.error_clip
-        e_c = np.clip(e, -keep * beta_l, keep * beta_u)
-        u_l, u_u = beta_l + e_c, beta_u - e_c
-        z = mapping(e_c, beta_l, beta_u)
-        gain = 0.5 * (1.0 / u_l + 1.0 / u_u)
-        gain0 = 0.5 * (1.0 / beta_l + 1.0 / beta_u)
-        r = 0.5 * (dbeta_l / u_l - dbeta_l / beta_l - dbeta_u / u_u + dbeta_u / beta_u)
-        du_l, du_u = dbeta_l + edot, dbeta_u - edot
-        dgain = -0.5 * (du_l / u_l ** 2 + du_u / u_u ** 2)
-        dr = 0.5 * (ddbeta_l / u_l - dbeta_l * du_l / u_l ** 2 - ddbeta_l / beta_l + (dbeta_l / beta_l) ** 2
-                    - ddbeta_u / u_u + dbeta_u * du_u / u_u ** 2 + ddbeta_u / beta_u - (dbeta_u / beta_u) ** 2)
-        zdot = gain * edot + r
-        psi, dpsi = self.surface.value_and_slope(z)
-        s = zdot + psi
+            zeta = tuple(min(max(zj + dt * (-a1 * sig(zj, r1) - a2 * sig(zj, r2) - chi * zj + ds), -limit), limit)
+                         for zj, ds in zip(zeta, self._delta_s))
         k1, r1, k2, r2, k_zeta = c.reaching
-        sdot = -k1 * sig_array(s, r1) - k2 * sig_array(s, r2) + k_zeta * zeta
-        eddot = (sdot - dgain * edot - dr - dpsi * zdot) / gain
+        cc, keep, surface = c.conservatism, 1.0 - c.error_clip, self.surface
+        lower, upper, s_all, gain0_all, eddot_all, robust_all = [], [], [], [], [], []
+        for j in range(6):
+            b_l, db_l, ddb_l, b_u, db_u, ddb_u = funnel(*ppf(t, rho0[j], rho_inf[j], c.settling_time, c.kappa),
+                                                        rho_inf[j], c.delta, side[j])
+            beta_l, dbeta_l, ddbeta_l = cc * b_l, cc * db_l, cc * ddb_l
+            beta_u, dbeta_u, ddbeta_u = cc * b_u, cc * db_u, cc * ddb_u
+            e, edot = min(max(e_all[j], -keep * beta_l), keep * beta_u), edot_all[j]
+            u_l, u_u = beta_l + e, beta_u - e
+            z = mapping(e, beta_l, beta_u)
+            gain = 0.5 * (1.0 / u_l + 1.0 / u_u)
+            r = 0.5 * (dbeta_l / u_l - dbeta_l / beta_l - dbeta_u / u_u + dbeta_u / beta_u)
+            du_l, du_u = dbeta_l + edot, dbeta_u - edot
+            dgain = -0.5 * (du_l / (u_l * u_l) + du_u / (u_u * u_u))
+            dr = 0.5 * (ddbeta_l / u_l - dbeta_l * du_l / (u_l * u_l) - ddbeta_l / beta_l + (dbeta_l / beta_l) ** 2
+                        - ddbeta_u / u_u + dbeta_u * du_u / (u_u * u_u) + ddbeta_u / beta_u - (dbeta_u / beta_u) ** 2)
+            zdot = gain * edot + r
+            psi, dpsi = surface.value_and_slope(z)
+            s = zdot + psi
+            sdot = -k1 * sig(s, r1) - k2 * sig(s, r2) + k_zeta * zeta[j]
+            eddot_all.append((sdot - dgain * edot - dr - dpsi * zdot) / gain)
+            gain0 = 0.5 * (1.0 / beta_l + 1.0 / beta_u)
+            gain0_all.append(gain0)
+            s_all.append(s)
+            lower.append(b_l)
+            upper.append(b_u)
+            robust_all.append(c.d_bar[j] * math.tanh(s / (gain0 * c.phi_q[j])))
         mass, bias = self.nominal.mass_and_bias(x.q, x.qdot)
-        demanded = mass @ (x.qddot_d + eddot) + bias - c.d_bar * np.tanh(s / (gain0 * c.phi_q))
+        demanded = mass @ (x.qddot_d + np.array(eddot_all)) + bias - np.array(robust_all)
         torque = np.clip(demanded, -self.limit, self.limit)
-        if not (np.all(np.isfinite(torque)) and np.all(np.isfinite(zeta))):
-            msg = f"FT-PP-SMC-IS produced a non-finite torque at {stamp_ns} ns (e = {e.tolist()}): step rejected"
+        if not (np.all(np.isfinite(torque)) and all(map(math.isfinite, zeta))):
+            msg = f"FT-PP-SMC-IS produced a non-finite torque at {stamp_ns} ns (e = {e_all}): step rejected"
             raise MessageRejected(msg)
         clipped = torque - demanded
-        delta_s = gain0 * (self.nominal.inverse_mass(x.q) @ clipped) if np.any(clipped != 0.0) else np.zeros(6)
+        if np.any(clipped != 0.0):
+            delta_s = tuple((np.array(gain0_all) * (self.nominal.inverse_mass(x.q) @ clipped)).tolist())
+        else:
+            delta_s = (0.0,) * 6
         self.clock.commit(stamp_ns)
         self.rho0, self.side, self.zeta, self._delta_s = rho0, side, zeta, delta_s
-        return Arm6LawOutput(tuple(torque.tolist()), tuple(demanded.tolist()), tuple(s.tolist()),
-                             tuple(b_l.tolist()), tuple(b_u.tolist()), tuple(zeta.tolist()))
-
+        return Arm6LawOutput(tuple(torque.tolist()), tuple(demanded.tolist()), tuple(s_all), tuple(lower),
+                             tuple(upper), zeta)

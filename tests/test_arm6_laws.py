@@ -3,12 +3,16 @@
 from __future__ import annotations
 
 import math
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
 from controller_nodes.arm6_aftsmc import AFTSMC, AFTSMCConfig
-from controller_nodes.arm6_ftppsmc import BHPSurface, FTPPSMCConfig, FTPPSMCIS, funnel, mapping, ppf
+from controller_nodes.arm6_ftppsmc import BHPSurface, FTPPSMCConfig, FTPPSMCIS
+from controller_nodes.arm6_ftppsmc import funnel as funnel_1
+from controller_nodes.arm6_ftppsmc import mapping as mapping_1
+from controller_nodes.arm6_ftppsmc import ppf as ppf_1
 from controller_nodes.arm6_laws import ARM6_LAWS, law_spec, make_law
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_vehicles.arm6.description import load_arm6_description
@@ -16,6 +20,15 @@ from marine_vehicles.arm6.nominal import NominalArm6
 
 DESC = load_arm6_description()
 LIMIT = np.array(DESC.torque_limit)
+ppf = np.vectorize(ppf_1)          # the cores work per joint on floats; the tests check six at once
+mapping = np.vectorize(mapping_1)
+
+
+def funnel(*args):
+    out = np.vectorize(funnel_1)(*args)
+    return tuple(out[0:3]), tuple(out[3:6])
+
+
 RHO0 = np.array([1.27, 0.5, 0.3, 0.2, 0.1, 0.08])
 RHO_INF = np.full(6, 0.01)
 
@@ -84,7 +97,8 @@ def test_mapping_zero_monotone_and_inverse():
 # --- BHP surface and its non-singular patch ---------------------------------------------------------
 
 def test_bhp_patch_matches_value_slope_and_curvature_at_phi():
-    surface = BHPSurface(4.0, 2.0, 0.75, 2.0, 0.8, 0.05)
+    scalar = BHPSurface(4.0, 2.0, 0.75, 2.0, 0.8, 0.05)
+    surface = SimpleNamespace(value_and_slope=np.vectorize(scalar.value_and_slope), l1=scalar.l1)
     phi, h = 0.05, 1e-7
     inside, outside = np.array([phi - h]), np.array([phi + h])
     (v_in, s_in), (v_out, s_out) = surface.value_and_slope(inside), surface.value_and_slope(outside)
