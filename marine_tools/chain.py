@@ -23,11 +23,12 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Mapping, MutableMapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Protocol
+from typing import Any, Generic, Protocol, TypeVar
 
 from marine_msgs_py.errors import ParameterError
+from marine_vehicles.sim_clock import SimClock
 
-__all__ = ["Bus", "Chain", "PlantStage", "Stage", "StageTimes", "order_stages"]
+__all__ = ["Bus", "Chain", "ClockedPlantStage", "PlantStage", "Stage", "StageTimes", "order_stages"]
 
 #: topic -> value, as the consuming node's parser would return it.
 Bus = MutableMapping[str, Any]
@@ -65,6 +66,28 @@ class PlantStage(Protocol):
 
     def apply(self, bus: Bus) -> None:
         """Integrate to the next step holding the command inputs read from ``bus``."""
+
+
+PlantCore = TypeVar("PlantCore", bound=SimClock)
+
+
+class ClockedPlantStage(Generic[PlantCore]):
+    """Base of the vehicles' plant stages: name and clock of the wrapped plant core (a SimClock)."""
+
+    name = "plant"
+
+    def __init__(self, plant: PlantCore) -> None:
+        self.plant = plant
+
+    @property
+    def time_ns(self) -> int:
+        """The stamp t_k of the plant's current step."""
+        return self.plant.time_ns
+
+    @property
+    def finished(self) -> bool:
+        """True once the plant has reached its duration."""
+        return self.plant.finished
 
 
 def order_stages(plant: PlantStage, stages: Sequence[Stage]) -> list[Stage]:

@@ -42,7 +42,7 @@ from marine_msgs_py.conversions import (
 )
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5
-from marine_tools.chain import Bus, Chain, StageTimes
+from marine_tools.chain import Bus, Chain, ClockedPlantStage, StageTimes
 from marine_tools.scenario import Scenario, load_scenario
 from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig
 
@@ -57,24 +57,12 @@ def uses_observer(scenario: Scenario) -> bool:
     return OBSERVER_EXECUTABLE in scenario.executables
 
 
-class PlantStage:
+class PlantStage(ClockedPlantStage[ROV5Plant]):
     """``rov5_plant``: publishes ``odom`` (the message the nodes read) at t_k, applies ``wrench/command``
     and then publishes what it applied over [t_k, t_k+1), after its limits, as ``wrench/applied`` (t_k)."""
 
-    name = "plant"
     outputs = (T.ODOM, T.WRENCH_APPLIED)
     inputs = (T.WRENCH_COMMAND,)
-
-    def __init__(self, plant: ROV5Plant) -> None:
-        self.plant = plant
-
-    @property
-    def time_ns(self) -> int:
-        return self.plant.time_ns
-
-    @property
-    def finished(self) -> bool:
-        return self.plant.finished
 
     def publish(self, bus: Bus) -> None:
         bus[T.ODOM] = odometry_from_xauv_state(self.plant.time_ns, self.plant.state)

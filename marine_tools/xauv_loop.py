@@ -64,7 +64,7 @@ from marine_msgs_py.timeutil import seconds_from_ns
 from marine_msgs_py import topics as T
 from marine_msgs_py.topics import ODOM, TOPIC_TYPES
 from marine_tools import evaluation
-from marine_tools.chain import Bus, Chain, StageTimes
+from marine_tools.chain import Bus, Chain, ClockedPlantStage, StageTimes
 from marine_tools import scenario as scenario_file
 from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig
 
@@ -116,24 +116,12 @@ def state_through_odometry(t_ns: int, state: Sequence[float]) -> tuple[float, ..
     return xauv_state_from_odometry(decode(TOPIC_TYPES[ODOM], odometry_from_xauv_state(t_ns, state, serialized=True)))
 
 
-class PlantStage:
+class PlantStage(ClockedPlantStage[XAUVPlant]):
     """The XAUV plant: publishes ``odom`` (the nodes' odometry round trip) and ``actuators/applied``
     (fins at t_k, thrust held over the last period); applies ``actuators/command``."""
 
-    name = "plant"
     outputs = (T.ODOM, T.ACTUATORS_APPLIED)
     inputs = (T.ACTUATORS_COMMAND,)
-
-    def __init__(self, plant: XAUVPlant) -> None:
-        self.plant = plant
-
-    @property
-    def time_ns(self) -> int:
-        return self.plant.time_ns
-
-    @property
-    def finished(self) -> bool:
-        return self.plant.finished
 
     def publish(self, bus: Bus) -> None:
         plant = self.plant

@@ -22,6 +22,7 @@ from marine_vehicles.rov5.model import ROV5Description, ROV5Model, Vector5, load
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_vehicles.integration import rk4_integrate
 from marine_vehicles.sim_clock import SimClock, substeps_per_period
+from marine_vehicles.state5 import initial_state
 
 __all__ = ["PLANT_PARAMETERS", "ROV5Disturbance", "ROV5Plant", "ROV5PlantConfig", "ROV5PlantParams", "derivative"]
 
@@ -99,13 +100,7 @@ class ROV5PlantConfig:
         p = resolve_parameters(PLANT_PARAMETERS, given)
         description = load_rov5_description(p["vehicle_file"] or None)
         period_ns, substeps = substeps_per_period(p["control_period"], p["integration_step"])
-        state = p["initial_state"]
-        if len(state) != 10:
-            msg = f"parameter 'initial_state' has {len(state)} values, expected 10 [x y z theta psi u v w q r]"
-            raise ParameterError(msg)
-        if abs(state[3]) >= 0.5 * _PI - 1e-3:
-            msg = f"parameter 'initial_state' pitch {state[3]} must satisfy |theta| < pi/2 (J of eq. (2) is singular)"
-            raise ParameterError(msg)
+        state = initial_state(p["initial_state"], singular="J of eq. (2)")
         limits = vector_parameter(p, "max_wrench", ("X", "Y", "Z", "M", "N"), broadcast=False)
         if any(x < 0.0 for x in limits):
             msg = f"parameter 'max_wrench' = {limits} breaks the rule max_wrench >= 0 (0 = no limit)"

@@ -19,6 +19,7 @@ from marine_msgs_py.timeutil import ns_from_seconds
 from marine_vehicles.xauv.model import XAUVModel
 from marine_vehicles.integration import rk4_integrate
 from marine_vehicles.sim_clock import SimClock, substeps_per_period
+from marine_vehicles.state5 import initial_state
 
 __all__ = [
     "DisturbanceChannel", "HeldCommand", "PLANT_PARAMETERS", "XAUVDisturbance", "XAUVPlant", "XAUVPlantConfig",
@@ -134,13 +135,7 @@ class XAUVPlantConfig:
         p = resolve_parameters(PLANT_PARAMETERS, given)
         description = load_xauv_description(p["vehicle_file"] or None)
         period_ns, substeps = substeps_per_period(p["control_period"], p["integration_step"])
-        state = p["initial_state"]
-        if len(state) != 10:
-            msg = f"parameter 'initial_state' has {len(state)} values, expected 10 [x y z theta psi u v w q r]"
-            raise ParameterError(msg)
-        if abs(state[3]) >= 0.5 * math.pi - 1e-3:
-            msg = f"parameter 'initial_state' pitch {state[3]} must satisfy |theta| < pi/2 (eq. (7) is singular)"
-            raise ParameterError(msg)
+        state = initial_state(p["initial_state"], singular="eq. (7)")
         fins = p["initial_fins"]
         if len(fins) != 4 or any(abs(f) > description.fins.max_angle for f in fins):
             msg = f"parameter 'initial_fins' = {fins} must be 4 angles within +-{description.fins.max_angle:.4f} rad"
