@@ -86,6 +86,9 @@ def test_unmodified_node_reproduces_the_bag(bags: dict[str, Path], scenario: str
     if (scenario, node) == ("xauv_case2", "observer"):
         steps += 1      # it publishes each stamp's estimates one step ahead, the last one too
     main_outputs = {t: n for t, n in result.compared.items() if t != "/diagnostics"}
+    if scenario.startswith("rov5") and node == "plant":
+        # wrench/applied goes out when a command is applied: every step but the last
+        assert main_outputs.pop("/wrench/applied") == steps - 1, result.compared
     assert main_outputs and all(n == steps for n in main_outputs.values()), result.compared
     assert result.mismatched == result.missing == result.extra == 0
 
