@@ -240,8 +240,8 @@ rosbag2_bagfile_information:
     message_count: 2110
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: c6a7af64a377998ab2250b6684d6dec77e881a44-dirty
-    marine.scenario_file: /tmp/golden-arm6_ee_track_aftsmc-7vwj1r_3/logs/arm6_ee_track_aftsmc.yaml
+    marine.git_commit: 658512ae72103aa247204a4079395024652a94e9-dirty
+    marine.scenario_file: /tmp/golden-arm6_ee_track_aftsmc-91serag3/logs/arm6_ee_track_aftsmc.yaml
     marine.scenario: "# /work/wt/arm6/scenarios/arm6_ee_track_aftsmc.yaml with the\
       \ run's overrides\nscenario:\n  ros__parameters:\n    vehicle: arm6\n    name:\
       \ arm6_ee_track_aftsmc\n    description: Seed 000 end-effector helix, 10 s (SPEC\
@@ -275,7 +275,7 @@ rosbag2_bagfile_information:
       \    - ee_pose=geometry_msgs/msg/PoseStamped\n    - ee_pose/desired=geometry_msgs/msg/PoseStamped\n\
       \    - controller/funnel=sensor_msgs/msg/JointState\n    - controller/auxiliary=sensor_msgs/msg/JointState\n\
       \    output_dir: /work/wt/arm6/bags/arm6_ee_track_aftsmc\n    scenario_file:\
-      \ /tmp/golden-arm6_ee_track_aftsmc-7vwj1r_3/logs/arm6_ee_track_aftsmc.yaml\n"
+      \ /tmp/golden-arm6_ee_track_aftsmc-91serag3/logs/arm6_ee_track_aftsmc.yaml\n"
     marine.vehicle: arm6
     marine.scenario_name: arm6_ee_track_aftsmc
     marine.recorder_node: /recorder

@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 300000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 2109
+  message_count: 2110
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -226,7 +226,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 2
+    message_count: 3
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -237,11 +237,11 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 300000000
-    message_count: 2109
+    message_count: 2110
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: c6a7af64a377998ab2250b6684d6dec77e881a44-dirty
-    marine.scenario_file: /tmp/golden-arm6_ee_track_nftsmc-63eg1k4h/logs/arm6_ee_track_nftsmc.yaml
+    marine.git_commit: 658512ae72103aa247204a4079395024652a94e9-dirty
+    marine.scenario_file: /tmp/golden-arm6_ee_track_nftsmc-mp4a2gb_/logs/arm6_ee_track_nftsmc.yaml
     marine.scenario: "# /work/wt/arm6/scenarios/arm6_ee_track_nftsmc.yaml with the\
       \ run's overrides\nscenario:\n  ros__parameters:\n    vehicle: arm6\n    name:\
       \ arm6_ee_track_nftsmc\n    description: Seed 000 end-effector helix, 10 s (SPEC\
@@ -273,7 +273,7 @@ rosbag2_bagfile_information:
       \  topic_types:\n    - disturbance/truth=sensor_msgs/msg/JointState\n    - ee_pose=geometry_msgs/msg/PoseStamped\n\
       \    - ee_pose/desired=geometry_msgs/msg/PoseStamped\n    - controller/funnel=sensor_msgs/msg/JointState\n\
       \    - controller/auxiliary=sensor_msgs/msg/JointState\n    output_dir: /work/wt/arm6/bags/arm6_ee_track_nftsmc\n\
-      \    scenario_file: /tmp/golden-arm6_ee_track_nftsmc-63eg1k4h/logs/arm6_ee_track_nftsmc.yaml\n"
+      \    scenario_file: /tmp/golden-arm6_ee_track_nftsmc-mp4a2gb_/logs/arm6_ee_track_nftsmc.yaml\n"
     marine.vehicle: arm6
     marine.scenario_name: arm6_ee_track_nftsmc
     marine.recorder_node: /recorder

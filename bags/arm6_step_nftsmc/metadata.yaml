@@ -240,8 +240,8 @@ rosbag2_bagfile_information:
     message_count: 2110
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: c6a7af64a377998ab2250b6684d6dec77e881a44-dirty
-    marine.scenario_file: /tmp/golden-arm6_step_nftsmc-17iil5f7/logs/arm6_step_nftsmc.yaml
+    marine.git_commit: 658512ae72103aa247204a4079395024652a94e9-dirty
+    marine.scenario_file: /tmp/golden-arm6_step_nftsmc-tej6k_wh/logs/arm6_step_nftsmc.yaml
     marine.scenario: "# /work/wt/arm6/scenarios/arm6_step_nftsmc.yaml with the run's\
       \ overrides\nscenario:\n  ros__parameters:\n    vehicle: arm6\n    name: arm6_step_nftsmc\n\
       \    description: Seed 000 joint step 0 -> 0.8 rad (SPEC 8.4), baseline NFTSMC\n\
@@ -268,7 +268,7 @@ rosbag2_bagfile_information:
       \  topic_types:\n    - disturbance/truth=sensor_msgs/msg/JointState\n    - ee_pose=geometry_msgs/msg/PoseStamped\n\
       \    - ee_pose/desired=geometry_msgs/msg/PoseStamped\n    - controller/funnel=sensor_msgs/msg/JointState\n\
       \    - controller/auxiliary=sensor_msgs/msg/JointState\n    output_dir: /work/wt/arm6/bags/arm6_step_nftsmc\n\
-      \    scenario_file: /tmp/golden-arm6_step_nftsmc-17iil5f7/logs/arm6_step_nftsmc.yaml\n"
+      \    scenario_file: /tmp/golden-arm6_step_nftsmc-tej6k_wh/logs/arm6_step_nftsmc.yaml\n"
     marine.vehicle: arm6
     marine.scenario_name: arm6_step_nftsmc
     marine.recorder_node: /recorder
