@@ -73,6 +73,7 @@ def main() -> int:
     parser.add_argument("--steps", type=int, default=2000, help="samples per micro-benchmark")
     parser.add_argument("--case", default="arm6_ee_track", help="scenario of the 10 s case (its three methods)")
     parser.add_argument("--no-case", action="store_true", help="skip the 10 s cases")
+    parser.add_argument("--methods", default="_nftsmc,_aftsmc", help="suffixes of the baseline cases to run too")
     args = parser.parse_args()
     a = np.ones(5)
     calibration = min(timeit.repeat(lambda: a * 2.0 + a, number=10000, repeat=5)) / 10000 * 1e6
@@ -83,14 +84,14 @@ def main() -> int:
         print(f"controller step, {method:<14}: {bench_law(method, args.steps):8.1f} us (goal < 100 us)")
     print(f"reference step, helix IK       : {bench_ik(args.steps):8.1f} us")
     if not args.no_case:
-        for suffix in ("", "_nftsmc", "_aftsmc"):
+        for suffix in ("", *[m for m in args.methods.split(",") if m]):
             name = args.case + suffix
             sections = load_sections(name)
-            start = time.perf_counter()
+            start, cpu_start = time.perf_counter(), time.process_time()
             run = run_loop(sections, duration=10.0)
-            wall = time.perf_counter() - start
+            wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
             stages = {k: float(np.median(v)) * 1e-3 for k, v in run.step_ns.items()}
-            print(f"10 s case {name:<22}: {wall:6.1f} s wall in process (sim/wall {10.0 / wall:.2f}x; MATLAB "
+            print(f"10 s case {name:<22}: {wall:6.1f} s wall, {cpu:6.1f} s CPU in process (sim/wall {10.0 / wall:.2f}x; MATLAB "
                   f"{MATLAB_SECONDS_PER_10S[run.method]} s); median per step: plant {stages['plant']:.0f} us, "
                   f"reference {stages['reference']:.0f} us, controller {stages['controller']:.0f} us")
     return 0
