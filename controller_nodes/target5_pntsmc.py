@@ -1,0 +1,281 @@
+"""Seed 001 dynamics laws: PNTSMC (eq. (29)-(43)), PTSMC (no RBF) and TSMC (raw errors).
+
+Channels (eq. (29)): eps_dot_j = g_j nu_k + Y_j pairs (delta, u), (beta, q), (alpha, r), (Z_e, w) with
+
+    g_delta = -zeta_1 cos(alpha),                     g_beta = -zeta_2 x_e delta / (delta^2 + z_e^2),
+    g_alpha = -zeta_3 (1 + z_e tan(theta) cos(alpha) / delta),   g_Z = -zeta_4.
+
+Surface eq. (32) and law eq. (33)/(39), sign-preserving powers (p, q odd, 1 < p/q < 2)::
+
+    S_j = eps_j + k_j^-1 sig(eps_dot_j)^(p/q)
+    T_k = -(g_j g_k)^-1 ((k q / p) sig(eps_dot_j)^(2 - p/q) + C S_j + kappa sgn(S_j) + f_j + g_j f_k)
+          + Delta_hat_k
+
+with g_k = 1 / m_kk and f_k = -M0^-1 (C0 nu + D0 nu + G)_k of the nominal model (eq. (8)-(9)) and
+f_j = g_j_dot nu_k, the first column of eq. (30) (``g_dot`` here, from the rates the guidance
+publishes).  Y_dot_j is left uncompensated, as printed.  The RBF estimate (eq. (37)-(38)),
+Delta_hat_k = W_k^T h(x), x = [u v w q r], h_n(x) = exp(-|x - c_n|^2 / (2 b_k^2)), centres
+c_n = (l_n, l_n, l_n, l_n, l_n) with l = linspace(start_k, stop_k, neurons) (SPEC 8.3), is adapted by
+eq. (43) as printed::
+
+    W_dot_k = -(1/gamma_k) (p / (k q)) |eps_dot_j|^(p/q - 1) g_j g_k S_j h(x)
+
+integrated by an explicit Euler step over the stamp difference (W(0) = 0).  PTSMC: the same law,
+Delta_hat = 0.  TSMC: PTSMC on raw errors (the guidance's ``error_transform: none``: zeta = 1,
+eta_dot = 0), which the law checks.  The output is clipped to +-max_wrench (6000 N, N m).
+No rclpy here.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, ClassVar, Mapping, NamedTuple, Sequence
+
+import numpy as np
+
+from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.mathutils import finite_vector, sig, sign, stamp_ns_of
+from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.rov5_model import ROV5Model, load_rov5_description
+from marine_msgs_py.target5_topics import CHANNELS
+
+__all__ = [
+    "LAW_PARAMETERS", "PNTSMCConfig", "PTSMCConfig", "RBF_PARAMETERS", "RBFNetwork", "TSMCConfig",
+    "Target5Law", "Target5LawConfig", "Target5LawOutput", "channel_gains",
+]
+
+#: Index in nu = [u v w q r] of the velocity each channel (delta, beta, alpha, Z_e) drives.
+VELOCITY_OF_CHANNEL = (0, 3, 4, 2)
+#: |g_j| below this is replaced by +-this before dividing (alpha or x_e near +-pi/2 / 0; the output saturates).
+_GAIN_FLOOR = 1e-9
+
+LAW_PARAMETERS: tuple[ParameterSpec, ...] = (
+    vehicle_file_parameter("rov5.yaml", "nominal model M0, C0, D0, G"),
+    ParameterSpec("max_wrench", 6000.0, "|T_u| |T_w| (N) and |T_q| |T_r| (N m) limit of the command", 1e-6, 1e9),
+    ParameterSpec("smc.k", [0.01, 0.1, 0.01, 0.1], "k_j of eq. (32) per channel delta beta alpha Z_e (Table 1)"),
+    ParameterSpec("smc.p", [5.0, 5.0, 5.0, 5.0], "p_j of eq. (32), positive odd integers (Table 1)"),
+    ParameterSpec("smc.q", [3.0, 3.0, 3.0, 3.0], "q_j of eq. (32), positive odd integers, 1 < p/q < 2 (Table 1)"),
+    ParameterSpec("smc.c", [1.0, 10.0, 10.0, 10.0], "C_i of eq. (33) (Table 1)"),
+    ParameterSpec("smc.kappa", [0.5, 0.5, 0.005, 0.001], "kappa_i of eq. (33) (Table 1)"),
+)
+
+RBF_PARAMETERS: tuple[ParameterSpec, ...] = (
+    ParameterSpec("rbf.neurons", 100, "hidden neurons per channel (Table 1: linspace(.., .., 100))", 1, 10000),
+    ParameterSpec("rbf.centre_start", [0.0, -0.5, -0.1, -0.5], "first centre component per channel (Table 1 c_i)"),
+    ParameterSpec("rbf.centre_stop", [1.8, 0.7, 0.7, 1.6], "last centre component per channel (Table 1 c_i)"),
+    ParameterSpec("rbf.width", [0.5, 1.5, 0.4, 1.0], "b_i per channel (Table 1)"),
+    ParameterSpec("rbf.gamma", [0.7, 0.01, 0.8, 0.08], "gamma_i of eq. (41)/(43) per channel (Table 1)"),
+)
+
+
+def _four(p: Mapping[str, Any], name: str) -> tuple[float, float, float, float]:
+    value = p[name]
+    if len(value) != 4:
+        msg = f"parameter '{name}' has {len(value)} values, expected 4 ({' '.join(CHANNELS)})"
+        raise ParameterError(msg)
+    return tuple(float(x) for x in value)  # type: ignore[return-value]
+
+
+def _odd_integer(name: str, value: float) -> int:
+    if value != int(value) or int(value) <= 0 or int(value) % 2 == 0:
+        msg = f"parameter '{name}' = {value} breaks the rule: p and q are positive odd integers (eq. (32))"
+        raise ParameterError(msg)
+    return int(value)
+
+
+@dataclass(frozen=True)
+class RBFNetwork:
+    """Table 1's RBF rows: per channel ``neurons`` centres on the diagonal of the 5-D input space."""
+
+    levels: np.ndarray   # (4, neurons) centre components l_n
+    width: tuple[float, float, float, float]
+    gamma: tuple[float, float, float, float]
+
+    @classmethod
+    def from_resolved(cls, p: Mapping[str, Any]) -> "RBFNetwork":
+        start, stop = _four(p, "rbf.centre_start"), _four(p, "rbf.centre_stop")
+        width, gamma = _four(p, "rbf.width"), _four(p, "rbf.gamma")
+        for i, name in enumerate(CHANNELS):
+            check_positive(f"rbf.width[{name}]", width[i])
+            check_positive(f"rbf.gamma[{name}]", gamma[i])
+            if not stop[i] >= start[i]:
+                msg = f"parameter 'rbf.centre_stop[{name}]' = {stop[i]} breaks the rule stop >= start = {start[i]}"
+                raise ParameterError(msg)
+        levels = np.array([np.linspace(a, b, int(p["rbf.neurons"])) for a, b in zip(start, stop)])
+        return cls(levels=levels, width=width, gamma=gamma)
+
+    def activations(self, nu: Sequence[float]) -> np.ndarray:
+        """h(x) of eq. (37) per channel, (4, neurons), x = nu: |x - l 1|^2 = sum x^2 - 2 l sum x + 5 l^2."""
+        s1 = sum(x * x for x in nu)
+        s2 = sum(nu)
+        lv = self.levels
+        d2 = s1 - 2.0 * s2 * lv + 5.0 * lv * lv
+        return np.exp(-d2 / (2.0 * np.square(np.asarray(self.width))[:, None]))
+
+
+@dataclass(frozen=True)
+class Target5LawConfig:
+    """Validated gains of one method (Table 1).  Subclasses fix ``METHOD`` and their ``PARAMETERS``."""
+
+    METHOD: ClassVar[str] = ""
+    USES_RBF: ClassVar[bool] = False
+    RAW_ERRORS: ClassVar[bool] = False
+    PARAMETERS: ClassVar[tuple[ParameterSpec, ...]] = LAW_PARAMETERS
+
+    model: ROV5Model
+    max_wrench: float
+    k: tuple[float, ...]
+    p: tuple[int, ...]
+    q: tuple[int, ...]
+    c: tuple[float, ...]
+    kappa: tuple[float, ...]
+    rbf: RBFNetwork | None
+
+    @property
+    def method(self) -> str:
+        """The registry name of this law."""
+        return self.METHOD
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> "Target5LawConfig":
+        """Build from a flat mapping; ParameterError naming the paper's rule that is broken."""
+        p = resolve_parameters(cls.PARAMETERS, given)
+        k, c, kappa = _four(p, "smc.k"), _four(p, "smc.c"), _four(p, "smc.kappa")
+        pp = tuple(_odd_integer(f"smc.p[{n}]", v) for n, v in zip(CHANNELS, _four(p, "smc.p")))
+        qq = tuple(_odd_integer(f"smc.q[{n}]", v) for n, v in zip(CHANNELS, _four(p, "smc.q")))
+        for i, name in enumerate(CHANNELS):
+            check_positive(f"smc.k[{name}]", k[i])
+            check_positive(f"smc.c[{name}]", c[i])
+            check_positive(f"smc.kappa[{name}]", kappa[i])
+            if not 1.0 < pp[i] / qq[i] < 2.0:
+                msg = f"parameters 'smc.p[{name}]' / 'smc.q[{name}]' = {pp[i]}/{qq[i]} break the rule 1 < p/q < 2 (eq. (32))"
+                raise ParameterError(msg)
+        return cls(model=ROV5Model(load_rov5_description(p["vehicle_file"] or None)), max_wrench=p["max_wrench"],
+                   k=k, p=pp, q=qq, c=c, kappa=kappa, rbf=RBFNetwork.from_resolved(p) if cls.USES_RBF else None)
+
+
+@dataclass(frozen=True)
+class PNTSMCConfig(Target5LawConfig):
+    """PNTSMC: prescribed performance + NTSM + RBF (the proposed method)."""
+
+    METHOD: ClassVar[str] = "pntsmc"
+    USES_RBF: ClassVar[bool] = True
+    PARAMETERS: ClassVar[tuple[ParameterSpec, ...]] = (*LAW_PARAMETERS, *RBF_PARAMETERS)
+
+
+@dataclass(frozen=True)
+class PTSMCConfig(Target5LawConfig):
+    """PTSMC: prescribed performance + NTSM, no RBF."""
+
+    METHOD: ClassVar[str] = "ptsmc"
+
+
+@dataclass(frozen=True)
+class TSMCConfig(Target5LawConfig):
+    """TSMC: NTSM on raw errors, no RBF."""
+
+    METHOD: ClassVar[str] = "tsmc"
+    RAW_ERRORS: ClassVar[bool] = True
+
+
+def channel_gains(*, theta: float, q: float, los: Sequence[float], los_rate: Sequence[float],
+                  zeta: Sequence[float], zeta_dot: Sequence[float]) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """(g_j, g_j_dot) of eq. (29)-(30) for j = delta, beta, alpha, Z_e.
+
+    ``los`` = (delta, beta, alpha, Z_e, x_e, y_e, z_e) and ``los_rate`` their time derivatives
+    (the ``target_tracking/errors`` layout); theta_dot = q (eq. (1)).
+    """
+    delta, _, alpha, _, x_e, _, z_e = los
+    delta_dot, _, alpha_dot, _, x_e_dot, _, z_e_dot = los_rate
+    d = max(delta, 1e-9)
+    ca, sa = math.cos(alpha), math.sin(alpha)
+    tt, sec2 = math.tan(theta), 1.0 / (math.cos(theta) ** 2)
+    rho2 = d * d + z_e * z_e
+    z1, z2, z3, z4 = zeta
+    z1d, z2d, z3d, z4d = zeta_dot
+    ratio = x_e * d / rho2
+    ratio_dot = ((x_e_dot * d + x_e * delta_dot) * rho2 - x_e * d * (2.0 * d * delta_dot + 2.0 * z_e * z_e_dot)) / (rho2 * rho2)
+    m = z_e * tt * ca / d
+    m_dot = ((z_e_dot * tt * ca + z_e * q * sec2 * ca - z_e * tt * sa * alpha_dot) * d - z_e * tt * ca * delta_dot) / (d * d)
+    g = (-z1 * ca, -z2 * ratio, -z3 * (1.0 + m), -z4)
+    g_dot = (-z1d * ca + z1 * sa * alpha_dot, -z2d * ratio - z2 * ratio_dot, -z3d * (1.0 + m) - z3 * m_dot, -z4d)
+    return g, g_dot
+
+
+class Target5LawOutput(NamedTuple):
+    """One law step: the clipped command, what the law asked for, surfaces and RBF estimates."""
+
+    wrench: tuple[float, float, float, float]        # (X, Z, M, N) = (T_u, T_w, T_q, T_r), clipped
+    demand: tuple[float, float, float, float]        # the same before clipping
+    surfaces: tuple[float, float, float, float]      # S_1..S_4
+    estimate: tuple[float, float, float, float]      # Delta_hat (u, q, r, w) of eq. (38); 0 without RBF
+    saturated: bool
+
+
+class Target5Law:
+    """One seed 001 law (the config's ``METHOD``); ``step`` per stamp, state = the RBF weights."""
+
+    def __init__(self, config: Target5LawConfig) -> None:
+        self.config = config
+        self.model = config.model
+        rbf = config.rbf
+        self.weights = None if rbf is None else np.zeros_like(rbf.levels)
+        self._weight_rate = None if rbf is None else np.zeros_like(rbf.levels)
+        self._last_ns: int | None = None
+        exps = [p / q for p, q in zip(config.p, config.q)]
+        self._power = tuple(exps)                                       # p/q
+        self._reach_gain = tuple(k / r for k, r in zip(config.k, exps))   # k q / p
+
+    def step(self, stamp_ns: int, *, eta: Sequence[float], nu: Sequence[float], los: Sequence[float],
+             los_rate: Sequence[float], eps: Sequence[float], eps_dot: Sequence[float], zeta: Sequence[float],
+             zeta_dot: Sequence[float]) -> Target5LawOutput:
+        """The command at ``stamp_ns``; MessageRejected (state unchanged) on NaN/Inf, sizes, stale stamps
+        or errors of the wrong kind for the method (raw for TSMC, transformed otherwise)."""
+        stamp_ns = stamp_ns_of(stamp_ns)
+        eta, nu = finite_vector("eta", eta, 5), finite_vector("nu", nu, 5)
+        los, los_rate = finite_vector("LOS errors", los, 7), finite_vector("LOS error rates", los_rate, 7)
+        eps, eps_dot = finite_vector("eps", eps, 4), finite_vector("eps_dot", eps_dot, 4)
+        zeta, zeta_dot = finite_vector("zeta", zeta, 4), finite_vector("zeta_dot", zeta_dot, 4)
+        cfg = self.config
+        raw = all(z == 1.0 for z in zeta) and all(z == 0.0 for z in zeta_dot)
+        if raw != cfg.RAW_ERRORS:
+            want = "raw errors (guidance error_transform: none)" if cfg.RAW_ERRORS else "prescribed-performance errors"
+            msg = f"method '{cfg.METHOD}' needs {want}; the guidance sent the other kind"
+            raise MessageRejected(msg)
+        if self._last_ns is not None and stamp_ns <= self._last_ns:
+            msg = f"controller stamp {stamp_ns} ns is not later than the previous one ({self._last_ns} ns)"
+            raise MessageRejected(msg)
+        if self.weights is not None and self._last_ns is not None:
+            self.weights = self.weights + (stamp_ns - self._last_ns) * 1e-9 * self._weight_rate
+        g, g_dot = channel_gains(theta=eta[3], q=nu[3], los=los, los_rate=los_rate, zeta=zeta, zeta_dot=zeta_dot)
+        f = self.model.drift(eta, nu)
+        minv = self.model.inverse_inertia
+        if cfg.rbf is not None:
+            h = cfg.rbf.activations(nu)
+            estimate = tuple(float(x) for x in np.einsum("ij,ij->i", self.weights, h))
+        else:
+            estimate = (0.0, 0.0, 0.0, 0.0)
+        demand, surfaces, rate_factor = [], [], []
+        for j in range(4):
+            kk = VELOCITY_OF_CHANNEL[j]
+            r = self._power[j]
+            e, ed = eps[j], eps_dot[j]
+            s = e + sig(ed, r) / cfg.k[j]
+            gj = g[j] if abs(g[j]) >= _GAIN_FLOOR else math.copysign(_GAIN_FLOOR, g[j])
+            gg = gj * minv[kk]
+            inner = self._reach_gain[j] * sig(ed, 2.0 - r) + cfg.c[j] * s + cfg.kappa[j] * sign(s) + g_dot[j] * nu[kk] + gj * f[kk]
+            demand.append(-inner / gg + estimate[j])
+            surfaces.append(s)
+            rate_factor.append(r / cfg.k[j] * abs(ed) ** (r - 1.0) * gg * s)
+        lim = cfg.max_wrench
+        tu, tq, tr, tw = (min(max(x, -lim), lim) for x in demand)
+        wrench = (tu, tw, tq, tr)
+        if cfg.rbf is not None:
+            gamma = np.asarray(cfg.rbf.gamma)
+            self._weight_rate = -(np.asarray(rate_factor) / gamma)[:, None] * h
+        self._last_ns = stamp_ns
+        return Target5LawOutput(
+            wrench=wrench, demand=(demand[0], demand[3], demand[1], demand[2]), surfaces=tuple(surfaces),  # type: ignore[arg-type]
+            estimate=estimate, saturated=wrench != (demand[0], demand[3], demand[1], demand[2]),  # type: ignore[arg-type]
+        )

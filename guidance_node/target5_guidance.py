@@ -1,0 +1,299 @@
+"""Seed 001 guidance core: range/bearing LOS errors (eq. (10)-(15)) and the prescribed-performance
+error transformation (eq. (16)-(28)).
+
+* :func:`los_errors`: p_e = (x_e, y_e, z_e) = R^T (p_d - p) with R = Rz(psi) Ry(theta) (eq. (10),
+  whose first row reads xi_d - xi_B), delta = hypot(x_e, y_e), beta = -atan(z_e / delta),
+  alpha = atan2(y_e, x_e) (eq. (11); atan2, not atan, so alpha is right behind the vehicle too),
+  Z_e = z_e, and their rates eq. (13)-(15) from the body velocity and the target velocity.
+* :class:`PerformanceFunction`: eta_i(t) = (eta_i0 - eta_inf) exp(-a_i t) + eta_inf.
+* :class:`ErrorTransform`: f_i of eq. (26) written as f(e) = lo + (hi - lo) / (1 + exp(-2 (p e + v))),
+  with v = (1/2) ln((f(0) - lo) / (hi - f(0))); f(0) = L_1 + eps_1 for delta (v_1 as printed) and
+  0 for the others, i.e. v_j = (1/2) ln(L_j / H_j) (the printed ln(H_j / L_j) gives f_2(0) = -3.6;
+  eq. (27) as printed is the inverse of this reading).  zeta = (f^-1)'(y) / eta_i (eq. (28)).
+* :class:`Target5Guidance`: one step per odom stamp, the errors, funnel bounds and transformed
+  errors eps_j, eps_dot_j, zeta_j, zeta_dot_j the controller needs.  ``error_transform: none``
+  gives TSMC's raw errors (eps = delta - delta~, beta, alpha, Z_e; zeta = 1, eta_dot = 0).
+
+An error outside its funnel (possible with TSMC, or after a disturbance the law cannot reject)
+has no transformed value: it is clipped to just inside the funnel, flagged in ``violations`` and
+counted, never turned into NaN.  No rclpy here.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Mapping, NamedTuple, Sequence
+
+from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.mathutils import finite_vector, stamp_ns_of
+from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters
+from marine_msgs_py.target5_topics import CHANNELS
+
+__all__ = [
+    "ErrorTransform", "FunnelChannel", "GUIDANCE_PARAMETERS", "GuidanceOutput", "LosErrors",
+    "PerformanceFunction", "Target5Guidance", "Target5GuidanceConfig", "TRANSFORMS", "los_errors",
+]
+
+#: ``error_transform`` values: the paper's prescribed-performance transform, or raw errors (TSMC).
+TRANSFORMS = ("prescribed", "none")
+
+#: Smallest horizontal range used as a divisor (delta = 0 is the singularity of eq. (11)).
+_MIN_RANGE = 1e-9
+#: Relative margin inside the funnel to which an error outside it is clipped.
+_FUNNEL_MARGIN = 1e-9
+
+GUIDANCE_PARAMETERS: tuple[ParameterSpec, ...] = (
+    ParameterSpec("error_transform", "prescribed", f"one of {TRANSFORMS}: prescribed performance (PNTSMC, PTSMC) or raw errors (TSMC)"),
+    ParameterSpec("funnel.eta_0", [1.0, 1.0, 1.0, 1.0], "eta_i0 per channel delta beta alpha Z_e (Table 1)"),
+    ParameterSpec("funnel.eta_inf", [0.2, 0.1, 0.1, 0.1], "eta_i,inf per channel (Table 1)"),
+    ParameterSpec("funnel.rate", [0.2, 0.2, 0.2, 0.2], "a_i per channel (1/s; Table 1)"),
+    ParameterSpec("transform.upper", [2.0, 0.4, 1.2, 0.2], "H_i per channel (Table 1)"),
+    ParameterSpec("transform.lower", [0.01, 4.0, 1.2, 0.2], "L_i per channel (Table 1)"),
+    ParameterSpec("transform.slope", [1.0, 1.0, 1.0, 1.0], "p_i of eq. (26) per channel (Table 1)"),
+    ParameterSpec("transform.epsilon_1", 0.5, "eps_1 of eq. (24): f_1(0) = L_1 + eps_1 (Table 1)", 0.0, 1e6),
+)
+
+
+class LosErrors(NamedTuple):
+    """Eq. (10)-(15): body-frame position error, range/bearing errors and their time derivatives."""
+
+    x_e: float
+    y_e: float
+    z_e: float
+    delta: float
+    beta: float
+    alpha: float
+    x_e_dot: float
+    y_e_dot: float
+    z_e_dot: float
+    delta_dot: float
+    beta_dot: float
+    alpha_dot: float
+
+    @property
+    def channels(self) -> tuple[float, float, float, float]:
+        """(delta, beta, alpha, Z_e)."""
+        return (self.delta, self.beta, self.alpha, self.z_e)
+
+    @property
+    def channel_rates(self) -> tuple[float, float, float, float]:
+        """Time derivatives of (delta, beta, alpha, Z_e)."""
+        return (self.delta_dot, self.beta_dot, self.alpha_dot, self.z_e_dot)
+
+
+def los_errors(eta: Sequence[float], nu: Sequence[float], target_position: Sequence[float],
+               target_velocity: Sequence[float]) -> LosErrors:
+    """Errors of eq. (10)-(11) and rates of eq. (13)-(15) (NED/FRD, roll 0)."""
+    theta, psi = eta[3], eta[4]
+    u, v, w, q, r = nu[0], nu[1], nu[2], nu[3], nu[4]
+    ct, st, cp, sp = math.cos(theta), math.sin(theta), math.cos(psi), math.sin(psi)
+    dx, dy, dz = target_position[0] - eta[0], target_position[1] - eta[1], target_position[2] - eta[2]
+    vx, vy, vz = target_velocity[0], target_velocity[1], target_velocity[2]
+    x_e = ct * cp * dx + ct * sp * dy - st * dz                       # eq. (10)
+    y_e = -sp * dx + cp * dy
+    z_e = st * cp * dx + st * sp * dy + ct * dz
+    chi1 = vx * ct * cp + vy * ct * sp - vz * st                       # eq. (14)
+    chi2 = -vx * sp + vy * cp
+    chi3 = vx * st * cp + vy * st * sp + vz * ct
+    tt = st / ct
+    x_e_dot = -u - q * z_e + r * y_e + chi1                            # eq. (13)
+    y_e_dot = -v - r * (x_e + z_e * tt) + chi2
+    z_e_dot = -w + q * x_e + r * y_e * tt + chi3
+    delta = math.hypot(x_e, y_e)                                       # eq. (11)
+    alpha = math.atan2(y_e, x_e)
+    d = max(delta, _MIN_RANGE)
+    beta = -math.atan(z_e / d)
+    ca, sa = math.cos(alpha), math.sin(alpha)
+    rho2 = d * d + z_e * z_e
+    delta_dot = (-u * ca - v * sa - q * z_e * ca - r * z_e * tt * sa + chi1 * ca + chi2 * sa)   # eq. (15)
+    beta_dot = (-(x_e * d / rho2) * q + z_e * delta_dot / rho2
+                - ((-w + r * y_e * tt + chi3) / rho2) * d)
+    alpha_dot = (-((z_e * tt * ca + d) / d) * r
+                 + (u * sa - v * ca + q * z_e * sa - chi1 * sa + chi2 * ca) / d)
+    return LosErrors(x_e, y_e, z_e, delta, beta, alpha, x_e_dot, y_e_dot, z_e_dot, delta_dot, beta_dot, alpha_dot)
+
+
+@dataclass(frozen=True)
+class PerformanceFunction:
+    """eta(t) = (eta_0 - eta_inf) exp(-a t) + eta_inf, eta_0 > eta_inf > 0, a > 0 (section 3.1)."""
+
+    eta_0: float
+    eta_inf: float
+    rate: float
+
+    def value(self, t: float) -> float:
+        """eta(t)."""
+        return (self.eta_0 - self.eta_inf) * math.exp(-self.rate * t) + self.eta_inf
+
+    def derivative(self, t: float) -> float:
+        """eta_dot(t)."""
+        return -self.rate * (self.eta_0 - self.eta_inf) * math.exp(-self.rate * t)
+
+
+@dataclass(frozen=True)
+class ErrorTransform:
+    """f(e) of eq. (26): strictly increasing from ``lower`` (e -> -inf) to ``upper`` (e -> +inf), f(0) = ``at_zero``."""
+
+    lower: float
+    upper: float
+    slope: float
+    at_zero: float
+
+    @property
+    def offset(self) -> float:
+        """v of eq. (26): (1/2) ln((f(0) - lower) / (upper - f(0)))."""
+        return 0.5 * math.log((self.at_zero - self.lower) / (self.upper - self.at_zero))
+
+    def forward(self, e: float) -> float:
+        """f(e), eq. (26)."""
+        s = self.slope * e + self.offset
+        return (self.upper * math.exp(s) + self.lower * math.exp(-s)) / (math.exp(s) + math.exp(-s))
+
+    def inverse(self, y: float) -> float:
+        """f^-1(y) for lower < y < upper, eq. (27)."""
+        return (0.5 * math.log((y - self.lower) / (self.upper - y)) - self.offset) / self.slope
+
+    def inverse_slopes(self, y: float) -> tuple[float, float]:
+        """First and second derivative of f^-1 at y."""
+        a, b = y - self.lower, self.upper - y
+        k = 0.5 / self.slope
+        return k * (1.0 / a + 1.0 / b), k * (1.0 / (b * b) - 1.0 / (a * a))
+
+
+@dataclass(frozen=True)
+class FunnelChannel:
+    """One error channel: performance function, transform, and the bounds lower * eta < e < upper * eta."""
+
+    performance: PerformanceFunction
+    transform: ErrorTransform
+
+    def bounds(self, t: float) -> tuple[float, float, float, float]:
+        """(lower bound, upper bound, their rates) of eq. (16)-(19) at t."""
+        eta, eta_dot = self.performance.value(t), self.performance.derivative(t)
+        lo, hi = self.transform.lower, self.transform.upper
+        return lo * eta, hi * eta, lo * eta_dot, hi * eta_dot
+
+    def transformed(self, t: float, e: float, e_dot: float) -> tuple[float, float, float, float, bool]:
+        """(eps, eps_dot, zeta, zeta_dot, outside) of eq. (27)-(28) for the error e and its rate."""
+        eta, eta_dot = self.performance.value(t), self.performance.derivative(t)
+        tr = self.transform
+        y = e / eta
+        margin = _FUNNEL_MARGIN * (tr.upper - tr.lower)
+        outside = not tr.lower + margin < y < tr.upper - margin
+        if outside:
+            y = min(max(y, tr.lower + margin), tr.upper - margin)
+        eps = tr.inverse(y)
+        slope, curvature = tr.inverse_slopes(y)
+        y_dot = (e_dot - y * eta_dot) / eta
+        zeta = slope / eta
+        zeta_dot = curvature * y_dot / eta - slope * eta_dot / (eta * eta)
+        eps_dot = zeta * (e_dot - e * eta_dot / eta)                 # eq. (28)
+        return eps, eps_dot, zeta, zeta_dot, outside
+
+
+def _four(p: Mapping[str, Any], name: str) -> tuple[float, float, float, float]:
+    value = p[name]
+    if len(value) != 4:
+        msg = f"parameter '{name}' has {len(value)} values, expected 4 ({' '.join(CHANNELS)})"
+        raise ParameterError(msg)
+    return tuple(float(x) for x in value)  # type: ignore[return-value]
+
+
+@dataclass(frozen=True)
+class Target5GuidanceConfig:
+    """Validated guidance parameters (Table 1's prescribed-performance and transformation rows)."""
+
+    error_transform: str
+    channels: tuple[FunnelChannel, FunnelChannel, FunnelChannel, FunnelChannel]
+
+    PARAMETERS = GUIDANCE_PARAMETERS
+
+    @property
+    def safe_distance(self) -> float:
+        """delta~ = eta_1,inf (L_1 + eps_1), the range delta converges to (section 3.1; Table 1: 0.102 m)."""
+        ch = self.channels[0]
+        return ch.performance.eta_inf * ch.transform.at_zero
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> "Target5GuidanceConfig":
+        """Build from a flat mapping; ParameterError naming the rule of section 3.1 that is broken."""
+        p = resolve_parameters(GUIDANCE_PARAMETERS, given)
+        if p["error_transform"] not in TRANSFORMS:
+            msg = f"parameter 'error_transform' = {p['error_transform']!r} breaks the rule error_transform in {TRANSFORMS}"
+            raise ParameterError(msg)
+        eta_0, eta_inf, rate = (_four(p, f"funnel.{k}") for k in ("eta_0", "eta_inf", "rate"))
+        upper, lower, slope = (_four(p, f"transform.{k}") for k in ("upper", "lower", "slope"))
+        eps_1 = check_positive("transform.epsilon_1", p["transform.epsilon_1"])
+        channels = []
+        for i, name in enumerate(CHANNELS):
+            check_positive(f"funnel.eta_inf[{name}]", eta_inf[i])
+            if not eta_0[i] > eta_inf[i]:
+                msg = f"parameter 'funnel.eta_0[{name}]' = {eta_0[i]} breaks the rule eta_0 > eta_inf = {eta_inf[i]}"
+                raise ParameterError(msg)
+            check_positive(f"funnel.rate[{name}]", rate[i])
+            check_positive(f"transform.upper[{name}]", upper[i])
+            check_positive(f"transform.lower[{name}]", lower[i])
+            check_positive(f"transform.slope[{name}]", slope[i])
+            if i == 0:
+                if not upper[0] > lower[0] + eps_1:
+                    msg = (f"parameter 'transform.upper[delta]' = {upper[0]} breaks the rule H_1 > L_1 + eps_1 = "
+                           f"{lower[0] + eps_1} (v_1 of eq. (26) needs it)")
+                    raise ParameterError(msg)
+                transform = ErrorTransform(lower[0], upper[0], slope[0], lower[0] + eps_1)
+            else:
+                transform = ErrorTransform(-lower[i], upper[i], slope[i], 0.0)
+            channels.append(FunnelChannel(PerformanceFunction(eta_0[i], eta_inf[i], rate[i]), transform))
+        return cls(error_transform=p["error_transform"], channels=tuple(channels))  # type: ignore[arg-type]
+
+
+class GuidanceOutput(NamedTuple):
+    """Everything one guidance step computes for the stamp (channels in the order of ``CHANNELS``)."""
+
+    stamp_ns: int
+    los: LosErrors
+    lower: tuple[float, ...]
+    upper: tuple[float, ...]
+    lower_rate: tuple[float, ...]
+    upper_rate: tuple[float, ...]
+    eps: tuple[float, ...]
+    eps_dot: tuple[float, ...]
+    zeta: tuple[float, ...]
+    zeta_dot: tuple[float, ...]
+    violations: tuple[bool, ...]
+
+
+class Target5Guidance:
+    """Per-stamp guidance: :func:`los_errors`, the funnels and the transform (or raw errors)."""
+
+    def __init__(self, config: Target5GuidanceConfig) -> None:
+        self.config = config
+        self.violation_count = 0
+
+    def step(self, stamp_ns: int, *, eta: Sequence[float], nu: Sequence[float],
+             target_position: Sequence[float], target_velocity: Sequence[float]) -> GuidanceOutput:
+        """Errors, bounds and transformed errors at ``stamp_ns`` (MessageRejected on NaN/Inf, sizes)."""
+        stamp_ns = stamp_ns_of(stamp_ns)
+        eta = finite_vector("eta", eta, 5)
+        nu = finite_vector("nu", nu, 5)
+        target_position = finite_vector("target position", target_position, 3)
+        target_velocity = finite_vector("target velocity", target_velocity, 3)
+        t = stamp_ns * 1e-9
+        los = los_errors(eta, nu, target_position, target_velocity)
+        errors, rates = los.channels, los.channel_rates
+        bounds = [ch.bounds(t) for ch in self.config.channels]
+        if self.config.error_transform == "prescribed":
+            out = [ch.transformed(t, e, e_dot) for ch, e, e_dot in zip(self.config.channels, errors, rates)]
+            eps, eps_dot, zeta, zeta_dot, _ = (tuple(col) for col in zip(*out))
+        else:
+            eps = (errors[0] - self.config.safe_distance, *errors[1:])
+            eps_dot, zeta, zeta_dot = rates, (1.0,) * 4, (0.0,) * 4
+        violations = tuple(not lo < e < hi for e, (lo, hi, _, _) in zip(errors, bounds))
+        self.violation_count += any(violations)
+        return GuidanceOutput(
+            stamp_ns=stamp_ns, los=los,
+            lower=tuple(b[0] for b in bounds), upper=tuple(b[1] for b in bounds),
+            lower_rate=tuple(b[2] for b in bounds), upper_rate=tuple(b[3] for b in bounds),
+            eps=tuple(eps), eps_dot=tuple(eps_dot), zeta=tuple(zeta), zeta_dot=tuple(zeta_dot),
+            violations=violations,
+        )
