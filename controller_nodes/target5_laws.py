@@ -11,11 +11,12 @@ from __future__ import annotations
 
 from typing import Any, Mapping, NamedTuple
 
-from controller_nodes.target5_pntsmc import PNTSMCConfig, PTSMCConfig, Target5Law, TSMCConfig
+from controller_nodes.target5_pntsmc import PNTSMCConfig, PTSMCConfig, Target5Law, Target5LawOutput, TSMCConfig
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.target5_topics import TARGET_ZERO_THRUST
 
-__all__ = ["LawSpec", "TARGET5_LAWS", "law_spec", "make_law"]
+__all__ = ["LawSpec", "TARGET5_LAWS", "ZERO_OUTPUT", "controller_step", "law_spec", "make_law"]
 
 
 class LawSpec(NamedTuple):
@@ -56,3 +57,16 @@ def make_law(method: str, parameters: Mapping[str, Any]) -> Target5Law:
     """A fresh core of ``method`` configured from the flat ``parameters`` mapping."""
     spec = law_spec(method)
     return spec.core_class(spec.config_class.from_parameters(parameters))  # type: ignore[no-any-return]
+
+
+def controller_step(law: Target5Law, stamp_ns: int, *, target_status: int, **inputs: Any) -> Target5LawOutput:
+    """One controller step as the node and the in-process loop do it: the law's output, or a zero
+    wrench (law not stepped) when the guidance reports zero thrust (no valid target for too long)."""
+    if target_status == TARGET_ZERO_THRUST:
+        return ZERO_OUTPUT
+    return law.step(stamp_ns, **inputs)
+
+
+#: What the controller sends in the zero-thrust fail-safe.
+ZERO_OUTPUT = Target5LawOutput(wrench=(0.0, 0.0, 0.0, 0.0), demand=(0.0, 0.0, 0.0, 0.0), surfaces=(0.0, 0.0, 0.0, 0.0),
+                               estimate=(0.0, 0.0, 0.0, 0.0), saturated=False)

@@ -1,0 +1,160 @@
+"""Messages of the seed 001 stack <-> core values: target odometry, guidance outputs, 4-DOF wrench.
+
+One home for the nodes and the in-process loop (``marine_tools.target5_loop``), so both see the
+same numbers after the same conversions (layouts: :mod:`marine_msgs_py.target5_topics`).
+
+* ``target/odom`` (nav_msgs/Odometry): pose in ``map`` (ENU), twist in the child frame, whatever
+  its name (a real stack's target); the target's world velocity is the twist rotated by the pose
+  orientation.  Our target node writes the identity orientation, so its twist is the ENU velocity.
+* ``wrench/command`` / ``wrench/applied`` (WrenchStamped, ``base_link`` FLU): the vehicle's
+  actuated wrench (X, Z, M, N) = (T_u, T_w, T_q, T_r) in FRD; sway force Y and roll moment K are 0.
+  :func:`wrench4_from_message` rejects a non-zero Y (no sway actuator) with :class:`SwayDemand`.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Sequence
+
+from geometry_msgs.msg import WrenchStamped
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import JointState
+
+from marine_msgs_py import cdr
+from marine_msgs_py.conversions import (
+    check_covariance, frd_from_wrench_stamped, joint_state_from_values, joint_values_from_message,
+    odometry_from_ned, wrench_stamped_from_frd,
+)
+from marine_msgs_py.errors import MessageRejected
+from marine_msgs_py.frames import enu_to_ned, ned_to_enu
+from marine_msgs_py.mathutils import finite_vector
+from marine_msgs_py.target5_topics import ERROR_NAMES, FUNNEL_NAMES, TARGET_STATUS_CODES, TRANSFORMED_NAMES
+from marine_msgs_py.topics import WORLD_FRAME
+
+__all__ = [
+    "SwayDemand", "TARGET_CHILD_FRAME", "errors_from_message", "errors_message", "funnel_from_message",
+    "funnel_message", "target_from_odometry", "target_odometry_from_ned", "transformed_from_message",
+    "transformed_message", "wrench4_from_message", "wrench_message_from_4",
+]
+
+#: Child frame our target node writes (any non-empty child frame is accepted on input).
+TARGET_CHILD_FRAME = "target_link"
+
+
+class SwayDemand(MessageRejected):
+    """A wrench command with a non-zero sway force: the vehicle has no sway actuator (T_v = 0)."""
+
+
+def target_odometry_from_ned(stamp_ns: int, position: Sequence[float], velocity: Sequence[float], *,
+                             serialized: bool = False) -> Odometry | bytes:
+    """``target/odom`` of a target at NED ``position`` moving with NED ``velocity`` (identity orientation)."""
+    if serialized:
+        return cdr.encode_odometry(stamp_ns, WORLD_FRAME, TARGET_CHILD_FRAME, ned_to_enu(position),
+                                   (0.0, 0.0, 0.0, 1.0), ned_to_enu(velocity), (0.0, 0.0, 0.0))
+    msg = odometry_from_ned(stamp_ns, position, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0),
+                            child_frame_id=TARGET_CHILD_FRAME)
+    o = msg.pose.pose.orientation
+    o.w, o.x, o.y, o.z = 1.0, 0.0, 0.0, 0.0
+    lin = msg.twist.twist.linear
+    lin.x, lin.y, lin.z = ned_to_enu(velocity)
+    return msg
+
+
+def _rotate(q: Sequence[float], v: Sequence[float]) -> tuple[float, float, float]:
+    """v rotated by the unit quaternion q = (w, x, y, z): v + 2 w (u x v) + 2 u x (u x v)."""
+    w, x, y, z = q
+    tx, ty, tz = 2.0 * (y * v[2] - z * v[1]), 2.0 * (z * v[0] - x * v[2]), 2.0 * (x * v[1] - y * v[0])
+    return (v[0] + w * tx + (y * tz - z * ty), v[1] + w * ty + (z * tx - x * tz), v[2] + w * tz + (x * ty - y * tx))
+
+
+def target_from_odometry(msg: Odometry) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
+    """(position NED, velocity NED) of a validated ``target/odom`` (pose in ``map``, any child frame)."""
+    if msg.header.frame_id != WORLD_FRAME:
+        text = f"target odometry frame '{msg.header.frame_id}' is not '{WORLD_FRAME}'"
+        raise MessageRejected(text)
+    if not msg.child_frame_id:
+        text = "target odometry has an empty child_frame_id (the frame its twist is in)"
+        raise MessageRejected(text)
+    p, o, t = msg.pose.pose.position, msg.pose.pose.orientation, msg.twist.twist.linear
+    finite_vector("target odometry", (p.x, p.y, p.z, o.w, o.x, o.y, o.z, t.x, t.y, t.z), 10)
+    norm = math.sqrt(o.w * o.w + o.x * o.x + o.y * o.y + o.z * o.z)
+    if abs(norm - 1.0) > 1e-6:
+        text = f"target odometry orientation quaternion has norm {norm:.6g}, expected 1"
+        raise MessageRejected(text)
+    for part, what in ((msg.pose, "target pose covariance"), (msg.twist, "target twist covariance")):
+        covariance = getattr(part, "covariance", None)
+        if covariance is not None:
+            check_covariance(covariance, what)
+    velocity_enu = _rotate((o.w / norm, o.x / norm, o.y / norm, o.z / norm), (t.x, t.y, t.z))
+    return enu_to_ned((p.x, p.y, p.z)), enu_to_ned(velocity_enu)
+
+
+def wrench_message_from_4(stamp_ns: int, wrench: Sequence[float], *, serialized: bool = False) -> WrenchStamped | bytes:
+    """WrenchStamped (FLU) of the actuated wrench (X, Z, M, N) in FRD; Y = K = 0."""
+    return wrench_stamped_from_frd(stamp_ns, (wrench[0], 0.0, wrench[1]), (0.0, wrench[2], wrench[3]),
+                                   serialized=serialized)
+
+
+def wrench4_from_message(msg: WrenchStamped) -> tuple[float, float, float, float]:
+    """(X, Z, M, N) FRD of a validated WrenchStamped; :class:`SwayDemand` if Y != 0, MessageRejected if K != 0."""
+    force, torque = frd_from_wrench_stamped(msg)
+    if force[1] != 0.0:
+        text = f"wrench command demands sway force Y = {force[1]:.6g} N: the vehicle has no sway actuator (T_v = 0)"
+        raise SwayDemand(text)
+    if torque[0] != 0.0:
+        text = f"wrench command demands roll moment K = {torque[0]:.6g} N m: the vehicle has no roll DOF"
+        raise MessageRejected(text)
+    return (force[0], force[2], torque[1], torque[2])
+
+
+def errors_message(stamp_ns: int, values: Sequence[float], rates: Sequence[float], *,
+                   serialized: bool = False) -> JointState | bytes:
+    """``target_tracking/errors``: (delta, beta, alpha, Z_e, x_e, y_e, z_e) and their rates."""
+    return joint_state_from_values(stamp_ns, ERROR_NAMES, positions=values, velocities=rates, serialized=serialized)
+
+
+def funnel_message(stamp_ns: int, lower: Sequence[float], upper: Sequence[float], lower_rate: Sequence[float],
+                   upper_rate: Sequence[float], *, serialized: bool = False) -> JointState | bytes:
+    """``target_tracking/funnel``: per channel the lower and upper bound and their rates."""
+    bounds = [b for pair in zip(lower, upper) for b in pair]
+    rates = [b for pair in zip(lower_rate, upper_rate) for b in pair]
+    return joint_state_from_values(stamp_ns, FUNNEL_NAMES, positions=bounds, velocities=rates, serialized=serialized)
+
+
+def transformed_message(stamp_ns: int, eps: Sequence[float], eps_dot: Sequence[float], zeta: Sequence[float],
+                        zeta_dot: Sequence[float], status: int, *, serialized: bool = False) -> JointState | bytes:
+    """``target_tracking/transformed``: eps_j, zeta_j and their rates, and the target status code."""
+    return joint_state_from_values(stamp_ns, TRANSFORMED_NAMES, positions=(*eps, *zeta, float(status)),
+                                   velocities=(*eps_dot, *zeta_dot, 0.0), serialized=serialized)
+
+
+def _complete(msg: JointState, names: Sequence[str], what: str) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    pos = joint_values_from_message(msg, "position", names)
+    vel = joint_values_from_message(msg, "velocity", names)
+    missing = [n for n in names if n not in pos or n not in vel]
+    if missing:
+        text = f"{what} lacks {missing}"
+        raise MessageRejected(text)
+    return tuple(pos[n] for n in names), tuple(vel[n] for n in names)
+
+
+def errors_from_message(msg: JointState) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """(values, rates) of ``target_tracking/errors`` in :data:`ERROR_NAMES` order."""
+    return _complete(msg, ERROR_NAMES, "target_tracking/errors")
+
+
+def funnel_from_message(msg: JointState) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """(lower bounds, upper bounds) of ``target_tracking/funnel`` per channel."""
+    values, _ = _complete(msg, FUNNEL_NAMES, "target_tracking/funnel")
+    return values[0::2], values[1::2]
+
+
+def transformed_from_message(msg: JointState) -> tuple[tuple[float, ...], tuple[float, ...], tuple[float, ...],
+                                                       tuple[float, ...], int]:
+    """(eps, eps_dot, zeta, zeta_dot, target status) of ``target_tracking/transformed``."""
+    values, rates = _complete(msg, TRANSFORMED_NAMES, "target_tracking/transformed")
+    status = values[8]
+    if status not in TARGET_STATUS_CODES:
+        text = f"target_tracking/transformed target_status = {status} is not one of {TARGET_STATUS_CODES}"
+        raise MessageRejected(text)
+    return values[:4], rates[:4], values[4:8], rates[4:8], int(status)

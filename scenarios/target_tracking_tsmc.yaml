@@ -1,0 +1,60 @@
+# Seed 001 section 4 (Guo et al. 2022): TSMC target tracking of the underactuated 5-DOF vehicle
+# (seed 004 nominal model, T_v = 0, +-6000 N / N m, SPEC 8.3) under eq. (46)-(47), target eq. (45).
+# ROS 2 params-file layout: one section per node; the in-process loop reads the same file.
+scenario:
+  ros__parameters:
+    name: target_tracking_tsmc
+    description: "Seed 001 TSMC (Table 1 gains), 60 s (SPEC 8.3b), control period 0.01 s"
+    executables: [plant_sim_node/target5_plant, guidance_node/target5_target, guidance_node/target5_guidance, controller_nodes/target5_controller, marine_bags/recorder]
+plant:
+  ros__parameters:
+    use_sim_time: false
+    vehicle_file: ""                # nominal model: marine_msgs_py/vehicles/rov5.yaml (SPEC 8.3)
+    description_file: ""            # marine_vehicles/target5/target5.yaml: limits, eq. (46)-(47)
+    control_period: 0.01            # valid up to 0.01 s (SPEC 8.3b)
+    integration_step: 0.005
+    duration: 60.0                  # SPEC 8.3b
+    initial_state: [1.25, 1.25, 100.1, 0.0, 1.5707963267948966, 0.0, 0.0, 0.0, 0.0, 0.0]
+target:
+  ros__parameters:
+    use_sim_time: true
+    target:                         # eq. (45)
+      centre: [-3.0, 2.0, 100.0]
+      radius: 5.0
+      angular_rate: 0.3141592653589793
+      phase: 0.0
+      drift: [0.0, 0.0, -0.05]
+guidance:
+  ros__parameters:
+    use_sim_time: true
+    error_transform: none
+    funnel:                         # Table 1, prescribed performance function
+      eta_0: [1.0, 1.0, 1.0, 1.0]
+      eta_inf: [0.2, 0.1, 0.1, 0.1]
+      rate: [0.2, 0.2, 0.2, 0.2]
+    transform:                      # Table 1, error transformation function
+      upper: [2.0, 0.4, 1.2, 0.2]
+      lower: [0.01, 4.0, 1.2, 0.2]
+      slope: [1.0, 1.0, 1.0, 1.0]
+      epsilon_1: 0.5
+    target:                         # fail-safe (ours): jump -> hold station, silent -> zero thrust
+      max_jump: 1.0
+      stale_after: 0.5
+      fail_safe_after: 2.0
+controller:
+  ros__parameters:
+    use_sim_time: true
+    vehicle_file: ""
+    method: tsmc
+    max_wrench: 6000.0
+    pitch_warning: 60.0
+    smc:                            # Table 1, non-singular terminal sliding mode function
+      k: [0.01, 0.1, 0.01, 0.1]
+      p: [5.0, 5.0, 5.0, 5.0]
+      q: [3.0, 3.0, 3.0, 3.0]
+      c: [1.0, 10.0, 10.0, 10.0]
+      kappa: [0.5, 0.5, 0.005, 0.001]
+recorder:
+  ros__parameters:
+    use_sim_time: true
+    topics: [/clock, odom, target/odom, target_tracking/errors, target_tracking/funnel, target_tracking/transformed, disturbance/truth, wrench/command, wrench/applied, diagnostics]
