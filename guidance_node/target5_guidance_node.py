@@ -9,8 +9,10 @@ publishes, stamped t_k, ``target_tracking/errors``, ``target_tracking/funnel`` a
 the errors and their funnel bounds.
 
 * lock-step: odom and target/odom are synchronised on the exact stamp (the target node answers
-  each odom), then the target sample is offered to the monitor; a rejected sample (jump, NaN,
-  wrong frame) is counted and the step still runs on the monitor's hold, so the run goes on;
+  each odom), then the target sample is parsed and offered to the monitor; a rejected sample
+  (jump, NaN, wrong frame) is counted and the step still runs on the monitor's estimate (hold
+  after a jump), so the run goes on; a target that never arrives stalls the step like any missing
+  lock-step input (the plant's lock-step timeout ends the run);
 * real-time: odom alone triggers a step; target samples are offered as they arrive and the
   monitor extrapolates the last accepted one to the odom stamp (stale -> hold -> zero thrust).
 
@@ -56,8 +58,8 @@ class Target5GuidanceNode(SynchronizedNode):
         self._funnel_pub = self.create_publisher(JointState, TARGET_FUNNEL, self.qos)
         self._transformed_pub = self.create_publisher(JointState, TARGET_TRANSFORMED, self.qos)
         self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)
-        if self.mode == "lockstep":
-            self.add_input("target", Odometry, TARGET_ODOM, target_from_odometry, self.on_target)
+        if self.mode == "lockstep":   # parsed in on_inputs: a bad sample still completes its step (hold)
+            self.add_input("target", Odometry, TARGET_ODOM, lambda msg: msg, self.on_target)
         else:
             self.create_decoded_subscription(Odometry, TARGET_ODOM, self.on_target, self.qos)
 
@@ -83,7 +85,7 @@ class Target5GuidanceNode(SynchronizedNode):
         """One guidance step at ``stamp_ns``; publish errors, funnel and transformed errors."""
         if "target" in values:
             try:
-                self.monitor.offer(stamp_ns, *values["target"])
+                self.monitor.offer(stamp_ns, *target_from_odometry(values["target"]))
             except MessageRejected as exc:
                 self._reject_target(str(exc))
         tracked = self.monitor.target_at(stamp_ns)

@@ -1,0 +1,253 @@
+"""Node tests of the seed 001 nodes (``target5_plant``, ``target5_target``, ``target5_guidance``,
+``target5_controller``), each with its own rclpy Context; callbacks are called directly.
+
+The four nodes wired through an in-memory FIFO bus must reproduce the in-process loop bit for bit;
+then bad input per node: NaN/Inf, wrong frames, stale or backward stamps, a sway demand, a target
+that jumps or goes silent (hold station, then zero thrust), invalid gains at start-up.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from typing import Any, Callable
+
+import numpy as np
+import pytest
+
+rclpy = pytest.importorskip("rclpy")
+
+from diagnostic_msgs.msg import DiagnosticStatus  # noqa: E402
+from rclpy.parameter import Parameter  # noqa: E402
+
+from controller_nodes.target5_controller_node import Target5ControllerNode  # noqa: E402
+from guidance_node.target5_guidance_node import Target5GuidanceNode  # noqa: E402
+from guidance_node.target5_target_node import Target5TargetNode  # noqa: E402
+from marine_msgs_py.conversions import ns_from_time, odometry_from_xauv_state, xauv_state_from_odometry  # noqa: E402
+from marine_msgs_py.errors import ParameterError  # noqa: E402
+from marine_msgs_py.node_base import published_message  # noqa: E402
+from marine_msgs_py.target5_messages import (  # noqa: E402
+    target_odometry_from_ned, transformed_from_message, wrench4_from_message, wrench_message_from_4,
+)
+from marine_msgs_py.target5_topics import TARGET_HOLD, TARGET_TRACKING, TARGET_ZERO_THRUST  # noqa: E402
+from marine_msgs_py.rov5_messages import wrench_message_from_5  # noqa: E402
+from marine_tools.target5_loop import load_scenario, run_loop  # noqa: E402
+from plant_sim_node.target5_node import Target5PlantNode  # noqa: E402
+
+pytestmark = pytest.mark.ros
+
+DT = 10_000_000
+
+
+def overrides(params: dict[str, Any]) -> list[Parameter]:
+    return [Parameter(k, value=list(v) if isinstance(v, (list, tuple)) else v) for k, v in params.items()]
+
+
+def section(name: str, node: str) -> dict[str, Any]:
+    return {k: v for k, v in load_scenario(name).sections[node].items() if k != "use_sim_time"}
+
+
+def capture(pub: Any) -> list[Any]:
+    sent: list[Any] = []
+    pub.publish = lambda msg: sent.append(published_message(pub, msg))
+    return sent
+
+
+class Bus:
+    """In-memory topics: every publish is queued and delivered FIFO to the topic's callbacks."""
+
+    def __init__(self) -> None:
+        self.queue: deque[tuple[str, Any]] = deque()
+        self.subscribers: dict[str, list[Callable[[Any], None]]] = {}
+        self.log: dict[str, list[Any]] = {}
+
+    def attach(self, pub: Any, topic: str) -> None:
+        def publish(msg: Any) -> None:
+            msg = published_message(pub, msg)
+            self.queue.append((topic, msg))
+            self.log.setdefault(topic, []).append(msg)
+        pub.publish = publish
+
+    def subscribe(self, topic: str, callback: Callable[[Any], None]) -> None:
+        self.subscribers.setdefault(topic, []).append(callback)
+
+    def pump(self) -> None:
+        while self.queue:
+            topic, msg = self.queue.popleft()
+            for cb in self.subscribers.get(topic, []):
+                cb(msg)
+
+
+def wire(context: Any, scenario: str, duration: float) -> tuple[Bus, dict[str, Any]]:
+    plant_params = section(scenario, "plant")
+    plant_params["duration"] = duration
+    nodes = {
+        "plant": Target5PlantNode(context=context, parameter_overrides=overrides(plant_params)),
+        "target": Target5TargetNode(context=context, parameter_overrides=overrides(section(scenario, "target"))),
+        "guidance": Target5GuidanceNode(context=context, parameter_overrides=overrides(section(scenario, "guidance"))),
+        "controller": Target5ControllerNode(context=context, parameter_overrides=overrides(section(scenario, "controller"))),
+    }
+    bus = Bus()
+    plant, target, guidance, controller = (nodes[k] for k in ("plant", "target", "guidance", "controller"))
+    for pub, topic in ((plant._odom_pub, "odom"), (plant._truth_pub, "disturbance/truth"), (plant._clock_pub, "/clock"),
+                       (plant._applied_pub, "wrench/applied"), (target._pub, "target/odom"),
+                       (guidance._errors_pub, "target_tracking/errors"), (guidance._funnel_pub, "target_tracking/funnel"),
+                       (guidance._transformed_pub, "target_tracking/transformed"), (controller._pub, "wrench/command")):
+        bus.attach(pub, topic)
+    bus.subscribe("odom", target.on_odom)
+    bus.subscribe("odom", guidance.on_odom)
+    bus.subscribe("odom", controller.on_odom)
+    bus.subscribe("target/odom", guidance.on_target)
+    bus.subscribe("target_tracking/errors", controller.on_errors)
+    bus.subscribe("target_tracking/transformed", controller.on_transformed)
+    bus.subscribe("wrench/command", plant.on_command)
+    return bus, nodes
+
+
+@pytest.mark.parametrize("scenario", ["target_tracking", "target_tracking_tsmc"])
+def test_nodes_chained_equal_in_process_loop(context, scenario):
+    duration = 0.5
+    bus, nodes = wire(context, scenario, duration)
+    try:
+        nodes["plant"]._publish_and_await()
+        bus.pump()
+        assert nodes["plant"].done.done() and nodes["plant"].done.result() == 0
+        result = run_loop(load_scenario(scenario), duration=duration)
+        odoms = bus.log["odom"]
+        assert len(odoms) == len(result.t) == 51
+        assert [ns_from_time(m.header.stamp) for m in odoms] == [round(t * 1e9) for t in result.t]
+        states = np.array([xauv_state_from_odometry(m) for m in odoms])
+        np.testing.assert_array_equal(states, [xauv_state_from_odometry(odometry_from_xauv_state(0, s)) for s in result.state])
+        np.testing.assert_array_equal([wrench4_from_message(m) for m in bus.log["wrench/command"]], result.command)
+        np.testing.assert_array_equal([wrench4_from_message(m) for m in bus.log["wrench/applied"]], result.applied[:-1])
+        np.testing.assert_array_equal([list(m.position) for m in bus.log["target_tracking/errors"]], result.errors)
+        assert nodes["plant"].plant.state == tuple(result.state[-1])
+        for node in nodes.values():
+            assert node.health.total_rejected == 0, (node.get_name(), node.health.last_reason)
+    finally:
+        for node in nodes.values():
+            node.destroy_node()
+
+
+def test_plant_rejects_and_counts_sway_demands_and_bad_commands(context):
+    node = Target5PlantNode(context=context)
+    try:
+        odoms = capture(node._odom_pub)
+        capture(node._truth_pub)
+        applied = capture(node._applied_pub)
+        node._publish_and_await()
+        node.on_command(wrench_message_from_5(0, (100.0, 5.0, 0.0, 0.0, 0.0)))           # sway force: no actuator
+        bad = wrench_message_from_4(0, (1.0, 0.0, 0.0, 0.0))
+        bad.wrench.force.z = math.nan
+        node.on_command(bad)
+        wrong = wrench_message_from_4(0, (1.0, 0.0, 0.0, 0.0))
+        wrong.header.frame_id = "map"
+        node.on_command(wrong)
+        node.on_command(wrench_message_from_4(DT, (1.0, 0.0, 0.0, 0.0)))               # from the future
+        assert len(odoms) == 1 and node.plant.time_ns == 0
+        assert node.sway_demands == 1 and node.health.flags["sway_demands"] == "1"
+        node.on_command(wrench_message_from_4(0, (9000.0, 0.0, 0.0, -10.0)))
+        assert len(odoms) == 2 and wrench4_from_message(applied[0]) == (6000.0, 0.0, 0.0, -10.0)
+        assert node.saturated_steps == 1
+        node.on_command(wrench_message_from_4(0, (1.0, 0.0, 0.0, 0.0)))                # stale now
+        assert node.health.rejected["wrench/command"] == 5
+    finally:
+        node.destroy_node()
+
+
+def _odom(stamp: int, state=(1.25, 1.25, 100.1, 0.0, 0.5 * math.pi, 0.0, 0.0, 0.0, 0.0, 0.0)):
+    return odometry_from_xauv_state(stamp, state)
+
+
+def test_guidance_holds_station_on_a_jump_and_counts_bad_targets(context):
+    node = Target5GuidanceNode(context=context, parameter_overrides=overrides(section("target_tracking", "guidance")))
+    try:
+        out = capture(node._transformed_pub)
+        errors = capture(node._errors_pub)
+        capture(node._funnel_pub)
+        speed = (0.0, 1.0, 0.0)
+
+        def step(k: int, position=None) -> None:
+            node.on_odom(_odom(k * DT))
+            node.on_target(target_odometry_from_ned(k * DT, position or (2.0, 2.0 + 0.01 * k, 100.0), speed))
+
+        step(0)
+        step(1)
+        assert [transformed_from_message(m)[4] for m in out] == [TARGET_TRACKING] * 2
+        step(2, position=(7.0, 2.0, 100.0))                              # 5 m jump: rejected, hold station
+        assert transformed_from_message(out[-1])[4] == TARGET_HOLD
+        assert node.monitor.jumps == 1 and node.health.rejected["target/odom"] == 1
+        assert errors[-1].position[0] == pytest.approx(errors[-2].position[0], abs=1e-12)   # held at (2, 2.01)
+        step(3)                                                          # consistent again: tracking
+        assert transformed_from_message(out[-1])[4] == TARGET_TRACKING
+        bad = target_odometry_from_ned(4 * DT, (2.0, 2.04, 100.0), speed)
+        bad.header.frame_id = "odom"
+        node.on_odom(_odom(4 * DT))
+        node.on_target(bad)                                              # wrong frame: rejected, the step still runs
+        nan = target_odometry_from_ned(5 * DT, (2.0, 2.05, 100.0), speed)
+        nan.twist.twist.linear.x = math.nan
+        node.on_odom(_odom(5 * DT))
+        node.on_target(nan)
+        assert len(out) == 6 and node.health.rejected["target/odom"] == 3
+        assert all(math.isfinite(x) for m in errors for x in m.position)
+    finally:
+        node.destroy_node()
+
+
+def test_guidance_in_real_time_holds_then_zeroes_thrust_when_the_target_goes_silent(context):
+    params = {**section("target_tracking", "guidance"), "mode": "realtime", "target.stale_after": 0.02,
+              "target.fail_safe_after": 0.05}
+    node = Target5GuidanceNode(context=context, parameter_overrides=overrides(params))
+    try:
+        out = capture(node._transformed_pub)
+        capture(node._errors_pub)
+        capture(node._funnel_pub)
+        node.on_target(target_odometry_from_ned(0, (2.0, 2.0, 100.0), (0.0, 1.0, 0.0)))
+        node.on_target(target_odometry_from_ned(0, (2.0, 2.0, 100.0), (0.0, 1.0, 0.0)))   # repeated stamp
+        for k in range(8):
+            node.on_odom(_odom(k * DT))
+        codes = [transformed_from_message(m)[4] for m in out]
+        assert codes == [TARGET_TRACKING] * 3 + [TARGET_HOLD] * 3 + [TARGET_ZERO_THRUST] * 2
+        assert node.health.rejected["target/odom"] == 1
+    finally:
+        node.destroy_node()
+
+
+def test_controller_sends_zero_wrench_in_fail_safe_and_warns_about_pitch(context):
+    from marine_msgs_py.target5_messages import errors_message, transformed_message
+    node = Target5ControllerNode(context=context, parameter_overrides=overrides(section("target_tracking", "controller")))
+    try:
+        sent = capture(node._pub)
+        diagnostics = capture(node._diagnostics_pub)
+        pitched = (1.25, 1.25, 100.1, math.radians(65.0), 1.0, 0.5, 0.0, 0.0, 0.0, 0.0)
+        los = (1.0, 0.05, -0.2, -0.05, 0.98, -0.2, -0.05)
+        node.on_odom(_odom(0, pitched))
+        node.on_errors(errors_message(0, los, (0.0,) * 7))
+        node.on_transformed(transformed_message(0, (0.1,) * 4, (0.01,) * 4, (1.1,) * 4, (0.0,) * 4, TARGET_ZERO_THRUST))
+        assert wrench4_from_message(sent[-1]) == (0.0, 0.0, 0.0, 0.0)
+        assert diagnostics[-1].status[0].level == DiagnosticStatus.WARN
+        assert "peak pitch 65.0 deg" in diagnostics[-1].status[0].message
+        node.on_odom(_odom(DT, pitched))
+        node.on_errors(errors_message(DT, los, (0.0,) * 7))
+        node.on_transformed(transformed_message(DT, (0.1,) * 4, (0.01,) * 4, (1.1,) * 4, (0.0,) * 4, TARGET_TRACKING))
+        assert wrench4_from_message(sent[-1]) != (0.0, 0.0, 0.0, 0.0)
+        bad = transformed_message(2 * DT, (0.1,) * 4, (0.01,) * 4, (1.1,) * 4, (0.0,) * 4, 7)   # unknown status
+        node.on_odom(_odom(2 * DT, pitched))
+        node.on_errors(errors_message(2 * DT, los, (0.0,) * 7))
+        node.on_transformed(bad)
+        raw = transformed_message(2 * DT, (0.1,) * 4, (0.01,) * 4, (1.0,) * 4, (0.0,) * 4, TARGET_TRACKING)
+        node.on_transformed(raw)                                         # raw errors for a PNTSMC: refused by the core
+        assert len(sent) == 2 and node.health.total_rejected == 2
+    finally:
+        node.destroy_node()
+
+
+@pytest.mark.parametrize(("factory", "params", "match"), [
+    (Target5ControllerNode, {"smc.p": [7.0, 5.0, 5.0, 5.0]}, "1 < p/q < 2"),
+    (Target5ControllerNode, {"method": "lqr"}, "method in"),
+    (Target5GuidanceNode, {"transform.upper": [0.4, 0.4, 1.2, 0.2]}, "H_1 > L_1"),
+    (Target5PlantNode, {"integration_step": 0.003}, "divide"),
+])
+def test_invalid_parameters_refused_at_start_up(context, factory, params, match):
+    with pytest.raises(ParameterError, match=match):
+        factory(context=context, parameter_overrides=overrides(params))
