@@ -41,6 +41,7 @@ from marine_msgs_py.conversions import ns_from_time
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.node_base import MarineNode, run_node
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
+from marine_msgs_py.target5_topics import TARGET5_TOPIC_TYPES
 from marine_msgs_py.topics import ALL_TOPICS, CLOCK, DIAGNOSTICS, TOPIC_TYPES
 
 __all__ = ["RECORDER_PARAMETERS", "RecorderNode", "drain", "main", "record"]
@@ -61,6 +62,9 @@ RECORDER_PARAMETERS: tuple[ParameterSpec, ...] = (
                   minimum=0.0005, maximum=0.1),
 )
 
+#: Topic -> type of everything the recorder can take: SPEC 3's table and the seed 001 topics.
+RECORDABLE_TYPES: dict[str, str] = {**TOPIC_TYPES, **TARGET5_TOPIC_TYPES}
+
 
 class RecorderNode(MarineNode):
     """Subscribe raw to the configured topics and write every message to a :class:`BagWriter`."""
@@ -69,8 +73,9 @@ class RecorderNode(MarineNode):
         super().__init__("recorder", RECORDER_PARAMETERS, **kwargs)
         params = resolve_parameters(RECORDER_PARAMETERS, self.parameters)
         for topic in params["topics"]:
-            if topic not in TOPIC_TYPES:
-                msg = f"parameter 'topics' = {list(params['topics'])!r}: {topic!r} is not a SPEC 3 topic ({list(ALL_TOPICS)})"
+            if topic not in RECORDABLE_TYPES:
+                msg = (f"parameter 'topics' = {list(params['topics'])!r}: {topic!r} is not a SPEC 3 topic "
+                       f"({list(ALL_TOPICS)}) nor a seed 001 one ({list(TARGET5_TOPIC_TYPES)})")
                 raise ParameterError(msg)
         output = params["output_dir"] or time.strftime("bags/run_%Y%m%dT%H%M%SZ", time.gmtime())
         depth = int(params["qos_depth"])
@@ -90,7 +95,7 @@ class RecorderNode(MarineNode):
         self._subscriptions_by_topic: dict[str, Any] = {}
         self._sim_time_ns: int | None = None   # last /clock received (log time with use_sim_time)
         for topic in params["topics"]:
-            msgtype = TOPIC_TYPES[topic]
+            msgtype = RECORDABLE_TYPES[topic]
             sub = self.create_subscription(import_message_type(msgtype), topic, self._callback_for(topic),
                                            volatile_qos if topic == DIAGNOSTICS else self.qos, raw=True)
             name = sub.topic_name  # fully qualified, as ros2 bag stores it
