@@ -21,7 +21,7 @@ from rclpy.parameter import Parameter  # noqa: E402
 from controller_nodes.ndo import NDO, NDOConfig  # noqa: E402
 from controller_nodes.rov5_controller_node import ROV5ControllerNode  # noqa: E402
 from controller_nodes.rov5_ndo_node import ROV5NDONode  # noqa: E402
-from controller_nodes.rov5_smc import ROV5Controller, ROV5ControllerConfig  # noqa: E402
+from controller_nodes.rov5_laws import controller_config, make_controller  # noqa: E402
 from guidance_node.rov5_reference import ROV5Reference, ROV5ReferenceConfig  # noqa: E402
 from guidance_node.rov5_reference_node import ROV5ReferenceNode  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
@@ -33,7 +33,7 @@ from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5  # noqa: E402
 from marine_tools.rov5_loop import load_scenario, run_loop  # noqa: E402
 from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402
-from plant_sim_node.rov5_plant import ROV5Plant, ROV5PlantConfig  # noqa: E402
+from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig  # noqa: E402
 
 pytestmark = pytest.mark.ros
 
@@ -190,19 +190,19 @@ def test_ndo_node_waits_for_previous_wrench_and_equals_core(context):
         assert len(sent) == 1
         node.on_wrench(wrench_message_from_5(0, taus[0]))
         assert len(sent) == 2
-        expected0 = core.step(0, STATE[:5], STATE[5:], (0.0,) * 5)
+        expected0 = core.step(0, eta=STATE[:5], nu=STATE[5:], wrench=(0.0,) * 5).estimate
         held = wrench5_from_message(wrench_message_from_5(0, taus[0]))
-        expected1 = core.step(DT, s1[:5], s1[5:], held)
+        expected1 = core.step(DT, eta=s1[:5], nu=s1[5:], wrench=held).estimate
         state0 = odom_state(odometry_from_xauv_state(0, STATE))
         assert wrench5_from_message(sent[0]) == pytest.approx(expected0, abs=1e-9)
         assert ns_from_time(sent[1].header.stamp) == DT
         assert wrench5_from_message(sent[1]) == pytest.approx(expected1, rel=1e-12, abs=1e-9)
         # exact equality on the values after the same conversions
         core2 = NDO(NDOConfig.from_parameters({}))
-        core2.step(0, state0[:5], state0[5:], (0.0,) * 5)
+        core2.step(0, eta=state0[:5], nu=state0[5:], wrench=(0.0,) * 5)
         s1c = odom_state(odometry_from_xauv_state(DT, s1))
         assert wrench5_from_message(sent[1]) == wrench5_from_message(
-            wrench_message_from_5(DT, core2.step(DT, s1c[:5], s1c[5:], held)))
+            wrench_message_from_5(DT, core2.step(DT, eta=s1c[:5], nu=s1c[5:], wrench=held).estimate))
         assert node.health.total_rejected == 0
     finally:
         node.destroy_node()
@@ -212,7 +212,7 @@ def test_controller_node_equals_core(context):
     node = ROV5ControllerNode(context=context)
     try:
         sent = capture(node._pub)
-        core = ROV5Controller(ROV5ControllerConfig.from_parameters({}))
+        core = make_controller(controller_config({}))
         ref = ROV5Reference(ROV5ReferenceConfig.from_parameters({}))
         est = (1.0, 2.0, -3.0, 0.5, 0.1)
         for k in range(3):
@@ -229,9 +229,9 @@ def test_controller_node_equals_core(context):
             assert len(sent) == k + 1
             x = odom_state(odom)
             eta_r, eta_r_dot = ned_from_reference(rmsg)
-            tau = core.step(stamp, x[:5], x[5:], eta_r=eta_r, eta_r_dot=eta_r_dot,
+            tau = core.step(stamp, eta=x[:5], nu=x[5:], eta_r=eta_r, eta_r_dot=eta_r_dot,
                             eta_r_ddot=ned_from_reference_acceleration(amsg),
-                            disturbance_estimate=wrench5_from_message(emsg))
+                            disturbance_estimate=wrench5_from_message(emsg)).wrench
             assert wrench5_from_message(sent[-1]) == wrench5_from_message(wrench_message_from_5(stamp, tau))
             assert sent[-1].wrench.torque.x == 0.0
             assert ns_from_time(sent[-1].header.stamp) == stamp
