@@ -35,10 +35,11 @@ from typing import Any, ClassVar, Mapping, NamedTuple, Sequence
 import numpy as np
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.mathutils import finite_vector, sig, sign, stamp_ns_of
+from marine_msgs_py.mathutils import finite_vector, sig, sign
 from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters, vehicle_file_parameter
-from marine_msgs_py.rov5_model import ROV5Model, load_rov5_description
+from marine_msgs_py.stamps import StampOrder
 from marine_msgs_py.target5_topics import CHANNELS
+from marine_vehicles.rov5.model import ROV5Model, load_rov5_description
 
 __all__ = [
     "LAW_PARAMETERS", "PNTSMCConfig", "PTSMCConfig", "RBF_PARAMETERS", "RBFNetwork", "TSMCConfig",
@@ -222,7 +223,7 @@ class Target5Law:
         rbf = config.rbf
         self.weights = None if rbf is None else np.zeros_like(rbf.levels)
         self._weight_rate = None if rbf is None else np.zeros_like(rbf.levels)
-        self._last_ns: int | None = None
+        self._stamps = StampOrder("controller")
         exps = [p / q for p, q in zip(config.p, config.q)]
         self._power = tuple(exps)                                       # p/q
         self._reach_gain = tuple(k / r for k, r in zip(config.k, exps))   # k q / p
@@ -232,7 +233,7 @@ class Target5Law:
              zeta_dot: Sequence[float]) -> Target5LawOutput:
         """The command at ``stamp_ns``; MessageRejected (state unchanged) on NaN/Inf, sizes, stale stamps
         or errors of the wrong kind for the method (raw for TSMC, transformed otherwise)."""
-        stamp_ns = stamp_ns_of(stamp_ns)
+        dt = self._stamps.check(stamp_ns)
         eta, nu = finite_vector("eta", eta, 5), finite_vector("nu", nu, 5)
         los, los_rate = finite_vector("LOS errors", los, 7), finite_vector("LOS error rates", los_rate, 7)
         eps, eps_dot = finite_vector("eps", eps, 4), finite_vector("eps_dot", eps_dot, 4)
@@ -243,11 +244,8 @@ class Target5Law:
             want = "raw errors (guidance error_transform: none)" if cfg.RAW_ERRORS else "prescribed-performance errors"
             msg = f"method '{cfg.METHOD}' needs {want}; the guidance sent the other kind"
             raise MessageRejected(msg)
-        if self._last_ns is not None and stamp_ns <= self._last_ns:
-            msg = f"controller stamp {stamp_ns} ns is not later than the previous one ({self._last_ns} ns)"
-            raise MessageRejected(msg)
-        if self.weights is not None and self._last_ns is not None:
-            self.weights = self.weights + (stamp_ns - self._last_ns) * 1e-9 * self._weight_rate
+        if self.weights is not None and dt is not None:
+            self.weights = self.weights + dt * self._weight_rate
         g, g_dot = channel_gains(theta=eta[3], q=nu[3], los=los, los_rate=los_rate, zeta=zeta, zeta_dot=zeta_dot)
         f = self.model.drift(eta, nu)
         minv = self.model.inverse_inertia
@@ -274,7 +272,7 @@ class Target5Law:
         if cfg.rbf is not None:
             gamma = np.asarray(cfg.rbf.gamma)
             self._weight_rate = -(np.asarray(rate_factor) / gamma)[:, None] * h
-        self._last_ns = stamp_ns
+        self._stamps.accept(stamp_ns)
         return Target5LawOutput(
             wrench=wrench, demand=(demand[0], demand[3], demand[1], demand[2]), surfaces=tuple(surfaces),  # type: ignore[arg-type]
             estimate=estimate, saturated=wrench != (demand[0], demand[3], demand[1], demand[2]),  # type: ignore[arg-type]

@@ -24,8 +24,9 @@ from dataclasses import dataclass
 from typing import Any, Mapping, NamedTuple, Sequence
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.mathutils import finite_vector, stamp_ns_of
+from marine_msgs_py.mathutils import finite_vector
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
+from marine_msgs_py.stamps import StampOrder
 from marine_msgs_py.target5_topics import TARGET_HOLD, TARGET_TRACKING, TARGET_ZERO_THRUST
 from marine_msgs_py.timeutil import ns_from_seconds
 
@@ -73,6 +74,7 @@ class TargetMonitor:
 
     def __init__(self, config: TargetMonitorConfig) -> None:
         self.config = config
+        self._order = StampOrder("target")
         self._stamp: int | None = None
         self._position: tuple[float, ...] = (0.0, 0.0, 0.0)
         self._velocity: tuple[float, ...] = (0.0, 0.0, 0.0)
@@ -85,19 +87,17 @@ class TargetMonitor:
 
     def offer(self, stamp_ns: int, position: Sequence[float], velocity: Sequence[float]) -> None:
         """Accept a target sample, or raise MessageRejected (repeated/backward stamp, NaN, jump)."""
-        stamp_ns = stamp_ns_of(stamp_ns)
+        self._order.check(stamp_ns)
         position = finite_vector("target position", position, 3)
         velocity = finite_vector("target velocity", velocity, 3)
         if self._stamp is not None:
-            if stamp_ns <= self._stamp:
-                msg = f"target stamp {stamp_ns} ns is not later than the last accepted one ({self._stamp} ns)"
-                raise MessageRejected(msg)
             miss = math.dist(position, self._predicted(stamp_ns))
             if miss > self.config.max_jump:
                 self._jumped = True
                 self.jumps += 1
                 msg = f"target jumped {miss:.3g} m from its prediction (max_jump {self.config.max_jump:g} m): holding station"
                 raise MessageRejected(msg)
+        self._order.accept(stamp_ns)
         self._stamp, self._position, self._velocity, self._jumped = stamp_ns, position, velocity, False
 
     def target_at(self, stamp_ns: int) -> TargetEstimate | None:

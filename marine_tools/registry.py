@@ -27,6 +27,7 @@ __all__ = ["NodeEntry", "VEHICLE_MODULES", "VehicleSpec", "get_vehicle", "known_
 VEHICLE_MODULES: dict[str, str] = {
     "xauv": "marine_tools.vehicles.xauv",
     "rov5": "marine_tools.vehicles.rov5",
+    "target5": "marine_tools.vehicles.target5",
 }
 
 

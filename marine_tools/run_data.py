@@ -22,6 +22,7 @@ from marine_bags import BagError, BagReader
 from marine_msgs_py import topics as T
 from marine_msgs_py.conversions import frd_from_wrench_stamped, ned_from_odometry, ned_from_reference
 from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.target5_messages import target_from_odometry
 from marine_tools import evaluation as ev
 from marine_tools.registry import VehicleSpec, get_vehicle, known_vehicles
 
@@ -269,6 +270,14 @@ def load_run(path: str | Path, *, topic_map: Mapping[str, str] | None = None, al
             else:
                 rows = _interp_rows((stamps - base) * 1e-9, (rs - base) * 1e-9, rv, angle_columns=(3, 4))
             ref_eta, ref_vel, source = rows[:, 0:5], rows[:, 5:8], "reference"
+        elif _has(bag, T.TARGET_ODOM):     # seed 001: the moving target is the reference position
+            tv = _convert(f"{bag.mcap_path}: topic 'target/odom'", bag.columns(T.TARGET_ODOM), _odometry_row,
+                          lambda msg: tuple(x for part in target_from_odometry(msg) for x in part))
+            ts = _stamps(bag.columns(T.TARGET_ODOM))
+            to = np.argsort(ts, kind="stable")
+            rows = _interp_rows((stamps - base) * 1e-9, (ts[to] - base) * 1e-9, tv[to])
+            ref_eta = np.hstack([rows[:, 0:3], np.zeros((len(rows), 2))])
+            ref_vel, source = rows[:, 3:6], "target/odom"
         else:
             ptopic = path_topic or next((tp for tp, ty in bag.topics.items() if ty == "nav_msgs/msg/Path"), None)
             if ptopic is None:

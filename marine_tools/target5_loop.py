@@ -29,45 +29,27 @@ from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 import numpy as np
-import yaml
 
-from controller_nodes.target5_controller_node import NODE_PARAMETERS as CONTROLLER_NODE_PARAMETERS
 from controller_nodes.target5_laws import controller_step, law_spec
 from guidance_node.target5_guidance import Target5Guidance, Target5GuidanceConfig
-from guidance_node.target5_guidance_node import NODE_PARAMETERS as GUIDANCE_NODE_PARAMETERS
 from guidance_node.target5_target_monitor import TargetMonitor, TargetMonitorConfig
-from guidance_node.target5_target_node import NODE_PARAMETERS as TARGET_NODE_PARAMETERS
 from marine_msgs_py.cdr import decode
 from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from_odometry
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.parameters import flatten_parameters, unknown_parameters
 from marine_msgs_py.target5_messages import (
     errors_from_message, errors_message, target_from_odometry, target_odometry_from_ned,
     transformed_from_message, transformed_message, wrench4_from_message, wrench_message_from_4,
 )
-from marine_tools.scenario import find_scenario
+from marine_tools.scenario import load_scenario as shared_load_scenario
 from marine_vehicles.target5.plant import Target5Plant, Target5PlantConfig
 from marine_vehicles.target5.target import TargetPath
-from plant_sim_node.lockstep_plant import LOCKSTEP_PLANT_PARAMETERS
-from plant_sim_node.target5_node import NODE_PARAMETERS as PLANT_NODE_PARAMETERS
 
-__all__ = ["EXECUTABLES", "MAX_CONTROL_PERIOD", "LoopResult", "Target5Scenario", "load_scenario", "run_loop",
-           "scenario_from_mapping"]
+__all__ = ["MAX_CONTROL_PERIOD", "LoopResult", "Target5Scenario", "load_scenario", "run_loop"]
 
 ODOMETRY, JOINT_STATE, WRENCH_STAMPED = "nav_msgs/msg/Odometry", "sensor_msgs/msg/JointState", "geometry_msgs/msg/WrenchStamped"
 
 #: Longest control period that tracks (SPEC 8.3b); beyond it only with ``allow_long_period``.
 MAX_CONTROL_PERIOD = 0.01
-
-#: Node section of the scenario file -> ``package/executable`` of that node.
-EXECUTABLES = {
-    "plant": "plant_sim_node/target5_plant",
-    "target": "guidance_node/target5_target",
-    "guidance": "guidance_node/target5_guidance",
-    "controller": "controller_nodes/target5_controller",
-    "recorder": "marine_bags/recorder",
-}
-
 
 @dataclass(frozen=True)
 class Target5Scenario:
@@ -84,52 +66,23 @@ class Target5Scenario:
         return str(self.sections.get("controller", {}).get("method", "pntsmc"))
 
 
-def scenario_from_mapping(tree: Mapping[str, Any], *, source: str = "<mapping>") -> Target5Scenario:
-    """Validate a params-file tree (unknown names, unknown executables, method vs error transform)."""
-    sections: dict[str, dict[str, Any]] = {}
-    for node, body in tree.items():
-        if not isinstance(body, Mapping) or "ros__parameters" not in body:
-            msg = f"scenario {source}: section '{node}' has no 'ros__parameters'"
-            raise ParameterError(msg)
-        sections[node] = flatten_parameters(body["ros__parameters"] or {})
-    meta = sections.get("scenario", {})
-    for key in ("name", "executables"):
-        if key not in meta:
-            msg = f"scenario {source}: 'scenario.ros__parameters.{key}' is missing"
-            raise ParameterError(msg)
+def load_scenario(path: str | Path) -> Target5Scenario:
+    """Load a scenario by name (``target_tracking``) or file: the shared loader (vehicle, executables, every
+    section against what its node declares), then the seed 001 rule that the controller's method and the
+    guidance's error transform match."""
+    scenario = shared_load_scenario(path)
+    if scenario.vehicle != "target5":
+        msg = f"scenario {scenario.path}: vehicle {scenario.vehicle!r} is not 'target5'"
+        raise ParameterError(msg)
+    sections = {k: scenario.parameters(k) for k in scenario.sections if k not in ("scenario", "/**")}
     method = str(sections.get("controller", {}).get("method", "pntsmc"))
-    specs = {
-        "plant": (*Target5PlantConfig.PARAMETERS, *LOCKSTEP_PLANT_PARAMETERS, *PLANT_NODE_PARAMETERS),
-        "target": (*TargetPath.PARAMETERS, *TARGET_NODE_PARAMETERS),
-        "guidance": (*Target5GuidanceConfig.PARAMETERS, *TargetMonitorConfig.PARAMETERS, *GUIDANCE_NODE_PARAMETERS),
-        "controller": (*law_spec(method).parameters, *CONTROLLER_NODE_PARAMETERS),
-    }
-    for node, node_specs in specs.items():
-        extra = unknown_parameters(sections.get(node, {}), node_specs)
-        if extra:
-            msg = f"scenario {source}: section '{node}' has unknown parameters {extra}"
-            raise ParameterError(msg)
     transform = str(sections.get("guidance", {}).get("error_transform", "prescribed"))
     if law_spec(method).raw_errors != (transform == "none"):
-        msg = (f"scenario {source}: controller method '{method}' and guidance error_transform '{transform}' "
+        msg = (f"scenario {scenario.path}: controller method '{method}' and guidance error_transform '{transform}' "
                "do not match (tsmc runs on raw errors: 'none'; pntsmc and ptsmc on 'prescribed')")
         raise ParameterError(msg)
-    executables = tuple(str(x) for x in meta["executables"])
-    unknown_exe = sorted(set(executables) - set(EXECUTABLES.values()))
-    if unknown_exe:
-        msg = f"scenario {source}: unknown executables {unknown_exe} (known {sorted(EXECUTABLES.values())})"
-        raise ParameterError(msg)
-    return Target5Scenario(str(meta["name"]), str(meta.get("description", "")), executables, sections)
-
-
-def load_scenario(path: str | Path) -> Target5Scenario:
-    """Load a scenario by name (``target_tracking``) or file and validate it."""
-    p = find_scenario(path)
-    tree = yaml.safe_load(p.read_text())
-    if not isinstance(tree, Mapping):
-        msg = f"scenario '{p}' is not a mapping"
-        raise ParameterError(msg)
-    return scenario_from_mapping(tree, source=str(p))
+    meta = scenario.sections.get("scenario", {})
+    return Target5Scenario(scenario.name, str(meta.get("description", "")), scenario.executables, sections)
 
 
 @dataclass

@@ -4,6 +4,7 @@
 scenario:
   ros__parameters:
     name: target_tracking
+    vehicle: target5
     description: "Seed 001 PNTSMC (Table 1 gains), 60 s (SPEC 8.3b), control period 0.01 s"
     executables: [plant_sim_node/target5_plant, guidance_node/target5_target, guidance_node/target5_guidance, controller_nodes/target5_controller, marine_bags/recorder]
 plant:

@@ -14,7 +14,8 @@ import pytest
 
 from marine_msgs_py.errors import ParameterError
 from marine_tools.target5_evaluation import PAPER_TABLE2, evaluate, format_report, plot_run, ratio_table, record_from_loop
-from marine_tools.target5_loop import load_scenario, run_loop, scenario_from_mapping
+from marine_tools.scenario import find_scenario
+from marine_tools.target5_loop import load_scenario, run_loop
 
 SCENARIOS = {"pntsmc": "target_tracking", "ptsmc": "target_tracking_ptsmc", "tsmc": "target_tracking_tsmc"}
 HORIZON = 30.0
@@ -131,14 +132,26 @@ def test_unseen_straight_target_loses_the_vehicle_by_pitch_runaway():
     assert sum(m.funnel_violations) > 0
 
 
-def test_bad_scenarios_are_refused():
-    base = {"scenario": {"ros__parameters": {"name": "x", "executables": ["plant_sim_node/target5_plant"]}}}
-    with pytest.raises(ParameterError, match="do not match"):
-        scenario_from_mapping({**base, "controller": {"ros__parameters": {"method": "tsmc"}}})
-    with pytest.raises(ParameterError, match="unknown parameters"):
-        scenario_from_mapping({**base, "guidance": {"ros__parameters": {"funel": {"rate": [1.0] * 4}}}})
-    with pytest.raises(ParameterError, match="method in"):
-        scenario_from_mapping({**base, "controller": {"ros__parameters": {"method": "lqr"}}})
-    ok = scenario_from_mapping({**base, "controller": {"ros__parameters": {"smc": {"p": [7.0, 5.0, 5.0, 5.0]}}}})
+def _edited(tmp_path, name: str, old: str, new: str):
+    text = find_scenario(name).read_text()
+    assert old in text
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(text.replace(old, new, 1))
+    return path
+
+
+@pytest.mark.parametrize(("name", "old", "new", "match"), [
+    ("target_tracking_tsmc", "error_transform: none", "error_transform: prescribed", "do not match"),
+    ("target_tracking", "    funnel:", "    funel:\n      rate: [1.0, 1.0, 1.0, 1.0]\n    funnel:", "unknown parameters"),
+    ("target_tracking", "method: pntsmc", "method: lqr", "method in"),
+    ("target_tracking", "vehicle: target5", "vehicle: rov5", "not nodes of vehicle"),
+])
+def test_bad_scenarios_are_refused(tmp_path, name, old, new, match):
+    with pytest.raises(ParameterError, match=match):
+        load_scenario(_edited(tmp_path, name, old, new))
+
+
+def test_invalid_gains_in_a_scenario_are_refused_with_the_papers_rule(tmp_path):
+    path = _edited(tmp_path, "target_tracking", "p: [5.0, 5.0, 5.0, 5.0]", "p: [7.0, 5.0, 5.0, 5.0]")
     with pytest.raises(ParameterError, match="1 < p/q < 2"):
-        run_loop(ok, duration=0.1)
+        run_loop(load_scenario(path), duration=0.1)

@@ -1,6 +1,6 @@
 """Plant core of the seed 001 underactuated 5-DOF vehicle, eq. (1)-(9), (46), (47).
 
-The true vehicle is the seed 004 nominal model (``marine_msgs_py.rov5_model``, SPEC 8.3) with
+The true vehicle is the seed 004 nominal model (``marine_vehicles.rov5.model``, SPEC 8.3) with
 
     M0 nu_dot + C0(nu) nu + D0(nu) nu + G(eta) + Delta(nu) = tau_ex(t, nu) + tau_v,   eq. (4)
 
@@ -9,31 +9,31 @@ where tau_v = (T_u, 0, T_w, T_q, T_r) (no sway thruster, T_v = 0), each componen
 tau_ex,i = 0.25 sign(i) + 0.5 sin(0.1 t) (eq. (46)), i = u, v, w, q, r.  The coefficients are the
 vehicle description ``target5.yaml``.
 
-Contract (SPEC / vehicle homes): ``derivative(t, x, u, params)`` with the named layouts
-:data:`STATE_NAMES` and :data:`INPUT_NAMES`, stepped by :func:`rk4_step` with the input held over
-the control period (zero-order hold).  Time is an integer count of nanoseconds.
+Contract (docs/VEHICLES.md): ``derivative(t, x, u, params)`` with the named layouts
+:data:`STATE_NAMES` and :data:`INPUT_NAMES`, stepped by :func:`marine_vehicles.integration.rk4_integrate`
+with the input held over the control period (zero-order hold), on the plants' integer-ns
+:class:`~marine_vehicles.sim_clock.SimClock`.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
-from typing import Any, Callable, Mapping, Sequence
+from typing import Any, Mapping, Sequence
 
-import yaml
-
-from marine_msgs_py.description import finite_entry
 from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.mathutils import finite_vector
+from marine_msgs_py.mathutils import finite_vector, sign
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
-from marine_msgs_py.rov5_model import ROV5Model, Vector5, load_rov5_description
 from marine_msgs_py.timeutil import ns_from_seconds
+from marine_vehicles.description import finite_entry, positive_entry, read_description_table
+from marine_vehicles.integration import rk4_integrate
+from marine_vehicles.rov5.model import ROV5Model, Vector5, load_rov5_description
+from marine_vehicles.sim_clock import SimClock, substeps_per_period
 
 __all__ = [
     "INPUT_NAMES", "PLANT_PARAMETERS", "STATE_NAMES", "Target5Description", "Target5Plant", "Target5PlantConfig",
-    "Target5PlantParams", "derivative", "load_target5_description", "rk4_step",
+    "Target5PlantParams", "derivative", "load_target5_description",
 ]
 
 #: State layout x: NED position, pitch, yaw, then FRD body velocities (seed 001 eq. (6)).
@@ -50,11 +50,6 @@ PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("initial_state", [1.25, 1.25, 100.1, 0.0, 0.5 * math.pi, 0.0, 0.0, 0.0, 0.0, 0.0],
                   "[x y z theta psi u v w q r] NED/FRD, SI (seed 001 section 4)"),
 )
-
-
-def _sign(x: float) -> float:
-    """sign(x) of eq. (46) with sign(0) = 0 (a Coulomb-like term that vanishes at rest)."""
-    return (x > 0.0) - (x < 0.0)
 
 
 @dataclass(frozen=True)
@@ -75,26 +70,15 @@ class Target5Description:
         return tuple(a * x + b * abs(x) * x + c * x * x * x for x in nu[0:5])  # type: ignore[return-value]
 
     def disturbance(self, t: float, nu: Sequence[float]) -> Vector5:
-        """tau_ex(t, nu) of eq. (46), per DOF u v w q r (N, N m)."""
+        """tau_ex(t, nu) of eq. (46), per DOF u v w q r (N, N m); sign(0) = 0 (mathutils.sign)."""
         wave = self.disturbance_amplitude * math.sin(self.disturbance_frequency * t)
         c = self.disturbance_coulomb
-        return tuple(c * _sign(x) + wave for x in nu[0:5])  # type: ignore[return-value]
+        return tuple(c * sign(x) + wave for x in nu[0:5])  # type: ignore[return-value]
 
 
 def load_target5_description(path: str | Path | None = None) -> Target5Description:
     """Load and validate ``target5.yaml`` (the shipped one unless ``path`` is given)."""
-    if path is None or str(path) == "":
-        text = resources.files("marine_vehicles.target5").joinpath("target5.yaml").read_text()
-    else:
-        try:
-            text = Path(path).read_text()
-        except OSError as exc:
-            msg = f"target5 description: cannot read '{path}': {exc}"
-            raise ParameterError(msg) from None
-    table = yaml.safe_load(text)
-    if not isinstance(table, Mapping):
-        msg = "target5 description is not a mapping"
-        raise ParameterError(msg)
+    table = read_description_table(path, "marine_vehicles.target5", "target5.yaml")
 
     def entry(section: str, key: str) -> float:
         body = table.get(section)
@@ -106,12 +90,8 @@ def load_target5_description(path: str | Path | None = None) -> Target5Descripti
     if "max_wrench" not in table:
         msg = "target5 description: missing 'max_wrench'"
         raise ParameterError(msg)
-    limit = finite_entry(table["max_wrench"], "max_wrench")
-    if limit <= 0.0:
-        msg = f"target5 description: 'max_wrench' = {limit} must be > 0"
-        raise ParameterError(msg)
     return Target5Description(
-        max_wrench=limit,
+        max_wrench=positive_entry(table["max_wrench"], "max_wrench"),
         uncertainty_linear=entry("uncertainty", "linear"),
         uncertainty_quadratic=entry("uncertainty", "quadratic"),
         uncertainty_cubic=entry("uncertainty", "cubic"),
@@ -141,16 +121,6 @@ def derivative(t: float, x: Sequence[float], u: Sequence[float], params: Target5
     return (*model.kinematics(eta, nu), *((tau[i] + ex[i] - n[i] - delta[i]) * minv[i] for i in range(5)))
 
 
-def rk4_step(f: Callable[..., Sequence[float]], t: float, x: Sequence[float], u: Sequence[float], h: float,
-             params: Any) -> tuple[float, ...]:
-    """One classical RK4 step of x_dot = f(t, x, u, params) with u held (the shared integrator's signature)."""
-    k1 = f(t, x, u, params)
-    k2 = f(t + 0.5 * h, [xi + 0.5 * h * ki for xi, ki in zip(x, k1)], u, params)
-    k3 = f(t + 0.5 * h, [xi + 0.5 * h * ki for xi, ki in zip(x, k2)], u, params)
-    k4 = f(t + h, [xi + h * ki for xi, ki in zip(x, k3)], u, params)
-    return tuple(xi + h / 6.0 * (a + 2.0 * b + 2.0 * c + d) for xi, a, b, c, d in zip(x, k1, k2, k3, k4))
-
-
 @dataclass(frozen=True)
 class Target5PlantConfig:
     """Validated plant parameters."""
@@ -167,11 +137,7 @@ class Target5PlantConfig:
     def from_parameters(cls, given: Mapping[str, Any]) -> "Target5PlantConfig":
         """Build from a flat parameter mapping (node parameters or a scenario section)."""
         p = resolve_parameters(PLANT_PARAMETERS, given)
-        period_ns = ns_from_seconds(p["control_period"])
-        step_ns = ns_from_seconds(p["integration_step"])
-        if step_ns <= 0 or period_ns % step_ns != 0:
-            msg = f"parameter 'integration_step' = {p['integration_step']} must divide 'control_period' = {p['control_period']}"
-            raise ParameterError(msg)
+        period_ns, substeps = substeps_per_period(p["control_period"], p["integration_step"])
         state = p["initial_state"]
         if len(state) != len(STATE_NAMES):
             msg = f"parameter 'initial_state' has {len(state)} values, expected 10 {list(STATE_NAMES)}"
@@ -181,35 +147,20 @@ class Target5PlantConfig:
             raise ParameterError(msg)
         params = Target5PlantParams(ROV5Model(load_rov5_description(p["vehicle_file"] or None)),
                                     load_target5_description(p["description_file"] or None))
-        return cls(params=params, control_period_ns=period_ns, substeps=period_ns // step_ns,
+        return cls(params=params, control_period_ns=period_ns, substeps=substeps,
                    duration_ns=ns_from_seconds(p["duration"]), initial_state=tuple(float(v) for v in state))
 
 
-class Target5Plant:
+class Target5Plant(SimClock):
     """The true vehicle stepped one control period at a time (integer-ns clock, ZOH input, RK4)."""
 
     def __init__(self, config: Target5PlantConfig) -> None:
+        super().__init__(config.control_period_ns, config.duration_ns)
         self.config = config
         self.params = config.params
         self.limit = config.params.description.max_wrench
         self.state: tuple[float, ...] = config.initial_state
         self.applied_wrench: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
-        self._step = 0
-
-    @property
-    def time_ns(self) -> int:
-        """Sim time of the current state (integer ns)."""
-        return self._step * self.config.control_period_ns
-
-    @property
-    def time(self) -> float:
-        """Sim time of the current state (s)."""
-        return self.time_ns * 1e-9
-
-    @property
-    def finished(self) -> bool:
-        """True once the scenario duration is reached."""
-        return self.time_ns >= self.config.duration_ns
 
     def external_disturbance(self) -> Vector5:
         """tau_ex of eq. (46) at the current time and state (N, N m; the sway entry acts on the hull)."""
@@ -229,11 +180,7 @@ class Target5Plant:
         """Advance one control period holding ``command`` = (X, Z, M, N), clipped to +-max_wrench."""
         u = self.saturate(command)
         cfg = self.config
-        h = cfg.control_period_ns * 1e-9 / cfg.substeps
-        t0 = self.time
-        x = self.state
-        for j in range(cfg.substeps):
-            x = rk4_step(derivative, t0 + j * h, x, u, h, self.params)
-        self.state = x
+        self.state = rk4_integrate(derivative, self.time, self.state, u, self.params,
+                                   step=cfg.control_period_ns * 1e-9 / cfg.substeps, steps=cfg.substeps)
         self.applied_wrench = u
-        self._step += 1
+        self.advance()
