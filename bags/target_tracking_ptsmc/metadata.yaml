@@ -1,0 +1,282 @@
+rosbag2_bagfile_information:
+  version: 9
+  storage_identifier: mcap
+  duration:
+    nanoseconds: 2000000000
+  starting_time:
+    nanoseconds_since_epoch: 0
+  message_count: 1817
+  topics_with_message_count:
+  - topic_metadata:
+      name: /clock
+      type: rosgraph_msgs/msg/Clock
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_692f7a66e93a3c83e71765d033b60349ba68023a8c689a79e48078bcb5c58564
+    message_count: 201
+  - topic_metadata:
+      name: /odom
+      type: nav_msgs/msg/Odometry
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_3cc97dc7fb7502f8714462c526d369e35b603cfc34d946e3f2eda2766dfec6e0
+    message_count: 201
+  - topic_metadata:
+      name: /target/odom
+      type: nav_msgs/msg/Odometry
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_3cc97dc7fb7502f8714462c526d369e35b603cfc34d946e3f2eda2766dfec6e0
+    message_count: 201
+  - topic_metadata:
+      name: /target_tracking/errors
+      type: sensor_msgs/msg/JointState
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+    message_count: 201
+  - topic_metadata:
+      name: /target_tracking/funnel
+      type: sensor_msgs/msg/JointState
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+    message_count: 201
+  - topic_metadata:
+      name: /target_tracking/transformed
+      type: sensor_msgs/msg/JointState
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+    message_count: 201
+  - topic_metadata:
+      name: /disturbance/truth
+      type: geometry_msgs/msg/WrenchStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
+    message_count: 201
+  - topic_metadata:
+      name: /wrench/command
+      type: geometry_msgs/msg/WrenchStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
+    message_count: 201
+  - topic_metadata:
+      name: /wrench/applied
+      type: geometry_msgs/msg/WrenchStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
+    message_count: 200
+  - topic_metadata:
+      name: /diagnostics
+      type: diagnostic_msgs/msg/DiagnosticArray
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
+    message_count: 9
+  compression_format: ''
+  compression_mode: ''
+  relative_file_paths:
+  - target_tracking_ptsmc_0.mcap
+  files:
+  - path: target_tracking_ptsmc_0.mcap
+    starting_time:
+      nanoseconds_since_epoch: 0
+    duration:
+      nanoseconds: 2000000000
+    message_count: 1817
+  custom_data:
+    marine.package_version: 0.1.0
+    marine.git_commit: dd46db8de74bb85ac240caa45aa0389f2df1d5bb
+    marine.scenario_file: /tmp/golden-target_tracking_ptsmc-8yuh_kxp/logs/target_tracking_ptsmc.yaml
+    marine.scenario: "# /work/wt/target5/scenarios/target_tracking_ptsmc.yaml with\
+      \ the run's overrides\nscenario:\n  ros__parameters:\n    name: target_tracking_ptsmc\n\
+      \    vehicle: target5\n    description: Seed 001 PTSMC (Table 1 gains), 60 s\
+      \ (SPEC 8.3b), control period\n      0.01 s\n    executables:\n    - plant_sim_node/target5_plant\n\
+      \    - guidance_node/target5_target\n    - guidance_node/target5_guidance\n\
+      \    - controller_nodes/target5_controller\n    - marine_bags/recorder\nplant:\n\
+      \  ros__parameters:\n    use_sim_time: false\n    vehicle_file: ''\n    description_file:\
+      \ ''\n    control_period: 0.01\n    integration_step: 0.005\n    duration: 2.0\n\
+      \    initial_state:\n    - 1.25\n    - 1.25\n    - 100.1\n    - 0.0\n    - 1.5707963267948966\n\
+      \    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    min_subscribers_per_output:\
+      \ 1\n    min_subscribers: 4\ntarget:\n  ros__parameters:\n    use_sim_time:\
+      \ true\n    target:\n      centre:\n      - -3.0\n      - 2.0\n      - 100.0\n\
+      \      radius: 5.0\n      angular_rate: 0.3141592653589793\n      phase: 0.0\n\
+      \      drift:\n      - 0.0\n      - 0.0\n      - -0.05\nguidance:\n  ros__parameters:\n\
+      \    use_sim_time: true\n    error_transform: prescribed\n    funnel:\n    \
+      \  eta_0:\n      - 1.0\n      - 1.0\n      - 1.0\n      - 1.0\n      eta_inf:\n\
+      \      - 0.2\n      - 0.1\n      - 0.1\n      - 0.1\n      rate:\n      - 0.2\n\
+      \      - 0.2\n      - 0.2\n      - 0.2\n    transform:\n      upper:\n     \
+      \ - 2.0\n      - 0.4\n      - 1.2\n      - 0.2\n      lower:\n      - 0.01\n\
+      \      - 4.0\n      - 1.2\n      - 0.2\n      slope:\n      - 1.0\n      - 1.0\n\
+      \      - 1.0\n      - 1.0\n      epsilon_1: 0.5\n    target:\n      max_jump:\
+      \ 1.0\n      stale_after: 0.5\n      fail_safe_after: 2.0\ncontroller:\n  ros__parameters:\n\
+      \    use_sim_time: true\n    vehicle_file: ''\n    method: ptsmc\n    max_wrench:\
+      \ 6000.0\n    pitch_warning: 60.0\n    smc:\n      k:\n      - 0.01\n      -\
+      \ 0.1\n      - 0.01\n      - 0.1\n      p:\n      - 5.0\n      - 5.0\n     \
+      \ - 5.0\n      - 5.0\n      q:\n      - 3.0\n      - 3.0\n      - 3.0\n    \
+      \  - 3.0\n      c:\n      - 1.0\n      - 10.0\n      - 10.0\n      - 10.0\n\
+      \      kappa:\n      - 0.5\n      - 0.5\n      - 0.005\n      - 0.001\nrecorder:\n\
+      \  ros__parameters:\n    use_sim_time: true\n    topics:\n    - /clock\n   \
+      \ - odom\n    - target/odom\n    - target_tracking/errors\n    - target_tracking/funnel\n\
+      \    - target_tracking/transformed\n    - disturbance/truth\n    - wrench/command\n\
+      \    - wrench/applied\n    - diagnostics\n    output_dir: /work/wt/target5/bags/target_tracking_ptsmc\n\
+      \    scenario_file: /tmp/golden-target_tracking_ptsmc-8yuh_kxp/logs/target_tracking_ptsmc.yaml\n"
+    marine.vehicle: target5
+    marine.scenario_name: target_tracking_ptsmc
+    marine.recorder_node: /recorder
+    marine.state: closed
+  ros_distro: jazzy
