@@ -14,6 +14,7 @@ import argparse
 import os
 import re
 import tempfile
+import timeit
 from pathlib import Path
 
 import numpy as np
@@ -23,6 +24,14 @@ from marine_tools.target5_loop import load_scenario, run_loop
 
 SCENARIOS = {"pntsmc": "target_tracking", "ptsmc": "target_tracking_ptsmc", "tsmc": "target_tracking_tsmc"}
 GOAL_US = 100.0
+
+
+def machine_reference() -> float:
+    """us of ``a * 2.0 + a`` on 5 numpy floats (SPEC 10 quotes 2.44 us on a slow day): divides out the VM's drift."""
+    a = np.ones(5)
+    best = min(timeit.repeat(lambda: a * 2.0 + a, number=20000, repeat=5)) / 20000 * 1e6
+    print(f"machine reference: numpy a * 2.0 + a on 5 floats {best:.2f} us")
+    return best
 
 
 def in_process(duration: float) -> None:
@@ -57,7 +66,9 @@ def main() -> None:
     parser.add_argument("--duration", type=float, default=10.0, help="in-process sim seconds per method")
     parser.add_argument("--lockstep", type=float, default=0.0, help="also run lock-step for this many sim seconds")
     args = parser.parse_args()
+    reference = machine_reference()
     in_process(args.duration)
+    print(f"(divide by {reference:.2f} / 2.44 = {reference / 2.44:.2f} for SPEC 10's slow-day machine)")
     if args.lockstep > 0.0:
         lockstep(args.lockstep)
 

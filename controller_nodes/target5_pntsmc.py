@@ -107,12 +107,27 @@ class RBFNetwork:
         return cls(levels=levels, width=width, gamma=gamma)
 
     def activations(self, nu: Sequence[float]) -> np.ndarray:
-        """h(x) of eq. (37) per channel, (4, neurons), x = nu: |x - l 1|^2 = sum x^2 - 2 l sum x + 5 l^2."""
-        s1 = sum(x * x for x in nu)
-        s2 = sum(nu)
-        lv = self.levels
-        d2 = s1 - 2.0 * s2 * lv + 5.0 * lv * lv
-        return np.exp(-d2 / (2.0 * np.square(np.asarray(self.width))[:, None]))
+        """h(x) of eq. (37) per channel, (4, neurons), x = nu."""
+        return _Activations(self)(nu)
+
+
+class _Activations:
+    """h(x) with the constants of |x - l 1|^2 = sum x^2 - 2 l sum x + 5 l^2 computed once."""
+
+    def __init__(self, rbf: RBFNetwork) -> None:
+        lv = rbf.levels
+        self._minus_2l = -2.0 * lv
+        self._five_l2 = 5.0 * lv * lv
+        self._scale = (-0.5 / np.square(np.asarray(rbf.width)))[:, None]
+
+    def __call__(self, nu: Sequence[float]) -> np.ndarray:
+        s1 = nu[0] * nu[0] + nu[1] * nu[1] + nu[2] * nu[2] + nu[3] * nu[3] + nu[4] * nu[4]
+        s2 = nu[0] + nu[1] + nu[2] + nu[3] + nu[4]
+        d2 = self._minus_2l * s2
+        d2 += self._five_l2
+        d2 += s1
+        d2 *= self._scale
+        return np.exp(d2, out=d2)
 
 
 @dataclass(frozen=True)
@@ -223,6 +238,8 @@ class Target5Law:
         rbf = config.rbf
         self.weights = None if rbf is None else np.zeros_like(rbf.levels)
         self._weight_rate = None if rbf is None else np.zeros_like(rbf.levels)
+        self._activations = None if rbf is None else _Activations(rbf)
+        self._minus_inv_gamma = None if rbf is None else -1.0 / np.asarray(rbf.gamma)
         self._stamps = StampOrder("controller")
         exps = [p / q for p, q in zip(config.p, config.q)]
         self._power = tuple(exps)                                       # p/q
@@ -245,13 +262,13 @@ class Target5Law:
             msg = f"method '{cfg.METHOD}' needs {want}; the guidance sent the other kind"
             raise MessageRejected(msg)
         if self.weights is not None and dt is not None:
-            self.weights = self.weights + dt * self._weight_rate
+            self.weights = self.weights + dt * self._weight_rate     # explicit Euler step of eq. (43)
         g, g_dot = channel_gains(theta=eta[3], q=nu[3], los=los, los_rate=los_rate, zeta=zeta, zeta_dot=zeta_dot)
         f = self.model.drift(eta, nu)
         minv = self.model.inverse_inertia
-        if cfg.rbf is not None:
-            h = cfg.rbf.activations(nu)
-            estimate = tuple(float(x) for x in np.einsum("ij,ij->i", self.weights, h))
+        if self._activations is not None:
+            h = self._activations(nu)
+            estimate = tuple((self.weights * h).sum(axis=1).tolist())
         else:
             estimate = (0.0, 0.0, 0.0, 0.0)
         demand, surfaces, rate_factor = [], [], []
@@ -269,9 +286,8 @@ class Target5Law:
         lim = cfg.max_wrench
         tu, tq, tr, tw = (min(max(x, -lim), lim) for x in demand)
         wrench = (tu, tw, tq, tr)
-        if cfg.rbf is not None:
-            gamma = np.asarray(cfg.rbf.gamma)
-            self._weight_rate = -(np.asarray(rate_factor) / gamma)[:, None] * h
+        if self._activations is not None:
+            self._weight_rate = (self._minus_inv_gamma * rate_factor)[:, None] * h
         self._stamps.accept(stamp_ns)
         return Target5LawOutput(
             wrench=wrench, demand=(demand[0], demand[3], demand[1], demand[2]), surfaces=tuple(surfaces),  # type: ignore[arg-type]
