@@ -15,8 +15,8 @@ bounds are recorded from the core's output; they feed nothing):
 5. plant: applies the command over [t_k, t_k+1) (``wrench/applied`` stamped t_k) and integrates.
 
 The default control period is 0.01 s; the valid range is up to 0.01 s (SPEC 8.3b: at 0.015-0.02 s
-the yaw thrust goes bang-bang and tracking is lost), so a longer period is a ParameterError unless
-``allow_long_period`` is given (the test that shows the failure uses it).
+the yaw thrust goes bang-bang and tracking is lost): the plant refuses a longer period unless its
+``allow_long_control_period`` is set (``allow_long_period=True`` here; the test that shows the failure).
 """
 
 from __future__ import annotations
@@ -44,12 +44,9 @@ from marine_tools.scenario import load_scenario as shared_load_scenario
 from marine_vehicles.target5.plant import Target5Plant, Target5PlantConfig
 from marine_vehicles.target5.target import TargetPath
 
-__all__ = ["MAX_CONTROL_PERIOD", "LoopResult", "Target5Scenario", "load_scenario", "run_loop"]
+__all__ = ["LoopResult", "Target5Scenario", "load_scenario", "run_loop"]
 
 ODOMETRY, JOINT_STATE, WRENCH_STAMPED = "nav_msgs/msg/Odometry", "sensor_msgs/msg/JointState", "geometry_msgs/msg/WrenchStamped"
-
-#: Longest control period that tracks (SPEC 8.3b); beyond it only with ``allow_long_period``.
-MAX_CONTROL_PERIOD = 0.01
 
 @dataclass(frozen=True)
 class Target5Scenario:
@@ -117,12 +114,9 @@ def run_loop(scenario: Target5Scenario, *, duration: float | None = None,
         sections.setdefault(node, {}).update(params)
     if duration is not None:
         sections.setdefault("plant", {})["duration"] = duration
+    if allow_long_period:
+        sections.setdefault("plant", {})["allow_long_control_period"] = True
     plant = Target5Plant(Target5PlantConfig.from_parameters(sections.get("plant", {})))
-    period = plant.config.control_period_ns * 1e-9
-    if period > MAX_CONTROL_PERIOD + 1e-12 and not allow_long_period:
-        msg = (f"parameter 'control_period' = {period:g} s breaks the rule control_period <= {MAX_CONTROL_PERIOD} s "
-               "(SPEC 8.3b: tracking is lost at 0.015-0.02 s)")
-        raise ParameterError(msg)
     path = TargetPath.from_parameters(sections.get("target", {}))
     guidance_params = sections.get("guidance", {})
     guidance = Target5Guidance(Target5GuidanceConfig.from_parameters(guidance_params))
