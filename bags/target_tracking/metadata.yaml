@@ -240,8 +240,8 @@ rosbag2_bagfile_information:
     message_count: 1820
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: dd46db8de74bb85ac240caa45aa0389f2df1d5bb
-    marine.scenario_file: /tmp/golden-target_tracking-paac_f6t/logs/target_tracking.yaml
+    marine.git_commit: 775e60be230f827da7dc03c6c96a581be7efd5fc-dirty
+    marine.scenario_file: /tmp/golden-target_tracking-l1otz441/logs/target_tracking.yaml
     marine.scenario: "# /work/wt/target5/scenarios/target_tracking.yaml with the run's\
       \ overrides\nscenario:\n  ros__parameters:\n    name: target_tracking\n    vehicle:\
       \ target5\n    description: Seed 001 PNTSMC (Table 1 gains), 60 s (SPEC 8.3b),\
@@ -278,7 +278,7 @@ rosbag2_bagfile_information:
       \    - odom\n    - target/odom\n    - target_tracking/errors\n    - target_tracking/funnel\n\
       \    - target_tracking/transformed\n    - disturbance/truth\n    - wrench/command\n\
       \    - wrench/applied\n    - diagnostics\n    output_dir: /work/wt/target5/bags/target_tracking\n\
-      \    scenario_file: /tmp/golden-target_tracking-paac_f6t/logs/target_tracking.yaml\n"
+      \    scenario_file: /tmp/golden-target_tracking-l1otz441/logs/target_tracking.yaml\n"
     marine.vehicle: target5
     marine.scenario_name: target_tracking
     marine.recorder_node: /recorder

@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 2000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1817
+  message_count: 1818
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -226,7 +226,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 9
+    message_count: 10
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -237,11 +237,11 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 2000000000
-    message_count: 1817
+    message_count: 1818
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: dd46db8de74bb85ac240caa45aa0389f2df1d5bb
-    marine.scenario_file: /tmp/golden-target_tracking_tsmc-31ueqpyx/logs/target_tracking_tsmc.yaml
+    marine.git_commit: 775e60be230f827da7dc03c6c96a581be7efd5fc-dirty
+    marine.scenario_file: /tmp/golden-target_tracking_tsmc-q1j53jpx/logs/target_tracking_tsmc.yaml
     marine.scenario: "# /work/wt/target5/scenarios/target_tracking_tsmc.yaml with\
       \ the run's overrides\nscenario:\n  ros__parameters:\n    name: target_tracking_tsmc\n\
       \    vehicle: target5\n    description: Seed 001 TSMC (Table 1 gains), 60 s\
@@ -274,7 +274,7 @@ rosbag2_bagfile_information:
       \ - odom\n    - target/odom\n    - target_tracking/errors\n    - target_tracking/funnel\n\
       \    - target_tracking/transformed\n    - disturbance/truth\n    - wrench/command\n\
       \    - wrench/applied\n    - diagnostics\n    output_dir: /work/wt/target5/bags/target_tracking_tsmc\n\
-      \    scenario_file: /tmp/golden-target_tracking_tsmc-31ueqpyx/logs/target_tracking_tsmc.yaml\n"
+      \    scenario_file: /tmp/golden-target_tracking_tsmc-q1j53jpx/logs/target_tracking_tsmc.yaml\n"
     marine.vehicle: target5
     marine.scenario_name: target_tracking_tsmc
     marine.recorder_node: /recorder
