@@ -10,10 +10,13 @@ Protocols, never against a concrete law:
   :mod:`controller_nodes.xauv_laws`) -> :class:`ControlOutput`;
 * :class:`XAUVDisturbanceObserver` (the FTEDOs, :mod:`controller_nodes.ftedo`) -> :class:`ObserverOutput`;
 * :class:`ROV5Law` (seed 004 tracking laws; registry :mod:`controller_nodes.rov5_laws`) -> :class:`ROV5ControlOutput`;
-* :class:`ROV5DisturbanceObserver` (the NDO, :mod:`controller_nodes.ndo`) -> :class:`NDOOutput`.
+* :class:`ROV5DisturbanceObserver` (the NDO, :mod:`controller_nodes.ndo`) -> :class:`NDOOutput`;
+* :class:`Target5Law` (seed 001 PNTSMC, PTSMC, TSMC; registry :mod:`controller_nodes.target5_laws`)
+  -> :class:`Target5ControlOutput`.
 
-State layouts: XAUV ``state`` = [x, y, z, theta, psi, u, v, w, q, r] (NED/FRD); rov5 ``eta`` =
-(x, y, z, theta, psi), ``nu`` = (u, v, w, q, r); wrenches (X, Y, Z, M, N) FRD.  No rclpy here.
+State layouts: XAUV ``state`` = [x, y, z, theta, psi, u, v, w, q, r] (NED/FRD); rov5 and target5 ``eta`` =
+(x, y, z, theta, psi), ``nu`` = (u, v, w, q, r); wrenches (X, Y, Z, M, N) FRD, target5's (X, Z, M, N)
+(no sway actuator).  No rclpy here.
 """
 
 from __future__ import annotations
@@ -22,7 +25,7 @@ from typing import NamedTuple, Protocol, Sequence
 
 __all__ = [
     "ControlOutput", "NDOOutput", "ObserverOutput", "ROV5ControlOutput", "ROV5DisturbanceObserver", "ROV5Law",
-    "XAUVDisturbanceObserver", "XAUVLaw",
+    "Target5ControlOutput", "Target5Law", "XAUVDisturbanceObserver", "XAUVLaw",
 ]
 
 Vector5 = tuple[float, float, float, float, float]
@@ -76,6 +79,17 @@ class NDOOutput(NamedTuple):
     estimate: Vector5  # tau_hat_d (X, Y, Z, M, N) FRD -> disturbance/estimate
 
 
+class Target5ControlOutput(NamedTuple):
+    """One control step of a seed 001 law (channels in the order delta, beta, alpha, Z_e)."""
+
+    stamp_ns: int
+    wrench: tuple[float, float, float, float]     # (X, Z, M, N) = (T_u, T_w, T_q, T_r) FRD, clipped
+    demand: tuple[float, float, float, float]     # the same before clipping
+    surfaces: tuple[float, float, float, float]   # S_1..S_4 of eq. (32)
+    estimate: tuple[float, float, float, float]   # RBF Delta_hat (u, q, r, w) of eq. (38); 0 without RBF
+    saturated: bool
+
+
 class XAUVLaw(Protocol):
     """A seed 002 dynamics law: (X_T, tau_q_d, tau_r_d) from the state, guidance command and FTEDO forces."""
 
@@ -110,3 +124,12 @@ class ROV5DisturbanceObserver(Protocol):
     def step(self, stamp_ns: int, *, eta: Sequence[float], nu: Sequence[float],
              wrench: Sequence[float]) -> NDOOutput:
         """``wrench`` held over [previous stamp, stamp_ns) (ignored on the first call)."""
+
+
+class Target5Law(Protocol):
+    """A seed 001 law: (T_u, T_w, T_q, T_r) from (eta, nu) and the guidance's LOS and transformed errors."""
+
+    def step(self, stamp_ns: int, *, eta: Sequence[float], nu: Sequence[float], los: Sequence[float],
+             los_rate: Sequence[float], eps: Sequence[float], eps_dot: Sequence[float], zeta: Sequence[float],
+             zeta_dot: Sequence[float]) -> Target5ControlOutput:
+        """``los`` = (delta, beta, alpha, Z_e, x_e, y_e, z_e) and rates; eps, zeta per channel with rates."""

@@ -29,7 +29,8 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
 
 from controller_nodes.target5_laws import TARGET5_LAWS, controller_step, law_spec
-from controller_nodes.target5_pntsmc import Target5Law, Target5LawOutput
+from controller_nodes.contracts import Target5ControlOutput
+from controller_nodes.target5_pntsmc import Target5Law
 from marine_msgs_py.conversions import xauv_state_from_odometry
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.parameters import ParameterSpec
@@ -58,7 +59,7 @@ class Target5ControllerNode(SynchronizedNode):
         self.law: Target5Law = spec.core_class(spec.config_class.from_parameters(p))
         self.pitch_warning = math.radians(p["pitch_warning"])
         self.peak_pitch = 0.0
-        self.last_output: Target5LawOutput | None = None
+        self.last_output: Target5ControlOutput | None = None
         self._warned = False
         self._pub = self.create_publisher(WrenchStamped, WRENCH_COMMAND, self.qos)
         self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)
@@ -82,7 +83,7 @@ class Target5ControllerNode(SynchronizedNode):
         """Transformed errors, zeta and the target status."""
         self.receive("transformed", msg)
 
-    def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> Target5LawOutput:
+    def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> Target5ControlOutput:
         """One law step at ``stamp_ns``; publish ``wrench/command``."""
         state = values["odom"]
         los, los_rate = values["errors"]
@@ -99,7 +100,7 @@ class Target5ControllerNode(SynchronizedNode):
         self.last_output = out
         return out
 
-    def report(self, output: Target5LawOutput) -> None:
+    def report(self, output: Target5ControlOutput) -> None:
         flags = self.health.flags
         flags["wrench"] = " ".join(f"{v:.6g}" for v in output.wrench)
         flags["saturated"] = str(output.saturated).lower()

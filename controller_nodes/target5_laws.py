@@ -3,7 +3,7 @@
 Every entry is a frozen config class (``PARAMETERS``, ``from_parameters`` raising ParameterError
 with the broken rule) and the core :class:`~controller_nodes.target5_pntsmc.Target5Law`, whose
 ``step(stamp_ns, *, eta, nu, los, los_rate, eps, eps_dot, zeta, zeta_dot)`` returns a
-:class:`~controller_nodes.target5_pntsmc.Target5LawOutput`.  The controller node and the in-process
+:class:`~controller_nodes.contracts.Target5ControlOutput` (Protocol :class:`~controller_nodes.contracts.Target5Law`).  The controller node and the in-process
 loop pick a law by name only.  No rclpy here.
 """
 
@@ -11,12 +11,13 @@ from __future__ import annotations
 
 from typing import Any, Mapping, NamedTuple
 
-from controller_nodes.target5_pntsmc import PNTSMCConfig, PTSMCConfig, Target5Law, Target5LawOutput, TSMCConfig
+from controller_nodes.contracts import Target5ControlOutput
+from controller_nodes.target5_pntsmc import PNTSMCConfig, PTSMCConfig, Target5Law, TSMCConfig
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import ParameterSpec
 from marine_msgs_py.target5_topics import TARGET_ZERO_THRUST
 
-__all__ = ["LawSpec", "TARGET5_LAWS", "ZERO_OUTPUT", "controller_step", "law_spec", "make_law"]
+__all__ = ["LawSpec", "TARGET5_LAWS", "controller_step", "law_spec", "make_law"]
 
 
 class LawSpec(NamedTuple):
@@ -59,14 +60,11 @@ def make_law(method: str, parameters: Mapping[str, Any]) -> Target5Law:
     return spec.core_class(spec.config_class.from_parameters(parameters))  # type: ignore[no-any-return]
 
 
-def controller_step(law: Target5Law, stamp_ns: int, *, target_status: int, **inputs: Any) -> Target5LawOutput:
+def controller_step(law: Target5Law, stamp_ns: int, *, target_status: int, **inputs: Any) -> Target5ControlOutput:
     """One controller step as the node and the in-process loop do it: the law's output, or a zero
     wrench (law not stepped) when the guidance reports zero thrust (no valid target for too long)."""
     if target_status == TARGET_ZERO_THRUST:
-        return ZERO_OUTPUT
+        zero = (0.0, 0.0, 0.0, 0.0)
+        return Target5ControlOutput(stamp_ns=stamp_ns, wrench=zero, demand=zero, surfaces=zero, estimate=zero,
+                                    saturated=False)
     return law.step(stamp_ns, **inputs)
-
-
-#: What the controller sends in the zero-thrust fail-safe.
-ZERO_OUTPUT = Target5LawOutput(wrench=(0.0, 0.0, 0.0, 0.0), demand=(0.0, 0.0, 0.0, 0.0), surfaces=(0.0, 0.0, 0.0, 0.0),
-                               estimate=(0.0, 0.0, 0.0, 0.0), saturated=False)

@@ -30,10 +30,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, ClassVar, Mapping, NamedTuple, Sequence
+from typing import Any, ClassVar, Mapping, Sequence
 
 import numpy as np
 
+from controller_nodes.contracts import Target5ControlOutput
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_vector, sig, sign
 from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters, vehicle_file_parameter
@@ -43,7 +44,7 @@ from marine_vehicles.rov5.model import ROV5Model, load_rov5_description
 
 __all__ = [
     "LAW_PARAMETERS", "PNTSMCConfig", "PTSMCConfig", "RBF_PARAMETERS", "RBFNetwork", "TSMCConfig",
-    "Target5Law", "Target5LawConfig", "Target5LawOutput", "channel_gains",
+    "Target5Law", "Target5LawConfig", "channel_gains",
 ]
 
 #: Index in nu = [u v w q r] of the velocity each channel (delta, beta, alpha, Z_e) drives.
@@ -219,16 +220,6 @@ def channel_gains(*, theta: float, q: float, los: Sequence[float], los_rate: Seq
     return g, g_dot
 
 
-class Target5LawOutput(NamedTuple):
-    """One law step: the clipped command, what the law asked for, surfaces and RBF estimates."""
-
-    wrench: tuple[float, float, float, float]        # (X, Z, M, N) = (T_u, T_w, T_q, T_r), clipped
-    demand: tuple[float, float, float, float]        # the same before clipping
-    surfaces: tuple[float, float, float, float]      # S_1..S_4
-    estimate: tuple[float, float, float, float]      # Delta_hat (u, q, r, w) of eq. (38); 0 without RBF
-    saturated: bool
-
-
 class Target5Law:
     """One seed 001 law (the config's ``METHOD``); ``step`` per stamp, state = the RBF weights."""
 
@@ -247,7 +238,7 @@ class Target5Law:
 
     def step(self, stamp_ns: int, *, eta: Sequence[float], nu: Sequence[float], los: Sequence[float],
              los_rate: Sequence[float], eps: Sequence[float], eps_dot: Sequence[float], zeta: Sequence[float],
-             zeta_dot: Sequence[float]) -> Target5LawOutput:
+             zeta_dot: Sequence[float]) -> Target5ControlOutput:
         """The command at ``stamp_ns``; MessageRejected (state unchanged) on NaN/Inf, sizes, stale stamps
         or errors of the wrong kind for the method (raw for TSMC, transformed otherwise)."""
         dt = self._stamps.check(stamp_ns)
@@ -289,7 +280,7 @@ class Target5Law:
         if self._activations is not None:
             self._weight_rate = (self._minus_inv_gamma * rate_factor)[:, None] * h
         self._stamps.accept(stamp_ns)
-        return Target5LawOutput(
-            wrench=wrench, demand=(demand[0], demand[3], demand[1], demand[2]), surfaces=tuple(surfaces),  # type: ignore[arg-type]
+        return Target5ControlOutput(
+            stamp_ns=stamp_ns, wrench=wrench, demand=(demand[0], demand[3], demand[1], demand[2]), surfaces=tuple(surfaces),  # type: ignore[arg-type]
             estimate=estimate, saturated=wrench != (demand[0], demand[3], demand[1], demand[2]),  # type: ignore[arg-type]
         )

@@ -273,3 +273,21 @@ def test_law_rejects_bad_input_and_keeps_its_state():
     with pytest.raises(MessageRejected):
         Target5Guidance(CONFIG).step(0, eta=(0.0,) * 5, nu=(0.0,) * 5, target_position=(math.inf, 0, 0),
                                      target_velocity=(0, 0, 0))
+
+
+def test_every_law_has_the_target5_protocols_keyword_only_step():
+    import inspect
+
+    from controller_nodes.contracts import Target5ControlOutput, Target5Law
+
+    def inputs(step):
+        params = [p for p in inspect.signature(step).parameters.values() if p.name != "self"]
+        assert params[0].name == "stamp_ns" and all(p.kind is inspect.Parameter.KEYWORD_ONLY for p in params[1:])
+        return [p.name for p in params[1:]]
+
+    for entry in TARGET5_LAWS.values():
+        assert inputs(entry.core_class.step) == inputs(Target5Law.step)
+    x, _, _, o, los, rate = _guided()
+    out = make_law("tsmc", {}).step(7, eta=x[:5], nu=x[5:], los=los, los_rate=rate, eps=(0.1,) * 4, eps_dot=(0.0,) * 4,
+                                    zeta=(1.0,) * 4, zeta_dot=(0.0,) * 4)
+    assert isinstance(out, Target5ControlOutput) and out.stamp_ns == 7
