@@ -354,20 +354,20 @@ def test_controller_clips_wrench() -> None:
 def test_scenarios_load(name: str) -> None:
     from marine_tools.rov5_loop import load_scenario
 
+    from marine_tools.rov5_loop import uses_observer
+
     sc = load_scenario(name)
-    assert sc.name == name
+    assert sc.name == name and sc.vehicle == "rov5"
     assert set(sc.sections) >= {"scenario", "plant", "guidance", "controller", "recorder"}
-    assert sc.uses_observer == (name == "rov5_ndob")
-    controller_config(sc.sections["controller"])
+    assert uses_observer(sc) == (name == "rov5_ndob")
+    controller_config(sc.parameters("controller"))
 
 
 def test_scenario_unknown_parameter_refused() -> None:
-    from marine_tools.rov5_loop import scenario_from_mapping
+    from marine_tools.rov5_loop import load_scenario
 
-    tree = {"scenario": {"ros__parameters": {"name": "x", "executables": ["rov5_plant"]}},
-            "controller": {"ros__parameters": {"bftsmc": {"kapa_eta": [1.0]}}}}
-    with pytest.raises(ParameterError, match="kapa_eta"):
-        scenario_from_mapping(tree)
+    with pytest.raises(ParameterError, match=r"section 'controller' has unknown parameters \['bftsmc.kapa_eta'\]"):
+        load_scenario("rov5_bftsmc").with_overrides({"controller": {"bftsmc.kapa_eta": [1.0]}})
 
 
 def test_closed_loop_ndob_converges_and_routes_messages() -> None:
@@ -402,3 +402,15 @@ def test_sign_is_the_papers_signum() -> None:
     from marine_msgs_py.mathutils import sig, sign
     assert (sign(-2.5), sign(0.0), sign(-0.0), sign(1e-300)) == (-1.0, 0.0, 0.0, 1.0)
     assert sig(0.0, 0.5) == 0.0 and sig(-4.0, 0.5) == -2.0
+
+
+def test_ndo_sees_the_plants_saturation_through_wrench_applied() -> None:
+    """With the plant clipping the demand, the NDO (fed wrench/applied, not wrench/command) still tracks the
+    lumped disturbance: an observer fed the demand would be off by the clipped part (kN here)."""
+    from marine_tools.rov5_loop import load_scenario, run_loop
+    limits = np.array([60.0, 60.0, 60.0, 20.0, 20.0])
+    r = run_loop(load_scenario("rov5_ndob").with_overrides({"plant": {"max_wrench": limits.tolist()}}), duration=2.0)
+    late = r.t > 1.0
+    clipped = np.abs(r.wrench) - np.minimum(np.abs(r.wrench), limits)
+    assert clipped[late].max() > 1000.0                               # heavily saturated
+    assert np.abs(r.estimate - r.truth)[late].max() < 0.5             # N, N m
