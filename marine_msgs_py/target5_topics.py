@@ -22,7 +22,7 @@ from __future__ import annotations
 __all__ = [
     "CHANNELS", "ERROR_NAMES", "FUNNEL_NAMES", "TARGET5_TOPIC_TYPES", "TARGET_ERRORS", "TARGET_FUNNEL",
     "TARGET_HOLD", "TARGET_STATUS_CODES", "TARGET_TRACKING", "TARGET_TRANSFORMED", "TARGET_ZERO_THRUST",
-    "TRANSFORMED_NAMES", "WRENCH_APPLIED",
+    "TRANSFORMED_NAMES",
 ]
 
 #: The four tracking-error channels, in the paper's order (i = 1..4).
@@ -31,9 +31,6 @@ CHANNELS: tuple[str, ...] = ("delta", "beta", "alpha", "Z_e")
 TARGET_ERRORS = "target_tracking/errors"
 TARGET_FUNNEL = "target_tracking/funnel"
 TARGET_TRANSFORMED = "target_tracking/transformed"
-#: geometry_msgs/WrenchStamped (``base_link`` FLU): the wrench the plant applied over [t_k, t_k+1)
-#: after saturation, stamped t_k (the command's stamp).
-WRENCH_APPLIED = "wrench/applied"
 
 ERROR_NAMES: tuple[str, ...] = (*CHANNELS, "x_e", "y_e", "z_e")
 FUNNEL_NAMES: tuple[str, ...] = tuple(f"{c}_{side}" for c in CHANNELS for side in ("lower", "upper"))
@@ -48,5 +45,4 @@ TARGET5_TOPIC_TYPES: dict[str, str] = {
     TARGET_ERRORS: "sensor_msgs/msg/JointState",
     TARGET_FUNNEL: "sensor_msgs/msg/JointState",
     TARGET_TRANSFORMED: "sensor_msgs/msg/JointState",
-    WRENCH_APPLIED: "geometry_msgs/msg/WrenchStamped",
 }

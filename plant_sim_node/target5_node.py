@@ -26,8 +26,7 @@ from marine_msgs_py.node_base import run_node
 from marine_msgs_py.parameters import ParameterSpec
 from marine_msgs_py.rov5_messages import wrench_message_from_5
 from marine_msgs_py.target5_messages import SwayDemand, wrench4_from_message, wrench_message_from_4
-from marine_msgs_py.target5_topics import WRENCH_APPLIED
-from marine_msgs_py.topics import DISTURBANCE_TRUTH, ODOM, WRENCH_COMMAND
+from marine_msgs_py.topics import DISTURBANCE_TRUTH, ODOM, WRENCH_APPLIED, WRENCH_COMMAND
 from marine_vehicles.target5.plant import PLANT_PARAMETERS, Target5Plant, Target5PlantConfig
 from plant_sim_node.lockstep_plant import LockstepPlantNode
 

@@ -30,6 +30,7 @@ from marine_vehicles.description import finite_entry, positive_entry, read_descr
 from marine_vehicles.integration import rk4_integrate
 from marine_vehicles.rov5.model import ROV5Model, Vector5, load_rov5_description
 from marine_vehicles.sim_clock import SimClock, substeps_per_period
+from marine_vehicles.state5 import STATE_NAMES, initial_state
 
 __all__ = [
     "INPUT_NAMES", "MAX_CONTROL_PERIOD", "PLANT_PARAMETERS", "STATE_NAMES", "Target5Description", "Target5Plant", "Target5PlantConfig",
@@ -39,8 +40,6 @@ __all__ = [
 #: Longest control period that tracks (SPEC 8.3b: at 0.015-0.02 s the yaw thrust goes bang-bang).
 MAX_CONTROL_PERIOD = 0.01
 
-#: State layout x: NED position, pitch, yaw, then FRD body velocities (seed 001 eq. (6)).
-STATE_NAMES = ("x", "y", "z", "theta", "psi", "u", "v", "w", "q", "r")
 #: Input layout u: the actuated body wrench (T_u, T_w, T_q, T_r) = (X, Z, M, N) in FRD; T_v = 0.
 INPUT_NAMES = ("X", "Z", "M", "N")
 
@@ -148,13 +147,7 @@ class Target5PlantConfig:
                    f"{MAX_CONTROL_PERIOD} s (SPEC 8.3b: tracking is lost at 0.015-0.02 s; "
                    "set allow_long_control_period to run it anyway)")
             raise ParameterError(msg)
-        state = p["initial_state"]
-        if len(state) != len(STATE_NAMES):
-            msg = f"parameter 'initial_state' has {len(state)} values, expected 10 {list(STATE_NAMES)}"
-            raise ParameterError(msg)
-        if abs(state[3]) >= 0.5 * math.pi - 1e-3:
-            msg = f"parameter 'initial_state' pitch {state[3]} must satisfy |theta| < pi/2 (J of eq. (1) is singular)"
-            raise ParameterError(msg)
+        state = initial_state(p["initial_state"], singular="J of eq. (1)")
         params = Target5PlantParams(ROV5Model(load_rov5_description(p["vehicle_file"] or None)),
                                     load_target5_description(p["description_file"] or None))
         return cls(params=params, control_period_ns=period_ns, substeps=substeps,
