@@ -28,8 +28,8 @@ from geometry_msgs.msg import WrenchStamped
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
 
-from controller_nodes.target5_laws import TARGET5_LAWS, controller_step, law_spec
 from controller_nodes.contracts import Target5ControlOutput
+from controller_nodes.target5_laws import TARGET5_LAWS, controller_step, law_spec
 from controller_nodes.target5_pntsmc import Target5Law
 from marine_msgs_py.conversions import xauv_state_from_odometry
 from marine_msgs_py.node_base import run_node

@@ -22,8 +22,12 @@ from sensor_msgs.msg import JointState
 
 from marine_msgs_py import cdr
 from marine_msgs_py.conversions import (
-    check_covariance, frd_from_wrench_stamped, joint_state_from_values, joint_values_from_message,
-    odometry_from_ned, wrench_stamped_from_frd,
+    check_covariance,
+    frd_from_wrench_stamped,
+    joint_state_from_values,
+    joint_values_from_message,
+    odometry_from_ned,
+    wrench_stamped_from_frd,
 )
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.frames import enu_to_ned, ned_to_enu

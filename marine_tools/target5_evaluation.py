@@ -25,7 +25,10 @@ from marine_bags.reader import BagReader
 from marine_msgs_py.conversions import xauv_state_from_odometry
 from marine_msgs_py.parameters import flatten_parameters
 from marine_msgs_py.target5_messages import (
-    errors_from_message, funnel_from_message, target_from_odometry, wrench4_from_message,
+    errors_from_message,
+    funnel_from_message,
+    target_from_odometry,
+    wrench4_from_message,
 )
 from marine_msgs_py.target5_topics import CHANNELS, TARGET_ERRORS, TARGET_FUNNEL
 from marine_msgs_py.topics import ODOM, TARGET_ODOM, WRENCH_COMMAND

@@ -37,8 +37,14 @@ from marine_msgs_py.cdr import decode
 from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from_odometry
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.target5_messages import (
-    errors_from_message, errors_message, target_from_odometry, target_odometry_from_ned,
-    transformed_from_message, transformed_message, wrench4_from_message, wrench_message_from_4,
+    errors_from_message,
+    errors_message,
+    target_from_odometry,
+    target_odometry_from_ned,
+    transformed_from_message,
+    transformed_message,
+    wrench4_from_message,
+    wrench_message_from_4,
 )
 from marine_tools.scenario import load_scenario as shared_load_scenario
 from marine_vehicles.target5.plant import Target5Plant, Target5PlantConfig

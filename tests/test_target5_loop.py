@@ -13,8 +13,15 @@ import numpy as np
 import pytest
 
 from marine_msgs_py.errors import ParameterError
-from marine_tools.target5_evaluation import PAPER_TABLE2, evaluate, format_report, plot_run, ratio_table, record_from_loop
 from marine_tools.scenario import find_scenario
+from marine_tools.target5_evaluation import (
+    PAPER_TABLE2,
+    evaluate,
+    format_report,
+    plot_run,
+    ratio_table,
+    record_from_loop,
+)
 from marine_tools.target5_loop import load_scenario, run_loop
 
 SCENARIOS = {"pntsmc": "target_tracking", "ptsmc": "target_tracking_ptsmc", "tsmc": "target_tracking_tsmc"}

@@ -26,11 +26,14 @@ from guidance_node.target5_target_node import Target5TargetNode  # noqa: E402
 from marine_msgs_py.conversions import ns_from_time, odometry_from_xauv_state, xauv_state_from_odometry  # noqa: E402
 from marine_msgs_py.errors import ParameterError  # noqa: E402
 from marine_msgs_py.node_base import published_message  # noqa: E402
+from marine_msgs_py.rov5_messages import wrench_message_from_5  # noqa: E402
 from marine_msgs_py.target5_messages import (  # noqa: E402
-    target_odometry_from_ned, transformed_from_message, wrench4_from_message, wrench_message_from_4,
+    target_odometry_from_ned,
+    transformed_from_message,
+    wrench4_from_message,
+    wrench_message_from_4,
 )
 from marine_msgs_py.target5_topics import TARGET_HOLD, TARGET_TRACKING, TARGET_ZERO_THRUST  # noqa: E402
-from marine_msgs_py.rov5_messages import wrench_message_from_5  # noqa: E402
 from marine_tools.target5_loop import load_scenario, run_loop  # noqa: E402
 from plant_sim_node.target5_node import Target5PlantNode  # noqa: E402
 

@@ -46,7 +46,8 @@ def _controller(section: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
 def evaluate(run: Any, *, window: tuple[float, float] | None, **_: Any) -> VehicleEvaluation:
     """delta - delta~, beta, alpha, Z_e from the bag's ``target_tracking/errors`` beside Table 2's RMSE;
     thrust peaks, total variation, funnel violations and peak pitch as actuator figures."""
-    from marine_tools.target5_evaluation import PAPER_TABLE2, evaluate as metrics_of, record_from_bag
+    from marine_tools.target5_evaluation import PAPER_TABLE2, record_from_bag
+    from marine_tools.target5_evaluation import evaluate as metrics_of
 
     record = record_from_bag(run.path)
     e = record.channel_errors()
