@@ -32,3 +32,12 @@ def test_marine_eval_reads_a_target5_bag_beside_table_2():
     assert set(result.channels) == {"delta-delta~", "beta_deg", "alpha_deg", "Z_e"}
     assert result.actuators["funnel_violation_samples"] == 0.0
     assert result.actuators["thrust_peak_X"] == pytest.approx(6000.0)
+
+
+def test_report_command_reads_the_bag(capsys, tmp_path):
+    from marine_tools.target5_evaluation import main
+
+    assert main([str(BAG), "--plots", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert "PNTSMC (2.0 s)" in out and "Table 2" in out and "funnel violations (0, 0, 0, 0)" in out
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["pntsmc_chase.png", "pntsmc_errors.png", "pntsmc_thrust.png"]
