@@ -60,7 +60,9 @@ from controller_nodes.contracts import ObserverOutput
 from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_scalar, finite_vector, ssa, stamp_ns_of
-from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.parameters import (
+    ParameterSpec, check_entries, check_positive, resolve_parameters, vector_parameter, vehicle_file_parameter,
+)
 from marine_msgs_py.serret_frenet import MIN_SURGE_FOR_ANGLES
 from marine_msgs_py.stamps import StampOrder
 from marine_vehicles.xauv.model import XAUVModel
@@ -146,20 +148,23 @@ class XAUVObserverConfig:
     kinematic_fin_feedthrough: bool
     gains: tuple[tuple[float, float, float], ...]        # (lambda0, lambda1, lambda2) per channel
 
+    def __post_init__(self) -> None:
+        """Positive Lipschitz bounds and observer gains, one triple per channel (however the config is built)."""
+        check_entries("lipschitz", self.lipschitz, OBSERVER_CHANNELS, "> 0")
+        if len(self.gains) != len(OBSERVER_CHANNELS):
+            msg = f"observer gains: {len(self.gains)} channels, expected {len(OBSERVER_CHANNELS)}"
+            raise ParameterError(msg)
+        for ch, g in zip(OBSERVER_CHANNELS, self.gains):
+            check_entries(f"gains.{ch}", g, ("lambda0", "lambda1", "lambda2"), "> 0")   # eq. (17): lambda_i > 0
+
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVObserverConfig":
-        """Build from a flat parameter mapping; refuses non-positive gains (eq. (17): lambda_i > 0)."""
+        """Build from a flat parameter mapping; refuses non-positive factors and bounds (eq. (17): lambda_i > 0)."""
         p = resolve_parameters(OBSERVER_PARAMETERS, given)
-        factors = p["lambda_factors"]
-        if len(factors) != 3:
-            msg = f"parameter 'lambda_factors' = {list(factors)} must hold 3 values"
-            raise ParameterError(msg)
-        for i, a in enumerate(factors):
-            check_positive(f"lambda_factors[{i}]", a)   # eq. (17): lambda_i > 0
+        factors = vector_parameter(p, "lambda_factors", 3, broadcast=False, rule="> 0")
         lips = tuple(check_positive(f"lipschitz.{ch}", p[f"lipschitz.{ch}"]) for ch in OBSERVER_CHANNELS)
-        description = load_xauv_description(p["vehicle_file"] or None)
         return cls(
-            description=description,
+            description=load_xauv_description(p["vehicle_file"] or None),
             lipschitz=lips,  # type: ignore[arg-type]
             kinematic_fin_feedthrough=p["kinematic_fin_feedthrough"],
             gains=tuple(levant_gains(L, factors) for L in lips),

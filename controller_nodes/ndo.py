@@ -25,7 +25,9 @@ from typing import Any, Mapping, Sequence
 from controller_nodes.contracts import NDOOutput
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.mathutils import finite_vector
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter, vehicle_file_parameter
+from marine_msgs_py.parameters import (
+    ParameterSpec, check_entries, resolve_parameters, vector_parameter, vehicle_file_parameter,
+)
 from marine_msgs_py.stamps import StampOrder
 from marine_vehicles.rov5.model import ROV5Description, ROV5Model, Vector5, load_rov5_description
 
@@ -48,13 +50,17 @@ class NDOConfig:
 
     PARAMETERS = NDO_PARAMETERS
 
+    def __post_init__(self) -> None:
+        """L positive definite (however the config is built)."""
+        check_entries("gain", self.gain, 5, "> 0")
+
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> "NDOConfig":
         """Build from a flat parameter mapping; refuses l_i <= 0 (L must be positive definite)."""
         p = resolve_parameters(NDO_PARAMETERS, given)
         return cls(
             description=load_rov5_description(p["vehicle_file"] or None),
-            gain=vector_parameter(p, "gain", 5, rule="> 0"),
+            gain=vector_parameter(p, "gain", 5),
             initial_estimate=vector_parameter(p, "initial_estimate", 5),
         )
 

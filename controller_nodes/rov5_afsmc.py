@@ -21,7 +21,7 @@ from controller_nodes.rov5_tracking import (
     linear_virtual_input,
 )
 from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.parameters import ParameterSpec, check_positive, vector_parameter
+from marine_msgs_py.parameters import ParameterSpec, check_entries, check_positive, vector_parameter
 from marine_vehicles.rov5.model import Vector5
 
 __all__ = ["AFSMCGains", "AFSMCLaw", "AFSMC_PARAMETERS", "FuzzyRuleBase"]
@@ -52,6 +52,21 @@ class FuzzyRuleBase:
     widths: tuple[float, ...]
     consequents: tuple[float, ...]   # initial singleton of each rule, before the rho scale
 
+    def __post_init__(self) -> None:
+        """At least two distinct sets, one centre, width and consequent each, increasing centres, widths > 0."""
+        n = len(self.labels)
+        if (n < 2 or len(set(self.labels)) != n or len(self.centres) != n or len(self.widths) != n
+                or len(self.consequents) != n):
+            msg = ("parameters 'afsmc.input_labels/input_centres/input_widths/rule_consequents' break the rule: "
+                   f"at least 2 distinct labels and one centre, width and consequent each (got {n}, "
+                   f"{len(self.centres)}, {len(self.widths)}, {len(self.consequents)})")
+            raise ParameterError(msg)
+        if any(b <= a for a, b in zip(self.centres, self.centres[1:])):
+            msg = f"parameter 'afsmc.input_centres' = {self.centres} breaks the rule: strictly increasing"
+            raise ParameterError(msg)
+        for j, w in enumerate(self.widths):
+            check_positive(f"afsmc.input_widths[{j}]", w)
+
     def basis(self, x: float) -> list[float]:
         """Normalised firing strengths xi_j(x) (fuzzy basis functions; they sum to 1)."""
         w = [math.exp(-0.5 * ((x - c) / s) ** 2) for c, s in zip(self.centres, self.widths)]
@@ -77,26 +92,20 @@ class AFSMCGains:
 
     PARAMETERS = AFSMC_PARAMETERS
 
+    def __post_init__(self) -> None:
+        """Positive gains, non-negative leakage (however the gains are built; the rule base checks itself)."""
+        for field, name in _FIELDS:
+            check_entries(name, getattr(self, field), 5, "> 0")
+        if not self.leakage >= 0.0:
+            msg = f"parameter 'afsmc.leakage' = {self.leakage} breaks the rule leakage >= 0"
+            raise ParameterError(msg)
+
     @classmethod
     def from_resolved(cls, p: Mapping[str, Any]) -> "AFSMCGains":
-        """From resolved ``afsmc.*`` parameters; refuses an inconsistent rule base."""
-        labels = tuple(p["afsmc.input_labels"])
-        centres = tuple(p["afsmc.input_centres"])
-        widths = tuple(p["afsmc.input_widths"])
+        """From resolved ``afsmc.*`` parameters: consequent labels must name output labels."""
         consequent_labels = tuple(p["afsmc.rule_consequents"])
         out_labels = tuple(p["afsmc.output_labels"])
         out_values = tuple(p["afsmc.output_values"])
-        n = len(labels)
-        if n < 2 or len(set(labels)) != n or len(centres) != n or len(widths) != n or len(consequent_labels) != n:
-            msg = ("parameters 'afsmc.input_labels/input_centres/input_widths/rule_consequents' break the rule: "
-                   f"at least 2 distinct labels and one centre, width and consequent each (got {n}, {len(centres)}, "
-                   f"{len(widths)}, {len(consequent_labels)})")
-            raise ParameterError(msg)
-        if any(b <= a for a, b in zip(centres, centres[1:])):
-            msg = f"parameter 'afsmc.input_centres' = {centres} breaks the rule: strictly increasing"
-            raise ParameterError(msg)
-        for j, w in enumerate(widths):
-            check_positive(f"afsmc.input_widths[{j}]", w)
         if len(out_labels) != len(out_values) or len(set(out_labels)) != len(out_labels):
             msg = "parameters 'afsmc.output_labels/output_values' break the rule: distinct labels, one value each"
             raise ParameterError(msg)
@@ -105,19 +114,15 @@ class AFSMCGains:
         if unknown:
             msg = f"parameter 'afsmc.rule_consequents' names unknown output labels {unknown} (known {out_labels})"
             raise ParameterError(msg)
-        leakage = p["afsmc.leakage"]
-        if leakage < 0.0:
-            msg = f"parameter 'afsmc.leakage' = {leakage} breaks the rule leakage >= 0"
-            raise ParameterError(msg)
-        return cls(
-            lam=vector_parameter(p, "afsmc.lambda", 5, rule="> 0"),
-            k=vector_parameter(p, "afsmc.k", 5, rule="> 0"),
-            input_scale=vector_parameter(p, "afsmc.input_scale", 5, rule="> 0"),
-            rho=vector_parameter(p, "afsmc.rho", 5, rule="> 0"),
-            adaptation_rate=vector_parameter(p, "afsmc.adaptation_rate", 5, rule="> 0"),
-            leakage=leakage,
-            rules=FuzzyRuleBase(labels, centres, widths, tuple(table[c] for c in consequent_labels)),
-        )
+        rules = FuzzyRuleBase(tuple(p["afsmc.input_labels"]), tuple(p["afsmc.input_centres"]),
+                              tuple(p["afsmc.input_widths"]), tuple(table[c] for c in consequent_labels))
+        vectors = {field: vector_parameter(p, name, 5) for field, name in _FIELDS}
+        return cls(leakage=p["afsmc.leakage"], rules=rules, **vectors)
+
+
+#: (field, parameter) of the gain vectors.
+_FIELDS = (("lam", "afsmc.lambda"), ("k", "afsmc.k"), ("input_scale", "afsmc.input_scale"),
+           ("rho", "afsmc.rho"), ("adaptation_rate", "afsmc.adaptation_rate"))
 
 
 class AFSMCLaw(ROV5TrackingLaw):

@@ -48,7 +48,7 @@ ROV5_LAWS: dict[str, LawSpec] = {
 #: Every parameter of the controller: the common ones, then each law's (once per gains class).
 CONTROLLER_PARAMETERS: tuple[ParameterSpec, ...] = (
     vehicle_file_parameter("rov5.yaml"),
-    ParameterSpec("method", "ndob_bftsmc", f"tracking law, one of {', '.join(ROV5_LAWS)}"),
+    ParameterSpec("method", "ndob_bftsmc", f"tracking law, one of {', '.join(ROV5_LAWS)}", read_only=True),
     ParameterSpec("max_wrench", [0.0] * 5, "|X| |Y| |Z| |M| |N| limits of the demanded wrench (N, N m); 0 = none"),
     *(spec for gains in dict.fromkeys(entry.gains_class for entry in ROV5_LAWS.values()) for spec in gains.PARAMETERS),
 )

@@ -23,7 +23,7 @@ from controller_nodes.rov5_tracking import (
     virtual_input,
 )
 from marine_msgs_py.mathutils import sign
-from marine_msgs_py.parameters import ParameterSpec, check_positive, vector_parameter
+from marine_msgs_py.parameters import ParameterSpec, check_entries, check_positive, vector_parameter
 from marine_vehicles.rov5.model import Vector5
 
 __all__ = ["BFTSMCGains", "BFTSMCLaw", "BFTSMC_PARAMETERS"]
@@ -51,17 +51,22 @@ class BFTSMCGains:
 
     PARAMETERS = BFTSMC_PARAMETERS
 
+    def __post_init__(self) -> None:
+        """Every gain positive (however the gains are built)."""
+        for field, name in _FIELDS:
+            check_entries(name, getattr(self, field), 5, "> 0")
+        check_positive("bftsmc.mu_eta", self.mu_eta)
+
     @classmethod
     def from_resolved(cls, p: Mapping[str, Any]) -> "BFTSMCGains":
-        """From resolved ``bftsmc.*`` parameters."""
-        return cls(
-            kappa_eta=vector_parameter(p, "bftsmc.kappa_eta", 5, rule="> 0"),
-            mu_eta=check_positive("bftsmc.mu_eta", p["bftsmc.mu_eta"]),
-            lam=vector_parameter(p, "bftsmc.lambda", 5, rule="> 0"),
-            gamma=vector_parameter(p, "bftsmc.gamma", 5, rule="> 0"),
-            rho=vector_parameter(p, "bftsmc.rho", 5, rule="> 0"),
-            k=vector_parameter(p, "bftsmc.k", 5, rule="> 0"),
-        )
+        """From resolved ``bftsmc.*`` parameters (checked in ``__post_init__``)."""
+        vectors = {field: vector_parameter(p, name, 5) for field, name in _FIELDS}
+        return cls(mu_eta=p["bftsmc.mu_eta"], **vectors)
+
+
+#: (field, parameter) of the gain vectors.
+_FIELDS = (("kappa_eta", "bftsmc.kappa_eta"), ("lam", "bftsmc.lambda"), ("gamma", "bftsmc.gamma"),
+           ("rho", "bftsmc.rho"), ("k", "bftsmc.k"))
 
 
 class BFTSMCLaw(ROV5TrackingLaw):

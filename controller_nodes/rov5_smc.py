@@ -20,7 +20,7 @@ from controller_nodes.rov5_tracking import (
 )
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import sign
-from marine_msgs_py.parameters import ParameterSpec, vector_parameter
+from marine_msgs_py.parameters import ParameterSpec, check_entries, vector_parameter
 from marine_vehicles.rov5.model import Vector5
 
 __all__ = ["SMCGains", "SMCLaw", "SMC_PARAMETERS"]
@@ -45,14 +45,19 @@ class SMCGains:
 
     PARAMETERS = SMC_PARAMETERS
 
+    def __post_init__(self) -> None:
+        """Positive gains, a non-negative boundary layer (however the gains are built)."""
+        for field, name in (("lam", "smc.lambda"), ("k", "smc.k"), ("rho", "smc.rho")):
+            check_entries(name, getattr(self, field), 5, "> 0")
+        if not self.boundary_layer >= 0.0:
+            msg = f"parameter 'smc.boundary_layer' = {self.boundary_layer} breaks the rule boundary_layer >= 0"
+            raise ParameterError(msg)
+
     @classmethod
     def from_resolved(cls, p: Mapping[str, Any]) -> "SMCGains":
-        """From resolved ``smc.*`` parameters."""
-        width = p["smc.boundary_layer"]
-        if width < 0.0:
-            msg = f"parameter 'smc.boundary_layer' = {width} breaks the rule boundary_layer >= 0"
-            raise ParameterError(msg)
-        return cls(vector_parameter(p, "smc.lambda", 5, rule="> 0"), vector_parameter(p, "smc.k", 5, rule="> 0"), vector_parameter(p, "smc.rho", 5, rule="> 0"), width)
+        """From resolved ``smc.*`` parameters (checked in ``__post_init__``)."""
+        return cls(vector_parameter(p, "smc.lambda", 5), vector_parameter(p, "smc.k", 5),
+                   vector_parameter(p, "smc.rho", 5), p["smc.boundary_layer"])
 
 
 class SMCLaw(ROV5TrackingLaw):

@@ -28,7 +28,9 @@ from typing import Any, Mapping, Sequence
 from controller_nodes.contracts import ControlOutput
 from controller_nodes.xauv_baseline_common import AXES, StepGate, Triple, axis_inputs
 from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter, vehicle_file_parameter
+from marine_msgs_py.parameters import (
+    ParameterSpec, check_entries, resolve_parameters, vector_parameter, vehicle_file_parameter,
+)
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = ["BACKSTEPPING_PARAMETERS", "XAUVBackstepping", "XAUVBacksteppingConfig"]
@@ -54,15 +56,21 @@ class XAUVBacksteppingConfig:
     epsilon: Triple
     use_disturbance_estimate: bool
 
+    def __post_init__(self) -> None:
+        """Refuses gains that break the law's rules (however the config is built)."""
+        check_entries("k", self.k, AXES, "> 0")                # V2' <= -k z^2 + ...: k > 0
+        check_entries("eta", self.eta, AXES, ">= 0")           # robust term: eta >= 0
+        check_entries("epsilon", self.epsilon, AXES, "> 0")    # tanh width: epsilon > 0
+
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVBacksteppingConfig":
-        """Build from a flat parameter mapping; refuses gains that break the law's rules."""
+        """Build from a flat parameter mapping (checked in ``__post_init__``)."""
         p = resolve_parameters(BACKSTEPPING_PARAMETERS, given)
         return cls(
             load_xauv_description(p["vehicle_file"] or None),
-            vector_parameter(p, "k", AXES, rule="> 0"),           # V2' <= -k z^2 + ...: k > 0
-            vector_parameter(p, "eta", AXES, rule=">= 0"),     # robust term: eta >= 0
-            vector_parameter(p, "epsilon", AXES, rule="> 0"),     # tanh width: epsilon > 0
+            vector_parameter(p, "k", AXES),
+            vector_parameter(p, "eta", AXES),
+            vector_parameter(p, "epsilon", AXES),
             p["use_disturbance_estimate"],
         )
 

@@ -41,7 +41,8 @@ __all__ = ["NODE_PARAMETERS", "XAUVControllerNode", "main"]
 
 #: ``method``, then the time mode, watchdog, QoS depth and diagnostics cadence of :mod:`marine_msgs_py.sync_node`.
 NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("method", "fttsmc", f"dynamics law, one of {tuple(XAUV_LAWS)} (its gains are declared after it)"),
+    ParameterSpec("method", "fttsmc", f"dynamics law, one of {tuple(XAUV_LAWS)} (its gains are declared after it)",
+                  read_only=True),
     *SYNC_NODE_PARAMETERS,
 )
 

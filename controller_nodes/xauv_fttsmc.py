@@ -48,7 +48,8 @@ from marine_vehicles.xauv.description import XAUVDescription, load_xauv_descript
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_vector, sig
 from marine_msgs_py.parameters import (
-    ParameterSpec, check_in_open_unit_interval, check_positive, resolve_parameters, vehicle_file_parameter,
+    ParameterSpec, check_entries, check_in_open_unit_interval, check_positive, resolve_parameters, vector_parameter,
+    vehicle_file_parameter,
 )
 from marine_msgs_py.stamps import StampOrder
 from marine_vehicles.xauv.model import XAUVModel
@@ -100,45 +101,45 @@ class XAUVFTTSMCConfig:
 
     description: XAUVDescription
     gains: Mapping[str, float]
+    sigmas: tuple[float, float, float]   # Young constants of the yaw, pitch, surge proofs (eq. (36))
     centres: tuple[float, ...]
     width: float
     weight_limit: float
     integration_band: tuple[float, float, float]
     use_rbf: bool
 
-    @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVFTTSMCConfig":
-        """Build from a flat parameter mapping; refuses gains that break the paper's conditions."""
-        p = resolve_parameters(CONTROLLER_PARAMETERS, given)
+    def __post_init__(self) -> None:
+        """Refuses gains that break the paper's conditions (however the config is built)."""
+        g = self.gains
         for name in _GAINS:
-            check_positive(name, p[name])                 # c_i > 0, k_i > 0
+            check_positive(name, g[name])                 # c_i > 0, k_i > 0
         for name in _EXPONENTS:
-            check_in_open_unit_interval(name, p[name])    # 0 < r_i < 1
-        for k, s in (("k7", "sigma1"), ("k9", "sigma2"), ("k11", "sigma3")):
-            check_positive(s, p[s])
-            if not p[k] - 1.0 / (2.0 * p[s]) > 0.0:
-                msg = (f"parameters '{k}' = {p[k]}, '{s}' = {p[s]} break the rule "
+            check_in_open_unit_interval(name, g[name])    # 0 < r_i < 1
+        for k, s, sigma in zip(("k7", "k9", "k11"), ("sigma1", "sigma2", "sigma3"), self.sigmas):
+            check_positive(s, sigma)
+            if not g[k] - 1.0 / (2.0 * sigma) > 0.0:
+                msg = (f"parameters '{k}' = {g[k]}, '{s}' = {sigma} break the rule "
                        f"{k} - 1/(2 {s}) > 0 (eq. (36))")
                 raise ParameterError(msg)
-        centres = p["rbf.centres"]
-        if not centres:
+        if not self.centres:
             msg = "parameter 'rbf.centres' must hold at least one centre"
             raise ParameterError(msg)
-        check_positive("rbf.width", p["rbf.width"])
-        check_positive("rbf.weight_limit", p["rbf.weight_limit"])
-        band = p["integration_band"]
-        if len(band) != 3:
-            msg = f"parameter 'integration_band' = {list(band)} must hold 3 values (u, q, r)"
-            raise ParameterError(msg)
-        for i, b in enumerate(band):
-            check_positive(f"integration_band[{i}]", b)
+        check_positive("rbf.width", self.width)
+        check_positive("rbf.weight_limit", self.weight_limit)
+        check_entries("integration_band", self.integration_band, 3, "> 0")
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVFTTSMCConfig":
+        """Build from a flat parameter mapping (checked in ``__post_init__``)."""
+        p = resolve_parameters(CONTROLLER_PARAMETERS, given)
         return cls(
             description=load_xauv_description(p["vehicle_file"] or None),
             gains={name: p[name] for name in (*_GAINS, *_EXPONENTS)},
-            centres=tuple(centres),
+            sigmas=(p["sigma1"], p["sigma2"], p["sigma3"]),
+            centres=tuple(p["rbf.centres"]),
             width=p["rbf.width"],
             weight_limit=p["rbf.weight_limit"],
-            integration_band=(band[0], band[1], band[2]),
+            integration_band=vector_parameter(p, "integration_band", ("u", "q", "r"), broadcast=False),
             use_rbf=p["use_rbf"],
         )
 

@@ -37,7 +37,9 @@ from controller_nodes.xauv_baseline_common import AXES, RateErrorIntegral, StepG
 from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import sat
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter, vehicle_file_parameter
+from marine_msgs_py.parameters import (
+    ParameterSpec, check_entries, resolve_parameters, vector_parameter, vehicle_file_parameter,
+)
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = [
@@ -49,7 +51,8 @@ GAIN_OUTPUTS = ("kp", "ki", "kd")
 
 FUZZY_PID_PARAMETERS: tuple[ParameterSpec, ...] = (
     vehicle_file_parameter("xauv.yaml"),
-    ParameterSpec("rules_file", "", "fuzzy rule base YAML; empty: controller_nodes/fuzzy_pid_rules.yaml"),
+    ParameterSpec("rules_file", "", "fuzzy rule base YAML; empty: controller_nodes/fuzzy_pid_rules.yaml",
+                  read_only=True),
     ParameterSpec("kp0", [1.0, 1.0, 1.0], "nominal proportional gain Kp0 (u, q, r) (1/s)"),
     ParameterSpec("ki0", [0.2, 0.2, 0.2], "nominal integral gain Ki0 (u, q, r) (1/s^2)"),
     ParameterSpec("kd0", [0.0, 0.0, 0.0], "nominal derivative gain Kd0 (u, q, r) (-)"),
@@ -195,17 +198,15 @@ class XAUVFuzzyPIDConfig:
     integral_limit: Triple
     derivative_filter_time_constant: float
 
-    @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVFuzzyPIDConfig":
-        """Build from a flat parameter mapping; refuses gains that break the law's rules."""
-        p = resolve_parameters(FUZZY_PID_PARAMETERS, given)
-        rules = load_rule_base(p["rules_file"] or None)
-        kp0 = vector_parameter(p, "kp0", AXES, rule="> 0")
-        ki0 = vector_parameter(p, "ki0", AXES, rule=">= 0")
-        kd0 = vector_parameter(p, "kd0", AXES, rule=">= 0")
-        ranges = tuple(vector_parameter(p, f"{k}_range", AXES, rule=">= 0") for k in GAIN_OUTPUTS)
-        for name, k0, rng, table in zip(GAIN_OUTPUTS, (kp0, ki0, kd0), ranges, GAIN_OUTPUTS):
-            lowest = min(min(row) for row in rules.tables[table])
+    def __post_init__(self) -> None:
+        """Refuses gains that break the law's rules (however the config is built)."""
+        for name, k0, rng in zip(GAIN_OUTPUTS, self.k0, self.k_range):
+            check_entries(f"{name}0", k0, AXES, "> 0" if name == "kp" else ">= 0")
+            check_entries(f"{name}_range", rng, AXES, ">= 0")
+        for name in ("e_scale", "ec_scale", "integral_limit"):
+            check_entries(name, getattr(self, name), AXES, "> 0")
+        for name, k0, rng, table in zip(GAIN_OUTPUTS, self.k0, self.k_range, GAIN_OUTPUTS):
+            lowest = min(min(row) for row in self.rules.tables[table])
             for axis, base, r in zip("uqr", k0, rng):
                 # the scheduled gain never changes sign: K0 + range * min(dK) >= 0 (> 0 for Kp)
                 floor = base + r * lowest
@@ -214,14 +215,21 @@ class XAUVFuzzyPIDConfig:
                     msg = (f"parameters '{name}0[{axis}]' = {base}, '{name}_range[{axis}]' = {r} break the rule "
                            f"{name}0 + {name}_range * min(d{name}) {op} 0 (min(d{name}) = {lowest} in the rule base)")
                     raise ParameterError(msg)
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVFuzzyPIDConfig":
+        """Build from a flat parameter mapping (checked in ``__post_init__``)."""
+        p = resolve_parameters(FUZZY_PID_PARAMETERS, given)
+        k0 = tuple(vector_parameter(p, f"{k}0", AXES) for k in GAIN_OUTPUTS)
+        ranges = tuple(vector_parameter(p, f"{k}_range", AXES) for k in GAIN_OUTPUTS)
         return cls(
             description=load_xauv_description(p["vehicle_file"] or None),
-            rules=rules,
-            k0=(kp0, ki0, kd0),
+            rules=load_rule_base(p["rules_file"] or None),
+            k0=(k0[0], k0[1], k0[2]),
             k_range=(ranges[0], ranges[1], ranges[2]),
-            e_scale=vector_parameter(p, "e_scale", AXES, rule="> 0"),
-            ec_scale=vector_parameter(p, "ec_scale", AXES, rule="> 0"),
-            integral_limit=vector_parameter(p, "integral_limit", AXES, rule="> 0"),
+            e_scale=vector_parameter(p, "e_scale", AXES),
+            ec_scale=vector_parameter(p, "ec_scale", AXES),
+            integral_limit=vector_parameter(p, "integral_limit", AXES),
             derivative_filter_time_constant=p["derivative_filter_time_constant"],
         )
 

@@ -35,7 +35,9 @@ from controller_nodes.xauv_baseline_common import (
 from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import sat
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter, vehicle_file_parameter
+from marine_msgs_py.parameters import (
+    ParameterSpec, check_entries, resolve_parameters, vector_parameter, vehicle_file_parameter,
+)
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = ["ISMC_PARAMETERS", "XAUVISMC", "XAUVISMCConfig"]
@@ -67,22 +69,28 @@ class XAUVISMCConfig:
     phi: Triple
     use_disturbance_estimate: bool
 
-    @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVISMCConfig":
-        """Build from a flat parameter mapping; refuses gains that break the law's rules."""
-        p = resolve_parameters(ISMC_PARAMETERS, given)
-        lam = vector_parameter(p, "lambda", AXES, rule="> 0")       # s = z + lambda int z: Hurwitz sliding dynamics
-        k = vector_parameter(p, "k", AXES, rule="> 0")              # exponential reaching
-        phi = vector_parameter(p, "phi", AXES, rule="> 0")          # boundary layer
-        rho0 = vector_parameter(p, "rho0", AXES, rule=">= 0")
-        gamma = vector_parameter(p, "gamma", AXES, rule=">= 0")
-        rho_max = vector_parameter(p, "rho_max", AXES, rule=">= 0")
-        for axis, r0, rm in zip("uqr", rho0, rho_max):
+    def __post_init__(self) -> None:
+        """Refuses gains that break the law's rules (however the config is built)."""
+        check_entries("lambda", self.lam, AXES, "> 0")     # s = z + lambda int z: Hurwitz sliding dynamics
+        check_entries("k", self.k, AXES, "> 0")            # exponential reaching
+        check_entries("phi", self.phi, AXES, "> 0")        # boundary layer
+        check_entries("rho0", self.rho0, AXES, ">= 0")
+        check_entries("gamma", self.gamma, AXES, ">= 0")
+        check_entries("rho_max", self.rho_max, AXES, ">= 0")
+        for axis, r0, rm in zip(AXES, self.rho0, self.rho_max):
             if not r0 <= rm:
                 msg = f"parameters 'rho0[{axis}]' = {r0}, 'rho_max[{axis}]' = {rm} break the rule rho0 <= rho_max"
                 raise ParameterError(msg)
-        return cls(load_xauv_description(p["vehicle_file"] or None), lam, k, rho0, gamma, rho_max, phi,
-                   p["use_disturbance_estimate"])
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVISMCConfig":
+        """Build from a flat parameter mapping (checked in ``__post_init__``)."""
+        p = resolve_parameters(ISMC_PARAMETERS, given)
+        return cls(
+            load_xauv_description(p["vehicle_file"] or None), vector_parameter(p, "lambda", AXES),
+            vector_parameter(p, "k", AXES), vector_parameter(p, "rho0", AXES), vector_parameter(p, "gamma", AXES),
+            vector_parameter(p, "rho_max", AXES), vector_parameter(p, "phi", AXES), p["use_disturbance_estimate"],
+        )
 
 
 class XAUVISMC:

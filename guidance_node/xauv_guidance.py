@@ -54,7 +54,7 @@ LOS_LAWS = ("ftlos", "los")
 SIG_DERIVATIVE_FLOOR = 1e-6
 
 GUIDANCE_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("los_law", "ftlos", "'ftlos' (eq. (22)) or classical 'los' (baselines)"),
+    ParameterSpec("los_law", "ftlos", "'ftlos' (eq. (22)) or classical 'los' (baselines)", read_only=True),
     ParameterSpec("k1", 0.05, "eq. (20) surge: linear gain on x_e (Table 4)"),
     ParameterSpec("k2", 0.105, "eq. (20) surge: gain on sig^r1(x_e) (Table 4)"),
     ParameterSpec("k3", 0.1225, "eq. (20) pitch: linear gain on theta_e - theta_FTLOS (Table 4)"),

@@ -33,7 +33,8 @@ __all__ = ["REFERENCE_PARAMETERS", "REFERENCE_TYPES", "XAUVReference", "XAUVRefe
 REFERENCE_TYPES = ("parametric", "path")
 
 REFERENCE_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("reference.type", "parametric", "reference kind: 'parametric' or 'path' (waypoints)"),
+    ParameterSpec("reference.type", "parametric", "reference kind: 'parametric' or 'path' (waypoints)",
+                  read_only=True),
     ParameterSpec("reference.origin", [0.0, 10.0, 20.0], "parametric: NED position at t = 0 (m)"),
     ParameterSpec("reference.velocity", [1.2, 0.0, 0.0], "parametric: constant NED velocity (m/s)"),
     ParameterSpec("reference.amplitude", [0.0, 0.0, 0.0], "parametric: sine amplitude per NED axis (m)"),

@@ -13,13 +13,14 @@ SIGINT/SIGTERM, exit code 2 for invalid parameters.
 from __future__ import annotations
 
 import functools
+import math
 import resource
 from typing import Any, Callable, Sequence
 
 import rclpy
 import rclpy.logging
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
 from rclpy.clock import ClockType
 from rclpy.executors import ExternalShutdownException
 from rclpy.experimental import EventsExecutor
@@ -41,11 +42,31 @@ from marine_msgs_py.topics import DIAGNOSTICS
 __all__ = ["MarineNode", "log_cpu_time", "published_message", "run_node"]
 
 
+_INT64_MAX = 2**63 - 1
+
+
 def _describe(spec: ParameterSpec) -> str:
     text = spec.description
     if spec.minimum is not None or spec.maximum is not None:
         text += f" [range {spec.minimum}, {spec.maximum}]"
     return text
+
+
+def _descriptor(spec: ParameterSpec) -> ParameterDescriptor:
+    """The ROS descriptor of ``spec``: its text, ``read_only``, and its bounds as a FloatingPointRange
+    (float default, step 0) or IntegerRange (int default, step 1)."""
+    descriptor = ParameterDescriptor(description=_describe(spec), dynamic_typing=True, read_only=spec.read_only)
+    if spec.minimum is None and spec.maximum is None or isinstance(spec.default, bool):
+        return descriptor
+    if isinstance(spec.default, float):
+        low = -math.inf if spec.minimum is None else float(spec.minimum)
+        high = math.inf if spec.maximum is None else float(spec.maximum)
+        descriptor.floating_point_range = [FloatingPointRange(from_value=low, to_value=high, step=0.0)]
+    elif isinstance(spec.default, int):
+        low_i = -_INT64_MAX if spec.minimum is None else int(spec.minimum)
+        high_i = _INT64_MAX if spec.maximum is None else int(spec.maximum)
+        descriptor.integer_range = [IntegerRange(from_value=low_i, to_value=high_i, step=1)]
+    return descriptor
 
 
 class MarineNode(Node):
@@ -145,8 +166,10 @@ class MarineNode(Node):
         values: dict[str, Any] = {}
         for spec in specs:
             default = list(spec.default) if isinstance(spec.default, (list, tuple)) else spec.default
-            descriptor = ParameterDescriptor(description=_describe(spec), dynamic_typing=True)
-            param = self.declare_parameter(spec.name, default, descriptor)
+            given = self._parameter_overrides.get(spec.name)
+            if given is not None:   # our rule names the parameter before rclpy's range check refuses it
+                resolve_parameters((spec,), {spec.name: given.value})
+            param = self.declare_parameter(spec.name, default, _descriptor(spec))
             values[spec.name] = param.value
         return values
 

@@ -16,26 +16,33 @@ from marine_msgs_py.errors import ParameterError
 
 __all__ = [
     "DIAGNOSTICS_PERIOD_PARAMETER", "INPUT_TIMEOUT_PARAMETER", "MAX_STAMP_LEAD_PARAMETER", "MODES", "MODE_PARAMETER",
-    "ParameterSpec", "QOS_DEPTH_PARAMETER", "check_in_open_unit_interval", "check_mode", "check_positive",
+    "ParameterSpec", "QOS_DEPTH_PARAMETER", "check_entries", "check_in_open_unit_interval", "check_mode",
+    "check_positive",
     "flatten_parameters", "resolve_parameters", "unknown_parameters", "vector_parameter", "vehicle_file_parameter",
 ]
 
 
 @dataclass(frozen=True)
 class ParameterSpec:
-    """One parameter: dotted name, default (its type fixes the ROS type), text, optional range."""
+    """One parameter: dotted name, default (its type fixes the ROS type), text, optional range.
+
+    ``read_only``: the value is fixed at start-up (a period, a file, a mode, a law choice); the node
+    declares it read-only, so ``ros2 param set`` is refused by ROS itself.
+    """
 
     name: str
     default: Any
     description: str
     minimum: float | None = None
     maximum: float | None = None
+    read_only: bool = False
 
 
 #: History depth of every lock-step topic, shared by all nodes.  Deep on purpose: a subscriber
 #: that DDS matches late (start-up) still gets the first samples from the transient-local
 #: history, and a reliable writer only retransmits within its history.
-QOS_DEPTH_PARAMETER = ParameterSpec("qos_depth", 1000, "history depth of the lock-step topics", 1, 100000)
+QOS_DEPTH_PARAMETER = ParameterSpec("qos_depth", 1000, "history depth of the lock-step topics", 1, 100000,
+                                    read_only=True)
 
 #: Sim seconds between two ``diagnostics`` messages of a node.
 DIAGNOSTICS_PERIOD_PARAMETER = ParameterSpec("diagnostics_period", 1.0, "sim seconds between diagnostics messages", 1e-3, 3600.0)
@@ -46,7 +53,8 @@ MODES = ("lockstep", "realtime")
 
 #: Time mode of a node: lock-step (plant-owned clock, nothing may be missed) or real-time (wall clock,
 #: watchdogs on the inputs).
-MODE_PARAMETER = ParameterSpec("mode", "lockstep", "'lockstep' (plant-owned clock, runs on message arrival) or 'realtime'")
+MODE_PARAMETER = ParameterSpec("mode", "lockstep", "'lockstep' (plant-owned clock, runs on message arrival) or 'realtime'",
+                               read_only=True)
 
 #: Real-time watchdog of the loop nodes: wall seconds an input may be silent before the safe output.
 INPUT_TIMEOUT_PARAMETER = ParameterSpec(
@@ -70,7 +78,8 @@ def check_mode(value: str) -> str:
 def vehicle_file_parameter(shipped: str, what: str = "") -> ParameterSpec:
     """The ``vehicle_file`` parameter every vehicle core takes (empty: the shipped ``shipped``)."""
     detail = f" ({what})" if what else ""
-    return ParameterSpec("vehicle_file", "", f"vehicle description YAML{detail}; empty: the shipped {shipped}")
+    return ParameterSpec("vehicle_file", "", f"vehicle description YAML{detail}; empty: the shipped {shipped}",
+                         read_only=True)
 
 
 def flatten_parameters(tree: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
@@ -181,15 +190,26 @@ def vector_parameter(
         msg = f"parameter '{name}' has {len(value)} values, expected {expected}{axes_text}"
         raise ParameterError(msg)
     out = tuple(float(x) for x in value)
-    if rule not in ("", "> 0", ">= 0"):
-        msg = f"vector_parameter: unknown rule {rule!r} (use '> 0' or '>= 0')"
+    return check_entries(name, out, labels, rule) if rule else out
+
+
+def check_entries(name: str, values: Sequence[float], axes: int | Sequence[str], rule: str) -> tuple[float, ...]:
+    """Raise unless ``values`` has one entry per axis and every entry keeps ``rule`` (``"> 0"`` or
+    ``">= 0"``), naming the entry ``name[label]``; returns the values.  What a config's
+    ``__post_init__`` checks on its vector fields (and :func:`vector_parameter` on a parameter)."""
+    labels = tuple(str(i) for i in range(axes)) if isinstance(axes, int) else tuple(axes)
+    if rule not in ("> 0", ">= 0"):
+        msg = f"check_entries: unknown rule {rule!r} (use '> 0' or '>= 0')"
         raise ValueError(msg)
-    for label, x in zip(labels, out):
+    if len(values) != len(labels):
+        msg = f"parameter '{name}' has {len(values)} values, expected {len(labels)}"
+        raise ParameterError(msg)
+    for label, x in zip(labels, values):
         if (rule == "> 0" and not x > 0.0) or (rule == ">= 0" and not x >= 0.0):
             entry = f"{name}[{label}]"
             msg = f"parameter '{entry}' = {x} breaks the rule {entry} {rule}"
             raise ParameterError(msg)
-    return out
+    return tuple(values)
 
 
 def check_positive(name: str, value: float) -> float:

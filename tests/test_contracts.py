@@ -63,3 +63,44 @@ def test_observers_return_named_results() -> None:
     assert isinstance(obs, contracts.ObserverOutput) and obs.stamp_ns == 5
     ndo = NDO(NDOConfig.from_parameters({})).step(5, eta=ZERO5, nu=ZERO5, wrench=ZERO5)
     assert isinstance(ndo, contracts.NDOOutput) and ndo.stamp_ns == 5 and ndo.estimate == ZERO5
+
+
+# --- configs validate themselves: building one directly cannot skip the rules --------------------
+
+def _configs():
+    from controller_nodes.ftedo import XAUVObserverConfig
+    from controller_nodes.xauv_backstepping import XAUVBacksteppingConfig
+    from controller_nodes.xauv_fttsmc import XAUVFTTSMCConfig
+    from controller_nodes.xauv_fuzzy_pid import XAUVFuzzyPIDConfig
+    from controller_nodes.xauv_ismc import XAUVISMCConfig
+    bft = controller_config({"method": "bftsmc"})
+    smc = controller_config({"method": "smc"})
+    afsmc = controller_config({"method": "afsmc"})
+    fpid = XAUVFuzzyPIDConfig.from_parameters({})
+    ftt = XAUVFTTSMCConfig.from_parameters({})
+    return [
+        (bft, {"max_wrench": (1.0, 1.0, 0.0, 1.0, 1.0)}, r"max_wrench .* > 0"),
+        (bft.gains, {"rho": (5.0, 5.0, -1.0, 5.0, 5.0)}, r"bftsmc.rho\[2\] > 0"),
+        (bft.gains, {"mu_eta": 0.0}, "mu_eta > 0"),
+        (smc.gains, {"boundary_layer": -0.1}, "boundary_layer >= 0"),
+        (afsmc.gains, {"leakage": -1.0}, "leakage >= 0"),
+        (afsmc.gains.rules, {"centres": (-1.0, 0.0, -0.5, 0.5, 1.0)}, "strictly increasing"),
+        (NDOConfig.from_parameters({}), {"gain": (80.0, 0.0, 80.0, 80.0, 80.0)}, r"gain\[1\] > 0"),
+        (ftt, {"gains": {**ftt.gains, "r6": 1.0}}, "0 < r6 < 1"),
+        (ftt, {"sigmas": (100.0, 0.001, 100.0)}, r"k9 - 1/\(2 sigma2\) > 0"),
+        (ftt, {"integration_band": (0.05, 0.0, 0.02)}, r"integration_band\[1\] > 0"),
+        (XAUVObserverConfig.from_parameters({}), {"lipschitz": (1.0, 1.0, -1.0, 1.0, 1.0)}, r"lipschitz\[r\] > 0"),
+        (XAUVISMCConfig.from_parameters({}), {"rho0": (1.0, 1.0, 1.0)}, "rho0 <= rho_max"),
+        (XAUVBacksteppingConfig.from_parameters({}), {"epsilon": (0.05, 0.0, 0.05)}, r"epsilon\[q\] > 0"),
+        (fpid, {"k0": ((0.0, 1.0, 1.0), *fpid.k0[1:])}, r"kp0\[u\] > 0"),
+    ]
+
+
+def test_every_config_refuses_a_broken_rule_when_built_directly() -> None:
+    import dataclasses
+
+    from marine_msgs_py.errors import ParameterError
+    for config, change, rule in _configs():
+        with pytest.raises(ParameterError, match=rule):
+            dataclasses.replace(config, **change)
+        dataclasses.replace(config)          # the valid config itself rebuilds

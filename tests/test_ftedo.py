@@ -106,7 +106,7 @@ def test_invalid_gains_are_refused() -> None:
         XAUVObserverConfig.from_parameters({"lipschitz.q": 0.0})
     with pytest.raises(ParameterError, match=r"lambda_factors\[1\] > 0"):
         XAUVObserverConfig.from_parameters({"lambda_factors": [3.0, -1.5, 1.1]})
-    with pytest.raises(ParameterError, match="3 values"):
+    with pytest.raises(ParameterError, match="has 2 values, expected 3"):
         XAUVObserverConfig.from_parameters({"lambda_factors": [3.0, 1.5]})
 
 

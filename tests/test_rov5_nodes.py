@@ -421,6 +421,24 @@ def test_invalid_parameters_refused(context, factory, params, match):
         factory(context=context, parameter_overrides=overrides(params))
 
 
+def test_descriptors_carry_ranges_and_read_only(context):
+    node = ROV5PlantNode(context=context)
+    try:
+        period = node.describe_parameter("control_period")
+        assert period.read_only and node.describe_parameter("vehicle_file").read_only
+        assert not node.describe_parameter("uncertainty.damping").read_only
+        (fp,) = period.floating_point_range
+        assert (fp.from_value, fp.to_value, fp.step) == (1e-4, 10.0, 0.0)
+        (ir,) = node.describe_parameter("qos_depth").integer_range
+        assert (ir.from_value, ir.to_value) == (1, 100000)
+        result = node.set_parameters([Parameter("control_period", value=0.02)])[0]
+        assert not result.successful and "read-only" in result.reason
+    finally:
+        node.destroy_node()
+    with pytest.raises(ParameterError, match="'control_period' = 20.0 must be <= 10.0"):   # our rule, not rclpy's
+        ROV5PlantNode(context=context, parameter_overrides=[Parameter("control_period", value=20.0)])
+
+
 def test_runtime_parameter_change_refused(context):
     node = ROV5ControllerNode(context=context)
     try:

@@ -29,8 +29,9 @@ _PI = math.pi
 
 PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     vehicle_file_parameter("rov5.yaml"),
-    ParameterSpec("control_period", 0.01, "control period (s): the wrench is held over it", 1e-4, 10.0),
-    ParameterSpec("integration_step", 0.005, "RK4 step (s); must divide the control period", 1e-5, 10.0),
+    ParameterSpec("control_period", 0.01, "control period (s): the wrench is held over it", 1e-4, 10.0,
+                  read_only=True),
+    ParameterSpec("integration_step", 0.005, "RK4 step (s); must divide the control period", 1e-5, 10.0, read_only=True),
     ParameterSpec("duration", 200.0 * _PI, "simulated time (s) after which the run ends", 0.0, 1e7),
     ParameterSpec("initial_state", [0.0, 1.0, 1.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                   "[x y z theta psi u v w q r] in NED/FRD, SI (seed 004: eta(0) = [0 1 1.5 0 0], nu(0) = 0)"),

@@ -44,10 +44,11 @@ def _channel_specs(ch: str) -> tuple[ParameterSpec, ...]:
 
 PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     vehicle_file_parameter("xauv.yaml"),
-    ParameterSpec("control_period", 0.02, "control period (s): commands are held over it", 1e-4, 10.0),
-    ParameterSpec("integration_step", 0.02, "RK4 step (s); must divide the control period", 1e-5, 10.0),
+    ParameterSpec("control_period", 0.02, "control period (s): commands are held over it", 1e-4, 10.0,
+                  read_only=True),
+    ParameterSpec("integration_step", 0.02, "RK4 step (s); must divide the control period", 1e-5, 10.0, read_only=True),
     ParameterSpec("duration", 300.0, "simulated time (s) after which the run ends", 0.0, 1e6),
-    ParameterSpec("initial_state", [0.0] * 10, "[x y z theta psi u v w q r] in NED/FRD, SI"),
+    ParameterSpec("initial_state", [0.0] * 10, "[x y z theta psi u v w q r] in NED/FRD, SI", read_only=True),
     ParameterSpec("initial_fins", [0.0] * 4, "initial fin angles (rad)"),
     ParameterSpec("disturbance.segment_ends", [1e9], "end time (s) of each disturbance segment; the last holds after"),
     *(spec for ch in CHANNELS for spec in _channel_specs(ch)),
