@@ -87,7 +87,9 @@ def test_unmodified_node_reproduces_the_bag(bags: dict[str, Path], scenario: str
     if (scenario, node) == ("xauv_case2", "observer"):
         steps += 1      # it publishes each stamp's estimates one step ahead, the last one too
     main_outputs = {t: n for t, n in result.compared.items() if t != "/diagnostics"}
-    assert main_outputs and all(n == steps for n in main_outputs.values()), result.compared
+    intervals = {"/wrench/applied"}     # one per integrated interval: the last step applies nothing
+    assert main_outputs and all(n == (steps - 1 if t in intervals else steps) for t, n in main_outputs.items()), \
+        result.compared
     assert result.mismatched == result.missing == result.extra == 0
 
 
