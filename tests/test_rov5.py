@@ -407,14 +407,10 @@ def test_sign_is_the_papers_signum() -> None:
 def test_ndo_sees_the_plants_saturation_through_wrench_applied() -> None:
     """With the plant clipping the demand, the NDO (fed wrench/applied, not wrench/command) still tracks the
     lumped disturbance: an observer fed the demand would be off by the clipped part (kN here)."""
-    import yaml
-
-    from marine_tools.rov5_loop import run_loop, scenario_from_mapping
-    from marine_tools.scenario import find_scenario
-    tree = yaml.safe_load(find_scenario("rov5_ndob").read_text())
+    from marine_tools.rov5_loop import run_loop
+    from marine_tools.scenario import load_scenario
     limits = np.array([60.0, 60.0, 60.0, 20.0, 20.0])
-    tree["plant"]["ros__parameters"]["max_wrench"] = limits.tolist()
-    r = run_loop(scenario_from_mapping(tree), duration=2.0)
+    r = run_loop(load_scenario("rov5_ndob").with_overrides({"plant": {"max_wrench": limits.tolist()}}), duration=2.0)
     late = r.t > 1.0
     clipped = np.abs(r.wrench) - np.minimum(np.abs(r.wrench), limits)
     assert clipped[late].max() > 1000.0                               # heavily saturated
