@@ -26,21 +26,23 @@ from marine_vehicles.rov5.model import Vector5
 
 __all__ = ["AFSMCGains", "AFSMCLaw", "AFSMC_PARAMETERS", "FuzzyRuleBase"]
 
-AFSMC_PARAMETERS: tuple[ParameterSpec, ...] = tuple(ParameterSpec("afsmc." + name, default, text) for name, default, text in (
-    ("lambda", [2.0, 2.0, 2.0, 1.1, 1.1], "slope Lambda of the linear virtual input (1/s)"),
-    ("k", [3.0] * 5, "proportional reaching gain on s = e2 (1/s)"),
-    ("input_scale", [0.05] * 5, "s value (m/s, rad/s) that maps to the normalised input 1 of the fuzzy sets"),
-    ("input_labels", ["NB", "NS", "ZE", "PS", "PB"], "fuzzy sets of the normalised s, one rule each"),
-    ("input_centres", [-1.0, -0.5, 0.0, 0.5, 1.0], "Gaussian membership centres (normalised, increasing)"),
-    ("input_widths", [0.25] * 5, "Gaussian membership standard deviations (normalised, > 0)"),
-    ("rule_consequents", ["PB", "PS", "ZE", "NS", "NB"],
-     "rule j: IF s is input_labels[j] THEN u_f is rule_consequents[j] (an output label)"),
-    ("output_labels", ["NB", "NS", "ZE", "PS", "PB"], "output fuzzy singletons"),
-    ("output_values", [-1.0, -0.5, 0.0, 0.5, 1.0], "singleton value of each output label, times rho"),
-    ("rho", [0.1] * 5, "output scale of the fuzzy switching term (m/s^2, rad/s^2)"),
-    ("adaptation_rate", [2.0] * 5, "Gamma of theta_dot = -Gamma (s xi(s) + leakage (theta - theta0)) (1/m)"),
-    ("leakage", 0.1, "sigma-modification leakage toward the initial consequents (1/s); >= 0"),
-))
+AFSMC_PARAMETERS: tuple[ParameterSpec, ...] = tuple(
+    ParameterSpec("afsmc." + name, default, text) for name, default, text in (
+        ("lambda", [2.0, 2.0, 2.0, 1.1, 1.1], "slope Lambda of the linear virtual input (1/s)"),
+        ("k", [3.0] * 5, "proportional reaching gain on s = e2 (1/s)"),
+        ("input_scale", [0.05] * 5, "s value (m/s, rad/s) that maps to the normalised input 1 of the fuzzy sets"),
+        ("input_labels", ["NB", "NS", "ZE", "PS", "PB"], "fuzzy sets of the normalised s, one rule each"),
+        ("input_centres", [-1.0, -0.5, 0.0, 0.5, 1.0], "Gaussian membership centres (normalised, increasing)"),
+        ("input_widths", [0.25] * 5, "Gaussian membership standard deviations (normalised, > 0)"),
+        ("rule_consequents", ["PB", "PS", "ZE", "NS", "NB"],
+         "rule j: IF s is input_labels[j] THEN u_f is rule_consequents[j] (an output label)"),
+        ("output_labels", ["NB", "NS", "ZE", "PS", "PB"], "output fuzzy singletons"),
+        ("output_values", [-1.0, -0.5, 0.0, 0.5, 1.0], "singleton value of each output label, times rho"),
+        ("rho", [0.1] * 5, "output scale of the fuzzy switching term (m/s^2, rad/s^2)"),
+        ("adaptation_rate", [2.0] * 5, "Gamma of theta_dot = -Gamma (s xi(s) + leakage (theta - theta0)) (1/m)"),
+        ("leakage", 0.1, "sigma-modification leakage toward the initial consequents (1/s); >= 0"),
+    )
+)
 
 
 @dataclass(frozen=True)

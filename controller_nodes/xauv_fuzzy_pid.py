@@ -33,7 +33,9 @@ from typing import Any, Mapping, Sequence
 import yaml
 
 from controller_nodes.contracts import ControlOutput
-from controller_nodes.xauv_baseline_common import AXES, RateErrorIntegral, StepGate, Triple, actuator_limits, axis_inputs
+from controller_nodes.xauv_baseline_common import (
+    AXES, RateErrorIntegral, StepGate, Triple, actuator_limits, axis_inputs,
+)
 from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import sat

@@ -53,8 +53,8 @@ MODES = ("lockstep", "realtime")
 
 #: Time mode of a node: lock-step (plant-owned clock, nothing may be missed) or real-time (wall clock,
 #: watchdogs on the inputs).
-MODE_PARAMETER = ParameterSpec("mode", "lockstep", "'lockstep' (plant-owned clock, runs on message arrival) or 'realtime'",
-                               read_only=True)
+MODE_PARAMETER = ParameterSpec(
+    "mode", "lockstep", "'lockstep' (plant-owned clock, runs on message arrival) or 'realtime'", read_only=True)
 
 #: Real-time watchdog of the loop nodes: wall seconds an input may be silent before the safe output.
 INPUT_TIMEOUT_PARAMETER = ParameterSpec(
