@@ -42,6 +42,7 @@ from marine_msgs_py.conversions import ns_from_time
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.node_base import MarineNode, run_node
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
+from marine_msgs_py.target5_topics import TARGET5_TOPIC_TYPES
 from marine_msgs_py.topics import ALL_TOPICS, CLOCK, DIAGNOSTICS, TOPIC_TYPES
 
 __all__ = ["RECORDER_PARAMETERS", "RecorderNode", "drain", "main", "record"]
@@ -64,6 +65,9 @@ RECORDER_PARAMETERS: tuple[ParameterSpec, ...] = (
                   minimum=0.0005, maximum=0.1),
 )
 
+#: Topic -> type of everything the recorder can take: SPEC 3's table and the seed 001 topics.
+RECORDABLE_TYPES: dict[str, str] = {**TOPIC_TYPES, **TARGET5_TOPIC_TYPES}
+
 
 def _topic_types(entries: Sequence[str]) -> dict[str, str]:
     """``{topic: type}`` of ``topic=pkg/msg/Type`` entries (ParameterError on a malformed one)."""
@@ -85,11 +89,12 @@ class RecorderNode(MarineNode):
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("recorder", RECORDER_PARAMETERS, **kwargs)
         params = resolve_parameters(RECORDER_PARAMETERS, self.parameters)
-        self.topic_types = {**TOPIC_TYPES, **_topic_types(params["topic_types"])}
+        self.topic_types = {**RECORDABLE_TYPES, **_topic_types(params["topic_types"])}
         for topic in params["topics"]:
             if topic not in self.topic_types:
-                msg = (f"parameter 'topics' = {list(params['topics'])!r}: {topic!r} is neither a SPEC 3 topic "
-                       f"({list(ALL_TOPICS)}) nor given in 'topic_types'")
+                msg = (f"parameter 'topics' = {list(params['topics'])!r}: {topic!r} is not a SPEC 3 topic "
+                       f"({list(ALL_TOPICS)}), nor a seed 001 one ({list(TARGET5_TOPIC_TYPES)}), nor given in "
+                       f"'topic_types'")
                 raise ParameterError(msg)
         output = params["output_dir"] or time.strftime("bags/run_%Y%m%dT%H%M%SZ", time.gmtime())
         depth = int(params["qos_depth"])
