@@ -22,8 +22,9 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from controller_nodes.arm6_common import (
-    Arm6LawOutput, StepClock, check_inputs, non_negative_six, sig_array, torque_limits, wrapped_error,
+    StepClock, check_inputs, non_negative_six, sig_array, torque_limits, wrapped_error,
 )
+from controller_nodes.contracts import Arm6ControlOutput
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_vehicles.arm6.description import load_arm6_description
@@ -101,7 +102,7 @@ class AFTSMC:
 
     def step(self, stamp_ns: int, *, position: Sequence[float], velocity: Sequence[float],
              reference_position: Sequence[float], reference_velocity: Sequence[float],
-             reference_acceleration: Sequence[float]) -> Arm6LawOutput:
+             reference_acceleration: Sequence[float]) -> Arm6ControlOutput:
         """One control step at ``stamp_ns``; MessageRejected (state unchanged) on bad inputs."""
         c = self.config
         _, dt = self.clock.peek(stamp_ns)
@@ -121,4 +122,4 @@ class AFTSMC:
             raise MessageRejected(msg)
         self.clock.commit(stamp_ns)
         self.gain, self._last_abs_s = gain, np.abs(s)
-        return Arm6LawOutput(tuple(torque.tolist()), tuple(demanded.tolist()), tuple(s.tolist()), None, None, None)
+        return Arm6ControlOutput(stamp_ns, tuple(torque.tolist()), tuple(demanded.tolist()), tuple(s.tolist()), None, None, None)

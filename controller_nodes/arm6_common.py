@@ -3,7 +3,7 @@ torque limits and the nominal model (SPEC 8.4), the element-wise ``sig`` of arra
 
 Every law's ``step(stamp_ns, *, position, velocity, reference_position, reference_velocity,
 reference_acceleration)`` validates its inputs here (six finite values each, a stamp later than
-the previous one: MessageRejected otherwise, nothing changed) and returns an :class:`Arm6LawOutput`.
+the previous one: MessageRejected otherwise, nothing changed) and returns a :class:`~controller_nodes.contracts.Arm6ControlOutput`.
 The torque it returns is already clipped to the arm's limits (actuator limits on the command
 itself); ``demanded`` keeps the unclipped value.
 """
@@ -19,7 +19,7 @@ from marine_msgs_py.mathutils import finite_vector, stamp_ns_of
 from marine_vehicles.arm6.description import Arm6Description
 
 __all__ = [
-    "Arm6LawOutput", "StepInputs", "StepClock", "check_inputs", "non_negative_six", "positive_six", "sig_array",
+    "StepInputs", "StepClock", "check_inputs", "non_negative_six", "positive_six", "sig_array",
     "six", "torque_limits", "wrapped_error",
 ]
 
@@ -32,17 +32,6 @@ def sig_array(x: np.ndarray, r: float) -> np.ndarray:
 def wrapped_error(q: np.ndarray, q_d: np.ndarray) -> np.ndarray:
     """e = q - q_d wrapped to [-pi, pi) (joint limits +-pi, SPEC 8.4)."""
     return (q - q_d + np.pi) % (2.0 * np.pi) - np.pi
-
-
-class Arm6LawOutput(NamedTuple):
-    """One control step.  ``lower`` / ``upper`` / ``auxiliary`` are None for laws without them."""
-
-    torque: tuple[float, ...]        # clipped to the torque limits (what is published)
-    demanded: tuple[float, ...]      # before clipping
-    surface: tuple[float, ...]       # sliding variable s per joint
-    lower: tuple[float, ...] | None  # funnel: e must stay above -lower (rad)
-    upper: tuple[float, ...] | None  # funnel: e must stay below upper (rad)
-    auxiliary: tuple[float, ...] | None   # anti-windup state zeta
 
 
 class StepInputs(NamedTuple):

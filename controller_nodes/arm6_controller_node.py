@@ -22,8 +22,8 @@ from typing import Any, Mapping, Sequence
 
 from sensor_msgs.msg import JointState
 
-from controller_nodes.arm6_common import Arm6LawOutput
-from controller_nodes.arm6_laws import ARM6_LAWS, Arm6Law, law_spec
+from controller_nodes.arm6_laws import ARM6_LAWS, law_spec
+from controller_nodes.contracts import Arm6ControlOutput, Arm6Law
 from marine_msgs_py.arm6_messages import (
     funnel_message, joint_command_message, joint_effort_message, joint_reference_from_message,
     joint_states_from_message,
@@ -55,7 +55,7 @@ class Arm6ControllerNode(SynchronizedNode):
         spec = law_spec(self.method)
         self.config = spec.config_class.from_parameters(p)
         self.law: Arm6Law = spec.core_class(self.config)
-        self.last_output: Arm6LawOutput | None = None
+        self.last_output: Arm6ControlOutput | None = None
         self.clipped_commands = 0
         self._pub = self.create_publisher(JointState, JOINT_COMMANDS, self.qos)
         self._funnel_pub = self.create_publisher(JointState, FUNNEL, self.qos)
@@ -76,7 +76,7 @@ class Arm6ControllerNode(SynchronizedNode):
         """(q_d, qdot_d, qddot_d)."""
         self.receive("reference", msg)
 
-    def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> Arm6LawOutput:
+    def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> Arm6ControlOutput:
         """Law step for the complete input set of ``stamp_ns``; publish the command (and funnel)."""
         q, qdot = values["joint_states"]
         q_d, qdot_d, qddot_d = values["reference"]
@@ -94,7 +94,7 @@ class Arm6ControllerNode(SynchronizedNode):
         self.last_output = out
         return out
 
-    def report(self, output: Arm6LawOutput) -> None:
+    def report(self, output: Arm6ControlOutput) -> None:
         self.health.flags["torque"] = " ".join(f"{x:.6g}" for x in output.torque)
         self.health.flags["clipped_commands"] = str(self.clipped_commands)
 

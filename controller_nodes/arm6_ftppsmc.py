@@ -30,7 +30,8 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from controller_nodes.arm6_common import Arm6LawOutput, StepClock, check_inputs, positive_six, torque_limits, wrapped_error
+from controller_nodes.arm6_common import StepClock, check_inputs, positive_six, torque_limits, wrapped_error
+from controller_nodes.contracts import Arm6ControlOutput
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import sig
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
@@ -206,7 +207,7 @@ class FTPPSMCIS:
 
     def step(self, stamp_ns: int, *, position: Sequence[float], velocity: Sequence[float],
              reference_position: Sequence[float], reference_velocity: Sequence[float],
-             reference_acceleration: Sequence[float]) -> Arm6LawOutput:
+             reference_acceleration: Sequence[float]) -> Arm6ControlOutput:
         """One control step at ``stamp_ns``; MessageRejected (state unchanged) on bad inputs.
 
         The per-joint arithmetic runs on plain floats (six joints: numpy's per-call overhead would
@@ -267,5 +268,5 @@ class FTPPSMCIS:
             delta_s = (0.0,) * 6
         self.clock.commit(stamp_ns)
         self.rho0, self.side, self.zeta, self._delta_s = rho0, side, zeta, delta_s
-        return Arm6LawOutput(tuple(torque.tolist()), tuple(demanded.tolist()), tuple(s_all), tuple(lower),
+        return Arm6ControlOutput(stamp_ns, tuple(torque.tolist()), tuple(demanded.tolist()), tuple(s_all), tuple(lower),
                              tuple(upper), zeta)

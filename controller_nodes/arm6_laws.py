@@ -7,7 +7,7 @@ pick one by name and never know which:
   tuple) and ``from_parameters(mapping)`` raising ParameterError that names the rule broken;
 * a core class built from that config, with ``step(stamp_ns, *, position, velocity,
   reference_position, reference_velocity, reference_acceleration)`` returning an
-  :class:`~controller_nodes.arm6_common.Arm6LawOutput` (torque clipped to the limits), raising
+  :class:`~controller_nodes.contracts.Arm6ControlOutput` (torque clipped to the limits), raising
   MessageRejected (state unchanged) on NaN/Inf inputs, wrong sizes or a stamp not later than the
   previous one.
 
@@ -16,24 +16,16 @@ No rclpy here.
 
 from __future__ import annotations
 
-from typing import Any, Mapping, NamedTuple, Protocol, Sequence
+from typing import Any, Mapping, NamedTuple
 
 from controller_nodes.arm6_aftsmc import AFTSMC, AFTSMCConfig
-from controller_nodes.arm6_common import Arm6LawOutput
 from controller_nodes.arm6_ftppsmc import FTPPSMCIS, FTPPSMCConfig
 from controller_nodes.arm6_nftsmc import NFTSMC, NFTSMCConfig
+from controller_nodes.contracts import Arm6Law
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import ParameterSpec
 
-__all__ = ["ARM6_LAWS", "Arm6Law", "Arm6LawSpec", "law_spec", "make_law"]
-
-
-class Arm6Law(Protocol):
-    """The common step signature of the arm laws."""
-
-    def step(self, stamp_ns: int, *, position: Sequence[float], velocity: Sequence[float],
-             reference_position: Sequence[float], reference_velocity: Sequence[float],
-             reference_acceleration: Sequence[float]) -> Arm6LawOutput: ...
+__all__ = ["ARM6_LAWS", "Arm6LawSpec", "law_spec", "make_law"]
 
 
 class Arm6LawSpec(NamedTuple):

@@ -19,8 +19,9 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from controller_nodes.arm6_common import (
-    Arm6LawOutput, StepClock, check_inputs, non_negative_six, sig_array, torque_limits, wrapped_error,
+    StepClock, check_inputs, non_negative_six, sig_array, torque_limits, wrapped_error,
 )
+from controller_nodes.contracts import Arm6ControlOutput
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_vehicles.arm6.description import load_arm6_description
@@ -84,7 +85,7 @@ class NFTSMC:
 
     def step(self, stamp_ns: int, *, position: Sequence[float], velocity: Sequence[float],
              reference_position: Sequence[float], reference_velocity: Sequence[float],
-             reference_acceleration: Sequence[float]) -> Arm6LawOutput:
+             reference_acceleration: Sequence[float]) -> Arm6ControlOutput:
         """One control step at ``stamp_ns``; MessageRejected (state unchanged) on bad inputs."""
         c = self.config
         self.clock.peek(stamp_ns)
@@ -102,4 +103,4 @@ class NFTSMC:
             msg = f"NFTSMC produced a non-finite torque at {stamp_ns} ns: step rejected"
             raise MessageRejected(msg)
         self.clock.commit(stamp_ns)
-        return Arm6LawOutput(tuple(torque.tolist()), tuple(demanded.tolist()), tuple(s.tolist()), None, None, None)
+        return Arm6ControlOutput(stamp_ns, tuple(torque.tolist()), tuple(demanded.tolist()), tuple(s.tolist()), None, None, None)

@@ -12,7 +12,9 @@ Protocols, never against a concrete law:
 * :class:`ROV5Law` (seed 004 tracking laws; registry :mod:`controller_nodes.rov5_laws`) -> :class:`ROV5ControlOutput`;
 * :class:`ROV5DisturbanceObserver` (the NDO, :mod:`controller_nodes.ndo`) -> :class:`NDOOutput`;
 * :class:`Target5Law` (seed 001 PNTSMC, PTSMC, TSMC; registry :mod:`controller_nodes.target5_laws`)
-  -> :class:`Target5ControlOutput`.
+  -> :class:`Target5ControlOutput`;
+* :class:`Arm6Law` (seed 000 FT-PP-SMC-IS, NFTSMC, AFTSMC; registry :mod:`controller_nodes.arm6_laws`)
+  -> :class:`Arm6ControlOutput`.
 
 State layouts: XAUV ``state`` = [x, y, z, theta, psi, u, v, w, q, r] (NED/FRD); rov5 and target5 ``eta`` =
 (x, y, z, theta, psi), ``nu`` = (u, v, w, q, r); wrenches (X, Y, Z, M, N) FRD, target5's (X, Z, M, N)
@@ -24,7 +26,7 @@ from __future__ import annotations
 from typing import NamedTuple, Protocol, Sequence
 
 __all__ = [
-    "ControlOutput", "NDOOutput", "ObserverOutput", "ROV5ControlOutput", "ROV5DisturbanceObserver", "ROV5Law",
+    "Arm6ControlOutput", "Arm6Law", "ControlOutput", "NDOOutput", "ObserverOutput", "ROV5ControlOutput", "ROV5DisturbanceObserver", "ROV5Law",
     "Target5ControlOutput", "Target5Law", "XAUVDisturbanceObserver", "XAUVLaw",
 ]
 
@@ -133,3 +135,25 @@ class Target5Law(Protocol):
              los_rate: Sequence[float], eps: Sequence[float], eps_dot: Sequence[float], zeta: Sequence[float],
              zeta_dot: Sequence[float]) -> Target5ControlOutput:
         """``los`` = (delta, beta, alpha, Z_e, x_e, y_e, z_e) and rates; eps, zeta per channel with rates."""
+
+
+class Arm6ControlOutput(NamedTuple):
+    """One control step of a seed 000 arm law (joint1..joint6).  ``lower`` / ``upper`` / ``auxiliary`` are
+    None for the laws without a funnel or an anti-windup state (the baselines)."""
+
+    stamp_ns: int
+    torque: tuple[float, ...]              # N m, clipped to the torque limits (what is published)
+    demanded: tuple[float, ...]            # before clipping
+    surface: tuple[float, ...]             # sliding variable s per joint
+    lower: tuple[float, ...] | None        # funnel: e = q - q_d must stay above -lower (rad)
+    upper: tuple[float, ...] | None        # funnel: e must stay below upper (rad)
+    auxiliary: tuple[float, ...] | None    # anti-windup state zeta
+
+
+class Arm6Law(Protocol):
+    """A seed 000 arm law: joint torques from the joint state and the joint reference."""
+
+    def step(self, stamp_ns: int, *, position: Sequence[float], velocity: Sequence[float],
+             reference_position: Sequence[float], reference_velocity: Sequence[float],
+             reference_acceleration: Sequence[float]) -> Arm6ControlOutput:
+        """q, qdot (rad, rad/s) and q_d, qdot_d, qddot_d, six values each."""

@@ -8,6 +8,7 @@ import inspect
 import pytest
 
 from controller_nodes import contracts
+from controller_nodes.arm6_laws import ARM6_LAWS
 from controller_nodes.ftedo import XAUVObserver, XAUVObserverConfig
 from controller_nodes.ndo import NDO, NDOConfig
 from controller_nodes.rov5_laws import ROV5_LAWS, controller_config, make_controller
@@ -33,6 +34,7 @@ def _keyword_inputs(step) -> list[str]:
     (contracts.XAUVDisturbanceObserver, [XAUVObserver]),
     (contracts.ROV5Law, sorted({entry.core_class for entry in ROV5_LAWS.values()}, key=lambda c: c.__name__)),
     (contracts.ROV5DisturbanceObserver, [NDO]),
+    (contracts.Arm6Law, [entry.core_class for entry in ARM6_LAWS.values()]),
 ])
 def test_every_core_has_its_protocols_keyword_only_step(protocol, cores) -> None:
     expected = _keyword_inputs(protocol.step)
@@ -56,6 +58,16 @@ def test_rov5_laws_return_rov5_control_output(method: str) -> None:
     assert isinstance(out, contracts.ROV5ControlOutput) and out.stamp_ns == 10_000_005
     # 1 m behind the reference in x: every law pushes forward (X > 0; the BFTSMC's tau_s from its second sample)
     assert out.wrench[0] > 0.0 and out.surface[0] < 0.0
+
+
+@pytest.mark.parametrize("method", list(ARM6_LAWS))
+def test_arm6_laws_return_arm6_control_output(method: str) -> None:
+    from controller_nodes.arm6_laws import make_law as make_arm6_law
+    zero6 = (0.0,) * 6
+    out = make_arm6_law(method, {}).step(5, position=zero6, velocity=zero6, reference_position=(0.1,) * 6,
+                                         reference_velocity=zero6, reference_acceleration=zero6)
+    assert isinstance(out, contracts.Arm6ControlOutput) and out.stamp_ns == 5
+    assert all(s < 0.0 for s in out.surface)     # 0.1 rad short of the reference: e < 0 on every joint
 
 
 def test_observers_return_named_results() -> None:
