@@ -23,7 +23,7 @@ from controller_nodes.rov5_ndob_bftsmc import BFTSMCGains, BFTSMCLaw
 from controller_nodes.rov5_smc import SMCGains, SMCLaw
 from controller_nodes.rov5_tracking import ROV5ControllerConfig, ROV5TrackingLaw
 from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter, vehicle_file_parameter
+from marine_msgs_py.parameters import choose, ParameterSpec, resolve_parameters, vector_parameter, vehicle_file_parameter
 from marine_vehicles.rov5.model import load_rov5_description
 
 __all__ = ["CONTROLLER_PARAMETERS", "LawSpec", "ROV5_LAWS", "controller_config", "law_spec", "make_controller"]
@@ -56,11 +56,7 @@ CONTROLLER_PARAMETERS: tuple[ParameterSpec, ...] = (
 
 def law_spec(method: str) -> LawSpec:
     """Registry entry of ``method``; ParameterError naming the known methods otherwise."""
-    try:
-        return ROV5_LAWS[method]
-    except KeyError:
-        msg = f"parameter 'method' = {method!r} breaks the rule: one of {tuple(ROV5_LAWS)}"
-        raise ParameterError(msg) from None
+    return choose("method", method, ROV5_LAWS)
 
 
 def controller_config(given: Mapping[str, Any]) -> ROV5ControllerConfig:

@@ -13,8 +13,7 @@ from typing import Any, Mapping, NamedTuple
 
 from controller_nodes.contracts import Target5ControlOutput
 from controller_nodes.target5_pntsmc import PNTSMCConfig, PTSMCConfig, Target5Law, TSMCConfig
-from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.parameters import choose, ParameterSpec
 from marine_msgs_py.target5_topics import TARGET_ZERO_THRUST
 
 __all__ = ["LawSpec", "TARGET5_LAWS", "controller_step", "law_spec", "make_law"]
@@ -47,11 +46,7 @@ TARGET5_LAWS: dict[str, LawSpec] = {
 
 def law_spec(method: str) -> LawSpec:
     """Registry entry of ``method``; ParameterError naming the known methods otherwise."""
-    try:
-        return TARGET5_LAWS[method]
-    except KeyError:
-        msg = f"parameter 'method' = {method!r} breaks the rule method in {tuple(TARGET5_LAWS)}"
-        raise ParameterError(msg) from None
+    return choose("method", method, TARGET5_LAWS)
 
 
 def make_law(method: str, parameters: Mapping[str, Any]) -> Target5Law:

@@ -26,8 +26,7 @@ from controller_nodes.xauv_backstepping import XAUVBackstepping, XAUVBacksteppin
 from controller_nodes.xauv_fttsmc import XAUVFTTSMC, XAUVFTTSMCConfig
 from controller_nodes.xauv_fuzzy_pid import XAUVFuzzyPID, XAUVFuzzyPIDConfig
 from controller_nodes.xauv_ismc import XAUVISMC, XAUVISMCConfig
-from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.parameters import choose, ParameterSpec
 
 __all__ = ["LawSpec", "XAUV_LAWS", "law_spec", "make_law"]
 
@@ -56,11 +55,7 @@ XAUV_LAWS: dict[str, LawSpec] = {
 
 def law_spec(method: str) -> LawSpec:
     """Registry entry of ``method``; ParameterError naming the known methods otherwise."""
-    try:
-        return XAUV_LAWS[method]
-    except KeyError:
-        msg = f"parameter 'method' = {method!r} breaks the rule method in {tuple(XAUV_LAWS)}"
-        raise ParameterError(msg) from None
+    return choose("method", method, XAUV_LAWS)
 
 
 def make_law(method: str, parameters: Mapping[str, Any]) -> XAUVLaw:

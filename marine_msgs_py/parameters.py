@@ -10,14 +10,16 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Iterable, Literal, Mapping, Sequence, overload
+from typing import Any, Iterable, Literal, Mapping, Sequence, TypeVar, overload
 
 from marine_msgs_py.errors import ParameterError
+
+T = TypeVar("T")
 
 __all__ = [
     "DIAGNOSTICS_PERIOD_PARAMETER", "INPUT_TIMEOUT_PARAMETER", "MAX_STAMP_LEAD_PARAMETER", "MODES", "MODE_PARAMETER",
     "ParameterSpec", "QOS_DEPTH_PARAMETER", "check_entries", "check_in_open_unit_interval", "check_mode",
-    "check_positive",
+    "check_positive", "choose",
     "flatten_parameters", "resolve_parameters", "unknown_parameters", "vector_parameter", "vehicle_file_parameter",
 ]
 
@@ -226,3 +228,13 @@ def check_in_open_unit_interval(name: str, value: float) -> float:
         msg = f"parameter '{name}' = {value} breaks the rule 0 < {name} < 1"
         raise ParameterError(msg)
     return value
+
+
+def choose(name: str, value: str, table: Mapping[str, T]) -> T:
+    """``table[value]`` for a parameter that names one entry of a registry (a law's ``method``, ...);
+    ParameterError naming the parameter and the known names otherwise."""
+    try:
+        return table[value]
+    except KeyError:
+        msg = f"parameter '{name}' = {value!r} breaks the rule {name} in {tuple(table)}"
+        raise ParameterError(msg) from None

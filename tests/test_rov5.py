@@ -304,7 +304,7 @@ def test_afsmc_by_hand() -> None:
 
 
 @pytest.mark.parametrize(("given", "rule"), [
-    ({"method": "pid"}, "one of"),
+    ({"method": "pid"}, r"method in \('ndob_bftsmc'"),
     ({"bftsmc.rho": [5.0, 5.0, -1.0, 5.0, 5.0]}, r"bftsmc.rho\[2\] > 0"),
     ({"bftsmc.mu_eta": 0.0}, "mu_eta > 0"),
     ({"bftsmc.k": [1.0, 2.0]}, "expected 1 or 5"),
