@@ -7,7 +7,8 @@ The recorder node lives in ``marine_bags.recorder_node`` (imports rclpy's node m
 """
 
 from marine_bags.errors import BagError
-from marine_bags.reader import BagMessage, BagReader, CheckReport, check_bag, stamp_ns
+from marine_bags.mcap_scan import CheckReport, check_bag
+from marine_bags.reader import BagMessage, BagReader, stamp_ns
 from marine_bags.recover import recover_bag
 from marine_bags.writer import BagWriter, install_stop_handlers
 

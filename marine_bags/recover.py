@@ -21,7 +21,7 @@ import yaml
 from mcap.writer import CompressionType, Writer
 
 from marine_bags.errors import BagError
-from marine_bags.reader import load_metadata, check_bag, find_mcap, scan_mcap
+from marine_bags.mcap_scan import check_bag, find_mcap, load_metadata, scan_mcap
 from marine_bags.writer import DEFAULT_CHUNK_SIZE, _DirectFile, default_qos, metadata_info, write_metadata_yaml
 
 __all__ = ["RecoveryReport", "check_main", "main", "recover_bag"]
@@ -60,7 +60,7 @@ class RecoveryReport:
 def recover_bag(bag_dir: str | os.PathLike[str], *, backup: bool = True, force: bool = False) -> RecoveryReport:
     """Rewrite ``bag_dir``'s ``.mcap`` and ``metadata.yaml`` from its readable chunks.
 
-    A bag that passes :func:`~marine_bags.reader.check_bag` is left alone unless ``force``.
+    A bag that passes :func:`~marine_bags.mcap_scan.check_bag` is left alone unless ``force``.
     """
     bag = Path(bag_dir)
     if not bag.is_dir():

@@ -33,14 +33,16 @@ from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.timeutil import sec_nanosec_from_ns
 
 __all__ = [
-    "DECODERS", "UnsupportedEncapsulation", "decode", "decoder_for", "encode_accel_stamped", "encode_clock", "encode_joint_state",
-    "encode_odometry", "encode_twist_stamped", "encode_vector3_stamped", "encode_wrench_stamped", "ros_type_name",
+    "CDR_LE", "DECODERS", "HEADER_SIZE", "UnsupportedEncapsulation", "aligned", "decode", "decoder_for",
+    "encode_accel_stamped", "encode_clock", "encode_joint_state", "encode_odometry", "encode_twist_stamped",
+    "encode_vector3_stamped", "encode_wrench_stamped", "ros_type_name",
 ]
 
 #: Encapsulation identifier of plain CDR, little endian (followed by two option bytes).
 CDR_LE = b"\x00\x01"
 _ENCAPSULATION = CDR_LE + b"\x00\x00"
-_HEADER_SIZE = 4
+#: Bytes of the encapsulation header; CDR alignment counts from its end.
+HEADER_SIZE = 4
 
 _UINT32 = struct.Struct("<I")
 _TIME = struct.Struct("<iI")
@@ -54,15 +56,20 @@ class UnsupportedEncapsulation(ValueError):
     """The bytes are not little-endian plain CDR; decode them with rclpy instead."""
 
 
-def _aligned(pos: int, size: int) -> int:
-    """``pos`` (relative to the end of the encapsulation header) rounded up to a multiple of ``size``."""
+def aligned(pos: int, size: int) -> int:
+    """``pos`` (counted from the end of the encapsulation header) rounded up to a ``size``-byte primitive's alignment.
+
+    XCDR1 aligns a primitive to ``min(size, 8)`` bytes.  The one home of this rule: the columnar bag
+    reader (:mod:`marine_bags.cdr_columns`) uses it too.
+    """
+    size = min(size, 8)
     return (pos + size - 1) // size * size
 
 
 def _string(data: bytes, pos: int) -> tuple[str, int]:
-    pos = _aligned(pos, 4)
-    (length,) = _UINT32.unpack_from(data, _HEADER_SIZE + pos)
-    start = _HEADER_SIZE + pos + 4
+    pos = aligned(pos, 4)
+    (length,) = _UINT32.unpack_from(data, HEADER_SIZE + pos)
+    start = HEADER_SIZE + pos + 4
     end = start + length
     if end > len(data):
         msg = f"string of {length} bytes runs past the end of the {len(data)}-byte message"
@@ -72,7 +79,7 @@ def _string(data: bytes, pos: int) -> tuple[str, int]:
 
 
 def _header(data: bytes, pos: int) -> tuple[SimpleNamespace, int]:
-    sec, nanosec = _TIME.unpack_from(data, _HEADER_SIZE + pos)
+    sec, nanosec = _TIME.unpack_from(data, HEADER_SIZE + pos)
     frame_id, pos = _string(data, pos + 8)
     return SimpleNamespace(stamp=SimpleNamespace(sec=sec, nanosec=nanosec), frame_id=frame_id), pos
 
@@ -82,15 +89,15 @@ def _vector3(x: float, y: float, z: float) -> SimpleNamespace:
 
 
 def _double_sequence(data: bytes, pos: int) -> tuple[tuple[float, ...], int]:
-    pos = _aligned(pos, 4)
-    (count,) = _UINT32.unpack_from(data, _HEADER_SIZE + pos)
+    pos = aligned(pos, 4)
+    (count,) = _UINT32.unpack_from(data, HEADER_SIZE + pos)
     pos += 4
     if count:
-        pos = _aligned(pos, 8)
-        if _HEADER_SIZE + pos + 8 * count > len(data):
+        pos = aligned(pos, 8)
+        if HEADER_SIZE + pos + 8 * count > len(data):
             msg = f"sequence of {count} doubles runs past the end of the {len(data)}-byte message"
             raise MessageRejected(msg)
-        values = struct.unpack_from(f"<{count}d", data, _HEADER_SIZE + pos)
+        values = struct.unpack_from(f"<{count}d", data, HEADER_SIZE + pos)
         return values, pos + 8 * count
     return (), pos
 
@@ -98,7 +105,7 @@ def _double_sequence(data: bytes, pos: int) -> tuple[tuple[float, ...], int]:
 def _odometry(data: bytes) -> SimpleNamespace:
     header, pos = _header(data, 0)
     child_frame_id, pos = _string(data, pos)
-    v = _ODOMETRY_BODY.unpack_from(data, _HEADER_SIZE + _aligned(pos, 8))
+    v = _ODOMETRY_BODY.unpack_from(data, HEADER_SIZE + aligned(pos, 8))
     pose = SimpleNamespace(position=_vector3(v[0], v[1], v[2]),
                            orientation=SimpleNamespace(x=v[3], y=v[4], z=v[5], w=v[6]))
     twist = SimpleNamespace(linear=_vector3(v[43], v[44], v[45]), angular=_vector3(v[46], v[47], v[48]))
@@ -109,7 +116,7 @@ def _odometry(data: bytes) -> SimpleNamespace:
 
 def _six(data: bytes) -> tuple[SimpleNamespace, tuple[float, ...]]:
     header, pos = _header(data, 0)
-    return header, _TWIST.unpack_from(data, _HEADER_SIZE + _aligned(pos, 8))
+    return header, _TWIST.unpack_from(data, HEADER_SIZE + aligned(pos, 8))
 
 
 def _twist_stamped(data: bytes) -> SimpleNamespace:
@@ -129,18 +136,18 @@ def _wrench_stamped(data: bytes) -> SimpleNamespace:
 
 def _vector3_stamped(data: bytes) -> SimpleNamespace:
     header, pos = _header(data, 0)
-    return SimpleNamespace(header=header, vector=_vector3(*_VECTOR3.unpack_from(data, _HEADER_SIZE + _aligned(pos, 8))))
+    return SimpleNamespace(header=header, vector=_vector3(*_VECTOR3.unpack_from(data, HEADER_SIZE + aligned(pos, 8))))
 
 
 def _clock(data: bytes) -> SimpleNamespace:
-    sec, nanosec = _TIME.unpack_from(data, _HEADER_SIZE)
+    sec, nanosec = _TIME.unpack_from(data, HEADER_SIZE)
     return SimpleNamespace(clock=SimpleNamespace(sec=sec, nanosec=nanosec))
 
 
 def _joint_state(data: bytes) -> SimpleNamespace:
     header, pos = _header(data, 0)
-    pos = _aligned(pos, 4)
-    (count,) = _UINT32.unpack_from(data, _HEADER_SIZE + pos)
+    pos = aligned(pos, 4)
+    (count,) = _UINT32.unpack_from(data, HEADER_SIZE + pos)
     pos += 4
     if count > len(data):
         msg = f"joint state claims {count} names in a {len(data)}-byte message"
@@ -197,7 +204,7 @@ def decoder_for(msg_type: Any) -> Callable[[bytes], SimpleNamespace] | None:
 
 def _pad(buf: bytearray, size: int) -> None:
     """Zero bytes up to the next multiple of ``size`` (relative to the end of the encapsulation header)."""
-    buf += bytes(-(len(buf) - _HEADER_SIZE) % size)
+    buf += bytes(-(len(buf) - HEADER_SIZE) % size)
 
 
 def _put_string(buf: bytearray, text: str) -> None:
