@@ -7,7 +7,6 @@ import signal
 import subprocess
 import sys
 import textwrap
-import time
 from pathlib import Path
 
 import pytest
@@ -20,6 +19,7 @@ from marine_bags.reader import BagReader, check_bag, stamp_ns
 from marine_bags.writer import BagWriter
 from marine_msgs_py.errors import MarineError
 from marine_msgs_py.topics import ALL_TOPICS
+from waiting import wait_until
 
 SRC = Path(__file__).resolve().parents[1]
 CHUNK = 64 * 1024
@@ -191,7 +191,7 @@ def test_flipped_byte_is_detected(tmp_path: Path, where: float) -> None:
 
 # ------------------------------------------------------------------------------- processes
 _WRITER = textwrap.dedent("""
-    import sys, time
+    import sys
     from rclpy.serialization import serialize_message
     from nav_msgs.msg import Odometry
     from marine_bags.writer import BagWriter, install_stop_handlers
@@ -208,7 +208,7 @@ _WRITER = textwrap.dedent("""
         if i == n:
             print("written", i, flush=True)
     if mode == "kill":
-        time.sleep(60)
+        stop.wait(60)   # the test kills it in this wait
     bag.close()
     print("closed", i, flush=True)
 """)
@@ -291,11 +291,12 @@ def test_recorder_node_records_a_publisher(tmp_path: Path, monkeypatch: pytest.M
         pubs = {"odom": node.create_publisher(type(_odom(0)), "odom", qos),
                 "/clock": node.create_publisher(Clock, "/clock", qos),
                 "joint_states": node.create_publisher(JointState, "joint_states", qos)}
-        deadline = time.monotonic() + 20
-        while any(p.get_subscription_count() == 0 for p in pubs.values()):
-            assert time.monotonic() < deadline, "recorder did not subscribe"
+
+        def subscribed() -> bool:
             assert rec.poll() is None, rec.communicate()[1]
-            time.sleep(0.05)
+            return all(p.get_subscription_count() > 0 for p in pubs.values())
+
+        wait_until(subscribed, timeout=20, what="the recorder to subscribe")
         for i in range(100):
             clock = Clock()
             clock.clock.sec = i

@@ -29,6 +29,9 @@ from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig
 FUZZ = settings(derandomize=True, max_examples=60, deadline=None, database=None,
                 suppress_health_check=[HealthCheck.too_slow])
 DT = 20_000_000
+#: A finite |X| |Y| |Z| |M| |N| limit (N, N m) for the seed 004 plant and controller: the shipped
+#: scenarios have none (0 = no limit), which would make the wrench bound below vacuous.
+MAX_WRENCH = (400.0, 400.0, 400.0, 150.0, 150.0)
 CALLS: dict[str, int] = {}
 
 finite = st.floats(min_value=-1e6, max_value=1e6, allow_nan=False, allow_infinity=False)
@@ -103,7 +106,9 @@ def test_xauv_plant_fuzz():
 
 
 def test_rov5_plant_fuzz():
-    config = ROV5PlantConfig.from_parameters({})
+    config = ROV5PlantConfig.from_parameters({"max_wrench": list(MAX_WRENCH)})
+    assert config.max_wrench == MAX_WRENCH                     # finite: the bound below means something
+    saturated = []
 
     @FUZZ
     @given(st.one_of(vector(5, finite), garbage_vector(5)))
@@ -113,9 +118,11 @@ def test_rov5_plant_fuzz():
         if expect_validation(lambda: plant.step(wrench) or True, "ROV5Plant") is None:
             assert plant.state == before
         assert all_finite(plant.state)
-        assert all(abs(a) <= m for a, m in zip(plant.applied_wrench, config.max_wrench))
+        assert all(abs(a) <= m for a, m in zip(plant.applied_wrench, MAX_WRENCH, strict=True))
+        saturated.append(any(abs(a) == m for a, m in zip(plant.applied_wrench, MAX_WRENCH, strict=True)))
 
     inputs()
+    assert any(saturated)                                      # some examples did hit the limit
 
 
 # --- allocator, guidance, observers -----------------------------------------------------------
@@ -257,8 +264,10 @@ def test_xauv_law_garbage(method):
 
 @pytest.mark.parametrize("method", ["ndob_bftsmc", "bftsmc", "smc", "afsmc"])
 def test_rov5_controller_fuzz(method):
-    config = ROV5ControllerConfig.from_parameters({"method": method})
+    config = ROV5ControllerConfig.from_parameters({"method": method, "max_wrench": list(MAX_WRENCH)})
+    assert config.max_wrench == MAX_WRENCH
     name = f"ROV5Controller[{method}]"
+    saturated = []
 
     @FUZZ
     @given(st.lists(st.tuples(state10(), vector(5, small), vector(5, small), vector(5, small), vector(5, st.floats(-1e3, 1e3))),
@@ -271,8 +280,8 @@ def test_rov5_controller_fuzz(method):
                 disturbance_estimate=estimate), name)
             if tau is not None:
                 assert all_finite(tau)
-                if config.max_wrench is not None:
-                    assert all(abs(t) <= m + 1e-9 for t, m in zip(tau, config.max_wrench))
+                assert all(abs(t) <= m for t, m in zip(tau, MAX_WRENCH, strict=True))
+                saturated.append(any(abs(t) == m for t, m in zip(tau, MAX_WRENCH, strict=True)))
 
     @FUZZ
     @given(scalar_garbage, garbage_vector(5), garbage_vector(5), garbage_vector(5), garbage_vector(5), garbage_vector(5))
@@ -282,6 +291,7 @@ def test_rov5_controller_fuzz(method):
                                                   disturbance_estimate=estimate), name)
 
     finite_inputs()
+    assert any(saturated) and not all(saturated)               # the limit was reached, and not always
     garbage()
 
 

@@ -55,7 +55,7 @@ CASES = [
     ("rov5_ndob", "plant"), ("rov5_ndob", "guidance"), ("rov5_ndob", "observer"), ("rov5_ndob", "controller"),
 ]
 
-#: (scenario, node) -> (parameter changed by 1 %, topic expected to diverge first-ish)
+#: (scenario, node) -> (parameter changed by 1 %, the output topic that must diverge first)
 CHANGES = {
     ("xauv_open_loop", "plant"): ("vehicle_file", "/odom"),
     ("xauv_open_loop", "controller"): ({"thrust": 3.86 * 1.01}, "/actuators/command"),
@@ -63,7 +63,7 @@ CHANGES = {
     ("xauv_case2", "guidance"): ({"k1": 0.05 * 1.01}, "/guidance/command"),
     ("xauv_case2", "observer"): ({"lipschitz.u": 0.05 * 1.01}, "/disturbance/estimate"),
     ("xauv_case2", "controller"): ({"k12": 4.5 * 1.01}, "/wrench/command"),
-    ("xauv_case2", "allocator"): ({"xi_max": 0.99 * 0.99}, None),
+    ("xauv_case2", "allocator"): ({"xi_max": 0.99 * 0.99}, "/actuators/command"),
     ("rov5_ndob", "plant"): ({"uncertainty.damping": 0.2 * 1.01}, "/odom"),
     ("rov5_ndob", "guidance"): ({"sin_amplitude": [1.01, 0.0, 1.0, 0.2, -0.1]}, "/reference"),
     ("rov5_ndob", "observer"): ({"gain": [80.8, 80.0, 80.0, 80.0, 80.0]}, "/disturbance/estimate"),
@@ -102,11 +102,11 @@ def test_a_parameter_changed_by_one_percent_is_caught(bags: dict[str, Path], tmp
     first = result.first
     assert first is not None and first.kind == "value" and first.field
     assert first.expected != first.actual
-    if topic is not None:
-        with BagReader(bags[scenario]) as reader:
-            assert reader.counts()[topic] > 0
-        again = replay_node(bags[scenario], node, params=params, tolerance=0.0)
-        assert again.first == first                       # deterministic: the same first divergence
+    assert first.topic == topic, first.describe()
+    with BagReader(bags[scenario]) as reader:
+        assert reader.counts()[topic] > 0
+    again = replay_node(bags[scenario], node, params=params, tolerance=0.0)
+    assert again.first == first                           # deterministic: the same first divergence
 
 
 def test_tolerance_accepts_small_float_differences(bags: dict[str, Path]) -> None:
