@@ -38,14 +38,15 @@ Deviations and choices (seed 002 is silent on them):
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
-from marine_vehicles.xauv.description import FinGeometry, load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_scalar, stamp_ns_of
 from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.timeutil import ns_from_seconds
+from marine_vehicles.xauv.description import FinGeometry, load_xauv_description
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = [
@@ -371,7 +372,7 @@ class XAUVAllocatorConfig:
     initial_fins: tuple[float, float, float, float]
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVAllocatorConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVAllocatorConfig:
         """Build from a flat parameter mapping; refuses invalid values naming the rule broken."""
         p = resolve_parameters(ALLOCATION_PARAMETERS, given)
         method = p["method"]

@@ -20,7 +20,8 @@ from __future__ import annotations
 
 import math
 import sys
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 from geometry_msgs.msg import WrenchStamped
 from nav_msgs.msg import Odometry
@@ -28,7 +29,10 @@ from sensor_msgs.msg import JointState
 
 from allocator_node.xauv_allocation import ALLOCATION_PARAMETERS, AllocationResult, XAUVAllocator, XAUVAllocatorConfig
 from marine_msgs_py.conversions import (
-    frd_from_wrench_stamped, joint_state_from_values, ned_from_reference, xauv_state_from_odometry,
+    frd_from_wrench_stamped,
+    joint_state_from_values,
+    ned_from_reference,
+    xauv_state_from_odometry,
 )
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.parameters import ParameterSpec

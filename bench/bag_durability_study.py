@@ -19,7 +19,7 @@ import subprocess
 import sys
 import tempfile
 import time
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 # no DDS traffic here, but keep any rclpy use local and on the fast RMW
@@ -31,7 +31,7 @@ N_MESSAGES = 5000
 FLIPS = 150
 
 
-@lru_cache(maxsize=None)
+@cache
 def _odometry(i: int) -> bytes:
     from nav_msgs.msg import Odometry
     from rclpy.serialization import serialize_message

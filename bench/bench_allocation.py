@@ -32,7 +32,6 @@ from allocator_node.xauv_allocation import (
     solve_box_qp,
 )
 
-
 _EMPTY_A = np.zeros((0, 4))
 _SENSE = np.zeros(4, dtype=np.int32)
 

@@ -53,14 +53,15 @@ which takes the observer off the critical path of a control step.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, NamedTuple, Sequence
+from typing import Any, NamedTuple
 
-from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_scalar, finite_vector, ssa, stamp_ns_of
 from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.serret_frenet import MIN_SURGE_FOR_ANGLES
+from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = [
@@ -145,7 +146,7 @@ class XAUVObserverConfig:
     gains: tuple[tuple[float, float, float], ...]        # (lambda0, lambda1, lambda2) per channel
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVObserverConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVObserverConfig:
         """Build from a flat parameter mapping; refuses non-positive gains (eq. (17): lambda_i > 0)."""
         p = resolve_parameters(OBSERVER_PARAMETERS, given)
         factors = p["lambda_factors"]

@@ -19,8 +19,9 @@ No rclpy here.
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 from controller_nodes.rov5_common import StampClock, finite_vector, positive_vector, vector5
 from marine_msgs_py.errors import MessageRejected
@@ -47,7 +48,7 @@ class NDOConfig:
     PARAMETERS = NDO_PARAMETERS
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "NDOConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> NDOConfig:
         """Build from a flat parameter mapping; refuses l_i <= 0 (L must be positive definite)."""
         p = resolve_parameters(NDO_PARAMETERS, given)
         return cls(

@@ -6,8 +6,8 @@ each step its length from integer-nanosecond stamps, and the gain-vector rules o
 
 from __future__ import annotations
 
-import math
-from typing import Any, Mapping, Sequence
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_vector as _finite_vector

@@ -20,7 +20,8 @@ published.
 from __future__ import annotations
 
 import sys
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 from geometry_msgs.msg import AccelStamped, WrenchStamped
 from nav_msgs.msg import Odometry
@@ -30,9 +31,9 @@ from marine_msgs_py.conversions import ned_from_reference, ned_from_reference_ac
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.parameters import ParameterSpec
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5
-from marine_vehicles.rov5.model import Vector5
 from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS, SynchronizedNode
 from marine_msgs_py.topics import DISTURBANCE_ESTIMATE, ODOM, REFERENCE, REFERENCE_ACCELERATION, WRENCH_COMMAND
+from marine_vehicles.rov5.model import Vector5
 
 __all__ = ["NODE_PARAMETERS", "ROV5ControllerNode", "main"]
 

@@ -32,13 +32,17 @@ from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.lockstep import StampOrder
 from marine_msgs_py.node_base import MarineNode, run_node
 from marine_msgs_py.parameters import (
-    DIAGNOSTICS_PERIOD_PARAMETER, MODE_PARAMETER, QOS_DEPTH_PARAMETER, ParameterSpec, check_mode,
+    DIAGNOSTICS_PERIOD_PARAMETER,
+    MODE_PARAMETER,
+    QOS_DEPTH_PARAMETER,
+    ParameterSpec,
+    check_mode,
 )
 from marine_msgs_py.qos import lockstep_qos
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5
-from marine_vehicles.rov5.model import Vector5
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_msgs_py.topics import DISTURBANCE_ESTIMATE, ODOM, WRENCH_COMMAND
+from marine_vehicles.rov5.model import Vector5
 
 __all__ = ["NODE_PARAMETERS", "ROV5NDONode", "main"]
 

@@ -20,8 +20,9 @@ between stamps.  No rclpy here.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 from controller_nodes.rov5_common import StampClock, finite_vector, positive_vector, vector5
 from marine_msgs_py.errors import MessageRejected, ParameterError
@@ -115,7 +116,7 @@ class BFTSMCGains:
     k: Vector5
 
     @classmethod
-    def from_resolved(cls, p: Mapping[str, Any]) -> "BFTSMCGains":
+    def from_resolved(cls, p: Mapping[str, Any]) -> BFTSMCGains:
         """From resolved ``bftsmc.*`` parameters."""
         return cls(
             kappa_eta=positive_vector(p, "bftsmc.kappa_eta"),
@@ -198,7 +199,7 @@ class SMCGains:
     boundary_layer: float
 
     @classmethod
-    def from_resolved(cls, p: Mapping[str, Any]) -> "SMCGains":
+    def from_resolved(cls, p: Mapping[str, Any]) -> SMCGains:
         """From resolved ``smc.*`` parameters."""
         width = p["smc.boundary_layer"]
         if width < 0.0:
@@ -294,7 +295,7 @@ class AFSMCGains:
     rules: FuzzyRuleBase
 
     @classmethod
-    def from_resolved(cls, p: Mapping[str, Any]) -> "AFSMCGains":
+    def from_resolved(cls, p: Mapping[str, Any]) -> AFSMCGains:
         """From resolved ``afsmc.*`` parameters; refuses an inconsistent rule base."""
         labels = tuple(p["afsmc.input_labels"])
         centres = tuple(p["afsmc.input_centres"])
@@ -393,7 +394,7 @@ class ROV5ControllerConfig:
     PARAMETERS = CONTROLLER_PARAMETERS
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "ROV5ControllerConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> ROV5ControllerConfig:
         """Build from a flat parameter mapping; only the selected method's gains are validated."""
         p = resolve_parameters(CONTROLLER_PARAMETERS, given)
         method = p["method"]

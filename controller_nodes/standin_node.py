@@ -9,18 +9,19 @@ from __future__ import annotations
 
 import math
 import sys
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
 
 from marine_msgs_py.conversions import joint_state_from_values, xauv_state_from_odometry
-from marine_vehicles.xauv.description import load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.parameters import ParameterSpec, vehicle_file_parameter
 from marine_msgs_py.sync_node import SynchronizedNode
 from marine_msgs_py.topics import ACTUATORS_COMMAND, ODOM
+from marine_vehicles.xauv.description import load_xauv_description
 
 __all__ = ["STANDIN_PARAMETERS", "StandinControllerNode", "main"]
 

@@ -22,15 +22,20 @@ Backstepping has no sliding surface: the ``s_*`` outputs are 0.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 from controller_nodes.xauv_baseline_common import (
-    StepGate, Triple, axis_inputs, non_negative_triple, positive_triple,
+    StepGate,
+    Triple,
+    axis_inputs,
+    non_negative_triple,
+    positive_triple,
 )
 from controller_nodes.xauv_fttsmc import ControlOutput
-from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = ["BACKSTEPPING_PARAMETERS", "XAUVBackstepping", "XAUVBacksteppingConfig"]
@@ -57,7 +62,7 @@ class XAUVBacksteppingConfig:
     use_disturbance_estimate: bool
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVBacksteppingConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVBacksteppingConfig:
         """Build from a flat parameter mapping; refuses gains that break the law's rules."""
         p = resolve_parameters(BACKSTEPPING_PARAMETERS, given)
         return cls(

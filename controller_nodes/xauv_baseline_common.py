@@ -22,7 +22,8 @@ I_zz - N_rdot), so ``tau = inertia * acceleration``.  No rclpy here.
 from __future__ import annotations
 
 import math
-from typing import Any, Mapping, NamedTuple, Sequence
+from collections.abc import Mapping, Sequence
+from typing import Any, NamedTuple
 
 from controller_nodes.rov5_common import StampClock
 from marine_msgs_py.errors import ParameterError

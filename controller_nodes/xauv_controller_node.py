@@ -21,14 +21,18 @@ real-time mode an input silent for ``input_timeout`` makes the node publish a ze
 from __future__ import annotations
 
 import sys
-from typing import Any, Mapping, Sequence
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 from geometry_msgs.msg import TwistStamped, WrenchStamped
 from nav_msgs.msg import Odometry
 
 from controller_nodes.xauv_laws import XAUV_LAWS, LawOutput, XAUVLaw, law_spec
 from marine_msgs_py.conversions import (
-    frd_from_twist_stamped, frd_from_wrench_stamped, wrench_stamped_from_frd, xauv_state_from_odometry,
+    frd_from_twist_stamped,
+    frd_from_wrench_stamped,
+    wrench_stamped_from_frd,
+    xauv_state_from_odometry,
 )
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.parameters import ParameterSpec

@@ -40,15 +40,20 @@ current error, dt = 0 on the first call (integrals start at 0).
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, NamedTuple, Sequence
+from typing import Any, NamedTuple
 
-from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_vector, sig, stamp_ns_of
 from marine_msgs_py.parameters import (
-    ParameterSpec, check_in_open_unit_interval, check_positive, resolve_parameters, vehicle_file_parameter,
+    ParameterSpec,
+    check_in_open_unit_interval,
+    check_positive,
+    resolve_parameters,
+    vehicle_file_parameter,
 )
+from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = ["CONTROLLER_PARAMETERS", "ControlOutput", "XAUVFTTSMC", "XAUVFTTSMCConfig"]
@@ -105,7 +110,7 @@ class XAUVFTTSMCConfig:
     use_rbf: bool
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVFTTSMCConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVFTTSMCConfig:
         """Build from a flat parameter mapping; refuses gains that break the paper's conditions."""
         p = resolve_parameters(CONTROLLER_PARAMETERS, given)
         for name in _GAINS:

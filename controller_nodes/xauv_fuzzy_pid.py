@@ -25,21 +25,28 @@ no sliding surface: the ``s_*`` outputs are 0.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import yaml
 
 from controller_nodes.xauv_baseline_common import (
-    RateErrorIntegral, StepGate, Triple, actuator_limits, axis_inputs, non_negative_triple, positive_triple,
+    RateErrorIntegral,
+    StepGate,
+    Triple,
+    actuator_limits,
+    axis_inputs,
+    non_negative_triple,
+    positive_triple,
 )
 from controller_nodes.xauv_fttsmc import ControlOutput
-from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import sat
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = [
@@ -198,7 +205,7 @@ class XAUVFuzzyPIDConfig:
     derivative_filter_time_constant: float
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVFuzzyPIDConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVFuzzyPIDConfig:
         """Build from a flat parameter mapping; refuses gains that break the law's rules."""
         p = resolve_parameters(FUZZY_PID_PARAMETERS, given)
         rules = load_rule_base(p["rules_file"] or None)

@@ -25,18 +25,25 @@ current |s|, then tau with the updated rho.
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 from controller_nodes.xauv_baseline_common import (
-    AxisInputs, RateErrorIntegral, StepGate, Triple, actuator_limits, axis_inputs, non_negative_triple,
+    AxisInputs,
+    RateErrorIntegral,
+    StepGate,
+    Triple,
+    actuator_limits,
+    axis_inputs,
+    non_negative_triple,
     positive_triple,
 )
 from controller_nodes.xauv_fttsmc import ControlOutput
-from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import sat
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = ["ISMC_PARAMETERS", "XAUVISMC", "XAUVISMCConfig"]
@@ -69,7 +76,7 @@ class XAUVISMCConfig:
     use_disturbance_estimate: bool
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVISMCConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVISMCConfig:
         """Build from a flat parameter mapping; refuses gains that break the law's rules."""
         p = resolve_parameters(ISMC_PARAMETERS, given)
         lam = positive_triple(p, "lambda")       # s = z + lambda int z: Hurwitz sliding dynamics

@@ -29,7 +29,8 @@ from __future__ import annotations
 
 import math
 import sys
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 from geometry_msgs.msg import Vector3Stamped, WrenchStamped
 from nav_msgs.msg import Odometry
@@ -37,7 +38,10 @@ from sensor_msgs.msg import JointState
 
 from controller_nodes.ftedo import OBSERVER_PARAMETERS, ObserverOutput, XAUVObserver, XAUVObserverConfig
 from marine_msgs_py.conversions import (
-    joint_values_from_message, vector3_stamped_from_values, wrench_stamped_from_frd, xauv_state_from_odometry,
+    joint_values_from_message,
+    vector3_stamped_from_values,
+    wrench_stamped_from_frd,
+    xauv_state_from_odometry,
 )
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.node_base import run_node

@@ -10,8 +10,9 @@ Velocity and acceleration are the exact derivatives (no differencing).  No rclpy
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
@@ -53,7 +54,7 @@ class ROV5ReferenceConfig:
     PARAMETERS = REFERENCE_PARAMETERS
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "ROV5ReferenceConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> ROV5ReferenceConfig:
         """Build from a flat parameter mapping."""
         p = resolve_parameters(REFERENCE_PARAMETERS, given)
         values = []

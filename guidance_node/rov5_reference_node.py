@@ -12,12 +12,13 @@ answer; the last published reference stands.
 from __future__ import annotations
 
 import sys
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 from geometry_msgs.msg import AccelStamped
 from nav_msgs.msg import Odometry
 
-from guidance_node.rov5_reference import REFERENCE_PARAMETERS, ROV5Reference, ROV5ReferenceConfig, ReferenceSample
+from guidance_node.rov5_reference import REFERENCE_PARAMETERS, ReferenceSample, ROV5Reference, ROV5ReferenceConfig
 from marine_msgs_py.conversions import reference_messages_from_ned, xauv_state_from_odometry
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.parameters import ParameterSpec

@@ -35,13 +35,17 @@ made the fins chatter).  T = ``command_filter_time_constant``.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, NamedTuple, Sequence
+from typing import Any, NamedTuple
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_scalar, finite_vector, sig, ssa, stamp_ns_of
 from marine_msgs_py.parameters import (
-    ParameterSpec, check_in_open_unit_interval, check_positive, resolve_parameters,
+    ParameterSpec,
+    check_in_open_unit_interval,
+    check_positive,
+    resolve_parameters,
 )
 from marine_msgs_py.serret_frenet import PathSample, TrackingErrors, tracking_errors
 
@@ -114,7 +118,7 @@ class XAUVGuidanceConfig:
     heading_cosine_floor: float
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVGuidanceConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVGuidanceConfig:
         """Build from a flat parameter mapping; refuses gains that break the paper's conditions."""
         p = resolve_parameters(GUIDANCE_PARAMETERS, given)
         if p["los_law"] not in LOS_LAWS:

@@ -30,7 +30,8 @@ from __future__ import annotations
 
 import math
 import sys
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 from geometry_msgs.msg import TwistStamped, Vector3Stamped
 from nav_msgs.msg import Odometry, Path
@@ -38,7 +39,10 @@ from nav_msgs.msg import Odometry, Path
 from guidance_node.xauv_guidance import GUIDANCE_PARAMETERS, GuidanceOutput, XAUVGuidance, XAUVGuidanceConfig
 from guidance_node.xauv_reference import REFERENCE_PARAMETERS, XAUVReference, XAUVReferenceConfig
 from marine_msgs_py.conversions import (
-    ns_from_time, reference_odometry_from_ned, twist_stamped_from_frd, values_from_vector3_stamped,
+    ns_from_time,
+    reference_odometry_from_ned,
+    twist_stamped_from_frd,
+    values_from_vector3_stamped,
     xauv_state_from_odometry,
 )
 from marine_msgs_py.errors import MessageRejected
@@ -48,7 +52,13 @@ from marine_msgs_py.parameters import ParameterSpec
 from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS, SynchronizedNode
 from marine_msgs_py.timeutil import seconds_from_ns
 from marine_msgs_py.topics import (
-    DISTURBANCE_KINEMATIC_ESTIMATE, GUIDANCE_COMMAND, GUIDANCE_COMMAND_RATE, GUIDANCE_PATH, ODOM, REFERENCE, WORLD_FRAME,
+    DISTURBANCE_KINEMATIC_ESTIMATE,
+    GUIDANCE_COMMAND,
+    GUIDANCE_COMMAND_RATE,
+    GUIDANCE_PATH,
+    ODOM,
+    REFERENCE,
+    WORLD_FRAME,
 )
 
 __all__ = ["NODE_PARAMETERS", "XAUVGuidanceNode", "main", "waypoints_from_path"]

@@ -21,8 +21,9 @@ No rclpy here.  The guidance node samples :meth:`XAUVReference.sample` at each o
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters
@@ -87,7 +88,7 @@ class XAUVReferenceConfig:
     path_start_time: float
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVReferenceConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVReferenceConfig:
         """Build from a flat parameter mapping; refuses invalid values naming the rule."""
         p = resolve_parameters(REFERENCE_PARAMETERS, given)
         kind = p["reference.type"]

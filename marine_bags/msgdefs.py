@@ -20,7 +20,7 @@ import json
 import os
 import re
 import sys
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 from typing import Any
 
@@ -89,7 +89,7 @@ def _dependencies(text: str, package: str) -> list[str]:
     return sorted(deps)
 
 
-@lru_cache(maxsize=None)
+@cache
 def message_definition(type_name: str) -> str:
     """The complete ``ros2msg`` definition of ``type_name`` as ``ros2 bag record`` stores it."""
     seen: set[tuple[str, str, str]] = set()
@@ -110,7 +110,7 @@ def message_definition(type_name: str) -> str:
     return expand(type_name, 50)
 
 
-@lru_cache(maxsize=None)
+@cache
 def type_hash(type_name: str) -> str:
     """RIHS01 type hash of ``type_name`` from its installed ``.json`` type description ("" if absent)."""
     try:
@@ -125,7 +125,7 @@ def type_hash(type_name: str) -> str:
     return ""
 
 
-@lru_cache(maxsize=None)
+@cache
 def import_message_type(type_name: str) -> Any:
     """The rclpy message class of ``type_name`` (``nav_msgs/msg/Odometry`` -> ``nav_msgs.msg.Odometry``)."""
     package, namespace, name = split_type_name(type_name)

@@ -28,14 +28,22 @@ from __future__ import annotations
 
 import threading
 import time
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from marine_bags.msgdefs import import_message_type
-from marine_bags.writer import DEFAULT_CHUNK_SIZE, MAX_CHUNK_SIZE, MIN_CHUNK_SIZE, BagWriter, default_qos, install_stop_handlers
+from marine_bags.writer import (
+    DEFAULT_CHUNK_SIZE,
+    MAX_CHUNK_SIZE,
+    MIN_CHUNK_SIZE,
+    BagWriter,
+    default_qos,
+    install_stop_handlers,
+)
 from marine_msgs_py.cdr import decode
 from marine_msgs_py.conversions import ns_from_time
 from marine_msgs_py.errors import ParameterError

@@ -21,10 +21,11 @@ import os
 import signal
 import subprocess
 import threading
+from collections.abc import Iterable, Mapping
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 from types import FrameType, TracebackType
-from typing import Any, Iterable, Mapping
+from typing import Any
 
 import yaml
 from mcap.writer import CompressionType, Writer

@@ -26,8 +26,9 @@ node then falls back to rclpy); truncated or malformed bytes raise
 from __future__ import annotations
 
 import struct
+from collections.abc import Callable
 from types import SimpleNamespace
-from typing import Any, Callable
+from typing import Any
 
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.timeutil import sec_nanosec_from_ns

@@ -13,7 +13,7 @@ them): the lock-step publishers use it, as it skips rclpy's message objects and 
 from __future__ import annotations
 
 import math
-from typing import Iterable, Sequence
+from collections.abc import Iterable, Sequence
 
 import numpy as np
 from builtin_interfaces.msg import Time
@@ -25,10 +25,10 @@ from sensor_msgs.msg import JointState
 from marine_msgs_py import cdr
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.frames import (
+    enu_to_ned,
     euler_from_quaternion,
     flu_to_frd,
     frd_to_flu,
-    enu_to_ned,
     ned_to_enu,
     quaternion_enu_flu_to_ned_frd,
     quaternion_from_euler,

@@ -7,7 +7,7 @@ Quaternions are (w, x, y, z) tuples here; messages store them as x, y, z, w.
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 __all__ = [
     "Quaternion",

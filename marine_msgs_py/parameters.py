@@ -9,8 +9,9 @@ turns into a validated, frozen config.  Nothing here imports rclpy.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Iterable, Mapping, Sequence
+from typing import Any
 
 from marine_msgs_py.errors import ParameterError
 

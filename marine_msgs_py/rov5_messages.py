@@ -8,7 +8,7 @@ loop, so all of them see the same numbers after the same conversion.
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 from geometry_msgs.msg import WrenchStamped
 

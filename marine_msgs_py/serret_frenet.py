@@ -24,7 +24,8 @@ docs/DEVIATIONS.md "Seed 002"):
 from __future__ import annotations
 
 import math
-from typing import NamedTuple, Sequence
+from collections.abc import Sequence
+from typing import NamedTuple
 
 from marine_msgs_py.mathutils import ssa
 

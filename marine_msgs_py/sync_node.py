@@ -32,9 +32,10 @@ from __future__ import annotations
 import abc
 import math
 import time
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from functools import partial
-from typing import Any, Callable, Iterable, Mapping, Sequence
+from typing import Any
 
 from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.clock import Clock, ClockType
@@ -44,8 +45,13 @@ from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.lockstep import InputSynchronizer
 from marine_msgs_py.node_base import MarineNode
 from marine_msgs_py.parameters import (
-    DIAGNOSTICS_PERIOD_PARAMETER, INPUT_TIMEOUT_PARAMETER, MAX_STAMP_LEAD_PARAMETER, MODE_PARAMETER,
-    QOS_DEPTH_PARAMETER, ParameterSpec, check_mode,
+    DIAGNOSTICS_PERIOD_PARAMETER,
+    INPUT_TIMEOUT_PARAMETER,
+    MAX_STAMP_LEAD_PARAMETER,
+    MODE_PARAMETER,
+    QOS_DEPTH_PARAMETER,
+    ParameterSpec,
+    check_mode,
 )
 from marine_msgs_py.qos import lockstep_qos
 from marine_msgs_py.timeutil import ns_from_seconds

@@ -33,14 +33,15 @@ from __future__ import annotations
 
 import argparse
 import sys
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
 from marine_tools.evaluation import fin_energy, mae, propulsion_energy, serret_frenet_errors, variance
-from marine_tools.paper_tables import SEED002_CHANNELS, SEED002_CASE_WINDOWS, SEED002_METHODS, SEED002_TABLE8
+from marine_tools.paper_tables import SEED002_CASE_WINDOWS, SEED002_CHANNELS, SEED002_METHODS, SEED002_TABLE8
 
 __all__ = [
     "METHOD_LABELS", "RunArrays", "Table8Row", "compare", "energy_table", "format_table8", "main",
@@ -249,7 +250,10 @@ def _replay_surfaces(path: str | Path, t_odom_ns: np.ndarray) -> tuple[np.ndarra
     from marine_bags import BagReader
     from marine_msgs_py import topics as T
     from marine_msgs_py.conversions import (
-        frd_from_twist_stamped, frd_from_wrench_stamped, ns_from_time, xauv_state_from_odometry,
+        frd_from_twist_stamped,
+        frd_from_wrench_stamped,
+        ns_from_time,
+        xauv_state_from_odometry,
     )
     from marine_msgs_py.parameters import flatten_parameters
     with BagReader(path) as bag:

@@ -26,23 +26,23 @@ import csv
 import math
 import sys
 import time
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import SimpleNamespace
-from typing import Any, Callable, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import yaml
 
 from marine_bags import BagError, BagReader
+from marine_msgs_py import topics as T
 from marine_msgs_py.conversions import (
     frd_from_wrench_stamped,
     ned_from_odometry,
     ned_from_reference,
 )
-from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import MarineError, MessageRejected
-from marine_msgs_py import topics as T
 from marine_tools import evaluation as ev
 from marine_tools.paper_tables import (
     SEED002_CASE_WINDOWS,
@@ -52,6 +52,7 @@ from marine_tools.paper_tables import (
     SEED004_CHANNELS,
     SEED004_TABLE1,
 )
+from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 
 __all__ = ["RunData", "RunResult", "evaluate_bag", "evaluate_run", "load_run", "main", "write_plots"]
 

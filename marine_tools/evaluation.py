@@ -22,8 +22,8 @@ missing acceleration is passed as zeros without changing x_e, y_e, z_e.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Mapping, Sequence
 
 import numpy as np
 

@@ -32,10 +32,11 @@ import sys
 import tempfile
 import threading
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from importlib import metadata
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 import yaml
 
@@ -69,7 +70,7 @@ def ros_environment(domain_id: int | None = None) -> dict[str, str]:
     env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
     env.setdefault("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
     if "FASTRTPS_DEFAULT_PROFILES_FILE" not in env:    # Fast DDS 2.x's name for it
-        from marine_msgs_py.qos import FASTDDS_PROFILES_FILE   # imports rclpy: only when nodes start
+        from marine_msgs_py.qos import FASTDDS_PROFILES_FILE  # imports rclpy: only when nodes start
         env["FASTRTPS_DEFAULT_PROFILES_FILE"] = str(FASTDDS_PROFILES_FILE)
     if domain_id is not None:
         env["ROS_DOMAIN_ID"] = str(domain_id)

@@ -8,7 +8,7 @@ Every report that puts our figures beside the paper's reads them from here
 
 from __future__ import annotations
 
-from typing import Mapping
+from collections.abc import Mapping
 
 __all__ = [
     "SEED002_CASE_WINDOWS", "SEED002_METHODS", "SEED002_TABLE6", "SEED002_TABLE8", "SEED004_CHANNELS",

@@ -23,9 +23,10 @@ import argparse
 import struct
 import sys
 import time
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Iterable, Mapping, Sequence
+from typing import Any
 
 from marine_bags import BagReader
 from marine_bags.errors import BagError

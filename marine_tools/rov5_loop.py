@@ -20,9 +20,10 @@ from __future__ import annotations
 import argparse
 import math
 import time
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import yaml
@@ -44,8 +45,8 @@ from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import flatten_parameters, unknown_parameters
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5
 from marine_tools.scenario import find_scenario
-from plant_sim_node.lockstep_plant import LOCKSTEP_PLANT_PARAMETERS
 from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig
+from plant_sim_node.lockstep_plant import LOCKSTEP_PLANT_PARAMETERS
 
 __all__ = [
     "EXECUTABLES", "LoopResult", "ROV5Scenario", "load_result", "load_scenario", "main", "run_loop",

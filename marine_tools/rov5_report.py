@@ -17,9 +17,9 @@ import argparse
 import dataclasses
 import math
 import sys
+from collections.abc import Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
-from typing import Mapping, Sequence
 
 import numpy as np
 

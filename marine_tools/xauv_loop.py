@@ -44,9 +44,10 @@ import argparse
 import math
 import sys
 import time
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -135,7 +136,7 @@ class XAUVLoop:
         self.record = LoopRecord()
 
     @classmethod
-    def from_file(cls, path: str | Path, **overrides: Mapping[str, Any]) -> "XAUVLoop":
+    def from_file(cls, path: str | Path, **overrides: Mapping[str, Any]) -> XAUVLoop:
         """Loop of a scenario file; ``overrides`` = {section: {name: value}} on top of it."""
         sections = load_scenario(path)
         for section, values in overrides.items():

@@ -7,9 +7,10 @@ builds its own frozen description dataclass from it with these helpers.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from importlib import resources
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 import yaml
 

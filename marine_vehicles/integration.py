@@ -7,7 +7,8 @@ input held over the period (zero-order hold), ``params`` whatever fixed data the
 
 from __future__ import annotations
 
-from typing import Any, Callable, Sequence, TypeVar
+from collections.abc import Callable, Sequence
+from typing import Any, TypeVar
 
 __all__ = ["Derivative", "rk4_integrate"]
 

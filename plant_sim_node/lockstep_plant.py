@@ -24,10 +24,12 @@ from __future__ import annotations
 
 import abc
 import time
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 from diagnostic_msgs.msg import DiagnosticStatus
-from rclpy.clock import Clock as WallClock, ClockType
+from rclpy.clock import Clock as WallClock
+from rclpy.clock import ClockType
 from rclpy.duration import Duration
 from rclpy.publisher import Publisher
 from rosgraph_msgs.msg import Clock
@@ -36,7 +38,13 @@ from marine_msgs_py.conversions import clock_from_ns, ns_from_time
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.lockstep import CommandGate, StampOrder
 from marine_msgs_py.node_base import MarineNode
-from marine_msgs_py.parameters import DIAGNOSTICS_PERIOD_PARAMETER, MODE_PARAMETER, QOS_DEPTH_PARAMETER, ParameterSpec, check_mode
+from marine_msgs_py.parameters import (
+    DIAGNOSTICS_PERIOD_PARAMETER,
+    MODE_PARAMETER,
+    QOS_DEPTH_PARAMETER,
+    ParameterSpec,
+    check_mode,
+)
 from marine_msgs_py.qos import lockstep_qos
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_msgs_py.topics import CLOCK, ODOM

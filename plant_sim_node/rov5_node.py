@@ -31,10 +31,10 @@ from nav_msgs.msg import Odometry
 from marine_msgs_py.conversions import odometry_from_xauv_state
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5
-from marine_vehicles.rov5.model import Vector5
 from marine_msgs_py.topics import DISTURBANCE_TRUTH, ODOM, WRENCH_COMMAND
-from plant_sim_node.lockstep_plant import LockstepPlantNode
+from marine_vehicles.rov5.model import Vector5
 from marine_vehicles.rov5.plant import PLANT_PARAMETERS, ROV5Plant, ROV5PlantConfig
+from plant_sim_node.lockstep_plant import LockstepPlantNode
 
 __all__ = ["ROV5PlantNode", "main"]
 

@@ -17,14 +17,17 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
 
 from marine_msgs_py.conversions import (
-    joint_state_from_values, joint_values_from_message, odometry_from_xauv_state, wrench_stamped_from_frd,
+    joint_state_from_values,
+    joint_values_from_message,
+    odometry_from_xauv_state,
+    wrench_stamped_from_frd,
 )
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.parameters import ParameterSpec
 from marine_msgs_py.topics import ACTUATORS_APPLIED, ACTUATORS_COMMAND, DISTURBANCE_TRUTH, ODOM
-from plant_sim_node.lockstep_plant import LOCKSTEP_PLANT_PARAMETERS, LockstepPlantNode
 from marine_vehicles.xauv.plant import PLANT_PARAMETERS, XAUVPlant, XAUVPlantConfig
+from plant_sim_node.lockstep_plant import LOCKSTEP_PLANT_PARAMETERS, LockstepPlantNode
 
 __all__ = ["NODE_PARAMETERS", "XAUVPlantNode", "main", "parse_actuator_command"]
 

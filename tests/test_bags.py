@@ -12,6 +12,7 @@ from pathlib import Path
 import pytest
 from mcap.reader import make_reader
 from rclpy.serialization import serialize_message
+from waiting import wait_until
 
 from marine_bags.errors import BagError
 from marine_bags.msgdefs import message_definition, type_hash
@@ -19,7 +20,6 @@ from marine_bags.reader import BagReader, check_bag, stamp_ns
 from marine_bags.writer import BagWriter
 from marine_msgs_py.errors import MarineError
 from marine_msgs_py.topics import ALL_TOPICS
-from waiting import wait_until
 
 SRC = Path(__file__).resolve().parents[1]
 CHUNK = 64 * 1024

@@ -18,8 +18,8 @@ from marine_msgs_py.conversions import (
     reference_messages_from_ned,
     wrench_stamped_from_frd,
 )
-from marine_tools import evaluation as ev
 from marine_tools import eval_cli
+from marine_tools import evaluation as ev
 from marine_tools.paper_tables import SEED002_TABLE6, SEED004_TABLE1
 
 T5 = np.array([0.0, 1.0, 2.0, 3.0, 4.0])
@@ -136,8 +136,8 @@ def write_line_bag(path: Path, *, scenario: str = "xauv_case1_1", duration: floa
                    compression: str = "zstd", reference: bool = True, odom_topic: str = T.ODOM,
                    path_topic: str | None = None) -> int:
     """Straight reference x_d = 1.5 t (north), y_d = 0, z_d = 10 m; vehicle offset by OFFSET, u = 1.5 m/s."""
-    from nav_msgs.msg import Path as PathMsg
     from geometry_msgs.msg import PoseStamped
+    from nav_msgs.msg import Path as PathMsg
 
     n = int(duration * rate) + 1
     text = f"scenario:\n  ros__parameters:\n    name: {scenario}\n"

@@ -6,17 +6,31 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from marine_msgs_py.conversions import (
-    frd_from_twist_stamped, frd_from_wrench_stamped, joint_state_from_values, joint_values_from_message,
-    ned_from_odometry, ns_from_time, odometry_from_ned, odometry_from_xauv_state, time_from_ns,
-    twist_stamped_from_frd, values_from_vector3_stamped, vector3_stamped_from_values, wrench_stamped_from_frd,
+    frd_from_twist_stamped,
+    frd_from_wrench_stamped,
+    joint_state_from_values,
+    joint_values_from_message,
+    ned_from_odometry,
+    ns_from_time,
+    odometry_from_ned,
+    odometry_from_xauv_state,
+    time_from_ns,
+    twist_stamped_from_frd,
+    values_from_vector3_stamped,
+    vector3_stamped_from_values,
+    wrench_stamped_from_frd,
     xauv_state_from_odometry,
 )
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.frames import (
-    euler_from_quaternion, quaternion_enu_flu_to_ned_frd, quaternion_from_euler, quaternion_ned_frd_to_enu_flu,
+    euler_from_quaternion,
+    quaternion_enu_flu_to_ned_frd,
+    quaternion_from_euler,
+    quaternion_ned_frd_to_enu_flu,
 )
 
 angles = st.floats(-3.1, 3.1)

@@ -9,7 +9,8 @@ of calls made per core is counted in :data:`CALLS` (docs/FAULTS.md quotes it).
 from __future__ import annotations
 
 import math
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import pytest
 from hypothesis import HealthCheck, given, settings

@@ -19,8 +19,9 @@ import copy
 import math
 import subprocess
 import sys
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import pytest
 
@@ -43,15 +44,29 @@ from guidance_node.rov5_reference_node import ROV5ReferenceNode  # noqa: E402
 from guidance_node.xauv_guidance_node import XAUVGuidanceNode  # noqa: E402
 from marine_bags.recorder_node import RecorderNode  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
-    joint_state_from_values, ns_from_time, odometry_from_xauv_state, reference_messages_from_ned, time_from_ns,
-    twist_stamped_from_frd, vector3_stamped_from_values, wrench_stamped_from_frd,
+    joint_state_from_values,
+    ns_from_time,
+    odometry_from_xauv_state,
+    reference_messages_from_ned,
+    time_from_ns,
+    twist_stamped_from_frd,
+    vector3_stamped_from_values,
+    wrench_stamped_from_frd,
 )
 from marine_msgs_py.errors import ParameterError  # noqa: E402
 from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.rov5_messages import wrench_message_from_5  # noqa: E402
 from marine_msgs_py.topics import (  # noqa: E402
-    ACTUATORS_APPLIED, ACTUATORS_COMMAND, DISTURBANCE_ESTIMATE, DISTURBANCE_KINEMATIC_ESTIMATE, GUIDANCE_COMMAND,
-    GUIDANCE_COMMAND_RATE, ODOM, REFERENCE, REFERENCE_ACCELERATION, WRENCH_COMMAND,
+    ACTUATORS_APPLIED,
+    ACTUATORS_COMMAND,
+    DISTURBANCE_ESTIMATE,
+    DISTURBANCE_KINEMATIC_ESTIMATE,
+    GUIDANCE_COMMAND,
+    GUIDANCE_COMMAND_RATE,
+    ODOM,
+    REFERENCE,
+    REFERENCE_ACCELERATION,
+    WRENCH_COMMAND,
 )
 from marine_tools import rov5_loop, xauv_loop  # noqa: E402
 from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402

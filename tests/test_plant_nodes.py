@@ -14,9 +14,9 @@ from marine_msgs_py.conversions import joint_state_from_values, ns_from_time, xa
 from marine_msgs_py.errors import ParameterError  # noqa: E402
 from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.rov5_messages import wrench_message_from_5  # noqa: E402
+from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig  # noqa: E402
 from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402
 from plant_sim_node.xauv_node import XAUVPlantNode  # noqa: E402
-from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig  # noqa: E402
 
 pytestmark = pytest.mark.ros
 

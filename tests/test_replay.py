@@ -17,7 +17,12 @@ import yaml
 from marine_bags import BagReader, BagWriter
 from marine_tools.launcher import run_scenario
 from marine_tools.replay import (
-    ReplayError, compare_messages, main, replay_node, replayable_nodes, scenario_of_bag,
+    ReplayError,
+    compare_messages,
+    main,
+    replay_node,
+    replayable_nodes,
+    scenario_of_bag,
 )
 
 pytestmark = pytest.mark.ros

@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 import pytest
@@ -25,15 +26,18 @@ from controller_nodes.rov5_smc import ROV5Controller, ROV5ControllerConfig  # no
 from guidance_node.rov5_reference import ROV5Reference, ROV5ReferenceConfig  # noqa: E402
 from guidance_node.rov5_reference_node import ROV5ReferenceNode  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
-    ned_from_reference, ned_from_reference_acceleration, ns_from_time, odometry_from_xauv_state,
+    ned_from_reference,
+    ned_from_reference_acceleration,
+    ns_from_time,
+    odometry_from_xauv_state,
     reference_messages_from_ned,
 )
 from marine_msgs_py.errors import ParameterError  # noqa: E402
 from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5  # noqa: E402
 from marine_tools.rov5_loop import load_scenario, run_loop  # noqa: E402
-from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402
 from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig  # noqa: E402
+from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402
 
 pytestmark = pytest.mark.ros
 

@@ -24,8 +24,8 @@ from allocator_node.xauv_allocation import (
     pseudo_inverse_allocation,
     solve_box_qp,
 )
-from marine_vehicles.xauv.description import load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_vehicles.xauv.description import load_xauv_description
 
 CONFIG = XAUVAllocatorConfig.from_parameters({})
 FINS = CONFIG.fins

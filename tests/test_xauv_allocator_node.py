@@ -18,7 +18,10 @@ from sensor_msgs.msg import JointState  # noqa: E402
 from allocator_node.xauv_allocation import XAUVAllocator, XAUVAllocatorConfig  # noqa: E402
 from allocator_node.xauv_allocator_node import XAUVAllocatorNode  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
-    ns_from_time, odometry_from_xauv_state, reference_messages_from_ned, wrench_stamped_from_frd,
+    ns_from_time,
+    odometry_from_xauv_state,
+    reference_messages_from_ned,
+    wrench_stamped_from_frd,
 )
 from marine_msgs_py.errors import ParameterError  # noqa: E402
 from marine_msgs_py.node_base import published_message  # noqa: E402

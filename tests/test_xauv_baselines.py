@@ -16,12 +16,16 @@ import yaml
 from controller_nodes.xauv_backstepping import XAUVBackstepping, XAUVBacksteppingConfig
 from controller_nodes.xauv_baseline_common import RateErrorIntegral, actuator_limits, winding_up
 from controller_nodes.xauv_fuzzy_pid import (
-    XAUVFuzzyPID, XAUVFuzzyPIDConfig, load_rule_base, rule_base_from_mapping, triangle,
+    XAUVFuzzyPID,
+    XAUVFuzzyPIDConfig,
+    load_rule_base,
+    rule_base_from_mapping,
+    triangle,
 )
 from controller_nodes.xauv_ismc import XAUVISMC, XAUVISMCConfig
 from controller_nodes.xauv_laws import XAUV_LAWS, make_law
-from marine_vehicles.xauv.description import load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_vehicles.xauv.description import load_xauv_description
 from marine_vehicles.xauv.model import XAUVModel
 
 ROOT = Path(__file__).resolve().parents[1]

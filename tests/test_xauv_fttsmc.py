@@ -8,8 +8,8 @@ import pytest
 from numpy.testing import assert_allclose
 
 from controller_nodes.xauv_fttsmc import XAUVFTTSMC, XAUVFTTSMCConfig
-from marine_vehicles.xauv.description import load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_vehicles.xauv.description import load_xauv_description
 
 DT_NS = 20_000_000
 DESC = load_xauv_description()

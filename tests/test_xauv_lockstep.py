@@ -22,11 +22,14 @@ rclpy = pytest.importorskip("rclpy")
 
 from marine_bags.reader import BagReader  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
-    frd_from_wrench_stamped, ned_from_odometry, ns_from_time, odometry_from_xauv_state,
+    frd_from_wrench_stamped,
+    ned_from_odometry,
+    ns_from_time,
+    odometry_from_xauv_state,
 )
-from marine_vehicles.xauv.description import load_xauv_description  # noqa: E402
 from marine_tools.launcher import run_scenario  # noqa: E402
 from marine_tools.xauv_loop import XAUVLoop  # noqa: E402
+from marine_vehicles.xauv.description import load_xauv_description  # noqa: E402
 
 pytestmark = pytest.mark.ros
 

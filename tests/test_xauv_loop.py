@@ -10,8 +10,14 @@ import numpy as np
 import pytest
 
 from marine_msgs_py.conversions import (
-    frd_from_twist_stamped, frd_from_wrench_stamped, joint_state_from_values, joint_values_from_message,
-    twist_stamped_from_frd, values_from_vector3_stamped, vector3_stamped_from_values, wrench_stamped_from_frd,
+    frd_from_twist_stamped,
+    frd_from_wrench_stamped,
+    joint_state_from_values,
+    joint_values_from_message,
+    twist_stamped_from_frd,
+    values_from_vector3_stamped,
+    vector3_stamped_from_values,
+    wrench_stamped_from_frd,
 )
 from marine_tools.xauv_loop import XAUVLoop, load_scenario
 

@@ -30,16 +30,24 @@ from guidance_node.xauv_guidance import XAUVGuidance, XAUVGuidanceConfig  # noqa
 from guidance_node.xauv_guidance_node import XAUVGuidanceNode  # noqa: E402
 from guidance_node.xauv_reference import XAUVReference, XAUVReferenceConfig  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
-    frd_from_twist_stamped, frd_from_wrench_stamped, joint_state_from_values, ned_from_reference, ns_from_time,
-    odometry_from_xauv_state, twist_stamped_from_frd, values_from_vector3_stamped, vector3_stamped_from_values,
-    wrench_stamped_from_frd, xauv_state_from_odometry,
+    frd_from_twist_stamped,
+    frd_from_wrench_stamped,
+    joint_state_from_values,
+    ned_from_reference,
+    ns_from_time,
+    odometry_from_xauv_state,
+    twist_stamped_from_frd,
+    values_from_vector3_stamped,
+    vector3_stamped_from_values,
+    wrench_stamped_from_frd,
+    xauv_state_from_odometry,
 )
 from marine_msgs_py.errors import ParameterError  # noqa: E402
 from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.timeutil import seconds_from_ns  # noqa: E402
 from marine_tools.xauv_loop import XAUVLoop, load_scenario  # noqa: E402
-from plant_sim_node.xauv_node import parse_actuator_command  # noqa: E402
 from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig  # noqa: E402
+from plant_sim_node.xauv_node import parse_actuator_command  # noqa: E402
 
 pytestmark = pytest.mark.ros
 

@@ -7,11 +7,11 @@ from importlib import resources
 
 import pytest
 
-from marine_vehicles.xauv.description import load_xauv_description
 from marine_msgs_py.errors import ParameterError
+from marine_tools.scenario import load_scenario
+from marine_vehicles.xauv.description import load_xauv_description
 from marine_vehicles.xauv.model import XAUVModel
 from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig
-from marine_tools.scenario import load_scenario
 
 A, B = 3.4083, 2.1744   # SPEC 8.1 per-fin coefficients
 

@@ -12,13 +12,13 @@ positive, and with z_B < 0 (buoyancy above gravity) g_4 = -z_B B sin(theta) rest
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
-
-from marine_vehicles.description import finite_entry, read_description_table
 from marine_msgs_py.errors import ParameterError
+from marine_vehicles.description import finite_entry, read_description_table
 
 __all__ = [
     "ROV5Description", "ROV5Model", "Vector5", "load_rov5_description", "rov5_description_from_mapping",

@@ -7,10 +7,10 @@ plant and the allocator share it.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Mapping
-
+from typing import Any
 
 from marine_msgs_py.errors import ParameterError
 from marine_vehicles.description import finite_entry, positive_entry, read_description_table, required_entry

@@ -9,7 +9,7 @@ split ``nu_dot = f(nu) + g * tau + D`` of eq. (9) through :meth:`XAUVModel.drift
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 from marine_vehicles.xauv.description import XAUVDescription
 

@@ -7,18 +7,19 @@ No rclpy here: the node (``xauv_node``) and the in-process runner both drive thi
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Any, Mapping, NamedTuple, Sequence
+from typing import Any, NamedTuple
 
-from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_scalar, finite_vector
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.timeutil import ns_from_seconds
-from marine_vehicles.xauv.model import XAUVModel
 from marine_vehicles.integration import rk4_integrate
 from marine_vehicles.sim_clock import SimClock, substeps_per_period
+from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
+from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = [
     "DisturbanceChannel", "HeldCommand", "PLANT_PARAMETERS", "XAUVDisturbance", "XAUVPlant", "XAUVPlantConfig",
@@ -129,7 +130,7 @@ class XAUVPlantConfig:
     disturbance: XAUVDisturbance
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVPlantConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVPlantConfig:
         """Build from a flat parameter mapping (node parameters or a scenario section)."""
         p = resolve_parameters(PLANT_PARAMETERS, given)
         description = load_xauv_description(p["vehicle_file"] or None)
