@@ -12,8 +12,8 @@ xi_max > xi_min); otherwise it is not subscribed.
 Rejected inputs (NaN/Inf, wrong frames, repeated, backward or future stamps) are counted and get
 no answer.  In real-time mode an input silent for ``input_timeout`` makes the node command the fins
 neutral and zero thrust (see :mod:`marine_msgs_py.sync_node`).  ``diagnostics`` carries, besides
-the counters, the last allocation's weight xi, its unallocated torque (demand - achieved, as PX4's allocator publishes it), the saturated fins and
-the share of steps with a saturated fin.
+the counters, the last allocation's weight xi, its unallocated torque (demand - achieved, as PX4's
+allocator publishes it), the saturated fins and the share of steps with a saturated fin.
 """
 
 from __future__ import annotations

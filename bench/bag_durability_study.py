@@ -65,7 +65,7 @@ def child(kind: str, out: Path, count: int) -> None:
     elif kind == "mcap":
         from mcap.writer import Writer as McapWriter
         out.mkdir(parents=True)
-        stream = open(out / f"{out.name}_0.mcap", "wb")  # noqa: SIM115 - killed, never closed
+        stream = open(out / f"{out.name}_0.mcap", "wb")
         writer = McapWriter(stream, chunk_size=128 * 1024)
         writer.start(profile="ros2", library="study")
         schema = writer.register_schema("nav_msgs/msg/Odometry", "ros2msg", b"")

@@ -1,11 +1,11 @@
 """Time per solve of the XAUV fin allocation (seed 002 eq. (50)): exact active-set, SLSQP, pseudo-inverse.
 
 Run: ``PYTHONPATH=src python bench/bench_allocation.py [--cases N] [--seed S]``.
-All methods (and daqp, when installed, as an outside reference) solve the same seeded cases in one run (speeds near 1.2-2 m/s, torque demands
-with a share of saturation, fins near the rate-limited box of a 0.02 s control period); the script
-prints the median and p99 per solve in microseconds (methods interleaved case by case, best of
-``--repeats`` per case, so a loaded machine slows all alike), the speed ratios, and how far
-each method's cost lies above the exact optimum.
+All methods (and daqp, when installed, as an outside reference) solve the same seeded cases in one run
+(speeds near 1.2-2 m/s, torque demands with a share of saturation, fins near the rate-limited box of a
+0.02 s control period); the script prints the median and p99 per solve in microseconds (methods
+interleaved case by case, best of ``--repeats`` per case, so a loaded machine slows all alike), the
+speed ratios, and how far each method's cost lies above the exact optimum.
 """
 
 from __future__ import annotations

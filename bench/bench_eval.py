@@ -80,7 +80,8 @@ def write_case2_bag(path: Path, *, steps: int = 15000, period: float = 0.02) -> 
                 T.ACTUATORS_COMMAND: joint_state_from_values(ns, names, positions=(*fins, 0.0),
                                                              efforts=(0.0, 0.0, 0.0, 0.0, thrust)),
                 T.ACTUATORS_APPLIED: joint_state_from_values(ns, names, positions=(*fins, 0.0),
-                                                             velocities=(0.0,) * 5, efforts=(0.0, 0.0, 0.0, 0.0, thrust)),
+                                                             velocities=(0.0,) * 5,
+                                                             efforts=(0.0, 0.0, 0.0, 0.0, thrust)),
             }
             for topic, msg in msgs.items():
                 bag.write(topic, serialize_message(msg), ns)

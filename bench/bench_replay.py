@@ -20,9 +20,9 @@ os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 os.environ.setdefault("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
 os.environ.setdefault("ROS_DOMAIN_ID", str(1 + os.getpid() % 100))
 
-from marine_bags import BagReader  # noqa: E402
-from marine_tools.golden import BAGS_DIR  # noqa: E402
-from marine_tools.replay import replay_node, replayable_nodes, scenario_of_bag  # noqa: E402
+from marine_bags import BagReader
+from marine_tools.golden import BAGS_DIR
+from marine_tools.replay import replay_node, replayable_nodes, scenario_of_bag
 
 
 def main(argv: list[str] | None = None) -> int:

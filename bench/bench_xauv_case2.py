@@ -6,8 +6,8 @@ control step of each, measured in one run (prints figures; not a test).
 The launcher's figure includes process start-up and DDS discovery (a second or two) and the end
 of the run; the plant's own count (from its log) runs from step 0 to the last step's outputs (the
 wait for the readers' last acknowledgments is logged apart: with the launcher's Fast DDS profile
-about 0.1 s at most, with Fast DDS's 3 s heartbeat up to 3 s).  Each node logs its CPU time at exit; the figures per control step include start-up
-(about 0.5 s per process).
+about 0.1 s at most, with Fast DDS's 3 s heartbeat up to 3 s).  Each node logs its CPU time at exit;
+the figures per control step include start-up (about 0.5 s per process).
 """
 
 from __future__ import annotations
@@ -57,7 +57,8 @@ def main() -> None:
     parser.add_argument("--no-recorder", action="store_true", help="lock-step without the recorder process")
     args = parser.parse_args()
     ratio, per_step = in_process(args.duration)
-    print(f"Case 2 in-process ({args.duration:.0f} s): sim/wall {ratio:7.1f}x, {per_step * 1e6:7.1f} us per control step "
+    print(f"Case 2 in-process ({args.duration:.0f} s): sim/wall {ratio:7.1f}x, "
+          f"{per_step * 1e6:7.1f} us per control step "
           "(plant + 5 observers + guidance + 3 laws + allocation + odometry round trip)")
     label = "five loop processes" if args.no_recorder else "five loop processes + recorder"
     ratio, per_step, steady, cpu = lockstep(args.duration, record=not args.no_recorder)

@@ -22,7 +22,8 @@ STAGES = ("odometry", "reference", "observer", "guidance", "controller", "alloca
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("scenario", nargs="?", default=str(Path(__file__).resolve().parents[1] / "scenarios/xauv_case2.yaml"))
+    parser.add_argument("scenario", nargs="?",
+                        default=str(Path(__file__).resolve().parents[1] / "scenarios/xauv_case2.yaml"))
     parser.add_argument("--duration", type=float, default=60.0)
     args = parser.parse_args()
 

@@ -18,7 +18,10 @@ __all__ = ["StampClock", "finite_vector", "positive_vector", "vector5"]
 
 
 def finite_vector(name: str, values: Sequence[float], size: int = 5) -> tuple[float, ...]:
-    """``values`` as a float tuple of length ``size`` (default 5); see :func:`marine_msgs_py.mathutils.finite_vector`."""
+    """``values`` as a float tuple of length ``size`` (default 5).
+
+    See :func:`marine_msgs_py.mathutils.finite_vector`.
+    """
     return _finite_vector(name, values, size)
 
 

@@ -182,7 +182,8 @@ class BFTSMCLaw:
 # --- SMC ----------------------------------------------------------------------------------------
 
 SMC_PARAMETERS = _law_specs("smc.", (
-    ("lambda", [2.0, 2.0, 2.0, 1.1, 1.1], "slope Lambda of the linear virtual input alpha = J^-1 (eta_r_dot - Lambda e1) (1/s)"),
+    ("lambda", [2.0, 2.0, 2.0, 1.1, 1.1],
+     "slope Lambda of the linear virtual input alpha = J^-1 (eta_r_dot - Lambda e1) (1/s)"),
     ("k", [3.0] * 5, "proportional reaching gain on s = e2 (1/s)"),
     ("rho", [0.1] * 5, "switching gain (m/s^2, rad/s^2): above |M^-1 tau_d| on the reference"),
     ("boundary_layer", 0.0, "boundary-layer width of sat(s/phi) (m/s, rad/s); 0 = pure sgn"),

@@ -102,13 +102,15 @@ class XAUVControllerNode(SynchronizedNode):
         """Law step for the complete input set of ``stamp_ns``; publish ``wrench/command``."""
         out = self.law.step(stamp_ns, values["odom"], values["command"], values["rate"], values["estimate"])
         self.require_finite((out.thrust, out.tau_q, out.tau_r), "wrench")
-        self._pub.publish(wrench_stamped_from_frd(stamp_ns, (out.thrust, 0.0, 0.0), (0.0, out.tau_q, out.tau_r), serialized=True))
+        self._pub.publish(wrench_stamped_from_frd(stamp_ns, (out.thrust, 0.0, 0.0), (0.0, out.tau_q, out.tau_r),
+                                                  serialized=True))
         self.last_output = out
         return out
 
     def report(self, output: LawOutput) -> None:
         flags = self.health.flags
-        flags["thrust"], flags["tau_q"], flags["tau_r"] = (f"{v:.6g}" for v in (output.thrust, output.tau_q, output.tau_r))
+        flags["thrust"], flags["tau_q"], flags["tau_r"] = (f"{v:.6g}"
+                                                           for v in (output.thrust, output.tau_q, output.tau_r))
 
     def publish_safe_output(self, stamp_ns: int) -> bool:
         """Zero thrust and zero moments (the allocator then holds the fins neutral)."""

@@ -55,7 +55,8 @@ __all__ = ["NODE_PARAMETERS", "XAUVObserverNode", "applied_actuators", "main"]
 NODE_PARAMETERS: tuple[ParameterSpec, ...] = SYNC_NODE_PARAMETERS
 
 
-def applied_actuators(msg: JointState, fin_names: tuple[str, ...], propeller_name: str) -> tuple[tuple[float, ...], float]:
+def applied_actuators(msg: JointState, fin_names: tuple[str, ...],
+                      propeller_name: str) -> tuple[tuple[float, ...], float]:
     """(fin angles in ``fin_names`` order, thrust) of an ``actuators/applied``; every joint required."""
     names = (*fin_names, propeller_name)
     positions = joint_values_from_message(msg, "position", names)

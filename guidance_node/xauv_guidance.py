@@ -49,7 +49,10 @@ from marine_msgs_py.parameters import (
 )
 from marine_msgs_py.serret_frenet import PathSample, TrackingErrors, tracking_errors
 
-__all__ = ["GUIDANCE_PARAMETERS", "GuidanceOutput", "LOS_LAWS", "XAUVGuidance", "XAUVGuidanceConfig", "sin_difference_quotient"]
+__all__ = [
+    "GUIDANCE_PARAMETERS", "LOS_LAWS", "GuidanceOutput", "XAUVGuidance", "XAUVGuidanceConfig",
+    "sin_difference_quotient",
+]
 
 LOS_LAWS = ("ftlos", "los")
 
@@ -73,8 +76,10 @@ GUIDANCE_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("delta_z", 5.267, "eq. (22) look-ahead Delta_z (m) (Table 4)"),
     ParameterSpec("xi1", 10.0, "eq. (27) Young constant xi_1 of the proof (rule k3 - 1/(2 xi1) > 0)"),
     ParameterSpec("xi2", 60.0, "eq. (27) Young constant xi_2 of the proof (rule k5 - 1/(2 xi2) > 0)"),
-    ParameterSpec("position_weight", 0.01, "eps: weight of the position part of V1 (redesign; 1 = paper literal)", 0.0, 1.0),
-    ParameterSpec("command_filter_time_constant", 0.05, "T (s) of the lag giving u_d_dot, q_d_dot, r_d_dot", 0.0, 100.0),
+    ParameterSpec("position_weight", 0.01, "eps: weight of the position part of V1 (redesign; 1 = paper literal)",
+                  0.0, 1.0),
+    ParameterSpec("command_filter_time_constant", 0.05, "T (s) of the lag giving u_d_dot, q_d_dot, r_d_dot",
+                  0.0, 100.0),
     ParameterSpec("u_d_min", 1.0, "lower clip of u_d (m/s): keeps alpha, beta and the fins' u^2 authority defined"),
     ParameterSpec("u_d_max", 2.0, "upper clip of u_d (m/s): the speed the 6.48 N thrust can hold"),
     ParameterSpec("heading_cosine_floor", 0.1, "floor of cos(psi_e) cos(theta_e) in the u_d denominator", 0.0, 1.0),

@@ -29,7 +29,8 @@ from marine_bags.errors import BagError
 __all__ = ["MAGIC", "CheckReport", "McapScan", "breakup_chunk", "check_bag", "find_mcap", "load_metadata", "scan_mcap"]
 
 MAGIC = b"\x89MCAP0\r\n"
-_RECOVER_HINT = "run `marine-bag-recover {bag}` to rewrite it from its complete chunks, or read with allow_truncated=True"
+_RECOVER_HINT = ("run `marine-bag-recover {bag}` to rewrite it from its complete chunks, "
+                 "or read with allow_truncated=True")
 
 
 @dataclass
@@ -200,7 +201,7 @@ def scan_mcap(path: str | os.PathLike[str], *, allow_truncated: bool = False, va
         body = buf[pos + 9:end]
         try:
             record = _parse(opcode, body)
-        except Exception as exc:  # noqa: BLE001 - any decoding failure is corruption of this record
+        except Exception as exc:
             if opcode == Opcode.CHUNK:
                 fail(f"corrupt chunk at offset {pos} ({type(exc).__name__}: {exc})")
                 pos = end

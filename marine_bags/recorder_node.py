@@ -59,7 +59,8 @@ SERVICE_PERIOD_S = 0.2
 RECORDER_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("output_dir", "", "bag directory to create (empty: bags/run_<UTC time>)"),
     ParameterSpec("scenario_file", "", "scenario YAML whose content is stored in the bag metadata"),
-    ParameterSpec("topics", tuple(ALL_TOPICS), "topics to record (SPEC 3 names; relative ones resolve in the namespace)"),
+    ParameterSpec("topics", tuple(ALL_TOPICS),
+                  "topics to record (SPEC 3 names; relative ones resolve in the namespace)"),
     ParameterSpec("chunk_size", DEFAULT_CHUNK_SIZE, "MCAP chunk size in bytes (a crash loses at most one chunk)",
                   minimum=MIN_CHUNK_SIZE, maximum=MAX_CHUNK_SIZE),
     ParameterSpec("compression", "zstd", "chunk compression: zstd, lz4 or none"),
@@ -78,7 +79,8 @@ class RecorderNode(MarineNode):
         params = resolve_parameters(RECORDER_PARAMETERS, self.parameters)
         for topic in params["topics"]:
             if topic not in TOPIC_TYPES:
-                msg = f"parameter 'topics' = {list(params['topics'])!r}: {topic!r} is not a SPEC 3 topic ({list(ALL_TOPICS)})"
+                msg = (f"parameter 'topics' = {list(params['topics'])!r}: {topic!r} is not a SPEC 3 topic "
+                       f"({list(ALL_TOPICS)})")
                 raise ParameterError(msg)
         output = params["output_dir"] or time.strftime("bags/run_%Y%m%dT%H%M%SZ", time.gmtime())
         depth = int(params["qos_depth"])

@@ -40,11 +40,15 @@ from marine_msgs_py.topics import BODY_FRAME, WORLD_FRAME
 __all__ = [
     "check_covariance", "clock_from_ns", "frd_from_twist_stamped", "frd_from_wrench_stamped", "joint_state_from_values",
     "joint_values_from_message", "ned_from_odometry", "ned_from_reference",
-    "ned_from_reference_acceleration", "reference_messages_from_ned", "reference_odometry_from_ned", "ns_from_time", "odometry_from_ned",
+    "ned_from_reference_acceleration", "reference_messages_from_ned", "reference_odometry_from_ned", "ns_from_time",
+    "odometry_from_ned",
     "odometry_from_xauv_state", "time_from_ns", "twist_stamped_from_frd",
     "values_from_vector3_stamped", "vector3_stamped_from_values", "wrench_stamped_from_frd",
     "xauv_state_from_odometry",
 ]
+
+#: (x, y, z) of a vector in the frame a function names.
+Vec3 = tuple[float, float, float]
 
 QUATERNION_NORM_TOLERANCE = 1e-3
 #: Relative tolerance of the covariance checks (symmetry, smallest eigenvalue).
@@ -151,7 +155,7 @@ def ned_from_odometry(
     *,
     frame_id: str = WORLD_FRAME,
     child_frame_id: str = BODY_FRAME,
-) -> tuple[tuple[float, float, float], tuple[float, float, float], tuple[float, float, float], tuple[float, float, float]]:
+) -> tuple[Vec3, Vec3, Vec3, Vec3]:
     """(position NED, Euler zyx in NED, linear FRD, angular FRD) of a validated Odometry."""
     _check_frame(msg.header.frame_id, frame_id, "odometry")
     _check_frame(msg.child_frame_id, child_frame_id, "odometry child")

@@ -173,7 +173,8 @@ class MarineNode(Node):
         if level is None:
             level = DiagnosticStatus.WARN if self.health.total_rejected else DiagnosticStatus.OK
         status.level = level
-        status.message = message or (f"{self.health.total_rejected} inputs rejected" if self.health.total_rejected else "ok")
+        rejected = self.health.total_rejected
+        status.message = message or (f"{rejected} inputs rejected" if rejected else "ok")
         status.values = [KeyValue(key=k, value=v) for k, v in self.health.key_values()]
         array = DiagnosticArray()
         array.header.stamp = time_from_ns(stamp_ns)

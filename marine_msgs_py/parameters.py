@@ -39,7 +39,8 @@ class ParameterSpec:
 QOS_DEPTH_PARAMETER = ParameterSpec("qos_depth", 1000, "history depth of the lock-step topics", 1, 100000)
 
 #: Sim seconds between two ``diagnostics`` messages of a node.
-DIAGNOSTICS_PERIOD_PARAMETER = ParameterSpec("diagnostics_period", 1.0, "sim seconds between diagnostics messages", 1e-3, 3600.0)
+DIAGNOSTICS_PERIOD_PARAMETER = ParameterSpec("diagnostics_period", 1.0, "sim seconds between diagnostics messages",
+                                             1e-3, 3600.0)
 
 
 #: The two time modes of SPEC 4 (every node of a run is in the same one).
@@ -47,7 +48,8 @@ MODES = ("lockstep", "realtime")
 
 #: Time mode of a node: lock-step (plant-owned clock, nothing may be missed) or real-time (wall clock,
 #: watchdogs on the inputs).
-MODE_PARAMETER = ParameterSpec("mode", "lockstep", "'lockstep' (plant-owned clock, runs on message arrival) or 'realtime'")
+MODE_PARAMETER = ParameterSpec("mode", "lockstep",
+                               "'lockstep' (plant-owned clock, runs on message arrival) or 'realtime'")
 
 #: Real-time watchdog of the loop nodes: wall seconds an input may be silent before the safe output.
 INPUT_TIMEOUT_PARAMETER = ParameterSpec(

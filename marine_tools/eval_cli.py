@@ -58,7 +58,8 @@ __all__ = ["RunData", "RunResult", "evaluate_bag", "evaluate_run", "load_run", "
 
 SIM_TIME_LIMIT_NS = 3600 * 1_000_000_000
 ROV5_METHODS = {"smc": "SMC", "bftsmc": "BFTSMC", "afsmc": "AFSMC", "ndob_bftsmc": "NDOB-BFTSMC", "ndob": "NDOB-BFTSMC"}
-XAUV_BASELINES = (("ismc", "LOS+ISMC"), ("fpid", "LOS+FPID"), ("fuzzy", "LOS+FPID"), ("backstepping", "LOS+backstepping"))
+XAUV_BASELINES = (("ismc", "LOS+ISMC"), ("fpid", "LOS+FPID"), ("fuzzy", "LOS+FPID"),
+                  ("backstepping", "LOS+backstepping"))
 
 
 # --- reading a bag ---------------------------------------------------------------------------
@@ -462,7 +463,8 @@ def format_result(res: RunResult) -> str:
     if res.window is not None and (res.window[1] > run.t[-1] or res.window[0] < run.t[0]):
         win += f" (data only {max(res.window[0], run.t[0]):.2f}-{min(res.window[1], run.t[-1]):.2f} s)"
     lines = [f"== {run.path}  scenario {run.scenario or '?'}  ({run.kind}, method {run.method}"
-             f"{', case ' + run.case if run.case else ''}){'  [TRUNCATED: readable part only]' if run.truncated else ''}",
+             f"{', case ' + run.case if run.case else ''})"
+             f"{'  [TRUNCATED: readable part only]' if run.truncated else ''}",
              f"   {len(run.t)} samples, {run.t[0]:.2f}-{run.t[-1]:.2f} s, reference from {run.reference_source}; "
              f"MAE/VAR over {win}; paper: {res.paper_label}"]
     metrics = ("MAE", "VAR", "IAE", "ISE", "RMSE", "T_conv", "SSE", "MAX")
@@ -604,7 +606,8 @@ def write_plots(res: RunResult, directory: str | Path, *, description: XAUVDescr
         fig, axes = plt.subplots(5, 1, figsize=(10, 11), sharex=True)
         units = ("N", "N", "N", "N m", "N m")
         for k, a in enumerate(axes):
-            for series, style, lab in ((run.disturbance_truth, "k", "truth"), (run.disturbance_estimate, "r--", "estimate")):
+            for series, style, lab in ((run.disturbance_truth, "k", "truth"),
+                                       (run.disturbance_estimate, "r--", "estimate")):
                 if series is not None:
                     a.plot(series.t, series.values[:, k], style, lw=1, label=lab)
             a.set_ylabel(f"{'XYZMN'[k]} ({units[k]})")
@@ -677,7 +680,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--topic-map", nargs="+", default=[], metavar="OLD=NEW", help="rename topics of other stacks")
     p.add_argument("--allow-truncated", action="store_true", help="evaluate the readable part of a truncated bag")
     p.add_argument("--kind", choices=("auto", "xauv", "rov5"), default="auto",
-                   help="seed 002 Serret-Frenet errors (xauv) or seed 004 pose errors (rov5); default from the scenario")
+                   help="seed 002 Serret-Frenet errors (xauv) or seed 004 pose errors (rov5); "
+                        "default from the scenario")
     p.add_argument("--scenario", help="scenario name to assume (overrides the bag's custom_data)")
     p.add_argument("--frames", nargs=2, default=[T.WORLD_FRAME, T.BODY_FRAME], metavar=("WORLD", "BODY"),
                    help="frame ids of the odometry (ENU world, FLU body; default map base_link)")

@@ -175,7 +175,8 @@ def main(argv: Iterable[str] | None = None) -> int:
     """``marine-play BAG [--rate R] [--topics ...] [--topic-map old=new ...]``."""
     parser = argparse.ArgumentParser(prog="marine-play", description=__doc__.split("\n\n")[0])
     parser.add_argument("bag", help="rosbag2 MCAP directory (or .mcap file)")
-    parser.add_argument("--rate", type=float, default=1.0, help="playback rate: sim seconds per wall second (default 1)")
+    parser.add_argument("--rate", type=float, default=1.0,
+                        help="playback rate: sim seconds per wall second (default 1)")
     parser.add_argument("--topics", nargs="+", default=None, help="only these topics (default: every recorded one)")
     parser.add_argument("--exclude", nargs="+", default=[], help="leave these topics out")
     parser.add_argument("--topic-map", nargs="+", default=[], metavar="OLD=NEW", help="publish OLD as NEW")

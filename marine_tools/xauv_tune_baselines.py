@@ -195,7 +195,8 @@ def search(method: str, *, sweeps: int, jobs: int, log: Callable[[str], None]) -
                 for fut in futures:
                     ev = fut.result()
                     log(f"{method} sweep {sweep} {name}={get(ev.params)} J={ev.J:.6f} viol={ev.violation:.4f} "
-                        f"finE={ev.metrics.get('fin_energy', math.nan):.4f} peakT={ev.metrics.get('peak_thrust', math.nan):.3f}")
+                        f"finE={ev.metrics.get('fin_energy', math.nan):.4f} "
+                        f"peakT={ev.metrics.get('peak_thrust', math.nan):.3f}")
                     if ev.key() < best.key():
                         best = ev
                 log(f"{method} after {name}: {get(best.params)} J={best.J:.6f} viol={best.violation:.4f}")

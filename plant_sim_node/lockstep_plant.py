@@ -54,11 +54,14 @@ __all__ = ["LOCKSTEP_PLANT_PARAMETERS", "LockstepPlantNode"]
 
 LOCKSTEP_PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     MODE_PARAMETER,
-    ParameterSpec("command_timeout", 0.5, "real-time: wall seconds without a valid command before fail-safe", 1e-3, 60.0),
-    ParameterSpec("lockstep_timeout", 20.0, "lock-step: wall seconds waiting for one command before aborting (0: never)", 0.0, 3600.0),
+    ParameterSpec("command_timeout", 0.5, "real-time: wall seconds without a valid command before fail-safe",
+                  1e-3, 60.0),
+    ParameterSpec("lockstep_timeout", 20.0,
+                  "lock-step: wall seconds waiting for one command before aborting (0: never)", 0.0, 3600.0),
     ParameterSpec("min_subscribers", 1, "lock-step: odom subscriptions DDS must have matched before step 0", 0, 100),
     ParameterSpec("min_subscribers_per_output", 0,
-                  "lock-step: matched subscriptions every other output needs before step 0 (1 with a recorder)", 0, 100),
+                  "lock-step: matched subscriptions every other output needs before step 0 (1 with a recorder)",
+                  0, 100),
     QOS_DEPTH_PARAMETER,
     DIAGNOSTICS_PERIOD_PARAMETER,
 )
@@ -249,7 +252,8 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
         now = time.monotonic()
         stale = self._last_command_wall is None or now - self._last_command_wall > self._command_timeout
         if stale and not self.fail_safe:
-            self.get_logger().error(f"no valid {self.COMMAND_LABEL} within the timeout: fail-safe ({self.FAIL_SAFE_TEXT})")
+            self.get_logger().error(
+                f"no valid {self.COMMAND_LABEL} within the timeout: fail-safe ({self.FAIL_SAFE_TEXT})")
             self.health.flags["fail_safe"] = "true"
         elif not stale and self.fail_safe:
             self.get_logger().info(f"valid {self.COMMAND_LABEL}s again: leaving fail-safe")

@@ -20,7 +20,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 ROS_PACKAGES = {
-    "marine_msgs_py": "Shared interface: topic names, frames, conversions, QoS, vehicle descriptions, lock-step protocol",
+    "marine_msgs_py": ("Shared interface: topic names, frames, conversions, QoS, vehicle descriptions, "
+                       "lock-step protocol"),
     "plant_sim_node": "Simulators of the seed vehicles (XAUV, fully actuated 5-DOF vehicle)",
     "guidance_node": "LOS / FTLOS guidance and reference generators",
     "controller_nodes": "Sliding-mode controllers, baselines and disturbance observers (FTEDO, NDO)",
@@ -71,7 +72,8 @@ def expected_files() -> tuple[dict[Path, str], dict[str, list[str]]]:
     data_files: dict[str, list[str]] = {"share/ament_index/resource_index/packages": []}
     for name, description in ROS_PACKAGES.items():
         files[Path(f"ros/resource/{name}")] = ""
-        files[Path(f"ros/share/{name}/package.xml")] = PACKAGE_XML.format(name=name, version=version, description=description)
+        files[Path(f"ros/share/{name}/package.xml")] = PACKAGE_XML.format(name=name, version=version,
+                                                                          description=description)
         data_files["share/ament_index/resource_index/packages"].append(f"ros/resource/{name}")
         data_files[f"share/{name}"] = [f"ros/share/{name}/package.xml"]
     for exe, target in sorted(project["scripts"].items()):
@@ -82,7 +84,8 @@ def expected_files() -> tuple[dict[Path, str], dict[str, list[str]]]:
         path = Path(f"ros/lib/{package}/{exe}")
         files[path] = LAUNCHER.format(package=package, exe=exe, module=module, func=func)
         data_files.setdefault(f"lib/{package}", []).append(str(path))
-    data_files["share/marine_tools/scenarios"] = sorted(f"scenarios/{p.name}" for p in (ROOT / "scenarios").glob("*.yaml"))
+    data_files["share/marine_tools/scenarios"] = sorted(f"scenarios/{p.name}"
+                                                        for p in (ROOT / "scenarios").glob("*.yaml"))
     return files, data_files
 
 

@@ -38,7 +38,7 @@ def _domain() -> int:
     return 1 + (os.getpid() + 37) % 100
 
 
-def _odom(i: int):  # noqa: ANN202
+def _odom(i: int):
     from nav_msgs.msg import Odometry
     msg = Odometry()
     msg.header.stamp.sec, msg.header.stamp.nanosec = i // 10, (i % 10) * 100_000_000
@@ -48,7 +48,7 @@ def _odom(i: int):  # noqa: ANN202
     return msg
 
 
-def _write_sample(path: Path, n: int = 300, **kwargs) -> None:  # noqa: ANN003
+def _write_sample(path: Path, n: int = 300, **kwargs) -> None:
     from geometry_msgs.msg import WrenchStamped
     from rosgraph_msgs.msg import Clock
     from sensor_msgs.msg import JointState
@@ -155,7 +155,8 @@ def test_topic_map_missing_metadata_and_unknown_type(tmp_path: Path) -> None:
         channel = writer.register_channel("/bar", "cdr", schema)
         writer.add_message(channel, 1, b"\x00\x01\x00\x00\x05\x00\x00\x00", 1)
         writer.finish()
-    with BagReader(path) as bag, pytest.raises(BagError, match=r"foreign\.mcap: topic '/bar': unknown message type 'foo_msgs/msg/Bar'"):
+    unknown = r"foreign\.mcap: topic '/bar': unknown message type 'foo_msgs/msg/Bar'"
+    with BagReader(path) as bag, pytest.raises(BagError, match=unknown):
         bag.read_topic("/bar")
     assert issubclass(BagError, MarineError)
 

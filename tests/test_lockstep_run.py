@@ -27,7 +27,8 @@ def record(tmp_path, name: str):
     overrides = {"plant": {"duration": DURATION, "disturbance.segment_ends": [1e9]},
                  "controller": {"fins": FINS}}
     result = run_scenario("xauv_open_loop", bag_dir=tmp_path / name, overrides=overrides,
-                          domain_id=1 + (os.getpid() + len(name)) % 100, log_dir=tmp_path / f"{name}-logs", progress=False)
+                          domain_id=1 + (os.getpid() + len(name)) % 100, log_dir=tmp_path / f"{name}-logs",
+                          progress=False)
     assert result.returncode == 0, (result.failures, result.exit_codes)
     reader = BagReader(tmp_path / name)
     return {topic: [m for _, m in reader.read_topic(topic)] for topic in TOPICS}, \

@@ -30,6 +30,7 @@ rclpy = pytest.importorskip("rclpy")
 from geometry_msgs.msg import AccelStamped, TwistStamped, Vector3Stamped, WrenchStamped  # noqa: E402
 from nav_msgs.msg import Odometry  # noqa: E402
 from nav_msgs.msg import Path as PathMsg  # noqa: E402
+from rclpy.context import Context  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 from rclpy.serialization import serialize_message  # noqa: E402
 from sensor_msgs.msg import JointState  # noqa: E402
@@ -405,7 +406,7 @@ def test_plant_bad_commands(context, cls):
         subs = callbacks(node)
         topic = ACTUATORS_COMMAND if cls is XAUVPlantNode else WRENCH_COMMAND
         cases = dict(faults_for(good))
-        for kind, fault in cases.items():
+        for fault in cases.values():
             bad = copy.deepcopy(good)
             fault(bad)
             subs[topic](bad)

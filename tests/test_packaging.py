@@ -32,7 +32,8 @@ def test_every_console_script_imports():
 def prefix(tmp_path_factory) -> Path:
     """A real (non-editable) install of the project into a fresh prefix."""
     target = tmp_path_factory.mktemp("prefix")
-    subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps", "--no-build-isolation", "--ignore-installed",
+    subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps", "--no-build-isolation",
+                    "--ignore-installed",
                     "--prefix", str(target), str(ROOT)], check=True, capture_output=True)
     return target
 

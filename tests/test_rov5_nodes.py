@@ -17,6 +17,7 @@ import pytest
 
 rclpy = pytest.importorskip("rclpy")
 
+from rclpy.context import Context  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 
 from controller_nodes.ndo import NDO, NDOConfig  # noqa: E402
@@ -95,7 +96,8 @@ def wire(context: Context, scenario: str, duration: float) -> tuple[Bus, dict[st
     nodes: dict[str, Any] = {
         "plant": ROV5PlantNode(context=context, parameter_overrides=overrides(plant_params)),
         "guidance": ROV5ReferenceNode(context=context, parameter_overrides=overrides(section(scenario, "guidance"))),
-        "controller": ROV5ControllerNode(context=context, parameter_overrides=overrides(section(scenario, "controller"))),
+        "controller": ROV5ControllerNode(context=context,
+                                         parameter_overrides=overrides(section(scenario, "controller"))),
     }
     if sc.uses_observer:
         nodes["observer"] = ROV5NDONode(context=context, parameter_overrides=overrides(section(scenario, "observer")))
@@ -260,7 +262,8 @@ def test_controller_without_observer_needs_no_estimate(context, method):
 
 
 def test_plant_node_applies_command_and_publishes_eq45_truth(context):
-    node = ROV5PlantNode(context=context, parameter_overrides=[Parameter("max_wrench", value=[0.0, 0.0, 50.0, 0.0, 0.0])])
+    node = ROV5PlantNode(context=context,
+                         parameter_overrides=[Parameter("max_wrench", value=[0.0, 0.0, 50.0, 0.0, 0.0])])
     try:
         odoms, truths = capture(node._odom_pub), capture(node._truth_pub)
         core = ROV5Plant(ROV5PlantConfig.from_parameters({"max_wrench": [0.0, 0.0, 50.0, 0.0, 0.0]}))

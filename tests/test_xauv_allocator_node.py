@@ -41,7 +41,8 @@ def make_node(context, **params):
 
 def capture(node):
     sent = []
-    node._pub.publish = lambda msg: sent.append(published_message(node._pub, msg))   # the node's only output besides diagnostics
+    # the node's only output besides diagnostics
+    node._pub.publish = lambda msg: sent.append(published_message(node._pub, msg))
     return sent
 
 

@@ -48,8 +48,10 @@ def test_first_and_second_step_by_hand() -> None:
     out = ctrl.step(0, STATE, CMD, RATES, FORCES)
     # first call: integrals 0, s = z
     zr, zq, zu = r - CMD[2], q - CMD[1], u - CMD[0]
-    tau_r = ir * (-fr - FORCES[2] / ir + RATES[2] - 0.01 * zr - 0.008 * _sigr(zr, 0.95) - 0.01 * zr - 2.0 * _sigr(zr, 0.95))
-    tau_q = iq * (-fq - FORCES[1] / iq + RATES[1] - 0.01 * zq - 0.008 * _sigr(zq, 0.98) - 0.01 * zq - 2.0 * _sigr(zq, 0.98))
+    tau_r = ir * (-fr - FORCES[2] / ir + RATES[2] - 0.01 * zr - 0.008 * _sigr(zr, 0.95)
+                  - 0.01 * zr - 2.0 * _sigr(zr, 0.95))
+    tau_q = iq * (-fq - FORCES[1] / iq + RATES[1] - 0.01 * zq - 0.008 * _sigr(zq, 0.98)
+                  - 0.01 * zq - 2.0 * _sigr(zq, 0.98))
     x_t = iu * (-fu - FORCES[0] / iu + RATES[0] - 0.01 * zu - 0.5 * _sigr(zu, 0.98) - 0.01 * zu - 4.5 * _sigr(zu, 0.98))
     assert_allclose((out.s_u, out.s_q, out.s_r), (zu, zq, zr), rtol=1e-15)
     assert_allclose((out.thrust, out.tau_q, out.tau_r), (x_t, tau_q, tau_r), rtol=1e-12)
@@ -58,7 +60,8 @@ def test_first_and_second_step_by_hand() -> None:
     s_r = zr + 0.01 * 0.02 * zr + 0.008 * 0.02 * _sigr(zr, 0.95)
     s_u = zu + 0.01 * 0.02 * zu + 0.5 * 0.02 * _sigr(zu, 0.98)
     assert_allclose((out2.s_r, out2.s_u), (s_r, s_u), rtol=1e-14)
-    tau_r2 = ir * (-fr - FORCES[2] / ir + RATES[2] - 0.01 * zr - 0.008 * _sigr(zr, 0.95) - 0.01 * s_r - 2.0 * _sigr(s_r, 0.95))
+    tau_r2 = ir * (-fr - FORCES[2] / ir + RATES[2] - 0.01 * zr - 0.008 * _sigr(zr, 0.95)
+                   - 0.01 * s_r - 2.0 * _sigr(s_r, 0.95))
     assert_allclose(out2.tau_r, tau_r2, rtol=1e-12)
 
 

@@ -335,7 +335,8 @@ def test_controller_rejections_are_counted_and_get_no_answer(context):
         assert node.health.rejected["disturbance/estimate"] == 2
         assert node.health.rejected["guidance/command_rate"] == 1
         assert node.health.rejected["odom"] == 1
-        assert all(math.isfinite(v) for v in (*frd_from_wrench_stamped(sent[-1])[0], *frd_from_wrench_stamped(sent[-1])[1]))
+        force, torque = frd_from_wrench_stamped(sent[-1])
+        assert all(math.isfinite(v) for v in (*force, *torque))
     finally:
         node.destroy_node()
 
@@ -387,7 +388,8 @@ def test_node_chain_reproduces_the_in_process_loop(context):
     nodes = (observer, guidance, controller, allocator)
     try:
         estimates, kins = capture(observer._estimate_pub), capture(observer._kinematic_pub)
-        refs, cmds, rates = capture(guidance._reference_pub), capture(guidance._command_pub), capture(guidance._rate_pub)
+        refs, cmds = capture(guidance._reference_pub), capture(guidance._command_pub)
+        rates = capture(guidance._rate_pub)
         wrenches, actuators = capture(controller._pub), capture(allocator._pub)
         states = []
         while plant.time_ns < 5_000_000_000:

@@ -113,7 +113,8 @@ def xauv_description_from_mapping(table: Mapping[str, Any]) -> XAUVDescription:
         raise ParameterError(msg)
     fins_in = required_entry(table, "fins", "")
     names = tuple(str(n) for n in required_entry(fins_in, "names", "fins."))
-    angles = tuple(math.radians(finite_entry(a, "fins.roll_angles_deg")) for a in required_entry(fins_in, "roll_angles_deg", "fins."))
+    angles = tuple(math.radians(finite_entry(a, "fins.roll_angles_deg"))
+                   for a in required_entry(fins_in, "roll_angles_deg", "fins."))
     if len(names) != 4 or len(angles) != 4 or len(set(names)) != 4:
         msg = f"vehicle description: 'fins' needs 4 distinct names and 4 roll angles, got {names} and {len(angles)}"
         raise ParameterError(msg)
@@ -123,7 +124,8 @@ def xauv_description_from_mapping(table: Mapping[str, Any]) -> XAUVDescription:
         x_position=finite_entry(required_entry(fins_in, "x_position", "fins."), "fins.x_position"),
         lift_coefficient=positive_entry(required_entry(fins_in, "lift_coefficient", "fins."), "fins.lift_coefficient"),
         max_angle=math.radians(positive_entry(required_entry(fins_in, "max_angle_deg", "fins."), "fins.max_angle_deg")),
-        max_rate=math.radians(positive_entry(required_entry(fins_in, "max_rate_deg_s", "fins."), "fins.max_rate_deg_s")),
+        max_rate=math.radians(positive_entry(required_entry(fins_in, "max_rate_deg_s", "fins."),
+                                             "fins.max_rate_deg_s")),
     )
     prop = required_entry(table, "propeller", "")
     description = XAUVDescription(

@@ -85,7 +85,8 @@ class XAUVDisturbance:
         return len(self.segment_ends) - 1
 
     @cached_property
-    def _terms_per_segment(self) -> tuple[tuple[tuple[float, float, float, float, float, float, float, int] | None, ...], ...]:
+    def _terms_per_segment(
+            self) -> tuple[tuple[tuple[float, float, float, float, float, float, float, int] | None, ...], ...]:
         """Per segment and channel: (coefficient / inertia, c0, a_s, w_s, a_c, w_c, a_q, square index),
         None where the coefficient is 0 (the plant's RK4 asks for D four times a step)."""
         segments = []
