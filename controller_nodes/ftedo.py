@@ -253,7 +253,7 @@ class XAUVObserver:
         for i, ch in enumerate(self.channels):
             mean = means[i] + thrust_part if i == 0 else means[i]
             out.append(ch.update(dt, mean, measured[i]))
-        self._prev_known = known  # type: ignore[assignment]
+        self._prev_known = known
         self._last_ns = stamp_ns
         return self._output(stamp_ns, out)
 

@@ -80,4 +80,4 @@ def law_spec(method: str) -> LawSpec:
 def make_law(method: str, parameters: Mapping[str, Any]) -> XAUVLaw:
     """A fresh core of ``method`` configured from the flat ``parameters`` mapping."""
     spec = law_spec(method)
-    return spec.core_class(spec.config_class.from_parameters(parameters))  # type: ignore[no-any-return]
+    return spec.core_class(spec.config_class.from_parameters(parameters))

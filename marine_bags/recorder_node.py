@@ -118,7 +118,7 @@ class RecorderNode(MarineNode):
     def _log_time(self, info: Any) -> int:
         """DDS receive time (system clock); with use_sim_time the sim time of the reception: the
         last ``/clock`` sample received before it (the node's clock until the first one)."""
-        if self.get_clock().ros_time_is_active:
+        if self.ros_clock().ros_time_is_active:
             return self._sim_time_ns if self._sim_time_ns is not None else self.get_clock().now().nanoseconds
         if isinstance(info, dict) and info.get("received_timestamp"):
             return int(info["received_timestamp"])

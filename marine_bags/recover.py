@@ -113,12 +113,12 @@ def recover_bag(bag_dir: str | os.PathLike[str], *, backup: bool = True, force: 
     for cid, ch in sorted(scan.channels.items()):
         channel_ids[cid] = writer.register_channel(ch.topic, ch.message_encoding, schema_ids.get(ch.schema_id, 0),
                                                    dict(ch.metadata))
-        schema = scan.schemas.get(ch.schema_id)
+        channel_schema = scan.schemas.get(ch.schema_id)
         try:
             qos = yaml.safe_load(ch.metadata.get("offered_qos_profiles", "")) or [default_qos()]
         except yaml.YAMLError:
             qos = [default_qos()]
-        topics.append({"name": ch.topic, "type": schema.name if schema else "", "qos": qos,
+        topics.append({"name": ch.topic, "type": channel_schema.name if channel_schema else "", "qos": qos,
                        "type_description_hash": ch.metadata.get("topic_type_hash", "")})
         counts[ch.topic] = 0
     start, end = 2**63 - 1, 0

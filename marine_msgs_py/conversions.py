@@ -128,14 +128,13 @@ def odometry_from_ned(
                      frd_to_flu(linear_frd), frd_to_flu(angular_frd), serialized)
 
 
-def _odometry(stamp_ns: int, frame_id: str, child_frame_id: str, position: Sequence[float],
-              quaternion_wxyz: Sequence[float], linear: Sequence[float], angular: Sequence[float],
+def _odometry(stamp_ns: int, frame_id: str, child_frame_id: str, position: Vec3,
+              quaternion_wxyz: Sequence[float], linear: Vec3, angular: Vec3,
               serialized: bool) -> Odometry | bytes:
     """Odometry (or its CDR bytes) with the given ENU/FLU values and zero covariances."""
     qw, qx, qy, qz = quaternion_wxyz
     if serialized:
-        return cdr.encode_odometry(stamp_ns, frame_id, child_frame_id, tuple(position), (qx, qy, qz, qw),
-                                   tuple(linear), tuple(angular))
+        return cdr.encode_odometry(stamp_ns, frame_id, child_frame_id, position, (qx, qy, qz, qw), linear, angular)
     msg = Odometry()
     msg.header.stamp = time_from_ns(stamp_ns)
     msg.header.frame_id = frame_id

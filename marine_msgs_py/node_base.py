@@ -15,13 +15,13 @@ from __future__ import annotations
 import functools
 import resource
 from collections.abc import Callable, Sequence
-from typing import Any
+from typing import Any, TypeVar, cast
 
 import rclpy
 import rclpy.logging
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
-from rclpy.clock import ClockType
+from rclpy.clock import ClockType, ROSClock
 from rclpy.executors import ExternalShutdownException
 from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
@@ -40,6 +40,8 @@ from marine_msgs_py.qos import diagnostics_qos
 from marine_msgs_py.topics import DIAGNOSTICS
 
 __all__ = ["MarineNode", "log_cpu_time", "published_message", "run_node"]
+
+NodeT = TypeVar("NodeT", bound="MarineNode")
 
 
 def _describe(spec: ParameterSpec) -> str:
@@ -83,14 +85,18 @@ class MarineNode(Node):
         The clock still reads sim time and ``use_sim_time`` stays true; only the second delivery
         per step, to rclpy's time source, is saved (docs/DEVIATIONS.md, time protocol).
         """
-        if not self.get_clock().ros_time_is_active:
+        if not self.ros_clock().ros_time_is_active:
             return False
         self._time_source.detach_node()   # rclpy's TimeSource of this node: its /clock subscription goes
         return True
 
     def set_sim_time(self, stamp_ns: int) -> None:
         """Set the node's ROS clock to ``stamp_ns`` (what rclpy's time source does on each /clock)."""
-        self.get_clock().set_ros_time_override(Time(nanoseconds=stamp_ns, clock_type=ClockType.ROS_TIME))
+        self.ros_clock().set_ros_time_override(Time(nanoseconds=stamp_ns, clock_type=ClockType.ROS_TIME))
+
+    def ros_clock(self) -> ROSClock:
+        """The node's clock, a ROSClock (rclpy's Node always makes one; ``get_clock`` is typed as Clock)."""
+        return cast(ROSClock, self.get_clock())
 
     # --- guarded callbacks ------------------------------------------------------------------
     def create_subscription(self, msg_type: Any, topic: str, callback: Callable[..., None], qos_profile: Any,
@@ -118,11 +124,10 @@ class MarineNode(Node):
             callback(msg)
         return self.create_subscription(msg_type, topic, on_data, qos_profile, raw=True)
 
-    def create_timer(self, timer_period_sec: float, callback: Callable[[], None] | None, *args: Any,
+    def create_timer(self, timer_period_sec: float, callback: Callable[[], None], *args: Any,
                      **kwargs: Any) -> Any:
         """``Node.create_timer`` with the callback guarded (see :meth:`guard`)."""
-        guarded = self.guard(callback, "timer") if callback is not None else None
-        return super().create_timer(timer_period_sec, guarded, *args, **kwargs)
+        return super().create_timer(timer_period_sec, self.guard(callback, "timer"), *args, **kwargs)
 
     def guard(self, callback: Callable[..., Any], source: str) -> Callable[..., Any]:
         """``callback`` that logs and counts any exception instead of ending the node (same signature)."""
@@ -187,18 +192,19 @@ class MarineNode(Node):
             self.done.set_result(result)
 
 
-def run_node(factory: Callable[[], MarineNode], args: Sequence[str] | None = None, *,
-             spin: Callable[[MarineNode], int] | None = None, ros_signal_handlers: bool = True) -> int:
+def run_node(factory: Callable[[], NodeT], args: Sequence[str] | None = None, *,
+             spin: Callable[[NodeT], int] | None = None, ros_signal_handlers: bool = True) -> int:
     """Create the node, ``spin`` it (default: an EventsExecutor until the node is done or shut
     down; returns the exit code), clean up; return the exit code (2 for invalid parameters).
 
     ``ros_signal_handlers=False`` leaves SIGINT/SIGTERM to handlers the caller installed.
     """
+    argv = None if args is None else list(args)
     if ros_signal_handlers:
-        rclpy.init(args=args)
+        rclpy.init(args=argv)
     else:
-        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    node: MarineNode | None = None
+        rclpy.init(args=argv, signal_handler_options=SignalHandlerOptions.NO)
+    node: NodeT | None = None
     code = 0
     try:
         node = factory()

@@ -226,7 +226,7 @@ def run_inprocess(scenario: str | Path, *, duration: float | None = None) -> Run
     path = find_scenario(scenario)
     loop = XAUVLoop.from_file(path)
     recorder = _SurfaceRecorder(loop.controller)
-    loop.controller = recorder  # type: ignore[assignment]
+    loop.controller = recorder
     rec = loop.run(duration)
     a = rec.arrays()
     t, state = a["t"], a["state"]
@@ -285,6 +285,8 @@ def _replay_surfaces(path: str | Path, t_odom_ns: np.ndarray) -> tuple[np.ndarra
         slot = rows[stamp]
         if len(slot) == 4:
             out = law.step(stamp, slot["state"], slot["command"], slot["rates"], slot["estimate"])
+            if not (hasattr(out, "s_u") and hasattr(out, "s_q") and hasattr(out, "s_r")):
+                return None, f"method {params.get('method', 'fttsmc')!r} has no sliding surfaces s_u, s_q, s_r"
             surfaces[stamp] = (out.s_u, out.s_q, out.s_r)
     if not surfaces:
         return None, "no stamp with all four controller inputs"

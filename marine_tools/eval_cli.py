@@ -378,7 +378,7 @@ class RunResult:
 def _window_for(run: RunData, window: tuple[float, float] | None) -> tuple[float, float] | None:
     if window is not None:
         return window
-    if run.kind == "xauv" and run.case in SEED002_CASE_WINDOWS:
+    if run.kind == "xauv" and run.case is not None and run.case in SEED002_CASE_WINDOWS:
         return SEED002_CASE_WINDOWS[run.case]
     return None
 
@@ -399,7 +399,7 @@ def evaluate_run(run: RunData, *, window: tuple[float, float] | None = None, ban
         if run.case == "2":
             paper = dict(SEED002_TABLE8[run.method])
             label = f"seed 002 Table 8, {run.method}"
-        elif run.case in SEED002_TABLE6:
+        elif run.case is not None and run.case in SEED002_TABLE6:
             paper = dict(SEED002_TABLE6[run.case])
             label = f"seed 002 Table 6, Case {run.case}"
         else:

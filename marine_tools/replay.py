@@ -155,10 +155,11 @@ def _float_equal(a: float, b: float, tolerance: float) -> bool:
     return _DOUBLE.pack(a) == _DOUBLE.pack(b)
 
 
-_FIELDS: dict[type, tuple[str, ...]] = {}
+_FIELDS: dict[Any, tuple[str, ...]] = {}
 
 
-def _fields(cls: type) -> tuple[str, ...]:
+def _fields(cls: Any) -> tuple[str, ...]:
+    """Field names of a generated ROS message class."""
     names = _FIELDS.get(cls)
     if names is None:
         names = tuple(cls.get_fields_and_field_types())
@@ -389,7 +390,7 @@ def replay_node(bag: str | Path | BagReader, node: str, *, tolerance: float = 0.
         inputs.sort(key=lambda x: (x[0], x[1]))
         capture = _Capture(expected, tolerance)
         for pub in instance.publishers:
-            pub.publish = capture.publisher(pub, fqn)   # type: ignore[method-assign]
+            pub.publish = capture.publisher(pub, fqn)
         if isinstance(instance, LockstepPlantNode):
             _start_plant(instance)
         for _, _, topic, (msg, data) in inputs:

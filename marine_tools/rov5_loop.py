@@ -232,11 +232,12 @@ def run_loop(scenario: ROV5Scenario, *, duration: float | None = None) -> LoopRe
 
 def save_result(result: LoopResult, path: str | Path) -> None:
     """Write a run to an ``.npz`` file (what ``marine-rov5-report --from-dir`` reads)."""
-    np.savez_compressed(
-        path, scenario=result.scenario, method=result.method, t=result.t, eta=result.eta, nu=result.nu,
-        eta_r=result.eta_r, wrench=result.wrench, estimate=result.estimate, truth=result.truth,
+    arrays: dict[str, Any] = {
+        "scenario": result.scenario, "method": result.method, "t": result.t, "eta": result.eta, "nu": result.nu,
+        "eta_r": result.eta_r, "wrench": result.wrench, "estimate": result.estimate, "truth": result.truth,
         **{f"step_ns_{k}": v for k, v in result.step_ns.items()},
-    )
+    }
+    np.savez_compressed(path, **arrays)
 
 
 def load_result(path: str | Path) -> LoopResult:

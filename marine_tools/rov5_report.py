@@ -113,9 +113,9 @@ def format_report(results: Mapping[str, LoopResult], *, extra: Mapping[str, Loop
         lines.append("")
         lines.append("Variants of NDOB-BFTSMC (sat: plant and controller clip |tau_i|; kappa: kappa_eta scaled),"
                      " beside the paper's NDOB-BFTSMC column")
-        paper = {metric: PAPER_TABLE1[metric]["NDOB-BFTSMC"] for metric in ("IAE", "RMSE")}
+        paper_ndob = {metric: PAPER_TABLE1[metric]["NDOB-BFTSMC"] for metric in ("IAE", "RMSE")}
         for metric in ("IAE", "RMSE"):
-            lines.append(f"{metric + ' paper':<24}" + "".join(_fmt(x) for x in paper[metric]))
+            lines.append(f"{metric + ' paper':<24}" + "".join(_fmt(x) for x in paper_ndob[metric]))
             for m, r in extra.items():
                 rm = error_metrics(r.t, r.error)[metric]
                 lines.append(f"{metric + ' ' + m:<24}" + "".join(_fmt(float(x)) for x in rm))

@@ -44,6 +44,8 @@ _ZERO5: Vector5 = (0.0, 0.0, 0.0, 0.0, 0.0)
 class ROV5PlantNode(LockstepPlantNode):
     """The seed 004 plant node; see the module docstring."""
 
+    plant: ROV5Plant
+
     FAIL_SAFE_TEXT = "zero wrench"
     COMMAND_LABEL = "wrench command"
 

@@ -57,6 +57,8 @@ def parse_actuator_command(
 class XAUVPlantNode(LockstepPlantNode):
     """The XAUV plant node; see the module docstring and :mod:`plant_sim_node.lockstep_plant`."""
 
+    plant: XAUVPlant
+
     FAIL_SAFE_TEXT = "zero thrust, fins neutral"
     COMMAND_LABEL = "actuator command"
 

@@ -26,9 +26,8 @@ class XAUVModel:
         h = description.hydro
         m = description.mass
         self._m = m
-        self.input_gains: tuple[float, float, float, float, float] = tuple(
-            1.0 / inertia for inertia in description.inertias
-        )  # g_u, g_v, g_w, g_q, g_r of eq. (9)
+        i_u, i_v, i_w, i_q, i_r = description.inertias
+        self.input_gains = (1.0 / i_u, 1.0 / i_v, 1.0 / i_w, 1.0 / i_q, 1.0 / i_r)  # g_u, g_v, g_w, g_q, g_r of eq. (9)
         self._x_wq = h["X_wq"] - m
         self._x_vr = h["X_vr"] + m
         self._y_ur = h["Y_ur"] - m
