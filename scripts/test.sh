@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Set up .venv and run the whole test suite (unit, node, multi-process lock-step, packaging).
+# Set up .venv, lint and type-check (ruff, mypy: configured in pyproject.toml), then run the whole test
+# suite (unit, node, multi-process lock-step, packaging).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
@@ -7,4 +8,6 @@ bash scripts/setup.sh
 . .venv/bin/activate
 export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
 export RMW_IMPLEMENTATION=rmw_fastrtps_cpp
+ruff check .
+mypy
 python -m pytest "$@"
