@@ -1,0 +1,75 @@
+"""Regression of the README's headline figures ('What we measured'), computed in process.
+
+A refactor that changes a result by more than float noise fails here: the figures are compared
+with the values measured on the refactor's starting point (``rtol`` 1e-9), and their rounding
+with the figures the README prints.  A 1 % change of one controller gain moves them by far more
+than that (checked by hand when these values were recorded: ``k12`` 4.5 -> 4.545 of seed 002 and
+``bftsmc.k[0]`` 30 -> 30.3 of seed 004 both fail).  The in-process loops give the lock-step ROS
+run's numbers bit for bit (tests/test_xauv_lockstep.py, tests/test_rov5_lockstep.py), so these
+are also the figures of the lock-step bags.
+
+Cost: 15 000 Case 2 steps and 62 833 seed 004 steps, a few seconds on an idle machine.  The two
+run helpers are the only place that knows the loops' API.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+import pytest
+
+from marine_tools import evaluation, rov5_loop
+from marine_tools.xauv_loop import XAUVLoop, steady_state_mae
+
+#: Relative tolerance against the recorded values: float noise only.
+RTOL = 1e-9
+
+#: seed 002 Case 2 (scenarios/xauv_case2.yaml), 300 s: MAE of x_e, y_e, z_e (m) over 50-300 s
+CASE2_MAE = (3.32049032093958e-05, 0.0005327468045561057, 0.00023757486498069796)
+CASE2_MAE_README = (3.3e-5, 5.3e-4, 2.4e-4)
+
+#: seed 004 NDOB-BFTSMC (scenarios/rov5_ndob.yaml, the whole 628.32 s run): RMSE of e1 = eta - eta_r
+#: for x, y, z (m), theta, psi (rad), RMSE = sqrt(ISE / T) (marine_tools.evaluation.rmse)
+NDOB_RMSE = (2.8856314900815747e-05, 2.303140195656348e-06, 0.010065902713175328, 0.001673052438155675,
+             0.001674706710356346)
+NDOB_RMSE_README = (2.9e-5, 2.3e-6, 0.010, 0.0017, 0.0017)
+
+
+def case2_mae(**overrides: Mapping[str, Any]) -> tuple[float, float, float]:
+    """Steady-state MAE (x_e, y_e, z_e) of the 300 s Case 2 run; ``overrides`` = {section: {name: value}}."""
+    record = XAUVLoop.from_file("xauv_case2", **overrides).run(300.0)
+    return steady_state_mae(record, 50.0, 300.0)
+
+
+def ndob_rmse(**overrides: Mapping[str, Any]) -> tuple[float, ...]:
+    """Whole-run RMSE (x, y, z, theta, psi) of the seed 004 NDOB-BFTSMC scenario; ``overrides`` as above."""
+    scenario = rov5_loop.load_scenario("rov5_ndob")
+    sections = {name: {**values, **overrides.get(name, {})} for name, values in scenario.sections.items()}
+    result = rov5_loop.run_loop(dataclasses.replace(scenario, sections=sections))
+    assert result.t[-1] == pytest.approx(628.32)
+    return tuple(float(v) for v in evaluation.rmse(result.t, result.error))
+
+
+def two_significant(values: tuple[float, ...]) -> tuple[float, ...]:
+    return tuple(float(f"{v:.2g}") for v in values)
+
+
+def check_case2(mae: tuple[float, ...]) -> None:
+    np.testing.assert_allclose(mae, CASE2_MAE, rtol=RTOL, atol=0.0)
+    assert two_significant(mae) == CASE2_MAE_README
+
+
+def check_ndob(rmse: tuple[float, ...]) -> None:
+    np.testing.assert_allclose(rmse, NDOB_RMSE, rtol=RTOL, atol=0.0)
+    assert two_significant(rmse) == NDOB_RMSE_README
+
+
+def test_case2_steady_state_mae_is_unchanged() -> None:
+    check_case2(case2_mae())
+
+
+def test_ndob_bftsmc_table1_rmse_is_unchanged() -> None:
+    check_ndob(ndob_rmse())
