@@ -20,37 +20,26 @@ import subprocess
 import threading
 import time
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import pytest
+import rclpy
 import yaml
+from geometry_msgs.msg import WrenchStamped
+from rclpy.context import Context
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import JointState
+from waiting import wait_until
 
-rclpy = pytest.importorskip("rclpy")
-
-from rclpy.context import Context  # noqa: E402
-from rclpy.executors import SingleThreadedExecutor  # noqa: E402
-from rclpy.qos import QoSProfile, ReliabilityPolicy  # noqa: E402
-from geometry_msgs.msg import WrenchStamped  # noqa: E402
-from sensor_msgs.msg import JointState  # noqa: E402
-from rosgraph_msgs.msg import Clock  # noqa: E402
-
-from marine_bags.reader import BagReader, check_bag  # noqa: E402
+from marine_bags.reader import BagReader, check_bag
 
 pytestmark = pytest.mark.ros
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "scripts" / "run_scenario.sh"
 DOMAIN = int(os.environ["ROS_DOMAIN_ID"])
-
-
-def wait_for(predicate: Callable[[], Any], timeout: float, what: str) -> Any:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        value = predicate()
-        if value:
-            return value
-        time.sleep(0.02)
-    raise AssertionError(f"timed out after {timeout} s waiting for {what}")
 
 
 def processes_with(marker: str) -> dict[int, str]:
@@ -134,6 +123,12 @@ def scenario_copy(tmp_path: Path, name: str, changes: dict[str, dict[str, Any]])
     return path
 
 
+def thrusts_after(probe: Probe, since: float, count: int) -> list[float] | None:
+    """Applied thrusts received after wall time ``since``, once there are ``count`` of them."""
+    after = [t for w, t, _ in probe.applied if w > since]
+    return after if len(after) >= count else None
+
+
 @pytest.fixture
 def probe():
     p = Probe()
@@ -147,29 +142,32 @@ def test_realtime_controller_kill_fail_safe_and_restart(tmp_path, probe):
     proc = start(scenario, logs, "--realtime", "--duration", "14")
     restarted: subprocess.Popen[bytes] | None = None
     try:
-        wait_for(lambda: sum(1 for _, thrust, _ in probe.applied if thrust > 0.5) > 50, 30, "closed-loop thrust")
+        wait_until(lambda: sum(1 for _, thrust, _ in probe.applied if thrust > 0.5) > 50, timeout=30,
+                   what="closed-loop thrust")
         pid = node_pid(str(logs), "xauv_controller")
         cmdline = (Path(f"/proc/{pid}/cmdline").read_bytes().split(b"\0"))[:-1]
         environ = dict(kv.split(b"=", 1) for kv in Path(f"/proc/{pid}/environ").read_bytes().split(b"\0") if b"=" in kv)
         t_kill = time.monotonic()
         os.kill(pid, signal.SIGKILL)
-        zero = wait_for(lambda: next((a for a in probe.applied if a[0] > t_kill and a[1] == 0.0), None), 5,
-                        "zero thrust after the kill")
+        zero = wait_until(lambda: next((a for a in probe.applied if a[0] > t_kill and a[1] == 0.0), None), timeout=5,
+                          what="zero thrust after the kill")
         latency = zero[0] - t_kill
         last_live = max(s for w, t, s in probe.applied if w <= t_kill)
         print(f"\nfail-safe latency after kill -9 of the controller: {latency * 1e3:.0f} ms "
               f"(command_timeout 0.5 s); last commanded step {last_live * 1e-9:.2f} s")
         assert latency < 0.5 + 0.3
-        time.sleep(1.0)
+        # the fail-safe holds: 50 more steps (1 s at 50 Hz) all at zero thrust before the restart
+        held = wait_until(lambda: thrusts_after(probe, zero[0], 50), timeout=5, what="50 steps after the fail-safe")
+        assert all(t == 0.0 for t in held)
         t_restart = time.monotonic()
         restarted = subprocess.Popen(cmdline, env={k.decode(): v.decode() for k, v in environ.items()},
                                      stdout=(tmp_path / "restarted.log").open("wb"), stderr=subprocess.STDOUT)
-        back = wait_for(lambda: next((a for a in probe.applied if a[0] > t_restart and a[1] > 0.5), None), 20,
-                        "thrust after the restart")
+        back = wait_until(lambda: next((a for a in probe.applied if a[0] > t_restart and a[1] > 0.5), None),
+                          timeout=20, what="thrust after the restart")
         print(f"restarted controller took over after {back[0] - t_restart:.2f} s (process start included)")
-        time.sleep(1.0)
-        tail = [t for w, t, _ in probe.applied if w > back[0] + 0.5]
-        assert tail and sum(1 for t in tail if t > 0.5) > 0.8 * len(tail)   # the loop runs again
+        tail = wait_until(lambda: thrusts_after(probe, back[0] + 0.5, 25), timeout=10,
+                          what="25 steps after the takeover")
+        assert sum(1 for t in tail if t > 0.5) > 0.8 * len(tail)   # the loop runs again
         # the observer kept estimating through the fault: after the restart its surge estimate
         # matches the applied disturbance (about 1.5 N, swinging by 0.6 N) as closely as before
         after = sorted(s for s in probe.estimate if s in probe.truth and s > back[2])
@@ -196,12 +194,12 @@ def test_lockstep_hung_controller_aborts_plant_with_3(tmp_path, probe):
     proc = start(scenario, logs)
     pid = None
     try:
-        wait_for(lambda: probe.clock > 2.0, 30, "the run to start")
+        wait_until(lambda: probe.clock > 2.0, timeout=30, what="the run to start")
         pid = node_pid(str(logs), "standin_controller")
         os.kill(pid, signal.SIGSTOP)
         t_stop = time.monotonic()
         plant = node_pid(str(logs), "xauv_plant")
-        wait_for(lambda: plant not in processes_with(str(logs)), 10, "the plant to abort")
+        wait_until(lambda: plant not in processes_with(str(logs)), timeout=10, what="the plant to abort")
         print(f"\nlock-step abort {time.monotonic() - t_stop:.2f} s after the controller hung (timeout 1.5 s)")
         os.kill(pid, signal.SIGCONT)       # lets it take the launcher's SIGINT
         out, _ = proc.communicate(timeout=30)
@@ -224,7 +222,7 @@ def test_recorder_sigkill_bag_recovers_to_last_flush(tmp_path, probe):
                                                           "recorder": {"chunk_size": 65536}})
     proc = start(scenario, logs, "--bag", str(bag))
     try:
-        wait_for(lambda: probe.clock > 20.0, 40, "20 s of sim time")
+        wait_until(lambda: probe.clock > 20.0, timeout=40, what="20 s of sim time")
         os.kill(node_pid(str(logs), "recorder"), signal.SIGKILL)
         steps_sent = int(probe.clock / 0.02) + 1
         out, _ = proc.communicate(timeout=30)
@@ -250,7 +248,7 @@ def test_sigint_to_run_scenario_stops_everything_and_closes_the_bag(tmp_path, pr
     scenario = scenario_copy(tmp_path, "xauv_open_loop", {"plant": {"duration": 600.0}})
     proc = start(scenario, logs, "--bag", str(bag))
     try:
-        wait_for(lambda: probe.clock > 5.0, 40, "5 s of sim time")
+        wait_until(lambda: probe.clock > 5.0, timeout=40, what="5 s of sim time")
         assert len(processes_with(str(logs))) >= 4        # bash -> python launcher, plant, controller, recorder
         proc.send_signal(signal.SIGINT)
         out, _ = proc.communicate(timeout=40)
