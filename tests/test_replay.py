@@ -76,6 +76,10 @@ CHANGES = {
 }
 
 
+#: Replay without comparing diagnostics: the bag's /diagnostics read under another name.
+NOT_COMPARED = {"/diagnostics": "/recorded_diagnostics"}
+
+
 def test_every_node_of_the_recorded_scenarios_is_covered(bags: dict[str, Path]) -> None:
     for name, path in bags.items():
         with BagReader(path) as reader:
@@ -104,13 +108,16 @@ def test_a_parameter_changed_by_one_percent_is_caught(bags: dict[str, Path], tmp
     result = replay_node(bags[scenario], node, params=params)
     assert not result.ok
     assert result.mismatched > 0
-    first = result.first
-    assert first is not None and first.kind == "value" and first.field
-    assert first.expected != first.actual
-    assert first.topic == topic, first.describe()
-    with BagReader(bags[scenario]) as reader:
+    # /diagnostics is volatile: whether the bag caught a node's diagnostics of stamp 0 varies from one
+    # recording to the next, so the first divergence is asserted among the data outputs, with the
+    # recorded diagnostics renamed away (not compared)
+    with BagReader(bags[scenario], topic_map=NOT_COMPARED) as reader:
         assert reader.counts()[topic] > 0
-    again = replay_node(bags[scenario], node, params=params, tolerance=0.0)
+        first = replay_node(reader, node, params=params).first
+        assert first is not None and first.kind == "value" and first.field
+        assert first.expected != first.actual
+        assert first.topic == topic, first.describe()
+        again = replay_node(reader, node, params=params, tolerance=0.0)
     assert again.first == first                           # deterministic: the same first divergence
 
 
