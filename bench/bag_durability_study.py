@@ -19,7 +19,7 @@ import subprocess
 import sys
 import tempfile
 import time
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 # no DDS traffic here, but keep any rclpy use local and on the fast RMW
@@ -31,7 +31,7 @@ N_MESSAGES = 5000
 FLIPS = 150
 
 
-@lru_cache(maxsize=None)
+@cache
 def _odometry(i: int) -> bytes:
     from nav_msgs.msg import Odometry
     from rclpy.serialization import serialize_message
@@ -65,7 +65,7 @@ def child(kind: str, out: Path, count: int) -> None:
     elif kind == "mcap":
         from mcap.writer import Writer as McapWriter
         out.mkdir(parents=True)
-        stream = open(out / f"{out.name}_0.mcap", "wb")  # noqa: SIM115 - killed, never closed
+        stream = open(out / f"{out.name}_0.mcap", "wb")
         writer = McapWriter(stream, chunk_size=128 * 1024)
         writer.start(profile="ros2", library="study")
         schema = writer.register_schema("nav_msgs/msg/Odometry", "ros2msg", b"")

@@ -18,9 +18,11 @@ from pathlib import Path
 from marine_tools.chain import StageTimes
 from marine_tools.xauv_loop import XAUVLoop
 
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("scenario", nargs="?", default=str(Path(__file__).resolve().parents[1] / "scenarios/xauv_case2.yaml"))
+    parser.add_argument("scenario", nargs="?",
+                        default=str(Path(__file__).resolve().parents[1] / "scenarios/xauv_case2.yaml"))
     parser.add_argument("--duration", type=float, default=60.0)
     args = parser.parse_args()
 

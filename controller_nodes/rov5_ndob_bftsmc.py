@@ -11,8 +11,9 @@ between stamps.  No rclpy here.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any
 
 from controller_nodes.rov5_tracking import (
     ROV5ControllerConfig,
@@ -58,7 +59,7 @@ class BFTSMCGains:
         check_positive("bftsmc.mu_eta", self.mu_eta)
 
     @classmethod
-    def from_resolved(cls, p: Mapping[str, Any]) -> "BFTSMCGains":
+    def from_resolved(cls, p: Mapping[str, Any]) -> BFTSMCGains:
         """From resolved ``bftsmc.*`` parameters (checked in ``__post_init__``)."""
         vectors = {field: vector_parameter(p, name, 5) for field, name in _FIELDS}
         return cls(mu_eta=p["bftsmc.mu_eta"], **vectors)

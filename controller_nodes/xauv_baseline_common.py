@@ -22,7 +22,8 @@ I_zz - N_rdot), so ``tau = inertia * acceleration``.  No rclpy here.
 from __future__ import annotations
 
 import math
-from typing import NamedTuple, Sequence
+from collections.abc import Sequence
+from typing import NamedTuple
 
 from marine_msgs_py.mathutils import finite_vector
 from marine_msgs_py.stamps import StampOrder

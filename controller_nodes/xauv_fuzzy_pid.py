@@ -25,23 +25,33 @@ no sliding surface: the ``s_*`` outputs are 0.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import yaml
 
 from controller_nodes.contracts import ControlOutput
 from controller_nodes.xauv_baseline_common import (
-    AXES, RateErrorIntegral, StepGate, Triple, actuator_limits, axis_inputs,
+    AXES,
+    RateErrorIntegral,
+    StepGate,
+    Triple,
+    actuator_limits,
+    axis_inputs,
 )
-from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import sat
 from marine_msgs_py.parameters import (
-    ParameterSpec, check_entries, resolve_parameters, vector_parameter, vehicle_file_parameter,
+    ParameterSpec,
+    check_entries,
+    resolve_parameters,
+    vector_parameter,
+    vehicle_file_parameter,
 )
+from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = [
@@ -219,7 +229,7 @@ class XAUVFuzzyPIDConfig:
                     raise ParameterError(msg)
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVFuzzyPIDConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVFuzzyPIDConfig:
         """Build from a flat parameter mapping (checked in ``__post_init__``)."""
         p = resolve_parameters(FUZZY_PID_PARAMETERS, given)
         k0 = tuple(vector_parameter(p, f"{k}0", AXES) for k in GAIN_OUTPUTS)

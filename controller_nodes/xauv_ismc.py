@@ -25,19 +25,30 @@ current |s|, then tau with the updated rho.
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 from controller_nodes.contracts import ControlOutput
 from controller_nodes.xauv_baseline_common import (
-    AXES, AxisInputs, RateErrorIntegral, StepGate, Triple, actuator_limits, axis_inputs,
+    AXES,
+    AxisInputs,
+    RateErrorIntegral,
+    StepGate,
+    Triple,
+    actuator_limits,
+    axis_inputs,
 )
-from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import sat
 from marine_msgs_py.parameters import (
-    ParameterSpec, check_entries, resolve_parameters, vector_parameter, vehicle_file_parameter,
+    ParameterSpec,
+    check_entries,
+    resolve_parameters,
+    vector_parameter,
+    vehicle_file_parameter,
 )
+from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = ["ISMC_PARAMETERS", "XAUVISMC", "XAUVISMCConfig"]
@@ -83,7 +94,7 @@ class XAUVISMCConfig:
                 raise ParameterError(msg)
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVISMCConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVISMCConfig:
         """Build from a flat parameter mapping (checked in ``__post_init__``)."""
         p = resolve_parameters(ISMC_PARAMETERS, given)
         return cls(

@@ -20,8 +20,9 @@ A later consistent sample (within ``max_jump`` of the prediction) clears the hol
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, NamedTuple, Sequence
+from typing import Any, NamedTuple
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_vector
@@ -50,7 +51,7 @@ class TargetMonitorConfig:
     PARAMETERS = MONITOR_PARAMETERS
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "TargetMonitorConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> TargetMonitorConfig:
         """Build from a flat mapping; the fail-safe timeout must not be shorter than the stale one."""
         p = resolve_parameters(MONITOR_PARAMETERS, given)
         if p["target.fail_safe_after"] < p["target.stale_after"]:

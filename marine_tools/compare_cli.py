@@ -33,15 +33,16 @@ from __future__ import annotations
 
 import argparse
 import sys
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 
 from marine_tools.evaluation import fin_energy, mae, propulsion_energy, serret_frenet_errors, variance
+from marine_tools.paper_tables import SEED002_CASE_WINDOWS, SEED002_CHANNELS, SEED002_METHODS, SEED002_TABLE8
 from marine_tools.registry import get_vehicle
-from marine_tools.paper_tables import SEED002_CHANNELS, SEED002_CASE_WINDOWS, SEED002_METHODS, SEED002_TABLE8
 
 __all__ = [
     "RunArrays", "Table8Row", "compare", "energy_table", "format_table8", "main",
@@ -222,7 +223,7 @@ def run_inprocess(scenario: str | Path, *, duration: float | None = None) -> Run
     path = find_scenario(scenario)
     loop = XAUVLoop.from_file(path)
     recorder = _SurfaceRecorder(loop.controller)
-    loop.controller = recorder  # type: ignore[assignment]
+    loop.controller = recorder
     rec = loop.run(duration)
     a = rec.arrays()
     t, state = a["t"], a["state"]
@@ -246,7 +247,10 @@ def _replay_surfaces(path: str | Path, t_odom_ns: np.ndarray) -> tuple[np.ndarra
     from marine_bags import BagReader
     from marine_msgs_py import topics as T
     from marine_msgs_py.conversions import (
-        frd_from_twist_stamped, frd_from_wrench_stamped, ns_from_time, xauv_state_from_odometry,
+        frd_from_twist_stamped,
+        frd_from_wrench_stamped,
+        ns_from_time,
+        xauv_state_from_odometry,
     )
     from marine_msgs_py.parameters import flatten_parameters
     with BagReader(path) as bag:
@@ -279,6 +283,8 @@ def _replay_surfaces(path: str | Path, t_odom_ns: np.ndarray) -> tuple[np.ndarra
         if len(slot) == 4:
             out = law.step(stamp, state=slot["state"], command=slot["command"], command_rates=slot["rates"],
                            estimate_forces=slot["estimate"])
+            if not (hasattr(out, "s_u") and hasattr(out, "s_q") and hasattr(out, "s_r")):
+                return None, f"method {params.get('method', 'fttsmc')!r} has no sliding surfaces s_u, s_q, s_r"
             surfaces[stamp] = (out.s_u, out.s_q, out.s_r)
     if not surfaces:
         return None, "no stamp with all four controller inputs"

@@ -7,12 +7,12 @@ import signal
 import subprocess
 import sys
 import textwrap
-import time
 from pathlib import Path
 
 import pytest
 from mcap.reader import make_reader
 from rclpy.serialization import serialize_message
+from waiting import wait_until
 
 from marine_bags.errors import BagError
 from marine_bags.msgdefs import message_definition, type_hash
@@ -38,7 +38,7 @@ def _domain() -> int:
     return 1 + (os.getpid() + 37) % 100
 
 
-def _odom(i: int):  # noqa: ANN202
+def _odom(i: int):
     from nav_msgs.msg import Odometry
     msg = Odometry()
     msg.header.stamp.sec, msg.header.stamp.nanosec = i // 10, (i % 10) * 100_000_000
@@ -48,7 +48,7 @@ def _odom(i: int):  # noqa: ANN202
     return msg
 
 
-def _write_sample(path: Path, n: int = 300, **kwargs) -> None:  # noqa: ANN003
+def _write_sample(path: Path, n: int = 300, **kwargs) -> None:
     from geometry_msgs.msg import WrenchStamped
     from rosgraph_msgs.msg import Clock
     from sensor_msgs.msg import JointState
@@ -155,7 +155,8 @@ def test_topic_map_missing_metadata_and_unknown_type(tmp_path: Path) -> None:
         channel = writer.register_channel("/bar", "cdr", schema)
         writer.add_message(channel, 1, b"\x00\x01\x00\x00\x05\x00\x00\x00", 1)
         writer.finish()
-    with BagReader(path) as bag, pytest.raises(BagError, match=r"foreign\.mcap: topic '/bar': unknown message type 'foo_msgs/msg/Bar'"):
+    unknown = r"foreign\.mcap: topic '/bar': unknown message type 'foo_msgs/msg/Bar'"
+    with BagReader(path) as bag, pytest.raises(BagError, match=unknown):
         bag.read_topic("/bar")
     assert issubclass(BagError, MarineError)
 
@@ -191,7 +192,7 @@ def test_flipped_byte_is_detected(tmp_path: Path, where: float) -> None:
 
 # ------------------------------------------------------------------------------- processes
 _WRITER = textwrap.dedent("""
-    import sys, time
+    import sys
     from rclpy.serialization import serialize_message
     from nav_msgs.msg import Odometry
     from marine_bags.writer import BagWriter, install_stop_handlers
@@ -208,7 +209,7 @@ _WRITER = textwrap.dedent("""
         if i == n:
             print("written", i, flush=True)
     if mode == "kill":
-        time.sleep(60)
+        stop.wait(60)   # the test kills it in this wait
     bag.close()
     print("closed", i, flush=True)
 """)
@@ -291,11 +292,12 @@ def test_recorder_node_records_a_publisher(tmp_path: Path, monkeypatch: pytest.M
         pubs = {"odom": node.create_publisher(type(_odom(0)), "odom", qos),
                 "/clock": node.create_publisher(Clock, "/clock", qos),
                 "joint_states": node.create_publisher(JointState, "joint_states", qos)}
-        deadline = time.monotonic() + 20
-        while any(p.get_subscription_count() == 0 for p in pubs.values()):
-            assert time.monotonic() < deadline, "recorder did not subscribe"
+
+        def subscribed() -> bool:
             assert rec.poll() is None, rec.communicate()[1]
-            time.sleep(0.05)
+            return all(p.get_subscription_count() > 0 for p in pubs.values())
+
+        wait_until(subscribed, timeout=20, what="the recorder to subscribe")
         for i in range(100):
             clock = Clock()
             clock.clock.sec = i

@@ -9,7 +9,8 @@ of calls made per core is counted in :data:`CALLS` (docs/FAULTS.md quotes it).
 from __future__ import annotations
 
 import math
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -102,8 +103,15 @@ def test_xauv_plant_fuzz():
     garbage()
 
 
+#: A finite |X| |Y| |Z| |M| |N| limit (N, N m) for the seed 004 plant and controller: the shipped
+#: scenarios have none (0 = no limit), which would make the wrench bound below vacuous.
+MAX_WRENCH = (400.0, 400.0, 400.0, 150.0, 150.0)
+
+
 def test_rov5_plant_fuzz():
-    config = ROV5PlantConfig.from_parameters({})
+    config = ROV5PlantConfig.from_parameters({"max_wrench": list(MAX_WRENCH)})
+    assert config.max_wrench == MAX_WRENCH                     # finite: the bound below means something
+    saturated = []
 
     @FUZZ
     @given(st.one_of(vector(5, finite), garbage_vector(5)))
@@ -113,9 +121,11 @@ def test_rov5_plant_fuzz():
         if expect_validation(lambda: plant.step(wrench) or True, "ROV5Plant") is None:
             assert plant.state == before
         assert all_finite(plant.state)
-        assert all(abs(a) <= m for a, m in zip(plant.applied_wrench, config.max_wrench))
+        assert all(abs(a) <= m for a, m in zip(plant.applied_wrench, MAX_WRENCH, strict=True))
+        saturated.append(any(abs(a) == m for a, m in zip(plant.applied_wrench, MAX_WRENCH, strict=True)))
 
     inputs()
+    assert any(saturated)                                      # some examples did hit the limit
 
 
 # --- allocator, guidance, observers -----------------------------------------------------------
@@ -262,8 +272,10 @@ def test_xauv_law_garbage(method):
 
 @pytest.mark.parametrize("method", ["ndob_bftsmc", "bftsmc", "smc", "afsmc"])
 def test_rov5_controller_fuzz(method):
-    config = controller_config({"method": method})
+    config = controller_config({"method": method, "max_wrench": list(MAX_WRENCH)})
+    assert config.max_wrench == MAX_WRENCH
     name = f"ROV5Controller[{method}]"
+    saturated = []
 
     @FUZZ
     @given(st.lists(st.tuples(state10(), vector(5, small), vector(5, small), vector(5, small), vector(5, st.floats(-1e3, 1e3))),
@@ -277,8 +289,8 @@ def test_rov5_controller_fuzz(method):
             if out is not None:
                 tau = out.wrench
                 assert all_finite(tau)
-                if config.max_wrench is not None:
-                    assert all(abs(t) <= m + 1e-9 for t, m in zip(tau, config.max_wrench))
+                assert all(abs(t) <= m for t, m in zip(tau, MAX_WRENCH, strict=True))
+                saturated.append(any(abs(t) == m for t, m in zip(tau, MAX_WRENCH, strict=True)))
 
     @FUZZ
     @given(scalar_garbage, garbage_vector(5), garbage_vector(5), garbage_vector(5), garbage_vector(5), garbage_vector(5))
@@ -289,6 +301,7 @@ def test_rov5_controller_fuzz(method):
 
     finite_inputs()
     garbage()
+    assert any(saturated) and not all(saturated)               # the limit was reached, and not always
 
 
 def test_fuzz_counts_reported():

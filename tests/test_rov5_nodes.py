@@ -9,31 +9,36 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 import pytest
 
 rclpy = pytest.importorskip("rclpy")
 
+from rclpy.context import Context  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 
 from controller_nodes.ndo import NDO, NDOConfig  # noqa: E402
 from controller_nodes.rov5_controller_node import ROV5ControllerNode  # noqa: E402
-from controller_nodes.rov5_ndo_node import ROV5NDONode  # noqa: E402
 from controller_nodes.rov5_laws import controller_config, make_controller  # noqa: E402
+from controller_nodes.rov5_ndo_node import ROV5NDONode  # noqa: E402
 from guidance_node.rov5_reference import ROV5Reference, ROV5ReferenceConfig  # noqa: E402
 from guidance_node.rov5_reference_node import ROV5ReferenceNode  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
-    ned_from_reference, ned_from_reference_acceleration, ns_from_time, odometry_from_xauv_state,
+    ned_from_reference,
+    ned_from_reference_acceleration,
+    ns_from_time,
+    odometry_from_xauv_state,
     reference_messages_from_ned,
 )
 from marine_msgs_py.errors import ParameterError  # noqa: E402
 from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5  # noqa: E402
 from marine_tools.rov5_loop import load_scenario, run_loop, uses_observer  # noqa: E402
-from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402
 from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig  # noqa: E402
+from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402
 
 pytestmark = pytest.mark.ros
 
@@ -91,7 +96,8 @@ def wire(context: Context, scenario: str, duration: float) -> tuple[Bus, dict[st
     nodes: dict[str, Any] = {
         "plant": ROV5PlantNode(context=context, parameter_overrides=overrides(plant_params)),
         "guidance": ROV5ReferenceNode(context=context, parameter_overrides=overrides(section(scenario, "guidance"))),
-        "controller": ROV5ControllerNode(context=context, parameter_overrides=overrides(section(scenario, "controller"))),
+        "controller": ROV5ControllerNode(context=context,
+                                         parameter_overrides=overrides(section(scenario, "controller"))),
     }
     if uses_observer(sc):
         nodes["observer"] = ROV5NDONode(context=context, parameter_overrides=overrides(section(scenario, "observer")))
@@ -257,7 +263,8 @@ def test_controller_without_observer_needs_no_estimate(context, method):
 
 
 def test_plant_node_applies_command_and_publishes_eq45_truth(context):
-    node = ROV5PlantNode(context=context, parameter_overrides=[Parameter("max_wrench", value=[0.0, 0.0, 50.0, 0.0, 0.0])])
+    node = ROV5PlantNode(context=context,
+                         parameter_overrides=[Parameter("max_wrench", value=[0.0, 0.0, 50.0, 0.0, 0.0])])
     try:
         odoms, truths, applied = capture(node._odom_pub), capture(node._truth_pub), capture(node._applied_pub)
         core = ROV5Plant(ROV5PlantConfig.from_parameters({"max_wrench": [0.0, 0.0, 50.0, 0.0, 0.0]}))

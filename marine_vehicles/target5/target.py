@@ -9,8 +9,9 @@ other target paths (a straight line: radius 0) run through the same code.  NED, 
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any
 
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
@@ -47,7 +48,7 @@ class TargetPath:
     PARAMETERS = TARGET_PARAMETERS
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "TargetPath":
+    def from_parameters(cls, given: Mapping[str, Any]) -> TargetPath:
         """Build from a flat parameter mapping (``target.*`` names)."""
         p = resolve_parameters(TARGET_PARAMETERS, given)
         for name in ("target.centre", "target.drift"):
