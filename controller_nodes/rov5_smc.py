@@ -8,8 +8,9 @@ No rclpy here.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any
 
 from controller_nodes.rov5_tracking import (
     ROV5ControllerConfig,
@@ -54,7 +55,7 @@ class SMCGains:
             raise ParameterError(msg)
 
     @classmethod
-    def from_resolved(cls, p: Mapping[str, Any]) -> "SMCGains":
+    def from_resolved(cls, p: Mapping[str, Any]) -> SMCGains:
         """From resolved ``smc.*`` parameters (checked in ``__post_init__``)."""
         return cls(vector_parameter(p, "smc.lambda", 5), vector_parameter(p, "smc.k", 5),
                    vector_parameter(p, "smc.rho", 5), p["smc.boundary_layer"])

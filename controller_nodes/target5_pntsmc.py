@@ -29,8 +29,9 @@ No rclpy here.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, ClassVar, Mapping, Sequence
+from typing import Any, ClassVar
 
 import numpy as np
 
@@ -95,7 +96,7 @@ class RBFNetwork:
     gamma: tuple[float, float, float, float]
 
     @classmethod
-    def from_resolved(cls, p: Mapping[str, Any]) -> "RBFNetwork":
+    def from_resolved(cls, p: Mapping[str, Any]) -> RBFNetwork:
         start, stop = _four(p, "rbf.centre_start"), _four(p, "rbf.centre_stop")
         width, gamma = _four(p, "rbf.width"), _four(p, "rbf.gamma")
         for i, name in enumerate(CHANNELS):
@@ -155,7 +156,7 @@ class Target5LawConfig:
         return self.METHOD
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "Target5LawConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> Target5LawConfig:
         """Build from a flat mapping; ParameterError naming the paper's rule that is broken."""
         p = resolve_parameters(cls.PARAMETERS, given)
         k, c, kappa = _four(p, "smc.k"), _four(p, "smc.c"), _four(p, "smc.kappa")

@@ -19,15 +19,15 @@ own module and add one entry to :data:`XAUV_LAWS`.  No rclpy here.
 
 from __future__ import annotations
 
-from typing import Any, Mapping, NamedTuple
+from collections.abc import Mapping
+from typing import Any, NamedTuple
 
 from controller_nodes.contracts import XAUVLaw
 from controller_nodes.xauv_backstepping import XAUVBackstepping, XAUVBacksteppingConfig
 from controller_nodes.xauv_fttsmc import XAUVFTTSMC, XAUVFTTSMCConfig
 from controller_nodes.xauv_fuzzy_pid import XAUVFuzzyPID, XAUVFuzzyPIDConfig
 from controller_nodes.xauv_ismc import XAUVISMC, XAUVISMCConfig
-from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.parameters import ParameterSpec, choose
 
 __all__ = ["LawSpec", "XAUV_LAWS", "law_spec", "make_law"]
 
@@ -56,14 +56,10 @@ XAUV_LAWS: dict[str, LawSpec] = {
 
 def law_spec(method: str) -> LawSpec:
     """Registry entry of ``method``; ParameterError naming the known methods otherwise."""
-    try:
-        return XAUV_LAWS[method]
-    except KeyError:
-        msg = f"parameter 'method' = {method!r} breaks the rule method in {tuple(XAUV_LAWS)}"
-        raise ParameterError(msg) from None
+    return choose("method", method, XAUV_LAWS)
 
 
 def make_law(method: str, parameters: Mapping[str, Any]) -> XAUVLaw:
     """A fresh core of ``method`` configured from the flat ``parameters`` mapping."""
     spec = law_spec(method)
-    return spec.core_class(spec.config_class.from_parameters(parameters))  # type: ignore[no-any-return]
+    return spec.core_class(spec.config_class.from_parameters(parameters))

@@ -22,8 +22,9 @@ counted, never turned into NaN.  No rclpy here.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, NamedTuple, Sequence
+from typing import Any, NamedTuple
 
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_vector, stamp_ns_of
@@ -216,7 +217,7 @@ class Target5GuidanceConfig:
         return ch.performance.eta_inf * ch.transform.at_zero
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "Target5GuidanceConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> Target5GuidanceConfig:
         """Build from a flat mapping; ParameterError naming the rule of section 3.1 that is broken."""
         p = resolve_parameters(GUIDANCE_PARAMETERS, given)
         if p["error_transform"] not in TRANSFORMS:

@@ -22,7 +22,8 @@ Flags on ``diagnostics``: ``target_status``, ``target_jumps``, ``funnel_violatio
 from __future__ import annotations
 
 import sys
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState

@@ -10,7 +10,8 @@ publishes nav_msgs/Odometry on ``target/odom`` (the guidance reads any child fra
 from __future__ import annotations
 
 import sys
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 from nav_msgs.msg import Odometry
 

@@ -14,7 +14,7 @@ same numbers after the same conversions (layouts: :mod:`marine_msgs_py.target5_t
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 from geometry_msgs.msg import WrenchStamped
 from nav_msgs.msg import Odometry

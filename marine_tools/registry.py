@@ -15,8 +15,9 @@ An unknown vehicle is a :class:`~marine_msgs_py.errors.ParameterError` that list
 from __future__ import annotations
 
 import importlib
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from typing import Any, Callable, Mapping
+from typing import Any
 
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import ParameterSpec

@@ -304,7 +304,7 @@ def test_afsmc_by_hand() -> None:
 
 
 @pytest.mark.parametrize(("given", "rule"), [
-    ({"method": "pid"}, "one of"),
+    ({"method": "pid"}, r"method in \('ndob_bftsmc'"),
     ({"bftsmc.rho": [5.0, 5.0, -1.0, 5.0, 5.0]}, r"bftsmc.rho\[2\] > 0"),
     ({"bftsmc.mu_eta": 0.0}, "mu_eta > 0"),
     ({"bftsmc.k": [1.0, 2.0]}, "expected 1 or 5"),
@@ -352,9 +352,7 @@ def test_controller_clips_wrench() -> None:
 
 @pytest.mark.parametrize("name", ["rov5_ndob", "rov5_bftsmc", "rov5_smc", "rov5_afsmc"])
 def test_scenarios_load(name: str) -> None:
-    from marine_tools.rov5_loop import load_scenario
-
-    from marine_tools.rov5_loop import uses_observer
+    from marine_tools.rov5_loop import load_scenario, uses_observer
 
     sc = load_scenario(name)
     assert sc.name == name and sc.vehicle == "rov5"
