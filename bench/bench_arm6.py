@@ -91,8 +91,9 @@ def main() -> int:
             run = run_loop(sections, duration=10.0)
             wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
             stages = {k: float(np.median(v)) * 1e-3 for k, v in run.step_ns.items()}
-            print(f"10 s case {name:<22}: {wall:6.1f} s wall, {cpu:6.1f} s CPU in process (sim/wall {10.0 / wall:.2f}x; MATLAB "
-                  f"{MATLAB_SECONDS_PER_10S[run.method]} s); median per step: plant {stages['plant']:.0f} us, "
+            print(f"10 s case {name:<22}: {wall:6.1f} s wall, {cpu:6.1f} s CPU in process "
+                  f"(sim/wall {10.0 / wall:.2f}x; MATLAB {MATLAB_SECONDS_PER_10S[run.method]} s); "
+                  f"median per step: plant {stages['plant']:.0f} us, "
                   f"reference {stages['reference']:.0f} us, controller {stages['controller']:.0f} us")
     return 0
 

@@ -16,13 +16,19 @@ The paper gives neither f, r nor the gains: ours (docs/deviations/seed000_arm6.m
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
 from controller_nodes.arm6_common import (
-    StepClock, check_inputs, non_negative_six, sig_array, torque_limits, wrapped_error,
+    StepClock,
+    check_inputs,
+    non_negative_six,
+    sig_array,
+    torque_limits,
+    wrapped_error,
 )
 from controller_nodes.contracts import Arm6ControlOutput
 from marine_msgs_py.errors import MessageRejected
@@ -67,7 +73,7 @@ class AFTSMCConfig:
     PARAMETERS = AFTSMC_PARAMETERS
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "AFTSMCConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> AFTSMCConfig:
         """Build from a flat mapping; ParameterError names the rule broken."""
         p = resolve_parameters(AFTSMC_PARAMETERS, given)
         return cls(vehicle_file=p["vehicle_file"], l1=p[_P + "l1"], r=p[_P + "r"], eps_f=p[_P + "eps_f"],
@@ -122,4 +128,5 @@ class AFTSMC:
             raise MessageRejected(msg)
         self.clock.commit(stamp_ns)
         self.gain, self._last_abs_s = gain, np.abs(s)
-        return Arm6ControlOutput(stamp_ns, tuple(torque.tolist()), tuple(demanded.tolist()), tuple(s.tolist()), None, None, None)
+        return Arm6ControlOutput(stamp_ns, tuple(torque.tolist()), tuple(demanded.tolist()), tuple(s.tolist()),
+                                 None, None, None)

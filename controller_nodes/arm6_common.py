@@ -3,14 +3,16 @@ torque limits and the nominal model (SPEC 8.4), the element-wise ``sig`` of arra
 
 Every law's ``step(stamp_ns, *, position, velocity, reference_position, reference_velocity,
 reference_acceleration)`` validates its inputs here (six finite values each, a stamp later than
-the previous one: MessageRejected otherwise, nothing changed) and returns a :class:`~controller_nodes.contracts.Arm6ControlOutput`.
+the previous one: MessageRejected otherwise, nothing changed) and returns a
+:class:`~controller_nodes.contracts.Arm6ControlOutput`.
 The torque it returns is already clipped to the arm's limits (actuator limits on the command
 itself); ``demanded`` keeps the unclipped value.
 """
 
 from __future__ import annotations
 
-from typing import Any, Mapping, NamedTuple, Sequence
+from collections.abc import Mapping, Sequence
+from typing import Any, NamedTuple
 
 import numpy as np
 

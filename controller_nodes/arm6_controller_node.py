@@ -18,14 +18,18 @@ silent and the plant's fail-safe holds the position.
 from __future__ import annotations
 
 import sys
-from typing import Any, Mapping, Sequence
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 from sensor_msgs.msg import JointState
 
 from controller_nodes.arm6_laws import ARM6_LAWS, law_spec
 from controller_nodes.contracts import Arm6ControlOutput, Arm6Law
 from marine_msgs_py.arm6_messages import (
-    funnel_message, joint_command_message, joint_effort_message, joint_reference_from_message,
+    funnel_message,
+    joint_command_message,
+    joint_effort_message,
+    joint_reference_from_message,
     joint_states_from_message,
 )
 from marine_msgs_py.arm6_topics import AUXILIARY, FUNNEL

@@ -25,8 +25,9 @@ Euler step of dt with the Delta_s of the previous step before the current torque
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -122,7 +123,8 @@ class BHPSurface:
         """(psi(z), psi'(z))."""
         az = abs(z)
         if az < self.phi:
-            return self.l1 * z + self.l2 * z * az + self.l3 * z * z * z, self.l1 + 2.0 * self.l2 * az + 3.0 * self.l3 * z * z
+            value = self.l1 * z + self.l2 * z * az + self.l3 * z * z * z
+            return value, self.l1 + 2.0 * self.l2 * az + 3.0 * self.l3 * z * z
         a, b, p, q, k = self.alpha, self.beta, self.p, self.q, self.k
         g = a * az ** p + b * az ** q
         dg = a * p * az ** (p - 1.0) + b * q * az ** (q - 1.0)
@@ -151,7 +153,7 @@ class FTPPSMCConfig:
     PARAMETERS = FTPPSMC_PARAMETERS
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "FTPPSMCConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> FTPPSMCConfig:
         """Build from a flat mapping; ParameterError names the rule broken."""
         p = resolve_parameters(FTPPSMC_PARAMETERS, given)
         surface = tuple(p[_P + "surface." + n] for n in ("alpha", "beta", "p", "q", "k", "phi"))
@@ -172,11 +174,11 @@ class FTPPSMCConfig:
             settling_time=p[_P + "ppf.settling_time"], kappa=p[_P + "ppf.kappa"], delta=p[_P + "ppf.delta"],
             initial_ratio=p[_P + "ppf.initial_ratio"], conservatism=p[_P + "ppf.conservatism"],
             error_clip=p[_P + "error_clip"],
-            surface=surface,  # type: ignore[arg-type]
-            reaching=tuple(p[_P + "reaching." + n] for n in ("k1", "r1", "k2", "r2", "k_zeta")),  # type: ignore[arg-type]
+            surface=surface,
+            reaching=tuple(p[_P + "reaching." + n] for n in ("k1", "r1", "k2", "r2", "k_zeta")),
             d_bar=tuple(d_bar.tolist()), phi_q=tuple(positive_six(p, _P + "robust.phi_q").tolist()),
             auxiliary_enabled=p[_P + "auxiliary.enabled"],
-            auxiliary=tuple(p[_P + "auxiliary." + n] for n in ("k1", "r1", "k2", "r2", "chi", "limit")),  # type: ignore[arg-type]
+            auxiliary=tuple(p[_P + "auxiliary." + n] for n in ("k1", "r1", "k2", "r2", "chi", "limit")),
         )
 
 

@@ -16,7 +16,8 @@ No rclpy here.
 
 from __future__ import annotations
 
-from typing import Any, Mapping, NamedTuple
+from collections.abc import Mapping
+from typing import Any, NamedTuple
 
 from controller_nodes.arm6_aftsmc import AFTSMC, AFTSMCConfig
 from controller_nodes.arm6_ftppsmc import FTPPSMCIS, FTPPSMCConfig
@@ -61,4 +62,5 @@ def law_spec(method: str) -> Arm6LawSpec:
 def make_law(method: str, parameters: Mapping[str, Any]) -> Arm6Law:
     """A fresh core of ``method`` configured from the flat ``parameters`` mapping."""
     spec = law_spec(method)
-    return spec.core_class(spec.config_class.from_parameters(parameters))  # type: ignore[no-any-return]
+    law: Arm6Law = spec.core_class(spec.config_class.from_parameters(parameters))
+    return law

@@ -13,13 +13,19 @@ scenario files (the paper prints none); M0, n0 are the 0.8-scaled nominal model 
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
 from controller_nodes.arm6_common import (
-    StepClock, check_inputs, non_negative_six, sig_array, torque_limits, wrapped_error,
+    StepClock,
+    check_inputs,
+    non_negative_six,
+    sig_array,
+    torque_limits,
+    wrapped_error,
 )
 from controller_nodes.contracts import Arm6ControlOutput
 from marine_msgs_py.errors import MessageRejected, ParameterError
@@ -62,7 +68,7 @@ class NFTSMCConfig:
     PARAMETERS = NFTSMC_PARAMETERS
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "NFTSMCConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> NFTSMCConfig:
         """Build from a flat mapping; ParameterError names the rule broken."""
         p = resolve_parameters(NFTSMC_PARAMETERS, given)
         if not p[_P + "g1"] > p[_P + "g2"]:
@@ -103,4 +109,5 @@ class NFTSMC:
             msg = f"NFTSMC produced a non-finite torque at {stamp_ns} ns: step rejected"
             raise MessageRejected(msg)
         self.clock.commit(stamp_ns)
-        return Arm6ControlOutput(stamp_ns, tuple(torque.tolist()), tuple(demanded.tolist()), tuple(s.tolist()), None, None, None)
+        return Arm6ControlOutput(stamp_ns, tuple(torque.tolist()), tuple(demanded.tolist()), tuple(s.tolist()),
+                                 None, None, None)

@@ -27,7 +27,8 @@ from collections.abc import Sequence
 from typing import NamedTuple, Protocol
 
 __all__ = [
-    "Arm6ControlOutput", "Arm6Law", "ControlOutput", "NDOOutput", "ObserverOutput", "ROV5ControlOutput", "ROV5DisturbanceObserver", "ROV5Law",
+    "Arm6ControlOutput", "Arm6Law",
+    "ControlOutput", "NDOOutput", "ObserverOutput", "ROV5ControlOutput", "ROV5DisturbanceObserver", "ROV5Law",
     "Target5ControlOutput", "Target5Law", "XAUVDisturbanceObserver", "XAUVLaw",
 ]
 

@@ -19,8 +19,9 @@ Every sample also carries the desired tool pose (FK of q_d in ``joint_step``, th
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Mapping, NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -95,7 +96,7 @@ class Arm6ReferenceConfig:
     PARAMETERS = ARM6_REFERENCE_PARAMETERS
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "Arm6ReferenceConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> Arm6ReferenceConfig:
         """Build from a flat parameter mapping; ParameterError names the broken rule."""
         p = resolve_parameters(ARM6_REFERENCE_PARAMETERS, given)
         if p["trajectory"] not in MODES:
@@ -103,7 +104,8 @@ class Arm6ReferenceConfig:
             raise ParameterError(msg)
         lower, upper = _vector(p, "joint_lower", 6), _vector(p, "joint_upper", 6)
         if np.any(lower >= upper) or np.any(lower < -_PI) or np.any(upper > _PI):
-            msg = f"parameters 'joint_lower' {lower.tolist()} / 'joint_upper' {upper.tolist()} break -pi <= lower < upper <= pi"
+            msg = (f"parameters 'joint_lower' {lower.tolist()} / 'joint_upper' {upper.tolist()} break "
+                   "-pi <= lower < upper <= pi")
             raise ParameterError(msg)
         target = _vector(p, "step.target", 6)
         if np.any(target < lower) or np.any(target > upper):
@@ -164,7 +166,8 @@ class Arm6Reference:
         if not result.converged:
             self.unreachable_count += 1
             zero = (0.0,) * 6
-            return Arm6ReferenceSample(tuple(self._last_q.tolist()), zero, zero, ee, self._quaternion, False, result.residual)
+            return Arm6ReferenceSample(tuple(self._last_q.tolist()), zero, zero, ee, self._quaternion, False,
+                                       result.residual)
         self._last_q = result.q
         zero3 = np.zeros(3)
         qdot, qddot = self.kinematics.rates(result.q, velocity, zero3, acceleration, zero3, c.damping * 1e-3)

@@ -12,12 +12,18 @@ backward stamps) are counted on ``diagnostics`` and get no answer.
 from __future__ import annotations
 
 import sys
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 from geometry_msgs.msg import PoseStamped
 from sensor_msgs.msg import JointState
 
-from guidance_node.arm6_reference import ARM6_REFERENCE_PARAMETERS, Arm6Reference, Arm6ReferenceConfig, Arm6ReferenceSample
+from guidance_node.arm6_reference import (
+    ARM6_REFERENCE_PARAMETERS,
+    Arm6Reference,
+    Arm6ReferenceConfig,
+    Arm6ReferenceSample,
+)
 from marine_msgs_py.arm6_messages import joint_reference_message, joint_states_from_message, pose_message
 from marine_msgs_py.arm6_topics import EE_POSE_DESIRED
 from marine_msgs_py.node_base import run_node

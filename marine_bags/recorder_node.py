@@ -62,8 +62,9 @@ RECORDER_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("output_dir", "", "bag directory to create (empty: bags/run_<UTC time>)"),
     ParameterSpec("scenario_file", "", "scenario YAML whose content is stored in the bag metadata"),
     ParameterSpec("topics", tuple(ALL_TOPICS), "topics to record (SPEC 3 names; relative ones resolve in the namespace)"),
-    ParameterSpec("topic_types", ("",), "extra or changed topic types as 'topic=pkg/msg/Type' (e.g. the arm's, "
-                  "marine_msgs_py.arm6_topics); empty entries ignored"),
+    ParameterSpec("topic_types", ("",),
+                  "extra or changed topic types as 'topic=pkg/msg/Type' (the arm's: marine_msgs_py.arm6_topics); "
+                  "empty entries ignored"),
     ParameterSpec("chunk_size", DEFAULT_CHUNK_SIZE, "MCAP chunk size in bytes (a crash loses at most one chunk)",
                   minimum=MIN_CHUNK_SIZE, maximum=MAX_CHUNK_SIZE),
     ParameterSpec("compression", "zstd", "chunk compression: zstd, lz4 or none"),

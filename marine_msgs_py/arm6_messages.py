@@ -9,7 +9,7 @@ match the names.  Joints may come in any order; values come back in ``joint1`` .
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 from geometry_msgs.msg import PoseStamped
 from sensor_msgs.msg import JointState

@@ -28,8 +28,8 @@ import numpy as np
 from marine_tools.arm6_loop import Arm6Run
 
 __all__ = [
-    "Arm6Metrics", "evaluate_run", "format_metrics", "funnel_violations", "main", "overshoot", "plot_run", "run_from_bag",
-    "saturated_time", "settling_time", "steady_error", "torque_variation",
+    "Arm6Metrics", "evaluate_run", "format_metrics", "funnel_violations", "main", "overshoot", "plot_run",
+    "run_from_bag", "saturated_time", "settling_time", "steady_error", "torque_variation",
 ]
 
 
@@ -112,7 +112,8 @@ def evaluate_run(run: Arm6Run, *, band: np.ndarray | float | None = None, window
         settling_time=settling_time(run.t, e, band_arr),
         overshoot=overshoot(e),
         steady_error=steady_error(run.t, e, window),
-        funnel_violations=None if run.lower is None or run.upper is None else funnel_violations(e, run.lower, run.upper),
+        funnel_violations=(None if run.lower is None or run.upper is None
+                           else funnel_violations(e, run.lower, run.upper)),
         peak_torque=np.max(np.abs(run.applied), axis=0),
         peak_torque_ratio=np.max(np.abs(run.applied), axis=0) / run.torque_limit,
         saturated_time=saturated_time(run.applied, run.torque_limit, dt),
@@ -146,15 +147,19 @@ def run_from_bag(bag_dir: str | Path, method: str = "") -> Arm6Run:
     ``method`` defaults to the controller's of the scenario the bag stores."""
     from marine_bags.reader import BagReader, stamp_ns
     from marine_msgs_py.arm6_messages import (
-        funnel_from_message, joint_command_from_message, joint_efforts_from_message, joint_reference_from_message,
-        joint_states_from_message, pose_from_message,
+        funnel_from_message,
+        joint_command_from_message,
+        joint_efforts_from_message,
+        joint_reference_from_message,
+        joint_states_from_message,
+        pose_from_message,
     )
     from marine_vehicles.arm6.description import load_arm6_description
 
     def by_stamp(reader: Any, topic: str) -> dict[int, Any]:
         if topic not in reader.topics:
             return {}
-        return {stamp_ns(m): m for _, m in reader.read_topic(topic)}
+        return {int(stamp_ns(m) or 0): m for _, m in reader.read_topic(topic)}
 
     with BagReader(bag_dir) as reader:
         if not method:
@@ -178,16 +183,17 @@ def run_from_bag(bag_dir: str | Path, method: str = "") -> Arm6Run:
     limit = np.asarray(load_arm6_description().torque_limit, dtype=float)
     applied = np.clip(torque, -limit, limit)
     bounds = [funnel_from_message(funnel[s]) for s in stamps] if all(s in funnel for s in stamps) else None
-    zero3 = np.zeros((len(stamps), 3))
+    zero3, zero6 = np.zeros((len(stamps), 3)), np.zeros((len(stamps), 6))
+    aux_complete = bool(aux) and all(s in aux for s in stamps)
     return Arm6Run(
         method=method, t=np.array(stamps) * 1e-9, q=np.array(q), qdot=np.array(qdot), q_d=np.array(q_d),
         qdot_d=np.array(qdot_d), torque=torque, applied=applied,
-        disturbance=np.array([joint_efforts_from_message(truth[s]) for s in stamps]) if truth else np.zeros((len(stamps), 6)),
+        disturbance=np.array([joint_efforts_from_message(truth[s]) for s in stamps]) if truth else zero6,
         ee=np.array([pose_from_message(ee[s])[0] for s in stamps]) if ee else zero3,
         ee_desired=np.array([pose_from_message(ee_d[s])[0] for s in stamps]) if ee_d else zero3,
         lower=np.array([b[0] for b in bounds]) if bounds else None,
         upper=np.array([b[1] for b in bounds]) if bounds else None,
-        zeta=np.array([joint_efforts_from_message(aux[s]) for s in stamps]) if aux and all(s in aux for s in stamps) else None,
+        zeta=np.array([joint_efforts_from_message(aux[s]) for s in stamps]) if aux_complete else None,
         torque_limit=limit,
     )
 

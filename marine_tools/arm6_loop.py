@@ -16,17 +16,22 @@ from __future__ import annotations
 
 import argparse
 import time
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
 from controller_nodes.arm6_laws import make_law
 from guidance_node.arm6_reference import Arm6Reference, Arm6ReferenceConfig
 from marine_msgs_py.arm6_messages import (
-    joint_command_from_message, joint_command_message, joint_reference_from_message, joint_reference_message,
-    joint_states_from_message, joint_states_message,
+    joint_command_from_message,
+    joint_command_message,
+    joint_reference_from_message,
+    joint_reference_message,
+    joint_states_from_message,
+    joint_states_message,
 )
 from marine_msgs_py.cdr import decode
 from marine_tools import scenario as scenario_file
@@ -160,7 +165,7 @@ def run_scenario(scenario: scenario_file.Scenario, *, duration: float | None = N
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Console entry: run one arm scenario in process, print its metrics, optionally plot."""
-    from marine_tools.arm6_evaluation import evaluate_run, format_metrics, plot_run   # matplotlib only here
+    from marine_tools.arm6_evaluation import evaluate_run, format_metrics, plot_run  # matplotlib only here
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("scenario", help="scenario file or name (arm6_step, arm6_ee_track, ..._nftsmc, ..._aftsmc)")

@@ -12,8 +12,9 @@ against its reduced-gravity load (at most about 60 N m on joint 2) within a few 
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 
@@ -23,9 +24,12 @@ from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
 __all__ = ["ARM6_FAIL_SAFE_PARAMETERS", "HoldPositionConfig", "HoldPositionPD"]
 
 ARM6_FAIL_SAFE_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("fail_safe.kp", [2000.0, 3000.0, 1500.0, 200.0, 200.0, 100.0], "real-time fail-safe PD: Kp per joint (N m/rad)"),
-    ParameterSpec("fail_safe.kd", [200.0, 300.0, 150.0, 10.0, 10.0, 5.0], "real-time fail-safe PD: Kd per joint (N m s/rad)"),
-    ParameterSpec("fail_safe.torque_fraction", 0.5, "real-time fail-safe: fraction of the torque limits the PD may use", 0.0, 1.0),
+    ParameterSpec("fail_safe.kp", [2000.0, 3000.0, 1500.0, 200.0, 200.0, 100.0],
+                  "real-time fail-safe PD: Kp per joint (N m/rad)"),
+    ParameterSpec("fail_safe.kd", [200.0, 300.0, 150.0, 10.0, 10.0, 5.0],
+                  "real-time fail-safe PD: Kd per joint (N m s/rad)"),
+    ParameterSpec("fail_safe.torque_fraction", 0.5,
+                  "real-time fail-safe: fraction of the torque limits the PD may use", 0.0, 1.0),
 )
 
 
@@ -38,7 +42,7 @@ class HoldPositionConfig:
     torque_fraction: float
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "HoldPositionConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> HoldPositionConfig:
         """Build from a flat mapping; ParameterError names the rule broken."""
         p = resolve_parameters(ARM6_FAIL_SAFE_PARAMETERS, given)
         gains = {}

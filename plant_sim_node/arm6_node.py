@@ -28,7 +28,10 @@ from geometry_msgs.msg import PoseStamped
 from sensor_msgs.msg import JointState
 
 from marine_msgs_py.arm6_messages import (
-    joint_command_from_message, joint_effort_message, joint_states_message, pose_message,
+    joint_command_from_message,
+    joint_effort_message,
+    joint_states_message,
+    pose_message,
 )
 from marine_msgs_py.arm6_topics import EE_POSE
 from marine_msgs_py.node_base import run_node
@@ -49,11 +52,12 @@ class Arm6PlantNode(LockstepPlantNode):
     FAIL_SAFE_TEXT = "hold the last position (joint-space PD at limited torque)"
     COMMAND_LABEL = "joint command"
     PRIMARY_OUTPUT = JOINT_STATES
+    plant: Arm6Plant
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("plant", NODE_PARAMETERS, **kwargs)
         self.config = Arm6PlantConfig.from_parameters(self.parameters)
-        self.plant = Arm6Plant(self.config)   # type: ignore[assignment]
+        self.plant = Arm6Plant(self.config)
         self.hold = HoldPositionPD(HoldPositionConfig.from_parameters(self.parameters), self.plant.torque_limit)
         self.command = np.zeros(6)
         self.hold_position: np.ndarray | None = None

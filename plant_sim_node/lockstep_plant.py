@@ -5,8 +5,9 @@ same for every vehicle:
 
 * ``/clock`` and the diagnostics cadence (every ``diagnostics_period`` sim seconds);
 * lock-step (``mode: lockstep``, default): wait until ``min_subscribers`` nodes subscribe to
-  ``odom`` (:attr:`~LockstepPlantNode.PRIMARY_OUTPUT`: ``joint_states`` for the arm), publish step k, accept only the command stamped t_k (:class:`CommandGate`), integrate
-  to t_k+1, repeat; abort with exit code 3 when no valid command arrives within
+  ``odom`` (:attr:`~LockstepPlantNode.PRIMARY_OUTPUT`: ``joint_states`` for the arm), publish step k,
+  accept only the command stamped t_k (:class:`CommandGate`), integrate to t_k+1, repeat; abort with
+  exit code 3 when no valid command arrives within
   ``lockstep_timeout`` wall seconds; after the last step flush every output and finish with 0;
 * real-time (``mode: realtime``): a wall timer steps the core with the latest valid command held;
   commands from the future or with repeated / backward stamps are rejected; after
@@ -174,7 +175,8 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
     def _start_when_subscribed(self) -> None:
         # matched counts come from DDS itself (not the ROS graph), so step 0 reaches every reader
         for pub in self._outputs:
-            needed = self._min_subscribers if pub.topic_name.endswith("/" + self.PRIMARY_OUTPUT) else self._min_per_output
+            primary = pub.topic_name.endswith("/" + self.PRIMARY_OUTPUT)
+            needed = self._min_subscribers if primary else self._min_per_output
             if pub.get_subscription_count() < needed:
                 return
         self._start_timer.cancel()

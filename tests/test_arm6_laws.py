@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from controller_nodes.arm6_aftsmc import AFTSMC, AFTSMCConfig
-from controller_nodes.arm6_ftppsmc import BHPSurface, FTPPSMCConfig, FTPPSMCIS
+from controller_nodes.arm6_ftppsmc import FTPPSMCIS, BHPSurface, FTPPSMCConfig
 from controller_nodes.arm6_ftppsmc import funnel as funnel_1
 from controller_nodes.arm6_ftppsmc import mapping as mapping_1
 from controller_nodes.arm6_ftppsmc import ppf as ppf_1
@@ -106,8 +106,10 @@ def test_bhp_patch_matches_value_slope_and_curvature_at_phi():
     assert abs(s_in[0] - s_out[0]) < 1e-4
     # curvature from slopes a little further on each side
     d = 1e-6
-    curv_in = (surface.value_and_slope(np.array([phi - d]))[1][0] - surface.value_and_slope(np.array([phi - 2 * d]))[1][0]) / d
-    curv_out = (surface.value_and_slope(np.array([phi + 2 * d]))[1][0] - surface.value_and_slope(np.array([phi + d]))[1][0]) / d
+    def slope(z):
+        return surface.value_and_slope(np.array([z]))[1][0]
+    curv_in = (slope(phi - d) - slope(phi - 2 * d)) / d
+    curv_out = (slope(phi + 2 * d) - slope(phi + d)) / d
     assert curv_in == pytest.approx(curv_out, rel=1e-3)
     # outside: the SPEC 8.4 formula, odd in z
     z = np.array([-1.6, -0.3, 0.3, 1.6])
@@ -163,7 +165,8 @@ def test_auxiliary_system_winds_against_saturation_and_switch_removes_it():
         out_off = off.step(k * 1_000_000, **_inputs(q, q_d=q_d))
     assert np.any(np.abs(out_on.demanded) > LIMIT)      # saturated
     zeta = np.array(out_on.auxiliary)
-    assert np.all(zeta[np.array(out_on.demanded) > LIMIT] > 0.0) or np.all(zeta[np.array(out_on.demanded) < -LIMIT] < 0.0)
+    demanded = np.array(out_on.demanded)
+    assert np.all(zeta[demanded > LIMIT] > 0.0) or np.all(zeta[demanded < -LIMIT] < 0.0)
     assert np.any(zeta != 0.0)
     assert out_off.auxiliary == (0.0,) * 6
     # on the saturated joints the wound-up zeta lowers the demand towards the limit

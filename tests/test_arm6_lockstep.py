@@ -16,7 +16,10 @@ import pytest
 
 from marine_bags.reader import BagReader, stamp_ns
 from marine_msgs_py.arm6_messages import (
-    funnel_from_message, joint_command_from_message, joint_reference_from_message, joint_states_from_message,
+    funnel_from_message,
+    joint_command_from_message,
+    joint_reference_from_message,
+    joint_states_from_message,
 )
 from marine_tools.arm6_evaluation import evaluate_run, run_from_bag
 from marine_tools.arm6_loop import load_sections, run_loop

@@ -23,7 +23,7 @@ SCENARIOS = ["arm6_step", "arm6_step_nftsmc", "arm6_step_aftsmc",
              "arm6_ee_track", "arm6_ee_track_nftsmc", "arm6_ee_track_aftsmc"]
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _run(name: str, aux: bool = True) -> Arm6Run:
     sections = load_sections(name)
     if not aux:
@@ -63,7 +63,8 @@ def test_auxiliary_system_under_saturation():
     system shortens the saturated time of joint 2 and leaves settling and the funnel unchanged."""
     with_aux, without = evaluate_run(_run("arm6_step")), evaluate_run(_run("arm6_step", aux=False))
     assert with_aux.saturated_time[1] > 0.1 and without.saturated_time[1] > 0.1       # it does saturate
-    assert with_aux.saturated_time[1] < 0.95 * without.saturated_time[1], (with_aux.saturated_time, without.saturated_time)
+    assert with_aux.saturated_time[1] < 0.95 * without.saturated_time[1], (with_aux.saturated_time,
+                                                                          without.saturated_time)
     assert int(with_aux.funnel_violations.sum()) == int(without.funnel_violations.sum()) == 0
     np.testing.assert_allclose(with_aux.settling_time, without.settling_time, rtol=0.05, atol=0.02)
     assert np.any(_run("arm6_step").zeta != 0.0)
@@ -103,14 +104,16 @@ def test_unreachable_target_is_reported_and_held():
     reference = Arm6Reference(Arm6ReferenceConfig.from_parameters(
         {"trajectory": "ee_helix", "helix.centre": [0.75, 0.0, -0.20], "helix.radius": 0.15, "helix.omega": 1.0}))
     first = reference.step(0)
-    far = Arm6Reference(Arm6ReferenceConfig.from_parameters({"trajectory": "ee_helix", "helix.centre": [2.5, 0.0, 0.0]}))
+    far = Arm6Reference(Arm6ReferenceConfig.from_parameters(
+        {"trajectory": "ee_helix", "helix.centre": [2.5, 0.0, 0.0]}))
     held = far.step(0)
     assert first.reachable and not held.reachable
     assert far.unreachable_count == 1
     assert held.position == tuple(far.config.seed.tolist()) and held.velocity == (0.0,) * 6
     # a reachable reference that becomes unreachable holds its last reached joint reference
     limited = Arm6Reference(Arm6ReferenceConfig.from_parameters(
-        {"trajectory": "ee_helix", "step.target": [0.0] * 6, "joint_upper": [3.14159, 3.14159, 3.14159, 3.14159, 3.14159, 0.1],
+        {"trajectory": "ee_helix", "step.target": [0.0] * 6,
+         "joint_upper": [3.14159, 3.14159, 3.14159, 3.14159, 3.14159, 0.1],
          "joint_lower": [-3.14159, -3.14159, -3.14159, -3.14159, -3.14159, -0.1]}))
     outs = [limited.step(k * 10_000_000) for k in range(100)]
     bad = [k for k, s in enumerate(outs) if not s.reachable]

@@ -18,7 +18,12 @@ from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_vehicles.arm6.description import load_arm6_description
 from marine_vehicles.arm6.model import Arm6Dynamics, MorisonDrag, build_model
 from marine_vehicles.arm6.plant import (
-    Arm6Plant, Arm6PlantConfig, Arm6PlantParams, derivative, disturbance_torque, friction_torque,
+    Arm6Plant,
+    Arm6PlantConfig,
+    Arm6PlantParams,
+    derivative,
+    disturbance_torque,
+    friction_torque,
 )
 
 DESC = load_arm6_description()

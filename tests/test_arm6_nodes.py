@@ -20,7 +20,11 @@ from sensor_msgs.msg import JointState  # noqa: E402
 from controller_nodes.arm6_controller_node import Arm6ControllerNode  # noqa: E402
 from guidance_node.arm6_reference_node import Arm6ReferenceNode  # noqa: E402
 from marine_msgs_py.arm6_messages import (  # noqa: E402
-    ARM6_JOINTS, joint_command_from_message, joint_command_message, joint_reference_message, joint_states_message,
+    ARM6_JOINTS,
+    joint_command_from_message,
+    joint_command_message,
+    joint_reference_message,
+    joint_states_message,
 )
 from marine_msgs_py.errors import ParameterError  # noqa: E402
 from marine_msgs_py.node_base import published_message  # noqa: E402

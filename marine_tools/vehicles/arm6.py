@@ -8,7 +8,8 @@ odometry-based, so an arm bag is evaluated by :func:`marine_tools.arm6_evaluatio
 
 from __future__ import annotations
 
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import ParameterSpec

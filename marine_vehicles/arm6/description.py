@@ -7,10 +7,11 @@ friction and disturbance coefficients, the torque limits and the nominal-model s
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 import yaml
 
@@ -116,13 +117,14 @@ def _vectors(values: Any, name: str) -> tuple[tuple[float, float, float], ...]:
     if not isinstance(values, (list, tuple)) or len(values) != 6:
         msg = f"arm description: '{name}' must list 6 points"
         raise ParameterError(msg)
-    out = []
+    out: list[tuple[float, float, float]] = []
     for i, v in enumerate(values):
         if not isinstance(v, (list, tuple)) or len(v) != 3:
             msg = f"arm description: '{name}[{i}]' must be 3 numbers"
             raise ParameterError(msg)
-        out.append(tuple(_number(x, f"{name}[{i}]") for x in v))
-    return tuple(out)  # type: ignore[return-value]
+        x, y, z = (_number(c, f"{name}[{i}]") for c in v)
+        out.append((x, y, z))
+    return tuple(out)
 
 
 def description_from_mapping(table: Mapping[str, Any]) -> Arm6Description:

@@ -11,7 +11,7 @@ from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
-from scipy.linalg.lapack import dposv
+from scipy.linalg.lapack import dposv  # type: ignore[import-untyped]
 
 from marine_vehicles.arm6.description import Arm6Description
 from marine_vehicles.arm6.model import TOOL_FRAME, build_model

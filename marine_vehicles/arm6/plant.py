@@ -12,8 +12,9 @@ control period (joint limits +-pi).  No rclpy here: the plant node and the in-pr
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -21,11 +22,11 @@ from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_vector
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.timeutil import ns_from_seconds
-from marine_vehicles.integration import rk4_integrate
-from marine_vehicles.sim_clock import SimClock, substeps_per_period
 from marine_vehicles.arm6.description import Arm6Description, load_arm6_description
 from marine_vehicles.arm6.kinematics import Arm6Kinematics, quaternion_from_rotation
 from marine_vehicles.arm6.model import ADDED_MASS_MODES, Arm6Dynamics
+from marine_vehicles.integration import rk4_integrate
+from marine_vehicles.sim_clock import SimClock, substeps_per_period
 
 __all__ = [
     "ARM6_PLANT_PARAMETERS", "Arm6Plant", "Arm6PlantConfig", "Arm6PlantParams", "POSITION", "STATE_NAMES",
@@ -39,8 +40,10 @@ VELOCITY = slice(6, 12)
 
 ARM6_PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     vehicle_file_parameter("marine_vehicles/arm6/arm6.yaml"),
-    ParameterSpec("control_period", 0.001, "control period (s): the torque is held over it (SPEC 8.4: 1 kHz)", 1e-4, 1.0),
-    ParameterSpec("integration_step", 0.001, "RK4 step (s), <= 1 ms (SPEC 8.4); must divide the control period", 1e-5, 0.001),
+    ParameterSpec("control_period", 0.001, "control period (s): the torque is held over it (SPEC 8.4: 1 kHz)",
+                  1e-4, 1.0),
+    ParameterSpec("integration_step", 0.001, "RK4 step (s), <= 1 ms (SPEC 8.4); must divide the control period",
+                  1e-5, 0.001),
     ParameterSpec("duration", 3.0, "simulated time (s) after which the run ends", 0.0, 1e6),
     ParameterSpec("initial_position", [0.0] * 6, "q(0) joint1..joint6 (rad)"),
     ParameterSpec("initial_velocity", [0.0] * 6, "qdot(0) joint1..joint6 (rad/s)"),
@@ -72,7 +75,7 @@ class Arm6PlantParams:
 
     @classmethod
     def build(cls, description: Arm6Description, *, added_mass: str = "exact", drag: bool = True,
-              friction: bool = True, disturbance: bool = True) -> "Arm6PlantParams":
+              friction: bool = True, disturbance: bool = True) -> Arm6PlantParams:
         """Precompute the coefficients of ``description``."""
         d = description
         return cls(
@@ -158,7 +161,7 @@ class Arm6PlantConfig:
     PARAMETERS = ARM6_PLANT_PARAMETERS
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "Arm6PlantConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> Arm6PlantConfig:
         """Build from a flat parameter mapping (node parameters or a scenario section)."""
         p = resolve_parameters(ARM6_PLANT_PARAMETERS, given)
         description = load_arm6_description(p["vehicle_file"] or None)
@@ -209,10 +212,11 @@ class Arm6Plant(SimClock):
     def tool_pose(self) -> tuple[tuple[float, float, float], tuple[float, float, float, float]]:
         """Tool-frame position (m) and quaternion (x, y, z, w) in the arm base frame."""
         position, rotation = self.kinematics.tool_pose(self.position)
-        return tuple(position.tolist()), quaternion_from_rotation(rotation)  # type: ignore[return-value]
+        x, y, z = position.tolist()
+        return (x, y, z), quaternion_from_rotation(rotation)
 
     # --- stepping ---------------------------------------------------------------------------
-    def step(self, command: Sequence[float]) -> None:
+    def step(self, command: Sequence[float] | np.ndarray) -> None:
         """Advance one control period holding ``command`` (N m), clipped to the torque limits."""
         tau = np.array(finite_vector("joint torque command", tuple(command), 6))
         applied = np.clip(tau, -self.torque_limit, self.torque_limit)
