@@ -23,8 +23,7 @@ from controller_nodes.arm6_aftsmc import AFTSMC, AFTSMCConfig
 from controller_nodes.arm6_ftppsmc import FTPPSMCIS, FTPPSMCConfig
 from controller_nodes.arm6_nftsmc import NFTSMC, NFTSMCConfig
 from controller_nodes.contracts import Arm6Law
-from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.parameters import ParameterSpec, choose
 
 __all__ = ["ARM6_LAWS", "Arm6LawSpec", "law_spec", "make_law"]
 
@@ -52,11 +51,7 @@ ARM6_LAWS: dict[str, Arm6LawSpec] = {
 
 def law_spec(method: str) -> Arm6LawSpec:
     """Registry entry of ``method``; ParameterError naming the known methods otherwise."""
-    try:
-        return ARM6_LAWS[method]
-    except KeyError:
-        msg = f"parameter 'method' = {method!r} breaks the rule method in {tuple(ARM6_LAWS)}"
-        raise ParameterError(msg) from None
+    return choose("method", method, ARM6_LAWS)
 
 
 def make_law(method: str, parameters: Mapping[str, Any]) -> Arm6Law:
