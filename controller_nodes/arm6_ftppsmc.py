@@ -31,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from controller_nodes.arm6_common import StepClock, check_inputs, positive_six, torque_limits, wrapped_error
+from controller_nodes.arm6_common import StepClock, check_inputs, torque_limits, wrapped_error
 from controller_nodes.contracts import Arm6ControlOutput
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import sig
@@ -152,33 +152,50 @@ class FTPPSMCConfig:
 
     PARAMETERS = FTPPSMC_PARAMETERS
 
-    @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> FTPPSMCConfig:
-        """Build from a flat mapping; ParameterError names the rule broken."""
-        p = resolve_parameters(FTPPSMC_PARAMETERS, given)
-        surface = tuple(p[_P + "surface." + n] for n in ("alpha", "beta", "p", "q", "k", "phi"))
-        alpha, beta, sp, sq, sk, _ = surface
-        if alpha <= 0.0 or beta <= 0.0:
-            msg = f"parameters '{_P}surface.alpha' = {alpha} / 'beta' = {beta} break the rule alpha, beta > 0"
+    def __post_init__(self) -> None:
+        """Refuses gains that break the law's rules (however the config is built)."""
+        for name, values, rule in (("ppf.rho_inf", self.rho_inf, "> 0"), ("robust.d_bar", self.d_bar, ">= 0"),
+                                   ("robust.phi_q", self.phi_q, "> 0")):
+            if len(values) != 6 or not all(v > 0.0 if rule == "> 0" else v >= 0.0 for v in values):
+                msg = f"parameter '{_P}{name}' = {list(values)} breaks the rule 6 values {rule}"
+                raise ParameterError(msg)
+        alpha, beta, sp, sq, sk, phi = self.surface
+        if alpha <= 0.0 or beta <= 0.0 or phi <= 0.0:
+            msg = (f"parameters '{_P}surface.alpha/beta/phi' = {alpha}/{beta}/{phi} break the rule "
+                   "alpha, beta, phi > 0")
             raise ParameterError(msg)
         if not sk * sp < 1.0 < sk * sq:
             msg = f"parameters '{_P}surface.p/q/k' = {sp}/{sq}/{sk} break the fixed-time rule k p < 1 < k q"
             raise ParameterError(msg)
-        d_bar = np.array(p[_P + "robust.d_bar"], dtype=float)
-        if d_bar.shape != (6,) or np.any(d_bar < 0.0):
-            msg = f"parameter '{_P}robust.d_bar' = {d_bar.tolist()} breaks the rule 6 values >= 0"
+        for section, (_, r1, _, r2, *_) in (("reaching", self.reaching), ("auxiliary", self.auxiliary)):
+            if not 0.0 < r1 < 1.0 < r2:
+                msg = f"parameters '{_P}{section}.r1/r2' = {r1}/{r2} break the rule 0 < r1 < 1 < r2"
+                raise ParameterError(msg)
+        if not (0.0 < self.conservatism <= 1.0 and 0.0 <= self.delta <= 1.0 and self.settling_time > 0.0
+                and self.kappa >= 2.0):
+            msg = (f"parameters '{_P}ppf.*' (conservatism {self.conservatism}, delta {self.delta}, settling_time "
+                   f"{self.settling_time}, kappa {self.kappa}) break 0 < c <= 1, 0 <= delta <= 1, T > 0, kappa >= 2")
             raise ParameterError(msg)
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> FTPPSMCConfig:
+        """Build from a flat mapping (checked in ``__post_init__``)."""
+        p = resolve_parameters(FTPPSMC_PARAMETERS, given)
+
+        def five_or_six(prefix: str, names: tuple[str, ...]) -> Any:
+            return tuple(p[_P + prefix + n] for n in names)
+
         return cls(
             vehicle_file=p["vehicle_file"],
-            rho_inf=tuple(positive_six(p, _P + "ppf.rho_inf").tolist()),
+            rho_inf=tuple(p[_P + "ppf.rho_inf"]),
             settling_time=p[_P + "ppf.settling_time"], kappa=p[_P + "ppf.kappa"], delta=p[_P + "ppf.delta"],
             initial_ratio=p[_P + "ppf.initial_ratio"], conservatism=p[_P + "ppf.conservatism"],
             error_clip=p[_P + "error_clip"],
-            surface=surface,
-            reaching=tuple(p[_P + "reaching." + n] for n in ("k1", "r1", "k2", "r2", "k_zeta")),
-            d_bar=tuple(d_bar.tolist()), phi_q=tuple(positive_six(p, _P + "robust.phi_q").tolist()),
+            surface=five_or_six("surface.", ("alpha", "beta", "p", "q", "k", "phi")),
+            reaching=five_or_six("reaching.", ("k1", "r1", "k2", "r2", "k_zeta")),
+            d_bar=tuple(p[_P + "robust.d_bar"]), phi_q=tuple(p[_P + "robust.phi_q"]),
             auxiliary_enabled=p[_P + "auxiliary.enabled"],
-            auxiliary=tuple(p[_P + "auxiliary." + n] for n in ("k1", "r1", "k2", "r2", "chi", "limit")),
+            auxiliary=five_or_six("auxiliary.", ("k1", "r1", "k2", "r2", "chi", "limit")),
         )
 
 

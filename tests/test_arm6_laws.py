@@ -228,3 +228,16 @@ def test_ftppsmc_funnel_fixed_by_first_step():
     lead = np.where(e0 >= 0.0, np.array(out.upper), np.array(out.lower))
     np.testing.assert_allclose(lead, rho0, rtol=1e-14)
     assert np.all(np.abs(e0) < 0.9 * lead)       # e(0) starts inside c times its funnel
+
+
+def test_ftppsmc_config_refuses_a_broken_rule_when_built_directly():
+    import dataclasses
+
+    config = FTPPSMCConfig.from_parameters({})
+    for change, rule in (({"rho_inf": (0.01,) * 5 + (0.0,)}, "rho_inf"), ({"phi_q": (0.01,) * 5}, "phi_q"),
+                         ({"surface": (4.0, 2.0, 0.75, 1.2, 0.8, 0.05)}, "k p < 1 < k q"),
+                         ({"reaching": (6.0, 1.2, 2.0, 1.4, 2.0)}, "0 < r1 < 1 < r2"),
+                         ({"conservatism": 0.0}, "0 < c <= 1")):
+        with pytest.raises(ParameterError, match=rule):
+            dataclasses.replace(config, **change)
+    dataclasses.replace(config)      # the valid config itself rebuilds
