@@ -25,13 +25,14 @@ import numpy as np
 from controller_nodes.arm6_common import (
     StepClock,
     check_inputs,
-    non_negative_six,
+    check_six,
     sig_array,
+    six,
     torque_limits,
     wrapped_error,
 )
 from controller_nodes.contracts import Arm6ControlOutput
-from marine_msgs_py.errors import MessageRejected
+from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_vehicles.arm6.description import load_arm6_description
 from marine_vehicles.arm6.nominal import NominalArm6
@@ -72,14 +73,26 @@ class AFTSMCConfig:
 
     PARAMETERS = AFTSMC_PARAMETERS
 
+    def __post_init__(self) -> None:
+        """Refuses gains that break the law's rules (however the config is built)."""
+        if not (0.0 < self.r < 1.0 and self.eps_f > 0.0 and self.g >= 1.0 and self.l1 >= 0.0 and self.l2 >= 0.0):
+            msg = (f"parameters '{_P}r/eps_f/g/l1/l2' = {self.r}/{self.eps_f}/{self.g}/{self.l1}/{self.l2} break "
+                   "the rule 0 < r < 1, eps_f > 0, g >= 1, l1, l2 >= 0")
+            raise ParameterError(msg)
+        for name in ("c", "gamma", "initial_gain", "max_gain"):
+            check_six(_P + name, getattr(self, name), ">= 0")
+        if self.boundary < 0.0:
+            msg = f"parameter '{_P}boundary' = {self.boundary} breaks the rule boundary >= 0"
+            raise ParameterError(msg)
+
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> AFTSMCConfig:
-        """Build from a flat mapping; ParameterError names the rule broken."""
+        """Build from a flat mapping (checked in ``__post_init__``)."""
         p = resolve_parameters(AFTSMC_PARAMETERS, given)
         return cls(vehicle_file=p["vehicle_file"], l1=p[_P + "l1"], r=p[_P + "r"], eps_f=p[_P + "eps_f"],
-                   l2=p[_P + "l2"], g=p[_P + "g"], c=non_negative_six(p, _P + "c"),
-                   gamma=non_negative_six(p, _P + "gamma"), initial_gain=non_negative_six(p, _P + "initial_gain"),
-                   max_gain=non_negative_six(p, _P + "max_gain"), boundary=p[_P + "boundary"])
+                   l2=p[_P + "l2"], g=p[_P + "g"], c=six(p, _P + "c"), gamma=six(p, _P + "gamma"),
+                   initial_gain=six(p, _P + "initial_gain"), max_gain=six(p, _P + "max_gain"),
+                   boundary=p[_P + "boundary"])
 
 
 class AFTSMC:

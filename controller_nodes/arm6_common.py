@@ -21,7 +21,7 @@ from marine_msgs_py.mathutils import finite_vector, stamp_ns_of
 from marine_vehicles.arm6.description import Arm6Description
 
 __all__ = [
-    "StepInputs", "StepClock", "check_inputs", "non_negative_six", "positive_six", "sig_array",
+    "StepInputs", "StepClock", "check_inputs", "check_six", "sig_array",
     "six", "torque_limits", "wrapped_error",
 ]
 
@@ -87,22 +87,13 @@ def six(p: Mapping[str, Any], name: str) -> np.ndarray:
     return np.array(value, dtype=float)
 
 
-def positive_six(p: Mapping[str, Any], name: str) -> np.ndarray:
-    """6 floats, each > 0."""
-    values = six(p, name)
-    if np.any(values <= 0.0):
-        msg = f"parameter '{name}' = {values.tolist()} breaks the rule {name} > 0"
+def check_six(name: str, values: Any, rule: str) -> None:
+    """ParameterError unless ``values`` are 6 numbers that all satisfy ``rule`` ("> 0" or ">= 0")."""
+    array = np.asarray(values, dtype=float)
+    ok = array.shape == (6,) and bool(np.all(array > 0.0) if rule == "> 0" else np.all(array >= 0.0))
+    if not ok:
+        msg = f"parameter '{name}' = {array.tolist()} breaks the rule 6 values {rule}"
         raise ParameterError(msg)
-    return values
-
-
-def non_negative_six(p: Mapping[str, Any], name: str) -> np.ndarray:
-    """6 floats, each >= 0."""
-    values = six(p, name)
-    if np.any(values < 0.0):
-        msg = f"parameter '{name}' = {values.tolist()} breaks the rule {name} >= 0"
-        raise ParameterError(msg)
-    return values
 
 
 def torque_limits(description: Arm6Description) -> np.ndarray:

@@ -31,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from controller_nodes.arm6_common import StepClock, check_inputs, torque_limits, wrapped_error
+from controller_nodes.arm6_common import StepClock, check_inputs, check_six, torque_limits, wrapped_error
 from controller_nodes.contracts import Arm6ControlOutput
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import sig
@@ -154,11 +154,9 @@ class FTPPSMCConfig:
 
     def __post_init__(self) -> None:
         """Refuses gains that break the law's rules (however the config is built)."""
-        for name, values, rule in (("ppf.rho_inf", self.rho_inf, "> 0"), ("robust.d_bar", self.d_bar, ">= 0"),
-                                   ("robust.phi_q", self.phi_q, "> 0")):
-            if len(values) != 6 or not all(v > 0.0 if rule == "> 0" else v >= 0.0 for v in values):
-                msg = f"parameter '{_P}{name}' = {list(values)} breaks the rule 6 values {rule}"
-                raise ParameterError(msg)
+        check_six(_P + "ppf.rho_inf", self.rho_inf, "> 0")
+        check_six(_P + "robust.d_bar", self.d_bar, ">= 0")
+        check_six(_P + "robust.phi_q", self.phi_q, "> 0")
         alpha, beta, sp, sq, sk, phi = self.surface
         if alpha <= 0.0 or beta <= 0.0 or phi <= 0.0:
             msg = (f"parameters '{_P}surface.alpha/beta/phi' = {alpha}/{beta}/{phi} break the rule "

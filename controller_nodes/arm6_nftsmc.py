@@ -22,8 +22,9 @@ import numpy as np
 from controller_nodes.arm6_common import (
     StepClock,
     check_inputs,
-    non_negative_six,
+    check_six,
     sig_array,
+    six,
     torque_limits,
     wrapped_error,
 )
@@ -67,16 +68,25 @@ class NFTSMCConfig:
 
     PARAMETERS = NFTSMC_PARAMETERS
 
+    def __post_init__(self) -> None:
+        """Refuses gains that break the law's rules (however the config is built)."""
+        if not (self.g1 > self.g2 and 1.0 < self.g2 < 2.0 and self.k2 > 0.0 and self.k1 >= 0.0):
+            msg = (f"parameters '{_P}g1/g2/k1/k2' = {self.g1}/{self.g2}/{self.k1}/{self.k2} break the rule "
+                   "g1 > g2, 1 < g2 < 2, k1 >= 0, k2 > 0")
+            raise ParameterError(msg)
+        for name in ("c1", "c2", "switching"):
+            check_six(_P + name, getattr(self, name), ">= 0")
+        if not (0.0 <= self.rho <= 1.0 and self.boundary >= 0.0):
+            msg = f"parameters '{_P}rho/boundary' = {self.rho}/{self.boundary} break 0 <= rho <= 1, boundary >= 0"
+            raise ParameterError(msg)
+
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> NFTSMCConfig:
-        """Build from a flat mapping; ParameterError names the rule broken."""
+        """Build from a flat mapping (checked in ``__post_init__``)."""
         p = resolve_parameters(NFTSMC_PARAMETERS, given)
-        if not p[_P + "g1"] > p[_P + "g2"]:
-            msg = f"parameters '{_P}g1' = {p[_P + 'g1']} / '{_P}g2' = {p[_P + 'g2']} break the rule g1 > g2"
-            raise ParameterError(msg)
         return cls(vehicle_file=p["vehicle_file"], k1=p[_P + "k1"], g1=p[_P + "g1"], k2=p[_P + "k2"], g2=p[_P + "g2"],
-                   c1=non_negative_six(p, _P + "c1"), c2=non_negative_six(p, _P + "c2"), rho=p[_P + "rho"],
-                   switching=non_negative_six(p, _P + "switching"), boundary=p[_P + "boundary"])
+                   c1=six(p, _P + "c1"), c2=six(p, _P + "c2"), rho=p[_P + "rho"],
+                   switching=six(p, _P + "switching"), boundary=p[_P + "boundary"])
 
 
 class NFTSMC:

@@ -241,3 +241,16 @@ def test_ftppsmc_config_refuses_a_broken_rule_when_built_directly():
         with pytest.raises(ParameterError, match=rule):
             dataclasses.replace(config, **change)
     dataclasses.replace(config)      # the valid config itself rebuilds
+
+
+def test_baseline_configs_refuse_a_broken_rule_when_built_directly():
+    import dataclasses
+
+    from controller_nodes.arm6_nftsmc import NFTSMCConfig
+    nft, aft = NFTSMCConfig.from_parameters({}), AFTSMCConfig.from_parameters({})
+    for config, change, rule in ((nft, {"g2": 2.5}, "g1 > g2"), (nft, {"switching": np.array([1.0] * 5 + [-1.0])},
+                                  "switching"), (aft, {"r": 1.0}, "0 < r < 1"),
+                                 (aft, {"gamma": np.array([1.0] * 5)}, "gamma")):
+        with pytest.raises(ParameterError, match=rule):
+            dataclasses.replace(config, **change)
+        dataclasses.replace(config)
