@@ -26,6 +26,11 @@ theta_FTLOS_dot and psi_FTLOS_dot are analytic (chain rule with the exact z_e_do
 :func:`marine_msgs_py.serret_frenet.tracking_errors`).  Classical LOS (``los_law = 'los'``, for the
 baselines) drops the sig terms of eq. (22).
 
+Speed bounds (ours): u_d is clipped to [u_d_min, u_d_max] (``speed_bounds = 'absolute'``, the paper
+cases: the fins' u^2 authority, docs/DEVIATIONS.md "Seed 002"), or with ``'relative_to_path'`` to
+[max(u_d_floor, speed_ratio_min U_p), min(u_d_max, speed_ratio_max U_p)], so a vehicle ahead of a
+reference at or below u_d_min can still fall back (issue 18; docs/deviations/beyond_paper.md).
+
 Command derivatives (SPEC 8.1b): each command c_k goes through a first-order lag
 y_k = y_{k-1} + (1 - exp(-dt/T)) (c_k - y_{k-1}) and the derivative sent is (y_k - y_{k-1}) / dt,
 the exact derivative of the lagged command's linear interpolation (a raw backward difference
@@ -49,6 +54,11 @@ from marine_msgs_py.stamps import StampOrder
 __all__ = ["GUIDANCE_PARAMETERS", "GuidanceOutput", "LOS_LAWS", "XAUVGuidance", "XAUVGuidanceConfig", "sin_difference_quotient"]
 
 LOS_LAWS = ("ftlos", "los")
+
+#: How u_d is bounded: 'absolute' [u_d_min, u_d_max] (the paper cases), or 'relative_to_path'
+#: [max(u_d_floor, speed_ratio_min U_p), min(u_d_max, speed_ratio_max U_p)] (a vehicle ahead of a slow
+#: reference can fall back; docs/deviations/beyond_paper.md).
+SPEED_BOUNDS = ("absolute", "relative_to_path")
 
 #: |z_e|, |y_e| floor (m) inside d/dz of sig^r(z) = r |z|^(r-1), which is infinite at 0.
 SIG_DERIVATIVE_FLOOR = 1e-6
@@ -74,6 +84,12 @@ GUIDANCE_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("command_filter_time_constant", 0.05, "T (s) of the lag giving u_d_dot, q_d_dot, r_d_dot", 0.0, 100.0),
     ParameterSpec("u_d_min", 1.0, "lower clip of u_d (m/s): keeps alpha, beta and the fins' u^2 authority defined"),
     ParameterSpec("u_d_max", 2.0, "upper clip of u_d (m/s): the speed the 6.48 N thrust can hold"),
+    ParameterSpec("speed_bounds", "absolute",
+                  "u_d bounds: 'absolute' [u_d_min, u_d_max] or 'relative_to_path' (multiples of U_p)"),
+    ParameterSpec("speed_ratio_min", 0.6, "relative_to_path: lower bound of u_d as a multiple of U_p", 0.0, 1.0),
+    ParameterSpec("speed_ratio_max", 1.6, "relative_to_path: upper bound of u_d as a multiple of U_p", 1.0, 100.0),
+    ParameterSpec("u_d_floor", 0.5,
+                  "relative_to_path: absolute lower bound of u_d (m/s): the fins' u^2 authority floor", 0.0, 100.0),
     ParameterSpec("heading_cosine_floor", 0.1, "floor of cos(psi_e) cos(theta_e) in the u_d denominator", 0.0, 1.0),
 )
 
@@ -112,6 +128,10 @@ class XAUVGuidanceConfig:
     command_filter_time_constant: float
     u_d_min: float
     u_d_max: float
+    speed_bounds: str
+    speed_ratio_min: float
+    speed_ratio_max: float
+    u_d_floor: float
     heading_cosine_floor: float
 
     @classmethod
@@ -145,6 +165,14 @@ class XAUVGuidanceConfig:
             msg = (f"parameters 'u_d_min' = {p['u_d_min']}, 'u_d_max' = {p['u_d_max']} break the rule "
                    f"0 < u_d_min < u_d_max")
             raise ParameterError(msg)
+        if p["speed_bounds"] not in SPEED_BOUNDS:
+            msg = f"parameter 'speed_bounds' = {p['speed_bounds']!r} breaks the rule speed_bounds in {SPEED_BOUNDS}"
+            raise ParameterError(msg)
+        if not 0.0 < p["u_d_floor"] < p["u_d_max"]:
+            msg = (f"parameters 'u_d_floor' = {p['u_d_floor']}, 'u_d_max' = {p['u_d_max']} break the rule "
+                   f"0 < u_d_floor < u_d_max")
+            raise ParameterError(msg)
+        check_positive("speed_ratio_min", p["speed_ratio_min"])
         check_positive("heading_cosine_floor", p["heading_cosine_floor"])
         return cls(**{name.replace(".", "_"): p[name] for name in (s.name for s in GUIDANCE_PARAMETERS)})
 
@@ -182,6 +210,15 @@ class XAUVGuidance:
         """Forget the last stamp and the command filter state."""
         self._stamps = StampOrder("guidance")
         self._lagged: tuple[float, float, float] | None = None
+
+    def relative_speed_bounds(self, path_speed: float) -> tuple[float, float]:
+        """u_d bounds of ``speed_bounds = 'relative_to_path'`` at path speed U_p (m/s): the ratios of U_p,
+        never below the fin-authority floor u_d_floor nor above u_d_max (upper >= lower)."""
+        c = self.config
+        lo = max(c.u_d_floor, c.speed_ratio_min * path_speed)
+        lo = min(lo, c.u_d_max)
+        hi = min(c.u_d_max, c.speed_ratio_max * path_speed)
+        return lo, max(lo, hi)
 
     def _los(self, e: float, e_dot: float, r: float, delta: float) -> tuple[float, float]:
         """atan(g(e)/delta) and its time derivative; g = e + sig^r(e) (FTLOS) or e (LOS)."""
@@ -224,10 +261,14 @@ class XAUVGuidance:
         if denom < c.heading_cosine_floor:
             denom = c.heading_cosine_floor
         u_d = (e.U_p - c.k1 * e.x_e - c.k2 * sig(e.x_e, c.r1)) * math.cos(e.beta) * math.cos(e.alpha) / denom
-        if u_d < c.u_d_min:
-            u_d = c.u_d_min
-        elif u_d > c.u_d_max:
-            u_d = c.u_d_max
+        if c.speed_bounds == "absolute":
+            lo, hi = c.u_d_min, c.u_d_max
+        else:
+            lo, hi = self.relative_speed_bounds(e.U_p)
+        if u_d < lo:
+            u_d = lo
+        elif u_d > hi:
+            u_d = hi
         # eq. (20), pitch
         q_d = (-d_alpha + e.cs2 * e.U_p + theta_los_dot - c.k3 * e_th - c.k4 * sig(e_th, c.r2)
                + eps * e.z_e * e.v_t * sin_difference_quotient(e.theta_e, theta_los))
