@@ -31,6 +31,10 @@ Deviations and choices (seed 002 is silent on them):
   robust terms absorb), at 3 m error (xi = 0.97) under 0.1 %.
 * dt of the rate bound is the difference between consecutive input stamps (the first call uses the
   ``control_period`` parameter); stamps must increase strictly.
+* Thrust (issue 18): with ``limit_thrust`` the propeller command is clipped to the vehicle
+  description's max_thrust (6.48 N), so a thruster driver never receives more than it can do; the
+  excess is ``unallocated_thrust``.  Default false keeps the paper cases' ``actuators/command`` (the
+  plant clips identically, so the trajectories are the same either way).
 * u = 0 gives B = 0: the optimum is the projection of 0 onto the box.  Demands of one channel only
   (the other 0) are ordinary demands; nothing divides by a demand, so no NaN can arise.
 """
@@ -68,6 +72,8 @@ ALLOCATION_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("control_period", 0.02, "dt (s) of the fin rate bound on the first call", 1e-4, 10.0),
     ParameterSpec("rate_limit", True, "intersect the fin rate bound rate_max * dt with the angle bound"),
     ParameterSpec("initial_fins", [0.0] * 4, "fin angles (rad) before the first call (rate bound origin)"),
+    ParameterSpec("limit_thrust", False,
+                  "command thrust within +-max_thrust of the vehicle description (false: pass the demand through)"),
 )
 PARAMETERS = ALLOCATION_PARAMETERS
 
@@ -159,6 +165,8 @@ class XAUVAllocatorConfig:
     control_period_ns: int
     rate_limit: bool
     initial_fins: tuple[float, float, float, float]
+    limit_thrust: bool = False
+    max_thrust: float = math.inf
 
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVAllocatorConfig":
@@ -192,6 +200,8 @@ class XAUVAllocatorConfig:
             control_period_ns=ns_from_seconds(p["control_period"]),
             rate_limit=p["rate_limit"],
             initial_fins=(initial[0], initial[1], initial[2], initial[3]),
+            limit_thrust=p["limit_thrust"],
+            max_thrust=description.max_thrust,
         )
 
 
@@ -207,6 +217,8 @@ class AllocationResult:
     xi: float                                        # weight of eq. (51) used (1.0 for the pseudo-inverse)
     dt: float                                        # s, of the rate bound
     iterations: int                                  # active-set iterations (0: pseudo-inverse)
+    thrust: float = 0.0                              # N: the propeller command (clipped with limit_thrust)
+    unallocated_thrust: float = 0.0                  # N: thrust demand - thrust command
 
 
 class XAUVAllocator:
@@ -244,8 +256,12 @@ class XAUVAllocator:
 
     def allocate(
         self, stamp_ns: int, tau_q_d: float, tau_r_d: float, u: float, position_error_norm: float,
+        *, thrust_demand: float = 0.0,
     ) -> AllocationResult:
-        """Fin angles for the demanded (tau_q_d, tau_r_d) (N m, FRD) at surge speed u (m/s).
+        """Fin angles for the demanded (tau_q_d, tau_r_d) (N m, FRD) at surge speed u (m/s), and the
+        propeller command for ``thrust_demand`` X_T (N): clipped to +-max_thrust with ``limit_thrust``,
+        the rest reported as ``unallocated_thrust`` (the law keeps its unsaturated demand: the RBFNN
+        compensator of eq. (48)-(49) works on it inside the law).
 
         Raises :class:`MessageRejected` (state unchanged) on NaN/Inf inputs, a negative error norm, or
         a stamp not later than the previous call's.
@@ -255,6 +271,9 @@ class XAUVAllocator:
         tau_r_d = finite_scalar("allocation input tau_r_d", tau_r_d)
         u = finite_scalar("allocation input u", u)
         position_error_norm = finite_scalar("allocation input position_error_norm", position_error_norm)
+        thrust_demand = finite_scalar("allocation input thrust_demand", thrust_demand)
+        limit = self.config.max_thrust if self.config.limit_thrust else math.inf
+        thrust = min(max(thrust_demand, -limit), limit)
         if position_error_norm < 0.0:
             msg = f"allocation input position_error_norm = {position_error_norm} must be >= 0"
             raise MessageRejected(msg)
@@ -284,4 +303,6 @@ class XAUVAllocator:
             xi=xi,
             dt=dt,
             iterations=iterations,
+            thrust=thrust,
+            unallocated_thrust=thrust_demand - thrust,
         )

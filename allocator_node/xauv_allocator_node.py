@@ -5,14 +5,14 @@ tau_r = -torque.z in FRD, thrust X_T = force.x), ``odom`` (surge speed u for B(u
 the position p) and ``reference`` (the desired position p_d, for |p - p_d| of eq. (51)).  An
 exact-stamp :class:`~marine_msgs_py.lockstep.InputSynchronizer` collects one message of each per
 stamp; the complete set is allocated and ``actuators/command`` (``fin1``..``fin4`` positions in
-rad, ``propeller`` effort = X_T in N, passed through: the plant saturates thrust) is published with
+rad, ``propeller`` effort = X_T in N, passed through unless ``limit_thrust`` clips it to the propeller limit) is published with
 that stamp.  ``reference`` is only required when eq. (51) needs it (method 'optimal' with
 xi_max > xi_min); otherwise it is not subscribed.
 
 Rejected inputs (NaN/Inf, wrong frames, repeated, backward or future stamps) are counted and get
 no answer.  In real-time mode an input silent for ``input_timeout`` makes the node command the fins
 neutral and zero thrust (see :mod:`marine_msgs_py.sync_node`).  ``diagnostics`` carries, besides
-the counters, the last allocation's weight xi, its unallocated torque (demand - achieved, as PX4's allocator publishes it), the saturated fins and
+the counters, the last allocation's weight xi, its unallocated torque (demand - achieved, as PX4's allocator publishes it) and thrust, the saturated fins and
 the share of steps with a saturated fin.
 """
 
@@ -96,11 +96,11 @@ class XAUVAllocatorNode(SynchronizedNode):
             error_norm = math.sqrt(ex * ex + ey * ey + ez * ez)
         else:
             error_norm = 0.0
-        result = self.allocator.allocate(stamp_ns, tau_q, tau_r, state[5], error_norm)
+        result = self.allocator.allocate(stamp_ns, tau_q, tau_r, state[5], error_norm, thrust_demand=thrust)
         self.require_finite(result.fins, "fin command")
         self.last_result = result
         self._pub.publish(joint_state_from_values(
-            stamp_ns, self._names, positions=(*result.fins, 0.0), efforts=(0.0, 0.0, 0.0, 0.0, thrust),
+            stamp_ns, self._names, positions=(*result.fins, 0.0), efforts=(0.0, 0.0, 0.0, 0.0, result.thrust),
             serialized=True))
         self._steps += 1
         if any(result.saturated):
@@ -112,6 +112,7 @@ class XAUVAllocatorNode(SynchronizedNode):
         flags["xi"] = f"{output.xi:.6g}"
         flags["unallocated_tau_q"] = f"{output.unallocated[0]:.6g}"
         flags["unallocated_tau_r"] = f"{output.unallocated[1]:.6g}"
+        flags["unallocated_thrust"] = f"{output.unallocated_thrust:.6g}"
         flags["saturated_fins"] = ",".join(
             f"{n}:{'low' if s < 0 else 'high'}" for n, s in zip(self._names, output.saturated) if s)
         flags["saturated_step_share"] = f"{self._saturated_steps / self._steps:.4f}"

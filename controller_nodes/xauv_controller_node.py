@@ -8,7 +8,7 @@ of its law.  Per stamp it does exactly what :mod:`marine_tools.xauv_loop` does (
 * inputs, synchronised on the exact stamp: ``odom`` (5-DOF state), ``guidance/command``
   (TwistStamped: linear.x = u_d, angular FRD (0, q_d, r_d)), ``guidance/command_rate`` (their
   derivatives, the same way) and ``disturbance/estimate`` (WrenchStamped: force.x = F_u, torque
-  FRD (0, M_q, M_r));
+  FRD (0, M_q, M_r); not subscribed when the law's ``use_disturbance_estimate`` is false: no observer node);
 * ``out = law.step(t_k, state=..., command=(u_d, q_d, r_d), command_rates=(u_d_dot, q_d_dot, r_d_dot),
   estimate_forces=(F_u, M_q, M_r))``;
 * ``wrench/command`` stamped t_k: force FRD (X_T, 0, 0), torque FRD (0, tau_q, tau_r), in FLU.
@@ -28,7 +28,7 @@ from geometry_msgs.msg import TwistStamped, WrenchStamped
 from nav_msgs.msg import Odometry
 
 from controller_nodes.contracts import ControlOutput, XAUVLaw
-from controller_nodes.xauv_laws import XAUV_LAWS, law_spec
+from controller_nodes.xauv_laws import XAUV_LAWS, law_spec, law_uses_estimate
 from marine_msgs_py.conversions import (
     frd_from_twist_stamped, frd_from_wrench_stamped, wrench_stamped_from_frd, xauv_state_from_odometry,
 )
@@ -71,7 +71,8 @@ class XAUVControllerNode(SynchronizedNode):
         self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)
         self.add_input("command", TwistStamped, GUIDANCE_COMMAND, _surge_pitch_yaw_twist, self.on_command)
         self.add_input("rate", TwistStamped, GUIDANCE_COMMAND_RATE, _surge_pitch_yaw_twist, self.on_command_rate)
-        self.add_input("estimate", WrenchStamped, DISTURBANCE_ESTIMATE, _surge_pitch_yaw_wrench, self.on_estimate)
+        if law_uses_estimate(self.law):   # false: runs without the observer node (D_hat = 0)
+            self.add_input("estimate", WrenchStamped, DISTURBANCE_ESTIMATE, _surge_pitch_yaw_wrench, self.on_estimate)
         self.health.flags["method"] = self.method
 
     def more_parameters(self, declared: dict[str, Any]) -> Sequence[ParameterSpec]:
@@ -99,7 +100,7 @@ class XAUVControllerNode(SynchronizedNode):
     def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> ControlOutput:
         """Law step for the complete input set of ``stamp_ns``; publish ``wrench/command``."""
         out = self.law.step(stamp_ns, state=values["odom"], command=values["command"], command_rates=values["rate"],
-                            estimate_forces=values["estimate"])
+                            estimate_forces=values.get("estimate", (0.0, 0.0, 0.0)))
         self.require_finite((out.thrust, out.tau_q, out.tau_r), "wrench")
         self._pub.publish(wrench_stamped_from_frd(stamp_ns, (out.thrust, 0.0, 0.0), (0.0, out.tau_q, out.tau_r), serialized=True))
         self.last_output = out

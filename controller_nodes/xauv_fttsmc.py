@@ -33,6 +33,9 @@ sliding-phase rate c1 + c2 ~ 0.02 1/s of Table 4), and the surge integrals also 
 command was beyond +-X_max and z_u asks for still more thrust of that sign.  In the sliding phase
 (|s| small) the laws are the paper's.
 
+Without the observer (``use_disturbance_estimate`` false, as the baselines have it) D_hat = 0 in all
+three laws: the integral terms of the surfaces and the robust terms alone reject the disturbance.
+
 Discretisation: dt from consecutive stamps; integrals and W by explicit (rectangle) steps with the
 current error, dt = 0 on the first call (integrals start at 0).
 """
@@ -89,6 +92,8 @@ CONTROLLER_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("integration_band", [0.05, 0.02, 0.02],
                   "anti-windup (ours): integrate the surface integrals of (u, q, r) only while the previous |s| <= band"),
     ParameterSpec("use_rbf", True, "enable the RBFNN compensator (DeltaX_hat = 0 when false)"),
+    ParameterSpec("use_disturbance_estimate", True,
+                  "feed the FTEDO estimate D_hat forward (D_hat = 0 when false: no observer needed)"),
 )
 
 
@@ -105,6 +110,7 @@ class XAUVFTTSMCConfig:
     weight_limit: float
     integration_band: tuple[float, float, float]
     use_rbf: bool
+    use_disturbance_estimate: bool = True
 
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVFTTSMCConfig":
@@ -140,6 +146,7 @@ class XAUVFTTSMCConfig:
             weight_limit=p["rbf.weight_limit"],
             integration_band=(band[0], band[1], band[2]),
             use_rbf=p["use_rbf"],
+            use_disturbance_estimate=p["use_disturbance_estimate"],
         )
 
 
@@ -189,6 +196,8 @@ class XAUVFTTSMC:
         command = finite_vector("controller input command", command, 3)
         command_rates = finite_vector("controller input command rates", command_rates, 3)
         estimate_forces = finite_vector("controller input estimate", estimate_forces, 3)
+        if not self.config.use_disturbance_estimate:
+            estimate_forces = (0.0, 0.0, 0.0)
         dt = 0.0 if interval is None else interval
         c1, c2, c3, c4, c5, c6 = self._c
         k7, k8, k9, k10, k11, k12, k13, k14 = self._k

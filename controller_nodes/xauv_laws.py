@@ -29,7 +29,7 @@ from controller_nodes.xauv_ismc import XAUVISMC, XAUVISMCConfig
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import ParameterSpec
 
-__all__ = ["LawSpec", "XAUV_LAWS", "law_spec", "make_law"]
+__all__ = ["LawSpec", "XAUV_LAWS", "law_spec", "law_uses_estimate", "make_law"]
 
 
 class LawSpec(NamedTuple):
@@ -67,3 +67,10 @@ def make_law(method: str, parameters: Mapping[str, Any]) -> XAUVLaw:
     """A fresh core of ``method`` configured from the flat ``parameters`` mapping."""
     spec = law_spec(method)
     return spec.core_class(spec.config_class.from_parameters(parameters))  # type: ignore[no-any-return]
+
+
+def law_uses_estimate(law: XAUVLaw) -> bool:
+    """True unless the law's config switches the disturbance feed-forward off (``use_disturbance_estimate``
+    false): then neither its node nor the in-process chain waits for ``disturbance/estimate``.  A law
+    without the switch (fuzzy PID, model-free) keeps reading the topic, as before."""
+    return bool(getattr(getattr(law, "config", None), "use_disturbance_estimate", True))

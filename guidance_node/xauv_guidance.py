@@ -90,6 +90,8 @@ GUIDANCE_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("speed_ratio_max", 1.6, "relative_to_path: upper bound of u_d as a multiple of U_p", 1.0, 100.0),
     ParameterSpec("u_d_floor", 0.5,
                   "relative_to_path: absolute lower bound of u_d (m/s): the fins' u^2 authority floor", 0.0, 100.0),
+    ParameterSpec("use_kinematic_estimate", True,
+                  "feed D_alpha_hat, D_beta_hat into q_d, r_d (0 when false: no observer needed)"),
     ParameterSpec("heading_cosine_floor", 0.1, "floor of cos(psi_e) cos(theta_e) in the u_d denominator", 0.0, 1.0),
 )
 
@@ -132,6 +134,7 @@ class XAUVGuidanceConfig:
     speed_ratio_min: float
     speed_ratio_max: float
     u_d_floor: float
+    use_kinematic_estimate: bool
     heading_cosine_floor: float
 
     @classmethod
@@ -248,6 +251,8 @@ class XAUVGuidance:
         _check_finite(ref, "guidance reference")
         d_alpha = finite_scalar("kinematic disturbance estimate D_alpha", d_alpha)
         d_beta = finite_scalar("kinematic disturbance estimate D_beta", d_beta)
+        if not self.config.use_kinematic_estimate:
+            d_alpha = d_beta = 0.0
         c = self.config
         e = tracking_errors(state, ref)
         theta_los, theta_los_dot = self._los(e.z_e, e.z_e_dot, c.r4, c.delta_z)

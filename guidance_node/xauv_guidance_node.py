@@ -6,7 +6,7 @@ A thin wrapper around :class:`~guidance_node.xauv_reference.XAUVReference` and
 
 * inputs, synchronised on the exact stamp (:class:`~marine_msgs_py.lockstep.InputSynchronizer`):
   ``odom`` (the 5-DOF state) and ``disturbance/kinematic_estimate`` (Vector3Stamped, x = D_alpha,
-  y = D_beta);
+  y = D_beta; not subscribed when ``use_kinematic_estimate`` is false: no observer node);
 * for each complete stamp t_k: ``ref = XAUVReference.sample(t_k)``,
   ``out = XAUVGuidance.step(t_k, state, ref, D_alpha, D_beta)``, then, all stamped t_k:
 
@@ -95,8 +95,9 @@ class XAUVGuidanceNode(SynchronizedNode):
         self._command_pub = self.create_publisher(TwistStamped, GUIDANCE_COMMAND, self.qos)
         self._rate_pub = self.create_publisher(TwistStamped, GUIDANCE_COMMAND_RATE, self.qos)
         self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)
-        self.add_input("kinematic", Vector3Stamped, DISTURBANCE_KINEMATIC_ESTIMATE, _kinematic_estimate,
-                       self.on_kinematic_estimate)
+        if self.config.use_kinematic_estimate:   # false: runs without the observer node (D_alpha = D_beta = 0)
+            self.add_input("kinematic", Vector3Stamped, DISTURBANCE_KINEMATIC_ESTIMATE, _kinematic_estimate,
+                           self.on_kinematic_estimate)
         self.create_subscription(Path, GUIDANCE_PATH, self.on_path, self.qos)
         self.health.flags["reference_type"] = self.reference_config.kind
         self.health.flags["los_law"] = self.config.los_law
@@ -128,7 +129,7 @@ class XAUVGuidanceNode(SynchronizedNode):
     def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> GuidanceOutput:
         """Reference sample + guidance law for the complete input set of ``stamp_ns``; publish."""
         state = values["odom"]
-        d_alpha, d_beta = values["kinematic"]
+        d_alpha, d_beta = values.get("kinematic", (0.0, 0.0))
         ref = self.reference.sample(seconds_from_ns(stamp_ns))
         out = self.guidance.step(stamp_ns, state, ref, d_alpha, d_beta)
         e = out.errors

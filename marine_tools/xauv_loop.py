@@ -21,7 +21,7 @@ per control step k (stamp t_k, integer ns)
 5. controller: the law of ``controller.method`` (:data:`controller_nodes.xauv_laws.XAUV_LAWS`)
    ``.step(t_k, state, command, rates, forces)`` -> ``wrench/command``;
 6. allocator: ``XAUVAllocator.allocate(t_k, tau_q, tau_r, u, |p - p_d|)`` -> ``actuators/command``
-   (fins, thrust passed through); p_d is the ``reference`` message's position, which the
+   (fins, thrust passed through or clipped to the propeller limit); p_d is the ``reference`` message's position, which the
    allocator node gets through ``ned_from_reference`` (an ENU/NED swap: exact), so
    ``position_error_norm`` of the guidance errors is the same number;
 7. plant steps to t_{k+1}.
@@ -54,7 +54,7 @@ import numpy as np
 
 from allocator_node.xauv_allocation import XAUVAllocator, XAUVAllocatorConfig
 from controller_nodes.ftedo import XAUVObserver, XAUVObserverConfig
-from controller_nodes.xauv_laws import make_law
+from controller_nodes.xauv_laws import law_uses_estimate, make_law
 from guidance_node.xauv_guidance import XAUVGuidance, XAUVGuidanceConfig
 from guidance_node.xauv_reference import XAUVReference, XAUVReferenceConfig
 from marine_msgs_py.cdr import decode
@@ -68,9 +68,17 @@ from marine_tools.chain import Bus, Chain, StageTimes
 from marine_tools import scenario as scenario_file
 from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig
 
-__all__ = ["LoopRecord", "XAUVLoop", "load_scenario", "main", "state_through_odometry"]
+__all__ = ["LoopRecord", "XAUVLoop", "load_scenario", "main", "state_through_odometry", "uses_observer"]
 
 NODE_SECTIONS = ("plant", "guidance", "observer", "controller", "allocator", "recorder")
+
+OBSERVER_EXECUTABLE = "controller_nodes/xauv_observer"
+
+
+def uses_observer(sections: Mapping[str, Mapping[str, Any]]) -> bool:
+    """True if the scenario starts the FTEDO node (a scenario without an executables list does)."""
+    executables = sections.get("scenario", {}).get("executables")
+    return executables is None or OBSERVER_EXECUTABLE in executables
 
 
 def load_scenario(path: str | Path) -> dict[str, dict[str, Any]]:
@@ -164,20 +172,22 @@ class ObserverStage:
 
 
 class GuidanceStage:
-    """``xauv_guidance``: the reference sample of t_k and the FTLOS kinematic law."""
+    """``xauv_guidance``: the reference sample of t_k and the FTLOS kinematic law (D_alpha = D_beta = 0
+    without the observer)."""
 
     name = "guidance"
-    inputs = (T.ODOM, T.DISTURBANCE_KINEMATIC_ESTIMATE)
     held_inputs = ()
     outputs = (T.REFERENCE, T.GUIDANCE_COMMAND)
 
-    def __init__(self, reference: XAUVReference, guidance: XAUVGuidance) -> None:
+    def __init__(self, reference: XAUVReference, guidance: XAUVGuidance, *, with_estimate: bool = True) -> None:
         self.reference = reference
         self.guidance = guidance
+        self.with_estimate = with_estimate
+        self.inputs = (T.ODOM, T.DISTURBANCE_KINEMATIC_ESTIMATE) if with_estimate else (T.ODOM,)
 
     def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
         ref = self.reference.sample(seconds_from_ns(stamp_ns))
-        d_alpha, d_beta = bus[T.DISTURBANCE_KINEMATIC_ESTIMATE]
+        d_alpha, d_beta = bus[T.DISTURBANCE_KINEMATIC_ESTIMATE] if self.with_estimate else (0.0, 0.0)
         bus[T.REFERENCE] = ref
         bus[T.GUIDANCE_COMMAND] = self.guidance.step(stamp_ns, bus[T.ODOM], ref, d_alpha, d_beta)
 
@@ -186,22 +196,29 @@ class ControllerStage:
     """``xauv_controller``: the law of ``controller.method`` on the guidance commands and the estimates."""
 
     name = "controller"
-    inputs = (T.ODOM, T.GUIDANCE_COMMAND, T.DISTURBANCE_ESTIMATE)
     held_inputs = ()
     outputs = (T.WRENCH_COMMAND,)
 
-    def __init__(self, law: Any) -> None:
+    def __init__(self, law: Any, *, with_estimate: bool = True) -> None:
         self.law = law
+        self.with_estimate = with_estimate
+        self.inputs = (T.ODOM, T.GUIDANCE_COMMAND, T.DISTURBANCE_ESTIMATE) if with_estimate else (
+            T.ODOM, T.GUIDANCE_COMMAND)
 
     def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
-        gd, obs = bus[T.GUIDANCE_COMMAND], bus[T.DISTURBANCE_ESTIMATE]
+        gd = bus[T.GUIDANCE_COMMAND]
+        if self.with_estimate:
+            obs = bus[T.DISTURBANCE_ESTIMATE]
+            forces = (obs.force_u, obs.moment_q, obs.moment_r)
+        else:
+            forces = (0.0, 0.0, 0.0)
         bus[T.WRENCH_COMMAND] = self.law.step(stamp_ns, state=bus[T.ODOM], command=(gd.u_d, gd.q_d, gd.r_d),
                                               command_rates=(gd.u_d_dot, gd.q_d_dot, gd.r_d_dot),
-                                              estimate_forces=(obs.force_u, obs.moment_q, obs.moment_r))
+                                              estimate_forces=forces)
 
 
 class AllocatorStage:
-    """``xauv_allocator``: fins from (tau_q, tau_r); the thrust passed through to ``actuators/command``."""
+    """``xauv_allocator``: fins from (tau_q, tau_r); the thrust (clipped with ``limit_thrust``) to ``actuators/command``."""
 
     name = "allocator"
     inputs = (T.ODOM, T.WRENCH_COMMAND, T.GUIDANCE_COMMAND)
@@ -214,8 +231,9 @@ class AllocatorStage:
     def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
         ctrl = bus[T.WRENCH_COMMAND]
         distance = bus[T.GUIDANCE_COMMAND].errors.position_error_norm   # |p - p_d| of the reference
-        alloc = self.allocator.allocate(stamp_ns, ctrl.tau_q, ctrl.tau_r, bus[T.ODOM][5], distance)
-        bus[T.ACTUATORS_COMMAND] = (alloc.fins, ctrl.thrust)
+        alloc = self.allocator.allocate(stamp_ns, ctrl.tau_q, ctrl.tau_r, bus[T.ODOM][5], distance,
+                                        thrust_demand=ctrl.thrust)
+        bus[T.ACTUATORS_COMMAND] = (alloc.fins, alloc.thrust)
 
 
 class XAUVLoop:
@@ -228,9 +246,16 @@ class XAUVLoop:
         g = sections.get("guidance", {})
         self.reference = XAUVReference(XAUVReferenceConfig.from_parameters(g))
         self.guidance = XAUVGuidance(XAUVGuidanceConfig.from_parameters(g))
-        self.observer = XAUVObserver(XAUVObserverConfig.from_parameters(sections.get("observer", {})))
+        self.with_observer = uses_observer(sections)
+        self.observer = XAUVObserver(XAUVObserverConfig.from_parameters(sections.get("observer", {}))) \
+            if self.with_observer else None
         ctrl = sections.get("controller", {})
         self.controller = make_law(ctrl.get("method", "fttsmc"), ctrl)
+        if not self.with_observer and (self.guidance.config.use_kinematic_estimate
+                                       or law_uses_estimate(self.controller)):
+            msg = (f"scenario: without {OBSERVER_EXECUTABLE} the guidance needs use_kinematic_estimate false "
+                   f"and the controller use_disturbance_estimate false (nobody publishes the estimates)")
+            raise ParameterError(msg)
         alloc = XAUVAllocatorConfig.from_parameters(sections.get("allocator", {}))
         plant_cfg = self.plant.config
         if alloc.initial_fins != tuple(self.plant.fins) or alloc.control_period_ns != plant_cfg.control_period_ns:
@@ -240,9 +265,11 @@ class XAUVLoop:
             raise ParameterError(msg)
         self.allocator = XAUVAllocator(alloc)
         self.record = LoopRecord()
+        observer_stages = (ObserverStage(self.observer),) if self.observer is not None else ()
         self.chain = Chain(PlantStage(self.plant), (
-            GuidanceStage(self.reference, self.guidance), ObserverStage(self.observer),
-            ControllerStage(self.controller), AllocatorStage(self.allocator)), times=times)
+            GuidanceStage(self.reference, self.guidance, with_estimate=self.with_observer), *observer_stages,
+            ControllerStage(self.controller, with_estimate=self.with_observer), AllocatorStage(self.allocator)),
+            times=times)
 
     @classmethod
     def from_file(cls, path: str | Path, *, times: StageTimes | None = None,
@@ -260,13 +287,14 @@ class XAUVLoop:
         bus = self.chain.compute()
         if record:
             rec = self.record
-            gd, obs, ctrl = bus[T.GUIDANCE_COMMAND], bus[T.DISTURBANCE_ESTIMATE], bus[T.WRENCH_COMMAND]
+            gd, obs, ctrl = bus[T.GUIDANCE_COMMAND], bus.get(T.DISTURBANCE_ESTIMATE), bus[T.WRENCH_COMMAND]
             e = gd.errors
             d = plant.config.disturbance.accelerations(plant.time, truth[5:10])
             rec.t.append(seconds_from_ns(plant.time_ns))
             rec.errors.append((e.x_e, e.y_e, e.z_e, e.theta_e, e.psi_e))
             rec.disturbance.append((d[0], d[3], d[4]))
-            rec.estimate.append((obs.d_u, obs.d_q, obs.d_r, obs.d_alpha, obs.d_beta))
+            rec.estimate.append((obs.d_u, obs.d_q, obs.d_r, obs.d_alpha, obs.d_beta) if obs is not None
+                                else (0.0, 0.0, 0.0, 0.0, 0.0))
             rec.command.append((gd.u_d, gd.q_d, gd.r_d))
             rec.control.append((ctrl.thrust, ctrl.tau_q, ctrl.tau_r))
             rec.fins.append(applied_fins)

@@ -1,0 +1,493 @@
+rosbag2_bagfile_information:
+  version: 9
+  storage_identifier: mcap
+  duration:
+    nanoseconds: 6000000000
+  starting_time:
+    nanoseconds_since_epoch: 0
+  message_count: 2735
+  topics_with_message_count:
+  - topic_metadata:
+      name: /clock
+      type: rosgraph_msgs/msg/Clock
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_692f7a66e93a3c83e71765d033b60349ba68023a8c689a79e48078bcb5c58564
+    message_count: 301
+  - topic_metadata:
+      name: /odom
+      type: nav_msgs/msg/Odometry
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_3cc97dc7fb7502f8714462c526d369e35b603cfc34d946e3f2eda2766dfec6e0
+    message_count: 301
+  - topic_metadata:
+      name: /reference
+      type: nav_msgs/msg/Odometry
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_3cc97dc7fb7502f8714462c526d369e35b603cfc34d946e3f2eda2766dfec6e0
+    message_count: 301
+  - topic_metadata:
+      name: /reference/acceleration
+      type: geometry_msgs/msg/AccelStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_ef1df9eabae0a708cc049a061ebcddc4e2a5f745730100ba680e086a9698b165
+    message_count: 0
+  - topic_metadata:
+      name: /target/odom
+      type: nav_msgs/msg/Odometry
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_3cc97dc7fb7502f8714462c526d369e35b603cfc34d946e3f2eda2766dfec6e0
+    message_count: 0
+  - topic_metadata:
+      name: /guidance/command
+      type: geometry_msgs/msg/TwistStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_5f0fcd4f81d5d06ad9b4c4c63e3ea51b82d6ae4d0558f1d475229b1121db6f64
+    message_count: 301
+  - topic_metadata:
+      name: /guidance/command_rate
+      type: geometry_msgs/msg/TwistStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_5f0fcd4f81d5d06ad9b4c4c63e3ea51b82d6ae4d0558f1d475229b1121db6f64
+    message_count: 301
+  - topic_metadata:
+      name: /guidance/path
+      type: nav_msgs/msg/Path
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_1957a5bb3cee5da65c4e52e52b65a93df227efce4c20f8458b36e73066ca334b
+    message_count: 0
+  - topic_metadata:
+      name: /disturbance/estimate
+      type: geometry_msgs/msg/WrenchStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
+    message_count: 0
+  - topic_metadata:
+      name: /disturbance/kinematic_estimate
+      type: geometry_msgs/msg/Vector3Stamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_d4829622288cbb443886e7ea94ea5671a3b1be6bab4ad04224432a65f7d7887a
+    message_count: 0
+  - topic_metadata:
+      name: /disturbance/truth
+      type: geometry_msgs/msg/WrenchStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
+    message_count: 301
+  - topic_metadata:
+      name: /wrench/command
+      type: geometry_msgs/msg/WrenchStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
+    message_count: 301
+  - topic_metadata:
+      name: /wrench/applied
+      type: geometry_msgs/msg/WrenchStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
+    message_count: 0
+  - topic_metadata:
+      name: /actuators/command
+      type: sensor_msgs/msg/JointState
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+    message_count: 301
+  - topic_metadata:
+      name: /actuators/applied
+      type: sensor_msgs/msg/JointState
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+    message_count: 301
+  - topic_metadata:
+      name: /joint_states
+      type: sensor_msgs/msg/JointState
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+    message_count: 0
+  - topic_metadata:
+      name: /joint_reference
+      type: sensor_msgs/msg/JointState
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+    message_count: 0
+  - topic_metadata:
+      name: /joint_commands
+      type: sensor_msgs/msg/JointState
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
+    message_count: 0
+  - topic_metadata:
+      name: /diagnostics
+      type: diagnostic_msgs/msg/DiagnosticArray
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
+    message_count: 26
+  compression_format: ''
+  compression_mode: ''
+  relative_file_paths:
+  - xauv_case2_no_observer_0.mcap
+  files:
+  - path: xauv_case2_no_observer_0.mcap
+    starting_time:
+      nanoseconds_since_epoch: 0
+    duration:
+      nanoseconds: 6000000000
+    message_count: 2735
+  custom_data:
+    marine.package_version: 0.1.0
+    marine.git_commit: 8e7567bc80b1f20d0d7a9c832a1dc9cafcaed5d1-dirty
+    marine.scenario_file: /tmp/golden-xauv_case2_no_observer-5thcyukx/logs/xauv_case2_no_observer.yaml
+    marine.scenario: "# /work/wt/beyond/scenarios/xauv_case2_no_observer.yaml with\
+      \ the run's overrides\nscenario:\n  ros__parameters:\n    name: xauv_case2_no_observer\n\
+      \    vehicle: xauv\n    executables:\n    - plant_sim_node/xauv_plant\n    -\
+      \ guidance_node/xauv_guidance\n    - controller_nodes/xauv_controller\n    -\
+      \ allocator_node/xauv_allocator\n    - marine_bags/recorder\n    description:\
+      \ Seed 002 Case 2, proposed method without the FTEDOs (FTLOS + FTTSMC\n    \
+      \  + RBFNN + optimal allocation)\nplant:\n  ros__parameters:\n    use_sim_time:\
+      \ false\n    control_period: 0.02\n    integration_step: 0.02\n    duration:\
+      \ 6.0\n    initial_state:\n    - 1.4\n    - 10.0\n    - 10.0\n    - 0.0\n  \
+      \  - 0.0\n    - 1.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    initial_fins:\n\
+      \    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    disturbance:\n      segment_ends:\n\
+      \      - 1.0e9\n      u:\n        coefficient:\n        - 31.41\n        constant:\
+      \ 0.01\n        sin_amplitude: 0.01\n        sin_frequency: 0.3\n        cos_amplitude:\
+      \ 0.01\n        cos_frequency: 0.2\n        square_amplitude: 0.01\n       \
+      \ square_state: u\n      v:\n        coefficient:\n        - 13.2\n        constant:\
+      \ -0.01\n        sin_amplitude: 0.01\n        sin_frequency: 0.3\n        cos_amplitude:\
+      \ 0.01\n        cos_frequency: 0.2\n        square_amplitude: 0.01\n       \
+      \ square_state: v\n      w:\n        coefficient:\n        - 16.49\n       \
+      \ constant: -0.01\n        sin_amplitude: 0.01\n        sin_frequency: 0.3\n\
+      \        cos_amplitude: 0.01\n        cos_frequency: 0.2\n        square_amplitude:\
+      \ 0.01\n        square_state: w\n      q:\n        coefficient:\n        - 8.33\n\
+      \        constant: 0.01\n        sin_amplitude: 0.01\n        sin_frequency:\
+      \ 0.2\n        cos_amplitude: 0.01\n        cos_frequency: 0.3\n        square_amplitude:\
+      \ 0.01\n        square_state: r\n      r:\n        coefficient:\n        - 8.33\n\
+      \        constant: 0.01\n        sin_amplitude: 0.01\n        sin_frequency:\
+      \ 0.2\n        cos_amplitude: 0.01\n        cos_frequency: 0.3\n        square_amplitude:\
+      \ 0.01\n        square_state: r\n    min_subscribers_per_output: 1\n    min_subscribers:\
+      \ 4\nguidance:\n  ros__parameters:\n    use_sim_time: true\n    reference:\n\
+      \      type: parametric\n      origin:\n      - 0.0\n      - 0.0\n      - 10.0\n\
+      \      velocity:\n      - 1.5\n      - 0.0\n      - 0.075\n      amplitude:\n\
+      \      - 0.0\n      - 20.0\n      - 0.0\n      frequency:\n      - 0.0\n   \
+      \   - 0.023562\n      - 0.0\n      phase:\n      - 0.0\n      - 0.0\n      -\
+      \ 0.0\n    los_law: ftlos\n    k1: 0.05\n    k2: 0.105\n    k3: 0.1225\n   \
+      \ k4: 0.0228\n    k5: 0.0168\n    k6: 0.031\n    r1: 0.95\n    r2: 0.95\n  \
+      \  r3: 0.95\n    r4: 0.98\n    r5: 0.98\n    delta_y: 9.702\n    delta_z: 5.267\n\
+      \    position_weight: 0.01\n    command_filter_time_constant: 0.05\n    u_d_min:\
+      \ 1.0\n    u_d_max: 2.0\n    use_kinematic_estimate: false\ncontroller:\n  ros__parameters:\n\
+      \    use_sim_time: true\n    c1: 0.01\n    c2: 0.008\n    c3: 0.01\n    c4:\
+      \ 0.008\n    c5: 0.01\n    c6: 0.5\n    k7: 0.01\n    k8: 2.0\n    k9: 0.01\n\
+      \    k10: 2.0\n    k11: 0.01\n    k12: 4.5\n    k13: 0.5\n    k14: 1.2\n   \
+      \ r6: 0.95\n    r7: 0.95\n    r8: 0.98\n    r9: 0.98\n    r10: 0.98\n    r11:\
+      \ 0.98\n    use_disturbance_estimate: false\nallocator:\n  ros__parameters:\n\
+      \    use_sim_time: true\n    method: optimal\n    xi_min: 0.5\n    xi_max: 0.99\n\
+      \    varpi: 1.0\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n   \
+      \ output_dir: /work/wt/beyond/bags/xauv_case2_no_observer\n    scenario_file:\
+      \ /tmp/golden-xauv_case2_no_observer-5thcyukx/logs/xauv_case2_no_observer.yaml\n"
+    marine.vehicle: xauv
+    marine.scenario_name: xauv_case2_no_observer
+    marine.recorder_node: /recorder
+    marine.state: closed
+  ros_distro: jazzy
