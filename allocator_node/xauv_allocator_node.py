@@ -112,7 +112,8 @@ class XAUVAllocatorNode(SynchronizedNode):
         flags["xi"] = f"{output.xi:.6g}"
         flags["unallocated_tau_q"] = f"{output.unallocated[0]:.6g}"
         flags["unallocated_tau_r"] = f"{output.unallocated[1]:.6g}"
-        flags["unallocated_thrust"] = f"{output.unallocated_thrust:.6g}"
+        if self.config.limit_thrust:   # without the limit the thrust passes through: nothing is left over
+            flags["unallocated_thrust"] = f"{output.unallocated_thrust:.6g}"
         flags["saturated_fins"] = ",".join(
             f"{n}:{'low' if s < 0 else 'high'}" for n, s in zip(self._names, output.saturated) if s)
         flags["saturated_step_share"] = f"{self._saturated_steps / self._steps:.4f}"
