@@ -14,7 +14,7 @@ Three topics beyond SPEC 3's table, both of standard types:
 from __future__ import annotations
 
 __all__ = [
-    "ACTUATORS_APPLIED", "ACTUATORS_COMMAND", "ALL_TOPICS", "BODY_FRAME", "CLOCK", "DIAGNOSTICS",
+    "ACTUATORS_APPLIED", "ACTUATORS_COMMAND", "ALL_TOPICS", "BODY_FRAME", "CLOCK", "CURRENT", "CURRENT_TRUTH", "DIAGNOSTICS",
     "DISTURBANCE_ESTIMATE", "DISTURBANCE_KINEMATIC_ESTIMATE", "DISTURBANCE_TRUTH",
     "GUIDANCE_COMMAND", "GUIDANCE_COMMAND_RATE", "GUIDANCE_PATH", "JOINT_COMMANDS", "JOINT_REFERENCE", "JOINT_STATES", "ODOM", "REFERENCE", "REFERENCE_ACCELERATION",
     "TARGET_ODOM", "TOPIC_TYPES", "WORLD_FRAME", "WRENCH_APPLIED", "WRENCH_COMMAND",
@@ -42,6 +42,8 @@ JOINT_STATES = "joint_states"
 JOINT_REFERENCE = "joint_reference"
 JOINT_COMMANDS = "joint_commands"
 DIAGNOSTICS = "diagnostics"
+CURRENT = "current"                  # ocean current in map (ENU), input of a plant (issue 18)
+CURRENT_TRUTH = "current/truth"      # the current a plant applied, for evaluation
 
 #: ROS 2 type name of every SPEC 3 topic.
 TOPIC_TYPES: dict[str, str] = {
@@ -64,6 +66,8 @@ TOPIC_TYPES: dict[str, str] = {
     JOINT_REFERENCE: "sensor_msgs/msg/JointState",
     JOINT_COMMANDS: "sensor_msgs/msg/JointState",
     DIAGNOSTICS: "diagnostic_msgs/msg/DiagnosticArray",
+    CURRENT: "geometry_msgs/msg/TwistStamped",
+    CURRENT_TRUTH: "geometry_msgs/msg/TwistStamped",
 }
 
 ALL_TOPICS: tuple[str, ...] = tuple(TOPIC_TYPES)

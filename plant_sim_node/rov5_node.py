@@ -36,6 +36,7 @@ from marine_msgs_py.node_base import run_node
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5
 from marine_vehicles.rov5.model import Vector5
 from marine_msgs_py.topics import DISTURBANCE_TRUTH, ODOM, WRENCH_APPLIED, WRENCH_COMMAND
+from plant_sim_node.current_io import CurrentTopics
 from plant_sim_node.lockstep_plant import LockstepPlantNode
 from marine_vehicles.rov5.plant import PLANT_PARAMETERS, ROV5Plant, ROV5PlantConfig
 
@@ -60,6 +61,7 @@ class ROV5PlantNode(LockstepPlantNode):
         self._odom_pub = self.create_output_publisher(Odometry, ODOM)
         self._applied_pub = self.create_output_publisher(WrenchStamped, WRENCH_APPLIED)
         self._truth_pub = self.create_output_publisher(WrenchStamped, DISTURBANCE_TRUTH)
+        self._current_io = CurrentTopics(self, self.plant.current)
         self.start_protocol(WrenchStamped, WRENCH_COMMAND, self.config.control_period_ns)
 
     # --- hooks of LockstepPlantNode ---------------------------------------------------------
@@ -97,6 +99,7 @@ class ROV5PlantNode(LockstepPlantNode):
             return
         self._odom_pub.publish(odometry_from_xauv_state(stamp_ns, state, serialized=True))
         self._truth_pub.publish(wrench_message_from_5(stamp_ns, plant.external_disturbance(), serialized=True))
+        self._current_io.publish(stamp_ns, plant.current_velocity())
 
 
 def main(args: list[str] | None = None) -> None:

@@ -23,6 +23,7 @@ from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.parameters import ParameterSpec
 from marine_msgs_py.topics import ACTUATORS_APPLIED, ACTUATORS_COMMAND, DISTURBANCE_TRUTH, ODOM
+from plant_sim_node.current_io import CurrentTopics
 from plant_sim_node.lockstep_plant import LOCKSTEP_PLANT_PARAMETERS, LockstepPlantNode
 from marine_vehicles.xauv.plant import PLANT_PARAMETERS, XAUVPlant, XAUVPlantConfig
 
@@ -71,6 +72,7 @@ class XAUVPlantNode(LockstepPlantNode):
         self._odom_pub = self.create_output_publisher(Odometry, ODOM)
         self._applied_pub = self.create_output_publisher(JointState, ACTUATORS_APPLIED)
         self._truth_pub = self.create_output_publisher(WrenchStamped, DISTURBANCE_TRUTH)
+        self._current_io = CurrentTopics(self, self.plant.current)
         self.start_protocol(JointState, ACTUATORS_COMMAND, self.config.control_period_ns)
 
     # --- hooks of LockstepPlantNode ---------------------------------------------------------
@@ -105,6 +107,7 @@ class XAUVPlantNode(LockstepPlantNode):
         ))
         d = plant.disturbance_forces()
         self._truth_pub.publish(wrench_stamped_from_frd(stamp_ns, d[0:3], (0.0, d[3], d[4]), serialized=True))
+        self._current_io.publish(stamp_ns, plant.current_velocity())
 
 
 def main(args: list[str] | None = None) -> None:

@@ -2,7 +2,8 @@
 
 The true plant is the nominal model of ``marine_vehicles.rov5.model`` with the uncertainty of
 section 4 (Delta C = -0.2 C, Delta D = 0.2 D, Delta g = 0.1 g, as parameters) and the external
-disturbance tau_ex(t) of eq. (45) as data (per-channel constant + sin + cos terms).  It takes a
+disturbance tau_ex(t) of eq. (45) as data (per-channel constant + sin + cos terms), and an optional
+ocean current (``current.*``: C and D on the velocity relative to the water, :mod:`marine_vehicles.ocean_current`).  It takes a
 body wrench (X, Y, Z, M, N), clips it to a configurable limit, holds it over the control period
 (zero-order hold) and integrates with fixed-step RK4.  Time is an integer count of nanoseconds.
 
@@ -21,6 +22,10 @@ from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_
 from marine_vehicles.rov5.model import ROV5Description, ROV5Model, Vector5, load_rov5_description
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_vehicles.integration import rk4_integrate
+from marine_vehicles.ocean_current import (
+    CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig, body_current, body_current_rate, current_transport,
+    relative_velocity,
+)
 from marine_vehicles.sim_clock import SimClock, substeps_per_period
 
 __all__ = ["PLANT_PARAMETERS", "ROV5Disturbance", "ROV5Plant", "ROV5PlantConfig", "ROV5PlantParams", "derivative"]
@@ -48,6 +53,7 @@ PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("disturbance.cos_frequency", [0.0, 2.0, 0.0, 0.5, 0.0], "eq. (45) cos frequency per DOF (rad/s)"),
     ParameterSpec("disturbance.cos_phase", [0.0, -_PI / 6.0, 0.0, -_PI / 4.0, 0.0],
                   "eq. (45) cos phase per DOF (rad)"),
+    *CURRENT_PARAMETERS,
 )
 
 _DISTURBANCE_FIELDS = ("constant", "sin_amplitude", "sin_frequency", "sin_phase",
@@ -90,6 +96,7 @@ class ROV5PlantConfig:
     damping_uncertainty: float
     restoring_uncertainty: float
     disturbance: ROV5Disturbance
+    current: OceanCurrentConfig | None = None
 
     PARAMETERS = PLANT_PARAMETERS
 
@@ -122,27 +129,50 @@ class ROV5PlantConfig:
             damping_uncertainty=p["uncertainty.damping"],
             restoring_uncertainty=p["uncertainty.restoring"],
             disturbance=disturbance,
+            current=OceanCurrentConfig.from_parameters(p),
         )
 
 
 class ROV5PlantParams(NamedTuple):
-    """The fixed data of :func:`derivative`: the model, the true plant's uncertainty scales, tau_ex."""
+    """The fixed data of :func:`derivative`: the model, the true plant's uncertainty scales, tau_ex,
+    the ocean current."""
 
     model: ROV5Model
     c_scale: float      # 1 + Delta C / C
     d_scale: float      # 1 + Delta D / D
     g_scale: float      # 1 + Delta g / g
     disturbance: ROV5Disturbance
+    current: OceanCurrent | None = None
+
+
+def current_terms(t: float, eta: Sequence[float], nu: Sequence[float],
+                  params: ROV5PlantParams) -> tuple[tuple[float, ...], tuple[float, float, float]]:
+    """(nu_r, linear nu_dot - f(nu_r)) in the ocean current at time t (:mod:`marine_vehicles.ocean_current`)."""
+    current = params.current
+    assert current is not None
+    v_c, v_c_dot = current.velocity(t), current.acceleration(t)
+    extra = current_transport(body_current_rate(eta, nu, v_c, v_c_dot), body_current(eta, v_c_dot),
+                              params.model.description.mass, params.model.inertia)
+    return relative_velocity(eta, nu, v_c), extra
 
 
 def derivative(t: float, x: Sequence[float], u: Sequence[float], params: ROV5PlantParams) -> tuple[float, ...]:
-    """[eta_dot, nu_dot] of the true plant at time t, state x, applied wrench u (eq. (1)-(8), section 4)."""
+    """[eta_dot, nu_dot] of the true plant at time t, state x, applied wrench u (eq. (1)-(8), section 4).
+
+    In an ocean current C, D (and the added mass) act on the velocity relative to the water nu_r
+    (Fossen's relative-velocity model); with no current this is the paper's plant, float for float."""
     model = params.model
     eta, nu = x[0:5], x[5:10]
-    n = model.n_vector(eta, nu, c_scale=params.c_scale, d_scale=params.d_scale, g_scale=params.g_scale)
     ex = params.disturbance.at(t)
     minv = model.inverse_inertia
-    return (*model.kinematics(eta, nu), *((u[i] + ex[i] - n[i]) * minv[i] for i in range(5)))
+    current = params.current
+    if current is None or not current.active:
+        n = model.n_vector(eta, nu, c_scale=params.c_scale, d_scale=params.d_scale, g_scale=params.g_scale)
+        return (*model.kinematics(eta, nu), *((u[i] + ex[i] - n[i]) * minv[i] for i in range(5)))
+    nu_r, extra = current_terms(t, eta, nu, params)
+    n = model.n_vector(eta, nu_r, c_scale=params.c_scale, d_scale=params.d_scale, g_scale=params.g_scale)
+    acc = [(u[i] + ex[i] - n[i]) * minv[i] for i in range(5)]
+    return (*model.kinematics(eta, nu), acc[0] + extra[0], acc[1] + extra[1], acc[2] + extra[2], acc[3], acc[4])
 
 
 class ROV5Plant(SimClock):
@@ -152,8 +182,9 @@ class ROV5Plant(SimClock):
         super().__init__(config.control_period_ns, config.duration_ns)
         self.config = config
         self.model = ROV5Model(config.description)
+        self.current = OceanCurrent(config.current or OceanCurrentConfig.from_parameters({}))
         self.params = ROV5PlantParams(self.model, 1.0 + config.coriolis_uncertainty, 1.0 + config.damping_uncertainty,
-                                      1.0 + config.restoring_uncertainty, config.disturbance)
+                                      1.0 + config.restoring_uncertainty, config.disturbance, self.current)
         self.state: tuple[float, ...] = config.initial_state
         self.applied_wrench: Vector5 = (0.0, 0.0, 0.0, 0.0, 0.0)
 
@@ -162,13 +193,29 @@ class ROV5Plant(SimClock):
         return self.config.disturbance.at(self.time)
 
     def lumped_disturbance(self) -> Vector5:
-        """tau_d = tau_ex - dC nu - dD nu - dg of eq. (9b) at the current time and state: the NDO's target."""
+        """tau_d = tau_ex - dC nu - dD nu - dg of eq. (9b) at the current time and state: the NDO's target.
+
+        In an ocean current, tau_d = M nu_dot - tau + N0(eta, nu) likewise (what the nominal model on the
+        ground velocity misses): tau_ex - N_true(eta, nu_r) + N0(eta, nu) + M (nu_dot - f(nu_r))."""
         cfg = self.config
         eta, nu = self.state[0:5], self.state[5:10]
+        if self.current.active:
+            p = self.params
+            nu_r, extra = current_terms(self.time, eta, nu, p)
+            true_n = self.model.n_vector(eta, nu_r, c_scale=p.c_scale, d_scale=p.d_scale, g_scale=p.g_scale)
+            nominal_n = self.model.n_vector(eta, nu)
+            ex = self.external_disturbance()
+            m = self.model.inertia
+            return tuple(ex[i] - true_n[i] + nominal_n[i] + (m[i] * extra[i] if i < 3 else 0.0)  # type: ignore[return-value]
+                         for i in range(5))
         delta = self.model.n_vector(eta, nu, c_scale=cfg.coriolis_uncertainty, d_scale=cfg.damping_uncertainty,
                                     g_scale=cfg.restoring_uncertainty)
         ex = self.external_disturbance()
         return tuple(ex[i] - delta[i] for i in range(5))  # type: ignore[return-value]
+
+    def current_velocity(self) -> tuple[float, float, float]:
+        """The ocean current V_c (NED, m/s) at the current time: what ``current/truth`` carries."""
+        return self.current.velocity(self.time)
 
     def step(self, wrench: Sequence[float]) -> None:
         """Advance one control period holding ``wrench`` = (X, Y, Z, M, N), clipped to ``max_wrench``."""

@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 from typing import Sequence
 
+from marine_vehicles.ocean_current import body_current, body_current_rate, current_transport, relative_velocity
 from marine_vehicles.xauv.description import XAUVDescription
 
 __all__ = ["XAUVModel"]
@@ -102,6 +103,34 @@ class XAUVModel:
             f[0] + g[0] * thrust + disturbance[0],
             f[1] + g[1] * tv + disturbance[1],
             f[2] + g[2] * tw + disturbance[2],
+            f[3] + g[3] * tq + disturbance[3],
+            f[4] + g[4] * tr + disturbance[4],
+        )
+
+    def state_derivative_in_current(
+        self,
+        state: State,
+        thrust: float,
+        fins: Sequence[float],
+        disturbance: Sequence[float],
+        current: Sequence[float],
+        current_rate: Sequence[float],
+    ) -> tuple[float, ...]:
+        """:meth:`state_derivative` in an ocean current V_c (NED, m/s; its rate V_c_dot): eq. (8)'s
+        hydrodynamics and the fins' lift 4.82 u_r^2 delta on the velocity relative to the water
+        (Fossen's relative-velocity model, :mod:`marine_vehicles.ocean_current`), kinematics on nu."""
+        nu = state[5:10]
+        nu_r = relative_velocity(state, nu, current)
+        f = self.drift(nu_r)
+        g = self.input_gains
+        tv, tw, tq, tr = self.fin_forces(nu_r[0], fins)
+        extra = current_transport(body_current_rate(state, nu, current, current_rate), body_current(state, current_rate),
+                                  self._m, self.description.inertias)
+        return (
+            *self.kinematics(state, nu),
+            f[0] + g[0] * thrust + disturbance[0] + extra[0],
+            f[1] + g[1] * tv + disturbance[1] + extra[1],
+            f[2] + g[2] * tw + disturbance[2] + extra[2],
             f[3] + g[3] * tq + disturbance[3],
             f[4] + g[4] * tr + disturbance[4],
         )

@@ -1,5 +1,7 @@
 """XAUV plant core: seed 002 model, fin angle/rate limits, thrust saturation, scenario
-disturbances (seed 002 Table 5 and Case 2), fixed-step RK4 with zero-order-hold commands.
+disturbances (seed 002 Table 5 and Case 2), an optional ocean current (parameters ``current.*``:
+hydrodynamics on the velocity relative to the water, :mod:`marine_vehicles.ocean_current`),
+fixed-step RK4 with zero-order-hold commands.
 
 No rclpy here: the node (``xauv_node``) and the in-process runner both drive this class.
 """
@@ -16,6 +18,7 @@ from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_scalar, finite_vector
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.timeutil import ns_from_seconds
+from marine_vehicles.ocean_current import CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig
 from marine_vehicles.xauv.model import XAUVModel
 from marine_vehicles.integration import rk4_integrate
 from marine_vehicles.sim_clock import SimClock, substeps_per_period
@@ -51,6 +54,7 @@ PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("initial_fins", [0.0] * 4, "initial fin angles (rad)"),
     ParameterSpec("disturbance.segment_ends", [1e9], "end time (s) of each disturbance segment; the last holds after"),
     *(spec for ch in CHANNELS for spec in _channel_specs(ch)),
+    *CURRENT_PARAMETERS,
 )
 
 
@@ -127,6 +131,7 @@ class XAUVPlantConfig:
     initial_state: tuple[float, ...]
     initial_fins: tuple[float, ...]
     disturbance: XAUVDisturbance
+    current: OceanCurrentConfig | None = None
 
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVPlantConfig":
@@ -178,6 +183,7 @@ class XAUVPlantConfig:
             initial_state=tuple(state),
             initial_fins=tuple(fins),
             disturbance=XAUVDisturbance(tuple(ends), tuple(channels), description.inertias),
+            current=OceanCurrentConfig.from_parameters(p),
         )
 
 
@@ -199,20 +205,27 @@ class HeldCommand(NamedTuple):
 
 
 class XAUVPlantParams(NamedTuple):
-    """The fixed data of :func:`derivative`: the model and the scenario's disturbance."""
+    """The fixed data of :func:`derivative`: the model, the scenario's disturbance and ocean current."""
 
     model: XAUVModel
     disturbance: XAUVDisturbance
+    current: OceanCurrent | None = None
 
 
 def derivative(tau: float, x: Sequence[float], u: HeldCommand, params: XAUVPlantParams) -> tuple[float, ...]:
     """x_dot of eq. (7)-(10) ``tau`` seconds into the period of the held command ``u``.
 
     Time is counted from the command's start so the fin ramp is exact at every RK4 stage; the
-    disturbance is evaluated at the absolute time ``u.start_time + tau``.
+    disturbance and the current are evaluated at the absolute time ``u.start_time + tau``.  Without a
+    current (all its terms zero) this is the paper's model, float for float.
     """
-    return params.model.state_derivative(x, u.thrust, u.fins_at(tau),
-                                         params.disturbance.accelerations(u.start_time + tau, x[5:10]))
+    t = u.start_time + tau
+    current = params.current
+    if current is None or not current.active:
+        return params.model.state_derivative(x, u.thrust, u.fins_at(tau), params.disturbance.accelerations(t, x[5:10]))
+    return params.model.state_derivative_in_current(x, u.thrust, u.fins_at(tau),
+                                                    params.disturbance.accelerations(t, x[5:10]),
+                                                    current.velocity(t), current.acceleration(t))
 
 
 class XAUVPlant(SimClock):
@@ -227,7 +240,8 @@ class XAUVPlant(SimClock):
         super().__init__(config.control_period_ns, config.duration_ns)
         self.config = config
         self.model = XAUVModel(config.description)
-        self.params = XAUVPlantParams(self.model, config.disturbance)
+        self.current = OceanCurrent(config.current or OceanCurrentConfig.from_parameters({}))
+        self.params = XAUVPlantParams(self.model, config.disturbance, self.current)
         self._fins_limits = config.description.fins
         self._max_thrust = config.description.max_thrust
         self.state: tuple[float, ...] = config.initial_state
@@ -237,6 +251,10 @@ class XAUVPlant(SimClock):
     def disturbance_forces(self) -> tuple[float, ...]:
         """Disturbance of the current time and state as forces/moments (N, N m)."""
         return self.config.disturbance.forces(self.time, self.state[5:10])
+
+    def current_velocity(self) -> tuple[float, float, float]:
+        """The ocean current V_c (NED, m/s) at the current time: what ``current/truth`` carries."""
+        return self.current.velocity(self.time)
 
     def step(self, fin_commands: Sequence[float], thrust_command: float) -> None:
         """Advance one control period holding ``fin_commands`` (rad) and ``thrust_command`` (N).

@@ -1,0 +1,159 @@
+"""Ocean current for the 5-DOF plants: Fossen's relative-velocity model (Fossen 2011, section 8.3).
+
+The current is a velocity V_c of the water in the world frame (NED inside the cores; the ``current``
+and ``current/truth`` topics carry it in ``map``, ENU), irrotational.  Its body-frame image
+nu_c = (R^T V_c, 0, 0) (R = Rz(psi) Ry(theta), roll neglected as in seed 002 eq. (7) and seed 004
+eq. (2)) gives the velocity relative to the water nu_r = nu - nu_c, on which the hydrodynamic terms
+(added mass, damping, lift, the fins) act; kinematics stay on the ground velocity nu (what ``odom``
+and a DVL in bottom lock give).  With Fossen's Property 8.1 (the rigid-body Coriolis term
+m (omega x v) does not depend on the linear velocity in the form used, CG at the origin)::
+
+    M nu_r_dot + C(nu_r) nu_r + D(nu_r) nu_r + g = tau - M_RB [R^T V_c_dot; 0]
+
+so, with nu_dot = nu_r_dot + nu_c_dot and f_r the vehicle's usual accelerations (its dynamics with
+every hydrodynamic term) evaluated at nu_r, per linear axis i (inertia M_i = m - X_udot, ...)::
+
+    nu_dot_i = f_r,i + nu_c_dot_i - (m / M_i) (R^T V_c_dot)_i          (:func:`current_transport`)
+
+nu_c_dot is the exact time derivative of R^T(theta, psi) V_c along theta_dot = q, psi_dot =
+r / cos(theta) (the 5-DOF kinematics the plants integrate) plus R^T V_c_dot, so nu - nu_c stays the
+nu_r the hydrodynamics see, and in a constant current the motion relative to the water is the
+current-free motion exactly (a vehicle at rest in the water drifts with it; position = current-free
+position + V_c t).  Fossen's form writes nu_c_dot = -omega x v_c + R^T V_c_dot; the two differ only
+by the roll the 5-DOF models neglect.
+
+:func:`relative_velocity` maps (eta, nu, V_c) to nu_r: the one function every 5-DOF plant uses (the
+XAUV, the seed 004 vehicle, and the seed 001 robot built on that model).  :class:`OceanCurrent` is
+the current of a scenario: constant, plus a slow sinusoidal variation per axis, or the last value
+received on the ``current`` topic (held until the next one, so V_c_dot = 0 between messages).
+No rclpy here.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Mapping, Sequence
+
+from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.mathutils import finite_vector
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter
+
+__all__ = [
+    "CURRENT_PARAMETERS", "OceanCurrent", "OceanCurrentConfig", "body_current", "body_current_rate",
+    "current_transport", "relative_velocity",
+]
+
+Vector3 = tuple[float, float, float]
+
+CURRENT_PARAMETERS: tuple[ParameterSpec, ...] = (
+    ParameterSpec("current.velocity", [0.0, 0.0, 0.0], "ocean current V_c in the world frame, NED (m/s): constant part"),
+    ParameterSpec("current.variation_amplitude", [0.0, 0.0, 0.0],
+                  "slow variation of V_c: amplitude per NED axis (m/s) of a_i sin(w t + phi_i)"),
+    ParameterSpec("current.variation_frequency", 0.0, "slow variation of V_c: angular frequency w (rad/s)", 0.0, 10.0),
+    ParameterSpec("current.variation_phase", [0.0, 0.0, 0.0], "slow variation of V_c: phase phi_i per NED axis (rad)"),
+    ParameterSpec("current.from_topic", False,
+                  "plant node: take V_c from the 'current' topic (TwistStamped, linear in map ENU), held between messages"),
+)
+
+
+def body_current(eta: Sequence[float], current_ned: Sequence[float]) -> Vector3:
+    """v_c = R^T(theta, psi) V_c: the current in the body frame (FRD), roll neglected."""
+    ct, st, cp, sp = math.cos(eta[3]), math.sin(eta[3]), math.cos(eta[4]), math.sin(eta[4])
+    a, b, c = current_ned[0], current_ned[1], current_ned[2]
+    return (cp * ct * a + sp * ct * b - st * c, -sp * a + cp * b, cp * st * a + sp * st * b + ct * c)
+
+
+def body_current_rate(eta: Sequence[float], nu: Sequence[float], current_ned: Sequence[float],
+                      current_rate_ned: Sequence[float]) -> Vector3:
+    """d/dt R^T V_c along theta_dot = q, psi_dot = r / cos(theta), plus R^T V_c_dot."""
+    ct, st, cp, sp = math.cos(eta[3]), math.sin(eta[3]), math.cos(eta[4]), math.sin(eta[4])
+    td, pd = nu[3], nu[4] / ct
+    a, b, c = current_ned[0], current_ned[1], current_ned[2]
+    da, db, dc = body_current(eta, current_rate_ned)
+    return (
+        td * (-cp * st * a - sp * st * b - ct * c) + pd * (-sp * ct * a + cp * ct * b) + da,
+        pd * (-cp * a - sp * b) + db,
+        td * (cp * ct * a + sp * ct * b - st * c) + pd * (-sp * st * a + cp * st * b) + dc,
+    )
+
+
+def relative_velocity(eta: Sequence[float], nu: Sequence[float], current_ned: Sequence[float]) -> tuple[float, ...]:
+    """nu_r = nu - (R^T V_c, 0, 0): the 5-DOF velocity [u, v, w, q, r] relative to the water."""
+    uc, vc, wc = body_current(eta, current_ned)
+    return (nu[0] - uc, nu[1] - vc, nu[2] - wc, nu[3], nu[4])
+
+
+def current_transport(current_body_rate: Sequence[float], current_accel_body: Sequence[float], mass: float,
+                      inertias: Sequence[float]) -> Vector3:
+    """nu_dot - f(nu_r) on the linear axes: nu_c_dot - (m / M_i) R^T V_c_dot (module docstring)."""
+    return tuple(current_body_rate[i] - mass / inertias[i] * current_accel_body[i] for i in range(3))  # type: ignore[return-value]
+
+
+@dataclass(frozen=True)
+class OceanCurrentConfig:
+    """Validated current parameters (NED)."""
+
+    PARAMETERS = CURRENT_PARAMETERS
+
+    velocity: Vector3
+    variation_amplitude: Vector3
+    variation_frequency: float
+    variation_phase: Vector3
+    from_topic: bool
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> "OceanCurrentConfig":
+        """Build from a flat parameter mapping (the plant section); ParameterError names the rule."""
+        p = resolve_parameters(CURRENT_PARAMETERS, given)
+        axes = ("north", "east", "down")
+        cfg = cls(
+            velocity=vector_parameter(p, "current.velocity", axes, broadcast=False),
+            variation_amplitude=vector_parameter(p, "current.variation_amplitude", axes, broadcast=False),
+            variation_frequency=p["current.variation_frequency"],
+            variation_phase=vector_parameter(p, "current.variation_phase", axes, broadcast=False),
+            from_topic=p["current.from_topic"],
+        )
+        for name, values in (("current.velocity", cfg.velocity), ("current.variation_amplitude", cfg.variation_amplitude),
+                             ("current.variation_phase", cfg.variation_phase)):
+            if not all(math.isfinite(v) for v in values):
+                msg = f"parameter '{name}' = {list(values)} must be finite"
+                raise ParameterError(msg)
+        return cfg
+
+
+class OceanCurrent:
+    """V_c(t) = velocity + amplitude sin(w t + phase) (NED), or the last topic value once one arrived."""
+
+    def __init__(self, config: OceanCurrentConfig) -> None:
+        self.config = config
+        self._received: Vector3 | None = None
+
+    @property
+    def active(self) -> bool:
+        """False when every term of V_c is zero: the plant then runs its current-free model, float for float."""
+        if self._received is not None:
+            return any(v != 0.0 for v in self._received)
+        return any(v != 0.0 for v in (*self.config.velocity, *self.config.variation_amplitude))
+
+    def set_velocity(self, current_ned: Sequence[float]) -> None:
+        """Hold a received current (NED, m/s) from now on; MessageRejected (unchanged) if not 3 finite values."""
+        v = finite_vector("current velocity", current_ned, 3)
+        self._received = (float(v[0]), float(v[1]), float(v[2]))
+
+    def velocity(self, t: float) -> Vector3:
+        """V_c at time t (s), NED."""
+        if self._received is not None:
+            return self._received
+        c = self.config
+        w = c.variation_frequency
+        return tuple(v + a * math.sin(w * t + ph)  # type: ignore[return-value]
+                     for v, a, ph in zip(c.velocity, c.variation_amplitude, c.variation_phase))
+
+    def acceleration(self, t: float) -> Vector3:
+        """V_c_dot at time t (s), NED (zero for a held topic value)."""
+        if self._received is not None:
+            return (0.0, 0.0, 0.0)
+        c = self.config
+        w = c.variation_frequency
+        return tuple(a * w * math.cos(w * t + ph) for a, ph in zip(c.variation_amplitude, c.variation_phase))  # type: ignore[return-value]
