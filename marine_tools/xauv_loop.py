@@ -15,7 +15,9 @@ per control step k (stamp t_k, integer ns)
    not bit-exact, so it is really done here);
 2. guidance node samples the reference at ``seconds_from_ns(t_k)``;
 3. observer: ``XAUVObserver.step(t_k, state, fins, thrust)`` -> ``disturbance/estimate`` (forces
-   inertia * D) and ``disturbance/kinematic_estimate`` (D_alpha, D_beta);
+   inertia * D) and ``disturbance/kinematic_estimate`` (D_alpha, D_beta); only when the scenario
+   starts ``controller_nodes/xauv_observer`` (without it the guidance and the law must have their
+   estimate switches off, and read zeros, as their nodes then do);
 4. guidance: ``XAUVGuidance.step(t_k, state, reference, D_alpha, D_beta)`` -> ``guidance/command``
    (u_d, q_d, r_d) and the command derivatives (a second message), and ``reference``;
 5. controller: the law of ``controller.method`` (:data:`controller_nodes.xauv_laws.XAUV_LAWS`)
