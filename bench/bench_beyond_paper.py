@@ -85,8 +85,8 @@ def _row(label: str, r: dict[str, Any]) -> str:
 
 def table(best_baseline: str) -> None:
     """The acceptance table of issue 18."""
-    print(f"| method, situation, current, observers | MAE x_e (m) | MAE y_e (m) | MAE z_e (m) | peak fin (deg) "
-          f"| peak X_T demand / applied (N) |")
+    print("| method, situation, current, observers | MAE x_e (m) | MAE y_e (m) | MAE z_e (m) | peak fin (deg) "
+          "| peak X_T demand / applied (N) |")
     print("|---|---|---|---|---|---|")
     for where in ("case2", "helix", "slow_line"):
         for method in ("fttsmc", best_baseline):

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
 from allocator_node.xauv_allocation import XAUVAllocator, XAUVAllocatorConfig
