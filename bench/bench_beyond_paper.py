@@ -1,7 +1,8 @@
 """Issue 18 figures (in process): the XAUV stack and the seed 004 laws beyond the paper cases.
 
     python bench/bench_beyond_paper.py table      # acceptance table: 3 situations x current x observers
-    python bench/bench_beyond_paper.py currents   # every XAUV law and every seed 004 law in 0.2-0.5 m/s cross-currents
+    python bench/bench_beyond_paper.py currents [xauv|rov5]   # every XAUV / seed 004 law in 0.2-0.5 m/s cross-currents
+    python bench/bench_beyond_paper.py observer 0.3   # Case 2 MAE and FTEDO error in one current
 
 Situations (XAUV, shipped Case 2 gains unchanged):
 
@@ -30,6 +31,7 @@ from guidance_node.xauv_reference import helix
 from marine_tools import rov5_loop
 from marine_tools.scenario import load_scenario as load_scenario_file
 from marine_tools.xauv_loop import XAUVLoop, load_scenario
+from marine_vehicles.xauv.plant import HeldCommand, derivative
 
 DURATION = 300.0
 WINDOW = (50.0, 300.0)
@@ -64,16 +66,35 @@ def run_xauv(method: str, where: str, current: float, observers: bool) -> dict[s
         sections["guidance"]["use_kinematic_estimate"] = False
         if method != "fuzzy_pid":
             sections["controller"]["use_disturbance_estimate"] = False
+    loop = XAUVLoop(sections)
     try:
-        rec = XAUVLoop(sections).run(DURATION).arrays()
+        rec = loop.run(DURATION).arrays()
     except Exception as exc:   # a diverged run: report it, keep going
         return {"failed": f"{type(exc).__name__}: {exc}"[:80]}
     t, e = rec["t"], rec["errors"]
     mask = (t >= WINDOW[0]) & (t <= WINDOW[1])
     mae = np.abs(e[mask, :3]).mean(axis=0)
-    return {"mae": mae, "fin": math.degrees(float(np.abs(rec["fins"]).max())),
+    return {"mae": mae, "observer_error": observer_error(loop, rec) if observers else None, "fin": math.degrees(float(np.abs(rec["fins"]).max())),
             "demand": float(np.abs(rec["control"][:, 0]).max()), "thrust": float(np.abs(rec["thrust"]).max()),
             "final": float(np.abs(e[-1, :3]).max())}
+
+
+def observer_error(loop: XAUVLoop, rec: dict[str, np.ndarray], start: float = 20.0) -> np.ndarray:
+    """max |D_hat - D_eff| of (D_u, D_q, D_r) after ``start`` s.  D_eff is what the FTEDOs estimate, in
+    a current too: nu_dot - f(nu) - g tau on the ground velocity, with the fins applied at t_k and the
+    thrust held over the period before (nu_dot from the plant's own derivative)."""
+    model, params = loop.plant.model, loop.plant.params
+    g = model.input_gains
+    worst = np.zeros(3)
+    for k in np.nonzero(rec["t"] >= start)[0]:
+        x, fins, thrust = rec["state"][k], tuple(rec["fins"][k]), float(rec["thrust"][k])
+        held = HeldCommand(float(rec["t"][k]), fins, (0.0,) * 4, 0.0, thrust)
+        x_dot = derivative(0.0, x, held, params)
+        f = model.drift(x[5:10])
+        _, _, tq, tr = model.fin_forces(x[5], fins)
+        d_eff = (x_dot[5] - f[0] - g[0] * thrust, x_dot[8] - f[3] - g[3] * tq, x_dot[9] - f[4] - g[4] * tr)
+        worst = np.maximum(worst, np.abs(np.asarray(rec["estimate"][k, :3]) - d_eff))
+    return worst
 
 
 def _row(label: str, r: dict[str, Any]) -> str:
@@ -99,21 +120,34 @@ def table(best_baseline: str) -> None:
                     print(f"<!-- {time.perf_counter() - wall:.1f} s wall -->", file=sys.stderr)
 
 
-def currents() -> None:
-    """Every XAUV law (Case 2 path, with its observers) and every seed 004 law in cross-currents."""
-    print("| XAUV law (Case 2 path) | current (m/s, east) | MAE x_e | MAE y_e | MAE z_e | peak fin (deg) | peak X_T demand / applied (N) |")
-    print("|---|---|---|---|---|---|---|")
+def currents(which: str = "both") -> None:
+    """Every XAUV law (Case 2 path, with its observers) and every seed 004 law in cross-currents
+    (``which``: 'xauv', 'rov5' or 'both')."""
+    if which in ("xauv", "both"):
+        xauv_currents()
+    if which in ("rov5", "both"):
+        rov5_currents()
+
+
+def xauv_currents() -> None:
+    """The XAUV half of :func:`currents`."""
+    print("| XAUV law (Case 2 path) | current (m/s, east) | MAE x_e | MAE y_e | MAE z_e | peak fin (deg) "
+          "| peak X_T demand / applied (N) | FTEDO max error D_u D_q D_r after 20 s |")
+    print("|---|---|---|---|---|---|---|---|")
     for method in METHODS:
         for current in (0.0, 0.2, 0.3, 0.5):
             r = run_xauv(method, "case2", current, True)
             if "failed" in r:
                 print(f"| {method} | {current:.1f} | failed: {r['failed']} | | | | |", flush=True)
                 continue
-            m = r["mae"]
+            m, o = r["mae"], r["observer_error"]
             print(f"| {method} | {current:.1f} | {m[0]:.2e} | {m[1]:.2e} | {m[2]:.2e} | {r['fin']:.1f} | "
-                  f"{r['demand']:.1f} / {r['thrust']:.2f} |", flush=True)
-    print()
-    print("| seed 004 law (eq. (46), 60 s) | current (m/s, east) | RMSE x y z (m) | RMSE theta psi (rad) | peak |X| |Y| |Z| (N) "
+                  f"{r['demand']:.1f} / {r['thrust']:.2f} | {o[0]:.2e} {o[1]:.2e} {o[2]:.2e} |", flush=True)
+
+
+def rov5_currents() -> None:
+    """The seed 004 half of :func:`currents`."""
+    print("| seed 004 law (eq. (46), 60 s) | current (m/s, east) | RMSE x y z (m) | RMSE theta psi (rad) | peak X, Y, Z magnitude (N) "
           "| max NDO error after 5 s (N) |")
     print("|---|---|---|---|---|---|")
     for name in ("rov5_ndob", "rov5_bftsmc", "rov5_smc", "rov5_afsmc"):
@@ -131,10 +165,13 @@ def currents() -> None:
 
 def main(argv: list[str]) -> int:
     what = argv[1] if len(argv) > 1 else "table"
-    if what == "table":
+    if what == "observer":    # quick check of the FTEDO error on Case 2 (no current: should be small)
+        r = run_xauv("fttsmc", "case2", float(argv[2]) if len(argv) > 2 else 0.0, True)
+        print(r["mae"], r["observer_error"])
+    elif what == "table":
         table(argv[2] if len(argv) > 2 else "ismc")
     elif what == "currents":
-        currents()
+        currents(argv[2] if len(argv) > 2 else "both")
     else:
         print(__doc__)
         return 2
