@@ -27,6 +27,7 @@ from marine_vehicles.ocean_current import (
     relative_velocity,
 )
 from marine_vehicles.sim_clock import SimClock, substeps_per_period
+from marine_vehicles.state5 import initial_state
 
 __all__ = ["PLANT_PARAMETERS", "ROV5Disturbance", "ROV5Plant", "ROV5PlantConfig", "ROV5PlantParams", "derivative"]
 
@@ -34,8 +35,9 @@ _PI = math.pi
 
 PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     vehicle_file_parameter("rov5.yaml"),
-    ParameterSpec("control_period", 0.01, "control period (s): the wrench is held over it", 1e-4, 10.0),
-    ParameterSpec("integration_step", 0.005, "RK4 step (s); must divide the control period", 1e-5, 10.0),
+    ParameterSpec("control_period", 0.01, "control period (s): the wrench is held over it", 1e-4, 10.0,
+                  read_only=True),
+    ParameterSpec("integration_step", 0.005, "RK4 step (s); must divide the control period", 1e-5, 10.0, read_only=True),
     ParameterSpec("duration", 200.0 * _PI, "simulated time (s) after which the run ends", 0.0, 1e7),
     ParameterSpec("initial_state", [0.0, 1.0, 1.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                   "[x y z theta psi u v w q r] in NED/FRD, SI (seed 004: eta(0) = [0 1 1.5 0 0], nu(0) = 0)"),
@@ -106,13 +108,7 @@ class ROV5PlantConfig:
         p = resolve_parameters(PLANT_PARAMETERS, given)
         description = load_rov5_description(p["vehicle_file"] or None)
         period_ns, substeps = substeps_per_period(p["control_period"], p["integration_step"])
-        state = p["initial_state"]
-        if len(state) != 10:
-            msg = f"parameter 'initial_state' has {len(state)} values, expected 10 [x y z theta psi u v w q r]"
-            raise ParameterError(msg)
-        if abs(state[3]) >= 0.5 * _PI - 1e-3:
-            msg = f"parameter 'initial_state' pitch {state[3]} must satisfy |theta| < pi/2 (J of eq. (2) is singular)"
-            raise ParameterError(msg)
+        state = initial_state(p["initial_state"], singular="J of eq. (2)")
         limits = vector_parameter(p, "max_wrench", ("X", "Y", "Z", "M", "N"), broadcast=False)
         if any(x < 0.0 for x in limits):
             msg = f"parameter 'max_wrench' = {limits} breaks the rule max_wrench >= 0 (0 = no limit)"

@@ -22,6 +22,7 @@ from marine_vehicles.ocean_current import CURRENT_PARAMETERS, OceanCurrent, Ocea
 from marine_vehicles.xauv.model import XAUVModel
 from marine_vehicles.integration import rk4_integrate
 from marine_vehicles.sim_clock import SimClock, substeps_per_period
+from marine_vehicles.state5 import initial_state
 
 __all__ = [
     "DisturbanceChannel", "HeldCommand", "PLANT_PARAMETERS", "XAUVDisturbance", "XAUVPlant", "XAUVPlantConfig",
@@ -47,10 +48,11 @@ def _channel_specs(ch: str) -> tuple[ParameterSpec, ...]:
 
 PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     vehicle_file_parameter("xauv.yaml"),
-    ParameterSpec("control_period", 0.02, "control period (s): commands are held over it", 1e-4, 10.0),
-    ParameterSpec("integration_step", 0.02, "RK4 step (s); must divide the control period", 1e-5, 10.0),
+    ParameterSpec("control_period", 0.02, "control period (s): commands are held over it", 1e-4, 10.0,
+                  read_only=True),
+    ParameterSpec("integration_step", 0.02, "RK4 step (s); must divide the control period", 1e-5, 10.0, read_only=True),
     ParameterSpec("duration", 300.0, "simulated time (s) after which the run ends", 0.0, 1e6),
-    ParameterSpec("initial_state", [0.0] * 10, "[x y z theta psi u v w q r] in NED/FRD, SI"),
+    ParameterSpec("initial_state", [0.0] * 10, "[x y z theta psi u v w q r] in NED/FRD, SI", read_only=True),
     ParameterSpec("initial_fins", [0.0] * 4, "initial fin angles (rad)"),
     ParameterSpec("disturbance.segment_ends", [1e9], "end time (s) of each disturbance segment; the last holds after"),
     *(spec for ch in CHANNELS for spec in _channel_specs(ch)),
@@ -139,13 +141,7 @@ class XAUVPlantConfig:
         p = resolve_parameters(PLANT_PARAMETERS, given)
         description = load_xauv_description(p["vehicle_file"] or None)
         period_ns, substeps = substeps_per_period(p["control_period"], p["integration_step"])
-        state = p["initial_state"]
-        if len(state) != 10:
-            msg = f"parameter 'initial_state' has {len(state)} values, expected 10 [x y z theta psi u v w q r]"
-            raise ParameterError(msg)
-        if abs(state[3]) >= 0.5 * math.pi - 1e-3:
-            msg = f"parameter 'initial_state' pitch {state[3]} must satisfy |theta| < pi/2 (eq. (7) is singular)"
-            raise ParameterError(msg)
+        state = initial_state(p["initial_state"], singular="eq. (7)")
         fins = p["initial_fins"]
         if len(fins) != 4 or any(abs(f) > description.fins.max_angle for f in fins):
             msg = f"parameter 'initial_fins' = {fins} must be 4 angles within +-{description.fins.max_angle:.4f} rad"
