@@ -22,8 +22,9 @@ current-free motion exactly (a vehicle at rest in the water drifts with it; posi
 position + V_c t).  Fossen's form writes nu_c_dot = -omega x v_c + R^T V_c_dot; the two differ only
 by the roll the 5-DOF models neglect.
 
-:func:`relative_velocity` maps (eta, nu, V_c) to nu_r: the one function every 5-DOF plant uses (the
-XAUV, the seed 004 vehicle, and the seed 001 robot built on that model).  :class:`OceanCurrent` is
+:func:`relative_velocity` maps (eta, nu, V_c) to nu_r, and :func:`relative_motion` gives a plant's
+derivative both terms it needs: the one home every 5-DOF plant uses (the XAUV, the seed 004
+vehicle; the seed 001 robot built on that model can call it the same way).  :class:`OceanCurrent` is
 the current of a scenario: constant, plus a slow sinusoidal variation per axis, or the last value
 received on the ``current`` topic (held until the next one, so V_c_dot = 0 between messages).
 No rclpy here.
@@ -41,7 +42,7 @@ from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_
 
 __all__ = [
     "CURRENT_PARAMETERS", "OceanCurrent", "OceanCurrentConfig", "body_current", "body_current_rate",
-    "current_transport", "relative_velocity",
+    "current_transport", "relative_motion", "relative_velocity",
 ]
 
 Vector3 = tuple[float, float, float]
@@ -157,3 +158,15 @@ class OceanCurrent:
         c = self.config
         w = c.variation_frequency
         return tuple(a * w * math.cos(w * t + ph) for a, ph in zip(c.variation_amplitude, c.variation_phase))  # type: ignore[return-value]
+
+
+def relative_motion(current: OceanCurrent, t: float, eta: Sequence[float], nu: Sequence[float], mass: float,
+                    inertias: Sequence[float]) -> tuple[tuple[float, ...], Vector3]:
+    """(nu_r, linear nu_dot - f(nu_r)) at time t: what a 5-DOF plant's derivative needs in ``current``.
+
+    A plant evaluates its hydrodynamics (C, D, added mass, lift) at nu_r and adds the second term to
+    its linear accelerations; ``mass`` is the rigid-body mass, ``inertias`` the added-mass-inclusive
+    (m - X_udot, m - Y_vdot, m - Z_wdot, ...)."""
+    v_c, v_c_dot = current.velocity(t), current.acceleration(t)
+    extra = current_transport(body_current_rate(eta, nu, v_c, v_c_dot), body_current(eta, v_c_dot), mass, inertias)
+    return relative_velocity(eta, nu, v_c), extra

@@ -22,10 +22,7 @@ from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_
 from marine_vehicles.rov5.model import ROV5Description, ROV5Model, Vector5, load_rov5_description
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_vehicles.integration import rk4_integrate
-from marine_vehicles.ocean_current import (
-    CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig, body_current, body_current_rate, current_transport,
-    relative_velocity,
-)
+from marine_vehicles.ocean_current import CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig, relative_motion
 from marine_vehicles.sim_clock import SimClock, substeps_per_period
 from marine_vehicles.state5 import initial_state
 
@@ -143,13 +140,9 @@ class ROV5PlantParams(NamedTuple):
 
 def current_terms(t: float, eta: Sequence[float], nu: Sequence[float],
                   params: ROV5PlantParams) -> tuple[tuple[float, ...], tuple[float, float, float]]:
-    """(nu_r, linear nu_dot - f(nu_r)) in the ocean current at time t (:mod:`marine_vehicles.ocean_current`)."""
-    current = params.current
-    assert current is not None
-    v_c, v_c_dot = current.velocity(t), current.acceleration(t)
-    extra = current_transport(body_current_rate(eta, nu, v_c, v_c_dot), body_current(eta, v_c_dot),
-                              params.model.description.mass, params.model.inertia)
-    return relative_velocity(eta, nu, v_c), extra
+    """(nu_r, linear nu_dot - f(nu_r)) in the ocean current at time t (:func:`marine_vehicles.ocean_current.relative_motion`)."""
+    assert params.current is not None
+    return relative_motion(params.current, t, eta, nu, params.model.description.mass, params.model.inertia)
 
 
 def derivative(t: float, x: Sequence[float], u: Sequence[float], params: ROV5PlantParams) -> tuple[float, ...]:
