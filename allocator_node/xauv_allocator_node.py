@@ -5,22 +5,25 @@ tau_r = -torque.z in FRD, thrust X_T = force.x), ``odom`` (surge speed u for B(u
 the position p) and ``reference`` (the desired position p_d, for |p - p_d| of eq. (51)).  An
 exact-stamp :class:`~marine_msgs_py.lockstep.InputSynchronizer` collects one message of each per
 stamp; the complete set is allocated and ``actuators/command`` (``fin1``..``fin4`` positions in
-rad, ``propeller`` effort = X_T in N, passed through unless ``limit_thrust`` clips it to the propeller limit) is published with
+rad, ``propeller`` effort = X_T in N, passed through unless ``limit_thrust`` clips it to the
+propeller limit) is published with
 that stamp.  ``reference`` is only required when eq. (51) needs it (method 'optimal' with
 xi_max > xi_min); otherwise it is not subscribed.
 
 Rejected inputs (NaN/Inf, wrong frames, repeated, backward or future stamps) are counted and get
 no answer.  In real-time mode an input silent for ``input_timeout`` makes the node command the fins
 neutral and zero thrust (see :mod:`marine_msgs_py.sync_node`).  ``diagnostics`` carries, besides
-the counters, the last allocation's weight xi, its unallocated torque (demand - achieved, as PX4's allocator publishes it) and thrust, the saturated fins and
-the share of steps with a saturated fin.
+the counters, the last allocation's weight xi, its unallocated torque (demand - achieved, as PX4's
+allocator publishes it) and thrust (with ``limit_thrust``), the saturated fins and the share of steps
+with a saturated fin.
 """
 
 from __future__ import annotations
 
 import math
 import sys
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 from geometry_msgs.msg import WrenchStamped
 from nav_msgs.msg import Odometry
@@ -28,7 +31,10 @@ from sensor_msgs.msg import JointState
 
 from allocator_node.xauv_allocation import ALLOCATION_PARAMETERS, AllocationResult, XAUVAllocator, XAUVAllocatorConfig
 from marine_msgs_py.conversions import (
-    frd_from_wrench_stamped, joint_state_from_values, ned_from_reference, xauv_state_from_odometry,
+    frd_from_wrench_stamped,
+    joint_state_from_values,
+    ned_from_reference,
+    xauv_state_from_odometry,
 )
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.parameters import ParameterSpec

@@ -8,7 +8,7 @@ microseconds, no solver object, so nothing is rebuilt per call).  Pure Python, n
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 __all__ = ["MIN_ENERGY_WEIGHT", "allocation_cost", "solve_box_qp"]
 

@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 
 from guidance_node.xauv_reference import helix
+from marine_msgs_py.errors import MessageRejected
 from marine_tools import rov5_loop
 from marine_tools.scenario import load_scenario as load_scenario_file
 from marine_tools.xauv_loop import XAUVLoop, load_scenario
@@ -69,12 +70,13 @@ def run_xauv(method: str, where: str, current: float, observers: bool) -> dict[s
     loop = XAUVLoop(sections)
     try:
         rec = loop.run(DURATION).arrays()
-    except Exception as exc:   # a diverged run: report it, keep going
+    except (MessageRejected, OverflowError, ValueError) as exc:   # a diverged run: report it, keep going
         return {"failed": f"{type(exc).__name__}: {exc}"[:80]}
     t, e = rec["t"], rec["errors"]
     mask = (t >= WINDOW[0]) & (t <= WINDOW[1])
     mae = np.abs(e[mask, :3]).mean(axis=0)
-    return {"mae": mae, "observer_error": observer_error(loop, rec) if observers else None, "fin": math.degrees(float(np.abs(rec["fins"]).max())),
+    return {"mae": mae, "observer_error": observer_error(loop, rec) if observers else None,
+            "fin": math.degrees(float(np.abs(rec["fins"]).max())),
             "demand": float(np.abs(rec["control"][:, 0]).max()), "thrust": float(np.abs(rec["thrust"]).max()),
             "final": float(np.abs(e[-1, :3]).max())}
 
@@ -101,7 +103,8 @@ def _row(label: str, r: dict[str, Any]) -> str:
     if "failed" in r:
         return f"| {label} | failed: {r['failed']} | | | | | |"
     m = r["mae"]
-    return (f"| {label} | {m[0]:.2e} | {m[1]:.2e} | {m[2]:.2e} | {r['fin']:.1f} | {r['demand']:.1f} / {r['thrust']:.2f} |")
+    return (f"| {label} | {m[0]:.2e} | {m[1]:.2e} | {m[2]:.2e} | {r['fin']:.1f} | "
+            f"{r['demand']:.1f} / {r['thrust']:.2f} |")
 
 
 def table(best_baseline: str) -> None:
@@ -147,7 +150,8 @@ def xauv_currents() -> None:
 
 def rov5_currents() -> None:
     """The seed 004 half of :func:`currents`."""
-    print("| seed 004 law (eq. (46), 60 s) | current (m/s, east) | RMSE x y z (m) | RMSE theta psi (rad) | peak X, Y, Z magnitude (N) "
+    print("| seed 004 law (eq. (46), 60 s) | current (m/s, east) | RMSE x y z (m) | RMSE theta psi (rad) "
+          "| peak X, Y, Z magnitude (N) "
           "| max NDO error after 5 s (N) |")
     print("|---|---|---|---|---|---|")
     for name in ("rov5_ndob", "rov5_bftsmc", "rov5_smc", "rov5_afsmc"):
@@ -159,7 +163,8 @@ def rov5_currents() -> None:
             peak = np.abs(res.wrench).max(axis=0)
             ndo = (f"{np.abs(res.estimate[late] - res.truth[late]).max():.3g}"
                    if rov5_loop.uses_observer(sc) else "no NDO")
-            print(f"| {name} | {current:.1f} | {rmse[0]:.2e} {rmse[1]:.2e} {rmse[2]:.2e} | {rmse[3]:.2e} {rmse[4]:.2e} | "
+            print(f"| {name} | {current:.1f} | {rmse[0]:.2e} {rmse[1]:.2e} {rmse[2]:.2e} | "
+                  f"{rmse[3]:.2e} {rmse[4]:.2e} | "
                   f"{peak[0]:.0f} {peak[1]:.0f} {peak[2]:.0f} | {ndo} |", flush=True)
 
 

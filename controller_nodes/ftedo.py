@@ -53,18 +53,24 @@ which takes the observer off the critical path of a control step.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 from controller_nodes.contracts import ObserverOutput
-from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_scalar, finite_vector, ssa, stamp_ns_of
 from marine_msgs_py.parameters import (
-    ParameterSpec, check_entries, check_positive, resolve_parameters, vector_parameter, vehicle_file_parameter,
+    ParameterSpec,
+    check_entries,
+    check_positive,
+    resolve_parameters,
+    vector_parameter,
+    vehicle_file_parameter,
 )
 from marine_msgs_py.serret_frenet import MIN_SURGE_FOR_ANGLES
 from marine_msgs_py.stamps import StampOrder
+from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = [
@@ -158,7 +164,7 @@ class XAUVObserverConfig:
             check_entries(f"gains.{ch}", g, ("lambda0", "lambda1", "lambda2"), "> 0")   # eq. (17): lambda_i > 0
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVObserverConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVObserverConfig:
         """Build from a flat parameter mapping; refuses non-positive factors and bounds (eq. (17): lambda_i > 0)."""
         p = resolve_parameters(OBSERVER_PARAMETERS, given)
         factors = vector_parameter(p, "lambda_factors", 3, broadcast=False, rule="> 0")

@@ -10,8 +10,9 @@ stamps.  No rclpy here.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any
 
 from controller_nodes.rov5_tracking import (
     ROV5ControllerConfig,
@@ -103,7 +104,7 @@ class AFSMCGains:
             raise ParameterError(msg)
 
     @classmethod
-    def from_resolved(cls, p: Mapping[str, Any]) -> "AFSMCGains":
+    def from_resolved(cls, p: Mapping[str, Any]) -> AFSMCGains:
         """From resolved ``afsmc.*`` parameters: consequent labels must name output labels."""
         consequent_labels = tuple(p["afsmc.rule_consequents"])
         out_labels = tuple(p["afsmc.output_labels"])

@@ -9,11 +9,12 @@ loop pick a law by name only.  No rclpy here.
 
 from __future__ import annotations
 
-from typing import Any, Mapping, NamedTuple
+from collections.abc import Mapping
+from typing import Any, NamedTuple
 
 from controller_nodes.contracts import Target5ControlOutput
 from controller_nodes.target5_pntsmc import PNTSMCConfig, PTSMCConfig, Target5Law, TSMCConfig
-from marine_msgs_py.parameters import choose, ParameterSpec
+from marine_msgs_py.parameters import ParameterSpec, choose
 from marine_msgs_py.target5_topics import TARGET_ZERO_THRUST
 
 __all__ = ["LawSpec", "TARGET5_LAWS", "controller_step", "law_spec", "make_law"]

@@ -22,15 +22,20 @@ Backstepping has no sliding surface: the ``s_*`` outputs are 0.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 from controller_nodes.contracts import ControlOutput
 from controller_nodes.xauv_baseline_common import AXES, StepGate, Triple, axis_inputs
-from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.parameters import (
-    ParameterSpec, check_entries, resolve_parameters, vector_parameter, vehicle_file_parameter,
+    ParameterSpec,
+    check_entries,
+    resolve_parameters,
+    vector_parameter,
+    vehicle_file_parameter,
 )
+from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = ["BACKSTEPPING_PARAMETERS", "XAUVBackstepping", "XAUVBacksteppingConfig"]
@@ -63,7 +68,7 @@ class XAUVBacksteppingConfig:
         check_entries("epsilon", self.epsilon, AXES, "> 0")    # tanh width: epsilon > 0
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVBacksteppingConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVBacksteppingConfig:
         """Build from a flat parameter mapping (checked in ``__post_init__``)."""
         p = resolve_parameters(BACKSTEPPING_PARAMETERS, given)
         return cls(

@@ -43,18 +43,24 @@ current error, dt = 0 on the first call (integrals start at 0).
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 from controller_nodes.contracts import ControlOutput
-from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_vector, sig
 from marine_msgs_py.parameters import (
-    ParameterSpec, check_entries, check_in_open_unit_interval, check_positive, resolve_parameters, vector_parameter,
+    ParameterSpec,
+    check_entries,
+    check_in_open_unit_interval,
+    check_positive,
+    resolve_parameters,
+    vector_parameter,
     vehicle_file_parameter,
 )
 from marine_msgs_py.stamps import StampOrder
+from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = ["CONTROLLER_PARAMETERS", "XAUVFTTSMC", "XAUVFTTSMCConfig"]
@@ -135,7 +141,7 @@ class XAUVFTTSMCConfig:
         check_entries("integration_band", self.integration_band, 3, "> 0")
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVFTTSMCConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVFTTSMCConfig:
         """Build from a flat parameter mapping (checked in ``__post_init__``)."""
         p = resolve_parameters(CONTROLLER_PARAMETERS, given)
         return cls(

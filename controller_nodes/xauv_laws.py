@@ -19,14 +19,15 @@ own module and add one entry to :data:`XAUV_LAWS`.  No rclpy here.
 
 from __future__ import annotations
 
-from typing import Any, Mapping, NamedTuple
+from collections.abc import Mapping
+from typing import Any, NamedTuple
 
 from controller_nodes.contracts import XAUVLaw
 from controller_nodes.xauv_backstepping import XAUVBackstepping, XAUVBacksteppingConfig
 from controller_nodes.xauv_fttsmc import XAUVFTTSMC, XAUVFTTSMCConfig
 from controller_nodes.xauv_fuzzy_pid import XAUVFuzzyPID, XAUVFuzzyPIDConfig
 from controller_nodes.xauv_ismc import XAUVISMC, XAUVISMCConfig
-from marine_msgs_py.parameters import choose, ParameterSpec
+from marine_msgs_py.parameters import ParameterSpec, choose
 
 __all__ = ["LawSpec", "XAUV_LAWS", "law_spec", "law_uses_estimate", "make_law"]
 
@@ -61,7 +62,7 @@ def law_spec(method: str) -> LawSpec:
 def make_law(method: str, parameters: Mapping[str, Any]) -> XAUVLaw:
     """A fresh core of ``method`` configured from the flat ``parameters`` mapping."""
     spec = law_spec(method)
-    return spec.core_class(spec.config_class.from_parameters(parameters))  # type: ignore[no-any-return]
+    return spec.core_class(spec.config_class.from_parameters(parameters))
 
 
 def law_uses_estimate(law: XAUVLaw) -> bool:

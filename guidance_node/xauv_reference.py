@@ -28,8 +28,9 @@ No rclpy here.  The guidance node samples :meth:`XAUVReference.sample` at each o
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Callable, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -111,7 +112,7 @@ class XAUVReferenceConfig:
     speed_check_horizon: float = 3600.0
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVReferenceConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVReferenceConfig:
         """Build from a flat parameter mapping; refuses invalid values naming the rule."""
         p = resolve_parameters(REFERENCE_PARAMETERS, given)
         kind = p["reference.type"]
@@ -331,7 +332,8 @@ def lawnmower(start: Sequence[float], heading: float, leg_length: float, spacing
     with ``turn_points`` points each, flown at ``speed`` m/s from ``start`` (NED; constant depth)."""
     if not (leg_length > 0.0 and spacing > 0.0 and legs >= 1 and speed > 0.0 and turn_points >= 2):
         msg = (f"lawnmower: leg_length = {leg_length}, spacing = {spacing}, legs = {legs}, speed = {speed}, "
-               f"turn_points = {turn_points} break the rule leg_length, spacing, speed > 0, legs >= 1, turn_points >= 2")
+               f"turn_points = {turn_points} break the rule leg_length, spacing, speed > 0, legs >= 1, "
+               "turn_points >= 2")
         raise ParameterError(msg)
     along = (math.cos(heading), math.sin(heading))
     side = 1.0 if turn_to_starboard else -1.0

@@ -14,14 +14,15 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any
 
 import yaml
 from mcap.writer import CompressionType, Writer
 
 from marine_bags.errors import BagError
-from marine_bags.reader import load_metadata, check_bag, find_mcap, scan_mcap
+from marine_bags.mcap_scan import check_bag, find_mcap, load_metadata, scan_mcap
 from marine_bags.writer import DEFAULT_CHUNK_SIZE, _DirectFile, default_qos, metadata_info, write_metadata_yaml
 
 __all__ = ["RecoveryReport", "check_main", "main", "recover_bag"]
@@ -60,7 +61,7 @@ class RecoveryReport:
 def recover_bag(bag_dir: str | os.PathLike[str], *, backup: bool = True, force: bool = False) -> RecoveryReport:
     """Rewrite ``bag_dir``'s ``.mcap`` and ``metadata.yaml`` from its readable chunks.
 
-    A bag that passes :func:`~marine_bags.reader.check_bag` is left alone unless ``force``.
+    A bag that passes :func:`~marine_bags.mcap_scan.check_bag` is left alone unless ``force``.
     """
     bag = Path(bag_dir)
     if not bag.is_dir():
@@ -112,12 +113,12 @@ def recover_bag(bag_dir: str | os.PathLike[str], *, backup: bool = True, force: 
     for cid, ch in sorted(scan.channels.items()):
         channel_ids[cid] = writer.register_channel(ch.topic, ch.message_encoding, schema_ids.get(ch.schema_id, 0),
                                                    dict(ch.metadata))
-        schema = scan.schemas.get(ch.schema_id)
+        channel_schema = scan.schemas.get(ch.schema_id)
         try:
             qos = yaml.safe_load(ch.metadata.get("offered_qos_profiles", "")) or [default_qos()]
         except yaml.YAMLError:
             qos = [default_qos()]
-        topics.append({"name": ch.topic, "type": schema.name if schema else "", "qos": qos,
+        topics.append({"name": ch.topic, "type": channel_schema.name if channel_schema else "", "qos": qos,
                        "type_description_hash": ch.metadata.get("topic_type_hash", "")})
         counts[ch.topic] = 0
     start, end = 2**63 - 1, 0

@@ -7,7 +7,7 @@ of :mod:`marine_msgs_py.frames`.
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 from geometry_msgs.msg import TwistStamped
 
@@ -37,7 +37,8 @@ def ned_current_from_message(msg: TwistStamped) -> tuple[float, float, float]:
     """V_c in NED (m/s) of a ``current`` message; MessageRejected unless it is in ``map``, finite and
     irrotational (angular zero)."""
     if msg.header.frame_id != WORLD_FRAME:
-        text = f"current frame_id '{msg.header.frame_id}' is not '{WORLD_FRAME}' (the current is given in the world frame)"
+        text = (f"current frame_id '{msg.header.frame_id}' is not '{WORLD_FRAME}' "
+                "(the current is given in the world frame)")
         raise MessageRejected(text)
     lin, ang = msg.twist.linear, msg.twist.angular
     values = (lin.x, lin.y, lin.z, ang.x, ang.y, ang.z)

@@ -9,8 +9,9 @@ turns into a validated, frozen config.  Nothing here imports rclpy.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Iterable, Literal, Mapping, Sequence, TypeVar, overload
+from typing import Any, Literal, TypeVar, overload
 
 from marine_msgs_py.errors import ParameterError
 

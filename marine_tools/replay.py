@@ -31,9 +31,10 @@ import argparse
 import sys
 import tempfile
 import time
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable, Iterable, Mapping, Sequence
+from typing import Any
 
 import yaml
 
@@ -309,7 +310,7 @@ def replay_node(bag: str | Path | BagReader, node: str, *, tolerance: float = 0.
         inputs.sort(key=lambda x: (x[0], x[1]))
         capture = _Capture(expected, tolerance)
         for pub in instance.publishers:
-            pub.publish = capture.publisher(pub, fqn)   # type: ignore[method-assign]
+            pub.publish = capture.publisher(pub, fqn)
         if isinstance(instance, LockstepPlantNode):
             _start_plant(instance)
         for _, _, topic, (msg, data) in inputs:

@@ -23,7 +23,8 @@ per control step k (stamp t_k, integer ns)
 5. controller: the law of ``controller.method`` (:data:`controller_nodes.xauv_laws.XAUV_LAWS`)
    ``.step(t_k, state, command, rates, forces)`` -> ``wrench/command``;
 6. allocator: ``XAUVAllocator.allocate(t_k, tau_q, tau_r, u, |p - p_d|)`` -> ``actuators/command``
-   (fins, thrust passed through or clipped to the propeller limit); p_d is the ``reference`` message's position, which the
+   (fins, thrust passed through or clipped to the propeller limit); p_d is the ``reference``
+   message's position, which the
    allocator node gets through ``ned_from_reference`` (an ENU/NED swap: exact), so
    ``position_error_norm`` of the guidance errors is the same number;
 7. plant steps to t_{k+1}.
@@ -48,9 +49,10 @@ import argparse
 import math
 import sys
 import time
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -59,15 +61,15 @@ from controller_nodes.ftedo import XAUVObserver, XAUVObserverConfig
 from controller_nodes.xauv_laws import law_uses_estimate, make_law
 from guidance_node.xauv_guidance import XAUVGuidance, XAUVGuidanceConfig
 from guidance_node.xauv_reference import XAUVReference, XAUVReferenceConfig
+from marine_msgs_py import topics as T
 from marine_msgs_py.cdr import decode
 from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from_odometry
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.timeutil import seconds_from_ns
-from marine_msgs_py import topics as T
 from marine_msgs_py.topics import ODOM, TOPIC_TYPES
 from marine_tools import evaluation
-from marine_tools.chain import Bus, Chain, ClockedPlantStage, StageTimes
 from marine_tools import scenario as scenario_file
+from marine_tools.chain import Bus, Chain, ClockedPlantStage, StageTimes
 from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig
 
 __all__ = ["LoopRecord", "XAUVLoop", "load_scenario", "main", "state_through_odometry", "uses_observer"]
@@ -208,7 +210,8 @@ class ControllerStage:
 
 
 class AllocatorStage:
-    """``xauv_allocator``: fins from (tau_q, tau_r); the thrust (clipped with ``limit_thrust``) to ``actuators/command``."""
+    """``xauv_allocator``: fins from (tau_q, tau_r); the thrust (clipped with ``limit_thrust``) to
+    ``actuators/command``."""
 
     name = "allocator"
     inputs = (T.ODOM, T.WRENCH_COMMAND, T.GUIDANCE_COMMAND)
@@ -240,7 +243,8 @@ class XAUVLoop:
         self.observer = XAUVObserver(XAUVObserverConfig.from_parameters(sections.get("observer", {}))) \
             if self.with_observer else None
         ctrl = sections.get("controller", {})
-        self.controller = make_law(ctrl.get("method", "fttsmc"), ctrl)
+        self._controller_stage = ControllerStage(make_law(ctrl.get("method", "fttsmc"), ctrl),
+                                                 with_estimate=self.with_observer)
         if not self.with_observer and (self.guidance.config.use_kinematic_estimate
                                        or law_uses_estimate(self.controller)):
             msg = (f"scenario: without {OBSERVER_EXECUTABLE} the guidance needs use_kinematic_estimate false "
@@ -258,12 +262,20 @@ class XAUVLoop:
         observer_stages = (ObserverStage(self.observer),) if self.observer is not None else ()
         self.chain = Chain(PlantStage(self.plant), (
             GuidanceStage(self.reference, self.guidance, with_estimate=self.with_observer), *observer_stages,
-            ControllerStage(self.controller, with_estimate=self.with_observer), AllocatorStage(self.allocator)),
-            times=times)
+            self._controller_stage, AllocatorStage(self.allocator)), times=times)
+
+    @property
+    def controller(self) -> Any:
+        """The law the controller stage steps (replace it, e.g. with a wrapper that records, before running)."""
+        return self._controller_stage.law
+
+    @controller.setter
+    def controller(self, law: Any) -> None:
+        self._controller_stage.law = law
 
     @classmethod
     def from_file(cls, path: str | Path, *, times: StageTimes | None = None,
-                  **overrides: Mapping[str, Any]) -> "XAUVLoop":
+                  **overrides: Mapping[str, Any]) -> XAUVLoop:
         """Loop of a scenario file; ``overrides`` = {section: {name: value}} on top of it."""
         sections = load_scenario(path)
         for section, values in overrides.items():

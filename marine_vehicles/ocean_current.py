@@ -33,8 +33,9 @@ No rclpy here.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_vector
@@ -48,13 +49,15 @@ __all__ = [
 Vector3 = tuple[float, float, float]
 
 CURRENT_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("current.velocity", [0.0, 0.0, 0.0], "ocean current V_c in the world frame, NED (m/s): constant part"),
+    ParameterSpec("current.velocity", [0.0, 0.0, 0.0],
+                  "ocean current V_c in the world frame, NED (m/s): constant part"),
     ParameterSpec("current.variation_amplitude", [0.0, 0.0, 0.0],
                   "slow variation of V_c: amplitude per NED axis (m/s) of a_i sin(w t + phi_i)"),
     ParameterSpec("current.variation_frequency", 0.0, "slow variation of V_c: angular frequency w (rad/s)", 0.0, 10.0),
     ParameterSpec("current.variation_phase", [0.0, 0.0, 0.0], "slow variation of V_c: phase phi_i per NED axis (rad)"),
     ParameterSpec("current.from_topic", False,
-                  "plant node: take V_c from the 'current' topic (TwistStamped, linear in map ENU), held between messages"),
+                  "plant node: take V_c from the 'current' topic (TwistStamped, linear in map ENU), "
+                  "held between messages"),
 )
 
 
@@ -104,7 +107,7 @@ class OceanCurrentConfig:
     from_topic: bool
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "OceanCurrentConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> OceanCurrentConfig:
         """Build from a flat parameter mapping (the plant section); ParameterError names the rule."""
         p = resolve_parameters(CURRENT_PARAMETERS, given)
         axes = ("north", "east", "down")
@@ -115,7 +118,8 @@ class OceanCurrentConfig:
             variation_phase=vector_parameter(p, "current.variation_phase", axes, broadcast=False),
             from_topic=p["current.from_topic"],
         )
-        for name, values in (("current.velocity", cfg.velocity), ("current.variation_amplitude", cfg.variation_amplitude),
+        for name, values in (("current.velocity", cfg.velocity),
+                             ("current.variation_amplitude", cfg.variation_amplitude),
                              ("current.variation_phase", cfg.variation_phase)):
             if not all(math.isfinite(v) for v in values):
                 msg = f"parameter '{name}' = {list(values)} must be finite"

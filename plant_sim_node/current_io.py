@@ -31,7 +31,8 @@ class CurrentTopics:
         self._node = node
         self._current = current
         from_topic = current.config.from_topic
-        self._pub = node.create_output_publisher(TwistStamped, CURRENT_TRUTH) if (from_topic or current.active) else None
+        configured = from_topic or current.active
+        self._pub = node.create_output_publisher(TwistStamped, CURRENT_TRUTH) if configured else None
         if from_topic:
             node.create_decoded_subscription(TwistStamped, CURRENT, self.on_current, node.qos)
 

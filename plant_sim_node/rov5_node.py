@@ -34,11 +34,11 @@ from nav_msgs.msg import Odometry
 from marine_msgs_py.conversions import odometry_from_xauv_state
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5
-from marine_vehicles.rov5.model import Vector5
 from marine_msgs_py.topics import DISTURBANCE_TRUTH, ODOM, WRENCH_APPLIED, WRENCH_COMMAND
+from marine_vehicles.rov5.model import Vector5
+from marine_vehicles.rov5.plant import PLANT_PARAMETERS, ROV5Plant, ROV5PlantConfig
 from plant_sim_node.current_io import CurrentTopics
 from plant_sim_node.lockstep_plant import LockstepPlantNode
-from marine_vehicles.rov5.plant import PLANT_PARAMETERS, ROV5Plant, ROV5PlantConfig
 
 __all__ = ["ROV5PlantNode", "main"]
 
@@ -47,6 +47,8 @@ _ZERO5: Vector5 = (0.0, 0.0, 0.0, 0.0, 0.0)
 
 class ROV5PlantNode(LockstepPlantNode):
     """The seed 004 plant node; see the module docstring."""
+
+    plant: ROV5Plant
 
     FAIL_SAFE_TEXT = "zero wrench"
     COMMAND_LABEL = "wrench command"

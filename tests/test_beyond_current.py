@@ -19,7 +19,8 @@ def test_body_current_of_known_headings() -> None:
     assert body_current((0, 0, 0, 0.0, 0.5 * math.pi), (0.3, 0.0, 0.0)) == pytest.approx((0.0, -0.3, 0.0), abs=1e-15)
     # pitched nose-down 90 deg would see a downward current as surge; 30 deg: split by cos / sin
     th = math.radians(30.0)
-    assert body_current((0, 0, 0, th, 0.0), (0.0, 0.0, 0.2)) == pytest.approx((-0.2 * math.sin(th), 0.0, 0.2 * math.cos(th)))
+    expected = (-0.2 * math.sin(th), 0.0, 0.2 * math.cos(th))
+    assert body_current((0, 0, 0, th, 0.0), (0.0, 0.0, 0.2)) == pytest.approx(expected)
     assert relative_velocity((0, 0, 0, 0.0, 0.0), (1.5, 0.1, 0.0, 0.01, 0.02), (0.2, -0.1, 0.0)) == pytest.approx(
         (1.3, 0.2, 0.0, 0.01, 0.02))
 

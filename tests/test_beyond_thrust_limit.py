@@ -56,7 +56,11 @@ def test_allocator_node_commands_the_limit_and_reports_the_rest(context) -> None
     from rclpy.parameter import Parameter
 
     from allocator_node.xauv_allocator_node import XAUVAllocatorNode
-    from marine_msgs_py.conversions import odometry_from_xauv_state, reference_messages_from_ned, wrench_stamped_from_frd
+    from marine_msgs_py.conversions import (
+        odometry_from_xauv_state,
+        reference_messages_from_ned,
+        wrench_stamped_from_frd,
+    )
     from marine_msgs_py.node_base import published_message
 
     node = XAUVAllocatorNode(context=context, parameter_overrides=[Parameter("limit_thrust", value=True)])

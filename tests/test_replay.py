@@ -54,7 +54,7 @@ CASES = [
     ("rov5_ndob", "plant"), ("rov5_ndob", "guidance"), ("rov5_ndob", "observer"), ("rov5_ndob", "controller"),
 ]
 
-#: (scenario, node) -> (parameter changed by 1 %, topic expected to diverge first-ish)
+#: (scenario, node) -> (parameter changed by 1 %, the output topic that must diverge first)
 CHANGES = {
     ("xauv_open_loop", "plant"): ("vehicle_file", "/odom"),
     ("xauv_open_loop", "controller"): ({"thrust": 3.86 * 1.01}, "/actuators/command"),
@@ -62,12 +62,16 @@ CHANGES = {
     ("xauv_case2", "guidance"): ({"k1": 0.05 * 1.01}, "/guidance/command"),
     ("xauv_case2", "observer"): ({"lipschitz.u": 0.05 * 1.01}, "/disturbance/estimate"),
     ("xauv_case2", "controller"): ({"k12": 4.5 * 1.01}, "/wrench/command"),
-    ("xauv_case2", "allocator"): ({"xi_max": 0.99 * 0.99}, None),
+    ("xauv_case2", "allocator"): ({"xi_max": 0.99 * 0.99}, "/actuators/command"),
     ("rov5_ndob", "plant"): ({"uncertainty.damping": 0.2 * 1.01}, "/odom"),
     ("rov5_ndob", "guidance"): ({"sin_amplitude": [1.01, 0.0, 1.0, 0.2, -0.1]}, "/reference"),
     ("rov5_ndob", "observer"): ({"gain": [80.8, 80.0, 80.0, 80.0, 80.0]}, "/disturbance/estimate"),
     ("rov5_ndob", "controller"): ({"bftsmc.k": [30.3, 30.0, 30.0, 30.0, 30.0]}, "/wrench/command"),
 }
+
+
+#: Replay without comparing diagnostics: the bag's /diagnostics read under another name.
+NOT_COMPARED = {"/diagnostics": "/recorded_diagnostics"}
 
 
 def test_every_node_of_the_recorded_scenarios_is_covered(bags: dict[str, Path]) -> None:
@@ -100,14 +104,17 @@ def test_a_parameter_changed_by_one_percent_is_caught(bags: dict[str, Path], tmp
     result = replay_node(bags[scenario], node, params=params)
     assert not result.ok
     assert result.mismatched > 0
-    first = result.first
-    assert first is not None and first.kind == "value" and first.field
-    assert first.expected != first.actual
-    if topic is not None:
-        with BagReader(bags[scenario]) as reader:
-            assert reader.counts()[topic] > 0
-        again = replay_node(bags[scenario], node, params=params, tolerance=0.0)
-        assert again.first == first                       # deterministic: the same first divergence
+    # /diagnostics is volatile: whether the bag caught a node's diagnostics of stamp 0 varies from one
+    # recording to the next, so the first divergence is asserted among the data outputs, with the
+    # recorded diagnostics renamed away (not compared)
+    with BagReader(bags[scenario], topic_map=NOT_COMPARED) as reader:
+        assert reader.counts()[topic] > 0
+        first = replay_node(reader, node, params=params).first
+        assert first is not None and first.kind == "value" and first.field
+        assert first.expected != first.actual
+        assert first.topic == topic, first.describe()
+        again = replay_node(reader, node, params=params, tolerance=0.0)
+    assert again.first == first                           # deterministic: the same first divergence
 
 
 def test_tolerance_accepts_small_float_differences(bags: dict[str, Path]) -> None:

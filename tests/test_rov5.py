@@ -352,9 +352,7 @@ def test_controller_clips_wrench() -> None:
 
 @pytest.mark.parametrize("name", ["rov5_ndob", "rov5_bftsmc", "rov5_smc", "rov5_afsmc"])
 def test_scenarios_load(name: str) -> None:
-    from marine_tools.rov5_loop import load_scenario
-
-    from marine_tools.rov5_loop import uses_observer
+    from marine_tools.rov5_loop import load_scenario, uses_observer
 
     sc = load_scenario(name)
     assert sc.name == name and sc.vehicle == "rov5"

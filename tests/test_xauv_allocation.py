@@ -20,8 +20,8 @@ from allocator_node.xauv_allocation import (
     pseudo_inverse_allocation,
 )
 from allocator_node.xauv_box_qp import MIN_ENERGY_WEIGHT, _candidate, _enumerate, allocation_cost, solve_box_qp
-from marine_vehicles.xauv.description import load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_vehicles.xauv.description import load_xauv_description
 
 CONFIG = XAUVAllocatorConfig.from_parameters({})
 FINS = CONFIG.fins

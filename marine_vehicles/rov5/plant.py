@@ -3,7 +3,8 @@
 The true plant is the nominal model of ``marine_vehicles.rov5.model`` with the uncertainty of
 section 4 (Delta C = -0.2 C, Delta D = 0.2 D, Delta g = 0.1 g, as parameters) and the external
 disturbance tau_ex(t) of eq. (45) as data (per-channel constant + sin + cos terms), and an optional
-ocean current (``current.*``: C and D on the velocity relative to the water, :mod:`marine_vehicles.ocean_current`).  It takes a
+ocean current (``current.*``: C and D on the velocity relative to the water,
+:mod:`marine_vehicles.ocean_current`).  It takes a
 body wrench (X, Y, Z, M, N), clips it to a configurable limit, holds it over the control period
 (zero-order hold) and integrates with fixed-step RK4.  Time is an integer count of nanoseconds.
 
@@ -13,16 +14,17 @@ No rclpy here: a node and the in-process loop both drive this class.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, NamedTuple, Sequence
+from typing import Any, NamedTuple
 
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_vector
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter, vehicle_file_parameter
-from marine_vehicles.rov5.model import ROV5Description, ROV5Model, Vector5, load_rov5_description
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_vehicles.integration import rk4_integrate
 from marine_vehicles.ocean_current import CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig, relative_motion
+from marine_vehicles.rov5.model import ROV5Description, ROV5Model, Vector5, load_rov5_description
 from marine_vehicles.sim_clock import SimClock, substeps_per_period
 from marine_vehicles.state5 import initial_state
 
@@ -100,7 +102,7 @@ class ROV5PlantConfig:
     PARAMETERS = PLANT_PARAMETERS
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "ROV5PlantConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> ROV5PlantConfig:
         """Build from a flat parameter mapping (node parameters or a scenario section)."""
         p = resolve_parameters(PLANT_PARAMETERS, given)
         description = load_rov5_description(p["vehicle_file"] or None)
@@ -140,7 +142,8 @@ class ROV5PlantParams(NamedTuple):
 
 def current_terms(t: float, eta: Sequence[float], nu: Sequence[float],
                   params: ROV5PlantParams) -> tuple[tuple[float, ...], tuple[float, float, float]]:
-    """(nu_r, linear nu_dot - f(nu_r)) in the ocean current at time t (:func:`marine_vehicles.ocean_current.relative_motion`)."""
+    """(nu_r, linear nu_dot - f(nu_r)) in the ocean current at time t
+    (:func:`marine_vehicles.ocean_current.relative_motion`)."""
     assert params.current is not None
     return relative_motion(params.current, t, eta, nu, params.model.description.mass, params.model.inertia)
 

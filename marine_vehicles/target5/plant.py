@@ -18,9 +18,10 @@ with the input held over the control period (zero-order hold), on the plants' in
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_vector, sign
@@ -138,7 +139,7 @@ class Target5PlantConfig:
     PARAMETERS = PLANT_PARAMETERS
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "Target5PlantConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> Target5PlantConfig:
         """Build from a flat parameter mapping (node parameters or a scenario section)."""
         p = resolve_parameters(PLANT_PARAMETERS, given)
         period_ns, substeps = substeps_per_period(p["control_period"], p["integration_step"])

@@ -9,7 +9,7 @@ split ``nu_dot = f(nu) + g * tau + D`` of eq. (9) through :meth:`XAUVModel.drift
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 from marine_vehicles.ocean_current import body_current, body_current_rate, current_transport, relative_velocity
 from marine_vehicles.xauv.description import XAUVDescription
@@ -27,9 +27,8 @@ class XAUVModel:
         h = description.hydro
         m = description.mass
         self._m = m
-        self.input_gains: tuple[float, float, float, float, float] = tuple(
-            1.0 / inertia for inertia in description.inertias
-        )  # g_u, g_v, g_w, g_q, g_r of eq. (9)
+        i_u, i_v, i_w, i_q, i_r = description.inertias
+        self.input_gains = (1.0 / i_u, 1.0 / i_v, 1.0 / i_w, 1.0 / i_q, 1.0 / i_r)  # g_u, g_v, g_w, g_q, g_r of eq. (9)
         self._x_wq = h["X_wq"] - m
         self._x_vr = h["X_vr"] + m
         self._y_ur = h["Y_ur"] - m
@@ -124,8 +123,8 @@ class XAUVModel:
         f = self.drift(nu_r)
         g = self.input_gains
         tv, tw, tq, tr = self.fin_forces(nu_r[0], fins)
-        extra = current_transport(body_current_rate(state, nu, current, current_rate), body_current(state, current_rate),
-                                  self._m, self.description.inertias)
+        extra = current_transport(body_current_rate(state, nu, current, current_rate),
+                                  body_current(state, current_rate), self._m, self.description.inertias)
         return (
             *self.kinematics(state, nu),
             f[0] + g[0] * thrust + disturbance[0] + extra[0],

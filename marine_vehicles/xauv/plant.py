@@ -9,20 +9,21 @@ No rclpy here: the node (``xauv_node``) and the in-process runner both drive thi
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Any, Mapping, NamedTuple, Sequence
+from typing import Any, NamedTuple
 
-from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_scalar, finite_vector
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.timeutil import ns_from_seconds
-from marine_vehicles.ocean_current import CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig
-from marine_vehicles.xauv.model import XAUVModel
 from marine_vehicles.integration import rk4_integrate
+from marine_vehicles.ocean_current import CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig
 from marine_vehicles.sim_clock import SimClock, substeps_per_period
 from marine_vehicles.state5 import initial_state
+from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
+from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = [
     "DisturbanceChannel", "HeldCommand", "PLANT_PARAMETERS", "XAUVDisturbance", "XAUVPlant", "XAUVPlantConfig",
@@ -90,7 +91,8 @@ class XAUVDisturbance:
         return len(self.segment_ends) - 1
 
     @cached_property
-    def _terms_per_segment(self) -> tuple[tuple[tuple[float, float, float, float, float, float, float, int] | None, ...], ...]:
+    def _terms_per_segment(
+            self) -> tuple[tuple[tuple[float, float, float, float, float, float, float, int] | None, ...], ...]:
         """Per segment and channel: (coefficient / inertia, c0, a_s, w_s, a_c, w_c, a_q, square index),
         None where the coefficient is 0 (the plant's RK4 asks for D four times a step)."""
         segments = []
@@ -136,7 +138,7 @@ class XAUVPlantConfig:
     current: OceanCurrentConfig | None = None
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVPlantConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVPlantConfig:
         """Build from a flat parameter mapping (node parameters or a scenario section)."""
         p = resolve_parameters(PLANT_PARAMETERS, given)
         description = load_xauv_description(p["vehicle_file"] or None)
