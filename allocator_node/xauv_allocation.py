@@ -33,8 +33,8 @@ Deviations and choices (seed 002 is silent on them):
   ``control_period`` parameter); stamps must increase strictly.
 * Thrust (issue 18): with ``limit_thrust`` the propeller command is clipped to the vehicle
   description's max_thrust (6.48 N), so a thruster driver never receives more than it can do; the
-  excess is ``unallocated_thrust``.  Default false keeps the paper cases' ``actuators/command`` (the
-  plant clips identically, so the trajectories are the same either way).
+  excess is ``unallocated_thrust`` (on diagnostics).  On by default; false passes the law's demand
+  through as before (the plant clips identically, so the trajectories are the same either way).
 * u = 0 gives B = 0: the optimum is the projection of 0 onto the box.  Demands of one channel only
   (the other 0) are ordinary demands; nothing divides by a demand, so no NaN can arise.
 """
@@ -74,7 +74,7 @@ ALLOCATION_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("control_period", 0.02, "dt (s) of the fin rate bound on the first call", 1e-4, 10.0, read_only=True),
     ParameterSpec("rate_limit", True, "intersect the fin rate bound rate_max * dt with the angle bound"),
     ParameterSpec("initial_fins", [0.0] * 4, "fin angles (rad) before the first call (rate bound origin)"),
-    ParameterSpec("limit_thrust", False,
+    ParameterSpec("limit_thrust", True,
                   "command thrust within +-max_thrust of the vehicle description (false: pass the demand through)"),
 )
 PARAMETERS = ALLOCATION_PARAMETERS
@@ -167,7 +167,7 @@ class XAUVAllocatorConfig:
     control_period_ns: int
     rate_limit: bool
     initial_fins: tuple[float, float, float, float]
-    limit_thrust: bool = False
+    limit_thrust: bool = True
     max_thrust: float = math.inf
 
     @classmethod

@@ -44,7 +44,7 @@ def test_start_behind_command_stays_within_the_limit_and_the_trajectory_is_uncha
     demand_free, command_free, free = _run(False, 300)
     assert max(abs(d) for d in demand) > 5 * MAX_THRUST          # the law's transient demand
     assert max(abs(c) for c in command) <= MAX_THRUST             # what the driver receives
-    assert max(abs(c) for c in command_free) > 5 * MAX_THRUST     # the default passes it through
+    assert max(abs(c) for c in command_free) > 5 * MAX_THRUST     # limit_thrust false passes it through
     # the plant clipped the same way before: same states, same unsaturated demand, same RBFNN weights
     assert limited.plant.state == free.plant.state
     assert demand == demand_free
