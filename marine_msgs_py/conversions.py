@@ -178,7 +178,8 @@ def ned_from_odometry(
     )
 
 
-def odometry_from_xauv_state(stamp_ns: int, state: Sequence[float], *, serialized: bool = False) -> Odometry | bytes:
+def odometry_from_xauv_state(stamp_ns: int, state: Sequence[float], *, frame_id: str = WORLD_FRAME,
+                             child_frame_id: str = BODY_FRAME, serialized: bool = False) -> Odometry | bytes:
     """Odometry of a 5-DOF state [x, y, z, theta, psi, u, v, w, q, r] (roll = p = 0)."""
     return odometry_from_ned(
         stamp_ns,
@@ -186,13 +187,16 @@ def odometry_from_xauv_state(stamp_ns: int, state: Sequence[float], *, serialize
         (0.0, state[3], state[4]),
         state[5:8],
         (0.0, state[8], state[9]),
+        frame_id=frame_id,
+        child_frame_id=child_frame_id,
         serialized=serialized,
     )
 
 
-def xauv_state_from_odometry(msg: Odometry) -> tuple[float, ...]:
+def xauv_state_from_odometry(msg: Odometry, *, frame_id: str = WORLD_FRAME,
+                             child_frame_id: str = BODY_FRAME) -> tuple[float, ...]:
     """5-DOF state [x, y, z, theta, psi, u, v, w, q, r] of a validated Odometry (roll dropped)."""
-    pos, euler, lin, ang = ned_from_odometry(msg)
+    pos, euler, lin, ang = ned_from_odometry(msg, frame_id=frame_id, child_frame_id=child_frame_id)
     return (*pos, euler[1], euler[2], *lin, ang[1], ang[2])
 
 
@@ -336,16 +340,16 @@ def _euler_rates_to_enu(rates: Sequence[float]) -> tuple[float, float, float]:
 
 
 def reference_odometry_from_ned(stamp_ns: int, eta: Sequence[float], eta_dot: Sequence[float], *,
-                                serialized: bool = False) -> Odometry | bytes:
+                                world_frame: str = WORLD_FRAME, serialized: bool = False) -> Odometry | bytes:
     """``reference`` Odometry of a 5-DOF reference sample (see :func:`reference_messages_from_ned`)."""
-    return _odometry(stamp_ns, WORLD_FRAME, WORLD_FRAME, ned_to_enu(eta[0:3]),
+    return _odometry(stamp_ns, world_frame, world_frame, ned_to_enu(eta[0:3]),
                      quaternion_ned_frd_to_enu_flu(quaternion_from_euler(0.0, eta[3], eta[4])),
                      ned_to_enu(eta_dot[0:3]), _euler_rates_to_enu((0.0, eta_dot[3], eta_dot[4])), serialized)
 
 
 def reference_messages_from_ned(
     stamp_ns: int, eta: Sequence[float], eta_dot: Sequence[float], eta_ddot: Sequence[float], *,
-    serialized: bool = False,
+    world_frame: str = WORLD_FRAME, serialized: bool = False,
 ) -> tuple[Odometry | bytes, AccelStamped | bytes]:
     """(``reference`` Odometry, ``reference/acceleration``) of a 5-DOF reference sample.
 
@@ -355,30 +359,30 @@ def reference_messages_from_ned(
     to say so.  The AccelStamped carries the second derivatives the same way.
     """
     linear, angular = ned_to_enu(eta_ddot[0:3]), _euler_rates_to_enu((0.0, eta_ddot[3], eta_ddot[4]))
-    reference = reference_odometry_from_ned(stamp_ns, eta, eta_dot, serialized=serialized)
+    reference = reference_odometry_from_ned(stamp_ns, eta, eta_dot, world_frame=world_frame, serialized=serialized)
     if serialized:
-        return reference, cdr.encode_accel_stamped(stamp_ns, WORLD_FRAME, linear, angular)
+        return reference, cdr.encode_accel_stamped(stamp_ns, world_frame, linear, angular)
     accel = AccelStamped()
     accel.header.stamp = time_from_ns(stamp_ns)
-    accel.header.frame_id = WORLD_FRAME
+    accel.header.frame_id = world_frame
     a = accel.accel
     a.linear.x, a.linear.y, a.linear.z = linear
     a.angular.x, a.angular.y, a.angular.z = angular
     return reference, accel
 
 
-def ned_from_reference(msg: Odometry) -> tuple[tuple[float, ...], tuple[float, ...]]:
+def ned_from_reference(msg: Odometry, *, world_frame: str = WORLD_FRAME) -> tuple[tuple[float, ...], tuple[float, ...]]:
     """(eta, eta_dot) of a validated ``reference`` Odometry (see :func:`reference_messages_from_ned`)."""
-    pos, euler, _, _ = ned_from_odometry(msg, child_frame_id=WORLD_FRAME)
+    pos, euler, _, _ = ned_from_odometry(msg, frame_id=world_frame, child_frame_id=world_frame)
     t = msg.twist.twist
     vel = enu_to_ned((t.linear.x, t.linear.y, t.linear.z))
     rates = _euler_rates_to_enu((t.angular.x, t.angular.y, t.angular.z))  # the map is self-inverse
     return (*pos, euler[1], euler[2]), (*vel, rates[1], rates[2])
 
 
-def ned_from_reference_acceleration(msg: AccelStamped) -> tuple[float, ...]:
+def ned_from_reference_acceleration(msg: AccelStamped, *, world_frame: str = WORLD_FRAME) -> tuple[float, ...]:
     """eta_ddot of a validated ``reference/acceleration``."""
-    _check_frame(msg.header.frame_id, WORLD_FRAME, "reference acceleration")
+    _check_frame(msg.header.frame_id, world_frame, "reference acceleration")
     a = msg.accel
     raw = (a.linear.x, a.linear.y, a.linear.z, a.angular.x, a.angular.y, a.angular.z)
     _check_finite(raw, "reference acceleration")

@@ -4,7 +4,14 @@ A node declares its core's :class:`~marine_msgs_py.parameters.ParameterSpec` tup
 reads them into a flat mapping that the core's ``from_parameters`` validates, counts rejected
 inputs and reports them on ``diagnostics``.  Every subscription and timer callback is guarded:
 an unexpected exception is logged and counted (flag ``callback_exceptions``) and the node keeps
-running.  :meth:`MarineNode.create_decoded_subscription` receives the types of
+running.  Every subscription reports publishers whose QoS it cannot match (rclpy's incompatible-QoS
+event: flag ``incompatible_qos/<topic>``, WARN level).  Diagnostics go out periodically (the
+subclass's cadence) and at once on every change of the health state (level, fail-safe, stale
+inputs, first rejection of a topic): :meth:`MarineNode.publish_health_if_changed`.  Before a
+lock-step run starts, :meth:`MarineNode.start_readiness_reports` publishes the node's readiness
+(every required input matched by a publisher, every output matched by every subscriber the graph
+knows) as a second status ``<node>/start`` that the plant's start gate waits for.
+:meth:`MarineNode.create_decoded_subscription` receives the types of
 :mod:`marine_msgs_py.cdr` raw and decodes them into attribute views (an order of magnitude cheaper
 than rclpy's message objects).  :func:`run_node` is the jazzy demo ``main()``: an EventsExecutor, clean shutdown on
 SIGINT/SIGTERM, exit code 2 for invalid parameters.
@@ -14,13 +21,15 @@ from __future__ import annotations
 
 import functools
 import resource
+import time
 from typing import Any, Callable, Sequence
 
 import rclpy
 import rclpy.logging
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
-from rclpy.clock import ClockType
+from rclpy.clock import Clock, ClockType
+from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.executors import ExternalShutdownException
 from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
@@ -38,7 +47,14 @@ from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, unknown
 from marine_msgs_py.qos import diagnostics_qos
 from marine_msgs_py.topics import DIAGNOSTICS
 
-__all__ = ["MarineNode", "log_cpu_time", "published_message", "run_node"]
+__all__ = ["READINESS_KEY", "READINESS_SUFFIX", "MarineNode", "log_cpu_time", "published_message", "run_node"]
+
+#: Name suffix and key of the readiness status a node publishes before a lock-step run starts.
+READINESS_SUFFIX = "/start"
+READINESS_KEY = "ready"
+#: Wall seconds between two readiness checks / repeats of an unchanged readiness status.
+READINESS_CHECK_PERIOD_S = 0.05
+READINESS_REPEAT_S = 0.5
 
 
 def _describe(spec: ParameterSpec) -> str:
@@ -72,6 +88,11 @@ class MarineNode(Node):
         self.health.flags["unknown_parameters"] = ",".join(unknown)
         self._diagnostics_pub = self.create_publisher(DiagnosticArray, DIAGNOSTICS, diagnostics_qos())
         self.add_on_set_parameters_callback(self._refuse_runtime_change)
+        self._published_state: tuple[Any, ...] | None = None   # health state of the last diagnostics
+        self._required_inputs: list[Any] = []                  # subscriptions readiness waits for
+        self._readiness_timer: Any = None
+        self._readiness_sent: tuple[bool, float] | None = None
+        self.incompatible_publishers: dict[str, int] = {}       # topic -> publishers of incompatible QoS
 
     # --- sim time from stamps the node already receives --------------------------------------
     def clock_from_received_stamps(self) -> bool:
@@ -94,8 +115,21 @@ class MarineNode(Node):
     # --- guarded callbacks ------------------------------------------------------------------
     def create_subscription(self, msg_type: Any, topic: str, callback: Callable[..., None], qos_profile: Any,
                             **kwargs: Any) -> Any:
-        """``Node.create_subscription`` with the callback guarded (see :meth:`guard`)."""
+        """``Node.create_subscription`` with the callback guarded (see :meth:`guard`) and publishers
+        of incompatible QoS reported on ``diagnostics`` (:meth:`on_incompatible_qos`)."""
+        kwargs.setdefault("event_callbacks", SubscriptionEventCallbacks(
+            incompatible_qos=self.guard(functools.partial(self.on_incompatible_qos, topic), "qos event")))
         return super().create_subscription(msg_type, topic, self.guard(callback, topic), qos_profile, **kwargs)
+
+    def on_incompatible_qos(self, topic: str, event: Any) -> None:
+        """A publisher on ``topic`` offers a QoS this subscription cannot match: flag, log, report now."""
+        policy = getattr(event.last_policy_kind, "name", str(event.last_policy_kind)).removeprefix("RMW_QOS_POLICY_")
+        self.health.flags[f"incompatible_qos/{topic}"] = f"{event.total_count} publishers ({policy})"
+        self.incompatible_publishers[self.resolve_topic_name(topic)] = int(event.total_count)
+        self.get_logger().warning(
+            f"'{topic}': {event.total_count} publishers offer a QoS this subscription cannot match "
+            f"(policy {policy}); see the qos_reliability / qos_durability parameters")
+        self.publish_health_if_changed(self.diagnostics_stamp_ns())
 
     def create_decoded_subscription(self, msg_type: Any, topic: str, callback: Callable[[Any], None],
                                     qos_profile: Any) -> Any:
@@ -160,22 +194,98 @@ class MarineNode(Node):
         )
 
     def reject(self, source: str, reason: str) -> None:
-        """Count and log a rejected input; the caller keeps its last valid state."""
+        """Count and log a rejected input (diagnostics at once for a topic's first); the caller
+        keeps its last valid state."""
         self.health.reject(source, reason)
         self.get_logger().warning(f"rejected {source}: {reason}", throttle_duration_sec=1.0)
+        self.publish_health_if_changed(self.diagnostics_stamp_ns())
+
+    # --- diagnostics ------------------------------------------------------------------------
+    def diagnostics_stamp_ns(self) -> int:
+        """Stamp of a diagnostics message sent outside the periodic cadence: the node's clock."""
+        return max(0, self.get_clock().now().nanoseconds)
+
+    def health_level(self) -> tuple[bytes, str]:
+        """(level, message) of the current health (subclasses add ERROR states: fail-safe, stale inputs)."""
+        if self.health.total_rejected:
+            return DiagnosticStatus.WARN, f"{self.health.total_rejected} inputs rejected"
+        if any(k.startswith("incompatible_qos/") for k in self.health.flags):
+            return DiagnosticStatus.WARN, "publishers with incompatible QoS"
+        return DiagnosticStatus.OK, "ok"
+
+    def health_state(self) -> tuple[Any, ...]:
+        """What a change of makes diagnostics go out at once: the level, the topics with
+        rejections, the incompatible-QoS topics (subclasses add their states)."""
+        return (self.health_level()[0], tuple(sorted(self.health.rejected)),
+                tuple(sorted(k for k in self.health.flags if k.startswith("incompatible_qos/"))))
+
+    def publish_health_if_changed(self, stamp_ns: int) -> bool:
+        """Publish diagnostics now if the health state changed since the last ones; return whether."""
+        if self._published_state is not None and self.health_state() == self._published_state:
+            return False
+        self.publish_diagnostics(stamp_ns)
+        return True
 
     def publish_diagnostics(self, stamp_ns: int, *, level: bytes | None = None, message: str = "") -> None:
-        """Publish the health counters as one DiagnosticStatus."""
+        """Publish the health counters as one DiagnosticStatus (level and message: :meth:`health_level`
+        unless given)."""
         status = DiagnosticStatus()
         status.name = self.get_fully_qualified_name()
         status.hardware_id = self.get_name()
-        if level is None:
-            level = DiagnosticStatus.WARN if self.health.total_rejected else DiagnosticStatus.OK
-        status.level = level
-        status.message = message or (f"{self.health.total_rejected} inputs rejected" if self.health.total_rejected else "ok")
+        default_level, default_message = self.health_level()
+        status.level = default_level if level is None else level
+        status.message = message or default_message
         status.values = [KeyValue(key=k, value=v) for k, v in self.health.key_values()]
         array = DiagnosticArray()
         array.header.stamp = time_from_ns(stamp_ns)
+        array.status = [status]
+        self._published_state = self.health_state()
+        self._diagnostics_pub.publish(array)
+
+    # --- readiness before a lock-step start -------------------------------------------------
+    def require_publisher(self, subscription: Any) -> Any:
+        """Make ``subscription`` one the node's readiness waits for (a matched publisher); returns it."""
+        self._required_inputs.append(subscription)
+        return subscription
+
+    def readiness(self) -> tuple[bool, str]:
+        """(ready, what is missing): every required input has a DDS-matched publisher and every
+        output is matched by every subscription the ROS graph knows of."""
+        missing = [sub.topic_name for sub in self._required_inputs if sub.get_publisher_count() < 1]
+        for pub in self.publishers:
+            if pub is self._diagnostics_pub or pub.topic_name.endswith("/rosout"):
+                continue
+            if pub.get_subscription_count() < self.count_subscribers(pub.topic_name):
+                missing.append(f"{pub.topic_name} (subscribers)")
+        return (not missing, "waiting for " + ", ".join(missing) if missing else "ready: every input and output matched")
+
+    def start_readiness_reports(self) -> None:
+        """Publish the readiness status ``<node>/start`` on change and every 0.5 s (wall timer)
+        until :meth:`stop_readiness_reports` (the node's first lock-step step)."""
+        self._readiness_timer = super().create_timer(
+            READINESS_CHECK_PERIOD_S, self.guard(self.report_readiness, "readiness"),
+            clock=Clock(clock_type=ClockType.STEADY_TIME))
+
+    def stop_readiness_reports(self) -> None:
+        """The run has started: no more readiness statuses."""
+        if self._readiness_timer is not None:
+            self._readiness_timer.cancel()
+            self.destroy_timer(self._readiness_timer)
+            self._readiness_timer = None
+
+    def report_readiness(self) -> None:
+        """Publish the readiness status if it changed or was last sent 0.5 s ago."""
+        ready, text = self.readiness()
+        now = time.monotonic()
+        if self._readiness_sent is not None and self._readiness_sent[0] == ready \
+                and now - self._readiness_sent[1] < READINESS_REPEAT_S:
+            return
+        self._readiness_sent = (ready, now)
+        status = DiagnosticStatus(name=self.get_fully_qualified_name() + READINESS_SUFFIX, hardware_id=self.get_name(),
+                                  level=DiagnosticStatus.OK if ready else DiagnosticStatus.WARN, message=text,
+                                  values=[KeyValue(key=READINESS_KEY, value="true" if ready else "false")])
+        array = DiagnosticArray()
+        array.header.stamp = time_from_ns(self.diagnostics_stamp_ns())
         array.status = [status]
         self._diagnostics_pub.publish(array)
 

@@ -16,7 +16,8 @@ from marine_msgs_py.errors import ParameterError
 
 __all__ = [
     "DIAGNOSTICS_PERIOD_PARAMETER", "INPUT_TIMEOUT_PARAMETER", "MAX_STAMP_LEAD_PARAMETER", "MODES", "MODE_PARAMETER",
-    "ParameterSpec", "QOS_DEPTH_PARAMETER", "check_in_open_unit_interval", "check_mode", "check_positive",
+    "BODY_FRAME_PARAMETER", "FRAME_PARAMETERS", "ParameterSpec", "QOS_DEPTH_PARAMETER", "QOS_DURABILITY_PARAMETER",
+    "QOS_PARAMETERS", "QOS_RELIABILITY_PARAMETER", "WORLD_FRAME_PARAMETER", "check_in_open_unit_interval", "check_mode", "check_positive",
     "flatten_parameters", "resolve_parameters", "unknown_parameters",
 ]
 
@@ -36,6 +37,27 @@ class ParameterSpec:
 #: that DDS matches late (start-up) still gets the first samples from the transient-local
 #: history, and a reliable writer only retransmits within its history.
 QOS_DEPTH_PARAMETER = ParameterSpec("qos_depth", 1000, "history depth of the lock-step topics", 1, 100000)
+
+#: Durability every subscription of a node requests.  Volatile matches volatile publishers (rclpy's
+#: default, ``ros2 topic pub``) and transient-local ones; transient_local matches only the latter.
+QOS_DURABILITY_PARAMETER = ParameterSpec(
+    "qos_durability", "volatile", "durability the subscriptions request: 'volatile' (matches every publisher) "
+    "or 'transient_local' (only transient-local publishers, but gets their history)")
+
+#: Reliability every subscription of a node requests.  Reliable (nothing dropped, lock-step) does not
+#: match best-effort publishers: reported on ``diagnostics`` as ``incompatible_qos/<topic>``.
+QOS_RELIABILITY_PARAMETER = ParameterSpec(
+    "qos_reliability", "reliable", "reliability the subscriptions request: 'reliable' (lock-step: nothing may be "
+    "dropped; best-effort publishers are incompatible) or 'best_effort' (matches every publisher)")
+
+#: The three QoS parameters of every node with subscriptions.
+QOS_PARAMETERS: tuple[ParameterSpec, ...] = (QOS_DEPTH_PARAMETER, QOS_DURABILITY_PARAMETER, QOS_RELIABILITY_PARAMETER)
+
+#: The frame ids of SPEC 3 as parameters (REP 105: a localisation stack may call its world ``odom``).
+#: Inputs in other frames are rejected; outputs carry these.
+WORLD_FRAME_PARAMETER = ParameterSpec("world_frame", "map", "frame id of the world (ENU) frame of inputs and outputs")
+BODY_FRAME_PARAMETER = ParameterSpec("body_frame", "base_link", "frame id of the body (FLU) frame of inputs and outputs")
+FRAME_PARAMETERS: tuple[ParameterSpec, ...] = (WORLD_FRAME_PARAMETER, BODY_FRAME_PARAMETER)
 
 #: Sim seconds between two ``diagnostics`` messages of a node.
 DIAGNOSTICS_PERIOD_PARAMETER = ParameterSpec("diagnostics_period", 1.0, "sim seconds between diagnostics messages", 1e-3, 3600.0)

@@ -13,16 +13,19 @@ from typing import Sequence
 from geometry_msgs.msg import WrenchStamped
 
 from marine_msgs_py.conversions import frd_from_wrench_stamped, wrench_stamped_from_frd
+from marine_msgs_py.topics import BODY_FRAME
 
 __all__ = ["wrench5_from_message", "wrench_message_from_5"]
 
 
-def wrench_message_from_5(stamp_ns: int, tau: Sequence[float], *, serialized: bool = False) -> WrenchStamped | bytes:
+def wrench_message_from_5(stamp_ns: int, tau: Sequence[float], *, frame_id: str = BODY_FRAME,
+                          serialized: bool = False) -> WrenchStamped | bytes:
     """WrenchStamped (FLU) of a 5-DOF body wrench (X, Y, Z, M, N) in FRD; roll moment K = 0."""
-    return wrench_stamped_from_frd(stamp_ns, (tau[0], tau[1], tau[2]), (0.0, tau[3], tau[4]), serialized=serialized)
+    return wrench_stamped_from_frd(stamp_ns, (tau[0], tau[1], tau[2]), (0.0, tau[3], tau[4]), frame_id=frame_id,
+                                   serialized=serialized)
 
 
-def wrench5_from_message(msg: WrenchStamped) -> tuple[float, float, float, float, float]:
+def wrench5_from_message(msg: WrenchStamped, *, frame_id: str = BODY_FRAME) -> tuple[float, float, float, float, float]:
     """(X, Y, Z, M, N) in FRD of a validated WrenchStamped (NaN/Inf, wrong frame rejected; K dropped)."""
-    force, torque = frd_from_wrench_stamped(msg)
+    force, torque = frd_from_wrench_stamped(msg, frame_id=frame_id)
     return (force[0], force[1], force[2], torque[1], torque[2])

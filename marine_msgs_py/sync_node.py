@@ -22,9 +22,19 @@ optionally, :meth:`~SynchronizedNode.report` and :meth:`~SynchronizedNode.publis
 
 Real-time mode (``mode: realtime``) adds a watchdog: when any input has been silent for
 ``input_timeout`` wall seconds, the node reports the stale inputs (flag ``stale_inputs``, ERROR
-level) and publishes its safe output (:meth:`publish_safe_output`: zero thrust, fins neutral for
-the controller and the allocator) stamped with the newest stamp it has seen, each time a newer one
-arrives, until every input is fresh again.
+level, diagnostics at once on entering and on leaving) and publishes its safe output
+(:meth:`publish_safe_output`: zero thrust, fins neutral for the controller and the allocator)
+stamped with the newest stamp it has seen, each time a newer one arrives, until every input is
+fresh again.
+
+No output ever carries a stamp older than the node's previous output: a complete input set whose
+stamp is not after the last output (a backlog worked through after a safe output) is dropped, and
+in real time so is a set older than ``max_input_age`` on the node's clock (late under load: flag
+``dropped_stale_sets``).  Subscriptions request :func:`~marine_msgs_py.qos.input_qos` (volatile by
+default, so rclpy's default publishers reach them); publishers offer
+:func:`~marine_msgs_py.qos.output_qos`.  Frame ids are the parameters ``world_frame`` and
+``body_frame`` (:class:`~marine_msgs_py.topics.FrameIds`, ``self.frames``).  In lock-step the node
+reports its readiness until its first step (:meth:`MarineNode.start_readiness_reports`).
 """
 
 from __future__ import annotations
@@ -44,12 +54,12 @@ from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.lockstep import InputSynchronizer
 from marine_msgs_py.node_base import MarineNode
 from marine_msgs_py.parameters import (
-    DIAGNOSTICS_PERIOD_PARAMETER, INPUT_TIMEOUT_PARAMETER, MAX_STAMP_LEAD_PARAMETER, MODE_PARAMETER,
-    QOS_DEPTH_PARAMETER, ParameterSpec, check_mode,
+    DIAGNOSTICS_PERIOD_PARAMETER, FRAME_PARAMETERS, INPUT_TIMEOUT_PARAMETER, MAX_STAMP_LEAD_PARAMETER, MODE_PARAMETER,
+    QOS_PARAMETERS, ParameterSpec, check_mode,
 )
-from marine_msgs_py.qos import lockstep_qos
+from marine_msgs_py.qos import input_qos_from_parameters, output_qos
 from marine_msgs_py.timeutil import ns_from_seconds
-from marine_msgs_py.topics import ODOM
+from marine_msgs_py.topics import ODOM, FrameIds
 
 __all__ = ["SYNC_NODE_PARAMETERS", "SynchronizedNode"]
 
@@ -58,7 +68,11 @@ SYNC_NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
     MODE_PARAMETER,
     INPUT_TIMEOUT_PARAMETER,
     MAX_STAMP_LEAD_PARAMETER,
-    QOS_DEPTH_PARAMETER,
+    ParameterSpec("max_input_age", 0.2,
+                  "real-time: sim seconds a complete input set may lag the node's clock before it is dropped as stale",
+                  1e-3, 60.0),
+    *QOS_PARAMETERS,
+    *FRAME_PARAMETERS,
     DIAGNOSTICS_PERIOD_PARAMETER,
 )
 
@@ -79,8 +93,12 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
         super().__init__(node_name, (*specs, *SYNC_NODE_PARAMETERS), **kwargs)
         p = self.parameters
         self.mode: str = check_mode(p["mode"])
-        self.qos = lockstep_qos(int(p["qos_depth"]))
+        self.qos = output_qos(int(p["qos_depth"]))        # what the publishers offer
+        self.input_qos = input_qos_from_parameters(p)      # what the subscriptions request
+        self.frames = FrameIds.from_parameters(p)
         self.input_timeout = float(p["input_timeout"])
+        self._max_input_age_ns = ns_from_seconds(p["max_input_age"])
+        self.dropped_stale_sets = 0
         self._max_lead_ns = ns_from_seconds(p["max_stamp_lead"])
         self._diagnostics_period_ns = ns_from_seconds(p["diagnostics_period"])
         self._next_diagnostics_ns = 0
@@ -100,6 +118,8 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
             # a wall (steady) clock: with use_sim_time the node clock stops when the plant does
             self.create_timer(min(0.1, self.input_timeout / 5.0), self.check_inputs,
                               clock=Clock(clock_type=ClockType.STEADY_TIME))
+        else:
+            self.start_readiness_reports()
 
     # --- for subclasses ---------------------------------------------------------------------
     def add_input(self, name: str, msg_type: Any, topic: str, parse: Callable[[Any], Any],
@@ -110,7 +130,8 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
         """
         self._inputs[name] = _Input(topic, parse)
         self._sync = InputSynchronizer(tuple(self._inputs))
-        self.create_decoded_subscription(msg_type, topic, callback or partial(self.receive, name), self.qos)
+        self.require_publisher(self.create_decoded_subscription(
+            msg_type, topic, callback or partial(self.receive, name), self.input_qos))
 
     @abc.abstractmethod
     def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> Any:
@@ -154,7 +175,24 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
         if inputs is not None:
             if self._clock_follows_steps:
                 self.set_sim_time(stamp_ns)
+                self.stop_readiness_reports()
+            if self._is_stale(stamp_ns):
+                return
             self._run_core(stamp_ns, inputs)
+
+    def _is_stale(self, stamp_ns: int) -> bool:
+        """Drop (and count) a complete set not after the last output, or, in real time, older than
+        ``max_input_age`` on the node's clock: no output may go backwards or go out late."""
+        late = False
+        if self.last_output_ns is not None and stamp_ns <= self.last_output_ns:
+            late = True
+        elif self.mode == "realtime":
+            now_ns = self.get_clock().now().nanoseconds
+            late = now_ns > 0 and stamp_ns < now_ns - self._max_input_age_ns
+        if late:
+            self.dropped_stale_sets += 1
+            self.health.flags["dropped_stale_sets"] = str(self.dropped_stale_sets)
+        return late
 
     def _check_lead(self, stamp_ns: int) -> None:
         if self.mode == "realtime":
@@ -186,12 +224,26 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
             self.publish_health(stamp_ns)
 
     def publish_health(self, stamp_ns: int) -> None:
-        """Diagnostics with ERROR level while inputs are stale (real-time), else the counters' level."""
+        """Diagnostics with the level of :meth:`health_level`."""
+        self.publish_diagnostics(stamp_ns)
+
+    def health_level(self) -> tuple[bytes, str]:
+        """ERROR while inputs are stale (real-time); WARN once stale sets were dropped; else the counters' level."""
         if self.stale_inputs:
-            self.publish_diagnostics(stamp_ns, level=DiagnosticStatus.ERROR,
-                                     message=f"stale inputs {list(self.stale_inputs)}: safe output")
-        else:
-            self.publish_diagnostics(stamp_ns)
+            return DiagnosticStatus.ERROR, f"stale inputs {list(self.stale_inputs)}: safe output"
+        level, text = super().health_level()
+        if level == DiagnosticStatus.OK and self.dropped_stale_sets:
+            return DiagnosticStatus.WARN, f"{self.dropped_stale_sets} input sets dropped as stale"
+        return level, text
+
+    def health_state(self) -> tuple[Any, ...]:
+        return (*super().health_state(), self.stale_inputs)
+
+    def diagnostics_stamp_ns(self) -> int:
+        """The node's last output stamp or newest input stamp, if later than its clock (no diagnostics
+        stamp goes backwards from the outputs')."""
+        stamps = [s for s in (self.last_output_ns, self.newest_stamp_ns) if s is not None]
+        return max([super().diagnostics_stamp_ns(), *stamps])
 
     # --- real-time watchdog -----------------------------------------------------------------
     def check_inputs(self) -> None:
@@ -205,13 +257,12 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
             self.get_logger().info("every input is fresh again: leaving the safe output")
         self.stale_inputs = stale
         self.health.flags["stale_inputs"] = ",".join(stale)
-        if not stale:
-            return
         stamp = self.newest_stamp_ns
-        if stamp is None or (self.last_output_ns is not None and stamp <= self.last_output_ns):
-            return
-        if self.publish_safe_output(stamp):
+        if stale and stamp is not None and (self.last_output_ns is None or stamp > self.last_output_ns) \
+                and self.publish_safe_output(stamp):
             self.last_output_ns = stamp
             self.safe_outputs += 1
             self.health.flags["safe_outputs"] = str(self.safe_outputs)
             self.publish_health(stamp)
+        else:   # entering or leaving the safe output is reported at once, a new safe output or not
+            self.publish_health_if_changed(self.diagnostics_stamp_ns())

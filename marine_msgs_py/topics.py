@@ -11,15 +11,46 @@ Three topics beyond SPEC 3's table, both of standard types:
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import Any, Mapping
+
+from marine_msgs_py.errors import ParameterError
+
 __all__ = [
     "ACTUATORS_APPLIED", "ACTUATORS_COMMAND", "ALL_TOPICS", "BODY_FRAME", "CLOCK", "DIAGNOSTICS",
-    "DISTURBANCE_ESTIMATE", "DISTURBANCE_KINEMATIC_ESTIMATE", "DISTURBANCE_TRUTH",
+    "DISTURBANCE_ESTIMATE", "FrameIds", "DISTURBANCE_KINEMATIC_ESTIMATE", "DISTURBANCE_TRUTH",
     "GUIDANCE_COMMAND", "GUIDANCE_COMMAND_RATE", "GUIDANCE_PATH", "JOINT_COMMANDS", "JOINT_REFERENCE", "JOINT_STATES", "ODOM", "REFERENCE", "REFERENCE_ACCELERATION",
     "TARGET_ODOM", "TOPIC_TYPES", "WORLD_FRAME", "WRENCH_COMMAND",
 ]
 
 WORLD_FRAME = "map"        # ENU
 BODY_FRAME = "base_link"   # FLU
+
+
+
+@dataclass(frozen=True)
+class FrameIds:
+    """The world (ENU) and body (FLU) frame ids a node reads and writes (parameters ``world_frame``,
+    ``body_frame``; defaults ``map`` and ``base_link``, SPEC 3).  A robot_localization stack calls its
+    world ``odom`` (REP 105); inputs in any other frame are still rejected."""
+
+    world: str = WORLD_FRAME
+    body: str = BODY_FRAME
+
+    def __post_init__(self) -> None:
+        for name, value in (("world_frame", self.world), ("body_frame", self.body)):
+            if not value or value != value.strip():
+                msg = f"parameter '{name}' = {value!r} must be a non-empty frame id without spaces around it"
+                raise ParameterError(msg)
+        if self.world == self.body:
+            msg = f"parameters 'world_frame' and 'body_frame' are both {self.world!r}: they must differ"
+            raise ParameterError(msg)
+
+    @classmethod
+    def from_parameters(cls, p: Mapping[str, Any]) -> FrameIds:
+        """Frame ids of a node's ``world_frame`` / ``body_frame`` parameters (defaults where absent)."""
+        return cls(str(p.get("world_frame", WORLD_FRAME)), str(p.get("body_frame", BODY_FRAME)))
+
 
 CLOCK = "/clock"
 ODOM = "odom"
