@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import math
 import sys
+from functools import partial
 from typing import Any, Mapping
 
 from geometry_msgs.msg import WrenchStamped
@@ -41,13 +42,13 @@ __all__ = ["NODE_PARAMETERS", "XAUVAllocatorNode", "main"]
 NODE_PARAMETERS: tuple[ParameterSpec, ...] = SYNC_NODE_PARAMETERS
 
 
-def _demand(msg: WrenchStamped) -> tuple[float, float, float]:
-    force, torque = frd_from_wrench_stamped(msg)
+def _demand(msg: WrenchStamped, body_frame: str) -> tuple[float, float, float]:
+    force, torque = frd_from_wrench_stamped(msg, frame_id=body_frame)
     return (force[0], torque[1], torque[2])
 
 
-def _desired_position(msg: Odometry) -> tuple[float, ...]:
-    eta, _ = ned_from_reference(msg)
+def _desired_position(msg: Odometry, world_frame: str) -> tuple[float, ...]:
+    eta, _ = ned_from_reference(msg, world_frame=world_frame)
     return eta[0:3]
 
 
@@ -66,10 +67,13 @@ class XAUVAllocatorNode(SynchronizedNode):
         self._saturated_steps = 0
         self.last_result: AllocationResult | None = None
         self._pub = self.create_publisher(JointState, ACTUATORS_COMMAND, self.qos)
-        self.add_input("wrench", WrenchStamped, WRENCH_COMMAND, _demand, self.on_wrench)
-        self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)
+        world, body = self.frames.world, self.frames.body
+        self.add_input("wrench", WrenchStamped, WRENCH_COMMAND, partial(_demand, body_frame=body), self.on_wrench)
+        self.add_input("odom", Odometry, ODOM,
+                       partial(xauv_state_from_odometry, frame_id=world, child_frame_id=body), self.on_odom)
         if self.needs_reference:
-            self.add_input("reference", Odometry, REFERENCE, _desired_position, self.on_reference)
+            self.add_input("reference", Odometry, REFERENCE, partial(_desired_position, world_frame=world),
+                           self.on_reference)
         self.health.flags["method"] = self.config.method
 
     # --- inputs -----------------------------------------------------------------------------

@@ -20,6 +20,7 @@ published.
 from __future__ import annotations
 
 import sys
+from functools import partial
 from typing import Any, Mapping
 
 from geometry_msgs.msg import AccelStamped, WrenchStamped
@@ -53,12 +54,16 @@ class ROV5ControllerNode(SynchronizedNode):
         self.last_wrench: Vector5 | None = None
         self.health.flags["method"] = self.config.method
         self._pub = self.create_publisher(WrenchStamped, WRENCH_COMMAND, self.qos)
-        self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)
-        self.add_input("reference", Odometry, REFERENCE, ned_from_reference, self.on_reference)
-        self.add_input("acceleration", AccelStamped, REFERENCE_ACCELERATION, ned_from_reference_acceleration,
-                       self.on_reference_acceleration)
+        world, body = self.frames.world, self.frames.body
+        self.add_input("odom", Odometry, ODOM,
+                       partial(xauv_state_from_odometry, frame_id=world, child_frame_id=body), self.on_odom)
+        self.add_input("reference", Odometry, REFERENCE, partial(ned_from_reference, world_frame=world),
+                       self.on_reference)
+        self.add_input("acceleration", AccelStamped, REFERENCE_ACCELERATION,
+                       partial(ned_from_reference_acceleration, world_frame=world), self.on_reference_acceleration)
         if self.uses_estimate:
-            self.add_input("estimate", WrenchStamped, DISTURBANCE_ESTIMATE, wrench5_from_message, self.on_estimate)
+            self.add_input("estimate", WrenchStamped, DISTURBANCE_ESTIMATE, partial(wrench5_from_message, frame_id=body),
+                           self.on_estimate)
 
     # --- inputs -----------------------------------------------------------------------------
     def on_odom(self, msg: Odometry) -> None:
@@ -87,7 +92,7 @@ class ROV5ControllerNode(SynchronizedNode):
                                    eta_r_ddot=values["acceleration"], disturbance_estimate=estimate)
         self.require_finite(tau, f"wrench at {stamp_ns} ns")
         self.last_wrench = tau
-        self._pub.publish(wrench_message_from_5(stamp_ns, tau, serialized=True))
+        self._pub.publish(wrench_message_from_5(stamp_ns, tau, frame_id=self.frames.body, serialized=True))
         return tau
 
     def report(self, output: Vector5) -> None:
@@ -95,7 +100,7 @@ class ROV5ControllerNode(SynchronizedNode):
 
     def publish_safe_output(self, stamp_ns: int) -> bool:
         """Zero wrench."""
-        self._pub.publish(wrench_message_from_5(stamp_ns, _ZERO5, serialized=True))
+        self._pub.publish(wrench_message_from_5(stamp_ns, _ZERO5, frame_id=self.frames.body, serialized=True))
         return True
 
 

@@ -32,19 +32,20 @@ from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.lockstep import StampOrder
 from marine_msgs_py.node_base import MarineNode, run_node
 from marine_msgs_py.parameters import (
-    DIAGNOSTICS_PERIOD_PARAMETER, MODE_PARAMETER, QOS_DEPTH_PARAMETER, ParameterSpec, check_mode,
+    DIAGNOSTICS_PERIOD_PARAMETER, FRAME_PARAMETERS, MODE_PARAMETER, QOS_PARAMETERS, ParameterSpec, check_mode,
 )
-from marine_msgs_py.qos import lockstep_qos
+from marine_msgs_py.qos import input_qos_from_parameters, output_qos
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5
 from marine_msgs_py.rov5_model import Vector5
 from marine_msgs_py.timeutil import ns_from_seconds
-from marine_msgs_py.topics import DISTURBANCE_ESTIMATE, ODOM, WRENCH_COMMAND
+from marine_msgs_py.topics import DISTURBANCE_ESTIMATE, ODOM, WRENCH_COMMAND, FrameIds
 
 __all__ = ["NODE_PARAMETERS", "ROV5NDONode", "main"]
 
 NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
     MODE_PARAMETER,   # lockstep: the wrench of the previous odom stamp; realtime: the latest wrench
-    QOS_DEPTH_PARAMETER,
+    *QOS_PARAMETERS,
+    *FRAME_PARAMETERS,
     ParameterSpec("max_pending", 64, "odometry samples buffered while waiting for their wrench", 1, 100000),
     DIAGNOSTICS_PERIOD_PARAMETER,
 )
@@ -69,17 +70,20 @@ class ROV5NDONode(MarineNode):
         self._max_pending = int(p["max_pending"])
         self._diagnostics_period_ns = ns_from_seconds(p["diagnostics_period"])
         self._next_diagnostics_ns = 0
-        qos = lockstep_qos(int(p["qos_depth"]))
-        self._pub = self.create_publisher(WrenchStamped, DISTURBANCE_ESTIMATE, qos)
-        self.create_subscription(Odometry, ODOM, self.on_odom, qos)
-        self.create_subscription(WrenchStamped, WRENCH_COMMAND, self.on_wrench, qos)
+        self.frames = FrameIds.from_parameters(p)
+        self._pub = self.create_publisher(WrenchStamped, DISTURBANCE_ESTIMATE, output_qos(int(p["qos_depth"])))
+        requested = input_qos_from_parameters(p)
+        self.require_publisher(self.create_subscription(Odometry, ODOM, self.on_odom, requested))
+        self.require_publisher(self.create_subscription(WrenchStamped, WRENCH_COMMAND, self.on_wrench, requested))
+        if self.mode == "lockstep":
+            self.start_readiness_reports()
 
     # --- inputs -----------------------------------------------------------------------------
     def on_odom(self, msg: Odometry) -> None:
         """Buffer a valid odometry sample, then step as far as the wrenches allow."""
         try:
             stamp_ns = ns_from_time(msg.header.stamp)
-            state = xauv_state_from_odometry(msg)
+            state = xauv_state_from_odometry(msg, frame_id=self.frames.world, child_frame_id=self.frames.body)
             self._odom_order.check(stamp_ns, "odometry")
         except MessageRejected as exc:
             self.reject(ODOM, str(exc))
@@ -95,7 +99,7 @@ class ROV5NDONode(MarineNode):
         """Store a valid wrench/command (the wrench held from its stamp to the next odometry)."""
         try:
             stamp_ns = ns_from_time(msg.header.stamp)
-            tau = wrench5_from_message(msg)
+            tau = wrench5_from_message(msg, frame_id=self.frames.body)
             if self.last_step_ns is not None and stamp_ns < self.last_step_ns:
                 text = f"wrench stamped {stamp_ns} ns is stale: the observer is at {self.last_step_ns} ns"
                 raise MessageRejected(text)
@@ -147,7 +151,8 @@ class ROV5NDONode(MarineNode):
         for s in older:
             del self._wrenches[s]
         self.last_estimate = estimate
-        self._pub.publish(wrench_message_from_5(stamp_ns, estimate, serialized=True))
+        self.stop_readiness_reports()
+        self._pub.publish(wrench_message_from_5(stamp_ns, estimate, frame_id=self.frames.body, serialized=True))
         if stamp_ns >= self._next_diagnostics_ns:
             self._next_diagnostics_ns = stamp_ns + self._diagnostics_period_ns
             self.health.flags["estimate"] = " ".join(f"{x:.6g}" for x in estimate)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 import sys
+from functools import partial
 from typing import Any, Mapping
 
 from nav_msgs.msg import Odometry
@@ -52,7 +53,8 @@ class StandinControllerNode(SynchronizedNode):
         self._positions = (*fins, 0.0)
         self._efforts = (0.0, 0.0, 0.0, 0.0, float(p["thrust"]))
         self._pub = self.create_publisher(JointState, ACTUATORS_COMMAND, self.qos)
-        self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)
+        self.add_input("odom", Odometry, ODOM, partial(xauv_state_from_odometry, frame_id=self.frames.world,
+                                                       child_frame_id=self.frames.body), self.on_odom)
 
     def on_odom(self, msg: Odometry) -> None:
         """Validate the odometry and answer with the constant command at its stamp."""

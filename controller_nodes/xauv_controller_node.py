@@ -21,6 +21,7 @@ real-time mode an input silent for ``input_timeout`` makes the node publish a ze
 from __future__ import annotations
 
 import sys
+from functools import partial
 from typing import Any, Mapping, Sequence
 
 from geometry_msgs.msg import TwistStamped, WrenchStamped
@@ -44,13 +45,13 @@ NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
 )
 
 
-def _surge_pitch_yaw_twist(msg: TwistStamped) -> tuple[float, float, float]:
-    linear, angular = frd_from_twist_stamped(msg)
+def _surge_pitch_yaw_twist(msg: TwistStamped, body_frame: str) -> tuple[float, float, float]:
+    linear, angular = frd_from_twist_stamped(msg, frame_id=body_frame)
     return (linear[0], angular[1], angular[2])
 
 
-def _surge_pitch_yaw_wrench(msg: WrenchStamped) -> tuple[float, float, float]:
-    force, torque = frd_from_wrench_stamped(msg)
+def _surge_pitch_yaw_wrench(msg: WrenchStamped, body_frame: str) -> tuple[float, float, float]:
+    force, torque = frd_from_wrench_stamped(msg, frame_id=body_frame)
     return (force[0], torque[1], torque[2])
 
 
@@ -66,10 +67,15 @@ class XAUVControllerNode(SynchronizedNode):
         self.law: XAUVLaw = spec.core_class(self.config)
         self.last_output: LawOutput | None = None
         self._pub = self.create_publisher(WrenchStamped, WRENCH_COMMAND, self.qos)
-        self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)
-        self.add_input("command", TwistStamped, GUIDANCE_COMMAND, _surge_pitch_yaw_twist, self.on_command)
-        self.add_input("rate", TwistStamped, GUIDANCE_COMMAND_RATE, _surge_pitch_yaw_twist, self.on_command_rate)
-        self.add_input("estimate", WrenchStamped, DISTURBANCE_ESTIMATE, _surge_pitch_yaw_wrench, self.on_estimate)
+        world, body = self.frames.world, self.frames.body
+        self.add_input("odom", Odometry, ODOM,
+                       partial(xauv_state_from_odometry, frame_id=world, child_frame_id=body), self.on_odom)
+        self.add_input("command", TwistStamped, GUIDANCE_COMMAND, partial(_surge_pitch_yaw_twist, body_frame=body),
+                       self.on_command)
+        self.add_input("rate", TwistStamped, GUIDANCE_COMMAND_RATE, partial(_surge_pitch_yaw_twist, body_frame=body),
+                       self.on_command_rate)
+        self.add_input("estimate", WrenchStamped, DISTURBANCE_ESTIMATE,
+                       partial(_surge_pitch_yaw_wrench, body_frame=body), self.on_estimate)
         self.health.flags["method"] = self.method
 
     def more_parameters(self, declared: dict[str, Any]) -> Sequence[ParameterSpec]:
@@ -98,7 +104,8 @@ class XAUVControllerNode(SynchronizedNode):
         """Law step for the complete input set of ``stamp_ns``; publish ``wrench/command``."""
         out = self.law.step(stamp_ns, values["odom"], values["command"], values["rate"], values["estimate"])
         self.require_finite((out.thrust, out.tau_q, out.tau_r), "wrench")
-        self._pub.publish(wrench_stamped_from_frd(stamp_ns, (out.thrust, 0.0, 0.0), (0.0, out.tau_q, out.tau_r), serialized=True))
+        self._pub.publish(wrench_stamped_from_frd(stamp_ns, (out.thrust, 0.0, 0.0), (0.0, out.tau_q, out.tau_r),
+                                                 frame_id=self.frames.body, serialized=True))
         self.last_output = out
         return out
 
@@ -108,7 +115,8 @@ class XAUVControllerNode(SynchronizedNode):
 
     def publish_safe_output(self, stamp_ns: int) -> bool:
         """Zero thrust and zero moments (the allocator then holds the fins neutral)."""
-        self._pub.publish(wrench_stamped_from_frd(stamp_ns, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), serialized=True))
+        self._pub.publish(wrench_stamped_from_frd(stamp_ns, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), frame_id=self.frames.body,
+                                                  serialized=True))
         return True
 
 

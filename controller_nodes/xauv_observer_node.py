@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import math
 import sys
+from functools import partial
 from typing import Any, Mapping
 
 from geometry_msgs.msg import Vector3Stamped, WrenchStamped
@@ -84,7 +85,8 @@ class XAUVObserverNode(SynchronizedNode):
         self._published_ahead_ns: int | None = None
         self._estimate_pub = self.create_publisher(WrenchStamped, DISTURBANCE_ESTIMATE, self.qos)
         self._kinematic_pub = self.create_publisher(Vector3Stamped, DISTURBANCE_KINEMATIC_ESTIMATE, self.qos)
-        self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)
+        self.add_input("odom", Odometry, ODOM, partial(xauv_state_from_odometry, frame_id=self.frames.world,
+                                                       child_frame_id=self.frames.body), self.on_odom)
         self.add_input("applied", JointState, ACTUATORS_APPLIED,
                        lambda msg: applied_actuators(msg, self._fin_names, self._propeller), self.on_applied)
 
@@ -117,9 +119,10 @@ class XAUVObserverNode(SynchronizedNode):
     def _publish(self, out: ObserverOutput) -> None:
         # the kinematic estimate first: guidance waits for it, the controller only later for the other
         self._kinematic_pub.publish(vector3_stamped_from_values(
-            out.stamp_ns, (out.d_alpha, out.d_beta, 0.0), serialized=True))
+            out.stamp_ns, (out.d_alpha, out.d_beta, 0.0), frame_id=self.frames.body, serialized=True))
         self._estimate_pub.publish(wrench_stamped_from_frd(
-            out.stamp_ns, (out.force_u, 0.0, 0.0), (0.0, out.moment_q, out.moment_r), serialized=True))
+            out.stamp_ns, (out.force_u, 0.0, 0.0), (0.0, out.moment_q, out.moment_r), frame_id=self.frames.body,
+            serialized=True))
 
     def report(self, output: ObserverOutput) -> None:
         flags = self.health.flags

@@ -12,6 +12,7 @@ answer; the last published reference stands.
 from __future__ import annotations
 
 import sys
+from functools import partial
 from typing import Any, Mapping
 
 from geometry_msgs.msg import AccelStamped
@@ -40,7 +41,8 @@ class ROV5ReferenceNode(SynchronizedNode):
         self.last_sample: ReferenceSample | None = None
         self._reference_pub = self.create_publisher(Odometry, REFERENCE, self.qos)
         self._acceleration_pub = self.create_publisher(AccelStamped, REFERENCE_ACCELERATION, self.qos)
-        self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)   # validation only
+        self.add_input("odom", Odometry, ODOM, partial(xauv_state_from_odometry, frame_id=self.frames.world,
+                                                       child_frame_id=self.frames.body), self.on_odom)   # validation only
 
     def on_odom(self, msg: Odometry) -> None:
         """Publish the reference sample at the stamp of a valid odometry message."""
@@ -51,7 +53,7 @@ class ROV5ReferenceNode(SynchronizedNode):
         sample = self.reference.step(stamp_ns)
         self.require_finite((*sample.eta, *sample.eta_dot, *sample.eta_ddot), "reference")
         reference, acceleration = reference_messages_from_ned(stamp_ns, sample.eta, sample.eta_dot, sample.eta_ddot,
-                                                             serialized=True)
+                                                             world_frame=self.frames.world, serialized=True)
         self._reference_pub.publish(reference)
         self._acceleration_pub.publish(acceleration)
         self.last_sample = sample

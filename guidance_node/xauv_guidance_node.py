@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import math
 import sys
+from functools import partial
 from typing import Any, Mapping
 
 from geometry_msgs.msg import TwistStamped, Vector3Stamped
@@ -57,20 +58,20 @@ __all__ = ["NODE_PARAMETERS", "XAUVGuidanceNode", "main", "waypoints_from_path"]
 NODE_PARAMETERS: tuple[ParameterSpec, ...] = SYNC_NODE_PARAMETERS
 
 
-def _kinematic_estimate(msg: Vector3Stamped) -> tuple[float, float]:
-    values = values_from_vector3_stamped(msg)
+def _kinematic_estimate(msg: Vector3Stamped, body_frame: str) -> tuple[float, float]:
+    values = values_from_vector3_stamped(msg, frame_id=body_frame)
     return (values[0], values[1])
 
 
-def waypoints_from_path(msg: Path) -> list[tuple[float, float, float]]:
-    """NED waypoints of a validated nav_msgs/Path in ``map`` (ENU); orientations are ignored."""
-    if msg.header.frame_id != WORLD_FRAME:
-        text = f"path has frame_id '{msg.header.frame_id}', expected '{WORLD_FRAME}'"
+def waypoints_from_path(msg: Path, world_frame: str = WORLD_FRAME) -> list[tuple[float, float, float]]:
+    """NED waypoints of a validated nav_msgs/Path in ``world_frame`` (ENU); orientations are ignored."""
+    if msg.header.frame_id != world_frame:
+        text = f"path has frame_id '{msg.header.frame_id}', expected '{world_frame}'"
         raise MessageRejected(text)
     points = []
     for i, pose in enumerate(msg.poses):
-        if pose.header.frame_id not in ("", WORLD_FRAME):
-            text = f"path pose {i} has frame_id '{pose.header.frame_id}', expected '{WORLD_FRAME}' or empty"
+        if pose.header.frame_id not in ("", world_frame):
+            text = f"path pose {i} has frame_id '{pose.header.frame_id}', expected '{world_frame}' or empty"
             raise MessageRejected(text)
         p = pose.pose.position
         if not all(math.isfinite(c) for c in (p.x, p.y, p.z)):
@@ -94,10 +95,12 @@ class XAUVGuidanceNode(SynchronizedNode):
         self._reference_pub = self.create_publisher(Odometry, REFERENCE, self.qos)
         self._command_pub = self.create_publisher(TwistStamped, GUIDANCE_COMMAND, self.qos)
         self._rate_pub = self.create_publisher(TwistStamped, GUIDANCE_COMMAND_RATE, self.qos)
-        self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)
-        self.add_input("kinematic", Vector3Stamped, DISTURBANCE_KINEMATIC_ESTIMATE, _kinematic_estimate,
-                       self.on_kinematic_estimate)
-        self.create_subscription(Path, GUIDANCE_PATH, self.on_path, self.qos)
+        world, body = self.frames.world, self.frames.body
+        self.add_input("odom", Odometry, ODOM,
+                       partial(xauv_state_from_odometry, frame_id=world, child_frame_id=body), self.on_odom)
+        self.add_input("kinematic", Vector3Stamped, DISTURBANCE_KINEMATIC_ESTIMATE,
+                       partial(_kinematic_estimate, body_frame=body), self.on_kinematic_estimate)
+        self.create_subscription(Path, GUIDANCE_PATH, self.on_path, self.input_qos)   # optional: not awaited
         self.health.flags["reference_type"] = self.reference_config.kind
         self.health.flags["los_law"] = self.config.los_law
 
@@ -116,7 +119,7 @@ class XAUVGuidanceNode(SynchronizedNode):
             if self.reference_config.kind != "path":
                 text = f"a path needs reference.type 'path', this node runs '{self.reference_config.kind}'"
                 raise MessageRejected(text)
-            points = waypoints_from_path(msg)
+            points = waypoints_from_path(msg, self.frames.world)
             stamp_ns = ns_from_time(msg.header.stamp)
             self.reference.set_path(points, start_time=seconds_from_ns(stamp_ns) if stamp_ns else None)
         except MessageRejected as exc:
@@ -138,12 +141,14 @@ class XAUVGuidanceNode(SynchronizedNode):
                             "guidance output")
         reference = reference_odometry_from_ned(
             stamp_ns, (ref.x, ref.y, ref.z, e.theta_d, e.psi_d),
-            (ref.x_dot, ref.y_dot, ref.z_dot, e.theta_d_dot, e.psi_d_dot), serialized=True)
+            (ref.x_dot, ref.y_dot, ref.z_dot, e.theta_d_dot, e.psi_d_dot), world_frame=self.frames.world,
+            serialized=True)
         # the controller's inputs first (it is next in the chain); the allocator needs reference later
         self._command_pub.publish(twist_stamped_from_frd(stamp_ns, (out.u_d, 0.0, 0.0), (0.0, out.q_d, out.r_d),
-                                                         serialized=True))
+                                                         frame_id=self.frames.body, serialized=True))
         self._rate_pub.publish(twist_stamped_from_frd(
-            stamp_ns, (out.u_d_dot, 0.0, 0.0), (0.0, out.q_d_dot, out.r_d_dot), serialized=True))
+            stamp_ns, (out.u_d_dot, 0.0, 0.0), (0.0, out.q_d_dot, out.r_d_dot), frame_id=self.frames.body,
+            serialized=True))
         self._reference_pub.publish(reference)
         self.last_output = out
         return out

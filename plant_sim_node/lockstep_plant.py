@@ -4,14 +4,20 @@ A plant node owns the simulation clock.  :class:`LockstepPlantNode` owns everyth
 same for every vehicle:
 
 * ``/clock`` and the diagnostics cadence (every ``diagnostics_period`` sim seconds);
-* lock-step (``mode: lockstep``, default): wait until ``min_subscribers`` nodes subscribe to
-  ``odom``, publish step k, accept only the command stamped t_k (:class:`CommandGate`), integrate
+* lock-step (``mode: lockstep``, default): wait until every node named in ``start_after_nodes``
+  (the launcher names the scenario's own nodes) has reported ready on ``diagnostics`` (status
+  ``<node>/start``: its inputs matched by their publishers, its outputs by their subscribers) and
+  the command has a matched publisher -- without names, until ``min_subscribers`` subscriptions of
+  ``odom`` (and ``min_subscribers_per_output`` of every other output) are matched -- publish step k, accept only the command stamped t_k (:class:`CommandGate`), integrate
   to t_k+1, repeat; abort with exit code 3 when no valid command arrives within
   ``lockstep_timeout`` wall seconds; after the last step flush every output and finish with 0;
 * real-time (``mode: realtime``): a wall timer steps the core with the latest valid command held;
-  commands from the future or with repeated / backward stamps are rejected; after
-  ``command_timeout`` wall seconds without a valid command the plant enters fail-safe (the
-  subclass's fail-safe command), reported as the ``fail_safe`` flag and an ERROR diagnostics level.
+  commands from the future or with repeated / backward stamps are rejected; a command whose stamp
+  is more than ``command_timeout`` behind the plant's clock is not held (flag ``stale_commands``);
+  after ``command_timeout`` wall seconds without a valid command, or once the held command's
+  stamp is ``command_timeout`` behind the plant's clock, the plant enters fail-safe (the
+  subclass's fail-safe command), reported as the ``fail_safe`` flag and an ERROR diagnostics level
+  at once (and again at once when it leaves it).
 
 A subclass builds its core and publishers (with :meth:`create_output_publisher`, so they are
 flushed at the end), then calls :meth:`start_protocol`, and implements the hooks:
@@ -26,32 +32,42 @@ import abc
 import time
 from typing import Any, Sequence
 
-from diagnostic_msgs.msg import DiagnosticStatus
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rclpy.clock import Clock as WallClock, ClockType
 from rclpy.duration import Duration
 from rclpy.publisher import Publisher
+from rclpy.qos import QoSProfile
 from rosgraph_msgs.msg import Clock
 
 from marine_msgs_py.conversions import clock_from_ns, ns_from_time
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.lockstep import CommandGate, StampOrder
-from marine_msgs_py.node_base import MarineNode
-from marine_msgs_py.parameters import DIAGNOSTICS_PERIOD_PARAMETER, MODE_PARAMETER, QOS_DEPTH_PARAMETER, ParameterSpec, check_mode
-from marine_msgs_py.qos import lockstep_qos
+from marine_msgs_py.node_base import READINESS_KEY, READINESS_SUFFIX, MarineNode
+from marine_msgs_py.parameters import (
+    DIAGNOSTICS_PERIOD_PARAMETER, FRAME_PARAMETERS, MODE_PARAMETER, QOS_PARAMETERS, ParameterSpec, check_mode,
+)
+from marine_msgs_py.qos import input_qos_from_parameters, output_qos
 from marine_msgs_py.timeutil import ns_from_seconds
-from marine_msgs_py.topics import CLOCK, ODOM
+from marine_msgs_py.topics import CLOCK, DIAGNOSTICS, ODOM, FrameIds
 from plant_sim_node.sim_clock import SimClock
 
 __all__ = ["LOCKSTEP_PLANT_PARAMETERS", "LockstepPlantNode"]
 
 LOCKSTEP_PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     MODE_PARAMETER,
-    ParameterSpec("command_timeout", 0.5, "real-time: wall seconds without a valid command before fail-safe", 1e-3, 60.0),
+    ParameterSpec("command_timeout", 0.5, "real-time: wall seconds without a valid command, or sim seconds the held "
+                  "command's stamp may lag the plant's clock, before fail-safe", 1e-3, 60.0),
     ParameterSpec("lockstep_timeout", 20.0, "lock-step: wall seconds waiting for one command before aborting (0: never)", 0.0, 3600.0),
-    ParameterSpec("min_subscribers", 1, "lock-step: odom subscriptions DDS must have matched before step 0", 0, 100),
+    ParameterSpec("start_after_nodes", ("",),
+                  "lock-step: names of the nodes whose readiness (diagnostics status <node>/start) step 0 waits for; "
+                  "none (empty strings): the subscriber counts below"),
+    ParameterSpec("min_subscribers", 1, "lock-step without start_after_nodes: odom subscriptions DDS must have "
+                  "matched before step 0", 0, 100),
     ParameterSpec("min_subscribers_per_output", 0,
-                  "lock-step: matched subscriptions every other output needs before step 0 (1 with a recorder)", 0, 100),
-    QOS_DEPTH_PARAMETER,
+                  "lock-step without start_after_nodes: matched subscriptions every other output needs before step 0",
+                  0, 100),
+    *QOS_PARAMETERS,
+    *FRAME_PARAMETERS,
     DIAGNOSTICS_PERIOD_PARAMETER,
 )
 
@@ -71,12 +87,16 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
         super().__init__(node_name, (*specs, *LOCKSTEP_PLANT_PARAMETERS), **kwargs)
         p = self.parameters
         self.mode: str = check_mode(p["mode"])
-        self.qos = lockstep_qos(int(p["qos_depth"]))
+        self.qos = output_qos(int(p["qos_depth"]))        # what the publishers offer
+        self.input_qos = input_qos_from_parameters(p)      # what the command subscription requests
+        self.frames = FrameIds.from_parameters(p)
         self._gate = CommandGate()
         self._stamp_order = StampOrder()
         self._awaiting_since = 0.0
         self._started_wall: float | None = None
         self._last_command_wall: float | None = None
+        self._held_stamp_ns: int | None = None
+        self.stale_commands = 0
         self.fail_safe = False
         self._next_diagnostics_ns = 0
         self._diagnostics_period_ns = ns_from_seconds(p["diagnostics_period"])
@@ -96,17 +116,28 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
         """Subscribe the command and start the lock-step or real-time machinery (call last in __init__)."""
         self._command_topic = command_topic
         self._control_period_ns = control_period_ns
-        self.create_decoded_subscription(command_type, command_topic, self.on_command, self.qos)
+        self._command_sub = self.require_publisher(
+            self.create_decoded_subscription(command_type, command_topic, self.on_command, self.input_qos))
         p = self.parameters
         if self.mode == "lockstep":
             self._min_subscribers = int(p["min_subscribers"])
             self._min_per_output = int(p["min_subscribers_per_output"])
+            self.start_after_nodes = tuple(n for n in p["start_after_nodes"] if n)
+            self.nodes_ready: dict[str, bool] = {}
+            self._ready_report_wall: dict[str, float] = {}   # when each node's latest "ready" came
+            self._all_ready_wall: float | None = None        # when every named node was first ready
+            self._gate_log_wall = time.monotonic()
+            self._readiness_sub = None
+            if self.start_after_nodes:
+                self._readiness_sub = self.create_subscription(
+                    DiagnosticArray, DIAGNOSTICS, self.on_readiness, QoSProfile(depth=100))
             self._lockstep_timeout = float(p["lockstep_timeout"])
             wall = WallClock(clock_type=ClockType.STEADY_TIME)   # the plant owns sim time; its timers are wall time
             self._start_timer = self.create_timer(0.01, self._start_when_subscribed, clock=wall)
             self.create_timer(0.1, self._check_lockstep_timeout, clock=wall)
         else:
             self._command_timeout = float(p["command_timeout"])
+            self._command_timeout_ns = ns_from_seconds(self._command_timeout)
             self.create_timer(control_period_ns * 1e-9, self.on_realtime_tick,
                               clock=WallClock(clock_type=ClockType.STEADY_TIME))
             self.publish_step()
@@ -153,17 +184,71 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
         self._clock_pub.publish(clock_from_ns(t_ns, serialized=True))
         if t_ns >= self._next_diagnostics_ns:
             self._next_diagnostics_ns = t_ns + self._diagnostics_period_ns
-            level = DiagnosticStatus.ERROR if self.fail_safe else None
-            self.publish_diagnostics(t_ns, level=level, message="fail-safe: no valid command" if self.fail_safe else "")
+            self.publish_diagnostics(t_ns)
+
+    # --- diagnostics ------------------------------------------------------------------------
+    def health_level(self) -> tuple[bytes, str]:
+        """ERROR in fail-safe, else the counters' level."""
+        if self.fail_safe:
+            return DiagnosticStatus.ERROR, "fail-safe: no valid command"
+        return super().health_level()
+
+    def health_state(self) -> tuple[Any, ...]:
+        return (*super().health_state(), self.fail_safe)
+
+    def diagnostics_stamp_ns(self) -> int:
+        """The plant's sim time (it owns the clock)."""
+        return self.sim_time_ns
 
     # --- lock-step --------------------------------------------------------------------------
-    def _start_when_subscribed(self) -> None:
+    def on_readiness(self, msg: DiagnosticArray) -> None:
+        """Note the readiness statuses of the nodes step 0 waits for."""
+        now = time.monotonic()
+        for status in msg.status:
+            if status.hardware_id in self.start_after_nodes and status.name.endswith(READINESS_SUFFIX):
+                values = {kv.key: kv.value for kv in status.values}
+                ready = values.get(READINESS_KEY) == "true"
+                self.nodes_ready[status.hardware_id] = ready
+                if ready:
+                    self._ready_report_wall[status.hardware_id] = now
+                else:
+                    self._all_ready_wall = None
+        if self._all_ready_wall is None and all(self.nodes_ready.get(n, False) for n in self.start_after_nodes):
+            self._all_ready_wall = now
+
+    def start_gate_open(self) -> tuple[bool, str]:
+        """(open, what step 0 still waits for): the named nodes' readiness and the plant's own
+        (command matched, outputs matched by every subscriber the graph knows); without names, the
+        DDS-matched subscriber counts."""
+        if self.start_after_nodes:
+            waiting = [n for n in self.start_after_nodes if not self.nodes_ready.get(n, False)]
+            if waiting:
+                return False, f"nodes {waiting} not ready"
+            # a node judged its readiness from what it had discovered; one that was ready before the
+            # last of the others came up must say so again, now that every endpoint exists
+            assert self._all_ready_wall is not None
+            again = [n for n in self.start_after_nodes if self._ready_report_wall[n] <= self._all_ready_wall]
+            if again:
+                return False, f"nodes {again} to confirm their readiness now that every named node is up"
+            return self.readiness()
         # matched counts come from DDS itself (not the ROS graph), so step 0 reaches every reader
         for pub in self._outputs:
             needed = self._min_subscribers if pub.topic_name.endswith("/" + ODOM) else self._min_per_output
             if pub.get_subscription_count() < needed:
-                return
+                return False, f"{pub.topic_name}: {pub.get_subscription_count()} of {needed} subscribers matched"
+        return True, ""
+
+    def _start_when_subscribed(self) -> None:
+        is_open, text = self.start_gate_open()
+        if not is_open:
+            if time.monotonic() - self._gate_log_wall > 5.0:
+                self._gate_log_wall = time.monotonic()
+                self.get_logger().info(f"lock-step: step 0 waits: {text}")
+            return
         self._start_timer.cancel()
+        if self._readiness_sub is not None:
+            self.destroy_subscription(self._readiness_sub)
+            self._readiness_sub = None
         self._started_wall = time.monotonic()
         self._publish_and_await()
 
@@ -206,7 +291,12 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
         except MessageRejected as exc:
             self.reject(self._command_topic, str(exc))
             return
+        if self.mode == "realtime" and self.sim_time_ns - stamp_ns > self._command_timeout_ns:
+            self.stale_commands += 1      # valid but too old to apply: not held, the timeout runs on
+            self.health.flags["stale_commands"] = str(self.stale_commands)
+            return
         self.hold_command(command)
+        self._held_stamp_ns = stamp_ns
         self._last_command_wall = time.monotonic()
         if self.mode == "lockstep":
             self.step_core()
@@ -237,9 +327,12 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
 
     # --- real-time --------------------------------------------------------------------------
     def on_realtime_tick(self) -> None:
-        """Real-time step: zero-order hold of the latest command, fail-safe after the timeout."""
+        """Real-time step: zero-order hold of the latest command, fail-safe after the timeout (by
+        arrival on the wall clock, by stamp age on the plant's clock); diagnostics at once when the
+        fail-safe is entered or left."""
         now = time.monotonic()
-        stale = self._last_command_wall is None or now - self._last_command_wall > self._command_timeout
+        stale = (self._last_command_wall is None or now - self._last_command_wall > self._command_timeout
+                 or self._held_stamp_ns is None or self.sim_time_ns - self._held_stamp_ns > self._command_timeout_ns)
         if stale and not self.fail_safe:
             self.get_logger().error(f"no valid {self.COMMAND_LABEL} within the timeout: fail-safe ({self.FAIL_SAFE_TEXT})")
             self.health.flags["fail_safe"] = "true"
@@ -251,5 +344,6 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
             self.hold_fail_safe()
         self.step_core()
         self.publish_step()
+        self.publish_health_if_changed(self.sim_time_ns)
         if self.sim_finished:
             self._flush_and_finish()

@@ -61,7 +61,7 @@ class ROV5PlantNode(LockstepPlantNode):
     # --- hooks of LockstepPlantNode ---------------------------------------------------------
     def parse_command(self, msg: WrenchStamped) -> Vector5:
         """(X, Y, Z, M, N) FRD of a ``wrench/command``; NaN/Inf and frames other than base_link rejected."""
-        tau = wrench5_from_message(msg)
+        tau = wrench5_from_message(msg, frame_id=self.frames.body)
         if msg.wrench.torque.x != 0.0:
             self.ignored_roll_moments += 1
             self.health.flags["ignored_roll_moment"] = str(self.ignored_roll_moments)
@@ -90,8 +90,11 @@ class ROV5PlantNode(LockstepPlantNode):
             self.get_logger().fatal(f"plant state became non-finite at {stamp_ns} ns: aborting the run")
             self.finish(1)
             return
-        self._odom_pub.publish(odometry_from_xauv_state(stamp_ns, state, serialized=True))
-        self._truth_pub.publish(wrench_message_from_5(stamp_ns, plant.external_disturbance(), serialized=True))
+        frames = self.frames
+        self._odom_pub.publish(odometry_from_xauv_state(stamp_ns, state, frame_id=frames.world,
+                                                        child_frame_id=frames.body, serialized=True))
+        self._truth_pub.publish(wrench_message_from_5(stamp_ns, plant.external_disturbance(), frame_id=frames.body,
+                                                      serialized=True))
 
 
 def main(args: list[str] | None = None) -> None:

@@ -95,7 +95,9 @@ class XAUVPlantNode(LockstepPlantNode):
     def publish_outputs(self, stamp_ns: int) -> None:
         """``odom``, ``actuators/applied`` (fin positions and rates, thrust) and ``disturbance/truth``."""
         plant = self.plant
-        self._odom_pub.publish(odometry_from_xauv_state(stamp_ns, plant.state, serialized=True))
+        frames = self.frames
+        self._odom_pub.publish(odometry_from_xauv_state(stamp_ns, plant.state, frame_id=frames.world,
+                                                        child_frame_id=frames.body, serialized=True))
         period = self.config.control_period_ns * 1e-9
         rates = [(a - b) / period for a, b in zip(plant.fins, self._previous_fins)]
         self._applied_pub.publish(joint_state_from_values(
@@ -104,7 +106,8 @@ class XAUVPlantNode(LockstepPlantNode):
             serialized=True,
         ))
         d = plant.disturbance_forces()
-        self._truth_pub.publish(wrench_stamped_from_frd(stamp_ns, d[0:3], (0.0, d[3], d[4]), serialized=True))
+        self._truth_pub.publish(wrench_stamped_from_frd(stamp_ns, d[0:3], (0.0, d[3], d[4]), frame_id=frames.body,
+                                                        serialized=True))
 
 
 def main(args: list[str] | None = None) -> None:
