@@ -601,6 +601,24 @@ class BagReader:
                 out[entry[0]] += 1
         return out
 
+    def offered_qos(self, topic: str) -> list[dict[str, Any]]:
+        """The rosbag2 ``offered_qos_profiles`` recorded for ``topic`` (channel metadata, else
+        metadata.yaml); [] when the bag has none."""
+        name = self.resolve(topic)
+        for cid, (mapped, _) in self._by_channel.items():
+            text = self._scan.channels[cid].metadata.get("offered_qos_profiles") if mapped == name else None
+            if text:
+                profiles = yaml.safe_load(text)
+                return [dict(p) for p in profiles] if isinstance(profiles, list) else []
+        for entry in self.metadata.get("topics_with_message_count", []):
+            meta = entry.get("topic_metadata", {})
+            if self._map.get(meta.get("name"), meta.get("name")) == name:
+                profiles = meta.get("offered_qos_profiles")
+                if isinstance(profiles, str):
+                    profiles = yaml.safe_load(profiles)
+                return [dict(p) for p in profiles or []]
+        return []
+
     def resolve(self, topic: str) -> str:
         """The bag's name for ``topic`` (``odom`` finds ``/odom``); BagError if absent."""
         if topic in self._types:

@@ -2,10 +2,17 @@
 
 Subscriptions are raw (the CDR bytes go to the bag without deserialization), reliable,
 keep-last ``qos_depth`` (1000 by default, far above what a poll period ever queues).  Durability is
-transient-local by default, as our lock-step publishers offer: a subscription that DDS matches a
-few steps after a publisher started still receives those first samples from the publisher's
-history.  Set ``durability`` to ``volatile`` to record a stack whose publishers are volatile
-(``diagnostics`` is always volatile).
+volatile by default, so volatile publishers (rclpy's default, ``ros2 topic pub``, other stacks)
+are recorded as well as our transient-local ones; in a lock-step run the plant's start gate waits
+for the recorder's readiness (every topic's subscription matched to every publisher the ROS graph
+knows, those of incompatible QoS excepted), so no first sample is lost.  ``durability:
+transient_local`` also takes the history of transient-local publishers that matched late, but then
+misses volatile publishers (``diagnostics`` is always volatile).
+
+Every ``diagnostics_period`` wall seconds, and at once when its state changes, the recorder
+publishes its own ``diagnostics``: the number of topics, messages per topic, bytes written, chunk
+flushes (chunks written to the OS), messages DDS reported lost (``dropped_messages``) and
+publishers of incompatible QoS.
 
 The node does not hand each message to an executor callback: every ``poll_period`` it takes what
 all subscriptions hold, sorts that batch by receive time and writes it (11 messages per lock-step
@@ -21,16 +28,20 @@ index, metadata.yaml counts) outside the signal handler.
 Parameters: ``output_dir`` (bag directory, must not exist; default ``bags/run_<UTC time>``),
 ``scenario_file`` (its content goes into the bag metadata), ``topics`` (default all of SPEC 3,
 relative names resolve in the node's namespace), ``chunk_size`` (bytes, 64-256 KiB),
-``compression`` (zstd, lz4, none), ``qos_depth``, ``durability``, ``poll_period`` (s).
+``compression`` (zstd, lz4, none), ``qos_depth``, ``durability``, ``poll_period`` (s),
+``diagnostics_period`` (wall s).
 """
 
 from __future__ import annotations
 
+import functools
 import threading
 import time
 from typing import Any, Sequence
 
 import rclpy
+from diagnostic_msgs.msg import DiagnosticStatus
+from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
@@ -56,7 +67,9 @@ RECORDER_PARAMETERS: tuple[ParameterSpec, ...] = (
                   minimum=MIN_CHUNK_SIZE, maximum=MAX_CHUNK_SIZE),
     ParameterSpec("compression", "zstd", "chunk compression: zstd, lz4 or none"),
     ParameterSpec("qos_depth", 1000, "keep-last depth of every subscription", minimum=1, maximum=100000),
-    ParameterSpec("durability", "transient_local", "subscription durability: transient_local or volatile"),
+    ParameterSpec("durability", "volatile", "subscription durability: volatile (matches every publisher) or "
+                  "transient_local (only transient-local publishers, with their history)"),
+    ParameterSpec("diagnostics_period", 1.0, "wall seconds between two diagnostics messages", 0.01, 3600.0),
     ParameterSpec("poll_period", 0.005, "wall seconds between takes of every subscription's queue",
                   minimum=0.0005, maximum=0.1),
 )
@@ -88,17 +101,84 @@ class RecorderNode(MarineNode):
                                 custom_data={"marine.recorder_node": self.get_fully_qualified_name()})
         self.writer.open()
         self._subscriptions_by_topic: dict[str, Any] = {}
+        self.dropped_messages = 0
+        self.diagnostics_period = float(params["diagnostics_period"])
+        self._next_diagnostics_wall = time.monotonic()
         self._sim_time_ns: int | None = None   # last /clock received (log time with use_sim_time)
         for topic in params["topics"]:
             msgtype = TOPIC_TYPES[topic]
+            events = SubscriptionEventCallbacks(
+                incompatible_qos=self.guard(functools.partial(self.on_incompatible_qos, topic), "qos event"),
+                message_lost=self.guard(self.on_message_lost, "lost event"))
             sub = self.create_subscription(import_message_type(msgtype), topic, self._callback_for(topic),
-                                           volatile_qos if topic == DIAGNOSTICS else self.qos, raw=True)
+                                           volatile_qos if topic == DIAGNOSTICS else self.qos, raw=True,
+                                           event_callbacks=events)
             name = sub.topic_name  # fully qualified, as ros2 bag stores it
             self.writer.add_topic(name, msgtype, qos=[default_qos(depth)])
             self._subscriptions_by_topic[topic] = (sub, name)
         # the recorded /clock drives the node clock: no second /clock subscription for rclpy's time source
         self._clock_follows_recorded = CLOCK in self._subscriptions_by_topic and self.clock_from_received_stamps()
         self.get_logger().info(f"recording {len(self._subscriptions_by_topic)} topics to {self.writer.path}")
+        self.start_readiness_reports()
+
+    # --- health -----------------------------------------------------------------------------
+    def on_message_lost(self, event: Any) -> None:
+        """DDS reports samples lost before the recorder took them."""
+        self.dropped_messages += int(event.total_count_change)
+        self.publish_health_if_changed(self.diagnostics_stamp_ns())
+
+    def readiness(self) -> tuple[bool, str]:
+        """Ready when every subscription matched every publisher the ROS graph knows on its topic
+        (those whose QoS it cannot match excepted)."""
+        missing = []
+        for sub, name in self._subscriptions_by_topic.values():
+            known = self.count_publishers(name) - self.incompatible_publishers.get(sub.topic_name, 0)
+            if sub.get_publisher_count() < known:
+                missing.append(f"{name} ({sub.get_publisher_count()} of {known} publishers)")
+        return (not missing, "waiting for " + ", ".join(missing) if missing else "ready: every publisher matched")
+
+    def update_health(self) -> None:
+        """Refresh the recorder's counters in the health flags (what its diagnostics report)."""
+        flags = self.health.flags
+        flags["topics"] = str(len(self._subscriptions_by_topic))
+        for topic, count in self.writer.counts.items():
+            flags[f"messages/{topic}"] = str(count)
+        flags["messages"] = str(self.writer.message_count)
+        flags["bytes_written"] = str(self.writer.bytes_written)
+        flags["chunk_flushes"] = str(self.writer.chunk_flushes)
+        flags["dropped_messages"] = str(self.dropped_messages)
+
+    def health_level(self) -> tuple[bytes, str]:
+        """WARN once DDS reported lost messages, else the counters' level."""
+        if self.dropped_messages:
+            return DiagnosticStatus.WARN, f"{self.dropped_messages} messages lost before they were recorded"
+        level, text = super().health_level()
+        return level, (f"recording {self.writer.message_count} messages on {len(self._subscriptions_by_topic)} topics"
+                       if text == "ok" else text)
+
+    def health_state(self) -> tuple[Any, ...]:
+        return (*super().health_state(), bool(self.dropped_messages))
+
+    def diagnostics_stamp_ns(self) -> int:
+        """The last recorded ``/clock`` with ``use_sim_time``, else the node's clock."""
+        if self.get_clock().ros_time_is_active and self._sim_time_ns is not None:
+            return self._sim_time_ns
+        return super().diagnostics_stamp_ns()
+
+    def publish_diagnostics(self, stamp_ns: int, **kwargs: Any) -> None:
+        self.update_health()
+        super().publish_diagnostics(stamp_ns, **kwargs)
+
+    def tick(self) -> None:
+        """Periodic work of the record loop: readiness before the run, diagnostics every period."""
+        if self._readiness_timer is not None:
+            self.report_readiness()
+            if self._sim_time_ns is not None:
+                self.stop_readiness_reports()    # the run has started
+        now = time.monotonic()
+        if now >= self._next_diagnostics_wall:
+            self._next_diagnostics_wall = now + self.diagnostics_period
+            self.publish_diagnostics(self.diagnostics_stamp_ns())
 
     def _callback_for(self, topic: str) -> Any:
         def callback(data: bytes, info: Any) -> None:
@@ -156,6 +236,7 @@ def record(executor: SingleThreadedExecutor, node: RecorderNode, stop: threading
     next_service = time.monotonic()
     while not stop.is_set() and rclpy.ok():
         node.take_available()
+        node.tick()
         if time.monotonic() >= next_service:
             executor.spin_once(timeout_sec=0.0)
             next_service = time.monotonic() + SERVICE_PERIOD_S

@@ -27,6 +27,7 @@ from types import FrameType, TracebackType
 from typing import Any, Iterable, Mapping
 
 import yaml
+from mcap.opcode import Opcode
 from mcap.writer import CompressionType, Writer
 
 from marine_bags.errors import BagError
@@ -43,6 +44,7 @@ DEFAULT_CHUNK_SIZE = 128 * 1024
 ROSBAG2_VERSION = 9          # metadata.yaml version written by rosbag2 on Jazzy
 PACKAGE_NAME = "marine-robust-control"
 
+_CHUNK_OPCODE = bytes([Opcode.CHUNK])
 _COMPRESSION = {"zstd": CompressionType.ZSTD, "lz4": CompressionType.LZ4, "none": CompressionType.NONE}
 
 
@@ -57,10 +59,13 @@ class _DirectFile:
     def __init__(self, path: Path, *, fsync: bool) -> None:
         self._fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
         self._pos = 0
+        self.chunks = 0     # chunk records written (the mcap writer writes each in a call of its own)
         self._fsync = fsync
 
     def write(self, data: bytes | bytearray | memoryview) -> int:
         view = memoryview(data)
+        if view[:1] == _CHUNK_OPCODE:
+            self.chunks += 1
         while view:
             written = os.write(self._fd, view)
             view = view[written:]
@@ -299,6 +304,16 @@ class BagWriter:
     @property
     def message_count(self) -> int:
         return sum(self.counts.values())
+
+    @property
+    def bytes_written(self) -> int:
+        """Bytes of the ``.mcap`` that reached the OS so far (the chunk being filled excluded)."""
+        return self._file.tell() if self._file is not None else 0
+
+    @property
+    def chunk_flushes(self) -> int:
+        """Chunks written to the OS so far (each one is crash-safe from then on)."""
+        return self._file.chunks if self._file is not None else 0
 
     def write(self, topic: str, data: bytes | bytearray | memoryview, log_time_ns: int,
               publish_time_ns: int | None = None) -> None:
