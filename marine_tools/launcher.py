@@ -226,11 +226,16 @@ def run_scenario(
             raise ParameterError(msg)
         bag.parent.mkdir(parents=True, exist_ok=True)
         all_overrides.setdefault("recorder", {})["output_dir"] = str(bag)
-        all_overrides.setdefault("plant", {}).setdefault("min_subscribers_per_output", 1)
         if RECORDER not in executables:
             executables.append(RECORDER)
-    # every other node of a scenario subscribes odom: the plant starts when all of them are up
-    all_overrides.setdefault("plant", {}).setdefault("min_subscribers", len(executables) - 1)
+    # lock-step step 0 waits for the readiness of the scenario's own nodes, by name (not for a count
+    # of subscribers, which an outside one would fill): the sections of the nodes that run
+    nodes = [k for k in (yaml.safe_load(scenario.path.read_text()) or {}) if k not in ("scenario", "plant")]
+    if bag is None:
+        nodes = [n for n in nodes if n != "recorder"]
+    elif "recorder" not in nodes:
+        nodes.append("recorder")
+    all_overrides.setdefault("plant", {}).setdefault("start_after_nodes", nodes)
     params_file = _merged_scenario(scenario, all_overrides, logs)
     if bag is not None:
         all_overrides["recorder"]["scenario_file"] = str(params_file)

@@ -10,8 +10,11 @@ sent ``(s - s_0) / R`` wall seconds after the first one.
 
 ``/clock`` is republished as recorded when it is in the bag and selected; otherwise (unless
 ``--no-clock``) a ``rosgraph_msgs/Clock`` is published at every new stamp, so ``use_sim_time``
-nodes follow the bag.  Publishers are reliable and transient-local, keep-last ``--qos-depth``
-(compatible with the lock-step subscribers of our nodes and with volatile ones);
+nodes follow the bag.  Each topic is published with the QoS recorded in the bag, as a stock
+``ros2 bag play`` does (:func:`recorded_qos` of its ``offered_qos_profiles``: reliability,
+durability, history and depth; reliable only if every recorded publisher was, transient-local
+only if every one was); ``--qos-depth`` overrides the depth, and a topic without a recorded
+profile (and the generated ``/clock``) gets rclpy's default (reliable, volatile, keep-last 10);
 ``--wait-for TOPIC`` holds the start until that topic has a subscriber, ``--delay`` adds wall
 seconds before the first message.  At the end every publisher waits until its messages are
 acknowledged.
@@ -32,7 +35,7 @@ from marine_bags.errors import BagError
 from marine_bags.msgdefs import import_message_type
 from marine_msgs_py.errors import MarineError
 
-__all__ = ["PlayError", "PlayResult", "main", "play_bag", "playback_schedule"]
+__all__ = ["PlayError", "PlayResult", "main", "play_bag", "playback_schedule", "recorded_qos"]
 
 CLOCK_TOPIC = "/clock"
 _STAMP = struct.Struct("<iI")
@@ -87,6 +90,27 @@ def playback_schedule(reader: BagReader, topics: Iterable[str]) -> list[tuple[in
     return out
 
 
+def recorded_qos(profiles: Sequence[Mapping[str, Any]], depth: int | None = None) -> Any:
+    """The QoSProfile ``ros2 bag play`` publishes a topic with, from its recorded rosbag2
+    ``offered_qos_profiles``: one profile (or several that agree) as it is; several that differ:
+    reliable only if all are, transient-local only if all are, keep-last the largest depth.
+    ``depth`` overrides the depth; no profile gives rclpy's default (reliable, volatile, depth 10)."""
+    from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+    if not profiles:
+        return QoSProfile(depth=depth or 10)
+    reliable = all(str(p.get("reliability", "reliable")) == "reliable" for p in profiles)
+    transient = all(str(p.get("durability", "volatile")) == "transient_local" for p in profiles)
+    keep_all = all(str(p.get("history", "keep_last")) == "keep_all" for p in profiles)
+    recorded_depth = max(int(p.get("depth", 10) or 10) for p in profiles)
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_ALL if keep_all else HistoryPolicy.KEEP_LAST,
+        depth=depth or recorded_depth,
+        reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
+        durability=DurabilityPolicy.TRANSIENT_LOCAL if transient else DurabilityPolicy.VOLATILE,
+    )
+
+
 def _parse_map(items: Sequence[str]) -> dict[str, str]:
     mapping = {}
     for item in items:
@@ -100,12 +124,11 @@ def _parse_map(items: Sequence[str]) -> dict[str, str]:
 
 def play_bag(bag: str | Path, *, rate: float = 1.0, topics: Sequence[str] | None = None,
              exclude: Sequence[str] = (), topic_map: Mapping[str, str] | None = None, clock: bool = True,
-             qos_depth: int = 1000, wait_for: Sequence[str] = (), wait_timeout: float = 30.0,
+             qos_depth: int | None = None, wait_for: Sequence[str] = (), wait_timeout: float = 30.0,
              delay: float = 0.0, node_name: str = "marine_play") -> PlayResult:
     """Publish the bag's messages (see the module docstring); returns when all are acknowledged."""
     import rclpy
     from rclpy.duration import Duration
-    from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
     from rclpy.signals import SignalHandlerOptions
     from rosgraph_msgs.msg import Clock
 
@@ -118,19 +141,19 @@ def play_bag(bag: str | Path, *, rate: float = 1.0, topics: Sequence[str] | None
         excluded = {reader.resolve(t) for t in exclude}
         chosen = [t for t in chosen if t not in excluded]
         types = {t: reader.topics[t] for t in chosen}
+        offered = {t: reader.offered_qos(t) for t in chosen}
         schedule = playback_schedule(reader, chosen)
         wait_topics = {reader.resolve(t) for t in wait_for}
     mapping = dict(topic_map or {})
-    qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=qos_depth, reliability=ReliabilityPolicy.RELIABLE,
-                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
     context = rclpy.Context()
     rclpy.init(context=context, signal_handler_options=SignalHandlerOptions.NO)
     node = rclpy.create_node(node_name, context=context)
     try:
-        pubs = {t: node.create_publisher(import_message_type(types[t]), mapping.get(t, t), qos) for t in chosen}
+        pubs = {t: node.create_publisher(import_message_type(types[t]), mapping.get(t, t),
+                                         recorded_qos(offered[t], qos_depth)) for t in chosen}
         clock_pub = None
         if clock and CLOCK_TOPIC not in pubs:
-            clock_pub = node.create_publisher(Clock, mapping.get(CLOCK_TOPIC, CLOCK_TOPIC), qos)
+            clock_pub = node.create_publisher(Clock, mapping.get(CLOCK_TOPIC, CLOCK_TOPIC), recorded_qos((), qos_depth))
         waits = [p for t, p in pubs.items() if t in wait_topics]
         deadline = time.monotonic() + wait_timeout
         while any(p.get_subscription_count() == 0 for p in waits):
@@ -179,7 +202,8 @@ def main(argv: Iterable[str] | None = None) -> int:
     parser.add_argument("--exclude", nargs="+", default=[], help="leave these topics out")
     parser.add_argument("--topic-map", nargs="+", default=[], metavar="OLD=NEW", help="publish OLD as NEW")
     parser.add_argument("--no-clock", action="store_true", help="do not generate /clock when the bag's is not played")
-    parser.add_argument("--qos-depth", type=int, default=1000, help="keep-last depth of every publisher (default 1000)")
+    parser.add_argument("--qos-depth", type=int, default=None,
+                        help="keep-last depth of every publisher (default: the recorded one)")
     parser.add_argument("--wait-for", nargs="+", default=[], metavar="TOPIC",
                         help="start only when these topics have a subscriber")
     parser.add_argument("--delay", type=float, default=0.0, help="wall seconds to wait before the first message")
