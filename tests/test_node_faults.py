@@ -445,7 +445,8 @@ def test_exception_in_any_callback_is_counted(context):
      lambda m: list(m.position) == [0.0] * 5 and list(m.effort) == [0.0] * 5),
 ])
 def test_realtime_watchdog_publishes_the_safe_output(context, cls, section, silent, check):
-    node = make(cls, context, {**xauv(section), "mode": "realtime", "input_timeout": 0.05})
+    # sim time as in the scenarios (no /clock here: the stamps' age is not judged)
+    node = make(cls, context, {**xauv(section), "mode": "realtime", "input_timeout": 0.05, "use_sim_time": True})
     try:
         sent = capture_all(node)
         feed_set(node, 5 * DT)

@@ -1,0 +1,367 @@
+"""Issue 13, per node (own rclpy Context): what a ROS user's stack meets when it talks to our nodes.
+
+* QoS: every input of every node receives a publisher with rclpy's default QoS (reliable, volatile,
+  depth 10), through DDS; a sensor-data (best-effort) publisher is reported on ``diagnostics`` as
+  incompatible (``incompatible_qos/<topic>``, WARN), because the inputs request reliable delivery;
+* stamps: no output goes backwards after a real-time safe output (the backlog is dropped), and a
+  complete input set older than ``max_input_age`` on the node's clock is dropped, not published late;
+* the real-time plant judges a command by its stamp age on the plant's clock, not only by arrival;
+* diagnostics go out at once on every change of state (first rejection, stale inputs entered and
+  left, fail-safe entered and left); the recorder publishes its own diagnostics;
+* the lock-step start gate waits for the scenario's nodes by name: an outside subscriber of
+  ``odom`` does not open it;
+* frame ids are parameters: a node configured for ``odom``/``base_link`` accepts that odometry,
+  rejects ``map``, and publishes in the configured frames.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any, Callable
+
+import pytest
+
+rclpy = pytest.importorskip("rclpy")
+
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue  # noqa: E402
+from rclpy.executors import SingleThreadedExecutor  # noqa: E402
+from rclpy.qos import QoSProfile, qos_profile_sensor_data  # noqa: E402
+
+from marine_bags.recorder_node import RecorderNode  # noqa: E402
+from marine_msgs_py.conversions import (  # noqa: E402
+    joint_state_from_values, ns_from_time, odometry_from_xauv_state,
+)
+from marine_msgs_py.node_base import published_message  # noqa: E402
+from marine_msgs_py.topics import ACTUATORS_COMMAND, GUIDANCE_COMMAND, ODOM, WRENCH_COMMAND  # noqa: E402
+from plant_sim_node.xauv_node import XAUVPlantNode  # noqa: E402
+from test_node_faults import (  # noqa: E402
+    DT, NAMES, NODES, STATE, XAUVAllocatorNode, XAUVControllerNode, callbacks, capture_all, feed_set, make,
+    valid_messages, xauv,
+)
+
+pytestmark = pytest.mark.ros
+
+
+def spin_until(executor: SingleThreadedExecutor, predicate: Callable[[], bool], timeout: float) -> bool:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if predicate():
+            return True
+        executor.spin_once(timeout_sec=0.02)
+    return predicate()
+
+
+def capture_diagnostics(node: Any) -> list[DiagnosticStatus]:
+    """Every own DiagnosticStatus the node publishes (readiness statuses excepted)."""
+    sent: list[DiagnosticStatus] = []
+    pub = node._diagnostics_pub
+    pub.publish = lambda msg: sent.extend(s for s in published_message(pub, msg).status
+                                          if not s.name.endswith("/start"))
+    return sent
+
+
+def values_of(status: DiagnosticStatus) -> dict[str, str]:
+    return {kv.key: kv.value for kv in status.values}
+
+
+# --- 1. QoS: default publishers reach every input; best-effort ones are reported ---------------------
+
+QOS_NODES = [*NODES, ("recorder", RecorderNode, dict)]
+
+
+@pytest.mark.parametrize(("name", "cls", "params"), QOS_NODES, ids=[n[0] for n in QOS_NODES])
+def test_every_input_takes_default_qos_and_reports_best_effort(context, tmp_path, name, cls, params):
+    extra = {"output_dir": str(tmp_path / "bag")} if cls is RecorderNode else {}
+    node = make(cls, context, {**params(), **extra})
+    outside = rclpy.create_node("outside_stack", context=context)
+    executor = SingleThreadedExecutor(context=context)
+    executor.add_node(node)
+    executor.add_node(outside)
+    try:
+        received: dict[str, int] = {}
+        for sub in node.subscriptions:
+            def counting(msg: Any, _inner=sub.callback, _topic=sub.topic_name) -> None:
+                received[_topic] = received.get(_topic, 0) + 1
+                _inner(msg)
+            sub.callback = counting
+        inputs = {sub.topic_name: sub.msg_type for sub in node.subscriptions}
+        assert inputs, name
+        diagnostics = capture_diagnostics(node)
+        default_pubs = [outside.create_publisher(t, topic, QoSProfile(depth=10)) for topic, t in inputs.items()]
+        assert spin_until(executor, lambda: all(p.get_subscription_count() for p in default_pubs), 10.0)
+        for pub in default_pubs:
+            pub.publish(pub.msg_type())
+        assert spin_until(executor, lambda: set(received) == set(inputs), 10.0), \
+            f"{name}: no message from a default-QoS publisher on {sorted(set(inputs) - set(received))}"
+        best_effort = [outside.create_publisher(t, topic, qos_profile_sensor_data) for topic, t in inputs.items()]
+
+        def flagged() -> set[str]:
+            return {node.resolve_topic_name(k.split("/", 1)[1]) for k in node.health.flags
+                    if k.startswith("incompatible_qos/")}
+        assert spin_until(executor, lambda: flagged() >= set(inputs), 10.0), \
+            f"{name}: best-effort publishers not reported on {sorted(set(inputs) - flagged())}"
+        warned = [s for s in diagnostics if any(k.startswith("incompatible_qos/") for k in values_of(s))]
+        assert warned and warned[-1].level == DiagnosticStatus.WARN
+        for pub in best_effort:   # best-effort publishers stay unmatched: nothing of theirs gets in
+            assert pub.get_subscription_count() == 0
+        del best_effort, default_pubs
+    finally:
+        executor.shutdown()
+        outside.destroy_node()
+        node.destroy_node()
+
+
+# --- 2. outputs never go backwards; stale sets are dropped ---------------------------------------
+
+@pytest.mark.parametrize(("cls", "section", "silent"), [
+    (XAUVControllerNode, "controller", GUIDANCE_COMMAND),
+    (XAUVAllocatorNode, "allocator", WRENCH_COMMAND),
+])
+def test_no_output_goes_back_after_a_safe_output(context, cls, section, silent):
+    """The start-up race of the issue: one input runs ahead, the watchdog publishes the safe output
+    at its stamp, then the backlog of older complete sets arrives: it is dropped, not published."""
+    node = make(cls, context, {**xauv(section), "mode": "realtime", "input_timeout": 0.05, "use_sim_time": True})
+    try:
+        sent = capture_all(node)
+        others = [t for t in callbacks(node) if t in valid_messages(0) and t != silent]
+        feed_set(node, 65 * DT, others)              # ahead: everything but ``silent`` at 1.30 s
+        for name in node.last_input_wall:
+            node.last_input_wall[name] -= 1.0
+        node._started_wall -= 1.0
+        node.check_inputs()                          # watchdog: safe output stamped 1.30 s
+        assert [ns_from_time(m.header.stamp) for _, m in sent] == [65 * DT]
+        for k in range(6, 20):                       # the backlog, 0.12 s .. 0.38 s, complete sets
+            feed_set(node, k * DT)
+        stamps = [ns_from_time(m.header.stamp) for _, m in sent]
+        assert stamps == sorted(stamps) and min(stamps) == 65 * DT, stamps
+        assert node.dropped_stale_sets == 14 and node.health.flags["dropped_stale_sets"] == "14"
+        feed_set(node, 66 * DT)                      # the loop goes on after the dropped backlog
+        assert ns_from_time(sent[-1][1].header.stamp) == 66 * DT
+    finally:
+        node.destroy_node()
+
+
+def test_realtime_set_older_than_max_input_age_is_dropped(context):
+    node = make(XAUVControllerNode, context, {**xauv("controller"), "mode": "realtime", "use_sim_time": True,
+                                              "max_input_age": 0.1})
+    try:
+        sent = capture_all(node)
+        node.set_sim_time(100 * DT)                  # the node's clock (/clock) is at 2.0 s
+        feed_set(node, 96 * DT)                      # 0.08 s old: published
+        feed_set(node, 97 * DT)
+        node.set_sim_time(200 * DT)                  # 4.0 s: a set from 2.0 s is 2 s late
+        feed_set(node, 100 * DT)
+        assert [ns_from_time(m.header.stamp) for _, m in sent] == [96 * DT, 97 * DT]
+        assert node.dropped_stale_sets == 1
+    finally:
+        node.destroy_node()
+
+
+# --- 3. the plant's command timeout judges the stamp age ----------------------------------------
+
+def _xauv_command(stamp_ns: int, thrust: float) -> Any:
+    return joint_state_from_values(stamp_ns, NAMES, positions=(0.0,) * 5, efforts=(0.0, 0.0, 0.0, 0.0, thrust))
+
+
+def test_plant_fails_safe_on_commands_with_old_stamps_that_arrive_on_time(context):
+    """Under load the backlog keeps arriving after the controller died: fresh arrivals, old stamps."""
+    node = make(XAUVPlantNode, context, {**xauv("plant"), "mode": "realtime", "command_timeout": 0.5})
+    try:
+        diagnostics = capture_diagnostics(node)
+        command = callbacks(node)[ACTUATORS_COMMAND]
+        for _ in range(50):                          # 1 s of a healthy loop: command at the plant's time
+            command(_xauv_command(node.sim_time_ns, 5.0))
+            node.on_realtime_tick()
+        assert not node.fail_safe and node._thrust_command == 5.0
+        last = node.sim_time_ns - DT
+        entered = None
+        for k in range(1, 41):                       # then every tick brings one of a backlog: 1 ms newer,
+            command(_xauv_command(last + k * 1_000_000, 5.0))   # so 19 ms older each tick
+            node.on_realtime_tick()
+            if node.fail_safe and entered is None:
+                entered = k
+        # k = 27: the command is 513 ms old and not held; the held one (k = 26) is 514 ms old: fail-safe
+        assert entered == 27 and node.fail_safe and node._thrust_command == 0.0
+        assert node.stale_commands == 14 and node.health.flags["stale_commands"] == "14"
+        errors = [s for s in diagnostics if s.level == DiagnosticStatus.ERROR]
+        assert errors and values_of(errors[0])["fail_safe"] == "true"
+    finally:
+        node.destroy_node()
+
+
+def test_plant_fails_safe_when_the_held_command_ages_out(context):
+    """A command that arrived in time but whose stamp falls command_timeout behind the plant's clock
+    (the plant ticks on while nothing newer comes) is not held any longer."""
+    node = make(XAUVPlantNode, context, {**xauv("plant"), "mode": "realtime", "command_timeout": 0.5})
+    try:
+        command = callbacks(node)[ACTUATORS_COMMAND]
+        command(_xauv_command(0, 5.0))
+        for _ in range(26):
+            node._last_command_wall = time.monotonic()    # as if it had just arrived (the wall check passes)
+            node.on_realtime_tick()
+        assert not node.fail_safe                    # at most 0.5 s behind: within the timeout
+        node._last_command_wall = time.monotonic()
+        node.on_realtime_tick()                      # 0.52 s behind the plant's clock
+        assert node.fail_safe and node._thrust_command == 0.0
+    finally:
+        node.destroy_node()
+
+
+# --- 4. diagnostics on every change of state ------------------------------------------------------
+
+def test_sync_node_reports_each_state_change_at_once(context):
+    node = make(XAUVControllerNode, context, {**xauv("controller"), "mode": "realtime", "input_timeout": 0.05,
+                                              "use_sim_time": True, "diagnostics_period": 1000.0})
+    try:
+        diagnostics = capture_diagnostics(node)
+        feed_set(node, 5 * DT)                       # first set: periodic diagnostics (OK)
+        assert [s.level for s in diagnostics] == [DiagnosticStatus.OK]
+        bad = odometry_from_xauv_state(6 * DT, STATE)
+        bad.pose.pose.position.x = float("nan")
+        callbacks(node)[ODOM](bad)                   # first rejection: WARN at once
+        assert [s.level for s in diagnostics][-1] == DiagnosticStatus.WARN
+        assert values_of(diagnostics[-1])["rejected/odom"] == "1"
+        count = len(diagnostics)
+        callbacks(node)[ODOM](bad)                   # same state: no extra message
+        assert len(diagnostics) == count
+        for name in node.last_input_wall:
+            node.last_input_wall[name] -= 1.0
+        node.last_output_ns = 10 * DT                # no newer stamp: no safe output to carry the news
+        node.check_inputs()
+        assert node.stale_inputs and diagnostics[-1].level == DiagnosticStatus.ERROR
+        feed_set(node, 11 * DT)                      # every input fresh again
+        node.check_inputs()
+        assert not node.stale_inputs and diagnostics[-1].level == DiagnosticStatus.WARN
+        assert len(diagnostics) == count + 2
+    finally:
+        node.destroy_node()
+
+
+def test_plant_reports_fail_safe_entered_and_left_at_once(context):
+    node = make(XAUVPlantNode, context, {**xauv("plant"), "mode": "realtime", "diagnostics_period": 1000.0})
+    try:
+        diagnostics = capture_diagnostics(node)
+        command = callbacks(node)[ACTUATORS_COMMAND]
+        node.on_realtime_tick()                      # no command yet: fail-safe
+        command(_xauv_command(node.sim_time_ns, 5.0))
+        node.on_realtime_tick()                      # left
+        node._last_command_wall -= 1.0
+        node.on_realtime_tick()                      # entered again (arrival timeout)
+        levels = [s.level for s in diagnostics]
+        assert levels[-3:] == [DiagnosticStatus.ERROR, DiagnosticStatus.OK, DiagnosticStatus.ERROR], levels
+        assert [values_of(s)["fail_safe"] for s in diagnostics[-3:]] == ["true", "false", "true"]
+    finally:
+        node.destroy_node()
+
+
+def test_recorder_publishes_its_diagnostics(context, tmp_path):
+    node = make(RecorderNode, context, {"output_dir": str(tmp_path / "bag"), "chunk_size": 65536,
+                                        "compression": "none"})
+    try:
+        diagnostics = capture_diagnostics(node)
+        data = odometry_from_xauv_state(0, STATE, serialized=True)
+        for _ in range(2000):                        # about 0.7 MB: several 64 KiB chunks
+            node.on_message(ODOM, data)
+        node.tick()
+        values = values_of(diagnostics[-1])
+        assert values["topics"] == str(len(node._subscriptions_by_topic))
+        assert values["messages/" + node.resolve_topic_name(ODOM)] == "2000" and values["messages"] == "2000"
+        chunks = int(values["chunk_flushes"])
+        records = 2000 * (len(data) + 31)            # MCAP message records: 31 bytes of header each
+        assert records // (65536 + len(data) + 31) <= chunks <= records // 65536 + 1
+        assert chunks * 60000 <= int(values["bytes_written"]) <= records + 65536
+        assert values["dropped_messages"] == "0" and diagnostics[-1].level == DiagnosticStatus.OK
+        node.dropped_messages = 3                    # what a DDS message-lost event adds
+        node.publish_health_if_changed(0)
+        assert diagnostics[-1].level == DiagnosticStatus.WARN and values_of(diagnostics[-1])["dropped_messages"] == "3"
+    finally:
+        node.destroy_node()
+
+
+# --- 5. the lock-step start gate waits for the scenario's nodes by name ------------------------------
+
+def _readiness(name: str, ready: bool) -> DiagnosticArray:
+    from marine_msgs_py.node_base import READINESS_KEY, READINESS_SUFFIX
+    array = DiagnosticArray()
+    array.status = [DiagnosticStatus(name=f"/{name}{READINESS_SUFFIX}", hardware_id=name,
+                                     values=[KeyValue(key=READINESS_KEY, value="true" if ready else "false")])]
+    return array
+
+
+def test_start_gate_ignores_outside_subscribers_and_waits_for_named_nodes(context):
+    node = make(XAUVPlantNode, context, {**xauv("plant"), "start_after_nodes": ["controller", "recorder"],
+                                         "min_subscribers": 1})
+    outside = rclpy.create_node("outside_viewer", context=context)
+    executor = SingleThreadedExecutor(context=context)
+    executor.add_node(node)
+    executor.add_node(outside)
+    try:
+        sent = capture_all(node)
+        from nav_msgs.msg import Odometry
+        from sensor_msgs.msg import JointState
+        outside.create_subscription(Odometry, ODOM, lambda m: None, QoSProfile(depth=10))
+        odom_pub = next(p for p in node.publishers if p.topic_name.endswith("/odom"))
+        assert spin_until(executor, lambda: odom_pub.get_subscription_count() >= 1, 10.0)
+        node._start_when_subscribed()
+        assert not sent, "an outside subscriber opened the gate"
+        node.on_readiness(_readiness("controller", True))
+        node.on_readiness(_readiness("recorder", False))
+        node.on_readiness(_readiness("guidance", True))     # not one of the awaited nodes
+        node._start_when_subscribed()
+        assert not sent and node.start_gate_open() == (False, "nodes ['recorder'] not ready")
+        node.on_readiness(_readiness("recorder", True))     # all up: each must confirm after that
+        assert node.start_gate_open() == (False, "nodes ['controller', 'recorder'] to confirm their readiness "
+                                                 "now that every named node is up")
+        time.sleep(0.01)
+        node.on_readiness(_readiness("controller", True))
+        node.on_readiness(_readiness("recorder", True))
+        assert not node.start_gate_open()[0]                # the command has no publisher yet
+        command_pub = outside.create_publisher(JointState, ACTUATORS_COMMAND, QoSProfile(depth=10))
+        assert spin_until(executor, lambda: node.start_gate_open()[0], 10.0), node.start_gate_open()
+        node._start_when_subscribed()
+        assert any(t.endswith("/odom") for t, _ in sent)   # step 0 went out
+        del command_pub
+    finally:
+        executor.shutdown()
+        outside.destroy_node()
+        node.destroy_node()
+
+
+# --- 6. frame ids are parameters -------------------------------------------------------------------
+
+def test_frames_are_parameters_and_still_checked(context):
+    frames = {"world_frame": "odom", "body_frame": "base_footprint"}
+    node = make(XAUVControllerNode, context, {**xauv("controller"), **frames})
+    plant = make(XAUVPlantNode, context, {**xauv("plant"), **frames, "min_subscribers": 0})
+    try:
+        sent = capture_all(node)
+        messages = valid_messages(5 * DT)
+        subs = callbacks(node)
+        for topic, callback in subs.items():
+            msg = messages[topic]
+            if topic == ODOM:
+                msg.header.frame_id, msg.child_frame_id = "odom", "base_footprint"
+            else:
+                msg.header.frame_id = "base_footprint"
+            callback(msg)
+        assert len(sent) == 1 and sent[0][1].header.frame_id == "base_footprint"
+        map_odom = valid_messages(6 * DT)[ODOM]          # the default frames are now wrong ones
+        subs[ODOM](map_odom)
+        assert node.health.rejected[ODOM] == 1 and "expected 'odom'" in node.health.last_reason
+        plant_sent = capture_all(plant)
+        plant._start_when_subscribed()
+        odom = next(m for t, m in plant_sent if t.endswith("/odom"))
+        truth = next(m for t, m in plant_sent if t.endswith("/disturbance/truth"))
+        assert (odom.header.frame_id, odom.child_frame_id, truth.header.frame_id) == \
+            ("odom", "base_footprint", "base_footprint")
+    finally:
+        node.destroy_node()
+        plant.destroy_node()
+
+
+def test_frame_parameters_must_differ_and_be_named(context):
+    from marine_msgs_py.errors import ParameterError
+    with pytest.raises(ParameterError, match="'world_frame' = ''"):
+        make(XAUVControllerNode, context, {**xauv("controller"), "world_frame": ""})
+    with pytest.raises(ParameterError, match="both 'base_link'"):
+        make(XAUVControllerNode, context, {**xauv("controller"), "world_frame": "base_link"})
