@@ -3,11 +3,12 @@
 Subscriptions are raw (the CDR bytes go to the bag without deserialization), reliable,
 keep-last ``qos_depth`` (1000 by default, far above what a poll period ever queues).  Durability is
 volatile by default, so volatile publishers (rclpy's default, ``ros2 topic pub``, other stacks)
-are recorded as well as our transient-local ones; in a lock-step run the plant's start gate waits
-for the recorder's readiness (every topic's subscription matched to every publisher the ROS graph
-knows, those of incompatible QoS excepted), so no first sample is lost.  ``durability:
-transient_local`` also takes the history of transient-local publishers that matched late, but then
-misses volatile publishers (``diagnostics`` is always volatile).
+are recorded as well as our transient-local ones.  ``durability: transient_local`` also takes the
+history of transient-local publishers that DDS matched late, but misses volatile publishers
+(``diagnostics`` is always volatile); the launcher chooses it for lock-step runs, whose publishers
+are all ours.  Before a lock-step step 0 the plant's start gate waits for the recorder's readiness
+(every topic's subscription matched to every publisher the ROS graph knows, those of incompatible
+QoS excepted).
 
 Every ``diagnostics_period`` wall seconds, and at once when its state changes, the recorder
 publishes its own ``diagnostics``: the number of topics, messages per topic, bytes written, chunk

@@ -18,6 +18,12 @@ false) it took the median step from 2.80 to 2.39 ms.  Lowering the priority (nic
 nodes off the critical path gained more (2.20 -> 1.91 ms) but starved their DDS threads: the
 recorder then matched some publishers so late that a test bag lacked the first 263 estimates.
 Real-time runs keep the default policy.
+
+Lock-step start: the plant's step 0 waits for the readiness of the scenario's own nodes, named in
+its ``start_after_nodes`` (the scenario's sections), not for a count of subscribers.  The loop
+nodes keep their default volatile subscriptions (an outside publisher with rclpy's default QoS
+reaches them in either mode); the recorder of a lock-step run subscribes transient-local (see
+:func:`run_scenario`), in real time volatile (its default).
 """
 
 from __future__ import annotations
@@ -226,6 +232,11 @@ def run_scenario(
             raise ParameterError(msg)
         bag.parent.mkdir(parents=True, exist_ok=True)
         all_overrides.setdefault("recorder", {})["output_dir"] = str(bag)
+        if not realtime:
+            # lock-step: every publisher of the run is ours and transient-local; a recorder that DDS
+            # matches late under load still gets the first samples from their history (volatile, it
+            # missed the first 229 commands in 1 of 4 runs of tests/test_lockstep_run.py on 2 busy cores)
+            all_overrides["recorder"].setdefault("durability", "transient_local")
         if RECORDER not in executables:
             executables.append(RECORDER)
     # lock-step step 0 waits for the readiness of the scenario's own nodes, by name (not for a count
