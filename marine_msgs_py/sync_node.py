@@ -99,6 +99,7 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
         self.input_timeout = float(p["input_timeout"])
         self._max_input_age_ns = ns_from_seconds(p["max_input_age"])
         self.dropped_stale_sets = 0
+        self._dropping = False            # the last complete set was dropped as stale (WARN while so)
         self._max_lead_ns = ns_from_seconds(p["max_stamp_lead"])
         self._diagnostics_period_ns = ns_from_seconds(p["diagnostics_period"])
         self._next_diagnostics_ns = 0
@@ -192,6 +193,9 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
         if late:
             self.dropped_stale_sets += 1
             self.health.flags["dropped_stale_sets"] = str(self.dropped_stale_sets)
+        if late != self._dropping:        # starting or stopping to drop is a change of health
+            self._dropping = late
+            self.publish_health_if_changed(self.diagnostics_stamp_ns())
         return late
 
     def _check_lead(self, stamp_ns: int) -> None:
@@ -228,12 +232,13 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
         self.publish_diagnostics(stamp_ns)
 
     def health_level(self) -> tuple[bytes, str]:
-        """ERROR while inputs are stale (real-time); WARN once stale sets were dropped; else the counters' level."""
+        """ERROR while inputs are stale (real-time); WARN while complete sets are dropped as stale;
+        else the counters' level."""
         if self.stale_inputs:
             return DiagnosticStatus.ERROR, f"stale inputs {list(self.stale_inputs)}: safe output"
         level, text = super().health_level()
-        if level == DiagnosticStatus.OK and self.dropped_stale_sets:
-            return DiagnosticStatus.WARN, f"{self.dropped_stale_sets} input sets dropped as stale"
+        if level == DiagnosticStatus.OK and self._dropping:
+            return DiagnosticStatus.WARN, f"dropping stale input sets ({self.dropped_stale_sets} so far)"
         return level, text
 
     def health_state(self) -> tuple[Any, ...]:

@@ -135,8 +135,11 @@ def test_no_output_goes_back_after_a_safe_output(context, cls, section, silent):
         stamps = [ns_from_time(m.header.stamp) for _, m in sent]
         assert stamps == sorted(stamps) and min(stamps) == 65 * DT, stamps
         assert node.dropped_stale_sets == 14 and node.health.flags["dropped_stale_sets"] == "14"
+        assert node.health_level()[0] == DiagnosticStatus.ERROR        # still stale: ``silent`` has not come
         feed_set(node, 66 * DT)                      # the loop goes on after the dropped backlog
         assert ns_from_time(sent[-1][1].header.stamp) == 66 * DT
+        node.check_inputs()
+        assert node.health_level()[0] == DiagnosticStatus.OK           # no longer dropping, fresh again
     finally:
         node.destroy_node()
 
@@ -152,7 +155,7 @@ def test_realtime_set_older_than_max_input_age_is_dropped(context):
         node.set_sim_time(200 * DT)                  # 4.0 s: a set from 2.0 s is 2 s late
         feed_set(node, 100 * DT)
         assert [ns_from_time(m.header.stamp) for _, m in sent] == [96 * DT, 97 * DT]
-        assert node.dropped_stale_sets == 1
+        assert node.dropped_stale_sets == 1 and node.health_level()[0] == DiagnosticStatus.WARN
     finally:
         node.destroy_node()
 
