@@ -54,7 +54,7 @@ READINESS_SUFFIX = "/start"
 READINESS_KEY = "ready"
 #: Wall seconds between two readiness checks / repeats of an unchanged readiness status.
 READINESS_CHECK_PERIOD_S = 0.05
-READINESS_REPEAT_S = 0.5
+READINESS_REPEAT_S = 0.2
 
 
 def _describe(spec: ParameterSpec) -> str:
@@ -260,11 +260,10 @@ class MarineNode(Node):
         return (not missing, "waiting for " + ", ".join(missing) if missing else "ready: every input and output matched")
 
     def start_readiness_reports(self) -> None:
-        """Publish the readiness status ``<node>/start`` on change and every 0.5 s (wall timer)
+        """Publish the readiness status ``<node>/start`` on change and every 0.2 s (wall timer)
         until :meth:`stop_readiness_reports` (the node's first lock-step step)."""
-        self._readiness_timer = super().create_timer(
-            READINESS_CHECK_PERIOD_S, self.guard(self.report_readiness, "readiness"),
-            clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self._readiness_timer = self.create_timer(READINESS_CHECK_PERIOD_S, self.report_readiness,
+                                                  clock=Clock(clock_type=ClockType.STEADY_TIME))
 
     def stop_readiness_reports(self) -> None:
         """The run has started: no more readiness statuses."""
@@ -274,7 +273,7 @@ class MarineNode(Node):
             self._readiness_timer = None
 
     def report_readiness(self) -> None:
-        """Publish the readiness status if it changed or was last sent 0.5 s ago."""
+        """Publish the readiness status if it changed or was last sent READINESS_REPEAT_S ago."""
         ready, text = self.readiness()
         now = time.monotonic()
         if self._readiness_sent is not None and self._readiness_sent[0] == ready \

@@ -7,7 +7,8 @@ named like the node, in its own :class:`rclpy.Context`.  No DDS traffic is used:
 ``publish`` is replaced by a capture, and the recorded inputs (the bag's messages on the node's
 subscribed topics) are handed to the subscription callbacks directly, in stamp order (ties in the
 order they were published, the DDS source timestamp).  A plant is started without waiting for
-subscribers (``min_subscribers: 0``) and then stepped by the recorded commands.
+other nodes or subscribers (``start_after_nodes`` none, ``min_subscribers: 0``) and then stepped by
+the recorded commands.
 
 Each captured output is compared, as it is published, with the recorded message of the same topic
 and stamp (``/clock``: its ``clock``; ``diagnostics``: only this node's statuses).  Field values are
@@ -68,7 +69,8 @@ NODE_CLASSES: dict[str, tuple[str, str]] = {
 
 #: Parameters a replayed plant always gets: lock-step, started at once, never timing out.
 PLANT_REPLAY_OVERRIDES: dict[str, Any] = {
-    "mode": "lockstep", "min_subscribers": 0, "min_subscribers_per_output": 0, "lockstep_timeout": 0.0,
+    "mode": "lockstep", "start_after_nodes": [""], "min_subscribers": 0, "min_subscribers_per_output": 0,
+    "lockstep_timeout": 0.0,
 }
 
 #: Outputs whose samples may be missing from a bag (volatile QoS): extra replayed ones are not divergences.
