@@ -29,43 +29,26 @@ changed gain shows up as a divergence.
 from __future__ import annotations
 
 import argparse
-import array
-import importlib
-import math
-import struct
 import sys
 import tempfile
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable, Mapping, Sequence
 
-import numpy as np
 import yaml
 
 from marine_bags import BagReader
 from marine_bags.errors import BagError
 from marine_msgs_py.errors import MarineError, ParameterError
+from marine_tools.message_compare import compare_messages
+from marine_tools.registry import get_vehicle, resolve
 from marine_tools.scenario import Scenario, load_scenario
 
 __all__ = [
-    "NODE_CLASSES", "Divergence", "ReplayError", "ReplayResult", "compare_messages", "main", "node_class",
+    "Divergence", "ReplayError", "ReplayResult", "main", "node_class",
     "replayable_nodes", "replay_node", "scenario_of_bag",
 ]
-
-#: ``package/executable`` -> (node name, ``module:Class``) of every node replay knows.
-NODE_CLASSES: dict[str, tuple[str, str]] = {
-    "plant_sim_node/xauv_plant": ("plant", "plant_sim_node.xauv_node:XAUVPlantNode"),
-    "plant_sim_node/rov5_plant": ("plant", "plant_sim_node.rov5_node:ROV5PlantNode"),
-    "guidance_node/xauv_guidance": ("guidance", "guidance_node.xauv_guidance_node:XAUVGuidanceNode"),
-    "guidance_node/rov5_reference": ("guidance", "guidance_node.rov5_reference_node:ROV5ReferenceNode"),
-    "controller_nodes/standin_controller": ("controller", "controller_nodes.standin_node:StandinControllerNode"),
-    "controller_nodes/xauv_observer": ("observer", "controller_nodes.xauv_observer_node:XAUVObserverNode"),
-    "controller_nodes/xauv_controller": ("controller", "controller_nodes.xauv_controller_node:XAUVControllerNode"),
-    "controller_nodes/rov5_ndo": ("observer", "controller_nodes.rov5_ndo_node:ROV5NDONode"),
-    "controller_nodes/rov5_controller": ("controller", "controller_nodes.rov5_controller_node:ROV5ControllerNode"),
-    "allocator_node/xauv_allocator": ("allocator", "allocator_node.xauv_allocator_node:XAUVAllocatorNode"),
-}
 
 #: Parameters a replayed plant always gets: lock-step, started at once, never timing out.
 PLANT_REPLAY_OVERRIDES: dict[str, Any] = {
@@ -142,68 +125,6 @@ class ReplayResult:
                 f"first divergence: {self.first.describe() if self.first else ''}{rejected}")
 
 
-# --- field comparison ------------------------------------------------------------------------
-_DOUBLE = struct.Struct("<d")
-
-
-def _float_equal(a: float, b: float, tolerance: float) -> bool:
-    if tolerance > 0.0:
-        if a == b:
-            return True
-        if math.isnan(a) or math.isnan(b):
-            return math.isnan(a) and math.isnan(b)
-        return abs(a - b) <= tolerance * max(1.0, abs(b))
-    return _DOUBLE.pack(a) == _DOUBLE.pack(b)
-
-
-_FIELDS: dict[type, tuple[str, ...]] = {}
-
-
-def _fields(cls: type) -> tuple[str, ...]:
-    names = _FIELDS.get(cls)
-    if names is None:
-        names = tuple(cls.get_fields_and_field_types())
-        _FIELDS[cls] = names
-    return names
-
-
-def _compare(expected: Any, actual: Any, path: str, tolerance: float) -> tuple[str, Any, Any] | None:
-    if hasattr(expected, "get_fields_and_field_types"):
-        if type(expected) is not type(actual):
-            return path, type(expected).__name__, type(actual).__name__
-        for name in _fields(type(expected)):
-            found = _compare(getattr(expected, name), getattr(actual, name), f"{path}.{name}" if path else name,
-                             tolerance)
-            if found is not None:
-                return found
-        return None
-    if isinstance(expected, float) or isinstance(actual, float):
-        if not isinstance(expected, (int, float)) or not isinstance(actual, (int, float)):
-            return path, expected, actual
-        return None if _float_equal(float(expected), float(actual), tolerance) else (path, expected, actual)
-    if isinstance(expected, (array.array, np.ndarray, list, tuple)):
-        if len(expected) != len(actual):
-            return f"{path} (length)", len(expected), len(actual)
-        if tolerance == 0.0 and isinstance(expected, (array.array, np.ndarray)) and \
-                isinstance(actual, (array.array, np.ndarray)) and expected.tobytes() == actual.tobytes():
-            return None
-        for i, (e, a) in enumerate(zip(expected, actual)):
-            item = e.item() if isinstance(e, np.generic) else e
-            got = a.item() if isinstance(a, np.generic) else a
-            found = _compare(item, got, f"{path}[{i}]", tolerance)
-            if found is not None:
-                return found
-        return None
-    if isinstance(expected, np.generic):
-        return _compare(expected.item(), actual.item() if isinstance(actual, np.generic) else actual, path, tolerance)
-    return None if expected == actual else (path, expected, actual)
-
-
-def compare_messages(expected: Any, actual: Any, *, tolerance: float = 0.0) -> tuple[str, Any, Any] | None:
-    """``(field path, expected, actual)`` of the first differing field, or None if they agree."""
-    return _compare(expected, actual, "", tolerance)
-
-
 # --- scenario and node -------------------------------------------------------------------------
 def scenario_of_bag(reader: BagReader) -> Scenario:
     """The scenario stored in the bag (``custom_data['marine.scenario']``)."""
@@ -222,8 +143,9 @@ def scenario_of_bag(reader: BagReader) -> Scenario:
 
 
 def replayable_nodes(scenario: Scenario) -> dict[str, str]:
-    """``{node name: package/executable}`` of the scenario's nodes that replay knows."""
-    return {NODE_CLASSES[e][0]: e for e in scenario.executables if e in NODE_CLASSES}
+    """``{node name: package/executable}`` of the scenario's nodes (its vehicle's registry entry names them)."""
+    nodes = get_vehicle(scenario.vehicle).nodes
+    return {nodes[e].section: e for e in scenario.executables if e in nodes}
 
 
 def node_class(scenario: Scenario, node: str) -> tuple[str, type]:
@@ -234,8 +156,7 @@ def node_class(scenario: Scenario, node: str) -> tuple[str, type]:
                f"executables: {list(scenario.executables)})")
         raise ReplayError(msg)
     exe = nodes[node]
-    module, _, cls = NODE_CLASSES[exe][1].partition(":")
-    return exe, getattr(importlib.import_module(module), cls)
+    return exe, resolve(get_vehicle(scenario.vehicle).node(exe).node_class)
 
 
 def _parameters(scenario: Scenario, node: str, cls: type, params: Mapping[str, Any] | None) -> list[Any]:

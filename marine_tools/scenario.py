@@ -1,12 +1,13 @@
 """Scenario files: ROS 2 params-file YAML with one section per node (SPEC 5).
 
 A scenario is found by path, or by name in the shipped ``scenarios/`` folder (the source tree's,
-or ``share/marine_tools/scenarios`` of the install prefix).  The ``scenario`` section names it and
-lists its executables as ``package/executable``.
+or ``share/marine_tools/scenarios`` of the install prefix).  The ``scenario`` section names it, its
+vehicle (a :mod:`marine_tools.registry` name) and lists its executables as ``package/executable``.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import sys
 from dataclasses import dataclass
@@ -16,9 +17,16 @@ from typing import Any, Mapping
 import yaml
 
 from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.parameters import flatten_parameters
+from marine_msgs_py.parameters import ParameterSpec, flatten_parameters, unknown_parameters
+from marine_tools.registry import get_vehicle, known_vehicles
 
-__all__ = ["Scenario", "find_scenario", "load_scenario", "scenario_dirs"]
+__all__ = [
+    "RECORDER_EXECUTABLE", "Scenario", "check_section_parameters", "find_scenario", "load_scenario", "scenario_dirs",
+    "section_parameters",
+]
+
+#: The recorder every scenario may start beside its vehicle's nodes.
+RECORDER_EXECUTABLE = "marine_bags/recorder"
 
 
 def scenario_dirs() -> list[Path]:
@@ -51,6 +59,7 @@ class Scenario:
 
     path: Path
     name: str
+    vehicle: str
     executables: tuple[str, ...]
     sections: Mapping[str, Mapping[str, Any]]   # node name -> nested ros__parameters
 
@@ -60,10 +69,29 @@ class Scenario:
         flat.update(flatten_parameters(self.sections.get(node, {})))
         return flat
 
+    def with_overrides(self, overrides: Mapping[str, Mapping[str, Any]], *, name: str | None = None) -> "Scenario":
+        """A copy with ``{section: {dotted.name: value}}`` set on top (and renamed), checked like a file."""
+        sections = {section: _nested_copy(body) for section, body in self.sections.items()}
+        for section, values in overrides.items():
+            body = sections.setdefault(section, {})
+            for dotted, value in values.items():
+                *parents, leaf = dotted.split(".")
+                node = body
+                for key in parents:
+                    node = node.setdefault(key, {})
+                node[leaf] = value
+        scenario = dataclasses.replace(self, name=name or self.name, sections=sections)
+        check_section_parameters(scenario)
+        return scenario
+
     @property
     def duration(self) -> float:
         """The plant's ``duration`` parameter (s)."""
         return float(self.parameters("plant").get("duration", 0.0))
+
+
+def _nested_copy(body: Mapping[str, Any]) -> dict[str, Any]:
+    return {k: _nested_copy(v) if isinstance(v, Mapping) else v for k, v in body.items()}
 
 
 def load_scenario(name_or_path: str | os.PathLike[str]) -> Scenario:
@@ -91,4 +119,52 @@ def load_scenario(name_or_path: str | os.PathLike[str]) -> Scenario:
     if not executables:
         msg = f"scenario {path}: 'scenario.executables' is empty"
         raise ParameterError(msg)
-    return Scenario(path=path, name=str(meta.get("name", path.stem)), executables=executables, sections=sections)
+    if "vehicle" not in meta:
+        msg = f"scenario {path}: 'scenario.vehicle' is missing (one of {list(known_vehicles())})"
+        raise ParameterError(msg)
+    vehicle = get_vehicle(str(meta["vehicle"]))
+    foreign = [exe for exe in executables if exe not in vehicle.nodes and exe != RECORDER_EXECUTABLE]
+    if foreign:
+        msg = (f"scenario {path}: executables {foreign} are not nodes of vehicle {vehicle.name!r} "
+               f"(its nodes: {sorted(vehicle.nodes)}, and {RECORDER_EXECUTABLE})")
+        raise ParameterError(msg)
+    scenario = Scenario(path=path, name=str(meta.get("name", path.stem)), vehicle=vehicle.name,
+                        executables=executables, sections=sections)
+    check_section_parameters(scenario)
+    return scenario
+
+
+def section_parameters(scenario: Scenario) -> dict[str, tuple[ParameterSpec, ...]]:
+    """``{section: parameters its node declares}`` for every node the scenario starts."""
+    vehicle = get_vehicle(scenario.vehicle)
+    out: dict[str, tuple[ParameterSpec, ...]] = {}
+    for exe in scenario.executables:
+        if exe == RECORDER_EXECUTABLE:
+            from marine_bags.recorder_node import RECORDER_PARAMETERS
+            out["recorder"] = RECORDER_PARAMETERS
+        else:
+            entry = vehicle.node(exe)
+            out[entry.section] = entry.parameters(scenario.parameters(entry.section))
+    return out
+
+
+def check_section_parameters(scenario: Scenario) -> None:
+    """ParameterError naming the section and the names unless every section configures a started node
+    with parameters that node declares (``/**`` may hold names any node declares)."""
+    declared = section_parameters(scenario)
+    for section, body in scenario.sections.items():
+        if section in ("scenario", "/**"):
+            continue
+        if section not in declared:
+            msg = (f"scenario {scenario.path}: section '{section}' configures no node of the scenario "
+                   f"(its nodes: {sorted(declared)})")
+            raise ParameterError(msg)
+        extra = unknown_parameters(flatten_parameters(body), declared[section])
+        if extra:
+            msg = f"scenario {scenario.path}: section '{section}' has unknown parameters {extra}"
+            raise ParameterError(msg)
+    everyone = {spec.name for specs in declared.values() for spec in specs}
+    extra = sorted(set(flatten_parameters(scenario.sections.get("/**", {}))) - everyone - {"use_sim_time"})
+    if extra:
+        msg = f"scenario {scenario.path}: section '/**' has parameters no node declares: {extra}"
+        raise ParameterError(msg)

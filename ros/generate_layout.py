@@ -87,16 +87,47 @@ exec python3 -c 'import sys; from {module} import {func} as main; sys.exit(main(
 """
 
 
-def imported_modules(package: str) -> set[str]:
-    """Top-level names of every module the package's .py files import (stdlib and itself excepted)."""
+def _imports_of(path: Path) -> set[str]:
+    """Absolute module names ``path`` imports (relative imports are within its package)."""
     names: set[str] = set()
-    for path in sorted((ROOT / package).rglob("*.py")):
-        for node in ast.walk(ast.parse(path.read_text(), str(path))):
-            if isinstance(node, ast.Import):
-                names |= {alias.name.split(".")[0] for alias in node.names}
-            elif isinstance(node, ast.ImportFrom) and node.module and not node.level:
-                names.add(node.module.split(".")[0])
-    return {n for n in names if n not in sys.stdlib_module_names and n != package}
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.Import):
+            names |= {alias.name for alias in node.names}
+        elif isinstance(node, ast.ImportFrom) and node.module and not node.level:
+            names.add(node.module)
+            names |= {f"{node.module}.{alias.name}" for alias in node.names}
+    return names
+
+
+def _repository_files(module: str) -> list[Path]:
+    """Files of this repository's non-ROS module ``module`` and of the packages on its path."""
+    parts = module.split(".")
+    files = [ROOT.joinpath(*parts[:i], "__init__.py") for i in range(1, len(parts) + 1)]
+    files.append(ROOT.joinpath(*parts[:-1], parts[-1] + ".py"))
+    return [f for f in files if f.is_file()]
+
+
+def imported_modules(package: str) -> set[str]:
+    """Top-level names of every module the package's .py files import, stdlib and itself excepted,
+    following the other (non-ROS) modules of this repository they import (``marine_vehicles``):
+    what those import is needed at run time too."""
+    names: set[str] = set()
+    todo = sorted((ROOT / package).rglob("*.py"))
+    seen: set[Path] = set()
+    while todo:
+        path = todo.pop()
+        if path in seen:
+            continue
+        seen.add(path)
+        for module in _imports_of(path):
+            top = module.split(".")[0]
+            if top in sys.stdlib_module_names or top == package:
+                continue
+            if top not in ROS_PACKAGES and (ROOT / top / "__init__.py").is_file():
+                todo += _repository_files(module)
+                continue
+            names.add(top)
+    return names
 
 
 def exec_depends(package: str) -> tuple[list[str], list[str]]:
@@ -110,7 +141,7 @@ def exec_depends(package: str) -> tuple[list[str], list[str]]:
             pip.add(PIP_ONLY[name])
         elif name in ROS_PACKAGES:
             keys.add(name)
-        elif not (ROOT / name / "__init__.py").is_file():   # another module of this repository: pip installs it
+        else:
             sys.exit(f"generate_layout: {package} imports '{name}': add its rosdep key to ROSDEP_KEYS "
                      f"(or its PyPI name to PIP_ONLY)")
     return sorted(keys), sorted(pip)

@@ -3,6 +3,7 @@
 scenario:
   ros__parameters:
     name: rov5_bftsmc
+    vehicle: rov5
     description: "BFTSMC baseline: eq. (26)-(31) without the NDO (tau_hat_d = 0), same gains"
     executables: [plant_sim_node/rov5_plant, guidance_node/rov5_reference, controller_nodes/rov5_controller, marine_bags/recorder]
 plant:
@@ -50,4 +51,4 @@ controller:
 recorder:
   ros__parameters:
     use_sim_time: true
-    topics: [/clock, odom, reference, reference/acceleration, disturbance/truth, wrench/command, diagnostics]
+    topics: [/clock, odom, reference, reference/acceleration, disturbance/truth, wrench/command, wrench/applied, diagnostics]

@@ -18,13 +18,13 @@ from hypothesis import strategies as st
 from allocator_node.xauv_allocation import XAUVAllocator, XAUVAllocatorConfig
 from controller_nodes.ftedo import XAUVObserver, XAUVObserverConfig
 from controller_nodes.ndo import NDO, NDOConfig
-from controller_nodes.rov5_smc import ROV5Controller, ROV5ControllerConfig
+from controller_nodes.rov5_laws import controller_config, make_controller
 from controller_nodes.xauv_laws import XAUV_LAWS, law_spec
 from guidance_node.xauv_guidance import XAUVGuidance, XAUVGuidanceConfig
 from guidance_node.xauv_reference import XAUVReference, XAUVReferenceConfig
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from plant_sim_node.rov5_plant import ROV5Plant, ROV5PlantConfig
-from plant_sim_node.xauv_plant import XAUVPlant, XAUVPlantConfig
+from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig
+from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig
 
 FUZZ = settings(derandomize=True, max_examples=60, deadline=None, database=None,
                 suppress_health_check=[HealthCheck.too_slow])
@@ -180,14 +180,16 @@ def test_xauv_observer_fuzz():
     def finite_inputs(steps):
         observer = XAUVObserver(config)
         for k, (state, fins, thrust) in enumerate(steps):
-            out = expect_validation(lambda: observer.step((k + 1) * DT, state, fins, thrust), "XAUVObserver")
+            out = expect_validation(lambda: observer.step((k + 1) * DT, state=state, fins=fins, thrust=thrust),
+                                    "XAUVObserver")
             if out is not None:
                 assert all_finite((out.force_u, out.moment_q, out.moment_r, out.d_alpha, out.d_beta))
 
     @FUZZ
     @given(scalar_garbage, garbage_vector(10), garbage_vector(4), scalar_garbage)
     def garbage(stamp, state, fins, thrust):
-        expect_validation(lambda: XAUVObserver(config).step(stamp, state, fins, thrust), "XAUVObserver")
+        expect_validation(lambda: XAUVObserver(config).step(stamp, state=state, fins=fins, thrust=thrust),
+                          "XAUVObserver")
 
     finite_inputs()
     garbage()
@@ -201,16 +203,17 @@ def test_ndo_fuzz():
     def finite_inputs(steps):
         ndo = NDO(config)
         for k, (state, wrench) in enumerate(steps):
-            out = expect_validation(lambda: ndo.step((k + 1) * DT // 2, state[:5], state[5:], wrench), "NDO")
+            out = expect_validation(lambda: ndo.step((k + 1) * DT // 2, eta=state[:5], nu=state[5:], wrench=wrench),
+                                    "NDO")
             if out is not None:
-                assert all_finite(out)
+                assert all_finite(out.estimate)
 
     @FUZZ
     @given(scalar_garbage, garbage_vector(5), garbage_vector(5), garbage_vector(5))
     def garbage(stamp, eta, nu, wrench):
         ndo = NDO(config)
-        expect_validation(lambda: ndo.step(0, [0.0] * 5, [0.0] * 5, [0.0] * 5), "NDO")
-        expect_validation(lambda: ndo.step(stamp, eta, nu, wrench), "NDO")
+        expect_validation(lambda: ndo.step(0, eta=[0.0] * 5, nu=[0.0] * 5, wrench=[0.0] * 5), "NDO")
+        expect_validation(lambda: ndo.step(stamp, eta=eta, nu=nu, wrench=wrench), "NDO")
 
     finite_inputs()
     garbage()
@@ -230,7 +233,8 @@ def test_xauv_law_fuzz(method):
     def finite_inputs(steps):
         law = spec.core_class(config)
         for k, (state, command, rates, estimate) in enumerate(steps):
-            out = expect_validation(lambda: law.step((k + 1) * DT, state, command, rates, estimate), name)
+            out = expect_validation(lambda: law.step((k + 1) * DT, state=state, command=command, command_rates=rates,
+                                                     estimate_forces=estimate), name)
             if out is not None:
                 assert all_finite((out.thrust, out.tau_q, out.tau_r))   # a demand: the plant saturates thrust
 
@@ -247,7 +251,8 @@ def test_xauv_law_garbage(method):
     @given(scalar_garbage, garbage_vector(10), garbage_vector(3), garbage_vector(3), garbage_vector(3))
     def garbage(stamp, state, command, rates, estimate):
         law = spec.core_class(config)
-        expect_validation(lambda: law.step(stamp, state, command, rates, estimate), name)
+        expect_validation(lambda: law.step(stamp, state=state, command=command, command_rates=rates,
+                                           estimate_forces=estimate), name)
 
     try:
         garbage()
@@ -257,19 +262,20 @@ def test_xauv_law_garbage(method):
 
 @pytest.mark.parametrize("method", ["ndob_bftsmc", "bftsmc", "smc", "afsmc"])
 def test_rov5_controller_fuzz(method):
-    config = ROV5ControllerConfig.from_parameters({"method": method})
+    config = controller_config({"method": method})
     name = f"ROV5Controller[{method}]"
 
     @FUZZ
     @given(st.lists(st.tuples(state10(), vector(5, small), vector(5, small), vector(5, small), vector(5, st.floats(-1e3, 1e3))),
                     min_size=1, max_size=3))
     def finite_inputs(steps):
-        controller = ROV5Controller(config)
+        controller = make_controller(config)
         for k, (state, eta_r, eta_r_dot, eta_r_ddot, estimate) in enumerate(steps):
-            tau = expect_validation(lambda: controller.step(
-                (k + 1) * DT // 2, state[:5], state[5:], eta_r=eta_r, eta_r_dot=eta_r_dot, eta_r_ddot=eta_r_ddot,
-                disturbance_estimate=estimate), name)
-            if tau is not None:
+            out = expect_validation(lambda: controller.step(
+                (k + 1) * DT // 2, eta=state[:5], nu=state[5:], eta_r=eta_r, eta_r_dot=eta_r_dot,
+                eta_r_ddot=eta_r_ddot, disturbance_estimate=estimate), name)
+            if out is not None:
+                tau = out.wrench
                 assert all_finite(tau)
                 if config.max_wrench is not None:
                     assert all(abs(t) <= m + 1e-9 for t, m in zip(tau, config.max_wrench))
@@ -277,8 +283,8 @@ def test_rov5_controller_fuzz(method):
     @FUZZ
     @given(scalar_garbage, garbage_vector(5), garbage_vector(5), garbage_vector(5), garbage_vector(5), garbage_vector(5))
     def garbage(stamp, eta, nu, eta_r, eta_r_dot, estimate):
-        controller = ROV5Controller(config)
-        expect_validation(lambda: controller.step(stamp, eta, nu, eta_r=eta_r, eta_r_dot=eta_r_dot, eta_r_ddot=eta_r,
+        controller = make_controller(config)
+        expect_validation(lambda: controller.step(stamp, eta=eta, nu=nu, eta_r=eta_r, eta_r_dot=eta_r_dot, eta_r_ddot=eta_r,
                                                   disturbance_estimate=estimate), name)
 
     finite_inputs()

@@ -49,8 +49,17 @@ def test_every_import_of_a_ros_package_is_an_exec_depend_with_its_rosdep_key():
                 assert gen.ROSDEP_KEYS.get(name) in depends, (package, name)
         assert {"rclpy", "std_msgs"} <= depends
     xml = (ROOT / "ros" / "share" / "marine_msgs_py" / "package.xml").read_text()
-    for key in ("python3-numpy", "python3-yaml", "rcl_interfaces", "nav_msgs", "diagnostic_msgs"):
+    for key in ("python3-numpy", "rcl_interfaces", "nav_msgs", "diagnostic_msgs"):
         assert f"<exec_depend>{key}</exec_depend>" in xml, key
+
+
+def test_dependencies_of_repository_modules_a_package_imports_are_its_own():
+    """The nodes import marine_vehicles (pip-installed with the repo), which reads YAML descriptions:
+    python3-yaml is then a runtime dependency of the node packages."""
+    gen = _generator()
+    assert "marine_vehicles" in _third_party_imports("plant_sim_node")
+    keys, _ = gen.exec_depends("plant_sim_node")
+    assert "python3-yaml" in keys and "marine_vehicles" not in keys
 
 
 def test_an_unknown_import_fails_the_generator(tmp_path, monkeypatch):

@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 2000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1215
+  message_count: 1415
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -140,6 +140,28 @@ rosbag2_bagfile_information:
       type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
     message_count: 201
   - topic_metadata:
+      name: /wrench/applied
+      type: geometry_msgs/msg/WrenchStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
+    message_count: 200
+  - topic_metadata:
       name: /diagnostics
       type: diagnostic_msgs/msg/DiagnosticArray
       serialization_format: cdr
@@ -171,25 +193,26 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 2000000000
-    message_count: 1215
+    message_count: 1415
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: dfc3f33cf2c640622b55a33a28791b08c44b0198-dirty
-    marine.scenario_file: /tmp/golden-rov5_afsmc-ju9l5wcz/logs/rov5_afsmc.yaml
-    marine.scenario: "# /work/main/scenarios/rov5_afsmc.yaml with the run's overrides\n\
-      scenario:\n  ros__parameters:\n    name: rov5_afsmc\n    description: 'AFSMC\
-      \ baseline: adaptive fuzzy SMC, rule base and gains ours (seed\n      004 prints\
-      \ none)'\n    executables:\n    - plant_sim_node/rov5_plant\n    - guidance_node/rov5_reference\n\
-      \    - controller_nodes/rov5_controller\n    - marine_bags/recorder\nplant:\n\
-      \  ros__parameters:\n    use_sim_time: false\n    vehicle_file: ''\n    control_period:\
-      \ 0.01\n    integration_step: 0.005\n    duration: 2.0\n    initial_state:\n\
-      \    - 0.0\n    - 1.0\n    - 1.5\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n\
-      \    - 0.0\n    - 0.0\n    - 0.0\n    max_wrench:\n    - 0.0\n    - 0.0\n  \
-      \  - 0.0\n    - 0.0\n    - 0.0\n    uncertainty:\n      coriolis: -0.2\n   \
-      \   damping: 0.2\n      restoring: 0.1\n    disturbance:\n      constant:\n\
-      \      - 3.0\n      - 2.0\n      - 4.0\n      - 5.0\n      - 2.0\n      sin_amplitude:\n\
-      \      - 5.0\n      - 0.0\n      - 7.0\n      - 0.0\n      - 2.0\n      sin_frequency:\n\
-      \      - 4.0\n      - 0.0\n      - 3.0\n      - 0.0\n      - 0.5\n      sin_phase:\n\
+    marine.git_commit: 0623e02e70957632342a05c56c8ba5cbec1c33ab-dirty
+    marine.scenario_file: /tmp/golden-rov5_afsmc-wlz7hdze/logs/rov5_afsmc.yaml
+    marine.scenario: "# /work/wt/laws/scenarios/rov5_afsmc.yaml with the run's overrides\n\
+      scenario:\n  ros__parameters:\n    name: rov5_afsmc\n    vehicle: rov5\n   \
+      \ description: 'AFSMC baseline: adaptive fuzzy SMC, rule base and gains ours\
+      \ (seed\n      004 prints none)'\n    executables:\n    - plant_sim_node/rov5_plant\n\
+      \    - guidance_node/rov5_reference\n    - controller_nodes/rov5_controller\n\
+      \    - marine_bags/recorder\nplant:\n  ros__parameters:\n    use_sim_time: false\n\
+      \    vehicle_file: ''\n    control_period: 0.01\n    integration_step: 0.005\n\
+      \    duration: 2.0\n    initial_state:\n    - 0.0\n    - 1.0\n    - 1.5\n  \
+      \  - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n\
+      \    max_wrench:\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n  \
+      \  uncertainty:\n      coriolis: -0.2\n      damping: 0.2\n      restoring:\
+      \ 0.1\n    disturbance:\n      constant:\n      - 3.0\n      - 2.0\n      -\
+      \ 4.0\n      - 5.0\n      - 2.0\n      sin_amplitude:\n      - 5.0\n      -\
+      \ 0.0\n      - 7.0\n      - 0.0\n      - 2.0\n      sin_frequency:\n      -\
+      \ 4.0\n      - 0.0\n      - 3.0\n      - 0.0\n      - 0.5\n      sin_phase:\n\
       \      - -1.0471975511965976\n      - 0.0\n      - -0.7853981633974483\n   \
       \   - 0.0\n      - 0.5235987755982988\n      cos_amplitude:\n      - 0.0\n \
       \     - 3.0\n      - 0.0\n      - 2.0\n      - 0.0\n      cos_frequency:\n \
@@ -218,8 +241,10 @@ rosbag2_bagfile_information:
       \      - 2.0\n      - 2.0\n      - 2.0\n      - 2.0\n      - 2.0\n      leakage:\
       \ 0.1\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n    topics:\n\
       \    - /clock\n    - odom\n    - reference\n    - reference/acceleration\n \
-      \   - disturbance/truth\n    - wrench/command\n    - diagnostics\n    output_dir:\
-      \ /work/main/bags/rov5_afsmc\n    scenario_file: /tmp/golden-rov5_afsmc-ju9l5wcz/logs/rov5_afsmc.yaml\n"
+      \   - disturbance/truth\n    - wrench/command\n    - wrench/applied\n    - diagnostics\n\
+      \    output_dir: /work/wt/laws/bags/rov5_afsmc\n    scenario_file: /tmp/golden-rov5_afsmc-wlz7hdze/logs/rov5_afsmc.yaml\n"
+    marine.vehicle: rov5
+    marine.scenario_name: rov5_afsmc
     marine.recorder_node: /recorder
     marine.state: closed
   ros_distro: jazzy
