@@ -35,8 +35,8 @@ fresh again.
 
 No output ever carries a stamp older than the node's previous output: a complete input set whose
 stamp is not after the last output (a backlog worked through after a safe output) is dropped, and
-in real time so is a set older than ``max_input_age`` on the node's clock (late under load: flag
-``dropped_stale_sets``).  Subscriptions request :func:`~marine_msgs_py.qos.input_qos` (volatile by
+in real time with ``use_sim_time`` so is a set older than ``max_input_age`` on the node's clock
+(late under load: flag ``dropped_stale_sets``).  Subscriptions request :func:`~marine_msgs_py.qos.input_qos` (volatile by
 default, so rclpy's default publishers reach them); publishers offer
 :func:`~marine_msgs_py.qos.output_qos`.  Frame ids are the parameters ``world_frame`` and
 ``body_frame`` (:class:`~marine_msgs_py.topics.FrameIds`, ``self.frames``).  In lock-step the node
@@ -252,12 +252,13 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
             self._run_core(stamp_ns, inputs)
 
     def _is_stale(self, stamp_ns: int) -> bool:
-        """Drop (and count) a complete set not after the last output, or, in real time, older than
+        """Drop (and count) a complete set not after the last output, or, in real time with
+        ``use_sim_time`` (the node's clock and the stamps both the plant's time), older than
         ``max_input_age`` on the node's clock: no output may go backwards or go out late."""
         late = False
         if self.last_output_ns is not None and stamp_ns <= self.last_output_ns:
             late = True
-        elif self.mode == "realtime":
+        elif self.mode == "realtime" and self.get_clock().ros_time_is_active:
             now_ns = self.get_clock().now().nanoseconds
             late = now_ns > 0 and stamp_ns < now_ns - self._max_input_age_ns
         if late:

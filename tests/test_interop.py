@@ -66,7 +66,23 @@ def values_of(status: DiagnosticStatus) -> dict[str, str]:
 
 # --- 1. QoS: default publishers reach every input; best-effort ones are reported ---------------------
 
-QOS_NODES = [*NODES, ("recorder", RecorderNode, dict)]
+def _target5(node: str) -> dict[str, Any]:
+    from marine_tools.target5_loop import load_scenario
+    return {k: v for k, v in load_scenario("target_tracking").sections[node].items() if k != "use_sim_time"}
+
+
+def _target5_nodes() -> list[tuple[str, Any, Callable[[], dict[str, Any]]]]:
+    from controller_nodes.target5_controller_node import Target5ControllerNode
+    from guidance_node.target5_guidance_node import Target5GuidanceNode
+    from guidance_node.target5_target_node import Target5TargetNode
+    from plant_sim_node.target5_node import Target5PlantNode
+    return [("target5_plant", Target5PlantNode, lambda: _target5("plant")),
+            ("target5_target", Target5TargetNode, lambda: _target5("target")),
+            ("target5_guidance", Target5GuidanceNode, lambda: _target5("guidance")),
+            ("target5_controller", Target5ControllerNode, lambda: _target5("controller"))]
+
+
+QOS_NODES = [*NODES, *_target5_nodes(), ("recorder", RecorderNode, dict)]
 
 
 @pytest.mark.parametrize(("name", "cls", "params"), QOS_NODES, ids=[n[0] for n in QOS_NODES])
