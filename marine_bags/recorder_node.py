@@ -52,7 +52,7 @@ from marine_msgs_py.cdr import decode
 from marine_msgs_py.conversions import ns_from_time
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.node_base import MarineNode, run_node
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
+from marine_msgs_py.parameters import START_PEERS_PARAMETER, ParameterSpec, resolve_parameters
 from marine_msgs_py.target5_topics import TARGET5_TOPIC_TYPES
 from marine_msgs_py.topics import ALL_TOPICS, CLOCK, DIAGNOSTICS, TOPIC_TYPES
 
@@ -72,6 +72,7 @@ RECORDER_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("durability", "volatile", "subscription durability: volatile (matches every publisher) or "
                   "transient_local (only transient-local publishers, with their history)"),
     ParameterSpec("diagnostics_period", 1.0, "wall seconds between two diagnostics messages", 0.01, 3600.0),
+    START_PEERS_PARAMETER,
     ParameterSpec("poll_period", 0.005, "wall seconds between takes of every subscription's queue",
                   minimum=0.0005, maximum=0.1),
 )
@@ -134,9 +135,9 @@ class RecorderNode(MarineNode):
         self.publish_health_if_changed(self.diagnostics_stamp_ns())
 
     def readiness(self) -> tuple[bool, str]:
-        """Ready when every subscription matched every publisher the ROS graph knows on its topic
-        (those whose QoS it cannot match excepted)."""
-        missing = []
+        """Ready when every node of ``start_peers`` is discovered and every subscription matched
+        every publisher the ROS graph knows on its topic (those whose QoS it cannot match excepted)."""
+        missing = self.missing_peers()
         for sub, name in self._subscriptions_by_topic.values():
             known = self.count_publishers(name) - self.incompatible_publishers.get(sub.topic_name, 0)
             if sub.get_publisher_count() < known:

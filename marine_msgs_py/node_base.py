@@ -93,6 +93,7 @@ class MarineNode(Node):
         self._readiness_timer: Any = None
         self._readiness_sent: tuple[bool, float] | None = None
         self.incompatible_publishers: dict[str, int] = {}       # topic -> publishers of incompatible QoS
+        self.start_peers: tuple[str, ...] = tuple(n for n in self.parameters.get("start_peers", ()) if n)
 
     # --- sim time from stamps the node already receives --------------------------------------
     def clock_from_received_stamps(self) -> bool:
@@ -248,10 +249,17 @@ class MarineNode(Node):
         self._required_inputs.append(subscription)
         return subscription
 
+    def missing_peers(self) -> list[str]:
+        """The nodes of ``start_peers`` this node has not discovered yet."""
+        known = set(self.get_node_names()) if self.start_peers else set()
+        return [f"node {n}" for n in self.start_peers if n not in known]
+
     def readiness(self) -> tuple[bool, str]:
-        """(ready, what is missing): every required input has a DDS-matched publisher and every
-        output is matched by every subscription the ROS graph knows of."""
-        missing = [sub.topic_name for sub in self._required_inputs if sub.get_publisher_count() < 1]
+        """(ready, what is missing): every node of ``start_peers`` discovered, every required input
+        has a DDS-matched publisher and every output is matched by every subscription the ROS graph
+        knows of."""
+        missing = self.missing_peers()
+        missing += [sub.topic_name for sub in self._required_inputs if sub.get_publisher_count() < 1]
         for pub in self.publishers:
             if pub is self._diagnostics_pub or pub.topic_name.endswith("/rosout"):
                 continue

@@ -17,7 +17,7 @@ from marine_msgs_py.errors import ParameterError
 __all__ = [
     "DIAGNOSTICS_PERIOD_PARAMETER", "INPUT_TIMEOUT_PARAMETER", "MAX_STAMP_LEAD_PARAMETER", "MODES", "MODE_PARAMETER",
     "BODY_FRAME_PARAMETER", "FRAME_PARAMETERS", "ParameterSpec", "QOS_DEPTH_PARAMETER", "QOS_DURABILITY_PARAMETER",
-    "QOS_PARAMETERS", "QOS_RELIABILITY_PARAMETER", "WORLD_FRAME_PARAMETER", "check_in_open_unit_interval", "check_mode",
+    "QOS_PARAMETERS", "QOS_RELIABILITY_PARAMETER", "START_PEERS_PARAMETER", "WORLD_FRAME_PARAMETER", "check_in_open_unit_interval", "check_mode",
     "check_positive", "flatten_parameters", "resolve_parameters", "unknown_parameters", "vector_parameter",
     "vehicle_file_parameter",
 ]
@@ -50,6 +50,12 @@ QOS_DURABILITY_PARAMETER = ParameterSpec(
 QOS_RELIABILITY_PARAMETER = ParameterSpec(
     "qos_reliability", "reliable", "reliability the subscriptions request: 'reliable' (lock-step: nothing may be "
     "dropped; best-effort publishers are incompatible) or 'best_effort' (matches every publisher)")
+
+#: The other nodes of a lock-step run, which a node's readiness waits to have discovered (the
+#: launcher sets it; empty strings: none).  With them, a node cannot call itself ready before it
+#: knows the endpoints of every node it exchanges messages with.
+START_PEERS_PARAMETER = ParameterSpec(
+    "start_peers", ("",), "lock-step: names of the run's other nodes; readiness waits until each is discovered")
 
 #: The three QoS parameters of every node with subscriptions.
 QOS_PARAMETERS: tuple[ParameterSpec, ...] = (QOS_DEPTH_PARAMETER, QOS_DURABILITY_PARAMETER, QOS_RELIABILITY_PARAMETER)

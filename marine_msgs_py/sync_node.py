@@ -61,7 +61,7 @@ from marine_msgs_py.lockstep import InputSynchronizer
 from marine_msgs_py.node_base import MarineNode
 from marine_msgs_py.parameters import (
     DIAGNOSTICS_PERIOD_PARAMETER, FRAME_PARAMETERS, INPUT_TIMEOUT_PARAMETER, MAX_STAMP_LEAD_PARAMETER, MODE_PARAMETER,
-    QOS_PARAMETERS, ParameterSpec, check_mode,
+    QOS_PARAMETERS, START_PEERS_PARAMETER, ParameterSpec, check_mode,
 )
 from marine_msgs_py.qos import input_qos_from_parameters, output_qos
 from marine_msgs_py.timeutil import ns_from_seconds
@@ -79,6 +79,7 @@ SYNC_NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
                   1e-3, 60.0),
     *QOS_PARAMETERS,
     *FRAME_PARAMETERS,
+    START_PEERS_PARAMETER,
     DIAGNOSTICS_PERIOD_PARAMETER,
 )
 

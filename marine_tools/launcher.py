@@ -247,6 +247,8 @@ def run_scenario(
     elif "recorder" not in nodes:
         nodes.append("recorder")
     all_overrides.setdefault("plant", {}).setdefault("start_after_nodes", nodes)
+    for node in nodes:   # and each waits until it has discovered every other node of the run
+        all_overrides.setdefault(node, {}).setdefault("start_peers", [n for n in ["plant", *nodes] if n != node])
     params_file = _merged_scenario(scenario, all_overrides, logs)
     if bag is not None:
         all_overrides["recorder"]["scenario_file"] = str(params_file)

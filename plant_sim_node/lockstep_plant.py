@@ -124,6 +124,7 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
             self._min_subscribers = int(p["min_subscribers"])
             self._min_per_output = int(p["min_subscribers_per_output"])
             self.start_after_nodes = tuple(n for n in p["start_after_nodes"] if n)
+            self.start_peers = self.start_after_nodes     # its own readiness: every awaited node discovered
             self.nodes_ready: dict[str, bool] = {}
             self._ready_report_wall: dict[str, float] = {}   # when each node's latest "ready" came
             self._all_ready_wall: float | None = None        # when every named node was first ready

@@ -311,9 +311,10 @@ def test_start_gate_ignores_outside_subscribers_and_waits_for_named_nodes(contex
     node = make(XAUVPlantNode, context, {**xauv("plant"), "start_after_nodes": ["controller", "recorder"],
                                          "min_subscribers": 1})
     outside = rclpy.create_node("outside_viewer", context=context)
+    peers = [rclpy.create_node(name, context=context) for name in ("controller", "recorder")]   # stand-ins
     executor = SingleThreadedExecutor(context=context)
-    executor.add_node(node)
-    executor.add_node(outside)
+    for n in (node, outside, *peers):
+        executor.add_node(n)
     try:
         sent = capture_all(node)
         from nav_msgs.msg import Odometry
@@ -342,7 +343,8 @@ def test_start_gate_ignores_outside_subscribers_and_waits_for_named_nodes(contex
         del command_pub
     finally:
         executor.shutdown()
-        outside.destroy_node()
+        for n in (outside, *peers):
+            n.destroy_node()
         node.destroy_node()
 
 
@@ -384,3 +386,33 @@ def test_frame_parameters_must_differ_and_be_named(context):
         make(XAUVControllerNode, context, {**xauv("controller"), "world_frame": ""})
     with pytest.raises(ParameterError, match="both 'base_link'"):
         make(XAUVControllerNode, context, {**xauv("controller"), "world_frame": "base_link"})
+
+
+def test_readiness_waits_for_the_named_peers_and_the_matched_endpoints(context):
+    """A node is not ready before it has discovered every node of ``start_peers`` (the launcher names
+    the run's nodes), nor before its inputs have publishers and its outputs every known subscriber."""
+    from nav_msgs.msg import Odometry
+    node = make(XAUVControllerNode, context, {**xauv("controller"), "start_peers": ["plant", "allocator"]})
+    others = [rclpy.create_node(name, context=context) for name in ("plant", "allocator")]
+    executor = SingleThreadedExecutor(context=context)
+    for n in (node, *others):
+        executor.add_node(n)
+    try:
+        ready, text = node.readiness()
+        assert not ready and "odom" in text
+        pubs = [others[0].create_publisher(t, topic, QoSProfile(depth=10)) for topic, t in
+                ((ODOM, Odometry),)]
+        from geometry_msgs.msg import TwistStamped, WrenchStamped
+        pubs += [others[1].create_publisher(TwistStamped, "guidance/command", QoSProfile(depth=10)),
+                 others[1].create_publisher(TwistStamped, "guidance/command_rate", QoSProfile(depth=10)),
+                 others[1].create_publisher(WrenchStamped, "disturbance/estimate", QoSProfile(depth=10))]
+        others[1].create_subscription(WrenchStamped, WRENCH_COMMAND, lambda m: None, QoSProfile(depth=10))
+        assert spin_until(executor, lambda: node.readiness()[0], 10.0), node.readiness()
+        node.start_peers = ("plant", "allocator", "guidance")      # a peer that never comes
+        assert node.readiness() == (False, "waiting for node guidance")
+        del pubs
+    finally:
+        executor.shutdown()
+        for n in others:
+            n.destroy_node()
+        node.destroy_node()
