@@ -15,7 +15,9 @@ nodes follow the bag.  Each topic is published with the QoS recorded in the bag,
 durability, history and depth; reliable only if every recorded publisher was, transient-local
 only if every one was); ``--qos-depth`` overrides the depth, and a topic without a recorded
 profile (and the generated ``/clock``) gets rclpy's default (reliable, volatile, keep-last 10);
-``--wait-for TOPIC`` holds the start until that topic has a subscriber, ``--delay`` adds wall
+``--wait-for TOPIC`` holds the start until that topic has a subscriber; ``--wait-ready NODE`` until
+that node of ours reports ready on ``diagnostics`` (its ``<node>/start`` status: its own
+subscriptions matched, which the player cannot see from its side); ``--delay`` adds wall
 seconds before the first message.  At the end every publisher waits until its messages are
 acknowledged.
 """
@@ -111,6 +113,35 @@ def recorded_qos(profiles: Sequence[Mapping[str, Any]], depth: int | None = None
     )
 
 
+def _wait_until_ready(node: Any, names: Sequence[str], deadline: float) -> None:
+    """Spin ``node`` until each of ``names`` reported ``ready`` in its ``<node>/start`` diagnostics status."""
+    from diagnostic_msgs.msg import DiagnosticArray
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.qos import QoSProfile
+
+    ready: set[str] = set()
+
+    def on_diagnostics(msg: DiagnosticArray) -> None:
+        for status in msg.status:
+            if status.hardware_id in names and status.name.endswith("/start") and \
+                    any(kv.key == "ready" and kv.value == "true" for kv in status.values):
+                ready.add(status.hardware_id)
+
+    sub = node.create_subscription(DiagnosticArray, "diagnostics", on_diagnostics, QoSProfile(depth=100))
+    executor = SingleThreadedExecutor(context=node.context)
+    executor.add_node(node)
+    try:
+        while set(names) - ready:
+            if time.monotonic() > deadline:
+                msg = f"nodes {sorted(set(names) - ready)} did not report ready in time"
+                raise PlayError(msg)
+            executor.spin_once(timeout_sec=0.05)
+    finally:
+        executor.remove_node(node)
+        executor.shutdown()
+        node.destroy_subscription(sub)
+
+
 def _parse_map(items: Sequence[str]) -> dict[str, str]:
     mapping = {}
     for item in items:
@@ -125,7 +156,7 @@ def _parse_map(items: Sequence[str]) -> dict[str, str]:
 def play_bag(bag: str | Path, *, rate: float = 1.0, topics: Sequence[str] | None = None,
              exclude: Sequence[str] = (), topic_map: Mapping[str, str] | None = None, clock: bool = True,
              qos_depth: int | None = None, wait_for: Sequence[str] = (), wait_timeout: float = 30.0,
-             delay: float = 0.0, node_name: str = "marine_play") -> PlayResult:
+             delay: float = 0.0, wait_ready: Sequence[str] = (), node_name: str = "marine_play") -> PlayResult:
     """Publish the bag's messages (see the module docstring); returns when all are acknowledged."""
     import rclpy
     from rclpy.duration import Duration
@@ -162,6 +193,8 @@ def play_bag(bag: str | Path, *, rate: float = 1.0, topics: Sequence[str] | None
                 msg = f"no subscriber on {missing} within {wait_timeout} s"
                 raise PlayError(msg)
             time.sleep(0.01)
+        if wait_ready:
+            _wait_until_ready(node, wait_ready, deadline)
         if delay > 0:
             time.sleep(delay)
         per_topic = {pubs[t].topic_name: 0 for t in chosen}
@@ -206,12 +239,14 @@ def main(argv: Iterable[str] | None = None) -> int:
                         help="keep-last depth of every publisher (default: the recorded one)")
     parser.add_argument("--wait-for", nargs="+", default=[], metavar="TOPIC",
                         help="start only when these topics have a subscriber")
+    parser.add_argument("--wait-ready", nargs="+", default=[], metavar="NODE",
+                        help="start only when these nodes report ready on diagnostics (their <node>/start status)")
     parser.add_argument("--delay", type=float, default=0.0, help="wall seconds to wait before the first message")
     args = parser.parse_args(None if argv is None else list(argv))
     try:
         result = play_bag(args.bag, rate=args.rate, topics=args.topics, exclude=args.exclude,
                           topic_map=_parse_map(args.topic_map), clock=not args.no_clock, qos_depth=args.qos_depth,
-                          wait_for=args.wait_for, delay=args.delay)
+                          wait_for=args.wait_for, delay=args.delay, wait_ready=args.wait_ready)
     except (MarineError, BagError) as exc:
         print(f"marine-play: {exc}", file=sys.stderr)
         return 2

@@ -28,6 +28,15 @@ BAG = BAGS_DIR / "xauv_case2"
 INPUTS = ["/clock", "/odom", "/guidance/command", "/guidance/command_rate", "/disturbance/estimate"]
 
 
+def spin_until_matched(executor: Any, listener: Any, timeout: float = 60.0) -> bool:
+    """The listener's ``wrench/command`` subscription has matched the controller's publisher."""
+    sub = next(iter(listener.subscriptions))
+    deadline = time.monotonic() + timeout
+    while sub.get_publisher_count() < 1 and time.monotonic() < deadline:
+        executor.spin_once(timeout_sec=0.05)
+    return sub.get_publisher_count() >= 1
+
+
 def test_recorded_qos_follows_ros2_bag_play_rules() -> None:
     from rclpy.qos import DurabilityPolicy, HistoryPolicy, ReliabilityPolicy
 
@@ -81,7 +90,10 @@ def test_golden_odom_played_into_a_fresh_controller_gives_the_bag_commands(tmp_p
     got: dict[tuple[int, int], Any] = {}
     try:
         watcher.start()
-        result = play_bag(BAG, rate=5.0, topics=INPUTS, wait_for=INPUTS[1:], wait_timeout=30.0)
+        # the player sees its side of a match only: it waits for the controller's own readiness too
+        assert spin_until_matched(executor, listener)
+        result = play_bag(BAG, rate=5.0, topics=INPUTS, wait_for=INPUTS[1:], wait_ready=["controller"],
+                          wait_timeout=60.0)
         assert result.per_topic["/odom"] == len(expected)
         deadline = time.monotonic() + 15.0
         while len(got) < len(expected) and time.monotonic() < deadline:
