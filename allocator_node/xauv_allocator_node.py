@@ -12,16 +12,17 @@ xi_max > xi_min); otherwise it is not subscribed.
 Rejected inputs (NaN/Inf, wrong frames, repeated, backward or future stamps) are counted and get
 no answer.  In real-time mode an input silent for ``input_timeout`` makes the node command the fins
 neutral and zero thrust (see :mod:`marine_msgs_py.sync_node`).  ``diagnostics`` carries, besides
-the counters, the last allocation's weight xi, its unallocated torque (demand - achieved, as PX4's allocator publishes it), the saturated fins and
-the share of steps with a saturated fin.
+the counters, the last allocation's weight xi, its unallocated torque (demand - achieved, as PX4's
+allocator publishes it), the saturated fins and the share of steps with a saturated fin.
 """
 
 from __future__ import annotations
 
 import math
 import sys
+from collections.abc import Mapping
 from functools import partial
-from typing import Any, Mapping
+from typing import Any
 
 from geometry_msgs.msg import WrenchStamped
 from nav_msgs.msg import Odometry
@@ -29,7 +30,10 @@ from sensor_msgs.msg import JointState
 
 from allocator_node.xauv_allocation import ALLOCATION_PARAMETERS, AllocationResult, XAUVAllocator, XAUVAllocatorConfig
 from marine_msgs_py.conversions import (
-    frd_from_wrench_stamped, joint_state_from_values, ned_from_reference, xauv_state_from_odometry,
+    frd_from_wrench_stamped,
+    joint_state_from_values,
+    ned_from_reference,
+    xauv_state_from_odometry,
 )
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.parameters import ParameterSpec

@@ -10,8 +10,9 @@ stamps.  No rclpy here.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any
 
 from controller_nodes.rov5_tracking import (
     ROV5ControllerConfig,
@@ -21,26 +22,28 @@ from controller_nodes.rov5_tracking import (
     linear_virtual_input,
 )
 from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.parameters import ParameterSpec, check_positive, vector_parameter
+from marine_msgs_py.parameters import ParameterSpec, check_entries, check_positive, vector_parameter
 from marine_vehicles.rov5.model import Vector5
 
 __all__ = ["AFSMCGains", "AFSMCLaw", "AFSMC_PARAMETERS", "FuzzyRuleBase"]
 
-AFSMC_PARAMETERS: tuple[ParameterSpec, ...] = tuple(ParameterSpec("afsmc." + name, default, text) for name, default, text in (
-    ("lambda", [2.0, 2.0, 2.0, 1.1, 1.1], "slope Lambda of the linear virtual input (1/s)"),
-    ("k", [3.0] * 5, "proportional reaching gain on s = e2 (1/s)"),
-    ("input_scale", [0.05] * 5, "s value (m/s, rad/s) that maps to the normalised input 1 of the fuzzy sets"),
-    ("input_labels", ["NB", "NS", "ZE", "PS", "PB"], "fuzzy sets of the normalised s, one rule each"),
-    ("input_centres", [-1.0, -0.5, 0.0, 0.5, 1.0], "Gaussian membership centres (normalised, increasing)"),
-    ("input_widths", [0.25] * 5, "Gaussian membership standard deviations (normalised, > 0)"),
-    ("rule_consequents", ["PB", "PS", "ZE", "NS", "NB"],
-     "rule j: IF s is input_labels[j] THEN u_f is rule_consequents[j] (an output label)"),
-    ("output_labels", ["NB", "NS", "ZE", "PS", "PB"], "output fuzzy singletons"),
-    ("output_values", [-1.0, -0.5, 0.0, 0.5, 1.0], "singleton value of each output label, times rho"),
-    ("rho", [0.1] * 5, "output scale of the fuzzy switching term (m/s^2, rad/s^2)"),
-    ("adaptation_rate", [2.0] * 5, "Gamma of theta_dot = -Gamma (s xi(s) + leakage (theta - theta0)) (1/m)"),
-    ("leakage", 0.1, "sigma-modification leakage toward the initial consequents (1/s); >= 0"),
-))
+AFSMC_PARAMETERS: tuple[ParameterSpec, ...] = tuple(
+    ParameterSpec("afsmc." + name, default, text) for name, default, text in (
+        ("lambda", [2.0, 2.0, 2.0, 1.1, 1.1], "slope Lambda of the linear virtual input (1/s)"),
+        ("k", [3.0] * 5, "proportional reaching gain on s = e2 (1/s)"),
+        ("input_scale", [0.05] * 5, "s value (m/s, rad/s) that maps to the normalised input 1 of the fuzzy sets"),
+        ("input_labels", ["NB", "NS", "ZE", "PS", "PB"], "fuzzy sets of the normalised s, one rule each"),
+        ("input_centres", [-1.0, -0.5, 0.0, 0.5, 1.0], "Gaussian membership centres (normalised, increasing)"),
+        ("input_widths", [0.25] * 5, "Gaussian membership standard deviations (normalised, > 0)"),
+        ("rule_consequents", ["PB", "PS", "ZE", "NS", "NB"],
+         "rule j: IF s is input_labels[j] THEN u_f is rule_consequents[j] (an output label)"),
+        ("output_labels", ["NB", "NS", "ZE", "PS", "PB"], "output fuzzy singletons"),
+        ("output_values", [-1.0, -0.5, 0.0, 0.5, 1.0], "singleton value of each output label, times rho"),
+        ("rho", [0.1] * 5, "output scale of the fuzzy switching term (m/s^2, rad/s^2)"),
+        ("adaptation_rate", [2.0] * 5, "Gamma of theta_dot = -Gamma (s xi(s) + leakage (theta - theta0)) (1/m)"),
+        ("leakage", 0.1, "sigma-modification leakage toward the initial consequents (1/s); >= 0"),
+    )
+)
 
 
 @dataclass(frozen=True)
@@ -51,6 +54,21 @@ class FuzzyRuleBase:
     centres: tuple[float, ...]
     widths: tuple[float, ...]
     consequents: tuple[float, ...]   # initial singleton of each rule, before the rho scale
+
+    def __post_init__(self) -> None:
+        """At least two distinct sets, one centre, width and consequent each, increasing centres, widths > 0."""
+        n = len(self.labels)
+        if (n < 2 or len(set(self.labels)) != n or len(self.centres) != n or len(self.widths) != n
+                or len(self.consequents) != n):
+            msg = ("parameters 'afsmc.input_labels/input_centres/input_widths/rule_consequents' break the rule: "
+                   f"at least 2 distinct labels and one centre, width and consequent each (got {n}, "
+                   f"{len(self.centres)}, {len(self.widths)}, {len(self.consequents)})")
+            raise ParameterError(msg)
+        if any(b <= a for a, b in zip(self.centres, self.centres[1:])):
+            msg = f"parameter 'afsmc.input_centres' = {self.centres} breaks the rule: strictly increasing"
+            raise ParameterError(msg)
+        for j, w in enumerate(self.widths):
+            check_positive(f"afsmc.input_widths[{j}]", w)
 
     def basis(self, x: float) -> list[float]:
         """Normalised firing strengths xi_j(x) (fuzzy basis functions; they sum to 1)."""
@@ -77,26 +95,20 @@ class AFSMCGains:
 
     PARAMETERS = AFSMC_PARAMETERS
 
+    def __post_init__(self) -> None:
+        """Positive gains, non-negative leakage (however the gains are built; the rule base checks itself)."""
+        for field, name in _FIELDS:
+            check_entries(name, getattr(self, field), 5, "> 0")
+        if not self.leakage >= 0.0:
+            msg = f"parameter 'afsmc.leakage' = {self.leakage} breaks the rule leakage >= 0"
+            raise ParameterError(msg)
+
     @classmethod
-    def from_resolved(cls, p: Mapping[str, Any]) -> "AFSMCGains":
-        """From resolved ``afsmc.*`` parameters; refuses an inconsistent rule base."""
-        labels = tuple(p["afsmc.input_labels"])
-        centres = tuple(p["afsmc.input_centres"])
-        widths = tuple(p["afsmc.input_widths"])
+    def from_resolved(cls, p: Mapping[str, Any]) -> AFSMCGains:
+        """From resolved ``afsmc.*`` parameters: consequent labels must name output labels."""
         consequent_labels = tuple(p["afsmc.rule_consequents"])
         out_labels = tuple(p["afsmc.output_labels"])
         out_values = tuple(p["afsmc.output_values"])
-        n = len(labels)
-        if n < 2 or len(set(labels)) != n or len(centres) != n or len(widths) != n or len(consequent_labels) != n:
-            msg = ("parameters 'afsmc.input_labels/input_centres/input_widths/rule_consequents' break the rule: "
-                   f"at least 2 distinct labels and one centre, width and consequent each (got {n}, {len(centres)}, "
-                   f"{len(widths)}, {len(consequent_labels)})")
-            raise ParameterError(msg)
-        if any(b <= a for a, b in zip(centres, centres[1:])):
-            msg = f"parameter 'afsmc.input_centres' = {centres} breaks the rule: strictly increasing"
-            raise ParameterError(msg)
-        for j, w in enumerate(widths):
-            check_positive(f"afsmc.input_widths[{j}]", w)
         if len(out_labels) != len(out_values) or len(set(out_labels)) != len(out_labels):
             msg = "parameters 'afsmc.output_labels/output_values' break the rule: distinct labels, one value each"
             raise ParameterError(msg)
@@ -105,19 +117,15 @@ class AFSMCGains:
         if unknown:
             msg = f"parameter 'afsmc.rule_consequents' names unknown output labels {unknown} (known {out_labels})"
             raise ParameterError(msg)
-        leakage = p["afsmc.leakage"]
-        if leakage < 0.0:
-            msg = f"parameter 'afsmc.leakage' = {leakage} breaks the rule leakage >= 0"
-            raise ParameterError(msg)
-        return cls(
-            lam=vector_parameter(p, "afsmc.lambda", 5, rule="> 0"),
-            k=vector_parameter(p, "afsmc.k", 5, rule="> 0"),
-            input_scale=vector_parameter(p, "afsmc.input_scale", 5, rule="> 0"),
-            rho=vector_parameter(p, "afsmc.rho", 5, rule="> 0"),
-            adaptation_rate=vector_parameter(p, "afsmc.adaptation_rate", 5, rule="> 0"),
-            leakage=leakage,
-            rules=FuzzyRuleBase(labels, centres, widths, tuple(table[c] for c in consequent_labels)),
-        )
+        rules = FuzzyRuleBase(tuple(p["afsmc.input_labels"]), tuple(p["afsmc.input_centres"]),
+                              tuple(p["afsmc.input_widths"]), tuple(table[c] for c in consequent_labels))
+        vectors = {field: vector_parameter(p, name, 5) for field, name in _FIELDS}
+        return cls(leakage=p["afsmc.leakage"], rules=rules, **vectors)
+
+
+#: (field, parameter) of the gain vectors.
+_FIELDS = (("lam", "afsmc.lambda"), ("k", "afsmc.k"), ("input_scale", "afsmc.input_scale"),
+           ("rho", "afsmc.rho"), ("adaptation_rate", "afsmc.adaptation_rate"))
 
 
 class AFSMCLaw(ROV5TrackingLaw):

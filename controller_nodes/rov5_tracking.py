@@ -18,8 +18,9 @@ from __future__ import annotations
 
 import abc
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any, NamedTuple, Sequence
+from typing import Any, NamedTuple
 
 from controller_nodes.contracts import ROV5ControlOutput
 from marine_msgs_py.errors import MessageRejected, ParameterError

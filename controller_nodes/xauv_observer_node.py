@@ -29,8 +29,9 @@ from __future__ import annotations
 
 import math
 import sys
+from collections.abc import Mapping
 from functools import partial
-from typing import Any, Mapping
+from typing import Any
 
 from geometry_msgs.msg import Vector3Stamped, WrenchStamped
 from nav_msgs.msg import Odometry
@@ -39,7 +40,10 @@ from sensor_msgs.msg import JointState
 from controller_nodes.contracts import ObserverOutput
 from controller_nodes.ftedo import OBSERVER_PARAMETERS, XAUVObserver, XAUVObserverConfig
 from marine_msgs_py.conversions import (
-    joint_values_from_message, vector3_stamped_from_values, wrench_stamped_from_frd, xauv_state_from_odometry,
+    joint_values_from_message,
+    vector3_stamped_from_values,
+    wrench_stamped_from_frd,
+    xauv_state_from_odometry,
 )
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.node_base import run_node
@@ -53,7 +57,8 @@ __all__ = ["NODE_PARAMETERS", "XAUVObserverNode", "applied_actuators", "main"]
 NODE_PARAMETERS: tuple[ParameterSpec, ...] = SYNC_NODE_PARAMETERS
 
 
-def applied_actuators(msg: JointState, fin_names: tuple[str, ...], propeller_name: str) -> tuple[tuple[float, ...], float]:
+def applied_actuators(msg: JointState, fin_names: tuple[str, ...],
+                      propeller_name: str) -> tuple[tuple[float, ...], float]:
     """(fin angles in ``fin_names`` order, thrust) of an ``actuators/applied``; every joint required."""
     names = (*fin_names, propeller_name)
     positions = joint_values_from_message(msg, "position", names)

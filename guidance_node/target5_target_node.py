@@ -10,8 +10,9 @@ publishes nav_msgs/Odometry on ``target/odom`` (the guidance reads any child fra
 from __future__ import annotations
 
 import sys
+from collections.abc import Mapping
 from functools import partial
-from typing import Any, Mapping
+from typing import Any
 
 from nav_msgs.msg import Odometry
 

@@ -48,9 +48,10 @@ from __future__ import annotations
 import abc
 import math
 import time
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from functools import partial
-from typing import Any, Callable, Iterable, Mapping, Sequence
+from typing import Any
 
 from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.clock import Clock, ClockType
@@ -60,8 +61,15 @@ from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.lockstep import InputSynchronizer
 from marine_msgs_py.node_base import MarineNode
 from marine_msgs_py.parameters import (
-    DIAGNOSTICS_PERIOD_PARAMETER, FRAME_PARAMETERS, INPUT_TIMEOUT_PARAMETER, MAX_STAMP_LEAD_PARAMETER, MODE_PARAMETER,
-    QOS_PARAMETERS, START_PEERS_PARAMETER, ParameterSpec, check_mode,
+    DIAGNOSTICS_PERIOD_PARAMETER,
+    FRAME_PARAMETERS,
+    INPUT_TIMEOUT_PARAMETER,
+    MAX_STAMP_LEAD_PARAMETER,
+    MODE_PARAMETER,
+    QOS_PARAMETERS,
+    START_PEERS_PARAMETER,
+    ParameterSpec,
+    check_mode,
 )
 from marine_msgs_py.qos import input_qos_from_parameters, output_qos
 from marine_msgs_py.timeutil import ns_from_seconds

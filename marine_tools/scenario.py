@@ -10,9 +10,10 @@ from __future__ import annotations
 import dataclasses
 import os
 import sys
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 import yaml
 
@@ -69,7 +70,7 @@ class Scenario:
         flat.update(flatten_parameters(self.sections.get(node, {})))
         return flat
 
-    def with_overrides(self, overrides: Mapping[str, Mapping[str, Any]], *, name: str | None = None) -> "Scenario":
+    def with_overrides(self, overrides: Mapping[str, Mapping[str, Any]], *, name: str | None = None) -> Scenario:
         """A copy with ``{section: {dotted.name: value}}`` set on top (and renamed), checked like a file."""
         sections = {section: _nested_copy(body) for section, body in self.sections.items()}
         for section, values in overrides.items():

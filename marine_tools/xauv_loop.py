@@ -46,9 +46,10 @@ import argparse
 import math
 import sys
 import time
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -57,15 +58,15 @@ from controller_nodes.ftedo import XAUVObserver, XAUVObserverConfig
 from controller_nodes.xauv_laws import make_law
 from guidance_node.xauv_guidance import XAUVGuidance, XAUVGuidanceConfig
 from guidance_node.xauv_reference import XAUVReference, XAUVReferenceConfig
+from marine_msgs_py import topics as T
 from marine_msgs_py.cdr import decode
 from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from_odometry
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.timeutil import seconds_from_ns
-from marine_msgs_py import topics as T
 from marine_msgs_py.topics import ODOM, TOPIC_TYPES
 from marine_tools import evaluation
-from marine_tools.chain import Bus, Chain, ClockedPlantStage, StageTimes
 from marine_tools import scenario as scenario_file
+from marine_tools.chain import Bus, Chain, ClockedPlantStage, StageTimes
 from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig
 
 __all__ = ["LoopRecord", "XAUVLoop", "load_scenario", "main", "state_through_odometry"]
@@ -218,7 +219,7 @@ class XAUVLoop:
         self.guidance = XAUVGuidance(XAUVGuidanceConfig.from_parameters(g))
         self.observer = XAUVObserver(XAUVObserverConfig.from_parameters(sections.get("observer", {})))
         ctrl = sections.get("controller", {})
-        self.controller = make_law(ctrl.get("method", "fttsmc"), ctrl)
+        self._controller_stage = ControllerStage(make_law(ctrl.get("method", "fttsmc"), ctrl))
         alloc = XAUVAllocatorConfig.from_parameters(sections.get("allocator", {}))
         plant_cfg = self.plant.config
         if alloc.initial_fins != tuple(self.plant.fins) or alloc.control_period_ns != plant_cfg.control_period_ns:
@@ -230,11 +231,20 @@ class XAUVLoop:
         self.record = LoopRecord()
         self.chain = Chain(PlantStage(self.plant), (
             GuidanceStage(self.reference, self.guidance), ObserverStage(self.observer),
-            ControllerStage(self.controller), AllocatorStage(self.allocator)), times=times)
+            self._controller_stage, AllocatorStage(self.allocator)), times=times)
+
+    @property
+    def controller(self) -> Any:
+        """The law the controller stage steps (replace it, e.g. with a wrapper that records, before running)."""
+        return self._controller_stage.law
+
+    @controller.setter
+    def controller(self, law: Any) -> None:
+        self._controller_stage.law = law
 
     @classmethod
     def from_file(cls, path: str | Path, *, times: StageTimes | None = None,
-                  **overrides: Mapping[str, Any]) -> "XAUVLoop":
+                  **overrides: Mapping[str, Any]) -> XAUVLoop:
         """Loop of a scenario file; ``overrides`` = {section: {name: value}} on top of it."""
         sections = load_scenario(path)
         for section, values in overrides.items():

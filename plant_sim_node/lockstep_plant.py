@@ -8,8 +8,10 @@ same for every vehicle:
   (the launcher names the scenario's own nodes) has reported ready on ``diagnostics`` (status
   ``<node>/start``: its inputs matched by their publishers, its outputs by their subscribers) and
   the command has a matched publisher -- without names, until ``min_subscribers`` subscriptions of
-  ``odom`` (and ``min_subscribers_per_output`` of every other output) are matched -- publish step k, accept only the command stamped t_k (:class:`CommandGate`), integrate
-  to t_k+1, repeat; abort with exit code 3 when no valid command arrives within
+  ``odom`` (:attr:`~LockstepPlantNode.PRIMARY_OUTPUT`: ``joint_states`` for the arm) and
+  ``min_subscribers_per_output`` of every other output are matched -- publish step k, accept only
+  the command stamped t_k (:class:`CommandGate`), integrate to t_k+1, repeat; abort with exit code
+  3 when no valid command arrives within
   ``lockstep_timeout`` wall seconds; after the last step flush every output and finish with 0;
 * real-time (``mode: realtime``): a wall timer steps the core with the latest valid command held;
   commands from the future or with repeated / backward stamps are rejected; a command whose stamp
@@ -30,10 +32,12 @@ from __future__ import annotations
 
 import abc
 import time
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
-from rclpy.clock import Clock as WallClock, ClockType
+from rclpy.clock import Clock as WallClock
+from rclpy.clock import ClockType
 from rclpy.duration import Duration
 from rclpy.publisher import Publisher
 from rclpy.qos import QoSProfile
@@ -44,7 +48,12 @@ from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.lockstep import CommandGate
 from marine_msgs_py.node_base import READINESS_KEY, READINESS_SUFFIX, MarineNode
 from marine_msgs_py.parameters import (
-    DIAGNOSTICS_PERIOD_PARAMETER, FRAME_PARAMETERS, MODE_PARAMETER, QOS_PARAMETERS, ParameterSpec, check_mode,
+    DIAGNOSTICS_PERIOD_PARAMETER,
+    FRAME_PARAMETERS,
+    MODE_PARAMETER,
+    QOS_PARAMETERS,
+    ParameterSpec,
+    check_mode,
 )
 from marine_msgs_py.qos import input_qos_from_parameters, output_qos
 from marine_msgs_py.stamps import StampOrder
@@ -58,7 +67,8 @@ LOCKSTEP_PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     MODE_PARAMETER,
     ParameterSpec("command_timeout", 0.5, "real-time: wall seconds without a valid command, or sim seconds the held "
                   "command's stamp may lag the plant's clock, before fail-safe", 1e-3, 60.0),
-    ParameterSpec("lockstep_timeout", 20.0, "lock-step: wall seconds waiting for one command before aborting (0: never)", 0.0, 3600.0),
+    ParameterSpec("lockstep_timeout", 20.0,
+                  "lock-step: wall seconds waiting for one command before aborting (0: never)", 0.0, 3600.0),
     ParameterSpec("start_after_nodes", ("",),
                   "lock-step: names of the nodes whose readiness (diagnostics status <node>/start) step 0 waits for; "
                   "none (empty strings): the subscriber counts below"),
@@ -83,6 +93,8 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
     FAIL_SAFE_TEXT = "zero command"
     #: How a command is named in rejection reasons.
     COMMAND_LABEL = "command"
+    #: The output every loop node subscribes (lock-step waits for ``min_subscribers`` of it).
+    PRIMARY_OUTPUT = ODOM
 
     def __init__(self, node_name: str, specs: Sequence[ParameterSpec], **kwargs: Any) -> None:
         super().__init__(node_name, (*specs, *LOCKSTEP_PLANT_PARAMETERS), **kwargs)
@@ -235,7 +247,8 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
             return self.readiness()
         # matched counts come from DDS itself (not the ROS graph), so step 0 reaches every reader
         for pub in self._outputs:
-            needed = self._min_subscribers if pub.topic_name.endswith("/" + ODOM) else self._min_per_output
+            primary = pub.topic_name.endswith("/" + self.PRIMARY_OUTPUT)
+            needed = self._min_subscribers if primary else self._min_per_output
             if pub.get_subscription_count() < needed:
                 return False, f"{pub.topic_name}: {pub.get_subscription_count()} of {needed} subscribers matched"
         return True, ""
@@ -336,7 +349,8 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
         stale = (self._last_command_wall is None or now - self._last_command_wall > self._command_timeout
                  or self._held_stamp_ns is None or self.sim_time_ns - self._held_stamp_ns > self._command_timeout_ns)
         if stale and not self.fail_safe:
-            self.get_logger().error(f"no valid {self.COMMAND_LABEL} within the timeout: fail-safe ({self.FAIL_SAFE_TEXT})")
+            self.get_logger().error(
+                f"no valid {self.COMMAND_LABEL} within the timeout: fail-safe ({self.FAIL_SAFE_TEXT})")
             self.health.flags["fail_safe"] = "true"
         elif not stale and self.fail_safe:
             self.get_logger().info(f"valid {self.COMMAND_LABEL}s again: leaving fail-safe")

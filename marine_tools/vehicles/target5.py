@@ -4,7 +4,8 @@ metric definitions, SPEC 8.3b), read from the bag's own ``target_tracking/*`` to
 
 from __future__ import annotations
 
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 import numpy as np
 

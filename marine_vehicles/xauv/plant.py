@@ -7,19 +7,20 @@ No rclpy here: the node (``xauv_node``) and the in-process runner both drive thi
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Any, Mapping, NamedTuple, Sequence
+from typing import Any, NamedTuple
 
-from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_scalar, finite_vector
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.timeutil import ns_from_seconds
-from marine_vehicles.xauv.model import XAUVModel
 from marine_vehicles.integration import rk4_integrate
 from marine_vehicles.sim_clock import SimClock, substeps_per_period
 from marine_vehicles.state5 import initial_state
+from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
+from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = [
     "DisturbanceChannel", "HeldCommand", "PLANT_PARAMETERS", "XAUVDisturbance", "XAUVPlant", "XAUVPlantConfig",
@@ -45,10 +46,11 @@ def _channel_specs(ch: str) -> tuple[ParameterSpec, ...]:
 
 PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     vehicle_file_parameter("xauv.yaml"),
-    ParameterSpec("control_period", 0.02, "control period (s): commands are held over it", 1e-4, 10.0),
-    ParameterSpec("integration_step", 0.02, "RK4 step (s); must divide the control period", 1e-5, 10.0),
+    ParameterSpec("control_period", 0.02, "control period (s): commands are held over it", 1e-4, 10.0,
+                  read_only=True),
+    ParameterSpec("integration_step", 0.02, "RK4 step (s); must divide the control period", 1e-5, 10.0, read_only=True),
     ParameterSpec("duration", 300.0, "simulated time (s) after which the run ends", 0.0, 1e6),
-    ParameterSpec("initial_state", [0.0] * 10, "[x y z theta psi u v w q r] in NED/FRD, SI"),
+    ParameterSpec("initial_state", [0.0] * 10, "[x y z theta psi u v w q r] in NED/FRD, SI", read_only=True),
     ParameterSpec("initial_fins", [0.0] * 4, "initial fin angles (rad)"),
     ParameterSpec("disturbance.segment_ends", [1e9], "end time (s) of each disturbance segment; the last holds after"),
     *(spec for ch in CHANNELS for spec in _channel_specs(ch)),
@@ -85,7 +87,8 @@ class XAUVDisturbance:
         return len(self.segment_ends) - 1
 
     @cached_property
-    def _terms_per_segment(self) -> tuple[tuple[tuple[float, float, float, float, float, float, float, int] | None, ...], ...]:
+    def _terms_per_segment(
+            self) -> tuple[tuple[tuple[float, float, float, float, float, float, float, int] | None, ...], ...]:
         """Per segment and channel: (coefficient / inertia, c0, a_s, w_s, a_c, w_c, a_q, square index),
         None where the coefficient is 0 (the plant's RK4 asks for D four times a step)."""
         segments = []
@@ -130,7 +133,7 @@ class XAUVPlantConfig:
     disturbance: XAUVDisturbance
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVPlantConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVPlantConfig:
         """Build from a flat parameter mapping (node parameters or a scenario section)."""
         p = resolve_parameters(PLANT_PARAMETERS, given)
         description = load_xauv_description(p["vehicle_file"] or None)

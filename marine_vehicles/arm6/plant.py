@@ -1,0 +1,231 @@
+"""Plant core of the SPEC 8.4 arm: ``derivative(t, x, u, params)`` stepped by the shared RK4
+(:func:`marine_vehicles.integration.rk4_integrate`).
+
+State layout (named, :data:`STATE_NAMES`): x = [q1..q6, qdot1..qdot6] (rad, rad/s); input u = the
+saturated joint torque command (N m), held over the control period (zero-order hold).  The joint
+torque that drives the arm is u - tau_f(qdot) + d(t) (SPEC 8.4): Stribeck + viscous friction
+tau_f = (Fc + (Fs - Fc) exp(-(qdot / v_s)^2)) tanh(qdot / v_t) + Fv qdot and the disturbance
+d_i(t) = A_i (sin(t + 0.5 (i - 1)) + 0.3 sin 5t).  Angles are wrapped to [-pi, pi) after each
+control period (joint limits +-pi).  No rclpy here: the plant node and the in-process loop drive it.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.mathutils import finite_vector
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.timeutil import ns_from_seconds
+from marine_vehicles.arm6.description import Arm6Description, load_arm6_description
+from marine_vehicles.arm6.kinematics import Arm6Kinematics, quaternion_from_rotation
+from marine_vehicles.arm6.model import ADDED_MASS_MODES, Arm6Dynamics
+from marine_vehicles.integration import rk4_integrate
+from marine_vehicles.sim_clock import SimClock, substeps_per_period
+
+__all__ = [
+    "ARM6_PLANT_PARAMETERS", "Arm6Plant", "Arm6PlantConfig", "Arm6PlantParams", "POSITION", "STATE_NAMES",
+    "VELOCITY", "derivative", "disturbance_torque", "friction_torque", "joint_torque",
+]
+
+#: Named state layout: positions then velocities.
+STATE_NAMES: tuple[str, ...] = (*(f"q{i}" for i in range(1, 7)), *(f"qdot{i}" for i in range(1, 7)))
+POSITION = slice(0, 6)
+VELOCITY = slice(6, 12)
+
+ARM6_PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
+    vehicle_file_parameter("marine_vehicles/arm6/arm6.yaml"),
+    ParameterSpec("control_period", 0.001, "control period (s): the torque is held over it (SPEC 8.4: 1 kHz)",
+                  1e-4, 1.0),
+    ParameterSpec("integration_step", 0.001, "RK4 step (s), <= 1 ms (SPEC 8.4); must divide the control period",
+                  1e-5, 0.001),
+    ParameterSpec("duration", 3.0, "simulated time (s) after which the run ends", 0.0, 1e6),
+    ParameterSpec("initial_position", [0.0] * 6, "q(0) joint1..joint6 (rad)"),
+    ParameterSpec("initial_velocity", [0.0] * 6, "qdot(0) joint1..joint6 (rad/s)"),
+    ParameterSpec("added_mass", "exact", "'exact' (M = CRBA + sum J^T A J, reference) or 'augmented' (fast variant)"),
+    ParameterSpec("drag", True, "Morison drag on"),
+    ParameterSpec("friction", True, "Stribeck + viscous joint friction on"),
+    ParameterSpec("disturbance", True, "time-varying joint disturbance d(t) on"),
+)
+
+
+@dataclass(frozen=True)
+class Arm6PlantParams:
+    """What ``derivative`` needs: the dynamics and the joint-space coefficients (as float tuples:
+    the friction and disturbance of six joints cost a third in plain floats of what numpy's
+    per-call overhead costs)."""
+
+    dynamics: Arm6Dynamics
+    coulomb: tuple[float, ...]
+    static_minus_coulomb: tuple[float, ...]
+    viscous: tuple[float, ...]
+    stribeck_velocity: float
+    tanh_velocity: float
+    amplitude: tuple[float, ...]
+    phases: tuple[float, ...]
+    harmonic_ratio: float
+    harmonic_frequency: float
+    friction_on: bool
+    disturbance_on: bool
+
+    @classmethod
+    def build(cls, description: Arm6Description, *, added_mass: str = "exact", drag: bool = True,
+              friction: bool = True, disturbance: bool = True) -> Arm6PlantParams:
+        """Precompute the coefficients of ``description``."""
+        d = description
+        return cls(
+            dynamics=Arm6Dynamics(d, added_mass=added_mass, drag=drag),  # type: ignore[arg-type]
+            coulomb=tuple(d.coulomb),
+            static_minus_coulomb=tuple((d.static_ratio - 1.0) * fc for fc in d.coulomb),
+            viscous=tuple(d.viscous),
+            stribeck_velocity=d.stribeck_velocity,
+            tanh_velocity=d.tanh_velocity,
+            amplitude=tuple(d.disturbance_amplitude),
+            phases=tuple(d.disturbance_phase_step * i for i in range(6)),
+            harmonic_ratio=d.disturbance_harmonic_ratio,
+            harmonic_frequency=d.disturbance_harmonic_frequency,
+            friction_on=friction,
+            disturbance_on=disturbance,
+        )
+
+
+def _friction(qdot: Sequence[float], p: Arm6PlantParams) -> list[float]:
+    vs, vt, exp, tanh = p.stribeck_velocity, p.tanh_velocity, math.exp, math.tanh
+    out = []
+    for fc, fsc, fv, w in zip(p.coulomb, p.static_minus_coulomb, p.viscous, qdot):
+        r = w / vs
+        out.append((fc + fsc * exp(-r * r)) * tanh(w / vt) + fv * w)
+    return out
+
+
+def _disturbance(t: float, p: Arm6PlantParams) -> list[float]:
+    harmonic = p.harmonic_ratio * math.sin(p.harmonic_frequency * t)
+    return [a * (math.sin(t + phase) + harmonic) for a, phase in zip(p.amplitude, p.phases)]
+
+
+def friction_torque(qdot: Sequence[float], params: Arm6PlantParams) -> np.ndarray:
+    """tau_f = (Fc + (Fs - Fc) exp(-(qdot / v_s)^2)) tanh(qdot / v_t) + Fv qdot (SPEC 8.4)."""
+    return np.array(_friction(qdot, params))
+
+
+def disturbance_torque(t: float, params: Arm6PlantParams) -> np.ndarray:
+    """d_i(t) = A_i (sin(t + 0.5 (i - 1)) + 0.3 sin 5t) (SPEC 8.4), N m."""
+    return np.array(_disturbance(t, params))
+
+
+def joint_torque(t: float, qdot: Sequence[float], u: Sequence[float], params: Arm6PlantParams) -> np.ndarray:
+    """The torque that drives the joints: u - tau_f(qdot) + d(t) (terms switched off are 0)."""
+    tau = [float(x) for x in u]
+    if params.friction_on:
+        tau = [a - f for a, f in zip(tau, _friction(qdot, params))]
+    if params.disturbance_on:
+        tau = [a + d for a, d in zip(tau, _disturbance(t, params))]
+    return np.array(tau)
+
+
+def derivative(t: float, x: Sequence[float], u: Sequence[float], params: Arm6PlantParams) -> tuple[float, ...]:
+    """x_dot = [qdot, q_ddot] for the saturated torque command ``u`` held at time ``t``."""
+    qdot = x[VELOCITY]
+    tau = joint_torque(t, qdot, u, params)
+    qddot = params.dynamics.acceleration(np.array(x[POSITION]), np.array(qdot), tau)
+    return (*qdot, *qddot.tolist())
+
+
+def _six(p: Mapping[str, Any], name: str) -> np.ndarray:
+    value = p[name]
+    if len(value) != 6:
+        msg = f"parameter '{name}' has {len(value)} values, expected 6 (joint1..joint6)"
+        raise ParameterError(msg)
+    return np.array(value, dtype=float)
+
+
+@dataclass(frozen=True)
+class Arm6PlantConfig:
+    """Validated plant parameters."""
+
+    description: Arm6Description
+    control_period_ns: int
+    substeps: int
+    duration_ns: int
+    initial_state: tuple[float, ...]
+    added_mass: str
+    drag: bool
+    friction: bool
+    disturbance: bool
+
+    PARAMETERS = ARM6_PLANT_PARAMETERS
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> Arm6PlantConfig:
+        """Build from a flat parameter mapping (node parameters or a scenario section)."""
+        p = resolve_parameters(ARM6_PLANT_PARAMETERS, given)
+        description = load_arm6_description(p["vehicle_file"] or None)
+        period_ns, substeps = substeps_per_period(p["control_period"], p["integration_step"])
+        if p["added_mass"] not in ADDED_MASS_MODES:
+            msg = f"parameter 'added_mass' = {p['added_mass']!r} breaks the rule added_mass in {ADDED_MASS_MODES}"
+            raise ParameterError(msg)
+        q0, v0 = _six(p, "initial_position"), _six(p, "initial_velocity")
+        if np.any(np.abs(q0) > description.joint_limit):
+            msg = f"parameter 'initial_position' = {q0.tolist()} breaks the rule |q| <= {description.joint_limit}"
+            raise ParameterError(msg)
+        return cls(description=description, control_period_ns=period_ns, substeps=substeps,
+                   duration_ns=ns_from_seconds(p["duration"]), initial_state=(*q0.tolist(), *v0.tolist()),
+                   added_mass=p["added_mass"], drag=p["drag"], friction=p["friction"], disturbance=p["disturbance"])
+
+
+class Arm6Plant(SimClock):
+    """The true arm; :meth:`step` clips the command to the torque limits and integrates one period."""
+
+    def __init__(self, config: Arm6PlantConfig) -> None:
+        super().__init__(config.control_period_ns, config.duration_ns)
+        self.config = config
+        self.params = Arm6PlantParams.build(config.description, added_mass=config.added_mass, drag=config.drag,
+                                            friction=config.friction, disturbance=config.disturbance)
+        self.torque_limit = np.asarray(config.description.torque_limit, dtype=float)
+        self.state: tuple[float, ...] = config.initial_state
+        self.applied_torque = np.zeros(6)
+        self.saturated_steps = 0
+        self.kinematics = Arm6Kinematics(config.description)
+
+    # --- outputs ----------------------------------------------------------------------------
+    @property
+    def position(self) -> np.ndarray:
+        """q (rad)."""
+        return np.array(self.state[POSITION])
+
+    @property
+    def velocity(self) -> np.ndarray:
+        """qdot (rad/s)."""
+        return np.array(self.state[VELOCITY])
+
+    def disturbance(self) -> np.ndarray:
+        """d(t) at the current time (zeros when off), N m."""
+        if not self.config.disturbance:
+            return np.zeros(6)
+        return disturbance_torque(self.time, self.params)
+
+    def tool_pose(self) -> tuple[tuple[float, float, float], tuple[float, float, float, float]]:
+        """Tool-frame position (m) and quaternion (x, y, z, w) in the arm base frame."""
+        position, rotation = self.kinematics.tool_pose(self.position)
+        x, y, z = position.tolist()
+        return (x, y, z), quaternion_from_rotation(rotation)
+
+    # --- stepping ---------------------------------------------------------------------------
+    def step(self, command: Sequence[float] | np.ndarray) -> None:
+        """Advance one control period holding ``command`` (N m), clipped to the torque limits."""
+        tau = np.array(finite_vector("joint torque command", tuple(command), 6))
+        applied = np.clip(tau, -self.torque_limit, self.torque_limit)
+        if np.any(applied != tau):
+            self.saturated_steps += 1
+        h = self.config.control_period_ns * 1e-9 / self.config.substeps
+        x = rk4_integrate(derivative, self.time, self.state, applied.tolist(), self.params, step=h,
+                          steps=self.config.substeps)
+        q = [(qi + math.pi) % (2.0 * math.pi) - math.pi for qi in x[POSITION]]
+        self.state = (*q, *x[VELOCITY])
+        self.applied_torque = applied
+        self.advance()
