@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import sys
 from collections.abc import Mapping
+from functools import partial
 from typing import Any
 
 from geometry_msgs.msg import WrenchStamped
@@ -54,9 +55,11 @@ class ROV5NDONode(SynchronizedNode):
         self.observer = NDO(self.config)
         self.last_estimate: Vector5 | None = None
         self._pub = self.create_publisher(WrenchStamped, DISTURBANCE_ESTIMATE, self.qos)
-        self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)
-        self.add_input("wrench", WrenchStamped, WRENCH_APPLIED, wrench5_from_message, self.on_wrench,
-                       lag_one=True, initial=_ZERO5)
+        world, body = self.frames.world, self.frames.body
+        self.add_input("odom", Odometry, ODOM,
+                       partial(xauv_state_from_odometry, frame_id=world, child_frame_id=body), self.on_odom)
+        self.add_input("wrench", WrenchStamped, WRENCH_APPLIED, partial(wrench5_from_message, frame_id=body),
+                       self.on_wrench, lag_one=True, initial=_ZERO5)
 
     # --- inputs -----------------------------------------------------------------------------
     def on_odom(self, msg: Odometry) -> None:
@@ -74,7 +77,7 @@ class ROV5NDONode(SynchronizedNode):
         estimate = self.observer.step(stamp_ns, eta=state[0:5], nu=state[5:10], wrench=values["wrench"]).estimate
         self.require_finite(estimate, f"estimate at {stamp_ns} ns")
         self.last_estimate = estimate
-        self._pub.publish(wrench_message_from_5(stamp_ns, estimate, serialized=True))
+        self._pub.publish(wrench_message_from_5(stamp_ns, estimate, frame_id=self.frames.body, serialized=True))
         return estimate
 
     def report(self, output: Vector5) -> None:

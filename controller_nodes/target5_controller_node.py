@@ -22,6 +22,7 @@ from __future__ import annotations
 import math
 import sys
 from collections.abc import Mapping, Sequence
+from functools import partial
 from typing import Any
 
 from diagnostic_msgs.msg import DiagnosticStatus
@@ -63,7 +64,8 @@ class Target5ControllerNode(SynchronizedNode):
         self.last_output: Target5ControlOutput | None = None
         self._warned = False
         self._pub = self.create_publisher(WrenchStamped, WRENCH_COMMAND, self.qos)
-        self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)
+        self.add_input("odom", Odometry, ODOM, partial(xauv_state_from_odometry, frame_id=self.frames.world,
+                                                       child_frame_id=self.frames.body), self.on_odom)
         self.add_input("errors", JointState, TARGET_ERRORS, errors_from_message, self.on_errors)
         self.add_input("transformed", JointState, TARGET_TRANSFORMED, transformed_from_message, self.on_transformed)
         self.health.flags["method"] = self.method
@@ -92,7 +94,7 @@ class Target5ControllerNode(SynchronizedNode):
         out = controller_step(self.law, stamp_ns, target_status=status, eta=state[0:5], nu=state[5:10], los=los,
                               los_rate=los_rate, eps=eps, eps_dot=eps_dot, zeta=zeta, zeta_dot=zeta_dot)
         self.require_finite(out.wrench, "wrench")
-        self._pub.publish(wrench_message_from_4(stamp_ns, out.wrench, serialized=True))
+        self._pub.publish(wrench_message_from_4(stamp_ns, out.wrench, frame_id=self.frames.body, serialized=True))
         self.peak_pitch = max(self.peak_pitch, abs(state[3]))
         if self.peak_pitch > self.pitch_warning and not self._warned:
             self.get_logger().warning(f"pitch reached {math.degrees(self.peak_pitch):.1f} deg (> {math.degrees(self.pitch_warning):g} deg): "
@@ -107,18 +109,17 @@ class Target5ControllerNode(SynchronizedNode):
         flags["saturated"] = str(output.saturated).lower()
         flags["peak_pitch_deg"] = f"{math.degrees(self.peak_pitch):.2f}"
 
-    def publish_health(self, stamp_ns: int) -> None:
-        """As the base, but WARN while the peak pitch is above ``pitch_warning``."""
+    def health_level(self) -> tuple[bytes, str]:
+        """As the base, but WARN while the peak pitch is above ``pitch_warning`` (inputs not stale)."""
         if not self.stale_inputs and self.peak_pitch > self.pitch_warning:
-            self.publish_diagnostics(stamp_ns, level=DiagnosticStatus.WARN,
-                                     message=f"peak pitch {math.degrees(self.peak_pitch):.1f} deg above "
-                                             f"{math.degrees(self.pitch_warning):g} deg")
-            return
-        super().publish_health(stamp_ns)
+            return DiagnosticStatus.WARN, (f"peak pitch {math.degrees(self.peak_pitch):.1f} deg above "
+                                           f"{math.degrees(self.pitch_warning):g} deg")
+        return super().health_level()
 
     def publish_safe_output(self, stamp_ns: int) -> bool:
         """Zero wrench."""
-        self._pub.publish(wrench_message_from_4(stamp_ns, (0.0, 0.0, 0.0, 0.0), serialized=True))
+        self._pub.publish(wrench_message_from_4(stamp_ns, (0.0, 0.0, 0.0, 0.0), frame_id=self.frames.body,
+                                                serialized=True))
         return True
 
 

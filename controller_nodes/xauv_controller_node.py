@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import sys
 from collections.abc import Mapping, Sequence
+from functools import partial
 from typing import Any
 
 from geometry_msgs.msg import TwistStamped, WrenchStamped
@@ -51,13 +52,13 @@ NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
 )
 
 
-def _surge_pitch_yaw_twist(msg: TwistStamped) -> tuple[float, float, float]:
-    linear, angular = frd_from_twist_stamped(msg)
+def _surge_pitch_yaw_twist(msg: TwistStamped, body_frame: str) -> tuple[float, float, float]:
+    linear, angular = frd_from_twist_stamped(msg, frame_id=body_frame)
     return (linear[0], angular[1], angular[2])
 
 
-def _surge_pitch_yaw_wrench(msg: WrenchStamped) -> tuple[float, float, float]:
-    force, torque = frd_from_wrench_stamped(msg)
+def _surge_pitch_yaw_wrench(msg: WrenchStamped, body_frame: str) -> tuple[float, float, float]:
+    force, torque = frd_from_wrench_stamped(msg, frame_id=body_frame)
     return (force[0], torque[1], torque[2])
 
 
@@ -73,11 +74,16 @@ class XAUVControllerNode(SynchronizedNode):
         self.law: XAUVLaw = spec.core_class(self.config)
         self.last_output: ControlOutput | None = None
         self._pub = self.create_publisher(WrenchStamped, WRENCH_COMMAND, self.qos)
-        self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)
-        self.add_input("command", TwistStamped, GUIDANCE_COMMAND, _surge_pitch_yaw_twist, self.on_command)
-        self.add_input("rate", TwistStamped, GUIDANCE_COMMAND_RATE, _surge_pitch_yaw_twist, self.on_command_rate)
+        world, body = self.frames.world, self.frames.body
+        self.add_input("odom", Odometry, ODOM,
+                       partial(xauv_state_from_odometry, frame_id=world, child_frame_id=body), self.on_odom)
+        self.add_input("command", TwistStamped, GUIDANCE_COMMAND, partial(_surge_pitch_yaw_twist, body_frame=body),
+                       self.on_command)
+        self.add_input("rate", TwistStamped, GUIDANCE_COMMAND_RATE, partial(_surge_pitch_yaw_twist, body_frame=body),
+                       self.on_command_rate)
         if law_uses_estimate(self.law):   # false: runs without the observer node (D_hat = 0)
-            self.add_input("estimate", WrenchStamped, DISTURBANCE_ESTIMATE, _surge_pitch_yaw_wrench, self.on_estimate)
+            self.add_input("estimate", WrenchStamped, DISTURBANCE_ESTIMATE,
+                           partial(_surge_pitch_yaw_wrench, body_frame=body), self.on_estimate)
         self.health.flags["method"] = self.method
 
     def more_parameters(self, declared: dict[str, Any]) -> Sequence[ParameterSpec]:
@@ -108,7 +114,7 @@ class XAUVControllerNode(SynchronizedNode):
                             estimate_forces=values.get("estimate", (0.0, 0.0, 0.0)))
         self.require_finite((out.thrust, out.tau_q, out.tau_r), "wrench")
         self._pub.publish(wrench_stamped_from_frd(stamp_ns, (out.thrust, 0.0, 0.0), (0.0, out.tau_q, out.tau_r),
-                                                  serialized=True))
+                                                 frame_id=self.frames.body, serialized=True))
         self.last_output = out
         return out
 
@@ -119,7 +125,8 @@ class XAUVControllerNode(SynchronizedNode):
 
     def publish_safe_output(self, stamp_ns: int) -> bool:
         """Zero thrust and zero moments (the allocator then holds the fins neutral)."""
-        self._pub.publish(wrench_stamped_from_frd(stamp_ns, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), serialized=True))
+        self._pub.publish(wrench_stamped_from_frd(stamp_ns, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), frame_id=self.frames.body,
+                                                  serialized=True))
         return True
 
 

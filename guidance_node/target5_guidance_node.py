@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import sys
 from collections.abc import Mapping
+from functools import partial
 from typing import Any
 
 from nav_msgs.msg import Odometry
@@ -58,11 +59,12 @@ class Target5GuidanceNode(SynchronizedNode):
         self._errors_pub = self.create_publisher(JointState, TARGET_ERRORS, self.qos)
         self._funnel_pub = self.create_publisher(JointState, TARGET_FUNNEL, self.qos)
         self._transformed_pub = self.create_publisher(JointState, TARGET_TRANSFORMED, self.qos)
-        self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)
+        self.add_input("odom", Odometry, ODOM, partial(xauv_state_from_odometry, frame_id=self.frames.world,
+                                                       child_frame_id=self.frames.body), self.on_odom)
         if self.mode == "lockstep":   # parsed in on_inputs: a bad sample still completes its step (hold)
             self.add_input("target", Odometry, TARGET_ODOM, lambda msg: msg, self.on_target)
         else:
-            self.create_decoded_subscription(Odometry, TARGET_ODOM, self.on_target, self.qos)
+            self.create_decoded_subscription(Odometry, TARGET_ODOM, self.on_target, self.input_qos)
 
     def on_odom(self, msg: Odometry) -> None:
         """Vehicle state [x y z theta psi u v w q r] (NED/FRD)."""
@@ -74,7 +76,7 @@ class Target5GuidanceNode(SynchronizedNode):
             self.receive("target", msg)
             return
         try:
-            self.monitor.offer(ns_from_time(msg.header.stamp), *target_from_odometry(msg))
+            self.monitor.offer(ns_from_time(msg.header.stamp), *target_from_odometry(msg, world_frame=self.frames.world))
         except MessageRejected as exc:
             self._reject_target(str(exc))
 
@@ -86,7 +88,7 @@ class Target5GuidanceNode(SynchronizedNode):
         """One guidance step at ``stamp_ns``; publish errors, funnel and transformed errors."""
         if "target" in values:
             try:
-                self.monitor.offer(stamp_ns, *target_from_odometry(values["target"]))
+                self.monitor.offer(stamp_ns, *target_from_odometry(values["target"], world_frame=self.frames.world))
             except MessageRejected as exc:
                 self._reject_target(str(exc))
         tracked = self.monitor.target_at(stamp_ns)

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import sys
 from collections.abc import Mapping
+from functools import partial
 from typing import Any
 
 from nav_msgs.msg import Odometry
@@ -37,7 +38,8 @@ class Target5TargetNode(SynchronizedNode):
         self.path = TargetPath.from_parameters(self.parameters)
         self.last_sample: TargetSample | None = None
         self._pub = self.create_publisher(Odometry, TARGET_ODOM, self.qos)
-        self.add_input("odom", Odometry, ODOM, xauv_state_from_odometry, self.on_odom)   # validation + stamp
+        self.add_input("odom", Odometry, ODOM, partial(xauv_state_from_odometry, frame_id=self.frames.world,
+                                                       child_frame_id=self.frames.body), self.on_odom)   # validation + stamp
 
     def on_odom(self, msg: Odometry) -> None:
         """Publish the target sample at the stamp of a valid odometry message."""
@@ -47,7 +49,8 @@ class Target5TargetNode(SynchronizedNode):
         """Sample eq. (45) at ``stamp_ns`` and publish it."""
         sample = self.path.at(stamp_ns * 1e-9)
         self.require_finite((*sample.position, *sample.velocity), "target")
-        self._pub.publish(target_odometry_from_ned(stamp_ns, sample.position, sample.velocity, serialized=True))
+        self._pub.publish(target_odometry_from_ned(stamp_ns, sample.position, sample.velocity,
+                                                   world_frame=self.frames.world, serialized=True))
         self.last_sample = sample
         return sample
 

@@ -28,9 +28,19 @@ optionally, :meth:`~SynchronizedNode.report` and :meth:`~SynchronizedNode.publis
 
 Real-time mode (``mode: realtime``) adds a watchdog: when any input has been silent for
 ``input_timeout`` wall seconds, the node reports the stale inputs (flag ``stale_inputs``, ERROR
-level) and publishes its safe output (:meth:`publish_safe_output`: zero thrust, fins neutral for
-the controller and the allocator) stamped with the newest stamp it has seen, each time a newer one
-arrives, until every input is fresh again.
+level, diagnostics at once on entering and on leaving) and publishes its safe output
+(:meth:`publish_safe_output`: zero thrust, fins neutral for the controller and the allocator)
+stamped with the newest stamp it has seen, each time a newer one arrives, until every input is
+fresh again.
+
+No output ever carries a stamp older than the node's previous output: a complete input set whose
+stamp is not after the last output (a backlog worked through after a safe output) is dropped, and
+in real time with ``use_sim_time`` so is a set older than ``max_input_age`` on the node's clock
+(late under load: flag ``dropped_stale_sets``).  Subscriptions request :func:`~marine_msgs_py.qos.input_qos` (volatile by
+default, so rclpy's default publishers reach them); publishers offer
+:func:`~marine_msgs_py.qos.output_qos`.  Frame ids are the parameters ``world_frame`` and
+``body_frame`` (:class:`~marine_msgs_py.topics.FrameIds`, ``self.frames``).  In lock-step the node
+reports its readiness until its first step (:meth:`MarineNode.start_readiness_reports`).
 """
 
 from __future__ import annotations
@@ -52,16 +62,18 @@ from marine_msgs_py.lockstep import InputSynchronizer
 from marine_msgs_py.node_base import MarineNode
 from marine_msgs_py.parameters import (
     DIAGNOSTICS_PERIOD_PARAMETER,
+    FRAME_PARAMETERS,
     INPUT_TIMEOUT_PARAMETER,
     MAX_STAMP_LEAD_PARAMETER,
     MODE_PARAMETER,
-    QOS_DEPTH_PARAMETER,
+    QOS_PARAMETERS,
+    START_PEERS_PARAMETER,
     ParameterSpec,
     check_mode,
 )
-from marine_msgs_py.qos import lockstep_qos
+from marine_msgs_py.qos import input_qos_from_parameters, output_qos
 from marine_msgs_py.timeutil import ns_from_seconds
-from marine_msgs_py.topics import ODOM
+from marine_msgs_py.topics import ODOM, FrameIds
 
 __all__ = ["SYNC_NODE_PARAMETERS", "SynchronizedNode"]
 
@@ -70,7 +82,12 @@ SYNC_NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
     MODE_PARAMETER,
     INPUT_TIMEOUT_PARAMETER,
     MAX_STAMP_LEAD_PARAMETER,
-    QOS_DEPTH_PARAMETER,
+    ParameterSpec("max_input_age", 0.2,
+                  "real-time: sim seconds a complete input set may lag the node's clock before it is dropped as stale",
+                  1e-3, 60.0),
+    *QOS_PARAMETERS,
+    *FRAME_PARAMETERS,
+    START_PEERS_PARAMETER,
     DIAGNOSTICS_PERIOD_PARAMETER,
 )
 
@@ -97,8 +114,13 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
         super().__init__(node_name, (*specs, *SYNC_NODE_PARAMETERS), **kwargs)
         p = self.parameters
         self.mode: str = check_mode(p["mode"])
-        self.qos = lockstep_qos(int(p["qos_depth"]))
+        self.qos = output_qos(int(p["qos_depth"]))        # what the publishers offer
+        self.input_qos = input_qos_from_parameters(p)      # what the subscriptions request
+        self.frames = FrameIds.from_parameters(p)
         self.input_timeout = float(p["input_timeout"])
+        self._max_input_age_ns = ns_from_seconds(p["max_input_age"])
+        self.dropped_stale_sets = 0
+        self._dropping = False            # the last complete set was dropped as stale (WARN while so)
         self._max_lead_ns = ns_from_seconds(p["max_stamp_lead"])
         self._diagnostics_period_ns = ns_from_seconds(p["diagnostics_period"])
         self._next_diagnostics_ns = 0
@@ -121,6 +143,8 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
             # a wall (steady) clock: with use_sim_time the node clock stops when the plant does
             self.create_timer(min(0.1, self.input_timeout / 5.0), self.check_inputs,
                               clock=Clock(clock_type=ClockType.STEADY_TIME))
+        else:
+            self.start_readiness_reports()
 
     # --- for subclasses ---------------------------------------------------------------------
     def add_input(self, name: str, msg_type: Any, topic: str, parse: Callable[[Any], Any],
@@ -135,7 +159,8 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
         if lag_one:
             self._lagged[name] = {}
         self._sync = InputSynchronizer(tuple(n for n, spec in self._inputs.items() if not spec.lag_one))
-        self.create_decoded_subscription(msg_type, topic, callback or partial(self.receive, name), self.qos)
+        self.require_publisher(self.create_decoded_subscription(
+            msg_type, topic, callback or partial(self.receive, name), self.input_qos))
 
     @abc.abstractmethod
     def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> Any:
@@ -230,7 +255,28 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
             inputs.update(held)
             if self._clock_follows_steps:
                 self.set_sim_time(stamp_ns)
+                self.stop_readiness_reports()
+            if self._is_stale(stamp_ns):
+                continue
             self._run_core(stamp_ns, inputs)
+
+    def _is_stale(self, stamp_ns: int) -> bool:
+        """Drop (and count) a complete set not after the last output, or, in real time with
+        ``use_sim_time`` (the node's clock and the stamps both the plant's time), older than
+        ``max_input_age`` on the node's clock: no output may go backwards or go out late."""
+        late = False
+        if self.last_output_ns is not None and stamp_ns <= self.last_output_ns:
+            late = True
+        elif self.mode == "realtime" and self.get_clock().ros_time_is_active:
+            now_ns = self.get_clock().now().nanoseconds
+            late = now_ns > 0 and stamp_ns < now_ns - self._max_input_age_ns
+        if late:
+            self.dropped_stale_sets += 1
+            self.health.flags["dropped_stale_sets"] = str(self.dropped_stale_sets)
+        if late != self._dropping:        # starting or stopping to drop is a change of health
+            self._dropping = late
+            self.publish_health_if_changed(self.diagnostics_stamp_ns())
+        return late
 
     def _forget_lagged_before(self, stamp_ns: int) -> None:
         for stored in self._lagged.values():
@@ -272,12 +318,27 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
             self.publish_health(stamp_ns)
 
     def publish_health(self, stamp_ns: int) -> None:
-        """Diagnostics with ERROR level while inputs are stale (real-time), else the counters' level."""
+        """Diagnostics with the level of :meth:`health_level`."""
+        self.publish_diagnostics(stamp_ns)
+
+    def health_level(self) -> tuple[bytes, str]:
+        """ERROR while inputs are stale (real-time); WARN while complete sets are dropped as stale;
+        else the counters' level."""
         if self.stale_inputs:
-            self.publish_diagnostics(stamp_ns, level=DiagnosticStatus.ERROR,
-                                     message=f"stale inputs {list(self.stale_inputs)}: safe output")
-        else:
-            self.publish_diagnostics(stamp_ns)
+            return DiagnosticStatus.ERROR, f"stale inputs {list(self.stale_inputs)}: safe output"
+        level, text = super().health_level()
+        if level == DiagnosticStatus.OK and self._dropping:
+            return DiagnosticStatus.WARN, f"dropping stale input sets ({self.dropped_stale_sets} so far)"
+        return level, text
+
+    def health_state(self) -> tuple[Any, ...]:
+        return (*super().health_state(), self.stale_inputs)
+
+    def diagnostics_stamp_ns(self) -> int:
+        """The node's last output stamp or newest input stamp, if later than its clock (no diagnostics
+        stamp goes backwards from the outputs')."""
+        stamps = [s for s in (self.last_output_ns, self.newest_stamp_ns) if s is not None]
+        return max([super().diagnostics_stamp_ns(), *stamps])
 
     # --- real-time watchdog -----------------------------------------------------------------
     def check_inputs(self) -> None:
@@ -291,13 +352,12 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
             self.get_logger().info("every input is fresh again: leaving the safe output")
         self.stale_inputs = stale
         self.health.flags["stale_inputs"] = ",".join(stale)
-        if not stale:
-            return
         stamp = self.newest_stamp_ns
-        if stamp is None or (self.last_output_ns is not None and stamp <= self.last_output_ns):
-            return
-        if self.publish_safe_output(stamp):
+        if stale and stamp is not None and (self.last_output_ns is None or stamp > self.last_output_ns) \
+                and self.publish_safe_output(stamp):
             self.last_output_ns = stamp
             self.safe_outputs += 1
             self.health.flags["safe_outputs"] = str(self.safe_outputs)
             self.publish_health(stamp)
+        else:   # entering or leaving the safe output is reported at once, a new safe output or not
+            self.publish_health_if_changed(self.diagnostics_stamp_ns())

@@ -33,7 +33,7 @@ from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.frames import enu_to_ned, ned_to_enu
 from marine_msgs_py.mathutils import finite_vector
 from marine_msgs_py.target5_topics import ERROR_NAMES, FUNNEL_NAMES, TARGET_STATUS_CODES, TRANSFORMED_NAMES
-from marine_msgs_py.topics import WORLD_FRAME
+from marine_msgs_py.topics import BODY_FRAME, WORLD_FRAME
 
 __all__ = [
     "SwayDemand", "TARGET_CHILD_FRAME", "errors_from_message", "errors_message", "funnel_from_message",
@@ -50,13 +50,13 @@ class SwayDemand(MessageRejected):
 
 
 def target_odometry_from_ned(stamp_ns: int, position: Sequence[float], velocity: Sequence[float], *,
-                             serialized: bool = False) -> Odometry | bytes:
+                             world_frame: str = WORLD_FRAME, serialized: bool = False) -> Odometry | bytes:
     """``target/odom`` of a target at NED ``position`` moving with NED ``velocity`` (identity orientation)."""
     if serialized:
-        return cdr.encode_odometry(stamp_ns, WORLD_FRAME, TARGET_CHILD_FRAME, ned_to_enu(position),
+        return cdr.encode_odometry(stamp_ns, world_frame, TARGET_CHILD_FRAME, ned_to_enu(position),
                                    (0.0, 0.0, 0.0, 1.0), ned_to_enu(velocity), (0.0, 0.0, 0.0))
     msg = odometry_from_ned(stamp_ns, position, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0),
-                            child_frame_id=TARGET_CHILD_FRAME)
+                            frame_id=world_frame, child_frame_id=TARGET_CHILD_FRAME)
     o = msg.pose.pose.orientation
     o.w, o.x, o.y, o.z = 1.0, 0.0, 0.0, 0.0
     lin = msg.twist.twist.linear
@@ -71,10 +71,11 @@ def _rotate(q: Sequence[float], v: Sequence[float]) -> tuple[float, float, float
     return (v[0] + w * tx + (y * tz - z * ty), v[1] + w * ty + (z * tx - x * tz), v[2] + w * tz + (x * ty - y * tx))
 
 
-def target_from_odometry(msg: Odometry) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
-    """(position NED, velocity NED) of a validated ``target/odom`` (pose in ``map``, any child frame)."""
-    if msg.header.frame_id != WORLD_FRAME:
-        text = f"target odometry frame '{msg.header.frame_id}' is not '{WORLD_FRAME}'"
+def target_from_odometry(msg: Odometry, *, world_frame: str = WORLD_FRAME
+                         ) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
+    """(position NED, velocity NED) of a validated ``target/odom`` (pose in ``world_frame``, any child frame)."""
+    if msg.header.frame_id != world_frame:
+        text = f"target odometry frame '{msg.header.frame_id}' is not '{world_frame}'"
         raise MessageRejected(text)
     if not msg.child_frame_id:
         text = "target odometry has an empty child_frame_id (the frame its twist is in)"
@@ -93,15 +94,16 @@ def target_from_odometry(msg: Odometry) -> tuple[tuple[float, float, float], tup
     return enu_to_ned((p.x, p.y, p.z)), enu_to_ned(velocity_enu)
 
 
-def wrench_message_from_4(stamp_ns: int, wrench: Sequence[float], *, serialized: bool = False) -> WrenchStamped | bytes:
+def wrench_message_from_4(stamp_ns: int, wrench: Sequence[float], *, frame_id: str = BODY_FRAME,
+                          serialized: bool = False) -> WrenchStamped | bytes:
     """WrenchStamped (FLU) of the actuated wrench (X, Z, M, N) in FRD; Y = K = 0."""
     return wrench_stamped_from_frd(stamp_ns, (wrench[0], 0.0, wrench[1]), (0.0, wrench[2], wrench[3]),
-                                   serialized=serialized)
+                                   frame_id=frame_id, serialized=serialized)
 
 
-def wrench4_from_message(msg: WrenchStamped) -> tuple[float, float, float, float]:
+def wrench4_from_message(msg: WrenchStamped, *, frame_id: str = BODY_FRAME) -> tuple[float, float, float, float]:
     """(X, Z, M, N) FRD of a validated WrenchStamped; :class:`SwayDemand` if Y != 0, MessageRejected if K != 0."""
-    force, torque = frd_from_wrench_stamped(msg)
+    force, torque = frd_from_wrench_stamped(msg, frame_id=frame_id)
     if force[1] != 0.0:
         text = f"wrench command demands sway force Y = {force[1]:.6g} N: the vehicle has no sway actuator (T_v = 0)"
         raise SwayDemand(text)

@@ -18,6 +18,12 @@ false) it took the median step from 2.80 to 2.39 ms.  Lowering the priority (nic
 nodes off the critical path gained more (2.20 -> 1.91 ms) but starved their DDS threads: the
 recorder then matched some publishers so late that a test bag lacked the first 263 estimates.
 Real-time runs keep the default policy.
+
+Lock-step start: the plant's step 0 waits for the readiness of the scenario's own nodes, named in
+its ``start_after_nodes`` (the scenario's sections), not for a count of subscribers.  The loop
+nodes keep their default volatile subscriptions (an outside publisher with rclpy's default QoS
+reaches them in either mode); the recorder of a lock-step run subscribes transient-local (see
+:func:`run_scenario`), in real time volatile (its default).
 """
 
 from __future__ import annotations
@@ -227,11 +233,23 @@ def run_scenario(
             raise ParameterError(msg)
         bag.parent.mkdir(parents=True, exist_ok=True)
         all_overrides.setdefault("recorder", {})["output_dir"] = str(bag)
-        all_overrides.setdefault("plant", {}).setdefault("min_subscribers_per_output", 1)
+        if not realtime:
+            # lock-step: every publisher of the run is ours and transient-local; a recorder that DDS
+            # matches late under load still gets the first samples from their history (volatile, it
+            # missed the first 229 commands in 1 of 4 runs of tests/test_lockstep_run.py on 2 busy cores)
+            all_overrides["recorder"].setdefault("durability", "transient_local")
         if RECORDER not in executables:
             executables.append(RECORDER)
-    # every other node of a scenario subscribes odom: the plant starts when all of them are up
-    all_overrides.setdefault("plant", {}).setdefault("min_subscribers", len(executables) - 1)
+    # lock-step step 0 waits for the readiness of the scenario's own nodes, by name (not for a count
+    # of subscribers, which an outside one would fill): the sections of the nodes that run
+    nodes = [k for k in (yaml.safe_load(scenario.path.read_text()) or {}) if k not in ("scenario", "plant")]
+    if bag is None:
+        nodes = [n for n in nodes if n != "recorder"]
+    elif "recorder" not in nodes:
+        nodes.append("recorder")
+    all_overrides.setdefault("plant", {}).setdefault("start_after_nodes", nodes)
+    for node in nodes:   # and each waits until it has discovered every other node of the run
+        all_overrides.setdefault(node, {}).setdefault("start_peers", [n for n in ["plant", *nodes] if n != node])
     params_file = _merged_scenario(scenario, all_overrides, logs)
     if bag is not None:
         all_overrides["recorder"]["scenario_file"] = str(params_file)

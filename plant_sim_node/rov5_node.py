@@ -69,7 +69,7 @@ class ROV5PlantNode(LockstepPlantNode):
     # --- hooks of LockstepPlantNode ---------------------------------------------------------
     def parse_command(self, msg: WrenchStamped) -> Vector5:
         """(X, Y, Z, M, N) FRD of a ``wrench/command``; NaN/Inf and frames other than base_link rejected."""
-        tau = wrench5_from_message(msg)
+        tau = wrench5_from_message(msg, frame_id=self.frames.body)
         if msg.wrench.torque.x != 0.0:
             self.ignored_roll_moments += 1
             self.health.flags["ignored_roll_moment"] = str(self.ignored_roll_moments)
@@ -86,7 +86,7 @@ class ROV5PlantNode(LockstepPlantNode):
         stamp_ns = self.plant.time_ns
         self.plant.step(self.command)
         applied = self.plant.applied_wrench
-        self._applied_pub.publish(wrench_message_from_5(stamp_ns, applied, serialized=True))
+        self._applied_pub.publish(wrench_message_from_5(stamp_ns, applied, frame_id=self.frames.body, serialized=True))
         if applied != tuple(self.command):
             self.saturated_steps += 1
         self.health.flags["saturated_steps"] = str(self.saturated_steps)
@@ -99,8 +99,11 @@ class ROV5PlantNode(LockstepPlantNode):
             self.get_logger().fatal(f"plant state became non-finite at {stamp_ns} ns: aborting the run")
             self.finish(1)
             return
-        self._odom_pub.publish(odometry_from_xauv_state(stamp_ns, state, serialized=True))
-        self._truth_pub.publish(wrench_message_from_5(stamp_ns, plant.external_disturbance(), serialized=True))
+        frames = self.frames
+        self._odom_pub.publish(odometry_from_xauv_state(stamp_ns, state, frame_id=frames.world,
+                                                        child_frame_id=frames.body, serialized=True))
+        self._truth_pub.publish(wrench_message_from_5(stamp_ns, plant.external_disturbance(), frame_id=frames.body,
+                                                      serialized=True))
         self._current_io.publish(stamp_ns, plant.current_velocity())
 
 

@@ -61,7 +61,7 @@ class Target5PlantNode(LockstepPlantNode):
     def parse_command(self, msg: WrenchStamped) -> tuple[float, float, float, float]:
         """(X, Z, M, N) FRD of a ``wrench/command``; NaN/Inf, wrong frames, sway or roll demands rejected."""
         try:
-            return wrench4_from_message(msg)
+            return wrench4_from_message(msg, frame_id=self.frames.body)
         except SwayDemand:
             self.sway_demands += 1
             self.health.flags["sway_demands"] = str(self.sway_demands)
@@ -84,7 +84,7 @@ class Target5PlantNode(LockstepPlantNode):
         flags["applied_wrench"] = " ".join(f"{x:.6g}" for x in applied)
         flags["saturated_steps"] = str(self.saturated_steps)
         flags["peak_pitch_deg"] = f"{math.degrees(self.peak_pitch):.2f}"
-        self._applied_pub.publish(wrench_message_from_4(stamp_ns, applied, serialized=True))
+        self._applied_pub.publish(wrench_message_from_4(stamp_ns, applied, frame_id=self.frames.body, serialized=True))
 
     def publish_outputs(self, stamp_ns: int) -> None:
         """``odom`` of the current state and ``disturbance/truth`` = tau_ex(t_k) of eq. (46)."""
@@ -94,8 +94,11 @@ class Target5PlantNode(LockstepPlantNode):
             self.get_logger().fatal(f"plant state became non-finite at {stamp_ns} ns: aborting the run")
             self.finish(1)
             return
-        self._odom_pub.publish(odometry_from_xauv_state(stamp_ns, state, serialized=True))
-        self._truth_pub.publish(wrench_message_from_5(stamp_ns, plant.external_disturbance(), serialized=True))
+        frames = self.frames
+        self._odom_pub.publish(odometry_from_xauv_state(stamp_ns, state, frame_id=frames.world,
+                                                        child_frame_id=frames.body, serialized=True))
+        self._truth_pub.publish(wrench_message_from_5(stamp_ns, plant.external_disturbance(), frame_id=frames.body,
+                                                      serialized=True))
 
 
 def main(args: list[str] | None = None) -> None:
