@@ -120,7 +120,8 @@ def test_every_input_takes_default_qos_and_reports_best_effort(context, tmp_path
         assert warned and warned[-1].level == DiagnosticStatus.WARN
         for pub in best_effort:   # best-effort publishers stay unmatched: nothing of theirs gets in
             assert pub.get_subscription_count() == 0
-        del best_effort, default_pubs
+        best_effort.clear()   # drop the publishers before the node goes
+        default_pubs.clear()
     finally:
         executor.shutdown()
         outside.destroy_node()

@@ -414,7 +414,7 @@ def test_controller_rejects_bad_inputs_and_keeps_last_wrench(context):
 
 @pytest.mark.parametrize(("factory", "params", "match"), [
     (ROV5ControllerNode, {"bftsmc.k": [30.0, 30.0, -1.0, 30.0, 30.0]}, r"bftsmc\.k\[2\].*> 0"),
-    (ROV5ControllerNode, {"method": "pid"}, "one of"),
+    (ROV5ControllerNode, {"method": "pid"}, "method in"),
     (ROV5ControllerNode, {"method": "smc", "smc.boundary_layer": -0.1}, "boundary_layer >= 0"),
     (ROV5NDONode, {"gain": [0.0]}, r"gain\[0\].*> 0"),
     (ROV5NDONode, {"mode": "fast"}, "'lockstep' or 'realtime'"),
