@@ -33,8 +33,10 @@ def _channel_specs(ch: str) -> tuple[ParameterSpec, ...]:
         ParameterSpec(p + "constant", 0.0, f"constant term of the D_{ch} bracket"),
         ParameterSpec(p + "sin_amplitude", 0.0, f"amplitude of the sin term of the D_{ch} bracket"),
         ParameterSpec(p + "sin_frequency", 0.0, f"angular frequency of the sin term of D_{ch} (rad/s)"),
+        ParameterSpec(p + "sin_phase", 0.0, f"phase of the sin term of D_{ch} (rad; seed 002: 0)"),
         ParameterSpec(p + "cos_amplitude", 0.0, f"amplitude of the cos term of the D_{ch} bracket"),
         ParameterSpec(p + "cos_frequency", 0.0, f"angular frequency of the cos term of D_{ch} (rad/s)"),
+        ParameterSpec(p + "cos_phase", 0.0, f"phase of the cos term of D_{ch} (rad; seed 002: 0)"),
         ParameterSpec(p + "square_amplitude", 0.0, f"gain of the state-squared term of the D_{ch} bracket"),
         ParameterSpec(p + "square_state", ch, f"velocity squared in the D_{ch} bracket (one of u v w q r)"),
     )
@@ -54,14 +56,19 @@ PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
 
 @dataclass(frozen=True)
 class DisturbanceChannel:
-    """D_i(t) = coefficient[seg(t)] / inertia_i * (c0 + a_s sin(w_s t) + a_c cos(w_c t) + a_q x^2)."""
+    """D_i(t) = coefficient[seg(t)] / inertia_i * (c0 + a_s sin(w_s t + phi_s) + a_c cos(w_c t + phi_c) + a_q x^2).
+
+    The phases are not in seed 002 (0 there; adding 0.0 leaves every product bit-identical): they let a
+    campaign draw the disturbance's phase (``marine_tools.campaign``)."""
 
     coefficients: tuple[float, ...]
     constant: float
     sin_amplitude: float
     sin_frequency: float
+    sin_phase: float
     cos_amplitude: float
     cos_frequency: float
+    cos_phase: float
     square_amplitude: float
     square_index: int   # index of the squared velocity in nu = [u v w q r]
 
@@ -82,8 +89,8 @@ class XAUVDisturbance:
         return len(self.segment_ends) - 1
 
     @cached_property
-    def _terms_per_segment(self) -> tuple[tuple[tuple[float, float, float, float, float, float, float, int] | None, ...], ...]:
-        """Per segment and channel: (coefficient / inertia, c0, a_s, w_s, a_c, w_c, a_q, square index),
+    def _terms_per_segment(self) -> tuple[tuple[tuple[float, ...] | None, ...], ...]:
+        """Per segment and channel: (coefficient / inertia, c0, a_s, w_s, phi_s, a_c, w_c, phi_c, a_q, square index),
         None where the coefficient is 0 (the plant's RK4 asks for D four times a step)."""
         segments = []
         for seg in range(len(self.segment_ends)):
@@ -91,8 +98,8 @@ class XAUVDisturbance:
             for ch, inertia in zip(self.channels, self.inertias):
                 coefficient = ch.coefficients[min(seg, len(ch.coefficients) - 1)]
                 terms.append(None if coefficient == 0.0 else (
-                    coefficient / inertia, ch.constant, ch.sin_amplitude, ch.sin_frequency,
-                    ch.cos_amplitude, ch.cos_frequency, ch.square_amplitude, ch.square_index))
+                    coefficient / inertia, ch.constant, ch.sin_amplitude, ch.sin_frequency, ch.sin_phase,
+                    ch.cos_amplitude, ch.cos_frequency, ch.cos_phase, ch.square_amplitude, ch.square_index))
             segments.append(tuple(terms))
         return tuple(segments)
 
@@ -103,10 +110,11 @@ class XAUVDisturbance:
             if term is None:
                 out.append(0.0)
                 continue
-            gain, constant, sin_amplitude, sin_frequency, cos_amplitude, cos_frequency, square_amplitude, i = term
-            x = nu[i]
-            out.append(gain * (constant + sin_amplitude * math.sin(sin_frequency * t)
-                               + cos_amplitude * math.cos(cos_frequency * t) + square_amplitude * x * x))
+            (gain, constant, sin_amplitude, sin_frequency, sin_phase, cos_amplitude, cos_frequency, cos_phase,
+             square_amplitude, i) = term
+            x = nu[int(i)]
+            out.append(gain * (constant + sin_amplitude * math.sin(sin_frequency * t + sin_phase)
+                               + cos_amplitude * math.cos(cos_frequency * t + cos_phase) + square_amplitude * x * x))
         return tuple(out)
 
     def forces(self, t: float, nu: Sequence[float]) -> tuple[float, ...]:
@@ -163,8 +171,10 @@ class XAUVPlantConfig:
                 constant=p[q + "constant"],
                 sin_amplitude=p[q + "sin_amplitude"],
                 sin_frequency=p[q + "sin_frequency"],
+                sin_phase=p[q + "sin_phase"],
                 cos_amplitude=p[q + "cos_amplitude"],
                 cos_frequency=p[q + "cos_frequency"],
+                cos_phase=p[q + "cos_phase"],
                 square_amplitude=p[q + "square_amplitude"],
                 square_index=CHANNELS.index(square_state),
             ))

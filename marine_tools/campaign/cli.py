@@ -1,0 +1,173 @@
+"""``marine-campaign CAMPAIGN.yaml [--runs N] [--out DIR] [--scheduler ADDRESS] [--workers N]``.
+
+Runs a campaign (``marine_tools.campaign.spec``) over the in-process runners on Dask: an embedded
+LocalCluster of ``--workers`` processes (default one per core), or the running cluster at
+``--scheduler tcp://HOST:PORT``.  Rows go to ``OUT/results.csv`` as runs finish (default OUT:
+``campaign_results/<name>``); started again with the same OUT it runs only the missing indices.
+Prints a progress line (runs done, rate, ETA, best objective so far), then writes and prints
+``OUT/summary.txt`` (success rates, percentiles, ranking, failing runs), ``OUT/failing/*.yaml`` (one
+re-runnable scenario per failing run) and the plots ``OUT/distributions.png``, ``OUT/worst_cases.png``.
+
+``--set section.parameter=VALUE`` (repeatable, VALUE in YAML) adds to the campaign's ``set``, e.g.
+``--set plant.duration=60`` for a quick, shortened campaign; it is part of the campaign's identity.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+import time
+from pathlib import Path
+from typing import Any, Sequence, TextIO
+
+import yaml
+
+from marine_msgs_py.errors import ParameterError
+from marine_tools.campaign import report
+from marine_tools.campaign.engine import RunError, evaluate_many
+from marine_tools.campaign.results import ResultTable, columns_for, is_number, read_rows
+from marine_tools.campaign.runners import run_one
+from marine_tools.campaign.spec import CampaignSpec, Run, load_campaign, plan_runs
+
+__all__ = ["CampaignOutcome", "main", "run_campaign"]
+
+
+def _duration(seconds: float) -> str:
+    if not math.isfinite(seconds):
+        return "?"
+    m, s = divmod(int(round(seconds)), 60)
+    h, m = divmod(m, 60)
+    return f"{h}h{m:02d}m" if h else f"{m}m{s:02d}s"
+
+
+class Progress:
+    """One status line: runs done, rate, ETA and the best objective so far (rewritten in place on a tty)."""
+
+    def __init__(self, spec: CampaignSpec, total: int, resumed: int, stream: TextIO) -> None:
+        self.spec, self.total, self.done, self.errors = spec, total, resumed, 0
+        self.new = 0
+        self.best: tuple[float, int, str] | None = None
+        self.stream = stream
+        self.start = self.last_print = time.monotonic()
+        self.tty = stream.isatty()
+
+    def update(self, row: dict[str, Any]) -> None:
+        self.done += 1
+        self.new += 1
+        self.errors += bool(row["error"])
+        value = row.get(self.spec.objective)
+        if row["success"] and is_number(value) and (self.best is None or value < self.best[0]):
+            self.best = (float(value), int(row["run"]), str(row["method"]))
+        now = time.monotonic()
+        if self.tty or now - self.last_print >= 5.0 or self.done == self.total:
+            self.last_print = now
+            self.show()
+
+    def show(self) -> None:
+        elapsed = time.monotonic() - self.start
+        rate = self.new / elapsed if elapsed > 0 else 0.0
+        eta = (self.total - self.done) / rate if rate > 0 else math.inf
+        best = (f"best {self.spec.objective} {self.best[0]:.4g} (run {self.best[1]} {self.best[2]})"
+                if self.best else "best -")
+        line = (f"runs {self.done}/{self.total}, {rate:.2f}/s, ETA {_duration(eta)}, {best}, "
+                f"errors {self.errors}")
+        self.stream.write(("\r" + line + "\x1b[K") if self.tty else line + "\n")
+        self.stream.flush()
+
+
+class CampaignOutcome:
+    """What a call of :func:`run_campaign` did: the runs it executed now, the table's rows."""
+
+    def __init__(self, executed: list[int], rows: list[dict[str, Any]], out: Path) -> None:
+        self.executed, self.rows, self.out = executed, rows, out
+
+
+def _row(spec: CampaignSpec, run: Run, result: dict[str, Any] | RunError) -> dict[str, Any]:
+    row: dict[str, Any] = {"run": run.index, "draw": run.draw, "method": run.method, **run.variables}
+    if isinstance(result, RunError):
+        row.update(success=False, error=result.error)
+        return row
+    metrics = result["metrics"]
+    ok = all((metrics[m] < b) if op == "below" else (metrics[m] > b) for m, (op, b) in spec.success.items())
+    row.update(metrics, success=ok, error="", wall_time=result["wall_time"], host=result["host"])
+    return row
+
+
+def run_campaign(spec: CampaignSpec, *, out: Path, runs: int | None = None, scheduler: str | None = None,
+                 workers: int | None = None, plots: bool = True, stream: TextIO = sys.stderr) -> CampaignOutcome:
+    """Run the campaign's first ``runs`` runs that ``out`` does not hold yet; write summary and plots."""
+    plan = plan_runs(spec, runs)
+    table = ResultTable(out, columns=columns_for(spec.variables, spec.metrics), fingerprint=spec.fingerprint())
+    finished = table.finished
+    todo = [r for r in plan if r.index not in finished]
+    resumed = len(plan) - len(todo)
+    if resumed:
+        stream.write(f"resuming {out}: {resumed} of {len(plan)} runs already done, {len(todo)} to run\n")
+    progress = Progress(spec, len(plan), resumed, stream)
+    executed: list[int] = []
+
+    def on_result(i: int, result: dict[str, Any] | RunError) -> None:
+        row = _row(spec, todo[i], result)
+        table.append(row)
+        executed.append(todo[i].index)
+        progress.update(row)
+
+    try:
+        if todo:
+            evaluate_many(run_one, todo, scheduler=scheduler, workers=workers, on_result=on_result)
+    finally:
+        table.close()
+    if progress.tty:
+        stream.write("\n")
+    wanted = {r.index for r in plan}
+    rows = [r for r in read_rows(table.path) if r["run"] in wanted]
+    summary = report.format_summary(rows, spec)
+    (out / "summary.txt").write_text(summary + "\n")
+    report.write_failing_scenarios(rows, {r.index: r for r in plan}, spec, out)
+    if plots and rows:
+        report.plot_campaign(rows, spec, out)
+    return CampaignOutcome(executed, rows, out)
+
+
+def _parse_sets(items: Sequence[str]) -> dict[str, Any]:
+    fixed: dict[str, Any] = {}
+    for item in items:
+        path, sep, value = item.partition("=")
+        if not sep or "." not in path:
+            msg = f"--set {item!r} must read section.parameter=VALUE"
+            raise ParameterError(msg)
+        fixed[path] = yaml.safe_load(value)
+    return fixed
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Console entry point."""
+    parser = argparse.ArgumentParser(prog="marine-campaign", description=__doc__.splitlines()[0])
+    parser.add_argument("campaign", type=Path, help="campaign YAML file")
+    parser.add_argument("--runs", type=int, default=None, help="run only the campaign's first N runs")
+    parser.add_argument("--out", type=Path, default=None, help="result directory (default campaign_results/NAME)")
+    parser.add_argument("--scheduler", default=None, help="address of a running Dask scheduler, tcp://HOST:PORT")
+    parser.add_argument("--workers", type=int, default=None,
+                        help="local worker processes (default: one per core); with --scheduler: workers to wait for")
+    parser.add_argument("--set", dest="sets", action="append", default=[], metavar="SECTION.PARAM=VALUE",
+                        help="extra fixed parameter for every run (YAML value), e.g. plant.duration=60")
+    parser.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
+    args = parser.parse_args(argv)
+    try:
+        spec = load_campaign(args.campaign, extra_set=_parse_sets(args.sets))
+        if args.runs is not None and args.runs < 1:
+            msg = f"--runs {args.runs} must be >= 1"
+            raise ParameterError(msg)
+        out = args.out or Path("campaign_results") / spec.name
+        outcome = run_campaign(spec, out=out, runs=args.runs, scheduler=args.scheduler, workers=args.workers,
+                               plots=not args.no_plots)
+    except ParameterError as exc:
+        print(f"marine-campaign: {exc}", file=sys.stderr)
+        return 2
+    print((outcome.out / "summary.txt").read_text(), end="")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
