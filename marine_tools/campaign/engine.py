@@ -64,7 +64,9 @@ def open_client(scheduler: Any = None, workers: int | None = None) -> Iterator[A
         raise ValueError(msg)
     if scheduler is None:
         n = workers or os.cpu_count() or 1
-        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
+        # dashboard ":0": any free port (with None, distributed 2026.11 still binds its HTTP server to
+        # 8787 and warns when another cluster holds it)
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
                                host="127.0.0.1")
         try:
             with Client(cluster) as client:

@@ -22,6 +22,7 @@ run's error row): a diverged run is a failure, not a number.
 from __future__ import annotations
 
 import dataclasses
+import difflib
 import math
 import socket
 import time
@@ -158,8 +159,10 @@ def check_parameter(vehicle: str, scenario: str | Path, path: str) -> None:
     if name in base.get(section, {}) or any(spec.name == name for spec in declared):
         return
     known = sorted(set(base.get(section, {})) | {s.name for s in declared})
+    hint = (f"did you mean {difflib.get_close_matches(name, known, n=3)}?" if known
+            else f"the scenario has no section '{section}' (it has {sorted(base)})")
     msg = (f"parameter '{path}' is neither set by scenario {Path(scenario).name} nor declared by its "
-           f"'{section}' section (known there: {known or 'none: unknown section'})")
+           f"'{section}' section; {hint}")
     raise ParameterError(msg)
 
 

@@ -271,7 +271,10 @@ def parse_campaign(tree: Any, *, source: str = "<mapping>", base_dir: Path | Non
     )
     for method, (scenario, own) in methods.items():   # every parameter path must exist for the vehicle
         for path in (*spec.fixed, *own, *spec.apply):
-            runners.check_parameter(vehicle, scenario, path)
+            try:
+                runners.check_parameter(vehicle, scenario, path)
+            except ParameterError as exc:
+                _fail(source, f"method '{method}': {exc}")
     return spec
 
 
