@@ -21,7 +21,6 @@ run's error row): a diverged run is a failure, not a number.
 
 from __future__ import annotations
 
-import dataclasses
 import difflib
 import math
 import socket
@@ -187,9 +186,3 @@ def run_one(run: "Run") -> dict[str, Any]:
         raise evaluation.EvaluationError(msg)
     return {"metrics": kept, "wall_time": time.perf_counter() - start, "host": socket.gethostname()}
 
-
-def with_duration(run: "Run", duration: float) -> "Run":
-    """The same run with the plant's duration replaced (quick checks, benchmarks)."""
-    overrides = {k: dict(v) for k, v in run.overrides.items()}
-    overrides.setdefault("plant", {})["duration"] = duration
-    return dataclasses.replace(run, overrides=overrides)
