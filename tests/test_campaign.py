@@ -80,6 +80,7 @@ def _free_port() -> int:
     ({"random": {**SMALL["random"], "unused": {"uniform": [0, 1]}}}, "variable 'unused' is defined but no"),
     ({"metrics": ["mae_x", "rmse_x"]}, "unknown metrics ['rmse_x']"),
     ({"vehicle": "submarine"}, "vehicle 'submarine' is not one of"),
+    ({"methods": {"fttsmc": "xauv_case2", "smc": "rov5_smc"}}, "scenario rov5_smc is for vehicle 'rov5'"),
     ({"success": {"mae_x": {"under": 1}}}, "must be {below: number}"),
 ])
 def test_bad_campaigns_are_rejected_by_name(change, needle):
@@ -121,7 +122,7 @@ def test_draws_depend_only_on_seed_and_index():
 
 
 def test_plant_phase_knob_shifts_the_disturbance_and_defaults_to_seed_002():
-    from plant_sim_node.xauv_plant import XAUVPlantConfig
+    from marine_vehicles.xauv.plant import XAUVPlantConfig
     sections = runners.base_sections("xauv", plan_runs(_spec())[0].scenario)["plant"]
     nominal = XAUVPlantConfig.from_parameters(sections).disturbance
     shifted = XAUVPlantConfig.from_parameters({**sections, "disturbance.u.sin_phase": 0.5}).disturbance
@@ -282,6 +283,10 @@ def test_raising_and_diverging_runs_become_error_rows_with_rerunnable_scenarios(
         runners.run_one(rerun)
     assert f"{type(info.value).__name__}: {info.value}" == diverged["error"]
     assert not (tmp_path / "failing" / f"run_{good['run']:05d}_fttsmc.yaml").exists()
+    # --retry-errors runs the error rows again (and only those); their rows are replaced, not added
+    retried = run_campaign(spec, out=tmp_path, scheduler=external_cluster, plots=False, retry_errors=True)
+    assert sorted(retried.executed) == sorted(r["run"] for r in outcome.rows if r["error"])
+    assert _comparable(retried.rows) == _comparable(outcome.rows)
 
 
 def test_non_finite_metric_is_an_error(monkeypatch):

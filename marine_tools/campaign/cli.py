@@ -95,11 +95,13 @@ def _row(spec: CampaignSpec, run: Run, result: dict[str, Any] | RunError) -> dic
 
 
 def run_campaign(spec: CampaignSpec, *, out: Path, runs: int | None = None, scheduler: str | None = None,
-                 workers: int | None = None, plots: bool = True, stream: TextIO = sys.stderr) -> CampaignOutcome:
-    """Run the campaign's first ``runs`` runs that ``out`` does not hold yet; write summary and plots."""
+                 workers: int | None = None, plots: bool = True, retry_errors: bool = False,
+                 stream: TextIO = sys.stderr) -> CampaignOutcome:
+    """Run the campaign's first ``runs`` runs that ``out`` does not hold yet (with ``retry_errors``, also
+    those whose row is an error: a crash that was not the run's own fault); write summary and plots."""
     plan = plan_runs(spec, runs)
     table = ResultTable(out, columns=columns_for(spec.variables, spec.metrics), fingerprint=spec.fingerprint())
-    finished = table.finished
+    finished = table.finished - (table.errored if retry_errors else set())
     todo = [r for r in plan if r.index not in finished]
     resumed = len(plan) - len(todo)
     if resumed:
@@ -152,6 +154,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                         help="local worker processes (default: one per core); with --scheduler: workers to wait for")
     parser.add_argument("--set", dest="sets", action="append", default=[], metavar="SECTION.PARAM=VALUE",
                         help="extra fixed parameter for every run (YAML value), e.g. plant.duration=60")
+    parser.add_argument("--retry-errors", action="store_true",
+                        help="run again the runs whose row is an error (e.g. after fixing a setup problem)")
     parser.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
     args = parser.parse_args(argv)
     try:
@@ -161,7 +165,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             raise ParameterError(msg)
         out = args.out or Path("campaign_results") / spec.name
         outcome = run_campaign(spec, out=out, runs=args.runs, scheduler=args.scheduler, workers=args.workers,
-                               plots=not args.no_plots)
+                               plots=not args.no_plots, retry_errors=args.retry_errors)
     except ParameterError as exc:
         print(f"marine-campaign: {exc}", file=sys.stderr)
         return 2

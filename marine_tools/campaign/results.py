@@ -6,7 +6,8 @@ float), list-valued variables as JSON.  ``OUT/campaign.json`` holds the campaign
 columns: a directory holds one campaign, and a resumed run must be the same campaign (``--runs`` may
 differ).  Each row is flushed when written; on resume a torn last line (the process was killed while
 writing it) or a malformed row is dropped and that run is simply run again.  :meth:`ResultTable.close`
-rewrites the file sorted by run index, so the same campaign gives the same file whatever the number
+rewrites the file sorted by run index (a run written twice, e.g. re-run after an error, keeps its
+last row), so the same campaign gives the same file whatever the number
 of workers and the order of completion (``wall_time`` and ``host`` aside).
 """
 
@@ -119,6 +120,12 @@ class ResultTable:
     def finished(self) -> set[int]:
         """Run indices with a row."""
         return set(self.rows)
+
+    @property
+    def errored(self) -> set[int]:
+        """Run indices whose row holds an error."""
+        error = self.columns.index("error")
+        return {i for i, record in self.rows.items() if record[error]}
 
     def append(self, row: Mapping[str, Any]) -> None:
         """Write one run's row now (flushed)."""

@@ -69,7 +69,7 @@ def _xauv_load(path: Path) -> Sections:
 
 
 def _xauv_declared() -> Mapping[str, tuple[ParameterSpec, ...]]:
-    from plant_sim_node.xauv_plant import PLANT_PARAMETERS
+    from marine_vehicles.xauv.plant import PLANT_PARAMETERS
     return {"plant": PLANT_PARAMETERS}
 
 
@@ -100,7 +100,7 @@ def _rov5_declared() -> Mapping[str, tuple[ParameterSpec, ...]]:
     from controller_nodes.ndo import NDOConfig
     from controller_nodes.rov5_smc import ROV5ControllerConfig
     from guidance_node.rov5_reference import ROV5ReferenceConfig
-    from plant_sim_node.rov5_plant import ROV5PlantConfig
+    from marine_vehicles.rov5.plant import ROV5PlantConfig
     return {"plant": ROV5PlantConfig.PARAMETERS, "guidance": ROV5ReferenceConfig.PARAMETERS,
             "observer": NDOConfig.PARAMETERS, "controller": ROV5ControllerConfig.PARAMETERS}
 

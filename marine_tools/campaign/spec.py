@@ -45,7 +45,7 @@ import yaml
 
 from marine_msgs_py.errors import ParameterError
 from marine_tools.campaign import runners
-from marine_tools.scenario import find_scenario
+from marine_tools.scenario import find_scenario, load_scenario
 
 __all__ = ["CampaignSpec", "Distribution", "Run", "load_campaign", "parse_campaign", "plan_runs"]
 
@@ -136,7 +136,7 @@ class CampaignSpec:
         return json.dumps(self.raw, sort_keys=True, default=str)
 
 
-def _parse_methods(value: Any, base_dir: Path, source: str) -> dict[str, tuple[Path, Mapping[str, Any]]]:
+def _parse_methods(value: Any, vehicle: str, base_dir: Path, source: str) -> dict[str, tuple[Path, Mapping[str, Any]]]:
     if not isinstance(value, Mapping) or not value:
         _fail(source, "'methods' must map each method name to a scenario (name or file)")
     methods: dict[str, tuple[Path, Mapping[str, Any]]] = {}
@@ -152,6 +152,9 @@ def _parse_methods(value: Any, base_dir: Path, source: str) -> dict[str, tuple[P
             _fail(source, f"method '{method}': scenario {body!r} must be a name or a file")
         local = base_dir / body
         methods[str(method)] = (local.resolve() if local.is_file() else find_scenario(body), own)
+        named = load_scenario(methods[str(method)][0]).vehicle
+        if named != vehicle:
+            _fail(source, f"method '{method}': scenario {body} is for vehicle '{named}', the campaign for '{vehicle}'")
     return methods
 
 
@@ -220,7 +223,7 @@ def parse_campaign(tree: Any, *, source: str = "<mapping>", base_dir: Path | Non
         _fail(source, f"seed = {seed!r} must be an integer >= 0")
     if not isinstance(draws, int) or isinstance(draws, bool) or draws < 1:
         _fail(source, f"draws = {draws!r} must be an integer >= 1")
-    methods = _parse_methods(tree["methods"], base_dir or Path.cwd(), source)
+    methods = _parse_methods(tree["methods"], vehicle, base_dir or Path.cwd(), source)
     sections: dict[str, Mapping[str, Any]] = {"set": tree.get("set") or {}, "grid": tree.get("grid") or {},
                                               "random": tree.get("random") or {}, "apply": tree.get("apply") or {}}
     for key, value in sections.items():
