@@ -36,7 +36,7 @@ __all__ = ["CampaignOutcome", "main", "run_campaign"]
 def _duration(seconds: float) -> str:
     if not math.isfinite(seconds):
         return "?"
-    m, s = divmod(int(round(seconds)), 60)
+    m, s = divmod(round(seconds), 60)
     h, m = divmod(m, 60)
     return f"{h}h{m:02d}m" if h else f"{m}m{s:02d}s"
 
@@ -56,7 +56,7 @@ class Progress:
         self.done += 1
         self.new += 1
         self.errors += bool(row["error"])
-        value = row.get(self.spec.objective)
+        value: Any = row.get(self.spec.objective)
         if row["success"] and is_number(value) and (self.best is None or value < self.best[0]):
             self.best = (float(value), int(row["run"]), str(row["method"]))
         now = time.monotonic()

@@ -45,9 +45,9 @@ def ranking(rows: Sequence[Mapping[str, Any]], spec: CampaignSpec) -> dict[str, 
         if len(group) != len(methods):
             continue
 
-        def key(m: str) -> tuple[int, float]:
+        def key(m: str, group: Mapping[str, Mapping[str, Any]] = group) -> tuple[int, float]:
             row = group[m]
-            value = row.get(spec.objective)
+            value: Any = row.get(spec.objective)
             return (0, float(value)) if row["success"] and is_number(value) else (1, 0.0)
 
         order = sorted(methods, key=key)
@@ -64,7 +64,7 @@ def _failure_reason(row: Mapping[str, Any], spec: CampaignSpec) -> str:
         return str(row["error"])
     broken = []
     for metric, (op, bound) in spec.success.items():
-        value = row.get(metric)
+        value: Any = row.get(metric)
         if not is_number(value) or (value >= bound if op == "below" else value <= bound):
             broken.append(f"{metric} = {_fmt(value)} not {op} {bound:g}")
     return "; ".join(broken)
@@ -101,8 +101,8 @@ def format_summary(rows: Sequence[Mapping[str, Any]], spec: CampaignSpec, *, max
     failing = [r for r in rows if not r["success"]]
     lines.append(f"\nfailing runs: {len(failing)}" + (" (scenario files in failing/)" if failing else ""))
     for row in failing[:max_failures]:
-        values = ", ".join(f"{v} = {_fmt(row[v]) if is_number(row[v]) else row[v]}" for v in spec.variables)
-        lines.append(f"  run {row['run']} {row['method']} (draw {row['draw']}; {values}): "
+        drawn = ", ".join(f"{v} = {_fmt(row[v]) if is_number(row[v]) else row[v]}" for v in spec.variables)
+        lines.append(f"  run {row['run']} {row['method']} (draw {row['draw']}; {drawn}): "
                      f"{_failure_reason(row, spec)}")
     if len(failing) > max_failures:
         lines.append(f"  ... and {len(failing) - max_failures} more (results.csv, column 'success')")

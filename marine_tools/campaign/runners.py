@@ -165,7 +165,7 @@ def check_parameter(vehicle: str, scenario: str | Path, path: str) -> None:
     raise ParameterError(msg)
 
 
-def merged_sections(run: "Run") -> Sections:
+def merged_sections(run: Run) -> Sections:
     """The run's scenario: base sections with the run's overrides on top."""
     sections = base_sections(run.vehicle, run.scenario)
     for section, values in run.overrides.items():
@@ -173,7 +173,7 @@ def merged_sections(run: "Run") -> Sections:
     return sections
 
 
-def run_one(run: "Run") -> dict[str, Any]:
+def run_one(run: Run) -> dict[str, Any]:
     """Simulate one run -> ``{"metrics": {...}, "wall_time": s, "host": name}`` (runs on a worker).
 
     Raises whatever the run raises; EvaluationError if a kept metric is not finite."""
