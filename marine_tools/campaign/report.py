@@ -173,7 +173,11 @@ def plot_campaign(rows: Sequence[Mapping[str, Any]], spec: CampaignSpec, out: Pa
     plt.close(fig)
     variables = list(spec.random) or list(spec.grid)
     if variables:
-        fig, axes = plt.subplots(1, len(variables), figsize=(4.2 * len(variables), 3.4), squeeze=False)
+        cols = min(3, len(variables))
+        nrows = (len(variables) + cols - 1) // cols
+        fig, axes = plt.subplots(nrows, cols, figsize=(4.6 * cols, 3.2 * nrows), squeeze=False)
+        for ax in list(axes.flat)[len(variables):]:
+            ax.axis("off")
         for ax, var in zip(axes.flat, variables):
             for m in methods:
                 pts = [(r[var], r[spec.objective], r["run"]) for r in done
