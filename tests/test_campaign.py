@@ -75,7 +75,7 @@ def _free_port() -> int:
     ({"methods": {"fttsmc": {"scenario": "xauv_case2", "gains": {}}}}, "takes 'scenario' and optionally 'set'"),
     ({"random": {**SMALL["random"], "amplitude": {"gauss": [0, 1]}}}, "must be one of"),
     ({"apply": {**SMALL["apply"], "plant.disturbance.u.coeficient": {"scale": "amplitude"}}},
-     "parameter 'plant.disturbance.u.coeficient' is neither set"),
+     "parameter 'plant.disturbance.u.coeficient' is not declared by the 'plant' node"),
     ({"apply": {**SMALL["apply"], "plant.duration": "speed"}}, "uses 'speed'"),
     ({"random": {**SMALL["random"], "unused": {"uniform": [0, 1]}}}, "variable 'unused' is defined but no"),
     ({"metrics": ["mae_x", "rmse_x"]}, "unknown metrics ['rmse_x']"),
@@ -110,7 +110,7 @@ def test_draws_depend_only_on_seed_and_index():
                  apply={**SMALL["apply"], "plant.disturbance.v.sin_phase": "extra"})
     assert all(plan_runs(more)[i].variables["amplitude"] == full[i].variables["amplitude"] for i in range(6))
     # the overrides are the drawn values applied to the base scenario
-    base = runners.base_sections("xauv", full[2].scenario)["plant"]
+    base = runners.base_sections(full[2].scenario)["plant"]
     v = full[2].variables
     assert 0.5 <= v["amplitude"] <= 2.0
     assert full[2].overrides["plant"]["disturbance.u.coefficient"] == [base["disturbance.u.coefficient"][0]
@@ -123,7 +123,7 @@ def test_draws_depend_only_on_seed_and_index():
 
 def test_plant_phase_knob_shifts_the_disturbance_and_defaults_to_seed_002():
     from marine_vehicles.xauv.plant import XAUVPlantConfig
-    sections = runners.base_sections("xauv", plan_runs(_spec())[0].scenario)["plant"]
+    sections = runners.base_sections(plan_runs(_spec())[0].scenario)["plant"]
     nominal = XAUVPlantConfig.from_parameters(sections).disturbance
     shifted = XAUVPlantConfig.from_parameters({**sections, "disturbance.u.sin_phase": 0.5}).disturbance
     t, nu = 3.0, (1.2, 0.1, 0.0, 0.0, 0.0)
@@ -297,8 +297,7 @@ def test_non_finite_metric_is_an_error(monkeypatch):
         out = real.simulate(sections, window)
         return {**out, "mae_y": float("nan")}
 
-    monkeypatch.setitem(runners.VEHICLES, "xauv", runners.VehicleRunner(real.load, real.declared, simulate,
-                                                                        real.metrics))
+    monkeypatch.setitem(runners.VEHICLES, "xauv", runners.VehicleRunner(simulate, real.metrics))
     with pytest.raises(EvaluationError, match="non-finite metrics {'mae_y': nan}"):
         runners.run_one(run)
 

@@ -18,6 +18,7 @@ import numpy as np
 import yaml
 
 from marine_tools.campaign.results import is_number
+from marine_tools.campaign.runners import merged_scenario
 from marine_tools.campaign.spec import CampaignSpec, Run
 
 __all__ = ["PERCENTILES", "format_summary", "plot_campaign", "ranking", "write_failing_scenarios"]
@@ -109,30 +110,21 @@ def format_summary(rows: Sequence[Mapping[str, Any]], spec: CampaignSpec, *, max
     return "\n".join(lines)
 
 
-def _set_nested(tree: dict[str, Any], dotted: str, value: Any) -> None:
-    *parents, leaf = dotted.split(".")
-    for name in parents:
-        tree = tree.setdefault(name, {})
-    tree[leaf] = value
-
-
 def write_failing_scenarios(rows: Sequence[Mapping[str, Any]], runs: Mapping[int, Run], spec: CampaignSpec,
                             out: Path) -> list[Path]:
-    """For every failing row: ``out/failing/run_<index>_<method>.yaml``, the base scenario file with the
-    run's overrides written in (ROS params-file layout), which re-runs it with ``marine-run`` or the
-    in-process runner."""
+    """For every failing row: ``out/failing/run_<index>_<method>.yaml``, the run's scenario (base with the
+    run's overrides, :func:`~marine_tools.campaign.runners.merged_scenario`) in ROS params-file layout,
+    which re-runs it with ``marine-run`` or the in-process runner."""
     paths = []
     for row in rows:
         if row["success"] or row["run"] not in runs:
             continue
         run = runs[row["run"]]
-        tree = yaml.safe_load(Path(run.scenario).read_text())
-        for section, values in run.overrides.items():
-            params = tree.setdefault(section, {}).setdefault("ros__parameters", {})
-            for name, value in values.items():
-                _set_nested(params, name, value)
+        scenario = merged_scenario(run)
+        tree: dict[str, dict[str, Any]] = {section: {"ros__parameters": dict(body)}
+                                           for section, body in scenario.sections.items()}
         meta = tree["scenario"]["ros__parameters"]
-        meta["name"] = f"{meta.get('name', Path(run.scenario).stem)}_run{run.index}"
+        meta["name"] = scenario.name
         meta["description"] = f"campaign {spec.name} run {run.index} (draw {run.draw}, {run.method}): " \
                               f"{_failure_reason(row, spec)}"
         path = out / "failing" / f"run_{run.index:05d}_{run.method}.yaml"

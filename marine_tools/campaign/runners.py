@@ -1,9 +1,9 @@
 """One campaign run: base scenario + per-run overrides -> metrics, through the in-process runners.
 
-Everything vehicle-specific is the table :data:`VEHICLES` (one :class:`VehicleRunner` per vehicle:
-how to read a scenario into ``{section: {parameter: value}}``, which parameters each section
-declares, how to simulate and which metrics come out).  When the vehicle registry of
-``marine_tools`` arrives, each entry is re-pointed at it and nothing else changes.
+Scenarios are read and overridden with the one loader (``marine_tools.scenario``: ``load_scenario``,
+``Scenario.with_overrides``, which checks every name against the parameters the started nodes declare
+in the vehicle registry).  What stays vehicle-specific is the table :data:`VEHICLES`: how to simulate
+a scenario in process and which metrics come out (one :class:`VehicleRunner` per vehicle).
 
 Metrics (errors over the campaign's ``window``, effort over the whole run):
 
@@ -28,30 +28,27 @@ import time
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Callable, Mapping
+from typing import TYPE_CHECKING, Any, Callable
 
 import numpy as np
 
 from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.parameters import ParameterSpec
 from marine_tools import evaluation
+from marine_tools.scenario import Scenario, load_scenario, section_parameters
 
 if TYPE_CHECKING:
     from marine_tools.campaign.spec import Run
 
-__all__ = ["VEHICLES", "VehicleRunner", "base_sections", "check_parameter", "merged_sections", "run_one"]
+__all__ = ["VEHICLES", "VehicleRunner", "base_sections", "check_parameter", "merged_scenario", "run_one"]
 
-Sections = dict[str, dict[str, Any]]
 Window = tuple[float, float | None] | None
 
 
 @dataclass(frozen=True)
 class VehicleRunner:
-    """What the campaign needs of a vehicle."""
+    """What the campaign needs of a vehicle beyond the registry: an in-process run and its metrics."""
 
-    load: Callable[[Path], Sections]                        # scenario file -> flat sections
-    declared: Callable[[], Mapping[str, tuple[ParameterSpec, ...]]]   # section -> declared parameters
-    simulate: Callable[[Sections, Window], dict[str, float]]
+    simulate: Callable[[Scenario, Window], dict[str, float]]
     metrics: tuple[str, ...]
 
 
@@ -63,18 +60,9 @@ def _mask(t: np.ndarray, window: Window) -> np.ndarray:
 
 # --- seed 002 XAUV ---------------------------------------------------------------------------
 
-def _xauv_load(path: Path) -> Sections:
-    from marine_tools.xauv_loop import load_scenario
-    return load_scenario(path)
-
-
-def _xauv_declared() -> Mapping[str, tuple[ParameterSpec, ...]]:
-    from marine_vehicles.xauv.plant import PLANT_PARAMETERS
-    return {"plant": PLANT_PARAMETERS}
-
-
-def _xauv_simulate(sections: Sections, window: Window) -> dict[str, float]:
+def _xauv_simulate(scenario: Scenario, window: Window) -> dict[str, float]:
     from marine_tools.xauv_loop import XAUVLoop
+    sections = {section: scenario.parameters(section) for section in scenario.sections if section != "/**"}
     a = XAUVLoop(sections).run().arrays()
     t, e = a["t"], a["errors"][:, :3]
     mask = _mask(t, window)
@@ -90,29 +78,11 @@ def _xauv_simulate(sections: Sections, window: Window) -> dict[str, float]:
 
 # --- seed 004 five-DOF vehicle ---------------------------------------------------------------
 
-def _rov5_load(path: Path) -> Sections:
-    from marine_tools.rov5_loop import load_scenario
-    scenario = load_scenario(path)
-    return {name: dict(values) for name, values in scenario.sections.items()}
-
-
-def _rov5_declared() -> Mapping[str, tuple[ParameterSpec, ...]]:
-    from controller_nodes.ndo import NDOConfig
-    from controller_nodes.rov5_smc import ROV5ControllerConfig
-    from guidance_node.rov5_reference import ROV5ReferenceConfig
-    from marine_vehicles.rov5.plant import ROV5PlantConfig
-    return {"plant": ROV5PlantConfig.PARAMETERS, "guidance": ROV5ReferenceConfig.PARAMETERS,
-            "observer": NDOConfig.PARAMETERS, "controller": ROV5ControllerConfig.PARAMETERS}
-
-
 ROV5_CHANNELS = ("x", "y", "z", "theta", "psi")
 
 
-def _rov5_simulate(sections: Sections, window: Window) -> dict[str, float]:
-    from marine_tools.rov5_loop import ROV5Scenario, run_loop
-    meta = sections.get("scenario", {})
-    scenario = ROV5Scenario(str(meta.get("name", "")), str(meta.get("description", "")),
-                            tuple(meta.get("executables", ())), sections)
+def _rov5_simulate(scenario: Scenario, window: Window) -> dict[str, float]:
+    from marine_tools.rov5_loop import run_loop
     result = run_loop(scenario)
     t, e = result.t, result.error
     mask = _mask(t, window)
@@ -128,49 +98,47 @@ def _rov5_simulate(sections: Sections, window: Window) -> dict[str, float]:
 
 
 VEHICLES: dict[str, VehicleRunner] = {
-    "xauv": VehicleRunner(_xauv_load, _xauv_declared, _xauv_simulate, (
+    "xauv": VehicleRunner(_xauv_simulate, (
         "mae_x", "mae_y", "mae_z", "mae_sum", "max_position_error", "final_position_error", "fin_energy",
         "peak_thrust", "max_fin")),
-    "rov5": VehicleRunner(_rov5_load, _rov5_declared, _rov5_simulate, (
+    "rov5": VehicleRunner(_rov5_simulate, (
         *(f"rmse_{c}" for c in ROV5_CHANNELS), *(f"iae_{c}" for c in ROV5_CHANNELS), "rmse_position",
         "rmse_attitude", "peak_force", "peak_moment")),
 }
 
 
 @lru_cache(maxsize=32)
-def _cached_sections(vehicle: str, path: str) -> Sections:
-    return VEHICLES[vehicle].load(Path(path))
+def _base(path: str) -> Scenario:
+    return load_scenario(path)
 
 
-def base_sections(vehicle: str, scenario: str | Path) -> Sections:
-    """The base scenario's flat sections (a fresh copy: callers may change it)."""
-    return {k: dict(v) for k, v in _cached_sections(vehicle, str(scenario)).items()}
+def base_sections(scenario: str | Path) -> dict[str, dict[str, Any]]:
+    """The base scenario's flat parameters per section (a fresh copy: callers may change it)."""
+    base = _base(str(scenario))
+    return {section: base.parameters(section) for section in base.sections if section != "/**"}
 
 
-def check_parameter(vehicle: str, scenario: str | Path, path: str) -> None:
-    """ParameterError unless ``section.parameter`` is set by the scenario or declared by its section's core."""
+def check_parameter(scenario: str | Path, path: str) -> None:
+    """ParameterError unless ``section.parameter`` is set by the scenario or declared by its section's node."""
     if "." not in path:
         msg = f"parameter '{path}' must be written 'section.parameter' (e.g. plant.duration)"
         raise ParameterError(msg)
     section, name = path.split(".", 1)
-    base = base_sections(vehicle, scenario)
-    declared = VEHICLES[vehicle].declared().get(section, ())
-    if name in base.get(section, {}) or any(spec.name == name for spec in declared):
-        return
-    known = sorted(set(base.get(section, {})) | {s.name for s in declared})
-    hint = (f"did you mean {difflib.get_close_matches(name, known, n=3)}?" if known
-            else f"the scenario has no section '{section}' (it has {sorted(base)})")
-    msg = (f"parameter '{path}' is neither set by scenario {Path(scenario).name} nor declared by its "
-           f"'{section}' section; {hint}")
-    raise ParameterError(msg)
+    base = _base(str(scenario))
+    declared = section_parameters(base)
+    if section not in declared:
+        msg = f"parameter '{path}': scenario {base.path.name} starts no node of section '{section}' ({sorted(declared)})"
+        raise ParameterError(msg)
+    known = sorted(set(base.parameters(section)) | {s.name for s in declared[section]})
+    if name not in known:
+        msg = (f"parameter '{path}' is not declared by the '{section}' node of scenario {base.path.name}; "
+               f"did you mean {difflib.get_close_matches(name, known, n=3)}?")
+        raise ParameterError(msg)
 
 
-def merged_sections(run: Run) -> Sections:
-    """The run's scenario: base sections with the run's overrides on top."""
-    sections = base_sections(run.vehicle, run.scenario)
-    for section, values in run.overrides.items():
-        sections.setdefault(section, {}).update(values)
-    return sections
+def merged_scenario(run: Run) -> Scenario:
+    """The run's scenario: the base with the run's overrides on top (names checked by the loader)."""
+    return _base(run.scenario).with_overrides(run.overrides, name=f"{_base(run.scenario).name}_run{run.index}")
 
 
 def run_one(run: Run) -> dict[str, Any]:
@@ -178,11 +146,10 @@ def run_one(run: Run) -> dict[str, Any]:
 
     Raises whatever the run raises; EvaluationError if a kept metric is not finite."""
     start = time.perf_counter()
-    metrics = VEHICLES[run.vehicle].simulate(merged_sections(run), run.window)
+    metrics = VEHICLES[run.vehicle].simulate(merged_scenario(run), run.window)
     kept = {name: metrics[name] for name in run.metrics}
     bad = {name: value for name, value in kept.items() if not math.isfinite(value)}
     if bad:
         msg = f"non-finite metrics {bad}: the run diverged"
         raise evaluation.EvaluationError(msg)
     return {"metrics": kept, "wall_time": time.perf_counter() - start, "host": socket.gethostname()}
-

@@ -275,7 +275,7 @@ def parse_campaign(tree: Any, *, source: str = "<mapping>", base_dir: Path | Non
     for method, (scenario, own) in methods.items():   # every parameter path must exist for the vehicle
         for path in (*spec.fixed, *own, *spec.apply):
             try:
-                runners.check_parameter(vehicle, scenario, path)
+                runners.check_parameter(scenario, path)
             except ParameterError as exc:
                 _fail(source, f"method '{method}': {exc}")
     return spec
@@ -325,7 +325,7 @@ def _combine(op: str, base: Any, operand: Any, path: str) -> Any:
 
 def _overrides(spec: CampaignSpec, method: str, values: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
     scenario, own = spec.methods[method]
-    base = runners.base_sections(spec.vehicle, scenario)
+    base = runners.base_sections(scenario)
     out: dict[str, dict[str, Any]] = {}
 
     def put(path: str, value: Any) -> None:
