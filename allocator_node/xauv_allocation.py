@@ -38,16 +38,17 @@ Deviations and choices (seed 002 is silent on them):
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
-from marine_vehicles.xauv.description import FinGeometry, load_xauv_description
+from allocator_node.xauv_box_qp import solve_box_qp
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_scalar
 from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.stamps import StampOrder
 from marine_msgs_py.timeutil import ns_from_seconds
-from allocator_node.xauv_box_qp import solve_box_qp
+from marine_vehicles.xauv.description import FinGeometry, load_xauv_description
 from marine_vehicles.xauv.model import XAUVModel
 
 __all__ = [
@@ -61,11 +62,12 @@ _FINS = (0, 1, 2, 3)
 
 ALLOCATION_PARAMETERS: tuple[ParameterSpec, ...] = (
     vehicle_file_parameter("xauv.yaml", "fin geometry and limits"),
-    ParameterSpec("method", "optimal", "allocation method: 'optimal' (eq. (50)) or 'pseudo_inverse' (baselines, clipped)"),
+    ParameterSpec("method", "optimal", "allocation method: 'optimal' (eq. (50)) or 'pseudo_inverse' (baselines, clipped)",
+                  read_only=True),
     ParameterSpec("xi_min", 0.5, "eq. (51): weight of the torque error at zero tracking error", 0.0, 1.0),
     ParameterSpec("xi_max", 0.99, "eq. (51): weight of the torque error at large tracking error", 0.0, 1.0),
     ParameterSpec("varpi", 1.0, "eq. (51): growth rate of xi with the position error norm (1/m)", 0.0, 1e6),
-    ParameterSpec("control_period", 0.02, "dt (s) of the fin rate bound on the first call", 1e-4, 10.0),
+    ParameterSpec("control_period", 0.02, "dt (s) of the fin rate bound on the first call", 1e-4, 10.0, read_only=True),
     ParameterSpec("rate_limit", True, "intersect the fin rate bound rate_max * dt with the angle bound"),
     ParameterSpec("initial_fins", [0.0] * 4, "fin angles (rad) before the first call (rate bound origin)"),
 )
@@ -161,7 +163,7 @@ class XAUVAllocatorConfig:
     initial_fins: tuple[float, float, float, float]
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVAllocatorConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVAllocatorConfig:
         """Build from a flat parameter mapping; refuses invalid values naming the rule broken."""
         p = resolve_parameters(ALLOCATION_PARAMETERS, given)
         method = p["method"]

@@ -16,14 +16,21 @@ No rclpy here.
 from __future__ import annotations
 
 import math
-from typing import Any, Mapping, NamedTuple
+from collections.abc import Mapping
+from typing import Any, NamedTuple
 
 from controller_nodes.rov5_afsmc import AFSMCGains, AFSMCLaw
 from controller_nodes.rov5_ndob_bftsmc import BFTSMCGains, BFTSMCLaw
 from controller_nodes.rov5_smc import SMCGains, SMCLaw
 from controller_nodes.rov5_tracking import ROV5ControllerConfig, ROV5TrackingLaw
 from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter, vehicle_file_parameter
+from marine_msgs_py.parameters import (
+    ParameterSpec,
+    choose,
+    resolve_parameters,
+    vector_parameter,
+    vehicle_file_parameter,
+)
 from marine_vehicles.rov5.model import load_rov5_description
 
 __all__ = ["CONTROLLER_PARAMETERS", "LawSpec", "ROV5_LAWS", "controller_config", "law_spec", "make_controller"]
@@ -48,7 +55,7 @@ ROV5_LAWS: dict[str, LawSpec] = {
 #: Every parameter of the controller: the common ones, then each law's (once per gains class).
 CONTROLLER_PARAMETERS: tuple[ParameterSpec, ...] = (
     vehicle_file_parameter("rov5.yaml"),
-    ParameterSpec("method", "ndob_bftsmc", f"tracking law, one of {', '.join(ROV5_LAWS)}"),
+    ParameterSpec("method", "ndob_bftsmc", f"tracking law, one of {', '.join(ROV5_LAWS)}", read_only=True),
     ParameterSpec("max_wrench", [0.0] * 5, "|X| |Y| |Z| |M| |N| limits of the demanded wrench (N, N m); 0 = none"),
     *(spec for gains in dict.fromkeys(entry.gains_class for entry in ROV5_LAWS.values()) for spec in gains.PARAMETERS),
 )
@@ -56,11 +63,7 @@ CONTROLLER_PARAMETERS: tuple[ParameterSpec, ...] = (
 
 def law_spec(method: str) -> LawSpec:
     """Registry entry of ``method``; ParameterError naming the known methods otherwise."""
-    try:
-        return ROV5_LAWS[method]
-    except KeyError:
-        msg = f"parameter 'method' = {method!r} breaks the rule: one of {tuple(ROV5_LAWS)}"
-        raise ParameterError(msg) from None
+    return choose("method", method, ROV5_LAWS)
 
 
 def controller_config(given: Mapping[str, Any]) -> ROV5ControllerConfig:

@@ -22,7 +22,8 @@ real-time mode an input silent for ``input_timeout`` makes the node publish a ze
 from __future__ import annotations
 
 import sys
-from typing import Any, Mapping, Sequence
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 from geometry_msgs.msg import TwistStamped, WrenchStamped
 from nav_msgs.msg import Odometry
@@ -30,7 +31,10 @@ from nav_msgs.msg import Odometry
 from controller_nodes.contracts import ControlOutput, XAUVLaw
 from controller_nodes.xauv_laws import XAUV_LAWS, law_spec
 from marine_msgs_py.conversions import (
-    frd_from_twist_stamped, frd_from_wrench_stamped, wrench_stamped_from_frd, xauv_state_from_odometry,
+    frd_from_twist_stamped,
+    frd_from_wrench_stamped,
+    wrench_stamped_from_frd,
+    xauv_state_from_odometry,
 )
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.parameters import ParameterSpec
@@ -41,7 +45,8 @@ __all__ = ["NODE_PARAMETERS", "XAUVControllerNode", "main"]
 
 #: ``method``, then the time mode, watchdog, QoS depth and diagnostics cadence of :mod:`marine_msgs_py.sync_node`.
 NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("method", "fttsmc", f"dynamics law, one of {tuple(XAUV_LAWS)} (its gains are declared after it)"),
+    ParameterSpec("method", "fttsmc", f"dynamics law, one of {tuple(XAUV_LAWS)} (its gains are declared after it)",
+                  read_only=True),
     *SYNC_NODE_PARAMETERS,
 )
 
@@ -101,13 +106,15 @@ class XAUVControllerNode(SynchronizedNode):
         out = self.law.step(stamp_ns, state=values["odom"], command=values["command"], command_rates=values["rate"],
                             estimate_forces=values["estimate"])
         self.require_finite((out.thrust, out.tau_q, out.tau_r), "wrench")
-        self._pub.publish(wrench_stamped_from_frd(stamp_ns, (out.thrust, 0.0, 0.0), (0.0, out.tau_q, out.tau_r), serialized=True))
+        self._pub.publish(wrench_stamped_from_frd(stamp_ns, (out.thrust, 0.0, 0.0), (0.0, out.tau_q, out.tau_r),
+                                                  serialized=True))
         self.last_output = out
         return out
 
     def report(self, output: ControlOutput) -> None:
         flags = self.health.flags
-        flags["thrust"], flags["tau_q"], flags["tau_r"] = (f"{v:.6g}" for v in (output.thrust, output.tau_q, output.tau_r))
+        flags["thrust"], flags["tau_q"], flags["tau_r"] = (f"{v:.6g}"
+                                                           for v in (output.thrust, output.tau_q, output.tau_r))
 
     def publish_safe_output(self, stamp_ns: int) -> bool:
         """Zero thrust and zero moments (the allocator then holds the fins neutral)."""

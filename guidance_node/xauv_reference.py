@@ -21,8 +21,9 @@ No rclpy here.  The guidance node samples :meth:`XAUVReference.sample` at each o
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters, vector_parameter
@@ -33,7 +34,8 @@ __all__ = ["REFERENCE_PARAMETERS", "REFERENCE_TYPES", "XAUVReference", "XAUVRefe
 REFERENCE_TYPES = ("parametric", "path")
 
 REFERENCE_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("reference.type", "parametric", "reference kind: 'parametric' or 'path' (waypoints)"),
+    ParameterSpec("reference.type", "parametric", "reference kind: 'parametric' or 'path' (waypoints)",
+                  read_only=True),
     ParameterSpec("reference.origin", [0.0, 10.0, 20.0], "parametric: NED position at t = 0 (m)"),
     ParameterSpec("reference.velocity", [1.2, 0.0, 0.0], "parametric: constant NED velocity (m/s)"),
     ParameterSpec("reference.amplitude", [0.0, 0.0, 0.0], "parametric: sine amplitude per NED axis (m)"),
@@ -79,7 +81,7 @@ class XAUVReferenceConfig:
     path_start_time: float
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "XAUVReferenceConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVReferenceConfig:
         """Build from a flat parameter mapping; refuses invalid values naming the rule."""
         p = resolve_parameters(REFERENCE_PARAMETERS, given)
         kind = p["reference.type"]

@@ -13,7 +13,7 @@ them): the lock-step publishers use it, as it skips rclpy's message objects and 
 from __future__ import annotations
 
 import math
-from typing import Iterable, Sequence
+from collections.abc import Iterable, Sequence
 
 import numpy as np
 from builtin_interfaces.msg import Time
@@ -25,10 +25,10 @@ from sensor_msgs.msg import JointState
 from marine_msgs_py import cdr
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.frames import (
+    enu_to_ned,
     euler_from_quaternion,
     flu_to_frd,
     frd_to_flu,
-    enu_to_ned,
     ned_to_enu,
     quaternion_enu_flu_to_ned_frd,
     quaternion_from_euler,
@@ -40,11 +40,15 @@ from marine_msgs_py.topics import BODY_FRAME, WORLD_FRAME
 __all__ = [
     "check_covariance", "clock_from_ns", "frd_from_twist_stamped", "frd_from_wrench_stamped", "joint_state_from_values",
     "joint_values_from_message", "ned_from_odometry", "ned_from_reference",
-    "ned_from_reference_acceleration", "reference_messages_from_ned", "reference_odometry_from_ned", "ns_from_time", "odometry_from_ned",
+    "ned_from_reference_acceleration", "reference_messages_from_ned", "reference_odometry_from_ned", "ns_from_time",
+    "odometry_from_ned",
     "odometry_from_xauv_state", "time_from_ns", "twist_stamped_from_frd",
     "values_from_vector3_stamped", "vector3_stamped_from_values", "wrench_stamped_from_frd",
     "xauv_state_from_odometry",
 ]
+
+#: (x, y, z) of a vector in the frame a function names.
+Vec3 = tuple[float, float, float]
 
 QUATERNION_NORM_TOLERANCE = 1e-3
 #: Relative tolerance of the covariance checks (symmetry, smallest eigenvalue).
@@ -124,14 +128,13 @@ def odometry_from_ned(
                      frd_to_flu(linear_frd), frd_to_flu(angular_frd), serialized)
 
 
-def _odometry(stamp_ns: int, frame_id: str, child_frame_id: str, position: Sequence[float],
-              quaternion_wxyz: Sequence[float], linear: Sequence[float], angular: Sequence[float],
+def _odometry(stamp_ns: int, frame_id: str, child_frame_id: str, position: Vec3,
+              quaternion_wxyz: Sequence[float], linear: Vec3, angular: Vec3,
               serialized: bool) -> Odometry | bytes:
     """Odometry (or its CDR bytes) with the given ENU/FLU values and zero covariances."""
     qw, qx, qy, qz = quaternion_wxyz
     if serialized:
-        return cdr.encode_odometry(stamp_ns, frame_id, child_frame_id, tuple(position), (qx, qy, qz, qw),
-                                   tuple(linear), tuple(angular))
+        return cdr.encode_odometry(stamp_ns, frame_id, child_frame_id, position, (qx, qy, qz, qw), linear, angular)
     msg = Odometry()
     msg.header.stamp = time_from_ns(stamp_ns)
     msg.header.frame_id = frame_id
@@ -151,7 +154,7 @@ def ned_from_odometry(
     *,
     frame_id: str = WORLD_FRAME,
     child_frame_id: str = BODY_FRAME,
-) -> tuple[tuple[float, float, float], tuple[float, float, float], tuple[float, float, float], tuple[float, float, float]]:
+) -> tuple[Vec3, Vec3, Vec3, Vec3]:
     """(position NED, Euler zyx in NED, linear FRD, angular FRD) of a validated Odometry."""
     _check_frame(msg.header.frame_id, frame_id, "odometry")
     _check_frame(msg.child_frame_id, child_frame_id, "odometry child")

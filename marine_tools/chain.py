@@ -37,10 +37,21 @@ Bus = MutableMapping[str, Any]
 class Stage(Protocol):
     """One node's core in the chain."""
 
-    name: str
-    inputs: tuple[str, ...]         # topics of this step, written by the plant or an earlier stage
-    held_inputs: tuple[str, ...]    # topics read as they were at the previous step (lag-one)
-    outputs: tuple[str, ...]
+    @property
+    def name(self) -> str:
+        """The node's name (its scenario section)."""
+
+    @property
+    def inputs(self) -> tuple[str, ...]:
+        """Topics of this step, written by the plant or an earlier stage."""
+
+    @property
+    def held_inputs(self) -> tuple[str, ...]:
+        """Topics read as they were at the previous step (lag-one)."""
+
+    @property
+    def outputs(self) -> tuple[str, ...]:
+        """Topics this stage writes."""
 
     def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
         """Read this step's inputs from ``bus`` and the held ones from ``held``; write the outputs to ``bus``."""
@@ -49,9 +60,17 @@ class Stage(Protocol):
 class PlantStage(Protocol):
     """The plant in the chain: it owns the clock (integer-ns stamps of its control period)."""
 
-    name: str
-    outputs: tuple[str, ...]        # what it publishes at t_k
-    inputs: tuple[str, ...]         # the commands it applies over [t_k, t_k+1)
+    @property
+    def name(self) -> str:
+        """The plant node's name."""
+
+    @property
+    def outputs(self) -> tuple[str, ...]:
+        """What it publishes at t_k (or, like an applied wrench, when it applies the command of t_k)."""
+
+    @property
+    def inputs(self) -> tuple[str, ...]:
+        """The commands it applies over [t_k, t_k+1)."""
 
     @property
     def time_ns(self) -> int:
@@ -103,11 +122,11 @@ def order_stages(plant: PlantStage, stages: Sequence[Stage]) -> list[Stage]:
                 msg = f"chain: topic '{topic}' is written by both '{writers[topic]}' and '{stage.name}'"
                 raise ParameterError(msg)
             writers[topic] = stage.name
-    for stage in (*stages, plant):
-        held = getattr(stage, "held_inputs", ())
-        for topic in (*stage.inputs, *held):
+    readers: list[tuple[str, tuple[str, ...]]] = [(s.name, (*s.inputs, *s.held_inputs)) for s in stages]
+    for name, topics in (*readers, (plant.name, plant.inputs)):
+        for topic in topics:
             if topic not in writers:
-                msg = f"chain: '{stage.name}' reads '{topic}', which no stage writes (writers: {sorted(writers)})"
+                msg = f"chain: '{name}' reads '{topic}', which no stage writes (writers: {sorted(writers)})"
                 raise ParameterError(msg)
     done = set(plant.outputs)
     ordered: list[Stage] = []

@@ -23,9 +23,10 @@ import argparse
 import struct
 import sys
 import time
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Iterable, Mapping, Sequence
+from typing import Any
 
 from marine_bags import BagReader
 from marine_bags.errors import BagError
@@ -174,7 +175,8 @@ def main(argv: Iterable[str] | None = None) -> int:
     """``marine-play BAG [--rate R] [--topics ...] [--topic-map old=new ...]``."""
     parser = argparse.ArgumentParser(prog="marine-play", description=__doc__.split("\n\n")[0])
     parser.add_argument("bag", help="rosbag2 MCAP directory (or .mcap file)")
-    parser.add_argument("--rate", type=float, default=1.0, help="playback rate: sim seconds per wall second (default 1)")
+    parser.add_argument("--rate", type=float, default=1.0,
+                        help="playback rate: sim seconds per wall second (default 1)")
     parser.add_argument("--topics", nargs="+", default=None, help="only these topics (default: every recorded one)")
     parser.add_argument("--exclude", nargs="+", default=[], help="leave these topics out")
     parser.add_argument("--topic-map", nargs="+", default=[], metavar="OLD=NEW", help="publish OLD as NEW")

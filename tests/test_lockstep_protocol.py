@@ -7,7 +7,11 @@ import pytest
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.lockstep import CommandGate, InputSynchronizer
 from marine_msgs_py.parameters import (
-    ParameterSpec, flatten_parameters, resolve_parameters, unknown_parameters, vector_parameter,
+    ParameterSpec,
+    flatten_parameters,
+    resolve_parameters,
+    unknown_parameters,
+    vector_parameter,
 )
 from marine_msgs_py.stamps import StampOrder
 

@@ -19,8 +19,9 @@ import copy
 import math
 import subprocess
 import sys
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import pytest
 
@@ -29,6 +30,7 @@ rclpy = pytest.importorskip("rclpy")
 from geometry_msgs.msg import AccelStamped, TwistStamped, Vector3Stamped, WrenchStamped  # noqa: E402
 from nav_msgs.msg import Odometry  # noqa: E402
 from nav_msgs.msg import Path as PathMsg  # noqa: E402
+from rclpy.context import Context  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 from rclpy.serialization import serialize_message  # noqa: E402
 from sensor_msgs.msg import JointState  # noqa: E402
@@ -43,15 +45,30 @@ from guidance_node.rov5_reference_node import ROV5ReferenceNode  # noqa: E402
 from guidance_node.xauv_guidance_node import XAUVGuidanceNode  # noqa: E402
 from marine_bags.recorder_node import RecorderNode  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
-    joint_state_from_values, ns_from_time, odometry_from_xauv_state, reference_messages_from_ned, time_from_ns,
-    twist_stamped_from_frd, vector3_stamped_from_values, wrench_stamped_from_frd,
+    joint_state_from_values,
+    ns_from_time,
+    odometry_from_xauv_state,
+    reference_messages_from_ned,
+    time_from_ns,
+    twist_stamped_from_frd,
+    vector3_stamped_from_values,
+    wrench_stamped_from_frd,
 )
 from marine_msgs_py.errors import ParameterError  # noqa: E402
 from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.rov5_messages import wrench_message_from_5  # noqa: E402
 from marine_msgs_py.topics import (  # noqa: E402
-    ACTUATORS_APPLIED, ACTUATORS_COMMAND, DISTURBANCE_ESTIMATE, DISTURBANCE_KINEMATIC_ESTIMATE, GUIDANCE_COMMAND,
-    GUIDANCE_COMMAND_RATE, ODOM, REFERENCE, REFERENCE_ACCELERATION, WRENCH_APPLIED, WRENCH_COMMAND,
+    ACTUATORS_APPLIED,
+    ACTUATORS_COMMAND,
+    DISTURBANCE_ESTIMATE,
+    DISTURBANCE_KINEMATIC_ESTIMATE,
+    GUIDANCE_COMMAND,
+    GUIDANCE_COMMAND_RATE,
+    ODOM,
+    REFERENCE,
+    REFERENCE_ACCELERATION,
+    WRENCH_APPLIED,
+    WRENCH_COMMAND,
 )
 from marine_tools import rov5_loop, xauv_loop  # noqa: E402
 from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402
@@ -390,7 +407,7 @@ def test_plant_bad_commands(context, cls):
         subs = callbacks(node)
         topic = ACTUATORS_COMMAND if cls is XAUVPlantNode else WRENCH_COMMAND
         cases = dict(faults_for(good))
-        for kind, fault in cases.items():
+        for fault in cases.values():
             bad = copy.deepcopy(good)
             fault(bad)
             subs[topic](bad)

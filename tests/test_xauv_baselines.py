@@ -16,12 +16,16 @@ import yaml
 from controller_nodes.xauv_backstepping import XAUVBackstepping, XAUVBacksteppingConfig
 from controller_nodes.xauv_baseline_common import RateErrorIntegral, actuator_limits, winding_up
 from controller_nodes.xauv_fuzzy_pid import (
-    XAUVFuzzyPID, XAUVFuzzyPIDConfig, load_rule_base, rule_base_from_mapping, triangle,
+    XAUVFuzzyPID,
+    XAUVFuzzyPIDConfig,
+    load_rule_base,
+    rule_base_from_mapping,
+    triangle,
 )
 from controller_nodes.xauv_ismc import XAUVISMC, XAUVISMCConfig
 from controller_nodes.xauv_laws import XAUV_LAWS, make_law
-from marine_vehicles.xauv.description import load_xauv_description
 from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_vehicles.xauv.description import load_xauv_description
 from marine_vehicles.xauv.model import XAUVModel
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -359,3 +363,16 @@ def test_compare_reads_a_recorded_bag_and_replays_its_sliding_surfaces():
     for run in (proposed, ismc):
         assert run.surfaces is not None and run.surfaces.shape == (run.t.size, 3)
         assert np.all(np.isfinite(run.surfaces[1:]))
+
+
+def test_compare_inprocess_records_the_laws_sliding_surfaces():
+    """The in-process front end wraps the law the chain steps: one (s_u, s_q, s_r) per control step,
+    equal to the bag front end's replay of the same law on the golden Case 2 bag."""
+    from pathlib import Path
+
+    from marine_tools.compare_cli import run_from_bag, run_inprocess
+    ours = run_inprocess(Path(__file__).resolve().parents[1] / "scenarios" / "xauv_case2.yaml", duration=2.0)
+    assert ours.surfaces is not None and ours.surfaces.shape == (ours.t.size, 3) and ours.t.size == 100
+    bag = run_from_bag(Path(__file__).resolve().parents[1] / "bags" / "xauv_case2")
+    assert bag.surfaces is not None
+    np.testing.assert_array_equal(ours.surfaces[1:], bag.surfaces[1:100])

@@ -127,7 +127,8 @@ def check_parameter(scenario: str | Path, path: str) -> None:
     base = _base(str(scenario))
     declared = section_parameters(base)
     if section not in declared:
-        msg = f"parameter '{path}': scenario {base.path.name} starts no node of section '{section}' ({sorted(declared)})"
+        msg = (f"parameter '{path}': scenario {base.path.name} starts no node of section '{section}' "
+               f"(its sections: {sorted(declared)})")
         raise ParameterError(msg)
     known = sorted(set(base.parameters(section)) | {s.name for s in declared[section]})
     if name not in known:
