@@ -56,13 +56,17 @@ class Progress:
         self.done += 1
         self.new += 1
         self.errors += bool(row["error"])
-        value: Any = row.get(self.spec.objective)
-        if row["success"] and is_number(value) and (self.best is None or value < self.best[0]):
-            self.best = (float(value), int(row["run"]), str(row["method"]))
+        self.consider(row)
         now = time.monotonic()
         if self.tty or now - self.last_print >= 5.0 or self.done == self.total:
             self.last_print = now
             self.show()
+
+    def consider(self, row: dict[str, Any]) -> None:
+        """Keep ``row`` as the best so far if it succeeded with a lower objective."""
+        value: Any = row.get(self.spec.objective)
+        if row["success"] and is_number(value) and (self.best is None or value < self.best[0]):
+            self.best = (float(value), int(row["run"]), str(row["method"]))
 
     def show(self) -> None:
         elapsed = time.monotonic() - self.start
@@ -107,6 +111,10 @@ def run_campaign(spec: CampaignSpec, *, out: Path, runs: int | None = None, sche
     if resumed:
         stream.write(f"resuming {out}: {resumed} of {len(plan)} runs already done, {len(todo)} to run\n")
     progress = Progress(spec, len(plan), resumed, stream)
+    wanted, pending = {r.index for r in plan}, {r.index for r in todo}
+    for row in read_rows(table.path):             # the best so far includes the resumed rows
+        if row["run"] in wanted and row["run"] not in pending:
+            progress.consider(row)
     executed: list[int] = []
 
     def on_result(i: int, result: dict[str, Any] | RunError) -> None:
@@ -122,7 +130,6 @@ def run_campaign(spec: CampaignSpec, *, out: Path, runs: int | None = None, sche
         table.close()
     if progress.tty:
         stream.write("\n")
-    wanted = {r.index for r in plan}
     rows = [r for r in read_rows(table.path) if r["run"] in wanted]
     summary = report.format_summary(rows, spec)
     (out / "summary.txt").write_text(summary + "\n")

@@ -90,7 +90,7 @@ class ResultTable:
             meta_path.write_text(json.dumps(meta, indent=1))
         self.rows: dict[int, list[str]] = self._read_complete_rows()
         self._rewrite(sorted(self.rows))
-        self._file = open(self.path, "a", newline="")   # noqa: SIM115 - open for the table's lifetime
+        self._file = open(self.path, "a", newline="")   # kept open for the table's lifetime
         self._writer = csv.writer(self._file)
 
     def _read_complete_rows(self) -> dict[int, list[str]]:
