@@ -1,0 +1,179 @@
+"""Plant core of the UVMS (seed 003 eq. (7), SPEC 8.5): ``derivative(t, x, u, params)`` + fixed-step RK4.
+
+State x (model order, :data:`STATE_NAMES`): [x, y, theta0, theta1, theta2, and their rates].
+Input u: actuator efforts [thruster1, thruster2, thruster3 (N), joint1, joint2 (N m)], limited on
+the command itself and held over the control period (zero-order hold).  The disturbance of
+SPEC 8.5, d(t) = A sin(w (t - t0)) on every generalized coordinate, enters eq. (7) as printed:
+M q_ddot = tau + Q_hydro - C q_dot - g - d(t).  Time is an integer count of nanoseconds.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Callable, Mapping, Sequence
+
+import numpy as np
+
+from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.mathutils import finite_vector
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.timeutil import ns_from_seconds
+from marine_vehicles.uvms.description import COORDINATE_NAMES, UVMSDescription, load_uvms_description, model_from_paper
+from marine_vehicles.uvms.model import VARIANTS, UVMSModel
+
+__all__ = [
+    "PLANT_PARAMETERS", "STATE_NAMES", "UVMSDisturbance", "UVMSPlant", "UVMSPlantConfig", "UVMSPlantParams",
+    "derivative", "rk4_step",
+]
+
+#: Names of the state vector entries, model order.
+STATE_NAMES = (*COORDINATE_NAMES, *(f"{n}_dot" for n in COORDINATE_NAMES))
+POSITION = slice(0, 5)
+VELOCITY = slice(5, 10)
+
+PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
+    vehicle_file_parameter("uvms.yaml"),
+    ParameterSpec("variant", "physical", "'physical' (buoyancy, drag, neutral ballast) or 'replica' (gravity only)"),
+    ParameterSpec("control_period", 0.001, "control period (s): the command is held over it", 1e-5, 1.0),
+    ParameterSpec("integration_step", 0.001, "RK4 step (s); must divide the control period", 1e-6, 1.0),
+    ParameterSpec("duration", 10.0, "simulated time (s)", 0.0, 1e6),
+    ParameterSpec("initial_position", [math.pi / 6, math.pi / 4, math.pi / 6, 0.05, 0.05],
+                  "paper order [theta0 theta1 theta2 (rad) x y (m)] (SPEC 8.5 set-point case)"),
+    ParameterSpec("initial_velocity", [0.0] * 5, "paper order rates (rad/s, m/s)"),
+    ParameterSpec("max_thrust", 500.0, "|T_i| limit per thruster (N); 0 = no limit", 0.0, 1e9),
+    ParameterSpec("max_joint_torque", 20.0, "|tau_i| limit per joint (N m); 0 = no limit", 0.0, 1e9),
+    ParameterSpec("disturbance.amplitude", 0.5, "A of d(t) = A sin(w (t - t0)) on every coordinate (N, N m)"),
+    ParameterSpec("disturbance.frequency", math.pi / 20.0, "w of d(t) (rad/s)", 0.0, 1e6),
+    ParameterSpec("disturbance.delay", 20.0, "t0 of d(t) (s)", -1e6, 1e6),
+)
+
+
+@dataclass(frozen=True)
+class UVMSDisturbance:
+    """d(t) = A sin(w (t - t0)) on every generalized coordinate (SPEC 8.5's reading of the OCR)."""
+
+    amplitude: float
+    frequency: float
+    delay: float
+
+    def at(self, t: float) -> float:
+        """d(t), the same on all five coordinates."""
+        return self.amplitude * math.sin(self.frequency * (t - self.delay))
+
+
+@dataclass(frozen=True)
+class UVMSPlantParams:
+    """What :func:`derivative` needs: the true model and the disturbance."""
+
+    model: UVMSModel
+    disturbance: UVMSDisturbance
+
+
+def derivative(t: float, x: np.ndarray, u: np.ndarray, params: UVMSPlantParams) -> np.ndarray:
+    """x_dot of eq. (7) for actuator efforts ``u`` (already limited)."""
+    q, v = x[POSITION], x[VELOCITY]
+    model = params.model
+    tau = model.description.generalized_force(float(q[2]), u) - params.disturbance.at(t)
+    out = np.empty(10)
+    out[POSITION] = v
+    out[VELOCITY] = model.forward_dynamics(q, v, tau)
+    return out
+
+
+Derivative = Callable[[float, np.ndarray, np.ndarray, Any], np.ndarray]
+
+
+def rk4_step(f: Derivative, t: float, x: np.ndarray, u: np.ndarray, h: float, params: Any) -> np.ndarray:
+    """One classical RK4 step with ``u`` held (the signature of marine_vehicles.integration.rk4_step)."""
+    k1 = f(t, x, u, params)
+    k2 = f(t + 0.5 * h, x + (0.5 * h) * k1, u, params)
+    k3 = f(t + 0.5 * h, x + (0.5 * h) * k2, u, params)
+    k4 = f(t + h, x + h * k3, u, params)
+    return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+
+
+def _five(p: Mapping[str, Any], name: str) -> np.ndarray:
+    value = p[name]
+    if len(value) != 5:
+        msg = f"parameter '{name}' has {len(value)} values, expected 5 (paper order theta0 theta1 theta2 x y)"
+        raise ParameterError(msg)
+    return np.array(value, dtype=float)
+
+
+@dataclass(frozen=True)
+class UVMSPlantConfig:
+    """Validated plant parameters (limits 0 = unlimited, stored as inf)."""
+
+    description: UVMSDescription
+    variant: str
+    control_period_ns: int
+    substeps: int
+    duration_ns: int
+    initial_state: np.ndarray          # model order, 10 values
+    limits: np.ndarray                 # actuator order, 5 values
+    disturbance: UVMSDisturbance
+
+    PARAMETERS = PLANT_PARAMETERS
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> "UVMSPlantConfig":
+        """From a flat parameter mapping (ParameterError naming the broken rule)."""
+        p = resolve_parameters(PLANT_PARAMETERS, given)
+        if p["variant"] not in VARIANTS:
+            msg = f"parameter 'variant' = {p['variant']!r} breaks the rule variant in {VARIANTS}"
+            raise ParameterError(msg)
+        period_ns = ns_from_seconds(p["control_period"])
+        step_ns = ns_from_seconds(p["integration_step"])
+        if step_ns <= 0 or period_ns % step_ns != 0:
+            msg = f"parameter 'integration_step' = {p['integration_step']} must divide 'control_period' = {p['control_period']}"
+            raise ParameterError(msg)
+        description = load_uvms_description(p["vehicle_file"] or None)
+        thrust = p["max_thrust"] or math.inf
+        joint = p["max_joint_torque"] or math.inf
+        state = np.concatenate((model_from_paper(_five(p, "initial_position")), model_from_paper(_five(p, "initial_velocity"))))
+        return cls(
+            description=description, variant=p["variant"], control_period_ns=period_ns,
+            substeps=period_ns // step_ns, duration_ns=ns_from_seconds(p["duration"]), initial_state=state,
+            limits=np.array([thrust] * 3 + [joint] * 2),
+            disturbance=UVMSDisturbance(p["disturbance.amplitude"], p["disturbance.frequency"], p["disturbance.delay"]),
+        )
+
+
+class UVMSPlant:
+    """The true plant: clips the command, holds it over one control period, RK4 substeps."""
+
+    def __init__(self, config: UVMSPlantConfig) -> None:
+        self.config = config
+        self.params = UVMSPlantParams(UVMSModel(config.description, variant=config.variant), config.disturbance)
+        self.state = config.initial_state.copy()
+        self.applied = np.zeros(5)
+        self._step = 0
+        self._h = config.control_period_ns * 1e-9 / config.substeps
+
+    @property
+    def time_ns(self) -> int:
+        """Sim time of the current state (integer ns)."""
+        return self._step * self.config.control_period_ns
+
+    @property
+    def finished(self) -> bool:
+        """True once the scenario duration is reached."""
+        return self.time_ns >= self.config.duration_ns
+
+    def limit(self, command: Sequence[float]) -> np.ndarray:
+        """The command clipped to the actuator limits (MessageRejected on NaN/Inf or a wrong size)."""
+        u = np.array(finite_vector("actuator command", command, 5))
+        return np.clip(u, -self.config.limits, self.config.limits)
+
+    def step(self, command: Sequence[float]) -> np.ndarray:
+        """Apply ``command`` (limited) over [t_k, t_k+1); return the new state (model order)."""
+        u = self.limit(command)
+        t = self.time_ns * 1e-9
+        x = self.state
+        for i in range(self.config.substeps):
+            x = rk4_step(derivative, t + i * self._h, x, u, self._h, self.params)
+        self.state = x
+        self.applied = u
+        self._step += 1
+        return x
