@@ -137,43 +137,42 @@ class UVMSModel:
         self._strip_weight = np.array(weight)
         self._buoyancy = tuple(self.scale * d.water_density * b.volume * d.gravity for b in d.bodies)
         self._centre_x = tuple(b.com_x for b in d.bodies)
+        if self._centre_x[0] != 0.0:
+            msg = "vehicle description: the base box must be centred on the base frame"
+            raise ParameterError(msg)
         self._arms = (d.joint1_offset, d.link_lengths[0])
 
-    def body_frames(self, q: Sequence[float], v: Sequence[float]) -> list[tuple[float, ...]]:
-        """Per body (base, link 1, link 2): (cos phi, sin phi, o_x, o_y, v_ox, v_oy, w), world frame."""
-        x, y, t0, t1, t2 = (float(a) for a in q)
-        xd, yd, w0, w1, w2 = (float(a) for a in v)
-        phis = (t0, t0 + t1, t0 + t1 + t2)
-        rates = (w0, w0 + w1, w0 + w1 + w2)
-        frames = []
-        ox, oy, vx, vy = x, y, xd, yd
-        for b in range(3):
-            c, s = math.cos(phis[b]), math.sin(phis[b])
-            frames.append((c, s, ox, oy, vx, vy, rates[b]))
-            if b < 2:
-                arm = self._arms[b]
-                ox, oy = ox + arm * c, oy + arm * s
-                vx, vy = vx - rates[b] * arm * s, vy + rates[b] * arm * c
-        return frames
+    def hydro_forces(self, q: Sequence[float], v: Sequence[float]) -> np.ndarray:
+        """Q_hydro = buoyancy + strip-theory drag as generalized forces (zeros for ``replica``).
 
-    def hydro_forces(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-        """Q_hydro = buoyancy + strip-theory drag as generalized forces (zeros for ``replica``)."""
+        Written out for the three bodies in plain floats around one vectorised pass over the strips
+        (numpy's per-call overhead, not arithmetic, dominates a call of this size).
+        """
         if self.variant == "replica":
             return np.zeros(5)
-        frames = self.body_frames(q, v)
-        rates = [c * vx + s * vy for c, s, _, _, vx, vy, _ in frames]
-        rates += [c * vy - s * vx for c, s, _, _, vx, vy, _ in frames]
-        rates += [f[6] for f in frames]
+        x, y, t0, t1, t2 = q.tolist() if isinstance(q, np.ndarray) else q
+        xd, yd, w0, w1, w2 = v.tolist() if isinstance(v, np.ndarray) else v
+        l0, l1 = self._arms
+        p1, p2 = t0 + t1, t0 + t1 + t2
+        r1, r2 = w0 + w1, w0 + w1 + w2
+        c0, s0, c1, s1, c2, s2 = math.cos(t0), math.sin(t0), math.cos(p1), math.sin(p1), math.cos(p2), math.sin(p2)
+        d1x, d1y = l0 * c0, l0 * s0                    # o1 - o0
+        d2x, d2y = l1 * c1, l1 * s1                    # o2 - o1
+        v1x, v1y = xd - w0 * d1y, yd + w0 * d1x        # origin velocities
+        v2x, v2y = v1x - r1 * d2y, v1y + r1 * d2x
+        rates = (c0 * xd + s0 * yd, c1 * v1x + s1 * v1y, c2 * v2x + s2 * v2y,
+                 c0 * yd - s0 * xd, c1 * v1y - s1 * v1x, c2 * v2y - s2 * v2x, w0, r1, r2)
         vn = self._strip_select @ rates
-        local = (self._strip_resultant @ (self._strip_weight * np.abs(vn) * vn)).tolist()
-        forces = []                                  # world force and moment about the body origin
-        for b, (c, s, *_rest) in enumerate(frames):
-            fx_l, fy_l, moment = local[b], local[3 + b], local[6 + b]
-            up = self._buoyancy[b]
-            forces.append((c * fx_l - s * fy_l, s * fx_l + c * fy_l + up, moment + self._centre_x[b] * c * up))
-        out = [sum(f[0] for f in forces), sum(f[1] for f in forces), 0.0, 0.0, 0.0]
-        for j in range(3):                           # moment about joint j's axis of the bodies it moves
-            oxj, oyj = frames[j][2], frames[j][3]
-            out[2 + j] = sum(m + (frames[b][2] - oxj) * fy - (frames[b][3] - oyj) * fx
-                             for b, (fx, fy, m) in enumerate(forces) if b >= j)
-        return np.array(out)
+        fx0, fx1, fx2, fy0, fy1, fy2, m0, m1, m2 = (self._strip_resultant @ (self._strip_weight * np.abs(vn) * vn)).tolist()
+        b0, b1, b2 = self._buoyancy
+        _, a1, a2 = self._centre_x
+        # world forces (buoyancy up at the box centres) and moments about each body origin
+        f0x, f0y = c0 * fx0 - s0 * fy0, s0 * fx0 + c0 * fy0 + b0
+        f1x, f1y = c1 * fx1 - s1 * fy1, s1 * fx1 + c1 * fy1 + b1
+        f2x, f2y = c2 * fx2 - s2 * fy2, s2 * fx2 + c2 * fy2 + b2
+        m1 += a1 * c1 * b1
+        m2 += a2 * c2 * b2
+        q2 = m2
+        q1 = m1 + q2 + d2x * f2y - d2y * f2x
+        q0 = m0 + q1 + d1x * (f1y + f2y) - d1y * (f1x + f2x)
+        return np.array((f0x + f1x + f2x, f0y + f1y + f2y, q0, q1, q2))

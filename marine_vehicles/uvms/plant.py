@@ -16,7 +16,7 @@ from typing import Any, Callable, Mapping, Sequence
 import numpy as np
 
 from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.mathutils import finite_vector
+from marine_msgs_py.arrays import finite_array
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_vehicles.uvms.description import COORDINATE_NAMES, UVMSDescription, load_uvms_description, model_from_paper
@@ -163,7 +163,7 @@ class UVMSPlant:
 
     def limit(self, command: Sequence[float]) -> np.ndarray:
         """The command clipped to the actuator limits (MessageRejected on NaN/Inf or a wrong size)."""
-        u = np.array(finite_vector("actuator command", command, 5))
+        u = finite_array("actuator command", command, 5)
         return np.clip(u, -self.config.limits, self.config.limits)
 
     def step(self, command: Sequence[float]) -> np.ndarray:
