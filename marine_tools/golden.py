@@ -35,8 +35,16 @@ DURATIONS = {"xauv_": 6.0, "rov5_": 2.0}
 
 
 def golden_scenarios() -> list[str]:
-    """Every shipped scenario (``scenarios/*.yaml``)."""
-    return sorted(p.stem for p in SCENARIOS_DIR.glob("*.yaml"))
+    """Every shipped scenario (``scenarios/*.yaml``) that starts nodes (non-empty ``scenario.executables``;
+    a scenario that runs only in process, such as the UVMS ones until their nodes exist, has no bag)."""
+    import yaml
+
+    names = []
+    for path in sorted(SCENARIOS_DIR.glob("*.yaml")):
+        meta = (yaml.safe_load(path.read_text()) or {}).get("scenario", {}).get("ros__parameters", {}) or {}
+        if meta.get("executables", True):
+            names.append(path.stem)
+    return names
 
 
 def golden_duration(name: str) -> float:

@@ -1,0 +1,215 @@
+"""In-process closed loop of seed 003: reference + law + allocator + plant, chained without DDS.
+
+Per control step k, in lock-step order (SPEC 4): the plant's state at t_k, the reference sample
+at t_k, the law's generalized force, the allocator's efforts (limited; the remainder reported),
+then the plant integrates the efforts (limited again on the command) over [t_k, t_k+1).  The run
+also accumulates the SPEC 8.5 GA cost J = int (e^T eta e + u^T gamma u) dt (rectangle rule at the
+control period, e = q_d - q, u = the applied efforts) and stops early, flagged ``diverged``, when
+the state leaves the sane region (non-finite, |e| > ``divergence_error``).
+
+Scenario sections: ``scenario`` (name, description, executables), ``plant``, ``guidance``,
+``controller`` (``method`` + the law's parameters), ``allocator``.  The scenario's
+control_period / variant / limits must agree between sections (checked).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+import yaml
+
+from allocator_node.uvms_allocation import UVMSAllocator, UVMSAllocatorConfig
+from controller_nodes.uvms_laws import law_spec, make_law
+from guidance_node.uvms_reference import UVMSReference, UVMSReferenceConfig
+from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.parameters import ParameterSpec, flatten_parameters, resolve_parameters, unknown_parameters
+from marine_tools.scenario import find_scenario
+from marine_vehicles.uvms.plant import UVMSPlant, UVMSPlantConfig
+
+__all__ = ["COST_PARAMETERS", "UVMSResult", "UVMSScenario", "load_scenario", "main", "run_loop", "scenario_from_mapping"]
+
+#: The cost weights of SPEC 8.5 (the exponents are lost in the OCR) and the divergence guard.
+COST_PARAMETERS: tuple[ParameterSpec, ...] = (
+    ParameterSpec("cost.error_weight", 1e3, "eta of J (eta I on e^T e)", 0.0, 1e12),
+    ParameterSpec("cost.effort_weight", 1e-6, "gamma of J (gamma I on u^T u)", 0.0, 1e12),
+    ParameterSpec("cost.divergence_error", 50.0, "|e_i| (m, rad) beyond which the run counts as diverged", 1e-3, 1e9),
+)
+
+_SECTIONS = ("plant", "guidance", "controller", "allocator")
+
+
+@dataclass(frozen=True)
+class UVMSScenario:
+    """A parsed scenario: name, description and per-node flat parameters."""
+
+    name: str
+    description: str
+    sections: Mapping[str, Mapping[str, Any]]
+
+    @property
+    def method(self) -> str:
+        """The controller's ``method``."""
+        return str(self.sections["controller"].get("method", "msismc"))
+
+    def with_overrides(self, node: str, values: Mapping[str, Any]) -> "UVMSScenario":
+        """A copy with ``values`` merged into section ``node`` (GA candidates, shorter horizons)."""
+        sections = {k: dict(v) for k, v in self.sections.items()}
+        sections.setdefault(node, {}).update(values)
+        return UVMSScenario(self.name, self.description, sections)
+
+
+def scenario_from_mapping(tree: Mapping[str, Any], *, source: str = "<mapping>") -> UVMSScenario:
+    """Validate a params-file tree (unknown parameter names and inconsistent sections are refused)."""
+    sections: dict[str, dict[str, Any]] = {}
+    for node, body in tree.items():
+        if not isinstance(body, Mapping) or "ros__parameters" not in body:
+            msg = f"scenario {source}: section '{node}' has no 'ros__parameters'"
+            raise ParameterError(msg)
+        sections[node] = flatten_parameters(body["ros__parameters"] or {})
+    meta = sections.get("scenario", {})
+    if "name" not in meta:
+        msg = f"scenario {source}: 'scenario.ros__parameters.name' is missing"
+        raise ParameterError(msg)
+    for node in _SECTIONS:
+        sections.setdefault(node, {})
+    method = str(sections["controller"].get("method", "msismc"))
+    specs = {
+        "plant": UVMSPlantConfig.PARAMETERS,
+        "guidance": UVMSReferenceConfig.PARAMETERS,
+        "controller": (*law_spec(method).parameters, ParameterSpec("method", "msismc", "law")),
+        "allocator": UVMSAllocatorConfig.PARAMETERS,
+    }
+    for node, node_specs in specs.items():
+        extra = unknown_parameters(sections[node], node_specs)
+        if extra:
+            msg = f"scenario {source}: section '{node}' has unknown parameters {extra}"
+            raise ParameterError(msg)
+    extra = unknown_parameters(meta, COST_PARAMETERS, ignored=("name", "description", "executables"))
+    if extra:
+        msg = f"scenario {source}: section 'scenario' has unknown parameters {extra}"
+        raise ParameterError(msg)
+    return UVMSScenario(str(meta["name"]), str(meta.get("description", "")), sections)
+
+
+def load_scenario(name_or_path: str | Path) -> UVMSScenario:
+    """Load a scenario by name (``uvms_setpoint``) or file and validate it."""
+    p = find_scenario(name_or_path)
+    tree = yaml.safe_load(p.read_text())
+    if not isinstance(tree, Mapping):
+        msg = f"scenario '{p}' is not a mapping"
+        raise ParameterError(msg)
+    return scenario_from_mapping(tree, source=str(p))
+
+
+@dataclass
+class UVMSResult:
+    """Recorded samples of one run (rows at the stamps t_k, model order) and the GA cost."""
+
+    scenario: str
+    method: str
+    t: np.ndarray               # (n,) s
+    position: np.ndarray        # (n, 5) q
+    velocity: np.ndarray        # (n, 5)
+    reference: np.ndarray       # (n, 5) q_d
+    demand: np.ndarray          # (n, 5) generalized force of the law
+    efforts: np.ndarray         # (n, 5) allocated (and applied) efforts, actuator order
+    unallocated: np.ndarray     # (n, 5) generalized force the limits refused
+    surface: np.ndarray         # (n, 5) sliding surfaces
+    limits: np.ndarray          # (5,) actuator limits (inf = none)
+    cost: float
+    diverged: bool
+
+    @property
+    def error(self) -> np.ndarray:
+        """e = q_d - q (model order)."""
+        return self.reference - self.position
+
+
+def _check_consistent(s: UVMSScenario, plant: UVMSPlantConfig) -> None:
+    ctrl = s.sections["controller"]
+    if "control_period" in ctrl and abs(float(ctrl["control_period"]) - plant.control_period_ns * 1e-9) > 1e-15:
+        msg = f"scenario {s.name}: controller.control_period = {ctrl['control_period']} differs from the plant's"
+        raise ParameterError(msg)
+    if ctrl.get("variant", "physical") != plant.variant:
+        msg = f"scenario {s.name}: controller.variant = {ctrl.get('variant')!r} differs from plant.variant = {plant.variant!r}"
+        raise ParameterError(msg)
+
+
+def run_loop(scenario: UVMSScenario, *, duration: float | None = None, record: bool = True) -> UVMSResult:
+    """Run the scenario in process; ``duration`` (s) overrides the plant's; ``record=False`` keeps only the cost."""
+    plant_params = dict(scenario.sections["plant"])
+    if duration is not None:
+        plant_params["duration"] = duration
+    plant_cfg = UVMSPlantConfig.from_parameters(plant_params)
+    _check_consistent(scenario, plant_cfg)
+    plant = UVMSPlant(plant_cfg)
+    reference = UVMSReference(UVMSReferenceConfig.from_parameters(scenario.sections["guidance"]))
+    law = make_law(scenario.method, {"control_period": plant_cfg.control_period_ns * 1e-9, **scenario.sections["controller"]})
+    allocator = UVMSAllocator(UVMSAllocatorConfig.from_parameters(scenario.sections["allocator"]))
+    cost_p = resolve_parameters(COST_PARAMETERS, scenario.sections.get("scenario", {}))
+    eta, gamma, bound = cost_p["cost.error_weight"], cost_p["cost.effort_weight"], cost_p["cost.divergence_error"]
+    dt = plant_cfg.control_period_ns * 1e-9
+
+    n = int(math.ceil(plant_cfg.duration_ns / plant_cfg.control_period_ns)) + 1
+    rows = n if record else 1
+    rec = {k: np.zeros((rows, 5)) for k in ("position", "velocity", "reference", "demand", "efforts", "unallocated", "surface")}
+    t = np.zeros(rows)
+    cost = 0.0
+    diverged = False
+    k = 0
+    while True:
+        stamp = plant.time_ns
+        x = plant.state
+        ref = reference.step(stamp)
+        e = ref.position - x[0:5]
+        if not (np.all(np.isfinite(x)) and np.max(np.abs(e)) <= bound):
+            diverged = True
+            break
+        out = law.step(stamp, position=x[0:5], velocity=x[5:10], reference_position=ref.position,
+                       reference_velocity=ref.velocity, reference_acceleration=ref.acceleration)
+        alloc = allocator.allocate(theta0=float(x[2]), tau=out.tau)
+        r = k if record else 0
+        t[r] = stamp * 1e-9
+        rec["position"][r] = x[0:5]
+        rec["velocity"][r] = x[5:10]
+        rec["reference"][r] = ref.position
+        rec["demand"][r] = out.tau
+        rec["efforts"][r] = alloc.efforts
+        rec["unallocated"][r] = alloc.unallocated
+        rec["surface"][r] = out.surface
+        if plant.finished or k == n - 1:
+            break
+        applied = plant.limit(alloc.efforts)
+        cost += dt * (eta * float(e @ e) + gamma * float(applied @ applied))
+        plant.step(applied)
+        k += 1
+    m = k + 1 if record else 1
+    return UVMSResult(scenario=scenario.name, method=scenario.method, t=t[:m],
+                      limits=plant_cfg.limits.copy(), cost=cost, diverged=diverged,
+                      **{key: value[:m] for key, value in rec.items()})
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Console entry: run one UVMS scenario in process, print its metrics, optionally plot."""
+    from marine_tools.uvms_evaluation import evaluate, format_metrics, plot_result
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("scenario", help="scenario file or name (uvms_setpoint, uvms_track, ..._smc, ...)")
+    parser.add_argument("--duration", type=float, default=None, help="override the run length (s)")
+    parser.add_argument("--plot", type=Path, default=None, help="write PNG plots with this path prefix")
+    args = parser.parse_args(argv)
+    result = run_loop(load_scenario(args.scenario), duration=args.duration)
+    print(format_metrics(result, evaluate(result)))
+    if args.plot is not None:
+        for path in plot_result(result, args.plot):
+            print(f"wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

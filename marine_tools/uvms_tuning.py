@@ -1,0 +1,245 @@
+"""GA gain tuning of the UVMS laws (seed 003 section 4, SPEC 8.5 and 8.6) with DEAP.
+
+Cost (SPEC 8.5): J = int (e^T eta e + u^T gamma u) dt, eta = 1e3 I, gamma = 1e-6 I, over a horizon
+>= 10 s of the scenario (15 % mismatch, disturbance and actuator limits as in the scenario); a run
+that diverges costs 1e9 (1 + the fraction of the horizon it did not reach).
+
+Genes (each in [0, 1], decoded log-uniformly between the bounds of :data:`GENES`), one set for the
+three angles and one for x, y (128 evaluations cannot tune 25 free gains):
+
+* MS-ISMC: Kd = 1 (s, rho and phi scale together with Kd, so Kd is not a free gain), Kp = 2 zeta
+  omega and Ki = omega^2 (surface dynamics e_ddot + 2 zeta omega e_dot + omega^2 e = 0), rho, and
+  the boundary-layer rate rho / phi, bounded by 0.5 / dt (the rule dt rho / phi <= 0.5);
+* SMC: lambda, K, and the rate K / phi with the same bound.
+rho and K share their bounds, so the two laws get the same reaching authority and one budget.
+
+The population is evaluated through ``evaluate(fn, items) -> list`` (default: a serial map), so
+``marine_tools.campaign.engine.evaluate_many`` plugs in unchanged; ``fn`` is :func:`uvms_cost`
+bound with ``functools.partial`` (picklable), items are gene lists.  DEAP's operators draw from
+Python's ``random``; it is seeded once per run, so a run is repeatable for a given
+population order (a serial or order-preserving parallel map).
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import functools
+import math
+import random
+import shlex
+import sys
+import time
+from dataclasses import dataclass, field
+from multiprocessing import get_context
+from pathlib import Path
+from typing import Any, Callable, Iterable, Sequence
+
+import yaml
+
+from marine_msgs_py.errors import ParameterError
+from marine_tools.uvms_loop import UVMSScenario, load_scenario, run_loop
+from marine_vehicles.uvms.description import PAPER_COORDINATE_NAMES
+
+__all__ = ["GENES", "GAResult", "decode_genes", "run_ga", "serial_map", "uvms_cost", "main"]
+
+DIVERGED_COST = 1e9
+
+#: Per method: (gene name, low, high); every gene is decoded log-uniformly. ``rate`` highs are
+#: replaced by 0.5 / dt of the scenario.
+GENES: dict[str, tuple[tuple[str, float, float], ...]] = {
+    "msismc": (("omega", 0.5, 20.0), ("zeta", 0.4, 2.0), ("rho", 0.5, 200.0), ("rate", 5.0, 500.0)),
+    "smc": (("lambda", 0.5, 20.0), ("k", 0.5, 200.0), ("rate", 5.0, 500.0)),
+}
+GROUPS = (("angles", (0, 1, 2)), ("positions", (3, 4)))   # indices in the paper's order
+
+
+def _bounds(method: str, control_period: float) -> list[tuple[str, float, float]]:
+    if method not in GENES:
+        msg = f"parameter 'method' = {method!r} breaks the rule method in {tuple(GENES)}"
+        raise ParameterError(msg)
+    out = []
+    for group, _ in GROUPS:
+        for name, low, high in GENES[method]:
+            if name == "rate":
+                high = min(high, 0.5 / control_period)
+            out.append((f"{group}.{name}", low, high))
+    return out
+
+
+def decode_genes(genes: Sequence[float], *, method: str, control_period: float) -> dict[str, list[float]]:
+    """Genes in [0, 1] -> the law's gain parameters (paper order), e.g. ``{'msismc.kp': [...], ...}``."""
+    bounds = _bounds(method, control_period)
+    if len(genes) != len(bounds):
+        msg = f"{method} takes {len(bounds)} genes ({[b[0] for b in bounds]}), got {len(genes)}"
+        raise ParameterError(msg)
+    values: dict[str, float] = {}
+    for g, (name, low, high) in zip(genes, bounds):
+        u = min(max(float(g), 0.0), 1.0)
+        values[name] = math.exp(math.log(low) + u * (math.log(high) - math.log(low)))
+    gains: dict[str, list[float]] = {}
+    keys = ("kp", "ki", "kd", "rho", "phi") if method == "msismc" else ("lambda", "k", "phi")
+    for key in keys:
+        gains[f"{method}.{key}"] = [0.0] * 5
+    for group, indices in GROUPS:
+        v = {name.split(".")[1]: x for name, x in values.items() if name.startswith(group + ".")}
+        if method == "msismc":
+            per = {"kp": 2.0 * v["zeta"] * v["omega"], "ki": v["omega"] ** 2, "kd": 1.0, "rho": v["rho"],
+                   "phi": v["rho"] / v["rate"]}
+        else:
+            per = {"lambda": v["lambda"], "k": v["k"], "phi": v["k"] / v["rate"]}
+        for key, x in per.items():
+            for i in indices:
+                gains[f"{method}.{key}"][i] = x
+    return gains
+
+
+@functools.lru_cache(maxsize=8)
+def _scenario(name: str) -> UVMSScenario:
+    return load_scenario(name)
+
+
+def uvms_cost(gains_vector: Sequence[float], *, method: str, scenario: str, horizon: float = 10.0) -> float:
+    """SPEC 8.5 cost J of genes ``gains_vector`` (in [0, 1], see :func:`decode_genes`) for ``method``
+    on ``scenario`` (name or path) over ``horizon`` seconds.  Top-level and picklable for campaign engines."""
+    base = _scenario(str(scenario))
+    period = float(base.sections["plant"].get("control_period", 0.001))
+    gains = decode_genes(gains_vector, method=method, control_period=period)
+    controller = {k: v for k, v in base.sections["controller"].items() if not k.startswith(("msismc.", "smc."))}
+    s = UVMSScenario(base.name, base.description, {**base.sections, "controller": {**controller, "method": method, **gains}})
+    result = run_loop(s, duration=horizon, record=False)
+    if result.diverged:
+        return DIVERGED_COST * (1.0 + max(0.0, 1.0 - float(result.t[-1]) / horizon))
+    return result.cost
+
+
+def serial_map(fn: Callable[[Any], float], items: Iterable[Any]) -> list[float]:
+    """The default evaluator: ``[fn(x) for x in items]``."""
+    return [fn(x) for x in items]
+
+
+@dataclass
+class GAResult:
+    """Outcome of one GA run."""
+
+    method: str
+    scenario: str
+    seed: int
+    population: int
+    generations: int
+    horizon: float
+    best_genes: list[float]
+    best_cost: float
+    gains: dict[str, list[float]]
+    evaluations: int
+    wall_time: float
+    history: list[float] = field(default_factory=list)     # best cost after each generation
+
+
+def run_ga(*, method: str, scenario: str, population: int = 16, generations: int = 8, seed: int = 3,
+           horizon: float = 10.0, evaluate: Callable[[Callable[[Any], float], list[Any]], list[float]] = serial_map,
+           log: Callable[[str], None] | None = None) -> GAResult:
+    """A real-coded GA (DEAP): tournament selection, SBX crossover, polynomial mutation, elitism."""
+    from deap import base, creator, tools
+
+    if not hasattr(creator, "UVMSFitness"):
+        creator.create("UVMSFitness", base.Fitness, weights=(-1.0,))
+        creator.create("UVMSIndividual", list, fitness=creator.UVMSFitness)
+    period = float(_scenario(str(scenario)).sections["plant"].get("control_period", 0.001))
+    n_genes = len(_bounds(method, period))
+    random.seed(seed)
+    fn = functools.partial(uvms_cost, method=method, scenario=scenario, horizon=horizon)
+    started = time.perf_counter()
+    pop = [creator.UVMSIndividual(random.random() for _ in range(n_genes)) for _ in range(population)]
+    evaluations = 0
+    history: list[float] = []
+    best_genes: list[float] = []
+    best_cost = math.inf
+    for gen in range(generations + 1):
+        fresh = [ind for ind in pop if not ind.fitness.valid]
+        for ind, cost in zip(fresh, evaluate(fn, [list(ind) for ind in fresh])):
+            ind.fitness.values = (float(cost),)
+        evaluations += len(fresh)
+        leader = min(pop, key=lambda ind: ind.fitness.values[0])
+        if leader.fitness.values[0] < best_cost:
+            best_genes, best_cost = list(leader), leader.fitness.values[0]
+        history.append(best_cost)
+        if log is not None:
+            log(f"{method} gen {gen}: best J = {best_cost:.6g} ({evaluations} evaluations, "
+                f"{time.perf_counter() - started:.0f} s)")
+        if gen == generations:
+            break
+        offspring = [copy.deepcopy(ind) for ind in tools.selTournament(pop, population - 1, tournsize=3)]
+        for a, b in zip(offspring[::2], offspring[1::2]):
+            if random.random() < 0.9:
+                tools.cxSimulatedBinaryBounded(a, b, eta=15.0, low=0.0, up=1.0)
+                del a.fitness.values, b.fitness.values
+        for ind in offspring:
+            before = list(ind)
+            tools.mutPolynomialBounded(ind, eta=20.0, low=0.0, up=1.0, indpb=1.0 / n_genes)
+            if list(ind) != before and ind.fitness.valid:
+                del ind.fitness.values
+        pop = [copy.deepcopy(leader), *offspring]     # elitism: the generation's best survives
+    return GAResult(method=method, scenario=str(scenario), seed=seed, population=population, generations=generations,
+                    horizon=horizon, best_genes=best_genes, best_cost=best_cost,
+                    gains=decode_genes(best_genes, method=method, control_period=period), evaluations=evaluations,
+                    wall_time=time.perf_counter() - started, history=history)
+
+
+def process_pool_map(workers: int) -> Callable[[Callable[[Any], float], list[Any]], list[float]]:
+    """An order-preserving local process-pool evaluator (until the campaign engine is merged)."""
+    def evaluate(fn: Callable[[Any], float], items: list[Any]) -> list[float]:
+        with get_context("spawn").Pool(workers) as pool:
+            return pool.map(fn, items)
+    return evaluate
+
+
+def write_gains(path: Path, result: GAResult, command: str) -> None:
+    """Replace the law's gains in scenario file ``path`` and record seed, cost and command line in comments."""
+    tree = yaml.safe_load(path.read_text())
+    controller = tree["controller"]["ros__parameters"]
+    controller["method"] = result.method
+    controller[result.method] = {k.split(".", 1)[1]: [float(f"{x:.6g}") for x in v] for k, v in result.gains.items()}
+    header = [line for line in path.read_text().splitlines() if line.startswith("#") and not line.startswith("# GA")]
+    bounds = ", ".join(f"{n} [{lo:g}, {hi:g}]" for n, lo, hi in _bounds(result.method, float(
+        tree["plant"]["ros__parameters"].get("control_period", 0.001))))
+    ga = [
+        f"# GA-tuned ({result.method}): DEAP, population {result.population} x {result.generations} generations, "
+        f"seed {result.seed}, horizon {result.horizon:g} s, {result.evaluations} evaluations, "
+        f"wall {result.wall_time:.0f} s; best J = {result.best_cost:.6g}",
+        f"# GA bounds (log-uniform genes per group angles/positions): {bounds}",
+        f"# GA command: {command}",
+        f"# GA genes: {[round(g, 6) for g in result.best_genes]}",
+        f"# gains in the paper's order {list(PAPER_COORDINATE_NAMES)}",
+    ]
+    path.write_text("\n".join(header + ga) + "\n" + yaml.safe_dump(tree, sort_keys=False, default_flow_style=None))
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Console entry: tune one law on one scenario and optionally write the gains into scenario files."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--method", required=True, choices=sorted(GENES))
+    parser.add_argument("--scenario", required=True, help="scenario the cost runs (name or path)")
+    parser.add_argument("--population", type=int, default=16)
+    parser.add_argument("--generations", type=int, default=8)
+    parser.add_argument("--seed", type=int, default=3)
+    parser.add_argument("--horizon", type=float, default=10.0)
+    parser.add_argument("--workers", type=int, default=1, help="local processes (1 = serial map)")
+    parser.add_argument("--write", type=Path, nargs="*", default=[], help="scenario files to receive the tuned gains")
+    args = parser.parse_args(argv)
+    if args.horizon < 10.0:
+        parser.error("SPEC 8.5: the horizon must be >= 10 s")
+    evaluate = serial_map if args.workers <= 1 else process_pool_map(args.workers)
+    result = run_ga(method=args.method, scenario=args.scenario, population=args.population,
+                    generations=args.generations, seed=args.seed, horizon=args.horizon, evaluate=evaluate,
+                    log=lambda text: print(text, flush=True))
+    print(f"best J = {result.best_cost:.6g}; gains {result.gains}; wall {result.wall_time:.1f} s")
+    command = "python -m marine_tools.uvms_tuning " + " ".join(shlex.quote(a) for a in (argv if argv is not None else sys.argv[1:]))
+    for path in args.write:
+        write_gains(path, result, command)
+        print(f"wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,42 @@
+# Seed 003 section 5.3 (SPEC 8.5): the paper's trajectory [cos pi t, sin pi t, 1 - cos pi t, sin pi t, cos pi t]
+# (paper order) time-scaled by 1/4 (t -> t/4, 40 s, peak base speed 0.79 m/s) on the physical plant; the paper's
+# speed needs about 1.7 kN of drag force, beyond the 500 N thrusters (see uvms_track_paper_speed).
+scenario:
+  ros__parameters:
+    name: uvms_track
+    description: "MS-ISMC tracking of the 1/4 time-scaled paper curve (gains GA-tuned on uvms_setpoint)"
+    executables: []
+plant:
+  ros__parameters:
+    variant: physical
+    control_period: 0.002
+    integration_step: 0.002
+    duration: 40.0
+    initial_position: [0.5235987755982988, 0.7853981633974483, 0.5235987755982988, 0.05, 0.05]
+    initial_velocity: [0.0, 0.0, 0.0, 0.0, 0.0]
+    max_thrust: 500.0
+    max_joint_torque: 20.0
+    disturbance: {amplitude: 0.5, frequency: 0.15707963267948966, delay: 20.0}
+guidance:
+  ros__parameters:
+    offset: [0.0, 0.0, 1.0, 0.0, 0.0]
+    sin_amplitude: [0.0, 1.0, 0.0, 1.0, 0.0]
+    cos_amplitude: [1.0, 0.0, -1.0, 0.0, 1.0]
+    frequency: 3.141592653589793
+    time_scale: 0.25
+controller:
+  ros__parameters:
+    method: msismc
+    variant: physical
+    nominal_scale: 0.85
+    control_period: 0.002
+    msismc:
+      kp: [24.0, 24.0, 24.0, 24.0, 24.0]
+      ki: [144.0, 144.0, 144.0, 144.0, 144.0]
+      kd: [1.0, 1.0, 1.0, 1.0, 1.0]
+      rho: [5.0, 5.0, 5.0, 5.0, 5.0]
+      phi: [0.05, 0.05, 0.05, 0.05, 0.05]
+allocator:
+  ros__parameters:
+    max_thrust: 500.0
+    max_joint_torque: 20.0
