@@ -24,6 +24,8 @@ from __future__ import annotations
 
 import argparse
 import copy
+import dataclasses
+import json
 import functools
 import math
 import random
@@ -138,8 +140,11 @@ class GAResult:
 
 def run_ga(*, method: str, scenario: str, population: int = 16, generations: int = 8, seed: int = 3,
            horizon: float = 10.0, evaluate: Callable[[Callable[[Any], float], list[Any]], list[float]] = serial_map,
-           log: Callable[[str], None] | None = None) -> GAResult:
-    """A real-coded GA (DEAP): tournament selection, SBX crossover, polynomial mutation, elitism."""
+           log: Callable[[str], None] | None = None, checkpoint: Path | None = None) -> GAResult:
+    """A real-coded GA (DEAP): tournament selection, SBX crossover, polynomial mutation, elitism.
+
+    ``checkpoint``: a JSON file rewritten after every generation with the result so far, so a run
+    stopped early still yields its best gains (``--from-checkpoint``)."""
     from deap import base, creator, tools
 
     if not hasattr(creator, "UVMSFitness"):
@@ -164,6 +169,12 @@ def run_ga(*, method: str, scenario: str, population: int = 16, generations: int
         if leader.fitness.values[0] < best_cost:
             best_genes, best_cost = list(leader), leader.fitness.values[0]
         history.append(best_cost)
+        if checkpoint is not None:
+            so_far = GAResult(method=method, scenario=str(scenario), seed=seed, population=population, generations=gen,
+                              horizon=horizon, best_genes=best_genes, best_cost=best_cost,
+                              gains=decode_genes(best_genes, method=method, control_period=period),
+                              evaluations=evaluations, wall_time=time.perf_counter() - started, history=history)
+            checkpoint.write_text(json.dumps(dataclasses.asdict(so_far), indent=1))
         if log is not None:
             log(f"{method} gen {gen}: best J = {best_cost:.6g} ({evaluations} evaluations, "
                 f"{time.perf_counter() - started:.0f} s)")
@@ -226,13 +237,25 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--horizon", type=float, default=10.0)
     parser.add_argument("--workers", type=int, default=1, help="local processes (1 = serial map)")
     parser.add_argument("--write", type=Path, nargs="*", default=[], help="scenario files to receive the tuned gains")
+    parser.add_argument("--checkpoint", type=Path, default=None, help="JSON file rewritten after every generation")
+    parser.add_argument("--from-checkpoint", type=Path, default=None,
+                        help="do not run: write the gains of this checkpoint (a run stopped early) into --write")
     args = parser.parse_args(argv)
+    if args.from_checkpoint is not None:
+        result = GAResult(**json.loads(args.from_checkpoint.read_text()))
+        command = (f"python -m marine_tools.uvms_tuning --method {result.method} --scenario {result.scenario} "
+                   f"--population {result.population} --generations {result.generations} --seed {result.seed} "
+                   f"--horizon {result.horizon:g} (stopped after generation {result.generations})")
+        for path in args.write:
+            write_gains(path, result, command)
+            print(f"wrote {path}")
+        return 0
     if args.horizon < 10.0:
         parser.error("SPEC 8.5: the horizon must be >= 10 s")
     evaluate = serial_map if args.workers <= 1 else process_pool_map(args.workers)
     result = run_ga(method=args.method, scenario=args.scenario, population=args.population,
                     generations=args.generations, seed=args.seed, horizon=args.horizon, evaluate=evaluate,
-                    log=lambda text: print(text, flush=True))
+                    log=lambda text: print(text, flush=True), checkpoint=args.checkpoint)
     print(f"best J = {result.best_cost:.6g}; gains {result.gains}; wall {result.wall_time:.1f} s")
     command = "python -m marine_tools.uvms_tuning " + " ".join(shlex.quote(a) for a in (argv if argv is not None else sys.argv[1:]))
     for path in args.write:

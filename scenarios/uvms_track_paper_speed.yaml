@@ -1,0 +1,43 @@
+# Seed 003 section 5.3 (SPEC 8.5) at the paper's speed: [cos pi t, sin pi t, 1 - cos pi t, sin pi t, cos pi t]
+# (paper order), base circling at pi m/s, on the REPLICA plant (gravity only, no drag or buoyancy) with the
+# actuator limits lifted (0 = none): the physical plant's drag (about 1.7 kN) and the 500 N thrusters forbid it.
+# Put beside the paper's Fig. 9-13; uvms_track is the physical-plant case.
+scenario:
+  ros__parameters:
+    name: uvms_track_paper_speed
+    description: "MS-ISMC tracking of the paper curve at the paper speed (pi m/s) on the replica plant, limits lifted (gains of uvms_setpoint)"
+    executables: []
+plant:
+  ros__parameters:
+    variant: replica
+    control_period: 0.002
+    integration_step: 0.002
+    duration: 10.0
+    initial_position: [0.5235987755982988, 0.7853981633974483, 0.5235987755982988, 0.05, 0.05]
+    initial_velocity: [0.0, 0.0, 0.0, 0.0, 0.0]
+    max_thrust: 0.0
+    max_joint_torque: 0.0
+    disturbance: {amplitude: 0.5, frequency: 0.15707963267948966, delay: 20.0}
+guidance:
+  ros__parameters:
+    offset: [0.0, 0.0, 1.0, 0.0, 0.0]
+    sin_amplitude: [0.0, 1.0, 0.0, 1.0, 0.0]
+    cos_amplitude: [1.0, 0.0, -1.0, 0.0, 1.0]
+    frequency: 3.141592653589793
+    time_scale: 1.0
+controller:
+  ros__parameters:
+    method: msismc
+    variant: replica
+    nominal_scale: 0.85
+    control_period: 0.002
+    msismc:
+      kp: [24.0, 24.0, 24.0, 24.0, 24.0]
+      ki: [144.0, 144.0, 144.0, 144.0, 144.0]
+      kd: [1.0, 1.0, 1.0, 1.0, 1.0]
+      rho: [5.0, 5.0, 5.0, 5.0, 5.0]
+      phi: [0.05, 0.05, 0.05, 0.05, 0.05]
+allocator:
+  ros__parameters:
+    max_thrust: 0.0
+    max_joint_torque: 0.0
