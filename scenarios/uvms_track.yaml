@@ -1,10 +1,16 @@
 # Seed 003 section 5.3 (SPEC 8.5): the paper's trajectory [cos pi t, sin pi t, 1 - cos pi t, sin pi t, cos pi t]
 # (paper order) time-scaled by 1/4 (t -> t/4, 40 s, peak base speed 0.79 m/s) on the physical plant; the paper's
 # speed needs about 1.7 kN of drag force, beyond the 500 N thrusters (see uvms_track_paper_speed).
+# GA-tuned (msismc): DEAP, population 12 x 6 generations, seed 3, horizon 10 s, 75 evaluations, wall 1207 s; best J = 15725.5
+# GA bounds (log-uniform genes per group angles/positions): angles.omega [0.5, 20], angles.zeta [0.4, 2], angles.rho [0.5, 200], angles.rate [5, 250], positions.omega [0.5, 20], positions.zeta [0.4, 2], positions.rho [0.5, 200], positions.rate [5, 250]
+# GA command: python -m marine_tools.uvms_tuning --method msismc --scenario uvms_setpoint --population 12 --generations 6 --seed 3 --horizon 10 --checkpoint /tmp/ga_msismc.json --write scenarios/uvms_setpoint.yaml scenarios/uvms_track.yaml
+# GA genes: [0.741755, 0.904202, 0.681982, 0.93317, 0.859843, 0.99099, 0.576657, 0.156377]
+# gains in the paper's order ['theta0', 'theta1', 'theta2', 'x', 'y']
 scenario:
   ros__parameters:
     name: uvms_track
-    description: "MS-ISMC tracking of the 1/4 time-scaled paper curve (gains GA-tuned on uvms_setpoint)"
+    description: MS-ISMC tracking of the 1/4 time-scaled paper curve (gains GA-tuned
+      on uvms_setpoint)
     executables: []
 plant:
   ros__parameters:
@@ -12,7 +18,8 @@ plant:
     control_period: 0.002
     integration_step: 0.002
     duration: 40.0
-    initial_position: [0.5235987755982988, 0.7853981633974483, 0.5235987755982988, 0.05, 0.05]
+    initial_position: [0.5235987755982988, 0.7853981633974483, 0.5235987755982988,
+      0.05, 0.05]
     initial_velocity: [0.0, 0.0, 0.0, 0.0, 0.0]
     max_thrust: 500.0
     max_joint_torque: 20.0
@@ -31,12 +38,10 @@ controller:
     nominal_scale: 0.85
     control_period: 0.002
     msismc:
-      kp: [24.0, 24.0, 24.0, 24.0, 24.0]
-      ki: [144.0, 144.0, 144.0, 144.0, 144.0]
+      kp: [26.4488, 26.4488, 26.4488, 47.0166, 47.0166]
+      ki: [59.5131, 59.5131, 59.5131, 142.226, 142.226]
       kd: [1.0, 1.0, 1.0, 1.0, 1.0]
-      rho: [5.0, 5.0, 5.0, 5.0, 5.0]
-      phi: [0.05, 0.05, 0.05, 0.05, 0.05]
+      rho: [29.7528, 29.7528, 29.7528, 15.8294, 15.8294]
+      phi: [0.154572, 0.154572, 0.154572, 1.71718, 1.71718]
 allocator:
-  ros__parameters:
-    max_thrust: 500.0
-    max_joint_torque: 20.0
+  ros__parameters: {max_thrust: 500.0, max_joint_torque: 20.0}

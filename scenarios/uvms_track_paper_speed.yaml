@@ -31,12 +31,12 @@ controller:
     variant: replica
     nominal_scale: 0.85
     control_period: 0.002
-    msismc:
-      kp: [24.0, 24.0, 24.0, 24.0, 24.0]
-      ki: [144.0, 144.0, 144.0, 144.0, 144.0]
+    msismc:                  # the GA-tuned gains of uvms_setpoint (see its # GA comments)
+      kp: [26.4488, 26.4488, 26.4488, 47.0166, 47.0166]
+      ki: [59.5131, 59.5131, 59.5131, 142.226, 142.226]
       kd: [1.0, 1.0, 1.0, 1.0, 1.0]
-      rho: [5.0, 5.0, 5.0, 5.0, 5.0]
-      phi: [0.05, 0.05, 0.05, 0.05, 0.05]
+      rho: [29.7528, 29.7528, 29.7528, 15.8294, 15.8294]
+      phi: [0.154572, 0.154572, 0.154572, 1.71718, 1.71718]
 allocator:
   ros__parameters:
     max_thrust: 0.0
