@@ -6,7 +6,11 @@ u = M0 (q_d_ddot + Kd^-1 (Kp e_dot + Ki e) + Kd^-1 rho tanh(s / phi)) + C0 q_dot
 the equivalent control of eq. (26)-(31) plus a reaching term.  The printed reaching law (37) is
 a bound built from uncertainty magnitudes the paper never gives; rho replaces it (SPEC 8.5).
 int e is advanced by the step length between stamps (rectangle rule with the current error).
-Gains are given in the paper's order.  No rclpy here.
+With ``msismc.conditional_integration`` (our anti-windup, not in the paper) a coordinate's integral is
+frozen while its surface is outside the boundary layer (|s| > phi): under actuator saturation the
+literal law winds int e up during the transient, saturates tanh(s / phi) and then holds a steady
+error e = -rho / Ki until s unwinds (measured: 0.11 m for 20 s).  Gains are given in the paper's
+order.  No rclpy here.
 """
 
 from __future__ import annotations
@@ -30,6 +34,8 @@ MSISMC_PARAMETERS: tuple[ParameterSpec, ...] = (*COMMON_PARAMETERS,
     ParameterSpec("msismc.kd", [1.0] * 5, "Kd of eq. (18), paper order (per m/s or rad/s)"),
     ParameterSpec("msismc.rho", [5.0] * 5, "reaching gain rho, paper order (surface units per s)"),
     ParameterSpec("msismc.phi", [0.05] * 5, "boundary layer phi of tanh(s / phi), paper order (surface units)"),
+    ParameterSpec("msismc.conditional_integration", False,
+                  "anti-windup (ours): freeze int e of a coordinate while |s| > phi; false = the paper's law"),
 )
 
 
@@ -43,6 +49,7 @@ class MSISMCConfig:
     kd: np.ndarray
     rho: np.ndarray
     phi: np.ndarray
+    conditional_integration: bool
 
     PARAMETERS = MSISMC_PARAMETERS
 
@@ -52,7 +59,7 @@ class MSISMCConfig:
         p = resolve_parameters(MSISMC_PARAMETERS, given)
         gains = {k: paper_gain(p, f"msismc.{k}") for k in ("kp", "ki", "kd", "rho", "phi")}
         check_rate("msismc.rho/msismc.phi", p["control_period"], gains["rho"], gains["phi"])
-        return cls(model=nominal_model(p), **gains)
+        return cls(model=nominal_model(p), conditional_integration=p["msismc.conditional_integration"], **gains)
 
 
 class MSISMC:
@@ -74,6 +81,11 @@ class MSISMC:
         e_dot = x.reference_velocity - x.velocity
         integral = self.integral + (h * e if h is not None else 0.0)
         s = c.kp * e + c.ki * integral + c.kd * e_dot
+        if c.conditional_integration:
+            outside = np.abs(s) > c.phi
+            if outside.any():
+                integral = np.where(outside, self.integral, integral)
+                s = c.kp * e + c.ki * integral + c.kd * e_dot
         a = x.reference_acceleration + (c.kp * e_dot + c.ki * e + c.rho * np.tanh(s / c.phi)) / c.kd
         tau = c.model.inverse_dynamics(x.position, x.velocity, a)
         self._clock.accept(stamp_ns)

@@ -4,8 +4,8 @@ Cost (SPEC 8.5): J = int (e^T eta e + u^T gamma u) dt, eta = 1e3 I, gamma = 1e-6
 >= 10 s of the scenario (15 % mismatch, disturbance and actuator limits as in the scenario); a run
 that diverges costs 1e9 (1 + the fraction of the horizon it did not reach).
 
-Genes (each in [0, 1], decoded log-uniformly between the bounds of :data:`GENES`), one set for the
-three angles and one for x, y (128 evaluations cannot tune 25 free gains):
+Genes (each in [0, 1], decoded log-uniformly between the bounds of :data:`GENES`), one set per
+group of :data:`GROUPS` (base pitch; the two joints; x and y: 80 evaluations cannot tune 25 free gains):
 
 * MS-ISMC: Kd = 1 (s, rho and phi scale together with Kd, so Kd is not a free gain), Kp = 2 zeta
   omega and Ki = omega^2 (surface dynamics e_ddot + 2 zeta omega e_dot + omega^2 e = 0), rho, and
@@ -53,7 +53,7 @@ GENES: dict[str, tuple[tuple[str, float, float], ...]] = {
     "msismc": (("omega", 0.5, 20.0), ("zeta", 0.4, 2.0), ("rho", 0.5, 200.0), ("rate", 5.0, 500.0)),
     "smc": (("lambda", 0.5, 20.0), ("k", 0.5, 200.0), ("rate", 5.0, 500.0)),
 }
-GROUPS = (("angles", (0, 1, 2)), ("positions", (3, 4)))   # indices in the paper's order
+GROUPS = (("base", (0,)), ("joints", (1, 2)), ("positions", (3, 4)))   # indices in the paper's order
 
 
 def _bounds(method: str, control_period: float) -> list[tuple[str, float, float]]:
@@ -107,7 +107,7 @@ def uvms_cost(gains_vector: Sequence[float], *, method: str, scenario: str, hori
     base = _scenario(str(scenario))
     period = float(base.sections["plant"].get("control_period", 0.001))
     gains = decode_genes(gains_vector, method=method, control_period=period)
-    controller = {k: v for k, v in base.sections["controller"].items() if not k.startswith(("msismc.", "smc."))}
+    controller = {k: v for k, v in base.sections["controller"].items() if k not in gains}
     s = UVMSScenario(base.name, base.description, {**base.sections, "controller": {**controller, "method": method, **gains}})
     result = run_loop(s, duration=horizon, record=False)
     if result.diverged:
@@ -210,7 +210,8 @@ def write_gains(path: Path, result: GAResult, command: str) -> None:
     tree = yaml.safe_load(path.read_text())
     controller = tree["controller"]["ros__parameters"]
     controller["method"] = result.method
-    controller[result.method] = {k.split(".", 1)[1]: [float(f"{x:.6g}") for x in v] for k, v in result.gains.items()}
+    law = controller.setdefault(result.method, {})
+    law.update({k.split(".", 1)[1]: [float(f"{x:.6g}") for x in v] for k, v in result.gains.items()})
     header = [line for line in path.read_text().splitlines() if line.startswith("#") and not line.startswith("# GA")]
     bounds = ", ".join(f"{n} [{lo:g}, {hi:g}]" for n, lo, hi in _bounds(result.method, float(
         tree["plant"]["ros__parameters"].get("control_period", 0.001))))
@@ -218,7 +219,7 @@ def write_gains(path: Path, result: GAResult, command: str) -> None:
         f"# GA-tuned ({result.method}): DEAP, population {result.population} x {result.generations} generations, "
         f"seed {result.seed}, horizon {result.horizon:g} s, {result.evaluations} evaluations, "
         f"wall {result.wall_time:.0f} s; best J = {result.best_cost:.6g}",
-        f"# GA bounds (log-uniform genes per group angles/positions): {bounds}",
+        f"# GA bounds (log-uniform genes per group {'/'.join(g for g, _ in GROUPS)}): {bounds}",
         f"# GA command: {command}",
         f"# GA genes: {[round(g, 6) for g in result.best_genes]}",
         f"# gains in the paper's order {list(PAPER_COORDINATE_NAMES)}",

@@ -1,9 +1,10 @@
 # Seed 003 section 5.2 (SPEC 8.5): set point from (theta0, theta1, theta2, x, y) = (pi/6, pi/4, pi/6, 0.05, 0.05)
 # to [0, 0, 0, 3, 3] (paper order) on the physical plant, 15 % model mismatch, disturbance, limits.
-# GA-tuned (smc): DEAP, population 12 x 6 generations, seed 3, horizon 10 s, 72 evaluations, wall 1155 s; best J = 15715.7
-# GA bounds (log-uniform genes per group angles/positions): angles.lambda [0.5, 20], angles.k [0.5, 200], angles.rate [5, 250], positions.lambda [0.5, 20], positions.k [0.5, 200], positions.rate [5, 250]
-# GA command: python -m marine_tools.uvms_tuning --method smc --scenario uvms_setpoint_smc --population 12 --generations 6 --seed 3 --horizon 10 --checkpoint /tmp/ga_smc.json --write scenarios/uvms_setpoint_smc.yaml scenarios/uvms_track_smc.yaml
-# GA genes: [0.854968, 0.741287, 0.685934, 0.192519, 0.645923, 0.987183]
+# gains in the paper's order ['theta0', 'theta1', 'theta2', 'x', 'y']
+# GA-tuned (smc): DEAP, population 12 x 6 generations, seed 3, horizon 10 s, 75 evaluations, wall 1122 s; best J = 14301.3
+# GA bounds (log-uniform genes per group base/joints/positions): base.lambda [0.5, 20], base.k [0.5, 200], base.rate [5, 250], joints.lambda [0.5, 20], joints.k [0.5, 200], joints.rate [5, 250], positions.lambda [0.5, 20], positions.k [0.5, 200], positions.rate [5, 250]
+# GA command: python -m marine_tools.uvms_tuning --method smc --scenario uvms_setpoint_smc --population 12 --generations 6 --seed 3 --horizon 10 --checkpoint /tmp/ga2_smc.json --write scenarios/uvms_setpoint_smc.yaml scenarios/uvms_track_smc.yaml
+# GA genes: [0.236641, 0.339106, 0.603111, 0.584252, 0.993211, 0.695271, 0.923058, 0.828561, 0.155596]
 # gains in the paper's order ['theta0', 'theta1', 'theta2', 'x', 'y']
 scenario:
   ros__parameters:
@@ -34,8 +35,8 @@ controller:
     nominal_scale: 0.85
     control_period: 0.002
     smc:
-      lambda: [11.7133, 11.7133, 11.7133, 1.01718, 1.01718]
-      k: [42.4467, 42.4467, 42.4467, 23.9717, 23.9717]
-      phi: [0.580086, 0.580086, 0.580086, 0.100817, 0.100817]
+      lambda: [1.19697, 4.31496, 4.31496, 15.0579, 15.0579]
+      k: [3.81367, 192.028, 192.028, 71.6038, 71.6038]
+      phi: [0.072062, 2.53017, 2.53017, 7.79135, 7.79135]
 allocator:
   ros__parameters: {max_thrust: 500.0, max_joint_torque: 20.0}

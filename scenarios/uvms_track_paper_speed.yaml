@@ -37,6 +37,7 @@ controller:
       kd: [1.0, 1.0, 1.0, 1.0, 1.0]
       rho: [29.7528, 29.7528, 29.7528, 15.8294, 15.8294]
       phi: [0.154572, 0.154572, 0.154572, 1.71718, 1.71718]
+      conditional_integration: true   # our anti-windup (docs/deviations/seed003_uvms.md)
 allocator:
   ros__parameters:
     max_thrust: 0.0

@@ -180,3 +180,21 @@ def test_gains_are_read_in_the_paper_order() -> None:
     law = make_law("smc", {**LAW_PARAMS["smc"], "smc.lambda": [1.0, 2.0, 3.0, 4.0, 5.0]})
     assert_allclose(law.config.lam, model_from_paper([1.0, 2.0, 3.0, 4.0, 5.0]))
     assert_allclose(law.config.lam, [4.0, 5.0, 1.0, 2.0, 3.0])
+
+
+def test_conditional_integration_freezes_the_integral_outside_the_layer() -> None:
+    params = {**LAW_PARAMS["msismc"], "msismc.conditional_integration": True}
+    law = make_law("msismc", params)
+    x = _inputs()
+    x["reference_velocity"] = x["velocity"].copy()                  # e_dot = 0: s = Kp e + Ki int e
+    x["reference_position"] = x["position"] + np.array([1.0, 0.001, -1.0, 0.002, 0.0])
+    law.step(0, **x)
+    law.step(1_000_000, **x)
+    e = x["reference_position"] - x["position"]
+    inside = np.abs(8.0 * e + 16.0 * 0.001 * e) <= 0.1
+    assert_allclose(law.integral, np.where(inside, 0.001 * e, 0.0), atol=1e-15)
+    assert inside.tolist() == [False, True, False, True, True]
+    literal = make_law("msismc", LAW_PARAMS["msismc"])
+    literal.step(0, **x)
+    literal.step(1_000_000, **x)
+    assert_allclose(literal.integral, 0.001 * e, atol=1e-15)
