@@ -61,7 +61,7 @@ def main() -> int:
     alloc = UVMSAllocator(UVMSAllocatorConfig.from_parameters({}))
     tau = np.array([100.0, 300.0, 20.0, 3.0, -1.0])
     print(f"allocation step: {_us(lambda: alloc.allocate(theta0=0.3, tau=tau), 5000):7.1f} us")
-    for method, genes in (("msismc", [0.5] * 12), ("smc", [0.5] * 9)):
+    for method, genes in (("msismc", [0.5] * 16), ("smc", [0.5] * 12)):
         scenario = "uvms_setpoint" if method == "msismc" else "uvms_setpoint_smc"
         uvms_cost(genes, method=method, scenario=scenario, horizon=0.01)     # load and cache the scenario
         t0 = time.perf_counter()

@@ -5,7 +5,7 @@ Cost (SPEC 8.5): J = int (e^T eta e + u^T gamma u) dt, eta = 1e3 I, gamma = 1e-6
 that diverges costs 1e9 (1 + the fraction of the horizon it did not reach).
 
 Genes (each in [0, 1], decoded log-uniformly between the bounds of :data:`GENES`), one set per
-group of :data:`GROUPS` (base pitch; the two joints; x and y: 80 evaluations cannot tune 25 free gains):
+group of :data:`GROUPS` (base pitch; joint 1; joint 2; x and y: 80 evaluations cannot tune 25 free gains):
 
 * MS-ISMC: Kd = 1 (s, rho and phi scale together with Kd, so Kd is not a free gain), Kp = 2 zeta
   omega and Ki = omega^2 (surface dynamics e_ddot + 2 zeta omega e_dot + omega^2 e = 0), rho, and
@@ -53,7 +53,7 @@ GENES: dict[str, tuple[tuple[str, float, float], ...]] = {
     "msismc": (("omega", 0.5, 20.0), ("zeta", 0.4, 2.0), ("rho", 0.5, 200.0), ("rate", 5.0, 500.0)),
     "smc": (("lambda", 0.5, 20.0), ("k", 0.5, 200.0), ("rate", 5.0, 500.0)),
 }
-GROUPS = (("base", (0,)), ("joints", (1, 2)), ("positions", (3, 4)))   # indices in the paper's order
+GROUPS = (("base", (0,)), ("joint1", (1,)), ("joint2", (2,)), ("positions", (3, 4)))   # paper-order indices
 
 
 def _bounds(method: str, control_period: float) -> list[tuple[str, float, float]]:
@@ -212,7 +212,7 @@ def write_gains(path: Path, result: GAResult, command: str) -> None:
     controller["method"] = result.method
     law = controller.setdefault(result.method, {})
     law.update({k.split(".", 1)[1]: [float(f"{x:.6g}") for x in v] for k, v in result.gains.items()})
-    header = [line for line in path.read_text().splitlines() if line.startswith("#") and not line.startswith("# GA")]
+    header = [line for line in path.read_text().splitlines() if line.startswith("#") and not line.startswith(("# GA", "# gains in the paper"))]
     bounds = ", ".join(f"{n} [{lo:g}, {hi:g}]" for n, lo, hi in _bounds(result.method, float(
         tree["plant"]["ros__parameters"].get("control_period", 0.001))))
     ga = [

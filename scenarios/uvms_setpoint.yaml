@@ -1,10 +1,9 @@
 # Seed 003 section 5.2 (SPEC 8.5): set point from (theta0, theta1, theta2, x, y) = (pi/6, pi/4, pi/6, 0.05, 0.05)
 # to [0, 0, 0, 3, 3] (paper order) on the physical plant, 15 % model mismatch, disturbance, limits.
-# gains in the paper's order ['theta0', 'theta1', 'theta2', 'x', 'y']
-# GA-tuned (msismc): DEAP, population 12 x 6 generations, seed 3, horizon 10 s, 72 evaluations, wall 1131 s; best J = 12505.3
-# GA bounds (log-uniform genes per group base/joints/positions): base.omega [0.5, 20], base.zeta [0.4, 2], base.rho [0.5, 200], base.rate [5, 250], joints.omega [0.5, 20], joints.zeta [0.4, 2], joints.rho [0.5, 200], joints.rate [5, 250], positions.omega [0.5, 20], positions.zeta [0.4, 2], positions.rho [0.5, 200], positions.rate [5, 250]
-# GA command: python -m marine_tools.uvms_tuning --method msismc --scenario uvms_setpoint --population 12 --generations 6 --seed 3 --horizon 10 --checkpoint /tmp/ga2_msismc.json --write scenarios/uvms_setpoint.yaml scenarios/uvms_track.yaml
-# GA genes: [0.294047, 0.072337, 0.806249, 0.229502, 0.718824, 0.860051, 0.747416, 0.918047, 0.394963, 0.385126, 0.445401, 0.580956]
+# GA-tuned (msismc): DEAP, population 12 x 6 generations, seed 3, horizon 10 s, 74 evaluations, wall 849 s; best J = 16143.3
+# GA bounds (log-uniform genes per group base/joint1/joint2/positions): base.omega [0.5, 20], base.zeta [0.4, 2], base.rho [0.5, 200], base.rate [5, 250], joint1.omega [0.5, 20], joint1.zeta [0.4, 2], joint1.rho [0.5, 200], joint1.rate [5, 250], joint2.omega [0.5, 20], joint2.zeta [0.4, 2], joint2.rho [0.5, 200], joint2.rate [5, 250], positions.omega [0.5, 20], positions.zeta [0.4, 2], positions.rho [0.5, 200], positions.rate [5, 250]
+# GA command: python -m marine_tools.uvms_tuning --method msismc --scenario uvms_setpoint --population 12 --generations 6 --seed 3 --horizon 10 --checkpoint /tmp/ga3_msismc.json --write scenarios/uvms_setpoint.yaml scenarios/uvms_track.yaml
+# GA genes: [0.584252, 0.935924, 0.415517, 0.923419, 0.856401, 0.998671, 0.671998, 0.163474, 0.826263, 0.935048, 0.904696, 0.339597, 0.713817, 0.202573, 0.023647, 0.573532]
 # gains in the paper's order ['theta0', 'theta1', 'theta2', 'x', 'y']
 scenario:
   ros__parameters:
@@ -35,11 +34,11 @@ controller:
     nominal_scale: 0.85
     control_period: 0.002
     msismc:
-      kp: [1.32954, 22.6365, 22.6365, 3.19159, 3.19159]
-      ki: [2.18828, 50.2502, 50.2502, 4.60734, 4.60734]
+      kp: [15.5686, 47.0009, 37.9624, 7.71312, 7.71312]
+      ki: [18.6189, 138.66, 111.016, 48.4279, 48.4279]
       kd: [1.0, 1.0, 1.0, 1.0, 1.0]
-      rho: [62.6437, 44.0343, 44.0343, 7.20993, 7.20993]
-      phi: [5.10493, 0.242709, 0.242709, 0.148571, 0.148571]
+      rho: [6.02796, 28.0251, 112.991, 0.576103, 0.576103]
+      phi: [0.0325342, 2.95693, 5.98561, 0.0122213, 0.0122213]
       conditional_integration: true
 allocator:
   ros__parameters: {max_thrust: 500.0, max_joint_torque: 20.0}

@@ -32,11 +32,11 @@ controller:
     nominal_scale: 0.85
     control_period: 0.002
     msismc:                  # the GA-tuned gains of uvms_setpoint (see its # GA comments)
-      kp: [26.4488, 26.4488, 26.4488, 47.0166, 47.0166]
-      ki: [59.5131, 59.5131, 59.5131, 142.226, 142.226]
+      kp: [15.5686, 47.0009, 37.9624, 7.71312, 7.71312]
+      ki: [18.6189, 138.66, 111.016, 48.4279, 48.4279]
       kd: [1.0, 1.0, 1.0, 1.0, 1.0]
-      rho: [29.7528, 29.7528, 29.7528, 15.8294, 15.8294]
-      phi: [0.154572, 0.154572, 0.154572, 1.71718, 1.71718]
+      rho: [6.02796, 28.0251, 112.991, 0.576103, 0.576103]
+      phi: [0.0325342, 2.95693, 5.98561, 0.0122213, 0.0122213]
       conditional_integration: true   # our anti-windup (docs/deviations/seed003_uvms.md)
 allocator:
   ros__parameters:

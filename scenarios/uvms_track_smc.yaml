@@ -1,11 +1,10 @@
 # Seed 003 section 5.3 (SPEC 8.5): the paper's trajectory [cos pi t, sin pi t, 1 - cos pi t, sin pi t, cos pi t]
 # (paper order) time-scaled by 1/4 (t -> t/4, 40 s, peak base speed 0.79 m/s) on the physical plant; the paper's
 # speed needs about 1.7 kN of drag force, beyond the 500 N thrusters (see uvms_track_paper_speed).
-# gains in the paper's order ['theta0', 'theta1', 'theta2', 'x', 'y']
-# GA-tuned (smc): DEAP, population 12 x 6 generations, seed 3, horizon 10 s, 75 evaluations, wall 1122 s; best J = 14301.3
-# GA bounds (log-uniform genes per group base/joints/positions): base.lambda [0.5, 20], base.k [0.5, 200], base.rate [5, 250], joints.lambda [0.5, 20], joints.k [0.5, 200], joints.rate [5, 250], positions.lambda [0.5, 20], positions.k [0.5, 200], positions.rate [5, 250]
-# GA command: python -m marine_tools.uvms_tuning --method smc --scenario uvms_setpoint_smc --population 12 --generations 6 --seed 3 --horizon 10 --checkpoint /tmp/ga2_smc.json --write scenarios/uvms_setpoint_smc.yaml scenarios/uvms_track_smc.yaml
-# GA genes: [0.236641, 0.339106, 0.603111, 0.584252, 0.993211, 0.695271, 0.923058, 0.828561, 0.155596]
+# GA-tuned (smc): DEAP, population 12 x 6 generations, seed 3, horizon 10 s, 75 evaluations, wall 833 s; best J = 15322.8
+# GA bounds (log-uniform genes per group base/joint1/joint2/positions): base.lambda [0.5, 20], base.k [0.5, 200], base.rate [5, 250], joint1.lambda [0.5, 20], joint1.k [0.5, 200], joint1.rate [5, 250], joint2.lambda [0.5, 20], joint2.k [0.5, 200], joint2.rate [5, 250], positions.lambda [0.5, 20], positions.k [0.5, 200], positions.rate [5, 250]
+# GA command: python -m marine_tools.uvms_tuning --method smc --scenario uvms_setpoint_smc --population 12 --generations 6 --seed 3 --horizon 10 --checkpoint /tmp/ga3_smc.json --write scenarios/uvms_setpoint_smc.yaml scenarios/uvms_track_smc.yaml
+# GA genes: [0.924257, 0.459634, 0.636337, 0.226487, 0.606418, 0.87813, 0.520675, 0.796656, 0.578637, 0.173885, 0.758502, 0.717086]
 # gains in the paper's order ['theta0', 'theta1', 'theta2', 'x', 'y']
 scenario:
   ros__parameters:
@@ -39,8 +38,8 @@ controller:
     nominal_scale: 0.85
     control_period: 0.002
     smc:
-      lambda: [1.19697, 4.31496, 4.31496, 15.0579, 15.0579]
-      k: [3.81367, 192.028, 192.028, 71.6038, 71.6038]
-      phi: [0.072062, 2.53017, 2.53017, 7.79135, 7.79135]
+      lambda: [15.1246, 1.15297, 3.41289, 0.949606, 0.949606]
+      k: [7.85175, 18.9193, 59.1449, 47.0584, 47.0584]
+      phi: [0.13028, 0.121905, 1.22988, 0.569324, 0.569324]
 allocator:
   ros__parameters: {max_thrust: 500.0, max_joint_torque: 20.0}

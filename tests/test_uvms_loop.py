@@ -49,10 +49,10 @@ def test_cost_is_the_integral_of_the_spec_weights() -> None:
 def test_uvms_cost_is_picklable_deterministic_and_bounded() -> None:
     fn = functools.partial(uvms_cost, method="smc", scenario="uvms_setpoint_smc", horizon=0.1)
     fn = pickle.loads(pickle.dumps(fn))
-    genes = [0.3, 0.6, 0.9, 0.2, 0.5, 0.7, 0.1, 0.4, 0.8]
+    genes = [0.3, 0.6, 0.9, 0.2, 0.5, 0.7, 0.1, 0.4, 0.8, 0.5, 0.5, 0.5]
     assert fn(genes) == fn(genes)
     # every corner of the gene box is a valid law (the dt rho / phi <= 0.5 rule holds by construction)
-    for method, n in (("msismc", 12), ("smc", 9)):
+    for method, n in (("msismc", 16), ("smc", 12)):
         for g in (0.0, 1.0):
             gains = decode_genes([g] * n, method=method, control_period=0.002)
             k = gains[f"{method}.rho" if method == "msismc" else "smc.k"]
@@ -62,7 +62,7 @@ def test_uvms_cost_is_picklable_deterministic_and_bounded() -> None:
 
 
 def test_msismc_genes_give_the_designed_surface() -> None:
-    gains = decode_genes([0.5, 0.5, 0.5, 0.5] * 2 + [0.0, 1.0, 0.0, 1.0], method="msismc", control_period=0.002)
+    gains = decode_genes([0.5, 0.5, 0.5, 0.5] * 3 + [0.0, 1.0, 0.0, 1.0], method="msismc", control_period=0.002)
     omega = math.sqrt(0.5 * 20.0)
     zeta = math.sqrt(0.4 * 2.0)
     assert_allclose(gains["msismc.ki"][:3], omega ** 2)
