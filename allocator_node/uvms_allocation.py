@@ -10,13 +10,14 @@ itself; what could not be delivered is reported as the unallocated generalized f
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, NamedTuple, Sequence
+from typing import Any, NamedTuple
 
 import numpy as np
 
-from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.arrays import finite_array
+from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.mathutils import finite_scalar
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_vehicles.uvms.description import UVMSDescription, load_uvms_description
@@ -49,7 +50,7 @@ class UVMSAllocatorConfig:
     PARAMETERS = ALLOCATOR_PARAMETERS
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "UVMSAllocatorConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> UVMSAllocatorConfig:
         """From a flat parameter mapping (ParameterError naming the broken rule)."""
         p = resolve_parameters(ALLOCATOR_PARAMETERS, given)
         thrust = p["max_thrust"] or math.inf

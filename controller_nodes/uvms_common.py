@@ -8,13 +8,14 @@ inertias, volumes and Cd, SPEC 8.5) of the same variant; the laws use it only th
 
 from __future__ import annotations
 
-from typing import Any, Mapping, NamedTuple, Sequence
+from collections.abc import Mapping, Sequence
+from typing import Any, NamedTuple
 
 import numpy as np
 
 from controller_nodes.rov5_common import StampClock
-from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.arrays import finite_array
+from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import ParameterSpec, check_positive, vehicle_file_parameter
 from marine_vehicles.uvms.description import load_uvms_description, model_from_paper
 from marine_vehicles.uvms.model import VARIANTS, UVMSModel

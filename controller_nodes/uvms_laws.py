@@ -9,7 +9,8 @@ wrong sizes or a stamp not later than the previous one.  No rclpy here.
 
 from __future__ import annotations
 
-from typing import Any, Mapping, NamedTuple, Protocol, Sequence
+from collections.abc import Mapping, Sequence
+from typing import Any, NamedTuple, Protocol
 
 from controller_nodes.uvms_common import UVMSLawOutput
 from controller_nodes.uvms_msismc import MSISMC, MSISMCConfig

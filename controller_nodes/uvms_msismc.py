@@ -15,13 +15,20 @@ order.  No rclpy here.
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
 from controller_nodes.uvms_common import (
-    COMMON_PARAMETERS, StampClock, UVMSLawOutput, check_inputs, check_rate, nominal_model, paper_gain,
+    COMMON_PARAMETERS,
+    StampClock,
+    UVMSLawOutput,
+    check_inputs,
+    check_rate,
+    nominal_model,
+    paper_gain,
 )
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
 from marine_vehicles.uvms.model import UVMSModel
@@ -54,7 +61,7 @@ class MSISMCConfig:
     PARAMETERS = MSISMC_PARAMETERS
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "MSISMCConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> MSISMCConfig:
         """From a flat parameter mapping (ParameterError naming the broken rule)."""
         p = resolve_parameters(MSISMC_PARAMETERS, given)
         gains = {k: paper_gain(p, f"msismc.{k}") for k in ("kp", "ki", "kd", "rho", "phi")}

@@ -7,13 +7,20 @@ Gains are given in the paper's order.  No rclpy here.
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
 from controller_nodes.uvms_common import (
-    COMMON_PARAMETERS, StampClock, UVMSLawOutput, check_inputs, check_rate, nominal_model, paper_gain,
+    COMMON_PARAMETERS,
+    StampClock,
+    UVMSLawOutput,
+    check_inputs,
+    check_rate,
+    nominal_model,
+    paper_gain,
 )
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
 from marine_vehicles.uvms.model import UVMSModel
@@ -39,7 +46,7 @@ class SMCConfig:
     PARAMETERS = SMC_PARAMETERS
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "SMCConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> SMCConfig:
         """From a flat parameter mapping (ParameterError naming the broken rule)."""
         p = resolve_parameters(SMC_PARAMETERS, given)
         lam, k, phi = (paper_gain(p, f"smc.{n}") for n in ("lambda", "k", "phi"))

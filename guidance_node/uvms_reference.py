@@ -12,8 +12,9 @@ No rclpy here.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 
@@ -55,7 +56,7 @@ class UVMSReferenceConfig:
     PARAMETERS = REFERENCE_PARAMETERS
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "UVMSReferenceConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> UVMSReferenceConfig:
         """From a flat parameter mapping (ParameterError naming the broken rule)."""
         p = resolve_parameters(REFERENCE_PARAMETERS, given)
         for name in ("offset", "sin_amplitude", "cos_amplitude"):

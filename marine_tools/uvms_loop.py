@@ -16,9 +16,10 @@ from __future__ import annotations
 
 import argparse
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import yaml
@@ -56,7 +57,7 @@ class UVMSScenario:
         """The controller's ``method``."""
         return str(self.sections["controller"].get("method", "msismc"))
 
-    def with_overrides(self, node: str, values: Mapping[str, Any]) -> "UVMSScenario":
+    def with_overrides(self, node: str, values: Mapping[str, Any]) -> UVMSScenario:
         """A copy with ``values`` merged into section ``node`` (GA candidates, shorter horizons)."""
         sections = {k: dict(v) for k, v in self.sections.items()}
         sections.setdefault(node, {}).update(values)

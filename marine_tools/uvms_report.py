@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import argparse
 import time
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
 
 from marine_tools.uvms_evaluation import evaluate, format_metrics, plot_result
 from marine_tools.uvms_loop import load_scenario, run_loop

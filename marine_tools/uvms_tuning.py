@@ -25,17 +25,18 @@ from __future__ import annotations
 import argparse
 import copy
 import dataclasses
-import json
 import functools
+import json
 import math
 import random
 import shlex
 import sys
 import time
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from multiprocessing import get_context
 from pathlib import Path
-from typing import Any, Callable, Iterable, Sequence
+from typing import Any
 
 import yaml
 

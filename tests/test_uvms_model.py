@@ -11,7 +11,11 @@ from numpy.testing import assert_allclose
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_vehicles.uvms.description import (
-    PAPER_FROM_MODEL, load_uvms_description, model_from_paper, paper_from_model, uvms_description_from_mapping,
+    PAPER_FROM_MODEL,
+    load_uvms_description,
+    model_from_paper,
+    paper_from_model,
+    uvms_description_from_mapping,
 )
 from marine_vehicles.uvms.model import UVMSModel
 from marine_vehicles.uvms.plant import UVMSPlant, UVMSPlantConfig, derivative, rk4_step

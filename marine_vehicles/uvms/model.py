@@ -18,7 +18,7 @@ M(q) q_ddot + C(q, q_dot) q_dot + g(q) = tau + Q_hydro(q, q_dot) - d(t).
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from collections.abc import Sequence
 
 import numpy as np
 import pinocchio as pin

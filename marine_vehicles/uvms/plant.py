@@ -10,13 +10,14 @@ M q_ddot = tau + Q_hydro - C q_dot - g - d(t).  Time is an integer count of nano
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Callable, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
-from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.arrays import finite_array
+from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_vehicles.uvms.description import COORDINATE_NAMES, UVMSDescription, load_uvms_description, model_from_paper
@@ -117,7 +118,7 @@ class UVMSPlantConfig:
     PARAMETERS = PLANT_PARAMETERS
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> "UVMSPlantConfig":
+    def from_parameters(cls, given: Mapping[str, Any]) -> UVMSPlantConfig:
         """From a flat parameter mapping (ParameterError naming the broken rule)."""
         p = resolve_parameters(PLANT_PARAMETERS, given)
         if p["variant"] not in VARIANTS:
