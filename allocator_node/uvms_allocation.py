@@ -35,8 +35,8 @@ class AllocationResult(NamedTuple):
     """Efforts (thruster1..3 N, joint1..2 N m), the generalized force they deliver and the remainder."""
 
     efforts: np.ndarray
-    delivered: np.ndarray       # generalized force, model order
-    unallocated: np.ndarray     # demanded - delivered
+    delivered: np.ndarray  # generalized force, model order
+    unallocated: np.ndarray  # demanded - delivered
     saturated: tuple[bool, ...]
 
 

@@ -40,20 +40,30 @@ def main() -> int:
     q = np.array([0.1, 0.2, 0.5, 0.7, 0.5])
     v = np.array([0.3, -0.2, 0.4, -0.6, 0.8])
     for variant in ("replica", "physical"):
-        plant = UVMSPlant(UVMSPlantConfig.from_parameters({"variant": variant, "control_period": 0.001,
-                                                           "integration_step": 0.001}))
+        plant = UVMSPlant(
+            UVMSPlantConfig.from_parameters({"variant": variant, "control_period": 0.001, "integration_step": 0.001})
+        )
         command = np.array([10.0, -10.0, 5.0, 1.0, -1.0])
         model = plant.params.model
-        print(f"{variant:9} plant step (RK4, 1 substep): {_us(lambda: plant.step(command), 2000):7.1f} us; "
-              f"hydro {_us(lambda: model.hydro_forces(q, v), 5000):6.1f} us; "
-              f"ABA {_us(lambda: pin.aba(model.model, model.data, q, v, command), 20000):5.1f} us")
-    state = {"position": q, "velocity": v, "reference_position": np.zeros(5), "reference_velocity": np.zeros(5),
-             "reference_acceleration": np.zeros(5)}
+        print(
+            f"{variant:9} plant step (RK4, 1 substep): {_us(lambda p=plant, c=command: p.step(c), 2000):7.1f} us; "
+            f"hydro {_us(lambda m=model: m.hydro_forces(q, v), 5000):6.1f} us; "
+            f"ABA {_us(lambda m=model, c=command: pin.aba(m.model, m.data, q, v, c), 20000):5.1f} us"
+        )
+    state = {
+        "position": q,
+        "velocity": v,
+        "reference_position": np.zeros(5),
+        "reference_velocity": np.zeros(5),
+        "reference_acceleration": np.zeros(5),
+    }
     for method in ("msismc", "smc"):
-        law = make_law(method, load_scenario(f"uvms_setpoint{'' if method == 'msismc' else '_smc'}").sections["controller"])
+        law = make_law(
+            method, load_scenario(f"uvms_setpoint{'' if method == 'msismc' else '_smc'}").sections["controller"]
+        )
         stamp = [0]
 
-        def step(law=law) -> None:
+        def step(law=law, stamp=stamp) -> None:
             stamp[0] += 2_000_000
             law.step(stamp[0], **state)
 
@@ -63,13 +73,15 @@ def main() -> int:
     print(f"allocation step: {_us(lambda: alloc.allocate(theta0=0.3, tau=tau), 5000):7.1f} us")
     for method, genes in (("msismc", [0.5] * 16), ("smc", [0.5] * 12)):
         scenario = "uvms_setpoint" if method == "msismc" else "uvms_setpoint_smc"
-        uvms_cost(genes, method=method, scenario=scenario, horizon=0.01)     # load and cache the scenario
+        uvms_cost(genes, method=method, scenario=scenario, horizon=0.01)  # load and cache the scenario
         t0 = time.perf_counter()
         cost = uvms_cost(genes, method=method, scenario=scenario, horizon=args.cost_horizon)
         wall = time.perf_counter() - t0
         steps = args.cost_horizon / 0.002
-        print(f"{method:9} one cost evaluation ({args.cost_horizon:g} s horizon): {wall:6.2f} s "
-              f"({wall / steps * 1e6:.0f} us per closed-loop step), J = {cost:.6g}")
+        print(
+            f"{method:9} one cost evaluation ({args.cost_horizon:g} s horizon): {wall:6.2f} s "
+            f"({wall / steps * 1e6:.0f} us per closed-loop step), J = {cost:.6g}"
+        )
     if args.campaign:
         kwargs = dict(method="smc", scenario="uvms_setpoint_smc", population=8, generations=1, seed=3, horizon=2.0)
         t0 = time.perf_counter()
@@ -78,8 +90,10 @@ def main() -> int:
         parallel = run_ga(**kwargs, evaluate=process_pool_map(args.workers))
         t2 = time.perf_counter()
         assert serial.best_cost == parallel.best_cost
-        print(f"GA campaign (8 x 1 generation, 2 s horizon, {serial.evaluations} evaluations): 1 worker {t1 - t0:.1f} s, "
-              f"{args.workers} workers {t2 - t1:.1f} s, speed-up {(t1 - t0) / (t2 - t1):.2f}")
+        print(
+            f"GA campaign (8 x 1 generation, 2 s horizon, {serial.evaluations} evaluations): 1 worker {t1 - t0:.1f} s, "
+            f"{args.workers} workers {t2 - t1:.1f} s, speed-up {(t1 - t0) / (t2 - t1):.2f}"
+        )
     return 0
 
 

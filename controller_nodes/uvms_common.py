@@ -21,14 +21,22 @@ from marine_vehicles.uvms.description import load_uvms_description, model_from_p
 from marine_vehicles.uvms.model import VARIANTS, UVMSModel
 
 __all__ = [
-    "COMMON_PARAMETERS", "StampClock", "UVMSLawInputs", "UVMSLawOutput", "check_inputs", "check_rate",
-    "nominal_model", "paper_gain",
+    "COMMON_PARAMETERS",
+    "StampClock",
+    "UVMSLawInputs",
+    "UVMSLawOutput",
+    "check_inputs",
+    "check_rate",
+    "nominal_model",
+    "paper_gain",
 ]
 
 COMMON_PARAMETERS: tuple[ParameterSpec, ...] = (
     vehicle_file_parameter("uvms.yaml"),
     ParameterSpec("variant", "physical", "plant variant the nominal model mirrors ('physical' or 'replica')"),
-    ParameterSpec("nominal_scale", 0.85, "nominal masses, inertias, volumes, Cd / true ones (SPEC 8.5: 0.85)", 0.01, 10.0),
+    ParameterSpec(
+        "nominal_scale", 0.85, "nominal masses, inertias, volumes, Cd / true ones (SPEC 8.5: 0.85)", 0.01, 10.0
+    ),
     ParameterSpec("control_period", 0.001, "control period dt (s), for the rule dt rho / phi <= 0.5", 1e-6, 1.0),
 )
 
@@ -37,7 +45,7 @@ class UVMSLawOutput(NamedTuple):
     """Generalized force demand (model order: F_x, F_y world, M0, tau1, tau2) and the sliding surfaces."""
 
     tau: np.ndarray
-    surface: np.ndarray          # s per coordinate, model order
+    surface: np.ndarray  # s per coordinate, model order
 
 
 class UVMSLawInputs(NamedTuple):
@@ -75,14 +83,30 @@ def check_rate(name: str, dt: float, gain: np.ndarray, width: np.ndarray) -> Non
     """The discrete reaching rule dt gain / width <= 0.5 per coordinate (SPEC 8.5)."""
     worst = float(np.max(dt * gain / width))
     if worst > 0.5:
-        msg = (f"parameters '{name}' break the rule control_period * {name.split('/')[0]} / "
-               f"{name.split('/')[1]} <= 0.5 (worst {worst:.3g}; shorten dt or widen the boundary layer)")
+        msg = (
+            f"parameters '{name}' break the rule control_period * {name.split('/')[0]} / "
+            f"{name.split('/')[1]} <= 0.5 (worst {worst:.3g}; shorten dt or widen the boundary layer)"
+        )
         raise ParameterError(msg)
 
 
-def check_inputs(position: Sequence[float], velocity: Sequence[float], reference_position: Sequence[float],
-                 reference_velocity: Sequence[float], reference_acceleration: Sequence[float]) -> UVMSLawInputs:
+def check_inputs(
+    position: Sequence[float],
+    velocity: Sequence[float],
+    reference_position: Sequence[float],
+    reference_velocity: Sequence[float],
+    reference_acceleration: Sequence[float],
+) -> UVMSLawInputs:
     """Every input as a finite 5-vector (MessageRejected otherwise)."""
-    return UVMSLawInputs(*(finite_array(n, v, 5) for n, v in (
-        ("position", position), ("velocity", velocity), ("reference position", reference_position),
-        ("reference velocity", reference_velocity), ("reference acceleration", reference_acceleration))))
+    return UVMSLawInputs(
+        *(
+            finite_array(n, v, 5)
+            for n, v in (
+                ("position", position),
+                ("velocity", velocity),
+                ("reference position", reference_position),
+                ("reference velocity", reference_velocity),
+                ("reference acceleration", reference_acceleration),
+            )
+        )
+    )

@@ -24,9 +24,16 @@ __all__ = ["UVMSLaw", "UVMS_LAWS", "UVMSLawSpec", "law_spec", "make_law"]
 class UVMSLaw(Protocol):
     """The common step signature of the UVMS laws."""
 
-    def step(self, stamp_ns: int, *, position: Sequence[float], velocity: Sequence[float],
-             reference_position: Sequence[float], reference_velocity: Sequence[float],
-             reference_acceleration: Sequence[float]) -> UVMSLawOutput: ...
+    def step(
+        self,
+        stamp_ns: int,
+        *,
+        position: Sequence[float],
+        velocity: Sequence[float],
+        reference_position: Sequence[float],
+        reference_velocity: Sequence[float],
+        reference_acceleration: Sequence[float],
+    ) -> UVMSLawOutput: ...
 
 
 class UVMSLawSpec(NamedTuple):
@@ -43,7 +50,9 @@ class UVMSLawSpec(NamedTuple):
 
 
 UVMS_LAWS: dict[str, UVMSLawSpec] = {
-    "msismc": UVMSLawSpec(MSISMCConfig, MSISMC, "multi-surface integral SMC with PID surfaces, eq. (18)-(32) (proposed)"),
+    "msismc": UVMSLawSpec(
+        MSISMCConfig, MSISMC, "multi-surface integral SMC with PID surfaces, eq. (18)-(32) (proposed)"
+    ),
     "smc": UVMSLawSpec(SMCConfig, SMC, "conventional SMC, s = e_dot + lambda e (baseline)"),
 }
 

@@ -35,14 +35,18 @@ from marine_vehicles.uvms.model import UVMSModel
 
 __all__ = ["MSISMC", "MSISMCConfig", "MSISMC_PARAMETERS"]
 
-MSISMC_PARAMETERS: tuple[ParameterSpec, ...] = (*COMMON_PARAMETERS,
+MSISMC_PARAMETERS: tuple[ParameterSpec, ...] = (
+    *COMMON_PARAMETERS,
     ParameterSpec("msismc.kp", [24.0] * 5, "Kp of eq. (18), paper order (surface units per m or rad)"),
     ParameterSpec("msismc.ki", [144.0] * 5, "Ki of eq. (18), paper order (per m s or rad s)"),
     ParameterSpec("msismc.kd", [1.0] * 5, "Kd of eq. (18), paper order (per m/s or rad/s)"),
     ParameterSpec("msismc.rho", [5.0] * 5, "reaching gain rho, paper order (surface units per s)"),
     ParameterSpec("msismc.phi", [0.05] * 5, "boundary layer phi of tanh(s / phi), paper order (surface units)"),
-    ParameterSpec("msismc.conditional_integration", False,
-                  "anti-windup (ours): freeze int e of a coordinate while |s| > phi; false = the paper's law"),
+    ParameterSpec(
+        "msismc.conditional_integration",
+        False,
+        "anti-windup (ours): freeze int e of a coordinate while |s| > phi; false = the paper's law",
+    ),
 )
 
 
@@ -77,9 +81,16 @@ class MSISMC:
         self.integral = np.zeros(5)
         self._clock = StampClock()
 
-    def step(self, stamp_ns: int, *, position: Sequence[float], velocity: Sequence[float],
-             reference_position: Sequence[float], reference_velocity: Sequence[float],
-             reference_acceleration: Sequence[float]) -> UVMSLawOutput:
+    def step(
+        self,
+        stamp_ns: int,
+        *,
+        position: Sequence[float],
+        velocity: Sequence[float],
+        reference_position: Sequence[float],
+        reference_velocity: Sequence[float],
+        reference_acceleration: Sequence[float],
+    ) -> UVMSLawOutput:
         """Generalized force for the state and reference at ``stamp_ns`` (all model order)."""
         h = self._clock.check(stamp_ns)
         x = check_inputs(position, velocity, reference_position, reference_velocity, reference_acceleration)

@@ -27,7 +27,8 @@ from marine_vehicles.uvms.model import UVMSModel
 
 __all__ = ["SMC", "SMCConfig", "SMC_PARAMETERS"]
 
-SMC_PARAMETERS: tuple[ParameterSpec, ...] = (*COMMON_PARAMETERS,
+SMC_PARAMETERS: tuple[ParameterSpec, ...] = (
+    *COMMON_PARAMETERS,
     ParameterSpec("smc.lambda", [5.0] * 5, "surface slope lambda, paper order (1/s)"),
     ParameterSpec("smc.k", [5.0] * 5, "reaching gain K, paper order (m/s^2, rad/s^2)"),
     ParameterSpec("smc.phi", [0.05] * 5, "boundary layer phi of tanh(s / phi), paper order (m/s, rad/s)"),
@@ -61,9 +62,16 @@ class SMC:
         self.config = config
         self._clock = StampClock()
 
-    def step(self, stamp_ns: int, *, position: Sequence[float], velocity: Sequence[float],
-             reference_position: Sequence[float], reference_velocity: Sequence[float],
-             reference_acceleration: Sequence[float]) -> UVMSLawOutput:
+    def step(
+        self,
+        stamp_ns: int,
+        *,
+        position: Sequence[float],
+        velocity: Sequence[float],
+        reference_position: Sequence[float],
+        reference_velocity: Sequence[float],
+        reference_acceleration: Sequence[float],
+    ) -> UVMSLawOutput:
         """Generalized force for the state and reference at ``stamp_ns`` (all model order)."""
         self._clock.check(stamp_ns)
         x = check_inputs(position, velocity, reference_position, reference_velocity, reference_acceleration)

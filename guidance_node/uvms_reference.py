@@ -25,7 +25,9 @@ from marine_vehicles.uvms.description import model_from_paper
 __all__ = ["REFERENCE_PARAMETERS", "UVMSReference", "UVMSReferenceConfig", "UVMSReferenceSample"]
 
 REFERENCE_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("offset", [0.0, 0.0, 0.0, 3.0, 3.0], "constant term, paper order [theta0 theta1 theta2 (rad) x y (m)]"),
+    ParameterSpec(
+        "offset", [0.0, 0.0, 0.0, 3.0, 3.0], "constant term, paper order [theta0 theta1 theta2 (rad) x y (m)]"
+    ),
     ParameterSpec("sin_amplitude", [0.0] * 5, "a_i of sin(w s t), paper order"),
     ParameterSpec("cos_amplitude", [0.0] * 5, "b_i of cos(w s t), paper order"),
     ParameterSpec("frequency", math.pi, "w (rad/s)", 0.0, 1e4),
@@ -63,7 +65,9 @@ class UVMSReferenceConfig:
             if len(p[name]) != 5:
                 msg = f"parameter '{name}' has {len(p[name])} values, expected 5 (paper order theta0 theta1 theta2 x y)"
                 raise ParameterError(msg)
-        return cls(tuple(p["offset"]), tuple(p["sin_amplitude"]), tuple(p["cos_amplitude"]), p["frequency"], p["time_scale"])
+        return cls(
+            tuple(p["offset"]), tuple(p["sin_amplitude"]), tuple(p["cos_amplitude"]), p["frequency"], p["time_scale"]
+        )
 
 
 class UVMSReference:

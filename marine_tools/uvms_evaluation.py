@@ -32,9 +32,9 @@ class UVMSMetrics:
 
     settling_time: tuple[float, ...]
     steady_error: tuple[float, ...]
-    peak_effort: tuple[float, ...]        # thruster1..3 (N), joint1..2 (N m)
-    saturated_time: float                 # s with any actuator at its limit
-    total_variation: tuple[float, ...]    # per actuator, effort / limit per second
+    peak_effort: tuple[float, ...]  # thruster1..3 (N), joint1..2 (N m)
+    saturated_time: float  # s with any actuator at its limit
+    total_variation: tuple[float, ...]  # per actuator, effort / limit per second
     cost: float
     diverged: bool
 
@@ -54,8 +54,11 @@ def evaluate(result: UVMSResult, *, tail: float = 1.0) -> UVMSMetrics:
     settling = tuple(convergence_time(t, e[:, i], float(bands[i])) for i in range(5))
     limits = result.limits
     finite = np.isfinite(limits)
-    at_limit = np.any(np.abs(result.efforts[:, finite]) >= limits[finite] * (1.0 - 1e-9), axis=1) if finite.any() \
+    at_limit = (
+        np.any(np.abs(result.efforts[:, finite]) >= limits[finite] * (1.0 - 1e-9), axis=1)
+        if finite.any()
         else np.zeros(len(t), dtype=bool)
+    )
     dt = float(t[1] - t[0]) if len(t) > 1 else 0.0
     scale = np.where(finite, limits, 1.0)
     return UVMSMetrics(
@@ -88,6 +91,7 @@ def format_metrics(result: UVMSResult, m: UVMSMetrics) -> str:
 def plot_result(result: UVMSResult, prefix: str | Path) -> list[Path]:
     """PNG plots: coordinates vs reference, efforts with limits, sliding surfaces."""
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 

@@ -32,7 +32,15 @@ from marine_msgs_py.parameters import ParameterSpec, flatten_parameters, resolve
 from marine_tools.scenario import find_scenario
 from marine_vehicles.uvms.plant import UVMSPlant, UVMSPlantConfig
 
-__all__ = ["COST_PARAMETERS", "UVMSResult", "UVMSScenario", "load_scenario", "main", "run_loop", "scenario_from_mapping"]
+__all__ = [
+    "COST_PARAMETERS",
+    "UVMSResult",
+    "UVMSScenario",
+    "load_scenario",
+    "main",
+    "run_loop",
+    "scenario_from_mapping",
+]
 
 #: The cost weights of SPEC 8.5 (the exponents are lost in the OCR) and the divergence guard.
 COST_PARAMETERS: tuple[ParameterSpec, ...] = (
@@ -113,15 +121,15 @@ class UVMSResult:
 
     scenario: str
     method: str
-    t: np.ndarray               # (n,) s
-    position: np.ndarray        # (n, 5) q
-    velocity: np.ndarray        # (n, 5)
-    reference: np.ndarray       # (n, 5) q_d
-    demand: np.ndarray          # (n, 5) generalized force of the law
-    efforts: np.ndarray         # (n, 5) allocated (and applied) efforts, actuator order
-    unallocated: np.ndarray     # (n, 5) generalized force the limits refused
-    surface: np.ndarray         # (n, 5) sliding surfaces
-    limits: np.ndarray          # (5,) actuator limits (inf = none)
+    t: np.ndarray  # (n,) s
+    position: np.ndarray  # (n, 5) q
+    velocity: np.ndarray  # (n, 5)
+    reference: np.ndarray  # (n, 5) q_d
+    demand: np.ndarray  # (n, 5) generalized force of the law
+    efforts: np.ndarray  # (n, 5) allocated (and applied) efforts, actuator order
+    unallocated: np.ndarray  # (n, 5) generalized force the limits refused
+    surface: np.ndarray  # (n, 5) sliding surfaces
+    limits: np.ndarray  # (5,) actuator limits (inf = none)
     cost: float
     diverged: bool
 
@@ -137,7 +145,8 @@ def _check_consistent(s: UVMSScenario, plant: UVMSPlantConfig) -> None:
         msg = f"scenario {s.name}: controller.control_period = {ctrl['control_period']} differs from the plant's"
         raise ParameterError(msg)
     if ctrl.get("variant", "physical") != plant.variant:
-        msg = f"scenario {s.name}: controller.variant = {ctrl.get('variant')!r} differs from plant.variant = {plant.variant!r}"
+        msg = (f"scenario {s.name}: controller.variant = {ctrl.get('variant')!r} differs from "
+               f"plant.variant = {plant.variant!r}")
         raise ParameterError(msg)
 
 
@@ -150,7 +159,9 @@ def run_loop(scenario: UVMSScenario, *, duration: float | None = None, record: b
     _check_consistent(scenario, plant_cfg)
     plant = UVMSPlant(plant_cfg)
     reference = UVMSReference(UVMSReferenceConfig.from_parameters(scenario.sections["guidance"]))
-    law = make_law(scenario.method, {"control_period": plant_cfg.control_period_ns * 1e-9, **scenario.sections["controller"]})
+    law = make_law(
+        scenario.method, {"control_period": plant_cfg.control_period_ns * 1e-9, **scenario.sections["controller"]}
+    )
     allocator = UVMSAllocator(UVMSAllocatorConfig.from_parameters(scenario.sections["allocator"]))
     cost_p = resolve_parameters(COST_PARAMETERS, scenario.sections.get("scenario", {}))
     eta, gamma, bound = cost_p["cost.error_weight"], cost_p["cost.effort_weight"], cost_p["cost.divergence_error"]
@@ -158,7 +169,10 @@ def run_loop(scenario: UVMSScenario, *, duration: float | None = None, record: b
 
     n = int(math.ceil(plant_cfg.duration_ns / plant_cfg.control_period_ns)) + 1
     rows = n if record else 1
-    rec = {k: np.zeros((rows, 5)) for k in ("position", "velocity", "reference", "demand", "efforts", "unallocated", "surface")}
+    rec = {
+        k: np.zeros((rows, 5))
+        for k in ("position", "velocity", "reference", "demand", "efforts", "unallocated", "surface")
+    }
     t = np.zeros(rows)
     cost = 0.0
     diverged = False
@@ -171,8 +185,14 @@ def run_loop(scenario: UVMSScenario, *, duration: float | None = None, record: b
         if not (np.all(np.isfinite(x)) and np.max(np.abs(e)) <= bound):
             diverged = True
             break
-        out = law.step(stamp, position=x[0:5], velocity=x[5:10], reference_position=ref.position,
-                       reference_velocity=ref.velocity, reference_acceleration=ref.acceleration)
+        out = law.step(
+            stamp,
+            position=x[0:5],
+            velocity=x[5:10],
+            reference_position=ref.position,
+            reference_velocity=ref.velocity,
+            reference_acceleration=ref.acceleration,
+        )
         alloc = allocator.allocate(theta0=float(x[2]), tau=out.tau)
         r = k if record else 0
         t[r] = stamp * 1e-9
@@ -190,9 +210,15 @@ def run_loop(scenario: UVMSScenario, *, duration: float | None = None, record: b
         plant.step(applied)
         k += 1
     m = k + 1 if record else 1
-    return UVMSResult(scenario=scenario.name, method=scenario.method, t=t[:m],
-                      limits=plant_cfg.limits.copy(), cost=cost, diverged=diverged,
-                      **{key: value[:m] for key, value in rec.items()})
+    return UVMSResult(
+        scenario=scenario.name,
+        method=scenario.method,
+        t=t[:m],
+        limits=plant_cfg.limits.copy(),
+        cost=cost,
+        diverged=diverged,
+        **{key: value[:m] for key, value in rec.items()},
+    )
 
 
 def main(argv: Sequence[str] | None = None) -> int:

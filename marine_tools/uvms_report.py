@@ -25,8 +25,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Console entry."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--pairs", nargs="*", default=list(DEFAULT_PAIRS), help="MSISMC_SCENARIO:SMC_SCENARIO")
-    parser.add_argument("--extra", nargs="*", default=["uvms_setpoint_paper_gains", "uvms_track_paper_speed"],
-                        help="further scenarios to report alone")
+    parser.add_argument(
+        "--extra",
+        nargs="*",
+        default=["uvms_setpoint_paper_gains", "uvms_track_paper_speed"],
+        help="further scenarios to report alone",
+    )
     parser.add_argument("--plots", type=Path, default=None, help="directory for the PNG plots")
     args = parser.parse_args(argv)
     names = [n for pair in args.pairs for n in pair.split(":")] + list(args.extra)

@@ -54,7 +54,7 @@ GENES: dict[str, tuple[tuple[str, float, float], ...]] = {
     "msismc": (("omega", 0.5, 20.0), ("zeta", 0.4, 2.0), ("rho", 0.5, 200.0), ("rate", 5.0, 500.0)),
     "smc": (("lambda", 0.5, 20.0), ("k", 0.5, 200.0), ("rate", 5.0, 500.0)),
 }
-GROUPS = (("base", (0,)), ("joint1", (1,)), ("joint2", (2,)), ("positions", (3, 4)))   # paper-order indices
+GROUPS = (("base", (0,)), ("joint1", (1,)), ("joint2", (2,)), ("positions", (3, 4)))  # paper-order indices
 
 
 def _bounds(method: str, control_period: float) -> list[tuple[str, float, float]]:
@@ -87,8 +87,13 @@ def decode_genes(genes: Sequence[float], *, method: str, control_period: float) 
     for group, indices in GROUPS:
         v = {name.split(".")[1]: x for name, x in values.items() if name.startswith(group + ".")}
         if method == "msismc":
-            per = {"kp": 2.0 * v["zeta"] * v["omega"], "ki": v["omega"] ** 2, "kd": 1.0, "rho": v["rho"],
-                   "phi": v["rho"] / v["rate"]}
+            per = {
+                "kp": 2.0 * v["zeta"] * v["omega"],
+                "ki": v["omega"] ** 2,
+                "kd": 1.0,
+                "rho": v["rho"],
+                "phi": v["rho"] / v["rate"],
+            }
         else:
             per = {"lambda": v["lambda"], "k": v["k"], "phi": v["k"] / v["rate"]}
         for key, x in per.items():
@@ -109,7 +114,9 @@ def uvms_cost(gains_vector: Sequence[float], *, method: str, scenario: str, hori
     period = float(base.sections["plant"].get("control_period", 0.001))
     gains = decode_genes(gains_vector, method=method, control_period=period)
     controller = {k: v for k, v in base.sections["controller"].items() if k not in gains}
-    s = UVMSScenario(base.name, base.description, {**base.sections, "controller": {**controller, "method": method, **gains}})
+    s = UVMSScenario(
+        base.name, base.description, {**base.sections, "controller": {**controller, "method": method, **gains}}
+    )
     result = run_loop(s, duration=horizon, record=False)
     if result.diverged:
         return DIVERGED_COST * (1.0 + max(0.0, 1.0 - float(result.t[-1]) / horizon))
@@ -136,12 +143,21 @@ class GAResult:
     gains: dict[str, list[float]]
     evaluations: int
     wall_time: float
-    history: list[float] = field(default_factory=list)     # best cost after each generation
+    history: list[float] = field(default_factory=list)  # best cost after each generation
 
 
-def run_ga(*, method: str, scenario: str, population: int = 16, generations: int = 8, seed: int = 3,
-           horizon: float = 10.0, evaluate: Callable[[Callable[[Any], float], list[Any]], list[float]] = serial_map,
-           log: Callable[[str], None] | None = None, checkpoint: Path | None = None) -> GAResult:
+def run_ga(
+    *,
+    method: str,
+    scenario: str,
+    population: int = 16,
+    generations: int = 8,
+    seed: int = 3,
+    horizon: float = 10.0,
+    evaluate: Callable[[Callable[[Any], float], list[Any]], list[float]] = serial_map,
+    log: Callable[[str], None] | None = None,
+    checkpoint: Path | None = None,
+) -> GAResult:
     """A real-coded GA (DEAP): tournament selection, SBX crossover, polynomial mutation, elitism.
 
     ``checkpoint``: a JSON file rewritten after every generation with the result so far, so a run
@@ -171,14 +187,26 @@ def run_ga(*, method: str, scenario: str, population: int = 16, generations: int
             best_genes, best_cost = list(leader), leader.fitness.values[0]
         history.append(best_cost)
         if checkpoint is not None:
-            so_far = GAResult(method=method, scenario=str(scenario), seed=seed, population=population, generations=gen,
-                              horizon=horizon, best_genes=best_genes, best_cost=best_cost,
-                              gains=decode_genes(best_genes, method=method, control_period=period),
-                              evaluations=evaluations, wall_time=time.perf_counter() - started, history=history)
+            so_far = GAResult(
+                method=method,
+                scenario=str(scenario),
+                seed=seed,
+                population=population,
+                generations=gen,
+                horizon=horizon,
+                best_genes=best_genes,
+                best_cost=best_cost,
+                gains=decode_genes(best_genes, method=method, control_period=period),
+                evaluations=evaluations,
+                wall_time=time.perf_counter() - started,
+                history=history,
+            )
             checkpoint.write_text(json.dumps(dataclasses.asdict(so_far), indent=1))
         if log is not None:
-            log(f"{method} gen {gen}: best J = {best_cost:.6g} ({evaluations} evaluations, "
-                f"{time.perf_counter() - started:.0f} s)")
+            log(
+                f"{method} gen {gen}: best J = {best_cost:.6g} ({evaluations} evaluations, "
+                f"{time.perf_counter() - started:.0f} s)"
+            )
         if gen == generations:
             break
         offspring = [copy.deepcopy(ind) for ind in tools.selTournament(pop, population - 1, tournsize=3)]
@@ -191,18 +219,30 @@ def run_ga(*, method: str, scenario: str, population: int = 16, generations: int
             tools.mutPolynomialBounded(ind, eta=20.0, low=0.0, up=1.0, indpb=1.0 / n_genes)
             if list(ind) != before and ind.fitness.valid:
                 del ind.fitness.values
-        pop = [copy.deepcopy(leader), *offspring]     # elitism: the generation's best survives
-    return GAResult(method=method, scenario=str(scenario), seed=seed, population=population, generations=generations,
-                    horizon=horizon, best_genes=best_genes, best_cost=best_cost,
-                    gains=decode_genes(best_genes, method=method, control_period=period), evaluations=evaluations,
-                    wall_time=time.perf_counter() - started, history=history)
+        pop = [copy.deepcopy(leader), *offspring]  # elitism: the generation's best survives
+    return GAResult(
+        method=method,
+        scenario=str(scenario),
+        seed=seed,
+        population=population,
+        generations=generations,
+        horizon=horizon,
+        best_genes=best_genes,
+        best_cost=best_cost,
+        gains=decode_genes(best_genes, method=method, control_period=period),
+        evaluations=evaluations,
+        wall_time=time.perf_counter() - started,
+        history=history,
+    )
 
 
 def process_pool_map(workers: int) -> Callable[[Callable[[Any], float], list[Any]], list[float]]:
     """An order-preserving local process-pool evaluator (until the campaign engine is merged)."""
+
     def evaluate(fn: Callable[[Any], float], items: list[Any]) -> list[float]:
         with get_context("spawn").Pool(workers) as pool:
             return pool.map(fn, items)
+
     return evaluate
 
 
@@ -213,9 +253,15 @@ def write_gains(path: Path, result: GAResult, command: str) -> None:
     controller["method"] = result.method
     law = controller.setdefault(result.method, {})
     law.update({k.split(".", 1)[1]: [float(f"{x:.6g}") for x in v] for k, v in result.gains.items()})
-    header = [line for line in path.read_text().splitlines() if line.startswith("#") and not line.startswith(("# GA", "# gains in the paper"))]
-    bounds = ", ".join(f"{n} [{lo:g}, {hi:g}]" for n, lo, hi in _bounds(result.method, float(
-        tree["plant"]["ros__parameters"].get("control_period", 0.001))))
+    header = [
+        line
+        for line in path.read_text().splitlines()
+        if line.startswith("#") and not line.startswith(("# GA", "# gains in the paper"))
+    ]
+    bounds = ", ".join(
+        f"{n} [{lo:g}, {hi:g}]"
+        for n, lo, hi in _bounds(result.method, float(tree["plant"]["ros__parameters"].get("control_period", 0.001)))
+    )
     ga = [
         f"# GA-tuned ({result.method}): DEAP, population {result.population} x {result.generations} generations, "
         f"seed {result.seed}, horizon {result.horizon:g} s, {result.evaluations} evaluations, "
@@ -240,14 +286,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--workers", type=int, default=1, help="local processes (1 = serial map)")
     parser.add_argument("--write", type=Path, nargs="*", default=[], help="scenario files to receive the tuned gains")
     parser.add_argument("--checkpoint", type=Path, default=None, help="JSON file rewritten after every generation")
-    parser.add_argument("--from-checkpoint", type=Path, default=None,
-                        help="do not run: write the gains of this checkpoint (a run stopped early) into --write")
+    parser.add_argument(
+        "--from-checkpoint",
+        type=Path,
+        default=None,
+        help="do not run: write the gains of this checkpoint (a run stopped early) into --write",
+    )
     args = parser.parse_args(argv)
     if args.from_checkpoint is not None:
         result = GAResult(**json.loads(args.from_checkpoint.read_text()))
-        command = (f"python -m marine_tools.uvms_tuning --method {result.method} --scenario {result.scenario} "
-                   f"--population {result.population} --generations {result.generations} --seed {result.seed} "
-                   f"--horizon {result.horizon:g} (stopped after generation {result.generations})")
+        command = (
+            f"python -m marine_tools.uvms_tuning --method {result.method} --scenario {result.scenario} "
+            f"--population {result.population} --generations {result.generations} --seed {result.seed} "
+            f"--horizon {result.horizon:g} (stopped after generation {result.generations})"
+        )
         for path in args.write:
             write_gains(path, result, command)
             print(f"wrote {path}")
@@ -255,11 +307,21 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.horizon < 10.0:
         parser.error("SPEC 8.5: the horizon must be >= 10 s")
     evaluate = serial_map if args.workers <= 1 else process_pool_map(args.workers)
-    result = run_ga(method=args.method, scenario=args.scenario, population=args.population,
-                    generations=args.generations, seed=args.seed, horizon=args.horizon, evaluate=evaluate,
-                    log=lambda text: print(text, flush=True), checkpoint=args.checkpoint)
+    result = run_ga(
+        method=args.method,
+        scenario=args.scenario,
+        population=args.population,
+        generations=args.generations,
+        seed=args.seed,
+        horizon=args.horizon,
+        evaluate=evaluate,
+        log=lambda text: print(text, flush=True),
+        checkpoint=args.checkpoint,
+    )
     print(f"best J = {result.best_cost:.6g}; gains {result.gains}; wall {result.wall_time:.1f} s")
-    command = "python -m marine_tools.uvms_tuning " + " ".join(shlex.quote(a) for a in (argv if argv is not None else sys.argv[1:]))
+    command = "python -m marine_tools.uvms_tuning " + " ".join(
+        shlex.quote(a) for a in (argv if argv is not None else sys.argv[1:])
+    )
     for path in args.write:
         write_gains(path, result, command)
         print(f"wrote {path}")

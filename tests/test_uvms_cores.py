@@ -21,6 +21,7 @@ DESCRIPTION = load_uvms_description()
 
 # --- allocation ------------------------------------------------------------------------------
 
+
 def test_allocation_inverts_the_actuation_within_limits() -> None:
     alloc = UVMSAllocator(UVMSAllocatorConfig.from_parameters({}))
     for _ in range(10):
@@ -36,7 +37,7 @@ def test_allocation_inverts_the_actuation_within_limits() -> None:
 
 def test_allocation_reports_what_it_cannot_deliver() -> None:
     alloc = UVMSAllocator(UVMSAllocatorConfig.from_parameters({"max_thrust": 100.0, "max_joint_torque": 5.0}))
-    tau = np.array([0.0, 300.0, 0.0, 8.0, -1.0])          # 300 N up at theta0 = 0: T3 alone, over its limit
+    tau = np.array([0.0, 300.0, 0.0, 8.0, -1.0])  # 300 N up at theta0 = 0: T3 alone, over its limit
     out = alloc.allocate(theta0=0.0, tau=tau)
     assert_allclose(out.efforts, [0, 0, 100, 5, -1], atol=1e-12)
     assert_allclose(out.delivered + out.unallocated, tau, atol=1e-12)
@@ -71,8 +72,13 @@ def test_trajectory_is_the_paper_curve_with_exact_derivatives(scale: float) -> N
     ref = UVMSReference(UVMSReferenceConfig.from_parameters({**TRACK, "time_scale": scale}))
     for t in (0.3, 1.7, 7.9):
         st = scale * t
-        paper = [math.cos(math.pi * st), math.sin(math.pi * st), 1 - math.cos(math.pi * st),
-                 math.sin(math.pi * st), math.cos(math.pi * st)]
+        paper = [
+            math.cos(math.pi * st),
+            math.sin(math.pi * st),
+            1 - math.cos(math.pi * st),
+            math.sin(math.pi * st),
+            math.cos(math.pi * st),
+        ]
         ns = int(round(t * 1e9))
         sample = ref.step(ns)
         assert_allclose(paper_from_model(sample.position), paper, atol=1e-12)
@@ -106,9 +112,13 @@ LAW_PARAMS = {
 
 
 def _inputs() -> dict[str, np.ndarray]:
-    return {"position": RNG.uniform(-1, 1, 5), "velocity": RNG.uniform(-1, 1, 5),
-            "reference_position": RNG.uniform(-1, 1, 5), "reference_velocity": RNG.uniform(-1, 1, 5),
-            "reference_acceleration": RNG.uniform(-1, 1, 5)}
+    return {
+        "position": RNG.uniform(-1, 1, 5),
+        "velocity": RNG.uniform(-1, 1, 5),
+        "reference_position": RNG.uniform(-1, 1, 5),
+        "reference_velocity": RNG.uniform(-1, 1, 5),
+        "reference_acceleration": RNG.uniform(-1, 1, 5),
+    }
 
 
 @pytest.mark.parametrize("variant", ["physical", "replica"])
@@ -125,7 +135,7 @@ def test_law_imposes_its_reaching_law_on_an_exact_model(method: str, variant: st
     e_ddot = x["reference_acceleration"] - q_ddot
     if method == "msismc":
         kp, ki, kd, rho, phi = 8.0, 16.0, 1.0, 4.0, 0.1
-        s = kp * e + kd * e_dot                       # int e = 0 on the first sample
+        s = kp * e + kd * e_dot  # int e = 0 on the first sample
         s_dot = kp * e_dot + ki * e + kd * e_ddot
         assert_allclose(s_dot, -rho * np.tanh(s / phi), atol=1e-9)
     else:
@@ -139,7 +149,7 @@ def test_msismc_integrates_the_error_between_stamps() -> None:
     law = make_law("msismc", LAW_PARAMS["msismc"])
     x = _inputs()
     law.step(1_000_000, **x)
-    out = law.step(3_000_000, **x)                   # 2 ms later, same error
+    out = law.step(3_000_000, **x)  # 2 ms later, same error
     e = x["reference_position"] - x["position"]
     assert_allclose(law.integral, 0.002 * e, atol=1e-15)
     assert_allclose(out.surface, 8.0 * e + 16.0 * 0.002 * e + (x["reference_velocity"] - x["velocity"]), atol=1e-12)
@@ -154,7 +164,7 @@ def test_law_rejects_bad_input_and_keeps_its_state(method: str) -> None:
     with pytest.raises(MessageRejected):
         law.step(2_000_000, **bad)
     with pytest.raises(MessageRejected):
-        law.step(1_000_000, **x)                     # stale stamp
+        law.step(1_000_000, **x)  # stale stamp
     with pytest.raises(MessageRejected):
         law.step(2_000_000, **dict(x, position=[0.0] * 3))
     again = make_law(method, LAW_PARAMS[method])
@@ -169,7 +179,7 @@ def test_law_parameter_rules() -> None:
     with pytest.raises(ParameterError, match=r"rho / msismc.phi <= 0.5"):
         make_law("msismc", {**LAW_PARAMS["msismc"], "msismc.rho": [300.0], "msismc.phi": [0.1]})
     with pytest.raises(ParameterError, match=r"k / smc.phi <= 0.5"):
-        make_law("smc", {**LAW_PARAMS["smc"], "smc.k": [20.0], "smc.phi": [0.0008]})   # Table 3 at dt = 1 ms
+        make_law("smc", {**LAW_PARAMS["smc"], "smc.k": [20.0], "smc.phi": [0.0008]})  # Table 3 at dt = 1 ms
     with pytest.raises(ParameterError, match=r"smc.lambda\[2\]"):
         make_law("smc", {**LAW_PARAMS["smc"], "smc.lambda": [1.0, 1.0, -1.0, 1.0, 1.0]})
     with pytest.raises(ParameterError, match="expected 1 or 5"):
@@ -186,7 +196,7 @@ def test_conditional_integration_freezes_the_integral_outside_the_layer() -> Non
     params = {**LAW_PARAMS["msismc"], "msismc.conditional_integration": True}
     law = make_law("msismc", params)
     x = _inputs()
-    x["reference_velocity"] = x["velocity"].copy()                  # e_dot = 0: s = Kp e + Ki int e
+    x["reference_velocity"] = x["velocity"].copy()  # e_dot = 0: s = Kp e + Ki int e
     x["reference_position"] = x["position"] + np.array([1.0, 0.001, -1.0, 0.002, 0.0])
     law.step(0, **x)
     law.step(1_000_000, **x)

@@ -18,9 +18,11 @@ from marine_vehicles.uvms.plant import UVMSDisturbance
 
 
 def _tree(**controller: object) -> dict:
-    return {"scenario": {"ros__parameters": {"name": "t"}},
-            "plant": {"ros__parameters": {"duration": 0.1, "control_period": 0.002, "integration_step": 0.002}},
-            "controller": {"ros__parameters": {"method": "smc", "control_period": 0.002, **controller}}}
+    return {
+        "scenario": {"ros__parameters": {"name": "t"}},
+        "plant": {"ros__parameters": {"duration": 0.1, "control_period": 0.002, "integration_step": 0.002}},
+        "controller": {"ros__parameters": {"method": "smc", "control_period": 0.002, **controller}},
+    }
 
 
 def test_scenario_checks() -> None:
@@ -40,7 +42,7 @@ def test_cost_is_the_integral_of_the_spec_weights() -> None:
     r = run_loop(s, duration=0.2)
     dt = 0.002
     e = r.error[:-1]
-    u = r.efforts[:-1]            # allocated within the plant's own limits: applied as recorded
+    u = r.efforts[:-1]  # allocated within the plant's own limits: applied as recorded
     expected = dt * (1e3 * np.sum(e * e) + 1e-6 * np.sum(u * u))
     assert r.cost == pytest.approx(expected, rel=1e-12)
     assert run_loop(s, duration=0.2, record=False).cost == r.cost
@@ -65,16 +67,16 @@ def test_msismc_genes_give_the_designed_surface() -> None:
     gains = decode_genes([0.5, 0.5, 0.5, 0.5] * 3 + [0.0, 1.0, 0.0, 1.0], method="msismc", control_period=0.002)
     omega = math.sqrt(0.5 * 20.0)
     zeta = math.sqrt(0.4 * 2.0)
-    assert_allclose(gains["msismc.ki"][:3], omega ** 2)
+    assert_allclose(gains["msismc.ki"][:3], omega**2)
     assert_allclose(gains["msismc.kp"][:3], 2 * zeta * omega)
     assert_allclose(gains["msismc.kd"], 1.0)
-    assert_allclose(gains["msismc.ki"][3:], 0.25)      # omega at its low bound 0.5 for x, y
+    assert_allclose(gains["msismc.ki"][3:], 0.25)  # omega at its low bound 0.5 for x, y
 
 
 def test_diverging_run_is_penalised() -> None:
     s = load_scenario("uvms_setpoint_smc")
     tree = {k: {"ros__parameters": v} for k, v in s.sections.items()}
-    tree["scenario"]["ros__parameters"] = {"name": "x", "cost.divergence_error": 0.5}   # e(0) is 2.95 m
+    tree["scenario"]["ros__parameters"] = {"name": "x", "cost.divergence_error": 0.5}  # e(0) is 2.95 m
     r = run_loop(scenario_from_mapping(tree), duration=0.1)
     assert r.diverged and len(r.t) == 1
 
@@ -82,7 +84,7 @@ def test_diverging_run_is_penalised() -> None:
 def test_ga_goes_through_the_evaluate_parameter_and_is_repeatable() -> None:
     calls: list[int] = []
 
-    def counting(fn, items):   # the campaign engine's evaluate_many(fn, items) shape
+    def counting(fn, items):  # the campaign engine's evaluate_many(fn, items) shape
         calls.append(len(items))
         return serial_map(fn, items)
 
@@ -91,26 +93,41 @@ def test_ga_goes_through_the_evaluate_parameter_and_is_repeatable() -> None:
     b = run_ga(**kwargs)
     assert calls[0] == 4 and sum(calls) == a.evaluations and len(calls) == 3
     assert a.best_genes == b.best_genes and a.best_cost == b.best_cost
-    assert all(x >= y for x, y in zip(a.history, a.history[1:]))     # elitism: never worse
-    assert a.best_cost == pytest.approx(uvms_cost(a.best_genes, method="smc", scenario="uvms_setpoint_smc", horizon=0.05))
+    assert all(x >= y for x, y in zip(a.history, a.history[1:]))  # elitism: never worse
+    assert a.best_cost == pytest.approx(
+        uvms_cost(a.best_genes, method="smc", scenario="uvms_setpoint_smc", horizon=0.05)
+    )
     assert a.best_cost < DIVERGED_COST
 
 
 def test_evaluation_on_a_known_signal() -> None:
     t = np.arange(0.0, 5.0 + 1e-9, 0.01)
-    e = np.exp(-t)                          # settles in the 2 % band at t = ln 50
+    e = np.exp(-t)  # settles in the 2 % band at t = ln 50
     position = np.zeros((len(t), 5))
     reference = np.outer(e, np.ones(5))
     efforts = np.zeros((len(t), 5))
-    efforts[t < 1.0, 2] = 500.0             # thruster3 at its limit for 1 s
-    r = UVMSResult("synthetic", "smc", t, position, position.copy(), reference, efforts.copy(), efforts, efforts * 0,
-                   position.copy(), np.array([500.0] * 3 + [20.0] * 2), 0.0, False)
+    efforts[t < 1.0, 2] = 500.0  # thruster3 at its limit for 1 s
+    r = UVMSResult(
+        "synthetic",
+        "smc",
+        t,
+        position,
+        position.copy(),
+        reference,
+        efforts.copy(),
+        efforts,
+        efforts * 0,
+        position.copy(),
+        np.array([500.0] * 3 + [20.0] * 2),
+        0.0,
+        False,
+    )
     m = evaluate(r, tail=1.0)
     assert_allclose(m.settling_time, math.log(50.0), atol=0.011)
     assert_allclose(m.steady_error, np.mean(e[t >= 4.0]), rtol=1e-12)
     assert m.peak_effort[2] == 500.0
     assert m.saturated_time == pytest.approx(1.0, abs=0.011)
-    assert m.total_variation[2] == pytest.approx(1.0 / 5.0, rel=1e-9)   # one 500 N drop over 5 s, per limit
+    assert m.total_variation[2] == pytest.approx(1.0 / 5.0, rel=1e-9)  # one 500 N drop over 5 s, per limit
 
 
 def test_disturbance_reading() -> None:

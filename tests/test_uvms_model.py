@@ -26,6 +26,7 @@ RNG = np.random.default_rng(3)
 
 # --- an independent Lagrangian of the three-body planar chain ----------------------------------
 
+
 def _bodies(model: UVMSModel) -> list[tuple[float, float, float]]:
     """(mass, Izz about the centre, centre offset along the body x axis) per body."""
     d = model.description
@@ -44,11 +45,11 @@ def _jacobians(model: UVMSModel, q: np.ndarray) -> list[tuple[np.ndarray, np.nda
     for b, (_, _, com) in enumerate(_bodies(model)):
         jp = np.zeros((2, 5), dtype=q.dtype)
         jp[0, 0] = jp[1, 1] = 1.0
-        for j in range(3):                # angle j moves every point of bodies >= j
+        for j in range(3):  # angle j moves every point of bodies >= j
             if j > b:
                 continue
             col = com * perp[b]
-            for k in range(j, b):         # joint-to-joint segments between joint j and body b's origin
+            for k in range(j, b):  # joint-to-joint segments between joint j and body b's origin
                 col = col + arms[k] * perp[k]
             jp[:, 2 + j] = col
         jphi = np.array([0.0, 0.0, 1.0, float(b >= 1), float(b >= 2)])
@@ -91,7 +92,7 @@ def test_mass_gravity_coriolis_against_lagrangian(variant: str) -> None:
         assert_allclose(model.mass_matrix(q), lagrangian_mass_matrix(model, q), atol=1e-8, rtol=0)
         assert_allclose(model.gravity(q), lagrangian_gravity(model, q), atol=1e-8, rtol=0)
         assert_allclose(model.coriolis_matrix(q, v) @ v, lagrangian_coriolis(model, q, v), atol=1e-8, rtol=0)
-        np.linalg.cholesky(model.mass_matrix(q))      # positive definite
+        np.linalg.cholesky(model.mass_matrix(q))  # positive definite
 
 
 def test_mass_dot_minus_two_c_is_skew() -> None:
@@ -102,7 +103,7 @@ def test_mass_dot_minus_two_c_is_skew() -> None:
         m_dot = np.einsum("ijk,i->jk", mass_matrix_derivatives(model, q), v)
         n = m_dot - 2.0 * model.coriolis_matrix(q, v)
         assert_allclose(n + n.T, 0.0, atol=1e-8)
-        assert np.abs(n).max() > 1e-3               # not trivially zero
+        assert np.abs(n).max() > 1e-3  # not trivially zero
 
 
 def test_nominal_model_is_85_percent() -> None:
@@ -116,9 +117,16 @@ def test_nominal_model_is_85_percent() -> None:
 
 # --- open-loop checks (Fig. 2/3, SPEC 8.5) ------------------------------------------------------
 
+
 def _open_loop(variant: str, seconds: float, state_paper: list[float] | None = None) -> UVMSPlant:
-    given = {"variant": variant, "initial_position": state_paper or [0.0] * 5, "disturbance.amplitude": 0.0,
-             "control_period": 0.01, "integration_step": 0.01, "duration": seconds}
+    given = {
+        "variant": variant,
+        "initial_position": state_paper or [0.0] * 5,
+        "disturbance.amplitude": 0.0,
+        "control_period": 0.01,
+        "integration_step": 0.01,
+        "duration": seconds,
+    }
     plant = UVMSPlant(UVMSPlantConfig.from_parameters(given))
     while not plant.finished:
         plant.step([0.0] * 5)
@@ -135,7 +143,7 @@ def test_replica_falls_freely_for_zero_input() -> None:
 
 def test_physical_plant_is_neutral_and_drag_dissipates() -> None:
     plant = _open_loop("physical", 5.0)
-    assert abs(plant.state[1]) < 1.0               # ballasted: no 122 m fall
+    assert abs(plant.state[1]) < 1.0  # ballasted: no 122 m fall
     model = plant.params.model
     assert model.ballast == pytest.approx(70.44 - 31.52, abs=1e-9)
     for _ in range(10):
@@ -146,15 +154,24 @@ def test_physical_plant_is_neutral_and_drag_dissipates() -> None:
 
 
 def test_replica_energy_is_conserved() -> None:
-    given = {"variant": "replica", "initial_position": [0.5, 0.8, -0.4, 0.0, 0.0], "initial_velocity": [1.0, -1.0, 2.0, 0.1, 0.1],
-             "disturbance.amplitude": 0.0, "control_period": 0.001, "integration_step": 0.001, "duration": 2.0}
+    given = {
+        "variant": "replica",
+        "initial_position": [0.5, 0.8, -0.4, 0.0, 0.0],
+        "initial_velocity": [1.0, -1.0, 2.0, 0.1, 0.1],
+        "disturbance.amplitude": 0.0,
+        "control_period": 0.001,
+        "integration_step": 0.001,
+        "duration": 2.0,
+    }
     plant = UVMSPlant(UVMSPlantConfig.from_parameters(given))
     model = plant.params.model
 
     def energy(x: np.ndarray) -> float:
         q, v = x[:5], x[5:]
         return 0.5 * v @ model.mass_matrix(q) @ v + sum(
-            mass * model.description.gravity * y for mass, y in zip([b[0] for b in _bodies(model)], _centre_heights(model, q)))
+            mass * model.description.gravity * y
+            for mass, y in zip([b[0] for b in _bodies(model)], _centre_heights(model, q))
+        )
 
     e0 = energy(plant.state)
     while not plant.finished:
@@ -172,6 +189,7 @@ def _centre_heights(model: UVMSModel, q: np.ndarray) -> list[float]:
 
 
 # --- hydrodynamics ---------------------------------------------------------------------------
+
 
 def test_drag_at_one_metre_per_second_surge() -> None:
     model = UVMSModel(DESCRIPTION, variant="physical")
@@ -202,10 +220,12 @@ def _naive_hydro(model: UVMSModel, q: np.ndarray, v: np.ndarray) -> np.ndarray:
 
     out = np.zeros(5)
     for b, body in enumerate(d.bodies):
-        phi_b = float(np.sum(q[2:3 + b]))
+        phi_b = float(np.sum(q[2 : 3 + b]))
         rot = np.array([[math.cos(phi_b), -math.sin(phi_b)], [math.sin(phi_b), math.cos(phi_b)]])
-        for normal, span, along in ((np.array([1.0, 0.0]), body.ly, np.array([0.0, 1.0])),
-                                    (np.array([0.0, 1.0]), body.lx, np.array([1.0, 0.0]))):
+        for normal, span, along in (
+            (np.array([1.0, 0.0]), body.ly, np.array([0.0, 1.0])),
+            (np.array([0.0, 1.0]), body.lx, np.array([1.0, 0.0])),
+        ):
             for k in range(n):
                 r = np.array([body.com_x, 0.0]) + ((k + 0.5) / n - 0.5) * span * along
                 jb = jac(b, r)
@@ -232,8 +252,9 @@ def test_replica_has_no_hydro() -> None:
 
 # --- plant core ------------------------------------------------------------------------------
 
+
 def test_permutation_round_trip() -> None:
-    paper = np.array([0.1, 0.2, 0.3, 4.0, 5.0])        # theta0 theta1 theta2 x y
+    paper = np.array([0.1, 0.2, 0.3, 4.0, 5.0])  # theta0 theta1 theta2 x y
     model = model_from_paper(paper)
     assert_allclose(model, [4.0, 5.0, 0.1, 0.2, 0.3])
     assert_allclose(paper_from_model(model), paper)
@@ -286,4 +307,4 @@ def test_rk4_step_is_fourth_order() -> None:
     e1 = np.abs(run(0.02) - ref).max()
     e2 = np.abs(run(0.01) - ref).max()
     assert model.variant == "physical"
-    assert 10.0 < e1 / e2 < 24.0                      # ~16 for fourth order
+    assert 10.0 < e1 / e2 < 24.0  # ~16 for fourth order

@@ -15,8 +15,8 @@ from marine_tools.uvms_evaluation import UVMSMetrics, evaluate
 from marine_tools.uvms_loop import load_scenario, run_loop
 from marine_vehicles.uvms.description import paper_from_model
 
-BAND = 0.02              # m or rad: "reached"
-BASE = (0, 3, 4)         # theta0, x, y in the paper's order
+BAND = 0.02  # m or rad: "reached"
+BASE = (0, 3, 4)  # theta0, x, y in the paper's order
 JOINTS = (1, 2)
 
 
@@ -62,7 +62,7 @@ def test_both_laws_track_the_time_scaled_trajectory() -> None:
     smc = _late_error("uvms_track_smc")
     assert ms.max() < BAND, ms
     assert max(smc[i] for i in BASE) < BAND, smc
-    assert max(smc[i] for i in JOINTS) < 0.5, smc            # bounded, but a joint lag MS-ISMC does not have
+    assert max(smc[i] for i in JOINTS) < 0.5, smc  # bounded, but a joint lag MS-ISMC does not have
     assert max(smc[i] for i in JOINTS) > max(ms[i] for i in JOINTS)
 
 
@@ -70,4 +70,4 @@ def test_printed_table2_gains_do_not_reach_the_set_point() -> None:
     r = run_loop(load_scenario("uvms_setpoint_paper_gains"), duration=4.0)
     m = evaluate(r)
     assert max(abs(x) for x in paper_from_model(r.error[-1])) > 1.0
-    assert m.saturated_time > 3.9          # at a limit for the whole run
+    assert m.saturated_time > 3.9  # at a limit for the whole run

@@ -22,8 +22,15 @@ from marine_msgs_py.description import finite_entry
 from marine_msgs_py.errors import ParameterError
 
 __all__ = [
-    "COORDINATE_NAMES", "MODEL_FROM_PAPER", "PAPER_COORDINATE_NAMES", "PAPER_FROM_MODEL", "BoxBody",
-    "UVMSDescription", "load_uvms_description", "model_from_paper", "paper_from_model",
+    "COORDINATE_NAMES",
+    "MODEL_FROM_PAPER",
+    "PAPER_COORDINATE_NAMES",
+    "PAPER_FROM_MODEL",
+    "BoxBody",
+    "UVMSDescription",
+    "load_uvms_description",
+    "model_from_paper",
+    "paper_from_model",
     "uvms_description_from_mapping",
 ]
 
@@ -55,7 +62,7 @@ class BoxBody:
     lx: float
     ly: float
     lz: float
-    com_x: float          # centre of the box along the body x axis (0 for the base, a_i for a link)
+    com_x: float  # centre of the box along the body x axis (0 for the base, a_i for a link)
 
     @property
     def volume(self) -> float:
@@ -65,7 +72,7 @@ class BoxBody:
     @property
     def izz(self) -> float:
         """Uniform-box inertia about the out-of-plane axis through the centre (kg m^2)."""
-        return self.mass * (self.lx ** 2 + self.ly ** 2) / 12.0
+        return self.mass * (self.lx**2 + self.ly**2) / 12.0
 
 
 @dataclass(frozen=True)
@@ -169,8 +176,14 @@ def uvms_description_from_mapping(table: Mapping[str, Any]) -> UVMSDescription:
     if not isinstance(links_in, list) or len(links_in) != 2:
         msg = "vehicle description: 'links' must list exactly 2 links"
         raise ParameterError(msg)
-    base = BoxBody("base", _positive(base_in, "mass", "base."), _positive(base_in, "lx", "base."),
-                   _positive(base_in, "ly", "base."), _positive(base_in, "lz", "base."), 0.0)
+    base = BoxBody(
+        "base",
+        _positive(base_in, "mass", "base."),
+        _positive(base_in, "lx", "base."),
+        _positive(base_in, "ly", "base."),
+        _positive(base_in, "lz", "base."),
+        0.0,
+    )
     links = []
     for i, link in enumerate(links_in):
         where = f"links[{i}]."
@@ -180,8 +193,16 @@ def uvms_description_from_mapping(table: Mapping[str, Any]) -> UVMSDescription:
             msg = f"vehicle description: '{where}com' = {com} must be <= its length {length}"
             raise ParameterError(msg)
         # The box is centred on the link's centre of gravity (a_i = L_i / 2 in Table 1).
-        links.append(BoxBody(str(link.get("name", f"joint{i + 1}")), _positive(link, "mass", where), length,
-                             _positive(link, "width", where), _positive(link, "height", where), com))
+        links.append(
+            BoxBody(
+                str(link.get("name", f"joint{i + 1}")),
+                _positive(link, "mass", where),
+                length,
+                _positive(link, "width", where),
+                _positive(link, "height", where),
+                com,
+            )
+        )
     names = tuple(str(n) for n in thr.get("names", ()))
     if len(names) != 3 or len(set(names)) != 3:
         msg = f"vehicle description: 'thrusters.names' must be 3 distinct names, got {names}"

@@ -61,7 +61,7 @@ class UVMSModel:
         jy = model.addJoint(jx, pin.JointModelPY(), pin.SE3.Identity(), "base_y")
         j0 = model.addJoint(jy, pin.JointModelRZ(), pin.SE3.Identity(), "base_pitch")
         model.appendBodyToJoint(j0, _box_inertia(d.base, scale * d.base.mass), pin.SE3.Identity())
-        if self.ballast > 0.0:   # a point mass at the base centre: mass, no rotational inertia
+        if self.ballast > 0.0:  # a point mass at the base centre: mass, no rotational inertia
             model.appendBodyToJoint(j0, pin.Inertia(self.ballast, np.zeros(3), np.zeros((3, 3))), pin.SE3.Identity())
         offset = d.joint1_offset
         parent = j0
@@ -70,7 +70,7 @@ class UVMSModel:
             joint = model.addJoint(parent, pin.JointModelRZ(), placement, link.name)
             model.appendBodyToJoint(joint, _box_inertia(link, scale * link.mass), pin.SE3.Identity())
             parent, offset = joint, link.lx
-        model.gravity = pin.Motion(np.array([0.0, -d.gravity, 0.0]), np.zeros(3))   # vertical plane: -y
+        model.gravity = pin.Motion(np.array([0.0, -d.gravity, 0.0]), np.zeros(3))  # vertical plane: -y
         self.model = model
         self.data = model.createData()
         self._build_strips()
@@ -118,11 +118,13 @@ class UVMSModel:
         select, resultant, weight = [], [], []
         for b, body in enumerate(d.bodies):
             coeff = 0.5 * d.water_density * self.scale * d.drag_coefficient * body.lz
-            faces = ((0, [(body.com_x, y) for y in frac * body.ly], body.ly),
-                     (1, [(body.com_x + x, 0.0) for x in frac * body.lx], body.lx))
+            faces = (
+                (0, [(body.com_x, y) for y in frac * body.ly], body.ly),
+                (1, [(body.com_x + x, 0.0) for x in frac * body.lx], body.lx),
+            )
             for axis, points, span in faces:
                 for rx, ry in points:
-                    arm = rx if axis == 1 else -ry          # r_x n_y - r_y n_x
+                    arm = rx if axis == 1 else -ry  # r_x n_y - r_y n_x
                     g_row = np.zeros(9)
                     g_row[3 * axis + b] = 1.0
                     g_row[6 + b] = arm
@@ -132,8 +134,8 @@ class UVMSModel:
                     select.append(g_row)
                     resultant.append(s_col)
                     weight.append(-coeff * span / n)
-        self._strip_select = np.array(select)            # (N, 9)
-        self._strip_resultant = np.array(resultant).T    # (9, N)
+        self._strip_select = np.array(select)  # (N, 9)
+        self._strip_resultant = np.array(resultant).T  # (9, N)
         self._strip_weight = np.array(weight)
         self._buoyancy = tuple(self.scale * d.water_density * b.volume * d.gravity for b in d.bodies)
         self._centre_x = tuple(b.com_x for b in d.bodies)
@@ -156,14 +158,25 @@ class UVMSModel:
         p1, p2 = t0 + t1, t0 + t1 + t2
         r1, r2 = w0 + w1, w0 + w1 + w2
         c0, s0, c1, s1, c2, s2 = math.cos(t0), math.sin(t0), math.cos(p1), math.sin(p1), math.cos(p2), math.sin(p2)
-        d1x, d1y = l0 * c0, l0 * s0                    # o1 - o0
-        d2x, d2y = l1 * c1, l1 * s1                    # o2 - o1
-        v1x, v1y = xd - w0 * d1y, yd + w0 * d1x        # origin velocities
+        d1x, d1y = l0 * c0, l0 * s0  # o1 - o0
+        d2x, d2y = l1 * c1, l1 * s1  # o2 - o1
+        v1x, v1y = xd - w0 * d1y, yd + w0 * d1x  # origin velocities
         v2x, v2y = v1x - r1 * d2y, v1y + r1 * d2x
-        rates = (c0 * xd + s0 * yd, c1 * v1x + s1 * v1y, c2 * v2x + s2 * v2y,
-                 c0 * yd - s0 * xd, c1 * v1y - s1 * v1x, c2 * v2y - s2 * v2x, w0, r1, r2)
+        rates = (
+            c0 * xd + s0 * yd,
+            c1 * v1x + s1 * v1y,
+            c2 * v2x + s2 * v2y,
+            c0 * yd - s0 * xd,
+            c1 * v1y - s1 * v1x,
+            c2 * v2y - s2 * v2x,
+            w0,
+            r1,
+            r2,
+        )
         vn = self._strip_select @ rates
-        fx0, fx1, fx2, fy0, fy1, fy2, m0, m1, m2 = (self._strip_resultant @ (self._strip_weight * np.abs(vn) * vn)).tolist()
+        fx0, fx1, fx2, fy0, fy1, fy2, m0, m1, m2 = (
+            self._strip_resultant @ (self._strip_weight * np.abs(vn) * vn)
+        ).tolist()
         b0, b1, b2 = self._buoyancy
         _, a1, a2 = self._centre_x
         # world forces (buoyancy up at the box centres) and moments about each body origin

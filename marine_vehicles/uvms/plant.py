@@ -24,8 +24,14 @@ from marine_vehicles.uvms.description import COORDINATE_NAMES, UVMSDescription, 
 from marine_vehicles.uvms.model import VARIANTS, UVMSModel
 
 __all__ = [
-    "PLANT_PARAMETERS", "STATE_NAMES", "UVMSDisturbance", "UVMSPlant", "UVMSPlantConfig", "UVMSPlantParams",
-    "derivative", "rk4_step",
+    "PLANT_PARAMETERS",
+    "STATE_NAMES",
+    "UVMSDisturbance",
+    "UVMSPlant",
+    "UVMSPlantConfig",
+    "UVMSPlantParams",
+    "derivative",
+    "rk4_step",
 ]
 
 #: Names of the state vector entries, model order.
@@ -39,8 +45,11 @@ PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("control_period", 0.001, "control period (s): the command is held over it", 1e-5, 1.0),
     ParameterSpec("integration_step", 0.001, "RK4 step (s); must divide the control period", 1e-6, 1.0),
     ParameterSpec("duration", 10.0, "simulated time (s)", 0.0, 1e6),
-    ParameterSpec("initial_position", [math.pi / 6, math.pi / 4, math.pi / 6, 0.05, 0.05],
-                  "paper order [theta0 theta1 theta2 (rad) x y (m)] (SPEC 8.5 set-point case)"),
+    ParameterSpec(
+        "initial_position",
+        [math.pi / 6, math.pi / 4, math.pi / 6, 0.05, 0.05],
+        "paper order [theta0 theta1 theta2 (rad) x y (m)] (SPEC 8.5 set-point case)",
+    ),
     ParameterSpec("initial_velocity", [0.0] * 5, "paper order rates (rad/s, m/s)"),
     ParameterSpec("max_thrust", 500.0, "|T_i| limit per thruster (N); 0 = no limit", 0.0, 1e9),
     ParameterSpec("max_joint_torque", 20.0, "|tau_i| limit per joint (N m); 0 = no limit", 0.0, 1e9),
@@ -111,8 +120,8 @@ class UVMSPlantConfig:
     control_period_ns: int
     substeps: int
     duration_ns: int
-    initial_state: np.ndarray          # model order, 10 values
-    limits: np.ndarray                 # actuator order, 5 values
+    initial_state: np.ndarray  # model order, 10 values
+    limits: np.ndarray  # actuator order, 5 values
     disturbance: UVMSDisturbance
 
     PARAMETERS = PLANT_PARAMETERS
@@ -127,15 +136,22 @@ class UVMSPlantConfig:
         period_ns = ns_from_seconds(p["control_period"])
         step_ns = ns_from_seconds(p["integration_step"])
         if step_ns <= 0 or period_ns % step_ns != 0:
-            msg = f"parameter 'integration_step' = {p['integration_step']} must divide 'control_period' = {p['control_period']}"
+            msg = (f"parameter 'integration_step' = {p['integration_step']} must divide "
+                   f"'control_period' = {p['control_period']}")
             raise ParameterError(msg)
         description = load_uvms_description(p["vehicle_file"] or None)
         thrust = p["max_thrust"] or math.inf
         joint = p["max_joint_torque"] or math.inf
-        state = np.concatenate((model_from_paper(_five(p, "initial_position")), model_from_paper(_five(p, "initial_velocity"))))
+        state = np.concatenate(
+            (model_from_paper(_five(p, "initial_position")), model_from_paper(_five(p, "initial_velocity")))
+        )
         return cls(
-            description=description, variant=p["variant"], control_period_ns=period_ns,
-            substeps=period_ns // step_ns, duration_ns=ns_from_seconds(p["duration"]), initial_state=state,
+            description=description,
+            variant=p["variant"],
+            control_period_ns=period_ns,
+            substeps=period_ns // step_ns,
+            duration_ns=ns_from_seconds(p["duration"]),
+            initial_state=state,
             limits=np.array([thrust] * 3 + [joint] * 2),
             disturbance=UVMSDisturbance(p["disturbance.amplitude"], p["disturbance.frequency"], p["disturbance.delay"]),
         )
