@@ -65,7 +65,7 @@ class UVMSAllocator:
         self.config = config
         self._b_inv = np.linalg.inv(config.description.thruster_matrix())
 
-    def allocate(self, *, theta0: float, tau: Sequence[float]) -> AllocationResult:
+    def allocate(self, *, theta0: float, tau: Sequence[float] | np.ndarray) -> AllocationResult:
         """Efforts for the generalized force ``tau`` (model order) at base pitch ``theta0``."""
         th = finite_scalar("theta0", theta0)
         demand = finite_array("generalized force", tau, 5)

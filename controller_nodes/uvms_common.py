@@ -91,11 +91,11 @@ def check_rate(name: str, dt: float, gain: np.ndarray, width: np.ndarray) -> Non
 
 
 def check_inputs(
-    position: Sequence[float],
-    velocity: Sequence[float],
-    reference_position: Sequence[float],
-    reference_velocity: Sequence[float],
-    reference_acceleration: Sequence[float],
+    position: Sequence[float] | np.ndarray,
+    velocity: Sequence[float] | np.ndarray,
+    reference_position: Sequence[float] | np.ndarray,
+    reference_velocity: Sequence[float] | np.ndarray,
+    reference_acceleration: Sequence[float] | np.ndarray,
 ) -> UVMSLawInputs:
     """Every input as a finite 5-vector (MessageRejected otherwise)."""
     return UVMSLawInputs(

@@ -12,6 +12,8 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any, NamedTuple, Protocol
 
+import numpy as np
+
 from controller_nodes.uvms_common import UVMSLawOutput
 from controller_nodes.uvms_msismc import MSISMC, MSISMCConfig
 from controller_nodes.uvms_smc import SMC, SMCConfig
@@ -28,11 +30,11 @@ class UVMSLaw(Protocol):
         self,
         stamp_ns: int,
         *,
-        position: Sequence[float],
-        velocity: Sequence[float],
-        reference_position: Sequence[float],
-        reference_velocity: Sequence[float],
-        reference_acceleration: Sequence[float],
+        position: Sequence[float] | np.ndarray,
+        velocity: Sequence[float] | np.ndarray,
+        reference_position: Sequence[float] | np.ndarray,
+        reference_velocity: Sequence[float] | np.ndarray,
+        reference_acceleration: Sequence[float] | np.ndarray,
     ) -> UVMSLawOutput: ...
 
 
@@ -69,4 +71,4 @@ def law_spec(method: str) -> UVMSLawSpec:
 def make_law(method: str, parameters: Mapping[str, Any]) -> UVMSLaw:
     """A fresh core of ``method`` configured from the flat ``parameters`` mapping."""
     spec = law_spec(method)
-    return spec.core_class(spec.config_class.from_parameters(parameters))  # type: ignore[no-any-return]
+    return spec.core_class(spec.config_class.from_parameters(parameters))

@@ -85,11 +85,11 @@ class MSISMC:
         self,
         stamp_ns: int,
         *,
-        position: Sequence[float],
-        velocity: Sequence[float],
-        reference_position: Sequence[float],
-        reference_velocity: Sequence[float],
-        reference_acceleration: Sequence[float],
+        position: Sequence[float] | np.ndarray,
+        velocity: Sequence[float] | np.ndarray,
+        reference_position: Sequence[float] | np.ndarray,
+        reference_velocity: Sequence[float] | np.ndarray,
+        reference_acceleration: Sequence[float] | np.ndarray,
     ) -> UVMSLawOutput:
         """Generalized force for the state and reference at ``stamp_ns`` (all model order)."""
         h = self._clock.check(stamp_ns)

@@ -233,7 +233,7 @@ def uvms_description_from_mapping(table: Mapping[str, Any]) -> UVMSDescription:
         link_lengths=(links[0].lx, links[1].lx),
         joint1_offset=offset,
         joint_names=joint_names,
-        thruster_names=names,  # type: ignore[arg-type]
+        thruster_names=names,
         thruster_lever=_positive(thr, "lever", "thrusters."),
         max_thrust=_positive(thr, "max_thrust", "thrusters."),
         max_joint_torque=_positive(table, "max_joint_torque"),

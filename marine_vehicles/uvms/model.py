@@ -144,7 +144,7 @@ class UVMSModel:
             raise ParameterError(msg)
         self._arms = (d.joint1_offset, d.link_lengths[0])
 
-    def hydro_forces(self, q: Sequence[float], v: Sequence[float]) -> np.ndarray:
+    def hydro_forces(self, q: Sequence[float] | np.ndarray, v: Sequence[float] | np.ndarray) -> np.ndarray:
         """Q_hydro = buoyancy + strip-theory drag as generalized forces (zeros for ``replica``).
 
         Written out for the three bodies in plain floats around one vectorised pass over the strips

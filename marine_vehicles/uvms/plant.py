@@ -136,8 +136,10 @@ class UVMSPlantConfig:
         period_ns = ns_from_seconds(p["control_period"])
         step_ns = ns_from_seconds(p["integration_step"])
         if step_ns <= 0 or period_ns % step_ns != 0:
-            msg = (f"parameter 'integration_step' = {p['integration_step']} must divide "
-                   f"'control_period' = {p['control_period']}")
+            msg = (
+                f"parameter 'integration_step' = {p['integration_step']} must divide "
+                f"'control_period' = {p['control_period']}"
+            )
             raise ParameterError(msg)
         description = load_uvms_description(p["vehicle_file"] or None)
         thrust = p["max_thrust"] or math.inf
@@ -178,12 +180,12 @@ class UVMSPlant:
         """True once the scenario duration is reached."""
         return self.time_ns >= self.config.duration_ns
 
-    def limit(self, command: Sequence[float]) -> np.ndarray:
+    def limit(self, command: Sequence[float] | np.ndarray) -> np.ndarray:
         """The command clipped to the actuator limits (MessageRejected on NaN/Inf or a wrong size)."""
         u = finite_array("actuator command", command, 5)
         return np.clip(u, -self.config.limits, self.config.limits)
 
-    def step(self, command: Sequence[float]) -> np.ndarray:
+    def step(self, command: Sequence[float] | np.ndarray) -> np.ndarray:
         """Apply ``command`` (limited) over [t_k, t_k+1); return the new state (model order)."""
         u = self.limit(command)
         t = self.time_ns * 1e-9
