@@ -12,6 +12,8 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any, NamedTuple, Protocol
 
+import numpy as np
+
 from controller_nodes.uvms_common import UVMSLawOutput
 from controller_nodes.uvms_msismc import MSISMC, MSISMCConfig
 from controller_nodes.uvms_smc import SMC, SMCConfig
@@ -24,9 +26,16 @@ __all__ = ["UVMSLaw", "UVMS_LAWS", "UVMSLawSpec", "law_spec", "make_law"]
 class UVMSLaw(Protocol):
     """The common step signature of the UVMS laws."""
 
-    def step(self, stamp_ns: int, *, position: Sequence[float], velocity: Sequence[float],
-             reference_position: Sequence[float], reference_velocity: Sequence[float],
-             reference_acceleration: Sequence[float]) -> UVMSLawOutput: ...
+    def step(
+        self,
+        stamp_ns: int,
+        *,
+        position: Sequence[float] | np.ndarray,
+        velocity: Sequence[float] | np.ndarray,
+        reference_position: Sequence[float] | np.ndarray,
+        reference_velocity: Sequence[float] | np.ndarray,
+        reference_acceleration: Sequence[float] | np.ndarray,
+    ) -> UVMSLawOutput: ...
 
 
 class UVMSLawSpec(NamedTuple):
@@ -43,7 +52,9 @@ class UVMSLawSpec(NamedTuple):
 
 
 UVMS_LAWS: dict[str, UVMSLawSpec] = {
-    "msismc": UVMSLawSpec(MSISMCConfig, MSISMC, "multi-surface integral SMC with PID surfaces, eq. (18)-(32) (proposed)"),
+    "msismc": UVMSLawSpec(
+        MSISMCConfig, MSISMC, "multi-surface integral SMC with PID surfaces, eq. (18)-(32) (proposed)"
+    ),
     "smc": UVMSLawSpec(SMCConfig, SMC, "conventional SMC, s = e_dot + lambda e (baseline)"),
 }
 
@@ -60,4 +71,4 @@ def law_spec(method: str) -> UVMSLawSpec:
 def make_law(method: str, parameters: Mapping[str, Any]) -> UVMSLaw:
     """A fresh core of ``method`` configured from the flat ``parameters`` mapping."""
     spec = law_spec(method)
-    return spec.core_class(spec.config_class.from_parameters(parameters))  # type: ignore[no-any-return]
+    return spec.core_class(spec.config_class.from_parameters(parameters))
