@@ -13,7 +13,6 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from controller_nodes.rov5_common import StampClock
 from marine_msgs_py.arrays import finite_array
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import ParameterSpec, check_positive, vehicle_file_parameter
@@ -22,7 +21,6 @@ from marine_vehicles.uvms.model import VARIANTS, UVMSModel
 
 __all__ = [
     "COMMON_PARAMETERS",
-    "StampClock",
     "UVMSLawInputs",
     "UVMSLawOutput",
     "check_inputs",

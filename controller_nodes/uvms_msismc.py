@@ -23,7 +23,6 @@ import numpy as np
 
 from controller_nodes.uvms_common import (
     COMMON_PARAMETERS,
-    StampClock,
     UVMSLawOutput,
     check_inputs,
     check_rate,
@@ -31,6 +30,7 @@ from controller_nodes.uvms_common import (
     paper_gain,
 )
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
+from marine_msgs_py.stamps import StampOrder
 from marine_vehicles.uvms.model import UVMSModel
 
 __all__ = ["MSISMC", "MSISMCConfig", "MSISMC_PARAMETERS"]
@@ -79,7 +79,7 @@ class MSISMC:
     def __init__(self, config: MSISMCConfig) -> None:
         self.config = config
         self.integral = np.zeros(5)
-        self._clock = StampClock()
+        self._clock = StampOrder("controller")
 
     def step(
         self,

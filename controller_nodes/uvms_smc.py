@@ -15,7 +15,6 @@ import numpy as np
 
 from controller_nodes.uvms_common import (
     COMMON_PARAMETERS,
-    StampClock,
     UVMSLawOutput,
     check_inputs,
     check_rate,
@@ -23,6 +22,7 @@ from controller_nodes.uvms_common import (
     paper_gain,
 )
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
+from marine_msgs_py.stamps import StampOrder
 from marine_vehicles.uvms.model import UVMSModel
 
 __all__ = ["SMC", "SMCConfig", "SMC_PARAMETERS"]
@@ -60,7 +60,7 @@ class SMC:
 
     def __init__(self, config: SMCConfig) -> None:
         self.config = config
-        self._clock = StampClock()
+        self._clock = StampOrder("controller")
 
     def step(
         self,

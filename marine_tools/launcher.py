@@ -47,6 +47,7 @@ from typing import Any
 import yaml
 
 from marine_msgs_py.errors import MarineError, ParameterError
+from marine_tools.registry import get_vehicle
 from marine_tools.scenario import Scenario, load_scenario
 
 __all__ = ["LaunchResult", "executable_command", "main", "run_scenario", "ros_environment"]
@@ -216,6 +217,10 @@ def run_scenario(
     """Start every node of the scenario as its own process, wait for the plant, stop the rest."""
     stream = stream or sys.stderr
     scenario = load_scenario(scenario_name)
+    if scenario.in_process_only:
+        msg = (f"scenario '{scenario.name}' starts no nodes (vehicle {scenario.vehicle!r} has none yet): "
+               f"run it in process ({get_vehicle(scenario.vehicle).in_process})")
+        raise ParameterError(msg)
     logs = Path(log_dir) if log_dir else Path(tempfile.mkdtemp(prefix=f"{scenario.name}-logs-"))
     logs.mkdir(parents=True, exist_ok=True)
     all_overrides: dict[str, dict[str, Any]] = {k: dict(v) for k, v in (overrides or {}).items()}

@@ -28,6 +28,7 @@ __all__ = ["NodeEntry", "VEHICLE_MODULES", "VehicleSpec", "get_vehicle", "known_
 VEHICLE_MODULES: dict[str, str] = {
     "xauv": "marine_tools.vehicles.xauv",
     "rov5": "marine_tools.vehicles.rov5",
+    "uvms": "marine_tools.vehicles.uvms",
     "target5": "marine_tools.vehicles.target5",
     "arm6": "marine_tools.vehicles.arm6",
 }
@@ -61,6 +62,10 @@ class VehicleSpec:
     actuator_names: tuple[str, ...] = ()         # names in actuators/command and actuators/applied
     report: str = ""                             # console script of its paper report, if any
     cases: Callable[[str], str | None] = field(default=lambda name: None)   # scenario name -> paper case
+    #: For a vehicle without ROS nodes yet: section -> parameters its in-process run reads (scenarios
+    #: with ``executables: []``); empty for the vehicles that run as nodes.
+    in_process_sections: Mapping[str, Callable[[Mapping[str, Any]], tuple[ParameterSpec, ...]]] = \
+        field(default_factory=dict)
 
     def method_label(self, method: str) -> str:
         """The paper's column of ``method`` (the default method's where the scenario names none)."""

@@ -23,6 +23,7 @@ from marine_tools.registry import get_vehicle, known_vehicles
 
 __all__ = [
     "RECORDER_EXECUTABLE", "Scenario", "check_section_parameters", "find_scenario", "load_scenario", "scenario_dirs",
+    "scenario_from_tree",
     "section_parameters",
 ]
 
@@ -86,6 +87,11 @@ class Scenario:
         return scenario
 
     @property
+    def in_process_only(self) -> bool:
+        """True when the scenario starts no ROS nodes (its vehicle has none yet): in-process runs only."""
+        return not self.executables
+
+    @property
     def duration(self) -> float:
         """The plant's ``duration`` parameter (s)."""
         return float(self.parameters("plant").get("duration", 0.0))
@@ -98,7 +104,11 @@ def _nested_copy(body: Mapping[str, Any]) -> dict[str, Any]:
 def load_scenario(name_or_path: str | os.PathLike[str]) -> Scenario:
     """Load and check a scenario file."""
     path = find_scenario(name_or_path)
-    data = yaml.safe_load(path.read_text())
+    return scenario_from_tree(yaml.safe_load(path.read_text()), path=path)
+
+
+def scenario_from_tree(data: Any, *, path: Path) -> Scenario:
+    """Check a parsed params-file tree ``{node: {ros__parameters: {...}}}`` (``path`` names it in errors)."""
     if not isinstance(data, dict):
         msg = f"scenario {path}: not a mapping of node sections"
         raise ParameterError(msg)
@@ -117,13 +127,13 @@ def load_scenario(name_or_path: str | os.PathLike[str]) -> Scenario:
         if not isinstance(exe, str) or exe.count("/") != 1:
             msg = f"scenario {path}: executable {exe!r} must be written 'package/executable'"
             raise ParameterError(msg)
-    if not executables:
-        msg = f"scenario {path}: 'scenario.executables' is empty"
-        raise ParameterError(msg)
     if "vehicle" not in meta:
         msg = f"scenario {path}: 'scenario.vehicle' is missing (one of {list(known_vehicles())})"
         raise ParameterError(msg)
     vehicle = get_vehicle(str(meta["vehicle"]))
+    if not executables and not vehicle.in_process_sections:
+        msg = f"scenario {path}: 'scenario.executables' is empty (vehicle {vehicle.name!r} runs as ROS nodes)"
+        raise ParameterError(msg)
     foreign = [exe for exe in executables if exe not in vehicle.nodes and exe != RECORDER_EXECUTABLE]
     if foreign:
         msg = (f"scenario {path}: executables {foreign} are not nodes of vehicle {vehicle.name!r} "
@@ -136,8 +146,11 @@ def load_scenario(name_or_path: str | os.PathLike[str]) -> Scenario:
 
 
 def section_parameters(scenario: Scenario) -> dict[str, tuple[ParameterSpec, ...]]:
-    """``{section: parameters its node declares}`` for every node the scenario starts."""
+    """``{section: parameters its node declares}`` for every node the scenario starts (for an
+    in-process-only scenario, no executables: the sections its vehicle's in-process run reads)."""
     vehicle = get_vehicle(scenario.vehicle)
+    if scenario.in_process_only:
+        return {section: specs(scenario.parameters(section)) for section, specs in vehicle.in_process_sections.items()}
     out: dict[str, tuple[ParameterSpec, ...]] = {}
     for exe in scenario.executables:
         if exe == RECORDER_EXECUTABLE:

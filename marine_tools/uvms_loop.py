@@ -28,8 +28,8 @@ from allocator_node.uvms_allocation import UVMSAllocator, UVMSAllocatorConfig
 from controller_nodes.uvms_laws import law_spec, make_law
 from guidance_node.uvms_reference import UVMSReference, UVMSReferenceConfig
 from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.parameters import ParameterSpec, flatten_parameters, resolve_parameters, unknown_parameters
-from marine_tools.scenario import find_scenario
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, unknown_parameters
+from marine_tools.scenario import find_scenario, scenario_from_tree
 from marine_vehicles.uvms.plant import UVMSPlant, UVMSPlantConfig
 
 __all__ = [
@@ -72,37 +72,34 @@ class UVMSScenario:
         return UVMSScenario(self.name, self.description, sections)
 
 
+def section_parameters(section: str, values: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
+    """The parameters the in-process run reads from ``section`` (the registry entry's in-process sections)."""
+    if section == "plant":
+        return UVMSPlantConfig.PARAMETERS
+    if section == "guidance":
+        return UVMSReferenceConfig.PARAMETERS
+    if section == "controller":
+        method = str(values.get("method", "msismc"))
+        return (*law_spec(method).parameters, ParameterSpec("method", "msismc", "law"))
+    if section == "allocator":
+        return UVMSAllocatorConfig.PARAMETERS
+    msg = f"uvms scenarios have no section {section!r} (sections: {_SECTIONS})"
+    raise ParameterError(msg)
+
+
 def scenario_from_mapping(tree: Mapping[str, Any], *, source: str = "<mapping>") -> UVMSScenario:
-    """Validate a params-file tree (unknown parameter names and inconsistent sections are refused)."""
-    sections: dict[str, dict[str, Any]] = {}
-    for node, body in tree.items():
-        if not isinstance(body, Mapping) or "ros__parameters" not in body:
-            msg = f"scenario {source}: section '{node}' has no 'ros__parameters'"
-            raise ParameterError(msg)
-        sections[node] = flatten_parameters(body["ros__parameters"] or {})
-    meta = sections.get("scenario", {})
-    if "name" not in meta:
-        msg = f"scenario {source}: 'scenario.ros__parameters.name' is missing"
+    """Validate a params-file tree with the one scenario loader and flatten its sections."""
+    scenario = scenario_from_tree(dict(tree), path=Path(source))
+    if scenario.vehicle != "uvms":
+        msg = f"scenario {source}: vehicle {scenario.vehicle!r} is not 'uvms'"
         raise ParameterError(msg)
-    for node in _SECTIONS:
-        sections.setdefault(node, {})
-    method = str(sections["controller"].get("method", "msismc"))
-    specs = {
-        "plant": UVMSPlantConfig.PARAMETERS,
-        "guidance": UVMSReferenceConfig.PARAMETERS,
-        "controller": (*law_spec(method).parameters, ParameterSpec("method", "msismc", "law")),
-        "allocator": UVMSAllocatorConfig.PARAMETERS,
-    }
-    for node, node_specs in specs.items():
-        extra = unknown_parameters(sections[node], node_specs)
-        if extra:
-            msg = f"scenario {source}: section '{node}' has unknown parameters {extra}"
-            raise ParameterError(msg)
-    extra = unknown_parameters(meta, COST_PARAMETERS, ignored=("name", "description", "executables"))
+    sections = {node: scenario.parameters(node) for node in (*_SECTIONS, "scenario")}
+    extra = unknown_parameters(sections["scenario"], COST_PARAMETERS,
+                               ignored=("name", "description", "executables", "vehicle"))
     if extra:
         msg = f"scenario {source}: section 'scenario' has unknown parameters {extra}"
         raise ParameterError(msg)
-    return UVMSScenario(str(meta["name"]), str(meta.get("description", "")), sections)
+    return UVMSScenario(scenario.name, str(sections["scenario"].get("description", "")), sections)
 
 
 def load_scenario(name_or_path: str | Path) -> UVMSScenario:

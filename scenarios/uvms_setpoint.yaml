@@ -8,6 +8,7 @@
 scenario:
   ros__parameters:
     name: uvms_setpoint
+    vehicle: uvms
     description: MS-ISMC set point (GA-tuned gains)
     executables: []
 plant:

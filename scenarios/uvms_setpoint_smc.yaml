@@ -8,6 +8,7 @@
 scenario:
   ros__parameters:
     name: uvms_setpoint_smc
+    vehicle: uvms
     description: SMC baseline set point (GA-tuned gains, same budget as MS-ISMC)
     executables: []
 plant:

@@ -5,6 +5,7 @@
 scenario:
   ros__parameters:
     name: uvms_track_paper_speed
+    vehicle: uvms
     description: "MS-ISMC tracking of the paper curve at the paper speed (pi m/s) on the replica plant, limits lifted (gains of uvms_setpoint)"
     executables: []
 plant:

@@ -9,6 +9,7 @@
 scenario:
   ros__parameters:
     name: uvms_track_smc
+    vehicle: uvms
     description: SMC tracking of the 1/4 time-scaled paper curve (gains GA-tuned on
       uvms_setpoint_smc)
     executables: []

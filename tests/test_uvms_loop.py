@@ -19,7 +19,7 @@ from marine_vehicles.uvms.plant import UVMSDisturbance
 
 def _tree(**controller: object) -> dict:
     return {
-        "scenario": {"ros__parameters": {"name": "t"}},
+        "scenario": {"ros__parameters": {"name": "t", "vehicle": "uvms", "executables": []}},
         "plant": {"ros__parameters": {"duration": 0.1, "control_period": 0.002, "integration_step": 0.002}},
         "controller": {"ros__parameters": {"method": "smc", "control_period": 0.002, **controller}},
     }

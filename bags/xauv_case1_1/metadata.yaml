@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 6000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 3343
+  message_count: 3364
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -272,6 +272,28 @@ rosbag2_bagfile_information:
       type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
     message_count: 301
   - topic_metadata:
+      name: /wrench/applied
+      type: geometry_msgs/msg/WrenchStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
+    message_count: 0
+  - topic_metadata:
       name: /actuators/command
       type: sensor_msgs/msg/JointState
       serialization_format: cdr
@@ -402,7 +424,51 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 30
+    message_count: 51
+  - topic_metadata:
+      name: /current
+      type: geometry_msgs/msg/TwistStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_5f0fcd4f81d5d06ad9b4c4c63e3ea51b82d6ae4d0558f1d475229b1121db6f64
+    message_count: 0
+  - topic_metadata:
+      name: /current/truth
+      type: geometry_msgs/msg/TwistStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_5f0fcd4f81d5d06ad9b4c4c63e3ea51b82d6ae4d0558f1d475229b1121db6f64
+    message_count: 0
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -413,11 +479,11 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 6000000000
-    message_count: 3343
+    message_count: 3364
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 0b74d02e20b41ab9272e9f95c22a368702799823-dirty
-    marine.scenario_file: /tmp/golden-xauv_case1_1-0mws01cf/logs/xauv_case1_1.yaml
+    marine.git_commit: 4c82c226af00600c60f9023c95ef22f585cd2b5b-dirty
+    marine.scenario_file: /tmp/golden-xauv_case1_1-bcaxl3ey/logs/xauv_case1_1.yaml
     marine.scenario: "# /work/main/scenarios/xauv_case1_1.yaml with the run's overrides\n\
       scenario:\n  ros__parameters:\n    name: xauv_case1_1\n    vehicle: xauv\n \
       \   executables:\n    - plant_sim_node/xauv_plant\n    - guidance_node/xauv_guidance\n\
@@ -437,27 +503,34 @@ rosbag2_bagfile_information:
       \    sin_frequency: 0.3\n      q:\n        coefficient:\n        - 8.33\n  \
       \      constant: 0.01\n        cos_amplitude: 0.1\n        cos_frequency: 0.3\n\
       \      r:\n        coefficient:\n        - 8.33\n        constant: 0.01\n  \
-      \      cos_amplitude: 0.1\n        cos_frequency: 0.3\n    min_subscribers_per_output:\
-      \ 1\n    min_subscribers: 5\nguidance:\n  ros__parameters:\n    use_sim_time:\
-      \ true\n    reference:\n      type: parametric\n      origin:\n      - 0.0\n\
-      \      - 10.0\n      - 20.0\n      velocity:\n      - 1.2\n      - 0.0\n   \
-      \   - 0.0\n      amplitude:\n      - 0.0\n      - 0.0\n      - 0.0\n      frequency:\n\
-      \      - 0.0\n      - 0.0\n      - 0.0\n      phase:\n      - 0.0\n      - 0.0\n\
-      \      - 0.0\n    los_law: ftlos\n    k1: 0.05\n    k2: 0.105\n    k3: 0.1225\n\
-      \    k4: 0.0228\n    k5: 0.0168\n    k6: 0.031\n    r1: 0.95\n    r2: 0.95\n\
-      \    r3: 0.95\n    r4: 0.98\n    r5: 0.98\n    delta_y: 9.702\n    delta_z:\
-      \ 5.267\n    position_weight: 0.01\n    command_filter_time_constant: 0.05\n\
-      \    u_d_min: 1.0\n    u_d_max: 2.0\nobserver:\n  ros__parameters:\n    use_sim_time:\
+      \      cos_amplitude: 0.1\n        cos_frequency: 0.3\n    start_after_nodes:\n\
+      \    - guidance\n    - observer\n    - controller\n    - allocator\n    - recorder\n\
+      guidance:\n  ros__parameters:\n    use_sim_time: true\n    reference:\n    \
+      \  type: parametric\n      origin:\n      - 0.0\n      - 10.0\n      - 20.0\n\
+      \      velocity:\n      - 1.2\n      - 0.0\n      - 0.0\n      amplitude:\n\
+      \      - 0.0\n      - 0.0\n      - 0.0\n      frequency:\n      - 0.0\n    \
+      \  - 0.0\n      - 0.0\n      phase:\n      - 0.0\n      - 0.0\n      - 0.0\n\
+      \    los_law: ftlos\n    k1: 0.05\n    k2: 0.105\n    k3: 0.1225\n    k4: 0.0228\n\
+      \    k5: 0.0168\n    k6: 0.031\n    r1: 0.95\n    r2: 0.95\n    r3: 0.95\n \
+      \   r4: 0.98\n    r5: 0.98\n    delta_y: 9.702\n    delta_z: 5.267\n    position_weight:\
+      \ 0.01\n    command_filter_time_constant: 0.05\n    u_d_min: 1.0\n    u_d_max:\
+      \ 2.0\n    start_peers:\n    - plant\n    - observer\n    - controller\n   \
+      \ - allocator\n    - recorder\nobserver:\n  ros__parameters:\n    use_sim_time:\
       \ true\n    lambda_factors:\n    - 3.0\n    - 1.5\n    - 1.1\n    lipschitz:\n\
       \      u: 0.05\n      q: 0.05\n      r: 0.05\n      alpha: 0.0005\n      beta:\
-      \ 0.0005\ncontroller:\n  ros__parameters:\n    use_sim_time: true\n    c1: 0.01\n\
-      \    c2: 0.008\n    c3: 0.01\n    c4: 0.008\n    c5: 0.01\n    c6: 0.5\n   \
-      \ k7: 0.01\n    k8: 2.0\n    k9: 0.01\n    k10: 2.0\n    k11: 0.01\n    k12:\
-      \ 4.5\n    k13: 0.5\n    k14: 1.2\n    r6: 0.95\n    r7: 0.95\n    r8: 0.98\n\
-      \    r9: 0.98\n    r10: 0.98\n    r11: 0.98\nallocator:\n  ros__parameters:\n\
-      \    use_sim_time: true\n    method: optimal\n    xi_min: 0.5\n    xi_max: 0.99\n\
-      \    varpi: 1.0\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n   \
-      \ output_dir: /work/main/bags/xauv_case1_1\n    scenario_file: /tmp/golden-xauv_case1_1-0mws01cf/logs/xauv_case1_1.yaml\n"
+      \ 0.0005\n    start_peers:\n    - plant\n    - guidance\n    - controller\n\
+      \    - allocator\n    - recorder\ncontroller:\n  ros__parameters:\n    use_sim_time:\
+      \ true\n    c1: 0.01\n    c2: 0.008\n    c3: 0.01\n    c4: 0.008\n    c5: 0.01\n\
+      \    c6: 0.5\n    k7: 0.01\n    k8: 2.0\n    k9: 0.01\n    k10: 2.0\n    k11:\
+      \ 0.01\n    k12: 4.5\n    k13: 0.5\n    k14: 1.2\n    r6: 0.95\n    r7: 0.95\n\
+      \    r8: 0.98\n    r9: 0.98\n    r10: 0.98\n    r11: 0.98\n    start_peers:\n\
+      \    - plant\n    - guidance\n    - observer\n    - allocator\n    - recorder\n\
+      allocator:\n  ros__parameters:\n    use_sim_time: true\n    method: optimal\n\
+      \    xi_min: 0.5\n    xi_max: 0.99\n    varpi: 1.0\n    start_peers:\n    -\
+      \ plant\n    - guidance\n    - observer\n    - controller\n    - recorder\n\
+      recorder:\n  ros__parameters:\n    use_sim_time: true\n    output_dir: /work/main/bags/xauv_case1_1\n\
+      \    durability: transient_local\n    start_peers:\n    - plant\n    - guidance\n\
+      \    - observer\n    - controller\n    - allocator\n    scenario_file: /tmp/golden-xauv_case1_1-bcaxl3ey/logs/xauv_case1_1.yaml\n"
     marine.vehicle: xauv
     marine.scenario_name: xauv_case1_1
     marine.recorder_node: /recorder

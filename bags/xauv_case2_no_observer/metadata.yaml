@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 6000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 2735
+  message_count: 2747
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -424,7 +424,51 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 26
+    message_count: 38
+  - topic_metadata:
+      name: /current
+      type: geometry_msgs/msg/TwistStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_5f0fcd4f81d5d06ad9b4c4c63e3ea51b82d6ae4d0558f1d475229b1121db6f64
+    message_count: 0
+  - topic_metadata:
+      name: /current/truth
+      type: geometry_msgs/msg/TwistStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_5f0fcd4f81d5d06ad9b4c4c63e3ea51b82d6ae4d0558f1d475229b1121db6f64
+    message_count: 0
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -435,13 +479,13 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 6000000000
-    message_count: 2735
+    message_count: 2747
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 8e7567bc80b1f20d0d7a9c832a1dc9cafcaed5d1-dirty
-    marine.scenario_file: /tmp/golden-xauv_case2_no_observer-5thcyukx/logs/xauv_case2_no_observer.yaml
-    marine.scenario: "# /work/wt/beyond/scenarios/xauv_case2_no_observer.yaml with\
-      \ the run's overrides\nscenario:\n  ros__parameters:\n    name: xauv_case2_no_observer\n\
+    marine.git_commit: 2937fb23795dd46d64733b882b11bd94ac774026-dirty
+    marine.scenario_file: /tmp/golden-xauv_case2_no_observer-34ufwgyj/logs/xauv_case2_no_observer.yaml
+    marine.scenario: "# /work/main/scenarios/xauv_case2_no_observer.yaml with the\
+      \ run's overrides\nscenario:\n  ros__parameters:\n    name: xauv_case2_no_observer\n\
       \    vehicle: xauv\n    executables:\n    - plant_sim_node/xauv_plant\n    -\
       \ guidance_node/xauv_guidance\n    - controller_nodes/xauv_controller\n    -\
       \ allocator_node/xauv_allocator\n    - marine_bags/recorder\n    description:\
@@ -466,26 +510,30 @@ rosbag2_bagfile_information:
       \ 0.01\n        square_state: r\n      r:\n        coefficient:\n        - 8.33\n\
       \        constant: 0.01\n        sin_amplitude: 0.01\n        sin_frequency:\
       \ 0.2\n        cos_amplitude: 0.01\n        cos_frequency: 0.3\n        square_amplitude:\
-      \ 0.01\n        square_state: r\n    min_subscribers_per_output: 1\n    min_subscribers:\
-      \ 4\nguidance:\n  ros__parameters:\n    use_sim_time: true\n    reference:\n\
-      \      type: parametric\n      origin:\n      - 0.0\n      - 0.0\n      - 10.0\n\
-      \      velocity:\n      - 1.5\n      - 0.0\n      - 0.075\n      amplitude:\n\
-      \      - 0.0\n      - 20.0\n      - 0.0\n      frequency:\n      - 0.0\n   \
-      \   - 0.023562\n      - 0.0\n      phase:\n      - 0.0\n      - 0.0\n      -\
-      \ 0.0\n    los_law: ftlos\n    k1: 0.05\n    k2: 0.105\n    k3: 0.1225\n   \
-      \ k4: 0.0228\n    k5: 0.0168\n    k6: 0.031\n    r1: 0.95\n    r2: 0.95\n  \
-      \  r3: 0.95\n    r4: 0.98\n    r5: 0.98\n    delta_y: 9.702\n    delta_z: 5.267\n\
-      \    position_weight: 0.01\n    command_filter_time_constant: 0.05\n    u_d_min:\
-      \ 1.0\n    u_d_max: 2.0\n    use_kinematic_estimate: false\ncontroller:\n  ros__parameters:\n\
-      \    use_sim_time: true\n    c1: 0.01\n    c2: 0.008\n    c3: 0.01\n    c4:\
-      \ 0.008\n    c5: 0.01\n    c6: 0.5\n    k7: 0.01\n    k8: 2.0\n    k9: 0.01\n\
-      \    k10: 2.0\n    k11: 0.01\n    k12: 4.5\n    k13: 0.5\n    k14: 1.2\n   \
-      \ r6: 0.95\n    r7: 0.95\n    r8: 0.98\n    r9: 0.98\n    r10: 0.98\n    r11:\
-      \ 0.98\n    use_disturbance_estimate: false\nallocator:\n  ros__parameters:\n\
-      \    use_sim_time: true\n    method: optimal\n    xi_min: 0.5\n    xi_max: 0.99\n\
-      \    varpi: 1.0\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n   \
-      \ output_dir: /work/wt/beyond/bags/xauv_case2_no_observer\n    scenario_file:\
-      \ /tmp/golden-xauv_case2_no_observer-5thcyukx/logs/xauv_case2_no_observer.yaml\n"
+      \ 0.01\n        square_state: r\n    start_after_nodes:\n    - guidance\n  \
+      \  - controller\n    - allocator\n    - recorder\nguidance:\n  ros__parameters:\n\
+      \    use_sim_time: true\n    reference:\n      type: parametric\n      origin:\n\
+      \      - 0.0\n      - 0.0\n      - 10.0\n      velocity:\n      - 1.5\n    \
+      \  - 0.0\n      - 0.075\n      amplitude:\n      - 0.0\n      - 20.0\n     \
+      \ - 0.0\n      frequency:\n      - 0.0\n      - 0.023562\n      - 0.0\n    \
+      \  phase:\n      - 0.0\n      - 0.0\n      - 0.0\n    los_law: ftlos\n    k1:\
+      \ 0.05\n    k2: 0.105\n    k3: 0.1225\n    k4: 0.0228\n    k5: 0.0168\n    k6:\
+      \ 0.031\n    r1: 0.95\n    r2: 0.95\n    r3: 0.95\n    r4: 0.98\n    r5: 0.98\n\
+      \    delta_y: 9.702\n    delta_z: 5.267\n    position_weight: 0.01\n    command_filter_time_constant:\
+      \ 0.05\n    u_d_min: 1.0\n    u_d_max: 2.0\n    use_kinematic_estimate: false\n\
+      \    start_peers:\n    - plant\n    - controller\n    - allocator\n    - recorder\n\
+      controller:\n  ros__parameters:\n    use_sim_time: true\n    c1: 0.01\n    c2:\
+      \ 0.008\n    c3: 0.01\n    c4: 0.008\n    c5: 0.01\n    c6: 0.5\n    k7: 0.01\n\
+      \    k8: 2.0\n    k9: 0.01\n    k10: 2.0\n    k11: 0.01\n    k12: 4.5\n    k13:\
+      \ 0.5\n    k14: 1.2\n    r6: 0.95\n    r7: 0.95\n    r8: 0.98\n    r9: 0.98\n\
+      \    r10: 0.98\n    r11: 0.98\n    use_disturbance_estimate: false\n    start_peers:\n\
+      \    - plant\n    - guidance\n    - allocator\n    - recorder\nallocator:\n\
+      \  ros__parameters:\n    use_sim_time: true\n    method: optimal\n    xi_min:\
+      \ 0.5\n    xi_max: 0.99\n    varpi: 1.0\n    start_peers:\n    - plant\n   \
+      \ - guidance\n    - controller\n    - recorder\nrecorder:\n  ros__parameters:\n\
+      \    use_sim_time: true\n    output_dir: /work/main/bags/xauv_case2_no_observer\n\
+      \    durability: transient_local\n    start_peers:\n    - plant\n    - guidance\n\
+      \    - controller\n    - allocator\n    scenario_file: /tmp/golden-xauv_case2_no_observer-34ufwgyj/logs/xauv_case2_no_observer.yaml\n"
     marine.vehicle: xauv
     marine.scenario_name: xauv_case2_no_observer
     marine.recorder_node: /recorder

@@ -18,8 +18,8 @@ from typing import Any
 import numpy as np
 import yaml
 
-from marine_msgs_py.description import finite_entry
 from marine_msgs_py.errors import ParameterError
+from marine_vehicles.description import finite_entry
 
 __all__ = [
     "COORDINATE_NAMES",
