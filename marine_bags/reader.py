@@ -22,6 +22,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import yaml
+
 from marine_bags.cdr_columns import columns_of_payloads, field_definitions
 from marine_bags.errors import BagError
 from marine_bags.mcap_scan import CheckReport, McapScan, check_bag, find_mcap, load_metadata, scan_mcap

@@ -294,7 +294,9 @@ class MarineNode(Node):
                 continue
             if pub.get_subscription_count() < self.count_subscribers(pub.topic_name):
                 missing.append(f"{pub.topic_name} (subscribers)")
-        return (not missing, "waiting for " + ", ".join(missing) if missing else "ready: every input and output matched")
+        if missing:
+            return False, "waiting for " + ", ".join(missing)
+        return True, "ready: every input and output matched"
 
     def start_readiness_reports(self) -> None:
         """Publish the readiness status ``<node>/start`` on change and every 0.2 s (wall timer)

@@ -72,7 +72,8 @@ QOS_PARAMETERS: tuple[ParameterSpec, ...] = (QOS_DEPTH_PARAMETER, QOS_DURABILITY
 #: The frame ids of SPEC 3 as parameters (REP 105: a localisation stack may call its world ``odom``).
 #: Inputs in other frames are rejected; outputs carry these.
 WORLD_FRAME_PARAMETER = ParameterSpec("world_frame", "map", "frame id of the world (ENU) frame of inputs and outputs")
-BODY_FRAME_PARAMETER = ParameterSpec("body_frame", "base_link", "frame id of the body (FLU) frame of inputs and outputs")
+BODY_FRAME_PARAMETER = ParameterSpec("body_frame", "base_link",
+                                     "frame id of the body (FLU) frame of inputs and outputs")
 FRAME_PARAMETERS: tuple[ParameterSpec, ...] = (WORLD_FRAME_PARAMETER, BODY_FRAME_PARAMETER)
 
 #: Sim seconds between two ``diagnostics`` messages of a node.

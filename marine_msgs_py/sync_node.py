@@ -36,7 +36,8 @@ fresh again.
 No output ever carries a stamp older than the node's previous output: a complete input set whose
 stamp is not after the last output (a backlog worked through after a safe output) is dropped, and
 in real time with ``use_sim_time`` so is a set older than ``max_input_age`` on the node's clock
-(late under load: flag ``dropped_stale_sets``).  Subscriptions request :func:`~marine_msgs_py.qos.input_qos` (volatile by
+(late under load: flag ``dropped_stale_sets``).  Subscriptions request
+:func:`~marine_msgs_py.qos.input_qos` (volatile by
 default, so rclpy's default publishers reach them); publishers offer
 :func:`~marine_msgs_py.qos.output_qos`.  Frame ids are the parameters ``world_frame`` and
 ``body_frame`` (:class:`~marine_msgs_py.topics.FrameIds`, ``self.frames``).  In lock-step the node

@@ -13,8 +13,9 @@ Three topics beyond SPEC 3's table, both of standard types:
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any
 
 from marine_msgs_py.errors import ParameterError
 

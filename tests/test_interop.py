@@ -17,7 +17,8 @@
 from __future__ import annotations
 
 import time
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import pytest
 
@@ -26,18 +27,30 @@ rclpy = pytest.importorskip("rclpy")
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 from rclpy.qos import QoSProfile, qos_profile_sensor_data  # noqa: E402
+from test_node_faults import (  # noqa: E402
+    DT,
+    NAMES,
+    NODES,
+    STATE,
+    XAUVAllocatorNode,
+    XAUVControllerNode,
+    callbacks,
+    capture_all,
+    feed_set,
+    make,
+    valid_messages,
+    xauv,
+)
 
 from marine_bags.recorder_node import RecorderNode  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
-    joint_state_from_values, ns_from_time, odometry_from_xauv_state,
+    joint_state_from_values,
+    ns_from_time,
+    odometry_from_xauv_state,
 )
 from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.topics import ACTUATORS_COMMAND, GUIDANCE_COMMAND, ODOM, WRENCH_COMMAND  # noqa: E402
 from plant_sim_node.xauv_node import XAUVPlantNode  # noqa: E402
-from test_node_faults import (  # noqa: E402
-    DT, NAMES, NODES, STATE, XAUVAllocatorNode, XAUVControllerNode, callbacks, capture_all, feed_set, make,
-    valid_messages, xauv,
-)
 
 pytestmark = pytest.mark.ros
 
@@ -120,7 +133,7 @@ def test_every_input_takes_default_qos_and_reports_best_effort(context, tmp_path
         assert warned and warned[-1].level == DiagnosticStatus.WARN
         for pub in best_effort:   # best-effort publishers stay unmatched: nothing of theirs gets in
             assert pub.get_subscription_count() == 0
-        del best_effort, default_pubs
+        del best_effort
     finally:
         executor.shutdown()
         outside.destroy_node()

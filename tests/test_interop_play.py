@@ -110,7 +110,8 @@ def test_golden_odom_played_into_a_fresh_controller_gives_the_bag_commands(tmp_p
     for topic in INPUTS:
         want = recorded_qos(recorded[topic])
         have = offered[topic]
-        assert (have.reliability, have.durability) == (want.reliability, want.durability), topic   # depth: not discovered
+        # (the depth is not part of what discovery tells)
+        assert (have.reliability, have.durability) == (want.reliability, want.durability), topic
     assert len(got) == len(expected), out.decode(errors="replace")[-2000:]
     for stamp, msg in expected.items():
         assert compare_messages(msg, got[stamp]) is None, stamp

@@ -7,7 +7,8 @@ volatile, depth 10), and it reads the plant's parameters through the standard pa
    frame -- and sees each one counted on ``diagnostics`` (``/controller``: ``rejected/odom`` one
    higher, ``last_rejection`` naming the reason).
 2. It kills the controller (``kill -9``) and sees zero thrust on ``actuators/applied`` within the
-   command timeout plus one control period (plant stamps; the wall-clock arrival is printed), and
+   command timeout plus one control period of the controller's last ``wrench/command`` (plant
+   stamps: the client's own arrival times lag under load; the wall-clock figure is printed), and
    an ERROR on ``diagnostics`` from the plant (``fail_safe`` true) within 100 ms of that zero thrust.
 """
 
@@ -20,14 +21,16 @@ import signal
 import subprocess
 import threading
 import time
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import pytest
 
 rclpy = pytest.importorskip("rclpy")
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus  # noqa: E402
+from geometry_msgs.msg import WrenchStamped  # noqa: E402
 from nav_msgs.msg import Odometry  # noqa: E402
 from rcl_interfaces.srv import GetParameters  # noqa: E402
 from rclpy.context import Context  # noqa: E402
@@ -68,6 +71,8 @@ class Client:
         self._lock = threading.Lock()
         self.node.create_subscription(Odometry, "odom", self._on_odom, DEFAULT_QOS)
         self.node.create_subscription(JointState, "actuators/applied", self._on_applied, DEFAULT_QOS)
+        self.last_command_ns = 0      # stamp of the newest wrench/command of the controller
+        self.node.create_subscription(WrenchStamped, "wrench/command", self._on_command, QoSProfile(depth=100))
         self.node.create_subscription(DiagnosticArray, "diagnostics", self._on_diagnostics, QoSProfile(depth=100))
         self.odom_pub = self.node.create_publisher(Odometry, "odom", DEFAULT_QOS)
         self.executor = SingleThreadedExecutor(context=self.context)
@@ -83,6 +88,9 @@ class Client:
         later = self.odom is None or stamp_ns(msg.header.stamp) > stamp_ns(self.odom.header.stamp)
         if msg.header.frame_id == "map" and math.isfinite(msg.pose.pose.position.x) and unit and later:
             self.odom = msg
+
+    def _on_command(self, msg: WrenchStamped) -> None:
+        self.last_command_ns = max(self.last_command_ns, stamp_ns(msg.header.stamp))
 
     def _on_applied(self, msg: JointState) -> None:
         with self._lock:
@@ -168,14 +176,17 @@ def test_outside_client_bad_odometry_counted_and_controller_death_fails_safe(tmp
             bad = copy.deepcopy(client.odom)
             make_bad(bad)
             client.odom_pub.publish(bad)
-            seen = wait_for(lambda: (v := client.latest("/controller")) and int(v.get("rejected/odom", "0")) > before
-                            and reason in v.get("last_rejection", "") and v, 5, f"the {make_bad.__name__} rejection")
+            def counted(before: int = before, reason: str = reason) -> dict[str, str] | None:
+                v = client.latest("/controller")
+                if v and int(v.get("rejected/odom", "0")) > before and reason in v.get("last_rejection", ""):
+                    return v
+                return None
+            seen = wait_for(counted, 5, f"the {make_bad.__name__} rejection")
             assert int(seen["rejected/odom"]) == before + 1, (make_bad.__name__, seen)
             print(f"{make_bad.__name__}: counted ({seen['last_rejection']})")
 
         # 2. kill the controller: zero thrust within command_timeout + one period, ERROR within 100 ms
         pid = child_pid(str(logs), "xauv_controller")
-        kill_stamp = stamp_ns(client.odom.header.stamp)
         t_kill = time.monotonic()
         os.kill(pid, signal.SIGKILL)
         zero = wait_for(lambda: next((a for a in list(client.applied) if a[0] > t_kill and a[1] == 0.0), None), 5,
@@ -186,9 +197,11 @@ def test_outside_client_bad_odometry_counted_and_controller_death_fails_safe(tmp
                 return next((x for x in client.statuses if x[0] > t_kill and x[2].name == "/plant"
                              and x[2].level == DiagnosticStatus.ERROR), None)
         error = wait_for(plant_error, 5, "an ERROR of the plant on diagnostics")
+        time.sleep(0.3)                                  # any late delivery of the last commands
+        kill_stamp = client.last_command_ns              # the controller's last step, in plant time
         zero_from_ns = zero[2] - round(period * 1e9)    # the zero thrust holds from one period before its stamp
         reaction = (zero_from_ns - kill_stamp) * 1e-9
-        print(f"zero thrust from {reaction * 1e3:.0f} ms plant time after the kill (arrived "
+        print(f"zero thrust from {reaction * 1e3:.0f} ms plant time after the controller's last command (arrived "
               f"{(zero[0] - t_kill) * 1e3:.0f} ms wall after it); command_timeout {timeout} s, period {period} s; "
               f"plant ERROR arrived {(error[0] - zero[0]) * 1e3:+.0f} ms after the zero thrust")
         assert reaction <= timeout + period
