@@ -12,6 +12,9 @@
   ``odom`` does not open it;
 * frame ids are parameters: a node configured for ``odom``/``base_link`` accepts that odometry,
   rejects ``map``, and publishes in the configured frames.
+
+One file for the issue's per-node checks (about 430 lines): they share the node fixtures of
+``test_node_faults`` and the DDS helpers below.
 """
 
 from __future__ import annotations
