@@ -12,12 +12,16 @@
   ``odom`` does not open it;
 * frame ids are parameters: a node configured for ``odom``/``base_link`` accepts that odometry,
   rejects ``map``, and publishes in the configured frames.
+
+One file for the issue's per-node checks (about 430 lines): they share the node fixtures of
+``test_node_faults`` and the DDS helpers below.
 """
 
 from __future__ import annotations
 
 import time
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import pytest
 
@@ -26,18 +30,30 @@ rclpy = pytest.importorskip("rclpy")
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 from rclpy.qos import QoSProfile, qos_profile_sensor_data  # noqa: E402
+from test_node_faults import (  # noqa: E402
+    DT,
+    NAMES,
+    NODES,
+    STATE,
+    XAUVAllocatorNode,
+    XAUVControllerNode,
+    callbacks,
+    capture_all,
+    feed_set,
+    make,
+    valid_messages,
+    xauv,
+)
 
 from marine_bags.recorder_node import RecorderNode  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
-    joint_state_from_values, ns_from_time, odometry_from_xauv_state,
+    joint_state_from_values,
+    ns_from_time,
+    odometry_from_xauv_state,
 )
 from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.topics import ACTUATORS_COMMAND, GUIDANCE_COMMAND, ODOM, WRENCH_COMMAND  # noqa: E402
 from plant_sim_node.xauv_node import XAUVPlantNode  # noqa: E402
-from test_node_faults import (  # noqa: E402
-    DT, NAMES, NODES, STATE, XAUVAllocatorNode, XAUVControllerNode, callbacks, capture_all, feed_set, make,
-    valid_messages, xauv,
-)
 
 pytestmark = pytest.mark.ros
 
@@ -121,7 +137,6 @@ def test_every_input_takes_default_qos_and_reports_best_effort(context, tmp_path
         for pub in best_effort:   # best-effort publishers stay unmatched: nothing of theirs gets in
             assert pub.get_subscription_count() == 0
         best_effort.clear()   # drop the publishers before the node goes
-        default_pubs.clear()
     finally:
         executor.shutdown()
         outside.destroy_node()
