@@ -66,7 +66,8 @@ _FINS = (0, 1, 2, 3)
 
 ALLOCATION_PARAMETERS: tuple[ParameterSpec, ...] = (
     vehicle_file_parameter("xauv.yaml", "fin geometry and limits"),
-    ParameterSpec("method", "optimal", "allocation method: 'optimal' (eq. (50)) or 'pseudo_inverse' (baselines, clipped)",
+    ParameterSpec("method", "optimal",
+                  "allocation method: 'optimal' (eq. (50)) or 'pseudo_inverse' (baselines, clipped)",
                   read_only=True),
     ParameterSpec("xi_min", 0.5, "eq. (51): weight of the torque error at zero tracking error", 0.0, 1.0),
     ParameterSpec("xi_max", 0.99, "eq. (51): weight of the torque error at large tracking error", 0.0, 1.0),

@@ -27,10 +27,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from marine_tools.campaign.engine import evaluate_many, open_client
-from marine_tools.campaign.runners import run_one
-from marine_tools.campaign.spec import Run
-from marine_tools.campaign.spec import load_campaign, plan_runs
+# the repository root on sys.path first, so the script runs from a checkout without an install
+from marine_tools.campaign.engine import evaluate_many, open_client  # noqa: E402
+from marine_tools.campaign.runners import run_one  # noqa: E402
+from marine_tools.campaign.spec import Run, load_campaign, plan_runs  # noqa: E402
 
 CAMPAIGN = ROOT / "campaigns" / "xauv_case2_disturbance.yaml"
 

@@ -44,7 +44,8 @@ def in_process(duration: float) -> None:
         verdict = "meets" if law < GOAL_US else "misses"
         print(f"  {method:7s} law {figures['controller'][0]:7.1f} / {figures['controller'][1]:7.1f}  "
               f"guidance {figures['guidance'][0]:7.1f} / {figures['guidance'][1]:7.1f}  "
-              f"plant {figures['plant'][0]:7.1f} / {figures['plant'][1]:7.1f}   ({verdict} the {GOAL_US:g} us law goal)")
+              f"plant {figures['plant'][0]:7.1f} / {figures['plant'][1]:7.1f}   "
+              f"({verdict} the {GOAL_US:g} us law goal)")
 
 
 def lockstep(duration: float) -> None:

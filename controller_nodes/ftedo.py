@@ -82,9 +82,11 @@ OBSERVER_CHANNELS = ("u", "q", "r", "alpha", "beta")
 
 OBSERVER_PARAMETERS: tuple[ParameterSpec, ...] = (
     vehicle_file_parameter("xauv.yaml"),
-    ParameterSpec("lambda_factors", [3.0, 1.5, 1.1], "Levant factors (a0, a1, a2): lambda_i = a_i L^((i+1)/3 or 1/2 or 1)"),
+    ParameterSpec("lambda_factors", [3.0, 1.5, 1.1],
+                  "Levant factors (a0, a1, a2): lambda_i = a_i L^((i+1)/3 or 1/2 or 1)"),
     ParameterSpec("kinematic_fin_feedthrough", False,
-                  "D_alpha, D_beta exclude the fins' direct effect on alpha_dot, beta_dot (ours; false: Table A1 literal)"),
+                  "D_alpha, D_beta exclude the fins' direct effect on alpha_dot, beta_dot "
+                  "(ours; false: Table A1 literal)"),
     ParameterSpec("lipschitz.u", 0.05, "L of D_u: bound of |D_u_ddot| (m/s^4)"),
     ParameterSpec("lipschitz.q", 0.05, "L of D_q: bound of |D_q_ddot| (rad/s^4)"),
     ParameterSpec("lipschitz.r", 0.05, "L of D_r: bound of |D_r_ddot| (rad/s^4)"),
@@ -241,7 +243,7 @@ class XAUVObserver:
         for i, ch in enumerate(self.channels):
             mean = means[i] + thrust_part if i == 0 else means[i]
             out.append(ch.update(dt, mean, measured[i]))
-        self._prev_known = known  # type: ignore[assignment]
+        self._prev_known = known
         self._stamps.accept(stamp_ns)
         return self._output(stamp_ns, out)
 

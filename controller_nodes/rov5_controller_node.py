@@ -63,8 +63,8 @@ class ROV5ControllerNode(SynchronizedNode):
         self.add_input("acceleration", AccelStamped, REFERENCE_ACCELERATION,
                        partial(ned_from_reference_acceleration, world_frame=world), self.on_reference_acceleration)
         if self.uses_estimate:
-            self.add_input("estimate", WrenchStamped, DISTURBANCE_ESTIMATE, partial(wrench5_from_message, frame_id=body),
-                           self.on_estimate)
+            self.add_input("estimate", WrenchStamped, DISTURBANCE_ESTIMATE,
+                           partial(wrench5_from_message, frame_id=body), self.on_estimate)
 
     # --- inputs -----------------------------------------------------------------------------
     def on_odom(self, msg: Odometry) -> None:

@@ -45,7 +45,8 @@ __all__ = ["NODE_PARAMETERS", "Target5ControllerNode", "main"]
 
 NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("method", "pntsmc", f"dynamics law, one of {tuple(TARGET5_LAWS)} (its gains are declared after it)"),
-    ParameterSpec("pitch_warning", 60.0, "deg: peak |pitch| above which diagnostics warn (pitch is unregulated)", 0.0, 90.0),
+    ParameterSpec("pitch_warning", 60.0, "deg: peak |pitch| above which diagnostics warn (pitch is unregulated)",
+                  0.0, 90.0),
     *SYNC_NODE_PARAMETERS,
 )
 
@@ -97,7 +98,8 @@ class Target5ControllerNode(SynchronizedNode):
         self._pub.publish(wrench_message_from_4(stamp_ns, out.wrench, frame_id=self.frames.body, serialized=True))
         self.peak_pitch = max(self.peak_pitch, abs(state[3]))
         if self.peak_pitch > self.pitch_warning and not self._warned:
-            self.get_logger().warning(f"pitch reached {math.degrees(self.peak_pitch):.1f} deg (> {math.degrees(self.pitch_warning):g} deg): "
+            self.get_logger().warning(f"pitch reached {math.degrees(self.peak_pitch):.1f} deg "
+                                      f"(> {math.degrees(self.pitch_warning):g} deg): "
                                       "pitch is unregulated in seed 001 and the kinematics are singular at 90 deg")
             self._warned = True
         self.last_output = out

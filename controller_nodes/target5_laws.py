@@ -3,8 +3,8 @@
 Every entry is a frozen config class (``PARAMETERS``, ``from_parameters`` raising ParameterError
 with the broken rule) and the core :class:`~controller_nodes.target5_pntsmc.Target5Law`, whose
 ``step(stamp_ns, *, eta, nu, los, los_rate, eps, eps_dot, zeta, zeta_dot)`` returns a
-:class:`~controller_nodes.contracts.Target5ControlOutput` (Protocol :class:`~controller_nodes.contracts.Target5Law`).  The controller node and the in-process
-loop pick a law by name only.  No rclpy here.
+:class:`~controller_nodes.contracts.Target5ControlOutput` (Protocol :class:`~controller_nodes.contracts.Target5Law`).
+The controller node and the in-process loop pick a law by name only.  No rclpy here.
 """
 
 from __future__ import annotations
@@ -53,7 +53,7 @@ def law_spec(method: str) -> LawSpec:
 def make_law(method: str, parameters: Mapping[str, Any]) -> Target5Law:
     """A fresh core of ``method`` configured from the flat ``parameters`` mapping."""
     spec = law_spec(method)
-    return spec.core_class(spec.config_class.from_parameters(parameters))  # type: ignore[no-any-return]
+    return spec.core_class(spec.config_class.from_parameters(parameters))
 
 
 def controller_step(law: Target5Law, stamp_ns: int, *, target_status: int, **inputs: Any) -> Target5ControlOutput:

@@ -167,7 +167,8 @@ class Target5LawConfig:
             check_positive(f"smc.c[{name}]", c[i])
             check_positive(f"smc.kappa[{name}]", kappa[i])
             if not 1.0 < pp[i] / qq[i] < 2.0:
-                msg = f"parameters 'smc.p[{name}]' / 'smc.q[{name}]' = {pp[i]}/{qq[i]} break the rule 1 < p/q < 2 (eq. (32))"
+                msg = (f"parameters 'smc.p[{name}]' / 'smc.q[{name}]' = {pp[i]}/{qq[i]} "
+                       "break the rule 1 < p/q < 2 (eq. (32))")
                 raise ParameterError(msg)
         return cls(model=ROV5Model(load_rov5_description(p["vehicle_file"] or None)), max_wrench=p["max_wrench"],
                    k=k, p=pp, q=qq, c=c, kappa=kappa, rbf=RBFNetwork.from_resolved(p) if cls.USES_RBF else None)
@@ -213,9 +214,11 @@ def channel_gains(*, theta: float, q: float, los: Sequence[float], los_rate: Seq
     z1, z2, z3, z4 = zeta
     z1d, z2d, z3d, z4d = zeta_dot
     ratio = x_e * d / rho2
-    ratio_dot = ((x_e_dot * d + x_e * delta_dot) * rho2 - x_e * d * (2.0 * d * delta_dot + 2.0 * z_e * z_e_dot)) / (rho2 * rho2)
+    ratio_dot = (((x_e_dot * d + x_e * delta_dot) * rho2 - x_e * d * (2.0 * d * delta_dot + 2.0 * z_e * z_e_dot))
+                 / (rho2 * rho2))
     m = z_e * tt * ca / d
-    m_dot = ((z_e_dot * tt * ca + z_e * q * sec2 * ca - z_e * tt * sa * alpha_dot) * d - z_e * tt * ca * delta_dot) / (d * d)
+    m_dot = (((z_e_dot * tt * ca + z_e * q * sec2 * ca - z_e * tt * sa * alpha_dot) * d - z_e * tt * ca * delta_dot)
+             / (d * d))
     g = (-z1 * ca, -z2 * ratio, -z3 * (1.0 + m), -z4)
     g_dot = (-z1d * ca + z1 * sa * alpha_dot, -z2d * ratio - z2 * ratio_dot, -z3d * (1.0 + m) - z3 * m_dot, -z4d)
     return g, g_dot
@@ -253,7 +256,7 @@ class Target5Law:
             want = "raw errors (guidance error_transform: none)" if cfg.RAW_ERRORS else "prescribed-performance errors"
             msg = f"method '{cfg.METHOD}' needs {want}; the guidance sent the other kind"
             raise MessageRejected(msg)
-        if self.weights is not None and dt is not None:
+        if self.weights is not None and self._weight_rate is not None and dt is not None:
             self.weights = self.weights + dt * self._weight_rate     # explicit Euler step of eq. (43)
         g, g_dot = channel_gains(theta=eta[3], q=nu[3], los=los, los_rate=los_rate, zeta=zeta, zeta_dot=zeta_dot)
         f = self.model.drift(eta, nu)
@@ -271,17 +274,19 @@ class Target5Law:
             s = e + sig(ed, r) / cfg.k[j]
             gj = g[j] if abs(g[j]) >= _GAIN_FLOOR else math.copysign(_GAIN_FLOOR, g[j])
             gg = gj * minv[kk]
-            inner = self._reach_gain[j] * sig(ed, 2.0 - r) + cfg.c[j] * s + cfg.kappa[j] * sign(s) + g_dot[j] * nu[kk] + gj * f[kk]
+            inner = (self._reach_gain[j] * sig(ed, 2.0 - r) + cfg.c[j] * s + cfg.kappa[j] * sign(s)
+                     + g_dot[j] * nu[kk] + gj * f[kk])
             demand.append(-inner / gg + estimate[j])
             surfaces.append(s)
             rate_factor.append(r / cfg.k[j] * abs(ed) ** (r - 1.0) * gg * s)
         lim = cfg.max_wrench
         tu, tq, tr, tw = (min(max(x, -lim), lim) for x in demand)
         wrench = (tu, tw, tq, tr)
-        if self._activations is not None:
+        if self._activations is not None and self._minus_inv_gamma is not None:
             self._weight_rate = (self._minus_inv_gamma * rate_factor)[:, None] * h
         self._stamps.accept(stamp_ns)
         return Target5ControlOutput(
-            stamp_ns=stamp_ns, wrench=wrench, demand=(demand[0], demand[3], demand[1], demand[2]), surfaces=tuple(surfaces),  # type: ignore[arg-type]
-            estimate=estimate, saturated=wrench != (demand[0], demand[3], demand[1], demand[2]),  # type: ignore[arg-type]
+            stamp_ns=stamp_ns, wrench=wrench, demand=(demand[0], demand[3], demand[1], demand[2]),
+            surfaces=(surfaces[0], surfaces[1], surfaces[2], surfaces[3]),
+            estimate=estimate, saturated=wrench != (demand[0], demand[3], demand[1], demand[2]),
         )

@@ -79,7 +79,8 @@ CONTROLLER_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("k7", 0.01, "eq. (33) yaw reaching: linear gain (Table 4)"),
     ParameterSpec("k8", 2.0, "eq. (33) yaw reaching: gain of sig^r7(s_r) (Table 4: 4.5; 2.0 for the fin rate limit)"),
     ParameterSpec("k9", 0.01, "eq. (43) pitch reaching: linear gain (Table 4)"),
-    ParameterSpec("k10", 2.0, "eq. (43) pitch reaching: gain of sig^r9(s_q) (Table 4: 4.5; 2.0 for the fin rate limit)"),
+    ParameterSpec("k10", 2.0,
+                  "eq. (43) pitch reaching: gain of sig^r9(s_q) (Table 4: 4.5; 2.0 for the fin rate limit)"),
     ParameterSpec("k11", 0.01, "eq. (47) surge reaching: linear gain (Table 4)"),
     ParameterSpec("k12", 4.5, "eq. (47) surge reaching: gain of sig^r11(s_u) (Table 4)"),
     ParameterSpec("k13", 0.5, "eq. (49) RBFNN adaptation gain on s_u (Table 4)"),
@@ -97,7 +98,8 @@ CONTROLLER_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("rbf.width", 1.0, "eq. (48) Gaussian width b (units of X_nom / X_max)"),
     ParameterSpec("rbf.weight_limit", 6.48, "projection bound |W_j| (N)"),
     ParameterSpec("integration_band", [0.05, 0.02, 0.02],
-                  "anti-windup (ours): integrate the surface integrals of (u, q, r) only while the previous |s| <= band"),
+                  "anti-windup (ours): integrate the surface integrals of (u, q, r) "
+                  "only while the previous |s| <= band"),
     ParameterSpec("use_rbf", True, "enable the RBFNN compensator (DeltaX_hat = 0 when false)"),
     ParameterSpec("use_disturbance_estimate", True,
                   "feed the FTEDO estimate D_hat forward (D_hat = 0 when false: no observer needed)"),
@@ -213,25 +215,25 @@ class XAUVFTTSMC:
         f = self.model.drift(state[5:10])
         gu, _, _, gq, gr = self.model.input_gains
         iu, _, _, iq, ir = self._inertias
-        I = self._integrals
+        integrals = self._integrals
         band_u, band_q, band_r = self.config.integration_band
         s_prev = self._prev_surfaces
         # yaw, eq. (29)-(33)
         z_r = r - command[2]
         sz_r = sig(z_r, r6)
         if abs(s_prev[2]) <= band_r:
-            I[4] += dt * z_r
-            I[5] += dt * sz_r
-        s_r = z_r + c1 * I[4] + c2 * I[5]
+            integrals[4] += dt * z_r
+            integrals[5] += dt * sz_r
+        s_r = z_r + c1 * integrals[4] + c2 * integrals[5]
         tau_r = ir * (-f[4] - gr * estimate_forces[2] + command_rates[2] - c1 * z_r - c2 * sz_r
                       - k7 * s_r - k8 * sig(s_r, r7))
         # pitch, eq. (40)-(43)
         z_q = q - command[1]
         sz_q = sig(z_q, r8)
         if abs(s_prev[1]) <= band_q:
-            I[2] += dt * z_q
-            I[3] += dt * sz_q
-        s_q = z_q + c3 * I[2] + c4 * I[3]
+            integrals[2] += dt * z_q
+            integrals[3] += dt * sz_q
+        s_q = z_q + c3 * integrals[2] + c4 * integrals[3]
         tau_q = iq * (-f[3] - gq * estimate_forces[1] + command_rates[1] - c3 * z_q - c4 * sz_q
                       - k9 * s_q - k10 * sig(s_q, r9))
         # surge, eq. (44)-(47)
@@ -242,9 +244,9 @@ class XAUVFTTSMC:
         prev = self._prev_thrust
         if abs(s_prev[0]) <= band_u and not (
                 (prev >= self._max_thrust and z_u < 0.0) or (prev <= -self._max_thrust and z_u > 0.0)):
-            I[0] += dt * z_u
-            I[1] += dt * sz_u
-        s_u = z_u + c5 * I[0] + c6 * I[1]
+            integrals[0] += dt * z_u
+            integrals[1] += dt * sz_u
+        s_u = z_u + c5 * integrals[0] + c6 * integrals[1]
         x_nom = iu * (-f[0] - gu * estimate_forces[0] + command_rates[0] - c5 * z_u - c6 * sz_u
                       - k11 * s_u - k12 * sig(s_u, r11))
         # RBFNN compensator, eq. (48)-(49)

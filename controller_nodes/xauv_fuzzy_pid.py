@@ -170,7 +170,8 @@ def rule_base_from_mapping(tree: Mapping[str, Any], where: str = "") -> FuzzyRul
     tables: dict[str, tuple[tuple[float, ...], ...]] = {}
     for out in GAIN_OUTPUTS:
         table = rules[out]
-        if not isinstance(table, list) or len(table) != n or not all(isinstance(r, list) and len(r) == n for r in table):
+        if (not isinstance(table, list) or len(table) != n
+                or not all(isinstance(r, list) and len(r) == n for r in table)):
             raise _rule_error(where, f"rules.{out} is a {n} x {n} table (rows e, columns ec)")
         unknown = sorted({str(x) for row in table for x in row if x not in values})
         if unknown:

@@ -63,7 +63,7 @@ class ROV5ReferenceConfig:
             msg = (f"parameters 'offset/sin_amplitude/cos_amplitude' allow |theta_r| up to {pitch_bound:.4f}, "
                    "breaking the rule |theta_r| < pi/2 (J of eq. (2) is singular)")
             raise ParameterError(msg)
-        return cls(*values)  # type: ignore[arg-type]
+        return cls(*values)
 
 
 class ROV5Reference:

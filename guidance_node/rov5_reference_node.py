@@ -42,8 +42,9 @@ class ROV5ReferenceNode(SynchronizedNode):
         self.last_sample: ReferenceSample | None = None
         self._reference_pub = self.create_publisher(Odometry, REFERENCE, self.qos)
         self._acceleration_pub = self.create_publisher(AccelStamped, REFERENCE_ACCELERATION, self.qos)
-        self.add_input("odom", Odometry, ODOM, partial(xauv_state_from_odometry, frame_id=self.frames.world,
-                                                       child_frame_id=self.frames.body), self.on_odom)   # validation only
+        self.add_input("odom", Odometry, ODOM,   # validation only
+                       partial(xauv_state_from_odometry, frame_id=self.frames.world,
+                               child_frame_id=self.frames.body), self.on_odom)
 
     def on_odom(self, msg: Odometry) -> None:
         """Publish the reference sample at the stamp of a valid odometry message."""

@@ -45,7 +45,8 @@ _MIN_RANGE = 1e-9
 _FUNNEL_MARGIN = 1e-9
 
 GUIDANCE_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("error_transform", "prescribed", f"one of {TRANSFORMS}: prescribed performance (PNTSMC, PTSMC) or raw errors (TSMC)"),
+    ParameterSpec("error_transform", "prescribed",
+                  f"one of {TRANSFORMS}: prescribed performance (PNTSMC, PTSMC) or raw errors (TSMC)"),
     ParameterSpec("funnel.eta_0", [1.0, 1.0, 1.0, 1.0], "eta_i0 per channel delta beta alpha Z_e (Table 1)"),
     ParameterSpec("funnel.eta_inf", [0.2, 0.1, 0.1, 0.1], "eta_i,inf per channel (Table 1)"),
     ParameterSpec("funnel.rate", [0.2, 0.2, 0.2, 0.2], "a_i per channel (1/s; Table 1)"),
@@ -221,7 +222,8 @@ class Target5GuidanceConfig:
         """Build from a flat mapping; ParameterError naming the rule of section 3.1 that is broken."""
         p = resolve_parameters(GUIDANCE_PARAMETERS, given)
         if p["error_transform"] not in TRANSFORMS:
-            msg = f"parameter 'error_transform' = {p['error_transform']!r} breaks the rule error_transform in {TRANSFORMS}"
+            msg = (f"parameter 'error_transform' = {p['error_transform']!r} "
+                   f"breaks the rule error_transform in {TRANSFORMS}")
             raise ParameterError(msg)
         eta_0, eta_inf, rate = (_four(p, f"funnel.{k}") for k in ("eta_0", "eta_inf", "rate"))
         upper, lower, slope = (_four(p, f"transform.{k}") for k in ("upper", "lower", "slope"))

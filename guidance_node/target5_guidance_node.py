@@ -76,7 +76,8 @@ class Target5GuidanceNode(SynchronizedNode):
             self.receive("target", msg)
             return
         try:
-            self.monitor.offer(ns_from_time(msg.header.stamp), *target_from_odometry(msg, world_frame=self.frames.world))
+            self.monitor.offer(ns_from_time(msg.header.stamp),
+                               *target_from_odometry(msg, world_frame=self.frames.world))
         except MessageRejected as exc:
             self._reject_target(str(exc))
 

@@ -34,9 +34,12 @@ from marine_msgs_py.timeutil import ns_from_seconds
 __all__ = ["MONITOR_PARAMETERS", "TargetEstimate", "TargetMonitor", "TargetMonitorConfig"]
 
 MONITOR_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("target.max_jump", 1.0, "m: a target sample this far from its prediction is a jump (rejected, hold)", 1e-6, 1e6),
-    ParameterSpec("target.stale_after", 0.5, "sim s without an accepted target sample before holding station", 1e-6, 1e6),
-    ParameterSpec("target.fail_safe_after", 2.0, "sim s without an accepted target sample before zero thrust", 1e-6, 1e6),
+    ParameterSpec("target.max_jump", 1.0, "m: a target sample this far from its prediction is a jump (rejected, hold)",
+                  1e-6, 1e6),
+    ParameterSpec("target.stale_after", 0.5, "sim s without an accepted target sample before holding station",
+                  1e-6, 1e6),
+    ParameterSpec("target.fail_safe_after", 2.0, "sim s without an accepted target sample before zero thrust",
+                  1e-6, 1e6),
 )
 
 
@@ -96,7 +99,8 @@ class TargetMonitor:
             if miss > self.config.max_jump:
                 self._jumped = True
                 self.jumps += 1
-                msg = f"target jumped {miss:.3g} m from its prediction (max_jump {self.config.max_jump:g} m): holding station"
+                msg = (f"target jumped {miss:.3g} m from its prediction "
+                       f"(max_jump {self.config.max_jump:g} m): holding station")
                 raise MessageRejected(msg)
         self._order.accept(stamp_ns)
         self._stamp, self._position, self._velocity, self._jumped = stamp_ns, position, velocity, False

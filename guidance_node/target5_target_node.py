@@ -38,8 +38,9 @@ class Target5TargetNode(SynchronizedNode):
         self.path = TargetPath.from_parameters(self.parameters)
         self.last_sample: TargetSample | None = None
         self._pub = self.create_publisher(Odometry, TARGET_ODOM, self.qos)
-        self.add_input("odom", Odometry, ODOM, partial(xauv_state_from_odometry, frame_id=self.frames.world,
-                                                       child_frame_id=self.frames.body), self.on_odom)   # validation + stamp
+        self.add_input("odom", Odometry, ODOM,   # validation + stamp
+                       partial(xauv_state_from_odometry, frame_id=self.frames.world,
+                               child_frame_id=self.frames.body), self.on_odom)
 
     def on_odom(self, msg: Odometry) -> None:
         """Publish the target sample at the stamp of a valid odometry message."""

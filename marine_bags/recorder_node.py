@@ -73,7 +73,8 @@ SERVICE_PERIOD_S = 0.2
 RECORDER_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("output_dir", "", "bag directory to create (empty: bags/run_<UTC time>)"),
     ParameterSpec("scenario_file", "", "scenario YAML whose content is stored in the bag metadata"),
-    ParameterSpec("topics", tuple(ALL_TOPICS), "topics to record (SPEC 3 names; relative ones resolve in the namespace)"),
+    ParameterSpec("topics", tuple(ALL_TOPICS),
+                  "topics to record (SPEC 3 names; relative ones resolve in the namespace)"),
     ParameterSpec("topic_types", ("",),
                   "extra or changed topic types as 'topic=pkg/msg/Type' (the arm's: marine_msgs_py.arm6_topics); "
                   "empty entries ignored"),
@@ -196,7 +197,7 @@ class RecorderNode(MarineNode):
 
     def diagnostics_stamp_ns(self) -> int:
         """The last recorded ``/clock`` with ``use_sim_time``, else the node's clock."""
-        if self.get_clock().ros_time_is_active and self._sim_time_ns is not None:
+        if self.ros_clock().ros_time_is_active and self._sim_time_ns is not None:
             return self._sim_time_ns
         return super().diagnostics_stamp_ns()
 
@@ -223,7 +224,7 @@ class RecorderNode(MarineNode):
     def _log_time(self, info: Any) -> int:
         """DDS receive time (system clock); with use_sim_time the sim time of the reception: the
         last ``/clock`` sample received before it (the node's clock until the first one)."""
-        if self.get_clock().ros_time_is_active:
+        if self.ros_clock().ros_time_is_active:
             return self._sim_time_ns if self._sim_time_ns is not None else self.get_clock().now().nanoseconds
         if isinstance(info, dict) and info.get("received_timestamp"):
             return int(info["received_timestamp"])

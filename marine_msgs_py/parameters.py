@@ -77,7 +77,8 @@ BODY_FRAME_PARAMETER = ParameterSpec("body_frame", "base_link",
 FRAME_PARAMETERS: tuple[ParameterSpec, ...] = (WORLD_FRAME_PARAMETER, BODY_FRAME_PARAMETER)
 
 #: Sim seconds between two ``diagnostics`` messages of a node.
-DIAGNOSTICS_PERIOD_PARAMETER = ParameterSpec("diagnostics_period", 1.0, "sim seconds between diagnostics messages", 1e-3, 3600.0)
+DIAGNOSTICS_PERIOD_PARAMETER = ParameterSpec("diagnostics_period", 1.0, "sim seconds between diagnostics messages",
+                                             1e-3, 3600.0)
 
 
 #: The two time modes of SPEC 4 (every node of a run is in the same one).

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
@@ -61,7 +62,7 @@ def input_qos(depth: int = 1000, *, durability: str = "volatile", reliability: s
                       reliability=RELIABILITIES[reliability], durability=DURABILITIES[durability])
 
 
-def input_qos_from_parameters(p: Mapping[str, object]) -> QoSProfile:
+def input_qos_from_parameters(p: Mapping[str, Any]) -> QoSProfile:
     """:func:`input_qos` of a node's ``qos_depth``, ``qos_durability``, ``qos_reliability``."""
     return input_qos(int(p["qos_depth"]), durability=str(p["qos_durability"]), reliability=str(p["qos_reliability"]))
 

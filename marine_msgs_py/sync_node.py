@@ -268,7 +268,7 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
         late = False
         if self.last_output_ns is not None and stamp_ns <= self.last_output_ns:
             late = True
-        elif self.mode == "realtime" and self.get_clock().ros_time_is_active:
+        elif self.mode == "realtime" and self.ros_clock().ros_time_is_active:
             now_ns = self.get_clock().now().nanoseconds
             late = now_ns > 0 and stamp_ns < now_ns - self._max_input_age_ns
         if late:

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import cast
 
 from geometry_msgs.msg import WrenchStamped
 from nav_msgs.msg import Odometry
@@ -55,8 +56,9 @@ def target_odometry_from_ned(stamp_ns: int, position: Sequence[float], velocity:
     if serialized:
         return cdr.encode_odometry(stamp_ns, world_frame, TARGET_CHILD_FRAME, ned_to_enu(position),
                                    (0.0, 0.0, 0.0, 1.0), ned_to_enu(velocity), (0.0, 0.0, 0.0))
-    msg = odometry_from_ned(stamp_ns, position, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0),
-                            frame_id=world_frame, child_frame_id=TARGET_CHILD_FRAME)
+    # serialized=False: a message, not CDR bytes
+    msg = cast(Odometry, odometry_from_ned(stamp_ns, position, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0),
+                                           frame_id=world_frame, child_frame_id=TARGET_CHILD_FRAME))
     o = msg.pose.pose.orientation
     o.w, o.x, o.y, o.z = 1.0, 0.0, 0.0, 0.0
     lin = msg.twist.twist.linear

@@ -34,7 +34,8 @@ TARGET_TRANSFORMED = "target_tracking/transformed"
 
 ERROR_NAMES: tuple[str, ...] = (*CHANNELS, "x_e", "y_e", "z_e")
 FUNNEL_NAMES: tuple[str, ...] = tuple(f"{c}_{side}" for c in CHANNELS for side in ("lower", "upper"))
-TRANSFORMED_NAMES: tuple[str, ...] = (*(f"eps_{c}" for c in CHANNELS), *(f"zeta_{c}" for c in CHANNELS), "target_status")
+TRANSFORMED_NAMES: tuple[str, ...] = (*(f"eps_{c}" for c in CHANNELS), *(f"zeta_{c}" for c in CHANNELS),
+                                      "target_status")
 
 #: ``target_status`` codes: tracking, holding station, zero thrust.
 TARGET_TRACKING, TARGET_HOLD, TARGET_ZERO_THRUST = 0, 1, 2

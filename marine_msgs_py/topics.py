@@ -7,8 +7,9 @@ Three topics beyond SPEC 3's table, both of standard types:
 * ``reference/acceleration`` (AccelStamped, ``map``): second derivative of the reference, for the
   laws that feed it forward (seed 004).
 * ``wrench/applied`` (WrenchStamped, ``base_link``): the wrench a wrench-driven plant applies from
-  the stamp t_k to t_k+1, after its own limits (seed 004: what the NDO must see, saturation included).  ``reference`` itself carries the desired pose and, in
-  its twist, the desired world velocity (ENU) and Euler-angle rates; see ``conversions``.
+  the stamp t_k to t_k+1, after its own limits (seed 004: what the NDO must see, saturation included).
+  ``reference`` itself carries the desired pose and, in its twist, the desired world velocity (ENU) and
+  Euler-angle rates; see ``conversions``.
 """
 
 from __future__ import annotations
@@ -22,7 +23,8 @@ from marine_msgs_py.errors import ParameterError
 __all__ = [
     "ACTUATORS_APPLIED", "ACTUATORS_COMMAND", "ALL_TOPICS", "BODY_FRAME", "CLOCK", "CURRENT", "CURRENT_TRUTH",
     "DIAGNOSTICS", "DISTURBANCE_ESTIMATE", "FrameIds", "DISTURBANCE_KINEMATIC_ESTIMATE", "DISTURBANCE_TRUTH",
-    "GUIDANCE_COMMAND", "GUIDANCE_COMMAND_RATE", "GUIDANCE_PATH", "JOINT_COMMANDS", "JOINT_REFERENCE", "JOINT_STATES", "ODOM", "REFERENCE", "REFERENCE_ACCELERATION",
+    "GUIDANCE_COMMAND", "GUIDANCE_COMMAND_RATE", "GUIDANCE_PATH", "JOINT_COMMANDS", "JOINT_REFERENCE", "JOINT_STATES",
+    "ODOM", "REFERENCE", "REFERENCE_ACCELERATION",
     "TARGET_ODOM", "TOPIC_TYPES", "WORLD_FRAME", "WRENCH_APPLIED", "WRENCH_COMMAND",
 ]
 

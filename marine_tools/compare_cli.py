@@ -334,8 +334,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("runs", nargs="+", help="bag directories, or scenario names/files with --inprocess")
     parser.add_argument("--inprocess", action="store_true", help="run the scenarios in process instead of reading bags")
-    parser.add_argument("--duration", type=float, default=None, help="in-process run length (s; default the scenario's)")
-    parser.add_argument("--out", default="reports/compare", help="output directory (table8.md, energy.png, sliding_surfaces.png)")
+    parser.add_argument("--duration", type=float, default=None,
+                        help="in-process run length (s; default the scenario's)")
+    parser.add_argument("--out", default="reports/compare",
+                        help="output directory (table8.md, energy.png, sliding_surfaces.png)")
     args = parser.parse_args(argv)
     if args.inprocess:
         runs = [run_inprocess(s, duration=args.duration) for s in args.runs]

@@ -45,7 +45,8 @@ def format_result(res: RunResult) -> str:
     if res.window is not None and (res.window[1] > run.t[-1] or res.window[0] < run.t[0]):
         win += f" (data only {max(res.window[0], run.t[0]):.2f}-{min(res.window[1], run.t[-1]):.2f} s)"
     lines = [f"== {run.path}  scenario {run.scenario or '?'}  ({run.vehicle}, method {run.method}"
-             f"{', case ' + run.case if run.case else ''}){'  [TRUNCATED: readable part only]' if run.truncated else ''}",
+             f"{', case ' + run.case if run.case else ''})"
+             f"{'  [TRUNCATED: readable part only]' if run.truncated else ''}",
              f"   {len(run.t)} samples, {run.t[0]:.2f}-{run.t[-1]:.2f} s, reference from {run.reference_source}; "
              f"MAE/VAR over {win}; paper: {res.paper_label}"]
     metrics = ("MAE", "VAR", "IAE", "ISE", "RMSE", "T_conv", "SSE", "MAX")
@@ -184,7 +185,8 @@ def write_plots(res: RunResult, directory: str | Path) -> list[Path]:
         fig, axes = plt.subplots(5, 1, figsize=(10, 11), sharex=True)
         units = ("N", "N", "N", "N m", "N m")
         for k, a in enumerate(axes):
-            for series, style, lab in ((run.disturbance_truth, "k", "truth"), (run.disturbance_estimate, "r--", "estimate")):
+            for series, style, lab in ((run.disturbance_truth, "k", "truth"),
+                                       (run.disturbance_estimate, "r--", "estimate")):
                 if series is not None:
                     a.plot(series.t, series.values[:, k], style, lw=1, label=lab)
             a.set_ylabel(f"{'XYZMN'[k]} ({units[k]})")

@@ -32,7 +32,7 @@ def _float_equal(a: float, b: float, tolerance: float) -> bool:
 _FIELDS: dict[type, tuple[str, ...]] = {}
 
 
-def _fields(cls: type) -> tuple[str, ...]:
+def _fields(cls: Any) -> tuple[str, ...]:   # a generated ROS message class (untyped)
     names = _FIELDS.get(cls)
     if names is None:
         names = tuple(cls.get_fields_and_field_types())

@@ -204,7 +204,8 @@ def _interp_rows(t: np.ndarray, tr: np.ndarray, values: np.ndarray, angle_column
 
 
 def load_run(path: str | Path, *, topic_map: Mapping[str, str] | None = None, allow_truncated: bool = False,
-             vehicle: str | None = None, scenario: str | None = None, frames: tuple[str, str] = (T.WORLD_FRAME, T.BODY_FRAME),
+             vehicle: str | None = None, scenario: str | None = None,
+             frames: tuple[str, str] = (T.WORLD_FRAME, T.BODY_FRAME),
              path_topic: str | None = None, disturbances: bool = True) -> RunData:
     """Read the topics the evaluation needs from one bag (BagError names the file on any problem).
 
@@ -288,8 +289,10 @@ def load_run(path: str | Path, *, topic_map: Mapping[str, str] | None = None, al
             ref_pos, ref_vel, ref_eta = _reference_from_path_topic(bag, ptopic, t, state, base, world)
             source = f"path {ptopic}"
         names = spec.actuator_names
-        applied = _joint_series(bag, T.ACTUATORS_APPLIED, names, base) if names and _has(bag, T.ACTUATORS_APPLIED) else {}
-        command = _joint_series(bag, T.ACTUATORS_COMMAND, names, base) if names and _has(bag, T.ACTUATORS_COMMAND) else {}
+        applied = (_joint_series(bag, T.ACTUATORS_APPLIED, names, base)
+                   if names and _has(bag, T.ACTUATORS_APPLIED) else {})
+        command = (_joint_series(bag, T.ACTUATORS_COMMAND, names, base)
+                   if names and _has(bag, T.ACTUATORS_COMMAND) else {})
         try:
             method = _method_of(spec, tree)
         except ParameterError as exc:

@@ -103,7 +103,8 @@ def record_from_bag(path: str | Path, *, method: str | None = None) -> TrackingR
     """The record of a recorded run: the stamps of ``target_tracking/errors`` (one per step)."""
     with BagReader(path) as reader:
         stored_method, safe_distance = _scenario_facts(reader)
-        topics = {name: reader.read_topic(name) for name in (ODOM, TARGET_ODOM, TARGET_ERRORS, TARGET_FUNNEL, WRENCH_COMMAND)}
+        topics = {name: reader.read_topic(name)
+                  for name in (ODOM, TARGET_ODOM, TARGET_ERRORS, TARGET_FUNNEL, WRENCH_COMMAND)}
 
     def by_stamp(topic: str) -> dict[int, Any]:
         return {m.header.stamp.sec * 10**9 + m.header.stamp.nanosec: m for _, m in topics[topic]}
@@ -172,7 +173,7 @@ def evaluate(record: TrackingRecord) -> Target5Metrics:
 
 def ratio_table(metrics: Mapping[str, Target5Metrics]) -> list[tuple[str, tuple[float, ...], tuple[float, ...]]]:
     """Per baseline present: (name, our RMSE ratios baseline/PNTSMC, the paper's) per channel."""
-    rows = []
+    rows: list[tuple[str, tuple[float, ...], tuple[float, ...]]] = []
     if "pntsmc" not in metrics:
         return rows
     ours = metrics["pntsmc"].rmse
@@ -203,9 +204,9 @@ def format_report(runs: Sequence[Target5Metrics]) -> str:
                      + "; total variation /s " + " ".join(f"{x:.4g}" for x in m.thrust_variation))
         warn = f"  WARNING: above {PITCH_WARNING_DEG:g} deg" if m.pitch_warning else ""
         lines.append(f"  peak |pitch| {m.peak_pitch_deg:.1f} deg at {m.peak_pitch_time:.2f} s{warn}")
-    for name, ours, paper in ratio_table({m.method: m for m in runs}):
+    for name, ours, paper_ratios in ratio_table({m.method: m for m in runs}):
         lines.append(f"RMSE ratio {name.upper()}/PNTSMC ours  " + " ".join(f"{x:.3f}" for x in ours))
-        lines.append(f"RMSE ratio {name.upper()}/PNTSMC paper " + " ".join(f"{x:.3f}" for x in paper))
+        lines.append(f"RMSE ratio {name.upper()}/PNTSMC paper " + " ".join(f"{x:.3f}" for x in paper_ratios))
     return "\n".join(lines)
 
 
@@ -265,8 +266,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     from marine_tools.target5_loop import load_scenario, run_loop
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("bags", nargs="*", type=Path, help="bag directories (default: run the three scenarios in process)")
-    parser.add_argument("--duration", type=float, default=None, help="in-process run length (s; default the scenario's)")
+    parser.add_argument("bags", nargs="*", type=Path,
+                        help="bag directories (default: run the three scenarios in process)")
+    parser.add_argument("--duration", type=float, default=None,
+                        help="in-process run length (s; default the scenario's)")
     parser.add_argument("--plots", type=Path, default=None, help="write the PNG plots into this directory")
     args = parser.parse_args(argv)
     if args.bags:

@@ -53,7 +53,8 @@ from marine_vehicles.target5.target import TargetPath
 
 __all__ = ["LoopResult", "Target5Scenario", "load_scenario", "run_loop"]
 
-ODOMETRY, JOINT_STATE, WRENCH_STAMPED = "nav_msgs/msg/Odometry", "sensor_msgs/msg/JointState", "geometry_msgs/msg/WrenchStamped"
+ODOMETRY, JOINT_STATE, WRENCH_STAMPED = ("nav_msgs/msg/Odometry", "sensor_msgs/msg/JointState",
+                                        "geometry_msgs/msg/WrenchStamped")
 
 @dataclass(frozen=True)
 class Target5Scenario:
@@ -148,7 +149,8 @@ def run_loop(scenario: Target5Scenario, *, duration: float | None = None,
         odom = decode(ODOMETRY, odometry_from_xauv_state(stamp, plant.state, serialized=True))   # plant node
         truth = plant.external_disturbance()
         sample = path.at(stamp * 1e-9)                                           # target node
-        target_msg = decode(ODOMETRY, target_odometry_from_ned(stamp, sample.position, sample.velocity, serialized=True))
+        target_msg = decode(ODOMETRY,
+                            target_odometry_from_ned(stamp, sample.position, sample.velocity, serialized=True))
         state = xauv_state_from_odometry(odom)                                   # guidance node
         c0 = perf()
         try:
@@ -196,7 +198,8 @@ def run_loop(scenario: Target5Scenario, *, duration: float | None = None,
     step_ns = {name: v[:m] for name, v in clocks.items()}
     step_ns["plant"] = clocks["plant"][: max(m - 1, 1)]
     return LoopResult(scenario=scenario.name, method=method, safe_distance=guidance.config.safe_distance,
-                      t=t[:m], status=status[:m], step_ns=step_ns, rejected_targets=rejected_targets, **{key: v[:m] for key, v in rec.items()})
+                      t=t[:m], status=status[:m], step_ns=step_ns, rejected_targets=rejected_targets,
+                      **{key: v[:m] for key, v in rec.items()})
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -41,6 +41,8 @@ _ZERO4 = (0.0, 0.0, 0.0, 0.0)
 class Target5PlantNode(LockstepPlantNode):
     """The seed 001 plant node; see the module docstring."""
 
+    plant: Target5Plant
+
     FAIL_SAFE_TEXT = "zero wrench"
     COMMAND_LABEL = "wrench command"
 

@@ -87,7 +87,7 @@ def test_kinematic_observers_see_alpha_and_beta_rates() -> None:
     obs = XAUVObserver(XAUVObserverConfig.from_parameters({"lipschitz.alpha": 1.0, "lipschitz.beta": 1.0}))
     fins = (0.05, 0.01, -0.05, -0.01)
     samples = []
-    for k in range(int(4 / 0.02)):
+    for _ in range(int(4 / 0.02)):
         out = obs.step(plant.time_ns, state=plant.state, fins=plant.fins, thrust=plant.thrust)
         u, v, w = plant.state[5:8]
         samples.append((plant.state[3] - math.atan(w / u), plant.state[4] + math.atan(v / math.hypot(u, w)),

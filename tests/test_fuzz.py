@@ -140,7 +140,8 @@ def test_allocator_fuzz(method):
     def finite_inputs(calls):
         allocator = XAUVAllocator(config)
         for k, (tq, tr, u, e) in enumerate(calls):
-            result = expect_validation(lambda: allocator.allocate((k + 1) * DT, tq, tr, u, e), f"XAUVAllocator[{method}]")
+            result = expect_validation(lambda: allocator.allocate((k + 1) * DT, tq, tr, u, e),
+                                       f"XAUVAllocator[{method}]")
             assert result is not None
             assert all_finite(result.fins) and all(abs(f) <= max_angle + 1e-9 for f in result.fins)
 
@@ -165,8 +166,8 @@ def test_guidance_fuzz():
     def finite_inputs(steps):
         guidance = XAUVGuidance(config)
         for k, (state, da, db) in enumerate(steps):
-            out = expect_validation(lambda: guidance.step((k + 1) * DT, state, reference.sample((k + 1) * 0.02), da, db),
-                                    "XAUVGuidance")
+            out = expect_validation(
+                lambda: guidance.step((k + 1) * DT, state, reference.sample((k + 1) * 0.02), da, db), "XAUVGuidance")
             if out is not None:
                 assert all_finite((out.u_d, out.q_d, out.r_d, out.u_d_dot, out.q_d_dot, out.r_d_dot))
                 assert config.u_d_min <= out.u_d <= config.u_d_max
@@ -186,7 +187,8 @@ def test_xauv_observer_fuzz():
     config = XAUVObserverConfig.from_parameters({})
 
     @FUZZ
-    @given(st.lists(st.tuples(state10(), vector(4, st.floats(-0.6, 0.6)), st.floats(-6.48, 6.48)), min_size=1, max_size=3))
+    @given(st.lists(st.tuples(state10(), vector(4, st.floats(-0.6, 0.6)), st.floats(-6.48, 6.48)),
+                    min_size=1, max_size=3))
     def finite_inputs(steps):
         observer = XAUVObserver(config)
         for k, (state, fins, thrust) in enumerate(steps):
@@ -278,7 +280,8 @@ def test_rov5_controller_fuzz(method):
     saturated = []
 
     @FUZZ
-    @given(st.lists(st.tuples(state10(), vector(5, small), vector(5, small), vector(5, small), vector(5, st.floats(-1e3, 1e3))),
+    @given(st.lists(st.tuples(state10(), vector(5, small), vector(5, small), vector(5, small),
+                              vector(5, st.floats(-1e3, 1e3))),
                     min_size=1, max_size=3))
     def finite_inputs(steps):
         controller = make_controller(config)
@@ -293,11 +296,12 @@ def test_rov5_controller_fuzz(method):
                 saturated.append(any(abs(t) == m for t, m in zip(tau, MAX_WRENCH, strict=True)))
 
     @FUZZ
-    @given(scalar_garbage, garbage_vector(5), garbage_vector(5), garbage_vector(5), garbage_vector(5), garbage_vector(5))
+    @given(scalar_garbage, garbage_vector(5), garbage_vector(5), garbage_vector(5), garbage_vector(5),
+           garbage_vector(5))
     def garbage(stamp, eta, nu, eta_r, eta_r_dot, estimate):
         controller = make_controller(config)
-        expect_validation(lambda: controller.step(stamp, eta=eta, nu=nu, eta_r=eta_r, eta_r_dot=eta_r_dot, eta_r_ddot=eta_r,
-                                                  disturbance_estimate=estimate), name)
+        expect_validation(lambda: controller.step(stamp, eta=eta, nu=nu, eta_r=eta_r, eta_r_dot=eta_r_dot,
+                                                  eta_r_ddot=eta_r, disturbance_estimate=estimate), name)
 
     finite_inputs()
     garbage()

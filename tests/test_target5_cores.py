@@ -156,7 +156,8 @@ def _guided(h=0.0):
     guidance = Target5Guidance(CONFIG)
     x, t = _state_at(h)
     tg = TARGET.at(t)
-    o = guidance.step(int(round(t * 1e9)), eta=x[:5], nu=x[5:], target_position=tg.position, target_velocity=tg.velocity)
+    o = guidance.step(int(round(t * 1e9)), eta=x[:5], nu=x[5:], target_position=tg.position,
+                      target_velocity=tg.velocity)
     los = (*o.los.channels, o.los.x_e, o.los.y_e, o.los.z_e)
     rate = (*o.los.channel_rates, o.los.x_e_dot, o.los.y_e_dot, o.los.z_e_dot)
     return x, t, tg, o, los, rate
@@ -166,7 +167,8 @@ def test_channel_split_eq_29_and_g_dot_eq_30():
     x, _, tg, o, los, rate = _guided()
     g, g_dot = channel_gains(theta=x[3], q=x[8], los=los, los_rate=rate, zeta=o.zeta, zeta_dot=o.zeta_dot)
     u, v, w, q, r = x[5:]
-    th, (x_e, y_e, z_e), (delta, beta, alpha) = x[3], (o.los.x_e, o.los.y_e, o.los.z_e), (o.los.delta, o.los.beta, o.los.alpha)
+    th, (x_e, y_e, z_e), (delta, beta, alpha) = (x[3], (o.los.x_e, o.los.y_e, o.los.z_e),
+                                                 (o.los.delta, o.los.beta, o.los.alpha))
     ct, st, cp, sp = math.cos(th), math.sin(th), math.cos(x[4]), math.sin(x[4])
     vx, vy, vz = tg.velocity
     chi1, chi2, chi3 = vx * ct * cp + vy * ct * sp - vz * st, -vx * sp + vy * cp, vx * st * cp + vy * st * sp + vz * ct
@@ -176,7 +178,8 @@ def test_channel_split_eq_29_and_g_dot_eq_30():
     t = o.stamp_ns * 1e-9
     rel = [p.derivative(t) / p.value(t) for p in perf]
     ca, sa, tt = math.cos(alpha), math.sin(alpha), math.tan(th)
-    y1 = (-z1 * q * z_e * ca + z1 * chi1 * ca - z1 * v * sa - z1 * r * z_e * tt * sa + z1 * chi2 * sa - z1 * delta * rel[0])
+    y1 = (-z1 * q * z_e * ca + z1 * chi1 * ca - z1 * v * sa - z1 * r * z_e * tt * sa + z1 * chi2 * sa
+          - z1 * delta * rel[0])
     y2 = z2 * z_e * o.los.delta_dot / rho2 - z2 * ((-w + r * y_e * tt + chi3) / rho2) * delta - z2 * beta * rel[1]
     y3 = z3 * (-v * ca + u * sa + q * z_e * sa + chi2 * ca - chi1 * sa) / delta - z3 * alpha * rel[2]
     y4 = z4 * (q * x_e + r * y_e * tt + chi3) - z4 * z_e * rel[3]
@@ -233,7 +236,8 @@ def test_rbf_activation_and_update_eq_37_43():
     j = 2
     gg = g[j] * law.model.inverse_inertia[VELOCITY_OF_CHANNEL[j]]
     r = cfg.p[j] / cfg.q[j]
-    w_dot = -(1 / rbf.gamma[j]) * r / cfg.k[j] * abs(o.eps_dot[j]) ** (r - 1) * gg * first.surfaces[j] * rbf.activations(nu)[j]
+    w_dot = (-(1 / rbf.gamma[j]) * r / cfg.k[j] * abs(o.eps_dot[j]) ** (r - 1) * gg * first.surfaces[j]
+             * rbf.activations(nu)[j])
     np.testing.assert_allclose(law.weights[j], 0.01 * w_dot, rtol=1e-12)
 
 
@@ -257,7 +261,8 @@ def test_gains_refused_with_the_papers_rules():
 
 def test_law_rejects_bad_input_and_keeps_its_state():
     x, _, _, o, los, rate = _guided()
-    kw = dict(eta=x[:5], nu=x[5:], los=los, los_rate=rate, eps=o.eps, eps_dot=o.eps_dot, zeta=o.zeta, zeta_dot=o.zeta_dot)
+    kw = dict(eta=x[:5], nu=x[5:], los=los, los_rate=rate, eps=o.eps, eps_dot=o.eps_dot, zeta=o.zeta,
+              zeta_dot=o.zeta_dot)
     law = make_law("pntsmc", {})
     good = law.step(10, **kw)
     with pytest.raises(MessageRejected):

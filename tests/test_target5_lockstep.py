@@ -57,7 +57,8 @@ def test_multi_process_run_equals_in_process_run_bit_for_bit(run):
     np.testing.assert_array_equal([xauv_state_from_odometry(m) for m in bag["/odom"]], sent)
     np.testing.assert_array_equal([errors_from_message(m)[0] for m in bag["/target_tracking/errors"]], loop.errors)
     np.testing.assert_array_equal([errors_from_message(m)[1] for m in bag["/target_tracking/errors"]], loop.error_rates)
-    np.testing.assert_array_equal([transformed_from_message(m)[0] for m in bag["/target_tracking/transformed"]], loop.eps)
+    np.testing.assert_array_equal([transformed_from_message(m)[0] for m in bag["/target_tracking/transformed"]],
+                                  loop.eps)
     np.testing.assert_array_equal([wrench4_from_message(m) for m in bag["/wrench/command"]], loop.command)
     np.testing.assert_array_equal([wrench4_from_message(m) for m in bag["/wrench/applied"]], loop.applied[:-1])
 

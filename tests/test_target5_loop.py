@@ -149,7 +149,8 @@ def _edited(tmp_path, name: str, old: str, new: str):
 
 @pytest.mark.parametrize(("name", "old", "new", "match"), [
     ("target_tracking_tsmc", "error_transform: none", "error_transform: prescribed", "do not match"),
-    ("target_tracking", "    funnel:", "    funel:\n      rate: [1.0, 1.0, 1.0, 1.0]\n    funnel:", "unknown parameters"),
+    ("target_tracking", "    funnel:", "    funel:\n      rate: [1.0, 1.0, 1.0, 1.0]\n    funnel:",
+     "unknown parameters"),
     ("target_tracking", "method: pntsmc", "method: lqr", "method in"),
     ("target_tracking", "vehicle: target5", "vehicle: rov5", "not nodes of vehicle"),
 ])

@@ -89,13 +89,15 @@ def wire(context: Any, scenario: str, duration: float) -> tuple[Bus, dict[str, A
         "plant": Target5PlantNode(context=context, parameter_overrides=overrides(plant_params)),
         "target": Target5TargetNode(context=context, parameter_overrides=overrides(section(scenario, "target"))),
         "guidance": Target5GuidanceNode(context=context, parameter_overrides=overrides(section(scenario, "guidance"))),
-        "controller": Target5ControllerNode(context=context, parameter_overrides=overrides(section(scenario, "controller"))),
+        "controller": Target5ControllerNode(context=context,
+                                            parameter_overrides=overrides(section(scenario, "controller"))),
     }
     bus = Bus()
     plant, target, guidance, controller = (nodes[k] for k in ("plant", "target", "guidance", "controller"))
     for pub, topic in ((plant._odom_pub, "odom"), (plant._truth_pub, "disturbance/truth"), (plant._clock_pub, "/clock"),
                        (plant._applied_pub, "wrench/applied"), (target._pub, "target/odom"),
-                       (guidance._errors_pub, "target_tracking/errors"), (guidance._funnel_pub, "target_tracking/funnel"),
+                       (guidance._errors_pub, "target_tracking/errors"),
+                       (guidance._funnel_pub, "target_tracking/funnel"),
                        (guidance._transformed_pub, "target_tracking/transformed"), (controller._pub, "wrench/command")):
         bus.attach(pub, topic)
     bus.subscribe("odom", target.on_odom)
@@ -121,7 +123,8 @@ def test_nodes_chained_equal_in_process_loop(context, scenario):
         assert len(odoms) == len(result.t) == 51
         assert [ns_from_time(m.header.stamp) for m in odoms] == [round(t * 1e9) for t in result.t]
         states = np.array([xauv_state_from_odometry(m) for m in odoms])
-        np.testing.assert_array_equal(states, [xauv_state_from_odometry(odometry_from_xauv_state(0, s)) for s in result.state])
+        np.testing.assert_array_equal(states, [xauv_state_from_odometry(odometry_from_xauv_state(0, s))
+                                               for s in result.state])
         np.testing.assert_array_equal([wrench4_from_message(m) for m in bus.log["wrench/command"]], result.command)
         np.testing.assert_array_equal([wrench4_from_message(m) for m in bus.log["wrench/applied"]], result.applied[:-1])
         np.testing.assert_array_equal([list(m.position) for m in bus.log["target_tracking/errors"]], result.errors)
@@ -219,7 +222,8 @@ def test_guidance_in_real_time_holds_then_zeroes_thrust_when_the_target_goes_sil
 
 def test_controller_sends_zero_wrench_in_fail_safe_and_warns_about_pitch(context):
     from marine_msgs_py.target5_messages import errors_message, transformed_message
-    node = Target5ControllerNode(context=context, parameter_overrides=overrides(section("target_tracking", "controller")))
+    node = Target5ControllerNode(context=context,
+                                 parameter_overrides=overrides(section("target_tracking", "controller")))
     try:
         sent = capture(node._pub)
         diagnostics = capture(node._diagnostics_pub)

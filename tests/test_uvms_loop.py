@@ -76,7 +76,8 @@ def test_msismc_genes_give_the_designed_surface() -> None:
 def test_diverging_run_is_penalised() -> None:
     s = load_scenario("uvms_setpoint_smc")
     tree = {k: {"ros__parameters": v} for k, v in s.sections.items()}
-    tree["scenario"]["ros__parameters"] = {"name": "x", "vehicle": "uvms", "executables": [], "cost.divergence_error": 0.5}  # e(0) is 2.95 m
+    tree["scenario"]["ros__parameters"] = {"name": "x", "vehicle": "uvms", "executables": [],
+                                           "cost.divergence_error": 0.5}  # e(0) is 2.95 m
     r = run_loop(scenario_from_mapping(tree), duration=0.1)
     assert r.diverged and len(r.t) == 1
 

@@ -306,8 +306,8 @@ def test_controller_output_equals_the_core(context):
             rates = (0.001 * k, -0.002 * k, 0.003)
             forces = (0.1 * k, -0.02, 0.03 * k)
             feed_controller(node, stamp, state, command, rates, forces)
-            out = core.step(stamp, state=xauv_state_from_odometry(odom(stamp, state)), command=command, command_rates=rates,
-                            estimate_forces=forces)
+            out = core.step(stamp, state=xauv_state_from_odometry(odom(stamp, state)), command=command,
+                            command_rates=rates, estimate_forces=forces)
             msg = sent[-1]
             assert ns_from_time(msg.header.stamp) == stamp
             assert frd_from_wrench_stamped(msg) == ((out.thrust, 0.0, 0.0), (0.0, out.tau_q, out.tau_r))

@@ -20,9 +20,10 @@ from __future__ import annotations
 
 import os
 import traceback
+from collections.abc import Callable, Iterable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Any, Callable, Iterable, Iterator, TypeVar
+from typing import Any, TypeVar
 from uuid import uuid4
 
 __all__ = ["RunError", "evaluate_many", "open_client"]

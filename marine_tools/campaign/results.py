@@ -18,8 +18,9 @@ import io
 import json
 import math
 import os
+from collections.abc import Iterable, Mapping
 from pathlib import Path
-from typing import Any, Iterable, Mapping
+from typing import Any
 
 from marine_msgs_py.errors import ParameterError
 

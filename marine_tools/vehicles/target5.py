@@ -71,7 +71,8 @@ VEHICLE = VehicleSpec(
     description_file="target5.yaml",
     nodes={
         "plant_sim_node/target5_plant": NodeEntry("plant", "plant_sim_node.target5_node:Target5PlantNode", _plant),
-        "guidance_node/target5_target": NodeEntry("target", "guidance_node.target5_target_node:Target5TargetNode", _target),
+        "guidance_node/target5_target": NodeEntry("target", "guidance_node.target5_target_node:Target5TargetNode",
+                                                  _target),
         "guidance_node/target5_guidance": NodeEntry(
             "guidance", "guidance_node.target5_guidance_node:Target5GuidanceNode", _guidance),
         "controller_nodes/target5_controller": NodeEntry(

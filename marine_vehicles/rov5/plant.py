@@ -36,7 +36,8 @@ PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     vehicle_file_parameter("rov5.yaml"),
     ParameterSpec("control_period", 0.01, "control period (s): the wrench is held over it", 1e-4, 10.0,
                   read_only=True),
-    ParameterSpec("integration_step", 0.005, "RK4 step (s); must divide the control period", 1e-5, 10.0, read_only=True),
+    ParameterSpec("integration_step", 0.005, "RK4 step (s); must divide the control period", 1e-5, 10.0,
+                  read_only=True),
     ParameterSpec("duration", 200.0 * _PI, "simulated time (s) after which the run ends", 0.0, 1e7),
     ParameterSpec("initial_state", [0.0, 1.0, 1.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                   "[x y z theta psi u v w q r] in NED/FRD, SI (seed 004: eta(0) = [0 1 1.5 0 0], nu(0) = 0)"),
@@ -112,7 +113,9 @@ class ROV5PlantConfig:
         if any(x < 0.0 for x in limits):
             msg = f"parameter 'max_wrench' = {limits} breaks the rule max_wrench >= 0 (0 = no limit)"
             raise ParameterError(msg)
-        disturbance = ROV5Disturbance(*(vector_parameter(p, f"disturbance.{f}", ("X", "Y", "Z", "M", "N"), broadcast=False) for f in _DISTURBANCE_FIELDS))
+        disturbance = ROV5Disturbance(*(vector_parameter(p, f"disturbance.{f}", ("X", "Y", "Z", "M", "N"),
+                                                         broadcast=False)
+                                        for f in _DISTURBANCE_FIELDS))
         return cls(
             description=description,
             control_period_ns=period_ns,

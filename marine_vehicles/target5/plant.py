@@ -34,8 +34,8 @@ from marine_vehicles.sim_clock import SimClock, substeps_per_period
 from marine_vehicles.state5 import STATE_NAMES, initial_state
 
 __all__ = [
-    "INPUT_NAMES", "MAX_CONTROL_PERIOD", "PLANT_PARAMETERS", "STATE_NAMES", "Target5Description", "Target5Plant", "Target5PlantConfig",
-    "Target5PlantParams", "derivative", "load_target5_description",
+    "INPUT_NAMES", "MAX_CONTROL_PERIOD", "PLANT_PARAMETERS", "STATE_NAMES", "Target5Description", "Target5Plant",
+    "Target5PlantConfig", "Target5PlantParams", "derivative", "load_target5_description",
 ]
 
 #: Longest control period that tracks (SPEC 8.3b: at 0.015-0.02 s the yaw thrust goes bang-bang).
@@ -46,10 +46,13 @@ INPUT_NAMES = ("X", "Z", "M", "N")
 
 PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     vehicle_file_parameter("rov5.yaml", "the nominal model M0, C0, D0, G (SPEC 8.3)"),
-    ParameterSpec("description_file", "", "seed 001 description YAML (limits, eq. (46)-(47)); empty: the shipped target5.yaml"),
-    ParameterSpec("control_period", 0.01, "control period (s): the wrench is held over it; <= 0.01 s (SPEC 8.3b)", 1e-4, 10.0),
+    ParameterSpec("description_file", "",
+                  "seed 001 description YAML (limits, eq. (46)-(47)); empty: the shipped target5.yaml"),
+    ParameterSpec("control_period", 0.01, "control period (s): the wrench is held over it; <= 0.01 s (SPEC 8.3b)",
+                  1e-4, 10.0),
     ParameterSpec("allow_long_control_period", False,
-                  "accept a control period above 0.01 s (tracking is lost at 0.015-0.02 s: for the test that shows it)"),
+                  "accept a control period above 0.01 s "
+                  "(tracking is lost at 0.015-0.02 s: for the test that shows it)"),
     ParameterSpec("integration_step", 0.005, "RK4 step (s); must divide the control period", 1e-5, 10.0),
     ParameterSpec("duration", 60.0, "simulated time (s) after which the run ends (SPEC 8.3b: 60 s)", 0.0, 1e7),
     ParameterSpec("initial_state", [1.25, 1.25, 100.1, 0.0, 0.5 * math.pi, 0.0, 0.0, 0.0, 0.0, 0.0],

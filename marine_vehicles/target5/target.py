@@ -55,9 +55,9 @@ class TargetPath:
             if len(p[name]) != 3:
                 msg = f"parameter '{name}' has {len(p[name])} values, expected 3 (x y z NED)"
                 raise ParameterError(msg)
-        return cls(centre=tuple(p["target.centre"]), radius=p["target.radius"],  # type: ignore[arg-type]
+        return cls(centre=tuple(p["target.centre"]), radius=p["target.radius"],
                    angular_rate=p["target.angular_rate"], phase=p["target.phase"],
-                   drift=tuple(p["target.drift"]))  # type: ignore[arg-type]
+                   drift=tuple(p["target.drift"]))
 
     def at(self, t: float) -> TargetSample:
         """Position and velocity at time t (s)."""
