@@ -204,14 +204,14 @@ def run_loop(scenario: Target5Scenario, *, duration: float | None = None,
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Console entry: run one seed 001 scenario in process and print its evaluation."""
-    from marine_tools.target5_evaluation import evaluate, format_report
+    from marine_tools.target5_evaluation import evaluate, format_report, record_from_loop
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("scenario", help="target_tracking, target_tracking_ptsmc, target_tracking_tsmc or a file")
     parser.add_argument("--duration", type=float, default=None, help="override the run length (s)")
     args = parser.parse_args(argv)
     result = run_loop(load_scenario(args.scenario), duration=args.duration)
-    print(format_report([evaluate(result)]))
+    print(format_report([evaluate(record_from_loop(result))]))
     return 0
 
 

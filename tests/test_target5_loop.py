@@ -163,3 +163,12 @@ def test_invalid_gains_in_a_scenario_are_refused_with_the_papers_rule(tmp_path):
     path = _edited(tmp_path, "target_tracking", "p: [5.0, 5.0, 5.0, 5.0]", "p: [7.0, 5.0, 5.0, 5.0]")
     with pytest.raises(ParameterError, match="1 < p/q < 2"):
         run_loop(load_scenario(path), duration=0.1)
+
+
+def test_in_process_cli_prints_the_report(capsys) -> None:
+    """``python -m marine_tools.target5_loop``: the run's record goes through the evaluation (it crashed
+    when the raw loop result was handed to ``evaluate``)."""
+    from marine_tools.target5_loop import main
+    assert main(["target_tracking", "--duration", "0.2"]) in (0, None)
+    out = capsys.readouterr().out
+    assert "final x_e" in out and "funnel violations (0, 0, 0, 0)" in out
