@@ -28,6 +28,7 @@ from marine_msgs_py.rov5_messages import wrench_message_from_5
 from marine_msgs_py.target5_messages import SwayDemand, wrench4_from_message, wrench_message_from_4
 from marine_msgs_py.topics import DISTURBANCE_TRUTH, ODOM, WRENCH_APPLIED, WRENCH_COMMAND
 from marine_vehicles.target5.plant import PLANT_PARAMETERS, Target5Plant, Target5PlantConfig
+from plant_sim_node.current_io import CurrentTopics
 from plant_sim_node.lockstep_plant import LockstepPlantNode
 
 __all__ = ["NODE_PARAMETERS", "Target5PlantNode", "main"]
@@ -56,6 +57,7 @@ class Target5PlantNode(LockstepPlantNode):
         self.peak_pitch = abs(self.plant.state[3])
         self._odom_pub = self.create_output_publisher(Odometry, ODOM)
         self._truth_pub = self.create_output_publisher(WrenchStamped, DISTURBANCE_TRUTH)
+        self._current_io = CurrentTopics(self, self.plant.current)
         self._applied_pub = self.create_output_publisher(WrenchStamped, WRENCH_APPLIED)
         self.start_protocol(WrenchStamped, WRENCH_COMMAND, self.config.control_period_ns)
 
@@ -101,6 +103,7 @@ class Target5PlantNode(LockstepPlantNode):
                                                         child_frame_id=frames.body, serialized=True))
         self._truth_pub.publish(wrench_message_from_5(stamp_ns, plant.external_disturbance(), frame_id=frames.body,
                                                       serialized=True))
+        self._current_io.publish(stamp_ns, plant.current_velocity())
 
 
 def main(args: list[str] | None = None) -> None:

@@ -37,9 +37,14 @@ def _co_moving(plant_cls, config_cls, state, steps, command, step_args):
     return still, moving
 
 
-@pytest.mark.parametrize("vehicle", ["xauv", "rov5"])
+@pytest.mark.parametrize("vehicle", ["xauv", "rov5", "target5"])
 def test_motion_relative_to_a_constant_current_is_the_still_water_motion(vehicle: str) -> None:
-    if vehicle == "xauv":
+    if vehicle == "target5":   # the seed 001 robot on the seed 004 model: (X, Z, M, N), no sway thrust
+        from marine_vehicles.target5.plant import Target5Plant, Target5PlantConfig
+        still, moving = _co_moving(Target5Plant, Target5PlantConfig,
+                                   (0.0, 1.0, 1.5, 0.05, 0.3, 0.5, 0.1, 0.0, 0.01, 0.02),
+                                   400, (20.0, -3.0, 1.0, 2.0), lambda p, c: p.step(c))
+    elif vehicle == "xauv":
         still, moving = _co_moving(XAUVPlant, XAUVPlantConfig, (0.0, 0.0, 10.0, 0.1, 0.3, 1.5, 0.1, 0.0, 0.01, 0.02),
                                    400, ((0.0,) * 4, 4.0), lambda p, c: p.step(*c))
     else:
@@ -91,7 +96,7 @@ def test_current_parameters_and_topic_values_are_checked() -> None:
 
 
 @pytest.mark.ros
-@pytest.mark.parametrize("vehicle", ["xauv", "rov5"])
+@pytest.mark.parametrize("vehicle", ["xauv", "rov5", "target5"])
 def test_plant_nodes_publish_the_truth_and_take_the_topic(context, vehicle: str) -> None:
     from geometry_msgs.msg import TwistStamped
     from rclpy.parameter import Parameter
@@ -99,9 +104,10 @@ def test_plant_nodes_publish_the_truth_and_take_the_topic(context, vehicle: str)
     from marine_msgs_py.current_messages import current_message_from_ned
     from marine_msgs_py.node_base import published_message
     from plant_sim_node.rov5_node import ROV5PlantNode
+    from plant_sim_node.target5_node import Target5PlantNode
     from plant_sim_node.xauv_node import XAUVPlantNode
 
-    cls = XAUVPlantNode if vehicle == "xauv" else ROV5PlantNode
+    cls = {"xauv": XAUVPlantNode, "rov5": ROV5PlantNode, "target5": Target5PlantNode}[vehicle]
     plain = cls(context=context, parameter_overrides=[Parameter("duration", value=0.1)])
     try:
         assert plain._current_io._pub is None                     # no current: no topic, bags unchanged

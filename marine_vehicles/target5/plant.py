@@ -29,6 +29,7 @@ from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_vehicles.description import finite_entry, positive_entry, read_description_table
 from marine_vehicles.integration import rk4_integrate
+from marine_vehicles.ocean_current import CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig, relative_motion
 from marine_vehicles.rov5.model import ROV5Model, Vector5, load_rov5_description
 from marine_vehicles.sim_clock import SimClock, substeps_per_period
 from marine_vehicles.state5 import STATE_NAMES, initial_state
@@ -57,6 +58,7 @@ PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("duration", 60.0, "simulated time (s) after which the run ends (SPEC 8.3b: 60 s)", 0.0, 1e7),
     ParameterSpec("initial_state", [1.25, 1.25, 100.1, 0.0, 0.5 * math.pi, 0.0, 0.0, 0.0, 0.0, 0.0],
                   "[x y z theta psi u v w q r] NED/FRD, SI (seed 001 section 4)"),
+    *CURRENT_PARAMETERS,
 )
 
 
@@ -111,22 +113,35 @@ def load_target5_description(path: str | Path | None = None) -> Target5Descripti
 
 @dataclass(frozen=True)
 class Target5PlantParams:
-    """The ``params`` of :func:`derivative`: nominal model and seed 001 description."""
+    """The ``params`` of :func:`derivative`: nominal model, seed 001 description, the ocean current."""
 
     model: ROV5Model
     description: Target5Description
+    current: OceanCurrent | None = None
 
 
 def derivative(t: float, x: Sequence[float], u: Sequence[float], params: Target5PlantParams) -> tuple[float, ...]:
-    """x_dot = [J(eta) nu, M0^-1 (tau_v + tau_ex - C0 nu - D0 nu - G - Delta)], eq. (1), (4)."""
+    """x_dot = [J(eta) nu, M0^-1 (tau_v + tau_ex - C0 nu - D0 nu - G - Delta)], eq. (1), (4).
+
+    In an ocean current (issue 18) C0, D0, the model uncertainty Delta of eq. (47) and the sign term
+    of eq. (46) act on the velocity relative to the water (:func:`marine_vehicles.ocean_current.relative_motion`,
+    shared with the XAUV and the seed 004 plant); with no current this is the paper's plant, float for float."""
     model = params.model
     eta, nu = x[0:5], x[5:10]
-    n = model.n_vector(eta, nu)
-    delta = params.description.uncertainty(nu)
-    ex = params.description.disturbance(t, nu)
     tau = (u[0], 0.0, u[1], u[2], u[3])
     minv = model.inverse_inertia
-    return (*model.kinematics(eta, nu), *((tau[i] + ex[i] - n[i] - delta[i]) * minv[i] for i in range(5)))
+    current = params.current
+    if current is None or not current.active:
+        n = model.n_vector(eta, nu)
+        delta = params.description.uncertainty(nu)
+        ex = params.description.disturbance(t, nu)
+        return (*model.kinematics(eta, nu), *((tau[i] + ex[i] - n[i] - delta[i]) * minv[i] for i in range(5)))
+    nu_r, extra = relative_motion(current, t, eta, nu, model.description.mass, model.inertia)
+    n = model.n_vector(eta, nu_r)
+    delta = params.description.uncertainty(nu_r)
+    ex = params.description.disturbance(t, nu_r)    # its sign(nu) term is friction-like: on the water's velocity
+    acc = [(tau[i] + ex[i] - n[i] - delta[i]) * minv[i] for i in range(5)]
+    return (*model.kinematics(eta, nu), acc[0] + extra[0], acc[1] + extra[1], acc[2] + extra[2], acc[3], acc[4])
 
 
 @dataclass(frozen=True)
@@ -153,7 +168,8 @@ class Target5PlantConfig:
             raise ParameterError(msg)
         state = initial_state(p["initial_state"], singular="J of eq. (1)")
         params = Target5PlantParams(ROV5Model(load_rov5_description(p["vehicle_file"] or None)),
-                                    load_target5_description(p["description_file"] or None))
+                                    load_target5_description(p["description_file"] or None),
+                                    OceanCurrent(OceanCurrentConfig.from_parameters(p)))
         return cls(params=params, control_period_ns=period_ns, substeps=substeps,
                    duration_ns=ns_from_seconds(p["duration"]), initial_state=tuple(float(v) for v in state))
 
@@ -172,6 +188,16 @@ class Target5Plant(SimClock):
     def external_disturbance(self) -> Vector5:
         """tau_ex of eq. (46) at the current time and state (N, N m; the sway entry acts on the hull)."""
         return self.params.description.disturbance(self.time, self.state[5:10])
+
+    @property
+    def current(self) -> OceanCurrent:
+        """The ocean current of the scenario (inactive by default)."""
+        assert self.params.current is not None
+        return self.params.current
+
+    def current_velocity(self) -> tuple[float, float, float]:
+        """The ocean current V_c (NED, m/s) at the current time: what ``current/truth`` carries."""
+        return self.current.velocity(self.time)
 
     def model_uncertainty(self) -> Vector5:
         """Delta(nu) of eq. (47) at the current state (N, N m)."""
