@@ -11,7 +11,7 @@ Per joint, e = q - q_d (wrapped)::
 
 sw(s) = sign(s) (``boundary`` = 0, the [28] family's discontinuous switching: it chatters) or
 tanh(s / boundary).  K_hat advances by an explicit Euler step of dt with the previous |s|.
-The paper gives neither f, r nor the gains: ours (docs/deviations/seed000_arm6.md).
+The paper gives neither f, r nor the gains: ours (docs/DEVIATIONS.md "Seed 000").
 """
 
 from __future__ import annotations

@@ -29,7 +29,7 @@ baselines) drops the sig terms of eq. (22).
 Speed bounds (ours): u_d is clipped to [u_d_min, u_d_max] (``speed_bounds = 'absolute'``, the paper
 cases: the fins' u^2 authority, docs/DEVIATIONS.md "Seed 002"), or with ``'relative_to_path'`` to
 [max(u_d_floor, speed_ratio_min U_p), min(u_d_max, speed_ratio_max U_p)], so a vehicle ahead of a
-reference at or below u_d_min can still fall back (issue 18; docs/deviations/beyond_paper.md).
+reference at or below u_d_min can still fall back (issue 18; docs/DEVIATIONS.md "Beyond the paper cases").
 
 Command derivatives (SPEC 8.1b): each command c_k goes through a first-order lag
 y_k = y_{k-1} + (1 - exp(-dt/T)) (c_k - y_{k-1}) and the derivative sent is (y_k - y_{k-1}) / dt,
@@ -64,7 +64,7 @@ LOS_LAWS = ("ftlos", "los")
 
 #: How u_d is bounded: 'absolute' [u_d_min, u_d_max] (the paper cases), or 'relative_to_path'
 #: [max(u_d_floor, speed_ratio_min U_p), min(u_d_max, speed_ratio_max U_p)] (a vehicle ahead of a slow
-#: reference can fall back; docs/deviations/beyond_paper.md).
+#: reference can fall back; docs/DEVIATIONS.md "Beyond the paper cases").
 SPEED_BOUNDS = ("absolute", "relative_to_path")
 
 #: |z_e|, |y_e| floor (m) inside d/dz of sig^r(z) = r |z|^(r-1), which is infinite at 0.

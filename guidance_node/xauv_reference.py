@@ -20,7 +20,7 @@ curve (eq. (12) divides by U_p): :func:`minimum_speed` samples it over ``referen
 seconds (the whole waypoint path) at a step fine against the fastest sine, and subtracts the most the
 speed can dip between samples (max |p_d_ddot| dt / 2), so the check is a certified lower bound, not the
 old sum-of-amplitudes bound that refused circles and helices.  :func:`circle`, :func:`helix` and
-:func:`lawnmower` build the parameter sets of those survey patterns (docs/deviations/beyond_paper.md).
+:func:`lawnmower` build the parameter sets of those survey patterns (docs/DEVIATIONS.md "Beyond the paper cases").
 
 No rclpy here.  The guidance node samples :meth:`XAUVReference.sample` at each odometry stamp.
 """

@@ -38,7 +38,7 @@ controller:
       kd: [1.0, 1.0, 1.0, 1.0, 1.0]
       rho: [6.02796, 28.0251, 112.991, 0.576103, 0.576103]
       phi: [0.0325342, 2.95693, 5.98561, 0.0122213, 0.0122213]
-      conditional_integration: true   # our anti-windup (docs/deviations/seed003_uvms.md)
+      conditional_integration: true   # our anti-windup (docs/DEVIATIONS.md "Seed 003")
 allocator:
   ros__parameters:
     max_thrust: 0.0

@@ -3,7 +3,7 @@
 Every method converges in both cases, FT-PP-SMC-IS never leaves its funnel and never commands a
 NaN, applied torques stay within the limits; the auxiliary system is switched off to show what it
 buys under saturation; the torque of FT-PP-SMC-IS is smoother than both baselines' (the paper's
-claim, SPEC 6 total variation).  Full-length figures are in docs/deviations/seed000_arm6.md.
+claim, SPEC 6 total variation).  Full-length figures are in docs/DEVIATIONS.md "Seed 000".
 """
 
 from __future__ import annotations

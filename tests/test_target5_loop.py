@@ -2,7 +2,7 @@
 
 Horizons are shortened to keep the suite fast (30 s of the paper's 60 s: x_e is within 10 % of the
 safe distance 0.102 m after about 27 s for PNTSMC/PTSMC, after about 40 s for TSMC); the 60 s figures
-are the report's (docs/deviations/seed001_target5.md).
+are the report's (docs/DEVIATIONS.md "Seed 001").
 """
 
 from __future__ import annotations
