@@ -17,39 +17,28 @@ No rclpy here.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, NamedTuple
+from typing import Any
 
 from controller_nodes.arm6_aftsmc import AFTSMC, AFTSMCConfig
 from controller_nodes.arm6_ftppsmc import FTPPSMCIS, FTPPSMCConfig
 from controller_nodes.arm6_nftsmc import NFTSMC, NFTSMCConfig
-from controller_nodes.contracts import Arm6Law
-from marine_msgs_py.parameters import ParameterSpec, choose
+from controller_nodes.contracts import Arm6Law, LawSpec
+from marine_msgs_py.parameters import choose
 
-__all__ = ["ARM6_LAWS", "Arm6LawSpec", "law_spec", "make_law"]
+__all__ = ["ARM6_LAWS", "law_spec", "make_law"]
 
 
-class Arm6LawSpec(NamedTuple):
-    """One registry entry: the config class (with ``PARAMETERS``) and the core class."""
-
-    config_class: Any
-    core_class: Any
-    description: str
-
-    @property
-    def parameters(self) -> tuple[ParameterSpec, ...]:
-        """The law's parameter schema."""
-        return tuple(self.config_class.PARAMETERS)
 
 
 #: method name -> law.
-ARM6_LAWS: dict[str, Arm6LawSpec] = {
-    "ftppsmc_is": Arm6LawSpec(FTPPSMCConfig, FTPPSMCIS, "FT-PP-SMC-IS, SPEC 8.4 reconstruction (proposed method)"),
-    "nftsmc": Arm6LawSpec(NFTSMCConfig, NFTSMC, "non-singular fast terminal SMC, ref. [27] family"),
-    "aftsmc": Arm6LawSpec(AFTSMCConfig, AFTSMC, "adaptive fast terminal SMC, ref. [28] family"),
+ARM6_LAWS: dict[str, LawSpec] = {
+    "ftppsmc_is": LawSpec(FTPPSMCConfig, FTPPSMCIS, "FT-PP-SMC-IS, SPEC 8.4 reconstruction (proposed method)"),
+    "nftsmc": LawSpec(NFTSMCConfig, NFTSMC, "non-singular fast terminal SMC, ref. [27] family"),
+    "aftsmc": LawSpec(AFTSMCConfig, AFTSMC, "adaptive fast terminal SMC, ref. [28] family"),
 }
 
 
-def law_spec(method: str) -> Arm6LawSpec:
+def law_spec(method: str) -> LawSpec:
     """Registry entry of ``method``; ParameterError naming the known methods otherwise."""
     return choose("method", method, ARM6_LAWS)
 

@@ -24,9 +24,10 @@ State layouts: XAUV ``state`` = [x, y, z, theta, psi, u, v, w, q, r] (NED/FRD); 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import NamedTuple, Protocol
+from typing import Any, NamedTuple, Protocol
 
 __all__ = [
+    "LawSpec",
     "Arm6ControlOutput", "Arm6Law",
     "ControlOutput", "NDOOutput", "ObserverOutput", "ROV5ControlOutput", "ROV5DisturbanceObserver", "ROV5Law",
     "Target5ControlOutput", "Target5Law", "XAUVDisturbanceObserver", "XAUVLaw",
@@ -159,3 +160,17 @@ class Arm6Law(Protocol):
              reference_position: Sequence[float], reference_velocity: Sequence[float],
              reference_acceleration: Sequence[float]) -> Arm6ControlOutput:
         """q, qdot (rad, rad/s) and q_d, qdot_d, qddot_d, six values each."""
+
+
+class LawSpec(NamedTuple):
+    """One entry of a law registry (``<vehicle>_laws.py``, keyed by ``method``): the config class
+    (with ``PARAMETERS`` and ``from_parameters``), the core class and what the law is."""
+
+    config_class: Any
+    core_class: Any
+    description: str
+
+    @property
+    def parameters(self) -> tuple[Any, ...]:
+        """The law's parameter schema (ParameterSpec tuple)."""
+        return tuple(self.config_class.PARAMETERS)

@@ -10,27 +10,18 @@ The controller node and the in-process loop pick a law by name only.  No rclpy h
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, NamedTuple
+from typing import Any
 
-from controller_nodes.contracts import Target5ControlOutput
+from controller_nodes.contracts import LawSpec, Target5ControlOutput
 from controller_nodes.target5_pntsmc import PNTSMCConfig, PTSMCConfig, Target5Law, TSMCConfig
-from marine_msgs_py.parameters import ParameterSpec, choose
+from marine_msgs_py.parameters import choose
 from marine_msgs_py.target5_topics import TARGET_ZERO_THRUST
 
-__all__ = ["LawSpec", "TARGET5_LAWS", "controller_step", "law_spec", "make_law"]
+__all__ = ["Target5LawSpec", "TARGET5_LAWS", "controller_step", "law_spec", "make_law"]
 
 
-class LawSpec(NamedTuple):
-    """One registry entry: config class, core class, what it is."""
-
-    config_class: Any
-    core_class: Any
-    description: str
-
-    @property
-    def parameters(self) -> tuple[ParameterSpec, ...]:
-        """The law's parameter schema."""
-        return tuple(self.config_class.PARAMETERS)
+class Target5LawSpec(LawSpec):
+    """A seed 001 law registry entry: whether the law runs on raw errors as well."""
 
     @property
     def raw_errors(self) -> bool:
@@ -38,14 +29,14 @@ class LawSpec(NamedTuple):
         return bool(self.config_class.RAW_ERRORS)
 
 
-TARGET5_LAWS: dict[str, LawSpec] = {
-    "pntsmc": LawSpec(PNTSMCConfig, Target5Law, "prescribed-performance NTSMC + RBF, eq. (29)-(43) (proposed)"),
-    "ptsmc": LawSpec(PTSMCConfig, Target5Law, "prescribed-performance NTSMC without RBF (baseline)"),
-    "tsmc": LawSpec(TSMCConfig, Target5Law, "NTSMC on raw errors (baseline)"),
+TARGET5_LAWS: dict[str, Target5LawSpec] = {
+    "pntsmc": Target5LawSpec(PNTSMCConfig, Target5Law, "prescribed-performance NTSMC + RBF, eq. (29)-(43) (proposed)"),
+    "ptsmc": Target5LawSpec(PTSMCConfig, Target5Law, "prescribed-performance NTSMC without RBF (baseline)"),
+    "tsmc": Target5LawSpec(TSMCConfig, Target5Law, "NTSMC on raw errors (baseline)"),
 }
 
 
-def law_spec(method: str) -> LawSpec:
+def law_spec(method: str) -> Target5LawSpec:
     """Registry entry of ``method``; ParameterError naming the known methods otherwise."""
     return choose("method", method, TARGET5_LAWS)
 

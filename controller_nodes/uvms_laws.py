@@ -10,17 +10,17 @@ wrong sizes or a stamp not later than the previous one.  No rclpy here.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import Any, NamedTuple, Protocol
+from typing import Any, Protocol
 
 import numpy as np
 
+from controller_nodes.contracts import LawSpec
 from controller_nodes.uvms_common import UVMSLawOutput
 from controller_nodes.uvms_msismc import MSISMC, MSISMCConfig
 from controller_nodes.uvms_smc import SMC, SMCConfig
-from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.parameters import choose
 
-__all__ = ["UVMSLaw", "UVMS_LAWS", "UVMSLawSpec", "law_spec", "make_law"]
+__all__ = ["UVMSLaw", "UVMS_LAWS", "law_spec", "make_law"]
 
 
 class UVMSLaw(Protocol):
@@ -38,34 +38,19 @@ class UVMSLaw(Protocol):
     ) -> UVMSLawOutput: ...
 
 
-class UVMSLawSpec(NamedTuple):
-    """One registry entry: the config class (with ``PARAMETERS``) and the core class."""
-
-    config_class: Any
-    core_class: Any
-    description: str
-
-    @property
-    def parameters(self) -> tuple[ParameterSpec, ...]:
-        """The law's parameter schema."""
-        return tuple(self.config_class.PARAMETERS)
 
 
-UVMS_LAWS: dict[str, UVMSLawSpec] = {
-    "msismc": UVMSLawSpec(
+UVMS_LAWS: dict[str, LawSpec] = {
+    "msismc": LawSpec(
         MSISMCConfig, MSISMC, "multi-surface integral SMC with PID surfaces, eq. (18)-(32) (proposed)"
     ),
-    "smc": UVMSLawSpec(SMCConfig, SMC, "conventional SMC, s = e_dot + lambda e (baseline)"),
+    "smc": LawSpec(SMCConfig, SMC, "conventional SMC, s = e_dot + lambda e (baseline)"),
 }
 
 
-def law_spec(method: str) -> UVMSLawSpec:
+def law_spec(method: str) -> LawSpec:
     """Registry entry of ``method``; ParameterError naming the known methods otherwise."""
-    try:
-        return UVMS_LAWS[method]
-    except KeyError:
-        msg = f"parameter 'method' = {method!r} breaks the rule method in {tuple(UVMS_LAWS)}"
-        raise ParameterError(msg) from None
+    return choose("method", method, UVMS_LAWS)
 
 
 def make_law(method: str, parameters: Mapping[str, Any]) -> UVMSLaw:

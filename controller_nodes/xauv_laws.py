@@ -20,29 +20,18 @@ own module and add one entry to :data:`XAUV_LAWS`.  No rclpy here.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, NamedTuple
+from typing import Any
 
-from controller_nodes.contracts import XAUVLaw
+from controller_nodes.contracts import LawSpec, XAUVLaw
 from controller_nodes.xauv_backstepping import XAUVBackstepping, XAUVBacksteppingConfig
 from controller_nodes.xauv_fttsmc import XAUVFTTSMC, XAUVFTTSMCConfig
 from controller_nodes.xauv_fuzzy_pid import XAUVFuzzyPID, XAUVFuzzyPIDConfig
 from controller_nodes.xauv_ismc import XAUVISMC, XAUVISMCConfig
-from marine_msgs_py.parameters import ParameterSpec, choose
+from marine_msgs_py.parameters import choose
 
 __all__ = ["LawSpec", "XAUV_LAWS", "law_spec", "law_uses_estimate", "make_law"]
 
 
-class LawSpec(NamedTuple):
-    """One registry entry: the config class (with ``PARAMETERS``) and the core class."""
-
-    config_class: Any
-    core_class: Any
-    description: str
-
-    @property
-    def parameters(self) -> tuple[ParameterSpec, ...]:
-        """The law's parameter schema."""
-        return tuple(self.config_class.PARAMETERS)
 
 
 #: method name -> law.  Baselines of seed 002 are added here by their own modules' authors.

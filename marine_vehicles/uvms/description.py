@@ -11,15 +11,13 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from marine_msgs_py.errors import ParameterError
-from marine_vehicles.description import finite_entry
+from marine_vehicles.description import finite_entry, read_description_table
 
 __all__ = [
     "COORDINATE_NAMES",
@@ -242,16 +240,4 @@ def uvms_description_from_mapping(table: Mapping[str, Any]) -> UVMSDescription:
 
 def load_uvms_description(path: str | Path | None = None) -> UVMSDescription:
     """The shipped ``uvms.yaml`` unless ``path`` is given."""
-    if path is None or str(path) == "":
-        text = resources.files("marine_vehicles.uvms").joinpath("uvms.yaml").read_text()
-    else:
-        try:
-            text = Path(path).read_text()
-        except OSError as exc:
-            msg = f"vehicle description: cannot read '{path}': {exc}"
-            raise ParameterError(msg) from None
-    table = yaml.safe_load(text)
-    if not isinstance(table, dict):
-        msg = f"vehicle description '{path or 'uvms.yaml'}' is not a mapping"
-        raise ParameterError(msg)
-    return uvms_description_from_mapping(table)
+    return uvms_description_from_mapping(read_description_table(path, "marine_vehicles.uvms", "uvms.yaml"))
