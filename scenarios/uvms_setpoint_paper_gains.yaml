@@ -5,7 +5,7 @@ scenario:
   ros__parameters:
     name: uvms_setpoint_paper_gains
     vehicle: uvms
-    description: "MS-ISMC set point with the printed Table 2 gains (shows that they fail; see docs/DEVIATIONS.md "Seed 003")"
+    description: "MS-ISMC set point with the printed Table 2 gains (shows that they fail; see docs/DEVIATIONS.md, Seed 003)"
     executables: []
 plant:
   ros__parameters:

@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+import yaml
 
 rclpy = pytest.importorskip("rclpy")
 
@@ -62,7 +63,11 @@ def test_golden_odom_played_into_a_fresh_controller_gives_the_bag_commands(tmp_p
 
     with BagReader(BAG) as reader:
         params = tmp_path / "scenario.yaml"
-        params.write_text(reader.custom_data["marine.scenario"])
+        # the recorded run's launcher told each node its peers (start_peers): this controller runs alone
+        tree = yaml.safe_load(reader.custom_data["marine.scenario"])
+        for body in tree.values():
+            (body.get("ros__parameters") or {}).pop("start_peers", None)
+        params.write_text(yaml.safe_dump(tree))
         expected = {(m.header.stamp.sec, m.header.stamp.nanosec): m for _, m in reader.read_topic("/wrench/command")}
         recorded = {t: reader.offered_qos(t) for t in INPUTS}
     assert len(expected) > 200 and all(recorded.values())
