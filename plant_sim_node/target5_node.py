@@ -21,15 +21,14 @@ from typing import Any
 from geometry_msgs.msg import WrenchStamped
 from nav_msgs.msg import Odometry
 
-from marine_msgs_py.conversions import odometry_from_xauv_state
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.parameters import ParameterSpec
-from marine_msgs_py.rov5_messages import wrench_message_from_5
 from marine_msgs_py.target5_messages import SwayDemand, wrench4_from_message, wrench_message_from_4
 from marine_msgs_py.topics import DISTURBANCE_TRUTH, ODOM, WRENCH_APPLIED, WRENCH_COMMAND
 from marine_vehicles.target5.plant import PLANT_PARAMETERS, Target5Plant, Target5PlantConfig
 from plant_sim_node.current_io import CurrentTopics
 from plant_sim_node.lockstep_plant import LockstepPlantNode
+from plant_sim_node.state_outputs import publish_state_outputs
 
 __all__ = ["NODE_PARAMETERS", "Target5PlantNode", "main"]
 
@@ -92,18 +91,7 @@ class Target5PlantNode(LockstepPlantNode):
 
     def publish_outputs(self, stamp_ns: int) -> None:
         """``odom`` of the current state and ``disturbance/truth`` = tau_ex(t_k) of eq. (46)."""
-        plant = self.plant
-        state = plant.state
-        if not all(math.isfinite(x) for x in state):   # never put NaN on the wire
-            self.get_logger().fatal(f"plant state became non-finite at {stamp_ns} ns: aborting the run")
-            self.finish(1)
-            return
-        frames = self.frames
-        self._odom_pub.publish(odometry_from_xauv_state(stamp_ns, state, frame_id=frames.world,
-                                                        child_frame_id=frames.body, serialized=True))
-        self._truth_pub.publish(wrench_message_from_5(stamp_ns, plant.external_disturbance(), frame_id=frames.body,
-                                                      serialized=True))
-        self._current_io.publish(stamp_ns, plant.current_velocity())
+        publish_state_outputs(self, stamp_ns)
 
 
 def main(args: list[str] | None = None) -> None:
