@@ -192,20 +192,27 @@ def test_outside_client_bad_odometry_counted_and_controller_death_fails_safe(tmp
         zero = wait_for(lambda: next((a for a in list(client.applied) if a[0] > t_kill and a[1] == 0.0), None), 5,
                         "zero thrust after the kill")
 
-        def plant_error() -> Any:
+        def fail_safe_error() -> Any:
+            """The ERROR of whichever fail-safe engaged first: the plant's (command timeout) or the
+            allocator's safe output (its wrench input went silent), which then keeps the plant fed."""
             with client._lock:
-                return next((x for x in client.statuses if x[0] > t_kill and x[2].name == "/plant"
-                             and x[2].level == DiagnosticStatus.ERROR), None)
-        error = wait_for(plant_error, 5, "an ERROR of the plant on diagnostics")
+                for x in client.statuses:
+                    if x[0] <= t_kill or x[2].level != DiagnosticStatus.ERROR:
+                        continue
+                    values = {kv.key: kv.value for kv in x[2].values}
+                    if (x[2].name == "/plant" and values.get("fail_safe") == "true") or \
+                            (x[2].name == "/allocator" and values.get("stale_inputs")):
+                        return x
+            return None
+        error = wait_for(fail_safe_error, 5, "an ERROR of the plant's or the allocator's fail-safe on diagnostics")
         time.sleep(0.3)                                  # any late delivery of the last commands
         kill_stamp = client.last_command_ns              # the controller's last step, in plant time
         zero_from_ns = zero[2] - round(period * 1e9)    # the zero thrust holds from one period before its stamp
         reaction = (zero_from_ns - kill_stamp) * 1e-9
         print(f"zero thrust from {reaction * 1e3:.0f} ms plant time after the controller's last command (arrived "
               f"{(zero[0] - t_kill) * 1e3:.0f} ms wall after it); command_timeout {timeout} s, period {period} s; "
-              f"plant ERROR arrived {(error[0] - zero[0]) * 1e3:+.0f} ms after the zero thrust")
+              f"{error[2].name} ERROR arrived {(error[0] - zero[0]) * 1e3:+.0f} ms after the zero thrust")
         assert reaction <= timeout + period
-        assert {kv.key: kv.value for kv in error[2].values}.get("fail_safe") == "true"
         assert error[0] - zero[0] <= 0.1
     finally:
         client.close()
