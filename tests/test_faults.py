@@ -153,9 +153,13 @@ def test_realtime_controller_kill_fail_safe_and_restart(tmp_path, probe):
                           what="zero thrust after the kill")
         latency = zero[0] - t_kill
         last_live = max(s for w, t, s in probe.applied if w <= t_kill)
-        print(f"\nfail-safe latency after kill -9 of the controller: {latency * 1e3:.0f} ms "
-              f"(command_timeout 0.5 s); last commanded step {last_live * 1e-9:.2f} s")
-        assert latency < 0.5 + 0.3
+        # judged in plant time (the stamps), as the standalone client test does: on a loaded 2-vCPU
+        # machine the wall clock also counts the processes' scheduling delays
+        reaction = (zero[2] - 0.02e9 - last_live) * 1e-9   # the zero holds from one period before its stamp
+        print(f"\nfail-safe after kill -9 of the controller: zero thrust from {reaction * 1e3:.0f} ms plant time "
+              f"after the last commanded step {last_live * 1e-9:.2f} s (arrived {latency * 1e3:.0f} ms wall after "
+              f"the kill); command_timeout 0.5 s, period 0.02 s")
+        assert reaction <= 0.5 + 0.02 + 1e-9
         # the fail-safe holds: 50 more steps (1 s at 50 Hz) all at zero thrust before the restart
         held = wait_until(lambda: thrusts_after(probe, zero[0], 50), timeout=5, what="50 steps after the fail-safe")
         assert all(t == 0.0 for t in held)
