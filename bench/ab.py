@@ -1,0 +1,92 @@
+"""A/B benchmarks in one run: the same measuring script against two code trees of this repository.
+
+A bench script that supports ``--json`` prints its figures as one JSON object on its last stdout
+line.  :func:`measure` runs it with ``PYTHONPATH`` set to a code tree, so every project import
+resolves to that tree while the measuring code stays the same; :func:`revision_tree` exports a git
+revision (``git archive``) to a cached directory to serve as the baseline tree.  Interleaving the
+two sides in pairs (:func:`interleaved`) keeps this VM's drifting speed out of the ratio.
+
+    from ab import interleaved, print_pairs
+    pairs = interleaved(Path(__file__), ["--duration", "30"], baseline="ef4ef2f", pairs=3)
+
+Only scripts whose imports exist in both trees can be compared; the new side is the working tree
+the script sits in.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tarfile
+import tempfile
+from collections.abc import Sequence
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+CACHE = Path(tempfile.gettempdir()) / "marine_ab_trees"
+
+__all__ = ["REPO", "interleaved", "measure", "print_pairs", "revision_tree"]
+
+
+def revision_tree(ref: str, repo: Path = REPO) -> Path:
+    """The files of git revision ``ref`` of ``repo`` in a cached directory (exported once per commit)."""
+    sha = subprocess.run(["git", "-C", str(repo), "rev-parse", "--verify", f"{ref}^{{commit}}"],
+                         check=True, capture_output=True, text=True).stdout.strip()
+    tree = CACHE / sha
+    if not (tree / ".complete").exists():
+        tree.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile() as archive:
+            subprocess.run(["git", "-C", str(repo), "archive", "--format=tar", sha], check=True, stdout=archive)
+            archive.seek(0)
+            with tarfile.open(fileobj=archive) as tar:
+                tar.extractall(tree, filter="data")
+        (tree / ".complete").write_text(sha + "\n")
+    return tree
+
+
+def measure(script: Path, args: Sequence[str], tree: Path, env: dict[str, str] | None = None) -> dict[str, float]:
+    """Run ``script --json *args`` with the project imported from ``tree``; its last stdout line, parsed."""
+    run_env = dict(os.environ if env is None else env)
+    run_env["PYTHONPATH"] = str(tree)
+    proc = subprocess.run([sys.executable, str(script), "--json", *args], cwd=tree, env=run_env,
+                          capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise RuntimeError(f"{script.name} on {tree} failed ({proc.returncode}):\n{proc.stderr[-2000:]}")
+    lines = [line for line in proc.stdout.splitlines() if line.strip()]
+    if not lines:
+        raise RuntimeError(f"{script.name} on {tree} printed nothing")
+    figures: dict[str, float] = json.loads(lines[-1])
+    return figures
+
+
+def interleaved(script: Path, args: Sequence[str], *, baseline: str, pairs: int,
+                new_tree: Path = REPO) -> list[tuple[dict[str, float], dict[str, float]]]:
+    """``pairs`` (baseline, new) measurements, alternating which side runs first."""
+    base_tree = revision_tree(baseline)
+    results = []
+    for k in range(pairs):
+        if k % 2 == 0:
+            base = measure(script, args, base_tree)
+            new = measure(script, args, new_tree)
+        else:
+            new = measure(script, args, new_tree)
+            base = measure(script, args, base_tree)
+        results.append((base, new))
+    return results
+
+
+def print_pairs(title: str, pairs: list[tuple[dict[str, float], dict[str, float]]], baseline: str) -> None:
+    """Each figure's per-pair values side by side, the median of each side and the median ratio."""
+    print(f"{title}: baseline {baseline} vs this tree, {len(pairs)} interleaved pairs")
+    for key in pairs[0][0]:
+        if key not in pairs[0][1]:
+            continue
+        base = [b[key] for b, _ in pairs]
+        new = [n[key] for _, n in pairs]
+        ratios = [b / n for b, n in zip(base, new, strict=True) if n]
+        ratio = f"{statistics.median(ratios):6.2f}x" if ratios else "   n/a"
+        print(f"  {key:40s} baseline {statistics.median(base):12.4g}  new {statistics.median(new):12.4g}  "
+              f"baseline/new {ratio}  pairs: " + " ".join(f"{b:.4g}/{n:.4g}" for b, n in zip(base, new, strict=True)))
