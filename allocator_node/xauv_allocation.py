@@ -171,35 +171,40 @@ class XAUVAllocatorConfig:
     limit_thrust: bool = True
     max_thrust: float = math.inf
 
-    @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVAllocatorConfig:
-        """Build from a flat parameter mapping; refuses invalid values naming the rule broken."""
-        p = resolve_parameters(ALLOCATION_PARAMETERS, given)
-        method = p["method"]
-        if method not in METHODS:
-            msg = f"parameter 'method' = {method!r} breaks the rule method in {METHODS}"
+    def __post_init__(self) -> None:
+        """Refuses invalid values naming the rule broken (however the config is built)."""
+        if self.method not in METHODS:
+            msg = f"parameter 'method' = {self.method!r} breaks the rule method in {METHODS}"
             raise ParameterError(msg)
-        xi_min, xi_max = p["xi_min"], p["xi_max"]
-        if not 0.0 <= xi_min <= xi_max <= 1.0:
-            msg = (f"parameters 'xi_min' = {xi_min}, 'xi_max' = {xi_max} break the rule "
+        if not 0.0 <= self.xi_min <= self.xi_max <= 1.0:
+            msg = (f"parameters 'xi_min' = {self.xi_min}, 'xi_max' = {self.xi_max} break the rule "
                    f"0 <= xi_min <= xi_max <= 1")
             raise ParameterError(msg)
-        varpi = check_positive("varpi", p["varpi"])
-        check_positive("control_period", p["control_period"])
-        description = load_xauv_description(p["vehicle_file"] or None)
-        fins = description.fins
-        initial = p["initial_fins"]
-        if len(initial) != 4 or any(abs(f) > fins.max_angle for f in initial):
-            msg = (f"parameter 'initial_fins' = {initial} breaks the rule: 4 angles with "
-                   f"|delta_i| <= max_angle = {fins.max_angle:.6f} rad")
+        check_positive("varpi", self.varpi)
+        check_positive("control_period", self.control_period_ns)
+        if len(self.initial_fins) != 4 or any(not abs(f) <= self.fins.max_angle for f in self.initial_fins):
+            msg = (f"parameter 'initial_fins' = {self.initial_fins} breaks the rule: 4 angles with "
+                   f"|delta_i| <= max_angle = {self.fins.max_angle:.6f} rad")
             raise ParameterError(msg)
+        check_positive("max_thrust", self.max_thrust)
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVAllocatorConfig:
+        """Build from a flat parameter mapping (checked in ``__post_init__``)."""
+        p = resolve_parameters(ALLOCATION_PARAMETERS, given)
+        check_positive("control_period", p["control_period"])
+        initial = p["initial_fins"]
+        if len(initial) != 4:
+            msg = f"parameter 'initial_fins' = {initial} breaks the rule: 4 angles"
+            raise ParameterError(msg)
+        description = load_xauv_description(p["vehicle_file"] or None)
         return cls(
-            fins=fins,
+            fins=description.fins,
             model=XAUVModel(description),
-            method=method,
-            xi_min=xi_min,
-            xi_max=xi_max,
-            varpi=varpi,
+            method=p["method"],
+            xi_min=p["xi_min"],
+            xi_max=p["xi_max"],
+            varpi=p["varpi"],
             control_period_ns=ns_from_seconds(p["control_period"]),
             rate_limit=p["rate_limit"],
             initial_fins=(initial[0], initial[1], initial[2], initial[3]),

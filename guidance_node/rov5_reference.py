@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter
+from marine_msgs_py.parameters import ParameterSpec, check_entries, resolve_parameters, vector_parameter
 from marine_vehicles.rov5.model import Vector5
 
 __all__ = ["REFERENCE_PARAMETERS", "ROV5Reference", "ROV5ReferenceConfig", "ReferenceSample"]
@@ -53,17 +53,21 @@ class ROV5ReferenceConfig:
 
     PARAMETERS = REFERENCE_PARAMETERS
 
-    @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> ROV5ReferenceConfig:
-        """Build from a flat parameter mapping."""
-        p = resolve_parameters(REFERENCE_PARAMETERS, given)
-        values = [vector_parameter(p, name, ("x", "y", "z", "theta", "psi"), broadcast=False) for name in _FIELDS]
-        pitch_bound = abs(values[0][3]) + abs(values[1][3]) + abs(values[3][3])
+    def __post_init__(self) -> None:
+        """Refuses a reference whose pitch can reach pi/2 (however the config is built)."""
+        for name in _FIELDS:
+            check_entries(name, getattr(self, name), 5, "finite")
+        pitch_bound = abs(self.offset[3]) + abs(self.sin_amplitude[3]) + abs(self.cos_amplitude[3])
         if pitch_bound >= 0.5 * math.pi - 1e-3:
             msg = (f"parameters 'offset/sin_amplitude/cos_amplitude' allow |theta_r| up to {pitch_bound:.4f}, "
                    "breaking the rule |theta_r| < pi/2 (J of eq. (2) is singular)")
             raise ParameterError(msg)
-        return cls(*values)
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> ROV5ReferenceConfig:
+        """Build from a flat parameter mapping (checked in ``__post_init__``)."""
+        p = resolve_parameters(REFERENCE_PARAMETERS, given)
+        return cls(*(vector_parameter(p, name, ("x", "y", "z", "theta", "psi"), broadcast=False) for name in _FIELDS))
 
 
 class ROV5Reference:

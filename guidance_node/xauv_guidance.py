@@ -146,46 +146,50 @@ class XAUVGuidanceConfig:
     use_kinematic_estimate: bool
     heading_cosine_floor: float
 
-    @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVGuidanceConfig:
-        """Build from a flat parameter mapping; refuses gains that break the paper's conditions."""
-        p = resolve_parameters(GUIDANCE_PARAMETERS, given)
-        if p["los_law"] not in LOS_LAWS:
-            msg = f"parameter 'los_law' = {p['los_law']!r} breaks the rule los_law in {LOS_LAWS}"
+    def __post_init__(self) -> None:
+        """Refuses gains that break the paper's conditions (however the config is built)."""
+        if self.los_law not in LOS_LAWS:
+            msg = f"parameter 'los_law' = {self.los_law!r} breaks the rule los_law in {LOS_LAWS}"
             raise ParameterError(msg)
         for k in ("k1", "k2", "k3", "k4", "k5", "k6"):
-            check_positive(k, p[k])           # eq. (20): k_i > 0
+            check_positive(k, getattr(self, k))                 # eq. (20): k_i > 0
         for r in ("r1", "r2", "r3", "r4", "r5"):
-            check_in_open_unit_interval(r, p[r])   # eq. (20), (22): 0 < r_i < 1
-        check_positive("delta_y", p["delta_y"])    # eq. (22): Delta_y > 0
-        check_positive("delta_z", p["delta_z"])    # eq. (22): Delta_z > 0
-        check_positive("xi1", p["xi1"])
-        check_positive("xi2", p["xi2"])
-        if not p["k3"] - 1.0 / (2.0 * p["xi1"]) > 0.0:
-            msg = (f"parameters 'k3' = {p['k3']}, 'xi1' = {p['xi1']} break the rule k3 - 1/(2 xi1) > 0 "
+            check_in_open_unit_interval(r, getattr(self, r))    # eq. (20), (22): 0 < r_i < 1
+        check_positive("delta_y", self.delta_y)    # eq. (22): Delta_y > 0
+        check_positive("delta_z", self.delta_z)    # eq. (22): Delta_z > 0
+        check_positive("xi1", self.xi1)
+        check_positive("xi2", self.xi2)
+        if not self.k3 - 1.0 / (2.0 * self.xi1) > 0.0:
+            msg = (f"parameters 'k3' = {self.k3}, 'xi1' = {self.xi1} break the rule k3 - 1/(2 xi1) > 0 "
                    f"(eq. (28))")
             raise ParameterError(msg)
-        if not p["k5"] - 1.0 / (2.0 * p["xi2"]) > 0.0:
-            msg = (f"parameters 'k5' = {p['k5']}, 'xi2' = {p['xi2']} break the rule k5 - 1/(2 xi2) > 0 "
+        if not self.k5 - 1.0 / (2.0 * self.xi2) > 0.0:
+            msg = (f"parameters 'k5' = {self.k5}, 'xi2' = {self.xi2} break the rule k5 - 1/(2 xi2) > 0 "
                    f"(eq. (28))")
             raise ParameterError(msg)
-        if not 0.0 < p["position_weight"] <= 1.0:
-            msg = (f"parameter 'position_weight' = {p['position_weight']} breaks the rule "
+        if not 0.0 < self.position_weight <= 1.0:
+            msg = (f"parameter 'position_weight' = {self.position_weight} breaks the rule "
                    f"0 < position_weight <= 1 (V1 must stay positive definite)")
             raise ParameterError(msg)
-        if not 0.0 < p["u_d_min"] < p["u_d_max"]:
-            msg = (f"parameters 'u_d_min' = {p['u_d_min']}, 'u_d_max' = {p['u_d_max']} break the rule "
+        if not 0.0 < self.u_d_min < self.u_d_max:
+            msg = (f"parameters 'u_d_min' = {self.u_d_min}, 'u_d_max' = {self.u_d_max} break the rule "
                    f"0 < u_d_min < u_d_max")
             raise ParameterError(msg)
-        if p["speed_bounds"] not in SPEED_BOUNDS:
-            msg = f"parameter 'speed_bounds' = {p['speed_bounds']!r} breaks the rule speed_bounds in {SPEED_BOUNDS}"
+        if self.speed_bounds not in SPEED_BOUNDS:
+            msg = (f"parameter 'speed_bounds' = {self.speed_bounds!r} breaks the rule speed_bounds in "
+                   f"{SPEED_BOUNDS}")
             raise ParameterError(msg)
-        if not 0.0 < p["u_d_floor"] < p["u_d_max"]:
-            msg = (f"parameters 'u_d_floor' = {p['u_d_floor']}, 'u_d_max' = {p['u_d_max']} break the rule "
+        if not 0.0 < self.u_d_floor < self.u_d_max:
+            msg = (f"parameters 'u_d_floor' = {self.u_d_floor}, 'u_d_max' = {self.u_d_max} break the rule "
                    f"0 < u_d_floor < u_d_max")
             raise ParameterError(msg)
-        check_positive("speed_ratio_min", p["speed_ratio_min"])
-        check_positive("heading_cosine_floor", p["heading_cosine_floor"])
+        check_positive("speed_ratio_min", self.speed_ratio_min)
+        check_positive("heading_cosine_floor", self.heading_cosine_floor)
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVGuidanceConfig:
+        """Build from a flat parameter mapping (checked in ``__post_init__``)."""
+        p = resolve_parameters(GUIDANCE_PARAMETERS, given)
         return cls(**{name.replace(".", "_"): p[name] for name in (s.name for s in GUIDANCE_PARAMETERS)})
 
 

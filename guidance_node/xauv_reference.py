@@ -111,47 +111,45 @@ class XAUVReferenceConfig:
     min_speed: float = 0.1
     speed_check_horizon: float = 3600.0
 
+    def __post_init__(self) -> None:
+        """Refuses invalid values naming the rule (however the config is built)."""
+        if self.kind not in REFERENCE_TYPES:
+            msg = f"parameter 'reference.type' = {self.kind!r} breaks the rule reference.type in {REFERENCE_TYPES}"
+            raise ParameterError(msg)
+        if self.kind == "path":
+            _check_waypoints(self.waypoints, "parameter 'reference.waypoints'")
+            check_positive("reference.path_speed", self.path_speed)
+        if self.kind == "parametric":
+            # The path tangent must exist at every time: U_p > 0 (eq. (12) divides by it).
+            lowest = self.parametric_minimum_speed()
+            if not lowest > self.min_speed:
+                msg = ("parameters 'reference.velocity', 'reference.amplitude', 'reference.frequency', "
+                       "'reference.phase' break the rule |p_d_dot| > reference.min_speed = "
+                       f"{self.min_speed} along the curve (certified minimum over "
+                       f"{self.speed_check_horizon} s: {lowest:.4g} m/s)")
+                raise ParameterError(msg)
+
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> XAUVReferenceConfig:
-        """Build from a flat parameter mapping; refuses invalid values naming the rule."""
+        """Build from a flat parameter mapping (checked in ``__post_init__``)."""
         p = resolve_parameters(REFERENCE_PARAMETERS, given)
-        kind = p["reference.type"]
-        if kind not in REFERENCE_TYPES:
-            msg = f"parameter 'reference.type' = {kind!r} breaks the rule reference.type in {REFERENCE_TYPES}"
-            raise ParameterError(msg)
         flat = p["reference.waypoints"]
         if len(flat) % 3 != 0:
             msg = f"parameter 'reference.waypoints' has {len(flat)} values, not a multiple of 3"
             raise ParameterError(msg)
-        points = [flat[i:i + 3] for i in range(0, len(flat), 3)]
-        waypoints = _check_waypoints(points, "parameter 'reference.waypoints'") if kind == "path" else tuple(
-            (float(q[0]), float(q[1]), float(q[2])) for q in points)
-        speed = p["reference.path_speed"]
-        if kind == "path":
-            check_positive("reference.path_speed", speed)
-        cfg = cls(
-            kind=kind,
+        return cls(
+            kind=p["reference.type"],
             origin=vector_parameter(p, "reference.origin", ("x", "y", "z"), broadcast=False),
             velocity=vector_parameter(p, "reference.velocity", ("x", "y", "z"), broadcast=False),
             amplitude=vector_parameter(p, "reference.amplitude", ("x", "y", "z"), broadcast=False),
             frequency=vector_parameter(p, "reference.frequency", ("x", "y", "z"), broadcast=False),
             phase=vector_parameter(p, "reference.phase", ("x", "y", "z"), broadcast=False),
-            waypoints=waypoints,
-            path_speed=speed,
+            waypoints=tuple((float(flat[i]), float(flat[i + 1]), float(flat[i + 2])) for i in range(0, len(flat), 3)),
+            path_speed=p["reference.path_speed"],
             path_start_time=p["reference.path_start_time"],
             min_speed=p["reference.min_speed"],
             speed_check_horizon=p["reference.speed_check_horizon"],
         )
-        if kind == "parametric":
-            # The path tangent must exist at every time: U_p > 0 (eq. (12) divides by it).
-            lowest = cfg.parametric_minimum_speed()
-            if not lowest > cfg.min_speed:
-                msg = ("parameters 'reference.velocity', 'reference.amplitude', 'reference.frequency', "
-                       "'reference.phase' break the rule |p_d_dot| > reference.min_speed = "
-                       f"{cfg.min_speed} along the curve (certified minimum over "
-                       f"{cfg.speed_check_horizon} s: {lowest:.4g} m/s)")
-                raise ParameterError(msg)
-        return cfg
 
     def parametric_minimum_speed(self) -> float:
         """Certified lower bound of the parametric curve's speed over [0, speed_check_horizon]."""

@@ -227,18 +227,19 @@ def vector_parameter(
 
 
 def check_entries(name: str, values: Sequence[float], axes: int | Sequence[str], rule: str) -> tuple[float, ...]:
-    """Raise unless ``values`` has one entry per axis and every entry keeps ``rule`` (``"> 0"`` or
-    ``">= 0"``), naming the entry ``name[label]``; returns the values.  What a config's
+    """Raise unless ``values`` has one entry per axis and every entry keeps ``rule`` (``"> 0"``,
+    ``">= 0"`` or ``"finite"``), naming the entry ``name[label]``; returns the values.  What a config's
     ``__post_init__`` checks on its vector fields (and :func:`vector_parameter` on a parameter)."""
     labels = tuple(str(i) for i in range(axes)) if isinstance(axes, int) else tuple(axes)
-    if rule not in ("> 0", ">= 0"):
-        msg = f"check_entries: unknown rule {rule!r} (use '> 0' or '>= 0')"
+    if rule not in ("> 0", ">= 0", "finite"):
+        msg = f"check_entries: unknown rule {rule!r} (use '> 0', '>= 0' or 'finite')"
         raise ValueError(msg)
     if len(values) != len(labels):
         msg = f"parameter '{name}' has {len(values)} values, expected {len(labels)}"
         raise ParameterError(msg)
     for label, x in zip(labels, values):
-        if (rule == "> 0" and not x > 0.0) or (rule == ">= 0" and not x >= 0.0):
+        if ((rule == "> 0" and not x > 0.0) or (rule == ">= 0" and not x >= 0.0)
+                or (rule == "finite" and not math.isfinite(x))):
             entry = f"{name}[{label}]"
             msg = f"parameter '{entry}' = {x} breaks the rule {entry} {rule}"
             raise ParameterError(msg)

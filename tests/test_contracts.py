@@ -4,6 +4,7 @@ every other input by keyword, with the names of its Protocol, and returns the Pr
 from __future__ import annotations
 
 import inspect
+import math
 
 import pytest
 
@@ -88,9 +89,25 @@ def _configs():
     bft = controller_config({"method": "bftsmc"})
     smc = controller_config({"method": "smc"})
     afsmc = controller_config({"method": "afsmc"})
+    from allocator_node.xauv_allocation import XAUVAllocatorConfig
+    from guidance_node.rov5_reference import ROV5ReferenceConfig
+    from guidance_node.xauv_guidance import XAUVGuidanceConfig
+    from guidance_node.xauv_reference import XAUVReferenceConfig
     fpid = XAUVFuzzyPIDConfig.from_parameters({})
     ftt = XAUVFTTSMCConfig.from_parameters({})
+    path = XAUVReferenceConfig.from_parameters({"reference.type": "path",
+                                                "reference.waypoints": [0.0, 0.0, 0.0, 10.0, 0.0, 0.0]})
     return [
+        (XAUVGuidanceConfig.from_parameters({}), {"xi1": 0.001}, r"k3 - 1/\(2 xi1\) > 0"),
+        (XAUVGuidanceConfig.from_parameters({}), {"los_law": "nope"}, "los_law in"),
+        (XAUVReferenceConfig.from_parameters({}), {"velocity": (0.0, 0.0, 0.0)}, r"\|p_d_dot\| > reference.min_speed"),
+        (path, {"waypoints": ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0))}, "coincide"),
+        (path, {"path_speed": 0.0}, "path_speed > 0"),
+        (ROV5ReferenceConfig.from_parameters({}), {"sin_amplitude": (1.0, 1.0, 1.0, 1.6, 1.0)}, r"\|theta_r\| < pi/2"),
+        (ROV5ReferenceConfig.from_parameters({}), {"offset": (0.0, math.nan, 0.0, 0.0, 0.0)}, r"offset\[1\]"),
+        (XAUVAllocatorConfig.from_parameters({}), {"xi_min": 0.9, "xi_max": 0.5}, "xi_min <= xi_max"),
+        (XAUVAllocatorConfig.from_parameters({}), {"initial_fins": (0.0, 0.0, 0.0, 2.0)}, "max_angle"),
+        (XAUVAllocatorConfig.from_parameters({}), {"control_period_ns": 0}, "control_period > 0"),
         (bft, {"max_wrench": (1.0, 1.0, 0.0, 1.0, 1.0)}, r"max_wrench .* > 0"),
         (bft.gains, {"rho": (5.0, 5.0, -1.0, 5.0, 5.0)}, r"bftsmc.rho\[2\] > 0"),
         (bft.gains, {"mu_eta": 0.0}, "mu_eta > 0"),
