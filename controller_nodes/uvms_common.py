@@ -17,7 +17,7 @@ from marine_msgs_py.arrays import finite_array
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import ParameterSpec, check_positive, vehicle_file_parameter
 from marine_vehicles.uvms.description import load_uvms_description, model_from_paper
-from marine_vehicles.uvms.model import VARIANTS, UVMSModel
+from marine_vehicles.uvms.model import UVMSModel
 
 __all__ = [
     "COMMON_PARAMETERS",
@@ -58,9 +58,6 @@ class UVMSLawInputs(NamedTuple):
 
 def nominal_model(p: Mapping[str, Any]) -> UVMSModel:
     """The controllers' nominal model from resolved common parameters."""
-    if p["variant"] not in VARIANTS:
-        msg = f"parameter 'variant' = {p['variant']!r} breaks the rule variant in {VARIANTS}"
-        raise ParameterError(msg)
     return UVMSModel(load_uvms_description(p["vehicle_file"] or None), variant=p["variant"], scale=p["nominal_scale"])
 
 

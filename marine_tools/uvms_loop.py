@@ -1,15 +1,20 @@
-"""In-process closed loop of seed 003: reference + law + allocator + plant, chained without DDS.
+"""In-process closed loop of seed 003: reference + law + allocator + plant, on the one chain.
 
-Per control step k, in lock-step order (SPEC 4): the plant's state at t_k, the reference sample
-at t_k, the law's generalized force, the allocator's efforts (limited; the remainder reported),
-then the plant integrates the efforts (limited again on the command) over [t_k, t_k+1).  The run
-also accumulates the SPEC 8.5 GA cost J = int (e^T eta e + u^T gamma u) dt (rectangle rule at the
-control period, e = q_d - q, u = the applied efforts) and stops early, flagged ``diverged``, when
-the state leaves the sane region (non-finite, |e| > ``divergence_error``).
+The nodes' cores run on :mod:`marine_tools.chain` (stages below), in the order of a lock-step ROS run
+(SPEC 4), every hop through the message conversions the nodes use
+(:mod:`marine_msgs_py.uvms_messages`), so the lock-step run of a scenario equals this loop bit for
+bit (``tests/test_uvms_lockstep.py``): per control step k the plant's state at t_k goes out as
+``joint_states``, the reference sample at t_k as ``joint_reference``, the law's generalized force as
+``generalized_force/command`` (and its surfaces as ``controller/surface``), the allocator's efforts
+(limited; the remainder on ``allocator/unallocated``) as ``actuators/command``, which the plant
+limits again on the command and holds over [t_k, t_k+1).  The run also accumulates the SPEC 8.5 GA
+cost J = int (e^T eta e + u^T gamma u) dt (rectangle rule at the control period, e = q_d - q, u = the
+applied efforts) and stops early, flagged ``diverged``, when the state leaves the sane region
+(non-finite, |e| > ``divergence_error``).
 
-Scenario sections: ``scenario`` (name, description, executables), ``plant``, ``guidance``,
-``controller`` (``method`` + the law's parameters), ``allocator``.  The scenario's
-control_period / variant / limits must agree between sections (checked).
+Scenario sections: ``scenario`` (name, description, executables, ``cost.*``), ``plant``, ``guidance``,
+``controller`` (``method`` + the law's parameters), ``allocator`` (and ``recorder``, which this run
+ignores).  The scenario's control_period / variant must agree between sections (checked).
 """
 
 from __future__ import annotations
@@ -25,10 +30,26 @@ import numpy as np
 import yaml
 
 from allocator_node.uvms_allocation import UVMSAllocator, UVMSAllocatorConfig
-from controller_nodes.uvms_laws import law_spec, make_law
+from controller_nodes.uvms_laws import UVMSLaw, make_law
 from guidance_node.uvms_reference import UVMSReference, UVMSReferenceConfig
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, unknown_parameters
+from marine_msgs_py.topics import ACTUATORS_COMMAND, JOINT_REFERENCE, JOINT_STATES
+from marine_msgs_py.uvms_messages import (
+    actuator_efforts_from_message,
+    actuator_efforts_message,
+    coordinate_efforts_from_message,
+    coordinate_efforts_message,
+    coordinate_states_from_message,
+    coordinate_states_message,
+    reference_from_message,
+    reference_message,
+    surface_from_message,
+    surface_message,
+)
+from marine_msgs_py.uvms_topics import GENERALIZED_FORCE, SURFACE, UNALLOCATED
+from marine_tools import scenario as scenario_file
+from marine_tools.chain import Bus, Chain, ClockedPlantStage
 from marine_tools.scenario import find_scenario, scenario_from_tree
 from marine_vehicles.uvms.plant import UVMSPlant, UVMSPlantConfig
 
@@ -39,6 +60,7 @@ __all__ = [
     "load_scenario",
     "main",
     "run_loop",
+    "run_scenario",
     "scenario_from_mapping",
 ]
 
@@ -70,21 +92,6 @@ class UVMSScenario:
         sections = {k: dict(v) for k, v in self.sections.items()}
         sections.setdefault(node, {}).update(values)
         return UVMSScenario(self.name, self.description, sections)
-
-
-def section_parameters(section: str, values: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
-    """The parameters the in-process run reads from ``section`` (the registry entry's in-process sections)."""
-    if section == "plant":
-        return UVMSPlantConfig.PARAMETERS
-    if section == "guidance":
-        return UVMSReferenceConfig.PARAMETERS
-    if section == "controller":
-        method = str(values.get("method", "msismc"))
-        return (*law_spec(method).parameters, ParameterSpec("method", "msismc", "law"))
-    if section == "allocator":
-        return UVMSAllocatorConfig.PARAMETERS
-    msg = f"uvms scenarios have no section {section!r} (sections: {_SECTIONS})"
-    raise ParameterError(msg)
 
 
 def scenario_from_mapping(tree: Mapping[str, Any], *, source: str = "<mapping>") -> UVMSScenario:
@@ -136,6 +143,75 @@ class UVMSResult:
         return self.reference - self.position
 
 
+class PlantStage(ClockedPlantStage[UVMSPlant]):
+    """``uvms_plant``: ``joint_states`` at t_k; applies ``actuators/command`` (limited) over [t_k, t_k+1)."""
+
+    outputs = (JOINT_STATES,)
+    inputs = (ACTUATORS_COMMAND,)
+
+    def publish(self, bus: Bus) -> None:
+        x = self.plant.state
+        bus[JOINT_STATES] = coordinate_states_message(self.plant.time_ns, x[0:5], x[5:10])
+
+    def apply(self, bus: Bus) -> None:
+        self.plant.step(actuator_efforts_from_message(bus[ACTUATORS_COMMAND]))
+
+
+class ReferenceStage:
+    """``uvms_reference``: validates ``joint_states`` of t_k, publishes the sample at t_k as ``joint_reference``."""
+
+    name = "guidance"
+    inputs = (JOINT_STATES,)
+    held_inputs = ()
+    outputs = (JOINT_REFERENCE,)
+
+    def __init__(self, reference: UVMSReference) -> None:
+        self.reference = reference
+
+    def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
+        coordinate_states_from_message(bus[JOINT_STATES])
+        ref = self.reference.step(stamp_ns)
+        bus[JOINT_REFERENCE] = reference_message(stamp_ns, ref.position, ref.velocity, ref.acceleration)
+
+
+class ControllerStage:
+    """``uvms_controller``: the law of ``method`` on ``joint_states`` and ``joint_reference`` of t_k."""
+
+    name = "controller"
+    inputs = (JOINT_STATES, JOINT_REFERENCE)
+    held_inputs = ()
+    outputs = (GENERALIZED_FORCE, SURFACE)
+
+    def __init__(self, law: UVMSLaw) -> None:
+        self.law = law
+
+    def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
+        q, qdot = coordinate_states_from_message(bus[JOINT_STATES])
+        q_d, qdot_d, qddot_d = reference_from_message(bus[JOINT_REFERENCE])
+        out = self.law.step(stamp_ns, position=q, velocity=qdot, reference_position=q_d, reference_velocity=qdot_d,
+                            reference_acceleration=qddot_d)
+        bus[GENERALIZED_FORCE] = coordinate_efforts_message(stamp_ns, out.tau)
+        bus[SURFACE] = surface_message(stamp_ns, out.surface)
+
+
+class AllocatorStage:
+    """``uvms_allocator``: ``generalized_force/command`` at the pitch of ``joint_states`` -> limited efforts."""
+
+    name = "allocator"
+    inputs = (JOINT_STATES, GENERALIZED_FORCE)
+    held_inputs = ()
+    outputs = (ACTUATORS_COMMAND, UNALLOCATED)
+
+    def __init__(self, allocator: UVMSAllocator) -> None:
+        self.allocator = allocator
+
+    def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
+        q, _ = coordinate_states_from_message(bus[JOINT_STATES])
+        result = self.allocator.allocate(theta0=q[2], tau=coordinate_efforts_from_message(bus[GENERALIZED_FORCE]))
+        bus[ACTUATORS_COMMAND] = actuator_efforts_message(stamp_ns, result.efforts)
+        bus[UNALLOCATED] = coordinate_efforts_message(stamp_ns, result.unallocated)
+
+
 def _check_consistent(s: UVMSScenario, plant: UVMSPlantConfig) -> None:
     ctrl = s.sections["controller"]
     if "control_period" in ctrl and abs(float(ctrl["control_period"]) - plant.control_period_ns * 1e-9) > 1e-15:
@@ -160,6 +236,7 @@ def run_loop(scenario: UVMSScenario, *, duration: float | None = None, record: b
         scenario.method, {"control_period": plant_cfg.control_period_ns * 1e-9, **scenario.sections["controller"]}
     )
     allocator = UVMSAllocator(UVMSAllocatorConfig.from_parameters(scenario.sections["allocator"]))
+    chain = Chain(PlantStage(plant), [ReferenceStage(reference), ControllerStage(law), AllocatorStage(allocator)])
     cost_p = resolve_parameters(COST_PARAMETERS, scenario.sections.get("scenario", {}))
     eta, gamma, bound = cost_p["cost.error_weight"], cost_p["cost.effort_weight"], cost_p["cost.divergence_error"]
     dt = plant_cfg.control_period_ns * 1e-9
@@ -175,36 +252,32 @@ def run_loop(scenario: UVMSScenario, *, duration: float | None = None, record: b
     diverged = False
     k = 0
     while True:
-        stamp = plant.time_ns
         x = plant.state
-        ref = reference.step(stamp)
-        e = ref.position - x[0:5]
-        if not (np.all(np.isfinite(x)) and np.max(np.abs(e)) <= bound):
+        if not np.all(np.isfinite(x)):
             diverged = True
             break
-        out = law.step(
-            stamp,
-            position=x[0:5],
-            velocity=x[5:10],
-            reference_position=ref.position,
-            reference_velocity=ref.velocity,
-            reference_acceleration=ref.acceleration,
-        )
-        alloc = allocator.allocate(theta0=float(x[2]), tau=out.tau)
-        r = k if record else 0
-        t[r] = stamp * 1e-9
-        rec["position"][r] = x[0:5]
-        rec["velocity"][r] = x[5:10]
-        rec["reference"][r] = ref.position
-        rec["demand"][r] = out.tau
-        rec["efforts"][r] = alloc.efforts
-        rec["unallocated"][r] = alloc.unallocated
-        rec["surface"][r] = out.surface
+        bus = chain.compute()
+        q_d = np.array(reference_from_message(bus[JOINT_REFERENCE])[0])
+        e = q_d - x[0:5]
+        if not np.max(np.abs(e)) <= bound:
+            diverged = True
+            break
+        if record:
+            t[k] = plant.time_ns * 1e-9
+            rec["position"][k] = x[0:5]
+            rec["velocity"][k] = x[5:10]
+            rec["reference"][k] = q_d
+            rec["demand"][k] = coordinate_efforts_from_message(bus[GENERALIZED_FORCE])
+            rec["efforts"][k] = actuator_efforts_from_message(bus[ACTUATORS_COMMAND])
+            rec["unallocated"][k] = coordinate_efforts_from_message(bus[UNALLOCATED])
+            rec["surface"][k] = surface_from_message(bus[SURFACE])
+        else:
+            t[0] = plant.time_ns * 1e-9
         if plant.finished or k == n - 1:
             break
-        applied = plant.limit(alloc.efforts)
+        chain.apply()
+        applied = plant.applied
         cost += dt * (eta * float(e @ e) + gamma * float(applied @ applied))
-        plant.step(applied)
         k += 1
     m = k + 1 if record else 1
     return UVMSResult(
@@ -216,6 +289,11 @@ def run_loop(scenario: UVMSScenario, *, duration: float | None = None, record: b
         diverged=diverged,
         **{key: value[:m] for key, value in rec.items()},
     )
+
+
+def run_scenario(scenario: scenario_file.Scenario, *, duration: float | None = None) -> UVMSResult:
+    """The registry's in-process runner: :func:`run_loop` on a scenario of the one loader."""
+    return run_loop(load_scenario(scenario.path), duration=duration)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -10,9 +10,11 @@ scenario:
     name: uvms_setpoint
     vehicle: uvms
     description: MS-ISMC set point (GA-tuned gains)
-    executables: []
+    executables: [plant_sim_node/uvms_plant, guidance_node/uvms_reference, controller_nodes/uvms_controller,
+      allocator_node/uvms_allocator, marine_bags/recorder]
 plant:
   ros__parameters:
+    use_sim_time: false
     variant: physical
     control_period: 0.002
     integration_step: 0.002
@@ -25,11 +27,13 @@ plant:
     disturbance: {amplitude: 0.5, frequency: 0.15707963267948966, delay: 20.0}
 guidance:
   ros__parameters:
+    use_sim_time: true
     offset: [0.0, 0.0, 0.0, 3.0, 3.0]
     sin_amplitude: [0.0, 0.0, 0.0, 0.0, 0.0]
     cos_amplitude: [0.0, 0.0, 0.0, 0.0, 0.0]
 controller:
   ros__parameters:
+    use_sim_time: true
     method: msismc
     variant: physical
     nominal_scale: 0.85
@@ -42,4 +46,12 @@ controller:
       phi: [0.0325342, 2.95693, 5.98561, 0.0122213, 0.0122213]
       conditional_integration: true
 allocator:
-  ros__parameters: {max_thrust: 500.0, max_joint_torque: 20.0}
+  ros__parameters: {use_sim_time: true, max_thrust: 500.0, max_joint_torque: 20.0}
+recorder:
+  ros__parameters:
+    use_sim_time: true
+    topics: [/clock, joint_states, odom, joint_reference, generalized_force/command,
+      controller/surface, actuators/command, allocator/unallocated, actuators/applied,
+      disturbance/truth, diagnostics]
+    topic_types: [generalized_force/command=sensor_msgs/msg/JointState, controller/surface=sensor_msgs/msg/JointState,
+      allocator/unallocated=sensor_msgs/msg/JointState, disturbance/truth=sensor_msgs/msg/JointState]

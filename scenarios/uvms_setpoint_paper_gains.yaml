@@ -5,37 +5,49 @@ scenario:
   ros__parameters:
     name: uvms_setpoint_paper_gains
     vehicle: uvms
-    description: "MS-ISMC set point with the printed Table 2 gains (shows that they fail; see docs/DEVIATIONS.md, Seed 003)"
-    executables: []
+    description: MS-ISMC set point with the printed Table 2 gains (shows that they
+      fail; see docs/DEVIATIONS.md, Seed 003)
+    executables: [plant_sim_node/uvms_plant, guidance_node/uvms_reference, controller_nodes/uvms_controller,
+      allocator_node/uvms_allocator, marine_bags/recorder]
 plant:
   ros__parameters:
+    use_sim_time: false
     variant: physical
     control_period: 0.002
     integration_step: 0.002
     duration: 10.0
-    initial_position: [0.5235987755982988, 0.7853981633974483, 0.5235987755982988, 0.05, 0.05]
+    initial_position: [0.5235987755982988, 0.7853981633974483, 0.5235987755982988,
+      0.05, 0.05]
     initial_velocity: [0.0, 0.0, 0.0, 0.0, 0.0]
     max_thrust: 500.0
     max_joint_torque: 20.0
     disturbance: {amplitude: 0.5, frequency: 0.15707963267948966, delay: 20.0}
 guidance:
   ros__parameters:
+    use_sim_time: true
     offset: [0.0, 0.0, 0.0, 3.0, 3.0]
     sin_amplitude: [0.0, 0.0, 0.0, 0.0, 0.0]
     cos_amplitude: [0.0, 0.0, 0.0, 0.0, 0.0]
 controller:
   ros__parameters:
+    use_sim_time: true
     method: msismc
     variant: physical
     nominal_scale: 0.85
     control_period: 0.002
-    msismc:                  # Table 2 (Set Point 1) read literally, columns ki, kp, kd, then rho, phi
+    msismc:
       ki: [0.095, 0.095, 0.092, 0.9, 0.09]
-      kp: [0.00001, 0.006001, 0.00001, 0.00001, 0.00001]
+      kp: [1.0e-05, 0.006001, 1.0e-05, 1.0e-05, 1.0e-05]
       kd: [0.0068, 0.0068, 0.0065, 0.0061, 0.0061]
       rho: [300.0, 300.0, 300.0, 150.0, 150.0]
       phi: [100.0, 100.0, 98.0, 105.0, 105.0]
 allocator:
+  ros__parameters: {use_sim_time: true, max_thrust: 500.0, max_joint_torque: 20.0}
+recorder:
   ros__parameters:
-    max_thrust: 500.0
-    max_joint_torque: 20.0
+    use_sim_time: true
+    topics: [/clock, joint_states, odom, joint_reference, generalized_force/command,
+      controller/surface, actuators/command, allocator/unallocated, actuators/applied,
+      disturbance/truth, diagnostics]
+    topic_types: [generalized_force/command=sensor_msgs/msg/JointState, controller/surface=sensor_msgs/msg/JointState,
+      allocator/unallocated=sensor_msgs/msg/JointState, disturbance/truth=sensor_msgs/msg/JointState]

@@ -12,9 +12,11 @@ scenario:
     vehicle: uvms
     description: SMC tracking of the 1/4 time-scaled paper curve (gains GA-tuned on
       uvms_setpoint_smc)
-    executables: []
+    executables: [plant_sim_node/uvms_plant, guidance_node/uvms_reference, controller_nodes/uvms_controller,
+      allocator_node/uvms_allocator, marine_bags/recorder]
 plant:
   ros__parameters:
+    use_sim_time: false
     variant: physical
     control_period: 0.002
     integration_step: 0.002
@@ -27,6 +29,7 @@ plant:
     disturbance: {amplitude: 0.5, frequency: 0.15707963267948966, delay: 20.0}
 guidance:
   ros__parameters:
+    use_sim_time: true
     offset: [0.0, 0.0, 1.0, 0.0, 0.0]
     sin_amplitude: [0.0, 1.0, 0.0, 1.0, 0.0]
     cos_amplitude: [1.0, 0.0, -1.0, 0.0, 1.0]
@@ -34,6 +37,7 @@ guidance:
     time_scale: 0.25
 controller:
   ros__parameters:
+    use_sim_time: true
     method: smc
     variant: physical
     nominal_scale: 0.85
@@ -43,4 +47,12 @@ controller:
       k: [7.85175, 18.9193, 59.1449, 47.0584, 47.0584]
       phi: [0.13028, 0.121905, 1.22988, 0.569324, 0.569324]
 allocator:
-  ros__parameters: {max_thrust: 500.0, max_joint_torque: 20.0}
+  ros__parameters: {use_sim_time: true, max_thrust: 500.0, max_joint_torque: 20.0}
+recorder:
+  ros__parameters:
+    use_sim_time: true
+    topics: [/clock, joint_states, odom, joint_reference, generalized_force/command,
+      controller/surface, actuators/command, allocator/unallocated, actuators/applied,
+      disturbance/truth, diagnostics]
+    topic_types: [generalized_force/command=sensor_msgs/msg/JointState, controller/surface=sensor_msgs/msg/JointState,
+      allocator/unallocated=sensor_msgs/msg/JointState, disturbance/truth=sensor_msgs/msg/JointState]

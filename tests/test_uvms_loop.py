@@ -11,15 +11,19 @@ import pytest
 from numpy.testing import assert_allclose
 
 from marine_msgs_py.errors import ParameterError
+from marine_tools.registry import get_vehicle
 from marine_tools.uvms_evaluation import evaluate
 from marine_tools.uvms_loop import UVMSResult, load_scenario, run_loop, scenario_from_mapping
 from marine_tools.uvms_tuning import DIVERGED_COST, decode_genes, run_ga, serial_map, uvms_cost
 from marine_vehicles.uvms.plant import UVMSDisturbance
 
 
+EXECUTABLES = list(get_vehicle("uvms").nodes)
+
+
 def _tree(**controller: object) -> dict:
     return {
-        "scenario": {"ros__parameters": {"name": "t", "vehicle": "uvms", "executables": []}},
+        "scenario": {"ros__parameters": {"name": "t", "vehicle": "uvms", "executables": EXECUTABLES}},
         "plant": {"ros__parameters": {"duration": 0.1, "control_period": 0.002, "integration_step": 0.002}},
         "controller": {"ros__parameters": {"method": "smc", "control_period": 0.002, **controller}},
     }
@@ -76,7 +80,7 @@ def test_msismc_genes_give_the_designed_surface() -> None:
 def test_diverging_run_is_penalised() -> None:
     s = load_scenario("uvms_setpoint_smc")
     tree = {k: {"ros__parameters": v} for k, v in s.sections.items()}
-    tree["scenario"]["ros__parameters"] = {"name": "x", "vehicle": "uvms", "executables": [],
+    tree["scenario"]["ros__parameters"] = {"name": "x", "vehicle": "uvms", "executables": EXECUTABLES,
                                            "cost.divergence_error": 0.5}  # e(0) is 2.95 m
     r = run_loop(scenario_from_mapping(tree), duration=0.1)
     assert r.diverged and len(r.t) == 1

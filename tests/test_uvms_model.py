@@ -10,6 +10,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_vehicles.integration import rk4_integrate
 from marine_vehicles.uvms.description import (
     PAPER_FROM_MODEL,
     load_uvms_description,
@@ -18,7 +19,7 @@ from marine_vehicles.uvms.description import (
     uvms_description_from_mapping,
 )
 from marine_vehicles.uvms.model import UVMSModel
-from marine_vehicles.uvms.plant import UVMSPlant, UVMSPlantConfig, derivative, rk4_step
+from marine_vehicles.uvms.plant import UVMSPlant, UVMSPlantConfig, derivative
 
 DESCRIPTION = load_uvms_description()
 RNG = np.random.default_rng(3)
@@ -290,18 +291,15 @@ def test_description_rejects_bad_tables() -> None:
         uvms_description_from_mapping({"base": {}, "thrusters": {}, "links": []})
 
 
-def test_rk4_step_is_fourth_order() -> None:
+def test_rk4_integration_is_fourth_order() -> None:
     model = UVMSModel(DESCRIPTION, variant="physical")
     cfg = UVMSPlantConfig.from_parameters({"disturbance.amplitude": 0.0})
     params = UVMSPlant(cfg).params
-    x0 = cfg.initial_state
-    u = np.zeros(5)
+    x0 = cfg.initial_state.tolist()
+    u = [0.0] * 5
 
     def run(h: float, t_end: float = 0.2) -> np.ndarray:
-        x = x0.copy()
-        for k in range(int(round(t_end / h))):
-            x = rk4_step(derivative, k * h, x, u, h, params)
-        return x
+        return np.array(rk4_integrate(derivative, 0.0, x0, u, params, step=h, steps=int(round(t_end / h))))
 
     ref = run(0.0005)
     e1 = np.abs(run(0.02) - ref).max()

@@ -26,9 +26,17 @@ import pinocchio as pin
 from marine_msgs_py.errors import ParameterError
 from marine_vehicles.uvms.description import BoxBody, UVMSDescription
 
-__all__ = ["VARIANTS", "UVMSModel"]
+__all__ = ["VARIANTS", "UVMSModel", "check_variant"]
 
 VARIANTS = ("replica", "physical")
+
+
+def check_variant(variant: str) -> str:
+    """``variant`` if it names a plant variant; ParameterError naming the rule otherwise."""
+    if variant not in VARIANTS:
+        msg = f"parameter 'variant' = {variant!r} breaks the rule variant in {VARIANTS}"
+        raise ParameterError(msg)
+    return variant
 
 
 def _box_inertia(body: BoxBody, mass: float) -> pin.Inertia:
@@ -44,9 +52,7 @@ class UVMSModel:
     """
 
     def __init__(self, description: UVMSDescription, *, variant: str = "physical", scale: float = 1.0) -> None:
-        if variant not in VARIANTS:
-            msg = f"parameter 'variant' = {variant!r} breaks the rule variant in {VARIANTS}"
-            raise ParameterError(msg)
+        check_variant(variant)
         if not (math.isfinite(scale) and scale > 0.0):
             msg = f"parameter 'scale' = {scale} breaks the rule scale > 0"
             raise ParameterError(msg)

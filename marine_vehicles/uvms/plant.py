@@ -1,4 +1,5 @@
-"""Plant core of the UVMS (seed 003 eq. (7), SPEC 8.5): ``derivative(t, x, u, params)`` + fixed-step RK4.
+"""Plant core of the UVMS (seed 003 eq. (7), SPEC 8.5): ``derivative(t, x, u, params)`` stepped by
+:func:`marine_vehicles.integration.rk4_integrate` (the one fixed-step RK4).
 
 State x (model order, :data:`STATE_NAMES`): [x, y, theta0, theta1, theta2, and their rates].
 Input u: actuator efforts [thruster1, thruster2, thruster3 (N), joint1, joint2 (N m)], limited on
@@ -10,7 +11,7 @@ M q_ddot = tau + Q_hydro - C q_dot - g - d(t).  Time is an integer count of nano
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -18,10 +19,12 @@ import numpy as np
 
 from marine_msgs_py.arrays import finite_array
 from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.parameters import ParameterSpec, check_entries, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.timeutil import ns_from_seconds
+from marine_vehicles.integration import rk4_integrate
+from marine_vehicles.sim_clock import SimClock, substeps_per_period
 from marine_vehicles.uvms.description import COORDINATE_NAMES, UVMSDescription, load_uvms_description, model_from_paper
-from marine_vehicles.uvms.model import VARIANTS, UVMSModel
+from marine_vehicles.uvms.model import UVMSModel, check_variant
 
 __all__ = [
     "PLANT_PARAMETERS",
@@ -31,7 +34,6 @@ __all__ = [
     "UVMSPlantConfig",
     "UVMSPlantParams",
     "derivative",
-    "rk4_step",
 ]
 
 #: Names of the state vector entries, model order.
@@ -80,27 +82,12 @@ class UVMSPlantParams:
     disturbance: UVMSDisturbance
 
 
-def derivative(t: float, x: np.ndarray, u: np.ndarray, params: UVMSPlantParams) -> np.ndarray:
-    """x_dot of eq. (7) for actuator efforts ``u`` (already limited)."""
-    q, v = x[POSITION], x[VELOCITY]
+def derivative(t: float, x: Sequence[float], u: Sequence[float], params: UVMSPlantParams) -> list[float]:
+    """x_dot of eq. (7) for actuator efforts ``u`` (already limited), plain floats."""
+    v = list(x[VELOCITY])
     model = params.model
-    tau = model.description.generalized_force(float(q[2]), u) - params.disturbance.at(t)
-    out = np.empty(10)
-    out[POSITION] = v
-    out[VELOCITY] = model.forward_dynamics(q, v, tau)
-    return out
-
-
-Derivative = Callable[[float, np.ndarray, np.ndarray, Any], np.ndarray]
-
-
-def rk4_step(f: Derivative, t: float, x: np.ndarray, u: np.ndarray, h: float, params: Any) -> np.ndarray:
-    """One classical RK4 step with ``u`` held (the signature of marine_vehicles.integration.rk4_step)."""
-    k1 = f(t, x, u, params)
-    k2 = f(t + 0.5 * h, x + (0.5 * h) * k1, u, params)
-    k3 = f(t + 0.5 * h, x + (0.5 * h) * k2, u, params)
-    k4 = f(t + h, x + h * k3, u, params)
-    return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+    tau = model.description.generalized_force(float(x[2]), u) - params.disturbance.at(t)
+    return [*v, *model.forward_dynamics(np.array(x[POSITION], dtype=float), np.array(v), tau).tolist()]
 
 
 def _five(p: Mapping[str, Any], name: str) -> np.ndarray:
@@ -113,7 +100,7 @@ def _five(p: Mapping[str, Any], name: str) -> np.ndarray:
 
 @dataclass(frozen=True)
 class UVMSPlantConfig:
-    """Validated plant parameters (limits 0 = unlimited, stored as inf)."""
+    """Validated plant parameters (limits 0 = unlimited, stored as inf); checked in ``__post_init__``."""
 
     description: UVMSDescription
     variant: str
@@ -126,32 +113,40 @@ class UVMSPlantConfig:
 
     PARAMETERS = PLANT_PARAMETERS
 
+    def __post_init__(self) -> None:
+        """Refuses a config that breaks the plant's rules, however it is built."""
+        check_variant(self.variant)
+        if not (self.control_period_ns > 0 and self.substeps >= 1 and self.control_period_ns % self.substeps == 0):
+            msg = (f"parameters 'control_period' / 'integration_step' ({self.control_period_ns} ns, {self.substeps} "
+                   "substeps) break the rule: a positive period divided into whole-ns RK4 steps")
+            raise ParameterError(msg)
+        if self.duration_ns < 0:
+            msg = f"parameter 'duration' = {self.duration_ns * 1e-9} breaks the rule duration >= 0"
+            raise ParameterError(msg)
+        if np.shape(self.initial_state) != (10,) or not np.all(np.isfinite(self.initial_state)):
+            msg = f"parameters 'initial_position' / 'initial_velocity' = {self.initial_state} must be 10 finite values"
+            raise ParameterError(msg)
+        check_entries("limits", tuple(self.limits), self.description.actuator_names, "> 0")
+        d = self.disturbance
+        if not all(math.isfinite(x) for x in (d.amplitude, d.frequency, d.delay)):
+            msg = f"parameters 'disturbance.*' = {d} must be finite"
+            raise ParameterError(msg)
+
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> UVMSPlantConfig:
-        """From a flat parameter mapping (ParameterError naming the broken rule)."""
+        """From a flat parameter mapping (ParameterError naming the broken rule; checked in ``__post_init__``)."""
         p = resolve_parameters(PLANT_PARAMETERS, given)
-        if p["variant"] not in VARIANTS:
-            msg = f"parameter 'variant' = {p['variant']!r} breaks the rule variant in {VARIANTS}"
-            raise ParameterError(msg)
-        period_ns = ns_from_seconds(p["control_period"])
-        step_ns = ns_from_seconds(p["integration_step"])
-        if step_ns <= 0 or period_ns % step_ns != 0:
-            msg = (
-                f"parameter 'integration_step' = {p['integration_step']} must divide "
-                f"'control_period' = {p['control_period']}"
-            )
-            raise ParameterError(msg)
-        description = load_uvms_description(p["vehicle_file"] or None)
+        period_ns, substeps = substeps_per_period(p["control_period"], p["integration_step"])
         thrust = p["max_thrust"] or math.inf
         joint = p["max_joint_torque"] or math.inf
         state = np.concatenate(
             (model_from_paper(_five(p, "initial_position")), model_from_paper(_five(p, "initial_velocity")))
         )
         return cls(
-            description=description,
+            description=load_uvms_description(p["vehicle_file"] or None),
             variant=p["variant"],
             control_period_ns=period_ns,
-            substeps=period_ns // step_ns,
+            substeps=substeps,
             duration_ns=ns_from_seconds(p["duration"]),
             initial_state=state,
             limits=np.array([thrust] * 3 + [joint] * 2),
@@ -159,26 +154,21 @@ class UVMSPlantConfig:
         )
 
 
-class UVMSPlant:
+class UVMSPlant(SimClock):
     """The true plant: clips the command, holds it over one control period, RK4 substeps."""
 
     def __init__(self, config: UVMSPlantConfig) -> None:
+        super().__init__(config.control_period_ns, config.duration_ns)
         self.config = config
         self.params = UVMSPlantParams(UVMSModel(config.description, variant=config.variant), config.disturbance)
         self.state = config.initial_state.copy()
         self.applied = np.zeros(5)
-        self._step = 0
+        self.saturated_steps = 0
         self._h = config.control_period_ns * 1e-9 / config.substeps
 
-    @property
-    def time_ns(self) -> int:
-        """Sim time of the current state (integer ns)."""
-        return self._step * self.config.control_period_ns
-
-    @property
-    def finished(self) -> bool:
-        """True once the scenario duration is reached."""
-        return self.time_ns >= self.config.duration_ns
+    def disturbance(self) -> float:
+        """d(t_k), the same on every generalized coordinate (N, N m)."""
+        return self.params.disturbance.at(self.time)
 
     def limit(self, command: Sequence[float] | np.ndarray) -> np.ndarray:
         """The command clipped to the actuator limits (MessageRejected on NaN/Inf or a wrong size)."""
@@ -187,12 +177,13 @@ class UVMSPlant:
 
     def step(self, command: Sequence[float] | np.ndarray) -> np.ndarray:
         """Apply ``command`` (limited) over [t_k, t_k+1); return the new state (model order)."""
-        u = self.limit(command)
-        t = self.time_ns * 1e-9
-        x = self.state
-        for i in range(self.config.substeps):
-            x = rk4_step(derivative, t + i * self._h, x, u, self._h, self.params)
-        self.state = x
-        self.applied = u
-        self._step += 1
-        return x
+        u = finite_array("actuator command", command, 5)
+        applied = np.clip(u, -self.config.limits, self.config.limits)
+        if np.any(applied != u):
+            self.saturated_steps += 1
+        x = rk4_integrate(derivative, self.time, self.state.tolist(), applied.tolist(), self.params, step=self._h,
+                          steps=self.config.substeps)
+        self.state = np.array(x)
+        self.applied = applied
+        self.advance()
+        return self.state

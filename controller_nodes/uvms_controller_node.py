@@ -1,0 +1,102 @@
+"""``uvms_controller``: the seed 003 laws as a ROS 2 node (node ``controller``).
+
+A thin wrapper around the law that parameter ``method`` picks from
+:data:`controller_nodes.uvms_laws.UVMS_LAWS` (``msismc``: MS-ISMC, ``smc``: the SMC baseline); the law's
+own parameters are declared after ``method`` is read.  Per stamp t_k, on ``joint_states`` (q, q_dot)
+and ``joint_reference`` (q_d, q_d_dot, q_d_ddot in ``effort``) synchronised on the exact stamp, it runs
+one law step and publishes ``generalized_force/command`` (JointState of the five coordinates, the
+generalized force [F_x, F_y, M0, tau1, tau2] in ``effort``) and ``controller/surface`` (the sliding
+surfaces in ``position``), stamped t_k (:mod:`marine_msgs_py.uvms_topics`).  The allocator turns the
+force into limited thruster and joint efforts.
+
+Rejected inputs (NaN/Inf, wrong names or counts, repeated, backward or future stamps, a rejected law
+step) are counted on ``diagnostics`` and get no answer; the law's state is untouched.  In real time the
+node has no safe output of its own: the allocator's watchdog (zero efforts) and the plant's fail-safe
+act when it falls silent.
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+from sensor_msgs.msg import JointState
+
+from controller_nodes.uvms_common import UVMSLawOutput
+from controller_nodes.uvms_laws import UVMS_LAWS, UVMSLaw, law_spec
+from marine_msgs_py.node_base import run_node
+from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS, SynchronizedNode
+from marine_msgs_py.topics import JOINT_REFERENCE, JOINT_STATES
+from marine_msgs_py.uvms_messages import (
+    coordinate_efforts_message,
+    coordinate_states_from_message,
+    reference_from_message,
+    surface_message,
+)
+from marine_msgs_py.uvms_topics import GENERALIZED_FORCE, SURFACE
+
+__all__ = ["NODE_PARAMETERS", "UVMSControllerNode", "main"]
+
+#: ``method``, then the time mode, watchdog, QoS depth, frames and diagnostics cadence.
+NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
+    ParameterSpec("method", "msismc", f"UVMS law, one of {tuple(UVMS_LAWS)} (its gains are declared after it)"),
+    *SYNC_NODE_PARAMETERS,
+)
+
+
+class UVMSControllerNode(SynchronizedNode):
+    """The seed 003 controller node; see the module docstring."""
+
+    CORE_SOURCE = JOINT_STATES
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__("controller", NODE_PARAMETERS[:1], **kwargs)
+        p = self.parameters
+        self.method: str = p["method"]
+        spec = law_spec(self.method)
+        self.config = spec.config_class.from_parameters(p)
+        self.law: UVMSLaw = spec.core_class(self.config)
+        self.last_output: UVMSLawOutput | None = None
+        self._pub = self.create_publisher(JointState, GENERALIZED_FORCE, self.qos)
+        self._surface_pub = self.create_publisher(JointState, SURFACE, self.qos)
+        self.add_input("joint_states", JointState, JOINT_STATES, coordinate_states_from_message, self.on_joint_states)
+        self.add_input("reference", JointState, JOINT_REFERENCE, reference_from_message, self.on_reference)
+        self.health.flags["method"] = self.method
+
+    def more_parameters(self, declared: dict[str, Any]) -> Sequence[ParameterSpec]:
+        """The parameters of the law that ``method`` names (ParameterError if it names none)."""
+        return law_spec(declared["method"]).parameters
+
+    def on_joint_states(self, msg: JointState) -> None:
+        """Measured (q, q_dot)."""
+        self.receive("joint_states", msg)
+
+    def on_reference(self, msg: JointState) -> None:
+        """(q_d, q_d_dot, q_d_ddot)."""
+        self.receive("reference", msg)
+
+    def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> UVMSLawOutput:
+        """Law step for the complete input set of ``stamp_ns``; publish the force and the surfaces."""
+        q, qdot = values["joint_states"]
+        q_d, qdot_d, qddot_d = values["reference"]
+        out = self.law.step(stamp_ns, position=q, velocity=qdot, reference_position=q_d, reference_velocity=qdot_d,
+                            reference_acceleration=qddot_d)
+        self.require_finite(out.tau, f"generalized force at {stamp_ns} ns")
+        self._pub.publish(coordinate_efforts_message(stamp_ns, out.tau, serialized=True))
+        self._surface_pub.publish(surface_message(stamp_ns, out.surface, serialized=True))
+        self.last_output = out
+        return out
+
+    def report(self, output: UVMSLawOutput) -> None:
+        self.health.flags["generalized_force"] = " ".join(f"{x:.6g}" for x in output.tau)
+
+
+def main(args: list[str] | None = None) -> None:
+    """Console-script entry point ``uvms_controller``."""
+    sys.exit(run_node(UVMSControllerNode, args))
+
+
+if __name__ == "__main__":
+    main()
