@@ -19,7 +19,7 @@ import numpy as np
 from marine_msgs_py.arrays import finite_array
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.mathutils import finite_scalar
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.parameters import ParameterSpec, check_entries, resolve_parameters, vehicle_file_parameter
 from marine_vehicles.uvms.description import UVMSDescription, load_uvms_description
 
 __all__ = ["ALLOCATOR_PARAMETERS", "AllocationResult", "UVMSAllocator", "UVMSAllocatorConfig"]
@@ -42,16 +42,20 @@ class AllocationResult(NamedTuple):
 
 @dataclass(frozen=True)
 class UVMSAllocatorConfig:
-    """Geometry (from the description) and limits (inf = none)."""
+    """Geometry (from the description) and limits (inf = none); checked in ``__post_init__``."""
 
     description: UVMSDescription
     limits: np.ndarray
 
     PARAMETERS = ALLOCATOR_PARAMETERS
 
+    def __post_init__(self) -> None:
+        """Refuses limits that are not one positive value (inf: none) per actuator, however the config is built."""
+        check_entries("limits", tuple(self.limits), self.description.actuator_names, "> 0")
+
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> UVMSAllocatorConfig:
-        """From a flat parameter mapping (ParameterError naming the broken rule)."""
+        """From a flat parameter mapping (ParameterError naming the broken rule; checked in ``__post_init__``)."""
         p = resolve_parameters(ALLOCATOR_PARAMETERS, given)
         thrust = p["max_thrust"] or math.inf
         joint = p["max_joint_torque"] or math.inf

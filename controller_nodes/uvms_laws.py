@@ -9,13 +9,11 @@ wrong sizes or a stamp not later than the previous one.  No rclpy here.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
-from typing import Any, Protocol
-
-import numpy as np
+from collections.abc import Mapping
+from typing import Any
 
 from controller_nodes.contracts import LawSpec
-from controller_nodes.uvms_common import UVMSLawOutput
+from controller_nodes.uvms_common import UVMSLawCore
 from controller_nodes.uvms_msismc import MSISMC, MSISMCConfig
 from controller_nodes.uvms_smc import SMC, SMCConfig
 from marine_msgs_py.parameters import choose
@@ -23,21 +21,8 @@ from marine_msgs_py.parameters import choose
 __all__ = ["UVMSLaw", "UVMS_LAWS", "law_spec", "make_law"]
 
 
-class UVMSLaw(Protocol):
-    """The common step signature of the UVMS laws."""
-
-    def step(
-        self,
-        stamp_ns: int,
-        *,
-        position: Sequence[float] | np.ndarray,
-        velocity: Sequence[float] | np.ndarray,
-        reference_position: Sequence[float] | np.ndarray,
-        reference_velocity: Sequence[float] | np.ndarray,
-        reference_acceleration: Sequence[float] | np.ndarray,
-    ) -> UVMSLawOutput: ...
-
-
+#: The common type of the UVMS laws (their shared step lives in the base class).
+UVMSLaw = UVMSLawCore
 
 
 UVMS_LAWS: dict[str, LawSpec] = {

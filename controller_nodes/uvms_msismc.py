@@ -15,25 +15,19 @@ order.  No rclpy here.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from controller_nodes.uvms_common import (
-    COMMON_PARAMETERS,
-    UVMSLawOutput,
-    check_inputs,
-    check_rate,
-    nominal_model,
-    paper_gain,
-)
+from controller_nodes.uvms_common import COMMON_PARAMETERS, UVMSLawCore, check_law_gains, nominal_model, paper_gains
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
-from marine_msgs_py.stamps import StampOrder
 from marine_vehicles.uvms.model import UVMSModel
 
 __all__ = ["MSISMC", "MSISMCConfig", "MSISMC_PARAMETERS"]
+
+_GAINS = ("kp", "ki", "kd", "rho", "phi")
 
 MSISMC_PARAMETERS: tuple[ParameterSpec, ...] = (
     *COMMON_PARAMETERS,
@@ -52,9 +46,10 @@ MSISMC_PARAMETERS: tuple[ParameterSpec, ...] = (
 
 @dataclass(frozen=True)
 class MSISMCConfig:
-    """Validated MS-ISMC gains (model order inside) and the nominal model."""
+    """Validated MS-ISMC gains (model order inside) and the nominal model; checked in ``__post_init__``."""
 
     model: UVMSModel
+    control_period: float
     kp: np.ndarray
     ki: np.ndarray
     kd: np.ndarray
@@ -64,39 +59,33 @@ class MSISMCConfig:
 
     PARAMETERS = MSISMC_PARAMETERS
 
+    def __post_init__(self) -> None:
+        """Positive gains and dt rho / phi <= 0.5, however the config is built."""
+        check_law_gains("msismc", {k: getattr(self, k) for k in _GAINS}, control_period=self.control_period,
+                        rate=("rho", "phi"))
+
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> MSISMCConfig:
         """From a flat parameter mapping (ParameterError naming the broken rule)."""
         p = resolve_parameters(MSISMC_PARAMETERS, given)
-        gains = {k: paper_gain(p, f"msismc.{k}") for k in ("kp", "ki", "kd", "rho", "phi")}
-        check_rate("msismc.rho/msismc.phi", p["control_period"], gains["rho"], gains["phi"])
-        return cls(model=nominal_model(p), conditional_integration=p["msismc.conditional_integration"], **gains)
+        return cls(model=nominal_model(p), control_period=p["control_period"],
+                   conditional_integration=p["msismc.conditional_integration"], **paper_gains(p, "msismc", _GAINS))
 
 
-class MSISMC:
-    """One step per control sample; state: int e and the last stamp."""
+class MSISMC(UVMSLawCore):
+    """One step per control sample; state: int e (and the last stamp)."""
+
+    config: MSISMCConfig
 
     def __init__(self, config: MSISMCConfig) -> None:
-        self.config = config
+        super().__init__(config)
         self.integral = np.zeros(5)
-        self._clock = StampOrder("controller")
+        self._next_integral = self.integral
 
-    def step(
-        self,
-        stamp_ns: int,
-        *,
-        position: Sequence[float] | np.ndarray,
-        velocity: Sequence[float] | np.ndarray,
-        reference_position: Sequence[float] | np.ndarray,
-        reference_velocity: Sequence[float] | np.ndarray,
-        reference_acceleration: Sequence[float] | np.ndarray,
-    ) -> UVMSLawOutput:
-        """Generalized force for the state and reference at ``stamp_ns`` (all model order)."""
-        h = self._clock.check(stamp_ns)
-        x = check_inputs(position, velocity, reference_position, reference_velocity, reference_acceleration)
+    def acceleration(self, h: float | None, reference_acceleration: np.ndarray, e: np.ndarray, e_dot: np.ndarray
+                     ) -> tuple[np.ndarray, np.ndarray]:
+        """a = q_d_ddot + Kd^-1 (Kp e_dot + Ki e + rho tanh(s / phi)), s of eq. (18)."""
         c = self.config
-        e = x.reference_position - x.position
-        e_dot = x.reference_velocity - x.velocity
         integral = self.integral + (h * e if h is not None else 0.0)
         s = c.kp * e + c.ki * integral + c.kd * e_dot
         if c.conditional_integration:
@@ -104,8 +93,9 @@ class MSISMC:
             if outside.any():
                 integral = np.where(outside, self.integral, integral)
                 s = c.kp * e + c.ki * integral + c.kd * e_dot
-        a = x.reference_acceleration + (c.kp * e_dot + c.ki * e + c.rho * np.tanh(s / c.phi)) / c.kd
-        tau = c.model.inverse_dynamics(x.position, x.velocity, a)
-        self._clock.accept(stamp_ns)
-        self.integral = integral
-        return UVMSLawOutput(tau, s)
+        self._next_integral = integral
+        return reference_acceleration + (c.kp * e_dot + c.ki * e + c.rho * np.tanh(s / c.phi)) / c.kd, s
+
+    def accept(self) -> None:
+        """Keep int e of the step just taken."""
+        self.integral = self._next_integral

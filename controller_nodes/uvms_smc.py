@@ -7,22 +7,14 @@ Gains are given in the paper's order.  No rclpy here.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from controller_nodes.uvms_common import (
-    COMMON_PARAMETERS,
-    UVMSLawOutput,
-    check_inputs,
-    check_rate,
-    nominal_model,
-    paper_gain,
-)
+from controller_nodes.uvms_common import COMMON_PARAMETERS, UVMSLawCore, check_law_gains, nominal_model, paper_gains
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
-from marine_msgs_py.stamps import StampOrder
 from marine_vehicles.uvms.model import UVMSModel
 
 __all__ = ["SMC", "SMCConfig", "SMC_PARAMETERS"]
@@ -37,49 +29,41 @@ SMC_PARAMETERS: tuple[ParameterSpec, ...] = (
 
 @dataclass(frozen=True)
 class SMCConfig:
-    """Validated SMC gains (model order inside) and the nominal model."""
+    """Validated SMC gains (model order inside) and the nominal model; checked in ``__post_init__``."""
 
     model: UVMSModel
+    control_period: float
     lam: np.ndarray
     k: np.ndarray
     phi: np.ndarray
 
     PARAMETERS = SMC_PARAMETERS
 
+    def __post_init__(self) -> None:
+        """Positive gains and dt K / phi <= 0.5, however the config is built."""
+        check_law_gains("smc", {"lambda": self.lam, "k": self.k, "phi": self.phi},
+                        control_period=self.control_period, rate=("k", "phi"))
+
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> SMCConfig:
         """From a flat parameter mapping (ParameterError naming the broken rule)."""
         p = resolve_parameters(SMC_PARAMETERS, given)
-        lam, k, phi = (paper_gain(p, f"smc.{n}") for n in ("lambda", "k", "phi"))
-        check_rate("smc.k/smc.phi", p["control_period"], k, phi)
-        return cls(model=nominal_model(p), lam=lam, k=k, phi=phi)
+        g = paper_gains(p, "smc", ("lambda", "k", "phi"))
+        return cls(model=nominal_model(p), control_period=p["control_period"], lam=g["lambda"], k=g["k"],
+                   phi=g["phi"])
 
 
-class SMC:
+class SMC(UVMSLawCore):
     """Stateless apart from the stamp check."""
 
-    def __init__(self, config: SMCConfig) -> None:
-        self.config = config
-        self._clock = StampOrder("controller")
+    config: SMCConfig
 
-    def step(
-        self,
-        stamp_ns: int,
-        *,
-        position: Sequence[float] | np.ndarray,
-        velocity: Sequence[float] | np.ndarray,
-        reference_position: Sequence[float] | np.ndarray,
-        reference_velocity: Sequence[float] | np.ndarray,
-        reference_acceleration: Sequence[float] | np.ndarray,
-    ) -> UVMSLawOutput:
-        """Generalized force for the state and reference at ``stamp_ns`` (all model order)."""
-        self._clock.check(stamp_ns)
-        x = check_inputs(position, velocity, reference_position, reference_velocity, reference_acceleration)
+    def acceleration(self, h: float | None, reference_acceleration: np.ndarray, e: np.ndarray, e_dot: np.ndarray
+                     ) -> tuple[np.ndarray, np.ndarray]:
+        """a = q_d_ddot + lambda e_dot + K tanh(s / phi), s = e_dot + lambda e."""
         c = self.config
-        e = x.reference_position - x.position
-        e_dot = x.reference_velocity - x.velocity
         s = e_dot + c.lam * e
-        a = x.reference_acceleration + c.lam * e_dot + c.k * np.tanh(s / c.phi)
-        tau = c.model.inverse_dynamics(x.position, x.velocity, a)
-        self._clock.accept(stamp_ns)
-        return UVMSLawOutput(tau, s)
+        return reference_acceleration + c.lam * e_dot + c.k * np.tanh(s / c.phi), s
+
+    def accept(self) -> None:
+        """Nothing to keep: the SMC has no state besides the stamp."""

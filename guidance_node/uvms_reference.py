@@ -47,7 +47,7 @@ class UVMSReferenceSample:
 
 @dataclass(frozen=True)
 class UVMSReferenceConfig:
-    """Validated reference parameters (paper-order vectors as given)."""
+    """Validated reference parameters (paper-order vectors as given); checked in ``__post_init__``."""
 
     offset: tuple[float, ...]
     sin_amplitude: tuple[float, ...]
@@ -57,14 +57,25 @@ class UVMSReferenceConfig:
 
     PARAMETERS = REFERENCE_PARAMETERS
 
+    def __post_init__(self) -> None:
+        """Refuses a reference that breaks the rules, however the config is built."""
+        for name in ("offset", "sin_amplitude", "cos_amplitude"):
+            value = getattr(self, name)
+            if len(value) != 5 or not all(math.isfinite(x) for x in value):
+                msg = (f"parameter '{name}' = {list(value)} must be 5 finite values "
+                       "(paper order theta0 theta1 theta2 x y)")
+                raise ParameterError(msg)
+        if not (math.isfinite(self.frequency) and self.frequency >= 0.0):
+            msg = f"parameter 'frequency' = {self.frequency} breaks the rule 0 <= frequency < inf"
+            raise ParameterError(msg)
+        if not (math.isfinite(self.time_scale) and self.time_scale > 0.0):
+            msg = f"parameter 'time_scale' = {self.time_scale} breaks the rule 0 < time_scale < inf"
+            raise ParameterError(msg)
+
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> UVMSReferenceConfig:
-        """From a flat parameter mapping (ParameterError naming the broken rule)."""
+        """From a flat parameter mapping (ParameterError naming the broken rule; checked in ``__post_init__``)."""
         p = resolve_parameters(REFERENCE_PARAMETERS, given)
-        for name in ("offset", "sin_amplitude", "cos_amplitude"):
-            if len(p[name]) != 5:
-                msg = f"parameter '{name}' has {len(p[name])} values, expected 5 (paper order theta0 theta1 theta2 x y)"
-                raise ParameterError(msg)
         return cls(
             tuple(p["offset"]), tuple(p["sin_amplitude"]), tuple(p["cos_amplitude"]), p["frequency"], p["time_scale"]
         )

@@ -88,12 +88,15 @@ def coordinate_efforts_message(stamp_ns: int, values: Values, *, serialized: boo
     return joint_state_from_values(stamp_ns, UVMS_COORDINATES, efforts=_floats(values), serialized=serialized)
 
 
+def _efforts(msg: JointState, names: Sequence[str], what: str) -> Vector5:
+    _empty_or_valid(msg, "position", names, what)
+    _empty_or_valid(msg, "velocity", names, what)
+    return _field(msg, "effort", names, what)
+
+
 def coordinate_efforts_from_message(msg: JointState) -> Vector5:
     """The generalized force in ``effort`` (position / velocity, if any, must be valid)."""
-    what = "generalized force"
-    _empty_or_valid(msg, "position", UVMS_COORDINATES, what)
-    _empty_or_valid(msg, "velocity", UVMS_COORDINATES, what)
-    return _field(msg, "effort", UVMS_COORDINATES, what)
+    return _efforts(msg, UVMS_COORDINATES, "generalized force")
 
 
 def surface_message(stamp_ns: int, surface: Values, *, serialized: bool = False) -> JointState | bytes:
@@ -114,10 +117,7 @@ def actuator_efforts_message(stamp_ns: int, efforts: Values, *, serialized: bool
 
 def actuator_efforts_from_message(msg: JointState) -> Vector5:
     """Efforts of an ``actuators/command`` message, actuator order (position / velocity, if any, must be valid)."""
-    what = "actuator command"
-    _empty_or_valid(msg, "position", UVMS_ACTUATORS, what)
-    _empty_or_valid(msg, "velocity", UVMS_ACTUATORS, what)
-    return _field(msg, "effort", UVMS_ACTUATORS, what)
+    return _efforts(msg, UVMS_ACTUATORS, "actuator command")
 
 
 def odometry_message(stamp_ns: int, position: Values, velocity: Values, *, world_frame: str,
