@@ -17,7 +17,6 @@ from marine_tools.uvms_loop import UVMSResult, load_scenario, run_loop, scenario
 from marine_tools.uvms_tuning import DIVERGED_COST, decode_genes, run_ga, serial_map, uvms_cost
 from marine_vehicles.uvms.plant import UVMSDisturbance
 
-
 EXECUTABLES = list(get_vehicle("uvms").nodes)
 
 
