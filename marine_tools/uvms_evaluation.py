@@ -6,22 +6,30 @@
 * peak thruster and joint efforts, time with any actuator at its limit;
 * control total variation per second, each effort divided by its limit (1/s; chattering measure).
 
-Computed from the recorded samples of :class:`marine_tools.uvms_loop.UVMSResult`.
+Computed from the recorded samples of :class:`marine_tools.uvms_loop.UVMSResult`: an in-process run's,
+or a bag's (:func:`result_from_bag`: the same samples and the same cost, read back from the topics of
+:mod:`marine_msgs_py.uvms_topics`; SPEC 6: from the bag)::
+
+    python -m marine_tools.uvms_evaluation BAG [--plot PREFIX]
 """
 
 from __future__ import annotations
 
+import argparse
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
+from marine_msgs_py.parameters import resolve_parameters
 from marine_tools.evaluation import convergence_time, steady_state_error, total_variation_rate
-from marine_tools.uvms_loop import UVMSResult
+from marine_tools.uvms_loop import COST_PARAMETERS, UVMSResult
 from marine_vehicles.uvms.description import PAPER_COORDINATE_NAMES, load_uvms_description, paper_from_model
 
-__all__ = ["UVMSMetrics", "evaluate", "format_metrics", "plot_result"]
+__all__ = ["UVMSMetrics", "evaluate", "format_metrics", "main", "plot_result", "result_from_bag"]
 
 SETTLING_FRACTION = 0.02
 
@@ -134,3 +142,71 @@ def plot_result(result: UVMSResult, prefix: str | Path) -> list[Path]:
     fig.savefig(paths[-1], dpi=90)
     plt.close(fig)
     return paths
+
+
+def result_from_bag(bag_dir: str | Path) -> UVMSResult:
+    """The samples of a recorded UVMS run, stamp-aligned on ``joint_states``, and its cost J accumulated
+    as the in-process run does (e from ``joint_reference`` - ``joint_states``, u from ``actuators/applied``,
+    the scenario's ``cost.*`` weights); limits and method from the scenario the bag stores."""
+    from marine_bags.reader import BagReader, stamp_ns
+    from marine_msgs_py.uvms_messages import (
+        actuator_efforts_from_message,
+        coordinate_efforts_from_message,
+        coordinate_states_from_message,
+        reference_from_message,
+        surface_from_message,
+    )
+    from marine_tools.replay import scenario_of_bag
+    from marine_vehicles.uvms.plant import UVMSPlantConfig
+
+    def by_stamp(reader: Any, topic: str) -> dict[int, Any]:
+        return {int(stamp_ns(m) or 0): m for _, m in reader.read_topic(topic)} if topic in reader.topics else {}
+
+    with BagReader(bag_dir) as reader:
+        scenario = scenario_of_bag(reader)
+        topics = {t: by_stamp(reader, t) for t in ("/joint_states", "/joint_reference", "/generalized_force/command",
+                                                     "/controller/surface", "/actuators/command",
+                                                     "/allocator/unallocated", "/actuators/applied")}
+    stamps = sorted(s for s in topics["/joint_states"] if all(s in topics[t] for t in list(topics)[:-1]))
+    if not stamps:
+        msg = f"bag {bag_dir} holds no stamp with every UVMS loop topic"
+        raise ValueError(msg)
+    q, qdot = zip(*(coordinate_states_from_message(topics["/joint_states"][s]) for s in stamps))
+    rows = {key: np.array([parse(topics[topic][s]) for s in stamps]) for key, topic, parse in (
+        ("reference", "/joint_reference", lambda m: reference_from_message(m)[0]),
+        ("demand", "/generalized_force/command", coordinate_efforts_from_message),
+        ("surface", "/controller/surface", surface_from_message),
+        ("efforts", "/actuators/command", actuator_efforts_from_message),
+        ("unallocated", "/allocator/unallocated", coordinate_efforts_from_message))}
+    plant = UVMSPlantConfig.from_parameters(scenario.parameters("plant"))
+    weights = resolve_parameters(COST_PARAMETERS, scenario.parameters("scenario"))
+    eta, gamma = weights["cost.error_weight"], weights["cost.effort_weight"]
+    dt = plant.control_period_ns * 1e-9
+    cost = 0.0
+    for k, s in enumerate(stamps[:-1]):
+        if s not in topics["/actuators/applied"]:
+            break
+        e = rows["reference"][k] - np.array(q[k])
+        u = np.array(actuator_efforts_from_message(topics["/actuators/applied"][s]))
+        cost += dt * (eta * float(e @ e) + gamma * float(u @ u))
+    return UVMSResult(scenario=scenario.name, method=str(scenario.parameters("controller").get("method", "msismc")),
+                      t=np.array(stamps) * 1e-9, position=np.array(q), velocity=np.array(qdot), limits=plant.limits,
+                      cost=cost, diverged=False, **rows)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Console entry: the metrics of a UVMS bag, optionally its plots."""
+    parser = argparse.ArgumentParser(description="Metrics of a recorded UVMS run (seed 003), from its bag")
+    parser.add_argument("bag", type=Path, help="bag directory (a uvms_* scenario's run)")
+    parser.add_argument("--plot", type=Path, default=None, help="write PNG plots with this path prefix")
+    args = parser.parse_args(argv)
+    result = result_from_bag(args.bag)
+    print(format_metrics(result, evaluate(result)))
+    if args.plot is not None:
+        for path in plot_result(result, args.plot):
+            print(f"wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

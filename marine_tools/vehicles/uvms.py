@@ -5,7 +5,7 @@ Its scenarios start four nodes (``uvms_plant``, ``uvms_reference``, ``uvms_contr
 chain (:mod:`marine_tools.uvms_loop`, ``marine-uvms-run``), bit for bit the same.  The UVMS bags hold
 ``joint_states`` of the five generalized coordinates, not a 5-DOF ``odom``: ``marine-eval``'s
 odometry reader does not apply, so :func:`evaluate` says where to go
-(:mod:`marine_tools.uvms_evaluation` on an in-process run).
+(``python -m marine_tools.uvms_evaluation BAG``: :func:`marine_tools.uvms_evaluation.result_from_bag`).
 """
 
 from __future__ import annotations
@@ -48,7 +48,7 @@ def _allocator(_: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
 def evaluate(run: Any, **_: Any) -> Any:
     """Not reachable through ``marine-eval`` (see the module docstring): ParameterError saying where to go."""
     msg = ("uvms bags hold joint states of the five coordinates, not odom: evaluate UVMS runs with "
-           "'python -m marine_tools.uvms_loop SCENARIO' (marine_tools.uvms_evaluation)")
+           "'python -m marine_tools.uvms_evaluation BAG' (marine_tools.uvms_evaluation.result_from_bag)")
     raise ParameterError(msg)
 
 
