@@ -38,15 +38,18 @@ def _floats(values: Values) -> Sequence[Any]:
     return values.tolist() if isinstance(values, np.ndarray) else values
 
 
-def _field(msg: JointState, field: str, names: Sequence[str], what: str) -> Vector5:
+def _field(msg: JointState, field: str, names: tuple[str, ...], what: str) -> Vector5:
     if len(msg.name) != len(names):
         text = f"{what} has {len(msg.name)} names, expected the {len(names)} of {list(names)}"
         raise MessageRejected(text)
-    values = joint_values_from_message(msg, field, names)
-    return tuple(values[n] for n in names)   # all present: as many distinct known names as expected
+    values = getattr(msg, field)
+    if tuple(msg.name) == names and len(values) == len(names) and all(math.isfinite(v) for v in values):
+        return tuple(float(v) for v in values)   # in order and valid: what the checks below would return
+    by_name = joint_values_from_message(msg, field, names)
+    return tuple(by_name[n] for n in names)   # all present: as many distinct known names as expected
 
 
-def _empty_or_valid(msg: JointState, field: str, names: Sequence[str], what: str) -> None:
+def _empty_or_valid(msg: JointState, field: str, names: tuple[str, ...], what: str) -> None:
     if len(getattr(msg, field)):
         _field(msg, field, names, what)
 
@@ -88,7 +91,7 @@ def coordinate_efforts_message(stamp_ns: int, values: Values, *, serialized: boo
     return joint_state_from_values(stamp_ns, UVMS_COORDINATES, efforts=_floats(values), serialized=serialized)
 
 
-def _efforts(msg: JointState, names: Sequence[str], what: str) -> Vector5:
+def _efforts(msg: JointState, names: tuple[str, ...], what: str) -> Vector5:
     _empty_or_valid(msg, "position", names, what)
     _empty_or_valid(msg, "velocity", names, what)
     return _field(msg, "effort", names, what)

@@ -147,7 +147,8 @@ def plot_result(result: UVMSResult, prefix: str | Path) -> list[Path]:
 def result_from_bag(bag_dir: str | Path) -> UVMSResult:
     """The samples of a recorded UVMS run, stamp-aligned on ``joint_states``, and its cost J accumulated
     as the in-process run does (e from ``joint_reference`` - ``joint_states``, u from ``actuators/applied``,
-    the scenario's ``cost.*`` weights); limits and method from the scenario the bag stores."""
+    the scenario's ``cost.*`` weights; NaN unless every step has its applied efforts, as in a lock-step bag);
+    limits and method from the scenario the bag stores."""
     from marine_bags.reader import BagReader, stamp_ns
     from marine_msgs_py.uvms_messages import (
         actuator_efforts_from_message,
@@ -184,7 +185,8 @@ def result_from_bag(bag_dir: str | Path) -> UVMSResult:
     dt = plant.control_period_ns * 1e-9
     cost = 0.0
     for k, s in enumerate(stamps[:-1]):
-        if s not in topics["/actuators/applied"]:
+        if s not in topics["/actuators/applied"]:   # a real-time bag: steps without an answer
+            cost = math.nan
             break
         e = rows["reference"][k] - np.array(q[k])
         u = np.array(actuator_efforts_from_message(topics["/actuators/applied"][s]))
