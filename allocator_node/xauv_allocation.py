@@ -44,7 +44,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 from allocator_node.xauv_box_qp import solve_box_qp
 from marine_msgs_py.errors import MessageRejected, ParameterError
@@ -208,9 +208,9 @@ class XAUVAllocatorConfig:
         )
 
 
-@dataclass(frozen=True)
-class AllocationResult:
-    """Output of one :meth:`XAUVAllocator.allocate` call (nothing accumulates across calls)."""
+class AllocationResult(NamedTuple):
+    """Output of one :meth:`XAUVAllocator.allocate` call (nothing accumulates across calls; a
+    NamedTuple: made once per control step)."""
 
     stamp_ns: int
     fins: tuple[float, float, float, float]          # rad

@@ -1,50 +1,68 @@
 """Wall time per control step of the in-process XAUV loop (seed 002), total and per core.
 
-    python bench/bench_xauv_loop.py [scenario.yaml] [--duration 60]
+    python bench/bench_xauv_loop.py [scenario] [--duration 60] [--json]
+    python bench/bench_xauv_loop.py --ab ef4ef2f [--pairs 6] [--duration 30]
 
 Prints the median and mean microseconds per control step for the whole loop and, from the chain's
 own per-stage count (:class:`marine_tools.chain.StageTimes`), for each stage (guidance with the
 reference sample, observers, the law, allocation, the plant's integration), and the sim-time /
-wall-time ratio.  The machine's load matters: run it on an idle machine.
+wall-time ratio.  ``--ab REV`` measures git revision REV's code and this tree in interleaved pairs
+(:mod:`loop_bench`); only APIs that exist in both are used (``XAUVLoop.from_file``,
+``XAUVLoop.step``, ``StageTimes``).  The machine's load matters: compare only within one run.
 """
 
 from __future__ import annotations
 
 import argparse
 import statistics
+import sys
 import time
 from pathlib import Path
 
-from marine_tools.chain import StageTimes
-from marine_tools.xauv_loop import XAUVLoop
+from loop_bench import add_arguments, compare, report
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("scenario", nargs="?",
-                        default=str(Path(__file__).resolve().parents[1] / "scenarios/xauv_case2.yaml"))
-    parser.add_argument("--duration", type=float, default=60.0)
-    args = parser.parse_args()
+def measure(scenario: str, duration: float) -> dict[str, float]:
+    """Figures of one measurement: whole-loop median/mean us per step, sim/wall, per-stage medians."""
+    from marine_tools.chain import StageTimes
+    from marine_tools.xauv_loop import XAUVLoop
 
-    loop = XAUVLoop.from_file(args.scenario)
-    steps = int(round(args.duration / (loop.plant.config.control_period_ns * 1e-9)))
-    wall = time.perf_counter()
+    loop = XAUVLoop.from_file(scenario)
+    steps = int(round(duration / (loop.plant.config.control_period_ns * 1e-9)))
+    clock = time.perf_counter_ns
     per_step = []
+    wall = clock()
     for _ in range(steps):
-        t0 = time.perf_counter()
+        t0 = clock()
         loop.step(record=False)
-        per_step.append(time.perf_counter() - t0)
-    wall = time.perf_counter() - wall
-    print(f"{Path(args.scenario).stem}: {steps} steps, whole loop median {statistics.median(per_step) * 1e6:.1f} us, "
-          f"mean {statistics.fmean(per_step) * 1e6:.1f} us per control step, sim/wall {args.duration / wall:.0f}")
-
+        per_step.append(clock() - t0)
+    wall = clock() - wall
+    figures = {"us_per_step_median": statistics.median(per_step) * 1e-3,
+               "us_per_step_mean": statistics.fmean(per_step) * 1e-3,
+               "sim_over_wall": duration / (wall * 1e-9)}
     times = StageTimes()
-    loop = XAUVLoop.from_file(args.scenario, times=times)
+    loop = XAUVLoop.from_file(scenario, times=times)
     for _ in range(steps):
         loop.step(record=False)
-    print("median us per stage (the chain's own count; the plant's outputs include the odometry round trip "
-          "in the whole-loop figure only): "
-          + ", ".join(f"{s} {statistics.median(v) * 1e-3:.1f}" for s, v in times.per_stage.items()))
+    for stage, values in times.per_stage.items():
+        figures[f"stage_us_median_{stage}"] = statistics.median(values) * 1e-3
+    return figures
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("scenario", nargs="?", default="xauv_case2", help="scenario name or file (default xauv_case2)")
+    parser.add_argument("--duration", type=float, default=60.0, help="simulated seconds per measurement")
+    add_arguments(parser)
+    argv = sys.argv[1:] if argv is None else argv
+    args = parser.parse_args(argv)
+    if args.ab:
+        compare(Path(__file__).resolve(), argv, args, f"in-process XAUV loop, {args.scenario}, {args.duration:g} s")
+        return
+    report(f"in-process XAUV loop, {args.scenario}, {args.duration:g} s (us; stage figures: the chain's own count, "
+           "the odometry round trip in the whole-loop figure only)", measure(args.scenario, args.duration),
+           as_json=args.json)
+
 
 if __name__ == "__main__":
     main()

@@ -237,7 +237,7 @@ class XAUVObserver:
         measured = (u, q, r, theta_b, psi_b)
         prev = self._prev_known
         dt = 0.0 if interval is None else interval
-        means = known if prev is None else tuple(0.5 * (a + b) for a, b in zip(prev, known))
+        means = known if prev is None else tuple([0.5 * (a + b) for a, b in zip(prev, known)])
         thrust_part = gu * thrust
         out = []
         for i, ch in enumerate(self.channels):

@@ -84,7 +84,7 @@ class NDO:
     def auxiliary(self, nu: Sequence[float]) -> Vector5:
         """p(nu) = L M nu of eq. (15)."""
         lg, m = self.config.gain, self.model.inertia
-        return tuple(lg[i] * m[i] * nu[i] for i in range(5))  # type: ignore[return-value]
+        return tuple([lg[i] * m[i] * nu[i] for i in range(5)])  # type: ignore[return-value]
 
     def step(
         self,
@@ -106,7 +106,7 @@ class NDO:
         lg = self.config.gain
         p = self.auxiliary(nu)
         if h is None:
-            eps = tuple(self.config.initial_estimate[i] - p[i] for i in range(5))
+            eps = tuple([self.config.initial_estimate[i] - p[i] for i in range(5)])
         else:
             tau = finite_vector("wrench", wrench, 5)
             worst = max(lg) * h
@@ -116,10 +116,10 @@ class NDO:
             rate = self._last_rate
             assert rate is not None
             e0 = self.epsilon
-            eps = tuple(e0[i] + h * (rate[i] - lg[i] * (e0[i] + tau[i])) for i in range(5))
+            eps = tuple([e0[i] + h * (rate[i] - lg[i] * (e0[i] + tau[i])) for i in range(5)])
         n = self.model.n_vector(eta, nu)
         self._stamps.accept(stamp_ns)
-        self._last_rate = tuple(lg[i] * (n[i] - p[i]) for i in range(5))  # type: ignore[assignment]
+        self._last_rate = tuple([lg[i] * (n[i] - p[i]) for i in range(5)])  # type: ignore[assignment]
         self.epsilon = eps  # type: ignore[assignment]
-        self.estimate = tuple(eps[i] + p[i] for i in range(5))  # type: ignore[assignment]
+        self.estimate = tuple([eps[i] + p[i] for i in range(5)])  # type: ignore[assignment]
         return NDOOutput(stamp_ns, self.estimate)

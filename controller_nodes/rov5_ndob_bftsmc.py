@@ -114,6 +114,6 @@ class BFTSMCLaw(ROV5TrackingLaw):
         tau = inverse_dynamics(self.model, eta, nu, alpha_dot, self.tau_s)
         if self.uses_estimate:
             est = sample.disturbance_estimate
-            tau = tuple(tau[i] - est[i] for i in range(5))  # type: ignore[assignment]
+            tau = tuple([tau[i] - est[i] for i in range(5)])  # type: ignore[assignment]
         return tau, tuple(sigma)  # type: ignore[return-value]
 

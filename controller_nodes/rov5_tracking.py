@@ -42,7 +42,7 @@ def tracking_error(
     """(e1, e1_dot, eta_dot) of eq. (25): e1 = eta - eta_r (angles wrapped by ``ssa``), e1_dot = J nu - eta_r_dot."""
     eta_dot = model.kinematics(eta, nu)
     e1 = (eta[0] - eta_r[0], eta[1] - eta_r[1], eta[2] - eta_r[2], ssa(eta[3] - eta_r[3]), ssa(eta[4] - eta_r[4]))
-    e1_dot = tuple(eta_dot[i] - eta_r_dot[i] for i in range(5))
+    e1_dot = tuple([eta_dot[i] - eta_r_dot[i] for i in range(5)])
     return e1, e1_dot, eta_dot  # type: ignore[return-value]
 
 
@@ -60,12 +60,12 @@ def virtual_input(
     alpha_dot = d(J^-1)/dt (eta_r_dot - phi) + J^-1 (eta_r_ddot - phi_dot), with the attitude rates of
     eta_dot = J nu (measured velocities; no acceleration needed).
     """
-    w = tuple(eta_r_dot[i] - phi[i] for i in range(5))
-    wd = tuple(eta_r_ddot[i] - phi_dot[i] for i in range(5))
+    w = tuple([eta_r_dot[i] - phi[i] for i in range(5)])
+    wd = tuple([eta_r_ddot[i] - phi_dot[i] for i in range(5)])
     alpha = model.body_from_world(eta, w)
     a1 = model.body_from_world_rate(eta, eta_dot, w)
     a2 = model.body_from_world(eta, wd)
-    return alpha, tuple(a1[i] + a2[i] for i in range(5))  # type: ignore[return-value]
+    return alpha, tuple([a1[i] + a2[i] for i in range(5)])  # type: ignore[return-value]
 
 
 def inverse_dynamics(
@@ -74,7 +74,7 @@ def inverse_dynamics(
     """G^-1 (-F + alpha_dot + v) = M (alpha_dot + v) + C0 nu + D0 nu + g0 (first part of eq. (30))."""
     n = model.n_vector(eta, nu)
     m = model.inertia
-    return tuple(m[i] * (alpha_dot[i] + v[i]) + n[i] for i in range(5))  # type: ignore[return-value]
+    return tuple([m[i] * (alpha_dot[i] + v[i]) + n[i] for i in range(5)])  # type: ignore[return-value]
 
 
 class TrackingSample(NamedTuple):
@@ -96,7 +96,7 @@ def linear_virtual_input(model: ROV5Model, sample: TrackingSample, lam: Sequence
     phi = [lam[i] * e1[i] for i in range(5)]
     phi_dot = [lam[i] * e1_dot[i] for i in range(5)]
     alpha, alpha_dot = virtual_input(model, eta, eta_dot, sample.eta_r_dot, sample.eta_r_ddot, phi, phi_dot)
-    return tuple(nu[i] - alpha[i] for i in range(5)), alpha_dot  # type: ignore[return-value]
+    return tuple([nu[i] - alpha[i] for i in range(5)]), alpha_dot  # type: ignore[return-value]
 
 
 @dataclass(frozen=True)
@@ -160,7 +160,7 @@ class ROV5TrackingLaw(abc.ABC):
         self._stamps.accept(stamp_ns)
         tau, self.surface = self.compute(sample)
         lim = self.config.max_wrench
-        wrench = tuple(min(max(tau[i], -lim[i]), lim[i]) for i in range(5))
+        wrench = tuple([min(max(tau[i], -lim[i]), lim[i]) for i in range(5)])
         return ROV5ControlOutput(stamp_ns, wrench, self.surface)  # type: ignore[arg-type]
 
     @abc.abstractmethod

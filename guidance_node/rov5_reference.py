@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter
@@ -31,9 +31,8 @@ REFERENCE_PARAMETERS: tuple[ParameterSpec, ...] = (
 _FIELDS = ("offset", "sin_amplitude", "sin_frequency", "cos_amplitude", "cos_frequency")
 
 
-@dataclass(frozen=True)
-class ReferenceSample:
-    """eta_r, eta_r_dot, eta_r_ddot at one stamp (world NED, rad)."""
+class ReferenceSample(NamedTuple):
+    """eta_r, eta_r_dot, eta_r_ddot at one stamp (world NED, rad; a NamedTuple: made once per step)."""
 
     stamp_ns: int
     eta: Vector5

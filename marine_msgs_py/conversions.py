@@ -8,12 +8,21 @@ reason; nodes count and report it and keep their last valid input.
 Every builder (``*_from_*`` returning a message) takes ``serialized=True`` to return the same
 message as CDR bytes instead (:mod:`marine_msgs_py.cdr` encoders; ``Publisher.publish`` takes
 them): the lock-step publishers use it, as it skips rclpy's message objects and serializer.
+
+The ``*_as_read`` functions give, without building a message, what a reader returns for the
+message a builder makes of the same values (the in-process chain uses them): a float64 field, in
+a message object or in CDR bytes, carries its float exactly, and the NED/FRD <-> ENU/FLU maps only
+swap and negate, which is exact both ways; the one arithmetic on the way, the attitude through the
+ENU/FLU quaternion, is done by the same two helpers the builder and the reader call
+(:func:`_enu_flu_quaternion`, :func:`_euler_ned_of_enu_flu_quaternion`), and the readers' checks
+(finite values) are kept.  ``tests/test_conversions_as_read.py`` compares them bit for bit with the
+message and CDR round trips.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Sequence
 
 import numpy as np
 from builtin_interfaces.msg import Time
@@ -42,9 +51,9 @@ __all__ = [
     "joint_values_from_message", "ned_from_odometry", "ned_from_reference",
     "ned_from_reference_acceleration", "reference_messages_from_ned", "reference_odometry_from_ned", "ns_from_time",
     "odometry_from_ned",
-    "odometry_from_xauv_state", "time_from_ns", "twist_stamped_from_frd",
-    "values_from_vector3_stamped", "vector3_stamped_from_values", "wrench_stamped_from_frd",
-    "xauv_state_from_odometry",
+    "odometry_from_xauv_state", "reference_acceleration_as_read", "reference_as_read", "time_from_ns",
+    "twist_stamped_from_frd", "values_from_vector3_stamped", "vector3_stamped_from_values",
+    "wrench_stamped_from_frd", "xauv_state_as_read", "xauv_state_from_odometry",
 ]
 
 #: (x, y, z) of a vector in the frame a function names.
@@ -73,7 +82,9 @@ def clock_from_ns(stamp_ns: int, *, serialized: bool = False) -> Clock | bytes:
     return Clock(clock=time_from_ns(stamp_ns))
 
 
-def _check_finite(values: Iterable[float], what: str) -> None:
+def _check_finite(values: Sequence[float], what: str) -> None:
+    if all(map(math.isfinite, values)):
+        return   # the common case, checked in one C loop
     for v in values:
         if not math.isfinite(v):
             msg = f"{what} contains a non-finite value ({v})"
@@ -123,9 +134,23 @@ def odometry_from_ned(
     serialized: bool = False,
 ) -> Odometry | bytes:
     """Odometry with pose in ENU ``map`` and twist in FLU ``base_link`` from NED/FRD values."""
-    return _odometry(stamp_ns, frame_id, child_frame_id, ned_to_enu(position_ned),
-                     quaternion_ned_frd_to_enu_flu(quaternion_from_euler(*euler_ned)),
+    return _odometry(stamp_ns, frame_id, child_frame_id, ned_to_enu(position_ned), _enu_flu_quaternion(*euler_ned),
                      frd_to_flu(linear_frd), frd_to_flu(angular_frd), serialized)
+
+
+def _enu_flu_quaternion(roll: float, pitch: float, yaw: float) -> tuple[float, float, float, float]:
+    """(w, x, y, z) of the ENU/FLU attitude an Odometry carries for NED/FRD zyx Euler angles."""
+    return quaternion_ned_frd_to_enu_flu(quaternion_from_euler(roll, pitch, yaw))
+
+
+def _euler_ned_of_enu_flu_quaternion(w: float, x: float, y: float, z: float, what: str) -> tuple[float, float, float]:
+    """NED/FRD zyx Euler angles of a message's ENU/FLU quaternion (normalised first); MessageRejected
+    unless its norm is 1 within :data:`QUATERNION_NORM_TOLERANCE`."""
+    norm = math.sqrt(w * w + x * x + y * y + z * z)
+    if abs(norm - 1.0) > QUATERNION_NORM_TOLERANCE:
+        text = f"{what} orientation quaternion has norm {norm:.6g}, expected 1"
+        raise MessageRejected(text)
+    return euler_from_quaternion(quaternion_enu_flu_to_ned_frd((w / norm, x / norm, y / norm, z / norm)))
 
 
 def _odometry(stamp_ns: int, frame_id: str, child_frame_id: str, position: Vec3,
@@ -164,18 +189,14 @@ def ned_from_odometry(
     raw = (p.x, p.y, p.z, o.w, o.x, o.y, o.z, t.linear.x, t.linear.y, t.linear.z,
            t.angular.x, t.angular.y, t.angular.z)
     _check_finite(raw, "odometry")
-    norm = math.sqrt(o.w * o.w + o.x * o.x + o.y * o.y + o.z * o.z)
-    if abs(norm - 1.0) > QUATERNION_NORM_TOLERANCE:
-        text = f"odometry orientation quaternion has norm {norm:.6g}, expected 1"
-        raise MessageRejected(text)
+    euler = _euler_ned_of_enu_flu_quaternion(o.w, o.x, o.y, o.z, "odometry")
     for part, what in ((msg.pose, "odometry pose covariance"), (msg.twist, "odometry twist covariance")):
         covariance = getattr(part, "covariance", None)    # absent in column views of bags (evaluation)
         if covariance is not None:
             check_covariance(covariance, what)
-    q = quaternion_enu_flu_to_ned_frd((o.w / norm, o.x / norm, o.y / norm, o.z / norm))
     return (
         enu_to_ned((p.x, p.y, p.z)),
-        euler_from_quaternion(q),
+        euler,
         flu_to_frd((t.linear.x, t.linear.y, t.linear.z)),
         flu_to_frd((t.angular.x, t.angular.y, t.angular.z)),
     )
@@ -201,6 +222,15 @@ def xauv_state_from_odometry(msg: Odometry, *, frame_id: str = WORLD_FRAME,
     """5-DOF state [x, y, z, theta, psi, u, v, w, q, r] of a validated Odometry (roll dropped)."""
     pos, euler, lin, ang = ned_from_odometry(msg, frame_id=frame_id, child_frame_id=child_frame_id)
     return (*pos, euler[1], euler[2], *lin, ang[1], ang[2])
+
+
+def xauv_state_as_read(state: Sequence[float]) -> tuple[float, ...]:
+    """What :func:`xauv_state_from_odometry` returns for ``odometry_from_xauv_state(stamp, state)``
+    (message or CDR bytes), without the message (module docstring): ``state`` with theta and psi
+    through the Odometry's quaternion; MessageRejected on a NaN/Inf, as the reader."""
+    _check_finite(state, "odometry")
+    _, theta, psi = _euler_ned_of_enu_flu_quaternion(*_enu_flu_quaternion(0.0, state[3], state[4]), "odometry")
+    return (state[0], state[1], state[2], theta, psi, state[5], state[6], state[7], state[8], state[9])
 
 
 # --- Wrench and twist -------------------------------------------------------------------------
@@ -345,8 +375,7 @@ def _euler_rates_to_enu(rates: Sequence[float]) -> tuple[float, float, float]:
 def reference_odometry_from_ned(stamp_ns: int, eta: Sequence[float], eta_dot: Sequence[float], *,
                                 world_frame: str = WORLD_FRAME, serialized: bool = False) -> Odometry | bytes:
     """``reference`` Odometry of a 5-DOF reference sample (see :func:`reference_messages_from_ned`)."""
-    return _odometry(stamp_ns, world_frame, world_frame, ned_to_enu(eta[0:3]),
-                     quaternion_ned_frd_to_enu_flu(quaternion_from_euler(0.0, eta[3], eta[4])),
+    return _odometry(stamp_ns, world_frame, world_frame, ned_to_enu(eta[0:3]), _enu_flu_quaternion(0.0, eta[3], eta[4]),
                      ned_to_enu(eta_dot[0:3]), _euler_rates_to_enu((0.0, eta_dot[3], eta_dot[4])), serialized)
 
 
@@ -392,3 +421,19 @@ def ned_from_reference_acceleration(msg: AccelStamped, *, world_frame: str = WOR
     lin = enu_to_ned(raw[0:3])
     rates = _euler_rates_to_enu(raw[3:6])
     return (*lin, rates[1], rates[2])
+
+
+def reference_as_read(eta: Sequence[float], eta_dot: Sequence[float]) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """What :func:`ned_from_reference` returns for ``reference_odometry_from_ned(stamp, eta, eta_dot)``,
+    without the message (module docstring): eta with theta and psi through the quaternion, eta_dot
+    as given; MessageRejected on a NaN/Inf."""
+    _check_finite((*eta, *eta_dot), "odometry")
+    _, theta, psi = _euler_ned_of_enu_flu_quaternion(*_enu_flu_quaternion(0.0, eta[3], eta[4]), "odometry")
+    return (eta[0], eta[1], eta[2], theta, psi), (eta_dot[0], eta_dot[1], eta_dot[2], eta_dot[3], eta_dot[4])
+
+
+def reference_acceleration_as_read(eta_ddot: Sequence[float]) -> tuple[float, ...]:
+    """What :func:`ned_from_reference_acceleration` returns for the ``reference/acceleration`` of
+    ``eta_ddot`` (:func:`reference_messages_from_ned`): the same five values; MessageRejected on a NaN/Inf."""
+    _check_finite(eta_ddot, "reference acceleration")
+    return (eta_ddot[0], eta_ddot[1], eta_ddot[2], eta_ddot[3], eta_ddot[4])

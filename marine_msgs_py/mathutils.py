@@ -11,6 +11,8 @@ from marine_msgs_py.errors import MessageRejected
 
 __all__ = ["finite_scalar", "finite_vector", "sat", "sig", "sign", "ssa", "stamp_ns_of"]
 
+_FLOAT_ONLY = frozenset((float,))
+
 
 def sign(x: float) -> float:
     """The signum of every paper here: 1 for x > 0, -1 for x < 0 and sign(0) = 0.
@@ -54,13 +56,17 @@ def finite_vector(name: str, values: Any, size: int) -> tuple[float, ...]:
     if n != size:
         msg = f"{name} has {n} values, expected {size}"
         raise MessageRejected(msg)
-    if all(type(v) is float for v in values) and all(map(math.isfinite, values)):
-        return tuple(values)   # the common case, checked without building a name per element
+    if set(map(type, values)) <= _FLOAT_ONLY and math.isfinite(sum(values)):
+        # the common case, checked in C loops: a sum of floats is finite only if every term is
+        # (one that overflows takes the element-wise path below, which accepts it)
+        return tuple(values)
     return tuple(finite_scalar(f"{name}[{i}]", v) for i, v in enumerate(values))
 
 
 def finite_scalar(name: str, value: Any) -> float:
     """``value`` as a finite float; MessageRejected on a NaN/Inf or a value that is not a real number."""
+    if type(value) is float and math.isfinite(value):
+        return value   # the common case
     if isinstance(value, (bool, str, bytes)) or not isinstance(value, (int, float, SupportsFloat)):
         msg = f"{name} = {value!r} is not a number"
         raise MessageRejected(msg)
@@ -77,6 +83,8 @@ def finite_scalar(name: str, value: Any) -> float:
 
 def stamp_ns_of(value: Any) -> int:
     """``value`` as a stamp in integer nanoseconds >= 0; MessageRejected otherwise."""
+    if type(value) is int and value >= 0:
+        return value   # the common case
     if isinstance(value, bool) or not isinstance(value, int) or value < 0:
         msg = f"stamp {value!r} is not a non-negative integer of nanoseconds"
         raise MessageRejected(msg)

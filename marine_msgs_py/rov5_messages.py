@@ -13,9 +13,10 @@ from collections.abc import Sequence
 from geometry_msgs.msg import WrenchStamped
 
 from marine_msgs_py.conversions import frd_from_wrench_stamped, wrench_stamped_from_frd
+from marine_msgs_py.mathutils import finite_vector
 from marine_msgs_py.topics import BODY_FRAME
 
-__all__ = ["wrench5_from_message", "wrench_message_from_5"]
+__all__ = ["wrench5_as_read", "wrench5_from_message", "wrench_message_from_5"]
 
 
 def wrench_message_from_5(stamp_ns: int, tau: Sequence[float], *, frame_id: str = BODY_FRAME,
@@ -29,3 +30,10 @@ def wrench5_from_message(msg: WrenchStamped, *, frame_id: str = BODY_FRAME) -> t
     """(X, Y, Z, M, N) in FRD of a validated WrenchStamped (NaN/Inf, wrong frame rejected; K dropped)."""
     force, torque = frd_from_wrench_stamped(msg, frame_id=frame_id)
     return (force[0], force[1], force[2], torque[1], torque[2])
+
+
+def wrench5_as_read(tau: Sequence[float]) -> tuple[float, float, float, float, float]:
+    """What :func:`wrench5_from_message` returns for ``wrench_message_from_5(stamp, tau)``, without the
+    message: ``tau`` itself (FRD <-> FLU only negates, exactly), MessageRejected on a NaN/Inf or a wrong size."""
+    x, y, z, m, n = finite_vector("wrench (X Y Z M N)", tau, 5)
+    return (x, y, z, m, n)

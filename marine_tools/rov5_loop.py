@@ -6,14 +6,18 @@ read back by the observer and the controller; the observer's estimate goes out a
 ``disturbance/estimate`` and the controller's demand as ``wrench/command`` (geometry_msgs/
 WrenchStamped, FLU), which the plant clips to its limits and applies over [t_k, t_k+1); what it
 applied goes out as ``wrench/applied`` stamped t_k, which the observer uses at t_k+1.
-Every hop goes through the ``marine_msgs_py.conversions`` functions a node uses, so a multi-process
-run of the same scenario sees bit-identical numbers.
-
 The reference sample goes the same way: ``reference`` (nav_msgs/Odometry, through the quaternion
-of the desired attitude) and ``reference/acceleration`` (geometry_msgs/AccelStamped), built by
-``reference_messages_from_ned`` and read back by ``ned_from_reference`` /
-``ned_from_reference_acceleration``, as the guidance and controller nodes do.  The recorded
+of the desired attitude) and ``reference/acceleration`` (geometry_msgs/AccelStamped).  The recorded
 ``eta``/``nu`` (:attr:`LoopResult.states`) are the plant's states at t_k, what its ``odom`` carries.
+
+The bus carries what each reading node gets from those messages, not the messages: the
+``*_as_read`` conversions (:func:`~marine_msgs_py.conversions.xauv_state_as_read`,
+:func:`~marine_msgs_py.conversions.reference_as_read`,
+:func:`~marine_msgs_py.conversions.reference_acceleration_as_read`,
+:func:`~marine_msgs_py.rov5_messages.wrench5_as_read`) do the arithmetic of the nodes' builders
+and readers (the attitude through the quaternion; every other field is carried exactly) without
+building messages, and ``tests/test_conversions_as_read.py`` checks them bit for bit against the
+message and CDR round trips, so a multi-process run of the same scenario sees the same numbers.
 
 The nodes' cores run on the one chain of :mod:`marine_tools.chain` (stages below); scenarios are
 read by the one loader, :func:`marine_tools.scenario.load_scenario`.
@@ -34,15 +38,9 @@ from controller_nodes.ndo import NDO, NDOConfig
 from controller_nodes.rov5_laws import controller_config, make_controller
 from guidance_node.rov5_reference import ROV5Reference, ROV5ReferenceConfig
 from marine_msgs_py import topics as T
-from marine_msgs_py.conversions import (
-    ned_from_reference,
-    ned_from_reference_acceleration,
-    odometry_from_xauv_state,
-    reference_messages_from_ned,
-    xauv_state_from_odometry,
-)
+from marine_msgs_py.conversions import reference_acceleration_as_read, reference_as_read, xauv_state_as_read
 from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5
+from marine_msgs_py.rov5_messages import wrench5_as_read
 from marine_tools.chain import Bus, Chain, ClockedPlantStage, StageTimes
 from marine_tools.scenario import Scenario, load_scenario
 from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig
@@ -66,12 +64,11 @@ class PlantStage(ClockedPlantStage[ROV5Plant]):
     inputs = (T.WRENCH_COMMAND,)
 
     def publish(self, bus: Bus) -> None:
-        bus[T.ODOM] = odometry_from_xauv_state(self.plant.time_ns, self.plant.state)
+        bus[T.ODOM] = xauv_state_as_read(self.plant.state)
 
     def apply(self, bus: Bus) -> None:
-        stamp = self.plant.time_ns
-        self.plant.step(wrench5_from_message(bus[T.WRENCH_COMMAND]))
-        bus[T.WRENCH_APPLIED] = wrench_message_from_5(stamp, self.plant.applied_wrench)
+        self.plant.step(bus[T.WRENCH_COMMAND])
+        bus[T.WRENCH_APPLIED] = wrench5_as_read(self.plant.applied_wrench)
 
 
 class ReferenceStage:
@@ -87,8 +84,8 @@ class ReferenceStage:
 
     def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
         ref = self.reference.step(stamp_ns)
-        bus[T.REFERENCE], bus[T.REFERENCE_ACCELERATION] = reference_messages_from_ned(
-            stamp_ns, ref.eta, ref.eta_dot, ref.eta_ddot)
+        bus[T.REFERENCE] = reference_as_read(ref.eta, ref.eta_dot)
+        bus[T.REFERENCE_ACCELERATION] = reference_acceleration_as_read(ref.eta_ddot)
 
 
 class ObserverStage:
@@ -103,11 +100,10 @@ class ObserverStage:
         self.observer = observer
 
     def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
-        state = xauv_state_from_odometry(bus[T.ODOM])
-        previous = held.get(T.WRENCH_APPLIED)
-        wrench = wrench5_from_message(previous) if previous is not None else _ZERO5
+        state = bus[T.ODOM]
+        wrench = held.get(T.WRENCH_APPLIED, _ZERO5)
         est = self.observer.step(stamp_ns, eta=state[0:5], nu=state[5:10], wrench=wrench).estimate
-        bus[T.DISTURBANCE_ESTIMATE] = wrench_message_from_5(stamp_ns, est)
+        bus[T.DISTURBANCE_ESTIMATE] = wrench5_as_read(est)
 
 
 class ControllerStage:
@@ -123,14 +119,12 @@ class ControllerStage:
         self.inputs = (T.ODOM, T.REFERENCE, T.REFERENCE_ACCELERATION, *estimate)
 
     def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
-        state = xauv_state_from_odometry(bus[T.ODOM])
-        eta_r, eta_r_dot = ned_from_reference(bus[T.REFERENCE])
-        eta_r_ddot = ned_from_reference_acceleration(bus[T.REFERENCE_ACCELERATION])
-        estimate = bus.get(T.DISTURBANCE_ESTIMATE)
-        est_in = wrench5_from_message(estimate) if estimate is not None else _ZERO5
+        state = bus[T.ODOM]
+        eta_r, eta_r_dot = bus[T.REFERENCE]
         tau = self.law.step(stamp_ns, eta=state[0:5], nu=state[5:10], eta_r=eta_r, eta_r_dot=eta_r_dot,
-                            eta_r_ddot=eta_r_ddot, disturbance_estimate=est_in).wrench
-        bus[T.WRENCH_COMMAND] = wrench_message_from_5(stamp_ns, tau)
+                            eta_r_ddot=bus[T.REFERENCE_ACCELERATION],
+                            disturbance_estimate=bus.get(T.DISTURBANCE_ESTIMATE, _ZERO5)).wrench
+        bus[T.WRENCH_COMMAND] = wrench5_as_read(tau)
 
 
 @dataclass
@@ -187,13 +181,12 @@ def run_loop(scenario: Scenario, *, duration: float | None = None) -> LoopResult
     while True:
         truth = plant.lumped_disturbance()
         bus = chain.compute()
-        estimate = bus.get(T.DISTURBANCE_ESTIMATE)
         t[k] = plant.time_ns * 1e-9
         rec["eta"][k] = plant.state[0:5]
         rec["nu"][k] = plant.state[5:10]
-        rec["eta_r"][k] = ned_from_reference(bus[T.REFERENCE])[0]
-        rec["wrench"][k] = wrench5_from_message(bus[T.WRENCH_COMMAND])   # FLU <-> FRD sign flips: exact
-        rec["estimate"][k] = wrench5_from_message(estimate) if estimate is not None else _ZERO5
+        rec["eta_r"][k] = bus[T.REFERENCE][0]
+        rec["wrench"][k] = bus[T.WRENCH_COMMAND]
+        rec["estimate"][k] = bus.get(T.DISTURBANCE_ESTIMATE, _ZERO5)
         rec["truth"][k] = truth
         if plant.finished or k == n - 1:
             break

@@ -9,10 +9,11 @@ and with the arithmetic of the lock-step ROS run, so both give the same trajecto
 per control step k (stamp t_k, integer ns)
 
 1. plant publishes ``odom`` (t_k) and ``actuators/applied`` (fins at t_k, thrust held over the
-   last period).  The state every other core sees is the odometry round trip of the nodes: the
-   plant's CDR bytes ``odometry_from_xauv_state(t_k, state, serialized=True)`` decoded by
-   :func:`~marine_msgs_py.cdr.decode` and read by ``xauv_state_from_odometry`` (ENU quaternion:
-   not bit-exact, so it is really done here);
+   last period).  The state every other core sees is what the nodes read from the plant's
+   odometry, :func:`~marine_msgs_py.conversions.xauv_state_as_read`: the arithmetic of
+   ``xauv_state_from_odometry(odometry_from_xauv_state(t_k, state))`` (theta and psi through the
+   ENU quaternion: not bit-exact, so it is really done) without building and decoding the message
+   (``tests/test_conversions_as_read.py`` checks it against the CDR round trip bit for bit);
 2. guidance node samples the reference at ``seconds_from_ns(t_k)``;
 3. observer: ``XAUVObserver.step(t_k, state, fins, thrust)`` -> ``disturbance/estimate`` (forces
    inertia * D) and ``disturbance/kinematic_estimate`` (D_alpha, D_beta); only when the scenario
@@ -49,7 +50,7 @@ import argparse
 import math
 import sys
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -62,17 +63,15 @@ from controller_nodes.xauv_laws import law_uses_estimate, make_law
 from guidance_node.xauv_guidance import XAUVGuidance, XAUVGuidanceConfig
 from guidance_node.xauv_reference import XAUVReference, XAUVReferenceConfig
 from marine_msgs_py import topics as T
-from marine_msgs_py.cdr import decode
-from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from_odometry
+from marine_msgs_py.conversions import xauv_state_as_read
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.timeutil import seconds_from_ns
-from marine_msgs_py.topics import ODOM, TOPIC_TYPES
 from marine_tools import evaluation
 from marine_tools import scenario as scenario_file
 from marine_tools.chain import Bus, Chain, ClockedPlantStage, StageTimes
 from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig
 
-__all__ = ["LoopRecord", "XAUVLoop", "load_scenario", "main", "state_through_odometry", "uses_observer"]
+__all__ = ["LoopRecord", "XAUVLoop", "load_scenario", "main", "uses_observer"]
 
 NODE_SECTIONS = ("plant", "guidance", "observer", "controller", "allocator", "recorder")
 
@@ -123,11 +122,6 @@ class LoopRecord:
         return np.asarray(t), np.asarray(states)
 
 
-def state_through_odometry(t_ns: int, state: Sequence[float]) -> tuple[float, ...]:
-    """The state the nodes read (step 1 above): the plant's ``odom`` CDR bytes, decoded and read."""
-    return xauv_state_from_odometry(decode(TOPIC_TYPES[ODOM], odometry_from_xauv_state(t_ns, state, serialized=True)))
-
-
 class PlantStage(ClockedPlantStage[XAUVPlant]):
     """The XAUV plant: publishes ``odom`` (the nodes' odometry round trip) and ``actuators/applied``
     (fins at t_k, thrust held over the last period); applies ``actuators/command``."""
@@ -137,7 +131,7 @@ class PlantStage(ClockedPlantStage[XAUVPlant]):
 
     def publish(self, bus: Bus) -> None:
         plant = self.plant
-        bus[T.ODOM] = state_through_odometry(plant.time_ns, plant.state)
+        bus[T.ODOM] = xauv_state_as_read(plant.state)
         bus[T.ACTUATORS_APPLIED] = (plant.fins, plant.thrust)
 
     def apply(self, bus: Bus) -> None:

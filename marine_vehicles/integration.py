@@ -27,11 +27,13 @@ def rk4_integrate(derivative: Callable[[float, Sequence[float], U, P], Sequence[
     the same numbers gets the same floats (the lock-step and in-process runs rely on it).
     """
     h = step
+    half = 0.5 * h      # the products 0.5 * h * k and h / 6.0 * (...) group left: the same floats
+    sixth = h / 6.0
     for j in range(steps):
         t = t0 + j * h
         k1 = derivative(t, x, u, params)
-        k2 = derivative(t + 0.5 * h, [xi + 0.5 * h * ki for xi, ki in zip(x, k1)], u, params)
-        k3 = derivative(t + 0.5 * h, [xi + 0.5 * h * ki for xi, ki in zip(x, k2)], u, params)
+        k2 = derivative(t + half, [xi + half * ki for xi, ki in zip(x, k1)], u, params)
+        k3 = derivative(t + half, [xi + half * ki for xi, ki in zip(x, k2)], u, params)
         k4 = derivative(t + h, [xi + h * ki for xi, ki in zip(x, k3)], u, params)
-        x = tuple(xi + h / 6.0 * (a + 2.0 * b + 2.0 * c + d) for xi, a, b, c, d in zip(x, k1, k2, k3, k4))
+        x = tuple([xi + sixth * (a + 2.0 * b + 2.0 * c + d) for xi, a, b, c, d in zip(x, k1, k2, k3, k4)])
     return tuple(x)

@@ -133,18 +133,20 @@ class OceanCurrent:
     def __init__(self, config: OceanCurrentConfig) -> None:
         self.config = config
         self._received: Vector3 | None = None
+        self._active = any(v != 0.0 for v in (*config.velocity, *config.variation_amplitude))
 
     @property
     def active(self) -> bool:
-        """False when every term of V_c is zero: the plant then runs its current-free model, float for float."""
-        if self._received is not None:
-            return any(v != 0.0 for v in self._received)
-        return any(v != 0.0 for v in (*self.config.velocity, *self.config.variation_amplitude))
+        """False when every term of V_c is zero: the plant then runs its current-free model, float for float.
+
+        Decided when the terms change (here and in :meth:`set_velocity`): a plant asks at every RK4 stage."""
+        return self._active
 
     def set_velocity(self, current_ned: Sequence[float]) -> None:
         """Hold a received current (NED, m/s) from now on; MessageRejected (unchanged) if not 3 finite values."""
         v = finite_vector("current velocity", current_ned, 3)
         self._received = (float(v[0]), float(v[1]), float(v[2]))
+        self._active = any(x != 0.0 for x in self._received)
 
     def velocity(self, t: float) -> Vector3:
         """V_c at time t (s), NED."""

@@ -370,7 +370,8 @@ def test_scenario_unknown_parameter_refused() -> None:
 
 def test_closed_loop_ndob_converges_and_routes_messages() -> None:
     from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from_odometry
-    from marine_tools.rov5_loop import load_scenario, run_loop, wrench5_from_message, wrench_message_from_5
+    from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5
+    from marine_tools.rov5_loop import load_scenario, run_loop
 
     result = run_loop(load_scenario("rov5_ndob"), duration=8.0)
     e = np.abs(result.error)

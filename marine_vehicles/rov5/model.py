@@ -166,12 +166,14 @@ class ROV5Model:
     def damping_diagonal(self, nu: Sequence[float]) -> Vector5:
         """d_ii of eq. (7): d11 = -X_u - X_|u|u |u|, ..."""
         lin, quad = self._lin, self._quad
-        return tuple(-lin[i] - quad[i] * abs(nu[i]) for i in range(5))  # type: ignore[return-value]
+        return tuple([-lin[i] - quad[i] * abs(nu[i]) for i in range(5)])  # type: ignore[return-value]
 
     def damping(self, nu: Sequence[float]) -> Vector5:
         """D(nu) nu of eq. (7)."""
-        lin, quad = self._lin, self._quad
-        return tuple((-lin[i] - quad[i] * abs(nu[i])) * nu[i] for i in range(5))  # type: ignore[return-value]
+        (l0, l1, l2, l3, l4), (q0, q1, q2, q3, q4) = self._lin, self._quad
+        u, v, w, q, r = nu[0], nu[1], nu[2], nu[3], nu[4]
+        return ((-l0 - q0 * abs(u)) * u, (-l1 - q1 * abs(v)) * v, (-l2 - q2 * abs(w)) * w, (-l3 - q3 * abs(q)) * q,
+                (-l4 - q4 * abs(r)) * r)
 
     def restoring(self, eta: Sequence[float]) -> Vector5:
         """g(eta) of eq. (8): ((P-B) sin th, 0, -(P-B) cos th, -z_B B sin th, 0)."""
@@ -189,15 +191,18 @@ class ROV5Model:
         g_scale: float = 1.0,
     ) -> Vector5:
         """N(eta, nu) = c_scale C(nu) nu + d_scale D(nu) nu + g_scale g(eta) (eq. (13) at scale 1)."""
-        c = self.coriolis(nu)
-        d = self.damping(nu)
-        g = self.restoring(eta)
-        return tuple(c_scale * c[i] + d_scale * d[i] + g_scale * g[i] for i in range(5))  # type: ignore[return-value]
+        c0, c1, c2, c3, c4 = self.coriolis(nu)
+        d0, d1, d2, d3, d4 = self.damping(nu)
+        g0, g1, g2, g3, g4 = self.restoring(eta)
+        return (c_scale * c0 + d_scale * d0 + g_scale * g0, c_scale * c1 + d_scale * d1 + g_scale * g1,
+                c_scale * c2 + d_scale * d2 + g_scale * g2, c_scale * c3 + d_scale * d3 + g_scale * g3,
+                c_scale * c4 + d_scale * d4 + g_scale * g4)
 
     def drift(self, eta: Sequence[float], nu: Sequence[float]) -> Vector5:
         """F(nu, eta) = -M^-1 (C0 nu + D0 nu + g0) of eq. (9b)."""
-        n = self.n_vector(eta, nu)
-        return tuple(-n[i] * self.inverse_inertia[i] for i in range(5))  # type: ignore[return-value]
+        n0, n1, n2, n3, n4 = self.n_vector(eta, nu)
+        m0, m1, m2, m3, m4 = self.inverse_inertia
+        return (-n0 * m0, -n1 * m1, -n2 * m2, -n3 * m3, -n4 * m4)
 
     # --- kinematics ----------------------------------------------------------------------------
 

@@ -16,11 +16,18 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any, NamedTuple
 
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_vector
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter, vehicle_file_parameter
+from marine_msgs_py.parameters import (
+    ParameterSpec,
+    check_entries,
+    resolve_parameters,
+    vector_parameter,
+    vehicle_file_parameter,
+)
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_vehicles.integration import rk4_integrate
 from marine_vehicles.ocean_current import CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig, relative_motion
@@ -58,6 +65,10 @@ PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     *CURRENT_PARAMETERS,
 )
 
+#: (minimum, maximum) of the ranged plant parameters, for the config's own checks.
+_SPEC_RANGES = {spec.name: (spec.minimum, spec.maximum) for spec in PLANT_PARAMETERS
+                if spec.minimum is not None and spec.maximum is not None}
+
 _DISTURBANCE_FIELDS = ("constant", "sin_amplitude", "sin_frequency", "sin_phase",
                        "cos_amplitude", "cos_frequency", "cos_phase")
 
@@ -74,14 +85,25 @@ class ROV5Disturbance:
     cos_frequency: Vector5
     cos_phase: Vector5
 
+    def __post_init__(self) -> None:
+        """Five finite values per term (however the disturbance is built)."""
+        for name in _DISTURBANCE_FIELDS:
+            values = getattr(self, name)
+            if len(values) != 5 or not all(map(math.isfinite, values)):
+                msg = f"parameter 'disturbance.{name}' = {list(values)} must be 5 finite values (X Y Z M N)"
+                raise ParameterError(msg)
+
+    @cached_property
+    def _terms(self) -> tuple[tuple[float, ...], ...]:
+        """Per DOF (c, a, w, phi, b, v, chi): the plant's RK4 asks for tau_ex at every stage."""
+        return tuple(zip(self.constant, self.sin_amplitude, self.sin_frequency, self.sin_phase,
+                         self.cos_amplitude, self.cos_frequency, self.cos_phase))
+
     def at(self, t: float) -> Vector5:
         """tau_ex(t) (N, N m)."""
-        return tuple(  # type: ignore[return-value]
-            self.constant[i]
-            + self.sin_amplitude[i] * math.sin(self.sin_frequency[i] * t + self.sin_phase[i])
-            + self.cos_amplitude[i] * math.cos(self.cos_frequency[i] * t + self.cos_phase[i])
-            for i in range(5)
-        )
+        sin, cos = math.sin, math.cos
+        return tuple([c + a * sin(w * t + phi) + b * cos(v * t + chi)  # type: ignore[return-value]
+                      for c, a, w, phi, b, v, chi in self._terms])
 
 
 @dataclass(frozen=True)
@@ -102,13 +124,36 @@ class ROV5PlantConfig:
 
     PARAMETERS = PLANT_PARAMETERS
 
+    def __post_init__(self) -> None:
+        """The plant's rules, however the config is built (ParameterError naming the rule): a positive
+        control period split into whole RK4 substeps, a duration >= 0, ten finite initial values with
+        |theta| < pi/2, wrench limits > 0 (inf = none), uncertainty scales within their ranges."""
+        if self.control_period_ns <= 0 or self.substeps < 1:
+            msg = (f"plant control period {self.control_period_ns} ns and {self.substeps} RK4 substeps break the "
+                   "rule control_period > 0, substeps >= 1")
+            raise ParameterError(msg)
+        if self.duration_ns < 0:
+            msg = f"parameter 'duration' = {self.duration_ns} ns breaks the rule duration >= 0"
+            raise ParameterError(msg)
+        initial_state(self.initial_state, singular="J of eq. (2)")
+        if not all(map(math.isfinite, self.initial_state)):
+            msg = f"parameter 'initial_state' = {list(self.initial_state)} must be finite"
+            raise ParameterError(msg)
+        check_entries("max_wrench", self.max_wrench, ("X", "Y", "Z", "M", "N"), "> 0")
+        for name, value in (("uncertainty.coriolis", self.coriolis_uncertainty),
+                            ("uncertainty.damping", self.damping_uncertainty),
+                            ("uncertainty.restoring", self.restoring_uncertainty)):
+            low, high = _SPEC_RANGES[name]
+            if not low <= value <= high:
+                msg = f"parameter '{name}' = {value} breaks the rule {low} <= {name} <= {high}"
+                raise ParameterError(msg)
+
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> ROV5PlantConfig:
         """Build from a flat parameter mapping (node parameters or a scenario section)."""
         p = resolve_parameters(PLANT_PARAMETERS, given)
         description = load_rov5_description(p["vehicle_file"] or None)
         period_ns, substeps = substeps_per_period(p["control_period"], p["integration_step"])
-        state = initial_state(p["initial_state"], singular="J of eq. (2)")
         limits = vector_parameter(p, "max_wrench", ("X", "Y", "Z", "M", "N"), broadcast=False)
         if any(x < 0.0 for x in limits):
             msg = f"parameter 'max_wrench' = {limits} breaks the rule max_wrench >= 0 (0 = no limit)"
@@ -121,7 +166,7 @@ class ROV5PlantConfig:
             control_period_ns=period_ns,
             substeps=substeps,
             duration_ns=ns_from_seconds(p["duration"]),
-            initial_state=tuple(float(x) for x in state),
+            initial_state=tuple(float(x) for x in p["initial_state"]),
             max_wrench=tuple(math.inf if x == 0.0 else x for x in limits),  # type: ignore[arg-type]
             coriolis_uncertainty=p["uncertainty.coriolis"],
             damping_uncertainty=p["uncertainty.damping"],
@@ -163,7 +208,8 @@ def derivative(t: float, x: Sequence[float], u: Sequence[float], params: ROV5Pla
     current = params.current
     if current is None or not current.active:
         n = model.n_vector(eta, nu, c_scale=params.c_scale, d_scale=params.d_scale, g_scale=params.g_scale)
-        return (*model.kinematics(eta, nu), *((u[i] + ex[i] - n[i]) * minv[i] for i in range(5)))
+        return (*model.kinematics(eta, nu), (u[0] + ex[0] - n[0]) * minv[0], (u[1] + ex[1] - n[1]) * minv[1],
+                (u[2] + ex[2] - n[2]) * minv[2], (u[3] + ex[3] - n[3]) * minv[3], (u[4] + ex[4] - n[4]) * minv[4])
     nu_r, extra = current_terms(t, eta, nu, params)
     n = model.n_vector(eta, nu_r, c_scale=params.c_scale, d_scale=params.d_scale, g_scale=params.g_scale)
     acc = [(u[i] + ex[i] - n[i]) * minv[i] for i in range(5)]
@@ -206,7 +252,7 @@ class ROV5Plant(SimClock):
         delta = self.model.n_vector(eta, nu, c_scale=cfg.coriolis_uncertainty, d_scale=cfg.damping_uncertainty,
                                     g_scale=cfg.restoring_uncertainty)
         ex = self.external_disturbance()
-        return tuple(ex[i] - delta[i] for i in range(5))  # type: ignore[return-value]
+        return tuple([ex[i] - delta[i] for i in range(5)])  # type: ignore[return-value]
 
     def current_velocity(self) -> tuple[float, float, float]:
         """The ocean current V_c (NED, m/s) at the current time: what ``current/truth`` carries."""
@@ -216,7 +262,7 @@ class ROV5Plant(SimClock):
         """Advance one control period holding ``wrench`` = (X, Y, Z, M, N), clipped to ``max_wrench``."""
         wrench = finite_vector("wrench (X Y Z M N)", wrench, 5)
         lim = self.config.max_wrench
-        tau = tuple(min(max(float(wrench[i]), -lim[i]), lim[i]) for i in range(5))
+        tau = tuple([min(max(float(wrench[i]), -lim[i]), lim[i]) for i in range(5)])
         self.state = rk4_integrate(derivative, self.time, self.state, tau, self.params,
                                    step=self.config.control_period_ns * 1e-9 / self.config.substeps,
                                    steps=self.config.substeps)

@@ -60,10 +60,9 @@ class XAUVModel:
         """(tau_v, tau_w, tau_q, tau_r) of eq. (10) for fin angles ``fins`` (rad) at surge ``u``."""
         u2 = u * u
         d1, d2, d3, d4 = fins[0], fins[1], fins[2], fins[3]
-        out = []
-        for row in self._fin_rows:
-            out.append(u2 * (row[0] * d1 + row[1] * d2 + row[2] * d3 + row[3] * d4))
-        return (out[0], out[1], out[2], out[3])
+        (v1, v2, v3, v4), (w1, w2, w3, w4), (q1, q2, q3, q4), (r1, r2, r3, r4) = self._fin_rows
+        return (u2 * (v1 * d1 + v2 * d2 + v3 * d3 + v4 * d4), u2 * (w1 * d1 + w2 * d2 + w3 * d3 + w4 * d4),
+                u2 * (q1 * d1 + q2 * d2 + q3 * d3 + q4 * d4), u2 * (r1 * d1 + r2 * d2 + r3 * d3 + r4 * d4))
 
     def fin_moment_matrix(self, u: float) -> tuple[tuple[float, ...], tuple[float, ...]]:
         """Rows (tau_q, tau_r) of eq. (10) at surge ``u``: the allocator's 2x4 matrix B(u)."""

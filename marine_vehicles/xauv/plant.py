@@ -16,7 +16,7 @@ from typing import Any, NamedTuple
 
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_scalar, finite_vector
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.parameters import ParameterSpec, check_entries, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_vehicles.integration import rk4_integrate
 from marine_vehicles.ocean_current import CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig
@@ -81,6 +81,20 @@ class DisturbanceChannel:
     square_amplitude: float
     square_index: int   # index of the squared velocity in nu = [u v w q r]
 
+    def __post_init__(self) -> None:
+        """At least one coefficient, finite terms, a squared velocity of nu (however the channel is built)."""
+        if not self.coefficients:
+            msg = "disturbance channel: 'coefficient' must hold at least one value"
+            raise ParameterError(msg)
+        terms = (*self.coefficients, self.constant, self.sin_amplitude, self.sin_frequency, self.sin_phase,
+                 self.cos_amplitude, self.cos_frequency, self.cos_phase, self.square_amplitude)
+        if not all(map(math.isfinite, terms)):
+            msg = f"disturbance channel: every term must be finite, got {terms}"
+            raise ParameterError(msg)
+        if self.square_index not in range(len(CHANNELS)):
+            msg = f"disturbance channel: square_index {self.square_index} must index nu = {CHANNELS}"
+            raise ParameterError(msg)
+
 
 @dataclass(frozen=True)
 class XAUVDisturbance:
@@ -90,6 +104,17 @@ class XAUVDisturbance:
     channels: tuple[DisturbanceChannel, ...]
     inertias: tuple[float, ...]
 
+    def __post_init__(self) -> None:
+        """Increasing segment ends, one channel and one positive inertia per velocity (however it is built)."""
+        ends = self.segment_ends
+        if not ends or any(b <= a for a, b in zip(ends, ends[1:])):
+            msg = f"parameter 'disturbance.segment_ends' = {list(ends)} must be non-empty and increasing"
+            raise ParameterError(msg)
+        if len(self.channels) != len(CHANNELS):
+            msg = f"disturbance: {len(self.channels)} channels, expected one per {CHANNELS}"
+            raise ParameterError(msg)
+        check_entries("disturbance inertias", self.inertias, CHANNELS, "> 0")
+
     def segment(self, t: float) -> int:
         """Index of the segment that holds at time t (0 < t <= end_0 is segment 0, ...)."""
         for i, end in enumerate(self.segment_ends):
@@ -98,7 +123,7 @@ class XAUVDisturbance:
         return len(self.segment_ends) - 1
 
     @cached_property
-    def _terms_per_segment(self) -> tuple[tuple[tuple[float, ...] | None, ...], ...]:
+    def _terms_per_segment(self) -> tuple[tuple[tuple[Any, ...] | None, ...], ...]:
         """Per segment and channel: (coefficient / inertia, c0, a_s, w_s, phi_s, a_c, w_c, phi_c, a_q,
         square index), None where the coefficient is 0 (the plant's RK4 asks for D four times a step)."""
         segments = []
@@ -121,7 +146,7 @@ class XAUVDisturbance:
                 continue
             (gain, constant, sin_amplitude, sin_frequency, sin_phase, cos_amplitude, cos_frequency, cos_phase,
              square_amplitude, i) = term
-            x = nu[int(i)]
+            x = nu[i]
             out.append(gain * (constant + sin_amplitude * math.sin(sin_frequency * t + sin_phase)
                                + cos_amplitude * math.cos(cos_frequency * t + cos_phase) + square_amplitude * x * x))
         return tuple(out)
@@ -144,21 +169,32 @@ class XAUVPlantConfig:
     disturbance: XAUVDisturbance
     current: OceanCurrentConfig | None = None
 
+    def __post_init__(self) -> None:
+        """The plant's rules, however the config is built (ParameterError naming the rule): a positive
+        control period split into whole RK4 substeps, a duration >= 0, ten finite initial values
+        with |theta| < pi/2, four initial fins within the angle limit."""
+        if self.control_period_ns <= 0 or self.substeps < 1:
+            msg = (f"plant control period {self.control_period_ns} ns and {self.substeps} RK4 substeps break the "
+                   "rule control_period > 0, substeps >= 1")
+            raise ParameterError(msg)
+        if self.duration_ns < 0:
+            msg = f"parameter 'duration' = {self.duration_ns} ns breaks the rule duration >= 0"
+            raise ParameterError(msg)
+        initial_state(self.initial_state, singular="eq. (7)")
+        if not all(map(math.isfinite, self.initial_state)):
+            msg = f"parameter 'initial_state' = {list(self.initial_state)} must be finite"
+            raise ParameterError(msg)
+        fins, max_angle = self.initial_fins, self.description.fins.max_angle
+        if len(fins) != 4 or not all(abs(f) <= max_angle for f in fins):
+            msg = f"parameter 'initial_fins' = {list(fins)} must be 4 angles within +-{max_angle:.4f} rad"
+            raise ParameterError(msg)
+
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> XAUVPlantConfig:
         """Build from a flat parameter mapping (node parameters or a scenario section)."""
         p = resolve_parameters(PLANT_PARAMETERS, given)
         description = load_xauv_description(p["vehicle_file"] or None)
         period_ns, substeps = substeps_per_period(p["control_period"], p["integration_step"])
-        state = initial_state(p["initial_state"], singular="eq. (7)")
-        fins = p["initial_fins"]
-        if len(fins) != 4 or any(abs(f) > description.fins.max_angle for f in fins):
-            msg = f"parameter 'initial_fins' = {fins} must be 4 angles within +-{description.fins.max_angle:.4f} rad"
-            raise ParameterError(msg)
-        ends = p["disturbance.segment_ends"]
-        if not ends or any(b <= a for a, b in zip(ends, ends[1:])):
-            msg = f"parameter 'disturbance.segment_ends' = {ends} must be non-empty and increasing"
-            raise ParameterError(msg)
         channels = []
         for ch in CHANNELS:
             q = f"disturbance.{ch}."
@@ -166,12 +202,11 @@ class XAUVPlantConfig:
             if square_state not in CHANNELS:
                 msg = f"parameter '{q}square_state' = {square_state!r} must be one of {CHANNELS}"
                 raise ParameterError(msg)
-            coefficients = p[q + "coefficient"]
-            if not coefficients:
+            if not p[q + "coefficient"]:
                 msg = f"parameter '{q}coefficient' must hold at least one value"
                 raise ParameterError(msg)
             channels.append(DisturbanceChannel(
-                coefficients=coefficients,
+                coefficients=tuple(p[q + "coefficient"]),
                 constant=p[q + "constant"],
                 sin_amplitude=p[q + "sin_amplitude"],
                 sin_frequency=p[q + "sin_frequency"],
@@ -187,9 +222,9 @@ class XAUVPlantConfig:
             control_period_ns=period_ns,
             substeps=substeps,
             duration_ns=ns_from_seconds(p["duration"]),
-            initial_state=tuple(state),
-            initial_fins=tuple(fins),
-            disturbance=XAUVDisturbance(tuple(ends), tuple(channels), description.inertias),
+            initial_state=tuple(p["initial_state"]),
+            initial_fins=tuple(p["initial_fins"]),
+            disturbance=XAUVDisturbance(tuple(p["disturbance.segment_ends"]), tuple(channels), description.inertias),
             current=OceanCurrentConfig.from_parameters(p),
         )
 
@@ -274,7 +309,7 @@ class XAUVPlant(SimClock):
         targets = [min(max(c, -max_angle), max_angle) for c in fin_commands]
         start = self.fins
         held = HeldCommand(
-            start_time=self.time, fins_start=start, fin_deltas=tuple(t - s for t, s in zip(targets, start)),
+            start_time=self.time, fins_start=start, fin_deltas=tuple([t - s for t, s in zip(targets, start)]),
             max_rate=limits.max_rate, thrust=min(max(thrust_command, -self._max_thrust), self._max_thrust))
         period = self.config.control_period_ns * 1e-9
         self.state = rk4_integrate(derivative, 0.0, self.state, held, self.params,

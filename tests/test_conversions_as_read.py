@@ -1,0 +1,128 @@
+"""The ``*_as_read`` conversions give, bit for bit, what a node reads from the message a builder makes.
+
+The in-process chain uses them instead of building messages (issue 19): here each is compared with
+the message-object round trip, the CDR bytes decoded by :mod:`marine_msgs_py.cdr` and the same bytes
+deserialised by rclpy, on random values over many magnitudes, signed zeros and attitudes up to the
+pitch singularity; and each rejects a NaN/Inf as the reader does.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+import struct
+from collections.abc import Sequence
+
+import pytest
+from geometry_msgs.msg import AccelStamped, WrenchStamped
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from nav_msgs.msg import Odometry
+from rclpy.serialization import deserialize_message
+
+from marine_msgs_py.cdr import decode
+from marine_msgs_py.conversions import (
+    ned_from_reference,
+    ned_from_reference_acceleration,
+    odometry_from_xauv_state,
+    reference_acceleration_as_read,
+    reference_as_read,
+    reference_messages_from_ned,
+    xauv_state_as_read,
+    xauv_state_from_odometry,
+)
+from marine_msgs_py.errors import MessageRejected
+from marine_msgs_py.rov5_messages import wrench5_as_read, wrench5_from_message, wrench_message_from_5
+
+ODOM, ACCEL, WRENCH = "nav_msgs/msg/Odometry", "geometry_msgs/msg/AccelStamped", "geometry_msgs/msg/WrenchStamped"
+
+
+def bits(values: Sequence[float]) -> tuple[bytes, ...]:
+    """Values by their IEEE bits (so -0.0 != 0.0)."""
+    return tuple(struct.pack("<d", v) for v in values)
+
+
+def value(rng: random.Random) -> float:
+    pick = rng.random()
+    if pick < 0.05:
+        return rng.choice((0.0, -0.0))
+    return rng.uniform(-10.0, 10.0) * 10.0 ** rng.randint(-300, 300) if pick < 0.1 else \
+        rng.uniform(-10.0, 10.0) * 10.0 ** rng.randint(-12, 3)
+
+
+def angle(rng: random.Random, limit: float) -> float:
+    pick = rng.random()
+    if pick < 0.1:
+        return rng.choice((0.0, -0.0, limit, -limit, math.nextafter(limit, 0.0)))
+    return rng.uniform(-limit, limit)
+
+
+def random_states(n: int, seed: int) -> list[tuple[float, ...]]:
+    rng = random.Random(seed)
+    pitch = 0.5 * math.pi - 1e-9
+    return [(value(rng), value(rng), value(rng), angle(rng, pitch), angle(rng, 4.0 * math.pi),
+             *(value(rng) for _ in range(5))) for _ in range(n)]
+
+
+def test_xauv_state_as_read_equals_every_odometry_round_trip() -> None:
+    for state in random_states(3000, 1):
+        fast = bits(xauv_state_as_read(state))
+        data = odometry_from_xauv_state(17, state, serialized=True)
+        assert fast == bits(xauv_state_from_odometry(odometry_from_xauv_state(17, state)))
+        assert fast == bits(xauv_state_from_odometry(decode(ODOM, data)))
+        assert fast == bits(xauv_state_from_odometry(deserialize_message(data, Odometry)))
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.floats(allow_nan=False, allow_infinity=False, min_value=-1e300, max_value=1e300), min_size=10,
+                max_size=10), st.floats(min_value=-1.5707, max_value=1.5707), st.floats(min_value=-1e3, max_value=1e3))
+def test_xauv_state_as_read_equals_the_cdr_round_trip_on_any_floats(values: list[float], theta: float,
+                                                                    psi: float) -> None:
+    state = (*values[0:3], theta, psi, *values[5:10])
+    data = odometry_from_xauv_state(3, state, serialized=True)
+    assert bits(xauv_state_as_read(state)) == bits(xauv_state_from_odometry(decode(ODOM, data)))
+
+
+def test_reference_as_read_equals_the_reference_messages_round_trip() -> None:
+    for k, state in enumerate(random_states(2000, 2)):
+        eta, eta_dot = state[0:5], state[5:10]
+        eta_ddot = tuple(reversed(state[0:3])) + state[8:10]
+        msg, accel = reference_messages_from_ned(k, eta, eta_dot, eta_ddot)
+        data, accel_data = reference_messages_from_ned(k, eta, eta_dot, eta_ddot, serialized=True)
+        fast = reference_as_read(eta, eta_dot)
+        for read in (ned_from_reference(msg), ned_from_reference(decode(ODOM, data)),
+                     ned_from_reference(deserialize_message(data, Odometry))):
+            assert (bits(fast[0]), bits(fast[1])) == (bits(read[0]), bits(read[1]))
+        fast_acc = bits(reference_acceleration_as_read(eta_ddot))
+        assert fast_acc == bits(ned_from_reference_acceleration(accel))
+        assert fast_acc == bits(ned_from_reference_acceleration(decode(ACCEL, accel_data)))
+        assert fast_acc == bits(ned_from_reference_acceleration(deserialize_message(accel_data, AccelStamped)))
+
+
+def test_wrench5_as_read_equals_the_wrench_round_trip() -> None:
+    for k, state in enumerate(random_states(2000, 3)):
+        tau = state[0:5]
+        data = wrench_message_from_5(k, tau, serialized=True)
+        fast = bits(wrench5_as_read(tau))
+        assert fast == bits(wrench5_from_message(wrench_message_from_5(k, tau)))
+        assert fast == bits(wrench5_from_message(decode(WRENCH, data)))
+        assert fast == bits(wrench5_from_message(deserialize_message(data, WrenchStamped)))
+
+
+@pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf])
+@pytest.mark.parametrize("index", [0, 3, 4, 9])
+def test_as_read_rejects_what_the_readers_reject(bad: float, index: int) -> None:
+    state = [0.1 * (i + 1) for i in range(10)]
+    state[index] = bad
+    with pytest.raises(MessageRejected, match="non-finite"):
+        xauv_state_as_read(state)
+    with pytest.raises(MessageRejected, match="non-finite"):
+        reference_as_read(state[0:5], state[5:10])
+    with pytest.raises(MessageRejected, match="non-finite"):
+        reference_acceleration_as_read(state[5:10] if index >= 5 else state[0:5])
+    with pytest.raises(MessageRejected, match="non-finite"):
+        wrench5_as_read(state[5:10] if index >= 5 else state[0:5])
+    if index in (3, 4) and math.isinf(bad):
+        return   # the builder cannot make an attitude of an infinite angle (math.cos raises)
+    with pytest.raises(MessageRejected):
+        xauv_state_from_odometry(decode(ODOM, odometry_from_xauv_state(3, state, serialized=True)))
