@@ -262,7 +262,7 @@ class XAUVFTTSMC:
                     wdot -= k14 * err * prev_phi[j]
                 wj = W[j] + dt * wdot
                 W[j] = lim if wj > lim else (-lim if wj < -lim else wj)
-            dx_hat = sum(wj * pj for wj, pj in zip(W, phi))
+            dx_hat = sum([wj * pj for wj, pj in zip(W, phi)])
             thrust = x_nom - dx_hat
             sat_thrust = min(max(thrust, -self._max_thrust), self._max_thrust)
             self._prev_compensator_error = dx_hat - (sat_thrust - thrust)

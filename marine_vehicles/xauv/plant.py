@@ -117,6 +117,8 @@ class XAUVDisturbance:
 
     def segment(self, t: float) -> int:
         """Index of the segment that holds at time t (0 < t <= end_0 is segment 0, ...)."""
+        if len(self.segment_ends) == 1:
+            return 0
         for i, end in enumerate(self.segment_ends):
             if t <= end:
                 return i
@@ -139,6 +141,7 @@ class XAUVDisturbance:
 
     def accelerations(self, t: float, nu: Sequence[float]) -> tuple[float, ...]:
         """(D_u, D_v, D_w, D_q, D_r) at time t and velocity nu."""
+        sin, cos = math.sin, math.cos
         out = []
         for term in self._terms_per_segment[self.segment(t)]:
             if term is None:
@@ -147,8 +150,8 @@ class XAUVDisturbance:
             (gain, constant, sin_amplitude, sin_frequency, sin_phase, cos_amplitude, cos_frequency, cos_phase,
              square_amplitude, i) = term
             x = nu[i]
-            out.append(gain * (constant + sin_amplitude * math.sin(sin_frequency * t + sin_phase)
-                               + cos_amplitude * math.cos(cos_frequency * t + cos_phase) + square_amplitude * x * x))
+            out.append(gain * (constant + sin_amplitude * sin(sin_frequency * t + sin_phase)
+                               + cos_amplitude * cos(cos_frequency * t + cos_phase) + square_amplitude * x * x))
         return tuple(out)
 
     def forces(self, t: float, nu: Sequence[float]) -> tuple[float, ...]:
