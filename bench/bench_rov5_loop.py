@@ -4,8 +4,9 @@
     python bench/bench_rov5_loop.py --ab ef4ef2f [--pairs 6]
 
 Runs ``marine_tools.rov5_loop.run_loop`` ``--repeats`` times for ``--duration`` simulated seconds
-and prints the median over the runs of the mean wall microseconds per control step (the whole loop
-as a user runs it, recording included), and each stage's median from the chain's own per-stage
+and prints the median over the runs of the mean wall and CPU (process time, less sensitive to a
+loaded machine) microseconds per control step (the whole loop as a user runs it, recording
+included), and each stage's median from the chain's own per-stage
 count (``LoopResult.step_ns``: reference, observer, controller, the plant's integration).
 ``--ab REV`` measures git revision REV's code and this tree in interleaved pairs (:mod:`loop_bench`);
 only APIs that exist in both are used (``load_scenario``, ``run_loop``, ``LoopResult``).
@@ -23,22 +24,23 @@ from loop_bench import add_arguments, compare, report
 
 
 def measure(scenario: str, duration: float, repeats: int) -> dict[str, float]:
-    """Figures: median over ``repeats`` runs of the us per step, sim/wall, per-stage medians."""
+    """Figures: median over ``repeats`` runs of the wall and CPU us per step; per-stage medians."""
     from marine_tools.rov5_loop import load_scenario, run_loop
 
     loaded = load_scenario(scenario)
-    per_step = []
+    per_step, cpu_per_step = [], []
     stage_ns: dict[str, list[int]] = {}
     for _ in range(repeats):
-        t0 = time.perf_counter_ns()
+        t0, c0 = time.perf_counter_ns(), time.process_time_ns()
         result = run_loop(loaded, duration=duration)
         per_step.append((time.perf_counter_ns() - t0) / len(result.t))
+        cpu_per_step.append((time.process_time_ns() - c0) / len(result.t))
         for stage, values in result.step_ns.items():
             stage_ns.setdefault(stage, []).extend(int(v) for v in values)
-    median = statistics.median(per_step)
-    figures = {"us_per_step_median": median * 1e-3, "sim_over_wall": 1e9 * duration / (median * len(result.t))}
-    for stage, values in stage_ns.items():
-        figures[f"stage_us_median_{stage}"] = statistics.median(values) * 1e-3
+    figures = {"us_per_step_median": statistics.median(per_step) * 1e-3,
+               "cpu_us_per_step_median": statistics.median(cpu_per_step) * 1e-3}
+    for stage, samples in stage_ns.items():
+        figures[f"stage_us_median_{stage}"] = statistics.median(samples) * 1e-3
     return figures
 
 

@@ -3,12 +3,13 @@
     python bench/bench_xauv_loop.py [scenario] [--duration 60] [--json]
     python bench/bench_xauv_loop.py --ab ef4ef2f [--pairs 6] [--duration 30]
 
-Prints the median and mean microseconds per control step for the whole loop and, from the chain's
-own per-stage count (:class:`marine_tools.chain.StageTimes`), for each stage (guidance with the
-reference sample, observers, the law, allocation, the plant's integration), and the sim-time /
-wall-time ratio.  ``--ab REV`` measures git revision REV's code and this tree in interleaved pairs
-(:mod:`loop_bench`); only APIs that exist in both are used (``XAUVLoop.from_file``,
-``XAUVLoop.step``, ``StageTimes``).  The machine's load matters: compare only within one run.
+Prints the median and mean wall microseconds and the mean CPU microseconds (process time, less
+sensitive to a loaded machine) per control step for the whole loop and, from the chain's own
+per-stage count (:class:`marine_tools.chain.StageTimes`), the median of each stage (guidance with
+the reference sample, observers, the law, allocation, the plant's integration).  ``--ab REV``
+measures git revision REV's code and this tree in interleaved pairs (:mod:`loop_bench`); only
+APIs that exist in both are used (``XAUVLoop.from_file``, ``XAUVLoop.step``, ``StageTimes``).
+The machine's load matters: compare only within one run.
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ from loop_bench import add_arguments, compare, report
 
 
 def measure(scenario: str, duration: float) -> dict[str, float]:
-    """Figures of one measurement: whole-loop median/mean us per step, sim/wall, per-stage medians."""
+    """Figures of one measurement: whole-loop median/mean wall and mean CPU us per step, per-stage medians."""
     from marine_tools.chain import StageTimes
     from marine_tools.xauv_loop import XAUVLoop
 
@@ -31,15 +32,15 @@ def measure(scenario: str, duration: float) -> dict[str, float]:
     steps = int(round(duration / (loop.plant.config.control_period_ns * 1e-9)))
     clock = time.perf_counter_ns
     per_step = []
-    wall = clock()
+    cpu = time.process_time_ns()
     for _ in range(steps):
         t0 = clock()
         loop.step(record=False)
         per_step.append(clock() - t0)
-    wall = clock() - wall
+    cpu = time.process_time_ns() - cpu
     figures = {"us_per_step_median": statistics.median(per_step) * 1e-3,
                "us_per_step_mean": statistics.fmean(per_step) * 1e-3,
-               "sim_over_wall": duration / (wall * 1e-9)}
+               "cpu_us_per_step": cpu / steps * 1e-3}
     times = StageTimes()
     loop = XAUVLoop.from_file(scenario, times=times)
     for _ in range(steps):

@@ -289,6 +289,8 @@ class XAUVPlant(SimClock):
         self.params = XAUVPlantParams(self.model, config.disturbance, self.current)
         self._fins_limits = config.description.fins
         self._max_thrust = config.description.max_thrust
+        self._period = config.control_period_ns * 1e-9          # s
+        self._substep = self._period / config.substeps           # s, the RK4 step
         self.state: tuple[float, ...] = config.initial_state
         self.fins: tuple[float, ...] = config.initial_fins
         self.thrust: float = 0.0
@@ -308,15 +310,13 @@ class XAUVPlant(SimClock):
         fin_commands = finite_vector("fin commands", fin_commands, 4)
         thrust_command = finite_scalar("thrust command", thrust_command)
         limits = self._fins_limits
-        max_angle = limits.max_angle
-        targets = [min(max(c, -max_angle), max_angle) for c in fin_commands]
+        max_angle, max_thrust = limits.max_angle, self._max_thrust
         start = self.fins
-        held = HeldCommand(
-            start_time=self.time, fins_start=start, fin_deltas=tuple([t - s for t, s in zip(targets, start)]),
-            max_rate=limits.max_rate, thrust=min(max(thrust_command, -self._max_thrust), self._max_thrust))
-        period = self.config.control_period_ns * 1e-9
+        held = HeldCommand(self.time, start,   # start time, fins then, clipped commands minus them, rate, thrust
+                           tuple([min(max(c, -max_angle), max_angle) - s for c, s in zip(fin_commands, start)]),
+                           limits.max_rate, min(max(thrust_command, -max_thrust), max_thrust))
         self.state = rk4_integrate(derivative, 0.0, self.state, held, self.params,
-                                   step=period / self.config.substeps, steps=self.config.substeps)
-        self.fins = tuple(held.fins_at(period))
+                                   step=self._substep, steps=self.config.substeps)
+        self.fins = tuple(held.fins_at(self._period))
         self.thrust = held.thrust
         self.advance()
