@@ -205,6 +205,8 @@ class GuidanceOutput(NamedTuple):
 
 
 def _check_finite(values: Sequence[float], what: str) -> None:
+    if all(map(math.isfinite, values)):
+        return   # the common case, checked in one C loop
     for v in values:
         if not math.isfinite(v):
             msg = f"{what} contains a non-finite value ({v})"

@@ -67,7 +67,7 @@ class XAUVModel:
     def fin_moment_matrix(self, u: float) -> tuple[tuple[float, ...], tuple[float, ...]]:
         """Rows (tau_q, tau_r) of eq. (10) at surge ``u``: the allocator's 2x4 matrix B(u)."""
         u2 = u * u
-        return (tuple(u2 * c for c in self._fin_rows[2]), tuple(u2 * c for c in self._fin_rows[3]))
+        return (tuple([u2 * c for c in self._fin_rows[2]]), tuple([u2 * c for c in self._fin_rows[3]]))
 
     @staticmethod
     def kinematics(eta: State, nu: State) -> tuple[float, float, float, float, float]:
