@@ -21,12 +21,13 @@ from sensor_msgs.msg import JointState
 from marine_msgs_py import cdr
 from marine_msgs_py.conversions import joint_state_from_values, joint_values_from_message
 from marine_msgs_py.errors import MessageRejected
+from marine_msgs_py.mathutils import finite_vector
 from marine_msgs_py.uvms_topics import UVMS_ACTUATORS, UVMS_COORDINATES
 
 __all__ = [
     "Vector5", "actuator_efforts_from_message", "actuator_efforts_message", "coordinate_efforts_from_message",
     "coordinate_efforts_message", "coordinate_states_from_message", "coordinate_states_message", "odometry_message",
-    "reference_from_message", "reference_message", "surface_from_message", "surface_message",
+    "reference_from_message", "reference_message", "surface_from_message", "surface_message", "values_as_read",
 ]
 
 Vector5 = tuple[float, ...]
@@ -52,6 +53,13 @@ def _field(msg: JointState, field: str, names: tuple[str, ...], what: str) -> Ve
 def _empty_or_valid(msg: JointState, field: str, names: tuple[str, ...], what: str) -> None:
     if len(getattr(msg, field)):
         _field(msg, field, names, what)
+
+
+def values_as_read(values: Values, what: str) -> Vector5:
+    """What a reader here returns for one field of a message built from ``values``, without the message
+    (the in-process chain's path): the five floats exactly (a JointState field is float64), MessageRejected
+    on a NaN/Inf or a wrong size, as the reader would."""
+    return finite_vector(what, _floats(values), 5)
 
 
 def coordinate_states_message(stamp_ns: int, position: Values, velocity: Values, *,

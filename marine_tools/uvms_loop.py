@@ -1,8 +1,9 @@
 """In-process closed loop of seed 003: reference + law + allocator + plant, on the one chain.
 
 The nodes' cores run on :mod:`marine_tools.chain` (stages below), in the order of a lock-step ROS run
-(SPEC 4), every hop through the message conversions the nodes use
-(:mod:`marine_msgs_py.uvms_messages`), so the lock-step run of a scenario equals this loop bit for
+(SPEC 4); every hop carries what the nodes' readers return for the message
+(:func:`marine_msgs_py.uvms_messages.values_as_read`: a JointState field is float64, so the values
+exactly, with the readers' NaN/Inf rejection), so the lock-step run of a scenario equals this loop bit for
 bit (``tests/test_uvms_lockstep.py``): per control step k the plant's state at t_k goes out as
 ``joint_states``, the reference sample at t_k as ``joint_reference``, the law's generalized force as
 ``generalized_force/command`` (and its surfaces as ``controller/surface``), the allocator's efforts
@@ -35,18 +36,7 @@ from guidance_node.uvms_reference import UVMSReference, UVMSReferenceConfig
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, unknown_parameters
 from marine_msgs_py.topics import ACTUATORS_COMMAND, JOINT_REFERENCE, JOINT_STATES
-from marine_msgs_py.uvms_messages import (
-    actuator_efforts_from_message,
-    actuator_efforts_message,
-    coordinate_efforts_from_message,
-    coordinate_efforts_message,
-    coordinate_states_from_message,
-    coordinate_states_message,
-    reference_from_message,
-    reference_message,
-    surface_from_message,
-    surface_message,
-)
+from marine_msgs_py.uvms_messages import values_as_read
 from marine_msgs_py.uvms_topics import GENERALIZED_FORCE, SURFACE, UNALLOCATED
 from marine_tools import scenario as scenario_file
 from marine_tools.chain import Bus, Chain, ClockedPlantStage
@@ -151,10 +141,11 @@ class PlantStage(ClockedPlantStage[UVMSPlant]):
 
     def publish(self, bus: Bus) -> None:
         x = self.plant.state
-        bus[JOINT_STATES] = coordinate_states_message(self.plant.time_ns, x[0:5], x[5:10])
+        bus[JOINT_STATES] = (values_as_read(x[0:5], "joint state position"),
+                             values_as_read(x[5:10], "joint state velocity"))
 
     def apply(self, bus: Bus) -> None:
-        self.plant.step(actuator_efforts_from_message(bus[ACTUATORS_COMMAND]))
+        self.plant.step(bus[ACTUATORS_COMMAND])
 
 
 class ReferenceStage:
@@ -169,9 +160,10 @@ class ReferenceStage:
         self.reference = reference
 
     def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
-        coordinate_states_from_message(bus[JOINT_STATES])
         ref = self.reference.step(stamp_ns)
-        bus[JOINT_REFERENCE] = reference_message(stamp_ns, ref.position, ref.velocity, ref.acceleration)
+        bus[JOINT_REFERENCE] = (values_as_read(ref.position, "joint reference position"),
+                                values_as_read(ref.velocity, "joint reference velocity"),
+                                values_as_read(ref.acceleration, "joint reference acceleration"))
 
 
 class ControllerStage:
@@ -186,12 +178,12 @@ class ControllerStage:
         self.law = law
 
     def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
-        q, qdot = coordinate_states_from_message(bus[JOINT_STATES])
-        q_d, qdot_d, qddot_d = reference_from_message(bus[JOINT_REFERENCE])
+        q, qdot = bus[JOINT_STATES]
+        q_d, qdot_d, qddot_d = bus[JOINT_REFERENCE]
         out = self.law.step(stamp_ns, position=q, velocity=qdot, reference_position=q_d, reference_velocity=qdot_d,
                             reference_acceleration=qddot_d)
-        bus[GENERALIZED_FORCE] = coordinate_efforts_message(stamp_ns, out.tau)
-        bus[SURFACE] = surface_message(stamp_ns, out.surface)
+        bus[GENERALIZED_FORCE] = values_as_read(out.tau, "generalized force")
+        bus[SURFACE] = values_as_read(out.surface, "sliding surface")
 
 
 class AllocatorStage:
@@ -206,10 +198,10 @@ class AllocatorStage:
         self.allocator = allocator
 
     def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
-        q, _ = coordinate_states_from_message(bus[JOINT_STATES])
-        result = self.allocator.allocate(theta0=q[2], tau=coordinate_efforts_from_message(bus[GENERALIZED_FORCE]))
-        bus[ACTUATORS_COMMAND] = actuator_efforts_message(stamp_ns, result.efforts)
-        bus[UNALLOCATED] = coordinate_efforts_message(stamp_ns, result.unallocated)
+        q, _ = bus[JOINT_STATES]
+        result = self.allocator.allocate(theta0=q[2], tau=bus[GENERALIZED_FORCE])
+        bus[ACTUATORS_COMMAND] = values_as_read(result.efforts, "actuator command")
+        bus[UNALLOCATED] = values_as_read(result.unallocated, "generalized force")
 
 
 def _check_consistent(s: UVMSScenario, plant: UVMSPlantConfig) -> None:
@@ -257,7 +249,7 @@ def run_loop(scenario: UVMSScenario, *, duration: float | None = None, record: b
             diverged = True
             break
         bus = chain.compute()
-        q_d = np.array(reference_from_message(bus[JOINT_REFERENCE])[0])
+        q_d = np.array(bus[JOINT_REFERENCE][0])
         e = q_d - x[0:5]
         if not np.max(np.abs(e)) <= bound:
             diverged = True
@@ -267,10 +259,10 @@ def run_loop(scenario: UVMSScenario, *, duration: float | None = None, record: b
             rec["position"][k] = x[0:5]
             rec["velocity"][k] = x[5:10]
             rec["reference"][k] = q_d
-            rec["demand"][k] = coordinate_efforts_from_message(bus[GENERALIZED_FORCE])
-            rec["efforts"][k] = actuator_efforts_from_message(bus[ACTUATORS_COMMAND])
-            rec["unallocated"][k] = coordinate_efforts_from_message(bus[UNALLOCATED])
-            rec["surface"][k] = surface_from_message(bus[SURFACE])
+            rec["demand"][k] = bus[GENERALIZED_FORCE]
+            rec["efforts"][k] = bus[ACTUATORS_COMMAND]
+            rec["unallocated"][k] = bus[UNALLOCATED]
+            rec["surface"][k] = bus[SURFACE]
         else:
             t[0] = plant.time_ns * 1e-9
         if plant.finished or k == n - 1:
