@@ -1,18 +1,23 @@
 """Seed 001 timing figures: microseconds per control step of each law, of the guidance and of the
 plant, in process; optionally ms per step of a lock-step ROS run (four processes over DDS).
 
-    PYTHONPATH=. python bench/bench_target5.py [--duration 10] [--lockstep 5]
+    PYTHONPATH=. python bench/bench_target5.py [--duration 10] [--lockstep 5] [--json]
+    PYTHONPATH=. python bench/bench_target5.py --ab ef4ef2f [--pairs 3] [--duration 10] [--lockstep 5]
 
 The in-process figures come from ``marine_tools.target5_loop`` (``LoopResult.step_ns``: wall time of
 the law's ``step`` alone, of the target monitor + guidance core, and of one plant control period =
 two RK4 substeps of 0.005 s).  The VM's speed drifts (SPEC 10): compare figures of one run.
+``--json`` prints the figures as one JSON object on the last line (what ``bench/ab.py`` reads);
+``--ab REV`` measures this tree against git revision REV's, interleaved in pairs (``bench/ab.py``).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import re
+import sys
 import tempfile
 import timeit
 from pathlib import Path
@@ -26,52 +31,85 @@ SCENARIOS = {"pntsmc": "target_tracking", "ptsmc": "target_tracking_ptsmc", "tsm
 GOAL_US = 100.0
 
 
-def machine_reference() -> float:
+def machine_reference(*, quiet: bool = False) -> float:
     """us of ``a * 2.0 + a`` on 5 numpy floats (SPEC 10 quotes 2.44 us on a slow day): divides out the VM's drift."""
     a = np.ones(5)
     best = min(timeit.repeat(lambda: a * 2.0 + a, number=20000, repeat=5)) / 20000 * 1e6
-    print(f"machine reference: numpy a * 2.0 + a on 5 floats {best:.2f} us")
+    if not quiet:
+        print(f"machine reference: numpy a * 2.0 + a on 5 floats {best:.2f} us")
     return best
 
 
-def in_process(duration: float) -> None:
-    """Median and 90th percentile per step of each core, per method."""
-    print(f"in process, {duration:g} s of sim time per method (us per step: median / p90)")
+def in_process(duration: float, *, quiet: bool = False) -> dict[str, float]:
+    """Median and 90th percentile per step of each core, per method (us)."""
+    if not quiet:
+        print(f"in process, {duration:g} s of sim time per method (us per step: median / p90)")
+    figures: dict[str, float] = {}
     for method, name in SCENARIOS.items():
         result = run_loop(load_scenario(name), duration=duration)
-        figures = {k: (float(np.median(v)) / 1e3, float(np.percentile(v, 90)) / 1e3) for k, v in result.step_ns.items()}
-        law = figures["controller"][0]
-        verdict = "meets" if law < GOAL_US else "misses"
-        print(f"  {method:7s} law {figures['controller'][0]:7.1f} / {figures['controller'][1]:7.1f}  "
-              f"guidance {figures['guidance'][0]:7.1f} / {figures['guidance'][1]:7.1f}  "
-              f"plant {figures['plant'][0]:7.1f} / {figures['plant'][1]:7.1f}   "
-              f"({verdict} the {GOAL_US:g} us law goal)")
+        for core in ("controller", "guidance", "plant"):
+            values = result.step_ns[core]
+            figures[f"{method}.{core}_us_median"] = float(np.median(values)) / 1e3
+            figures[f"{method}.{core}_us_p90"] = float(np.percentile(values, 90)) / 1e3
+        if not quiet:
+            law = figures[f"{method}.controller_us_median"]
+            verdict = "meets" if law < GOAL_US else "misses"
+            print(f"  {method:7s} " + "  ".join(
+                f"{label} {figures[f'{method}.{core}_us_median']:7.1f} / {figures[f'{method}.{core}_us_p90']:7.1f}"
+                for label, core in (("law", "controller"), ("guidance", "guidance"), ("plant", "plant")))
+                + f"   ({verdict} the {GOAL_US:g} us law goal)")
+    return figures
 
 
-def lockstep(duration: float) -> None:
+def lockstep(duration: float, *, quiet: bool = False) -> dict[str, float]:
     """ms per step of a lock-step run of each scenario (plant log line, start-up excluded)."""
-    print(f"lock-step over DDS, {duration:g} s of sim time, no recorder (plant's own figure from step 0)")
+    if not quiet:
+        print(f"lock-step over DDS, {duration:g} s of sim time, no recorder (plant's own figure from step 0)")
+    domain = int(os.environ.get("ROS_DOMAIN_ID", str(1 + os.getpid() % 100)))
+    figures: dict[str, float] = {}
     for method, name in SCENARIOS.items():
         with tempfile.TemporaryDirectory() as tmp:
             logs = Path(tmp) / "logs"
-            result = run_scenario(name, overrides={"plant": {"duration": duration}}, domain_id=1 + os.getpid() % 100,
+            result = run_scenario(name, overrides={"plant": {"duration": duration}}, domain_id=domain,
                                   log_dir=logs, progress=False)
             text = (logs / "plant_sim_node__target5_plant.log").read_text(errors="replace")
         found = re.search(r"([0-9.]+) ms per step", text)
-        figure = f"{float(found.group(1)):.2f} ms/step" if found else "no timing line"
-        print(f"  {method:7s} {figure}  (exit {result.returncode}, wall {result.wall_time:.1f} s with start-up)")
+        if found:
+            figures[f"{method}.lockstep_ms_per_step"] = float(found.group(1))
+        if not quiet:
+            figure = f"{float(found.group(1)):.2f} ms/step" if found else "no timing line"
+            print(f"  {method:7s} {figure}  (exit {result.returncode}, wall {result.wall_time:.1f} s with start-up)")
+    return figures
+
+
+def a_b(baseline: str, pairs: int, passed: list[str]) -> None:
+    """This tree against ``baseline``'s, ``pairs`` interleaved runs of this script (``bench/ab.py``)."""
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from ab import interleaved, print_pairs
+
+    results = interleaved(Path(__file__), passed, baseline=baseline, pairs=pairs)
+    print_pairs("seed 001 per-step figures (us in process, ms lock-step)", results, baseline)
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--duration", type=float, default=10.0, help="in-process sim seconds per method")
     parser.add_argument("--lockstep", type=float, default=0.0, help="also run lock-step for this many sim seconds")
+    parser.add_argument("--json", action="store_true", help="print the figures as one JSON object (last line)")
+    parser.add_argument("--ab", metavar="REV", default="", help="A/B against git revision REV (bench/ab.py)")
+    parser.add_argument("--pairs", type=int, default=3, help="with --ab: interleaved pairs of runs")
     args = parser.parse_args()
-    reference = machine_reference()
-    in_process(args.duration)
-    print(f"(divide by {reference:.2f} / 2.44 = {reference / 2.44:.2f} for SPEC 10's slow-day machine)")
+    if args.ab:
+        a_b(args.ab, args.pairs, ["--duration", str(args.duration), "--lockstep", str(args.lockstep)])
+        return
+    reference = machine_reference(quiet=args.json)
+    figures = {"machine_reference_us": reference, **in_process(args.duration, quiet=args.json)}
+    if not args.json:
+        print(f"(divide by {reference:.2f} / 2.44 = {reference / 2.44:.2f} for SPEC 10's slow-day machine)")
     if args.lockstep > 0.0:
-        lockstep(args.lockstep)
+        figures.update(lockstep(args.lockstep, quiet=args.json))
+    if args.json:
+        print(json.dumps(figures))
 
 
 if __name__ == "__main__":

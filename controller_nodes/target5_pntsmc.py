@@ -114,7 +114,10 @@ class RBFNetwork:
 
 
 class _Activations:
-    """h(x) with the constants of |x - l 1|^2 = sum x^2 - 2 l sum x + 5 l^2 computed once."""
+    """h(x) with the constants of |x - l 1|^2 = sum x^2 - 2 l sum x + 5 l^2 computed once.
+
+    ``into`` writes h into a caller's (4, neurons) buffer: five in-place array operations, no allocation.
+    """
 
     def __init__(self, rbf: RBFNetwork) -> None:
         lv = rbf.levels
@@ -122,14 +125,18 @@ class _Activations:
         self._five_l2 = 5.0 * lv * lv
         self._scale = (-0.5 / np.square(np.asarray(rbf.width)))[:, None]
 
-    def __call__(self, nu: Sequence[float]) -> np.ndarray:
+    def into(self, nu: Sequence[float], out: np.ndarray) -> np.ndarray:
+        """h(nu) written into ``out`` (returned)."""
         s1 = nu[0] * nu[0] + nu[1] * nu[1] + nu[2] * nu[2] + nu[3] * nu[3] + nu[4] * nu[4]
         s2 = nu[0] + nu[1] + nu[2] + nu[3] + nu[4]
-        d2 = self._minus_2l * s2
-        d2 += self._five_l2
-        d2 += s1
-        d2 *= self._scale
-        return np.exp(d2, out=d2)
+        np.multiply(self._minus_2l, s2, out=out)
+        out += self._five_l2
+        out += s1
+        out *= self._scale
+        return np.exp(out, out=out)
+
+    def __call__(self, nu: Sequence[float]) -> np.ndarray:
+        return self.into(nu, np.empty_like(self._minus_2l))
 
 
 @dataclass(frozen=True)
@@ -224,21 +231,52 @@ def channel_gains(*, theta: float, q: float, los: Sequence[float], los_rate: Seq
     return g, g_dot
 
 
+#: Sizes of ``step``'s vector inputs, in its keyword order.
+_INPUT_SIZES = (5, 5, 7, 7, 4, 4, 4, 4)
+_INPUT_NAMES = ("eta", "nu", "LOS errors", "LOS error rates", "eps", "eps_dot", "zeta", "zeta_dot")
+
+
+def _plain_finite(vectors: tuple[Sequence[float], ...]) -> bool:
+    """True if every vector has its size and holds only finite Python floats (the common case, checked in
+    one pass; anything else goes through :func:`finite_vector`, which names what is wrong)."""
+    try:
+        if tuple(map(len, vectors)) != _INPUT_SIZES:
+            return False
+    except TypeError:
+        return False
+    flat = [v for vector in vectors for v in vector]
+    return set(map(type, flat)) == {float} and all(map(math.isfinite, flat))
+
+
 class Target5Law:
-    """One seed 001 law (the config's ``METHOD``); ``step`` per stamp, state = the RBF weights."""
+    """One seed 001 law (the config's ``METHOD``); ``step`` per stamp, state = the RBF weights.
+
+    Per-step cost (issue 14: under 100 us): the channel constants are precomputed, the inputs are checked
+    in one pass, and the RBF network works in preallocated (4, neurons) arrays updated in place (h, the
+    weights and one scratch array), with the same floating-point operations in the same order as the
+    plain formulas in the module docstring.
+    """
 
     def __init__(self, config: Target5LawConfig) -> None:
         self.config = config
         self.model = config.model
-        rbf = config.rbf
-        self.weights = None if rbf is None else np.zeros_like(rbf.levels)
-        self._weight_rate = None if rbf is None else np.zeros_like(rbf.levels)
-        self._activations = None if rbf is None else _Activations(rbf)
-        self._minus_inv_gamma = None if rbf is None else -1.0 / np.asarray(rbf.gamma)
         self._stamps = StampOrder("controller")
         exps = [p / q for p, q in zip(config.p, config.q)]
         self._power = tuple(exps)                                       # p/q
         self._reach_gain = tuple(k / r for k, r in zip(config.k, exps))   # k q / p
+        # per channel: velocity index, p/q, 2 - p/q, p/q - 1, k, (p/q) / k, C, kappa, -1/gamma
+        rbf = config.rbf
+        minus_inv_gamma = (0.0,) * 4 if rbf is None else tuple(-1.0 / g for g in rbf.gamma)
+        self._channels = tuple(
+            (VELOCITY_OF_CHANNEL[j], r, 2.0 - r, r - 1.0, config.k[j], r / config.k[j], self._reach_gain[j],
+             config.c[j], config.kappa[j], minus_inv_gamma[j])
+            for j, r in enumerate(exps))
+        self._activations = None if rbf is None else _Activations(rbf)
+        self.weights = None if rbf is None else np.zeros_like(rbf.levels)
+        self._h = None if rbf is None else np.zeros_like(rbf.levels)          # h(x) of the last step
+        self._scratch = None if rbf is None else np.zeros_like(rbf.levels)
+        self._rate_coefficient = np.zeros((4, 1))     # W_dot_k = coefficient_k h(x) of the last step, eq. (43)
+        self._rate_pending = False
 
     def step(self, stamp_ns: int, *, eta: Sequence[float], nu: Sequence[float], los: Sequence[float],
              los_rate: Sequence[float], eps: Sequence[float], eps_dot: Sequence[float], zeta: Sequence[float],
@@ -246,47 +284,51 @@ class Target5Law:
         """The command at ``stamp_ns``; MessageRejected (state unchanged) on NaN/Inf, sizes, stale stamps
         or errors of the wrong kind for the method (raw for TSMC, transformed otherwise)."""
         dt = self._stamps.check(stamp_ns)
-        eta, nu = finite_vector("eta", eta, 5), finite_vector("nu", nu, 5)
-        los, los_rate = finite_vector("LOS errors", los, 7), finite_vector("LOS error rates", los_rate, 7)
-        eps, eps_dot = finite_vector("eps", eps, 4), finite_vector("eps_dot", eps_dot, 4)
-        zeta, zeta_dot = finite_vector("zeta", zeta, 4), finite_vector("zeta_dot", zeta_dot, 4)
+        vectors = (eta, nu, los, los_rate, eps, eps_dot, zeta, zeta_dot)
+        if not _plain_finite(vectors):
+            eta, nu, los, los_rate, eps, eps_dot, zeta, zeta_dot = (
+                finite_vector(name, v, n) for name, v, n in zip(_INPUT_NAMES, vectors, _INPUT_SIZES))
         cfg = self.config
-        raw = all(z == 1.0 for z in zeta) and all(z == 0.0 for z in zeta_dot)
+        raw = (zeta[0] == 1.0 and zeta[1] == 1.0 and zeta[2] == 1.0 and zeta[3] == 1.0 and zeta_dot[0] == 0.0
+               and zeta_dot[1] == 0.0 and zeta_dot[2] == 0.0 and zeta_dot[3] == 0.0)
         if raw != cfg.RAW_ERRORS:
             want = "raw errors (guidance error_transform: none)" if cfg.RAW_ERRORS else "prescribed-performance errors"
             msg = f"method '{cfg.METHOD}' needs {want}; the guidance sent the other kind"
             raise MessageRejected(msg)
-        if self.weights is not None and self._weight_rate is not None and dt is not None:
-            self.weights = self.weights + dt * self._weight_rate     # explicit Euler step of eq. (43)
+        h = self._h
+        if h is not None:
+            weights, scratch = self.weights, self._scratch
+            assert weights is not None and scratch is not None and self._activations is not None
+            if self._rate_pending and dt is not None:      # explicit Euler step of eq. (43): W += dt W_dot
+                np.multiply(h, self._rate_coefficient, out=scratch)
+                scratch *= dt
+                weights += scratch
+            self._activations.into(nu, h)
+            np.multiply(weights, h, out=scratch)
+            estimate = tuple(scratch.sum(axis=1).tolist())
+        else:
+            estimate = (0.0, 0.0, 0.0, 0.0)
         g, g_dot = channel_gains(theta=eta[3], q=nu[3], los=los, los_rate=los_rate, zeta=zeta, zeta_dot=zeta_dot)
         f = self.model.drift(eta, nu)
         minv = self.model.inverse_inertia
-        if self._activations is not None:
-            h = self._activations(nu)
-            estimate = tuple((self.weights * h).sum(axis=1).tolist())
-        else:
-            estimate = (0.0, 0.0, 0.0, 0.0)
-        demand, surfaces, rate_factor = [], [], []
-        for j in range(4):
-            kk = VELOCITY_OF_CHANNEL[j]
-            r = self._power[j]
-            e, ed = eps[j], eps_dot[j]
-            s = e + sig(ed, r) / cfg.k[j]
+        demand, surfaces, coefficient = [0.0] * 4, [0.0] * 4, [0.0] * 4
+        for j, (kk, r, r_reach, r_rate, k, r_over_k, reach, c, kappa, minus_inv_gamma) in enumerate(self._channels):
+            ed = eps_dot[j]
+            s = eps[j] + sig(ed, r) / k
             gj = g[j] if abs(g[j]) >= _GAIN_FLOOR else math.copysign(_GAIN_FLOOR, g[j])
             gg = gj * minv[kk]
-            inner = (self._reach_gain[j] * sig(ed, 2.0 - r) + cfg.c[j] * s + cfg.kappa[j] * sign(s)
-                     + g_dot[j] * nu[kk] + gj * f[kk])
-            demand.append(-inner / gg + estimate[j])
-            surfaces.append(s)
-            rate_factor.append(r / cfg.k[j] * abs(ed) ** (r - 1.0) * gg * s)
+            inner = (reach * sig(ed, r_reach) + c * s + kappa * sign(s) + g_dot[j] * nu[kk] + gj * f[kk])
+            demand[j] = -inner / gg + estimate[j]
+            surfaces[j] = s
+            coefficient[j] = minus_inv_gamma * (r_over_k * abs(ed) ** r_rate * gg * s)
         lim = cfg.max_wrench
         tu, tq, tr, tw = (min(max(x, -lim), lim) for x in demand)
         wrench = (tu, tw, tq, tr)
-        if self._activations is not None and self._minus_inv_gamma is not None:
-            self._weight_rate = (self._minus_inv_gamma * rate_factor)[:, None] * h
+        if h is not None:
+            self._rate_coefficient[:, 0] = coefficient
+            self._rate_pending = True
         self._stamps.accept(stamp_ns)
-        return Target5ControlOutput(
-            stamp_ns=stamp_ns, wrench=wrench, demand=(demand[0], demand[3], demand[1], demand[2]),
-            surfaces=(surfaces[0], surfaces[1], surfaces[2], surfaces[3]),
-            estimate=estimate, saturated=wrench != (demand[0], demand[3], demand[1], demand[2]),
-        )
+        ordered = (demand[0], demand[3], demand[1], demand[2])
+        return Target5ControlOutput(stamp_ns=stamp_ns, wrench=wrench, demand=ordered,
+                                    surfaces=(surfaces[0], surfaces[1], surfaces[2], surfaces[3]),
+                                    estimate=estimate, saturated=wrench != ordered)
