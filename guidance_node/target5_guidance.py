@@ -13,6 +13,8 @@ error transformation (eq. (16)-(28)).
 * :class:`Target5Guidance`: one step per odom stamp, the errors, funnel bounds and transformed
   errors eps_j, eps_dot_j, zeta_j, zeta_dot_j the controller needs.  ``error_transform: none``
   gives TSMC's raw errors (eps = delta - delta~, beta, alpha, Z_e; zeta = 1, eta_dot = 0).
+  :meth:`Target5Guidance.without_target`: the output of a step with no target ever accepted (zero
+  errors, the funnel bounds, eps = 0, zeta = 1), which the node sends with the zero-thrust status.
 
 An error outside its funnel (possible with TSMC, or after a disturbance the law cannot reject)
 has no transformed value: it is clipped to just inside the funnel, flagged in ``violations`` and
@@ -299,4 +301,19 @@ class Target5Guidance:
             lower_rate=tuple(b[2] for b in bounds), upper_rate=tuple(b[3] for b in bounds),
             eps=tuple(eps), eps_dot=tuple(eps_dot), zeta=tuple(zeta), zeta_dot=tuple(zeta_dot),
             violations=violations,
+        )
+
+    def without_target(self, stamp_ns: int) -> GuidanceOutput:
+        """The step of ``stamp_ns`` when no target sample was ever accepted: nothing to track, so zero
+        errors and rates, eps = 0, zeta = 1, zeta_dot = 0 beside the funnel bounds at t (no violation
+        counted); the node sends it with the zero-thrust status, on which the controller outputs zero."""
+        stamp_ns = stamp_ns_of(stamp_ns)
+        t = stamp_ns * 1e-9
+        bounds = [ch.bounds(t) for ch in self.config.channels]
+        zero4 = (0.0,) * 4
+        return GuidanceOutput(
+            stamp_ns=stamp_ns, los=LosErrors(*(0.0,) * 12),
+            lower=tuple(b[0] for b in bounds), upper=tuple(b[1] for b in bounds),
+            lower_rate=tuple(b[2] for b in bounds), upper_rate=tuple(b[3] for b in bounds),
+            eps=zero4, eps_dot=zero4, zeta=(1.0,) * 4, zeta_dot=zero4, violations=(False,) * 4,
         )
