@@ -203,8 +203,12 @@ class Target5GuidanceNode(SynchronizedNode):
         if status != self.last_status:
             text = (f"target status {status} ({_STATUS_TEXT[status]}; 0 tracking, 1 holding station, "
                     f"2 zero thrust) at {stamp_ns} ns")
-            log = self.get_logger()
-            {TARGET_TRACKING: log.info, TARGET_HOLD: log.warning, TARGET_ZERO_THRUST: log.error}[status](text)
+            if status == TARGET_ZERO_THRUST:      # one call site per severity (rclpy's logger requires it)
+                self.get_logger().error(text)
+            elif status == TARGET_HOLD:
+                self.get_logger().warning(text)
+            else:
+                self.get_logger().info(text)
         self.target_late, self.last_status = late, status
         if changed and not (was_nominal and not late and status == TARGET_TRACKING):
             self.health.flags["target_status"] = str(status)

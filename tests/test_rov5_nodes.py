@@ -8,8 +8,6 @@ the order a lock-step run delivers them) and must reproduce the in-process loop 
 from __future__ import annotations
 
 import math
-from collections import deque
-from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -17,6 +15,7 @@ import pytest
 
 rclpy = pytest.importorskip("rclpy")
 
+from node_bus import Bus, capture, overrides  # noqa: E402
 from rclpy.context import Context  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 
@@ -34,7 +33,6 @@ from marine_msgs_py.conversions import (  # noqa: E402
     reference_messages_from_ned,
 )
 from marine_msgs_py.errors import ParameterError  # noqa: E402
-from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5  # noqa: E402
 from marine_tools.rov5_loop import load_scenario, run_loop, uses_observer  # noqa: E402
 from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig  # noqa: E402
@@ -44,44 +42,6 @@ pytestmark = pytest.mark.ros
 
 STATE = (0.1, 1.2, 1.4, 0.05, -0.1, 0.3, -0.1, 0.2, 0.01, -0.02)
 DT = 10_000_000
-
-
-def overrides(params: dict[str, Any]) -> list[Parameter]:
-    return [Parameter(k, value=list(v) if isinstance(v, (list, tuple)) else v) for k, v in params.items()]
-
-
-def capture(pub: Any) -> list[Any]:
-    sent: list[Any] = []
-    pub.publish = lambda msg: sent.append(published_message(pub, msg))
-    return sent
-
-
-class Bus:
-    """In-memory topics: every publish is queued and delivered FIFO to the topic's callbacks."""
-
-    def __init__(self) -> None:
-        self.queue: deque[tuple[str, Any]] = deque()
-        self.subscribers: dict[str, list[Callable[[Any], None]]] = {}
-        self.log: dict[str, list[Any]] = {}
-
-    def attach(self, pub: Any, topic: str) -> None:
-        def publish(msg: Any) -> None:
-            msg = published_message(pub, msg)
-            self.queue.append((topic, msg))
-            self.log.setdefault(topic, []).append(msg)
-        pub.publish = publish
-
-    def subscribe(self, topic: str, callback: Callable[[Any], None]) -> None:
-        self.subscribers.setdefault(topic, []).append(callback)
-
-    def pump(self, limit: int = 1_000_000) -> None:
-        n = 0
-        while self.queue:
-            topic, msg = self.queue.popleft()
-            for cb in self.subscribers.get(topic, []):
-                cb(msg)
-            n += 1
-            assert n < limit
 
 
 def section(name: str, node: str) -> dict[str, Any]:

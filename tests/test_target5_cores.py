@@ -296,3 +296,23 @@ def test_every_law_has_the_target5_protocols_keyword_only_step():
     out = make_law("tsmc", {}).step(7, eta=x[:5], nu=x[5:], los=los, los_rate=rate, eps=(0.1,) * 4, eps_dot=(0.0,) * 4,
                                     zeta=(1.0,) * 4, zeta_dot=(0.0,) * 4)
     assert isinstance(out, Target5ControlOutput) and out.stamp_ns == 7
+
+
+def test_target_feed_takes_the_samples_of_each_step_and_goes_silent_on_expiry():
+    from guidance_node.target5_target_feed import TargetFeed
+
+    feed = TargetFeed(grace_s=0.5)
+    assert not feed.ready(0)
+    feed.add(0, "a")
+    assert feed.ready(0) and feed.take(0) == ["a"]
+    feed.add(15, "b")                                    # an outside tracker: stamps between the odom steps
+    feed.add(30, "c")                                    # ahead of the next step: kept for its own step
+    assert feed.ready(20) and feed.take(20) == ["b"] and feed.take(30) == ["c"]
+    with pytest.raises(MessageRejected, match="after its step"):
+        feed.add(30, "late")
+    assert not feed.ready(40) and feed.take(40) == [] and feed.late_steps == 1
+    feed.expire()
+    assert feed.silent and feed.ready(50)                # silent: steps no longer wait
+    with pytest.raises(MessageRejected, match="after its step"):
+        feed.add(40, "stale")                            # rejected, but the source is alive again
+    assert not feed.silent and not feed.ready(50)

@@ -9,8 +9,6 @@ that jumps or goes silent (hold station, then zero thrust), invalid gains at sta
 from __future__ import annotations
 
 import math
-from collections import deque
-from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -19,14 +17,13 @@ import pytest
 rclpy = pytest.importorskip("rclpy")
 
 from diagnostic_msgs.msg import DiagnosticStatus  # noqa: E402
-from rclpy.parameter import Parameter  # noqa: E402
+from node_bus import Bus, capture, overrides  # noqa: E402
 
 from controller_nodes.target5_controller_node import Target5ControllerNode  # noqa: E402
 from guidance_node.target5_guidance_node import Target5GuidanceNode  # noqa: E402
 from guidance_node.target5_target_node import Target5TargetNode  # noqa: E402
 from marine_msgs_py.conversions import ns_from_time, odometry_from_xauv_state, xauv_state_from_odometry  # noqa: E402
 from marine_msgs_py.errors import ParameterError  # noqa: E402
-from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.rov5_messages import wrench_message_from_5  # noqa: E402
 from marine_msgs_py.target5_messages import (  # noqa: E402
     target_odometry_from_ned,
@@ -43,52 +40,22 @@ pytestmark = pytest.mark.ros
 DT = 10_000_000
 
 
-def overrides(params: dict[str, Any]) -> list[Parameter]:
-    return [Parameter(k, value=list(v) if isinstance(v, (list, tuple)) else v) for k, v in params.items()]
-
-
 def section(name: str, node: str) -> dict[str, Any]:
     return {k: v for k, v in load_scenario(name).sections[node].items() if k != "use_sim_time"}
 
 
-def capture(pub: Any) -> list[Any]:
-    sent: list[Any] = []
-    pub.publish = lambda msg: sent.append(published_message(pub, msg))
-    return sent
-
-
-class Bus:
-    """In-memory topics: every publish is queued and delivered FIFO to the topic's callbacks."""
-
-    def __init__(self) -> None:
-        self.queue: deque[tuple[str, Any]] = deque()
-        self.subscribers: dict[str, list[Callable[[Any], None]]] = {}
-        self.log: dict[str, list[Any]] = {}
-
-    def attach(self, pub: Any, topic: str) -> None:
-        def publish(msg: Any) -> None:
-            msg = published_message(pub, msg)
-            self.queue.append((topic, msg))
-            self.log.setdefault(topic, []).append(msg)
-        pub.publish = publish
-
-    def subscribe(self, topic: str, callback: Callable[[Any], None]) -> None:
-        self.subscribers.setdefault(topic, []).append(callback)
-
-    def pump(self) -> None:
-        while self.queue:
-            topic, msg = self.queue.popleft()
-            for cb in self.subscribers.get(topic, []):
-                cb(msg)
-
-
-def wire(context: Any, scenario: str, duration: float) -> tuple[Bus, dict[str, Any]]:
+def wire(context: Any, scenario: str, duration: float, *, guidance: dict[str, Any] | None = None,
+         target_silent_from: int | None = None) -> tuple[Bus, dict[str, Any]]:
+    """The scenario's four nodes on one Bus; ``target_silent_from``: the target node stops answering
+    odom from that stamp on (as if killed)."""
     plant_params = section(scenario, "plant")
     plant_params["duration"] = duration
     nodes = {
         "plant": Target5PlantNode(context=context, parameter_overrides=overrides(plant_params)),
         "target": Target5TargetNode(context=context, parameter_overrides=overrides(section(scenario, "target"))),
-        "guidance": Target5GuidanceNode(context=context, parameter_overrides=overrides(section(scenario, "guidance"))),
+        "guidance": Target5GuidanceNode(context=context,
+                                        parameter_overrides=overrides({**section(scenario, "guidance"),
+                                                                       **(guidance or {})})),
         "controller": Target5ControllerNode(context=context,
                                             parameter_overrides=overrides(section(scenario, "controller"))),
     }
@@ -100,7 +67,10 @@ def wire(context: Any, scenario: str, duration: float) -> tuple[Bus, dict[str, A
                        (guidance._funnel_pub, "target_tracking/funnel"),
                        (guidance._transformed_pub, "target_tracking/transformed"), (controller._pub, "wrench/command")):
         bus.attach(pub, topic)
-    bus.subscribe("odom", target.on_odom)
+    if target_silent_from is None:
+        bus.subscribe("odom", target.on_odom)
+    else:
+        bus.subscribe("odom", lambda msg: ns_from_time(msg.header.stamp) < target_silent_from and target.on_odom(msg))
     bus.subscribe("odom", guidance.on_odom)
     bus.subscribe("odom", controller.on_odom)
     bus.subscribe("target/odom", guidance.on_target)
@@ -131,6 +101,55 @@ def test_nodes_chained_equal_in_process_loop(context, scenario):
         assert nodes["plant"].plant.state == tuple(result.state[-1])
         for node in nodes.values():
             assert node.health.total_rejected == 0, (node.get_name(), node.health.last_reason)
+    finally:
+        for node in nodes.values():
+            node.destroy_node()
+
+
+@pytest.mark.parametrize("silent_from_step", [30, 0])
+def test_lockstep_silent_target_ends_in_zero_thrust_instead_of_stalling(context, silent_from_step):
+    """The target node stops answering at step 30 (killed) or never answers (never started): the step
+    waits for it once (the grace timer's callback, called here when nothing else can move), then the
+    run goes on with the held target: tracking (extrapolated) -> hold station after stale_after ->
+    zero thrust after fail_safe_after (sim time), WARN and ERROR diagnostics, late steps counted."""
+    duration, stale, fail_safe = 1.0, 0.1, 0.3
+    bus, nodes = wire(context, "target_tracking", duration, target_silent_from=silent_from_step * DT,
+                      guidance={"target.stale_after": stale, "target.fail_safe_after": fail_safe})
+    plant, guidance = nodes["plant"], nodes["guidance"]
+    diagnostics = capture(guidance._diagnostics_pub)
+    try:
+        plant._publish_and_await()
+        bus.pump()
+        waits = 0
+        while not plant.done.done():
+            assert guidance._parked is not None and waits < 2      # the only thing the loop waits for
+            guidance.on_grace_expired()                            # target.lockstep_grace ran out
+            waits += 1
+            bus.pump()
+        assert plant.done.result() == 0 and waits == 1
+        steps = int(round(duration * 1e9 / DT)) + 1
+        codes = [transformed_from_message(m)[4] for m in bus.log["target_tracking/transformed"]]
+        commands = [wrench4_from_message(m) for m in bus.log["wrench/command"]]
+        assert len(codes) == len(commands) == steps
+        if silent_from_step:
+            last = silent_from_step - 1                            # the last target sample's step
+            hold_from, zero_from = last + round(stale * 1e9 / DT) + 1, last + round(fail_safe * 1e9 / DT) + 1
+        else:
+            hold_from = zero_from = 0                              # no target ever: zero thrust at once
+        assert codes == ([TARGET_TRACKING] * hold_from + [TARGET_HOLD] * (zero_from - hold_from)
+                         + [TARGET_ZERO_THRUST] * (steps - zero_from))
+        assert all(c == (0.0, 0.0, 0.0, 0.0) for c in commands[zero_from:])
+        assert all(c != (0.0, 0.0, 0.0, 0.0) for c in commands[:hold_from])
+        loop = run_loop(load_scenario("target_tracking"), duration=duration)
+        np.testing.assert_array_equal(np.reshape(commands[:silent_from_step], (-1, 4)), loop.command[:silent_from_step])
+        late = steps - silent_from_step
+        assert guidance.feed.late_steps == late and guidance.health.flags["late_target_steps"] == str(late)
+        assert guidance.health.flags["target_silent"] == "true"
+        levels = {(ns_from_time(d.header.stamp), d.status[0].level) for d in diagnostics}
+        assert (zero_from * DT, DiagnosticStatus.ERROR) in levels
+        if silent_from_step:
+            assert (silent_from_step * DT, DiagnosticStatus.WARN) in levels   # late: held target
+            assert (hold_from * DT, DiagnosticStatus.WARN) in levels          # holding station
     finally:
         for node in nodes.values():
             node.destroy_node()
