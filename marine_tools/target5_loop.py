@@ -1,6 +1,8 @@
 """In-process closed loop of seed 001: plant + target + guidance + controller, chained without DDS.
 
-Per step k, in the order of a lock-step ROS run (SPEC 4), every hop through the message
+The nodes' cores run as stages of the one chain (:mod:`marine_tools.chain`: each stage declares the
+topics it reads and writes, the chain orders them).  Per step k, in the order of a lock-step ROS run
+(SPEC 4), every hop through the message
 conversions the nodes use (``marine_msgs_py.target5_messages``, ``conversions``) as CDR bytes
 read back by :func:`marine_msgs_py.cdr.decode` (what a node's decoded subscription hands its
 callback), so a multi-process run of the same scenario gives bit-identical numbers (the funnel
@@ -13,6 +15,9 @@ bounds are recorded from the core's output; they feed nothing):
    ``target_tracking/funnel``, ``target_tracking/transformed``;
 4. controller: odom + errors + transformed -> the law ``method`` names -> ``wrench/command``;
 5. plant: applies the command over [t_k, t_k+1) (``wrench/applied`` stamped t_k) and integrates.
+
+``LoopResult.step_ns`` holds the wall time of each core alone (the law's ``step``, the target monitor
++ guidance core, the plant's integration), not of the message conversions around it.
 
 The default control period is 0.01 s; the valid range is up to 0.01 s (SPEC 8.3b: at 0.015-0.02 s
 the yaw thrust goes bang-bang and tracking is lost): the plant refuses a longer period unless its
@@ -31,9 +36,12 @@ from typing import Any
 
 import numpy as np
 
+from controller_nodes.contracts import Target5ControlOutput
 from controller_nodes.target5_laws import controller_step, law_spec
-from guidance_node.target5_guidance import Target5Guidance, Target5GuidanceConfig
-from guidance_node.target5_target_monitor import TargetMonitor, TargetMonitorConfig
+from controller_nodes.target5_pntsmc import Target5Law
+from guidance_node.target5_guidance import GuidanceOutput, Target5Guidance, Target5GuidanceConfig
+from guidance_node.target5_target_monitor import TargetEstimate, TargetMonitor, TargetMonitorConfig
+from marine_msgs_py import topics as T
 from marine_msgs_py.cdr import decode
 from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from_odometry
 from marine_msgs_py.errors import MessageRejected, ParameterError
@@ -47,6 +55,8 @@ from marine_msgs_py.target5_messages import (
     wrench4_from_message,
     wrench_message_from_4,
 )
+from marine_msgs_py.target5_topics import TARGET_ERRORS, TARGET_TRANSFORMED
+from marine_tools.chain import Bus, Chain, ClockedPlantStage, StageTimes
 from marine_tools.scenario import load_scenario as shared_load_scenario
 from marine_vehicles.target5.plant import Target5Plant, Target5PlantConfig
 from marine_vehicles.target5.target import TargetPath
@@ -55,6 +65,113 @@ __all__ = ["LoopResult", "Target5Scenario", "load_scenario", "run_loop"]
 
 ODOMETRY, JOINT_STATE, WRENCH_STAMPED = ("nav_msgs/msg/Odometry", "sensor_msgs/msg/JointState",
                                         "geometry_msgs/msg/WrenchStamped")
+
+
+class PlantStage(ClockedPlantStage[Target5Plant]):
+    """``target5_plant``: ``odom`` (its CDR bytes decoded, as a node receives them) and
+    ``disturbance/truth`` (eq. (46) at t_k) at t_k; applies ``wrench/command`` over [t_k, t_k+1) and then
+    publishes what it applied (``wrench/applied``, after the +-6000 limit)."""
+
+    outputs = (T.ODOM, T.DISTURBANCE_TRUTH, T.WRENCH_APPLIED)
+    inputs = (T.WRENCH_COMMAND,)
+
+    def __init__(self, plant: Target5Plant, times: StageTimes) -> None:
+        super().__init__(plant)
+        self.times = times
+
+    def publish(self, bus: Bus) -> None:
+        plant = self.plant
+        bus[T.ODOM] = decode(ODOMETRY, odometry_from_xauv_state(plant.time_ns, plant.state, serialized=True))
+        bus[T.DISTURBANCE_TRUTH] = plant.external_disturbance()
+
+    def apply(self, bus: Bus) -> None:
+        command = wrench4_from_message(bus[T.WRENCH_COMMAND])
+        t0 = time.perf_counter_ns()
+        self.plant.step(command)
+        self.times.add(self.name, time.perf_counter_ns() - t0)
+        bus[T.WRENCH_APPLIED] = self.plant.applied_wrench
+
+
+class TargetStage:
+    """``target5_target``: eq. (45) at the odom stamp t_k as ``target/odom``."""
+
+    name = "target"
+    inputs = (T.ODOM,)
+    held_inputs = ()
+    outputs = (T.TARGET_ODOM,)
+
+    def __init__(self, path: TargetPath) -> None:
+        self.path = path
+
+    def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
+        sample = self.path.at(stamp_ns * 1e-9)
+        bus[T.TARGET_ODOM] = decode(ODOMETRY, target_odometry_from_ned(stamp_ns, sample.position, sample.velocity,
+                                                                        serialized=True))
+
+
+class GuidanceStage:
+    """``target5_guidance``: odom + target -> monitor -> LOS errors and transform -> ``target_tracking/errors``
+    and ``target_tracking/transformed`` (the funnel bounds are kept for the record: they feed nothing)."""
+
+    name = "guidance"
+    inputs = (T.ODOM, T.TARGET_ODOM)
+    held_inputs = ()
+    outputs = (TARGET_ERRORS, TARGET_TRANSFORMED)
+
+    def __init__(self, guidance: Target5Guidance, monitor: TargetMonitor, times: StageTimes) -> None:
+        self.guidance = guidance
+        self.monitor = monitor
+        self.times = times
+        self.rejected_targets = 0       # target samples the monitor refused (jumps, stale stamps)
+        self.tracked: TargetEstimate | None = None
+        self.output: GuidanceOutput | None = None
+
+    def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
+        state = xauv_state_from_odometry(bus[T.ODOM])
+        t0 = time.perf_counter_ns()
+        try:
+            self.monitor.offer(stamp_ns, *target_from_odometry(bus[T.TARGET_ODOM]))
+        except MessageRejected:
+            self.rejected_targets += 1                                           # the node counts it too
+        tracked = self.monitor.target_at(stamp_ns)
+        assert tracked is not None
+        out = self.guidance.step(stamp_ns, eta=state[0:5], nu=state[5:10], target_position=tracked.position,
+                                 target_velocity=tracked.velocity)
+        self.times.add(self.name, time.perf_counter_ns() - t0)
+        los = out.los
+        bus[TARGET_ERRORS] = decode(JOINT_STATE, errors_message(
+            stamp_ns, (*los.channels, los.x_e, los.y_e, los.z_e),
+            (*los.channel_rates, los.x_e_dot, los.y_e_dot, los.z_e_dot), serialized=True))
+        bus[TARGET_TRANSFORMED] = decode(JOINT_STATE, transformed_message(
+            stamp_ns, out.eps, out.eps_dot, out.zeta, out.zeta_dot, tracked.status, serialized=True))
+        self.tracked, self.output = tracked, out
+
+
+class ControllerStage:
+    """``target5_controller``: odom + errors + transformed -> the law ``method`` names -> ``wrench/command``."""
+
+    name = "controller"
+    inputs = (T.ODOM, TARGET_ERRORS, TARGET_TRANSFORMED)
+    held_inputs = ()
+    outputs = (T.WRENCH_COMMAND,)
+
+    def __init__(self, law: Target5Law, times: StageTimes) -> None:
+        self.law = law
+        self.times = times
+        self.result: Target5ControlOutput | None = None
+
+    def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
+        state = xauv_state_from_odometry(bus[T.ODOM])
+        values, rates = errors_from_message(bus[TARGET_ERRORS])
+        eps, eps_dot, zeta, zeta_dot, code = transformed_from_message(bus[TARGET_TRANSFORMED])
+        t0 = time.perf_counter_ns()
+        result = controller_step(self.law, stamp_ns, target_status=code, eta=state[0:5], nu=state[5:10], los=values,
+                                 los_rate=rates, eps=eps, eps_dot=eps_dot, zeta=zeta, zeta_dot=zeta_dot)
+        self.times.add(self.name, time.perf_counter_ns() - t0)
+        bus[T.WRENCH_COMMAND] = decode(WRENCH_STAMPED, wrench_message_from_4(stamp_ns, result.wrench,
+                                                                            serialized=True))
+        self.result = result
+
 
 @dataclass(frozen=True)
 class Target5Scenario:
@@ -127,12 +244,14 @@ def run_loop(scenario: Target5Scenario, *, duration: float | None = None,
     plant = Target5Plant(Target5PlantConfig.from_parameters(sections.get("plant", {})))
     path = TargetPath.from_parameters(sections.get("target", {}))
     guidance_params = sections.get("guidance", {})
-    guidance = Target5Guidance(Target5GuidanceConfig.from_parameters(guidance_params))
-    monitor = TargetMonitor(TargetMonitorConfig.from_parameters(guidance_params))
     controller_params = sections.get("controller", {})
     method = str(controller_params.get("method", "pntsmc"))
     spec = law_spec(method)
-    law = spec.core_class(spec.config_class.from_parameters(controller_params))
+    times = StageTimes()
+    guidance = GuidanceStage(Target5Guidance(Target5GuidanceConfig.from_parameters(guidance_params)),
+                             TargetMonitor(TargetMonitorConfig.from_parameters(guidance_params)), times)
+    controller = ControllerStage(spec.core_class(spec.config_class.from_parameters(controller_params)), times)
+    chain = Chain(PlantStage(plant, times), [TargetStage(path), guidance, controller])
 
     n = int(math.ceil(plant.config.duration_ns / plant.config.control_period_ns)) + 1
     cols = {"state": 10, "target": 6, "errors": 7, "error_rates": 7, "lower": 4, "upper": 4, "eps": 4,
@@ -140,65 +259,32 @@ def run_loop(scenario: Target5Scenario, *, duration: float | None = None,
     rec = {k: np.zeros((n, w)) for k, w in cols.items()}
     t = np.zeros(n)
     status = np.zeros(n, dtype=np.int64)
-    clocks = {k: np.zeros(n, dtype=np.int64) for k in ("plant", "guidance", "controller")}
-    perf = time.perf_counter_ns
-    rejected_targets = 0
     k = 0
     while True:
-        stamp = plant.time_ns
-        odom = decode(ODOMETRY, odometry_from_xauv_state(stamp, plant.state, serialized=True))   # plant node
-        truth = plant.external_disturbance()
-        sample = path.at(stamp * 1e-9)                                           # target node
-        target_msg = decode(ODOMETRY,
-                            target_odometry_from_ned(stamp, sample.position, sample.velocity, serialized=True))
-        state = xauv_state_from_odometry(odom)                                   # guidance node
-        c0 = perf()
-        try:
-            monitor.offer(stamp, *target_from_odometry(target_msg))
-        except MessageRejected:
-            rejected_targets += 1                                                # the node counts it too
-        tracked = monitor.target_at(stamp)
-        assert tracked is not None
-        out = guidance.step(stamp, eta=state[0:5], nu=state[5:10], target_position=tracked.position,
-                            target_velocity=tracked.velocity)
-        c1 = perf()
-        los = out.los
-        errors_msg = decode(JOINT_STATE, errors_message(stamp, (*los.channels, los.x_e, los.y_e, los.z_e),
-                                                       (*los.channel_rates, los.x_e_dot, los.y_e_dot, los.z_e_dot),
-                                                       serialized=True))
-        transformed_msg = decode(JOINT_STATE, transformed_message(stamp, out.eps, out.eps_dot, out.zeta, out.zeta_dot,
-                                                                  tracked.status, serialized=True))
-        state = xauv_state_from_odometry(odom)                                   # controller node
-        values, rates = errors_from_message(errors_msg)
-        eps, eps_dot, zeta, zeta_dot, code = transformed_from_message(transformed_msg)
-        c2 = perf()
-        result = controller_step(law, stamp, target_status=code, eta=state[0:5], nu=state[5:10], los=values,
-                                 los_rate=rates, eps=eps, eps_dot=eps_dot, zeta=zeta, zeta_dot=zeta_dot)
-        c3 = perf()
-        command_msg = decode(WRENCH_STAMPED, wrench_message_from_4(stamp, result.wrench, serialized=True))
-        t[k] = stamp * 1e-9
-        row = {"state": plant.state, "target": (*tracked.position, *tracked.velocity), "errors": values,
+        state = plant.state
+        bus = chain.compute()
+        tracked, out, result = guidance.tracked, guidance.output, controller.result
+        assert tracked is not None and out is not None and result is not None
+        values, rates = errors_from_message(bus[TARGET_ERRORS])
+        eps, _, _, _, code = transformed_from_message(bus[TARGET_TRANSFORMED])
+        t[k] = plant.time_ns * 1e-9
+        row = {"state": state, "target": (*tracked.position, *tracked.velocity), "errors": values,
                "error_rates": rates, "lower": out.lower, "upper": out.upper, "eps": eps, "command": result.wrench,
-               "estimate": result.estimate, "disturbance": truth}
+               "estimate": result.estimate, "disturbance": bus[T.DISTURBANCE_TRUTH]}
         for key, value in row.items():
             rec[key][k] = value
         status[k] = code
-        clocks["guidance"][k] = c1 - c0
-        clocks["controller"][k] = c3 - c2
-        applied_command = wrench4_from_message(command_msg)                      # plant node
         if plant.finished or k == n - 1:
-            rec["applied"][k] = plant.saturate(applied_command)
+            rec["applied"][k] = plant.saturate(wrench4_from_message(bus[T.WRENCH_COMMAND]))
             break
-        c4 = perf()
-        plant.step(applied_command)
-        clocks["plant"][k] = perf() - c4
-        rec["applied"][k] = plant.applied_wrench
+        chain.apply()
+        rec["applied"][k] = bus[T.WRENCH_APPLIED]
         k += 1
     m = k + 1
-    step_ns = {name: v[:m] for name, v in clocks.items()}
-    step_ns["plant"] = clocks["plant"][: max(m - 1, 1)]
-    return LoopResult(scenario=scenario.name, method=method, safe_distance=guidance.config.safe_distance,
-                      t=t[:m], status=status[:m], step_ns=step_ns, rejected_targets=rejected_targets,
+    step_ns = {name: np.asarray(v[:m], dtype=np.int64) for name, v in times.per_stage.items()}
+    step_ns["plant"] = step_ns.get("plant", np.zeros(1, dtype=np.int64))[: max(m - 1, 1)]
+    return LoopResult(scenario=scenario.name, method=method, safe_distance=guidance.guidance.config.safe_distance,
+                      t=t[:m], status=status[:m], step_ns=step_ns, rejected_targets=guidance.rejected_targets,
                       **{key: v[:m] for key, v in rec.items()})
 
 
