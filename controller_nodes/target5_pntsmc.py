@@ -38,7 +38,13 @@ import numpy as np
 from controller_nodes.contracts import Target5ControlOutput
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_vector, sig, sign
-from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.parameters import (
+    ParameterSpec,
+    check_entries,
+    check_positive,
+    resolve_parameters,
+    vehicle_file_parameter,
+)
 from marine_msgs_py.stamps import StampOrder
 from marine_msgs_py.target5_topics import CHANNELS
 from marine_vehicles.rov5.model import ROV5Model, load_rov5_description
@@ -95,18 +101,25 @@ class RBFNetwork:
     width: tuple[float, float, float, float]
     gamma: tuple[float, float, float, float]
 
+    def __post_init__(self) -> None:
+        """b_i > 0, gamma_i > 0, one row of rising centre levels per channel (however the network is built)."""
+        check_entries("rbf.width", self.width, CHANNELS, "> 0")
+        check_entries("rbf.gamma", self.gamma, CHANNELS, "> 0")
+        if self.levels.ndim != 2 or self.levels.shape[0] != 4 or self.levels.shape[1] < 1:
+            msg = f"RBF centre levels have shape {self.levels.shape}, expected (4, neurons)"
+            raise ParameterError(msg)
+        for i, name in enumerate(CHANNELS):
+            start, stop = self.levels[i, 0], self.levels[i, -1]
+            if not stop >= start:
+                msg = f"parameter 'rbf.centre_stop[{name}]' = {stop} breaks the rule stop >= start = {start}"
+                raise ParameterError(msg)
+
     @classmethod
     def from_resolved(cls, p: Mapping[str, Any]) -> RBFNetwork:
+        """From resolved ``rbf.*`` parameters (checked in ``__post_init__``)."""
         start, stop = _four(p, "rbf.centre_start"), _four(p, "rbf.centre_stop")
-        width, gamma = _four(p, "rbf.width"), _four(p, "rbf.gamma")
-        for i, name in enumerate(CHANNELS):
-            check_positive(f"rbf.width[{name}]", width[i])
-            check_positive(f"rbf.gamma[{name}]", gamma[i])
-            if not stop[i] >= start[i]:
-                msg = f"parameter 'rbf.centre_stop[{name}]' = {stop[i]} breaks the rule stop >= start = {start[i]}"
-                raise ParameterError(msg)
         levels = np.array([np.linspace(a, b, int(p["rbf.neurons"])) for a, b in zip(start, stop)])
-        return cls(levels=levels, width=width, gamma=gamma)
+        return cls(levels=levels, width=_four(p, "rbf.width"), gamma=_four(p, "rbf.gamma"))
 
     def activations(self, nu: Sequence[float]) -> np.ndarray:
         """h(x) of eq. (37) per channel, (4, neurons), x = nu."""
@@ -157,6 +170,29 @@ class Target5LawConfig:
     kappa: tuple[float, ...]
     rbf: RBFNetwork | None
 
+    def __post_init__(self) -> None:
+        """Table 1's rules (however the config is built): k, C, kappa > 0, p and q positive odd integers
+        with 1 < p/q < 2 (eq. (32)), a positive wrench limit, an RBF network exactly when the method uses one."""
+        check_positive("max_wrench", self.max_wrench)
+        for name, values in (("smc.k", self.k), ("smc.c", self.c), ("smc.kappa", self.kappa)):
+            check_entries(name, values, CHANNELS, "> 0")
+        if len(self.p) != 4 or len(self.q) != 4:
+            msg = f"parameters 'smc.p' and 'smc.q' need 4 values each ({' '.join(CHANNELS)})"
+            raise ParameterError(msg)
+        pp = tuple(_odd_integer(f"smc.p[{name}]", v) for name, v in zip(CHANNELS, self.p))
+        qq = tuple(_odd_integer(f"smc.q[{name}]", v) for name, v in zip(CHANNELS, self.q))
+        object.__setattr__(self, "p", pp)          # integers from here on (a YAML 5.0 is the odd integer 5)
+        object.__setattr__(self, "q", qq)
+        for i, name in enumerate(CHANNELS):
+            p, q = pp[i], qq[i]
+            if not 1.0 < p / q < 2.0:
+                msg = (f"parameters 'smc.p[{name}]' / 'smc.q[{name}]' = {p}/{q} "
+                       "break the rule 1 < p/q < 2 (eq. (32))")
+                raise ParameterError(msg)
+        if (self.rbf is not None) != self.USES_RBF:
+            msg = f"method '{self.METHOD}' {'needs' if self.USES_RBF else 'takes no'} RBF network"
+            raise ParameterError(msg)
+
     @property
     def method(self) -> str:
         """The registry name of this law."""
@@ -164,21 +200,13 @@ class Target5LawConfig:
 
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> Target5LawConfig:
-        """Build from a flat mapping; ParameterError naming the paper's rule that is broken."""
+        """Build from a flat mapping (checked in ``__post_init__``); ParameterError naming the paper's rule
+        that is broken."""
         p = resolve_parameters(cls.PARAMETERS, given)
-        k, c, kappa = _four(p, "smc.k"), _four(p, "smc.c"), _four(p, "smc.kappa")
-        pp = tuple(_odd_integer(f"smc.p[{n}]", v) for n, v in zip(CHANNELS, _four(p, "smc.p")))
-        qq = tuple(_odd_integer(f"smc.q[{n}]", v) for n, v in zip(CHANNELS, _four(p, "smc.q")))
-        for i, name in enumerate(CHANNELS):
-            check_positive(f"smc.k[{name}]", k[i])
-            check_positive(f"smc.c[{name}]", c[i])
-            check_positive(f"smc.kappa[{name}]", kappa[i])
-            if not 1.0 < pp[i] / qq[i] < 2.0:
-                msg = (f"parameters 'smc.p[{name}]' / 'smc.q[{name}]' = {pp[i]}/{qq[i]} "
-                       "break the rule 1 < p/q < 2 (eq. (32))")
-                raise ParameterError(msg)
         return cls(model=ROV5Model(load_rov5_description(p["vehicle_file"] or None)), max_wrench=p["max_wrench"],
-                   k=k, p=pp, q=qq, c=c, kappa=kappa, rbf=RBFNetwork.from_resolved(p) if cls.USES_RBF else None)
+                   k=_four(p, "smc.k"), p=_four(p, "smc.p"), q=_four(p, "smc.q"),  # type: ignore[arg-type]
+                   c=_four(p, "smc.c"), kappa=_four(p, "smc.kappa"),
+                   rbf=RBFNetwork.from_resolved(p) if cls.USES_RBF else None)
 
 
 @dataclass(frozen=True)

@@ -213,6 +213,39 @@ class Target5GuidanceConfig:
 
     PARAMETERS = GUIDANCE_PARAMETERS
 
+    def __post_init__(self) -> None:
+        """Section 3.1's rules (however the config is built), named by the parameters they come from:
+        eta_0 > eta_inf > 0, a > 0, H_i, L_i, p_i > 0, eps_1 > 0 and H_1 > L_1 + eps_1."""
+        if self.error_transform not in TRANSFORMS:
+            msg = (f"parameter 'error_transform' = {self.error_transform!r} "
+                   f"breaks the rule error_transform in {TRANSFORMS}")
+            raise ParameterError(msg)
+        if len(self.channels) != 4:
+            msg = f"guidance config has {len(self.channels)} channels, expected 4 ({' '.join(CHANNELS)})"
+            raise ParameterError(msg)
+        for i, (name, ch) in enumerate(zip(CHANNELS, self.channels)):
+            perf, tr = ch.performance, ch.transform
+            check_positive(f"funnel.eta_inf[{name}]", perf.eta_inf)
+            if not perf.eta_0 > perf.eta_inf:
+                msg = (f"parameter 'funnel.eta_0[{name}]' = {perf.eta_0} breaks the rule eta_0 > eta_inf = "
+                       f"{perf.eta_inf}")
+                raise ParameterError(msg)
+            check_positive(f"funnel.rate[{name}]", perf.rate)
+            check_positive(f"transform.slope[{name}]", tr.slope)
+            if i == 0:
+                check_positive("transform.lower[delta]", tr.lower)
+                check_positive("transform.epsilon_1", tr.at_zero - tr.lower)
+                if not tr.upper > tr.at_zero:
+                    msg = (f"parameter 'transform.upper[delta]' = {tr.upper} breaks the rule H_1 > L_1 + eps_1 = "
+                           f"{tr.at_zero} (v_1 of eq. (26) needs it)")
+                    raise ParameterError(msg)
+            else:
+                check_positive(f"transform.upper[{name}]", tr.upper)
+                check_positive(f"transform.lower[{name}]", -tr.lower)
+                if tr.at_zero != 0.0:
+                    msg = f"channel {name}: f(0) = {tr.at_zero}, expected 0 (eq. (26))"
+                    raise ParameterError(msg)
+
     @property
     def safe_distance(self) -> float:
         """delta~ = eta_1,inf (L_1 + eps_1), the range delta converges to (section 3.1; Table 1: 0.102 m)."""
@@ -221,30 +254,15 @@ class Target5GuidanceConfig:
 
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> Target5GuidanceConfig:
-        """Build from a flat mapping; ParameterError naming the rule of section 3.1 that is broken."""
+        """Build from a flat mapping (checked in ``__post_init__``); ParameterError naming the rule of
+        section 3.1 that is broken."""
         p = resolve_parameters(GUIDANCE_PARAMETERS, given)
-        if p["error_transform"] not in TRANSFORMS:
-            msg = (f"parameter 'error_transform' = {p['error_transform']!r} "
-                   f"breaks the rule error_transform in {TRANSFORMS}")
-            raise ParameterError(msg)
         eta_0, eta_inf, rate = (_four(p, f"funnel.{k}") for k in ("eta_0", "eta_inf", "rate"))
         upper, lower, slope = (_four(p, f"transform.{k}") for k in ("upper", "lower", "slope"))
-        eps_1 = check_positive("transform.epsilon_1", p["transform.epsilon_1"])
+        eps_1 = p["transform.epsilon_1"]
         channels = []
-        for i, name in enumerate(CHANNELS):
-            check_positive(f"funnel.eta_inf[{name}]", eta_inf[i])
-            if not eta_0[i] > eta_inf[i]:
-                msg = f"parameter 'funnel.eta_0[{name}]' = {eta_0[i]} breaks the rule eta_0 > eta_inf = {eta_inf[i]}"
-                raise ParameterError(msg)
-            check_positive(f"funnel.rate[{name}]", rate[i])
-            check_positive(f"transform.upper[{name}]", upper[i])
-            check_positive(f"transform.lower[{name}]", lower[i])
-            check_positive(f"transform.slope[{name}]", slope[i])
+        for i in range(4):
             if i == 0:
-                if not upper[0] > lower[0] + eps_1:
-                    msg = (f"parameter 'transform.upper[delta]' = {upper[0]} breaks the rule H_1 > L_1 + eps_1 = "
-                           f"{lower[0] + eps_1} (v_1 of eq. (26) needs it)")
-                    raise ParameterError(msg)
                 transform = ErrorTransform(lower[0], upper[0], slope[0], lower[0] + eps_1)
             else:
                 transform = ErrorTransform(-lower[i], upper[i], slope[i], 0.0)

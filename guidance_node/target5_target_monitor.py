@@ -26,7 +26,7 @@ from typing import Any, NamedTuple
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_vector
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
+from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters
 from marine_msgs_py.stamps import StampOrder
 from marine_msgs_py.target5_topics import TARGET_HOLD, TARGET_TRACKING, TARGET_ZERO_THRUST
 from marine_msgs_py.timeutil import ns_from_seconds
@@ -53,14 +53,19 @@ class TargetMonitorConfig:
 
     PARAMETERS = MONITOR_PARAMETERS
 
+    def __post_init__(self) -> None:
+        """max_jump > 0, stale_after > 0 and fail_safe_after >= stale_after (however the config is built)."""
+        check_positive("target.max_jump", self.max_jump)
+        check_positive("target.stale_after", self.stale_after_ns)
+        if self.fail_safe_after_ns < self.stale_after_ns:
+            msg = (f"parameter 'target.fail_safe_after' = {self.fail_safe_after_ns * 1e-9:g} breaks the rule "
+                   f"fail_safe_after >= stale_after = {self.stale_after_ns * 1e-9:g}")
+            raise ParameterError(msg)
+
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> TargetMonitorConfig:
-        """Build from a flat mapping; the fail-safe timeout must not be shorter than the stale one."""
+        """Build from a flat mapping (checked in ``__post_init__``)."""
         p = resolve_parameters(MONITOR_PARAMETERS, given)
-        if p["target.fail_safe_after"] < p["target.stale_after"]:
-            msg = (f"parameter 'target.fail_safe_after' = {p['target.fail_safe_after']} breaks the rule "
-                   f"fail_safe_after >= stale_after = {p['target.stale_after']}")
-            raise ParameterError(msg)
         return cls(p["target.max_jump"], ns_from_seconds(p["target.stale_after"]),
                    ns_from_seconds(p["target.fail_safe_after"]))
 

@@ -316,3 +316,46 @@ def test_target_feed_takes_the_samples_of_each_step_and_goes_silent_on_expiry():
     with pytest.raises(MessageRejected, match="after its step"):
         feed.add(40, "stale")                            # rejected, but the source is alive again
     assert not feed.silent and not feed.ready(50)
+
+
+def test_configs_built_directly_are_checked_too():
+    """The rules live where each config is built (``__post_init__``): no way around them."""
+    import dataclasses
+
+    from controller_nodes.target5_pntsmc import PNTSMCConfig
+    from guidance_node.target5_target_monitor import TargetMonitorConfig
+
+    plant = Target5PlantConfig.from_parameters({})
+    with pytest.raises(ParameterError, match="control_period <= 0.01"):
+        dataclasses.replace(plant, control_period_ns=20_000_000, substeps=4)
+    assert dataclasses.replace(plant, control_period_ns=20_000_000, substeps=4, allow_long_control_period=True)
+    with pytest.raises(ParameterError, match="whole RK4 substeps"):
+        dataclasses.replace(plant, substeps=3)
+    with pytest.raises(ParameterError, match="pi/2"):
+        dataclasses.replace(plant, initial_state=(0.0, 0.0, 0.0, 1.6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0))
+    path = TargetPath.from_parameters({})
+    with pytest.raises(ParameterError, match="target.radius"):
+        dataclasses.replace(path, radius=-1.0)
+    with pytest.raises(ParameterError, match="target.centre"):
+        dataclasses.replace(path, centre=(0.0, 0.0))
+    guidance = Target5GuidanceConfig.from_parameters({})
+    beta = guidance.channels[1]
+    narrow = dataclasses.replace(beta, performance=dataclasses.replace(beta.performance, eta_0=0.05))
+    with pytest.raises(ParameterError, match="eta_0\\[beta\\].*eta_0 > eta_inf"):
+        dataclasses.replace(guidance, channels=(guidance.channels[0], narrow, *guidance.channels[2:]))
+    with pytest.raises(ParameterError, match="error_transform"):
+        dataclasses.replace(guidance, error_transform="raw")
+    monitor = TargetMonitorConfig.from_parameters({})
+    with pytest.raises(ParameterError, match="fail_safe_after >= stale_after"):
+        dataclasses.replace(monitor, fail_safe_after_ns=1)
+    law = PNTSMCConfig.from_parameters({})
+    assert law.p == (5, 5, 5, 5) and all(type(v) is int for v in law.q)
+    with pytest.raises(ParameterError, match="1 < p/q < 2"):
+        dataclasses.replace(law, p=(7, 5, 5, 5))
+    with pytest.raises(ParameterError, match="smc.kappa\\[beta\\]"):
+        dataclasses.replace(law, kappa=(0.5, 0.0, 0.005, 0.001))
+    with pytest.raises(ParameterError, match="RBF"):
+        dataclasses.replace(law, rbf=None)
+    assert law.rbf is not None
+    with pytest.raises(ParameterError, match="rbf.width\\[beta\\]"):
+        dataclasses.replace(law.rbf, width=(0.5, 0.0, 0.4, 1.0))

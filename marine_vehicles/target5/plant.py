@@ -153,25 +153,45 @@ class Target5PlantConfig:
     substeps: int
     duration_ns: int
     initial_state: tuple[float, ...]
+    allow_long_control_period: bool = False
 
     PARAMETERS = PLANT_PARAMETERS
 
-    @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> Target5PlantConfig:
-        """Build from a flat parameter mapping (node parameters or a scenario section)."""
-        p = resolve_parameters(PLANT_PARAMETERS, given)
-        period_ns, substeps = substeps_per_period(p["control_period"], p["integration_step"])
-        if p["control_period"] > MAX_CONTROL_PERIOD and not p["allow_long_control_period"]:
-            msg = (f"parameter 'control_period' = {p['control_period']:g} s breaks the rule control_period <= "
+    def __post_init__(self) -> None:
+        """A positive control period of whole RK4 substeps, at most 0.01 s unless allowed (SPEC 8.3b), a
+        duration >= 0, ten finite initial values with |theta| < pi/2 (however the config is built)."""
+        if not (self.control_period_ns > 0 and self.substeps >= 1 and self.control_period_ns % self.substeps == 0):
+            msg = (f"plant config: control period {self.control_period_ns} ns in {self.substeps} substeps breaks "
+                   "the rule: a positive period of whole RK4 substeps")
+            raise ParameterError(msg)
+        if self.control_period_ns > ns_from_seconds(MAX_CONTROL_PERIOD) and not self.allow_long_control_period:
+            msg = (f"parameter 'control_period' = {self.control_period_ns * 1e-9:g} s breaks the rule "
+                   f"control_period <= "
                    f"{MAX_CONTROL_PERIOD} s (SPEC 8.3b: tracking is lost at 0.015-0.02 s; "
                    "set allow_long_control_period to run it anyway)")
             raise ParameterError(msg)
-        state = initial_state(p["initial_state"], singular="J of eq. (1)")
+        if not self.duration_ns >= 0:
+            msg = f"parameter 'duration' = {self.duration_ns * 1e-9:g} s breaks the rule duration >= 0"
+            raise ParameterError(msg)
+        finite_initial = [v for v in self.initial_state if math.isfinite(v)]
+        if len(finite_initial) != len(self.initial_state):
+            msg = f"parameter 'initial_state' = {list(self.initial_state)} breaks the rule: finite values"
+            raise ParameterError(msg)
+        initial_state(self.initial_state, singular="J of eq. (1)")
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> Target5PlantConfig:
+        """Build from a flat parameter mapping (node parameters or a scenario section; checked in
+        ``__post_init__``)."""
+        p = resolve_parameters(PLANT_PARAMETERS, given)
+        period_ns, substeps = substeps_per_period(p["control_period"], p["integration_step"])
         params = Target5PlantParams(ROV5Model(load_rov5_description(p["vehicle_file"] or None)),
                                     load_target5_description(p["description_file"] or None),
                                     OceanCurrent(OceanCurrentConfig.from_parameters(p)))
         return cls(params=params, control_period_ns=period_ns, substeps=substeps,
-                   duration_ns=ns_from_seconds(p["duration"]), initial_state=tuple(float(v) for v in state))
+                   duration_ns=ns_from_seconds(p["duration"]),
+                   initial_state=tuple(float(v) for v in p["initial_state"]),
+                   allow_long_control_period=bool(p["allow_long_control_period"]))
 
 
 class Target5Plant(SimClock):

@@ -47,14 +47,29 @@ class TargetPath:
 
     PARAMETERS = TARGET_PARAMETERS
 
+    def __post_init__(self) -> None:
+        """Three finite NED components for centre and drift, a finite radius >= 0, finite rate and phase
+        (however the path is built)."""
+        for name, vector in (("target.centre", self.centre), ("target.drift", self.drift)):
+            if len(vector) != 3:
+                msg = f"parameter '{name}' has {len(vector)} values, expected 3 (x y z NED)"
+                raise ParameterError(msg)
+            for axis, value in zip("xyz", vector):
+                if not math.isfinite(value):
+                    msg = f"parameter '{name}[{axis}]' = {value} breaks the rule: finite"
+                    raise ParameterError(msg)
+        if not (math.isfinite(self.radius) and self.radius >= 0.0):
+            msg = f"parameter 'target.radius' = {self.radius} breaks the rule target.radius >= 0"
+            raise ParameterError(msg)
+        for name, value in (("target.angular_rate", self.angular_rate), ("target.phase", self.phase)):
+            if not math.isfinite(value):
+                msg = f"parameter '{name}' = {value} breaks the rule: finite"
+                raise ParameterError(msg)
+
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> TargetPath:
-        """Build from a flat parameter mapping (``target.*`` names)."""
+        """Build from a flat parameter mapping (``target.*`` names; checked in ``__post_init__``)."""
         p = resolve_parameters(TARGET_PARAMETERS, given)
-        for name in ("target.centre", "target.drift"):
-            if len(p[name]) != 3:
-                msg = f"parameter '{name}' has {len(p[name])} values, expected 3 (x y z NED)"
-                raise ParameterError(msg)
         return cls(centre=tuple(p["target.centre"]), radius=p["target.radius"],
                    angular_rate=p["target.angular_rate"], phase=p["target.phase"],
                    drift=tuple(p["target.drift"]))
