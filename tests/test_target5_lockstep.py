@@ -17,6 +17,7 @@ import pytest
 from marine_bags.reader import BagReader, stamp_ns
 from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from_odometry
 from marine_msgs_py.target5_messages import errors_from_message, transformed_from_message, wrench4_from_message
+from marine_msgs_py.target5_topics import TARGET_ZERO_THRUST
 from marine_tools.launcher import run_scenario
 from marine_tools.target5_evaluation import evaluate, record_from_bag, record_from_loop
 from marine_tools.target5_loop import load_scenario, run_loop
@@ -70,3 +71,34 @@ def test_evaluation_from_the_bag_equals_the_in_process_one(run):
     assert from_bag.peak_pitch_deg == pytest.approx(in_process.peak_pitch_deg, rel=1e-12)
     assert dataclasses.replace(from_bag, peak_pitch_deg=0.0) == dataclasses.replace(in_process, peak_pitch_deg=0.0)
     assert from_bag.method == "pntsmc" and from_bag.funnel_violations == (0, 0, 0, 0)
+
+
+def test_lockstep_run_without_a_target_node_ends_in_zero_thrust_instead_of_stalling(tmp_path):
+    """No target node in the run (and nothing else on target/odom): the first step waits
+    ``target.lockstep_grace`` for a target, then every step goes on at once with the zero-thrust status,
+    so the plant reaches its duration (its lock-step timeout would have aborted a stalled run)."""
+    import yaml
+
+    from marine_tools.scenario import load_scenario as load_any
+
+    data = yaml.safe_load(load_any("target_tracking").path.read_text())
+    meta = data["scenario"]["ros__parameters"]
+    meta["executables"] = [e for e in meta["executables"] if e != "guidance_node/target5_target"]
+    del data["target"]
+    data["guidance"]["ros__parameters"]["target"]["lockstep_grace"] = 0.5
+    data["plant"]["ros__parameters"]["lockstep_timeout"] = 5.0
+    scenario = tmp_path / "target_tracking_no_target.yaml"
+    scenario.write_text(yaml.safe_dump(data, sort_keys=False))
+    duration = 1.0
+    result = run_scenario(scenario, bag_dir=tmp_path / "bag", overrides={"plant": {"duration": duration}},
+                          domain_id=101 + os.getpid() % 100, log_dir=tmp_path / "logs", progress=False)
+    assert result.returncode == 0, (result.failures, result.exit_codes)
+    with BagReader(tmp_path / "bag") as reader:
+        transformed = [m for _, m in reader.read_topic("/target_tracking/transformed")]
+        commands = [m for _, m in reader.read_topic("/wrench/command")]
+    steps = int(round(duration * 1e9 / PERIOD_NS)) + 1
+    assert [stamp_ns(m) for m in commands] == [k * PERIOD_NS for k in range(steps)]
+    assert {transformed_from_message(m)[4] for m in transformed} == {TARGET_ZERO_THRUST}
+    assert all(wrench4_from_message(m) == (0.0, 0.0, 0.0, 0.0) for m in commands)
+    log = (tmp_path / "logs" / "guidance_node__target5_guidance.log").read_text(errors="replace")
+    assert "no target/odom for step 0 ns within 0.5 s" in log and "[ERROR]" in log and "zero thrust" in log
