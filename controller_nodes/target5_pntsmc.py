@@ -142,11 +142,11 @@ class _Activations:
         """h(nu) written into ``out`` (returned)."""
         s1 = nu[0] * nu[0] + nu[1] * nu[1] + nu[2] * nu[2] + nu[3] * nu[3] + nu[4] * nu[4]
         s2 = nu[0] + nu[1] + nu[2] + nu[3] + nu[4]
-        np.multiply(self._minus_2l, s2, out=out)
-        out += self._five_l2
-        out += s1
-        out *= self._scale
-        return np.exp(out, out=out)
+        np.multiply(self._minus_2l, s2, out)          # positional out: the cheapest ufunc call
+        np.add(out, self._five_l2, out)
+        np.add(out, s1, out)
+        np.multiply(out, self._scale, out)
+        return np.exp(out, out)
 
     def __call__(self, nu: Sequence[float]) -> np.ndarray:
         return self.into(nu, np.empty_like(self._minus_2l))
@@ -328,12 +328,12 @@ class Target5Law:
             weights, scratch = self.weights, self._scratch
             assert weights is not None and scratch is not None and self._activations is not None
             if self._rate_pending and dt is not None:      # explicit Euler step of eq. (43): W += dt W_dot
-                np.multiply(h, self._rate_coefficient, out=scratch)
-                scratch *= dt
-                weights += scratch
+                np.multiply(h, self._rate_coefficient, scratch)
+                np.multiply(scratch, dt, scratch)
+                np.add(weights, scratch, weights)
             self._activations.into(nu, h)
-            np.multiply(weights, h, out=scratch)
-            estimate = tuple(scratch.sum(axis=1).tolist())
+            np.multiply(weights, h, scratch)
+            estimate = tuple(np.add.reduce(scratch, 1).tolist())      # = scratch.sum(axis=1), without its wrapper
         else:
             estimate = (0.0, 0.0, 0.0, 0.0)
         g, g_dot = channel_gains(theta=eta[3], q=nu[3], los=los, los_rate=los_rate, zeta=zeta, zeta_dot=zeta_dot)
