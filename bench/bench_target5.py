@@ -3,24 +3,33 @@ plant, in process; optionally ms per step of a lock-step ROS run (four processes
 
     PYTHONPATH=. python bench/bench_target5.py [--duration 10] [--lockstep 5] [--json]
     PYTHONPATH=. python bench/bench_target5.py --ab ef4ef2f [--pairs 3] [--duration 10] [--lockstep 5]
+    PYTHONPATH=. python bench/bench_target5.py --law-ab ef4ef2f [--duration 10]
 
 The in-process figures come from ``marine_tools.target5_loop`` (``LoopResult.step_ns``: wall time of
 the law's ``step`` alone, of the target monitor + guidance core, and of one plant control period =
 two RK4 substeps of 0.005 s).  The VM's speed drifts (SPEC 10): compare figures of one run.
 ``--json`` prints the figures as one JSON object on the last line (what ``bench/ab.py`` reads);
 ``--ab REV`` measures this tree against git revision REV's, interleaved in pairs (``bench/ab.py``).
+``--law-ab REV`` is the A/B least disturbed by the VM's load: REV's law module and this tree's law both
+run inside this tree's loop on the same inputs at every step; which one goes first alternates per step
+and only the first one's time counts (its caches as cold as the loop leaves them); their outputs
+must be equal (same floats) or the run stops.
 """
 
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import json
 import os
 import re
 import sys
 import tempfile
+import time
 import timeit
 from pathlib import Path
+from typing import Any
+from unittest import mock
 
 import numpy as np
 
@@ -82,6 +91,66 @@ def lockstep(duration: float, *, quiet: bool = False) -> dict[str, float]:
     return figures
 
 
+class _BothLaws:
+    """The baseline's law and this tree's law stepped on the same inputs; see ``--law-ab``."""
+
+    def __init__(self, baseline: Any, new: Any) -> None:
+        self.laws = {"baseline": baseline, "new": new}
+        self.times: dict[str, list[int]] = {"baseline": [], "new": []}
+        self._k = 0
+
+    def step(self, stamp_ns: int, **inputs: Any) -> Any:
+        first, second = ("baseline", "new") if self._k % 2 == 0 else ("new", "baseline")
+        self._k += 1
+        t0 = time.perf_counter_ns()
+        out = {first: self.laws[first].step(stamp_ns, **inputs)}
+        self.times[first].append(time.perf_counter_ns() - t0)
+        out[second] = self.laws[second].step(stamp_ns, **inputs)
+        if out["baseline"] != out["new"]:
+            msg = f"the two laws differ at {stamp_ns} ns: {out['baseline']} vs {out['new']}"
+            raise RuntimeError(msg)
+        return out["new"]
+
+
+def _pair_maker(store: list[_BothLaws], baseline_law: Any, core_class: Any) -> Any:
+    """A ``core_class`` stand-in that builds this tree's law and pairs it with ``baseline_law``."""
+    def make(config: Any) -> _BothLaws:
+        store.append(_BothLaws(baseline_law, core_class(config)))
+        return store[-1]
+    return make
+
+
+def law_a_b(baseline: str, duration: float) -> None:
+    """us per law step of ``baseline``'s law module and this tree's, in one loop (``--law-ab``)."""
+    import controller_nodes.target5_laws as laws
+    import marine_tools.target5_loop as loop
+
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from ab import revision_tree
+
+    path = revision_tree(baseline) / "controller_nodes" / "target5_pntsmc.py"
+    spec = importlib.util.spec_from_file_location("baseline_target5_pntsmc", path)
+    assert spec is not None and spec.loader is not None
+    old = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = old
+    spec.loader.exec_module(old)
+    print(f"law A/B in one loop, {duration:g} s per method: {baseline} vs this tree (us per step, first-stepped only)")
+    for method, name in SCENARIOS.items():
+        scenario = load_scenario(name)
+        entry = laws.law_spec(method)
+        old_config = getattr(old, entry.config_class.__name__).from_parameters(scenario.sections["controller"])
+        both: list[_BothLaws] = []
+        patched = type(entry)(entry.config_class, _pair_maker(both, old.Target5Law(old_config), entry.core_class),
+                              entry.description)
+        with mock.patch.object(loop, "law_spec", lambda _method, _spec=patched: _spec):   # the loop's law factory
+            run_loop(scenario, duration=duration)
+        figures = {k: np.asarray(v) / 1e3 for k, v in both[0].times.items()}
+        b, n = float(np.median(figures["baseline"])), float(np.median(figures["new"]))
+        print(f"  {method:7s} baseline {b:7.1f} (p90 {np.percentile(figures['baseline'], 90):7.1f})  "
+              f"new {n:7.1f} (p90 {np.percentile(figures['new'], 90):7.1f})  baseline/new {b / n:5.2f}x  "
+              f"({len(figures['new'])} + {len(figures['baseline'])} steps, outputs equal)")
+
+
 def a_b(baseline: str, pairs: int, passed: list[str]) -> None:
     """This tree against ``baseline``'s, ``pairs`` interleaved runs of this script (``bench/ab.py``)."""
     sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -98,7 +167,12 @@ def main() -> None:
     parser.add_argument("--json", action="store_true", help="print the figures as one JSON object (last line)")
     parser.add_argument("--ab", metavar="REV", default="", help="A/B against git revision REV (bench/ab.py)")
     parser.add_argument("--pairs", type=int, default=3, help="with --ab: interleaved pairs of runs")
+    parser.add_argument("--law-ab", metavar="REV", default="", help="both laws in one loop, per-step interleaved")
     args = parser.parse_args()
+    if args.law_ab:
+        machine_reference()
+        law_a_b(args.law_ab, args.duration)
+        return
     if args.ab:
         a_b(args.ab, args.pairs, ["--duration", str(args.duration), "--lockstep", str(args.lockstep)])
         return
