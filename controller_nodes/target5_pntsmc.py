@@ -38,7 +38,13 @@ import numpy as np
 from controller_nodes.contracts import Target5ControlOutput
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_vector, sig, sign
-from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.parameters import (
+    ParameterSpec,
+    check_entries,
+    check_positive,
+    resolve_parameters,
+    vehicle_file_parameter,
+)
 from marine_msgs_py.stamps import StampOrder
 from marine_msgs_py.target5_topics import CHANNELS
 from marine_vehicles.rov5.model import ROV5Model, load_rov5_description
@@ -95,18 +101,25 @@ class RBFNetwork:
     width: tuple[float, float, float, float]
     gamma: tuple[float, float, float, float]
 
+    def __post_init__(self) -> None:
+        """b_i > 0, gamma_i > 0, one row of rising centre levels per channel (however the network is built)."""
+        check_entries("rbf.width", self.width, CHANNELS, "> 0")
+        check_entries("rbf.gamma", self.gamma, CHANNELS, "> 0")
+        if self.levels.ndim != 2 or self.levels.shape[0] != 4 or self.levels.shape[1] < 1:
+            msg = f"RBF centre levels have shape {self.levels.shape}, expected (4, neurons)"
+            raise ParameterError(msg)
+        for i, name in enumerate(CHANNELS):
+            start, stop = self.levels[i, 0], self.levels[i, -1]
+            if not stop >= start:
+                msg = f"parameter 'rbf.centre_stop[{name}]' = {stop} breaks the rule stop >= start = {start}"
+                raise ParameterError(msg)
+
     @classmethod
     def from_resolved(cls, p: Mapping[str, Any]) -> RBFNetwork:
+        """From resolved ``rbf.*`` parameters (checked in ``__post_init__``)."""
         start, stop = _four(p, "rbf.centre_start"), _four(p, "rbf.centre_stop")
-        width, gamma = _four(p, "rbf.width"), _four(p, "rbf.gamma")
-        for i, name in enumerate(CHANNELS):
-            check_positive(f"rbf.width[{name}]", width[i])
-            check_positive(f"rbf.gamma[{name}]", gamma[i])
-            if not stop[i] >= start[i]:
-                msg = f"parameter 'rbf.centre_stop[{name}]' = {stop[i]} breaks the rule stop >= start = {start[i]}"
-                raise ParameterError(msg)
         levels = np.array([np.linspace(a, b, int(p["rbf.neurons"])) for a, b in zip(start, stop)])
-        return cls(levels=levels, width=width, gamma=gamma)
+        return cls(levels=levels, width=_four(p, "rbf.width"), gamma=_four(p, "rbf.gamma"))
 
     def activations(self, nu: Sequence[float]) -> np.ndarray:
         """h(x) of eq. (37) per channel, (4, neurons), x = nu."""
@@ -114,7 +127,10 @@ class RBFNetwork:
 
 
 class _Activations:
-    """h(x) with the constants of |x - l 1|^2 = sum x^2 - 2 l sum x + 5 l^2 computed once."""
+    """h(x) with the constants of |x - l 1|^2 = sum x^2 - 2 l sum x + 5 l^2 computed once.
+
+    ``into`` writes h into a caller's (4, neurons) buffer: five in-place array operations, no allocation.
+    """
 
     def __init__(self, rbf: RBFNetwork) -> None:
         lv = rbf.levels
@@ -122,14 +138,18 @@ class _Activations:
         self._five_l2 = 5.0 * lv * lv
         self._scale = (-0.5 / np.square(np.asarray(rbf.width)))[:, None]
 
-    def __call__(self, nu: Sequence[float]) -> np.ndarray:
+    def into(self, nu: Sequence[float], out: np.ndarray) -> np.ndarray:
+        """h(nu) written into ``out`` (returned)."""
         s1 = nu[0] * nu[0] + nu[1] * nu[1] + nu[2] * nu[2] + nu[3] * nu[3] + nu[4] * nu[4]
         s2 = nu[0] + nu[1] + nu[2] + nu[3] + nu[4]
-        d2 = self._minus_2l * s2
-        d2 += self._five_l2
-        d2 += s1
-        d2 *= self._scale
-        return np.exp(d2, out=d2)
+        np.multiply(self._minus_2l, s2, out)          # positional out: the cheapest ufunc call
+        np.add(out, self._five_l2, out)
+        np.add(out, s1, out)
+        np.multiply(out, self._scale, out)
+        return np.exp(out, out)
+
+    def __call__(self, nu: Sequence[float]) -> np.ndarray:
+        return self.into(nu, np.empty_like(self._minus_2l))
 
 
 @dataclass(frozen=True)
@@ -150,6 +170,29 @@ class Target5LawConfig:
     kappa: tuple[float, ...]
     rbf: RBFNetwork | None
 
+    def __post_init__(self) -> None:
+        """Table 1's rules (however the config is built): k, C, kappa > 0, p and q positive odd integers
+        with 1 < p/q < 2 (eq. (32)), a positive wrench limit, an RBF network exactly when the method uses one."""
+        check_positive("max_wrench", self.max_wrench)
+        for name, values in (("smc.k", self.k), ("smc.c", self.c), ("smc.kappa", self.kappa)):
+            check_entries(name, values, CHANNELS, "> 0")
+        if len(self.p) != 4 or len(self.q) != 4:
+            msg = f"parameters 'smc.p' and 'smc.q' need 4 values each ({' '.join(CHANNELS)})"
+            raise ParameterError(msg)
+        pp = tuple(_odd_integer(f"smc.p[{name}]", v) for name, v in zip(CHANNELS, self.p))
+        qq = tuple(_odd_integer(f"smc.q[{name}]", v) for name, v in zip(CHANNELS, self.q))
+        object.__setattr__(self, "p", pp)          # integers from here on (a YAML 5.0 is the odd integer 5)
+        object.__setattr__(self, "q", qq)
+        for i, name in enumerate(CHANNELS):
+            p, q = pp[i], qq[i]
+            if not 1.0 < p / q < 2.0:
+                msg = (f"parameters 'smc.p[{name}]' / 'smc.q[{name}]' = {p}/{q} "
+                       "break the rule 1 < p/q < 2 (eq. (32))")
+                raise ParameterError(msg)
+        if (self.rbf is not None) != self.USES_RBF:
+            msg = f"method '{self.METHOD}' {'needs' if self.USES_RBF else 'takes no'} RBF network"
+            raise ParameterError(msg)
+
     @property
     def method(self) -> str:
         """The registry name of this law."""
@@ -157,21 +200,13 @@ class Target5LawConfig:
 
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> Target5LawConfig:
-        """Build from a flat mapping; ParameterError naming the paper's rule that is broken."""
+        """Build from a flat mapping (checked in ``__post_init__``); ParameterError naming the paper's rule
+        that is broken."""
         p = resolve_parameters(cls.PARAMETERS, given)
-        k, c, kappa = _four(p, "smc.k"), _four(p, "smc.c"), _four(p, "smc.kappa")
-        pp = tuple(_odd_integer(f"smc.p[{n}]", v) for n, v in zip(CHANNELS, _four(p, "smc.p")))
-        qq = tuple(_odd_integer(f"smc.q[{n}]", v) for n, v in zip(CHANNELS, _four(p, "smc.q")))
-        for i, name in enumerate(CHANNELS):
-            check_positive(f"smc.k[{name}]", k[i])
-            check_positive(f"smc.c[{name}]", c[i])
-            check_positive(f"smc.kappa[{name}]", kappa[i])
-            if not 1.0 < pp[i] / qq[i] < 2.0:
-                msg = (f"parameters 'smc.p[{name}]' / 'smc.q[{name}]' = {pp[i]}/{qq[i]} "
-                       "break the rule 1 < p/q < 2 (eq. (32))")
-                raise ParameterError(msg)
         return cls(model=ROV5Model(load_rov5_description(p["vehicle_file"] or None)), max_wrench=p["max_wrench"],
-                   k=k, p=pp, q=qq, c=c, kappa=kappa, rbf=RBFNetwork.from_resolved(p) if cls.USES_RBF else None)
+                   k=_four(p, "smc.k"), p=_four(p, "smc.p"), q=_four(p, "smc.q"),  # type: ignore[arg-type]
+                   c=_four(p, "smc.c"), kappa=_four(p, "smc.kappa"),
+                   rbf=RBFNetwork.from_resolved(p) if cls.USES_RBF else None)
 
 
 @dataclass(frozen=True)
@@ -224,21 +259,52 @@ def channel_gains(*, theta: float, q: float, los: Sequence[float], los_rate: Seq
     return g, g_dot
 
 
+#: Sizes of ``step``'s vector inputs, in its keyword order.
+_INPUT_SIZES = (5, 5, 7, 7, 4, 4, 4, 4)
+_INPUT_NAMES = ("eta", "nu", "LOS errors", "LOS error rates", "eps", "eps_dot", "zeta", "zeta_dot")
+
+
+def _plain_finite(vectors: tuple[Sequence[float], ...]) -> bool:
+    """True if every vector has its size and holds only finite Python floats (the common case, checked in
+    one pass; anything else goes through :func:`finite_vector`, which names what is wrong)."""
+    try:
+        if tuple(map(len, vectors)) != _INPUT_SIZES:
+            return False
+    except TypeError:
+        return False
+    flat = [v for vector in vectors for v in vector]
+    return set(map(type, flat)) == {float} and all(map(math.isfinite, flat))
+
+
 class Target5Law:
-    """One seed 001 law (the config's ``METHOD``); ``step`` per stamp, state = the RBF weights."""
+    """One seed 001 law (the config's ``METHOD``); ``step`` per stamp, state = the RBF weights.
+
+    Per-step cost (issue 14: under 100 us): the channel constants are precomputed, the inputs are checked
+    in one pass, and the RBF network works in preallocated (4, neurons) arrays updated in place (h, the
+    weights and one scratch array), with the same floating-point operations in the same order as the
+    plain formulas in the module docstring.
+    """
 
     def __init__(self, config: Target5LawConfig) -> None:
         self.config = config
         self.model = config.model
-        rbf = config.rbf
-        self.weights = None if rbf is None else np.zeros_like(rbf.levels)
-        self._weight_rate = None if rbf is None else np.zeros_like(rbf.levels)
-        self._activations = None if rbf is None else _Activations(rbf)
-        self._minus_inv_gamma = None if rbf is None else -1.0 / np.asarray(rbf.gamma)
         self._stamps = StampOrder("controller")
         exps = [p / q for p, q in zip(config.p, config.q)]
         self._power = tuple(exps)                                       # p/q
         self._reach_gain = tuple(k / r for k, r in zip(config.k, exps))   # k q / p
+        # per channel: velocity index, p/q, 2 - p/q, p/q - 1, k, (p/q) / k, C, kappa, -1/gamma
+        rbf = config.rbf
+        minus_inv_gamma = (0.0,) * 4 if rbf is None else tuple(-1.0 / g for g in rbf.gamma)
+        self._channels = tuple(
+            (VELOCITY_OF_CHANNEL[j], r, 2.0 - r, r - 1.0, config.k[j], r / config.k[j], self._reach_gain[j],
+             config.c[j], config.kappa[j], minus_inv_gamma[j])
+            for j, r in enumerate(exps))
+        self._activations = None if rbf is None else _Activations(rbf)
+        self.weights = None if rbf is None else np.zeros_like(rbf.levels)
+        self._h = None if rbf is None else np.zeros_like(rbf.levels)          # h(x) of the last step
+        self._scratch = None if rbf is None else np.zeros_like(rbf.levels)
+        self._rate_coefficient = np.zeros((4, 1))     # W_dot_k = coefficient_k h(x) of the last step, eq. (43)
+        self._rate_pending = False
 
     def step(self, stamp_ns: int, *, eta: Sequence[float], nu: Sequence[float], los: Sequence[float],
              los_rate: Sequence[float], eps: Sequence[float], eps_dot: Sequence[float], zeta: Sequence[float],
@@ -246,47 +312,51 @@ class Target5Law:
         """The command at ``stamp_ns``; MessageRejected (state unchanged) on NaN/Inf, sizes, stale stamps
         or errors of the wrong kind for the method (raw for TSMC, transformed otherwise)."""
         dt = self._stamps.check(stamp_ns)
-        eta, nu = finite_vector("eta", eta, 5), finite_vector("nu", nu, 5)
-        los, los_rate = finite_vector("LOS errors", los, 7), finite_vector("LOS error rates", los_rate, 7)
-        eps, eps_dot = finite_vector("eps", eps, 4), finite_vector("eps_dot", eps_dot, 4)
-        zeta, zeta_dot = finite_vector("zeta", zeta, 4), finite_vector("zeta_dot", zeta_dot, 4)
+        vectors = (eta, nu, los, los_rate, eps, eps_dot, zeta, zeta_dot)
+        if not _plain_finite(vectors):
+            eta, nu, los, los_rate, eps, eps_dot, zeta, zeta_dot = (
+                finite_vector(name, v, n) for name, v, n in zip(_INPUT_NAMES, vectors, _INPUT_SIZES))
         cfg = self.config
-        raw = all(z == 1.0 for z in zeta) and all(z == 0.0 for z in zeta_dot)
+        raw = (zeta[0] == 1.0 and zeta[1] == 1.0 and zeta[2] == 1.0 and zeta[3] == 1.0 and zeta_dot[0] == 0.0
+               and zeta_dot[1] == 0.0 and zeta_dot[2] == 0.0 and zeta_dot[3] == 0.0)
         if raw != cfg.RAW_ERRORS:
             want = "raw errors (guidance error_transform: none)" if cfg.RAW_ERRORS else "prescribed-performance errors"
             msg = f"method '{cfg.METHOD}' needs {want}; the guidance sent the other kind"
             raise MessageRejected(msg)
-        if self.weights is not None and self._weight_rate is not None and dt is not None:
-            self.weights = self.weights + dt * self._weight_rate     # explicit Euler step of eq. (43)
+        h = self._h
+        if h is not None:
+            weights, scratch = self.weights, self._scratch
+            assert weights is not None and scratch is not None and self._activations is not None
+            if self._rate_pending and dt is not None:      # explicit Euler step of eq. (43): W += dt W_dot
+                np.multiply(h, self._rate_coefficient, scratch)
+                np.multiply(scratch, dt, scratch)
+                np.add(weights, scratch, weights)
+            self._activations.into(nu, h)
+            np.multiply(weights, h, scratch)
+            estimate = tuple(np.add.reduce(scratch, 1).tolist())      # = scratch.sum(axis=1), without its wrapper
+        else:
+            estimate = (0.0, 0.0, 0.0, 0.0)
         g, g_dot = channel_gains(theta=eta[3], q=nu[3], los=los, los_rate=los_rate, zeta=zeta, zeta_dot=zeta_dot)
         f = self.model.drift(eta, nu)
         minv = self.model.inverse_inertia
-        if self._activations is not None:
-            h = self._activations(nu)
-            estimate = tuple((self.weights * h).sum(axis=1).tolist())
-        else:
-            estimate = (0.0, 0.0, 0.0, 0.0)
-        demand, surfaces, rate_factor = [], [], []
-        for j in range(4):
-            kk = VELOCITY_OF_CHANNEL[j]
-            r = self._power[j]
-            e, ed = eps[j], eps_dot[j]
-            s = e + sig(ed, r) / cfg.k[j]
+        demand, surfaces, coefficient = [0.0] * 4, [0.0] * 4, [0.0] * 4
+        for j, (kk, r, r_reach, r_rate, k, r_over_k, reach, c, kappa, minus_inv_gamma) in enumerate(self._channels):
+            ed = eps_dot[j]
+            s = eps[j] + sig(ed, r) / k
             gj = g[j] if abs(g[j]) >= _GAIN_FLOOR else math.copysign(_GAIN_FLOOR, g[j])
             gg = gj * minv[kk]
-            inner = (self._reach_gain[j] * sig(ed, 2.0 - r) + cfg.c[j] * s + cfg.kappa[j] * sign(s)
-                     + g_dot[j] * nu[kk] + gj * f[kk])
-            demand.append(-inner / gg + estimate[j])
-            surfaces.append(s)
-            rate_factor.append(r / cfg.k[j] * abs(ed) ** (r - 1.0) * gg * s)
+            inner = (reach * sig(ed, r_reach) + c * s + kappa * sign(s) + g_dot[j] * nu[kk] + gj * f[kk])
+            demand[j] = -inner / gg + estimate[j]
+            surfaces[j] = s
+            coefficient[j] = minus_inv_gamma * (r_over_k * abs(ed) ** r_rate * gg * s)
         lim = cfg.max_wrench
         tu, tq, tr, tw = (min(max(x, -lim), lim) for x in demand)
         wrench = (tu, tw, tq, tr)
-        if self._activations is not None and self._minus_inv_gamma is not None:
-            self._weight_rate = (self._minus_inv_gamma * rate_factor)[:, None] * h
+        if h is not None:
+            self._rate_coefficient[:, 0] = coefficient
+            self._rate_pending = True
         self._stamps.accept(stamp_ns)
-        return Target5ControlOutput(
-            stamp_ns=stamp_ns, wrench=wrench, demand=(demand[0], demand[3], demand[1], demand[2]),
-            surfaces=(surfaces[0], surfaces[1], surfaces[2], surfaces[3]),
-            estimate=estimate, saturated=wrench != (demand[0], demand[3], demand[1], demand[2]),
-        )
+        ordered = (demand[0], demand[3], demand[1], demand[2])
+        return Target5ControlOutput(stamp_ns=stamp_ns, wrench=wrench, demand=ordered,
+                                    surfaces=(surfaces[0], surfaces[1], surfaces[2], surfaces[3]),
+                                    estimate=estimate, saturated=wrench != ordered)

@@ -13,6 +13,8 @@ error transformation (eq. (16)-(28)).
 * :class:`Target5Guidance`: one step per odom stamp, the errors, funnel bounds and transformed
   errors eps_j, eps_dot_j, zeta_j, zeta_dot_j the controller needs.  ``error_transform: none``
   gives TSMC's raw errors (eps = delta - delta~, beta, alpha, Z_e; zeta = 1, eta_dot = 0).
+  :meth:`Target5Guidance.without_target`: the output of a step with no target ever accepted (zero
+  errors, the funnel bounds, eps = 0, zeta = 1), which the node sends with the zero-thrust status.
 
 An error outside its funnel (possible with TSMC, or after a disturbance the law cannot reject)
 has no transformed value: it is clipped to just inside the funnel, flagged in ``violations`` and
@@ -211,6 +213,39 @@ class Target5GuidanceConfig:
 
     PARAMETERS = GUIDANCE_PARAMETERS
 
+    def __post_init__(self) -> None:
+        """Section 3.1's rules (however the config is built), named by the parameters they come from:
+        eta_0 > eta_inf > 0, a > 0, H_i, L_i, p_i > 0, eps_1 > 0 and H_1 > L_1 + eps_1."""
+        if self.error_transform not in TRANSFORMS:
+            msg = (f"parameter 'error_transform' = {self.error_transform!r} "
+                   f"breaks the rule error_transform in {TRANSFORMS}")
+            raise ParameterError(msg)
+        if len(self.channels) != 4:
+            msg = f"guidance config has {len(self.channels)} channels, expected 4 ({' '.join(CHANNELS)})"
+            raise ParameterError(msg)
+        for i, (name, ch) in enumerate(zip(CHANNELS, self.channels)):
+            perf, tr = ch.performance, ch.transform
+            check_positive(f"funnel.eta_inf[{name}]", perf.eta_inf)
+            if not perf.eta_0 > perf.eta_inf:
+                msg = (f"parameter 'funnel.eta_0[{name}]' = {perf.eta_0} breaks the rule eta_0 > eta_inf = "
+                       f"{perf.eta_inf}")
+                raise ParameterError(msg)
+            check_positive(f"funnel.rate[{name}]", perf.rate)
+            check_positive(f"transform.slope[{name}]", tr.slope)
+            if i == 0:
+                check_positive("transform.lower[delta]", tr.lower)
+                check_positive("transform.epsilon_1", tr.at_zero - tr.lower)
+                if not tr.upper > tr.at_zero:
+                    msg = (f"parameter 'transform.upper[delta]' = {tr.upper} breaks the rule H_1 > L_1 + eps_1 = "
+                           f"{tr.at_zero} (v_1 of eq. (26) needs it)")
+                    raise ParameterError(msg)
+            else:
+                check_positive(f"transform.upper[{name}]", tr.upper)
+                check_positive(f"transform.lower[{name}]", -tr.lower)
+                if tr.at_zero != 0.0:
+                    msg = f"channel {name}: f(0) = {tr.at_zero}, expected 0 (eq. (26))"
+                    raise ParameterError(msg)
+
     @property
     def safe_distance(self) -> float:
         """delta~ = eta_1,inf (L_1 + eps_1), the range delta converges to (section 3.1; Table 1: 0.102 m)."""
@@ -219,30 +254,15 @@ class Target5GuidanceConfig:
 
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> Target5GuidanceConfig:
-        """Build from a flat mapping; ParameterError naming the rule of section 3.1 that is broken."""
+        """Build from a flat mapping (checked in ``__post_init__``); ParameterError naming the rule of
+        section 3.1 that is broken."""
         p = resolve_parameters(GUIDANCE_PARAMETERS, given)
-        if p["error_transform"] not in TRANSFORMS:
-            msg = (f"parameter 'error_transform' = {p['error_transform']!r} "
-                   f"breaks the rule error_transform in {TRANSFORMS}")
-            raise ParameterError(msg)
         eta_0, eta_inf, rate = (_four(p, f"funnel.{k}") for k in ("eta_0", "eta_inf", "rate"))
         upper, lower, slope = (_four(p, f"transform.{k}") for k in ("upper", "lower", "slope"))
-        eps_1 = check_positive("transform.epsilon_1", p["transform.epsilon_1"])
+        eps_1 = p["transform.epsilon_1"]
         channels = []
-        for i, name in enumerate(CHANNELS):
-            check_positive(f"funnel.eta_inf[{name}]", eta_inf[i])
-            if not eta_0[i] > eta_inf[i]:
-                msg = f"parameter 'funnel.eta_0[{name}]' = {eta_0[i]} breaks the rule eta_0 > eta_inf = {eta_inf[i]}"
-                raise ParameterError(msg)
-            check_positive(f"funnel.rate[{name}]", rate[i])
-            check_positive(f"transform.upper[{name}]", upper[i])
-            check_positive(f"transform.lower[{name}]", lower[i])
-            check_positive(f"transform.slope[{name}]", slope[i])
+        for i in range(4):
             if i == 0:
-                if not upper[0] > lower[0] + eps_1:
-                    msg = (f"parameter 'transform.upper[delta]' = {upper[0]} breaks the rule H_1 > L_1 + eps_1 = "
-                           f"{lower[0] + eps_1} (v_1 of eq. (26) needs it)")
-                    raise ParameterError(msg)
                 transform = ErrorTransform(lower[0], upper[0], slope[0], lower[0] + eps_1)
             else:
                 transform = ErrorTransform(-lower[i], upper[i], slope[i], 0.0)
@@ -299,4 +319,19 @@ class Target5Guidance:
             lower_rate=tuple(b[2] for b in bounds), upper_rate=tuple(b[3] for b in bounds),
             eps=tuple(eps), eps_dot=tuple(eps_dot), zeta=tuple(zeta), zeta_dot=tuple(zeta_dot),
             violations=violations,
+        )
+
+    def without_target(self, stamp_ns: int) -> GuidanceOutput:
+        """The step of ``stamp_ns`` when no target sample was ever accepted: nothing to track, so zero
+        errors and rates, eps = 0, zeta = 1, zeta_dot = 0 beside the funnel bounds at t (no violation
+        counted); the node sends it with the zero-thrust status, on which the controller outputs zero."""
+        stamp_ns = stamp_ns_of(stamp_ns)
+        t = stamp_ns * 1e-9
+        bounds = [ch.bounds(t) for ch in self.config.channels]
+        zero4 = (0.0,) * 4
+        return GuidanceOutput(
+            stamp_ns=stamp_ns, los=LosErrors(*(0.0,) * 12),
+            lower=tuple(b[0] for b in bounds), upper=tuple(b[1] for b in bounds),
+            lower_rate=tuple(b[2] for b in bounds), upper_rate=tuple(b[3] for b in bounds),
+            eps=zero4, eps_dot=zero4, zeta=(1.0,) * 4, zeta_dot=zero4, violations=(False,) * 4,
         )
