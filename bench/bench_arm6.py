@@ -1,20 +1,26 @@
 """Benchmark of the seed 000 arm cores (prints figures; no assertions).
 
-    python bench/bench_arm6.py [--steps 2000] [--case arm6_ee_track] [--no-case]
+    python bench/bench_arm6.py [--steps 2000] [--case arm6_ee_track] [--no-case] [--json]
+    python bench/bench_arm6.py --ab ef4ef2f [--pairs 3] [--no-case]   # A/B against a git revision
 
 Prints the median wall time of: one plant step (1 ms = one RK4 step, four dynamics evaluations)
 for the exact and the fast (augmented-inertia) added-mass variants, one controller step per law,
 one reference (IK) step of the helix, and the in-process wall time of a 10 s case against the
 seed's MATLAB figure (76.5 s for 10 s with FT-PP-SMC-IS, SPEC 9).  Goals (SPEC 8.4 / issue 15):
 exact plant step < 150 us, controller step < 100 us.  The VM's speed drifts: the calibration line
-(numpy ``a * 2.0 + a`` on 5 floats) says how fast the machine was during the run.
+(numpy ``a * 2.0 + a`` on 5 floats) says how fast the machine was during the run; ``--ab REV``
+runs this script with ``--json`` on REV's code tree and on this one, interleaved (bench/ab.py), and
+prints each figure's baseline/new ratio.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+import sys
 import time
 import timeit
+from pathlib import Path
 
 import numpy as np
 
@@ -68,21 +74,15 @@ def bench_ik(steps: int) -> float:
     return _median_us(times)
 
 
-def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--steps", type=int, default=2000, help="samples per micro-benchmark")
-    parser.add_argument("--case", default="arm6_ee_track", help="scenario of the 10 s case (its three methods)")
-    parser.add_argument("--no-case", action="store_true", help="skip the 10 s cases")
-    parser.add_argument("--methods", default="_nftsmc,_aftsmc", help="suffixes of the baseline cases to run too")
-    args = parser.parse_args()
+def measure(args: argparse.Namespace) -> dict[str, float]:
+    """Every figure of the run (us per step; s and x for the 10 s cases)."""
     a = np.ones(5)
-    calibration = min(timeit.repeat(lambda: a * 2.0 + a, number=10000, repeat=5)) / 10000 * 1e6
-    print(f"calibration: numpy a * 2.0 + a (5 floats) {calibration:.2f} us")
-    print(f"plant step, exact added mass   : {bench_plant('exact', args.steps):8.1f} us (goal < 150 us)")
-    print(f"plant step, augmented (fast)   : {bench_plant('augmented', args.steps):8.1f} us")
+    figures = {"calibration_us": min(timeit.repeat(lambda: a * 2.0 + a, number=10000, repeat=5)) / 10000 * 1e6,
+               "plant_exact_us": bench_plant("exact", args.steps),
+               "plant_augmented_us": bench_plant("augmented", args.steps)}
     for method in ARM6_LAWS:
-        print(f"controller step, {method:<14}: {bench_law(method, args.steps):8.1f} us (goal < 100 us)")
-    print(f"reference step, helix IK       : {bench_ik(args.steps):8.1f} us")
+        figures[f"controller_{method}_us"] = bench_law(method, args.steps)
+    figures["reference_ik_us"] = bench_ik(args.steps)
     if not args.no_case:
         for suffix in ("", *[m for m in args.methods.split(",") if m]):
             name = args.case + suffix
@@ -90,11 +90,57 @@ def main() -> int:
             start, cpu_start = time.perf_counter(), time.process_time()
             run = run_loop(sections, duration=10.0)
             wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
-            stages = {k: float(np.median(v)) * 1e-3 for k, v in run.step_ns.items()}
+            figures[f"case_{name}_wall_s"] = wall
+            figures[f"case_{name}_cpu_s"] = cpu
+            for stage, samples in run.step_ns.items():
+                figures[f"case_{name}_{stage}_us"] = float(np.median(samples)) * 1e-3
+    return figures
+
+
+def report(figures: dict[str, float], args: argparse.Namespace) -> None:
+    """The figures as the human-readable table."""
+    print(f"calibration: numpy a * 2.0 + a (5 floats) {figures['calibration_us']:.2f} us")
+    print(f"plant step, exact added mass   : {figures['plant_exact_us']:8.1f} us (goal < 150 us)")
+    print(f"plant step, augmented (fast)   : {figures['plant_augmented_us']:8.1f} us")
+    for method in ARM6_LAWS:
+        print(f"controller step, {method:<14}: {figures[f'controller_{method}_us']:8.1f} us (goal < 100 us)")
+    print(f"reference step, helix IK       : {figures['reference_ik_us']:8.1f} us")
+    if not args.no_case:
+        for suffix in ("", *[m for m in args.methods.split(",") if m]):
+            name = args.case + suffix
+            method = load_sections(name)["controller"].get("method", "ftppsmc_is")
+            wall, cpu = figures[f"case_{name}_wall_s"], figures[f"case_{name}_cpu_s"]
             print(f"10 s case {name:<22}: {wall:6.1f} s wall, {cpu:6.1f} s CPU in process "
-                  f"(sim/wall {10.0 / wall:.2f}x; MATLAB {MATLAB_SECONDS_PER_10S[run.method]} s); "
-                  f"median per step: plant {stages['plant']:.0f} us, "
-                  f"reference {stages['reference']:.0f} us, controller {stages['controller']:.0f} us")
+                  f"(sim/wall {10.0 / wall:.2f}x; MATLAB {MATLAB_SECONDS_PER_10S[method]} s); "
+                  f"median per step: plant {figures[f'case_{name}_plant_us']:.0f} us, "
+                  f"reference {figures[f'case_{name}_reference_us']:.0f} us, "
+                  f"controller {figures[f'case_{name}_controller_us']:.0f} us")
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--steps", type=int, default=2000, help="samples per micro-benchmark")
+    parser.add_argument("--case", default="arm6_ee_track", help="scenario of the 10 s case (its three methods)")
+    parser.add_argument("--no-case", action="store_true", help="skip the 10 s cases")
+    parser.add_argument("--methods", default="_nftsmc,_aftsmc", help="suffixes of the baseline cases to run too")
+    parser.add_argument("--json", action="store_true", help="print the figures as one JSON line (for bench/ab.py)")
+    parser.add_argument("--ab", metavar="REV", help="A/B: this tree against git revision REV, interleaved")
+    parser.add_argument("--pairs", type=int, default=3, help="interleaved pairs of the A/B run")
+    args = parser.parse_args()
+    if args.ab:
+        sys.path.insert(0, str(Path(__file__).resolve().parent))
+        from ab import interleaved, print_pairs
+
+        forwarded = ["--steps", str(args.steps), "--case", args.case, "--methods", args.methods]
+        forwarded += ["--no-case"] if args.no_case else []
+        pairs = interleaved(Path(__file__), forwarded, baseline=args.ab, pairs=args.pairs)
+        print_pairs("bench_arm6", pairs, args.ab)
+        return 0
+    figures = measure(args)
+    if args.json:
+        print(json.dumps(figures))
+    else:
+        report(figures, args)
     return 0
 
 

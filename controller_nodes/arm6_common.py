@@ -11,6 +11,7 @@ itself); ``demanded`` keeps the unclipped value.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 from typing import Any, NamedTuple
 
@@ -46,12 +47,27 @@ class StepInputs(NamedTuple):
     qddot_d: np.ndarray
 
 
+_INPUT_NAMES = ("joint position", "joint velocity", "reference position", "reference velocity",
+                "reference acceleration")
+
+
 def check_inputs(position: Sequence[float], velocity: Sequence[float], reference_position: Sequence[float],
                  reference_velocity: Sequence[float], reference_acceleration: Sequence[float]) -> StepInputs:
-    """Six finite values each (MessageRejected naming the input otherwise)."""
-    return StepInputs(*(np.array(finite_vector(name, tuple(values), 6)) for name, values in (
-        ("joint position", position), ("joint velocity", velocity), ("reference position", reference_position),
-        ("reference velocity", reference_velocity), ("reference acceleration", reference_acceleration))))
+    """Six finite values each (MessageRejected naming the input otherwise).
+
+    The common case (five lists or tuples of six finite Python floats) is checked in one pass and
+    converted by one ``np.array``; anything else goes through ``finite_vector`` per input.
+    """
+    groups = (position, velocity, reference_position, reference_velocity, reference_acceleration)
+    flat: list[float] = []
+    for values in groups:
+        if type(values) not in (list, tuple) or len(values) != 6:
+            break
+        flat.extend(values)
+    else:
+        if all(type(v) is float for v in flat) and all(map(math.isfinite, flat)):
+            return StepInputs(*np.array(flat).reshape(5, 6))
+    return StepInputs(*(np.array(finite_vector(name, tuple(values), 6)) for name, values in zip(_INPUT_NAMES, groups)))
 
 
 class StepClock:

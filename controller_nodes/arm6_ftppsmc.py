@@ -31,15 +31,15 @@ from typing import Any
 
 import numpy as np
 
-from controller_nodes.arm6_common import StepClock, check_inputs, check_six, torque_limits, wrapped_error
+from controller_nodes.arm6_common import StepClock, check_inputs, check_six, torque_limits
 from controller_nodes.contracts import Arm6ControlOutput
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.mathutils import sig
+from marine_msgs_py.mathutils import sig, ssa
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
 from marine_vehicles.arm6.description import load_arm6_description
 from marine_vehicles.arm6.nominal import NominalArm6
 
-__all__ = ["BHPSurface", "FTPPSMCConfig", "FTPPSMCIS", "FTPPSMC_PARAMETERS", "funnel", "mapping", "ppf"]
+__all__ = ["BHPSurface", "FTPPSMCConfig", "FTPPSMCIS", "FTPPSMC_PARAMETERS", "funnel", "mapping", "ppf", "ppf_shape"]
 
 _P = "ftppsmc."
 FTPPSMC_PARAMETERS: tuple[ParameterSpec, ...] = (
@@ -74,18 +74,23 @@ FTPPSMC_PARAMETERS: tuple[ParameterSpec, ...] = (
 )
 
 
-def ppf(t: float, rho0: float, rho_inf: float, settling_time: float, kappa: float) -> tuple[float, float, float]:
-    """(rho, rho_dot, rho_ddot) of the PPF at time t for one joint (SPEC 8.4)."""
+def ppf_shape(t: float, settling_time: float, kappa: float) -> tuple[float, float, float]:
+    """(h, h', h'') of the PPF's joint-independent shape h(t) = (1 - t/T)^kappa (1 + kappa t/T)
+    (0 from T on): rho = (rho0 - rho_inf) h + rho_inf."""
     if t >= settling_time:
-        return rho_inf, 0.0, 0.0
+        return 0.0, 0.0, 0.0
     tau = t / settling_time
     one = 1.0 - tau
-    span = rho0 - rho_inf
     gain = kappa * (kappa + 1.0) / settling_time
-    rho = span * one ** kappa * (1.0 + kappa * tau) + rho_inf
-    rho_dot = -span * gain * tau * one ** (kappa - 1.0)
-    rho_ddot = -span * gain / settling_time * (one ** (kappa - 1.0) - (kappa - 1.0) * tau * one ** (kappa - 2.0))
-    return rho, rho_dot, rho_ddot
+    return (one ** kappa * (1.0 + kappa * tau), -gain * tau * one ** (kappa - 1.0),
+            -gain / settling_time * (one ** (kappa - 1.0) - (kappa - 1.0) * tau * one ** (kappa - 2.0)))
+
+
+def ppf(t: float, rho0: float, rho_inf: float, settling_time: float, kappa: float) -> tuple[float, float, float]:
+    """(rho, rho_dot, rho_ddot) of the PPF at time t for one joint (SPEC 8.4)."""
+    h, dh, ddh = ppf_shape(t, settling_time, kappa)
+    span = rho0 - rho_inf
+    return span * h + rho_inf, span * dh, span * ddh
 
 
 def funnel(rho: float, rho_dot: float, rho_ddot: float, rho_inf: float, delta: float,
@@ -205,6 +210,7 @@ class FTPPSMCIS:
         description = load_arm6_description(config.vehicle_file or None)
         self.nominal = NominalArm6(description)
         self.limit = torque_limits(description)
+        self._limits = tuple(self.limit.tolist())
         self.surface = BHPSurface(*config.surface)
         self.clock = StepClock()
         self.rho0: tuple[float, ...] | None = None
@@ -228,13 +234,14 @@ class FTPPSMCIS:
         """One control step at ``stamp_ns``; MessageRejected (state unchanged) on bad inputs.
 
         The per-joint arithmetic runs on plain floats (six joints: numpy's per-call overhead would
-        cost several times the arithmetic); only M0 and n0 are matrices.
+        cost several times the arithmetic); only M0 and n0 are matrices.  The PPF's shape is
+        joint-independent: computed once per step.
         """
         c = self.config
         t, dt = self.clock.peek(stamp_ns)
         x = check_inputs(position, velocity, reference_position, reference_velocity, reference_acceleration)
-        e_all = wrapped_error(x.q, x.q_d).tolist()
-        edot_all = (x.qdot - x.qdot_d).tolist()
+        e_all = [ssa(a - b) for a, b in zip(x.q.tolist(), x.q_d.tolist())]
+        edot_all = [a - b for a, b in zip(x.qdot.tolist(), x.qdot_d.tolist())]
         rho_inf = c.rho_inf
         rho0 = self.rho0 if self.rho0 is not None else tuple(
             max(abs(e) / c.initial_ratio, ri) for e, ri in zip(e_all, rho_inf))
@@ -245,22 +252,26 @@ class FTPPSMCIS:
             zeta = tuple(min(max(zj + dt * (-a1 * sig(zj, r1) - a2 * sig(zj, r2) - chi * zj + ds), -limit), limit)
                          for zj, ds in zip(zeta, self._delta_s))
         k1, r1, k2, r2, k_zeta = c.reaching
-        cc, keep, surface = c.conservatism, 1.0 - c.error_clip, self.surface
+        cc, keep, surface, delta = c.conservatism, 1.0 - c.error_clip, self.surface, c.delta
+        h, dh, ddh = ppf_shape(t, c.settling_time, c.kappa)
         lower, upper, s_all, gain0_all, eddot_all, robust_all = [], [], [], [], [], []
         for j in range(6):
-            b_l, db_l, ddb_l, b_u, db_u, ddb_u = funnel(*ppf(t, rho0[j], rho_inf[j], c.settling_time, c.kappa),
-                                                        rho_inf[j], c.delta, side[j])
+            span = rho0[j] - rho_inf[j]
+            b_l, db_l, ddb_l, b_u, db_u, ddb_u = funnel(span * h + rho_inf[j], span * dh, span * ddh, rho_inf[j],
+                                                        delta, side[j])
             beta_l, dbeta_l, ddbeta_l = cc * b_l, cc * db_l, cc * ddb_l
             beta_u, dbeta_u, ddbeta_u = cc * b_u, cc * db_u, cc * ddb_u
             e, edot = min(max(e_all[j], -keep * beta_l), keep * beta_u), edot_all[j]
             u_l, u_u = beta_l + e, beta_u - e
             z = mapping(e, beta_l, beta_u)
-            gain = 0.5 * (1.0 / u_l + 1.0 / u_u)
-            r = 0.5 * (dbeta_l / u_l - dbeta_l / beta_l - dbeta_u / u_u + dbeta_u / beta_u)
-            du_l, du_u = dbeta_l + edot, dbeta_u - edot
-            dgain = -0.5 * (du_l / (u_l * u_l) + du_u / (u_u * u_u))
-            dr = 0.5 * (ddbeta_l / u_l - dbeta_l * du_l / (u_l * u_l) - ddbeta_l / beta_l + (dbeta_l / beta_l) ** 2
-                        - ddbeta_u / u_u + dbeta_u * du_u / (u_u * u_u) + ddbeta_u / beta_u - (dbeta_u / beta_u) ** 2)
+            inv_l, inv_u = 1.0 / u_l, 1.0 / u_u
+            gain = 0.5 * (inv_l + inv_u)
+            rate_l, rate_u = dbeta_l / beta_l, dbeta_u / beta_u
+            r = 0.5 * (dbeta_l * inv_l - rate_l - dbeta_u * inv_u + rate_u)
+            du_l, du_u = (dbeta_l + edot) * inv_l * inv_l, (dbeta_u - edot) * inv_u * inv_u
+            dgain = -0.5 * (du_l + du_u)
+            dr = 0.5 * (ddbeta_l * inv_l - dbeta_l * du_l - ddbeta_l / beta_l + rate_l * rate_l
+                        - ddbeta_u * inv_u + dbeta_u * du_u + ddbeta_u / beta_u - rate_u * rate_u)
             zdot = gain * edot + r
             psi, dpsi = surface.value_and_slope(z)
             s = zdot + psi
@@ -273,17 +284,18 @@ class FTPPSMCIS:
             upper.append(b_u)
             robust_all.append(c.d_bar[j] * math.tanh(s / (gain0 * c.phi_q[j])))
         mass, bias = self.nominal.mass_and_bias(x.q, x.qdot)
-        demanded = mass @ (x.qddot_d + np.array(eddot_all)) + bias - np.array(robust_all)
-        torque = np.clip(demanded, -self.limit, self.limit)
-        if not (np.all(np.isfinite(torque)) and all(map(math.isfinite, zeta))):
+        acceleration = [a + b for a, b in zip(x.qddot_d.tolist(), eddot_all)]
+        demanded = [d - rb for d, rb in zip((mass @ acceleration + bias).tolist(), robust_all)]
+        if not (all(map(math.isfinite, demanded)) and all(map(math.isfinite, zeta))):
             msg = f"FT-PP-SMC-IS produced a non-finite torque at {stamp_ns} ns (e = {e_all}): step rejected"
             raise MessageRejected(msg)
-        clipped = torque - demanded
-        if np.any(clipped != 0.0):
-            delta_s = tuple((np.array(gain0_all) * (self.nominal.inverse_mass(x.q) @ clipped)).tolist())
+        torque = [min(max(d, -lim), lim) for d, lim in zip(demanded, self._limits)]
+        if torque != demanded:
+            clipped = np.array(torque) - demanded
+            delta_s = tuple(g * m for g, m in zip(gain0_all, self.nominal.solve_mass(clipped).tolist()))
         else:
             delta_s = (0.0,) * 6
         self.clock.commit(stamp_ns)
         self.rho0, self.side, self.zeta, self._delta_s = rho0, side, zeta, delta_s
-        return Arm6ControlOutput(stamp_ns, tuple(torque.tolist()), tuple(demanded.tolist()), tuple(s_all), tuple(lower),
-                             tuple(upper), zeta)
+        return Arm6ControlOutput(stamp_ns, tuple(torque), tuple(demanded), tuple(s_all), tuple(lower),
+                                 tuple(upper), zeta)

@@ -10,8 +10,12 @@
 * :func:`added_mass_inertias`: Cm rho V in the two normal directions, m_a L^2 / 12 about the two
   normal axes, nothing axial, at the cylinder centre, moved to the joint frame (6x6 each).
 * :class:`Arm6Dynamics`: forward dynamics of the true arm.  ``exact`` (reference plant):
-  M = CRBA + sum J_i^T A_i J_i, the Kirchhoff bias A_i a_i + v_i x* A_i v_i passed with the drag
-  through RNEA's fext, a 6x6 solve.  ``augmented`` (fast variant): link inertias augmented
+  M = CRBA + sum J_i^T A_i J_i with the Kirchhoff bias A_i a_i + v_i x* A_i v_i, a 6x6 Cholesky
+  solve.  Computed as: each A_i = (a rigid-body inertia: mass m_a and the rotational added
+  inertia at the cylinder centre) - m_a r_i r_i^T (the axial mass that a rigid body would have
+  and the fluid lacks, r_i = [a_i, c_i x a_i]).  Pinocchio's CRBA and RNEA take the rigid part
+  exactly (link inertias + it, gravity g (rho_a - rho_w) / (rho_a + Cm rho_w) so the weight stays
+  m g (1 - rho_w / rho_a)); the rank-1 axial remainders are six rows.  ``augmented`` (fast variant): link inertias augmented
   isotropically by Cm rho_w / rho_a and gravity g (rho_a - rho_w) / (rho_a + Cm rho_w), one ABA
   with the drag as fext (M overstated by 5.5-12.5 %, SPEC 8.4).
 * :func:`nominal_model`: the controllers' model (rigid body, masses / inertias / armature x 0.8,
@@ -29,7 +33,8 @@ import pinocchio as pin
 from marine_vehicles.arm6.description import Arm6Description
 
 __all__ = [
-    "ADDED_MASS_MODES", "Arm6Dynamics", "MorisonDrag", "TOOL_FRAME", "added_mass_inertias", "build_model",
+    "ADDED_MASS_MODES", "Arm6Dynamics", "MorisonDrag", "TOOL_FRAME", "added_mass_inertias", "added_mass_rigid_part",
+    "build_model",
     "nominal_model", "dh_placement",
 ]
 
@@ -55,13 +60,24 @@ def _cylinder_inertia(mass: float, radius: float, length: float, axis: tuple[flo
     return pin.Inertia(mass, np.asarray(centre, dtype=float), rotational)
 
 
+def added_mass_rigid_part(description: Arm6Description, i: int) -> pin.Inertia:
+    """The rigid-body-shaped part of link ``i``'s added mass: mass m_a and m_a L^2 / 12 about the
+    two normal axes at the cylinder centre.  It exceeds the added mass by m_a along the axis only."""
+    desc = description
+    m_a = desc.added_mass_coefficient * desc.water_density * desc.volumes[i]
+    a = np.asarray(desc.axis[i])
+    rotational = m_a * desc.length[i] ** 2 / 12.0 * (np.eye(3) - np.outer(a, a))
+    return pin.Inertia(m_a, np.asarray(desc.centre[i], dtype=float), rotational)
+
+
 def build_model(description: Arm6Description, *, scale: float = 1.0, added_mass_ratio: float = 0.0,
-                gravity: float | None = None) -> pin.Model:
+                gravity: float | None = None, added_rigid_part: bool = False) -> pin.Model:
     """The rigid-body arm in Pinocchio, built in code.
 
     ``scale`` multiplies masses, inertias and armature (the nominal model uses 0.8);
     ``added_mass_ratio`` augments every link inertia isotropically by that fraction (the fast
-    variant); ``gravity`` (m/s^2, along -z of the base) defaults to the reduced gravity.
+    variant); ``added_rigid_part`` adds :func:`added_mass_rigid_part` to every link (the exact
+    plant); ``gravity`` (m/s^2, along -z of the base) defaults to the reduced gravity.
     """
     desc = description
     model = pin.Model()
@@ -73,6 +89,8 @@ def build_model(description: Arm6Description, *, scale: float = 1.0, added_mass_
         joint = model.addJoint(parent, pin.JointModelRZ(), placement, desc.joints[i])
         inertia = _cylinder_inertia(factor * desc.masses[i], desc.radius[i], desc.length[i], desc.axis[i],
                                     desc.centre[i])
+        if added_rigid_part:
+            inertia = inertia + added_mass_rigid_part(desc, i)
         model.appendBodyToJoint(joint, inertia, pin.SE3.Identity())
         model.addFrame(pin.Frame(f"link{i + 1}", joint, 0, pin.SE3.Identity(), pin.FrameType.BODY))
         placement = dh_placement(desc.dh_a[i], desc.dh_alpha[i], desc.dh_d[i])
@@ -124,16 +142,26 @@ def added_mass_inertias(description: Arm6Description) -> np.ndarray:
     return out
 
 
+def _normal_plane(axis: np.ndarray) -> np.ndarray:
+    """(3, 2) orthonormal basis of the plane normal to the unit ``axis``."""
+    helper = np.eye(3)[int(np.argmin(np.abs(axis)))]
+    first = np.cross(axis, helper)
+    first /= np.linalg.norm(first)
+    return np.column_stack([first, np.cross(axis, first)])
+
+
 class MorisonDrag:
     """Morison drag of the six links by Gauss-Legendre strip integration, all points in one pass.
 
-    For point k on link b at p_k (joint frame) with axis a: v_n = (I - a a^T)(v_b - [p_k]x w_b),
-    force F_k = -c_k |v_n| v_n with c_k = 1/2 rho Cd (2 r) w_k L / 2, wrench at the joint origin
-    (F_k, p_k x F_k).  Both linear maps are stacked into two block matrices, so one call is two
-    matrix products and a handful of element-wise operations whatever the number of points.
+    For point k on link b at p_k (joint frame) with axis a and normal-plane basis E (3x2):
+    v_n = E^T (v_b - [p_k]x w_b) (the normal velocity in two coordinates), force
+    F_k = -c_k |v_n| E v_n with c_k = 1/2 rho Cd (2 r) w_k L / 2, wrench at the joint origin
+    (F_k, p_k x F_k).  Both linear maps are stacked into block matrices (the first coordinates of
+    all points, then the second ones), so one call is two matrix products and a few element-wise
+    operations whatever the number of points.  ``scale`` = 0 turns the drag off (exact zeros).
     """
 
-    def __init__(self, description: Arm6Description, points: int | None = None) -> None:
+    def __init__(self, description: Arm6Description, points: int | None = None, *, scale: float = 1.0) -> None:
         desc = description
         n = desc.gauss_points if points is None else int(points)
         if n < 1:
@@ -141,30 +169,38 @@ class MorisonDrag:
             raise ValueError(msg)
         nodes, weights = np.polynomial.legendre.leggauss(n)
         self.points_per_link = n
-        self._normal_velocity = np.zeros((18 * n, 36))    # stacked twists -> stacked v_n
-        self._wrench = np.zeros((36, 18 * n))             # stacked point forces -> stacked body wrenches
+        count = 6 * n
+        #: (2 * points, 36): stacked twists -> normal velocities (first coordinates, then second ones)
+        self.normal_velocity = np.zeros((2 * count, 36))
+        self._wrench = np.zeros((36, 2 * count))          # point forces (same layout) -> body wrenches
         coefs = []
         for b in range(6):
-            a = np.asarray(desc.axis[b])
+            a = np.asarray(desc.axis[b], dtype=float)
             centre = np.asarray(desc.centre[b], dtype=float)
-            normal = np.eye(3) - np.outer(a, a)
+            plane = _normal_plane(a)
             half = 0.5 * desc.length[b]
             for j, (s, w) in enumerate(zip(nodes, weights)):
                 k = b * n + j
                 to_point = _twist_to_point(centre + s * half * a)
-                self._normal_velocity[3 * k:3 * k + 3, 6 * b:6 * b + 6] = normal @ to_point
-                self._wrench[6 * b:6 * b + 6, 3 * k:3 * k + 3] = to_point.T
+                for c in range(2):
+                    self.normal_velocity[c * count + k, 6 * b:6 * b + 6] = plane[:, c] @ to_point
+                    self._wrench[6 * b:6 * b + 6, c * count + k] = to_point.T @ plane[:, c]
                 coefs.append(-0.5 * desc.water_density * desc.drag_coefficient * 2.0 * desc.radius[b] * w * half)
-        self._coef = np.array(coefs)
+        self._coef = scale * np.array(coefs)
+        self._count = count
+
+    def wrenches_from_normal_velocities(self, normal_velocities: np.ndarray) -> np.ndarray:
+        """(36,) drag wrenches for the (2 * points,) ``normal_velocity @ twists``."""
+        n = self._count
+        speed = np.hypot(normal_velocities[:n], normal_velocities[n:])
+        return self._wrench.dot((normal_velocities.reshape(2, n) * (self._coef * speed)).ravel())
 
     def wrenches(self, twists: np.ndarray) -> np.ndarray:
         """(36,) drag wrench (force, moment) on each body at its joint origin, joint frame, stacked.
 
         ``twists``: (36,) twist (v, w) of each body in its own joint frame, stacked (still water).
         """
-        vn = (self._normal_velocity @ twists).reshape(-1, 3)
-        scale = self._coef * np.sqrt(np.einsum("ij,ij->i", vn, vn))
-        return self._wrench @ (vn * scale[:, None]).ravel()
+        return self.wrenches_from_normal_velocities(self.normal_velocity.dot(twists))
 
 
 def _force_cross_basis() -> np.ndarray:
@@ -189,6 +225,34 @@ def _block_diagonal(blocks: np.ndarray) -> np.ndarray:
     return out
 
 
+def _axial_remainder(description: Arm6Description) -> tuple[np.ndarray, np.ndarray]:
+    """(R (6, 36), K (36, 36)) of the axial remainders of the six links.
+
+    Link i's added mass is its rigid part minus m_a r_i r_i^T, r_i = [a_i, c_i x a_i] (the
+    axial velocity of the cylinder centre is r_i . V_i).  R stacks the rows sqrt(m_a) r_i (so
+    the remainders are blockdiag(R_i^T R_i)); K = blockdiag(sqrt(m_a) K_i) with K_i V = V x* r_i.
+    The Kirchhoff wrench of the remainder on body i, with the sign the fluid puts on the body, is
+    R_i^T (R_i a_i) + (R_i V_i) K_i V_i (a_i the bias acceleration; R_i J_i q_ddot goes to M).
+    """
+    desc = description
+    rows, cross = np.zeros((6, 36)), np.zeros((36, 36))
+    for i in range(6):
+        root = math.sqrt(desc.added_mass_coefficient * desc.water_density * desc.volumes[i])
+        a = np.asarray(desc.axis[i], dtype=float)
+        moment = np.cross(np.asarray(desc.centre[i], dtype=float), a)
+        block = slice(6 * i, 6 * i + 6)
+        rows[i, block] = root * np.concatenate([a, moment])
+        k_i = np.zeros((6, 6))                       # crf(v, w) (f, n) = (w x f, v x f + w x n)
+        k_i[:3, 3:] = -_skew(a)
+        k_i[3:, :3] = -_skew(a)
+        k_i[3:, 3:] = -_skew(moment)
+        cross[block, block] = root * k_i
+    return rows, cross
+
+
+_BODIES = range(1, 7)
+
+
 class Arm6Dynamics:
     """Forward dynamics of the true arm: rigid body + reduced gravity + drag + added mass.
 
@@ -196,9 +260,11 @@ class Arm6Dynamics:
     turns the Morison drag off (model tests).  :meth:`acceleration` returns q_ddot for the joint
     torques ``tau`` actually applied (saturated command - friction + disturbance).
 
-    The link wrenches (drag, and the Kirchhoff bias of the added mass) enter as J_i^T f_i, which
-    is what RNEA / ABA do with ``fext`` (tested against :meth:`acceleration_with_fext`): it saves
-    building six ``pin.Force`` objects per call.
+    The link wrenches (drag, and the Kirchhoff bias of the axial added-mass remainder) enter as
+    J_i^T f_i, which is what RNEA / ABA do with ``fext``: it saves building six ``pin.Force``
+    objects per call.  :meth:`acceleration_with_fext` is the slow reference (the whole added mass
+    A_i as Kirchhoff wrenches through ``fext`` on the plain rigid model, a generic solve), tested
+    against the fast path.
     """
 
     def __init__(self, description: Arm6Description, *, added_mass: Literal["exact", "augmented"] = "exact",
@@ -210,18 +276,21 @@ class Arm6Dynamics:
         self.description = desc
         self.added_mass = added_mass
         self.drag_on = drag
+        heavy_gravity = desc.gravity * (desc.arm_density - desc.water_density) / (
+            desc.arm_density + desc.added_mass_coefficient * desc.water_density)
         if added_mass == "exact":
-            self.model = build_model(desc)
+            self.model = build_model(desc, added_rigid_part=True, gravity=heavy_gravity)
         else:
             ratio = desc.added_mass_coefficient * desc.water_density / desc.arm_density
-            g = desc.gravity * (desc.arm_density - desc.water_density) / (
-                desc.arm_density + desc.added_mass_coefficient * desc.water_density)
-            self.model = build_model(desc, added_mass_ratio=ratio, gravity=g)
+            self.model = build_model(desc, added_mass_ratio=ratio, gravity=heavy_gravity)
         self.data = self.model.createData()
-        self.drag = MorisonDrag(desc)
+        self.rigid_model = build_model(desc)                              # the reference path's model
+        self._rigid_data = self.rigid_model.createData()
+        self.drag = MorisonDrag(desc, scale=1.0 if drag else 0.0)
         self.added_inertia = added_mass_inertias(desc)                 # (6, 6, 6)
         self._added_block = _block_diagonal(self.added_inertia)         # (36, 36)
         self._crf_basis = _force_cross_basis()
+        self._axial_rows, self._axial_cross = _axial_remainder(desc)
         self._zero = np.zeros(6)
         self.tool_frame = self.model.getFrameId(TOOL_FRAME)
 
@@ -230,14 +299,15 @@ class Arm6Dynamics:
         """(36, 6) body Jacobians J_i (LOCAL) stacked; twists = J @ v."""
         model, data = self.model, self.data
         pin.computeJointJacobians(model, data, q)
-        return np.concatenate([pin.getJointJacobian(model, data, i, _LOCAL) for i in range(1, 7)])
+        return np.concatenate([pin.getJointJacobian(model, data, i, _LOCAL) for i in _BODIES])
 
-    def _jacobians_and_rates(self, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        model, data = self.model, self.data
+    def _jacobians_and_rates(self, model: pin.Model, data: pin.Data, q: np.ndarray,
+                             v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(J (36, 6), J_dot v (36,)): body Jacobians and bias accelerations (LOCAL), stacked."""
         pin.computeJointJacobiansTimeVariation(model, data, q, v)
-        jac = np.concatenate([pin.getJointJacobian(model, data, i, _LOCAL) for i in range(1, 7)])
-        djac = np.concatenate([pin.getJointJacobianTimeVariation(model, data, i, _LOCAL) for i in range(1, 7)])
-        return jac, djac
+        jac = np.concatenate([pin.getJointJacobian(model, data, i, _LOCAL) for i in _BODIES])
+        djac = np.concatenate([pin.getJointJacobianTimeVariation(model, data, i, _LOCAL) for i in _BODIES])
+        return jac, djac @ v
 
     def kirchhoff_wrenches(self, twists: np.ndarray, bias_accelerations: np.ndarray) -> np.ndarray:
         """(36,) A_i a_i + v_i x* (A_i v_i) per body (the added-mass wrench the fluid takes), stacked."""
@@ -250,8 +320,8 @@ class Arm6Dynamics:
         """Joint-space inertia incl. armature (and the exact added mass in ``exact`` mode), symmetric."""
         m = np.array(pin.crba(self.model, self.data, q))
         if self.added_mass == "exact":
-            jac = self.jacobians(q)
-            m += jac.T @ (self._added_block @ jac)
+            axial = self._axial_rows.dot(self.jacobians(q))
+            m -= axial.T.dot(axial)
         return 0.5 * (m + m.T)
 
     def energy(self, q: np.ndarray, v: np.ndarray) -> float:
@@ -261,28 +331,44 @@ class Arm6Dynamics:
 
     # --- forward dynamics -----------------------------------------------------------------
     def acceleration(self, q: np.ndarray, v: np.ndarray, tau: np.ndarray) -> np.ndarray:
-        """q_ddot of the arm for applied joint torques ``tau`` (N m)."""
+        """q_ddot of the arm for applied joint torques ``tau`` (N m).
+
+        ``exact``: (CRBA' - (R J)^T (R J)) q_ddot = tau - RNEA'(q, v, 0) + J^T (f_drag + (R V) K V)
+        + (R J)^T (R a_bias), primes on the model with the rigid part of the added mass (module
+        docstring, :func:`_axial_remainder`).  Small products use ``ndarray.dot`` (a third of the
+        per-call cost of ``@`` on this machine) and no block matrix wastes products on zeros.
+        """
         model, data = self.model, self.data
         if self.added_mass == "augmented":
-            if self.drag_on:
-                jac = self.jacobians(q)
-                tau = tau + jac.T @ self.drag.wrenches(jac @ v)
-            return pin.aba(model, data, q, v, tau)
-        jac, djac = self._jacobians_and_rates(q, v)
-        twists = jac @ v
-        wrenches = -self.kirchhoff_wrenches(twists, djac @ v)
-        if self.drag_on:
-            wrenches += self.drag.wrenches(twists)
-        bias = pin.rnea(model, data, q, v, self._zero) - jac.T @ wrenches
-        pin.crba(model, data, q)
-        data.M += jac.T @ (self._added_block @ jac)
+            pin.computeJointJacobians(model, data, q)
+            jac = np.concatenate([pin.getJointJacobian(model, data, i, _LOCAL) for i in _BODIES])
+            return pin.aba(model, data, q, v, tau + jac.T.dot(self.drag.wrenches(jac.dot(v))))
+        pin.computeJointJacobiansTimeVariation(model, data, q, v)
+        stacked = np.concatenate([*(pin.getJointJacobian(model, data, i, _LOCAL) for i in _BODIES),
+                                  *(pin.getJointJacobianTimeVariation(model, data, i, _LOCAL) for i in _BODIES)])
+        motion = stacked.dot(v)
+        jac, twists = stacked[:36], motion[:36]
+        rows = self._axial_rows
+        axial = rows.dot(jac)
+        wrenches = self.drag.wrenches(twists) + self._axial_cross.dot(twists) * rows.dot(twists).repeat(6)
+        rhs = tau - pin.rnea(model, data, q, v, self._zero) + jac.T.dot(wrenches) + axial.T.dot(rows.dot(motion[36:]))
+        mass = pin.crba(model, data, q)
+        mass -= axial.T.dot(axial)
+        data.M = mass
         pin.cholesky.decompose(model, data)
-        return pin.cholesky.solve(model, data, tau - bias)
+        return pin.cholesky.solve(model, data, rhs)
 
     def acceleration_with_fext(self, q: np.ndarray, v: np.ndarray, tau: np.ndarray) -> np.ndarray:
-        """The same q_ddot with the link wrenches passed to Pinocchio as ``fext`` (slower; for tests)."""
-        model, data = self.model, self.data
-        jac, djac = self._jacobians_and_rates(q, v)
+        """The same q_ddot with the link wrenches passed to Pinocchio as ``fext`` (slower; for tests).
+
+        ``exact``: the plain rigid model, the whole added mass A_i as Kirchhoff wrenches and
+        M = CRBA + sum J_i^T A_i J_i, solved by numpy (independent of the rigid-part split).
+        """
+        if self.added_mass == "augmented":
+            model, data = self.model, self.data
+        else:
+            model, data = self.rigid_model, self._rigid_data
+        jac, bias_accelerations = self._jacobians_and_rates(model, data, q, v)
         twists = jac @ v
         wrenches = self.drag.wrenches(twists) if self.drag_on else np.zeros(36)
         fext = pin.StdVec_Force()
@@ -291,8 +377,9 @@ class Arm6Dynamics:
             for i in range(6):
                 fext.append(pin.Force(wrenches[6 * i:6 * i + 6]))
             return pin.aba(model, data, q, v, tau, fext)
-        wrenches = wrenches - self.kirchhoff_wrenches(twists, djac @ v)
+        wrenches = wrenches - self.kirchhoff_wrenches(twists, bias_accelerations)
         for i in range(6):
             fext.append(pin.Force(wrenches[6 * i:6 * i + 6]))
         bias = pin.rnea(model, data, q, v, self._zero, fext)
-        return np.linalg.solve(self.mass_matrix(q), tau - bias)
+        mass = np.array(pin.crba(model, data, q)) + jac.T @ (self._added_block @ jac)
+        return np.linalg.solve(0.5 * (mass + mass.T), tau - bias)

@@ -28,7 +28,7 @@ class NominalArm6:
         mass = 0.5 * (mass + mass.T)      # 4.x fills M fully, 3.x only its upper triangle (SPEC 8.4)
         return mass, np.array(pin.nonLinearEffects(model, data, q, qdot))
 
-    def inverse_mass(self, q: np.ndarray) -> np.ndarray:
-        """M_0(q)^-1 (symmetric)."""
-        inv = np.array(pin.computeMinverse(self.model, self.data, q))
-        return np.triu(inv) + np.triu(inv, 1).T
+    def solve_mass(self, rhs: np.ndarray) -> np.ndarray:
+        """M_0^-1 rhs for the M_0 of the last :meth:`mass_and_bias` (Pinocchio's Cholesky of it)."""
+        pin.cholesky.decompose(self.model, self.data)
+        return np.array(pin.cholesky.solve(self.model, self.data, rhs))

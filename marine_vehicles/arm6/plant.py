@@ -131,8 +131,8 @@ def joint_torque(t: float, qdot: Sequence[float], u: Sequence[float], params: Ar
 def derivative(t: float, x: Sequence[float], u: Sequence[float], params: Arm6PlantParams) -> tuple[float, ...]:
     """x_dot = [qdot, q_ddot] for the saturated torque command ``u`` held at time ``t``."""
     qdot = x[VELOCITY]
-    tau = joint_torque(t, qdot, u, params)
-    qddot = params.dynamics.acceleration(np.array(x[POSITION]), np.array(qdot), tau)
+    state = np.array(x)
+    qddot = params.dynamics.acceleration(state[POSITION], state[VELOCITY], joint_torque(t, qdot, u, params))
     return (*qdot, *qddot.tolist())
 
 
@@ -187,6 +187,7 @@ class Arm6Plant(SimClock):
         self.params = Arm6PlantParams.build(config.description, added_mass=config.added_mass, drag=config.drag,
                                             friction=config.friction, disturbance=config.disturbance)
         self.torque_limit = np.asarray(config.description.torque_limit, dtype=float)
+        self._limits = tuple(self.torque_limit.tolist())
         self.state: tuple[float, ...] = config.initial_state
         self.applied_torque = np.zeros(6)
         self.saturated_steps = 0
@@ -218,14 +219,15 @@ class Arm6Plant(SimClock):
     # --- stepping ---------------------------------------------------------------------------
     def step(self, command: Sequence[float] | np.ndarray) -> None:
         """Advance one control period holding ``command`` (N m), clipped to the torque limits."""
-        tau = np.array(finite_vector("joint torque command", tuple(command), 6))
-        applied = np.clip(tau, -self.torque_limit, self.torque_limit)
-        if np.any(applied != tau):
+        values = command.tolist() if isinstance(command, np.ndarray) else tuple(command)
+        tau = finite_vector("joint torque command", values, 6)
+        applied = [min(max(c, -lim), lim) for c, lim in zip(tau, self._limits)]
+        if applied != list(tau):
             self.saturated_steps += 1
         h = self.config.control_period_ns * 1e-9 / self.config.substeps
-        x = rk4_integrate(derivative, self.time, self.state, applied.tolist(), self.params, step=h,
+        x = rk4_integrate(derivative, self.time, self.state, applied, self.params, step=h,
                           steps=self.config.substeps)
         q = [(qi + math.pi) % (2.0 * math.pi) - math.pi for qi in x[POSITION]]
         self.state = (*q, *x[VELOCITY])
-        self.applied_torque = applied
+        self.applied_torque = np.array(applied)
         self.advance()
