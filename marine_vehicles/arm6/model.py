@@ -15,9 +15,10 @@
   inertia at the cylinder centre) - m_a r_i r_i^T (the axial mass that a rigid body would have
   and the fluid lacks, r_i = [a_i, c_i x a_i]).  Pinocchio's CRBA and RNEA take the rigid part
   exactly (link inertias + it, gravity g (rho_a - rho_w) / (rho_a + Cm rho_w) so the weight stays
-  m g (1 - rho_w / rho_a)); the rank-1 axial remainders are six rows.  ``augmented`` (fast variant): link inertias augmented
-  isotropically by Cm rho_w / rho_a and gravity g (rho_a - rho_w) / (rho_a + Cm rho_w), one ABA
-  with the drag as fext (M overstated by 5.5-12.5 %, SPEC 8.4).
+  m g (1 - rho_w / rho_a)); the rank-1 axial remainders are six rows.  ``augmented`` (fast
+  variant): link inertias augmented isotropically by Cm rho_w / rho_a and gravity
+  g (rho_a - rho_w) / (rho_a + Cm rho_w), one ABA with the drag as J^T f (M overstated by
+  5.5-12.5 %, SPEC 8.4).
 * :func:`nominal_model`: the controllers' model (rigid body, masses / inertias / armature x 0.8,
   reduced gravity, no hydrodynamics).
 """
