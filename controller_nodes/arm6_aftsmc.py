@@ -16,26 +16,18 @@ The paper gives neither f, r nor the gains: ours (docs/DEVIATIONS.md "Seed 000")
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from controller_nodes.arm6_common import (
-    StepClock,
-    check_inputs,
-    check_six,
-    sig_array,
-    six,
-    torque_limits,
-    wrapped_error,
-)
+from controller_nodes.arm6_common import NominalLaw, check_inputs, check_six, six
 from controller_nodes.contracts import Arm6ControlOutput
-from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.mathutils import sig, sign, ssa
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
-from marine_vehicles.arm6.description import load_arm6_description
-from marine_vehicles.arm6.nominal import NominalArm6
 
 __all__ = ["AFTSMC", "AFTSMCConfig", "AFTSMC_PARAMETERS"]
 
@@ -95,29 +87,25 @@ class AFTSMCConfig:
                    boundary=p[_P + "boundary"])
 
 
-class AFTSMC:
-    """The AFTSMC baseline; see the module docstring."""
+class AFTSMC(NominalLaw):
+    """The AFTSMC baseline; see the module docstring.  Per-joint arithmetic on plain floats."""
 
     def __init__(self, config: AFTSMCConfig) -> None:
+        super().__init__(config.vehicle_file)
         self.config = config
-        description = load_arm6_description(config.vehicle_file or None)
-        self.nominal = NominalArm6(description)
-        self.limit = torque_limits(description)
-        self.clock = StepClock()
-        self.gain = np.minimum(config.initial_gain, config.max_gain)
-        self._last_abs_s = np.zeros(6)
+        self.gain: tuple[float, ...] = tuple(np.minimum(config.initial_gain, config.max_gain).tolist())
+        self._last_abs_s: tuple[float, ...] = (0.0,) * 6
         eps, r = config.eps_f, config.r
         self._a1, self._a2 = (2.0 - r) * eps ** (r - 1.0), (r - 1.0) * eps ** (r - 2.0)
+        self._gains = tuple(zip(config.c.tolist(), config.gamma.tolist(), config.max_gain.tolist()))
 
-    def fast_term(self, e: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def fast_term(self, e: float) -> tuple[float, float]:
         """(f(e), f'(e)) with the non-singular patch below eps_f."""
         c = self.config
-        ae = np.abs(e)
-        x = np.maximum(ae, c.eps_f)
-        outer, outer_slope = np.sign(e) * x ** c.r, c.r * x ** (c.r - 1.0)
-        inner = ae < c.eps_f
-        return (np.where(inner, self._a1 * e + self._a2 * e * ae, outer),
-                np.where(inner, self._a1 + 2.0 * self._a2 * ae, outer_slope))
+        ae = abs(e)
+        if ae < c.eps_f:
+            return self._a1 * e + self._a2 * e * ae, self._a1 + 2.0 * self._a2 * ae
+        return math.copysign(ae ** c.r, e), c.r * ae ** (c.r - 1.0)
 
     def step(self, stamp_ns: int, *, position: Sequence[float], velocity: Sequence[float],
              reference_position: Sequence[float], reference_velocity: Sequence[float],
@@ -126,20 +114,19 @@ class AFTSMC:
         c = self.config
         _, dt = self.clock.peek(stamp_ns)
         x = check_inputs(position, velocity, reference_position, reference_velocity, reference_acceleration)
-        e = wrapped_error(x.q, x.q_d)
-        edot = x.qdot - x.qdot_d
-        gain = np.clip(self.gain + dt * c.gamma * self._last_abs_s, 0.0, c.max_gain)
-        f, df = self.fast_term(e)
-        s = edot + c.l1 * f + c.l2 * sig_array(e, c.g)
-        switch = np.tanh(s / c.boundary) if c.boundary > 0.0 else np.sign(s)
-        eddot = -c.l1 * df * edot - c.l2 * c.g * np.abs(e) ** (c.g - 1.0) * edot - c.c * s - gain * switch
-        mass, bias = self.nominal.mass_and_bias(x.q, x.qdot)
-        demanded = mass @ (x.qddot_d + eddot) + bias
-        torque = np.clip(demanded, -self.limit, self.limit)
-        if not np.all(np.isfinite(torque)):
-            msg = f"AFTSMC produced a non-finite torque at {stamp_ns} ns: step rejected"
-            raise MessageRejected(msg)
-        self.clock.commit(stamp_ns)
-        self.gain, self._last_abs_s = gain, np.abs(s)
-        return Arm6ControlOutput(stamp_ns, tuple(torque.tolist()), tuple(demanded.tolist()), tuple(s.tolist()),
-                                 None, None, None)
+        l1, l2, g, eps = c.l1, c.l2, c.g, c.boundary
+        surface, eddot, gains = [], [], []
+        for q, qd, w, wd, previous, last_abs_s, (c_s, gamma, max_gain) in zip(
+                x.q.tolist(), x.q_d.tolist(), x.qdot.tolist(), x.qdot_d.tolist(), self.gain, self._last_abs_s,
+                self._gains):
+            e, edot = ssa(q - qd), w - wd
+            gain = min(max(previous + dt * gamma * last_abs_s, 0.0), max_gain)
+            f, df = self.fast_term(e)
+            s = edot + l1 * f + l2 * sig(e, g)
+            switch = math.tanh(s / eps) if eps > 0.0 else sign(s)
+            eddot.append(-l1 * df * edot - l2 * g * abs(e) ** (g - 1.0) * edot - c_s * s - gain * switch)
+            surface.append(s)
+            gains.append(gain)
+        out = self.computed_torque(stamp_ns, x, eddot, surface, "AFTSMC")
+        self.gain, self._last_abs_s = tuple(gains), tuple(abs(s) for s in surface)
+        return out

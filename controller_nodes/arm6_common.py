@@ -1,5 +1,5 @@
 """What the three seed 000 arm laws share: the step inputs and their checks, the output, the
-torque limits and the nominal model (SPEC 8.4), the element-wise ``sig`` of arrays.
+torque limits and the nominal model (SPEC 8.4) in :class:`NominalLaw`.
 
 Every law's ``step(stamp_ns, *, position, velocity, reference_position, reference_velocity,
 reference_acceleration)`` validates its inputs here (six finite values each, a stamp later than
@@ -17,24 +17,13 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from controller_nodes.contracts import Arm6ControlOutput
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_vector, stamp_ns_of
-from marine_vehicles.arm6.description import Arm6Description
+from marine_vehicles.arm6.description import Arm6Description, load_arm6_description
+from marine_vehicles.arm6.nominal import NominalArm6
 
-__all__ = [
-    "StepInputs", "StepClock", "check_inputs", "check_six", "sig_array",
-    "six", "torque_limits", "wrapped_error",
-]
-
-
-def sig_array(x: np.ndarray, r: float) -> np.ndarray:
-    """sig^r(x) = |x|^r sign(x) element-wise (the array form of ``marine_msgs_py.mathutils.sig``)."""
-    return np.sign(x) * np.abs(x) ** r
-
-
-def wrapped_error(q: np.ndarray, q_d: np.ndarray) -> np.ndarray:
-    """e = q - q_d wrapped to [-pi, pi) (joint limits +-pi, SPEC 8.4)."""
-    return (q - q_d + np.pi) % (2.0 * np.pi) - np.pi
+__all__ = ["NominalLaw", "StepInputs", "StepClock", "check_inputs", "check_six", "six", "torque_limits"]
 
 
 class StepInputs(NamedTuple):
@@ -115,3 +104,31 @@ def check_six(name: str, values: Any, rule: str) -> None:
 def torque_limits(description: Arm6Description) -> np.ndarray:
     """The arm's joint torque limits (N m)."""
     return np.asarray(description.torque_limit, dtype=float)
+
+
+class NominalLaw:
+    """What every arm law holds: the nominal model of its vehicle file, the torque limits and the
+    stamp clock; :meth:`computed_torque` is the baselines' output stage."""
+
+    def __init__(self, vehicle_file: str) -> None:
+        description = load_arm6_description(vehicle_file or None)
+        self.nominal = NominalArm6(description)
+        self.limit = torque_limits(description)
+        self.limits = tuple(self.limit.tolist())
+        self.clock = StepClock()
+
+    def clip(self, demanded: Sequence[float]) -> list[float]:
+        """``demanded`` clipped to the torque limits, element by element."""
+        return [min(max(d, -lim), lim) for d, lim in zip(demanded, self.limits)]
+
+    def computed_torque(self, stamp_ns: int, x: StepInputs, error_acceleration: Sequence[float],
+                        surface: Sequence[float], law: str) -> Arm6ControlOutput:
+        """tau = M0 (qddot_d + e_ddot) + n0 clipped; MessageRejected (nothing committed) if not finite."""
+        mass, bias = self.nominal.mass_and_bias(x.q, x.qdot)
+        demanded = (mass.dot(x.qddot_d + error_acceleration) + bias).tolist()
+        if not all(map(math.isfinite, demanded)):
+            msg = f"{law} produced a non-finite torque at {stamp_ns} ns: step rejected"
+            raise MessageRejected(msg)
+        self.clock.commit(stamp_ns)
+        return Arm6ControlOutput(stamp_ns, tuple(self.clip(demanded)), tuple(demanded), tuple(surface),
+                                 None, None, None)

@@ -31,13 +31,11 @@ from typing import Any
 
 import numpy as np
 
-from controller_nodes.arm6_common import StepClock, check_inputs, check_six, torque_limits
+from controller_nodes.arm6_common import NominalLaw, check_inputs, check_six
 from controller_nodes.contracts import Arm6ControlOutput
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import sig, ssa
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
-from marine_vehicles.arm6.description import load_arm6_description
-from marine_vehicles.arm6.nominal import NominalArm6
 
 __all__ = ["BHPSurface", "FTPPSMCConfig", "FTPPSMCIS", "FTPPSMC_PARAMETERS", "funnel", "mapping", "ppf", "ppf_shape"]
 
@@ -202,17 +200,13 @@ class FTPPSMCConfig:
         )
 
 
-class FTPPSMCIS:
+class FTPPSMCIS(NominalLaw):
     """The FT-PP-SMC-IS law; see the module docstring."""
 
     def __init__(self, config: FTPPSMCConfig) -> None:
+        super().__init__(config.vehicle_file)
         self.config = config
-        description = load_arm6_description(config.vehicle_file or None)
-        self.nominal = NominalArm6(description)
-        self.limit = torque_limits(description)
-        self._limits = tuple(self.limit.tolist())
         self.surface = BHPSurface(*config.surface)
-        self.clock = StepClock()
         self.rho0: tuple[float, ...] | None = None
         self.side: tuple[float, ...] | None = None
         self.zeta: tuple[float, ...] = (0.0,) * 6
@@ -289,7 +283,7 @@ class FTPPSMCIS:
         if not (all(map(math.isfinite, demanded)) and all(map(math.isfinite, zeta))):
             msg = f"FT-PP-SMC-IS produced a non-finite torque at {stamp_ns} ns (e = {e_all}): step rejected"
             raise MessageRejected(msg)
-        torque = [min(max(d, -lim), lim) for d, lim in zip(demanded, self._limits)]
+        torque = self.clip(demanded)
         if torque != demanded:
             clipped = np.array(torque) - demanded
             delta_s = tuple(g * m for g, m in zip(gain0_all, self.nominal.solve_mass(clipped).tolist()))

@@ -13,26 +13,18 @@ scenario files (the paper prints none); M0, n0 are the 0.8-scaled nominal model 
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from controller_nodes.arm6_common import (
-    StepClock,
-    check_inputs,
-    check_six,
-    sig_array,
-    six,
-    torque_limits,
-    wrapped_error,
-)
+from controller_nodes.arm6_common import NominalLaw, check_inputs, check_six, six
 from controller_nodes.contracts import Arm6ControlOutput
-from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.mathutils import sig, sign, ssa
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
-from marine_vehicles.arm6.description import load_arm6_description
-from marine_vehicles.arm6.nominal import NominalArm6
 
 __all__ = ["NFTSMC", "NFTSMCConfig", "NFTSMC_PARAMETERS"]
 
@@ -89,15 +81,13 @@ class NFTSMCConfig:
                    switching=six(p, _P + "switching"), boundary=p[_P + "boundary"])
 
 
-class NFTSMC:
-    """The NFTSMC baseline; see the module docstring."""
+class NFTSMC(NominalLaw):
+    """The NFTSMC baseline; see the module docstring.  Per-joint arithmetic on plain floats."""
 
     def __init__(self, config: NFTSMCConfig) -> None:
+        super().__init__(config.vehicle_file)
         self.config = config
-        description = load_arm6_description(config.vehicle_file or None)
-        self.nominal = NominalArm6(description)
-        self.limit = torque_limits(description)
-        self.clock = StepClock()
+        self._gains = tuple(zip(config.c1.tolist(), config.c2.tolist(), config.switching.tolist()))
 
     def step(self, stamp_ns: int, *, position: Sequence[float], velocity: Sequence[float],
              reference_position: Sequence[float], reference_velocity: Sequence[float],
@@ -106,18 +96,14 @@ class NFTSMC:
         c = self.config
         self.clock.peek(stamp_ns)
         x = check_inputs(position, velocity, reference_position, reference_velocity, reference_acceleration)
-        e = wrapped_error(x.q, x.q_d)
-        edot = x.qdot - x.qdot_d
-        s = e + c.k1 * sig_array(e, c.g1) + c.k2 * sig_array(edot, c.g2)
-        switch = np.tanh(s / c.boundary) if c.boundary > 0.0 else np.sign(s)
-        equivalent = -sig_array(edot, 2.0 - c.g2) * (1.0 + c.k1 * c.g1 * np.abs(e) ** (c.g1 - 1.0)) / (c.k2 * c.g2)
-        eddot = equivalent - c.c1 * s - c.c2 * sig_array(s, c.rho) - c.switching * switch
-        mass, bias = self.nominal.mass_and_bias(x.q, x.qdot)
-        demanded = mass @ (x.qddot_d + eddot) + bias
-        torque = np.clip(demanded, -self.limit, self.limit)
-        if not np.all(np.isfinite(torque)):
-            msg = f"NFTSMC produced a non-finite torque at {stamp_ns} ns: step rejected"
-            raise MessageRejected(msg)
-        self.clock.commit(stamp_ns)
-        return Arm6ControlOutput(stamp_ns, tuple(torque.tolist()), tuple(demanded.tolist()), tuple(s.tolist()),
-                                 None, None, None)
+        k1, g1, k2, g2, rho, eps = c.k1, c.g1, c.k2, c.g2, c.rho, c.boundary
+        surface, eddot = [], []
+        for q, qd, w, wd, (c1, c2, gain) in zip(x.q.tolist(), x.q_d.tolist(), x.qdot.tolist(), x.qdot_d.tolist(),
+                                                self._gains):
+            e, edot = ssa(q - qd), w - wd
+            s = e + k1 * sig(e, g1) + k2 * sig(edot, g2)
+            switch = math.tanh(s / eps) if eps > 0.0 else sign(s)
+            equivalent = -sig(edot, 2.0 - g2) * (1.0 + k1 * g1 * abs(e) ** (g1 - 1.0)) / (k2 * g2)
+            eddot.append(equivalent - c1 * s - c2 * sig(s, rho) - gain * switch)
+            surface.append(s)
+        return self.computed_torque(stamp_ns, x, eddot, surface, "NFTSMC")

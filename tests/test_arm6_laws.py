@@ -209,15 +209,16 @@ def test_every_law_pushes_against_a_position_error(method):
 def test_aftsmc_fast_term_patch_is_c1_and_gain_adapts():
     law = AFTSMC(AFTSMCConfig.from_parameters({}))
     eps, h = law.config.eps_f, 1e-9
-    f_in, df_in = law.fast_term(np.array([eps - h]))
-    f_out, df_out = law.fast_term(np.array([eps + h]))
-    assert abs(f_in[0] - f_out[0]) < 1e-6 and abs(df_in[0] - df_out[0]) < 1e-4
-    assert law.fast_term(np.array([0.0]))[1][0] == pytest.approx((2 - law.config.r) * eps ** (law.config.r - 1))
-    g0 = law.gain.copy()
+    f_in, df_in = law.fast_term(eps - h)
+    f_out, df_out = law.fast_term(eps + h)
+    assert abs(f_in - f_out) < 1e-6 and abs(df_in - df_out) < 1e-4
+    assert law.fast_term(-(eps - h))[0] == -f_in                     # odd
+    assert law.fast_term(0.0)[1] == pytest.approx((2 - law.config.r) * eps ** (law.config.r - 1))
+    g0 = np.array(law.gain)
     q = [0.3] * 6
     law.step(0, **_inputs(q))
     law.step(1_000_000, **_inputs(q))
-    assert np.all(law.gain > g0)
+    assert np.all(np.array(law.gain) > g0)
 
 
 def test_ftppsmc_funnel_fixed_by_first_step():
