@@ -28,7 +28,8 @@ import numpy as np
 from marine_tools.arm6_loop import Arm6Run
 
 __all__ = [
-    "Arm6Metrics", "evaluate_run", "format_metrics", "funnel_violations", "main", "overshoot", "plot_run",
+    "Arm6Metrics", "bag_report", "evaluate_run", "format_metrics", "funnel_violations", "main", "overshoot",
+    "plot_run",
     "run_from_bag", "saturated_time", "settling_time", "steady_error", "torque_variation",
 ]
 
@@ -249,6 +250,18 @@ def plot_run(run: Arm6Run, directory: str | Path, name: str) -> list[Path]:
     return paths
 
 
+def bag_report(bag: str | Path, *, plots: str | Path | None = None) -> str:
+    """The metrics of an arm bag as text (and the PNG plots into ``plots``): what both
+    ``marine-eval BAG`` (the registry's ``bag_report``) and ``python -m marine_tools.arm6_evaluation``
+    print."""
+    path = Path(bag)
+    run = run_from_bag(path)
+    lines = [f"{path} ({run.method}): {len(run.t)} samples to t = {run.t[-1]:.3f} s", format_metrics(evaluate_run(run))]
+    if plots is not None:
+        lines += [f"wrote {p}" for p in plot_run(run, plots, path.name)]
+    return "\n".join(lines)
+
+
 def main(argv: list[str] | None = None) -> int:
     """``python -m marine_tools.arm6_evaluation BAG [--plots DIR]``: the metrics of an arm bag."""
     import argparse
@@ -257,12 +270,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("bag", type=Path, help="rosbag2 directory of an arm run")
     parser.add_argument("--plots", type=Path, default=None, help="write PNG plots into this directory")
     args = parser.parse_args(argv)
-    run = run_from_bag(args.bag)
-    print(f"{args.bag} ({run.method}): {len(run.t)} samples to t = {run.t[-1]:.3f} s")
-    print(format_metrics(evaluate_run(run)))
-    if args.plots is not None:
-        for path in plot_run(run, args.plots, args.bag.name):
-            print(f"wrote {path}")
+    print(bag_report(args.bag, plots=args.plots))
     return 0
 
 

@@ -11,7 +11,9 @@ What is evaluated is the vehicle's business: the bag names its vehicle (``custom
 other stacks), and :func:`marine_tools.registry.get_vehicle` gives its entry, whose ``evaluate``
 returns the error channels, the paper's table figures and the actuator figures (seed 002: Serret-Frenet
 x_e, y_e, z_e beside Table 6 / 8 over the paper's window; seed 004: e = eta - eta_r beside Table 1).
-The paper column is the entry's label of the scenario's ``controller.method``.
+The paper column is the entry's label of the scenario's ``controller.method``.  A vehicle whose
+bags hold no odometry (the seed 000 arm: joint states) names its own ``bag_report`` in its entry,
+and ``marine-eval`` prints that report (``--csv`` / ``--markdown`` rows are odometry runs only).
 
 Sim time: stamps are used as they are when the first odometry stamp is below one hour (our sim-time
 runs start at 0), else relative to the first odometry stamp (a run recorded on wall time).
@@ -30,8 +32,8 @@ from marine_msgs_py import topics as T
 from marine_msgs_py.errors import MarineError
 from marine_tools import evaluation as ev
 from marine_tools.eval_report import RunResult, format_result, write_csv, write_markdown, write_plots
-from marine_tools.registry import get_vehicle, known_vehicles
-from marine_tools.run_data import RunData, load_run
+from marine_tools.registry import get_vehicle, known_vehicles, resolve
+from marine_tools.run_data import RunData, load_run, vehicle_of_bag_file
 
 __all__ = ["RunData", "RunResult", "evaluate_bag", "evaluate_run", "format_result", "load_run", "main", "write_plots"]
 
@@ -101,6 +103,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     failed = 0
     for bag in args.bags:
         try:
+            spec = vehicle_of_bag_file(bag, args.vehicle, allow_truncated=args.allow_truncated)
+            if spec.bag_report:
+                print(resolve(spec.bag_report)(bag, plots=args.plots))
+                continue
             res = evaluate_bag(bag, topic_map=topic_map, allow_truncated=args.allow_truncated, vehicle=args.vehicle,
                                scenario=args.scenario, frames=tuple(args.frames), path_topic=args.path_topic,
                                window=tuple(args.window) if args.window else None, band=args.band, tail=args.tail,

@@ -66,6 +66,9 @@ class VehicleSpec:
     #: with ``executables: []``); empty for the vehicles that run as nodes.
     in_process_sections: Mapping[str, Callable[[Mapping[str, Any]], tuple[ParameterSpec, ...]]] = \
         field(default_factory=dict)
+    #: ``module:function`` (bag path, *, plots) -> report text, for a vehicle whose bags hold no
+    #: odometry (``marine-eval`` calls it instead of its odometry-based reader); "" for the others.
+    bag_report: str = ""
 
     def method_label(self, method: str) -> str:
         """The paper's column of ``method`` (the default method's where the scenario names none)."""

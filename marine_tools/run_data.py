@@ -27,7 +27,7 @@ from marine_msgs_py.target5_messages import target_from_odometry
 from marine_tools import evaluation as ev
 from marine_tools.registry import VehicleSpec, get_vehicle, known_vehicles
 
-__all__ = ["RunData", "Series", "load_run", "vehicle_of_bag"]
+__all__ = ["RunData", "Series", "load_run", "vehicle_of_bag", "vehicle_of_bag_file"]
 
 SIM_TIME_LIMIT_NS = 3600 * 1_000_000_000
 
@@ -129,6 +129,18 @@ def vehicle_of_bag(custom_data: Mapping[str, str], tree: Mapping[str, Any], expl
                f"pass --vehicle, one of {list(known_vehicles())}")
         raise ParameterError(msg)
     return get_vehicle(name)
+
+
+def vehicle_of_bag_file(path: str | Path, explicit: str | None = None, *,
+                        allow_truncated: bool = False) -> VehicleSpec:
+    """:func:`vehicle_of_bag` of the bag at ``path`` (BagError naming the file if it says none)."""
+    with BagReader(path, allow_truncated=allow_truncated) as bag:
+        _, tree = _scenario_of(bag)
+        try:
+            return vehicle_of_bag(bag.custom_data, tree, explicit)
+        except ParameterError as exc:
+            msg = f"{bag.mcap_path}: {exc}"
+            raise BagError(msg) from None
 
 
 def _method_of(spec: VehicleSpec, tree: Mapping[str, Any]) -> str:

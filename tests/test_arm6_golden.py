@@ -33,3 +33,23 @@ def test_ftppsmc_golden_bag_stays_in_its_funnel(name):
     assert int(np.sum(metrics.funnel_violations)) == 0
     assert metrics.nan_commands == 0
     assert np.all(metrics.peak_torque_ratio <= 1.0)
+
+
+@pytest.mark.parametrize("name", ["arm6_step_aftsmc", "arm6_ee_track"])
+def test_marine_eval_reads_arm6_bags_through_the_registry(name, capsys):
+    """``marine-eval BAG`` picks the arm from the bag's ``marine.vehicle`` (no --vehicle given) and
+    prints the figures ``python -m marine_tools.arm6_evaluation BAG`` prints."""
+    from marine_bags import BagReader
+    from marine_tools.arm6_evaluation import main as arm6_main
+    from marine_tools.eval_cli import main as eval_main
+
+    with BagReader(BAGS_DIR / name) as bag:
+        assert bag.custom_data["marine.vehicle"] == "arm6"
+    assert eval_main([str(BAGS_DIR / name)]) == 0
+    printed = capsys.readouterr().out
+    assert arm6_main([str(BAGS_DIR / name)]) == 0
+    assert printed == capsys.readouterr().out
+    metrics = evaluate_run(run_from_bag(BAGS_DIR / name))
+    steady = next(line for line in printed.splitlines() if line.strip().startswith("steady error (mrad)"))
+    np.testing.assert_allclose([float(x) for x in steady.split()[3:]], 1e3 * metrics.steady_error, rtol=1e-3)
+    assert f"TV total per s {metrics.torque_variation:.4g}" in printed

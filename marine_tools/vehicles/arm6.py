@@ -2,8 +2,10 @@
 
 The arm's bags hold ``joint_states`` / ``joint_reference`` / ``joint_commands`` (and the funnel and
 auxiliary state), not ``odom``: ``marine-eval``'s reader (:func:`marine_tools.run_data.load_run`) is
-odometry-based, so an arm bag is evaluated by :func:`marine_tools.arm6_evaluation.run_from_bag` and
-:func:`~marine_tools.arm6_evaluation.evaluate_run` (``python -m marine_tools.arm6_evaluation BAG``).
+odometry-based, so the entry names its ``bag_report``
+(:func:`marine_tools.arm6_evaluation.bag_report`: :func:`~marine_tools.arm6_evaluation.run_from_bag`
+and :func:`~marine_tools.arm6_evaluation.evaluate_run`), which ``marine-eval BAG`` prints, as does
+``python -m marine_tools.arm6_evaluation BAG``.
 """
 
 from __future__ import annotations
@@ -37,9 +39,9 @@ def _controller(section: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
 
 
 def evaluate(run: Any, **_: Any) -> Any:
-    """Not reachable through ``marine-eval`` (see the module docstring): ParameterError saying where to go."""
-    msg = ("arm6 bags hold joint states, not odom: evaluate them with "
-           "'python -m marine_tools.arm6_evaluation BAG' (marine_tools.arm6_evaluation.run_from_bag)")
+    """No odometry-based evaluation (see the module docstring): ParameterError saying where to go."""
+    msg = ("arm6 bags hold joint states, not odom: marine-eval evaluates them with the entry's bag_report "
+           "(marine_tools.arm6_evaluation.bag_report)")
     raise ParameterError(msg)
 
 
@@ -60,4 +62,5 @@ VEHICLE = VehicleSpec(
     default_method="ftppsmc_is",
     evaluate=evaluate,
     in_process="marine_tools.arm6_loop:run_scenario",
+    bag_report="marine_tools.arm6_evaluation:bag_report",
 )
