@@ -1,13 +1,14 @@
 """In-process closed loop of the seed 000 arm: plant + reference + controller at 1 kHz, no DDS.
 
-Each core does its per-sample computation in one call, in the order a lock-step ROS run has
-(SPEC 4): the plant's state at t_k goes out as ``joint_states`` (sensor_msgs/JointState CDR bytes,
-:mod:`marine_msgs_py.arm6_messages`) and is read back by the reference generator (which only
-validates it and samples at its stamp) and by the controller; the reference goes out as
-``joint_reference`` (acceleration in ``effort``) and the controller's torque as ``joint_commands``,
-which the plant reads back, clips and holds over [t_k, t_k+1).  Every hop goes through the same
-encoders and decoders the nodes use, so a lock-step multi-process run gives the same numbers bit
-for bit (tests/test_arm6_lockstep.py).
+The nodes' cores run on the one chain of :mod:`marine_tools.chain` (stages below), in the order a
+lock-step ROS run has (SPEC 4): the plant's state at t_k goes out as ``joint_states``
+(sensor_msgs/JointState CDR bytes, :mod:`marine_msgs_py.arm6_messages`, decoded as a node reads
+them) and is read by the reference generator (which only validates it and samples at its stamp)
+and by the controller; the reference goes out as ``joint_reference`` (acceleration in ``effort``)
+and the controller's torque as ``joint_commands``, which the plant reads, clips and holds over
+[t_k, t_k+1).  Every hop goes through the same encoders and decoders the nodes use, so a lock-step
+multi-process run gives the same numbers bit for bit (tests/test_arm6_lockstep.py).  The per-step
+wall times (:attr:`Arm6Run.step_ns`) are the chain's: each stage with its message conversions.
 
     python -m marine_tools.arm6_loop arm6_step [--duration 3] [--plots DIR]
 """
@@ -25,6 +26,7 @@ import numpy as np
 
 from controller_nodes.arm6_laws import make_law
 from guidance_node.arm6_reference import Arm6Reference, Arm6ReferenceConfig
+from marine_msgs_py import topics as T
 from marine_msgs_py.arm6_messages import (
     joint_command_from_message,
     joint_command_message,
@@ -35,6 +37,7 @@ from marine_msgs_py.arm6_messages import (
 )
 from marine_msgs_py.cdr import decode
 from marine_tools import scenario as scenario_file
+from marine_tools.chain import Bus, Chain, ClockedPlantStage, StageTimes
 from marine_vehicles.arm6.plant import Arm6Plant, Arm6PlantConfig
 
 __all__ = ["Arm6Run", "load_sections", "main", "run_loop", "run_scenario", "sections_of", "through_cdr"]
@@ -84,43 +87,83 @@ class Arm6Run:
         return (self.q - self.q_d + np.pi) % (2.0 * np.pi) - np.pi
 
 
+class PlantStage(ClockedPlantStage[Arm6Plant]):
+    """``arm6_plant``: ``joint_states`` at t_k (effort: the torque applied over [t_k-1, t_k)); applies
+    ``joint_commands`` (clipped to the limits) over [t_k, t_k+1)."""
+
+    outputs = (T.JOINT_STATES,)
+    inputs = (T.JOINT_COMMANDS,)
+
+    def publish(self, bus: Bus) -> None:
+        plant = self.plant
+        bus[T.JOINT_STATES] = through_cdr(joint_states_message(
+            plant.time_ns, plant.position.tolist(), plant.velocity.tolist(), plant.applied_torque.tolist(),
+            serialized=True))
+
+    def apply(self, bus: Bus) -> None:
+        self.plant.step(joint_command_from_message(bus[T.JOINT_COMMANDS]))
+
+
+class ReferenceStage:
+    """``arm6_reference``: validates ``joint_states`` and publishes the sample at its stamp."""
+
+    name = "reference"
+    inputs = (T.JOINT_STATES,)
+    held_inputs = ()
+    outputs = (T.JOINT_REFERENCE,)
+
+    def __init__(self, reference: Arm6Reference) -> None:
+        self.reference = reference
+        self.sample: Any = None
+
+    def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
+        joint_states_from_message(bus[T.JOINT_STATES])
+        sample = self.sample = self.reference.step(stamp_ns)
+        bus[T.JOINT_REFERENCE] = through_cdr(joint_reference_message(
+            stamp_ns, sample.position, sample.velocity, sample.acceleration, serialized=True))
+
+
+class ControllerStage:
+    """``arm6_controller``: the law of ``method`` on ``joint_states`` and ``joint_reference`` of t_k."""
+
+    name = "controller"
+    inputs = (T.JOINT_STATES, T.JOINT_REFERENCE)
+    held_inputs = ()
+    outputs = (T.JOINT_COMMANDS,)
+
+    def __init__(self, law: Any) -> None:
+        self.law = law
+        self.output: Any = None
+        self.seen: tuple[Any, ...] = ()          # (q, qdot, q_d, qdot_d) as the node parsed them
+
+    def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
+        q, qdot = joint_states_from_message(bus[T.JOINT_STATES])
+        q_d, qdot_d, qddot_d = joint_reference_from_message(bus[T.JOINT_REFERENCE])
+        self.seen = (q, qdot, q_d, qdot_d)
+        out = self.output = self.law.step(stamp_ns, position=q, velocity=qdot, reference_position=q_d,
+                                          reference_velocity=qdot_d, reference_acceleration=qddot_d)
+        bus[T.JOINT_COMMANDS] = through_cdr(joint_command_message(stamp_ns, out.torque, serialized=True))
+
+
 def run_loop(sections: Mapping[str, Mapping[str, Any]], *, duration: float | None = None) -> Arm6Run:
-    """Run the scenario sections in process; ``duration`` (s) overrides the plant's."""
+    """Run the scenario sections in process on the one chain; ``duration`` (s) overrides the plant's."""
     plant_params = dict(sections.get("plant", {}))
     if duration is not None:
         plant_params["duration"] = duration
     plant = Arm6Plant(Arm6PlantConfig.from_parameters(plant_params))
-    reference = Arm6Reference(Arm6ReferenceConfig.from_parameters(sections.get("guidance", {})))
+    reference = ReferenceStage(Arm6Reference(Arm6ReferenceConfig.from_parameters(sections.get("guidance", {}))))
     control = sections.get("controller", {})
     method = str(control.get("method", "ftppsmc_is"))
-    law = make_law(method, control)
-    n = plant.config.duration_ns // plant.config.control_period_ns + 1
+    controller = ControllerStage(make_law(method, control))
+    times = StageTimes()
+    chain = Chain(PlantStage(plant), [reference, controller], times=times)
     rec: dict[str, list[Any]] = {k: [] for k in ("t", "q", "qdot", "q_d", "qdot_d", "torque", "applied", "dist",
                                                   "ee", "ee_d", "lower", "upper", "zeta")}
-    clocks = {k: np.zeros(n, dtype=np.int64) for k in ("plant", "reference", "controller")}
-    perf = time.perf_counter_ns
-    applied = np.zeros(6)
-    k = 0
     while True:
-        stamp = plant.time_ns
-        states = joint_states_message(stamp, plant.position.tolist(), plant.velocity.tolist(), applied.tolist(),
-                                      serialized=True)
-        # reference node: validates joint_states, samples at its stamp
-        joint_states_from_message(through_cdr(states))
-        c0 = perf()
-        sample = reference.step(stamp)
-        c1 = perf()
-        ref_bytes = joint_reference_message(stamp, sample.position, sample.velocity, sample.acceleration,
-                                            serialized=True)
-        # controller node: joint_states + joint_reference of t_k
-        q, qdot = joint_states_from_message(through_cdr(states))
-        q_d, qdot_d, qddot_d = joint_reference_from_message(through_cdr(ref_bytes))
-        c2 = perf()
-        out = law.step(stamp, position=q, velocity=qdot, reference_position=q_d, reference_velocity=qdot_d,
-                       reference_acceleration=qddot_d)
-        c3 = perf()
-        command = joint_command_message(stamp, out.torque, serialized=True)
-        rec["t"].append(stamp * 1e-9)
+        bus = chain.compute()
+        out, sample = controller.output, reference.sample
+        q, qdot, q_d, qdot_d = controller.seen
+        rec["t"].append(plant.time_ns * 1e-9)
         rec["q"].append(q)
         rec["qdot"].append(qdot)
         rec["q_d"].append(q_d)
@@ -132,28 +175,20 @@ def run_loop(sections: Mapping[str, Mapping[str, Any]], *, duration: float | Non
         rec["lower"].append(out.lower)
         rec["upper"].append(out.upper)
         rec["zeta"].append(out.auxiliary)
-        clocks["reference"][k] = c1 - c0
-        clocks["controller"][k] = c3 - c2
         if plant.finished:
-            rec["applied"].append(np.clip(out.torque, -plant.torque_limit, plant.torque_limit))
+            rec["applied"].append(np.clip(joint_command_from_message(bus[T.JOINT_COMMANDS]), -plant.torque_limit,
+                                          plant.torque_limit))
             break
-        # plant node: joint_commands stamped t_k, clipped, held over one period
-        c4 = perf()
-        plant.step(joint_command_from_message(through_cdr(command)))
-        clocks["plant"][k] = perf() - c4
-        applied = plant.applied_torque
-        rec["applied"].append(applied.copy())
-        k += 1
-    m = k + 1
+        chain.apply()
+        rec["applied"].append(plant.applied_torque.copy())
     optional = {key: (np.array(rec[key]) if rec[key][0] is not None else None) for key in ("lower", "upper", "zeta")}
     return Arm6Run(
         method=method, t=np.array(rec["t"]), q=np.array(rec["q"]), qdot=np.array(rec["qdot"]),
         q_d=np.array(rec["q_d"]), qdot_d=np.array(rec["qdot_d"]), torque=np.array(rec["torque"]),
         applied=np.array(rec["applied"]), disturbance=np.array(rec["dist"]), ee=np.array(rec["ee"]),
         ee_desired=np.array(rec["ee_d"]), torque_limit=plant.torque_limit.copy(),
-        unreachable=reference.unreachable_count,
-        step_ns={"plant": clocks["plant"][: max(m - 1, 1)], "reference": clocks["reference"][:m],
-                 "controller": clocks["controller"][:m]},
+        unreachable=reference.reference.unreachable_count,
+        step_ns={name: np.asarray(v, dtype=np.int64) for name, v in times.per_stage.items()},
         **optional,
     )
 
