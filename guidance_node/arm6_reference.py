@@ -95,28 +95,52 @@ class Arm6ReferenceConfig:
 
     PARAMETERS = ARM6_REFERENCE_PARAMETERS
 
-    @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> Arm6ReferenceConfig:
-        """Build from a flat parameter mapping; ParameterError names the broken rule."""
-        p = resolve_parameters(ARM6_REFERENCE_PARAMETERS, given)
-        if p["trajectory"] not in MODES:
-            msg = f"parameter 'trajectory' = {p['trajectory']!r} breaks the rule trajectory in {MODES}"
+    def __post_init__(self) -> None:
+        """Refuses a reference that breaks its rules (however the config is built)."""
+        if self.trajectory not in MODES:
+            msg = f"parameter 'trajectory' = {self.trajectory!r} breaks the rule trajectory in {MODES}"
             raise ParameterError(msg)
-        lower, upper = _vector(p, "joint_lower", 6), _vector(p, "joint_upper", 6)
+        for name, value, size in (("step.target", self.target, 6), ("helix.centre", self.centre, 3),
+                                  ("ik.seed", self.seed, 6), ("joint_lower", self.lower, 6),
+                                  ("joint_upper", self.upper, 6)):
+            array = np.asarray(value, dtype=float)
+            if array.shape != (size,) or not np.all(np.isfinite(array)):
+                msg = f"parameter '{name}' = {array.tolist()} breaks the rule {size} finite values"
+                raise ParameterError(msg)
+        lower, upper = np.asarray(self.lower, dtype=float), np.asarray(self.upper, dtype=float)
         if np.any(lower >= upper) or np.any(lower < -_PI) or np.any(upper > _PI):
             msg = (f"parameters 'joint_lower' {lower.tolist()} / 'joint_upper' {upper.tolist()} break "
                    "-pi <= lower < upper <= pi")
             raise ParameterError(msg)
-        target = _vector(p, "step.target", 6)
+        target = np.asarray(self.target, dtype=float)
         if np.any(target < lower) or np.any(target > upper):
             msg = f"parameter 'step.target' = {target.tolist()} lies outside the joint limits"
             raise ParameterError(msg)
-        rpy = _vector(p, "helix.rpy", 3)
-        return cls(vehicle_file=p["vehicle_file"], trajectory=p["trajectory"], target=target,
+        rotation = np.asarray(self.rotation, dtype=float)
+        if rotation.shape != (3, 3) or not np.allclose(rotation @ rotation.T, np.eye(3), atol=1e-9):
+            msg = "the tool rotation (parameter 'helix.rpy') is not a 3x3 rotation matrix"
+            raise ParameterError(msg)
+        ranges = (("helix.radius", self.radius, 0.0), ("helix.z_amplitude", self.z_amplitude, 0.0),
+                  ("helix.omega", self.omega, 0.0), ("ik.damping", self.damping, 0.0))
+        for name, number, least in ranges:
+            if not (math.isfinite(number) and number >= least):
+                msg = f"parameter '{name}' = {number} breaks the rule finite and >= {least}"
+                raise ParameterError(msg)
+        if not (self.tolerance > 0.0 and self.max_iterations >= 1):
+            msg = (f"parameters 'ik.tolerance' / 'ik.max_iterations' = {self.tolerance} / {self.max_iterations} "
+                   "break the rule tolerance > 0, max_iterations >= 1")
+            raise ParameterError(msg)
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> Arm6ReferenceConfig:
+        """Build from a flat parameter mapping (checked in ``__post_init__``)."""
+        p = resolve_parameters(ARM6_REFERENCE_PARAMETERS, given)
+        return cls(vehicle_file=p["vehicle_file"], trajectory=p["trajectory"], target=_vector(p, "step.target", 6),
                    centre=_vector(p, "helix.centre", 3), radius=p["helix.radius"], z_amplitude=p["helix.z_amplitude"],
-                   omega=p["helix.omega"], rotation=rotation_from_rpy(*rpy), seed=_vector(p, "ik.seed", 6),
-                   damping=p["ik.damping"], tolerance=p["ik.tolerance"], max_iterations=int(p["ik.max_iterations"]),
-                   lower=lower, upper=upper)
+                   omega=p["helix.omega"], rotation=rotation_from_rpy(*_vector(p, "helix.rpy", 3)),
+                   seed=_vector(p, "ik.seed", 6), damping=p["ik.damping"], tolerance=p["ik.tolerance"],
+                   max_iterations=int(p["ik.max_iterations"]), lower=_vector(p, "joint_lower", 6),
+                   upper=_vector(p, "joint_upper", 6))
 
 
 class Arm6Reference:

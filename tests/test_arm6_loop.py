@@ -121,3 +121,23 @@ def test_unreachable_target_is_reported_and_held():
     k = bad[0]
     assert k > 0 and outs[k].position == outs[k - 1].position and outs[k].acceleration == (0.0,) * 6
     assert all(abs(s.position[5]) <= 0.1 for s in outs)
+
+
+def test_reference_config_validates_however_it_is_built():
+    from dataclasses import replace
+
+    from marine_msgs_py.errors import ParameterError
+
+    config = Arm6ReferenceConfig.from_parameters({"trajectory": "ee_helix"})
+    with pytest.raises(ParameterError, match="trajectory"):
+        replace(config, trajectory="circle")
+    with pytest.raises(ParameterError, match="outside the joint limits"):
+        replace(config, target=np.full(6, 3.5), upper=np.full(6, 3.0))
+    with pytest.raises(ParameterError, match="ik.seed"):
+        replace(config, seed=np.zeros(5))
+    with pytest.raises(ParameterError, match="helix.radius"):
+        replace(config, radius=-0.1)
+    with pytest.raises(ParameterError, match="rotation"):
+        replace(config, rotation=2.0 * np.eye(3))
+    with pytest.raises(ParameterError, match="step.target"):
+        Arm6ReferenceConfig.from_parameters({"step.target": [4.0] * 6, "joint_upper": [3.0] * 6})

@@ -335,3 +335,17 @@ def test_urdf_export_gives_the_same_kinematics_and_inertia(tmp_path):
         np.testing.assert_allclose(tool_e.rotation, tool_o.rotation, atol=1e-12)
         m_e = pin.crba(exported, de, q) + np.diag(DESC.armature)     # URDF has no armature
         np.testing.assert_allclose(m_e, pin.crba(ours, do, q), atol=1e-10)
+
+
+def test_directly_built_plant_config_is_validated():
+    from dataclasses import replace
+
+    config = Arm6PlantConfig.from_parameters({})
+    with pytest.raises(ParameterError, match="added_mass"):
+        replace(config, added_mass="lagged")
+    with pytest.raises(ParameterError, match="initial_position"):
+        replace(config, initial_state=(4.0, *config.initial_state[1:]))
+    with pytest.raises(ParameterError, match="finite"):
+        replace(config, initial_state=(math.nan, *config.initial_state[1:]))
+    with pytest.raises(ParameterError, match="1 ms"):
+        replace(config, control_period_ns=4_000_000, substeps=2)

@@ -37,6 +37,7 @@ __all__ = [
 STATE_NAMES: tuple[str, ...] = (*(f"q{i}" for i in range(1, 7)), *(f"qdot{i}" for i in range(1, 7)))
 POSITION = slice(0, 6)
 VELOCITY = slice(6, 12)
+_MAX_STEP_NS = 1_000_000          # RK4 step <= 1 ms (SPEC 8.4)
 
 ARM6_PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     vehicle_file_parameter("marine_vehicles/arm6/arm6.yaml"),
@@ -160,22 +161,39 @@ class Arm6PlantConfig:
 
     PARAMETERS = ARM6_PLANT_PARAMETERS
 
+    def __post_init__(self) -> None:
+        """Refuses a plant that breaks its rules (however the config is built)."""
+        if self.added_mass not in ADDED_MASS_MODES:
+            msg = f"parameter 'added_mass' = {self.added_mass!r} breaks the rule added_mass in {ADDED_MASS_MODES}"
+            raise ParameterError(msg)
+        if not (self.control_period_ns > 0 and self.substeps >= 1 and self.duration_ns >= 0):
+            msg = (f"control period {self.control_period_ns} ns / {self.substeps} substeps / duration "
+                   f"{self.duration_ns} ns break the rule period > 0, substeps >= 1, duration >= 0")
+            raise ParameterError(msg)
+        if self.control_period_ns > _MAX_STEP_NS * self.substeps:
+            msg = (f"parameter 'integration_step' = {self.control_period_ns / self.substeps * 1e-9} s breaks the rule "
+                   "RK4 step <= 1 ms (SPEC 8.4)")
+            raise ParameterError(msg)
+        state = np.asarray(self.initial_state, dtype=float)
+        if state.shape != (12,) or not np.all(np.isfinite(state)):
+            msg = (f"parameters 'initial_position' / 'initial_velocity' = {state.tolist()} break the rule "
+                   "6 finite values each")
+            raise ParameterError(msg)
+        if np.any(np.abs(state[POSITION]) > self.description.joint_limit):
+            msg = (f"parameter 'initial_position' = {state[POSITION].tolist()} breaks the rule "
+                   f"|q| <= {self.description.joint_limit}")
+            raise ParameterError(msg)
+
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> Arm6PlantConfig:
-        """Build from a flat parameter mapping (node parameters or a scenario section)."""
+        """Build from a flat parameter mapping (checked in ``__post_init__``)."""
         p = resolve_parameters(ARM6_PLANT_PARAMETERS, given)
-        description = load_arm6_description(p["vehicle_file"] or None)
         period_ns, substeps = substeps_per_period(p["control_period"], p["integration_step"])
-        if p["added_mass"] not in ADDED_MASS_MODES:
-            msg = f"parameter 'added_mass' = {p['added_mass']!r} breaks the rule added_mass in {ADDED_MASS_MODES}"
-            raise ParameterError(msg)
         q0, v0 = _six(p, "initial_position"), _six(p, "initial_velocity")
-        if np.any(np.abs(q0) > description.joint_limit):
-            msg = f"parameter 'initial_position' = {q0.tolist()} breaks the rule |q| <= {description.joint_limit}"
-            raise ParameterError(msg)
-        return cls(description=description, control_period_ns=period_ns, substeps=substeps,
-                   duration_ns=ns_from_seconds(p["duration"]), initial_state=(*q0.tolist(), *v0.tolist()),
-                   added_mass=p["added_mass"], drag=p["drag"], friction=p["friction"], disturbance=p["disturbance"])
+        return cls(description=load_arm6_description(p["vehicle_file"] or None), control_period_ns=period_ns,
+                   substeps=substeps, duration_ns=ns_from_seconds(p["duration"]),
+                   initial_state=(*q0.tolist(), *v0.tolist()), added_mass=p["added_mass"], drag=p["drag"],
+                   friction=p["friction"], disturbance=p["disturbance"])
 
 
 class Arm6Plant(SimClock):
