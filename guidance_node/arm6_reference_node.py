@@ -2,7 +2,8 @@
 
 Node name ``guidance``.  On each valid ``joint_states`` it samples the reference at that stamp t_k
 and publishes ``joint_reference`` (JointState: q_d in ``position``, qdot_d in ``velocity``, qddot_d
-in ``effort``, SPEC 3) and ``ee_pose/desired`` (PoseStamped in ``arm_base``), both stamped t_k.
+in ``effort``, SPEC 3) and ``ee_pose/desired`` (PoseStamped in ``base_frame``, default
+``arm_base``), both stamped t_k.
 The joint states are only validated (names, counts, NaN/Inf): the reference depends on the stamp
 alone.  An end-effector target the IK does not reach is reported (flag ``unreachable_targets``,
 a WARN line) and the last reached joint reference is held.  Rejected inputs (invalid, repeated or
@@ -25,7 +26,7 @@ from guidance_node.arm6_reference import (
     Arm6ReferenceSample,
 )
 from marine_msgs_py.arm6_messages import joint_reference_message, joint_states_from_message, pose_message
-from marine_msgs_py.arm6_topics import EE_POSE_DESIRED
+from marine_msgs_py.arm6_topics import BASE_FRAME_PARAMETER, EE_POSE_DESIRED, base_frame_of
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.parameters import ParameterSpec
 from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS, SynchronizedNode
@@ -33,8 +34,9 @@ from marine_msgs_py.topics import JOINT_REFERENCE, JOINT_STATES
 
 __all__ = ["Arm6ReferenceNode", "NODE_PARAMETERS", "main"]
 
-#: Time mode, watchdog, QoS depth and diagnostics cadence (owned by :mod:`marine_msgs_py.sync_node`).
-NODE_PARAMETERS: tuple[ParameterSpec, ...] = SYNC_NODE_PARAMETERS
+#: Time mode, watchdog, QoS depth, diagnostics cadence, frames (owned by :mod:`marine_msgs_py.sync_node`)
+#: and the frame of ``ee_pose/desired``.
+NODE_PARAMETERS: tuple[ParameterSpec, ...] = (*SYNC_NODE_PARAMETERS, BASE_FRAME_PARAMETER)
 
 
 class Arm6ReferenceNode(SynchronizedNode):
@@ -43,8 +45,9 @@ class Arm6ReferenceNode(SynchronizedNode):
     CORE_SOURCE = JOINT_STATES
 
     def __init__(self, **kwargs: Any) -> None:
-        super().__init__("guidance", ARM6_REFERENCE_PARAMETERS, **kwargs)
+        super().__init__("guidance", (*ARM6_REFERENCE_PARAMETERS, BASE_FRAME_PARAMETER), **kwargs)
         self.config = Arm6ReferenceConfig.from_parameters(self.parameters)
+        self.base_frame = base_frame_of(self.parameters)
         self.reference = Arm6Reference(self.config)
         self.last_sample: Arm6ReferenceSample | None = None
         self._reference_pub = self.create_publisher(JointState, JOINT_REFERENCE, self.qos)
@@ -67,7 +70,8 @@ class Arm6ReferenceNode(SynchronizedNode):
                                       throttle_duration_sec=1.0)
         self._reference_pub.publish(joint_reference_message(stamp_ns, sample.position, sample.velocity,
                                                             sample.acceleration, serialized=True))
-        self._pose_pub.publish(pose_message(stamp_ns, sample.ee_position, sample.ee_orientation))
+        self._pose_pub.publish(pose_message(stamp_ns, sample.ee_position, sample.ee_orientation,
+                                           frame_id=self.base_frame))
         self.last_sample = sample
         return sample
 

@@ -104,25 +104,27 @@ def funnel_from_message(msg: JointState) -> tuple[Vector6, Vector6]:
     return tuple(-x for x in _field(msg, "position")), _field(msg, "effort")
 
 
-def pose_message(stamp_ns: int, position: Sequence[float], orientation: Sequence[float]) -> PoseStamped:
-    """PoseStamped in ``arm_base``; orientation as quaternion (x, y, z, w)."""
+def pose_message(stamp_ns: int, position: Sequence[float], orientation: Sequence[float], *,
+                 frame_id: str = ARM6_BASE_FRAME) -> PoseStamped:
+    """PoseStamped in the arm's base frame ``frame_id``; orientation as quaternion (x, y, z, w)."""
     values = (*position, *orientation)
     if len(values) != 7 or not all(math.isfinite(v) for v in values):
         text = f"pose {values} is not 3 + 4 finite values"
         raise MessageRejected(text)
     msg = PoseStamped()
     msg.header.stamp = time_from_ns(stamp_ns)
-    msg.header.frame_id = ARM6_BASE_FRAME
+    msg.header.frame_id = frame_id
     p, o = msg.pose.position, msg.pose.orientation
     p.x, p.y, p.z = (float(x) for x in position)
     o.x, o.y, o.z, o.w = (float(x) for x in orientation)
     return msg
 
 
-def pose_from_message(msg: PoseStamped) -> tuple[tuple[float, float, float], tuple[float, float, float, float]]:
-    """(position, quaternion (x, y, z, w)) of a PoseStamped in ``arm_base``."""
-    if msg.header.frame_id != ARM6_BASE_FRAME:
-        text = f"pose frame '{msg.header.frame_id}' is not '{ARM6_BASE_FRAME}'"
+def pose_from_message(msg: PoseStamped, *, frame_id: str = ARM6_BASE_FRAME,
+                      ) -> tuple[tuple[float, float, float], tuple[float, float, float, float]]:
+    """(position, quaternion (x, y, z, w)) of a PoseStamped in the arm's base frame ``frame_id``."""
+    if msg.header.frame_id != frame_id:
+        text = f"pose frame '{msg.header.frame_id}' is not '{frame_id}'"
         raise MessageRejected(text)
     p, o = msg.pose.position, msg.pose.orientation
     values = (p.x, p.y, p.z, o.x, o.y, o.z, o.w)

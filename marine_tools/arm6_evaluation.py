@@ -155,6 +155,8 @@ def run_from_bag(bag_dir: str | Path, method: str = "") -> Arm6Run:
         joint_states_from_message,
         pose_from_message,
     )
+    from marine_msgs_py.arm6_topics import base_frame_of
+    from marine_tools.replay import scenario_of_bag
     from marine_vehicles.arm6.description import load_arm6_description
 
     def by_stamp(reader: Any, topic: str) -> dict[int, Any]:
@@ -163,9 +165,10 @@ def run_from_bag(bag_dir: str | Path, method: str = "") -> Arm6Run:
         return {int(stamp_ns(m) or 0): m for _, m in reader.read_topic(topic)}
 
     with BagReader(bag_dir) as reader:
+        scenario = scenario_of_bag(reader)
         if not method:
-            from marine_tools.replay import scenario_of_bag
-            method = str(scenario_of_bag(reader).parameters("controller").get("method", "ftppsmc_is"))
+            method = str(scenario.parameters("controller").get("method", "ftppsmc_is"))
+        frames = {section: base_frame_of(scenario.parameters(section)) for section in ("plant", "guidance")}
         states = by_stamp(reader, "/joint_states")
         reference = by_stamp(reader, "/joint_reference")
         commands = by_stamp(reader, "/joint_commands")
@@ -190,8 +193,9 @@ def run_from_bag(bag_dir: str | Path, method: str = "") -> Arm6Run:
         method=method, t=np.array(stamps) * 1e-9, q=np.array(q), qdot=np.array(qdot), q_d=np.array(q_d),
         qdot_d=np.array(qdot_d), torque=torque, applied=applied,
         disturbance=np.array([joint_efforts_from_message(truth[s]) for s in stamps]) if truth else zero6,
-        ee=np.array([pose_from_message(ee[s])[0] for s in stamps]) if ee else zero3,
-        ee_desired=np.array([pose_from_message(ee_d[s])[0] for s in stamps]) if ee_d else zero3,
+        ee=np.array([pose_from_message(ee[s], frame_id=frames["plant"])[0] for s in stamps]) if ee else zero3,
+        ee_desired=np.array([pose_from_message(ee_d[s], frame_id=frames["guidance"])[0] for s in stamps])
+        if ee_d else zero3,
         lower=np.array([b[0] for b in bounds]) if bounds else None,
         upper=np.array([b[1] for b in bounds]) if bounds else None,
         zeta=np.array([joint_efforts_from_message(aux[s]) for s in stamps]) if aux_complete else None,

@@ -3,8 +3,8 @@
 Node name ``plant``.  Publishes ``/clock``, ``joint_states`` (sensor_msgs/JointState: position,
 velocity, and in ``effort`` the torque applied over the last step), ``disturbance/truth``
 (JointState, ``effort`` = d(t_k) per joint, N m), ``ee_pose`` (geometry_msgs/PoseStamped of the tool
-frame in ``arm_base``) and ``diagnostics``; subscribes ``joint_commands`` (JointState, torques in
-``effort``).  The time protocol (lock-step by default, real-time with fail-safe) is the one of
+frame in ``base_frame``, default ``arm_base``) and ``diagnostics``; subscribes ``joint_commands``
+(JointState, torques in ``effort``).  The time protocol (lock-step by default, real-time with fail-safe) is the one of
 :mod:`plant_sim_node.lockstep_plant`; lock-step waits for ``min_subscribers`` readers of
 ``joint_states``.
 
@@ -33,7 +33,7 @@ from marine_msgs_py.arm6_messages import (
     joint_states_message,
     pose_message,
 )
-from marine_msgs_py.arm6_topics import EE_POSE
+from marine_msgs_py.arm6_topics import BASE_FRAME_PARAMETER, EE_POSE, base_frame_of
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.topics import DISTURBANCE_TRUTH, JOINT_COMMANDS, JOINT_STATES
 from marine_vehicles.arm6.plant import ARM6_PLANT_PARAMETERS, Arm6Plant, Arm6PlantConfig
@@ -42,8 +42,8 @@ from plant_sim_node.lockstep_plant import LockstepPlantNode
 
 __all__ = ["Arm6PlantNode", "NODE_PARAMETERS", "main"]
 
-#: The core's parameters and the fail-safe PD gains.
-NODE_PARAMETERS = (*ARM6_PLANT_PARAMETERS, *ARM6_FAIL_SAFE_PARAMETERS)
+#: The core's parameters, the fail-safe PD gains and the frame of ``ee_pose``.
+NODE_PARAMETERS = (*ARM6_PLANT_PARAMETERS, *ARM6_FAIL_SAFE_PARAMETERS, BASE_FRAME_PARAMETER)
 
 
 class Arm6PlantNode(LockstepPlantNode):
@@ -57,6 +57,7 @@ class Arm6PlantNode(LockstepPlantNode):
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("plant", NODE_PARAMETERS, **kwargs)
         self.config = Arm6PlantConfig.from_parameters(self.parameters)
+        self.base_frame = base_frame_of(self.parameters)
         self.plant = Arm6Plant(self.config)
         self.hold = HoldPositionPD(HoldPositionConfig.from_parameters(self.parameters), self.plant.torque_limit)
         self.command = np.zeros(6)
@@ -100,7 +101,7 @@ class Arm6PlantNode(LockstepPlantNode):
                                                       plant.applied_torque.tolist(), serialized=True))
         self._truth_pub.publish(joint_effort_message(stamp_ns, plant.disturbance().tolist(), serialized=True))
         position, orientation = plant.tool_pose()
-        self._pose_pub.publish(pose_message(stamp_ns, position, orientation))
+        self._pose_pub.publish(pose_message(stamp_ns, position, orientation, frame_id=self.base_frame))
 
 
 def main(args: list[str] | None = None) -> None:

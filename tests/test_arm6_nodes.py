@@ -151,3 +151,27 @@ def test_reference_node_reports_and_holds_an_unreachable_target(context):
         assert tuple(sent[-1].velocity) == (0.0,) * 6
     finally:
         node.destroy_node()
+
+
+def test_base_frame_parameter_names_the_frame_of_the_poses(context):
+    from marine_msgs_py.arm6_messages import pose_from_message
+    from marine_msgs_py.errors import MessageRejected
+
+    renamed = overrides({"mode": "realtime", "base_frame": "arm2_base"})
+    plant = Arm6PlantNode(context=context, parameter_overrides=renamed)
+    reference = Arm6ReferenceNode(context=context, parameter_overrides=overrides({"base_frame": "arm2_base"}))
+    try:
+        poses, desired = capture(plant._pose_pub), capture(reference._pose_pub)
+        plant.publish_outputs(0)
+        reference.on_joint_states(_states(0))
+        for msg in (poses[0], desired[0]):
+            assert msg.header.frame_id == "arm2_base"
+            assert pose_from_message(msg, frame_id="arm2_base")[0] == (msg.pose.position.x, msg.pose.position.y,
+                                                                       msg.pose.position.z)
+            with pytest.raises(MessageRejected, match="arm_base"):
+                pose_from_message(msg)                 # the default frame is refused: not that arm
+    finally:
+        plant.destroy_node()
+        reference.destroy_node()
+    with pytest.raises(ParameterError, match="base_frame"):
+        Arm6ReferenceNode(context=context, parameter_overrides=overrides({"base_frame": " arm_base"}))
