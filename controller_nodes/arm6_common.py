@@ -36,6 +36,7 @@ class StepInputs(NamedTuple):
     qddot_d: np.ndarray
 
 
+_FLOAT = {float}
 _INPUT_NAMES = ("joint position", "joint velocity", "reference position", "reference velocity",
                 "reference acceleration")
 
@@ -54,7 +55,7 @@ def check_inputs(position: Sequence[float], velocity: Sequence[float], reference
             break
         flat.extend(values)
     else:
-        if all(type(v) is float for v in flat) and all(map(math.isfinite, flat)):
+        if set(map(type, flat)) == _FLOAT and all(map(math.isfinite, flat)):
             return StepInputs(*np.array(flat).reshape(5, 6))
     return StepInputs(*(np.array(finite_vector(name, tuple(values), 6)) for name, values in zip(_INPUT_NAMES, groups)))
 

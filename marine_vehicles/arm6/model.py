@@ -291,7 +291,11 @@ class Arm6Dynamics:
         self.added_inertia = added_mass_inertias(desc)                 # (6, 6, 6)
         self._added_block = _block_diagonal(self.added_inertia)         # (36, 36)
         self._crf_basis = _force_cross_basis()
-        self._axial_rows, self._axial_cross = _axial_remainder(desc)
+        self._axial_rows, axial_cross = _axial_remainder(desc)
+        self._axial_block = self._axial_rows.T.dot(self._axial_rows)          # blockdiag(m_a r_i r_i^T)
+        #: twists -> [normal velocities of the drag points; K V; m_a u per wrench entry], one product
+        self._lift = np.vstack([self.drag.normal_velocity, axial_cross, np.repeat(self._axial_rows, 6, axis=0)])
+        self._drag_rows = self.drag.normal_velocity.shape[0]
         self._zero = np.zeros(6)
         self.tool_frame = self.model.getFrameId(TOOL_FRAME)
 
@@ -334,8 +338,8 @@ class Arm6Dynamics:
     def acceleration(self, q: np.ndarray, v: np.ndarray, tau: np.ndarray) -> np.ndarray:
         """q_ddot of the arm for applied joint torques ``tau`` (N m).
 
-        ``exact``: (CRBA' - (R J)^T (R J)) q_ddot = tau - RNEA'(q, v, 0) + J^T (f_drag + (R V) K V)
-        + (R J)^T (R a_bias), primes on the model with the rigid part of the added mass (module
+        ``exact``: (CRBA' - (R J)^T (R J)) q_ddot = tau - RNEA'(q, v, 0) + J^T (f_drag + (R V) K V
+        + R^T R a_bias), primes on the model with the rigid part of the added mass (module
         docstring, :func:`_axial_remainder`).  Small products use ``ndarray.dot`` (a third of the
         per-call cost of ``@`` on this machine) and no block matrix wastes products on zeros.
         """
@@ -348,11 +352,13 @@ class Arm6Dynamics:
         stacked = np.concatenate([*(pin.getJointJacobian(model, data, i, _LOCAL) for i in _BODIES),
                                   *(pin.getJointJacobianTimeVariation(model, data, i, _LOCAL) for i in _BODIES)])
         motion = stacked.dot(v)
-        jac, twists = stacked[:36], motion[:36]
-        rows = self._axial_rows
-        axial = rows.dot(jac)
-        wrenches = self.drag.wrenches(twists) + self._axial_cross.dot(twists) * rows.dot(twists).repeat(6)
-        rhs = tau - pin.rnea(model, data, q, v, self._zero) + jac.T.dot(wrenches) + axial.T.dot(rows.dot(motion[36:]))
+        jac = stacked[:36]
+        lifted = self._lift.dot(motion[:36])
+        n = self._drag_rows
+        wrenches = (self.drag.wrenches_from_normal_velocities(lifted[:n]) + lifted[n:n + 36] * lifted[n + 36:]
+                    + self._axial_block.dot(motion[36:]))
+        rhs = tau - pin.rnea(model, data, q, v, self._zero) + jac.T.dot(wrenches)
+        axial = self._axial_rows.dot(jac)
         mass = pin.crba(model, data, q)
         mass -= axial.T.dot(axial)
         data.M = mass

@@ -24,9 +24,10 @@ class NominalArm6:
     def mass_and_bias(self, q: np.ndarray, qdot: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(M_0(q) symmetric, n_0(q, qdot)): CRBA and the nonlinear effects (Coriolis + gravity)."""
         model, data = self.model, self.data
-        mass = np.array(pin.crba(model, data, q))
-        mass = 0.5 * (mass + mass.T)      # 4.x fills M fully, 3.x only its upper triangle (SPEC 8.4)
-        return mass, np.array(pin.nonLinearEffects(model, data, q, qdot))
+        mass = pin.crba(model, data, q)   # a copy of data.M
+        mass += mass.T                    # 4.x fills M fully, 3.x only its upper triangle (SPEC 8.4)
+        mass *= 0.5
+        return mass, pin.nonLinearEffects(model, data, q, qdot)
 
     def solve_mass(self, rhs: np.ndarray) -> np.ndarray:
         """M_0^-1 rhs for the M_0 of the last :meth:`mass_and_bias` (Pinocchio's Cholesky of it)."""
