@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 300000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 2110
+  message_count: 2146
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -226,7 +226,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 3
+    message_count: 39
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -237,38 +237,42 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 300000000
-    message_count: 2110
+    message_count: 2146
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 658512ae72103aa247204a4079395024652a94e9-dirty
-    marine.scenario_file: /tmp/golden-arm6_step_nftsmc-tej6k_wh/logs/arm6_step_nftsmc.yaml
-    marine.scenario: "# /work/wt/arm6/scenarios/arm6_step_nftsmc.yaml with the run's\
-      \ overrides\nscenario:\n  ros__parameters:\n    vehicle: arm6\n    name: arm6_step_nftsmc\n\
-      \    description: Seed 000 joint step 0 -> 0.8 rad (SPEC 8.4), baseline NFTSMC\n\
-      \    executables:\n    - plant_sim_node/arm6_plant\n    - guidance_node/arm6_reference\n\
-      \    - controller_nodes/arm6_controller\n    - marine_bags/recorder\nplant:\n\
-      \  ros__parameters:\n    use_sim_time: false\n    vehicle_file: ''\n    control_period:\
-      \ 0.001\n    integration_step: 0.001\n    duration: 0.3\n    initial_position:\n\
-      \    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    initial_velocity:\n\
-      \    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    added_mass:\
-      \ exact\n    drag: true\n    friction: true\n    disturbance: true\n    min_subscribers_per_output:\
-      \ 1\n    min_subscribers: 3\nguidance:\n  ros__parameters:\n    use_sim_time:\
-      \ true\n    trajectory: joint_step\n    step:\n      target:\n      - 0.8\n\
-      \      - 0.8\n      - 0.8\n      - 0.8\n      - 0.8\n      - 0.8\ncontroller:\n\
+    marine.git_commit: 11e15c6102a4809715cd33344df00edc4714eed7-dirty
+    marine.scenario_file: /tmp/golden-arm6_step_nftsmc-lpnci6pe/logs/arm6_step_nftsmc.yaml
+    marine.scenario: "# /work/wt/arm6-speed/scenarios/arm6_step_nftsmc.yaml with the\
+      \ run's overrides\nscenario:\n  ros__parameters:\n    vehicle: arm6\n    name:\
+      \ arm6_step_nftsmc\n    description: Seed 000 joint step 0 -> 0.8 rad (SPEC\
+      \ 8.4), baseline NFTSMC\n    executables:\n    - plant_sim_node/arm6_plant\n\
+      \    - guidance_node/arm6_reference\n    - controller_nodes/arm6_controller\n\
+      \    - marine_bags/recorder\nplant:\n  ros__parameters:\n    use_sim_time: false\n\
+      \    vehicle_file: ''\n    control_period: 0.001\n    integration_step: 0.001\n\
+      \    duration: 0.3\n    initial_position:\n    - 0.0\n    - 0.0\n    - 0.0\n\
+      \    - 0.0\n    - 0.0\n    - 0.0\n    initial_velocity:\n    - 0.0\n    - 0.0\n\
+      \    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    added_mass: exact\n    drag:\
+      \ true\n    friction: true\n    disturbance: true\n    start_after_nodes:\n\
+      \    - guidance\n    - controller\n    - recorder\nguidance:\n  ros__parameters:\n\
+      \    use_sim_time: true\n    trajectory: joint_step\n    step:\n      target:\n\
+      \      - 0.8\n      - 0.8\n      - 0.8\n      - 0.8\n      - 0.8\n      - 0.8\n\
+      \    start_peers:\n    - plant\n    - controller\n    - recorder\ncontroller:\n\
       \  ros__parameters:\n    use_sim_time: true\n    method: nftsmc\n    nftsmc:\n\
       \      k1: 1.0\n      g1: 2.0\n      k2: 0.5\n      g2: 1.5\n      c1:\n   \
       \   - 20.0\n      - 20.0\n      - 20.0\n      - 20.0\n      - 20.0\n      -\
       \ 20.0\n      c2:\n      - 10.0\n      - 10.0\n      - 10.0\n      - 10.0\n\
       \      - 10.0\n      - 10.0\n      rho: 0.5\n      switching:\n      - 5.0\n\
       \      - 5.0\n      - 15.0\n      - 150.0\n      - 150.0\n      - 150.0\n  \
-      \    boundary: 0.0\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n\
-      \    topics:\n    - /clock\n    - joint_states\n    - joint_reference\n    -\
-      \ joint_commands\n    - disturbance/truth\n    - ee_pose\n    - ee_pose/desired\n\
-      \    - controller/funnel\n    - controller/auxiliary\n    - diagnostics\n  \
-      \  topic_types:\n    - disturbance/truth=sensor_msgs/msg/JointState\n    - ee_pose=geometry_msgs/msg/PoseStamped\n\
-      \    - ee_pose/desired=geometry_msgs/msg/PoseStamped\n    - controller/funnel=sensor_msgs/msg/JointState\n\
-      \    - controller/auxiliary=sensor_msgs/msg/JointState\n    output_dir: /work/wt/arm6/bags/arm6_step_nftsmc\n\
-      \    scenario_file: /tmp/golden-arm6_step_nftsmc-tej6k_wh/logs/arm6_step_nftsmc.yaml\n"
+      \    boundary: 0.0\n    start_peers:\n    - plant\n    - guidance\n    - recorder\n\
+      recorder:\n  ros__parameters:\n    use_sim_time: true\n    topics:\n    - /clock\n\
+      \    - joint_states\n    - joint_reference\n    - joint_commands\n    - disturbance/truth\n\
+      \    - ee_pose\n    - ee_pose/desired\n    - controller/funnel\n    - controller/auxiliary\n\
+      \    - diagnostics\n    topic_types:\n    - disturbance/truth=sensor_msgs/msg/JointState\n\
+      \    - ee_pose=geometry_msgs/msg/PoseStamped\n    - ee_pose/desired=geometry_msgs/msg/PoseStamped\n\
+      \    - controller/funnel=sensor_msgs/msg/JointState\n    - controller/auxiliary=sensor_msgs/msg/JointState\n\
+      \    output_dir: /work/wt/arm6-speed/bags/arm6_step_nftsmc\n    durability:\
+      \ transient_local\n    start_peers:\n    - plant\n    - guidance\n    - controller\n\
+      \    scenario_file: /tmp/golden-arm6_step_nftsmc-lpnci6pe/logs/arm6_step_nftsmc.yaml\n"
     marine.vehicle: arm6
     marine.scenario_name: arm6_step_nftsmc
     marine.recorder_node: /recorder
