@@ -28,7 +28,8 @@ import numpy as np
 from marine_tools.arm6_loop import Arm6Run
 
 __all__ = [
-    "Arm6Metrics", "evaluate_run", "format_metrics", "funnel_violations", "main", "overshoot", "plot_run",
+    "Arm6Metrics", "bag_report", "evaluate_run", "format_metrics", "funnel_violations", "main", "overshoot",
+    "plot_run",
     "run_from_bag", "saturated_time", "settling_time", "steady_error", "torque_variation",
 ]
 
@@ -154,6 +155,8 @@ def run_from_bag(bag_dir: str | Path, method: str = "") -> Arm6Run:
         joint_states_from_message,
         pose_from_message,
     )
+    from marine_msgs_py.arm6_topics import base_frame_of
+    from marine_tools.replay import scenario_of_bag
     from marine_vehicles.arm6.description import load_arm6_description
 
     def by_stamp(reader: Any, topic: str) -> dict[int, Any]:
@@ -162,9 +165,10 @@ def run_from_bag(bag_dir: str | Path, method: str = "") -> Arm6Run:
         return {int(stamp_ns(m) or 0): m for _, m in reader.read_topic(topic)}
 
     with BagReader(bag_dir) as reader:
+        scenario = scenario_of_bag(reader)
         if not method:
-            from marine_tools.replay import scenario_of_bag
-            method = str(scenario_of_bag(reader).parameters("controller").get("method", "ftppsmc_is"))
+            method = str(scenario.parameters("controller").get("method", "ftppsmc_is"))
+        frames = {section: base_frame_of(scenario.parameters(section)) for section in ("plant", "guidance")}
         states = by_stamp(reader, "/joint_states")
         reference = by_stamp(reader, "/joint_reference")
         commands = by_stamp(reader, "/joint_commands")
@@ -189,8 +193,9 @@ def run_from_bag(bag_dir: str | Path, method: str = "") -> Arm6Run:
         method=method, t=np.array(stamps) * 1e-9, q=np.array(q), qdot=np.array(qdot), q_d=np.array(q_d),
         qdot_d=np.array(qdot_d), torque=torque, applied=applied,
         disturbance=np.array([joint_efforts_from_message(truth[s]) for s in stamps]) if truth else zero6,
-        ee=np.array([pose_from_message(ee[s])[0] for s in stamps]) if ee else zero3,
-        ee_desired=np.array([pose_from_message(ee_d[s])[0] for s in stamps]) if ee_d else zero3,
+        ee=np.array([pose_from_message(ee[s], frame_id=frames["plant"])[0] for s in stamps]) if ee else zero3,
+        ee_desired=np.array([pose_from_message(ee_d[s], frame_id=frames["guidance"])[0] for s in stamps])
+        if ee_d else zero3,
         lower=np.array([b[0] for b in bounds]) if bounds else None,
         upper=np.array([b[1] for b in bounds]) if bounds else None,
         zeta=np.array([joint_efforts_from_message(aux[s]) for s in stamps]) if aux_complete else None,
@@ -249,6 +254,18 @@ def plot_run(run: Arm6Run, directory: str | Path, name: str) -> list[Path]:
     return paths
 
 
+def bag_report(bag: str | Path, *, plots: str | Path | None = None) -> str:
+    """The metrics of an arm bag as text (and the PNG plots into ``plots``): what both
+    ``marine-eval BAG`` (the registry's ``bag_report``) and ``python -m marine_tools.arm6_evaluation``
+    print."""
+    path = Path(bag)
+    run = run_from_bag(path)
+    lines = [f"{path} ({run.method}): {len(run.t)} samples to t = {run.t[-1]:.3f} s", format_metrics(evaluate_run(run))]
+    if plots is not None:
+        lines += [f"wrote {p}" for p in plot_run(run, plots, path.name)]
+    return "\n".join(lines)
+
+
 def main(argv: list[str] | None = None) -> int:
     """``python -m marine_tools.arm6_evaluation BAG [--plots DIR]``: the metrics of an arm bag."""
     import argparse
@@ -257,12 +274,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("bag", type=Path, help="rosbag2 directory of an arm run")
     parser.add_argument("--plots", type=Path, default=None, help="write PNG plots into this directory")
     args = parser.parse_args(argv)
-    run = run_from_bag(args.bag)
-    print(f"{args.bag} ({run.method}): {len(run.t)} samples to t = {run.t[-1]:.3f} s")
-    print(format_metrics(evaluate_run(run)))
-    if args.plots is not None:
-        for path in plot_run(run, args.plots, args.bag.name):
-            print(f"wrote {path}")
+    print(bag_report(args.bag, plots=args.plots))
     return 0
 
 
