@@ -7,6 +7,7 @@
   <maintainer email="maintainers@example.org">marine-robust-control maintainers</maintainer>
   <license>Apache-2.0</license>
   <exec_depend>builtin_interfaces</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>marine_msgs_py</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
