@@ -26,6 +26,13 @@ Between polls an executor serves the node's parameter services.  SIGINT and SIGT
 only set a flag; the loop then takes what DDS still delivers and closes the bag (last chunk,
 index, metadata.yaml counts) outside the signal handler.
 
+Composed (``RecorderNode(polled=False)``, :mod:`marine_tools.composed`): the recorder shares one
+EventsExecutor with the scenario's other nodes, which hands each message to its subscription's
+callback as it is delivered (its raw callbacks get the bytes only, no message info): receive time
+and publish time are then the system clock when the callback runs (in one process that is the
+delivery, a few hundred microseconds after the publish at most); with ``use_sim_time`` the log
+time is the sim time of the reception as above.  A 0.05 s wall timer sends readiness and diagnostics.
+
 Parameters: ``output_dir`` (bag directory, must not exist; default ``bags/run_<UTC time>``),
 ``scenario_file`` (its content goes into the bag metadata), ``topics`` (default all of SPEC 3,
 relative names resolve in the node's namespace), ``topic_types`` (``topic=pkg/msg/Type`` entries for
@@ -44,6 +51,7 @@ from typing import Any
 
 import rclpy
 from diagnostic_msgs.msg import DiagnosticStatus
+from rclpy.clock import Clock, ClockType
 from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -69,6 +77,8 @@ __all__ = ["RECORDER_PARAMETERS", "RecorderNode", "drain", "main", "record"]
 
 #: How often the main loop lets the executor serve parameter services (wall seconds).
 SERVICE_PERIOD_S = 0.2
+#: Composed: wall seconds between two :meth:`RecorderNode.tick` (readiness, diagnostics).
+COMPOSED_TICK_S = 0.05
 
 RECORDER_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("output_dir", "", "bag directory to create (empty: bags/run_<UTC time>)"),
@@ -111,7 +121,9 @@ def _topic_types(entries: Sequence[str]) -> dict[str, str]:
 class RecorderNode(MarineNode):
     """Subscribe raw to the configured topics and write every message to a :class:`BagWriter`."""
 
-    def __init__(self, **kwargs: Any) -> None:
+    def __init__(self, *, polled: bool = True, **kwargs: Any) -> None:
+        """``polled``: :func:`record` takes the messages (own process); False: the executor hands
+        them to the callbacks (composed with other nodes), a wall timer calls :meth:`tick`."""
         super().__init__("recorder", RECORDER_PARAMETERS, **kwargs)
         params = resolve_parameters(RECORDER_PARAMETERS, self.parameters)
         self.topic_types = {**RECORDABLE_TYPES, **_topic_types(params["topic_types"])}
@@ -156,6 +168,9 @@ class RecorderNode(MarineNode):
         self._clock_follows_recorded = CLOCK in self._subscriptions_by_topic and self.clock_from_received_stamps()
         self.get_logger().info(f"recording {len(self._subscriptions_by_topic)} topics to {self.writer.path}")
         self.start_readiness_reports()
+        if not polled:
+            self._tick_timer = self.create_timer(COMPOSED_TICK_S, self.tick,
+                                                 clock=Clock(clock_type=ClockType.STEADY_TIME))
 
     # --- health -----------------------------------------------------------------------------
     def on_message_lost(self, event: Any) -> None:
@@ -217,8 +232,11 @@ class RecorderNode(MarineNode):
             self.publish_diagnostics(self.diagnostics_stamp_ns())
 
     def _callback_for(self, topic: str) -> Any:
-        def callback(data: bytes, info: Any) -> None:
-            self.on_message(topic, data, info)
+        """The subscription callback of ``topic``: the bytes only (what rclpy's EventsExecutor
+        passes); receive and publish time are the system clock at the call."""
+        def callback(data: bytes) -> None:
+            now = time.time_ns()
+            self.on_message(topic, data, {"received_timestamp": now, "source_timestamp": now})
         return callback
 
     def _log_time(self, info: Any) -> int:
@@ -301,7 +319,8 @@ def main(args: Sequence[str] | None = None) -> int:
         record(executor, node, stop)
         drain(node)
         return 0
-    return run_node(RecorderNode, args, spin=spin, ros_signal_handlers=False)
+    return run_node(RecorderNode, args, spin=spin, ros_signal_handlers=False,
+                    composed=functools.partial(RecorderNode, polled=False))
 
 
 if __name__ == "__main__":

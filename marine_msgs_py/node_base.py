@@ -14,16 +14,25 @@ knows) as a second status ``<node>/start`` that the plant's start gate waits for
 :meth:`MarineNode.create_decoded_subscription` receives the types of
 :mod:`marine_msgs_py.cdr` raw and decodes them into attribute views (an order of magnitude cheaper
 than rclpy's message objects).  :func:`run_node` is the jazzy demo ``main()``: an EventsExecutor, clean shutdown on
-SIGINT/SIGTERM, exit code 2 for invalid parameters.
+SIGINT/SIGTERM, exit code 2 for invalid parameters.  Inside :func:`composing` it starts nothing and
+hands back what it would run (:class:`NodeEntry`), so :mod:`marine_tools.composed` can run several
+nodes' ``main`` in one process on one executor.
+
+The EventsExecutor of rclpy 7.1 (Jazzy) is spun with a finite timeout only: its
+``spin_until_future_complete(future)`` without one loops in C++ without ever running a callback
+or timer (measured: 50 % of a core, a 10 ms timer never fires) and, never returning to Python,
+ignores SIGINT/SIGTERM; with ``timeout_sec`` it works and returns as soon as the future is done.
 """
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import math
 import resource
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass
 from typing import Any, TypeVar, cast
 
 import rclpy
@@ -49,7 +58,8 @@ from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, unknown
 from marine_msgs_py.qos import diagnostics_qos
 from marine_msgs_py.topics import DIAGNOSTICS
 
-__all__ = ["READINESS_KEY", "READINESS_SUFFIX", "MarineNode", "log_cpu_time", "published_message", "run_node"]
+__all__ = ["READINESS_KEY", "READINESS_SUFFIX", "MarineNode", "NodeEntry", "composing", "log_cpu_time",
+           "published_message", "run_node", "spin_until_done"]
 
 #: Name suffix and key of the readiness status a node publishes before a lock-step run starts.
 READINESS_SUFFIX = "/start"
@@ -333,13 +343,44 @@ class MarineNode(Node):
             self.done.set_result(result)
 
 
+@dataclass(frozen=True)
+class NodeEntry:
+    """What a node's ``main`` runs: the factory of its own process and the one to use when it
+    shares a process and an executor with other nodes (:func:`composing`)."""
+
+    factory: Callable[[], MarineNode]
+    composed_factory: Callable[[], MarineNode]
+
+
+_composition: list[NodeEntry] | None = None
+
+
+@contextlib.contextmanager
+def composing() -> Iterator[list[NodeEntry]]:
+    """While active, :func:`run_node` starts nothing and appends its :class:`NodeEntry` to the
+    yielded list (call a node's console-script ``main`` inside to learn what it runs)."""
+    global _composition   # one switch for the mains of every node module
+    previous, _composition = _composition, []
+    try:
+        yield _composition
+    finally:
+        _composition = previous
+
+
 def run_node(factory: Callable[[], NodeT], args: Sequence[str] | None = None, *,
-             spin: Callable[[NodeT], int] | None = None, ros_signal_handlers: bool = True) -> int:
+             spin: Callable[[NodeT], int] | None = None, ros_signal_handlers: bool = True,
+             composed: Callable[[], NodeT] | None = None) -> int:
     """Create the node, ``spin`` it (default: an EventsExecutor until the node is done or shut
     down; returns the exit code), clean up; return the exit code (2 for invalid parameters).
 
     ``ros_signal_handlers=False`` leaves SIGINT/SIGTERM to handlers the caller installed.
+    ``composed``: the factory to use instead of ``factory`` when the node runs beside others on one
+    executor (a node whose ``spin`` is its own loop; default ``factory``).  Inside
+    :func:`composing` nothing runs: the entry is recorded and 0 returned.
     """
+    if _composition is not None:
+        _composition.append(NodeEntry(factory, composed or factory))
+        return 0
     argv = None if args is None else list(args)
     if ros_signal_handlers:
         rclpy.init(args=argv)
@@ -349,7 +390,7 @@ def run_node(factory: Callable[[], NodeT], args: Sequence[str] | None = None, *,
     code = 0
     try:
         node = factory()
-        code = (spin or _spin_until_done)(node)
+        code = (spin or _spin_alone)(node)
     except ParameterError as exc:
         rclpy.logging.get_logger("marine").fatal(f"invalid parameter: {exc}")
         code = 2
@@ -366,11 +407,24 @@ def run_node(factory: Callable[[], NodeT], args: Sequence[str] | None = None, *,
     return code
 
 
-def _spin_until_done(node: MarineNode) -> int:
+#: Wall seconds of one ``spin_until_future_complete`` call (it returns earlier once the future is done).
+SPIN_SLICE_S = 0.1
+
+
+def spin_until_done(executor: Any, done: Future) -> None:
+    """Spin ``executor`` until ``done`` completes or the context shuts down (SIGINT/SIGTERM).
+
+    One call per :data:`SPIN_SLICE_S` instead of one ``spin_once`` per event: the callbacks of a
+    step run inside the executor without returning to Python's loop between them.
+    """
+    while rclpy.ok(context=executor.context) and not done.done():
+        executor.spin_until_future_complete(done, timeout_sec=SPIN_SLICE_S)
+
+
+def _spin_alone(node: MarineNode) -> int:
     executor = EventsExecutor()
     executor.add_node(node)
-    while rclpy.ok(context=executor.context) and not node.done.done():
-        executor.spin_once(timeout_sec=0.1)
+    spin_until_done(executor, node.done)
     return int(node.done.result()) if node.done.done() else 0
 
 

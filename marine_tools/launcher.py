@@ -19,6 +19,11 @@ nodes off the critical path gained more (2.20 -> 1.91 ms) but starved their DDS 
 recorder then matched some publishers so late that a test bag lacked the first 263 estimates.
 Real-time runs keep the default policy.
 
+Composed (``--composed``, lock-step only): every node of the scenario in one process on one
+executor (:mod:`marine_tools.composed`), still separate nodes with their own names, parameters and
+topics; the bag's payloads are byte-identical to the multi-process run's.  Its log is
+``composed.log``, its exit code the plant's; it replaces the per-node processes, not the protocol.
+
 Lock-step start: the plant's step 0 waits for the readiness of the scenario's own nodes, named in
 its ``start_after_nodes`` (the scenario's sections), not for a count of subscribers.  The loop
 nodes keep their default volatile subscriptions (an outside publisher with rclpy's default QoS
@@ -213,9 +218,14 @@ def run_scenario(
     log_dir: str | os.PathLike[str] | None = None,
     progress: bool = True,
     stream: Any = None,
+    composed: bool = False,
 ) -> LaunchResult:
-    """Start every node of the scenario as its own process, wait for the plant, stop the rest."""
+    """Start every node of the scenario as its own process (``composed``: all in one process on
+    one executor), wait for the plant, stop the rest."""
     stream = stream or sys.stderr
+    if composed and realtime:
+        msg = "the composed mode is lock-step only (real-time nodes would share one thread's timing)"
+        raise ParameterError(msg)
     scenario = load_scenario(scenario_name)
     if scenario.in_process_only:
         msg = (f"scenario '{scenario.name}' starts no nodes (vehicle {scenario.vehicle!r} has none yet): "
@@ -268,6 +278,10 @@ def run_scenario(
         raise ParameterError(msg)
     plant = plants[0]
     order = [e for e in executables if e == RECORDER] + [e for e in executables if e not in (RECORDER, plant)] + [plant]
+    if composed:   # one process of every node (the launcher's order), under the plant's name
+        commands = {plant: [sys.executable, "-m", "marine_tools.composed", *order,
+                            "--ros-args", "--params-file", str(params_file)]}
+        order = [plant]
     procs: dict[str, subprocess.Popen[bytes]] = {}
     log_files = {}
     interrupted = False
@@ -287,7 +301,8 @@ def run_scenario(
         if progress:
             watcher.start()
         for exe in order:
-            log_files[exe] = (logs / f"{exe.replace('/', '__')}.log").open("wb")
+            log_name = "composed" if composed else exe.replace("/", "__")
+            log_files[exe] = (logs / f"{log_name}.log").open("wb")
             preexec = _die_with_parent if realtime else _lockstep_child
             procs[exe] = subprocess.Popen(commands[exe], env=env, stdout=log_files[exe], stderr=subprocess.STDOUT,
                                           stdin=subprocess.DEVNULL, preexec_fn=preexec)
@@ -341,11 +356,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--duration", type=float, help="override the plant's duration (s)")
     parser.add_argument("--log-dir", help="where each node's log goes (default: a new temporary folder)")
     parser.add_argument("--domain-id", type=int, help="ROS_DOMAIN_ID (default: the environment's, else run-unique)")
+    parser.add_argument("--composed", action="store_true",
+                        help="lock-step: every node in one process on one executor (same bag payloads)")
     args = parser.parse_args(argv)
     overrides = {"plant": {"duration": args.duration}} if args.duration is not None else {}
     try:
         result = run_scenario(args.scenario, bag_dir=args.bag, realtime=args.realtime, overrides=overrides,
-                              domain_id=args.domain_id, log_dir=args.log_dir)
+                              domain_id=args.domain_id, log_dir=args.log_dir, composed=args.composed)
     except MarineError as exc:
         print(f"run_scenario: {exc}", file=sys.stderr)
         return 2
@@ -355,6 +372,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"run_scenario: {failure}", file=sys.stderr)
         exe = failure.split(" ")[0]
         log = result.log_dir / f"{exe.replace('/', '__')}.log"
+        if not log.is_file():
+            log = result.log_dir / "composed.log"
         if log.is_file():
             tail = log.read_text(errors="replace").splitlines()[-15:]
             print("\n".join(f"    {line}" for line in tail), file=sys.stderr)

@@ -1,0 +1,82 @@
+"""The composed mode (every node of a scenario in one process on one executor) against the default
+multi-process run: the same bag.
+
+Seed 002 Case 2, 2 s (100 control steps), recorded once as six processes and once composed: every
+topic except ``diagnostics`` (its statuses carry readiness texts and wall-time counters) holds
+byte-identical payloads in both bags, at least one message per control step.  Each topic's
+payloads are compared as sorted lists (the stamp is inside every payload; how the two recorders
+interleave topics at one log time is not part of the run).  Also: the composed run's nodes keep
+their own names and parameters, and the launcher refuses a composed real-time run.
+"""
+
+from __future__ import annotations
+
+import os
+
+import pytest
+
+rclpy = pytest.importorskip("rclpy")
+
+from marine_bags.reader import BagReader  # noqa: E402
+from marine_msgs_py.errors import ParameterError  # noqa: E402
+from marine_tools.composed import node_entry  # noqa: E402
+from marine_tools.launcher import run_scenario  # noqa: E402
+
+pytestmark = pytest.mark.ros
+
+DURATION = 2.0
+STEPS = 100
+NODES = ("/plant", "/guidance", "/observer", "/controller", "/allocator", "/recorder")
+
+
+def _record(base, name: str, *, composed: bool):
+    result = run_scenario("xauv_case2", bag_dir=base / name, overrides={"plant": {"duration": DURATION}},
+                          domain_id=150 + (os.getpid() + len(name)) % 80, log_dir=base / f"{name}-logs",
+                          progress=False, composed=composed)
+    if result.returncode != 0:
+        logs = "\n".join(f"--- {log.name}\n" + "\n".join(log.read_text(errors="replace").splitlines()[-12:])
+                         for log in sorted(result.log_dir.glob("*.log")))
+        pytest.fail(f"{name} run failed: {result.failures}\n{logs}")
+    reader = BagReader(result.bag_dir)
+    payloads: dict[str, list[bytes]] = {}
+    for message in reader.messages():
+        payloads.setdefault(message.topic, []).append(bytes(message.data))
+    reader.close()
+    return result, payloads
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    base = tmp_path_factory.mktemp("composed")
+    return _record(base, "multi", composed=False), _record(base, "composed", composed=True)
+
+
+def test_composed_bag_has_the_multi_process_payloads(runs):
+    (_, multi), (_, composed) = runs
+    loop_topics = sorted(t for t in multi if not t.endswith("/diagnostics"))
+    assert sorted(t for t in composed if not t.endswith("/diagnostics")) == loop_topics
+    assert {"/odom", "/actuators/command", "/wrench/command", "/disturbance/estimate", "/clock"} <= set(loop_topics)
+    for topic in loop_topics:
+        assert len(multi[topic]) >= STEPS, topic
+        assert sorted(composed[topic]) == sorted(multi[topic]), topic
+
+
+def test_composed_run_is_one_process_of_separately_named_nodes(runs):
+    _, (result, composed) = runs
+    assert list(result.exit_codes) == ["plant_sim_node/xauv_plant"]       # one process
+    assert [log.name for log in result.log_dir.glob("*.log")] == ["composed.log"]
+    statuses = composed["/diagnostics"]
+    for node in NODES:       # every node reports its own health under its own name
+        assert any(node.encode() in payload for payload in statuses), node
+
+
+def test_composed_entry_of_the_recorder_is_its_shared_executor_variant():
+    entry = node_entry("marine_bags/recorder")
+    assert entry.composed_factory.keywords == {"polled": False}           # type: ignore[attr-defined]
+    plant = node_entry("plant_sim_node/xauv_plant")
+    assert plant.composed_factory is plant.factory
+
+
+def test_composed_real_time_run_is_refused(tmp_path):
+    with pytest.raises(ParameterError, match="lock-step only"):
+        run_scenario("xauv_case2", realtime=True, composed=True, log_dir=tmp_path, progress=False)
