@@ -11,6 +11,7 @@ their own names and parameters, and the launcher refuses a composed real-time ru
 
 from __future__ import annotations
 
+import functools
 import os
 
 import pytest
@@ -37,6 +38,7 @@ def _record(base, name: str, *, composed: bool):
         logs = "\n".join(f"--- {log.name}\n" + "\n".join(log.read_text(errors="replace").splitlines()[-12:])
                          for log in sorted(result.log_dir.glob("*.log")))
         pytest.fail(f"{name} run failed: {result.failures}\n{logs}")
+    assert result.bag_dir is not None
     reader = BagReader(result.bag_dir)
     payloads: dict[str, list[bytes]] = {}
     for message in reader.messages():
@@ -72,7 +74,8 @@ def test_composed_run_is_one_process_of_separately_named_nodes(runs):
 
 def test_composed_entry_of_the_recorder_is_its_shared_executor_variant():
     entry = node_entry("marine_bags/recorder")
-    assert entry.composed_factory.keywords == {"polled": False}           # type: ignore[attr-defined]
+    assert isinstance(entry.composed_factory, functools.partial)
+    assert entry.composed_factory.keywords == {"polled": False}
     plant = node_entry("plant_sim_node/xauv_plant")
     assert plant.composed_factory is plant.factory
 
