@@ -13,6 +13,11 @@ machine's busy share over the run (/proc/stat), so a slow phase of this shared V
 :func:`ab_main` runs the script against a git revision's tree (bench/ab.py) and this tree,
 multi-process and composed, interleaved in rounds whose order rotates, and prints each figure's
 median with the spread (min-max) and the ratios baseline/new.
+
+Reading the figures on a shared machine: the composed process does the whole loop on one thread,
+so its wall time per step is at least its CPU per step, and when other work keeps both cores busy
+the scheduler gives that one thread one share (measured: wall 4-5x its CPU at a load of 7-12),
+while six processes get six; the CPU per step is the figure that does not depend on the load.
 """
 
 from __future__ import annotations
