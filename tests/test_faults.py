@@ -17,6 +17,7 @@ from __future__ import annotations
 import os
 import signal
 import subprocess
+import sys
 import threading
 import time
 from pathlib import Path
@@ -232,7 +233,7 @@ def test_recorder_sigkill_bag_recovers_to_last_flush(tmp_path, probe):
         out, _ = proc.communicate(timeout=30)
         assert proc.returncode == 1 and "marine_bags/recorder exited early with code -9" in out, out
         assert not processes_with(str(logs))
-        rec = subprocess.run([str(Path(os.environ.get("VIRTUAL_ENV", "")) / "bin" / "marine-bag-recover"), str(bag)],
+        rec = subprocess.run([str(Path(sys.executable).parent / "marine-bag-recover"), str(bag)],
                              capture_output=True, text=True, timeout=60)
         assert rec.returncode == 0, rec.stdout + rec.stderr
         with BagReader(bag) as reader:
