@@ -4,8 +4,8 @@ A vehicle is one entry (:class:`VehicleSpec`) in its own module ``marine_tools.v
 which declares where its home is (``marine_vehicles.<name>``: description file, model, plant core),
 the nodes of its scenarios (``package/executable`` -> scenario section and node class, for the
 launcher and replay), the in-process runner, how its runs are evaluated (channels, metrics, paper
-tables), the golden-bag duration and the report.  Scenario files name their vehicle
-(``scenario.ros__parameters.vehicle``) and the recorder stores it in the bag (``custom_data
+tables), the metrics of one campaign run, the golden-bag duration and the report.  Scenario files
+name their vehicle (``scenario.ros__parameters.vehicle``) and the recorder stores it in the bag (``custom_data
 ['marine.vehicle']``), so eval, compare, replay, golden and reports read it from there.
 
 Adding a vehicle: write its home and its entry module, and add one line to :data:`VEHICLE_MODULES`.
@@ -66,6 +66,11 @@ class VehicleSpec:
     #: with ``executables: []``); empty for the vehicles that run as nodes.
     in_process_sections: Mapping[str, Callable[[Mapping[str, Any]], tuple[ParameterSpec, ...]]] = \
         field(default_factory=dict)
+    #: ``module:function`` ``(scenario, window) -> {metric: value}``: one campaign run in process and its
+    #: metrics (``marine_tools.campaign``, errors over ``window`` (t0, t1) s or the whole run for None);
+    #: "" for a vehicle campaigns cannot run yet.
+    campaign_run: str = ""
+    campaign_metrics: tuple[str, ...] = ()       # the metric names ``campaign_run`` returns
 
     def method_label(self, method: str) -> str:
         """The paper's column of ``method`` (the default method's where the scenario names none)."""

@@ -291,15 +291,24 @@ def test_raising_and_diverging_runs_become_error_rows_with_rerunnable_scenarios(
 
 def test_non_finite_metric_is_an_error(monkeypatch):
     run = plan_runs(_spec())[0]
-    real = runners.VEHICLES["xauv"]
+    real = runners.simulator("xauv")
 
-    def simulate(sections, window):
-        out = real.simulate(sections, window)
-        return {**out, "mae_y": float("nan")}
+    def simulate(scenario, window):
+        return {**real(scenario, window), "mae_y": float("nan")}
 
-    monkeypatch.setitem(runners.VEHICLES, "xauv", runners.VehicleRunner(simulate, real.metrics))
+    monkeypatch.setattr(runners, "simulator", lambda vehicle: simulate)
     with pytest.raises(EvaluationError, match="non-finite metrics {'mae_y': nan}"):
         runners.run_one(run)
+
+
+def test_campaign_vehicles_come_from_the_registry():
+    from marine_tools.registry import get_vehicle
+    assert set(runners.campaign_vehicles()) == {"xauv", "rov5"}
+    assert runners.campaign_metrics("rov5") == get_vehicle("rov5").campaign_metrics
+    with pytest.raises(ParameterError, match="vehicle 'uvms' is not one of \\['rov5', 'xauv'\\]"):
+        _spec(vehicle="uvms")
+    with pytest.raises(ParameterError, match="unknown metrics \\['rmse_x'\\] for vehicle 'xauv'"):
+        _spec(metrics=["mae_x", "rmse_x"])
 
 
 def test_rov5_runs_and_scales_the_model_error():

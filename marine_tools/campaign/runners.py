@@ -2,18 +2,9 @@
 
 Scenarios are read and overridden with the one loader (``marine_tools.scenario``: ``load_scenario``,
 ``Scenario.with_overrides``, which checks every name against the parameters the started nodes declare
-in the vehicle registry).  What stays vehicle-specific is the table :data:`VEHICLES`: how to simulate
-a scenario in process and which metrics come out (one :class:`VehicleRunner` per vehicle).
-
-Metrics (errors over the campaign's ``window``, effort over the whole run):
-
-- ``xauv`` (seed 002, :class:`marine_tools.xauv_loop.XAUVLoop`): ``mae_x mae_y mae_z`` (m, tracking
-  errors x_e y_e z_e), ``mae_sum``, ``max_position_error`` (max |p - p_d|), ``final_position_error``,
-  ``fin_energy`` (int delta^T delta dt, rad^2 s), ``peak_thrust`` (N), ``max_fin`` (deg).
-- ``rov5`` (seed 004, :func:`marine_tools.rov5_loop.run_loop`): ``rmse_x .. rmse_psi`` and
-  ``iae_x .. iae_psi`` of e1 = eta - eta_r (m, rad), ``rmse_position`` = |(rmse_x, rmse_y, rmse_z)|,
-  ``rmse_attitude`` = |(rmse_theta, rmse_psi)|, ``peak_force`` (max |X|, |Y|, |Z|, N) and
-  ``peak_moment`` (max |M|, |N|, N m) of the demanded wrench.
+in the vehicle registry).  How a vehicle's scenario runs in process and which metrics come out is its
+registry entry's ``campaign_run`` / ``campaign_metrics`` (``marine_tools.vehicles.<name>``); a
+vehicle without them cannot be the vehicle of a campaign.
 
 A metric that is not finite makes the run raise EvaluationError (the engine turns it into the
 run's error row): a diverged run is a failure, not a number.
@@ -26,86 +17,51 @@ import math
 import socket
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-import numpy as np
-
 from marine_msgs_py.errors import ParameterError
 from marine_tools import evaluation
+from marine_tools.registry import get_vehicle, known_vehicles, resolve
 from marine_tools.scenario import Scenario, load_scenario, section_parameters
 
 if TYPE_CHECKING:
     from marine_tools.campaign.spec import Run
 
-__all__ = ["VEHICLES", "VehicleRunner", "base_sections", "check_parameter", "merged_scenario", "run_one"]
+__all__ = ["base_sections", "campaign_metrics", "campaign_vehicles", "check_parameter", "merged_scenario",
+           "run_one", "simulator"]
 
 Window = tuple[float, float | None] | None
 
 
-@dataclass(frozen=True)
-class VehicleRunner:
-    """What the campaign needs of a vehicle beyond the registry: an in-process run and its metrics."""
-
-    simulate: Callable[[Scenario, Window], dict[str, float]]
-    metrics: tuple[str, ...]
+def campaign_vehicles() -> tuple[str, ...]:
+    """The registered vehicles a campaign can run (those with a ``campaign_run``)."""
+    return tuple(name for name in known_vehicles() if get_vehicle(name).campaign_run)
 
 
-def _mask(t: np.ndarray, window: Window) -> np.ndarray:
+def campaign_metrics(vehicle: str) -> tuple[str, ...]:
+    """The metrics one campaign run of ``vehicle`` yields; ParameterError if campaigns cannot run it."""
+    spec = get_vehicle(vehicle)
+    if not spec.campaign_run:
+        msg = f"vehicle '{vehicle}' has no campaign runner (campaigns run {list(campaign_vehicles())})"
+        raise ParameterError(msg)
+    return spec.campaign_metrics
+
+
+@lru_cache(maxsize=16)
+def simulator(vehicle: str) -> Callable[[Scenario, tuple[float, float] | None], dict[str, float]]:
+    """The registry's ``campaign_run`` function of ``vehicle``."""
+    campaign_metrics(vehicle)
+    fn: Callable[[Scenario, tuple[float, float] | None], dict[str, float]] = resolve(get_vehicle(vehicle).campaign_run)
+    return fn
+
+
+def _closed(window: Window) -> tuple[float, float] | None:
+    """A campaign window (end None = to the end of the run) as the (t0, t1) of ``evaluation.window_mask``."""
     if window is None:
-        return np.ones(t.shape, dtype=bool)
-    return evaluation.window_mask(t, (window[0], math.inf if window[1] is None else window[1]))
-
-
-# --- seed 002 XAUV ---------------------------------------------------------------------------
-
-def _xauv_simulate(scenario: Scenario, window: Window) -> dict[str, float]:
-    from marine_tools.xauv_loop import XAUVLoop
-    sections = {section: scenario.parameters(section) for section in scenario.sections if section != "/**"}
-    a = XAUVLoop(sections).run().arrays()
-    t, e = a["t"], a["errors"][:, :3]
-    mask = _mask(t, window)
-    mae = evaluation.mae(t[mask], e[mask])
-    distance = np.linalg.norm(e, axis=1)
-    return {
-        "mae_x": float(mae[0]), "mae_y": float(mae[1]), "mae_z": float(mae[2]), "mae_sum": float(mae.sum()),
-        "max_position_error": float(distance[mask].max()), "final_position_error": float(distance[-1]),
-        "fin_energy": evaluation.fin_energy(t, a["fins"]), "peak_thrust": float(np.abs(a["thrust"]).max()),
-        "max_fin": math.degrees(float(np.abs(a["fins"]).max())),
-    }
-
-
-# --- seed 004 five-DOF vehicle ---------------------------------------------------------------
-
-ROV5_CHANNELS = ("x", "y", "z", "theta", "psi")
-
-
-def _rov5_simulate(scenario: Scenario, window: Window) -> dict[str, float]:
-    from marine_tools.rov5_loop import run_loop
-    result = run_loop(scenario)
-    t, e = result.t, result.error
-    mask = _mask(t, window)
-    rmse = evaluation.rmse(t[mask], e[mask])
-    iae = evaluation.iae(t[mask], e[mask])
-    out = {f"rmse_{c}": float(v) for c, v in zip(ROV5_CHANNELS, rmse)}
-    out.update({f"iae_{c}": float(v) for c, v in zip(ROV5_CHANNELS, iae)})
-    out["rmse_position"] = float(np.linalg.norm(rmse[:3]))
-    out["rmse_attitude"] = float(np.linalg.norm(rmse[3:]))
-    out["peak_force"] = float(np.abs(result.wrench[:, :3]).max())
-    out["peak_moment"] = float(np.abs(result.wrench[:, 3:]).max())
-    return out
-
-
-VEHICLES: dict[str, VehicleRunner] = {
-    "xauv": VehicleRunner(_xauv_simulate, (
-        "mae_x", "mae_y", "mae_z", "mae_sum", "max_position_error", "final_position_error", "fin_energy",
-        "peak_thrust", "max_fin")),
-    "rov5": VehicleRunner(_rov5_simulate, (
-        *(f"rmse_{c}" for c in ROV5_CHANNELS), *(f"iae_{c}" for c in ROV5_CHANNELS), "rmse_position",
-        "rmse_attitude", "peak_force", "peak_moment")),
-}
+        return None
+    return (window[0], math.inf if window[1] is None else window[1])
 
 
 @lru_cache(maxsize=32)
@@ -148,7 +104,7 @@ def run_one(run: Run) -> dict[str, Any]:
 
     Raises whatever the run raises; EvaluationError if a kept metric is not finite."""
     start = time.perf_counter()
-    metrics = VEHICLES[run.vehicle].simulate(merged_scenario(run), run.window)
+    metrics = simulator(run.vehicle)(merged_scenario(run), _closed(run.window))
     kept = {name: metrics[name] for name in run.metrics}
     bad = {name: value for name, value in kept.items() if not math.isfinite(value)}
     if bad:

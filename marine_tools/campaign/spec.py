@@ -4,7 +4,7 @@ A campaign is a YAML mapping with exactly these keys (anything else is refused, 
 
     name: xauv_case2_disturbance        # required
     description: "..."
-    vehicle: xauv                        # required: a key of marine_tools.campaign.runners.VEHICLES
+    vehicle: xauv                        # required: a registered vehicle with a campaign_run
     seed: 2026                           # seeds every random draw (default 0)
     draws: 200                           # random draws (default 1); every draw runs every grid point and method
     methods:                             # required: method -> base scenario (name, or file relative to this one)
@@ -217,8 +217,9 @@ def parse_campaign(tree: Any, *, source: str = "<mapping>", base_dir: Path | Non
         if key not in tree:
             _fail(source, f"'{key}' is missing")
     vehicle = str(tree["vehicle"])
-    if vehicle not in runners.VEHICLES:
-        _fail(source, f"vehicle '{vehicle}' is not one of {sorted(runners.VEHICLES)}")
+    if vehicle not in runners.campaign_vehicles():
+        _fail(source, f"vehicle '{vehicle}' is not one of {sorted(runners.campaign_vehicles())} "
+                      "(registered vehicles with a campaign runner)")
     seed, draws = tree.get("seed", 0), tree.get("draws", 1)
     if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
         _fail(source, f"seed = {seed!r} must be an integer >= 0")
@@ -244,7 +245,7 @@ def parse_campaign(tree: Any, *, source: str = "<mapping>", base_dir: Path | Non
         if "." in name:
             _fail(source, f"variable '{name}' must not contain '.' (parameters are set through 'apply')")
     _check_apply(sections["apply"], variables, source)
-    known_metrics = runners.VEHICLES[vehicle].metrics
+    known_metrics = runners.campaign_metrics(vehicle)
     metrics = tuple(tree.get("metrics") or known_metrics)
     bad = [m for m in metrics if m not in known_metrics]
     if bad:

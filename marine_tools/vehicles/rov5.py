@@ -13,7 +13,7 @@ from marine_tools.paper_tables import SEED004_CHANNELS, SEED004_TABLE1
 from marine_tools.registry import NodeEntry, VehicleSpec
 from marine_tools.vehicles.common import VehicleEvaluation
 
-__all__ = ["VEHICLE", "evaluate"]
+__all__ = ["CAMPAIGN_METRICS", "VEHICLE", "campaign_run", "evaluate"]
 
 
 def _plant(_: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
@@ -60,6 +60,31 @@ def evaluate(run: Any, *, window: tuple[float, float] | None, **_: Any) -> Vehic
                              paper_label=f"seed 004 Table 1, {run.method}", actuators=act)
 
 
+#: Metrics of one campaign run: RMSE and IAE of e1 = eta - eta_r over the window (m, rad),
+#: ``rmse_position`` = |(rmse_x, rmse_y, rmse_z)|, ``rmse_attitude`` = |(rmse_theta, rmse_psi)|, and over
+#: the whole run the peaks of the demanded wrench: ``peak_force`` max |X|, |Y|, |Z| (N), ``peak_moment``
+#: max |M|, |N| (N m).
+CAMPAIGN_METRICS = (*(f"rmse_{c}" for c in SEED004_CHANNELS), *(f"iae_{c}" for c in SEED004_CHANNELS),
+                    "rmse_position", "rmse_attitude", "peak_force", "peak_moment")
+
+
+def campaign_run(scenario: Any, window: tuple[float, float] | None) -> dict[str, float]:
+    """One campaign run of ``scenario`` in process (``rov5_loop.run_loop``) -> :data:`CAMPAIGN_METRICS`."""
+    from marine_tools.rov5_loop import run_loop
+    result = run_loop(scenario)
+    t, e = result.t, result.error
+    mask = ev.window_mask(t, window)
+    rmse = ev.rmse(t[mask], e[mask])
+    iae = ev.iae(t[mask], e[mask])
+    out = {f"rmse_{c}": float(v) for c, v in zip(SEED004_CHANNELS, rmse)}
+    out.update({f"iae_{c}": float(v) for c, v in zip(SEED004_CHANNELS, iae)})
+    out["rmse_position"] = float(np.linalg.norm(rmse[:3]))
+    out["rmse_attitude"] = float(np.linalg.norm(rmse[3:]))
+    out["peak_force"] = float(np.abs(result.wrench[:, :3]).max())
+    out["peak_moment"] = float(np.abs(result.wrench[:, 3:]).max())
+    return out
+
+
 VEHICLE = VehicleSpec(
     name="rov5",
     title="seed 004 fully actuated 5-DOF underwater vehicle (m = 390 kg)",
@@ -79,4 +104,6 @@ VEHICLE = VehicleSpec(
     evaluate=evaluate,
     in_process="marine_tools.rov5_loop:run_loop",
     report="marine-rov5-report",
+    campaign_run="marine_tools.vehicles.rov5:campaign_run",
+    campaign_metrics=CAMPAIGN_METRICS,
 )

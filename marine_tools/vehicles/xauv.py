@@ -15,7 +15,7 @@ from marine_tools.registry import NodeEntry, VehicleSpec
 from marine_tools.vehicles.common import VehicleEvaluation
 from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 
-__all__ = ["VEHICLE", "case_of", "evaluate"]
+__all__ = ["CAMPAIGN_METRICS", "VEHICLE", "campaign_run", "case_of", "evaluate"]
 
 
 def _plant(_: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
@@ -98,6 +98,30 @@ def evaluate(run: Any, *, window: tuple[float, float] | None, description: XAUVD
     return VehicleEvaluation(window=win, errors=errors, paper=paper, paper_label=label, actuators=act, limits=limits)
 
 
+#: Metrics of one campaign run: tracking errors x_e y_e z_e over the window (m; ``mae_sum`` their sum,
+#: ``max_position_error`` max |p - p_d|), the last |p - p_d|, and over the whole run fin energy
+#: int delta^T delta dt (rad^2 s), peak |X_T| (N) and peak |delta| (deg).
+CAMPAIGN_METRICS = ("mae_x", "mae_y", "mae_z", "mae_sum", "max_position_error", "final_position_error",
+                    "fin_energy", "peak_thrust", "max_fin")
+
+
+def campaign_run(scenario: Any, window: tuple[float, float] | None) -> dict[str, float]:
+    """One campaign run of ``scenario`` in process (``xauv_loop.XAUVLoop``) -> :data:`CAMPAIGN_METRICS`."""
+    from marine_tools.xauv_loop import XAUVLoop
+    sections = {section: scenario.parameters(section) for section in scenario.sections if section != "/**"}
+    a = XAUVLoop(sections).run().arrays()
+    t, e = a["t"], a["errors"][:, :3]
+    mask = ev.window_mask(t, window)
+    mae = ev.mae(t[mask], e[mask])
+    distance = np.linalg.norm(e, axis=1)
+    return {
+        "mae_x": float(mae[0]), "mae_y": float(mae[1]), "mae_z": float(mae[2]), "mae_sum": float(mae.sum()),
+        "max_position_error": float(distance[mask].max()), "final_position_error": float(distance[-1]),
+        "fin_energy": ev.fin_energy(t, a["fins"]), "peak_thrust": float(np.abs(a["thrust"]).max()),
+        "max_fin": math.degrees(float(np.abs(a["fins"]).max())),
+    }
+
+
 VEHICLE = VehicleSpec(
     name="xauv",
     title="seed 002 X-rudder AUV (REMUS 100 of Prestero, four X fins and a propeller)",
@@ -125,4 +149,6 @@ VEHICLE = VehicleSpec(
     actuator_names=("fin1", "fin2", "fin3", "fin4", "propeller"),
     report="marine-compare",
     cases=case_of,
+    campaign_run="marine_tools.vehicles.xauv:campaign_run",
+    campaign_metrics=CAMPAIGN_METRICS,
 )
