@@ -13,38 +13,37 @@ group of :data:`GROUPS` (base pitch; joint 1; joint 2; x and y: 80 evaluations c
 * SMC: lambda, K, and the rate K / phi with the same bound.
 rho and K share their bounds, so the two laws get the same reaching authority and one budget.
 
-The population is evaluated through ``evaluate(fn, items) -> list`` (default: a serial map), so
-``marine_tools.campaign.engine.evaluate_many`` plugs in unchanged; ``fn`` is :func:`uvms_cost`
-bound with ``functools.partial`` (picklable), items are gene lists.  DEAP's operators draw from
-Python's ``random``; it is seeded once per run, so a run is repeatable for a given
-population order (a serial or order-preserving parallel map).
+The GA is :func:`marine_tools.campaign.tuning.real_coded_ga` (DEAP); its population is evaluated
+through ``evaluate(fn, items) -> list``: on the command line the campaign engine
+(:func:`~marine_tools.campaign.tuning.engine_evaluator`: an embedded Dask LocalCluster of
+``--workers`` processes, or the cluster at ``--scheduler tcp://HOST:PORT``), ``--serial`` in this
+process.  ``fn`` is :func:`uvms_cost` bound with ``functools.partial`` (picklable), items are gene
+lists.  The engine keeps the population's order, so the tuned gains are the serial GA's for the
+same seed (``tests/test_uvms_loop.py``).
 """
 
 from __future__ import annotations
 
 import argparse
-import copy
+import contextlib
 import dataclasses
 import functools
 import json
 import math
-import random
 import shlex
 import sys
-import time
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from multiprocessing import get_context
 from pathlib import Path
-from typing import Any
 
 import yaml
 
 from marine_msgs_py.errors import ParameterError
+from marine_tools.campaign.tuning import Evaluate, GAOutcome, engine_evaluator, real_coded_ga, serial_map
 from marine_tools.uvms_loop import UVMSScenario, load_scenario, run_loop
 from marine_vehicles.uvms.description import PAPER_COORDINATE_NAMES
 
-__all__ = ["GENES", "GAResult", "decode_genes", "run_ga", "serial_map", "uvms_cost", "main"]
+__all__ = ["GENES", "GAResult", "decode_genes", "main", "run_ga", "serial_map", "uvms_cost"]
 
 DIVERGED_COST = 1e9
 
@@ -123,11 +122,6 @@ def uvms_cost(gains_vector: Sequence[float], *, method: str, scenario: str, hori
     return result.cost
 
 
-def serial_map(fn: Callable[[Any], float], items: Iterable[Any]) -> list[float]:
-    """The default evaluator: ``[fn(x) for x in items]``."""
-    return [fn(x) for x in items]
-
-
 @dataclass
 class GAResult:
     """Outcome of one GA run."""
@@ -154,96 +148,46 @@ def run_ga(
     generations: int = 8,
     seed: int = 3,
     horizon: float = 10.0,
-    evaluate: Callable[[Callable[[Any], float], list[Any]], list[float]] = serial_map,
+    evaluate: Evaluate = serial_map,
     log: Callable[[str], None] | None = None,
     checkpoint: Path | None = None,
 ) -> GAResult:
-    """A real-coded GA (DEAP): tournament selection, SBX crossover, polynomial mutation, elitism.
+    """The real-coded GA of :func:`marine_tools.campaign.tuning.real_coded_ga` on :func:`uvms_cost`.
 
-    ``checkpoint``: a JSON file rewritten after every generation with the result so far, so a run
-    stopped early still yields its best gains (``--from-checkpoint``)."""
-    from deap import base, creator, tools
-
-    if not hasattr(creator, "UVMSFitness"):
-        creator.create("UVMSFitness", base.Fitness, weights=(-1.0,))
-        creator.create("UVMSIndividual", list, fitness=creator.UVMSFitness)
+    ``evaluate``: the population's evaluator (serial, or :func:`~marine_tools.campaign.tuning.engine_evaluator`
+    on the campaign engine: the same result, the order of the population is kept).  ``checkpoint``: a
+    JSON file rewritten after every generation with the result so far, so a run stopped early still
+    yields its best gains (``--from-checkpoint``)."""
     period = float(_scenario(str(scenario)).sections["plant"].get("control_period", 0.001))
     n_genes = len(_bounds(method, period))
-    random.seed(seed)
     fn = functools.partial(uvms_cost, method=method, scenario=scenario, horizon=horizon)
-    started = time.perf_counter()
-    pop = [creator.UVMSIndividual(random.random() for _ in range(n_genes)) for _ in range(population)]
-    evaluations = 0
-    history: list[float] = []
-    best_genes: list[float] = []
-    best_cost = math.inf
-    for gen in range(generations + 1):
-        fresh = [ind for ind in pop if not ind.fitness.valid]
-        for ind, cost in zip(fresh, evaluate(fn, [list(ind) for ind in fresh])):
-            ind.fitness.values = (float(cost),)
-        evaluations += len(fresh)
-        leader = min(pop, key=lambda ind: ind.fitness.values[0])
-        if leader.fitness.values[0] < best_cost:
-            best_genes, best_cost = list(leader), leader.fitness.values[0]
-        history.append(best_cost)
+
+    def result(gen: int, outcome: GAOutcome) -> GAResult:
+        return GAResult(
+            method=method,
+            scenario=str(scenario),
+            seed=seed,
+            population=population,
+            generations=gen,
+            horizon=horizon,
+            best_genes=outcome.best_genes,
+            best_cost=outcome.best_fitness[0],
+            gains=decode_genes(outcome.best_genes, method=method, control_period=period),
+            evaluations=outcome.evaluations,
+            wall_time=outcome.wall_time,
+            history=[h[0] for h in outcome.history],
+        )
+
+    def on_generation(gen: int, outcome: GAOutcome) -> None:
         if checkpoint is not None:
-            so_far = GAResult(
-                method=method,
-                scenario=str(scenario),
-                seed=seed,
-                population=population,
-                generations=gen,
-                horizon=horizon,
-                best_genes=best_genes,
-                best_cost=best_cost,
-                gains=decode_genes(best_genes, method=method, control_period=period),
-                evaluations=evaluations,
-                wall_time=time.perf_counter() - started,
-                history=history,
-            )
-            checkpoint.write_text(json.dumps(dataclasses.asdict(so_far), indent=1))
+            checkpoint.write_text(json.dumps(dataclasses.asdict(result(gen, outcome)), indent=1))
         if log is not None:
-            log(
-                f"{method} gen {gen}: best J = {best_cost:.6g} ({evaluations} evaluations, "
-                f"{time.perf_counter() - started:.0f} s)"
-            )
-        if gen == generations:
-            break
-        offspring = [copy.deepcopy(ind) for ind in tools.selTournament(pop, population - 1, tournsize=3)]
-        for a, b in zip(offspring[::2], offspring[1::2]):
-            if random.random() < 0.9:
-                tools.cxSimulatedBinaryBounded(a, b, eta=15.0, low=0.0, up=1.0)
-                del a.fitness.values, b.fitness.values
-        for ind in offspring:
-            before = list(ind)
-            tools.mutPolynomialBounded(ind, eta=20.0, low=0.0, up=1.0, indpb=1.0 / n_genes)
-            if list(ind) != before and ind.fitness.valid:
-                del ind.fitness.values
-        pop = [copy.deepcopy(leader), *offspring]  # elitism: the generation's best survives
-    return GAResult(
-        method=method,
-        scenario=str(scenario),
-        seed=seed,
-        population=population,
-        generations=generations,
-        horizon=horizon,
-        best_genes=best_genes,
-        best_cost=best_cost,
-        gains=decode_genes(best_genes, method=method, control_period=period),
-        evaluations=evaluations,
-        wall_time=time.perf_counter() - started,
-        history=history,
-    )
+            log(f"{method} gen {gen}: best J = {outcome.best_fitness[0]:.6g} ({outcome.evaluations} evaluations, "
+                f"{outcome.wall_time:.0f} s)")
 
-
-def process_pool_map(workers: int) -> Callable[[Callable[[Any], float], list[Any]], list[float]]:
-    """An order-preserving local process-pool evaluator (until the campaign engine is merged)."""
-
-    def evaluate(fn: Callable[[Any], float], items: list[Any]) -> list[float]:
-        with get_context("spawn").Pool(workers) as pool:
-            return pool.map(fn, items)
-
-    return evaluate
+    outcome = real_coded_ga(fn, n_genes=n_genes, population=population, generations=generations, seed=seed,
+                            evaluate=evaluate, on_generation=on_generation)
+    return result(generations, outcome)
 
 
 def write_gains(path: Path, result: GAResult, command: str) -> None:
@@ -283,7 +227,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--generations", type=int, default=8)
     parser.add_argument("--seed", type=int, default=3)
     parser.add_argument("--horizon", type=float, default=10.0)
-    parser.add_argument("--workers", type=int, default=1, help="local processes (1 = serial map)")
+    parser.add_argument("--workers", type=int, default=None,
+                        help="engine: local worker processes (default one per core); with --scheduler: to wait for")
+    parser.add_argument("--scheduler", default=None, help="engine: address of a running Dask scheduler, tcp://HOST:PORT")
+    parser.add_argument("--serial", action="store_true", help="evaluate in this process, without the engine")
     parser.add_argument("--write", type=Path, nargs="*", default=[], help="scenario files to receive the tuned gains")
     parser.add_argument("--checkpoint", type=Path, default=None, help="JSON file rewritten after every generation")
     parser.add_argument(
@@ -306,18 +253,20 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 0
     if args.horizon < 10.0:
         parser.error("SPEC 8.5: the horizon must be >= 10 s")
-    evaluate = serial_map if args.workers <= 1 else process_pool_map(args.workers)
-    result = run_ga(
-        method=args.method,
-        scenario=args.scenario,
-        population=args.population,
-        generations=args.generations,
-        seed=args.seed,
-        horizon=args.horizon,
-        evaluate=evaluate,
-        log=lambda text: print(text, flush=True),
-        checkpoint=args.checkpoint,
-    )
+    with contextlib.ExitStack() as stack:
+        evaluate = serial_map if args.serial else stack.enter_context(
+            engine_evaluator(args.scheduler, args.workers, failed=2.0 * DIVERGED_COST, log=print))
+        result = run_ga(
+            method=args.method,
+            scenario=args.scenario,
+            population=args.population,
+            generations=args.generations,
+            seed=args.seed,
+            horizon=args.horizon,
+            evaluate=evaluate,
+            log=lambda text: print(text, flush=True),
+            checkpoint=args.checkpoint,
+        )
     print(f"best J = {result.best_cost:.6g}; gains {result.gains}; wall {result.wall_time:.1f} s")
     command = "python -m marine_tools.uvms_tuning " + " ".join(
         shlex.quote(a) for a in (argv if argv is not None else sys.argv[1:])

@@ -101,6 +101,18 @@ def test_ga_goes_through_the_evaluate_parameter_and_is_repeatable() -> None:
     assert a.best_cost < DIVERGED_COST
 
 
+def test_ga_through_the_campaign_engine_tunes_the_serial_gains() -> None:
+    from marine_tools.campaign.tuning import engine_evaluator
+
+    kwargs = dict(method="smc", scenario="uvms_setpoint_smc", population=6, generations=2, seed=11, horizon=0.05)
+    serial = run_ga(**kwargs)
+    with engine_evaluator(None, 2) as evaluate:          # an embedded LocalCluster of two worker processes
+        engine = run_ga(**kwargs, evaluate=evaluate)
+    assert engine.best_genes == serial.best_genes and engine.history == serial.history
+    assert engine.gains == serial.gains and engine.evaluations == serial.evaluations
+    assert len(set(engine.history)) > 1                  # the GA improved on its first generation
+
+
 def test_evaluation_on_a_known_signal() -> None:
     t = np.arange(0.0, 5.0 + 1e-9, 0.01)
     e = np.exp(-t)  # settles in the 2 % band at t = ln 50
