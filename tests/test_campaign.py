@@ -322,3 +322,56 @@ def test_rov5_runs_and_scales_the_model_error():
     metrics = runners.run_one(run)["metrics"]
     assert set(metrics) == set(spec.metrics) and all(math.isfinite(x) for x in metrics.values())
     assert metrics["rmse_position"] > 0
+
+
+def _constrained(genes):
+    """(violation, cost): feasible where x0 >= 0.6; the cost prefers x0 near 0 (the infeasible side)."""
+    return (max(0.0, 0.6 - genes[0]), genes[0] + sum((g - 0.3) ** 2 for g in genes[1:]))
+
+
+def test_ga_ranks_feasible_first_and_keeps_its_start():
+    from marine_tools.campaign.tuning import real_coded_ga, serial_map
+    seen = []
+
+    def recording(fn, items):
+        seen.extend(items)
+        return serial_map(fn, items)
+
+    start = [0.9, 0.5, 0.5]
+    out = real_coded_ga(_constrained, n_genes=3, population=12, generations=15, seed=1, objectives=2,
+                        evaluate=recording, initial=[start])
+    assert seen[0] == start and out.evaluations == len(seen)
+    assert out.best_fitness[0] == 0.0 and out.best_genes[0] >= 0.6          # feasible, on the boundary side
+    assert out.best_fitness[1] < _constrained(start)[1]                      # better than the start
+    assert all(a >= b for a, b in zip(out.history, out.history[1:]))        # elitism, lexicographic
+    again = real_coded_ga(_constrained, n_genes=3, population=12, generations=15, seed=1, objectives=2,
+                          initial=[start])
+    assert again.best_genes == out.best_genes
+    with pytest.raises(ValueError, match="has 1 values, not 2"):
+        real_coded_ga(lambda g: 1.0, n_genes=2, population=4, generations=0, seed=0, objectives=2)
+
+
+def test_engine_evaluator_turns_a_raising_call_into_the_failed_fitness():
+    from marine_tools.campaign.tuning import engine_evaluator
+    lines = []
+    with engine_evaluator(None, 1, failed=(math.inf,), log=lines.append) as evaluate:
+        assert evaluate(math.sqrt, [4.0, -1.0, 9.0]) == [2.0, (math.inf,), 3.0]
+    assert len(lines) == 1 and "-1.0 raised ValueError: math domain error" in lines[0]
+
+
+def test_baseline_genes_decode_around_the_scenario_gains():
+    from marine_tools.scenario import find_scenario
+    from marine_tools.xauv_tune_baselines import BASELINE_SCENARIOS, SEARCH_SPACES, _start, decode_genes, start_genes
+    for method in SEARCH_SPACES:
+        start = _start(method, find_scenario(BASELINE_SCENARIOS[method]))
+        genes = start_genes(method, start)
+        assert decode_genes(method, start, genes) == start
+    start = _start("fuzzy_pid", find_scenario(BASELINE_SCENARIOS["fuzzy_pid"]))
+    low = decode_genes("fuzzy_pid", start, [0.0] * 9)
+    high = decode_genes("fuzzy_pid", start, [1.0] * 9)
+    assert low["kp0"] == pytest.approx([x / 4 for x in start["kp0"]])
+    assert high["kp0"] == pytest.approx([x * 4 for x in start["kp0"]])
+    assert high["kp_range"] == pytest.approx([0.5 * x for x in high["kp0"]])   # the tie group follows kp0
+    assert low["kd0"] == [0.0] * 3 and high["kd0"] == [0.2] * 3      # listed: the bins of (0, 0.02, .., 0.2)
+    with pytest.raises(ValueError, match="fuzzy_pid takes 9 genes"):
+        decode_genes("fuzzy_pid", start, [0.5])
