@@ -324,6 +324,20 @@ def test_rov5_runs_and_scales_the_model_error():
     assert metrics["rmse_position"] > 0
 
 
+def test_window_option_replaces_the_files_window_and_changes_the_metrics(capsys):
+    shipped = load_campaign(SHIPPED / "rov5_model_error.yaml", extra_set={"plant.duration": 1.0})
+    windowed = load_campaign(SHIPPED / "rov5_model_error.yaml", extra_set={"plant.duration": 1.0},
+                             window=[0.5, None])
+    assert shipped.window is None and windowed.window == (0.5, None)
+    assert windowed.fingerprint() != shipped.fingerprint()       # a resumed table cannot mix the two
+    run_all, run_late = plan_runs(shipped, 1)[0], plan_runs(windowed, 1)[0]
+    assert run_late.window == (0.5, None)
+    whole, late = runners.run_one(run_all)["metrics"], runners.run_one(run_late)["metrics"]
+    assert late["rmse_z"] < whole["rmse_z"]                       # the start-up heave error is left out
+    assert campaign_main([str(SHIPPED / "rov5_model_error.yaml"), "--window", "a", "end"]) == 2
+    assert "--window a end must read T0 T1" in capsys.readouterr().err
+
+
 def _constrained(genes):
     """(violation, cost): feasible where x0 >= 0.6; the cost prefers x0 near 0 (the infeasible side)."""
     return (max(0.0, 0.6 - genes[0]), genes[0] + sum((g - 0.3) ** 2 for g in genes[1:]))

@@ -9,7 +9,8 @@ Prints a progress line (runs done, rate, ETA, best objective so far), then write
 re-runnable scenario per failing run) and the plots ``OUT/distributions.png``, ``OUT/worst_cases.png``.
 
 ``--set section.parameter=VALUE`` (repeatable, VALUE in YAML) adds to the campaign's ``set``, e.g.
-``--set plant.duration=60`` for a quick, shortened campaign; it is part of the campaign's identity.
+``--set plant.duration=60`` for a quick, shortened campaign; ``--window T0 T1`` replaces the file's
+error window (T1 ``end``: to the end); both are part of the campaign's identity.
 """
 
 from __future__ import annotations
@@ -151,6 +152,16 @@ def _parse_sets(items: Sequence[str]) -> dict[str, Any]:
     return fixed
 
 
+def _parse_window(items: Sequence[str] | None) -> list[float | None] | None:
+    if items is None:
+        return None
+    try:
+        return [float(items[0]), None if items[1] == "end" else float(items[1])]
+    except ValueError:
+        msg = f"--window {' '.join(items)} must read T0 T1 (seconds; T1 'end': to the end)"
+        raise ParameterError(msg) from None
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Console entry point."""
     parser = argparse.ArgumentParser(prog="marine-campaign", description=__doc__.splitlines()[0])
@@ -162,12 +173,15 @@ def main(argv: Sequence[str] | None = None) -> int:
                         help="local worker processes (default: one per core); with --scheduler: workers to wait for")
     parser.add_argument("--set", dest="sets", action="append", default=[], metavar="SECTION.PARAM=VALUE",
                         help="extra fixed parameter for every run (YAML value), e.g. plant.duration=60")
+    parser.add_argument("--window", nargs=2, metavar=("T0", "T1"), default=None,
+                        help="error metrics over T0 <= t <= T1 s instead of the file's window (T1 'end': to the "
+                             "end), e.g. to leave out a start-up transient")
     parser.add_argument("--retry-errors", action="store_true",
                         help="run again the runs whose row is an error (e.g. after fixing a setup problem)")
     parser.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
     args = parser.parse_args(argv)
     try:
-        spec = load_campaign(args.campaign, extra_set=_parse_sets(args.sets))
+        spec = load_campaign(args.campaign, extra_set=_parse_sets(args.sets), window=_parse_window(args.window))
         if args.runs is not None and args.runs < 1:
             msg = f"--runs {args.runs} must be >= 1"
             raise ParameterError(msg)

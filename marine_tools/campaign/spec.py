@@ -283,8 +283,10 @@ def parse_campaign(tree: Any, *, source: str = "<mapping>", base_dir: Path | Non
     return spec
 
 
-def load_campaign(path: str | Path, *, extra_set: Mapping[str, Any] | None = None) -> CampaignSpec:
-    """Read and validate a campaign file; ``extra_set`` adds to (and wins over) its ``set``."""
+def load_campaign(path: str | Path, *, extra_set: Mapping[str, Any] | None = None,
+                  window: list[float | None] | None = None) -> CampaignSpec:
+    """Read and validate a campaign file; ``extra_set`` adds to (and wins over) its ``set``, ``window``
+    ([t0, t1], t1 None: to the end) replaces its ``window``; both are part of the campaign's identity."""
     p = Path(path)
     if not p.is_file():
         msg = f"campaign file '{path}' does not exist"
@@ -292,6 +294,8 @@ def load_campaign(path: str | Path, *, extra_set: Mapping[str, Any] | None = Non
     tree = yaml.safe_load(p.read_text())
     if extra_set and isinstance(tree, Mapping):
         tree = {**tree, "set": {**(tree.get("set") or {}), **extra_set}}
+    if window is not None and isinstance(tree, Mapping):
+        tree = {**tree, "window": list(window)}
     return parse_campaign(tree, source=str(p), base_dir=p.resolve().parent)
 
 
