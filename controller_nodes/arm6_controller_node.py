@@ -18,13 +18,13 @@ silent and the plant's fail-safe holds the position.
 from __future__ import annotations
 
 import sys
-from collections.abc import Mapping, Sequence
 from typing import Any
 
 from sensor_msgs.msg import JointState
 
 from controller_nodes.arm6_laws import ARM6_LAWS, law_spec
 from controller_nodes.contracts import Arm6ControlOutput, Arm6Law
+from controller_nodes.joint_space_controller_node import JointSpaceControllerNode
 from marine_msgs_py.arm6_messages import (
     funnel_message,
     joint_command_message,
@@ -35,8 +35,8 @@ from marine_msgs_py.arm6_messages import (
 from marine_msgs_py.arm6_topics import AUXILIARY, FUNNEL
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.parameters import ParameterSpec
-from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS, SynchronizedNode
-from marine_msgs_py.topics import JOINT_COMMANDS, JOINT_REFERENCE, JOINT_STATES
+from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS
+from marine_msgs_py.topics import JOINT_COMMANDS
 
 __all__ = ["Arm6ControllerNode", "NODE_PARAMETERS", "main"]
 
@@ -47,45 +47,21 @@ NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
 )
 
 
-class Arm6ControllerNode(SynchronizedNode):
+class Arm6ControllerNode(JointSpaceControllerNode):
     """The seed 000 controller node; see the module docstring."""
 
-    CORE_SOURCE = JOINT_STATES
-
     def __init__(self, **kwargs: Any) -> None:
-        super().__init__("controller", NODE_PARAMETERS[:1], **kwargs)
-        p = self.parameters
-        self.method: str = p["method"]
-        spec = law_spec(self.method)
-        self.config = spec.config_class.from_parameters(p)
-        self.law: Arm6Law = spec.core_class(self.config)
+        super().__init__(NODE_PARAMETERS[0], law_spec, joint_states_from_message, joint_reference_from_message,
+                         **kwargs)
+        self.law: Arm6Law
         self.last_output: Arm6ControlOutput | None = None
         self.clipped_commands = 0
         self._pub = self.create_publisher(JointState, JOINT_COMMANDS, self.qos)
         self._funnel_pub = self.create_publisher(JointState, FUNNEL, self.qos)
         self._auxiliary_pub = self.create_publisher(JointState, AUXILIARY, self.qos)
-        self.add_input("joint_states", JointState, JOINT_STATES, joint_states_from_message, self.on_joint_states)
-        self.add_input("reference", JointState, JOINT_REFERENCE, joint_reference_from_message, self.on_reference)
-        self.health.flags["method"] = self.method
 
-    def more_parameters(self, declared: dict[str, Any]) -> Sequence[ParameterSpec]:
-        """The parameters of the law that ``method`` names (ParameterError if it names none)."""
-        return law_spec(declared["method"]).parameters
-
-    def on_joint_states(self, msg: JointState) -> None:
-        """Measured (q, qdot)."""
-        self.receive("joint_states", msg)
-
-    def on_reference(self, msg: JointState) -> None:
-        """(q_d, qdot_d, qddot_d)."""
-        self.receive("reference", msg)
-
-    def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> Arm6ControlOutput:
-        """Law step for the complete input set of ``stamp_ns``; publish the command (and funnel)."""
-        q, qdot = values["joint_states"]
-        q_d, qdot_d, qddot_d = values["reference"]
-        out = self.law.step(stamp_ns, position=q, velocity=qdot, reference_position=q_d, reference_velocity=qdot_d,
-                            reference_acceleration=qddot_d)
+    def publish_output(self, stamp_ns: int, out: Arm6ControlOutput) -> None:
+        """Publish the command of ``stamp_ns`` (and the funnel and auxiliary state, if the law has them)."""
         self.require_finite(out.torque, f"joint torque at {stamp_ns} ns")
         self._pub.publish(joint_command_message(stamp_ns, out.torque, serialized=True))
         if out.lower is not None and out.upper is not None:
@@ -96,9 +72,9 @@ class Arm6ControllerNode(SynchronizedNode):
         if out.torque != out.demanded:
             self.clipped_commands += 1
         self.last_output = out
-        return out
 
     def report(self, output: Arm6ControlOutput) -> None:
+        """Diagnostics flags of the last output."""
         self.health.flags["torque"] = " ".join(f"{x:.6g}" for x in output.torque)
         self.health.flags["clipped_commands"] = str(self.clipped_commands)
 

@@ -18,17 +18,16 @@ act when it falls silent.
 from __future__ import annotations
 
 import sys
-from collections.abc import Mapping, Sequence
 from typing import Any
 
 from sensor_msgs.msg import JointState
 
+from controller_nodes.joint_space_controller_node import JointSpaceControllerNode
 from controller_nodes.uvms_common import UVMSLawOutput
 from controller_nodes.uvms_laws import UVMS_LAWS, UVMSLaw, law_spec
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.parameters import ParameterSpec
-from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS, SynchronizedNode
-from marine_msgs_py.topics import JOINT_REFERENCE, JOINT_STATES
+from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS
 from marine_msgs_py.uvms_messages import (
     coordinate_efforts_message,
     coordinate_states_from_message,
@@ -46,50 +45,26 @@ NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
 )
 
 
-class UVMSControllerNode(SynchronizedNode):
+class UVMSControllerNode(JointSpaceControllerNode):
     """The seed 003 controller node; see the module docstring."""
 
-    CORE_SOURCE = JOINT_STATES
-
     def __init__(self, **kwargs: Any) -> None:
-        super().__init__("controller", NODE_PARAMETERS[:1], **kwargs)
-        p = self.parameters
-        self.method: str = p["method"]
-        spec = law_spec(self.method)
-        self.config = spec.config_class.from_parameters(p)
-        self.law: UVMSLaw = spec.core_class(self.config)
+        super().__init__(NODE_PARAMETERS[0], law_spec, coordinate_states_from_message, reference_from_message,
+                         **kwargs)
+        self.law: UVMSLaw
         self.last_output: UVMSLawOutput | None = None
         self._pub = self.create_publisher(JointState, GENERALIZED_FORCE, self.qos)
         self._surface_pub = self.create_publisher(JointState, SURFACE, self.qos)
-        self.add_input("joint_states", JointState, JOINT_STATES, coordinate_states_from_message, self.on_joint_states)
-        self.add_input("reference", JointState, JOINT_REFERENCE, reference_from_message, self.on_reference)
-        self.health.flags["method"] = self.method
 
-    def more_parameters(self, declared: dict[str, Any]) -> Sequence[ParameterSpec]:
-        """The parameters of the law that ``method`` names (ParameterError if it names none)."""
-        return law_spec(declared["method"]).parameters
-
-    def on_joint_states(self, msg: JointState) -> None:
-        """Measured (q, q_dot)."""
-        self.receive("joint_states", msg)
-
-    def on_reference(self, msg: JointState) -> None:
-        """(q_d, q_d_dot, q_d_ddot)."""
-        self.receive("reference", msg)
-
-    def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> UVMSLawOutput:
-        """Law step for the complete input set of ``stamp_ns``; publish the force and the surfaces."""
-        q, qdot = values["joint_states"]
-        q_d, qdot_d, qddot_d = values["reference"]
-        out = self.law.step(stamp_ns, position=q, velocity=qdot, reference_position=q_d, reference_velocity=qdot_d,
-                            reference_acceleration=qddot_d)
+    def publish_output(self, stamp_ns: int, out: UVMSLawOutput) -> None:
+        """Publish the generalized force and the surfaces of ``stamp_ns``."""
         self.require_finite(out.tau, f"generalized force at {stamp_ns} ns")
         self._pub.publish(coordinate_efforts_message(stamp_ns, out.tau, serialized=True))
         self._surface_pub.publish(surface_message(stamp_ns, out.surface, serialized=True))
         self.last_output = out
-        return out
 
     def report(self, output: UVMSLawOutput) -> None:
+        """Diagnostics flags of the last output."""
         self.health.flags["generalized_force"] = " ".join(f"{x:.6g}" for x in output.tau)
 
 
