@@ -5,7 +5,7 @@ from __future__ import annotations
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.timeutil import ns_from_seconds
 
-__all__ = ["SimClock", "substeps_per_period"]
+__all__ = ["SimClock", "check_step_timing", "substeps_per_period"]
 
 
 def substeps_per_period(control_period: float, integration_step: float) -> tuple[int, int]:
@@ -17,6 +17,18 @@ def substeps_per_period(control_period: float, integration_step: float) -> tuple
                f"'control_period' = {control_period}")
         raise ParameterError(msg)
     return period_ns, period_ns // step_ns
+
+
+def check_step_timing(control_period_ns: int, substeps: int, duration_ns: int) -> None:
+    """A plant config's clock rules (ParameterError naming the rule): a positive control period divided
+    into whole-ns RK4 substeps, and a duration >= 0."""
+    if not (control_period_ns > 0 and substeps >= 1 and control_period_ns % substeps == 0):
+        msg = (f"plant control period {control_period_ns} ns in {substeps} RK4 substeps breaks the rule: "
+               "a positive period of whole RK4 substeps of whole ns (control_period > 0, substeps >= 1)")
+        raise ParameterError(msg)
+    if not duration_ns >= 0:
+        msg = f"parameter 'duration' = {duration_ns * 1e-9:g} s breaks the rule duration >= 0"
+        raise ParameterError(msg)
 
 
 class SimClock:

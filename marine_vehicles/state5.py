@@ -14,10 +14,13 @@ STATE_NAMES = ("x", "y", "z", "theta", "psi", "u", "v", "w", "q", "r")
 
 
 def initial_state(values: Sequence[float], *, singular: str) -> tuple[float, ...]:
-    """The ``initial_state`` parameter checked: ten values and |theta| < pi/2 (``singular`` says which
-    equation is singular there); ParameterError naming the rule otherwise."""
+    """The ``initial_state`` parameter checked: ten finite values and |theta| < pi/2 (``singular`` says
+    which equation is singular there); ParameterError naming the rule otherwise."""
     if len(values) != len(STATE_NAMES):
         msg = f"parameter 'initial_state' has {len(values)} values, expected 10 [{' '.join(STATE_NAMES)}]"
+        raise ParameterError(msg)
+    if not all(map(math.isfinite, values)):
+        msg = f"parameter 'initial_state' = {list(values)} must be finite"
         raise ParameterError(msg)
     if abs(values[3]) >= 0.5 * math.pi - 1e-3:
         msg = f"parameter 'initial_state' pitch {values[3]} must satisfy |theta| < pi/2 ({singular} is singular)"

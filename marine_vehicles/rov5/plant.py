@@ -32,7 +32,7 @@ from marine_msgs_py.timeutil import ns_from_seconds
 from marine_vehicles.integration import rk4_integrate
 from marine_vehicles.ocean_current import CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig, relative_motion
 from marine_vehicles.rov5.model import ROV5Description, ROV5Model, Vector5, load_rov5_description
-from marine_vehicles.sim_clock import SimClock, substeps_per_period
+from marine_vehicles.sim_clock import SimClock, check_step_timing, substeps_per_period
 from marine_vehicles.state5 import initial_state
 
 __all__ = ["PLANT_PARAMETERS", "ROV5Disturbance", "ROV5Plant", "ROV5PlantConfig", "ROV5PlantParams", "derivative"]
@@ -128,17 +128,8 @@ class ROV5PlantConfig:
         """The plant's rules, however the config is built (ParameterError naming the rule): a positive
         control period split into whole RK4 substeps, a duration >= 0, ten finite initial values with
         |theta| < pi/2, wrench limits > 0 (inf = none), uncertainty scales within their ranges."""
-        if self.control_period_ns <= 0 or self.substeps < 1:
-            msg = (f"plant control period {self.control_period_ns} ns and {self.substeps} RK4 substeps break the "
-                   "rule control_period > 0, substeps >= 1")
-            raise ParameterError(msg)
-        if self.duration_ns < 0:
-            msg = f"parameter 'duration' = {self.duration_ns} ns breaks the rule duration >= 0"
-            raise ParameterError(msg)
+        check_step_timing(self.control_period_ns, self.substeps, self.duration_ns)
         initial_state(self.initial_state, singular="J of eq. (2)")
-        if not all(map(math.isfinite, self.initial_state)):
-            msg = f"parameter 'initial_state' = {list(self.initial_state)} must be finite"
-            raise ParameterError(msg)
         check_entries("max_wrench", self.max_wrench, ("X", "Y", "Z", "M", "N"), "> 0")
         for name, value in (("uncertainty.coriolis", self.coriolis_uncertainty),
                             ("uncertainty.damping", self.damping_uncertainty),

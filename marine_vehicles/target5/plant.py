@@ -31,7 +31,7 @@ from marine_vehicles.description import finite_entry, positive_entry, read_descr
 from marine_vehicles.integration import rk4_integrate
 from marine_vehicles.ocean_current import CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig, relative_motion
 from marine_vehicles.rov5.model import ROV5Model, Vector5, load_rov5_description
-from marine_vehicles.sim_clock import SimClock, substeps_per_period
+from marine_vehicles.sim_clock import SimClock, check_step_timing, substeps_per_period
 from marine_vehicles.state5 import STATE_NAMES, initial_state
 
 __all__ = [
@@ -160,22 +160,12 @@ class Target5PlantConfig:
     def __post_init__(self) -> None:
         """A positive control period of whole RK4 substeps, at most 0.01 s unless allowed (SPEC 8.3b), a
         duration >= 0, ten finite initial values with |theta| < pi/2 (however the config is built)."""
-        if not (self.control_period_ns > 0 and self.substeps >= 1 and self.control_period_ns % self.substeps == 0):
-            msg = (f"plant config: control period {self.control_period_ns} ns in {self.substeps} substeps breaks "
-                   "the rule: a positive period of whole RK4 substeps")
-            raise ParameterError(msg)
+        check_step_timing(self.control_period_ns, self.substeps, self.duration_ns)
         if self.control_period_ns > ns_from_seconds(MAX_CONTROL_PERIOD) and not self.allow_long_control_period:
             msg = (f"parameter 'control_period' = {self.control_period_ns * 1e-9:g} s breaks the rule "
                    f"control_period <= "
                    f"{MAX_CONTROL_PERIOD} s (SPEC 8.3b: tracking is lost at 0.015-0.02 s; "
                    "set allow_long_control_period to run it anyway)")
-            raise ParameterError(msg)
-        if not self.duration_ns >= 0:
-            msg = f"parameter 'duration' = {self.duration_ns * 1e-9:g} s breaks the rule duration >= 0"
-            raise ParameterError(msg)
-        finite_initial = [v for v in self.initial_state if math.isfinite(v)]
-        if len(finite_initial) != len(self.initial_state):
-            msg = f"parameter 'initial_state' = {list(self.initial_state)} breaks the rule: finite values"
             raise ParameterError(msg)
         initial_state(self.initial_state, singular="J of eq. (1)")
 

@@ -22,7 +22,7 @@ from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import ParameterSpec, check_entries, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_vehicles.integration import rk4_integrate
-from marine_vehicles.sim_clock import SimClock, substeps_per_period
+from marine_vehicles.sim_clock import SimClock, check_step_timing, substeps_per_period
 from marine_vehicles.uvms.description import COORDINATE_NAMES, UVMSDescription, load_uvms_description, model_from_paper
 from marine_vehicles.uvms.model import UVMSModel, check_variant
 
@@ -116,13 +116,7 @@ class UVMSPlantConfig:
     def __post_init__(self) -> None:
         """Refuses a config that breaks the plant's rules, however it is built."""
         check_variant(self.variant)
-        if not (self.control_period_ns > 0 and self.substeps >= 1 and self.control_period_ns % self.substeps == 0):
-            msg = (f"parameters 'control_period' / 'integration_step' ({self.control_period_ns} ns, {self.substeps} "
-                   "substeps) break the rule: a positive period divided into whole-ns RK4 steps")
-            raise ParameterError(msg)
-        if self.duration_ns < 0:
-            msg = f"parameter 'duration' = {self.duration_ns * 1e-9} breaks the rule duration >= 0"
-            raise ParameterError(msg)
+        check_step_timing(self.control_period_ns, self.substeps, self.duration_ns)
         if np.shape(self.initial_state) != (10,) or not np.all(np.isfinite(self.initial_state)):
             msg = f"parameters 'initial_position' / 'initial_velocity' = {self.initial_state} must be 10 finite values"
             raise ParameterError(msg)

@@ -20,7 +20,7 @@ from marine_msgs_py.parameters import ParameterSpec, check_entries, resolve_para
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_vehicles.integration import rk4_integrate
 from marine_vehicles.ocean_current import CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig
-from marine_vehicles.sim_clock import SimClock, substeps_per_period
+from marine_vehicles.sim_clock import SimClock, check_step_timing, substeps_per_period
 from marine_vehicles.state5 import initial_state
 from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_vehicles.xauv.model import XAUVModel
@@ -176,17 +176,8 @@ class XAUVPlantConfig:
         """The plant's rules, however the config is built (ParameterError naming the rule): a positive
         control period split into whole RK4 substeps, a duration >= 0, ten finite initial values
         with |theta| < pi/2, four initial fins within the angle limit."""
-        if self.control_period_ns <= 0 or self.substeps < 1:
-            msg = (f"plant control period {self.control_period_ns} ns and {self.substeps} RK4 substeps break the "
-                   "rule control_period > 0, substeps >= 1")
-            raise ParameterError(msg)
-        if self.duration_ns < 0:
-            msg = f"parameter 'duration' = {self.duration_ns} ns breaks the rule duration >= 0"
-            raise ParameterError(msg)
+        check_step_timing(self.control_period_ns, self.substeps, self.duration_ns)
         initial_state(self.initial_state, singular="eq. (7)")
-        if not all(map(math.isfinite, self.initial_state)):
-            msg = f"parameter 'initial_state' = {list(self.initial_state)} must be finite"
-            raise ParameterError(msg)
         fins, max_angle = self.initial_fins, self.description.fins.max_angle
         if len(fins) != 4 or not all(abs(f) <= max_angle for f in fins):
             msg = f"parameter 'initial_fins' = {list(fins)} must be 4 angles within +-{max_angle:.4f} rad"
