@@ -50,7 +50,8 @@ def revision_tree(ref: str, repo: Path = REPO) -> Path:
 def measure(script: Path, args: Sequence[str], tree: Path, env: dict[str, str] | None = None) -> dict[str, float]:
     """Run ``script --json *args`` with the project imported from ``tree``; its last stdout line, parsed."""
     run_env = dict(os.environ if env is None else env)
-    run_env["PYTHONPATH"] = str(tree)
+    src = tree / "src"                    # the layout before the flat one kept the packages there
+    run_env["PYTHONPATH"] = str(src if (src / "marine_msgs_py").is_dir() else tree)
     proc = subprocess.run([sys.executable, str(script), "--json", *args], cwd=tree, env=run_env,
                           capture_output=True, text=True)
     if proc.returncode != 0:
