@@ -15,6 +15,7 @@ The machine's load matters: compare only within one run.
 from __future__ import annotations
 
 import argparse
+import inspect
 import statistics
 import sys
 import time
@@ -24,8 +25,8 @@ from loop_bench import add_arguments, compare, report
 
 
 def measure(scenario: str, duration: float) -> dict[str, float]:
-    """Figures of one measurement: whole-loop median/mean wall and mean CPU us per step, per-stage medians."""
-    from marine_tools.chain import StageTimes
+    """Figures of one measurement: whole-loop median/mean wall and mean CPU us per step, per-stage medians
+    (those only where the tree has the chain: not before the vehicle plug-in work, e.g. 6fabfcd)."""
     from marine_tools.xauv_loop import XAUVLoop
 
     loop = XAUVLoop.from_file(scenario)
@@ -41,6 +42,9 @@ def measure(scenario: str, duration: float) -> dict[str, float]:
     figures = {"us_per_step_median": statistics.median(per_step) * 1e-3,
                "us_per_step_mean": statistics.fmean(per_step) * 1e-3,
                "cpu_us_per_step": cpu / steps * 1e-3}
+    if "times" not in inspect.signature(XAUVLoop.from_file).parameters:
+        return figures
+    from marine_tools.chain import StageTimes
     times = StageTimes()
     loop = XAUVLoop.from_file(scenario, times=times)
     for _ in range(steps):
