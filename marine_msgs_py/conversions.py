@@ -17,6 +17,9 @@ ENU/FLU quaternion, is done by the same two helpers the builder and the reader c
 (:func:`_enu_flu_quaternion`, :func:`_euler_ned_of_enu_flu_quaternion`), and the readers' checks
 (finite values) are kept.  ``tests/test_conversions_as_read.py`` compares them bit for bit with the
 message and CDR round trips.
+
+Over 400 lines on purpose: the one home of every frame conversion of the SPEC 3 types (builder,
+reader and as-read path of each type side by side, sharing the frame and quaternion helpers).
 """
 
 from __future__ import annotations

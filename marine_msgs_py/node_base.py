@@ -22,6 +22,10 @@ The EventsExecutor of rclpy 7.1 (Jazzy) is spun with a finite timeout only: its
 ``spin_until_future_complete(future)`` without one loops in C++ without ever running a callback
 or timer (measured: 50 % of a core, a 10 ms timer never fires) and, never returning to Python,
 ignores SIGINT/SIGTERM; with ``timeout_sec`` it works and returns as soon as the future is done.
+
+Over 400 lines on purpose: the one base every node shares (parameters, guarded callbacks, health,
+readiness, decoded subscriptions, spinning), whose parts call one another; splitting it would spread
+one node's life cycle over several modules.
 """
 
 from __future__ import annotations
