@@ -7,14 +7,13 @@ targets, torque commands beyond the limits; and the real-time fail-safe that hol
 from __future__ import annotations
 
 import math
-from typing import Any
 
 import numpy as np
 import pytest
 
 rclpy = pytest.importorskip("rclpy")
 
-from rclpy.parameter import Parameter  # noqa: E402
+from node_bus import capture, overrides  # noqa: E402
 from sensor_msgs.msg import JointState  # noqa: E402
 
 from controller_nodes.arm6_controller_node import Arm6ControllerNode  # noqa: E402
@@ -27,7 +26,6 @@ from marine_msgs_py.arm6_messages import (  # noqa: E402
     joint_states_message,
 )
 from marine_msgs_py.errors import ParameterError  # noqa: E402
-from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_vehicles.arm6.plant import Arm6Plant, Arm6PlantConfig  # noqa: E402
 from plant_sim_node.arm6_node import Arm6PlantNode  # noqa: E402
 
@@ -35,16 +33,6 @@ pytestmark = pytest.mark.ros
 
 Q = [0.1, 0.2, -0.3, 0.4, -0.5, 0.6]
 ZERO = [0.0] * 6
-
-
-def overrides(params: dict[str, Any]) -> list[Parameter]:
-    return [Parameter(k, value=list(v) if isinstance(v, (list, tuple)) else v) for k, v in params.items()]
-
-
-def capture(pub: Any) -> list[Any]:
-    sent: list[Any] = []
-    pub.publish = lambda msg: sent.append(published_message(pub, msg))
-    return sent
 
 
 def _states(stamp: int, q=Q, names=ARM6_JOINTS) -> JointState:

@@ -14,13 +14,13 @@ import pytest
 
 rclpy = pytest.importorskip("rclpy")
 
-from rclpy.parameter import Parameter  # noqa: E402
+
+from node_bus import capture, overrides  # noqa: E402
 
 from allocator_node.uvms_allocator_node import UVMSAllocatorNode  # noqa: E402
 from controller_nodes.uvms_controller_node import UVMSControllerNode  # noqa: E402
 from guidance_node.uvms_reference_node import UVMSReferenceNode  # noqa: E402
 from marine_msgs_py.errors import ParameterError  # noqa: E402
-from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.uvms_messages import (  # noqa: E402
     actuator_efforts_from_message,
     actuator_efforts_message,
@@ -38,16 +38,6 @@ pytestmark = pytest.mark.ros
 
 Q = [0.05, 0.05, 0.5, 0.8, 0.5]
 ZERO = [0.0] * 5
-
-
-def overrides(params: dict[str, Any]) -> list[Parameter]:
-    return [Parameter(k, value=list(v) if isinstance(v, (list, tuple)) else v) for k, v in params.items()]
-
-
-def capture(pub: Any) -> list[Any]:
-    sent: list[Any] = []
-    pub.publish = lambda msg: sent.append(published_message(pub, msg))
-    return sent
 
 
 def _states(stamp: int, q=Q, names=UVMS_COORDINATES) -> Any:
