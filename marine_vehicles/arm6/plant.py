@@ -20,7 +20,7 @@ import numpy as np
 
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_vector
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter, vehicle_file_parameter
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_vehicles.arm6.description import Arm6Description, load_arm6_description
 from marine_vehicles.arm6.kinematics import Arm6Kinematics, quaternion_from_rotation
@@ -137,12 +137,7 @@ def derivative(t: float, x: Sequence[float], u: Sequence[float], params: Arm6Pla
     return (*qdot, *qddot.tolist())
 
 
-def _six(p: Mapping[str, Any], name: str) -> np.ndarray:
-    value = p[name]
-    if len(value) != 6:
-        msg = f"parameter '{name}' has {len(value)} values, expected 6 (joint1..joint6)"
-        raise ParameterError(msg)
-    return np.array(value, dtype=float)
+_JOINT_LABELS = tuple(f"joint{i}" for i in range(1, 7))
 
 
 @dataclass(frozen=True)
@@ -189,7 +184,8 @@ class Arm6PlantConfig:
         """Build from a flat parameter mapping (checked in ``__post_init__``)."""
         p = resolve_parameters(ARM6_PLANT_PARAMETERS, given)
         period_ns, substeps = substeps_per_period(p["control_period"], p["integration_step"])
-        q0, v0 = _six(p, "initial_position"), _six(p, "initial_velocity")
+        q0, v0 = (np.array(vector_parameter(p, name, _JOINT_LABELS, broadcast=False))
+                  for name in ("initial_position", "initial_velocity"))
         return cls(description=load_arm6_description(p["vehicle_file"] or None), control_period_ns=period_ns,
                    substeps=substeps, duration_ns=ns_from_seconds(p["duration"]),
                    initial_state=(*q0.tolist(), *v0.tolist()), added_mass=p["added_mass"], drag=p["drag"],

@@ -19,7 +19,13 @@ import numpy as np
 
 from marine_msgs_py.arrays import finite_array
 from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.parameters import ParameterSpec, check_entries, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.parameters import (
+    ParameterSpec,
+    check_entries,
+    resolve_parameters,
+    vector_parameter,
+    vehicle_file_parameter,
+)
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_vehicles.integration import rk4_integrate
 from marine_vehicles.sim_clock import SimClock, check_step_timing, substeps_per_period
@@ -90,12 +96,8 @@ def derivative(t: float, x: Sequence[float], u: Sequence[float], params: UVMSPla
     return [*v, *model.forward_dynamics(np.array(x[POSITION], dtype=float), np.array(v), tau).tolist()]
 
 
-def _five(p: Mapping[str, Any], name: str) -> np.ndarray:
-    value = p[name]
-    if len(value) != 5:
-        msg = f"parameter '{name}' has {len(value)} values, expected 5 (paper order theta0 theta1 theta2 x y)"
-        raise ParameterError(msg)
-    return np.array(value, dtype=float)
+#: The paper's order of the initial-state parameters (model_from_paper maps it to the model's).
+_PAPER_LABELS = ("theta0", "theta1", "theta2", "x", "y")
 
 
 @dataclass(frozen=True)
@@ -133,9 +135,8 @@ class UVMSPlantConfig:
         period_ns, substeps = substeps_per_period(p["control_period"], p["integration_step"])
         thrust = p["max_thrust"] or math.inf
         joint = p["max_joint_torque"] or math.inf
-        state = np.concatenate(
-            (model_from_paper(_five(p, "initial_position")), model_from_paper(_five(p, "initial_velocity")))
-        )
+        state = np.concatenate([model_from_paper(np.array(vector_parameter(p, name, _PAPER_LABELS, broadcast=False)))
+                                for name in ("initial_position", "initial_velocity")])
         return cls(
             description=load_uvms_description(p["vehicle_file"] or None),
             variant=p["variant"],
