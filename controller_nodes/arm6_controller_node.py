@@ -18,6 +18,7 @@ silent and the plant's fail-safe holds the position.
 from __future__ import annotations
 
 import sys
+from collections.abc import Mapping
 from typing import Any
 
 from sensor_msgs.msg import JointState
@@ -60,8 +61,9 @@ class Arm6ControllerNode(JointSpaceControllerNode):
         self._funnel_pub = self.create_publisher(JointState, FUNNEL, self.qos)
         self._auxiliary_pub = self.create_publisher(JointState, AUXILIARY, self.qos)
 
-    def publish_output(self, stamp_ns: int, out: Arm6ControlOutput) -> None:
-        """Publish the command of ``stamp_ns`` (and the funnel and auxiliary state, if the law has them)."""
+    def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> Arm6ControlOutput:
+        """Law step for ``stamp_ns``; publish the command (and the funnel and auxiliary state, if the law has them)."""
+        out: Arm6ControlOutput = self.law_step(stamp_ns, values)
         self.require_finite(out.torque, f"joint torque at {stamp_ns} ns")
         self._pub.publish(joint_command_message(stamp_ns, out.torque, serialized=True))
         if out.lower is not None and out.upper is not None:
@@ -72,6 +74,7 @@ class Arm6ControllerNode(JointSpaceControllerNode):
         if out.torque != out.demanded:
             self.clipped_commands += 1
         self.last_output = out
+        return out
 
     def report(self, output: Arm6ControlOutput) -> None:
         """Diagnostics flags of the last output."""

@@ -3,7 +3,7 @@
 Both take ``joint_states`` (q, q_dot) and ``joint_reference`` (q_d, q_d_dot, q_d_ddot) synchronised on
 the exact stamp and run one step of the law that parameter ``method`` picks from the vehicle's law
 registry; the law's own parameters are declared after ``method`` is read.  A subclass names its
-registry lookup and message readers and publishes the law's output (:meth:`publish_output`).
+registry lookup and message readers; its ``on_inputs`` calls :meth:`law_step` and publishes the output.
 Rejected inputs and rejected law steps are counted on ``diagnostics`` (:class:`SynchronizedNode`).
 """
 
@@ -53,15 +53,9 @@ class JointSpaceControllerNode(SynchronizedNode):
         """(q_d, q_d_dot, q_d_ddot)."""
         self.receive("reference", msg)
 
-    def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> Any:
-        """Law step for the complete input set of ``stamp_ns``, then :meth:`publish_output`."""
+    def law_step(self, stamp_ns: int, values: Mapping[str, Any]) -> Any:
+        """One law step on the complete input set of ``stamp_ns`` (the law's named output)."""
         q, qdot = values["joint_states"]
         q_d, qdot_d, qddot_d = values["reference"]
-        out = self.law.step(stamp_ns, position=q, velocity=qdot, reference_position=q_d, reference_velocity=qdot_d,
-                            reference_acceleration=qddot_d)
-        self.publish_output(stamp_ns, out)
-        return out
-
-    def publish_output(self, stamp_ns: int, out: Any) -> None:
-        """Check and publish one law output (each vehicle's node)."""
-        raise NotImplementedError
+        return self.law.step(stamp_ns, position=q, velocity=qdot, reference_position=q_d,
+                             reference_velocity=qdot_d, reference_acceleration=qddot_d)

@@ -18,6 +18,7 @@ act when it falls silent.
 from __future__ import annotations
 
 import sys
+from collections.abc import Mapping
 from typing import Any
 
 from sensor_msgs.msg import JointState
@@ -56,12 +57,14 @@ class UVMSControllerNode(JointSpaceControllerNode):
         self._pub = self.create_publisher(JointState, GENERALIZED_FORCE, self.qos)
         self._surface_pub = self.create_publisher(JointState, SURFACE, self.qos)
 
-    def publish_output(self, stamp_ns: int, out: UVMSLawOutput) -> None:
-        """Publish the generalized force and the surfaces of ``stamp_ns``."""
+    def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> UVMSLawOutput:
+        """Law step for ``stamp_ns``; publish the generalized force and the surfaces."""
+        out: UVMSLawOutput = self.law_step(stamp_ns, values)
         self.require_finite(out.tau, f"generalized force at {stamp_ns} ns")
         self._pub.publish(coordinate_efforts_message(stamp_ns, out.tau, serialized=True))
         self._surface_pub.publish(surface_message(stamp_ns, out.surface, serialized=True))
         self.last_output = out
+        return out
 
     def report(self, output: UVMSLawOutput) -> None:
         """Diagnostics flags of the last output."""
