@@ -62,7 +62,7 @@ from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, unknown
 from marine_msgs_py.qos import diagnostics_qos
 from marine_msgs_py.topics import DIAGNOSTICS
 
-__all__ = ["READINESS_KEY", "READINESS_SUFFIX", "MarineNode", "NodeEntry", "composing", "log_cpu_time",
+__all__ = ["READINESS_KEY", "READINESS_SUFFIX", "MarineNode", "NodeEntry", "composing", "exit_code_of", "log_cpu_time",
            "published_message", "run_node", "spin_until_done"]
 
 #: Name suffix and key of the readiness status a node publishes before a lock-step run starts.
@@ -371,6 +371,21 @@ def composing() -> Iterator[list[NodeEntry]]:
         _composition = previous
 
 
+def exit_code_of(body: Callable[[], int]) -> int:
+    """``body()``'s exit code, or the one its failure maps to (logged): 2 for invalid parameters, 1 for
+    another :class:`MarineError`, 0 for SIGINT/SIGTERM (the context shut down)."""
+    try:
+        return body()
+    except ParameterError as exc:
+        rclpy.logging.get_logger("marine").fatal(f"invalid parameter: {exc}")
+        return 2
+    except MarineError as exc:
+        rclpy.logging.get_logger("marine").fatal(str(exc))
+        return 1
+    except (KeyboardInterrupt, ExternalShutdownException):
+        return 0
+
+
 def run_node(factory: Callable[[], NodeT], args: Sequence[str] | None = None, *,
              spin: Callable[[NodeT], int] | None = None, ros_signal_handlers: bool = True,
              composed: Callable[[], NodeT] | None = None) -> int:
@@ -391,18 +406,13 @@ def run_node(factory: Callable[[], NodeT], args: Sequence[str] | None = None, *,
     else:
         rclpy.init(args=argv, signal_handler_options=SignalHandlerOptions.NO)
     node: NodeT | None = None
-    code = 0
-    try:
+
+    def body() -> int:
+        nonlocal node
         node = factory()
-        code = (spin or _spin_alone)(node)
-    except ParameterError as exc:
-        rclpy.logging.get_logger("marine").fatal(f"invalid parameter: {exc}")
-        code = 2
-    except MarineError as exc:
-        rclpy.logging.get_logger("marine").fatal(str(exc))
-        code = 1
-    except (KeyboardInterrupt, ExternalShutdownException):
-        code = 0
+        return (spin or _spin_alone)(node)
+    try:
+        code = exit_code_of(body)
     finally:
         if node is not None:
             log_cpu_time(node.get_logger())

@@ -28,11 +28,10 @@ from importlib import metadata
 
 import rclpy
 import rclpy.logging
-from rclpy.executors import ExternalShutdownException
 from rclpy.experimental import EventsExecutor
 
-from marine_msgs_py.errors import MarineError, ParameterError
-from marine_msgs_py.node_base import MarineNode, NodeEntry, composing, log_cpu_time, spin_until_done
+from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.node_base import MarineNode, NodeEntry, composing, exit_code_of, log_cpu_time, spin_until_done
 
 __all__ = ["PLANT_PACKAGE", "main", "node_entry", "run_composed"]
 
@@ -77,9 +76,9 @@ def run_composed(executables: Sequence[str], ros_args: Sequence[str]) -> int:
     entries = [node_entry(exe) for exe in executables]
     rclpy.init(args=["composed", *ros_args])
     nodes: list[MarineNode] = []
-    code = 0
-    try:
-        nodes = [entry.composed_factory() for entry in entries]
+
+    def body() -> int:
+        nodes.extend(entry.composed_factory() for entry in entries)
         executor = EventsExecutor()
         for node in nodes:
             executor.add_node(node)
@@ -89,14 +88,9 @@ def run_composed(executables: Sequence[str], ros_args: Sequence[str]) -> int:
         deadline = time.monotonic() + DRAIN_S
         while rclpy.ok() and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=max(0.0, deadline - time.monotonic()))
-    except ParameterError as exc:
-        rclpy.logging.get_logger("marine").fatal(f"invalid parameter: {exc}")
-        code = 2
-    except MarineError as exc:
-        rclpy.logging.get_logger("marine").fatal(str(exc))
-        code = 1
-    except (KeyboardInterrupt, ExternalShutdownException):
-        code = 0
+        return code
+    try:
+        code = exit_code_of(body)
     finally:
         log_cpu_time(rclpy.logging.get_logger("composed"))
         for node in nodes:      # in the launcher's order: the recorder first, it closes its bag
