@@ -74,6 +74,15 @@ class LaunchResult:
     sim_time: float = 0.0
     failures: list[str] = field(default_factory=list)
 
+    def explain(self, lines: int = 12) -> str:
+        """The failures, then the last ``lines`` lines of every node's log (what a failed run or test
+        prints: a step the plant waited for in vain is lost in another node's log)."""
+        parts = list(self.failures)
+        for log in sorted(self.log_dir.glob("*.log")):
+            parts.append(f"--- {log.name}")
+            parts += [f"    {line}" for line in log.read_text(errors="replace").splitlines()[-lines:]]
+        return "\n".join(parts)
+
 
 def ros_environment(domain_id: int | None = None) -> dict[str, str]:
     """The environment of every node: loopback discovery, a run-unique domain, Fast DDS with our
@@ -133,7 +142,8 @@ def _lockstep_child() -> None:
         pass
 
 
-def _merged_scenario(scenario: Scenario, overrides: Mapping[str, Mapping[str, Any]], directory: Path) -> Path:
+def _merged_scenario(scenario: Scenario, overrides: Mapping[str, Mapping[str, Any]], directory: Path,
+                     suffix: str = "") -> Path:
     data = yaml.safe_load(scenario.path.read_text())
     for node, params in overrides.items():
         section = data.setdefault(node, {"ros__parameters": {}})["ros__parameters"]
@@ -143,7 +153,7 @@ def _merged_scenario(scenario: Scenario, overrides: Mapping[str, Mapping[str, An
             for key in parents:
                 target = target.setdefault(key, {})
             target[leaf] = value
-    path = directory / f"{scenario.name}.yaml"
+    path = directory / f"{scenario.name}{suffix}.yaml"
     path.write_text(f"# {scenario.path} with the run's overrides\n" + yaml.safe_dump(data, sort_keys=False))
     return path
 
@@ -249,10 +259,7 @@ def run_scenario(
         bag.parent.mkdir(parents=True, exist_ok=True)
         all_overrides.setdefault("recorder", {})["output_dir"] = str(bag)
         if not realtime:
-            # lock-step: every publisher of the run is ours and transient-local; a recorder that DDS
-            # matches late under load still gets the first samples from their history (volatile, it
-            # missed the first 229 commands in 1 of 4 runs of tests/test_lockstep_run.py on 2 busy cores)
-            all_overrides["recorder"].setdefault("durability", "transient_local")
+            all_overrides["recorder"].setdefault("durability", "transient_local")   # see below
         if RECORDER not in executables:
             executables.append(RECORDER)
     # lock-step step 0 waits for the readiness of the scenario's own nodes, by name (not for a count
@@ -265,10 +272,21 @@ def run_scenario(
     all_overrides.setdefault("plant", {}).setdefault("start_after_nodes", nodes)
     for node in nodes:   # and each waits until it has discovered every other node of the run
         all_overrides.setdefault(node, {}).setdefault("start_peers", [n for n in ["plant", *nodes] if n != node])
+    if bag is not None:   # the scenario the bag keeps: what to run again, or to play a node's inputs into
+        recorded = _merged_scenario(scenario, all_overrides, logs, ".recorded")
+        all_overrides["recorder"]["scenario_file"] = str(recorded)
+    if not realtime:
+        # lock-step: every publisher of the run is ours and transient-local, so every subscription
+        # requests transient-local too: a reader DDS matches late under load (its writer's side of the
+        # match lagging the reader's) still gets step 0 from the writer's history.  Volatile, the
+        # recorder missed the first 229 commands in 1 of 4 runs of tests/test_lockstep_run.py on 2 busy
+        # cores, and a uvms run once waited 20 s for the command of step 0 (CI of stop 21).  Not in the
+        # bag's scenario: a player offers the recorded (volatile) QoS, which a node started from it
+        # must match; running it again here sets it again.
+        for node in ["plant", *nodes]:
+            if node != "recorder":
+                all_overrides.setdefault(node, {}).setdefault("qos_durability", "transient_local")
     params_file = _merged_scenario(scenario, all_overrides, logs)
-    if bag is not None:
-        all_overrides["recorder"]["scenario_file"] = str(params_file)
-        params_file = _merged_scenario(scenario, all_overrides, logs)
     env = ros_environment(domain_id)
     commands = {exe: executable_command(*exe.split("/")) + ["--ros-args", "--params-file", str(params_file)]
                 for exe in executables}
@@ -368,15 +386,8 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     print(f"run_scenario: {'ok' if result.returncode == 0 else 'FAILED'} in {result.wall_time:.1f} s wall; "
           f"node logs in {result.log_dir}" + (f"; bag {result.bag_dir}" if result.bag_dir else ""), file=sys.stderr)
-    for failure in result.failures:
-        print(f"run_scenario: {failure}", file=sys.stderr)
-        exe = failure.split(" ")[0]
-        log = result.log_dir / f"{exe.replace('/', '__')}.log"
-        if not log.is_file():
-            log = result.log_dir / "composed.log"
-        if log.is_file():
-            tail = log.read_text(errors="replace").splitlines()[-15:]
-            print("\n".join(f"    {line}" for line in tail), file=sys.stderr)
+    if result.failures:
+        print(result.explain(), file=sys.stderr)
     return result.returncode
 
 

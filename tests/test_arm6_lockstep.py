@@ -39,7 +39,7 @@ def run(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("arm6_lockstep")
     result = run_scenario("arm6_step", bag_dir=tmp / "bag", overrides={"plant": {"duration": DURATION}},
                           domain_id=int(os.environ.get("ROS_DOMAIN_ID", "31")), log_dir=tmp / "logs", progress=False)
-    assert result.returncode == 0, (result.failures, result.exit_codes)
+    assert result.returncode == 0, result.explain()
     with BagReader(tmp / "bag") as reader:
         bag = {topic: [m for _, m in reader.read_topic(topic)] for topic in TOPICS}
     return bag, run_loop(load_sections("arm6_step"), duration=DURATION), tmp / "bag"

@@ -34,10 +34,7 @@ def _record(base, name: str, *, composed: bool):
     result = run_scenario("xauv_case2", bag_dir=base / name, overrides={"plant": {"duration": DURATION}},
                           domain_id=150 + (os.getpid() + len(name)) % 80, log_dir=base / f"{name}-logs",
                           progress=False, composed=composed)
-    if result.returncode != 0:
-        logs = "\n".join(f"--- {log.name}\n" + "\n".join(log.read_text(errors="replace").splitlines()[-12:])
-                         for log in sorted(result.log_dir.glob("*.log")))
-        pytest.fail(f"{name} run failed: {result.failures}\n{logs}")
+    assert result.returncode == 0, result.explain()
     assert result.bag_dir is not None
     reader = BagReader(result.bag_dir)
     payloads: dict[str, list[bytes]] = {}

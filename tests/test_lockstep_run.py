@@ -29,7 +29,7 @@ def record(tmp_path, name: str):
     result = run_scenario("xauv_open_loop", bag_dir=tmp_path / name, overrides=overrides,
                           domain_id=1 + (os.getpid() + len(name)) % 100, log_dir=tmp_path / f"{name}-logs",
                           progress=False)
-    assert result.returncode == 0, (result.failures, result.exit_codes)
+    assert result.returncode == 0, result.explain()
     reader = BagReader(tmp_path / name)
     return {topic: [m for _, m in reader.read_topic(topic)] for topic in TOPICS}, \
         {topic: [m.data for m in reader.messages([topic])] for topic in TOPICS}

@@ -27,7 +27,7 @@ def case2_bag(tmp_path_factory: pytest.TempPathFactory) -> Path:
     base = tmp_path_factory.mktemp("play")
     result = run_scenario("xauv_case2", bag_dir=base / "bag", overrides={"plant": {"duration": DURATION}},
                           log_dir=base / "logs", progress=False)
-    assert result.returncode == 0, result.failures
+    assert result.returncode == 0, result.explain()
     return base / "bag"
 
 

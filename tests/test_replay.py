@@ -32,7 +32,7 @@ def bags(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     for name, duration in RUNS.items():
         result = run_scenario(name, bag_dir=base / name, overrides={"plant": {"duration": duration}},
                               log_dir=base / f"{name}-logs", progress=False)
-        assert result.returncode == 0, result.failures
+        assert result.returncode == 0, result.explain()
         out[name] = base / name
     return out
 

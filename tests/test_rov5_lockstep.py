@@ -34,7 +34,7 @@ def run(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("rov5_lockstep")
     result = run_scenario("rov5_ndob", bag_dir=tmp / "bag", overrides={"plant": {"duration": DURATION}},
                           domain_id=101 + os.getpid() % 100, log_dir=tmp / "logs", progress=False)
-    assert result.returncode == 0, (result.failures, result.exit_codes)
+    assert result.returncode == 0, result.explain()
     with BagReader(tmp / "bag") as reader:
         bag = {topic: [m for _, m in reader.read_topic(topic)] for topic in TOPICS}
     return bag, run_loop(load_scenario("rov5_ndob"), duration=DURATION)

@@ -36,7 +36,7 @@ def run(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("target5_lockstep")
     result = run_scenario("target_tracking", bag_dir=tmp / "bag", overrides={"plant": {"duration": DURATION}},
                           domain_id=101 + os.getpid() % 100, log_dir=tmp / "logs", progress=False)
-    assert result.returncode == 0, (result.failures, result.exit_codes)
+    assert result.returncode == 0, result.explain()
     with BagReader(tmp / "bag") as reader:
         bag = {topic: [m for _, m in reader.read_topic(topic)] for topic in (*TOPICS, "/wrench/applied")}
     return bag, run_loop(load_scenario("target_tracking"), duration=DURATION), tmp / "bag"
@@ -92,7 +92,7 @@ def test_lockstep_run_without_a_target_node_ends_in_zero_thrust_instead_of_stall
     duration = 1.0
     result = run_scenario(scenario, bag_dir=tmp_path / "bag", overrides={"plant": {"duration": duration}},
                           domain_id=101 + os.getpid() % 100, log_dir=tmp_path / "logs", progress=False)
-    assert result.returncode == 0, (result.failures, result.exit_codes)
+    assert result.returncode == 0, result.explain()
     with BagReader(tmp_path / "bag") as reader:
         transformed = [m for _, m in reader.read_topic("/target_tracking/transformed")]
         commands = [m for _, m in reader.read_topic("/wrench/command")]

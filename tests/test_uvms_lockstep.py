@@ -43,7 +43,7 @@ def run(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("uvms_lockstep")
     result = run_scenario("uvms_setpoint", bag_dir=tmp / "bag", overrides={"plant": {"duration": DURATION}},
                           domain_id=int(os.environ.get("ROS_DOMAIN_ID", "41")), log_dir=tmp / "logs", progress=False)
-    assert result.returncode == 0, (result.failures, result.exit_codes)
+    assert result.returncode == 0, result.explain()
     with BagReader(tmp / "bag") as reader:
         bag = {topic: [m for _, m in reader.read_topic(topic)] for topic in TOPICS}
     return bag, run_loop(load_scenario("uvms_setpoint"), duration=DURATION), tmp / "bag"

@@ -55,11 +55,7 @@ def run(tmp_path_factory):
     base = tmp_path_factory.mktemp("xauv_lockstep")
     result = run_scenario(CASE2, bag_dir=base / "bag", overrides={"plant": {"duration": DURATION}},
                           domain_id=130 + os.getpid() % 100, log_dir=base / "logs", progress=False)
-    if result.returncode != 0:
-        tails = []
-        for log in sorted(result.log_dir.glob("*.log")):
-            tails.append(f"--- {log.name}\n" + "\n".join(log.read_text(errors="replace").splitlines()[-10:]))
-        pytest.fail(f"lock-step run failed: {result.failures}\n" + "\n".join(tails))
+    assert result.returncode == 0, result.explain()
     rec = XAUVLoop.from_file(CASE2, plant={"duration": DURATION}).run()
     reader = BagReader(result.bag_dir)
     topics = {name: reader.read_topic(name) for name in (
@@ -128,6 +124,6 @@ def test_every_reader_acknowledges_the_plants_last_outputs(tmp_path):
     profile (0.1 s) every reader confirms it has the last outputs before the plant exits."""
     result = run_scenario(CASE2, bag_dir=tmp_path / "bag", overrides={"plant": {"duration": 6.0}},
                           domain_id=30 + os.getpid() % 100, log_dir=tmp_path / "logs", progress=False)
-    assert result.returncode == 0, result.failures
+    assert result.returncode == 0, result.explain()
     plant_log = next(result.log_dir.glob("*xauv_plant.log")).read_text()
     assert "every reader acknowledged the last outputs" in plant_log, plant_log[-2000:]
