@@ -2,8 +2,9 @@
 
 Energy drift without dissipation, energy loss with drag, M symmetric positive definite, ABA
 against the CRBA solve, buoyancy as reduced gravity to 1e-12, the 4-point drag quadrature
-against 64 points, the fext path against the J^T f path, and the plant's acceleration against an
-independent spatial Newton-Euler of the same table written here in plain numpy (no Pinocchio).
+against 64 points, and the plant's acceleration against an independent spatial Newton-Euler of
+the same table written here in plain numpy (no Pinocchio).  The fast path against the formulations
+it replaced: tests/test_arm6_fast_path.py.
 """
 
 from __future__ import annotations
@@ -110,15 +111,6 @@ def test_aba_agrees_with_crba_solve():
         nle = pin.nonLinearEffects(model, data, q, v)
         expected = np.linalg.solve(m, tau - nle)
         np.testing.assert_allclose(pin.aba(model, data, q, v, tau), expected, rtol=1e-10, atol=1e-10)
-
-
-@pytest.mark.parametrize("added_mass", ["exact", "augmented"])
-def test_link_wrenches_as_fext_equal_the_jacobian_transpose_path(added_mass):
-    dyn = Arm6Dynamics(DESC, added_mass=added_mass)
-    for q, v in STATES:
-        tau = RNG.uniform(-50.0, 50.0, 6)
-        fast = np.array(dyn.acceleration(q, v, tau))
-        np.testing.assert_allclose(fast, dyn.acceleration_with_fext(q, v, tau), rtol=1e-10, atol=1e-9)
 
 
 def test_buoyancy_equals_reduced_gravity():

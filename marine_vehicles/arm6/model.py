@@ -15,12 +15,16 @@
   inertia at the cylinder centre) - m_a r_i r_i^T (the axial mass that a rigid body would have
   and the fluid lacks, r_i = [a_i, c_i x a_i]).  Pinocchio's CRBA and RNEA take the rigid part
   exactly (link inertias + it, gravity g (rho_a - rho_w) / (rho_a + Cm rho_w) so the weight stays
-  m g (1 - rho_w / rho_a)); the rank-1 axial remainders are six rows.  ``augmented`` (fast
-  variant): link inertias augmented isotropically by Cm rho_w / rho_a and gravity
-  g (rho_a - rho_w) / (rho_a + Cm rho_w), one ABA with the drag as J^T f (M overstated by
-  5.5-12.5 %, SPEC 8.4).
+  m g (1 - rho_w / rho_a)); the rank-1 axial remainders are six rows R_i J_i, built from the
+  world Jacobian and the link placements.  Drag and the remainders' Kirchhoff wrenches reach
+  RNEA as ``fext``.  ``augmented`` (fast variant): link inertias augmented isotropically by
+  Cm rho_w / rho_a and gravity g (rho_a - rho_w) / (rho_a + Cm rho_w), one ABA with the drag as
+  ``fext`` (M overstated by 5.5-12.5 %, SPEC 8.4).
 * :func:`nominal_model`: the controllers' model (rigid body, masses / inertias / armature x 0.8,
   reduced gravity, no hydrodynamics).
+
+Slightly over 400 lines: the fused per-call pipeline of :class:`Arm6Dynamics` needs its
+precomputed maps (:func:`_wrench_maps`, :func:`_axial_line_map`) next to the model they encode.
 """
 
 from __future__ import annotations
@@ -32,6 +36,7 @@ import numpy as np
 import pinocchio as pin
 
 from marine_vehicles.arm6.description import Arm6Description
+from marine_vehicles.pinocchio_views import packed_elements
 
 __all__ = [
     "ADDED_MASS_MODES", "Arm6Dynamics", "MorisonDrag", "TOOL_FRAME", "added_mass_inertias", "added_mass_rigid_part",
@@ -42,6 +47,7 @@ __all__ = [
 TOOL_FRAME = "tool"
 ADDED_MASS_MODES = ("exact", "augmented")
 _LOCAL = pin.ReferenceFrame.LOCAL
+_BODIES = range(1, 7)
 
 
 def dh_placement(a: float, alpha: float, d: float) -> pin.SE3:
@@ -160,6 +166,7 @@ class MorisonDrag:
     (F_k, p_k x F_k).  Both linear maps are stacked into block matrices (the first coordinates of
     all points, then the second ones), so one call is two matrix products and a few element-wise
     operations whatever the number of points.  ``scale`` = 0 turns the drag off (exact zeros).
+    :class:`Arm6Dynamics` runs the same maps, fused with the added-mass terms (:func:`_wrench_maps`).
     """
 
     def __init__(self, description: Arm6Description, points: int | None = None, *, scale: float = 1.0) -> None:
@@ -173,7 +180,8 @@ class MorisonDrag:
         count = 6 * n
         #: (2 * points, 36): stacked twists -> normal velocities (first coordinates, then second ones)
         self.normal_velocity = np.zeros((2 * count, 36))
-        self._wrench = np.zeros((36, 2 * count))          # point forces (same layout) -> body wrenches
+        #: (36, 2 * points): point forces (same layout) -> body wrenches at the joint origins
+        self.point_wrench = np.zeros((36, 2 * count))
         coefs = []
         for b in range(6):
             a = np.asarray(desc.axis[b], dtype=float)
@@ -185,45 +193,21 @@ class MorisonDrag:
                 to_point = _twist_to_point(centre + s * half * a)
                 for c in range(2):
                     self.normal_velocity[c * count + k, 6 * b:6 * b + 6] = plane[:, c] @ to_point
-                    self._wrench[6 * b:6 * b + 6, c * count + k] = to_point.T @ plane[:, c]
+                    self.point_wrench[6 * b:6 * b + 6, c * count + k] = to_point.T @ plane[:, c]
                 coefs.append(-0.5 * desc.water_density * desc.drag_coefficient * 2.0 * desc.radius[b] * w * half)
-        self._coef = scale * np.array(coefs)
-        self._count = count
-
-    def wrenches_from_normal_velocities(self, normal_velocities: np.ndarray) -> np.ndarray:
-        """(36,) drag wrenches for the (2 * points,) ``normal_velocity @ twists``."""
-        n = self._count
-        speed = np.hypot(normal_velocities[:n], normal_velocities[n:])
-        return self._wrench.dot((normal_velocities.reshape(2, n) * (self._coef * speed)).ravel())
+        #: (points,) -c_k of each point: force = coefficients * |v_n| * v_n
+        self.coefficients = scale * np.array(coefs)
+        self.count = count
 
     def wrenches(self, twists: np.ndarray) -> np.ndarray:
         """(36,) drag wrench (force, moment) on each body at its joint origin, joint frame, stacked.
 
         ``twists``: (36,) twist (v, w) of each body in its own joint frame, stacked (still water).
         """
-        return self.wrenches_from_normal_velocities(self.normal_velocity.dot(twists))
-
-
-def _force_cross_basis() -> np.ndarray:
-    """(6, 36) linear map V -> vec(crf(V)), crf(v, w) = [[w x, 0], [v x, w x]] (Featherstone's x*)."""
-    basis = np.zeros((6, 36))
-    for j in range(6):
-        unit = np.zeros(6)
-        unit[j] = 1.0
-        v, w = unit[:3], unit[3:]
-        crf = np.zeros((6, 6))
-        crf[:3, :3] = _skew(w)
-        crf[3:, :3] = _skew(v)
-        crf[3:, 3:] = _skew(w)
-        basis[j] = crf.ravel()
-    return basis
-
-
-def _block_diagonal(blocks: np.ndarray) -> np.ndarray:
-    out = np.zeros((36, 36))
-    for i in range(6):
-        out[6 * i:6 * i + 6, 6 * i:6 * i + 6] = blocks[i]
-    return out
+        n = self.count
+        normal = self.normal_velocity.dot(twists)
+        speed = np.hypot(normal[:n], normal[n:])
+        return self.point_wrench.dot((normal.reshape(2, n) * (self.coefficients * speed)).ravel())
 
 
 def _axial_remainder(description: Arm6Description) -> tuple[np.ndarray, np.ndarray]:
@@ -251,7 +235,51 @@ def _axial_remainder(description: Arm6Description) -> tuple[np.ndarray, np.ndarr
     return rows, cross
 
 
-_BODIES = range(1, 7)
+def _wrench_maps(description: Arm6Description, drag: MorisonDrag, *, exact: bool) -> tuple[np.ndarray, np.ndarray]:
+    """(lift, wrench map) of the fused link wrenches: one product X * Y gives every bilinear term.
+
+    ``lift`` maps the stacked twists to [X (2, n + h); Y (n + h)]: X holds the scaled normal
+    velocities v'_k = sqrt(c_k) E_k^T (v - [p_k]x w) of the n points (two coordinates, one per
+    row) and, in ``exact`` mode (h = 18), K_i V_i of the axial remainders (three of each link's six
+    entries per row); Y is a zero slot that receives |v'_k| (then |v'| v' = c_k |v_n| v_n) and
+    R_i V_i three times per link.  The wrench map takes [X * Y; bias accelerations] to the link
+    wrenches: -drag force maps, identities for (R_i V_i) K_i V_i and R^T R for the bias term.
+    """
+    n = drag.count
+    normal = drag.normal_velocity * np.sqrt(-np.tile(drag.coefficients, 2))[:, None]
+    if not exact:
+        return np.vstack([normal, np.zeros((n, 36))]), -drag.point_wrench
+    rows, cross = _axial_remainder(description)
+    first = np.array([6 * i + m for i in range(6) for m in range(3)])
+    pick = np.eye(36)
+    lift = np.vstack([normal[:n], cross[first], normal[n:], cross[first + 3], np.zeros((n, 36)),
+                      np.repeat(rows, 3, axis=0)])
+    wrench_map = np.hstack([-drag.point_wrench[:, :n], pick[:, first], -drag.point_wrench[:, n:],
+                            pick[:, first + 3], rows.T.dot(rows)])
+    return lift, wrench_map
+
+
+def _axial_line_map(description: Arm6Description) -> np.ndarray:
+    """(108, 72) linear map of the six joint placements oMi (rotation column-major, translation; 12
+    each, as Pinocchio stores them) to [L (6, 6); P (2, 6, 3); Q (2, 6, 3)] with L_i = [d_i, 0],
+    d_i = sqrt(m_a,i) R_i a_i, and P = [p_i[r + 1], d_i[r + 1]], Q = [d_i[r + 2], p_i[r + 2]]
+    (indices mod 3), p_i = o_i + R_i c_i the cylinder centre in the base frame: the moment
+    p_i x d_i of link i's (scaled) axis line is (P Q)[0] - (P Q)[1], to be written into L_i[3:]."""
+    desc = description
+    direction = np.zeros((6, 3, 72))
+    point = np.zeros((6, 3, 72))
+    for i in range(6):
+        root = math.sqrt(desc.added_mass_coefficient * desc.water_density * desc.volumes[i])
+        a, c = np.asarray(desc.axis[i], dtype=float), np.asarray(desc.centre[i], dtype=float)
+        for r in range(3):
+            for col in range(3):
+                direction[i, r, 12 * i + 3 * col + r] = root * a[col]
+                point[i, r, 12 * i + 3 * col + r] = c[col]
+            point[i, r, 12 * i + 9 + r] = 1.0
+    lines = np.concatenate([direction, np.zeros((6, 3, 72))], axis=1)
+    plus_one, plus_two = (np.arange(3) + 1) % 3, (np.arange(3) + 2) % 3
+    blocks = [lines, point[:, plus_one], direction[:, plus_one], direction[:, plus_two], point[:, plus_two]]
+    return np.concatenate([b.reshape(-1, 72) for b in blocks])
 
 
 class Arm6Dynamics:
@@ -261,11 +289,12 @@ class Arm6Dynamics:
     turns the Morison drag off (model tests).  :meth:`acceleration` returns q_ddot for the joint
     torques ``tau`` actually applied (saturated command - friction + disturbance).
 
-    The link wrenches (drag, and the Kirchhoff bias of the axial added-mass remainder) enter as
-    J_i^T f_i, which is what RNEA / ABA do with ``fext``: it saves building six ``pin.Force``
-    objects per call.  :meth:`acceleration_with_fext` is the slow reference (the whole added mass
-    A_i as Kirchhoff wrenches through ``fext`` on the plain rigid model, a generic solve), tested
-    against the fast path.
+    One evaluation is one forward pass (link twists and bias accelerations, read through zero-copy
+    views of ``data.v`` / ``data.a``, :mod:`marine_vehicles.pinocchio_views`), the link wrenches of
+    all 24 Gauss points and the axial added-mass remainders in a few array operations written
+    straight into the ``fext`` storage, one RNEA with ``fext`` (or ABA in the fast variant), and in
+    ``exact`` mode the axial rows R_i J_i from the world Jacobian ``data.J`` and the link placements
+    (no per-link Jacobian getters), CRBA and Pinocchio's Cholesky.
     """
 
     def __init__(self, description: Arm6Description, *, added_mass: Literal["exact", "augmented"] = "exact",
@@ -284,20 +313,42 @@ class Arm6Dynamics:
         else:
             ratio = desc.added_mass_coefficient * desc.water_density / desc.arm_density
             self.model = build_model(desc, added_mass_ratio=ratio, gravity=heavy_gravity)
-        self.data = self.model.createData()
-        self.rigid_model = build_model(desc)                              # the reference path's model
-        self._rigid_data = self.rigid_model.createData()
-        self.drag = MorisonDrag(desc, scale=1.0 if drag else 0.0)
-        self.added_inertia = added_mass_inertias(desc)                 # (6, 6, 6)
-        self._added_block = _block_diagonal(self.added_inertia)         # (36, 36)
-        self._crf_basis = _force_cross_basis()
-        self._axial_rows, axial_cross = _axial_remainder(desc)
-        self._axial_block = self._axial_rows.T.dot(self._axial_rows)          # blockdiag(m_a r_i r_i^T)
-        #: twists -> [normal velocities of the drag points; K V; m_a u per wrench entry], one product
-        self._lift = np.vstack([self.drag.normal_velocity, axial_cross, np.repeat(self._axial_rows, 6, axis=0)])
-        self._drag_rows = self.drag.normal_velocity.shape[0]
-        self._zero = np.zeros(6)
+        self.data = data = self.model.createData()
+        self.drag = drag_model = MorisonDrag(desc, scale=1.0 if drag else 0.0)
         self.tool_frame = self.model.getFrameId(TOOL_FRAME)
+        self._zero = np.zeros(6)
+        # zero-copy views (data and fext live as long as self)
+        self._fext = pin.StdVec_Force()
+        for _ in range(7):
+            self._fext.append(pin.Force.Zero())
+        self._link_wrenches = packed_elements([[self._fext[i].vector] for i in _BODIES])
+        self._twists = packed_elements([[data.v[i].vector] for i in _BODIES])
+        self._bias_accelerations = packed_elements([[data.a[i].vector] for i in _BODIES])
+        self._placements = packed_elements([[data.oMi[i].rotation, data.oMi[i].translation] for i in _BODIES])
+        self._world_jacobian = data.J
+        # the fused link wrenches (:func:`_wrench_maps`): buffers and their views
+        n = drag_model.count
+        width = n + (18 if added_mass == "exact" else 0)
+        self._lift, self._wrench_map = _wrench_maps(desc, drag_model, exact=added_mass == "exact")
+        self._lifted = lifted = np.zeros(self._lift.shape[0])
+        self._stacked = stacked = np.zeros(self._wrench_map.shape[1])
+        self._factors, self._partners = lifted[:2 * width].reshape(2, width), lifted[2 * width:]
+        self._normal_first, self._normal_second = lifted[:n], lifted[width:width + n]
+        self._speed_slot = lifted[2 * width:2 * width + n]
+        self._products = stacked[:2 * width].reshape(2, width)
+        self._bias_slot = stacked[2 * width:]
+        # axial rows R_i J_i from the world Jacobian: (d_i . v_j + (p_i x d_i) . w_j), j <= i
+        self._line_map = _axial_line_map(desc)
+        self._lines = lines = np.zeros(108)
+        self._line_rows = lines[:36].reshape(6, 6)
+        self._line_moments = self._line_rows[:, 3:]
+        self._line_factors, self._line_partners = lines[36:72].reshape(2, 6, 3), lines[72:].reshape(2, 6, 3)
+        self._line_products = np.zeros((2, 6, 3))
+        self._lower = np.tril(np.ones((6, 6)))
+        self._axial = np.zeros((6, 6))
+        self._axial_transposed = self._axial.T
+        self._axial_mass = np.zeros((6, 6))
+        self._mass = data.M
 
     # --- pieces ---------------------------------------------------------------------------
     def jacobians(self, q: np.ndarray) -> np.ndarray:
@@ -306,26 +357,36 @@ class Arm6Dynamics:
         pin.computeJointJacobians(model, data, q)
         return np.concatenate([pin.getJointJacobian(model, data, i, _LOCAL) for i in _BODIES])
 
-    def _jacobians_and_rates(self, model: pin.Model, data: pin.Data, q: np.ndarray,
-                             v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(J (36, 6), J_dot v (36,)): body Jacobians and bias accelerations (LOCAL), stacked."""
-        pin.computeJointJacobiansTimeVariation(model, data, q, v)
-        jac = np.concatenate([pin.getJointJacobian(model, data, i, _LOCAL) for i in _BODIES])
-        djac = np.concatenate([pin.getJointJacobianTimeVariation(model, data, i, _LOCAL) for i in _BODIES])
-        return jac, djac @ v
+    def _axial_jacobian(self) -> np.ndarray:
+        """(6, 6) rows R_i J_i (sqrt(m_a) times the axial velocity of each cylinder centre per unit
+        joint rate) from ``data.J`` and ``data.oMi`` (call after the kinematics and
+        ``computeJointJacobians``); the returned buffer is overwritten by the next call."""
+        self._line_map.dot(self._placements, out=self._lines)
+        products = self._line_products
+        np.multiply(self._line_factors, self._line_partners, out=products)
+        np.subtract(products[0], products[1], out=self._line_moments)
+        axial = self._axial
+        self._line_rows.dot(self._world_jacobian, out=axial)
+        axial *= self._lower
+        return axial
 
-    def kirchhoff_wrenches(self, twists: np.ndarray, bias_accelerations: np.ndarray) -> np.ndarray:
-        """(36,) A_i a_i + v_i x* (A_i v_i) per body (the added-mass wrench the fluid takes), stacked."""
-        block = self._added_block
-        crf = (twists.reshape(6, 6) @ self._crf_basis).reshape(6, 6, 6)
-        momentum = (block @ twists).reshape(6, 6, 1)
-        return block @ bias_accelerations + np.matmul(crf, momentum).ravel()
+    def _write_link_wrenches(self) -> None:
+        """Drag of all Gauss points (+ in ``exact`` mode the axial Kirchhoff wrenches) of the twists
+        and bias accelerations in ``data.v`` / ``data.a``, written into the ``fext`` storage."""
+        self._lift.dot(self._twists, out=self._lifted)
+        np.hypot(self._normal_first, self._normal_second, out=self._speed_slot)
+        np.multiply(self._factors, self._partners, out=self._products)
+        if self.added_mass == "exact":
+            self._bias_slot[:] = self._bias_accelerations
+        self._wrench_map.dot(self._stacked, out=self._link_wrenches)
 
     def mass_matrix(self, q: np.ndarray) -> np.ndarray:
         """Joint-space inertia incl. armature (and the exact added mass in ``exact`` mode), symmetric."""
-        m = np.array(pin.crba(self.model, self.data, q))
+        model, data = self.model, self.data
+        m = np.array(pin.crba(model, data, q))
         if self.added_mass == "exact":
-            axial = self._axial_rows.dot(self.jacobians(q))
+            pin.computeJointJacobians(model, data, q)
+            axial = self._axial_jacobian()
             m -= axial.T.dot(axial)
         return 0.5 * (m + m.T)
 
@@ -338,55 +399,22 @@ class Arm6Dynamics:
     def acceleration(self, q: np.ndarray, v: np.ndarray, tau: np.ndarray) -> np.ndarray:
         """q_ddot of the arm for applied joint torques ``tau`` (N m).
 
-        ``exact``: (CRBA' - (R J)^T (R J)) q_ddot = tau - RNEA'(q, v, 0) + J^T (f_drag + (R V) K V
-        + R^T R a_bias), primes on the model with the rigid part of the added mass (module
-        docstring, :func:`_axial_remainder`).  Small products use ``ndarray.dot`` (a third of the
-        per-call cost of ``@`` on this machine) and no block matrix wastes products on zeros.
+        ``exact``: (CRBA' - (R J)^T (R J)) q_ddot = tau - RNEA'(q, v, 0, fext), fext = f_drag
+        + (R V) K V + R^T R a_bias per link, primes on the model with the rigid part of the added
+        mass (module docstring, :func:`_axial_remainder`).  ``augmented``: ABA with the drag as fext.
         """
         model, data = self.model, self.data
         if self.added_mass == "augmented":
-            pin.computeJointJacobians(model, data, q)
-            jac = np.concatenate([pin.getJointJacobian(model, data, i, _LOCAL) for i in _BODIES])
-            return pin.aba(model, data, q, v, tau + jac.T.dot(self.drag.wrenches(jac.dot(v))))
-        pin.computeJointJacobiansTimeVariation(model, data, q, v)
-        stacked = np.concatenate([*(pin.getJointJacobian(model, data, i, _LOCAL) for i in _BODIES),
-                                  *(pin.getJointJacobianTimeVariation(model, data, i, _LOCAL) for i in _BODIES)])
-        motion = stacked.dot(v)
-        jac = stacked[:36]
-        lifted = self._lift.dot(motion[:36])
-        n = self._drag_rows
-        wrenches = (self.drag.wrenches_from_normal_velocities(lifted[:n]) + lifted[n:n + 36] * lifted[n + 36:]
-                    + self._axial_block.dot(motion[36:]))
-        rhs = tau - pin.rnea(model, data, q, v, self._zero) + jac.T.dot(wrenches)
-        axial = self._axial_rows.dot(jac)
-        mass = pin.crba(model, data, q)
-        mass -= axial.T.dot(axial)
-        data.M = mass
+            pin.forwardKinematics(model, data, q, v)
+            self._write_link_wrenches()
+            return pin.aba(model, data, q, v, tau, self._fext)
+        pin.forwardKinematics(model, data, q, v, self._zero)
+        pin.computeJointJacobians(model, data)
+        self._write_link_wrenches()
+        axial = self._axial_jacobian()
+        rhs = tau - pin.rnea(model, data, q, v, self._zero, self._fext)
+        pin.crba(model, data, q)
+        self._axial_transposed.dot(axial, out=self._axial_mass)
+        self._mass -= self._axial_mass             # data.M, in place
         pin.cholesky.decompose(model, data)
         return pin.cholesky.solve(model, data, rhs)
-
-    def acceleration_with_fext(self, q: np.ndarray, v: np.ndarray, tau: np.ndarray) -> np.ndarray:
-        """The same q_ddot with the link wrenches passed to Pinocchio as ``fext`` (slower; for tests).
-
-        ``exact``: the plain rigid model, the whole added mass A_i as Kirchhoff wrenches and
-        M = CRBA + sum J_i^T A_i J_i, solved by numpy (independent of the rigid-part split).
-        """
-        if self.added_mass == "augmented":
-            model, data = self.model, self.data
-        else:
-            model, data = self.rigid_model, self._rigid_data
-        jac, bias_accelerations = self._jacobians_and_rates(model, data, q, v)
-        twists = jac @ v
-        wrenches = self.drag.wrenches(twists) if self.drag_on else np.zeros(36)
-        fext = pin.StdVec_Force()
-        fext.append(pin.Force.Zero())
-        if self.added_mass == "augmented":
-            for i in range(6):
-                fext.append(pin.Force(wrenches[6 * i:6 * i + 6]))
-            return pin.aba(model, data, q, v, tau, fext)
-        wrenches = wrenches - self.kirchhoff_wrenches(twists, bias_accelerations)
-        for i in range(6):
-            fext.append(pin.Force(wrenches[6 * i:6 * i + 6]))
-        bias = pin.rnea(model, data, q, v, self._zero, fext)
-        mass = np.array(pin.crba(model, data, q)) + jac.T @ (self._added_block @ jac)
-        return np.linalg.solve(0.5 * (mass + mass.T), tau - bias)

@@ -73,25 +73,33 @@ class Arm6PlantParams:
     harmonic_frequency: float
     friction_on: bool
     disturbance_on: bool
+    #: per joint (Fc, Fs - Fc, Fv, A, phase), the terms switched off as zeros (what ``joint_torque`` runs on)
+    joint_terms: tuple[tuple[float, float, float, float, float], ...]
 
     @classmethod
     def build(cls, description: Arm6Description, *, added_mass: str = "exact", drag: bool = True,
               friction: bool = True, disturbance: bool = True) -> Arm6PlantParams:
         """Precompute the coefficients of ``description``."""
         d = description
+        static_minus_coulomb = tuple((d.static_ratio - 1.0) * fc for fc in d.coulomb)
+        phases = tuple(d.disturbance_phase_step * i for i in range(6))
+        on, off = (1.0 if friction else 0.0), (1.0 if disturbance else 0.0)
+        terms = tuple((on * fc, on * fsc, on * fv, off * a, phase) for fc, fsc, fv, a, phase
+                      in zip(d.coulomb, static_minus_coulomb, d.viscous, d.disturbance_amplitude, phases))
         return cls(
             dynamics=Arm6Dynamics(d, added_mass=added_mass, drag=drag),  # type: ignore[arg-type]
             coulomb=tuple(d.coulomb),
-            static_minus_coulomb=tuple((d.static_ratio - 1.0) * fc for fc in d.coulomb),
+            static_minus_coulomb=static_minus_coulomb,
             viscous=tuple(d.viscous),
             stribeck_velocity=d.stribeck_velocity,
             tanh_velocity=d.tanh_velocity,
             amplitude=tuple(d.disturbance_amplitude),
-            phases=tuple(d.disturbance_phase_step * i for i in range(6)),
+            phases=phases,
             harmonic_ratio=d.disturbance_harmonic_ratio,
             harmonic_frequency=d.disturbance_harmonic_frequency,
             friction_on=friction,
             disturbance_on=disturbance,
+            joint_terms=terms,
         )
 
 
@@ -120,12 +128,17 @@ def disturbance_torque(t: float, params: Arm6PlantParams) -> np.ndarray:
 
 
 def joint_torque(t: float, qdot: Sequence[float], u: Sequence[float], params: Arm6PlantParams) -> np.ndarray:
-    """The torque that drives the joints: u - tau_f(qdot) + d(t) (terms switched off are 0)."""
-    tau = [float(x) for x in u]
-    if params.friction_on:
-        tau = [a - f for a, f in zip(tau, _friction(qdot, params))]
-    if params.disturbance_on:
-        tau = [a + d for a, d in zip(tau, _disturbance(t, params))]
+    """The torque that drives the joints: u - tau_f(qdot) + d(t) (terms switched off are 0).
+
+    The formulas of :func:`friction_torque` and :func:`disturbance_torque`, fused into one loop
+    over the joints (the same floats, evaluated in the same order)."""
+    p = params
+    vs, vt, exp, tanh, sin = p.stribeck_velocity, p.tanh_velocity, math.exp, math.tanh, math.sin
+    harmonic = p.harmonic_ratio * sin(p.harmonic_frequency * t)
+    tau = []
+    for c, w, (fc, fsc, fv, a, phase) in zip(u, qdot, p.joint_terms):
+        r = w / vs
+        tau.append(c - ((fc + fsc * exp(-r * r)) * tanh(w / vt) + fv * w) + a * (sin(t + phase) + harmonic))
     return np.array(tau)
 
 
@@ -202,6 +215,7 @@ class Arm6Plant(SimClock):
                                             friction=config.friction, disturbance=config.disturbance)
         self.torque_limit = np.asarray(config.description.torque_limit, dtype=float)
         self._limits = tuple(self.torque_limit.tolist())
+        self._substep = config.control_period_ns * 1e-9 / config.substeps     # RK4 step (s)
         self.state: tuple[float, ...] = config.initial_state
         self.applied_torque = np.zeros(6)
         self.saturated_steps = 0
@@ -238,8 +252,7 @@ class Arm6Plant(SimClock):
         applied = [min(max(c, -lim), lim) for c, lim in zip(tau, self._limits)]
         if applied != list(tau):
             self.saturated_steps += 1
-        h = self.config.control_period_ns * 1e-9 / self.config.substeps
-        x = rk4_integrate(derivative, self.time, self.state, applied, self.params, step=h,
+        x = rk4_integrate(derivative, self.time, self.state, applied, self.params, step=self._substep,
                           steps=self.config.substeps)
         q = [(qi + math.pi) % (2.0 * math.pi) - math.pi for qi in x[POSITION]]
         self.state = (*q, *x[VELOCITY])
