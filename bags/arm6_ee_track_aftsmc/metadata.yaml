@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 300000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 2177
+  message_count: 2167
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -226,7 +226,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 70
+    message_count: 60
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -237,12 +237,12 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 300000000
-    message_count: 2177
+    message_count: 2167
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 11e15c6102a4809715cd33344df00edc4714eed7-dirty
-    marine.scenario_file: /tmp/golden-arm6_ee_track_aftsmc-7dxpgdz_/logs/arm6_ee_track_aftsmc.yaml
-    marine.scenario: "# /work/wt/arm6-speed/scenarios/arm6_ee_track_aftsmc.yaml with\
+    marine.git_commit: aaba7801db0fcc3092feed9c0d9e392c180e578e-dirty
+    marine.scenario_file: /tmp/golden-arm6_ee_track_aftsmc-ukj65gqk/logs/arm6_ee_track_aftsmc.recorded.yaml
+    marine.scenario: "# /work/wt/arm6speed/scenarios/arm6_ee_track_aftsmc.yaml with\
       \ the run's overrides\nscenario:\n  ros__parameters:\n    vehicle: arm6\n  \
       \  name: arm6_ee_track_aftsmc\n    description: Seed 000 end-effector helix,\
       \ 10 s (SPEC 8.4), baseline AFTSMC\n    executables:\n    - plant_sim_node/arm6_plant\n\
@@ -275,9 +275,8 @@ rosbag2_bagfile_information:
       \    - controller/auxiliary\n    - diagnostics\n    topic_types:\n    - disturbance/truth=sensor_msgs/msg/JointState\n\
       \    - ee_pose=geometry_msgs/msg/PoseStamped\n    - ee_pose/desired=geometry_msgs/msg/PoseStamped\n\
       \    - controller/funnel=sensor_msgs/msg/JointState\n    - controller/auxiliary=sensor_msgs/msg/JointState\n\
-      \    output_dir: /work/wt/arm6-speed/bags/arm6_ee_track_aftsmc\n    durability:\
-      \ transient_local\n    start_peers:\n    - plant\n    - guidance\n    - controller\n\
-      \    scenario_file: /tmp/golden-arm6_ee_track_aftsmc-7dxpgdz_/logs/arm6_ee_track_aftsmc.yaml\n"
+      \    output_dir: /work/wt/arm6speed/bags/arm6_ee_track_aftsmc\n    durability:\
+      \ transient_local\n    start_peers:\n    - plant\n    - guidance\n    - controller\n"
     marine.vehicle: arm6
     marine.scenario_name: arm6_ee_track_aftsmc
     marine.recorder_node: /recorder
