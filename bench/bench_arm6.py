@@ -4,7 +4,8 @@
     python bench/bench_arm6.py --ab ef4ef2f [--pairs 3] [--no-case]   # A/B against a git revision
 
 Prints the median wall time of: one plant step (1 ms = one RK4 step, four dynamics evaluations)
-for the exact and the fast (augmented-inertia) added-mass variants, one controller step per law,
+for the exact and the fast (augmented-inertia) added-mass variants (and, less sensitive to the other
+sessions on this VM, their lowest CPU time per step over blocks of 10), one controller step per law,
 one reference (IK) step of the helix, and the in-process wall time of a 10 s case against the
 seed's MATLAB figure (76.5 s for 10 s with FT-PP-SMC-IS, SPEC 9).  Goals (SPEC 8.4 / issue 15):
 exact plant step < 150 us, controller step < 100 us.  The VM's speed drifts: the calibration line
@@ -17,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 import time
 import timeit
@@ -36,7 +38,11 @@ def _median_us(samples: list[int]) -> float:
     return float(np.median(samples)) * 1e-3
 
 
-def bench_plant(added_mass: str, steps: int) -> float:
+def bench_plant(added_mass: str, steps: int) -> tuple[float, float]:
+    """(median wall time of one step, lowest CPU time per step over blocks of 10 steps), us.
+
+    The second figure is what the code costs when this shared VM lets it run: CPU time leaves
+    out the time the process waits for a core, and the best block leaves out the load spikes."""
     plant = Arm6Plant(Arm6PlantConfig.from_parameters(
         {"added_mass": added_mass, "duration": 1e3, "initial_position": [0.3, 0.8, -0.5, 0.4, 0.9, 0.2],
          "initial_velocity": [0.5, -0.5, 0.8, 1.0, -1.0, 1.0]}))
@@ -46,7 +52,13 @@ def bench_plant(added_mass: str, steps: int) -> float:
         t0 = time.perf_counter_ns()
         plant.step(torque)
         times.append(time.perf_counter_ns() - t0)
-    return _median_us(times)
+    best = math.inf
+    for _ in range(max(1, steps // 10)):
+        c0 = time.process_time_ns()
+        for _ in range(10):
+            plant.step(torque)
+        best = min(best, (time.process_time_ns() - c0) / 10)
+    return _median_us(times), best * 1e-3
 
 
 def bench_law(method: str, steps: int) -> float:
@@ -77,9 +89,10 @@ def bench_ik(steps: int) -> float:
 def measure(args: argparse.Namespace) -> dict[str, float]:
     """Every figure of the run (us per step; s and x for the 10 s cases)."""
     a = np.ones(5)
-    figures = {"calibration_us": min(timeit.repeat(lambda: a * 2.0 + a, number=10000, repeat=5)) / 10000 * 1e6,
-               "plant_exact_us": bench_plant("exact", args.steps),
-               "plant_augmented_us": bench_plant("augmented", args.steps)}
+    figures = {"calibration_us": min(timeit.repeat(lambda: a * 2.0 + a, number=10000, repeat=5)) / 10000 * 1e6}
+    for added_mass in ("exact", "augmented"):
+        figures[f"plant_{added_mass}_us"], figures[f"plant_{added_mass}_best_cpu_us"] = bench_plant(added_mass,
+                                                                                                    args.steps)
     for method in ARM6_LAWS:
         figures[f"controller_{method}_us"] = bench_law(method, args.steps)
     figures["reference_ik_us"] = bench_ik(args.steps)
@@ -100,8 +113,10 @@ def measure(args: argparse.Namespace) -> dict[str, float]:
 def report(figures: dict[str, float], args: argparse.Namespace) -> None:
     """The figures as the human-readable table."""
     print(f"calibration: numpy a * 2.0 + a (5 floats) {figures['calibration_us']:.2f} us")
-    print(f"plant step, exact added mass   : {figures['plant_exact_us']:8.1f} us (goal < 150 us)")
-    print(f"plant step, augmented (fast)   : {figures['plant_augmented_us']:8.1f} us")
+    variants = (("exact", "exact added mass", " (goal < 150 us)"), ("augmented", "augmented (fast)", ""))
+    for added_mass, label, goal in variants:
+        print(f"plant step, {label:<19}: {figures[f'plant_{added_mass}_us']:8.1f} us median wall{goal}; "
+              f"best CPU per step over blocks of 10: {figures[f'plant_{added_mass}_best_cpu_us']:.1f} us")
     for method in ARM6_LAWS:
         print(f"controller step, {method:<14}: {figures[f'controller_{method}_us']:8.1f} us (goal < 100 us)")
     print(f"reference step, helix IK       : {figures['reference_ik_us']:8.1f} us")
