@@ -305,6 +305,7 @@ class Arm6Dynamics:
         desc = description
         self.description = desc
         self.added_mass = added_mass
+        self._exact = added_mass == "exact"
         self.drag_on = drag
         heavy_gravity = desc.gravity * (desc.arm_density - desc.water_density) / (
             desc.arm_density + desc.added_mass_coefficient * desc.water_density)
@@ -376,7 +377,7 @@ class Arm6Dynamics:
         self._lift.dot(self._twists, out=self._lifted)
         np.hypot(self._normal_first, self._normal_second, out=self._speed_slot)
         np.multiply(self._factors, self._partners, out=self._products)
-        if self.added_mass == "exact":
+        if self._exact:
             self._bias_slot[:] = self._bias_accelerations
         self._wrench_map.dot(self._stacked, out=self._link_wrenches)
 
@@ -404,7 +405,7 @@ class Arm6Dynamics:
         mass (module docstring, :func:`_axial_remainder`).  ``augmented``: ABA with the drag as fext.
         """
         model, data = self.model, self.data
-        if self.added_mass == "augmented":
+        if not self._exact:
             pin.forwardKinematics(model, data, q, v)
             self._write_link_wrenches()
             return pin.aba(model, data, q, v, tau, self._fext)

@@ -38,6 +38,7 @@ STATE_NAMES: tuple[str, ...] = (*(f"q{i}" for i in range(1, 7)), *(f"qdot{i}" fo
 POSITION = slice(0, 6)
 VELOCITY = slice(6, 12)
 _MAX_STEP_NS = 1_000_000          # RK4 step <= 1 ms (SPEC 8.4)
+_PI, _TWO_PI = math.pi, 2.0 * math.pi
 
 ARM6_PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     vehicle_file_parameter("marine_vehicles/arm6/arm6.yaml"),
@@ -254,7 +255,7 @@ class Arm6Plant(SimClock):
             self.saturated_steps += 1
         x = rk4_integrate(derivative, self.time, self.state, applied, self.params, step=self._substep,
                           steps=self.config.substeps)
-        q = [(qi + math.pi) % (2.0 * math.pi) - math.pi for qi in x[POSITION]]
+        q = [(qi + _PI) % _TWO_PI - _PI for qi in x[POSITION]]
         self.state = (*q, *x[VELOCITY])
         self.applied_torque = np.array(applied)
         self.advance()
