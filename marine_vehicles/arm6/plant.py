@@ -136,11 +136,9 @@ def joint_torque(t: float, qdot: Sequence[float], u: Sequence[float], params: Ar
     p = params
     vs, vt, exp, tanh, sin = p.stribeck_velocity, p.tanh_velocity, math.exp, math.tanh, math.sin
     harmonic = p.harmonic_ratio * sin(p.harmonic_frequency * t)
-    tau = []
-    for c, w, (fc, fsc, fv, a, phase) in zip(u, qdot, p.joint_terms):
-        r = w / vs
-        tau.append(c - ((fc + fsc * exp(-r * r)) * tanh(w / vt) + fv * w) + a * (sin(t + phase) + harmonic))
-    return np.array(tau)
+    terms = zip(u, qdot, p.joint_terms)
+    return np.array([c - ((fc + fsc * exp(-(w / vs) * (w / vs))) * tanh(w / vt) + fv * w)
+                     + a * (sin(t + phase) + harmonic) for c, w, (fc, fsc, fv, a, phase) in terms])
 
 
 def derivative(t: float, x: Sequence[float], u: Sequence[float], params: Arm6PlantParams) -> tuple[float, ...]:
