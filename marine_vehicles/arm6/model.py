@@ -48,6 +48,11 @@ TOOL_FRAME = "tool"
 ADDED_MASS_MODES = ("exact", "augmented")
 _LOCAL = pin.ReferenceFrame.LOCAL
 _BODIES = range(1, 7)
+# the per-call functions, bound once (module attribute lookups are a measurable part of a call)
+_multiply, _subtract, _hypot = np.multiply, np.subtract, np.hypot
+_forward_kinematics, _joint_jacobians, _rnea, _crba, _aba = (pin.forwardKinematics, pin.computeJointJacobians,
+                                                             pin.rnea, pin.crba, pin.aba)
+_decompose, _solve = pin.cholesky.decompose, pin.cholesky.solve
 
 
 def dh_placement(a: float, alpha: float, d: float) -> pin.SE3:
@@ -317,39 +322,38 @@ class Arm6Dynamics:
         self.data = data = self.model.createData()
         self.drag = drag_model = MorisonDrag(desc, scale=1.0 if drag else 0.0)
         self.tool_frame = self.model.getFrameId(TOOL_FRAME)
-        self._zero = np.zeros(6)
+        zero = np.zeros(6)
         # zero-copy views (data and fext live as long as self)
-        self._fext = pin.StdVec_Force()
+        fext = pin.StdVec_Force()
         for _ in range(7):
-            self._fext.append(pin.Force.Zero())
-        self._link_wrenches = packed_elements([[self._fext[i].vector] for i in _BODIES])
-        self._twists = packed_elements([[data.v[i].vector] for i in _BODIES])
-        self._bias_accelerations = packed_elements([[data.a[i].vector] for i in _BODIES])
-        self._placements = packed_elements([[data.oMi[i].rotation, data.oMi[i].translation] for i in _BODIES])
-        self._world_jacobian = data.J
-        # the fused link wrenches (:func:`_wrench_maps`): buffers and their views
+            fext.append(pin.Force.Zero())
+        link_wrenches = packed_elements([[fext[i].vector] for i in _BODIES])
+        twists = packed_elements([[data.v[i].vector] for i in _BODIES])
+        bias_accelerations = packed_elements([[data.a[i].vector] for i in _BODIES])
+        placements = packed_elements([[data.oMi[i].rotation, data.oMi[i].translation] for i in _BODIES])
+        # The per-call code reads its arrays and bound methods from one tuple each (one attribute
+        # load instead of about thirty: a fifth of an evaluation on this VM) and passes every
+        # output positionally into a buffer made here.
+        # The fused link wrenches (:func:`_wrench_maps`):
         n = drag_model.count
-        width = n + (18 if added_mass == "exact" else 0)
-        self._lift, self._wrench_map = _wrench_maps(desc, drag_model, exact=added_mass == "exact")
-        self._lifted = lifted = np.zeros(self._lift.shape[0])
-        self._stacked = stacked = np.zeros(self._wrench_map.shape[1])
-        self._factors, self._partners = lifted[:2 * width].reshape(2, width), lifted[2 * width:]
-        self._normal_first, self._normal_second = lifted[:n], lifted[width:width + n]
-        self._speed_slot = lifted[2 * width:2 * width + n]
-        self._products = stacked[:2 * width].reshape(2, width)
-        self._bias_slot = stacked[2 * width:]
-        # axial rows R_i J_i from the world Jacobian: (d_i . v_j + (p_i x d_i) . w_j), j <= i
-        self._line_map = _axial_line_map(desc)
-        self._lines = lines = np.zeros(108)
-        self._line_rows = lines[:36].reshape(6, 6)
-        self._line_moments = self._line_rows[:, 3:]
-        self._line_factors, self._line_partners = lines[36:72].reshape(2, 6, 3), lines[72:].reshape(2, 6, 3)
-        self._line_products = np.zeros((2, 6, 3))
-        self._lower = np.tril(np.ones((6, 6)))
-        self._axial = np.zeros((6, 6))
-        self._axial_transposed = self._axial.T
-        self._axial_mass = np.zeros((6, 6))
-        self._mass = data.M
+        width = n + (18 if self._exact else 0)
+        lift, wrench_map = _wrench_maps(desc, drag_model, exact=self._exact)
+        lifted, stacked = np.zeros(lift.shape[0]), np.zeros(wrench_map.shape[1])
+        self._wrench_pipeline = (
+            lift.dot, twists, lifted, lifted[:n], lifted[width:width + n], lifted[2 * width:2 * width + n],
+            lifted[:2 * width].reshape(2, width), lifted[2 * width:], stacked[:2 * width].reshape(2, width),
+            stacked[2 * width:], bias_accelerations, wrench_map.dot, stacked, link_wrenches)
+        # Axial rows R_i J_i from the world Jacobian, (d_i . v_j + (p_i x d_i) . w_j) for j <= i
+        # (:func:`_axial_line_map`):
+        lines = np.zeros(108)
+        rows = lines[:36].reshape(6, 6)
+        line_products = np.zeros((2, 6, 3))
+        axial = np.zeros((6, 6))
+        self._axial_pipeline = (
+            _axial_line_map(desc).dot, placements, lines, lines[36:72].reshape(2, 6, 3), lines[72:].reshape(2, 6, 3),
+            line_products, line_products[0], line_products[1], rows[:, 3:], rows.dot, data.J, axial,
+            np.tril(np.ones((6, 6))))
+        self._dynamics_pipeline = (self.model, data, zero, fext, axial.T.dot, np.zeros((6, 6)), data.M)
 
     # --- pieces ---------------------------------------------------------------------------
     def jacobians(self, q: np.ndarray) -> np.ndarray:
@@ -358,37 +362,17 @@ class Arm6Dynamics:
         pin.computeJointJacobians(model, data, q)
         return np.concatenate([pin.getJointJacobian(model, data, i, _LOCAL) for i in _BODIES])
 
-    def _axial_jacobian(self) -> np.ndarray:
-        """(6, 6) rows R_i J_i (sqrt(m_a) times the axial velocity of each cylinder centre per unit
-        joint rate) from ``data.J`` and ``data.oMi`` (call after the kinematics and
-        ``computeJointJacobians``); the returned buffer is overwritten by the next call."""
-        self._line_map.dot(self._placements, out=self._lines)
-        products = self._line_products
-        np.multiply(self._line_factors, self._line_partners, out=products)
-        np.subtract(products[0], products[1], out=self._line_moments)
-        axial = self._axial
-        self._line_rows.dot(self._world_jacobian, out=axial)
-        axial *= self._lower
-        return axial
-
-    def _write_link_wrenches(self) -> None:
-        """Drag of all Gauss points (+ in ``exact`` mode the axial Kirchhoff wrenches) of the twists
-        and bias accelerations in ``data.v`` / ``data.a``, written into the ``fext`` storage."""
-        self._lift.dot(self._twists, out=self._lifted)
-        np.hypot(self._normal_first, self._normal_second, out=self._speed_slot)
-        np.multiply(self._factors, self._partners, out=self._products)
-        if self._exact:
-            self._bias_slot[:] = self._bias_accelerations
-        self._wrench_map.dot(self._stacked, out=self._link_wrenches)
-
     def mass_matrix(self, q: np.ndarray) -> np.ndarray:
-        """Joint-space inertia incl. armature (and the exact added mass in ``exact`` mode), symmetric."""
+        """Joint-space inertia incl. armature (and the exact added mass in ``exact`` mode), symmetric.
+
+        ``exact``: the M that :meth:`acceleration` builds and factorises (one home of the axial
+        rows), taken from an evaluation at rest."""
         model, data = self.model, self.data
-        m = np.array(pin.crba(model, data, q))
-        if self.added_mass == "exact":
-            pin.computeJointJacobians(model, data, q)
-            axial = self._axial_jacobian()
-            m -= axial.T.dot(axial)
+        if self._exact:
+            self.acceleration(q, np.zeros(6), np.zeros(6))
+            m = np.array(data.M)
+        else:
+            m = np.array(pin.crba(model, data, q))
         return 0.5 * (m + m.T)
 
     def energy(self, q: np.ndarray, v: np.ndarray) -> float:
@@ -404,18 +388,35 @@ class Arm6Dynamics:
         + (R V) K V + R^T R a_bias per link, primes on the model with the rigid part of the added
         mass (module docstring, :func:`_axial_remainder`).  ``augmented``: ABA with the drag as fext.
         """
-        model, data = self.model, self.data
-        if not self._exact:
-            pin.forwardKinematics(model, data, q, v)
-            self._write_link_wrenches()
-            return pin.aba(model, data, q, v, tau, self._fext)
-        pin.forwardKinematics(model, data, q, v, self._zero)
-        pin.computeJointJacobians(model, data)
-        self._write_link_wrenches()
-        axial = self._axial_jacobian()
-        rhs = tau - pin.rnea(model, data, q, v, self._zero, self._fext)
-        pin.crba(model, data, q)
-        self._axial_transposed.dot(axial, out=self._axial_mass)
-        self._mass -= self._axial_mass             # data.M, in place
-        pin.cholesky.decompose(model, data)
-        return pin.cholesky.solve(model, data, rhs)
+        model, data, zero, fext, axial_transposed, axial_mass, mass = self._dynamics_pipeline
+        exact = self._exact
+        if exact:
+            _forward_kinematics(model, data, q, v, zero)
+            _joint_jacobians(model, data)
+        else:
+            _forward_kinematics(model, data, q, v)
+        # link wrenches of the twists (and bias accelerations) just computed, into the fext storage
+        (lift, twists, lifted, first, second, speed, factors, partners, products, bias_slot, bias, to_wrenches,
+         stacked, wrenches) = self._wrench_pipeline
+        lift(twists, lifted)
+        _hypot(first, second, speed)
+        _multiply(factors, partners, products)
+        if not exact:
+            to_wrenches(stacked, wrenches)
+            return _aba(model, data, q, v, tau, fext)
+        bias_slot[:] = bias
+        to_wrenches(stacked, wrenches)
+        # axial rows R_i J_i = sqrt(m_a) (d_i . v_j + (p_i x d_i) . w_j), j <= i, from data.oMi and data.J
+        (line_map, placements, lines, line_factors, line_partners, line_products, first_products, second_products,
+         moments, rows, jacobian, axial, lower) = self._axial_pipeline
+        line_map(placements, lines)
+        _multiply(line_factors, line_partners, line_products)
+        _subtract(first_products, second_products, moments)
+        rows(jacobian, axial)
+        axial *= lower
+        rhs = tau - _rnea(model, data, q, v, zero, fext)
+        _crba(model, data, q)
+        axial_transposed(axial, axial_mass)
+        mass -= axial_mass                   # data.M, in place
+        _decompose(model, data)
+        return _solve(model, data, rhs)
