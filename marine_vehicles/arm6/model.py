@@ -332,7 +332,7 @@ class Arm6Dynamics:
         bias_accelerations = packed_elements([[data.a[i].vector] for i in _BODIES])
         placements = packed_elements([[data.oMi[i].rotation, data.oMi[i].translation] for i in _BODIES])
         # The per-call code reads its arrays and bound methods from one tuple each (one attribute
-        # load instead of about thirty: a fifth of an evaluation on this VM) and passes every
+        # load instead of about thirty: a tenth of an evaluation on this VM) and passes every
         # output positionally into a buffer made here.
         # The fused link wrenches (:func:`_wrench_maps`):
         n = drag_model.count
