@@ -184,8 +184,8 @@ class RecorderNode(MarineNode):
         missing = self.missing_peers()
         for sub, name in self._subscriptions_by_topic.values():
             known = self.count_publishers(name) - self.incompatible_publishers.get(sub.topic_name, 0)
-            if sub.get_publisher_count() < known:
-                missing.append(f"{name} ({sub.get_publisher_count()} of {known} publishers)")
+            if (matched := self.matched_publisher_count(sub)) < known:
+                missing.append(f"{name} ({matched} of {known} publishers)")
         return (not missing, "waiting for " + ", ".join(missing) if missing else "ready: every publisher matched")
 
     def update_health(self) -> None:

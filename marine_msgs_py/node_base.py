@@ -58,6 +58,7 @@ from marine_msgs_py.cdr import UnsupportedEncapsulation, decoder_for
 from marine_msgs_py.conversions import time_from_ns
 from marine_msgs_py.diagnostics import HealthCounters
 from marine_msgs_py.errors import MarineError, MessageRejected, ParameterError
+from marine_msgs_py.intra_process import IntraProcessBus, active_bus
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, unknown_parameters
 from marine_msgs_py.qos import diagnostics_qos
 from marine_msgs_py.topics import DIAGNOSTICS
@@ -109,6 +110,7 @@ class MarineNode(Node):
     """
 
     def __init__(self, node_name: str, specs: Sequence[ParameterSpec], **kwargs: Any) -> None:
+        self.bus: IntraProcessBus | None = active_bus()   # before Node's own endpoints (TimeSource's /clock)
         super().__init__(node_name, **kwargs)
         self.health = HealthCounters()
         self.callback_exceptions = 0
@@ -162,7 +164,39 @@ class MarineNode(Node):
         of incompatible QoS reported on ``diagnostics`` (:meth:`on_incompatible_qos`)."""
         kwargs.setdefault("event_callbacks", SubscriptionEventCallbacks(
             incompatible_qos=self.guard(functools.partial(self.on_incompatible_qos, topic), "qos event")))
-        return super().create_subscription(msg_type, topic, self.guard(callback, topic), qos_profile, **kwargs)
+        guarded = self.guard(callback, topic)
+        subscription = super().create_subscription(msg_type, topic, guarded, qos_profile, **kwargs)
+        if self.bus is not None:
+            self.bus.add_subscription(subscription, guarded, raw=bool(kwargs.get("raw", False)))
+        return subscription
+
+    def create_publisher(self, msg_type: Any, topic: str, qos_profile: Any, **kwargs: Any) -> Any:
+        """``Node.create_publisher``; composed, its messages also go to the subscriptions of the
+        process directly (:mod:`~marine_msgs_py.intra_process`)."""
+        publisher = super().create_publisher(msg_type, topic, qos_profile, **kwargs)
+        if self.bus is not None:
+            self.bus.add_publisher(publisher)
+        return publisher
+
+    def destroy_subscription(self, subscription: Any) -> bool:
+        if self.bus is not None:
+            self.bus.remove(subscription)
+        return super().destroy_subscription(subscription)
+
+    def destroy_publisher(self, publisher: Any) -> bool:
+        if self.bus is not None:
+            self.bus.remove(publisher)
+        return super().destroy_publisher(publisher)
+
+    def matched_publisher_count(self, subscription: Any) -> int:
+        """Publishers matched with ``subscription``: by DDS, plus those of the process (composed)."""
+        local = 0 if self.bus is None else self.bus.matched_publishers(subscription)
+        return int(subscription.get_publisher_count()) + local
+
+    def matched_subscription_count(self, publisher: Any) -> int:
+        """Subscriptions matched with ``publisher``: by DDS, plus those of the process (composed)."""
+        local = 0 if self.bus is None else self.bus.matched_subscriptions(publisher)
+        return int(publisher.get_subscription_count()) + local
 
     def on_incompatible_qos(self, topic: str, event: Any) -> None:
         """A publisher on ``topic`` offers a QoS this subscription cannot match: flag, log, report now."""
@@ -200,7 +234,10 @@ class MarineNode(Node):
         return super().create_timer(timer_period_sec, self.guard(callback, "timer"), *args, **kwargs)
 
     def guard(self, callback: Callable[..., Any], source: str) -> Callable[..., Any]:
-        """``callback`` that logs and counts any exception instead of ending the node (same signature)."""
+        """``callback`` that logs and counts any exception instead of ending the node (same signature);
+        composed, it then delivers in-process what it published (:meth:`IntraProcessBus.drain`)."""
+        bus = self.bus
+
         @functools.wraps(callback)
         def guarded(*args: Any) -> Any:
             try:
@@ -211,6 +248,9 @@ class MarineNode(Node):
                 self.get_logger().error(f"callback of {source} raised {type(exc).__name__}: {exc} (ignored)",
                                         throttle_duration_sec=1.0)
                 return None
+            finally:
+                if bus is not None:     # composed: what the callback published reaches the process now
+                    bus.drain()
         return guarded
 
     def more_parameters(self, declared: dict[str, Any]) -> Sequence[ParameterSpec]:
@@ -302,11 +342,11 @@ class MarineNode(Node):
         has a DDS-matched publisher and every output is matched by every subscription the ROS graph
         knows of."""
         missing = self.missing_peers()
-        missing += [sub.topic_name for sub in self._required_inputs if sub.get_publisher_count() < 1]
+        missing += [sub.topic_name for sub in self._required_inputs if self.matched_publisher_count(sub) < 1]
         for pub in self.publishers:
             if pub is self._diagnostics_pub or pub.topic_name.endswith("/rosout"):
                 continue
-            if pub.get_subscription_count() < self.count_subscribers(pub.topic_name):
+            if self.matched_subscription_count(pub) < self.count_subscribers(pub.topic_name):
                 missing.append(f"{pub.topic_name} (subscribers)")
         if missing:
             return False, "waiting for " + ", ".join(missing)

@@ -5,13 +5,17 @@ Each node is still its own rclpy node, with its own name, parameters (its sectio
 shared.  The nodes come from the same console-script ``main`` functions the multi-process launcher
 starts: inside :func:`~marine_msgs_py.node_base.composing` a ``main`` starts nothing and hands back
 its node factory (the recorder's factory for a shared executor: messages through callbacks
-instead of its own polling loop).  Messages between the nodes still go through DDS (Fast DDS
-delivers them inside the process, without a socket or a transport thread), so every node computes
-exactly what it computes in its own process: the lock-step protocol fixes what each node sees,
-and the recorded payloads are byte-identical to a multi-process run (tests/test_composed_run.py).
+instead of its own polling loop).  A message one node publishes reaches the subscriptions of
+the others directly (:mod:`marine_msgs_py.intra_process`: no DDS, no executor wake-up per
+delivery, in publish order), and through DDS every subscriber outside the process; the
+process's DDS participant ignores its own endpoints, so nothing arrives twice.  Every node
+computes exactly what it computes in its own process: the lock-step protocol fixes what each
+node sees, and the recorded payloads are byte-identical to a multi-process run
+(tests/test_composed_run.py).  With another RMW than Fast DDS, or a Fast DDS profile file of the
+user's (``FASTRTPS_DEFAULT_PROFILES_FILE``), the nodes talk through DDS as before (logged).
 
-What it saves is the per-process cost of a delivery: a DDS reception thread waking an executor
-in another process, on another vCPU.  Lock-step only (real-time nodes would share one thread's
+What it saves: the per-process cost of a delivery (a DDS reception thread waking an executor in
+another process, on another vCPU) and, in-process, DDS itself.  Lock-step only (real-time nodes would share one thread's
 timing).  Exit code: the plant's (0, 3 on a lock-step timeout), 2 for an invalid parameter.
 
     python -m marine_tools.composed plant_sim_node/xauv_plant guidance_node/xauv_guidance ... \\
@@ -20,6 +24,7 @@ timing).  Exit code: the plant's (0, 3 on a lock-step timeout), 2 for an invalid
 
 from __future__ import annotations
 
+import contextlib
 import signal
 import sys
 import time
@@ -31,6 +36,7 @@ import rclpy.logging
 from rclpy.experimental import EventsExecutor
 
 from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.intra_process import IntraProcessBus, ignore_local_endpoints, using_bus
 from marine_msgs_py.node_base import MarineNode, NodeEntry, composing, exit_code_of, log_cpu_time, spin_until_done
 
 __all__ = ["PLANT_PACKAGE", "main", "node_entry", "run_composed"]
@@ -74,15 +80,23 @@ def run_composed(executables: Sequence[str], ros_args: Sequence[str]) -> int:
         msg = f"composed run: needs exactly one {PLANT_PACKAGE} executable, has {list(executables)}"
         raise ParameterError(msg)
     entries = [node_entry(exe) for exe in executables]
+    why_not = ignore_local_endpoints()     # before the participant exists
     rclpy.init(args=["composed", *ros_args])
+    logger = rclpy.logging.get_logger("composed")
+    bus = IntraProcessBus() if not why_not else None
+    if why_not:
+        logger.warning(f"no in-process delivery, the nodes talk through DDS: {why_not}")
     nodes: list[MarineNode] = []
 
     def body() -> int:
-        nodes.extend(entry.composed_factory() for entry in entries)
+        with using_bus(bus) if bus is not None else contextlib.nullcontext():
+            nodes.extend(entry.composed_factory() for entry in entries)
         executor = EventsExecutor()
         for node in nodes:
             executor.add_node(node)
         plant = nodes[plants[0]]
+        if bus is not None:
+            bus.wake_on(plant)
         spin_until_done(executor, plant.done)
         code = int(plant.done.result()) if plant.done.done() else 0
         deadline = time.monotonic() + DRAIN_S
@@ -92,7 +106,9 @@ def run_composed(executables: Sequence[str], ros_args: Sequence[str]) -> int:
     try:
         code = exit_code_of(body)
     finally:
-        log_cpu_time(rclpy.logging.get_logger("composed"))
+        if bus is not None:
+            logger.info(f"in-process deliveries: {bus.delivered}")
+        log_cpu_time(logger)
         for node in nodes:      # in the launcher's order: the recorder first, it closes its bag
             node.destroy_node()
         rclpy.try_shutdown()

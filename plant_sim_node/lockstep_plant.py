@@ -249,8 +249,8 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
         for pub in self._outputs:
             primary = pub.topic_name.endswith("/" + self.PRIMARY_OUTPUT)
             needed = self._min_subscribers if primary else self._min_per_output
-            if pub.get_subscription_count() < needed:
-                return False, f"{pub.topic_name}: {pub.get_subscription_count()} of {needed} subscribers matched"
+            if (matched := self.matched_subscription_count(pub)) < needed:
+                return False, f"{pub.topic_name}: {matched} of {needed} subscribers matched"
         return True, ""
 
     def _start_when_subscribed(self) -> None:
