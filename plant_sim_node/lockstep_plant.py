@@ -245,7 +245,8 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
             if again:
                 return False, f"nodes {again} to confirm their readiness now that every named node is up"
             return self.readiness()
-        # matched counts come from DDS itself (not the ROS graph), so step 0 reaches every reader
+        # matched counts from DDS itself (not the ROS graph; composed, plus the in-process ones), so step 0
+        # reaches every reader
         for pub in self._outputs:
             primary = pub.topic_name.endswith("/" + self.PRIMARY_OUTPUT)
             needed = self._min_subscribers if primary else self._min_per_output

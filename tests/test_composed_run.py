@@ -1,18 +1,28 @@
-"""The composed mode (every node of a scenario in one process on one executor) against the default
-multi-process run: the same bag.
+"""The composed mode (every node of a scenario in one process on one executor, messages between
+them delivered in-process) against the default multi-process run: the same bag; and every
+message still reaches a subscriber outside the process.
 
 Seed 002 Case 2, 2 s (100 control steps), recorded once as six processes and once composed: every
 topic except ``diagnostics`` (its statuses carry readiness texts and wall-time counters) holds
 byte-identical payloads in both bags, at least one message per control step.  Each topic's
 payloads are compared as sorted lists (the stamp is inside every payload; how the two recorders
-interleave topics at one log time is not part of the run).  Also: the composed run's nodes keep
-their own names and parameters, and the launcher refuses a composed real-time run.
+interleave topics at one log time is not part of the run).  During the composed run a second
+recorder runs in its own process (``outside_recorder``): its bag holds the same payloads as the
+in-process recorder's, so DDS still carries every message out of the process while the nodes of
+the process get theirs in-process (the log counts the in-process deliveries, and no node rejected
+a message: nothing arrived twice).  Also: the composed run's nodes keep their own names and
+parameters, and the launcher refuses a composed real-time run.
 """
 
 from __future__ import annotations
 
 import functools
 import os
+import re
+import signal
+import subprocess
+import sys
+import time
 
 import pytest
 
@@ -21,7 +31,7 @@ rclpy = pytest.importorskip("rclpy")
 from marine_bags.reader import BagReader  # noqa: E402
 from marine_msgs_py.errors import ParameterError  # noqa: E402
 from marine_tools.composed import node_entry  # noqa: E402
-from marine_tools.launcher import run_scenario  # noqa: E402
+from marine_tools.launcher import ros_environment, run_scenario  # noqa: E402
 
 pytestmark = pytest.mark.ros
 
@@ -30,18 +40,43 @@ STEPS = 100
 NODES = ("/plant", "/guidance", "/observer", "/controller", "/allocator", "/recorder")
 
 
-def _record(base, name: str, *, composed: bool):
-    result = run_scenario("xauv_case2", bag_dir=base / name, overrides={"plant": {"duration": DURATION}},
-                          domain_id=150 + (os.getpid() + len(name)) % 80, log_dir=base / f"{name}-logs",
-                          progress=False, composed=composed)
-    assert result.returncode == 0, result.explain()
-    assert result.bag_dir is not None
-    reader = BagReader(result.bag_dir)
+def _payloads(bag_dir) -> dict[str, list[bytes]]:
+    reader = BagReader(bag_dir)
     payloads: dict[str, list[bytes]] = {}
     for message in reader.messages():
         payloads.setdefault(message.topic, []).append(bytes(message.data))
     reader.close()
-    return result, payloads
+    return payloads
+
+
+def _start_outside_recorder(base, domain_id: int) -> tuple[subprocess.Popen[bytes], object]:
+    """A recorder in its own process, subscribed before the run starts (its log says when)."""
+    log = base / "outside.log"
+    command = [sys.executable, "-m", "marine_bags.recorder_node", "--ros-args", "-r", "__node:=outside_recorder",
+               "-p", f"output_dir:={base / 'outside'}", "-p", "durability:=transient_local"]
+    with log.open("wb") as out:
+        proc = subprocess.Popen(command, env=ros_environment(domain_id), stdout=out, stderr=subprocess.STDOUT)
+    deadline = time.monotonic() + 60.0
+    while b"recording" not in log.read_bytes():
+        assert proc.poll() is None and time.monotonic() < deadline, log.read_text()
+        time.sleep(0.1)
+    return proc, log
+
+
+def _record(base, name: str, *, composed: bool):
+    domain_id = 150 + (os.getpid() + len(name)) % 80
+    outside = _start_outside_recorder(base, domain_id) if composed else None
+    result = run_scenario("xauv_case2", bag_dir=base / name, overrides={"plant": {"duration": DURATION}},
+                          domain_id=domain_id, log_dir=base / f"{name}-logs", progress=False, composed=composed)
+    outside_payloads = None
+    if outside is not None:
+        proc, log = outside
+        proc.send_signal(signal.SIGINT)
+        assert proc.wait(timeout=30) == 0, log.read_text()
+        outside_payloads = _payloads(base / "outside")
+    assert result.returncode == 0, result.explain()
+    assert result.bag_dir is not None
+    return result, _payloads(result.bag_dir), outside_payloads
 
 
 @pytest.fixture(scope="module")
@@ -51,7 +86,7 @@ def runs(tmp_path_factory):
 
 
 def test_composed_bag_has_the_multi_process_payloads(runs):
-    (_, multi), (_, composed) = runs
+    (_, multi, _), (_, composed, _) = runs
     loop_topics = sorted(t for t in multi if not t.endswith("/diagnostics"))
     assert sorted(t for t in composed if not t.endswith("/diagnostics")) == loop_topics
     assert {"/odom", "/actuators/command", "/wrench/command", "/disturbance/estimate", "/clock"} <= set(loop_topics)
@@ -61,12 +96,25 @@ def test_composed_bag_has_the_multi_process_payloads(runs):
 
 
 def test_composed_run_is_one_process_of_separately_named_nodes(runs):
-    _, (result, composed) = runs
+    _, (result, composed, _) = runs
     assert list(result.exit_codes) == ["plant_sim_node/xauv_plant"]       # one process
     assert [log.name for log in result.log_dir.glob("*.log")] == ["composed.log"]
     statuses = composed["/diagnostics"]
     for node in NODES:       # every node reports its own health under its own name
         assert any(node.encode() in payload for payload in statuses), node
+
+
+def test_a_subscriber_outside_the_composed_process_gets_every_message(runs):
+    _, (result, inside, outside) = runs
+    loop_topics = sorted(t for t in inside if not t.endswith("/diagnostics"))
+    assert sorted(t for t in outside if not t.endswith("/diagnostics")) == loop_topics
+    for topic in loop_topics:
+        assert len(outside[topic]) >= STEPS, topic
+        assert sorted(outside[topic]) == sorted(inside[topic]), topic
+    log = (result.log_dir / "composed.log").read_text()
+    deliveries = re.findall(r"in-process deliveries: (\d+)", log)
+    assert deliveries and int(deliveries[0]) >= 10 * STEPS, log[-2000:]    # the loop ran in-process
+    assert "rejected" not in log and "no in-process delivery" not in log, log[-2000:]
 
 
 def test_composed_entry_of_the_recorder_is_its_shared_executor_variant():
