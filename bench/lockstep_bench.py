@@ -23,19 +23,22 @@ while six processes get six; the CPU per step is the figure that does not depend
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import re
+import signal
 import statistics
+import subprocess
 import sys
 import tempfile
 import threading
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
-from marine_tools.launcher import run_scenario
+from marine_tools.launcher import executable_command, ros_environment, run_scenario
 
 PLANT_COUNT = re.compile(r"\[([0-9.]+)\] \[[^]]*\]: lock-step: (\d+) steps in ([0-9.]+) s wall from step 0: "
                          r"([0-9.]+) ms per step")
@@ -116,19 +119,45 @@ def _process_name(cmdline: bytes) -> str:
     return Path(argv[0]).name if argv else "?"
 
 
+@contextlib.contextmanager
+def recorder_process(bag: Path, logs: Path, domain_id: int) -> Iterator[None]:
+    """The recorder in its own process (the launcher's command, DDS between it and the run),
+    subscribed before the run starts (the run's readiness then waits for it to be matched)."""
+    logs.mkdir(parents=True, exist_ok=True)
+    log = logs / "recorder.log"
+    command = [*executable_command("marine_bags", "recorder"), "--ros-args", "-p", f"output_dir:={bag}",
+               "-p", "durability:=transient_local"]
+    with log.open("wb") as out:
+        proc = subprocess.Popen(command, env=ros_environment(domain_id), stdout=out, stderr=subprocess.STDOUT)
+    try:
+        deadline = time.monotonic() + 60.0
+        while b"recording" not in log.read_bytes():
+            if proc.poll() is not None or time.monotonic() > deadline:
+                raise SystemExit(f"the recorder process did not start:\n{log.read_text()}")
+            time.sleep(0.1)
+        yield
+    finally:
+        proc.send_signal(signal.SIGINT)
+        proc.wait(timeout=30)
+
+
 def lockstep_run(scenario: str, duration: float, *, record: bool,
-                 composed: bool = False) -> dict[str, float]:
+                 composed: bool = False, recorder_apart: bool = False) -> dict[str, float]:
     """Figures of one lock-step run: ``wall_ms_per_step`` (plant's count), ``launcher_ms_per_step``
     (start-up included), ``cpu_us_per_step/<process>`` and ``cpu_us_per_step/total`` (start-up
-    included), ``load_before``, ``load_after``, ``steal_percent``, ``machine_busy_percent``."""
+    included), ``load_before``, ``load_after``, ``steal_percent``, ``machine_busy_percent``.
+    ``recorder_apart`` (with ``composed``): the recorder runs in its own process, on DDS."""
     extra: dict[str, Any] = {"composed": True} if composed else {}
     load_before = os.getloadavg()[0]
     jiffies_before = _cpu_jiffies()
+    domain_id = int(os.environ.get("ROS_DOMAIN_ID", 1 + os.getpid() % 100))
     with tempfile.TemporaryDirectory() as tmp, ChildCPU() as sampler:
-        result = run_scenario(scenario, bag_dir=Path(tmp) / "bag" if record else None,
-                              overrides={"plant": {"duration": duration}},
-                              domain_id=int(os.environ.get("ROS_DOMAIN_ID", 1 + os.getpid() % 100)),
-                              log_dir=Path(tmp) / "logs", progress=False, **extra)
+        apart = recorder_process(Path(tmp) / "bag", Path(tmp) / "logs", domain_id) if record and recorder_apart \
+            else contextlib.nullcontext()
+        with apart:
+            result = run_scenario(scenario, bag_dir=Path(tmp) / "bag" if record and not recorder_apart else None,
+                                  overrides={"plant": {"duration": duration}}, domain_id=domain_id,
+                                  log_dir=Path(tmp) / "logs", progress=False, **extra)
         if result.returncode != 0:
             raise SystemExit(f"lock-step run failed: {result.failures}")
         logs = {log.stem.split("__")[-1]: log.read_text() for log in (Path(tmp) / "logs").glob("*.log")}
@@ -173,6 +202,8 @@ def parser(description: str, default_duration: float) -> argparse.ArgumentParser
     p.add_argument("--duration", type=float, default=default_duration)
     p.add_argument("--no-recorder", action="store_true", help="lock-step without the recorder process")
     p.add_argument("--composed", action="store_true", help="every node in one process (this tree only)")
+    p.add_argument("--recorder-apart", action="store_true",
+                   help="with --composed: the recorder in its own process, on DDS (not in the composed one)")
     p.add_argument("--lockstep-only", action="store_true", help="skip the in-process figure")
     p.add_argument("--json", action="store_true", help="last stdout line: the figures as one JSON object")
     p.add_argument("--ab", metavar="REV", help="A/B: REV's tree (multi-process) against this tree "
@@ -182,8 +213,8 @@ def parser(description: str, default_duration: float) -> argparse.ArgumentParser
 
 
 def ab_main(script: Path, args: argparse.Namespace) -> None:
-    """Rounds of (REV multi-process, this tree multi-process, this tree composed), the order
-    rotating per round; medians, spreads and ratios."""
+    """Rounds of (REV multi-process, this tree multi-process, this tree composed [, composed with
+    the recorder apart]), the order rotating per round; medians, spreads and ratios."""
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     from ab import REPO, measure, revision_tree
 
@@ -193,10 +224,12 @@ def ab_main(script: Path, args: argparse.Namespace) -> None:
         "new multi-process": (REPO, common),
         "new composed": (REPO, [*common, "--composed"]),
     }
+    if args.recorder_apart and not args.no_recorder:
+        sides["new composed, recorder apart"] = (REPO, [*common, "--composed", "--recorder-apart"])
     names = list(sides)
     results: dict[str, list[dict[str, float]]] = {n: [] for n in names}
     for k in range(args.pairs):
-        for name in names[k % 3:] + names[:k % 3]:
+        for name in names[k % len(names):] + names[:k % len(names)]:
             tree, side_args = sides[name]
             figures = measure(script, side_args, tree)
             results[name].append(figures)
@@ -237,8 +270,9 @@ def run_main(script: Path, description: str, scenario: str, default_duration: fl
         figures["in_process_us_per_step"] = in_process(args.duration)
         print(f"{scenario} in-process ({args.duration:.0f} s): {figures['in_process_us_per_step']:.1f} us per step")
     figures.update(lockstep_run(scenario, args.duration, record=not args.no_recorder,
-                                composed=args.composed))
+                                composed=args.composed, recorder_apart=args.recorder_apart))
     layout = "one composed process" if args.composed else "one process per node"
+    layout += " (recorder apart)" if args.recorder_apart else ""
     print_run(f"{scenario} lock-step, {layout}{'' if args.no_recorder else ' + recorder'} "
               f"({args.duration:.0f} s)", figures)
     if args.json:
