@@ -14,10 +14,14 @@ machine's busy share over the run (/proc/stat), so a slow phase of this shared V
 multi-process and composed, interleaved in rounds whose order rotates, and prints each figure's
 median with the spread (min-max) and the ratios baseline/new.
 
+``--recorder-apart`` (with ``--composed``): the loop composed, the recorder in its own process on
+DDS (:func:`recorder_process`), to weigh where the recorder belongs.
+
 Reading the figures on a shared machine: the composed process does the whole loop on one thread,
 so its wall time per step is at least its CPU per step, and when other work keeps both cores busy
-the scheduler gives that one thread one share (measured: wall 4-5x its CPU at a load of 7-12),
-while six processes get six; the CPU per step is the figure that does not depend on the load.
+the scheduler gives that one always-runnable thread one share (measured: wall 2-3x its CPU at a
+load of 12-16), while six processes, each asleep most of the step, are served as they wake, on
+both cores; the CPU per step is the figure that depends least on the load.
 """
 
 from __future__ import annotations

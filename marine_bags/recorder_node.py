@@ -27,11 +27,12 @@ only set a flag; the loop then takes what DDS still delivers and closes the bag 
 index, metadata.yaml counts) outside the signal handler.
 
 Composed (``RecorderNode(polled=False)``, :mod:`marine_tools.composed`): the recorder shares one
-EventsExecutor with the scenario's other nodes, which hands each message to its subscription's
-callback as it is delivered (its raw callbacks get the bytes only, no message info): receive time
-and publish time are then the system clock when the callback runs (in one process that is the
-delivery, a few hundred microseconds after the publish at most); with ``use_sim_time`` the log
-time is the sim time of the reception as above.  A 0.05 s wall timer sends readiness and diagnostics.
+EventsExecutor with the scenario's other nodes; the messages of the process reach its callbacks
+in-process (:mod:`marine_msgs_py.intra_process`: the CDR bytes the publisher serialized once, no
+DDS), those of other processes through DDS (raw callbacks: the bytes only, no message info).
+Receive time and publish time are then the system clock when the callback runs (in-process: in
+the drain that follows the publishing callback); with ``use_sim_time`` the log time is the sim
+time of the reception as above.  A 0.05 s wall timer sends readiness and diagnostics.
 
 Parameters: ``output_dir`` (bag directory, must not exist; default ``bags/run_<UTC time>``),
 ``scenario_file`` (its content goes into the bag metadata), ``topics`` (default all of SPEC 3,

@@ -16,7 +16,10 @@ knows) as a second status ``<node>/start`` that the plant's start gate waits for
 than rclpy's message objects).  :func:`run_node` is the jazzy demo ``main()``: an EventsExecutor, clean shutdown on
 SIGINT/SIGTERM, exit code 2 for invalid parameters.  Inside :func:`composing` it starts nothing and
 hands back what it would run (:class:`NodeEntry`), so :mod:`marine_tools.composed` can run several
-nodes' ``main`` in one process on one executor.
+nodes' ``main`` in one process on one executor; nodes created while an
+:class:`~marine_msgs_py.intra_process.IntraProcessBus` is active (composed) join it: their
+publishers also deliver to the subscriptions of the process directly, each guarded callback
+delivers what it published when it returns, and readiness counts the in-process endpoints.
 
 The EventsExecutor of rclpy 7.1 (Jazzy) is spun with a finite timeout only: its
 ``spin_until_future_complete(future)`` without one loops in C++ without ever running a callback
