@@ -23,6 +23,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
 
@@ -49,7 +50,7 @@ def _payloads(bag_dir) -> dict[str, list[bytes]]:
     return payloads
 
 
-def _start_outside_recorder(base, domain_id: int) -> tuple[subprocess.Popen[bytes], object]:
+def _start_outside_recorder(base: Path, domain_id: int) -> tuple[subprocess.Popen[bytes], Path]:
     """A recorder in its own process, subscribed before the run starts (its log says when)."""
     log = base / "outside.log"
     command = [sys.executable, "-m", "marine_bags.recorder_node", "--ros-args", "-r", "__node:=outside_recorder",
