@@ -4,11 +4,9 @@ One run starts the scenario through :func:`marine_tools.launcher.run_scenario` (
 ``composed`` where the tree has it) and reads the figures from the node logs, using only what
 today's main and this tree both log: the plant's own count (``lock-step: N steps in X s wall from
 step 0: Y ms per step``, step 0 to the last step's outputs) and each process's ``CPU time`` at
-exit (start-up included: about 0.5-1 s per process, so runs of 60 s or more keep it small; a log's
-figure sums every process that logged into it: composed, the bag writer child of the recorder);
-and, without the start-up, the CPU of each process over the stepping window alone (step 0 to the
-last step, from the plant log line's time stamp), sampled from /proc every 50 ms for the node
-processes and their children (:class:`ChildCPU`).
+exit (start-up included: about 0.5-1 s per process, so runs of 60 s or more keep it small); and,
+without the start-up, the CPU of each process over the stepping window alone (step 0 to the last
+step, from the plant log line's time stamp), sampled from /proc every 50 ms (:class:`ChildCPU`).
 Beside them: the 1-minute load average before and after, and the host steal and the whole
 machine's busy share over the run (/proc/stat), so a slow phase of this shared VM is visible.
 
@@ -48,7 +46,7 @@ from marine_tools.launcher import executable_command, ros_environment, run_scena
 
 PLANT_COUNT = re.compile(r"\[([0-9.]+)\] \[[^]]*\]: lock-step: (\d+) steps in ([0-9.]+) s wall from step 0: "
                          r"([0-9.]+) ms per step")
-CPU_LINE = re.compile(r"\[([^]]*)\]: CPU time: ([0-9.]+) s user, ([0-9.]+) s system")
+CPU_LINE = re.compile(r"CPU time: ([0-9.]+) s user, ([0-9.]+) s system")
 
 
 def _cpu_jiffies() -> tuple[int, int, int]:
@@ -80,14 +78,15 @@ class ChildCPU:
         self._thread.join()
 
     def _run(self) -> None:
+        children = Path(f"/proc/{os.getpid()}/task/{os.getpid()}/children")
         while not self._stop.is_set():
             now = time.time()
-            for pid, parent in _descendants(os.getpid()):
+            for pid in map(int, children.read_text().split()):
                 try:
                     stat = Path(f"/proc/{pid}/stat").read_text()
-                    if pid not in self.names:     # once the child runs its node (after exec), or a child of one
+                    if pid not in self.names:     # once the child runs its node (after exec)
                         cmdline = Path(f"/proc/{pid}/cmdline").read_bytes()
-                        if b"--ros-args" not in cmdline and parent not in self.names:
+                        if b"--ros-args" not in cmdline:
                             continue
                         self.names[pid] = f"{_process_name(cmdline)}"
                 except OSError:
@@ -100,21 +99,6 @@ class ChildCPU:
         """CPU seconds of each child between wall epoch times ``start`` and ``end`` (interpolated)."""
         return {self.names[pid]: _at(series, end) - _at(series, start) for pid, series in self.samples.items()
                 if len(series) > 1}
-
-
-def _descendants(root: int) -> list[tuple[int, int]]:
-    """(pid, parent pid) of every process below ``root`` (children started by main threads)."""
-    found: list[tuple[int, int]] = []
-    frontier = [root]
-    while frontier:
-        parent = frontier.pop()
-        try:
-            children = [int(c) for c in Path(f"/proc/{parent}/task/{parent}/children").read_text().split()]
-        except OSError:
-            continue
-        found += [(child, parent) for child in children]
-        frontier += children
-    return found
 
 
 def _at(series: list[tuple[float, float]], t: float) -> float:
@@ -189,10 +173,7 @@ def lockstep_run(scenario: str, duration: float, *, record: bool,
     steps = int(steps_text)
     figures = {"wall_ms_per_step": float(per_step),
                "launcher_ms_per_step": 1e3 * result.wall_time / steps}
-    # per log, the last CPU line of every process that wrote one (composed: its bag writer child too)
-    cpu = {name: sum(float(user) + float(system) for user, system in
-                     {tag: (user, system) for tag, user, system in found}.values())
-           for name, text in logs.items() if (found := CPU_LINE.findall(text))}
+    cpu = {name: sum(map(float, found[-1])) for name, text in logs.items() if (found := CPU_LINE.findall(text))}
     for name, seconds in sorted(cpu.items()):
         figures[f"cpu_us_per_step/{name}"] = 1e6 * seconds / steps
     figures["cpu_us_per_step/total"] = 1e6 * sum(cpu.values()) / steps

@@ -32,10 +32,7 @@ in-process (:mod:`marine_msgs_py.intra_process`: the CDR bytes the publisher ser
 DDS), those of other processes through DDS (raw callbacks: the bytes only, no message info).
 Receive time and publish time are then the system clock when the callback runs (in-process: in
 the drain that follows the publishing callback); with ``use_sim_time`` the log time is the sim
-time of the reception as above.  The MCAP writing happens in a child process
-(:class:`~marine_bags.writer_process.BagWriterProcess`, the same bag), off the thread every node
-of the process shares.  A 0.05 s wall timer sends readiness, diagnostics and the pending messages
-to that writer.
+time of the reception as above.  A 0.05 s wall timer sends readiness and diagnostics.
 
 Parameters: ``output_dir`` (bag directory, must not exist; default ``bags/run_<UTC time>``),
 ``scenario_file`` (its content goes into the bag metadata), ``topics`` (default all of SPEC 3,
@@ -69,7 +66,6 @@ from marine_bags.writer import (
     default_qos,
     install_stop_handlers,
 )
-from marine_bags.writer_process import BagWriterProcess
 from marine_msgs_py.cdr import decode
 from marine_msgs_py.conversions import ns_from_time
 from marine_msgs_py.errors import ParameterError
@@ -149,9 +145,7 @@ class RecorderNode(MarineNode):
                               reliability=ReliabilityPolicy.RELIABLE, durability=durabilities[params["durability"]])
         volatile_qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=depth,
                                   reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
-        # composed: the MCAP writing in a child process, off the thread of the loop's nodes
-        writer_class = BagWriter if polled else BagWriterProcess
-        self.writer = writer_class(output, chunk_size=int(params["chunk_size"]), compression=params["compression"],
+        self.writer = BagWriter(output, chunk_size=int(params["chunk_size"]), compression=params["compression"],
                                 scenario_file=params["scenario_file"] or None,
                                 custom_data={"marine.recorder_node": self.get_fully_qualified_name()})
         self.writer.open()
@@ -233,8 +227,6 @@ class RecorderNode(MarineNode):
             self.report_readiness()
             if self._sim_time_ns is not None:
                 self.stop_readiness_reports()    # the run has started
-        if isinstance(self.writer, BagWriterProcess):
-            self.writer.send_pending()
         now = time.monotonic()
         if now >= self._next_diagnostics_wall:
             self._next_diagnostics_wall = now + self.diagnostics_period
