@@ -15,8 +15,9 @@ node sees, and the recorded payloads are byte-identical to a multi-process run
 user's (``FASTRTPS_DEFAULT_PROFILES_FILE``), the nodes talk through DDS as before (logged).
 
 What it saves: the per-process cost of a delivery (a DDS reception thread waking an executor in
-another process, on another vCPU) and, in-process, DDS itself.  Lock-step only (real-time nodes would share one thread's
-timing).  Exit code: the plant's (0, 3 on a lock-step timeout), 2 for an invalid parameter.
+another process, on another vCPU) and, in-process, DDS itself.  Lock-step only (real-time nodes
+would share one thread's timing).  Exit code: the plant's (0, 3 on a lock-step timeout), 2 for an
+invalid parameter.
 
     python -m marine_tools.composed plant_sim_node/xauv_plant guidance_node/xauv_guidance ... \\
         --ros-args --params-file scenario.yaml
