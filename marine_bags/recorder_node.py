@@ -45,7 +45,6 @@ topics beyond SPEC 3 or of another type, e.g. the arm's), ``chunk_size`` (bytes,
 from __future__ import annotations
 
 import functools
-import threading
 import time
 from collections.abc import Sequence
 from typing import Any
@@ -63,6 +62,7 @@ from marine_bags.writer import (
     MAX_CHUNK_SIZE,
     MIN_CHUNK_SIZE,
     BagWriter,
+    StopFlag,
     default_qos,
     install_stop_handlers,
 )
@@ -286,7 +286,7 @@ class RecorderNode(MarineNode):
         super().destroy_node()
 
 
-def record(executor: SingleThreadedExecutor, node: RecorderNode, stop: threading.Event) -> None:
+def record(executor: SingleThreadedExecutor, node: RecorderNode, stop: StopFlag) -> None:
     """Until ``stop``: take and write every ``poll_period``; let the executor serve services between."""
     next_service = time.monotonic()
     while not stop.is_set() and rclpy.ok():

@@ -21,6 +21,7 @@ import os
 import signal
 import subprocess
 import threading
+import time
 from collections.abc import Iterable, Mapping
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
@@ -37,7 +38,7 @@ from marine_bags.msgdefs import message_definition, type_hash
 __all__ = [
     "scenario_identity",
     "DEFAULT_CHUNK_SIZE", "MAX_CHUNK_SIZE", "MIN_CHUNK_SIZE", "BagWriter", "default_qos",
-    "install_stop_handlers", "metadata_info", "provenance", "write_metadata_yaml",
+    "StopFlag", "install_stop_handlers", "metadata_info", "provenance", "write_metadata_yaml",
 ]
 
 MIN_CHUNK_SIZE = 64 * 1024
@@ -377,18 +378,50 @@ class BagWriter:
         write_metadata_yaml(self.path, self._metadata_info(state=state))
 
 
-def install_stop_handlers(signals: Iterable[int] = (signal.SIGINT, signal.SIGTERM)) -> threading.Event:
-    """Replace the handlers of ``signals`` by one that only sets the returned event.
+class StopFlag:
+    """What the SIGINT/SIGTERM handler of :func:`install_stop_handlers` sets: a plain attribute.
 
-    The writing loop polls the event and closes the bag itself; nothing is written from inside
+    Not a ``threading.Event``: a signal handler runs in the main thread between two bytecodes, and
+    if it interrupts that thread inside ``Event.wait`` while it holds the Event's internal lock,
+    ``Event.set`` in the handler waits for that lock forever.  The recorder hung on SIGINT this way
+    now and then (killed after the launcher's 15 s, twice in a few hundred lock-step runs).
+    """
+
+    #: Longest sleep of :meth:`wait` between two looks at the flag (s).
+    SLICE_S = 0.01
+
+    def __init__(self) -> None:
+        self._set = False
+
+    def set(self) -> None:
+        self._set = True
+
+    def is_set(self) -> bool:
+        return self._set
+
+    def wait(self, timeout: float) -> bool:
+        """Sleep until the flag is set or ``timeout`` seconds passed; whether it is set."""
+        deadline = time.monotonic() + timeout
+        while not self._set:
+            left = deadline - time.monotonic()
+            if left <= 0.0:
+                break
+            time.sleep(min(left, self.SLICE_S))
+        return self._set
+
+
+def install_stop_handlers(signals: Iterable[int] = (signal.SIGINT, signal.SIGTERM)) -> StopFlag:
+    """Replace the handlers of ``signals`` by one that only sets the returned flag.
+
+    The writing loop polls the flag and closes the bag itself; nothing is written from inside
     the signal handler, so a signal arriving mid-write cannot leave a half-updated chunk.
     """
-    event = threading.Event()
+    flag = StopFlag()
 
     def _handler(signum: int, frame: FrameType | None) -> None:
-        event.set()
+        flag.set()
 
     for sig in signals:
         signal.signal(sig, _handler)
-    return event
+    return flag
 

@@ -7,6 +7,8 @@ import signal
 import subprocess
 import sys
 import textwrap
+import threading
+import time
 from pathlib import Path
 
 import pytest
@@ -17,7 +19,7 @@ from waiting import wait_until
 from marine_bags.errors import BagError
 from marine_bags.msgdefs import message_definition, type_hash
 from marine_bags.reader import BagReader, check_bag, stamp_ns
-from marine_bags.writer import BagWriter
+from marine_bags.writer import BagWriter, install_stop_handlers
 from marine_msgs_py.errors import MarineError
 from marine_msgs_py.topics import ALL_TOPICS
 
@@ -263,6 +265,26 @@ def test_signal_closes_bag_cleanly(tmp_path: Path, sig: signal.Signals) -> None:
     report = check_bag(bag_dir)                 # footer, CRCs, metadata counts == .mcap counts
     assert report.messages == written >= 500
     assert report.metadata_counts_match
+
+
+def test_stop_flag_is_set_by_a_signal_arriving_inside_its_wait() -> None:
+    """SIGINT/SIGTERM set a lock-free flag (a threading.Event set from the handler can deadlock the
+    main thread inside Event.wait): a signal delivered while the loop waits ends the wait at once."""
+    previous = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        flag = install_stop_handlers()
+        assert not flag.wait(0.02)
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            flag = install_stop_handlers()
+            timer = threading.Timer(0.05, os.kill, (os.getpid(), sig))
+            start = time.monotonic()
+            timer.start()
+            assert flag.wait(30.0) and flag.is_set()
+            assert time.monotonic() - start < 5.0
+            timer.join()
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
 
 
 @pytest.mark.ros
