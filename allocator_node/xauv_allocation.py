@@ -93,18 +93,12 @@ def fin_box(
 
     ``previous`` is first clipped into the angle box, so the intersection is never empty.
     """
-    lo: list[float] = []
-    hi: list[float] = []
+    low = -max_angle
+    if not rate_limit:
+        return [low] * len(previous), [max_angle] * len(previous)
     reach = max_rate * dt
-    for p in previous:
-        p = min(max(p, -max_angle), max_angle)
-        if rate_limit:
-            lo.append(max(-max_angle, p - reach))
-            hi.append(min(max_angle, p + reach))
-        else:
-            lo.append(-max_angle)
-            hi.append(max_angle)
-    return lo, hi
+    inside = [min(max(p, low), max_angle) for p in previous]
+    return [max(low, p - reach) for p in inside], [min(max_angle, p + reach) for p in inside]
 
 
 def pseudo_inverse_allocation(
@@ -302,15 +296,6 @@ class XAUVAllocator:
         achieved_r = br[0] * x[0] + br[1] * x[1] + br[2] * x[2] + br[3] * x[3]
         self._previous = fins
         self._stamps.accept(stamp_ns)
-        return AllocationResult(
-            stamp_ns=stamp_ns,
-            fins=fins,
-            achieved=(achieved_q, achieved_r),
-            unallocated=(tau_q_d - achieved_q, tau_r_d - achieved_r),
-            saturated=(active[0], active[1], active[2], active[3]),
-            xi=xi,
-            dt=dt,
-            iterations=iterations,
-            thrust=thrust,
-            unallocated_thrust=thrust_demand - thrust,
-        )
+        return AllocationResult(stamp_ns, fins, (achieved_q, achieved_r), (tau_q_d - achieved_q, tau_r_d - achieved_r),
+                                (active[0], active[1], active[2], active[3]), xi, dt, iterations, thrust,
+                                thrust_demand - thrust)   # positional: the field order of AllocationResult

@@ -127,22 +127,26 @@ class FTEDOChannel:
         """Propagate over dt with the known part ``known`` (its mean over the interval), correct
         with ``measurement``; return (D_hat, D_hat_dot)."""
         if not self.started:
-            self.z0 = measurement
+            z0 = measurement
+            z1, z2 = self.z1, self.z2
             self.started = True
-        else:
-            z1, z2 = self.predict(dt)
-            self.z0 += dt * (known + self.p0)
+        else:   # :meth:`predict`, written out (same operations)
+            p1 = self.p1
+            z1 = self.z1 + dt * p1
+            z2 = self.z2 - dt * self.lambda2 * (1.0 if self.z2 - p1 >= 0.0 else -1.0)
+            z0 = self.z0 + dt * (known + self.p0)
             if self.wrap:
-                self.z0 = ssa(self.z0)
+                z0 = ssa(z0)
             self.z1, self.z2 = z1, z2
-        e = self.z0 - measurement
+        self.z0 = z0
+        e = z0 - measurement
         if self.wrap:
             e = ssa(e)
-        p0 = self.z1 - self.lambda0 * math.copysign(abs(e) ** (2.0 / 3.0), e) if e != 0.0 else self.z1
-        d = self.z1 - p0
-        p1 = self.z2 - self.lambda1 * math.copysign(math.sqrt(abs(d)), d) if d != 0.0 else self.z2
-        self.p0, self.p1 = p0, p1
-        return self.z1, self.z2
+        p0 = z1 - self.lambda0 * math.copysign(abs(e) ** (2.0 / 3.0), e) if e != 0.0 else z1
+        d = z1 - p0
+        self.p0 = p0
+        self.p1 = z2 - self.lambda1 * math.copysign(math.sqrt(abs(d)), d) if d != 0.0 else z2
+        return z1, z2
 
 
 @dataclass(frozen=True)
@@ -234,15 +238,17 @@ class XAUVObserver:
         known = (f[0], f[3] + gq * tq, f[4] + gr * tr, known_alpha, known_beta)
         theta_b = theta - math.atan(w / u_pos)
         psi_b = ssa(psi + math.atan(v / math.sqrt(u_pos * u_pos + w * w)))
-        measured = (u, q, r, theta_b, psi_b)
         prev = self._prev_known
         dt = 0.0 if interval is None else interval
-        means = known if prev is None else tuple([0.5 * (a + b) for a, b in zip(prev, known)])
-        thrust_part = gu * thrust
-        out = []
-        for i, ch in enumerate(self.channels):
-            mean = means[i] + thrust_part if i == 0 else means[i]
-            out.append(ch.update(dt, mean, measured[i]))
+        if prev is None:
+            m_u, m_q, m_r, m_alpha, m_beta = known
+        else:
+            m_u, m_q, m_r, m_alpha, m_beta = (0.5 * (prev[0] + known[0]), 0.5 * (prev[1] + known[1]),
+                                              0.5 * (prev[2] + known[2]), 0.5 * (prev[3] + known[3]),
+                                              0.5 * (prev[4] + known[4]))
+        ch_u, ch_q, ch_r, ch_alpha, ch_beta = self.channels
+        out = (ch_u.update(dt, m_u + gu * thrust, u), ch_q.update(dt, m_q, q), ch_r.update(dt, m_r, r),
+               ch_alpha.update(dt, m_alpha, theta_b), ch_beta.update(dt, m_beta, psi_b))
         self._prev_known = known
         self._stamps.accept(stamp_ns)
         return self._output(stamp_ns, out)

@@ -252,16 +252,15 @@ class XAUVFTTSMC:
         # RBFNN compensator, eq. (48)-(49)
         if self.config.use_rbf:
             phi = self._phi(x_nom / self._max_thrust)
-            W = self.weights
             lim = self.config.weight_limit
             prev_phi = self._prev_phi
-            err = self._prev_compensator_error
-            for j in range(len(W)):
-                wdot = k13 * gu * s_u * phi[j]
-                if prev_phi is not None:
-                    wdot -= k14 * err * prev_phi[j]
-                wj = W[j] + dt * wdot
-                W[j] = lim if wj > lim else (-lim if wj < -lim else wj)
+            adapt = k13 * gu * s_u   # W_dot_j = adapt phi_j - correct prev_phi_j (products grouped as written in eq. (49))
+            if prev_phi is None:
+                raw = [wj + dt * (adapt * pj) for wj, pj in zip(self.weights, phi)]
+            else:
+                correct = k14 * self._prev_compensator_error
+                raw = [wj + dt * (adapt * pj - correct * qj) for wj, pj, qj in zip(self.weights, phi, prev_phi)]
+            W = self.weights = [lim if wj > lim else (-lim if wj < -lim else wj) for wj in raw]
             dx_hat = sum([wj * pj for wj, pj in zip(W, phi)])
             thrust = x_nom - dx_hat
             sat_thrust = min(max(thrust, -self._max_thrust), self._max_thrust)

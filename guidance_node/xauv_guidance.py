@@ -228,6 +228,7 @@ class XAUVGuidance:
         """Forget the last stamp and the command filter state."""
         self._stamps = StampOrder("guidance")
         self._lagged: tuple[float, float, float] | None = None
+        self._filter_gain = (math.nan, 1.0)   # (dt, 1 - exp(-dt / T)) of the last interval (T fixed)
 
     def relative_speed_bounds(self, path_speed: float) -> tuple[float, float]:
         """u_d bounds of ``speed_bounds = 'relative_to_path'`` at path speed U_p (m/s): the ratios of U_p,
@@ -277,7 +278,8 @@ class XAUVGuidance:
         e_ps = ssa(e.psi_e - psi_los)
         eps = c.position_weight
         # eq. (20), surge
-        denom = math.cos(e.psi_e) * math.cos(e.theta_e)
+        cos_theta_e = math.cos(e.theta_e)
+        denom = math.cos(e.psi_e) * cos_theta_e
         if denom < c.heading_cosine_floor:
             denom = c.heading_cosine_floor
         u_d = (e.U_p - c.k1 * e.x_e - c.k2 * sig(e.x_e, c.r1)) * math.cos(e.beta) * math.cos(e.alpha) / denom
@@ -295,15 +297,18 @@ class XAUVGuidance:
         # eq. (20), yaw
         r_d = math.cos(state[3]) * (
             -d_beta + e.cs1 * e.U_p + psi_los_dot - c.k5 * e_ps - c.k6 * sig(e_ps, c.r3)
-            - eps * e.y_e * e.v_t * math.cos(e.theta_e) * sin_difference_quotient(e.psi_e, psi_los))
+            - eps * e.y_e * e.v_t * cos_theta_e * sin_difference_quotient(e.psi_e, psi_los))
         # command derivatives through the first-order lag
         if self._lagged is None or interval is None:
             lagged = (u_d, q_d, r_d)
             rates = (0.0, 0.0, 0.0)
         else:
             dt = interval
-            T = c.command_filter_time_constant
-            gain = 1.0 - math.exp(-dt / T) if T > 0.0 else 1.0
+            last_dt, gain = self._filter_gain
+            if dt != last_dt:   # the same gain for every interval of the same length
+                T = c.command_filter_time_constant
+                gain = 1.0 - math.exp(-dt / T) if T > 0.0 else 1.0
+                self._filter_gain = (dt, gain)
             y0, y1, y2 = self._lagged
             lagged = (y0 + gain * (u_d - y0), y1 + gain * (q_d - y1), y2 + gain * (r_d - y2))
             rates = ((lagged[0] - y0) / dt, (lagged[1] - y1) / dt, (lagged[2] - y2) / dt)

@@ -171,6 +171,8 @@ class XAUVReference:
 
     def __init__(self, config: XAUVReferenceConfig) -> None:
         self.config = config
+        # per NED axis: (origin, velocity, amplitude, frequency, phase) of the parametric reference
+        self._axes = tuple(zip(config.origin, config.velocity, config.amplitude, config.frequency, config.phase))
         self._knots: tuple[float, ...] = ()
         self._points: tuple[tuple[float, float, float], ...] = ()
         self._tangents: tuple[tuple[float, float, float], ...] = ()
@@ -243,20 +245,20 @@ class XAUVReference:
         return self._path(t)
 
     def _parametric(self, t: float) -> PathSample:
-        c = self.config
-        pos = [0.0, 0.0, 0.0]
-        vel = [0.0, 0.0, 0.0]
-        acc = [0.0, 0.0, 0.0]
-        for i in range(3):
-            a, w = c.amplitude[i], c.frequency[i]
-            pos[i] = c.origin[i] + c.velocity[i] * t
-            vel[i] = c.velocity[i]
+        pos: list[float] = []
+        vel: list[float] = []
+        acc: list[float] = []
+        for origin, velocity, a, w, phase in self._axes:
             if a != 0.0:
-                arg = w * t + c.phase[i]
-                s, co = math.sin(arg), math.cos(arg)
-                pos[i] += a * s
-                vel[i] += a * w * co
-                acc[i] = -a * w * w * s
+                arg = w * t + phase
+                s = math.sin(arg)
+                pos.append(origin + velocity * t + a * s)
+                vel.append(velocity + a * w * math.cos(arg))
+                acc.append(-a * w * w * s)
+            else:
+                pos.append(origin + velocity * t)
+                vel.append(velocity)
+                acc.append(0.0)
         return PathSample(pos[0], pos[1], pos[2], vel[0], vel[1], vel[2], acc[0], acc[1], acc[2])
 
     def _path(self, t: float) -> PathSample:

@@ -4,6 +4,12 @@ Written with plain floats: one RK4 step costs about a fifth of a numpy small-arr
 The plant integrates :meth:`XAUVModel.state_derivative`; controllers and observers use the
 split ``nu_dot = f(nu) + g * tau + D`` of eq. (9) through :meth:`XAUVModel.drift` and
 :attr:`XAUVModel.input_gains`.
+
+:meth:`XAUVModel.state_derivative` is the plant's inner loop (four calls per RK4 step), so it is
+written out in one body: the terms of :meth:`~XAUVModel.kinematics`, :meth:`~XAUVModel.drift` and
+:meth:`~XAUVModel.fin_forces` with the same operations in the same order, the coefficients bound
+once in ``__init__`` (issue 19: about 40 % less time than the three calls; ``tests/test_xauv_plant.py``
+checks it against the three parts bit for bit).
 """
 
 from __future__ import annotations
@@ -37,6 +43,8 @@ class XAUVModel:
         self._coefficients = tuple(h[k] for k in (
             "X_uabsu", "X_qq", "X_rr", "Y_vabsv", "Y_rabsr", "Y_uv", "Z_wabsw", "Z_qabsq", "Z_uw",
             "M_wabsw", "M_qabsq", "M_uq", "M_uw", "N_vabsv", "N_rabsr", "N_ur", "N_uv"))
+        self._derivative_constants = (*self.input_gains, *self._coefficients, self._x_wq, self._x_vr, self._y_ur,
+                                      self._z_uq, *(c for row in self._fin_rows for c in row))
 
     def drift(self, nu: State) -> tuple[float, float, float, float, float]:
         """f(nu) of eq. (9): the accelerations with no actuator and no disturbance."""
@@ -67,7 +75,8 @@ class XAUVModel:
     def fin_moment_matrix(self, u: float) -> tuple[tuple[float, ...], tuple[float, ...]]:
         """Rows (tau_q, tau_r) of eq. (10) at surge ``u``: the allocator's 2x4 matrix B(u)."""
         u2 = u * u
-        return (tuple([u2 * c for c in self._fin_rows[2]]), tuple([u2 * c for c in self._fin_rows[3]]))
+        (q1, q2, q3, q4), (r1, r2, r3, r4) = self._fin_rows[2], self._fin_rows[3]
+        return ((u2 * q1, u2 * q2, u2 * q3, u2 * q4), (u2 * r1, u2 * r2, u2 * r3, u2 * r4))
 
     @staticmethod
     def kinematics(eta: State, nu: State) -> tuple[float, float, float, float, float]:
@@ -90,19 +99,32 @@ class XAUVModel:
         fins: Sequence[float],
         disturbance: Sequence[float],
     ) -> tuple[float, ...]:
-        """Time derivative of [eta, nu] for thrust X_T, fin angles and disturbance D (accelerations)."""
-        nu = state[5:10]
-        f = self.drift(nu)
-        g = self.input_gains
-        tv, tw, tq, tr = self.fin_forces(nu[0], fins)
-        eta_dot = self.kinematics(state, nu)
+        """Time derivative of [eta, nu] for thrust X_T, fin angles and disturbance D (accelerations):
+        ``(*kinematics(eta, nu), f + g * (X_T, tau_v, tau_w, tau_q, tau_r) + D)``, in one body."""
+        (gu, gv, gw, gq, gr, x_uu, x_qq, x_rr, y_vv, y_rr, y_uv, z_ww, z_qq, z_uw, m_ww, m_qq, m_uq, m_uw,
+         n_vv, n_rr, n_ur, n_uv, x_wq, x_vr, y_ur, z_uq, v1, v2, v3, v4, w1, w2, w3, w4, q1, q2, q3, q4,
+         r1, r2, r3, r4) = self._derivative_constants
+        th, ps, u, v, w, q, r = state[3], state[4], state[5], state[6], state[7], state[8], state[9]
+        d1, d2, d3, d4 = fins[0], fins[1], fins[2], fins[3]
+        ct, st, cp, sp = math.cos(th), math.sin(th), math.cos(ps), math.sin(ps)
+        u2 = u * u
+        v_abs, w_abs, q_abs, r_abs = abs(v), abs(w), abs(q), abs(r)
         return (
-            *eta_dot,
-            f[0] + g[0] * thrust + disturbance[0],
-            f[1] + g[1] * tv + disturbance[1],
-            f[2] + g[2] * tw + disturbance[2],
-            f[3] + g[3] * tq + disturbance[3],
-            f[4] + g[4] * tr + disturbance[4],
+            u * ct * cp - v * sp + w * st * cp,
+            u * ct * sp + v * cp + w * st * sp,
+            -u * st + w * ct,
+            q,
+            r / ct,
+            gu * (x_uu * u * abs(u) + x_wq * w * q + x_qq * q * q + x_rr * r * r + x_vr * v * r)
+            + gu * thrust + disturbance[0],
+            gv * (y_vv * v * v_abs + y_rr * r * r_abs + y_ur * u * r + y_uv * u * v)
+            + gv * (u2 * (v1 * d1 + v2 * d2 + v3 * d3 + v4 * d4)) + disturbance[1],
+            gw * (z_ww * w * w_abs + z_qq * q * q_abs + z_uq * u * q + z_uw * u * w)
+            + gw * (u2 * (w1 * d1 + w2 * d2 + w3 * d3 + w4 * d4)) + disturbance[2],
+            gq * (m_ww * w * w_abs + m_qq * q * q_abs + m_uq * u * q + m_uw * u * w)
+            + gq * (u2 * (q1 * d1 + q2 * d2 + q3 * d3 + q4 * d4)) + disturbance[3],
+            gr * (n_vv * v * v_abs + n_rr * r * r_abs + n_ur * u * r + n_uv * u * v)
+            + gr * (u2 * (r1 * d1 + r2 * d2 + r3 * d3 + r4 * d4)) + disturbance[4],
         )
 
     def state_derivative_in_current(

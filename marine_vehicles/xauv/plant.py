@@ -236,8 +236,14 @@ class HeldCommand(NamedTuple):
     def fins_at(self, tau: float) -> list[float]:
         """Applied fin angles ``tau`` seconds after the command took effect (piecewise linear)."""
         reach = self.max_rate * tau
-        return [s + (d if -reach <= d <= reach else math.copysign(reach, d))
-                for s, d in zip(self.fins_start, self.fin_deltas)]
+        low = -reach
+        s0, s1, s2, s3 = self.fins_start
+        d0, d1, d2, d3 = self.fin_deltas
+        copysign = math.copysign
+        return [s0 + (d0 if low <= d0 <= reach else copysign(reach, d0)),
+                s1 + (d1 if low <= d1 <= reach else copysign(reach, d1)),
+                s2 + (d2 if low <= d2 <= reach else copysign(reach, d2)),
+                s3 + (d3 if low <= d3 <= reach else copysign(reach, d3))]
 
 
 class XAUVPlantParams(NamedTuple):
