@@ -25,8 +25,8 @@ __all__ = [
 Quaternion = tuple[float, float, float, float]  # (w, x, y, z)
 
 _S = math.sqrt(0.5)
-_Q_ENU_NED: Quaternion = (0.0, _S, _S, 0.0)   # rotation by pi about (x + y)/sqrt 2
-_Q_FRD_FLU: Quaternion = (0.0, 1.0, 0.0, 0.0)  # rotation by pi about x
+# The fixed rotations (w, x, y, z) of :func:`_between_fixed_rotations`: q_enu_ned = (0, S, S, 0), by pi
+# about (x + y)/sqrt 2, and q_frd_flu = (0, 1, 0, 0), by pi about x.
 
 
 def ned_to_enu(p: Sequence[float]) -> tuple[float, float, float]:
@@ -84,15 +84,29 @@ def euler_from_quaternion(q: Quaternion) -> tuple[float, float, float]:
     return (roll, pitch, yaw)
 
 
-def _canonical(q: Quaternion) -> Quaternion:
-    return q if q[0] >= 0.0 else (-q[0], -q[1], -q[2], -q[3])
+def _between_fixed_rotations(q: Quaternion) -> Quaternion:
+    """q_enu_ned * q * q_frd_flu with w >= 0 (canonical sign): the two :func:`quaternion_multiply`
+    products with the fixed quaternions written out, the same operations in the same order (a
+    product by 1.0, exact, left out; those by 0.0 kept, as they decide the signs of zeros).  Every
+    odometry builder and reader passes here (issue 19)."""
+    bw, bx, by, bz = q
+    s = _S
+    w1 = 0.0 * bw - s * bx - s * by - 0.0 * bz          # q_enu_ned * q
+    x1 = 0.0 * bx + s * bw + s * bz - 0.0 * by
+    y1 = 0.0 * by - s * bz + s * bw + 0.0 * bx
+    z1 = 0.0 * bz + s * by - s * bx + 0.0 * bw
+    w2 = w1 * 0.0 - x1 - y1 * 0.0 - z1 * 0.0            # (...) * q_frd_flu
+    x2 = w1 + x1 * 0.0 + y1 * 0.0 - z1 * 0.0
+    y2 = w1 * 0.0 - x1 * 0.0 + y1 * 0.0 + z1
+    z2 = w1 * 0.0 + x1 * 0.0 - y1 + z1 * 0.0
+    return (w2, x2, y2, z2) if w2 >= 0.0 else (-w2, -x2, -y2, -z2)
 
 
 def quaternion_ned_frd_to_enu_flu(q_ned_frd: Quaternion) -> Quaternion:
     """Attitude of FRD in NED -> attitude of FLU in ENU: q_enu_ned * q * q_frd_flu."""
-    return _canonical(quaternion_multiply(quaternion_multiply(_Q_ENU_NED, q_ned_frd), _Q_FRD_FLU))
+    return _between_fixed_rotations(q_ned_frd)
 
 
 def quaternion_enu_flu_to_ned_frd(q_enu_flu: Quaternion) -> Quaternion:
     """Inverse of :func:`quaternion_ned_frd_to_enu_flu` (both fixed rotations are self-inverse)."""
-    return _canonical(quaternion_multiply(quaternion_multiply(_Q_ENU_NED, q_enu_flu), _Q_FRD_FLU))
+    return _between_fixed_rotations(q_enu_flu)

@@ -139,20 +139,32 @@ class XAUVDisturbance:
             segments.append(tuple(terms))
         return tuple(segments)
 
-    def accelerations(self, t: float, nu: Sequence[float]) -> tuple[float, ...]:
-        """(D_u, D_v, D_w, D_q, D_r) at time t and velocity nu."""
+    def brackets(self, t: float) -> tuple[tuple[float, float, float, int] | None, ...]:
+        """The time part of each channel at time t: (coefficient / inertia, c0 + a_s sin(w_s t + phi_s)
+        + a_c cos(w_c t + phi_c), a_q, square index), None for a zero coefficient.  The plant's RK4
+        evaluates it once per distinct stage time (:meth:`accelerations_of`)."""
         sin, cos = math.sin, math.cos
-        out = []
+        out: list[tuple[float, float, float, int] | None] = []
         for term in self._terms_per_segment[self.segment(t)]:
             if term is None:
-                out.append(0.0)
+                out.append(None)
                 continue
             (gain, constant, sin_amplitude, sin_frequency, sin_phase, cos_amplitude, cos_frequency, cos_phase,
              square_amplitude, i) = term
-            x = nu[i]
-            out.append(gain * (constant + sin_amplitude * sin(sin_frequency * t + sin_phase)
-                               + cos_amplitude * cos(cos_frequency * t + cos_phase) + square_amplitude * x * x))
+            out.append((gain, constant + sin_amplitude * sin(sin_frequency * t + sin_phase)
+                        + cos_amplitude * cos(cos_frequency * t + cos_phase), square_amplitude, i))
         return tuple(out)
+
+    @staticmethod
+    def accelerations_of(brackets: Sequence[tuple[float, float, float, int] | None],
+                         nu: Sequence[float]) -> tuple[float, ...]:
+        """(D_u, D_v, D_w, D_q, D_r) at velocity nu from the :meth:`brackets` of a time: gain times
+        (time part + a_q x^2), the sum of :class:`DisturbanceChannel` in its order."""
+        return tuple([0.0 if b is None else b[0] * (b[1] + b[2] * nu[b[3]] * nu[b[3]]) for b in brackets])
+
+    def accelerations(self, t: float, nu: Sequence[float]) -> tuple[float, ...]:
+        """(D_u, D_v, D_w, D_q, D_r) at time t and velocity nu."""
+        return self.accelerations_of(self.brackets(t), nu)
 
     def forces(self, t: float, nu: Sequence[float]) -> tuple[float, ...]:
         """The same disturbance as body forces and moments (N, N m): inertia times acceleration."""
@@ -291,6 +303,7 @@ class XAUVPlant(SimClock):
         self.state: tuple[float, ...] = config.initial_state
         self.fins: tuple[float, ...] = config.initial_fins
         self.thrust: float = 0.0
+        self._last_brackets: tuple[float, tuple[Any, ...]] = (math.nan, ())   # (time, brackets) of the last stage
 
     def disturbance_forces(self) -> tuple[float, ...]:
         """Disturbance of the current time and state as forces/moments (N, N m)."""
@@ -312,8 +325,54 @@ class XAUVPlant(SimClock):
         held = HeldCommand(self.time, start,   # start time, fins then, clipped commands minus them, rate, thrust
                            tuple([min(max(c, -max_angle), max_angle) - s for c, s in zip(fin_commands, start)]),
                            limits.max_rate, min(max(thrust_command, -max_thrust), max_thrust))
-        self.state = rk4_integrate(derivative, 0.0, self.state, held, self.params,
-                                   step=self._substep, steps=self.config.substeps)
-        self.fins = tuple(held.fins_at(self._period))
+        if self.current.active:
+            self.state = rk4_integrate(derivative, 0.0, self.state, held, self.params,
+                                       step=self._substep, steps=self.config.substeps)
+            self.fins = tuple(held.fins_at(self._period))
+        else:
+            self.state, self.fins = self._integrate_without_current(held)
         self.thrust = held.thrust
         self.advance()
+
+    def _integrate_without_current(self, held: HeldCommand) -> tuple[tuple[float, ...], tuple[float, ...]]:
+        """(state, fins) at the end of the period: ``rk4_integrate(derivative, 0.0, ...)`` for the
+        paper's model, fused (issue 19): the same stage times and operations, with the fin angles and
+        the disturbance's :meth:`~XAUVDisturbance.brackets` of a stage time computed once for every
+        stage at that time (the two midpoint stages; the end of a period and the start of the next
+        when their times are equal floats).  ``tests/test_xauv_plant.py`` checks it against
+        :func:`rk4_integrate` of :func:`derivative` bit for bit."""
+        state_derivative = self.model.state_derivative
+        disturbance = self.config.disturbance
+        brackets, accelerations_of = disturbance.brackets, disturbance.accelerations_of
+        thrust, start = held.thrust, held.start_time
+        h = self._substep
+        half = 0.5 * h      # the constants of rk4_integrate
+        sixth = h / 6.0
+        x = self.state
+        fins_end = None
+        for j in range(self.config.substeps):
+            t = 0.0 + j * h
+            t_mid = t + half
+            t_end = t + h
+            fins_mid = held.fins_at(t_mid)
+            b_mid = brackets(start + t_mid)
+            k1 = state_derivative(x, thrust, held.fins_at(t), accelerations_of(self._brackets_at(start + t), x[5:10]))
+            x2 = [xi + half * ki for xi, ki in zip(x, k1)]
+            k2 = state_derivative(x2, thrust, fins_mid, accelerations_of(b_mid, x2[5:10]))
+            x3 = [xi + half * ki for xi, ki in zip(x, k2)]
+            k3 = state_derivative(x3, thrust, fins_mid, accelerations_of(b_mid, x3[5:10]))
+            x4 = [xi + h * ki for xi, ki in zip(x, k3)]
+            t_abs = start + t_end
+            b_end = brackets(t_abs)
+            self._last_brackets = (t_abs, b_end)
+            fins_end = held.fins_at(t_end)
+            k4 = state_derivative(x4, thrust, fins_end, accelerations_of(b_end, x4[5:10]))
+            x = tuple([xi + sixth * (a + 2.0 * b + 2.0 * c + d) for xi, a, b, c, d in zip(x, k1, k2, k3, k4)])
+        if fins_end is None or t_end != self._period:
+            fins_end = held.fins_at(self._period)
+        return x, tuple(fins_end)
+
+    def _brackets_at(self, t: float) -> tuple[tuple[float, float, float, int] | None, ...]:
+        """The disturbance's brackets at t, reusing the last stage's when t is the same float."""
+        last_t, last = self._last_brackets
+        return last if t == last_t else self.config.disturbance.brackets(t)
