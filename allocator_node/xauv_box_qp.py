@@ -66,15 +66,14 @@ def solve_box_qp(
     m12 = bq[1] * br[2] - br[1] * bq[2]
     m13 = bq[1] * br[3] - br[1] * bq[3]
     m23 = bq[2] * br[3] - br[2] * bq[3]
-    minor = [[0.0, m01, m02, m03], [-m01, 0.0, m12, m13], [-m02, -m12, 0.0, m23], [-m03, -m13, -m23, 0.0]]
-    # Tolerances relative to the problem's scale.
+    # Tolerance relative to the problem's scale (that of the gradient below: only the iterations need it).
     tol_x = 1e-13 * (1.0 + max(map(abs, lo)) + max(map(abs, hi)))
-    nb_max = max(nb)
-    tol_g = 1e-12 * (c + xi * (nb_max + math.sqrt(nb_max) * (abs(tq) + abs(tr))))
     fixed = [hi[i] - lo[i] <= tol_x for i in _FINS]
     active = [-1 if f else 0 for f in fixed]
+    minor = None    # the antisymmetric matrix of the m_ij, built when _candidate needs it
     if start is None:
         if any(fixed):
+            minor = _minor_matrix(m01, m02, m03, m12, m13, m23)
             x = _candidate(bq, br, tq, tr, xi, c, nb, minor, active, lo, hi)
         else:   # all fins free: _candidate unrolled (the common first guess)
             k0, k1, k2, k3 = (br[0] * tq - bq[0] * tr, br[1] * tq - bq[1] * tr,
@@ -101,6 +100,10 @@ def solve_box_qp(
             return x, active, 1   # the unconstrained optimum is inside the box
     else:
         x = [lo[i] if fixed[i] else min(max(float(start[i]), lo[i]), hi[i]) for i in _FINS]
+    if minor is None:
+        minor = _minor_matrix(m01, m02, m03, m12, m13, m23)
+    nb_max = max(nb)
+    tol_g = 1e-12 * (c + xi * (nb_max + math.sqrt(nb_max) * (abs(tq) + abs(tr))))
     iterations = 0
     while iterations < _MAX_ITERATIONS:
         iterations += 1
@@ -155,6 +158,11 @@ def solve_box_qp(
         active[leave] = 0
     x = _enumerate(bq, br, tq, tr, xi, c, nb, minor, lo, hi, tol_x)
     return x, _bound_flags(x, lo, hi), iterations
+
+
+def _minor_matrix(m01: float, m02: float, m03: float, m12: float, m13: float, m23: float) -> list[list[float]]:
+    """The 4x4 antisymmetric matrix of the minors m_ij (i < j given)."""
+    return [[0.0, m01, m02, m03], [-m01, 0.0, m12, m13], [-m02, -m12, 0.0, m23], [-m03, -m13, -m23, 0.0]]
 
 
 def _candidate(

@@ -254,7 +254,7 @@ class XAUVFTTSMC:
             phi = self._phi(x_nom / self._max_thrust)
             lim = self.config.weight_limit
             prev_phi = self._prev_phi
-            adapt = k13 * gu * s_u   # W_dot_j = adapt phi_j - correct prev_phi_j (products grouped as written in eq. (49))
+            adapt = k13 * gu * s_u   # W_dot_j = adapt phi_j - correct prev_phi_j (eq. (49), grouped as written)
             if prev_phi is None:
                 raw = [wj + dt * (adapt * pj) for wj, pj in zip(self.weights, phi)]
             else:
