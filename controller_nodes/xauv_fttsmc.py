@@ -255,12 +255,16 @@ class XAUVFTTSMC:
             lim = self.config.weight_limit
             prev_phi = self._prev_phi
             adapt = k13 * gu * s_u   # W_dot_j = adapt phi_j - correct prev_phi_j (eq. (49), grouped as written)
+            W = self.weights
             if prev_phi is None:
-                raw = [wj + dt * (adapt * pj) for wj, pj in zip(self.weights, phi)]
+                for j, pj in enumerate(phi):
+                    wj = W[j] + dt * (adapt * pj)
+                    W[j] = lim if wj > lim else (-lim if wj < -lim else wj)
             else:
                 correct = k14 * self._prev_compensator_error
-                raw = [wj + dt * (adapt * pj - correct * qj) for wj, pj, qj in zip(self.weights, phi, prev_phi)]
-            W = self.weights = [lim if wj > lim else (-lim if wj < -lim else wj) for wj in raw]
+                for j, pj in enumerate(phi):
+                    wj = W[j] + dt * (adapt * pj - correct * prev_phi[j])
+                    W[j] = lim if wj > lim else (-lim if wj < -lim else wj)
             dx_hat = sum([wj * pj for wj, pj in zip(W, phi)])
             thrust = x_nom - dx_hat
             sat_thrust = min(max(thrust, -self._max_thrust), self._max_thrust)
