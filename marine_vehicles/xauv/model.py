@@ -8,8 +8,8 @@ split ``nu_dot = f(nu) + g * tau + D`` of eq. (9) through :meth:`XAUVModel.drift
 :meth:`XAUVModel.state_derivative` is the plant's inner loop (four calls per RK4 step), so it is
 written out in one body: the terms of :meth:`~XAUVModel.kinematics`, :meth:`~XAUVModel.drift` and
 :meth:`~XAUVModel.fin_forces` with the same operations in the same order, the coefficients bound
-once in ``__init__`` (issue 19: about 40 % less time than the three calls; ``tests/test_xauv_plant.py``
-checks it against the three parts bit for bit).
+once in ``__init__`` (issue 19: 2.3 instead of 3.3 us per call on the project VM);
+``tests/test_xauv_written_out.py`` checks it against the three parts bit for bit.
 """
 
 from __future__ import annotations
