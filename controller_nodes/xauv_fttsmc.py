@@ -252,16 +252,19 @@ class XAUVFTTSMC:
         # RBFNN compensator, eq. (48)-(49)
         if self.config.use_rbf:
             phi = self._phi(x_nom / self._max_thrust)
-            W = self.weights
             lim = self.config.weight_limit
             prev_phi = self._prev_phi
-            err = self._prev_compensator_error
-            for j in range(len(W)):
-                wdot = k13 * gu * s_u * phi[j]
-                if prev_phi is not None:
-                    wdot -= k14 * err * prev_phi[j]
-                wj = W[j] + dt * wdot
-                W[j] = lim if wj > lim else (-lim if wj < -lim else wj)
+            adapt = k13 * gu * s_u   # W_dot_j = adapt phi_j - correct prev_phi_j (eq. (49), grouped as written)
+            W = self.weights
+            if prev_phi is None:
+                for j, pj in enumerate(phi):
+                    wj = W[j] + dt * (adapt * pj)
+                    W[j] = lim if wj > lim else (-lim if wj < -lim else wj)
+            else:
+                correct = k14 * self._prev_compensator_error
+                for j, pj in enumerate(phi):
+                    wj = W[j] + dt * (adapt * pj - correct * prev_phi[j])
+                    W[j] = lim if wj > lim else (-lim if wj < -lim else wj)
             dx_hat = sum([wj * pj for wj, pj in zip(W, phi)])
             thrust = x_nom - dx_hat
             sat_thrust = min(max(thrust, -self._max_thrust), self._max_thrust)
