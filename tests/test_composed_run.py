@@ -53,8 +53,10 @@ def _payloads(bag_dir) -> dict[str, list[bytes]]:
 def _start_outside_recorder(base: Path, domain_id: int) -> tuple[subprocess.Popen[bytes], Path]:
     """A recorder in its own process, subscribed before the run starts (its log says when)."""
     log = base / "outside.log"
+    peers = ",".join(n.lstrip("/") for n in NODES)
     command = [sys.executable, "-m", "marine_bags.recorder_node", "--ros-args", "-r", "__node:=outside_recorder",
-               "-p", f"output_dir:={base / 'outside'}", "-p", "durability:=transient_local"]
+               "-p", f"output_dir:={base / 'outside'}", "-p", "durability:=transient_local",
+               "-p", f"start_peers:=[{peers}]"]
     with log.open("wb") as out:
         proc = subprocess.Popen(command, env=ros_environment(domain_id), stdout=out, stderr=subprocess.STDOUT)
     deadline = time.monotonic() + 60.0
@@ -67,7 +69,10 @@ def _start_outside_recorder(base: Path, domain_id: int) -> tuple[subprocess.Pope
 def _record(base, name: str, *, composed: bool):
     domain_id = 150 + (os.getpid() + len(name)) % 80
     outside = _start_outside_recorder(base, domain_id) if composed else None
-    result = run_scenario("xauv_case2", bag_dir=base / name, overrides={"plant": {"duration": DURATION}},
+    plant: dict[str, object] = {"duration": DURATION}
+    if outside is not None:   # step 0 waits for the outside recorder too (matched before the run, not after it)
+        plant["start_after_nodes"] = [n.lstrip("/") for n in NODES if n != "/plant"] + ["outside_recorder"]
+    result = run_scenario("xauv_case2", bag_dir=base / name, overrides={"plant": plant},
                           domain_id=domain_id, log_dir=base / f"{name}-logs", progress=False, composed=composed)
     outside_payloads = None
     if outside is not None:
