@@ -29,7 +29,7 @@ from marine_tools.evaluation import convergence_time, steady_state_error, total_
 from marine_tools.uvms_loop import COST_PARAMETERS, UVMSResult
 from marine_vehicles.uvms.description import PAPER_COORDINATE_NAMES, load_uvms_description, paper_from_model
 
-__all__ = ["UVMSMetrics", "evaluate", "format_metrics", "main", "plot_result", "result_from_bag"]
+__all__ = ["UVMSMetrics", "evaluate", "format_metrics", "main", "plot_result", "result_from_bag", "settling_bands"]
 
 SETTLING_FRACTION = 0.02
 
@@ -52,13 +52,20 @@ class UVMSMetrics:
         return not self.diverged and all(math.isfinite(t) for t in self.settling_time)
 
 
+def settling_bands(result: UVMSResult) -> np.ndarray:
+    """The 2 % settling band per coordinate (paper order): 2 % of max(|e_i(0)|, half the reference's
+    peak-to-peak), 2 % of 1 (m or rad) where both are 0."""
+    e0 = paper_from_model(result.error[0])
+    ref = paper_from_model(result.reference)
+    excursion = np.maximum(np.abs(e0), 0.5 * (ref.max(axis=0) - ref.min(axis=0)))
+    return SETTLING_FRACTION * np.where(excursion > 0.0, excursion, 1.0)
+
+
 def evaluate(result: UVMSResult, *, tail: float = 1.0) -> UVMSMetrics:
     """Metrics of a recorded run (``tail``: steady-error window, s)."""
     t = result.t
     e = paper_from_model(result.error)
-    ref = paper_from_model(result.reference)
-    excursion = np.maximum(np.abs(e[0]), 0.5 * (ref.max(axis=0) - ref.min(axis=0)))
-    bands = SETTLING_FRACTION * np.where(excursion > 0.0, excursion, 1.0)
+    bands = settling_bands(result)
     settling = tuple(convergence_time(t, e[:, i], float(bands[i])) for i in range(5))
     limits = result.limits
     finite = np.isfinite(limits)

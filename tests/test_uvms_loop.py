@@ -14,7 +14,7 @@ from marine_msgs_py.errors import ParameterError
 from marine_tools.registry import get_vehicle
 from marine_tools.uvms_evaluation import evaluate
 from marine_tools.uvms_loop import UVMSResult, load_scenario, run_loop, scenario_from_mapping
-from marine_tools.uvms_tuning import DIVERGED_COST, decode_genes, run_ga, serial_map, uvms_cost
+from marine_tools.uvms_tuning import DIVERGED_COST, decode_genes, run_ga, serial_map, steady_error_cost, uvms_cost
 from marine_vehicles.uvms.plant import UVMSDisturbance
 
 EXECUTABLES = list(get_vehicle("uvms").nodes)
@@ -68,7 +68,7 @@ def test_uvms_cost_is_picklable_deterministic_and_bounded() -> None:
 
 def test_msismc_genes_give_the_designed_surface() -> None:
     gains = decode_genes([0.5, 0.5, 0.5, 0.5] * 3 + [0.0, 1.0, 0.0, 1.0], method="msismc", control_period=0.002)
-    omega = math.sqrt(0.5 * 20.0)
+    omega = math.sqrt(0.5 * 100.0)
     zeta = math.sqrt(0.4 * 2.0)
     assert_allclose(gains["msismc.ki"][:3], omega**2)
     assert_allclose(gains["msismc.kp"][:3], 2 * zeta * omega)
@@ -144,6 +144,39 @@ def test_evaluation_on_a_known_signal() -> None:
     assert m.peak_effort[2] == 500.0
     assert m.saturated_time == pytest.approx(1.0, abs=0.011)
     assert m.total_variation[2] == pytest.approx(1.0 / 5.0, rel=1e-9)  # one 500 N drop over 5 s, per limit
+
+
+def _synthetic(t: np.ndarray, error: np.ndarray) -> UVMSResult:
+    z = np.zeros((len(t), 5))
+    return UVMSResult("synthetic", "smc", t, z, z.copy(), error, z.copy(), z.copy(), z.copy(), z.copy(),
+                      np.array([500.0] * 3 + [20.0] * 2), 0.0, False)
+
+
+def test_steady_error_cost_weighs_each_coordinate_by_its_settling_band() -> None:
+    t = np.arange(0.0, 10.0 + 1e-9, 0.002)
+    e0 = np.array([3.0, 3.0, -0.5, -0.8, -0.5])  # model order x y theta0 theta1 theta2
+    error = np.outer(np.ones(len(t)), e0)
+    error[t >= 5.0] = 0.02 * e0  # every coordinate at its 2 % band edge from 5 s
+    r = _synthetic(t, error)
+    # 5 coordinates x (e / b)^2 = 1 x 5 s (samples 5.000 .. 9.998) x weight
+    assert steady_error_cost(r, weight=100.0, start=5.0) == pytest.approx(100.0 * 5 * 5.0, rel=1e-9)
+    assert steady_error_cost(r, weight=0.0, start=5.0) == 0.0
+    error[t >= 5.0, 4] *= 3.0  # theta2 at three bands: 9 times its share
+    assert steady_error_cost(_synthetic(t, error), weight=100.0, start=5.0) == pytest.approx(100.0 * 13 * 5.0, rel=1e-9)
+    assert steady_error_cost(_synthetic(t, error), weight=100.0, start=9.0) == pytest.approx(100.0 * 13 * 1.0, rel=1e-9)
+
+
+def test_uvms_cost_adds_the_steady_term_only_when_weighted() -> None:
+    kwargs = dict(method="smc", scenario="uvms_setpoint_smc", horizon=0.1)
+    genes = [0.5] * 12
+    plain = uvms_cost(genes, **kwargs)
+    assert uvms_cost(genes, **kwargs, steady_weight=0.0) == plain
+    r = run_loop(load_scenario("uvms_setpoint_smc").with_overrides(
+        "controller", decode_genes(genes, method="smc", control_period=0.002)), duration=0.1)
+    assert r.cost == plain
+    expected = plain + steady_error_cost(r, weight=10.0, start=0.05)
+    assert uvms_cost(genes, **kwargs, steady_weight=10.0, steady_from=0.5) == pytest.approx(expected, rel=1e-12)
+    assert expected > plain
 
 
 def test_disturbance_reading() -> None:
