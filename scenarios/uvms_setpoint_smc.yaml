@@ -1,9 +1,11 @@
 # Seed 003 section 5.2 (SPEC 8.5): set point from (theta0, theta1, theta2, x, y) = (pi/6, pi/4, pi/6, 0.05, 0.05)
 # to [0, 0, 0, 3, 3] (paper order) on the physical plant, 15 % model mismatch, disturbance, limits.
-# GA-tuned (smc): DEAP, population 12 x 6 generations, seed 3, horizon 10 s, 75 evaluations, wall 833 s; best J = 15322.8
-# GA bounds (log-uniform genes per group base/joint1/joint2/positions): base.lambda [0.5, 20], base.k [0.5, 200], base.rate [5, 250], joint1.lambda [0.5, 20], joint1.k [0.5, 200], joint1.rate [5, 250], joint2.lambda [0.5, 20], joint2.k [0.5, 200], joint2.rate [5, 250], positions.lambda [0.5, 20], positions.k [0.5, 200], positions.rate [5, 250]
-# GA command: python -m marine_tools.uvms_tuning --method smc --scenario uvms_setpoint_smc --population 12 --generations 6 --seed 3 --horizon 10 --checkpoint /tmp/ga3_smc.json --write scenarios/uvms_setpoint_smc.yaml scenarios/uvms_track_smc.yaml
-# GA genes: [0.924257, 0.459634, 0.636337, 0.226487, 0.606418, 0.87813, 0.520675, 0.796656, 0.578637, 0.173885, 0.758502, 0.717086]
+# GA-tuned (smc): DEAP, population 16 x 3 generations, seed 6, horizon 10 s, 59 evaluations, wall 238 s; best cost = 12926
+# GA cost: SPEC 8.5 J (eta 1e3, gamma 1e-6) + steady-error term, weight 100 on (e_i / 2 % band)^2 from 0.5 x horizon
+# GA bounds (log-uniform genes per group base/joint1/joint2/positions): base.lambda [0.5, 100], base.k [0.5, 200], base.rate [5, 250], joint1.lambda [0.5, 100], joint1.k [0.5, 200], joint1.rate [5, 250], joint2.lambda [0.5, 100], joint2.k [0.5, 200], joint2.rate [5, 250], positions.lambda [0.5, 100], positions.k [0.5, 200], positions.rate [5, 250]
+# GA command: python -m marine_tools.uvms_tuning --method smc --scenario uvms_setpoint_smc --population 16 --generations 3 --seed 6 --horizon 10 --steady-weight 100 --steady-from 0.5 --workers 2 --initial ROUND3.json --checkpoint ROUND4.json (round 4 of 4: rounds 1-3 16 x 8 generations, seeds 3, 4, 5, each started from the previous best; docs/deviations/uvms-smc-tuning.md)
+# GA genes: [0.240428, 0.685396, 0.357152, 0.920454, 0.986637, 0.226651, 0.996398, 0.97798, 0.842896, 0.502601, 0.63535, 0.314574]
+# GA initial individuals (earlier rounds' best): [[0.334246, 0.685396, 0.410603, 0.920454, 0.986637, 0.21935, 0.996407, 0.97798, 0.842896, 0.502601, 0.63535, 0.314574]]
 # gains in the paper's order ['theta0', 'theta1', 'theta2', 'x', 'y']
 scenario:
   ros__parameters:
@@ -39,9 +41,9 @@ controller:
     nominal_scale: 0.85
     control_period: 0.002
     smc:
-      lambda: [15.1246, 1.15297, 3.41289, 0.949606, 0.949606]
-      k: [7.85175, 18.9193, 59.1449, 47.0584, 47.0584]
-      phi: [0.13028, 0.121905, 1.22988, 0.569324, 0.569324]
+      lambda: [1.78732, 65.6087, 98.1098, 7.16919, 7.16919]
+      k: [30.3676, 184.611, 175.281, 22.5003, 22.5003]
+      phi: [1.50193, 15.213, 1.29631, 1.31452, 1.31452]
 allocator:
   ros__parameters: {use_sim_time: true, max_thrust: 500.0, max_joint_torque: 20.0}
 recorder:

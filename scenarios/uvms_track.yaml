@@ -1,10 +1,12 @@
 # Seed 003 section 5.3 (SPEC 8.5): the paper's trajectory [cos pi t, sin pi t, 1 - cos pi t, sin pi t, cos pi t]
 # (paper order) time-scaled by 1/4 (t -> t/4, 40 s, peak base speed 0.79 m/s) on the physical plant; the paper's
 # speed needs about 1.7 kN of drag force, beyond the 500 N thrusters (see uvms_track_paper_speed).
-# GA-tuned (msismc): DEAP, population 12 x 6 generations, seed 3, horizon 10 s, 74 evaluations, wall 849 s; best J = 16143.3
-# GA bounds (log-uniform genes per group base/joint1/joint2/positions): base.omega [0.5, 20], base.zeta [0.4, 2], base.rho [0.5, 200], base.rate [5, 250], joint1.omega [0.5, 20], joint1.zeta [0.4, 2], joint1.rho [0.5, 200], joint1.rate [5, 250], joint2.omega [0.5, 20], joint2.zeta [0.4, 2], joint2.rho [0.5, 200], joint2.rate [5, 250], positions.omega [0.5, 20], positions.zeta [0.4, 2], positions.rho [0.5, 200], positions.rate [5, 250]
-# GA command: python -m marine_tools.uvms_tuning --method msismc --scenario uvms_setpoint --population 12 --generations 6 --seed 3 --horizon 10 --checkpoint /tmp/ga3_msismc.json --write scenarios/uvms_setpoint.yaml scenarios/uvms_track.yaml
-# GA genes: [0.584252, 0.935924, 0.415517, 0.923419, 0.856401, 0.998671, 0.671998, 0.163474, 0.826263, 0.935048, 0.904696, 0.339597, 0.713817, 0.202573, 0.023647, 0.573532]
+# GA-tuned (msismc): DEAP, population 16 x 3 generations, seed 6, horizon 10 s, 56 evaluations, wall 247 s; best cost = 16172
+# GA cost: SPEC 8.5 J (eta 1e3, gamma 1e-6) + steady-error term, weight 100 on (e_i / 2 % band)^2 from 0.5 x horizon
+# GA bounds (log-uniform genes per group base/joint1/joint2/positions): base.omega [0.5, 100], base.zeta [0.4, 2], base.rho [0.5, 200], base.rate [5, 250], joint1.omega [0.5, 100], joint1.zeta [0.4, 2], joint1.rho [0.5, 200], joint1.rate [5, 250], joint2.omega [0.5, 100], joint2.zeta [0.4, 2], joint2.rho [0.5, 200], joint2.rate [5, 250], positions.omega [0.5, 100], positions.zeta [0.4, 2], positions.rho [0.5, 200], positions.rate [5, 250]
+# GA command: python -m marine_tools.uvms_tuning --method msismc --scenario uvms_setpoint --population 16 --generations 3 --seed 6 --horizon 10 --steady-weight 100 --steady-from 0.5 --workers 2 --initial ROUND3.json --checkpoint ROUND4.json (round 4 of 4: rounds 1-3 16 x 8 generations, seeds 3, 4, 5, each started from the previous best; docs/deviations/uvms-smc-tuning.md)
+# GA genes: [0.252301, 0.90601, 0.293759, 0.814055, 0.867679, 0.990895, 0.458519, 0.110996, 0.788126, 0.98549, 0.831504, 0.603878, 0.659218, 0.246326, 0.693255, 0.543906]
+# GA initial individuals (earlier rounds' best): [[0.252696, 0.90601, 0.293759, 0.814055, 0.867689, 0.990895, 0.673124, 0.110996, 0.788126, 0.98549, 0.831504, 0.569073, 0.701493, 0.246326, 0.693266, 0.543906]]
 # gains in the paper's order ['theta0', 'theta1', 'theta2', 'x', 'y']
 scenario:
   ros__parameters:
@@ -43,11 +45,11 @@ controller:
     nominal_scale: 0.85
     control_period: 0.002
     msismc:
-      kp: [15.5686, 47.0009, 37.9624, 7.71312, 7.71312]
-      ki: [18.6189, 138.66, 111.016, 48.4279, 48.4279]
+      kp: [6.54464, 195.534, 127.171, 19.5486, 19.5486]
+      ki: [3.62279, 2460.66, 1059.11, 270.211, 270.211]
       kd: [1.0, 1.0, 1.0, 1.0, 1.0]
-      rho: [6.02796, 28.0251, 112.991, 0.576103, 0.576103]
-      phi: [0.0325342, 2.95693, 5.98561, 0.0122213, 0.0122213]
+      rho: [2.90635, 7.79944, 72.8777, 31.8317, 31.8317]
+      phi: [0.0240615, 1.01045, 1.37295, 0.758245, 0.758245]
       conditional_integration: true
 allocator:
   ros__parameters: {use_sim_time: true, max_thrust: 500.0, max_joint_torque: 20.0}

@@ -23,7 +23,9 @@ def test_one_percent_gain_change_is_caught(name: str) -> None:
     changed = [1.01 * x for x in value]
     result = replay_node(BAGS_DIR / name, "controller", params={gain: changed})
     assert not result.ok, f"{name}: a 1 % change of {gain} replayed bit-exact"
-    assert result.first is not None and result.first.topic == "/generalized_force/command"
+    # one of the controller's outputs: where tanh(s / phi) is saturated at step 0 (e_dot = 0 there, so Kp then
+    # enters only through s) a Kp change shows in the surface before the force
+    assert result.first is not None and result.first.topic in ("/generalized_force/command", "/controller/surface")
     assert replay_node(BAGS_DIR / name, "controller", params={gain: list(value)}).ok
 
 

@@ -1,8 +1,10 @@
 """Acceptance of the shipped, GA-tuned UVMS scenarios (seed 003, SPEC 8.5) on the physical plant under the
-15 % mismatch, the disturbance and the actuator limits: MS-ISMC reaches the set point and tracks the 1/4
-time-scaled trajectory in all five coordinates; SMC (same GA budget) reaches and tracks the base but keeps a
-steady joint error (no integral action against the mismatch), so MS-ISMC beats it there; the printed Table 2
-gains do not reach the set point."""
+15 % mismatch, the disturbance and the actuator limits, both laws tuned with one GA cost and budget
+(docs/deviations/uvms-smc-tuning.md): MS-ISMC reaches the set point in every coordinate; SMC reaches it in
+theta0, theta2, x, y and keeps on theta1 the boundary-layer error phi atanh(Delta / K) / lambda that the
+mismatch and the disturbance dictate (no integral action); MS-ISMC tracks the 1/4 time-scaled trajectory in
+every coordinate, SMC in all but theta0 (a lag of about 0.03 rad); the printed Table 2 gains do not reach
+the set point."""
 
 from __future__ import annotations
 
@@ -11,59 +13,83 @@ import math
 import numpy as np
 import pytest
 
-from marine_tools.uvms_evaluation import UVMSMetrics, evaluate
-from marine_tools.uvms_loop import load_scenario, run_loop
-from marine_vehicles.uvms.description import paper_from_model
+from marine_tools.uvms_evaluation import UVMSMetrics, evaluate, settling_bands
+from marine_tools.uvms_loop import UVMSResult, load_scenario, run_loop
+from marine_vehicles.uvms.description import load_uvms_description, paper_from_model
+from marine_vehicles.uvms.model import UVMSModel
+from marine_vehicles.uvms.plant import UVMSDisturbance
 
-BAND = 0.02  # m or rad: "reached"
-BASE = (0, 3, 4)  # theta0, x, y in the paper's order
-JOINTS = (1, 2)
+SET_POINTS = {"msismc": "uvms_setpoint", "smc": "uvms_setpoint_smc"}
+TRACKS = {"msismc": "uvms_track", "smc": "uvms_track_smc"}
+TRACK_BAND = 0.02  # m or rad: the 2 % band of the trajectory (half its peak-to-peak is 1)
 
 
-def _set_point(name: str) -> UVMSMetrics:
+def _run(name: str, duration: float | None = None) -> UVMSResult:
     s = load_scenario(name)
     assert s.sections["plant"]["variant"] == "physical" and s.sections["controller"]["nominal_scale"] == 0.85
     assert s.sections["plant"]["max_thrust"] == 500.0 and s.sections["plant"]["disturbance.amplitude"] == 0.5
-    r = run_loop(s)
+    r = run_loop(s, duration=duration)
     assert not r.diverged
     assert np.all(np.abs(r.efforts) <= r.limits + 1e-9)
-    return evaluate(r)
+    return r
 
 
 @pytest.fixture(scope="module")
-def set_points() -> dict[str, UVMSMetrics]:
-    return {"msismc": _set_point("uvms_setpoint"), "smc": _set_point("uvms_setpoint_smc")}
+def set_points() -> dict[str, tuple[UVMSMetrics, np.ndarray]]:
+    out = {}
+    for method, name in SET_POINTS.items():
+        r = _run(name)
+        out[method] = (evaluate(r), settling_bands(r))
+    return out
 
 
-def test_msismc_reaches_the_set_point(set_points: dict[str, UVMSMetrics]) -> None:
-    m = set_points["msismc"]
+def test_msismc_reaches_the_set_point_in_every_coordinate(
+    set_points: dict[str, tuple[UVMSMetrics, np.ndarray]]
+) -> None:
+    m, bands = set_points["msismc"]
     assert all(math.isfinite(t) and t < 5.0 for t in m.settling_time), m.settling_time
-    assert max(m.steady_error) < BAND, m.steady_error
+    assert np.all(np.array(m.steady_error) < 0.5 * bands), (m.steady_error, bands)
 
 
-def test_smc_reaches_the_base_set_point_and_msismc_beats_it_on_the_joints(set_points: dict[str, UVMSMetrics]) -> None:
-    smc, ms = set_points["smc"], set_points["msismc"]
-    assert all(math.isfinite(smc.settling_time[i]) for i in BASE), smc.settling_time
-    assert max(smc.steady_error[i] for i in BASE) < BAND
-    for i in JOINTS:
-        assert smc.steady_error[i] > 10.0 * ms.steady_error[i], (smc.steady_error, ms.steady_error)
+def test_smc_reaches_the_set_point_but_theta1_keeps_its_boundary_layer_error(
+    set_points: dict[str, tuple[UVMSMetrics, np.ndarray]]
+) -> None:
+    m, bands = set_points["smc"]
+    for i in (0, 2, 3, 4):  # theta0, theta2, x, y
+        assert math.isfinite(m.settling_time[i]) and m.settling_time[i] < 5.0, m.settling_time
+        assert m.steady_error[i] < 0.5 * bands[i], (m.steady_error, bands)
+    # theta1: the switching term must supply Delta = M0^-1 (h - h0 + d) at the set point (paper order index 1)
+    c = load_scenario(SET_POINTS["smc"]).sections["controller"]
+    lam, k, phi = (float(c[f"smc.{n}"][1]) for n in ("lambda", "k", "phi"))
+    description = load_uvms_description()
+    true, nominal = UVMSModel(description, variant="physical"), UVMSModel(description, variant="physical", scale=0.85)
+    q, zero = np.array([3.0, 3.0, 0.0, 0.0, 0.0]), np.zeros(5)  # model order x y theta0 theta1 theta2
+    d = np.mean([UVMSDisturbance(0.5, math.pi / 20.0, 20.0).at(t) for t in np.arange(9.0, 10.0, 0.002)])
+    h_gap = true.inverse_dynamics(q, zero, zero) - nominal.inverse_dynamics(q, zero, zero) + d
+    delta = float(np.linalg.solve(nominal.mass_matrix(q), h_gap)[3])
+    predicted = phi * math.atanh(delta / k) / lam
+    assert m.steady_error[1] == pytest.approx(predicted, rel=0.05), (m.steady_error[1], predicted)
+
+
+def test_msismc_steady_joint_error_is_below_the_smcs(set_points: dict[str, tuple[UVMSMetrics, np.ndarray]]) -> None:
+    """The integral of the PID surface removes what SMC's boundary layer keeps, e = phi atanh(Delta / K) / lambda."""
+    ms, smc = set_points["msismc"][0], set_points["smc"][0]
+    for i in (1, 2):  # theta1, theta2
+        assert ms.steady_error[i] < smc.steady_error[i], (ms.steady_error, smc.steady_error)
 
 
 def _late_error(name: str) -> np.ndarray:
-    s = load_scenario(name)
-    assert s.sections["guidance"]["time_scale"] == 0.25
-    r = run_loop(s, duration=10.0)
-    assert not r.diverged
+    assert load_scenario(name).sections["guidance"]["time_scale"] == 0.25
+    r = _run(name, duration=10.0)
     return np.abs(paper_from_model(r.error[r.t >= 6.0])).max(axis=0)
 
 
 def test_both_laws_track_the_time_scaled_trajectory() -> None:
-    ms = _late_error("uvms_track")
-    smc = _late_error("uvms_track_smc")
-    assert ms.max() < BAND, ms
-    assert max(smc[i] for i in BASE) < BAND, smc
-    assert max(smc[i] for i in JOINTS) < 0.5, smc  # bounded, but a joint lag MS-ISMC does not have
-    assert max(smc[i] for i in JOINTS) > max(ms[i] for i in JOINTS)
+    """The GA tunes on the set point only: SMC's soft base-pitch gains (lambda 1.8, K 30, phi 1.5) lag theta0."""
+    ms, smc = _late_error(TRACKS["msismc"]), _late_error(TRACKS["smc"])
+    assert ms.max() < TRACK_BAND, ms
+    assert smc[1:].max() < TRACK_BAND, smc  # theta1, theta2, x, y
+    assert smc[0] < 2.5 * TRACK_BAND, smc
 
 
 def test_printed_table2_gains_do_not_reach_the_set_point() -> None:

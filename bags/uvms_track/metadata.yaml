@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 200000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1032
+  message_count: 1021
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -248,7 +248,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 23
+    message_count: 12
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -259,12 +259,12 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 200000000
-    message_count: 1032
+    message_count: 1021
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 9e983fd0a5ca2dfb50b053ecc4469f8d46f045b4
-    marine.scenario_file: /tmp/golden-uvms_track-sp6mkkrn/logs/uvms_track.yaml
-    marine.scenario: "# /work/wt/uvms-nodes/scenarios/uvms_track.yaml with the run's\
+    marine.git_commit: dda39abe2aa46a3d5768f499ddefcd31c4641705-dirty
+    marine.scenario_file: /tmp/golden-uvms_track-527g7fhe/logs/uvms_track.recorded.yaml
+    marine.scenario: "# /work/wt/uvmssmc/scenarios/uvms_track.yaml with the run's\
       \ overrides\nscenario:\n  ros__parameters:\n    name: uvms_track\n    vehicle:\
       \ uvms\n    description: MS-ISMC tracking of the 1/4 time-scaled paper curve\
       \ (gains GA-tuned\n      on uvms_setpoint)\n    executables:\n    - plant_sim_node/uvms_plant\n\
@@ -285,13 +285,13 @@ rosbag2_bagfile_information:
       \    - plant\n    - controller\n    - allocator\n    - recorder\ncontroller:\n\
       \  ros__parameters:\n    use_sim_time: true\n    method: msismc\n    variant:\
       \ physical\n    nominal_scale: 0.85\n    control_period: 0.002\n    msismc:\n\
-      \      kp:\n      - 15.5686\n      - 47.0009\n      - 37.9624\n      - 7.71312\n\
-      \      - 7.71312\n      ki:\n      - 18.6189\n      - 138.66\n      - 111.016\n\
-      \      - 48.4279\n      - 48.4279\n      kd:\n      - 1.0\n      - 1.0\n   \
-      \   - 1.0\n      - 1.0\n      - 1.0\n      rho:\n      - 6.02796\n      - 28.0251\n\
-      \      - 112.991\n      - 0.576103\n      - 0.576103\n      phi:\n      - 0.0325342\n\
-      \      - 2.95693\n      - 5.98561\n      - 0.0122213\n      - 0.0122213\n  \
-      \    conditional_integration: true\n    start_peers:\n    - plant\n    - guidance\n\
+      \      kp:\n      - 6.54464\n      - 195.534\n      - 127.171\n      - 19.5486\n\
+      \      - 19.5486\n      ki:\n      - 3.62279\n      - 2460.66\n      - 1059.11\n\
+      \      - 270.211\n      - 270.211\n      kd:\n      - 1.0\n      - 1.0\n   \
+      \   - 1.0\n      - 1.0\n      - 1.0\n      rho:\n      - 2.90635\n      - 7.79944\n\
+      \      - 72.8777\n      - 31.8317\n      - 31.8317\n      phi:\n      - 0.0240615\n\
+      \      - 1.01045\n      - 1.37295\n      - 0.758245\n      - 0.758245\n    \
+      \  conditional_integration: true\n    start_peers:\n    - plant\n    - guidance\n\
       \    - allocator\n    - recorder\nallocator:\n  ros__parameters:\n    use_sim_time:\
       \ true\n    max_thrust: 500.0\n    max_joint_torque: 20.0\n    start_peers:\n\
       \    - plant\n    - guidance\n    - controller\n    - recorder\nrecorder:\n\
@@ -301,9 +301,8 @@ rosbag2_bagfile_information:
       \    - actuators/applied\n    - disturbance/truth\n    - diagnostics\n    topic_types:\n\
       \    - generalized_force/command=sensor_msgs/msg/JointState\n    - controller/surface=sensor_msgs/msg/JointState\n\
       \    - allocator/unallocated=sensor_msgs/msg/JointState\n    - disturbance/truth=sensor_msgs/msg/JointState\n\
-      \    output_dir: /work/wt/uvms-nodes/bags/uvms_track\n    durability: transient_local\n\
-      \    start_peers:\n    - plant\n    - guidance\n    - controller\n    - allocator\n\
-      \    scenario_file: /tmp/golden-uvms_track-sp6mkkrn/logs/uvms_track.yaml\n"
+      \    output_dir: /work/wt/uvmssmc/bags/uvms_track\n    durability: transient_local\n\
+      \    start_peers:\n    - plant\n    - guidance\n    - controller\n    - allocator\n"
     marine.vehicle: uvms
     marine.scenario_name: uvms_track
     marine.recorder_node: /recorder
