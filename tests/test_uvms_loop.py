@@ -107,7 +107,7 @@ def test_ga_goes_through_the_evaluate_parameter_and_is_repeatable() -> None:
 def test_ga_through_the_campaign_engine_tunes_the_serial_gains() -> None:
     from marine_tools.campaign.tuning import engine_evaluator
 
-    kwargs = dict(method="smc", scenario="uvms_setpoint_smc", population=6, generations=2, seed=11, horizon=0.05)
+    kwargs = dict(method="smc", scenario="uvms_setpoint_smc", population=6, generations=2, seed=12, horizon=0.05)
     serial = run_ga(**kwargs)
     with engine_evaluator(None, 2) as evaluate:          # an embedded LocalCluster of two worker processes
         engine = run_ga(**kwargs, evaluate=evaluate)
