@@ -167,15 +167,15 @@ def test_steady_error_cost_weighs_each_coordinate_by_its_settling_band() -> None
 
 
 def test_uvms_cost_adds_the_steady_term_only_when_weighted() -> None:
-    kwargs = dict(method="smc", scenario="uvms_setpoint_smc", horizon=0.1)
+    cost = functools.partial(uvms_cost, method="smc", scenario="uvms_setpoint_smc", horizon=0.1)
     genes = [0.5] * 12
-    plain = uvms_cost(genes, **kwargs)
-    assert uvms_cost(genes, **kwargs, steady_weight=0.0) == plain
+    plain = cost(genes)
+    assert cost(genes, steady_weight=0.0) == plain
     r = run_loop(load_scenario("uvms_setpoint_smc").with_overrides(
         "controller", decode_genes(genes, method="smc", control_period=0.002)), duration=0.1)
     assert r.cost == plain
     expected = plain + steady_error_cost(r, weight=10.0, start=0.05)
-    assert uvms_cost(genes, **kwargs, steady_weight=10.0, steady_from=0.5) == pytest.approx(expected, rel=1e-12)
+    assert cost(genes, steady_weight=10.0, steady_from=0.5) == pytest.approx(expected, rel=1e-12)
     assert expected > plain
 
 
