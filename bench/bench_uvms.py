@@ -1,6 +1,6 @@
 """Speed figures of the UVMS stack (seed 003): plant step of both variants (goal: physical < 150 us),
 hydrodynamics and ABA alone, controller and allocator steps, one GA cost evaluation, and optionally a
-small GA campaign with 1 and with N local workers (the speed-up ratio).
+small GA campaign serially and on the campaign engine with N local workers (the speed-up ratio).
 
     nice -n 5 python bench/bench_uvms.py [--cost-horizon 10] [--campaign --workers 2]
 
@@ -19,8 +19,9 @@ import pinocchio as pin
 
 from allocator_node.uvms_allocation import UVMSAllocator, UVMSAllocatorConfig
 from controller_nodes.uvms_laws import make_law
+from marine_tools.campaign.tuning import engine_evaluator
 from marine_tools.uvms_loop import load_scenario
-from marine_tools.uvms_tuning import process_pool_map, run_ga, serial_map, uvms_cost
+from marine_tools.uvms_tuning import run_ga, serial_map, uvms_cost
 from marine_vehicles.uvms.plant import UVMSPlant, UVMSPlantConfig
 
 
@@ -86,13 +87,14 @@ def main() -> int:
         kwargs = dict(method="smc", scenario="uvms_setpoint_smc", population=8, generations=1, seed=3, horizon=2.0)
         t0 = time.perf_counter()
         serial = run_ga(**kwargs, evaluate=serial_map)
-        t1 = time.perf_counter()
-        parallel = run_ga(**kwargs, evaluate=process_pool_map(args.workers))
-        t2 = time.perf_counter()
+        with engine_evaluator(None, args.workers) as evaluate:   # cluster start-up not counted
+            t1 = time.perf_counter()
+            parallel = run_ga(**kwargs, evaluate=evaluate)
+            t2 = time.perf_counter()
         assert serial.best_cost == parallel.best_cost
         print(
-            f"GA campaign (8 x 1 generation, 2 s horizon, {serial.evaluations} evaluations): 1 worker {t1 - t0:.1f} s, "
-            f"{args.workers} workers {t2 - t1:.1f} s, speed-up {(t1 - t0) / (t2 - t1):.2f}"
+            f"GA campaign (8 x 1 generation, 2 s horizon, {serial.evaluations} evaluations): serial {t1 - t0:.1f} s, "
+            f"engine with {args.workers} workers {t2 - t1:.1f} s, speed-up {(t1 - t0) / (t2 - t1):.2f}"
         )
     return 0
 
