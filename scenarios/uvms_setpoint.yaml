@@ -1,11 +1,11 @@
 # Seed 003 section 5.2 (SPEC 8.5): set point from (theta0, theta1, theta2, x, y) = (pi/6, pi/4, pi/6, 0.05, 0.05)
 # to [0, 0, 0, 3, 3] (paper order) on the physical plant, 15 % model mismatch, disturbance, limits.
-# GA-tuned (msismc): DEAP, population 16 x 3 generations, seed 6, horizon 10 s, 56 evaluations, wall 247 s; best cost = 16172
+# GA-tuned (msismc): DEAP, population 16 x 6 generations, seed 8, horizon 10 s, 103 evaluations, wall 261 s; best cost = 14678
 # GA cost: SPEC 8.5 J (eta 1e3, gamma 1e-6) + steady-error term, weight 100 on (e_i / 2 % band)^2 from 0.5 x horizon
 # GA bounds (log-uniform genes per group base/joint1/joint2/positions): base.omega [0.5, 100], base.zeta [0.4, 2], base.rho [0.5, 200], base.rate [5, 250], joint1.omega [0.5, 100], joint1.zeta [0.4, 2], joint1.rho [0.5, 200], joint1.rate [5, 250], joint2.omega [0.5, 100], joint2.zeta [0.4, 2], joint2.rho [0.5, 200], joint2.rate [5, 250], positions.omega [0.5, 100], positions.zeta [0.4, 2], positions.rho [0.5, 200], positions.rate [5, 250]
-# GA command: python -m marine_tools.uvms_tuning --method msismc --scenario uvms_setpoint --population 16 --generations 3 --seed 6 --horizon 10 --steady-weight 100 --steady-from 0.5 --workers 2 --initial ROUND3.json --checkpoint ROUND4.json (round 4 of 4: rounds 1-3 16 x 8 generations, seeds 3, 4, 5, each started from the previous best; docs/deviations/uvms-smc-tuning.md)
-# GA genes: [0.252301, 0.90601, 0.293759, 0.814055, 0.867679, 0.990895, 0.458519, 0.110996, 0.788126, 0.98549, 0.831504, 0.603878, 0.659218, 0.246326, 0.693255, 0.543906]
-# GA initial individuals (earlier rounds' best): [[0.252696, 0.90601, 0.293759, 0.814055, 0.867689, 0.990895, 0.673124, 0.110996, 0.788126, 0.98549, 0.831504, 0.569073, 0.701493, 0.246326, 0.693266, 0.543906]]
+# GA command: python -m marine_tools.uvms_tuning --method msismc --scenario uvms_setpoint --population 16 --generations 6 --seed 8 --horizon 10 --steady-weight 100 --steady-from 0.5 --workers 1 --initial ROUND5.json --checkpoint ROUND6.json (round 6 of 6: rounds 1-3 16 x 8 generations, seeds 3, 4, 5, round 4 16 x 3, seed 6, round 5 16 x 4, seed 7 with half the population round 4's best, each started from the previous best; docs/DEVIATIONS.md, seed 003)
+# GA genes: [0.252301, 0.91162, 0.516727, 0.794619, 0.86925, 0.990895, 0.439893, 0.467413, 0.817155, 0.959173, 0.831053, 0.596242, 0.607041, 0.821809, 0.63787, 0.575477]
+# GA initial individuals (earlier rounds' best): [[0.252301, 0.863777, 0.293759, 0.829115, 0.867667, 0.990895, 0.440364, 0.436969, 0.817155, 0.98549, 0.831194, 0.603878, 0.659218, 0.246326, 0.63787, 0.545999]]
 # gains in the paper's order ['theta0', 'theta1', 'theta2', 'x', 'y']
 scenario:
   ros__parameters:
@@ -41,11 +41,11 @@ controller:
     nominal_scale: 0.85
     control_period: 0.002
     msismc:
-      kp: [6.54464, 195.534, 127.171, 19.5486, 19.5486]
-      ki: [3.62279, 2460.66, 1059.11, 270.211, 270.211]
+      kp: [6.604, 197.168, 142.165, 37.4367, 37.4367]
+      ki: [3.62279, 2501.97, 1440.58, 155.445, 155.445]
       kd: [1.0, 1.0, 1.0, 1.0, 1.0]
-      rho: [2.90635, 7.79944, 72.8777, 31.8317, 31.8317]
-      phi: [0.0240615, 1.01045, 1.37295, 0.758245, 0.758245]
+      rho: [11.0542, 6.97587, 72.681, 22.8426, 22.8426]
+      phi: [0.0987464, 0.224134, 1.41076, 0.480902, 0.480902]
       conditional_integration: true
 allocator:
   ros__parameters: {use_sim_time: true, max_thrust: 500.0, max_joint_torque: 20.0}

@@ -1,8 +1,8 @@
 """Acceptance of the shipped, GA-tuned UVMS scenarios (seed 003, SPEC 8.5) on the physical plant under the
 15 % mismatch, the disturbance and the actuator limits, both laws tuned with one GA cost and budget
-(docs/deviations/uvms-smc-tuning.md): MS-ISMC reaches the set point in every coordinate; SMC reaches it in
-theta0, theta2, x, y and keeps on theta1 the boundary-layer error phi atanh(Delta / K) / lambda that the
-mismatch and the disturbance dictate (no integral action); MS-ISMC tracks the 1/4 time-scaled trajectory in
+(docs/DEVIATIONS.md, seed 003): both laws reach the set point in every coordinate; SMC keeps on theta1 the
+boundary-layer error phi atanh(Delta / K) / lambda that the mismatch and the disturbance dictate (no integral
+action), inside the 2 % band but above half of it; MS-ISMC tracks the 1/4 time-scaled trajectory in
 every coordinate, SMC in all but theta0 (a lag of about 0.03 rad); the printed Table 2 gains do not reach
 the set point."""
 
@@ -51,13 +51,14 @@ def test_msismc_reaches_the_set_point_in_every_coordinate(
     assert np.all(np.array(m.steady_error) < 0.5 * bands), (m.steady_error, bands)
 
 
-def test_smc_reaches_the_set_point_but_theta1_keeps_its_boundary_layer_error(
+def test_smc_reaches_the_set_point_and_theta1_keeps_its_boundary_layer_error(
     set_points: dict[str, tuple[UVMSMetrics, np.ndarray]]
 ) -> None:
     m, bands = set_points["smc"]
+    assert all(math.isfinite(t) and t < 5.0 for t in m.settling_time), m.settling_time
     for i in (0, 2, 3, 4):  # theta0, theta2, x, y
-        assert math.isfinite(m.settling_time[i]) and m.settling_time[i] < 5.0, m.settling_time
         assert m.steady_error[i] < 0.5 * bands[i], (m.steady_error, bands)
+    assert m.steady_error[1] < bands[1], (m.steady_error, bands)
     # theta1: the switching term must supply Delta = M0^-1 (h - h0 + d) at the set point (paper order index 1)
     c = load_scenario(SET_POINTS["smc"]).sections["controller"]
     lam, k, phi = (float(c[f"smc.{n}"][1]) for n in ("lambda", "k", "phi"))

@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 200000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1051
+  message_count: 1022
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -248,7 +248,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 42
+    message_count: 13
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -259,38 +259,38 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 200000000
-    message_count: 1051
+    message_count: 1022
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: dda39abe2aa46a3d5768f499ddefcd31c4641705-dirty
-    marine.scenario_file: /tmp/golden-uvms_setpoint-10oxvqhi/logs/uvms_setpoint.recorded.yaml
-    marine.scenario: "# /work/wt/uvmssmc/scenarios/uvms_setpoint.yaml with the run's\
-      \ overrides\nscenario:\n  ros__parameters:\n    name: uvms_setpoint\n    vehicle:\
-      \ uvms\n    description: MS-ISMC set point (GA-tuned gains)\n    executables:\n\
-      \    - plant_sim_node/uvms_plant\n    - guidance_node/uvms_reference\n    -\
-      \ controller_nodes/uvms_controller\n    - allocator_node/uvms_allocator\n  \
-      \  - marine_bags/recorder\nplant:\n  ros__parameters:\n    use_sim_time: false\n\
-      \    variant: physical\n    control_period: 0.002\n    integration_step: 0.002\n\
-      \    duration: 0.2\n    initial_position:\n    - 0.5235987755982988\n    - 0.7853981633974483\n\
-      \    - 0.5235987755982988\n    - 0.05\n    - 0.05\n    initial_velocity:\n \
-      \   - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    max_thrust: 500.0\n\
-      \    max_joint_torque: 20.0\n    disturbance:\n      amplitude: 0.5\n      frequency:\
-      \ 0.15707963267948966\n      delay: 20.0\n    start_after_nodes:\n    - guidance\n\
-      \    - controller\n    - allocator\n    - recorder\nguidance:\n  ros__parameters:\n\
-      \    use_sim_time: true\n    offset:\n    - 0.0\n    - 0.0\n    - 0.0\n    -\
-      \ 3.0\n    - 3.0\n    sin_amplitude:\n    - 0.0\n    - 0.0\n    - 0.0\n    -\
-      \ 0.0\n    - 0.0\n    cos_amplitude:\n    - 0.0\n    - 0.0\n    - 0.0\n    -\
-      \ 0.0\n    - 0.0\n    start_peers:\n    - plant\n    - controller\n    - allocator\n\
-      \    - recorder\ncontroller:\n  ros__parameters:\n    use_sim_time: true\n \
-      \   method: msismc\n    variant: physical\n    nominal_scale: 0.85\n    control_period:\
-      \ 0.002\n    msismc:\n      kp:\n      - 6.54464\n      - 195.534\n      - 127.171\n\
-      \      - 19.5486\n      - 19.5486\n      ki:\n      - 3.62279\n      - 2460.66\n\
-      \      - 1059.11\n      - 270.211\n      - 270.211\n      kd:\n      - 1.0\n\
-      \      - 1.0\n      - 1.0\n      - 1.0\n      - 1.0\n      rho:\n      - 2.90635\n\
-      \      - 7.79944\n      - 72.8777\n      - 31.8317\n      - 31.8317\n      phi:\n\
-      \      - 0.0240615\n      - 1.01045\n      - 1.37295\n      - 0.758245\n   \
-      \   - 0.758245\n      conditional_integration: true\n    start_peers:\n    -\
-      \ plant\n    - guidance\n    - allocator\n    - recorder\nallocator:\n  ros__parameters:\n\
+    marine.git_commit: 9f699aea196a8a39fdeb92d6728a932cf21e41aa-dirty
+    marine.scenario_file: /tmp/golden-uvms_setpoint-sz_sku5j/logs/uvms_setpoint.recorded.yaml
+    marine.scenario: "# /work/main/scenarios/uvms_setpoint.yaml with the run's overrides\n\
+      scenario:\n  ros__parameters:\n    name: uvms_setpoint\n    vehicle: uvms\n\
+      \    description: MS-ISMC set point (GA-tuned gains)\n    executables:\n   \
+      \ - plant_sim_node/uvms_plant\n    - guidance_node/uvms_reference\n    - controller_nodes/uvms_controller\n\
+      \    - allocator_node/uvms_allocator\n    - marine_bags/recorder\nplant:\n \
+      \ ros__parameters:\n    use_sim_time: false\n    variant: physical\n    control_period:\
+      \ 0.002\n    integration_step: 0.002\n    duration: 0.2\n    initial_position:\n\
+      \    - 0.5235987755982988\n    - 0.7853981633974483\n    - 0.5235987755982988\n\
+      \    - 0.05\n    - 0.05\n    initial_velocity:\n    - 0.0\n    - 0.0\n    -\
+      \ 0.0\n    - 0.0\n    - 0.0\n    max_thrust: 500.0\n    max_joint_torque: 20.0\n\
+      \    disturbance:\n      amplitude: 0.5\n      frequency: 0.15707963267948966\n\
+      \      delay: 20.0\n    start_after_nodes:\n    - guidance\n    - controller\n\
+      \    - allocator\n    - recorder\nguidance:\n  ros__parameters:\n    use_sim_time:\
+      \ true\n    offset:\n    - 0.0\n    - 0.0\n    - 0.0\n    - 3.0\n    - 3.0\n\
+      \    sin_amplitude:\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n\
+      \    cos_amplitude:\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n\
+      \    start_peers:\n    - plant\n    - controller\n    - allocator\n    - recorder\n\
+      controller:\n  ros__parameters:\n    use_sim_time: true\n    method: msismc\n\
+      \    variant: physical\n    nominal_scale: 0.85\n    control_period: 0.002\n\
+      \    msismc:\n      kp:\n      - 6.604\n      - 197.168\n      - 142.165\n \
+      \     - 37.4367\n      - 37.4367\n      ki:\n      - 3.62279\n      - 2501.97\n\
+      \      - 1440.58\n      - 155.445\n      - 155.445\n      kd:\n      - 1.0\n\
+      \      - 1.0\n      - 1.0\n      - 1.0\n      - 1.0\n      rho:\n      - 11.0542\n\
+      \      - 6.97587\n      - 72.681\n      - 22.8426\n      - 22.8426\n      phi:\n\
+      \      - 0.0987464\n      - 0.224134\n      - 1.41076\n      - 0.480902\n  \
+      \    - 0.480902\n      conditional_integration: true\n    start_peers:\n   \
+      \ - plant\n    - guidance\n    - allocator\n    - recorder\nallocator:\n  ros__parameters:\n\
       \    use_sim_time: true\n    max_thrust: 500.0\n    max_joint_torque: 20.0\n\
       \    start_peers:\n    - plant\n    - guidance\n    - controller\n    - recorder\n\
       recorder:\n  ros__parameters:\n    use_sim_time: true\n    topics:\n    - /clock\n\
@@ -299,7 +299,7 @@ rosbag2_bagfile_information:
       \    - actuators/applied\n    - disturbance/truth\n    - diagnostics\n    topic_types:\n\
       \    - generalized_force/command=sensor_msgs/msg/JointState\n    - controller/surface=sensor_msgs/msg/JointState\n\
       \    - allocator/unallocated=sensor_msgs/msg/JointState\n    - disturbance/truth=sensor_msgs/msg/JointState\n\
-      \    output_dir: /work/wt/uvmssmc/bags/uvms_setpoint\n    durability: transient_local\n\
+      \    output_dir: /work/main/bags/uvms_setpoint\n    durability: transient_local\n\
       \    start_peers:\n    - plant\n    - guidance\n    - controller\n    - allocator\n"
     marine.vehicle: uvms
     marine.scenario_name: uvms_setpoint

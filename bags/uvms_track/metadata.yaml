@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 200000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1021
+  message_count: 1026
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -248,7 +248,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 12
+    message_count: 17
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -259,15 +259,15 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 200000000
-    message_count: 1021
+    message_count: 1026
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: dda39abe2aa46a3d5768f499ddefcd31c4641705-dirty
-    marine.scenario_file: /tmp/golden-uvms_track-527g7fhe/logs/uvms_track.recorded.yaml
-    marine.scenario: "# /work/wt/uvmssmc/scenarios/uvms_track.yaml with the run's\
-      \ overrides\nscenario:\n  ros__parameters:\n    name: uvms_track\n    vehicle:\
-      \ uvms\n    description: MS-ISMC tracking of the 1/4 time-scaled paper curve\
-      \ (gains GA-tuned\n      on uvms_setpoint)\n    executables:\n    - plant_sim_node/uvms_plant\n\
+    marine.git_commit: 9f699aea196a8a39fdeb92d6728a932cf21e41aa-dirty
+    marine.scenario_file: /tmp/golden-uvms_track-oyuufauq/logs/uvms_track.recorded.yaml
+    marine.scenario: "# /work/main/scenarios/uvms_track.yaml with the run's overrides\n\
+      scenario:\n  ros__parameters:\n    name: uvms_track\n    vehicle: uvms\n   \
+      \ description: MS-ISMC tracking of the 1/4 time-scaled paper curve (gains GA-tuned\n\
+      \      on uvms_setpoint)\n    executables:\n    - plant_sim_node/uvms_plant\n\
       \    - guidance_node/uvms_reference\n    - controller_nodes/uvms_controller\n\
       \    - allocator_node/uvms_allocator\n    - marine_bags/recorder\nplant:\n \
       \ ros__parameters:\n    use_sim_time: false\n    variant: physical\n    control_period:\
@@ -285,13 +285,13 @@ rosbag2_bagfile_information:
       \    - plant\n    - controller\n    - allocator\n    - recorder\ncontroller:\n\
       \  ros__parameters:\n    use_sim_time: true\n    method: msismc\n    variant:\
       \ physical\n    nominal_scale: 0.85\n    control_period: 0.002\n    msismc:\n\
-      \      kp:\n      - 6.54464\n      - 195.534\n      - 127.171\n      - 19.5486\n\
-      \      - 19.5486\n      ki:\n      - 3.62279\n      - 2460.66\n      - 1059.11\n\
-      \      - 270.211\n      - 270.211\n      kd:\n      - 1.0\n      - 1.0\n   \
-      \   - 1.0\n      - 1.0\n      - 1.0\n      rho:\n      - 2.90635\n      - 7.79944\n\
-      \      - 72.8777\n      - 31.8317\n      - 31.8317\n      phi:\n      - 0.0240615\n\
-      \      - 1.01045\n      - 1.37295\n      - 0.758245\n      - 0.758245\n    \
-      \  conditional_integration: true\n    start_peers:\n    - plant\n    - guidance\n\
+      \      kp:\n      - 6.604\n      - 197.168\n      - 142.165\n      - 37.4367\n\
+      \      - 37.4367\n      ki:\n      - 3.62279\n      - 2501.97\n      - 1440.58\n\
+      \      - 155.445\n      - 155.445\n      kd:\n      - 1.0\n      - 1.0\n   \
+      \   - 1.0\n      - 1.0\n      - 1.0\n      rho:\n      - 11.0542\n      - 6.97587\n\
+      \      - 72.681\n      - 22.8426\n      - 22.8426\n      phi:\n      - 0.0987464\n\
+      \      - 0.224134\n      - 1.41076\n      - 0.480902\n      - 0.480902\n   \
+      \   conditional_integration: true\n    start_peers:\n    - plant\n    - guidance\n\
       \    - allocator\n    - recorder\nallocator:\n  ros__parameters:\n    use_sim_time:\
       \ true\n    max_thrust: 500.0\n    max_joint_torque: 20.0\n    start_peers:\n\
       \    - plant\n    - guidance\n    - controller\n    - recorder\nrecorder:\n\
@@ -301,7 +301,7 @@ rosbag2_bagfile_information:
       \    - actuators/applied\n    - disturbance/truth\n    - diagnostics\n    topic_types:\n\
       \    - generalized_force/command=sensor_msgs/msg/JointState\n    - controller/surface=sensor_msgs/msg/JointState\n\
       \    - allocator/unallocated=sensor_msgs/msg/JointState\n    - disturbance/truth=sensor_msgs/msg/JointState\n\
-      \    output_dir: /work/wt/uvmssmc/bags/uvms_track\n    durability: transient_local\n\
+      \    output_dir: /work/main/bags/uvms_track\n    durability: transient_local\n\
       \    start_peers:\n    - plant\n    - guidance\n    - controller\n    - allocator\n"
     marine.vehicle: uvms
     marine.scenario_name: uvms_track

@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 200000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1043
+  message_count: 1022
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -248,7 +248,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 34
+    message_count: 13
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -259,15 +259,15 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 200000000
-    message_count: 1043
+    message_count: 1022
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: dda39abe2aa46a3d5768f499ddefcd31c4641705-dirty
-    marine.scenario_file: /tmp/golden-uvms_track_smc-djudymph/logs/uvms_track_smc.recorded.yaml
-    marine.scenario: "# /work/wt/uvmssmc/scenarios/uvms_track_smc.yaml with the run's\
-      \ overrides\nscenario:\n  ros__parameters:\n    name: uvms_track_smc\n    vehicle:\
-      \ uvms\n    description: SMC tracking of the 1/4 time-scaled paper curve (gains\
-      \ GA-tuned on\n      uvms_setpoint_smc)\n    executables:\n    - plant_sim_node/uvms_plant\n\
+    marine.git_commit: 9f699aea196a8a39fdeb92d6728a932cf21e41aa-dirty
+    marine.scenario_file: /tmp/golden-uvms_track_smc-63txle3u/logs/uvms_track_smc.recorded.yaml
+    marine.scenario: "# /work/main/scenarios/uvms_track_smc.yaml with the run's overrides\n\
+      scenario:\n  ros__parameters:\n    name: uvms_track_smc\n    vehicle: uvms\n\
+      \    description: SMC tracking of the 1/4 time-scaled paper curve (gains GA-tuned\
+      \ on\n      uvms_setpoint_smc)\n    executables:\n    - plant_sim_node/uvms_plant\n\
       \    - guidance_node/uvms_reference\n    - controller_nodes/uvms_controller\n\
       \    - allocator_node/uvms_allocator\n    - marine_bags/recorder\nplant:\n \
       \ ros__parameters:\n    use_sim_time: false\n    variant: physical\n    control_period:\
@@ -285,10 +285,10 @@ rosbag2_bagfile_information:
       \    - plant\n    - controller\n    - allocator\n    - recorder\ncontroller:\n\
       \  ros__parameters:\n    use_sim_time: true\n    method: smc\n    variant: physical\n\
       \    nominal_scale: 0.85\n    control_period: 0.002\n    smc:\n      lambda:\n\
-      \      - 1.78732\n      - 65.6087\n      - 98.1098\n      - 7.16919\n      -\
-      \ 7.16919\n      k:\n      - 30.3676\n      - 184.611\n      - 175.281\n   \
-      \   - 22.5003\n      - 22.5003\n      phi:\n      - 1.50193\n      - 15.213\n\
-      \      - 1.29631\n      - 1.31452\n      - 1.31452\n    start_peers:\n    -\
+      \      - 1.79222\n      - 71.2198\n      - 98.1098\n      - 7.20768\n      -\
+      \ 7.20768\n      k:\n      - 26.8781\n      - 184.611\n      - 175.281\n   \
+      \   - 22.5003\n      - 22.5003\n      phi:\n      - 1.34398\n      - 10.0462\n\
+      \      - 1.29631\n      - 1.17556\n      - 1.17556\n    start_peers:\n    -\
       \ plant\n    - guidance\n    - allocator\n    - recorder\nallocator:\n  ros__parameters:\n\
       \    use_sim_time: true\n    max_thrust: 500.0\n    max_joint_torque: 20.0\n\
       \    start_peers:\n    - plant\n    - guidance\n    - controller\n    - recorder\n\
@@ -298,7 +298,7 @@ rosbag2_bagfile_information:
       \    - actuators/applied\n    - disturbance/truth\n    - diagnostics\n    topic_types:\n\
       \    - generalized_force/command=sensor_msgs/msg/JointState\n    - controller/surface=sensor_msgs/msg/JointState\n\
       \    - allocator/unallocated=sensor_msgs/msg/JointState\n    - disturbance/truth=sensor_msgs/msg/JointState\n\
-      \    output_dir: /work/wt/uvmssmc/bags/uvms_track_smc\n    durability: transient_local\n\
+      \    output_dir: /work/main/bags/uvms_track_smc\n    durability: transient_local\n\
       \    start_peers:\n    - plant\n    - guidance\n    - controller\n    - allocator\n"
     marine.vehicle: uvms
     marine.scenario_name: uvms_track_smc
