@@ -1,12 +1,12 @@
 # Seed 003 section 5.3 (SPEC 8.5): the paper's trajectory [cos pi t, sin pi t, 1 - cos pi t, sin pi t, cos pi t]
 # (paper order) time-scaled by 1/4 (t -> t/4, 40 s, peak base speed 0.79 m/s) on the physical plant; the paper's
 # speed needs about 1.7 kN of drag force, beyond the 500 N thrusters (see uvms_track_paper_speed).
-# GA-tuned (msismc): DEAP, population 16 x 6 generations, seed 8, horizon 10 s, 103 evaluations, wall 261 s; best cost = 14678
+# GA-tuned (msismc): DEAP, population 16 x 6 generations, seed 9, horizon 10 s, 100 evaluations, wall 225 s; best cost = 392.791
 # GA cost: SPEC 8.5 J (eta 1e3, gamma 1e-6) + steady-error term, weight 100 on (e_i / 2 % band)^2 from 0.5 x horizon
 # GA bounds (log-uniform genes per group base/joint1/joint2/positions): base.omega [0.5, 100], base.zeta [0.4, 2], base.rho [0.5, 200], base.rate [5, 250], joint1.omega [0.5, 100], joint1.zeta [0.4, 2], joint1.rho [0.5, 200], joint1.rate [5, 250], joint2.omega [0.5, 100], joint2.zeta [0.4, 2], joint2.rho [0.5, 200], joint2.rate [5, 250], positions.omega [0.5, 100], positions.zeta [0.4, 2], positions.rho [0.5, 200], positions.rate [5, 250]
-# GA command: python -m marine_tools.uvms_tuning --method msismc --scenario uvms_setpoint --population 16 --generations 6 --seed 8 --horizon 10 --steady-weight 100 --steady-from 0.5 --workers 1 --initial ROUND5.json --checkpoint ROUND6.json (round 6 of 6: rounds 1-3 16 x 8 generations, seeds 3, 4, 5, round 4 16 x 3, seed 6, round 5 16 x 4, seed 7 with half the population round 4's best, each started from the previous best; docs/DEVIATIONS.md, seed 003)
-# GA genes: [0.252301, 0.91162, 0.516727, 0.794619, 0.86925, 0.990895, 0.439893, 0.467413, 0.817155, 0.959173, 0.831053, 0.596242, 0.607041, 0.821809, 0.63787, 0.575477]
-# GA initial individuals (earlier rounds' best): [[0.252301, 0.863777, 0.293759, 0.829115, 0.867667, 0.990895, 0.440364, 0.436969, 0.817155, 0.98549, 0.831194, 0.603878, 0.659218, 0.246326, 0.63787, 0.545999]]
+# GA command: python -m marine_tools.uvms_tuning --method msismc --scenario uvms_track --population 16 --generations 6 --seed 9 --horizon 10 --steady-weight 100 --steady-from 0.5 --workers 1 --initial ROUND6.json --checkpoint ROUND7.json (round 7, on the tracking case, started from the set-point round 6's best; rounds 1-6 on the set point; docs/DEVIATIONS.md, seed 003)
+# GA genes: [0.238012, 0.911804, 0.505243, 0.925135, 0.590428, 0.99645, 0.932297, 0.489732, 0.852871, 0.959169, 0.790649, 0.777686, 0.459273, 0.369405, 0.673975, 0.204719]
+# GA initial individuals (earlier rounds' best): [[0.252301, 0.91162, 0.516727, 0.794619, 0.86925, 0.990895, 0.439893, 0.467413, 0.817155, 0.959173, 0.831053, 0.596242, 0.607041, 0.821809, 0.63787, 0.575477]]
 # gains in the paper's order ['theta0', 'theta1', 'theta2', 'x', 'y']
 scenario:
   ros__parameters:
@@ -45,11 +45,11 @@ controller:
     nominal_scale: 0.85
     control_period: 0.002
     msismc:
-      kp: [6.604, 197.168, 142.165, 37.4367, 37.4367]
-      ki: [3.62279, 2501.97, 1440.58, 155.445, 155.445]
+      kp: [6.1243, 45.409, 171.78, 8.26158, 8.26158]
+      ki: [3.11377, 130.355, 2103.31, 32.4743, 32.4743]
       kd: [1.0, 1.0, 1.0, 1.0, 1.0]
-      rho: [11.0542, 6.97587, 72.681, 22.8426, 22.8426]
-      phi: [0.0987464, 0.224134, 1.41076, 0.480902, 0.480902]
+      rho: [10.3191, 133.31, 57.0541, 28.3592, 28.3592]
+      phi: [0.055322, 3.92512, 0.544568, 2.54632, 2.54632]
       conditional_integration: true
 allocator:
   ros__parameters: {use_sim_time: true, max_thrust: 500.0, max_joint_torque: 20.0}

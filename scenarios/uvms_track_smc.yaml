@@ -1,12 +1,12 @@
 # Seed 003 section 5.3 (SPEC 8.5): the paper's trajectory [cos pi t, sin pi t, 1 - cos pi t, sin pi t, cos pi t]
 # (paper order) time-scaled by 1/4 (t -> t/4, 40 s, peak base speed 0.79 m/s) on the physical plant; the paper's
 # speed needs about 1.7 kN of drag force, beyond the 500 N thrusters (see uvms_track_paper_speed).
-# GA-tuned (smc): DEAP, population 16 x 6 generations, seed 8, horizon 10 s, 100 evaluations, wall 238 s; best cost = 12548.4
+# GA-tuned (smc): DEAP, population 16 x 6 generations, seed 9, horizon 10 s, 98 evaluations, wall 200 s; best cost = 634.185
 # GA cost: SPEC 8.5 J (eta 1e3, gamma 1e-6) + steady-error term, weight 100 on (e_i / 2 % band)^2 from 0.5 x horizon
 # GA bounds (log-uniform genes per group base/joint1/joint2/positions): base.lambda [0.5, 100], base.k [0.5, 200], base.rate [5, 250], joint1.lambda [0.5, 100], joint1.k [0.5, 200], joint1.rate [5, 250], joint2.lambda [0.5, 100], joint2.k [0.5, 200], joint2.rate [5, 250], positions.lambda [0.5, 100], positions.k [0.5, 200], positions.rate [5, 250]
-# GA command: python -m marine_tools.uvms_tuning --method smc --scenario uvms_setpoint_smc --population 16 --generations 6 --seed 8 --horizon 10 --steady-weight 100 --steady-from 0.5 --workers 1 --initial ROUND5.json --checkpoint ROUND6.json (round 6 of 6: rounds 1-3 16 x 8 generations, seeds 3, 4, 5, round 4 16 x 3, seed 6, round 5 16 x 4, seed 7 with half the population round 4's best, each started from the previous best; docs/DEVIATIONS.md, seed 003)
-# GA genes: [0.240945, 0.665023, 0.354354, 0.935942, 0.986637, 0.332722, 0.996398, 0.97798, 0.842896, 0.503612, 0.63535, 0.343134]
-# GA initial individuals (earlier rounds' best): [[0.240945, 0.685396, 0.354354, 0.935942, 0.986637, 0.226651, 0.996398, 0.97798, 0.842896, 0.502601, 0.63535, 0.314574]]
+# GA command: python -m marine_tools.uvms_tuning --method smc --scenario uvms_track_smc --population 16 --generations 6 --seed 9 --horizon 10 --steady-weight 100 --steady-from 0.5 --workers 1 --initial ROUND6.json --checkpoint ROUND7.json (round 7, on the tracking case, started from the set-point round 6's best; rounds 1-6 on the set point; docs/DEVIATIONS.md, seed 003)
+# GA genes: [0.331457, 0.665023, 0.354577, 0.935942, 0.986637, 0.401735, 0.996392, 0.980666, 0.843021, 0.503612, 0.63535, 0.450141]
+# GA initial individuals (earlier rounds' best): [[0.240945, 0.665023, 0.354354, 0.935942, 0.986637, 0.332722, 0.996398, 0.97798, 0.842896, 0.503612, 0.63535, 0.343134]]
 # gains in the paper's order ['theta0', 'theta1', 'theta2', 'x', 'y']
 scenario:
   ros__parameters:
@@ -45,9 +45,9 @@ controller:
     nominal_scale: 0.85
     control_period: 0.002
     smc:
-      lambda: [1.79222, 71.2198, 98.1098, 7.20768, 7.20768]
-      k: [26.8781, 184.611, 175.281, 22.5003, 22.5003]
-      phi: [1.34398, 10.0462, 1.29631, 1.17556, 1.17556]
+      lambda: [2.8951, 71.2198, 98.1068, 7.20768, 7.20768]
+      k: [26.8781, 184.611, 178.124, 22.5003, 22.5003]
+      phi: [1.34281, 7.66924, 1.3167, 0.773467, 0.773467]
 allocator:
   ros__parameters: {use_sim_time: true, max_thrust: 500.0, max_joint_torque: 20.0}
 recorder:

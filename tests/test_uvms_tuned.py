@@ -2,9 +2,8 @@
 15 % mismatch, the disturbance and the actuator limits, both laws tuned with one GA cost and budget
 (docs/DEVIATIONS.md, seed 003): both laws reach the set point in every coordinate; SMC keeps on theta1 the
 boundary-layer error phi atanh(Delta / K) / lambda that the mismatch and the disturbance dictate (no integral
-action), inside the 2 % band but above half of it; MS-ISMC tracks the 1/4 time-scaled trajectory in
-every coordinate, SMC in all but theta0 (a lag of about 0.03 rad); the printed Table 2 gains do not reach
-the set point."""
+action), inside the 2 % band but above half of it; both track the 1/4 time-scaled trajectory in every
+coordinate (gains tuned on the tracking case); the printed Table 2 gains do not reach the set point."""
 
 from __future__ import annotations
 
@@ -79,18 +78,16 @@ def test_msismc_steady_joint_error_is_below_the_smcs(set_points: dict[str, tuple
         assert ms.steady_error[i] < smc.steady_error[i], (ms.steady_error, smc.steady_error)
 
 
-def _late_error(name: str) -> np.ndarray:
-    assert load_scenario(name).sections["guidance"]["time_scale"] == 0.25
-    r = _run(name, duration=10.0)
-    return np.abs(paper_from_model(r.error[r.t >= 6.0])).max(axis=0)
-
-
 def test_both_laws_track_the_time_scaled_trajectory() -> None:
-    """The GA tunes on the set point only: SMC's soft base-pitch gains (lambda 1.8, K 30, phi 1.5) lag theta0."""
-    ms, smc = _late_error(TRACKS["msismc"]), _late_error(TRACKS["smc"])
-    assert ms.max() < TRACK_BAND, ms
-    assert smc[1:].max() < TRACK_BAND, smc  # theta1, theta2, x, y
-    assert smc[0] < 2.5 * TRACK_BAND, smc
+    """Over the whole 40 s run every coordinate of either law enters its 2 % band and stays (the tracking
+    scenarios' gains are tuned on the tracking case, started from the set-point gains)."""
+    for name in TRACKS.values():
+        assert load_scenario(name).sections["guidance"]["time_scale"] == 0.25
+        r = _run(name)
+        m, bands = evaluate(r), settling_bands(r)
+        assert np.allclose(bands, TRACK_BAND), bands
+        assert all(math.isfinite(t) and t < 20.0 for t in m.settling_time), (name, m.settling_time)
+        assert np.all(np.array(m.steady_error) < bands), (name, m.steady_error)
 
 
 def test_printed_table2_gains_do_not_reach_the_set_point() -> None:

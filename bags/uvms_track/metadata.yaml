@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 200000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1026
+  message_count: 1076
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -248,7 +248,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 17
+    message_count: 67
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -259,11 +259,11 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 200000000
-    message_count: 1026
+    message_count: 1076
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 9f699aea196a8a39fdeb92d6728a932cf21e41aa-dirty
-    marine.scenario_file: /tmp/golden-uvms_track-oyuufauq/logs/uvms_track.recorded.yaml
+    marine.git_commit: 54cbacdd57846aa771f2493a5678132d0e48caf8-dirty
+    marine.scenario_file: /tmp/golden-uvms_track-2u1go5e9/logs/uvms_track.recorded.yaml
     marine.scenario: "# /work/main/scenarios/uvms_track.yaml with the run's overrides\n\
       scenario:\n  ros__parameters:\n    name: uvms_track\n    vehicle: uvms\n   \
       \ description: MS-ISMC tracking of the 1/4 time-scaled paper curve (gains GA-tuned\n\
@@ -285,13 +285,13 @@ rosbag2_bagfile_information:
       \    - plant\n    - controller\n    - allocator\n    - recorder\ncontroller:\n\
       \  ros__parameters:\n    use_sim_time: true\n    method: msismc\n    variant:\
       \ physical\n    nominal_scale: 0.85\n    control_period: 0.002\n    msismc:\n\
-      \      kp:\n      - 6.604\n      - 197.168\n      - 142.165\n      - 37.4367\n\
-      \      - 37.4367\n      ki:\n      - 3.62279\n      - 2501.97\n      - 1440.58\n\
-      \      - 155.445\n      - 155.445\n      kd:\n      - 1.0\n      - 1.0\n   \
-      \   - 1.0\n      - 1.0\n      - 1.0\n      rho:\n      - 11.0542\n      - 6.97587\n\
-      \      - 72.681\n      - 22.8426\n      - 22.8426\n      phi:\n      - 0.0987464\n\
-      \      - 0.224134\n      - 1.41076\n      - 0.480902\n      - 0.480902\n   \
-      \   conditional_integration: true\n    start_peers:\n    - plant\n    - guidance\n\
+      \      kp:\n      - 6.1243\n      - 45.409\n      - 171.78\n      - 8.26158\n\
+      \      - 8.26158\n      ki:\n      - 3.11377\n      - 130.355\n      - 2103.31\n\
+      \      - 32.4743\n      - 32.4743\n      kd:\n      - 1.0\n      - 1.0\n   \
+      \   - 1.0\n      - 1.0\n      - 1.0\n      rho:\n      - 10.3191\n      - 133.31\n\
+      \      - 57.0541\n      - 28.3592\n      - 28.3592\n      phi:\n      - 0.055322\n\
+      \      - 3.92512\n      - 0.544568\n      - 2.54632\n      - 2.54632\n     \
+      \ conditional_integration: true\n    start_peers:\n    - plant\n    - guidance\n\
       \    - allocator\n    - recorder\nallocator:\n  ros__parameters:\n    use_sim_time:\
       \ true\n    max_thrust: 500.0\n    max_joint_torque: 20.0\n    start_peers:\n\
       \    - plant\n    - guidance\n    - controller\n    - recorder\nrecorder:\n\

@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 200000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1022
+  message_count: 1021
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -248,7 +248,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 13
+    message_count: 12
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -259,11 +259,11 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 200000000
-    message_count: 1022
+    message_count: 1021
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 9f699aea196a8a39fdeb92d6728a932cf21e41aa-dirty
-    marine.scenario_file: /tmp/golden-uvms_track_smc-63txle3u/logs/uvms_track_smc.recorded.yaml
+    marine.git_commit: 54cbacdd57846aa771f2493a5678132d0e48caf8-dirty
+    marine.scenario_file: /tmp/golden-uvms_track_smc-n39fon7w/logs/uvms_track_smc.recorded.yaml
     marine.scenario: "# /work/main/scenarios/uvms_track_smc.yaml with the run's overrides\n\
       scenario:\n  ros__parameters:\n    name: uvms_track_smc\n    vehicle: uvms\n\
       \    description: SMC tracking of the 1/4 time-scaled paper curve (gains GA-tuned\
@@ -285,10 +285,10 @@ rosbag2_bagfile_information:
       \    - plant\n    - controller\n    - allocator\n    - recorder\ncontroller:\n\
       \  ros__parameters:\n    use_sim_time: true\n    method: smc\n    variant: physical\n\
       \    nominal_scale: 0.85\n    control_period: 0.002\n    smc:\n      lambda:\n\
-      \      - 1.79222\n      - 71.2198\n      - 98.1098\n      - 7.20768\n      -\
-      \ 7.20768\n      k:\n      - 26.8781\n      - 184.611\n      - 175.281\n   \
-      \   - 22.5003\n      - 22.5003\n      phi:\n      - 1.34398\n      - 10.0462\n\
-      \      - 1.29631\n      - 1.17556\n      - 1.17556\n    start_peers:\n    -\
+      \      - 2.8951\n      - 71.2198\n      - 98.1068\n      - 7.20768\n      -\
+      \ 7.20768\n      k:\n      - 26.8781\n      - 184.611\n      - 178.124\n   \
+      \   - 22.5003\n      - 22.5003\n      phi:\n      - 1.34281\n      - 7.66924\n\
+      \      - 1.3167\n      - 0.773467\n      - 0.773467\n    start_peers:\n    -\
       \ plant\n    - guidance\n    - allocator\n    - recorder\nallocator:\n  ros__parameters:\n\
       \    use_sim_time: true\n    max_thrust: 500.0\n    max_joint_torque: 20.0\n\
       \    start_peers:\n    - plant\n    - guidance\n    - controller\n    - recorder\n\
