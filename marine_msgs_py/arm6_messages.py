@@ -4,6 +4,12 @@ One home for the plant, reference and controller nodes and the in-process loop, 
 the same numbers after the same conversion.  Readers reject (MessageRejected) what a core must
 never see: NaN/Inf, unknown or repeated joint names, a missing joint, a field whose length does not
 match the names.  Joints may come in any order; values come back in ``joint1`` .. ``joint6`` order.
+
+The ``*_as_read`` functions give what the matching reader returns for the message its builder
+makes of the same values, without the message (the in-process chain uses them): a float64 field
+carries its float exactly through a message object and through CDR, so the values are the builder's
+``float(x)`` in joint order, and the reader's checks (six finite values per field) are kept.
+``tests/test_conversions_as_read.py`` compares them bit for bit with the message and CDR round trips.
 """
 
 from __future__ import annotations
@@ -19,7 +25,8 @@ from marine_msgs_py.conversions import joint_state_from_values, joint_values_fro
 from marine_msgs_py.errors import MessageRejected
 
 __all__ = [
-    "ARM6_JOINTS", "Vector6", "funnel_from_message", "funnel_message", "joint_command_from_message",
+    "ARM6_JOINTS", "Vector6", "funnel_from_message", "joint_command_as_read", "joint_reference_as_read",
+    "joint_states_as_read", "funnel_message", "joint_command_from_message",
     "joint_command_message", "joint_effort_message", "joint_efforts_from_message", "joint_reference_from_message",
     "joint_reference_message", "joint_states_from_message", "joint_states_message", "pose_from_message",
     "pose_message",
@@ -43,6 +50,19 @@ def _optional_field(msg: JointState, field: str) -> Vector6 | None:
     return _field(msg, field) if len(getattr(msg, field)) else None
 
 
+def _field_as_read(values: Sequence[float], field: str) -> Vector6:
+    """What :func:`_field` returns for ``values`` written into ``field`` by the builder."""
+    out = tuple(float(x) for x in values)
+    if len(out) != 6:
+        text = f"joint state '{field}' has {len(out)} values for the 6 names of {list(ARM6_JOINTS)}"
+        raise MessageRejected(text)
+    for name, value in zip(ARM6_JOINTS, out):
+        if not math.isfinite(value):
+            text = f"joint state '{field}' of '{name}' is not finite ({value})"
+            raise MessageRejected(text)
+    return out
+
+
 def joint_states_message(stamp_ns: int, position: Sequence[float], velocity: Sequence[float],
                          effort: Sequence[float], *, serialized: bool = False) -> JointState | bytes:
     """``joint_states``: q (rad), qdot (rad/s), applied (saturated) torque (N m)."""
@@ -54,6 +74,16 @@ def joint_states_from_message(msg: JointState) -> tuple[Vector6, Vector6]:
     """(q, qdot) of a ``joint_states`` message (effort, if any, is validated and not returned)."""
     q, qdot = _field(msg, "position"), _field(msg, "velocity")
     _optional_field(msg, "effort")
+    return q, qdot
+
+
+def joint_states_as_read(position: Sequence[float], velocity: Sequence[float],
+                         effort: Sequence[float]) -> tuple[Vector6, Vector6]:
+    """What :func:`joint_states_from_message` returns for ``joint_states_message(.., position, velocity,
+    effort)``, without the message (module docstring)."""
+    q, qdot = _field_as_read(position, "position"), _field_as_read(velocity, "velocity")
+    if len(effort):
+        _field_as_read(effort, "effort")
     return q, qdot
 
 
@@ -69,6 +99,14 @@ def joint_reference_from_message(msg: JointState) -> tuple[Vector6, Vector6, Vec
     return _field(msg, "position"), _field(msg, "velocity"), _field(msg, "effort")
 
 
+def joint_reference_as_read(position: Sequence[float], velocity: Sequence[float],
+                            acceleration: Sequence[float]) -> tuple[Vector6, Vector6, Vector6]:
+    """What :func:`joint_reference_from_message` returns for ``joint_reference_message(..)`` of the
+    same values, without the message."""
+    return (_field_as_read(position, "position"), _field_as_read(velocity, "velocity"),
+            _field_as_read(acceleration, "effort"))
+
+
 def joint_command_message(stamp_ns: int, torque: Sequence[float], *, serialized: bool = False) -> JointState | bytes:
     """``joint_commands``: joint torques in ``effort`` (N m)."""
     return joint_state_from_values(stamp_ns, ARM6_JOINTS, efforts=torque, serialized=serialized)
@@ -79,6 +117,11 @@ def joint_command_from_message(msg: JointState) -> Vector6:
     _optional_field(msg, "position")
     _optional_field(msg, "velocity")
     return _field(msg, "effort")
+
+
+def joint_command_as_read(torque: Sequence[float]) -> Vector6:
+    """What :func:`joint_command_from_message` returns for ``joint_command_message(.., torque)``."""
+    return _field_as_read(torque, "effort")
 
 
 def joint_effort_message(stamp_ns: int, values: Sequence[float], *, position: Sequence[float] = (),

@@ -1,14 +1,15 @@
 """In-process closed loop of the seed 000 arm: plant + reference + controller at 1 kHz, no DDS.
 
 The nodes' cores run on the one chain of :mod:`marine_tools.chain` (stages below), in the order a
-lock-step ROS run has (SPEC 4): the plant's state at t_k goes out as ``joint_states``
-(sensor_msgs/JointState CDR bytes, :mod:`marine_msgs_py.arm6_messages`, decoded as a node reads
-them) and is read by the reference generator (which only validates it and samples at its stamp)
-and by the controller; the reference goes out as ``joint_reference`` (acceleration in ``effort``)
-and the controller's torque as ``joint_commands``, which the plant reads, clips and holds over
-[t_k, t_k+1).  Every hop goes through the same encoders and decoders the nodes use, so a lock-step
-multi-process run gives the same numbers bit for bit (tests/test_arm6_lockstep.py).  The per-step
-wall times (:attr:`Arm6Run.step_ns`) are the chain's: each stage with its message conversions.
+lock-step ROS run has (SPEC 4): the plant's state at t_k goes out as ``joint_states`` and is read
+by the reference generator (which only validates it and samples at its stamp) and by the
+controller; the reference goes out as ``joint_reference`` (acceleration in ``effort``) and the
+controller's torque as ``joint_commands``, which the plant reads, clips and holds over [t_k, t_k+1).
+The bus carries what each reading node gets from those sensor_msgs/JointState messages, through the
+``*_as_read`` conversions of :mod:`marine_msgs_py.arm6_messages` (the readers' values and checks
+without building messages, bit for bit: tests/test_conversions_as_read.py), so a lock-step multi-process
+run gives the same numbers bit for bit (tests/test_arm6_lockstep.py).  The per-step wall times
+(:attr:`Arm6Run.step_ns`) are the chain's: each stage with its message conversions.
 
     python -m marine_tools.arm6_loop arm6_step [--duration 3] [--plots DIR]
 """
@@ -27,26 +28,12 @@ import numpy as np
 from controller_nodes.arm6_laws import make_law
 from guidance_node.arm6_reference import Arm6Reference, Arm6ReferenceConfig
 from marine_msgs_py import topics as T
-from marine_msgs_py.arm6_messages import (
-    joint_command_from_message,
-    joint_command_message,
-    joint_reference_from_message,
-    joint_reference_message,
-    joint_states_from_message,
-    joint_states_message,
-)
-from marine_msgs_py.cdr import decode
+from marine_msgs_py.arm6_messages import joint_command_as_read, joint_reference_as_read, joint_states_as_read
 from marine_tools import scenario as scenario_file
 from marine_tools.chain import Bus, Chain, ClockedPlantStage, StageTimes
 from marine_vehicles.arm6.plant import Arm6Plant, Arm6PlantConfig
 
-__all__ = ["Arm6Run", "load_sections", "main", "run_loop", "run_scenario", "sections_of", "through_cdr"]
-
-_JOINT_STATE = "sensor_msgs/msg/JointState"
-
-def through_cdr(data: bytes) -> Any:
-    """What a node reads of JointState CDR bytes a node published (the decoder the nodes use)."""
-    return decode(_JOINT_STATE, data)
+__all__ = ["Arm6Run", "load_sections", "main", "run_loop", "run_scenario", "sections_of"]
 
 
 def load_sections(name: str | Path) -> dict[str, dict[str, Any]]:
@@ -88,24 +75,23 @@ class Arm6Run:
 
 
 class PlantStage(ClockedPlantStage[Arm6Plant]):
-    """``arm6_plant``: ``joint_states`` at t_k (effort: the torque applied over [t_k-1, t_k)); applies
-    ``joint_commands`` (clipped to the limits) over [t_k, t_k+1)."""
+    """``arm6_plant``: ``joint_states`` at t_k (effort: the torque applied over [t_k-1, t_k)) as the
+    nodes read it, (q, qdot); applies ``joint_commands`` (clipped to the limits) over [t_k, t_k+1)."""
 
     outputs = (T.JOINT_STATES,)
     inputs = (T.JOINT_COMMANDS,)
 
     def publish(self, bus: Bus) -> None:
         plant = self.plant
-        bus[T.JOINT_STATES] = through_cdr(joint_states_message(
-            plant.time_ns, plant.position.tolist(), plant.velocity.tolist(), plant.applied_torque.tolist(),
-            serialized=True))
+        bus[T.JOINT_STATES] = joint_states_as_read(plant.position.tolist(), plant.velocity.tolist(),
+                                                   plant.applied_torque.tolist())
 
     def apply(self, bus: Bus) -> None:
-        self.plant.step(joint_command_from_message(bus[T.JOINT_COMMANDS]))
+        self.plant.step(bus[T.JOINT_COMMANDS])
 
 
 class ReferenceStage:
-    """``arm6_reference``: validates ``joint_states`` and publishes the sample at its stamp."""
+    """``arm6_reference``: takes ``joint_states`` (checked as read) and publishes the sample at its stamp."""
 
     name = "reference"
     inputs = (T.JOINT_STATES,)
@@ -117,10 +103,8 @@ class ReferenceStage:
         self.sample: Any = None
 
     def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
-        joint_states_from_message(bus[T.JOINT_STATES])
         sample = self.sample = self.reference.step(stamp_ns)
-        bus[T.JOINT_REFERENCE] = through_cdr(joint_reference_message(
-            stamp_ns, sample.position, sample.velocity, sample.acceleration, serialized=True))
+        bus[T.JOINT_REFERENCE] = joint_reference_as_read(sample.position, sample.velocity, sample.acceleration)
 
 
 class ControllerStage:
@@ -137,12 +121,12 @@ class ControllerStage:
         self.seen: tuple[Any, ...] = ()          # (q, qdot, q_d, qdot_d) as the node parsed them
 
     def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
-        q, qdot = joint_states_from_message(bus[T.JOINT_STATES])
-        q_d, qdot_d, qddot_d = joint_reference_from_message(bus[T.JOINT_REFERENCE])
+        q, qdot = bus[T.JOINT_STATES]
+        q_d, qdot_d, qddot_d = bus[T.JOINT_REFERENCE]
         self.seen = (q, qdot, q_d, qdot_d)
         out = self.output = self.law.step(stamp_ns, position=q, velocity=qdot, reference_position=q_d,
                                           reference_velocity=qdot_d, reference_acceleration=qddot_d)
-        bus[T.JOINT_COMMANDS] = through_cdr(joint_command_message(stamp_ns, out.torque, serialized=True))
+        bus[T.JOINT_COMMANDS] = joint_command_as_read(out.torque)
 
 
 def run_loop(sections: Mapping[str, Mapping[str, Any]], *, duration: float | None = None) -> Arm6Run:
@@ -176,7 +160,7 @@ def run_loop(sections: Mapping[str, Mapping[str, Any]], *, duration: float | Non
         rec["upper"].append(out.upper)
         rec["zeta"].append(out.auxiliary)
         if plant.finished:
-            rec["applied"].append(np.clip(joint_command_from_message(bus[T.JOINT_COMMANDS]), -plant.torque_limit,
+            rec["applied"].append(np.clip(bus[T.JOINT_COMMANDS], -plant.torque_limit,
                                           plant.torque_limit))
             break
         chain.apply()

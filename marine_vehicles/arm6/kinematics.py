@@ -62,6 +62,7 @@ class Arm6Kinematics:
         self.model = build_model(description)
         self.data = self.model.createData()
         self.tool = self.model.getFrameId(TOOL_FRAME)
+        self._damping_matrices: dict[float, np.ndarray] = {}
 
     def tool_pose(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(position (3,), rotation (3, 3)) of the tool frame in the base frame."""
@@ -73,23 +74,33 @@ class Arm6Kinematics:
               upper: np.ndarray, damping: float, tolerance: float, max_iterations: int) -> IKResult:
         """Damped least squares: dq = J^T (J J^T + lambda^2 I)^-1 e, e = log6(T(q)^-1 T_d) (LOCAL),
         q wrapped to [-pi, pi) and clipped to [lower, upper] after each iteration."""
-        model, data = self.model, self.data
+        model, data, tool = self.model, self.data, self.tool
         target = pin.SE3(rotation, position)
         q = np.array(seed, dtype=float)
-        damping2 = damping * damping * np.eye(6)
+        damping2 = self._damping_matrix(damping)
         residual = math.inf
         for iteration in range(max_iterations + 1):
             pin.framesForwardKinematics(model, data, q)
-            error = pin.log6(data.oMf[self.tool].actInv(target)).vector
-            residual = float(np.linalg.norm(error))
+            error = pin.log6(data.oMf[tool].actInv(target)).vector
+            residual = math.sqrt(error.dot(error))       # numpy.linalg.norm's own formula for a vector
             if residual < tolerance:
                 return IKResult(q, True, residual, iteration)
             if iteration == max_iterations:
                 break
-            jac = pin.computeFrameJacobian(model, data, q, self.tool, _LOCAL)
+            jac = pin.computeFrameJacobian(model, data, q, tool, _LOCAL)
             q = q + jac.T @ _spd_solve(jac @ jac.T + damping2, error)
-            q = np.clip((q + math.pi) % (2.0 * math.pi) - math.pi, lower, upper)
+            q = (q + math.pi) % (2.0 * math.pi) - math.pi
+            np.minimum(np.maximum(q, lower, out=q), upper, out=q)     # numpy.clip, without its wrapper
         return IKResult(q, False, residual, max_iterations)
+
+    def _damping_matrix(self, damping: float) -> np.ndarray:
+        """lambda^2 I (6x6), made once per damping value (read-only: callers add it, never write it)."""
+        matrix = self._damping_matrices.get(damping)
+        if matrix is None:
+            matrix = damping * damping * np.eye(6)
+            matrix.flags.writeable = False
+            self._damping_matrices[damping] = matrix
+        return matrix
 
     def rates(self, q: np.ndarray, linear_velocity: np.ndarray, angular_velocity: np.ndarray,
               linear_acceleration: np.ndarray, angular_acceleration: np.ndarray,
@@ -97,7 +108,7 @@ class Arm6Kinematics:
         """(qdot, qddot) giving the tool twist and acceleration (world-aligned, at the tool origin):
         qdot = J^+ V, qddot = J^+ (A - Jdot qdot), J^+ the damped pseudo-inverse."""
         model, data = self.model, self.data
-        damping2 = damping * damping * np.eye(6)
+        damping2 = self._damping_matrix(damping)
         pin.computeJointJacobians(model, data, q)
         jac = pin.getFrameJacobian(model, data, self.tool, _LWA)
         solve = _spd_solve(jac @ jac.T + damping2, np.concatenate((linear_velocity, angular_velocity)))
