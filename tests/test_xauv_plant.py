@@ -127,3 +127,12 @@ def test_negative_mass_in_a_vehicle_file_is_refused(tmp_path):
     missing.write_text(text.replace("  max_thrust: 6.48", ""))
     with pytest.raises(ParameterError, match="max_thrust"):
         XAUVPlantConfig.from_parameters({"vehicle_file": str(missing)})
+
+
+def test_disturbance_accelerations_of_the_plant_equal_the_disturbance_at_its_time_and_state():
+    p = XAUVPlant(XAUVPlantConfig.from_parameters(load_scenario("xauv_case2").parameters("plant")))
+    for k in range(40):
+        expected = p.config.disturbance.accelerations(p.time, p.state[5:10])
+        assert p.disturbance_accelerations() == expected, k
+        assert any(expected), k
+        p.step([0.1, -0.05, 0.02, 0.0], 20.0)

@@ -305,6 +305,11 @@ class XAUVPlant(SimClock):
         self.thrust: float = 0.0
         self._last_brackets: tuple[float, tuple[Any, ...]] = (math.nan, ())   # (time, brackets) of the last stage
 
+    def disturbance_accelerations(self) -> tuple[float, ...]:
+        """(D_u, D_v, D_w, D_q, D_r) of the current time and state; the time part is the last RK4
+        stage's when that stage's time is this one (the same float), computed otherwise."""
+        return self.config.disturbance.accelerations_of(self._brackets_at(self.time), self.state[5:10])
+
     def disturbance_forces(self) -> tuple[float, ...]:
         """Disturbance of the current time and state as forces/moments (N, N m)."""
         return self.config.disturbance.forces(self.time, self.state[5:10])
