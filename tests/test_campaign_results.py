@@ -1,0 +1,52 @@
+"""The shipped campaign results (campaigns/results/) are what the shipped campaigns and today's code give.
+
+The README and docs/DEVIATIONS.md quote the summaries of the two shipped campaigns (issue 16):
+each summary must be what :func:`~marine_tools.campaign.report.format_summary` makes of the shipped
+result rows, and the first run of each campaign, simulated again in process, must give its row's
+metrics exactly (the CSV keeps every float's repr), so a change of a law, a model or a metric that
+would make the quoted figures stale fails here.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from marine_tools.campaign import runners
+from marine_tools.campaign.report import format_summary
+from marine_tools.campaign.results import read_rows
+from marine_tools.campaign.spec import load_campaign, plan_runs
+
+CAMPAIGNS = Path(__file__).resolve().parents[1] / "campaigns"
+RESULTS = CAMPAIGNS / "results"
+
+#: campaign file -> (its shipped result rows, its shipped summary)
+SHIPPED_RESULTS = {
+    "xauv_case2_disturbance": ("xauv_case2_disturbance_200draws_results.csv",
+                               "xauv_case2_disturbance_200draws_summary.txt"),
+    "rov5_model_error": ("rov5_model_error_200pi_results.csv", "rov5_model_error_200pi_summary.txt"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(SHIPPED_RESULTS))
+def test_shipped_summary_is_the_summary_of_the_shipped_rows(name: str) -> None:
+    rows_file, summary_file = SHIPPED_RESULTS[name]
+    spec = load_campaign(CAMPAIGNS / f"{name}.yaml")
+    rows = read_rows(RESULTS / rows_file)
+    assert len(rows) == spec.total_runs
+    assert sorted(int(row["run"]) for row in rows) == list(range(spec.total_runs))
+    summary = (RESULTS / summary_file).read_text().split("\n", 1)[1]   # after the comment line
+    assert format_summary(rows, spec).strip() == summary.strip()
+
+
+@pytest.mark.parametrize("name", sorted(SHIPPED_RESULTS))
+def test_first_shipped_run_is_reproduced_exactly(name: str) -> None:
+    rows_file, _ = SHIPPED_RESULTS[name]
+    spec = load_campaign(CAMPAIGNS / f"{name}.yaml")
+    run = plan_runs(spec, 1)[0]
+    row = next(r for r in read_rows(RESULTS / rows_file) if int(r["run"]) == 0)
+    assert (row["draw"], row["method"]) == (run.draw, run.method)
+    assert {k: row[k] for k in run.variables} == run.variables
+    metrics = runners.run_one(run)["metrics"]
+    assert metrics == {k: row[k] for k in spec.metrics}
