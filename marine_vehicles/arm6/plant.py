@@ -63,82 +63,58 @@ class Arm6PlantParams:
     per-call overhead costs)."""
 
     dynamics: Arm6Dynamics
-    coulomb: tuple[float, ...]
-    static_minus_coulomb: tuple[float, ...]
-    viscous: tuple[float, ...]
     stribeck_velocity: float
     tanh_velocity: float
-    amplitude: tuple[float, ...]
-    phases: tuple[float, ...]
     harmonic_ratio: float
     harmonic_frequency: float
-    friction_on: bool
-    disturbance_on: bool
-    #: per joint (Fc, Fs - Fc, Fv, A, phase), the terms switched off as zeros (what ``joint_torque`` runs on)
-    joint_terms: tuple[tuple[float, float, float, float, float], ...]
+    #: per joint (Fc, Fs - Fc, Fv), zeros when friction is off
+    friction_terms: tuple[tuple[float, float, float], ...]
+    #: per joint (A, phase), zero amplitudes when the disturbance is off
+    disturbance_terms: tuple[tuple[float, float], ...]
 
     @classmethod
     def build(cls, description: Arm6Description, *, added_mass: str = "exact", drag: bool = True,
               friction: bool = True, disturbance: bool = True) -> Arm6PlantParams:
         """Precompute the coefficients of ``description``."""
         d = description
-        static_minus_coulomb = tuple((d.static_ratio - 1.0) * fc for fc in d.coulomb)
-        phases = tuple(d.disturbance_phase_step * i for i in range(6))
         on, off = (1.0 if friction else 0.0), (1.0 if disturbance else 0.0)
-        terms = tuple((on * fc, on * fsc, on * fv, off * a, phase) for fc, fsc, fv, a, phase
-                      in zip(d.coulomb, static_minus_coulomb, d.viscous, d.disturbance_amplitude, phases))
         return cls(
             dynamics=Arm6Dynamics(d, added_mass=added_mass, drag=drag),  # type: ignore[arg-type]
-            coulomb=tuple(d.coulomb),
-            static_minus_coulomb=static_minus_coulomb,
-            viscous=tuple(d.viscous),
             stribeck_velocity=d.stribeck_velocity,
             tanh_velocity=d.tanh_velocity,
-            amplitude=tuple(d.disturbance_amplitude),
-            phases=phases,
             harmonic_ratio=d.disturbance_harmonic_ratio,
             harmonic_frequency=d.disturbance_harmonic_frequency,
-            friction_on=friction,
-            disturbance_on=disturbance,
-            joint_terms=terms,
+            friction_terms=tuple((on * fc, on * ((d.static_ratio - 1.0) * fc), on * fv)
+                                 for fc, fv in zip(d.coulomb, d.viscous)),
+            disturbance_terms=tuple((off * a, d.disturbance_phase_step * i)
+                                    for i, a in enumerate(d.disturbance_amplitude)),
         )
 
 
 def _friction(qdot: Sequence[float], p: Arm6PlantParams) -> list[float]:
     vs, vt, exp, tanh = p.stribeck_velocity, p.tanh_velocity, math.exp, math.tanh
-    out = []
-    for fc, fsc, fv, w in zip(p.coulomb, p.static_minus_coulomb, p.viscous, qdot):
-        r = w / vs
-        out.append((fc + fsc * exp(-r * r)) * tanh(w / vt) + fv * w)
-    return out
+    return [(fc + fsc * exp(-(w / vs) * (w / vs))) * tanh(w / vt) + fv * w
+            for (fc, fsc, fv), w in zip(p.friction_terms, qdot)]
 
 
 def _disturbance(t: float, p: Arm6PlantParams) -> list[float]:
-    harmonic = p.harmonic_ratio * math.sin(p.harmonic_frequency * t)
-    return [a * (math.sin(t + phase) + harmonic) for a, phase in zip(p.amplitude, p.phases)]
+    harmonic, sin = p.harmonic_ratio * math.sin(p.harmonic_frequency * t), math.sin
+    return [a * (sin(t + phase) + harmonic) for a, phase in p.disturbance_terms]
 
 
 def friction_torque(qdot: Sequence[float], params: Arm6PlantParams) -> np.ndarray:
-    """tau_f = (Fc + (Fs - Fc) exp(-(qdot / v_s)^2)) tanh(qdot / v_t) + Fv qdot (SPEC 8.4)."""
+    """tau_f = (Fc + (Fs - Fc) exp(-(qdot / v_s)^2)) tanh(qdot / v_t) + Fv qdot (SPEC 8.4); zeros when off."""
     return np.array(_friction(qdot, params))
 
 
 def disturbance_torque(t: float, params: Arm6PlantParams) -> np.ndarray:
-    """d_i(t) = A_i (sin(t + 0.5 (i - 1)) + 0.3 sin 5t) (SPEC 8.4), N m."""
+    """d_i(t) = A_i (sin(t + 0.5 (i - 1)) + 0.3 sin 5t) (SPEC 8.4), N m; zeros when off."""
     return np.array(_disturbance(t, params))
 
 
 def joint_torque(t: float, qdot: Sequence[float], u: Sequence[float], params: Arm6PlantParams) -> np.ndarray:
-    """The torque that drives the joints: u - tau_f(qdot) + d(t) (terms switched off are 0).
-
-    The formulas of :func:`friction_torque` and :func:`disturbance_torque`, fused into one loop
-    over the joints (the same floats, evaluated in the same order)."""
-    p = params
-    vs, vt, exp, tanh, sin = p.stribeck_velocity, p.tanh_velocity, math.exp, math.tanh, math.sin
-    harmonic = p.harmonic_ratio * sin(p.harmonic_frequency * t)
-    terms = zip(u, qdot, p.joint_terms)
-    return np.array([c - ((fc + fsc * exp(-(w / vs) * (w / vs))) * tanh(w / vt) + fv * w)
-                     + a * (sin(t + phase) + harmonic) for c, w, (fc, fsc, fv, a, phase) in terms])
+    """The torque that drives the joints: u - tau_f(qdot) + d(t) (terms switched off are 0)."""
+    return np.array([c - f + d for c, f, d in zip(u, _friction(qdot, params), _disturbance(t, params))])
 
 
 def derivative(t: float, x: Sequence[float], u: Sequence[float], params: Arm6PlantParams) -> tuple[float, ...]:
