@@ -166,9 +166,9 @@ class XAUVDisturbance:
         """(D_u, D_v, D_w, D_q, D_r) at time t and velocity nu."""
         return self.accelerations_of(self.brackets(t), nu)
 
-    def forces(self, t: float, nu: Sequence[float]) -> tuple[float, ...]:
-        """The same disturbance as body forces and moments (N, N m): inertia times acceleration."""
-        return tuple(a * i for a, i in zip(self.accelerations(t, nu), self.inertias))
+    def forces_of(self, accelerations: Sequence[float]) -> tuple[float, ...]:
+        """The disturbance ``accelerations`` as body forces and moments (N, N m): inertia times acceleration."""
+        return tuple(a * i for a, i in zip(accelerations, self.inertias))
 
 
 @dataclass(frozen=True)
@@ -312,7 +312,7 @@ class XAUVPlant(SimClock):
 
     def disturbance_forces(self) -> tuple[float, ...]:
         """Disturbance of the current time and state as forces/moments (N, N m)."""
-        return self.config.disturbance.forces(self.time, self.state[5:10])
+        return self.config.disturbance.forces_of(self.disturbance_accelerations())
 
     def current_velocity(self) -> tuple[float, float, float]:
         """The ocean current V_c (NED, m/s) at the current time: what ``current/truth`` carries."""
