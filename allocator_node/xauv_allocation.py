@@ -284,8 +284,7 @@ class XAUVAllocator:
         B = self.config.model.fin_moment_matrix(u)
         tau_d = (tau_q_d, tau_r_d)
         if self.config.method == "optimal":
-            cfg = self.config
-            xi = adaptive_weight(position_error_norm, cfg.xi_min, cfg.xi_max, cfg.varpi)
+            xi = self.weight(position_error_norm)
             x, active, iterations = solve_box_qp(B, tau_d, xi, lo, hi)
         else:
             xi = 1.0

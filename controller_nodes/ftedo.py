@@ -130,10 +130,8 @@ class FTEDOChannel:
             z0 = measurement
             z1, z2 = self.z1, self.z2
             self.started = True
-        else:   # :meth:`predict`, written out (same operations)
-            p1 = self.p1
-            z1 = self.z1 + dt * p1
-            z2 = self.z2 - dt * self.lambda2 * (1.0 if self.z2 - p1 >= 0.0 else -1.0)
+        else:
+            z1, z2 = self.predict(dt)
             z0 = self.z0 + dt * (known + self.p0)
             if self.wrap:
                 z0 = ssa(z0)

@@ -255,16 +255,15 @@ class XAUVFTTSMC:
             lim = self.config.weight_limit
             prev_phi = self._prev_phi
             adapt = k13 * gu * s_u   # W_dot_j = adapt phi_j - correct prev_phi_j (eq. (49), grouped as written)
-            W = self.weights
+            # at the first step there is no previous error: correct 0 and prev_phi 0 leave adapt phi_j exactly
             if prev_phi is None:
-                for j, pj in enumerate(phi):
-                    wj = W[j] + dt * (adapt * pj)
-                    W[j] = lim if wj > lim else (-lim if wj < -lim else wj)
+                correct, prev_phi = 0.0, [0.0] * len(phi)
             else:
                 correct = k14 * self._prev_compensator_error
-                for j, pj in enumerate(phi):
-                    wj = W[j] + dt * (adapt * pj - correct * prev_phi[j])
-                    W[j] = lim if wj > lim else (-lim if wj < -lim else wj)
+            W = self.weights
+            for j, pj in enumerate(phi):
+                wj = W[j] + dt * (adapt * pj - correct * prev_phi[j])
+                W[j] = lim if wj > lim else (-lim if wj < -lim else wj)
             dx_hat = sum([wj * pj for wj, pj in zip(W, phi)])
             thrust = x_nom - dx_hat
             sat_thrust = min(max(thrust, -self._max_thrust), self._max_thrust)
