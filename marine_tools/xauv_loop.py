@@ -284,13 +284,14 @@ class XAUVLoop:
         if record:
             rec = self.record
             gd, obs, ctrl = bus[T.GUIDANCE_COMMAND], bus.get(T.DISTURBANCE_ESTIMATE), bus[T.WRENCH_COMMAND]
+            e = gd.errors
             d = plant.disturbance_accelerations()
             rec.t.append(seconds_from_ns(plant.time_ns))
-            rec.errors.append(gd.errors[:5])                    # x_e y_e z_e theta_e psi_e
+            rec.errors.append((e.x_e, e.y_e, e.z_e, e.theta_e, e.psi_e))
             rec.disturbance.append((d[0], d[3], d[4]))
             rec.estimate.append((obs.d_u, obs.d_q, obs.d_r, obs.d_alpha, obs.d_beta) if obs is not None
                                 else (0.0, 0.0, 0.0, 0.0, 0.0))
-            rec.command.append(gd[1:4])                         # u_d q_d r_d
+            rec.command.append((gd.u_d, gd.q_d, gd.r_d))
             rec.control.append((ctrl.thrust, ctrl.tau_q, ctrl.tau_r))
             rec.fins.append(applied_fins)
             rec.thrust.append(applied_thrust)
