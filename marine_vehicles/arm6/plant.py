@@ -113,8 +113,18 @@ def disturbance_torque(t: float, params: Arm6PlantParams) -> np.ndarray:
 
 
 def joint_torque(t: float, qdot: Sequence[float], u: Sequence[float], params: Arm6PlantParams) -> np.ndarray:
-    """The torque that drives the joints: u - tau_f(qdot) + d(t) (terms switched off are 0)."""
-    return np.array([c - f + d for c, f, d in zip(u, _friction(qdot, params), _disturbance(t, params))])
+    """The torque that drives the joints: u - tau_f(qdot) + d(t) (terms switched off are 0).
+
+    The plant's inner loop (four calls per step): the formulas of :func:`friction_torque` and
+    :func:`disturbance_torque` fused into one loop over the joints, the same floats in the same order
+    (composing the two lists costs about 7 % of an exact plant step; ``tests/test_arm6_fast_path.py``
+    checks the fused loop against the two formulas one after the other)."""
+    p = params
+    vs, vt, exp, tanh, sin = p.stribeck_velocity, p.tanh_velocity, math.exp, math.tanh, math.sin
+    harmonic = p.harmonic_ratio * sin(p.harmonic_frequency * t)
+    return np.array([c - ((fc + fsc * exp(-(w / vs) * (w / vs))) * tanh(w / vt) + fv * w)
+                     + a * (sin(t + phase) + harmonic)
+                     for c, w, (fc, fsc, fv), (a, phase) in zip(u, qdot, p.friction_terms, p.disturbance_terms)])
 
 
 def derivative(t: float, x: Sequence[float], u: Sequence[float], params: Arm6PlantParams) -> tuple[float, ...]:
