@@ -256,35 +256,35 @@ class XAUVAllocator:
         cfg = self.config
         return adaptive_weight(position_error_norm, cfg.xi_min, cfg.xi_max, cfg.varpi)
 
-    def allocate(
-        self, stamp_ns: int, tau_q_d: float, tau_r_d: float, u: float, position_error_norm: float,
-        *, thrust_demand: float = 0.0,
-    ) -> AllocationResult:
+    def allocate(self, stamp_ns: Any, tau_q_d: Any, tau_r_d: Any, u: Any, position_error_norm: Any, *,
+                 thrust_demand: Any = 0.0) -> AllocationResult:
         """Fin angles for the demanded (tau_q_d, tau_r_d) (N m, FRD) at surge speed u (m/s), and the
         propeller command for ``thrust_demand`` X_T (N): clipped to +-max_thrust with ``limit_thrust``,
         the rest reported as ``unallocated_thrust`` (the law keeps its unsaturated demand: the RBFNN
         compensator of eq. (48)-(49) works on it inside the law).
 
-        Raises :class:`MessageRejected` (state unchanged) on NaN/Inf inputs, a negative error norm, or
-        a stamp not later than the previous call's.
+        Raises :class:`MessageRejected` (state unchanged) on NaN/Inf or non-numeric inputs, a negative
+        error norm, or a stamp not later than the previous call's.  The inputs are typed Any because
+        they are checked here: the compiled build (:mod:`marine_msgs_py.accelerated`) would otherwise
+        reject a non-float with a TypeError before the check.
         """
         interval = self._stamps.check(stamp_ns)
-        tau_q_d = finite_scalar("allocation input tau_q_d", tau_q_d)
-        tau_r_d = finite_scalar("allocation input tau_r_d", tau_r_d)
-        u = finite_scalar("allocation input u", u)
-        position_error_norm = finite_scalar("allocation input position_error_norm", position_error_norm)
-        thrust_demand = finite_scalar("allocation input thrust_demand", thrust_demand)
+        q_d = finite_scalar("allocation input tau_q_d", tau_q_d)
+        r_d = finite_scalar("allocation input tau_r_d", tau_r_d)
+        speed = finite_scalar("allocation input u", u)
+        distance = finite_scalar("allocation input position_error_norm", position_error_norm)
+        demand = finite_scalar("allocation input thrust_demand", thrust_demand)
         limit = self.config.max_thrust if self.config.limit_thrust else math.inf
-        thrust = min(max(thrust_demand, -limit), limit)
-        if position_error_norm < 0.0:
-            msg = f"allocation input position_error_norm = {position_error_norm} must be >= 0"
+        thrust = min(max(demand, -limit), limit)
+        if distance < 0.0:
+            msg = f"allocation input position_error_norm = {distance} must be >= 0"
             raise MessageRejected(msg)
         dt = self.config.control_period_ns * 1e-9 if interval is None else interval
         lo, hi = fin_box(self._previous, self._max_angle, self._max_rate, dt, rate_limit=self.config.rate_limit)
-        B = self.config.model.fin_moment_matrix(u)
-        tau_d = (tau_q_d, tau_r_d)
+        B = self.config.model.fin_moment_matrix(speed)
+        tau_d = (q_d, r_d)
         if self.config.method == "optimal":
-            xi = self.weight(position_error_norm)
+            xi = self.weight(distance)
             x, active, iterations = solve_box_qp(B, tau_d, xi, lo, hi)
         else:
             xi = 1.0
@@ -296,6 +296,6 @@ class XAUVAllocator:
         achieved_r = br[0] * x[0] + br[1] * x[1] + br[2] * x[2] + br[3] * x[3]
         self._previous = fins
         self._stamps.accept(stamp_ns)
-        return AllocationResult(stamp_ns, fins, (achieved_q, achieved_r), (tau_q_d - achieved_q, tau_r_d - achieved_r),
+        return AllocationResult(stamp_ns, fins, (achieved_q, achieved_r), (q_d - achieved_q, r_d - achieved_r),
                                 (active[0], active[1], active[2], active[3]), xi, dt, iterations, thrust,
-                                thrust_demand - thrust)   # positional: the field order of AllocationResult
+                                demand - thrust)   # positional: the field order of AllocationResult

@@ -10,7 +10,9 @@ two sides in pairs (:func:`interleaved`) keeps this VM's drifting speed out of t
     pairs = interleaved(Path(__file__), ["--duration", "30"], baseline="ef4ef2f", pairs=3)
 
 Only scripts whose imports exist in both trees can be compared; the new side is the working tree
-the script sits in.
+the script sits in; it uses the compiled build of :mod:`marine_msgs_py.accelerated` when that is valid
+(``MARINE_ACCELERATED=0`` in the environment turns it off for both sides).  Baseline :data:`PURE` is
+this tree without the build.
 """
 
 from __future__ import annotations
@@ -28,7 +30,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 CACHE = Path(tempfile.gettempdir()) / "marine_ab_trees"
 
-__all__ = ["REPO", "interleaved", "measure", "print_pairs", "revision_tree"]
+__all__ = ["PURE", "REPO", "interleaved", "measure", "print_pairs", "revision_tree"]
 
 
 def revision_tree(ref: str, repo: Path = REPO) -> Path:
@@ -63,18 +65,25 @@ def measure(script: Path, args: Sequence[str], tree: Path, env: dict[str, str] |
     return figures
 
 
+PURE = "pure"
+"""The baseline name that means: this tree with ``MARINE_ACCELERATED=0`` (the pure-Python modules, against
+the compiled build of :mod:`marine_msgs_py.accelerated` when there is a valid one)."""
+
+
 def interleaved(script: Path, args: Sequence[str], *, baseline: str, pairs: int,
                 new_tree: Path = REPO) -> list[tuple[dict[str, float], dict[str, float]]]:
-    """``pairs`` (baseline, new) measurements, alternating which side runs first."""
-    base_tree = revision_tree(baseline)
+    """``pairs`` (baseline, new) measurements, alternating which side runs first; ``baseline`` is a git
+    revision or :data:`PURE`."""
+    base_tree, base_env = (new_tree, {**os.environ, "MARINE_ACCELERATED": "0"}) if baseline == PURE \
+        else (revision_tree(baseline), None)
     results = []
     for k in range(pairs):
         if k % 2 == 0:
-            base = measure(script, args, base_tree)
+            base = measure(script, args, base_tree, base_env)
             new = measure(script, args, new_tree)
         else:
             new = measure(script, args, new_tree)
-            base = measure(script, args, base_tree)
+            base = measure(script, args, base_tree, base_env)
         results.append((base, new))
     return results
 

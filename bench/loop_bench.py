@@ -24,7 +24,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     """``--json``, ``--ab REV``, ``--pairs N``, ``--nice N``."""
     parser.add_argument("--json", action="store_true", help="print the figures as one JSON object (last line)")
     parser.add_argument("--ab", metavar="REV", default=None,
-                        help="A/B: run this script on git revision REV's code and on this tree, interleaved")
+                        help="A/B: run this script on git revision REV's code (or, REV 'pure', on this tree "
+                             "without the compiled build) and on this tree, interleaved")
     parser.add_argument("--pairs", type=int, default=6, help="A/B pairs (default 6)")
     parser.add_argument("--nice", type=int, default=5, help="A/B: niceness of every measuring child (default 5)")
 
@@ -58,7 +59,8 @@ def compare(script: Path, argv: list[str], args: argparse.Namespace, title: str)
         child_args.append(arg)
     os.nice(args.nice)   # inherited by every child: both sides at the same niceness
     pairs = interleaved(script, child_args, baseline=args.ab, pairs=args.pairs)
-    print_pairs(title, pairs, args.ab)
+    from marine_msgs_py import accelerated
+    print_pairs(f"{title}; this tree: {accelerated.status()}", pairs, args.ab)
     print("  spread of baseline/new over the pairs (min .. max):")
     for key in pairs[0][0]:
         ratios = [b[key] / n[key] for b, n in pairs if key in n and n[key]]

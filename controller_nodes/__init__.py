@@ -1,1 +1,5 @@
 """Controllers (sliding-mode laws and baselines) and disturbance observers: cores and nodes."""
+
+from marine_msgs_py import accelerated
+
+accelerated.install()   # before the XAUV cores import: their compiled build, when there is a valid one

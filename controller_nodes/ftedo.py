@@ -151,8 +151,6 @@ class FTEDOChannel:
 class XAUVObserverConfig:
     """Validated observer parameters: gains per channel and the vehicle model."""
 
-    PARAMETERS = OBSERVER_PARAMETERS
-
     description: XAUVDescription
     lipschitz: tuple[float, float, float, float, float]   # u, q, r, alpha, beta
     kinematic_fin_feedthrough: bool
@@ -202,16 +200,15 @@ class XAUVObserver:
         self._prev_known: tuple[float, float, float, float, float] | None = None   # at t_{k-1}, thrust-free
         self._prev_thrust_gain = 0.0
 
-    def step(
-        self, stamp_ns: int, *, state: Sequence[float], fins: Sequence[float], thrust: float,
-    ) -> ObserverOutput:
+    def step(self, stamp_ns: Any, *, state: Sequence[float], fins: Sequence[float], thrust: Any) -> ObserverOutput:
         """Estimates at ``stamp_ns`` from the state and the actuators the plant applied (fins at
         t_k, thrust held over the last period).  Raises :class:`MessageRejected` (state unchanged)
-        on non-finite inputs or a stamp not later than the previous one."""
+        on non-finite inputs or a stamp not later than the previous one (the stamp and the thrust
+        are typed Any because they are checked here, as in XAUVAllocator.allocate)."""
         interval = self._stamps.check(stamp_ns)
         state = finite_vector("observer input state", state, 10)
         fins = finite_vector("observer input fins", fins, 4)
-        thrust = finite_scalar("observer input thrust", thrust)
+        applied_thrust = finite_scalar("observer input thrust", thrust)
         theta, psi, u, v, w, q, r = state[3], state[4], state[5], state[6], state[7], state[8], state[9]
         f = self.model.drift(state[5:10])
         gu, _, _, gq, gr = self.model.input_gains
@@ -245,13 +242,13 @@ class XAUVObserver:
                                               0.5 * (prev[2] + known[2]), 0.5 * (prev[3] + known[3]),
                                               0.5 * (prev[4] + known[4]))
         ch_u, ch_q, ch_r, ch_alpha, ch_beta = self.channels
-        out = (ch_u.update(dt, m_u + gu * thrust, u), ch_q.update(dt, m_q, q), ch_r.update(dt, m_r, r),
+        out = (ch_u.update(dt, m_u + gu * applied_thrust, u), ch_q.update(dt, m_q, q), ch_r.update(dt, m_r, r),
                ch_alpha.update(dt, m_alpha, theta_b), ch_beta.update(dt, m_beta, psi_b))
         self._prev_known = known
         self._stamps.accept(stamp_ns)
         return self._output(stamp_ns, out)
 
-    def predict(self, stamp_ns: int) -> ObserverOutput | None:
+    def predict(self, stamp_ns: Any) -> ObserverOutput | None:
         """The outputs :meth:`step` will give at ``stamp_ns`` (equal bit for bit, whatever the state
         measured then), or None before the first step or for a stamp not later than the last one."""
         stamp_ns = stamp_ns_of(stamp_ns)

@@ -117,8 +117,6 @@ def sin_difference_quotient(a: float, b: float) -> float:
 class XAUVGuidanceConfig:
     """Validated guidance gains (Table 4) and our documented additions."""
 
-    PARAMETERS = GUIDANCE_PARAMETERS
-
     los_law: str
     k1: float
     k2: float
@@ -251,13 +249,13 @@ class XAUVGuidance:
         ratio = g / delta
         return math.atan(ratio), dg / delta / (1.0 + ratio * ratio) * e_dot
 
-    def step(
-        self, stamp_ns: int, state: Sequence[float], ref: PathSample, d_alpha: float, d_beta: float,
-    ) -> GuidanceOutput:
-        """Commands (u_d, q_d, r_d) of eq. (20) and derivatives at ``stamp_ns``.
+    def step(self, stamp_ns: Any, state: Sequence[float], ref: Any, d_alpha: Any, d_beta: Any) -> GuidanceOutput:
+        """Commands (u_d, q_d, r_d) of eq. (20) and derivatives at ``stamp_ns`` for the reference
+        sample ``ref`` (a PathSample) and the kinematic estimates D_alpha, D_beta.
 
         Raises :class:`MessageRejected` (state unchanged) on non-finite inputs or a stamp not later
-        than the previous one.
+        than the previous one.  The scalar inputs are typed Any because they are checked here, as in
+        XAUVAllocator.allocate.
         """
         interval = self._stamps.check(stamp_ns)
         state = finite_vector("guidance state", state, 10)
@@ -265,10 +263,10 @@ class XAUVGuidance:
             msg = f"guidance reference {ref!r} is not a PathSample"
             raise MessageRejected(msg)
         _check_finite(ref, "guidance reference")
-        d_alpha = finite_scalar("kinematic disturbance estimate D_alpha", d_alpha)
-        d_beta = finite_scalar("kinematic disturbance estimate D_beta", d_beta)
+        alpha_estimate = finite_scalar("kinematic disturbance estimate D_alpha", d_alpha)
+        beta_estimate = finite_scalar("kinematic disturbance estimate D_beta", d_beta)
         if not self.config.use_kinematic_estimate:
-            d_alpha = d_beta = 0.0
+            alpha_estimate = beta_estimate = 0.0
         c = self.config
         e = tracking_errors(state, ref)
         theta_los, theta_los_dot = self._los(e.z_e, e.z_e_dot, c.r4, c.delta_z)
@@ -292,11 +290,11 @@ class XAUVGuidance:
         elif u_d > hi:
             u_d = hi
         # eq. (20), pitch
-        q_d = (-d_alpha + e.cs2 * e.U_p + theta_los_dot - c.k3 * e_th - c.k4 * sig(e_th, c.r2)
+        q_d = (-alpha_estimate + e.cs2 * e.U_p + theta_los_dot - c.k3 * e_th - c.k4 * sig(e_th, c.r2)
                + eps * e.z_e * e.v_t * sin_difference_quotient(e.theta_e, theta_los))
         # eq. (20), yaw
         r_d = math.cos(state[3]) * (
-            -d_beta + e.cs1 * e.U_p + psi_los_dot - c.k5 * e_ps - c.k6 * sig(e_ps, c.r3)
+            -beta_estimate + e.cs1 * e.U_p + psi_los_dot - c.k5 * e_ps - c.k6 * sig(e_ps, c.r3)
             - eps * e.y_e * e.v_t * cos_theta_e * sin_difference_quotient(e.psi_e, psi_los))
         # command derivatives through the first-order lag
         if self._lagged is None or interval is None:

@@ -97,8 +97,6 @@ def _check_waypoints(points: Sequence[Sequence[float]], what: str) -> tuple[tupl
 class XAUVReferenceConfig:
     """Validated reference parameters."""
 
-    PARAMETERS = REFERENCE_PARAMETERS
-
     kind: str
     origin: tuple[float, float, float]
     velocity: tuple[float, float, float]

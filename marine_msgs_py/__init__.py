@@ -5,6 +5,9 @@ Nothing in this package imports another package of the project.  Modules that ne
 (``qos``, ``node_base``) are imported explicitly by nodes; the algorithm modules never touch it.
 """
 
+from marine_msgs_py import accelerated
 from marine_msgs_py.errors import MarineError, MessageRejected, ParameterError
+
+accelerated.install()   # the compiled build of the XAUV cores, when there is a valid one
 
 __all__ = ["MarineError", "MessageRejected", "ParameterError"]

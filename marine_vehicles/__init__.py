@@ -9,3 +9,7 @@ description-table readers (:mod:`~marine_vehicles.description`), the plants' sim
 Everything here imports only ``marine_msgs_py`` (and numpy/scipy/pinocchio): the node packages stand
 on it, the tools in ``marine_tools`` above them.  No rclpy.
 """
+
+from marine_msgs_py import accelerated
+
+accelerated.install()   # before the XAUV model and plant import: their compiled build, when there is a valid one

@@ -318,18 +318,19 @@ class XAUVPlant(SimClock):
         """The ocean current V_c (NED, m/s) at the current time: what ``current/truth`` carries."""
         return self.current.velocity(self.time)
 
-    def step(self, fin_commands: Sequence[float], thrust_command: float) -> None:
+    def step(self, fin_commands: Sequence[float], thrust_command: Any) -> None:
         """Advance one control period holding ``fin_commands`` (rad) and ``thrust_command`` (N).
 
-        MessageRejected (state unchanged) unless there are 4 finite fin commands and a finite thrust."""
-        fin_commands = finite_vector("fin commands", fin_commands, 4)
-        thrust_command = finite_scalar("thrust command", thrust_command)
+        MessageRejected (state unchanged) unless there are 4 finite fin commands and a finite thrust
+        (typed Any because it is checked here, as in XAUVAllocator.allocate)."""
+        commands = finite_vector("fin commands", fin_commands, 4)
+        thrust = finite_scalar("thrust command", thrust_command)
         limits = self._fins_limits
         max_angle, max_thrust = limits.max_angle, self._max_thrust
         start = self.fins
         held = HeldCommand(self.time, start,   # start time, fins then, clipped commands minus them, rate, thrust
-                           tuple([min(max(c, -max_angle), max_angle) - s for c, s in zip(fin_commands, start)]),
-                           limits.max_rate, min(max(thrust_command, -max_thrust), max_thrust))
+                           tuple([min(max(c, -max_angle), max_angle) - s for c, s in zip(commands, start)]),
+                           limits.max_rate, min(max(thrust, -max_thrust), max_thrust))
         if self.current.active:
             self.state = rk4_integrate(derivative, 0.0, self.state, held, self.params,
                                        step=self._substep, steps=self.config.substeps)
