@@ -35,10 +35,13 @@ MODULES = (
     "marine_vehicles.xauv.model", "marine_vehicles.xauv.plant", "allocator_node.xauv_box_qp",
     "allocator_node.xauv_allocation", "marine_msgs_py.serret_frenet", "marine_msgs_py.frames",
     "marine_msgs_py.mathutils", "marine_msgs_py.stamps", "controller_nodes.ftedo", "guidance_node.xauv_guidance",
-    "guidance_node.xauv_reference",
+    "guidance_node.xauv_reference", "marine_msgs_py.cdr",
+    "marine_msgs_py.conversions", "marine_msgs_py.timeutil",
 )
 """The compiled modules: the XAUV model and plant, the fin allocation, the path frames, the shared
-input checks and the XAUV observer, guidance and reference."""
+input checks, the XAUV observer, guidance and reference, and the CDR codec and message conversions
+every node runs (FTTSMC is not here: mypyc takes its config's ``PARAMETERS`` class attribute, which
+the law registry reads, for a dataclass field; mypyc issue 1122)."""
 
 ENVIRONMENT = "MARINE_ACCELERATED"            # "0" off, "require", anything else: use it when it is valid
 DIRECTORY_ENVIRONMENT = "MARINE_ACCELERATED_DIR"
