@@ -161,7 +161,7 @@ class XAUVAllocatorConfig:
     varpi: float
     control_period_ns: int
     rate_limit: bool
-    initial_fins: tuple[float, float, float, float]
+    initial_fins: tuple[float, ...]   # 4 angles: the length is a rule of __post_init__
     limit_thrust: bool = True
     max_thrust: float = math.inf
 
@@ -230,7 +230,8 @@ class XAUVAllocator:
         self.config = config
         self._max_angle = config.fins.max_angle
         self._max_rate = config.fins.max_rate
-        self._previous: tuple[float, float, float, float] = config.initial_fins
+        initial = config.initial_fins
+        self._previous: tuple[float, float, float, float] = (initial[0], initial[1], initial[2], initial[3])
         self._stamps = StampOrder("allocation")
 
     @property
@@ -241,7 +242,8 @@ class XAUVAllocator:
     def reset(self, fins: Sequence[float] | None = None) -> None:
         """Forget the stamp and restart from ``fins`` (default: the configured initial fins)."""
         if fins is None:
-            start = self.config.initial_fins
+            initial = self.config.initial_fins
+            start = (initial[0], initial[1], initial[2], initial[3])
         else:
             values = [float(f) for f in fins]
             if len(values) != 4 or not all(math.isfinite(f) and abs(f) <= self._max_angle for f in values):

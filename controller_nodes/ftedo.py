@@ -152,7 +152,7 @@ class XAUVObserverConfig:
     """Validated observer parameters: gains per channel and the vehicle model."""
 
     description: XAUVDescription
-    lipschitz: tuple[float, float, float, float, float]   # u, q, r, alpha, beta
+    lipschitz: tuple[float, ...]   # u, q, r, alpha, beta: the length is a rule of __post_init__
     kinematic_fin_feedthrough: bool
     gains: tuple[tuple[float, float, float], ...]        # (lambda0, lambda1, lambda2) per channel
 
@@ -173,7 +173,7 @@ class XAUVObserverConfig:
         lips = tuple(check_positive(f"lipschitz.{ch}", p[f"lipschitz.{ch}"]) for ch in OBSERVER_CHANNELS)
         return cls(
             description=load_xauv_description(p["vehicle_file"] or None),
-            lipschitz=lips,  # type: ignore[arg-type]
+            lipschitz=lips,
             kinematic_fin_feedthrough=p["kinematic_fin_feedthrough"],
             gains=tuple(levant_gains(L, factors) for L in lips),
         )

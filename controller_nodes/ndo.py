@@ -50,10 +50,8 @@ class NDOConfig:
     """Validated NDO parameters."""
 
     description: ROV5Description
-    gain: Vector5
-    initial_estimate: Vector5
-
-    PARAMETERS = NDO_PARAMETERS
+    gain: tuple[float, ...]               # 5 values each: the lengths are rules of __post_init__
+    initial_estimate: tuple[float, ...]
 
     def __post_init__(self) -> None:
         """L positive definite (however the config is built)."""
@@ -78,7 +76,8 @@ class NDO:
         self.model = ROV5Model(config.description)
         self._stamps = StampOrder("observer")
         self.epsilon: Vector5 = (0.0, 0.0, 0.0, 0.0, 0.0)
-        self.estimate: Vector5 = config.initial_estimate
+        e = config.initial_estimate
+        self.estimate: Vector5 = (e[0], e[1], e[2], e[3], e[4])
         self._last_rate: Vector5 | None = None   # L (N - p) at the previous sample, tau still to subtract
 
     def auxiliary(self, nu: Sequence[float]) -> Vector5:
@@ -88,7 +87,7 @@ class NDO:
 
     def step(
         self,
-        stamp_ns: int,
+        stamp_ns: Any,
         *,
         eta: Sequence[float],
         nu: Sequence[float],
@@ -98,7 +97,8 @@ class NDO:
 
         ``wrench`` = (X, Y, Z, M, N) applied over [previous stamp, stamp); ignored on the first call.
         Raises MessageRejected on a non-finite input or a stamp that is not after the previous one,
-        leaving the observer unchanged.
+        leaving the observer unchanged (the stamp is typed Any because it is checked here, as in
+        XAUVAllocator.allocate).
         """
         h = self._stamps.check(stamp_ns)
         eta = finite_vector("eta", eta, 5)

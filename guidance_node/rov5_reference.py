@@ -44,13 +44,11 @@ class ReferenceSample(NamedTuple):
 class ROV5ReferenceConfig:
     """Validated reference parameters (one 5-vector per term)."""
 
-    offset: Vector5
-    sin_amplitude: Vector5
-    sin_frequency: Vector5
-    cos_amplitude: Vector5
-    cos_frequency: Vector5
-
-    PARAMETERS = REFERENCE_PARAMETERS
+    offset: tuple[float, ...]   # 5 values each: the lengths are rules of __post_init__
+    sin_amplitude: tuple[float, ...]
+    sin_frequency: tuple[float, ...]
+    cos_amplitude: tuple[float, ...]
+    cos_frequency: tuple[float, ...]
 
     def __post_init__(self) -> None:
         """Refuses a reference whose pitch can reach pi/2 (however the config is built)."""
@@ -75,8 +73,9 @@ class ROV5Reference:
     def __init__(self, config: ROV5ReferenceConfig) -> None:
         self.config = config
 
-    def step(self, stamp_ns: int) -> ReferenceSample:
-        """The reference at ``stamp_ns`` (any non-negative stamp; the generator keeps no state)."""
+    def step(self, stamp_ns: Any) -> ReferenceSample:
+        """The reference at ``stamp_ns`` (any non-negative stamp; the generator keeps no state; typed
+        Any because it is checked here, as in XAUVAllocator.allocate)."""
         if not isinstance(stamp_ns, int) or stamp_ns < 0:
             msg = f"stamp {stamp_ns!r} must be a non-negative integer of nanoseconds"
             raise MessageRejected(msg)

@@ -98,11 +98,11 @@ class XAUVReferenceConfig:
     """Validated reference parameters."""
 
     kind: str
-    origin: tuple[float, float, float]
-    velocity: tuple[float, float, float]
-    amplitude: tuple[float, float, float]
-    frequency: tuple[float, float, float]
-    phase: tuple[float, float, float]
+    origin: tuple[float, ...]   # 3 values each (NED): the lengths are rules of __post_init__
+    velocity: tuple[float, ...]
+    amplitude: tuple[float, ...]
+    frequency: tuple[float, ...]
+    phase: tuple[float, ...]
     waypoints: tuple[tuple[float, float, float], ...]
     path_speed: float
     path_start_time: float

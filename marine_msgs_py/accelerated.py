@@ -1,4 +1,4 @@
-"""The optional compiled build of the XAUV's hot-path cores (issue 19) and the import hook that uses it.
+"""The optional compiled build of the hot-path cores (issue 19) and the import hook that uses it.
 
 ``marine-accelerate build`` compiles :data:`MODULES` with mypyc (it ships with mypy and needs gcc and
 the Python headers; about half a minute here) into ``.accelerated/`` beside the project's packages, or
@@ -29,7 +29,8 @@ from collections.abc import Iterable, Sequence
 from pathlib import Path
 from types import ModuleType
 
-__all__ = ["MODULES", "CompiledFinder", "build", "build_directory", "compiled_modules", "install", "status"]
+__all__ = ["MODULES", "CompiledFinder", "build", "build_directory", "build_once", "compiled_modules", "install",
+           "status"]
 
 MODULES = (
     "marine_vehicles.xauv.model", "marine_vehicles.xauv.plant", "allocator_node.xauv_box_qp",
@@ -37,11 +38,14 @@ MODULES = (
     "marine_msgs_py.mathutils", "marine_msgs_py.stamps", "controller_nodes.ftedo", "guidance_node.xauv_guidance",
     "guidance_node.xauv_reference", "marine_msgs_py.cdr",
     "marine_msgs_py.conversions", "marine_msgs_py.timeutil",
+    "marine_vehicles.rov5.model", "marine_vehicles.rov5.plant", "marine_vehicles.integration",
+    "marine_vehicles.ocean_current", "controller_nodes.ndo", "guidance_node.rov5_reference",
 )
-"""The compiled modules: the XAUV model and plant, the fin allocation, the path frames, the shared
-input checks, the XAUV observer, guidance and reference, and the CDR codec and message conversions
-every node runs (FTTSMC is not here: mypyc takes its config's ``PARAMETERS`` class attribute, which
-the law registry reads, for a dataclass field; mypyc issue 1122)."""
+"""The compiled modules: the XAUV model, plant, fin allocation, observer, guidance and reference; the
+seed 004 model, plant, NDO and reference; the integrator and ocean current; the path frames, input
+checks, stamps, CDR codec and message conversions every node runs.  Not here: the laws whose config
+``PARAMETERS`` the law registries read (mypyc takes a dataclass's ClassVar for a field, mypyc issue
+1122) and the seed 004 laws' abstract base (a compiled class cannot have interpreted subclasses)."""
 
 ENVIRONMENT = "MARINE_ACCELERATED"            # "0" off, "require", anything else: use it when it is valid
 DIRECTORY_ENVIRONMENT = "MARINE_ACCELERATED_DIR"
@@ -228,6 +232,20 @@ def build(directory: Path | None = None) -> Path:
     return directory
 
 
+def build_once(directory: Path | None = None, *, force: bool = False) -> Path | None:
+    """:func:`build` unless ``directory`` already holds a valid build (then None), one process at a
+    time (a lock file beside it: two setups at once build once)."""
+    import fcntl
+
+    directory = directory or build_directory()
+    directory.parent.mkdir(parents=True, exist_ok=True)
+    with open(directory.with_name(directory.name + ".lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not force and _check(directory)[0] is not None:
+            return None
+        return build(directory)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """``marine-accelerate build [--force] | status``: build (when there is no valid build, or always with
     ``--force``), then print the status line."""
@@ -237,12 +255,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("command", choices=("build", "status"))
     parser.add_argument("--force", action="store_true", help="build even when the current build is valid")
     args = parser.parse_args(argv)
-    if args.command == "build" and (args.force or _check(build_directory())[0] is None):
+    if args.command == "build":
         try:
-            print(f"built {build()}")
+            built = build_once(force=args.force)
         except RuntimeError as exc:
             print(exc, file=sys.stderr)
             return 1
+        if built is not None:
+            print(f"built {built}")
     print(status())
     return 0
 

@@ -98,8 +98,6 @@ def current_transport(current_body_rate: Sequence[float], current_accel_body: Se
 class OceanCurrentConfig:
     """Validated current parameters (NED)."""
 
-    PARAMETERS = CURRENT_PARAMETERS
-
     velocity: Vector3
     variation_amplitude: Vector3
     variation_frequency: float

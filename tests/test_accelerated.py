@@ -1,5 +1,5 @@
-"""The compiled build of the XAUV cores (marine_msgs_py.accelerated, issue 19): the same floats as the
-pure-Python modules on every XAUV scenario, never used when stale, all modules or none."""
+"""The compiled build (marine_msgs_py.accelerated, issue 19): the same floats as the pure-Python
+modules on every XAUV and seed 004 in-process scenario, never used when stale, all modules or none."""
 
 from __future__ import annotations
 
@@ -16,32 +16,43 @@ import pytest
 from marine_msgs_py import accelerated
 
 ROOT = Path(__file__).resolve().parents[1]
-SCENARIOS = ("xauv_case1_1", "xauv_case1_2", "xauv_case1_3", "xauv_case1_4", "xauv_case2",
-             "xauv_case2_backstepping", "xauv_case2_fpid", "xauv_case2_ismc", "xauv_case2_no_observer")
+XAUV_SCENARIOS = ("xauv_case1_1", "xauv_case1_2", "xauv_case1_3", "xauv_case1_4", "xauv_case2",
+                  "xauv_case2_backstepping", "xauv_case2_fpid", "xauv_case2_ismc", "xauv_case2_no_observer")
+ROV5_SCENARIOS = ("rov5_ndob", "rov5_bftsmc", "rov5_smc", "rov5_afsmc")
 
-# Runs in a child: the SHA-256 of every float the in-process loop of each scenario records over 20 s,
-# and which modules came from the build.
+# Runs in a child: the SHA-256 of every float the in-process loop of each scenario records (XAUV
+# 20 s, seed 004 10 s), which of MODULES came from the build and which were imported at all.
 RECORD_HASHES = textwrap.dedent("""
     import hashlib, json, struct, sys
+    import numpy as np
     from marine_tools.xauv_loop import XAUVLoop
+    from marine_tools.rov5_loop import run_loop
+    from marine_tools.scenario import load_scenario
     from marine_msgs_py import accelerated
 
     def floats(value):
-        if isinstance(value, (tuple, list)):
+        if isinstance(value, np.ndarray):
+            yield from value.ravel().tolist()
+        elif isinstance(value, (tuple, list)):
             for item in value:
                 yield from floats(item)
-        elif value is not None:
+        elif isinstance(value, (int, float)):
             yield float(value)
 
-    out = {}
-    for name in sys.argv[1:]:
-        rec = XAUVLoop.from_file(name).run(20.0)
+    def digest_of(record, fields):
         digest = hashlib.sha256()
-        for field in rec.__dataclass_fields__:
-            for x in floats(getattr(rec, field)):
+        for field in fields:
+            for x in floats(getattr(record, field)):
                 digest.update(struct.pack("<d", x))
-        out[name] = digest.hexdigest()
-    print(json.dumps({"hashes": out, "compiled": accelerated.compiled_modules()}))
+        return digest.hexdigest()
+
+    xauv, rov5 = sys.argv[1].split(","), sys.argv[2].split(",")
+    out = {name: digest_of(rec, rec.__dataclass_fields__) for name, rec in
+           ((name, XAUVLoop.from_file(name).run(20.0)) for name in xauv)}
+    out.update({name: digest_of(run_loop(load_scenario(name), duration=10.0),
+                                ("t", "eta", "nu", "eta_r", "wrench", "estimate", "truth")) for name in rov5})
+    print(json.dumps({"hashes": out, "compiled": accelerated.compiled_modules(),
+                      "imported": [m for m in accelerated.MODULES if m in sys.modules]}))
 """)
 
 
@@ -57,19 +68,24 @@ def build_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
     own = accelerated.build_directory()
     if accelerated._check(own)[0] is not None:
         return own
-    return accelerated.build(tmp_path_factory.mktemp("accelerated") / "build")
+    built = accelerated.build_once(tmp_path_factory.mktemp("accelerated") / "build")
+    assert built is not None
+    return built
 
 
 def test_compiled_build_records_the_same_floats_as_pure_python(build_dir: Path) -> None:
-    compiled = child(RECORD_HASHES, *SCENARIOS, mode="require", directory=build_dir)
+    scenarios = (",".join(XAUV_SCENARIOS), ",".join(ROV5_SCENARIOS))
+    compiled = child(RECORD_HASHES, *scenarios, mode="require", directory=build_dir)
     assert compiled.returncode == 0, compiled.stderr
-    pure = child(RECORD_HASHES, *SCENARIOS, mode="0", directory=build_dir)
+    pure = child(RECORD_HASHES, *scenarios, mode="0", directory=build_dir)
     assert pure.returncode == 0, pure.stderr
     got, expected = json.loads(compiled.stdout.splitlines()[-1]), json.loads(pure.stdout.splitlines()[-1])
-    assert got["compiled"] == list(accelerated.MODULES)
     assert expected["compiled"] == []
+    assert got["compiled"] == expected["imported"] == got["imported"]   # every one imported ran compiled
+    assert {"marine_vehicles.xauv.plant", "marine_vehicles.rov5.plant", "controller_nodes.ndo"} <= set(got["compiled"])
     assert got["hashes"] == expected["hashes"]
-    assert len(set(expected["hashes"].values())) == len(SCENARIOS)   # the runs differ: the hash sees the floats
+    # the runs differ, so the hash sees the floats
+    assert len(set(expected["hashes"].values())) == len(XAUV_SCENARIOS) + len(ROV5_SCENARIOS)
 
 
 def stale_copy(build_dir: Path, target: Path) -> Path:

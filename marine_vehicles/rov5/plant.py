@@ -77,13 +77,13 @@ _DISTURBANCE_FIELDS = ("constant", "sin_amplitude", "sin_frequency", "sin_phase"
 class ROV5Disturbance:
     """tau_ex,i(t) = c_i + a_i sin(w_i t + phi_i) + b_i cos(v_i t + chi_i), eq. (45)."""
 
-    constant: Vector5
-    sin_amplitude: Vector5
-    sin_frequency: Vector5
-    sin_phase: Vector5
-    cos_amplitude: Vector5
-    cos_frequency: Vector5
-    cos_phase: Vector5
+    constant: tuple[float, ...]   # 5 values each: the lengths are rules of __post_init__
+    sin_amplitude: tuple[float, ...]
+    sin_frequency: tuple[float, ...]
+    sin_phase: tuple[float, ...]
+    cos_amplitude: tuple[float, ...]
+    cos_frequency: tuple[float, ...]
+    cos_phase: tuple[float, ...]
 
     def __post_init__(self) -> None:
         """Five finite values per term (however the disturbance is built)."""
@@ -115,14 +115,12 @@ class ROV5PlantConfig:
     substeps: int
     duration_ns: int
     initial_state: tuple[float, ...]
-    max_wrench: Vector5
+    max_wrench: tuple[float, ...]   # 5 values: the length is a rule of __post_init__
     coriolis_uncertainty: float
     damping_uncertainty: float
     restoring_uncertainty: float
     disturbance: ROV5Disturbance
     current: OceanCurrentConfig | None = None
-
-    PARAMETERS = PLANT_PARAMETERS
 
     def __post_init__(self) -> None:
         """The plant's rules, however the config is built (ParameterError naming the rule): a positive
@@ -158,7 +156,7 @@ class ROV5PlantConfig:
             substeps=substeps,
             duration_ns=ns_from_seconds(p["duration"]),
             initial_state=tuple(float(x) for x in p["initial_state"]),
-            max_wrench=tuple(math.inf if x == 0.0 else x for x in limits),  # type: ignore[arg-type]
+            max_wrench=tuple(math.inf if x == 0.0 else x for x in limits),
             coriolis_uncertainty=p["uncertainty.coriolis"],
             damping_uncertainty=p["uncertainty.damping"],
             restoring_uncertainty=p["uncertainty.restoring"],
