@@ -117,13 +117,16 @@ def _check(directory: Path) -> tuple[dict[str, Path] | None, str]:
         manifest = json.loads((directory / MANIFEST).read_text())
     except (OSError, ValueError):
         return None, f"no build in {directory} (marine-accelerate build makes one)"
-    if manifest.get("extension_suffix") != importlib.machinery.EXTENSION_SUFFIXES[0]:
-        return None, f"the build in {directory} is for {manifest.get('extension_suffix')}, not this Python"
-    if tuple(manifest.get("modules", ())) != MODULES:
-        return None, f"the build in {directory} compiled other modules than marine_msgs_py.accelerated.MODULES"
-    if sources_digest(manifest["sources"]) != manifest["sources_sha256"]:
-        return None, f"the build in {directory} is stale: a source it was compiled from has changed"
-    extensions = {name: directory / relative for name, relative in manifest["extensions"].items()}
+    try:
+        if manifest["extension_suffix"] != importlib.machinery.EXTENSION_SUFFIXES[0]:
+            return None, f"the build in {directory} is for {manifest['extension_suffix']}, not this Python"
+        if tuple(manifest["modules"]) != MODULES:
+            return None, f"the build in {directory} compiled other modules than marine_msgs_py.accelerated.MODULES"
+        if sources_digest(manifest["sources"]) != manifest["sources_sha256"]:
+            return None, f"the build in {directory} is stale: a source it was compiled from has changed"
+        extensions = {str(name): directory / relative for name, relative in manifest["extensions"].items()}
+    except (KeyError, TypeError, AttributeError):
+        return None, f"the manifest of the build in {directory} is damaged"
     if not all(path.is_file() for path in extensions.values()):
         return None, f"the build in {directory} is incomplete"
     return extensions, f"compiled build in {directory} ({len(MODULES)} modules)"
@@ -151,12 +154,17 @@ class CompiledFinder(importlib.abc.MetaPathFinder):
         return importlib.util.spec_from_file_location(fullname, location, loader=loader)
 
 
+_install_checked = False   # install() looks once per process (the packages that hold MODULES all call it)
+
+
 def install() -> None:
     """Put the finder of a valid build first on ``sys.meta_path`` (once per process; nothing without a
     valid build or with ``MARINE_ACCELERATED=0``).  ImportError under ``MARINE_ACCELERATED=require``
     when there is no valid build."""
-    if any(isinstance(finder, CompiledFinder) for finder in sys.meta_path):
+    global _install_checked
+    if _install_checked:
         return
+    _install_checked = True
     mode = os.environ.get(ENVIRONMENT, "")
     if mode == "0":
         return

@@ -110,6 +110,12 @@ def test_a_stale_build_is_never_used(build_dir: Path, tmp_path: Path) -> None:
     assert "stale" in required.stderr
     missing = child(code, mode="require", directory=tmp_path / "nothing")
     assert missing.returncode != 0 and "no build in" in missing.stderr
+    damaged = tmp_path / "damaged"
+    damaged.mkdir()
+    (damaged / accelerated.MANIFEST).write_text('{"modules": 3}')
+    auto = child(code, mode="", directory=damaged)
+    assert auto.returncode == 0, auto.stderr
+    assert auto.stdout.splitlines() == ["[]", f"off: the manifest of the build in {damaged} is damaged"]
 
 
 def test_edited_source_changes_the_digest(tmp_path: Path) -> None:
