@@ -1,7 +1,7 @@
 """The optional compiled build of the hot-path cores (issue 19) and the import hook that uses it.
 
 ``marine-accelerate build`` compiles :data:`MODULES` with mypyc (it ships with mypy and needs gcc and
-the Python headers; about half a minute here) into ``.accelerated/`` beside the project's packages, or
+the Python headers; about a minute here) into ``.accelerated/`` beside the project's packages, or
 into ``$MARINE_ACCELERATED_DIR``.  The build's manifest records the SHA-256 of every project source it
 was compiled from: the compiled modules and the project modules they import, transitively.
 
@@ -9,7 +9,8 @@ was compiled from: the compiled modules and the project modules they import, tra
 ``sys.meta_path``.  It serves the compiled modules only while every recorded source is unchanged, and
 only all of them or none (compiled code expects its compiled neighbours).  An edited source therefore
 never hides behind an old build: the pure-Python modules load, as they do without a build.  The two
-compute the same floats; ``tests/test_accelerated.py`` checks it on every XAUV scenario's record.
+compute the same floats; ``tests/test_accelerated.py`` checks it on the records of every XAUV and
+seed 004 in-process scenario.
 
 ``MARINE_ACCELERATED=0`` turns the build off; ``MARINE_ACCELERATED=require`` makes a missing or stale
 build an ImportError (CI uses it, so a broken build cannot pass as the pure one).

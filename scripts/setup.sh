@@ -12,6 +12,6 @@ fi
 . .venv/bin/activate
 python -m pip install --quiet --upgrade pip
 python -m pip install --quiet -e ".[test]"
-# The compiled build of the XAUV cores (marine_msgs_py/accelerated.py: mypyc, gcc; about half a minute,
+# The compiled build of the hot-path cores (marine_msgs_py/accelerated.py: mypyc, gcc; about a minute,
 # skipped while the last build is valid).  Without it everything runs on the same modules in pure Python.
 marine-accelerate build || echo "setup: no compiled build (see above); the pure-Python modules will run" >&2
