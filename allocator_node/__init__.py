@@ -2,4 +2,4 @@
 
 from marine_msgs_py import accelerated
 
-accelerated.install()   # before the fin allocation imports: its compiled build, when there is a valid one
+accelerated.install()   # first: the compiled build of accelerated.MODULES, when there is a valid one

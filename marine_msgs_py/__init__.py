@@ -8,6 +8,6 @@ Nothing in this package imports another package of the project.  Modules that ne
 from marine_msgs_py import accelerated
 from marine_msgs_py.errors import MarineError, MessageRejected, ParameterError
 
-accelerated.install()   # the compiled build of the XAUV cores, when there is a valid one
+accelerated.install()   # first: the compiled build of accelerated.MODULES, when there is a valid one
 
 __all__ = ["MarineError", "MessageRejected", "ParameterError"]

@@ -30,8 +30,8 @@ from collections.abc import Iterable, Sequence
 from pathlib import Path
 from types import ModuleType
 
-__all__ = ["MODULES", "CompiledFinder", "build", "build_directory", "build_once", "compiled_modules", "install",
-           "status"]
+__all__ = ["MODULES", "CompiledFinder", "build", "build_directory", "build_once", "check_build", "compiled_modules",
+           "install", "status"]
 
 MODULES = (
     "marine_vehicles.xauv.model", "marine_vehicles.xauv.plant", "allocator_node.xauv_box_qp",
@@ -112,7 +112,7 @@ def sources_digest(relative_paths: Sequence[str], root: Path = PROJECT_ROOT) -> 
     return digest.hexdigest()
 
 
-def _check(directory: Path) -> tuple[dict[str, Path] | None, str]:
+def check_build(directory: Path) -> tuple[dict[str, Path] | None, str]:
     """(module name -> extension file, reason) of a valid build in ``directory``; (None, why not) otherwise."""
     try:
         manifest = json.loads((directory / MANIFEST).read_text())
@@ -169,7 +169,7 @@ def install() -> None:
     mode = os.environ.get(ENVIRONMENT, "")
     if mode == "0":
         return
-    extensions, reason = _check(build_directory())
+    extensions, reason = check_build(build_directory())
     if extensions is None:
         if mode == "require":
             raise ImportError(f"{ENVIRONMENT}=require: {reason}")
@@ -187,7 +187,7 @@ def status() -> str:
     """One line: whether this process would use the build, and why."""
     if os.environ.get(ENVIRONMENT, "") == "0":
         return f"off ({ENVIRONMENT}=0): the pure-Python modules"
-    extensions, reason = _check(build_directory())
+    extensions, reason = check_build(build_directory())
     return ("on: " if extensions is not None else "off: ") + reason
 
 
@@ -206,7 +206,7 @@ def build(directory: Path | None = None) -> Path:
             (tree / source).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(PROJECT_ROOT / source, tree / source)
         # relative paths: a compiled module's traceback then names its source as the project does
-        files = [str(Path(*name.split(".")).with_suffix(".py")) for name in MODULES]
+        files = [str(source.relative_to(tree)) for source in (_source_of(name, tree) for name in MODULES) if source]
         proc = subprocess.run([sys.executable, "-m", "mypyc", "--ignore-missing-imports", *files], cwd=tree,
                               capture_output=True, text=True, env={**os.environ, ENVIRONMENT: "0"})
         if proc.returncode != 0:
@@ -250,7 +250,7 @@ def build_once(directory: Path | None = None, *, force: bool = False) -> Path | 
     directory.parent.mkdir(parents=True, exist_ok=True)
     with open(directory.with_name(directory.name + ".lock"), "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
-        if not force and _check(directory)[0] is not None:
+        if not force and check_build(directory)[0] is not None:
             return None
         return build(directory)
 

@@ -12,4 +12,4 @@ on it, the tools in ``marine_tools`` above them.  No rclpy.
 
 from marine_msgs_py import accelerated
 
-accelerated.install()   # before the XAUV model and plant import: their compiled build, when there is a valid one
+accelerated.install()   # first: the compiled build of accelerated.MODULES, when there is a valid one

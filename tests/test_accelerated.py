@@ -66,7 +66,7 @@ def child(code: str, *args: str, mode: str, directory: Path) -> subprocess.Compl
 def build_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """A valid build: the project's own when it is valid (scripts/setup.sh makes it), else a fresh one."""
     own = accelerated.build_directory()
-    if accelerated._check(own)[0] is not None:
+    if accelerated.check_build(own)[0] is not None:
         return own
     built = accelerated.build_once(tmp_path_factory.mktemp("accelerated") / "build")
     assert built is not None
@@ -141,7 +141,7 @@ def test_all_compiled_or_none(build_dir: Path) -> None:
         import sys
         from marine_msgs_py import accelerated
         import marine_msgs_py.frames
-        extensions, _ = accelerated._check(accelerated.build_directory())
+        extensions, _ = accelerated.check_build(accelerated.build_directory())
         sys.meta_path.insert(0, accelerated.CompiledFinder(extensions))
         import marine_vehicles.xauv.plant
         source = {str(ROOT / "marine_vehicles/xauv/plant.py")!r}
