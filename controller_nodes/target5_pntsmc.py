@@ -36,6 +36,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from controller_nodes.contracts import Target5ControlOutput
+from marine_msgs_py.arrays import exp_of
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_vector, sig, sign
 from marine_msgs_py.parameters import (
@@ -146,7 +147,7 @@ class _Activations:
         np.add(out, self._five_l2, out)
         np.add(out, s1, out)
         np.multiply(out, self._scale, out)
-        return np.exp(out, out)
+        return exp_of(out, out)
 
     def __call__(self, nu: Sequence[float]) -> np.ndarray:
         return self.into(nu, np.empty_like(self._minus_2l))

@@ -359,3 +359,27 @@ def test_configs_built_directly_are_checked_too():
     assert law.rbf is not None
     with pytest.raises(ParameterError, match="rbf.width\\[beta\\]"):
         dataclasses.replace(law.rbf, width=(0.5, 0.0, 0.4, 1.0))
+
+
+_RUN_HASH = """
+import hashlib
+from marine_tools.target5_loop import load_scenario, run_loop
+result = run_loop(load_scenario("target_tracking"), duration=0.5)
+print(hashlib.sha256(result.command.tobytes()).hexdigest())
+"""
+
+
+def test_the_rbf_law_gives_the_same_bits_with_numpys_avx512_kernels_off() -> None:
+    """numpy chooses its float64 exp kernel by CPU (AVX-512 or AVX2, one ULP apart for some arguments);
+    the PNTSMC's RBF activations must not depend on it (on a machine without AVX-512 both runs are the same
+    kernel and the test cannot tell)."""
+    import os
+    import subprocess
+    import sys
+
+    runs = []
+    for disabled in ("", "X86_V4 AVX512_ICL AVX512_SPR"):
+        env = {**os.environ, "NPY_DISABLE_CPU_FEATURES": disabled}
+        done = subprocess.run([sys.executable, "-c", _RUN_HASH], env=env, capture_output=True, text=True, check=True)
+        runs.append(done.stdout.strip())
+    assert runs[0] == runs[1]
