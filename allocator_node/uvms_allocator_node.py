@@ -24,8 +24,8 @@ from sensor_msgs.msg import JointState
 
 from allocator_node.uvms_allocation import ALLOCATOR_PARAMETERS, AllocationResult, UVMSAllocator, UVMSAllocatorConfig
 from marine_msgs_py.node_base import run_node
-from marine_msgs_py.parameters import ParameterSpec
-from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS, SynchronizedNode
+from marine_msgs_py.parameters import SYNC_NODE_PARAMETERS, ParameterSpec
+from marine_msgs_py.sync_node import SynchronizedNode
 from marine_msgs_py.topics import ACTUATORS_COMMAND, JOINT_STATES
 from marine_msgs_py.uvms_messages import (
     actuator_efforts_message,

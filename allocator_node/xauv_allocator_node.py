@@ -35,11 +35,11 @@ from marine_msgs_py.conversions import (
     frd_from_wrench_stamped,
     joint_state_from_values,
     ned_from_reference,
-    xauv_state_from_odometry,
+    state5_from_odometry,
 )
 from marine_msgs_py.node_base import run_node
-from marine_msgs_py.parameters import ParameterSpec
-from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS, SynchronizedNode
+from marine_msgs_py.parameters import SYNC_NODE_PARAMETERS, ParameterSpec
+from marine_msgs_py.sync_node import SynchronizedNode
 from marine_msgs_py.topics import ACTUATORS_COMMAND, ODOM, REFERENCE, WRENCH_COMMAND
 
 __all__ = ["NODE_PARAMETERS", "XAUVAllocatorNode", "main"]
@@ -76,7 +76,7 @@ class XAUVAllocatorNode(SynchronizedNode):
         world, body = self.frames.world, self.frames.body
         self.add_input("wrench", WrenchStamped, WRENCH_COMMAND, partial(_demand, body_frame=body), self.on_wrench)
         self.add_input("odom", Odometry, ODOM,
-                       partial(xauv_state_from_odometry, frame_id=world, child_frame_id=body), self.on_odom)
+                       partial(state5_from_odometry, frame_id=world, child_frame_id=body), self.on_odom)
         if self.needs_reference:
             self.add_input("reference", Odometry, REFERENCE, partial(_desired_position, world_frame=world),
                            self.on_reference)

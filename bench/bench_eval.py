@@ -25,7 +25,7 @@ from marine_bags import BagReader, BagWriter
 from marine_msgs_py import topics as T
 from marine_msgs_py.conversions import (
     joint_state_from_values,
-    odometry_from_xauv_state,
+    odometry_from_state5,
     reference_messages_from_ned,
     time_from_ns,
     twist_stamped_from_frd,
@@ -68,7 +68,7 @@ def write_case2_bag(path: Path, *, steps: int = 15000, period: float = 0.02) -> 
             d = (0.3 * math.sin(0.3 * t), 0.1, 0.2, 0.0, 0.05 * math.cos(0.2 * t), 0.04)
             msgs = {
                 T.CLOCK: clock,
-                T.ODOM: odometry_from_xauv_state(ns, state),
+                T.ODOM: odometry_from_state5(ns, state),
                 T.REFERENCE: ref,
                 T.REFERENCE_ACCELERATION: acc,
                 T.GUIDANCE_COMMAND: twist_stamped_from_frd(ns, (1.5, 0.0, 0.0), (0.0, 0.01, 0.02)),

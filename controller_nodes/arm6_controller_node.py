@@ -35,8 +35,7 @@ from marine_msgs_py.arm6_messages import (
 )
 from marine_msgs_py.arm6_topics import AUXILIARY, FUNNEL
 from marine_msgs_py.node_base import run_node
-from marine_msgs_py.parameters import ParameterSpec
-from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS
+from marine_msgs_py.parameters import SYNC_NODE_PARAMETERS, ParameterSpec
 from marine_msgs_py.topics import JOINT_COMMANDS
 
 __all__ = ["Arm6ControllerNode", "NODE_PARAMETERS", "main"]

@@ -9,8 +9,6 @@ Protocols, never against a concrete law:
 * :class:`XAUVLaw` (seed 002 dynamics laws: fttsmc, ismc, fuzzy_pid, backstepping; registry
   :mod:`controller_nodes.xauv_laws`) -> :class:`ControlOutput`;
 * :class:`XAUVDisturbanceObserver` (the FTEDOs, :mod:`controller_nodes.ftedo`) -> :class:`ObserverOutput`;
-* :class:`ROV5Law` (seed 004 tracking laws; registry :mod:`controller_nodes.rov5_laws`) -> :class:`ROV5ControlOutput`;
-* :class:`ROV5DisturbanceObserver` (the NDO, :mod:`controller_nodes.ndo`) -> :class:`NDOOutput`;
 * :class:`Target5Law` (seed 001 PNTSMC, PTSMC, TSMC; registry :mod:`controller_nodes.target5_laws`)
   -> :class:`Target5ControlOutput`;
 * :class:`Arm6Law` (seed 000 FT-PP-SMC-IS, NFTSMC, AFTSMC; registry :mod:`controller_nodes.arm6_laws`)
@@ -27,10 +25,8 @@ from collections.abc import Sequence
 from typing import Any, NamedTuple, Protocol
 
 __all__ = [
-    "LawSpec",
-    "Arm6ControlOutput", "Arm6Law",
-    "ControlOutput", "NDOOutput", "ObserverOutput", "ROV5ControlOutput", "ROV5DisturbanceObserver", "ROV5Law",
-    "Target5ControlOutput", "Target5Law", "XAUVDisturbanceObserver", "XAUVLaw",
+    "Arm6ControlOutput", "Arm6Law", "ControlOutput", "LawSpec", "ObserverOutput", "Target5ControlOutput",
+    "Target5Law", "TrackingOutput", "XAUVDisturbanceObserver", "XAUVLaw",
 ]
 
 Vector5 = tuple[float, float, float, float, float]
@@ -69,21 +65,6 @@ class ObserverOutput(NamedTuple):
     d_beta_dot: float
 
 
-class ROV5ControlOutput(NamedTuple):
-    """One control step of a seed 004 law."""
-
-    stamp_ns: int
-    wrench: Vector5    # (X, Y, Z, M, N) FRD, clipped to max_wrench
-    surface: Vector5   # the law's sliding variable: sigma of eq. (29) (BFTSMC), s = nu - alpha (SMC, AFSMC)
-
-
-class NDOOutput(NamedTuple):
-    """The NDO's estimate at one stamp (seed 004 eq. (17))."""
-
-    stamp_ns: int
-    estimate: Vector5  # tau_hat_d (X, Y, Z, M, N) FRD -> disturbance/estimate
-
-
 class Target5ControlOutput(NamedTuple):
     """One control step of a seed 001 law (channels in the order delta, beta, alpha, Z_e)."""
 
@@ -108,27 +89,6 @@ class XAUVDisturbanceObserver(Protocol):
 
     def step(self, stamp_ns: int, *, state: Sequence[float], fins: Sequence[float], thrust: float) -> ObserverOutput:
         """``fins`` applied at t_k (four angles, rad), ``thrust`` (N) held over the last period."""
-
-
-class ROV5Law(Protocol):
-    """A seed 004 tracking law: a wrench from the measured (eta, nu), the reference and the NDO estimate."""
-
-    @property
-    def uses_estimate(self) -> bool:
-        """True if the law subtracts ``disturbance_estimate`` (so its node subscribes to it)."""
-
-    def step(self, stamp_ns: int, *, eta: Sequence[float], nu: Sequence[float], eta_r: Sequence[float],
-             eta_r_dot: Sequence[float], eta_r_ddot: Sequence[float],
-             disturbance_estimate: Sequence[float] = _ZERO5) -> ROV5ControlOutput:
-        """The wrench for the sample at ``stamp_ns``."""
-
-
-class ROV5DisturbanceObserver(Protocol):
-    """The seed 004 disturbance observer: tau_hat_d from (eta, nu) and the wrench applied since the last sample."""
-
-    def step(self, stamp_ns: int, *, eta: Sequence[float], nu: Sequence[float],
-             wrench: Sequence[float]) -> NDOOutput:
-        """``wrench`` held over [previous stamp, stamp_ns) (ignored on the first call)."""
 
 
 class Target5Law(Protocol):

@@ -4,8 +4,8 @@
 
 With M nu_dot = tau + tau_d - N (eq. (9b)) this gives tau_hat_d_dot = L (tau_d - tau_hat_d), so the
 estimate follows the lumped disturbance tau_d = tau_ex - Delta C nu - Delta D nu - Delta g
-(SPEC 8.2b).  N is the nominal N(eta, nu) = C0 nu + D0 nu + g0 of eq. (13), from
-``marine_vehicles.rov5.model`` (the plant's own formulas at scale 1).
+(seed 004 eq. (9b)).  N is the nominal N(eta, nu) = C0 nu + D0 nu + g0 of eq. (13), the vehicle model's
+(:class:`~controller_nodes.models.FullyActuatedModel`: the plant's own formulas at scale 1).
 
 Discretisation: epsilon is advanced by forward Euler from one odometry sample to the next with the
 wrench held over that interval.  Euler is the consistent choice here: the p part is differenced
@@ -21,9 +21,9 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
-from controller_nodes.contracts import NDOOutput
+from controller_nodes.models import FullyActuatedModel
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.mathutils import finite_vector
 from marine_msgs_py.parameters import (
@@ -31,15 +31,20 @@ from marine_msgs_py.parameters import (
     check_entries,
     resolve_parameters,
     vector_parameter,
-    vehicle_file_parameter,
 )
 from marine_msgs_py.stamps import StampOrder
-from marine_vehicles.rov5.model import ROV5Description, ROV5Model, Vector5, load_rov5_description
+from marine_msgs_py.state5 import Vector5
 
 __all__ = ["NDO", "NDOConfig", "NDO_PARAMETERS"]
 
+class NDOOutput(NamedTuple):
+    """The NDO's estimate at one stamp (seed 004 eq. (17))."""
+
+    stamp_ns: int
+    estimate: Vector5  # tau_hat_d (X, Y, Z, M, N) FRD -> disturbance/estimate
+
+
 NDO_PARAMETERS: tuple[ParameterSpec, ...] = (
-    vehicle_file_parameter("rov5.yaml"),
     ParameterSpec("gain", [80.0] * 5, "L = diag(l1..l5) of eq. (12) (1/s), one value or five; seed 004: 80"),
     ParameterSpec("initial_estimate", [0.0] * 5, "tau_hat_d at the first sample (N, N m); sets epsilon(0)"),
 )
@@ -49,7 +54,7 @@ NDO_PARAMETERS: tuple[ParameterSpec, ...] = (
 class NDOConfig:
     """Validated NDO parameters."""
 
-    description: ROV5Description
+    model: FullyActuatedModel
     gain: tuple[float, ...]               # 5 values each: the lengths are rules of __post_init__
     initial_estimate: tuple[float, ...]
 
@@ -58,11 +63,11 @@ class NDOConfig:
         check_entries("gain", self.gain, 5, "> 0")
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> NDOConfig:
-        """Build from a flat parameter mapping; refuses l_i <= 0 (L must be positive definite)."""
+    def from_parameters(cls, given: Mapping[str, Any], model: FullyActuatedModel) -> NDOConfig:
+        """Build from a flat parameter mapping for ``model``; refuses l_i <= 0 (L must be positive definite)."""
         p = resolve_parameters(NDO_PARAMETERS, given)
         return cls(
-            description=load_rov5_description(p["vehicle_file"] or None),
+            model=model,
             gain=vector_parameter(p, "gain", 5),
             initial_estimate=vector_parameter(p, "initial_estimate", 5),
         )
@@ -73,7 +78,7 @@ class NDO:
 
     def __init__(self, config: NDOConfig) -> None:
         self.config = config
-        self.model = ROV5Model(config.description)
+        self.model = config.model
         self._stamps = StampOrder("observer")
         self.epsilon: Vector5 = (0.0, 0.0, 0.0, 0.0, 0.0)
         e = config.initial_estimate

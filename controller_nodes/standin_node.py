@@ -16,7 +16,7 @@ from typing import Any
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
 
-from marine_msgs_py.conversions import joint_state_from_values, xauv_state_from_odometry
+from marine_msgs_py.conversions import joint_state_from_values, state5_from_odometry
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.node_base import run_node
 from marine_msgs_py.parameters import ParameterSpec, vehicle_file_parameter
@@ -54,7 +54,7 @@ class StandinControllerNode(SynchronizedNode):
         self._positions = (*fins, 0.0)
         self._efforts = (0.0, 0.0, 0.0, 0.0, float(p["thrust"]))
         self._pub = self.create_publisher(JointState, ACTUATORS_COMMAND, self.qos)
-        self.add_input("odom", Odometry, ODOM, partial(xauv_state_from_odometry, frame_id=self.frames.world,
+        self.add_input("odom", Odometry, ODOM, partial(state5_from_odometry, frame_id=self.frames.world,
                                                        child_frame_id=self.frames.body), self.on_odom)
 
     def on_odom(self, msg: Odometry) -> None:

@@ -33,10 +33,10 @@ from sensor_msgs.msg import JointState
 from controller_nodes.contracts import Target5ControlOutput
 from controller_nodes.target5_laws import TARGET5_LAWS, controller_step, law_spec
 from controller_nodes.target5_pntsmc import Target5Law
-from marine_msgs_py.conversions import xauv_state_from_odometry
+from marine_msgs_py.conversions import state5_from_odometry
 from marine_msgs_py.node_base import run_node
-from marine_msgs_py.parameters import ParameterSpec
-from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS, SynchronizedNode
+from marine_msgs_py.parameters import SYNC_NODE_PARAMETERS, ParameterSpec
+from marine_msgs_py.sync_node import SynchronizedNode
 from marine_msgs_py.target5_messages import errors_from_message, transformed_from_message, wrench_message_from_4
 from marine_msgs_py.target5_topics import TARGET_ERRORS, TARGET_TRANSFORMED
 from marine_msgs_py.topics import ODOM, WRENCH_COMMAND
@@ -65,7 +65,7 @@ class Target5ControllerNode(SynchronizedNode):
         self.last_output: Target5ControlOutput | None = None
         self._warned = False
         self._pub = self.create_publisher(WrenchStamped, WRENCH_COMMAND, self.qos)
-        self.add_input("odom", Odometry, ODOM, partial(xauv_state_from_odometry, frame_id=self.frames.world,
+        self.add_input("odom", Odometry, ODOM, partial(state5_from_odometry, frame_id=self.frames.world,
                                                        child_frame_id=self.frames.body), self.on_odom)
         self.add_input("errors", JointState, TARGET_ERRORS, errors_from_message, self.on_errors)
         self.add_input("transformed", JointState, TARGET_TRANSFORMED, transformed_from_message, self.on_transformed)

@@ -27,8 +27,7 @@ from controller_nodes.joint_space_controller_node import JointSpaceControllerNod
 from controller_nodes.uvms_common import UVMSLawOutput
 from controller_nodes.uvms_laws import UVMS_LAWS, UVMSLaw, law_spec
 from marine_msgs_py.node_base import run_node
-from marine_msgs_py.parameters import ParameterSpec
-from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS
+from marine_msgs_py.parameters import SYNC_NODE_PARAMETERS, ParameterSpec
 from marine_msgs_py.uvms_messages import (
     coordinate_efforts_message,
     coordinate_states_from_message,

@@ -34,12 +34,12 @@ from controller_nodes.xauv_laws import XAUV_LAWS, law_spec, law_uses_estimate
 from marine_msgs_py.conversions import (
     frd_from_twist_stamped,
     frd_from_wrench_stamped,
+    state5_from_odometry,
     wrench_stamped_from_frd,
-    xauv_state_from_odometry,
 )
 from marine_msgs_py.node_base import run_node
-from marine_msgs_py.parameters import ParameterSpec
-from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS, SynchronizedNode
+from marine_msgs_py.parameters import SYNC_NODE_PARAMETERS, ParameterSpec
+from marine_msgs_py.sync_node import SynchronizedNode
 from marine_msgs_py.topics import DISTURBANCE_ESTIMATE, GUIDANCE_COMMAND, GUIDANCE_COMMAND_RATE, ODOM, WRENCH_COMMAND
 
 __all__ = ["NODE_PARAMETERS", "XAUVControllerNode", "main"]
@@ -76,7 +76,7 @@ class XAUVControllerNode(SynchronizedNode):
         self._pub = self.create_publisher(WrenchStamped, WRENCH_COMMAND, self.qos)
         world, body = self.frames.world, self.frames.body
         self.add_input("odom", Odometry, ODOM,
-                       partial(xauv_state_from_odometry, frame_id=world, child_frame_id=body), self.on_odom)
+                       partial(state5_from_odometry, frame_id=world, child_frame_id=body), self.on_odom)
         self.add_input("command", TwistStamped, GUIDANCE_COMMAND, partial(_surge_pitch_yaw_twist, body_frame=body),
                        self.on_command)
         self.add_input("rate", TwistStamped, GUIDANCE_COMMAND_RATE, partial(_surge_pitch_yaw_twist, body_frame=body),

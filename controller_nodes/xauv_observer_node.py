@@ -41,14 +41,14 @@ from controller_nodes.contracts import ObserverOutput
 from controller_nodes.ftedo import OBSERVER_PARAMETERS, XAUVObserver, XAUVObserverConfig
 from marine_msgs_py.conversions import (
     joint_values_from_message,
+    state5_from_odometry,
     vector3_stamped_from_values,
     wrench_stamped_from_frd,
-    xauv_state_from_odometry,
 )
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.node_base import run_node
-from marine_msgs_py.parameters import ParameterSpec
-from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS, SynchronizedNode
+from marine_msgs_py.parameters import SYNC_NODE_PARAMETERS, ParameterSpec
+from marine_msgs_py.sync_node import SynchronizedNode
 from marine_msgs_py.topics import ACTUATORS_APPLIED, DISTURBANCE_ESTIMATE, DISTURBANCE_KINEMATIC_ESTIMATE, ODOM
 
 __all__ = ["NODE_PARAMETERS", "XAUVObserverNode", "applied_actuators", "main"]
@@ -91,7 +91,7 @@ class XAUVObserverNode(SynchronizedNode):
         self._published_ahead_ns: int | None = None
         self._estimate_pub = self.create_publisher(WrenchStamped, DISTURBANCE_ESTIMATE, self.qos)
         self._kinematic_pub = self.create_publisher(Vector3Stamped, DISTURBANCE_KINEMATIC_ESTIMATE, self.qos)
-        self.add_input("odom", Odometry, ODOM, partial(xauv_state_from_odometry, frame_id=self.frames.world,
+        self.add_input("odom", Odometry, ODOM, partial(state5_from_odometry, frame_id=self.frames.world,
                                                        child_frame_id=self.frames.body), self.on_odom)
         self.add_input("applied", JointState, ACTUATORS_APPLIED,
                        lambda msg: applied_actuators(msg, self._fin_names, self._propeller), self.on_applied)

@@ -28,8 +28,8 @@ from guidance_node.arm6_reference import (
 from marine_msgs_py.arm6_messages import joint_reference_message, joint_states_from_message, pose_message
 from marine_msgs_py.arm6_topics import BASE_FRAME_PARAMETER, EE_POSE_DESIRED, base_frame_of
 from marine_msgs_py.node_base import run_node
-from marine_msgs_py.parameters import ParameterSpec
-from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS, SynchronizedNode
+from marine_msgs_py.parameters import SYNC_NODE_PARAMETERS, ParameterSpec
+from marine_msgs_py.sync_node import SynchronizedNode
 from marine_msgs_py.topics import JOINT_REFERENCE, JOINT_STATES
 
 __all__ = ["Arm6ReferenceNode", "NODE_PARAMETERS", "main"]

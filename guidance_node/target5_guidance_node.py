@@ -43,11 +43,11 @@ from sensor_msgs.msg import JointState
 from guidance_node.target5_guidance import GUIDANCE_PARAMETERS, GuidanceOutput, Target5Guidance, Target5GuidanceConfig
 from guidance_node.target5_target_feed import FEED_PARAMETERS, TargetFeed
 from guidance_node.target5_target_monitor import MONITOR_PARAMETERS, TargetMonitor, TargetMonitorConfig
-from marine_msgs_py.conversions import ns_from_time, xauv_state_from_odometry
+from marine_msgs_py.conversions import ns_from_time, state5_from_odometry
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.node_base import run_node
-from marine_msgs_py.parameters import ParameterSpec
-from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS, SynchronizedNode
+from marine_msgs_py.parameters import SYNC_NODE_PARAMETERS, ParameterSpec
+from marine_msgs_py.sync_node import SynchronizedNode
 from marine_msgs_py.target5_messages import errors_message, funnel_message, target_from_odometry, transformed_message
 from marine_msgs_py.target5_topics import (
     TARGET_ERRORS,
@@ -84,7 +84,7 @@ class Target5GuidanceNode(SynchronizedNode):
         self._errors_pub = self.create_publisher(JointState, TARGET_ERRORS, self.qos)
         self._funnel_pub = self.create_publisher(JointState, TARGET_FUNNEL, self.qos)
         self._transformed_pub = self.create_publisher(JointState, TARGET_TRANSFORMED, self.qos)
-        self.add_input("odom", Odometry, ODOM, partial(xauv_state_from_odometry, frame_id=self.frames.world,
+        self.add_input("odom", Odometry, ODOM, partial(state5_from_odometry, frame_id=self.frames.world,
                                                        child_frame_id=self.frames.body), self.on_odom)
         target_sub = self.create_decoded_subscription(Odometry, TARGET_ODOM, self.on_target, self.input_qos)
         if self.mode == "lockstep":

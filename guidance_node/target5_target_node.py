@@ -16,10 +16,10 @@ from typing import Any
 
 from nav_msgs.msg import Odometry
 
-from marine_msgs_py.conversions import xauv_state_from_odometry
+from marine_msgs_py.conversions import state5_from_odometry
 from marine_msgs_py.node_base import run_node
-from marine_msgs_py.parameters import ParameterSpec
-from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS, SynchronizedNode
+from marine_msgs_py.parameters import SYNC_NODE_PARAMETERS, ParameterSpec
+from marine_msgs_py.sync_node import SynchronizedNode
 from marine_msgs_py.target5_messages import target_odometry_from_ned
 from marine_msgs_py.topics import ODOM, TARGET_ODOM
 from marine_vehicles.target5.target import TARGET_PARAMETERS, TargetPath, TargetSample
@@ -39,7 +39,7 @@ class Target5TargetNode(SynchronizedNode):
         self.last_sample: TargetSample | None = None
         self._pub = self.create_publisher(Odometry, TARGET_ODOM, self.qos)
         self.add_input("odom", Odometry, ODOM,   # validation + stamp
-                       partial(xauv_state_from_odometry, frame_id=self.frames.world,
+                       partial(state5_from_odometry, frame_id=self.frames.world,
                                child_frame_id=self.frames.body), self.on_odom)
 
     def on_odom(self, msg: Odometry) -> None:

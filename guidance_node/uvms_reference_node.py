@@ -17,8 +17,8 @@ from sensor_msgs.msg import JointState
 
 from guidance_node.uvms_reference import REFERENCE_PARAMETERS, UVMSReference, UVMSReferenceConfig, UVMSReferenceSample
 from marine_msgs_py.node_base import run_node
-from marine_msgs_py.parameters import ParameterSpec
-from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS, SynchronizedNode
+from marine_msgs_py.parameters import SYNC_NODE_PARAMETERS, ParameterSpec
+from marine_msgs_py.sync_node import SynchronizedNode
 from marine_msgs_py.topics import JOINT_REFERENCE, JOINT_STATES
 from marine_msgs_py.uvms_messages import coordinate_states_from_message, reference_message
 

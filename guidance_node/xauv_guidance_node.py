@@ -42,15 +42,15 @@ from guidance_node.xauv_reference import REFERENCE_PARAMETERS, XAUVReference, XA
 from marine_msgs_py.conversions import (
     ns_from_time,
     reference_odometry_from_ned,
+    state5_from_odometry,
     twist_stamped_from_frd,
     values_from_vector3_stamped,
-    xauv_state_from_odometry,
 )
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.frames import enu_to_ned
 from marine_msgs_py.node_base import run_node
-from marine_msgs_py.parameters import ParameterSpec
-from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS, SynchronizedNode
+from marine_msgs_py.parameters import SYNC_NODE_PARAMETERS, ParameterSpec
+from marine_msgs_py.sync_node import SynchronizedNode
 from marine_msgs_py.timeutil import seconds_from_ns
 from marine_msgs_py.topics import (
     DISTURBANCE_KINEMATIC_ESTIMATE,
@@ -107,7 +107,7 @@ class XAUVGuidanceNode(SynchronizedNode):
         self._rate_pub = self.create_publisher(TwistStamped, GUIDANCE_COMMAND_RATE, self.qos)
         world, body = self.frames.world, self.frames.body
         self.add_input("odom", Odometry, ODOM,
-                       partial(xauv_state_from_odometry, frame_id=world, child_frame_id=body), self.on_odom)
+                       partial(state5_from_odometry, frame_id=world, child_frame_id=body), self.on_odom)
         if self.config.use_kinematic_estimate:   # false: runs without the observer node (D_alpha = D_beta = 0)
             self.add_input("kinematic", Vector3Stamped, DISTURBANCE_KINEMATIC_ESTIMATE,
                            partial(_kinematic_estimate, body_frame=body), self.on_kinematic_estimate)

@@ -118,7 +118,8 @@ def _git_commit() -> str:
 
 def provenance(*, scenario_file: str | os.PathLike[str] | None = None,
                scenario_text: str | None = None) -> dict[str, str]:
-    """``custom_data`` entries: package version, git commit, scenario file path and content."""
+    """``custom_data`` entries: package version, git commit, the scenario's name, vehicle and content (no path of
+    the machine that recorded it)."""
     try:
         pkg_version = version(PACKAGE_NAME)
     except PackageNotFoundError:
@@ -131,7 +132,6 @@ def provenance(*, scenario_file: str | os.PathLike[str] | None = None,
         except OSError as exc:
             msg = f"{path}: cannot read the scenario file to store in the bag: {exc.strerror}"
             raise BagError(msg) from exc
-        data["marine.scenario_file"] = str(path)
         data["marine.scenario"] = text
     elif scenario_text is not None:
         data["marine.scenario"] = scenario_text

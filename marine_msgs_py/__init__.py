@@ -1,13 +1,10 @@
 """Ground floor of the project: frames, conversions, topic names, QoS, vehicle descriptions,
-shared math, the XAUV model and the lock-step protocol.
+shared math, the role contract, the vehicle registry and the lock-step protocol.
 
 Nothing in this package imports another package of the project.  Modules that need rclpy
 (``qos``, ``node_base``) are imported explicitly by nodes; the algorithm modules never touch it.
 """
 
-from marine_msgs_py import accelerated
 from marine_msgs_py.errors import MarineError, MessageRejected, ParameterError
-
-accelerated.install()   # first: the compiled build of accelerated.MODULES, when there is a valid one
 
 __all__ = ["MarineError", "MessageRejected", "ParameterError"]

@@ -50,13 +50,13 @@ from marine_msgs_py.timeutil import NS_PER_S, sec_nanosec_from_ns
 from marine_msgs_py.topics import BODY_FRAME, WORLD_FRAME
 
 __all__ = [
-    "check_covariance", "clock_from_ns", "frd_from_twist_stamped", "frd_from_wrench_stamped", "joint_state_from_values",
-    "joint_values_from_message", "ned_from_odometry", "ned_from_reference",
-    "ned_from_reference_acceleration", "reference_messages_from_ned", "reference_odometry_from_ned", "ns_from_time",
-    "odometry_from_ned",
-    "odometry_from_xauv_state", "reference_acceleration_as_read", "reference_as_read", "time_from_ns",
-    "twist_stamped_from_frd", "values_from_vector3_stamped", "vector3_stamped_from_values",
-    "wrench_stamped_from_frd", "xauv_state_as_read", "xauv_state_from_odometry",
+    "check_covariance", "clock_from_ns", "frd_from_twist_stamped", "frd_from_wrench_stamped",
+    "joint_state_from_values", "joint_values_from_message", "ned_from_odometry", "ned_from_reference",
+    "ned_from_reference_acceleration", "ns_from_time", "odometry_from_ned", "odometry_from_state5",
+    "reference_acceleration_as_read", "reference_acceleration_from_ned", "reference_as_read",
+    "reference_messages_from_ned", "reference_odometry_from_ned", "state5_as_read", "state5_from_odometry",
+    "time_from_ns", "twist_stamped_from_frd", "values_from_vector3_stamped", "vector3_stamped_from_values",
+    "wrench_stamped_from_frd",
 ]
 
 #: (x, y, z) of a vector in the frame a function names.
@@ -205,7 +205,7 @@ def ned_from_odometry(
     )
 
 
-def odometry_from_xauv_state(stamp_ns: int, state: Sequence[float], *, frame_id: str = WORLD_FRAME,
+def odometry_from_state5(stamp_ns: int, state: Sequence[float], *, frame_id: str = WORLD_FRAME,
                              child_frame_id: str = BODY_FRAME, serialized: bool = False) -> Odometry | bytes:
     """Odometry of a 5-DOF state [x, y, z, theta, psi, u, v, w, q, r] (roll = p = 0)."""
     return odometry_from_ned(
@@ -220,15 +220,15 @@ def odometry_from_xauv_state(stamp_ns: int, state: Sequence[float], *, frame_id:
     )
 
 
-def xauv_state_from_odometry(msg: Odometry, *, frame_id: str = WORLD_FRAME,
+def state5_from_odometry(msg: Odometry, *, frame_id: str = WORLD_FRAME,
                              child_frame_id: str = BODY_FRAME) -> tuple[float, ...]:
     """5-DOF state [x, y, z, theta, psi, u, v, w, q, r] of a validated Odometry (roll dropped)."""
     pos, euler, lin, ang = ned_from_odometry(msg, frame_id=frame_id, child_frame_id=child_frame_id)
     return (*pos, euler[1], euler[2], *lin, ang[1], ang[2])
 
 
-def xauv_state_as_read(state: Sequence[float]) -> tuple[float, ...]:
-    """What :func:`xauv_state_from_odometry` returns for ``odometry_from_xauv_state(stamp, state)``
+def state5_as_read(state: Sequence[float]) -> tuple[float, ...]:
+    """What :func:`state5_from_odometry` returns for ``odometry_from_state5(stamp, state)``
     (message or CDR bytes), without the message (module docstring): ``state`` with theta and psi
     through the Odometry's quaternion; MessageRejected on a NaN/Inf, as the reader."""
     _check_finite(state, "odometry")
@@ -393,17 +393,24 @@ def reference_messages_from_ned(
     world velocity (ENU) and Euler-angle rates in the ENU convention; child_frame_id is ``map``
     to say so.  The AccelStamped carries the second derivatives the same way.
     """
-    linear, angular = ned_to_enu(eta_ddot[0:3]), _euler_rates_to_enu((0.0, eta_ddot[3], eta_ddot[4]))
     reference = reference_odometry_from_ned(stamp_ns, eta, eta_dot, world_frame=world_frame, serialized=serialized)
+    return reference, reference_acceleration_from_ned(stamp_ns, eta_ddot, world_frame=world_frame,
+                                                      serialized=serialized)
+
+
+def reference_acceleration_from_ned(stamp_ns: int, eta_ddot: Sequence[float], *, world_frame: str = WORLD_FRAME,
+                                    serialized: bool = False) -> AccelStamped | bytes:
+    """``reference/acceleration`` of a 5-DOF reference acceleration (see :func:`reference_messages_from_ned`)."""
+    linear, angular = ned_to_enu(eta_ddot[0:3]), _euler_rates_to_enu((0.0, eta_ddot[3], eta_ddot[4]))
     if serialized:
-        return reference, cdr.encode_accel_stamped(stamp_ns, world_frame, linear, angular)
+        return cdr.encode_accel_stamped(stamp_ns, world_frame, linear, angular)
     accel = AccelStamped()
     accel.header.stamp = time_from_ns(stamp_ns)
     accel.header.frame_id = world_frame
     a = accel.accel
     a.linear.x, a.linear.y, a.linear.z = linear
     a.angular.x, a.angular.y, a.angular.z = angular
-    return reference, accel
+    return accel
 
 
 def ned_from_reference(msg: Odometry, *, world_frame: str = WORLD_FRAME) -> tuple[tuple[float, ...], tuple[float, ...]]:

@@ -18,11 +18,12 @@ from marine_msgs_py.errors import ParameterError
 T = TypeVar("T")
 
 __all__ = [
-    "DIAGNOSTICS_PERIOD_PARAMETER", "INPUT_TIMEOUT_PARAMETER", "MAX_STAMP_LEAD_PARAMETER", "MODES", "MODE_PARAMETER",
-    "BODY_FRAME_PARAMETER", "FRAME_PARAMETERS", "ParameterSpec", "QOS_DEPTH_PARAMETER", "QOS_DURABILITY_PARAMETER",
-    "QOS_PARAMETERS", "QOS_RELIABILITY_PARAMETER", "START_PEERS_PARAMETER", "WORLD_FRAME_PARAMETER", "check_entries",
-    "check_in_open_unit_interval", "check_mode", "check_positive", "choose", "flatten_parameters", "resolve_parameters",
-    "unknown_parameters", "vector_parameter", "vehicle_file_parameter",
+    "BODY_FRAME_PARAMETER", "DIAGNOSTICS_PERIOD_PARAMETER", "FRAME_PARAMETERS", "INPUT_TIMEOUT_PARAMETER",
+    "LOCKSTEP_PLANT_PARAMETERS", "MAX_STAMP_LEAD_PARAMETER", "MODES", "MODE_PARAMETER", "QOS_DEPTH_PARAMETER",
+    "QOS_DURABILITY_PARAMETER", "QOS_PARAMETERS", "QOS_RELIABILITY_PARAMETER", "START_PEERS_PARAMETER",
+    "SYNC_NODE_PARAMETERS", "WORLD_FRAME_PARAMETER", "ParameterSpec", "check_entries", "check_in_open_unit_interval",
+    "check_mode", "check_positive", "choose", "flatten_parameters", "resolve_parameters", "unknown_parameters",
+    "vector_parameter", "vehicle_file_parameter",
 ]
 
 
@@ -270,3 +271,38 @@ def choose(name: str, value: str, table: Mapping[str, T]) -> T:
     except KeyError:
         msg = f"parameter '{name}' = {value!r} breaks the rule {name} in {tuple(table)}"
         raise ParameterError(msg) from None
+
+
+#: The parameters every synchronised node has (time mode, watchdog, QoS depth, diagnostics cadence).
+SYNC_NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
+    MODE_PARAMETER,
+    INPUT_TIMEOUT_PARAMETER,
+    MAX_STAMP_LEAD_PARAMETER,
+    ParameterSpec("max_input_age", 0.2,
+                  "real-time: sim seconds a complete input set may lag the node's clock before it is dropped as stale",
+                  1e-3, 60.0),
+    *QOS_PARAMETERS,
+    *FRAME_PARAMETERS,
+    START_PEERS_PARAMETER,
+    DIAGNOSTICS_PERIOD_PARAMETER,
+)
+
+#: The time-protocol parameters of every plant node (lock-step gate and timeouts, real-time fail-safe).
+LOCKSTEP_PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
+    MODE_PARAMETER,
+    ParameterSpec("command_timeout", 0.5, "real-time: wall seconds without a valid command, or sim seconds the held "
+                  "command's stamp may lag the plant's clock, before fail-safe", 1e-3, 60.0),
+    ParameterSpec("lockstep_timeout", 20.0,
+                  "lock-step: wall seconds waiting for one command before aborting (0: never)", 0.0, 3600.0),
+    ParameterSpec("start_after_nodes", ("",),
+                  "lock-step: names of the nodes whose readiness (diagnostics status <node>/start) step 0 waits for; "
+                  "none (empty strings): the subscriber counts below"),
+    ParameterSpec("min_subscribers", 1, "lock-step without start_after_nodes: odom subscriptions DDS must have "
+                  "matched before step 0", 0, 100),
+    ParameterSpec("min_subscribers_per_output", 0,
+                  "lock-step without start_after_nodes: matched subscriptions every other output needs before step 0",
+                  0, 100),
+    *QOS_PARAMETERS,
+    *FRAME_PARAMETERS,
+    DIAGNOSTICS_PERIOD_PARAMETER,
+)

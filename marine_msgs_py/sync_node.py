@@ -62,13 +62,7 @@ from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.lockstep import InputSynchronizer
 from marine_msgs_py.node_base import MarineNode
 from marine_msgs_py.parameters import (
-    DIAGNOSTICS_PERIOD_PARAMETER,
-    FRAME_PARAMETERS,
-    INPUT_TIMEOUT_PARAMETER,
-    MAX_STAMP_LEAD_PARAMETER,
-    MODE_PARAMETER,
-    QOS_PARAMETERS,
-    START_PEERS_PARAMETER,
+    SYNC_NODE_PARAMETERS,
     ParameterSpec,
     check_mode,
 )
@@ -76,21 +70,8 @@ from marine_msgs_py.qos import input_qos_from_parameters, output_qos
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_msgs_py.topics import ODOM, FrameIds
 
-__all__ = ["SYNC_NODE_PARAMETERS", "SynchronizedNode"]
+__all__ = ["SynchronizedNode"]
 
-#: The parameters every synchronised node has (time mode, watchdog, QoS depth, diagnostics cadence).
-SYNC_NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
-    MODE_PARAMETER,
-    INPUT_TIMEOUT_PARAMETER,
-    MAX_STAMP_LEAD_PARAMETER,
-    ParameterSpec("max_input_age", 0.2,
-                  "real-time: sim seconds a complete input set may lag the node's clock before it is dropped as stale",
-                  1e-3, 60.0),
-    *QOS_PARAMETERS,
-    *FRAME_PARAMETERS,
-    START_PEERS_PARAMETER,
-    DIAGNOSTICS_PERIOD_PARAMETER,
-)
 
 
 @dataclass(frozen=True)

@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 from typing import Any, Generic, Protocol, TypeVar
 
 from marine_msgs_py.errors import ParameterError
-from marine_vehicles.sim_clock import SimClock
+from plant_sim_node.sim_clock import SimClock
 
 __all__ = ["Bus", "Chain", "ClockedPlantStage", "PlantStage", "Stage", "StageTimes", "order_stages"]
 

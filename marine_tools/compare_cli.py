@@ -250,7 +250,7 @@ def _replay_surfaces(path: str | Path, t_odom_ns: np.ndarray) -> tuple[np.ndarra
         frd_from_twist_stamped,
         frd_from_wrench_stamped,
         ns_from_time,
-        xauv_state_from_odometry,
+        state5_from_odometry,
     )
     from marine_msgs_py.parameters import flatten_parameters
     with BagReader(path) as bag:
@@ -269,7 +269,7 @@ def _replay_surfaces(path: str | Path, t_odom_ns: np.ndarray) -> tuple[np.ndarra
             stamp = ns_from_time(msg.header.stamp)
             slot = rows.setdefault(stamp, {})
             if m.topic == bag.resolve(T.ODOM):
-                slot["state"] = xauv_state_from_odometry(msg)
+                slot["state"] = state5_from_odometry(msg)
             elif m.topic == bag.resolve(T.DISTURBANCE_ESTIMATE):
                 f, tq = frd_from_wrench_stamped(msg)
                 slot["estimate"] = (f[0], tq[1], tq[2])

@@ -52,7 +52,6 @@ from typing import Any
 import yaml
 
 from marine_msgs_py.errors import MarineError, ParameterError
-from marine_tools.registry import get_vehicle
 from marine_tools.scenario import Scenario, load_scenario
 
 __all__ = ["LaunchResult", "executable_command", "main", "run_scenario", "ros_environment"]
@@ -120,7 +119,7 @@ def executable_command(package: str, executable: str) -> list[str]:
     for ep in metadata.entry_points(group="console_scripts"):
         if ep.name == executable:
             module, _, func = ep.value.partition(":")
-            return [sys.executable, "-c", f"import sys; from {module} import {func} as main; sys.exit(main())"]
+            return [sys.executable, "-c", f"import sys, {module} as m; sys.exit(m.{func}())"]
     msg = f"executable '{package}/{executable}' not found (no ros2 CLI, no console script '{executable}')"
     raise ParameterError(msg)
 
@@ -144,7 +143,7 @@ def _lockstep_child() -> None:
 
 def _merged_scenario(scenario: Scenario, overrides: Mapping[str, Mapping[str, Any]], directory: Path,
                      suffix: str = "") -> Path:
-    data = yaml.safe_load(scenario.path.read_text())
+    data = yaml.safe_load(scenario.text)
     for node, params in overrides.items():
         section = data.setdefault(node, {"ros__parameters": {}})["ros__parameters"]
         for dotted, value in params.items():
@@ -154,7 +153,7 @@ def _merged_scenario(scenario: Scenario, overrides: Mapping[str, Mapping[str, An
                 target = target.setdefault(key, {})
             target[leaf] = value
     path = directory / f"{scenario.name}{suffix}.yaml"
-    path.write_text(f"# {scenario.path} with the run's overrides\n" + yaml.safe_dump(data, sort_keys=False))
+    path.write_text(f"# scenario {scenario.name} with the run's overrides\n" + yaml.safe_dump(data, sort_keys=False))
     return path
 
 
@@ -237,17 +236,13 @@ def run_scenario(
         msg = "the composed mode is lock-step only (real-time nodes would share one thread's timing)"
         raise ParameterError(msg)
     scenario = load_scenario(scenario_name)
-    if scenario.in_process_only:
-        msg = (f"scenario '{scenario.name}' starts no nodes (vehicle {scenario.vehicle!r} has none yet): "
-               f"run it in process ({get_vehicle(scenario.vehicle).in_process})")
-        raise ParameterError(msg)
+    plant_section = scenario.spec.role("plant").section
     logs = Path(log_dir) if log_dir else Path(tempfile.mkdtemp(prefix=f"{scenario.name}-logs-"))
     logs.mkdir(parents=True, exist_ok=True)
     all_overrides: dict[str, dict[str, Any]] = {k: dict(v) for k, v in (overrides or {}).items()}
     executables = list(scenario.executables)
     if realtime:   # every node of the loop (not the recorder) switches: plant timer, watchdogs
-        sections = [k for k in (yaml.safe_load(scenario.path.read_text()) or {}) if k not in ("scenario", "recorder")]
-        for section in {"plant", *sections}:
+        for section in scenario.nodes:
             all_overrides.setdefault(section, {})["mode"] = "realtime"
     bag = Path(bag_dir).resolve() if bag_dir else None
     if bag is None:
@@ -257,38 +252,38 @@ def run_scenario(
             msg = f"bag directory {bag} exists already: choose a new one"
             raise ParameterError(msg)
         bag.parent.mkdir(parents=True, exist_ok=True)
-        all_overrides.setdefault("recorder", {})["output_dir"] = str(bag)
         if not realtime:
-            all_overrides["recorder"].setdefault("durability", "transient_local")   # see below
+            all_overrides.setdefault("recorder", {}).setdefault("durability", "transient_local")   # see below
         if RECORDER not in executables:
             executables.append(RECORDER)
     # lock-step step 0 waits for the readiness of the scenario's own nodes, by name (not for a count
     # of subscribers, which an outside one would fill): the sections of the nodes that run
-    nodes = [k for k in (yaml.safe_load(scenario.path.read_text()) or {}) if k not in ("scenario", "plant")]
-    if bag is None:
-        nodes = [n for n in nodes if n != "recorder"]
-    elif "recorder" not in nodes:
+    nodes = [k for k in scenario.nodes if k != plant_section]
+    if bag is not None:
         nodes.append("recorder")
-    all_overrides.setdefault("plant", {}).setdefault("start_after_nodes", nodes)
+    all_overrides.setdefault(plant_section, {}).setdefault("start_after_nodes", nodes)
     for node in nodes:   # and each waits until it has discovered every other node of the run
-        all_overrides.setdefault(node, {}).setdefault("start_peers", [n for n in ["plant", *nodes] if n != node])
+        all_overrides.setdefault(node, {}).setdefault("start_peers", [n for n in [plant_section, *nodes] if n != node])
     if bag is not None:   # the scenario the bag keeps: what to run again, or to play a node's inputs into
         recorded = _merged_scenario(scenario, all_overrides, logs, ".recorded")
         all_overrides["recorder"]["scenario_file"] = str(recorded)
+        all_overrides["recorder"]["output_dir"] = str(bag)
     if not realtime:
         # lock-step: every publisher of the run is ours and transient-local, so every subscription
         # requests transient-local too: a reader DDS matches late under load (its writer's side of the
         # match lagging the reader's) still gets step 0 from the writer's history.  Volatile, the
-        # recorder missed the first 229 commands in 1 of 4 runs of tests/test_lockstep_run.py on 2 busy
-        # cores, and a uvms run once waited 20 s for the command of step 0 (CI of stop 21).  Not in the
-        # bag's scenario: a player offers the recorded (volatile) QoS, which a node started from it
+        # recorder missed the first 229 commands in 1 of 4 runs of the lock-step test on 2 busy
+        # cores, and a UVMS run once waited 20 s for the command of step 0.  Not in the bag's
+        # scenario: a player offers the recorded (volatile) QoS, which a node started from it
         # must match; running it again here sets it again.
-        for node in ["plant", *nodes]:
+        for node in [plant_section, *nodes]:
             if node != "recorder":
                 all_overrides.setdefault(node, {}).setdefault("qos_durability", "transient_local")
     params_file = _merged_scenario(scenario, all_overrides, logs)
     env = ros_environment(domain_id)
-    commands = {exe: executable_command(*exe.split("/")) + ["--ros-args", "--params-file", str(params_file)]
+    vehicle_args = ["-p", f"vehicle:={scenario.vehicle}"]     # a generic role executable learns its vehicle
+    commands = {exe: executable_command(*exe.split("/")) + ["--ros-args", *([] if exe == RECORDER else vehicle_args),
+                                                            "--params-file", str(params_file)]
                 for exe in executables}
     plants = [e for e in executables if e.startswith(PLANT_PACKAGE + "/")]
     if len(plants) != 1:
@@ -303,7 +298,7 @@ def run_scenario(
     procs: dict[str, subprocess.Popen[bytes]] = {}
     log_files = {}
     interrupted = False
-    duration = float(all_overrides.get("plant", {}).get("duration", scenario.duration))
+    duration = float(all_overrides.get(plant_section, {}).get("duration", scenario.duration))
     watcher = _Progress(scenario.name, duration, env, stream)
     previous = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
 
@@ -377,8 +372,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--composed", action="store_true",
                         help="lock-step: every node in one process on one executor (same bag payloads)")
     args = parser.parse_args(argv)
-    overrides = {"plant": {"duration": args.duration}} if args.duration is not None else {}
     try:
+        overrides = {}
+        if args.duration is not None:
+            overrides[load_scenario(args.scenario).spec.role("plant").section] = {"duration": args.duration}
         result = run_scenario(args.scenario, bag_dir=args.bag, realtime=args.realtime, overrides=overrides,
                               domain_id=args.domain_id, log_dir=args.log_dir, composed=args.composed)
     except MarineError as exc:

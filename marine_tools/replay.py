@@ -29,8 +29,8 @@ changed gain shows up as a divergence.
 from __future__ import annotations
 
 import argparse
+import functools
 import sys
-import tempfile
 import time
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
@@ -42,13 +42,12 @@ import yaml
 from marine_bags import BagReader
 from marine_bags.errors import BagError
 from marine_msgs_py.errors import MarineError, ParameterError
+from marine_msgs_py.registry import resolve
 from marine_tools.message_compare import compare_messages
-from marine_tools.registry import get_vehicle, resolve
-from marine_tools.scenario import Scenario, load_scenario
+from marine_tools.scenario import Scenario, scenario_of_bag
 
 __all__ = [
-    "Divergence", "ReplayError", "ReplayResult", "main", "node_class",
-    "replayable_nodes", "replay_node", "scenario_of_bag",
+    "Divergence", "ReplayError", "ReplayResult", "main", "node_factory", "replay_node", "replayable_nodes",
 ]
 
 #: Parameters a replayed plant always gets: lock-step, started at once, never timing out.
@@ -127,46 +126,30 @@ class ReplayResult:
 
 
 # --- scenario and node -------------------------------------------------------------------------
-def scenario_of_bag(reader: BagReader) -> Scenario:
-    """The scenario stored in the bag (``custom_data['marine.scenario']``)."""
-    text = reader.custom_data.get("marine.scenario", "")
-    if not text.strip():
-        msg = f"{reader.path}: the bag stores no scenario (custom_data 'marine.scenario'): not a recorder bag"
-        raise ReplayError(msg)
-    with tempfile.TemporaryDirectory(prefix="marine-replay-") as tmp:
-        path = Path(tmp) / "scenario.yaml"
-        path.write_text(text)
-        try:
-            return load_scenario(path)
-        except ParameterError as exc:
-            msg = f"{reader.path}: stored scenario: {exc}"
-            raise ReplayError(msg) from None
-
-
 def replayable_nodes(scenario: Scenario) -> dict[str, str]:
-    """``{node name: package/executable}`` of the scenario's nodes (its vehicle's registry entry names them)."""
-    nodes = get_vehicle(scenario.vehicle).nodes
-    return {nodes[e].section: e for e in scenario.executables if e in nodes}
+    """``{node name: package/executable}`` of the scenario's nodes (the recorder excepted)."""
+    return {section: exe for section, (exe, _, _) in scenario.nodes.items()}
 
 
-def node_class(scenario: Scenario, node: str) -> tuple[str, type]:
-    """``(package/executable, class)`` of the node named ``node`` in ``scenario``."""
-    nodes = replayable_nodes(scenario)
+def node_factory(scenario: Scenario, node: str) -> tuple[str, Callable[..., Any], bool]:
+    """``(package/executable, factory(**node kwargs), is_plant)`` of the node named ``node`` in ``scenario``."""
+    nodes = scenario.nodes
     if node not in nodes:
         msg = (f"scenario '{scenario.name}' has no replayable node '{node}' (its nodes: {sorted(nodes)}; "
                f"executables: {list(scenario.executables)})")
         raise ReplayError(msg)
-    exe = nodes[node]
-    return exe, resolve(get_vehicle(scenario.vehicle).node(exe).node_class)
+    exe, role, defaults = nodes[node]
+    target = "plant_sim_node.plant_node:PlantNode" if role.role == "plant" else \
+        "marine_msgs_py.component_node:ComponentNode"
+    cls = resolve(target)
+    return exe, functools.partial(cls, role.role, vehicle=scenario.vehicle, defaults=defaults), role.role == "plant"
 
 
-def _parameters(scenario: Scenario, node: str, cls: type, params: Mapping[str, Any] | None) -> list[Any]:
+def _parameters(scenario: Scenario, node: str, is_plant: bool, params: Mapping[str, Any] | None) -> list[Any]:
     from rclpy.parameter import Parameter
 
-    from plant_sim_node.lockstep_plant import LockstepPlantNode
-
     values = scenario.parameters(node)
-    if issubclass(cls, LockstepPlantNode):
+    if is_plant:
         values.update(PLANT_REPLAY_OVERRIDES)
     values.update(params or {})
     out = []
@@ -275,19 +258,20 @@ def replay_node(bag: str | Path | BagReader, node: str, *, tolerance: float = 0.
     import rclpy
     from rclpy.signals import SignalHandlerOptions
 
-    from plant_sim_node.lockstep_plant import LockstepPlantNode
-
     start_wall = time.perf_counter()
     reader = bag if isinstance(bag, BagReader) else BagReader(bag)
-    scenario = scenario_of_bag(reader)
-    exe, cls = node_class(scenario, node)
-    overrides = _parameters(scenario, node, cls, params)
+    try:
+        scenario = scenario_of_bag(reader)
+    except ParameterError as exc:
+        raise ReplayError(str(exc)) from None
+    exe, factory, is_plant = node_factory(scenario, node)
+    overrides = _parameters(scenario, node, is_plant, params)
     context = rclpy.Context()
     rclpy.init(context=context, signal_handler_options=SignalHandlerOptions.NO)
     instance = None
     try:
         try:
-            instance = cls(context=context, parameter_overrides=overrides)
+            instance = factory(context=context, parameter_overrides=overrides)
         except ParameterError as exc:
             msg = f"node '{node}' ({exe}) refuses its parameters: {exc}"
             raise ReplayError(msg) from None
@@ -313,7 +297,7 @@ def replay_node(bag: str | Path | BagReader, node: str, *, tolerance: float = 0.
         capture = _Capture(expected, tolerance)
         for pub in instance.publishers:
             pub.publish = capture.publisher(pub, fqn)
-        if isinstance(instance, LockstepPlantNode):
+        if is_plant:
             _start_plant(instance)
         for _, _, topic, (msg, data) in inputs:
             for callback, raw in callbacks[topic]:
@@ -348,7 +332,10 @@ def parse_param(text: str) -> tuple[str, Any]:
 
 def _nodes_arg(reader: BagReader, names: Sequence[str]) -> list[str]:
     if names == ["all"]:
-        return sorted(replayable_nodes(scenario_of_bag(reader)))
+        try:
+            return sorted(replayable_nodes(scenario_of_bag(reader)))
+        except ParameterError as exc:
+            raise ReplayError(str(exc)) from None
     return list(names)
 
 

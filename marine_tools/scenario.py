@@ -1,8 +1,13 @@
-"""Scenario files: ROS 2 params-file YAML with one section per node (SPEC 5).
+"""Scenario files: ROS 2 params-file YAML with one section per node (docs/PIPELINE.md, scenarios).
 
-A scenario is found by path, or by name in the shipped ``scenarios/`` folder (the source tree's,
-or ``share/marine_tools/scenarios`` of the install prefix).  The ``scenario`` section names it, its
-vehicle (a :mod:`marine_tools.registry` name) and lists its executables as ``package/executable``.
+A scenario is found by path, or by name anywhere below the shipped ``scenarios/`` folder (grouped by
+vehicle: ``scenarios/<vehicle>/<name>.yaml``; the source tree's, or ``share/marine_tools/scenarios`` of
+the install prefix; ``MARINE_SCENARIO_PATH`` adds folders first).  The ``scenario`` section names it,
+its vehicle (a registered name) and lists its executables as ``package/executable``: the generic role
+executables (``controller_nodes/controller``) or the vehicle's aliases (``controller_nodes/xauv_controller``),
+and ``marine_bags/recorder``.  Every other section configures one started node with parameters that
+node declares; anything else is a :class:`~marine_msgs_py.errors.ParameterError` naming the section and
+the names, before any node starts.
 """
 
 from __future__ import annotations
@@ -10,6 +15,7 @@ from __future__ import annotations
 import dataclasses
 import os
 import sys
+import tempfile
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -18,12 +24,12 @@ from typing import Any
 import yaml
 
 from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.parameters import ParameterSpec, flatten_parameters, unknown_parameters
-from marine_tools.registry import get_vehicle, known_vehicles
+from marine_msgs_py.parameters import ParameterSpec, flatten_parameters, resolve_parameters, unknown_parameters
+from marine_msgs_py.registry import Role, VehicleSpec, get_vehicle, known_vehicles
 
 __all__ = [
-    "RECORDER_EXECUTABLE", "Scenario", "check_section_parameters", "find_scenario", "load_scenario", "scenario_dirs",
-    "scenario_from_tree",
+    "RECORDER_EXECUTABLE", "Scenario", "check_section_parameters", "find_scenario", "known_scenarios",
+    "load_scenario", "scenario_dirs", "scenario_from_text", "scenario_from_tree", "scenario_of_bag",
     "section_parameters",
 ]
 
@@ -41,35 +47,71 @@ def scenario_dirs() -> list[Path]:
     return dirs
 
 
+def known_scenarios() -> dict[str, Path]:
+    """Every scenario name found in :func:`scenario_dirs` -> its file (the first folder wins)."""
+    found: dict[str, Path] = {}
+    for directory in scenario_dirs():
+        if directory.is_dir():
+            for path in sorted(directory.rglob("*.yaml")):
+                found.setdefault(path.stem, path)
+    return found
+
+
 def find_scenario(name_or_path: str | os.PathLike[str]) -> Path:
     """Resolve a scenario name (``xauv_case2``) or a path to its YAML file."""
     path = Path(name_or_path)
     if path.is_file():
         return path.resolve()
-    for directory in scenario_dirs():
-        candidate = directory / f"{path.name.removesuffix('.yaml')}.yaml"
-        if candidate.is_file():
-            return candidate.resolve()
-    known = sorted({p.stem for d in scenario_dirs() if d.is_dir() for p in d.glob("*.yaml")})
-    msg = f"unknown scenario '{name_or_path}': not a file, and not one of {known}"
+    known = known_scenarios()
+    found = known.get(path.name.removesuffix(".yaml"))
+    if found is not None:
+        return found.resolve()
+    msg = f"unknown scenario '{name_or_path}': not a file, and not one of {sorted(known)}"
     raise ParameterError(msg)
 
 
 @dataclass(frozen=True)
 class Scenario:
-    """A parsed scenario file."""
+    """A parsed, checked scenario file."""
 
     path: Path
     name: str
     vehicle: str
     executables: tuple[str, ...]
     sections: Mapping[str, Mapping[str, Any]]   # node name -> nested ros__parameters
+    text: str = ""                              # the file's YAML (what a bag stores)
+
+    @property
+    def spec(self) -> VehicleSpec:
+        """The vehicle's registry entry."""
+        return get_vehicle(self.vehicle)
 
     def parameters(self, node: str) -> dict[str, Any]:
         """Flat ``{dotted.name: value}`` parameters of one node section ('/**' applied first)."""
         flat = flatten_parameters(self.sections.get("/**", {}))
         flat.update(flatten_parameters(self.sections.get(node, {})))
         return flat
+
+    def all_parameters(self) -> dict[str, dict[str, Any]]:
+        """:meth:`parameters` of every node section."""
+        return {s: self.parameters(s) for s in self.sections if s not in ("scenario", "/**")}
+
+    @property
+    def nodes(self) -> dict[str, tuple[str, Role, Mapping[str, Any]]]:
+        """``{section: (executable, role, alias defaults)}`` of every vehicle node it starts (recorder excepted)."""
+        spec = self.spec
+        out = {}
+        for exe in self.executables:
+            if exe != RECORDER_EXECUTABLE:
+                role, defaults = spec.executable(exe)
+                out[role.section] = (exe, role, defaults)
+        return out
+
+    def resolved(self, section: str) -> dict[str, Any]:
+        """The resolved parameters of node ``section`` (every one it declares, type- and range-checked)."""
+        exe, _, _ = self.nodes[section]
+        values = self.parameters(section)
+        return resolve_parameters(self.spec.node_parameters(exe, values), values)
 
     def with_overrides(self, overrides: Mapping[str, Mapping[str, Any]], *, name: str | None = None) -> Scenario:
         """A copy with ``{section: {dotted.name: value}}`` set on top (and renamed), checked like a file."""
@@ -82,19 +124,15 @@ class Scenario:
                 for key in parents:
                     node = node.setdefault(key, {})
                 node[leaf] = value
-        scenario = dataclasses.replace(self, name=name or self.name, sections=sections)
+        text = yaml.safe_dump({s: {"ros__parameters": b} for s, b in sections.items()}, sort_keys=False)
+        scenario = dataclasses.replace(self, name=name or self.name, sections=sections, text=text)
         check_section_parameters(scenario)
         return scenario
 
     @property
-    def in_process_only(self) -> bool:
-        """True when the scenario starts no ROS nodes (its vehicle has none yet): in-process runs only."""
-        return not self.executables
-
-    @property
     def duration(self) -> float:
         """The plant's ``duration`` parameter (s)."""
-        return float(self.parameters("plant").get("duration", 0.0))
+        return float(self.resolved(self.spec.role("plant").section)["duration"])
 
 
 def _nested_copy(body: Mapping[str, Any]) -> dict[str, Any]:
@@ -104,7 +142,17 @@ def _nested_copy(body: Mapping[str, Any]) -> dict[str, Any]:
 def load_scenario(name_or_path: str | os.PathLike[str]) -> Scenario:
     """Load and check a scenario file."""
     path = find_scenario(name_or_path)
-    return scenario_from_tree(yaml.safe_load(path.read_text()), path=path)
+    return scenario_from_text(path.read_text(), path=path)
+
+
+def scenario_from_text(text: str, *, path: Path) -> Scenario:
+    """Parse and check a scenario's YAML (``path`` names it in errors)."""
+    try:
+        tree = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        msg = f"scenario {path}: not YAML ({exc})"
+        raise ParameterError(msg) from None
+    return dataclasses.replace(scenario_from_tree(tree, path=path), text=text)
 
 
 def scenario_from_tree(data: Any, *, path: Path) -> Scenario:
@@ -120,24 +168,24 @@ def scenario_from_tree(data: Any, *, path: Path) -> Scenario:
         sections[node] = body["ros__parameters"] or {}
     meta = sections.get("scenario")
     if meta is None:
-        msg = f"scenario {path}: missing section 'scenario' (name, executables)"
+        msg = f"scenario {path}: missing section 'scenario' (name, vehicle, executables)"
         raise ParameterError(msg)
+    if "vehicle" not in meta:
+        msg = f"scenario {path}: 'scenario.vehicle' is missing (one of {list(known_vehicles())})"
+        raise ParameterError(msg)
+    vehicle = get_vehicle(str(meta["vehicle"]))
     executables = tuple(meta.get("executables", ()))
     for exe in executables:
         if not isinstance(exe, str) or exe.count("/") != 1:
             msg = f"scenario {path}: executable {exe!r} must be written 'package/executable'"
             raise ParameterError(msg)
-    if "vehicle" not in meta:
-        msg = f"scenario {path}: 'scenario.vehicle' is missing (one of {list(known_vehicles())})"
-        raise ParameterError(msg)
-    vehicle = get_vehicle(str(meta["vehicle"]))
-    if not executables and not vehicle.in_process_sections:
-        msg = f"scenario {path}: 'scenario.executables' is empty (vehicle {vehicle.name!r} runs as ROS nodes)"
-        raise ParameterError(msg)
-    foreign = [exe for exe in executables if exe not in vehicle.nodes and exe != RECORDER_EXECUTABLE]
-    if foreign:
-        msg = (f"scenario {path}: executables {foreign} are not nodes of vehicle {vehicle.name!r} "
-               f"(its nodes: {sorted(vehicle.nodes)}, and {RECORDER_EXECUTABLE})")
+    try:
+        roles = [vehicle.executable(exe)[0] for exe in executables if exe != RECORDER_EXECUTABLE]
+    except ParameterError as exc:
+        msg = f"scenario {path}: {exc}"
+        raise ParameterError(msg) from None
+    if "plant" not in [r.role for r in roles]:
+        msg = f"scenario {path}: starts no plant (executables {list(executables)})"
         raise ParameterError(msg)
     scenario = Scenario(path=path, name=str(meta.get("name", path.stem)), vehicle=vehicle.name,
                         executables=executables, sections=sections)
@@ -146,25 +194,20 @@ def scenario_from_tree(data: Any, *, path: Path) -> Scenario:
 
 
 def section_parameters(scenario: Scenario) -> dict[str, tuple[ParameterSpec, ...]]:
-    """``{section: parameters its node declares}`` for every node the scenario starts (for an
-    in-process-only scenario, no executables: the sections its vehicle's in-process run reads)."""
-    vehicle = get_vehicle(scenario.vehicle)
-    if scenario.in_process_only:
-        return {section: specs(scenario.parameters(section)) for section, specs in vehicle.in_process_sections.items()}
+    """``{section: parameters its node declares}`` for every node the scenario starts."""
     out: dict[str, tuple[ParameterSpec, ...]] = {}
-    for exe in scenario.executables:
-        if exe == RECORDER_EXECUTABLE:
-            from marine_bags.recorder_node import RECORDER_PARAMETERS
-            out["recorder"] = RECORDER_PARAMETERS
-        else:
-            entry = vehicle.node(exe)
-            out[entry.section] = entry.parameters(scenario.parameters(entry.section))
+    for section, (exe, _, _) in scenario.nodes.items():
+        out[section] = scenario.spec.node_parameters(exe, scenario.parameters(section))
+    if RECORDER_EXECUTABLE in scenario.executables:
+        from marine_bags.recorder_node import RECORDER_PARAMETERS
+        out["recorder"] = RECORDER_PARAMETERS
     return out
 
 
 def check_section_parameters(scenario: Scenario) -> None:
     """ParameterError naming the section and the names unless every section configures a started node
-    with parameters that node declares (``/**`` may hold names any node declares)."""
+    with parameters that node declares (``/**`` may hold names any node declares), and every value has
+    the type and range its parameter allows."""
     declared = section_parameters(scenario)
     for section, body in scenario.sections.items():
         if section in ("scenario", "/**"):
@@ -182,3 +225,27 @@ def check_section_parameters(scenario: Scenario) -> None:
     if extra:
         msg = f"scenario {scenario.path}: section '/**' has parameters no node declares: {extra}"
         raise ParameterError(msg)
+    for section in scenario.nodes:
+        try:
+            scenario.resolved(section)
+        except ParameterError as exc:
+            msg = f"scenario {scenario.path}: section '{section}': {exc}"
+            raise ParameterError(msg) from None
+
+
+def scenario_of_bag(reader: Any) -> Scenario:
+    """The scenario a recorder bag stores (``custom_data['marine.scenario']``); ParameterError if none."""
+    text = reader.custom_data.get("marine.scenario", "")
+    if not text.strip():
+        msg = f"{reader.path}: the bag stores no scenario (custom_data 'marine.scenario'): not a recorder bag"
+        raise ParameterError(msg)
+    name = reader.custom_data.get("marine.scenario_name", "") or Path(reader.path).name
+    with tempfile.TemporaryDirectory(prefix="marine-scenario-") as tmp:
+        path = Path(tmp) / f"{name}.yaml"
+        path.write_text(text)
+        try:
+            scenario = scenario_from_text(text, path=path)
+        except ParameterError as exc:
+            msg = f"{reader.path}: stored scenario: {exc}"
+            raise ParameterError(msg) from None
+    return dataclasses.replace(scenario, path=Path(reader.path) / "scenario.yaml")

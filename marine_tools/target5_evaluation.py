@@ -23,7 +23,7 @@ import numpy as np
 import yaml
 
 from marine_bags.reader import BagReader
-from marine_msgs_py.conversions import xauv_state_from_odometry
+from marine_msgs_py.conversions import state5_from_odometry
 from marine_msgs_py.parameters import flatten_parameters
 from marine_msgs_py.target5_messages import (
     errors_from_message,
@@ -115,7 +115,7 @@ def record_from_bag(path: str | Path, *, method: str | None = None) -> TrackingR
     zero = (0.0, 0.0, 0.0, 0.0)
     return TrackingRecord(
         method=method or stored_method, safe_distance=safe_distance, t=np.array(stamps) * 1e-9,
-        state=np.array([xauv_state_from_odometry(odom[s]) for s in stamps]),
+        state=np.array([state5_from_odometry(odom[s]) for s in stamps]),
         target=np.array([target_from_odometry(target[s])[0] for s in stamps]),
         errors=np.array([errors_from_message(errors[s])[0] for s in stamps]),
         lower=np.array([funnel_from_message(funnel[s])[0] for s in stamps]),

@@ -43,7 +43,7 @@ from guidance_node.target5_guidance import GuidanceOutput, Target5Guidance, Targ
 from guidance_node.target5_target_monitor import TargetEstimate, TargetMonitor, TargetMonitorConfig
 from marine_msgs_py import topics as T
 from marine_msgs_py.cdr import decode
-from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from_odometry
+from marine_msgs_py.conversions import odometry_from_state5, state5_from_odometry
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.target5_messages import (
     errors_from_message,
@@ -81,7 +81,7 @@ class PlantStage(ClockedPlantStage[Target5Plant]):
 
     def publish(self, bus: Bus) -> None:
         plant = self.plant
-        bus[T.ODOM] = decode(ODOMETRY, odometry_from_xauv_state(plant.time_ns, plant.state, serialized=True))
+        bus[T.ODOM] = decode(ODOMETRY, odometry_from_state5(plant.time_ns, plant.state, serialized=True))
         bus[T.DISTURBANCE_TRUTH] = plant.external_disturbance()
 
     def apply(self, bus: Bus) -> None:
@@ -127,7 +127,7 @@ class GuidanceStage:
         self.output: GuidanceOutput | None = None
 
     def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
-        state = xauv_state_from_odometry(bus[T.ODOM])
+        state = state5_from_odometry(bus[T.ODOM])
         t0 = time.perf_counter_ns()
         try:
             self.monitor.offer(stamp_ns, *target_from_odometry(bus[T.TARGET_ODOM]))
@@ -161,7 +161,7 @@ class ControllerStage:
         self.result: Target5ControlOutput | None = None
 
     def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
-        state = xauv_state_from_odometry(bus[T.ODOM])
+        state = state5_from_odometry(bus[T.ODOM])
         values, rates = errors_from_message(bus[TARGET_ERRORS])
         eps, eps_dot, zeta, zeta_dot, code = transformed_from_message(bus[TARGET_TRANSFORMED])
         t0 = time.perf_counter_ns()

@@ -10,8 +10,8 @@ per control step k (stamp t_k, integer ns)
 
 1. plant publishes ``odom`` (t_k) and ``actuators/applied`` (fins at t_k, thrust held over the
    last period).  The state every other core sees is what the nodes read from the plant's
-   odometry, :func:`~marine_msgs_py.conversions.xauv_state_as_read`: the arithmetic of
-   ``xauv_state_from_odometry(odometry_from_xauv_state(t_k, state))`` (theta and psi through the
+   odometry, :func:`~marine_msgs_py.conversions.state5_as_read`: the arithmetic of
+   ``state5_from_odometry(odometry_from_state5(t_k, state))`` (theta and psi through the
    ENU quaternion: not bit-exact, so it is really done) without building and decoding the message
    (``tests/test_conversions_as_read.py`` checks it against the CDR round trip bit for bit);
 2. guidance node samples the reference at ``seconds_from_ns(t_k)``;
@@ -63,7 +63,7 @@ from controller_nodes.xauv_laws import law_uses_estimate, make_law
 from guidance_node.xauv_guidance import XAUVGuidance, XAUVGuidanceConfig
 from guidance_node.xauv_reference import XAUVReference, XAUVReferenceConfig
 from marine_msgs_py import topics as T
-from marine_msgs_py.conversions import xauv_state_as_read
+from marine_msgs_py.conversions import state5_as_read
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.timeutil import seconds_from_ns
 from marine_tools import evaluation
@@ -131,7 +131,7 @@ class PlantStage(ClockedPlantStage[XAUVPlant]):
 
     def publish(self, bus: Bus) -> None:
         plant = self.plant
-        bus[T.ODOM] = xauv_state_as_read(plant.state)
+        bus[T.ODOM] = state5_as_read(plant.state)
         bus[T.ACTUATORS_APPLIED] = (plant.fins, plant.thrust)
 
     def apply(self, bus: Bus) -> None:

@@ -2,7 +2,7 @@
 
 * ``current`` (TwistStamped, ``map`` ENU) is subscribed when the plant section sets
   ``current.from_topic``: each valid message is held by the core's
-  :class:`~marine_vehicles.ocean_current.OceanCurrent` from the next integration on (a real-time
+  :class:`~plant_sim_node.ocean_current.OceanCurrent` from the next integration on (a real-time
   input: in lock-step its effect depends on when it arrives, so scenarios give the current as
   parameters instead);
 * ``current/truth`` (same type) carries the current the plant applies at every published step, when
@@ -19,7 +19,7 @@ from geometry_msgs.msg import TwistStamped
 from marine_msgs_py.current_messages import current_message_from_ned, ned_current_from_message
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.topics import CURRENT, CURRENT_TRUTH
-from marine_vehicles.ocean_current import OceanCurrent
+from plant_sim_node.ocean_current import OceanCurrent
 
 __all__ = ["CurrentTopics"]
 

@@ -25,7 +25,7 @@ A subclass builds its core and publishers (with :meth:`create_output_publisher`,
 flushed at the end), then calls :meth:`start_protocol`, and implements the hooks:
 :meth:`parse_command` (message -> command, raising MessageRejected), :meth:`hold_command`,
 :meth:`hold_fail_safe`, :meth:`step_core`, :meth:`publish_outputs`; it sets ``self.plant`` to its
-core, a :class:`~marine_vehicles.sim_clock.SimClock`, whose time and end the protocol follows.
+core, a :class:`~plant_sim_node.sim_clock.SimClock`, whose time and end the protocol follows.
 """
 
 from __future__ import annotations
@@ -48,10 +48,7 @@ from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.lockstep import CommandGate
 from marine_msgs_py.node_base import READINESS_KEY, READINESS_SUFFIX, MarineNode
 from marine_msgs_py.parameters import (
-    DIAGNOSTICS_PERIOD_PARAMETER,
-    FRAME_PARAMETERS,
-    MODE_PARAMETER,
-    QOS_PARAMETERS,
+    LOCKSTEP_PLANT_PARAMETERS,
     ParameterSpec,
     check_mode,
 )
@@ -59,28 +56,10 @@ from marine_msgs_py.qos import input_qos_from_parameters, output_qos
 from marine_msgs_py.stamps import StampOrder
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_msgs_py.topics import CLOCK, DIAGNOSTICS, ODOM, FrameIds
-from marine_vehicles.sim_clock import SimClock
+from plant_sim_node.sim_clock import SimClock
 
-__all__ = ["LOCKSTEP_PLANT_PARAMETERS", "LockstepPlantNode"]
+__all__ = ["LockstepPlantNode"]
 
-LOCKSTEP_PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
-    MODE_PARAMETER,
-    ParameterSpec("command_timeout", 0.5, "real-time: wall seconds without a valid command, or sim seconds the held "
-                  "command's stamp may lag the plant's clock, before fail-safe", 1e-3, 60.0),
-    ParameterSpec("lockstep_timeout", 20.0,
-                  "lock-step: wall seconds waiting for one command before aborting (0: never)", 0.0, 3600.0),
-    ParameterSpec("start_after_nodes", ("",),
-                  "lock-step: names of the nodes whose readiness (diagnostics status <node>/start) step 0 waits for; "
-                  "none (empty strings): the subscriber counts below"),
-    ParameterSpec("min_subscribers", 1, "lock-step without start_after_nodes: odom subscriptions DDS must have "
-                  "matched before step 0", 0, 100),
-    ParameterSpec("min_subscribers_per_output", 0,
-                  "lock-step without start_after_nodes: matched subscriptions every other output needs before step 0",
-                  0, 100),
-    *QOS_PARAMETERS,
-    *FRAME_PARAMETERS,
-    DIAGNOSTICS_PERIOD_PARAMETER,
-)
 
 
 class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):

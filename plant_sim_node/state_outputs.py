@@ -7,8 +7,8 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from marine_msgs_py.conversions import odometry_from_xauv_state
-from marine_msgs_py.rov5_messages import wrench_message_from_5
+from marine_msgs_py.channels import wrench_message_from_5
+from marine_msgs_py.conversions import odometry_from_state5
 
 __all__ = ["publish_state_outputs"]
 
@@ -22,7 +22,7 @@ def publish_state_outputs(node: Any, stamp_ns: int) -> None:
         node.finish(1)
         return
     frames = node.frames
-    node._odom_pub.publish(odometry_from_xauv_state(stamp_ns, state, frame_id=frames.world,
+    node._odom_pub.publish(odometry_from_state5(stamp_ns, state, frame_id=frames.world,
                                                     child_frame_id=frames.body, serialized=True))
     node._truth_pub.publish(wrench_message_from_5(stamp_ns, plant.external_disturbance(), frame_id=frames.body,
                                                   serialized=True))

@@ -19,16 +19,16 @@ from sensor_msgs.msg import JointState
 from marine_msgs_py.conversions import (
     joint_state_from_values,
     joint_values_from_message,
-    odometry_from_xauv_state,
+    odometry_from_state5,
     wrench_stamped_from_frd,
 )
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.node_base import run_node
-from marine_msgs_py.parameters import ParameterSpec
+from marine_msgs_py.parameters import LOCKSTEP_PLANT_PARAMETERS, ParameterSpec
 from marine_msgs_py.topics import ACTUATORS_APPLIED, ACTUATORS_COMMAND, DISTURBANCE_TRUTH, ODOM
 from marine_vehicles.xauv.plant import PLANT_PARAMETERS, XAUVPlant, XAUVPlantConfig
 from plant_sim_node.current_io import CurrentTopics
-from plant_sim_node.lockstep_plant import LOCKSTEP_PLANT_PARAMETERS, LockstepPlantNode
+from plant_sim_node.lockstep_plant import LockstepPlantNode
 
 __all__ = ["NODE_PARAMETERS", "XAUVPlantNode", "main", "parse_actuator_command"]
 
@@ -103,7 +103,7 @@ class XAUVPlantNode(LockstepPlantNode):
         """``odom``, ``actuators/applied`` (fin positions and rates, thrust) and ``disturbance/truth``."""
         plant = self.plant
         frames = self.frames
-        self._odom_pub.publish(odometry_from_xauv_state(stamp_ns, plant.state, frame_id=frames.world,
+        self._odom_pub.publish(odometry_from_state5(stamp_ns, plant.state, frame_id=frames.world,
                                                         child_frame_id=frames.body, serialized=True))
         period = self.config.control_period_ns * 1e-9
         rates = [(a - b) / period for a, b in zip(plant.fins, self._previous_fins)]

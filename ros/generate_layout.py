@@ -84,7 +84,7 @@ prefix="$(cd "$(dirname "$0")/../.." && pwd)"
 if [ -x "$prefix/bin/{exe}" ]; then
   exec "$prefix/bin/{exe}" "$@"
 fi
-exec python3 -c 'import sys; from {module} import {func} as main; sys.exit(main())' "$@"
+exec python3 -c 'import sys, {module} as m; sys.exit(m.{func}())' "$@"
 """
 
 

@@ -16,10 +16,10 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
+from marine_msgs_py.pinocchio_views import packed_elements
 from marine_vehicles.arm6.description import load_arm6_description
 from marine_vehicles.arm6.model import Arm6Dynamics, added_mass_inertias, build_model
 from marine_vehicles.arm6.plant import Arm6PlantParams, derivative
-from marine_vehicles.pinocchio_views import packed_elements
 
 DESC = load_arm6_description()
 LOCAL = pin.ReferenceFrame.LOCAL

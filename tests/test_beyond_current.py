@@ -7,9 +7,9 @@ import math
 import pytest
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_vehicles.ocean_current import OceanCurrent, OceanCurrentConfig, body_current, relative_velocity
 from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig
 from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig
+from plant_sim_node.ocean_current import OceanCurrent, OceanCurrentConfig, body_current, relative_velocity
 
 CURRENT = (0.1, 0.3, 0.02)   # NED, m/s
 

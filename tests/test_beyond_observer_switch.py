@@ -55,7 +55,7 @@ def test_golden_lockstep_run_without_observer_is_the_in_process_run() -> None:
     """The six-process (five without the observer) lock-step bag of xauv_case2_no_observer and the in-process
     chain give the same odometry, float for float."""
     from marine_bags import BagReader
-    from marine_msgs_py.conversions import ns_from_time, odometry_from_xauv_state, xauv_state_from_odometry
+    from marine_msgs_py.conversions import ns_from_time, odometry_from_state5, state5_from_odometry
     from marine_tools.golden import BAGS_DIR, golden_duration
 
     with BagReader(BAGS_DIR / "xauv_case2_no_observer") as reader:
@@ -65,5 +65,5 @@ def test_golden_lockstep_run_without_observer_is_the_in_process_run() -> None:
     _, states = rec.plant_states()
     assert len(odom) == len(states) > 100
     for k, msg in enumerate(odom):
-        expected = odometry_from_xauv_state(ns_from_time(msg.header.stamp), states[k])
-        assert xauv_state_from_odometry(msg) == xauv_state_from_odometry(expected)
+        expected = odometry_from_state5(ns_from_time(msg.header.stamp), states[k])
+        assert state5_from_odometry(msg) == state5_from_odometry(expected)

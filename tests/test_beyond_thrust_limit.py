@@ -57,7 +57,7 @@ def test_allocator_node_commands_the_limit_and_reports_the_rest(context) -> None
 
     from allocator_node.xauv_allocator_node import XAUVAllocatorNode
     from marine_msgs_py.conversions import (
-        odometry_from_xauv_state,
+        odometry_from_state5,
         reference_messages_from_ned,
         wrench_stamped_from_frd,
     )
@@ -70,7 +70,7 @@ def test_allocator_node_commands_the_limit_and_reports_the_rest(context) -> None
         state = (10.0, 2.0, 5.0, 0.05, 0.3, 1.5, 0.02, -0.01, 0.01, -0.02)
         stamp = 1_000_000_000
         node.on_wrench(wrench_stamped_from_frd(stamp, (40.0, 0.0, 0.0), (0.0, 0.5, -0.3)))
-        node.on_odom(odometry_from_xauv_state(stamp, state))
+        node.on_odom(odometry_from_state5(stamp, state))
         node.on_reference(reference_messages_from_ned(stamp, (11.0, 2.5, 4.0, 0.0, 0.0), (1.5, 0.0, 0.0, 0.0, 0.0),
                                                       (0.0,) * 5)[0])
         assert sent[-1].effort[4] == pytest.approx(MAX_THRUST)

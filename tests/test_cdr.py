@@ -16,7 +16,7 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 
 from marine_msgs_py.cdr import DECODERS, UnsupportedEncapsulation, decode, decoder_for, ros_type_name
-from marine_msgs_py.conversions import xauv_state_from_odometry
+from marine_msgs_py.conversions import state5_from_odometry
 from marine_msgs_py.errors import MessageRejected
 
 TYPES = (Odometry, TwistStamped, AccelStamped, WrenchStamped, Vector3Stamped, JointState, Clock)
@@ -79,11 +79,11 @@ def test_decode_equals_rclpy(msg_type: Any, data: Any) -> None:
 
 
 def test_conversions_read_a_view_as_the_message() -> None:
-    from marine_msgs_py.conversions import odometry_from_xauv_state
-    msg = odometry_from_xauv_state(1_234_567_890, (1.0, -2.0, 3.0, 0.1, -0.2, 1.5, 0.01, -0.02, 0.03, -0.04))
+    from marine_msgs_py.conversions import odometry_from_state5
+    msg = odometry_from_state5(1_234_567_890, (1.0, -2.0, 3.0, 0.1, -0.2, 1.5, 0.01, -0.02, 0.03, -0.04))
     msg.pose.covariance[0] = 0.5
     view = decode("nav_msgs/msg/Odometry", serialize_message(msg))
-    assert xauv_state_from_odometry(view) == xauv_state_from_odometry(msg)
+    assert state5_from_odometry(view) == state5_from_odometry(msg)
 
 
 def test_truncated_bytes_are_rejected_not_misread() -> None:
@@ -142,7 +142,7 @@ def _builders(draw: Any) -> list[tuple[str, Any, tuple[Any, ...], dict[str, Any]
         ("nav_msgs/msg/Odometry", c.odometry_from_ned,
          (stamp, draw(triples), draw(triples), draw(triples), draw(triples)),
          {"frame_id": frame, "child_frame_id": draw(texts)}),
-        ("nav_msgs/msg/Odometry", c.odometry_from_xauv_state,
+        ("nav_msgs/msg/Odometry", c.odometry_from_state5,
          (stamp, tuple(draw(st.lists(finite, min_size=10, max_size=10)))), {}),
         ("nav_msgs/msg/Odometry", c.reference_odometry_from_ned,
          (stamp, tuple(draw(st.lists(finite, min_size=5, max_size=5))),

@@ -12,7 +12,7 @@ from controller_nodes import contracts
 from controller_nodes.arm6_laws import ARM6_LAWS
 from controller_nodes.ftedo import XAUVObserver, XAUVObserverConfig
 from controller_nodes.ndo import NDO, NDOConfig
-from controller_nodes.rov5_laws import ROV5_LAWS, controller_config, make_controller
+from controller_nodes.tracking_laws import TRACKING_LAWS, controller_config, make_controller
 from controller_nodes.xauv_laws import XAUV_LAWS, make_law
 
 STATE10 = (0.0, 0.0, 10.0, 0.0, 0.0, 1.2, 0.0, 0.0, 0.0, 0.0)
@@ -33,7 +33,7 @@ def _keyword_inputs(step) -> list[str]:
 @pytest.mark.parametrize(("protocol", "cores"), [
     (contracts.XAUVLaw, [entry.core_class for entry in XAUV_LAWS.values()]),
     (contracts.XAUVDisturbanceObserver, [XAUVObserver]),
-    (contracts.ROV5Law, sorted({entry.core_class for entry in ROV5_LAWS.values()}, key=lambda c: c.__name__)),
+    (contracts.ROV5Law, sorted({entry.core_class for entry in TRACKING_LAWS.values()}, key=lambda c: c.__name__)),
     (contracts.ROV5DisturbanceObserver, [NDO]),
     (contracts.Arm6Law, [entry.core_class for entry in ARM6_LAWS.values()]),
 ])
@@ -50,13 +50,13 @@ def test_xauv_laws_return_control_output(method: str) -> None:
     assert isinstance(out, contracts.ControlOutput) and out.stamp_ns == 5
 
 
-@pytest.mark.parametrize("method", list(ROV5_LAWS))
+@pytest.mark.parametrize("method", list(TRACKING_LAWS))
 def test_rov5_laws_return_rov5_control_output(method: str) -> None:
     law = make_controller(controller_config({"method": method}))
     behind = {"eta": ZERO5, "nu": ZERO5, "eta_r": (1.0, 0.0, 0.0, 0.0, 0.0), "eta_r_dot": ZERO5, "eta_r_ddot": ZERO5}
     law.step(5, **behind)
     out = law.step(10_000_005, **behind)
-    assert isinstance(out, contracts.ROV5ControlOutput) and out.stamp_ns == 10_000_005
+    assert isinstance(out, contracts.TrackingOutput) and out.stamp_ns == 10_000_005
     # 1 m behind the reference in x: every law pushes forward (X > 0; the BFTSMC's tau_s from its second sample)
     assert out.wrench[0] > 0.0 and out.surface[0] < 0.0
 
@@ -90,9 +90,9 @@ def _configs():
     smc = controller_config({"method": "smc"})
     afsmc = controller_config({"method": "afsmc"})
     from allocator_node.xauv_allocation import XAUVAllocatorConfig
-    from guidance_node.rov5_reference import ROV5ReferenceConfig
     from guidance_node.xauv_guidance import XAUVGuidanceConfig
     from guidance_node.xauv_reference import XAUVReferenceConfig
+    from marine_vehicles.rov5.reference import ROV5ReferenceConfig
     fpid = XAUVFuzzyPIDConfig.from_parameters({})
     ftt = XAUVFTTSMCConfig.from_parameters({})
     path = XAUVReferenceConfig.from_parameters({"reference.type": "path",

@@ -34,18 +34,18 @@ from marine_msgs_py.arm6_messages import (
     joint_states_message,
 )
 from marine_msgs_py.cdr import decode
+from marine_msgs_py.channels import wrench5_as_read, wrench5_from_message, wrench_message_from_5
 from marine_msgs_py.conversions import (
     ned_from_reference,
     ned_from_reference_acceleration,
-    odometry_from_xauv_state,
+    odometry_from_state5,
     reference_acceleration_as_read,
     reference_as_read,
     reference_messages_from_ned,
-    xauv_state_as_read,
-    xauv_state_from_odometry,
+    state5_as_read,
+    state5_from_odometry,
 )
 from marine_msgs_py.errors import MessageRejected
-from marine_msgs_py.rov5_messages import wrench5_as_read, wrench5_from_message, wrench_message_from_5
 
 ODOM, ACCEL, WRENCH = "nav_msgs/msg/Odometry", "geometry_msgs/msg/AccelStamped", "geometry_msgs/msg/WrenchStamped"
 JOINT_STATE = "sensor_msgs/msg/JointState"
@@ -78,23 +78,23 @@ def random_states(n: int, seed: int) -> list[tuple[float, ...]]:
              *(value(rng) for _ in range(5))) for _ in range(n)]
 
 
-def test_xauv_state_as_read_equals_every_odometry_round_trip() -> None:
+def test_state5_as_read_equals_every_odometry_round_trip() -> None:
     for state in random_states(3000, 1):
-        fast = bits(xauv_state_as_read(state))
-        data = odometry_from_xauv_state(17, state, serialized=True)
-        assert fast == bits(xauv_state_from_odometry(odometry_from_xauv_state(17, state)))
-        assert fast == bits(xauv_state_from_odometry(decode(ODOM, data)))
-        assert fast == bits(xauv_state_from_odometry(deserialize_message(data, Odometry)))
+        fast = bits(state5_as_read(state))
+        data = odometry_from_state5(17, state, serialized=True)
+        assert fast == bits(state5_from_odometry(odometry_from_state5(17, state)))
+        assert fast == bits(state5_from_odometry(decode(ODOM, data)))
+        assert fast == bits(state5_from_odometry(deserialize_message(data, Odometry)))
 
 
 @settings(max_examples=300, deadline=None)
 @given(st.lists(st.floats(allow_nan=False, allow_infinity=False, min_value=-1e300, max_value=1e300), min_size=10,
                 max_size=10), st.floats(min_value=-1.5707, max_value=1.5707), st.floats(min_value=-1e3, max_value=1e3))
-def test_xauv_state_as_read_equals_the_cdr_round_trip_on_any_floats(values: list[float], theta: float,
+def test_state5_as_read_equals_the_cdr_round_trip_on_any_floats(values: list[float], theta: float,
                                                                     psi: float) -> None:
     state = (*values[0:3], theta, psi, *values[5:10])
-    data = odometry_from_xauv_state(3, state, serialized=True)
-    assert bits(xauv_state_as_read(state)) == bits(xauv_state_from_odometry(decode(ODOM, data)))
+    data = odometry_from_state5(3, state, serialized=True)
+    assert bits(state5_as_read(state)) == bits(state5_from_odometry(decode(ODOM, data)))
 
 
 def test_reference_as_read_equals_the_reference_messages_round_trip() -> None:
@@ -129,7 +129,7 @@ def test_as_read_rejects_what_the_readers_reject(bad: float, index: int) -> None
     state = [0.1 * (i + 1) for i in range(10)]
     state[index] = bad
     with pytest.raises(MessageRejected, match="non-finite"):
-        xauv_state_as_read(state)
+        state5_as_read(state)
     with pytest.raises(MessageRejected, match="non-finite"):
         reference_as_read(state[0:5], state[5:10])
     with pytest.raises(MessageRejected, match="non-finite"):
@@ -139,7 +139,7 @@ def test_as_read_rejects_what_the_readers_reject(bad: float, index: int) -> None
     if index in (3, 4) and math.isinf(bad):
         return   # the builder cannot make an attitude of an infinite angle (math.cos raises)
     with pytest.raises(MessageRejected):
-        xauv_state_from_odometry(decode(ODOM, odometry_from_xauv_state(3, state, serialized=True)))
+        state5_from_odometry(decode(ODOM, odometry_from_state5(3, state, serialized=True)))
 
 
 def random_joint_fields(n: int, seed: int) -> list[tuple[tuple[float, ...], ...]]:

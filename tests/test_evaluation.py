@@ -14,7 +14,7 @@ from marine_msgs_py import topics as T
 from marine_msgs_py.conversions import (
     joint_state_from_values,
     odometry_from_ned,
-    odometry_from_xauv_state,
+    odometry_from_state5,
     reference_messages_from_ned,
     wrench_stamped_from_frd,
 )
@@ -165,7 +165,7 @@ def write_line_bag(path: Path, *, scenario: str = "xauv_case1_1", duration: floa
             t = ns * 1e-9
             eta = (1.5 * t, 0.0, 10.0, 0.0, 0.0)
             state = (eta[0] + OFFSET[0], OFFSET[1], 10.0 + OFFSET[2], 0.0, 0.0, 1.5, 0.0, 0.0, 0.0, 0.0)
-            bag.write(odom_topic, _serialize(odometry_from_xauv_state(ns, state)), ns)
+            bag.write(odom_topic, _serialize(odometry_from_state5(ns, state)), ns)
             if reference:
                 ref, _ = reference_messages_from_ned(ns, eta, (1.5, 0.0, 0.0, 0.0, 0.0), (0.0,) * 5)
                 bag.write(T.REFERENCE, _serialize(ref), ns)

@@ -17,13 +17,13 @@ from marine_msgs_py.conversions import (
     ned_from_odometry,
     ns_from_time,
     odometry_from_ned,
-    odometry_from_xauv_state,
+    odometry_from_state5,
+    state5_from_odometry,
     time_from_ns,
     twist_stamped_from_frd,
     values_from_vector3_stamped,
     vector3_stamped_from_values,
     wrench_stamped_from_frd,
-    xauv_state_from_odometry,
 )
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.frames import (
@@ -63,7 +63,7 @@ def test_heading_east_in_ned_is_yaw_zero_in_enu_and_nose_up_pitch_is_kept():
 
 
 def test_positive_depth_is_negative_z_up():
-    msg = odometry_from_xauv_state(0, (1.0, 2.0, 20.0, 0.0, 0.0, 1.5, 0.1, 0.2, 0.01, 0.02))
+    msg = odometry_from_state5(0, (1.0, 2.0, 20.0, 0.0, 0.0, 1.5, 0.1, 0.2, 0.01, 0.02))
     p = msg.pose.pose.position
     assert (p.x, p.y, p.z) == (2.0, 1.0, -20.0)
     t = msg.twist.twist
@@ -90,7 +90,7 @@ def test_attitude_conversion_rotates_body_vectors_consistently(roll, pitch_, yaw
 @given(st.lists(finite, min_size=3, max_size=3), pitch, angles, st.lists(finite, min_size=5, max_size=5))
 def test_xauv_state_round_trip(position, theta, psi, velocities):
     state = (*position, theta, psi, *velocities)
-    back = xauv_state_from_odometry(odometry_from_xauv_state(123, state))
+    back = state5_from_odometry(odometry_from_state5(123, state))
     np.testing.assert_allclose(back, state, atol=1e-9)
 
 
@@ -112,7 +112,7 @@ def test_wrench_twist_vector_round_trips_are_exact():
 
 @pytest.mark.parametrize("field,value", [("x", math.nan), ("z", math.inf)])
 def test_non_finite_odometry_rejected(field, value):
-    msg = odometry_from_xauv_state(0, (0.0,) * 10)
+    msg = odometry_from_state5(0, (0.0,) * 10)
     setattr(msg.pose.pose.position, field, value)
     with pytest.raises(MessageRejected, match="non-finite"):
         ned_from_odometry(msg)

@@ -19,7 +19,7 @@ from hypothesis import strategies as st
 from allocator_node.xauv_allocation import XAUVAllocator, XAUVAllocatorConfig
 from controller_nodes.ftedo import XAUVObserver, XAUVObserverConfig
 from controller_nodes.ndo import NDO, NDOConfig
-from controller_nodes.rov5_laws import controller_config, make_controller
+from controller_nodes.tracking_laws import controller_config, make_controller
 from controller_nodes.xauv_laws import XAUV_LAWS, law_spec
 from guidance_node.xauv_guidance import XAUVGuidance, XAUVGuidanceConfig
 from guidance_node.xauv_reference import XAUVReference, XAUVReferenceConfig

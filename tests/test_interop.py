@@ -49,7 +49,7 @@ from marine_bags.recorder_node import RecorderNode  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
     joint_state_from_values,
     ns_from_time,
-    odometry_from_xauv_state,
+    odometry_from_state5,
 )
 from marine_msgs_py.node_base import published_message  # noqa: E402
 from marine_msgs_py.topics import ACTUATORS_COMMAND, GUIDANCE_COMMAND, ODOM, WRENCH_COMMAND  # noqa: E402
@@ -251,7 +251,7 @@ def test_sync_node_reports_each_state_change_at_once(context):
         diagnostics = capture_diagnostics(node)
         feed_set(node, 5 * DT)                       # first set: periodic diagnostics (OK)
         assert [s.level for s in diagnostics] == [DiagnosticStatus.OK]
-        bad = odometry_from_xauv_state(6 * DT, STATE)
+        bad = odometry_from_state5(6 * DT, STATE)
         bad.pose.pose.position.x = float("nan")
         callbacks(node)[ODOM](bad)                   # first rejection: WARN at once
         assert [s.level for s in diagnostics][-1] == DiagnosticStatus.WARN
@@ -294,7 +294,7 @@ def test_recorder_publishes_its_diagnostics(context, tmp_path):
                                         "compression": "none"})
     try:
         diagnostics = capture_diagnostics(node)
-        data = odometry_from_xauv_state(0, STATE, serialized=True)
+        data = odometry_from_state5(0, STATE, serialized=True)
         for _ in range(2000):                        # about 0.7 MB: several 64 KiB chunks
             node.on_message(ODOM, data)
         node.tick()

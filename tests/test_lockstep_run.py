@@ -12,7 +12,7 @@ import os
 import pytest
 
 from marine_bags.reader import BagReader, stamp_ns
-from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from_odometry
+from marine_msgs_py.conversions import odometry_from_state5, state5_from_odometry
 from marine_tools.launcher import run_scenario
 from marine_tools.scenario import load_scenario
 from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig
@@ -69,10 +69,10 @@ def test_ros_run_equals_the_in_process_plant(two_runs):
     plant = XAUVPlant(XAUVPlantConfig.from_parameters(params))
     worst = 0.0
     for msg in run["/odom"]:
-        ros_state = xauv_state_from_odometry(msg)
+        ros_state = state5_from_odometry(msg)
         assert stamp_ns(msg) == plant.time_ns
         # the node publishes the state through the same conversion
-        own = xauv_state_from_odometry(odometry_from_xauv_state(plant.time_ns, plant.state))
+        own = state5_from_odometry(odometry_from_state5(plant.time_ns, plant.state))
         worst = max(worst, max(abs(a - b) for a, b in zip(ros_state[:3], own[:3])))
         if not plant.finished:
             plant.step(FINS, 3.86)

@@ -41,13 +41,13 @@ from controller_nodes.rov5_ndo_node import ROV5NDONode  # noqa: E402
 from controller_nodes.standin_node import StandinControllerNode  # noqa: E402
 from controller_nodes.xauv_controller_node import XAUVControllerNode  # noqa: E402
 from controller_nodes.xauv_observer_node import XAUVObserverNode  # noqa: E402
-from guidance_node.rov5_reference_node import ROV5ReferenceNode  # noqa: E402
 from guidance_node.xauv_guidance_node import XAUVGuidanceNode  # noqa: E402
 from marine_bags.recorder_node import RecorderNode  # noqa: E402
+from marine_msgs_py.channels import wrench_message_from_5  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
     joint_state_from_values,
     ns_from_time,
-    odometry_from_xauv_state,
+    odometry_from_state5,
     reference_messages_from_ned,
     time_from_ns,
     twist_stamped_from_frd,
@@ -56,7 +56,6 @@ from marine_msgs_py.conversions import (  # noqa: E402
 )
 from marine_msgs_py.errors import ParameterError  # noqa: E402
 from marine_msgs_py.node_base import published_message  # noqa: E402
-from marine_msgs_py.rov5_messages import wrench_message_from_5  # noqa: E402
 from marine_msgs_py.topics import (  # noqa: E402
     ACTUATORS_APPLIED,
     ACTUATORS_COMMAND,
@@ -71,6 +70,7 @@ from marine_msgs_py.topics import (  # noqa: E402
     WRENCH_COMMAND,
 )
 from marine_tools import rov5_loop, xauv_loop  # noqa: E402
+from marine_vehicles.rov5.reference_node import ROV5ReferenceNode  # noqa: E402
 from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402
 from plant_sim_node.xauv_node import XAUVPlantNode  # noqa: E402
 
@@ -202,7 +202,7 @@ def valid_messages(stamp: int) -> dict[str, Any]:
     ref, acc = reference_messages_from_ned(stamp, (1.5 + 0.03 * k, 10.0, 10.0, 0.0, 0.0),
                                            (1.5, 0.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0, 0.0))
     return {
-        ODOM: odometry_from_xauv_state(stamp, state),
+        ODOM: odometry_from_state5(stamp, state),
         ACTUATORS_APPLIED: joint_state_from_values(stamp, NAMES, positions=(0.01, -0.01, 0.0, 0.0, 0.0),
                                                    efforts=(0.0, 0.0, 0.0, 0.0, 3.0)),
         DISTURBANCE_KINEMATIC_ESTIMATE: vector3_stamped_from_values(stamp, (1e-3, -1e-3, 0.0)),
@@ -375,11 +375,11 @@ def test_ndo_node_bad_inputs(context):
     try:
         subs = callbacks(node)
         sent = capture_all(node)
-        subs[ODOM](odometry_from_xauv_state(0, STATE))
+        subs[ODOM](odometry_from_state5(0, STATE))
         assert len(sent) == 1
         n = 0
         for kind, fault in ODOMETRY_FAULTS.items():
-            bad = odometry_from_xauv_state(DT, STATE)
+            bad = odometry_from_state5(DT, STATE)
             fault(bad)
             subs[ODOM](bad)
             n += 1
@@ -389,7 +389,7 @@ def test_ndo_node_bad_inputs(context):
             fault(bad)
             subs[WRENCH_APPLIED](bad)
             FED[f"WrenchStamped:{kind}"] = FED.get(f"WrenchStamped:{kind}", 0) + 1
-        subs[ODOM](odometry_from_xauv_state(0, STATE))        # repeated stamp
+        subs[ODOM](odometry_from_state5(0, STATE))        # repeated stamp
         assert node.health.rejected[ODOM] == n + 1
         assert node.health.rejected[WRENCH_APPLIED] == len(VECTOR_FAULTS[WrenchStamped])
         assert len(sent) == 1 and node.callback_exceptions == 0

@@ -10,10 +10,10 @@ rclpy = pytest.importorskip("rclpy")
 
 from rclpy.parameter import Parameter  # noqa: E402
 
-from marine_msgs_py.conversions import joint_state_from_values, ns_from_time, xauv_state_from_odometry  # noqa: E402
+from marine_msgs_py.channels import wrench_message_from_5  # noqa: E402
+from marine_msgs_py.conversions import joint_state_from_values, ns_from_time, state5_from_odometry  # noqa: E402
 from marine_msgs_py.errors import ParameterError  # noqa: E402
 from marine_msgs_py.node_base import published_message  # noqa: E402
-from marine_msgs_py.rov5_messages import wrench_message_from_5  # noqa: E402
 from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig  # noqa: E402
 from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402
 from plant_sim_node.xauv_node import XAUVPlantNode  # noqa: E402
@@ -46,7 +46,7 @@ def test_xauv_lockstep_equals_core_and_finishes(context):
             k += 1
         assert node.done.result() == 0
         assert [ns_from_time(m.header.stamp) for m in odoms] == [i * period for i in range(k + 1)]
-        assert xauv_state_from_odometry(odoms[-1]) == pytest.approx(core.state, abs=1e-9)
+        assert state5_from_odometry(odoms[-1]) == pytest.approx(core.state, abs=1e-9)
         node.on_command(actuators(k * period, (0.0,) * 4, 0.0))     # the answer to the last odom
         assert node.health.total_rejected == 0 and node.health.flags["commands_after_end"] == "1"
     finally:

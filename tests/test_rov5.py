@@ -15,13 +15,13 @@ from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
 from controller_nodes.ndo import NDO, NDOConfig
-from controller_nodes.rov5_laws import ROV5_LAWS, controller_config, make_controller
-from controller_nodes.rov5_tracking import ROV5TrackingLaw
-from guidance_node.rov5_reference import ROV5Reference, ROV5ReferenceConfig
+from controller_nodes.tracking import TrackingLaw
+from controller_nodes.tracking_laws import TRACKING_LAWS, controller_config, make_controller
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_vehicles.rov5.model import ROV5Model, load_rov5_description
 from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig
 from marine_vehicles.rov5.plant import derivative as rov5_derivative
+from marine_vehicles.rov5.reference import ROV5Reference, ROV5ReferenceConfig
 
 # --- independent numpy model of eq. (1)-(8), SPEC 8.2 numbers ----------------------------------
 
@@ -231,11 +231,11 @@ def _alpha_and_rate(phi) -> tuple[np.ndarray, np.ndarray]:
     return _alpha(ETA, REF_T, phi), (a_plus - a_minus) / (2 * d)
 
 
-def _controller(method: str, **extra) -> ROV5TrackingLaw:
+def _controller(method: str, **extra) -> TrackingLaw:
     return make_controller(controller_config({"method": method, **extra}))
 
 
-def _step(ctrl: ROV5TrackingLaw, stamp: int, est=EST):
+def _step(ctrl: TrackingLaw, stamp: int, est=EST):
     out = ctrl.step(stamp, eta=ETA, nu=NU, eta_r=REF.eta, eta_r_dot=REF.eta_dot, eta_r_ddot=REF.eta_ddot,
                     disturbance_estimate=est)
     assert out.stamp_ns == stamp and out.surface == ctrl.surface
@@ -322,7 +322,7 @@ def test_invalid_controller_parameters_refused(given: dict, rule: str) -> None:
 
 
 def test_law_registry_builds_each_method_and_refuses_unknown() -> None:
-    for method, entry in ROV5_LAWS.items():
+    for method, entry in TRACKING_LAWS.items():
         ctrl = _controller(method)
         assert type(ctrl) is entry.core_class and ctrl.config.method == method
         assert ctrl.uses_estimate == (method == "ndob_bftsmc")
@@ -369,8 +369,8 @@ def test_scenario_unknown_parameter_refused() -> None:
 
 
 def test_closed_loop_ndob_converges_and_routes_messages() -> None:
-    from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from_odometry
-    from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5
+    from marine_msgs_py.channels import wrench5_from_message, wrench_message_from_5
+    from marine_msgs_py.conversions import odometry_from_state5, state5_from_odometry
     from marine_tools.rov5_loop import load_scenario, run_loop
 
     result = run_loop(load_scenario("rov5_ndob"), duration=8.0)
@@ -382,7 +382,7 @@ def test_closed_loop_ndob_converges_and_routes_messages() -> None:
     assert np.all(err.max(axis=0) < 0.5), err.max(axis=0)
     # the message hops are exact up to the quaternion round trip
     x = tuple(np.concatenate([result.eta[-1], result.nu[-1]]))
-    assert_allclose(xauv_state_from_odometry(odometry_from_xauv_state(123, x)), x, atol=1e-14)
+    assert_allclose(state5_from_odometry(odometry_from_state5(123, x)), x, atol=1e-14)
     assert wrench5_from_message(wrench_message_from_5(7, (1.0, -2.0, 3.0, -4.0, 5.0))) == (1.0, -2.0, 3.0, -4.0, 5.0)
 
 

@@ -15,8 +15,8 @@ import numpy as np
 import pytest
 
 from marine_bags.reader import BagReader, stamp_ns
-from marine_msgs_py.conversions import ned_from_reference, xauv_state_from_odometry
-from marine_msgs_py.rov5_messages import wrench5_from_message
+from marine_msgs_py.channels import wrench5_from_message
+from marine_msgs_py.conversions import ned_from_reference, state5_from_odometry
 from marine_tools.launcher import run_scenario
 from marine_tools.rov5_loop import load_scenario, run_loop
 
@@ -50,7 +50,7 @@ def test_every_step_recorded_without_gap_or_duplicate(run):
 
 def test_positions_agree_with_in_process_loop(run):
     bag, loop = run
-    ros = np.array([xauv_state_from_odometry(m) for m in bag["/odom"]])
+    ros = np.array([state5_from_odometry(m) for m in bag["/odom"]])
     assert ros.shape == loop.states.shape == (STEPS + 1, 10)
     worst = float(np.max(np.abs(ros[:, 0:3] - loop.states[:, 0:3])))
     assert worst < 1e-9, worst

@@ -21,21 +21,21 @@ from rclpy.parameter import Parameter  # noqa: E402
 
 from controller_nodes.ndo import NDO, NDOConfig  # noqa: E402
 from controller_nodes.rov5_controller_node import ROV5ControllerNode  # noqa: E402
-from controller_nodes.rov5_laws import controller_config, make_controller  # noqa: E402
 from controller_nodes.rov5_ndo_node import ROV5NDONode  # noqa: E402
-from guidance_node.rov5_reference import ROV5Reference, ROV5ReferenceConfig  # noqa: E402
-from guidance_node.rov5_reference_node import ROV5ReferenceNode  # noqa: E402
+from controller_nodes.tracking_laws import controller_config, make_controller  # noqa: E402
+from marine_msgs_py.channels import wrench5_from_message, wrench_message_from_5  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
     ned_from_reference,
     ned_from_reference_acceleration,
     ns_from_time,
-    odometry_from_xauv_state,
+    odometry_from_state5,
     reference_messages_from_ned,
 )
 from marine_msgs_py.errors import ParameterError  # noqa: E402
-from marine_msgs_py.rov5_messages import wrench5_from_message, wrench_message_from_5  # noqa: E402
 from marine_tools.rov5_loop import load_scenario, run_loop, uses_observer  # noqa: E402
 from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig  # noqa: E402
+from marine_vehicles.rov5.reference import ROV5Reference, ROV5ReferenceConfig  # noqa: E402
+from marine_vehicles.rov5.reference_node import ROV5ReferenceNode  # noqa: E402
 from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402
 
 pytestmark = pytest.mark.ros
@@ -104,7 +104,7 @@ def test_nodes_chained_equal_in_process_loop(context, scenario):
         result = run_loop(load_scenario(scenario), duration=duration)
         assert len(odoms) == len(result.t) == 51
         assert [ns_from_time(m.header.stamp) for m in odoms] == [round(t * 1e9) for t in result.t]
-        np.testing.assert_array_equal(states, np.array([odom_state(odometry_from_xauv_state(0, s))
+        np.testing.assert_array_equal(states, np.array([odom_state(odometry_from_state5(0, s))
                                                         for s in result.states]))
         wrenches = np.array([wrench5_from_message(m) for m in bus.log["wrench/command"]])
         np.testing.assert_array_equal(wrenches, result.wrench)
@@ -119,8 +119,8 @@ def test_nodes_chained_equal_in_process_loop(context, scenario):
 
 
 def odom_state(msg: Any) -> tuple[float, ...]:
-    from marine_msgs_py.conversions import xauv_state_from_odometry
-    return xauv_state_from_odometry(msg)
+    from marine_msgs_py.conversions import state5_from_odometry
+    return state5_from_odometry(msg)
 
 
 # --- each node equals its core ----------------------------------------------------------------
@@ -132,7 +132,7 @@ def test_reference_node_publishes_core_sample_at_odom_stamp(context):
         core = ROV5Reference(ROV5ReferenceConfig.from_parameters({}))
         for k in range(3):
             stamp = 1_000_000_000 + k * DT
-            node.on_odom(odometry_from_xauv_state(stamp, STATE))
+            node.on_odom(odometry_from_state5(stamp, STATE))
             sample = core.step(stamp)
             eta, eta_dot = ned_from_reference(refs[-1])
             assert ns_from_time(refs[-1].header.stamp) == ns_from_time(accels[-1].header.stamp) == stamp
@@ -150,24 +150,24 @@ def test_ndo_node_waits_for_previous_applied_wrench_and_equals_core(context):
         sent = capture(node._pub)
         core = NDO(NDOConfig.from_parameters({}))
         taus = [(10.0, -5.0, 20.0, 1.0, -2.0), (11.0, -4.0, 19.0, 0.5, -1.0)]
-        node.on_odom(odometry_from_xauv_state(0, STATE))
+        node.on_odom(odometry_from_state5(0, STATE))
         assert len(sent) == 1                      # k = 0: zero wrench, no wait
         s1 = tuple(x + 0.01 for x in STATE)
-        node.on_odom(odometry_from_xauv_state(DT, s1))  # odom(t1) before wrench/applied(t0): must wait
+        node.on_odom(odometry_from_state5(DT, s1))  # odom(t1) before wrench/applied(t0): must wait
         assert len(sent) == 1
         node.on_wrench(wrench_message_from_5(0, taus[0]))
         assert len(sent) == 2
         expected0 = core.step(0, eta=STATE[:5], nu=STATE[5:], wrench=(0.0,) * 5).estimate
         held = wrench5_from_message(wrench_message_from_5(0, taus[0]))
         expected1 = core.step(DT, eta=s1[:5], nu=s1[5:], wrench=held).estimate
-        state0 = odom_state(odometry_from_xauv_state(0, STATE))
+        state0 = odom_state(odometry_from_state5(0, STATE))
         assert wrench5_from_message(sent[0]) == pytest.approx(expected0, abs=1e-9)
         assert ns_from_time(sent[1].header.stamp) == DT
         assert wrench5_from_message(sent[1]) == pytest.approx(expected1, rel=1e-12, abs=1e-9)
         # exact equality on the values after the same conversions
         core2 = NDO(NDOConfig.from_parameters({}))
         core2.step(0, eta=state0[:5], nu=state0[5:], wrench=(0.0,) * 5)
-        s1c = odom_state(odometry_from_xauv_state(DT, s1))
+        s1c = odom_state(odometry_from_state5(DT, s1))
         assert wrench5_from_message(sent[1]) == wrench5_from_message(
             wrench_message_from_5(DT, core2.step(DT, eta=s1c[:5], nu=s1c[5:], wrench=held).estimate))
         assert node.health.total_rejected == 0
@@ -184,7 +184,7 @@ def test_controller_node_equals_core(context):
         est = (1.0, 2.0, -3.0, 0.5, 0.1)
         for k in range(3):
             stamp = k * DT
-            odom = odometry_from_xauv_state(stamp, STATE)
+            odom = odometry_from_state5(stamp, STATE)
             s = ref.step(stamp)
             rmsg, amsg = reference_messages_from_ned(stamp, s.eta, s.eta_dot, s.eta_ddot)
             emsg = wrench_message_from_5(stamp, est)
@@ -214,7 +214,7 @@ def test_controller_without_observer_needs_no_estimate(context, method):
         assert not node.uses_estimate
         s = ROV5Reference(ROV5ReferenceConfig.from_parameters({})).step(0)
         rmsg, amsg = reference_messages_from_ned(0, s.eta, s.eta_dot, s.eta_ddot)
-        node.on_odom(odometry_from_xauv_state(0, STATE))
+        node.on_odom(odometry_from_state5(0, STATE))
         node.on_reference(rmsg)
         node.on_reference_acceleration(amsg)
         assert len(sent) == 1 and all(math.isfinite(x) for x in wrench5_from_message(sent[0]))
@@ -278,15 +278,15 @@ def test_reference_rejects_bad_odometry(context):
     try:
         refs = capture(node._reference_pub)
         capture(node._acceleration_pub)
-        nan = odometry_from_xauv_state(0, STATE)
+        nan = odometry_from_state5(0, STATE)
         nan.pose.pose.position.x = math.nan
         node.on_odom(nan)
-        wrong = odometry_from_xauv_state(0, STATE)
+        wrong = odometry_from_state5(0, STATE)
         wrong.header.frame_id = "odom"
         node.on_odom(wrong)
-        node.on_odom(odometry_from_xauv_state(DT, STATE))
-        node.on_odom(odometry_from_xauv_state(DT, STATE))          # repeated
-        node.on_odom(odometry_from_xauv_state(0, STATE))           # backwards
+        node.on_odom(odometry_from_state5(DT, STATE))
+        node.on_odom(odometry_from_state5(DT, STATE))          # repeated
+        node.on_odom(odometry_from_state5(0, STATE))           # backwards
         assert len(refs) == 1
         assert node.health.rejected["odom"] == 4
     finally:
@@ -298,13 +298,13 @@ def test_ndo_node_realtime_holds_the_latest_applied_wrench(context):
     try:
         sent = capture(node._pub)
         core = NDO(NDOConfig.from_parameters({}))
-        node.on_odom(odometry_from_xauv_state(DT, STATE))                 # first step: zero wrench
+        node.on_odom(odometry_from_state5(DT, STATE))                 # first step: zero wrench
         assert len(sent) == 1
         node.on_wrench(wrench_message_from_5(DT, (5.0,) * 5))
         node.on_wrench(wrench_message_from_5(2 * DT, (7.0,) * 5))         # stamped t_2: not held over [t_1, t_2)
-        node.on_odom(odometry_from_xauv_state(2 * DT, STATE))
-        node.on_odom(odometry_from_xauv_state(3 * DT, STATE))
-        state = odom_state(odometry_from_xauv_state(0, STATE))
+        node.on_odom(odometry_from_state5(2 * DT, STATE))
+        node.on_odom(odometry_from_state5(3 * DT, STATE))
+        state = odom_state(odometry_from_state5(0, STATE))
         expected = [core.step(k * DT, eta=state[:5], nu=state[5:], wrench=w).estimate
                     for k, w in ((1, (0.0,) * 5), (2, (5.0,) * 5), (3, (7.0,) * 5))]
         assert [wrench5_from_message(m) for m in sent] == [
@@ -318,19 +318,19 @@ def test_ndo_rejects_bad_inputs(context):
     node = ROV5NDONode(context=context)
     try:
         sent = capture(node._pub)
-        node.on_odom(odometry_from_xauv_state(DT, STATE))
+        node.on_odom(odometry_from_state5(DT, STATE))
         nan = wrench_message_from_5(DT, (1.0,) * 5)
         nan.wrench.torque.z = math.nan
         node.on_wrench(nan)
         node.on_wrench(wrench_message_from_5(0, (1.0,) * 5))             # stale: before the last step
-        bad = odometry_from_xauv_state(2 * DT, STATE)
+        bad = odometry_from_state5(2 * DT, STATE)
         bad.pose.pose.orientation.w = 3.0                                # non-unit quaternion
         node.on_odom(bad)
-        node.on_odom(odometry_from_xauv_state(DT, STATE))                # repeated
+        node.on_odom(odometry_from_state5(DT, STATE))                # repeated
         assert len(sent) == 1
         assert node.health.rejected["wrench/applied"] == 2 and node.health.rejected["odom"] == 2
         node.on_wrench(wrench_message_from_5(DT, (1.0,) * 5))
-        node.on_odom(odometry_from_xauv_state(2 * DT, STATE))
+        node.on_odom(odometry_from_state5(2 * DT, STATE))
         assert len(sent) == 2 and all(math.isfinite(x) for x in wrench5_from_message(sent[-1]))
     finally:
         node.destroy_node()
@@ -345,7 +345,7 @@ def test_controller_rejects_bad_inputs_and_keeps_last_wrench(context):
         def feed(stamp, state=STATE, est=(0.0,) * 5):
             s = ref.step(stamp)
             rmsg, amsg = reference_messages_from_ned(stamp, s.eta, s.eta_dot, s.eta_ddot)
-            node.on_odom(odometry_from_xauv_state(stamp, state))
+            node.on_odom(odometry_from_state5(stamp, state))
             node.on_reference(rmsg)
             node.on_reference_acceleration(amsg)
             node.on_estimate(wrench_message_from_5(stamp, est))

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from marine_bags.reader import BagReader, stamp_ns
-from marine_msgs_py.conversions import odometry_from_xauv_state, xauv_state_from_odometry
+from marine_msgs_py.conversions import odometry_from_state5, state5_from_odometry
 from marine_msgs_py.target5_messages import errors_from_message, transformed_from_message, wrench4_from_message
 from marine_msgs_py.target5_topics import TARGET_ZERO_THRUST
 from marine_tools.launcher import run_scenario
@@ -54,8 +54,8 @@ def test_every_step_recorded_without_gap_or_duplicate(run):
 def test_multi_process_run_equals_in_process_run_bit_for_bit(run):
     bag, loop, _ = run
     # odom carries the state through a quaternion: compare with the loop's state sent the same way
-    sent = [xauv_state_from_odometry(odometry_from_xauv_state(0, s)) for s in loop.state]
-    np.testing.assert_array_equal([xauv_state_from_odometry(m) for m in bag["/odom"]], sent)
+    sent = [state5_from_odometry(odometry_from_state5(0, s)) for s in loop.state]
+    np.testing.assert_array_equal([state5_from_odometry(m) for m in bag["/odom"]], sent)
     np.testing.assert_array_equal([errors_from_message(m)[0] for m in bag["/target_tracking/errors"]], loop.errors)
     np.testing.assert_array_equal([errors_from_message(m)[1] for m in bag["/target_tracking/errors"]], loop.error_rates)
     np.testing.assert_array_equal([transformed_from_message(m)[0] for m in bag["/target_tracking/transformed"]],

@@ -22,9 +22,9 @@ from node_bus import Bus, capture, overrides  # noqa: E402
 from controller_nodes.target5_controller_node import Target5ControllerNode  # noqa: E402
 from guidance_node.target5_guidance_node import Target5GuidanceNode  # noqa: E402
 from guidance_node.target5_target_node import Target5TargetNode  # noqa: E402
-from marine_msgs_py.conversions import ns_from_time, odometry_from_xauv_state, xauv_state_from_odometry  # noqa: E402
+from marine_msgs_py.channels import wrench_message_from_5  # noqa: E402
+from marine_msgs_py.conversions import ns_from_time, odometry_from_state5, state5_from_odometry  # noqa: E402
 from marine_msgs_py.errors import ParameterError  # noqa: E402
-from marine_msgs_py.rov5_messages import wrench_message_from_5  # noqa: E402
 from marine_msgs_py.target5_messages import (  # noqa: E402
     target_odometry_from_ned,
     transformed_from_message,
@@ -92,8 +92,8 @@ def test_nodes_chained_equal_in_process_loop(context, scenario):
         odoms = bus.log["odom"]
         assert len(odoms) == len(result.t) == 51
         assert [ns_from_time(m.header.stamp) for m in odoms] == [round(t * 1e9) for t in result.t]
-        states = np.array([xauv_state_from_odometry(m) for m in odoms])
-        np.testing.assert_array_equal(states, [xauv_state_from_odometry(odometry_from_xauv_state(0, s))
+        states = np.array([state5_from_odometry(m) for m in odoms])
+        np.testing.assert_array_equal(states, [state5_from_odometry(odometry_from_state5(0, s))
                                                for s in result.state])
         np.testing.assert_array_equal([wrench4_from_message(m) for m in bus.log["wrench/command"]], result.command)
         np.testing.assert_array_equal([wrench4_from_message(m) for m in bus.log["wrench/applied"]], result.applied[:-1])
@@ -182,7 +182,7 @@ def test_plant_rejects_and_counts_sway_demands_and_bad_commands(context):
 
 
 def _odom(stamp: int, state=(1.25, 1.25, 100.1, 0.0, 0.5 * math.pi, 0.0, 0.0, 0.0, 0.0, 0.0)):
-    return odometry_from_xauv_state(stamp, state)
+    return odometry_from_state5(stamp, state)
 
 
 def test_guidance_holds_station_on_a_jump_and_counts_bad_targets(context):

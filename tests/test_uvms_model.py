@@ -10,7 +10,6 @@ import pytest
 from numpy.testing import assert_allclose
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_vehicles.integration import rk4_integrate
 from marine_vehicles.uvms.description import (
     PAPER_FROM_MODEL,
     load_uvms_description,
@@ -20,6 +19,7 @@ from marine_vehicles.uvms.description import (
 )
 from marine_vehicles.uvms.model import UVMSModel
 from marine_vehicles.uvms.plant import UVMSPlant, UVMSPlantConfig, derivative
+from plant_sim_node.integration import rk4_integrate
 
 DESCRIPTION = load_uvms_description()
 RNG = np.random.default_rng(3)

@@ -19,7 +19,7 @@ from allocator_node.xauv_allocation import XAUVAllocator, XAUVAllocatorConfig  #
 from allocator_node.xauv_allocator_node import XAUVAllocatorNode  # noqa: E402
 from marine_msgs_py.conversions import (  # noqa: E402
     ns_from_time,
-    odometry_from_xauv_state,
+    odometry_from_state5,
     reference_messages_from_ned,
     wrench_stamped_from_frd,
 )
@@ -48,7 +48,7 @@ def capture(node):
 
 def feed(node, stamp_ns, thrust, tau_q, tau_r, state=STATE, p_d=P_D):
     node.on_wrench(wrench_stamped_from_frd(stamp_ns, (thrust, 0.0, 0.0), (0.0, tau_q, tau_r)))
-    node.on_odom(odometry_from_xauv_state(stamp_ns, state))
+    node.on_odom(odometry_from_state5(stamp_ns, state))
     node.on_reference(reference_messages_from_ned(stamp_ns, (*p_d, 0.0, 0.0), (1.5, 0.0, 0.0, 0.0, 0.0), (0.0,) * 5)[0])
 
 
@@ -81,7 +81,7 @@ def test_flu_torque_signs(context):
         msg = wrench_stamped_from_frd(0, (1.0, 0.0, 0.0), (0.0, 0.8, 0.0))
         assert msg.wrench.torque.y == pytest.approx(-0.8)
         node.on_wrench(msg)
-        node.on_odom(odometry_from_xauv_state(0, STATE))
+        node.on_odom(odometry_from_state5(0, STATE))
         assert node.last_result.achieved[0] == pytest.approx(0.8, rel=0.02)
         assert abs(node.last_result.achieved[1]) < 1e-9
     finally:
@@ -94,7 +94,7 @@ def test_reference_not_needed_for_pseudo_inverse(context):
         sent = capture(node)
         assert not node.needs_reference
         node.on_wrench(wrench_stamped_from_frd(0, (1.0, 0.0, 0.0), (0.0, 0.1, 0.0)))
-        node.on_odom(odometry_from_xauv_state(0, STATE))
+        node.on_odom(odometry_from_state5(0, STATE))
         assert len(sent) == 1
     finally:
         node.destroy_node()
@@ -107,7 +107,7 @@ def test_rejections_are_counted_and_get_no_answer(context):
         bad = wrench_stamped_from_frd(0, (1.0, 0.0, 0.0), (0.0, 0.1, 0.0))
         bad.wrench.torque.z = math.nan
         node.on_wrench(bad)
-        node.on_odom(odometry_from_xauv_state(0, STATE))
+        node.on_odom(odometry_from_state5(0, STATE))
         node.on_reference(reference_messages_from_ned(0, (*P_D, 0.0, 0.0), (0.0,) * 5, (0.0,) * 5)[0])
         assert sent == []
         assert node.health.rejected["wrench/command"] == 1

@@ -25,7 +25,7 @@ from marine_msgs_py.conversions import (  # noqa: E402
     frd_from_wrench_stamped,
     ned_from_odometry,
     ns_from_time,
-    odometry_from_xauv_state,
+    odometry_from_state5,
 )
 from marine_tools.launcher import run_scenario  # noqa: E402
 from marine_tools.xauv_loop import XAUVLoop  # noqa: E402
@@ -91,7 +91,7 @@ def test_odometry_equals_the_in_process_run(run):
     assert error < 1e-9, f"max |p_lockstep - p_inprocess| = {error:.3e} m"
     # bit-exact: every field of every odometry is what the in-process state gives
     mismatched = [k for k, (_, m) in enumerate(topics["odom"])
-                  if _odometry_fields(m) != _odometry_fields(odometry_from_xauv_state(k * PERIOD_NS, states[k]))]
+                  if _odometry_fields(m) != _odometry_fields(odometry_from_state5(k * PERIOD_NS, states[k]))]
     assert mismatched == [], f"{len(mismatched)} odometry messages differ, first at step {mismatched[:1]}"
     # the vehicle did move and converge: this is not a trivial agreement
     assert abs(states[-1, 0] - states[0, 0]) > 30.0

@@ -35,12 +35,12 @@ from marine_msgs_py.conversions import (  # noqa: E402
     joint_state_from_values,
     ned_from_reference,
     ns_from_time,
-    odometry_from_xauv_state,
+    odometry_from_state5,
+    state5_from_odometry,
     twist_stamped_from_frd,
     values_from_vector3_stamped,
     vector3_stamped_from_values,
     wrench_stamped_from_frd,
-    xauv_state_from_odometry,
 )
 from marine_msgs_py.errors import ParameterError  # noqa: E402
 from marine_msgs_py.node_base import published_message  # noqa: E402
@@ -75,7 +75,7 @@ def capture(publisher):
 
 
 def odom(stamp, state):
-    return odometry_from_xauv_state(stamp, state)
+    return odometry_from_state5(stamp, state)
 
 
 def applied(stamp, fins, thrust):
@@ -104,7 +104,7 @@ def test_guidance_outputs_equal_the_cores(context):
             d_alpha, d_beta = 1e-3 * k, -2e-3 * k
             node.on_kinematic_estimate(kinematic(stamp, d_alpha, d_beta))   # arrival order is free
             node.on_odom(odom(stamp, state))
-            seen = xauv_state_from_odometry(odom(stamp, state))
+            seen = state5_from_odometry(odom(stamp, state))
             ref = reference.sample(seconds_from_ns(stamp))
             out = guidance.step(stamp, seen, ref, d_alpha, d_beta)
             assert len(refs) == len(cmds) == len(rates) == k + 1
@@ -236,7 +236,7 @@ def test_observer_outputs_equal_the_core(context):
             thrust = 3.0 + 0.1 * k
             node.on_odom(odom(stamp, state))
             node.on_applied(applied(stamp, fins, thrust))
-            out = core.step(stamp, state=xauv_state_from_odometry(odom(stamp, state)), fins=fins, thrust=thrust)
+            out = core.step(stamp, state=state5_from_odometry(odom(stamp, state)), fins=fins, thrust=thrust)
             # stamp k was published after step k (k < 2) or, from k = 2 on, ahead after step k-1
             wrench, kin = stamped(wrenches, stamp), stamped(kins, stamp)
             assert frd_from_wrench_stamped(wrench) == ((out.force_u, 0.0, 0.0), (0.0, out.moment_q, out.moment_r))
@@ -306,7 +306,7 @@ def test_controller_output_equals_the_core(context):
             rates = (0.001 * k, -0.002 * k, 0.003)
             forces = (0.1 * k, -0.02, 0.03 * k)
             feed_controller(node, stamp, state, command, rates, forces)
-            out = core.step(stamp, state=xauv_state_from_odometry(odom(stamp, state)), command=command,
+            out = core.step(stamp, state=state5_from_odometry(odom(stamp, state)), command=command,
                             command_rates=rates, estimate_forces=forces)
             msg = sent[-1]
             assert ns_from_time(msg.header.stamp) == stamp
@@ -396,7 +396,7 @@ def test_node_chain_reproduces_the_in_process_loop(context):
         while plant.time_ns < 5_000_000_000:
             t = plant.time_ns
             states.append(plant.state)
-            o = odometry_from_xauv_state(t, plant.state)
+            o = odometry_from_state5(t, plant.state)
             observer.on_odom(o)
             observer.on_applied(applied(t, plant.fins, plant.thrust))
             guidance.on_odom(o)

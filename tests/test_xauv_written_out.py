@@ -22,10 +22,10 @@ from marine_msgs_py.frames import (
     quaternion_ned_frd_to_enu_flu,
 )
 from marine_tools.scenario import load_scenario
-from marine_vehicles.integration import rk4_integrate
 from marine_vehicles.xauv.description import load_xauv_description
 from marine_vehicles.xauv.model import XAUVModel
 from marine_vehicles.xauv.plant import HeldCommand, XAUVPlant, XAUVPlantConfig, derivative
+from plant_sim_node.integration import rk4_integrate
 
 
 def bits(values: Sequence[float]) -> tuple[bytes, ...]:

@@ -21,8 +21,8 @@ __all__ = ["VEHICLE", "evaluate"]
 
 
 def _plant(_: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
+    from marine_msgs_py.parameters import LOCKSTEP_PLANT_PARAMETERS
     from plant_sim_node.arm6_node import NODE_PARAMETERS
-    from plant_sim_node.lockstep_plant import LOCKSTEP_PLANT_PARAMETERS
     return (*NODE_PARAMETERS, *LOCKSTEP_PLANT_PARAMETERS)
 
 

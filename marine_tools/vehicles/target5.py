@@ -20,8 +20,8 @@ CHANNEL_NAMES = ("delta-delta~", "beta_deg", "alpha_deg", "Z_e")
 
 
 def _plant(_: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
+    from marine_msgs_py.parameters import LOCKSTEP_PLANT_PARAMETERS
     from marine_vehicles.target5.plant import PLANT_PARAMETERS
-    from plant_sim_node.lockstep_plant import LOCKSTEP_PLANT_PARAMETERS
     return (*PLANT_PARAMETERS, *LOCKSTEP_PLANT_PARAMETERS)
 
 

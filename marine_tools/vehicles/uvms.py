@@ -22,7 +22,7 @@ __all__ = ["VEHICLE", "evaluate"]
 
 
 def _plant(_: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
-    from plant_sim_node.lockstep_plant import LOCKSTEP_PLANT_PARAMETERS
+    from marine_msgs_py.parameters import LOCKSTEP_PLANT_PARAMETERS
     from plant_sim_node.uvms_node import NODE_PARAMETERS
     return (*NODE_PARAMETERS, *LOCKSTEP_PLANT_PARAMETERS)
 

@@ -45,7 +45,7 @@ def _controller(values: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
 
 def _standin(_: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
     from controller_nodes.standin_node import STANDIN_PARAMETERS
-    from marine_msgs_py.sync_node import SYNC_NODE_PARAMETERS
+    from marine_msgs_py.parameters import SYNC_NODE_PARAMETERS
     return (*STANDIN_PARAMETERS, *SYNC_NODE_PARAMETERS)
 
 

@@ -35,8 +35,8 @@ from typing import Literal
 import numpy as np
 import pinocchio as pin
 
+from marine_msgs_py.pinocchio_views import packed_elements
 from marine_vehicles.arm6.description import Arm6Description
-from marine_vehicles.pinocchio_views import packed_elements
 
 __all__ = [
     "ADDED_MASS_MODES", "Arm6Dynamics", "MorisonDrag", "TOOL_FRAME", "added_mass_inertias", "added_mass_rigid_part",
@@ -295,7 +295,7 @@ class Arm6Dynamics:
     torques ``tau`` actually applied (saturated command - friction + disturbance).
 
     One evaluation is one forward pass (link twists and bias accelerations, read through zero-copy
-    views of ``data.v`` / ``data.a``, :mod:`marine_vehicles.pinocchio_views`), the link wrenches of
+    views of ``data.v`` / ``data.a``, :mod:`marine_msgs_py.pinocchio_views`), the link wrenches of
     all 24 Gauss points and the axial added-mass remainders in a few array operations written
     straight into the ``fext`` storage, one RNEA with ``fext`` (or ABA in the fast variant), and in
     ``exact`` mode the axial rows R_i J_i from the world Jacobian ``data.J`` and the link placements

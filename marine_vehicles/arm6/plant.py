@@ -1,5 +1,5 @@
 """Plant core of the SPEC 8.4 arm: ``derivative(t, x, u, params)`` stepped by the shared RK4
-(:func:`marine_vehicles.integration.rk4_integrate`).
+(:func:`plant_sim_node.integration.rk4_integrate`).
 
 State layout (named, :data:`STATE_NAMES`): x = [q1..q6, qdot1..qdot6] (rad, rad/s); input u = the
 saturated joint torque command (N m), held over the control period (zero-order hold).  The joint
@@ -25,8 +25,8 @@ from marine_msgs_py.timeutil import ns_from_seconds
 from marine_vehicles.arm6.description import Arm6Description, load_arm6_description
 from marine_vehicles.arm6.kinematics import Arm6Kinematics, quaternion_from_rotation
 from marine_vehicles.arm6.model import ADDED_MASS_MODES, Arm6Dynamics
-from marine_vehicles.integration import rk4_integrate
-from marine_vehicles.sim_clock import SimClock, substeps_per_period
+from plant_sim_node.integration import rk4_integrate
+from plant_sim_node.sim_clock import SimClock, substeps_per_period
 
 __all__ = [
     "ARM6_PLANT_PARAMETERS", "Arm6Plant", "Arm6PlantConfig", "Arm6PlantParams", "POSITION", "STATE_NAMES",

@@ -17,14 +17,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from marine_msgs_py.descriptions import finite_entry, read_description_table
 from marine_msgs_py.errors import ParameterError
-from marine_vehicles.description import finite_entry, read_description_table
+from marine_msgs_py.state5 import Vector5
 
 __all__ = [
-    "ROV5Description", "ROV5Model", "Vector5", "load_rov5_description", "rov5_description_from_mapping",
+    "ROV5Description", "ROV5Model", "load_rov5_description", "rov5_description_from_mapping",
 ]
-
-Vector5 = tuple[float, float, float, float, float]
 
 _ADDED = ("X_udot", "Y_vdot", "Z_wdot", "M_qdot", "N_rdot")
 _LINEAR = ("X_u", "Y_v", "Z_w", "M_q", "N_r")

@@ -4,7 +4,7 @@ The true plant is the nominal model of ``marine_vehicles.rov5.model`` with the u
 section 4 (Delta C = -0.2 C, Delta D = 0.2 D, Delta g = 0.1 g, as parameters) and the external
 disturbance tau_ex(t) of eq. (45) as data (per-channel constant + sin + cos terms), and an optional
 ocean current (``current.*``: C and D on the velocity relative to the water,
-:mod:`marine_vehicles.ocean_current`).  It takes a
+:mod:`plant_sim_node.ocean_current`).  It takes a
 body wrench (X, Y, Z, M, N), clips it to a configurable limit, holds it over the control period
 (zero-order hold) and integrates with fixed-step RK4.  Time is an integer count of nanoseconds.
 
@@ -28,12 +28,12 @@ from marine_msgs_py.parameters import (
     vector_parameter,
     vehicle_file_parameter,
 )
+from marine_msgs_py.state5 import Vector5, initial_state
 from marine_msgs_py.timeutil import ns_from_seconds
-from marine_vehicles.integration import rk4_integrate
-from marine_vehicles.ocean_current import CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig, relative_motion
-from marine_vehicles.rov5.model import ROV5Description, ROV5Model, Vector5, load_rov5_description
-from marine_vehicles.sim_clock import SimClock, check_step_timing, substeps_per_period
-from marine_vehicles.state5 import initial_state
+from marine_vehicles.rov5.model import ROV5Description, ROV5Model, load_rov5_description
+from plant_sim_node.integration import rk4_integrate
+from plant_sim_node.ocean_current import CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig, relative_motion
+from plant_sim_node.sim_clock import SimClock, check_step_timing, substeps_per_period
 
 __all__ = ["PLANT_PARAMETERS", "ROV5Disturbance", "ROV5Plant", "ROV5PlantConfig", "ROV5PlantParams", "derivative"]
 
@@ -180,7 +180,7 @@ class ROV5PlantParams(NamedTuple):
 def current_terms(t: float, eta: Sequence[float], nu: Sequence[float],
                   params: ROV5PlantParams) -> tuple[tuple[float, ...], tuple[float, float, float]]:
     """(nu_r, linear nu_dot - f(nu_r)) in the ocean current at time t
-    (:func:`marine_vehicles.ocean_current.relative_motion`)."""
+    (:func:`plant_sim_node.ocean_current.relative_motion`)."""
     assert params.current is not None
     return relative_motion(params.current, t, eta, nu, params.model.description.mass, params.model.inertia)
 

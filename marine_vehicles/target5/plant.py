@@ -10,9 +10,9 @@ tau_ex,i = 0.25 sign(i) + 0.5 sin(0.1 t) (eq. (46)), i = u, v, w, q, r.  The coe
 vehicle description ``target5.yaml``.
 
 Contract (docs/VEHICLES.md): ``derivative(t, x, u, params)`` with the named layouts
-:data:`STATE_NAMES` and :data:`INPUT_NAMES`, stepped by :func:`marine_vehicles.integration.rk4_integrate`
+:data:`STATE_NAMES` and :data:`INPUT_NAMES`, stepped by :func:`plant_sim_node.integration.rk4_integrate`
 with the input held over the control period (zero-order hold), on the plants' integer-ns
-:class:`~marine_vehicles.sim_clock.SimClock`.
+:class:`~plant_sim_node.sim_clock.SimClock`.
 """
 
 from __future__ import annotations
@@ -23,16 +23,16 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from marine_msgs_py.descriptions import finite_entry, positive_entry, read_description_table
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_vector, sign
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.state5 import STATE_NAMES, Vector5, initial_state
 from marine_msgs_py.timeutil import ns_from_seconds
-from marine_vehicles.description import finite_entry, positive_entry, read_description_table
-from marine_vehicles.integration import rk4_integrate
-from marine_vehicles.ocean_current import CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig, relative_motion
-from marine_vehicles.rov5.model import ROV5Model, Vector5, load_rov5_description
-from marine_vehicles.sim_clock import SimClock, check_step_timing, substeps_per_period
-from marine_vehicles.state5 import STATE_NAMES, initial_state
+from marine_vehicles.rov5.model import ROV5Model, load_rov5_description
+from plant_sim_node.integration import rk4_integrate
+from plant_sim_node.ocean_current import CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig, relative_motion
+from plant_sim_node.sim_clock import SimClock, check_step_timing, substeps_per_period
 
 __all__ = [
     "INPUT_NAMES", "MAX_CONTROL_PERIOD", "PLANT_PARAMETERS", "STATE_NAMES", "Target5Description", "Target5Plant",
@@ -124,7 +124,7 @@ def derivative(t: float, x: Sequence[float], u: Sequence[float], params: Target5
     """x_dot = [J(eta) nu, M0^-1 (tau_v + tau_ex - C0 nu - D0 nu - G - Delta)], eq. (1), (4).
 
     In an ocean current (issue 18) C0, D0, the model uncertainty Delta of eq. (47) and the sign term
-    of eq. (46) act on the velocity relative to the water (:func:`marine_vehicles.ocean_current.relative_motion`,
+    of eq. (46) act on the velocity relative to the water (:func:`plant_sim_node.ocean_current.relative_motion`,
     shared with the XAUV and the seed 004 plant); with no current this is the paper's plant, float for float."""
     model = params.model
     eta, nu = x[0:5], x[5:10]

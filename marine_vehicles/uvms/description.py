@@ -16,8 +16,8 @@ from typing import Any
 
 import numpy as np
 
+from marine_msgs_py.descriptions import finite_entry, read_description_table
 from marine_msgs_py.errors import ParameterError
-from marine_vehicles.description import finite_entry, read_description_table
 
 __all__ = [
     "COORDINATE_NAMES",

@@ -1,5 +1,5 @@
 """Plant core of the UVMS (seed 003 eq. (7), SPEC 8.5): ``derivative(t, x, u, params)`` stepped by
-:func:`marine_vehicles.integration.rk4_integrate` (the one fixed-step RK4).
+:func:`plant_sim_node.integration.rk4_integrate` (the one fixed-step RK4).
 
 State x (model order, :data:`STATE_NAMES`): [x, y, theta0, theta1, theta2, and their rates].
 Input u: actuator efforts [thruster1, thruster2, thruster3 (N), joint1, joint2 (N m)], limited on
@@ -27,10 +27,10 @@ from marine_msgs_py.parameters import (
     vehicle_file_parameter,
 )
 from marine_msgs_py.timeutil import ns_from_seconds
-from marine_vehicles.integration import rk4_integrate
-from marine_vehicles.sim_clock import SimClock, check_step_timing, substeps_per_period
 from marine_vehicles.uvms.description import COORDINATE_NAMES, UVMSDescription, load_uvms_description, model_from_paper
 from marine_vehicles.uvms.model import UVMSModel, check_variant
+from plant_sim_node.integration import rk4_integrate
+from plant_sim_node.sim_clock import SimClock, check_step_timing, substeps_per_period
 
 __all__ = [
     "PLANT_PARAMETERS",

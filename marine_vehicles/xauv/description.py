@@ -12,8 +12,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from marine_msgs_py.descriptions import finite_entry, positive_entry, read_description_table, required_entry
 from marine_msgs_py.errors import ParameterError
-from marine_vehicles.description import finite_entry, positive_entry, read_description_table, required_entry
 
 __all__ = ["FinGeometry", "XAUVDescription", "load_xauv_description", "xauv_description_from_mapping"]
 

@@ -17,8 +17,8 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from marine_vehicles.ocean_current import body_current, body_current_rate, current_transport, relative_velocity
 from marine_vehicles.xauv.description import XAUVDescription
+from plant_sim_node.ocean_current import body_current, body_current_rate, current_transport, relative_velocity
 
 __all__ = ["XAUVModel"]
 
@@ -138,7 +138,7 @@ class XAUVModel:
     ) -> tuple[float, ...]:
         """:meth:`state_derivative` in an ocean current V_c (NED, m/s; its rate V_c_dot): eq. (8)'s
         hydrodynamics and the fins' lift 4.82 u_r^2 delta on the velocity relative to the water
-        (Fossen's relative-velocity model, :mod:`marine_vehicles.ocean_current`), kinematics on nu."""
+        (Fossen's relative-velocity model, :mod:`plant_sim_node.ocean_current`), kinematics on nu."""
         nu = state[5:10]
         nu_r = relative_velocity(state, nu, current)
         f = self.drift(nu_r)

@@ -1,6 +1,6 @@
 """XAUV plant core: seed 002 model, fin angle/rate limits, thrust saturation, scenario
 disturbances (seed 002 Table 5 and Case 2), an optional ocean current (parameters ``current.*``:
-hydrodynamics on the velocity relative to the water, :mod:`marine_vehicles.ocean_current`),
+hydrodynamics on the velocity relative to the water, :mod:`plant_sim_node.ocean_current`),
 fixed-step RK4 with zero-order-hold commands.
 
 No rclpy here: the node (``xauv_node``) and the in-process runner both drive this class.
@@ -17,13 +17,13 @@ from typing import Any, NamedTuple
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_scalar, finite_vector
 from marine_msgs_py.parameters import ParameterSpec, check_entries, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.state5 import initial_state
 from marine_msgs_py.timeutil import ns_from_seconds
-from marine_vehicles.integration import rk4_integrate
-from marine_vehicles.ocean_current import CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig
-from marine_vehicles.sim_clock import SimClock, check_step_timing, substeps_per_period
-from marine_vehicles.state5 import initial_state
 from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_vehicles.xauv.model import XAUVModel
+from plant_sim_node.integration import rk4_integrate
+from plant_sim_node.ocean_current import CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig
+from plant_sim_node.sim_clock import SimClock, check_step_timing, substeps_per_period
 
 __all__ = [
     "DisturbanceChannel", "HeldCommand", "PLANT_PARAMETERS", "XAUVDisturbance", "XAUVPlant", "XAUVPlantConfig",

@@ -15,9 +15,9 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from controller_nodes.rov5_tracking import (
-    ROV5ControllerConfig,
-    ROV5TrackingLaw,
+from controller_nodes.tracking import (
+    TrackingConfig,
+    TrackingLaw,
     TrackingSample,
     inverse_dynamics,
     tracking_error,
@@ -25,7 +25,7 @@ from controller_nodes.rov5_tracking import (
 )
 from marine_msgs_py.mathutils import sign
 from marine_msgs_py.parameters import ParameterSpec, check_entries, check_positive, vector_parameter
-from marine_vehicles.rov5.model import Vector5
+from marine_msgs_py.state5 import Vector5
 
 __all__ = ["BFTSMCGains", "BFTSMCLaw", "BFTSMC_PARAMETERS"]
 
@@ -70,10 +70,10 @@ _FIELDS = (("kappa_eta", "bftsmc.kappa_eta"), ("lam", "bftsmc.lambda"), ("gamma"
            ("rho", "bftsmc.rho"), ("k", "bftsmc.k"))
 
 
-class BFTSMCLaw(ROV5TrackingLaw):
+class BFTSMCLaw(TrackingLaw):
     """Eq. (26)-(31) with states tau_s and the integral of (s2 + lambda s1); ``surface`` is sigma of eq. (29)."""
 
-    def __init__(self, config: ROV5ControllerConfig) -> None:
+    def __init__(self, config: TrackingConfig) -> None:
         super().__init__(config)
         self.gains: BFTSMCGains = config.gains
         self.tau_s: list[float] = [0.0] * 5

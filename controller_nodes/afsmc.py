@@ -14,16 +14,16 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from controller_nodes.rov5_tracking import (
-    ROV5ControllerConfig,
-    ROV5TrackingLaw,
+from controller_nodes.tracking import (
+    TrackingConfig,
+    TrackingLaw,
     TrackingSample,
     inverse_dynamics,
     linear_virtual_input,
 )
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import ParameterSpec, check_entries, check_positive, vector_parameter
-from marine_vehicles.rov5.model import Vector5
+from marine_msgs_py.state5 import Vector5
 
 __all__ = ["AFSMCGains", "AFSMCLaw", "AFSMC_PARAMETERS", "FuzzyRuleBase"]
 
@@ -128,10 +128,10 @@ _FIELDS = (("lam", "afsmc.lambda"), ("k", "afsmc.k"), ("input_scale", "afsmc.inp
            ("rho", "afsmc.rho"), ("adaptation_rate", "afsmc.adaptation_rate"))
 
 
-class AFSMCLaw(ROV5TrackingLaw):
+class AFSMCLaw(TrackingLaw):
     """tau = G^-1 (-F + alpha_dot - K s + u_f), u_f,i = theta_i . xi(s_i / scale_i), consequents theta adapt."""
 
-    def __init__(self, config: ROV5ControllerConfig) -> None:
+    def __init__(self, config: TrackingConfig) -> None:
         super().__init__(config)
         gains: AFSMCGains = config.gains
         self.gains = gains

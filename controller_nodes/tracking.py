@@ -5,11 +5,11 @@
   the SMC and AFSMC baselines) and :func:`inverse_dynamics` (G^-1(-F + alpha_dot + v) of eq. (30)).
   The paper writes alpha = J^T(...); J of eq. (2) is not orthogonal (the 1/cos(theta) yaw entry),
   so J^-1 is used (SPEC 8.2).
-* :class:`ROV5ControllerConfig`: what every law is built from (vehicle, method, wrench limits and
+* :class:`TrackingConfig`: what every law is built from (vehicle model, method, wrench limits and
   the gains of that method); every law's ``step`` returns a
-  :class:`~controller_nodes.contracts.ROV5ControlOutput` (the :class:`~controller_nodes.contracts.ROV5Law` contract).
-* :class:`ROV5TrackingLaw`: the checked step every law shares (NaN/Inf, sizes, pitch singularity,
-  stamp order, wrench limits); a law implements :meth:`ROV5TrackingLaw.compute` only.
+  :class:`TrackingOutput`.
+* :class:`TrackingLaw`: the checked step every law shares (NaN/Inf, sizes, pitch singularity,
+  stamp order, wrench limits); a law implements :meth:`TrackingLaw.compute` only.
 
 No rclpy here.
 """
@@ -22,22 +22,30 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any, NamedTuple
 
-from controller_nodes.contracts import ROV5ControlOutput
+from controller_nodes.models import FullyActuatedModel
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_vector, ssa
 from marine_msgs_py.stamps import StampOrder
-from marine_vehicles.rov5.model import ROV5Description, ROV5Model, Vector5
+from marine_msgs_py.state5 import Vector5
 
 __all__ = [
-    "ROV5ControllerConfig", "ROV5TrackingLaw", "TrackingSample", "ZERO5",
-    "inverse_dynamics", "linear_virtual_input", "tracking_error", "virtual_input",
+    "TrackingConfig", "TrackingLaw", "TrackingSample", "ZERO5", "inverse_dynamics", "linear_virtual_input",
+    "tracking_error", "virtual_input",
 ]
 
 ZERO5: Vector5 = (0.0, 0.0, 0.0, 0.0, 0.0)
 
 
+class TrackingOutput(NamedTuple):
+    """One control step of a tracking law."""
+
+    stamp_ns: int
+    wrench: Vector5    # (X, Y, Z, M, N) FRD, clipped to max_wrench
+    surface: Vector5   # the law's sliding variable: sigma of eq. (29) (BFTSMC), s = nu - alpha (SMC, AFSMC)
+
+
 def tracking_error(
-    model: ROV5Model, eta: Sequence[float], nu: Sequence[float], eta_r: Sequence[float], eta_r_dot: Sequence[float]
+    model: FullyActuatedModel, eta: Sequence[float], nu: Sequence[float], eta_r: Sequence[float], eta_r_dot: Sequence[float]
 ) -> tuple[Vector5, Vector5, Vector5]:
     """(e1, e1_dot, eta_dot) of eq. (25): e1 = eta - eta_r (angles wrapped by ``ssa``), e1_dot = J nu - eta_r_dot."""
     eta_dot = model.kinematics(eta, nu)
@@ -47,7 +55,7 @@ def tracking_error(
 
 
 def virtual_input(
-    model: ROV5Model,
+    model: FullyActuatedModel,
     eta: Sequence[float],
     eta_dot: Sequence[float],
     eta_r_dot: Sequence[float],
@@ -69,7 +77,7 @@ def virtual_input(
 
 
 def inverse_dynamics(
-    model: ROV5Model, eta: Sequence[float], nu: Sequence[float], alpha_dot: Sequence[float], v: Sequence[float]
+    model: FullyActuatedModel, eta: Sequence[float], nu: Sequence[float], alpha_dot: Sequence[float], v: Sequence[float]
 ) -> Vector5:
     """G^-1 (-F + alpha_dot + v) = M (alpha_dot + v) + C0 nu + D0 nu + g0 (first part of eq. (30))."""
     n = model.n_vector(eta, nu)
@@ -89,7 +97,7 @@ class TrackingSample(NamedTuple):
     disturbance_estimate: Vector5
 
 
-def linear_virtual_input(model: ROV5Model, sample: TrackingSample, lam: Sequence[float]) -> tuple[Vector5, Vector5]:
+def linear_virtual_input(model: FullyActuatedModel, sample: TrackingSample, lam: Sequence[float]) -> tuple[Vector5, Vector5]:
     """(s = nu - alpha, alpha_dot) with phi = Lambda e1: the surface s = J^-1 (e1_dot + Lambda e1)."""
     eta, nu = sample.eta, sample.nu
     e1, e1_dot, eta_dot = tracking_error(model, eta, nu, sample.eta_r, sample.eta_r_dot)
@@ -100,13 +108,13 @@ def linear_virtual_input(model: ROV5Model, sample: TrackingSample, lam: Sequence
 
 
 @dataclass(frozen=True)
-class ROV5ControllerConfig:
-    """Validated controller parameters: vehicle, method, wrench limits (inf = none) and that method's gains.
+class TrackingConfig:
+    """Validated controller parameters: vehicle model, method, wrench limits (inf = none) and that method's gains.
 
-    Built by :func:`controller_nodes.rov5_laws.controller_config` from a flat parameter mapping.
+    Built by :func:`controller_nodes.tracking_laws.controller_config` from a flat parameter mapping and the model.
     """
 
-    description: ROV5Description
+    model: FullyActuatedModel
     method: str
     max_wrench: Vector5
     gains: Any
@@ -117,12 +125,12 @@ class ROV5ControllerConfig:
             raise ParameterError(msg)
 
 
-class ROV5TrackingLaw(abc.ABC):
+class TrackingLaw(abc.ABC):
     """A seed 004 tracking law: one :meth:`step` per odometry sample."""
 
-    def __init__(self, config: ROV5ControllerConfig) -> None:
+    def __init__(self, config: TrackingConfig) -> None:
         self.config = config
-        self.model = ROV5Model(config.description)
+        self.model = config.model
         self._stamps = StampOrder("controller")
         self.surface: Vector5 = ZERO5
 
@@ -141,7 +149,7 @@ class ROV5TrackingLaw(abc.ABC):
         eta_r_dot: Sequence[float],
         eta_r_ddot: Sequence[float],
         disturbance_estimate: Sequence[float] = ZERO5,
-    ) -> ROV5ControlOutput:
+    ) -> TrackingOutput:
         """Wrench (X, Y, Z, M, N) for the sample at ``stamp_ns``.
 
         Raises MessageRejected (and changes nothing) on NaN/Inf, wrong sizes or a stamp that is not
@@ -161,7 +169,7 @@ class ROV5TrackingLaw(abc.ABC):
         tau, self.surface = self.compute(sample)
         lim = self.config.max_wrench
         wrench = tuple([min(max(tau[i], -lim[i]), lim[i]) for i in range(5)])
-        return ROV5ControlOutput(stamp_ns, wrench, self.surface)  # type: ignore[arg-type]
+        return TrackingOutput(stamp_ns, wrench, self.surface)  # type: ignore[arg-type]
 
     @abc.abstractmethod
     def compute(self, sample: TrackingSample) -> tuple[Vector5, Vector5]:

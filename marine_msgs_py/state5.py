@@ -1,4 +1,4 @@
-"""The 5-DOF state layout of the seed 002 and seed 004 vehicles (SPEC 2): x = [eta, nu] with
+"""The 5-DOF state layout of the seed 001, 002 and 004 vehicles (docs/CONVENTIONS.md): x = [eta, nu] with
 eta = [x, y, z, theta, psi] (NED) and nu = [u, v, w, q, r] (FRD), SI units, radians."""
 
 from __future__ import annotations
@@ -8,7 +8,10 @@ from collections.abc import Sequence
 
 from marine_msgs_py.errors import ParameterError
 
-__all__ = ["STATE_NAMES", "initial_state"]
+__all__ = ["STATE_NAMES", "Vector5", "initial_state"]
+
+#: A 5-vector (eta, nu or a 5-DOF wrench (X, Y, Z, M, N)) as a tuple of floats.
+Vector5 = tuple[float, float, float, float, float]
 
 STATE_NAMES = ("x", "y", "z", "theta", "psi", "u", "v", "w", "q", "r")
 

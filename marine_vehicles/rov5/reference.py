@@ -16,7 +16,7 @@ from typing import Any, NamedTuple
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.parameters import ParameterSpec, check_entries, resolve_parameters, vector_parameter
-from marine_vehicles.rov5.model import Vector5
+from marine_msgs_py.state5 import Vector5
 
 __all__ = ["REFERENCE_PARAMETERS", "ROV5Reference", "ROV5ReferenceConfig", "ReferenceSample"]
 

@@ -43,6 +43,11 @@ class SimClock:
         self._step = 0
 
     @property
+    def control_period_ns(self) -> int:
+        """The control period, in integer nanoseconds."""
+        return self._control_period_ns
+
+    @property
     def time_ns(self) -> int:
         """Sim time of the current state, in integer nanoseconds."""
         return self._step * self._control_period_ns

@@ -1,7 +1,7 @@
 """Conventional first-order SMC of the seed 004 comparison (method ``smc``; seed 004 prints no gains).
 
 tau = G^-1 (-F + alpha_dot - K s - rho sgn(s)) on the backstepping error s = e2 = nu - alpha with a
-linear virtual input alpha = J^-1 (eta_r_dot - Lambda e1) (:func:`~controller_nodes.rov5_tracking.
+linear virtual input alpha = J^-1 (eta_r_dot - Lambda e1) (:func:`~controller_nodes.tracking.
 linear_virtual_input`); ``boundary_layer`` > 0 replaces sgn(s) by sat(s / boundary_layer).
 No rclpy here.
 """
@@ -12,9 +12,9 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from controller_nodes.rov5_tracking import (
-    ROV5ControllerConfig,
-    ROV5TrackingLaw,
+from controller_nodes.tracking import (
+    TrackingConfig,
+    TrackingLaw,
     TrackingSample,
     inverse_dynamics,
     linear_virtual_input,
@@ -22,7 +22,7 @@ from controller_nodes.rov5_tracking import (
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import sign
 from marine_msgs_py.parameters import ParameterSpec, check_entries, vector_parameter
-from marine_vehicles.rov5.model import Vector5
+from marine_msgs_py.state5 import Vector5
 
 __all__ = ["SMCGains", "SMCLaw", "SMC_PARAMETERS"]
 
@@ -61,10 +61,10 @@ class SMCGains:
                    vector_parameter(p, "smc.rho", 5), p["smc.boundary_layer"])
 
 
-class SMCLaw(ROV5TrackingLaw):
+class SMCLaw(TrackingLaw):
     """tau = G^-1 (-F + alpha_dot - K s - rho sgn(s)), s = nu - J^-1 (eta_r_dot - Lambda e1) (a static law)."""
 
-    def __init__(self, config: ROV5ControllerConfig) -> None:
+    def __init__(self, config: TrackingConfig) -> None:
         super().__init__(config)
         self.gains: SMCGains = config.gains
 

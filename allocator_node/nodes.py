@@ -1,0 +1,8 @@
+"""The executables of ``allocator_node``: the generic role nodes and the vehicles' aliases (:mod:`marine_msgs_py.executables`)."""
+
+from marine_msgs_py.executables import Executables
+
+__all__ = ["EXECUTABLES"]
+
+#: ``EXECUTABLES.<name>`` is the ``main`` of ``allocator_node/<name>`` (the console-script targets of pyproject.toml).
+EXECUTABLES = Executables("allocator_node")

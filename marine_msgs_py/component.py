@@ -1,0 +1,202 @@
+"""The role contract: what one node of any vehicle is, written once for the ROS node and the in-process run.
+
+A node of a run is a **component**: named inputs (:class:`Port` on a :class:`Channel`), named outputs
+(:class:`Channel`) and one core step.  The generic ROS nodes (:class:`~marine_msgs_py.component_node.ComponentNode`,
+:class:`~plant_sim_node.plant_node.PlantNode`) subscribe the inputs, synchronise them on the exact
+stamp, call the step and publish what it returns; the in-process runner (:mod:`marine_tools.runner`)
+calls the same step with what the readers of those topics would have decoded, without DDS.  Nothing
+of a node is written twice, so the two paths give the same numbers bit for bit.
+
+A **channel** is one topic as the cores see it: its name, ROS type, the encoder of a core value
+(``encode(stamp_ns, value)``: a message or its CDR bytes) and the decoder of a received message
+(``decode(msg)``: the core value, or :class:`~marine_msgs_py.errors.MessageRejected` for what a core
+must never see: NaN/Inf, wrong frames, wrong sizes or names).  :meth:`Channel.read_back` gives what a
+reader decodes from what a writer encodes; a channel whose conversions only swap axes, negate and
+copy float64 fields may give the shortcut ``as_read`` that skips the message
+(``tests`` compare it with the real round trip bit for bit).
+
+A **component** is a :class:`Component` (every role but the plant) or a :class:`PlantComponent` (the
+plant: it owns the clock, holds a command and integrates).  A vehicle's :class:`Role` builds one from a
+node's resolved parameters.  No rclpy here.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass
+from typing import Any, Protocol
+
+from marine_msgs_py.cdr import decoder_for
+from marine_msgs_py.errors import MessageRejected
+
+__all__ = [
+    "Channel", "Component", "Outputs", "PlantComponent", "PlantDiverged", "Port", "SimClockLike", "check_finite",
+]
+
+#: What a step returns: output name -> core value.
+Outputs = Mapping[str, Any]
+
+
+@dataclass(frozen=True)
+class Channel:
+    """One topic: name, ROS message type, and the core value <-> message codec (see the module docstring)."""
+
+    topic: str
+    msg_type: Any
+    encode: Callable[[int, Any], Any]
+    decode: Callable[[Any], Any]
+    as_read: Callable[[int, Any], Any] | None = None
+
+    def read_back(self, stamp_ns: int, value: Any) -> Any:
+        """What a reader of this topic decodes from ``encode(stamp_ns, value)``: ``as_read`` if the channel
+        has it, else the real round trip (CDR bytes through the project's decoder, or the message itself)."""
+        if self.as_read is not None:
+            return self.as_read(stamp_ns, value)
+        message = self.encode(stamp_ns, value)
+        if isinstance(message, bytes):
+            decoder = decoder_for(self.msg_type)
+            if decoder is None:
+                msg = f"channel '{self.topic}': {self.msg_type.__name__} has no CDR decoder for its encoded bytes"
+                raise TypeError(msg)
+            message = decoder(message)
+        return self.decode(message)
+
+
+@dataclass(frozen=True)
+class Port:
+    """One input of a component: its channel; ``held``: a lag-one input (the value at step t_k is the
+    message stamped t_k-1, ``initial`` at the first step), such as the wrench a plant applied over the
+    last period."""
+
+    channel: Channel
+    held: bool = False
+    initial: Any = None
+
+
+class SimClockLike(Protocol):
+    """The plant's clock as the protocol and the runner read it (:class:`plant_sim_node.sim_clock.SimClock`)."""
+
+    @property
+    def time_ns(self) -> int:
+        """The stamp t_k of the current step."""
+
+    @property
+    def finished(self) -> bool:
+        """True once the scenario's duration is reached."""
+
+    @property
+    def control_period_ns(self) -> int:
+        """The control period (integer ns)."""
+
+
+class PlantDiverged(MessageRejected):
+    """The plant's state became non-finite: the run ends (a node exits with 1, an in-process run raises)."""
+
+
+def check_finite(values: Iterable[float], what: str) -> None:
+    """MessageRejected unless every value is finite: no output ever carries a NaN or an Inf."""
+    for v in values:
+        if not math.isfinite(v):
+            msg = f"{what} is not finite ({v}): not published"
+            raise MessageRejected(msg)
+
+
+class Component:
+    """A node's core with its inputs and outputs (every role but the plant).
+
+    Subclasses set :attr:`inputs` and :attr:`outputs` (insertion order is publication order) and
+    implement :meth:`step`.  ``step`` gets one value per input (``inputs[name]``) for the stamp and
+    returns a value per output it publishes; it raises MessageRejected, its state untouched, when it
+    refuses the step (counted on :attr:`core_source`).  The optional hooks have safe defaults.
+    """
+
+    inputs: Mapping[str, Port] = {}
+    outputs: Mapping[str, Channel] = {}
+
+    @property
+    def core_source(self) -> str:
+        """The topic a refused step is counted on (default: the first input's)."""
+        return next(iter(self.inputs.values())).channel.topic if self.inputs else ""
+
+    def step(self, stamp_ns: int, inputs: Mapping[str, Any]) -> Outputs:
+        """One step on the complete input set of ``stamp_ns``; the values to publish, stamped ``stamp_ns``."""
+        raise NotImplementedError
+
+    def ahead(self, stamp_ns: int) -> Outputs | None:
+        """Outputs of a later stamp that nothing measured at it changes (a lock-step node publishes them
+        before their step; that step then publishes nothing new); None: none."""
+        return None
+
+    def safe_outputs(self, stamp_ns: int) -> Outputs | None:
+        """What to publish while an input is silent in real time (a zero wrench); None: stay silent."""
+        return None
+
+    def flags(self) -> Mapping[str, str]:
+        """Diagnostics key-values of the last step (published at the diagnostics cadence)."""
+        return {}
+
+    def condition(self) -> tuple[str, str] | None:
+        """("warn" or "error", text) while the component is in a degraded state; None when nominal.
+        A change is reported on diagnostics at once."""
+        return None
+
+    def events(self) -> list[tuple[str, str]]:
+        """("info" | "warn" | "error", text) to log since the last call (changes of condition)."""
+        return []
+
+
+class PlantComponent:
+    """The plant's core: the clock, the command it holds and what it publishes.
+
+    Per step k the protocol publishes :meth:`publish` (stamped t_k), waits for the command stamped t_k
+    (lock-step) and gives it to :meth:`hold`, then :meth:`step` integrates to t_k+1 and returns the
+    :attr:`applied` outputs of the step (stamped t_k: what the plant applied over [t_k, t_k+1)).
+    """
+
+    #: The command input (its channel's ``decode`` reads a command; partial commands are allowed).
+    command: Port
+    #: Published every step at t_k, before ``/clock``.
+    outputs: Mapping[str, Channel] = {}
+    #: Published when a step is integrated, stamped with the step's t_k.
+    applied: Mapping[str, Channel] = {}
+    #: What the real-time fail-safe command does (for the log).
+    fail_safe_text: str = "zero command"
+    #: How a command is named in rejection reasons.
+    command_label: str = "command"
+    #: The output every loop node reads (a lock-step start without node names waits for its subscribers).
+    primary_output: str = "odom"
+
+    @property
+    def clock(self) -> SimClockLike:
+        """The simulation clock (the plant core, a SimClock)."""
+        raise NotImplementedError
+
+    @property
+    def current(self) -> Any:
+        """The ocean-current model the node serves on ``current`` / ``current/truth`` (None: no current I/O)."""
+        return None
+
+    def read_command(self, msg: Any) -> Any:
+        """The command of a received message (default: the command channel's decoder)."""
+        return self.command.channel.decode(msg)
+
+    def publish(self) -> Outputs:
+        """The outputs of the current step t_k; PlantDiverged when the state is no longer finite."""
+        raise NotImplementedError
+
+    def hold(self, command: Any) -> None:
+        """Hold ``command`` (a decoded command value) over the next step(s)."""
+        raise NotImplementedError
+
+    def hold_fail_safe(self) -> None:
+        """Hold the fail-safe command (real time, no valid command within the timeout)."""
+        raise NotImplementedError
+
+    def step(self) -> Outputs:
+        """Integrate one control period with the held command; the :attr:`applied` outputs of that period."""
+        raise NotImplementedError
+
+    def flags(self) -> Mapping[str, str]:
+        """Diagnostics key-values (saturated steps, ignored command parts)."""
+        return {}

@@ -1,0 +1,187 @@
+"""The one record of a run: every topic's stamps and the values its readers decode, from a bag or from memory.
+
+An in-process run (:mod:`marine_tools.runner`) records each value a component writes, as the readers of
+its topic would decode it (:meth:`~marine_msgs_py.component.Channel.read_back`); a bag is read back
+through the same channels' decoders (:func:`record_from_bag`: the channels of the scenario the bag
+stores).  Both give a :class:`RunRecord`, which every vehicle's evaluation, report and campaign metrics
+read, so a figure is the same from a bag and from memory.
+
+Stamps are integer nanoseconds (sim time); :meth:`RunRecord.t` is in seconds.  A lock-step bag holds
+every step of every topic up to the plant's last step t_N; the answers of the other nodes to the final
+step (and an output published ahead of it) may be missing, as the recorder stops once the plant is done:
+:meth:`RunRecord.until` cuts a record to what both paths hold.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from marine_msgs_py.cdr import decoder_for
+from marine_msgs_py.component import Channel
+from marine_msgs_py.errors import MarineError, MessageRejected
+from marine_msgs_py.registry import VehicleSpec, get_vehicle
+
+__all__ = ["RecordError", "RunRecord", "TopicSeries", "record_from_bag"]
+
+
+class RecordError(MarineError):
+    """A record that lacks what is asked of it (a topic it does not hold)."""
+
+
+@dataclass
+class TopicSeries:
+    """One topic: its stamps (ns) and decoded values, in stamp order."""
+
+    stamps: list[int] = field(default_factory=list)
+    values: list[Any] = field(default_factory=list)
+
+    def add(self, stamp_ns: int, value: Any) -> None:
+        self.stamps.append(stamp_ns)
+        self.values.append(value)
+
+
+@dataclass
+class RunRecord:
+    """What a run published, topic by topic (see the module docstring)."""
+
+    vehicle: str
+    scenario: str
+    sections: Mapping[str, Mapping[str, Any]]          # flat parameters of each node section
+    topics: dict[str, TopicSeries] = field(default_factory=dict)
+    source: str = "in process"                          # "in process" or the bag's directory name
+    truncated: bool = False                             # read from the readable part of a truncated bag
+
+    @property
+    def spec(self) -> VehicleSpec:
+        """The vehicle's registry entry."""
+        return get_vehicle(self.vehicle)
+
+    @property
+    def method(self) -> str:
+        """The controller's ``method`` (the vehicle's default when the scenario names none)."""
+        return str(self.sections.get("controller", {}).get("method", self.spec.default_method))
+
+    def add(self, topic: str, stamp_ns: int, value: Any) -> None:
+        """Append one sample of ``topic``."""
+        series = self.topics.get(topic)
+        if series is None:
+            series = self.topics[topic] = TopicSeries()
+        series.add(stamp_ns, value)
+
+    def has(self, topic: str) -> bool:
+        """True if the record holds samples of ``topic``."""
+        return bool(self.topics.get(topic, TopicSeries()).stamps)
+
+    def series(self, topic: str) -> TopicSeries:
+        """The samples of ``topic``; RecordError naming the topics held otherwise."""
+        found = self.topics.get(topic)
+        if found is None or not found.stamps:
+            msg = f"the record of {self.scenario} ({self.source}) holds no '{topic}' (it has {sorted(self.topics)})"
+            raise RecordError(msg)
+        return found
+
+    def stamps(self, topic: str) -> np.ndarray:
+        """Stamps of ``topic`` (int64 ns)."""
+        return np.asarray(self.series(topic).stamps, dtype=np.int64)
+
+    def t(self, topic: str) -> np.ndarray:
+        """Times of ``topic`` in seconds (stamp / 1e9)."""
+        return np.asarray([s / 1e9 for s in self.series(topic).stamps])
+
+    def values(self, topic: str) -> list[Any]:
+        """The decoded values of ``topic``."""
+        return self.series(topic).values
+
+    def array(self, topic: str) -> np.ndarray:
+        """The values of ``topic`` as a float array (one row per sample)."""
+        return np.asarray(self.series(topic).values, dtype=float)
+
+    def aligned(self, *topics: str) -> tuple[np.ndarray, list[np.ndarray]]:
+        """(t in s, one float array per topic) on the stamps every one of ``topics`` has."""
+        first = self.series(topics[0]).stamps
+        if all(self.series(topic).stamps == first for topic in topics[1:]):
+            return np.asarray([s / 1e9 for s in first]), [self.array(topic) for topic in topics]
+        common = set(first)
+        for topic in topics[1:]:
+            common &= set(self.series(topic).stamps)
+        stamps = sorted(common)
+        out = []
+        for topic in topics:
+            series = self.series(topic)
+            index = {s: i for i, s in enumerate(series.stamps)}
+            out.append(np.asarray([series.values[index[s]] for s in stamps], dtype=float))
+        return np.asarray([s / 1e9 for s in stamps]), out
+
+    @property
+    def final_ns(self) -> int:
+        """The stamp of the plant's last step t_N (the last stamp of its primary output)."""
+        primary = self.spec.role("plant")
+        topic = _primary_topic(self, primary.section)
+        return self.series(topic).stamps[-1]
+
+    def until(self, end_ns: int, *, keep: Iterable[str] = ()) -> RunRecord:
+        """A copy with the samples stamped before ``end_ns``, and those of the topics in ``keep`` up to and
+        including it."""
+        kept = set(keep)
+        out = RunRecord(self.vehicle, self.scenario, self.sections, source=self.source)
+        for topic, series in self.topics.items():
+            limit = end_ns + 1 if topic in kept else end_ns
+            n = sum(1 for s in series.stamps if s < limit)
+            if n:
+                out.topics[topic] = TopicSeries(series.stamps[:n], series.values[:n])
+        return out
+
+
+def _primary_topic(record: RunRecord, _plant_section: str) -> str:
+    for topic in ("odom", "joint_states"):
+        if record.has(topic):
+            return topic
+    return min(record.topics, key=lambda t: -len(record.topics[t].stamps))
+
+
+def _decode_all(channel: Channel, messages: Iterable[tuple[int, Any]], series: TopicSeries) -> int:
+    """Decode ``messages`` (stamp, message) into ``series``; the count of undecodable ones."""
+    refused = 0
+    for stamp, msg in messages:
+        try:
+            series.add(stamp, channel.decode(msg))
+        except MessageRejected:
+            refused += 1
+    return refused
+
+
+def record_from_bag(path: str | Path) -> RunRecord:
+    """The record of a recorder bag: its stored scenario's channels decode its messages (stamp order)."""
+    from marine_bags import BagReader
+    from marine_tools.runner import channels_of_scenario
+    from marine_tools.scenario import scenario_of_bag
+
+    with BagReader(path) as reader:
+        scenario = scenario_of_bag(reader)
+        channels = channels_of_scenario(scenario)
+        counts = reader.counts()
+        record = RunRecord(scenario.vehicle, scenario.name, scenario.all_parameters(), source=Path(path).name)
+        for topic, channel in channels.items():
+            name = topic if topic.startswith("/") else "/" + topic
+            if not counts.get(name):
+                continue
+            decode = decoder_for(channel.msg_type)
+            messages = [decode(m.data) if decode is not None else m.deserialize() for m in reader.messages([name])]
+            rows = sorted(((ns_of(msg), msg) for msg in messages), key=lambda row: row[0])
+            series = TopicSeries()
+            _decode_all(channel, rows, series)
+            if series.stamps:
+                record.topics[topic] = series
+    return record
+
+
+def ns_of(msg: Any) -> int:
+    """The header stamp of a message (integer ns)."""
+    stamp = msg.header.stamp
+    return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)
+

@@ -1,0 +1,161 @@
+"""The one in-process runner: any scenario's components stepped without DDS, in lock-step order.
+
+The same components the nodes wrap (:mod:`marine_msgs_py.component`, built by the vehicle's roles from
+the same resolved parameters) run as stages of :class:`~marine_tools.chain.Chain`; every value a stage
+writes is what the readers of its topic decode (:meth:`~marine_msgs_py.component.Channel.read_back`),
+so a lock-step ROS run of the scenario gives the same numbers bit for bit.  Per control step k:
+
+1. the plant publishes its outputs of t_k;
+2. every other component steps once (ordered so each topic is written before it is read; a held
+   input is the value of step k-1);
+3. unless the run is over, the plant takes the command and integrates to t_k+1, and its applied
+   outputs (stamped t_k) are written.
+
+At the last stamp t_N the components answer the plant's final outputs too, as the nodes do.  Every
+value goes into a :class:`~marine_tools.record.RunRecord`.  No rclpy.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+from marine_msgs_py.component import Channel, Component, PlantComponent
+from marine_msgs_py.errors import ParameterError
+from marine_tools.chain import Bus, Chain, StageTimes
+from marine_tools.record import RunRecord
+from marine_tools.scenario import Scenario, load_scenario
+
+__all__ = ["ComponentStage", "InProcessRun", "PlantStage", "build_components", "channels_of_scenario",
+           "run_scenario"]
+
+
+class ComponentStage:
+    """A component as a chain stage (its topics from its ports and channels)."""
+
+    def __init__(self, name: str, component: Component, record: RunRecord | None) -> None:
+        self.name = name
+        self.component = component
+        ports = component.inputs
+        self.inputs = tuple(p.channel.topic for p in ports.values() if not p.held)
+        self.held_inputs = tuple(p.channel.topic for p in ports.values() if p.held)
+        self.outputs = tuple(ch.topic for ch in component.outputs.values())
+        self._ports = tuple((name, p.channel.topic, p.held, p.initial) for name, p in ports.items())
+        self._channels = {name: (ch.topic, ch.read_back) for name, ch in component.outputs.items()}
+        self._record = record
+
+    def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
+        values = {name: (held.get(topic, initial) if is_held else bus[topic])
+                  for name, topic, is_held, initial in self._ports}
+        record = self._record
+        for name, value in self.component.step(stamp_ns, values).items():
+            topic, read_back = self._channels[name]
+            read = bus[topic] = read_back(stamp_ns, value)
+            if record is not None:
+                record.add(topic, stamp_ns, read)
+
+
+class PlantStage:
+    """A plant component as the chain's plant (it owns the clock)."""
+
+    def __init__(self, name: str, core: PlantComponent, record: RunRecord | None) -> None:
+        self.name = name
+        self.core = core
+        self.clock = core.clock
+        self.outputs = tuple(ch.topic for ch in (*core.outputs.values(), *core.applied.values()))
+        self.inputs = (core.command.channel.topic,)
+        self._published = {name: (ch.topic, ch.read_back) for name, ch in core.outputs.items()}
+        self._applied = {name: (ch.topic, ch.read_back) for name, ch in core.applied.items()}
+        self._record = record
+
+    @property
+    def time_ns(self) -> int:
+        return self.clock.time_ns
+
+    @property
+    def finished(self) -> bool:
+        return self.clock.finished
+
+    def _write(self, stamp_ns: int, values: Mapping[str, Any], channels: Mapping[str, Any], bus: Bus) -> None:
+        record = self._record
+        for name, value in values.items():
+            topic, read_back = channels[name]
+            read = bus[topic] = read_back(stamp_ns, value)
+            if record is not None:
+                record.add(topic, stamp_ns, read)
+
+    def publish(self, bus: Bus) -> None:
+        self._write(self.clock.time_ns, self.core.publish(), self._published, bus)
+
+    def apply(self, bus: Bus) -> None:
+        stamp_ns = self.clock.time_ns
+        self.core.hold(bus[self.inputs[0]])
+        self._write(stamp_ns, self.core.step(), self._applied, bus)
+
+
+def build_components(scenario: Scenario) -> tuple[str, PlantComponent, dict[str, Component]]:
+    """(plant section, plant component, {section: component}) of every node the scenario starts."""
+    plant: tuple[str, PlantComponent] | None = None
+    others: dict[str, Component] = {}
+    for section, (_, role, _) in scenario.nodes.items():
+        built = role.build(scenario.resolved(section))
+        if role.role == "plant":
+            plant = (section, built)
+        else:
+            others[section] = built
+    if plant is None:
+        msg = f"scenario {scenario.name}: starts no plant"
+        raise ParameterError(msg)
+    return plant[0], plant[1], others
+
+
+def channels_of_scenario(scenario: Scenario) -> dict[str, Channel]:
+    """``{topic: channel}`` of every topic the scenario's nodes read or write."""
+    _, plant, others = build_components(scenario)
+    channels: dict[str, Channel] = {}
+    for ch in (*plant.outputs.values(), *plant.applied.values(), plant.command.channel):
+        channels.setdefault(ch.topic, ch)
+    for component in others.values():
+        for ch in (*component.outputs.values(), *(p.channel for p in component.inputs.values())):
+            channels.setdefault(ch.topic, ch)
+    return channels
+
+
+class InProcessRun:
+    """One scenario's components on the one chain; :meth:`run` steps it to the plant's end."""
+
+    def __init__(self, scenario: Scenario, *, record: bool = True, times: StageTimes | None = None) -> None:
+        self.scenario = scenario
+        self.record: RunRecord | None = RunRecord(scenario.vehicle, scenario.name, scenario.all_parameters()) \
+            if record else None
+        section, self.plant, self.components = build_components(scenario)
+        self.plant_stage = PlantStage(section, self.plant, self.record)
+        stages = [ComponentStage(name, component, self.record) for name, component in self.components.items()]
+        self.chain = Chain(self.plant_stage, stages, times=times)
+
+    def step(self) -> bool:
+        """One control step (module docstring); False once the final stamp has been answered."""
+        self.chain.compute()
+        if self.plant_stage.finished:
+            return False
+        self.chain.apply()
+        return True
+
+    def run(self) -> RunRecord:
+        """Step to the plant's duration; the record (empty when built with ``record=False``)."""
+        while self.step():
+            pass
+        return self.record if self.record is not None else RunRecord(self.scenario.vehicle, self.scenario.name, {})
+
+
+def run_scenario(scenario: Scenario | str, *, overrides: Mapping[str, Mapping[str, Any]] | None = None,
+                 duration: float | None = None, times: StageTimes | None = None) -> RunRecord:
+    """Run a scenario (object, name or file) in process; ``overrides`` = {section: {name: value}}, ``duration``
+    (s) the plant's."""
+    loaded = load_scenario(scenario) if isinstance(scenario, str) else scenario
+    changes = {section: dict(values) for section, values in (overrides or {}).items()}
+    if duration is not None:
+        changes.setdefault(loaded.spec.role("plant").section, {})["duration"] = float(duration)
+    if changes:
+        loaded = loaded.with_overrides(changes)
+    return InProcessRun(loaded, times=times).run()

@@ -1,0 +1,193 @@
+"""The nodes of the seed 004 vehicle: which core each role runs, on which topics (README.md, "Nodes").
+
+* plant (node ``plant``): :class:`~marine_vehicles.rov5.plant.ROV5Plant` on ``wrench/command``; publishes
+  ``odom``, ``disturbance/truth`` (tau_ex of eq. (45)) and, per integrated step, ``wrench/applied`` (the
+  wrench after the plant's limits, stamped t_k); fail-safe: zero wrench.  The roll moment K of a
+  command is ignored (counted: ``ignored_roll_moment``), clipped steps are counted (``saturated_steps``).
+* reference (node ``guidance``): eq. (46) at the odometry stamp -> ``reference``, ``reference/acceleration``.
+* observer (node ``observer``): the NDO of eq. (12)-(17) on ``odom`` and the lag-one ``wrench/applied``
+  -> ``disturbance/estimate``.
+* controller (node ``controller``): the tracking law of ``method`` (:mod:`controller_nodes.tracking_laws`)
+  on ``odom``, the reference and, for ``ndob_bftsmc``, the estimate -> ``wrench/command``; real-time
+  safe output: zero wrench.
+
+The controller and the observer get the same nominal model (:class:`~marine_vehicles.rov5.model.ROV5Model`
+of their ``vehicle_file``).  No rclpy here.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Any
+
+from controller_nodes.ndo import NDO, NDO_PARAMETERS, NDOConfig
+from controller_nodes.tracking_laws import CONTROLLER_PARAMETERS, controller_config, make_controller
+from marine_msgs_py import topics as T
+from marine_msgs_py.channels import (
+    reference5_acceleration_channel,
+    reference5_channel,
+    state5_channel,
+    wrench5_channel,
+    wrench5_from_message,
+)
+from marine_msgs_py.component import Component, Outputs, PlantComponent, PlantDiverged, Port, check_finite
+from marine_msgs_py.parameters import ParameterSpec, vehicle_file_parameter
+from marine_msgs_py.registry import Role
+from marine_msgs_py.state5 import Vector5
+from marine_msgs_py.topics import FrameIds
+from marine_vehicles.rov5.model import ROV5Model, load_rov5_description
+from marine_vehicles.rov5.plant import PLANT_PARAMETERS, ROV5Plant, ROV5PlantConfig
+from marine_vehicles.rov5.reference import REFERENCE_PARAMETERS, ROV5Reference, ROV5ReferenceConfig
+
+__all__ = ["CONTROLLER", "OBSERVER", "PLANT", "REFERENCE"]
+
+ZERO5: Vector5 = (0.0, 0.0, 0.0, 0.0, 0.0)
+_VEHICLE_FILE = vehicle_file_parameter("rov5.yaml")
+
+
+def _model(p: Mapping[str, Any]) -> ROV5Model:
+    return ROV5Model(load_rov5_description(p["vehicle_file"] or None))
+
+
+class ROV5PlantComponent(PlantComponent):
+    """The plant (module docstring)."""
+
+    fail_safe_text = "zero wrench"
+    command_label = "wrench command"
+
+    def __init__(self, p: Mapping[str, Any]) -> None:
+        frames = FrameIds.from_parameters(p)
+        self.plant = ROV5Plant(ROV5PlantConfig.from_parameters(p))
+        self.command = Port(wrench5_channel(T.WRENCH_COMMAND, frames))
+        self.outputs = {"odom": state5_channel(T.ODOM, frames), "truth": wrench5_channel(T.DISTURBANCE_TRUTH, frames)}
+        self.applied = {"applied": wrench5_channel(T.WRENCH_APPLIED, frames)}
+        self._body = frames.body
+        self.held: Vector5 = ZERO5
+        self.ignored_roll_moments = 0
+        self.saturated_steps = 0
+
+    @property
+    def clock(self) -> ROV5Plant:
+        return self.plant
+
+    @property
+    def current(self) -> Any:
+        return self.plant.current
+
+    def read_command(self, msg: Any) -> Vector5:
+        """(X, Y, Z, M, N) FRD of a ``wrench/command``; a non-zero roll moment K is counted and ignored."""
+        tau = wrench5_from_message(msg, frame_id=self._body)
+        if msg.wrench.torque.x != 0.0:
+            self.ignored_roll_moments += 1
+        return tau
+
+    def publish(self) -> Outputs:
+        state = self.plant.state
+        if not all(math.isfinite(x) for x in state):
+            msg = "plant state became non-finite"
+            raise PlantDiverged(msg)
+        return {"odom": state, "truth": self.plant.external_disturbance()}
+
+    def hold(self, command: Vector5) -> None:
+        self.held = command
+
+    def hold_fail_safe(self) -> None:
+        self.held = ZERO5
+
+    def step(self) -> Outputs:
+        self.plant.step(self.held)
+        applied = self.plant.applied_wrench
+        if applied != tuple(self.held):
+            self.saturated_steps += 1
+        return {"applied": applied}
+
+    def flags(self) -> Mapping[str, str]:
+        out = {"saturated_steps": str(self.saturated_steps)}
+        if self.ignored_roll_moments:
+            out["ignored_roll_moment"] = str(self.ignored_roll_moments)
+        return out
+
+
+class ReferenceComponent(Component):
+    """eq. (46) at each odometry stamp (the odometry is only validated)."""
+
+    def __init__(self, p: Mapping[str, Any]) -> None:
+        frames = FrameIds.from_parameters(p)
+        self.reference = ROV5Reference(ROV5ReferenceConfig.from_parameters(p))
+        self.inputs = {"odom": Port(state5_channel(T.ODOM, frames))}
+        self.outputs = {"reference": reference5_channel(T.REFERENCE, frames),
+                        "acceleration": reference5_acceleration_channel(T.REFERENCE_ACCELERATION, frames)}
+
+    def step(self, stamp_ns: int, inputs: Mapping[str, Any]) -> Outputs:
+        sample = self.reference.step(stamp_ns)
+        check_finite((*sample.eta, *sample.eta_dot, *sample.eta_ddot), "reference")
+        return {"reference": (sample.eta, sample.eta_dot), "acceleration": sample.eta_ddot}
+
+
+class ObserverComponent(Component):
+    """The NDO on ``odom`` (t_k) and the wrench the plant applied over [t_k-1, t_k) (lag-one)."""
+
+    def __init__(self, p: Mapping[str, Any]) -> None:
+        frames = FrameIds.from_parameters(p)
+        self.observer = NDO(NDOConfig.from_parameters(p, _model(p)))
+        self.inputs = {"odom": Port(state5_channel(T.ODOM, frames)),
+                       "wrench": Port(wrench5_channel(T.WRENCH_APPLIED, frames), held=True, initial=ZERO5)}
+        self.outputs = {"estimate": wrench5_channel(T.DISTURBANCE_ESTIMATE, frames)}
+        self.last: Vector5 | None = None
+
+    def step(self, stamp_ns: int, inputs: Mapping[str, Any]) -> Outputs:
+        state = inputs["odom"]
+        estimate = self.observer.step(stamp_ns, eta=state[0:5], nu=state[5:10], wrench=inputs["wrench"]).estimate
+        check_finite(estimate, f"estimate at {stamp_ns} ns")
+        self.last = estimate
+        return {"estimate": estimate}
+
+    def flags(self) -> Mapping[str, str]:
+        return {} if self.last is None else {"estimate": " ".join(f"{x:.6g}" for x in self.last)}
+
+
+class ControllerComponent(Component):
+    """The tracking law of ``method`` (module docstring)."""
+
+    def __init__(self, p: Mapping[str, Any]) -> None:
+        frames = FrameIds.from_parameters(p)
+        self.config = controller_config(p, _model(p))
+        self.law = make_controller(self.config)
+        inputs = {"odom": Port(state5_channel(T.ODOM, frames)),
+                  "reference": Port(reference5_channel(T.REFERENCE, frames)),
+                  "acceleration": Port(reference5_acceleration_channel(T.REFERENCE_ACCELERATION, frames))}
+        if self.law.uses_estimate:
+            inputs["estimate"] = Port(wrench5_channel(T.DISTURBANCE_ESTIMATE, frames))
+        self.inputs = inputs
+        self.outputs = {"wrench": wrench5_channel(T.WRENCH_COMMAND, frames)}
+        self.last: Vector5 | None = None
+
+    def step(self, stamp_ns: int, inputs: Mapping[str, Any]) -> Outputs:
+        state = inputs["odom"]
+        eta_r, eta_r_dot = inputs["reference"]
+        tau = self.law.step(stamp_ns, eta=state[0:5], nu=state[5:10], eta_r=eta_r, eta_r_dot=eta_r_dot,
+                            eta_r_ddot=inputs["acceleration"],
+                            disturbance_estimate=inputs.get("estimate", ZERO5)).wrench
+        check_finite(tau, f"wrench at {stamp_ns} ns")
+        self.last = tau
+        return {"wrench": tau}
+
+    def safe_outputs(self, stamp_ns: int) -> Outputs:
+        return {"wrench": ZERO5}
+
+    def flags(self) -> Mapping[str, str]:
+        out = {"method": self.config.method}
+        if self.last is not None:
+            out["wrench"] = " ".join(f"{x:.6g}" for x in self.last)
+        return out
+
+
+def _fixed(*specs: ParameterSpec) -> Any:
+    return lambda values: specs
+
+
+PLANT = Role("plant", "plant", _fixed(*PLANT_PARAMETERS), ROV5PlantComponent)
+REFERENCE = Role("reference", "guidance", _fixed(*REFERENCE_PARAMETERS), ReferenceComponent)
+OBSERVER = Role("observer", "observer", _fixed(_VEHICLE_FILE, *NDO_PARAMETERS), ObserverComponent)
+CONTROLLER = Role("controller", "controller", _fixed(_VEHICLE_FILE, *CONTROLLER_PARAMETERS), ControllerComponent)
