@@ -108,6 +108,8 @@ class VehicleSpec:
     campaign_metric_names: tuple[str, ...] = ()
     tuning: str = ""                              # module:attribute of its tuning spec (GA), "" for none
     cases: Callable[[str], str | None] = field(default=lambda name: None)   # scenario name -> paper case
+    #: ``module:function`` (scenario) -> None, raising ParameterError: rules across its sections ("" for none)
+    check_scenario: str = ""
 
     def __post_init__(self) -> None:
         unknown = [r for r in self.roles if r not in ROLES]

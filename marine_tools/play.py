@@ -24,9 +24,7 @@ acknowledged.
 
 from __future__ import annotations
 
-import argparse
 import struct
-import sys
 import time
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
@@ -34,11 +32,10 @@ from pathlib import Path
 from typing import Any
 
 from marine_bags import BagReader
-from marine_bags.errors import BagError
 from marine_bags.msgdefs import import_message_type
 from marine_msgs_py.errors import MarineError
 
-__all__ = ["PlayError", "PlayResult", "main", "play_bag", "playback_schedule", "recorded_qos"]
+__all__ = ["PlayError", "PlayResult", "parse_map", "play_bag", "playback_schedule", "recorded_qos"]
 
 CLOCK_TOPIC = "/clock"
 _STAMP = struct.Struct("<iI")
@@ -143,7 +140,7 @@ def _wait_until_ready(node: Any, names: Sequence[str], deadline: float) -> None:
         node.destroy_subscription(sub)
 
 
-def _parse_map(items: Sequence[str]) -> dict[str, str]:
+def parse_map(items: Sequence[str]) -> dict[str, str]:
     mapping = {}
     for item in items:
         old, sep, new = item.partition("=")
@@ -225,41 +222,3 @@ def play_bag(bag: str | Path, *, rate: float = 1.0, topics: Sequence[str] | None
         rclpy.try_shutdown(context=context)
     return PlayResult(messages=len(schedule), per_topic=per_topic, clock_generated=generated,
                       first_stamp_ns=first, last_stamp_ns=schedule[-1][0] if schedule else 0, wall_time=wall)
-
-
-def main(argv: Iterable[str] | None = None) -> int:
-    """``marine-play BAG [--rate R] [--topics ...] [--topic-map old=new ...]``."""
-    parser = argparse.ArgumentParser(prog="marine-play", description=__doc__.split("\n\n")[0])
-    parser.add_argument("bag", help="rosbag2 MCAP directory (or .mcap file)")
-    parser.add_argument("--rate", type=float, default=1.0,
-                        help="playback rate: sim seconds per wall second (default 1)")
-    parser.add_argument("--topics", nargs="+", default=None, help="only these topics (default: every recorded one)")
-    parser.add_argument("--exclude", nargs="+", default=[], help="leave these topics out")
-    parser.add_argument("--topic-map", nargs="+", default=[], metavar="OLD=NEW", help="publish OLD as NEW")
-    parser.add_argument("--no-clock", action="store_true", help="do not generate /clock when the bag's is not played")
-    parser.add_argument("--qos-depth", type=int, default=None,
-                        help="keep-last depth of every publisher (default: the recorded one)")
-    parser.add_argument("--wait-for", nargs="+", default=[], metavar="TOPIC",
-                        help="start only when these topics have a subscriber")
-    parser.add_argument("--wait-ready", nargs="+", default=[], metavar="NODE",
-                        help="start only when these nodes report ready on diagnostics (their <node>/start status)")
-    parser.add_argument("--delay", type=float, default=0.0, help="wall seconds to wait before the first message")
-    args = parser.parse_args(None if argv is None else list(argv))
-    try:
-        result = play_bag(args.bag, rate=args.rate, topics=args.topics, exclude=args.exclude,
-                          topic_map=_parse_map(args.topic_map), clock=not args.no_clock, qos_depth=args.qos_depth,
-                          wait_for=args.wait_for, delay=args.delay, wait_ready=args.wait_ready)
-    except (MarineError, BagError) as exc:
-        print(f"marine-play: {exc}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        return 130
-    topics = ", ".join(f"{t} {n}" for t, n in sorted(result.per_topic.items()))
-    print(f"marine-play: {result.messages} messages in {result.wall_time:.2f} s wall "
-          f"(sim/wall {result.rate:.2f}x): {topics}" + (f"; /clock generated {result.clock_generated}"
-                                                        if result.clock_generated else ""), file=sys.stderr)
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -26,7 +26,7 @@ from marine_msgs_py.component import Channel
 from marine_msgs_py.errors import MarineError, MessageRejected
 from marine_msgs_py.registry import VehicleSpec, get_vehicle
 
-__all__ = ["RecordError", "RunRecord", "TopicSeries", "record_from_bag"]
+__all__ = ["WALL_TIME_NS", "RecordError", "RunRecord", "TopicSeries", "ns_of", "record_from_bag"]
 
 
 class RecordError(MarineError):
@@ -55,6 +55,7 @@ class RunRecord:
     topics: dict[str, TopicSeries] = field(default_factory=dict)
     source: str = "in process"                          # "in process" or the bag's directory name
     truncated: bool = False                             # read from the readable part of a truncated bag
+    stage_ns: dict[str, list[int]] = field(default_factory=dict)   # in process: wall ns of each stage's steps
 
     @property
     def spec(self) -> VehicleSpec:
@@ -118,11 +119,17 @@ class RunRecord:
         return np.asarray([s / 1e9 for s in stamps]), out
 
     @property
+    def primary_topic(self) -> str:
+        """The plant's output every node reads (``odom``; ``joint_states`` for the manipulators)."""
+        for topic in ("odom", "joint_states"):
+            if self.has(topic):
+                return topic
+        return max(self.topics, key=lambda t: len(self.topics[t].stamps))
+
+    @property
     def final_ns(self) -> int:
         """The stamp of the plant's last step t_N (the last stamp of its primary output)."""
-        primary = self.spec.role("plant")
-        topic = _primary_topic(self, primary.section)
-        return self.series(topic).stamps[-1]
+        return self.series(self.primary_topic).stamps[-1]
 
     def until(self, end_ns: int, *, keep: Iterable[str] = ()) -> RunRecord:
         """A copy with the samples stamped before ``end_ns``, and those of the topics in ``keep`` up to and
@@ -137,11 +144,8 @@ class RunRecord:
         return out
 
 
-def _primary_topic(record: RunRecord, _plant_section: str) -> str:
-    for topic in ("odom", "joint_states"):
-        if record.has(topic):
-            return topic
-    return min(record.topics, key=lambda t: -len(record.topics[t].stamps))
+#: Stamps from this value on are wall time (a recording of a stack on the wall clock), not sim time.
+WALL_TIME_NS = 3600 * 1_000_000_000
 
 
 def _decode_all(channel: Channel, messages: Iterable[tuple[int, Any]], series: TopicSeries) -> int:
@@ -155,17 +159,34 @@ def _decode_all(channel: Channel, messages: Iterable[tuple[int, Any]], series: T
     return refused
 
 
-def record_from_bag(path: str | Path) -> RunRecord:
-    """The record of a recorder bag: its stored scenario's channels decode its messages (stamp order)."""
+def record_from_bag(path: str | Path, *, vehicle: str | None = None, scenario: str | None = None,
+                    topic_map: Mapping[str, str] | None = None, frames: tuple[str, str] | None = None,
+                    allow_truncated: bool = False) -> RunRecord:
+    """The record of a bag, read through the channels of its scenario, in stamp order.
+
+    A recorder bag stores its scenario; a bag of another stack does not: then ``scenario`` (or the
+    default scenario of ``vehicle``) gives the channels, ``frames`` (world, body) its frame ids and
+    ``topic_map`` renames its topics ({"/auv/odom": "odom"}).  Stamps of a recording on the wall clock
+    (the first at or after one hour) are taken relative to the first stamp of the plant's primary output.
+    Messages a channel refuses (NaN, wrong frame) are left out.
+    """
     from marine_bags import BagReader
     from marine_tools.runner import channels_of_scenario
-    from marine_tools.scenario import scenario_of_bag
+    from marine_tools.scenario import load_scenario, scenario_of_bag
 
-    with BagReader(path) as reader:
-        scenario = scenario_of_bag(reader)
-        channels = channels_of_scenario(scenario)
+    with BagReader(path, topic_map=topic_map, allow_truncated=allow_truncated) as reader:
+        if scenario is None and vehicle is None and reader.custom_data.get("marine.scenario"):
+            run = scenario_of_bag(reader)
+        else:
+            name = scenario or get_vehicle(vehicle or reader.custom_data.get("marine.vehicle", "")).default_scenario
+            run = load_scenario(name)
+            if frames is not None:
+                run = run.with_overrides({section: {"world_frame": frames[0], "body_frame": frames[1]}
+                                          for section in run.nodes})
+        channels = channels_of_scenario(run)
         counts = reader.counts()
-        record = RunRecord(scenario.vehicle, scenario.name, scenario.all_parameters(), source=Path(path).name)
+        record = RunRecord(run.vehicle, run.name, run.all_parameters(), source=Path(path).name,
+                           truncated=reader.truncated)
         for topic, channel in channels.items():
             name = topic if topic.startswith("/") else "/" + topic
             if not counts.get(name):
@@ -177,6 +198,10 @@ def record_from_bag(path: str | Path) -> RunRecord:
             _decode_all(channel, rows, series)
             if series.stamps:
                 record.topics[topic] = series
+    if record.topics and record.series(record.primary_topic).stamps[0] >= WALL_TIME_NS:
+        start = record.series(record.primary_topic).stamps[0]
+        for series in record.topics.values():
+            series.stamps = [s - start for s in series.stamps]
     return record
 
 

@@ -28,11 +28,9 @@ changed gain shows up as a divergence.
 
 from __future__ import annotations
 
-import argparse
 import functools
-import sys
 import time
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -40,14 +38,14 @@ from typing import Any
 import yaml
 
 from marine_bags import BagReader
-from marine_bags.errors import BagError
 from marine_msgs_py.errors import MarineError, ParameterError
 from marine_msgs_py.registry import resolve
 from marine_tools.message_compare import compare_messages
 from marine_tools.scenario import Scenario, scenario_of_bag
 
 __all__ = [
-    "Divergence", "ReplayError", "ReplayResult", "main", "node_factory", "replay_node", "replayable_nodes",
+    "Divergence", "ReplayError", "ReplayResult", "node_factory", "nodes_to_replay", "parse_param", "replay_node",
+    "replayable_nodes",
 ]
 
 #: Parameters a replayed plant always gets: lock-step, started at once, never timing out.
@@ -330,7 +328,7 @@ def parse_param(text: str) -> tuple[str, Any]:
         raise ReplayError(msg) from None
 
 
-def _nodes_arg(reader: BagReader, names: Sequence[str]) -> list[str]:
+def nodes_to_replay(reader: BagReader, names: Sequence[str]) -> list[str]:
     if names == ["all"]:
         try:
             return sorted(replayable_nodes(scenario_of_bag(reader)))
@@ -338,33 +336,3 @@ def _nodes_arg(reader: BagReader, names: Sequence[str]) -> list[str]:
             raise ReplayError(str(exc)) from None
     return list(names)
 
-
-def main(argv: Iterable[str] | None = None) -> int:
-    """``marine-replay BAG --node NAME [--tolerance T] [--param name=value ...]``; exit 1 on divergence."""
-    parser = argparse.ArgumentParser(prog="marine-replay", description=__doc__.split("\n\n")[0])
-    parser.add_argument("bag", help="rosbag2 directory written by the recorder")
-    parser.add_argument("--node", action="append", required=True,
-                        help="node to replay (plant, guidance, observer, controller, allocator; 'all': every "
-                             "node of the bag's scenario); repeatable")
-    parser.add_argument("--tolerance", type=float, default=0.0,
-                        help="float tolerance T: |actual - expected| <= T * max(1, |expected|) (default 0: bit-exact)")
-    parser.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
-                        help="override one parameter of the node (YAML value); repeatable")
-    args = parser.parse_args(None if argv is None else list(argv))
-    try:
-        params = dict(parse_param(p) for p in args.param)
-        reader = BagReader(args.bag)
-        code = 0
-        for name in _nodes_arg(reader, args.node):
-            result = replay_node(reader, name, tolerance=args.tolerance, params=params)
-            print(result.summary())
-            if not result.ok:
-                code = 1
-    except (MarineError, BagError) as exc:
-        print(f"marine-replay: {exc}", file=sys.stderr)
-        return 2
-    return code
-
-
-if __name__ == "__main__":
-    sys.exit(main())

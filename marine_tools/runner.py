@@ -142,10 +142,14 @@ class InProcessRun:
         return True
 
     def run(self) -> RunRecord:
-        """Step to the plant's duration; the record (empty when built with ``record=False``)."""
+        """Step to the plant's duration; the record (empty when built with ``record=False``), with the wall
+        time of each stage's steps when the run was built with ``times``."""
         while self.step():
             pass
-        return self.record if self.record is not None else RunRecord(self.scenario.vehicle, self.scenario.name, {})
+        record = self.record if self.record is not None else RunRecord(self.scenario.vehicle, self.scenario.name, {})
+        if self.chain.times is not None:
+            record.stage_ns = {name: list(values) for name, values in self.chain.times.per_stage.items()}
+        return record
 
 
 def run_scenario(scenario: Scenario | str, *, overrides: Mapping[str, Mapping[str, Any]] | None = None,

@@ -25,7 +25,7 @@ import yaml
 
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import ParameterSpec, flatten_parameters, resolve_parameters, unknown_parameters
-from marine_msgs_py.registry import Role, VehicleSpec, get_vehicle, known_vehicles
+from marine_msgs_py.registry import Role, VehicleSpec, get_vehicle, known_vehicles, resolve
 
 __all__ = [
     "RECORDER_EXECUTABLE", "Scenario", "check_section_parameters", "find_scenario", "known_scenarios",
@@ -190,6 +190,12 @@ def scenario_from_tree(data: Any, *, path: Path) -> Scenario:
     scenario = Scenario(path=path, name=str(meta.get("name", path.stem)), vehicle=vehicle.name,
                         executables=executables, sections=sections)
     check_section_parameters(scenario)
+    if vehicle.check_scenario:
+        try:
+            resolve(vehicle.check_scenario)(scenario)
+        except ParameterError as exc:
+            msg = f"scenario {path}: {exc}"
+            raise ParameterError(msg) from None
     return scenario
 
 

@@ -1,9 +1,9 @@
-"""``marine-campaign CAMPAIGN.yaml [--runs N] [--out DIR] [--scheduler ADDRESS] [--workers N]``.
+"""``marine campaign CAMPAIGN.yaml [--runs N] [--out DIR] [--scheduler ADDRESS] [--workers N]``.
 
 Runs a campaign (``marine_tools.campaign.spec``) over the in-process runners on Dask: an embedded
 LocalCluster of ``--workers`` processes (default one per core), or the running cluster at
 ``--scheduler tcp://HOST:PORT``.  Rows go to ``OUT/results.csv`` as runs finish (default OUT:
-``campaign_results/<name>``); started again with the same OUT it runs only the missing indices.
+``out/campaigns/<name>``); started again with the same OUT it runs only the missing indices.
 Prints a progress line (runs done, rate, ETA, best objective so far), then writes and prints
 ``OUT/summary.txt`` (success rates, percentiles, ranking, failing runs), ``OUT/failing/*.yaml`` (one
 re-runnable scenario per failing run) and the plots ``OUT/distributions.png``, ``OUT/worst_cases.png``.
@@ -15,7 +15,6 @@ error window (T1 ``end``: to the end); both are part of the campaign's identity.
 
 from __future__ import annotations
 
-import argparse
 import math
 import sys
 import time
@@ -23,16 +22,14 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, TextIO
 
-import yaml
-
 from marine_msgs_py.errors import ParameterError
 from marine_tools.campaign import report
 from marine_tools.campaign.engine import RunError, evaluate_many
 from marine_tools.campaign.results import ResultTable, columns_for, is_number, read_rows
 from marine_tools.campaign.runners import run_one
-from marine_tools.campaign.spec import CampaignSpec, Run, load_campaign, plan_runs
+from marine_tools.campaign.spec import CampaignSpec, Run, plan_runs
 
-__all__ = ["CampaignOutcome", "main", "run_campaign"]
+__all__ = ["CampaignOutcome", "parse_window", "run_campaign"]
 
 
 def _duration(seconds: float) -> str:
@@ -141,18 +138,7 @@ def run_campaign(spec: CampaignSpec, *, out: Path, runs: int | None = None, sche
     return CampaignOutcome(executed, rows, out)
 
 
-def _parse_sets(items: Sequence[str]) -> dict[str, Any]:
-    fixed: dict[str, Any] = {}
-    for item in items:
-        path, sep, value = item.partition("=")
-        if not sep or "." not in path:
-            msg = f"--set {item!r} must read section.parameter=VALUE"
-            raise ParameterError(msg)
-        fixed[path] = yaml.safe_load(value)
-    return fixed
-
-
-def _parse_window(items: Sequence[str] | None) -> list[float | None] | None:
+def parse_window(items: Sequence[str] | None) -> list[float | None] | None:
     if items is None:
         return None
     try:
@@ -160,40 +146,3 @@ def _parse_window(items: Sequence[str] | None) -> list[float | None] | None:
     except ValueError:
         msg = f"--window {' '.join(items)} must read T0 T1 (seconds; T1 'end': to the end)"
         raise ParameterError(msg) from None
-
-
-def main(argv: Sequence[str] | None = None) -> int:
-    """Console entry point."""
-    parser = argparse.ArgumentParser(prog="marine-campaign", description=__doc__.splitlines()[0])
-    parser.add_argument("campaign", type=Path, help="campaign YAML file")
-    parser.add_argument("--runs", type=int, default=None, help="run only the campaign's first N runs")
-    parser.add_argument("--out", type=Path, default=None, help="result directory (default campaign_results/NAME)")
-    parser.add_argument("--scheduler", default=None, help="address of a running Dask scheduler, tcp://HOST:PORT")
-    parser.add_argument("--workers", type=int, default=None,
-                        help="local worker processes (default: one per core); with --scheduler: workers to wait for")
-    parser.add_argument("--set", dest="sets", action="append", default=[], metavar="SECTION.PARAM=VALUE",
-                        help="extra fixed parameter for every run (YAML value), e.g. plant.duration=60")
-    parser.add_argument("--window", nargs=2, metavar=("T0", "T1"), default=None,
-                        help="error metrics over T0 <= t <= T1 s instead of the file's window (T1 'end': to the "
-                             "end), e.g. to leave out a start-up transient")
-    parser.add_argument("--retry-errors", action="store_true",
-                        help="run again the runs whose row is an error (e.g. after fixing a setup problem)")
-    parser.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
-    args = parser.parse_args(argv)
-    try:
-        spec = load_campaign(args.campaign, extra_set=_parse_sets(args.sets), window=_parse_window(args.window))
-        if args.runs is not None and args.runs < 1:
-            msg = f"--runs {args.runs} must be >= 1"
-            raise ParameterError(msg)
-        out = args.out or Path("campaign_results") / spec.name
-        outcome = run_campaign(spec, out=out, runs=args.runs, scheduler=args.scheduler, workers=args.workers,
-                               plots=not args.no_plots, retry_errors=args.retry_errors)
-    except ParameterError as exc:
-        print(f"marine-campaign: {exc}", file=sys.stderr)
-        return 2
-    print((outcome.out / "summary.txt").read_text(), end="")
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

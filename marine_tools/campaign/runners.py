@@ -1,10 +1,10 @@
-"""One campaign run: base scenario + per-run overrides -> metrics, through the in-process runners.
+"""One campaign run: base scenario + per-run overrides -> metrics, through the one in-process runner.
 
 Scenarios are read and overridden with the one loader (``marine_tools.scenario``: ``load_scenario``,
-``Scenario.with_overrides``, which checks every name against the parameters the started nodes declare
-in the vehicle registry).  How a vehicle's scenario runs in process and which metrics come out is its
-registry entry's ``campaign_run`` / ``campaign_metrics`` (``marine_tools.vehicles.<name>``); a
-vehicle without them cannot be the vehicle of a campaign.
+``Scenario.with_overrides``, which checks every name against the parameters the started nodes declare).
+Every run goes through :func:`marine_tools.runner.run_scenario`; which metrics come out of its record
+is the vehicle's registry entry's ``campaign_metrics`` / ``campaign_metric_names``; a vehicle without
+them cannot be the vehicle of a campaign.
 
 A metric that is not finite makes the run raise EvaluationError (the engine turns it into the
 run's error row): a diverged run is a failure, not a number.
@@ -22,8 +22,9 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.registry import get_vehicle, known_vehicles, resolve
 from marine_tools import evaluation
-from marine_tools.registry import get_vehicle, known_vehicles, resolve
+from marine_tools.runner import run_scenario
 from marine_tools.scenario import Scenario, load_scenario, section_parameters
 
 if TYPE_CHECKING:
@@ -36,25 +37,29 @@ Window = tuple[float, float | None] | None
 
 
 def campaign_vehicles() -> tuple[str, ...]:
-    """The registered vehicles a campaign can run (those with a ``campaign_run``)."""
-    return tuple(name for name in known_vehicles() if get_vehicle(name).campaign_run)
+    """The registered vehicles a campaign can run (those with ``campaign_metrics``)."""
+    return tuple(name for name in known_vehicles() if get_vehicle(name).campaign_metrics)
 
 
 def campaign_metrics(vehicle: str) -> tuple[str, ...]:
     """The metrics one campaign run of ``vehicle`` yields; ParameterError if campaigns cannot run it."""
     spec = get_vehicle(vehicle)
-    if not spec.campaign_run:
-        msg = f"vehicle '{vehicle}' has no campaign runner (campaigns run {list(campaign_vehicles())})"
+    if not spec.campaign_metrics:
+        msg = f"vehicle '{vehicle}' has no campaign metrics (campaigns run {list(campaign_vehicles())})"
         raise ParameterError(msg)
-    return spec.campaign_metrics
+    return spec.campaign_metric_names
 
 
 @lru_cache(maxsize=16)
 def simulator(vehicle: str) -> Callable[[Scenario, tuple[float, float] | None], dict[str, float]]:
-    """The registry's ``campaign_run`` function of ``vehicle``."""
+    """One run of a ``vehicle`` scenario in process -> the vehicle's campaign metrics of its record."""
     campaign_metrics(vehicle)
-    fn: Callable[[Scenario, tuple[float, float] | None], dict[str, float]] = resolve(get_vehicle(vehicle).campaign_run)
-    return fn
+    metrics_of = resolve(get_vehicle(vehicle).campaign_metrics)
+
+    def simulate(scenario: Scenario, window: tuple[float, float] | None) -> dict[str, float]:
+        result: dict[str, float] = metrics_of(run_scenario(scenario), window)
+        return result
+    return simulate
 
 
 def _closed(window: Window) -> tuple[float, float] | None:

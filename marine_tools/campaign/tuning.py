@@ -24,14 +24,41 @@ import time
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Protocol
 
 from marine_tools.campaign.engine import RunError, evaluate_many, open_client
 
-__all__ = ["Evaluate", "GAOutcome", "engine_evaluator", "real_coded_ga", "serial_map"]
+__all__ = ["Evaluate", "GAOutcome", "TuningSpec", "engine_evaluator", "real_coded_ga", "serial_map"]
 
 #: ``evaluate(fn, items) -> [fn(item) for item in items]`` (in order), however it is computed.
 Evaluate = Callable[[Callable[[Any], Any], list[Any]], list[Any]]
+
+
+class TuningSpec(Protocol):
+    """What ``marine tune`` needs of a vehicle (its registry entry's ``tuning``, ``module:attribute``).
+
+    A search tunes the gains of one ``method`` starting from a scenario: genes in [0, 1] (the GA's
+    space), which the spec decodes into parameter overrides of the scenario; the cost of a run is read
+    from its record (a float, or a tuple compared lexicographically, lower first).  Everything must be
+    picklable (the campaign engine ships it to its workers).
+    """
+
+    objectives: int
+
+    def methods(self) -> tuple[str, ...]:
+        """The controller methods this spec can tune."""
+
+    def genes(self, scenario: Any, method: str) -> list[tuple[str, float, float]]:
+        """(name, low, high) of every gene of ``method`` for ``scenario`` (names and bounds for the report)."""
+
+    def overrides(self, scenario: Any, method: str, genes: Sequence[float]) -> dict[str, dict[str, Any]]:
+        """``{section: {parameter: value}}`` that ``genes`` (each in [0, 1]) set on ``scenario``."""
+
+    def initial(self, scenario: Any, method: str) -> list[list[float]]:
+        """Individuals that start the population (the scenario's own gains, encoded); may be empty."""
+
+    def cost(self, record: Any) -> Any:
+        """The fitness of one run's record (lower is better); a run that failed is never passed here."""
 
 
 def serial_map(fn: Callable[[Any], Any], items: list[Any]) -> list[Any]:

@@ -223,24 +223,27 @@ class ROV5Plant(SimClock):
         return self.config.disturbance.at(self.time)
 
     def lumped_disturbance(self) -> Vector5:
-        """tau_d = tau_ex - dC nu - dD nu - dg of eq. (9b) at the current time and state: the NDO's target.
+        """tau_d = tau_ex - dC nu - dD nu - dg of eq. (9b) at the current time and state: the NDO's target."""
+        return self.lumped_disturbance_at(self.time, self.state)
+
+    def lumped_disturbance_at(self, t: float, state: Sequence[float]) -> Vector5:
+        """tau_d of eq. (9b) at time ``t`` (s) and ``state`` [eta, nu] (evaluation reads it from ``odom``).
 
         In an ocean current, tau_d = M nu_dot - tau + N0(eta, nu) likewise (what the nominal model on the
         ground velocity misses): tau_ex - N_true(eta, nu_r) + N0(eta, nu) + M (nu_dot - f(nu_r))."""
         cfg = self.config
-        eta, nu = self.state[0:5], self.state[5:10]
+        eta, nu = state[0:5], state[5:10]
+        ex = cfg.disturbance.at(t)
         if self.current.active:
             p = self.params
-            nu_r, extra = current_terms(self.time, eta, nu, p)
+            nu_r, extra = current_terms(t, eta, nu, p)
             true_n = self.model.n_vector(eta, nu_r, c_scale=p.c_scale, d_scale=p.d_scale, g_scale=p.g_scale)
             nominal_n = self.model.n_vector(eta, nu)
-            ex = self.external_disturbance()
             m = self.model.inertia
             return tuple(ex[i] - true_n[i] + nominal_n[i] + (m[i] * extra[i] if i < 3 else 0.0)  # type: ignore[return-value]
                          for i in range(5))
         delta = self.model.n_vector(eta, nu, c_scale=cfg.coriolis_uncertainty, d_scale=cfg.damping_uncertainty,
                                     g_scale=cfg.restoring_uncertainty)
-        ex = self.external_disturbance()
         return tuple([ex[i] - delta[i] for i in range(5)])  # type: ignore[return-value]
 
     def current_velocity(self) -> tuple[float, float, float]:

@@ -7,6 +7,7 @@ the float-tuple code under test.  No rclpy nodes are started (the loop only buil
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 import pytest
@@ -18,10 +19,18 @@ from controller_nodes.ndo import NDO, NDOConfig
 from controller_nodes.tracking import TrackingLaw
 from controller_nodes.tracking_laws import TRACKING_LAWS, controller_config, make_controller
 from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_tools.record import RunRecord
+from marine_tools.runner import run_scenario
+from marine_tools.scenario import load_scenario
+from marine_vehicles.rov5.evaluation import pose_error
 from marine_vehicles.rov5.model import ROV5Model, load_rov5_description
 from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig
 from marine_vehicles.rov5.plant import derivative as rov5_derivative
 from marine_vehicles.rov5.reference import ROV5Reference, ROV5ReferenceConfig
+from marine_vehicles.rov5.report import ndo_error
+
+#: The nominal model every law and the observer of these tests use (the shipped rov5.yaml).
+MODEL = ROV5Model(load_rov5_description())
 
 # --- independent numpy model of eq. (1)-(8), SPEC 8.2 numbers ----------------------------------
 
@@ -163,7 +172,7 @@ def test_reference_eq46_and_derivatives() -> None:
 # --- NDO ------------------------------------------------------------------------------------------
 
 def test_ndo_steps_match_eq17_by_hand() -> None:
-    ndo = NDO(NDOConfig.from_parameters({"initial_estimate": [1.0, 2.0, 3.0, 4.0, 5.0]}))
+    ndo = NDO(NDOConfig.from_parameters({"initial_estimate": [1.0, 2.0, 3.0, 4.0, 5.0]}, MODEL))
     lg = 80.0
     est0 = ndo.step(0, eta=ETA, nu=NU, wrench=(0.0,) * 5).estimate
     assert_allclose(est0, [1, 2, 3, 4, 5], rtol=1e-12)
@@ -180,7 +189,7 @@ def test_ndo_steps_match_eq17_by_hand() -> None:
 def test_ndo_tracks_known_lumped_disturbance_with_l80() -> None:
     """Open-loop plant with the seed 004 uncertainty and eq. (45); |tau_hat_d - tau_d| small after 5 s."""
     plant = ROV5Plant(ROV5PlantConfig.from_parameters({}))
-    ndo = NDO(NDOConfig.from_parameters({"gain": [80.0]}))
+    ndo = NDO(NDOConfig.from_parameters({"gain": [80.0]}, MODEL))
     tau = (0.0,) * 5
     worst = np.zeros(5)
     while plant.time < 8.0:
@@ -194,7 +203,7 @@ def test_ndo_tracks_known_lumped_disturbance_with_l80() -> None:
 
 
 def test_ndo_rejects_bad_input_and_gain() -> None:
-    ndo = NDO(NDOConfig.from_parameters({}))
+    ndo = NDO(NDOConfig.from_parameters({}, MODEL))
     ndo.step(5, eta=ETA, nu=NU, wrench=(0.0,) * 5)
     before = ndo.epsilon
     with pytest.raises(MessageRejected, match="not later"):
@@ -205,7 +214,7 @@ def test_ndo_rejects_bad_input_and_gain() -> None:
         ndo.step(100_000_000, eta=ETA, nu=NU, wrench=(0.0,) * 5)     # l h = 8
     assert ndo.epsilon == before
     with pytest.raises(ParameterError, match=r"gain\[2\] > 0"):
-        NDOConfig.from_parameters({"gain": [80.0, 80.0, 0.0, 80.0, 80.0]})
+        NDOConfig.from_parameters({"gain": [80.0, 80.0, 0.0, 80.0, 80.0]}, MODEL)
 
 
 # --- laws -----------------------------------------------------------------------------------------
@@ -232,7 +241,7 @@ def _alpha_and_rate(phi) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _controller(method: str, **extra) -> TrackingLaw:
-    return make_controller(controller_config({"method": method, **extra}))
+    return make_controller(controller_config({"method": method, **extra}, MODEL))
 
 
 def _step(ctrl: TrackingLaw, stamp: int, est=EST):
@@ -318,7 +327,7 @@ def test_afsmc_by_hand() -> None:
 ])
 def test_invalid_controller_parameters_refused(given: dict, rule: str) -> None:
     with pytest.raises(ParameterError, match=rule):
-        controller_config(given)
+        controller_config(given, MODEL)
 
 
 def test_law_registry_builds_each_method_and_refuses_unknown() -> None:
@@ -327,7 +336,7 @@ def test_law_registry_builds_each_method_and_refuses_unknown() -> None:
         assert type(ctrl) is entry.core_class and ctrl.config.method == method
         assert ctrl.uses_estimate == (method == "ndob_bftsmc")
     with pytest.raises(ParameterError, match="'ndob_bftsmc', 'bftsmc', 'smc', 'afsmc'"):
-        controller_config({"method": "pid"})
+        controller_config({"method": "pid"}, MODEL)
 
 
 def test_controller_rejects_bad_messages() -> None:
@@ -352,47 +361,47 @@ def test_controller_clips_wrench() -> None:
 
 @pytest.mark.parametrize("name", ["rov5_ndob", "rov5_bftsmc", "rov5_smc", "rov5_afsmc"])
 def test_scenarios_load(name: str) -> None:
-    from marine_tools.rov5_loop import load_scenario, uses_observer
-
     sc = load_scenario(name)
     assert sc.name == name and sc.vehicle == "rov5"
     assert set(sc.sections) >= {"scenario", "plant", "guidance", "controller", "recorder"}
-    assert uses_observer(sc) == (name == "rov5_ndob")
-    controller_config(sc.parameters("controller"))
+    assert ("observer" in sc.nodes) == (name == "rov5_ndob")
+    controller_config(sc.resolved("controller"), MODEL)
 
 
 def test_scenario_unknown_parameter_refused() -> None:
-    from marine_tools.rov5_loop import load_scenario
-
     with pytest.raises(ParameterError, match=r"section 'controller' has unknown parameters \['bftsmc.kapa_eta'\]"):
         load_scenario("rov5_bftsmc").with_overrides({"controller": {"bftsmc.kapa_eta": [1.0]}})
+
+
+def _run(scenario: Any, duration: float) -> tuple[np.ndarray, np.ndarray, RunRecord]:
+    record = run_scenario(scenario, duration=duration)
+    t, e = pose_error(record)
+    return t, e, record
 
 
 def test_closed_loop_ndob_converges_and_routes_messages() -> None:
     from marine_msgs_py.channels import wrench5_from_message, wrench_message_from_5
     from marine_msgs_py.conversions import odometry_from_state5, state5_from_odometry
-    from marine_tools.rov5_loop import load_scenario, run_loop
 
-    result = run_loop(load_scenario("rov5_ndob"), duration=8.0)
-    e = np.abs(result.error)
-    late = result.t >= 5.0
+    t, e, record = _run("rov5_ndob", 8.0)
+    e = np.abs(e)
+    late = t >= 5.0
     assert e[0, 2] == pytest.approx(0.5) and e[0, 3] == pytest.approx(0.1)
     assert np.all(e[late].max(axis=0) < [1e-3, 1e-3, 1e-3, 1e-3, 1e-3]), e[late].max(axis=0)
-    err = np.abs(result.estimate - result.truth)[late]
+    tn, estimate, truth = ndo_error(record)
+    err = np.abs(estimate - truth)[tn >= 5.0]
     assert np.all(err.max(axis=0) < 0.5), err.max(axis=0)
     # the message hops are exact up to the quaternion round trip
-    x = tuple(np.concatenate([result.eta[-1], result.nu[-1]]))
+    x = tuple(record.values("odom")[-1])
     assert_allclose(state5_from_odometry(odometry_from_state5(123, x)), x, atol=1e-14)
     assert wrench5_from_message(wrench_message_from_5(7, (1.0, -2.0, 3.0, -4.0, 5.0))) == (1.0, -2.0, 3.0, -4.0, 5.0)
 
 
 @pytest.mark.parametrize("name", ["rov5_bftsmc", "rov5_smc", "rov5_afsmc"])
 def test_baselines_short_run_bounded(name: str) -> None:
-    from marine_tools.rov5_loop import load_scenario, run_loop
-
-    result = run_loop(load_scenario(name), duration=4.0)
-    e = np.abs(result.error)
-    assert np.all(np.isfinite(result.wrench))
+    _, e, record = _run(name, 4.0)
+    e = np.abs(e)
+    assert np.all(np.isfinite(record.array("wrench/command")))
     assert e[-1, 2] < 0.05 and np.all(e[-1] < 0.1), e[-1]
 
 
@@ -406,11 +415,11 @@ def test_sign_is_the_papers_signum() -> None:
 def test_ndo_sees_the_plants_saturation_through_wrench_applied() -> None:
     """With the plant clipping the demand, the NDO (fed wrench/applied, not wrench/command) still tracks the
     lumped disturbance: an observer fed the demand would be off by the clipped part (kN here)."""
-    from marine_tools.rov5_loop import run_loop
-    from marine_tools.scenario import load_scenario
     limits = np.array([60.0, 60.0, 60.0, 20.0, 20.0])
-    r = run_loop(load_scenario("rov5_ndob").with_overrides({"plant": {"max_wrench": limits.tolist()}}), duration=2.0)
-    late = r.t > 1.0
-    clipped = np.abs(r.wrench) - np.minimum(np.abs(r.wrench), limits)
-    assert clipped[late].max() > 1000.0                               # heavily saturated
-    assert np.abs(r.estimate - r.truth)[late].max() < 0.5             # N, N m
+    scenario = load_scenario("rov5_ndob").with_overrides({"plant": {"max_wrench": limits.tolist()}})
+    record = run_scenario(scenario, duration=2.0)
+    t, wrench = record.t("wrench/command"), record.array("wrench/command")
+    clipped = np.abs(wrench) - np.minimum(np.abs(wrench), limits)
+    assert clipped[t > 1.0].max() > 1000.0                               # heavily saturated
+    tn, estimate, truth = ndo_error(record)
+    assert np.abs(estimate - truth)[tn > 1.0].max() < 0.5             # N, N m

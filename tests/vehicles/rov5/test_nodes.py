@@ -1,9 +1,6 @@
-"""Node tests of the seed 004 nodes (``rov5_plant``, ``rov5_reference``, ``rov5_ndo``,
-``rov5_controller``), each with its own rclpy Context; callbacks are called directly.
-
-The four nodes are wired through an in-memory FIFO bus (publish -> the subscribers' callbacks, in
-the order a lock-step run delivers them) and must reproduce the in-process loop exactly.
-"""
+"""Node tests of the seed 004 nodes (the generic plant, reference, observer and controller nodes of vehicle
+``rov5``), each with its own rclpy Context; callbacks are called directly.  That the nodes chained give
+the in-process run's numbers is the conformance suite's (``tests/conformance``)."""
 
 from __future__ import annotations
 
@@ -12,127 +9,69 @@ from typing import Any
 
 import numpy as np
 import pytest
+from node_bus import capture, overrides
+from rclpy.parameter import Parameter
 
-rclpy = pytest.importorskip("rclpy")
-
-from node_bus import Bus, capture, overrides  # noqa: E402
-from rclpy.context import Context  # noqa: E402
-from rclpy.parameter import Parameter  # noqa: E402
-
-from controller_nodes.ndo import NDO, NDOConfig  # noqa: E402
-from controller_nodes.rov5_controller_node import ROV5ControllerNode  # noqa: E402
-from controller_nodes.rov5_ndo_node import ROV5NDONode  # noqa: E402
-from controller_nodes.tracking_laws import controller_config, make_controller  # noqa: E402
-from marine_msgs_py.channels import wrench5_from_message, wrench_message_from_5  # noqa: E402
-from marine_msgs_py.conversions import (  # noqa: E402
+from controller_nodes.ndo import NDO, NDOConfig
+from controller_nodes.tracking_laws import controller_config, make_controller
+from marine_msgs_py.channels import wrench5_from_message, wrench_message_from_5
+from marine_msgs_py.component_node import ComponentNode
+from marine_msgs_py.conversions import (
     ned_from_reference,
     ned_from_reference_acceleration,
     ns_from_time,
     odometry_from_state5,
     reference_messages_from_ned,
+    state5_from_odometry,
 )
-from marine_msgs_py.errors import ParameterError  # noqa: E402
-from marine_tools.rov5_loop import load_scenario, run_loop, uses_observer  # noqa: E402
-from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig  # noqa: E402
-from marine_vehicles.rov5.reference import ROV5Reference, ROV5ReferenceConfig  # noqa: E402
-from marine_vehicles.rov5.reference_node import ROV5ReferenceNode  # noqa: E402
-from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402
+from marine_msgs_py.errors import ParameterError
+from marine_vehicles.rov5.model import ROV5Model, load_rov5_description
+from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig
+from marine_vehicles.rov5.reference import ROV5Reference, ROV5ReferenceConfig
+from plant_sim_node.plant_node import PlantNode
 
 pytestmark = pytest.mark.ros
 
 STATE = (0.1, 1.2, 1.4, 0.05, -0.1, 0.3, -0.1, 0.2, 0.01, -0.02)
 DT = 10_000_000
+MODEL = ROV5Model(load_rov5_description())
 
 
-def section(name: str, node: str) -> dict[str, Any]:
-    return {k: v for k, v in load_scenario(name).parameters(node).items() if k != "use_sim_time"}
+def plant_node(**kwargs: Any) -> PlantNode:
+    return PlantNode("plant", vehicle="rov5", **kwargs)
 
 
-def wire(context: Context, scenario: str, duration: float) -> tuple[Bus, dict[str, Any]]:
-    """The scenario's nodes on one Bus (plant in lock-step; nothing spins)."""
-    sc = load_scenario(scenario)
-    plant_params = section(scenario, "plant")
-    plant_params["duration"] = duration
-    nodes: dict[str, Any] = {
-        "plant": ROV5PlantNode(context=context, parameter_overrides=overrides(plant_params)),
-        "guidance": ROV5ReferenceNode(context=context, parameter_overrides=overrides(section(scenario, "guidance"))),
-        "controller": ROV5ControllerNode(context=context,
-                                         parameter_overrides=overrides(section(scenario, "controller"))),
-    }
-    if uses_observer(sc):
-        nodes["observer"] = ROV5NDONode(context=context, parameter_overrides=overrides(section(scenario, "observer")))
-    bus = Bus()
-    plant, guidance, controller = nodes["plant"], nodes["guidance"], nodes["controller"]
-    bus.attach(plant._odom_pub, "odom")
-    bus.attach(plant._applied_pub, "wrench/applied")
-    bus.attach(plant._truth_pub, "disturbance/truth")
-    bus.attach(plant._clock_pub, "/clock")
-    bus.attach(guidance._reference_pub, "reference")
-    bus.attach(guidance._acceleration_pub, "reference/acceleration")
-    bus.attach(controller._pub, "wrench/command")
-    bus.subscribe("odom", guidance.on_odom)
-    if "observer" in nodes:
-        observer = nodes["observer"]
-        bus.attach(observer._pub, "disturbance/estimate")
-        bus.subscribe("odom", observer.on_odom)
-        bus.subscribe("wrench/applied", observer.on_wrench)
-        bus.subscribe("disturbance/estimate", controller.on_estimate)
-    bus.subscribe("odom", controller.on_odom)
-    bus.subscribe("reference", controller.on_reference)
-    bus.subscribe("reference/acceleration", controller.on_reference_acceleration)
-    bus.subscribe("wrench/command", plant.on_command)
-    return bus, nodes
+def reference_node(**kwargs: Any) -> ComponentNode:
+    return ComponentNode("reference", vehicle="rov5", **kwargs)
 
 
-def destroy(nodes: dict[str, Any]) -> None:
-    for node in nodes.values():
-        node.destroy_node()
+def observer_node(**kwargs: Any) -> ComponentNode:
+    return ComponentNode("observer", vehicle="rov5", **kwargs)
 
 
-# --- the four nodes together equal the in-process loop ---------------------------------------------
+def controller_node(**kwargs: Any) -> ComponentNode:
+    return ComponentNode("controller", vehicle="rov5", **kwargs)
 
-@pytest.mark.parametrize("scenario", ["rov5_ndob", "rov5_bftsmc", "rov5_smc", "rov5_afsmc"])
-def test_nodes_chained_equal_in_process_loop(context, scenario):
-    duration = 0.5
-    bus, nodes = wire(context, scenario, duration)
-    try:
-        nodes["plant"]._publish_and_await()          # step 0 (what the subscriber wait would do)
-        bus.pump()
-        assert nodes["plant"].done.done() and nodes["plant"].done.result() == 0
-        odoms = bus.log["odom"]
-        states = np.array([odom_state(m) for m in odoms])
-        result = run_loop(load_scenario(scenario), duration=duration)
-        assert len(odoms) == len(result.t) == 51
-        assert [ns_from_time(m.header.stamp) for m in odoms] == [round(t * 1e9) for t in result.t]
-        np.testing.assert_array_equal(states, np.array([odom_state(odometry_from_state5(0, s))
-                                                        for s in result.states]))
-        wrenches = np.array([wrench5_from_message(m) for m in bus.log["wrench/command"]])
-        np.testing.assert_array_equal(wrenches, result.wrench)
-        assert nodes["plant"].plant.state == tuple(result.states[-1])
-        if "observer" in nodes:
-            est = np.array([wrench5_from_message(m) for m in bus.log["disturbance/estimate"]])
-            np.testing.assert_array_equal(est, result.estimate)
-        for node in nodes.values():
-            assert node.health.total_rejected == 0, (node.get_name(), node.health.last_reason)
-    finally:
-        destroy(nodes)
+
+def out(node: Any, name: str) -> list[Any]:
+    """Capture what the node publishes on its output ``name``."""
+    return capture(node._output_publishers[name])
 
 
 def odom_state(msg: Any) -> tuple[float, ...]:
-    from marine_msgs_py.conversions import state5_from_odometry
     return state5_from_odometry(msg)
 
 
 # --- each node equals its core ----------------------------------------------------------------
 
 def test_reference_node_publishes_core_sample_at_odom_stamp(context):
-    node = ROV5ReferenceNode(context=context)
+    node = reference_node(context=context)
     try:
-        refs, accels = capture(node._reference_pub), capture(node._acceleration_pub)
+        refs, accels = out(node, "reference"), out(node, "acceleration")
         core = ROV5Reference(ROV5ReferenceConfig.from_parameters({}))
         for k in range(3):
             stamp = 1_000_000_000 + k * DT
-            node.on_odom(odometry_from_state5(stamp, STATE))
+            node.receive("odom", odometry_from_state5(stamp, STATE))
             sample = core.step(stamp)
             eta, eta_dot = ned_from_reference(refs[-1])
             assert ns_from_time(refs[-1].header.stamp) == ns_from_time(accels[-1].header.stamp) == stamp
@@ -145,17 +84,17 @@ def test_reference_node_publishes_core_sample_at_odom_stamp(context):
 
 
 def test_ndo_node_waits_for_previous_applied_wrench_and_equals_core(context):
-    node = ROV5NDONode(context=context)
+    node = observer_node(context=context)
     try:
-        sent = capture(node._pub)
-        core = NDO(NDOConfig.from_parameters({}))
+        sent = out(node, "estimate")
+        core = NDO(NDOConfig.from_parameters({}, MODEL))
         taus = [(10.0, -5.0, 20.0, 1.0, -2.0), (11.0, -4.0, 19.0, 0.5, -1.0)]
-        node.on_odom(odometry_from_state5(0, STATE))
+        node.receive("odom", odometry_from_state5(0, STATE))
         assert len(sent) == 1                      # k = 0: zero wrench, no wait
         s1 = tuple(x + 0.01 for x in STATE)
-        node.on_odom(odometry_from_state5(DT, s1))  # odom(t1) before wrench/applied(t0): must wait
+        node.receive("odom", odometry_from_state5(DT, s1))  # odom(t1) before wrench/applied(t0): must wait
         assert len(sent) == 1
-        node.on_wrench(wrench_message_from_5(0, taus[0]))
+        node.receive("wrench", wrench_message_from_5(0, taus[0]))
         assert len(sent) == 2
         expected0 = core.step(0, eta=STATE[:5], nu=STATE[5:], wrench=(0.0,) * 5).estimate
         held = wrench5_from_message(wrench_message_from_5(0, taus[0]))
@@ -165,7 +104,7 @@ def test_ndo_node_waits_for_previous_applied_wrench_and_equals_core(context):
         assert ns_from_time(sent[1].header.stamp) == DT
         assert wrench5_from_message(sent[1]) == pytest.approx(expected1, rel=1e-12, abs=1e-9)
         # exact equality on the values after the same conversions
-        core2 = NDO(NDOConfig.from_parameters({}))
+        core2 = NDO(NDOConfig.from_parameters({}, MODEL))
         core2.step(0, eta=state0[:5], nu=state0[5:], wrench=(0.0,) * 5)
         s1c = odom_state(odometry_from_state5(DT, s1))
         assert wrench5_from_message(sent[1]) == wrench5_from_message(
@@ -176,10 +115,10 @@ def test_ndo_node_waits_for_previous_applied_wrench_and_equals_core(context):
 
 
 def test_controller_node_equals_core(context):
-    node = ROV5ControllerNode(context=context)
+    node = controller_node(context=context)
     try:
-        sent = capture(node._pub)
-        core = make_controller(controller_config({}))
+        sent = out(node, "wrench")
+        core = make_controller(controller_config({}, MODEL))
         ref = ROV5Reference(ROV5ReferenceConfig.from_parameters({}))
         est = (1.0, 2.0, -3.0, 0.5, 0.1)
         for k in range(3):
@@ -188,11 +127,11 @@ def test_controller_node_equals_core(context):
             s = ref.step(stamp)
             rmsg, amsg = reference_messages_from_ned(stamp, s.eta, s.eta_dot, s.eta_ddot)
             emsg = wrench_message_from_5(stamp, est)
-            node.on_estimate(emsg)
-            node.on_reference(rmsg)
-            node.on_odom(odom)
+            node.receive("estimate", emsg)
+            node.receive("reference", rmsg)
+            node.receive("odom", odom)
             assert len(sent) == k
-            node.on_reference_acceleration(amsg)
+            node.receive("acceleration", amsg)
             assert len(sent) == k + 1
             x = odom_state(odom)
             eta_r, eta_r_dot = ned_from_reference(rmsg)
@@ -208,25 +147,26 @@ def test_controller_node_equals_core(context):
 
 @pytest.mark.parametrize("method", ["bftsmc", "smc", "afsmc"])
 def test_controller_without_observer_needs_no_estimate(context, method):
-    node = ROV5ControllerNode(context=context, parameter_overrides=[Parameter("method", value=method)])
+    node = controller_node(context=context, parameter_overrides=[Parameter("method", value=method)])
     try:
-        sent = capture(node._pub)
-        assert not node.uses_estimate
+        sent = out(node, "wrench")
+        assert not node.component.law.uses_estimate
         s = ROV5Reference(ROV5ReferenceConfig.from_parameters({})).step(0)
         rmsg, amsg = reference_messages_from_ned(0, s.eta, s.eta_dot, s.eta_ddot)
-        node.on_odom(odometry_from_state5(0, STATE))
-        node.on_reference(rmsg)
-        node.on_reference_acceleration(amsg)
+        node.receive("odom", odometry_from_state5(0, STATE))
+        node.receive("reference", rmsg)
+        node.receive("acceleration", amsg)
         assert len(sent) == 1 and all(math.isfinite(x) for x in wrench5_from_message(sent[0]))
     finally:
         node.destroy_node()
 
 
 def test_plant_node_applies_command_and_publishes_eq45_truth(context):
-    node = ROV5PlantNode(context=context,
+    node = plant_node(context=context,
                          parameter_overrides=[Parameter("max_wrench", value=[0.0, 0.0, 50.0, 0.0, 0.0])])
     try:
-        odoms, truths, applied = capture(node._odom_pub), capture(node._truth_pub), capture(node._applied_pub)
+        odoms, truths = capture(node._output_pubs["odom"]), capture(node._output_pubs["truth"])
+        applied = capture(node._applied_pubs["applied"])
         core = ROV5Plant(ROV5PlantConfig.from_parameters({"max_wrench": [0.0, 0.0, 50.0, 0.0, 0.0]}))
         node._publish_and_await()
         tau = (100.0, -20.0, 300.0, 4.0, -3.0)
@@ -252,10 +192,10 @@ def test_plant_node_applies_command_and_publishes_eq45_truth(context):
 # --- rejection: counted, last valid output kept, never NaN out ----------------------------------
 
 def test_plant_rejects_bad_commands(context):
-    node = ROV5PlantNode(context=context)
+    node = plant_node(context=context)
     try:
-        odoms = capture(node._odom_pub)
-        capture(node._truth_pub)
+        odoms = capture(node._output_pubs["odom"])
+        capture(node._output_pubs["truth"])
         node._publish_and_await()
         bad = wrench_message_from_5(0, (1.0, 0.0, 0.0, 0.0, 0.0))
         bad.wrench.force.y = math.inf
@@ -274,19 +214,19 @@ def test_plant_rejects_bad_commands(context):
 
 
 def test_reference_rejects_bad_odometry(context):
-    node = ROV5ReferenceNode(context=context)
+    node = reference_node(context=context)
     try:
-        refs = capture(node._reference_pub)
-        capture(node._acceleration_pub)
+        refs = out(node, "reference")
+        out(node, "acceleration")
         nan = odometry_from_state5(0, STATE)
         nan.pose.pose.position.x = math.nan
-        node.on_odom(nan)
+        node.receive("odom", nan)
         wrong = odometry_from_state5(0, STATE)
         wrong.header.frame_id = "odom"
-        node.on_odom(wrong)
-        node.on_odom(odometry_from_state5(DT, STATE))
-        node.on_odom(odometry_from_state5(DT, STATE))          # repeated
-        node.on_odom(odometry_from_state5(0, STATE))           # backwards
+        node.receive("odom", wrong)
+        node.receive("odom", odometry_from_state5(DT, STATE))
+        node.receive("odom", odometry_from_state5(DT, STATE))          # repeated
+        node.receive("odom", odometry_from_state5(0, STATE))           # backwards
         assert len(refs) == 1
         assert node.health.rejected["odom"] == 4
     finally:
@@ -294,16 +234,16 @@ def test_reference_rejects_bad_odometry(context):
 
 
 def test_ndo_node_realtime_holds_the_latest_applied_wrench(context):
-    node = ROV5NDONode(context=context, parameter_overrides=[Parameter("mode", value="realtime")])
+    node = observer_node(context=context, parameter_overrides=[Parameter("mode", value="realtime")])
     try:
-        sent = capture(node._pub)
-        core = NDO(NDOConfig.from_parameters({}))
-        node.on_odom(odometry_from_state5(DT, STATE))                 # first step: zero wrench
+        sent = out(node, "estimate")
+        core = NDO(NDOConfig.from_parameters({}, MODEL))
+        node.receive("odom", odometry_from_state5(DT, STATE))                 # first step: zero wrench
         assert len(sent) == 1
-        node.on_wrench(wrench_message_from_5(DT, (5.0,) * 5))
-        node.on_wrench(wrench_message_from_5(2 * DT, (7.0,) * 5))         # stamped t_2: not held over [t_1, t_2)
-        node.on_odom(odometry_from_state5(2 * DT, STATE))
-        node.on_odom(odometry_from_state5(3 * DT, STATE))
+        node.receive("wrench", wrench_message_from_5(DT, (5.0,) * 5))
+        node.receive("wrench", wrench_message_from_5(2 * DT, (7.0,) * 5))   # stamped t_2: not held over [t_1, t_2)
+        node.receive("odom", odometry_from_state5(2 * DT, STATE))
+        node.receive("odom", odometry_from_state5(3 * DT, STATE))
         state = odom_state(odometry_from_state5(0, STATE))
         expected = [core.step(k * DT, eta=state[:5], nu=state[5:], wrench=w).estimate
                     for k, w in ((1, (0.0,) * 5), (2, (5.0,) * 5), (3, (7.0,) * 5))]
@@ -315,52 +255,52 @@ def test_ndo_node_realtime_holds_the_latest_applied_wrench(context):
 
 
 def test_ndo_rejects_bad_inputs(context):
-    node = ROV5NDONode(context=context)
+    node = observer_node(context=context)
     try:
-        sent = capture(node._pub)
-        node.on_odom(odometry_from_state5(DT, STATE))
+        sent = out(node, "estimate")
+        node.receive("odom", odometry_from_state5(DT, STATE))
         nan = wrench_message_from_5(DT, (1.0,) * 5)
         nan.wrench.torque.z = math.nan
-        node.on_wrench(nan)
-        node.on_wrench(wrench_message_from_5(0, (1.0,) * 5))             # stale: before the last step
+        node.receive("wrench", nan)
+        node.receive("wrench", wrench_message_from_5(0, (1.0,) * 5))             # stale: before the last step
         bad = odometry_from_state5(2 * DT, STATE)
         bad.pose.pose.orientation.w = 3.0                                # non-unit quaternion
-        node.on_odom(bad)
-        node.on_odom(odometry_from_state5(DT, STATE))                # repeated
+        node.receive("odom", bad)
+        node.receive("odom", odometry_from_state5(DT, STATE))                # repeated
         assert len(sent) == 1
         assert node.health.rejected["wrench/applied"] == 2 and node.health.rejected["odom"] == 2
-        node.on_wrench(wrench_message_from_5(DT, (1.0,) * 5))
-        node.on_odom(odometry_from_state5(2 * DT, STATE))
+        node.receive("wrench", wrench_message_from_5(DT, (1.0,) * 5))
+        node.receive("odom", odometry_from_state5(2 * DT, STATE))
         assert len(sent) == 2 and all(math.isfinite(x) for x in wrench5_from_message(sent[-1]))
     finally:
         node.destroy_node()
 
 
 def test_controller_rejects_bad_inputs_and_keeps_last_wrench(context):
-    node = ROV5ControllerNode(context=context)
+    node = controller_node(context=context)
     try:
-        sent = capture(node._pub)
+        sent = out(node, "wrench")
         ref = ROV5Reference(ROV5ReferenceConfig.from_parameters({}))
 
         def feed(stamp, state=STATE, est=(0.0,) * 5):
             s = ref.step(stamp)
             rmsg, amsg = reference_messages_from_ned(stamp, s.eta, s.eta_dot, s.eta_ddot)
-            node.on_odom(odometry_from_state5(stamp, state))
-            node.on_reference(rmsg)
-            node.on_reference_acceleration(amsg)
-            node.on_estimate(wrench_message_from_5(stamp, est))
+            node.receive("odom", odometry_from_state5(stamp, state))
+            node.receive("reference", rmsg)
+            node.receive("acceleration", amsg)
+            node.receive("estimate", wrench_message_from_5(stamp, est))
         feed(0)
-        first = node.last_wrench
+        first = node.component.last
         assert len(sent) == 1
         feed(0)                                                   # repeated stamp: 4 rejections
         est = wrench_message_from_5(DT, (0.0,) * 5)
         est.header.frame_id = "map"
-        node.on_estimate(est)                                     # wrong frame
+        node.receive("estimate", est)                                     # wrong frame
         s = ref.step(DT)
         rmsg, amsg = reference_messages_from_ned(DT, s.eta, s.eta_dot, s.eta_ddot)
         amsg.accel.linear.z = math.inf
-        node.on_reference_acceleration(amsg)                      # non-finite
-        assert len(sent) == 1 and node.last_wrench == first
+        node.receive("acceleration", amsg)                      # non-finite
+        assert len(sent) == 1 and node.component.last == first
         assert node.health.total_rejected == 6
         feed(2 * DT, state=(*STATE[:3], 1.57, *STATE[4:]))         # pitch at the singularity of J
         assert len(sent) == 1 and node.health.rejected["odom"] == 2
@@ -373,15 +313,15 @@ def test_controller_rejects_bad_inputs_and_keeps_last_wrench(context):
 # --- invalid parameters are refused at start-up, naming the rule ----------------------------------
 
 @pytest.mark.parametrize(("factory", "params", "match"), [
-    (ROV5ControllerNode, {"bftsmc.k": [30.0, 30.0, -1.0, 30.0, 30.0]}, r"bftsmc\.k\[2\].*> 0"),
-    (ROV5ControllerNode, {"method": "pid"}, "method in"),
-    (ROV5ControllerNode, {"method": "smc", "smc.boundary_layer": -0.1}, "boundary_layer >= 0"),
-    (ROV5NDONode, {"gain": [0.0]}, r"gain\[0\].*> 0"),
-    (ROV5NDONode, {"mode": "fast"}, "'lockstep' or 'realtime'"),
-    (ROV5PlantNode, {"max_wrench": [-1.0, 0.0, 0.0, 0.0, 0.0]}, "max_wrench >= 0"),
-    (ROV5PlantNode, {"integration_step": 0.003}, "must divide"),
-    (ROV5PlantNode, {"mode": "batch"}, "'lockstep' or 'realtime'"),
-    (ROV5ReferenceNode, {"sin_amplitude": [1.0, 0.0, 1.0, 1.6, -0.1]}, r"\|theta_r\| < pi/2"),
+    (controller_node, {"bftsmc.k": [30.0, 30.0, -1.0, 30.0, 30.0]}, r"bftsmc\.k\[2\].*> 0"),
+    (controller_node, {"method": "pid"}, "method in"),
+    (controller_node, {"method": "smc", "smc.boundary_layer": -0.1}, "boundary_layer >= 0"),
+    (observer_node, {"gain": [0.0]}, r"gain\[0\].*> 0"),
+    (observer_node, {"mode": "fast"}, "'lockstep' or 'realtime'"),
+    (plant_node, {"max_wrench": [-1.0, 0.0, 0.0, 0.0, 0.0]}, "max_wrench >= 0"),
+    (plant_node, {"integration_step": 0.003}, "must divide"),
+    (plant_node, {"mode": "batch"}, "'lockstep' or 'realtime'"),
+    (reference_node, {"sin_amplitude": [1.0, 0.0, 1.0, 1.6, -0.1]}, r"\|theta_r\| < pi/2"),
 ])
 def test_invalid_parameters_refused(context, factory, params, match):
     with pytest.raises(ParameterError, match=match):
@@ -389,7 +329,7 @@ def test_invalid_parameters_refused(context, factory, params, match):
 
 
 def test_descriptors_carry_ranges_and_read_only(context):
-    node = ROV5PlantNode(context=context)
+    node = plant_node(context=context)
     try:
         period = node.describe_parameter("control_period")
         assert period.read_only and node.describe_parameter("vehicle_file").read_only
@@ -403,11 +343,11 @@ def test_descriptors_carry_ranges_and_read_only(context):
     finally:
         node.destroy_node()
     with pytest.raises(ParameterError, match="'control_period' = 20.0 must be <= 10.0"):   # our rule, not rclpy's
-        ROV5PlantNode(context=context, parameter_overrides=[Parameter("control_period", value=20.0)])
+        plant_node(context=context, parameter_overrides=[Parameter("control_period", value=20.0)])
 
 
 def test_runtime_parameter_change_refused(context):
-    node = ROV5ControllerNode(context=context)
+    node = controller_node(context=context)
     try:
         result = node.set_parameters([Parameter("bftsmc.mu_eta", value=0.1)])[0]
         assert not result.successful and "fixed at start-up" in result.reason
