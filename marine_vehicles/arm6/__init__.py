@@ -1,4 +1,4 @@
-"""The 6-DOF underwater manipulator of seed 000 as defined by SPEC 8.4 (Pinocchio lives only here).
+"""The 6-DOF underwater manipulator of seed 000 as README.md defines it (Pinocchio lives only here).
 
 * :mod:`.description`: the validated parameter table of ``arm6.yaml`` (DH table, cylinders, fluid,
   friction, disturbance, limits);

@@ -1,4 +1,4 @@
-# 6-DOF underwater manipulator of seed 000 as fixed by SPEC 8.4 (the paper lost its DH table and
+# 6-DOF underwater manipulator of seed 000 as README.md defines it (the paper lost its DH table and
 # every number: this table is OUR definition).  Standard DH, T = Rz(theta) Tz(d) Tx(a) Rx(alpha),
 # no offsets; reach 1.20 m from the shoulder.  Base frame z up, gravity along -z.
 name: arm6

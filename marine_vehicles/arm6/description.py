@@ -1,4 +1,4 @@
-"""The arm's parameter table (``arm6.yaml``, SPEC 8.4), validated into a frozen dataclass.
+"""The arm's parameter table (``arm6.yaml``, README.md "Model"), validated into a frozen dataclass.
 
 Every number of the arm lives in that one file: the DH table, the link cylinders, the fluid, the
 friction and disturbance coefficients, the torque limits and the nominal-model scale.
@@ -15,11 +15,13 @@ from typing import Any
 
 import yaml
 
-from marine_msgs_py.arm6_messages import ARM6_JOINTS
 from marine_msgs_py.errors import ParameterError
 
 __all__ = ["ARM6_JOINTS", "Arm6Description", "load_arm6_description"]
 
+
+#: Joint names (joint-space angles and efforts are named joint1 .. joint6).
+ARM6_JOINTS: tuple[str, ...] = tuple(f"joint{i}" for i in range(1, 7))
 
 Vector6 = tuple[float, float, float, float, float, float]
 _AXES = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}
@@ -65,7 +67,7 @@ def _section(table: Mapping[str, Any], key: str) -> Mapping[str, Any]:
 
 @dataclass(frozen=True)
 class Arm6Description:
-    """The SPEC 8.4 arm: DH table, cylinders, fluid, friction, disturbance, limits."""
+    """The seed 000 arm as README.md defines it: DH table, cylinders, fluid, friction, disturbance, limits."""
 
     name: str
     joints: tuple[str, ...]
@@ -109,7 +111,7 @@ class Arm6Description:
 
     @property
     def reduced_gravity(self) -> float:
-        """g (1 - rho_w / rho_a): buoyancy folded into gravity (seed 000 eq. (11), SPEC 8.4)."""
+        """g (1 - rho_w / rho_a): buoyancy folded into gravity (seed 000 eq. (11))."""
         return self.gravity * (1.0 - self.water_density / self.arm_density)
 
 

@@ -1,4 +1,4 @@
-"""Tool-frame kinematics of the SPEC 8.4 arm on Pinocchio: forward kinematics, damped-least-squares
+"""Tool-frame kinematics of the seed 000 arm on Pinocchio: forward kinematics, damped-least-squares
 inverse kinematics (angles wrapped, joint limits respected) and the joint rates / accelerations of
 a desired tool twist and acceleration.  The reference generator wraps this (seed 000 section 4's
 end-effector case); Pinocchio stays inside ``marine_vehicles.arm6``.

@@ -1,7 +1,7 @@
-"""Pinocchio models of the SPEC 8.4 arm and its hydrodynamics (seed 000 section 2, our definition).
+"""Pinocchio models of the seed 000 arm and its hydrodynamics (seed 000 section 2; README.md "Model", our definition).
 
 * :func:`build_model` builds the rigid-body model in code (``JointModelRZ`` per joint at the DH
-  placement of SPEC 8.4, ``appendBodyToJoint`` with a uniform solid cylinder, ``armature``, a tool
+  placement of README.md eq. (1), ``appendBodyToJoint`` with a uniform solid cylinder, ``armature``, a tool
   frame).  Buoyancy is reduced gravity g (1 - rho_w / rho_a) (seed 000 eq. (11)): the centre of
   buoyancy of a uniform cylinder is its centre of mass.
 * :class:`MorisonDrag`: 1/2 rho Cd D |v_n| v_n per unit length on the velocity normal to each link
@@ -19,7 +19,7 @@
   world Jacobian and the link placements.  Drag and the remainders' Kirchhoff wrenches reach
   RNEA as ``fext``.  ``augmented`` (fast variant): link inertias augmented isotropically by
   Cm rho_w / rho_a and gravity g (rho_a - rho_w) / (rho_a + Cm rho_w), one ABA with the drag as
-  ``fext`` (M overstated by 5.5-12.5 %, SPEC 8.4).
+  ``fext`` (diag(M) overstated by 2-12 %, README.md "Model").
 * :func:`nominal_model`: the controllers' model (rigid body, masses / inertias / armature x 0.8,
   reduced gravity, no hydrodynamics).
 
@@ -56,7 +56,7 @@ _decompose, _solve = pin.cholesky.decompose, pin.cholesky.solve
 
 
 def dh_placement(a: float, alpha: float, d: float) -> pin.SE3:
-    """Tz(d) Tx(a) Rx(alpha): where joint i+1 sits in the joint-i frame (SPEC 8.4)."""
+    """Tz(d) Tx(a) Rx(alpha): where joint i+1 sits in the joint-i frame (README.md eq. (1))."""
     ca, sa = math.cos(alpha), math.sin(alpha)
     rotation = np.array([[1.0, 0.0, 0.0], [0.0, ca, -sa], [0.0, sa, ca]])
     return pin.SE3(rotation, np.array([a, 0.0, d]))
@@ -120,7 +120,7 @@ def build_model(description: Arm6Description, *, scale: float = 1.0, added_mass_
 
 
 def nominal_model(description: Arm6Description) -> pin.Model:
-    """The controllers' model (SPEC 8.4): rigid body x ``nominal_scale``, reduced gravity, no fluid."""
+    """The controllers' model (README.md "Nominal model"): rigid body x ``nominal_scale``, reduced gravity, no fluid."""
     return build_model(description, scale=description.nominal_scale)
 
 
@@ -137,7 +137,7 @@ def added_mass_inertias(description: Arm6Description) -> np.ndarray:
     """(6, 6, 6): each link's added-mass matrix at its joint-frame origin, (linear, angular) order.
 
     At the cylinder centre in the cylinder's frame: m_a = Cm rho_w V in the two normal directions
-    and m_a L^2 / 12 about the two normal axes, nothing axial (SPEC 8.4).
+    and m_a L^2 / 12 about the two normal axes, nothing axial (README.md eq. (5)).
     """
     desc = description
     out = np.zeros((6, 6, 6))

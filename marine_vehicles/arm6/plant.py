@@ -1,12 +1,22 @@
-"""Plant core of the SPEC 8.4 arm: ``derivative(t, x, u, params)`` stepped by the shared RK4
-(:func:`plant_sim_node.integration.rk4_integrate`).
+"""Plant core of the seed 000 arm (README.md "Model"): ``derivative(t, x, u, params)`` stepped by the shared
+RK4 (:func:`plant_sim_node.integration.rk4_integrate`), and the real-time fail-safe that holds it.
 
 State layout (named, :data:`STATE_NAMES`): x = [q1..q6, qdot1..qdot6] (rad, rad/s); input u = the
 saturated joint torque command (N m), held over the control period (zero-order hold).  The joint
-torque that drives the arm is u - tau_f(qdot) + d(t) (SPEC 8.4): Stribeck + viscous friction
+torque that drives the arm is u - tau_f(qdot) + d(t) (README.md eq. (6)): Stribeck + viscous friction
 tau_f = (Fc + (Fs - Fc) exp(-(qdot / v_s)^2)) tanh(qdot / v_t) + Fv qdot and the disturbance
 d_i(t) = A_i (sin(t + 0.5 (i - 1)) + 0.3 sin 5t).  Angles are wrapped to [-pi, pi) after each
-control period (joint limits +-pi).  No rclpy here: the plant node and the in-process loop drive it.
+control period (joint limits +-pi).
+
+Real-time fail-safe (:class:`HoldPositionPD`): zero torque would let the arm fall (its weight exceeds its
+buoyancy), so when the commands stop the plant holds the position it had when they stopped::
+
+    tau = clip(Kp (q_hold - q) - Kd qdot, -f tau_max, f tau_max)
+
+with q_hold - q wrapped, Kp = ``fail_safe.kp``, Kd = ``fail_safe.kd`` (per joint) and f =
+``fail_safe.torque_fraction`` of the arm's torque limits.  The defaults hold the resting arm against its
+reduced-gravity load (at most about 60 N m on joint 2) within a few centiradians.  No rclpy here: the
+plant component (roles.py) drives both.
 """
 
 from __future__ import annotations
@@ -29,22 +39,23 @@ from plant_sim_node.integration import rk4_integrate
 from plant_sim_node.sim_clock import SimClock, substeps_per_period
 
 __all__ = [
-    "ARM6_PLANT_PARAMETERS", "Arm6Plant", "Arm6PlantConfig", "Arm6PlantParams", "POSITION", "STATE_NAMES",
-    "VELOCITY", "derivative", "disturbance_torque", "friction_torque", "joint_torque",
+    "ARM6_FAIL_SAFE_PARAMETERS", "ARM6_PLANT_PARAMETERS", "Arm6Plant", "Arm6PlantConfig", "Arm6PlantParams",
+    "HoldPositionConfig", "HoldPositionPD", "POSITION", "STATE_NAMES", "VELOCITY", "derivative", "disturbance_torque",
+    "friction_torque", "joint_torque",
 ]
 
 #: Named state layout: positions then velocities.
 STATE_NAMES: tuple[str, ...] = (*(f"q{i}" for i in range(1, 7)), *(f"qdot{i}" for i in range(1, 7)))
 POSITION = slice(0, 6)
 VELOCITY = slice(6, 12)
-_MAX_STEP_NS = 1_000_000          # RK4 step <= 1 ms (SPEC 8.4)
+_MAX_STEP_NS = 1_000_000          # RK4 step <= 1 ms (README.md, "Model")
 _PI, _TWO_PI = math.pi, 2.0 * math.pi
 
 ARM6_PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     vehicle_file_parameter("marine_vehicles/arm6/arm6.yaml"),
-    ParameterSpec("control_period", 0.001, "control period (s): the torque is held over it (SPEC 8.4: 1 kHz)",
+    ParameterSpec("control_period", 0.001, "control period (s): the torque is held over it (1 kHz)",
                   1e-4, 1.0),
-    ParameterSpec("integration_step", 0.001, "RK4 step (s), <= 1 ms (SPEC 8.4); must divide the control period",
+    ParameterSpec("integration_step", 0.001, "RK4 step (s), <= 1 ms; must divide the control period",
                   1e-5, 0.001),
     ParameterSpec("duration", 3.0, "simulated time (s) after which the run ends", 0.0, 1e6),
     ParameterSpec("initial_position", [0.0] * 6, "q(0) joint1..joint6 (rad)"),
@@ -103,12 +114,12 @@ def _disturbance(t: float, p: Arm6PlantParams) -> list[float]:
 
 
 def friction_torque(qdot: Sequence[float], params: Arm6PlantParams) -> np.ndarray:
-    """tau_f = (Fc + (Fs - Fc) exp(-(qdot / v_s)^2)) tanh(qdot / v_t) + Fv qdot (SPEC 8.4); zeros when off."""
+    """tau_f = (Fc + (Fs - Fc) exp(-(qdot / v_s)^2)) tanh(qdot / v_t) + Fv qdot (README.md eq. (7)); zeros when off."""
     return np.array(_friction(qdot, params))
 
 
 def disturbance_torque(t: float, params: Arm6PlantParams) -> np.ndarray:
-    """d_i(t) = A_i (sin(t + 0.5 (i - 1)) + 0.3 sin 5t) (SPEC 8.4), N m; zeros when off."""
+    """d_i(t) = A_i (sin(t + 0.5 (i - 1)) + 0.3 sin 5t) (README.md eq. (8)), N m; zeros when off."""
     return np.array(_disturbance(t, params))
 
 
@@ -117,7 +128,7 @@ def joint_torque(t: float, qdot: Sequence[float], u: Sequence[float], params: Ar
 
     The plant's inner loop (four calls per step): the formulas of :func:`friction_torque` and
     :func:`disturbance_torque` fused into one loop over the joints, the same floats in the same order
-    (composing the two lists costs about 7 % of an exact plant step; ``tests/test_arm6_fast_path.py``
+    (composing the two lists costs about 7 % of an exact plant step; ``tests/vehicles/arm6/test_fast_path.py``
     checks the fused loop against the two formulas one after the other)."""
     p = params
     vs, vt, exp, tanh, sin = p.stribeck_velocity, p.tanh_velocity, math.exp, math.tanh, math.sin
@@ -165,7 +176,7 @@ class Arm6PlantConfig:
             raise ParameterError(msg)
         if self.control_period_ns > _MAX_STEP_NS * self.substeps:
             msg = (f"parameter 'integration_step' = {self.control_period_ns / self.substeps * 1e-9} s breaks the rule "
-                   "RK4 step <= 1 ms (SPEC 8.4)")
+                   "RK4 step <= 1 ms")
             raise ParameterError(msg)
         state = np.asarray(self.initial_state, dtype=float)
         if state.shape != (12,) or not np.all(np.isfinite(state)):
@@ -243,3 +254,49 @@ class Arm6Plant(SimClock):
         self.state = (*q, *x[VELOCITY])
         self.applied_torque = np.array(applied)
         self.advance()
+
+
+# --- real-time fail-safe (module docstring) -------------------------------------------------------
+ARM6_FAIL_SAFE_PARAMETERS: tuple[ParameterSpec, ...] = (
+    ParameterSpec("fail_safe.kp", [2000.0, 3000.0, 1500.0, 200.0, 200.0, 100.0],
+                  "real-time fail-safe PD: Kp per joint (N m/rad)"),
+    ParameterSpec("fail_safe.kd", [200.0, 300.0, 150.0, 10.0, 10.0, 5.0],
+                  "real-time fail-safe PD: Kd per joint (N m s/rad)"),
+    ParameterSpec("fail_safe.torque_fraction", 0.5,
+                  "real-time fail-safe: fraction of the torque limits the PD may use", 0.0, 1.0),
+)
+
+
+@dataclass(frozen=True)
+class HoldPositionConfig:
+    """Validated fail-safe gains."""
+
+    kp: np.ndarray
+    kd: np.ndarray
+    torque_fraction: float
+
+    @classmethod
+    def from_parameters(cls, given: Mapping[str, Any]) -> HoldPositionConfig:
+        """Build from a flat mapping; ParameterError names the rule broken."""
+        p = resolve_parameters(ARM6_FAIL_SAFE_PARAMETERS, given)
+        gains = {}
+        for name in ("fail_safe.kp", "fail_safe.kd"):
+            values = np.array(p[name], dtype=float)
+            if values.shape != (6,) or np.any(values < 0.0):
+                msg = f"parameter '{name}' = {list(p[name])} breaks the rule 6 values >= 0"
+                raise ParameterError(msg)
+            gains[name] = values
+        return cls(gains["fail_safe.kp"], gains["fail_safe.kd"], p["fail_safe.torque_fraction"])
+
+
+class HoldPositionPD:
+    """tau = clip(Kp ssa(q_hold - q) - Kd qdot, +-f tau_max)."""
+
+    def __init__(self, config: HoldPositionConfig, torque_limit: np.ndarray) -> None:
+        self.config = config
+        self.limit = config.torque_fraction * np.asarray(torque_limit, dtype=float)
+
+    def torque(self, q_hold: np.ndarray, q: np.ndarray, qdot: np.ndarray) -> np.ndarray:
+        """The holding torque (N m)."""
+        error = (q_hold - q + np.pi) % (2.0 * np.pi) - np.pi
+        return np.clip(self.config.kp * error - self.config.kd * qdot, -self.limit, self.limit)

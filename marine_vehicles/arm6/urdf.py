@@ -1,4 +1,4 @@
-"""URDF export of the SPEC 8.4 arm (for RViz / Foxglove / robot_state_publisher users).
+"""URDF export of the seed 000 arm (for RViz / Foxglove / robot_state_publisher users).
 
 The simulation never reads it: the model is built in code (:func:`marine_vehicles.arm6.model.build_model`).
 The export carries the same kinematics, link masses, inertias and cylinder shapes; URDF has no

@@ -1,12 +1,12 @@
-# Seed 000 end-effector 3-D tracking case as fixed by SPEC 8.4: 10 s helix x = 0.75 + 0.15 cos wt, y = 0.15 sin wt,
+# Seed 000 end-effector 3-D tracking case (marine_vehicles/arm6/README.md, "Scenarios"): 10 s helix x = 0.75 + 0.15 cos wt, y = 0.15 sin wt,
 # z = -0.20 + 0.10 sin(wt/2), w = 2 pi / 5, tool down, joint references by DLS IK, initial joint error +-0.05 rad; FT-PP-SMC-IS on
 # the 0.8-scaled nominal model; exact plant (Morison drag, anisotropic added mass, friction, d(t)).
-# ROS 2 params-file layout: one section per node; the in-process loop reads the same file.
+# ROS 2 params-file layout: one section per node; the in-process runner reads the same file.
 scenario:
   ros__parameters:
     vehicle: arm6
     name: arm6_ee_track
-    description: "Seed 000 end-effector helix, 10 s (SPEC 8.4), FT-PP-SMC-IS"
+    description: "Seed 000 end-effector helix, 10 s, FT-PP-SMC-IS"
     executables: [plant_sim_node/arm6_plant, guidance_node/arm6_reference, controller_nodes/arm6_controller, marine_bags/recorder]
 plant:
   ros__parameters:
@@ -50,14 +50,14 @@ controller:
         conservatism: 0.9
       robust:
         d_bar: [30.0, 40.0, 25.0, 8.0, 8.0, 4.0]
-        phi_q: [0.01, 0.01, 0.02, 0.08, 0.12, 0.2]   # wrists wider than SPEC's start: D_bar h / (phi_q M) < 2 on the moving arm
+        phi_q: [0.01, 0.01, 0.02, 0.08, 0.12, 0.2]   # wrists wider than the reconstruction's start: D_bar h / (phi_q M) < 2 on the moving arm
       auxiliary:
         enabled: true
 recorder:
   ros__parameters:
     use_sim_time: true
     topics: [/clock, joint_states, joint_reference, joint_commands, disturbance/truth, ee_pose, ee_pose/desired, controller/funnel, controller/auxiliary, diagnostics]
-    topic_types:            # the arm's topics (marine_msgs_py.arm6_topics.ARM6_TOPIC_TYPES)
+    topic_types:            # the arm's topics (ARM6_TOPIC_TYPES of marine_vehicles/arm6/topics.py)
       - disturbance/truth=sensor_msgs/msg/JointState
       - ee_pose=geometry_msgs/msg/PoseStamped
       - ee_pose/desired=geometry_msgs/msg/PoseStamped

@@ -1,12 +1,12 @@
-# Seed 000 end-effector 3-D tracking case, baseline NFTSMC as fixed by SPEC 8.4: 10 s helix x = 0.75 + 0.15 cos wt, y = 0.15 sin wt,
+# Seed 000 end-effector 3-D tracking case, baseline NFTSMC (marine_vehicles/arm6/README.md, "Scenarios"): 10 s helix x = 0.75 + 0.15 cos wt, y = 0.15 sin wt,
 # z = -0.20 + 0.10 sin(wt/2), w = 2 pi / 5, tool down, joint references by DLS IK, initial joint error +-0.05 rad; on
 # the 0.8-scaled nominal model; exact plant (Morison drag, anisotropic added mass, friction, d(t)).
-# ROS 2 params-file layout: one section per node; the in-process loop reads the same file.
+# ROS 2 params-file layout: one section per node; the in-process runner reads the same file.
 scenario:
   ros__parameters:
     vehicle: arm6
     name: arm6_ee_track_nftsmc
-    description: "Seed 000 end-effector helix, 10 s (SPEC 8.4), baseline NFTSMC"
+    description: "Seed 000 end-effector helix, 10 s, baseline NFTSMC"
     executables: [plant_sim_node/arm6_plant, guidance_node/arm6_reference, controller_nodes/arm6_controller, marine_bags/recorder]
 plant:
   ros__parameters:
@@ -40,7 +40,7 @@ controller:
   ros__parameters:
     use_sim_time: true
     method: nftsmc
-    nftsmc:                 # ref. [27] family, SPEC 8.4 surface; gains ours (the paper prints none)
+    nftsmc:                 # ref. [27] family, the surface of README.md; gains ours (the paper prints none)
       k1: 1.0
       g1: 2.0
       k2: 0.5
@@ -54,7 +54,7 @@ recorder:
   ros__parameters:
     use_sim_time: true
     topics: [/clock, joint_states, joint_reference, joint_commands, disturbance/truth, ee_pose, ee_pose/desired, controller/funnel, controller/auxiliary, diagnostics]
-    topic_types:            # the arm's topics (marine_msgs_py.arm6_topics.ARM6_TOPIC_TYPES)
+    topic_types:            # the arm's topics (ARM6_TOPIC_TYPES of marine_vehicles/arm6/topics.py)
       - disturbance/truth=sensor_msgs/msg/JointState
       - ee_pose=geometry_msgs/msg/PoseStamped
       - ee_pose/desired=geometry_msgs/msg/PoseStamped

@@ -1,11 +1,11 @@
-# Seed 000 joint step case, baseline AFTSMC as fixed by SPEC 8.4: every joint 0 -> 0.8 rad, 3 s, on
+# Seed 000 joint step case, baseline AFTSMC (marine_vehicles/arm6/README.md, "Scenarios"): every joint 0 -> 0.8 rad, 3 s, on
 # the 0.8-scaled nominal model; exact plant (Morison drag, anisotropic added mass, friction, d(t)).
-# ROS 2 params-file layout: one section per node; the in-process loop reads the same file.
+# ROS 2 params-file layout: one section per node; the in-process runner reads the same file.
 scenario:
   ros__parameters:
     vehicle: arm6
     name: arm6_step_aftsmc
-    description: "Seed 000 joint step 0 -> 0.8 rad (SPEC 8.4), baseline AFTSMC"
+    description: "Seed 000 joint step 0 -> 0.8 rad, baseline AFTSMC"
     executables: [plant_sim_node/arm6_plant, guidance_node/arm6_reference, controller_nodes/arm6_controller, marine_bags/recorder]
 plant:
   ros__parameters:
@@ -30,7 +30,7 @@ controller:
   ros__parameters:
     use_sim_time: true
     method: aftsmc
-    aftsmc:                 # ref. [28] family, SPEC 8.4 surface; gains ours (the paper prints none)
+    aftsmc:                 # ref. [28] family, the surface of README.md; gains ours (the paper prints none)
       l1: 3.0
       r: 0.5
       eps_f: 0.01
@@ -45,7 +45,7 @@ recorder:
   ros__parameters:
     use_sim_time: true
     topics: [/clock, joint_states, joint_reference, joint_commands, disturbance/truth, ee_pose, ee_pose/desired, controller/funnel, controller/auxiliary, diagnostics]
-    topic_types:            # the arm's topics (marine_msgs_py.arm6_topics.ARM6_TOPIC_TYPES)
+    topic_types:            # the arm's topics (ARM6_TOPIC_TYPES of marine_vehicles/arm6/topics.py)
       - disturbance/truth=sensor_msgs/msg/JointState
       - ee_pose=geometry_msgs/msg/PoseStamped
       - ee_pose/desired=geometry_msgs/msg/PoseStamped

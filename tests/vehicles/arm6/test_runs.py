@@ -1,9 +1,10 @@
-"""Closed-loop tests of the seed 000 arm in process (exact plant, 1 kHz), on short horizons.
+"""Closed-loop tests of the seed 000 arm in process (``marine_tools.runner.run_scenario``: exact plant,
+1 kHz), on short horizons, evaluated from the run's record (``marine_vehicles.arm6.evaluation``).
 
 Every method converges in both cases, FT-PP-SMC-IS never leaves its funnel and never commands a
 NaN, applied torques stay within the limits; the auxiliary system is switched off to show what it
 buys under saturation; the torque of FT-PP-SMC-IS is smoother than both baselines' (the paper's
-claim, SPEC 6 total variation).  Full-length figures are in docs/DEVIATIONS.md "Seed 000".
+claim, torque total variation).  Full-length figures are in marine_vehicles/arm6/README.md "Measured".
 """
 
 from __future__ import annotations
@@ -13,9 +14,10 @@ import functools
 import numpy as np
 import pytest
 
-from guidance_node.arm6_reference import Arm6Reference, Arm6ReferenceConfig
-from marine_tools.arm6_evaluation import evaluate_run
-from marine_tools.arm6_loop import Arm6Run, load_sections, run_loop
+from marine_tools.runner import run_scenario
+from marine_tools.scenario import load_scenario
+from marine_vehicles.arm6.evaluation import ArmRun, arm_metrics, run_of
+from marine_vehicles.arm6.reference import Arm6Reference, Arm6ReferenceConfig
 
 STEP_HORIZON = 1.6     # s; FT-PP-SMC-IS settles in < 1 s, the slowest baseline (NFTSMC) by 1.5 s
 TRACK_HORIZON = 3.0    # s; NFTSMC brings joint 3 under 15 mrad only after 2 s
@@ -24,11 +26,9 @@ SCENARIOS = ["arm6_step", "arm6_step_nftsmc", "arm6_step_aftsmc",
 
 
 @functools.cache
-def _run(name: str, aux: bool = True) -> Arm6Run:
-    sections = load_sections(name)
-    if not aux:
-        sections["controller"]["ftppsmc.auxiliary.enabled"] = False
-    return run_loop(sections, duration=STEP_HORIZON if "step" in name else TRACK_HORIZON)
+def _run(name: str, aux: bool = True) -> ArmRun:
+    overrides = None if aux else {"controller": {"ftppsmc.auxiliary.enabled": False}}
+    return run_of(run_scenario(name, overrides=overrides, duration=STEP_HORIZON if "step" in name else TRACK_HORIZON))
 
 
 @pytest.mark.parametrize("name", SCENARIOS)
@@ -47,7 +47,7 @@ def test_every_method_converges_within_the_torque_limits(name):
 @pytest.mark.parametrize("name", ["arm6_step", "arm6_ee_track"])
 def test_ftppsmc_never_leaves_its_funnel(name):
     run = _run(name)
-    metrics = evaluate_run(run)
+    metrics = arm_metrics(run)
     assert metrics.funnel_violations is not None and int(metrics.funnel_violations.sum()) == 0
     assert metrics.nan_commands == 0
     assert np.all(run.lower > 0.0) and np.all(run.upper > 0.0)
@@ -61,7 +61,7 @@ def test_ftppsmc_never_leaves_its_funnel(name):
 def test_auxiliary_system_under_saturation():
     """The step saturates joints 1-3 at the start.  Measured (1.6 s, exact plant): the auxiliary
     system shortens the saturated time of joint 2 and leaves settling and the funnel unchanged."""
-    with_aux, without = evaluate_run(_run("arm6_step")), evaluate_run(_run("arm6_step", aux=False))
+    with_aux, without = arm_metrics(_run("arm6_step")), arm_metrics(_run("arm6_step", aux=False))
     assert with_aux.saturated_time[1] > 0.1 and without.saturated_time[1] > 0.1       # it does saturate
     assert with_aux.saturated_time[1] < 0.95 * without.saturated_time[1], (with_aux.saturated_time,
                                                                           without.saturated_time)
@@ -72,17 +72,17 @@ def test_auxiliary_system_under_saturation():
 
 @pytest.mark.parametrize("case", ["arm6_step", "arm6_ee_track"])
 def test_ftppsmc_torque_smoother_than_both_baselines(case):
-    tv = {m: evaluate_run(_run(case + m)).torque_variation for m in ("", "_nftsmc", "_aftsmc")}
+    tv = {m: arm_metrics(_run(case + m)).torque_variation for m in ("", "_nftsmc", "_aftsmc")}
     assert tv[""] < 0.1 * tv["_nftsmc"], tv
     assert tv[""] < 0.1 * tv["_aftsmc"], tv
 
 
 def test_track_scenarios_start_at_the_ik_solution_plus_the_initial_error():
     for name in ("arm6_ee_track", "arm6_ee_track_nftsmc", "arm6_ee_track_aftsmc"):
-        sections = load_sections(name)
-        reference = Arm6Reference(Arm6ReferenceConfig.from_parameters(sections["guidance"]))
+        scenario = load_scenario(name)
+        reference = Arm6Reference(Arm6ReferenceConfig.from_parameters(scenario.parameters("guidance")))
         q_d0 = np.array(reference.step(0).position)
-        offset = np.array(sections["plant"]["initial_position"]) - q_d0
+        offset = np.array(scenario.parameters("plant")["initial_position"]) - q_d0
         np.testing.assert_allclose(np.abs(offset), 0.05, atol=1e-9)
 
 
@@ -141,3 +141,18 @@ def test_reference_config_validates_however_it_is_built():
         replace(config, rotation=2.0 * np.eye(3))
     with pytest.raises(ParameterError, match="step.target"):
         Arm6ReferenceConfig.from_parameters({"step.target": [4.0] * 6, "joint_upper": [3.0] * 6})
+
+
+def test_step_case_figures_of_the_readme():
+    """The step-case table of README.md "Measured" (3 s, full length), to the digits it prints."""
+    table = {"arm6_step": ([0.82, 0.97, 0.66, 0.59, 0.61, 0.61], 1.96, [0.031, 0.276, 0.021]),
+             "arm6_step_nftsmc": ([1.19, 1.28, 1.15, 1.22, 1.31, 1.40], 2027.0, [0.086, 0.232, 0.071]),
+             "arm6_step_aftsmc": ([0.72, 0.86, 0.55, 0.64, 0.64, 0.65], 1492.0, [0.049, 0.370, 0.030])}
+    for name, (settling, tv, saturated) in table.items():
+        metrics = arm_metrics(run_of(run_scenario(name)))
+        np.testing.assert_array_equal(np.round(metrics.settling_time, 2), settling)
+        assert round(metrics.torque_variation, 2 if tv < 10 else 0) == tv, (name, metrics.torque_variation)
+        np.testing.assert_array_equal(np.round(metrics.saturated_time[:3], 3), saturated)
+        if name == "arm6_step":
+            assert int(np.sum(metrics.funnel_violations)) == 0
+            assert round(float(metrics.overshoot.max()), 2) == 0.07

@@ -1,4 +1,6 @@
-"""AFTSMC baseline of seed 000 (ref. [28] family: adaptive fast terminal SMC), SPEC 8.4 form.
+"""AFTSMC baseline of seed 000 (ref. [28] family: adaptive fast terminal SMC), a joint-space law on an
+injected nominal model (:class:`~controller_nodes.arm_models.JointSpaceModel`), in the form
+marine_vehicles/arm6/README.md gives (eq. (19)-(21)).
 
 Per joint, e = q - q_d (wrapped)::
 
@@ -11,7 +13,7 @@ Per joint, e = q - q_d (wrapped)::
 
 sw(s) = sign(s) (``boundary`` = 0, the [28] family's discontinuous switching: it chatters) or
 tanh(s / boundary).  K_hat advances by an explicit Euler step of dt with the previous |s|.
-The paper gives neither f, r nor the gains: ours (docs/DEVIATIONS.md "Seed 000").
+The paper gives neither f, r nor the gains: ours (marine_vehicles/arm6/README.md, "Deviations").
 """
 
 from __future__ import annotations
@@ -23,17 +25,16 @@ from typing import Any
 
 import numpy as np
 
-from controller_nodes.arm6_common import NominalLaw, check_inputs, check_six, six
-from controller_nodes.contracts import Arm6ControlOutput
+from controller_nodes.arm_models import JointSpaceModel
+from controller_nodes.joint_space_law import JointControlOutput, JointSpaceLaw, check_inputs, check_six, six
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import sig, sign, ssa
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
 
 __all__ = ["AFTSMC", "AFTSMCConfig", "AFTSMC_PARAMETERS"]
 
 _P = "aftsmc."
 AFTSMC_PARAMETERS: tuple[ParameterSpec, ...] = (
-    vehicle_file_parameter("marine_vehicles/arm6/arm6.yaml", "for the nominal model and the torque limits"),
     ParameterSpec(_P + "l1", 3.0, "l1 of l1 f(e)", 0.0, 1e4),
     ParameterSpec(_P + "r", 0.5, "r of f(e) = sig^r(e), in (0, 1)", 0.01, 0.99),
     ParameterSpec(_P + "eps_f", 0.01, "|e| below which f is the C1 patch (rad)", 1e-6, 1.0),
@@ -51,7 +52,6 @@ AFTSMC_PARAMETERS: tuple[ParameterSpec, ...] = (
 class AFTSMCConfig:
     """Validated AFTSMC gains."""
 
-    vehicle_file: str
     l1: float
     r: float
     eps_f: float
@@ -81,17 +81,17 @@ class AFTSMCConfig:
     def from_parameters(cls, given: Mapping[str, Any]) -> AFTSMCConfig:
         """Build from a flat mapping (checked in ``__post_init__``)."""
         p = resolve_parameters(AFTSMC_PARAMETERS, given)
-        return cls(vehicle_file=p["vehicle_file"], l1=p[_P + "l1"], r=p[_P + "r"], eps_f=p[_P + "eps_f"],
+        return cls(l1=p[_P + "l1"], r=p[_P + "r"], eps_f=p[_P + "eps_f"],
                    l2=p[_P + "l2"], g=p[_P + "g"], c=six(p, _P + "c"), gamma=six(p, _P + "gamma"),
                    initial_gain=six(p, _P + "initial_gain"), max_gain=six(p, _P + "max_gain"),
                    boundary=p[_P + "boundary"])
 
 
-class AFTSMC(NominalLaw):
+class AFTSMC(JointSpaceLaw):
     """The AFTSMC baseline; see the module docstring.  Per-joint arithmetic on plain floats."""
 
-    def __init__(self, config: AFTSMCConfig) -> None:
-        super().__init__(config.vehicle_file)
+    def __init__(self, config: AFTSMCConfig, model: JointSpaceModel) -> None:
+        super().__init__(model)
         self.config = config
         self.gain: tuple[float, ...] = tuple(np.minimum(config.initial_gain, config.max_gain).tolist())
         self._last_abs_s: tuple[float, ...] = (0.0,) * 6
@@ -109,7 +109,7 @@ class AFTSMC(NominalLaw):
 
     def step(self, stamp_ns: int, *, position: Sequence[float], velocity: Sequence[float],
              reference_position: Sequence[float], reference_velocity: Sequence[float],
-             reference_acceleration: Sequence[float]) -> Arm6ControlOutput:
+             reference_acceleration: Sequence[float]) -> JointControlOutput:
         """One control step at ``stamp_ns``; MessageRejected (state unchanged) on bad inputs."""
         c = self.config
         _, dt = self.clock.peek(stamp_ns)

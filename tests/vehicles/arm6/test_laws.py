@@ -1,4 +1,5 @@
-"""Unit tests of the seed 000 arm laws against the SPEC 8.4 formulas (no ROS, no plant)."""
+"""Unit tests of the seed 000 arm laws (controller_nodes.ftppsmc_is, .nftsmc, .aftsmc on the injected nominal
+model) against the formulas of marine_vehicles/arm6/README.md (no ROS, no plant)."""
 
 from __future__ import annotations
 
@@ -8,17 +9,19 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from controller_nodes.arm6_aftsmc import AFTSMC, AFTSMCConfig
-from controller_nodes.arm6_ftppsmc import FTPPSMCIS, BHPSurface, FTPPSMCConfig
-from controller_nodes.arm6_ftppsmc import funnel as funnel_1
-from controller_nodes.arm6_ftppsmc import mapping as mapping_1
-from controller_nodes.arm6_ftppsmc import ppf as ppf_1
-from controller_nodes.arm6_laws import ARM6_LAWS, law_spec, make_law
+from controller_nodes.aftsmc import AFTSMC, AFTSMCConfig
+from controller_nodes.ftppsmc_is import FTPPSMCIS, BHPSurface, FTPPSMCConfig
+from controller_nodes.ftppsmc_is import funnel as funnel_1
+from controller_nodes.ftppsmc_is import mapping as mapping_1
+from controller_nodes.ftppsmc_is import ppf as ppf_1
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_vehicles.arm6.description import load_arm6_description
 from marine_vehicles.arm6.nominal import NominalArm6
+from marine_vehicles.arm6.roles import LAWS, law_spec, make_law
 
 DESC = load_arm6_description()
+#: The nominal model the laws of these tests get (the shipped arm6.yaml).
+MODEL = NominalArm6(DESC)
 LIMIT = np.array(DESC.torque_limit)
 ppf = np.vectorize(ppf_1)          # the cores work per joint on floats; the tests check six at once
 mapping = np.vectorize(mapping_1)
@@ -52,7 +55,7 @@ def test_ppf_values_and_zero_slopes_at_both_ends():
     after = ppf(2.5, RHO0, RHO_INF, 2.0, 3.0)
     np.testing.assert_array_equal(after[0], RHO_INF)
     np.testing.assert_array_equal(after[1], 0.0)
-    # the formula of SPEC 8.4 at an interior point
+    # the formula of README.md eq. (10) at an interior point
     t = 0.7
     expected = (RHO0 - RHO_INF) * (1 - t / 2.0) ** 3 * (1 + 3 * t / 2.0) + RHO_INF
     np.testing.assert_allclose(ppf(t, RHO0, RHO_INF, 2.0, 3.0)[0], expected, rtol=1e-14)
@@ -88,7 +91,7 @@ def test_mapping_zero_monotone_and_inverse():
     z = mapping(e, beta_l, beta_u)
     assert np.all(np.diff(z) > 0.0)
     big = np.exp(2.0 * z)
-    back = (big - 1.0) / (1.0 / beta_l + big / beta_u)     # closed-form inverse of SPEC 8.4's mapping
+    back = (big - 1.0) / (1.0 / beta_l + big / beta_u)     # closed-form inverse of the mapping, eq. (12)
     np.testing.assert_allclose(back, e, rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(z, 0.5 * (np.log(1 + e / beta_l) - np.log(1 - e / beta_u)), rtol=1e-13)
     assert mapping(np.array([0.2 * (1 - 1e-9)]), beta_l[:1], beta_u[:1])[0] > 9.0   # barrier at the bound
@@ -111,7 +114,7 @@ def test_bhp_patch_matches_value_slope_and_curvature_at_phi():
     curv_in = (slope(phi - d) - slope(phi - 2 * d)) / d
     curv_out = (slope(phi + 2 * d) - slope(phi + d)) / d
     assert curv_in == pytest.approx(curv_out, rel=1e-3)
-    # outside: the SPEC 8.4 formula, odd in z
+    # outside: the formula of eq. (13), odd in z
     z = np.array([-1.6, -0.3, 0.3, 1.6])
     value, slope = surface.value_and_slope(z)
     np.testing.assert_allclose(value, np.sign(z) * (4 * np.abs(z) ** 0.75 + 2 * np.abs(z) ** 2) ** 0.8, rtol=1e-14)
@@ -193,7 +196,7 @@ def test_gain_validation_names_the_rule():
         law_spec("pid")
 
 
-@pytest.mark.parametrize("method", sorted(ARM6_LAWS))
+@pytest.mark.parametrize("method", sorted(LAWS))
 def test_every_law_pushes_against_a_position_error(method):
     nominal = NominalArm6(DESC)
     q = np.array([0.2, 0.4, -0.3, 0.1, 0.5, 0.0])
@@ -207,7 +210,7 @@ def test_every_law_pushes_against_a_position_error(method):
 
 
 def test_aftsmc_fast_term_patch_is_c1_and_gain_adapts():
-    law = AFTSMC(AFTSMCConfig.from_parameters({}))
+    law = AFTSMC(AFTSMCConfig.from_parameters({}), MODEL)
     eps, h = law.config.eps_f, 1e-9
     f_in, df_in = law.fast_term(eps - h)
     f_out, df_out = law.fast_term(eps + h)
@@ -222,7 +225,7 @@ def test_aftsmc_fast_term_patch_is_c1_and_gain_adapts():
 
 
 def test_ftppsmc_funnel_fixed_by_first_step():
-    law = FTPPSMCIS(FTPPSMCConfig.from_parameters({}))
+    law = FTPPSMCIS(FTPPSMCConfig.from_parameters({}), MODEL)
     e0 = np.array([-0.8, 0.4, -0.2, 0.1, -0.05, 0.0])
     out = law.step(0, **_inputs(e0))
     rho0 = np.maximum(np.abs(e0) / 0.63, 0.01)
@@ -247,7 +250,7 @@ def test_ftppsmc_config_refuses_a_broken_rule_when_built_directly():
 def test_baseline_configs_refuse_a_broken_rule_when_built_directly():
     import dataclasses
 
-    from controller_nodes.arm6_nftsmc import NFTSMCConfig
+    from controller_nodes.nftsmc import NFTSMCConfig
     nft, aft = NFTSMCConfig.from_parameters({}), AFTSMCConfig.from_parameters({})
     for config, change, rule in ((nft, {"g2": 2.5}, "g1 > g2"), (nft, {"switching": np.array([1.0] * 5 + [-1.0])},
                                   "switching"), (aft, {"r": 1.0}, "0 < r < 1"),
@@ -255,3 +258,43 @@ def test_baseline_configs_refuse_a_broken_rule_when_built_directly():
         with pytest.raises(ParameterError, match=rule):
             dataclasses.replace(config, **change)
         dataclasses.replace(config)
+
+
+# --- the model is injected ----------------------------------------------------------------------
+
+class _UnitModel:
+    """M_0 = I, n_0 = 0 and limits of 1000 N m: the computed torque is the error acceleration itself."""
+
+    torque_limit = (1000.0,) * 6
+
+    def mass_and_bias(self, q, qdot):
+        return np.eye(6), np.zeros(6)
+
+    def solve_mass(self, rhs):
+        return np.array(rhs)
+
+
+@pytest.mark.parametrize("method", sorted(LAWS))
+def test_every_law_runs_on_the_model_it_is_given(method):
+    spec = law_spec(method)
+    config = spec.config_class.from_parameters({})
+    q, q_d = [0.2, 0.4, -0.3, 0.1, 0.5, 0.0], [0.15, 0.35, -0.35, 0.05, 0.45, -0.05]
+    arm = spec.core_class(config, MODEL).step(0, **_inputs(q, q_d=q_d))
+    unit = spec.core_class(config, _UnitModel()).step(0, **_inputs(q, q_d=q_d))
+    assert unit.torque == unit.demanded                          # far inside the unit model's limits
+    mass, bias = MODEL.mass_and_bias(np.array(q), np.zeros(6))
+    if method == "ftppsmc_is":                                   # its robust term is outside M0 (qddot_d + e_ddot)
+        assert unit.surface == arm.surface and unit.lower == arm.lower
+    else:
+        np.testing.assert_allclose(mass @ np.array(unit.demanded) + bias, arm.demanded, rtol=1e-12, atol=1e-9)
+
+
+def test_the_role_packages_never_import_the_vehicle():
+    import subprocess
+    import sys
+
+    code = ("import sys; import controller_nodes.ftppsmc_is, controller_nodes.nftsmc, controller_nodes.aftsmc, "
+            "controller_nodes.joint_space_law, controller_nodes.arm_models; "
+            "print(sorted(m for m in sys.modules if m.startswith(('marine_vehicles', 'marine_tools', 'pinocchio'))))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]", out

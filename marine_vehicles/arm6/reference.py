@@ -1,4 +1,4 @@
-"""Reference generator of the seed 000 arm (SPEC 8.4 cases), no rclpy.
+"""Reference generator of the seed 000 arm (the two cases of seed 000 section 4, README.md "Scenarios").
 
 Two trajectories, chosen by ``trajectory``:
 
@@ -13,7 +13,8 @@ Two trajectories, chosen by ``trajectory``:
   held with zero rate and acceleration.
 
 Every sample also carries the desired tool pose (FK of q_d in ``joint_step``, the helix point in
-``ee_helix``) for the ``ee_pose/desired`` topic.
+``ee_helix``) for the ``ee_pose/desired`` topic.  It needs the arm's kinematics (Pinocchio), so it lives
+with the arm; the reference role (roles.py) wraps it.  No rclpy here.
 """
 
 from __future__ import annotations

@@ -1,6 +1,7 @@
-"""FT-PP-SMC-IS of seed 000 (fixed-time prescribed-performance SMC with input saturation), as
-reconstructed by SPEC 8.4 (the paper lost its equations; the numbers are SPEC's).  Per joint,
-e = q - q_d (wrapped):
+"""FT-PP-SMC-IS of seed 000 (fixed-time prescribed-performance SMC with input saturation), a joint-space
+law on an injected nominal model (:class:`~controller_nodes.arm_models.JointSpaceModel`).  The paper lost
+its equations; this is the reconstruction marine_vehicles/arm6/README.md writes out (eq. (10)-(16)),
+with its numbers as the defaults.  Per joint, e = q - q_d (wrapped):
 
 * PPF (paper's prescribed performance function): rho(t) = (rho0 - rho_inf)(1 - t/T)^kappa
   (1 + kappa t/T) + rho_inf for t < T, rho_inf after (zero slope at 0 and T for kappa >= 2);
@@ -31,17 +32,16 @@ from typing import Any
 
 import numpy as np
 
-from controller_nodes.arm6_common import NominalLaw, check_inputs, check_six
-from controller_nodes.contracts import Arm6ControlOutput
+from controller_nodes.arm_models import JointSpaceModel
+from controller_nodes.joint_space_law import JointControlOutput, JointSpaceLaw, check_inputs, check_six
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import sig, ssa
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
 
 __all__ = ["BHPSurface", "FTPPSMCConfig", "FTPPSMCIS", "FTPPSMC_PARAMETERS", "funnel", "mapping", "ppf", "ppf_shape"]
 
 _P = "ftppsmc."
 FTPPSMC_PARAMETERS: tuple[ParameterSpec, ...] = (
-    vehicle_file_parameter("marine_vehicles/arm6/arm6.yaml", "for the nominal model and the torque limits"),
     ParameterSpec(_P + "ppf.rho_inf", [0.01] * 6, "rho_inf per joint (rad)"),
     ParameterSpec(_P + "ppf.settling_time", 2.0, "T of the PPF (s)", 1e-3, 1e4),
     ParameterSpec(_P + "ppf.kappa", 3.0, "kappa of the PPF (>= 2: zero slope at 0 and T)", 2.0, 20.0),
@@ -85,7 +85,7 @@ def ppf_shape(t: float, settling_time: float, kappa: float) -> tuple[float, floa
 
 
 def ppf(t: float, rho0: float, rho_inf: float, settling_time: float, kappa: float) -> tuple[float, float, float]:
-    """(rho, rho_dot, rho_ddot) of the PPF at time t for one joint (SPEC 8.4)."""
+    """(rho, rho_dot, rho_ddot) of the PPF at time t for one joint."""
     h, dh, ddh = ppf_shape(t, settling_time, kappa)
     span = rho0 - rho_inf
     return span * h + rho_inf, span * dh, span * ddh
@@ -136,9 +136,8 @@ class BHPSurface:
 
 @dataclass(frozen=True)
 class FTPPSMCConfig:
-    """Validated FT-PP-SMC-IS gains (SPEC 8.4 starting values by default)."""
+    """Validated FT-PP-SMC-IS gains (the starting values of the reconstruction by default)."""
 
-    vehicle_file: str
     rho_inf: tuple[float, ...]
     settling_time: float
     kappa: float
@@ -187,7 +186,6 @@ class FTPPSMCConfig:
             return tuple(p[_P + prefix + n] for n in names)
 
         return cls(
-            vehicle_file=p["vehicle_file"],
             rho_inf=tuple(p[_P + "ppf.rho_inf"]),
             settling_time=p[_P + "ppf.settling_time"], kappa=p[_P + "ppf.kappa"], delta=p[_P + "ppf.delta"],
             initial_ratio=p[_P + "ppf.initial_ratio"], conservatism=p[_P + "ppf.conservatism"],
@@ -200,11 +198,13 @@ class FTPPSMCConfig:
         )
 
 
-class FTPPSMCIS(NominalLaw):
-    """The FT-PP-SMC-IS law; see the module docstring."""
+class FTPPSMCIS(JointSpaceLaw):
+    """The FT-PP-SMC-IS law on the nominal ``model``; see the module docstring."""
 
-    def __init__(self, config: FTPPSMCConfig) -> None:
-        super().__init__(config.vehicle_file)
+    has_funnel = True
+
+    def __init__(self, config: FTPPSMCConfig, model: JointSpaceModel) -> None:
+        super().__init__(model)
         self.config = config
         self.surface = BHPSurface(*config.surface)
         self.rho0: tuple[float, ...] | None = None
@@ -224,7 +224,7 @@ class FTPPSMCIS(NominalLaw):
 
     def step(self, stamp_ns: int, *, position: Sequence[float], velocity: Sequence[float],
              reference_position: Sequence[float], reference_velocity: Sequence[float],
-             reference_acceleration: Sequence[float]) -> Arm6ControlOutput:
+             reference_acceleration: Sequence[float]) -> JointControlOutput:
         """One control step at ``stamp_ns``; MessageRejected (state unchanged) on bad inputs.
 
         The per-joint arithmetic runs on plain floats (six joints: numpy's per-call overhead would
@@ -291,5 +291,5 @@ class FTPPSMCIS(NominalLaw):
             delta_s = (0.0,) * 6
         self.clock.commit(stamp_ns)
         self.rho0, self.side, self.zeta, self._delta_s = rho0, side, zeta, delta_s
-        return Arm6ControlOutput(stamp_ns, tuple(torque), tuple(demanded), tuple(s_all), tuple(lower),
+        return JointControlOutput(stamp_ns, tuple(torque), tuple(demanded), tuple(s_all), tuple(lower),
                                  tuple(upper), zeta)

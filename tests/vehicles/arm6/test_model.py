@@ -1,10 +1,10 @@
-"""SPEC 8.4 model tests of the seed 000 arm (marine_vehicles.arm6).
+"""Model tests of the seed 000 arm (marine_vehicles/arm6/README.md "Model").
 
 Energy drift without dissipation, energy loss with drag, M symmetric positive definite, ABA
 against the CRBA solve, buoyancy as reduced gravity to 1e-12, the 4-point drag quadrature
 against 64 points, and the plant's acceleration against an independent spatial Newton-Euler of
 the same table written here in plain numpy (no Pinocchio).  The fast path against the formulations
-it replaced: tests/test_arm6_fast_path.py.
+it replaced: tests/vehicles/arm6/test_fast_path.py.
 """
 
 from __future__ import annotations
@@ -40,7 +40,7 @@ def _plant(**overrides):
 
 # --- the table ----------------------------------------------------------------------------------
 
-def test_table_masses_and_reach_match_spec():
+def test_table_masses_and_reach_match_the_readme():
     np.testing.assert_allclose(DESC.masses, [12.06, 14.60, 3.39, 9.50, 1.88, 1.91], atol=0.01)
     assert sum(DESC.masses) == pytest.approx(43.35, abs=0.01)
     model = build_model(DESC)

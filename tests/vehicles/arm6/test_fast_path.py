@@ -50,7 +50,7 @@ def _jacobians(model, data, q, v):
 
 
 def _drag_wrench(i, twist):
-    """Morison drag on link i at its joint origin: a loop over the Gauss points (SPEC 8.4)."""
+    """Morison drag on link i at its joint origin: a loop over the Gauss points (README.md eq. (4))."""
     nodes, weights = np.polynomial.legendre.leggauss(DESC.gauss_points)
     a, c = np.asarray(DESC.axis[i]), np.asarray(DESC.centre[i])
     half = 0.5 * DESC.length[i]
@@ -157,7 +157,7 @@ def test_evaluations_do_not_leak_state_between_calls():
 
 
 def _previous_joint_torque(t, qdot, u):
-    """u - tau_f(qdot) + d(t), the two SPEC 8.4 formulas one after the other (the previous code)."""
+    """u - tau_f(qdot) + d(t), the two README.md formulas one after the other (the previous code)."""
     out = []
     for i in range(6):
         fc, w = DESC.coulomb[i], qdot[i]

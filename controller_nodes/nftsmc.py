@@ -1,4 +1,6 @@
-"""NFTSMC baseline of seed 000 (ref. [27] family: non-singular fast terminal SMC), SPEC 8.4 form.
+"""NFTSMC baseline of seed 000 (ref. [27] family: non-singular fast terminal SMC), a joint-space law on an
+injected nominal model (:class:`~controller_nodes.arm_models.JointSpaceModel`), in the form
+marine_vehicles/arm6/README.md gives (eq. (17)-(18)).
 
 Per joint, e = q - q_d (wrapped), e_dot = qdot - qdot_d::
 
@@ -8,7 +10,7 @@ Per joint, e = q - q_d (wrapped), e_dot = qdot - qdot_d::
 
 so s_dot = k2 g2 |e_dot|^(g2 - 1) (e_ddot - e_ddot_eq) has the sign of the reaching terms.
 sw(s) = tanh(s / eps) (eps = ``boundary`` > 0) or sign(s) (eps = 0).  The gains live in the
-scenario files (the paper prints none); M0, n0 are the 0.8-scaled nominal model of SPEC 8.4.
+scenario files (the paper prints none); M0, n0 are the nominal model the law is given.
 """
 
 from __future__ import annotations
@@ -20,17 +22,16 @@ from typing import Any
 
 import numpy as np
 
-from controller_nodes.arm6_common import NominalLaw, check_inputs, check_six, six
-from controller_nodes.contracts import Arm6ControlOutput
+from controller_nodes.arm_models import JointSpaceModel
+from controller_nodes.joint_space_law import JointControlOutput, JointSpaceLaw, check_inputs, check_six, six
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import sig, sign, ssa
-from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vehicle_file_parameter
+from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
 
 __all__ = ["NFTSMC", "NFTSMCConfig", "NFTSMC_PARAMETERS"]
 
 _P = "nftsmc."
 NFTSMC_PARAMETERS: tuple[ParameterSpec, ...] = (
-    vehicle_file_parameter("marine_vehicles/arm6/arm6.yaml", "for the nominal model and the torque limits"),
     ParameterSpec(_P + "k1", 1.0, "k1 of k1 sig^g1(e)", 0.0, 1e4),
     ParameterSpec(_P + "g1", 2.0, "g1 > g2", 1.0, 10.0),
     ParameterSpec(_P + "k2", 0.5, "k2 of k2 sig^g2(e_dot)", 1e-6, 1e4),
@@ -47,7 +48,6 @@ NFTSMC_PARAMETERS: tuple[ParameterSpec, ...] = (
 class NFTSMCConfig:
     """Validated NFTSMC gains."""
 
-    vehicle_file: str
     k1: float
     g1: float
     k2: float
@@ -76,22 +76,22 @@ class NFTSMCConfig:
     def from_parameters(cls, given: Mapping[str, Any]) -> NFTSMCConfig:
         """Build from a flat mapping (checked in ``__post_init__``)."""
         p = resolve_parameters(NFTSMC_PARAMETERS, given)
-        return cls(vehicle_file=p["vehicle_file"], k1=p[_P + "k1"], g1=p[_P + "g1"], k2=p[_P + "k2"], g2=p[_P + "g2"],
+        return cls(k1=p[_P + "k1"], g1=p[_P + "g1"], k2=p[_P + "k2"], g2=p[_P + "g2"],
                    c1=six(p, _P + "c1"), c2=six(p, _P + "c2"), rho=p[_P + "rho"],
                    switching=six(p, _P + "switching"), boundary=p[_P + "boundary"])
 
 
-class NFTSMC(NominalLaw):
+class NFTSMC(JointSpaceLaw):
     """The NFTSMC baseline; see the module docstring.  Per-joint arithmetic on plain floats."""
 
-    def __init__(self, config: NFTSMCConfig) -> None:
-        super().__init__(config.vehicle_file)
+    def __init__(self, config: NFTSMCConfig, model: JointSpaceModel) -> None:
+        super().__init__(model)
         self.config = config
         self._gains = tuple(zip(config.c1.tolist(), config.c2.tolist(), config.switching.tolist()))
 
     def step(self, stamp_ns: int, *, position: Sequence[float], velocity: Sequence[float],
              reference_position: Sequence[float], reference_velocity: Sequence[float],
-             reference_acceleration: Sequence[float]) -> Arm6ControlOutput:
+             reference_acceleration: Sequence[float]) -> JointControlOutput:
         """One control step at ``stamp_ns``; MessageRejected (state unchanged) on bad inputs."""
         c = self.config
         self.clock.peek(stamp_ns)

@@ -1,29 +1,53 @@
-"""What the three seed 000 arm laws share: the step inputs and their checks, the output, the
-torque limits and the nominal model (SPEC 8.4) in :class:`NominalLaw`.
+"""What the joint-space arm laws share: the step inputs and their checks, the output, the torque limits and
+the nominal model (:class:`~controller_nodes.arm_models.JointSpaceModel`, injected) in :class:`JointSpaceLaw`.
 
 Every law's ``step(stamp_ns, *, position, velocity, reference_position, reference_velocity,
-reference_acceleration)`` validates its inputs here (six finite values each, a stamp later than
-the previous one: MessageRejected otherwise, nothing changed) and returns a
-:class:`~controller_nodes.contracts.Arm6ControlOutput`.
-The torque it returns is already clipped to the arm's limits (actuator limits on the command
-itself); ``demanded`` keeps the unclipped value.
+reference_acceleration)`` validates its inputs here (six finite values each, a stamp later than the
+previous one: MessageRejected otherwise, nothing changed) and returns a :class:`JointControlOutput`.
+The torque it returns is already clipped to the arm's limits (actuator limits on the command itself);
+``demanded`` keeps the unclipped value.  The laws: :mod:`controller_nodes.ftppsmc_is`,
+:mod:`controller_nodes.nftsmc`, :mod:`controller_nodes.aftsmc`.  No rclpy here.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from typing import Any, NamedTuple
+from typing import Any, NamedTuple, Protocol
 
 import numpy as np
 
-from controller_nodes.contracts import Arm6ControlOutput
+from controller_nodes.arm_models import JointSpaceModel
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_vector, stamp_ns_of
-from marine_vehicles.arm6.description import Arm6Description, load_arm6_description
-from marine_vehicles.arm6.nominal import NominalArm6
 
-__all__ = ["NominalLaw", "StepInputs", "StepClock", "check_inputs", "check_six", "six", "torque_limits"]
+__all__ = ["JointControlOutput", "JointLaw", "JointSpaceLaw", "StepClock", "StepInputs", "check_inputs",
+           "check_six", "six"]
+
+
+class JointControlOutput(NamedTuple):
+    """One control step of a joint-space law (joint1..joint6).  ``lower`` / ``upper`` / ``auxiliary`` are
+    None for the laws without a funnel or an anti-windup state (the baselines)."""
+
+    stamp_ns: int
+    torque: tuple[float, ...]              # N m, clipped to the torque limits (what is published)
+    demanded: tuple[float, ...]            # before clipping
+    surface: tuple[float, ...]             # sliding variable s per joint
+    lower: tuple[float, ...] | None        # funnel: e = q - q_d must stay above -lower (rad)
+    upper: tuple[float, ...] | None        # funnel: e must stay below upper (rad)
+    auxiliary: tuple[float, ...] | None    # anti-windup state zeta
+
+
+class JointLaw(Protocol):
+    """A joint-space law: joint torques from the joint state and the joint reference."""
+
+    #: True if its outputs carry the funnel and the anti-windup state.
+    has_funnel: bool
+
+    def step(self, stamp_ns: int, *, position: Sequence[float], velocity: Sequence[float],
+             reference_position: Sequence[float], reference_velocity: Sequence[float],
+             reference_acceleration: Sequence[float]) -> JointControlOutput:
+        """q, qdot (rad, rad/s) and q_d, qdot_d, qddot_d, six values each."""
 
 
 class StepInputs(NamedTuple):
@@ -102,19 +126,15 @@ def check_six(name: str, values: Any, rule: str) -> None:
         raise ParameterError(msg)
 
 
-def torque_limits(description: Arm6Description) -> np.ndarray:
-    """The arm's joint torque limits (N m)."""
-    return np.asarray(description.torque_limit, dtype=float)
+class JointSpaceLaw:
+    """What every joint-space law holds: the nominal model, the torque limits and the stamp clock;
+    :meth:`computed_torque` is the baselines' output stage."""
 
+    has_funnel = False
 
-class NominalLaw:
-    """What every arm law holds: the nominal model of its vehicle file, the torque limits and the
-    stamp clock; :meth:`computed_torque` is the baselines' output stage."""
-
-    def __init__(self, vehicle_file: str) -> None:
-        description = load_arm6_description(vehicle_file or None)
-        self.nominal = NominalArm6(description)
-        self.limit = torque_limits(description)
+    def __init__(self, model: JointSpaceModel) -> None:
+        self.nominal = model
+        self.limit = np.asarray(model.torque_limit, dtype=float)
         self.limits = tuple(self.limit.tolist())
         self.clock = StepClock()
 
@@ -123,7 +143,7 @@ class NominalLaw:
         return [min(max(d, -lim), lim) for d, lim in zip(demanded, self.limits)]
 
     def computed_torque(self, stamp_ns: int, x: StepInputs, error_acceleration: Sequence[float],
-                        surface: Sequence[float], law: str) -> Arm6ControlOutput:
+                        surface: Sequence[float], law: str) -> JointControlOutput:
         """tau = M0 (qddot_d + e_ddot) + n0 clipped; MessageRejected (nothing committed) if not finite."""
         mass, bias = self.nominal.mass_and_bias(x.q, x.qdot)
         demanded = (mass.dot(x.qddot_d + error_acceleration) + bias).tolist()
@@ -131,5 +151,5 @@ class NominalLaw:
             msg = f"{law} produced a non-finite torque at {stamp_ns} ns: step rejected"
             raise MessageRejected(msg)
         self.clock.commit(stamp_ns)
-        return Arm6ControlOutput(stamp_ns, tuple(self.clip(demanded)), tuple(demanded), tuple(surface),
-                                 None, None, None)
+        return JointControlOutput(stamp_ns, tuple(self.clip(demanded)), tuple(demanded), tuple(surface),
+                                  None, None, None)
