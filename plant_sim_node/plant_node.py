@@ -35,6 +35,7 @@ class PlantNode(LockstepPlantNode):
         super().__init__(kwargs.pop("node_name", name), (vehicle_parameter(vehicle),), **kwargs)
         assert self.role_spec is not None        # set while the parameters were declared
         self.core: PlantComponent = self.role_spec.build(self.parameters)
+        self.health.flags.update(self.core.initial_flags())
         self.plant = self.core.clock
         self.FAIL_SAFE_TEXT = self.core.fail_safe_text
         self.COMMAND_LABEL = self.core.command_label

@@ -1,2 +1,3 @@
-"""Planar floating-base vehicle-manipulator system of seed 003 (SPEC 8.5): description, Pinocchio
-model, plant core.  Pinocchio is imported only here (and in ``marine_vehicles/arm6``)."""
+"""Planar floating-base vehicle-manipulator system of seed 003 (README.md): description, Pinocchio model,
+plant core, reference, the wiring of its nodes, its evaluation, report and GA tuning.  Pinocchio is
+imported only by the model (and in ``marine_vehicles/arm6``)."""

@@ -1,5 +1,5 @@
-"""The UVMS description (seed 003 Table 1, SPEC 8.5): geometry, masses, thrusters, limits, and the
-one permutation between the model's coordinate order and the paper's.
+"""The UVMS description (seed 003 Table 1; README.md, "Parameters and their sources"): geometry, masses,
+thrusters, limits, and the one permutation between the model's coordinate order and the paper's.
 
 Model order (Pinocchio's q): [x, y, theta0, theta1, theta2]; paper order (eq. (14), Tables 2-5,
 set points): [theta0, theta1, theta2, x, y].  Gains, set points and reports use the paper order;
@@ -122,7 +122,7 @@ class UVMSDescription:
         return np.array([self.max_thrust] * 3 + [self.max_joint_torque] * 2)
 
     def thruster_matrix(self) -> np.ndarray:
-        """B: thrusts (T1, T2, T3) -> base-frame (F_xb, F_yb, M0), SPEC 8.5.
+        """B: thrusts (T1, T2, T3) -> base-frame (F_xb, F_yb, M0) (README.md, "Inputs and limits").
 
         T1 at y_b = +R and T2 at y_b = -R push along x_b (moments -R T1 and +R T2); T3 pushes
         along y_b through the centre.

@@ -1,4 +1,4 @@
-"""Pinocchio model of the planar floating-base UVMS (seed 003 eq. (1)-(10), SPEC 8.5).
+"""Pinocchio model of the planar floating-base UVMS (seed 003 eq. (1)-(10); README.md, "Model").
 
 Joints PX, PY, RZ (the base: world x, world y up, pitch theta0 in the vertical plane), then two RZ
 links with relative angles; gravity along -y.  q = v-coordinates = [x, y, theta0, theta1, theta2]
@@ -13,6 +13,10 @@ controllers' nominal model).
 
 Equation of motion (eq. (7) with the hydrodynamic terms as generalized forces):
 M(q) q_ddot + C(q, q_dot) q_dot + g(q) = tau + Q_hydro(q, q_dot) - d(t).
+
+The controllers' nominal model is this model at ``scale`` 0.85; it is the
+:class:`~controller_nodes.multibody_models.MultibodyModel` the laws are written against (gains given in
+the paper's order, converted by :meth:`UVMSModel.from_parameter_order`).
 """
 
 from __future__ import annotations
@@ -24,7 +28,7 @@ import numpy as np
 import pinocchio as pin
 
 from marine_msgs_py.errors import ParameterError
-from marine_vehicles.uvms.description import BoxBody, UVMSDescription
+from marine_vehicles.uvms.description import BoxBody, UVMSDescription, model_from_paper, paper_from_model
 
 __all__ = ["VARIANTS", "UVMSModel", "check_variant"]
 
@@ -80,6 +84,21 @@ class UVMSModel:
         self.model = model
         self.data = model.createData()
         self._build_strips()
+
+    @property
+    def nv(self) -> int:
+        """Number of generalized coordinates (5)."""
+        return int(self.model.nv)
+
+    @staticmethod
+    def from_parameter_order(values: Sequence[float] | np.ndarray) -> np.ndarray:
+        """A vector in the paper's order [theta0, theta1, theta2, x, y] (gains, set points), in model order."""
+        return model_from_paper(values)
+
+    @staticmethod
+    def to_parameter_order(values: Sequence[float] | np.ndarray) -> np.ndarray:
+        """A model-order vector in the paper's order."""
+        return paper_from_model(values)
 
     # --- rigid body ------------------------------------------------------------------------------
 

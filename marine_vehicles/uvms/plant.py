@@ -1,10 +1,10 @@
-"""Plant core of the UVMS (seed 003 eq. (7), SPEC 8.5): ``derivative(t, x, u, params)`` stepped by
+"""Plant core of the UVMS (seed 003 eq. (7); README.md, "Model"): ``derivative(t, x, u, params)`` stepped by
 :func:`plant_sim_node.integration.rk4_integrate` (the one fixed-step RK4).
 
 State x (model order, :data:`STATE_NAMES`): [x, y, theta0, theta1, theta2, and their rates].
 Input u: actuator efforts [thruster1, thruster2, thruster3 (N), joint1, joint2 (N m)], limited on
-the command itself and held over the control period (zero-order hold).  The disturbance of
-SPEC 8.5, d(t) = A sin(w (t - t0)) on every generalized coordinate, enters eq. (7) as printed:
+the command itself and held over the control period (zero-order hold).  The disturbance (our reading of
+the OCR), d(t) = A sin(w (t - t0)) on every generalized coordinate, enters eq. (7) as printed:
 M q_ddot = tau + Q_hydro - C q_dot - g - d(t).  Time is an integer count of nanoseconds.
 """
 
@@ -56,7 +56,7 @@ PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec(
         "initial_position",
         [math.pi / 6, math.pi / 4, math.pi / 6, 0.05, 0.05],
-        "paper order [theta0 theta1 theta2 (rad) x y (m)] (SPEC 8.5 set-point case)",
+        "paper order [theta0 theta1 theta2 (rad) x y (m)] (the seed 003 set-point case)",
     ),
     ParameterSpec("initial_velocity", [0.0] * 5, "paper order rates (rad/s, m/s)"),
     ParameterSpec("max_thrust", 500.0, "|T_i| limit per thruster (N); 0 = no limit", 0.0, 1e9),
@@ -69,7 +69,8 @@ PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
 
 @dataclass(frozen=True)
 class UVMSDisturbance:
-    """d(t) = A sin(w (t - t0)) on every generalized coordinate (SPEC 8.5's reading of the OCR)."""
+    """d(t) = A sin(w (t - t0)) on every generalized coordinate (our reading of the OCR's
+    "0.5 sin(pi (t - 20)/20)"; README.md, "Uncertainty and disturbance")."""
 
     amplitude: float
     frequency: float

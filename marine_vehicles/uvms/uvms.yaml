@@ -1,4 +1,4 @@
-# Planar floating-base UVMS of seed 003 (Mahmoodi et al. 2020), Table 1 and SPEC 8.5.
+# Planar floating-base UVMS of seed 003 (Mahmoodi et al. 2020), Table 1 (README.md, "Parameters and their sources").
 # Boxes: lx along the body's own x axis, ly along its y axis, lz out of the motion plane.
 # The links lie along their body x axis (zero joint angles: the arm stretched along the base's x axis).
 gravity: 9.81                 # m/s^2, along -y (vertical plane)
@@ -14,7 +14,7 @@ links:
   - {name: joint1, mass: 4.25, length: 0.25, width: 0.04, height: 0.12, com: 0.125}   # m1, L1, Lx1, Lz1, a1
   - {name: joint2, mass: 1.23, length: 0.25, width: 0.04, height: 0.12, com: 0.125}   # m2, L2, Lx2, Lz2, a2
 joint1_offset: 0.1            # L0: joint 1 on the base's side face, 0.1 m from the base centre along x_b
-thrusters:                    # SPEC 8.5: T1, T2 along x_b at y_b = +-R, T3 along y_b at the centre
+thrusters:                    # ours: T1, T2 along x_b at y_b = +-R, T3 along y_b at the centre
   names: [thruster1, thruster2, thruster3]
   lever: 0.3                  # R (Table 1)
   max_thrust: 500.0           # N per thruster (our choice; scenario parameter)

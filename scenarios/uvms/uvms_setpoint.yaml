@@ -1,9 +1,9 @@
-# Seed 003 section 5.2 (SPEC 8.5): set point from (theta0, theta1, theta2, x, y) = (pi/6, pi/4, pi/6, 0.05, 0.05)
+# Seed 003 section 5.2 (marine_vehicles/uvms/README.md): set point from (theta0, theta1, theta2, x, y) = (pi/6, pi/4, pi/6, 0.05, 0.05)
 # to [0, 0, 0, 3, 3] (paper order) on the physical plant, 15 % model mismatch, disturbance, limits.
 # GA-tuned (msismc): DEAP, population 16 x 6 generations, seed 8, horizon 10 s, 103 evaluations, wall 261 s; best cost = 14678
-# GA cost: SPEC 8.5 J (eta 1e3, gamma 1e-6) + steady-error term, weight 100 on (e_i / 2 % band)^2 from 0.5 x horizon
+# GA cost: seed 003's J (eta 1e3, gamma 1e-6) + steady-error term, weight 100 on (e_i / 2 % band)^2 from 0.5 x horizon
 # GA bounds (log-uniform genes per group base/joint1/joint2/positions): base.omega [0.5, 100], base.zeta [0.4, 2], base.rho [0.5, 200], base.rate [5, 250], joint1.omega [0.5, 100], joint1.zeta [0.4, 2], joint1.rho [0.5, 200], joint1.rate [5, 250], joint2.omega [0.5, 100], joint2.zeta [0.4, 2], joint2.rho [0.5, 200], joint2.rate [5, 250], positions.omega [0.5, 100], positions.zeta [0.4, 2], positions.rho [0.5, 200], positions.rate [5, 250]
-# GA command: python -m marine_tools.uvms_tuning --method msismc --scenario uvms_setpoint --population 16 --generations 6 --seed 8 --horizon 10 --steady-weight 100 --steady-from 0.5 --workers 1 --initial ROUND5.json --checkpoint ROUND6.json (round 6 of 6: rounds 1-3 16 x 8 generations, seeds 3, 4, 5, round 4 16 x 3, seed 6, round 5 16 x 4, seed 7 with half the population round 4's best, each started from the previous best; docs/DEVIATIONS.md, seed 003)
+# GA command: python -m marine_tools.uvms_tuning --method msismc --scenario uvms_setpoint --population 16 --generations 6 --seed 8 --horizon 10 --steady-weight 100 --steady-from 0.5 --workers 1 --initial ROUND5.json --checkpoint ROUND6.json (round 6 of 6: rounds 1-3 16 x 8 generations, seeds 3, 4, 5, round 4 16 x 3, seed 6, round 5 16 x 4, seed 7 with half the population round 4's best, each started from the previous best; marine_vehicles/uvms/README.md, GA tuning)
 # GA genes: [0.252301, 0.91162, 0.516727, 0.794619, 0.86925, 0.990895, 0.439893, 0.467413, 0.817155, 0.959173, 0.831053, 0.596242, 0.607041, 0.821809, 0.63787, 0.575477]
 # GA initial individuals (earlier rounds' best): [[0.252301, 0.863777, 0.293759, 0.829115, 0.867667, 0.990895, 0.440364, 0.436969, 0.817155, 0.98549, 0.831194, 0.603878, 0.659218, 0.246326, 0.63787, 0.545999]]
 # gains in the paper's order ['theta0', 'theta1', 'theta2', 'x', 'y']

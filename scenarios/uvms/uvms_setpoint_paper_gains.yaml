@@ -1,12 +1,12 @@
 # Seed 003 section 5.2 with the gains of Table 2 as printed (OCR digits kept, e.g. ki[3] = 0.9, kp[1] = 0.006001).
-# Seed 003 section 5.2 (SPEC 8.5): set point from (theta0, theta1, theta2, x, y) = (pi/6, pi/4, pi/6, 0.05, 0.05)
+# Seed 003 section 5.2 (marine_vehicles/uvms/README.md): set point from (theta0, theta1, theta2, x, y) = (pi/6, pi/4, pi/6, 0.05, 0.05)
 # to [0, 0, 0, 3, 3] (paper order) on the physical plant, 15 % model mismatch, disturbance, limits.
 scenario:
   ros__parameters:
     name: uvms_setpoint_paper_gains
     vehicle: uvms
     description: MS-ISMC set point with the printed Table 2 gains (shows that they
-      fail; see docs/DEVIATIONS.md, Seed 003)
+      fail; see marine_vehicles/uvms/README.md)
     executables: [plant_sim_node/uvms_plant, guidance_node/uvms_reference, controller_nodes/uvms_controller,
       allocator_node/uvms_allocator, marine_bags/recorder]
 plant:

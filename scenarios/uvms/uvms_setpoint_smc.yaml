@@ -1,9 +1,9 @@
-# Seed 003 section 5.2 (SPEC 8.5): set point from (theta0, theta1, theta2, x, y) = (pi/6, pi/4, pi/6, 0.05, 0.05)
+# Seed 003 section 5.2 (marine_vehicles/uvms/README.md): set point from (theta0, theta1, theta2, x, y) = (pi/6, pi/4, pi/6, 0.05, 0.05)
 # to [0, 0, 0, 3, 3] (paper order) on the physical plant, 15 % model mismatch, disturbance, limits.
 # GA-tuned (smc): DEAP, population 16 x 6 generations, seed 8, horizon 10 s, 100 evaluations, wall 238 s; best cost = 12548.4
-# GA cost: SPEC 8.5 J (eta 1e3, gamma 1e-6) + steady-error term, weight 100 on (e_i / 2 % band)^2 from 0.5 x horizon
+# GA cost: seed 003's J (eta 1e3, gamma 1e-6) + steady-error term, weight 100 on (e_i / 2 % band)^2 from 0.5 x horizon
 # GA bounds (log-uniform genes per group base/joint1/joint2/positions): base.lambda [0.5, 100], base.k [0.5, 200], base.rate [5, 250], joint1.lambda [0.5, 100], joint1.k [0.5, 200], joint1.rate [5, 250], joint2.lambda [0.5, 100], joint2.k [0.5, 200], joint2.rate [5, 250], positions.lambda [0.5, 100], positions.k [0.5, 200], positions.rate [5, 250]
-# GA command: python -m marine_tools.uvms_tuning --method smc --scenario uvms_setpoint_smc --population 16 --generations 6 --seed 8 --horizon 10 --steady-weight 100 --steady-from 0.5 --workers 1 --initial ROUND5.json --checkpoint ROUND6.json (round 6 of 6: rounds 1-3 16 x 8 generations, seeds 3, 4, 5, round 4 16 x 3, seed 6, round 5 16 x 4, seed 7 with half the population round 4's best, each started from the previous best; docs/DEVIATIONS.md, seed 003)
+# GA command: python -m marine_tools.uvms_tuning --method smc --scenario uvms_setpoint_smc --population 16 --generations 6 --seed 8 --horizon 10 --steady-weight 100 --steady-from 0.5 --workers 1 --initial ROUND5.json --checkpoint ROUND6.json (round 6 of 6: rounds 1-3 16 x 8 generations, seeds 3, 4, 5, round 4 16 x 3, seed 6, round 5 16 x 4, seed 7 with half the population round 4's best, each started from the previous best; marine_vehicles/uvms/README.md, GA tuning)
 # GA genes: [0.240945, 0.665023, 0.354354, 0.935942, 0.986637, 0.332722, 0.996398, 0.97798, 0.842896, 0.503612, 0.63535, 0.343134]
 # GA initial individuals (earlier rounds' best): [[0.240945, 0.685396, 0.354354, 0.935942, 0.986637, 0.226651, 0.996398, 0.97798, 0.842896, 0.502601, 0.63535, 0.314574]]
 # gains in the paper's order ['theta0', 'theta1', 'theta2', 'x', 'y']

@@ -1,10 +1,10 @@
-# Seed 003 section 5.3 (SPEC 8.5): the paper's trajectory [cos pi t, sin pi t, 1 - cos pi t, sin pi t, cos pi t]
+# Seed 003 section 5.3 (marine_vehicles/uvms/README.md): the paper's trajectory [cos pi t, sin pi t, 1 - cos pi t, sin pi t, cos pi t]
 # (paper order) time-scaled by 1/4 (t -> t/4, 40 s, peak base speed 0.79 m/s) on the physical plant; the paper's
 # speed needs about 1.7 kN of drag force, beyond the 500 N thrusters (see uvms_track_paper_speed).
 # GA-tuned (msismc): DEAP, population 16 x 6 generations, seed 9, horizon 10 s, 100 evaluations, wall 225 s; best cost = 392.791
-# GA cost: SPEC 8.5 J (eta 1e3, gamma 1e-6) + steady-error term, weight 100 on (e_i / 2 % band)^2 from 0.5 x horizon
+# GA cost: seed 003's J (eta 1e3, gamma 1e-6) + steady-error term, weight 100 on (e_i / 2 % band)^2 from 0.5 x horizon
 # GA bounds (log-uniform genes per group base/joint1/joint2/positions): base.omega [0.5, 100], base.zeta [0.4, 2], base.rho [0.5, 200], base.rate [5, 250], joint1.omega [0.5, 100], joint1.zeta [0.4, 2], joint1.rho [0.5, 200], joint1.rate [5, 250], joint2.omega [0.5, 100], joint2.zeta [0.4, 2], joint2.rho [0.5, 200], joint2.rate [5, 250], positions.omega [0.5, 100], positions.zeta [0.4, 2], positions.rho [0.5, 200], positions.rate [5, 250]
-# GA command: python -m marine_tools.uvms_tuning --method msismc --scenario uvms_track --population 16 --generations 6 --seed 9 --horizon 10 --steady-weight 100 --steady-from 0.5 --workers 1 --initial ROUND6.json --checkpoint ROUND7.json (round 7, on the tracking case, started from the set-point round 6's best; rounds 1-6 on the set point; docs/DEVIATIONS.md, seed 003)
+# GA command: python -m marine_tools.uvms_tuning --method msismc --scenario uvms_track --population 16 --generations 6 --seed 9 --horizon 10 --steady-weight 100 --steady-from 0.5 --workers 1 --initial ROUND6.json --checkpoint ROUND7.json (round 7, on the tracking case, started from the set-point round 6's best; rounds 1-6 on the set point; marine_vehicles/uvms/README.md, GA tuning)
 # GA genes: [0.238012, 0.911804, 0.505243, 0.925135, 0.590428, 0.99645, 0.932297, 0.489732, 0.852871, 0.959169, 0.790649, 0.777686, 0.459273, 0.369405, 0.673975, 0.204719]
 # GA initial individuals (earlier rounds' best): [[0.252301, 0.91162, 0.516727, 0.794619, 0.86925, 0.990895, 0.439893, 0.467413, 0.817155, 0.959173, 0.831053, 0.596242, 0.607041, 0.821809, 0.63787, 0.575477]]
 # gains in the paper's order ['theta0', 'theta1', 'theta2', 'x', 'y']

@@ -1,4 +1,4 @@
-# Seed 003 section 5.3 (SPEC 8.5) at the paper's speed: [cos pi t, sin pi t, 1 - cos pi t, sin pi t, cos pi t]
+# Seed 003 section 5.3 (marine_vehicles/uvms/README.md) at the paper's speed: [cos pi t, sin pi t, 1 - cos pi t, sin pi t, cos pi t]
 # (paper order), base circling at pi m/s, on the REPLICA plant (gravity only, no drag or buoyancy) with the
 # actuator limits lifted (0 = none): the physical plant's drag (about 1.7 kN) and the 500 N thrusters forbid it.
 # Put beside the paper's Fig. 9-13; uvms_track is the physical-plant case.

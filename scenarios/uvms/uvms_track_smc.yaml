@@ -1,10 +1,10 @@
-# Seed 003 section 5.3 (SPEC 8.5): the paper's trajectory [cos pi t, sin pi t, 1 - cos pi t, sin pi t, cos pi t]
+# Seed 003 section 5.3 (marine_vehicles/uvms/README.md): the paper's trajectory [cos pi t, sin pi t, 1 - cos pi t, sin pi t, cos pi t]
 # (paper order) time-scaled by 1/4 (t -> t/4, 40 s, peak base speed 0.79 m/s) on the physical plant; the paper's
 # speed needs about 1.7 kN of drag force, beyond the 500 N thrusters (see uvms_track_paper_speed).
 # GA-tuned (smc): DEAP, population 16 x 6 generations, seed 9, horizon 10 s, 98 evaluations, wall 200 s; best cost = 634.185
-# GA cost: SPEC 8.5 J (eta 1e3, gamma 1e-6) + steady-error term, weight 100 on (e_i / 2 % band)^2 from 0.5 x horizon
+# GA cost: seed 003's J (eta 1e3, gamma 1e-6) + steady-error term, weight 100 on (e_i / 2 % band)^2 from 0.5 x horizon
 # GA bounds (log-uniform genes per group base/joint1/joint2/positions): base.lambda [0.5, 100], base.k [0.5, 200], base.rate [5, 250], joint1.lambda [0.5, 100], joint1.k [0.5, 200], joint1.rate [5, 250], joint2.lambda [0.5, 100], joint2.k [0.5, 200], joint2.rate [5, 250], positions.lambda [0.5, 100], positions.k [0.5, 200], positions.rate [5, 250]
-# GA command: python -m marine_tools.uvms_tuning --method smc --scenario uvms_track_smc --population 16 --generations 6 --seed 9 --horizon 10 --steady-weight 100 --steady-from 0.5 --workers 1 --initial ROUND6.json --checkpoint ROUND7.json (round 7, on the tracking case, started from the set-point round 6's best; rounds 1-6 on the set point; docs/DEVIATIONS.md, seed 003)
+# GA command: python -m marine_tools.uvms_tuning --method smc --scenario uvms_track_smc --population 16 --generations 6 --seed 9 --horizon 10 --steady-weight 100 --steady-from 0.5 --workers 1 --initial ROUND6.json --checkpoint ROUND7.json (round 7, on the tracking case, started from the set-point round 6's best; rounds 1-6 on the set point; marine_vehicles/uvms/README.md, GA tuning)
 # GA genes: [0.331457, 0.665023, 0.354577, 0.935942, 0.986637, 0.401735, 0.996392, 0.980666, 0.843021, 0.503612, 0.63535, 0.450141]
 # GA initial individuals (earlier rounds' best): [[0.240945, 0.665023, 0.354354, 0.935942, 0.986637, 0.332722, 0.996398, 0.97798, 0.842896, 0.503612, 0.63535, 0.343134]]
 # gains in the paper's order ['theta0', 'theta1', 'theta2', 'x', 'y']

@@ -1,12 +1,12 @@
-"""Reference generator of the UVMS cases (seed 003 section 5.2-5.3, SPEC 8.5).
+"""Reference generator of the UVMS cases (seed 003 sections 5.2-5.3; README.md, "Cases").
 
 Per coordinate i, in the paper's order [theta0, theta1, theta2, x, y]:
 q_d,i(t) = offset_i + a_i sin(w s t) + b_i cos(w s t), with the analytic first and second
 derivatives, ``s`` = ``time_scale``.  The set point is the offset alone ([0, 0, 0, 3, 3]); the
 paper's trajectory [cos pi t, sin pi t, 1 - cos pi t, sin pi t, cos pi t] is offset [0, 0, 1, 0, 0],
 a = [0, 1, 0, 1, 0], b = [1, 0, -1, 0, 1], w = pi; ``uvms_track`` runs it at s = 1/4 (40 s, peak base
-speed 0.79 m/s), ``uvms_track_paper_speed`` at s = 1.  Samples are returned in the model order.
-No rclpy here.
+speed 0.79 m/s), ``uvms_track_paper_speed`` at s = 1.  Samples are returned in the model order (the reference node:
+:data:`marine_vehicles.uvms.roles.REFERENCE`).  No rclpy here.
 """
 
 from __future__ import annotations

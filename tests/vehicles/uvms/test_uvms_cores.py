@@ -1,4 +1,5 @@
-"""UVMS cores (seed 003): allocation, reference, MS-ISMC and SMC laws and their registry."""
+"""UVMS cores (seed 003): the thruster-and-joint allocation, the reference, the MS-ISMC and SMC multibody laws
+and their registry, each built with the UVMS's description or nominal model injected, and the channels."""
 
 from __future__ import annotations
 
@@ -8,22 +9,38 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from allocator_node.uvms_allocation import UVMSAllocator, UVMSAllocatorConfig
-from controller_nodes.uvms_laws import UVMS_LAWS, make_law
-from guidance_node.uvms_reference import UVMSReference, UVMSReferenceConfig
+from allocator_node.thrusters_and_joints import ThrusterJointAllocator, ThrusterJointAllocatorConfig
+from controller_nodes.multibody_laws import MULTIBODY_LAWS, law_parameters, make_law
 from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.topics import FrameIds
 from marine_vehicles.uvms.description import load_uvms_description, model_from_paper, paper_from_model
 from marine_vehicles.uvms.model import UVMSModel
+from marine_vehicles.uvms.reference import UVMSReference, UVMSReferenceConfig
+from marine_vehicles.uvms.roles import nominal_model
+from marine_vehicles.uvms.topics import (
+    actuator_efforts_channel,
+    coordinate_efforts_channel,
+    joint_reference_channel,
+    joint_states_channel,
+    odometry_channel,
+    surface_channel,
+)
 
 RNG = np.random.default_rng(17)
 DESCRIPTION = load_uvms_description()
+#: The controllers' nominal model of the shipped scenarios: the physical variant at 85 %.
+NOMINAL = nominal_model({"vehicle_file": "", "variant": "physical", "nominal_scale": 0.85})
+
+
+def _allocator(**given: float) -> ThrusterJointAllocator:
+    return ThrusterJointAllocator(ThrusterJointAllocatorConfig.from_parameters(given, DESCRIPTION))
 
 
 # --- allocation ------------------------------------------------------------------------------
 
 
 def test_allocation_inverts_the_actuation_within_limits() -> None:
-    alloc = UVMSAllocator(UVMSAllocatorConfig.from_parameters({}))
+    alloc = _allocator()
     for _ in range(10):
         theta0 = RNG.uniform(-math.pi, math.pi)
         efforts = RNG.uniform(-400, 400, 5)
@@ -36,7 +53,7 @@ def test_allocation_inverts_the_actuation_within_limits() -> None:
 
 
 def test_allocation_reports_what_it_cannot_deliver() -> None:
-    alloc = UVMSAllocator(UVMSAllocatorConfig.from_parameters({"max_thrust": 100.0, "max_joint_torque": 5.0}))
+    alloc = _allocator(max_thrust=100.0, max_joint_torque=5.0)
     tau = np.array([0.0, 300.0, 0.0, 8.0, -1.0])  # 300 N up at theta0 = 0: T3 alone, over its limit
     out = alloc.allocate(theta0=0.0, tau=tau)
     assert_allclose(out.efforts, [0, 0, 100, 5, -1], atol=1e-12)
@@ -45,13 +62,13 @@ def test_allocation_reports_what_it_cannot_deliver() -> None:
     assert out.saturated == (False, False, True, True, False)
     # the weight of the replica at rest, base pitched by 30 deg: thrusters share it through R(theta0)^T
     weight = DESCRIPTION.total_mass * DESCRIPTION.gravity
-    out = UVMSAllocator(UVMSAllocatorConfig.from_parameters({})).allocate(theta0=math.pi / 6, tau=[0, weight, 0, 0, 0])
+    out = _allocator().allocate(theta0=math.pi / 6, tau=[0, weight, 0, 0, 0])
     assert out.efforts[2] == pytest.approx(weight * math.cos(math.pi / 6))
     assert out.efforts[0] + out.efforts[1] == pytest.approx(weight * math.sin(math.pi / 6))
 
 
 def test_allocation_rejects_bad_input() -> None:
-    alloc = UVMSAllocator(UVMSAllocatorConfig.from_parameters({}))
+    alloc = _allocator()
     with pytest.raises(MessageRejected):
         alloc.allocate(theta0=math.nan, tau=[0.0] * 5)
     with pytest.raises(MessageRejected):
@@ -59,7 +76,7 @@ def test_allocation_rejects_bad_input() -> None:
     with pytest.raises(MessageRejected):
         alloc.allocate(theta0=0.0, tau=np.zeros(4))
     with pytest.raises(ParameterError, match="max_thrust"):
-        UVMSAllocatorConfig.from_parameters({"max_thrust": -1.0})
+        ThrusterJointAllocatorConfig.from_parameters({"max_thrust": -1.0}, DESCRIPTION)
 
 
 # --- reference -------------------------------------------------------------------------------
@@ -122,11 +139,11 @@ def _inputs() -> dict[str, np.ndarray]:
 
 
 @pytest.mark.parametrize("variant", ["physical", "replica"])
-@pytest.mark.parametrize("method", sorted(UVMS_LAWS))
+@pytest.mark.parametrize("method", sorted(MULTIBODY_LAWS))
 def test_law_imposes_its_reaching_law_on_an_exact_model(method: str, variant: str) -> None:
     """With the nominal model equal to the plant (scale 1), the realised s_dot is the designed one."""
-    law = make_law(method, {**LAW_PARAMS[method], "nominal_scale": 1.0, "variant": variant})
     plant = UVMSModel(DESCRIPTION, variant=variant)
+    law = make_law(method, LAW_PARAMS[method], UVMSModel(DESCRIPTION, variant=variant, scale=1.0))
     x = _inputs()
     out = law.step(0, **x)
     q_ddot = plant.forward_dynamics(x["position"], x["velocity"], out.tau)
@@ -146,7 +163,7 @@ def test_law_imposes_its_reaching_law_on_an_exact_model(method: str, variant: st
 
 
 def test_msismc_integrates_the_error_between_stamps() -> None:
-    law = make_law("msismc", LAW_PARAMS["msismc"])
+    law = make_law("msismc", LAW_PARAMS["msismc"], NOMINAL)
     x = _inputs()
     law.step(1_000_000, **x)
     out = law.step(3_000_000, **x)  # 2 ms later, same error
@@ -155,9 +172,9 @@ def test_msismc_integrates_the_error_between_stamps() -> None:
     assert_allclose(out.surface, 8.0 * e + 16.0 * 0.002 * e + (x["reference_velocity"] - x["velocity"]), atol=1e-12)
 
 
-@pytest.mark.parametrize("method", sorted(UVMS_LAWS))
+@pytest.mark.parametrize("method", sorted(MULTIBODY_LAWS))
 def test_law_rejects_bad_input_and_keeps_its_state(method: str) -> None:
-    law = make_law(method, LAW_PARAMS[method])
+    law = make_law(method, LAW_PARAMS[method], NOMINAL)
     x = _inputs()
     first = law.step(1_000_000, **x)
     bad = dict(x, velocity=np.array([0.0, math.nan, 0.0, 0.0, 0.0]))
@@ -167,7 +184,7 @@ def test_law_rejects_bad_input_and_keeps_its_state(method: str) -> None:
         law.step(1_000_000, **x)  # stale stamp
     with pytest.raises(MessageRejected):
         law.step(2_000_000, **dict(x, position=[0.0] * 3))
-    again = make_law(method, LAW_PARAMS[method])
+    again = make_law(method, LAW_PARAMS[method], NOMINAL)
     again.step(1_000_000, **x)
     assert_allclose(law.step(2_000_000, **x).tau, again.step(2_000_000, **x).tau, rtol=0, atol=0)
     assert first.tau.shape == (5,)
@@ -175,26 +192,28 @@ def test_law_rejects_bad_input_and_keeps_its_state(method: str) -> None:
 
 def test_law_parameter_rules() -> None:
     with pytest.raises(ParameterError, match="method"):
-        make_law("pid", {})
+        make_law("pid", {}, NOMINAL)
+    with pytest.raises(ParameterError, match="method"):
+        law_parameters("pid")
     with pytest.raises(ParameterError, match=r"rho / msismc.phi <= 0.5"):
-        make_law("msismc", {**LAW_PARAMS["msismc"], "msismc.rho": [300.0], "msismc.phi": [0.1]})
-    with pytest.raises(ParameterError, match=r"k / smc.phi <= 0.5"):
-        make_law("smc", {**LAW_PARAMS["smc"], "smc.k": [20.0], "smc.phi": [0.0008]})  # Table 3 at dt = 1 ms
+        make_law("msismc", {**LAW_PARAMS["msismc"], "msismc.rho": [300.0], "msismc.phi": [0.1]}, NOMINAL)
+    with pytest.raises(ParameterError, match=r"k / smc.phi <= 0.5"):   # Table 3 at dt = 1 ms
+        make_law("smc", {**LAW_PARAMS["smc"], "smc.k": [20.0], "smc.phi": [0.0008]}, NOMINAL)
     with pytest.raises(ParameterError, match=r"smc.lambda\[2\]"):
-        make_law("smc", {**LAW_PARAMS["smc"], "smc.lambda": [1.0, 1.0, -1.0, 1.0, 1.0]})
+        make_law("smc", {**LAW_PARAMS["smc"], "smc.lambda": [1.0, 1.0, -1.0, 1.0, 1.0]}, NOMINAL)
     with pytest.raises(ParameterError, match="expected 1 or 5"):
-        make_law("smc", {**LAW_PARAMS["smc"], "smc.k": [1.0, 2.0]})
+        make_law("smc", {**LAW_PARAMS["smc"], "smc.k": [1.0, 2.0]}, NOMINAL)
 
 
 def test_gains_are_read_in_the_paper_order() -> None:
-    law = make_law("smc", {**LAW_PARAMS["smc"], "smc.lambda": [1.0, 2.0, 3.0, 4.0, 5.0]})
+    law = make_law("smc", {**LAW_PARAMS["smc"], "smc.lambda": [1.0, 2.0, 3.0, 4.0, 5.0]}, NOMINAL)
     assert_allclose(law.config.lam, model_from_paper([1.0, 2.0, 3.0, 4.0, 5.0]))
     assert_allclose(law.config.lam, [4.0, 5.0, 1.0, 2.0, 3.0])
 
 
 def test_conditional_integration_freezes_the_integral_outside_the_layer() -> None:
     params = {**LAW_PARAMS["msismc"], "msismc.conditional_integration": True}
-    law = make_law("msismc", params)
+    law = make_law("msismc", params, NOMINAL)
     x = _inputs()
     x["reference_velocity"] = x["velocity"].copy()  # e_dot = 0: s = Kp e + Ki int e
     x["reference_position"] = x["position"] + np.array([1.0, 0.001, -1.0, 0.002, 0.0])
@@ -204,7 +223,34 @@ def test_conditional_integration_freezes_the_integral_outside_the_layer() -> Non
     inside = np.abs(8.0 * e + 16.0 * 0.001 * e) <= 0.1
     assert_allclose(law.integral, np.where(inside, 0.001 * e, 0.0), atol=1e-15)
     assert inside.tolist() == [False, True, False, True, True]
-    literal = make_law("msismc", LAW_PARAMS["msismc"])
+    literal = make_law("msismc", LAW_PARAMS["msismc"], NOMINAL)
     literal.step(0, **x)
     literal.step(1_000_000, **x)
     assert_allclose(literal.integral, 0.001 * e, atol=1e-15)
+
+
+# --- channels: what the in-process runner writes is what a reader decodes -----------------------
+
+
+def test_channels_as_read_equal_the_message_round_trip() -> None:
+    """Every UVMS channel's ``as_read`` shortcut gives what its decoder returns for its encoded bytes, bit
+    for bit, and refuses a NaN as the decoder does."""
+    frames = FrameIds()
+    q, v = RNG.uniform(-2, 2, 5), RNG.uniform(-2, 2, 5)
+    values = [
+        (joint_states_channel(), (q, v)),
+        (joint_reference_channel(), (q, v, RNG.uniform(-2, 2, 5))),
+        (coordinate_efforts_channel("generalized_force/command"), RNG.uniform(-500, 500, 5)),
+        (surface_channel(), RNG.uniform(-5, 5, 5)),
+        (actuator_efforts_channel("actuators/command"), RNG.uniform(-500, 500, 5)),
+        (odometry_channel(frames), (q, v)),
+    ]
+    for channel, value in values:
+        shortcut = channel.as_read
+        assert shortcut is not None
+        round_trip = channel.__class__(channel.topic, channel.msg_type, channel.encode, channel.decode)
+        assert shortcut(2_000_000, value) == round_trip.read_back(2_000_000, value), channel.topic
+    with pytest.raises(MessageRejected):
+        joint_states_channel().read_back(0, ([math.nan] * 5, [0.0] * 5))
+    with pytest.raises(MessageRejected):
+        odometry_channel(frames).read_back(0, ([0.0, 0.0, math.inf, 0.0, 0.0], [0.0] * 5))

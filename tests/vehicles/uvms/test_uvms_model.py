@@ -1,5 +1,6 @@
-"""UVMS model and plant (seed 003, SPEC 8.5): Pinocchio against an independent Lagrangian, the
-open-loop checks of Fig. 2/3, the drag and buoyancy of the physical variant, the plant core."""
+"""UVMS model and plant (seed 003; marine_vehicles/uvms/README.md, "Model"): Pinocchio against an independent
+Lagrangian, the open-loop checks of Fig. 2/3, the drag and buoyancy of the physical variant, the plant core,
+the model's parameter order (the laws' model interface)."""
 
 from __future__ import annotations
 
@@ -116,7 +117,7 @@ def test_nominal_model_is_85_percent() -> None:
     assert_allclose(nominal.hydro_forces(q, v), 0.85 * true.hydro_forces(q, v), rtol=1e-12)
 
 
-# --- open-loop checks (Fig. 2/3, SPEC 8.5) ------------------------------------------------------
+# --- open-loop checks (seed 003 Fig. 2/3) -------------------------------------------------------
 
 
 def _open_loop(variant: str, seconds: float, state_paper: list[float] | None = None) -> UVMSPlant:
@@ -260,6 +261,11 @@ def test_permutation_round_trip() -> None:
     assert_allclose(model, [4.0, 5.0, 0.1, 0.2, 0.3])
     assert_allclose(paper_from_model(model), paper)
     assert PAPER_FROM_MODEL == (2, 3, 4, 0, 1)
+    # the laws' model interface (controller_nodes.multibody_models.MultibodyModel) converts the same way
+    uvms = UVMSModel(DESCRIPTION)
+    assert uvms.nv == 5
+    assert_allclose(uvms.from_parameter_order(paper), model, rtol=0, atol=0)
+    assert_allclose(uvms.to_parameter_order(model), paper, rtol=0, atol=0)
 
 
 def test_actuation_matrix_and_generalized_force_agree() -> None:
