@@ -1,1 +1,1 @@
-"""X-rudder fin allocation: cores and node."""
+"""Allocation cores (X-rudder fins, UVMS thrusters and joints) and the generic allocator node's executables."""

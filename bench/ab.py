@@ -49,12 +49,14 @@ def revision_tree(ref: str, repo: Path = REPO) -> Path:
     return tree
 
 
-def measure(script: Path, args: Sequence[str], tree: Path, env: dict[str, str] | None = None) -> dict[str, float]:
-    """Run ``script --json *args`` with the project imported from ``tree``; its last stdout line, parsed."""
+def measure(script: Path, args: Sequence[str], tree: Path, env: dict[str, str] | None = None, *,
+            python: str = sys.executable) -> dict[str, float]:
+    """Run ``script --json *args`` with ``python`` and the project imported from ``tree``; its last stdout
+    line, parsed (``python``: the environment whose node executables the tree's launcher starts)."""
     run_env = dict(os.environ if env is None else env)
     src = tree / "src"                    # the layout before the flat one kept the packages there
     run_env["PYTHONPATH"] = str(src if (src / "marine_msgs_py").is_dir() else tree)
-    proc = subprocess.run([sys.executable, str(script), "--json", *args], cwd=tree, env=run_env,
+    proc = subprocess.run([python, str(script), "--json", *args], cwd=tree, env=run_env,
                           capture_output=True, text=True)
     if proc.returncode != 0:
         raise RuntimeError(f"{script.name} on {tree} failed ({proc.returncode}):\n{proc.stderr[-2000:]}")

@@ -212,6 +212,8 @@ def parser(description: str, default_duration: float) -> argparse.ArgumentParser
     p.add_argument("--json", action="store_true", help="last stdout line: the figures as one JSON object")
     p.add_argument("--ab", metavar="REV", help="A/B: REV's tree (multi-process) against this tree "
                    "(multi-process and composed), interleaved; e.g. --ab ef4ef2f")
+    p.add_argument("--ab-python", default=sys.executable,
+                   help="with --ab: the Python of the environment where REV is installed (its node executables)")
     p.add_argument("--pairs", type=int, default=3, help="A/B rounds")
     return p
 
@@ -223,19 +225,19 @@ def ab_main(script: Path, args: argparse.Namespace) -> None:
     from ab import REPO, measure, revision_tree
 
     common = ["--duration", str(args.duration), "--lockstep-only"] + (["--no-recorder"] if args.no_recorder else [])
-    sides: dict[str, tuple[Path, list[str]]] = {
-        f"{args.ab} multi-process": (revision_tree(args.ab), common),
-        "new multi-process": (REPO, common),
-        "new composed": (REPO, [*common, "--composed"]),
+    scenario = [args.scenario] if getattr(args, "scenario", None) else []
+    sides: dict[str, tuple[Path, list[str], str]] = {
+        f"{args.ab} multi-process": (revision_tree(args.ab), [*scenario, *common], args.ab_python),
+        f"{args.ab} composed": (revision_tree(args.ab), [*scenario, *common, "--composed"], args.ab_python),
+        "new multi-process": (REPO, [*scenario, *common], sys.executable),
+        "new composed": (REPO, [*scenario, *common, "--composed"], sys.executable),
     }
-    if args.recorder_apart and not args.no_recorder:
-        sides["new composed, recorder apart"] = (REPO, [*common, "--composed", "--recorder-apart"])
     names = list(sides)
     results: dict[str, list[dict[str, float]]] = {n: [] for n in names}
     for k in range(args.pairs):
         for name in names[k % len(names):] + names[:k % len(names)]:
-            tree, side_args = sides[name]
-            figures = measure(script, side_args, tree)
+            tree, side_args, python = sides[name]
+            figures = measure(script, side_args, tree, python=python)
             results[name].append(figures)
             print_run(f"round {k + 1} {name}", figures)
             sys.stdout.flush()

@@ -35,6 +35,7 @@ from marine_msgs_py.parameters import (
 from marine_msgs_py.stamps import StampOrder
 from marine_msgs_py.state5 import Vector5
 
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 __all__ = ["NDO", "NDOConfig", "NDO_PARAMETERS"]
 
 class NDOOutput(NamedTuple):

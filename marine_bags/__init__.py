@@ -2,7 +2,7 @@
 
 ``BagWriter`` writes rosbag2 MCAP directories (CRC'd 64-256 KiB chunks), ``BagReader`` is the
 one reader of the project (validates CRCs, deserializes to rclpy messages), ``check_bag`` and
-``recover_bag`` back ``marine-bag-recover [--check] BAG_DIR``.  See docs/BAGS.md.
+``recover_bag`` back ``marine bag recover BAG_DIR`` (``marine bag check``).  See docs/BAGS.md.
 The recorder node lives in ``marine_bags.recorder_node`` (imports rclpy's node machinery).
 """
 

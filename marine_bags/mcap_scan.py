@@ -5,7 +5,7 @@ its uncompressed content), the data-section CRC and the summary CRC, and that th
 a footer.  Problems raise :class:`~marine_bags.errors.BagError` naming the file and what is wrong:
 truncated ``.mcap`` (a writer that did not close it), CRC mismatch (a flipped byte), missing
 ``metadata.yaml``.  :func:`check_bag` adds the comparison with ``metadata.yaml``'s counts (what
-``marine-bag-recover --check`` runs).  :class:`~marine_bags.reader.BagReader` reads through here.
+``marine bag check`` runs).  :class:`~marine_bags.reader.BagReader` reads through here.
 """
 
 from __future__ import annotations
@@ -29,8 +29,8 @@ from marine_bags.errors import BagError
 __all__ = ["MAGIC", "CheckReport", "McapScan", "breakup_chunk", "check_bag", "find_mcap", "load_metadata", "scan_mcap"]
 
 MAGIC = b"\x89MCAP0\r\n"
-_RECOVER_HINT = ("run `marine-bag-recover {bag}` to rewrite it from its complete chunks, "
-                 "or read with allow_truncated=True")
+_RECOVER_HINT = ("run 'marine bag recover {bag}' to rewrite it from its complete chunks, "
+                 "or read it with --allow-truncated")
 
 
 @dataclass

@@ -34,12 +34,12 @@ Receive time and publish time are then the system clock when the callback runs (
 the drain that follows the publishing callback); with ``use_sim_time`` the log time is the sim
 time of the reception as above.  A 0.05 s wall timer sends readiness and diagnostics.
 
-Parameters: ``output_dir`` (bag directory, must not exist; default ``bags/run_<UTC time>``),
-``scenario_file`` (its content goes into the bag metadata), ``topics`` (default all of SPEC 3,
+Parameters: ``output_dir`` (bag directory, must not exist; default ``out/bags/run_<UTC time>``),
+``scenario_file`` (its content goes into the bag metadata), ``topics`` (default every standard topic,
 relative names resolve in the node's namespace), ``topic_types`` (``topic=pkg/msg/Type`` entries for
-topics beyond SPEC 3 or of another type, e.g. the arm's), ``chunk_size`` (bytes, 64-256 KiB),
-``compression`` (zstd, lz4, none), ``qos_depth``, ``durability``, ``poll_period`` (s),
-``diagnostics_period`` (wall s).
+topics beyond the standard ones or of another type: the launcher gives those of the scenario's
+channels), ``chunk_size`` (bytes, 64-256 KiB), ``compression`` (zstd, lz4, none), ``qos_depth``,
+``durability``, ``poll_period`` (s), ``diagnostics_period`` (wall s).
 """
 
 from __future__ import annotations
@@ -71,7 +71,6 @@ from marine_msgs_py.conversions import ns_from_time
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.node_base import MarineNode, run_node
 from marine_msgs_py.parameters import START_PEERS_PARAMETER, ParameterSpec, resolve_parameters
-from marine_msgs_py.target5_topics import TARGET5_TOPIC_TYPES
 from marine_msgs_py.topics import ALL_TOPICS, CLOCK, DIAGNOSTICS, TOPIC_TYPES
 
 __all__ = ["RECORDER_PARAMETERS", "RecorderNode", "drain", "main", "record"]
@@ -82,13 +81,13 @@ SERVICE_PERIOD_S = 0.2
 COMPOSED_TICK_S = 0.05
 
 RECORDER_PARAMETERS: tuple[ParameterSpec, ...] = (
-    ParameterSpec("output_dir", "", "bag directory to create (empty: bags/run_<UTC time>)"),
+    ParameterSpec("output_dir", "", "bag directory to create (empty: out/bags/run_<UTC time>)"),
     ParameterSpec("scenario_file", "", "scenario YAML whose content is stored in the bag metadata"),
     ParameterSpec("topics", tuple(ALL_TOPICS),
-                  "topics to record (SPEC 3 names; relative ones resolve in the namespace)"),
+                  "topics to record (relative names resolve in the namespace)"),
     ParameterSpec("topic_types", ("",),
-                  "extra or changed topic types as 'topic=pkg/msg/Type' (the arm's: marine_msgs_py.arm6_topics); "
-                  "empty entries ignored"),
+                  "extra or changed topic types as 'topic=pkg/msg/Type' (the launcher gives those of the "
+                  "scenario's channels); empty entries ignored"),
     ParameterSpec("chunk_size", DEFAULT_CHUNK_SIZE, "MCAP chunk size in bytes (a crash loses at most one chunk)",
                   minimum=MIN_CHUNK_SIZE, maximum=MAX_CHUNK_SIZE),
     ParameterSpec("compression", "zstd", "chunk compression: zstd, lz4 or none"),
@@ -101,8 +100,6 @@ RECORDER_PARAMETERS: tuple[ParameterSpec, ...] = (
                   minimum=0.0005, maximum=0.1),
 )
 
-#: Topic -> type of everything the recorder can take: SPEC 3's table and the seed 001 topics.
-RECORDABLE_TYPES: dict[str, str] = {**TOPIC_TYPES, **TARGET5_TOPIC_TYPES}
 
 
 def _topic_types(entries: Sequence[str]) -> dict[str, str]:
@@ -127,14 +124,14 @@ class RecorderNode(MarineNode):
         them to the callbacks (composed with other nodes), a wall timer calls :meth:`tick`."""
         super().__init__("recorder", RECORDER_PARAMETERS, **kwargs)
         params = resolve_parameters(RECORDER_PARAMETERS, self.parameters)
-        self.topic_types = {**RECORDABLE_TYPES, **_topic_types(params["topic_types"])}
+        self.topic_types = {**TOPIC_TYPES, **_topic_types(params["topic_types"])}
         for topic in params["topics"]:
             if topic not in self.topic_types:
-                msg = (f"parameter 'topics' = {list(params['topics'])!r}: {topic!r} is not a SPEC 3 topic "
-                       f"({list(ALL_TOPICS)}), nor a seed 001 one ({list(TARGET5_TOPIC_TYPES)}), nor given in "
-                       f"'topic_types'")
+                msg = (f"parameter 'topics' = {list(params['topics'])!r}: {topic!r} is not a standard topic "
+                       f"({list(ALL_TOPICS)}) nor given in 'topic_types' (the launcher gives the type of every "
+                       f"topic of the scenario's nodes)")
                 raise ParameterError(msg)
-        output = params["output_dir"] or time.strftime("bags/run_%Y%m%dT%H%M%SZ", time.gmtime())
+        output = params["output_dir"] or time.strftime("out/bags/run_%Y%m%dT%H%M%SZ", time.gmtime())
         depth = int(params["qos_depth"])
         self.poll_period = float(params["poll_period"])
         durabilities = {"transient_local": DurabilityPolicy.TRANSIENT_LOCAL, "volatile": DurabilityPolicy.VOLATILE}

@@ -1,4 +1,4 @@
-"""``marine-bag-recover BAG_DIR``: make a bag readable again after a crash; ``--check`` validates.
+"""``marine bag recover BAG_DIR``: make a bag readable again after a crash (``marine bag check`` validates).
 
 Recovery reads the ``.mcap`` record by record, keeps every chunk whose CRC holds (a killed
 writer loses only the chunk it was filling; a chunk that fails its CRC is dropped and reported),
@@ -11,10 +11,7 @@ Exit codes: 0 bag valid (or recovered), 1 bag invalid (``--check``) or not recov
 
 from __future__ import annotations
 
-import argparse
 import os
-import sys
-from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -25,7 +22,7 @@ from marine_bags.errors import BagError
 from marine_bags.mcap_scan import check_bag, find_mcap, load_metadata, scan_mcap
 from marine_bags.writer import DEFAULT_CHUNK_SIZE, _DirectFile, default_qos, metadata_info, write_metadata_yaml
 
-__all__ = ["RecoveryReport", "check_main", "main", "recover_bag"]
+__all__ = ["RecoveryReport", "recover_bag"]
 
 
 class RecoveryReport:
@@ -142,40 +139,3 @@ def recover_bag(bag_dir: str | os.PathLike[str], *, backup: bool = True, force: 
     write_metadata_yaml(bag, info)
     return RecoveryReport(path=bag, counts=counts, chunks=scan.chunks, bad_chunks=list(scan.bad_chunks),
                           dropped_bytes=dropped, was_valid=False, backup=backup_path)
-
-
-def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
-        prog="marine-bag-recover",
-        description="Rewrite a crashed or damaged rosbag2 MCAP bag from its readable chunks "
-                    "(or, with --check, only validate it: CRCs, footer, metadata counts).")
-    parser.add_argument("bag", help="bag directory (metadata.yaml + .mcap); --check also takes a .mcap file")
-    parser.add_argument("--check", action="store_true", help="validate only; exit 1 if the bag is not intact")
-    parser.add_argument("--no-backup", action="store_true", help="do not keep the damaged file as .mcap.orig")
-    parser.add_argument("--force", action="store_true", help="rewrite even a bag that validates")
-    return parser
-
-
-def main(argv: Sequence[str] | None = None) -> int:
-    """Console script ``marine-bag-recover``."""
-    args = _parser().parse_args(argv)
-    try:
-        if args.check:
-            print(check_bag(args.bag).summary())
-            return 0
-        report = recover_bag(args.bag, backup=not args.no_backup, force=args.force)
-        print(report.summary())
-        check_bag(args.bag)
-    except BagError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 1
-    return 0
-
-
-def check_main(argv: Sequence[str] | None = None) -> int:
-    """Console script ``marine-bag-check BAG`` (same as ``marine-bag-recover --check BAG``)."""
-    return main(["--check", *(sys.argv[1:] if argv is None else argv)])
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -1,18 +1,24 @@
-"""What this install is: the package version and which of the project's modules run compiled.
+"""What this install is: the package version, which of the project's modules run compiled, and from what.
 
-The compiled build (mypyc) is decided when the wheel is built (``MARINE_MYPYC=1``, see ``setup.py``):
-a compiled module is an extension module (``.so``) beside its source, an editable checkout runs the
-pure modules.  :func:`compiled_modules` tells which of the modules a process has imported are the
-compiled ones; nodes log it at start and put it on ``diagnostics``, every command prints it with
-``--version``.  No rclpy here.
+The compiled build (mypyc) is decided when the wheel is built (``MARINE_MYPYC=1``, ``setup.py``): a
+compiled module is an extension module (``.so``) beside its source, and an install without the switch,
+like an editable checkout, runs the pure modules.  The wheel carries ``marine_msgs_py/_build.py``
+(:func:`build_record`: the modules it compiled and the digest of the sources it was built from).
+:func:`compiled_modules` tells which of the modules a process has imported are the compiled ones;
+nodes log it at start and publish it in a ``<node>/build`` diagnostics status, every command prints it
+with ``--version``.  No rclpy here.
 """
 
 from __future__ import annotations
 
+import ast
+import hashlib
 import sys
 from importlib import metadata
+from pathlib import Path
 
-__all__ = ["DISTRIBUTION", "PROJECT_PACKAGES", "compiled_modules", "package_version", "version_line"]
+__all__ = ["DISTRIBUTION", "PROJECT_PACKAGES", "build_record", "compiled_modules", "install_is_of", "installed_build",
+           "package_version", "source_digest", "version_line"]
 
 #: The distribution name of the project on PyPI and in ``pip list``.
 DISTRIBUTION = "marine-robust-control"
@@ -47,3 +53,45 @@ def version_line(program: str) -> str:
     compiled = compiled_modules()
     built = f"{len(compiled)} of the {len(loaded)} loaded ({', '.join(compiled)})" if compiled else "none"
     return f"{program} ({DISTRIBUTION} {package_version()}, Python {sys.version.split()[0]}); compiled modules: {built}"
+
+
+def source_digest(root: Path) -> str:
+    """SHA-256 over the relative path and content of every Python source of the packages under ``root``."""
+    digest = hashlib.sha256()
+    for path in sorted(p for package in PROJECT_PACKAGES for p in (root / package).rglob("*.py")):
+        if path.name == "_build.py":
+            continue
+        digest.update(str(path.relative_to(root)).encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()
+
+
+def _parse_record(text: str) -> dict[str, object]:
+    """The literal assignments of a ``_build.py``."""
+    return {node.targets[0].id: ast.literal_eval(node.value) for node in ast.parse(text).body
+            if isinstance(node, ast.Assign) and isinstance(node.targets[0], ast.Name)}
+
+
+def build_record() -> dict[str, object]:
+    """The ``_build.py`` of the modules this process imports ({} for a checkout or an editable install)."""
+    try:
+        from marine_msgs_py import _build  # type: ignore[attr-defined]
+    except ImportError:
+        return {}
+    return {"SOURCE_DIGEST": _build.SOURCE_DIGEST, "COMPILED": _build.COMPILED}
+
+
+def installed_build() -> dict[str, object]:
+    """The ``_build.py`` of the installed distribution (site-packages), whatever this process imports;
+    {} when the project is not installed or installed editable."""
+    try:
+        path = Path(str(metadata.distribution(DISTRIBUTION).locate_file("marine_msgs_py/_build.py")))
+    except metadata.PackageNotFoundError:
+        return {}
+    return _parse_record(path.read_text()) if path.is_file() else {}
+
+
+def install_is_of(root: str | Path) -> bool:
+    """True if the installed distribution was built from the sources under ``root`` as they are now."""
+    record = installed_build()
+    return bool(record) and record.get("SOURCE_DIGEST") == source_digest(Path(root))

@@ -33,6 +33,7 @@ from typing import Any
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.timeutil import sec_nanosec_from_ns
 
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 __all__ = [
     "CDR_LE", "DECODERS", "HEADER_SIZE", "UnsupportedEncapsulation", "aligned", "decode", "decoder_for",
     "encode_accel_stamped", "encode_clock", "encode_joint_state", "encode_odometry", "encode_twist_stamped",

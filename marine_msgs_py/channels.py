@@ -39,6 +39,7 @@ from marine_msgs_py.mathutils import finite_vector
 from marine_msgs_py.state5 import Vector5
 from marine_msgs_py.topics import BODY_FRAME, FrameIds
 
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 __all__ = [
     "reference5_acceleration_channel", "reference5_channel", "state5_channel", "wrench5_as_read",
     "wrench5_channel", "wrench5_from_message", "wrench_message_from_5",

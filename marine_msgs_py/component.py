@@ -17,7 +17,24 @@ copy float64 fields may give the shortcut ``as_read`` that skips the message
 
 A **component** is a :class:`Component` (every role but the plant) or a :class:`PlantComponent` (the
 plant: it owns the clock, holds a command and integrates).  A vehicle's :class:`Role` builds one from a
-node's resolved parameters.  No rclpy here.
+node's resolved parameters.
+
+A **soft input** (``Port(channel, soft=True)``) is one that may be late or absent, such as a target
+tracker another stack runs: it never completes a step by itself and its silence never stops the run.
+Its value at a step is :class:`SoftSamples`, the samples that arrived for that step (possibly none):
+
+* lock-step: a step whose samples are there (stamped after the previous step and not after its own)
+  runs at once; otherwise it waits for one up to the port's ``grace_s`` wall seconds, then goes on
+  without (``late``), and later steps do not wait (``silent``) until a sample arrives again; a sample
+  its channel rejects (or stamped at or before the last step, or twice) is counted and still releases
+  the step;
+* real time: the other inputs alone make a step; it gets every sample that arrived since the previous
+  one (never ``late``);
+* in process: the sample its writer wrote for the step (``late`` and ``silent`` when the scenario runs
+  no writer of the topic).
+
+The component decides what a missing sample means (hold the last one, then a safe reaction); a sample it
+refuses while the step still runs is reported by :meth:`Component.rejections`.  No rclpy here.
 """
 
 from __future__ import annotations
@@ -28,10 +45,11 @@ from dataclasses import dataclass
 from typing import Any, Protocol
 
 from marine_msgs_py.cdr import decoder_for
-from marine_msgs_py.errors import MessageRejected
+from marine_msgs_py.errors import MessageRejected, ParameterError
 
 __all__ = [
-    "Channel", "Component", "Outputs", "PlantComponent", "PlantDiverged", "Port", "SimClockLike", "check_finite",
+    "Channel", "Component", "Outputs", "PlantComponent", "PlantDiverged", "Port", "SimClockLike", "SoftSamples",
+    "check_finite",
 ]
 
 #: What a step returns: output name -> core value.
@@ -67,11 +85,33 @@ class Channel:
 class Port:
     """One input of a component: its channel; ``held``: a lag-one input (the value at step t_k is the
     message stamped t_k-1, ``initial`` at the first step), such as the wrench a plant applied over the
-    last period."""
+    last period; ``soft``: an input that may be late or absent (module docstring), whose value is a
+    :class:`SoftSamples`; a lock-step step waits ``grace_s`` wall seconds at most for it, and the node's
+    readiness before step 0 waits for its publisher only when ``source_node`` (the node that publishes
+    it) is one of the run's own nodes."""
 
     channel: Channel
     held: bool = False
     initial: Any = None
+    soft: bool = False
+    grace_s: float = 2.0
+    source_node: str = ""
+
+    def __post_init__(self) -> None:
+        if self.soft and self.held:
+            msg = f"port on '{self.channel.topic}': an input is soft or held, not both"
+            raise ParameterError(msg)
+
+
+@dataclass(frozen=True)
+class SoftSamples:
+    """What a soft input gives one step (module docstring): ``samples`` (stamp ns, decoded value), oldest
+    first; ``late``: none came and the step went on without (lock-step, or no writer in process);
+    ``silent``: the source is silent (a grace ran out and no sample arrived since), so steps do not wait."""
+
+    samples: tuple[tuple[int, Any], ...] = ()
+    late: bool = False
+    silent: bool = False
 
 
 class SimClockLike(Protocol):
@@ -106,9 +146,10 @@ class Component:
     """A node's core with its inputs and outputs (every role but the plant).
 
     Subclasses set :attr:`inputs` and :attr:`outputs` (insertion order is publication order) and
-    implement :meth:`step`.  ``step`` gets one value per input (``inputs[name]``) for the stamp and
-    returns a value per output it publishes; it raises MessageRejected, its state untouched, when it
-    refuses the step (counted on :attr:`core_source`).  The optional hooks have safe defaults.
+    implement :meth:`step`.  ``step`` gets one value per input (``inputs[name]``; a soft input's is a
+    :class:`SoftSamples`) for the stamp and returns a value per output it publishes; it raises
+    MessageRejected, its state untouched, when it refuses the step (counted on :attr:`core_source`).
+    The optional hooks have safe defaults.
     """
 
     inputs: Mapping[str, Port] = {}
@@ -143,6 +184,11 @@ class Component:
 
     def events(self) -> list[tuple[str, str]]:
         """("info" | "warn" | "error", text) to log since the last call (changes of condition)."""
+        return []
+
+    def rejections(self) -> list[tuple[str, str]]:
+        """(topic, reason) of every input sample the last step refused while it still ran (a soft input's
+        sample the core would not use), since the last call; the node counts each as a rejected input."""
         return []
 
 
@@ -199,4 +245,8 @@ class PlantComponent:
 
     def flags(self) -> Mapping[str, str]:
         """Diagnostics key-values (saturated steps, ignored command parts)."""
+        return {}
+
+    def initial_flags(self) -> Mapping[str, str]:
+        """Diagnostics key-values known before the first step (the plant variant), reported from the start."""
         return {}

@@ -10,6 +10,11 @@ the same step, so the node adds only transport.
 
 * Rejected inputs (the channels' decoders: NaN/Inf, wrong frames, sizes or names) and refused steps are
   counted on ``diagnostics`` and get no answer; the component keeps its state.
+* A soft input (``Port(channel, soft=True)``: may be late or absent) is subscribed through
+  :meth:`~marine_msgs_py.sync_node.SynchronizedNode.add_soft_input`: a lock-step step waits at most the
+  port's ``grace_s`` for it, and readiness before step 0 waits for its publisher only when the port's
+  ``source_node`` is one of the run's nodes (``start_peers``).  The samples a step refuses while it still
+  runs (:meth:`~marine_msgs_py.component.Component.rejections`) are counted as rejected inputs of their topic.
 * Publishing ahead (lock-step): when the component gives :meth:`~marine_msgs_py.component.Component.ahead`
   outputs of the next stamp (t_k+1 = 2 t_k - t_k-1), they go out once step k is done; step k+1 then
   publishes nothing new (the FTEDO: a control step waits for one node less).
@@ -53,16 +58,22 @@ class ComponentNode(SynchronizedNode):
         assert self.role_spec is not None        # set while the parameters were declared
         self.component: Component = self.role_spec.build(self.parameters)
         self.CORE_SOURCE = self.component.core_source
-        self._output_publishers = {name: self.create_publisher(ch.msg_type, ch.topic, self.qos)
-                            for name, ch in self.component.outputs.items()}
+        self._output_publishers: dict[str, Any] = {
+            name: self.create_publisher(ch.msg_type, ch.topic, self.qos) for name, ch in self.component.outputs.items()}
         for name, port in self.component.inputs.items():
             channel = port.channel
+            if port.soft:
+                subscription = self.add_soft_input(name, channel.msg_type, channel.topic, channel.decode,
+                                                   grace_s=port.grace_s)
+                if self.mode == "lockstep" and port.source_node and port.source_node in self.start_peers:
+                    self.require_publisher(subscription)      # that node runs: step 0 waits for its publisher
+                continue
             self.add_input(name, channel.msg_type, channel.topic, channel.decode, lag_one=port.held,
                            initial=port.initial)
         self.last_outputs: Outputs | None = None
         self._previous_ns: int | None = None
         self._published_ahead_ns: int | None = None
-        self._condition = self.component.condition()
+        self._condition: tuple[str, str] | None = self.component.condition()
         self._log_events()
 
     def more_parameters(self, declared: dict[str, Any]) -> Sequence[ParameterSpec]:
@@ -74,7 +85,11 @@ class ComponentNode(SynchronizedNode):
     # --- one step ---------------------------------------------------------------------------
     def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> Outputs:
         """The component's step on the complete input set of ``stamp_ns``; publish its outputs."""
-        outputs = self.component.step(stamp_ns, values)
+        try:
+            outputs = self.component.step(stamp_ns, values)
+        finally:
+            for topic, reason in self.component.rejections():
+                self.reject(topic, reason)
         if stamp_ns != self._published_ahead_ns:
             self._publish(stamp_ns, outputs)
         self.last_outputs = outputs

@@ -49,6 +49,7 @@ from marine_msgs_py.frames import (
 from marine_msgs_py.timeutil import NS_PER_S, sec_nanosec_from_ns
 from marine_msgs_py.topics import BODY_FRAME, WORLD_FRAME
 
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 __all__ = [
     "check_covariance", "clock_from_ns", "frd_from_twist_stamped", "frd_from_wrench_stamped",
     "joint_state_from_values", "joint_values_from_message", "ned_from_odometry", "ned_from_reference",

@@ -9,6 +9,7 @@ from typing import Any, SupportsFloat
 
 from marine_msgs_py.errors import MessageRejected
 
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 __all__ = ["finite_scalar", "finite_vector", "sat", "sig", "sign", "ssa", "stamp_ns_of"]
 
 _FLOAT_ONLY = frozenset((float,))

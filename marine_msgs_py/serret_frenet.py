@@ -29,6 +29,7 @@ from typing import NamedTuple
 
 from marine_msgs_py.mathutils import ssa
 
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 __all__ = ["MIN_SURGE_FOR_ANGLES", "PathSample", "TrackingErrors", "path_angles", "tracking_errors"]
 
 #: alpha = atan(w / u) and beta use max(u, MIN_SURGE_FOR_ANGLES) so u <= 0 never divides by zero.

@@ -13,6 +13,7 @@ from typing import Any
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.mathutils import stamp_ns_of
 
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 __all__ = ["StampOrder"]
 
 

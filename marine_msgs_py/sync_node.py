@@ -18,9 +18,20 @@ last period): a complete set of the same-stamp inputs waits until that message i
 ``initial`` at the first step); in real-time mode the latest one stamped before t_k is held.
 Lag-one messages older than the last step or repeated are rejected.
 
+A *soft* input (:meth:`~SynchronizedNode.add_soft_input`) may be late or absent (a target tracker of
+another stack): it never completes a set; its samples go through a :class:`SoftFeed` and each step
+gets a :class:`~marine_msgs_py.component.SoftSamples` of those that arrived for it.  In lock-step a
+complete set whose soft samples are there (stamped after the previous step and not after its own) runs
+at once; otherwise it waits up to the input's grace (wall seconds; a newer complete set ends the wait
+at once), then goes on without (``late``), and later steps do not wait (the source is ``silent``, logged
+once) until a sample arrives again (logged).  A soft sample is decoded when its step takes it; one its
+parser rejects, or stamped at or before the last step taken, or twice, is counted and still releases
+the waiting step.  In real time the other inputs alone make a step, which gets every soft sample that
+arrived since the previous one.  Soft inputs are not watched by the real-time watchdog.
+
 In lock-step mode with ``use_sim_time`` the node clock is set to the stamp of each complete input
-set (step k's stamp is the /clock of step k, SPEC 4) instead of by a ``/clock`` subscription: one
-DDS delivery per node and step less (docs/DEVIATIONS.md).
+set (step k's stamp is the ``/clock`` the plant published with step k's outputs, docs/PIPELINE.md)
+instead of by a ``/clock`` subscription: one DDS delivery per node and step less.
 
 :class:`SynchronizedNode` writes that once.  A subclass declares its inputs with
 :meth:`~SynchronizedNode.add_input` and implements :meth:`~SynchronizedNode.on_inputs` (and,
@@ -57,6 +68,7 @@ from typing import Any
 from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.clock import Clock, ClockType
 
+from marine_msgs_py.component import SoftSamples
 from marine_msgs_py.conversions import ns_from_time
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.lockstep import InputSynchronizer
@@ -70,7 +82,7 @@ from marine_msgs_py.qos import input_qos_from_parameters, output_qos
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_msgs_py.topics import ODOM, FrameIds
 
-__all__ = ["SynchronizedNode"]
+__all__ = ["SoftFeed", "SynchronizedNode"]
 
 
 
@@ -84,6 +96,81 @@ class _Input:
 
 #: Complete same-stamp sets (and lag-one messages per input) kept while a lag-one input is missing.
 MAX_WAITING_STEPS = 64
+#: Samples of a soft input kept ahead of the current step (a source running ahead by more: oldest dropped).
+MAX_PENDING_SAMPLES = 64
+
+
+class SoftFeed:
+    """The samples of one soft input and the live / silent state of its source (no rclpy in here).
+
+    Lock-step (``lockstep=True``): samples by stamp; a step takes every sample stamped after the
+    previous step and not after its own, oldest first (later ones wait for their step).  The source is
+    *live* at the start and again after any sample arrives: a step with no sample may wait for one (the
+    node's grace timer calls :meth:`expire`); *silent* after an expiry: steps take what is there at once
+    and one with nothing is counted (:attr:`late_steps`).  A sample stamped at or before the last step
+    taken, or twice for one stamp, is rejected (MessageRejected) but still shows the source is alive.
+    Real time: samples in arrival order; a step takes every one that arrived since the previous step.
+    """
+
+    def __init__(self, *, grace_s: float, lockstep: bool = True) -> None:
+        self.grace_s = grace_s
+        self.lockstep = lockstep
+        self._samples: dict[int, Any] = {}
+        self._arrived: list[tuple[int, Any]] = []
+        self._last_step_ns: int | None = None
+        self.silent = False
+        self.late_steps = 0
+
+    def add(self, stamp_ns: int, sample: Any) -> bool:
+        """Store the sample of ``stamp_ns``; True if it ends a silent spell.  MessageRejected (after the
+        liveness update) if, in lock-step, its stamp is not after the last step taken or arrived twice."""
+        revived = self.silent
+        self.silent = False
+        if not self.lockstep:
+            self._arrived.append((stamp_ns, sample))
+            if len(self._arrived) > MAX_PENDING_SAMPLES:
+                del self._arrived[0]
+            return revived
+        if self._last_step_ns is not None and stamp_ns <= self._last_step_ns:
+            msg = (f"sample stamped {stamp_ns} ns came after its step: the node is at {self._last_step_ns} ns "
+                   "(late or repeated)")
+            raise MessageRejected(msg)
+        if stamp_ns in self._samples:
+            msg = f"sample stamped {stamp_ns} ns arrived twice"
+            raise MessageRejected(msg)
+        self._samples[stamp_ns] = sample
+        if len(self._samples) > MAX_PENDING_SAMPLES:
+            del self._samples[min(self._samples)]
+        return revived
+
+    def ready(self, stamp_ns: int) -> bool:
+        """True if the step of ``stamp_ns`` may run now: a sample for it is here, or the source is silent
+        (always in real time)."""
+        return not self.lockstep or self.silent or any(s <= stamp_ns for s in self._samples)
+
+    def expire(self) -> None:
+        """The grace of the waiting step ran out: the source is silent until its next sample."""
+        self.silent = True
+
+    def take(self, stamp_ns: int) -> list[tuple[int, Any]]:
+        """(stamp, sample) of the step ``stamp_ns``, oldest first (lock-step: stamped after the previous step
+        and not after this one; none: the step goes on without, counted in :attr:`late_steps`)."""
+        if not self.lockstep:
+            taken, self._arrived = self._arrived, []
+            return taken
+        stamps = sorted(s for s in self._samples if s <= stamp_ns)
+        self._last_step_ns = stamp_ns
+        if not stamps:
+            self.late_steps += 1
+        return [(s, self._samples.pop(s)) for s in stamps]
+
+
+@dataclass
+class _SoftInput:
+    topic: str
+    parse: Callable[[Any], Any]
+    feed: SoftFeed
+    timer: Any = None              # lock-step grace timer (wall clock), cancelled while no step waits
 
 
 class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
@@ -110,6 +197,8 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
         self._sync: InputSynchronizer | None = None
         self._waiting: dict[int, dict[str, Any]] = {}     # complete sets waiting for a lag-one input
         self._lagged: dict[str, dict[int, Any]] = {}      # lag-one messages by input and stamp
+        self._soft: dict[str, _SoftInput] = {}
+        self.soft_wait_ns: int | None = None               # lock-step: the step waiting for a soft input
         self.last_step_ns: int | None = None               # stamp of the last step the core took
         self._started_wall = time.monotonic()
         self.last_input_wall: dict[str, float] = {}
@@ -119,7 +208,7 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
         self.safe_outputs = 0
         self.core_exceptions = 0
         # lock-step: a complete input set of stamp t_k is step k, whose /clock the plant published
-        # with it (SPEC 4), so the node clock follows the completed stamps, not a /clock subscription
+        # with it, so the node clock follows the completed stamps, not a /clock subscription
         self._clock_follows_steps = self.mode == "lockstep" and self.clock_from_received_stamps()
         if self.mode == "realtime":
             # a wall (steady) clock: with use_sim_time the node clock stops when the plant does
@@ -143,6 +232,22 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
         self._sync = InputSynchronizer(tuple(n for n, spec in self._inputs.items() if not spec.lag_one))
         self.require_publisher(self.create_decoded_subscription(
             msg_type, topic, callback or partial(self.receive, name), self.input_qos))
+
+    def add_soft_input(self, name: str, msg_type: Any, topic: str, parse: Callable[[Any], Any],
+                       callback: Callable[[Any], None] | None = None, *, grace_s: float) -> Any:
+        """Take the soft input ``name`` from ``topic`` (module docstring): its value at a step is a
+        :class:`~marine_msgs_py.component.SoftSamples` of the samples ``parse`` accepted.  ``grace_s``: how long a
+        lock-step step waits for its sample (wall seconds).  Returns the subscription (the caller decides
+        whether readiness waits for its publisher)."""
+        lockstep = self.mode == "lockstep"
+        soft = _SoftInput(topic, parse, SoftFeed(grace_s=grace_s, lockstep=lockstep))
+        if lockstep:
+            soft.timer = self.create_timer(grace_s, partial(self.on_grace_expired, name),
+                                           clock=Clock(clock_type=ClockType.STEADY_TIME))
+            soft.timer.cancel()
+        self._soft[name] = soft
+        return self.create_decoded_subscription(msg_type, topic, callback or partial(self.receive_soft, name),
+                                                self.input_qos)
 
     @abc.abstractmethod
     def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> Any:
@@ -195,6 +300,77 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
                 self.reject(spec.topic, f"step {oldest} ns dropped: its lag-one inputs never arrived")
         self._advance()
 
+    # --- soft inputs ------------------------------------------------------------------------
+    def receive_soft(self, name: str, msg: Any) -> None:
+        """One sample of the soft input ``name``: stored for its step (decoded then), releasing a step
+        that waits for it; a repeated, late or unstamped sample is counted but shows the source is alive."""
+        soft = self._soft[name]
+        was_silent = soft.feed.silent
+        try:
+            soft.feed.add(ns_from_time(msg.header.stamp), msg)
+        except MessageRejected as exc:
+            self.reject(soft.topic, str(exc))
+        if was_silent and not soft.feed.silent:
+            self.get_logger().info(f"{soft.topic} arrives again: steps wait for it again")
+        if self.soft_wait_ns is not None:
+            self._advance()
+
+    def on_grace_expired(self, name: str) -> None:
+        """The grace of the soft input ``name`` ran out (its wall timer): the waiting step goes on without."""
+        soft = self._soft[name]
+        soft.timer.cancel()
+        stamp_ns = self.soft_wait_ns
+        if stamp_ns is None:
+            return
+        if not soft.feed.ready(stamp_ns):
+            self._expire_soft(soft, stamp_ns)
+        self._advance()
+
+    def _expire_soft(self, soft: _SoftInput, stamp_ns: int) -> None:
+        if not soft.feed.silent:
+            self.get_logger().warning(
+                f"no {soft.topic} for step {stamp_ns} ns within {soft.feed.grace_s:g} s: going on without it; "
+                "steps no longer wait for it until it arrives again")
+        soft.feed.expire()
+
+    def _soft_ready(self, stamp_ns: int) -> bool:
+        """Whether the complete set of ``stamp_ns`` may run as far as the soft inputs go (lock-step: their
+        samples are there, the sources are silent, or a newer set waits); else start the graces."""
+        if not self._soft or self.mode != "lockstep":
+            return True
+        missing = [soft for soft in self._soft.values() if not soft.feed.ready(stamp_ns)]
+        stale = self.last_output_ns is not None and stamp_ns <= self.last_output_ns
+        if missing and not stale and max(self._waiting) > stamp_ns:    # a newer step: this one goes on first
+            for soft in missing:
+                self._expire_soft(soft, stamp_ns)
+            missing = []
+        if not missing or stale:
+            if self.soft_wait_ns is not None:
+                self.soft_wait_ns = None
+                for soft in self._soft.values():
+                    soft.timer.cancel()
+            return True
+        if self.soft_wait_ns != stamp_ns:
+            self.soft_wait_ns = stamp_ns
+            for soft in missing:
+                soft.timer.reset()
+        return False
+
+    def _take_soft(self, stamp_ns: int) -> dict[str, SoftSamples]:
+        """Every soft input's samples of the step ``stamp_ns``, decoded (a rejected one is counted)."""
+        out: dict[str, SoftSamples] = {}
+        lockstep = self.mode == "lockstep"
+        for name, soft in self._soft.items():
+            taken = soft.feed.take(stamp_ns)
+            samples = []
+            for stamp, msg in taken:
+                try:
+                    samples.append((stamp, soft.parse(msg)))
+                except MessageRejected as exc:
+                    self.reject(soft.topic, str(exc))
+            out[name] = SoftSamples(tuple(samples), late=lockstep and not taken, silent=lockstep and soft.feed.silent)
+        return out
+
     # --- lag-one inputs ---------------------------------------------------------------------
     def _store_lagged(self, name: str, stamp_ns: int, value: Any) -> None:
         stored = self._lagged[name]
@@ -231,7 +407,7 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
         while self._waiting:
             stamp_ns = min(self._waiting)
             held = self._held_values(stamp_ns)
-            if held is None:
+            if held is None or not self._soft_ready(stamp_ns):
                 return
             inputs = self._waiting.pop(stamp_ns)
             inputs.update(held)
@@ -240,6 +416,8 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
                 self.stop_readiness_reports()
             if self._is_stale(stamp_ns):
                 continue
+            if self._soft:
+                inputs.update(self._take_soft(stamp_ns))
             self._run_core(stamp_ns, inputs)
 
     def _is_stale(self, stamp_ns: int) -> bool:
@@ -285,7 +463,7 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
         except MessageRejected as exc:
             self.reject(self.CORE_SOURCE, str(exc))
             return
-        except Exception as exc:  # noqa: BLE001 - no exception may end a node (issue 7)
+        except Exception as exc:  # noqa: BLE001 - no exception may end a node
             self.core_exceptions += 1
             self.health.flags["core_exceptions"] = str(self.core_exceptions)
             self.get_logger().error(f"core raised {type(exc).__name__} at {stamp_ns} ns: {exc} "

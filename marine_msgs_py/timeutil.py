@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from marine_msgs_py.errors import MessageRejected
 
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 __all__ = ["NS_PER_S", "ns_from_seconds", "sec_nanosec_from_ns", "seconds_from_ns"]
 
 NS_PER_S = 1_000_000_000

@@ -26,7 +26,7 @@ import sys
 import time
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 import yaml
 
@@ -40,12 +40,26 @@ __all__ = ["LEGACY", "main"]
 OUT = Path("out")
 
 
+class _Version(argparse.Action):
+    """``--version``: the version line unwrapped (argparse's own action wraps it to the terminal)."""
+
+    def __init__(self, option_strings: Sequence[str], dest: str = argparse.SUPPRESS, **kwargs: Any) -> None:
+        super().__init__(option_strings, dest, nargs=0, help="print the version and the compiled modules, and exit")
+
+    def __call__(self, parser: argparse.ArgumentParser, *args: Any) -> None:
+        print(version_line(parser.prog))
+        parser.exit()
+
+
 class _Parser(argparse.ArgumentParser):
-    """argparse with one-line errors (``marine <verb>: ...``, exit 2) and ``--version`` on every verb."""
+    """argparse with ``--version`` on every verb and one-line usage errors (exit 2)."""
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
-        self.add_argument("--version", action="version", version=version_line(self.prog))
+        self.add_argument("--version", action=_Version)
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"{self.prog}: {message} (see '{self.prog} --help')\n")
 
 
 # --- shared arguments ------------------------------------------------------------------------------

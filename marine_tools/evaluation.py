@@ -328,6 +328,15 @@ class ActuatorLimitsCheck:
     def ok(self) -> bool:
         return self.fin_angle_ok and self.fin_rate_ok and self.thrust_ok
 
+    def describe(self) -> str:
+        """One line: each largest value beside its limit, OK or EXCEEDED (degrees for the fins)."""
+        field = "-" if math.isnan(self.max_fin_rate_field) else f"{math.degrees(self.max_fin_rate_field):.3f}"
+        return (f"fin angle {math.degrees(self.max_fin_angle):.3f} / {math.degrees(self.fin_angle_limit):g} deg "
+                f"{'OK' if self.fin_angle_ok else 'EXCEEDED'}; fin rate {math.degrees(self.max_fin_rate_diff):.3f} "
+                f"(diff), {field} (velocity field) / {math.degrees(self.fin_rate_limit):g} deg/s "
+                f"{'OK' if self.fin_rate_ok else 'EXCEEDED'}; thrust {self.max_thrust:.4g} / {self.thrust_limit:g} N "
+                f"{'OK' if self.thrust_ok else 'EXCEEDED'}")
+
 
 def actuator_limits_check(t: np.ndarray, fins: np.ndarray, thrust: np.ndarray, *, fin_angle_limit: float,
                           fin_rate_limit: float, thrust_limit: float, fin_rates: np.ndarray | None = None,

@@ -3,9 +3,9 @@
 ``python -m marine_tools.golden [NAME ...]`` (what ``scripts/regenerate_golden_bags.sh`` runs)
 records each scenario with :func:`marine_tools.launcher.run_scenario` (one process per node, the
 plant's ``duration`` shortened to :func:`golden_duration`), replaces ``bags/<name>``, prints the
-difference of the metrics between the old and the new bag (``marine-eval``'s Python API when it
-can evaluate the bag, else the final recorded states), checks that every node of the new bag
-replays bit for bit, and rewrites the table of ``bags/README.md``.
+difference of the metrics between the old and the new bag (the one evaluation, else the final
+recorded states), checks that every node of the new bag replays bit for bit, and rewrites the table
+of ``bags/README.md``.
 """
 
 from __future__ import annotations
@@ -20,7 +20,6 @@ from pathlib import Path
 from typing import Any
 
 from marine_bags import BagReader
-from marine_tools.registry import get_vehicle
 from marine_tools.scenario import load_scenario
 
 __all__ = ["BAGS_DIR", "golden_command", "golden_duration", "golden_scenarios", "main", "metrics_of_bag",
@@ -35,26 +34,18 @@ README_END = "<!-- end of golden-bags table -->"
 
 
 def golden_scenarios() -> list[str]:
-    """Every shipped scenario (``scenarios/*.yaml``) that starts nodes (non-empty ``scenario.executables``;
-    a scenario that runs only in process, such as the UVMS ones until their nodes exist, has no bag)."""
-    import yaml
-
-    names = []
-    for path in sorted(SCENARIOS_DIR.glob("*.yaml")):
-        meta = (yaml.safe_load(path.read_text()) or {}).get("scenario", {}).get("ros__parameters", {}) or {}
-        if meta.get("executables", True):
-            names.append(path.stem)
-    return names
+    """Every shipped scenario (``scenarios/<vehicle>/*.yaml``), sorted by name."""
+    return sorted(p.stem for p in SCENARIOS_DIR.rglob("*.yaml"))
 
 
 def golden_duration(name: str) -> float:
     """Recorded duration (s) of the golden bag of scenario ``name``: its vehicle's (registry entry)."""
-    return get_vehicle(load_scenario(name).vehicle).golden_duration
+    return load_scenario(name).spec.golden_duration
 
 
 def golden_command(name: str) -> str:
     """The command that records the golden bag of ``name`` by hand."""
-    return f"scripts/run_scenario.sh {name} --duration {golden_duration(name):g} --bag bags/{name}"
+    return f"marine run {name} --duration {golden_duration(name):g} --out bags/{name}"
 
 
 # --- metrics -------------------------------------------------------------------------------------
@@ -77,16 +68,16 @@ def metrics_of_bag(bag: str | Path) -> dict[str, float]:
     evaluate the bag, plus the final recorded states."""
     out: dict[str, float] = {}
     try:
-        from marine_tools.eval_cli import evaluate_bag
+        from marine_tools.evaluate import evaluate_bag
         result = evaluate_bag(bag, window=(0.0, 1e9))
         for channel, metrics in result.channels.items():
             for key, value in metrics.as_dict().items():
                 out[f"{key} {channel}"] = float(value)
-        for key, value in result.actuators.items():
+        for key, value in result.evaluation.actuators.items():
             out[f"actuator {key}"] = float(value)
     except Exception as exc:  # noqa: BLE001 - evaluation is optional here; the final states always work
-        out["(marine-eval unavailable)"] = math.nan
-        print(f"golden: {Path(bag).name}: marine-eval could not evaluate it ({type(exc).__name__}: {exc})",
+        out["(evaluation unavailable)"] = math.nan
+        print(f"golden: {Path(bag).name}: the evaluation could not read it ({type(exc).__name__}: {exc})",
               file=sys.stderr)
     with BagReader(bag) as reader:
         out.update(_final_states(reader))
@@ -130,7 +121,8 @@ def regenerate(names: Iterable[str] | None = None, *, bags_dir: Path = BAGS_DIR,
                stream: Any = None) -> int:
     """Record, compare and replace the golden bags of ``names`` (default all); return the failures."""
     from marine_tools.launcher import run_scenario
-    from marine_tools.replay import replay_node, replayable_nodes, scenario_of_bag
+    from marine_tools.replay import replay_node, replayable_nodes
+    from marine_tools.scenario import scenario_of_bag
 
     stream = stream or sys.stdout
     failures = 0
@@ -143,7 +135,9 @@ def regenerate(names: Iterable[str] | None = None, *, bags_dir: Path = BAGS_DIR,
             if target.exists():
                 old_metrics = metrics_of_bag(target) if (target / "metadata.yaml").is_file() else {}
                 shutil.move(str(target), old_dir)
-            result = run_scenario(name, bag_dir=target, overrides={"plant": {"duration": golden_duration(name)}},
+            scenario = load_scenario(name)
+            plant = scenario.spec.role("plant").section
+            result = run_scenario(scenario, bag_dir=target, overrides={plant: {"duration": golden_duration(name)}},
                                   domain_id=domain_id, log_dir=Path(tmp) / "logs", progress=False)
             if result.returncode != 0:
                 failures += 1
@@ -175,7 +169,7 @@ def regenerate(names: Iterable[str] | None = None, *, bags_dir: Path = BAGS_DIR,
 def main(argv: Iterable[str] | None = None) -> int:
     """``regenerate_golden_bags.sh [NAME ...] [--domain-id N]``."""
     parser = argparse.ArgumentParser(prog="regenerate_golden_bags.sh", description=__doc__.split("\n\n")[0])
-    parser.add_argument("names", nargs="*", help=f"scenarios (default: all of {SCENARIOS_DIR})")
+    parser.add_argument("names", nargs="*", help="scenarios (default: every one of scenarios/)")
     parser.add_argument("--domain-id", type=int, default=None, help="ROS_DOMAIN_ID of the runs")
     parser.add_argument("--bags", type=Path, default=BAGS_DIR, help="golden bag folder (default bags/)")
     args = parser.parse_args(None if argv is None else list(argv))

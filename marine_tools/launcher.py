@@ -141,6 +141,20 @@ def _lockstep_child() -> None:
         pass
 
 
+def _channel_types(scenario: Scenario) -> list[str]:
+    """``topic=pkg/msg/Type`` of every channel of the scenario's nodes whose type the recorder does not know."""
+    from marine_msgs_py.cdr import ros_type_name
+    from marine_msgs_py.topics import TOPIC_TYPES
+    from marine_tools.runner import channels_of_scenario
+
+    out = []
+    for topic, channel in channels_of_scenario(scenario).items():
+        name = ros_type_name(channel.msg_type)
+        if TOPIC_TYPES.get(topic) != name:
+            out.append(f"{topic}={name}")
+    return out
+
+
 def _merged_scenario(scenario: Scenario, overrides: Mapping[str, Mapping[str, Any]], directory: Path,
                      suffix: str = "") -> Path:
     data = yaml.safe_load(scenario.text)
@@ -218,7 +232,7 @@ def _stop(proc: subprocess.Popen[bytes], timeout: float) -> None:
 
 
 def run_scenario(
-    scenario_name: str | os.PathLike[str],
+    scenario_name: str | os.PathLike[str] | Scenario,
     *,
     bag_dir: str | os.PathLike[str] | None = None,
     realtime: bool = False,
@@ -235,7 +249,7 @@ def run_scenario(
     if composed and realtime:
         msg = "the composed mode is lock-step only (real-time nodes would share one thread's timing)"
         raise ParameterError(msg)
-    scenario = load_scenario(scenario_name)
+    scenario = scenario_name if isinstance(scenario_name, Scenario) else load_scenario(scenario_name)
     plant_section = scenario.spec.role("plant").section
     logs = Path(log_dir) if log_dir else Path(tempfile.mkdtemp(prefix=f"{scenario.name}-logs-"))
     logs.mkdir(parents=True, exist_ok=True)
@@ -264,7 +278,10 @@ def run_scenario(
     all_overrides.setdefault(plant_section, {}).setdefault("start_after_nodes", nodes)
     for node in nodes:   # and each waits until it has discovered every other node of the run
         all_overrides.setdefault(node, {}).setdefault("start_peers", [n for n in [plant_section, *nodes] if n != node])
-    if bag is not None:   # the scenario the bag keeps: what to run again, or to play a node's inputs into
+    if bag is not None:   # the recorder takes the type of every topic of the scenario's nodes from their channels
+        given = [t for t in scenario.parameters("recorder").get("topic_types", []) if t]
+        all_overrides["recorder"]["topic_types"] = sorted(set(given) | set(_channel_types(scenario))) or [""]
+        # the scenario the bag keeps: what to run again, or to play a node's inputs into
         recorded = _merged_scenario(scenario, all_overrides, logs, ".recorded")
         all_overrides["recorder"]["scenario_file"] = str(recorded)
         all_overrides["recorder"]["output_dir"] = str(bag)

@@ -12,7 +12,11 @@ so a lock-step ROS run of the scenario gives the same numbers bit for bit.  Per 
    outputs (stamped t_k) are written.
 
 At the last stamp t_N the components answer the plant's final outputs too, as the nodes do.  Every
-value goes into a :class:`~marine_tools.record.RunRecord`.  No rclpy.
+value goes into a :class:`~marine_tools.record.RunRecord`.  A soft input (``Port(..., soft=True)``) gets the
+sample its writer wrote for the step, as the node of an on-time source does; when the scenario runs no
+writer of its topic every step gets none (``SoftSamples(late=True, silent=True)``, as a lock-step node
+whose source never answers, without the wait).  Samples a component refuses while its step runs
+(:meth:`~marine_msgs_py.component.Component.rejections`) are kept on :attr:`ComponentStage.rejected`.  No rclpy.
 """
 
 from __future__ import annotations
@@ -20,7 +24,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-from marine_msgs_py.component import Channel, Component, PlantComponent
+from marine_msgs_py.component import Channel, Component, PlantComponent, SoftSamples
 from marine_msgs_py.errors import ParameterError
 from marine_tools.chain import Bus, Chain, StageTimes
 from marine_tools.record import RunRecord
@@ -30,25 +34,48 @@ __all__ = ["ComponentStage", "InProcessRun", "PlantStage", "build_components", "
            "run_scenario"]
 
 
-class ComponentStage:
-    """A component as a chain stage (its topics from its ports and channels)."""
+#: How a stage reads a port: this step's value, the previous step's, a soft input's sample, no sample.
+_SAME, _HELD, _SOFT, _ABSENT = range(4)
+_NO_SAMPLE = SoftSamples(late=True, silent=True)
 
-    def __init__(self, name: str, component: Component, record: RunRecord | None) -> None:
+
+class ComponentStage:
+    """A component as a chain stage (its topics from its ports and channels).  ``written``: the topics some
+    stage or the plant writes (None: all), so a soft input nobody writes gets no samples (module docstring)."""
+
+    def __init__(self, name: str, component: Component, record: RunRecord | None, *,
+                 written: frozenset[str] | None = None) -> None:
         self.name = name
         self.component = component
         ports = component.inputs
-        self.inputs = tuple(p.channel.topic for p in ports.values() if not p.held)
-        self.held_inputs = tuple(p.channel.topic for p in ports.values() if p.held)
+
+        def kind(port: Any) -> int:
+            if port.held:
+                return _HELD
+            if port.soft:
+                return _SOFT if written is None or port.channel.topic in written else _ABSENT
+            return _SAME
+
+        kinds = {name: kind(p) for name, p in ports.items()}
+        self.inputs = tuple(p.channel.topic for name, p in ports.items() if kinds[name] in (_SAME, _SOFT))
+        self.held_inputs = tuple(p.channel.topic for name, p in ports.items() if kinds[name] == _HELD)
         self.outputs = tuple(ch.topic for ch in component.outputs.values())
-        self._ports = tuple((name, p.channel.topic, p.held, p.initial) for name, p in ports.items())
+        self._ports = tuple((name, p.channel.topic, kinds[name], p.initial) for name, p in ports.items())
         self._channels = {name: (ch.topic, ch.read_back) for name, ch in component.outputs.items()}
         self._record = record
+        #: (stamp, topic, reason) of every sample the component refused while its step ran.
+        self.rejected: list[tuple[int, str, str]] = []
 
     def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
-        values = {name: (held.get(topic, initial) if is_held else bus[topic])
-                  for name, topic, is_held, initial in self._ports}
+        values = {name: (bus[topic] if how == _SAME else held.get(topic, initial) if how == _HELD
+                         else SoftSamples(((stamp_ns, bus[topic]),)) if how == _SOFT else _NO_SAMPLE)
+                  for name, topic, how, initial in self._ports}
         record = self._record
-        for name, value in self.component.step(stamp_ns, values).items():
+        try:
+            outputs = self.component.step(stamp_ns, values)
+        finally:
+            self.rejected.extend((stamp_ns, topic, reason) for topic, reason in self.component.rejections())
+        for name, value in outputs.items():
             topic, read_back = self._channels[name]
             read = bus[topic] = read_back(stamp_ns, value)
             if record is not None:
@@ -130,7 +157,10 @@ class InProcessRun:
             if record else None
         section, self.plant, self.components = build_components(scenario)
         self.plant_stage = PlantStage(section, self.plant, self.record)
-        stages = [ComponentStage(name, component, self.record) for name, component in self.components.items()]
+        written = frozenset((*self.plant_stage.outputs,
+                             *(ch.topic for c in self.components.values() for ch in c.outputs.values())))
+        stages = [ComponentStage(name, component, self.record, written=written)
+                  for name, component in self.components.items()]
         self.chain = Chain(self.plant_stage, stages, times=times)
 
     def step(self) -> bool:

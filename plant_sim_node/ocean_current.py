@@ -41,6 +41,7 @@ from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_vector
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter
 
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 __all__ = [
     "CURRENT_PARAMETERS", "OceanCurrent", "OceanCurrentConfig", "body_current", "body_current_rate",
     "current_transport", "relative_motion", "relative_velocity",

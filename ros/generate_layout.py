@@ -176,8 +176,9 @@ def expected_files() -> tuple[dict[Path, str], dict[str, list[str]]]:
         path = Path(f"ros/lib/{package}/{exe}")
         files[path] = LAUNCHER.format(package=package, exe=exe, module=module, func=func)
         data_files.setdefault(f"lib/{package}", []).append(str(path))
-    data_files["share/marine_tools/scenarios"] = sorted(f"scenarios/{p.name}"
-                                                        for p in (ROOT / "scenarios").glob("*.yaml"))
+    for folder in sorted(p for p in (ROOT / "scenarios").iterdir() if p.is_dir()):
+        data_files[f"share/marine_tools/scenarios/{folder.name}"] = sorted(
+            f"scenarios/{folder.name}/{p.name}" for p in folder.glob("*.yaml"))
     return files, data_files
 
 

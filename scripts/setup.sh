@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Create the project virtualenv (.venv) and install the project with its test tools into it.
-# ROS 2 Jazzy comes from PyPI (rclpy, the message packages and the Fast DDS RMW); nothing else is needed.
+# Create the project virtualenv (.venv) and install the project into it, with its test tools: ROS 2 Jazzy
+# from PyPI (rclpy, the message packages, the Fast DDS RMW), then the project as a wheel whose hot-path cores
+# are compiled by mypyc (setup.py, MARINE_MYPYC=1; about a minute; without a C compiler the pure wheel).
+# Nothing is done when the install was built from this checkout as it is now.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
@@ -10,8 +12,15 @@ if [ ! -x .venv/bin/python ]; then
   "$python" -m venv .venv
 fi
 . .venv/bin/activate
+# -P: the installed package, not this checkout, answers (its build record names the sources it was made from)
+if python -P -c "import sys; from marine_msgs_py.build_info import install_is_of; sys.exit(not install_is_of('$here'))" \
+    2>/dev/null; then
+  echo "setup: .venv holds the build of this checkout"
+  exit 0
+fi
 python -m pip install --quiet --upgrade pip
-python -m pip install --quiet -e ".[test]"
-# The compiled build of the hot-path cores (marine_msgs_py/accelerated.py: mypyc, gcc; about a minute,
-# skipped while the last build is valid).  Without it everything runs on the same modules in pure Python.
-marine-accelerate build || echo "setup: no compiled build (see above); the pure-Python modules will run" >&2
+python -m pip install --quiet ".[test]"
+if ! MARINE_MYPYC=1 python -m pip install --quiet --no-build-isolation --no-deps --force-reinstall .; then
+  echo "setup: no compiled build (see above); the pure-Python modules run" >&2
+fi
+python -P -m marine_tools.cli --version

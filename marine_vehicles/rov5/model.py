@@ -21,6 +21,7 @@ from marine_msgs_py.descriptions import finite_entry, read_description_table
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.state5 import Vector5
 
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 __all__ = [
     "ROV5Description", "ROV5Model", "load_rov5_description", "rov5_description_from_mapping",
 ]

@@ -35,6 +35,7 @@ from plant_sim_node.integration import rk4_integrate
 from plant_sim_node.ocean_current import CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig, relative_motion
 from plant_sim_node.sim_clock import SimClock, check_step_timing, substeps_per_period
 
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 __all__ = ["PLANT_PARAMETERS", "ROV5Disturbance", "ROV5Plant", "ROV5PlantConfig", "ROV5PlantParams", "derivative"]
 
 _PI = math.pi

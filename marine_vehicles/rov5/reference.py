@@ -18,6 +18,7 @@ from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.parameters import ParameterSpec, check_entries, resolve_parameters, vector_parameter
 from marine_msgs_py.state5 import Vector5
 
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 __all__ = ["REFERENCE_PARAMETERS", "ROV5Reference", "ROV5ReferenceConfig", "ReferenceSample"]
 
 REFERENCE_PARAMETERS: tuple[ParameterSpec, ...] = (

@@ -1,6 +1,7 @@
 """Plant core of the seed 001 underactuated 5-DOF vehicle, eq. (1)-(9), (46), (47).
 
-The true vehicle is the seed 004 nominal model (``marine_vehicles.rov5.model``, SPEC 8.3) with
+The true vehicle is the seed 004 vehicle's nominal model (``marine_vehicles.rov5.model``; seed 001 does not
+publish its vehicle's: README.md, "Model") with
 
     M0 nu_dot + C0(nu) nu + D0(nu) nu + G(eta) + Delta(nu) = tau_ex(t, nu) + tau_v,   eq. (4)
 
@@ -9,7 +10,7 @@ where tau_v = (T_u, 0, T_w, T_q, T_r) (no sway thruster, T_v = 0), each componen
 tau_ex,i = 0.25 sign(i) + 0.5 sin(0.1 t) (eq. (46)), i = u, v, w, q, r.  The coefficients are the
 vehicle description ``target5.yaml``.
 
-Contract (docs/VEHICLES.md): ``derivative(t, x, u, params)`` with the named layouts
+Contract (docs/PIPELINE.md): ``derivative(t, x, u, params)`` with the named layouts
 :data:`STATE_NAMES` and :data:`INPUT_NAMES`, stepped by :func:`plant_sim_node.integration.rk4_integrate`
 with the input held over the control period (zero-order hold), on the plants' integer-ns
 :class:`~plant_sim_node.sim_clock.SimClock`.
@@ -39,23 +40,23 @@ __all__ = [
     "Target5PlantConfig", "Target5PlantParams", "derivative", "load_target5_description",
 ]
 
-#: Longest control period that tracks (SPEC 8.3b: at 0.015-0.02 s the yaw thrust goes bang-bang).
+#: Longest control period that tracks (at 0.015-0.02 s the yaw thrust goes bang-bang: README.md).
 MAX_CONTROL_PERIOD = 0.01
 
 #: Input layout u: the actuated body wrench (T_u, T_w, T_q, T_r) = (X, Z, M, N) in FRD; T_v = 0.
 INPUT_NAMES = ("X", "Z", "M", "N")
 
 PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
-    vehicle_file_parameter("rov5.yaml", "the nominal model M0, C0, D0, G (SPEC 8.3)"),
+    vehicle_file_parameter("rov5.yaml", "the nominal model M0, C0, D0, G: the seed 004 vehicle"),
     ParameterSpec("description_file", "",
                   "seed 001 description YAML (limits, eq. (46)-(47)); empty: the shipped target5.yaml"),
-    ParameterSpec("control_period", 0.01, "control period (s): the wrench is held over it; <= 0.01 s (SPEC 8.3b)",
-                  1e-4, 10.0),
+    ParameterSpec("control_period", 0.01,
+                  "control period (s): the wrench is held over it; <= 0.01 s (tracking is lost above)", 1e-4, 10.0),
     ParameterSpec("allow_long_control_period", False,
                   "accept a control period above 0.01 s "
                   "(tracking is lost at 0.015-0.02 s: for the test that shows it)"),
     ParameterSpec("integration_step", 0.005, "RK4 step (s); must divide the control period", 1e-5, 10.0),
-    ParameterSpec("duration", 60.0, "simulated time (s) after which the run ends (SPEC 8.3b: 60 s)", 0.0, 1e7),
+    ParameterSpec("duration", 60.0, "simulated time (s) after which the run ends (the paper runs: 60 s)", 0.0, 1e7),
     ParameterSpec("initial_state", [1.25, 1.25, 100.1, 0.0, 0.5 * math.pi, 0.0, 0.0, 0.0, 0.0, 0.0],
                   "[x y z theta psi u v w q r] NED/FRD, SI (seed 001 section 4)"),
     *CURRENT_PARAMETERS,
@@ -123,7 +124,7 @@ class Target5PlantParams:
 def derivative(t: float, x: Sequence[float], u: Sequence[float], params: Target5PlantParams) -> tuple[float, ...]:
     """x_dot = [J(eta) nu, M0^-1 (tau_v + tau_ex - C0 nu - D0 nu - G - Delta)], eq. (1), (4).
 
-    In an ocean current (issue 18) C0, D0, the model uncertainty Delta of eq. (47) and the sign term
+    In an ocean current C0, D0, the model uncertainty Delta of eq. (47) and the sign term
     of eq. (46) act on the velocity relative to the water (:func:`plant_sim_node.ocean_current.relative_motion`,
     shared with the XAUV and the seed 004 plant); with no current this is the paper's plant, float for float."""
     model = params.model
@@ -158,13 +159,13 @@ class Target5PlantConfig:
     PARAMETERS = PLANT_PARAMETERS
 
     def __post_init__(self) -> None:
-        """A positive control period of whole RK4 substeps, at most 0.01 s unless allowed (SPEC 8.3b), a
+        """A positive control period of whole RK4 substeps, at most 0.01 s unless allowed (README.md), a
         duration >= 0, ten finite initial values with |theta| < pi/2 (however the config is built)."""
         check_step_timing(self.control_period_ns, self.substeps, self.duration_ns)
         if self.control_period_ns > ns_from_seconds(MAX_CONTROL_PERIOD) and not self.allow_long_control_period:
             msg = (f"parameter 'control_period' = {self.control_period_ns * 1e-9:g} s breaks the rule "
                    f"control_period <= "
-                   f"{MAX_CONTROL_PERIOD} s (SPEC 8.3b: tracking is lost at 0.015-0.02 s; "
+                   f"{MAX_CONTROL_PERIOD} s (tracking is lost at 0.015-0.02 s; "
                    "set allow_long_control_period to run it anyway)")
             raise ParameterError(msg)
         initial_state(self.initial_state, singular="J of eq. (1)")

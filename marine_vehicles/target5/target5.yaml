@@ -1,6 +1,6 @@
 # Seed 001 (Guo et al., J. Mar. Sci. Eng. 2022, 10, 252) underactuated target-tracking vehicle.
-# The "Qilin" M0, C0, D0, G are not published: SPEC 8.3 takes the seed 004 vehicle's nominal
-# model (marine_msgs_py/vehicles/rov5.yaml) and removes its sway actuator.
+# The "Qilin" M0, C0, D0, G are not published: the plant takes the seed 004 vehicle's nominal
+# model (marine_vehicles/rov5/rov5.yaml) and removes its sway actuator (README.md, "Model").
 name: target5
 max_wrench: 6000.0          # |T_u|, |T_w| (N) and |T_q|, |T_r| (N m), section 4; T_v = 0 (no sway thruster)
 uncertainty:                # eq. (47): Delta_i = linear i + quadratic |i| i + cubic i^3, i = u v w q r

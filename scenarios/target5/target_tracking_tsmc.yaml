@@ -1,20 +1,21 @@
 # Seed 001 section 4 (Guo et al. 2022): TSMC target tracking of the underactuated 5-DOF vehicle
-# (seed 004 nominal model, T_v = 0, +-6000 N / N m, SPEC 8.3) under eq. (46)-(47), target eq. (45).
-# ROS 2 params-file layout: one section per node; the in-process loop reads the same file.
+# (seed 004 nominal model, T_v = 0, +-6000 N / N m) under eq. (46)-(47), target eq. (45);
+# marine_vehicles/target5/README.md.
+# ROS 2 params-file layout: one section per node; the in-process runner reads the same file.
 scenario:
   ros__parameters:
     name: target_tracking_tsmc
     vehicle: target5
-    description: "Seed 001 TSMC (Table 1 gains), 60 s (SPEC 8.3b), control period 0.01 s"
+    description: "Seed 001 TSMC (Table 1 gains), 60 s, control period 0.01 s"
     executables: [plant_sim_node/target5_plant, guidance_node/target5_target, guidance_node/target5_guidance, controller_nodes/target5_controller, marine_bags/recorder]
 plant:
   ros__parameters:
     use_sim_time: false
-    vehicle_file: ""                # nominal model: marine_msgs_py/vehicles/rov5.yaml (SPEC 8.3)
+    vehicle_file: ""                # nominal model: the seed 004 vehicle, marine_vehicles/rov5/rov5.yaml
     description_file: ""            # marine_vehicles/target5/target5.yaml: limits, eq. (46)-(47)
-    control_period: 0.01            # valid up to 0.01 s (SPEC 8.3b)
+    control_period: 0.01            # valid up to 0.01 s (tracking is lost at 0.015-0.02 s)
     integration_step: 0.005
-    duration: 60.0                  # SPEC 8.3b
+    duration: 60.0                  # the run length of the figures beside Table 2
     initial_state: [1.25, 1.25, 100.1, 0.0, 1.5707963267948966, 0.0, 0.0, 0.0, 0.0, 0.0]
 target:
   ros__parameters:

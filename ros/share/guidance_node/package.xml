@@ -11,10 +11,7 @@
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>marine_msgs_py</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
-  <exec_depend>pinocchio</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
-  <exec_depend>python3-scipy</exec_depend>
-  <exec_depend>python3-yaml</exec_depend>
   <exec_depend>rclpy</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>std_msgs</exec_depend>

@@ -1,5 +1,5 @@
-"""Seed 001 guidance core: range/bearing LOS errors (eq. (10)-(15)) and the prescribed-performance
-error transformation (eq. (16)-(28)).
+"""Target-tracking guidance core (seed 001): range/bearing LOS errors (eq. (10)-(15)) and the
+prescribed-performance error transformation (eq. (16)-(28)).
 
 * :func:`los_errors`: p_e = (x_e, y_e, z_e) = R^T (p_d - p) with R = Rz(psi) Ry(theta) (eq. (10),
   whose first row reads xi_d - xi_B), delta = hypot(x_e, y_e), beta = -atan(z_e / delta),
@@ -10,11 +10,11 @@ error transformation (eq. (16)-(28)).
   with v = (1/2) ln((f(0) - lo) / (hi - f(0))); f(0) = L_1 + eps_1 for delta (v_1 as printed) and
   0 for the others, i.e. v_j = (1/2) ln(L_j / H_j) (the printed ln(H_j / L_j) gives f_2(0) = -3.6;
   eq. (27) as printed is the inverse of this reading).  zeta = (f^-1)'(y) / eta_i (eq. (28)).
-* :class:`Target5Guidance`: one step per odom stamp, the errors, funnel bounds and transformed
+* :class:`TargetLOSGuidance`: one step per odom stamp, the errors, funnel bounds and transformed
   errors eps_j, eps_dot_j, zeta_j, zeta_dot_j the controller needs.  ``error_transform: none``
   gives TSMC's raw errors (eps = delta - delta~, beta, alpha, Z_e; zeta = 1, eta_dot = 0).
-  :meth:`Target5Guidance.without_target`: the output of a step with no target ever accepted (zero
-  errors, the funnel bounds, eps = 0, zeta = 1), which the node sends with the zero-thrust status.
+  :meth:`TargetLOSGuidance.without_target`: the output of a step with no target ever accepted (zero
+  errors, the funnel bounds, eps = 0, zeta = 1), sent with the zero-thrust status.
 
 An error outside its funnel (possible with TSMC, or after a disturbance the law cannot reject)
 has no transformed value: it is clipped to just inside the funnel, flagged in ``violations`` and
@@ -31,12 +31,14 @@ from typing import Any, NamedTuple
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_vector, stamp_ns_of
 from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters
-from marine_msgs_py.target5_topics import CHANNELS
 
 __all__ = [
-    "ErrorTransform", "FunnelChannel", "GUIDANCE_PARAMETERS", "GuidanceOutput", "LosErrors",
-    "PerformanceFunction", "Target5Guidance", "Target5GuidanceConfig", "TRANSFORMS", "los_errors",
+    "CHANNELS", "GUIDANCE_PARAMETERS", "TRANSFORMS", "ErrorTransform", "FunnelChannel", "GuidanceOutput",
+    "LosErrors", "PerformanceFunction", "TargetLOSConfig", "TargetLOSGuidance", "los_errors",
 ]
+
+#: The four tracking-error channels, in the paper's order (i = 1..4).
+CHANNELS: tuple[str, ...] = ("delta", "beta", "alpha", "Z_e")
 
 #: ``error_transform`` values: the paper's prescribed-performance transform, or raw errors (TSMC).
 TRANSFORMS = ("prescribed", "none")
@@ -205,7 +207,7 @@ def _four(p: Mapping[str, Any], name: str) -> tuple[float, float, float, float]:
 
 
 @dataclass(frozen=True)
-class Target5GuidanceConfig:
+class TargetLOSConfig:
     """Validated guidance parameters (Table 1's prescribed-performance and transformation rows)."""
 
     error_transform: str
@@ -253,7 +255,7 @@ class Target5GuidanceConfig:
         return ch.performance.eta_inf * ch.transform.at_zero
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> Target5GuidanceConfig:
+    def from_parameters(cls, given: Mapping[str, Any]) -> TargetLOSConfig:
         """Build from a flat mapping (checked in ``__post_init__``); ParameterError naming the rule of
         section 3.1 that is broken."""
         p = resolve_parameters(GUIDANCE_PARAMETERS, given)
@@ -286,10 +288,10 @@ class GuidanceOutput(NamedTuple):
     violations: tuple[bool, ...]
 
 
-class Target5Guidance:
+class TargetLOSGuidance:
     """Per-stamp guidance: :func:`los_errors`, the funnels and the transform (or raw errors)."""
 
-    def __init__(self, config: Target5GuidanceConfig) -> None:
+    def __init__(self, config: TargetLOSConfig) -> None:
         self.config = config
         self.violation_count = 0
 
@@ -324,7 +326,7 @@ class Target5Guidance:
     def without_target(self, stamp_ns: int) -> GuidanceOutput:
         """The step of ``stamp_ns`` when no target sample was ever accepted: nothing to track, so zero
         errors and rates, eps = 0, zeta = 1, zeta_dot = 0 beside the funnel bounds at t (no violation
-        counted); the node sends it with the zero-thrust status, on which the controller outputs zero."""
+        counted); the guidance sends it with the zero-thrust status, on which the controller outputs zero."""
         stamp_ns = stamp_ns_of(stamp_ns)
         t = stamp_ns * 1e-9
         bounds = [ch.bounds(t) for ch in self.config.channels]

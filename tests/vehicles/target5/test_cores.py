@@ -1,5 +1,6 @@
 """Seed 001 cores against the paper's equations: plant (eq. (4), (46), (47)), target (45), LOS errors
-(10)-(15), prescribed-performance transform (16)-(28), laws (29)-(43), and their input checks."""
+(10)-(15), prescribed-performance transform (16)-(28), laws (29)-(43), and their input checks; the soft
+input's feed; the same bits on every CPU."""
 
 from __future__ import annotations
 
@@ -8,19 +9,26 @@ import math
 import numpy as np
 import pytest
 
-from controller_nodes.target5_laws import TARGET5_LAWS, law_spec, make_law
-from controller_nodes.target5_pntsmc import VELOCITY_OF_CHANNEL, channel_gains
-from guidance_node.target5_guidance import Target5Guidance, Target5GuidanceConfig, los_errors
+from controller_nodes.pntsmc import PNTSMC_LAWS, VELOCITY_OF_CHANNEL, channel_gains, law_spec
+from controller_nodes.pntsmc import make_law as make_law_for
+from guidance_node.target_los import TargetLOSConfig, TargetLOSGuidance, los_errors
 from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_vehicles.rov5.model import ROV5Model, load_rov5_description
 from marine_vehicles.target5.plant import Target5Plant, Target5PlantConfig, derivative
 from marine_vehicles.target5.target import TargetPath
 
-CONFIG = Target5GuidanceConfig.from_parameters({})
+#: The laws' nominal model: the seed 004 vehicle's (README.md, "Model").
+MODEL = ROV5Model(load_rov5_description())
+CONFIG = TargetLOSConfig.from_parameters({})
 PLANT = Target5PlantConfig.from_parameters({})
 TARGET = TargetPath.from_parameters({})
 # a generic state (pitched, moving, target off to one side) and its time
 X0 = (0.2, 4.6, 99.95, 0.12, 0.9, 0.6, -0.15, 0.1, 0.05, -0.12)
 T0 = 2.3
+
+
+def make_law(method: str, parameters: dict):
+    return make_law_for(method, parameters, MODEL)
 
 
 def _state_at(h: float) -> tuple[np.ndarray, float]:
@@ -125,7 +133,7 @@ def test_eq_27_as_printed_equals_our_inverse(y_frac):
 
 
 def test_eps_dot_and_zeta_dot_match_finite_differences():
-    guidance = Target5Guidance(CONFIG)
+    guidance = TargetLOSGuidance(CONFIG)
 
     def out(h):
         x, t = _state_at(h)
@@ -141,7 +149,7 @@ def test_eps_dot_and_zeta_dot_match_finite_differences():
 
 
 def test_raw_errors_mode_is_tsmc_input():
-    raw = Target5Guidance(Target5GuidanceConfig.from_parameters({"error_transform": "none"}))
+    raw = TargetLOSGuidance(TargetLOSConfig.from_parameters({"error_transform": "none"}))
     tg = TARGET.at(0.0)
     o = raw.step(0, eta=PLANT.initial_state[:5], nu=PLANT.initial_state[5:], target_position=tg.position,
                  target_velocity=tg.velocity)
@@ -153,7 +161,7 @@ def test_raw_errors_mode_is_tsmc_input():
 # --- laws --------------------------------------------------------------------------------------
 
 def _guided(h=0.0):
-    guidance = Target5Guidance(CONFIG)
+    guidance = TargetLOSGuidance(CONFIG)
     x, t = _state_at(h)
     tg = TARGET.at(t)
     o = guidance.step(int(round(t * 1e9)), eta=x[:5], nu=x[5:], target_position=tg.position,
@@ -253,10 +261,10 @@ def test_gains_refused_with_the_papers_rules():
     with pytest.raises(ParameterError, match="known|method in"):
         law_spec("fttsmc")
     with pytest.raises(ParameterError, match="H_1 > L_1 \\+ eps_1"):
-        Target5GuidanceConfig.from_parameters({"transform.upper": [0.5, 0.4, 1.2, 0.2]})
+        TargetLOSConfig.from_parameters({"transform.upper": [0.5, 0.4, 1.2, 0.2]})
     with pytest.raises(ParameterError, match="eta_0 > eta_inf"):
-        Target5GuidanceConfig.from_parameters({"funnel.eta_0": [0.1, 1.0, 1.0, 1.0]})
-    assert set(TARGET5_LAWS) == {"pntsmc", "ptsmc", "tsmc"}
+        TargetLOSConfig.from_parameters({"funnel.eta_0": [0.1, 1.0, 1.0, 1.0]})
+    assert set(PNTSMC_LAWS) == {"pntsmc", "ptsmc", "tsmc"}
 
 
 def test_law_rejects_bad_input_and_keeps_its_state():
@@ -276,38 +284,39 @@ def test_law_rejects_bad_input_and_keeps_its_state():
     again = make_law("pntsmc", {})
     assert again.step(10, **kw) == good                  # a fresh law gives the same output: no hidden drift
     with pytest.raises(MessageRejected):
-        Target5Guidance(CONFIG).step(0, eta=(0.0,) * 5, nu=(0.0,) * 5, target_position=(math.inf, 0, 0),
+        TargetLOSGuidance(CONFIG).step(0, eta=(0.0,) * 5, nu=(0.0,) * 5, target_position=(math.inf, 0, 0),
                                      target_velocity=(0, 0, 0))
 
 
-def test_every_law_has_the_target5_protocols_keyword_only_step():
+def test_every_law_has_a_keyword_only_step_on_the_guidance_outputs():
     import inspect
 
-    from controller_nodes.contracts import Target5ControlOutput, Target5Law
+    from controller_nodes.pntsmc import PNTSMCOutput
 
     def inputs(step):
         params = [p for p in inspect.signature(step).parameters.values() if p.name != "self"]
         assert params[0].name == "stamp_ns" and all(p.kind is inspect.Parameter.KEYWORD_ONLY for p in params[1:])
         return [p.name for p in params[1:]]
 
-    for entry in TARGET5_LAWS.values():
-        assert inputs(entry.core_class.step) == inputs(Target5Law.step)
+    for entry in PNTSMC_LAWS.values():
+        assert inputs(entry.core_class.step) == ["eta", "nu", "los", "los_rate", "eps", "eps_dot", "zeta", "zeta_dot"]
     x, _, _, o, los, rate = _guided()
     out = make_law("tsmc", {}).step(7, eta=x[:5], nu=x[5:], los=los, los_rate=rate, eps=(0.1,) * 4, eps_dot=(0.0,) * 4,
                                     zeta=(1.0,) * 4, zeta_dot=(0.0,) * 4)
-    assert isinstance(out, Target5ControlOutput) and out.stamp_ns == 7
+    assert isinstance(out, PNTSMCOutput) and out.stamp_ns == 7
 
 
-def test_target_feed_takes_the_samples_of_each_step_and_goes_silent_on_expiry():
-    from guidance_node.target5_target_feed import TargetFeed
+def test_soft_input_feed_takes_the_samples_of_each_step_and_goes_silent_on_expiry():
+    """The guidance's target input is a soft input (docs/PIPELINE.md): the generic feed of the nodes."""
+    from marine_msgs_py.sync_node import SoftFeed
 
-    feed = TargetFeed(grace_s=0.5)
+    feed = SoftFeed(grace_s=0.5)
     assert not feed.ready(0)
     feed.add(0, "a")
-    assert feed.ready(0) and feed.take(0) == ["a"]
+    assert feed.ready(0) and feed.take(0) == [(0, "a")]
     feed.add(15, "b")                                    # an outside tracker: stamps between the odom steps
     feed.add(30, "c")                                    # ahead of the next step: kept for its own step
-    assert feed.ready(20) and feed.take(20) == ["b"] and feed.take(30) == ["c"]
+    assert feed.ready(20) and feed.take(20) == [(15, "b")] and feed.take(30) == [(30, "c")]
     with pytest.raises(MessageRejected, match="after its step"):
         feed.add(30, "late")
     assert not feed.ready(40) and feed.take(40) == [] and feed.late_steps == 1
@@ -316,14 +325,19 @@ def test_target_feed_takes_the_samples_of_each_step_and_goes_silent_on_expiry():
     with pytest.raises(MessageRejected, match="after its step"):
         feed.add(40, "stale")                            # rejected, but the source is alive again
     assert not feed.silent and not feed.ready(50)
+    live = SoftFeed(grace_s=0.5, lockstep=False)        # real time: every sample since the last step, as it came
+    live.add(30, "x")
+    live.add(30, "y")
+    assert live.ready(0) and live.take(10) == [(30, "x"), (30, "y")] and live.take(20) == []
+    assert live.late_steps == 0
 
 
 def test_configs_built_directly_are_checked_too():
     """The rules live where each config is built (``__post_init__``): no way around them."""
     import dataclasses
 
-    from controller_nodes.target5_pntsmc import PNTSMCConfig
-    from guidance_node.target5_target_monitor import TargetMonitorConfig
+    from controller_nodes.pntsmc import PNTSMCConfig
+    from guidance_node.target_monitor import TargetMonitorConfig
 
     plant = Target5PlantConfig.from_parameters({})
     with pytest.raises(ParameterError, match="control_period <= 0.01"):
@@ -338,7 +352,7 @@ def test_configs_built_directly_are_checked_too():
         dataclasses.replace(path, radius=-1.0)
     with pytest.raises(ParameterError, match="target.centre"):
         dataclasses.replace(path, centre=(0.0, 0.0))
-    guidance = Target5GuidanceConfig.from_parameters({})
+    guidance = TargetLOSConfig.from_parameters({})
     beta = guidance.channels[1]
     narrow = dataclasses.replace(beta, performance=dataclasses.replace(beta.performance, eta_0=0.05))
     with pytest.raises(ParameterError, match="eta_0\\[beta\\].*eta_0 > eta_inf"):
@@ -348,7 +362,7 @@ def test_configs_built_directly_are_checked_too():
     monitor = TargetMonitorConfig.from_parameters({})
     with pytest.raises(ParameterError, match="fail_safe_after >= stale_after"):
         dataclasses.replace(monitor, fail_safe_after_ns=1)
-    law = PNTSMCConfig.from_parameters({})
+    law = PNTSMCConfig.from_parameters({}, MODEL)
     assert law.p == (5, 5, 5, 5) and all(type(v) is int for v in law.q)
     with pytest.raises(ParameterError, match="1 < p/q < 2"):
         dataclasses.replace(law, p=(7, 5, 5, 5))
@@ -363,9 +377,9 @@ def test_configs_built_directly_are_checked_too():
 
 _RUN_HASH = """
 import hashlib
-from marine_tools.target5_loop import load_scenario, run_loop
-result = run_loop(load_scenario("target_tracking"), duration=0.5)
-print(hashlib.sha256(result.command.tobytes()).hexdigest())
+from marine_tools.runner import run_scenario
+record = run_scenario("target_tracking", duration=0.5)
+print(hashlib.sha256(record.array("wrench/command").tobytes()).hexdigest())
 """
 
 

@@ -1,8 +1,8 @@
-"""Target monitor of the seed 001 guidance: which target the errors are computed against.
+"""Target monitor of the target-tracking guidance (seed 001): which target the errors are computed against.
 
-The target comes from ``target/odom``, our target node's eq. (45) or a real stack's tracker.
-Samples go through :meth:`TargetMonitor.offer`; a sample with a repeated or backward stamp, or
-one farther than ``target.max_jump`` from where the last accepted sample predicts the target
+The target comes from a target tracker (in the seed 001 runs our target node's eq. (45), or a real
+stack's tracker).  Samples go through :meth:`TargetMonitor.offer`; a sample with a repeated or backward
+stamp, or one farther than ``target.max_jump`` from where the last accepted sample predicts the target
 (p + v dt), is rejected (MessageRejected, counted by the node) and not used.  At each odom stamp
 :meth:`TargetMonitor.target_at` gives the target to track and a status:
 
@@ -14,7 +14,9 @@ one farther than ``target.max_jump`` from where the last accepted sample predict
 * zero thrust (2): no accepted sample for longer than ``target.fail_safe_after``: the controller
   outputs a zero wrench.
 
-A later consistent sample (within ``max_jump`` of the prediction) clears the hold.  No rclpy here.
+A later consistent sample (within ``max_jump`` of the prediction) clears the hold.  The status codes
+:data:`TARGET_TRACKING`, :data:`TARGET_HOLD`, :data:`TARGET_ZERO_THRUST` are what the guidance sends
+beside its errors.  No rclpy here.
 """
 
 from __future__ import annotations
@@ -28,10 +30,19 @@ from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_vector
 from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters
 from marine_msgs_py.stamps import StampOrder
-from marine_msgs_py.target5_topics import TARGET_HOLD, TARGET_TRACKING, TARGET_ZERO_THRUST
 from marine_msgs_py.timeutil import ns_from_seconds
 
-__all__ = ["MONITOR_PARAMETERS", "TargetEstimate", "TargetMonitor", "TargetMonitorConfig"]
+__all__ = [
+    "MONITOR_PARAMETERS", "STATUS_TEXT", "TARGET_HOLD", "TARGET_STATUS_CODES", "TARGET_TRACKING",
+    "TARGET_ZERO_THRUST", "TargetEstimate", "TargetMonitor", "TargetMonitorConfig",
+]
+
+#: Target status codes: tracking, holding station, zero thrust.
+TARGET_TRACKING, TARGET_HOLD, TARGET_ZERO_THRUST = 0, 1, 2
+TARGET_STATUS_CODES: tuple[int, ...] = (TARGET_TRACKING, TARGET_HOLD, TARGET_ZERO_THRUST)
+#: What each status means (log lines).
+STATUS_TEXT: dict[int, str] = {TARGET_TRACKING: "tracking", TARGET_HOLD: "holding station",
+                               TARGET_ZERO_THRUST: "zero thrust"}
 
 MONITOR_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("target.max_jump", 1.0, "m: a target sample this far from its prediction is a jump (rejected, hold)",
@@ -71,7 +82,7 @@ class TargetMonitorConfig:
 
 
 class TargetEstimate(NamedTuple):
-    """The target to track at one stamp (NED) and the status code of ``target_tracking/transformed``."""
+    """The target to track at one stamp (NED) and its status code."""
 
     position: tuple[float, float, float]
     velocity: tuple[float, float, float]

@@ -1,26 +1,27 @@
-"""Multi-process lock-step run of ``target_tracking``: plant, target, guidance, controller and
-recorder as separate processes (``marine_tools.launcher``), 3 s of sim time, recorded and read back.
+"""Multi-process lock-step run of ``target_tracking``: plant, target, guidance, controller and recorder as
+separate processes (``marine_tools.launcher``), 3 s of sim time, recorded and read back.
 
-Every step must be in the bag with no gap or duplicate stamp, and the run must equal the in-process
-loop (``marine_tools.target5_loop``) bit for bit: states, errors, transformed errors and commands.
-The evaluation read from the bag must give the in-process figures.
+Every step must be in the bag with no gap or duplicate stamp, and the run must equal the in-process run
+(``marine_tools.runner``) bit for bit: states, errors, transformed errors and commands.  The evaluation
+read from the bag must give the in-process figures.  Without a target node the run reaches its end in
+zero thrust instead of stalling.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import os
 
 import numpy as np
 import pytest
 
+from guidance_node.target_monitor import TARGET_ZERO_THRUST
 from marine_bags.reader import BagReader, stamp_ns
-from marine_msgs_py.conversions import odometry_from_state5, state5_from_odometry
-from marine_msgs_py.target5_messages import errors_from_message, transformed_from_message, wrench4_from_message
-from marine_msgs_py.target5_topics import TARGET_ZERO_THRUST
-from marine_tools.launcher import run_scenario
-from marine_tools.target5_evaluation import evaluate, record_from_bag, record_from_loop
-from marine_tools.target5_loop import load_scenario, run_loop
+from marine_tools.launcher import run_scenario as launch
+from marine_tools.record import record_from_bag
+from marine_tools.runner import run_scenario
+from marine_tools.scenario import find_scenario
+from marine_vehicles.target5.evaluation import tracking_metrics
+from marine_vehicles.target5.topics import transformed_from_message, wrench4_from_message
 
 pytestmark = pytest.mark.ros
 
@@ -29,17 +30,19 @@ PERIOD_NS = 10_000_000
 STEPS = int(round(DURATION * 1e9 / PERIOD_NS))
 TOPICS = ("/clock", "/odom", "/target/odom", "/target_tracking/errors", "/target_tracking/funnel",
           "/target_tracking/transformed", "/disturbance/truth", "/wrench/command")
+PLANT_TOPICS = ("odom", "disturbance/truth", "wrench/applied")
+DOMAIN = int(os.environ.get("ROS_DOMAIN_ID", "22"))
 
 
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("target5_lockstep")
-    result = run_scenario("target_tracking", bag_dir=tmp / "bag", overrides={"plant": {"duration": DURATION}},
-                          domain_id=101 + os.getpid() % 100, log_dir=tmp / "logs", progress=False)
+    result = launch("target_tracking", bag_dir=tmp / "bag", overrides={"plant": {"duration": DURATION}},
+                    domain_id=DOMAIN, log_dir=tmp / "logs", progress=False)
     assert result.returncode == 0, result.explain()
     with BagReader(tmp / "bag") as reader:
         bag = {topic: [m for _, m in reader.read_topic(topic)] for topic in (*TOPICS, "/wrench/applied")}
-    return bag, run_loop(load_scenario("target_tracking"), duration=DURATION), tmp / "bag"
+    return bag, run_scenario("target_tracking", duration=DURATION), tmp / "bag"
 
 
 def test_every_step_recorded_without_gap_or_duplicate(run):
@@ -52,24 +55,28 @@ def test_every_step_recorded_without_gap_or_duplicate(run):
 
 
 def test_multi_process_run_equals_in_process_run_bit_for_bit(run):
-    bag, loop, _ = run
-    # odom carries the state through a quaternion: compare with the loop's state sent the same way
-    sent = [state5_from_odometry(odometry_from_state5(0, s)) for s in loop.state]
-    np.testing.assert_array_equal([state5_from_odometry(m) for m in bag["/odom"]], sent)
-    np.testing.assert_array_equal([errors_from_message(m)[0] for m in bag["/target_tracking/errors"]], loop.errors)
-    np.testing.assert_array_equal([errors_from_message(m)[1] for m in bag["/target_tracking/errors"]], loop.error_rates)
-    np.testing.assert_array_equal([transformed_from_message(m)[0] for m in bag["/target_tracking/transformed"]],
-                                  loop.eps)
-    np.testing.assert_array_equal([wrench4_from_message(m) for m in bag["/wrench/command"]], loop.command)
-    np.testing.assert_array_equal([wrench4_from_message(m) for m in bag["/wrench/applied"]], loop.applied[:-1])
+    bag, in_process, bag_dir = run
+    from_bag = record_from_bag(bag_dir)
+    end = in_process.final_ns
+    assert from_bag.final_ns == end
+    a, b = from_bag.until(end, keep=PLANT_TOPICS), in_process.until(end, keep=PLANT_TOPICS)
+    assert sorted(a.topics) == sorted(b.topics)
+    for topic in a.topics:
+        assert a.topics[topic].stamps == b.topics[topic].stamps, topic
+        assert a.topics[topic].values == b.topics[topic].values, topic
+    for topic, series in from_bag.topics.items():          # the answers to the last step the bag holds
+        assert [v for s, v in zip(series.stamps, series.values) if s == end] == \
+            [v for s, v in zip(in_process.topics[topic].stamps, in_process.topics[topic].values) if s == end], topic
+    np.testing.assert_array_equal([wrench4_from_message(m) for m in bag["/wrench/command"]],
+                                  in_process.array("wrench/command"))
+    np.testing.assert_array_equal([wrench4_from_message(m) for m in bag["/wrench/applied"]],
+                                  in_process.array("wrench/applied"))
 
 
 def test_evaluation_from_the_bag_equals_the_in_process_one(run):
-    _, loop, bag_dir = run
-    from_bag, in_process = evaluate(record_from_bag(bag_dir)), evaluate(record_from_loop(loop))
-    # pitch comes from odom's quaternion in the bag (last-bit differences), everything else is exact
-    assert from_bag.peak_pitch_deg == pytest.approx(in_process.peak_pitch_deg, rel=1e-12)
-    assert dataclasses.replace(from_bag, peak_pitch_deg=0.0) == dataclasses.replace(in_process, peak_pitch_deg=0.0)
+    _, in_process, bag_dir = run
+    from_bag, ours = tracking_metrics(record_from_bag(bag_dir)), tracking_metrics(in_process)
+    assert from_bag == ours          # both read the pitch from odom: every figure is exact
     assert from_bag.method == "pntsmc" and from_bag.funnel_violations == (0, 0, 0, 0)
 
 
@@ -79,9 +86,7 @@ def test_lockstep_run_without_a_target_node_ends_in_zero_thrust_instead_of_stall
     so the plant reaches its duration (its lock-step timeout would have aborted a stalled run)."""
     import yaml
 
-    from marine_tools.scenario import load_scenario as load_any
-
-    data = yaml.safe_load(load_any("target_tracking").path.read_text())
+    data = yaml.safe_load(find_scenario("target_tracking").read_text())
     meta = data["scenario"]["ros__parameters"]
     meta["executables"] = [e for e in meta["executables"] if e != "guidance_node/target5_target"]
     del data["target"]
@@ -90,8 +95,8 @@ def test_lockstep_run_without_a_target_node_ends_in_zero_thrust_instead_of_stall
     scenario = tmp_path / "target_tracking_no_target.yaml"
     scenario.write_text(yaml.safe_dump(data, sort_keys=False))
     duration = 1.0
-    result = run_scenario(scenario, bag_dir=tmp_path / "bag", overrides={"plant": {"duration": duration}},
-                          domain_id=101 + os.getpid() % 100, log_dir=tmp_path / "logs", progress=False)
+    result = launch(scenario, bag_dir=tmp_path / "bag", overrides={"plant": {"duration": duration}},
+                    domain_id=DOMAIN, log_dir=tmp_path / "logs", progress=False)
     assert result.returncode == 0, result.explain()
     with BagReader(tmp_path / "bag") as reader:
         transformed = [m for _, m in reader.read_topic("/target_tracking/transformed")]

@@ -1,4 +1,9 @@
-"""Seed 001 dynamics laws: PNTSMC (eq. (29)-(43)), PTSMC (no RBF) and TSMC (raw errors).
+"""The seed 001 dynamics laws: PNTSMC (eq. (29)-(43)), PTSMC (no RBF) and TSMC (raw errors), and their registry.
+
+Written for an underactuated 5-DOF vehicle (no sway actuator) tracking a target through the range/bearing
+LOS errors (delta, beta, alpha, Z_e) and their prescribed-performance transform (the guidance of
+:mod:`guidance_node.target_los`), against the nominal model it is given (:class:`~controller_nodes.models.
+FullyActuatedModel`: only ``drift`` and ``inverse_inertia`` are used).
 
 Channels (eq. (29)): eps_dot_j = g_j nu_k + Y_j pairs (delta, u), (beta, q), (alpha, r), (Z_e, w) with
 
@@ -15,15 +20,17 @@ with g_k = 1 / m_kk and f_k = -M0^-1 (C0 nu + D0 nu + G)_k of the nominal model 
 f_j = g_j_dot nu_k, the first column of eq. (30) (``g_dot`` here, from the rates the guidance
 publishes).  Y_dot_j is left uncompensated, as printed.  The RBF estimate (eq. (37)-(38)),
 Delta_hat_k = W_k^T h(x), x = [u v w q r], h_n(x) = exp(-|x - c_n|^2 / (2 b_k^2)), centres
-c_n = (l_n, l_n, l_n, l_n, l_n) with l = linspace(start_k, stop_k, neurons) (SPEC 8.3), is adapted by
-eq. (43) as printed::
+c_n = (l_n, l_n, l_n, l_n, l_n) with l = linspace(start_k, stop_k, neurons) (seed 001 Table 1, read as
+five-dimensional centres with equal components), is adapted by eq. (43) as printed::
 
     W_dot_k = -(1/gamma_k) (p / (k q)) |eps_dot_j|^(p/q - 1) g_j g_k S_j h(x)
 
 integrated by an explicit Euler step over the stamp difference (W(0) = 0).  PTSMC: the same law,
 Delta_hat = 0.  TSMC: PTSMC on raw errors (the guidance's ``error_transform: none``: zeta = 1,
 eta_dot = 0), which the law checks.  The output is clipped to +-max_wrench (6000 N, N m).
-No rclpy here.
+
+:data:`PNTSMC_LAWS` is the registry keyed by the controller's ``method``; :func:`controller_step` is one
+step as the controller takes it (a zero wrench while the guidance reports zero thrust).  No rclpy here.
 """
 
 from __future__ import annotations
@@ -31,11 +38,12 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, ClassVar
+from typing import Any, ClassVar, NamedTuple
 
 import numpy as np
 
-from controller_nodes.contracts import Target5ControlOutput
+from controller_nodes.contracts import LawSpec
+from controller_nodes.models import FullyActuatedModel
 from marine_msgs_py.arrays import exp_of
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_vector, sig, sign
@@ -43,17 +51,19 @@ from marine_msgs_py.parameters import (
     ParameterSpec,
     check_entries,
     check_positive,
+    choose,
     resolve_parameters,
-    vehicle_file_parameter,
 )
 from marine_msgs_py.stamps import StampOrder
-from marine_msgs_py.target5_topics import CHANNELS
-from marine_vehicles.rov5.model import ROV5Model, load_rov5_description
 
 __all__ = [
-    "LAW_PARAMETERS", "PNTSMCConfig", "PTSMCConfig", "RBF_PARAMETERS", "RBFNetwork", "TSMCConfig",
-    "Target5Law", "Target5LawConfig", "channel_gains",
+    "CHANNELS", "LAW_PARAMETERS", "PNTSMCConfig", "PNTSMCLaw", "PNTSMCLawConfig", "PNTSMCLawSpec", "PNTSMCOutput",
+    "PNTSMC_LAWS", "PTSMCConfig", "RBFNetwork", "RBF_PARAMETERS", "TSMCConfig", "VELOCITY_OF_CHANNEL",
+    "channel_gains", "controller_step", "law_spec", "make_law",
 ]
+
+#: The four tracking-error channels, in the paper's order (i = 1..4).
+CHANNELS: tuple[str, ...] = ("delta", "beta", "alpha", "Z_e")
 
 #: Index in nu = [u v w q r] of the velocity each channel (delta, beta, alpha, Z_e) drives.
 VELOCITY_OF_CHANNEL = (0, 3, 4, 2)
@@ -61,7 +71,6 @@ VELOCITY_OF_CHANNEL = (0, 3, 4, 2)
 _GAIN_FLOOR = 1e-9
 
 LAW_PARAMETERS: tuple[ParameterSpec, ...] = (
-    vehicle_file_parameter("rov5.yaml", "nominal model M0, C0, D0, G"),
     ParameterSpec("max_wrench", 6000.0, "|T_u| |T_w| (N) and |T_q| |T_r| (N m) limit of the command", 1e-6, 1e9),
     ParameterSpec("smc.k", [0.01, 0.1, 0.01, 0.1], "k_j of eq. (32) per channel delta beta alpha Z_e (Table 1)"),
     ParameterSpec("smc.p", [5.0, 5.0, 5.0, 5.0], "p_j of eq. (32), positive odd integers (Table 1)"),
@@ -77,6 +86,18 @@ RBF_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("rbf.width", [0.5, 1.5, 0.4, 1.0], "b_i per channel (Table 1)"),
     ParameterSpec("rbf.gamma", [0.7, 0.01, 0.8, 0.08], "gamma_i of eq. (41)/(43) per channel (Table 1)"),
 )
+
+
+
+class PNTSMCOutput(NamedTuple):
+    """One control step (channels in the order delta, beta, alpha, Z_e)."""
+
+    stamp_ns: int
+    wrench: tuple[float, float, float, float]     # (X, Z, M, N) = (T_u, T_w, T_q, T_r) FRD, clipped
+    demand: tuple[float, float, float, float]     # the same before clipping
+    surfaces: tuple[float, float, float, float]   # S_1..S_4 of eq. (32)
+    estimate: tuple[float, float, float, float]   # RBF Delta_hat (u, q, r, w) of eq. (38); 0 without RBF
+    saturated: bool
 
 
 def _four(p: Mapping[str, Any], name: str) -> tuple[float, float, float, float]:
@@ -154,15 +175,16 @@ class _Activations:
 
 
 @dataclass(frozen=True)
-class Target5LawConfig:
-    """Validated gains of one method (Table 1).  Subclasses fix ``METHOD`` and their ``PARAMETERS``."""
+class PNTSMCLawConfig:
+    """Validated gains of one method (Table 1) and the nominal model.  Subclasses fix ``METHOD`` and their
+    ``PARAMETERS``."""
 
     METHOD: ClassVar[str] = ""
     USES_RBF: ClassVar[bool] = False
     RAW_ERRORS: ClassVar[bool] = False
     PARAMETERS: ClassVar[tuple[ParameterSpec, ...]] = LAW_PARAMETERS
 
-    model: ROV5Model
+    model: FullyActuatedModel
     max_wrench: float
     k: tuple[float, ...]
     p: tuple[int, ...]
@@ -200,18 +222,18 @@ class Target5LawConfig:
         return self.METHOD
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> Target5LawConfig:
-        """Build from a flat mapping (checked in ``__post_init__``); ParameterError naming the paper's rule
-        that is broken."""
+    def from_parameters(cls, given: Mapping[str, Any], model: FullyActuatedModel) -> PNTSMCLawConfig:
+        """Build from a flat mapping for the nominal ``model`` (checked in ``__post_init__``); ParameterError
+        naming the paper's rule that is broken."""
         p = resolve_parameters(cls.PARAMETERS, given)
-        return cls(model=ROV5Model(load_rov5_description(p["vehicle_file"] or None)), max_wrench=p["max_wrench"],
+        return cls(model=model, max_wrench=p["max_wrench"],
                    k=_four(p, "smc.k"), p=_four(p, "smc.p"), q=_four(p, "smc.q"),  # type: ignore[arg-type]
                    c=_four(p, "smc.c"), kappa=_four(p, "smc.kappa"),
                    rbf=RBFNetwork.from_resolved(p) if cls.USES_RBF else None)
 
 
 @dataclass(frozen=True)
-class PNTSMCConfig(Target5LawConfig):
+class PNTSMCConfig(PNTSMCLawConfig):
     """PNTSMC: prescribed performance + NTSM + RBF (the proposed method)."""
 
     METHOD: ClassVar[str] = "pntsmc"
@@ -220,14 +242,14 @@ class PNTSMCConfig(Target5LawConfig):
 
 
 @dataclass(frozen=True)
-class PTSMCConfig(Target5LawConfig):
+class PTSMCConfig(PNTSMCLawConfig):
     """PTSMC: prescribed performance + NTSM, no RBF."""
 
     METHOD: ClassVar[str] = "ptsmc"
 
 
 @dataclass(frozen=True)
-class TSMCConfig(Target5LawConfig):
+class TSMCConfig(PNTSMCLawConfig):
     """TSMC: NTSM on raw errors, no RBF."""
 
     METHOD: ClassVar[str] = "tsmc"
@@ -277,16 +299,16 @@ def _plain_finite(vectors: tuple[Sequence[float], ...]) -> bool:
     return set(map(type, flat)) == {float} and all(map(math.isfinite, flat))
 
 
-class Target5Law:
-    """One seed 001 law (the config's ``METHOD``); ``step`` per stamp, state = the RBF weights.
+class PNTSMCLaw:
+    """One of the three laws (the config's ``METHOD``); ``step`` per stamp, state = the RBF weights.
 
-    Per-step cost (issue 14: under 100 us): the channel constants are precomputed, the inputs are checked
+    Per-step cost (under 100 us): the channel constants are precomputed, the inputs are checked
     in one pass, and the RBF network works in preallocated (4, neurons) arrays updated in place (h, the
     weights and one scratch array), with the same floating-point operations in the same order as the
     plain formulas in the module docstring.
     """
 
-    def __init__(self, config: Target5LawConfig) -> None:
+    def __init__(self, config: PNTSMCLawConfig) -> None:
         self.config = config
         self.model = config.model
         self._stamps = StampOrder("controller")
@@ -309,7 +331,7 @@ class Target5Law:
 
     def step(self, stamp_ns: int, *, eta: Sequence[float], nu: Sequence[float], los: Sequence[float],
              los_rate: Sequence[float], eps: Sequence[float], eps_dot: Sequence[float], zeta: Sequence[float],
-             zeta_dot: Sequence[float]) -> Target5ControlOutput:
+             zeta_dot: Sequence[float]) -> PNTSMCOutput:
         """The command at ``stamp_ns``; MessageRejected (state unchanged) on NaN/Inf, sizes, stale stamps
         or errors of the wrong kind for the method (raw for TSMC, transformed otherwise)."""
         dt = self._stamps.check(stamp_ns)
@@ -358,6 +380,46 @@ class Target5Law:
             self._rate_pending = True
         self._stamps.accept(stamp_ns)
         ordered = (demand[0], demand[3], demand[1], demand[2])
-        return Target5ControlOutput(stamp_ns=stamp_ns, wrench=wrench, demand=ordered,
+        return PNTSMCOutput(stamp_ns=stamp_ns, wrench=wrench, demand=ordered,
                                     surfaces=(surfaces[0], surfaces[1], surfaces[2], surfaces[3]),
                                     estimate=estimate, saturated=wrench != ordered)
+
+
+class PNTSMCLawSpec(LawSpec):
+    """A registry entry (config class, core class, what the law is) and whether it runs on raw errors."""
+
+    @property
+    def raw_errors(self) -> bool:
+        """True if the law runs on raw errors (guidance ``error_transform: none``)."""
+        return bool(self.config_class.RAW_ERRORS)
+
+
+#: ``method`` -> law.
+PNTSMC_LAWS: dict[str, PNTSMCLawSpec] = {
+    "pntsmc": PNTSMCLawSpec(PNTSMCConfig, PNTSMCLaw, "prescribed-performance NTSMC + RBF, eq. (29)-(43) (proposed)"),
+    "ptsmc": PNTSMCLawSpec(PTSMCConfig, PNTSMCLaw, "prescribed-performance NTSMC without RBF (baseline)"),
+    "tsmc": PNTSMCLawSpec(TSMCConfig, PNTSMCLaw, "NTSMC on raw errors (baseline)"),
+}
+
+
+def law_spec(method: str) -> PNTSMCLawSpec:
+    """Registry entry of ``method``; ParameterError naming the known methods otherwise."""
+    return choose("method", method, PNTSMC_LAWS)
+
+
+def make_law(method: str, parameters: Mapping[str, Any], model: FullyActuatedModel) -> PNTSMCLaw:
+    """A fresh core of ``method`` configured from the flat ``parameters`` mapping, on the nominal ``model``."""
+    spec = law_spec(method)
+    return spec.core_class(spec.config_class.from_parameters(parameters, model))
+
+
+_ZERO4 = (0.0, 0.0, 0.0, 0.0)
+
+
+def controller_step(law: PNTSMCLaw, stamp_ns: int, *, zero_thrust: bool, **inputs: Any) -> PNTSMCOutput:
+    """One controller step: the law's output, or a zero wrench (law not stepped) while ``zero_thrust`` (the
+    guidance has had no valid target for too long)."""
+    if zero_thrust:
+        return PNTSMCOutput(stamp_ns=stamp_ns, wrench=_ZERO4, demand=_ZERO4, surfaces=_ZERO4, estimate=_ZERO4,
+                            saturated=False)
+    return law.step(stamp_ns, **inputs)
