@@ -1,4 +1,4 @@
-# Seed 004 under 200 draws of model error and disturbance (SPEC 8.6, issue 16): NDOB-BFTSMC vs the
+# Seed 004 under 200 draws of model error and disturbance (docs/CAMPAIGNS.md): NDOB-BFTSMC vs the
 # SMC, BFTSMC and AFSMC baselines, each on its shipped scenario; every draw runs all four methods.
 #   c_scale, d_scale, g_scale: Delta C, Delta D, Delta g of the true plant = the paper's
 #     (-0.2 C, 0.2 D, 0.1 g) times U(0, 2) each (plant uncertainty.coriolis / damping / restoring)

@@ -1,4 +1,4 @@
-# Seed 002 Case 2 under 200 draws of disturbance amplitude, phase and initial offset (SPEC 8.6, issue 16).
+# Seed 002 Case 2 under 200 draws of disturbance amplitude, phase and initial offset (docs/CAMPAIGNS.md).
 # The proposed method (FTLOS + FTTSMC + FTEDO + optimal allocation) and the three Table 7 baselines,
 # each on its own shipped scenario; every draw runs all four methods (paired comparison).
 #   amplitude: every disturbance channel's coefficient times U(0.5, 2)

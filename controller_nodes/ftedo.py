@@ -19,7 +19,7 @@ D_a   theta_b = theta-a   q
 D_b   psi_b = psi + b     r / cos(theta)
 ====  ==================  ======================================================
 
-Option ``kinematic_fin_feedthrough`` (ours, default off; docs/DEVIATIONS.md): the known parts of the
+Option ``kinematic_fin_feedthrough`` (ours, default off; ``marine_vehicles/xauv/README.md``): the known parts of the
 kinematic rows also hold the fins' direct effect on alpha_dot and beta_dot (heave and sway lift
 g_w tau_w, g_v tau_v through alpha_dot = (u w_dot - w u_dot)/(u^2 + w^2) and beta_dot), so D_alpha
 and D_beta are what the fins do not cause.  Fed back into q_d and r_d, the fin part closes a
@@ -35,7 +35,7 @@ psi_b channel takes the innovation Z0 - X through ``ssa``.
 
 Gains (Levant 2003, Int. J. Control 76(9/10), recursive form): for |D_ddot| <= L,
 lambda0 = 3 L^(1/3), lambda1 = 1.5 L^(1/2), lambda2 = 1.1 L (factors ``lambda_factors``).
-One Lipschitz constant L per channel (``lipschitz.<ch>``), justified in docs/DEVIATIONS.md.
+One Lipschitz constant L per channel (``lipschitz.<ch>``), justified in ``marine_vehicles/xauv/README.md``.
 
 Discretisation (dt from consecutive input stamps).  At step k the observer gets x_k and the
 actuators the plant applied: fin angles at t_k and the thrust held over [t_{k-1}, t_k].  It first
@@ -45,9 +45,12 @@ computed at t_{k-1}, with the known part integrated by the trapezoid rule betwee
 limit, so this is exact for them up to the u^2 factor); then it computes the corrections with
 x_k and outputs Z1, Z2.  The first call only initialises (Z0 = X, Z1 = Z2 = 0).
 
-So the outputs at t_k depend on nothing measured at t_k: :meth:`XAUVObserver.predict` gives them,
+So the outputs at t_k depend on nothing measured at t_k: :meth:`FTEDO.predict` gives them,
 bit for bit, as soon as step k-1 is done.  In lock-step the observer node publishes them then,
 which takes the observer off the critical path of a control step.
+
+The vehicle's model (:class:`~controller_nodes.auv_models.FinnedAUVModel`: f, g, the fin rows of
+eq. (10), the inertias) is injected by the vehicle's roles.  No rclpy here.
 """
 
 from __future__ import annotations
@@ -55,9 +58,9 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
-from controller_nodes.contracts import ObserverOutput
+from controller_nodes.auv_models import FinnedAUVModel
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_scalar, finite_vector, ssa, stamp_ns_of
 from marine_msgs_py.parameters import (
@@ -66,22 +69,39 @@ from marine_msgs_py.parameters import (
     check_positive,
     resolve_parameters,
     vector_parameter,
-    vehicle_file_parameter,
 )
 from marine_msgs_py.serret_frenet import MIN_SURGE_FOR_ANGLES
 from marine_msgs_py.stamps import StampOrder
-from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
-from marine_vehicles.xauv.model import XAUVModel
+
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 
 __all__ = [
-    "FTEDOChannel", "OBSERVER_CHANNELS", "OBSERVER_PARAMETERS", "XAUVObserver",
-    "XAUVObserverConfig", "levant_gains",
+    "FTEDO", "FTEDOChannel", "FTEDOConfig", "FTEDOOutput", "FTEDO_PARAMETERS", "OBSERVER_CHANNELS", "levant_gains",
 ]
 
 OBSERVER_CHANNELS = ("u", "q", "r", "alpha", "beta")
 
-OBSERVER_PARAMETERS: tuple[ParameterSpec, ...] = (
-    vehicle_file_parameter("xauv.yaml"),
+
+class FTEDOOutput(NamedTuple):
+    """FTEDO estimates at one stamp: accelerations D, the same as forces (inertia D), kinematic D."""
+
+    stamp_ns: int
+    d_u: float
+    d_q: float
+    d_r: float
+    force_u: float     # (m - X_udot) D_u, N       -> disturbance/estimate force.x
+    moment_q: float    # (I_yy - M_qdot) D_q, N m  -> disturbance/estimate torque.y (FRD)
+    moment_r: float    # (I_zz - N_rdot) D_r, N m  -> disturbance/estimate torque.z (FRD)
+    d_alpha: float     # -> disturbance/kinematic_estimate x
+    d_beta: float      # -> disturbance/kinematic_estimate y
+    d_u_dot: float
+    d_q_dot: float
+    d_r_dot: float
+    d_alpha_dot: float
+    d_beta_dot: float
+
+
+FTEDO_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("lambda_factors", [3.0, 1.5, 1.1],
                   "Levant factors (a0, a1, a2): lambda_i = a_i L^((i+1)/3 or 1/2 or 1)"),
     ParameterSpec("kinematic_fin_feedthrough", False,
@@ -148,10 +168,10 @@ class FTEDOChannel:
 
 
 @dataclass(frozen=True)
-class XAUVObserverConfig:
+class FTEDOConfig:
     """Validated observer parameters: gains per channel and the vehicle model."""
 
-    description: XAUVDescription
+    model: FinnedAUVModel
     lipschitz: tuple[float, ...]   # u, q, r, alpha, beta: the length is a rule of __post_init__
     kinematic_fin_feedthrough: bool
     gains: tuple[tuple[float, float, float], ...]        # (lambda0, lambda1, lambda2) per channel
@@ -166,27 +186,28 @@ class XAUVObserverConfig:
             check_entries(f"gains.{ch}", g, ("lambda0", "lambda1", "lambda2"), "> 0")   # eq. (17): lambda_i > 0
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any]) -> XAUVObserverConfig:
-        """Build from a flat parameter mapping; refuses non-positive factors and bounds (eq. (17): lambda_i > 0)."""
-        p = resolve_parameters(OBSERVER_PARAMETERS, given)
+    def from_parameters(cls, given: Mapping[str, Any], model: FinnedAUVModel) -> FTEDOConfig:
+        """Build from a flat parameter mapping for ``model``; refuses non-positive factors and bounds
+        (eq. (17): lambda_i > 0)."""
+        p = resolve_parameters(FTEDO_PARAMETERS, given)
         factors = vector_parameter(p, "lambda_factors", 3, broadcast=False, rule="> 0")
         lips = tuple(check_positive(f"lipschitz.{ch}", p[f"lipschitz.{ch}"]) for ch in OBSERVER_CHANNELS)
         return cls(
-            description=load_xauv_description(p["vehicle_file"] or None),
+            model=model,
             lipschitz=lips,
             kinematic_fin_feedthrough=p["kinematic_fin_feedthrough"],
             gains=tuple(levant_gains(L, factors) for L in lips),
         )
 
 
-class XAUVObserver:
+class FTEDO:
     """The five FTEDOs of Table A1 driven by odometry and the applied actuators."""
 
-    def __init__(self, config: XAUVObserverConfig) -> None:
+    def __init__(self, config: FTEDOConfig) -> None:
         self.config = config
-        self.model = XAUVModel(config.description)
-        self._inertias = config.description.inertias
-        rows = config.description.fins.effectiveness_per_u2()
+        self.model = config.model
+        self._inertias = config.model.inertias
+        rows = config.model.fin_effectiveness_per_u2()
         self._bv, self._bw, self._bq, self._br = rows
         self.channels = tuple(FTEDOChannel(*g, wrap=(ch == "beta"))
                               for ch, g in zip(OBSERVER_CHANNELS, config.gains))
@@ -200,11 +221,11 @@ class XAUVObserver:
         self._prev_known: tuple[float, float, float, float, float] | None = None   # at t_{k-1}, thrust-free
         self._prev_thrust_gain = 0.0
 
-    def step(self, stamp_ns: Any, *, state: Sequence[float], fins: Sequence[float], thrust: Any) -> ObserverOutput:
+    def step(self, stamp_ns: Any, *, state: Sequence[float], fins: Sequence[float], thrust: Any) -> FTEDOOutput:
         """Estimates at ``stamp_ns`` from the state and the actuators the plant applied (fins at
         t_k, thrust held over the last period).  Raises :class:`MessageRejected` (state unchanged)
         on non-finite inputs or a stamp not later than the previous one (the stamp and the thrust
-        are typed Any because they are checked here, as in XAUVAllocator.allocate)."""
+        are typed Any because they are checked here)."""
         interval = self._stamps.check(stamp_ns)
         state = finite_vector("observer input state", state, 10)
         fins = finite_vector("observer input fins", fins, 4)
@@ -248,7 +269,7 @@ class XAUVObserver:
         self._stamps.accept(stamp_ns)
         return self._output(stamp_ns, out)
 
-    def predict(self, stamp_ns: Any) -> ObserverOutput | None:
+    def predict(self, stamp_ns: Any) -> FTEDOOutput | None:
         """The outputs :meth:`step` will give at ``stamp_ns`` (equal bit for bit, whatever the state
         measured then), or None before the first step or for a stamp not later than the last one."""
         stamp_ns = stamp_ns_of(stamp_ns)
@@ -260,7 +281,7 @@ class XAUVObserver:
             return None
         return self._output(stamp_ns, [ch.predict(dt) for ch in self.channels])
 
-    def _output(self, stamp_ns: int, channel_outputs: Sequence[tuple[float, float]]) -> ObserverOutput:
+    def _output(self, stamp_ns: int, channel_outputs: Sequence[tuple[float, float]]) -> FTEDOOutput:
         iu, _, _, iq, ir = self._inertias
         (du, ddu), (dq, ddq), (dr, ddr), (da, dda), (db, ddb) = channel_outputs
-        return ObserverOutput(stamp_ns, du, dq, dr, iu * du, iq * dq, ir * dr, da, db, ddu, ddq, ddr, dda, ddb)
+        return FTEDOOutput(stamp_ns, du, dq, dr, iu * du, iq * dq, ir * dr, da, db, ddu, ddq, ddr, dda, ddb)

@@ -1,5 +1,5 @@
 # Fuzzy gain scheduler of the seed 002 Method 2 baseline (LOS + fuzzy PID, ref. [40] family):
-# controller_nodes/xauv_fuzzy_pid.py loads and validates this file (parameter rules_file; empty = this file).
+# controller_nodes/fuzzy_pid.py loads and validates this file (parameter rules_file; empty = this file).
 #
 # Inference: zero-order Takagi-Sugeno (singleton consequents), product AND, weighted-average
 # defuzzification (the centroid of the singletons).  Inputs are the normalised rate error

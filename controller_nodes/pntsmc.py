@@ -42,7 +42,6 @@ from typing import Any, ClassVar, NamedTuple
 
 import numpy as np
 
-from controller_nodes.contracts import LawSpec
 from controller_nodes.models import FullyActuatedModel
 from marine_msgs_py.arrays import exp_of
 from marine_msgs_py.errors import MessageRejected, ParameterError
@@ -385,8 +384,18 @@ class PNTSMCLaw:
                                     estimate=estimate, saturated=wrench != ordered)
 
 
-class PNTSMCLawSpec(LawSpec):
-    """A registry entry (config class, core class, what the law is) and whether it runs on raw errors."""
+class PNTSMCLawSpec(NamedTuple):
+    """A registry entry: the config class (with ``PARAMETERS`` and ``from_parameters``), the core class,
+    what the law is, and whether it runs on raw errors."""
+
+    config_class: Any
+    core_class: Any
+    description: str
+
+    @property
+    def parameters(self) -> tuple[Any, ...]:
+        """The law's parameter schema (ParameterSpec tuple)."""
+        return tuple(self.config_class.PARAMETERS)
 
     @property
     def raw_errors(self) -> bool:

@@ -4,7 +4,7 @@
   eq. (28) plus the d(J^-1)/dt term), :func:`linear_virtual_input` (phi = Lambda e1, the surface of
   the SMC and AFSMC baselines) and :func:`inverse_dynamics` (G^-1(-F + alpha_dot + v) of eq. (30)).
   The paper writes alpha = J^T(...); J of eq. (2) is not orthogonal (the 1/cos(theta) yaw entry),
-  so J^-1 is used (SPEC 8.2).
+  so J^-1 is used (marine_vehicles/rov5/README.md, deviations).
 * :class:`TrackingConfig`: what every law is built from (vehicle model, method, wrench limits and
   the gains of that method); every law's ``step`` returns a
   :class:`TrackingOutput`.

@@ -1,4 +1,4 @@
-"""Recorder node (console script ``recorder``): every SPEC 3 topic into a crash-safe MCAP bag.
+"""Recorder node (console script ``recorder``): every topic of a run into a crash-safe MCAP bag.
 
 Subscriptions are raw (the CDR bytes go to the bag without deserialization), reliable,
 keep-last ``qos_depth`` (1000 by default, far above what a poll period ever queues).  Durability is
@@ -247,7 +247,7 @@ class RecorderNode(MarineNode):
         return self.get_clock().now().nanoseconds
 
     def on_message(self, topic: str, data: bytes, info: Any = None) -> None:
-        """Write one serialized message of SPEC 3 ``topic`` (public so tests can call it)."""
+        """Write one serialized message of ``topic`` (public so tests can call it)."""
         if topic == CLOCK:
             try:
                 self._sim_time_ns = ns_from_time(decode(TOPIC_TYPES[CLOCK], data).clock)

@@ -57,6 +57,7 @@ class ComponentNode(SynchronizedNode):
         super().__init__(kwargs.pop("node_name", name), (vehicle_parameter(vehicle),), **kwargs)
         assert self.role_spec is not None        # set while the parameters were declared
         self.component: Component = self.role_spec.build(self.parameters)
+        self.health.flags.update(self.component.flags())      # what it knows before its first step
         self.CORE_SOURCE = self.component.core_source
         self._output_publishers: dict[str, Any] = {
             name: self.create_publisher(ch.msg_type, ch.topic, self.qos) for name, ch in self.component.outputs.items()}

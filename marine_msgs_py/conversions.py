@@ -1,4 +1,4 @@
-"""numpy/tuple <-> message converters for the SPEC 3 types, with input validation.
+"""numpy/tuple <-> message converters for the standard types of docs/CONVENTIONS.md, with input validation.
 
 Every ``*_from_*message`` reader checks what a core must never see: NaN/Inf, wrong frames,
 non-unit quaternions, covariances that are not symmetric positive semidefinite (all zeros, "unknown",
@@ -18,7 +18,7 @@ ENU/FLU quaternion, is done by the same two helpers the builder and the reader c
 (finite values) are kept.  ``tests/test_conversions_as_read.py`` compares them bit for bit with the
 message and CDR round trips.
 
-Over 400 lines on purpose: the one home of every frame conversion of the SPEC 3 types (builder,
+Over 400 lines on purpose: the one home of every frame conversion of those types (builder,
 reader and as-read path of each type side by side, sharing the frame and quaternion helpers).
 """
 

@@ -1,6 +1,6 @@
-"""The ocean-current topics (issue 18): ``current`` (input of a plant) and ``current/truth`` (what the
+"""The ocean-current topics: ``current`` (input of a plant) and ``current/truth`` (what the
 plant applied), geometry_msgs/TwistStamped in ``map`` (ENU): twist.linear = the water's velocity,
-twist.angular = 0 (the current is irrotational).  The cores work in NED (SPEC 2); the swap is the one
+twist.angular = 0 (the current is irrotational).  The cores work in NED (docs/CONVENTIONS.md); the swap is the one
 of :mod:`marine_msgs_py.frames`.
 """
 

@@ -1,4 +1,4 @@
-"""The one home of NED/FRD <-> ENU/FLU conversions (SPEC 2, REP 103/105).
+"""The one home of NED/FRD <-> ENU/FLU conversions (docs/CONVENTIONS.md, REP 103/105).
 
 Cores use world NED and body FRD; ROS topics use world ``map`` = ENU and body ``base_link`` = FLU.
 Quaternions are (w, x, y, z) tuples here; messages store them as x, y, z, w.
@@ -89,7 +89,7 @@ def _between_fixed_rotations(q: Quaternion) -> Quaternion:
     """q_enu_ned * q * q_frd_flu with w >= 0 (canonical sign): the two :func:`quaternion_multiply`
     products with the fixed quaternions written out, the same operations in the same order (a
     product by 1.0, exact, left out; those by 0.0 kept, as they decide the signs of zeros).  Every
-    odometry builder and reader passes here (issue 19)."""
+    odometry builder and reader passes here."""
     bw, bx, by, bz = q
     s = _S
     w1 = 0.0 * bw - s * bx - s * by - 0.0 * bz          # q_enu_ned * q

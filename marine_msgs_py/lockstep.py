@@ -1,4 +1,4 @@
-"""The lock-step time protocol of SPEC 4, written once (no rclpy: nodes wrap it).
+"""The lock-step time protocol (docs/CONVENTIONS.md), written once (no rclpy: nodes wrap it).
 
 * The plant owns the clock.  For step k it publishes ``/clock`` and its outputs stamped t_k,
   then waits for the command stamped t_k (:class:`CommandGate`), then integrates to t_k+1.

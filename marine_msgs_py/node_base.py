@@ -245,7 +245,7 @@ class MarineNode(Node):
         def guarded(*args: Any) -> Any:
             try:
                 return callback(*args)
-            except Exception as exc:  # noqa: BLE001 - no exception may end a node (issue 7)
+            except Exception as exc:  # noqa: BLE001 - no exception may end a node
                 self.callback_exceptions += 1
                 self.health.flags["callback_exceptions"] = str(self.callback_exceptions)
                 self.get_logger().error(f"callback of {source} raised {type(exc).__name__}: {exc} (ignored)",

@@ -70,7 +70,7 @@ START_PEERS_PARAMETER = ParameterSpec(
 #: The three QoS parameters of every node with subscriptions.
 QOS_PARAMETERS: tuple[ParameterSpec, ...] = (QOS_DEPTH_PARAMETER, QOS_DURABILITY_PARAMETER, QOS_RELIABILITY_PARAMETER)
 
-#: The frame ids of SPEC 3 as parameters (REP 105: a localisation stack may call its world ``odom``).
+#: The frame ids of docs/CONVENTIONS.md as parameters (REP 105: a localisation stack may call its world ``odom``).
 #: Inputs in other frames are rejected; outputs carry these.
 WORLD_FRAME_PARAMETER = ParameterSpec("world_frame", "map", "frame id of the world (ENU) frame of inputs and outputs")
 BODY_FRAME_PARAMETER = ParameterSpec("body_frame", "base_link",
@@ -82,7 +82,7 @@ DIAGNOSTICS_PERIOD_PARAMETER = ParameterSpec("diagnostics_period", 1.0, "sim sec
                                              1e-3, 3600.0)
 
 
-#: The two time modes of SPEC 4 (every node of a run is in the same one).
+#: The two time modes of docs/CONVENTIONS.md (every node of a run is in the same one).
 MODES = ("lockstep", "realtime")
 
 #: Time mode of a node: lock-step (plant-owned clock, nothing may be missed) or real-time (wall clock,

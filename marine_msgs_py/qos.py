@@ -1,4 +1,4 @@
-"""QoS profiles of SPEC 3 (imports rclpy: for nodes only, never for cores).
+"""QoS profiles of docs/CONVENTIONS.md (imports rclpy: for nodes only, never for cores).
 
 Publishers offer reliable, transient-local, keep-last ``qos_depth`` (:func:`output_qos`): every
 subscription can match them (volatile or transient-local, reliable or best-effort), and a late

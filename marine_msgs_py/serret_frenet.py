@@ -3,8 +3,8 @@
 Shared by the guidance (which closes the loop on them), the observers (attack and drift angles)
 and the evaluation.  NED world, FRD body, eta = [x, y, z, theta, psi], nu = [u, v, w, q, r].
 
-Conventions fixed here (seed 002's extraction lost the minus signs; SPEC 8.1b and
-docs/DEVIATIONS.md "Seed 002"):
+Conventions fixed here (seed 002's extraction lost the minus signs; marine_vehicles/xauv/README.md,
+deviations):
 
 * Path frame {F} = R_z(psi_d) R_y(theta_d) with psi_d = atan2(y_d_dot, x_d_dot) and
   theta_d = atan2(-z_d_dot, sqrt(x_d_dot^2 + y_d_dot^2)) (NED: positive theta_d climbs, so the

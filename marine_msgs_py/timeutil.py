@@ -1,4 +1,4 @@
-"""Integer-nanosecond sim time, so stamps never drift (SPEC 4)."""
+"""Integer-nanosecond sim time, so stamps never drift (docs/CONVENTIONS.md)."""
 
 from __future__ import annotations
 

@@ -1,6 +1,6 @@
-"""Topic names of SPEC 3 (relative, so a namespace per vehicle works) and frame ids.
+"""Topic names of docs/CONVENTIONS.md (relative, so a namespace per vehicle works) and frame ids.
 
-Three topics beyond SPEC 3's table, both of standard types:
+Topics beyond the papers' own, all of standard types:
 * ``guidance/command_rate`` (TwistStamped, ``base_link``): time derivatives of the virtual
   commands on ``guidance/command`` (u_d_dot, q_d_dot, r_d_dot), which the FTTSMC laws need.
 * ``guidance/path`` (nav_msgs/Path, ``map``): waypoints an existing stack sends to guidance.
@@ -36,7 +36,7 @@ BODY_FRAME = "base_link"   # FLU
 @dataclass(frozen=True)
 class FrameIds:
     """The world (ENU) and body (FLU) frame ids a node reads and writes (parameters ``world_frame``,
-    ``body_frame``; defaults ``map`` and ``base_link``, SPEC 3).  A robot_localization stack calls its
+    ``body_frame``; defaults ``map`` and ``base_link``).  A robot_localization stack calls its
     world ``odom`` (REP 105); inputs in any other frame are still rejected."""
 
     world: str = WORLD_FRAME
@@ -76,10 +76,10 @@ JOINT_STATES = "joint_states"
 JOINT_REFERENCE = "joint_reference"
 JOINT_COMMANDS = "joint_commands"
 DIAGNOSTICS = "diagnostics"
-CURRENT = "current"                  # ocean current in map (ENU), input of a plant (issue 18)
+CURRENT = "current"                  # ocean current in map (ENU), input of a plant
 CURRENT_TRUTH = "current/truth"      # the current a plant applied, for evaluation
 
-#: ROS 2 type name of every SPEC 3 topic.
+#: ROS 2 type name of every standard topic.
 TOPIC_TYPES: dict[str, str] = {
     CLOCK: "rosgraph_msgs/msg/Clock",
     ODOM: "nav_msgs/msg/Odometry",

@@ -1,34 +1,30 @@
-"""The one in-process chain: a vehicle's cores stepped without DDS, in the order of a lock-step run.
+"""The chain under the in-process runner: stages stepped without DDS, in the order of a lock-step run.
 
-SPEC 4's in-process mode.  A vehicle wires its nodes' cores as :class:`Stage` objects that declare
-the topics they read and write, and its plant as a :class:`PlantStage`; :class:`Chain` orders the
-stages so that every topic is written before it is read (the plant's outputs first), then per
-control step k
+:mod:`marine_tools.runner` wraps each component of a scenario as a :class:`Stage` that declares the
+topics it reads and writes, and the plant as the :class:`PlantStage`; :class:`Chain` orders the stages
+so that every topic is written before it is read (the plant's outputs first), then per control step k
 
 1. the plant publishes its outputs for t_k (``odom``, what it applied, ...) onto the bus;
 2. every stage runs once, in that order, reading its inputs of t_k from the bus and its *held*
    inputs (lag-one: the value of step k-1, such as the wrench applied over [t_k-1, t_k)) from the
    previous step's bus, and writing its outputs;
-3. an optional recorder sees the complete bus;
-4. the plant applies its command inputs over [t_k, t_k+1).
+3. the plant applies its command inputs over [t_k, t_k+1).
 
-Bus values are what the consuming node's message parser returns, produced through the same message
-conversions the nodes use, so a lock-step ROS run of the same scenario gives the same numbers bit for
-bit (``tests/test_xauv_lockstep.py``, ``tests/test_rov5_lockstep.py``).  Each vehicle's wiring
-lives in its loop module (``marine_tools.<vehicle>_loop``), named by its registry entry.  No rclpy.
+Bus values are what the consuming node's decoder returns for the message the writer encodes
+(:meth:`marine_msgs_py.component.Channel.read_back`), so a lock-step ROS run of the same scenario gives
+the same numbers bit for bit (the conformance suite checks it for every vehicle).  No rclpy.
 """
 
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Mapping, MutableMapping, Sequence
+from collections.abc import Mapping, MutableMapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Generic, Protocol, TypeVar
+from typing import Any, Protocol
 
 from marine_msgs_py.errors import ParameterError
-from plant_sim_node.sim_clock import SimClock
 
-__all__ = ["Bus", "Chain", "ClockedPlantStage", "PlantStage", "Stage", "StageTimes", "order_stages"]
+__all__ = ["Bus", "Chain", "PlantStage", "Stage", "StageTimes", "order_stages"]
 
 #: topic -> value, as the consuming node's parser would return it.
 Bus = MutableMapping[str, Any]
@@ -87,28 +83,6 @@ class PlantStage(Protocol):
         """Integrate to the next step holding the command inputs read from ``bus``."""
 
 
-PlantCore = TypeVar("PlantCore", bound=SimClock)
-
-
-class ClockedPlantStage(Generic[PlantCore]):
-    """Base of the vehicles' plant stages: name and clock of the wrapped plant core (a SimClock)."""
-
-    name = "plant"
-
-    def __init__(self, plant: PlantCore) -> None:
-        self.plant = plant
-
-    @property
-    def time_ns(self) -> int:
-        """The stamp t_k of the plant's current step."""
-        return self.plant.time_ns
-
-    @property
-    def finished(self) -> bool:
-        """True once the plant has reached its duration."""
-        return self.plant.finished
-
-
 def order_stages(plant: PlantStage, stages: Sequence[Stage]) -> list[Stage]:
     """``stages`` ordered so each topic is written before it is read (declared order among equals).
 
@@ -156,19 +130,16 @@ class StageTimes:
 class Chain:
     """Steps a plant and its stages in lock-step order (see the module docstring)."""
 
-    def __init__(self, plant: PlantStage, stages: Sequence[Stage], *,
-                 recorder: Callable[[int, Mapping[str, Any]], None] | None = None,
-                 times: StageTimes | None = None) -> None:
+    def __init__(self, plant: PlantStage, stages: Sequence[Stage], *, times: StageTimes | None = None) -> None:
         self.plant = plant
         self.stages = order_stages(plant, stages)
-        self.recorder = recorder
         self.times = times
         self.bus: dict[str, Any] = {}
         self._held_topics = tuple(dict.fromkeys(t for s in self.stages for t in s.held_inputs))
         self.held: dict[str, Any] = {}
 
     def compute(self) -> dict[str, Any]:
-        """Steps 1-3 of the module docstring for the current stamp; returns the bus."""
+        """Steps 1-2 of the module docstring for the current stamp; returns the bus."""
         stamp = self.plant.time_ns
         bus = self.bus
         held = self.held
@@ -183,12 +154,10 @@ class Chain:
                 t0 = clock()
                 stage.step(stamp, bus, held)
                 times.add(stage.name, clock() - t0)
-        if self.recorder is not None:
-            self.recorder(stamp, bus)
         return bus
 
     def apply(self) -> None:
-        """Step 4: the plant integrates to the next stamp; held inputs keep this step's values."""
+        """Step 3: the plant integrates to the next stamp; held inputs keep this step's values."""
         if self.times is None:
             self.plant.apply(self.bus)
         else:

@@ -1,4 +1,4 @@
-"""Run metrics of SPEC 6, pure: numpy arrays in, metrics out (no bag, no ROS).
+"""Run metrics of docs/CONVENTIONS.md, pure: numpy arrays in, metrics out (no bag, no ROS).
 
 Definitions (t in s, samples need not be uniform; integrals by the trapezoid rule over the samples,
 as ``rov5_report`` does for seed 004 Table 1):
@@ -184,7 +184,7 @@ def wrench_effort(t: np.ndarray, tau: np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True)
 class ChannelMetrics:
-    """SPEC 6 figures of one error channel (m or rad; times in s)."""
+    """The metrics of one error channel (m or rad; times in s)."""
 
     mae: float
     var: float

@@ -1,4 +1,4 @@
-"""Ocean-current I/O of a plant node (issue 18), the same for every 5-DOF plant.
+"""Ocean-current I/O of a plant node, the same for every 5-DOF plant.
 
 * ``current`` (TwistStamped, ``map`` ENU) is subscribed when the plant section sets
   ``current.from_topic``: each valid message is held by the core's

@@ -1,4 +1,4 @@
-"""The one fixed-step integrator of every plant core (SPEC 4: RK4, input held over the control period).
+"""The one fixed-step integrator of every plant core (docs/CONVENTIONS.md: RK4, input held over the control period).
 
 A plant declares ``derivative(t, x, u, params) -> x_dot`` (python-control's ``update(t, x, u,
 params)`` convention): ``x`` the state (a float sequence in the plant's named layout), ``u`` the

@@ -1,4 +1,4 @@
-"""Base node of every plant: the SPEC 4 time protocol written once (lock-step and real-time).
+"""Base node of every plant: the time protocol of docs/CONVENTIONS.md written once (lock-step and real-time).
 
 A plant node owns the simulation clock.  :class:`LockstepPlantNode` owns everything that is the
 same for every vehicle:

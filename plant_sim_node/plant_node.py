@@ -57,9 +57,10 @@ class PlantNode(LockstepPlantNode):
 
     # --- hooks of LockstepPlantNode ---------------------------------------------------------
     def parse_command(self, msg: Any) -> Any:
-        command = self.core.read_command(msg)
-        self.health.flags.update(self.core.flags())
-        return command
+        try:
+            return self.core.read_command(msg)
+        finally:            # what reading counted (a refused command's too) is on the diagnostics it sends
+            self.health.flags.update(self.core.flags())
 
     def hold_command(self, command: Any) -> None:
         self.core.hold(command)

@@ -1,4 +1,4 @@
-"""The sim clock every plant core owns: integer steps of the control period (SPEC 4)."""
+"""The sim clock every plant core owns: integer steps of the control period (docs/CONVENTIONS.md)."""
 
 from __future__ import annotations
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Run a scenario, one process per node: scripts/run_scenario.sh <scenario> [--bag DIR] [--realtime]
-# <scenario> is a name from scenarios/ (e.g. xauv_case2) or a path to a scenario YAML.
-# Uses the project virtualenv (.venv) when it exists; see README for setup.
+# Run a scenario, one process per node: scripts/run_scenario.sh <scenario> [marine run options]
+# (the same as `marine run`: --out DIR for the bag, --realtime, --composed, --in-process, --duration S,
+# --set SECTION.NAME=VALUE).  Uses the project virtualenv (.venv) when it exists; see README for setup.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 if [ -z "${VIRTUAL_ENV:-}" ] && [ -f "$here/.venv/bin/activate" ]; then
@@ -10,4 +10,4 @@ if [ -z "${VIRTUAL_ENV:-}" ] && [ -f "$here/.venv/bin/activate" ]; then
 fi
 export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
 export RMW_IMPLEMENTATION="${RMW_IMPLEMENTATION:-rmw_fastrtps_cpp}"
-exec python -m marine_tools.launcher "$@"
+exec marine run "$@"

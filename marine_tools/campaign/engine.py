@@ -1,4 +1,4 @@
-"""Evaluate one function over many items on Dask distributed (SPEC 8.6): the campaign engine.
+"""Evaluate one function over many items on Dask distributed (docs/CAMPAIGNS.md): the campaign engine.
 
 :func:`evaluate_many` is the whole interface.  With no ``scheduler`` it starts an embedded
 ``distributed.LocalCluster`` (one single-threaded worker *process* per core: the runs are pure

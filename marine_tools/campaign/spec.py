@@ -1,4 +1,4 @@
-"""Campaign files (SPEC 8.6): which scenarios, what varies and how, what to keep -> the list of runs.
+"""Campaign files (docs/CAMPAIGNS.md): which scenarios, what varies and how, what to keep -> the list of runs.
 
 A campaign is a YAML mapping with exactly these keys (anything else is refused, by name)::
 

@@ -1,4 +1,4 @@
-"""Tuning on the campaign engine (SPEC 8.6): a DEAP population evaluated through :func:`evaluate_many`.
+"""Tuning on the campaign engine (docs/CAMPAIGNS.md): a DEAP population evaluated through :func:`evaluate_many`.
 
 Two pieces, used by the seed 003 GA (``marine_tools.uvms_tuning``) and the seed 002 baselines' gain
 search (``marine_tools.xauv_tune_baselines``):

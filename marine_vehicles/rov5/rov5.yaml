@@ -1,5 +1,5 @@
 # Fully actuated 5-DOF underwater vehicle of seed 004 section 4 (Tokyo University of Marine
-# Science and Technology vehicle, ref. [42] of the paper), with SPEC 8.2's readings.
+# Science and Technology vehicle, ref. [42] of the paper), with the readings of README.md (deviations).
 # The plant, the NDO and the controllers all read this one file through marine_msgs_py.rov5_model.
 name: rov5
 mass: 390.0                 # kg

@@ -1,1 +1,2 @@
-"""Seed 002 XAUV (REMUS 100 of SPEC 8.1): description, model (eq. (7)-(10)) and plant core."""
+"""Seed 002 XAUV (the REMUS 100 of Prestero 2001): description, model (eq. (7)-(10)), plant, roles, evaluation
+(README.md)."""

@@ -29,7 +29,7 @@ _HYDRO_KEYS = (
 
 @dataclass(frozen=True)
 class FinGeometry:
-    """Four X-rudder fins: names, roll angles, lift coefficient and limits (SPEC 8.1)."""
+    """Four X-rudder fins: names, roll angles, lift coefficient and limits (README.md, "Fins")."""
 
     names: tuple[str, ...]
     roll_angles: tuple[float, ...]   # rad

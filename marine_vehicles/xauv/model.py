@@ -1,15 +1,17 @@
-"""XAUV 5-DOF model of seed 002, eq. (7)-(10), with the signs of SPEC 8.1.
+"""XAUV 5-DOF model of seed 002, eq. (7)-(10), with the lost signs restored (README.md, "Model").
 
 Written with plain floats: one RK4 step costs about a fifth of a numpy small-array version.
-The plant integrates :meth:`XAUVModel.state_derivative`; controllers and observers use the
-split ``nu_dot = f(nu) + g * tau + D`` of eq. (9) through :meth:`XAUVModel.drift` and
-:attr:`XAUVModel.input_gains`.
+The plant integrates :meth:`XAUVModel.state_derivative`; the laws, the FTEDOs and the allocation get
+this model injected by the roles (:class:`~controller_nodes.auv_models.FinnedAUVModel`,
+:class:`~allocator_node.x_rudder.XRudderModel`) and use the split ``nu_dot = f(nu) + g * tau + D`` of
+eq. (9) through :meth:`XAUVModel.drift` and :attr:`XAUVModel.input_gains`, the fin rows of eq. (10) and
+the actuator limits, all read from the one description.
 
 :meth:`XAUVModel.state_derivative` is the plant's inner loop (four calls per RK4 step), so it is
 written out in one body: the terms of :meth:`~XAUVModel.kinematics`, :meth:`~XAUVModel.drift` and
 :meth:`~XAUVModel.fin_forces` with the same operations in the same order, the coefficients bound
-once in ``__init__`` (issue 19: 2.3 instead of 3.3 us per call on the project VM);
-``tests/test_xauv_written_out.py`` checks it against the three parts bit for bit.
+once in ``__init__`` (2.3 instead of 3.3 us per call on the project VM);
+``tests/vehicles/xauv/test_xauv_written_out.py`` checks it against the three parts bit for bit.
 """
 
 from __future__ import annotations
@@ -19,6 +21,8 @@ from collections.abc import Sequence
 
 from marine_vehicles.xauv.description import XAUVDescription
 from plant_sim_node.ocean_current import body_current, body_current_rate, current_transport, relative_velocity
+
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 
 __all__ = ["XAUVModel"]
 
@@ -34,7 +38,8 @@ class XAUVModel:
         m = description.mass
         self._m = m
         i_u, i_v, i_w, i_q, i_r = description.inertias
-        self.input_gains = (1.0 / i_u, 1.0 / i_v, 1.0 / i_w, 1.0 / i_q, 1.0 / i_r)  # g_u, g_v, g_w, g_q, g_r of eq. (9)
+        self.input_gains: tuple[float, float, float, float, float] = (1.0 / i_u, 1.0 / i_v, 1.0 / i_w, 1.0 / i_q,
+                                                                    1.0 / i_r)  # g_u .. g_r of eq. (9)
         self._x_wq = h["X_wq"] - m
         self._x_vr = h["X_vr"] + m
         self._y_ur = h["Y_ur"] - m
@@ -45,6 +50,31 @@ class XAUVModel:
             "M_wabsw", "M_qabsq", "M_uq", "M_uw", "N_vabsv", "N_rabsr", "N_ur", "N_uv"))
         self._derivative_constants = (*self.input_gains, *self._coefficients, self._x_wq, self._x_vr, self._y_ur,
                                       self._z_uq, *(c for row in self._fin_rows for c in row))
+
+    # --- what the laws, the observers and the allocation read (the one description's values) -------
+    @property
+    def inertias(self) -> tuple[float, float, float, float, float]:
+        """Added-mass-inclusive inertias of (u, v, w, q, r) (kg, kg m^2): 1 / :attr:`input_gains`."""
+        return self.description.inertias
+
+    @property
+    def max_thrust(self) -> float:
+        """Propeller limit |X_T| <= 6.48 N."""
+        return self.description.max_thrust
+
+    @property
+    def max_fin_angle(self) -> float:
+        """Fin angle limit (rad): 35 deg."""
+        return self.description.fins.max_angle
+
+    @property
+    def max_fin_rate(self) -> float:
+        """Fin rate limit (rad/s): 10 deg/s."""
+        return self.description.fins.max_rate
+
+    def fin_effectiveness_per_u2(self) -> tuple[tuple[float, ...], ...]:
+        """Rows (tau_v, tau_w, tau_q, tau_r) of eq. (10) per unit u^2 and unit fin angle."""
+        return self._fin_rows
 
     def drift(self, nu: State) -> tuple[float, float, float, float, float]:
         """f(nu) of eq. (9): the accelerations with no actuator and no disturbance."""

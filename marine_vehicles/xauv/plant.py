@@ -3,7 +3,8 @@ disturbances (seed 002 Table 5 and Case 2), an optional ocean current (parameter
 hydrodynamics on the velocity relative to the water, :mod:`plant_sim_node.ocean_current`),
 fixed-step RK4 with zero-order-hold commands.
 
-No rclpy here: the node (``xauv_node``) and the in-process runner both drive this class.
+No rclpy here: the plant component of :mod:`marine_vehicles.xauv.roles` drives this class, in the generic
+plant node and in the in-process runner alike.
 """
 
 from __future__ import annotations
@@ -24,6 +25,8 @@ from marine_vehicles.xauv.model import XAUVModel
 from plant_sim_node.integration import rk4_integrate
 from plant_sim_node.ocean_current import CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig
 from plant_sim_node.sim_clock import SimClock, check_step_timing, substeps_per_period
+
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 
 __all__ = [
     "DisturbanceChannel", "HeldCommand", "PLANT_PARAMETERS", "XAUVDisturbance", "XAUVPlant", "XAUVPlantConfig",
@@ -322,7 +325,7 @@ class XAUVPlant(SimClock):
         """Advance one control period holding ``fin_commands`` (rad) and ``thrust_command`` (N).
 
         MessageRejected (state unchanged) unless there are 4 finite fin commands and a finite thrust
-        (typed Any because it is checked here, as in XAUVAllocator.allocate)."""
+        (typed Any because it is checked here, as in XRudderAllocator.allocate)."""
         commands = finite_vector("fin commands", fin_commands, 4)
         thrust = finite_scalar("thrust command", thrust_command)
         limits = self._fins_limits
@@ -342,10 +345,10 @@ class XAUVPlant(SimClock):
 
     def _integrate_without_current(self, held: HeldCommand) -> tuple[tuple[float, ...], tuple[float, ...]]:
         """(state, fins) at the end of the period: ``rk4_integrate(derivative, 0.0, ...)`` for the
-        paper's model, fused (issue 19): the same stage times and operations, with the fin angles and
+        paper's model, fused (for speed): the same stage times and operations, with the fin angles and
         the disturbance's :meth:`~XAUVDisturbance.brackets` of a stage time computed once for every
         stage at that time (the two midpoint stages; the end of a period and the start of the next
-        when their times are equal floats).  ``tests/test_xauv_plant.py`` checks it against
+        when their times are equal floats).  ``tests/vehicles/xauv/test_xauv_written_out.py`` checks it against
         :func:`rk4_integrate` of :func:`derivative` bit for bit."""
         state_derivative = self.model.state_derivative
         disturbance = self.config.disturbance

@@ -1,4 +1,4 @@
-# XAUV of seed 002 = REMUS 100 of Prestero (2001), Appendix B, with the signs restored (SPEC 8.1).
+# XAUV of seed 002 = REMUS 100 of Prestero (2001), Appendix B, with the signs restored (README.md, "Model").
 # The plant, the controllers, the observers and the allocator all read this one file.
 name: xauv
 mass: 30.48                 # kg

@@ -12,7 +12,7 @@ plant:
     vehicle_file: ""
     control_period: 0.01
     integration_step: 0.005
-    duration: 628.3185307179587     # 200 pi s (SPEC 8.2)
+    duration: 628.3185307179587     # 200 pi s (marine_vehicles/rov5/README.md)
     initial_state: [0.0, 1.0, 1.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     max_wrench: [0.0, 0.0, 0.0, 0.0, 0.0]   # 0 = no limit (seed 004 gives none)
     uncertainty:

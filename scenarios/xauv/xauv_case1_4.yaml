@@ -1,6 +1,6 @@
 # Seed 002 Case 1.4: straight line x_d = 1.2 t, y_d = 10, z_d = 20, segmented time-varying disturbance (Table 5),
 # initial position (5.0, 3.0, 15.0) m as printed in section 4.2; pitch, heading 0 and nu = [1, 0, 0, 0, 0] are our choice
-# (docs/DEVIATIONS.md "Seed 002").  D = coefficient / inertia * (bracket), Table 5 reading.
+# (marine_vehicles/xauv/README.md, deviations).  D = coefficient / inertia * (bracket), Table 5 reading.
 scenario:
   ros__parameters:
     name: xauv_case1_4

@@ -1,9 +1,9 @@
-# Seed 002 Case 2, baseline 'ismc' (Table 7); gains: docs/DEVIATIONS.md "Seed 002 baselines".
+# Seed 002 Case 2, baseline 'ismc' (Table 7); gains: marine_vehicles/xauv/README.md, "Baselines".
 # Same plant, disturbance, initial state, reference, observer and kinematic law as xauv_case2.yaml;
 # differs only in the three items of Table 7: classical LOS, the dynamics law, pseudo-inverse allocation.
 # Case 2: 3-D curve x_d = 1.5 t, y_d = 20 sin(0.023562 t), z_d = 10 + 9 t / 120,
 # time-varying and state-dependent disturbances, initial eta = [1.4, 10, 10, 0, 0], nu = [1, 0, 0, 0, 0].
-# Disturbance reading (docs/DEVIATIONS.md "Seed 002"): D = coefficient / inertia * (bracket);
+# Disturbance reading (marine_vehicles/xauv/README.md, deviations): D = coefficient / inertia * (bracket);
 # the lost sign before the last 0.01 of D_v and D_w is read as minus.
 scenario:
   ros__parameters:

@@ -1,1 +1,0 @@
-"""Registry entries, one module per vehicle (``VEHICLE``: a :class:`marine_tools.registry.VehicleSpec`)."""

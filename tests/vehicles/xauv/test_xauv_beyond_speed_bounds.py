@@ -1,0 +1,45 @@
+"""Beyond the paper: u_d bounds relative to the path speed let a vehicle ahead of the reference fall back."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from guidance_node.ftlos import FTLOSGuidance, FTLOSGuidanceConfig
+from marine_msgs_py import topics as T
+from marine_msgs_py.errors import ParameterError
+from marine_tools.runner import run_scenario
+from marine_vehicles.xauv.evaluation import control_steps, tracking_errors
+
+
+def _line_ahead(speed: float, lead: float, duration: float, **guidance: object) -> tuple[np.ndarray, np.ndarray]:
+    """(errors, odom) of the Case 2 scenario (disturbances, gains) on a straight line at ``speed``, the
+    vehicle ``lead`` m ahead, on the control steps."""
+    ref = {"reference.type": "parametric", "reference.origin": [0.0, 10.0, 10.0],
+           "reference.velocity": [speed, 0.0, 0.0], "reference.amplitude": [0.0, 0.0, 0.0],
+           "reference.frequency": [0.0, 0.0, 0.0]}
+    record = run_scenario("xauv_case2", duration=duration, overrides={
+        "guidance": {**ref, **guidance},
+        "plant": {"initial_state": [lead, 10.0, 10.0, 0.0, 0.0, speed, 0.0, 0.0, 0.0, 0.0]}})
+    return tracking_errors(record)[1], control_steps(record).array(T.ODOM)
+
+
+@pytest.mark.parametrize("speed", [1.0, 1.8])
+def test_vehicle_ahead_falls_back_on_slow_and_fast_paths(speed: float) -> None:
+    errors, state = _line_ahead(speed, 5.0, 60.0, speed_bounds="relative_to_path")
+    x_e = errors[:, 0]
+    assert x_e[0] == pytest.approx(5.0, abs=1e-6)
+    assert abs(x_e[-1]) < 0.01                              # converged along the path
+    assert state[:, 5].min() >= 0.6 * speed - 0.05          # never slower than the relative floor allows
+    assert np.abs(errors[-500:, 1:3]).max() < 0.02          # cross-track and depth held meanwhile
+
+
+def test_relative_bounds_follow_the_path_speed_and_keep_the_fin_floor() -> None:
+    g = FTLOSGuidance(FTLOSGuidanceConfig.from_parameters({"speed_bounds": "relative_to_path"}))
+    assert g.relative_speed_bounds(1.0) == pytest.approx((0.6, 1.6))
+    assert g.relative_speed_bounds(1.8) == pytest.approx((1.08, 2.0))     # u_d_max caps the upper bound
+    assert g.relative_speed_bounds(0.3) == pytest.approx((0.5, 0.5))      # u_d_floor: fin authority
+    with pytest.raises(ParameterError, match="speed_bounds"):
+        FTLOSGuidanceConfig.from_parameters({"speed_bounds": "loose"})
+    with pytest.raises(ParameterError, match="u_d_floor"):
+        FTLOSGuidanceConfig.from_parameters({"u_d_floor": 3.0})
