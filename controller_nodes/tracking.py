@@ -45,7 +45,8 @@ class TrackingOutput(NamedTuple):
 
 
 def tracking_error(
-    model: FullyActuatedModel, eta: Sequence[float], nu: Sequence[float], eta_r: Sequence[float], eta_r_dot: Sequence[float]
+    model: FullyActuatedModel, eta: Sequence[float], nu: Sequence[float], eta_r: Sequence[float],
+    eta_r_dot: Sequence[float],
 ) -> tuple[Vector5, Vector5, Vector5]:
     """(e1, e1_dot, eta_dot) of eq. (25): e1 = eta - eta_r (angles wrapped by ``ssa``), e1_dot = J nu - eta_r_dot."""
     eta_dot = model.kinematics(eta, nu)
@@ -97,7 +98,8 @@ class TrackingSample(NamedTuple):
     disturbance_estimate: Vector5
 
 
-def linear_virtual_input(model: FullyActuatedModel, sample: TrackingSample, lam: Sequence[float]) -> tuple[Vector5, Vector5]:
+def linear_virtual_input(model: FullyActuatedModel, sample: TrackingSample,
+                         lam: Sequence[float]) -> tuple[Vector5, Vector5]:
     """(s = nu - alpha, alpha_dot) with phi = Lambda e1: the surface s = J^-1 (e1_dot + Lambda e1)."""
     eta, nu = sample.eta, sample.nu
     e1, e1_dot, eta_dot = tracking_error(model, eta, nu, sample.eta_r, sample.eta_r_dot)

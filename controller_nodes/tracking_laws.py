@@ -55,7 +55,8 @@ TRACKING_LAWS: dict[str, LawSpec] = {
 CONTROLLER_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("method", "ndob_bftsmc", f"tracking law, one of {', '.join(TRACKING_LAWS)}", read_only=True),
     ParameterSpec("max_wrench", [0.0] * 5, "|X| |Y| |Z| |M| |N| limits of the demanded wrench (N, N m); 0 = none"),
-    *(spec for gains in dict.fromkeys(entry.gains_class for entry in TRACKING_LAWS.values()) for spec in gains.PARAMETERS),
+    *(spec for gains in dict.fromkeys(entry.gains_class for entry in TRACKING_LAWS.values())
+      for spec in gains.PARAMETERS),
 )
 
 

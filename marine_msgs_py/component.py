@@ -154,6 +154,9 @@ class Component:
 
     inputs: Mapping[str, Port] = {}
     outputs: Mapping[str, Channel] = {}
+    #: Inputs outside the step: each message is handed to :meth:`receive` as it arrives (waypoints from a
+    #: stack); they take no part in a step's synchronisation and no in-process writer feeds them.
+    side_inputs: Mapping[str, Channel] = {}
 
     @property
     def core_source(self) -> str:
@@ -185,6 +188,11 @@ class Component:
     def events(self) -> list[tuple[str, str]]:
         """("info" | "warn" | "error", text) to log since the last call (changes of condition)."""
         return []
+
+    def receive(self, name: str, value: Any) -> None:
+        """Take the decoded value of side input ``name``; MessageRejected (counted, nothing changed) to refuse it."""
+        msg = f"no side input {name!r}"
+        raise MessageRejected(msg)
 
     def rejections(self) -> list[tuple[str, str]]:
         """(topic, reason) of every input sample the last step refused while it still ran (a soft input's

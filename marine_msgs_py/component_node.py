@@ -25,12 +25,14 @@ the same step, so the node adds only transport.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping, Sequence
 from typing import Any
 
 from diagnostic_msgs.msg import DiagnosticStatus
 
 from marine_msgs_py.component import Component, Outputs
+from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.parameters import ParameterSpec
 from marine_msgs_py.registry import Role, get_vehicle, vehicle_parameter, with_defaults
 from marine_msgs_py.sync_node import SynchronizedNode
@@ -71,6 +73,9 @@ class ComponentNode(SynchronizedNode):
                 continue
             self.add_input(name, channel.msg_type, channel.topic, channel.decode, lag_one=port.held,
                            initial=port.initial)
+        for name, channel in self.component.side_inputs.items():
+            self.create_decoded_subscription(channel.msg_type, channel.topic,
+                                             functools.partial(self.on_side_input, name), self.input_qos)
         self.last_outputs: Outputs | None = None
         self._previous_ns: int | None = None
         self._published_ahead_ns: int | None = None
@@ -82,6 +87,16 @@ class ComponentNode(SynchronizedNode):
         self.role_spec = get_vehicle(str(declared["vehicle"])).role(self._role_name)
         given = {name: p.value for name, p in self._parameter_overrides.items()}
         return with_defaults(self.role_spec.parameters({**self._defaults, **given}), self._defaults)
+
+    def on_side_input(self, name: str, msg: Any) -> None:
+        """A message of side input ``name``: decoded and handed to the component (refusals counted)."""
+        channel = self.component.side_inputs[name]
+        try:
+            self.component.receive(name, channel.decode(msg))
+        except MessageRejected as exc:
+            self.reject(channel.topic, str(exc))
+            return
+        self.health.flags.update(self.component.flags())
 
     # --- one step ---------------------------------------------------------------------------
     def on_inputs(self, stamp_ns: int, values: Mapping[str, Any]) -> Outputs:

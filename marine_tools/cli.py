@@ -167,12 +167,12 @@ def _run(args: argparse.Namespace) -> int:
         start = time.perf_counter()
         record = _run_one(scenario)
         wall = time.perf_counter() - start
-        result = evaluate_record(record)
-        print(format_result(result))
+        evaluated = evaluate_record(record)
+        print(format_result(evaluated))
         steps = len(record.series(record.primary_topic).stamps)
         print(f"in process: {steps} steps in {wall:.2f} s wall, {wall / steps * 1e6:.1f} us per step")
         if args.out is not None:
-            for path in write_plots(result, args.out):
+            for path in write_plots(evaluated, args.out):
                 print(f"wrote {path}")
         return 0
     from marine_tools.launcher import run_scenario
@@ -206,7 +206,7 @@ def _eval(args: argparse.Namespace) -> int:
     records = _records(runs, args, workers=args.workers, read=_read_options(args))
     results = []
     for record in records:
-        result = evaluate_record(record, window=window, band=args.band, tail=args.tail)   # type: ignore[arg-type]
+        result = evaluate_record(record, window=window, band=args.band, tail=args.tail)
         results.append(result)
         print(format_result(result))
         for path in write_plots(result, out):
@@ -402,7 +402,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = verbs.add_parser("tune", help="a GA gain search on the campaign engine")
     p.add_argument("vehicle", choices=known_vehicles())
     p.add_argument("--method", default=None, help="the controller method to tune (default: the spec's first)")
-    p.add_argument("--scenario", default=None, help="the scenario to start from (default: the vehicle's)")
+    p.add_argument("--scenario", default=None, help="the scenario to start from (default: the method's)")
     p.add_argument("--population", type=int, default=16)
     p.add_argument("--generations", type=int, default=4)
     p.add_argument("--seed", type=int, default=1)
@@ -456,7 +456,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         code: int = args.func(args)
     except (MarineError, OSError) as exc:
-        text = exc.strerror + f": {exc.filename}" if isinstance(exc, OSError) and exc.filename else str(exc)
+        text = f"{exc.strerror}: {exc.filename}" if isinstance(exc, OSError) and exc.filename else str(exc)
         print(f"marine {verb}: {text}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

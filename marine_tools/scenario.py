@@ -28,7 +28,7 @@ from marine_msgs_py.parameters import ParameterSpec, flatten_parameters, resolve
 from marine_msgs_py.registry import Role, VehicleSpec, get_vehicle, known_vehicles, resolve
 
 __all__ = [
-    "RECORDER_EXECUTABLE", "Scenario", "check_section_parameters", "find_scenario", "known_scenarios",
+    "RECORDER_EXECUTABLE", "Scenario", "check_scenario", "check_section_parameters", "find_scenario", "known_scenarios",
     "load_scenario", "scenario_dirs", "scenario_from_text", "scenario_from_tree", "scenario_of_bag",
     "section_parameters",
 ]
@@ -93,8 +93,11 @@ class Scenario:
         return flat
 
     def all_parameters(self) -> dict[str, dict[str, Any]]:
-        """:meth:`parameters` of every node section."""
-        return {s: self.parameters(s) for s in self.sections if s not in ("scenario", "/**")}
+        """The resolved parameters of every node it starts (:meth:`resolved`: defaults and alias defaults
+        included), and the flat ones of any other section (the recorder's)."""
+        out = {s: self.parameters(s) for s in self.sections if s not in ("scenario", "/**")}
+        out.update({section: self.resolved(section) for section in self.nodes})
+        return out
 
     @property
     def nodes(self) -> dict[str, tuple[str, Role, Mapping[str, Any]]]:
@@ -126,7 +129,7 @@ class Scenario:
                 node[leaf] = value
         text = yaml.safe_dump({s: {"ros__parameters": b} for s, b in sections.items()}, sort_keys=False)
         scenario = dataclasses.replace(self, name=name or self.name, sections=sections, text=text)
-        check_section_parameters(scenario)
+        check_scenario(scenario)
         return scenario
 
     @property
@@ -189,14 +192,20 @@ def scenario_from_tree(data: Any, *, path: Path) -> Scenario:
         raise ParameterError(msg)
     scenario = Scenario(path=path, name=str(meta.get("name", path.stem)), vehicle=vehicle.name,
                         executables=executables, sections=sections)
-    check_section_parameters(scenario)
-    if vehicle.check_scenario:
-        try:
-            resolve(vehicle.check_scenario)(scenario)
-        except ParameterError as exc:
-            msg = f"scenario {path}: {exc}"
-            raise ParameterError(msg) from None
+    check_scenario(scenario)
     return scenario
+
+
+def check_scenario(scenario: Scenario) -> None:
+    """Every check of a scenario: its sections' parameters, then the vehicle's rules across its sections."""
+    check_section_parameters(scenario)
+    rule = scenario.spec.check_scenario
+    if rule:
+        try:
+            resolve(rule)(scenario)
+        except ParameterError as exc:
+            msg = f"scenario {scenario.path}: {exc}"
+            raise ParameterError(msg) from None
 
 
 def section_parameters(scenario: Scenario) -> dict[str, tuple[ParameterSpec, ...]]:

@@ -40,12 +40,12 @@ class PlantNode(LockstepPlantNode):
         self.FAIL_SAFE_TEXT = self.core.fail_safe_text
         self.COMMAND_LABEL = self.core.command_label
         self.PRIMARY_OUTPUT = self.core.primary_output
-        self._output_pubs = {name: self.create_output_publisher(ch.msg_type, ch.topic)
+        self._output_pubs: dict[str, Any] = {name: self.create_output_publisher(ch.msg_type, ch.topic)
                              for name, ch in self.core.outputs.items()}
-        self._applied_pubs = {name: self.create_output_publisher(ch.msg_type, ch.topic)
+        self._applied_pubs: dict[str, Any] = {name: self.create_output_publisher(ch.msg_type, ch.topic)
                               for name, ch in self.core.applied.items()}
         current = self.core.current
-        self._current_io = CurrentTopics(self, current) if current is not None else None
+        self._current_io: CurrentTopics | None = CurrentTopics(self, current) if current is not None else None
         channel = self.core.command.channel
         self.start_protocol(channel.msg_type, channel.topic, self.plant.control_period_ns)
 

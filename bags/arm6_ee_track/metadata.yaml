@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 300000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 2738
+  message_count: 2770
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -226,7 +226,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 29
+    message_count: 61
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -237,47 +237,45 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 300000000
-    message_count: 2738
+    message_count: 2770
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: aaba7801db0fcc3092feed9c0d9e392c180e578e-dirty
-    marine.scenario_file: /tmp/golden-arm6_ee_track-dilank13/logs/arm6_ee_track.recorded.yaml
-    marine.scenario: "# /work/wt/arm6speed/scenarios/arm6_ee_track.yaml with the run's\
-      \ overrides\nscenario:\n  ros__parameters:\n    vehicle: arm6\n    name: arm6_ee_track\n\
-      \    description: Seed 000 end-effector helix, 10 s (SPEC 8.4), FT-PP-SMC-IS\n\
-      \    executables:\n    - plant_sim_node/arm6_plant\n    - guidance_node/arm6_reference\n\
-      \    - controller_nodes/arm6_controller\n    - marine_bags/recorder\nplant:\n\
-      \  ros__parameters:\n    use_sim_time: false\n    vehicle_file: ''\n    control_period:\
-      \ 0.001\n    integration_step: 0.001\n    duration: 0.3\n    initial_position:\n\
-      \    - 0.05\n    - -0.037222546175\n    - 0.812745786409\n    - -0.05\n    -\
-      \ -0.725523240213\n    - -0.05\n    initial_velocity:\n    - 0.0\n    - 0.0\n\
-      \    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    added_mass: exact\n    drag:\
-      \ true\n    friction: true\n    disturbance: true\n    start_after_nodes:\n\
-      \    - guidance\n    - controller\n    - recorder\nguidance:\n  ros__parameters:\n\
-      \    use_sim_time: true\n    trajectory: ee_helix\n    helix:\n      centre:\n\
-      \      - 0.75\n      - 0.0\n      - -0.2\n      radius: 0.15\n      z_amplitude:\
-      \ 0.1\n      omega: 1.2566370614359172\n      rpy:\n      - 3.141592653589793\n\
-      \      - 0.0\n      - 0.0\n    ik:\n      seed:\n      - 0.0\n      - 0.3\n\
-      \      - 1.8\n      - 0.0\n      - 0.6\n      - 0.0\n      damping: 0.001\n\
-      \      tolerance: 1.0e-09\n      max_iterations: 50\n    start_peers:\n    -\
-      \ plant\n    - controller\n    - recorder\ncontroller:\n  ros__parameters:\n\
-      \    use_sim_time: true\n    method: ftppsmc_is\n    ftppsmc:\n      ppf:\n\
-      \        rho_inf:\n        - 0.01\n        - 0.01\n        - 0.01\n        -\
-      \ 0.02\n        - 0.02\n        - 0.02\n        settling_time: 2.0\n       \
-      \ kappa: 3.0\n        delta: 0.1\n        initial_ratio: 0.63\n        conservatism:\
-      \ 0.9\n      robust:\n        d_bar:\n        - 30.0\n        - 40.0\n     \
-      \   - 25.0\n        - 8.0\n        - 8.0\n        - 4.0\n        phi_q:\n  \
-      \      - 0.01\n        - 0.01\n        - 0.02\n        - 0.08\n        - 0.12\n\
-      \        - 0.2\n      auxiliary:\n        enabled: true\n    start_peers:\n\
-      \    - plant\n    - guidance\n    - recorder\nrecorder:\n  ros__parameters:\n\
+    marine.git_commit: fd3715dc16a7648069ef31b887418f0c7aa4476b-dirty
+    marine.scenario: "# scenario arm6_ee_track with the run's overrides\nscenario:\n\
+      \  ros__parameters:\n    vehicle: arm6\n    name: arm6_ee_track\n    description:\
+      \ Seed 000 end-effector helix, 10 s, FT-PP-SMC-IS\n    executables:\n    - plant_sim_node/arm6_plant\n\
+      \    - guidance_node/arm6_reference\n    - controller_nodes/arm6_controller\n\
+      \    - marine_bags/recorder\nplant:\n  ros__parameters:\n    use_sim_time: false\n\
+      \    vehicle_file: ''\n    control_period: 0.001\n    integration_step: 0.001\n\
+      \    duration: 0.3\n    initial_position:\n    - 0.05\n    - -0.037222546175\n\
+      \    - 0.812745786409\n    - -0.05\n    - -0.725523240213\n    - -0.05\n   \
+      \ initial_velocity:\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n\
+      \    - 0.0\n    added_mass: exact\n    drag: true\n    friction: true\n    disturbance:\
+      \ true\n    start_after_nodes:\n    - guidance\n    - controller\n    - recorder\n\
+      guidance:\n  ros__parameters:\n    use_sim_time: true\n    trajectory: ee_helix\n\
+      \    helix:\n      centre:\n      - 0.75\n      - 0.0\n      - -0.2\n      radius:\
+      \ 0.15\n      z_amplitude: 0.1\n      omega: 1.2566370614359172\n      rpy:\n\
+      \      - 3.141592653589793\n      - 0.0\n      - 0.0\n    ik:\n      seed:\n\
+      \      - 0.0\n      - 0.3\n      - 1.8\n      - 0.0\n      - 0.6\n      - 0.0\n\
+      \      damping: 0.001\n      tolerance: 1.0e-09\n      max_iterations: 50\n\
+      \    start_peers:\n    - plant\n    - controller\n    - recorder\ncontroller:\n\
+      \  ros__parameters:\n    use_sim_time: true\n    method: ftppsmc_is\n    ftppsmc:\n\
+      \      ppf:\n        rho_inf:\n        - 0.01\n        - 0.01\n        - 0.01\n\
+      \        - 0.02\n        - 0.02\n        - 0.02\n        settling_time: 2.0\n\
+      \        kappa: 3.0\n        delta: 0.1\n        initial_ratio: 0.63\n     \
+      \   conservatism: 0.9\n      robust:\n        d_bar:\n        - 30.0\n     \
+      \   - 40.0\n        - 25.0\n        - 8.0\n        - 8.0\n        - 4.0\n  \
+      \      phi_q:\n        - 0.01\n        - 0.01\n        - 0.02\n        - 0.08\n\
+      \        - 0.12\n        - 0.2\n      auxiliary:\n        enabled: true\n  \
+      \  start_peers:\n    - plant\n    - guidance\n    - recorder\nrecorder:\n  ros__parameters:\n\
       \    use_sim_time: true\n    topics:\n    - /clock\n    - joint_states\n   \
       \ - joint_reference\n    - joint_commands\n    - disturbance/truth\n    - ee_pose\n\
       \    - ee_pose/desired\n    - controller/funnel\n    - controller/auxiliary\n\
-      \    - diagnostics\n    topic_types:\n    - disturbance/truth=sensor_msgs/msg/JointState\n\
-      \    - ee_pose=geometry_msgs/msg/PoseStamped\n    - ee_pose/desired=geometry_msgs/msg/PoseStamped\n\
-      \    - controller/funnel=sensor_msgs/msg/JointState\n    - controller/auxiliary=sensor_msgs/msg/JointState\n\
-      \    output_dir: /work/wt/arm6speed/bags/arm6_ee_track\n    durability: transient_local\n\
-      \    start_peers:\n    - plant\n    - guidance\n    - controller\n"
+      \    - diagnostics\n    topic_types:\n    - controller/auxiliary=sensor_msgs/msg/JointState\n\
+      \    - controller/funnel=sensor_msgs/msg/JointState\n    - disturbance/truth=sensor_msgs/msg/JointState\n\
+      \    - ee_pose/desired=geometry_msgs/msg/PoseStamped\n    - ee_pose=geometry_msgs/msg/PoseStamped\n\
+      \    durability: transient_local\n    start_peers:\n    - plant\n    - guidance\n\
+      \    - controller\n"
     marine.vehicle: arm6
     marine.scenario_name: arm6_ee_track
     marine.recorder_node: /recorder

@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 300000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 2164
+  message_count: 2155
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -226,7 +226,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 57
+    message_count: 48
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -237,16 +237,14 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 300000000
-    message_count: 2164
+    message_count: 2155
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: aaba7801db0fcc3092feed9c0d9e392c180e578e-dirty
-    marine.scenario_file: /tmp/golden-arm6_step_aftsmc-no0g5ley/logs/arm6_step_aftsmc.recorded.yaml
-    marine.scenario: "# /work/wt/arm6speed/scenarios/arm6_step_aftsmc.yaml with the\
-      \ run's overrides\nscenario:\n  ros__parameters:\n    vehicle: arm6\n    name:\
-      \ arm6_step_aftsmc\n    description: Seed 000 joint step 0 -> 0.8 rad (SPEC\
-      \ 8.4), baseline AFTSMC\n    executables:\n    - plant_sim_node/arm6_plant\n\
-      \    - guidance_node/arm6_reference\n    - controller_nodes/arm6_controller\n\
+    marine.git_commit: fd3715dc16a7648069ef31b887418f0c7aa4476b-dirty
+    marine.scenario: "# scenario arm6_step_aftsmc with the run's overrides\nscenario:\n\
+      \  ros__parameters:\n    vehicle: arm6\n    name: arm6_step_aftsmc\n    description:\
+      \ Seed 000 joint step 0 -> 0.8 rad, baseline AFTSMC\n    executables:\n    -\
+      \ plant_sim_node/arm6_plant\n    - guidance_node/arm6_reference\n    - controller_nodes/arm6_controller\n\
       \    - marine_bags/recorder\nplant:\n  ros__parameters:\n    use_sim_time: false\n\
       \    vehicle_file: ''\n    control_period: 0.001\n    integration_step: 0.001\n\
       \    duration: 0.3\n    initial_position:\n    - 0.0\n    - 0.0\n    - 0.0\n\
@@ -268,11 +266,11 @@ rosbag2_bagfile_information:
       \    - recorder\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n   \
       \ topics:\n    - /clock\n    - joint_states\n    - joint_reference\n    - joint_commands\n\
       \    - disturbance/truth\n    - ee_pose\n    - ee_pose/desired\n    - controller/funnel\n\
-      \    - controller/auxiliary\n    - diagnostics\n    topic_types:\n    - disturbance/truth=sensor_msgs/msg/JointState\n\
-      \    - ee_pose=geometry_msgs/msg/PoseStamped\n    - ee_pose/desired=geometry_msgs/msg/PoseStamped\n\
-      \    - controller/funnel=sensor_msgs/msg/JointState\n    - controller/auxiliary=sensor_msgs/msg/JointState\n\
-      \    output_dir: /work/wt/arm6speed/bags/arm6_step_aftsmc\n    durability: transient_local\n\
-      \    start_peers:\n    - plant\n    - guidance\n    - controller\n"
+      \    - controller/auxiliary\n    - diagnostics\n    topic_types:\n    - controller/auxiliary=sensor_msgs/msg/JointState\n\
+      \    - controller/funnel=sensor_msgs/msg/JointState\n    - disturbance/truth=sensor_msgs/msg/JointState\n\
+      \    - ee_pose/desired=geometry_msgs/msg/PoseStamped\n    - ee_pose=geometry_msgs/msg/PoseStamped\n\
+      \    durability: transient_local\n    start_peers:\n    - plant\n    - guidance\n\
+      \    - controller\n"
     marine.vehicle: arm6
     marine.scenario_name: arm6_step_aftsmc
     marine.recorder_node: /recorder

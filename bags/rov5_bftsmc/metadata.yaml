@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 2000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1412
+  message_count: 1425
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -182,7 +182,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 6
+    message_count: 19
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -193,50 +193,50 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 2000000000
-    message_count: 1412
+    message_count: 1425
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 0623e02e70957632342a05c56c8ba5cbec1c33ab-dirty
-    marine.scenario_file: /tmp/golden-rov5_bftsmc-gw16b2xh/logs/rov5_bftsmc.yaml
-    marine.scenario: "# /work/wt/laws/scenarios/rov5_bftsmc.yaml with the run's overrides\n\
-      scenario:\n  ros__parameters:\n    name: rov5_bftsmc\n    vehicle: rov5\n  \
-      \  description: 'BFTSMC baseline: eq. (26)-(31) without the NDO (tau_hat_d =\
-      \ 0),\n      same gains'\n    executables:\n    - plant_sim_node/rov5_plant\n\
-      \    - guidance_node/rov5_reference\n    - controller_nodes/rov5_controller\n\
-      \    - marine_bags/recorder\nplant:\n  ros__parameters:\n    use_sim_time: false\n\
-      \    vehicle_file: ''\n    control_period: 0.01\n    integration_step: 0.005\n\
-      \    duration: 2.0\n    initial_state:\n    - 0.0\n    - 1.0\n    - 1.5\n  \
-      \  - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n\
-      \    max_wrench:\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n  \
-      \  uncertainty:\n      coriolis: -0.2\n      damping: 0.2\n      restoring:\
-      \ 0.1\n    disturbance:\n      constant:\n      - 3.0\n      - 2.0\n      -\
-      \ 4.0\n      - 5.0\n      - 2.0\n      sin_amplitude:\n      - 5.0\n      -\
-      \ 0.0\n      - 7.0\n      - 0.0\n      - 2.0\n      sin_frequency:\n      -\
-      \ 4.0\n      - 0.0\n      - 3.0\n      - 0.0\n      - 0.5\n      sin_phase:\n\
+    marine.git_commit: fd3715dc16a7648069ef31b887418f0c7aa4476b-dirty
+    marine.scenario: "# scenario rov5_bftsmc with the run's overrides\nscenario:\n\
+      \  ros__parameters:\n    name: rov5_bftsmc\n    vehicle: rov5\n    description:\
+      \ 'BFTSMC baseline: eq. (26)-(31) without the NDO (tau_hat_d = 0),\n      same\
+      \ gains'\n    executables:\n    - plant_sim_node/rov5_plant\n    - guidance_node/rov5_reference\n\
+      \    - controller_nodes/rov5_controller\n    - marine_bags/recorder\nplant:\n\
+      \  ros__parameters:\n    use_sim_time: false\n    vehicle_file: ''\n    control_period:\
+      \ 0.01\n    integration_step: 0.005\n    duration: 2.0\n    initial_state:\n\
+      \    - 0.0\n    - 1.0\n    - 1.5\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n\
+      \    - 0.0\n    - 0.0\n    - 0.0\n    max_wrench:\n    - 0.0\n    - 0.0\n  \
+      \  - 0.0\n    - 0.0\n    - 0.0\n    uncertainty:\n      coriolis: -0.2\n   \
+      \   damping: 0.2\n      restoring: 0.1\n    disturbance:\n      constant:\n\
+      \      - 3.0\n      - 2.0\n      - 4.0\n      - 5.0\n      - 2.0\n      sin_amplitude:\n\
+      \      - 5.0\n      - 0.0\n      - 7.0\n      - 0.0\n      - 2.0\n      sin_frequency:\n\
+      \      - 4.0\n      - 0.0\n      - 3.0\n      - 0.0\n      - 0.5\n      sin_phase:\n\
       \      - -1.0471975511965976\n      - 0.0\n      - -0.7853981633974483\n   \
       \   - 0.0\n      - 0.5235987755982988\n      cos_amplitude:\n      - 0.0\n \
       \     - 3.0\n      - 0.0\n      - 2.0\n      - 0.0\n      cos_frequency:\n \
       \     - 0.0\n      - 2.0\n      - 0.0\n      - 0.5\n      - 0.0\n      cos_phase:\n\
       \      - 0.0\n      - -0.5235987755982988\n      - 0.0\n      - -0.7853981633974483\n\
-      \      - 0.0\n    min_subscribers_per_output: 1\n    min_subscribers: 3\nguidance:\n\
-      \  ros__parameters:\n    use_sim_time: true\n    offset:\n    - 0.0\n    - 0.0\n\
-      \    - 0.0\n    - 0.0\n    - 0.0\n    sin_amplitude:\n    - 1.0\n    - 0.0\n\
-      \    - 1.0\n    - 0.2\n    - -0.1\n    sin_frequency:\n    - 0.02\n    - 0.01\n\
-      \    - 0.01\n    - 0.01\n    - 0.01\n    cos_amplitude:\n    - 0.0\n    - 1.0\n\
-      \    - 2.0\n    - -0.1\n    - 0.1\n    cos_frequency:\n    - 0.01\n    - 0.01\n\
-      \    - 0.01\n    - 0.01\n    - 0.01\ncontroller:\n  ros__parameters:\n    use_sim_time:\
-      \ true\n    vehicle_file: ''\n    method: bftsmc\n    max_wrench:\n    - 0.0\n\
-      \    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    bftsmc:\n      kappa_eta:\n\
+      \      - 0.0\n    start_after_nodes:\n    - guidance\n    - controller\n   \
+      \ - recorder\nguidance:\n  ros__parameters:\n    use_sim_time: true\n    offset:\n\
+      \    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    sin_amplitude:\n\
+      \    - 1.0\n    - 0.0\n    - 1.0\n    - 0.2\n    - -0.1\n    sin_frequency:\n\
+      \    - 0.02\n    - 0.01\n    - 0.01\n    - 0.01\n    - 0.01\n    cos_amplitude:\n\
+      \    - 0.0\n    - 1.0\n    - 2.0\n    - -0.1\n    - 0.1\n    cos_frequency:\n\
+      \    - 0.01\n    - 0.01\n    - 0.01\n    - 0.01\n    - 0.01\n    start_peers:\n\
+      \    - plant\n    - controller\n    - recorder\ncontroller:\n  ros__parameters:\n\
+      \    use_sim_time: true\n    vehicle_file: ''\n    method: bftsmc\n    max_wrench:\n\
+      \    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    bftsmc:\n      kappa_eta:\n\
       \      - 2.0\n      - 2.0\n      - 2.0\n      - 1.1\n      - 1.1\n      mu_eta:\
       \ 0.05\n      lambda:\n      - 3.0\n      - 3.0\n      - 3.0\n      - 3.0\n\
       \      - 3.0\n      gamma:\n      - 30.0\n      - 30.0\n      - 30.0\n     \
       \ - 30.0\n      - 30.0\n      rho:\n      - 5.0\n      - 5.0\n      - 5.0\n\
       \      - 5.0\n      - 5.0\n      k:\n      - 30.0\n      - 30.0\n      - 30.0\n\
-      \      - 30.0\n      - 30.0\nrecorder:\n  ros__parameters:\n    use_sim_time:\
-      \ true\n    topics:\n    - /clock\n    - odom\n    - reference\n    - reference/acceleration\n\
+      \      - 30.0\n      - 30.0\n    start_peers:\n    - plant\n    - guidance\n\
+      \    - recorder\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n   \
+      \ topics:\n    - /clock\n    - odom\n    - reference\n    - reference/acceleration\n\
       \    - disturbance/truth\n    - wrench/command\n    - wrench/applied\n    -\
-      \ diagnostics\n    output_dir: /work/wt/laws/bags/rov5_bftsmc\n    scenario_file:\
-      \ /tmp/golden-rov5_bftsmc-gw16b2xh/logs/rov5_bftsmc.yaml\n"
+      \ diagnostics\n    durability: transient_local\n    start_peers:\n    - plant\n\
+      \    - guidance\n    - controller\n    topic_types:\n    - ''\n"
     marine.vehicle: rov5
     marine.scenario_name: rov5_bftsmc
     marine.recorder_node: /recorder

@@ -240,46 +240,45 @@ rosbag2_bagfile_information:
     message_count: 1832
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: fe8a0915efbba52c6bd835dcc35189e05adca93c-dirty
-    marine.scenario_file: /tmp/golden-target_tracking_tsmc-_q_buffo/logs/target_tracking_tsmc.recorded.yaml
-    marine.scenario: "# /work/main/scenarios/target_tracking_tsmc.yaml with the run's\
-      \ overrides\nscenario:\n  ros__parameters:\n    name: target_tracking_tsmc\n\
-      \    vehicle: target5\n    description: Seed 001 TSMC (Table 1 gains), 60 s\
-      \ (SPEC 8.3b), control period 0.01\n      s\n    executables:\n    - plant_sim_node/target5_plant\n\
-      \    - guidance_node/target5_target\n    - guidance_node/target5_guidance\n\
-      \    - controller_nodes/target5_controller\n    - marine_bags/recorder\nplant:\n\
-      \  ros__parameters:\n    use_sim_time: false\n    vehicle_file: ''\n    description_file:\
-      \ ''\n    control_period: 0.01\n    integration_step: 0.005\n    duration: 2.0\n\
-      \    initial_state:\n    - 1.25\n    - 1.25\n    - 100.1\n    - 0.0\n    - 1.5707963267948966\n\
-      \    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    start_after_nodes:\n\
-      \    - target\n    - guidance\n    - controller\n    - recorder\ntarget:\n \
-      \ ros__parameters:\n    use_sim_time: true\n    target:\n      centre:\n   \
-      \   - -3.0\n      - 2.0\n      - 100.0\n      radius: 5.0\n      angular_rate:\
-      \ 0.3141592653589793\n      phase: 0.0\n      drift:\n      - 0.0\n      - 0.0\n\
-      \      - -0.05\n    start_peers:\n    - plant\n    - guidance\n    - controller\n\
-      \    - recorder\nguidance:\n  ros__parameters:\n    use_sim_time: true\n   \
-      \ error_transform: none\n    funnel:\n      eta_0:\n      - 1.0\n      - 1.0\n\
-      \      - 1.0\n      - 1.0\n      eta_inf:\n      - 0.2\n      - 0.1\n      -\
-      \ 0.1\n      - 0.1\n      rate:\n      - 0.2\n      - 0.2\n      - 0.2\n   \
-      \   - 0.2\n    transform:\n      upper:\n      - 2.0\n      - 0.4\n      - 1.2\n\
-      \      - 0.2\n      lower:\n      - 0.01\n      - 4.0\n      - 1.2\n      -\
-      \ 0.2\n      slope:\n      - 1.0\n      - 1.0\n      - 1.0\n      - 1.0\n  \
-      \    epsilon_1: 0.5\n    target:\n      max_jump: 1.0\n      stale_after: 0.5\n\
-      \      fail_safe_after: 2.0\n    start_peers:\n    - plant\n    - target\n \
-      \   - controller\n    - recorder\ncontroller:\n  ros__parameters:\n    use_sim_time:\
-      \ true\n    vehicle_file: ''\n    method: tsmc\n    max_wrench: 6000.0\n   \
-      \ pitch_warning: 60.0\n    smc:\n      k:\n      - 0.01\n      - 0.1\n     \
-      \ - 0.01\n      - 0.1\n      p:\n      - 5.0\n      - 5.0\n      - 5.0\n   \
-      \   - 5.0\n      q:\n      - 3.0\n      - 3.0\n      - 3.0\n      - 3.0\n  \
-      \    c:\n      - 1.0\n      - 10.0\n      - 10.0\n      - 10.0\n      kappa:\n\
-      \      - 0.5\n      - 0.5\n      - 0.005\n      - 0.001\n    start_peers:\n\
-      \    - plant\n    - target\n    - guidance\n    - recorder\nrecorder:\n  ros__parameters:\n\
-      \    use_sim_time: true\n    topics:\n    - /clock\n    - odom\n    - target/odom\n\
-      \    - target_tracking/errors\n    - target_tracking/funnel\n    - target_tracking/transformed\n\
-      \    - disturbance/truth\n    - wrench/command\n    - wrench/applied\n    -\
-      \ diagnostics\n    output_dir: /work/main/bags/target_tracking_tsmc\n    durability:\
+    marine.git_commit: fd3715dc16a7648069ef31b887418f0c7aa4476b-dirty
+    marine.scenario: "# scenario target_tracking_tsmc with the run's overrides\nscenario:\n\
+      \  ros__parameters:\n    name: target_tracking_tsmc\n    vehicle: target5\n\
+      \    description: Seed 001 TSMC (Table 1 gains), 60 s, control period 0.01 s\n\
+      \    executables:\n    - plant_sim_node/target5_plant\n    - guidance_node/target5_target\n\
+      \    - guidance_node/target5_guidance\n    - controller_nodes/target5_controller\n\
+      \    - marine_bags/recorder\nplant:\n  ros__parameters:\n    use_sim_time: false\n\
+      \    vehicle_file: ''\n    description_file: ''\n    control_period: 0.01\n\
+      \    integration_step: 0.005\n    duration: 2.0\n    initial_state:\n    - 1.25\n\
+      \    - 1.25\n    - 100.1\n    - 0.0\n    - 1.5707963267948966\n    - 0.0\n \
+      \   - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    start_after_nodes:\n    - target\n\
+      \    - guidance\n    - controller\n    - recorder\ntarget:\n  ros__parameters:\n\
+      \    use_sim_time: true\n    target:\n      centre:\n      - -3.0\n      - 2.0\n\
+      \      - 100.0\n      radius: 5.0\n      angular_rate: 0.3141592653589793\n\
+      \      phase: 0.0\n      drift:\n      - 0.0\n      - 0.0\n      - -0.05\n \
+      \   start_peers:\n    - plant\n    - guidance\n    - controller\n    - recorder\n\
+      guidance:\n  ros__parameters:\n    use_sim_time: true\n    error_transform:\
+      \ none\n    funnel:\n      eta_0:\n      - 1.0\n      - 1.0\n      - 1.0\n \
+      \     - 1.0\n      eta_inf:\n      - 0.2\n      - 0.1\n      - 0.1\n      -\
+      \ 0.1\n      rate:\n      - 0.2\n      - 0.2\n      - 0.2\n      - 0.2\n   \
+      \ transform:\n      upper:\n      - 2.0\n      - 0.4\n      - 1.2\n      - 0.2\n\
+      \      lower:\n      - 0.01\n      - 4.0\n      - 1.2\n      - 0.2\n      slope:\n\
+      \      - 1.0\n      - 1.0\n      - 1.0\n      - 1.0\n      epsilon_1: 0.5\n\
+      \    target:\n      max_jump: 1.0\n      stale_after: 0.5\n      fail_safe_after:\
+      \ 2.0\n    start_peers:\n    - plant\n    - target\n    - controller\n    -\
+      \ recorder\ncontroller:\n  ros__parameters:\n    use_sim_time: true\n    vehicle_file:\
+      \ ''\n    method: tsmc\n    max_wrench: 6000.0\n    pitch_warning: 60.0\n  \
+      \  smc:\n      k:\n      - 0.01\n      - 0.1\n      - 0.01\n      - 0.1\n  \
+      \    p:\n      - 5.0\n      - 5.0\n      - 5.0\n      - 5.0\n      q:\n    \
+      \  - 3.0\n      - 3.0\n      - 3.0\n      - 3.0\n      c:\n      - 1.0\n   \
+      \   - 10.0\n      - 10.0\n      - 10.0\n      kappa:\n      - 0.5\n      - 0.5\n\
+      \      - 0.005\n      - 0.001\n    start_peers:\n    - plant\n    - target\n\
+      \    - guidance\n    - recorder\nrecorder:\n  ros__parameters:\n    use_sim_time:\
+      \ true\n    topics:\n    - /clock\n    - odom\n    - target/odom\n    - target_tracking/errors\n\
+      \    - target_tracking/funnel\n    - target_tracking/transformed\n    - disturbance/truth\n\
+      \    - wrench/command\n    - wrench/applied\n    - diagnostics\n    durability:\
       \ transient_local\n    start_peers:\n    - plant\n    - target\n    - guidance\n\
-      \    - controller\n"
+      \    - controller\n    topic_types:\n    - target_tracking/errors=sensor_msgs/msg/JointState\n\
+      \    - target_tracking/funnel=sensor_msgs/msg/JointState\n    - target_tracking/transformed=sensor_msgs/msg/JointState\n"
     marine.vehicle: target5
     marine.scenario_name: target_tracking_tsmc
     marine.recorder_node: /recorder

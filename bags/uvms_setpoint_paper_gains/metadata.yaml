@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 200000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1040
+  message_count: 1029
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -248,7 +248,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 31
+    message_count: 20
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -259,18 +259,17 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 200000000
-    message_count: 1040
+    message_count: 1029
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 9e983fd0a5ca2dfb50b053ecc4469f8d46f045b4-dirty
-    marine.scenario_file: /tmp/golden-uvms_setpoint_paper_gains-qdcn9k9g/logs/uvms_setpoint_paper_gains.yaml
-    marine.scenario: "# /work/wt/uvms-nodes/scenarios/uvms_setpoint_paper_gains.yaml\
-      \ with the run's overrides\nscenario:\n  ros__parameters:\n    name: uvms_setpoint_paper_gains\n\
-      \    vehicle: uvms\n    description: MS-ISMC set point with the printed Table\
-      \ 2 gains (shows that they\n      fail; see docs/DEVIATIONS.md, Seed 003)\n\
-      \    executables:\n    - plant_sim_node/uvms_plant\n    - guidance_node/uvms_reference\n\
-      \    - controller_nodes/uvms_controller\n    - allocator_node/uvms_allocator\n\
-      \    - marine_bags/recorder\nplant:\n  ros__parameters:\n    use_sim_time: false\n\
+    marine.git_commit: fd3715dc16a7648069ef31b887418f0c7aa4476b-dirty
+    marine.scenario: "# scenario uvms_setpoint_paper_gains with the run's overrides\n\
+      scenario:\n  ros__parameters:\n    name: uvms_setpoint_paper_gains\n    vehicle:\
+      \ uvms\n    description: MS-ISMC set point with the printed Table 2 gains (shows\
+      \ that they\n      fail; see marine_vehicles/uvms/README.md)\n    executables:\n\
+      \    - plant_sim_node/uvms_plant\n    - guidance_node/uvms_reference\n    -\
+      \ controller_nodes/uvms_controller\n    - allocator_node/uvms_allocator\n  \
+      \  - marine_bags/recorder\nplant:\n  ros__parameters:\n    use_sim_time: false\n\
       \    variant: physical\n    control_period: 0.002\n    integration_step: 0.002\n\
       \    duration: 0.2\n    initial_position:\n    - 0.5235987755982988\n    - 0.7853981633974483\n\
       \    - 0.5235987755982988\n    - 0.05\n    - 0.05\n    initial_velocity:\n \
@@ -297,11 +296,11 @@ rosbag2_bagfile_information:
       \    use_sim_time: true\n    topics:\n    - /clock\n    - joint_states\n   \
       \ - odom\n    - joint_reference\n    - generalized_force/command\n    - controller/surface\n\
       \    - actuators/command\n    - allocator/unallocated\n    - actuators/applied\n\
-      \    - disturbance/truth\n    - diagnostics\n    topic_types:\n    - generalized_force/command=sensor_msgs/msg/JointState\n\
-      \    - controller/surface=sensor_msgs/msg/JointState\n    - allocator/unallocated=sensor_msgs/msg/JointState\n\
-      \    - disturbance/truth=sensor_msgs/msg/JointState\n    output_dir: /work/wt/uvms-nodes/bags/uvms_setpoint_paper_gains\n\
-      \    durability: transient_local\n    start_peers:\n    - plant\n    - guidance\n\
-      \    - controller\n    - allocator\n    scenario_file: /tmp/golden-uvms_setpoint_paper_gains-qdcn9k9g/logs/uvms_setpoint_paper_gains.yaml\n"
+      \    - disturbance/truth\n    - diagnostics\n    topic_types:\n    - allocator/unallocated=sensor_msgs/msg/JointState\n\
+      \    - controller/surface=sensor_msgs/msg/JointState\n    - disturbance/truth=sensor_msgs/msg/JointState\n\
+      \    - generalized_force/command=sensor_msgs/msg/JointState\n    durability:\
+      \ transient_local\n    start_peers:\n    - plant\n    - guidance\n    - controller\n\
+      \    - allocator\n"
     marine.vehicle: uvms
     marine.scenario_name: uvms_setpoint_paper_gains
     marine.recorder_node: /recorder

@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 200000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1024
+  message_count: 1027
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -248,7 +248,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 15
+    message_count: 18
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -259,47 +259,45 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 200000000
-    message_count: 1024
+    message_count: 1027
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 9f699aea196a8a39fdeb92d6728a932cf21e41aa-dirty
-    marine.scenario_file: /tmp/golden-uvms_setpoint_smc-pgalprfv/logs/uvms_setpoint_smc.recorded.yaml
-    marine.scenario: "# /work/main/scenarios/uvms_setpoint_smc.yaml with the run's\
-      \ overrides\nscenario:\n  ros__parameters:\n    name: uvms_setpoint_smc\n  \
-      \  vehicle: uvms\n    description: SMC baseline set point (GA-tuned gains, same\
-      \ budget as MS-ISMC)\n    executables:\n    - plant_sim_node/uvms_plant\n  \
-      \  - guidance_node/uvms_reference\n    - controller_nodes/uvms_controller\n\
-      \    - allocator_node/uvms_allocator\n    - marine_bags/recorder\nplant:\n \
-      \ ros__parameters:\n    use_sim_time: false\n    variant: physical\n    control_period:\
-      \ 0.002\n    integration_step: 0.002\n    duration: 0.2\n    initial_position:\n\
-      \    - 0.5235987755982988\n    - 0.7853981633974483\n    - 0.5235987755982988\n\
-      \    - 0.05\n    - 0.05\n    initial_velocity:\n    - 0.0\n    - 0.0\n    -\
-      \ 0.0\n    - 0.0\n    - 0.0\n    max_thrust: 500.0\n    max_joint_torque: 20.0\n\
-      \    disturbance:\n      amplitude: 0.5\n      frequency: 0.15707963267948966\n\
-      \      delay: 20.0\n    start_after_nodes:\n    - guidance\n    - controller\n\
-      \    - allocator\n    - recorder\nguidance:\n  ros__parameters:\n    use_sim_time:\
-      \ true\n    offset:\n    - 0.0\n    - 0.0\n    - 0.0\n    - 3.0\n    - 3.0\n\
-      \    sin_amplitude:\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n\
-      \    cos_amplitude:\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n\
-      \    start_peers:\n    - plant\n    - controller\n    - allocator\n    - recorder\n\
-      controller:\n  ros__parameters:\n    use_sim_time: true\n    method: smc\n \
-      \   variant: physical\n    nominal_scale: 0.85\n    control_period: 0.002\n\
-      \    smc:\n      lambda:\n      - 1.79222\n      - 71.2198\n      - 98.1098\n\
-      \      - 7.20768\n      - 7.20768\n      k:\n      - 26.8781\n      - 184.611\n\
-      \      - 175.281\n      - 22.5003\n      - 22.5003\n      phi:\n      - 1.34398\n\
-      \      - 10.0462\n      - 1.29631\n      - 1.17556\n      - 1.17556\n    start_peers:\n\
-      \    - plant\n    - guidance\n    - allocator\n    - recorder\nallocator:\n\
-      \  ros__parameters:\n    use_sim_time: true\n    max_thrust: 500.0\n    max_joint_torque:\
-      \ 20.0\n    start_peers:\n    - plant\n    - guidance\n    - controller\n  \
-      \  - recorder\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n    topics:\n\
-      \    - /clock\n    - joint_states\n    - odom\n    - joint_reference\n    -\
-      \ generalized_force/command\n    - controller/surface\n    - actuators/command\n\
-      \    - allocator/unallocated\n    - actuators/applied\n    - disturbance/truth\n\
-      \    - diagnostics\n    topic_types:\n    - generalized_force/command=sensor_msgs/msg/JointState\n\
-      \    - controller/surface=sensor_msgs/msg/JointState\n    - allocator/unallocated=sensor_msgs/msg/JointState\n\
-      \    - disturbance/truth=sensor_msgs/msg/JointState\n    output_dir: /work/main/bags/uvms_setpoint_smc\n\
-      \    durability: transient_local\n    start_peers:\n    - plant\n    - guidance\n\
-      \    - controller\n    - allocator\n"
+    marine.git_commit: fd3715dc16a7648069ef31b887418f0c7aa4476b-dirty
+    marine.scenario: "# scenario uvms_setpoint_smc with the run's overrides\nscenario:\n\
+      \  ros__parameters:\n    name: uvms_setpoint_smc\n    vehicle: uvms\n    description:\
+      \ SMC baseline set point (GA-tuned gains, same budget as MS-ISMC)\n    executables:\n\
+      \    - plant_sim_node/uvms_plant\n    - guidance_node/uvms_reference\n    -\
+      \ controller_nodes/uvms_controller\n    - allocator_node/uvms_allocator\n  \
+      \  - marine_bags/recorder\nplant:\n  ros__parameters:\n    use_sim_time: false\n\
+      \    variant: physical\n    control_period: 0.002\n    integration_step: 0.002\n\
+      \    duration: 0.2\n    initial_position:\n    - 0.5235987755982988\n    - 0.7853981633974483\n\
+      \    - 0.5235987755982988\n    - 0.05\n    - 0.05\n    initial_velocity:\n \
+      \   - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    max_thrust: 500.0\n\
+      \    max_joint_torque: 20.0\n    disturbance:\n      amplitude: 0.5\n      frequency:\
+      \ 0.15707963267948966\n      delay: 20.0\n    start_after_nodes:\n    - guidance\n\
+      \    - controller\n    - allocator\n    - recorder\nguidance:\n  ros__parameters:\n\
+      \    use_sim_time: true\n    offset:\n    - 0.0\n    - 0.0\n    - 0.0\n    -\
+      \ 3.0\n    - 3.0\n    sin_amplitude:\n    - 0.0\n    - 0.0\n    - 0.0\n    -\
+      \ 0.0\n    - 0.0\n    cos_amplitude:\n    - 0.0\n    - 0.0\n    - 0.0\n    -\
+      \ 0.0\n    - 0.0\n    start_peers:\n    - plant\n    - controller\n    - allocator\n\
+      \    - recorder\ncontroller:\n  ros__parameters:\n    use_sim_time: true\n \
+      \   method: smc\n    variant: physical\n    nominal_scale: 0.85\n    control_period:\
+      \ 0.002\n    smc:\n      lambda:\n      - 1.79222\n      - 71.2198\n      -\
+      \ 98.1098\n      - 7.20768\n      - 7.20768\n      k:\n      - 26.8781\n   \
+      \   - 184.611\n      - 175.281\n      - 22.5003\n      - 22.5003\n      phi:\n\
+      \      - 1.34398\n      - 10.0462\n      - 1.29631\n      - 1.17556\n      -\
+      \ 1.17556\n    start_peers:\n    - plant\n    - guidance\n    - allocator\n\
+      \    - recorder\nallocator:\n  ros__parameters:\n    use_sim_time: true\n  \
+      \  max_thrust: 500.0\n    max_joint_torque: 20.0\n    start_peers:\n    - plant\n\
+      \    - guidance\n    - controller\n    - recorder\nrecorder:\n  ros__parameters:\n\
+      \    use_sim_time: true\n    topics:\n    - /clock\n    - joint_states\n   \
+      \ - odom\n    - joint_reference\n    - generalized_force/command\n    - controller/surface\n\
+      \    - actuators/command\n    - allocator/unallocated\n    - actuators/applied\n\
+      \    - disturbance/truth\n    - diagnostics\n    topic_types:\n    - allocator/unallocated=sensor_msgs/msg/JointState\n\
+      \    - controller/surface=sensor_msgs/msg/JointState\n    - disturbance/truth=sensor_msgs/msg/JointState\n\
+      \    - generalized_force/command=sensor_msgs/msg/JointState\n    durability:\
+      \ transient_local\n    start_peers:\n    - plant\n    - guidance\n    - controller\n\
+      \    - allocator\n"
     marine.vehicle: uvms
     marine.scenario_name: uvms_setpoint_smc
     marine.recorder_node: /recorder

@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 200000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1076
+  message_count: 1027
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -248,7 +248,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 67
+    message_count: 18
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -259,16 +259,15 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 200000000
-    message_count: 1076
+    message_count: 1027
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 54cbacdd57846aa771f2493a5678132d0e48caf8-dirty
-    marine.scenario_file: /tmp/golden-uvms_track-2u1go5e9/logs/uvms_track.recorded.yaml
-    marine.scenario: "# /work/main/scenarios/uvms_track.yaml with the run's overrides\n\
-      scenario:\n  ros__parameters:\n    name: uvms_track\n    vehicle: uvms\n   \
-      \ description: MS-ISMC tracking of the 1/4 time-scaled paper curve (gains GA-tuned\n\
-      \      on uvms_setpoint)\n    executables:\n    - plant_sim_node/uvms_plant\n\
-      \    - guidance_node/uvms_reference\n    - controller_nodes/uvms_controller\n\
+    marine.git_commit: fd3715dc16a7648069ef31b887418f0c7aa4476b-dirty
+    marine.scenario: "# scenario uvms_track with the run's overrides\nscenario:\n\
+      \  ros__parameters:\n    name: uvms_track\n    vehicle: uvms\n    description:\
+      \ MS-ISMC tracking of the 1/4 time-scaled paper curve (gains GA-tuned\n    \
+      \  on uvms_setpoint)\n    executables:\n    - plant_sim_node/uvms_plant\n  \
+      \  - guidance_node/uvms_reference\n    - controller_nodes/uvms_controller\n\
       \    - allocator_node/uvms_allocator\n    - marine_bags/recorder\nplant:\n \
       \ ros__parameters:\n    use_sim_time: false\n    variant: physical\n    control_period:\
       \ 0.002\n    integration_step: 0.002\n    duration: 0.2\n    initial_position:\n\
@@ -299,10 +298,10 @@ rosbag2_bagfile_information:
       \ - joint_states\n    - odom\n    - joint_reference\n    - generalized_force/command\n\
       \    - controller/surface\n    - actuators/command\n    - allocator/unallocated\n\
       \    - actuators/applied\n    - disturbance/truth\n    - diagnostics\n    topic_types:\n\
-      \    - generalized_force/command=sensor_msgs/msg/JointState\n    - controller/surface=sensor_msgs/msg/JointState\n\
-      \    - allocator/unallocated=sensor_msgs/msg/JointState\n    - disturbance/truth=sensor_msgs/msg/JointState\n\
-      \    output_dir: /work/main/bags/uvms_track\n    durability: transient_local\n\
-      \    start_peers:\n    - plant\n    - guidance\n    - controller\n    - allocator\n"
+      \    - allocator/unallocated=sensor_msgs/msg/JointState\n    - controller/surface=sensor_msgs/msg/JointState\n\
+      \    - disturbance/truth=sensor_msgs/msg/JointState\n    - generalized_force/command=sensor_msgs/msg/JointState\n\
+      \    durability: transient_local\n    start_peers:\n    - plant\n    - guidance\n\
+      \    - controller\n    - allocator\n"
     marine.vehicle: uvms
     marine.scenario_name: uvms_track
     marine.recorder_node: /recorder

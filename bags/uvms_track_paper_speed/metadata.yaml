@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 200000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1042
+  message_count: 1026
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -248,7 +248,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 33
+    message_count: 17
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -259,52 +259,50 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 200000000
-    message_count: 1042
+    message_count: 1026
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 9e983fd0a5ca2dfb50b053ecc4469f8d46f045b4-dirty
-    marine.scenario_file: /tmp/golden-uvms_track_paper_speed-q8nfpock/logs/uvms_track_paper_speed.yaml
-    marine.scenario: "# /work/wt/uvms-nodes/scenarios/uvms_track_paper_speed.yaml\
-      \ with the run's overrides\nscenario:\n  ros__parameters:\n    name: uvms_track_paper_speed\n\
-      \    vehicle: uvms\n    description: MS-ISMC tracking of the paper curve at\
-      \ the paper speed (pi m/s) on\n      the replica plant, limits lifted (gains\
-      \ of uvms_setpoint)\n    executables:\n    - plant_sim_node/uvms_plant\n   \
-      \ - guidance_node/uvms_reference\n    - controller_nodes/uvms_controller\n \
-      \   - allocator_node/uvms_allocator\n    - marine_bags/recorder\nplant:\n  ros__parameters:\n\
-      \    use_sim_time: false\n    variant: replica\n    control_period: 0.002\n\
-      \    integration_step: 0.002\n    duration: 0.2\n    initial_position:\n   \
-      \ - 0.5235987755982988\n    - 0.7853981633974483\n    - 0.5235987755982988\n\
-      \    - 0.05\n    - 0.05\n    initial_velocity:\n    - 0.0\n    - 0.0\n    -\
-      \ 0.0\n    - 0.0\n    - 0.0\n    max_thrust: 0.0\n    max_joint_torque: 0.0\n\
-      \    disturbance:\n      amplitude: 0.5\n      frequency: 0.15707963267948966\n\
-      \      delay: 20.0\n    start_after_nodes:\n    - guidance\n    - controller\n\
-      \    - allocator\n    - recorder\nguidance:\n  ros__parameters:\n    use_sim_time:\
-      \ true\n    offset:\n    - 0.0\n    - 0.0\n    - 1.0\n    - 0.0\n    - 0.0\n\
-      \    sin_amplitude:\n    - 0.0\n    - 1.0\n    - 0.0\n    - 1.0\n    - 0.0\n\
-      \    cos_amplitude:\n    - 1.0\n    - 0.0\n    - -1.0\n    - 0.0\n    - 1.0\n\
-      \    frequency: 3.141592653589793\n    time_scale: 1.0\n    start_peers:\n \
-      \   - plant\n    - controller\n    - allocator\n    - recorder\ncontroller:\n\
-      \  ros__parameters:\n    use_sim_time: true\n    method: msismc\n    variant:\
-      \ replica\n    nominal_scale: 0.85\n    control_period: 0.002\n    msismc:\n\
-      \      kp:\n      - 15.5686\n      - 47.0009\n      - 37.9624\n      - 7.71312\n\
-      \      - 7.71312\n      ki:\n      - 18.6189\n      - 138.66\n      - 111.016\n\
-      \      - 48.4279\n      - 48.4279\n      kd:\n      - 1.0\n      - 1.0\n   \
-      \   - 1.0\n      - 1.0\n      - 1.0\n      rho:\n      - 6.02796\n      - 28.0251\n\
-      \      - 112.991\n      - 0.576103\n      - 0.576103\n      phi:\n      - 0.0325342\n\
-      \      - 2.95693\n      - 5.98561\n      - 0.0122213\n      - 0.0122213\n  \
-      \    conditional_integration: true\n    start_peers:\n    - plant\n    - guidance\n\
-      \    - allocator\n    - recorder\nallocator:\n  ros__parameters:\n    use_sim_time:\
-      \ true\n    max_thrust: 0.0\n    max_joint_torque: 0.0\n    start_peers:\n \
-      \   - plant\n    - guidance\n    - controller\n    - recorder\nrecorder:\n \
-      \ ros__parameters:\n    use_sim_time: true\n    topics:\n    - /clock\n    -\
-      \ joint_states\n    - odom\n    - joint_reference\n    - generalized_force/command\n\
-      \    - controller/surface\n    - actuators/command\n    - allocator/unallocated\n\
-      \    - actuators/applied\n    - disturbance/truth\n    - diagnostics\n    topic_types:\n\
-      \    - generalized_force/command=sensor_msgs/msg/JointState\n    - controller/surface=sensor_msgs/msg/JointState\n\
-      \    - allocator/unallocated=sensor_msgs/msg/JointState\n    - disturbance/truth=sensor_msgs/msg/JointState\n\
-      \    output_dir: /work/wt/uvms-nodes/bags/uvms_track_paper_speed\n    durability:\
+    marine.git_commit: fd3715dc16a7648069ef31b887418f0c7aa4476b-dirty
+    marine.scenario: "# scenario uvms_track_paper_speed with the run's overrides\n\
+      scenario:\n  ros__parameters:\n    name: uvms_track_paper_speed\n    vehicle:\
+      \ uvms\n    description: MS-ISMC tracking of the paper curve at the paper speed\
+      \ (pi m/s) on\n      the replica plant, limits lifted (gains of uvms_setpoint)\n\
+      \    executables:\n    - plant_sim_node/uvms_plant\n    - guidance_node/uvms_reference\n\
+      \    - controller_nodes/uvms_controller\n    - allocator_node/uvms_allocator\n\
+      \    - marine_bags/recorder\nplant:\n  ros__parameters:\n    use_sim_time: false\n\
+      \    variant: replica\n    control_period: 0.002\n    integration_step: 0.002\n\
+      \    duration: 0.2\n    initial_position:\n    - 0.5235987755982988\n    - 0.7853981633974483\n\
+      \    - 0.5235987755982988\n    - 0.05\n    - 0.05\n    initial_velocity:\n \
+      \   - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    max_thrust: 0.0\n\
+      \    max_joint_torque: 0.0\n    disturbance:\n      amplitude: 0.5\n      frequency:\
+      \ 0.15707963267948966\n      delay: 20.0\n    start_after_nodes:\n    - guidance\n\
+      \    - controller\n    - allocator\n    - recorder\nguidance:\n  ros__parameters:\n\
+      \    use_sim_time: true\n    offset:\n    - 0.0\n    - 0.0\n    - 1.0\n    -\
+      \ 0.0\n    - 0.0\n    sin_amplitude:\n    - 0.0\n    - 1.0\n    - 0.0\n    -\
+      \ 1.0\n    - 0.0\n    cos_amplitude:\n    - 1.0\n    - 0.0\n    - -1.0\n   \
+      \ - 0.0\n    - 1.0\n    frequency: 3.141592653589793\n    time_scale: 1.0\n\
+      \    start_peers:\n    - plant\n    - controller\n    - allocator\n    - recorder\n\
+      controller:\n  ros__parameters:\n    use_sim_time: true\n    method: msismc\n\
+      \    variant: replica\n    nominal_scale: 0.85\n    control_period: 0.002\n\
+      \    msismc:\n      kp:\n      - 15.5686\n      - 47.0009\n      - 37.9624\n\
+      \      - 7.71312\n      - 7.71312\n      ki:\n      - 18.6189\n      - 138.66\n\
+      \      - 111.016\n      - 48.4279\n      - 48.4279\n      kd:\n      - 1.0\n\
+      \      - 1.0\n      - 1.0\n      - 1.0\n      - 1.0\n      rho:\n      - 6.02796\n\
+      \      - 28.0251\n      - 112.991\n      - 0.576103\n      - 0.576103\n    \
+      \  phi:\n      - 0.0325342\n      - 2.95693\n      - 5.98561\n      - 0.0122213\n\
+      \      - 0.0122213\n      conditional_integration: true\n    start_peers:\n\
+      \    - plant\n    - guidance\n    - allocator\n    - recorder\nallocator:\n\
+      \  ros__parameters:\n    use_sim_time: true\n    max_thrust: 0.0\n    max_joint_torque:\
+      \ 0.0\n    start_peers:\n    - plant\n    - guidance\n    - controller\n   \
+      \ - recorder\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n    topics:\n\
+      \    - /clock\n    - joint_states\n    - odom\n    - joint_reference\n    -\
+      \ generalized_force/command\n    - controller/surface\n    - actuators/command\n\
+      \    - allocator/unallocated\n    - actuators/applied\n    - disturbance/truth\n\
+      \    - diagnostics\n    topic_types:\n    - allocator/unallocated=sensor_msgs/msg/JointState\n\
+      \    - controller/surface=sensor_msgs/msg/JointState\n    - disturbance/truth=sensor_msgs/msg/JointState\n\
+      \    - generalized_force/command=sensor_msgs/msg/JointState\n    durability:\
       \ transient_local\n    start_peers:\n    - plant\n    - guidance\n    - controller\n\
-      \    - allocator\n    scenario_file: /tmp/golden-uvms_track_paper_speed-q8nfpock/logs/uvms_track_paper_speed.yaml\n"
+      \    - allocator\n"
     marine.vehicle: uvms
     marine.scenario_name: uvms_track_paper_speed
     marine.recorder_node: /recorder

@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 6000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 3358
+  message_count: 3362
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -424,7 +424,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 45
+    message_count: 49
   - topic_metadata:
       name: /current
       type: geometry_msgs/msg/TwistStamped
@@ -479,60 +479,59 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 6000000000
-    message_count: 3358
+    message_count: 3362
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 4c82c226af00600c60f9023c95ef22f585cd2b5b-dirty
-    marine.scenario_file: /tmp/golden-xauv_case1_4-p3heukpc/logs/xauv_case1_4.yaml
-    marine.scenario: "# /work/main/scenarios/xauv_case1_4.yaml with the run's overrides\n\
-      scenario:\n  ros__parameters:\n    name: xauv_case1_4\n    vehicle: xauv\n \
-      \   executables:\n    - plant_sim_node/xauv_plant\n    - guidance_node/xauv_guidance\n\
-      \    - controller_nodes/xauv_observer\n    - controller_nodes/xauv_controller\n\
-      \    - allocator_node/xauv_allocator\n    - marine_bags/recorder\n    description:\
-      \ Seed 002 Case 1.4, proposed method (FTLOS + FTTSMC + FTEDO + RBFNN\n     \
-      \ + optimal allocation)\nplant:\n  ros__parameters:\n    use_sim_time: false\n\
-      \    control_period: 0.02\n    integration_step: 0.02\n    duration: 6.0\n \
-      \   initial_state:\n    - 5.0\n    - 3.0\n    - 15.0\n    - 0.0\n    - 0.0\n\
-      \    - 1.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    initial_fins:\n\
-      \    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    disturbance:\n      segment_ends:\n\
-      \      - 50.0\n      - 100.0\n      - 150.0\n      u:\n        coefficient:\n\
-      \        - 31.41\n        - 15.71\n        - 23.56\n        constant: 0.01\n\
-      \        sin_amplitude: 0.1\n        sin_frequency: 0.3\n      v:\n        coefficient:\n\
-      \        - 32.99\n        - 16.5\n        - 24.74\n        constant: 0.01\n\
-      \        sin_amplitude: 0.01\n        sin_frequency: 0.3\n      w:\n       \
-      \ coefficient:\n        - 32.99\n        - 16.5\n        - 24.74\n        constant:\
-      \ 0.01\n        sin_amplitude: 0.01\n        sin_frequency: 0.3\n      q:\n\
-      \        coefficient:\n        - 8.33\n        - 4.17\n        - 6.25\n    \
-      \    constant: 0.01\n        cos_amplitude: 0.1\n        cos_frequency: 0.3\n\
-      \      r:\n        coefficient:\n        - 8.33\n        - 4.17\n        - 6.25\n\
-      \        constant: 0.01\n        cos_amplitude: 0.1\n        cos_frequency:\
-      \ 0.3\n    start_after_nodes:\n    - guidance\n    - observer\n    - controller\n\
-      \    - allocator\n    - recorder\nguidance:\n  ros__parameters:\n    use_sim_time:\
-      \ true\n    reference:\n      type: parametric\n      origin:\n      - 0.0\n\
-      \      - 10.0\n      - 20.0\n      velocity:\n      - 1.2\n      - 0.0\n   \
-      \   - 0.0\n      amplitude:\n      - 0.0\n      - 0.0\n      - 0.0\n      frequency:\n\
-      \      - 0.0\n      - 0.0\n      - 0.0\n      phase:\n      - 0.0\n      - 0.0\n\
-      \      - 0.0\n    los_law: ftlos\n    k1: 0.05\n    k2: 0.105\n    k3: 0.1225\n\
-      \    k4: 0.0228\n    k5: 0.0168\n    k6: 0.031\n    r1: 0.95\n    r2: 0.95\n\
-      \    r3: 0.95\n    r4: 0.98\n    r5: 0.98\n    delta_y: 9.702\n    delta_z:\
-      \ 5.267\n    position_weight: 0.01\n    command_filter_time_constant: 0.05\n\
-      \    u_d_min: 1.0\n    u_d_max: 2.0\n    start_peers:\n    - plant\n    - observer\n\
-      \    - controller\n    - allocator\n    - recorder\nobserver:\n  ros__parameters:\n\
-      \    use_sim_time: true\n    lambda_factors:\n    - 3.0\n    - 1.5\n    - 1.1\n\
-      \    lipschitz:\n      u: 0.05\n      q: 0.05\n      r: 0.05\n      alpha: 0.0005\n\
-      \      beta: 0.0005\n    start_peers:\n    - plant\n    - guidance\n    - controller\n\
-      \    - allocator\n    - recorder\ncontroller:\n  ros__parameters:\n    use_sim_time:\
-      \ true\n    c1: 0.01\n    c2: 0.008\n    c3: 0.01\n    c4: 0.008\n    c5: 0.01\n\
-      \    c6: 0.5\n    k7: 0.01\n    k8: 2.0\n    k9: 0.01\n    k10: 2.0\n    k11:\
-      \ 0.01\n    k12: 4.5\n    k13: 0.5\n    k14: 1.2\n    r6: 0.95\n    r7: 0.95\n\
-      \    r8: 0.98\n    r9: 0.98\n    r10: 0.98\n    r11: 0.98\n    start_peers:\n\
-      \    - plant\n    - guidance\n    - observer\n    - allocator\n    - recorder\n\
-      allocator:\n  ros__parameters:\n    use_sim_time: true\n    method: optimal\n\
-      \    xi_min: 0.5\n    xi_max: 0.99\n    varpi: 1.0\n    start_peers:\n    -\
-      \ plant\n    - guidance\n    - observer\n    - controller\n    - recorder\n\
-      recorder:\n  ros__parameters:\n    use_sim_time: true\n    output_dir: /work/main/bags/xauv_case1_4\n\
-      \    durability: transient_local\n    start_peers:\n    - plant\n    - guidance\n\
-      \    - observer\n    - controller\n    - allocator\n    scenario_file: /tmp/golden-xauv_case1_4-p3heukpc/logs/xauv_case1_4.yaml\n"
+    marine.git_commit: fd3715dc16a7648069ef31b887418f0c7aa4476b-dirty
+    marine.scenario: "# scenario xauv_case1_4 with the run's overrides\nscenario:\n\
+      \  ros__parameters:\n    name: xauv_case1_4\n    vehicle: xauv\n    executables:\n\
+      \    - plant_sim_node/xauv_plant\n    - guidance_node/xauv_guidance\n    - controller_nodes/xauv_observer\n\
+      \    - controller_nodes/xauv_controller\n    - allocator_node/xauv_allocator\n\
+      \    - marine_bags/recorder\n    description: Seed 002 Case 1.4, proposed method\
+      \ (FTLOS + FTTSMC + FTEDO + RBFNN\n      + optimal allocation)\nplant:\n  ros__parameters:\n\
+      \    use_sim_time: false\n    control_period: 0.02\n    integration_step: 0.02\n\
+      \    duration: 6.0\n    initial_state:\n    - 5.0\n    - 3.0\n    - 15.0\n \
+      \   - 0.0\n    - 0.0\n    - 1.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n\
+      \    initial_fins:\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    disturbance:\n\
+      \      segment_ends:\n      - 50.0\n      - 100.0\n      - 150.0\n      u:\n\
+      \        coefficient:\n        - 31.41\n        - 15.71\n        - 23.56\n \
+      \       constant: 0.01\n        sin_amplitude: 0.1\n        sin_frequency: 0.3\n\
+      \      v:\n        coefficient:\n        - 32.99\n        - 16.5\n        -\
+      \ 24.74\n        constant: 0.01\n        sin_amplitude: 0.01\n        sin_frequency:\
+      \ 0.3\n      w:\n        coefficient:\n        - 32.99\n        - 16.5\n   \
+      \     - 24.74\n        constant: 0.01\n        sin_amplitude: 0.01\n       \
+      \ sin_frequency: 0.3\n      q:\n        coefficient:\n        - 8.33\n     \
+      \   - 4.17\n        - 6.25\n        constant: 0.01\n        cos_amplitude: 0.1\n\
+      \        cos_frequency: 0.3\n      r:\n        coefficient:\n        - 8.33\n\
+      \        - 4.17\n        - 6.25\n        constant: 0.01\n        cos_amplitude:\
+      \ 0.1\n        cos_frequency: 0.3\n    start_after_nodes:\n    - guidance\n\
+      \    - observer\n    - controller\n    - allocator\n    - recorder\nguidance:\n\
+      \  ros__parameters:\n    use_sim_time: true\n    reference:\n      type: parametric\n\
+      \      origin:\n      - 0.0\n      - 10.0\n      - 20.0\n      velocity:\n \
+      \     - 1.2\n      - 0.0\n      - 0.0\n      amplitude:\n      - 0.0\n     \
+      \ - 0.0\n      - 0.0\n      frequency:\n      - 0.0\n      - 0.0\n      - 0.0\n\
+      \      phase:\n      - 0.0\n      - 0.0\n      - 0.0\n    los_law: ftlos\n \
+      \   k1: 0.05\n    k2: 0.105\n    k3: 0.1225\n    k4: 0.0228\n    k5: 0.0168\n\
+      \    k6: 0.031\n    r1: 0.95\n    r2: 0.95\n    r3: 0.95\n    r4: 0.98\n   \
+      \ r5: 0.98\n    delta_y: 9.702\n    delta_z: 5.267\n    position_weight: 0.01\n\
+      \    command_filter_time_constant: 0.05\n    u_d_min: 1.0\n    u_d_max: 2.0\n\
+      \    start_peers:\n    - plant\n    - observer\n    - controller\n    - allocator\n\
+      \    - recorder\nobserver:\n  ros__parameters:\n    use_sim_time: true\n   \
+      \ lambda_factors:\n    - 3.0\n    - 1.5\n    - 1.1\n    lipschitz:\n      u:\
+      \ 0.05\n      q: 0.05\n      r: 0.05\n      alpha: 0.0005\n      beta: 0.0005\n\
+      \    start_peers:\n    - plant\n    - guidance\n    - controller\n    - allocator\n\
+      \    - recorder\ncontroller:\n  ros__parameters:\n    use_sim_time: true\n \
+      \   c1: 0.01\n    c2: 0.008\n    c3: 0.01\n    c4: 0.008\n    c5: 0.01\n   \
+      \ c6: 0.5\n    k7: 0.01\n    k8: 2.0\n    k9: 0.01\n    k10: 2.0\n    k11: 0.01\n\
+      \    k12: 4.5\n    k13: 0.5\n    k14: 1.2\n    r6: 0.95\n    r7: 0.95\n    r8:\
+      \ 0.98\n    r9: 0.98\n    r10: 0.98\n    r11: 0.98\n    start_peers:\n    -\
+      \ plant\n    - guidance\n    - observer\n    - allocator\n    - recorder\nallocator:\n\
+      \  ros__parameters:\n    use_sim_time: true\n    method: optimal\n    xi_min:\
+      \ 0.5\n    xi_max: 0.99\n    varpi: 1.0\n    start_peers:\n    - plant\n   \
+      \ - guidance\n    - observer\n    - controller\n    - recorder\nrecorder:\n\
+      \  ros__parameters:\n    use_sim_time: true\n    durability: transient_local\n\
+      \    start_peers:\n    - plant\n    - guidance\n    - observer\n    - controller\n\
+      \    - allocator\n    topic_types:\n    - ''\n"
     marine.vehicle: xauv
     marine.scenario_name: xauv_case1_4
     marine.recorder_node: /recorder

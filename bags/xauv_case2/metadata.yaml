@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 6000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 3358
+  message_count: 3360
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -424,7 +424,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 45
+    message_count: 47
   - topic_metadata:
       name: /current
       type: geometry_msgs/msg/TwistStamped
@@ -479,31 +479,29 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 6000000000
-    message_count: 3358
+    message_count: 3360
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 4c82c226af00600c60f9023c95ef22f585cd2b5b-dirty
-    marine.scenario_file: /tmp/golden-xauv_case2-0n7ea6lk/logs/xauv_case2.yaml
-    marine.scenario: "# /work/main/scenarios/xauv_case2.yaml with the run's overrides\n\
-      scenario:\n  ros__parameters:\n    name: xauv_case2\n    vehicle: xauv\n   \
-      \ executables:\n    - plant_sim_node/xauv_plant\n    - guidance_node/xauv_guidance\n\
-      \    - controller_nodes/xauv_observer\n    - controller_nodes/xauv_controller\n\
-      \    - allocator_node/xauv_allocator\n    - marine_bags/recorder\n    description:\
-      \ Seed 002 Case 2, proposed method (FTLOS + FTTSMC + FTEDO + RBFNN\n      +\
-      \ optimal allocation)\nplant:\n  ros__parameters:\n    use_sim_time: false\n\
-      \    control_period: 0.02\n    integration_step: 0.02\n    duration: 6.0\n \
-      \   initial_state:\n    - 1.4\n    - 10.0\n    - 10.0\n    - 0.0\n    - 0.0\n\
-      \    - 1.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    initial_fins:\n\
-      \    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    disturbance:\n      segment_ends:\n\
-      \      - 1.0e9\n      u:\n        coefficient:\n        - 31.41\n        constant:\
-      \ 0.01\n        sin_amplitude: 0.01\n        sin_frequency: 0.3\n        cos_amplitude:\
-      \ 0.01\n        cos_frequency: 0.2\n        square_amplitude: 0.01\n       \
-      \ square_state: u\n      v:\n        coefficient:\n        - 13.2\n        constant:\
-      \ -0.01\n        sin_amplitude: 0.01\n        sin_frequency: 0.3\n        cos_amplitude:\
-      \ 0.01\n        cos_frequency: 0.2\n        square_amplitude: 0.01\n       \
-      \ square_state: v\n      w:\n        coefficient:\n        - 16.49\n       \
-      \ constant: -0.01\n        sin_amplitude: 0.01\n        sin_frequency: 0.3\n\
-      \        cos_amplitude: 0.01\n        cos_frequency: 0.2\n        square_amplitude:\
+    marine.git_commit: fd3715dc16a7648069ef31b887418f0c7aa4476b-dirty
+    marine.scenario: "# scenario xauv_case2 with the run's overrides\nscenario:\n\
+      \  ros__parameters:\n    name: xauv_case2\n    vehicle: xauv\n    executables:\n\
+      \    - plant_sim_node/xauv_plant\n    - guidance_node/xauv_guidance\n    - controller_nodes/xauv_observer\n\
+      \    - controller_nodes/xauv_controller\n    - allocator_node/xauv_allocator\n\
+      \    - marine_bags/recorder\n    description: Seed 002 Case 2, proposed method\
+      \ (FTLOS + FTTSMC + FTEDO + RBFNN\n      + optimal allocation)\nplant:\n  ros__parameters:\n\
+      \    use_sim_time: false\n    control_period: 0.02\n    integration_step: 0.02\n\
+      \    duration: 6.0\n    initial_state:\n    - 1.4\n    - 10.0\n    - 10.0\n\
+      \    - 0.0\n    - 0.0\n    - 1.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n\
+      \    initial_fins:\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    disturbance:\n\
+      \      segment_ends:\n      - 1.0e9\n      u:\n        coefficient:\n      \
+      \  - 31.41\n        constant: 0.01\n        sin_amplitude: 0.01\n        sin_frequency:\
+      \ 0.3\n        cos_amplitude: 0.01\n        cos_frequency: 0.2\n        square_amplitude:\
+      \ 0.01\n        square_state: u\n      v:\n        coefficient:\n        - 13.2\n\
+      \        constant: -0.01\n        sin_amplitude: 0.01\n        sin_frequency:\
+      \ 0.3\n        cos_amplitude: 0.01\n        cos_frequency: 0.2\n        square_amplitude:\
+      \ 0.01\n        square_state: v\n      w:\n        coefficient:\n        - 16.49\n\
+      \        constant: -0.01\n        sin_amplitude: 0.01\n        sin_frequency:\
+      \ 0.3\n        cos_amplitude: 0.01\n        cos_frequency: 0.2\n        square_amplitude:\
       \ 0.01\n        square_state: w\n      q:\n        coefficient:\n        - 8.33\n\
       \        constant: 0.01\n        sin_amplitude: 0.01\n        sin_frequency:\
       \ 0.2\n        cos_amplitude: 0.01\n        cos_frequency: 0.3\n        square_amplitude:\
@@ -535,9 +533,9 @@ rosbag2_bagfile_information:
       allocator:\n  ros__parameters:\n    use_sim_time: true\n    method: optimal\n\
       \    xi_min: 0.5\n    xi_max: 0.99\n    varpi: 1.0\n    start_peers:\n    -\
       \ plant\n    - guidance\n    - observer\n    - controller\n    - recorder\n\
-      recorder:\n  ros__parameters:\n    use_sim_time: true\n    output_dir: /work/main/bags/xauv_case2\n\
-      \    durability: transient_local\n    start_peers:\n    - plant\n    - guidance\n\
-      \    - observer\n    - controller\n    - allocator\n    scenario_file: /tmp/golden-xauv_case2-0n7ea6lk/logs/xauv_case2.yaml\n"
+      recorder:\n  ros__parameters:\n    use_sim_time: true\n    durability: transient_local\n\
+      \    start_peers:\n    - plant\n    - guidance\n    - observer\n    - controller\n\
+      \    - allocator\n    topic_types:\n    - ''\n"
     marine.vehicle: xauv
     marine.scenario_name: xauv_case2
     marine.recorder_node: /recorder

@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 6000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 3361
+  message_count: 3357
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -424,7 +424,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 48
+    message_count: 44
   - topic_metadata:
       name: /current
       type: geometry_msgs/msg/TwistStamped
@@ -479,15 +479,14 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 6000000000
-    message_count: 3361
+    message_count: 3357
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 4c82c226af00600c60f9023c95ef22f585cd2b5b-dirty
-    marine.scenario_file: /tmp/golden-xauv_case2_backstepping-d9z0hvcj/logs/xauv_case2_backstepping.yaml
-    marine.scenario: "# /work/main/scenarios/xauv_case2_backstepping.yaml with the\
-      \ run's overrides\nscenario:\n  ros__parameters:\n    name: xauv_case2_backstepping\n\
-      \    vehicle: xauv\n    executables:\n    - plant_sim_node/xauv_plant\n    -\
-      \ guidance_node/xauv_guidance\n    - controller_nodes/xauv_observer\n    - controller_nodes/xauv_controller\n\
+    marine.git_commit: fd3715dc16a7648069ef31b887418f0c7aa4476b-dirty
+    marine.scenario: "# scenario xauv_case2_backstepping with the run's overrides\n\
+      scenario:\n  ros__parameters:\n    name: xauv_case2_backstepping\n    vehicle:\
+      \ xauv\n    executables:\n    - plant_sim_node/xauv_plant\n    - guidance_node/xauv_guidance\n\
+      \    - controller_nodes/xauv_observer\n    - controller_nodes/xauv_controller\n\
       \    - allocator_node/xauv_allocator\n    - marine_bags/recorder\n    description:\
       \ 'Seed 002 Case 2, Method 3 of Table 7: LOS + backstepping (ref. [41])\n  \
       \    + pseudo-inverse allocation'\nplant:\n  ros__parameters:\n    use_sim_time:\
@@ -534,9 +533,9 @@ rosbag2_bagfile_information:
       allocator:\n  ros__parameters:\n    use_sim_time: true\n    method: pseudo_inverse\n\
       \    xi_min: 0.5\n    xi_max: 0.99\n    varpi: 1.0\n    start_peers:\n    -\
       \ plant\n    - guidance\n    - observer\n    - controller\n    - recorder\n\
-      recorder:\n  ros__parameters:\n    use_sim_time: true\n    output_dir: /work/main/bags/xauv_case2_backstepping\n\
-      \    durability: transient_local\n    start_peers:\n    - plant\n    - guidance\n\
-      \    - observer\n    - controller\n    - allocator\n    scenario_file: /tmp/golden-xauv_case2_backstepping-d9z0hvcj/logs/xauv_case2_backstepping.yaml\n"
+      recorder:\n  ros__parameters:\n    use_sim_time: true\n    durability: transient_local\n\
+      \    start_peers:\n    - plant\n    - guidance\n    - observer\n    - controller\n\
+      \    - allocator\n    topic_types:\n    - ''\n"
     marine.vehicle: xauv
     marine.scenario_name: xauv_case2_backstepping
     marine.recorder_node: /recorder

@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 6000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 3361
+  message_count: 3359
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -424,7 +424,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 48
+    message_count: 46
   - topic_metadata:
       name: /current
       type: geometry_msgs/msg/TwistStamped
@@ -479,53 +479,51 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 6000000000
-    message_count: 3361
+    message_count: 3359
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 2937fb23795dd46d64733b882b11bd94ac774026-dirty
-    marine.scenario_file: /tmp/golden-xauv_case2_ismc-ks7hrhlv/logs/xauv_case2_ismc.yaml
-    marine.scenario: "# /work/main/scenarios/xauv_case2_ismc.yaml with the run's overrides\n\
-      scenario:\n  ros__parameters:\n    name: xauv_case2_ismc\n    vehicle: xauv\n\
-      \    executables:\n    - plant_sim_node/xauv_plant\n    - guidance_node/xauv_guidance\n\
-      \    - controller_nodes/xauv_observer\n    - controller_nodes/xauv_controller\n\
-      \    - allocator_node/xauv_allocator\n    - marine_bags/recorder\n    description:\
-      \ 'Seed 002 Case 2, Method 1 of Table 7: LOS + adaptive integral SMC\n     \
-      \ (ref. [39]) + pseudo-inverse allocation'\nplant:\n  ros__parameters:\n   \
-      \ use_sim_time: false\n    control_period: 0.02\n    integration_step: 0.02\n\
-      \    duration: 6.0\n    initial_state:\n    - 1.4\n    - 10.0\n    - 10.0\n\
-      \    - 0.0\n    - 0.0\n    - 1.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n\
-      \    initial_fins:\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    disturbance:\n\
-      \      segment_ends:\n      - 1.0e9\n      u:\n        coefficient:\n      \
-      \  - 31.41\n        constant: 0.01\n        sin_amplitude: 0.01\n        sin_frequency:\
-      \ 0.3\n        cos_amplitude: 0.01\n        cos_frequency: 0.2\n        square_amplitude:\
-      \ 0.01\n        square_state: u\n      v:\n        coefficient:\n        - 13.2\n\
-      \        constant: -0.01\n        sin_amplitude: 0.01\n        sin_frequency:\
-      \ 0.3\n        cos_amplitude: 0.01\n        cos_frequency: 0.2\n        square_amplitude:\
-      \ 0.01\n        square_state: v\n      w:\n        coefficient:\n        - 16.49\n\
-      \        constant: -0.01\n        sin_amplitude: 0.01\n        sin_frequency:\
-      \ 0.3\n        cos_amplitude: 0.01\n        cos_frequency: 0.2\n        square_amplitude:\
-      \ 0.01\n        square_state: w\n      q:\n        coefficient:\n        - 8.33\n\
-      \        constant: 0.01\n        sin_amplitude: 0.01\n        sin_frequency:\
-      \ 0.2\n        cos_amplitude: 0.01\n        cos_frequency: 0.3\n        square_amplitude:\
-      \ 0.01\n        square_state: r\n      r:\n        coefficient:\n        - 8.33\n\
-      \        constant: 0.01\n        sin_amplitude: 0.01\n        sin_frequency:\
-      \ 0.2\n        cos_amplitude: 0.01\n        cos_frequency: 0.3\n        square_amplitude:\
-      \ 0.01\n        square_state: r\n    start_after_nodes:\n    - guidance\n  \
-      \  - observer\n    - controller\n    - allocator\n    - recorder\nguidance:\n\
-      \  ros__parameters:\n    use_sim_time: true\n    reference:\n      type: parametric\n\
-      \      origin:\n      - 0.0\n      - 0.0\n      - 10.0\n      velocity:\n  \
-      \    - 1.5\n      - 0.0\n      - 0.075\n      amplitude:\n      - 0.0\n    \
-      \  - 20.0\n      - 0.0\n      frequency:\n      - 0.0\n      - 0.023562\n  \
-      \    - 0.0\n      phase:\n      - 0.0\n      - 0.0\n      - 0.0\n    los_law:\
-      \ los\n    k1: 0.05\n    k2: 0.105\n    k3: 0.1225\n    k4: 0.0228\n    k5:\
-      \ 0.0168\n    k6: 0.031\n    r1: 0.95\n    r2: 0.95\n    r3: 0.95\n    r4: 0.98\n\
-      \    r5: 0.98\n    delta_y: 9.702\n    delta_z: 5.267\n    position_weight:\
-      \ 0.01\n    command_filter_time_constant: 0.05\n    u_d_min: 1.0\n    u_d_max:\
-      \ 2.0\n    start_peers:\n    - plant\n    - observer\n    - controller\n   \
-      \ - allocator\n    - recorder\nobserver:\n  ros__parameters:\n    use_sim_time:\
-      \ true\n    lambda_factors:\n    - 3.0\n    - 1.5\n    - 1.1\n    lipschitz:\n\
-      \      u: 0.05\n      q: 0.05\n      r: 0.05\n      alpha: 0.0005\n      beta:\
-      \ 0.0005\n    start_peers:\n    - plant\n    - guidance\n    - controller\n\
+    marine.git_commit: fd3715dc16a7648069ef31b887418f0c7aa4476b-dirty
+    marine.scenario: "# scenario xauv_case2_ismc with the run's overrides\nscenario:\n\
+      \  ros__parameters:\n    name: xauv_case2_ismc\n    vehicle: xauv\n    executables:\n\
+      \    - plant_sim_node/xauv_plant\n    - guidance_node/xauv_guidance\n    - controller_nodes/xauv_observer\n\
+      \    - controller_nodes/xauv_controller\n    - allocator_node/xauv_allocator\n\
+      \    - marine_bags/recorder\n    description: 'Seed 002 Case 2, Method 1 of\
+      \ Table 7: LOS + adaptive integral SMC\n      (ref. [39]) + pseudo-inverse allocation'\n\
+      plant:\n  ros__parameters:\n    use_sim_time: false\n    control_period: 0.02\n\
+      \    integration_step: 0.02\n    duration: 6.0\n    initial_state:\n    - 1.4\n\
+      \    - 10.0\n    - 10.0\n    - 0.0\n    - 0.0\n    - 1.0\n    - 0.0\n    - 0.0\n\
+      \    - 0.0\n    - 0.0\n    initial_fins:\n    - 0.0\n    - 0.0\n    - 0.0\n\
+      \    - 0.0\n    disturbance:\n      segment_ends:\n      - 1.0e9\n      u:\n\
+      \        coefficient:\n        - 31.41\n        constant: 0.01\n        sin_amplitude:\
+      \ 0.01\n        sin_frequency: 0.3\n        cos_amplitude: 0.01\n        cos_frequency:\
+      \ 0.2\n        square_amplitude: 0.01\n        square_state: u\n      v:\n \
+      \       coefficient:\n        - 13.2\n        constant: -0.01\n        sin_amplitude:\
+      \ 0.01\n        sin_frequency: 0.3\n        cos_amplitude: 0.01\n        cos_frequency:\
+      \ 0.2\n        square_amplitude: 0.01\n        square_state: v\n      w:\n \
+      \       coefficient:\n        - 16.49\n        constant: -0.01\n        sin_amplitude:\
+      \ 0.01\n        sin_frequency: 0.3\n        cos_amplitude: 0.01\n        cos_frequency:\
+      \ 0.2\n        square_amplitude: 0.01\n        square_state: w\n      q:\n \
+      \       coefficient:\n        - 8.33\n        constant: 0.01\n        sin_amplitude:\
+      \ 0.01\n        sin_frequency: 0.2\n        cos_amplitude: 0.01\n        cos_frequency:\
+      \ 0.3\n        square_amplitude: 0.01\n        square_state: r\n      r:\n \
+      \       coefficient:\n        - 8.33\n        constant: 0.01\n        sin_amplitude:\
+      \ 0.01\n        sin_frequency: 0.2\n        cos_amplitude: 0.01\n        cos_frequency:\
+      \ 0.3\n        square_amplitude: 0.01\n        square_state: r\n    start_after_nodes:\n\
+      \    - guidance\n    - observer\n    - controller\n    - allocator\n    - recorder\n\
+      guidance:\n  ros__parameters:\n    use_sim_time: true\n    reference:\n    \
+      \  type: parametric\n      origin:\n      - 0.0\n      - 0.0\n      - 10.0\n\
+      \      velocity:\n      - 1.5\n      - 0.0\n      - 0.075\n      amplitude:\n\
+      \      - 0.0\n      - 20.0\n      - 0.0\n      frequency:\n      - 0.0\n   \
+      \   - 0.023562\n      - 0.0\n      phase:\n      - 0.0\n      - 0.0\n      -\
+      \ 0.0\n    los_law: los\n    k1: 0.05\n    k2: 0.105\n    k3: 0.1225\n    k4:\
+      \ 0.0228\n    k5: 0.0168\n    k6: 0.031\n    r1: 0.95\n    r2: 0.95\n    r3:\
+      \ 0.95\n    r4: 0.98\n    r5: 0.98\n    delta_y: 9.702\n    delta_z: 5.267\n\
+      \    position_weight: 0.01\n    command_filter_time_constant: 0.05\n    u_d_min:\
+      \ 1.0\n    u_d_max: 2.0\n    start_peers:\n    - plant\n    - observer\n   \
+      \ - controller\n    - allocator\n    - recorder\nobserver:\n  ros__parameters:\n\
+      \    use_sim_time: true\n    lambda_factors:\n    - 3.0\n    - 1.5\n    - 1.1\n\
+      \    lipschitz:\n      u: 0.05\n      q: 0.05\n      r: 0.05\n      alpha: 0.0005\n\
+      \      beta: 0.0005\n    start_peers:\n    - plant\n    - guidance\n    - controller\n\
       \    - allocator\n    - recorder\ncontroller:\n  ros__parameters:\n    use_sim_time:\
       \ true\n    method: ismc\n    lambda:\n    - 0.8\n    - 0.25\n    - 0.125\n\
       \    k:\n    - 1.0\n    - 1.0\n    - 0.5\n    rho0:\n    - 0.0\n    - 0.0\n\
@@ -536,9 +534,9 @@ rosbag2_bagfile_information:
       \    use_sim_time: true\n    method: pseudo_inverse\n    xi_min: 0.5\n    xi_max:\
       \ 0.99\n    varpi: 1.0\n    start_peers:\n    - plant\n    - guidance\n    -\
       \ observer\n    - controller\n    - recorder\nrecorder:\n  ros__parameters:\n\
-      \    use_sim_time: true\n    output_dir: /work/main/bags/xauv_case2_ismc\n \
-      \   durability: transient_local\n    start_peers:\n    - plant\n    - guidance\n\
-      \    - observer\n    - controller\n    - allocator\n    scenario_file: /tmp/golden-xauv_case2_ismc-ks7hrhlv/logs/xauv_case2_ismc.yaml\n"
+      \    use_sim_time: true\n    durability: transient_local\n    start_peers:\n\
+      \    - plant\n    - guidance\n    - observer\n    - controller\n    - allocator\n\
+      \    topic_types:\n    - ''\n"
     marine.vehicle: xauv
     marine.scenario_name: xauv_case2_ismc
     marine.recorder_node: /recorder

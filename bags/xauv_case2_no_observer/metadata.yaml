@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 6000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 2747
+  message_count: 2745
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -424,7 +424,7 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 38
+    message_count: 36
   - topic_metadata:
       name: /current
       type: geometry_msgs/msg/TwistStamped
@@ -479,61 +479,59 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 6000000000
-    message_count: 2747
+    message_count: 2745
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 2937fb23795dd46d64733b882b11bd94ac774026-dirty
-    marine.scenario_file: /tmp/golden-xauv_case2_no_observer-34ufwgyj/logs/xauv_case2_no_observer.yaml
-    marine.scenario: "# /work/main/scenarios/xauv_case2_no_observer.yaml with the\
-      \ run's overrides\nscenario:\n  ros__parameters:\n    name: xauv_case2_no_observer\n\
-      \    vehicle: xauv\n    executables:\n    - plant_sim_node/xauv_plant\n    -\
-      \ guidance_node/xauv_guidance\n    - controller_nodes/xauv_controller\n    -\
-      \ allocator_node/xauv_allocator\n    - marine_bags/recorder\n    description:\
-      \ Seed 002 Case 2, proposed method without the FTEDOs (FTLOS + FTTSMC\n    \
-      \  + RBFNN + optimal allocation)\nplant:\n  ros__parameters:\n    use_sim_time:\
-      \ false\n    control_period: 0.02\n    integration_step: 0.02\n    duration:\
-      \ 6.0\n    initial_state:\n    - 1.4\n    - 10.0\n    - 10.0\n    - 0.0\n  \
-      \  - 0.0\n    - 1.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    initial_fins:\n\
-      \    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n    disturbance:\n      segment_ends:\n\
-      \      - 1.0e9\n      u:\n        coefficient:\n        - 31.41\n        constant:\
-      \ 0.01\n        sin_amplitude: 0.01\n        sin_frequency: 0.3\n        cos_amplitude:\
-      \ 0.01\n        cos_frequency: 0.2\n        square_amplitude: 0.01\n       \
-      \ square_state: u\n      v:\n        coefficient:\n        - 13.2\n        constant:\
-      \ -0.01\n        sin_amplitude: 0.01\n        sin_frequency: 0.3\n        cos_amplitude:\
-      \ 0.01\n        cos_frequency: 0.2\n        square_amplitude: 0.01\n       \
-      \ square_state: v\n      w:\n        coefficient:\n        - 16.49\n       \
-      \ constant: -0.01\n        sin_amplitude: 0.01\n        sin_frequency: 0.3\n\
-      \        cos_amplitude: 0.01\n        cos_frequency: 0.2\n        square_amplitude:\
-      \ 0.01\n        square_state: w\n      q:\n        coefficient:\n        - 8.33\n\
-      \        constant: 0.01\n        sin_amplitude: 0.01\n        sin_frequency:\
-      \ 0.2\n        cos_amplitude: 0.01\n        cos_frequency: 0.3\n        square_amplitude:\
-      \ 0.01\n        square_state: r\n      r:\n        coefficient:\n        - 8.33\n\
-      \        constant: 0.01\n        sin_amplitude: 0.01\n        sin_frequency:\
-      \ 0.2\n        cos_amplitude: 0.01\n        cos_frequency: 0.3\n        square_amplitude:\
-      \ 0.01\n        square_state: r\n    start_after_nodes:\n    - guidance\n  \
-      \  - controller\n    - allocator\n    - recorder\nguidance:\n  ros__parameters:\n\
-      \    use_sim_time: true\n    reference:\n      type: parametric\n      origin:\n\
-      \      - 0.0\n      - 0.0\n      - 10.0\n      velocity:\n      - 1.5\n    \
-      \  - 0.0\n      - 0.075\n      amplitude:\n      - 0.0\n      - 20.0\n     \
-      \ - 0.0\n      frequency:\n      - 0.0\n      - 0.023562\n      - 0.0\n    \
-      \  phase:\n      - 0.0\n      - 0.0\n      - 0.0\n    los_law: ftlos\n    k1:\
-      \ 0.05\n    k2: 0.105\n    k3: 0.1225\n    k4: 0.0228\n    k5: 0.0168\n    k6:\
-      \ 0.031\n    r1: 0.95\n    r2: 0.95\n    r3: 0.95\n    r4: 0.98\n    r5: 0.98\n\
-      \    delta_y: 9.702\n    delta_z: 5.267\n    position_weight: 0.01\n    command_filter_time_constant:\
-      \ 0.05\n    u_d_min: 1.0\n    u_d_max: 2.0\n    use_kinematic_estimate: false\n\
-      \    start_peers:\n    - plant\n    - controller\n    - allocator\n    - recorder\n\
-      controller:\n  ros__parameters:\n    use_sim_time: true\n    c1: 0.01\n    c2:\
-      \ 0.008\n    c3: 0.01\n    c4: 0.008\n    c5: 0.01\n    c6: 0.5\n    k7: 0.01\n\
-      \    k8: 2.0\n    k9: 0.01\n    k10: 2.0\n    k11: 0.01\n    k12: 4.5\n    k13:\
-      \ 0.5\n    k14: 1.2\n    r6: 0.95\n    r7: 0.95\n    r8: 0.98\n    r9: 0.98\n\
-      \    r10: 0.98\n    r11: 0.98\n    use_disturbance_estimate: false\n    start_peers:\n\
-      \    - plant\n    - guidance\n    - allocator\n    - recorder\nallocator:\n\
-      \  ros__parameters:\n    use_sim_time: true\n    method: optimal\n    xi_min:\
-      \ 0.5\n    xi_max: 0.99\n    varpi: 1.0\n    start_peers:\n    - plant\n   \
-      \ - guidance\n    - controller\n    - recorder\nrecorder:\n  ros__parameters:\n\
-      \    use_sim_time: true\n    output_dir: /work/main/bags/xauv_case2_no_observer\n\
-      \    durability: transient_local\n    start_peers:\n    - plant\n    - guidance\n\
-      \    - controller\n    - allocator\n    scenario_file: /tmp/golden-xauv_case2_no_observer-34ufwgyj/logs/xauv_case2_no_observer.yaml\n"
+    marine.git_commit: fd3715dc16a7648069ef31b887418f0c7aa4476b-dirty
+    marine.scenario: "# scenario xauv_case2_no_observer with the run's overrides\n\
+      scenario:\n  ros__parameters:\n    name: xauv_case2_no_observer\n    vehicle:\
+      \ xauv\n    executables:\n    - plant_sim_node/xauv_plant\n    - guidance_node/xauv_guidance\n\
+      \    - controller_nodes/xauv_controller\n    - allocator_node/xauv_allocator\n\
+      \    - marine_bags/recorder\n    description: Seed 002 Case 2, proposed method\
+      \ without the FTEDOs (FTLOS + FTTSMC\n      + RBFNN + optimal allocation)\n\
+      plant:\n  ros__parameters:\n    use_sim_time: false\n    control_period: 0.02\n\
+      \    integration_step: 0.02\n    duration: 6.0\n    initial_state:\n    - 1.4\n\
+      \    - 10.0\n    - 10.0\n    - 0.0\n    - 0.0\n    - 1.0\n    - 0.0\n    - 0.0\n\
+      \    - 0.0\n    - 0.0\n    initial_fins:\n    - 0.0\n    - 0.0\n    - 0.0\n\
+      \    - 0.0\n    disturbance:\n      segment_ends:\n      - 1.0e9\n      u:\n\
+      \        coefficient:\n        - 31.41\n        constant: 0.01\n        sin_amplitude:\
+      \ 0.01\n        sin_frequency: 0.3\n        cos_amplitude: 0.01\n        cos_frequency:\
+      \ 0.2\n        square_amplitude: 0.01\n        square_state: u\n      v:\n \
+      \       coefficient:\n        - 13.2\n        constant: -0.01\n        sin_amplitude:\
+      \ 0.01\n        sin_frequency: 0.3\n        cos_amplitude: 0.01\n        cos_frequency:\
+      \ 0.2\n        square_amplitude: 0.01\n        square_state: v\n      w:\n \
+      \       coefficient:\n        - 16.49\n        constant: -0.01\n        sin_amplitude:\
+      \ 0.01\n        sin_frequency: 0.3\n        cos_amplitude: 0.01\n        cos_frequency:\
+      \ 0.2\n        square_amplitude: 0.01\n        square_state: w\n      q:\n \
+      \       coefficient:\n        - 8.33\n        constant: 0.01\n        sin_amplitude:\
+      \ 0.01\n        sin_frequency: 0.2\n        cos_amplitude: 0.01\n        cos_frequency:\
+      \ 0.3\n        square_amplitude: 0.01\n        square_state: r\n      r:\n \
+      \       coefficient:\n        - 8.33\n        constant: 0.01\n        sin_amplitude:\
+      \ 0.01\n        sin_frequency: 0.2\n        cos_amplitude: 0.01\n        cos_frequency:\
+      \ 0.3\n        square_amplitude: 0.01\n        square_state: r\n    start_after_nodes:\n\
+      \    - guidance\n    - controller\n    - allocator\n    - recorder\nguidance:\n\
+      \  ros__parameters:\n    use_sim_time: true\n    reference:\n      type: parametric\n\
+      \      origin:\n      - 0.0\n      - 0.0\n      - 10.0\n      velocity:\n  \
+      \    - 1.5\n      - 0.0\n      - 0.075\n      amplitude:\n      - 0.0\n    \
+      \  - 20.0\n      - 0.0\n      frequency:\n      - 0.0\n      - 0.023562\n  \
+      \    - 0.0\n      phase:\n      - 0.0\n      - 0.0\n      - 0.0\n    los_law:\
+      \ ftlos\n    k1: 0.05\n    k2: 0.105\n    k3: 0.1225\n    k4: 0.0228\n    k5:\
+      \ 0.0168\n    k6: 0.031\n    r1: 0.95\n    r2: 0.95\n    r3: 0.95\n    r4: 0.98\n\
+      \    r5: 0.98\n    delta_y: 9.702\n    delta_z: 5.267\n    position_weight:\
+      \ 0.01\n    command_filter_time_constant: 0.05\n    u_d_min: 1.0\n    u_d_max:\
+      \ 2.0\n    use_kinematic_estimate: false\n    start_peers:\n    - plant\n  \
+      \  - controller\n    - allocator\n    - recorder\ncontroller:\n  ros__parameters:\n\
+      \    use_sim_time: true\n    c1: 0.01\n    c2: 0.008\n    c3: 0.01\n    c4:\
+      \ 0.008\n    c5: 0.01\n    c6: 0.5\n    k7: 0.01\n    k8: 2.0\n    k9: 0.01\n\
+      \    k10: 2.0\n    k11: 0.01\n    k12: 4.5\n    k13: 0.5\n    k14: 1.2\n   \
+      \ r6: 0.95\n    r7: 0.95\n    r8: 0.98\n    r9: 0.98\n    r10: 0.98\n    r11:\
+      \ 0.98\n    use_disturbance_estimate: false\n    start_peers:\n    - plant\n\
+      \    - guidance\n    - allocator\n    - recorder\nallocator:\n  ros__parameters:\n\
+      \    use_sim_time: true\n    method: optimal\n    xi_min: 0.5\n    xi_max: 0.99\n\
+      \    varpi: 1.0\n    start_peers:\n    - plant\n    - guidance\n    - controller\n\
+      \    - recorder\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n   \
+      \ durability: transient_local\n    start_peers:\n    - plant\n    - guidance\n\
+      \    - controller\n    - allocator\n    topic_types:\n    - ''\n"
     marine.vehicle: xauv
     marine.scenario_name: xauv_case2_no_observer
     marine.recorder_node: /recorder

@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 6000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1515
+  message_count: 1525
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -272,6 +272,28 @@ rosbag2_bagfile_information:
       type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
     message_count: 0
   - topic_metadata:
+      name: /wrench/applied
+      type: geometry_msgs/msg/WrenchStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
+    message_count: 0
+  - topic_metadata:
       name: /actuators/command
       type: sensor_msgs/msg/JointState
       serialization_format: cdr
@@ -402,7 +424,51 @@ rosbag2_bagfile_information:
           nsec: 0
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 10
+    message_count: 20
+  - topic_metadata:
+      name: /current
+      type: geometry_msgs/msg/TwistStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_5f0fcd4f81d5d06ad9b4c4c63e3ea51b82d6ae4d0558f1d475229b1121db6f64
+    message_count: 0
+  - topic_metadata:
+      name: /current/truth
+      type: geometry_msgs/msg/TwistStamped
+      serialization_format: cdr
+      offered_qos_profiles:
+      - history: keep_last
+        depth: 1000
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 0
+          nsec: 0
+        lifespan:
+          sec: 0
+          nsec: 0
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 0
+          nsec: 0
+        avoid_ros_namespace_conventions: false
+      type_description_hash: RIHS01_5f0fcd4f81d5d06ad9b4c4c63e3ea51b82d6ae4d0558f1d475229b1121db6f64
+    message_count: 0
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -413,23 +479,23 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 6000000000
-    message_count: 1515
+    message_count: 1525
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 0b74d02e20b41ab9272e9f95c22a368702799823-dirty
-    marine.scenario_file: /tmp/golden-xauv_open_loop-fpmoya8b/logs/xauv_open_loop.yaml
-    marine.scenario: "# /work/main/scenarios/xauv_open_loop.yaml with the run's overrides\n\
-      scenario:\n  ros__parameters:\n    name: xauv_open_loop\n    vehicle: xauv\n\
-      \    executables:\n    - plant_sim_node/xauv_plant\n    - controller_nodes/standin_controller\n\
+    marine.git_commit: fd3715dc16a7648069ef31b887418f0c7aa4476b-dirty
+    marine.scenario: "# scenario xauv_open_loop with the run's overrides\nscenario:\n\
+      \  ros__parameters:\n    name: xauv_open_loop\n    vehicle: xauv\n    executables:\n\
+      \    - plant_sim_node/xauv_plant\n    - controller_nodes/standin_controller\n\
       \    - marine_bags/recorder\n    description: 'XAUV open loop: 3.86 N thrust,\
       \ neutral fins, no disturbance'\nplant:\n  ros__parameters:\n    control_period:\
       \ 0.02\n    integration_step: 0.02\n    duration: 6.0\n    initial_state:\n\
       \    - 0.0\n    - 0.0\n    - 20.0\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n\
-      \    - 0.0\n    - 0.0\n    - 0.0\n    min_subscribers_per_output: 1\n    min_subscribers:\
-      \ 2\ncontroller:\n  ros__parameters:\n    use_sim_time: true\n    thrust: 3.86\n\
-      \    fins:\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\nrecorder:\n  ros__parameters:\n\
-      \    use_sim_time: true\n    output_dir: /work/main/bags/xauv_open_loop\n  \
-      \  scenario_file: /tmp/golden-xauv_open_loop-fpmoya8b/logs/xauv_open_loop.yaml\n"
+      \    - 0.0\n    - 0.0\n    - 0.0\n    start_after_nodes:\n    - controller\n\
+      \    - recorder\ncontroller:\n  ros__parameters:\n    use_sim_time: true\n \
+      \   thrust: 3.86\n    fins:\n    - 0.0\n    - 0.0\n    - 0.0\n    - 0.0\n  \
+      \  start_peers:\n    - plant\n    - recorder\nrecorder:\n  ros__parameters:\n\
+      \    use_sim_time: true\n    durability: transient_local\n    start_peers:\n\
+      \    - plant\n    - controller\n    topic_types:\n    - ''\n"
     marine.vehicle: xauv
     marine.scenario_name: xauv_open_loop
     marine.recorder_node: /recorder

@@ -57,7 +57,7 @@ def tune(vehicle: str, *, method: str | None, scenario: str | None, population: 
     if method not in spec.methods():
         msg = f"vehicle {vehicle!r} tunes methods {list(spec.methods())}, not {method!r}"
         raise ParameterError(msg)
-    start = load_scenario(scenario or get_vehicle(vehicle).default_scenario)
+    start = load_scenario(scenario or spec.start_scenario(method))
     genes = spec.genes(start, method)
     failed = (math.inf,) * spec.objectives if spec.objectives > 1 else math.inf
     fn = functools.partial(evaluate_genes, vehicle, start, method, failed)

@@ -48,6 +48,9 @@ class TuningSpec(Protocol):
     def methods(self) -> tuple[str, ...]:
         """The controller methods this spec can tune."""
 
+    def start_scenario(self, method: str) -> str:
+        """The scenario a search of ``method`` starts from when none is named."""
+
     def genes(self, scenario: Any, method: str) -> list[tuple[str, float, float]]:
         """(name, low, high) of every gene of ``method`` for ``scenario`` (names and bounds for the report)."""
 

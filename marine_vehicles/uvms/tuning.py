@@ -178,6 +178,10 @@ class UVMSTuning:
         """The tunable laws."""
         return tuple(GENES)
 
+    def start_scenario(self, method: str) -> str:
+        """The set point (seed 003 tunes both laws on it; the overrides set the method)."""
+        return "uvms_setpoint"
+
     @staticmethod
     def _period(scenario: Any) -> float:
         return float(scenario.resolved("plant")["control_period"])

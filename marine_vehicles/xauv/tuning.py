@@ -194,6 +194,10 @@ class BaselineTuning:
     def methods(self) -> tuple[str, ...]:
         return tuple(SEARCH_SPACES)
 
+    def start_scenario(self, method: str) -> str:
+        """The baseline's Case 2 scenario."""
+        return BASELINE_SCENARIOS[method]
+
     def _start(self, scenario: Any, method: str) -> dict[str, Any]:
         if method not in SEARCH_SPACES:
             msg = f"xauv tunes the baselines {list(SEARCH_SPACES)}, not {method!r}"

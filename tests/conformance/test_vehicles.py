@@ -152,8 +152,9 @@ def test_report_on_the_golden_bags(vehicle: str, tmp_path: Path) -> None:
     bags = [str(BAGS_DIR / scenario) for scenario in dict.fromkeys(spec.paper_runs.values())]
     done = marine("report", vehicle, *bags, "--out", str(tmp_path / "report"))
     assert done.returncode == 0, done.stderr
-    for column in spec.paper_runs:
-        assert column in done.stdout
+    for label in {spec.method_label(load_scenario(s).resolved("controller")["method"]) for s in spec.paper_runs.values()
+                  if "controller" in load_scenario(s).nodes}:
+        assert label in done.stdout, label
 
 
 @pytest.mark.parametrize("vehicle", VEHICLES)
@@ -219,8 +220,8 @@ def test_every_verb_answers_help_and_version() -> None:
 
 def _node_executables() -> list[str]:
     from importlib import metadata
-    return sorted(ep.name for ep in metadata.entry_points(group="console_scripts")
-                  if ep.value.split(".")[0] in ("plant_sim_node", "guidance_node", "controller_nodes", "allocator_node"))
+    roles = ("plant_sim_node", "guidance_node", "controller_nodes", "allocator_node")
+    return sorted(ep.name for ep in metadata.entry_points(group="console_scripts") if ep.value.split(".")[0] in roles)
 
 
 @pytest.mark.parametrize("exe", _node_executables())
