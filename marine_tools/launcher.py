@@ -145,7 +145,7 @@ def _channel_types(scenario: Scenario) -> list[str]:
     """``topic=pkg/msg/Type`` of every channel of the scenario's nodes whose type the recorder does not know."""
     from marine_msgs_py.cdr import ros_type_name
     from marine_msgs_py.topics import TOPIC_TYPES
-    from marine_tools.runner import channels_of_scenario
+    from marine_tools.components import channels_of_scenario
 
     out = []
     for topic, channel in channels_of_scenario(scenario).items():

@@ -24,7 +24,7 @@ import numpy as np
 from marine_msgs_py.cdr import decoder_for
 from marine_msgs_py.component import Channel
 from marine_msgs_py.errors import MarineError, MessageRejected
-from marine_msgs_py.registry import VehicleSpec, get_vehicle
+from marine_msgs_py.registry import VehicleSpec, get_vehicle, known_vehicles
 
 __all__ = ["WALL_TIME_NS", "RecordError", "RunRecord", "TopicSeries", "ns_of", "record_from_bag"]
 
@@ -171,14 +171,19 @@ def record_from_bag(path: str | Path, *, vehicle: str | None = None, scenario: s
     Messages a channel refuses (NaN, wrong frame) are left out.
     """
     from marine_bags import BagReader
-    from marine_tools.runner import channels_of_scenario
+    from marine_tools.components import channels_of_scenario
     from marine_tools.scenario import load_scenario, scenario_of_bag
 
     with BagReader(path, topic_map=topic_map, allow_truncated=allow_truncated) as reader:
         if scenario is None and vehicle is None and reader.custom_data.get("marine.scenario"):
             run = scenario_of_bag(reader)
         else:
-            name = scenario or get_vehicle(vehicle or reader.custom_data.get("marine.vehicle", "")).default_scenario
+            vehicle = vehicle or reader.custom_data.get("marine.vehicle", "")
+            if not scenario and not vehicle:
+                msg = (f"{path}: the bag does not say which vehicle it is of (a bag of another stack): give it "
+                       f"with --vehicle (one of {list(known_vehicles())}) or a scenario with --scenario")
+                raise RecordError(msg)
+            name = scenario or get_vehicle(vehicle).default_scenario
             run = load_scenario(name)
             if frames is not None:
                 run = run.with_overrides({section: {"world_frame": frames[0], "body_frame": frames[1]}
@@ -189,6 +194,8 @@ def record_from_bag(path: str | Path, *, vehicle: str | None = None, scenario: s
                            truncated=reader.truncated)
         for topic, channel in channels.items():
             name = topic if topic.startswith("/") else "/" + topic
+            if name not in counts:   # a bag of another stack (or a topic map) may name it without the '/'
+                name = name[1:]
             if not counts.get(name):
                 continue
             decode = decoder_for(channel.msg_type)

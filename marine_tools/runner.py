@@ -24,14 +24,13 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-from marine_msgs_py.component import Channel, Component, PlantComponent, SoftSamples
-from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.component import Component, PlantComponent, SoftSamples
 from marine_tools.chain import Bus, Chain, StageTimes
+from marine_tools.components import build_components
 from marine_tools.record import RunRecord
 from marine_tools.scenario import Scenario, load_scenario
 
-__all__ = ["ComponentStage", "InProcessRun", "PlantStage", "build_components", "channels_of_scenario",
-           "run_scenario"]
+__all__ = ["ComponentStage", "InProcessRun", "PlantStage", "run_scenario"]
 
 
 #: How a stage reads a port: this step's value, the previous step's, a soft input's sample, no sample.
@@ -118,34 +117,6 @@ class PlantStage:
         stamp_ns = self.clock.time_ns
         self.core.hold(bus[self.inputs[0]])
         self._write(stamp_ns, self.core.step(), self._applied, bus)
-
-
-def build_components(scenario: Scenario) -> tuple[str, PlantComponent, dict[str, Component]]:
-    """(plant section, plant component, {section: component}) of every node the scenario starts."""
-    plant: tuple[str, PlantComponent] | None = None
-    others: dict[str, Component] = {}
-    for section, (_, role, _) in scenario.nodes.items():
-        built = role.build(scenario.resolved(section))
-        if role.role == "plant":
-            plant = (section, built)
-        else:
-            others[section] = built
-    if plant is None:
-        msg = f"scenario {scenario.name}: starts no plant"
-        raise ParameterError(msg)
-    return plant[0], plant[1], others
-
-
-def channels_of_scenario(scenario: Scenario) -> dict[str, Channel]:
-    """``{topic: channel}`` of every topic the scenario's nodes read or write."""
-    _, plant, others = build_components(scenario)
-    channels: dict[str, Channel] = {}
-    for ch in (*plant.outputs.values(), *plant.applied.values(), plant.command.channel):
-        channels.setdefault(ch.topic, ch)
-    for component in others.values():
-        for ch in (*component.outputs.values(), *(p.channel for p in component.inputs.values())):
-            channels.setdefault(ch.topic, ch)
-    return channels
 
 
 class InProcessRun:

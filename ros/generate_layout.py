@@ -31,10 +31,10 @@ ROOT = Path(__file__).resolve().parents[1]
 ROS_PACKAGES = {
     "marine_msgs_py": ("Shared interface: topic names, frames, conversions, QoS, vehicle descriptions, "
                        "lock-step protocol"),
-    "plant_sim_node": "Simulators of the seed vehicles (XAUV, fully actuated 5-DOF vehicle)",
-    "guidance_node": "LOS / FTLOS guidance and reference generators",
-    "controller_nodes": "Sliding-mode controllers, baselines and disturbance observers (FTEDO, NDO)",
-    "allocator_node": "X-rudder fin allocation (optimal and pseudo-inverse)",
+    "plant_sim_node": "The generic plant node: simulates any registered vehicle and owns the clock in lock-step",
+    "guidance_node": "Generic guidance and reference nodes: LOS, FTLOS, range/bearing target LOS, references",
+    "controller_nodes": "Generic controller and observer nodes: sliding-mode laws, baselines, FTEDO/NDO observers",
+    "allocator_node": "Generic allocator node: X-rudder fin and thruster allocation",
     "marine_bags": "Crash-safe MCAP recorder, bag reader and recovery",
 }
 #: Imported module -> rosdep key (ROS packages are their own keys).
@@ -108,15 +108,32 @@ def _repository_files(module: str) -> list[Path]:
     return [f for f in files if f.is_file()]
 
 
+#: Packages whose nodes are generic by role: they build any registered vehicle's components, so what
+#: the vehicle folders' role modules import is needed at run time too.
+NODE_PACKAGES = ("plant_sim_node", "guidance_node", "controller_nodes", "allocator_node")
+
+
+def _vehicle_role_files() -> list[Path]:
+    """The modules a node loads to build a vehicle's components (``marine_vehicles/<v>/vehicle.py``
+    and the role modules it names)."""
+    return sorted(f for name in ("vehicle.py", "roles.py", "topics.py")
+                  for f in (ROOT / "marine_vehicles").glob(f"*/{name}"))
+
+
 def imported_modules(package: str) -> set[str]:
     """Top-level names of every module the package's .py files import, stdlib and itself excepted,
     following the other (non-ROS) modules of this repository they import (``marine_vehicles``):
-    what those import is needed at run time too."""
+    what those import is needed at run time too.  A node package also follows the vehicle folders'
+    role modules; this repository's packages reached only through them are left out (they ship in the
+    same distribution, and naming them would make the packages depend on each other in a cycle)."""
     names: set[str] = set()
-    todo = sorted((ROOT / package).rglob("*.py"))
+    own = sorted((ROOT / package).rglob("*.py"))
+    todo = [(f, False) for f in own]
+    if package in NODE_PACKAGES:
+        todo += [(f, True) for f in _vehicle_role_files()]
     seen: set[Path] = set()
     while todo:
-        path = todo.pop()
+        path, via_vehicle = todo.pop()
         if path in seen:
             continue
         seen.add(path)
@@ -125,7 +142,9 @@ def imported_modules(package: str) -> set[str]:
             if top in sys.stdlib_module_names or top == package:
                 continue
             if top not in ROS_PACKAGES and (ROOT / top / "__init__.py").is_file():
-                todo += _repository_files(module)
+                todo += [(f, via_vehicle or top == "marine_vehicles") for f in _repository_files(module)]
+                continue
+            if via_vehicle and top in ROS_PACKAGES and top != "marine_msgs_py":
                 continue
             names.add(top)
     return names

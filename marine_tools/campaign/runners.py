@@ -16,10 +16,10 @@ import difflib
 import math
 import socket
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from functools import lru_cache
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.registry import get_vehicle, known_vehicles, resolve
@@ -27,13 +27,28 @@ from marine_tools import evaluation
 from marine_tools.runner import run_scenario
 from marine_tools.scenario import Scenario, load_scenario, section_parameters
 
-if TYPE_CHECKING:
-    from marine_tools.campaign.spec import Run
-
 __all__ = ["base_sections", "campaign_metrics", "campaign_vehicles", "check_parameter", "merged_scenario",
            "run_one", "simulator"]
 
+
 Window = tuple[float, float | None] | None
+
+
+class Run(Protocol):
+    """What one run of a campaign is to the runner (:class:`marine_tools.campaign.spec.Run`)."""
+
+    @property
+    def index(self) -> int: ...
+    @property
+    def vehicle(self) -> str: ...
+    @property
+    def scenario(self) -> str: ...
+    @property
+    def overrides(self) -> Mapping[str, Mapping[str, Any]]: ...
+    @property
+    def metrics(self) -> tuple[str, ...]: ...
+    @property
+    def window(self) -> Window: ...
 
 
 def campaign_vehicles() -> tuple[str, ...]:

@@ -17,11 +17,12 @@ import pytest
 from marine_bags import BagReader
 from marine_msgs_py.component import Component, PlantComponent
 from marine_msgs_py.registry import ROLE_EXECUTABLES, ROLES, get_vehicle, known_vehicles, resolve
+from marine_tools.components import build_components
 from marine_tools.evaluate import evaluate_bag, evaluate_record
 from marine_tools.golden import BAGS_DIR, golden_duration
 from marine_tools.record import RunRecord, record_from_bag
 from marine_tools.replay import replay_node, replayable_nodes
-from marine_tools.runner import build_components, run_scenario
+from marine_tools.runner import run_scenario
 from marine_tools.scenario import known_scenarios, load_scenario, scenario_of_bag
 
 VEHICLES = known_vehicles()

@@ -3,12 +3,17 @@
 <package format="3">
   <name>allocator_node</name>
   <version>0.1.0</version>
-  <description>X-rudder fin allocation (optimal and pseudo-inverse)</description>
+  <description>Generic allocator node: X-rudder fin and thruster allocation</description>
   <maintainer email="maintainers@example.org">marine-robust-control maintainers</maintainer>
   <license>Apache-2.0</license>
   <exec_depend>builtin_interfaces</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>marine_msgs_py</exec_depend>
+  <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>pinocchio</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
   <exec_depend>rclpy</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>std_msgs</exec_depend>

@@ -3,15 +3,17 @@
 <package format="3">
   <name>guidance_node</name>
   <version>0.1.0</version>
-  <description>LOS / FTLOS guidance and reference generators</description>
+  <description>Generic guidance and reference nodes: LOS, FTLOS, range/bearing target LOS, references</description>
   <maintainer email="maintainers@example.org">marine-robust-control maintainers</maintainer>
   <license>Apache-2.0</license>
   <exec_depend>builtin_interfaces</exec_depend>
-  <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>marine_msgs_py</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>pinocchio</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
   <exec_depend>rclpy</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>std_msgs</exec_depend>

@@ -3,7 +3,7 @@
 <package format="3">
   <name>plant_sim_node</name>
   <version>0.1.0</version>
-  <description>Simulators of the seed vehicles (XAUV, fully actuated 5-DOF vehicle)</description>
+  <description>The generic plant node: simulates any registered vehicle and owns the clock in lock-step</description>
   <maintainer email="maintainers@example.org">marine-robust-control maintainers</maintainer>
   <license>Apache-2.0</license>
   <exec_depend>builtin_interfaces</exec_depend>

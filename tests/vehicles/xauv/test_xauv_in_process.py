@@ -16,7 +16,8 @@ from marine_msgs_py.channels import reference5_channel, state5_channel, wrench5_
 from marine_msgs_py.conversions import state5_as_read
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.topics import FrameIds
-from marine_tools.runner import InProcessRun, build_components, run_scenario
+from marine_tools.components import build_components
+from marine_tools.runner import InProcessRun, run_scenario
 from marine_tools.scenario import load_scenario, scenario_from_text
 from marine_vehicles.xauv.description import load_xauv_description
 from marine_vehicles.xauv.evaluation import actuators, tracking_errors
