@@ -17,29 +17,16 @@ No rclpy here.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, NamedTuple
+from typing import Any
 
+from controller_nodes.law_table import LawSpec
 from controller_nodes.msismc import MSISMC, MSISMCConfig
 from controller_nodes.multibody_law import MultibodyLaw
 from controller_nodes.multibody_models import MultibodyModel
 from controller_nodes.multibody_smc import MultibodySMC, MultibodySMCConfig
 from marine_msgs_py.parameters import ParameterSpec, choose
 
-__all__ = ["METHOD_PARAMETER", "MULTIBODY_LAWS", "LawSpec", "law_parameters", "law_spec", "make_law"]
-
-
-class LawSpec(NamedTuple):
-    """One registry entry: the config class (``PARAMETERS``, ``from_parameters(p, model)``), the core class
-    and what the law is."""
-
-    config_class: Any
-    core_class: type[MultibodyLaw]
-    description: str
-
-    @property
-    def parameters(self) -> tuple[ParameterSpec, ...]:
-        """The law's parameter schema."""
-        return tuple(self.config_class.PARAMETERS)
+__all__ = ["METHOD_PARAMETER", "MULTIBODY_LAWS", "law_parameters", "law_spec", "make_law"]
 
 
 #: method name -> law.

@@ -42,6 +42,7 @@ from typing import Any, ClassVar, NamedTuple
 
 import numpy as np
 
+from controller_nodes.law_table import LawSpec
 from controller_nodes.models import FullyActuatedModel
 from marine_msgs_py.arrays import exp_of
 from marine_msgs_py.errors import MessageRejected, ParameterError
@@ -56,7 +57,7 @@ from marine_msgs_py.parameters import (
 from marine_msgs_py.stamps import StampOrder
 
 __all__ = [
-    "CHANNELS", "LAW_PARAMETERS", "PNTSMCConfig", "PNTSMCLaw", "PNTSMCLawConfig", "PNTSMCLawSpec", "PNTSMCOutput",
+    "CHANNELS", "LAW_PARAMETERS", "PNTSMCConfig", "PNTSMCLaw", "PNTSMCLawConfig", "PNTSMCOutput",
     "PNTSMC_LAWS", "PTSMCConfig", "RBFNetwork", "RBF_PARAMETERS", "TSMCConfig", "VELOCITY_OF_CHANNEL",
     "channel_gains", "controller_step", "law_spec", "make_law",
 ]
@@ -384,34 +385,15 @@ class PNTSMCLaw:
                                     estimate=estimate, saturated=wrench != ordered)
 
 
-class PNTSMCLawSpec(NamedTuple):
-    """A registry entry: the config class (with ``PARAMETERS`` and ``from_parameters``), the core class,
-    what the law is, and whether it runs on raw errors."""
-
-    config_class: Any
-    core_class: Any
-    description: str
-
-    @property
-    def parameters(self) -> tuple[Any, ...]:
-        """The law's parameter schema (ParameterSpec tuple)."""
-        return tuple(self.config_class.PARAMETERS)
-
-    @property
-    def raw_errors(self) -> bool:
-        """True if the law runs on raw errors (guidance ``error_transform: none``)."""
-        return bool(self.config_class.RAW_ERRORS)
-
-
 #: ``method`` -> law.
-PNTSMC_LAWS: dict[str, PNTSMCLawSpec] = {
-    "pntsmc": PNTSMCLawSpec(PNTSMCConfig, PNTSMCLaw, "prescribed-performance NTSMC + RBF, eq. (29)-(43) (proposed)"),
-    "ptsmc": PNTSMCLawSpec(PTSMCConfig, PNTSMCLaw, "prescribed-performance NTSMC without RBF (baseline)"),
-    "tsmc": PNTSMCLawSpec(TSMCConfig, PNTSMCLaw, "NTSMC on raw errors (baseline)"),
+PNTSMC_LAWS: dict[str, LawSpec] = {
+    "pntsmc": LawSpec(PNTSMCConfig, PNTSMCLaw, "prescribed-performance NTSMC + RBF, eq. (29)-(43) (proposed)"),
+    "ptsmc": LawSpec(PTSMCConfig, PNTSMCLaw, "prescribed-performance NTSMC without RBF (baseline)"),
+    "tsmc": LawSpec(TSMCConfig, PNTSMCLaw, "NTSMC on raw errors (baseline)"),
 }
 
 
-def law_spec(method: str) -> PNTSMCLawSpec:
+def law_spec(method: str) -> LawSpec:
     """Registry entry of ``method``; ParameterError naming the known methods otherwise."""
     return choose("method", method, PNTSMC_LAWS)
 

@@ -17,10 +17,11 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from typing import Any, NamedTuple
+from typing import Any
 
 from controller_nodes.afsmc import AFSMCGains, AFSMCLaw
 from controller_nodes.bftsmc import BFTSMCGains, BFTSMCLaw
+from controller_nodes.law_table import LawSpec
 from controller_nodes.models import FullyActuatedModel
 from controller_nodes.tracking import TrackingConfig, TrackingLaw
 from controller_nodes.tracking_smc import SMCGains, SMCLaw
@@ -32,15 +33,7 @@ from marine_msgs_py.parameters import (
     vector_parameter,
 )
 
-__all__ = ["CONTROLLER_PARAMETERS", "LawSpec", "TRACKING_LAWS", "controller_config", "law_spec", "make_controller"]
-
-
-class LawSpec(NamedTuple):
-    """One registry entry: the gains class (with ``PARAMETERS`` and ``from_resolved``) and the core class."""
-
-    gains_class: Any
-    core_class: type[TrackingLaw]
-    description: str
+__all__ = ["CONTROLLER_PARAMETERS", "TRACKING_LAWS", "controller_config", "law_spec", "make_controller"]
 
 
 #: method name -> law.
@@ -55,7 +48,7 @@ TRACKING_LAWS: dict[str, LawSpec] = {
 CONTROLLER_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("method", "ndob_bftsmc", f"tracking law, one of {', '.join(TRACKING_LAWS)}", read_only=True),
     ParameterSpec("max_wrench", [0.0] * 5, "|X| |Y| |Z| |M| |N| limits of the demanded wrench (N, N m); 0 = none"),
-    *(spec for gains in dict.fromkeys(entry.gains_class for entry in TRACKING_LAWS.values())
+    *(spec for gains in dict.fromkeys(entry.config_class for entry in TRACKING_LAWS.values())
       for spec in gains.PARAMETERS),
 )
 
@@ -78,7 +71,7 @@ def controller_config(given: Mapping[str, Any], model: FullyActuatedModel) -> Tr
         model=model,
         method=p["method"],
         max_wrench=tuple(math.inf if x == 0.0 else x for x in limits),  # type: ignore[arg-type]
-        gains=spec.gains_class.from_resolved(p),
+        gains=spec.config_class.from_resolved(p),
     )
 
 

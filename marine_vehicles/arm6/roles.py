@@ -23,13 +23,14 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
-from typing import Any, NamedTuple
+from typing import Any
 
 import numpy as np
 
 from controller_nodes.aftsmc import AFTSMC, AFTSMCConfig
 from controller_nodes.ftppsmc_is import FTPPSMCIS, FTPPSMCConfig
 from controller_nodes.joint_space_law import JointControlOutput, JointLaw
+from controller_nodes.law_table import LawSpec
 from controller_nodes.nftsmc import NFTSMC, NFTSMCConfig
 from marine_msgs_py.component import Component, Outputs, PlantComponent, PlantDiverged, Port, check_finite
 from marine_msgs_py.parameters import ParameterSpec, choose, vehicle_file_parameter
@@ -52,22 +53,8 @@ from marine_vehicles.arm6.reference import (
     Arm6ReferenceSample,
 )
 
-__all__ = ["CONTROLLER", "CONTROLLER_PARAMETERS", "LAWS", "PLANT", "REFERENCE", "LawSpec", "law_spec", "make_law",
+__all__ = ["CONTROLLER", "CONTROLLER_PARAMETERS", "LAWS", "PLANT", "REFERENCE", "law_spec", "make_law",
            "nominal_model"]
-
-class LawSpec(NamedTuple):
-    """One law of :data:`LAWS`: its config class (``PARAMETERS``, ``from_parameters``), its core class (built
-    from a config and the nominal model) and what it is."""
-
-    config_class: Any
-    core_class: Any
-    description: str
-
-    @property
-    def parameters(self) -> tuple[ParameterSpec, ...]:
-        """The law's parameter schema."""
-        return tuple(self.config_class.PARAMETERS)
-
 
 #: method name -> law.
 LAWS: dict[str, LawSpec] = {

@@ -334,7 +334,7 @@ def check_scenario(scenario: Any) -> None:
     runs on raw errors, ``error_transform: none``; PNTSMC and PTSMC on ``prescribed``)."""
     method = str(scenario.parameters("controller").get("method", "pntsmc"))
     transform = str(scenario.parameters("guidance").get("error_transform", "prescribed"))
-    if law_spec(method).raw_errors != (transform == "none"):
+    if bool(law_spec(method).config_class.RAW_ERRORS) != (transform == "none"):
         msg = (f"controller method '{method}' and guidance error_transform '{transform}' do not match "
                "(tsmc runs on raw errors: 'none'; pntsmc and ptsmc on 'prescribed')")
         raise ParameterError(msg)

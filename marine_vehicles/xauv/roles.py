@@ -33,7 +33,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from typing import Any, NamedTuple
+from typing import Any
 
 from allocator_node.x_rudder import ALLOCATION_PARAMETERS, AllocationResult, XRudderAllocator, XRudderAllocatorConfig
 from controller_nodes.auv_models import ControlOutput, FinnedAUVLaw
@@ -42,6 +42,7 @@ from controller_nodes.ftedo import FTEDO, FTEDO_PARAMETERS, FTEDOConfig, FTEDOOu
 from controller_nodes.fttsmc import FTTSMCConfig, FTTSMCLaw
 from controller_nodes.fuzzy_pid import FuzzyPIDConfig, FuzzyPIDLaw
 from controller_nodes.ismc import ISMCConfig, ISMCLaw
+from controller_nodes.law_table import LawSpec
 from controller_nodes.standin import STANDIN_PARAMETERS, StandinConfig, StandinController
 from guidance_node.ftlos import GUIDANCE_PARAMETERS, FTLOSGuidance, FTLOSGuidanceConfig, GuidanceOutput
 from guidance_node.path_reference import REFERENCE_PARAMETERS, PathReference, PathReferenceConfig
@@ -66,7 +67,7 @@ from marine_vehicles.xauv.topics import (
 
 __all__ = [
     "ALLOCATOR", "CONTROLLER", "CONTROLLER_METHODS", "GUIDANCE", "LAWS", "OBSERVER", "PLANT", "AllocatorComponent",
-    "GuidanceComponent", "LawComponent", "LawSpec", "ObserverComponent", "StandinComponent", "XAUVPlantComponent",
+    "GuidanceComponent", "LawComponent", "ObserverComponent", "StandinComponent", "XAUVPlantComponent",
     "check_scenario", "controller_parameters", "law_spec", "law_uses_estimate", "make_law", "model_of",
 ]
 
@@ -80,19 +81,6 @@ def model_of(p: Mapping[str, Any]) -> XAUVModel:
 
 
 # --- the dynamics laws, keyed by the controller's ``method`` -------------------------------------
-
-class LawSpec(NamedTuple):
-    """One law: its config class (``PARAMETERS``, ``from_parameters(p, model)``), core class and what it is."""
-
-    config_class: Any
-    core_class: Any
-    description: str
-
-    @property
-    def parameters(self) -> tuple[ParameterSpec, ...]:
-        """The law's parameter schema."""
-        return tuple(self.config_class.PARAMETERS)
-
 
 #: method -> law (seed 002: the proposed method and the three baselines of Table 7).
 LAWS: dict[str, LawSpec] = {
