@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import ast
 import hashlib
+import importlib
 import sys
 from importlib import metadata
 from pathlib import Path
@@ -48,7 +49,15 @@ def compiled_modules() -> tuple[str, ...]:
 
 
 def version_line(program: str) -> str:
-    """``<program> (marine-robust-control <version>); compiled modules: <n of m> | none`` for ``--version``."""
+    """``<program> (marine-robust-control <version>); compiled modules: <n of m> | none`` for ``--version``.
+
+    The modules the build record compiled are imported first, so that a command that has not needed them
+    yet names them too (an import that fails leaves that module out)."""
+    for name in build_record().get("COMPILED", ()):   # type: ignore[attr-defined]
+        try:
+            importlib.import_module(name)
+        except ImportError:
+            continue
     loaded = sorted(n for n in sys.modules if n.partition(".")[0] in PROJECT_PACKAGES)
     compiled = compiled_modules()
     built = f"{len(compiled)} of the {len(loaded)} loaded ({', '.join(compiled)})" if compiled else "none"
@@ -83,12 +92,14 @@ def build_record() -> dict[str, object]:
 
 def installed_build() -> dict[str, object]:
     """The ``_build.py`` of the installed distribution (site-packages), whatever this process imports;
-    {} when the project is not installed or installed editable."""
-    try:
-        path = Path(str(metadata.distribution(DISTRIBUTION).locate_file("marine_msgs_py/_build.py")))
-    except metadata.PackageNotFoundError:
-        return {}
-    return _parse_record(path.read_text()) if path.is_file() else {}
+    {} when the project is not installed or installed editable.  Every distribution of the name is looked at:
+    the checkout's own ``*.egg-info`` (left by ``pip install .``) comes first on ``sys.path`` under ``python -m``
+    and holds no record."""
+    for distribution in metadata.distributions(name=DISTRIBUTION):
+        path = Path(str(distribution.locate_file("marine_msgs_py/_build.py")))
+        if path.is_file():
+            return _parse_record(path.read_text())
+    return {}
 
 
 def install_is_of(root: str | Path) -> bool:

@@ -311,8 +311,14 @@ def _play(args: argparse.Namespace) -> int:
 
 
 def _bag_check(args: argparse.Namespace) -> int:
-    from marine_bags import check_bag
-    print(check_bag(args.bag).summary())
+    from marine_bags import BagError, check_bag
+    if not Path(args.bag).exists():
+        check_bag(args.bag)             # no such bag: a user error (exit 2)
+    try:
+        print(check_bag(args.bag).summary())
+    except BagError as exc:             # a bag that is there but not intact: exit 1, as --help says
+        print(f"marine bag check: {exc}", file=sys.stderr)
+        return 1
     return 0
 
 
@@ -479,3 +485,7 @@ class _Legacy:
 
 #: ``LEGACY.<verb>`` is the ``main`` of the old command ``marine-<verb>`` (pyproject.toml).
 LEGACY = _Legacy()
+
+
+if __name__ == "__main__":   # python -m marine_tools.cli (scripts/setup.sh)
+    raise SystemExit(main())

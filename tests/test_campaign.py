@@ -1,4 +1,4 @@
-"""Campaigns (SPEC 8.6, issue 16): schema, seeded draws, Dask engine, resumable table, error rows.
+"""Campaigns (``marine campaign``, docs/PIPELINE.md): schema, seeded draws, Dask engine, resumable table, error rows.
 
 Runs are short (a few seconds of simulated time) so each Dask round costs mostly its start-up.
 Identical rows are compared with every column but ``wall_time`` and ``host``.
@@ -14,20 +14,20 @@ import signal
 import socket
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
 import pytest
 import yaml
+from waiting import wait_until
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_tools.campaign import runners
-from marine_tools.campaign.cli import main as campaign_main
 from marine_tools.campaign.cli import run_campaign
 from marine_tools.campaign.engine import RunError, evaluate_many
 from marine_tools.campaign.results import read_rows
 from marine_tools.campaign.spec import load_campaign, parse_campaign, plan_runs
+from marine_tools.cli import main as marine_main
 from marine_tools.evaluation import EvaluationError
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -60,6 +60,10 @@ def _spec(tree: dict | None = None, **changes):
 def _comparable(rows):
     return sorted(({k: v for k, v in r.items() if k not in ("wall_time", "host")} for r in rows),
                   key=lambda r: r["run"])
+
+
+#: ``marine`` of this checkout in a subprocess (PYTHONPATH: the checkout), its arguments after ``-c``.
+MARINE = "from marine_tools.cli import main; raise SystemExit(main())"
 
 
 def _free_port() -> int:
@@ -200,7 +204,7 @@ def external_cluster():
 
 def test_separate_scheduler_and_two_workers_give_identical_rows(one_worker_rows, campaign_file, tmp_path,
                                                                 external_cluster):
-    code = campaign_main([str(campaign_file), "--out", str(tmp_path), "--scheduler", external_cluster,
+    code = marine_main(["campaign", str(campaign_file), "--out", str(tmp_path), "--scheduler", external_cluster,
                           "--workers", "2", "--no-plots"])
     assert code == 0
     assert _comparable(read_rows(tmp_path / "results.csv")) == _comparable(one_worker_rows)
@@ -223,19 +227,19 @@ def test_killed_campaign_resumes_with_only_the_missing_runs(tmp_path, external_c
     campaign.write_text(yaml.safe_dump(tree))
     out = tmp_path / "out"
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
-    proc = subprocess.Popen([sys.executable, "-m", "marine_tools.campaign.cli", str(campaign), "--out", str(out),
+    proc = subprocess.Popen([sys.executable, "-c", MARINE, "campaign", str(campaign), "--out", str(out),
                              "--scheduler", external_cluster, "--no-plots"], env=env, start_new_session=True,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     table = out / "results.csv"
-    deadline = time.monotonic() + 120
+
+    def two_rows() -> bool:
+        if table.exists() and len(table.read_text().splitlines()) >= 3:   # header + 2 rows
+            return True
+        assert proc.poll() is None, "the campaign ended before it could be killed"
+        return False
+
     try:
-        while time.monotonic() < deadline:
-            if table.exists() and len(table.read_text().splitlines()) >= 3:   # header + 2 rows
-                break
-            assert proc.poll() is None, "the campaign ended before it could be killed"
-            time.sleep(0.05)
-        else:
-            pytest.fail("no rows within 120 s")
+        wait_until(two_rows, timeout=120, what="the campaign's first 2 rows")
     finally:
         os.killpg(proc.pid, signal.SIGKILL)                                # the campaign's client process
         proc.wait()
@@ -270,9 +274,9 @@ def test_raising_and_diverging_runs_become_error_rows_with_rerunnable_scenarios(
     raised = rows[(0.03, 1.0)]                       # 0.03 s does not divide the 0.02 s control period
     assert raised["success"] is False and raised["error"].startswith("ParameterError")
     assert raised["mae_x"] is None and raised["wall_time"] is None
-    diverged = rows[(0.02, 1.0e3)]                   # the state goes NaN: the plant rejects the command
+    diverged = rows[(0.02, 1.0e3)]                   # the state goes NaN: a stage refuses its non-finite output
     assert diverged["success"] is False and diverged["error"].startswith("MessageRejected")
-    assert "non-finite" in diverged["error"]
+    assert "is not finite (nan)" in diverged["error"]
     summary = (tmp_path / "summary.txt").read_text()
     assert "failing runs: 3" in summary and f"run {diverged['run']} fttsmc" in summary
     # each failing run is a scenario file that reproduces it
@@ -302,9 +306,9 @@ def test_non_finite_metric_is_an_error(monkeypatch):
 
 
 def test_campaign_vehicles_come_from_the_registry():
-    from marine_tools.registry import get_vehicle
+    from marine_msgs_py.registry import get_vehicle
     assert set(runners.campaign_vehicles()) == {"xauv", "rov5"}
-    assert runners.campaign_metrics("rov5") == get_vehicle("rov5").campaign_metrics
+    assert runners.campaign_metrics("rov5") == get_vehicle("rov5").campaign_metric_names
     with pytest.raises(ParameterError, match="vehicle 'uvms' is not one of \\['rov5', 'xauv'\\]"):
         _spec(vehicle="uvms")
     with pytest.raises(ParameterError, match="unknown metrics \\['rmse_x'\\] for vehicle 'xauv'"):
@@ -334,7 +338,7 @@ def test_window_option_replaces_the_files_window_and_changes_the_metrics(capsys)
     assert run_late.window == (0.5, None)
     whole, late = runners.run_one(run_all)["metrics"], runners.run_one(run_late)["metrics"]
     assert late["rmse_z"] < whole["rmse_z"]                       # the start-up heave error is left out
-    assert campaign_main([str(SHIPPED / "rov5_model_error.yaml"), "--window", "a", "end"]) == 2
+    assert marine_main(["campaign", str(SHIPPED / "rov5_model_error.yaml"), "--window", "a", "end"]) == 2
     assert "--window a end must read T0 T1" in capsys.readouterr().err
 
 
@@ -372,20 +376,3 @@ def test_engine_evaluator_turns_a_raising_call_into_the_failed_fitness():
         assert evaluate(math.sqrt, [4.0, -1.0, 9.0]) == [2.0, (math.inf,), 3.0]
     assert len(lines) == 1 and "-1.0 raised ValueError: math domain error" in lines[0]
 
-
-def test_baseline_genes_decode_around_the_scenario_gains():
-    from marine_tools.scenario import find_scenario
-    from marine_tools.xauv_tune_baselines import BASELINE_SCENARIOS, SEARCH_SPACES, _start, decode_genes, start_genes
-    for method in SEARCH_SPACES:
-        start = _start(method, find_scenario(BASELINE_SCENARIOS[method]))
-        genes = start_genes(method, start)
-        assert decode_genes(method, start, genes) == start
-    start = _start("fuzzy_pid", find_scenario(BASELINE_SCENARIOS["fuzzy_pid"]))
-    low = decode_genes("fuzzy_pid", start, [0.0] * 9)
-    high = decode_genes("fuzzy_pid", start, [1.0] * 9)
-    assert low["kp0"] == pytest.approx([x / 4 for x in start["kp0"]])
-    assert high["kp0"] == pytest.approx([x * 4 for x in start["kp0"]])
-    assert high["kp_range"] == pytest.approx([0.5 * x for x in high["kp0"]])   # the tie group follows kp0
-    assert low["kd0"] == [0.0] * 3 and high["kd0"] == [0.2] * 3      # listed: the bins of (0, 0.02, .., 0.2)
-    with pytest.raises(ValueError, match="fuzzy_pid takes 9 genes"):
-        decode_genes("fuzzy_pid", start, [0.5])

@@ -1,16 +1,18 @@
 """The shipped campaign results (campaigns/results/) are what the shipped campaigns and today's code give.
 
-The README and docs/DEVIATIONS.md quote the summaries of the two shipped campaigns (issue 16):
+The README and docs/DEVIATIONS.md quote the summaries of the two shipped campaigns:
 each summary must be what :func:`~marine_tools.campaign.report.format_summary` makes of the shipped
 result rows, and the first run of each campaign, simulated again in process, must give its row's
-metrics exactly (the CSV keeps every float's repr), so a change of a law, a model or a metric that
-would make the quoted figures stale fails here.
+metrics (the CSV keeps every float's repr): exactly for xauv, to rtol 1e-12 for rov5 (see
+:data:`RTOL`), so a change of a law, a model or a metric that would make the quoted figures stale
+fails here.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from marine_tools.campaign import runners
@@ -28,6 +30,15 @@ SHIPPED_RESULTS = {
     "rov5_model_error": ("rov5_model_error_200pi_results.csv", "rov5_model_error_200pi_summary.txt"),
 }
 
+#: Relative tolerance of a re-run's metrics against its shipped row (absent: exact).  The rov5 rows were
+#: computed by the old evaluation from the plant's internal state (eta itself, t = time_ns * 1e-9); the one
+#: evaluation reads what a bag holds (odom, the attitude through its quaternion, t = stamp / 1e9), so
+#: the first rov5 run reproduces its row to about 1e-15 relative, not bit for bit.  Re-computing the
+#: shipped 800 runs of 200 pi s each takes hours, so the row stays and the comparison allows float
+#: noise only: a 1 % change of a gain moves them by far more (bftsmc.k[0] 30 -> 30.3: rmse_x by 1.2e-5,
+#: rmse_z by 1.2e-9 relative).  The xauv rows are still exact.
+RTOL = {"rov5_model_error": 1e-12}
+
 
 @pytest.mark.parametrize("name", sorted(SHIPPED_RESULTS))
 def test_shipped_summary_is_the_summary_of_the_shipped_rows(name: str) -> None:
@@ -41,7 +52,7 @@ def test_shipped_summary_is_the_summary_of_the_shipped_rows(name: str) -> None:
 
 
 @pytest.mark.parametrize("name", sorted(SHIPPED_RESULTS))
-def test_first_shipped_run_is_reproduced_exactly(name: str) -> None:
+def test_first_shipped_run_is_reproduced(name: str) -> None:
     rows_file, _ = SHIPPED_RESULTS[name]
     spec = load_campaign(CAMPAIGNS / f"{name}.yaml")
     run = plan_runs(spec, 1)[0]
@@ -49,4 +60,9 @@ def test_first_shipped_run_is_reproduced_exactly(name: str) -> None:
     assert (row["draw"], row["method"]) == (run.draw, run.method)
     assert {k: row[k] for k in run.variables} == run.variables
     metrics = runners.run_one(run)["metrics"]
-    assert metrics == {k: row[k] for k in spec.metrics}
+    shipped = {k: row[k] for k in spec.metrics}
+    if name in RTOL:
+        assert list(metrics) == list(shipped)
+        np.testing.assert_allclose(list(metrics.values()), list(shipped.values()), rtol=RTOL[name], atol=0.0)
+    else:
+        assert metrics == shipped

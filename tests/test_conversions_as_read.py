@@ -1,10 +1,10 @@
-"""The ``*_as_read`` conversions give, bit for bit, what a node reads from the message a builder makes.
+"""The shared ``*_as_read`` conversions give, bit for bit, what a node reads from the message a builder makes.
 
-The in-process chain uses them instead of building messages (issue 19): here each is compared with
-the message-object round trip, the CDR bytes decoded by :mod:`marine_msgs_py.cdr` and the same bytes
-deserialised by rclpy, on random values over many magnitudes, signed zeros and attitudes up to the
-pitch singularity, and the seed 000 arm's JointState fields; and each rejects a NaN/Inf as the reader
-does.
+The in-process runner writes them instead of building messages (a channel's ``read_back``,
+docs/PIPELINE.md): here each is compared with the message-object round trip, the CDR bytes decoded by
+:mod:`marine_msgs_py.cdr` and the same bytes deserialised by rclpy, on random values over many
+magnitudes, signed zeros and attitudes up to the pitch singularity; and each rejects a NaN/Inf as the
+reader does.  The arm's JointState channels are checked the same way in tests/vehicles/arm6/test_topics.py.
 """
 
 from __future__ import annotations
@@ -19,20 +19,8 @@ from geometry_msgs.msg import AccelStamped, WrenchStamped
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from nav_msgs.msg import Odometry
-from rclpy.serialization import deserialize_message, serialize_message
-from sensor_msgs.msg import JointState
+from rclpy.serialization import deserialize_message
 
-from marine_msgs_py.arm6_messages import (
-    joint_command_as_read,
-    joint_command_from_message,
-    joint_command_message,
-    joint_reference_as_read,
-    joint_reference_from_message,
-    joint_reference_message,
-    joint_states_as_read,
-    joint_states_from_message,
-    joint_states_message,
-)
 from marine_msgs_py.cdr import decode
 from marine_msgs_py.channels import wrench5_as_read, wrench5_from_message, wrench_message_from_5
 from marine_msgs_py.conversions import (
@@ -48,7 +36,6 @@ from marine_msgs_py.conversions import (
 from marine_msgs_py.errors import MessageRejected
 
 ODOM, ACCEL, WRENCH = "nav_msgs/msg/Odometry", "geometry_msgs/msg/AccelStamped", "geometry_msgs/msg/WrenchStamped"
-JOINT_STATE = "sensor_msgs/msg/JointState"
 
 
 def bits(values: Sequence[float]) -> tuple[bytes, ...]:
@@ -141,52 +128,3 @@ def test_as_read_rejects_what_the_readers_reject(bad: float, index: int) -> None
     with pytest.raises(MessageRejected):
         state5_from_odometry(decode(ODOM, odometry_from_state5(3, state, serialized=True)))
 
-
-def random_joint_fields(n: int, seed: int) -> list[tuple[tuple[float, ...], ...]]:
-    """n triples of six-value JointState fields."""
-    rng = random.Random(seed)
-    return [tuple(tuple(value(rng) for _ in range(6)) for _ in range(3)) for _ in range(n)]
-
-
-def test_arm6_joint_as_read_equal_every_joint_state_round_trip() -> None:
-    for k, (a, b, c) in enumerate(random_joint_fields(2000, 4)):
-        states = bits(sum(joint_states_as_read(a, b, c), ()))
-        reference = bits(sum(joint_reference_as_read(a, b, c), ()))
-        command = bits(joint_command_as_read(c))
-        built = (joint_states_message(k, a, b, c), joint_reference_message(k, a, b, c), joint_command_message(k, c))
-        for convert in (lambda msg: msg, lambda msg: decode(JOINT_STATE, serialize_message(msg)),
-                        lambda msg: deserialize_message(serialize_message(msg), JointState)):
-            read_states, read_reference, read_command = (convert(msg) for msg in built)
-            assert states == bits(sum(joint_states_from_message(read_states), ()))
-            assert reference == bits(sum(joint_reference_from_message(read_reference), ()))
-            assert command == bits(joint_command_from_message(read_command))
-        data = joint_states_message(k, a, b, c, serialized=True)
-        assert states == bits(sum(joint_states_from_message(decode(JOINT_STATE, data)), ()))
-
-
-def test_arm6_joint_states_as_read_takes_an_empty_effort_as_the_reader_does() -> None:
-    q, qdot = (0.1,) * 6, (-0.2,) * 6
-    assert joint_states_as_read(q, qdot, ()) == joint_states_from_message(joint_states_message(0, q, qdot, ()))
-
-
-@pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf])
-@pytest.mark.parametrize("field", [0, 1, 2])
-def test_arm6_as_read_rejects_what_the_joint_readers_reject(bad: float, field: int) -> None:
-    fields = [[0.1 * (i + 1) for i in range(6)] for _ in range(3)]
-    fields[field][4] = bad
-    with pytest.raises(MessageRejected):
-        joint_states_from_message(joint_states_message(0, *fields))
-    with pytest.raises(MessageRejected, match="not finite"):
-        joint_states_as_read(*fields)
-    with pytest.raises(MessageRejected, match="not finite"):
-        joint_reference_as_read(*fields)
-    if field == 2:
-        with pytest.raises(MessageRejected, match="not finite"):
-            joint_command_as_read(fields[2])
-
-
-def test_arm6_as_read_rejects_a_wrong_joint_count() -> None:
-    with pytest.raises(MessageRejected, match="5 values"):
-        joint_command_as_read((0.0,) * 5)
-    with pytest.raises(MessageRejected, match="7 values"):
-        joint_states_as_read((0.0,) * 6, (0.0,) * 7, ())

@@ -1,4 +1,6 @@
-"""Evaluation (SPEC 6): metrics by hand on synthetic arrays, end to end on bags written here, damaged bags."""
+"""Evaluation (docs/CONVENTIONS.md, "Metrics"; docs/PIPELINE.md, "One runner, one record, one evaluation"): the
+metrics by hand on synthetic arrays, then end to end (bag -> record -> the vehicle's evaluation -> metrics, and
+``marine eval``) on bags written here message by message, as another stack would, and on damaged bags."""
 
 from __future__ import annotations
 
@@ -9,7 +11,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from marine_bags import BagError, BagReader, BagWriter
+from marine_bags import BagReader, BagWriter
 from marine_msgs_py import topics as T
 from marine_msgs_py.conversions import (
     joint_state_from_values,
@@ -18,9 +20,14 @@ from marine_msgs_py.conversions import (
     reference_messages_from_ned,
     wrench_stamped_from_frd,
 )
-from marine_tools import eval_cli
+from marine_msgs_py.errors import ParameterError
+from marine_tools import cli
 from marine_tools import evaluation as ev
-from marine_tools.paper_tables import SEED002_TABLE6, SEED004_TABLE1
+from marine_tools.evaluate import evaluate_bag, format_result
+from marine_tools.record import RecordError
+from marine_tools.scenario import load_scenario
+from marine_vehicles.rov5.evaluation import TABLE1 as SEED004_TABLE1
+from marine_vehicles.xauv.evaluation import TABLE6 as SEED002_TABLE6
 
 T5 = np.array([0.0, 1.0, 2.0, 3.0, 4.0])
 E5 = np.array([1.0, -1.0, 2.0, 0.0, 0.0])
@@ -132,34 +139,22 @@ def _serialize(msg: object) -> bytes:
     return serialize_message(msg)
 
 
-def write_line_bag(path: Path, *, scenario: str = "xauv_case1_1", duration: float = 150.0, rate: float = 2.0,
+def write_line_bag(path: Path, *, scenario: str | None = "xauv_case1_1", duration: float = 150.0, rate: float = 2.0,
                    compression: str = "zstd", reference: bool = True, odom_topic: str = T.ODOM,
-                   path_topic: str | None = None, vehicle: str | None = "xauv") -> int:
-    """Straight reference x_d = 1.5 t (north), y_d = 0, z_d = 10 m; vehicle offset by OFFSET, u = 1.5 m/s.
+                   reference_topic: str = T.REFERENCE) -> int:
+    """Straight reference x_d = 1.5 t (north), y_d = 0, z_d = 10 m; vehicle offset by OFFSET, u = 1.5 m/s;
+    ``rate`` samples per second, t = 0 .. ``duration`` (the last one the plant's final step t_N).
 
-    ``vehicle=None`` writes a scenario without ``vehicle``, as another stack's bag would not say it."""
-    from geometry_msgs.msg import PoseStamped
-    from nav_msgs.msg import Path as PathMsg
-
+    The bag stores the text of ``scenario``, as the recorder does; ``scenario=None`` stores none, as the bag
+    of another stack would not. The number of ``odom`` samples."""
     n = int(duration * rate) + 1
-    text = f"scenario:\n  ros__parameters:\n    name: {scenario}\n" + (f"    vehicle: {vehicle}\n" if vehicle else "")
+    text = load_scenario(scenario).text if scenario else None
     with BagWriter(path, scenario_text=text, compression=compression, chunk_size=64 * 1024) as bag:
         bag.add_topic(odom_topic, "nav_msgs/msg/Odometry")
         if reference:
-            bag.add_topic(T.REFERENCE, "nav_msgs/msg/Odometry")
+            bag.add_topic(reference_topic, "nav_msgs/msg/Odometry")
         bag.add_topic(T.ACTUATORS_APPLIED, "sensor_msgs/msg/JointState")
         bag.add_topic(T.WRENCH_COMMAND, "geometry_msgs/msg/WrenchStamped")
-        if path_topic:
-            bag.add_topic(path_topic, "nav_msgs/msg/Path")
-            pm = PathMsg()
-            pm.header.frame_id = "map"
-            for x in (0.0, 1000.0):            # ENU: north = +y
-                ps = PoseStamped()
-                ps.header.frame_id = "map"
-                ps.pose.position.y, ps.pose.position.z = x, -10.0
-                ps.pose.orientation.w = 1.0
-                pm.poses.append(ps)
-            bag.write(path_topic, _serialize(pm), 0)
         for k in range(n):
             ns = int(round(k * 1e9 / rate))
             t = ns * 1e-9
@@ -168,7 +163,7 @@ def write_line_bag(path: Path, *, scenario: str = "xauv_case1_1", duration: floa
             bag.write(odom_topic, _serialize(odometry_from_state5(ns, state)), ns)
             if reference:
                 ref, _ = reference_messages_from_ned(ns, eta, (1.5, 0.0, 0.0, 0.0, 0.0), (0.0,) * 5)
-                bag.write(T.REFERENCE, _serialize(ref), ns)
+                bag.write(reference_topic, _serialize(ref), ns)
             bag.write(T.ACTUATORS_APPLIED, _serialize(joint_state_from_values(
                 ns, NAMES, positions=(0.1, 0.1, -0.1, -0.1, 0.0), velocities=(0.0,) * 5,
                 efforts=(0.0, 0.0, 0.0, 0.0, 3.0))), ns)
@@ -198,60 +193,65 @@ def test_columns_match_rclpy(line_bag: Path) -> None:
     assert_allclose(odom["log_time_ns"], [t for t, _ in omsgs])
 
 
+#: The seed 002 figures are over the control steps t_0 .. t_N-1 (marine_vehicles/xauv/README.md, deviations):
+#: of the 301 samples of 0 .. 150 s, the 300 of 0 .. 149.5 s.
+STEPS, SPAN = 300, 149.5
+
+
 def test_end_to_end_case1_known_errors(line_bag: Path) -> None:
-    res = eval_cli.evaluate_bag(line_bag)
-    assert res.run.case == "1.1" and res.window == (40.0, 150.0) and len(res.run.t) == 301
+    res = evaluate_bag(line_bag)
+    assert res.evaluation.case == "1.1" and res.window == (40.0, 150.0) and len(res.evaluation.t) == STEPS
+    assert res.record.scenario == "xauv_case1_1" and res.record.source == "line_case1_1"
     for ch, value in zip(("x_e", "y_e", "z_e"), OFFSET):
         m = res.channels[ch]
-        assert_allclose([m.mae, m.var, m.iae, m.rmse], [abs(value), 0.0, abs(value) * 150.0, abs(value)], atol=1e-9)
+        assert_allclose([m.mae, m.var, m.iae, m.rmse], [abs(value), 0.0, abs(value) * SPAN, abs(value)], atol=1e-9)
         assert math.isnan(m.convergence_time)          # never inside the default 0.05 band
-    assert eval_cli.evaluate_bag(line_bag, band=0.5).channels["z_e"].convergence_time == 0.0
-    assert res.paper[("MAE", "y_e")] == SEED002_TABLE6["1.1"][("MAE", "y_e")]
-    assert_allclose(res.actuators["propulsion_energy_J"], 3.0 * 1.5 * 150.0)
-    assert_allclose(res.actuators["fin_energy_rad2s"], 4 * 0.01 * 150.0)
-    assert_allclose([res.actuators["thrust_peak_N"], res.actuators["fin_peak_deg"]], [3.0, math.degrees(0.1)])
-    assert res.actuators["thrust_tv_N_s"] == 0.0
-    assert res.limits is not None and res.limits.ok
-    text = eval_cli.format_result(res)
+    assert evaluate_bag(line_bag, band=0.5).channels["z_e"].convergence_time == 0.0
+    assert res.evaluation.paper[("MAE", "y_e")] == SEED002_TABLE6["1.1"][("MAE", "y_e")]
+    act = res.evaluation.actuators
+    assert_allclose(act["propulsion_energy_J"], 3.0 * 1.5 * SPAN)
+    assert_allclose(act["fin_energy_rad2s"], 4 * 0.01 * SPAN)
+    assert_allclose([act["thrust_peak_N"], act["fin_peak_deg"]], [3.0, math.degrees(0.1)])
+    assert act["thrust_tv_N_s"] == 0.0
+    assert res.evaluation.limits is not None and res.evaluation.limits.ok
+    text = format_result(res)
     assert "seed 002 Table 6, Case 1.1" in text and "0.0212" in text
 
 
 def test_cli_outputs_and_window_option(line_bag: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    csv_path, md_path = tmp_path / "runs.csv", tmp_path / "runs.md"
-    rc = eval_cli.main([str(line_bag), str(line_bag), "--window", "0", "10", "--csv", str(csv_path),
-                        "--markdown", str(md_path), "--plots", str(tmp_path / "plots")])
+    out = tmp_path / "eval"
+    rc = cli.main(["eval", str(line_bag), str(line_bag), "--window", "0", "10", "--out", str(out)])
     assert rc == 0
-    lines = csv_path.read_text().splitlines()
+    lines = (out / "results.csv").read_text().splitlines()
     assert len(lines) == 3 and "MAE y_e" in lines[0] and ",0-10," in lines[1]
-    assert md_path.read_text().count("\n") == 4
-    pngs = sorted(p.name for p in (tmp_path / "plots").glob("*.png"))
-    assert pngs == ["line_case1_1_actuators.png", "line_case1_1_errors.png", "line_case1_1_trajectory.png"]
+    assert (out / "results.md").read_text().count("\n") == 4
+    pngs = sorted(p.name for p in out.glob("*.png"))
+    assert pngs == ["line_case1_1_actuators.png", "line_case1_1_errors.png"]
     assert "MAE/VAR over 0-10 s" in capsys.readouterr().out
 
 
-def test_foreign_bag_with_path_and_topic_map(tmp_path: Path) -> None:
+def test_foreign_bag_with_topic_map(tmp_path: Path) -> None:
     bag = tmp_path / "foreign"
-    write_line_bag(bag, scenario="other_stack", duration=20.0, rate=5.0, reference=False,
-                   odom_topic="/auv/odometry", path_topic="/planned_path", vehicle=None)
-    with pytest.raises(BagError, match="does not say which vehicle.*--vehicle"):
-        eval_cli.evaluate_bag(bag, topic_map={"/auv/odometry": "odom"})
-    with pytest.raises(BagError, match="unknown vehicle 'sub'.*'xauv', 'rov5'"):
-        eval_cli.evaluate_bag(bag, topic_map={"/auv/odometry": "odom"}, vehicle="sub")
-    res = eval_cli.evaluate_bag(bag, topic_map={"/auv/odometry": "odom"}, vehicle="xauv")
-    assert res.run.reference_source == "path /planned_path" and res.window is None
-    assert_allclose(res.errors["x_e"], 0.0, atol=1e-9)        # nearest point of the path
-    assert_allclose(res.errors["y_e"], OFFSET[1], atol=1e-9)
-    assert_allclose(res.errors["z_e"], OFFSET[2], atol=1e-9)
-    with pytest.raises(BagError, match="no 'odom' topic"):
-        eval_cli.evaluate_bag(bag, vehicle="xauv")
+    write_line_bag(bag, scenario=None, duration=20.0, rate=5.0, odom_topic="/auv/odometry",
+                   reference_topic="/auv/reference")
+    topic_map = {"/auv/odometry": "odom", "/auv/reference": "reference"}
+    with pytest.raises(RecordError, match="does not say which vehicle.*--vehicle"):
+        evaluate_bag(bag, topic_map=topic_map)
+    with pytest.raises(ParameterError, match="unknown vehicle 'sub'.*'rov5'.*'xauv'"):
+        evaluate_bag(bag, topic_map=topic_map, vehicle="sub")
+    res = evaluate_bag(bag, topic_map=topic_map, vehicle="xauv")
+    assert res.record.scenario == "xauv_case2" and res.window is None     # the vehicle's default scenario, 20 s
+    assert len(res.evaluation.t) == 100                                   # t_0 .. t_N-1
+    for ch, value in zip(("x_e", "y_e", "z_e"), OFFSET):
+        assert_allclose(res.evaluation.errors[ch], value, atol=1e-9)
+    with pytest.raises(RecordError, match="no 'odom'"):
+        evaluate_bag(bag, vehicle="xauv")
 
 
 def test_seed004_bag_pose_errors(tmp_path: Path) -> None:
     bag = tmp_path / "rov5"
     e0 = (0.1, 0.0, -0.2, 0.0, 0.05)
-    text = ("scenario:\n  ros__parameters:\n    name: rov5_smc\n    vehicle: rov5\n"
-            "controller:\n  ros__parameters:\n    method: smc\n")
-    with BagWriter(bag, scenario_text=text) as w:
+    with BagWriter(bag, scenario_text=load_scenario("rov5_smc").text) as w:
         w.add_topic(T.ODOM, "nav_msgs/msg/Odometry")
         w.add_topic(T.REFERENCE, "nav_msgs/msg/Odometry")
         w.add_topic(T.WRENCH_COMMAND, "geometry_msgs/msg/WrenchStamped")
@@ -264,14 +264,15 @@ def test_seed004_bag_pose_errors(tmp_path: Path) -> None:
             ref, _ = reference_messages_from_ned(ns, eta_r, (0.0,) * 5, (0.0,) * 5)
             w.write(T.REFERENCE, _serialize(ref), ns)
             w.write(T.WRENCH_COMMAND, _serialize(wrench_stamped_from_frd(ns, (2.0, 0.0, 0.0), (0.0, 0.0, 0.0))), ns)
-    res = eval_cli.evaluate_bag(bag)
-    assert res.run.vehicle == "rov5" and res.run.method == "SMC" and res.window is None
+    res = evaluate_bag(bag)
+    assert res.record.vehicle == "rov5" and res.record.method == "smc" and res.window is None
+    assert res.evaluation.paper_label == "seed 004 Table 1, SMC"
     for ch, value in zip(("x", "y", "z", "theta", "psi"), e0):
         assert_allclose(res.channels[ch].iae, abs(value) * 10.0, atol=1e-6)
         assert_allclose(res.channels[ch].rmse, abs(value), atol=1e-6)
-    assert res.paper[("IAE", "z")] == SEED004_TABLE1["IAE"]["SMC"][2]
-    assert_allclose(res.actuators["wrench_energy_J"], 2.0 * 1.0 * 10.0)
-    assert_allclose(res.actuators["wrench_peak_X"], 2.0)
+    assert res.evaluation.paper[("IAE", "z")] == SEED004_TABLE1["IAE"]["SMC"][2]
+    assert_allclose(res.evaluation.actuators["wrench_energy_J"], 2.0 * 1.0 * 10.0)
+    assert_allclose(res.evaluation.actuators["wrench_peak_X"], 2.0)
 
 
 # --- damaged bags ----------------------------------------------------------------------------
@@ -288,13 +289,13 @@ def test_truncated_bag_names_the_file_and_allow_truncated_reads_a_prefix(
     mcap = next(uncompressed_bag.glob("*.mcap"))
     data = mcap.read_bytes()
     mcap.write_bytes(data[: int(len(data) * 0.6)])
-    assert eval_cli.main([str(uncompressed_bag)]) == 1
+    assert cli.main(["eval", str(uncompressed_bag), "--out", str(uncompressed_bag.parent / "eval")]) == 2
     err = capsys.readouterr().err
-    assert str(mcap) in err and "truncated" in err and "marine-bag-recover" in err
-    res = eval_cli.evaluate_bag(uncompressed_bag, allow_truncated=True, window=(0.0, 40.0))
-    assert res.run.truncated and 10 < len(res.run.t) < 301
+    assert str(mcap) in err and "truncated" in err and "marine bag recover" in err
+    res = evaluate_bag(uncompressed_bag, allow_truncated=True, window=(0.0, 40.0))
+    assert res.record.truncated and 10 < len(res.evaluation.t) < STEPS
     assert_allclose(res.channels["y_e"].mae, OFFSET[1], atol=1e-9)
-    assert "TRUNCATED" in eval_cli.format_result(res)
+    assert "TRUNCATED" in format_result(res)
 
 
 def test_flipped_byte_is_reported(uncompressed_bag: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -302,15 +303,15 @@ def test_flipped_byte_is_reported(uncompressed_bag: Path, capsys: pytest.Capture
     data = bytearray(mcap.read_bytes())
     data[len(data) // 3] ^= 0xFF
     mcap.write_bytes(bytes(data))
-    assert eval_cli.main([str(uncompressed_bag)]) == 1
+    assert cli.main(["eval", str(uncompressed_bag), "--out", str(uncompressed_bag.parent / "eval")]) == 2
     err = capsys.readouterr().err
     assert str(mcap) in err and ("CRC" in err or "corrupt" in err)
 
 
 def test_missing_bag_and_missing_reference(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    assert eval_cli.main([str(tmp_path / "nope")]) == 1
-    assert "no such bag" in capsys.readouterr().err
+    assert cli.main(["eval", str(tmp_path / "nope"), "--out", str(tmp_path / "eval")]) == 2
+    assert "is neither a bag nor a scenario" in capsys.readouterr().err
     bag = tmp_path / "noref"
     write_line_bag(bag, duration=2.0, reference=False)
-    with pytest.raises(BagError, match="no 'reference'"):
-        eval_cli.evaluate_bag(bag)
+    with pytest.raises(RecordError, match="no 'reference'"):
+        evaluate_bag(bag)

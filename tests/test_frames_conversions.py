@@ -1,4 +1,4 @@
-"""NED/FRD <-> ENU/FLU conversions and message round trips (SPEC 2)."""
+"""NED/FRD <-> ENU/FLU conversions and message round trips (docs/CONVENTIONS.md, "Frames and units")."""
 
 from __future__ import annotations
 

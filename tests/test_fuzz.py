@@ -16,21 +16,28 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from allocator_node.xauv_allocation import XAUVAllocator, XAUVAllocatorConfig
-from controller_nodes.ftedo import XAUVObserver, XAUVObserverConfig
+from allocator_node.x_rudder import XRudderAllocator, XRudderAllocatorConfig
+from controller_nodes.ftedo import FTEDO, FTEDOConfig
 from controller_nodes.ndo import NDO, NDOConfig
 from controller_nodes.tracking_laws import controller_config, make_controller
-from controller_nodes.xauv_laws import XAUV_LAWS, law_spec
-from guidance_node.xauv_guidance import XAUVGuidance, XAUVGuidanceConfig
-from guidance_node.xauv_reference import XAUVReference, XAUVReferenceConfig
+from guidance_node.ftlos import FTLOSGuidance, FTLOSGuidanceConfig
+from guidance_node.path_reference import PathReference, PathReferenceConfig
 from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_vehicles.rov5.model import ROV5Model, load_rov5_description
 from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig
+from marine_vehicles.xauv.description import load_xauv_description
+from marine_vehicles.xauv.model import XAUVModel
 from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig
+from marine_vehicles.xauv.roles import LAWS, law_spec
 
 FUZZ = settings(derandomize=True, max_examples=60, deadline=None, database=None,
                 suppress_health_check=[HealthCheck.too_slow])
 DT = 20_000_000
 CALLS: dict[str, int] = {}
+
+#: The models the cores are built against (the shipped description tables), as their nodes build them.
+XAUV_MODEL = XAUVModel(load_xauv_description())
+ROV5_MODEL = ROV5Model(load_rov5_description())
 
 finite = st.floats(min_value=-1e6, max_value=1e6, allow_nan=False, allow_infinity=False)
 small = st.floats(min_value=-2.0, max_value=2.0, allow_nan=False, allow_infinity=False)
@@ -132,24 +139,24 @@ def test_rov5_plant_fuzz():
 
 @pytest.mark.parametrize("method", ["optimal", "pseudo_inverse"])
 def test_allocator_fuzz(method):
-    config = XAUVAllocatorConfig.from_parameters({"method": method})
-    max_angle = config.model.description.fins.max_angle
+    config = XRudderAllocatorConfig.from_parameters({"method": method}, XAUV_MODEL)
+    max_angle = config.model.max_fin_angle
 
     @FUZZ
     @given(st.lists(st.tuples(finite, finite, st.floats(-3, 3), st.floats(0, 1e3)), min_size=1, max_size=4))
     def finite_inputs(calls):
-        allocator = XAUVAllocator(config)
+        allocator = XRudderAllocator(config)
         for k, (tq, tr, u, e) in enumerate(calls):
             result = expect_validation(lambda: allocator.allocate((k + 1) * DT, tq, tr, u, e),
-                                       f"XAUVAllocator[{method}]")
+                                       f"XRudderAllocator[{method}]")
             assert result is not None
             assert all_finite(result.fins) and all(abs(f) <= max_angle + 1e-9 for f in result.fins)
 
     @FUZZ
     @given(scalar_garbage, scalar_garbage, scalar_garbage, scalar_garbage, scalar_garbage)
     def garbage(stamp, tq, tr, u, e):
-        allocator = XAUVAllocator(config)
-        result = expect_validation(lambda: allocator.allocate(stamp, tq, tr, u, e), f"XAUVAllocator[{method}]")
+        allocator = XRudderAllocator(config)
+        result = expect_validation(lambda: allocator.allocate(stamp, tq, tr, u, e), f"XRudderAllocator[{method}]")
         if result is not None:
             assert all_finite(result.fins) and all(abs(f) <= max_angle + 1e-9 for f in result.fins)
 
@@ -158,16 +165,16 @@ def test_allocator_fuzz(method):
 
 
 def test_guidance_fuzz():
-    reference = XAUVReference(XAUVReferenceConfig.from_parameters({}))
-    config = XAUVGuidanceConfig.from_parameters({})
+    reference = PathReference(PathReferenceConfig.from_parameters({}))
+    config = FTLOSGuidanceConfig.from_parameters({})
 
     @FUZZ
     @given(st.lists(st.tuples(state10(), small, small), min_size=1, max_size=3))
     def finite_inputs(steps):
-        guidance = XAUVGuidance(config)
+        guidance = FTLOSGuidance(config)
         for k, (state, da, db) in enumerate(steps):
             out = expect_validation(
-                lambda: guidance.step((k + 1) * DT, state, reference.sample((k + 1) * 0.02), da, db), "XAUVGuidance")
+                lambda: guidance.step((k + 1) * DT, state, reference.sample((k + 1) * 0.02), da, db), "FTLOSGuidance")
             if out is not None:
                 assert all_finite((out.u_d, out.q_d, out.r_d, out.u_d_dot, out.q_d_dot, out.r_d_dot))
                 assert config.u_d_min <= out.u_d <= config.u_d_max
@@ -176,39 +183,39 @@ def test_guidance_fuzz():
     @given(scalar_garbage, garbage_vector(10), st.one_of(scalar_garbage, st.just(reference.sample(1.0))),
            scalar_garbage, scalar_garbage)
     def garbage(stamp, state, ref, da, db):
-        guidance = XAUVGuidance(config)
-        expect_validation(lambda: guidance.step(stamp, state, ref, da, db), "XAUVGuidance")
+        guidance = FTLOSGuidance(config)
+        expect_validation(lambda: guidance.step(stamp, state, ref, da, db), "FTLOSGuidance")
 
     finite_inputs()
     garbage()
 
 
 def test_xauv_observer_fuzz():
-    config = XAUVObserverConfig.from_parameters({})
+    config = FTEDOConfig.from_parameters({}, XAUV_MODEL)
 
     @FUZZ
     @given(st.lists(st.tuples(state10(), vector(4, st.floats(-0.6, 0.6)), st.floats(-6.48, 6.48)),
                     min_size=1, max_size=3))
     def finite_inputs(steps):
-        observer = XAUVObserver(config)
+        observer = FTEDO(config)
         for k, (state, fins, thrust) in enumerate(steps):
             out = expect_validation(lambda: observer.step((k + 1) * DT, state=state, fins=fins, thrust=thrust),
-                                    "XAUVObserver")
+                                    "FTEDO")
             if out is not None:
                 assert all_finite((out.force_u, out.moment_q, out.moment_r, out.d_alpha, out.d_beta))
 
     @FUZZ
     @given(scalar_garbage, garbage_vector(10), garbage_vector(4), scalar_garbage)
     def garbage(stamp, state, fins, thrust):
-        expect_validation(lambda: XAUVObserver(config).step(stamp, state=state, fins=fins, thrust=thrust),
-                          "XAUVObserver")
+        expect_validation(lambda: FTEDO(config).step(stamp, state=state, fins=fins, thrust=thrust),
+                          "FTEDO")
 
     finite_inputs()
     garbage()
 
 
 def test_ndo_fuzz():
-    config = NDOConfig.from_parameters({})
+    config = NDOConfig.from_parameters({}, ROV5_MODEL)
 
     @FUZZ
     @given(st.lists(st.tuples(state10(), vector(5, st.floats(-1e3, 1e3))), min_size=1, max_size=3))
@@ -233,10 +240,10 @@ def test_ndo_fuzz():
 
 # --- laws ---------------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("method", sorted(XAUV_LAWS))
+@pytest.mark.parametrize("method", sorted(LAWS))
 def test_xauv_law_fuzz(method):
     spec = law_spec(method)
-    config = spec.config_class.from_parameters({})
+    config = spec.config_class.from_parameters({}, XAUV_MODEL)
     name = f"XAUV law[{method}]"
 
     @FUZZ
@@ -253,10 +260,10 @@ def test_xauv_law_fuzz(method):
     finite_inputs()
 
 
-@pytest.mark.parametrize("method", sorted(XAUV_LAWS))
+@pytest.mark.parametrize("method", sorted(LAWS))
 def test_xauv_law_garbage(method):
     spec = law_spec(method)
-    config = spec.config_class.from_parameters({})
+    config = spec.config_class.from_parameters({}, XAUV_MODEL)
     name = f"XAUV law[{method}]"
 
     @FUZZ
@@ -274,7 +281,7 @@ def test_xauv_law_garbage(method):
 
 @pytest.mark.parametrize("method", ["ndob_bftsmc", "bftsmc", "smc", "afsmc"])
 def test_rov5_controller_fuzz(method):
-    config = controller_config({"method": method, "max_wrench": list(MAX_WRENCH)})
+    config = controller_config({"method": method, "max_wrench": list(MAX_WRENCH)}, ROV5_MODEL)
     assert config.max_wrench == MAX_WRENCH
     name = f"ROV5Controller[{method}]"
     saturated = []

@@ -14,15 +14,16 @@ run helpers are the only place that knows the loops' API.
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
 import pytest
 
-from marine_tools import evaluation, rov5_loop
-from marine_tools.xauv_loop import XAUVLoop, steady_state_mae
+from marine_tools import evaluation
+from marine_tools.runner import run_scenario
+from marine_vehicles.rov5.evaluation import pose_error
+from marine_vehicles.xauv.evaluation import steady_state_mae
 
 #: Relative tolerance against the recorded values: float noise only.
 RTOL = 1e-9
@@ -40,17 +41,15 @@ NDOB_RMSE_README = (2.9e-5, 2.3e-6, 0.010, 0.0017, 0.0017)
 
 def case2_mae(**overrides: Mapping[str, Any]) -> tuple[float, float, float]:
     """Steady-state MAE (x_e, y_e, z_e) of the 300 s Case 2 run; ``overrides`` = {section: {name: value}}."""
-    record = XAUVLoop.from_file("xauv_case2", **overrides).run(300.0)
+    record = run_scenario("xauv_case2", duration=300.0, overrides=overrides)
     return steady_state_mae(record, 50.0, 300.0)
 
 
 def ndob_rmse(**overrides: Mapping[str, Any]) -> tuple[float, ...]:
     """Whole-run RMSE (x, y, z, theta, psi) of the seed 004 NDOB-BFTSMC scenario; ``overrides`` as above."""
-    scenario = rov5_loop.load_scenario("rov5_ndob")
-    sections = {name: {**values, **overrides.get(name, {})} for name, values in scenario.sections.items()}
-    result = rov5_loop.run_loop(dataclasses.replace(scenario, sections=sections))
-    assert result.t[-1] == pytest.approx(628.32)
-    return tuple(float(v) for v in evaluation.rmse(result.t, result.error))
+    t, error = pose_error(run_scenario("rov5_ndob", overrides=overrides))   # t = stamp / 1e9
+    assert t[-1] == pytest.approx(628.32)
+    return tuple(float(v) for v in evaluation.rmse(t, error))
 
 
 def two_significant(values: tuple[float, ...]) -> tuple[float, ...]:

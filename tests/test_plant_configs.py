@@ -1,5 +1,6 @@
-"""The XAUV and seed 004 plant configs validate themselves (issue 12): a config built directly, or
-changed with ``dataclasses.replace``, cannot skip the rules ``from_parameters`` enforces."""
+"""The XAUV and seed 004 plant configs validate themselves: a config built directly, or changed with
+``dataclasses.replace``, cannot skip the rules ``from_parameters`` enforces (marine_vehicles/xauv/README.md and
+marine_vehicles/rov5/README.md give the parameters and their ranges)."""
 
 from __future__ import annotations
 

@@ -118,7 +118,7 @@ def evaluate(record: RunRecord, *, window: tuple[float, float] | None = None) ->
     case = case_of(record.scenario) or ""
     win = window if window is not None else CASE_WINDOWS.get(case)
     label = record.spec.method_label(record.method)
-    if record.has(T.REFERENCE):
+    if record.has(T.REFERENCE) or record.method != "standin":   # a guided run without its reference: an error
         t, e = tracking_errors(record)
         errors = {ch: e[:, i] for i, ch in enumerate(CHANNELS)}
     else:   # no guidance (the open-loop stand-in): what a constant command must do
