@@ -30,12 +30,13 @@ def build_components(scenario: Scenario) -> tuple[str, PlantComponent, dict[str,
 
 
 def channels_of_scenario(scenario: Scenario) -> dict[str, Channel]:
-    """``{topic: channel}`` of every topic the scenario's nodes read or write."""
+    """``{topic: channel}`` of every topic the scenario's nodes read or write (side inputs included)."""
     _, plant, others = build_components(scenario)
     channels: dict[str, Channel] = {}
     for ch in (*plant.outputs.values(), *plant.applied.values(), plant.command.channel):
         channels.setdefault(ch.topic, ch)
     for component in others.values():
-        for ch in (*component.outputs.values(), *(p.channel for p in component.inputs.values())):
+        for ch in (*component.outputs.values(), *(p.channel for p in component.inputs.values()),
+                   *component.side_inputs.values()):
             channels.setdefault(ch.topic, ch)
     return channels

@@ -25,7 +25,7 @@ from marine_msgs_py import topics as T
 from marine_tools import evaluation as ev
 from marine_tools.evaluate import VehicleEvaluation
 from marine_tools.plots import Figure, Panel
-from marine_tools.record import RunRecord
+from marine_tools.record import RecordError, RunRecord
 from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_vehicles.xauv.vehicle import CAMPAIGN_METRICS, case_of
 
@@ -76,9 +76,24 @@ def control_steps(record: RunRecord) -> RunRecord:
 
 
 def tracking_errors(record: RunRecord) -> tuple[np.ndarray, np.ndarray]:
-    """(t, e) on the control steps both ``odom`` and ``reference`` hold: e = (x_e, y_e, z_e) of eq. (13), (n, 3)."""
-    t, (state, reference) = control_steps(record).aligned(T.ODOM, T.REFERENCE)
-    full = ev.serret_frenet_errors(state, reference[:, 0, 0:3], reference[:, 1, 0:3])
+    """(t, e) on the control steps both ``odom`` and ``reference`` hold: e = (x_e, y_e, z_e) of eq. (13), (n, 3).
+
+    A bag without ``reference`` but with a ``guidance/path`` (another stack's run, its nav_msgs/Path mapped
+    there with ``--topic-map``) is measured against the last path it holds, geometrically: the reference is
+    the nearest point of the polyline and its tangent (:func:`marine_tools.evaluation.reference_from_path`)."""
+    steps = control_steps(record)
+    if not record.has(T.REFERENCE) and record.has(T.GUIDANCE_PATH):
+        t, state = steps.t(T.ODOM), steps.array(T.ODOM)
+        _, waypoints = record.values(T.GUIDANCE_PATH)[-1]
+        try:
+            position, tangent = ev.reference_from_path(np.asarray(waypoints, dtype=float), state[:, 0:3])
+        except ev.EvaluationError as exc:
+            msg = f"{T.GUIDANCE_PATH}: {exc}"
+            raise RecordError(msg) from None
+    else:
+        t, (state, reference) = steps.aligned(T.ODOM, T.REFERENCE)
+        position, tangent = reference[:, 0, 0:3], reference[:, 1, 0:3]
+    full = ev.serret_frenet_errors(state, position, tangent)
     return t, np.column_stack([full[ch] for ch in CHANNELS])
 
 
@@ -118,7 +133,7 @@ def evaluate(record: RunRecord, *, window: tuple[float, float] | None = None) ->
     case = case_of(record.scenario) or ""
     win = window if window is not None else CASE_WINDOWS.get(case)
     label = record.spec.method_label(record.method)
-    if record.has(T.REFERENCE) or record.method != "standin":   # a guided run without its reference: an error
+    if record.has(T.REFERENCE) or record.has(T.GUIDANCE_PATH) or record.method != "standin":   # guided
         t, e = tracking_errors(record)
         errors = {ch: e[:, i] for i, ch in enumerate(CHANNELS)}
     else:   # no guidance (the open-loop stand-in): what a constant command must do

@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from marine_msgs_py import topics as T
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.registry import get_vehicle
 from marine_tools.evaluate import evaluate_record, format_result
@@ -42,6 +43,19 @@ def test_errors_from_odom_and_reference_are_the_guidances_own_bit_for_bit() -> N
     t, e = tracking_errors(run.run())
     assert len(t) == 300 and len(seen) == 301                   # the final stamp t_N is left out
     np.testing.assert_array_equal(e, np.asarray(seen[:300]))
+
+
+def test_a_run_without_reference_is_measured_against_its_path() -> None:
+    """Another stack's bag holds its nav_msgs/Path, not our reference: on Case 1.1's straight line the
+    cross-track and vertical errors from the path equal the guidance's own (x_e is 0 on a geometric path)."""
+    record = run_scenario(load_scenario("xauv_case1_1").with_overrides({"plant": {"duration": 6.0}}))
+    _, with_reference = tracking_errors(record)
+    record.topics.pop(T.REFERENCE)
+    record.add(T.GUIDANCE_PATH, 0, (0, [(-100.0, 10.0, 20.0), (1000.0, 10.0, 20.0)]))
+    _, with_path = tracking_errors(record)
+    np.testing.assert_allclose(with_path[:, 1:], with_reference[:, 1:], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(with_path[:, 0], 0.0, atol=1e-9)
+    assert np.abs(with_reference[:, 1]).max() > 1.0                 # the run starts off the line
 
 
 def test_first_shipped_campaign_run_gives_its_row_exactly() -> None:
