@@ -51,8 +51,9 @@ def write_figures(directory: Path, stem: str, figures: Sequence[Figure]) -> list
     for figure in figures:
         if not figure.panels:
             continue
+        shared = len({panel.xlabel for panel in figure.panels}) == 1   # one time axis, or each its own
         fig, axes = plt.subplots(len(figure.panels), 1, figsize=(10, 2.3 * len(figure.panels) + 0.8),
-                                 sharex=True, squeeze=False)
+                                 sharex=shared, squeeze=False)
         for ax, panel in zip(axes[:, 0], figure.panels):
             for label, t, values in panel.series:
                 ax.plot(t, values, lw=1, label=label)
@@ -61,10 +62,13 @@ def write_figures(directory: Path, stem: str, figures: Sequence[Figure]) -> list
             for limit in panel.limits:
                 ax.axhline(limit, color="k", ls=":", lw=0.8)
             ax.set_ylabel(panel.ylabel)
+            if not shared:
+                ax.set_xlabel(panel.xlabel)
             ax.grid(True, lw=0.3)
             if len(panel.series) > 1:
                 ax.legend(fontsize=7, loc="best")
-        axes[-1, 0].set_xlabel(figure.panels[-1].xlabel)
+        if shared:
+            axes[-1, 0].set_xlabel(figure.panels[-1].xlabel)
         fig.suptitle(figure.title)
         fig.tight_layout()
         path = directory / f"{stem}_{figure.name}.png"

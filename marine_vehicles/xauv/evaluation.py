@@ -127,6 +127,20 @@ def _description(record: RunRecord) -> XAUVDescription:
     return load_xauv_description(record.sections.get("plant", {}).get("vehicle_file") or None)
 
 
+def trajectory_figure(record: RunRecord) -> Figure:
+    """The vehicle's track (north over east) and depth over time, beside the reference where the run has one."""
+    steps = control_steps(record)
+    t, state = steps.t(T.ODOM), steps.array(T.ODOM)
+    track = [("vehicle", state[:, 1], state[:, 0])]
+    depth = [("vehicle", t, state[:, 2])]
+    if record.has(T.REFERENCE):
+        tr, (reference,) = steps.aligned(T.REFERENCE)
+        track.append(("reference", reference[:, 0, 1], reference[:, 0, 0]))
+        depth.append(("reference", tr, reference[:, 0, 2]))
+    return Figure("trajectory", f"{record.scenario}: trajectory and reference (NED)", [
+        Panel("north x (m)", track, xlabel="east y (m)"), Panel("depth z (m)", depth)])
+
+
 def evaluate(record: RunRecord, *, window: tuple[float, float] | None = None) -> VehicleEvaluation:
     """x_e, y_e, z_e beside Table 6 / Table 8 over the case's window; fin and thrust figures with the limits
     check; figures of the actuators and of the FTEDO estimate against the disturbance."""
@@ -151,7 +165,7 @@ def evaluate(record: RunRecord, *, window: tuple[float, float] | None = None) ->
         win, paper = None, {}
     act: dict[str, float] = {}
     limits = None
-    figures = []
+    figures = [trajectory_figure(record)]
     if record.has(T.ACTUATORS_APPLIED):
         ta, fins, rates, thrust = actuators(record)
         desc = _description(record)

@@ -58,6 +58,16 @@ def test_a_run_without_reference_is_measured_against_its_path() -> None:
     assert np.abs(with_reference[:, 1]).max() > 1.0                 # the run starts off the line
 
 
+def test_the_trajectory_figure_draws_the_track_and_the_reference() -> None:
+    record = run_scenario(load_scenario("xauv_case1_1").with_overrides({"plant": {"duration": 2.0}}))
+    figure = next(f for f in evaluate(record).figures if f.name == "trajectory")
+    (_, east, north), (_, ref_east, ref_north) = figure.panels[0].series
+    state = record.array(T.ODOM)
+    np.testing.assert_array_equal(north, state[:-1, 0])              # the control steps: t_N left out
+    np.testing.assert_array_equal(east, state[:-1, 1])
+    np.testing.assert_allclose(ref_east, 10.0)                       # Case 1.1: y_d = 10 m
+
+
 def test_first_shipped_campaign_run_gives_its_row_exactly() -> None:
     from marine_tools.campaign.results import read_rows
     from marine_tools.campaign.runners import merged_scenario
@@ -83,7 +93,7 @@ def test_evaluation_gives_table6_the_actuator_figures_and_the_limits() -> None:
     assert ev.limits is not None and ev.limits.ok
     text = format_result(evaluate_record(record))
     assert "limits: fin angle" in text and "OK; thrust" in text and "/ 0.0012" in text
-    assert [f.name for f in ev.figures] == ["actuators", "disturbance"]
+    assert [f.name for f in ev.figures] == ["trajectory", "actuators", "disturbance"]
 
 
 def test_a_golden_bag_shorter_than_the_window_is_evaluated_over_the_whole_run() -> None:
