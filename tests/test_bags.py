@@ -1,4 +1,5 @@
-"""marine_bags: round trip, crash recovery, corruption detection, clean signal close, recorder node."""
+"""marine_bags: round trip, crash recovery, corruption detection, clean signal close, recorder node
+(docs/CONVENTIONS.md, "Bags"); the checks and the recovery through ``marine bag check|recover``."""
 
 from __future__ import annotations
 
@@ -25,6 +26,7 @@ from marine_msgs_py.topics import ALL_TOPICS
 
 SRC = Path(__file__).resolve().parents[1]
 CHUNK = 64 * 1024
+MARINE = str(Path(sys.executable).parent / "marine")      # the installed command family
 
 
 def _env(domain: int | None = None) -> dict[str, str]:
@@ -37,7 +39,8 @@ def _env(domain: int | None = None) -> dict[str, str]:
 
 
 def _domain() -> int:
-    return 1 + (os.getpid() + 37) % 100
+    """The session's ROS domain (tests/conftest.py sets one when the environment gives none)."""
+    return int(os.environ["ROS_DOMAIN_ID"])
 
 
 def _odom(i: int):
@@ -169,7 +172,7 @@ def test_truncated_file_is_named_and_readable_part_kept(tmp_path: Path) -> None:
     mcap = bag_dir / "cut_0.mcap"
     data = mcap.read_bytes()
     mcap.write_bytes(data[: len(data) // 2])
-    with pytest.raises(BagError, match=r"cut_0\.mcap: truncated at byte .*marine-bag-recover"):
+    with pytest.raises(BagError, match=r"cut_0\.mcap: truncated at byte .*marine bag recover"):
         BagReader(bag_dir)
     with BagReader(bag_dir, allow_truncated=True) as bag:
         assert bag.truncated
@@ -188,8 +191,9 @@ def test_flipped_byte_is_detected(tmp_path: Path, where: float) -> None:
         check_bag(bag_dir)
     with pytest.raises(BagError):
         BagReader(bag_dir)
-    assert subprocess.run([sys.executable, "-m", "marine_bags.recover", "--check", str(bag_dir)],
-                          env=_env(), capture_output=True, timeout=60).returncode == 1
+    done = subprocess.run([MARINE, "bag", "check", str(bag_dir)], env=_env(), capture_output=True, text=True,
+                          timeout=60)
+    assert done.returncode == 1 and "flip_0.mcap" in done.stderr, done.stderr
 
 
 # ------------------------------------------------------------------------------- processes
@@ -235,7 +239,7 @@ def test_sigkill_loses_at_most_one_chunk_and_one_command_recovers(tmp_path: Path
     with pytest.raises(BagError, match="truncated"):
         BagReader(bag_dir)
 
-    result = subprocess.run([sys.executable, "-m", "marine_bags.recover", str(bag_dir)], env=_env(),
+    result = subprocess.run([MARINE, "bag", "recover", str(bag_dir)], env=_env(),
                             capture_output=True, text=True, timeout=60)
     assert result.returncode == 0, result.stderr
     assert "recovered" in result.stdout

@@ -22,17 +22,15 @@ import re
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
+from waiting import wait_until
 
-rclpy = pytest.importorskip("rclpy")
-
-from marine_bags.reader import BagReader  # noqa: E402
-from marine_msgs_py.errors import ParameterError  # noqa: E402
-from marine_tools.composed import node_entry  # noqa: E402
-from marine_tools.launcher import ros_environment, run_scenario  # noqa: E402
+from marine_bags.reader import BagReader
+from marine_msgs_py.errors import ParameterError
+from marine_tools.composed import node_entry
+from marine_tools.launcher import ros_environment, run_scenario
 
 pytestmark = pytest.mark.ros
 
@@ -59,15 +57,16 @@ def _start_outside_recorder(base: Path, domain_id: int) -> tuple[subprocess.Pope
                "-p", f"start_peers:=[{peers}]"]
     with log.open("wb") as out:
         proc = subprocess.Popen(command, env=ros_environment(domain_id), stdout=out, stderr=subprocess.STDOUT)
-    deadline = time.monotonic() + 60.0
-    while b"recording" not in log.read_bytes():
-        assert proc.poll() is None and time.monotonic() < deadline, log.read_text()
-        time.sleep(0.1)
+
+    def recording() -> bool:
+        assert proc.poll() is None, log.read_text()
+        return b"recording" in log.read_bytes()
+    wait_until(recording, timeout=60.0, what="the outside recorder to start recording", poll=0.1)
     return proc, log
 
 
 def _record(base, name: str, *, composed: bool):
-    domain_id = 150 + (os.getpid() + len(name)) % 80
+    domain_id = int(os.environ["ROS_DOMAIN_ID"])      # the session's (tests/conftest.py)
     outside = _start_outside_recorder(base, domain_id) if composed else None
     plant: dict[str, object] = {"duration": DURATION}
     if outside is not None:   # step 0 waits for the outside recorder too (matched before the run, not after it)

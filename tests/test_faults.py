@@ -1,14 +1,18 @@
-"""Process faults of a multi-process run (issue 7), through ``scripts/run_scenario.sh``:
+"""Process faults of a multi-process run (docs/FAULTS.md), through ``scripts/run_scenario.sh`` (``marine run``,
+which records a bag: each run's goes to the test's own folder):
 
 * real time, seed 002 Case 2 closed loop: ``kill -9`` of the controller -> the plant applies zero
-  thrust within the command timeout (measured), a restarted controller takes over again;
+  thrust within the command timeout (measured in plant time), a restarted controller takes over again;
 * lock-step: a hung controller (SIGSTOP) -> the plant aborts with exit code 3 after
   ``lockstep_timeout`` and the launcher reports it;
-* lock-step with a bag: ``kill -9`` of the recorder -> the launcher reports it, and
-  ``marine-bag-recover`` makes the bag readable up to its last flush (a contiguous prefix of steps);
+* lock-step: ``kill -9`` of the recorder -> the launcher reports it, and ``marine bag recover`` makes
+  the bag readable up to its last flush (a contiguous prefix of steps);
 * SIGINT to ``run_scenario.sh`` -> every process ends (checked in /proc by the run's unique log
   directory) and the bag is closed (metadata.yaml counts match the messages).
 
+Every wait is for an event with a deadline (``tests/waiting.py``), and fails at once, with the run's
+output, if the run ended before the event: on a loaded machine the processes start and step later, so
+the waits are generous and the real-time run long enough for the restart to take over before its end.
 The measured figures are printed (``-s``) and written up in docs/FAULTS.md.
 """
 
@@ -35,12 +39,15 @@ from sensor_msgs.msg import JointState
 from waiting import wait_until
 
 from marine_bags.reader import BagReader, check_bag
+from marine_tools.scenario import find_scenario
 
 pytestmark = pytest.mark.ros
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "scripts" / "run_scenario.sh"
+MARINE = str(Path(sys.executable).parent / "marine")
 DOMAIN = int(os.environ["ROS_DOMAIN_ID"])
+PERIOD_NS = 20_000_000                      # the XAUV scenarios' control period
 
 
 def processes_with(marker: str) -> dict[int, str]:
@@ -66,7 +73,8 @@ def node_pid(marker: str, executable: str) -> int:
 
 
 class Probe:
-    """A node of the test process following ``actuators/applied`` and ``/clock`` (wall time of arrival)."""
+    """A node of the test process following ``actuators/applied``, ``wrench/command``, ``/clock`` and the
+    disturbance topics (wall time of arrival)."""
 
     def __init__(self) -> None:
         self.context = Context()
@@ -74,8 +82,11 @@ class Probe:
         self.node = rclpy.create_node("fault_probe", context=self.context)
         self.applied: list[tuple[float, float, int]] = []      # (wall, thrust, stamp ns)
         self.clock = 0.0
+        self.last_command_ns = 0                # stamp of the newest wrench/command of a controller
+        self.commands = 0                       # wrench/command messages received
         qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
         self.node.create_subscription(JointState, "actuators/applied", self._on_applied, qos)
+        self.node.create_subscription(WrenchStamped, "wrench/command", self._on_command, qos)
         self.node.create_subscription(Clock, "/clock", self._on_clock, qos)
         self.estimate: dict[int, float] = {}    # stamp ns -> estimated surge disturbance force (N)
         self.truth: dict[int, float] = {}       # stamp ns -> applied surge disturbance force (N)
@@ -89,6 +100,10 @@ class Probe:
 
     def _on_applied(self, msg: JointState) -> None:
         self.applied.append((time.monotonic(), msg.effort[-1], msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec))
+
+    def _on_command(self, msg: WrenchStamped) -> None:
+        self.commands += 1
+        self.last_command_ns = max(self.last_command_ns, msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec)
 
     def _on_estimate(self, msg: WrenchStamped) -> None:
         self.estimate[msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec] = msg.wrench.force.x
@@ -110,18 +125,43 @@ class Probe:
         rclpy.try_shutdown(context=self.context)
 
 
-def start(scenario: Path | str, logs: Path, *args: str) -> subprocess.Popen[str]:
+def start(scenario: Path | str, logs: Path, bag: Path, *args: str) -> subprocess.Popen[str]:
+    """``run_scenario.sh SCENARIO`` in this session's domain, its node logs in ``logs``, its bag in ``bag``."""
     return subprocess.Popen(["bash", str(SCRIPT), str(scenario), "--domain-id", str(DOMAIN), "--log-dir", str(logs),
-                             *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                             "--out", str(bag), *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+
+
+def running(proc: subprocess.Popen[str], predicate: Any) -> Any:
+    """``predicate`` for :func:`wait_until` that fails at once, with the run's output, once the run has ended."""
+    def check() -> Any:
+        value = predicate()
+        if not value and proc.poll() is not None:
+            out = proc.stdout.read() if proc.stdout is not None else ""
+            msg = f"the run ended (exit code {proc.returncode}) before the event:\n{out[-3000:]}"
+            raise AssertionError(msg)
+        return value
+    return check
 
 
 def scenario_copy(tmp_path: Path, name: str, changes: dict[str, dict[str, Any]]) -> Path:
-    data = yaml.safe_load((ROOT / "scenarios" / f"{name}.yaml").read_text())
+    data = yaml.safe_load(find_scenario(name).read_text())
     for node, params in changes.items():
         data.setdefault(node, {"ros__parameters": {}})["ros__parameters"].update(params)
     path = tmp_path / f"{name}.yaml"
     path.write_text(yaml.safe_dump(data, sort_keys=False))
     return path
+
+
+def first_applied(probe: Probe, since: float, test: Any) -> tuple[float, float, int] | None:
+    """The first ``actuators/applied`` (wall, thrust, stamp) received after wall time ``since`` whose thrust
+    passes ``test``."""
+    return next((a for a in list(probe.applied) if a[0] > since and test(a[1])), None)
+
+
+def estimated_after(probe: Probe, stamp_ns: int, count: int) -> list[int] | None:
+    """Stamps after ``stamp_ns`` with both a disturbance estimate and its truth, once there are ``count``."""
+    stamps = sorted(s for s in list(probe.estimate) if s in probe.truth and s > stamp_ns)
+    return stamps if len(stamps) >= count else None
 
 
 def thrusts_after(probe: Probe, since: float, count: int) -> list[float] | None:
@@ -137,50 +177,60 @@ def probe():
     p.close()
 
 
+#: Plant seconds of the real-time run: the closed loop, the kill, 1 s of fail-safe, the restart (a process
+#: start: several seconds on a loaded machine) and the take-over all happen before its end.
+REALTIME_DURATION = 40.0
+
+
 def test_realtime_controller_kill_fail_safe_and_restart(tmp_path, probe):
     logs = tmp_path / "logs"
     scenario = scenario_copy(tmp_path, "xauv_case2", {"plant": {"command_timeout": 0.5}})
-    proc = start(scenario, logs, "--realtime", "--duration", "14")
+    proc = start(scenario, logs, tmp_path / "bag", "--realtime", "--duration", str(REALTIME_DURATION))
     restarted: subprocess.Popen[bytes] | None = None
     try:
-        wait_until(lambda: sum(1 for _, thrust, _ in probe.applied if thrust > 0.5) > 50, timeout=30,
-                   what="closed-loop thrust")
+        # the loop runs and this probe follows the controller (matched with its publisher: a process that
+        # starts late on a loaded machine is discovered late), so it has the controller's last command
+        wait_until(running(proc, lambda: sum(1 for _, thrust, _ in list(probe.applied) if thrust > 0.5) > 50
+                           and probe.commands > 50), timeout=90,
+                   what="closed-loop thrust and the controller's commands")
         pid = node_pid(str(logs), "xauv_controller")
         cmdline = (Path(f"/proc/{pid}/cmdline").read_bytes().split(b"\0"))[:-1]
         environ = dict(kv.split(b"=", 1) for kv in Path(f"/proc/{pid}/environ").read_bytes().split(b"\0") if b"=" in kv)
         t_kill = time.monotonic()
         os.kill(pid, signal.SIGKILL)
-        zero = wait_until(lambda: next((a for a in probe.applied if a[0] > t_kill and a[1] == 0.0), None), timeout=5,
-                          what="zero thrust after the kill")
-        latency = zero[0] - t_kill
-        last_live = max(s for w, t, s in probe.applied if w <= t_kill)
-        # judged in plant time (the stamps), as the standalone client test does: on a loaded 2-vCPU
-        # machine the wall clock also counts the processes' scheduling delays
-        reaction = (zero[2] - 0.02e9 - last_live) * 1e-9   # the zero holds from one period before its stamp
-        print(f"\nfail-safe after kill -9 of the controller: zero thrust from {reaction * 1e3:.0f} ms plant time "
-              f"after the last commanded step {last_live * 1e-9:.2f} s (arrived {latency * 1e3:.0f} ms wall after "
-              f"the kill); command_timeout 0.5 s, period 0.02 s")
-        assert reaction <= 0.5 + 0.02 + 1e-9
+        zero = wait_until(running(proc, lambda: first_applied(probe, t_kill, lambda thrust: thrust == 0.0)),
+                          timeout=20, what="zero thrust after the kill")
         # the fail-safe holds: 50 more steps (1 s at 50 Hz) all at zero thrust before the restart
-        held = wait_until(lambda: thrusts_after(probe, zero[0], 50), timeout=5, what="50 steps after the fail-safe")
+        held = wait_until(running(proc, lambda: thrusts_after(probe, zero[0], 50)), timeout=30,
+                          what="50 steps after the fail-safe")
         assert all(t == 0.0 for t in held)
+        # judged in plant time (the stamps), from the killed controller's last command (every message it sent
+        # has arrived by now, 1 s of steps after the zero), as the standalone client test does: on a loaded
+        # machine the wall clock also counts the processes' and this probe's scheduling delays
+        last_command = probe.last_command_ns
+        reaction = (zero[2] - PERIOD_NS - last_command) * 1e-9   # the zero holds from one period before its stamp
+        print(f"\nfail-safe after kill -9 of the controller: zero thrust from {reaction * 1e3:.0f} ms plant time "
+              f"after its last command {last_command * 1e-9:.2f} s (arrived {(zero[0] - t_kill) * 1e3:.0f} ms wall "
+              f"after the kill); command_timeout 0.5 s, period 0.02 s")
+        assert reaction <= 0.5 + PERIOD_NS * 1e-9 + 1e-9
         t_restart = time.monotonic()
         restarted = subprocess.Popen(cmdline, env={k.decode(): v.decode() for k, v in environ.items()},
                                      stdout=(tmp_path / "restarted.log").open("wb"), stderr=subprocess.STDOUT)
-        back = wait_until(lambda: next((a for a in probe.applied if a[0] > t_restart and a[1] > 0.5), None),
-                          timeout=20, what="thrust after the restart")
+        back = wait_until(running(proc, lambda: first_applied(probe, t_restart, lambda thrust: thrust > 0.5)),
+                          timeout=90, what="thrust after the restart")
         print(f"restarted controller took over after {back[0] - t_restart:.2f} s (process start included)")
-        tail = wait_until(lambda: thrusts_after(probe, back[0] + 0.5, 25), timeout=10,
+        tail = wait_until(running(proc, lambda: thrusts_after(probe, back[0] + 0.5, 25)), timeout=30,
                           what="25 steps after the takeover")
         assert sum(1 for t in tail if t > 0.5) > 0.8 * len(tail)   # the loop runs again
         # the observer kept estimating through the fault: after the restart its surge estimate
         # matches the applied disturbance (about 1.5 N, swinging by 0.6 N) as closely as before
-        after = sorted(s for s in probe.estimate if s in probe.truth and s > back[2])
+        after = wait_until(running(proc, lambda: estimated_after(probe, back[2], 20)), timeout=30,
+                           what="20 disturbance estimates after the takeover")
         errors = [abs(probe.estimate[s] - probe.truth[s]) for s in after[-50:]]
         print(f"surge disturbance estimate error over the last {len(errors)} steps after the restart: "
               f"max {max(errors):.4f} N")
-        assert len(errors) >= 20 and max(errors) < 0.03
-        out, _ = proc.communicate(timeout=40)
+        assert max(errors) < 0.03
+        out, _ = proc.communicate(timeout=REALTIME_DURATION + 120)     # the run goes on to its end
         assert proc.returncode == 1, out
         assert "controller_nodes/xauv_controller exited early with code -9" in out
         assert "the run goes on" in out
@@ -196,15 +246,15 @@ def test_realtime_controller_kill_fail_safe_and_restart(tmp_path, probe):
 def test_lockstep_hung_controller_aborts_plant_with_3(tmp_path, probe):
     logs = tmp_path / "logs"
     scenario = scenario_copy(tmp_path, "xauv_open_loop", {"plant": {"lockstep_timeout": 1.5, "duration": 600.0}})
-    proc = start(scenario, logs)
+    proc = start(scenario, logs, tmp_path / "bag")
     pid = None
     try:
-        wait_until(lambda: probe.clock > 2.0, timeout=30, what="the run to start")
+        wait_until(running(proc, lambda: probe.clock > 2.0), timeout=60, what="the run to start")
         pid = node_pid(str(logs), "standin_controller")
         os.kill(pid, signal.SIGSTOP)
         t_stop = time.monotonic()
         plant = node_pid(str(logs), "xauv_plant")
-        wait_until(lambda: plant not in processes_with(str(logs)), timeout=10, what="the plant to abort")
+        wait_until(lambda: plant not in processes_with(str(logs)), timeout=20, what="the plant to abort")
         print(f"\nlock-step abort {time.monotonic() - t_stop:.2f} s after the controller hung (timeout 1.5 s)")
         os.kill(pid, signal.SIGCONT)       # lets it take the launcher's SIGINT
         out, _ = proc.communicate(timeout=30)
@@ -225,16 +275,15 @@ def test_recorder_sigkill_bag_recovers_to_last_flush(tmp_path, probe):
     logs, bag = tmp_path / "logs", tmp_path / "bag"
     scenario = scenario_copy(tmp_path, "xauv_open_loop", {"plant": {"duration": 600.0},
                                                           "recorder": {"chunk_size": 65536}})
-    proc = start(scenario, logs, "--bag", str(bag))
+    proc = start(scenario, logs, bag)
     try:
-        wait_until(lambda: probe.clock > 20.0, timeout=40, what="20 s of sim time")
+        wait_until(running(proc, lambda: probe.clock > 20.0), timeout=90, what="20 s of sim time")
         os.kill(node_pid(str(logs), "recorder"), signal.SIGKILL)
         steps_sent = int(probe.clock / 0.02) + 1
         out, _ = proc.communicate(timeout=30)
         assert proc.returncode == 1 and "marine_bags/recorder exited early with code -9" in out, out
         assert not processes_with(str(logs))
-        rec = subprocess.run([str(Path(sys.executable).parent / "marine-bag-recover"), str(bag)],
-                             capture_output=True, text=True, timeout=60)
+        rec = subprocess.run([MARINE, "bag", "recover", str(bag)], capture_output=True, text=True, timeout=60)
         assert rec.returncode == 0, rec.stdout + rec.stderr
         with BagReader(bag) as reader:
             stamps = [m.header.stamp.sec * 10**9 + m.header.stamp.nanosec for _, m in reader.read_topic("/odom")]
@@ -251,10 +300,11 @@ def test_recorder_sigkill_bag_recovers_to_last_flush(tmp_path, probe):
 def test_sigint_to_run_scenario_stops_everything_and_closes_the_bag(tmp_path, probe):
     logs, bag = tmp_path / "logs", tmp_path / "bag"
     scenario = scenario_copy(tmp_path, "xauv_open_loop", {"plant": {"duration": 600.0}})
-    proc = start(scenario, logs, "--bag", str(bag))
+    proc = start(scenario, logs, bag)
     try:
-        wait_until(lambda: probe.clock > 5.0, timeout=40, what="5 s of sim time")
-        assert len(processes_with(str(logs))) >= 4        # bash -> python launcher, plant, controller, recorder
+        wait_until(running(proc, lambda: probe.clock > 5.0), timeout=90, what="5 s of sim time")
+        # run_scenario.sh (which execs marine run), plant, controller, recorder
+        assert len(processes_with(str(logs))) >= 4
         proc.send_signal(signal.SIGINT)
         out, _ = proc.communicate(timeout=40)
         assert proc.returncode == 130, out

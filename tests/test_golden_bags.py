@@ -1,7 +1,9 @@
-"""Golden bags (bags/): every node of every bag replays bit for bit against the current code; the bags
-cover every shipped scenario, stay small, pass CRC validation with the ``mcap`` reader and open with
-``rosbags``.  A failure here after a deliberate change of a node means: regenerate
-(``scripts/regenerate_golden_bags.sh``), read the metric differences it prints, commit the bags."""
+"""Golden bags (bags/) as files: they stay small and documented (bags/README.md names each one's command),
+pass CRC validation with the ``mcap`` reader and open with ``rosbags`` (docs/CONVENTIONS.md, "Bags").  That
+every shipped scenario has one and that every node of each replays bit for bit against the current code
+is the conformance suite's (``tests/conformance/test_vehicles.py``).  A failure there after a deliberate
+change of a node means: regenerate (``scripts/regenerate_golden_bags.sh``), read the metric differences
+it prints, commit the bags."""
 
 from __future__ import annotations
 
@@ -9,37 +11,18 @@ import pytest
 
 from marine_bags import BagReader
 from marine_bags.reader import find_mcap
-from marine_tools.golden import BAGS_DIR, golden_command, golden_scenarios
-from marine_tools.replay import replay_node, replayable_nodes, scenario_of_bag
-
-pytestmark = pytest.mark.ros
+from marine_tools.golden import BAGS_DIR, golden_command
 
 GOLDEN = sorted(p.name for p in BAGS_DIR.iterdir() if (p / "metadata.yaml").is_file()) if BAGS_DIR.is_dir() else []
 
 
-def test_every_shipped_scenario_has_a_golden_bag() -> None:
-    assert GOLDEN, f"no golden bags in {BAGS_DIR}"
-    assert set(golden_scenarios()) - set(GOLDEN) == set(), "run scripts/regenerate_golden_bags.sh NAME"
-
-
 def test_golden_bags_are_small_and_documented() -> None:
+    assert GOLDEN, f"no golden bags in {BAGS_DIR}"
     total = sum(f.stat().st_size for f in BAGS_DIR.rglob("*") if f.is_file())
     assert total < 50 * 2**20
     readme = (BAGS_DIR / "README.md").read_text()
     for name in GOLDEN:
         assert f"| `{name}` | `{golden_command(name)}` |" in readme
-
-
-@pytest.mark.parametrize("name", GOLDEN)
-def test_every_node_replays_bit_exact(name: str) -> None:
-    with BagReader(BAGS_DIR / name) as reader:
-        nodes = sorted(replayable_nodes(scenario_of_bag(reader)))
-        assert "plant" in nodes and len(nodes) >= 2
-        results = [replay_node(reader, node) for node in nodes]
-    failed = [r.summary() for r in results if not r.ok]
-    assert not failed, "\n".join(failed)
-    for r in results:
-        assert sum(n for t, n in r.compared.items() if t != "/diagnostics") > 0, r.summary()
 
 
 @pytest.mark.parametrize("name", GOLDEN)

@@ -1,4 +1,5 @@
-"""Issue 13, per node (own rclpy Context): what a ROS user's stack meets when it talks to our nodes.
+"""What a ROS user's stack meets when it talks to our nodes (docs/CONVENTIONS.md, "QoS" and "Time and
+determinism"; docs/FAULTS.md), per node, each in its own rclpy Context:
 
 * QoS: every input of every node receives a publisher with rclpy's default QoS (reliable, volatile,
   depth 10), through DDS; a sensor-data (best-effort) publisher is reported on ``diagnostics`` as
@@ -13,7 +14,7 @@
 * frame ids are parameters: a node configured for ``odom``/``base_link`` accepts that odometry,
   rejects ``map``, and publishes in the configured frames.
 
-One file for the issue's per-node checks (about 430 lines): they share the node fixtures of
+One file for these per-node checks (about 430 lines): they share the node fixtures of
 ``test_node_faults`` and the DDS helpers below.
 """
 
@@ -24,47 +25,49 @@ from collections.abc import Callable
 from typing import Any
 
 import pytest
-
-rclpy = pytest.importorskip("rclpy")
-
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue  # noqa: E402
-from rclpy.executors import SingleThreadedExecutor  # noqa: E402
-from rclpy.qos import QoSProfile, qos_profile_sensor_data  # noqa: E402
-from test_node_faults import (  # noqa: E402
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.qos import QoSProfile, qos_profile_sensor_data
+from test_node_faults import (
     DT,
     NAMES,
     NODES,
     STATE,
-    XAUVAllocatorNode,
-    XAUVControllerNode,
+    XAUV_ALLOCATOR,
+    XAUV_CONTROLLER,
+    XAUV_PLANT,
     callbacks,
     capture_all,
     feed_set,
     make,
+    plant_node,
+    role_node,
     valid_messages,
     xauv,
 )
+from waiting import wait_until
 
-from marine_bags.recorder_node import RecorderNode  # noqa: E402
-from marine_msgs_py.conversions import (  # noqa: E402
+from marine_bags.recorder_node import RecorderNode
+from marine_msgs_py.conversions import (
     joint_state_from_values,
     ns_from_time,
     odometry_from_state5,
 )
-from marine_msgs_py.node_base import published_message  # noqa: E402
-from marine_msgs_py.topics import ACTUATORS_COMMAND, GUIDANCE_COMMAND, ODOM, WRENCH_COMMAND  # noqa: E402
-from plant_sim_node.xauv_node import XAUVPlantNode  # noqa: E402
+from marine_msgs_py.node_base import published_message
+from marine_msgs_py.topics import ACTUATORS_COMMAND, GUIDANCE_COMMAND, ODOM, WRENCH_COMMAND
+from marine_tools.scenario import load_scenario
 
 pytestmark = pytest.mark.ros
 
 
 def spin_until(executor: SingleThreadedExecutor, predicate: Callable[[], bool], timeout: float) -> bool:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if predicate():
-            return True
-        executor.spin_once(timeout_sec=0.02)
-    return predicate()
+    """Spin ``executor`` until ``predicate()`` holds (True) or ``timeout`` s pass (False: the caller names what)."""
+    try:
+        wait_until(predicate, timeout=timeout, what="", spin=lambda s: executor.spin_once(timeout_sec=s))
+    except AssertionError:
+        return bool(predicate())
+    return True
 
 
 def capture_diagnostics(node: Any) -> list[DiagnosticStatus]:
@@ -82,20 +85,15 @@ def values_of(status: DiagnosticStatus) -> dict[str, str]:
 
 # --- 1. QoS: default publishers reach every input; best-effort ones are reported ---------------------
 
-def _target5(node: str) -> dict[str, Any]:
-    from marine_tools.target5_loop import load_scenario
-    return {k: v for k, v in load_scenario("target_tracking").sections[node].items() if k != "use_sim_time"}
+def _target5(section: str) -> dict[str, Any]:
+    return {k: v for k, v in load_scenario("target_tracking").parameters(section).items() if k != "use_sim_time"}
 
 
 def _target5_nodes() -> list[tuple[str, Any, Callable[[], dict[str, Any]]]]:
-    from controller_nodes.target5_controller_node import Target5ControllerNode
-    from guidance_node.target5_guidance_node import Target5GuidanceNode
-    from guidance_node.target5_target_node import Target5TargetNode
-    from plant_sim_node.target5_node import Target5PlantNode
-    return [("target5_plant", Target5PlantNode, lambda: _target5("plant")),
-            ("target5_target", Target5TargetNode, lambda: _target5("target")),
-            ("target5_guidance", Target5GuidanceNode, lambda: _target5("guidance")),
-            ("target5_controller", Target5ControllerNode, lambda: _target5("controller"))]
+    return [("target5_plant", plant_node("target5"), lambda: _target5("plant")),
+            ("target5_target", role_node("reference", "target5"), lambda: _target5("target")),
+            ("target5_guidance", role_node("guidance", "target5"), lambda: _target5("guidance")),
+            ("target5_controller", role_node("controller", "target5"), lambda: _target5("controller"))]
 
 
 QOS_NODES = [*NODES, *_target5_nodes(), ("recorder", RecorderNode, dict)]
@@ -146,11 +144,11 @@ def test_every_input_takes_default_qos_and_reports_best_effort(context, tmp_path
 # --- 2. outputs never go backwards; stale sets are dropped ---------------------------------------
 
 @pytest.mark.parametrize(("cls", "section", "silent"), [
-    (XAUVControllerNode, "controller", GUIDANCE_COMMAND),
-    (XAUVAllocatorNode, "allocator", WRENCH_COMMAND),
-])
+    (XAUV_CONTROLLER, "controller", GUIDANCE_COMMAND),
+    (XAUV_ALLOCATOR, "allocator", WRENCH_COMMAND),
+], ids=["controller", "allocator"])
 def test_no_output_goes_back_after_a_safe_output(context, cls, section, silent):
-    """The start-up race of the issue: one input runs ahead, the watchdog publishes the safe output
+    """The start-up race: one input runs ahead, the watchdog publishes the safe output
     at its stamp, then the backlog of older complete sets arrives: it is dropped, not published."""
     node = make(cls, context, {**xauv(section), "mode": "realtime", "input_timeout": 0.05, "use_sim_time": True})
     try:
@@ -177,7 +175,7 @@ def test_no_output_goes_back_after_a_safe_output(context, cls, section, silent):
 
 
 def test_realtime_set_older_than_max_input_age_is_dropped(context):
-    node = make(XAUVControllerNode, context, {**xauv("controller"), "mode": "realtime", "use_sim_time": True,
+    node = make(XAUV_CONTROLLER, context, {**xauv("controller"), "mode": "realtime", "use_sim_time": True,
                                               "max_input_age": 0.1})
     try:
         sent = capture_all(node)
@@ -200,14 +198,14 @@ def _xauv_command(stamp_ns: int, thrust: float) -> Any:
 
 def test_plant_fails_safe_on_commands_with_old_stamps_that_arrive_on_time(context):
     """Under load the backlog keeps arriving after the controller died: fresh arrivals, old stamps."""
-    node = make(XAUVPlantNode, context, {**xauv("plant"), "mode": "realtime", "command_timeout": 0.5})
+    node = make(XAUV_PLANT, context, {**xauv("plant"), "mode": "realtime", "command_timeout": 0.5})
     try:
         diagnostics = capture_diagnostics(node)
         command = callbacks(node)[ACTUATORS_COMMAND]
         for _ in range(50):                          # 1 s of a healthy loop: command at the plant's time
             command(_xauv_command(node.sim_time_ns, 5.0))
             node.on_realtime_tick()
-        assert not node.fail_safe and node._thrust_command == 5.0
+        assert not node.fail_safe and node.core._thrust_command == 5.0
         last = node.sim_time_ns - DT
         entered = None
         for k in range(1, 41):                       # then every tick brings one of a backlog: 1 ms newer,
@@ -216,7 +214,7 @@ def test_plant_fails_safe_on_commands_with_old_stamps_that_arrive_on_time(contex
             if node.fail_safe and entered is None:
                 entered = k
         # k = 27: the command is 513 ms old and not held; the held one (k = 26) is 514 ms old: fail-safe
-        assert entered == 27 and node.fail_safe and node._thrust_command == 0.0
+        assert entered == 27 and node.fail_safe and node.core._thrust_command == 0.0
         assert node.stale_commands == 14 and node.health.flags["stale_commands"] == "14"
         errors = [s for s in diagnostics if s.level == DiagnosticStatus.ERROR]
         assert errors and values_of(errors[0])["fail_safe"] == "true"
@@ -227,7 +225,7 @@ def test_plant_fails_safe_on_commands_with_old_stamps_that_arrive_on_time(contex
 def test_plant_fails_safe_when_the_held_command_ages_out(context):
     """A command that arrived in time but whose stamp falls command_timeout behind the plant's clock
     (the plant ticks on while nothing newer comes) is not held any longer."""
-    node = make(XAUVPlantNode, context, {**xauv("plant"), "mode": "realtime", "command_timeout": 0.5})
+    node = make(XAUV_PLANT, context, {**xauv("plant"), "mode": "realtime", "command_timeout": 0.5})
     try:
         command = callbacks(node)[ACTUATORS_COMMAND]
         command(_xauv_command(0, 5.0))
@@ -237,7 +235,7 @@ def test_plant_fails_safe_when_the_held_command_ages_out(context):
         assert not node.fail_safe                    # at most 0.5 s behind: within the timeout
         node._last_command_wall = time.monotonic()
         node.on_realtime_tick()                      # 0.52 s behind the plant's clock
-        assert node.fail_safe and node._thrust_command == 0.0
+        assert node.fail_safe and node.core._thrust_command == 0.0
     finally:
         node.destroy_node()
 
@@ -245,7 +243,7 @@ def test_plant_fails_safe_when_the_held_command_ages_out(context):
 # --- 4. diagnostics on every change of state ------------------------------------------------------
 
 def test_sync_node_reports_each_state_change_at_once(context):
-    node = make(XAUVControllerNode, context, {**xauv("controller"), "mode": "realtime", "input_timeout": 0.05,
+    node = make(XAUV_CONTROLLER, context, {**xauv("controller"), "mode": "realtime", "input_timeout": 0.05,
                                               "use_sim_time": True, "diagnostics_period": 1000.0})
     try:
         diagnostics = capture_diagnostics(node)
@@ -273,7 +271,7 @@ def test_sync_node_reports_each_state_change_at_once(context):
 
 
 def test_plant_reports_fail_safe_entered_and_left_at_once(context):
-    node = make(XAUVPlantNode, context, {**xauv("plant"), "mode": "realtime", "diagnostics_period": 1000.0})
+    node = make(XAUV_PLANT, context, {**xauv("plant"), "mode": "realtime", "diagnostics_period": 1000.0})
     try:
         diagnostics = capture_diagnostics(node)
         command = callbacks(node)[ACTUATORS_COMMAND]
@@ -324,7 +322,7 @@ def _readiness(name: str, ready: bool) -> DiagnosticArray:
 
 
 def test_start_gate_ignores_outside_subscribers_and_waits_for_named_nodes(context):
-    node = make(XAUVPlantNode, context, {**xauv("plant"), "start_after_nodes": ["controller", "recorder"],
+    node = make(XAUV_PLANT, context, {**xauv("plant"), "start_after_nodes": ["controller", "recorder"],
                                          "min_subscribers": 1})
     outside = rclpy.create_node("outside_viewer", context=context)
     peers = [rclpy.create_node(name, context=context) for name in ("controller", "recorder")]   # stand-ins
@@ -348,7 +346,8 @@ def test_start_gate_ignores_outside_subscribers_and_waits_for_named_nodes(contex
         node.on_readiness(_readiness("recorder", True))     # all up: each must confirm after that
         assert node.start_gate_open() == (False, "nodes ['controller', 'recorder'] to confirm their readiness "
                                                  "now that every named node is up")
-        time.sleep(0.01)
+        all_up = node._all_ready_wall              # a confirmation must come after every node was up
+        wait_until(lambda: time.monotonic() > all_up, timeout=1.0, what="the wall clock to pass the all-up time")
         node.on_readiness(_readiness("controller", True))
         node.on_readiness(_readiness("recorder", True))
         assert not node.start_gate_open()[0]                # the command has no publisher yet
@@ -368,8 +367,8 @@ def test_start_gate_ignores_outside_subscribers_and_waits_for_named_nodes(contex
 
 def test_frames_are_parameters_and_still_checked(context):
     frames = {"world_frame": "odom", "body_frame": "base_footprint"}
-    node = make(XAUVControllerNode, context, {**xauv("controller"), **frames})
-    plant = make(XAUVPlantNode, context, {**xauv("plant"), **frames, "min_subscribers": 0})
+    node = make(XAUV_CONTROLLER, context, {**xauv("controller"), **frames})
+    plant = make(XAUV_PLANT, context, {**xauv("plant"), **frames, "min_subscribers": 0})
     try:
         sent = capture_all(node)
         messages = valid_messages(5 * DT)
@@ -399,16 +398,16 @@ def test_frames_are_parameters_and_still_checked(context):
 def test_frame_parameters_must_differ_and_be_named(context):
     from marine_msgs_py.errors import ParameterError
     with pytest.raises(ParameterError, match="'world_frame' = ''"):
-        make(XAUVControllerNode, context, {**xauv("controller"), "world_frame": ""})
+        make(XAUV_CONTROLLER, context, {**xauv("controller"), "world_frame": ""})
     with pytest.raises(ParameterError, match="both 'base_link'"):
-        make(XAUVControllerNode, context, {**xauv("controller"), "world_frame": "base_link"})
+        make(XAUV_CONTROLLER, context, {**xauv("controller"), "world_frame": "base_link"})
 
 
 def test_readiness_waits_for_the_named_peers_and_the_matched_endpoints(context):
     """A node is not ready before it has discovered every node of ``start_peers`` (the launcher names
     the run's nodes), nor before its inputs have publishers and its outputs every known subscriber."""
     from nav_msgs.msg import Odometry
-    node = make(XAUVControllerNode, context, {**xauv("controller"), "start_peers": ["plant", "allocator"]})
+    node = make(XAUV_CONTROLLER, context, {**xauv("controller"), "start_peers": ["plant", "allocator"]})
     others = [rclpy.create_node(name, context=context) for name in ("plant", "allocator")]
     executor = SingleThreadedExecutor(context=context)
     for n in (node, *others):

@@ -1,6 +1,6 @@
-"""Issue 13: ``marine-play`` publishes with the QoS recorded in the bag (as a stock ``ros2 bag play``
-does), and a fresh controller process fed a golden bag's odometry, guidance commands and disturbance
-estimates that way answers with the bag's ``wrench/command``, field for field."""
+"""``marine play`` publishes with the QoS recorded in the bag (as a stock ``ros2 bag play`` does:
+docs/CONVENTIONS.md, "QoS"), and a fresh XAUV controller process fed a golden bag's odometry, guidance
+commands and disturbance estimates that way answers with the bag's ``wrench/command``, field for field."""
 
 from __future__ import annotations
 
@@ -8,20 +8,19 @@ import os
 import queue
 import subprocess
 import threading
-import time
 from pathlib import Path
 from typing import Any
 
 import pytest
+import rclpy
 import yaml
+from waiting import wait_until
 
-rclpy = pytest.importorskip("rclpy")
-
-from marine_bags import BagReader  # noqa: E402
-from marine_tools.golden import BAGS_DIR  # noqa: E402
-from marine_tools.launcher import executable_command  # noqa: E402
-from marine_tools.play import play_bag, recorded_qos  # noqa: E402
-from marine_tools.replay import compare_messages  # noqa: E402
+from marine_bags import BagReader
+from marine_tools.golden import BAGS_DIR
+from marine_tools.launcher import executable_command
+from marine_tools.message_compare import compare_messages
+from marine_tools.play import play_bag, recorded_qos
 
 pytestmark = pytest.mark.ros
 
@@ -29,13 +28,11 @@ BAG = BAGS_DIR / "xauv_case2"
 INPUTS = ["/clock", "/odom", "/guidance/command", "/guidance/command_rate", "/disturbance/estimate"]
 
 
-def spin_until_matched(executor: Any, listener: Any, timeout: float = 60.0) -> bool:
-    """The listener's ``wrench/command`` subscription has matched the controller's publisher."""
+def spin_until_matched(executor: Any, listener: Any, timeout: float = 60.0) -> None:
+    """Spin until the listener's ``wrench/command`` subscription has matched the controller's publisher."""
     sub = next(iter(listener.subscriptions))
-    deadline = time.monotonic() + timeout
-    while sub.get_publisher_count() < 1 and time.monotonic() < deadline:
-        executor.spin_once(timeout_sec=0.05)
-    return sub.get_publisher_count() >= 1
+    wait_until(lambda: sub.get_publisher_count() >= 1, timeout=timeout, what="the controller's wrench/command",
+               spin=lambda s: executor.spin_once(timeout_sec=s))
 
 
 def test_recorded_qos_follows_ros2_bag_play_rules() -> None:
@@ -81,13 +78,16 @@ def test_golden_odom_played_into_a_fresh_controller_gives_the_bag_commands(tmp_p
     offered: dict[str, Any] = {}
 
     def note_offered_qos() -> None:   # what the player offers, seen from the graph while it plays
-        deadline = time.monotonic() + 30.0
-        while len(offered) < len(INPUTS) and time.monotonic() < deadline:
+        def every_topic_seen() -> bool:
             for topic in INPUTS:
                 for info in listener.get_publishers_info_by_topic(topic):
                     if info.node_name == "marine_play":
                         offered[topic] = info.qos_profile
-            time.sleep(0.02)
+            return len(offered) >= len(INPUTS)
+        try:
+            wait_until(every_topic_seen, timeout=30.0, what="the player's publishers")
+        except AssertionError:
+            pass                      # the comparison below names the topic not seen
 
     watcher = threading.Thread(target=note_offered_qos, daemon=True)
     cmd = executable_command("controller_nodes", "xauv_controller") + ["--ros-args", "--params-file", str(params)]
@@ -96,22 +96,28 @@ def test_golden_odom_played_into_a_fresh_controller_gives_the_bag_commands(tmp_p
     try:
         watcher.start()
         # the player sees its side of a match only: it waits for the controller's own readiness too
-        assert spin_until_matched(executor, listener)
+        spin_until_matched(executor, listener)
         result = play_bag(BAG, rate=5.0, topics=INPUTS, wait_for=INPUTS[1:], wait_ready=["controller"],
                           wait_timeout=60.0)
         assert result.per_topic["/odom"] == len(expected)
-        deadline = time.monotonic() + 15.0
-        while len(got) < len(expected) and time.monotonic() < deadline:
-            executor.spin_once(timeout_sec=0.1)
+
+        def all_answers() -> bool:
             while not received.empty():
                 msg = received.get()
                 got[(msg.header.stamp.sec, msg.header.stamp.nanosec)] = msg
+            return len(got) >= len(expected)
+        try:
+            wait_until(all_answers, timeout=15.0, what="every recorded wrench/command",
+                       spin=lambda s: executor.spin_once(timeout_sec=s))
+        except AssertionError:
+            pass                      # reported below, with the controller's log
         watcher.join(timeout=5.0)
     finally:
         proc.terminate()
         out, _ = proc.communicate(timeout=15)
         listener.destroy_node()
         rclpy.try_shutdown(context=context)
+    assert set(offered) == set(INPUTS), f"the player's publishers not seen on {sorted(set(INPUTS) - set(offered))}"
     for topic in INPUTS:
         want = recorded_qos(recorded[topic])
         have = offered[topic]

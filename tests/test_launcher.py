@@ -1,4 +1,5 @@
-"""The launcher's refusals: unknown scenario, malformed scenario files, an existing bag directory."""
+"""The launcher's refusals (``marine run``, ``scripts/run_scenario.sh``): unknown scenario, malformed scenario
+files, an existing bag directory; its children's scheduling and DDS profile."""
 
 from __future__ import annotations
 
@@ -9,12 +10,13 @@ import sys
 import pytest
 
 from marine_msgs_py.errors import ParameterError
-from marine_tools.launcher import _lockstep_child, main, run_scenario
+from marine_tools.cli import main as marine
+from marine_tools.launcher import _lockstep_child, run_scenario
 from marine_tools.scenario import load_scenario
 
 
 def test_unknown_scenario_is_named_with_the_known_ones(capsys):
-    assert main(["no_such_case"]) == 2
+    assert marine(["run", "no_such_case"]) == 2
     err = capsys.readouterr().err
     assert "unknown scenario 'no_such_case'" in err and "xauv_case2" in err
 
@@ -24,8 +26,11 @@ def test_scenario_without_executables_or_sections_is_refused(tmp_path):
     bad.write_text("plant:\n  ros__parameters: {duration: 1.0}\n")
     with pytest.raises(ParameterError, match="missing section 'scenario'"):
         load_scenario(bad)
-    bad.write_text("scenario:\n  ros__parameters: {name: x, executables: [xauv_plant]}\n")
+    bad.write_text("scenario:\n  ros__parameters: {name: x, vehicle: xauv, executables: [xauv_plant]}\n")
     with pytest.raises(ParameterError, match="'package/executable'"):
+        load_scenario(bad)
+    bad.write_text("scenario:\n  ros__parameters: {name: x, vehicle: xauv, executables: [marine_bags/recorder]}\n")
+    with pytest.raises(ParameterError, match="starts no plant"):
         load_scenario(bad)
 
 

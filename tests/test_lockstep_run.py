@@ -1,8 +1,10 @@
-"""Multi-process lock-step: plant, stand-in controller and recorder as separate processes.
+"""Multi-process lock-step: plant, stand-in controller and recorder as separate processes (the XAUV
+open loop: the generic plant and controller nodes, the controller's method ``standin``).
 
 20 s of sim time; the bag must hold every step with no gap and no duplicate stamp, and a second
-run must give byte-identical message payloads (SPEC 4: the nodes publish the CDR bytes of
-``marine_msgs_py.cdr``, whose padding is zero; rclpy's serializer leaves it uninitialised).
+run must give byte-identical message payloads (docs/CONVENTIONS.md, "Time and determinism": the nodes
+publish the CDR bytes of ``marine_msgs_py.cdr``, whose padding is zero; rclpy's serializer leaves it
+uninitialised).
 """
 
 from __future__ import annotations
@@ -17,6 +19,8 @@ from marine_tools.launcher import run_scenario
 from marine_tools.scenario import load_scenario
 from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig
 
+pytestmark = pytest.mark.ros
+
 DURATION = 20.0
 PERIOD_NS = 20_000_000
 FINS = [0.05, -0.02, 0.03, 0.01]
@@ -27,7 +31,7 @@ def record(tmp_path, name: str):
     overrides = {"plant": {"duration": DURATION, "disturbance.segment_ends": [1e9]},
                  "controller": {"fins": FINS}}
     result = run_scenario("xauv_open_loop", bag_dir=tmp_path / name, overrides=overrides,
-                          domain_id=1 + (os.getpid() + len(name)) % 100, log_dir=tmp_path / f"{name}-logs",
+                          domain_id=int(os.environ["ROS_DOMAIN_ID"]), log_dir=tmp_path / f"{name}-logs",
                           progress=False)
     assert result.returncode == 0, result.explain()
     reader = BagReader(tmp_path / name)

@@ -1,4 +1,7 @@
-"""Issue 7, per node (own rclpy Context, callbacks called through the real subscriptions, nothing spins):
+"""Every node against bad parameters and bad input (docs/CONVENTIONS.md, "Rejected input and safe
+reactions"; docs/FAULTS.md), per node: the generic nodes (``PlantNode``, ``ComponentNode``) of the XAUV and
+of the seed 004 vehicle, each in its own rclpy Context, callbacks called through the real subscriptions,
+nothing spins:
 
 * parameters: every ranged parameter of every node refused below its minimum, every parameter refused
   with a value of the wrong type, each with a message naming the parameter, its value and the rule;
@@ -16,6 +19,7 @@
 from __future__ import annotations
 
 import copy
+import functools
 import math
 import subprocess
 import sys
@@ -24,27 +28,18 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from geometry_msgs.msg import AccelStamped, TwistStamped, Vector3Stamped, WrenchStamped
+from nav_msgs.msg import Odometry
+from nav_msgs.msg import Path as PathMsg
+from rclpy.context import Context
+from rclpy.parameter import Parameter
+from rclpy.serialization import serialize_message
+from sensor_msgs.msg import JointState
 
-rclpy = pytest.importorskip("rclpy")
-
-from geometry_msgs.msg import AccelStamped, TwistStamped, Vector3Stamped, WrenchStamped  # noqa: E402
-from nav_msgs.msg import Odometry  # noqa: E402
-from nav_msgs.msg import Path as PathMsg  # noqa: E402
-from rclpy.context import Context  # noqa: E402
-from rclpy.parameter import Parameter  # noqa: E402
-from rclpy.serialization import serialize_message  # noqa: E402
-from sensor_msgs.msg import JointState  # noqa: E402
-
-from allocator_node.xauv_allocator_node import XAUVAllocatorNode  # noqa: E402
-from controller_nodes.rov5_controller_node import ROV5ControllerNode  # noqa: E402
-from controller_nodes.rov5_ndo_node import ROV5NDONode  # noqa: E402
-from controller_nodes.standin_node import StandinControllerNode  # noqa: E402
-from controller_nodes.xauv_controller_node import XAUVControllerNode  # noqa: E402
-from controller_nodes.xauv_observer_node import XAUVObserverNode  # noqa: E402
-from guidance_node.xauv_guidance_node import XAUVGuidanceNode  # noqa: E402
-from marine_bags.recorder_node import RecorderNode  # noqa: E402
-from marine_msgs_py.channels import wrench_message_from_5  # noqa: E402
-from marine_msgs_py.conversions import (  # noqa: E402
+from marine_bags.recorder_node import RecorderNode
+from marine_msgs_py.channels import wrench_message_from_5
+from marine_msgs_py.component_node import ComponentNode
+from marine_msgs_py.conversions import (
     joint_state_from_values,
     ns_from_time,
     odometry_from_state5,
@@ -54,56 +49,72 @@ from marine_msgs_py.conversions import (  # noqa: E402
     vector3_stamped_from_values,
     wrench_stamped_from_frd,
 )
-from marine_msgs_py.errors import ParameterError  # noqa: E402
-from marine_msgs_py.node_base import published_message  # noqa: E402
-from marine_msgs_py.topics import (  # noqa: E402
+from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.node_base import published_message
+from marine_msgs_py.topics import (
     ACTUATORS_APPLIED,
     ACTUATORS_COMMAND,
     DISTURBANCE_ESTIMATE,
     DISTURBANCE_KINEMATIC_ESTIMATE,
     GUIDANCE_COMMAND,
     GUIDANCE_COMMAND_RATE,
+    GUIDANCE_PATH,
     ODOM,
     REFERENCE,
     REFERENCE_ACCELERATION,
     WRENCH_APPLIED,
     WRENCH_COMMAND,
 )
-from marine_tools import rov5_loop, xauv_loop  # noqa: E402
-from marine_vehicles.rov5.reference_node import ROV5ReferenceNode  # noqa: E402
-from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402
-from plant_sim_node.xauv_node import XAUVPlantNode  # noqa: E402
+from marine_tools.scenario import load_scenario
+from plant_sim_node.plant_node import PlantNode
 
 pytestmark = pytest.mark.ros
 
-ROOT = Path(__file__).resolve().parents[1]
 DT = 20_000_000
 NAMES = ("fin1", "fin2", "fin3", "fin4", "propeller")
 STATE = (1.4, 10.0, 10.0, 0.01, -0.02, 1.0, 0.01, -0.01, 0.005, -0.01)
 
 
+def _section(scenario: str, section: str) -> dict[str, Any]:
+    return {k: v for k, v in load_scenario(scenario).parameters(section).items() if k != "use_sim_time"}
+
+
 def xauv(section: str) -> dict[str, Any]:
-    return {k: v for k, v in xauv_loop.load_scenario(ROOT / "scenarios" / "xauv_case2.yaml")[section].items()
-            if k != "use_sim_time"}
+    return _section("xauv_case2", section)
 
 
 def rov5(section: str) -> dict[str, Any]:
-    return {k: v for k, v in rov5_loop.load_scenario("rov5_ndob").parameters(section).items() if k != "use_sim_time"}
+    return _section("rov5_ndob", section)
 
 
-#: (id, node class, scenario section parameters) of every node of the project.
+def plant_node(vehicle: str) -> Callable[..., Any]:
+    """The generic plant node of ``vehicle`` (called with ``context`` and ``parameter_overrides``)."""
+    return functools.partial(PlantNode, "plant", vehicle=vehicle)
+
+
+def role_node(role: str, vehicle: str, **defaults: Any) -> Callable[..., Any]:
+    """The generic node of ``role`` for ``vehicle``; ``defaults``: an alias's (the stand-in's method)."""
+    return functools.partial(ComponentNode, role, vehicle=vehicle, defaults=defaults or None)
+
+
+XAUV_PLANT = plant_node("xauv")
+XAUV_CONTROLLER = role_node("controller", "xauv")
+XAUV_ALLOCATOR = role_node("allocator", "xauv")
+ROV5_PLANT = plant_node("rov5")
+
+#: (id, node factory, scenario section parameters) of every node of the XAUV and the seed 004 vehicle.
 NODES: list[tuple[str, Any, Callable[[], dict[str, Any]]]] = [
-    ("xauv_plant", XAUVPlantNode, lambda: xauv("plant")),
-    ("xauv_guidance", XAUVGuidanceNode, lambda: xauv("guidance")),
-    ("xauv_observer", XAUVObserverNode, lambda: xauv("observer")),
-    ("xauv_controller", XAUVControllerNode, lambda: xauv("controller")),
-    ("xauv_allocator", XAUVAllocatorNode, lambda: xauv("allocator")),
-    ("xauv_allocator_pinv", XAUVAllocatorNode, lambda: {**xauv("allocator"), "method": "pseudo_inverse"}),
-    ("standin", StandinControllerNode, dict),
-    ("rov5_plant", ROV5PlantNode, lambda: rov5("plant")),
-    ("rov5_reference", ROV5ReferenceNode, lambda: rov5("guidance")),
-    ("rov5_ndo", ROV5NDONode, lambda: rov5("observer")),
-    ("rov5_controller", ROV5ControllerNode, lambda: rov5("controller")),
+    ("xauv_plant", XAUV_PLANT, lambda: xauv("plant")),
+    ("xauv_guidance", role_node("guidance", "xauv"), lambda: xauv("guidance")),
+    ("xauv_observer", role_node("observer", "xauv"), lambda: xauv("observer")),
+    ("xauv_controller", XAUV_CONTROLLER, lambda: xauv("controller")),
+    ("xauv_allocator", XAUV_ALLOCATOR, lambda: xauv("allocator")),
+    ("xauv_allocator_pinv", XAUV_ALLOCATOR, lambda: {**xauv("allocator"), "method": "pseudo_inverse"}),
+    ("standin", role_node("controller", "xauv", method="standin"), dict),
+    ("rov5_plant", ROV5_PLANT, lambda: rov5("plant")),
+    ("rov5_reference", role_node("reference", "rov5"), lambda: rov5("guidance")),
+    ("rov5_ndo", role_node("observer", "rov5"), lambda: rov5("observer")),
+    ("rov5_controller", role_node("controller", "rov5"), lambda: rov5("controller")),
 ]
 SYNC_NODES = [n for n in NODES if n[0] not in ("xauv_plant", "rov5_plant", "rov5_ndo")]
 
@@ -358,20 +369,21 @@ def _all_finite(msg: Any) -> bool:
 
 
 def test_guidance_path_garbage_rejected(context):
-    node = make(XAUVGuidanceNode, context, xauv("guidance"))
+    node = make(role_node("guidance", "xauv"), context, xauv("guidance"))
     try:
+        on_path = callbacks(node)[GUIDANCE_PATH]
         path = PathMsg()
         path.header.frame_id = ""
-        node.on_path(path)
+        on_path(path)
         path.header.frame_id = "map"
-        node.on_path(path)     # the 'line' reference takes no path
+        on_path(path)          # the parametric reference takes no path
         assert node.health.rejected["guidance/path"] == 2
     finally:
         node.destroy_node()
 
 
 def test_ndo_node_bad_inputs(context):
-    node = make(ROV5NDONode, context, rov5("observer"))
+    node = make(role_node("observer", "rov5"), context, rov5("observer"))
     try:
         subs = callbacks(node)
         sent = capture_all(node)
@@ -397,15 +409,16 @@ def test_ndo_node_bad_inputs(context):
         node.destroy_node()
 
 
-@pytest.mark.parametrize("cls", [XAUVPlantNode, ROV5PlantNode])
-def test_plant_bad_commands(context, cls):
-    node = make(cls, context, xauv("plant") if cls is XAUVPlantNode else rov5("plant"))
+@pytest.mark.parametrize("vehicle", ["xauv", "rov5"])
+def test_plant_bad_commands(context, vehicle):
+    xauv_plant = vehicle == "xauv"
+    node = make(plant_node(vehicle), context, xauv("plant") if xauv_plant else rov5("plant"))
     try:
         node._publish_and_await()
         good = (joint_state_from_values(0, NAMES, positions=(0.0,) * 5, efforts=(0.0,) * 4 + (3.0,))
-                if cls is XAUVPlantNode else wrench_message_from_5(0, (1.0, 0.0, 0.0, 0.0, 0.0)))
+                if xauv_plant else wrench_message_from_5(0, (1.0, 0.0, 0.0, 0.0, 0.0)))
         subs = callbacks(node)
-        topic = ACTUATORS_COMMAND if cls is XAUVPlantNode else WRENCH_COMMAND
+        topic = ACTUATORS_COMMAND if xauv_plant else WRENCH_COMMAND
         cases = dict(faults_for(good))
         for fault in cases.values():
             bad = copy.deepcopy(good)
@@ -426,18 +439,19 @@ def test_plant_bad_commands(context, cls):
 # --- exceptions and the real-time watchdog ----------------------------------------------------------
 
 def test_unexpected_core_exception_is_counted_and_the_node_runs_on(context):
-    node = make(XAUVControllerNode, context, xauv("controller"))
+    node = make(XAUV_CONTROLLER, context, xauv("controller"))
     try:
         sent = capture_all(node)
         feed_set(node, 5 * DT)
-        real_step = node.law.step
+        law = node.component.law
+        real_step = law.step
 
         def broken(*args: Any, **kwargs: Any) -> Any:
             raise ZeroDivisionError("injected")
-        node.law.step = broken
+        law.step = broken
         feed_set(node, 6 * DT)
         assert node.health.flags["core_exceptions"] == "1" and len(sent) == 1
-        node.law.step = real_step
+        law.step = real_step
         feed_set(node, 7 * DT)
         assert len(sent) == 2 and ns_from_time(sent[-1][1].header.stamp) == 7 * DT
     finally:
@@ -445,7 +459,7 @@ def test_unexpected_core_exception_is_counted_and_the_node_runs_on(context):
 
 
 def test_exception_in_any_callback_is_counted(context):
-    node = make(ROV5PlantNode, context, rov5("plant"))
+    node = make(ROV5_PLANT, context, rov5("plant"))
     try:
         node._publish_and_await()
         node.parse_command = lambda msg: 1 / 0
@@ -456,11 +470,11 @@ def test_exception_in_any_callback_is_counted(context):
 
 
 @pytest.mark.parametrize(("cls", "section", "silent", "check"), [
-    (XAUVControllerNode, "controller", GUIDANCE_COMMAND,
+    (XAUV_CONTROLLER, "controller", GUIDANCE_COMMAND,
      lambda m: (m.wrench.force.x, m.wrench.torque.y, m.wrench.torque.z) == (0.0, 0.0, 0.0)),
-    (XAUVAllocatorNode, "allocator", WRENCH_COMMAND,
+    (XAUV_ALLOCATOR, "allocator", WRENCH_COMMAND,
      lambda m: list(m.position) == [0.0] * 5 and list(m.effort) == [0.0] * 5),
-])
+], ids=["controller", "allocator"])
 def test_realtime_watchdog_publishes_the_safe_output(context, cls, section, silent, check):
     # sim time as in the scenarios (no /clock here: the stamps' age is not judged)
     node = make(cls, context, {**xauv(section), "mode": "realtime", "input_timeout": 0.05, "use_sim_time": True})
@@ -486,10 +500,10 @@ def test_realtime_watchdog_publishes_the_safe_output(context, cls, section, sile
 
 
 @pytest.mark.parametrize(("name", "cls", "params"), [
-    ("xauv_controller", XAUVControllerNode, lambda: {**xauv("controller"), "mode": "realtime"}),
-    ("xauv_plant", XAUVPlantNode, lambda: {**xauv("plant"), "mode": "realtime"}),
-    ("xauv_plant_lockstep", XAUVPlantNode, lambda: xauv("plant")),
-])
+    ("xauv_controller", XAUV_CONTROLLER, lambda: {**xauv("controller"), "mode": "realtime"}),
+    ("xauv_plant", XAUV_PLANT, lambda: {**xauv("plant"), "mode": "realtime"}),
+    ("xauv_plant_lockstep", XAUV_PLANT, lambda: xauv("plant")),
+], ids=["xauv_controller", "xauv_plant", "xauv_plant_lockstep"])
 def test_watchdog_timers_run_on_wall_time_even_with_sim_time(context, name, cls, params):
     """With use_sim_time the node clock stops when the plant stops: the watchdogs must not."""
     from rclpy.clock import ClockType

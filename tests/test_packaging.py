@@ -1,4 +1,5 @@
-"""`ros2 run <package> <executable>` resolution against a real install prefix (STYLE: packaging)."""
+"""`ros2 run <package> <executable>` resolution against a real install prefix (docs/PIPELINE.md, "Node
+executables"; the layout ``ros/generate_layout.py`` generates)."""
 
 from __future__ import annotations
 
@@ -21,11 +22,19 @@ def test_generated_ros_layout_is_up_to_date():
 
 
 def test_every_console_script_imports():
+    from marine_msgs_py.registry import resolve  # module:attribute, the attribute possibly dotted
     scripts = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["scripts"]
-    import importlib
     for name, target in scripts.items():
-        module, _, func = target.partition(":")
-        assert callable(getattr(importlib.import_module(module), func)), name
+        assert callable(resolve(target)), name
+
+
+def _generator_packages() -> set[str]:
+    """The ROS packages ``ros/generate_layout.py`` lays out (its ROS_PACKAGES)."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("generate_layout", ROOT / "ros" / "generate_layout.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return set(module.ROS_PACKAGES)
 
 
 @pytest.fixture(scope="module")
@@ -42,14 +51,15 @@ def test_ament_index_resolves_every_node_executable(prefix, monkeypatch):
     from ament_index_python.packages import get_package_prefix, get_package_share_directory
     monkeypatch.setenv("AMENT_PREFIX_PATH", str(prefix))
     scripts = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["scripts"]
-    nodes = {(t.split(".")[0], n) for n, t in scripts.items() if not n.startswith("marine-")}
-    assert ("plant_sim_node", "xauv_plant") in nodes
+    packages = _generator_packages()
+    nodes = {(t.split(".")[0], n) for n, t in scripts.items() if t.split(".")[0] in packages}
+    assert {("plant_sim_node", "xauv_plant"), ("plant_sim_node", "plant"), ("marine_bags", "recorder")} <= nodes
     for package, exe in sorted(nodes):
         assert Path(get_package_prefix(package)) == prefix
         assert (Path(get_package_share_directory(package)) / "package.xml").is_file()
         launcher = prefix / "lib" / package / exe
         assert launcher.is_file() and os.access(launcher, os.X_OK), launcher
-    assert (prefix / "share" / "marine_tools" / "scenarios" / "xauv_case2.yaml").is_file()
+    assert (prefix / "share" / "marine_tools" / "scenarios" / "xauv" / "xauv_case2.yaml").is_file()
 
 
 def test_lib_launcher_starts_the_node(prefix):

@@ -1,26 +1,28 @@
-"""The shared plant protocol (``plant_sim_node.lockstep_plant``) through both plant nodes, XAUV and
-seed 004: lock-step gate, end of run, real-time zero-order hold, fail-safe and stamp checks.
-Own rclpy Context per test; callbacks and timer callbacks are called directly."""
+"""The shared plant protocol (``plant_sim_node.lockstep_plant``, docs/CONVENTIONS.md "Time and determinism")
+through the generic plant node of two vehicles, the XAUV and seed 004: lock-step gate, end of run, real-time
+zero-order hold, fail-safe and stamp checks.  Own rclpy Context per test; callbacks and timer callbacks are
+called directly."""
 
 from __future__ import annotations
 
+import functools
+
 import pytest
+from rclpy.parameter import Parameter
 
-rclpy = pytest.importorskip("rclpy")
-
-from rclpy.parameter import Parameter  # noqa: E402
-
-from marine_msgs_py.channels import wrench_message_from_5  # noqa: E402
-from marine_msgs_py.conversions import joint_state_from_values, ns_from_time, state5_from_odometry  # noqa: E402
-from marine_msgs_py.errors import ParameterError  # noqa: E402
-from marine_msgs_py.node_base import published_message  # noqa: E402
-from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig  # noqa: E402
-from plant_sim_node.rov5_node import ROV5PlantNode  # noqa: E402
-from plant_sim_node.xauv_node import XAUVPlantNode  # noqa: E402
+from marine_msgs_py.channels import wrench_message_from_5
+from marine_msgs_py.conversions import joint_state_from_values, ns_from_time, state5_from_odometry
+from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.node_base import published_message
+from marine_vehicles.xauv.plant import XAUVPlant, XAUVPlantConfig
+from plant_sim_node.plant_node import PlantNode
 
 pytestmark = pytest.mark.ros
 
 NAMES = ("fin1", "fin2", "fin3", "fin4", "propeller")
+#: The generic plant node of each vehicle (called with ``context`` and ``parameter_overrides``).
+XAUV_PLANT = functools.partial(PlantNode, "plant", vehicle="xauv")
+ROV5_PLANT = functools.partial(PlantNode, "plant", vehicle="rov5")
 
 
 def actuators(stamp_ns, fins, thrust):
@@ -28,15 +30,16 @@ def actuators(stamp_ns, fins, thrust):
 
 
 def test_xauv_lockstep_equals_core_and_finishes(context):
-    node = XAUVPlantNode(context=context, parameter_overrides=[Parameter("duration", value=0.1)])
+    node = XAUV_PLANT(context=context, parameter_overrides=[Parameter("duration", value=0.1)])
     try:
         odoms = []
-        node._odom_pub.publish = lambda msg: odoms.append(published_message(node._odom_pub, msg))
-        node._applied_pub.publish = lambda m: None
-        node._truth_pub.publish = lambda m: None
+        odom_pub = node._output_pubs["odom"]
+        odom_pub.publish = lambda msg: odoms.append(published_message(odom_pub, msg))
+        node._output_pubs["applied"].publish = lambda m: None
+        node._output_pubs["truth"].publish = lambda m: None
         core = XAUVPlant(XAUVPlantConfig.from_parameters({"duration": 0.1}))
         node._publish_and_await()
-        period = node.config.control_period_ns
+        period = node.plant.control_period_ns
         k = 0
         while not node.done.done():
             fins, thrust = (0.05, -0.05, 0.02 * k, 0.0), 100.0 + k
@@ -54,12 +57,12 @@ def test_xauv_lockstep_equals_core_and_finishes(context):
 
 
 def test_xauv_gate_rejects_wrong_stamps_and_partial_names(context):
-    node = XAUVPlantNode(context=context)
+    node = XAUV_PLANT(context=context)
     try:
-        for pub in (node._odom_pub, node._applied_pub, node._truth_pub):
+        for pub in node._output_pubs.values():
             pub.publish = lambda m: None
         node._publish_and_await()
-        period = node.config.control_period_ns
+        period = node.plant.control_period_ns
         node.on_command(actuators(period, (0.0,) * 4, 1.0))          # future
         bad = actuators(0, (0.0,) * 4, 1.0)
         bad.name[0] = "rudder"
@@ -71,7 +74,7 @@ def test_xauv_gate_rejects_wrong_stamps_and_partial_names(context):
         node.destroy_node()
 
 
-@pytest.mark.parametrize("factory", [XAUVPlantNode, ROV5PlantNode])
+@pytest.mark.parametrize("factory", [XAUV_PLANT, ROV5_PLANT], ids=["xauv", "rov5"])
 def test_realtime_fail_safe_and_recovery(context, factory):
     node = factory(context=context, parameter_overrides=[Parameter("mode", value="realtime"),
                                                          Parameter("command_timeout", value=0.05)])
@@ -79,34 +82,34 @@ def test_realtime_fail_safe_and_recovery(context, factory):
         node.on_realtime_tick()                                      # nothing received yet
         assert node.fail_safe and node.health.flags["fail_safe"] == "true"
         stamp = node.sim_time_ns
-        if factory is XAUVPlantNode:
+        if factory is XAUV_PLANT:
             node.on_command(actuators(stamp, (0.1, 0.1, 0.1, 0.1), 50.0))
         else:
             node.on_command(wrench_message_from_5(stamp, (10.0, 0.0, 0.0, 0.0, 0.0)))
-        node.on_command(wrench_message_from_5(stamp, (1.0,) * 5) if factory is ROV5PlantNode
+        node.on_command(wrench_message_from_5(stamp, (1.0,) * 5) if factory is ROV5_PLANT
                         else actuators(stamp, (0.0,) * 4, 1.0))       # repeated stamp
         future = node.sim_time_ns + 10**9
-        node.on_command(wrench_message_from_5(future, (1.0,) * 5) if factory is ROV5PlantNode
+        node.on_command(wrench_message_from_5(future, (1.0,) * 5) if factory is ROV5_PLANT
                         else actuators(future, (0.0,) * 4, 1.0))      # from the future
         assert node.health.total_rejected == 2
         node.on_realtime_tick()
         assert not node.fail_safe and node.health.flags["fail_safe"] == "false"
-        if factory is ROV5PlantNode:
+        if factory is ROV5_PLANT:
             assert node.plant.applied_wrench == (10.0, 0.0, 0.0, 0.0, 0.0)
         else:
-            assert node._thrust_command == 50.0
+            assert node.core._thrust_command == 50.0
         node._last_command_wall -= 1.0                               # command now older than the timeout
         node.on_realtime_tick()
         assert node.fail_safe
-        if factory is ROV5PlantNode:
+        if factory is ROV5_PLANT:
             assert node.plant.applied_wrench == (0.0,) * 5
         else:
-            assert node._thrust_command == 0.0 and node._fin_command == [0.0] * 4
+            assert node.core._thrust_command == 0.0 and node.core._fin_command == [0.0] * 4
     finally:
         node.destroy_node()
 
 
-@pytest.mark.parametrize("factory", [XAUVPlantNode, ROV5PlantNode])
+@pytest.mark.parametrize("factory", [XAUV_PLANT, ROV5_PLANT], ids=["xauv", "rov5"])
 def test_mode_must_be_known(context, factory):
     with pytest.raises(ParameterError, match="'lockstep' or 'realtime'"):
         factory(context=context, parameter_overrides=[Parameter("mode", value="turbo")])

@@ -1,21 +1,22 @@
-"""marine-play: recorded inputs republished over DDS drive a node in its own process, whose outputs
-equal the recorded ones field for field (the allocator of a short Case 2 run)."""
+"""``marine play``: recorded inputs republished over DDS drive a node in its own process, whose outputs
+equal the recorded ones field for field (the XAUV allocator of a short Case 2 run)."""
 
 from __future__ import annotations
 
 import os
 import queue
 import subprocess
-import time
 from pathlib import Path
 from typing import Any
 
 import pytest
+from waiting import wait_until
 
 from marine_bags import BagReader
+from marine_tools.cli import main as marine
 from marine_tools.launcher import executable_command, run_scenario
 from marine_tools.message_compare import compare_messages
-from marine_tools.play import cdr_stamp_ns, main, play_bag, playback_schedule
+from marine_tools.play import cdr_stamp_ns, play_bag, playback_schedule
 
 pytestmark = pytest.mark.ros
 
@@ -67,12 +68,17 @@ def test_allocator_process_reproduces_its_recorded_outputs(case2_bag: Path, tmp_
         result = play_bag(case2_bag, rate=4.0, topics=["/clock", "/odom", "/wrench/command", "/reference"],
                           wait_for=["/odom", "/wrench/command", "/reference"], wait_timeout=30.0)
         assert result.messages == 4 * len(expected)
-        deadline = time.monotonic() + 15.0
-        while len(got) < len(expected) and time.monotonic() < deadline:
-            executor.spin_once(timeout_sec=0.1)
+
+        def all_answers() -> bool:
             while not received.empty():
                 msg = received.get()
                 got[(msg.header.stamp.sec, msg.header.stamp.nanosec)] = msg
+            return len(got) >= len(expected)
+        try:
+            wait_until(all_answers, timeout=15.0, what="every recorded actuators/command",
+                       spin=lambda s: executor.spin_once(timeout_sec=s))
+        except AssertionError:
+            pass                                      # reported below, with the allocator's log
     finally:
         proc.terminate()
         out, _ = proc.communicate(timeout=15)
@@ -84,11 +90,11 @@ def test_allocator_process_reproduces_its_recorded_outputs(case2_bag: Path, tmp_
 
 
 def test_cli_plays_with_a_topic_map_and_generated_clock(case2_bag: Path) -> None:
-    code = main([str(case2_bag), "--rate", "20", "--topics", "/odom", "--topic-map", "/odom=/xauv/odom"])
+    code = marine(["play", str(case2_bag), "--rate", "20", "--topics", "/odom", "--topic-map", "/odom=/xauv/odom"])
     assert code == 0
     result = play_bag(case2_bag, rate=50.0, topics=["odom"], topic_map={"/odom": "/xauv/odom"})
     assert result.per_topic == {"/xauv/odom": int(DURATION / 0.02) + 1}
     assert result.clock_generated == int(DURATION / 0.02) + 1
     assert 1.0 < result.rate < 60.0
-    assert main([str(case2_bag), "--rate", "0"]) == 2
-    assert main([str(case2_bag), "--topics", "/nope"]) == 2
+    assert marine(["play", str(case2_bag), "--rate", "0"]) == 2
+    assert marine(["play", str(case2_bag), "--topics", "/nope"]) == 2

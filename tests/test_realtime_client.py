@@ -1,5 +1,5 @@
-"""Issue 13 acceptance: a plain rclpy client that imports nothing of this project joins a real-time
-run of seed 002 Case 2 (``scripts/run_scenario.sh xauv_case2 --realtime``), the way a user's existing
+"""A plain rclpy client that imports nothing of this project joins a real-time run of seed 002 Case 2
+(``scripts/run_scenario.sh xauv_case2 --realtime``: docs/FAULTS.md), the way a user's existing
 stack would: every publisher and subscription of the client uses rclpy's default QoS (reliable,
 volatile, depth 10), and it reads the plant's parameters through the standard parameter service.
 
@@ -26,17 +26,16 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-
-rclpy = pytest.importorskip("rclpy")
-
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus  # noqa: E402
-from geometry_msgs.msg import WrenchStamped  # noqa: E402
-from nav_msgs.msg import Odometry  # noqa: E402
-from rcl_interfaces.srv import GetParameters  # noqa: E402
-from rclpy.context import Context  # noqa: E402
-from rclpy.executors import SingleThreadedExecutor  # noqa: E402
-from rclpy.qos import QoSProfile  # noqa: E402
-from sensor_msgs.msg import JointState  # noqa: E402
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from geometry_msgs.msg import WrenchStamped
+from nav_msgs.msg import Odometry
+from rcl_interfaces.srv import GetParameters
+from rclpy.context import Context
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.qos import QoSProfile
+from sensor_msgs.msg import JointState
+from waiting import wait_until
 
 pytestmark = pytest.mark.ros
 
@@ -49,13 +48,8 @@ def stamp_ns(stamp: Any) -> int:
 
 
 def wait_for(predicate: Callable[[], Any], timeout: float, what: str) -> Any:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        value = predicate()
-        if value:
-            return value
-        time.sleep(0.01)
-    raise AssertionError(f"timed out after {timeout} s waiting for {what}")
+    """The first truthy value of ``predicate()`` within ``timeout`` s (tests/waiting.py)."""
+    return wait_until(predicate, timeout=timeout, what=what, poll=0.01)
 
 
 class Client:
@@ -72,6 +66,7 @@ class Client:
         self.node.create_subscription(Odometry, "odom", self._on_odom, DEFAULT_QOS)
         self.node.create_subscription(JointState, "actuators/applied", self._on_applied, DEFAULT_QOS)
         self.last_command_ns = 0      # stamp of the newest wrench/command of the controller
+        self.commands = 0             # wrench/command messages received
         self.node.create_subscription(WrenchStamped, "wrench/command", self._on_command, QoSProfile(depth=100))
         self.node.create_subscription(DiagnosticArray, "diagnostics", self._on_diagnostics, QoSProfile(depth=100))
         self.odom_pub = self.node.create_publisher(Odometry, "odom", DEFAULT_QOS)
@@ -90,6 +85,7 @@ class Client:
             self.odom = msg
 
     def _on_command(self, msg: WrenchStamped) -> None:
+        self.commands += 1
         self.last_command_ns = max(self.last_command_ns, stamp_ns(msg.header.stamp))
 
     def _on_applied(self, msg: JointState) -> None:
@@ -145,11 +141,13 @@ def test_outside_client_bad_odometry_counted_and_controller_death_fails_safe(tmp
     logs = tmp_path / "logs"
     domain = os.environ["ROS_DOMAIN_ID"]
     run = subprocess.Popen(["bash", str(SCRIPT), "xauv_case2", "--realtime", "--duration", "40",
-                            "--domain-id", domain, "--log-dir", str(logs)],
+                            "--domain-id", domain, "--log-dir", str(logs), "--out", str(tmp_path / "bag")],
                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     client = Client()
     try:
-        wait_for(lambda: sum(1 for _, thrust, _ in client.applied if thrust > 0.5) > 25, 40, "closed-loop thrust")
+        # the loop runs and the client follows the controller's commands (discovered: it needs the last one)
+        wait_for(lambda: sum(1 for _, thrust, _ in list(client.applied) if thrust > 0.5) > 25 and client.commands > 25,
+                 60, "closed-loop thrust and the controller's commands")
         wait_for(lambda: client.latest("/controller") and client.odom, 10, "controller diagnostics and odom")
         timeout, period = client.parameters("plant", ["command_timeout", "control_period"])
         wait_for(lambda: client.odom_pub.get_subscription_count() >= 4, 10, "the loop nodes subscribing our odom")
@@ -205,7 +203,9 @@ def test_outside_client_bad_odometry_counted_and_controller_death_fails_safe(tmp
                         return x
             return None
         error = wait_for(fail_safe_error, 5, "an ERROR of the plant's or the allocator's fail-safe on diagnostics")
-        time.sleep(0.3)                                  # any late delivery of the last commands
+        # any late delivery of the dead controller's last commands: 10 more plant steps applied after the zero
+        wait_for(lambda: max((a[2] for a in list(client.applied)), default=0) >= zero[2] + 10 * round(period * 1e9),
+                 10, "10 plant steps after the zero thrust")
         kill_stamp = client.last_command_ns              # the controller's last step, in plant time
         zero_from_ns = zero[2] - round(period * 1e9)    # the zero thrust holds from one period before its stamp
         reaction = (zero_from_ns - kill_stamp) * 1e-9

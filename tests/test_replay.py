@@ -1,9 +1,10 @@
-"""Node-level regression replay (marine_tools.replay): an unmodified node reproduces its recorded
-outputs bit for bit; a parameter changed by 1 % is caught, with the first divergence named.
+"""Node-level regression replay (marine_tools.replay, ``marine replay``): an unmodified node reproduces its
+recorded outputs bit for bit; a parameter changed by 1 % is caught, with the first divergence named.
 
-The bags are recorded here by the launcher (one process per node, lock-step), for every scenario
-family whose node chain exists: XAUV open loop (plant + stand-in), XAUV Case 2 (plant, guidance,
-observer, controller, allocator) and seed 004 NDOB-BFTSMC (plant, reference, NDO, controller).
+The bags are recorded here, fresh, by the launcher (one process per node, lock-step) for three node
+chains: XAUV open loop (plant + stand-in), XAUV Case 2 (plant, guidance, observer, controller, allocator)
+and seed 004 NDOB-BFTSMC (plant, reference, NDO, controller).  That every golden bag of every vehicle
+replays bit for bit is the conformance suite's (``tests/conformance``).
 """
 
 from __future__ import annotations
@@ -15,9 +16,11 @@ import pytest
 import yaml
 
 from marine_bags import BagReader, BagWriter
+from marine_tools.cli import main as marine
 from marine_tools.launcher import run_scenario
 from marine_tools.message_compare import compare_messages
-from marine_tools.replay import ReplayError, main, replay_node, replayable_nodes, scenario_of_bag
+from marine_tools.replay import ReplayError, replay_node, replayable_nodes
+from marine_tools.scenario import scenario_of_bag
 
 pytestmark = pytest.mark.ros
 
@@ -126,16 +129,19 @@ def test_tolerance_accepts_small_float_differences(bags: dict[str, Path]) -> Non
 
 def test_cli_exit_codes_and_report(bags: dict[str, Path], capsys: pytest.CaptureFixture[str]) -> None:
     bag = str(bags["xauv_open_loop"])
-    assert main([bag, "--node", "controller"]) == 0
+    assert marine(["replay", bag, "--node", "controller"]) == 0
     assert "PASS controller" in capsys.readouterr().out
-    assert main([bag, "--node", "controller", "--param", "thrust=3.8986"]) == 1
+    assert marine(["replay", bag, "--node", "controller", "--param", "thrust=3.8986"]) == 1
     out = capsys.readouterr().out
     assert "FAIL controller" in out
     assert "/actuators/command @ 0.000000000 s: field 'effort[4]' expected 3.86, got 3.8986" in out
-    assert main([bag, "--node", "all"]) == 0
-    assert main([bag, "--node", "allocator"]) == 2           # not in this scenario
+    assert marine(["replay", bag, "--node", "all"]) == 0
+    assert marine(["replay", bag]) == 0                        # every node by default
+    out = capsys.readouterr().out
+    assert "PASS plant" in out and "PASS controller" in out
+    assert marine(["replay", bag, "--node", "allocator"]) == 2      # not in this scenario
     assert "no replayable node 'allocator'" in capsys.readouterr().err
-    assert main([bag, "--node", "plant", "--param", "control_period=-1"]) == 2
+    assert marine(["replay", bag, "--node", "plant", "--param", "control_period=-1"]) == 2
 
 
 def test_a_bag_without_scenario_is_refused(tmp_path: Path) -> None:

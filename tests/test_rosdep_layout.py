@@ -1,5 +1,5 @@
-"""Issue 13: the package.xml files name every runtime dependency with a rosdep key, and a colcon
-workspace the repository is cloned into still builds (``COLCON_IGNORE`` with its reason)."""
+"""The package.xml files name every runtime dependency with a rosdep key, and a colcon workspace the
+repository is cloned into still builds (``COLCON_IGNORE`` with its reason): ``ros/generate_layout.py``."""
 
 from __future__ import annotations
 
@@ -53,13 +53,16 @@ def test_every_import_of_a_ros_package_is_an_exec_depend_with_its_rosdep_key():
         assert f"<exec_depend>{key}</exec_depend>" in xml, key
 
 
-def test_dependencies_of_repository_modules_a_package_imports_are_its_own():
-    """The nodes import marine_vehicles (pip-installed with the repo), which reads YAML descriptions:
-    python3-yaml is then a runtime dependency of the node packages."""
+def test_dependencies_of_the_vehicle_folders_a_node_builds_are_its_own():
+    """The generic nodes build the vehicle folders' components at run time (marine_vehicles, pip-installed
+    with the repo, found by the registry and never imported by name: docs/PIPELINE.md, "Layout"), which read
+    YAML descriptions and, for the manipulators, Pinocchio models: python3-yaml and pinocchio are then
+    runtime dependencies of every node package."""
     gen = _generator()
-    assert "marine_vehicles" in _third_party_imports("plant_sim_node")
-    keys, _ = gen.exec_depends("plant_sim_node")
-    assert "python3-yaml" in keys and "marine_vehicles" not in keys
+    for package in gen.NODE_PACKAGES:
+        assert "marine_vehicles" not in _third_party_imports(package), package     # a lower floor
+        keys, _ = gen.exec_depends(package)
+        assert {"python3-yaml", "pinocchio"} <= set(keys) and "marine_vehicles" not in keys, (package, keys)
 
 
 def test_an_unknown_import_fails_the_generator(tmp_path, monkeypatch):
@@ -78,6 +81,8 @@ def test_an_unknown_import_fails_the_generator(tmp_path, monkeypatch):
 def test_colcon_ignore_keeps_a_workspace_building():
     reason = (ROOT / "COLCON_IGNORE").read_text()
     assert "pip" in reason and "rosdep install" in reason
-    # colcon would otherwise take the generated package.xml files for ament_python packages
-    assert any((ROOT / "ros" / "share").rglob("package.xml"))
-    assert not (ROOT / "setup.py").exists()
+    # colcon would otherwise take the generated package.xml files for ament_python packages (none has a
+    # setup.py beside it), and the repository's own setup.py (the wheel build) for a Python package
+    xmls = list((ROOT / "ros" / "share").rglob("package.xml"))
+    assert xmls and not any((xml.parent / "setup.py").exists() for xml in xmls)
+    assert (ROOT / "setup.py").is_file() and (ROOT / "COLCON_IGNORE").is_file()
