@@ -10,9 +10,10 @@ two sides in pairs (:func:`interleaved`) keeps this VM's drifting speed out of t
     pairs = interleaved(Path(__file__), ["--duration", "30"], baseline="ef4ef2f", pairs=3)
 
 Only scripts whose imports exist in both trees can be compared; the new side is the working tree
-the script sits in; it uses the compiled build of :mod:`marine_msgs_py.accelerated` when that is valid
-(``MARINE_ACCELERATED=0`` in the environment turns it off for both sides).  Baseline :data:`PURE` is
-this tree without the build.
+the script sits in.  Both sides import the project from a source tree, i.e. as pure Python (a compiled
+build is an installed wheel: README.md, "Compiled build"), so a revision A/B compares code, not builds.
+Baseline :data:`PURE` compares builds instead: this tree's sources against what the venv has installed
+(the compiled wheel after ``scripts/setup.sh``; the same sources again in an editable install).
 """
 
 from __future__ import annotations
@@ -49,14 +50,20 @@ def revision_tree(ref: str, repo: Path = REPO) -> Path:
     return tree
 
 
-def measure(script: Path, args: Sequence[str], tree: Path, env: dict[str, str] | None = None, *,
+def measure(script: Path, args: Sequence[str], tree: Path | None, env: dict[str, str] | None = None, *,
             python: str = sys.executable) -> dict[str, float]:
-    """Run ``script --json *args`` with ``python`` and the project imported from ``tree``; its last stdout
-    line, parsed (``python``: the environment whose node executables the tree's launcher starts)."""
+    """Run ``script --json *args`` with ``python`` and the project imported from ``tree`` (None: the
+    installed project, ``PYTHONPATH`` cleared); its last stdout line, parsed (``python``: the environment
+    whose node executables the tree's launcher starts)."""
     run_env = dict(os.environ if env is None else env)
-    src = tree / "src"                    # the layout before the flat one kept the packages there
-    run_env["PYTHONPATH"] = str(src if (src / "marine_msgs_py").is_dir() else tree)
-    proc = subprocess.run([python, str(script), "--json", *args], cwd=tree, env=run_env,
+    if tree is None:
+        run_env.pop("PYTHONPATH", None)
+        cwd = REPO
+    else:
+        src = tree / "src"                    # the layout before the flat one kept the packages there
+        run_env["PYTHONPATH"] = str(src if (src / "marine_msgs_py").is_dir() else tree)
+        cwd = tree
+    proc = subprocess.run([python, str(script), "--json", *args], cwd=cwd, env=run_env,
                           capture_output=True, text=True)
     if proc.returncode != 0:
         raise RuntimeError(f"{script.name} on {tree} failed ({proc.returncode}):\n{proc.stderr[-2000:]}")
@@ -68,24 +75,25 @@ def measure(script: Path, args: Sequence[str], tree: Path, env: dict[str, str] |
 
 
 PURE = "pure"
-"""The baseline name that means: this tree with ``MARINE_ACCELERATED=0`` (the pure-Python modules, against
-the compiled build of :mod:`marine_msgs_py.accelerated` when there is a valid one)."""
+"""The baseline name that means: this tree's sources (pure Python), against the installed project as the
+new side (the compiled wheel when the venv holds one)."""
 
 
 def interleaved(script: Path, args: Sequence[str], *, baseline: str, pairs: int,
                 new_tree: Path = REPO) -> list[tuple[dict[str, float], dict[str, float]]]:
     """``pairs`` (baseline, new) measurements, alternating which side runs first; ``baseline`` is a git
     revision or :data:`PURE`."""
-    base_tree, base_env = (new_tree, {**os.environ, "MARINE_ACCELERATED": "0"}) if baseline == PURE \
-        else (revision_tree(baseline), None)
+    base_tree: Path | None
+    new_side: Path | None
+    base_tree, new_side = (new_tree, None) if baseline == PURE else (revision_tree(baseline), new_tree)
     results = []
     for k in range(pairs):
         if k % 2 == 0:
-            base = measure(script, args, base_tree, base_env)
-            new = measure(script, args, new_tree)
+            base = measure(script, args, base_tree)
+            new = measure(script, args, new_side)
         else:
-            new = measure(script, args, new_tree)
-            base = measure(script, args, base_tree, base_env)
+            new = measure(script, args, new_side)
+            base = measure(script, args, base_tree)
         results.append((base, new))
     return results
 

@@ -1,4 +1,4 @@
-"""Durability study: what survives a SIGKILL and a flipped byte, per bag writer (SPEC 7).
+"""Durability study: what survives a SIGKILL and a flipped byte, per bag writer (docs/BAGS.md, "Durability").
 
 Writers compared, each in a real subprocess killed with SIGKILL:
 
@@ -6,7 +6,9 @@ Writers compared, each in a real subprocess killed with SIGKILL:
 * ``mcap``     - plain ``mcap.writer.Writer`` on ``open(path, "wb")`` (128 KiB chunks, CRCs);
 * ``marine``   - ``marine_bags.writer.BagWriter`` (128 KiB zstd chunks, CRCs, write-through file).
 
-Run: ``PYTHONPATH=src python bench/bag_durability_study.py`` (about 20 s); it prints its findings.
+    python bench/bag_durability_study.py        # about 20 s; prints its findings
+
+The children run with the checkout on ``PYTHONPATH`` (no install needed).
 """
 
 from __future__ import annotations

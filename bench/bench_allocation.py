@@ -1,6 +1,7 @@
 """Time per solve of the XAUV fin allocation (seed 002 eq. (50)): exact active-set, SLSQP, pseudo-inverse.
 
-Run: ``PYTHONPATH=src python bench/bench_allocation.py [--cases N] [--seed S]``.
+    python bench/bench_allocation.py [--cases 5000] [--seed 1297] [--repeats 3]
+
 All methods (and daqp, when installed, as an outside reference) solve the same seeded cases in one run
 (speeds near 1.2-2 m/s, torque demands with a share of saturation, fins near the rate-limited box of a
 0.02 s control period); the script prints the median and p99 per solve in microseconds (methods
@@ -23,30 +24,26 @@ try:
 except ImportError:  # optional reference
     daqp = None
 
-from allocator_node.xauv_allocation import (
-    XAUVAllocatorConfig,
-    fin_box,
-    pseudo_inverse_allocation,
-)
-from allocator_node.xauv_box_qp import MIN_ENERGY_WEIGHT, allocation_cost, solve_box_qp
+from allocator_node.box_qp import MIN_ENERGY_WEIGHT, allocation_cost, solve_box_qp
+from allocator_node.x_rudder import fin_box, pseudo_inverse_allocation
+from marine_vehicles.xauv.roles import model_of
 
 _EMPTY_A = np.zeros((0, 4))
 _SENSE = np.zeros(4, dtype=np.int32)
 
 
 def make_cases(count: int, seed: int) -> list[tuple]:
-    config = XAUVAllocatorConfig.from_parameters({})
-    fins = config.fins
+    model = model_of({})          # the shipped xauv.yaml: fin rows, angle and rate limits
     rng = random.Random(seed)
     cases = []
     for _ in range(count):
         u = rng.uniform(0.8, 2.0)
-        B = config.model.fin_moment_matrix(u)
+        B = model.fin_moment_matrix(u)
         tau = (rng.gauss(0.0, 3.0), rng.gauss(0.0, 3.0))
         xi = rng.uniform(0.5, 0.99)
         prev = [rng.uniform(-0.3, 0.3) for _ in range(4)]
         dt = rng.choice([0.02, 0.1, 1.0])
-        lo, hi = fin_box(prev, fins.max_angle, fins.max_rate, dt)
+        lo, hi = fin_box(prev, model.max_fin_angle, model.max_fin_rate, dt)
         cases.append((B, tau, xi, lo, hi))
     return cases
 
@@ -67,7 +64,7 @@ def slsqp_solve(B, tau, xi, lo, hi):
 
 
 def daqp_solve(B, tau, xi, lo, hi):
-    """daqp (C active-set, SPEC 10's reference) on the same problem, H and f built with numpy per call."""
+    """daqp (a C active-set solver, as an outside reference) on the same problem, H and f built with numpy per call."""
     Bn, t = np.asarray(B), np.asarray(tau)
     c = max(1.0 - xi, MIN_ENERGY_WEIGHT)
     H = 2.0 * (xi * (Bn.T @ Bn) + c * np.eye(4))

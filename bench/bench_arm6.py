@@ -1,14 +1,15 @@
 """Benchmark of the seed 000 arm cores (prints figures; no assertions).
 
     python bench/bench_arm6.py [--steps 2000] [--case arm6_ee_track] [--no-case] [--json]
-    python bench/bench_arm6.py --ab ef4ef2f [--pairs 3] [--no-case]   # A/B against a git revision
+    python bench/bench_arm6.py --ab REV [--pairs 3] [--no-case]   # A/B against a git revision (653a752 or later)
 
 Prints the median wall time of: one plant step (1 ms = one RK4 step, four dynamics evaluations)
 for the exact and the fast (augmented-inertia) added-mass variants (and, less sensitive to the other
-sessions on this VM, their lowest CPU time per step over blocks of 10), one controller step per law,
-one reference (IK) step of the helix, and the in-process wall time of a 10 s case against the
-seed's MATLAB figure (76.5 s for 10 s with FT-PP-SMC-IS, SPEC 9).  Goals (SPEC 8.4 / issue 15):
-exact plant step < 150 us, controller step < 100 us.  The VM's speed drifts: the calibration line
+work on this VM, their lowest CPU time per step over blocks of 10), one controller step per law,
+one reference (IK) step of the helix, and the in-process wall time of a 10 s case (the one runner, with
+the stage times of :class:`marine_tools.chain.StageTimes`) against the seed's MATLAB figure (76.5 s for
+10 s with FT-PP-SMC-IS; marine_vehicles/arm6/README.md).  Goals: exact plant step < 150 us, controller
+step < 100 us.  The VM's speed drifts: the calibration line
 (numpy ``a * 2.0 + a`` on 5 floats) says how fast the machine was during the run; ``--ab REV``
 runs this script with ``--json`` on REV's code tree and on this one, interleaved (bench/ab.py), and
 prints each figure's baseline/new ratio.
@@ -26,10 +27,13 @@ from pathlib import Path
 
 import numpy as np
 
-from controller_nodes.arm6_laws import ARM6_LAWS, make_law
-from guidance_node.arm6_reference import Arm6Reference, Arm6ReferenceConfig
-from marine_tools.arm6_loop import load_sections, run_loop
+from marine_tools.chain import StageTimes
+from marine_tools.runner import run_scenario
+from marine_tools.scenario import load_scenario
 from marine_vehicles.arm6.plant import Arm6Plant, Arm6PlantConfig
+from marine_vehicles.arm6.reference import Arm6Reference, Arm6ReferenceConfig
+from marine_vehicles.arm6.roles import LAWS as ARM6_LAWS
+from marine_vehicles.arm6.roles import make_law
 
 MATLAB_SECONDS_PER_10S = {"ftppsmc_is": 76.5, "nftsmc": 74.9, "aftsmc": 71.4}
 
@@ -99,13 +103,12 @@ def measure(args: argparse.Namespace) -> dict[str, float]:
     if not args.no_case:
         for suffix in ("", *[m for m in args.methods.split(",") if m]):
             name = args.case + suffix
-            sections = load_sections(name)
             start, cpu_start = time.perf_counter(), time.process_time()
-            run = run_loop(sections, duration=10.0)
+            record = run_scenario(name, duration=10.0, times=StageTimes())
             wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
             figures[f"case_{name}_wall_s"] = wall
             figures[f"case_{name}_cpu_s"] = cpu
-            for stage, samples in run.step_ns.items():
+            for stage, samples in record.stage_ns.items():
                 figures[f"case_{name}_{stage}_us"] = float(np.median(samples)) * 1e-3
     return figures
 
@@ -123,12 +126,12 @@ def report(figures: dict[str, float], args: argparse.Namespace) -> None:
     if not args.no_case:
         for suffix in ("", *[m for m in args.methods.split(",") if m]):
             name = args.case + suffix
-            method = load_sections(name)["controller"].get("method", "ftppsmc_is")
+            method = load_scenario(name).parameters("controller").get("method", "ftppsmc_is")
             wall, cpu = figures[f"case_{name}_wall_s"], figures[f"case_{name}_cpu_s"]
             print(f"10 s case {name:<22}: {wall:6.1f} s wall, {cpu:6.1f} s CPU in process "
                   f"(sim/wall {10.0 / wall:.2f}x; MATLAB {MATLAB_SECONDS_PER_10S[method]} s); "
                   f"median per step: plant {figures[f'case_{name}_plant_us']:.0f} us, "
-                  f"reference {figures[f'case_{name}_reference_us']:.0f} us, "
+                  f"reference {figures[f'case_{name}_guidance_us']:.0f} us, "
                   f"controller {figures[f'case_{name}_controller_us']:.0f} us")
 
 

@@ -1,4 +1,4 @@
-"""Campaign engine figures (SPEC 8.6, issue 16): throughput with 1 and with all local workers, and
+"""Campaign engine figures (docs/CAMPAIGNS.md): throughput with 1 and with all local workers, and
 the engine's overhead per run against the cost of one seed 002 Case 2 run.
 
     python bench/bench_campaign.py [--runs 8] [--duration 30] [--tasks 200] [--workers N] [--pairs 3]

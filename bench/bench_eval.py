@@ -1,15 +1,16 @@
-"""Wall time of ``marine-eval`` on a 300 s / 50 Hz Case 2-shaped bag (15000 steps, 12 topics).
+"""Wall time of ``marine eval`` on a 300 s / 50 Hz Case 2-shaped bag (15000 steps, 12 topics).
 
-    PYTHONPATH=src python bench/bench_eval.py [BAG] [--out DIR] [--repeat 3] [--plots]
+    python bench/bench_eval.py [BAG] [--out DIR] [--repeat 3] [--steps 15000] [--plots] [--rclpy]
 
-Without BAG it writes a synthetic bag first (``--out``, default a temporary directory): the
-Case 2 reference (x_d = 1.5 t, y_d = 20 sin(0.023562 t), z_d = 10 + 0.075 t) with the vehicle
-offset from it, and every SPEC 3 topic the XAUV run records at each step (``/clock``, ``odom``,
-``reference``, ``reference/acceleration``, ``guidance/command``, ``guidance/command_rate``,
-``disturbance/estimate``, ``disturbance/kinematic_estimate``, ``disturbance/truth``,
-``wrench/command``, ``actuators/command``, ``actuators/applied``).  Prints the evaluation wall
-time (bag open + CRC validation + decoding + metrics), messages/s, and, for comparison, what
-rclpy deserialization of the needed topics alone would cost.
+Without BAG it writes a synthetic bag first (``--out``, default a temporary directory) that stores the
+shipped ``xauv_case2`` scenario: the Case 2 reference (x_d = 1.5 t, y_d = 20 sin(0.023562 t), z_d = 10 +
+0.075 t) with the vehicle offset from it, and every topic the XAUV run records at each step (``/clock``,
+``odom``, ``reference``, ``reference/acceleration``, ``guidance/command``, ``guidance/command_rate``,
+``disturbance/estimate``, ``disturbance/kinematic_estimate``, ``disturbance/truth``, ``wrench/command``,
+``actuators/command``, ``actuators/applied``).  Prints the wall time of
+:func:`marine_tools.evaluate.evaluate_bag` (bag open + CRC validation + decoding through the scenario's
+channels + the vehicle's evaluation and the channel metrics), messages/s, the share of opening the bag,
+and, with ``--rclpy``, what rclpy deserialization of the same topics alone would cost.
 """
 
 from __future__ import annotations
@@ -32,9 +33,10 @@ from marine_msgs_py.conversions import (
     vector3_stamped_from_values,
     wrench_stamped_from_frd,
 )
-from marine_tools.eval_cli import evaluate_bag, write_plots
+from marine_tools.evaluate import evaluate_bag, write_plots
+from marine_tools.scenario import find_scenario
 
-CASE2_SCENARIO = "scenario:\n  ros__parameters:\n    name: xauv_case2\n"
+CASE2 = "xauv_case2"
 NEEDED = (T.ODOM, T.REFERENCE, T.ACTUATORS_APPLIED, T.ACTUATORS_COMMAND, T.WRENCH_COMMAND, T.DISTURBANCE_TRUTH,
           T.DISTURBANCE_ESTIMATE)
 
@@ -46,7 +48,9 @@ def write_case2_bag(path: Path, *, steps: int = 15000, period: float = 0.02) -> 
 
     names = ["fin1", "fin2", "fin3", "fin4", "propeller"]
     w = 0.023562
-    with BagWriter(path, scenario_text=CASE2_SCENARIO) as bag:
+    text = Path(find_scenario(CASE2)).read_text()
+    with BagWriter(path, scenario_text=text,
+                   custom_data={"marine.scenario_name": CASE2, "marine.vehicle": "xauv"}) as bag:
         for topic in (T.CLOCK, T.ODOM, T.REFERENCE, T.REFERENCE_ACCELERATION, T.GUIDANCE_COMMAND,
                       T.GUIDANCE_COMMAND_RATE, T.DISTURBANCE_ESTIMATE, T.DISTURBANCE_KINEMATIC_ESTIMATE,
                       T.DISTURBANCE_TRUTH, T.WRENCH_COMMAND, T.ACTUATORS_COMMAND, T.ACTUATORS_APPLIED):
@@ -93,6 +97,7 @@ def main() -> None:
     parser.add_argument("bag", nargs="?", help="bag to evaluate (default: write the synthetic one)")
     parser.add_argument("--out", help="where to write the synthetic bag (default: a temporary directory)")
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--steps", type=int, default=15000, help="steps of the synthetic bag (15000: 300 s at 50 Hz)")
     parser.add_argument("--plots", action="store_true", help="also time the PNG plots")
     parser.add_argument("--rclpy", action="store_true", help="also time rclpy deserialization of the needed topics")
     args = parser.parse_args()
@@ -103,7 +108,7 @@ def main() -> None:
         else:
             bag = Path(args.out) if args.out else Path(tmp) / "case2_synthetic"
             t0 = time.perf_counter()
-            n = write_case2_bag(bag)
+            n = write_case2_bag(bag, steps=args.steps)
             print(f"wrote {bag}: {n} messages in {time.perf_counter() - t0:.1f} s")
         with BagReader(bag) as reader:
             total = reader.message_count
@@ -112,18 +117,17 @@ def main() -> None:
         import os
 
         load = os.getloadavg()[0]
-        for label, dist in (("metrics only (as marine-eval without --plots)", False),
-                            ("with disturbance topics (as with --plots)", True)):
-            walls, cpus = [], []
-            for _ in range(args.repeat):
-                t0, c0 = time.perf_counter(), time.process_time()
-                res = evaluate_bag(bag, disturbances=dist)
-                walls.append(time.perf_counter() - t0)
-                cpus.append(time.process_time() - c0)
-            wall = statistics.median(walls)
-            print(f"evaluate_bag, {label}: median wall {wall:.3f} s (min {min(walls):.3f}, max {max(walls):.3f}), "
-                  f"CPU {statistics.median(cpus):.3f} s over {args.repeat}; {total / wall:,.0f} bag msgs/s; "
-                  f"{len(res.run.t)} samples")
+        walls, cpus = [], []
+        for _ in range(args.repeat):
+            t0, c0 = time.perf_counter(), time.process_time()
+            res = evaluate_bag(bag)
+            walls.append(time.perf_counter() - t0)
+            cpus.append(time.process_time() - c0)
+        wall = statistics.median(walls)
+        samples = len(res.evaluation.t)
+        print(f"evaluate_bag (as marine eval without its plots): median wall {wall:.3f} s (min {min(walls):.3f}, "
+              f"max {max(walls):.3f}), CPU {statistics.median(cpus):.3f} s over {args.repeat}; "
+              f"{total / wall:,.0f} bag msgs/s; {samples} samples")
         print(f"  bag: {total} messages, {needed} on the topics evaluation reads; load average {load:.1f} "
               f"on {os.cpu_count()} CPUs at the start")
         t0 = time.perf_counter()

@@ -1,4 +1,4 @@
-"""Replay throughput: messages per second (inputs fed + outputs compared) of marine-replay per node.
+"""Replay throughput: messages per second (inputs fed + outputs compared) of ``marine replay`` per node.
 
     python bench/bench_replay.py [BAG ...] [--repeat N]      # default: the golden xauv_case2 and rov5_ndob
 
@@ -22,7 +22,8 @@ os.environ.setdefault("ROS_DOMAIN_ID", str(1 + os.getpid() % 100))
 
 from marine_bags import BagReader
 from marine_tools.golden import BAGS_DIR
-from marine_tools.replay import replay_node, replayable_nodes, scenario_of_bag
+from marine_tools.replay import replay_node, replayable_nodes
+from marine_tools.scenario import scenario_of_bag
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -1,4 +1,4 @@
-"""Lock-step benchmark of one scenario, shared by bench_xauv_case2.py and bench_rov5_lockstep.py.
+"""Lock-step benchmark of one scenario, the measuring half of bench_lockstep.py.
 
 One run starts the scenario through :func:`marine_tools.launcher.run_scenario` (multi-process, or
 ``composed`` where the tree has it) and reads the figures from the node logs, using only what

@@ -4,7 +4,7 @@
 #     (-0.2 C, 0.2 D, 0.1 g) times U(0, 2) each (plant uncertainty.coriolis / damping / restoring)
 #   tau_scale: eq. (45)'s constant, sin and cos amplitudes times U(0.5, 2)
 #   sin_shift, cos_shift: a phase added to every DOF's sin (cos) phase of eq. (45), U(0, 2 pi)
-# Run: marine-campaign campaigns/rov5_model_error.yaml [--runs N] [--out DIR]
+# Run: marine campaign campaigns/rov5_model_error.yaml [--runs N] [--out DIR]
 name: rov5_model_error
 description: "Seed 004: NDOB-BFTSMC vs smc, bftsmc, afsmc under model error (Delta C, D, g x 0-2) and disturbance"
 vehicle: rov5

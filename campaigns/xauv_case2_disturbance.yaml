@@ -5,7 +5,7 @@
 #   sin_phase, cos_phase: a phase added to the sin (cos) term of every channel, U(0, 2 pi)
 #     (plant parameters disturbance.<ch>.sin_phase / cos_phase; 0 in seed 002)
 #   dx0, dy0, dz0: initial position offset from the paper's (1.4, 10, 10) m, U(-2, 2) m each
-# Run: marine-campaign campaigns/xauv_case2_disturbance.yaml [--runs N] [--out DIR]
+# Run: marine campaign campaigns/xauv_case2_disturbance.yaml [--runs N] [--out DIR]
 name: xauv_case2_disturbance
 description: "Seed 002 Case 2: fttsmc vs ismc, fuzzy_pid, backstepping under disturbance amplitude, phase, initial offset"
 vehicle: xauv

@@ -1,5 +1,5 @@
 # Seed 004 section 4: AFSMC baseline tracking eq. (46) under the uncertainty and disturbance of eq. (45).
-# ROS 2 params-file layout: one section per node; the in-process loop reads the same file.
+# ROS 2 params-file layout: one section per node; the in-process runner reads the same file.
 scenario:
   ros__parameters:
     name: rov5_afsmc
@@ -41,7 +41,7 @@ controller:
     vehicle_file: ""
     method: afsmc
     max_wrench: [0.0, 0.0, 0.0, 0.0, 0.0]
-    afsmc:                           # not printed in seed 004: see docs/DEVIATIONS.md
+    afsmc:                           # not printed in seed 004: marine_vehicles/rov5/README.md, Baselines
       lambda: [2.0, 2.0, 2.0, 1.1, 1.1]
       k: [3.0, 3.0, 3.0, 3.0, 3.0]
       input_scale: [0.05, 0.05, 0.05, 0.05, 0.05]

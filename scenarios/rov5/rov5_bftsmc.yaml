@@ -1,5 +1,5 @@
 # Seed 004 section 4: BFTSMC baseline tracking eq. (46) under the uncertainty and disturbance of eq. (45).
-# ROS 2 params-file layout: one section per node; the in-process loop reads the same file.
+# ROS 2 params-file layout: one section per node; the in-process runner reads the same file.
 scenario:
   ros__parameters:
     name: rov5_bftsmc
