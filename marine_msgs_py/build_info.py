@@ -48,12 +48,13 @@ def compiled_modules() -> tuple[str, ...]:
     return tuple(sorted(names))
 
 
-def version_line(program: str) -> str:
+def version_line(program: str, *, import_compiled: bool = True) -> str:
     """``<program> (marine-robust-control <version>); compiled modules: <n of m> | none`` for ``--version``.
 
-    The modules the build record compiled are imported first, so that a command that has not needed them
-    yet names them too (an import that fails leaves that module out)."""
-    for name in build_record().get("COMPILED", ()):   # type: ignore[attr-defined]
+    With ``import_compiled`` the modules the build record compiled are imported first, so that a command
+    that has not needed them yet names them too (an import that fails leaves that module out); a node
+    logs what it loaded without it."""
+    for name in build_record().get("COMPILED", ()) if import_compiled else ():   # type: ignore[attr-defined]
         try:
             importlib.import_module(name)
         except ImportError:

@@ -57,6 +57,7 @@ from rclpy.signals import SignalHandlerOptions
 from rclpy.task import Future
 from rclpy.time import Time
 
+from marine_msgs_py.build_info import version_line
 from marine_msgs_py.cdr import UnsupportedEncapsulation, decoder_for
 from marine_msgs_py.conversions import time_from_ns
 from marine_msgs_py.diagnostics import HealthCounters
@@ -453,6 +454,7 @@ def run_node(factory: Callable[[], NodeT], args: Sequence[str] | None = None, *,
     def body() -> int:
         nonlocal node
         node = factory()
+        node.get_logger().info(version_line(node.get_name(), import_compiled=False))   # which run compiled
         return (spin or _spin_alone)(node)
     try:
         code = exit_code_of(body)

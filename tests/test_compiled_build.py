@@ -192,3 +192,13 @@ def test_marine_version_names_the_compiled_modules() -> None:
         assert line.endswith("compiled modules: none")
     else:
         assert named.group(1) is not None and named.group(1).split(", ") == list(compiled), line
+
+
+def test_a_node_logs_which_of_its_modules_run_compiled(capfd: pytest.CaptureFixture[str]) -> None:
+    from marine_msgs_py.build_info import compiled_modules
+    from marine_msgs_py.node_base import MarineNode, run_node
+
+    assert run_node(lambda: MarineNode("build_probe", ()), [], spin=lambda node: 0) == 0
+    line = next(ln for ln in capfd.readouterr().err.splitlines() if "build_probe (marine-robust-control" in ln)
+    compiled = compiled_modules()
+    assert line.endswith("compiled modules: none") if not compiled else all(m in line for m in compiled)
