@@ -45,6 +45,7 @@ channels), ``chunk_size`` (bytes, 64-256 KiB), ``compression`` (zstd, lz4, none)
 from __future__ import annotations
 
 import functools
+import sys
 import time
 from collections.abc import Sequence
 from typing import Any
@@ -69,6 +70,7 @@ from marine_bags.writer import (
 from marine_msgs_py.cdr import decode
 from marine_msgs_py.conversions import ns_from_time
 from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.executables import answer_before_start, split_arguments
 from marine_msgs_py.node_base import MarineNode, run_node
 from marine_msgs_py.parameters import START_PEERS_PARAMETER, ParameterSpec, resolve_parameters
 from marine_msgs_py.topics import ALL_TOPICS, CLOCK, DIAGNOSTICS, TOPIC_TYPES
@@ -307,8 +309,21 @@ def drain(node: RecorderNode, *, quiet_s: float = 0.2, limit_s: float = 2.0) -> 
         time.sleep(node.poll_period)
 
 
+def _usage() -> str:
+    lines = ["usage: ros2 run marine_bags recorder [--help] [--version] [--ros-args -p NAME:=VALUE ...]",
+             "Records every topic of a run into a crash-safe MCAP bag.", "parameters:"]
+    for spec in RECORDER_PARAMETERS:
+        lines.append(f"  {spec.name} = {spec.default!r}\n      {spec.description}")
+    return "\n".join(lines)
+
+
 def main(args: Sequence[str] | None = None) -> int:
-    """Console script ``recorder``; returns the exit code (2 for invalid parameters)."""
+    """Console script ``recorder``; returns the exit code (2 for invalid parameters).  ``--help`` and
+    ``--version`` answer without recording."""
+    argv = list(sys.argv[1:] if args is None else args)
+    answered = answer_before_start("marine_bags/recorder", split_arguments(argv)[0], _usage)
+    if answered is not None:
+        return answered
     stop = install_stop_handlers()
 
     def spin(node: RecorderNode) -> int:

@@ -33,7 +33,7 @@ from marine_msgs_py.registry import (
     vehicle_of_alias,
 )
 
-__all__ = ["Executables", "main_of", "run_executable", "usage"]
+__all__ = ["Executables", "answer_before_start", "main_of", "run_executable", "split_arguments", "usage"]
 
 #: The node class of each role (imported when the node starts).
 _NODE_CLASSES = {"plant": "plant_sim_node.plant_node:PlantNode"}
@@ -48,6 +48,35 @@ def _given(ros_args: Sequence[str]) -> dict[str, str]:
             name, _, value = item.partition(":=")
             out[name] = value
     return out
+
+
+#: Flags a node answers without starting, wherever on the command line (before or after ``--ros-args``).
+_ANSWERED = ("-h", "--help", "--version")
+
+
+def split_arguments(argv: Sequence[str]) -> tuple[list[str], list[str]]:
+    """(our arguments, the ROS arguments after ``--ros-args``) of a node's command line; ``--help``,
+    ``-h`` and ``--version`` are ours wherever they stand (rcl would refuse them among its own)."""
+    split = argv.index("--ros-args") if "--ros-args" in argv else len(argv)
+    ours, ros_args = list(argv[:split]), list(argv[split + 1:])
+    ours += [a for a in ros_args if a in _ANSWERED]
+    return ours, [a for a in ros_args if a not in _ANSWERED]
+
+
+def answer_before_start(program: str, ours: Sequence[str], help_text: Callable[[], str]) -> int | None:
+    """The exit code of a command line a node answers without starting (``--help``, ``--version``, or an
+    argument it does not know: exit 2), or None when the node should start."""
+    if "-h" in ours or "--help" in ours:
+        print(help_text())
+        return 0
+    if "--version" in ours:
+        print(version_line(program))
+        return 0
+    if ours:
+        print(f"{program}: unknown arguments {list(ours)} (node parameters go after --ros-args; see --help)",
+              file=sys.stderr)
+        return 2
+    return None
 
 
 def _format(spec: ParameterSpec) -> str:
@@ -84,27 +113,20 @@ def run_executable(executable: str, args: Sequence[str] | None = None, *, vehicl
     """Run ``package/executable`` (generic or an alias of ``vehicle``) as a node; ``--help`` / ``--version``
     answer without starting it.  Returns the exit code (2 for invalid parameters)."""
     argv = list(sys.argv[1:] if args is None else args)
-    split = argv.index("--ros-args") if "--ros-args" in argv else len(argv)
-    ours, ros_args = argv[:split], argv[split + 1:]
+    ours, ros_args = split_arguments(argv)
     given = _given(ros_args)
     vehicle = vehicle or given.get("vehicle", "")
     try:
         spec = get_vehicle(vehicle) if vehicle else None
         role, defaults = spec.executable(executable) if spec is not None else (None, {})
         role_name = role.role if role is not None else ROLE_EXECUTABLES[executable]
-        if "-h" in ours or "--help" in ours:
-            print(usage(executable, spec, defaults, given, role_name))
-            return 0
+        answered = answer_before_start(executable, ours,
+                                       lambda: usage(executable, spec, defaults, given, role_name))
     except ParameterError as exc:
         print(f"{executable}: {exc}", file=sys.stderr)
         return 2
-    if "--version" in ours:
-        print(version_line(executable))
-        return 0
-    if ours:
-        print(f"{executable}: unknown arguments {ours} (node parameters go after --ros-args; see --help)",
-              file=sys.stderr)
-        return 2
+    if answered is not None:
+        return answered
     from marine_msgs_py.node_base import run_node  # rclpy only once a node starts
 
     node_class = resolve(_NODE_CLASSES.get(role_name, _COMPONENT_NODE))

@@ -221,15 +221,18 @@ def test_every_verb_answers_help_and_version() -> None:
 
 def _node_executables() -> list[str]:
     from importlib import metadata
-    roles = ("plant_sim_node", "guidance_node", "controller_nodes", "allocator_node")
-    return sorted(ep.name for ep in metadata.entry_points(group="console_scripts") if ep.value.split(".")[0] in roles)
+    packages = ("plant_sim_node", "guidance_node", "controller_nodes", "allocator_node", "marine_bags")
+    return sorted(ep.name for ep in metadata.entry_points(group="console_scripts")
+                  if ep.value.split(".")[0] in packages)
 
 
 @pytest.mark.parametrize("exe", _node_executables())
-def test_every_node_executable_answers_help_without_starting(exe: str) -> None:
+def test_every_node_executable_answers_help_without_starting(exe: str, tmp_path: Path) -> None:
     path = Path(sys.executable).parent / exe
-    done = subprocess.run([str(path), "--help"], capture_output=True, text=True, timeout=60)
-    assert done.returncode == 0 and done.stdout.startswith("usage: ros2 run"), done.stderr
-    assert "parameters" in done.stdout and "[INFO]" not in done.stdout + done.stderr
-    done = subprocess.run([str(path), "--version"], capture_output=True, text=True, timeout=60)
+    for args in (["--help"], ["--ros-args", "-p", "use_sim_time:=true", "--help"]):   # before or among ROS args
+        done = subprocess.run([str(path), *args], capture_output=True, text=True, timeout=60, cwd=tmp_path)
+        assert done.returncode == 0 and done.stdout.startswith("usage: ros2 run"), done.stderr
+        assert "parameters" in done.stdout and "[INFO]" not in done.stdout + done.stderr
+    done = subprocess.run([str(path), "--version"], capture_output=True, text=True, timeout=60, cwd=tmp_path)
     assert done.returncode == 0 and "compiled modules" in done.stdout
+    assert not any(tmp_path.iterdir())                                         # nothing recorded or written
