@@ -23,7 +23,7 @@ import numpy as np
 from marine_msgs_py.registry import resolve
 from marine_tools import evaluation as ev
 from marine_tools.plots import Figure, Panel, write_figures
-from marine_tools.record import RunRecord, record_from_bag
+from marine_tools.record import IN_PROCESS, RunRecord, record_from_bag
 
 __all__ = ["RunResult", "VehicleEvaluation", "evaluate_bag", "evaluate_record", "format_result", "table_rows",
            "write_csv", "write_markdown", "write_plots"]
@@ -166,6 +166,7 @@ def write_plots(res: RunResult, directory: str | Path) -> list[Path]:
     part = res.evaluation
     errors = Figure("errors", f"{res.record.scenario}: tracking errors (shaded: steady-state window)",
                     [Panel(ch, [(ch, part.t, e)], shade=part.window) for ch, e in part.errors.items()])
-    stem = Path(res.record.source).name or res.record.scenario
+    in_process = res.record.source == IN_PROCESS
+    stem = res.record.scenario if in_process else Path(res.record.source).name   # a bag: its directory's name
     return write_figures(Path(directory), stem, [errors, *part.figures])
 

@@ -26,7 +26,7 @@ from marine_msgs_py.component import Channel
 from marine_msgs_py.errors import MarineError, MessageRejected
 from marine_msgs_py.registry import VehicleSpec, get_vehicle, known_vehicles
 
-__all__ = ["WALL_TIME_NS", "RecordError", "RunRecord", "TopicSeries", "ns_of", "record_from_bag"]
+__all__ = ["IN_PROCESS", "WALL_TIME_NS", "RecordError", "RunRecord", "TopicSeries", "ns_of", "record_from_bag"]
 
 
 class RecordError(MarineError):
@@ -45,6 +45,10 @@ class TopicSeries:
         self.values.append(value)
 
 
+#: The ``source`` of a record made in process (not read from a bag).
+IN_PROCESS = "in process"
+
+
 @dataclass
 class RunRecord:
     """What a run published, topic by topic (see the module docstring)."""
@@ -53,7 +57,7 @@ class RunRecord:
     scenario: str
     sections: Mapping[str, Mapping[str, Any]]          # flat parameters of each node section
     topics: dict[str, TopicSeries] = field(default_factory=dict)
-    source: str = "in process"                          # "in process" or the bag's directory name
+    source: str = IN_PROCESS                            # IN_PROCESS or the bag's directory name
     truncated: bool = False                             # read from the readable part of a truncated bag
     stage_ns: dict[str, list[int]] = field(default_factory=dict)   # in process: wall ns of each stage's steps
 

@@ -315,3 +315,9 @@ def test_missing_bag_and_missing_reference(tmp_path: Path, capsys: pytest.Captur
     write_line_bag(bag, duration=2.0, reference=False)
     with pytest.raises(RecordError, match="no 'reference'"):
         evaluate_bag(bag)
+
+
+def test_plots_of_runs_in_process_are_named_after_their_scenarios(tmp_path: Path) -> None:
+    assert cli.main(["eval", "rov5_ndob", "rov5_smc", "--duration", "1", "--out", str(tmp_path)]) == 0
+    names = sorted(p.name for p in tmp_path.glob("*_errors.png"))
+    assert names == ["rov5_ndob_errors.png", "rov5_smc_errors.png"]
