@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import argparse
 import ctypes
+import math
 import os
 import shutil
 import signal
@@ -195,21 +196,25 @@ class _Progress:
         rclpy.init(context=context, signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
         node = rclpy.create_node("run_scenario_progress", context=context)
 
+        first_clock: list[float] = []   # (wall, sim) time of the first /clock received: start-up is not sim time
+        next_print = [math.inf]          # the first line one wall second after the first /clock
+
         def on_clock(msg: Clock) -> None:
             self.sim_time = msg.clock.sec + msg.clock.nanosec * 1e-9
+            if not first_clock:
+                first_clock.extend((time.monotonic(), self.sim_time))
+                next_print[0] = first_clock[0] + 1.0
 
         node.create_subscription(Clock, "/clock", on_clock, qos_profile_sensor_data)
         executor = rclpy.executors.SingleThreadedExecutor(context=context)
         executor.add_node(node)
-        start = time.monotonic()
-        next_print = start + 1.0
         while not self._stop.is_set():
             executor.spin_once(timeout_sec=0.1)
             now = time.monotonic()
-            if now >= next_print:
-                next_print = now + (1.0 if self.stream.isatty() else 5.0)
+            if now >= next_print[0]:
+                next_print[0] = now + (1.0 if self.stream.isatty() else 5.0)
                 share = 100.0 * self.sim_time / self.total if self.total > 0 else 0.0
-                rate = self.sim_time / (now - start)
+                rate = (self.sim_time - first_clock[1]) / max(now - first_clock[0], 1e-3)
                 print(f"[{self.name}] sim {self.sim_time:8.2f} / {self.total:.2f} s ({share:5.1f} %)  "
                       f"sim/wall {rate:6.2f}x", file=self.stream, flush=True)
         node.destroy_node()
