@@ -56,7 +56,13 @@ def case_of_record(record: RunRecord) -> str:
 
 
 def _cells(values: np.ndarray, fmt: str) -> str:
-    return " ".join(fmt.format(v) for v in values)
+    return " ".join(fmt.format(v) if math.isfinite(v) else "-" for v in values)
+
+
+def _figure(x: float, fmt: str) -> str:
+    """``x`` formatted, or '-' where the run does not have it (a bag has no wall times; a run shorter than
+    the tracking window has no end-effector error)."""
+    return format(x, fmt) if math.isfinite(x) else "-"
 
 
 def _violations(m: ArmMetrics) -> str:
@@ -123,13 +129,14 @@ def _tracking_table(runs: Mapping[str, tuple[ArmRun, ArmMetrics]], records: Mapp
     labels = [m for m in _ORDER if m in runs]
     duration = {m: runs[m][0].t[-1] - runs[m][0].t[0] for m in labels}
     rows = [
-        ("EE error max / RMS (mm)", [f"{1e3 * runs[m][1].ee_error_max:.3g} / {1e3 * runs[m][1].ee_error_rms:.3g}"
-                                     for m in labels], RECONSTRUCTION["ee"]),
+        ("EE error max / RMS (mm)", [f"{_figure(1e3 * runs[m][1].ee_error_max, '.3g')} / "
+                                     f"{_figure(1e3 * runs[m][1].ee_error_rms, '.3g')}" for m in labels],
+         RECONSTRUCTION["ee"]),
         ("funnel violations", [_violations(runs[m][1]) for m in labels], "0"),
         ("torque TV per s (of it joint 6)", [f"{runs[m][1].torque_variation:.4g} "
                                              f"({runs[m][1].torque_variation_per_joint[5]:.3g})" for m in labels], ""),
         ("peak |tau| / limit, max", [f"{runs[m][1].peak_torque_ratio.max():.3g}" for m in labels], ""),
-        ("wall time of the run here (s)", [f"{_wall_s(records[m]):.3g}" for m in labels], ""),
+        ("wall time of the run here (s)", [_figure(_wall_s(records[m]), ".3g") for m in labels], ""),
         ("paper: 10 s in MATLAB (s)", [f"{PAPER_RUN_TIME_S[m]:.5g}" for m in labels], ""),
     ]
     lines = ["", f"End-effector tracking (helix; Cartesian error after t = {EE_AFTER_S:g} s; run length "
@@ -138,10 +145,12 @@ def _tracking_table(runs: Mapping[str, tuple[ArmRun, ArmMetrics]], records: Mapp
         ours = runs["FT-PP-SMC-IS"][1]
         others = [runs[b][1] for b in labels if b != "FT-PP-SMC-IS"]
         inside = ours.funnel_violations is not None and int(np.sum(ours.funnel_violations)) == 0
+        rms = [ours.ee_error_rms, *(o.ee_error_rms for o in others)]
+        smallest = (_held(all(ours.ee_error_rms < o.ee_error_rms for o in others)) if all(map(math.isfinite, rms))
+                    else f"not measured (a run shorter than {EE_AFTER_S:g} s)")
         lines += ["", "Paper claims (seed 000 section 4), from the numbers above:",
                   f"  tracking errors strictly inside the prescribed bounds: {_held(inside)}",
-                  f"  smallest tracking error: {_held(all(ours.ee_error_rms < o.ee_error_rms for o in others))} "
-                  f"(EE RMS {1e3 * ours.ee_error_rms:.3g} mm)",
+                  f"  smallest tracking error: {smallest} (EE RMS {_figure(1e3 * ours.ee_error_rms, '.3g')} mm)",
                   f"  smooth torque: {_held(all(ours.torque_variation < o.torque_variation for o in others))} "
                   f"(TV {ours.torque_variation:.3g} per s)"]
     return lines

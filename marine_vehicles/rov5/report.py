@@ -70,8 +70,9 @@ def _peaks(records: Mapping[str, RunRecord]) -> list[str]:
         t, wrench = r.t(T.WRENCH_COMMAND), r.array(T.WRENCH_COMMAND)
         late = t >= TRANSIENT_S
         peak = np.max(np.abs(wrench), axis=0)
-        peak_late = np.max(np.abs(wrench[late]), axis=0) if late.any() else np.zeros(5)
-        lines.append(f"{m:<14}" + "".join(f"{x:12.1f}" for x in peak) + " |" + "".join(f"{x:10.2f}" for x in peak_late))
+        after = ("".join(f"{x:10.2f}" for x in np.max(np.abs(wrench[late]), axis=0)) if late.any()
+                 else f"  (run shorter than {TRANSIENT_S:g} s)")
+        lines.append(f"{m:<14}" + "".join(f"{x:12.1f}" for x in peak) + " |" + after)
     return lines
 
 
@@ -98,14 +99,14 @@ def report(records: Mapping[str, RunRecord], *, out: Path) -> str:
         t, estimate, truth = ndo_error(ndob)
         err = estimate - truth
         late = t >= TRANSIENT_S
-        if not late.any():
-            late = t >= 0.0
-        lines += ["", f"NDO error tau_hat_d - tau_d after {TRANSIENT_S:g} s (N, N m): max |.| "
+        span = f"after {TRANSIENT_S:g} s"
+        if not late.any():                                   # a run shorter than the transient: all of it
+            late, span = t >= 0.0, f"over the whole run (shorter than {TRANSIENT_S:g} s)"
+        lines += ["", f"NDO error tau_hat_d - tau_d {span} (N, N m): max |.| "
                   + " ".join(f"{x:.4g}" for x in np.max(np.abs(err[late]), axis=0))
                   + "; RMS " + " ".join(f"{x:.4g}" for x in np.sqrt(np.mean(err[late] ** 2, axis=0)))]
         units = ("N", "N", "N", "N m", "N m")
-        figure = Figure("ndo_error", f"{ndob.scenario}: NDO error tau_hat_d - tau_d (seed 004 eq. (17)), "
-                        f"t >= {TRANSIENT_S:g} s",
+        figure = Figure("ndo_error", f"{ndob.scenario}: NDO error tau_hat_d - tau_d (seed 004 eq. (17)), {span}",
                         [Panel(f"{d} error ({u})", [(d, t[late], err[late, i])]) for i, (d, u) in
                          enumerate(zip(DOFS, units))])
         for path in write_figures(out, "rov5", [figure]):

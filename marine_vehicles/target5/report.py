@@ -10,6 +10,7 @@ above 60 deg).  Figures ``target5_<method>_{errors,thrust,chase,depth}.png`` go 
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -31,14 +32,15 @@ _CHANNELS = ("delta-delta~", "beta", "alpha", "Z_e")
 
 
 def _row(label: str, values: tuple[float, ...]) -> str:
-    return f"  {label:<14}" + "".join(f"{x:16.4g}" for x in values)
+    """One table row; '-' where a figure does not exist (a channel that never converged within the run)."""
+    return f"  {label:<14}" + "".join(f"{x:16.4g}" if math.isfinite(x) else f"{'-':>16}" for x in values)
 
 
 def format_tables(metrics: Mapping[str, TrackingMetrics]) -> str:
     """The tables of the module docstring for ``metrics`` (paper column -> figures of its run)."""
     head = "  " + " " * 14 + "".join(f"{c} ({u})".rjust(16) for c, u in zip(_CHANNELS, CHANNEL_UNITS))
     lines = ["Seed 001 Table 2 beside ours (" + ", ".join(f"{k} {m.duration:.1f} s" for k, m in metrics.items())
-             + "; RMSE over the whole run, convergence: last exit from 5 % of |e(0)|)"]
+             + "; RMSE over the whole run, convergence: last exit from 5 % of |e(0)|, '-' if never inside)"]
     for what, key, attribute in (("RMSE", "rmse", "rmse"), ("convergence time (s)", "convergence", "convergence")):
         lines += ["", what, head]
         for name, m in metrics.items():

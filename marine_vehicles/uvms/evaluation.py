@@ -210,7 +210,8 @@ def format_metrics(run: UVMSRun, m: UVMSMetrics) -> str:
         f"{run.scenario} ({run.method}): {len(run.t)} samples to t = {run.t[-1]:.3f} s, "
         f"cost J = {m.cost:.6g}{', DIVERGED' if m.diverged else ''}",
         f"{'':18}{names}",
-        f"{'settling 2 % (s)':18}" + " ".join(f"{x:9.3f}" for x in m.settling_time),
+        f"{'settling 2 % (s)':18}" + " ".join(f"{x:9.3f}" if math.isfinite(x) else f"{'-':>9}"
+                                               for x in m.settling_time) + "   ('-': never settles)",
         f"{'steady |e| (m,rad)':18}" + " ".join(f"{x:9.2e}" for x in m.steady_error),
         "peak efforts T1 T2 T3 (N), tau1 tau2 (N m): " + " ".join(f"{x:.1f}" for x in m.peak_effort),
         f"saturated time {m.saturated_time:.3f} s; total variation (limit/s): "

@@ -8,6 +8,7 @@ and report on its golden bags, and the command family's answers and errors on it
 
 from __future__ import annotations
 
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -156,6 +157,7 @@ def test_report_on_the_golden_bags(vehicle: str, tmp_path: Path) -> None:
     for label in {spec.method_label(load_scenario(s).resolved("controller")["method"]) for s in spec.paper_runs.values()
                   if "controller" in load_scenario(s).nodes}:
         assert label in done.stdout, label
+    assert not re.search(r"\bnan\b", done.stdout), done.stdout   # a figure a short run lacks reads '-'
 
 
 @pytest.mark.parametrize("vehicle", VEHICLES)
