@@ -83,7 +83,7 @@ class FuzzyRuleBase:
 
 @dataclass(frozen=True)
 class AFSMCGains:
-    """AFSMC gains and rule base (seed 004 prints neither; see docs/DEVIATIONS.md)."""
+    """AFSMC gains and rule base (seed 004 prints neither; see marine_vehicles/rov5/README.md, "Baselines")."""
 
     lam: Vector5
     k: Vector5

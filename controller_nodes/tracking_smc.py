@@ -37,7 +37,7 @@ SMC_PARAMETERS: tuple[ParameterSpec, ...] = (
 
 @dataclass(frozen=True)
 class SMCGains:
-    """Conventional SMC gains (seed 004 prints none; see docs/DEVIATIONS.md)."""
+    """Conventional SMC gains (seed 004 prints none; see marine_vehicles/rov5/README.md, "Baselines")."""
 
     lam: Vector5
     k: Vector5

@@ -211,7 +211,7 @@ class BagWriter:
 
     Usage::
 
-        with BagWriter(path, scenario_file="scenarios/xauv_case1_1.yaml") as bag:
+        with BagWriter(path, scenario_file="scenarios/xauv/xauv_case1_1.yaml") as bag:
             bag.add_topic("odom", "nav_msgs/msg/Odometry")
             bag.write("odom", cdr_bytes, log_time_ns)
 

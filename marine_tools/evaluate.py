@@ -1,4 +1,5 @@
-"""The one evaluation: a run's record -> its vehicle's error channels and figures -> the metrics of docs/EVALUATION.md.
+"""The one evaluation: a run's record -> its vehicle's error channels and figures -> the metrics
+(docs/CONVENTIONS.md, "Metrics").
 
 Every vehicle's ``evaluate`` (registry entry, ``module:function``) reads a :class:`~marine_tools.record.RunRecord`
 and returns a :class:`VehicleEvaluation`: its error channels on their sample times, the steady-state

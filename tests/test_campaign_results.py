@@ -1,6 +1,6 @@
 """The shipped campaign results (campaigns/results/) are what the shipped campaigns and today's code give.
 
-The README and docs/DEVIATIONS.md quote the summaries of the two shipped campaigns:
+The README and docs/CAMPAIGNS.md quote the summaries of the two shipped campaigns:
 each summary must be what :func:`~marine_tools.campaign.report.format_summary` makes of the shipped
 result rows, and the first run of each campaign, simulated again in process, must give its row's
 metrics (the CSV keeps every float's repr): exactly for xauv, to rtol 1e-12 for rov5 (see

@@ -5,11 +5,11 @@ with the values measured on the refactor's starting point (``rtol`` 1e-9), and t
 with the figures the README prints.  A 1 % change of one controller gain moves them by far more
 than that (checked by hand when these values were recorded: ``k12`` 4.5 -> 4.545 of seed 002 and
 ``bftsmc.k[0]`` 30 -> 30.3 of seed 004 both fail).  The in-process loops give the lock-step ROS
-run's numbers bit for bit (tests/test_xauv_lockstep.py, tests/test_rov5_lockstep.py), so these
+run's numbers bit for bit (tests/conformance/test_vehicles.py, lock-step == in process), so these
 are also the figures of the lock-step bags.
 
 Cost: 15 000 Case 2 steps and 62 833 seed 004 steps, a few seconds on an idle machine.  The two
-run helpers are the only place that knows the loops' API.
+run helpers are the only place that knows the runner's API.
 """
 
 from __future__ import annotations
@@ -28,11 +28,11 @@ from marine_vehicles.xauv.evaluation import steady_state_mae
 #: Relative tolerance against the recorded values: float noise only.
 RTOL = 1e-9
 
-#: seed 002 Case 2 (scenarios/xauv_case2.yaml), 300 s: MAE of x_e, y_e, z_e (m) over 50-300 s
+#: seed 002 Case 2 (scenarios/xauv/xauv_case2.yaml), 300 s: MAE of x_e, y_e, z_e (m) over 50-300 s
 CASE2_MAE = (3.32049032093958e-05, 0.0005327468045561057, 0.00023757486498069796)
 CASE2_MAE_README = (3.3e-5, 5.3e-4, 2.4e-4)
 
-#: seed 004 NDOB-BFTSMC (scenarios/rov5_ndob.yaml, the whole 628.32 s run): RMSE of e1 = eta - eta_r
+#: seed 004 NDOB-BFTSMC (scenarios/rov5/rov5_ndob.yaml, the whole 628.32 s run): RMSE of e1 = eta - eta_r
 #: for x, y, z (m), theta, psi (rad), RMSE = sqrt(ISE / T) (marine_tools.evaluation.rmse)
 NDOB_RMSE = (2.8856314900815747e-05, 2.303140195656348e-06, 0.010065902713175328, 0.001673052438155675,
              0.001674706710356346)

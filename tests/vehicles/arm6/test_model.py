@@ -137,7 +137,7 @@ def test_drag_four_points_against_sixty_four():
     """Joint-space drag torque, relative to its largest entry, over 200 random states.
 
     The integrand |v_n| v_n has a kink where v_n passes near zero along a link; there 4 Gauss
-    points are 1e-3 off (docs/DEVIATIONS.md "Seed 000"), elsewhere far below 1e-4.
+    points are 1e-3 off (marine_vehicles/arm6/README.md, "Deviations from the paper", Model), elsewhere far below 1e-4.
     """
     dyn = Arm6Dynamics(DESC)
     rng = np.random.default_rng(7)

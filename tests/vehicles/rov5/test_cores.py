@@ -32,7 +32,7 @@ from marine_vehicles.rov5.report import ndo_error
 #: The nominal model every law and the observer of these tests use (the shipped rov5.yaml).
 MODEL = ROV5Model(load_rov5_description())
 
-# --- independent numpy model of eq. (1)-(8), SPEC 8.2 numbers ----------------------------------
+# --- independent numpy model of eq. (1)-(8), the parameters of marine_vehicles/rov5/README.md ---
 
 MASS, IY, IZ, G0, ZB = 390.0, 305.67, 305.67, 9.81, -0.15
 M_DIAG = np.array([390 + 49.12, 390 + 311.52, 390 + 311.52, 305.67 + 200, 305.67 + 200])
