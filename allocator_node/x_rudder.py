@@ -278,8 +278,9 @@ class XRudderAllocator:
         the rest reported as ``unallocated_thrust`` (the law keeps its unsaturated demand: the RBFNN
         compensator of eq. (48)-(49) works on it inside the law).
 
-        Raises :class:`MessageRejected` (state unchanged) on NaN/Inf or non-numeric inputs, a negative
-        error norm, or a stamp not later than the previous call's.  The inputs are typed Any because
+        Raises :class:`MessageRejected` (state unchanged) on NaN/Inf or non-numeric inputs, finite inputs so
+        large that the allocation overflows, a negative error norm, or a stamp not later than the previous
+        call's.  The inputs are typed Any because
         they are checked here: a compiled build would otherwise reject a non-float with a TypeError
         before the check.
         """
@@ -309,6 +310,10 @@ class XRudderAllocator:
         bq, br = B
         achieved_q = bq[0] * x[0] + bq[1] * x[1] + bq[2] * x[2] + bq[3] * x[3]
         achieved_r = br[0] * x[0] + br[1] * x[1] + br[2] * x[2] + br[3] * x[3]
+        if not all(math.isfinite(v) for v in (*fins, achieved_q, achieved_r)):   # finite inputs that overflow
+            msg = (f"allocation of (tau_q_d, tau_r_d) = ({q_d:g}, {r_d:g}) N m at u = {speed:g} m/s overflows: "
+                   "demand or speed out of any physical range")
+            raise MessageRejected(msg)
         self._previous = fins
         self._stamps.accept(stamp_ns)
         return AllocationResult(stamp_ns, fins, (achieved_q, achieved_r), (q_d - achieved_q, r_d - achieved_r),

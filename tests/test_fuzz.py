@@ -319,3 +319,12 @@ def test_fuzz_counts_reported():
     """Runs last in this file: every core was called (the figures of docs/FAULTS.md)."""
     print("\nfuzzed calls per core:", dict(sorted(CALLS.items())), "total", sum(CALLS.values()))
     assert sum(CALLS.values()) > 0
+
+
+@pytest.mark.parametrize("method", ["optimal", "pseudo_inverse"])
+def test_allocation_that_overflows_is_refused_and_changes_nothing(method: str) -> None:
+    allocator = XRudderAllocator(XRudderAllocatorConfig.from_parameters({"method": method}, XAUV_MODEL))
+    with pytest.raises(MessageRejected, match="overflows"):
+        allocator.allocate(0, 1e308, 0.0, 1e308, 0.0)
+    result = allocator.allocate(0, 10.0, 0.0, 1.5, 0.0)        # the same stamp is still new: nothing changed
+    assert all_finite(result.fins)
