@@ -24,6 +24,8 @@ from typing import Any, Protocol
 
 from marine_msgs_py.errors import ParameterError
 
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
+
 __all__ = ["Bus", "Chain", "PlantStage", "Stage", "StageTimes", "order_stages"]
 
 #: topic -> value, as the consuming node's parser would return it.

@@ -30,6 +30,8 @@ from marine_tools.components import build_components
 from marine_tools.record import RunRecord
 from marine_tools.scenario import Scenario, load_scenario
 
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
+
 __all__ = ["ComponentStage", "InProcessRun", "PlantStage", "run_scenario"]
 
 

@@ -19,6 +19,7 @@ if python -P -c "import sys; from marine_msgs_py.build_info import install_is_of
   exit 0
 fi
 python -m pip install --quiet --upgrade pip
+rm -rf build   # setuptools would ship what an earlier build left there (a module compiled then, not now)
 python -m pip install --quiet ".[test]"
 if ! MARINE_MYPYC=1 python -m pip install --quiet --no-build-isolation --no-deps --force-reinstall .; then
   echo "setup: no compiled build (see above); the pure-Python modules run" >&2

@@ -276,7 +276,7 @@ def test_raising_and_diverging_runs_become_error_rows_with_rerunnable_scenarios(
     assert raised["mae_x"] is None and raised["wall_time"] is None
     diverged = rows[(0.02, 1.0e3)]                   # the state goes NaN: a stage refuses its non-finite output
     assert diverged["success"] is False and diverged["error"].startswith("MessageRejected")
-    assert "is not finite (nan)" in diverged["error"]
+    assert "is not finite" in diverged["error"] or "overflows" in diverged["error"]
     summary = (tmp_path / "summary.txt").read_text()
     assert "failing runs: 3" in summary and f"run {diverged['run']} fttsmc" in summary
     # each failing run is a scenario file that reproduces it

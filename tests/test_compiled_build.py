@@ -144,7 +144,7 @@ def checkout_hashes() -> dict[str, str]:
     pytest`` from the checkout, scripts/test.sh), else in a child that imports the checkout first."""
     import marine_msgs_py
 
-    if Path(marine_msgs_py.__file__).resolve().is_relative_to(ROOT):
+    if _in_checkout(marine_msgs_py.__file__):
         namespace: dict[str, object] = {}
         exec(HASHES, namespace)                                     # the code above
         hashes: dict[str, str] = namespace["record_hashes"]()      # type: ignore[operator]
@@ -160,6 +160,12 @@ def checkout_hashes() -> dict[str, str]:
     return hashes
 
 
+def _in_checkout(path: str) -> bool:
+    """True if ``path`` is a source of this checkout (not of an install, even one in the checkout's .venv)."""
+    resolved = Path(path).resolve()
+    return resolved.is_relative_to(ROOT) and "site-packages" not in resolved.parts
+
+
 def test_the_compiled_build_records_the_same_floats_as_the_pure_modules() -> None:
     compiled = installed_compiled()
     if not compiled:
@@ -169,7 +175,7 @@ def test_the_compiled_build_records_the_same_floats_as_the_pure_modules() -> Non
                           capture_output=True, text=True, timeout=600)
     assert proc.returncode == 0, proc.stderr
     child = json.loads(proc.stdout.splitlines()[-1])
-    assert not Path(child["sources"]).resolve().is_relative_to(ROOT)          # the installed package ran
+    assert not _in_checkout(child["sources"])                                 # the installed package ran
     ran = child["compiled"]
     assert ran == sorted(set(compiled) & set(child["imported"]))                # every compiled one it imported
     assert {"marine_vehicles.xauv.plant", "marine_vehicles.rov5.plant", "controller_nodes.ndo"} <= set(ran)

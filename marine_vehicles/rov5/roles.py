@@ -40,6 +40,8 @@ from marine_vehicles.rov5.model import ROV5Model, load_rov5_description
 from marine_vehicles.rov5.plant import PLANT_PARAMETERS, ROV5Plant, ROV5PlantConfig
 from marine_vehicles.rov5.reference import REFERENCE_PARAMETERS, ROV5Reference, ROV5ReferenceConfig
 
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
+
 __all__ = ["CONTROLLER", "OBSERVER", "PLANT", "REFERENCE"]
 
 ZERO5: Vector5 = (0.0, 0.0, 0.0, 0.0, 0.0)

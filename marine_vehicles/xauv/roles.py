@@ -65,6 +65,8 @@ from marine_vehicles.xauv.topics import (
     path_channel,
 )
 
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
+
 __all__ = [
     "ALLOCATOR", "CONTROLLER", "CONTROLLER_METHODS", "GUIDANCE", "LAWS", "OBSERVER", "PLANT", "AllocatorComponent",
     "GuidanceComponent", "LawComponent", "ObserverComponent", "StandinComponent", "XAUVPlantComponent",

@@ -51,6 +51,8 @@ from marine_msgs_py.frames import enu_to_ned, ned_to_enu
 from marine_msgs_py.mathutils import finite_vector
 from marine_msgs_py.topics import FrameIds
 
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
+
 __all__ = [
     "ActuatorCommand", "AppliedActuators", "Triple", "actuator_command_from_message", "actuators_applied_channel",
     "actuators_command_channel", "applied_actuators_from_message", "command_channel", "kinematic_estimate_channel",
