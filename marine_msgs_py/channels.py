@@ -1,6 +1,6 @@
 """The channels several vehicles share: a 5-DOF state on ``odom``, a 5-DOF wrench, a 5-DOF reference.
 
-Each function returns a :class:`~marine_msgs_py.component.Channel` bound to its frame ids, built on the
+Each function returns a :class:`~marine_msgs_py.channel.Channel` bound to its frame ids, built on the
 converters of :mod:`marine_msgs_py.conversions` (the one home of the NED/FRD <-> ENU/FLU rules) with
 their ``*_as_read`` shortcut.  Core values:
 
@@ -21,7 +21,7 @@ from functools import partial
 from geometry_msgs.msg import AccelStamped, WrenchStamped
 from nav_msgs.msg import Odometry
 
-from marine_msgs_py.component import Channel
+from marine_msgs_py.channel import Channel
 from marine_msgs_py.conversions import (
     frd_from_wrench_stamped,
     ned_from_reference,

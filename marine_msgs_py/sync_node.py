@@ -20,7 +20,7 @@ Lag-one messages older than the last step or repeated are rejected.
 
 A *soft* input (:meth:`~SynchronizedNode.add_soft_input`) may be late or absent (a target tracker of
 another stack): it never completes a set; its samples go through a :class:`SoftFeed` and each step
-gets a :class:`~marine_msgs_py.component.SoftSamples` of those that arrived for it.  In lock-step a
+gets a :class:`~marine_msgs_py.channel.SoftSamples` of those that arrived for it.  In lock-step a
 complete set whose soft samples are there (stamped after the previous step and not after its own) runs
 at once; otherwise it waits up to the input's grace (wall seconds; a newer complete set ends the wait
 at once), then goes on without (``late``), and later steps do not wait (the source is ``silent``, logged
@@ -68,7 +68,7 @@ from typing import Any
 from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.clock import Clock, ClockType
 
-from marine_msgs_py.component import SoftSamples
+from marine_msgs_py.channel import SoftSamples
 from marine_msgs_py.conversions import ns_from_time
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.lockstep import InputSynchronizer
@@ -236,7 +236,7 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
     def add_soft_input(self, name: str, msg_type: Any, topic: str, parse: Callable[[Any], Any],
                        callback: Callable[[Any], None] | None = None, *, grace_s: float) -> Any:
         """Take the soft input ``name`` from ``topic`` (module docstring): its value at a step is a
-        :class:`~marine_msgs_py.component.SoftSamples` of the samples ``parse`` accepted.  ``grace_s``: how long a
+        :class:`~marine_msgs_py.channel.SoftSamples` of the samples ``parse`` accepted.  ``grace_s``: how long a
         lock-step step waits for its sample (wall seconds).  Returns the subscription (the caller decides
         whether readiness waits for its publisher)."""
         lockstep = self.mode == "lockstep"

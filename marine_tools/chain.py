@@ -11,7 +11,7 @@ so that every topic is written before it is read (the plant's outputs first), th
 3. the plant applies its command inputs over [t_k, t_k+1).
 
 Bus values are what the consuming node's decoder returns for the message the writer encodes
-(:meth:`marine_msgs_py.component.Channel.read_back`), so a lock-step ROS run of the same scenario gives
+(:meth:`marine_msgs_py.channel.Channel.read_back`), so a lock-step ROS run of the same scenario gives
 the same numbers bit for bit (the conformance suite checks it for every vehicle).  No rclpy.
 """
 

@@ -6,7 +6,8 @@ What the in-process runner steps (:mod:`marine_tools.runner`) and what reads a b
 
 from __future__ import annotations
 
-from marine_msgs_py.component import Channel, Component, PlantComponent
+from marine_msgs_py.channel import Channel
+from marine_msgs_py.component import Component, PlantComponent
 from marine_msgs_py.errors import ParameterError
 from marine_tools.scenario import Scenario
 

@@ -1,7 +1,7 @@
 """The one record of a run: every topic's stamps and the values its readers decode, from a bag or from memory.
 
 An in-process run (:mod:`marine_tools.runner`) records each value a component writes, as the readers of
-its topic would decode it (:meth:`~marine_msgs_py.component.Channel.read_back`); a bag is read back
+its topic would decode it (:meth:`~marine_msgs_py.channel.Channel.read_back`); a bag is read back
 through the same channels' decoders (:func:`record_from_bag`: the channels of the scenario the bag
 stores).  Both give a :class:`RunRecord`, which every vehicle's evaluation, report and campaign metrics
 read, so a figure is the same from a bag and from memory.
@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 
 from marine_msgs_py.cdr import decoder_for
-from marine_msgs_py.component import Channel
+from marine_msgs_py.channel import Channel
 from marine_msgs_py.errors import MarineError, MessageRejected
 from marine_msgs_py.registry import VehicleSpec, get_vehicle, known_vehicles
 

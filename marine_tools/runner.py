@@ -2,7 +2,7 @@
 
 The same components the nodes wrap (:mod:`marine_msgs_py.component`, built by the vehicle's roles from
 the same resolved parameters) run as stages of :class:`~marine_tools.chain.Chain`; every value a stage
-writes is what the readers of its topic decode (:meth:`~marine_msgs_py.component.Channel.read_back`),
+writes is what the readers of its topic decode (:meth:`~marine_msgs_py.channel.Channel.read_back`),
 so a lock-step ROS run of the scenario gives the same numbers bit for bit.  Per control step k:
 
 1. the plant publishes its outputs of t_k;
@@ -24,7 +24,8 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-from marine_msgs_py.component import Component, PlantComponent, SoftSamples
+from marine_msgs_py.channel import SoftSamples
+from marine_msgs_py.component import Component, PlantComponent
 from marine_tools.chain import Bus, Chain, StageTimes
 from marine_tools.components import build_components
 from marine_tools.record import RunRecord
@@ -62,20 +63,30 @@ class ComponentStage:
         self.held_inputs = tuple(p.channel.topic for name, p in ports.items() if kinds[name] == _HELD)
         self.outputs = tuple(ch.topic for ch in component.outputs.values())
         self._ports = tuple((name, p.channel.topic, kinds[name], p.initial) for name, p in ports.items())
+        #: every input read at its own stamp (the common case: one dict of the bus's values)
+        self._plain = tuple((name, topic) for name, topic, how, _ in self._ports) \
+            if all(how == _SAME for _, _, how, _ in self._ports) else None
+        self._reports_rejections = type(component).rejections is not Component.rejections
         self._channels = {name: (ch.topic, ch.read_back) for name, ch in component.outputs.items()}
         self._record = record
         #: (stamp, topic, reason) of every sample the component refused while its step ran.
         self.rejected: list[tuple[int, str, str]] = []
 
     def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
-        values = {name: (bus[topic] if how == _SAME else held.get(topic, initial) if how == _HELD
-                         else SoftSamples(((stamp_ns, bus[topic]),)) if how == _SOFT else _NO_SAMPLE)
-                  for name, topic, how, initial in self._ports}
+        if self._plain is not None:
+            values = {name: bus[topic] for name, topic in self._plain}
+        else:
+            values = {name: (bus[topic] if how == _SAME else held.get(topic, initial) if how == _HELD
+                             else SoftSamples(((stamp_ns, bus[topic]),)) if how == _SOFT else _NO_SAMPLE)
+                      for name, topic, how, initial in self._ports}
         record = self._record
-        try:
+        if self._reports_rejections:
+            try:
+                outputs = self.component.step(stamp_ns, values)
+            finally:
+                self.rejected.extend((stamp_ns, topic, reason) for topic, reason in self.component.rejections())
+        else:
             outputs = self.component.step(stamp_ns, values)
-        finally:
-            self.rejected.extend((stamp_ns, topic, reason) for topic, reason in self.component.rejections())
         for name, value in outputs.items():
             topic, read_back = self._channels[name]
             read = bus[topic] = read_back(stamp_ns, value)

@@ -32,7 +32,8 @@ from controller_nodes.ftppsmc_is import FTPPSMCIS, FTPPSMCConfig
 from controller_nodes.joint_space_law import JointControlOutput, JointLaw
 from controller_nodes.law_table import LawSpec
 from controller_nodes.nftsmc import NFTSMC, NFTSMCConfig
-from marine_msgs_py.component import Component, Outputs, PlantComponent, PlantDiverged, Port, check_finite
+from marine_msgs_py.channel import Port, check_finite
+from marine_msgs_py.component import Component, Outputs, PlantComponent, PlantDiverged
 from marine_msgs_py.parameters import ParameterSpec, choose, vehicle_file_parameter
 from marine_msgs_py.registry import Role
 from marine_vehicles.arm6 import topics as T

@@ -34,7 +34,7 @@ from typing import Any
 from geometry_msgs.msg import PoseStamped
 from sensor_msgs.msg import JointState
 
-from marine_msgs_py.component import Channel
+from marine_msgs_py.channel import Channel
 from marine_msgs_py.conversions import joint_state_from_values, joint_values_from_message, time_from_ns
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.parameters import ParameterSpec

@@ -24,6 +24,7 @@ from typing import Any
 from controller_nodes.ndo import NDO, NDO_PARAMETERS, NDOConfig
 from controller_nodes.tracking_laws import CONTROLLER_PARAMETERS, controller_config, make_controller
 from marine_msgs_py import topics as T
+from marine_msgs_py.channel import Port, check_finite
 from marine_msgs_py.channels import (
     reference5_acceleration_channel,
     reference5_channel,
@@ -31,7 +32,7 @@ from marine_msgs_py.channels import (
     wrench5_channel,
     wrench5_from_message,
 )
-from marine_msgs_py.component import Component, Outputs, PlantComponent, PlantDiverged, Port, check_finite
+from marine_msgs_py.component import Component, Outputs, PlantComponent, PlantDiverged
 from marine_msgs_py.parameters import ParameterSpec, vehicle_file_parameter
 from marine_msgs_py.registry import Role
 from marine_msgs_py.state5 import Vector5

@@ -43,16 +43,9 @@ from guidance_node.target_monitor import (
     TargetMonitorConfig,
 )
 from marine_msgs_py import topics as T
+from marine_msgs_py.channel import Port, SoftSamples, check_finite
 from marine_msgs_py.channels import state5_channel, wrench5_channel
-from marine_msgs_py.component import (
-    Component,
-    Outputs,
-    PlantComponent,
-    PlantDiverged,
-    Port,
-    SoftSamples,
-    check_finite,
-)
+from marine_msgs_py.component import Component, Outputs, PlantComponent, PlantDiverged
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.parameters import ParameterSpec, vehicle_file_parameter
 from marine_msgs_py.registry import Role
@@ -187,7 +180,7 @@ class TargetComponent(Component):
 class GuidanceComponent(Component):
     """Target monitor, LOS errors and prescribed-performance transform per ``odom`` stamp (module docstring).
 
-    The target samples of a step (:class:`~marine_msgs_py.component.SoftSamples`) are offered to the monitor,
+    The target samples of a step (:class:`~marine_msgs_py.channel.SoftSamples`) are offered to the monitor,
     oldest first; one it refuses (a jump, a repeated or backward stamp) is reported by :meth:`rejections`.
     With no target sample ever accepted the step publishes
     :meth:`~guidance_node.target_los.TargetLOSGuidance.without_target` with the zero-thrust status.

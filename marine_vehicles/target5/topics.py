@@ -1,6 +1,6 @@
 """The seed 001 vehicle's own topics: the target, the guidance's outputs and the 4-DOF wrench (README.md, "Nodes").
 
-Each ``*_channel`` function returns a :class:`~marine_msgs_py.component.Channel` bound to its frame ids;
+Each ``*_channel`` function returns a :class:`~marine_msgs_py.channel.Channel` bound to its frame ids;
 the state (``odom``) and ``disturbance/truth`` are the shared 5-DOF channels of
 :mod:`marine_msgs_py.channels`.  Core values and layouts:
 
@@ -41,7 +41,7 @@ from sensor_msgs.msg import JointState
 from guidance_node.target_los import CHANNELS
 from guidance_node.target_monitor import TARGET_STATUS_CODES
 from marine_msgs_py import cdr
-from marine_msgs_py.component import Channel
+from marine_msgs_py.channel import Channel
 from marine_msgs_py.conversions import (
     check_covariance,
     frd_from_wrench_stamped,

@@ -36,7 +36,8 @@ from allocator_node.thrusters_and_joints import (
 from controller_nodes.multibody_law import MultibodyLawOutput
 from controller_nodes.multibody_laws import law_parameters, make_law
 from marine_msgs_py import topics as T
-from marine_msgs_py.component import Component, Outputs, PlantComponent, PlantDiverged, Port, check_finite
+from marine_msgs_py.channel import Port, check_finite
+from marine_msgs_py.component import Component, Outputs, PlantComponent, PlantDiverged
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import ParameterSpec, vehicle_file_parameter
 from marine_msgs_py.registry import Role

@@ -34,7 +34,7 @@ from sensor_msgs.msg import JointState
 
 from marine_msgs_py import cdr
 from marine_msgs_py import topics as T
-from marine_msgs_py.component import Channel
+from marine_msgs_py.channel import Channel
 from marine_msgs_py.conversions import joint_state_from_values, joint_values_from_message
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.mathutils import finite_vector

@@ -47,8 +47,9 @@ from controller_nodes.standin import STANDIN_PARAMETERS, StandinConfig, StandinC
 from guidance_node.ftlos import GUIDANCE_PARAMETERS, FTLOSGuidance, FTLOSGuidanceConfig, GuidanceOutput
 from guidance_node.path_reference import REFERENCE_PARAMETERS, PathReference, PathReferenceConfig
 from marine_msgs_py import topics as T
+from marine_msgs_py.channel import Port, check_finite
 from marine_msgs_py.channels import reference5_channel, state5_channel, wrench5_channel
-from marine_msgs_py.component import Component, Outputs, PlantComponent, PlantDiverged, Port, check_finite
+from marine_msgs_py.component import Component, Outputs, PlantComponent, PlantDiverged
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.parameters import ParameterSpec, choose, vehicle_file_parameter
 from marine_msgs_py.registry import Role

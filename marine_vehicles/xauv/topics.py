@@ -35,7 +35,7 @@ from nav_msgs.msg import Path
 from sensor_msgs.msg import JointState
 
 from marine_msgs_py import topics as T
-from marine_msgs_py.component import Channel
+from marine_msgs_py.channel import Channel
 from marine_msgs_py.conversions import (
     frd_from_twist_stamped,
     joint_state_from_values,

@@ -1,0 +1,85 @@
+"""The data of the role contract (:mod:`marine_msgs_py.component`): a topic as the cores see it
+(:class:`Channel`), one input of a component (:class:`Port`), the samples of a soft input (:class:`SoftSamples`)
+and the check that no output carries a NaN or an Inf.  Their meaning is in that module's docstring; they live
+apart because the in-process runner calls them at every step and they compile (setup.py).  No rclpy here.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from typing import Any
+
+from marine_msgs_py.cdr import decoder_for
+from marine_msgs_py.errors import MessageRejected, ParameterError
+
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
+
+__all__ = ["Channel", "Port", "SoftSamples", "check_finite"]
+
+
+@dataclass(frozen=True)
+class Channel:
+    """One topic: name, ROS message type, and the core value <-> message codec (see the module docstring)."""
+
+    topic: str
+    msg_type: Any
+    encode: Callable[[int, Any], Any]
+    decode: Callable[[Any], Any]
+    as_read: Callable[[int, Any], Any] | None = None
+
+    def read_back(self, stamp_ns: int, value: Any) -> Any:
+        """What a reader of this topic decodes from ``encode(stamp_ns, value)``: ``as_read`` if the channel
+        has it, else the real round trip (CDR bytes through the project's decoder, or the message itself)."""
+        if self.as_read is not None:
+            return self.as_read(stamp_ns, value)
+        message = self.encode(stamp_ns, value)
+        if isinstance(message, bytes):
+            decoder = decoder_for(self.msg_type)
+            if decoder is None:
+                msg = f"channel '{self.topic}': {self.msg_type.__name__} has no CDR decoder for its encoded bytes"
+                raise TypeError(msg)
+            message = decoder(message)
+        return self.decode(message)
+
+
+@dataclass(frozen=True)
+class Port:
+    """One input of a component: its channel; ``held``: a lag-one input (the value at step t_k is the
+    message stamped t_k-1, ``initial`` at the first step), such as the wrench a plant applied over the
+    last period; ``soft``: an input that may be late or absent (module docstring), whose value is a
+    :class:`SoftSamples`; a lock-step step waits ``grace_s`` wall seconds at most for it, and the node's
+    readiness before step 0 waits for its publisher only when ``source_node`` (the node that publishes
+    it) is one of the run's own nodes."""
+
+    channel: Channel
+    held: bool = False
+    initial: Any = None
+    soft: bool = False
+    grace_s: float = 2.0
+    source_node: str = ""
+
+    def __post_init__(self) -> None:
+        if self.soft and self.held:
+            msg = f"port on '{self.channel.topic}': an input is soft or held, not both"
+            raise ParameterError(msg)
+
+
+@dataclass(frozen=True)
+class SoftSamples:
+    """What a soft input gives one step (module docstring): ``samples`` (stamp ns, decoded value), oldest
+    first; ``late``: none came and the step went on without (lock-step, or no writer in process);
+    ``silent``: the source is silent (a grace ran out and no sample arrived since), so steps do not wait."""
+
+    samples: tuple[tuple[int, Any], ...] = ()
+    late: bool = False
+    silent: bool = False
+
+
+def check_finite(values: Iterable[float], what: str) -> None:
+    """MessageRejected unless every value is finite: no output ever carries a NaN or an Inf."""
+    for v in values:
+        if not math.isfinite(v):
+            msg = f"{what} is not finite ({v}): not published"
+            raise MessageRejected(msg)
