@@ -113,3 +113,42 @@ def test_realtime_fail_safe_and_recovery(context, factory):
 def test_mode_must_be_known(context, factory):
     with pytest.raises(ParameterError, match="'lockstep' or 'realtime'"):
         factory(context=context, parameter_overrides=[Parameter("mode", value="turbo")])
+
+
+@pytest.mark.ros
+@pytest.mark.parametrize("vehicle", ["xauv", "rov5", "target5"])
+def test_plant_node_serves_the_current_topics_of_any_vehicle(context, vehicle: str) -> None:
+    """A plant in a current publishes its truth on current/truth (ENU) and takes current from the topic
+    (a wrong frame is rejected); without a current it has no such topic, so its bags are unchanged."""
+    from geometry_msgs.msg import TwistStamped
+    from rclpy.parameter import Parameter
+
+    from marine_msgs_py.current_messages import current_message_from_ned
+    from marine_msgs_py.node_base import published_message
+    from plant_sim_node.plant_node import PlantNode
+
+    plain = PlantNode("plant", vehicle=vehicle, context=context,
+                      parameter_overrides=[Parameter("duration", value=0.1)])
+    try:
+        assert plain._current_io._pub is None                     # no current: no topic, bags unchanged
+    finally:
+        plain.destroy_node()
+    node = PlantNode("plant", vehicle=vehicle, context=context,
+                     parameter_overrides=[Parameter("duration", value=0.1),
+                                          Parameter("current.from_topic", value=True)])
+    try:
+        sent: list = []
+        pub = node._current_io._pub
+        pub.publish = lambda msg: sent.append(published_message(pub, msg))
+        node._current_io.on_current(current_message_from_ned(0, (0.3, -0.1, 0.0)))
+        assert node.plant.current_velocity() == pytest.approx((0.3, -0.1, 0.0))
+        bad = current_message_from_ned(0, (0.5, 0.0, 0.0))
+        bad.header.frame_id = "base_link"
+        node._current_io.on_current(bad)
+        assert node.health.total_rejected == 1 and node.plant.current_velocity() == pytest.approx((0.3, -0.1, 0.0))
+        node._current_io.publish(0, node.plant.current_velocity())
+        msg = sent[-1]
+        assert isinstance(msg, TwistStamped) and msg.header.frame_id == "map"
+        assert (msg.twist.linear.x, msg.twist.linear.y, msg.twist.linear.z) == pytest.approx((-0.1, 0.3, 0.0))  # ENU
+    finally:
+        node.destroy_node()

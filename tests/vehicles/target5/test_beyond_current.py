@@ -1,6 +1,6 @@
 """Beyond the paper: the seed 001 plant (the seed 004 model driven by (X, Z, M, N), no sway thrust) in an
 ocean current, Fossen's relative-velocity model (marine_vehicles/target5/README.md, "The plant in a
-current"); the plant node serves the current topics."""
+current"); the plant node's current topics: tests/test_plant_nodes.py."""
 
 from __future__ import annotations
 
@@ -30,39 +30,3 @@ def test_motion_relative_to_a_constant_current_is_the_still_water_motion() -> No
     assert moving.state[3:5] == pytest.approx(still.state[3:5], abs=1e-8)
     assert relative_velocity(moving.state, moving.state[5:10], CURRENT) == pytest.approx(still.state[5:10], abs=1e-8)
     assert moving.state[6] != pytest.approx(still.state[6], abs=1e-3)   # the ground velocity does differ
-
-
-@pytest.mark.ros
-def test_plant_node_publishes_the_truth_and_takes_the_topic(context) -> None:
-    from geometry_msgs.msg import TwistStamped
-    from rclpy.parameter import Parameter
-
-    from marine_msgs_py.current_messages import current_message_from_ned
-    from marine_msgs_py.node_base import published_message
-    from plant_sim_node.plant_node import PlantNode
-
-    plain = PlantNode("plant", vehicle="target5", context=context,
-                      parameter_overrides=[Parameter("duration", value=0.1)])
-    try:
-        assert plain._current_io._pub is None                     # no current: no topic, bags unchanged
-    finally:
-        plain.destroy_node()
-    node = PlantNode("plant", vehicle="target5", context=context,
-                     parameter_overrides=[Parameter("duration", value=0.1),
-                                          Parameter("current.from_topic", value=True)])
-    try:
-        sent: list = []
-        pub = node._current_io._pub
-        pub.publish = lambda msg: sent.append(published_message(pub, msg))
-        node._current_io.on_current(current_message_from_ned(0, (0.3, -0.1, 0.0)))
-        assert node.plant.current_velocity() == pytest.approx((0.3, -0.1, 0.0))
-        bad = current_message_from_ned(0, (0.5, 0.0, 0.0))
-        bad.header.frame_id = "base_link"
-        node._current_io.on_current(bad)
-        assert node.health.total_rejected == 1 and node.plant.current_velocity() == pytest.approx((0.3, -0.1, 0.0))
-        node._current_io.publish(0, node.plant.current_velocity())
-        msg = sent[-1]
-        assert isinstance(msg, TwistStamped) and msg.header.frame_id == "map"
-        assert (msg.twist.linear.x, msg.twist.linear.y, msg.twist.linear.z) == pytest.approx((-0.1, 0.3, 0.0))  # ENU
-    finally:
-        node.destroy_node()

@@ -77,38 +77,3 @@ def test_current_parameters_and_topic_values_are_checked() -> None:
         current.set_velocity((0.1, float("nan"), 0.0))
     current.set_velocity((0.0, 0.4, 0.0))
     assert current.active and current.velocity(12.0) == (0.0, 0.4, 0.0) and current.acceleration(3.0) == (0.0, 0.0, 0.0)
-
-
-@pytest.mark.ros
-def test_plant_node_publishes_the_truth_and_takes_the_topic(context) -> None:
-    from geometry_msgs.msg import TwistStamped
-    from rclpy.parameter import Parameter
-
-    from marine_msgs_py.current_messages import current_message_from_ned
-    from marine_msgs_py.node_base import published_message
-    from plant_sim_node.plant_node import PlantNode
-
-    plain = PlantNode("plant", vehicle="xauv", context=context, parameter_overrides=[Parameter("duration", value=0.1)])
-    try:
-        assert plain._current_io._pub is None                     # no current: no topic, bags unchanged
-    finally:
-        plain.destroy_node()
-    node = PlantNode("plant", vehicle="xauv", context=context,
-                     parameter_overrides=[Parameter("duration", value=0.1),
-                                          Parameter("current.from_topic", value=True)])
-    try:
-        sent: list = []
-        pub = node._current_io._pub
-        pub.publish = lambda msg: sent.append(published_message(pub, msg))
-        node._current_io.on_current(current_message_from_ned(0, (0.3, -0.1, 0.0)))
-        assert node.plant.current_velocity() == pytest.approx((0.3, -0.1, 0.0))
-        bad = current_message_from_ned(0, (0.5, 0.0, 0.0))
-        bad.header.frame_id = "base_link"
-        node._current_io.on_current(bad)
-        assert node.health.total_rejected == 1 and node.plant.current_velocity() == pytest.approx((0.3, -0.1, 0.0))
-        node._current_io.publish(0, node.plant.current_velocity())
-        msg = sent[-1]
-        assert isinstance(msg, TwistStamped) and msg.header.frame_id == "map"
-        assert (msg.twist.linear.x, msg.twist.linear.y, msg.twist.linear.z) == pytest.approx((-0.1, 0.3, 0.0))  # ENU
-    finally:
-        node.destroy_node()
