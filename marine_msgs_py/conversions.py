@@ -37,6 +37,7 @@ from sensor_msgs.msg import JointState
 from marine_msgs_py import cdr
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.frames import (
+    Quaternion,
     enu_to_ned,
     euler_from_quaternion,
     flu_to_frd,
@@ -54,10 +55,10 @@ __all__ = [
     "check_covariance", "clock_from_ns", "frd_from_twist_stamped", "frd_from_wrench_stamped",
     "joint_state_from_values", "joint_values_from_message", "ned_from_odometry", "ned_from_reference",
     "ned_from_reference_acceleration", "ns_from_time", "odometry_from_ned", "odometry_from_state5",
-    "reference_acceleration_as_read", "reference_acceleration_from_ned", "reference_as_read",
+    "odometry_from_state6", "reference_acceleration_as_read", "reference_acceleration_from_ned", "reference_as_read",
     "reference_messages_from_ned", "reference_odometry_from_ned", "state5_as_read", "state5_from_odometry",
-    "time_from_ns", "twist_stamped_from_frd", "values_from_vector3_stamped", "vector3_stamped_from_values",
-    "wrench_stamped_from_frd",
+    "state6_as_read", "state6_from_odometry", "time_from_ns", "twist_stamped_from_frd", "values_from_vector3_stamped",
+    "vector3_stamped_from_values", "wrench_stamped_from_frd",
 ]
 
 #: (x, y, z) of a vector in the frame a function names.
@@ -150,11 +151,17 @@ def _enu_flu_quaternion(roll: float, pitch: float, yaw: float) -> tuple[float, f
 def _euler_ned_of_enu_flu_quaternion(w: float, x: float, y: float, z: float, what: str) -> tuple[float, float, float]:
     """NED/FRD zyx Euler angles of a message's ENU/FLU quaternion (normalised first); MessageRejected
     unless its norm is 1 within :data:`QUATERNION_NORM_TOLERANCE`."""
+    return euler_from_quaternion(_ned_frd_quaternion_of_enu_flu(w, x, y, z, what))
+
+
+def _ned_frd_quaternion_of_enu_flu(w: float, x: float, y: float, z: float, what: str) -> Quaternion:
+    """The NED/FRD attitude (w, x, y, z) of a message's ENU/FLU quaternion (normalised first); MessageRejected
+    unless its norm is 1 within :data:`QUATERNION_NORM_TOLERANCE`."""
     norm = math.sqrt(w * w + x * x + y * y + z * z)
     if abs(norm - 1.0) > QUATERNION_NORM_TOLERANCE:
         text = f"{what} orientation quaternion has norm {norm:.6g}, expected 1"
         raise MessageRejected(text)
-    return euler_from_quaternion(quaternion_enu_flu_to_ned_frd((w / norm, x / norm, y / norm, z / norm)))
+    return quaternion_enu_flu_to_ned_frd((w / norm, x / norm, y / norm, z / norm))
 
 
 def _odometry(stamp_ns: int, frame_id: str, child_frame_id: str, position: Vec3,
@@ -235,6 +242,48 @@ def state5_as_read(state: Sequence[float]) -> tuple[float, ...]:
     _check_finite(state, "odometry")
     _, theta, psi = _euler_ned_of_enu_flu_quaternion(*_enu_flu_quaternion(0.0, state[3], state[4]), "odometry")
     return (state[0], state[1], state[2], theta, psi, state[5], state[6], state[7], state[8], state[9])
+
+
+def odometry_from_state6(stamp_ns: int, state: Sequence[float], *, frame_id: str = WORLD_FRAME,
+                         child_frame_id: str = BODY_FRAME, serialized: bool = False) -> Odometry | bytes:
+    """Odometry of a 6-DOF state [x, y, z (NED), qw, qx, qy, qz (FRD in NED), u, v, w, p, q, r (FRD)]: the
+    attitude goes as a quaternion, so no Euler angle (and no pitch singularity) is on the way."""
+    q = quaternion_ned_frd_to_enu_flu((state[3], state[4], state[5], state[6]))
+    return _odometry(stamp_ns, frame_id, child_frame_id, ned_to_enu(state[0:3]), q, frd_to_flu(state[7:10]),
+                     frd_to_flu(state[10:13]), serialized)
+
+
+def state6_from_odometry(msg: Odometry, *, frame_id: str = WORLD_FRAME,
+                         child_frame_id: str = BODY_FRAME) -> tuple[float, ...]:
+    """The 6-DOF state of :func:`odometry_from_state6` from a validated Odometry (frames, NaN/Inf, a unit
+    quaternion within :data:`QUATERNION_NORM_TOLERANCE`, covariances as :func:`ned_from_odometry`)."""
+    _check_frame(msg.header.frame_id, frame_id, "odometry")
+    _check_frame(msg.child_frame_id, child_frame_id, "odometry child")
+    p = msg.pose.pose.position
+    o = msg.pose.pose.orientation
+    t = msg.twist.twist
+    _check_finite((p.x, p.y, p.z, o.w, o.x, o.y, o.z, t.linear.x, t.linear.y, t.linear.z,
+                   t.angular.x, t.angular.y, t.angular.z), "odometry")
+    for part, what in ((msg.pose, "odometry pose covariance"), (msg.twist, "odometry twist covariance")):
+        covariance = getattr(part, "covariance", None)
+        if covariance is not None:
+            check_covariance(covariance, what)
+    q = _ned_frd_quaternion_of_enu_flu(o.w, o.x, o.y, o.z, "odometry")
+    return (*enu_to_ned((p.x, p.y, p.z)), *q, *flu_to_frd((t.linear.x, t.linear.y, t.linear.z)),
+            *flu_to_frd((t.angular.x, t.angular.y, t.angular.z)))
+
+
+def state6_as_read(state: Sequence[float]) -> tuple[float, ...]:
+    """What :func:`state6_from_odometry` returns for ``odometry_from_state6(stamp, state)``, without the
+    message: the attitude through the message's quaternion (both fixed rotations and the reader's
+    normalisation); the position and the twist only swap axes and negate, exactly."""
+    if len(state) != 13:
+        msg = f"6-DOF state has {len(state)} values, expected 13"
+        raise MessageRejected(msg)
+    _check_finite(state, "odometry")
+    w, x, y, z = quaternion_ned_frd_to_enu_flu((state[3], state[4], state[5], state[6]))
+    q = _ned_frd_quaternion_of_enu_flu(w, x, y, z, "odometry")
+    return (state[0], state[1], state[2], *q, *state[7:13])
 
 
 # --- Wrench and twist -------------------------------------------------------------------------

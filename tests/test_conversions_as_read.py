@@ -128,3 +128,26 @@ def test_as_read_rejects_what_the_readers_reject(bad: float, index: int) -> None
     with pytest.raises(MessageRejected):
         state5_from_odometry(decode(ODOM, odometry_from_state5(3, state, serialized=True)))
 
+
+
+def test_state6_round_trip_and_as_read_are_bit_identical() -> None:
+    """The 6-DOF odometry (quaternion attitude) read back from the message, from its CDR bytes and by the
+    as-read shortcut gives the same floats, and the attitude is the same rotation (any sign, any pitch)."""
+    from marine_msgs_py.cdr import decoder_for
+    from marine_msgs_py.conversions import odometry_from_state6, state6_as_read, state6_from_odometry
+    from marine_msgs_py.frames import quaternion_from_euler
+
+    rng = random.Random(6)
+    for pitch in (0.3, math.pi / 2, -math.pi / 2, 2.5):
+        q = quaternion_from_euler(rng.uniform(-3, 3), pitch, rng.uniform(-3, 3))
+        state = (*(rng.uniform(-50, 50) for _ in range(3)), *q, *(rng.uniform(-2, 2) for _ in range(6)))
+        from_msg = state6_from_odometry(odometry_from_state6(7, state))
+        wire = odometry_from_state6(7, state, serialized=True)
+        from_bytes = state6_from_odometry(decoder_for(Odometry)(wire))
+        from_rclpy = state6_from_odometry(deserialize_message(wire, Odometry))
+        assert from_msg == from_bytes == from_rclpy == state6_as_read(state)
+        assert from_msg[0:3] == state[0:3] and from_msg[7:13] == state[7:13]
+        dot = sum(a * b for a, b in zip(from_msg[3:7], q))
+        assert abs(abs(dot) - 1.0) < 1e-12                           # the same rotation (q or -q)
+    with pytest.raises(MessageRejected):
+        state6_as_read((*state[:12], float("nan")))
