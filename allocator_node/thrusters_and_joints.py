@@ -20,6 +20,7 @@ from typing import Any, NamedTuple, Protocol
 import numpy as np
 
 from marine_msgs_py.arrays import finite_array
+from marine_msgs_py.component import require_finite_state
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.mathutils import finite_scalar
 from marine_msgs_py.parameters import ParameterSpec, check_entries, resolve_parameters
@@ -89,7 +90,8 @@ class ThrusterJointAllocator:
         self._b_inv = np.linalg.inv(config.layout.thruster_matrix())
 
     def allocate(self, *, theta0: float, tau: Sequence[float] | np.ndarray) -> AllocationResult:
-        """Efforts for the generalized force ``tau`` (model order) at base pitch ``theta0``."""
+        """Efforts for the generalized force ``tau`` (model order) at base pitch ``theta0``; MessageRejected when
+        the efforts, what they deliver or the remainder would not be finite."""
         th = finite_scalar("theta0", theta0)
         demand = finite_array("generalized force", tau, 5)
         c, s = math.cos(th), math.sin(th)
@@ -100,4 +102,6 @@ class ThrusterJointAllocator:
             msg = f"allocation of {demand.tolist()} is not finite"
             raise MessageRejected(msg)
         delivered = self.config.layout.generalized_force(th, efforts)
-        return AllocationResult(efforts, delivered, demand - delivered, tuple(bool(x) for x in raw != efforts))
+        unallocated = demand - delivered
+        require_finite_state(f"allocation of {demand.tolist()}", delivered, unallocated)
+        return AllocationResult(efforts, delivered, unallocated, tuple(bool(x) for x in raw != efforts))

@@ -83,7 +83,10 @@ class FuzzyRuleBase:
 
     def basis(self, x: float) -> list[float]:
         """Normalised firing strengths xi_j(x) (fuzzy basis functions; they sum to 1)."""
-        w = [math.exp(-0.5 * ((x - c) / s) ** 2) for c, s in zip(self.centres, self.widths)]
+        try:
+            w = [math.exp(-0.5 * ((x - c) / s) ** 2) for c, s in zip(self.centres, self.widths)]
+        except OverflowError:   # ((x - c) / s)^2 beyond the doubles: no set fires
+            w = [0.0] * len(self.centres)
         total = sum(w)
         if total < 1e-300:   # far outside the grid: the outermost set fires alone
             w = [0.0] * len(w)
@@ -153,6 +156,8 @@ _FIELDS = (("lam", "afsmc.lambda"), ("k", "afsmc.k"), ("input_scale", "afsmc.inp
 
 class AFSMCLaw(TrackingLaw):
     """tau = G^-1 (-F + alpha_dot - K s + u_f), u_f,i = theta_i . xi(s_i / scale_i), consequents theta adapt."""
+
+    STATE = ("theta", "_rates")
 
     def __init__(self, config: TrackingConfig) -> None:
         super().__init__(config)

@@ -29,6 +29,7 @@ from typing import Any
 
 from controller_nodes.auv_models import ControlOutput, FinnedAUVModel
 from controller_nodes.los_baseline import AXES, StepGate, Triple, axis_inputs
+from marine_msgs_py.component import require_finite_state
 from marine_msgs_py.parameters import (
     ParameterSpec,
     check_entries,
@@ -104,5 +105,6 @@ class BacksteppingLaw:
             acc = (-a.f[i] - d_hat + a.nu_d_dot[i] - c.k[i] * z[i]
                    - c.eta[i] * math.tanh(z[i] / c.epsilon[i]))
             out[i] = a.inertia[i] * acc
+        require_finite_state(f"controller output at {stamp_ns} ns", out)
         self._gate.accept(stamp_ns)
         return ControlOutput(stamp_ns, out[0], out[1], out[2], 0.0, 0.0, 0.0, 0.0)

@@ -95,6 +95,8 @@ _FIELDS = (("kappa_eta", "bftsmc.kappa_eta"), ("lam", "bftsmc.lambda"), ("gamma"
 class BFTSMCLaw(TrackingLaw):
     """Eq. (26)-(31) with states tau_s and the integral of (s2 + lambda s1); ``surface`` is sigma of eq. (29)."""
 
+    STATE = ("tau_s", "integral", "_rates")
+
     def __init__(self, config: TrackingConfig) -> None:
         super().__init__(config)
         self.gains: BFTSMCGains = config.gains

@@ -49,6 +49,14 @@ So the outputs at t_k depend on nothing measured at t_k: :meth:`FTEDO.predict` g
 bit for bit, as soon as step k-1 is done.  In lock-step the observer node publishes them then,
 which takes the observer off the critical path of a control step.
 
+In a current (ours, ``current_compensation``, default on; :mod:`controller_nodes.current_observer`): the
+known parts of the u, q, r rows are f(nu_r_hat) with nu_r_hat = nu - (0, v_c_hat, w_c_hat, 0, 0), and the
+published D is Z1 + f(nu_r_hat) - f(nu) (that difference taken at the previous sample, so the outputs of
+t_k still depend on nothing measured then): the disturbance the laws see against their model on the
+ground velocity, as before, with the current's model part computed instead of differentiated.  While the
+current estimate is exactly 0 (no current: the dead zone holds it there) the observer is Table A1's, float
+for float.
+
 The vehicle's model (:class:`~controller_nodes.auv_models.FinnedAUVModel`: f, g, the fin rows of
 eq. (10), the inertias) is injected by the vehicle's roles.  No rclpy here.
 """
@@ -61,8 +69,10 @@ from dataclasses import dataclass
 from typing import Any, NamedTuple
 
 from controller_nodes.auv_models import FinnedAUVModel
+from controller_nodes.current_observer import CURRENT_OBSERVER_PARAMETERS, CurrentObserver, CurrentObserverConfig
+from marine_msgs_py.component import finite_state
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.mathutils import all_finite, finite_scalar, finite_vector, ssa, stamp_ns_of
+from marine_msgs_py.mathutils import finite_scalar, finite_vector, ssa, stamp_ns_of
 from marine_msgs_py.parameters import (
     ParameterSpec,
     check_entries,
@@ -112,6 +122,7 @@ FTEDO_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("lipschitz.r", 0.05, "L of D_r: bound of |D_r_ddot| (rad/s^4)"),
     ParameterSpec("lipschitz.alpha", 0.0005, "L of D_alpha: bound of |D_alpha_ddot| (rad/s^3); small on purpose"),
     ParameterSpec("lipschitz.beta", 0.0005, "L of D_beta: bound of |D_beta_ddot| (rad/s^3); small on purpose"),
+    *CURRENT_OBSERVER_PARAMETERS,
 )
 
 
@@ -139,8 +150,8 @@ class FTEDOChannel:
         self.z0, self.z1, self.z2, self.p0, self.p1, self.started = state
 
     def finite(self) -> bool:
-        """Whether every state of the channel is finite."""
-        return all_finite((self.z0, self.z1, self.z2, self.p0, self.p1))
+        """Whether every state of the channel is finite (and not far outside any motion: finite_state)."""
+        return finite_state(self.z0, self.z1, self.z2, self.p0, self.p1)
 
     def reset(self) -> None:
         """Forget everything: the next :meth:`update` initialises."""
@@ -187,6 +198,7 @@ class FTEDOConfig:
     lipschitz: tuple[float, ...]   # u, q, r, alpha, beta: the length is a rule of __post_init__
     kinematic_fin_feedthrough: bool
     gains: tuple[tuple[float, float, float], ...]        # (lambda0, lambda1, lambda2) per channel
+    current: CurrentObserverConfig | None = None          # None: no current compensation
 
     def __post_init__(self) -> None:
         """Positive Lipschitz bounds and observer gains, one triple per channel (however the config is built)."""
@@ -209,6 +221,7 @@ class FTEDOConfig:
             lipschitz=lips,
             kinematic_fin_feedthrough=p["kinematic_fin_feedthrough"],
             gains=tuple(levant_gains(L, factors) for L in lips),
+            current=CurrentObserverConfig.from_parameters(p, model),
         )
 
 
@@ -223,6 +236,7 @@ class FTEDO:
         self._bv, self._bw, self._bq, self._br = rows
         self.channels = tuple(FTEDOChannel(*g, wrap=(ch == "beta"))
                               for ch, g in zip(OBSERVER_CHANNELS, config.gains))
+        self.current = None if config.current is None else CurrentObserver(config.current)
         self.reset()
 
     def reset(self) -> None:
@@ -232,6 +246,9 @@ class FTEDO:
         self._stamps = StampOrder("observer")
         self._prev_known: tuple[float, float, float, float, float] | None = None   # at t_{k-1}, thrust-free
         self._prev_thrust_gain = 0.0
+        self._current_offset: tuple[float, float, float] | None = None   # f(nu_r_hat) - f(nu) (u, q, r), t_{k-1}
+        if self.current is not None:
+            self.current.reset()
 
     def step(self, stamp_ns: Any, *, state: Sequence[float], fins: Sequence[float], thrust: Any) -> FTEDOOutput:
         """Estimates at ``stamp_ns`` from the state and the actuators the plant applied (fins at
@@ -243,7 +260,16 @@ class FTEDO:
         fins = finite_vector("observer input fins", fins, 4)
         applied_thrust = finite_scalar("observer input thrust", thrust)
         theta, psi, u, v, w, q, r = state[3], state[4], state[5], state[6], state[7], state[8], state[9]
-        f = self.model.drift(state[5:10])
+        dt = 0.0 if interval is None else interval
+        current = self.current
+        saved_current = None if current is None else current.snapshot()
+        offset = None
+        if current is not None and current.step(dt, state[5:10], fins) != (0.0, 0.0):
+            f_ground = self.model.drift(state[5:10])
+            f = self.model.drift(current.relative(state[5:10]))
+            offset = (f[0] - f_ground[0], f[3] - f_ground[3], f[4] - f_ground[4])
+        else:
+            f = self.model.drift(state[5:10])
         gu, _, _, gq, gr = self.model.input_gains
         bq, br = self._bq, self._br
         u2 = u * u
@@ -267,7 +293,6 @@ class FTEDO:
         theta_b = theta - math.atan(w / u_pos)
         psi_b = ssa(psi + math.atan(v / math.sqrt(u_pos * u_pos + w * w)))
         prev = self._prev_known
-        dt = 0.0 if interval is None else interval
         if prev is None:
             m_u, m_q, m_r, m_alpha, m_beta = known
         else:
@@ -278,14 +303,18 @@ class FTEDO:
         saved = [ch.snapshot() for ch in channels]
         out = (ch_u.update(dt, m_u + gu * applied_thrust, u), ch_q.update(dt, m_q, q), ch_r.update(dt, m_r, r),
                ch_alpha.update(dt, m_alpha, theta_b), ch_beta.update(dt, m_beta, psi_b))
-        if not (all_finite(known) and all(ch.finite() for ch in channels)):
+        if not (finite_state(known) and all(ch.finite() for ch in channels)):
             for ch, state in zip(channels, saved):     # a sample far outside any motion: refused, state kept
                 ch.restore(state)
+            if current is not None and saved_current is not None:
+                current.restore(saved_current)
             msg = f"observer state would not be finite at {stamp_ns} ns (a sample far outside any motion): refused"
             raise MessageRejected(msg)
         self._prev_known = known
         self._stamps.accept(stamp_ns)
-        return self._output(stamp_ns, out)
+        result = self._output(stamp_ns, out)
+        self._current_offset = offset
+        return result
 
     def predict(self, stamp_ns: Any) -> FTEDOOutput | None:
         """The outputs :meth:`step` will give at ``stamp_ns`` (equal bit for bit, whatever the state
@@ -302,4 +331,7 @@ class FTEDO:
     def _output(self, stamp_ns: int, channel_outputs: Sequence[tuple[float, float]]) -> FTEDOOutput:
         iu, _, _, iq, ir = self._inertias
         (du, ddu), (dq, ddq), (dr, ddr), (da, dda), (db, ddb) = channel_outputs
+        offset = self._current_offset
+        if offset is not None:   # the current's model part, against the laws' model on the ground velocity
+            du, dq, dr = du + offset[0], dq + offset[1], dr + offset[2]
         return FTEDOOutput(stamp_ns, du, dq, dr, iu * du, iq * dq, ir * dr, da, db, ddu, ddq, ddr, dda, ddb)

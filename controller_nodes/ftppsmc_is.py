@@ -15,6 +15,10 @@ with its numbers as the defaults.  Per joint, e = q - q_d (wrapped):
 * Reaching law s_dot = -k1 sig^r1(s) - k2 sig^r2(s) + k_zeta zeta; equivalent control on the
   nominal model tau_eq = M0 (qddot_d + e_ddot) + n0 with e_ddot from s_dot; robust term
   -D_bar tanh(s / (G0 phi_q)), G0 = G at e = 0.
+* Sampled-loop safeguard (README eq. (15a), ours): per joint b = h G (M0^-1)_jj, what one period of a
+  robust-torque change does to s; where b D_bar / (G0 phi_q) >= ``robust.implicit_above`` (2: the explicit
+  sampled loop's stability limit) the robust term is evaluated implicitly (:func:`implicit_robust`), below
+  it explicitly as above.
 * Fixed-time anti-windup auxiliary system zeta_dot = -a1 sig^r1(zeta) - a2 sig^r2(zeta) - chi zeta
   + Delta_s, Delta_s = G0 M0^-1 (sat(tau) - tau), zeta clipped to +-``auxiliary.limit``;
   ``auxiliary.enabled: false`` removes it (zeta stays 0).
@@ -34,11 +38,13 @@ import numpy as np
 
 from controller_nodes.arm_models import JointSpaceModel
 from controller_nodes.joint_space_law import JointControlOutput, JointSpaceLaw, check_inputs, check_six
+from marine_msgs_py.component import require_finite_state
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import sig, ssa
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
 
-__all__ = ["BHPSurface", "FTPPSMCConfig", "FTPPSMCIS", "FTPPSMC_PARAMETERS", "funnel", "mapping", "ppf", "ppf_shape"]
+__all__ = ["BHPSurface", "FTPPSMCConfig", "FTPPSMCIS", "FTPPSMC_PARAMETERS", "funnel", "implicit_robust", "mapping",
+           "ppf", "ppf_shape"]
 
 _P = "ftppsmc."
 FTPPSMC_PARAMETERS: tuple[ParameterSpec, ...] = (
@@ -62,6 +68,9 @@ FTPPSMC_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec(_P + "reaching.k_zeta", 2.0, "gain of + k_zeta zeta in the reaching law", 0.0, 1e5),
     ParameterSpec(_P + "robust.d_bar", [30.0, 40.0, 25.0, 8.0, 8.0, 4.0], "D_bar per joint (N m)"),
     ParameterSpec(_P + "robust.phi_q", [0.01, 0.01, 0.02, 0.08, 0.08, 0.08], "boundary layer phi_q per joint (rad/s)"),
+    ParameterSpec(_P + "robust.implicit_above", 2.0,
+                  "explicit loop gain h G (M0^-1)_jj D_bar / (G0 phi_q) from which the robust term is evaluated "
+                  "implicitly (2: the explicit sampled loop's stability limit; 0: always)", 0.0, 1e9),
     ParameterSpec(_P + "auxiliary.enabled", True, "run the anti-windup auxiliary system (false: zeta = 0)"),
     ParameterSpec(_P + "auxiliary.k1", 5.0, "a1 of -a1 sig^r1(zeta)", 0.0, 1e5),
     ParameterSpec(_P + "auxiliary.r1", 0.6, "r1 in (0, 1)", 1e-3, 0.999),
@@ -103,6 +112,34 @@ def funnel(rho: float, rho_dot: float, rho_ddot: float, rho_inf: float, delta: f
 def mapping(e: float, beta_lower: float, beta_upper: float) -> float:
     """z = 1/2 [ln(1 + e / beta_L) - ln(1 - e / beta_U)] (beta = c b)."""
     return 0.5 * (math.log1p(e / beta_lower) - math.log1p(-e / beta_upper))
+
+
+def implicit_robust(s: float, previous: float, d_bar: float, width: float, sensitivity: float) -> float:
+    """The robust torque tau = D_bar tanh(s' / width) evaluated at the sliding variable it leaves at the end of
+    the period, s' = s - sensitivity (tau - previous) (README eq. (15a), the implicit-Euler discretisation of
+    Acary and Brogliato 2010): the root of width w + sensitivity D_bar tanh(w) = s + sensitivity previous,
+    tau = D_bar tanh(w), by Newton's method kept inside the bracket that |tanh| <= 1 gives (bisection when a
+    step leaves it).  sensitivity = 0 gives the explicit D_bar tanh(s / width)."""
+    target = s + sensitivity * previous
+    reach = sensitivity * d_bar
+    lo, hi = (target - reach) / width, (target + reach) / width
+    w = min(max(target / (width + reach), lo), hi)
+    for _ in range(100):
+        t = math.tanh(w)
+        g = width * w + reach * t - target
+        if g > 0.0:
+            hi = w
+        else:
+            lo = w
+        step = g / (width + reach * (1.0 - t * t))
+        nxt = w - step
+        if not lo <= nxt <= hi:
+            nxt = 0.5 * (lo + hi)
+        if abs(nxt - w) <= 1e-14 * (1.0 + abs(w)) or nxt in (lo, hi):
+            w = nxt
+            break
+        w = nxt
+    return d_bar * math.tanh(w)
 
 
 class BHPSurface:
@@ -149,6 +186,7 @@ class FTPPSMCConfig:
     reaching: tuple[float, float, float, float, float]         # k1, r1, k2, r2, k_zeta
     d_bar: tuple[float, ...]
     phi_q: tuple[float, ...]
+    implicit_above: float
     auxiliary_enabled: bool
     auxiliary: tuple[float, float, float, float, float, float]  # a1, r1, a2, r2, chi, limit
 
@@ -171,6 +209,9 @@ class FTPPSMCConfig:
             if not 0.0 < r1 < 1.0 < r2:
                 msg = f"parameters '{_P}{section}.r1/r2' = {r1}/{r2} break the rule 0 < r1 < 1 < r2"
                 raise ParameterError(msg)
+        if not (math.isfinite(self.implicit_above) and self.implicit_above >= 0.0):
+            msg = f"parameter '{_P}robust.implicit_above' = {self.implicit_above} breaks the rule finite and >= 0"
+            raise ParameterError(msg)
         if not (0.0 < self.conservatism <= 1.0 and 0.0 <= self.delta <= 1.0 and self.settling_time > 0.0
                 and self.kappa >= 2.0):
             msg = (f"parameters '{_P}ppf.*' (conservatism {self.conservatism}, delta {self.delta}, settling_time "
@@ -193,6 +234,7 @@ class FTPPSMCConfig:
             surface=five_or_six("surface.", ("alpha", "beta", "p", "q", "k", "phi")),
             reaching=five_or_six("reaching.", ("k1", "r1", "k2", "r2", "k_zeta")),
             d_bar=tuple(p[_P + "robust.d_bar"]), phi_q=tuple(p[_P + "robust.phi_q"]),
+            implicit_above=p[_P + "robust.implicit_above"],
             auxiliary_enabled=p[_P + "auxiliary.enabled"],
             auxiliary=five_or_six("auxiliary.", ("k1", "r1", "k2", "r2", "chi", "limit")),
         )
@@ -211,6 +253,7 @@ class FTPPSMCIS(JointSpaceLaw):
         self.side: tuple[float, ...] | None = None
         self.zeta: tuple[float, ...] = (0.0,) * 6
         self._delta_s: tuple[float, ...] = (0.0,) * 6
+        self._robust: tuple[float, ...] = (0.0,) * 6
 
     def bounds(self, t: float) -> tuple[tuple[float, ...], tuple[float, ...]]:
         """(b_L(t), b_U(t)) per joint (after the first step fixed rho0 and the side)."""
@@ -248,7 +291,8 @@ class FTPPSMCIS(JointSpaceLaw):
         k1, r1, k2, r2, k_zeta = c.reaching
         cc, keep, surface, delta = c.conservatism, 1.0 - c.error_clip, self.surface, c.delta
         h, dh, ddh = ppf_shape(t, c.settling_time, c.kappa)
-        lower, upper, s_all, gain0_all, eddot_all, robust_all = [], [], [], [], [], []
+        lower, upper, s_all, gain0_all, gain_all, eddot_all = [], [], [], [], [], []
+        robust_all: list[float] = []
         for j in range(6):
             span = rho0[j] - rho_inf[j]
             b_l, db_l, ddb_l, b_u, db_u, ddb_u = funnel(span * h + rho_inf[j], span * dh, span * ddh, rho_inf[j],
@@ -276,8 +320,16 @@ class FTPPSMCIS(JointSpaceLaw):
             s_all.append(s)
             lower.append(b_l)
             upper.append(b_u)
-            robust_all.append(c.d_bar[j] * math.tanh(s / (gain0 * c.phi_q[j])))
+            gain_all.append(gain)
         mass, bias = self.nominal.mass_and_bias(x.q, x.qdot)
+        inverse_diagonal = np.diag(np.linalg.inv(mass)).tolist() if dt > 0.0 else [0.0] * 6
+        for j in range(6):
+            width = gain0_all[j] * c.phi_q[j]
+            sensitivity = dt * gain_all[j] * inverse_diagonal[j]
+            if sensitivity * c.d_bar[j] >= c.implicit_above * width and sensitivity > 0.0:
+                robust_all.append(implicit_robust(s_all[j], self._robust[j], c.d_bar[j], width, sensitivity))
+            else:
+                robust_all.append(c.d_bar[j] * math.tanh(s_all[j] / width))
         acceleration = [a + b for a, b in zip(x.qddot_d.tolist(), eddot_all)]
         demanded = [d - rb for d, rb in zip((mass @ acceleration + bias).tolist(), robust_all)]
         if not (all(map(math.isfinite, demanded)) and all(map(math.isfinite, zeta))):
@@ -289,7 +341,8 @@ class FTPPSMCIS(JointSpaceLaw):
             delta_s = tuple(g * m for g, m in zip(gain0_all, self.nominal.solve_mass(clipped).tolist()))
         else:
             delta_s = (0.0,) * 6
+        require_finite_state(f"FT-PP-SMC-IS anti-windup input at {stamp_ns} ns", delta_s)
         self.clock.commit(stamp_ns)
-        self.rho0, self.side, self.zeta, self._delta_s = rho0, side, zeta, delta_s
+        self.rho0, self.side, self.zeta, self._delta_s, self._robust = rho0, side, zeta, delta_s, tuple(robust_all)
         return JointControlOutput(stamp_ns, tuple(torque), tuple(demanded), tuple(s_all), tuple(lower),
                                  tuple(upper), zeta)

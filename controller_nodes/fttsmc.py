@@ -48,11 +48,12 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 from controller_nodes.auv_models import ControlOutput, FinnedAUVModel
+from marine_msgs_py.component import finite_state
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.mathutils import all_finite, finite_vector, sig
+from marine_msgs_py.mathutils import finite_vector, sig
 from marine_msgs_py.parameters import (
     ParameterSpec,
     check_entries,
@@ -62,6 +63,8 @@ from marine_msgs_py.parameters import (
     vector_parameter,
 )
 from marine_msgs_py.stamps import StampOrder
+
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 
 __all__ = ["FTTSMCConfig", "FTTSMCLaw", "FTTSMC_PARAMETERS"]
 
@@ -105,11 +108,16 @@ FTTSMC_PARAMETERS: tuple[ParameterSpec, ...] = (
 )
 
 
-@dataclass(frozen=True)
-class FTTSMCConfig:
-    """Validated FTTSMC gains (Table 4) and the RBFNN set-up (ours, ``marine_vehicles/xauv/README.md``)."""
+class _Schema:
+    """The node parameters a config is built from, which the law table reads (a base of its own: mypyc takes a
+    class attribute of the dataclass itself for a field)."""
 
-    PARAMETERS = FTTSMC_PARAMETERS
+    PARAMETERS: ClassVar[tuple[ParameterSpec, ...]] = FTTSMC_PARAMETERS
+
+
+@dataclass(frozen=True)
+class FTTSMCConfig(_Schema):
+    """Validated FTTSMC gains (Table 4) and the RBFNN set-up (ours, ``marine_vehicles/xauv/README.md``)."""
 
     model: FinnedAUVModel
     gains: Mapping[str, float]
@@ -273,7 +281,7 @@ class FTTSMCLaw:
             dx_hat = 0.0
             thrust = x_nom
             compensator_error, new_phi = self._prev_compensator_error, self._prev_phi
-        if not all_finite((thrust, tau_q, tau_r, s_u, s_q, s_r, dx_hat, *integrals, *self.weights)):
+        if not finite_state(thrust, tau_q, tau_r, s_u, s_q, s_r, dx_hat, integrals, self.weights):
             integrals[:] = saved_integrals          # finite inputs far outside any motion: refused, state kept
             self.weights[:] = saved_weights
             msg = f"controller state would not be finite at {stamp_ns} ns (a sample far outside any motion): refused"

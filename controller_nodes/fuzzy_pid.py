@@ -33,8 +33,6 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from controller_nodes.auv_models import ControlOutput, FinnedAUVModel
 from controller_nodes.los_baseline import (
     AXES,
@@ -44,6 +42,7 @@ from controller_nodes.los_baseline import (
     actuator_limits,
     axis_inputs,
 )
+from marine_msgs_py.component import Checkpoint
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import sat
 from marine_msgs_py.parameters import (
@@ -52,6 +51,7 @@ from marine_msgs_py.parameters import (
     resolve_parameters,
     vector_parameter,
 )
+from marine_msgs_py.untrusted import load_untrusted_yaml, read_untrusted_text
 
 __all__ = [
     "FUZZY_PID_PARAMETERS", "FuzzyPIDConfig", "FuzzyPIDLaw", "FuzzyRuleBase", "load_rule_base",
@@ -181,17 +181,12 @@ def rule_base_from_mapping(tree: Mapping[str, Any], where: str = "") -> FuzzyRul
 def load_rule_base(path: str | Path | None = None) -> FuzzyRuleBase:
     """Load and validate a rule-base YAML (None or "": the shipped ``fuzzy_pid_rules.yaml``)."""
     if path:
-        text = Path(path).read_text()
+        text = read_untrusted_text(path, "fuzzy rule base")
         where = str(path)
     else:
         text = resources.files("controller_nodes").joinpath("fuzzy_pid_rules.yaml").read_text()
         where = "fuzzy_pid_rules.yaml"
-    try:
-        tree = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        msg = f"fuzzy rule base {where}: not valid YAML ({exc})"
-        raise ParameterError(msg) from None
-    return rule_base_from_mapping(tree, where)
+    return rule_base_from_mapping(load_untrusted_yaml(text, f"fuzzy rule base {where}"), where)
 
 
 @dataclass(frozen=True)
@@ -266,7 +261,8 @@ class FuzzyPIDLaw:
         self, stamp_ns: int, *, state: Sequence[float], command: Sequence[float],
         command_rates: Sequence[float], estimate_forces: Sequence[float],
     ) -> ControlOutput:
-        """(X_T, tau_q_d, tau_r_d) at ``stamp_ns``; MessageRejected (state unchanged) on bad inputs."""
+        """(X_T, tau_q_d, tau_r_d) at ``stamp_ns``; MessageRejected (state unchanged) on bad inputs, or a finite
+        sample so far outside any motion that the output or the state would not be finite."""
         dt = self._gate.check(stamp_ns, state, command, command_rates, estimate_forces)
         c = self.config
         a = axis_inputs(self.model, state, command, command_rates, estimate_forces)
@@ -283,6 +279,7 @@ class FuzzyPIDLaw:
             lagged = [prev[i] + gain * (e[i] - prev[i]) for i in range(3)]
             ec = ((lagged[0] - prev[0]) / dt, (lagged[1] - prev[1]) / dt, (lagged[2] - prev[2]) / dt)
         limits = actuator_limits(self.model, a.nu[0])
+        checkpoint = Checkpoint(self, ("_integral",))
         int_z = self._integral.advance(dt, z, self._previous, limits)
         out = [0.0, 0.0, 0.0]
         kp_s, ki_s, kd_s = [0.0] * 3, [0.0] * 3, [0.0] * 3
@@ -294,6 +291,7 @@ class FuzzyPIDLaw:
             kd = kd0[i] + rd[i] * dkd
             out[i] = a.inertia[i] * (kp * e[i] - ki * int_z[i] + kd * ec[i])
             kp_s[i], ki_s[i], kd_s[i] = kp, ki, kd
+        checkpoint.keep_if_finite(f"controller output or state at {stamp_ns} ns", out, lagged, int_z)
         self.gains = ((kp_s[0], kp_s[1], kp_s[2]), (ki_s[0], ki_s[1], ki_s[2]), (kd_s[0], kd_s[1], kd_s[2]))
         self._lagged = lagged
         self._previous = (out[0], out[1], out[2])

@@ -40,6 +40,7 @@ from controller_nodes.los_baseline import (
     actuator_limits,
     axis_inputs,
 )
+from marine_msgs_py.component import Checkpoint
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import sat
 from marine_msgs_py.parameters import (
@@ -120,12 +121,14 @@ class ISMCLaw:
         self, stamp_ns: int, *, state: Sequence[float], command: Sequence[float],
         command_rates: Sequence[float], estimate_forces: Sequence[float],
     ) -> ControlOutput:
-        """(X_T, tau_q_d, tau_r_d) at ``stamp_ns``; MessageRejected (state unchanged) on bad inputs."""
+        """(X_T, tau_q_d, tau_r_d) at ``stamp_ns``; MessageRejected (state unchanged) on bad inputs, or a finite
+        sample so far outside any motion that the output or the state would not be finite."""
         dt = self._gate.check(stamp_ns, state, command, command_rates, estimate_forces)
         c = self.config
         a: AxisInputs = axis_inputs(self.model, state, command, command_rates, estimate_forces)
         z = a.z
         limits = actuator_limits(self.model, a.nu[0])
+        checkpoint = Checkpoint(self, ("rho", "_integral"))
         integral = self._integral.advance(dt, z, self._previous, limits)
         out = [0.0, 0.0, 0.0]
         surfaces = [0.0, 0.0, 0.0]
@@ -140,6 +143,7 @@ class ISMCLaw:
                    - self.rho[i] * sat(s / c.phi[i], 1.0))
             out[i] = a.inertia[i] * acc
             surfaces[i] = s
+        checkpoint.keep_if_finite(f"controller output or state at {stamp_ns} ns", out, surfaces, integral)
         self._previous = (out[0], out[1], out[2])
         self._gate.accept(stamp_ns)
         return ControlOutput(stamp_ns, out[0], out[1], out[2], surfaces[0], surfaces[1], surfaces[2], 0.0)

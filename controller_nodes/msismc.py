@@ -10,7 +10,11 @@ int e is advanced by the step length between stamps (rectangle rule with the cur
 With ``msismc.conditional_integration`` (our anti-windup, not in the paper) a coordinate's integral is
 frozen while its surface is outside the boundary layer (|s| > phi): under actuator saturation the
 literal law winds int e up during the transient, saturates tanh(s / phi) and then holds a steady
-error e = -rho / Ki until s unwinds (measured on seed 003's set point: 0.11 m for 20 s).  Gains are given
+error e = -rho / Ki until s unwinds (measured on seed 003's set point: 0.11 m for 20 s).  With
+``msismc.saturation_anti_windup`` (ours, on by default; needs the actuators' limits) a coordinate's integral is
+also frozen while the force the limits refused at the last step, r_i (:attr:`MultibodyLaw.refused`), pushes
+the way the error does (r_i e_i > 0): under saturation int e stops growing against the limit.  The law's other
+saturation safeguards are the shared ones (:mod:`controller_nodes.multibody_law`).  Gains are given
 per coordinate in the vehicle's parameter order; the nominal model is injected
 (:class:`~controller_nodes.multibody_models.MultibodyModel`).  No rclpy here.
 """
@@ -23,8 +27,8 @@ from typing import Any
 
 import numpy as np
 
-from controller_nodes.multibody_law import LAW_PARAMETERS, MultibodyLaw, check_law_gains, ordered_gains
-from controller_nodes.multibody_models import MultibodyModel
+from controller_nodes.multibody_law import LAW_PARAMETERS, MultibodyLaw, Safeguards, check_law_gains, ordered_gains
+from controller_nodes.multibody_models import ActuatorAuthority, MultibodyModel
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
 
 __all__ = ["MSISMC", "MSISMCConfig", "MSISMC_PARAMETERS"]
@@ -43,6 +47,12 @@ MSISMC_PARAMETERS: tuple[ParameterSpec, ...] = (
         False,
         "anti-windup (ours): freeze int e of a coordinate while |s| > phi; false = the paper's law",
     ),
+    ParameterSpec(
+        "msismc.saturation_anti_windup",
+        True,
+        "safeguard (ours): freeze int e of a coordinate while the limits refuse its force the way e pushes; "
+        "false = the paper's law",
+    ),
 )
 
 
@@ -58,6 +68,8 @@ class MSISMCConfig:
     rho: np.ndarray
     phi: np.ndarray
     conditional_integration: bool
+    saturation_anti_windup: bool
+    safeguards: Safeguards
 
     PARAMETERS = MSISMC_PARAMETERS
 
@@ -67,11 +79,15 @@ class MSISMCConfig:
                         rate=("rho", "phi"), model=self.model)
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any], model: MultibodyModel) -> MSISMCConfig:
-        """From a flat parameter mapping and the nominal model (ParameterError naming the broken rule)."""
+    def from_parameters(cls, given: Mapping[str, Any], model: MultibodyModel,
+                        limits: ActuatorAuthority | None = None) -> MSISMCConfig:
+        """From a flat parameter mapping, the nominal model and the actuators' limits (None: unknown, no
+        safeguard acts; ParameterError naming the broken rule)."""
         p = resolve_parameters(MSISMC_PARAMETERS, given)
         return cls(model=model, control_period=p["control_period"],
                    conditional_integration=p["msismc.conditional_integration"],
+                   saturation_anti_windup=p["msismc.saturation_anti_windup"],
+                   safeguards=Safeguards.from_parameters(p, limits),
                    **ordered_gains(p, "msismc", _GAINS, model))
 
 
@@ -90,6 +106,8 @@ class MSISMC(MultibodyLaw):
         """a = q_d_ddot + Kd^-1 (Kp e_dot + Ki e + rho tanh(s / phi)), s of eq. (18)."""
         c = self.config
         integral = self.integral + (h * e if h is not None else 0.0)
+        if c.saturation_anti_windup:
+            integral = np.where(self.refused * e > 0.0, self.integral, integral)
         s = c.kp * e + c.ki * integral + c.kd * e_dot
         if c.conditional_integration:
             outside = np.abs(s) > c.phi
@@ -98,6 +116,10 @@ class MSISMC(MultibodyLaw):
                 s = c.kp * e + c.ki * integral + c.kd * e_dot
         self._next_integral = integral
         return reference_acceleration + (c.kp * e_dot + c.ki * e + c.rho * np.tanh(s / c.phi)) / c.kd, s
+
+    def pending(self) -> np.ndarray:
+        """int e of the step being taken."""
+        return self._next_integral
 
     def accept(self) -> None:
         """Keep int e of the step just taken."""

@@ -5,7 +5,8 @@ Every law is a core with a frozen config (``PARAMETERS``, ``from_parameters(p, m
 reference_acceleration)`` (model order) returning :class:`~controller_nodes.multibody_law.MultibodyLawOutput`
 (generalized force and sliding surfaces), raising MessageRejected (state unchanged) on NaN/Inf,
 wrong sizes or a stamp not later than the previous one.  The nominal model is injected
-(:class:`~controller_nodes.multibody_models.MultibodyModel`).
+(:class:`~controller_nodes.multibody_models.MultibodyModel`), and so are the actuators' limits of the
+saturation safeguards (:class:`~controller_nodes.multibody_models.ActuatorAuthority`).
 
 * ``msismc``: :mod:`controller_nodes.msismc` (seed 003 eq. (18)-(32), the proposed law);
 * ``smc``: :mod:`controller_nodes.multibody_smc` (seed 003's baseline).
@@ -22,7 +23,7 @@ from typing import Any
 from controller_nodes.law_table import LawSpec
 from controller_nodes.msismc import MSISMC, MSISMCConfig
 from controller_nodes.multibody_law import MultibodyLaw
-from controller_nodes.multibody_models import MultibodyModel
+from controller_nodes.multibody_models import ActuatorAuthority, MultibodyModel
 from controller_nodes.multibody_smc import MultibodySMC, MultibodySMCConfig
 from marine_msgs_py.parameters import ParameterSpec, choose
 
@@ -50,7 +51,9 @@ def law_parameters(method: str) -> tuple[ParameterSpec, ...]:
     return (METHOD_PARAMETER, *law_spec(method).parameters)
 
 
-def make_law(method: str, parameters: Mapping[str, Any], model: MultibodyModel) -> MultibodyLaw:
-    """A fresh core of ``method`` configured from the flat ``parameters`` mapping and the nominal ``model``."""
+def make_law(method: str, parameters: Mapping[str, Any], model: MultibodyModel,
+             limits: ActuatorAuthority | None = None) -> MultibodyLaw:
+    """A fresh core of ``method`` configured from the flat ``parameters`` mapping, the nominal ``model`` and the
+    actuators' ``limits`` (None: unknown, the saturation safeguards do not act)."""
     spec = law_spec(method)
-    return spec.core_class(spec.config_class.from_parameters(parameters, model))
+    return spec.core_class(spec.config_class.from_parameters(parameters, model, limits))

@@ -4,7 +4,8 @@ seed 004 (:mod:`controller_nodes.tracking_smc`).
 
 Per coordinate, e = q_d - q, s = e_dot + lambda e, s_dot = -K tanh(s / phi):
 u = M0 (q_d_ddot + lambda e_dot + K tanh(s / phi)) + C0 q_dot + g0 + D0 + B0.
-Gains are given per coordinate in the vehicle's parameter order; the nominal model is injected
+The saturation safeguards are the shared ones (:mod:`controller_nodes.multibody_law`; the SMC has no integral
+to wind up).  Gains are given per coordinate in the vehicle's parameter order; the nominal model is injected
 (:class:`~controller_nodes.multibody_models.MultibodyModel`).  No rclpy here.
 """
 
@@ -16,8 +17,8 @@ from typing import Any
 
 import numpy as np
 
-from controller_nodes.multibody_law import LAW_PARAMETERS, MultibodyLaw, check_law_gains, ordered_gains
-from controller_nodes.multibody_models import MultibodyModel
+from controller_nodes.multibody_law import LAW_PARAMETERS, MultibodyLaw, Safeguards, check_law_gains, ordered_gains
+from controller_nodes.multibody_models import ActuatorAuthority, MultibodyModel
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
 
 __all__ = ["MULTIBODY_SMC_PARAMETERS", "MultibodySMC", "MultibodySMCConfig"]
@@ -39,6 +40,7 @@ class MultibodySMCConfig:
     lam: np.ndarray
     k: np.ndarray
     phi: np.ndarray
+    safeguards: Safeguards
 
     PARAMETERS = MULTIBODY_SMC_PARAMETERS
 
@@ -48,11 +50,14 @@ class MultibodySMCConfig:
                         control_period=self.control_period, rate=("k", "phi"), model=self.model)
 
     @classmethod
-    def from_parameters(cls, given: Mapping[str, Any], model: MultibodyModel) -> MultibodySMCConfig:
-        """From a flat parameter mapping and the nominal model (ParameterError naming the broken rule)."""
+    def from_parameters(cls, given: Mapping[str, Any], model: MultibodyModel,
+                        limits: ActuatorAuthority | None = None) -> MultibodySMCConfig:
+        """From a flat parameter mapping, the nominal model and the actuators' limits (None: unknown, no
+        safeguard acts; ParameterError naming the broken rule)."""
         p = resolve_parameters(MULTIBODY_SMC_PARAMETERS, given)
         g = ordered_gains(p, "smc", ("lambda", "k", "phi"), model)
-        return cls(model=model, control_period=p["control_period"], lam=g["lambda"], k=g["k"], phi=g["phi"])
+        return cls(model=model, control_period=p["control_period"], lam=g["lambda"], k=g["k"], phi=g["phi"],
+                   safeguards=Safeguards.from_parameters(p, limits))
 
 
 class MultibodySMC(MultibodyLaw):

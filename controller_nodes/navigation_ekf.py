@@ -74,6 +74,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from marine_msgs_py.component import require_finite_state
 from marine_msgs_py.errors import MarineError, MessageRejected, ParameterError
 from marine_msgs_py.frames import euler_from_quaternion, quaternion_from_euler
 from marine_msgs_py.mathutils import finite_scalar, finite_vector, ssa, stamp_ns_of
@@ -485,7 +486,8 @@ class NavigationEKF:
     def predict(self, stamp_ns: int, omega_m: Sequence[float], f_m: Sequence[float]) -> None:
         """The IMU step to ``stamp_ns``: omega_m (rad/s) and f_m (specific force, m/s^2) in FRD, held over the
         interval since the last sample.  MessageRejected (unchanged) on a stamp not after the filter's time, a
-        NaN/Inf, or a propagated pitch within PITCH_MARGIN of +-90 deg."""
+        NaN/Inf, a propagated pitch within PITCH_MARGIN of +-90 deg, or a sample so far outside any motion that the
+        propagated state or covariance would not be finite (:func:`~marine_msgs_py.component.finite_state`)."""
         stamp = stamp_ns_of(stamp_ns)
         u = np.array(finite_vector("omega_m", omega_m, 3) + finite_vector("f_m", f_m, 3), dtype=np.float64)
         if self._t_ns is None:
@@ -497,6 +499,7 @@ class NavigationEKF:
             raise MessageRejected(msg)
         event = _Event("imu", stamp, u, np.empty(0), self._t_ns, self._x, self._P)
         x, cov = self._apply_imu(event, self._x, self._P)
+        require_finite_state(f"the propagated state at {stamp} ns", x, cov)
         self._x, self._P = x, cov
         self._history.append(event)
         self._t_ns = stamp
@@ -608,17 +611,18 @@ class NavigationEKF:
             x, cov, t_at = self._x, self._P, self._t_ns
         event = _Event(kind, stamp, z, noise, t_at, x, cov)
         x, cov, d2 = self._correct(kind, x, cov, z, noise, gate=True)
+        replayed = [event]
+        for old in history[index:]:
+            again = _Event(old.kind, old.stamp_ns, old.data, old.noise, old.t_before, x, cov)
+            if old.kind == "imu":
+                x, cov = self._apply_imu(again, x, cov)
+            else:
+                x, cov, _ = self._correct(old.kind, x, cov, old.data, old.noise, gate=False)
+            replayed.append(again)
+        require_finite_state(f"the state after the {kind} update at {stamp} ns", x, cov)
         if index == len(history):
             history.append(event)
         else:
-            replayed = [event]
-            for old in history[index:]:
-                again = _Event(old.kind, old.stamp_ns, old.data, old.noise, old.t_before, x, cov)
-                if old.kind == "imu":
-                    x, cov = self._apply_imu(again, x, cov)
-                else:
-                    x, cov, _ = self._correct(old.kind, x, cov, old.data, old.noise, gate=False)
-                replayed.append(again)
             self._history = history[:index] + replayed
         self._x, self._P = x, cov
         return d2

@@ -102,6 +102,8 @@ class PIDLaw(TrackingLaw):
     """tau = J^T (Kp e + Ki z + Kd (c eta_r_dot - J nu)) + g_hat(eta) with the integral z and its anti-windup
     (module docstring)."""
 
+    STATE = ("integral", "held", "_last_error")
+
     def __init__(self, config: TrackingConfig) -> None:
         super().__init__(config)
         self.gains: PIDGains = config.gains

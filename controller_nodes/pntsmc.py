@@ -29,6 +29,18 @@ integrated by an explicit Euler step over the stamp difference (W(0) = 0).  PTSM
 Delta_hat = 0.  TSMC: PTSMC on raw errors (the guidance's ``error_transform: none``: zeta = 1,
 eta_dot = 0), which the law checks.  The output is clipped to +-max_wrench (6000 N, N m).
 
+Pitch envelope (ours; seed 001 leaves the pitch unregulated, and eq. (1) and eq. (13) are singular at
+theta = +-90 deg): :class:`PitchEnvelope` bounds the pitch torque of eq. (33)'s beta channel so that
+theta stays within +-theta_max.  With the nominal pitch dynamics q_dot = f_q + T_q / m_qq (eq. (8)) and
+the braking acceleration a_b = braking * max_wrench / m_qq, the pitch rate is kept below the rate from
+which a_b still stops the vehicle at the limit::
+
+    q_max(theta) = sig(theta_max - theta)^(1/2) sqrt(2 a_b),  q_min(theta) = -sig(theta_max + theta)^(1/2) sqrt(2 a_b)
+    gain (q_min - q) <= q_dot <= gain (q_max - q)   ->   T_q clipped to m_qq (gain (q_min|max - q) - f_q)
+
+Inside the envelope the law's torque passes unchanged (the same float); :attr:`PNTSMCLaw.envelope_steps`
+counts the steps it bounded, :attr:`PNTSMCLaw.envelope_active` tells whether the last one was.
+
 :data:`PNTSMC_LAWS` is the registry keyed by the controller's ``method``; :func:`controller_step` is one
 step as the controller takes it (a zero wrench while the guidance reports zero thrust).  No rclpy here.
 """
@@ -45,6 +57,7 @@ import numpy as np
 from controller_nodes.law_table import LawSpec
 from controller_nodes.models import DiagonalModel5
 from marine_msgs_py.arrays import exp_of
+from marine_msgs_py.component import Checkpoint
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_vector, sig, sign
 from marine_msgs_py.parameters import (
@@ -58,7 +71,8 @@ from marine_msgs_py.stamps import StampOrder
 
 __all__ = [
     "CHANNELS", "LAW_PARAMETERS", "PNTSMCConfig", "PNTSMCLaw", "PNTSMCLawConfig", "PNTSMCOutput",
-    "PNTSMC_LAWS", "PTSMCConfig", "RBFNetwork", "RBF_PARAMETERS", "TSMCConfig", "VELOCITY_OF_CHANNEL",
+    "PNTSMC_LAWS", "PTSMCConfig", "PitchEnvelope", "RBFNetwork", "RBF_PARAMETERS", "TSMCConfig",
+    "VELOCITY_OF_CHANNEL",
     "channel_gains", "controller_step", "law_spec", "make_law",
 ]
 
@@ -77,6 +91,13 @@ LAW_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("smc.q", [3.0, 3.0, 3.0, 3.0], "q_j of eq. (32), positive odd integers, 1 < p/q < 2 (Table 1)"),
     ParameterSpec("smc.c", [1.0, 10.0, 10.0, 10.0], "C_i of eq. (33) (Table 1)"),
     ParameterSpec("smc.kappa", [0.5, 0.5, 0.005, 0.001], "kappa_i of eq. (33) (Table 1)"),
+    ParameterSpec("pitch_envelope.enabled", True, "bound the pitch torque so |theta| <= pitch_envelope.limit (ours)"),
+    ParameterSpec("pitch_envelope.limit", 45.0, "deg: the vehicle's safe pitch range +-limit (ours; eq. (1) and "
+                  "eq. (13) are singular at 90 deg)", 1.0, 89.0),
+    ParameterSpec("pitch_envelope.braking", 0.5, "share of max_wrench / m_qq the envelope brakes the pitch with",
+                  1e-3, 1.0),
+    ParameterSpec("pitch_envelope.gain", 30.0, "1/s: rate at which the pitch rate is pulled back to its bound",
+                  1e-3, 1e3),
 )
 
 RBF_PARAMETERS: tuple[ParameterSpec, ...] = (
@@ -86,7 +107,6 @@ RBF_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("rbf.width", [0.5, 1.5, 0.4, 1.0], "b_i per channel (Table 1)"),
     ParameterSpec("rbf.gamma", [0.7, 0.01, 0.8, 0.08], "gamma_i of eq. (41)/(43) per channel (Table 1)"),
 )
-
 
 
 class PNTSMCOutput(NamedTuple):
@@ -175,6 +195,37 @@ class _Activations:
 
 
 @dataclass(frozen=True)
+class PitchEnvelope:
+    """Pitch-torque bounds keeping |theta| <= ``limit`` (module docstring; ours, not in seed 001)."""
+
+    limit: float      # rad
+    braking: float    # rad/s^2, a_b
+    gain: float       # 1/s
+
+    def __post_init__(self) -> None:
+        """0 < limit < pi/2, braking > 0, gain > 0 (however the envelope is built)."""
+        if not 0.0 < self.limit < 0.5 * math.pi:
+            msg = f"parameter 'pitch_envelope.limit' = {math.degrees(self.limit):g} deg breaks the rule 0 < limit < 90"
+            raise ParameterError(msg)
+        check_positive("pitch_envelope.braking", self.braking)
+        check_positive("pitch_envelope.gain", self.gain)
+
+    def rate_bounds(self, theta: float) -> tuple[float, float]:
+        """(q_min, q_max): the pitch rates from which the braking acceleration still stops at -+limit."""
+        room_up, room_down = self.limit - theta, self.limit + theta
+        two_a = 2.0 * self.braking
+        q_max = math.copysign(math.sqrt(two_a * abs(room_up)), room_up)
+        q_min = -math.copysign(math.sqrt(two_a * abs(room_down)), room_down)
+        return q_min, q_max
+
+    def torque_bounds(self, theta: float, q: float, drift_q: float, inverse_inertia_q: float) -> tuple[float, float]:
+        """(T_min, T_max) of the pitch torque: gain (q_min - q) <= f_q + T_q / m_qq <= gain (q_max - q)."""
+        q_min, q_max = self.rate_bounds(theta)
+        return ((self.gain * (q_min - q) - drift_q) / inverse_inertia_q,
+                (self.gain * (q_max - q) - drift_q) / inverse_inertia_q)
+
+
+@dataclass(frozen=True)
 class PNTSMCLawConfig:
     """Validated gains of one method (Table 1) and the nominal model.  Subclasses fix ``METHOD`` and their
     ``PARAMETERS``."""
@@ -192,6 +243,7 @@ class PNTSMCLawConfig:
     c: tuple[float, ...]
     kappa: tuple[float, ...]
     rbf: RBFNetwork | None
+    envelope: PitchEnvelope | None = None
 
     def __post_init__(self) -> None:
         """Table 1's rules (however the config is built): k, C, kappa > 0, p and q positive odd integers
@@ -226,10 +278,14 @@ class PNTSMCLawConfig:
         """Build from a flat mapping for the nominal ``model`` (checked in ``__post_init__``); ParameterError
         naming the paper's rule that is broken."""
         p = resolve_parameters(cls.PARAMETERS, given)
+        envelope = None
+        if p["pitch_envelope.enabled"]:
+            braking = p["pitch_envelope.braking"] * p["max_wrench"] * model.inverse_inertia[3]
+            envelope = PitchEnvelope(math.radians(p["pitch_envelope.limit"]), braking, p["pitch_envelope.gain"])
         return cls(model=model, max_wrench=p["max_wrench"],
                    k=_four(p, "smc.k"), p=_four(p, "smc.p"), q=_four(p, "smc.q"),  # type: ignore[arg-type]
                    c=_four(p, "smc.c"), kappa=_four(p, "smc.kappa"),
-                   rbf=RBFNetwork.from_resolved(p) if cls.USES_RBF else None)
+                   rbf=RBFNetwork.from_resolved(p) if cls.USES_RBF else None, envelope=envelope)
 
 
 @dataclass(frozen=True)
@@ -299,6 +355,10 @@ def _plain_finite(vectors: tuple[Sequence[float], ...]) -> bool:
     return set(map(type, flat)) == {float} and all(map(math.isfinite, flat))
 
 
+#: What a step of the RBF laws advances in place (put back when the step is refused).
+_RBF_STATE = ("weights", "_h")
+
+
 class PNTSMCLaw:
     """One of the three laws (the config's ``METHOD``); ``step`` per stamp, state = the RBF weights.
 
@@ -328,12 +388,15 @@ class PNTSMCLaw:
         self._scratch = None if rbf is None else np.zeros_like(rbf.levels)
         self._rate_coefficient = np.zeros((4, 1))     # W_dot_k = coefficient_k h(x) of the last step, eq. (43)
         self._rate_pending = False
+        self.envelope_steps = 0                       # steps whose pitch torque the envelope bounded
+        self.envelope_active = False                  # the last step's pitch torque was bounded
 
     def step(self, stamp_ns: int, *, eta: Sequence[float], nu: Sequence[float], los: Sequence[float],
              los_rate: Sequence[float], eps: Sequence[float], eps_dot: Sequence[float], zeta: Sequence[float],
              zeta_dot: Sequence[float]) -> PNTSMCOutput:
-        """The command at ``stamp_ns``; MessageRejected (state unchanged) on NaN/Inf, sizes, stale stamps
-        or errors of the wrong kind for the method (raw for TSMC, transformed otherwise)."""
+        """The command at ``stamp_ns``; MessageRejected (state unchanged) on NaN/Inf, sizes, stale stamps,
+        errors of the wrong kind for the method (raw for TSMC, transformed otherwise) or a finite sample so far
+        outside any motion that the demand or the weights would not be finite."""
         dt = self._stamps.check(stamp_ns)
         vectors = (eta, nu, los, los_rate, eps, eps_dot, zeta, zeta_dot)
         if not _plain_finite(vectors):
@@ -347,6 +410,7 @@ class PNTSMCLaw:
             msg = f"method '{cfg.METHOD}' needs {want}; the guidance sent the other kind"
             raise MessageRejected(msg)
         h = self._h
+        checkpoint = Checkpoint(self, _RBF_STATE if h is not None else ())
         if h is not None:
             weights, scratch = self.weights, self._scratch
             assert weights is not None and scratch is not None and self._activations is not None
@@ -372,6 +436,13 @@ class PNTSMCLaw:
             demand[j] = -inner / gg + estimate[j]
             surfaces[j] = s
             coefficient[j] = minus_inv_gamma * (r_over_k * abs(ed) ** r_rate * gg * s)
+        envelope, bounded = cfg.envelope, False
+        if envelope is not None:
+            t_min, t_max = envelope.torque_bounds(eta[3], nu[3], f[3], minv[3])
+            bounded = not t_min <= demand[1] <= t_max
+            if bounded:
+                demand[1] = min(max(demand[1], t_min), t_max)
+        checkpoint.keep_if_finite(f"controller demand or RBF weights at {stamp_ns} ns", demand, coefficient, estimate)
         lim = cfg.max_wrench
         tu, tq, tr, tw = (min(max(x, -lim), lim) for x in demand)
         wrench = (tu, tw, tq, tr)
@@ -379,6 +450,8 @@ class PNTSMCLaw:
             self._rate_coefficient[:, 0] = coefficient
             self._rate_pending = True
         self._stamps.accept(stamp_ns)
+        self.envelope_active = bounded
+        self.envelope_steps += bounded
         ordered = (demand[0], demand[3], demand[1], demand[2])
         return PNTSMCOutput(stamp_ns=stamp_ns, wrench=wrench, demand=ordered,
                                     surfaces=(surfaces[0], surfaces[1], surfaces[2], surfaces[3]),

@@ -12,7 +12,8 @@ len(model.dofs) DOF, a full symmetric M); seed 004 states them for n = 5 with a 
   the gains of that method); every law's ``step`` returns a
   :class:`TrackingOutput`.
 * :class:`TrackingLaw`: the checked step every law shares (NaN/Inf, sizes, pitch singularity,
-  stamp order, wrench limits); a law implements :meth:`TrackingLaw.compute` only.
+  stamp order, wrench limits, a new state that would not be finite); a law implements
+  :meth:`TrackingLaw.compute` only and names the states it advances (:attr:`TrackingLaw.STATE`).
 
 No rclpy here.
 """
@@ -26,6 +27,7 @@ from dataclasses import dataclass
 from typing import Any, NamedTuple
 
 from controller_nodes.models import FullyActuatedModel, Vector, angle_mask, pitch_index
+from marine_msgs_py.component import Checkpoint
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import finite_vector, ssa
 from marine_msgs_py.stamps import StampOrder
@@ -146,6 +148,9 @@ class TrackingConfig:
 class TrackingLaw(abc.ABC):
     """A seed 004 tracking law: one :meth:`step` per odometry sample."""
 
+    #: The attributes :meth:`compute` advances in place (put back when the step is refused).
+    STATE: tuple[str, ...] = ()
+
     def __init__(self, config: TrackingConfig) -> None:
         self.config = config
         self.model = config.model
@@ -174,8 +179,9 @@ class TrackingLaw(abc.ABC):
         """Body wrench (one entry per DOF; (X, Y, Z, M, N) for rov5) for the sample at ``stamp_ns``.
 
         Every vector has one entry per DOF; ``disturbance_estimate`` None is zero.  Raises MessageRejected
-        (and changes nothing) on NaN/Inf, wrong sizes, a pitch at the singularity of J or a stamp that is
-        not after the previous one.
+        (and changes nothing) on NaN/Inf, wrong sizes, a pitch at the singularity of J, a stamp that is
+        not after the previous one or a finite sample so far outside any motion that the wrench or the law's
+        state would not be finite.
         """
         h = self._stamps.check(stamp_ns)
         n = self.n
@@ -190,11 +196,14 @@ class TrackingLaw(abc.ABC):
             finite_vector("eta_r_dot", eta_r_dot, n), finite_vector("eta_r_ddot", eta_r_ddot, n),
             finite_vector("disturbance_estimate", estimate, n),
         )
+        checkpoint = Checkpoint(self, self.STATE)
+        tau, surface = self.compute(sample)
+        checkpoint.keep_if_finite(f"controller wrench or state at {stamp_ns} ns", tau, surface)
         self._stamps.accept(stamp_ns)
-        tau, self.surface = self.compute(sample)
+        self.surface = surface
         lim = self.config.max_wrench
         wrench = tuple([min(max(tau[i], -lim[i]), lim[i]) for i in range(n)])
-        return TrackingOutput(stamp_ns, wrench, self.surface)
+        return TrackingOutput(stamp_ns, wrench, surface)
 
     @abc.abstractmethod
     def compute(self, sample: TrackingSample) -> tuple[Vector, Vector]:

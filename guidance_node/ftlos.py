@@ -26,10 +26,12 @@ theta_FTLOS_dot and psi_FTLOS_dot are analytic (chain rule with the exact z_e_do
 :func:`marine_msgs_py.serret_frenet.tracking_errors`).  Classical LOS (``los_law = 'los'``, for the
 baselines) drops the sig terms of eq. (22).
 
-Speed bounds (ours): u_d is clipped to [u_d_min, u_d_max] (``speed_bounds = 'absolute'``, the paper
-cases: the fins' u^2 authority, ``marine_vehicles/xauv/README.md``), or with ``'relative_to_path'`` to
-[max(u_d_floor, speed_ratio_min U_p), min(u_d_max, speed_ratio_max U_p)], so a vehicle ahead of a
-reference at or below u_d_min can still fall back (``marine_vehicles/xauv/README.md``, beyond the paper cases).
+Speed bounds (ours, ``marine_vehicles/xauv/README.md``): with ``speed_bounds = 'relative_to_path'`` (the
+default) u_d is clipped to [lo, max(lo, min(u_d_max, speed_ratio_max U_p))] with lo = min(u_d_min,
+max(u_d_floor, speed_ratio_min U_p)): the absolute clip [u_d_min, u_d_max] (the fins' u^2 authority), lowered
+on a path too slow for it, so a vehicle ahead of a path at or below u_d_min can still fall back; on paths
+faster than u_d_min / speed_ratio_min (all the paper cases) it is the absolute clip itself.
+``'absolute'`` keeps [u_d_min, u_d_max] on every path.
 
 Command derivatives (the paper never defines them): each command c_k goes through a first-order lag
 y_k = y_{k-1} + (1 - exp(-dt/T)) (c_k - y_{k-1}) and the derivative sent is (y_k - y_{k-1}) / dt,
@@ -64,9 +66,8 @@ __all__ = [
 
 LOS_LAWS = ("ftlos", "los")
 
-#: How u_d is bounded: 'absolute' [u_d_min, u_d_max] (the paper cases), or 'relative_to_path'
-#: [max(u_d_floor, speed_ratio_min U_p), min(u_d_max, speed_ratio_max U_p)] (a vehicle ahead of a slow
-#: reference can fall back; ``marine_vehicles/xauv/README.md``).
+#: How u_d is bounded: 'relative_to_path' (default; the absolute clip, lowered on slow paths so a vehicle
+#: ahead can fall back, :meth:`FTLOSGuidance.relative_speed_bounds`) or 'absolute' [u_d_min, u_d_max].
 SPEED_BOUNDS = ("absolute", "relative_to_path")
 
 #: |z_e|, |y_e| floor (m) inside d/dz of sig^r(z) = r |z|^(r-1), which is infinite at 0.
@@ -95,9 +96,11 @@ GUIDANCE_PARAMETERS: tuple[ParameterSpec, ...] = (
                   0.0, 100.0),
     ParameterSpec("u_d_min", 1.0, "lower clip of u_d (m/s): keeps alpha, beta and the fins' u^2 authority defined"),
     ParameterSpec("u_d_max", 2.0, "upper clip of u_d (m/s): the speed the 6.48 N thrust can hold"),
-    ParameterSpec("speed_bounds", "absolute",
-                  "u_d bounds: 'absolute' [u_d_min, u_d_max] or 'relative_to_path' (multiples of U_p)"),
-    ParameterSpec("speed_ratio_min", 0.6, "relative_to_path: lower bound of u_d as a multiple of U_p", 0.0, 1.0),
+    ParameterSpec("speed_bounds", "relative_to_path",
+                  "u_d bounds: 'relative_to_path' (u_d_min lowered on slow paths) or 'absolute' [u_d_min, u_d_max]"),
+    ParameterSpec("speed_ratio_min", 0.85,
+                  "relative_to_path: the lower clip is at most this multiple of U_p (a vehicle ahead falls back)",
+                  0.0, 1.0),
     ParameterSpec("speed_ratio_max", 1.6, "relative_to_path: upper bound of u_d as a multiple of U_p", 1.0, 100.0),
     ParameterSpec("u_d_floor", 0.5,
                   "relative_to_path: absolute lower bound of u_d (m/s): the fins' u^2 authority floor", 0.0, 100.0),
@@ -222,11 +225,12 @@ class FTLOSGuidance:
         self._filter_gain = (math.nan, 1.0)   # (dt, 1 - exp(-dt / T)) of the last interval (T fixed)
 
     def relative_speed_bounds(self, path_speed: float) -> tuple[float, float]:
-        """u_d bounds of ``speed_bounds = 'relative_to_path'`` at path speed U_p (m/s): the ratios of U_p,
-        never below the fin-authority floor u_d_floor nor above u_d_max (upper >= lower)."""
+        """u_d bounds of ``speed_bounds = 'relative_to_path'`` at path speed U_p (m/s): lower min(u_d_min,
+        max(u_d_floor, speed_ratio_min U_p)) (the absolute clip, lowered where it would keep a vehicle
+        ahead from falling back, never below the fin-authority floor), upper min(u_d_max, speed_ratio_max U_p)
+        (upper >= lower)."""
         c = self.config
-        lo = max(c.u_d_floor, c.speed_ratio_min * path_speed)
-        lo = min(lo, c.u_d_max)
+        lo = min(c.u_d_min, max(c.u_d_floor, c.speed_ratio_min * path_speed))
         hi = min(c.u_d_max, c.speed_ratio_max * path_speed)
         return lo, max(lo, hi)
 

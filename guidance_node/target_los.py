@@ -16,9 +16,20 @@ prescribed-performance error transformation (eq. (16)-(28)).
   :meth:`TargetLOSGuidance.without_target`: the output of a step with no target ever accepted (zero
   errors, the funnel bounds, eps = 0, zeta = 1), sent with the zero-thrust status.
 
-An error outside its funnel (possible with TSMC, or after a disturbance the law cannot reject)
-has no transformed value: it is clipped to just inside the funnel, flagged in ``violations`` and
-counted, never turned into NaN.  No rclpy here.
+Funnel widening (ours; seed 001 assumes every error starts inside its funnel and the actuators can keep
+it there): with ``funnel.widening`` (prescribed errors only) an error that reaches the inner band of its
+funnel, lower + m (upper - lower) < e / eta < upper - m (upper - lower) with m = ``funnel.widening_margin``,
+widens that channel's funnel instead of leaving it: eta_i(t) becomes eta_i(t) + w_i(t) with
+w_i(t) = w_k exp(-a_i (t - t_k)), w_k set at t_k so that e / (eta + w) is ``funnel.widening_reset`` times
+the band's edge (half-way: on the edge itself the transform's gain zeta made the laws chatter), and
+decaying back to the paper's funnel at the channel's own rate a_i.  Only a bound the widening moves away from the error
+can be widened (the lower bound of delta, L_1 eta_1 > 0, cannot).  The funnel published is the widened
+one; ``widening`` of :class:`GuidanceOutput` is the factor (eta + w) / eta per channel.  While nothing
+widens, w = 0.0 and every float is the paper funnel's.
+
+An error outside its (possibly widened) funnel (possible with TSMC, or with the widening off) has no
+transformed value: it is clipped to just inside the funnel, flagged in ``violations`` and counted, never
+turned into NaN.  No rclpy here.
 """
 
 from __future__ import annotations
@@ -28,12 +39,14 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, NamedTuple
 
+from marine_msgs_py.component import Checkpoint
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.mathutils import finite_vector, stamp_ns_of
 from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters
 
 __all__ = [
-    "CHANNELS", "GUIDANCE_PARAMETERS", "TRANSFORMS", "ErrorTransform", "FunnelChannel", "GuidanceOutput",
+    "CHANNELS", "GUIDANCE_PARAMETERS", "TRANSFORMS", "ErrorTransform", "FunnelChannel", "FunnelWidening",
+    "GuidanceOutput",
     "LosErrors", "PerformanceFunction", "TargetLOSConfig", "TargetLOSGuidance", "los_errors",
 ]
 
@@ -58,6 +71,12 @@ GUIDANCE_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("transform.lower", [0.01, 4.0, 1.2, 0.2], "L_i per channel (Table 1)"),
     ParameterSpec("transform.slope", [1.0, 1.0, 1.0, 1.0], "p_i of eq. (26) per channel (Table 1)"),
     ParameterSpec("transform.epsilon_1", 0.5, "eps_1 of eq. (24): f_1(0) = L_1 + eps_1 (Table 1)", 0.0, 1e6),
+    ParameterSpec("funnel.widening", True, "widen a funnel its error reaches instead of leaving it (ours; "
+                  "prescribed errors only)"),
+    ParameterSpec("funnel.widening_margin", 0.02, "m: the error widens its funnel at m (upper - lower) inside a "
+                  "bound", 1e-6, 0.4),
+    ParameterSpec("funnel.widening_reset", 0.5, "a widening puts the error at this share of the band's edge",
+                  0.05, 1.0),
 )
 
 
@@ -176,13 +195,17 @@ class FunnelChannel:
 
     def bounds(self, t: float) -> tuple[float, float, float, float]:
         """(lower bound, upper bound, their rates) of eq. (16)-(19) at t."""
-        eta, eta_dot = self.performance.value(t), self.performance.derivative(t)
+        return self.bounds_of(self.performance.value(t), self.performance.derivative(t))
+
+    def bounds_of(self, eta: float, eta_dot: float) -> tuple[float, float, float, float]:
+        """(lower bound, upper bound, their rates) of eq. (16)-(19) for the performance value eta and its rate."""
         lo, hi = self.transform.lower, self.transform.upper
         return lo * eta, hi * eta, lo * eta_dot, hi * eta_dot
 
-    def transformed(self, t: float, e: float, e_dot: float) -> tuple[float, float, float, float, bool]:
-        """(eps, eps_dot, zeta, zeta_dot, outside) of eq. (27)-(28) for the error e and its rate."""
-        eta, eta_dot = self.performance.value(t), self.performance.derivative(t)
+    def transformed(self, eta: float, eta_dot: float, e: float,
+                    e_dot: float) -> tuple[float, float, float, float, bool]:
+        """(eps, eps_dot, zeta, zeta_dot, outside) of eq. (27)-(28) for the error e and its rate in the funnel
+        of eta (eq. (16)) and its rate."""
         tr = self.transform
         y = e / eta
         margin = _FUNNEL_MARGIN * (tr.upper - tr.lower)
@@ -212,6 +235,9 @@ class TargetLOSConfig:
 
     error_transform: str
     channels: tuple[FunnelChannel, FunnelChannel, FunnelChannel, FunnelChannel]
+    widening: bool = True
+    widening_margin: float = 0.02
+    widening_reset: float = 0.5
 
     PARAMETERS = GUIDANCE_PARAMETERS
 
@@ -247,6 +273,12 @@ class TargetLOSConfig:
                 if tr.at_zero != 0.0:
                     msg = f"channel {name}: f(0) = {tr.at_zero}, expected 0 (eq. (26))"
                     raise ParameterError(msg)
+        if not 0.0 < self.widening_margin < 0.4:
+            msg = f"parameter 'funnel.widening_margin' = {self.widening_margin} breaks the rule 0 < m < 0.4"
+            raise ParameterError(msg)
+        if not 0.0 < self.widening_reset <= 1.0:
+            msg = f"parameter 'funnel.widening_reset' = {self.widening_reset} breaks the rule 0 < reset <= 1"
+            raise ParameterError(msg)
 
     @property
     def safe_distance(self) -> float:
@@ -269,7 +301,9 @@ class TargetLOSConfig:
             else:
                 transform = ErrorTransform(-lower[i], upper[i], slope[i], 0.0)
             channels.append(FunnelChannel(PerformanceFunction(eta_0[i], eta_inf[i], rate[i]), transform))
-        return cls(error_transform=p["error_transform"], channels=tuple(channels))  # type: ignore[arg-type]
+        return cls(error_transform=p["error_transform"], channels=tuple(channels),  # type: ignore[arg-type]
+                   widening=bool(p["funnel.widening"]), widening_margin=float(p["funnel.widening_margin"]),
+                   widening_reset=float(p["funnel.widening_reset"]))
 
 
 class GuidanceOutput(NamedTuple):
@@ -286,18 +320,56 @@ class GuidanceOutput(NamedTuple):
     zeta: tuple[float, ...]
     zeta_dot: tuple[float, ...]
     violations: tuple[bool, ...]
+    widening: tuple[float, ...] = (1.0, 1.0, 1.0, 1.0)
+
+
+class FunnelWidening:
+    """The widening w_i(t) = w_k exp(-a_i (t - t_k)) of one channel's funnel (module docstring)."""
+
+    def __init__(self, channel: FunnelChannel, margin: float, reset: float) -> None:
+        tr = channel.transform
+        width = tr.upper - tr.lower
+        self.rate = channel.performance.rate
+        self.band = (tr.lower + margin * width, tr.upper - margin * width)   # e / eta stays inside
+        self.widen_lower = tr.lower < 0.0          # a larger eta moves the lower bound away from the error
+        self.reset = reset                         # a widening puts e / eta at this share of the band's edge
+        self.amount = 0.0                          # w_k
+        self.since = 0.0                           # t_k
+        self.steps = 0                             # steps that widened
+        self.peak = 1.0                            # largest (eta + w) / eta
+
+    def at(self, t: float, eta: float, e: float) -> float:
+        """w at t for the error e in the funnel of the paper's eta(t): widened when e reaches the band."""
+        w = self.amount * math.exp(-self.rate * (t - self.since)) if self.amount else 0.0
+        lo, hi = self.band
+        if e > hi * (eta + w):
+            needed = e / (self.reset * hi) - eta
+        elif self.widen_lower and e < lo * (eta + w):
+            needed = e / (self.reset * lo) - eta
+        else:
+            needed = 0.0
+        if needed > w:
+            self.amount, self.since, w = needed, t, needed
+            self.steps += 1
+            self.peak = max(self.peak, (eta + w) / eta)
+        return w
 
 
 class TargetLOSGuidance:
-    """Per-stamp guidance: :func:`los_errors`, the funnels and the transform (or raw errors)."""
+    """Per-stamp guidance: :func:`los_errors`, the funnels (widened where an error reaches them) and the
+    transform (or raw errors)."""
 
     def __init__(self, config: TargetLOSConfig) -> None:
         self.config = config
         self.violation_count = 0
+        self.widening = (tuple(FunnelWidening(ch, config.widening_margin, config.widening_reset)
+                               for ch in config.channels)
+                         if config.widening and config.error_transform == "prescribed" else None)
 
     def step(self, stamp_ns: int, *, eta: Sequence[float], nu: Sequence[float],
              target_position: Sequence[float], target_velocity: Sequence[float]) -> GuidanceOutput:
-        """Errors, bounds and transformed errors at ``stamp_ns`` (MessageRejected on NaN/Inf, sizes)."""
+        """Errors, bounds and transformed errors at ``stamp_ns`` (MessageRejected on NaN/Inf, sizes, or errors
+        that would not be finite: nothing counted)."""
         stamp_ns = stamp_ns_of(stamp_ns)
         eta = finite_vector("eta", eta, 5)
         nu = finite_vector("nu", nu, 5)
@@ -306,13 +378,25 @@ class TargetLOSGuidance:
         t = stamp_ns * 1e-9
         los = los_errors(eta, nu, target_position, target_velocity)
         errors, rates = los.channels, los.channel_rates
-        bounds = [ch.bounds(t) for ch in self.config.channels]
+        channels = self.config.channels
+        funnels = [(ch.performance.value(t), ch.performance.derivative(t)) for ch in channels]
+        factors: tuple[float, ...] = (1.0, 1.0, 1.0, 1.0)
+        checkpoint = Checkpoint(self, ("widening",))       # a refused step widens nothing
+        if self.widening is not None:
+            added = [wd.at(t, eta_t, e) for wd, (eta_t, _), e in zip(self.widening, funnels, errors)]
+            widened = [(eta_t + w, eta_dot - wd.rate * w)
+                       for wd, (eta_t, eta_dot), w in zip(self.widening, funnels, added)]
+            factors = tuple(eta_w / eta_t for (eta_w, _), (eta_t, _) in zip(widened, funnels))
+            funnels = widened
+        bounds = [ch.bounds_of(eta_f, eta_f_dot) for ch, (eta_f, eta_f_dot) in zip(channels, funnels)]
         if self.config.error_transform == "prescribed":
-            out = [ch.transformed(t, e, e_dot) for ch, e, e_dot in zip(self.config.channels, errors, rates)]
+            out = [ch.transformed(eta_f, eta_f_dot, e, e_dot)
+                   for ch, (eta_f, eta_f_dot), e, e_dot in zip(channels, funnels, errors, rates)]
             eps, eps_dot, zeta, zeta_dot, _ = (tuple(col) for col in zip(*out))
         else:
             eps = (errors[0] - self.config.safe_distance, *errors[1:])
             eps_dot, zeta, zeta_dot = rates, (1.0,) * 4, (0.0,) * 4
+        checkpoint.keep_if_finite(f"guidance errors at {stamp_ns} ns", los, eps, eps_dot, zeta, zeta_dot)
         violations = tuple(not lo < e < hi for e, (lo, hi, _, _) in zip(errors, bounds))
         self.violation_count += any(violations)
         return GuidanceOutput(
@@ -320,7 +404,7 @@ class TargetLOSGuidance:
             lower=tuple(b[0] for b in bounds), upper=tuple(b[1] for b in bounds),
             lower_rate=tuple(b[2] for b in bounds), upper_rate=tuple(b[3] for b in bounds),
             eps=tuple(eps), eps_dot=tuple(eps_dot), zeta=tuple(zeta), zeta_dot=tuple(zeta_dot),
-            violations=violations,
+            violations=violations, widening=factors,
         )
 
     def without_target(self, stamp_ns: int) -> GuidanceOutput:

@@ -92,6 +92,9 @@ class TargetEstimate(NamedTuple):
 class TargetMonitor:
     """Accepts, rejects and extrapolates target samples; see the module docstring."""
 
+    #: What an accepted sample changes (a step refused after its samples were offered puts it back).
+    STATE = ("_order", "_stamp", "_position", "_velocity", "_jumped", "jumps")
+
     def __init__(self, config: TargetMonitorConfig) -> None:
         self.config = config
         self._order = StampOrder("target")

@@ -1,11 +1,14 @@
-"""The one bag reader of the project: rosbag2 MCAP directories or bare ``.mcap`` files.
+"""The one bag reader of the project: rosbag2 MCAP directories (one file or split into several) or bare
+``.mcap`` files.
 
 Opening a bag validates it (:mod:`marine_bags.mcap_scan`: every CRC, the footer); problems raise
 :class:`~marine_bags.errors.BagError` naming the file and what is wrong: truncated ``.mcap`` (a
 writer that did not close it), CRC mismatch (a flipped byte), missing ``metadata.yaml``, unknown
 message type.  ``allow_truncated=True`` reads every complete chunk of a truncated file.
 
-Messages come out in log-time order (the recorder's receive time); header stamps are untouched.
+Messages come out in log-time order (the recorder's receive time; equal times in file order, then in
+their order in the file); header stamps are untouched.  A split bag reads as one: its files' channels of
+equal topic, schema and metadata are one channel, ``custom_data`` is metadata.yaml's or the first file's.
 ``topic_map`` renames topics of bags from other stacks (``{"/xauv/odom": "odom"}``); a topic can
 be asked for with or without its leading ``/``.  :meth:`BagReader.columns` gives numpy columns
 straight from the CDR bytes (:mod:`marine_bags.cdr_columns`).
@@ -19,19 +22,29 @@ from __future__ import annotations
 import os
 from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-import yaml
+from mcap.records import Channel, Schema
 
 from marine_bags.cdr_columns import columns_of_payloads, field_definitions
 from marine_bags.errors import BagError
-from marine_bags.mcap_scan import CheckReport, McapScan, check_bag, find_mcap, load_metadata, scan_mcap
-from marine_bags.msgdefs import import_message_type
+from marine_bags.mcap_scan import (
+    CheckReport,
+    McapScan,
+    check_bag,
+    find_mcap,
+    find_mcaps,
+    load_metadata,
+    scan_mcap,
+)
+from marine_bags.msgdefs import import_message_type, message_definition
+from marine_msgs_py.untrusted import load_untrusted_yaml
 
 __all__ = [
-    "BagMessage", "BagReader", "CheckReport", "McapScan", "check_bag", "find_mcap", "load_metadata", "scan_mcap",
-    "stamp_ns",
+    "BagMessage", "BagReader", "CheckReport", "McapScan", "check_bag", "find_mcap", "find_mcaps", "load_metadata",
+    "scan_mcap", "stamp_ns",
 ]
 
 
@@ -61,6 +74,101 @@ class BagMessage:
         return deserialize_message(self.data, import_message_type(self.msgtype))
 
 
+def _shape(defs: Mapping[str, Any], msgtype: str, depth: int = 0) -> tuple[Any, ...]:
+    """The wire structure of ``msgtype`` in rosbags field definitions ``defs``: (field name, its shape) per
+    field, nested types expanded (constants, defaults and comments left out)."""
+    from rosbags.interfaces import Nodetype
+
+    if depth > 32:
+        msg = f"{msgtype} nests more than 32 levels"
+        raise ValueError(msg)
+
+    def node(desc: tuple[Any, Any]) -> Any:
+        kind, detail = desc
+        if kind == Nodetype.NAME:
+            return _shape(defs, detail, depth + 1)
+        if kind in (Nodetype.ARRAY, Nodetype.SEQUENCE):
+            return (kind.name, node(detail[0]), detail[1])
+        return detail
+
+    return tuple((name, node(desc)) for name, desc in defs[msgtype][1])
+
+
+@lru_cache(maxsize=64)
+def definition_mismatch(msgtype: str, encoding: str, data: bytes) -> str:
+    """How a bag's schema of ``msgtype`` differs from the installed definition ('' when it has the same fields
+    and types, or when ``msgtype`` is not installed or the schema is not ``ros2msg`` text: then only the bag's
+    own definition can read it)."""
+    from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+
+    if encoding != "ros2msg" or not data:
+        return ""
+    try:
+        installed = message_definition(msgtype)
+    except BagError:
+        return ""
+    if data == installed.encode():   # what our recorder and ``ros2 bag record`` of this install store
+        return ""
+    shapes = []
+    for text in (data.decode("utf-8", errors="replace"), installed):
+        store = get_typestore(Stores.EMPTY)
+        try:
+            store.register(get_types_from_msg(text, msgtype))
+            shapes.append(_shape(store.fielddefs, msgtype))
+        except Exception as exc:  # noqa: BLE001 - any parse failure of the bag's text is the mismatch
+            return f"its definition does not parse ({type(exc).__name__}: {exc})"
+    ours, theirs = shapes[1], shapes[0]
+    for (name, shape), (their_name, their_shape) in zip(ours, theirs):
+        if their_name != name:
+            return f"field '{their_name}' where the installed type has '{name}'"
+        if their_shape != shape:
+            return f"field '{name}' has another type or layout"
+    return "" if len(ours) == len(theirs) else f"{len(theirs)} fields, the installed type {len(ours)}"
+
+
+def _merge_scans(scans: list[McapScan]) -> tuple[McapScan, dict[int, Path]]:
+    """The scans of a bag's files as one (channel ids renumbered, those of the first file kept; a later file's
+    channel equal to an earlier one in topic, encoding, schema and metadata takes its id) and the file each
+    channel comes from.  The messages of later files are re-labelled in place."""
+    merged = McapScan(path=scans[0].path, size=sum(s.size for s in scans), header=scans[0].header,
+                      schemas=dict(scans[0].schemas), channels=dict(scans[0].channels),
+                      messages=scans[0].messages, metadata=list(scans[0].metadata),
+                      truncated_at=next((s.truncated_at for s in scans if not s.complete), None))
+    origin = {cid: scans[0].path for cid in merged.channels}
+
+    def key(scan: McapScan, channel: Any) -> tuple[Any, ...]:
+        schema = scan.schemas.get(channel.schema_id)
+        described = (schema.name, schema.encoding, schema.data) if schema is not None else None
+        return (channel.topic, channel.message_encoding, described, tuple(sorted(channel.metadata.items())))
+
+    known = {key(scans[0], ch): cid for cid, ch in merged.channels.items()}
+    schema_ids = {(sc.name, sc.encoding, sc.data): sid for sid, sc in merged.schemas.items()}
+    for scan in scans[1:]:
+        remap: dict[int, int] = {}
+        for cid, ch in scan.channels.items():
+            k = key(scan, ch)
+            if k not in known:
+                new_id = max(merged.channels, default=0) + 1
+                schema_id = 0
+                schema = scan.schemas.get(ch.schema_id)
+                if schema is not None:
+                    described = (schema.name, schema.encoding, schema.data)
+                    if described not in schema_ids:
+                        schema_ids[described] = max(merged.schemas, default=0) + 1
+                        merged.schemas[schema_ids[described]] = Schema(
+                            id=schema_ids[described], name=schema.name, encoding=schema.encoding, data=schema.data)
+                    schema_id = schema_ids[described]
+                merged.channels[new_id] = Channel(id=new_id, topic=ch.topic, message_encoding=ch.message_encoding,
+                                                  metadata=ch.metadata, schema_id=schema_id)
+                known[k], origin[new_id] = new_id, scan.path
+            remap[cid] = known[k]
+        for m in scan.messages:
+            m.channel_id = remap.get(m.channel_id, -1)     # a message of no channel stays without one
+        merged.messages.extend(scan.messages)
+        merged.metadata.extend(scan.metadata)
+    return merged, origin
+
+
 class BagReader:
     """Read a rosbag2 MCAP directory or a bare ``.mcap``; CRCs are validated when it opens.
 
@@ -72,8 +180,11 @@ class BagReader:
         self.path = Path(path)
         self.metadata: dict[str, Any] = (load_metadata(self.path, required=require_metadata)
                                          if self.path.is_dir() else {})
-        self.mcap_path = find_mcap(self.path)
-        self._scan = scan_mcap(self.mcap_path, allow_truncated=allow_truncated)
+        self.mcap_paths = find_mcaps(self.path)
+        self._scan, self._origin = _merge_scans([scan_mcap(f, allow_truncated=allow_truncated)
+                                                for f in self.mcap_paths])
+        #: what messages name: the ``.mcap`` of a bag of one file, else the bag
+        self.source = self.mcap_paths[0] if len(self.mcap_paths) == 1 else self.path
         self.truncated = not self._scan.complete
         self._map = dict(topic_map or {})
         self._types: dict[str, str] = {}
@@ -89,6 +200,7 @@ class BagReader:
         order = sorted(range(len(self._scan.messages)), key=lambda i: self._scan.messages[i].log_time)
         self._order = order
         self._defs_cache: dict[str, Mapping[str, Any]] = {}
+        self._verified: set[int] = set()   # channels whose schema matches the installed type (or is not one)
 
     def __enter__(self) -> BagReader:
         return self
@@ -107,7 +219,7 @@ class BagReader:
 
     @property
     def custom_data(self) -> dict[str, str]:
-        """rosbag2 ``custom_data`` (from metadata.yaml, else the MCAP ``marine`` metadata record)."""
+        """rosbag2 ``custom_data`` (from metadata.yaml, else the first file's MCAP ``marine`` metadata record)."""
         data = self.metadata.get("custom_data") or {}
         if data:
             return {str(k): str(v) for k, v in data.items()}
@@ -135,15 +247,17 @@ class BagReader:
         for cid, (mapped, _) in self._by_channel.items():
             text = self._scan.channels[cid].metadata.get("offered_qos_profiles") if mapped == name else None
             if text:
-                profiles = yaml.safe_load(text)
-                return [dict(p) for p in profiles] if isinstance(profiles, list) else []
+                profiles = load_untrusted_yaml(text, f"{self._origin[cid]}: offered_qos_profiles of {name}",
+                                               error=BagError)
+                return [dict(p) for p in profiles if isinstance(p, dict)] if isinstance(profiles, list) else []
         for entry in self.metadata.get("topics_with_message_count", []):
             meta = entry.get("topic_metadata", {})
             if self._map.get(meta.get("name"), meta.get("name")) == name:
                 profiles = meta.get("offered_qos_profiles")
                 if isinstance(profiles, str):
-                    profiles = yaml.safe_load(profiles)
-                return [dict(p) for p in profiles or []]
+                    where = f"{self.path}: metadata.yaml offered_qos_profiles of {name}"
+                    profiles = load_untrusted_yaml(profiles, where, error=BagError)
+                return [dict(p) for p in profiles if isinstance(p, dict)] if isinstance(profiles, list) else []
         return []
 
     def resolve(self, topic: str) -> str:
@@ -153,7 +267,7 @@ class BagReader:
         alt = topic[1:] if topic.startswith("/") else "/" + topic
         if alt in self._types:
             return alt
-        msg = f"{self.mcap_path}: no topic {topic!r} (topics: {sorted(self._types)})"
+        msg = f"{self.source}: no topic {topic!r} (topics: {sorted(self._types)})"
         raise BagError(msg)
 
     # -- messages ---------------------------------------------------------------------------
@@ -167,6 +281,8 @@ class BagReader:
             entry = self._by_channel.get(m.channel_id)
             if entry is None or (wanted is not None and entry[0] not in wanted):
                 continue
+            if m.channel_id not in self._verified:
+                self._verify(m.channel_id)
             if (start_ns is not None and m.log_time < start_ns) or (end_ns is not None and m.log_time >= end_ns):
                 continue
             yield BagMessage(topic=entry[0], msgtype=entry[1], log_time_ns=m.log_time,
@@ -178,7 +294,7 @@ class BagReader:
             try:
                 yield m, m.deserialize()
             except BagError as exc:
-                msg = f"{self.mcap_path}: topic {m.topic!r}: {exc}"
+                msg = f"{self.source}: topic {m.topic!r}: {exc}"
                 raise BagError(msg) from None
 
     def read_topic(self, topic: str) -> list[tuple[int, Any]]:
@@ -201,7 +317,7 @@ class BagReader:
         name = self.resolve(topic)
         channels = [cid for cid, (t, _) in self._by_channel.items() if t == name]
         msgtype = self._types[name]
-        where = f"{self.mcap_path}: topic {name!r} ({msgtype})"
+        where = f"{self.source}: topic {name!r} ({msgtype})"
         defs = self._fielddefs(channels[0], msgtype, where)
         wanted = set(channels)
         msgs = self._scan.messages
@@ -215,6 +331,18 @@ class BagReader:
         out = columns_of_payloads(defs, msgtype, datas, where)
         out["log_time_ns"] = np.asarray(times, dtype=np.int64)
         return out
+
+    def _verify(self, channel_id: int) -> None:
+        """BagError unless the channel's schema has the fields of the installed type of its name (which the
+        rclpy classes and the project's CDR decoders read its messages with)."""
+        channel = self._scan.channels[channel_id]
+        schema = self._scan.schemas.get(channel.schema_id)
+        problem = "" if schema is None else definition_mismatch(schema.name, schema.encoding, schema.data)
+        if schema is not None and problem:
+            msg = (f"{self._origin[channel_id]}: topic {channel.topic!r}: the bag's definition of {schema.name} "
+                   f"does not match the installed one ({problem}): written by another interface version, or corrupt")
+            raise BagError(msg)
+        self._verified.add(channel_id)
 
     def _fielddefs(self, channel_id: int, msgtype: str, where: str) -> Mapping[str, Any]:
         """rosbags field definitions of ``msgtype`` from the channel's schema (cached per type)."""

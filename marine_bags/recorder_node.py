@@ -6,9 +6,10 @@ volatile by default, so volatile publishers (rclpy's default, ``ros2 topic pub``
 are recorded as well as our transient-local ones.  ``durability: transient_local`` also takes the
 history of transient-local publishers that DDS matched late, but misses volatile publishers
 (``diagnostics`` is always volatile); the launcher chooses it for lock-step runs, whose publishers
-are all ours.  Before a lock-step step 0 the plant's start gate waits for the recorder's readiness
-(every topic's subscription matched to every publisher the ROS graph knows, those of incompatible
-QoS excepted).
+are all ours.  Before step 0 (lock-step; real time when the launcher names the recorder in the plant's
+``start_after_nodes``) the plant's start gate waits for the recorder's readiness (every node of
+``start_peers`` discovered, every topic's subscription matched to every publisher the ROS graph knows,
+those of incompatible QoS excepted), so the bag holds every step (docs/BAGS.md, "Recording").
 
 Every ``diagnostics_period`` wall seconds, and at once when its state changes, the recorder
 publishes its own ``diagnostics``: the number of topics, messages per topic, bytes written, chunk
@@ -46,8 +47,9 @@ Parameters: ``output_dir`` (bag directory, must not exist; default ``out/bags/ru
 ``scenario_file`` (its content goes into the bag metadata), ``topics`` (default every standard topic,
 relative names resolve in the node's namespace), ``topic_types`` (``topic=pkg/msg/Type`` entries for
 topics beyond the standard ones or of another type: the launcher gives those of the scenario's
-channels), ``chunk_size`` (bytes, 64-256 KiB), ``compression`` (zstd, lz4, none), ``qos_depth``,
-``durability``, ``poll_period`` (s), ``diagnostics_period`` (wall s).
+channels), ``chunk_size`` (bytes, 64-256 KiB), ``compression`` (zstd, lz4, none), ``max_file_size`` (bytes
+after which the bag's file is closed and the next one started, rosbag2's ``max_bag_size``; 0: one file),
+``qos_depth``, ``durability``, ``poll_period`` (s), ``diagnostics_period`` (wall s).
 """
 
 from __future__ import annotations
@@ -71,6 +73,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from marine_bags.msgdefs import import_message_type
 from marine_bags.writer import (
     DEFAULT_CHUNK_SIZE,
+    DEFAULT_MAX_FILE_SIZE,
     MAX_CHUNK_SIZE,
     MIN_CHUNK_SIZE,
     BagWriter,
@@ -105,6 +108,9 @@ RECORDER_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("chunk_size", DEFAULT_CHUNK_SIZE, "MCAP chunk size in bytes (a crash loses at most one chunk)",
                   minimum=MIN_CHUNK_SIZE, maximum=MAX_CHUNK_SIZE),
     ParameterSpec("compression", "zstd", "chunk compression: zstd, lz4 or none"),
+    ParameterSpec("max_file_size", DEFAULT_MAX_FILE_SIZE,
+                  "bytes after which the bag's .mcap is closed and the next one started (bounds the memory of "
+                  "its chunk index); 0: one file", minimum=0),
     ParameterSpec("qos_depth", 1000, "keep-last depth of every subscription", minimum=1, maximum=100000),
     ParameterSpec("durability", "volatile", "subscription durability: volatile (matches every publisher) or "
                   "transient_local (only transient-local publishers, with their history)"),
@@ -196,6 +202,7 @@ class RecorderNode(MarineNode):
         volatile_qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=depth,
                                   reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
         self.writer = BagWriter(output, chunk_size=int(params["chunk_size"]), compression=params["compression"],
+                                max_file_size=int(params["max_file_size"]),
                                 scenario_file=params["scenario_file"] or None,
                                 custom_data={"marine.recorder_node": self.get_fully_qualified_name()})
         self.writer.open()

@@ -1,4 +1,4 @@
-"""Crash-safe rosbag2 writer: a bag directory with ``metadata.yaml`` and ``<name>_0.mcap``.
+"""Crash-safe rosbag2 writer: a bag directory with ``metadata.yaml`` and ``<name>_0.mcap``, ``<name>_1.mcap``, ...
 
 The ``.mcap`` is written with the ``mcap`` library: profile ``ros2``, ``ros2msg`` schemas as
 ``ros2 bag record`` stores them, ``cdr`` channels with ``offered_qos_profiles`` and
@@ -7,15 +7,22 @@ The ``.mcap`` is written with the ``mcap`` library: profile ``ros2``, ``ros2msg`
 summary CRC.  Every finished chunk is handed to the operating system at once (no user-space
 buffer), so a SIGKILL loses only the chunk being filled; ``fsync=True`` also survives power loss.
 
+The bag is split into files as rosbag2's ``max_bag_size`` does: once the file being written reaches
+``max_file_size`` bytes it is finished (summary, footer) and the next one is started, so the chunk
+index the ``mcap`` writer keeps in memory until a file's summary (about 1.4 KiB per chunk) never holds
+more than one file's chunks.  Every file is a complete MCAP of its own (header, ``marine`` record,
+schemas and channels of the topics it holds, ``rosbag2`` record at its close); ``metadata.yaml`` lists
+them all (``relative_file_paths``, ``files``) and is rewritten at each split.
+
 ``metadata.yaml`` (rosbag2 version 9, the Jazzy layout) is written atomically when the bag opens
-(with ``custom_data["marine.state"] = "open"`` and zero counts), again when a topic is added, and on
-:meth:`BagWriter.close` with the counts.  A deferred topic's MCAP channel is registered at its first
-message, into the chunk that holds it, or at close; profiles :meth:`BagWriter.start_channel` gives it
-then reach ``metadata.yaml`` at close (a rewrite, tens of ms of YAML, would stall the writing loop;
-recovery reads them from the channel).  The scenario file content, package version and git commit
-go into ``custom_data`` and into an MCAP metadata record ``marine`` written at open, so they survive
-a crash too.  :func:`install_stop_handlers` turns SIGINT/SIGTERM into a flag the writing loop polls,
-so the bag is closed outside the signal handler.
+(with ``custom_data["marine.state"] = "open"`` and zero counts), again when a topic is added and at each
+split (with the counts so far), and on :meth:`BagWriter.close` with the counts.  A deferred topic's MCAP
+channel is registered at its first message, into the chunk that holds it, or at close; profiles
+:meth:`BagWriter.start_channel` gives it then reach ``metadata.yaml`` at close (a rewrite, tens of ms of
+YAML, would stall the writing loop; recovery reads them from the channel).  The scenario file content,
+package version and git commit go into ``custom_data`` and into an MCAP metadata record ``marine`` written
+at open (of each file), so they survive a crash too.  :func:`install_stop_handlers` turns SIGINT/SIGTERM
+into a flag the writing loop polls, so the bag is closed outside the signal handler.
 """
 
 from __future__ import annotations
@@ -26,6 +33,7 @@ import subprocess
 import threading
 import time
 from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 from types import FrameType, TracebackType
@@ -40,13 +48,16 @@ from marine_bags.msgdefs import message_definition, type_hash
 
 __all__ = [
     "scenario_identity",
-    "DEFAULT_CHUNK_SIZE", "MAX_CHUNK_SIZE", "MIN_CHUNK_SIZE", "BagWriter", "default_qos",
-    "StopFlag", "install_stop_handlers", "metadata_info", "provenance", "write_metadata_yaml",
+    "DEFAULT_CHUNK_SIZE", "DEFAULT_MAX_FILE_SIZE", "MAX_CHUNK_SIZE", "MIN_CHUNK_SIZE", "BagWriter", "FileEntry",
+    "default_qos", "StopFlag", "install_stop_handlers", "metadata_info", "provenance", "write_metadata_yaml",
 ]
 
 MIN_CHUNK_SIZE = 64 * 1024
 MAX_CHUNK_SIZE = 256 * 1024
 DEFAULT_CHUNK_SIZE = 128 * 1024
+#: Bytes after which a bag file is closed and the next one started (0: never).  A Case 2 run's 128 KiB
+#: chunks compress to about 21 kB, so a 32 MiB file holds about 1600 chunks, about 2 MiB of chunk index.
+DEFAULT_MAX_FILE_SIZE = 32 * 2**20
 ROSBAG2_VERSION = 9          # metadata.yaml version written by rosbag2 on Jazzy
 PACKAGE_NAME = "marine-robust-control"
 
@@ -182,15 +193,40 @@ def scenario_identity(scenario_text: str) -> dict[str, str]:
     return out
 
 
-def metadata_info(*, mcap_name: str, topics: Iterable[Mapping[str, Any]], counts: Mapping[str, int],
-                  start_ns: int, end_ns: int, custom_data: Mapping[str, str]) -> dict[str, Any]:
-    """The ``rosbag2_bagfile_information`` mapping (rosbag2 version 9).
+@dataclass
+class FileEntry:
+    """One file of a bag as ``metadata.yaml`` lists it: its name, messages and log-time span (ns)."""
+
+    path: str
+    message_count: int = 0
+    start_ns: int = 2**63 - 1
+    end_ns: int = 0
+
+    def add(self, log_time_ns: int) -> None:
+        """Count one message of log time ``log_time_ns``."""
+        self.message_count += 1
+        self.start_ns = min(self.start_ns, log_time_ns)
+        self.end_ns = max(self.end_ns, log_time_ns)
+
+    def info(self) -> dict[str, Any]:
+        """The rosbag2 ``files`` entry."""
+        count = self.message_count
+        return {"path": self.path, "starting_time": {"nanoseconds_since_epoch": self.start_ns if count else 0},
+                "duration": {"nanoseconds": max(0, self.end_ns - self.start_ns) if count else 0},
+                "message_count": count}
+
+
+def metadata_info(*, files: Iterable[FileEntry], topics: Iterable[Mapping[str, Any]], counts: Mapping[str, int],
+                  custom_data: Mapping[str, str]) -> dict[str, Any]:
+    """The ``rosbag2_bagfile_information`` mapping (rosbag2 version 9) of a bag of ``files`` (in order).
 
     ``topics`` holds ``{"name", "type", "qos" (list of v9 dicts), "type_description_hash"}``.
     """
+    entries = list(files)
     total = sum(counts.values())
-    duration = max(0, end_ns - start_ns) if total else 0
-    start = start_ns if total else 0
+    spans = [(f.start_ns, f.end_ns) for f in entries if f.message_count]
+    start = min(s for s, _ in spans) if spans else 0
+    duration = max(e for _, e in spans) - start if spans else 0
     info = {
         "version": ROSBAG2_VERSION,
         "storage_identifier": "mcap",
@@ -210,11 +246,8 @@ def metadata_info(*, mcap_name: str, topics: Iterable[Mapping[str, Any]], counts
         ],
         "compression_format": "",
         "compression_mode": "",
-        "relative_file_paths": [mcap_name],
-        "files": [{
-            "path": mcap_name, "starting_time": {"nanoseconds_since_epoch": start},
-            "duration": {"nanoseconds": duration}, "message_count": total,
-        }],
+        "relative_file_paths": [f.path for f in entries],
+        "files": [f.info() for f in entries],
         "custom_data": dict(custom_data),
         "ros_distro": "jazzy",
     }
@@ -238,21 +271,26 @@ class BagWriter:
             bag.add_topic("odom", "nav_msgs/msg/Odometry")
             bag.write("odom", cdr_bytes, log_time_ns)
 
-    ``path`` must not exist; the ``.mcap`` is ``<path.name>_0.mcap`` as rosbag2 names it.
+    ``path`` must not exist; the files are ``<path.name>_0.mcap``, ``<path.name>_1.mcap``, ... as rosbag2
+    names them, the next one started when the current one reaches ``max_file_size`` bytes (0: one file).
     """
 
     def __init__(self, path: str | os.PathLike[str], *, chunk_size: int = DEFAULT_CHUNK_SIZE,
                  compression: str = "zstd", scenario_file: str | os.PathLike[str] | None = None,
                  scenario_text: str | None = None, custom_data: Mapping[str, str] | None = None,
-                 fsync: bool = False) -> None:
+                 fsync: bool = False, max_file_size: int = DEFAULT_MAX_FILE_SIZE) -> None:
         if not MIN_CHUNK_SIZE <= int(chunk_size) <= MAX_CHUNK_SIZE:
             msg = f"chunk_size = {chunk_size} must lie in [{MIN_CHUNK_SIZE}, {MAX_CHUNK_SIZE}] bytes"
+            raise BagError(msg)
+        if int(max_file_size) != 0 and int(max_file_size) < MIN_CHUNK_SIZE:
+            msg = f"max_file_size = {max_file_size} must be 0 (one file) or at least {MIN_CHUNK_SIZE} bytes"
             raise BagError(msg)
         if compression not in _COMPRESSION:
             msg = f"compression = {compression!r} must be one of {sorted(_COMPRESSION)}"
             raise BagError(msg)
         self.path = Path(path)
-        self.mcap_path = self.path / f"{self.path.name}_0.mcap"
+        self.max_file_size = int(max_file_size)
+        self.files: list[FileEntry] = [FileEntry(self._file_name(0))]   # the last one is being written
         self.chunk_size = int(chunk_size)
         self.compression = compression
         self.custom_data: dict[str, str] = provenance(scenario_file=scenario_file, scenario_text=scenario_text)
@@ -269,8 +307,8 @@ class BagWriter:
         self._topics: list[dict[str, Any]] = []
         self._deferred: dict[str, dict[str, Any]] = {}     # topics whose MCAP channel is not registered yet
         self.counts: dict[str, int] = {}
-        self._start_ns = 2**63 - 1
-        self._end_ns = 0
+        self._done_bytes = 0        # bytes and chunks of the finished files
+        self._done_chunks = 0
         self._lock = threading.Lock()
         self.closed = False
 
@@ -285,13 +323,7 @@ class BagWriter:
         except FileExistsError:
             msg = f"{self.path}: exists already, not overwriting"
             raise BagError(msg) from None
-        self._file = _DirectFile(self.mcap_path, fsync=self._fsync)
-        self._writer = Writer(self._file, chunk_size=self.chunk_size,  # type: ignore[arg-type]
-                              compression=_COMPRESSION[self.compression], enable_crcs=True,
-                              enable_data_crcs=True)
-        self._writer.start(profile="ros2", library=f"marine_bags/{self.custom_data['marine.package_version']}")
-        self._writer.add_metadata("marine", {**self.custom_data, "marine.state": "open"})
-        self._file.flush()
+        self._start_file()
         self._write_metadata(state="open")
         return self
 
@@ -310,11 +342,7 @@ class BagWriter:
                 return
             for entry in list(self._deferred.values()):    # topics without messages keep their profiles
                 self._register_channel(self._writer, entry)
-            # rosbag2 keeps a copy of metadata.yaml in the .mcap (metadata record "rosbag2")
-            meta = yaml.safe_dump(self._metadata_info(state="closed"), sort_keys=False, allow_unicode=True)
-            self._writer.add_metadata("rosbag2", {"serialized_metadata": meta})
-            self._writer.finish()
-            self._file.close()
+            self._finish_file(state="closed")
             self._writer = None
             self.closed = True
             self._write_metadata(state="closed")
@@ -340,8 +368,7 @@ class BagWriter:
         channel = None
         with self._lock:
             if msgtype not in self._schemas:
-                self._schemas[msgtype] = writer.register_schema(
-                    name=msgtype, encoding="ros2msg", data=message_definition(msgtype).encode())
+                self._register_schema(writer, msgtype)
             self._topics.append(entry)
             self.counts[topic] = 0
             if deferred:
@@ -381,14 +408,19 @@ class BagWriter:
         return sum(self.counts.values())
 
     @property
+    def mcap_path(self) -> Path:
+        """The ``.mcap`` being written (the last one once closed)."""
+        return self.path / self.files[-1].path
+
+    @property
     def bytes_written(self) -> int:
-        """Bytes of the ``.mcap`` that reached the OS so far (the chunk being filled excluded)."""
-        return self._file.tell() if self._file is not None else 0
+        """Bytes of the bag's files that reached the OS so far (the chunk being filled excluded)."""
+        return self._done_bytes + (self._file.tell() if self._file is not None else 0)
 
     @property
     def chunk_flushes(self) -> int:
-        """Chunks written to the OS so far (each one is crash-safe from then on)."""
-        return self._file.chunks if self._file is not None else 0
+        """Chunks written to the OS so far, in every file (each one is crash-safe from then on)."""
+        return self._done_chunks + (self._file.chunks if self._file is not None else 0)
 
     def write(self, topic: str, data: bytes | bytearray | memoryview, log_time_ns: int,
               publish_time_ns: int | None = None) -> None:
@@ -407,14 +439,15 @@ class BagWriter:
                                publish_time=log_time_ns if publish_time_ns is None else int(publish_time_ns),
                                sequence=self.counts[topic] & 0xFFFFFFFF)
             self.counts[topic] += 1
-            self._start_ns = min(self._start_ns, log_time_ns)
-            self._end_ns = max(self._end_ns, log_time_ns)
+            self.files[-1].add(log_time_ns)
+            self._split_if_full()
 
     def flush(self) -> None:
         """Close the chunk being filled now (it becomes crash-safe; compression suffers if frequent)."""
         writer = self._require_open()
         with self._lock:
             writer.flush()
+            self._split_if_full()
 
     # -- internals --------------------------------------------------------------------------
     def _require_open(self) -> Writer:
@@ -422,6 +455,53 @@ class BagWriter:
             msg = f"{self.path}: bag is not open" + (" (already closed)" if self.closed else "")
             raise BagError(msg)
         return self._writer
+
+    def _file_name(self, index: int) -> str:
+        return f"{self.path.name}_{index}.mcap"
+
+    def _start_file(self) -> None:
+        """Start the ``.mcap`` of ``self.files[-1]``: header, ``marine`` record, the schemas of every topic and
+        the channels of the topics that have one (lock held, or not open yet)."""
+        self._file = _DirectFile(self.mcap_path, fsync=self._fsync)
+        writer = Writer(self._file, chunk_size=self.chunk_size,  # type: ignore[arg-type]
+                        compression=_COMPRESSION[self.compression], enable_crcs=True, enable_data_crcs=True)
+        writer.start(profile="ros2", library=f"marine_bags/{self.custom_data['marine.package_version']}")
+        writer.add_metadata("marine", {**self.custom_data, "marine.state": "open"})
+        self._file.flush()
+        self._writer = writer
+        started = [t for t in self._topics if t["name"] in self._channels]
+        self._schemas.clear()
+        self._channels.clear()
+        for msgtype in dict.fromkeys(t["type"] for t in self._topics):
+            self._register_schema(writer, msgtype)
+        for entry in started:
+            self._register_channel(writer, entry)
+
+    def _finish_file(self, *, state: str) -> None:
+        """Finish the ``.mcap`` being written: last chunk, the ``rosbag2`` record (rosbag2 keeps a copy of
+        metadata.yaml in each file), indexes, summary, footer (lock held)."""
+        assert self._writer is not None and self._file is not None
+        meta = yaml.safe_dump(self._metadata_info(state=state), sort_keys=False, allow_unicode=True)
+        self._writer.add_metadata("rosbag2", {"serialized_metadata": meta})
+        self._writer.finish()
+        self._file.close()
+        self._done_bytes += self._file.tell()
+        self._done_chunks += self._file.chunks
+
+    def _split_if_full(self) -> None:
+        """Finish the file being written once it holds ``max_file_size`` bytes and start the next one, then
+        rewrite ``metadata.yaml`` listing it (lock held).  A crash in between leaves a complete last file
+        listed, or an unlisted next one that recovery finds."""
+        if not self.max_file_size or self._file is None or self._file.tell() < self.max_file_size:
+            return
+        self._finish_file(state="open")
+        self.files.append(FileEntry(self._file_name(len(self.files))))
+        self._start_file()
+        self._write_metadata(state="open")
+
+    def _register_schema(self, writer: Writer, msgtype: str) -> None:
+        self._schemas[msgtype] = writer.register_schema(name=msgtype, encoding="ros2msg",
+                                                        data=message_definition(msgtype).encode())
 
     def _register_channel(self, writer: Writer, entry: Mapping[str, Any]) -> int:
         """Register the MCAP channel of the topic ``entry`` (lock held); return its id."""
@@ -435,8 +515,7 @@ class BagWriter:
         return channel
 
     def _metadata_info(self, *, state: str) -> dict[str, Any]:
-        return metadata_info(mcap_name=self.mcap_path.name, topics=self._topics, counts=self.counts,
-                             start_ns=self._start_ns, end_ns=self._end_ns,
+        return metadata_info(files=self.files, topics=self._topics, counts=self.counts,
                              custom_data={**self.custom_data, "marine.state": state})
 
     def _write_metadata(self, *, state: str) -> None:

@@ -34,9 +34,14 @@ class Channel:
 
     def read_back(self, stamp_ns: int, value: Any) -> Any:
         """What a reader of this topic decodes from ``encode(stamp_ns, value)``: ``as_read`` if the channel
-        has it, else the real round trip (CDR bytes through the project's decoder, or the message itself)."""
+        has it, else the real round trip (:meth:`message`)."""
         if self.as_read is not None:
             return self.as_read(stamp_ns, value)
+        return self.decode(self.message(stamp_ns, value))
+
+    def message(self, stamp_ns: int, value: Any) -> Any:
+        """The message a reader receives for ``encode(stamp_ns, value)`` (CDR bytes through the project's decoder,
+        or the message itself), which any reader's channel of the topic decodes."""
         message = self.encode(stamp_ns, value)
         if isinstance(message, bytes):
             decoder = decoder_for(self.msg_type)
@@ -44,7 +49,7 @@ class Channel:
                 msg = f"channel '{self.topic}': {self.msg_type.__name__} has no CDR decoder for its encoded bytes"
                 raise TypeError(msg)
             message = decoder(message)
-        return self.decode(message)
+        return message
 
 
 @dataclass(frozen=True)

@@ -34,19 +34,31 @@ Its value at a step is :class:`SoftSamples`, the samples that arrived for that s
   no writer of the topic).
 
 The component decides what a missing sample means (hold the last one, then a safe reaction); a sample it
-refuses while the step still runs is reported by :meth:`Component.rejections`.  No rclpy here.
+refuses while the step still runs is reported by :meth:`Component.rejections`.
+
+A refused step leaves the core's state as it was, also when the sample is finite but so far outside any
+motion that the state the step computed is not finite (1e308 everywhere), or beyond :data:`MAX_STATE_MAGNITUDE`,
+from where the next step would overflow (1e100 everywhere): a core checks its new state with its
+outputs before keeping it (:func:`require_finite_state`), or, when it advances its state in place, puts it
+back from a :class:`Checkpoint` taken before the step.  So after such a sample the next normal steps give what
+a core that never saw it gives.  No rclpy here.
 """
 
 from __future__ import annotations
 
 import abc
-from collections.abc import Mapping
+import copy
+from collections.abc import Iterable, Mapping
 from typing import Any, Protocol
 
 from marine_msgs_py.channel import Channel, Port
 from marine_msgs_py.errors import MessageRejected
+from marine_msgs_py.feasibility import ActuatorLimits
 
-__all__ = ["Component", "Outputs", "PlantComponent", "PlantDiverged", "SimClockLike", "step_plant"]
+__all__ = [
+    "MAX_STATE_MAGNITUDE", "Checkpoint", "Component", "Outputs", "PlantComponent", "PlantDiverged", "SimClockLike",
+    "finite_state", "require_finite_state", "step_plant",
+]
 
 #: What a step returns: output name -> core value.
 Outputs = Mapping[str, Any]
@@ -85,6 +97,89 @@ def step_plant(core: PlantComponent) -> Outputs:
         raise PlantDiverged(msg) from exc
 
 
+#: The largest |value| of a state (or of the truth a sensor model takes) that is not far outside any motion:
+#: a product of two such values stays finite, so a core's next step from it cannot overflow by one product.
+MAX_STATE_MAGNITUDE = 1e150
+
+
+def finite_state(*values: Any) -> bool:
+    """True when every float of ``values`` (numbers, sequences, mappings and arrays, nested) is finite and at most
+    :data:`MAX_STATE_MAGNITUDE` in magnitude: a finite value beyond it is as unusable as an infinite one."""
+    for value in values:
+        if isinstance(value, float):
+            if not abs(value) <= MAX_STATE_MAGNITUDE:      # also a NaN
+                return False
+        elif isinstance(value, (tuple, list)):
+            if not finite_state(*value):
+                return False
+        elif isinstance(value, Mapping):
+            if not finite_state(*value.values()):
+                return False
+        elif hasattr(value, "dtype"):    # a numpy array or scalar (a NaN makes the max a NaN)
+            if value.size and not float(abs(value).max()) <= MAX_STATE_MAGNITUDE:
+                return False
+    return True
+
+
+def require_finite_state(what: str, *values: Any) -> None:
+    """MessageRejected unless every float of ``values`` (a step's new state and outputs, before the core keeps
+    them) is finite and within :data:`MAX_STATE_MAGNITUDE` (:func:`finite_state`): a finite sample far outside
+    any motion is refused, the state as it was."""
+    if not finite_state(*values):
+        raise _refusal(what)
+
+
+def _refusal(what: str) -> MessageRejected:
+    return MessageRejected(f"{what} would not be finite (a sample far outside any motion): refused")
+
+
+def _copied(value: Any) -> Any:
+    """A copy of a state value that a step may change in place: lists (nested), arrays, and objects such
+    as a :class:`~marine_msgs_py.stamps.StampOrder` (deep), also inside a tuple; numbers, strings and None are
+    immutable."""
+    if value is None or isinstance(value, (float, int, str)):
+        return value
+    if isinstance(value, tuple):
+        return tuple([_copied(v) for v in value])
+    if isinstance(value, list):
+        return [_copied(v) for v in value]
+    if hasattr(value, "dtype") and hasattr(value, "copy"):
+        return value.copy()
+    return copy.deepcopy(value)
+
+
+class Checkpoint:
+    """The named state attributes of a core before a step that advances them in place, to keep the step or
+    put them back (module docstring); as a context manager, a MessageRejected out of its block puts them back."""
+
+    __slots__ = ("_core", "_saved")
+
+    def __init__(self, core: object, names: Iterable[str]) -> None:
+        self._core = core
+        self._saved = [(name, _copied(getattr(core, name))) for name in names]
+
+    def __enter__(self) -> Checkpoint:
+        return self
+
+    def __exit__(self, kind: type[BaseException] | None, exc: BaseException | None, tb: Any) -> None:
+        if kind is not None and issubclass(kind, MessageRejected):
+            self.restore()
+
+    def restore(self) -> None:
+        """The attributes as they were when the checkpoint was taken."""
+        for name, value in self._saved:
+            setattr(self._core, name, value)
+
+    def keep_if_finite(self, what: str, *values: Any) -> None:
+        """Nothing when every float of ``values`` and of the named attributes as they are now is finite; else
+        :meth:`restore`, then MessageRejected (:func:`require_finite_state`)."""
+        core = self._core
+        if finite_state(*values, *(getattr(core, name) for name, _ in self._saved)):
+            return
+        self.restore()
+        raise _refusal(what)
+
+
 class Component(abc.ABC):
     """A node's core with its inputs and outputs (every role but the plant).
 
@@ -103,6 +198,9 @@ class Component(abc.ABC):
     #: Unstamped messages a node publishes beside its outputs, for drivers ({name: (topic, message type)}:
     #: a thruster's std_msgs/Float64); made by :meth:`side_messages`, never part of a run's record.
     side_outputs: Mapping[str, tuple[str, Any]] = {}
+    #: The actuator commands among its outputs, with their limits, for the feasibility monitor
+    #: (:mod:`marine_msgs_py.feasibility`); None: it commands no actuator.
+    actuators: ActuatorLimits | None = None
 
     @property
     def core_source(self) -> str:

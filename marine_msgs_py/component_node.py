@@ -23,6 +23,10 @@ the same step, so the node adds only transport.
   outputs they are made of.
 * Diagnostics: the component's ``flags`` at the diagnostics cadence; a change of its ``condition``
   (WARN / ERROR) at once; its ``events`` are logged at their level.
+* Feasibility (a component that names its :attr:`~marine_msgs_py.component.Component.actuators`): a
+  :class:`~marine_msgs_py.feasibility.SaturationMonitor` follows the published commands; an actuator at its
+  limit for ``SUSTAIN_S`` or longer is a WARN naming it, its limit and for how long (its flags appear from the
+  first such warning on, so a run that never saturates reports as before).
 """
 
 from __future__ import annotations
@@ -35,6 +39,7 @@ from diagnostic_msgs.msg import DiagnosticStatus
 
 from marine_msgs_py.component import Component, Outputs
 from marine_msgs_py.errors import MessageRejected
+from marine_msgs_py.feasibility import SaturationMonitor
 from marine_msgs_py.parameters import ParameterSpec
 from marine_msgs_py.registry import Role, get_vehicle, vehicle_parameter, with_defaults
 from marine_msgs_py.sync_node import SynchronizedNode
@@ -85,7 +90,9 @@ class ComponentNode(SynchronizedNode):
         self.last_outputs: Outputs | None = None
         self._previous_ns: int | None = None
         self._published_ahead_ns: int | None = None
-        self._condition: tuple[str, str] | None = self.component.condition()
+        actuators = self.component.actuators
+        self._monitor: SaturationMonitor | None = SaturationMonitor(actuators) if actuators is not None else None
+        self._condition: tuple[str, str] | None = self._current_condition()
         self._log_events()
 
     def more_parameters(self, declared: dict[str, Any]) -> Sequence[ParameterSpec]:
@@ -114,6 +121,9 @@ class ComponentNode(SynchronizedNode):
                 self.reject(topic, reason)
         if stamp_ns != self._published_ahead_ns:
             self._publish(stamp_ns, outputs)
+        monitor = self._monitor
+        if monitor is not None and monitor.limits.output in outputs:
+            monitor.update(stamp_ns, outputs[monitor.limits.output])
         self.last_outputs = outputs
         if self.mode == "lockstep" and self._previous_ns is not None:
             next_ns = 2 * stamp_ns - self._previous_ns
@@ -143,11 +153,26 @@ class ComponentNode(SynchronizedNode):
 
     # --- diagnostics ------------------------------------------------------------------------
     def report(self, output: Any) -> None:
+        self._update_flags()
+
+    def _update_flags(self) -> None:
+        """The component's flags, and the feasibility monitor's once it has warned."""
         self.health.flags.update(self.component.flags())
+        if self._monitor is not None and self._monitor.warnings:
+            self.health.flags.update(self._monitor.flags())
+
+    def _current_condition(self) -> tuple[str, str] | None:
+        """The component's condition and, while an actuator is saturated, the monitor's WARN (texts joined)."""
+        condition = self.component.condition()
+        saturated = self._monitor.condition() if self._monitor is not None else None
+        if condition is None or saturated is None:
+            return condition or saturated
+        return condition[0], f"{condition[1]}; {saturated[1]}"
 
     def _log_events(self) -> None:
         logger = self.get_logger()
-        for level, text in self.component.events():   # one call site per severity (rclpy's logger requires it)
+        events = [*self.component.events(), *(self._monitor.events() if self._monitor is not None else ())]
+        for level, text in events:   # one call site per severity (rclpy's logger requires it)
             if level == "error":
                 logger.error(text)
             elif level == "warn":
@@ -157,10 +182,10 @@ class ComponentNode(SynchronizedNode):
 
     def _note_condition(self, stamp_ns: int) -> None:
         self._log_events()
-        condition = self.component.condition()
+        condition = self._current_condition()
         if condition != self._condition:
             self._condition = condition
-            self.health.flags.update(self.component.flags())
+            self._update_flags()
             self.publish_health_if_changed(stamp_ns)
 
     def health_level(self) -> tuple[bytes, str]:

@@ -12,9 +12,8 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.untrusted import load_untrusted_yaml, read_untrusted_text
 
 __all__ = ["finite_entry", "positive_entry", "read_description_table", "required_entry"]
 
@@ -57,12 +56,8 @@ def read_description_table(path: str | Path | None, package: str | None, shipped
             raise ParameterError(msg)
         text = resources.files(package).joinpath(shipped).read_text()
     else:
-        try:
-            text = Path(path).read_text()
-        except OSError as exc:
-            msg = f"vehicle description: cannot read '{path}': {exc}"
-            raise ParameterError(msg) from None
-    table = yaml.safe_load(text)
+        text = read_untrusted_text(path, "vehicle description")
+    table = load_untrusted_yaml(text, f"vehicle description '{path or shipped}'")
     if not isinstance(table, dict):
         msg = f"vehicle description '{path or shipped}' is not a mapping"
         raise ParameterError(msg)

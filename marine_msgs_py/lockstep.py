@@ -4,6 +4,8 @@
   then waits for the command stamped t_k (:class:`CommandGate`), then integrates to t_k+1.
 * Every other node runs on message arrival: an :class:`InputSynchronizer` collects one message
   per required input with the same stamp and hands the complete set to the core.
+* Several plants of one fleet share one clock (:class:`StepBarrier`): step k+1 goes out from every plant
+  only once every plant has integrated step k.
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ from typing import Any
 
 from marine_msgs_py.errors import MessageRejected
 
-__all__ = ["CommandGate", "InputSynchronizer"]
+__all__ = ["CommandGate", "InputSynchronizer", "StepBarrier"]
 
 
 class InputSynchronizer:
@@ -87,3 +89,35 @@ class CommandGate:
             msg = f"command stamped {stamp_ns} ns is {kind}: awaiting {self.awaited_ns} ns"
             raise MessageRejected(msg)
         self.awaited_ns = None
+
+
+class StepBarrier:
+    """The one clock of several plants in one process (docs/FLEETS.md, "One clock").
+
+    Each plant calls :meth:`arrive` once it is ready for step 0, and again once it has integrated its step;
+    the call of the last plant to arrive returns True, and that caller releases every plant (each then
+    publishes its next step).  The first member owns ``/clock``.
+    """
+
+    def __init__(self) -> None:
+        self.members: list[Any] = []
+        self._arrived: set[int] = set()
+
+    def join(self, member: Any) -> None:
+        """Add a plant (before the run starts)."""
+        self.members.append(member)
+
+    def owns_clock(self, member: Any) -> bool:
+        """Whether ``member`` publishes ``/clock`` (the first one joined)."""
+        return bool(self.members) and self.members[0] is member
+
+    def arrive(self, member: Any) -> bool:
+        """Note that ``member`` is done with the current step; True when it is the last one (then reset)."""
+        if all(m is not member for m in self.members):
+            msg = "StepBarrier.arrive: not a member"
+            raise ValueError(msg)
+        self._arrived.add(id(member))
+        if len(self._arrived) < len(self.members):
+            return False
+        self._arrived.clear()
+        return True

@@ -13,10 +13,14 @@ lock-step run starts, :meth:`MarineNode.start_readiness_reports` publishes the n
 knows) as a second status ``<node>/start`` that the plant's start gate waits for.
 :meth:`MarineNode.create_decoded_subscription` receives the types of
 :mod:`marine_msgs_py.cdr` raw and decodes them into attribute views (an order of magnitude cheaper
-than rclpy's message objects).  :func:`run_node` is the jazzy demo ``main()``: an EventsExecutor, clean shutdown on
-SIGINT/SIGTERM, exit code 2 for invalid parameters.  Inside :func:`composing` it starts nothing and
-hands back what it would run (:class:`NodeEntry`), so :mod:`marine_tools.composed` can run several
-nodes' ``main`` in one process on one executor; nodes created while an
+than rclpy's message objects); on a command input named in ``command_sources`` it lets through only the
+messages of the source in control (docs/FAULTS.md, "Command arbitration": :mod:`marine_msgs_py.arbitration`
+decides, :mod:`marine_msgs_py.publisher_identity` gives each message's publisher, the ROS graph names it,
+a refusal is an ERROR naming the publisher).  :func:`run_node` is the jazzy demo ``main()``: an
+EventsExecutor, clean shutdown on SIGINT/SIGTERM, exit code 2 for invalid parameters.  Inside
+:func:`composing` it starts nothing and hands back what it would run (:class:`NodeEntry`), so
+:mod:`marine_tools.composed` can run several nodes' ``main`` in one process on one executor; nodes
+created while an
 :class:`~marine_msgs_py.intra_process.IntraProcessBus` is active (composed) join it: their
 publishers also deliver to the subscriptions of the process directly, each guarded callback
 delivers what it published when it returns, and readiness counts the in-process endpoints.
@@ -57,6 +61,7 @@ from rclpy.signals import SignalHandlerOptions
 from rclpy.task import Future
 from rclpy.time import Time
 
+from marine_msgs_py.arbitration import IdentityQueue, SourceArbiter, Verdict, gid_text, parse_sources, qualified_node
 from marine_msgs_py.build_info import version_line
 from marine_msgs_py.cdr import UnsupportedEncapsulation, decoder_for
 from marine_msgs_py.conversions import time_from_ns
@@ -64,6 +69,7 @@ from marine_msgs_py.diagnostics import HealthCounters
 from marine_msgs_py.errors import MarineError, MessageRejected, ParameterError
 from marine_msgs_py.intra_process import IntraProcessBus, active_bus
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, unknown_parameters
+from marine_msgs_py.publisher_identity import IdentityReader
 from marine_msgs_py.qos import diagnostics_qos
 from marine_msgs_py.topics import DIAGNOSTICS
 
@@ -78,9 +84,32 @@ READINESS_KEY = "ready"
 
 
 def readiness_status_name(namespace: str, node: str) -> str:
-    """The readiness status name of node ``node`` of ``namespace`` (its fully qualified name + ``/start``):
-    what a node waiting for it matches, so the nodes of other namespaces on ``/diagnostics`` never count."""
+    """The readiness status name of node ``node`` of ``namespace`` (its fully qualified name + ``/start``; a
+    ``node`` written ``/recorder`` is that fully qualified name): what a node waiting for it matches, so the
+    nodes of other namespaces on ``/diagnostics`` never count."""
+    if node.startswith("/"):
+        return f"{node}{READINESS_SUFFIX}"
     return f"{namespace.rstrip('/')}/{node}{READINESS_SUFFIX}"
+
+#: Wall seconds between two looks at the publishers the ROS graph matches with a command input.
+GRAPH_PERIOD_S = 0.1
+#: Wall seconds a command input waits for the identity of a message's publisher (its second reader,
+#: then the ROS graph, which learns a new node's name after DDS has matched its endpoints).
+IDENTITY_WAIT_S = 0.05
+GRAPH_WAIT_S = 0.2
+#: The node name the ROS graph (rmw_fastrtps) gives an endpoint whose node it does not know yet.
+UNNAMED_NODE = "_NODE_NAME_UNKNOWN_"
+
+
+@dataclass
+class _CommandInput:
+    """A command input: its arbiter, the second reader that gives each message's publisher, the pairing."""
+
+    arbiter: SourceArbiter
+    reader: IdentityReader
+    queue: IdentityQueue
+    unresolved: set[bytes]        # GIDs the graph did not list within GRAPH_WAIT_S (not waited for again)
+
 
 #: Wall seconds between two readiness checks / repeats of an unchanged readiness status.
 READINESS_CHECK_PERIOD_S = 0.05
@@ -147,6 +176,18 @@ class MarineNode(Node):
         self._readiness_sent: tuple[bool, float] | None = None
         self.incompatible_publishers: dict[str, int] = {}       # topic -> publishers of incompatible QoS
         self.start_peers: tuple[str, ...] = tuple(n for n in self.parameters.get("start_peers", ()) if n)
+        self._command_sources = self._resolved_sources("command_sources")
+        self._priority_sources = self._resolved_sources("priority_sources")
+        for topic, nodes in self._command_sources.items():
+            if len(nodes) != 1:
+                msg = (f"parameter 'command_sources' names {len(nodes)} sources of '{topic}': "
+                       "one (the others go in priority_sources)")
+                raise ParameterError(msg)
+        if stray := sorted(set(self._priority_sources) - set(self._command_sources)):
+            msg = f"parameter 'priority_sources' names {stray}, which 'command_sources' does not arbitrate"
+            raise ParameterError(msg)
+        self.command_inputs: dict[str, _CommandInput] = {}      # resolved topic -> its arbitration
+        self._arbitration_state: tuple[Any, ...] = ()
 
     # --- sim time from stamps the node already receives --------------------------------------
     def clock_from_received_stamps(self) -> bool:
@@ -177,10 +218,12 @@ class MarineNode(Node):
         of incompatible QoS reported on ``diagnostics`` (:meth:`on_incompatible_qos`)."""
         kwargs.setdefault("event_callbacks", SubscriptionEventCallbacks(
             incompatible_qos=self.guard(functools.partial(self.on_incompatible_qos, topic), "qos event")))
+        local_callback = kwargs.pop("local_callback", None)     # what in-process deliveries call instead
         guarded = self.guard(callback, topic)
         subscription = super().create_subscription(msg_type, topic, guarded, qos_profile, **kwargs)
         if self.bus is not None:
-            self.bus.add_subscription(subscription, guarded, raw=bool(kwargs.get("raw", False)))
+            local = guarded if local_callback is None else self.guard(local_callback, topic)
+            self.bus.add_subscription(subscription, local, raw=bool(kwargs.get("raw", False)))
         return subscription
 
     def create_publisher(self, msg_type: Any, topic: str, qos_profile: Any, **kwargs: Any) -> Any:
@@ -225,21 +268,151 @@ class MarineNode(Node):
                                     qos_profile: Any) -> Any:
         """Subscription whose ``callback`` gets a :mod:`~marine_msgs_py.cdr` view of each message
         (the message object itself for types without a fast decoder, or bytes in another encoding);
-        undecodable bytes are rejected (counted on ``diagnostics``), never passed on."""
+        undecodable bytes are rejected (counted on ``diagnostics``), never passed on.  On a command input
+        (``command_sources``) only the messages of the source in control get through (:meth:`admit_command`)."""
         decode = decoder_for(msg_type)
-        if decode is None:
+        command = self._command_input(msg_type, topic, qos_profile)
+        if decode is None and command is None:
             return self.create_subscription(msg_type, topic, callback, qos_profile)
 
         def on_data(data: bytes) -> None:
             try:
-                msg = decode(data)
+                msg = deserialize_message(data, msg_type) if decode is None else decode(data)
             except UnsupportedEncapsulation:
                 msg = deserialize_message(data, msg_type)
             except MessageRejected as exc:
                 self.reject(topic, str(exc))
                 return
             callback(msg)
-        return self.create_subscription(msg_type, topic, on_data, qos_profile, raw=True)
+        if command is None:
+            return self.create_subscription(msg_type, topic, on_data, qos_profile, raw=True)
+
+        def on_command(data: bytes) -> None:
+            if self.admit_command(command, data):
+                on_data(data)
+
+        def on_local_command(data: bytes) -> None:   # composed: from a node of this process, i.e. of the run
+            if self._decide(command, command.arbiter.source, b""):
+                on_data(data)
+        return self.create_subscription(msg_type, topic, on_command, qos_profile, raw=True,
+                                        local_callback=on_local_command)
+
+    # --- command arbitration (docs/FAULTS.md, "Command arbitration") ---------------------------
+    def _resolved_sources(self, parameter: str) -> dict[str, tuple[str, ...]]:
+        """``{resolved topic: (fully qualified node, ...)}`` of a ``topic=node`` list parameter."""
+        entries = parse_sources(self.parameters.get(parameter, ()), parameter)
+        namespace = self.get_namespace()
+        return {self.resolve_topic_name(t): tuple(qualified_node(n, namespace) for n in nodes)
+                for t, nodes in entries.items()}
+
+    def _command_input(self, msg_type: Any, topic: str, qos_profile: Any) -> _CommandInput | None:
+        """The arbitration of ``topic`` if ``command_sources`` names it (made here, with its second reader)."""
+        resolved = self.resolve_topic_name(topic)
+        sources = self._command_sources.get(resolved)
+        if sources is None:
+            return None
+        arbiter = SourceArbiter(topic, sources[0], self._priority_sources.get(resolved, ()),
+                                float(self.parameters["priority_timeout"]))
+        reader = IdentityReader(self, msg_type, topic, qos_profile)
+        if self.bus is not None:     # composed: an endpoint of the process (readiness counts it); deliveries dropped
+            self.bus.add_subscription(reader, lambda _data: None, raw=True)
+        command = _CommandInput(arbiter, reader, IdentityQueue(int(getattr(qos_profile, "depth", 0) or 1000)), set())
+        arbiter.observe(self._graph_publishers(topic))
+        if not self.command_inputs:
+            self.create_timer(GRAPH_PERIOD_S, self.check_command_publishers,
+                              clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self.command_inputs[resolved] = command
+        self._arbitration_state = self._command_state()
+        return command
+
+    def _graph_publishers(self, topic: str) -> list[tuple[bytes, str]]:
+        """(GID, fully qualified node) of every publisher the ROS graph lists on ``topic`` with its node's name
+        (an endpoint DDS discovered before the node's name arrived is listed as ``_NODE_NAME_UNKNOWN_``:
+        left out until it is named, so it is neither accepted nor refused by a placeholder)."""
+        return [(bytes(info.endpoint_gid), qualified_node(info.node_name, info.node_namespace))
+                for info in self.get_publishers_info_by_topic(topic) if info.node_name != UNNAMED_NODE]
+
+    def check_command_publishers(self) -> None:
+        """Graph timer: the publishers matched with each command input; one of another node is logged and
+        reported (WARN) before it sends; diagnostics at once when the arbitration state changes."""
+        for command in self.command_inputs.values():
+            for node in command.arbiter.observe(self._graph_publishers(command.arbiter.topic)):
+                self.get_logger().warning(f"'{command.arbiter.topic}' has a publisher of node {node}, which is not "
+                                          f"its command source {command.arbiter.source}: its messages are refused")
+        self._publish_if_arbitration_changed()
+
+    def _identify(self, command: _CommandInput, data: bytes) -> tuple[str, bytes]:
+        """(node, GID) of the publisher of ``data``: paired through the second reader (waiting for it at most
+        IDENTITY_WAIT_S unless the graph matches only the command source), named by the graph (waiting
+        at most GRAPH_WAIT_S, once per GID, for it to learn a new node's name)."""
+        arbiter = command.arbiter
+        command.queue.extend(command.reader.take_all())
+        gid = command.queue.pop(data)
+        deadline = time.monotonic() + IDENTITY_WAIT_S
+        while gid is None:
+            fallback = arbiter.fallback_source()
+            if fallback is not None:
+                return fallback, b""
+            if time.monotonic() > deadline:
+                return "an unidentified publisher", b""
+            time.sleep(IDENTITY_WAIT_S / 100)
+            command.queue.extend(command.reader.take_all())
+            gid = command.queue.pop(data)
+        node = arbiter.node_of(gid)
+        deadline = time.monotonic() + GRAPH_WAIT_S
+        while node is None and gid not in command.unresolved:
+            arbiter.observe(self._graph_publishers(arbiter.topic))
+            node = arbiter.node_of(gid)
+            if node is None and time.monotonic() > deadline:
+                command.unresolved.add(gid)
+            elif node is None:
+                time.sleep(GRAPH_WAIT_S / 40)
+        return node or f"unidentified publisher {gid_text(gid)}", gid
+
+    def admit_command(self, command: _CommandInput, data: bytes) -> bool:
+        """Whether the command input takes the message ``data`` (its publisher is the source in control);
+        refusals are counted and reported at once (diagnostics ERROR naming the publisher)."""
+        return self._decide(command, *self._identify(command, data))
+
+    def _decide(self, command: _CommandInput, node: str, gid: bytes) -> bool:
+        arbiter = command.arbiter
+        now = time.monotonic()
+        before = arbiter.active(now)
+        verdict = arbiter.admit(node, now, gid)
+        if verdict is Verdict.REFUSED:
+            self.get_logger().error(f"refused '{arbiter.topic}' from {node}: its command source is {arbiter.source}",
+                                    throttle_duration_sec=1.0)
+        elif (after := arbiter.active(now)) != before:
+            self.get_logger().info(f"'{arbiter.topic}': {after} has the input now (was {before})")
+        self._publish_if_arbitration_changed()
+        return verdict is Verdict.ACCEPTED
+
+    def _command_state(self) -> tuple[Any, ...]:
+        now = time.monotonic()
+        return tuple(c.arbiter.state(now) for c in self.command_inputs.values())
+
+    def _publish_if_arbitration_changed(self) -> None:
+        state = self._command_state()
+        if state != self._arbitration_state:
+            self._arbitration_state = state
+            self.publish_diagnostics(self.diagnostics_stamp_ns())
+
+    def _arbitration_level(self) -> tuple[str, str]:
+        """The worst level (``error`` / ``warn`` / ``ok``) and text of the command inputs."""
+        levels = [c.arbiter.level() for c in self.command_inputs.values()]
+        for wanted in ("error", "warn"):
+            texts = [text for level, text in levels if level == wanted]
+            if texts:
+                return wanted, "; ".join(texts)
+        return "ok", ""
+
+    def destroy_node(self) -> None:
+        for command in self.command_inputs.values():
+            if self.bus is not None:
+                self.bus.remove(command.reader)
+            command.reader.destroy()
+        self.command_inputs.clear()
+        super().destroy_node()
 
     def create_timer(self, timer_period_sec: float, callback: Callable[[], None], *args: Any,
                      **kwargs: Any) -> Any:
@@ -304,10 +477,15 @@ class MarineNode(Node):
 
     def health_level(self) -> tuple[bytes, str]:
         """(level, message) of the current health (subclasses add ERROR states: fail-safe, stale inputs)."""
+        arbitration, text = self._arbitration_level()
+        if arbitration == "error":
+            return DiagnosticStatus.ERROR, text
         if self.health.total_rejected:
             return DiagnosticStatus.WARN, f"{self.health.total_rejected} inputs rejected"
         if any(k.startswith("incompatible_qos/") for k in self.health.flags):
             return DiagnosticStatus.WARN, "publishers with incompatible QoS"
+        if arbitration == "warn":
+            return DiagnosticStatus.WARN, text
         return DiagnosticStatus.OK, "ok"
 
     def health_state(self) -> tuple[Any, ...]:
@@ -339,7 +517,9 @@ class MarineNode(Node):
         default_level, default_message = self.health_level()
         status.level = default_level if level is None else level
         status.message = message or default_message
-        status.values = [KeyValue(key=k, value=v) for k, v in self.health.key_values()]
+        now = time.monotonic()
+        arbitration = [kv for c in self.command_inputs.values() for kv in sorted(c.arbiter.flags(now).items())]
+        status.values = [KeyValue(key=k, value=v) for k, v in [*self.health.key_values(), *arbitration]]
         array = DiagnosticArray()
         array.header.stamp = time_from_ns(stamp_ns)
         array.status = [status]
@@ -353,8 +533,12 @@ class MarineNode(Node):
         return subscription
 
     def missing_peers(self) -> list[str]:
-        """The nodes of ``start_peers`` this node has not discovered yet."""
-        known = set(self.get_node_names()) if self.start_peers else set()
+        """The nodes of ``start_peers`` this node has not discovered yet (a name written ``/recorder`` is a fully
+        qualified one; any other, a node of that name in any namespace)."""
+        if not self.start_peers:
+            return []
+        found = self.get_node_names_and_namespaces()
+        known = {name for name, _ in found} | {f"{ns.rstrip('/')}/{name}" for name, ns in found}
         return [f"node {n}" for n in self.start_peers if n not in known]
 
     def readiness(self) -> tuple[bool, str]:

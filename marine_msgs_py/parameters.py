@@ -18,7 +18,8 @@ from marine_msgs_py.errors import ParameterError
 T = TypeVar("T")
 
 __all__ = [
-    "BODY_FRAME_PARAMETER", "DIAGNOSTICS_PERIOD_PARAMETER", "FRAME_PARAMETERS", "INPUT_TIMEOUT_PARAMETER",
+    "ARBITRATION_PARAMETERS", "BODY_FRAME_PARAMETER", "DIAGNOSTICS_PERIOD_PARAMETER", "FRAME_PARAMETERS",
+    "INPUT_TIMEOUT_PARAMETER",
     "LOCKSTEP_PLANT_PARAMETERS", "MAX_STAMP_LEAD_PARAMETER", "MODES", "MODE_PARAMETER", "ODOMETRY_TOPIC_PARAMETER",
     "ParameterSpec", "QOS_DEPTH_PARAMETER", "QOS_DURABILITY_PARAMETER", "QOS_PARAMETERS", "QOS_RELIABILITY_PARAMETER",
     "START_PEERS_PARAMETER", "SYNC_NODE_PARAMETERS", "WORLD_FRAME_PARAMETER", "check_entries",
@@ -61,11 +62,12 @@ QOS_RELIABILITY_PARAMETER = ParameterSpec(
     "qos_reliability", "reliable", "reliability the subscriptions request: 'reliable' (lock-step: nothing may be "
     "dropped; best-effort publishers are incompatible) or 'best_effort' (matches every publisher)")
 
-#: The other nodes of a lock-step run, which a node's readiness waits to have discovered (the
+#: The other nodes of a run, which a node's readiness waits to have discovered (the
 #: launcher sets it; empty strings: none).  With them, a node cannot call itself ready before it
 #: knows the endpoints of every node it exchanges messages with.
 START_PEERS_PARAMETER = ParameterSpec(
-    "start_peers", ("",), "lock-step: names of the run's other nodes; readiness waits until each is discovered")
+    "start_peers", ("",), "names of the run's other nodes; readiness (lock-step, and the recorder's in real time) "
+    "waits until each is discovered")
 
 #: The three QoS parameters of every node with subscriptions.
 QOS_PARAMETERS: tuple[ParameterSpec, ...] = (QOS_DEPTH_PARAMETER, QOS_DURABILITY_PARAMETER, QOS_RELIABILITY_PARAMETER)
@@ -279,6 +281,19 @@ ODOMETRY_TOPIC_PARAMETER = ParameterSpec(
     "odometry_topic", "odom", "topic of the vehicle state this node reads: 'odom' (the plant's truth), "
     "'odometry/filtered' (the estimator's) or a stack's own estimate (nav_msgs/Odometry)")
 
+#: Command arbitration (docs/FAULTS.md, "Command arbitration"; :mod:`marine_msgs_py.arbitration`): the one node
+#: whose messages each command input takes (the launcher names the scenario's writer of the topic), and the
+#: sources that override it while they publish.
+ARBITRATION_PARAMETERS: tuple[ParameterSpec, ...] = (
+    ParameterSpec("command_sources", ("",), "command inputs and the node each takes its messages from, 'topic=node' "
+                  "(a relative node name is in this node's namespace); messages of any other publisher are refused "
+                  "(diagnostics ERROR naming it); none (empty strings): every publisher is accepted"),
+    ParameterSpec("priority_sources", ("",), "'topic=node' of nodes that take a command input over from its "
+                  "command source while they publish (several for one topic: the first highest)"),
+    ParameterSpec("priority_timeout", 0.5, "wall seconds after a priority source's last message before the "
+                  "command source has the input again", 1e-3, 60.0),
+)
+
 #: The parameters every synchronised node has (time mode, watchdog, QoS depth, diagnostics cadence).
 SYNC_NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
     MODE_PARAMETER,
@@ -292,6 +307,7 @@ SYNC_NODE_PARAMETERS: tuple[ParameterSpec, ...] = (
     *FRAME_PARAMETERS,
     START_PEERS_PARAMETER,
     DIAGNOSTICS_PERIOD_PARAMETER,
+    *ARBITRATION_PARAMETERS,
 )
 
 #: The time-protocol parameters of every plant node (lock-step gate and timeouts, real-time fail-safe).
@@ -302,8 +318,12 @@ LOCKSTEP_PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("lockstep_timeout", 20.0,
                   "lock-step: wall seconds waiting for one command before aborting (0: never)", 0.0, 3600.0),
     ParameterSpec("start_after_nodes", ("",),
-                  "lock-step: names of the nodes whose readiness (diagnostics status <node>/start) step 0 waits for; "
-                  "none (empty strings): the subscriber counts below"),
+                  "names of the nodes whose readiness (diagnostics status <node>/start) the first step waits for: "
+                  "lock-step, step 0 (none, empty strings: the subscriber counts below); real-time, at most "
+                  "realtime_start_timeout (the launcher names the recorder; none: no wait)"),
+    ParameterSpec("realtime_start_timeout", 10.0,
+                  "real-time: wall seconds the first step waits for start_after_nodes and the plant's own endpoints "
+                  "before it starts anyway (WARN: a recorder may miss the first steps)", 0.0, 3600.0),
     ParameterSpec("min_subscribers", 1, "lock-step without start_after_nodes: odom subscriptions DDS must have "
                   "matched before step 0", 0, 100),
     ParameterSpec("min_subscribers_per_output", 0,
@@ -312,4 +332,5 @@ LOCKSTEP_PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     *QOS_PARAMETERS,
     *FRAME_PARAMETERS,
     DIAGNOSTICS_PERIOD_PARAMETER,
+    *ARBITRATION_PARAMETERS,
 )

@@ -5,7 +5,8 @@ The guidance, observer, controller and allocator nodes all do the same thing per
 1. read the stamp and parse the message into what the core takes (a ``parse`` function that
    raises :class:`~marine_msgs_py.errors.MessageRejected`);
 2. reject stamps from the future (more than ``max_stamp_lead`` ahead of the node's clock in
-   real-time mode, of the last complete step in lock-step mode);
+   real-time mode, of the last complete step in lock-step mode, and there also more than
+   :data:`LOCKSTEP_LEAD_PERIODS` step periods ahead, which could only stall the run);
 3. add the value to an exact-stamp :class:`~marine_msgs_py.lockstep.InputSynchronizer`;
 4. when the set of a stamp is complete, call the core (:meth:`SynchronizedNode.on_inputs`) and
    publish, stamped with that stamp; a MessageRejected from the core is counted, any other
@@ -83,8 +84,11 @@ from marine_msgs_py.stamps import time_base_hint
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_msgs_py.topics import ODOM, FrameIds
 
-__all__ = ["SoftFeed", "SynchronizedNode"]
+__all__ = ["LOCKSTEP_LEAD_PERIODS", "SoftFeed", "SynchronizedNode"]
 
+#: Lock-step: how many step periods an input stamp may lie ahead of the last complete step (an output published
+#: ahead of its step is one period ahead of its reader's next step, two of its last).
+LOCKSTEP_LEAD_PERIODS = 3
 
 
 @dataclass(frozen=True)
@@ -209,6 +213,7 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
         self._soft: dict[str, _SoftInput] = {}
         self.soft_wait_ns: int | None = None               # lock-step: the step waiting for a soft input
         self.last_step_ns: int | None = None               # stamp of the last step the core took
+        self._period_ns = 0                                 # between the last two steps (0: fewer than two)
         self._started_wall = time.monotonic()
         self.last_input_wall: dict[str, float] = {}
         self.newest_stamp_ns: int | None = None
@@ -463,14 +468,23 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
                 del stored[s]
 
     def _check_lead(self, stamp_ns: int) -> None:
+        """MessageRejected for a stamp from the future: real time, more than ``max_stamp_lead`` ahead of the
+        node's clock; lock-step, ahead of the last complete step (sim time 0 before the first) by more than
+        ``max_stamp_lead`` or, once two steps have run, by more than :data:`LOCKSTEP_LEAD_PERIODS` of their
+        period (a stamp further ahead would complete a step the plant has not reached and make every real
+        input until then stale: the run would stall)."""
+        lead_ns = self._max_lead_ns
         if self.mode == "realtime":
             now_ns = self.get_clock().now().nanoseconds
             reference = now_ns if now_ns > 0 else None      # sim time not received yet: no check
         else:
-            reference = self._sync.last_completed_ns if self._sync is not None else None
-        if reference is not None and stamp_ns > reference + self._max_lead_ns:
-            msg = (f"stamp {stamp_ns} ns lies in the future: more than max_stamp_lead "
-                   f"{self._max_lead_ns * 1e-9:g} s after {reference} ns{time_base_hint(stamp_ns, reference)}")
+            last = self._sync.last_completed_ns if self._sync is not None else None
+            reference = 0 if last is None else last
+            if last is not None and self._period_ns:
+                lead_ns = min(lead_ns, LOCKSTEP_LEAD_PERIODS * self._period_ns)
+        if reference is not None and stamp_ns > reference + lead_ns:
+            msg = (f"stamp {stamp_ns} ns lies in the future: more than {lead_ns * 1e-9:g} s after {reference} ns"
+                   f"{time_base_hint(stamp_ns, reference)}")
             raise MessageRejected(msg)
 
     def _run_core(self, stamp_ns: int, inputs: Mapping[str, Any]) -> None:
@@ -486,6 +500,8 @@ class SynchronizedNode(MarineNode, metaclass=abc.ABCMeta):
                                     "(step skipped, last output stands)", throttle_duration_sec=1.0)
             return
         self.last_output_ns = stamp_ns
+        if self.last_step_ns is not None:
+            self._period_ns = stamp_ns - self.last_step_ns
         self.last_step_ns = stamp_ns
         self._forget_lagged_before(stamp_ns)
         if stamp_ns >= self._next_diagnostics_ns:

@@ -135,12 +135,29 @@ def resolve_runs(runs: Sequence[str]) -> list[tuple[str, Path | None]]:
 
 def _records(runs: Sequence[tuple[str, Path | None]], args: argparse.Namespace, *, workers: int | None = None,
              read: Mapping[str, Any] | None = None) -> list[Any]:
-    """The RunRecord of every resolved run: bags read, scenarios run in process (in parallel with ``workers``)."""
-    from marine_tools.record import record_from_bag
-
+    """The RunRecord of every resolved run: bags read (a fleet's: each member's), scenarios run in process (in
+    parallel with ``workers``)."""
     todo = [(text, _scenario(text, args.sets, args.duration)) for text, path in runs if path is None]
     ran = dict(zip((t for t, _ in todo), _run_all([s for _, s in todo], workers)))
-    return [record_from_bag(path, **(read or {})) if path is not None else ran[text] for text, path in runs]
+    out = []
+    for text, path in runs:
+        out += _bag_records(path, read) if path is not None else [ran[text]]
+    return out
+
+
+def _bag_records(path: Path, read: Mapping[str, Any] | None) -> list[Any]:
+    """The record of a bag; of a fleet's bag (docs/FLEETS.md), one record per member."""
+    from marine_bags import BagReader
+    from marine_tools.fleet import fleet_of_bag
+    from marine_tools.fleet_run import fleet_record_from_bag, member_record
+    from marine_tools.record import record_from_bag
+
+    with BagReader(path) as reader:
+        fleet = fleet_of_bag(reader) if reader.custom_data.get("marine.scenario") else None
+    if fleet is None:
+        return [record_from_bag(path, **(read or {}))]
+    record = fleet_record_from_bag(path, fleet)
+    return [member_record(record, fleet, m.namespace) for m in fleet.members]
 
 
 def _run_one(scenario: Any) -> Any:
@@ -161,7 +178,53 @@ def _run_all(scenarios: Sequence[Any], workers: int | None) -> list[Any]:
 
 # --- verbs ----------------------------------------------------------------------------------------
 
+def _run_fleet(args: argparse.Namespace) -> int:
+    """``marine run FLEET``: a fleet of docs/FLEETS.md, lock-step nodes or in process."""
+    from marine_tools.fleet import load_fleet
+
+    if args.composed or args.realtime:
+        msg = "a fleet runs lock-step, one process per node (--composed and --realtime are for one vehicle)"
+        raise ParameterError(msg)
+    fleet = load_fleet(args.scenario)
+    changes = parse_sets(args.sets)
+    if args.duration is not None:
+        for m in fleet.members:
+            changes.setdefault(m.section(m.scenario.spec.role("plant").section), {})["duration"] = float(args.duration)
+    if changes:
+        fleet = fleet.with_overrides(changes)
+    if args.in_process:
+        from marine_tools.evaluate import evaluate_record, format_result
+        from marine_tools.fleet_run import FleetRun, member_record
+        start = time.perf_counter()
+        record = FleetRun(fleet).run()
+        wall = time.perf_counter() - start
+        for member in fleet.members:
+            print(format_result(evaluate_record(member_record(record, fleet, member.namespace))))
+        steps = len(record.stamps(fleet.members[0].topic(_primary_output(fleet))))
+        print(f"in process: {len(fleet.members)} vehicles, {steps} steps in {wall:.2f} s wall, "
+              f"{wall / steps * 1e6:.1f} us per step")
+        return 0
+    from marine_tools.launcher import run_fleet
+    out = args.out or OUT / "runs" / f"{fleet.name}-{time.strftime('%Y%m%dT%H%M%SZ', time.gmtime())}"
+    result = run_fleet(fleet, bag_dir=out, domain_id=args.domain_id, log_dir=args.log_dir)
+    print(f"marine run: {'ok' if result.returncode == 0 else 'FAILED'} in {result.wall_time:.1f} s wall; "
+          f"node logs in {result.log_dir}; bag {result.bag_dir}", file=sys.stderr)
+    if result.failures:
+        print(result.explain(), file=sys.stderr)
+    return result.returncode
+
+
+def _primary_output(fleet: Any) -> str:
+    """The primary output of the fleet's first member's plant (``odom``, ``joint_states``)."""
+    from marine_tools.components import build_components
+    return build_components(fleet.members[0].scenario)[1].primary_output
+
+
 def _run(args: argparse.Namespace) -> int:
+    from marine_tools.fleet import is_fleet
+
+    if is_fleet(args.scenario):
+        return _run_fleet(args)
     scenario = _scenario(args.scenario, args.sets, args.duration)
     if args.in_process:
         from marine_tools.evaluate import evaluate_record, format_result, write_plots
@@ -352,7 +415,7 @@ def build_parser() -> argparse.ArgumentParser:
     verbs.required = True
 
     p = verbs.add_parser("run", help="run a scenario: lock-step nodes (default), composed, real time or in process")
-    p.add_argument("scenario", help="scenario name (scenarios/<vehicle>/<name>.yaml) or file")
+    p.add_argument("scenario", help="scenario name (scenarios/<vehicle>/<name>.yaml), fleet name (fleets/) or file")
     mode = p.add_mutually_exclusive_group()
     mode.add_argument("--composed", action="store_true", help="lock-step, every node in one process")
     mode.add_argument("--realtime", action="store_true", help="the plant on a wall timer, watchdogs on")

@@ -30,10 +30,11 @@ from marine_msgs_py.sensor_channels import ODOMETRY_FILTERED
 from marine_msgs_py.topics import ODOM
 from marine_tools import evaluation as ev
 from marine_tools.plots import Bars, Figure, Panel, write_figures
-from marine_tools.record import IN_PROCESS, RunRecord, record_from_bag
+from marine_tools.record import IN_PROCESS, RecordError, RunRecord, record_from_bag
 
-__all__ = ["METRICS", "RunResult", "VehicleEvaluation", "evaluate_bag", "evaluate_record", "format_result",
-           "paper_figure", "run_figures", "table_rows", "write_csv", "write_index", "write_markdown", "write_plots"]
+__all__ = ["METRICS", "RunResult", "VehicleEvaluation", "evaluate_bag", "evaluate_fleet_bag", "evaluate_record",
+           "feasibility_figures", "format_result", "paper_figure", "run_figures", "table_rows", "write_csv",
+           "write_index", "write_markdown", "write_plots"]
 
 #: The channel metrics, in the order of the reports.
 METRICS = ("MAE", "VAR", "IAE", "ISE", "RMSE", "T_conv", "SSE", "MAX")
@@ -65,6 +66,8 @@ class RunResult:
     seconds: float = 0.0
     #: RMS errors of ``odometry/filtered`` against the truth (:func:`~marine_tools.evaluation.navigation_errors`)
     navigation: dict[str, float] = field(default_factory=dict)
+    #: The feasibility monitor over the recorded actuator commands (:func:`feasibility_figures`)
+    feasibility: dict[str, float] = field(default_factory=dict)
 
     @property
     def window(self) -> tuple[float, float] | None:
@@ -82,7 +85,37 @@ def evaluate_record(record: RunRecord, *, window: tuple[float, float] | None = N
         _, (truth, estimate) = record.aligned(ODOM, ODOMETRY_FILTERED)
         navigation = ev.navigation_errors(np.asarray(truth), np.asarray(estimate))
     return RunResult(record=record, evaluation=parts, channels=channels, seconds=time.perf_counter() - t0,
-                     navigation=navigation)
+                     navigation=navigation, feasibility=feasibility_figures(record))
+
+
+def feasibility_figures(record: RunRecord) -> dict[str, float]:
+    """The feasibility monitor (:mod:`marine_msgs_py.feasibility`) over the record's actuator commands, as the
+    nodes ran it: ``sustained_saturation`` (1: an actuator sat at a limit for the monitor's time or longer),
+    ``saturation_warnings`` and ``longest_saturation_s`` over every component that names its actuators."""
+    from marine_msgs_py.feasibility import longest_saturation
+
+    spec = record.spec
+    warnings, longest, found = 0, 0.0, False
+    for name in spec.roles:
+        role = spec.role(name)
+        if role.role == "plant" or role.section not in record.sections:
+            continue
+        component = role.build(record.sections[role.section])
+        actuators = component.actuators
+        if actuators is None:
+            continue
+        topic = component.outputs[actuators.output].topic
+        if not record.has(topic):
+            continue
+        found = True
+        series = record.series(topic)
+        times, count = longest_saturation(actuators, series.stamps, series.values)
+        warnings += count
+        longest = max(longest, *times.values())
+    if not found:
+        return {}
+    return {"sustained_saturation": float(warnings > 0), "saturation_warnings": float(warnings),
+            "longest_saturation_s": longest}
 
 
 def evaluate_bag(path: str | Path, *, window: tuple[float, float] | None = None, band: float = 0.05,
@@ -92,6 +125,23 @@ def evaluate_bag(path: str | Path, *, window: tuple[float, float] | None = None,
     result = evaluate_record(record_from_bag(path, **read), window=window, band=band, tail=tail)
     result.seconds = time.perf_counter() - t0
     return result
+
+
+def evaluate_fleet_bag(path: str | Path, *, window: tuple[float, float] | None = None, band: float = 0.05,
+                       tail: float = 10.0) -> dict[str, RunResult]:
+    """``{namespace: result}``: each member of a fleet's bag (docs/FLEETS.md) evaluated by its vehicle."""
+    from marine_bags import BagReader
+    from marine_tools.fleet import fleet_of_bag
+    from marine_tools.fleet_run import fleet_record_from_bag, member_record
+
+    with BagReader(path) as reader:
+        fleet = fleet_of_bag(reader)
+    if fleet is None:
+        msg = f"{path}: not the bag of a fleet"
+        raise RecordError(msg)
+    record = fleet_record_from_bag(path, fleet)
+    return {m.namespace: evaluate_record(member_record(record, fleet, m.namespace), window=window, band=band,
+                                         tail=tail) for m in fleet.members}
 
 
 def _fmt(x: float | None) -> str:
@@ -146,6 +196,8 @@ def format_result(res: RunResult) -> str:
         lines.append("   actuators: " + ", ".join(f"{k} {_fmt(v)}" for k, v in part.actuators.items()))
     if part.limits is not None:
         lines.append("   limits: " + part.limits.describe())
+    if res.feasibility:
+        lines.append("   feasibility: " + ", ".join(f"{k} {_fmt(v)}" for k, v in res.feasibility.items()))
     if res.navigation:
         lines.append("   estimate (odometry/filtered) vs truth, RMS: " + ", ".join(
             f"{name} {_fmt(value)} {unit}" for name, unit, value in _navigation_items(res.navigation)))
@@ -164,7 +216,7 @@ def table_rows(results: Sequence[RunResult]) -> tuple[list[str], list[list[str]]
             for m in metric_names:
                 if (ch, m) not in chan_cols:
                     chan_cols.append((ch, m))
-        act_cols.extend(k for k in r.evaluation.actuators if k not in act_cols)
+        act_cols.extend(k for k in (*r.evaluation.actuators, *r.feasibility) if k not in act_cols)
     header = head + [f"{m} {ch}" for ch, m in chan_cols] + [f"paper {m} {ch}" for ch, m in chan_cols] + act_cols
     header += ["limits_ok"]
     rows = []
@@ -175,7 +227,8 @@ def table_rows(results: Sequence[RunResult]) -> tuple[list[str], list[list[str]]
                str(len(part.t)), str(r.record.truncated)]
         row += [_fmt(r.channels[ch].as_dict()[m]) if ch in r.channels else "" for ch, m in chan_cols]
         row += [_fmt(part.paper[(m, ch)]) if (m, ch) in part.paper else "" for ch, m in chan_cols]
-        row += [_fmt(part.actuators[k]) if k in part.actuators else "" for k in act_cols]
+        figures = {**part.actuators, **r.feasibility}
+        row += [_fmt(figures[k]) if k in figures else "" for k in act_cols]
         row += ["" if part.limits is None else str(part.limits.ok)]
         rows.append(row)
     return header, rows

@@ -20,10 +20,11 @@ from pathlib import Path
 from typing import Any
 
 from marine_bags import BagReader
+from marine_tools.fleet import fleet_of_bag, is_fleet, known_fleets, load_fleet
 from marine_tools.scenario import load_scenario
 
-__all__ = ["BAGS_DIR", "golden_command", "golden_duration", "golden_scenarios", "main", "metrics_of_bag",
-           "regenerate"]
+__all__ = ["BAGS_DIR", "golden_bag", "golden_command", "golden_duration", "golden_fleets", "golden_scenarios", "main",
+           "metrics_of_bag", "regenerate"]
 
 ROOT = Path(__file__).resolve().parents[1]
 BAGS_DIR = ROOT / "bags"
@@ -38,14 +39,27 @@ def golden_scenarios() -> list[str]:
     return sorted(p.stem for p in SCENARIOS_DIR.rglob("*.yaml"))
 
 
+def golden_fleets() -> list[str]:
+    """Every shipped fleet (``fleets/*.yaml``, docs/FLEETS.md), sorted by name (their bags: ``bags/fleets/<name>``)."""
+    return sorted(known_fleets())
+
+
 def golden_duration(name: str) -> float:
-    """Recorded duration (s) of the golden bag of scenario ``name``: its vehicle's (registry entry)."""
+    """Recorded duration (s) of the golden bag of scenario ``name``: its vehicle's (registry entry); of a fleet,
+    the longest of its members' vehicles'."""
+    if is_fleet(name):
+        return max(m.scenario.spec.golden_duration for m in load_fleet(name).members)
     return load_scenario(name).spec.golden_duration
+
+
+def golden_bag(name: str, bags_dir: Path = BAGS_DIR) -> Path:
+    """Where the golden bag of scenario or fleet ``name`` lives."""
+    return bags_dir / "fleets" / name if is_fleet(name) else bags_dir / name
 
 
 def golden_command(name: str) -> str:
     """The command that records the golden bag of ``name`` by hand."""
-    return f"marine run {name} --duration {golden_duration(name):g} --out bags/{name}"
+    return f"marine run {name} --duration {golden_duration(name):g} --out {golden_bag(name).relative_to(ROOT)}"
 
 
 # --- metrics -------------------------------------------------------------------------------------
@@ -68,13 +82,18 @@ def metrics_of_bag(bag: str | Path) -> dict[str, float]:
     evaluate the bag, plus the final recorded states."""
     out: dict[str, float] = {}
     try:
-        from marine_tools.evaluate import evaluate_bag
-        result = evaluate_bag(bag, window=(0.0, 1e9))
-        for channel, metrics in result.channels.items():
-            for key, value in metrics.as_dict().items():
-                out[f"{key} {channel}"] = float(value)
-        for key, value in result.evaluation.actuators.items():
-            out[f"actuator {key}"] = float(value)
+        from marine_tools.evaluate import evaluate_bag, evaluate_fleet_bag
+        with BagReader(bag) as reader:
+            fleet = fleet_of_bag(reader)
+        results = evaluate_fleet_bag(bag, window=(0.0, 1e9)) if fleet is not None else \
+            {"": evaluate_bag(bag, window=(0.0, 1e9))}
+        for member, result in results.items():
+            prefix = f"{member} " if member else ""
+            for channel, metrics in result.channels.items():
+                for key, value in metrics.as_dict().items():
+                    out[f"{prefix}{key} {channel}"] = float(value)
+            for key, value in result.evaluation.actuators.items():
+                out[f"{prefix}actuator {key}"] = float(value)
     except Exception as exc:  # noqa: BLE001 - evaluation is optional here; the final states always work
         out["(evaluation unavailable)"] = math.nan
         print(f"golden: {Path(bag).name}: the evaluation could not read it ({type(exc).__name__}: {exc})",
@@ -110,6 +129,9 @@ def write_readme_table(bags_dir: Path = BAGS_DIR) -> None:
     readme = bags_dir / "README.md"
     rows = ["| bag | command that made it | sim s | messages | size |", "|---|---|---|---|---|"]
     rows += [_bag_row(p.name, p) for p in sorted(bags_dir.iterdir()) if (p / "metadata.yaml").is_file()]
+    fleets = bags_dir / "fleets"
+    rows += [_bag_row(p.name, p) for p in sorted(fleets.iterdir()) if (p / "metadata.yaml").is_file()] \
+        if fleets.is_dir() else []
     table = "\n".join([README_BEGIN, *rows, README_END])
     text = readme.read_text() if readme.is_file() else f"# Golden bags\n\n{README_BEGIN}\n{README_END}\n"
     head, _, rest = text.partition(README_BEGIN)
@@ -117,28 +139,38 @@ def write_readme_table(bags_dir: Path = BAGS_DIR) -> None:
     readme.write_text(head + table + tail)
 
 
+def _record(name: str, target: Path, domain_id: int | None, logs: Path) -> Any:
+    """Record the golden run of scenario or fleet ``name`` into ``target`` (the launcher's result)."""
+    from marine_tools.launcher import run_fleet, run_scenario
+
+    duration = golden_duration(name)
+    if is_fleet(name):
+        fleet = load_fleet(name)
+        overrides = {m.section(m.scenario.spec.role("plant").section): {"duration": duration} for m in fleet.members}
+        return run_fleet(fleet, bag_dir=target, overrides=overrides, domain_id=domain_id, log_dir=logs, progress=False)
+    scenario = load_scenario(name)
+    plant = scenario.spec.role("plant").section
+    return run_scenario(scenario, bag_dir=target, overrides={plant: {"duration": duration}}, domain_id=domain_id,
+                        log_dir=logs, progress=False)
+
+
 def regenerate(names: Iterable[str] | None = None, *, bags_dir: Path = BAGS_DIR, domain_id: int | None = None,
                stream: Any = None) -> int:
     """Record, compare and replace the golden bags of ``names`` (default all); return the failures."""
-    from marine_tools.launcher import run_scenario
-    from marine_tools.replay import replay_node, replayable_nodes
-    from marine_tools.scenario import scenario_of_bag
+    from marine_tools.replay import nodes_to_replay, replay_node
 
     stream = stream or sys.stdout
     failures = 0
     bags_dir.mkdir(parents=True, exist_ok=True)
-    for name in list(names or golden_scenarios()):
-        target = bags_dir / name
+    for name in list(names or [*golden_scenarios(), *golden_fleets()]):
+        target = golden_bag(name, bags_dir)
         with tempfile.TemporaryDirectory(prefix=f"golden-{name}-") as tmp:
             old_dir = Path(tmp) / "old"
             old_metrics: dict[str, float] = {}
             if target.exists():
                 old_metrics = metrics_of_bag(target) if (target / "metadata.yaml").is_file() else {}
                 shutil.move(str(target), old_dir)
-            scenario = load_scenario(name)
-            plant = scenario.spec.role("plant").section
-            result = run_scenario(scenario, bag_dir=target, overrides={plant: {"duration": golden_duration(name)}},
-                                  domain_id=domain_id, log_dir=Path(tmp) / "logs", progress=False)
+            result = _record(name, target, domain_id, Path(tmp) / "logs")
             if result.returncode != 0:
                 failures += 1
                 print(f"{name}: FAILED to record ({'; '.join(result.failures)}); old bag kept", file=stream)
@@ -147,7 +179,7 @@ def regenerate(names: Iterable[str] | None = None, *, bags_dir: Path = BAGS_DIR,
                     shutil.move(str(old_dir), target)
                 continue
             with BagReader(target) as reader:
-                nodes = sorted(replayable_nodes(scenario_of_bag(reader)))
+                nodes = nodes_to_replay(reader, ["all"])
                 bad = [r.summary() for r in (replay_node(reader, n) for n in nodes) if not r.ok]
             if bad:
                 failures += 1
@@ -169,7 +201,7 @@ def regenerate(names: Iterable[str] | None = None, *, bags_dir: Path = BAGS_DIR,
 def main(argv: Iterable[str] | None = None) -> int:
     """``regenerate_golden_bags.sh [NAME ...] [--domain-id N]``."""
     parser = argparse.ArgumentParser(prog="regenerate_golden_bags.sh", description=__doc__.split("\n\n")[0])
-    parser.add_argument("names", nargs="*", help="scenarios (default: every one of scenarios/)")
+    parser.add_argument("names", nargs="*", help="scenarios or fleets (default: every one of scenarios/ and fleets/)")
     parser.add_argument("--domain-id", type=int, default=None, help="ROS_DOMAIN_ID of the runs")
     parser.add_argument("--bags", type=Path, default=BAGS_DIR, help="golden bag folder (default bags/)")
     args = parser.parse_args(None if argv is None else list(argv))

@@ -25,7 +25,8 @@ topics; the bag's payloads are byte-identical to the multi-process run's.  Its l
 ``composed.log``, its exit code the plant's; it replaces the per-node processes, not the protocol.
 
 Lock-step start: the plant's step 0 waits for the readiness of the scenario's own nodes, named in
-its ``start_after_nodes`` (the scenario's sections), not for a count of subscribers.  The loop
+its ``start_after_nodes`` (the scenario's sections), not for a count of subscribers; in real time,
+with a bag, for the recorder's only (at most the plant's ``realtime_start_timeout``).  The loop
 nodes keep their default volatile subscriptions (an outside publisher with rclpy's default QoS
 reaches them in either mode); the recorder of a lock-step run subscribes transient-local (see
 :func:`run_scenario`), in real time volatile (its default).
@@ -44,7 +45,7 @@ import sys
 import tempfile
 import threading
 import time
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from importlib import metadata
 from pathlib import Path
@@ -53,9 +54,10 @@ from typing import Any
 import yaml
 
 from marine_msgs_py.errors import MarineError, ParameterError
+from marine_tools.fleet import Fleet
 from marine_tools.scenario import Scenario, load_scenario
 
-__all__ = ["LaunchResult", "executable_command", "main", "run_scenario", "ros_environment"]
+__all__ = ["LaunchResult", "executable_command", "main", "run_fleet", "run_scenario", "ros_environment"]
 
 RECORDER = "marine_bags/recorder"
 STOP_TIMEOUT_S = 15.0
@@ -153,6 +155,22 @@ def _channel_types(scenario: Scenario) -> list[str]:
         if TOPIC_TYPES.get(topic) != name:
             out.append(f"{topic}={name}")
     return out
+
+
+def _command_sources(scenario: Scenario) -> dict[str, list[str]]:
+    """``{section: ["topic=writer", ...]}`` of the scenario's command inputs (docs/FAULTS.md, "Command
+    arbitration"): the plant's command and every other node's (non-soft) input that a reference, guidance,
+    controller or allocator node of the scenario writes, each with that writer."""
+    from marine_msgs_py.arbitration import COMMAND_ROLES
+    from marine_tools.components import build_components
+
+    plant_section, plant, others = build_components(scenario)
+    writers = {ch.topic: section for section, component in others.items()
+               if scenario.nodes[section][1].role in COMMAND_ROLES for ch in component.outputs.values()}
+    inputs = {plant_section: [plant.command.channel.topic],
+              **{section: [p.channel.topic for p in c.inputs.values() if not p.soft] for section, c in others.items()}}
+    return {section: [f"{t}={writers[t]}" for t in topics if writers.get(t, section) != section]
+            for section, topics in inputs.items()}
 
 
 def _merged_scenario(scenario: Scenario, overrides: Mapping[str, Mapping[str, Any]], directory: Path,
@@ -275,11 +293,14 @@ def run_scenario(
         if RECORDER not in executables:
             executables.append(RECORDER)
     # lock-step step 0 waits for the readiness of the scenario's own nodes, by name (not for a count
-    # of subscribers, which an outside one would fill): the sections of the nodes that run
+    # of subscribers, which an outside one would fill): the sections of the nodes that run.  In real
+    # time the loop nodes report no readiness (they run from the first odom on); step 0 waits, at most
+    # the plant's realtime_start_timeout, for the recorder, so the bag holds every step
     nodes = [k for k in scenario.nodes if k != plant_section]
     if bag is not None:
         nodes.append("recorder")
-    all_overrides.setdefault(plant_section, {}).setdefault("start_after_nodes", nodes)
+    awaited = (["recorder"] if bag is not None else [""]) if realtime else nodes
+    all_overrides.setdefault(plant_section, {}).setdefault("start_after_nodes", awaited)
     for node in nodes:   # and each waits until it has discovered every other node of the run
         all_overrides.setdefault(node, {}).setdefault("start_peers", [n for n in [plant_section, *nodes] if n != node])
     if bag is not None:   # the recorder takes the type of every topic of the scenario's nodes from their channels
@@ -300,6 +321,11 @@ def run_scenario(
         for node in [plant_section, *nodes]:
             if node != "recorder":
                 all_overrides.setdefault(node, {}).setdefault("qos_durability", "transient_local")
+    # each command input takes the messages of the scenario's writer of its topic only (in either mode); not in
+    # the bag's scenario either, so a node started from it takes the inputs a player publishes
+    for node, sources in _command_sources(scenario).items():
+        if sources:
+            all_overrides.setdefault(node, {}).setdefault("command_sources", sources)
     params_file = _merged_scenario(scenario, all_overrides, logs)
     env = ros_environment(domain_id)
     vehicle_args = ["-p", f"vehicle:={scenario.vehicle}"]     # a generic role executable learns its vehicle
@@ -316,11 +342,21 @@ def run_scenario(
         commands = {plant: [sys.executable, "-m", "marine_tools.composed", *order,
                             "--ros-args", "--params-file", str(params_file)]}
         order = [plant]
+    duration = float(all_overrides.get(plant_section, {}).get("duration", scenario.duration))
+    log_names = {exe: "composed" if composed else exe.replace("/", "__") for exe in order}
+    return _supervise(scenario.name, commands, order, plant, env=env, logs=logs, log_names=log_names,
+                      realtime=realtime, duration=duration, progress=progress, stream=stream, bag=bag)
+
+
+def _supervise(name: str, commands: Mapping[str, list[str]], order: Sequence[str], plant: str, *,
+               env: Mapping[str, str], logs: Path, log_names: Mapping[str, str], realtime: bool, duration: float,
+               progress: bool, stream: Any, bag: Path | None) -> LaunchResult:
+    """Start the processes of ``commands`` in ``order`` (each logging to ``logs/<log name>.log``), wait for
+    the ``plant`` process, stop the others (the recorder last), and say how the run went (module docstring)."""
     procs: dict[str, subprocess.Popen[bytes]] = {}
     log_files = {}
     interrupted = False
-    duration = float(all_overrides.get(plant_section, {}).get("duration", scenario.duration))
-    watcher = _Progress(scenario.name, duration, env, stream)
+    watcher = _Progress(name, duration, env, stream)
     previous = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
 
     def on_signal(signum: int, _frame: Any) -> None:
@@ -335,8 +371,7 @@ def run_scenario(
         if progress:
             watcher.start()
         for exe in order:
-            log_name = "composed" if composed else exe.replace("/", "__")
-            log_files[exe] = (logs / f"{log_name}.log").open("wb")
+            log_files[exe] = (logs / f"{log_names[exe]}.log").open("wb")
             preexec = _die_with_parent if realtime else _lockstep_child
             procs[exe] = subprocess.Popen(commands[exe], env=env, stdout=log_files[exe], stderr=subprocess.STDOUT,
                                           stdin=subprocess.DEVNULL, preexec_fn=preexec)
@@ -350,7 +385,7 @@ def run_scenario(
                 if not realtime:
                     break
                 # real time: the plant holds its fail-safe and a restarted node may take over
-                print(f"[{scenario.name}] {', '.join(died)} died: the plant goes fail-safe, the run goes on",
+                print(f"[{name}] {', '.join(died)} died: the plant goes fail-safe, the run goes on",
                       file=stream, flush=True)
             time.sleep(0.05)
         # stop: the plant first (if still running), then the loop nodes, the recorder last
@@ -379,6 +414,89 @@ def run_scenario(
     returncode = 130 if interrupted else (1 if failures else 0)
     return LaunchResult(returncode=returncode, exit_codes=codes, bag_dir=bag, log_dir=logs,
                      wall_time=time.monotonic() - start, sim_time=watcher.sim_time, failures=failures)
+
+
+def run_fleet(
+    fleet: Fleet,
+    *,
+    bag_dir: str | os.PathLike[str] | None = None,
+    overrides: Mapping[str, Mapping[str, Any]] | None = None,
+    domain_id: int | None = None,
+    log_dir: str | os.PathLike[str] | None = None,
+    progress: bool = True,
+    stream: Any = None,
+) -> LaunchResult:
+    """Run a fleet (docs/FLEETS.md) in lock-step: each member's nodes as processes under its namespace, every
+    plant in one ``fleet_plants`` process on one clock, the recorder at the root; ``overrides`` =
+    ``{"<namespace>/<section>": {name: value}}`` (``recorder`` for the recorder's)."""
+    stream = stream or sys.stderr
+    logs = Path(log_dir) if log_dir else Path(tempfile.mkdtemp(prefix=f"{fleet.name}-logs-"))
+    logs.mkdir(parents=True, exist_ok=True)
+    changes: dict[str, dict[str, Any]] = {k: dict(v) for k, v in (overrides or {}).items()}
+    bag = Path(bag_dir).resolve() if bag_dir else None
+    if bag is not None:
+        if bag.exists():
+            msg = f"bag directory {bag} exists already: choose a new one"
+            raise ParameterError(msg)
+        bag.parent.mkdir(parents=True, exist_ok=True)
+    recorder = ["/recorder"] if bag is not None else []
+    durable: dict[str, dict[str, Any]] = {}
+    for member in fleet.members:
+        scenario = member.scenario
+        plant_section = scenario.spec.role("plant").section
+        nodes = [k for k in scenario.nodes if k != plant_section]
+        changes.setdefault(member.section(plant_section), {}).setdefault("start_after_nodes", [*nodes, *recorder])
+        for node in nodes:
+            peers = [n for n in [plant_section, *nodes] if n != node] + [r.lstrip("/") for r in recorder]
+            changes.setdefault(member.section(node), {}).setdefault("start_peers", peers)
+        for node in scenario.nodes:   # lock-step: transient-local, as run_scenario says (not in the bag's file)
+            durable[member.section(node)] = {"qos_durability": "transient_local"}
+        for node, sources in _command_sources(scenario).items():   # and the command arbitration, as there
+            if sources:
+                durable[member.section(node)]["command_sources"] = sources
+    if bag is not None:
+        from marine_msgs_py.cdr import ros_type_name
+        from marine_tools.components import channels_of_scenario
+
+        types = {f"{m.topic(t)}={ros_type_name(ch.msg_type)}" for m in fleet.members
+                 for t, ch in channels_of_scenario(m.scenario).items()}
+        recorder_changes = changes.setdefault("recorder", {})
+        recorder_changes.setdefault("durability", "transient_local")
+        recorder_changes["topic_types"] = sorted(types)
+        recorded = logs / f"{fleet.name}.recorded.yaml"
+        recorded.write_text(f"# fleet {fleet.name} with the run's overrides\n" + fleet.with_overrides(changes).text)
+        recorder_changes["scenario_file"] = str(recorded)
+        recorder_changes["output_dir"] = str(bag)
+    for key, values in durable.items():
+        changes.setdefault(key, {}).update(values)
+    run = fleet.with_overrides(changes)
+    params_file = logs / f"{fleet.name}.yaml"
+    params_file.write_text(f"# fleet {fleet.name} with the run's overrides\n" + run.text)
+    env = ros_environment(domain_id)
+    commands: dict[str, list[str]] = {}
+    plants: list[str] = []
+    for member in run.members:
+        scenario = member.scenario
+        remaps = [arg for source, target in member.remaps for arg in ("-r", f"{source}:={target}")]
+        for section, (exe, role, _) in scenario.nodes.items():
+            if role.role == "plant":
+                plants += ["--plant", member.namespace, scenario.vehicle, exe]
+                plants += [arg for source, target in member.remaps
+                           for arg in ("--remap", member.namespace, f"{source}:={target}")]
+                continue
+            commands[member.section(section)] = executable_command(*exe.split("/")) + [
+                "--ros-args", "-r", f"__ns:=/{member.namespace}", *remaps, "-p", f"vehicle:={scenario.vehicle}",
+                "--params-file", str(params_file)]
+    commands["fleet_plants"] = executable_command("plant_sim_node", "fleet_plants") + [
+        *plants, "--ros-args", "--params-file", str(params_file)]
+    if bag is not None:
+        commands[RECORDER] = executable_command(*RECORDER.split("/")) + ["--ros-args", "--params-file",
+                                                                         str(params_file)]
+    order = [k for k in commands if k == RECORDER] + [k for k in commands if k not in (RECORDER, "fleet_plants")] + \
+        ["fleet_plants"]
+    log_names = {key: key.replace("/", "__") for key in order}
+    return _supervise(fleet.name, commands, order, "fleet_plants", env=env, logs=logs, log_names=log_names,
+                      realtime=False, duration=run.duration, progress=progress, stream=stream, bag=bag)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -20,6 +20,11 @@ that node of ours reports ready on ``diagnostics`` (its ``<node>/start`` status:
 subscriptions matched, which the player cannot see from its side); ``--delay`` adds wall
 seconds before the first message.  At the end every publisher waits until its messages are
 acknowledged.
+
+The player's node is ``marine_play`` (``node_name``).  A node whose command inputs are arbitrated
+(``command_sources``, docs/FAULTS.md, "Command arbitration") takes the player's messages on them only if it
+names the player (``command_sources:=[wrench/command=marine_play]``); a bag's scenario carries no
+``command_sources``, so a node started from it takes them as they are.
 """
 
 from __future__ import annotations

@@ -26,7 +26,8 @@ from marine_msgs_py.channel import Channel
 from marine_msgs_py.errors import MarineError, MessageRejected
 from marine_msgs_py.registry import VehicleSpec, get_vehicle, known_vehicles
 
-__all__ = ["IN_PROCESS", "WALL_TIME_NS", "RecordError", "RunRecord", "TopicSeries", "ns_of", "record_from_bag"]
+__all__ = ["IN_PROCESS", "WALL_TIME_NS", "RecordError", "RunRecord", "TopicSeries", "ns_of", "record_from_bag",
+           "series_of_topic"]
 
 
 class RecordError(MarineError):
@@ -163,6 +164,15 @@ def _decode_all(channel: Channel, messages: Iterable[tuple[int, Any]], series: T
     return refused
 
 
+def series_of_topic(reader: Any, name: str, channel: Channel) -> TopicSeries:
+    """The samples of bag topic ``name`` as ``channel`` decodes them, in stamp order (refused messages left out)."""
+    decode = decoder_for(channel.msg_type)
+    messages = [decode(m.data) if decode is not None else m.deserialize() for m in reader.messages([name])]
+    series = TopicSeries()
+    _decode_all(channel, sorted(((ns_of(msg), msg) for msg in messages), key=lambda row: row[0]), series)
+    return series
+
+
 def record_from_bag(path: str | Path, *, vehicle: str | None = None, scenario: str | None = None,
                     topic_map: Mapping[str, str] | None = None, frames: tuple[str, str] | None = None,
                     allow_truncated: bool = False) -> RunRecord:
@@ -202,11 +212,7 @@ def record_from_bag(path: str | Path, *, vehicle: str | None = None, scenario: s
                 name = name[1:]
             if not counts.get(name):
                 continue
-            decode = decoder_for(channel.msg_type)
-            messages = [decode(m.data) if decode is not None else m.deserialize() for m in reader.messages([name])]
-            rows = sorted(((ns_of(msg), msg) for msg in messages), key=lambda row: row[0])
-            series = TopicSeries()
-            _decode_all(channel, rows, series)
+            series = series_of_topic(reader, name, channel)
             if series.stamps:
                 record.topics[topic] = series
     if record.topics and record.series(record.primary_topic).stamps[0] >= WALL_TIME_NS:

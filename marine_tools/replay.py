@@ -190,6 +190,23 @@ def _parameters(scenario: Scenario, node: str, is_plant: bool, params: Mapping[s
     return out
 
 
+def _replay_target(reader: BagReader, node: str) -> tuple[Scenario, str, dict[str, Any]]:
+    """(scenario, section, node keywords) of ``node`` in the bag: a fleet bag's node is ``<namespace>/<section>``,
+    built under its namespace with its member's remap rules (docs/FLEETS.md)."""
+    from marine_tools.fleet import fleet_of_bag
+
+    try:
+        fleet = fleet_of_bag(reader)
+        if fleet is None:
+            return scenario_of_bag(reader), node, {}
+        namespace, _, section = node.rpartition("/")
+        member = fleet.member(namespace)
+    except ParameterError as exc:
+        raise ReplayError(str(exc)) from None
+    rules = [arg for source, target in member.remaps for arg in ("-r", f"{source}:={target}")]
+    return member.scenario, section, {"namespace": namespace, "cli_args": ["--ros-args", *rules] if rules else None}
+
+
 # --- messages ------------------------------------------------------------------------------------
 def _stamp(topic: str, msg: Any) -> int | None:
     t = msg.clock if topic == CLOCK_TOPIC else getattr(getattr(msg, "header", None), "stamp", None)
@@ -309,18 +326,15 @@ def replay_node(bag: str | Path | BagReader, node: str, *, tolerance: float = 0.
 
     start_wall = time.perf_counter()
     reader = bag if isinstance(bag, BagReader) else BagReader(bag)
-    try:
-        scenario = scenario_of_bag(reader)
-    except ParameterError as exc:
-        raise ReplayError(str(exc)) from None
-    exe, factory, is_plant = node_factory(scenario, node)
-    overrides = _parameters(scenario, node, is_plant, params)
+    scenario, section, where = _replay_target(reader, node)
+    exe, factory, is_plant = node_factory(scenario, section)
+    overrides = _parameters(scenario, section, is_plant, params)
     context = rclpy.Context()
     rclpy.init(context=context, signal_handler_options=SignalHandlerOptions.NO)
     instance = None
     try:
         try:
-            instance = factory(context=context, parameter_overrides=overrides)
+            instance = factory(context=context, parameter_overrides=overrides, **where)
         except ParameterError as exc:
             msg = f"node '{node}' ({exe}) refuses its parameters: {exc}"
             raise ReplayError(msg) from None
@@ -397,7 +411,11 @@ def parse_param(text: str) -> tuple[str, Any]:
 
 def nodes_to_replay(reader: BagReader, names: Sequence[str]) -> list[str]:
     if names == ["all"]:
+        from marine_tools.fleet import fleet_of_bag
         try:
+            fleet = fleet_of_bag(reader)
+            if fleet is not None:
+                return [m.section(n) for m in fleet.members for n in sorted(replayable_nodes(m.scenario))]
             return sorted(replayable_nodes(scenario_of_bag(reader)))
         except ParameterError as exc:
             raise ReplayError(str(exc)) from None

@@ -26,8 +26,9 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-from marine_msgs_py.channel import SoftSamples
+from marine_msgs_py.channel import Channel, SoftSamples
 from marine_msgs_py.component import Component, PlantComponent, step_plant
+from marine_msgs_py.errors import MessageRejected
 from marine_tools.chain import Bus, Chain, StageTimes
 from marine_tools.components import build_components
 from marine_tools.record import RunRecord
@@ -35,12 +36,14 @@ from marine_tools.scenario import Scenario, load_scenario
 
 # mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 
-__all__ = ["ComponentStage", "InProcessRun", "PlantStage", "run_scenario"]
+__all__ = ["ComponentStage", "InProcessRun", "PlantStage", "Views", "read_as", "run_scenario", "write_views"]
 
 
 #: How a stage reads a port: this step's value, the previous step's, a soft input's sample, no sample.
 _SAME, _HELD, _SOFT, _ABSENT = range(4)
 _NO_SAMPLE = SoftSamples(late=True, silent=True)
+#: Per output topic of a writer: (bus key, reader channel) of each reader of another vehicle (:func:`read_as`).
+Views = Mapping[str, tuple[tuple[str, Channel], ...]]
 
 
 class ComponentStage:
@@ -48,33 +51,44 @@ class ComponentStage:
     stage or the plant writes (None: all), so a soft input nobody writes gets no samples (module docstring)."""
 
     def __init__(self, name: str, component: Component, record: RunRecord | None, *,
-                 written: frozenset[str] | None = None, soft_read: frozenset[str] = frozenset()) -> None:
+                 written: frozenset[str] | None = None, soft_read: frozenset[str] = frozenset(),
+                 bus_names: Mapping[str, str] | None = None, views: Views | None = None) -> None:
         self.name = name
         self.component = component
         ports = component.inputs
+        names = bus_names or {}
+
+        def bus_name(topic: str) -> str:
+            return names.get(topic, topic)
 
         def kind(port: Any) -> int:
             if port.held:
                 return _HELD
             if port.soft:
-                return _SOFT if written is None or port.channel.topic in written else _ABSENT
+                return _SOFT if written is None or bus_name(port.channel.topic) in written else _ABSENT
             return _SAME
 
         kinds = {name: kind(p) for name, p in ports.items()}
-        self.inputs = tuple(p.channel.topic for name, p in ports.items() if kinds[name] in (_SAME, _SOFT))
-        self.held_inputs = tuple(p.channel.topic for name, p in ports.items() if kinds[name] == _HELD)
-        self.outputs = tuple(ch.topic for ch in component.outputs.values())
-        self._ports = tuple((name, p.channel.topic, kinds[name], p.initial if kinds[name] != _SOFT else p)
+        self.inputs = tuple(bus_name(p.channel.topic) for name, p in ports.items() if kinds[name] in (_SAME, _SOFT))
+        self.held_inputs = tuple(bus_name(p.channel.topic) for name, p in ports.items() if kinds[name] == _HELD)
+        self._views = {name: views[ch.topic] for name, ch in component.outputs.items() if views and ch.topic in views}
+        self.outputs = tuple((*(bus_name(ch.topic) for ch in component.outputs.values()),
+                              *(key for found in self._views.values() for key, _ in found)))
+        self._ports = tuple((name, bus_name(p.channel.topic), kinds[name], p.initial if kinds[name] != _SOFT else p)
                             for name, p in ports.items())
         #: every input read at its own stamp (the common case: one dict of the bus's values)
         self._plain = tuple((name, topic) for name, topic, how, _ in self._ports) \
             if all(how == _SAME for _, _, how, _ in self._ports) else None
         self._reports_rejections = type(component).rejections is not Component.rejections
-        self._channels = {name: (ch.topic, ch.read_back) for name, ch in component.outputs.items()}
+        self._channels = {name: (bus_name(ch.topic), ch.read_back) for name, ch in component.outputs.items()}
         #: outputs whose messages carry their own stamp (Channel.stamp_of): recorded at it, as a bag has them
-        self._own_stamps = {ch.topic: ch.stamp_of for ch in component.outputs.values() if ch.stamp_of is not None}
-        #: outputs some stage reads as a soft input: cleared at a step this stage does not write them
-        self._cleared = tuple((name, ch.topic) for name, ch in component.outputs.items() if ch.topic in soft_read)
+        self._own_stamps = {bus_name(ch.topic): ch.stamp_of for ch in component.outputs.values()
+                            if ch.stamp_of is not None}
+        #: outputs some stage reads as a soft input: cleared (with their views) at a step this stage does not write them
+        self._cleared = tuple((name, key) for name, ch in component.outputs.items()
+                              for key in (bus_name(ch.topic), *(k for k, _ in self._views.get(name, ())))
+                              if bus_name(ch.topic) in soft_read)
+        self._writers = dict(component.outputs)
         self._record = record
         #: (stamp, topic, reason) of every sample the component refused while its step ran.
         self.rejected: list[tuple[int, str, str]] = []
@@ -100,9 +114,30 @@ class ComponentStage:
             if record is not None:
                 own = self._own_stamps.get(topic)
                 record.add(topic, stamp_ns if own is None else own(read), read)
+            if self._views:
+                write_views(self._writers[name], self._views.get(name, ()), stamp_ns, value, bus, record)
         for name, topic in self._cleared:
             if name not in outputs:
                 bus.pop(topic, None)
+
+
+def read_as(writer: Channel, reader: Channel, stamp_ns: int, value: Any) -> Any:
+    """What ``reader`` decodes from the message ``writer`` encodes for ``value`` (a topic another vehicle's node
+    writes through its own channel: the two decoders may differ, as on ROS)."""
+    return reader.decode(writer.message(stamp_ns, value))
+
+
+def write_views(writer: Channel, views: tuple[tuple[str, Channel], ...], stamp_ns: int, value: Any, bus: Bus,
+                record: RunRecord | None) -> None:
+    """Write (and record) each view of one output: ``bus[key]`` is what the reader channel of that key decodes."""
+    for key, reader in views:
+        try:
+            read = bus[key] = read_as(writer, reader, stamp_ns, value)
+        except MessageRejected:      # the reader's node refuses the message: no sample for it
+            bus.pop(key, None)
+            continue
+        if record is not None:
+            record.add(key, stamp_ns, read)
 
 
 def _soft_samples(stamp_ns: int, bus: Bus, topic: str, port: Any) -> SoftSamples:
@@ -114,16 +149,23 @@ def _soft_samples(stamp_ns: int, bus: Bus, topic: str, port: Any) -> SoftSamples
 
 
 class PlantStage:
-    """A plant component as the chain's plant (it owns the clock)."""
+    """A plant component as the chain's plant (it owns the clock); ``bus_names`` and ``views`` as for
+    :class:`ComponentStage`."""
 
-    def __init__(self, name: str, core: PlantComponent, record: RunRecord | None) -> None:
+    def __init__(self, name: str, core: PlantComponent, record: RunRecord | None, *,
+                 bus_names: Mapping[str, str] | None = None, views: Views | None = None) -> None:
         self.name = name
         self.core = core
         self.clock = core.clock
-        self.outputs = tuple(ch.topic for ch in (*core.outputs.values(), *core.applied.values()))
-        self.inputs = (core.command.channel.topic,)
-        self._published = {name: (ch.topic, ch.read_back) for name, ch in core.outputs.items()}
-        self._applied = {name: (ch.topic, ch.read_back) for name, ch in core.applied.items()}
+        names = bus_names or {}
+        self._views = {name: views[ch.topic] for name, ch in core.outputs.items() if views and ch.topic in views}
+        self._writers = dict(core.outputs)
+        channels = (*core.outputs.values(), *core.applied.values())
+        self.outputs = tuple((*(names.get(ch.topic, ch.topic) for ch in channels),
+                              *(key for found in self._views.values() for key, _ in found)))
+        self.inputs = (names.get(core.command.channel.topic, core.command.channel.topic),)
+        self._published = {name: (names.get(ch.topic, ch.topic), ch.read_back) for name, ch in core.outputs.items()}
+        self._applied = {name: (names.get(ch.topic, ch.topic), ch.read_back) for name, ch in core.applied.items()}
         self._record = record
 
     @property
@@ -143,7 +185,11 @@ class PlantStage:
                 record.add(topic, stamp_ns, read)
 
     def publish(self, bus: Bus) -> None:
-        self._write(self.clock.time_ns, self.core.publish(), self._published, bus)
+        stamp_ns = self.clock.time_ns
+        outputs = self.core.publish()
+        self._write(stamp_ns, outputs, self._published, bus)
+        for name, views in self._views.items():
+            write_views(self._writers[name], views, stamp_ns, outputs[name], bus, self._record)
 
     def apply(self, bus: Bus) -> None:
         stamp_ns = self.clock.time_ns

@@ -7,7 +7,9 @@ its vehicle (a registered name) and lists its executables as ``package/executabl
 executables (``controller_nodes/controller``) or the vehicle's aliases (``controller_nodes/xauv_controller``),
 and ``marine_bags/recorder``.  Every other section configures one started node with parameters that
 node declares; anything else is a :class:`~marine_msgs_py.errors.ParameterError` naming the section and
-the names, before any node starts.
+the names, before any node starts.  The file is read and parsed within the limits of
+:mod:`marine_msgs_py.untrusted` (size, aliases expanded, nesting), and its name must be a plain file name
+(outputs are named after it).
 """
 
 from __future__ import annotations
@@ -15,7 +17,6 @@ from __future__ import annotations
 import dataclasses
 import os
 import sys
-import tempfile
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -26,6 +27,7 @@ import yaml
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import ParameterSpec, flatten_parameters, resolve_parameters, unknown_parameters
 from marine_msgs_py.registry import Role, VehicleSpec, get_vehicle, known_vehicles, resolve
+from marine_msgs_py.untrusted import load_untrusted_yaml, plain_name, read_untrusted_text
 
 __all__ = [
     "RECORDER_EXECUTABLE", "Scenario", "check_scenario", "check_section_parameters", "find_scenario", "known_scenarios",
@@ -145,16 +147,13 @@ def _nested_copy(body: Mapping[str, Any]) -> dict[str, Any]:
 def load_scenario(name_or_path: str | os.PathLike[str]) -> Scenario:
     """Load and check a scenario file."""
     path = find_scenario(name_or_path)
-    return scenario_from_text(path.read_text(), path=path)
+    return scenario_from_text(read_untrusted_text(path, f"scenario {path}"), path=path)
 
 
 def scenario_from_text(text: str, *, path: Path) -> Scenario:
-    """Parse and check a scenario's YAML (``path`` names it in errors)."""
-    try:
-        tree = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        msg = f"scenario {path}: not YAML ({exc})"
-        raise ParameterError(msg) from None
+    """Parse and check a scenario's YAML (``path`` names it in errors; the limits of
+    :mod:`marine_msgs_py.untrusted`)."""
+    tree = load_untrusted_yaml(text, f"scenario {path}")
     return dataclasses.replace(scenario_from_tree(tree, path=path), text=text)
 
 
@@ -190,7 +189,8 @@ def scenario_from_tree(data: Any, *, path: Path) -> Scenario:
     if "plant" not in [r.role for r in roles]:
         msg = f"scenario {path}: starts no plant (executables {list(executables)})"
         raise ParameterError(msg)
-    scenario = Scenario(path=path, name=str(meta.get("name", path.stem)), vehicle=vehicle.name,
+    name = plain_name(str(meta.get("name", path.stem)), f"scenario {path}: name")   # outputs are named after it
+    scenario = Scenario(path=path, name=name, vehicle=vehicle.name,
                         executables=executables, sections=sections)
     check_scenario(scenario)
     return scenario
@@ -257,12 +257,10 @@ def scenario_of_bag(reader: Any) -> Scenario:
         msg = f"{reader.path}: the bag stores no scenario (custom_data 'marine.scenario'): not a recorder bag"
         raise ParameterError(msg)
     name = reader.custom_data.get("marine.scenario_name", "") or Path(reader.path).name
-    with tempfile.TemporaryDirectory(prefix="marine-scenario-") as tmp:
-        path = Path(tmp) / f"{name}.yaml"
-        path.write_text(text)
-        try:
-            scenario = scenario_from_text(text, path=path)
-        except ParameterError as exc:
-            msg = f"{reader.path}: stored scenario: {exc}"
-            raise ParameterError(msg) from None
+    try:   # the file name gives the scenario's name when its text names none
+        path = Path(reader.path) / f"{plain_name(name, 'scenario name')}.yaml"
+        scenario = scenario_from_text(text, path=path)
+    except ParameterError as exc:
+        msg = f"{reader.path}: stored scenario: {exc}"
+        raise ParameterError(msg) from None
     return dataclasses.replace(scenario, path=Path(reader.path) / "scenario.yaml")

@@ -154,19 +154,18 @@ class EstimatorComponent(Component):
     def step(self, stamp_ns: int, inputs: Mapping[str, Any]) -> Outputs:
         _, q, omega, f, var_att, _, _ = inputs["imu"]
         ekf = self.ekf
+        sigma_roll_pitch, sigma_yaw = _sigma("IMU attitude", var_att[0]), _sigma("IMU attitude", var_att[2])
         if self.started:
             ekf.predict(stamp_ns, omega, f)
         else:                                   # the first sample starts the filter: attitude from the AHRS,
             ekf.initialise(stamp_ns, q_wxyz=q)  # position and velocity from estimator.initial_state
             self.started = True
-        self._update(IMU, partial(ekf.update_orientation, stamp_ns, q, math.sqrt(var_att[0]), math.sqrt(var_att[2])))
+        self._update(IMU, partial(ekf.update_orientation, stamp_ns, q, sigma_roll_pitch, sigma_yaw))
         for _, (t, valid, v, var) in inputs["dvl"].samples:
             if valid:
-                self._update(DVL, partial(ekf.update_dvl, t, v, tuple(math.sqrt(x) for x in var)))
-        rho, g, atmospheric = self._depth
+                self._update(DVL, partial(self._update_dvl, t, v, var))
         for _, (t, pressure, var) in inputs["pressure"].samples:
-            z, sigma = depth_from_pressure(pressure, rho, g, atmospheric), max(math.sqrt(var), 1e-6) / (rho * g)
-            self._update(PRESSURE, partial(ekf.update_depth, t, z, sigma))
+            self._update(PRESSURE, partial(self._update_depth, t, pressure, var))
         if "fix" in inputs:
             for _, (t, position, var) in inputs["fix"].samples:
                 self._update(POSITION_FIX, partial(ekf.update_position, t, position, var))
@@ -176,6 +175,14 @@ class EstimatorComponent(Component):
         else:
             state = (*e.position, e.euler[1], e.euler[2], *e.velocity, e.angular_rate[1], e.angular_rate[2])
         return {"odometry": (state, e.pose_covariance, e.twist_covariance)}
+
+    def _update_dvl(self, stamp_ns: int, velocity: Any, variances: Any) -> None:
+        self.ekf.update_dvl(stamp_ns, velocity, tuple(_sigma("DVL", x) for x in variances))
+
+    def _update_depth(self, stamp_ns: int, pressure: float, variance: float) -> None:
+        rho, g, atmospheric = self._depth
+        self.ekf.update_depth(stamp_ns, depth_from_pressure(pressure, rho, g, atmospheric),
+                              max(_sigma("pressure", variance), 1e-6) / (rho * g))
 
     def _update(self, topic: str, update: Callable[[], Any]) -> None:
         """One measurement update; one the filter refuses (its gate, a fix older than its history) is counted
@@ -192,6 +199,14 @@ class EstimatorComponent(Component):
 
     def flags(self) -> Mapping[str, str]:
         return {f"refused_updates/{topic}": str(n) for topic, n in sorted(self.refused_updates.items())}
+
+
+def _sigma(what: str, variance: float) -> float:
+    """The standard deviation of a variance a sensor message carries; MessageRejected unless it is finite and >= 0."""
+    if not 0.0 <= variance < math.inf:
+        msg = f"{what} variance {variance} is not a finite value >= 0"
+        raise MessageRejected(msg)
+    return math.sqrt(variance)
 
 
 # --- the rules across sections ---------------------------------------------------------------------

@@ -13,7 +13,10 @@ same for every vehicle:
   the command stamped t_k (:class:`CommandGate`), integrate to t_k+1, repeat; abort with exit code
   3 when no valid command arrives within
   ``lockstep_timeout`` wall seconds; after the last step flush every output and finish with 0;
-* real-time (``mode: realtime``): a wall timer steps the core with the latest valid command held;
+* real-time (``mode: realtime``): with names in ``start_after_nodes`` (the launcher names the recorder),
+  step 0 waits for the same gate as in lock-step, at most ``realtime_start_timeout`` wall seconds, then
+  starts anyway with a WARN (the wait is logged and reported as the flag ``start_wait_s``); then
+  a wall timer steps the core with the latest valid command held;
   commands from the future or with repeated / backward stamps are rejected; a command whose stamp
   is more than ``command_timeout`` behind the plant's clock is not held (flag ``stale_commands``);
   after ``command_timeout`` wall seconds without a valid command, or once the held command's
@@ -45,7 +48,7 @@ from rosgraph_msgs.msg import Clock
 
 from marine_msgs_py.conversions import clock_from_ns, ns_from_time
 from marine_msgs_py.errors import MessageRejected
-from marine_msgs_py.lockstep import CommandGate
+from marine_msgs_py.lockstep import CommandGate, StepBarrier
 from marine_msgs_py.node_base import READINESS_KEY, MarineNode, readiness_status_name
 from marine_msgs_py.parameters import (
     LOCKSTEP_PLANT_PARAMETERS,
@@ -75,8 +78,13 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
     #: The output every loop node subscribes (lock-step waits for ``min_subscribers`` of it).
     PRIMARY_OUTPUT = ODOM
 
-    def __init__(self, node_name: str, specs: Sequence[ParameterSpec], **kwargs: Any) -> None:
+    def __init__(self, node_name: str, specs: Sequence[ParameterSpec], *, barrier: StepBarrier | None = None,
+                 **kwargs: Any) -> None:
         super().__init__(node_name, (*specs, *LOCKSTEP_PLANT_PARAMETERS), **kwargs)
+        #: the fleet's one clock (None: a plant alone); see :meth:`_step_done`
+        self.barrier = barrier
+        if barrier is not None:
+            barrier.join(self)
         p = self.parameters
         self.mode: str = check_mode(p["mode"])
         self.qos = output_qos(int(p["qos_depth"]))        # what the publishers offer
@@ -114,18 +122,8 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
         if self.mode == "lockstep":
             self._min_subscribers = int(p["min_subscribers"])
             self._min_per_output = int(p["min_subscribers_per_output"])
-            self.start_after_nodes = tuple(n for n in p["start_after_nodes"] if n)
-            self.start_peers = self.start_after_nodes     # its own readiness: every awaited node discovered
-            self.nodes_ready: dict[str, bool] = {}
-            self._ready_report_wall: dict[str, float] = {}   # when each node's latest "ready" came
-            self._all_ready_wall: float | None = None        # when every named node was first ready
             self._gate_log_wall = time.monotonic()
-            self._readiness_sub = None
-            #: readiness status name -> node (its namespace's nodes only: /diagnostics carries every vehicle's)
-            self._awaited_statuses = {readiness_status_name(self.get_namespace(), n): n for n in self.start_after_nodes}
-            if self.start_after_nodes:
-                self._readiness_sub = self.create_subscription(
-                    DiagnosticArray, DIAGNOSTICS, self.on_readiness, QoSProfile(depth=100))
+            self._follow_readiness(tuple(n for n in p["start_after_nodes"] if n))
             self._lockstep_timeout = float(p["lockstep_timeout"])
             wall = WallClock(clock_type=ClockType.STEADY_TIME)   # the plant owns sim time; its timers are wall time
             self._start_timer = self.create_timer(0.01, self._start_when_subscribed, clock=wall)
@@ -133,9 +131,24 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
         else:
             self._command_timeout = float(p["command_timeout"])
             self._command_timeout_ns = ns_from_seconds(self._command_timeout)
-            self.create_timer(control_period_ns * 1e-9, self.on_realtime_tick,
-                              clock=WallClock(clock_type=ClockType.STEADY_TIME))
-            self.publish_step()
+            self._follow_readiness(tuple(n for n in p["start_after_nodes"] if n))
+            if self.start_after_nodes:
+                self._await_realtime_start(float(p["realtime_start_timeout"]))
+            else:
+                self._start_realtime()
+
+    def _follow_readiness(self, nodes: tuple[str, ...]) -> None:
+        """Step 0 waits for the readiness of ``nodes`` (none: it does not): follow their statuses on
+        ``/diagnostics`` (:meth:`on_readiness`); its own readiness is every one of them discovered."""
+        self.start_after_nodes = nodes
+        self.start_peers = nodes
+        self.nodes_ready: dict[str, bool] = {}
+        self._ready_report_wall: dict[str, float] = {}   # when each node's latest "ready" came
+        self._all_ready_wall: float | None = None        # when every named node was first ready
+        #: readiness status name -> node (its namespace's nodes only: /diagnostics carries every vehicle's)
+        self._awaited_statuses = {readiness_status_name(self.get_namespace(), n): n for n in nodes}
+        self._readiness_sub = self.create_subscription(
+            DiagnosticArray, DIAGNOSTICS, self.on_readiness, QoSProfile(depth=100)) if nodes else None
 
     @property
     def sim_time_ns(self) -> int:
@@ -176,7 +189,8 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
         """
         t_ns = self.sim_time_ns
         self.publish_outputs(t_ns)
-        self._clock_pub.publish(clock_from_ns(t_ns, serialized=True))
+        if self.barrier is None or self.barrier.owns_clock(self):
+            self._clock_pub.publish(clock_from_ns(t_ns, serialized=True))
         if t_ns >= self._next_diagnostics_ns:
             self._next_diagnostics_ns = t_ns + self._diagnostics_period_ns
             self.publish_diagnostics(t_ns)
@@ -247,8 +261,27 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
         if self._readiness_sub is not None:
             self.destroy_subscription(self._readiness_sub)
             self._readiness_sub = None
-        self._started_wall = time.monotonic()
-        self._publish_and_await()
+        self._step_done()
+
+    def _step_done(self) -> None:
+        """Step 0 may go out, or the command of the current step is integrated: go on to the next step, or,
+        in a fleet, once every plant is there, release them all (:class:`~marine_msgs_py.lockstep.StepBarrier`)."""
+        if self.barrier is None:
+            self._next_step()
+        elif self.barrier.arrive(self):
+            for plant in self.barrier.members:
+                plant._next_step()
+
+    def _next_step(self) -> None:
+        """Publish the next step and await its command, or, after the last step, finish the run."""
+        if self._started_wall is None:
+            self._started_wall = time.monotonic()
+            self._publish_and_await()
+        elif self.sim_finished:
+            self.publish_step()
+            self._flush_and_finish()
+        else:
+            self._publish_and_await()
 
     def _publish_and_await(self) -> None:
         self.publish_step()
@@ -299,11 +332,7 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
         self._last_command_wall = time.monotonic()
         if self.mode == "lockstep":
             self.step_core()
-            if self.sim_finished:
-                self.publish_step()
-                self._flush_and_finish()
-            else:
-                self._publish_and_await()
+            self._step_done()
 
     def _flush_and_finish(self) -> None:
         """Log the lock-step timing (step 0 to the last step's outputs), wait until every reader
@@ -325,6 +354,41 @@ class LockstepPlantNode(MarineNode, metaclass=abc.ABCMeta):
         self.finish(0)
 
     # --- real-time --------------------------------------------------------------------------
+    def _await_realtime_start(self, timeout_s: float) -> None:
+        """Try the start gate of the followed ``start_after_nodes`` (the launcher names the recorder) every
+        10 ms, for at most ``timeout_s`` wall seconds (:meth:`_start_realtime_when_ready`)."""
+        self._start_deadline = (time.monotonic(), timeout_s)
+        self._start_timer = self.create_timer(0.01, self._start_realtime_when_ready,
+                                              clock=WallClock(clock_type=ClockType.STEADY_TIME))
+
+    def _start_realtime_when_ready(self) -> None:
+        """Start once the gate of step 0 is open (:meth:`start_gate_open`: the named nodes ready and
+        confirmed, the command and every output matched), or at the deadline anyway with a WARN; the
+        wait goes to the log and to the diagnostics (flags ``start_wait_s``, ``start_gate``)."""
+        is_open, text = self.start_gate_open()
+        since, timeout_s = self._start_deadline
+        waited = time.monotonic() - since
+        if not is_open and waited < timeout_s:
+            return
+        self._start_timer.cancel()
+        self.destroy_subscription(self._readiness_sub)
+        self._readiness_sub = None
+        self.health.flags["start_wait_s"] = f"{waited:.3f}"
+        if is_open:
+            self.get_logger().info(f"real-time: step 0 after {waited:.3f} s waiting for "
+                                   f"{list(self.start_after_nodes)}: ready, every endpoint matched")
+        else:
+            self.health.flags["start_gate"] = f"timed out: {text}"
+            self.get_logger().warning(f"real-time: step 0 after {waited:.3f} s without the start gate open ({text}): "
+                                      f"starting anyway, a recorder may miss the first steps")
+        self._start_realtime()
+
+    def _start_realtime(self) -> None:
+        """Publish step 0 and start the wall timer of the real-time steps."""
+        self.create_timer(self._control_period_ns * 1e-9, self.on_realtime_tick,
+                          clock=WallClock(clock_type=ClockType.STEADY_TIME))
+        self.publish_step()
+
     def on_realtime_tick(self) -> None:
         """Real-time step: zero-order hold of the latest command, fail-safe after the timeout (by
         arrival on the wall clock, by stamp age on the plant's clock); diagnostics at once when the

@@ -101,6 +101,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+from marine_msgs_py.component import MAX_STATE_MAGNITUDE
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.frames import Quaternion, quaternion_from_euler, quaternion_multiply
 from marine_msgs_py.mathutils import finite_vector, stamp_ns_of
@@ -448,9 +449,14 @@ def kinematics_from_state5(state: Any) -> TrueKinematics:
     quaternion_from_euler(0, theta, psi), and the body roll rate p = -r tan(theta) that keeps roll at 0 (the
     5-DOF models have theta_dot = q, psi_dot = r / cos(theta); a rigid body turning so has phi_dot = p + r tan(theta)
     = 0, Fossen 2011 eq. 2.28), so a gyro measures the rate of the motion the plant integrates.  MessageRejected on
-    a wrong size (NaNs pass, for ``step``)."""
+    a wrong size or an infinite angle (NaNs pass, for ``step``)."""
     x, y, z, theta, psi, u, v, w, q, r = _floats("5-DOF state", state, 10)
-    return TrueKinematics((x, y, z), quaternion_from_euler(0.0, theta, psi), (u, v, w), (-r * math.tan(theta), q, r))
+    try:
+        attitude = quaternion_from_euler(0.0, theta, psi)
+    except ValueError:     # math's domain error: an infinite angle
+        msg = f"5-DOF state angles ({theta}, {psi}) are not finite"
+        raise MessageRejected(msg) from None
+    return TrueKinematics((x, y, z), attitude, (u, v, w), (-r * math.tan(theta), q, r))
 
 
 def kinematics_from_state6(state: Any) -> TrueKinematics:
@@ -518,7 +524,9 @@ def depth_from_pressure(pressure_pa: float, rho: float = _DEFAULT_WATER_DENSITY,
 # --- the models ---------------------------------------------------------------------------------------------
 
 def _checked_truth(truth: Any) -> TrueKinematics:
-    """``truth`` with finite floats and a renormalised attitude; MessageRejected otherwise."""
+    """``truth`` with finite floats of at most :data:`~marine_msgs_py.component.MAX_STATE_MAGNITUDE` and a
+    renormalised attitude; MessageRejected otherwise (before any model draws its noise: a refused step changes
+    nothing)."""
     if not isinstance(truth, TrueKinematics):
         msg = f"truth {truth!r} is not a TrueKinematics"
         raise MessageRejected(msg)
@@ -526,6 +534,10 @@ def _checked_truth(truth: Any) -> TrueKinematics:
     attitude = finite_vector("truth.attitude", truth.attitude, 4)
     velocity = finite_vector("truth.velocity", truth.velocity, 3)
     rate = finite_vector("truth.angular_rate", truth.angular_rate, 3)
+    if not max(map(abs, (*position, *velocity, *rate))) <= MAX_STATE_MAGNITUDE:
+        msg = (f"truth {position} {velocity} {rate} is far outside any motion (beyond {MAX_STATE_MAGNITUDE:g}): "
+               "the sensor models' products of two values would not be finite")
+        raise MessageRejected(msg)
     norm = math.sqrt(sum(c * c for c in attitude))
     if not abs(norm - 1.0) <= _QUATERNION_TOLERANCE:
         msg = f"truth.attitude {attitude} is not a unit quaternion (norm {norm})"

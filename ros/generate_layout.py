@@ -56,7 +56,8 @@ ROSDEP_KEYS = {
     "std_msgs": "std_msgs",
 }
 #: Imported module -> PyPI distribution, for libraries without a rosdep key verified here (pip installs them).
-PIP_ONLY = {"mcap": "mcap", "mcap_ros2": "mcap-ros2-support", "rosbags": "rosbags", "zstandard": "zstandard"}
+PIP_ONLY = {"mcap": "mcap", "mcap_ros2": "mcap-ros2-support", "rosbags": "rosbags", "zstandard": "zstandard",
+            "lz4": "lz4"}
 #: What every node package needs at run time whether or not it imports it by name.
 ALWAYS = ("rclpy", "builtin_interfaces", "std_msgs")
 
@@ -198,6 +199,7 @@ def expected_files() -> tuple[dict[Path, str], dict[str, list[str]]]:
     for folder in sorted(p for p in (ROOT / "scenarios").iterdir() if p.is_dir()):
         data_files[f"share/marine_tools/scenarios/{folder.name}"] = sorted(
             f"scenarios/{folder.name}/{p.name}" for p in folder.glob("*.yaml"))
+    data_files["share/marine_tools/fleets"] = sorted(f"fleets/{p.name}" for p in (ROOT / "fleets").glob("*.yaml"))
     return files, data_files
 
 

@@ -306,11 +306,12 @@ def test_non_finite_metric_is_an_error(monkeypatch):
 
 
 def test_campaign_vehicles_come_from_the_registry():
-    from marine_msgs_py.registry import get_vehicle
-    assert set(runners.campaign_vehicles()) == {"xauv", "rov5", "fossen6"}
+    from marine_msgs_py.registry import get_vehicle, known_vehicles
+    with_metrics = {v for v in known_vehicles() if get_vehicle(v).campaign_metrics}
+    assert set(runners.campaign_vehicles()) == with_metrics >= {"xauv", "rov5", "fossen6", "target5", "arm6"}
     assert runners.campaign_metrics("rov5") == get_vehicle("rov5").campaign_metric_names
-    with pytest.raises(ParameterError, match="vehicle 'uvms' is not one of \\['fossen6', 'rov5', 'xauv'\\]"):
-        _spec(vehicle="uvms")
+    with pytest.raises(ParameterError, match="vehicle 'no_such_vehicle' is not one of \\['arm6', "):
+        _spec(vehicle="no_such_vehicle")
     with pytest.raises(ParameterError, match="unknown metrics \\['rmse_x'\\] for vehicle 'xauv'"):
         _spec(metrics=["mae_x", "rmse_x"])
 

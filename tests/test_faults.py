@@ -12,7 +12,8 @@ which records a bag: each run's goes to the test's own folder):
 
 Every wait is for an event with a deadline (``tests/waiting.py``), and fails at once, with the run's
 output, if the run ended before the event: on a loaded machine the processes start and step later, so
-the waits are generous and the real-time run long enough for the restart to take over before its end.
+the waits are generous.  No run's length is a guess of how long the events take: the runs last far
+longer than any wait (600 s of plant time) and are stopped with SIGINT once their checks are done.
 The measured figures are printed (``-s``) and written up in docs/FAULTS.md.
 """
 
@@ -73,8 +74,8 @@ def node_pid(marker: str, executable: str) -> int:
 
 
 class Probe:
-    """A node of the test process following ``actuators/applied``, ``wrench/command``, ``/clock`` and the
-    disturbance topics (wall time of arrival)."""
+    """A node of the test process following ``actuators/applied``, ``actuators/command``, ``wrench/command``,
+    ``/clock`` and the disturbance topics (wall time of arrival)."""
 
     def __init__(self) -> None:
         self.context = Context()
@@ -84,9 +85,11 @@ class Probe:
         self.clock = 0.0
         self.last_command_ns = 0                # stamp of the newest wrench/command of a controller
         self.commands = 0                       # wrench/command messages received
+        self.last_thrust_command_ns = 0         # stamp of the newest actuators/command with thrust (> 0.5 N)
         qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
         self.node.create_subscription(JointState, "actuators/applied", self._on_applied, qos)
         self.node.create_subscription(WrenchStamped, "wrench/command", self._on_command, qos)
+        self.node.create_subscription(JointState, "actuators/command", self._on_actuator_command, qos)
         self.node.create_subscription(Clock, "/clock", self._on_clock, qos)
         self.estimate: dict[int, float] = {}    # stamp ns -> estimated surge disturbance force (N)
         self.truth: dict[int, float] = {}       # stamp ns -> applied surge disturbance force (N)
@@ -104,6 +107,11 @@ class Probe:
     def _on_command(self, msg: WrenchStamped) -> None:
         self.commands += 1
         self.last_command_ns = max(self.last_command_ns, msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec)
+
+    def _on_actuator_command(self, msg: JointState) -> None:
+        if msg.effort and msg.effort[-1] > 0.5:
+            stamp = msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec
+            self.last_thrust_command_ns = max(self.last_thrust_command_ns, stamp)
 
     def _on_estimate(self, msg: WrenchStamped) -> None:
         self.estimate[msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec] = msg.wrench.force.x
@@ -166,8 +174,20 @@ def estimated_after(probe: Probe, stamp_ns: int, count: int) -> list[int] | None
 
 def thrusts_after(probe: Probe, since: float, count: int) -> list[float] | None:
     """Applied thrusts received after wall time ``since``, once there are ``count`` of them."""
-    after = [t for w, t, _ in probe.applied if w > since]
+    after = [t for w, t, _ in list(probe.applied) if w > since]
     return after if len(after) >= count else None
+
+
+def thrust_run_after(probe: Probe, since: float, count: int) -> list[int] | None:
+    """Stamps of the first ``count`` consecutive applied steps after wall time ``since`` that all carry
+    thrust (> 0.5 N), once there are such."""
+    run: list[int] = []
+    for wall, thrust, stamp in list(probe.applied):
+        if wall > since:
+            run = [*run, stamp] if thrust > 0.5 else []
+            if len(run) == count:
+                return run
+    return None
 
 
 @pytest.fixture
@@ -177,15 +197,14 @@ def probe():
     p.close()
 
 
-#: Plant seconds of the real-time run: the closed loop, the kill, 1 s of fail-safe, the restart (a process
-#: start: several seconds on a loaded machine) and the take-over all happen before its end.
-REALTIME_DURATION = 40.0
+#: Plant seconds of every run: longer than all its waits together; each run is stopped once its checks are done.
+RUN_DURATION = 600.0
 
 
 def test_realtime_controller_kill_fail_safe_and_restart(tmp_path, probe):
     logs = tmp_path / "logs"
     scenario = scenario_copy(tmp_path, "xauv_case2", {"plant": {"command_timeout": 0.5}})
-    proc = start(scenario, logs, tmp_path / "bag", "--realtime", "--duration", str(REALTIME_DURATION))
+    proc = start(scenario, logs, tmp_path / "bag", "--realtime", "--duration", str(RUN_DURATION))
     restarted: subprocess.Popen[bytes] | None = None
     try:
         # the loop runs and this probe follows the controller (matched with its publisher: a process that
@@ -204,24 +223,35 @@ def test_realtime_controller_kill_fail_safe_and_restart(tmp_path, probe):
         held = wait_until(running(proc, lambda: thrusts_after(probe, zero[0], 50)), timeout=30,
                           what="50 steps after the fail-safe")
         assert all(t == 0.0 for t in held)
-        # judged in plant time (the stamps), from the killed controller's last command (every message it sent
-        # has arrived by now, 1 s of steps after the zero), as the standalone client test does: on a loaded
-        # machine the wall clock also counts the processes' and this probe's scheduling delays
+        # judged in plant time (the stamps), as the standalone client test does: on a loaded machine the wall
+        # clock also counts the processes' and this probe's scheduling delays.  From the allocator's last
+        # command with thrust, its answer to the last controller command that reached the loop (the plant's
+        # command; a writer killed mid-send may not have reached this probe with its very last message, the
+        # allocator lives on): 1 s of steps after the zero, every such message has arrived
         last_command = probe.last_command_ns
-        reaction = (zero[2] - PERIOD_NS - last_command) * 1e-9   # the zero holds from one period before its stamp
+        last_thrust = probe.last_thrust_command_ns
+        reaction = (zero[2] - PERIOD_NS - last_thrust) * 1e-9   # the zero holds from one period before its stamp
         print(f"\nfail-safe after kill -9 of the controller: zero thrust from {reaction * 1e3:.0f} ms plant time "
-              f"after its last command {last_command * 1e-9:.2f} s (arrived {(zero[0] - t_kill) * 1e3:.0f} ms wall "
-              f"after the kill); command_timeout 0.5 s, period 0.02 s")
+              f"after the last command with thrust {last_thrust * 1e-9:.2f} s (the controller's last seen here: "
+              f"{last_command * 1e-9:.2f} s; arrived {(zero[0] - t_kill) * 1e3:.0f} ms wall after the kill); "
+              f"command_timeout 0.5 s, period 0.02 s")
+        assert last_thrust > 0
         assert reaction <= 0.5 + PERIOD_NS * 1e-9 + 1e-9
         t_restart = time.monotonic()
         restarted = subprocess.Popen(cmdline, env={k.decode(): v.decode() for k, v in environ.items()},
                                      stdout=(tmp_path / "restarted.log").open("wb"), stderr=subprocess.STDOUT)
+        # judged once the restarted controller is up and matched: its first command has reached this probe
+        wait_until(running(proc, lambda: probe.last_command_ns > last_command), timeout=90,
+                   what="a command of the restarted controller")
+        t_matched = time.monotonic()
         back = wait_until(running(proc, lambda: first_applied(probe, t_restart, lambda thrust: thrust > 0.5)),
-                          timeout=90, what="thrust after the restart")
-        print(f"restarted controller took over after {back[0] - t_restart:.2f} s (process start included)")
-        tail = wait_until(running(proc, lambda: thrusts_after(probe, back[0] + 0.5, 25)), timeout=30,
-                          what="25 steps after the takeover")
-        assert sum(1 for t in tail if t > 0.5) > 0.8 * len(tail)   # the loop runs again
+                          timeout=30, what="thrust after the restart")
+        print(f"restarted controller took over after {back[0] - t_restart:.2f} s (process start included; its "
+              f"first command reached the probe after {t_matched - t_restart:.2f} s)")
+        # the loop runs again: 25 consecutive steps (0.5 s) with thrust; a step late under load may still
+        # go fail-safe for a moment, so this is an event with a deadline, not a share of a fixed window
+        wait_until(running(proc, lambda: thrust_run_after(probe, back[0], 25)), timeout=60,
+                   what="25 consecutive steps with thrust after the takeover")
         # the observer kept estimating through the fault: after the restart its surge estimate
         # matches the applied disturbance (about 1.5 N, swinging by 0.6 N) as closely as before
         after = wait_until(running(proc, lambda: estimated_after(probe, back[2], 20)), timeout=30,
@@ -230,8 +260,10 @@ def test_realtime_controller_kill_fail_safe_and_restart(tmp_path, probe):
         print(f"surge disturbance estimate error over the last {len(errors)} steps after the restart: "
               f"max {max(errors):.4f} N")
         assert max(errors) < 0.03
-        out, _ = proc.communicate(timeout=REALTIME_DURATION + 120)     # the run goes on to its end
-        assert proc.returncode == 1, out
+        # the launcher kept the run going through the death (the waits above fail once the run ends); stop it
+        proc.send_signal(signal.SIGINT)
+        out, _ = proc.communicate(timeout=60)
+        assert proc.returncode == 130, out
         assert "controller_nodes/xauv_controller exited early with code -9" in out
         assert "the run goes on" in out
     finally:
@@ -245,7 +277,7 @@ def test_realtime_controller_kill_fail_safe_and_restart(tmp_path, probe):
 
 def test_lockstep_hung_controller_aborts_plant_with_3(tmp_path, probe):
     logs = tmp_path / "logs"
-    scenario = scenario_copy(tmp_path, "xauv_open_loop", {"plant": {"lockstep_timeout": 1.5, "duration": 600.0}})
+    scenario = scenario_copy(tmp_path, "xauv_open_loop", {"plant": {"lockstep_timeout": 1.5, "duration": RUN_DURATION}})
     proc = start(scenario, logs, tmp_path / "bag")
     pid = None
     try:
@@ -273,7 +305,7 @@ def test_lockstep_hung_controller_aborts_plant_with_3(tmp_path, probe):
 
 def test_recorder_sigkill_bag_recovers_to_last_flush(tmp_path, probe):
     logs, bag = tmp_path / "logs", tmp_path / "bag"
-    scenario = scenario_copy(tmp_path, "xauv_open_loop", {"plant": {"duration": 600.0},
+    scenario = scenario_copy(tmp_path, "xauv_open_loop", {"plant": {"duration": RUN_DURATION},
                                                           "recorder": {"chunk_size": 65536}})
     proc = start(scenario, logs, bag)
     try:
@@ -299,7 +331,7 @@ def test_recorder_sigkill_bag_recovers_to_last_flush(tmp_path, probe):
 
 def test_sigint_to_run_scenario_stops_everything_and_closes_the_bag(tmp_path, probe):
     logs, bag = tmp_path / "logs", tmp_path / "bag"
-    scenario = scenario_copy(tmp_path, "xauv_open_loop", {"plant": {"duration": 600.0}})
+    scenario = scenario_copy(tmp_path, "xauv_open_loop", {"plant": {"duration": RUN_DURATION}})
     proc = start(scenario, logs, bag)
     try:
         wait_until(running(proc, lambda: probe.clock > 5.0), timeout=90, what="5 s of sim time")

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.sensor_channels import DVL, ODOMETRY_FILTERED, POSITION_FIX
 from marine_tools.evaluate import evaluate_record
 from marine_tools.record import RunRecord, record_from_bag
@@ -92,11 +92,13 @@ def test_the_readme_row_of_seed_002_on_estimated_state() -> None:
     assert round(nav["position_rms_m"], 2) == 0.28 and round(nav["heading_rms_deg"], 2) == 0.05
 
 
-def test_seed_001_on_estimated_state_stops_where_the_readme_says() -> None:
-    """The third row: seed 001's law on the estimate saturates, pitches the vehicle nose down past -88 deg and
-    the estimator refuses its Euler singularity at 6.96 s."""
-    with pytest.raises(MessageRejected, match="pitch -1.5"):
-        run_scenario("target_tracking_estimated", duration=7.5)
-    record = run_scenario("target_tracking_estimated", duration=6.9)
-    pitch = np.asarray(record.series("odom").values)[:, 3]
-    assert pitch.min() < -1.3 and evaluate_record(record).navigation["position_rms_m"] < 1.0
+def test_the_readme_row_of_seed_001_on_estimated_state() -> None:
+    """The third row: seed 001's law on the estimate runs its 60 s with the pitch held by its envelope
+    (marine_vehicles/target5/README.md), its paper metric and the estimate's errors as the table gives them."""
+    result = evaluate_record(run_scenario("target_tracking_estimated"))
+    pitch = np.asarray(result.record.series("odom").values)[:, 3]
+    assert result.record.final_ns == 60_000_000_000 and np.degrees(np.abs(pitch)).max() < 76.0
+    rmse = [result.channels[c].rmse for c in result.channels]
+    assert round(float(rmse[0]), 3) == 0.371 and round(float(rmse[2]), 1) == 19.4
+    nav = result.navigation
+    assert round(nav["position_rms_m"], 2) == 0.43 and round(nav["heading_rms_deg"], 2) == 0.06

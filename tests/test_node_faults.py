@@ -356,6 +356,26 @@ def test_bad_inputs_rejected_counted_state_kept(context, name, cls, params):
         twin.destroy_node()
 
 
+@pytest.mark.parametrize(("name", "cls", "params"), SYNC_NODES, ids=[n[0] for n in SYNC_NODES])
+def test_a_lockstep_stamp_beyond_three_periods_cannot_stall_the_node(context, name, cls, params):
+    """Two steps give the period; a whole input set stamped 4 periods ahead is refused (it would complete a step the
+    plant has not reached and make the next real steps stale), and the next real steps are answered."""
+    node = make(cls, context, params())
+    try:
+        sent = capture_all(node)
+        feed_set(node, 5 * DT)
+        feed_set(node, 6 * DT)
+        answered = len(sent)
+        rejected = node.health.total_rejected
+        feed_set(node, 10 * DT)                               # 4 periods ahead of the last step
+        assert len(sent) == answered and node.health.total_rejected > rejected
+        assert "lies in the future" in node.health.last_reason
+        feed_set(node, 7 * DT)
+        assert len(sent) > answered and node.last_step_ns == 7 * DT
+    finally:
+        node.destroy_node()
+
+
 def _all_finite(msg: Any) -> bool:
     """Every float of a message (recursively) is finite."""
     if isinstance(msg, float):

@@ -56,13 +56,16 @@ def test_every_import_of_a_ros_package_is_an_exec_depend_with_its_rosdep_key():
 def test_dependencies_of_the_vehicle_folders_a_node_builds_are_its_own():
     """The generic nodes build the vehicle folders' components at run time (marine_vehicles, pip-installed
     with the repo, found by the registry and never imported by name: docs/PIPELINE.md, "Layout"), which read
-    YAML descriptions and, for the manipulators, Pinocchio models: python3-yaml and pinocchio are then
-    runtime dependencies of every node package."""
+    YAML descriptions (through marine_msgs_py's loader of untrusted YAML) and, for the manipulators, Pinocchio
+    models: pinocchio and marine_msgs_py, which depends on python3-yaml, are then runtime dependencies of every
+    node package."""
     gen = _generator()
+    shared, _ = gen.exec_depends("marine_msgs_py")
+    assert "python3-yaml" in shared
     for package in gen.NODE_PACKAGES:
         assert "marine_vehicles" not in _third_party_imports(package), package     # a lower floor
         keys, _ = gen.exec_depends(package)
-        assert {"python3-yaml", "pinocchio"} <= set(keys) and "marine_vehicles" not in keys, (package, keys)
+        assert {"marine_msgs_py", "pinocchio"} <= set(keys) and "marine_vehicles" not in keys, (package, keys)
 
 
 def test_an_unknown_import_fails_the_generator(tmp_path, monkeypatch):

@@ -5,27 +5,27 @@ rosbag2_bagfile_information:
     nanoseconds: 300000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 2770
+  message_count: 2767
   topics_with_message_count:
   - topic_metadata:
       name: /clock
       type: rosgraph_msgs/msg/Clock
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_692f7a66e93a3c83e71765d033b60349ba68023a8c689a79e48078bcb5c58564
     message_count: 301
@@ -34,20 +34,20 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/JointState
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
     message_count: 301
@@ -56,20 +56,20 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/JointState
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
     message_count: 301
@@ -78,20 +78,20 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/JointState
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
     message_count: 301
@@ -100,20 +100,20 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/JointState
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
     message_count: 301
@@ -122,20 +122,20 @@ rosbag2_bagfile_information:
       type: geometry_msgs/msg/PoseStamped
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
     message_count: 301
@@ -144,20 +144,20 @@ rosbag2_bagfile_information:
       type: geometry_msgs/msg/PoseStamped
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
     message_count: 301
@@ -166,20 +166,20 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/JointState
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
     message_count: 301
@@ -188,20 +188,20 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/JointState
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
     message_count: 301
@@ -210,23 +210,23 @@ rosbag2_bagfile_information:
       type: diagnostic_msgs/msg/DiagnosticArray
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
         durability: volatile
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 61
+    message_count: 58
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -237,10 +237,11 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 300000000
-    message_count: 2770
+    message_count: 2767
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: fd3715dc16a7648069ef31b887418f0c7aa4476b-dirty
+    marine.git_commit: b4a2a5af1f13f271c9d711176c7177158e85c7fc-dirty
+    marine.versions: python=3.11.7 numpy=2.4.6 scipy=1.17.1 pin=4.1.0 ros-jazzy-rclpy=7.1.6
     marine.scenario: "# scenario arm6_ee_track with the run's overrides\nscenario:\n\
       \  ros__parameters:\n    vehicle: arm6\n    name: arm6_ee_track\n    description:\
       \ Seed 000 end-effector helix, 10 s, FT-PP-SMC-IS\n    executables:\n    - plant_sim_node/arm6_plant\n\
@@ -266,12 +267,12 @@ rosbag2_bagfile_information:
       \   conservatism: 0.9\n      robust:\n        d_bar:\n        - 30.0\n     \
       \   - 40.0\n        - 25.0\n        - 8.0\n        - 8.0\n        - 4.0\n  \
       \      phi_q:\n        - 0.01\n        - 0.01\n        - 0.02\n        - 0.08\n\
-      \        - 0.12\n        - 0.2\n      auxiliary:\n        enabled: true\n  \
-      \  start_peers:\n    - plant\n    - guidance\n    - recorder\nrecorder:\n  ros__parameters:\n\
-      \    use_sim_time: true\n    topics:\n    - /clock\n    - joint_states\n   \
-      \ - joint_reference\n    - joint_commands\n    - disturbance/truth\n    - ee_pose\n\
-      \    - ee_pose/desired\n    - controller/funnel\n    - controller/auxiliary\n\
-      \    - diagnostics\n    topic_types:\n    - controller/auxiliary=sensor_msgs/msg/JointState\n\
+      \        - 0.12\n        - 0.2\n        implicit_above: 2.0\n      auxiliary:\n\
+      \        enabled: true\n    start_peers:\n    - plant\n    - guidance\n    -\
+      \ recorder\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n    topics:\n\
+      \    - /clock\n    - joint_states\n    - joint_reference\n    - joint_commands\n\
+      \    - disturbance/truth\n    - ee_pose\n    - ee_pose/desired\n    - controller/funnel\n\
+      \    - controller/auxiliary\n    - diagnostics\n    topic_types:\n    - controller/auxiliary=sensor_msgs/msg/JointState\n\
       \    - controller/funnel=sensor_msgs/msg/JointState\n    - disturbance/truth=sensor_msgs/msg/JointState\n\
       \    - ee_pose/desired=geometry_msgs/msg/PoseStamped\n    - ee_pose=geometry_msgs/msg/PoseStamped\n\
       \    durability: transient_local\n    start_peers:\n    - plant\n    - guidance\n\

@@ -5,27 +5,27 @@ rosbag2_bagfile_information:
     nanoseconds: 2000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1832
+  message_count: 1865
   topics_with_message_count:
   - topic_metadata:
       name: /clock
       type: rosgraph_msgs/msg/Clock
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_692f7a66e93a3c83e71765d033b60349ba68023a8c689a79e48078bcb5c58564
     message_count: 201
@@ -34,20 +34,20 @@ rosbag2_bagfile_information:
       type: nav_msgs/msg/Odometry
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_3cc97dc7fb7502f8714462c526d369e35b603cfc34d946e3f2eda2766dfec6e0
     message_count: 201
@@ -56,20 +56,20 @@ rosbag2_bagfile_information:
       type: nav_msgs/msg/Odometry
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_3cc97dc7fb7502f8714462c526d369e35b603cfc34d946e3f2eda2766dfec6e0
     message_count: 201
@@ -78,20 +78,20 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/JointState
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
     message_count: 201
@@ -100,20 +100,20 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/JointState
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
     message_count: 201
@@ -122,20 +122,20 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/JointState
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
     message_count: 201
@@ -144,20 +144,20 @@ rosbag2_bagfile_information:
       type: geometry_msgs/msg/WrenchStamped
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
     message_count: 201
@@ -166,20 +166,20 @@ rosbag2_bagfile_information:
       type: geometry_msgs/msg/WrenchStamped
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
     message_count: 201
@@ -188,20 +188,20 @@ rosbag2_bagfile_information:
       type: geometry_msgs/msg/WrenchStamped
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
     message_count: 200
@@ -210,23 +210,83 @@ rosbag2_bagfile_information:
       type: diagnostic_msgs/msg/DiagnosticArray
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
         durability: volatile
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
+        avoid_ros_namespace_conventions: false
+      - history: unknown
+        depth: 0
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 2147483647
+          nsec: 4294967295
+        lifespan:
+          sec: 2147483647
+          nsec: 4294967295
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 2147483647
+          nsec: 4294967295
+        avoid_ros_namespace_conventions: false
+      - history: unknown
+        depth: 0
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 2147483647
+          nsec: 4294967295
+        lifespan:
+          sec: 2147483647
+          nsec: 4294967295
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 2147483647
+          nsec: 4294967295
+        avoid_ros_namespace_conventions: false
+      - history: unknown
+        depth: 0
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 2147483647
+          nsec: 4294967295
+        lifespan:
+          sec: 2147483647
+          nsec: 4294967295
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 2147483647
+          nsec: 4294967295
+        avoid_ros_namespace_conventions: false
+      - history: unknown
+        depth: 0
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 2147483647
+          nsec: 4294967295
+        lifespan:
+          sec: 2147483647
+          nsec: 4294967295
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 24
+    message_count: 57
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -237,10 +297,11 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 2000000000
-    message_count: 1832
+    message_count: 1865
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: fd3715dc16a7648069ef31b887418f0c7aa4476b-dirty
+    marine.git_commit: b4a2a5af1f13f271c9d711176c7177158e85c7fc-dirty
+    marine.versions: python=3.11.7 numpy=2.4.6 scipy=1.17.1 pin=4.1.0 ros-jazzy-rclpy=7.1.6
     marine.scenario: "# scenario target_tracking_tsmc with the run's overrides\nscenario:\n\
       \  ros__parameters:\n    name: target_tracking_tsmc\n    vehicle: target5\n\
       \    description: Seed 001 TSMC (Table 1 gains), 60 s, control period 0.01 s\n\
@@ -267,13 +328,14 @@ rosbag2_bagfile_information:
       \ 2.0\n    start_peers:\n    - plant\n    - target\n    - controller\n    -\
       \ recorder\ncontroller:\n  ros__parameters:\n    use_sim_time: true\n    vehicle_file:\
       \ ''\n    method: tsmc\n    max_wrench: 6000.0\n    pitch_warning: 60.0\n  \
-      \  smc:\n      k:\n      - 0.01\n      - 0.1\n      - 0.01\n      - 0.1\n  \
-      \    p:\n      - 5.0\n      - 5.0\n      - 5.0\n      - 5.0\n      q:\n    \
-      \  - 3.0\n      - 3.0\n      - 3.0\n      - 3.0\n      c:\n      - 1.0\n   \
-      \   - 10.0\n      - 10.0\n      - 10.0\n      kappa:\n      - 0.5\n      - 0.5\n\
-      \      - 0.005\n      - 0.001\n    start_peers:\n    - plant\n    - target\n\
-      \    - guidance\n    - recorder\nrecorder:\n  ros__parameters:\n    use_sim_time:\
-      \ true\n    topics:\n    - /clock\n    - odom\n    - target/odom\n    - target_tracking/errors\n\
+      \  pitch_envelope:\n      enabled: true\n      limit: 75.0\n    smc:\n     \
+      \ k:\n      - 0.01\n      - 0.1\n      - 0.01\n      - 0.1\n      p:\n     \
+      \ - 5.0\n      - 5.0\n      - 5.0\n      - 5.0\n      q:\n      - 3.0\n    \
+      \  - 3.0\n      - 3.0\n      - 3.0\n      c:\n      - 1.0\n      - 10.0\n  \
+      \    - 10.0\n      - 10.0\n      kappa:\n      - 0.5\n      - 0.5\n      - 0.005\n\
+      \      - 0.001\n    start_peers:\n    - plant\n    - target\n    - guidance\n\
+      \    - recorder\nrecorder:\n  ros__parameters:\n    use_sim_time: true\n   \
+      \ topics:\n    - /clock\n    - odom\n    - target/odom\n    - target_tracking/errors\n\
       \    - target_tracking/funnel\n    - target_tracking/transformed\n    - disturbance/truth\n\
       \    - wrench/command\n    - wrench/applied\n    - diagnostics\n    durability:\
       \ transient_local\n    start_peers:\n    - plant\n    - target\n    - guidance\n\

@@ -5,27 +5,27 @@ rosbag2_bagfile_information:
     nanoseconds: 200000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 1027
+  message_count: 1069
   topics_with_message_count:
   - topic_metadata:
       name: /clock
       type: rosgraph_msgs/msg/Clock
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_692f7a66e93a3c83e71765d033b60349ba68023a8c689a79e48078bcb5c58564
     message_count: 101
@@ -34,20 +34,20 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/JointState
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
     message_count: 101
@@ -56,20 +56,20 @@ rosbag2_bagfile_information:
       type: nav_msgs/msg/Odometry
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_3cc97dc7fb7502f8714462c526d369e35b603cfc34d946e3f2eda2766dfec6e0
     message_count: 101
@@ -78,20 +78,20 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/JointState
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
     message_count: 101
@@ -100,20 +100,20 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/JointState
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
     message_count: 101
@@ -122,20 +122,20 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/JointState
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
     message_count: 101
@@ -144,20 +144,20 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/JointState
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
     message_count: 101
@@ -166,20 +166,20 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/JointState
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
     message_count: 101
@@ -188,20 +188,20 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/JointState
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
     message_count: 100
@@ -210,20 +210,20 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/JointState
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
     message_count: 101
@@ -232,23 +232,68 @@ rosbag2_bagfile_information:
       type: diagnostic_msgs/msg/DiagnosticArray
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
         durability: volatile
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
+        avoid_ros_namespace_conventions: false
+      - history: unknown
+        depth: 0
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 2147483647
+          nsec: 4294967295
+        lifespan:
+          sec: 2147483647
+          nsec: 4294967295
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 2147483647
+          nsec: 4294967295
+        avoid_ros_namespace_conventions: false
+      - history: unknown
+        depth: 0
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 2147483647
+          nsec: 4294967295
+        lifespan:
+          sec: 2147483647
+          nsec: 4294967295
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 2147483647
+          nsec: 4294967295
+        avoid_ros_namespace_conventions: false
+      - history: unknown
+        depth: 0
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 2147483647
+          nsec: 4294967295
+        lifespan:
+          sec: 2147483647
+          nsec: 4294967295
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 18
+    message_count: 60
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -259,10 +304,11 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 200000000
-    message_count: 1027
+    message_count: 1069
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: fd3715dc16a7648069ef31b887418f0c7aa4476b-dirty
+    marine.git_commit: b4a2a5af1f13f271c9d711176c7177158e85c7fc-dirty
+    marine.versions: python=3.11.7 numpy=2.4.6 scipy=1.17.1 pin=4.1.0 ros-jazzy-rclpy=7.1.6
     marine.scenario: "# scenario uvms_setpoint_smc with the run's overrides\nscenario:\n\
       \  ros__parameters:\n    name: uvms_setpoint_smc\n    vehicle: uvms\n    description:\
       \ SMC baseline set point (GA-tuned gains, same budget as MS-ISMC)\n    executables:\n\
@@ -282,22 +328,23 @@ rosbag2_bagfile_information:
       \ 0.0\n    - 0.0\n    start_peers:\n    - plant\n    - controller\n    - allocator\n\
       \    - recorder\ncontroller:\n  ros__parameters:\n    use_sim_time: true\n \
       \   method: smc\n    variant: physical\n    nominal_scale: 0.85\n    control_period:\
-      \ 0.002\n    smc:\n      lambda:\n      - 1.79222\n      - 71.2198\n      -\
-      \ 98.1098\n      - 7.20768\n      - 7.20768\n      k:\n      - 26.8781\n   \
-      \   - 184.611\n      - 175.281\n      - 22.5003\n      - 22.5003\n      phi:\n\
-      \      - 1.34398\n      - 10.0462\n      - 1.29631\n      - 1.17556\n      -\
-      \ 1.17556\n    start_peers:\n    - plant\n    - guidance\n    - allocator\n\
-      \    - recorder\nallocator:\n  ros__parameters:\n    use_sim_time: true\n  \
-      \  max_thrust: 500.0\n    max_joint_torque: 20.0\n    start_peers:\n    - plant\n\
-      \    - guidance\n    - controller\n    - recorder\nrecorder:\n  ros__parameters:\n\
-      \    use_sim_time: true\n    topics:\n    - /clock\n    - joint_states\n   \
-      \ - odom\n    - joint_reference\n    - generalized_force/command\n    - controller/surface\n\
-      \    - actuators/command\n    - allocator/unallocated\n    - actuators/applied\n\
-      \    - disturbance/truth\n    - diagnostics\n    topic_types:\n    - allocator/unallocated=sensor_msgs/msg/JointState\n\
-      \    - controller/surface=sensor_msgs/msg/JointState\n    - disturbance/truth=sensor_msgs/msg/JointState\n\
-      \    - generalized_force/command=sensor_msgs/msg/JointState\n    durability:\
-      \ transient_local\n    start_peers:\n    - plant\n    - guidance\n    - controller\n\
-      \    - allocator\n"
+      \ 0.002\n    max_thrust: 500.0\n    max_joint_torque: 20.0\n    governor: false\n\
+      \    joint_saturation: false\n    smc:\n      lambda:\n      - 1.79222\n   \
+      \   - 71.2198\n      - 98.1098\n      - 7.20768\n      - 7.20768\n      k:\n\
+      \      - 26.8781\n      - 184.611\n      - 175.281\n      - 22.5003\n      -\
+      \ 22.5003\n      phi:\n      - 1.34398\n      - 10.0462\n      - 1.29631\n \
+      \     - 1.17556\n      - 1.17556\n    start_peers:\n    - plant\n    - guidance\n\
+      \    - allocator\n    - recorder\nallocator:\n  ros__parameters:\n    use_sim_time:\
+      \ true\n    max_thrust: 500.0\n    max_joint_torque: 20.0\n    start_peers:\n\
+      \    - plant\n    - guidance\n    - controller\n    - recorder\nrecorder:\n\
+      \  ros__parameters:\n    use_sim_time: true\n    topics:\n    - /clock\n   \
+      \ - joint_states\n    - odom\n    - joint_reference\n    - generalized_force/command\n\
+      \    - controller/surface\n    - actuators/command\n    - allocator/unallocated\n\
+      \    - actuators/applied\n    - disturbance/truth\n    - diagnostics\n    topic_types:\n\
+      \    - allocator/unallocated=sensor_msgs/msg/JointState\n    - controller/surface=sensor_msgs/msg/JointState\n\
+      \    - disturbance/truth=sensor_msgs/msg/JointState\n    - generalized_force/command=sensor_msgs/msg/JointState\n\
+      \    durability: transient_local\n    start_peers:\n    - plant\n    - guidance\n\
+      \    - controller\n    - allocator\n"
     marine.vehicle: uvms
     marine.scenario_name: uvms_setpoint_smc
     marine.recorder_node: /recorder

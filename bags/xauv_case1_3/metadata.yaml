@@ -5,27 +5,27 @@ rosbag2_bagfile_information:
     nanoseconds: 6000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 3358
+  message_count: 3410
   topics_with_message_count:
   - topic_metadata:
       name: /clock
       type: rosgraph_msgs/msg/Clock
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_692f7a66e93a3c83e71765d033b60349ba68023a8c689a79e48078bcb5c58564
     message_count: 301
@@ -34,20 +34,20 @@ rosbag2_bagfile_information:
       type: nav_msgs/msg/Odometry
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_3cc97dc7fb7502f8714462c526d369e35b603cfc34d946e3f2eda2766dfec6e0
     message_count: 301
@@ -56,20 +56,20 @@ rosbag2_bagfile_information:
       type: nav_msgs/msg/Odometry
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_3cc97dc7fb7502f8714462c526d369e35b603cfc34d946e3f2eda2766dfec6e0
     message_count: 301
@@ -122,20 +122,20 @@ rosbag2_bagfile_information:
       type: geometry_msgs/msg/TwistStamped
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5f0fcd4f81d5d06ad9b4c4c63e3ea51b82d6ae4d0558f1d475229b1121db6f64
     message_count: 301
@@ -144,20 +144,20 @@ rosbag2_bagfile_information:
       type: geometry_msgs/msg/TwistStamped
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5f0fcd4f81d5d06ad9b4c4c63e3ea51b82d6ae4d0558f1d475229b1121db6f64
     message_count: 301
@@ -188,20 +188,20 @@ rosbag2_bagfile_information:
       type: geometry_msgs/msg/WrenchStamped
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
     message_count: 302
@@ -210,20 +210,20 @@ rosbag2_bagfile_information:
       type: geometry_msgs/msg/Vector3Stamped
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_d4829622288cbb443886e7ea94ea5671a3b1be6bab4ad04224432a65f7d7887a
     message_count: 302
@@ -232,20 +232,20 @@ rosbag2_bagfile_information:
       type: geometry_msgs/msg/WrenchStamped
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
     message_count: 301
@@ -254,20 +254,20 @@ rosbag2_bagfile_information:
       type: geometry_msgs/msg/WrenchStamped
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_8dc3deaf06b2ab281f9f9a742a8961c328ca7cec16e3fd6586d3a5c83fa78f77
     message_count: 301
@@ -298,20 +298,20 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/JointState
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
     message_count: 301
@@ -320,20 +320,20 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/JointState
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
-        durability: volatile
+        durability: transient_local
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
     message_count: 301
@@ -408,23 +408,98 @@ rosbag2_bagfile_information:
       type: diagnostic_msgs/msg/DiagnosticArray
       serialization_format: cdr
       offered_qos_profiles:
-      - history: keep_last
-        depth: 1000
+      - history: unknown
+        depth: 0
         reliability: reliable
         durability: volatile
         deadline:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         lifespan:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
         liveliness: automatic
         liveliness_lease_duration:
-          sec: 0
-          nsec: 0
+          sec: 2147483647
+          nsec: 4294967295
+        avoid_ros_namespace_conventions: false
+      - history: unknown
+        depth: 0
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 2147483647
+          nsec: 4294967295
+        lifespan:
+          sec: 2147483647
+          nsec: 4294967295
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 2147483647
+          nsec: 4294967295
+        avoid_ros_namespace_conventions: false
+      - history: unknown
+        depth: 0
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 2147483647
+          nsec: 4294967295
+        lifespan:
+          sec: 2147483647
+          nsec: 4294967295
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 2147483647
+          nsec: 4294967295
+        avoid_ros_namespace_conventions: false
+      - history: unknown
+        depth: 0
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 2147483647
+          nsec: 4294967295
+        lifespan:
+          sec: 2147483647
+          nsec: 4294967295
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 2147483647
+          nsec: 4294967295
+        avoid_ros_namespace_conventions: false
+      - history: unknown
+        depth: 0
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 2147483647
+          nsec: 4294967295
+        lifespan:
+          sec: 2147483647
+          nsec: 4294967295
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 2147483647
+          nsec: 4294967295
+        avoid_ros_namespace_conventions: false
+      - history: unknown
+        depth: 0
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 2147483647
+          nsec: 4294967295
+        lifespan:
+          sec: 2147483647
+          nsec: 4294967295
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 2147483647
+          nsec: 4294967295
         avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 45
+    message_count: 97
   - topic_metadata:
       name: /current
       type: geometry_msgs/msg/TwistStamped
@@ -479,10 +554,11 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 6000000000
-    message_count: 3358
+    message_count: 3410
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: fd3715dc16a7648069ef31b887418f0c7aa4476b-dirty
+    marine.git_commit: b4a2a5af1f13f271c9d711176c7177158e85c7fc-dirty
+    marine.versions: python=3.11.7 numpy=2.4.6 scipy=1.17.1 pin=4.1.0 ros-jazzy-rclpy=7.1.6
     marine.scenario: "# scenario xauv_case1_3 with the run's overrides\nscenario:\n\
       \  ros__parameters:\n    name: xauv_case1_3\n    vehicle: xauv\n    executables:\n\
       \    - plant_sim_node/xauv_plant\n    - guidance_node/xauv_guidance\n    - controller_nodes/xauv_observer\n\
@@ -513,23 +589,25 @@ rosbag2_bagfile_information:
       \    k4: 0.0228\n    k5: 0.0168\n    k6: 0.031\n    r1: 0.95\n    r2: 0.95\n\
       \    r3: 0.95\n    r4: 0.98\n    r5: 0.98\n    delta_y: 9.702\n    delta_z:\
       \ 5.267\n    position_weight: 0.01\n    command_filter_time_constant: 0.05\n\
-      \    u_d_min: 1.0\n    u_d_max: 2.0\n    start_peers:\n    - plant\n    - observer\n\
-      \    - controller\n    - allocator\n    - recorder\nobserver:\n  ros__parameters:\n\
+      \    u_d_min: 1.0\n    u_d_max: 2.0\n    speed_bounds: relative_to_path\n  \
+      \  speed_ratio_min: 0.85\n    start_peers:\n    - plant\n    - observer\n  \
+      \  - controller\n    - allocator\n    - recorder\nobserver:\n  ros__parameters:\n\
       \    use_sim_time: true\n    lambda_factors:\n    - 3.0\n    - 1.5\n    - 1.1\n\
       \    lipschitz:\n      u: 0.05\n      q: 0.05\n      r: 0.05\n      alpha: 0.0005\n\
-      \      beta: 0.0005\n    start_peers:\n    - plant\n    - guidance\n    - controller\n\
-      \    - allocator\n    - recorder\ncontroller:\n  ros__parameters:\n    use_sim_time:\
-      \ true\n    c1: 0.01\n    c2: 0.008\n    c3: 0.01\n    c4: 0.008\n    c5: 0.01\n\
-      \    c6: 0.5\n    k7: 0.01\n    k8: 2.0\n    k9: 0.01\n    k10: 2.0\n    k11:\
-      \ 0.01\n    k12: 4.5\n    k13: 0.5\n    k14: 1.2\n    r6: 0.95\n    r7: 0.95\n\
-      \    r8: 0.98\n    r9: 0.98\n    r10: 0.98\n    r11: 0.98\n    start_peers:\n\
-      \    - plant\n    - guidance\n    - observer\n    - allocator\n    - recorder\n\
-      allocator:\n  ros__parameters:\n    use_sim_time: true\n    method: optimal\n\
-      \    xi_min: 0.5\n    xi_max: 0.99\n    varpi: 1.0\n    start_peers:\n    -\
-      \ plant\n    - guidance\n    - observer\n    - controller\n    - recorder\n\
-      recorder:\n  ros__parameters:\n    use_sim_time: true\n    durability: transient_local\n\
-      \    start_peers:\n    - plant\n    - guidance\n    - observer\n    - controller\n\
-      \    - allocator\n    topic_types:\n    - ''\n"
+      \      beta: 0.0005\n    current_compensation: true\n    start_peers:\n    -\
+      \ plant\n    - guidance\n    - controller\n    - allocator\n    - recorder\n\
+      controller:\n  ros__parameters:\n    use_sim_time: true\n    c1: 0.01\n    c2:\
+      \ 0.008\n    c3: 0.01\n    c4: 0.008\n    c5: 0.01\n    c6: 0.5\n    k7: 0.01\n\
+      \    k8: 2.0\n    k9: 0.01\n    k10: 2.0\n    k11: 0.01\n    k12: 4.5\n    k13:\
+      \ 0.5\n    k14: 1.2\n    r6: 0.95\n    r7: 0.95\n    r8: 0.98\n    r9: 0.98\n\
+      \    r10: 0.98\n    r11: 0.98\n    start_peers:\n    - plant\n    - guidance\n\
+      \    - observer\n    - allocator\n    - recorder\nallocator:\n  ros__parameters:\n\
+      \    use_sim_time: true\n    method: optimal\n    xi_min: 0.5\n    xi_max: 0.99\n\
+      \    varpi: 1.0\n    start_peers:\n    - plant\n    - guidance\n    - observer\n\
+      \    - controller\n    - recorder\nrecorder:\n  ros__parameters:\n    use_sim_time:\
+      \ true\n    durability: transient_local\n    start_peers:\n    - plant\n   \
+      \ - guidance\n    - observer\n    - controller\n    - allocator\n    topic_types:\n\
+      \    - ''\n"
     marine.vehicle: xauv
     marine.scenario_name: xauv_case1_3
     marine.recorder_node: /recorder

@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 6000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 4142
+  message_count: 4159
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -454,8 +454,23 @@ rosbag2_bagfile_information:
           sec: 2147483647
           nsec: 4294967295
         avoid_ros_namespace_conventions: false
+      - history: unknown
+        depth: 0
+        reliability: reliable
+        durability: volatile
+        deadline:
+          sec: 2147483647
+          nsec: 4294967295
+        lifespan:
+          sec: 2147483647
+          nsec: 4294967295
+        liveliness: automatic
+        liveliness_lease_duration:
+          sec: 2147483647
+          nsec: 4294967295
+        avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 133
+    message_count: 150
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -466,10 +481,10 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 6000000000
-    message_count: 4142
+    message_count: 4159
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: 78faf31e44a97198a47a142f7e723eb5531e5674-dirty
+    marine.git_commit: b4a2a5af1f13f271c9d711176c7177158e85c7fc-dirty
     marine.versions: python=3.11.7 numpy=2.4.6 scipy=1.17.1 pin=4.1.0 ros-jazzy-rclpy=7.1.6
     marine.scenario: "# scenario xauv_case2_estimated with the run's overrides\nscenario:\n\
       \  ros__parameters:\n    name: xauv_case2_estimated\n    vehicle: xauv\n   \
@@ -518,34 +533,35 @@ rosbag2_bagfile_information:
       \  k3: 0.1225\n    k4: 0.0228\n    k5: 0.0168\n    k6: 0.031\n    r1: 0.95\n\
       \    r2: 0.95\n    r3: 0.95\n    r4: 0.98\n    r5: 0.98\n    delta_y: 9.702\n\
       \    delta_z: 5.267\n    position_weight: 0.01\n    command_filter_time_constant:\
-      \ 0.05\n    u_d_min: 1.0\n    u_d_max: 2.0\n    start_peers:\n    - plant\n\
-      \    - sensors\n    - estimator\n    - observer\n    - controller\n    - allocator\n\
-      \    - recorder\nobserver:\n  ros__parameters:\n    use_sim_time: true\n   \
-      \ odometry_topic: odometry/filtered\n    lambda_factors:\n    - 3.0\n    - 1.5\n\
-      \    - 1.1\n    lipschitz:\n      u: 0.05\n      q: 0.05\n      r: 0.05\n  \
-      \    alpha: 0.0005\n      beta: 0.0005\n    start_peers:\n    - plant\n    -\
-      \ sensors\n    - estimator\n    - guidance\n    - controller\n    - allocator\n\
-      \    - recorder\ncontroller:\n  ros__parameters:\n    use_sim_time: true\n \
-      \   odometry_topic: odometry/filtered\n    c1: 0.01\n    c2: 0.008\n    c3:\
-      \ 0.01\n    c4: 0.008\n    c5: 0.01\n    c6: 0.5\n    k7: 0.01\n    k8: 2.0\n\
-      \    k9: 0.01\n    k10: 2.0\n    k11: 0.01\n    k12: 4.5\n    k13: 0.5\n   \
-      \ k14: 1.2\n    r6: 0.95\n    r7: 0.95\n    r8: 0.98\n    r9: 0.98\n    r10:\
-      \ 0.98\n    r11: 0.98\n    start_peers:\n    - plant\n    - sensors\n    - estimator\n\
-      \    - guidance\n    - observer\n    - allocator\n    - recorder\nallocator:\n\
-      \  ros__parameters:\n    use_sim_time: true\n    odometry_topic: odometry/filtered\n\
-      \    method: optimal\n    xi_min: 0.5\n    xi_max: 0.99\n    varpi: 1.0\n  \
+      \ 0.05\n    u_d_min: 1.0\n    u_d_max: 2.0\n    speed_bounds: relative_to_path\n\
+      \    speed_ratio_min: 0.85\n    start_peers:\n    - plant\n    - sensors\n \
+      \   - estimator\n    - observer\n    - controller\n    - allocator\n    - recorder\n\
+      observer:\n  ros__parameters:\n    use_sim_time: true\n    odometry_topic: odometry/filtered\n\
+      \    lambda_factors:\n    - 3.0\n    - 1.5\n    - 1.1\n    lipschitz:\n    \
+      \  u: 0.05\n      q: 0.05\n      r: 0.05\n      alpha: 0.0005\n      beta: 0.0005\n\
+      \    current_compensation: true\n    start_peers:\n    - plant\n    - sensors\n\
+      \    - estimator\n    - guidance\n    - controller\n    - allocator\n    - recorder\n\
+      controller:\n  ros__parameters:\n    use_sim_time: true\n    odometry_topic:\
+      \ odometry/filtered\n    c1: 0.01\n    c2: 0.008\n    c3: 0.01\n    c4: 0.008\n\
+      \    c5: 0.01\n    c6: 0.5\n    k7: 0.01\n    k8: 2.0\n    k9: 0.01\n    k10:\
+      \ 2.0\n    k11: 0.01\n    k12: 4.5\n    k13: 0.5\n    k14: 1.2\n    r6: 0.95\n\
+      \    r7: 0.95\n    r8: 0.98\n    r9: 0.98\n    r10: 0.98\n    r11: 0.98\n  \
       \  start_peers:\n    - plant\n    - sensors\n    - estimator\n    - guidance\n\
-      \    - observer\n    - controller\n    - recorder\nrecorder:\n  ros__parameters:\n\
-      \    use_sim_time: true\n    topics:\n    - /clock\n    - odom\n    - reference\n\
-      \    - guidance/command\n    - guidance/command_rate\n    - disturbance/estimate\n\
-      \    - disturbance/kinematic_estimate\n    - disturbance/truth\n    - wrench/command\n\
-      \    - actuators/command\n    - actuators/applied\n    - imu\n    - dvl\n  \
-      \  - pressure\n    - position_fix\n    - odometry/filtered\n    - diagnostics\n\
-      \    durability: transient_local\n    start_peers:\n    - plant\n    - sensors\n\
-      \    - estimator\n    - guidance\n    - observer\n    - controller\n    - allocator\n\
-      \    topic_types:\n    - dvl=geometry_msgs/msg/TwistWithCovarianceStamped\n\
-      \    - imu=sensor_msgs/msg/Imu\n    - odometry/filtered=nav_msgs/msg/Odometry\n\
-      \    - position_fix=geometry_msgs/msg/PoseWithCovarianceStamped\n    - pressure=sensor_msgs/msg/FluidPressure\n"
+      \    - observer\n    - allocator\n    - recorder\nallocator:\n  ros__parameters:\n\
+      \    use_sim_time: true\n    odometry_topic: odometry/filtered\n    method:\
+      \ optimal\n    xi_min: 0.5\n    xi_max: 0.99\n    varpi: 1.0\n    start_peers:\n\
+      \    - plant\n    - sensors\n    - estimator\n    - guidance\n    - observer\n\
+      \    - controller\n    - recorder\nrecorder:\n  ros__parameters:\n    use_sim_time:\
+      \ true\n    topics:\n    - /clock\n    - odom\n    - reference\n    - guidance/command\n\
+      \    - guidance/command_rate\n    - disturbance/estimate\n    - disturbance/kinematic_estimate\n\
+      \    - disturbance/truth\n    - wrench/command\n    - actuators/command\n  \
+      \  - actuators/applied\n    - imu\n    - dvl\n    - pressure\n    - position_fix\n\
+      \    - odometry/filtered\n    - diagnostics\n    durability: transient_local\n\
+      \    start_peers:\n    - plant\n    - sensors\n    - estimator\n    - guidance\n\
+      \    - observer\n    - controller\n    - allocator\n    topic_types:\n    -\
+      \ dvl=geometry_msgs/msg/TwistWithCovarianceStamped\n    - imu=sensor_msgs/msg/Imu\n\
+      \    - odometry/filtered=nav_msgs/msg/Odometry\n    - position_fix=geometry_msgs/msg/PoseWithCovarianceStamped\n\
+      \    - pressure=sensor_msgs/msg/FluidPressure\n"
     marine.vehicle: xauv
     marine.scenario_name: xauv_case2_estimated
     marine.recorder_node: /recorder

@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import itertools
 import json
+import math
 import zlib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -42,9 +43,9 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.untrusted import load_untrusted_yaml, plain_name, read_untrusted_text
 from marine_tools.campaign import runners
 from marine_tools.scenario import find_scenario, load_scenario
 
@@ -55,6 +56,8 @@ KEYS = ("name", "description", "vehicle", "seed", "draws", "methods", "set", "gr
 DISTRIBUTIONS = ("uniform", "normal", "integers", "choice")
 OPERATORS = ("scale", "add")
 BOUNDS = ("below", "above")
+#: Most runs of one campaign (the run list and the result table are held in memory).
+MAX_RUNS = 1_000_000
 
 
 def _fail(source: str, text: str) -> None:
@@ -142,6 +145,7 @@ def _parse_methods(value: Any, vehicle: str, base_dir: Path, source: str) -> dic
         _fail(source, "'methods' must map each method name to a scenario (name or file)")
     methods: dict[str, tuple[Path, Mapping[str, Any]]] = {}
     for method, body in value.items():
+        plain_name(str(method), f"campaign {source}: method")   # names the files of its failing runs
         own: Mapping[str, Any] = {}
         if isinstance(body, Mapping):
             extra = sorted(set(body) - {"scenario", "set"})
@@ -216,6 +220,7 @@ def parse_campaign(tree: Any, *, source: str = "<mapping>", base_dir: Path | Non
     for key in ("name", "vehicle", "methods"):
         if key not in tree:
             _fail(source, f"'{key}' is missing")
+    plain_name(str(tree["name"]), f"campaign {source}: name")   # names its default output folder
     vehicle = str(tree["vehicle"])
     if vehicle not in runners.campaign_vehicles():
         _fail(source, f"vehicle '{vehicle}' is not one of {sorted(runners.campaign_vehicles())} "
@@ -236,6 +241,9 @@ def parse_campaign(tree: Any, *, source: str = "<mapping>", base_dir: Path | Non
         if not isinstance(values, list) or not values:
             _fail(source, f"grid variable '{name}' must list at least one value")
         grid[str(name)] = tuple(values)
+    total = draws * len(methods) * math.prod(len(values) for values in grid.values())
+    if total > MAX_RUNS:   # checked before anything lists the runs
+        _fail(source, f"{total} runs (draws x grid points x methods), more than a campaign may have ({MAX_RUNS})")
     random = {str(n): _parse_distribution(str(n), v, source) for n, v in sections["random"].items()}
     clash = sorted(set(grid) & set(random))
     if clash:
@@ -291,7 +299,7 @@ def load_campaign(path: str | Path, *, extra_set: Mapping[str, Any] | None = Non
     if not p.is_file():
         msg = f"campaign file '{path}' does not exist"
         raise ParameterError(msg)
-    tree = yaml.safe_load(p.read_text())
+    tree = load_untrusted_yaml(read_untrusted_text(p, f"campaign {p}"), f"campaign {p}")
     if extra_set and isinstance(tree, Mapping):
         tree = {**tree, "set": {**(tree.get("set") or {}), **extra_set}}
     if window is not None and isinstance(tree, Mapping):

@@ -13,9 +13,8 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.untrusted import load_untrusted_yaml, read_untrusted_text
 
 __all__ = ["ARM6_JOINTS", "Arm6Description", "load_arm6_description"]
 
@@ -188,10 +187,10 @@ def description_from_mapping(table: Mapping[str, Any]) -> Arm6Description:
 def load_arm6_description(path: str | Path | None = None) -> Arm6Description:
     """The shipped ``arm6.yaml`` (``path`` None or empty) or another table of the same layout."""
     if path:
-        text = Path(path).read_text()
+        text = read_untrusted_text(path, "arm description")
     else:
         text = resources.files("marine_vehicles.arm6").joinpath("arm6.yaml").read_text()
-    table = yaml.safe_load(text)
+    table = load_untrusted_yaml(text, f"arm description {path or 'arm6.yaml'}")
     if not isinstance(table, Mapping):
         msg = f"arm description {path or 'arm6.yaml'} is not a mapping"
         raise ParameterError(msg)

@@ -18,7 +18,9 @@ Everything is read from the record's topics (what a bag holds), on the stamps th
   ends before).
 
 The seed prints no figure of its own (its Table 2 is lost): :func:`evaluate` gives our channels and
-figures; the comparison of the three laws is :mod:`marine_vehicles.arm6.report`.
+figures; the comparison of the three laws is :mod:`marine_vehicles.arm6.report`.  :func:`campaign_metrics`
+judges a run off the paper's script by the arm's pass criteria and its situation by a feasibility check
+(README.md, "Off the paper's script").
 """
 
 from __future__ import annotations
@@ -27,15 +29,22 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from controller_nodes.ftppsmc_is import funnel, ppf, ppf_shape
 from marine_tools.evaluate import VehicleEvaluation
+from marine_tools.evaluation import window_mask
 from marine_tools.plots import Figure, Panel
 from marine_tools.record import RunRecord
 from marine_vehicles.arm6 import topics as T
 from marine_vehicles.arm6.description import ARM6_JOINTS, load_arm6_description
+from marine_vehicles.arm6.kinematics import Arm6Kinematics
+from marine_vehicles.arm6.nominal import NominalArm6
+from marine_vehicles.arm6.vehicle import CAMPAIGN_METRICS
 
 __all__ = [
-    "ArmMetrics", "ArmRun", "arm_metrics", "evaluate", "format_metrics", "funnel_violations", "overshoot", "run_of",
-    "saturated_time", "settling_time", "steady_error", "torque_limit_of", "torque_variation",
+    "FEASIBILITY", "PASS_CRITERIA", "PRESCRIBED_FUNNEL", "ArmMetrics", "ArmRun", "arm_metrics", "campaign_metrics",
+    "evaluate", "feasibility", "format_metrics", "funnel_violations", "overshoot", "prescribed_funnel_violations",
+    "run_of", "saturated_time", "settling_time", "steady_error", "torque_limit_of", "torque_variation",
+    "worst_torque_variation",
 ]
 
 
@@ -49,6 +58,7 @@ class ArmRun:
     qdot: np.ndarray
     q_d: np.ndarray
     qdot_d: np.ndarray
+    qddot_d: np.ndarray
     torque: np.ndarray            # published command at t_k (already clipped by the law)
     applied: np.ndarray           # what the plant applies over [t_k, t_k+1): the command clipped to its limits
     disturbance: np.ndarray       # d(t_k) (zeros if the record has none)
@@ -86,7 +96,7 @@ def run_of(record: RunRecord) -> ArmRun:
         raise ValueError(msg)
     n = len(stamps)
     q, qdot = (np.array(x) for x in zip(*(states[s] for s in stamps)))
-    q_d, qdot_d, _ = (np.array(x) for x in zip(*(reference[s] for s in stamps)))
+    q_d, qdot_d, qddot_d = (np.array(x) for x in zip(*(reference[s] for s in stamps)))
     torque = np.array([commands[s] for s in stamps])
     limit = torque_limit_of(record)
 
@@ -101,7 +111,8 @@ def run_of(record: RunRecord) -> ArmRun:
 
     funnel = [by_stamp[T.FUNNEL][s] for s in stamps] if complete(T.FUNNEL) else None
     return ArmRun(
-        method=record.method, t=np.array(stamps) * 1e-9, q=q, qdot=qdot, q_d=q_d, qdot_d=qdot_d, torque=torque,
+        method=record.method, t=np.array(stamps) * 1e-9, q=q, qdot=qdot, q_d=q_d, qdot_d=qdot_d, qddot_d=qddot_d,
+        torque=torque,
         applied=np.clip(torque, -limit, limit), disturbance=rows(T.DISTURBANCE_TRUTH, 6),
         ee=rows(T.EE_POSE, 3, 0), ee_desired=rows(T.EE_POSE_DESIRED, 3, 0),
         lower=np.array([b[0] for b in funnel]) if funnel else None,
@@ -151,6 +162,17 @@ def saturated_time(torque: np.ndarray, limit: np.ndarray, dt: float) -> np.ndarr
 def torque_variation(torque: np.ndarray, limit: np.ndarray, duration: float) -> np.ndarray:
     """Per joint: sum |tau_k+1 - tau_k| / tau_max over the run, per second."""
     return np.sum(np.abs(np.diff(torque, axis=0)), axis=0) / limit / duration
+
+
+def worst_torque_variation(t: np.ndarray, torque: np.ndarray, limit: np.ndarray, span: float = 1.0) -> np.ndarray:
+    """Per joint: the largest :func:`torque_variation` over any ``span`` seconds of the run (the whole run if
+    shorter), so that a burst of chatter is not averaged away by a smooth remainder."""
+    if t[-1] - t[0] <= span:
+        return torque_variation(torque, limit, max(float(t[-1] - t[0]), 1e-9))
+    steps = np.concatenate([np.zeros((1, torque.shape[1])), np.cumsum(np.abs(np.diff(torque, axis=0)), axis=0)])
+    end = np.searchsorted(t, t + span, side="right") - 1
+    starts = np.nonzero(t + span <= t[-1])[0]
+    return np.max(steps[end[starts]] - steps[starts], axis=0) / limit / span
 
 
 @dataclass(frozen=True)
@@ -269,3 +291,80 @@ def evaluate(record: RunRecord, *, window: tuple[float, float] | None = None) ->
                              paper={}, paper_label="seed 000 prints no figures of its own (its Table 2 is lost)",
                              actuators=act, figures=figures, case=record.spec.cases(record.scenario) or "",
                              units=dict.fromkeys(ARM6_JOINTS, "rad"))
+
+
+# --- off the paper's script: pass criteria and feasibility (README.md, "Off the paper's script") ----------
+#: The funnel every law is judged by, FT-PP-SMC-IS's of the tracking case (10)-(11): rho_inf per joint (rad),
+#: T (s), kappa, delta, initial ratio; rho0 = max(|e(0)| / ratio, rho_inf).
+PRESCRIBED_FUNNEL = ((0.01, 0.01, 0.01, 0.02, 0.02, 0.02), 2.0, 3.0, 0.1, 0.63)
+#: A run passes if it finished (no divergence, no non-finite command) and each of these holds.
+PASS_CRITERIA = {"max_torque_tv": 50.0,          # per joint, sum |d tau| / tau_max over any 1 s
+                 "funnel_violations": 0.0,       # samples outside PRESCRIBED_FUNNEL
+                 "final_error": 0.05}            # max |e| over the last 0.5 s (rad): no drift
+#: A situation is feasible if the reference is reached by the IK on one continuous branch and the nominal
+#: torque of the funnel's own transition q_d + e(0) h(t) (h the PPF shape) leaves half of every limit free.
+FEASIBILITY = {"ik_residual": 1e-6,              # m, |FK(q_d) - p_d| at every sample
+               "reference_jump": 0.01,           # rad per sample (10 rad/s at 1 kHz): no branch switch or wrap
+               "demand_ratio": 0.5}              # max |M0 qddot + n0| / tau_max along the transition
+
+
+def prescribed_funnel_violations(run: ArmRun) -> int:
+    """Samples with e outside :data:`PRESCRIBED_FUNNEL` built from the run's e(0) (any law)."""
+    rho_inf, settling, kappa, delta, ratio = PRESCRIBED_FUNNEL
+    e = run.error
+    t = run.t - run.t[0]
+    count = 0
+    for j in range(6):
+        rho0 = max(abs(float(e[0, j])) / ratio, rho_inf[j])
+        side = 1.0 if e[0, j] >= 0.0 else -1.0
+        rows = np.array([funnel(*ppf(float(tk), rho0, rho_inf[j], settling, kappa), rho_inf[j], delta, side)
+                         for tk in t])
+        count += int(np.sum((e[:, j] <= -rows[:, 0]) | (e[:, j] >= rows[:, 3])))
+    return count
+
+
+def feasibility(record: RunRecord, run: ArmRun, every: int = 10) -> dict[str, float]:
+    """The situation's :data:`FEASIBILITY` figures from the record's reference (every ``every``-th sample for
+    the IK residual and the demand) and ``feasible`` (1.0 or 0.0)."""
+    plant = record.sections.get(record.spec.role("plant").section, {})
+    description = load_arm6_description(str(plant.get("vehicle_file", "")) or None)
+    kinematics, nominal = Arm6Kinematics(description), NominalArm6(description)
+    _, settling, kappa, _, _ = PRESCRIBED_FUNNEL
+    e0 = run.error[0]
+    residual, demand = 0.0, 0.0
+    for k in range(0, len(run.t), every):
+        position, _ = kinematics.tool_pose(run.q_d[k])
+        residual = max(residual, float(np.linalg.norm(position - run.ee_desired[k])))
+        h, dh, ddh = ppf_shape(float(run.t[k] - run.t[0]), settling, kappa)
+        q, qdot, qddot = run.q_d[k] + e0 * h, run.qdot_d[k] + e0 * dh, run.qddot_d[k] + e0 * ddh
+        mass, bias = nominal.mass_and_bias(q, qdot)
+        demand = max(demand, float(np.max(np.abs(mass @ qddot + bias) / run.torque_limit)))
+    step = np.diff(run.q_d, axis=0)
+    jump = float(np.max(np.abs((step + np.pi) % (2.0 * np.pi) - np.pi))) if len(step) else 0.0
+    figures = {"ik_residual": residual, "reference_jump": jump, "demand_ratio": demand}
+    figures["feasible"] = float(all(figures[name] <= bound for name, bound in FEASIBILITY.items()))
+    return figures
+
+
+def campaign_metrics(record: RunRecord, window: tuple[float, float] | None) -> dict[str, float]:
+    """:data:`CAMPAIGN_METRICS` of one run: the pass criteria (:data:`PASS_CRITERIA`; the torque figures over
+    ``window``, the funnel over the whole run, since it starts at e(0)), the feasibility figures
+    (:func:`feasibility`) and ``passed`` (1.0 if every pass criterion holds)."""
+    run = run_of(record)
+    mask = window_mask(run.t, window)
+    m = arm_metrics(run)
+    applied, t = run.applied[mask], run.t[mask]
+    at_limit = np.any(np.abs(applied) >= run.torque_limit * (1.0 - 1e-12), axis=1)
+    late = run.t >= run.t[-1] - 0.5
+    figures = {
+        "max_torque_tv": float(np.max(worst_torque_variation(t, applied, run.torque_limit))),
+        "funnel_violations": float(prescribed_funnel_violations(run)),
+        "final_error": float(np.max(np.abs(run.error[late]))),
+        "peak_torque_ratio": float(np.max(np.abs(applied) / run.torque_limit)),
+        "saturated_share": float(np.mean(at_limit)),
+        "ee_error_rms": m.ee_error_rms,
+    }
+    figures["passed"] = float(m.nan_commands == 0 and all(figures[name] <= bound
+                                                          for name, bound in PASS_CRITERIA.items()))
+    figures.update(feasibility(record, run))
+    return {name: figures[name] for name in CAMPAIGN_METRICS}

@@ -17,13 +17,17 @@ the run time of its 10 s simulation.  For each case the records hold (any of the
 
 Figures (under ``out``): the joint errors and the applied torques of the three laws per joint in the step
 case, the Cartesian error of the three laws in the tracking case.
+
+:func:`feasible_summary` sums up a campaign off the paper's script (README.md, "Off the paper's script"): per
+law and case, the share of the feasible situations that passed.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -32,7 +36,7 @@ from marine_tools.record import RunRecord
 from marine_vehicles.arm6.description import ARM6_JOINTS
 from marine_vehicles.arm6.evaluation import ArmMetrics, ArmRun, arm_metrics, run_of
 
-__all__ = ["EE_AFTER_S", "PAPER_RUN_TIME_S", "RECONSTRUCTION", "case_of_record", "report"]
+__all__ = ["EE_AFTER_S", "PAPER_RUN_TIME_S", "RECONSTRUCTION", "case_of_record", "feasible_summary", "report"]
 
 #: The Cartesian error of the tracking case is taken from T = 2 s on (the PPF's settling time).
 EE_AFTER_S = 2.0
@@ -194,4 +198,24 @@ def report(records: Mapping[str, RunRecord], *, out: Path) -> str:
                        {m: by_case["tracking"][m][0] for m in _ORDER if m in by_case["tracking"]})
     for path in write_figures(Path(out), "arm6", figures):
         lines.append(f"wrote {path}")
+    return "\n".join(lines)
+
+
+def feasible_summary(rows: Sequence[Mapping[str, Any]], methods: Sequence[str]) -> str:
+    """Per law (``methods``, in order) and case (``case`` of the rows, then all): the runs, the feasible ones
+    (metric ``feasible``), how many of those passed (metric ``passed``; an error row has neither and counts as
+    infeasible and failed) and their share, and how many infeasible runs passed."""
+    cases = sorted({str(row.get("case", "")) for row in rows})
+    lines = [f"{'method':<12} {'case':<12} {'runs':>5} {'feasible':>9} {'passed':>7} {'share':>8} "
+             f"{'infeasible passed':>18}"]
+    for method in methods:
+        own = [row for row in rows if row["method"] == method]
+        for case in [*cases, "all"]:
+            sel = [row for row in own if case == "all" or str(row.get("case", "")) == case]
+            feasible = [row for row in sel if row.get("feasible") == 1.0]
+            passed = sum(row.get("passed") == 1.0 for row in feasible)
+            other = sum(row.get("passed") == 1.0 for row in sel if row.get("feasible") != 1.0)
+            share = f"{100.0 * passed / len(feasible):.1f} %" if feasible else "-"
+            lines.append(f"{method:<12} {case:<12} {len(sel):>5} {len(feasible):>9} {passed:>7} {share:>8} "
+                         f"{other:>18}")
     return "\n".join(lines)

@@ -34,10 +34,11 @@ from controller_nodes.law_table import LawSpec
 from controller_nodes.nftsmc import NFTSMC, NFTSMCConfig
 from marine_msgs_py.channel import Port, check_finite
 from marine_msgs_py.component import Component, Outputs, PlantComponent, PlantDiverged
+from marine_msgs_py.feasibility import ActuatorLimits
 from marine_msgs_py.parameters import ParameterSpec, choose, vehicle_file_parameter
 from marine_msgs_py.registry import Role
 from marine_vehicles.arm6 import topics as T
-from marine_vehicles.arm6.description import load_arm6_description
+from marine_vehicles.arm6.description import ARM6_JOINTS, load_arm6_description
 from marine_vehicles.arm6.nominal import NominalArm6
 from marine_vehicles.arm6.plant import (
     ARM6_FAIL_SAFE_PARAMETERS,
@@ -175,6 +176,11 @@ class ReferenceComponent(Component):
         return out
 
 
+def _the_torques(torque: Any) -> Any:
+    """The six joint torques of a controller output: the output itself."""
+    return torque
+
+
 class ControllerComponent(Component):
     """The joint-space law of ``method`` (module docstring)."""
 
@@ -186,6 +192,8 @@ class ControllerComponent(Component):
         if self.law.has_funnel:
             outputs.update(funnel=T.funnel_channel(), auxiliary=T.auxiliary_channel())
         self.outputs = outputs
+        limits = load_arm6_description(str(p["vehicle_file"]) or None).torque_limit
+        self.actuators = ActuatorLimits.symmetric("torque", ARM6_JOINTS, limits, _the_torques)
         self.last: JointControlOutput | None = None
         self.clipped_commands = 0
 

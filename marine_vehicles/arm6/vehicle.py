@@ -4,7 +4,11 @@ from __future__ import annotations
 
 from marine_msgs_py.registry import Alias, VehicleSpec
 
-__all__ = ["VEHICLE", "case_of"]
+__all__ = ["CAMPAIGN_METRICS", "VEHICLE", "case_of"]
+
+#: The campaign metrics of evaluation.campaign_metrics (README.md, "Off the paper's script").
+CAMPAIGN_METRICS = ("max_torque_tv", "funnel_violations", "final_error", "peak_torque_ratio", "saturated_share",
+                    "ee_error_rms", "demand_ratio", "ik_residual", "reference_jump", "feasible", "passed")
 
 
 def case_of(scenario: str) -> str | None:
@@ -31,5 +35,7 @@ VEHICLE = VehicleSpec(
                 "FT-PP-SMC-IS tracking": "arm6_ee_track", "NFTSMC tracking": "arm6_ee_track_nftsmc",
                 "AFTSMC tracking": "arm6_ee_track_aftsmc"},
     report="marine_vehicles.arm6.report:report",
+    campaign_metrics="marine_vehicles.arm6.evaluation:campaign_metrics",
+    campaign_metric_names=CAMPAIGN_METRICS,
     cases=case_of,
 )

@@ -22,9 +22,9 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.untrusted import load_untrusted_yaml, read_untrusted_text
 from marine_vehicles.fossen6.thrusters import Thruster, configuration_matrix, matrix_rank
 
 __all__ = [
@@ -444,12 +444,7 @@ def load_description(path_or_name: str | Path, *, controlled_dofs: Sequence[str]
             raise ParameterError(msg)
         text, source = resource.read_text(), given
     else:
-        try:
-            text = Path(path_or_name).read_text()
-        except OSError as exc:
-            msg = f"vehicle description: cannot read '{given}': {exc}"
-            raise ParameterError(msg) from None
-        source = given
+        text, source = read_untrusted_text(path_or_name, "vehicle description"), given
     return _parsed(text, source, None if controlled_dofs is None else tuple(controlled_dofs))
 
 
@@ -457,9 +452,5 @@ def load_description(path_or_name: str | Path, *, controlled_dofs: Sequence[str]
 def _parsed(text: str, source: str, controlled_dofs: tuple[str, ...] | None) -> FossenDescription:
     """The description of a file's text (cached by content: every node of a run and every run of a campaign
     loads the same file, and a changed file is parsed anew)."""
-    try:
-        table = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        msg = f"vehicle description '{source}': not valid YAML ({exc})"
-        raise ParameterError(msg) from None
+    table = load_untrusted_yaml(text, f"vehicle description '{source}'")
     return description_from_mapping(table, source, controlled_dofs=controlled_dofs)

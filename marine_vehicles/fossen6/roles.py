@@ -61,6 +61,7 @@ from marine_msgs_py.channels import (
 )
 from marine_msgs_py.component import Component, Outputs, PlantComponent, PlantDiverged
 from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.feasibility import ActuatorLimits
 from marine_msgs_py.frames import euler_from_quaternion
 from marine_msgs_py.mathutils import all_finite
 from marine_msgs_py.parameters import ParameterSpec
@@ -267,6 +268,14 @@ def _controller(p: Mapping[str, Any]) -> Component:
     return ControllerComponent(p, Fossen6Model(_description(p)), TOPICS)
 
 
+def _thrust_itself(thruster: Any, thrust: float) -> float:
+    return thrust
+
+
+def _the_commands(value: Any) -> Any:
+    return value
+
+
 class AllocatorComponent(Component):
     """The thrusts of ``wrench/command`` over the description's thrusters (module docstring)."""
 
@@ -292,6 +301,9 @@ class AllocatorComponent(Component):
         self.outputs = {"command": thrusters_command_channel(names)}
         self.side_outputs = {f"thruster_{i}": (thruster_input_topic(i), type(thruster_input_message(0.0)))
                              for i in range(len(names))}
+        command = command_from_thrust if self.output_kind == "command" else _thrust_itself
+        self.actuators = ActuatorLimits("command", names, tuple(command(t, t.min_thrust) for t in self.thrusters),
+                                        tuple(command(t, t.max_thrust) for t in self.thrusters), _the_commands)
         self.last: ThrustAllocation | None = None
         self.steps = 0
         self.infeasible_steps = 0

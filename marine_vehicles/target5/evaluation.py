@@ -13,6 +13,11 @@ alpha (deg), Z_e (m):
 * final x_e, peak |T| and total variation per second of the commanded (X, Z, M, N), peak |pitch| (and
   when), warned about above 60 deg.
 
+Off the paper's script (README.md, "Pass criteria"): :func:`campaign_metrics` judges one run by the
+vehicle's own criteria after the transient (the errors inside the paper's unwidened funnels, pitch within
+the safe range, no divergence, the thrust off its limits) and the situation by its feasibility (the
+target's speed, turn rate and depth rate within half of the vehicle's top speeds under full thrust).
+
 Times are the stamps times 1e-9 (as the figures of README.md were computed).  ``odom`` carries the attitude
 as a quaternion, read back with roll 0 and |theta| <= 90 deg: a pitch past 90 deg (a tumbling vehicle)
 reads as 180 deg - theta with psi + 180 deg, so the state is unfolded through each such crossing
@@ -27,22 +32,26 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from controller_nodes.pntsmc import controller_step, law_spec
+from controller_nodes.pntsmc import LAW_PARAMETERS, controller_step, law_spec
 from guidance_node.target_los import CHANNELS, TargetLOSConfig
 from guidance_node.target_monitor import TARGET_ZERO_THRUST
 from marine_msgs_py import topics as T
+from marine_msgs_py.parameters import resolve_parameters
 from marine_tools.evaluate import VehicleEvaluation
-from marine_tools.evaluation import convergence_time, rmse, total_variation_rate, wrap_angle
+from marine_tools.evaluation import convergence_time, rmse, total_variation_rate, window_mask, wrap_angle
 from marine_tools.plots import Figure, Panel
 from marine_tools.record import RunRecord
 from marine_vehicles.rov5.model import ROV5Model, load_rov5_description
-from marine_vehicles.target5.plant import load_target5_description
+from marine_vehicles.target5.plant import Target5Description, load_target5_description
+from marine_vehicles.target5.target import TargetPath
 from marine_vehicles.target5.topics import TARGET_ERRORS, TARGET_FUNNEL, TARGET_TRANSFORMED
+from marine_vehicles.target5.vehicle import CAMPAIGN_METRICS
 
 __all__ = [
+    "CAMPAIGN_METRICS", "DIVERGED_RANGE", "FEASIBLE_SHARE", "PITCH_TOLERANCE_DEG", "SATURATION_SHARE",
     "CHANNEL_NAMES", "CHANNEL_UNITS", "CONVERGENCE_FRACTION", "PITCH_WARNING_DEG", "TABLE2", "THRUST_LIMIT",
     "TrackingMetrics", "TrackingSeries", "evaluate", "model_uncertainty", "ratio_table", "rbf_estimate",
-    "safe_distance", "tracking_metrics", "tracking_series", "unfolded_attitude",
+    "campaign_metrics", "safe_distance", "top_speeds", "tracking_metrics", "tracking_series", "unfolded_attitude",
 ]
 
 #: Error channels of the evaluation (delta - delta~ in m, beta and alpha in deg, Z_e in m).
@@ -270,3 +279,73 @@ def evaluate(record: RunRecord, *, window: tuple[float, float] | None = None) ->
                              paper={("RMSE", name): TABLE2[label]["rmse"][j] for j, name in enumerate(CHANNEL_NAMES)},
                              paper_label=f"seed 001 Table 2, {label}", actuators=act, figures=_figures(record, s),
                              units=dict(zip(CHANNEL_NAMES, CHANNEL_UNITS)))
+
+
+#: The envelope's discrete overshoot allowed beyond the pitch limit (deg).
+PITCH_TOLERANCE_DEG = 2.0
+#: Largest share of steps after the transient with a thrust command at its limit.
+SATURATION_SHARE = 0.05
+#: A situation is feasible if the target needs at most this share of the vehicle's top speeds.
+FEASIBLE_SHARE = 0.5
+#: A vehicle farther than this from the target at the end has diverged (m).
+DIVERGED_RANGE = 1.0
+
+
+def top_speeds(description: Target5Description, model: ROV5Model) -> tuple[float, float, float]:
+    """Steady top surge speed, heave speed (m/s) and yaw rate (rad/s) under the full thrust against the nominal
+    model's drift (eq. (9)) and the Delta of eq. (47), each DOF alone (bisection)."""
+    out = []
+    for k in (0, 2, 4):
+        def net(x: float, k: int = k) -> float:
+            nu = [0.0] * 5
+            nu[k] = x
+            return model.drift((0.0,) * 5, nu)[k] + model.inverse_inertia[k] * (
+                description.max_wrench - description.uncertainty(nu)[k])
+        lo, hi = 0.0, 1.0
+        while net(hi) > 0.0:
+            lo, hi = hi, 2.0 * hi
+        for _ in range(60):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if net(mid) > 0.0 else (lo, mid)
+        out.append(lo)
+    return out[0], out[1], out[2]
+
+
+def campaign_metrics(record: RunRecord, window: tuple[float, float] | None) -> dict[str, float]:
+    """:data:`CAMPAIGN_METRICS` of one run; ``passed`` = 1 if every pass criterion holds (README.md, "Pass
+    criteria"), ``feasible`` = 1 if the situation is within the vehicle's reach (module docstring)."""
+    s = tracking_series(record)
+    late = window_mask(s.t, window)
+    e = s.channel_errors()
+    rms = rmse(s.t[late], e[late])
+    guidance = TargetLOSConfig.from_parameters({k: v for k, v in record.sections.get("guidance", {}).items()
+                                                if k.startswith(("funnel.", "transform.", "error_"))})
+    nominal = np.array([[ch.bounds(t)[0:2] for ch in guidance.channels] for t in s.t])     # (n, 4, 2)
+    raw = s.errors[:, 0:4]
+    outside = np.any((raw <= nominal[:, :, 0]) | (raw >= nominal[:, :, 1]), axis=1)
+    widening = s.upper / nominal[:, :, 1]
+    controller = resolve_parameters(LAW_PARAMETERS, {k: v for k, v in record.sections.get("controller", {}).items()
+                                                     if k in {spec.name for spec in LAW_PARAMETERS}})
+    limit = float(controller["max_wrench"])
+    saturated = (np.abs(s.command[late]) >= limit).any(axis=1)
+    pitch = float(np.degrees(np.max(np.abs(s.state[:, 3]))))
+    pitch_limit = float(controller["pitch_envelope.limit"])
+    final_range = float(np.linalg.norm(s.state[-1, 0:3] - s.target[-1]))
+    plant = record.sections.get("plant", {})
+    u_top, w_top, r_top = top_speeds(load_target5_description(plant.get("description_file") or None),
+                                     ROV5Model(load_rov5_description(plant.get("vehicle_file") or None)))
+    path = TargetPath.from_parameters({k: v for k, v in record.sections.get("target", {}).items()
+                                       if k.startswith("target.")})
+    speed = abs(path.radius * path.angular_rate) + math.hypot(path.drift[0], path.drift[1])
+    feasible = (speed <= FEASIBLE_SHARE * u_top and abs(path.drift[2]) <= FEASIBLE_SHARE * w_top
+                and abs(path.angular_rate) <= FEASIBLE_SHARE * r_top)
+    out = {"late_rmse_delta": float(rms[0]), "late_rmse_beta_deg": float(rms[1]), "late_rmse_alpha_deg": float(rms[2]),
+           "late_rmse_Z_e": float(rms[3]), "late_funnel_violations": float(outside[late].sum()),
+           "late_widening": float(widening[late].max()), "peak_widening": float(widening.max()),
+           "late_saturated_share": float(saturated.mean()), "peak_pitch_deg": pitch, "pitch_limit_deg": pitch_limit,
+           "final_range": final_range, "target_speed": speed, "feasible": float(feasible)}
+    passed = (out["late_funnel_violations"] == 0.0 and pitch <= pitch_limit + PITCH_TOLERANCE_DEG
+              and final_range < DIVERGED_RANGE and out["late_saturated_share"] <= SATURATION_SHARE
+              and bool(np.all(np.isfinite(s.state))))
+    out["passed"] = float(passed)
+    return out

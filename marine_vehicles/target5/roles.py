@@ -12,13 +12,15 @@
   ``target_tracking/errors``, ``target_tracking/funnel``, ``target_tracking/transformed``.  A lock-step
   step waits ``target.lockstep_grace`` wall seconds at most for its target sample.  Diagnostics: flags
   ``target_status``, ``target_jumps``, ``funnel_violation_steps`` and, once a step went on without its
-  sample, ``late_target_steps`` and ``target_silent``; WARN while the target is late or held, ERROR in
-  zero thrust, each status change logged.
+  sample, ``late_target_steps`` and ``target_silent``; once a funnel was widened (README.md, "Off the
+  paper's script"), ``funnel_widened_steps``, ``funnel_widening`` and ``funnel_widening_peak`` (the factor
+  (eta + w) / eta per channel, now and at most); WARN while the target is late or held or a funnel is
+  widened, ERROR in zero thrust, each status change and each channel's first widening logged.
 * controller (node ``controller``): the law of ``method`` (:data:`~controller_nodes.pntsmc.PNTSMC_LAWS`)
   on ``odom``, the errors and the transformed errors -> ``wrench/command`` (a zero wrench while the
   guidance reports zero thrust; real-time safe output: zero wrench).  WARN once the peak pitch passes
-  ``pitch_warning`` (the pitch is unregulated), flags ``method``, ``wrench``, ``saturated``,
-  ``peak_pitch_deg``.
+  ``pitch_warning`` or while the pitch envelope bounds the pitch torque, flags ``method``, ``wrench``,
+  ``saturated``, ``peak_pitch_deg`` and, once the envelope acted, ``pitch_envelope_steps``.
 
 The laws get the seed 004 vehicle's nominal model (:class:`~marine_vehicles.rov5.model.ROV5Model` of their
 ``vehicle_file``): seed 001 does not publish its vehicle's, the plant is the same model with seed 001's
@@ -33,7 +35,13 @@ from collections.abc import Mapping
 from typing import Any
 
 from controller_nodes.pntsmc import PNTSMCOutput, controller_step, law_spec
-from guidance_node.target_los import GUIDANCE_PARAMETERS, GuidanceOutput, TargetLOSConfig, TargetLOSGuidance
+from guidance_node.target_los import (
+    CHANNELS,
+    GUIDANCE_PARAMETERS,
+    GuidanceOutput,
+    TargetLOSConfig,
+    TargetLOSGuidance,
+)
 from guidance_node.target_monitor import (
     MONITOR_PARAMETERS,
     STATUS_TEXT,
@@ -45,8 +53,9 @@ from guidance_node.target_monitor import (
 from marine_msgs_py import topics as T
 from marine_msgs_py.channel import Port, SoftSamples, check_finite
 from marine_msgs_py.channels import state5_channel, wrench5_channel
-from marine_msgs_py.component import Component, Outputs, PlantComponent, PlantDiverged
+from marine_msgs_py.component import Checkpoint, Component, Outputs, PlantComponent, PlantDiverged
 from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.feasibility import ActuatorLimits
 from marine_msgs_py.mathutils import all_finite
 from marine_msgs_py.parameters import ParameterSpec, vehicle_file_parameter
 from marine_msgs_py.registry import Role
@@ -68,6 +77,8 @@ __all__ = ["CONTROLLER", "CONTROLLER_PARAMETERS", "FEED_PARAMETERS", "GUIDANCE",
            "check_scenario"]
 
 _ZERO4 = (0.0, 0.0, 0.0, 0.0)
+#: A funnel widened by more than this factor makes the guidance WARN.
+_WIDENED = 1.001
 
 #: How the guidance waits for its target in lock-step (the soft input's grace and source).
 FEED_PARAMETERS: tuple[ParameterSpec, ...] = (
@@ -203,6 +214,7 @@ class GuidanceComponent(Component):
         self.target_silent: bool | None = None   # None until a step found the source silent
         self._events: list[tuple[str, str]] = []
         self._rejected: list[tuple[str, str]] = []
+        self._widened_channels: set[str] = set()
 
     def step(self, stamp_ns: int, inputs: Mapping[str, Any]) -> Outputs:
         arrived: SoftSamples = inputs["target"]
@@ -213,6 +225,7 @@ class GuidanceComponent(Component):
             self.target_silent = True
         elif self.target_silent:
             self.target_silent = False
+        checkpoint = Checkpoint(self.monitor, TargetMonitor.STATE)     # a refused step takes no sample
         for sample_ns, (position, velocity) in arrived.samples:
             try:
                 self.monitor.offer(sample_ns, position, velocity)
@@ -223,21 +236,34 @@ class GuidanceComponent(Component):
         if tracked is None:
             out, status = self.guidance.without_target(stamp_ns), TARGET_ZERO_THRUST
         else:
-            out = self.guidance.step(stamp_ns, eta=state[0:5], nu=state[5:10], target_position=tracked.position,
-                                     target_velocity=tracked.velocity)
+            with checkpoint:
+                out = self.guidance.step(stamp_ns, eta=state[0:5], nu=state[5:10], target_position=tracked.position,
+                                         target_velocity=tracked.velocity)
             status = tracked.status
         los = out.los
         values7 = (*los.channels, los.x_e, los.y_e, los.z_e)
         rates7 = (*los.channel_rates, los.x_e_dot, los.y_e_dot, los.z_e_dot)
-        check_finite((*values7, *rates7, *out.eps, *out.eps_dot, *out.zeta, *out.zeta_dot), "guidance output")
+        checkpoint.keep_if_finite(f"guidance output at {stamp_ns} ns", values7, rates7, out.eps, out.eps_dot,
+                                  out.zeta, out.zeta_dot)
         if status != self.last_status:
             level = "error" if status == TARGET_ZERO_THRUST else "warn" if status == TARGET_HOLD else "info"
             self._events.append((level, f"target status {status} ({STATUS_TEXT[status]}; 0 tracking, 1 holding "
                                         f"station, 2 zero thrust) at {stamp_ns} ns"))
         self.target_late, self.last_status = late, status
         self.last_output = out
+        self._log_widening(stamp_ns, out.widening)
         return {"errors": (values7, rates7), "funnel": (out.lower, out.upper, out.lower_rate, out.upper_rate),
                 "transformed": (out.eps, out.eps_dot, out.zeta, out.zeta_dot, status)}
+
+    def _log_widening(self, stamp_ns: int, factors: tuple[float, ...]) -> None:
+        for name, factor in zip(CHANNELS, factors):
+            if factor > 1.0 and name not in self._widened_channels:
+                self._widened_channels.add(name)
+                self._events.append(("warn", f"funnel of {name} widened x{factor:.3g} at {stamp_ns} ns: the error "
+                                             "reached its bound (infeasible for the actuators)"))
+
+    def _widening(self) -> tuple[float, ...]:
+        return self.last_output.widening if self.last_output is not None else (1.0,) * len(CHANNELS)
 
     def flags(self) -> Mapping[str, str]:
         out = {"target_status": str(self.last_status), "target_jumps": str(self.monitor.jumps),
@@ -246,16 +272,24 @@ class GuidanceComponent(Component):
             out["late_target_steps"] = str(self.late_steps)
         if self.target_silent is not None:
             out["target_silent"] = "true" if self.target_silent else "false"
+        widening = self.guidance.widening
+        if widening is not None and any(wd.steps for wd in widening):
+            out["funnel_widened_steps"] = str(sum(wd.steps for wd in widening))
+            out["funnel_widening"] = " ".join(f"{n}={f:.4g}" for n, f in zip(CHANNELS, self._widening()))
+            out["funnel_widening_peak"] = " ".join(f"{n}={wd.peak:.4g}" for n, wd in zip(CHANNELS, widening))
         return out
 
     def condition(self) -> tuple[str, str] | None:
-        """ERROR in zero thrust, WARN while the target is held or late."""
+        """ERROR in zero thrust, WARN while the target is held or late or a funnel is widened (with the factor)."""
         if self.last_status == TARGET_ZERO_THRUST:
             return "error", "no valid target for too long: zero thrust"
         if self.last_status == TARGET_HOLD:
             return "warn", "target lost or jumped: holding station"
         if self.target_late:
             return "warn", "target/odom late: held target"
+        widened = [f"{n} x{f:.3g}" for n, f in zip(CHANNELS, self._widening()) if f > _WIDENED]
+        if widened:
+            return "warn", f"funnel widened (infeasible for the actuators): {', '.join(widened)}"
         return None
 
     def events(self) -> list[tuple[str, str]]:
@@ -265,6 +299,11 @@ class GuidanceComponent(Component):
     def rejections(self) -> list[tuple[str, str]]:
         rejected, self._rejected = self._rejected, []
         return rejected
+
+
+def _the_wrench(wrench: Any) -> Any:
+    """The (T_u, T_w, T_q, T_r) of a controller output: the output itself."""
+    return wrench
 
 
 class ControllerComponent(Component):
@@ -280,6 +319,8 @@ class ControllerComponent(Component):
         self.inputs = {"odom": Port(state5_channel(odometry_topic(p), frames)), "errors": Port(errors_channel()),
                        "transformed": Port(transformed_channel())}
         self.outputs = {"wrench": wrench4_channel(T.WRENCH_COMMAND, frames)}
+        self.actuators = ActuatorLimits.symmetric("wrench", ("T_u", "T_w", "T_q", "T_r"), (p["max_wrench"],) * 4,
+                                                  _the_wrench)
         self.last_output: PNTSMCOutput | None = None
         self._warned = False
         self._events: list[tuple[str, str]] = []
@@ -298,6 +339,9 @@ class ControllerComponent(Component):
                                          f"(> {math.degrees(self.pitch_warning):g} deg): pitch is unregulated in "
                                          "seed 001 and the kinematics are singular at 90 deg"))
             self._warned = True
+        if self.law.envelope_active and self.law.envelope_steps == 1:
+            self._events.append(("warn", f"pitch envelope bounds the pitch torque at {stamp_ns} ns "
+                                         f"(pitch {math.degrees(state[3]):.1f} deg)"))
         self.last_output = out
         return {"wrench": out.wrench}
 
@@ -310,10 +354,17 @@ class ControllerComponent(Component):
             out["wrench"] = " ".join(f"{v:.6g}" for v in self.last_output.wrench)
             out["saturated"] = str(self.last_output.saturated).lower()
             out["peak_pitch_deg"] = f"{math.degrees(self.peak_pitch):.2f}"
+        if self.law.envelope_steps:
+            out["pitch_envelope_steps"] = str(self.law.envelope_steps)
         return out
 
     def condition(self) -> tuple[str, str] | None:
-        """WARN once the peak |pitch| is above ``pitch_warning`` (the peak itself is the flag ``peak_pitch_deg``)."""
+        """WARN while the pitch envelope bounds the pitch torque, or once the peak |pitch| is above
+        ``pitch_warning`` (the peak itself is the flag ``peak_pitch_deg``)."""
+        envelope = self.law.config.envelope
+        if envelope is not None and self.law.envelope_active:
+            return "warn", (f"pitch at its envelope ({math.degrees(envelope.limit):g} deg): pitch torque bounded, "
+                            f"peak pitch {math.degrees(self.peak_pitch):.1f} deg")
         if self.peak_pitch > self.pitch_warning:
             return "warn", f"peak pitch above {math.degrees(self.pitch_warning):g} deg (pitch is unregulated)"
         return None

@@ -4,7 +4,15 @@ from __future__ import annotations
 
 from marine_msgs_py.registry import Alias, VehicleSpec
 
-__all__ = ["VEHICLE"]
+__all__ = ["CAMPAIGN_METRICS", "VEHICLE"]
+
+#: Campaign metrics of one run (README.md, "Pass criteria"); ``late_*`` over the campaign's window (after the
+#: transient), the others over the whole run.
+CAMPAIGN_METRICS = (
+    "late_rmse_delta", "late_rmse_beta_deg", "late_rmse_alpha_deg", "late_rmse_Z_e", "late_funnel_violations",
+    "late_widening", "peak_widening", "late_saturated_share", "peak_pitch_deg", "pitch_limit_deg", "final_range",
+    "target_speed", "feasible", "passed",
+)
 
 VEHICLE = VehicleSpec(
     name="target5",
@@ -25,4 +33,6 @@ VEHICLE = VehicleSpec(
     paper_runs={"PNTSMC": "target_tracking", "PTSMC": "target_tracking_ptsmc", "TSMC": "target_tracking_tsmc"},
     report="marine_vehicles.target5.report:report",
     check_scenario="marine_vehicles.target5.roles:check_scenario",
+    campaign_metrics="marine_vehicles.target5.evaluation:campaign_metrics",
+    campaign_metric_names=CAMPAIGN_METRICS,
 )

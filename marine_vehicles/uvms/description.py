@@ -86,6 +86,7 @@ class UVMSDescription:
     link_lengths: tuple[float, float]
     joint1_offset: float
     joint_names: tuple[str, str]
+    joint_ranges: tuple[float, float]   # |theta_i| limit of each joint (rad; ours, README.md "Pass criteria")
     thruster_names: tuple[str, str, str]
     thruster_lever: float
     max_thrust: float
@@ -231,6 +232,7 @@ def uvms_description_from_mapping(table: Mapping[str, Any]) -> UVMSDescription:
         link_lengths=(links[0].lx, links[1].lx),
         joint1_offset=offset,
         joint_names=joint_names,
+        joint_ranges=(_positive(links_in[0], "range", "links[0]."), _positive(links_in[1], "range", "links[1].")),
         thruster_names=names,
         thruster_lever=_positive(thr, "lever", "thrusters."),
         max_thrust=_positive(thr, "max_thrust", "thrusters."),

@@ -15,6 +15,10 @@ on their common stamps and takes the limits and the control period from the plan
   ``actuators/applied`` (NaN unless every step but the last has them, as in a lock-step bag or an
   in-process run).
 
+Off the paper's script (README.md, "Pass criteria"): :func:`pass_figures` judges a run by the vehicle's own
+criteria (settled, inside the limits, not diverged) and :func:`feasibility` its situation (the reference inside
+the workspace and the joint ranges); :func:`campaign_metrics` gives both to a campaign.
+
 Seed 003 prints no table of results (its Tables 2-5 are gains: :data:`PAPER_GAINS`); its figures are
 curves, which the plots (coordinates against the reference, efforts with their limits, the sliding
 surfaces) put beside.  Error channels: e = q_d - q of theta0, theta1, theta2, x, y.
@@ -30,17 +34,19 @@ import numpy as np
 
 from marine_msgs_py import topics as T
 from marine_tools.evaluate import VehicleEvaluation
-from marine_tools.evaluation import convergence_time, steady_state_error, total_variation_rate
+from marine_tools.evaluation import convergence_time, steady_state_error, total_variation_rate, window_mask
 from marine_tools.plots import Figure, Panel
 from marine_tools.record import RunRecord
-from marine_vehicles.uvms.description import PAPER_COORDINATE_NAMES, paper_from_model
+from marine_vehicles.uvms.description import PAPER_COORDINATE_NAMES, load_uvms_description, paper_from_model
 from marine_vehicles.uvms.plant import UVMSPlantConfig
 from marine_vehicles.uvms.topics import ACTUATORS, GENERALIZED_FORCE, SURFACE, UNALLOCATED
+from marine_vehicles.uvms.vehicle import CAMPAIGN_METRICS
 
 __all__ = [
-    "CHANNELS", "DIVERGENCE_ERROR", "EFFORT_WEIGHT", "ERROR_WEIGHT", "PAPER_GAINS", "SETTLING_FRACTION",
-    "UVMSMetrics", "UVMSRun", "evaluate", "figures", "format_metrics", "ga_cost", "metrics", "run_of",
-    "settling_bands",
+    "CAMPAIGN_METRICS", "CHANNELS", "DIVERGENCE_ERROR", "EFFORT_WEIGHT", "ERROR_WEIGHT", "PAPER_GAINS",
+    "PASS_MIN_EXCURSION", "PASS_STEADY_TIME", "SETTLING_FRACTION", "UVMSMetrics", "UVMSRun", "WORKSPACE",
+    "campaign_metrics", "evaluate", "feasibility", "figures", "format_metrics", "ga_cost", "metrics", "pass_bands",
+    "pass_figures", "run_of", "settling_bands",
 ]
 
 #: The error channels, paper order.
@@ -51,6 +57,14 @@ ERROR_WEIGHT = 1e3
 EFFORT_WEIGHT = 1e-6
 #: |e_i| (m, rad) beyond which a run counts as diverged.
 DIVERGENCE_ERROR = 50.0
+
+#: Pass criteria (ours; README.md, "Pass criteria"): the settling band is 2 % of the excursion, at least of this
+#: one (m or rad: the paper's set point has 0.52 rad on theta0, 2.95 m on x), and a coordinate must have settled
+#: this long before the end.
+PASS_MIN_EXCURSION = 0.5
+PASS_STEADY_TIME = 1.0
+#: The workspace of the base (ours): |x|, |y| <= 8 m around the origin.
+WORKSPACE = 8.0
 
 _UNITS = ("rad", "rad", "rad", "m", "m")
 _EFFORT_UNITS = ("N", "N", "N", "N m", "N m")
@@ -263,3 +277,60 @@ def evaluate(record: RunRecord, *, window: tuple[float, float] | None = None) ->
     return VehicleEvaluation(t=run.t, errors={ch: e[:, i] for i, ch in enumerate(CHANNELS)}, window=window,
                              paper={}, paper_label="seed 003 prints no table of results (figures only)",
                              actuators=act, figures=figures(run), case=_case(record), units=dict(zip(CHANNELS, _UNITS)))
+
+
+def pass_bands(run: UVMSRun) -> np.ndarray:
+    """The pass criteria's settling band per coordinate (paper order): 2 % of max(excursion,
+    :data:`PASS_MIN_EXCURSION`), the excursion as in :func:`settling_bands`."""
+    return np.maximum(settling_bands(run), SETTLING_FRACTION * PASS_MIN_EXCURSION)
+
+
+def _joint_ranges(run: UVMSRun, record: RunRecord) -> np.ndarray:
+    """|theta1|, |theta2| limits of the run's vehicle (model order entries 3 and 4)."""
+    return np.array(load_uvms_description(record.sections.get("plant", {}).get("vehicle_file") or None).joint_ranges)
+
+
+def pass_figures(run: UVMSRun, record: RunRecord) -> dict[str, float]:
+    """The vehicle's pass criteria (README.md, "Pass criteria"): every coordinate settled in its pass band at
+    least :data:`PASS_STEADY_TIME` before the end, every applied effort within its limit and both joints
+    within their ranges over the whole run, no coordinate's error beyond :data:`DIVERGENCE_ERROR`;
+    ``passed`` 1.0 if all hold."""
+    t = run.t
+    e = paper_from_model(run.error)
+    bands = pass_bands(run)
+    settling = np.array([convergence_time(t, e[:, i], float(bands[i])) for i in range(5)])
+    settled = bool(np.all(np.isfinite(settling)) and np.max(settling) <= t[-1] - t[0] - PASS_STEADY_TIME)
+    applied = np.array(list(run.applied.values())) if run.applied else np.zeros((0, 5))
+    efforts_ok = bool(np.all(np.abs(applied) <= run.limits * (1.0 + 1e-12)))
+    excursion = np.max(np.abs(run.position[:, 3:5]) / _joint_ranges(run, record), axis=0)
+    joints_ok = bool(np.all(excursion <= 1.0))
+    diverged = run.diverged
+    return {
+        "passed": float(settled and efforts_ok and joints_ok and not diverged),
+        "settled": float(settled),
+        "within_limits": float(efforts_ok and joints_ok),
+        "diverged": float(diverged),
+        "worst_settling": float(np.max(np.where(np.isfinite(settling), settling, t[-1] - t[0]))),
+        "worst_final_error": float(np.max(np.abs(e[-1]) / bands)),
+        "peak_joint_excursion": float(np.max(excursion)),
+        "saturated_share": metrics(run).saturated_time / max(float(t[-1] - t[0]), run.control_period),
+    }
+
+
+def feasibility(run: UVMSRun, record: RunRecord) -> dict[str, float]:
+    """The situation's feasibility (README.md, "Pass criteria"): the reference inside the workspace
+    (|x|, |y| <= :data:`WORKSPACE`) and both joints' references inside their ranges over the whole run;
+    ``reference_excursion`` the largest of those ratios (feasible: <= 1)."""
+    ratios = np.concatenate((np.abs(run.reference[:, 0:2]).max(axis=0) / WORKSPACE,
+                             np.abs(run.reference[:, 3:5]).max(axis=0) / _joint_ranges(run, record)))
+    worst = float(np.max(ratios))
+    return {"feasible": float(worst <= 1.0), "reference_excursion": worst}
+
+
+def campaign_metrics(record: RunRecord, window: tuple[float, float] | None) -> dict[str, float]:
+    """:data:`CAMPAIGN_METRICS` of one run: the pass criteria and the feasibility over the whole run (the
+    criteria judge the run from its start; ``window`` only has to hold samples)."""
+    run = run_of(record)
+    window_mask(run.t, window)
+    figures = {**pass_figures(run, record), **feasibility(run, record)}
+    return {name: figures[name] for name in CAMPAIGN_METRICS}

@@ -15,7 +15,9 @@
   ``allocator/unallocated``; real-time safe output: zero efforts.
 
 The controller's nominal model is the plant's :class:`~marine_vehicles.uvms.model.UVMSModel` of its
-``vehicle_file`` and ``variant`` at ``nominal_scale``; the allocator's layout is the description of its
+``vehicle_file`` and ``variant`` at ``nominal_scale``, and its laws' saturation safeguards know the actuators
+through :class:`~marine_vehicles.uvms.actuation.UVMSActuatorAuthority` of its ``max_thrust`` and ``max_joint_torque``
+(the allocator's, checked by :func:`check_scenario`); the allocator's layout is the description of its
 ``vehicle_file``.  No rclpy here.
 """
 
@@ -38,10 +40,12 @@ from marine_msgs_py import topics as T
 from marine_msgs_py.channel import Port, check_finite
 from marine_msgs_py.component import Component, Outputs, PlantComponent, PlantDiverged
 from marine_msgs_py.errors import ParameterError
+from marine_msgs_py.feasibility import ActuatorLimits
 from marine_msgs_py.mathutils import all_finite
 from marine_msgs_py.parameters import ParameterSpec, vehicle_file_parameter
 from marine_msgs_py.registry import Role
 from marine_msgs_py.topics import FrameIds
+from marine_vehicles.uvms.actuation import UVMSActuatorAuthority
 from marine_vehicles.uvms.description import load_uvms_description
 from marine_vehicles.uvms.model import UVMSModel
 from marine_vehicles.uvms.plant import PLANT_PARAMETERS, UVMSPlant, UVMSPlantConfig
@@ -146,7 +150,9 @@ class ControllerComponent(Component):
 
     def __init__(self, p: Mapping[str, Any]) -> None:
         self.method: str = p["method"]
-        self.law = make_law(self.method, p, nominal_model(p))
+        limits = UVMSActuatorAuthority(load_uvms_description(p["vehicle_file"] or None), p["max_thrust"],
+                                    p["max_joint_torque"])
+        self.law = make_law(self.method, p, nominal_model(p), limits)
         self.inputs = {"joint_states": Port(joint_states_channel()), "reference": Port(joint_reference_channel())}
         self.outputs = {"force": coordinate_efforts_channel(GENERALIZED_FORCE), "surface": surface_channel()}
         self.last: MultibodyLawOutput | None = None
@@ -167,6 +173,11 @@ class ControllerComponent(Component):
         return out
 
 
+def _the_efforts(efforts: Any) -> Any:
+    """The thrusts and joint torques of an allocator command: the command itself."""
+    return efforts
+
+
 class AllocatorComponent(Component):
     """Thrusters and joints within their limits, the refused force on ``allocator/unallocated``."""
 
@@ -177,6 +188,8 @@ class AllocatorComponent(Component):
                        "force": Port(coordinate_efforts_channel(GENERALIZED_FORCE))}
         self.outputs = {"command": actuator_efforts_channel(T.ACTUATORS_COMMAND),
                         "unallocated": coordinate_efforts_channel(UNALLOCATED)}
+        self.actuators = ActuatorLimits.symmetric("command", layout.actuator_names,
+                                                  tuple(float(u) for u in self.allocator.config.limits), _the_efforts)
         self.saturated_commands = 0
         self.last: AllocationResult | None = None
 
@@ -209,12 +222,13 @@ def _fixed(*specs: ParameterSpec) -> Any:
 
 def _controller_parameters(values: Mapping[str, Any]) -> tuple[ParameterSpec, ...]:
     method, *law = law_parameters(str(values.get("method", "msismc")))
-    return (method, _VEHICLE_FILE, *NOMINAL_MODEL_PARAMETERS, *law)
+    return (method, _VEHICLE_FILE, *NOMINAL_MODEL_PARAMETERS, *ALLOCATOR_PARAMETERS, *law)
 
 
 def check_scenario(scenario: Any) -> None:
-    """The controller mirrors the plant: the same ``variant``, and the plant's control period where it sets
-    one (its dt rule is checked at that period); ParameterError naming the section otherwise."""
+    """The controller mirrors the plant: the same ``variant``, the plant's control period where it sets
+    one (its dt rule is checked at that period), and the allocator's limits (its safeguards' actuators);
+    ParameterError naming the section otherwise."""
     plant = scenario.parameters("plant")
     controller = scenario.parameters("controller")
     period = float(plant.get("control_period", 0.001))
@@ -225,6 +239,12 @@ def check_scenario(scenario: Any) -> None:
         msg = (f"controller.variant = {controller.get('variant', 'physical')!r} differs from "
                f"plant.variant = {plant.get('variant', 'physical')!r}")
         raise ParameterError(msg)
+    allocator = scenario.parameters("allocator")
+    for spec in ALLOCATOR_PARAMETERS:
+        ours, theirs = controller.get(spec.name, spec.default), allocator.get(spec.name, spec.default)
+        if float(ours) != float(theirs):
+            msg = f"controller.{spec.name} = {ours} differs from the allocator's {theirs}"
+            raise ParameterError(msg)
 
 
 PLANT = Role("plant", "plant", _fixed(*PLANT_PARAMETERS), UVMSPlantComponent)

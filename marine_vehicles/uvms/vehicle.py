@@ -4,7 +4,12 @@ from __future__ import annotations
 
 from marine_msgs_py.registry import Alias, VehicleSpec
 
-__all__ = ["VEHICLE"]
+__all__ = ["CAMPAIGN_METRICS", "VEHICLE"]
+
+#: Metrics of one campaign run (:func:`marine_vehicles.uvms.evaluation.campaign_metrics`; README.md, "Pass
+#: criteria").
+CAMPAIGN_METRICS = ("passed", "feasible", "settled", "within_limits", "diverged", "worst_settling", "worst_final_error",
+                    "peak_joint_excursion", "saturated_share", "reference_excursion")
 
 VEHICLE = VehicleSpec(
     name="uvms",
@@ -26,4 +31,6 @@ VEHICLE = VehicleSpec(
     report="marine_vehicles.uvms.report:report",
     tuning="marine_vehicles.uvms.tuning:TUNING",
     check_scenario="marine_vehicles.uvms.roles:check_scenario",
+    campaign_metrics="marine_vehicles.uvms.evaluation:campaign_metrics",
+    campaign_metric_names=CAMPAIGN_METRICS,
 )

@@ -27,6 +27,7 @@ from marine_tools.evaluate import VehicleEvaluation
 from marine_tools.plots import Figure, Panel
 from marine_tools.record import RecordError, RunRecord
 from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
+from marine_vehicles.xauv.situation import run_feasible
 from marine_vehicles.xauv.vehicle import CAMPAIGN_METRICS, case_of
 
 __all__ = [
@@ -200,7 +201,8 @@ def campaign_metrics(record: RunRecord, window: tuple[float, float] | None) -> d
     """:data:`CAMPAIGN_METRICS` of one run: MAE of x_e, y_e, z_e over ``window`` (m; ``mae_sum`` their sum,
     ``max_position_error`` the largest |(x_e, y_e, z_e)| = |p - p_d| in it), the last |p - p_d| (at t_N-1),
     and over the whole run fin energy int delta^T delta dt (rad^2 s), peak |X_T| (N) and peak |delta| (deg)
-    of the applied actuators."""
+    of the applied actuators; ``feasible`` 1.0 if the run's path and current are within the vehicle's limits
+    (:func:`marine_vehicles.xauv.situation.run_feasible`), else 0.0."""
     t, e = tracking_errors(record)
     mask = ev.window_mask(t, window)
     mae = ev.mae(t[mask], e[mask])
@@ -211,4 +213,5 @@ def campaign_metrics(record: RunRecord, window: tuple[float, float] | None) -> d
         "max_position_error": float(distance[mask].max()), "final_position_error": float(distance[-1]),
         "fin_energy": ev.fin_energy(ta, fins), "peak_thrust": float(np.abs(thrust).max()),
         "max_fin": math.degrees(float(np.abs(fins).max())),
+        "feasible": 1.0 if run_feasible(record) else 0.0,
     }

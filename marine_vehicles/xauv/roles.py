@@ -51,6 +51,7 @@ from marine_msgs_py.channel import Port, check_finite
 from marine_msgs_py.channels import command_channel, reference5_channel, state5_channel, wrench5_channel
 from marine_msgs_py.component import Component, Outputs, PlantComponent, PlantDiverged
 from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.feasibility import ActuatorLimits
 from marine_msgs_py.mathutils import all_finite
 from marine_msgs_py.parameters import ParameterSpec, choose, vehicle_file_parameter
 from marine_msgs_py.registry import Role
@@ -361,6 +362,11 @@ def _controller(p: Mapping[str, Any]) -> Component:
 
 # --- allocator -----------------------------------------------------------------------------------
 
+def _fins_and_thrust(command: Any) -> Any:
+    """The (delta_1 .. delta_4, X_T) of an allocator command: the command itself."""
+    return command
+
+
 class AllocatorComponent(Component):
     """Fins for (tau_q, tau_r) and the propeller command of ``wrench/command`` (module docstring)."""
 
@@ -377,6 +383,8 @@ class AllocatorComponent(Component):
         self.inputs = inputs
         self.names = model.description.actuator_names
         self.outputs = {"command": actuators_command_channel(self.names)}
+        self.actuators = ActuatorLimits.symmetric("command", self.names,
+                                                  (*(model.max_fin_angle,) * 4, model.max_thrust), _fins_and_thrust)
         self.last: AllocationResult | None = None
         self.steps = 0
         self.saturated_steps = 0

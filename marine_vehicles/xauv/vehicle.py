@@ -8,7 +8,7 @@ __all__ = ["CAMPAIGN_METRICS", "VEHICLE", "case_of"]
 
 #: Metrics of one campaign run (:func:`marine_vehicles.xauv.evaluation.campaign_metrics`).
 CAMPAIGN_METRICS = ("mae_x", "mae_y", "mae_z", "mae_sum", "max_position_error", "final_position_error",
-                    "fin_energy", "peak_thrust", "max_fin")
+                    "fin_energy", "peak_thrust", "max_fin", "feasible")
 
 
 def case_of(scenario: str) -> str | None:

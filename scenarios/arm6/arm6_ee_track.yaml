@@ -51,6 +51,7 @@ controller:
       robust:
         d_bar: [30.0, 40.0, 25.0, 8.0, 8.0, 4.0]
         phi_q: [0.01, 0.01, 0.02, 0.08, 0.12, 0.2]   # wrists wider than the reconstruction's start: D_bar h / (phi_q M) < 2 on the moving arm
+        implicit_above: 2.0   # safeguard (README eq. (15a)): robust term implicit where the sampled loop gain reaches 2
       auxiliary:
         enabled: true
 recorder:

@@ -73,6 +73,9 @@ controller:
     method: pntsmc
     max_wrench: 6000.0
     pitch_warning: 60.0
+    pitch_envelope:                 # ours (README.md, "Off the paper's script"): on, but at 75 deg instead of the
+      enabled: true                 # node default 45 deg: the paper's start-up pitches to 70.7 deg, and Table 2
+      limit: 75.0                   # is reproduced only with that transient (the envelope never acts here)
     smc:                            # Table 1, non-singular terminal sliding mode function
       k: [0.01, 0.1, 0.01, 0.1]
       p: [5.0, 5.0, 5.0, 5.0]

@@ -40,6 +40,12 @@ controller:
     variant: physical
     nominal_scale: 0.85
     control_period: 0.002
+    max_thrust: 500.0
+    max_joint_torque: 20.0
+    # the paper's exact setting (marine_vehicles/uvms/README.md, "Saturation safeguards"): the saturation
+    # safeguards would change this case's figures by more than 1 %, so they are off here
+    governor: false
+    joint_saturation: false
     msismc:
       kp: [6.604, 197.168, 142.165, 37.4367, 37.4367]
       ki: [3.62279, 2501.97, 1440.58, 155.445, 155.445]
@@ -47,6 +53,7 @@ controller:
       rho: [11.0542, 6.97587, 72.681, 22.8426, 22.8426]
       phi: [0.0987464, 0.224134, 1.41076, 0.480902, 0.480902]
       conditional_integration: true
+      saturation_anti_windup: false
 allocator:
   ros__parameters: {use_sim_time: true, max_thrust: 500.0, max_joint_torque: 20.0}
 recorder:

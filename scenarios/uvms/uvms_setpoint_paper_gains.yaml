@@ -35,12 +35,19 @@ controller:
     variant: physical
     nominal_scale: 0.85
     control_period: 0.002
+    max_thrust: 500.0
+    max_joint_torque: 20.0
+    # the paper's exact setting (marine_vehicles/uvms/README.md, "Saturation safeguards"): the saturation
+    # safeguards would change this case's figures by more than 1 %, so they are off here
+    governor: false
+    joint_saturation: false
     msismc:
       ki: [0.095, 0.095, 0.092, 0.9, 0.09]
       kp: [1.0e-05, 0.006001, 1.0e-05, 1.0e-05, 1.0e-05]
       kd: [0.0068, 0.0068, 0.0065, 0.0061, 0.0061]
       rho: [300.0, 300.0, 300.0, 150.0, 150.0]
       phi: [100.0, 100.0, 98.0, 105.0, 105.0]
+      saturation_anti_windup: false
 allocator:
   ros__parameters: {use_sim_time: true, max_thrust: 500.0, max_joint_torque: 20.0}
 recorder:

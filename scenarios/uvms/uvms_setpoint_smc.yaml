@@ -40,6 +40,12 @@ controller:
     variant: physical
     nominal_scale: 0.85
     control_period: 0.002
+    max_thrust: 500.0
+    max_joint_torque: 20.0
+    # the paper's exact setting (marine_vehicles/uvms/README.md, "Saturation safeguards"): the saturation
+    # safeguards would change this case's figures by more than 1 %, so they are off here
+    governor: false
+    joint_saturation: false
     smc:
       lambda: [1.79222, 71.2198, 98.1098, 7.20768, 7.20768]
       k: [26.8781, 184.611, 175.281, 22.5003, 22.5003]

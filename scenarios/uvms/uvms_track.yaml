@@ -44,6 +44,12 @@ controller:
     variant: physical
     nominal_scale: 0.85
     control_period: 0.002
+    max_thrust: 500.0
+    max_joint_torque: 20.0
+    # the paper's exact setting (marine_vehicles/uvms/README.md, "Saturation safeguards"): the saturation
+    # safeguards would change this case's figures by more than 1 %, so they are off here
+    governor: false
+    joint_saturation: false
     msismc:
       kp: [6.1243, 45.409, 171.78, 8.26158, 8.26158]
       ki: [3.11377, 130.355, 2103.31, 32.4743, 32.4743]
@@ -51,6 +57,7 @@ controller:
       rho: [10.3191, 133.31, 57.0541, 28.3592, 28.3592]
       phi: [0.055322, 3.92512, 0.544568, 2.54632, 2.54632]
       conditional_integration: true
+      saturation_anti_windup: false
 allocator:
   ros__parameters: {use_sim_time: true, max_thrust: 500.0, max_joint_torque: 20.0}
 recorder:

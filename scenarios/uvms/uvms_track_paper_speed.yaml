@@ -38,6 +38,8 @@ controller:
     variant: replica
     nominal_scale: 0.85
     control_period: 0.002
+    max_thrust: 0.0
+    max_joint_torque: 0.0
     msismc:
       kp: [15.5686, 47.0009, 37.9624, 7.71312, 7.71312]
       ki: [18.6189, 138.66, 111.016, 48.4279, 48.4279]

@@ -50,11 +50,14 @@ guidance:
     command_filter_time_constant: 0.05
     u_d_min: 1.0
     u_d_max: 2.0
+    speed_bounds: relative_to_path   # off-script safeguard (marine_vehicles/xauv/README.md): a vehicle ahead of a
+    speed_ratio_min: 0.85            # path slower than u_d_min / 0.85 can fall back; on this path it is the clip above
 observer:
   ros__parameters:
     use_sim_time: true
     lambda_factors: [3.0, 1.5, 1.1]
     lipschitz: {u: 0.05, q: 0.05, r: 0.05, alpha: 0.0005, beta: 0.0005}
+    current_compensation: true       # off-script safeguard (README): exactly 0 without a current, as here
 controller:
   ros__parameters:
     use_sim_time: true

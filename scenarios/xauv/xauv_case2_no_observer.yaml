@@ -53,6 +53,8 @@ guidance:
     command_filter_time_constant: 0.05
     u_d_min: 1.0
     u_d_max: 2.0
+    speed_bounds: relative_to_path   # off-script safeguard (marine_vehicles/xauv/README.md): a vehicle ahead of a
+    speed_ratio_min: 0.85            # path slower than u_d_min / 0.85 can fall back; on this path it is the clip above
     use_kinematic_estimate: false
 controller:
   ros__parameters:

@@ -13,7 +13,7 @@
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>rclpy</exec_depend>
   <exec_depend>std_msgs</exec_depend>
-  <!-- from pip (pyproject.toml), no rosdep key verified: mcap, rosbags -->
+  <!-- from pip (pyproject.toml), no rosdep key verified: lz4, mcap, rosbags, zstandard -->
   <export>
     <build_type>ament_python</build_type>
   </export>

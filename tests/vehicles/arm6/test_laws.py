@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from controller_nodes.aftsmc import AFTSMC, AFTSMCConfig
-from controller_nodes.ftppsmc_is import FTPPSMCIS, BHPSurface, FTPPSMCConfig
+from controller_nodes.ftppsmc_is import FTPPSMCIS, BHPSurface, FTPPSMCConfig, implicit_robust
 from controller_nodes.ftppsmc_is import funnel as funnel_1
 from controller_nodes.ftppsmc_is import mapping as mapping_1
 from controller_nodes.ftppsmc_is import ppf as ppf_1
@@ -177,6 +177,35 @@ def test_auxiliary_system_winds_against_saturation_and_switch_removes_it():
     assert np.all(np.abs(np.array(out_on.demanded))[saturated] < np.abs(np.array(out_off.demanded))[saturated])
 
 
+def test_implicit_robust_term_solves_its_equation_and_is_the_explicit_one_without_sensitivity():
+    for s, previous, d_bar, width, b in ((0.3, 0.0, 4.0, 11.1, 0.0), (-7.0, 1.5, 4.0, 11.1, 0.0),
+                                         (0.3, 0.0, 4.0, 1.0, 1.25), (-40.0, 3.9, 8.0, 2.0, 80.0),
+                                         (1e3, -4.0, 4.0, 0.5, 1e4)):
+        tau = implicit_robust(s, previous, d_bar, width, b)
+        assert abs(tau) <= d_bar
+        if b == 0.0:
+            assert tau == d_bar * math.tanh(s / width)
+        else:
+            assert tau == pytest.approx(d_bar * math.tanh((s - b * (tau - previous)) / width), abs=1e-12 * d_bar)
+
+
+def test_implicit_robust_term_settles_where_the_explicit_one_chatters():
+    """The sampled sliding variable s_k+1 = s_k + b (load - tau_k) with the loop gain b D_bar / width = 5 > 2:
+    the explicit D_bar tanh(s / width) limit-cycles, the implicit evaluation settles on the load."""
+    d_bar, width, b, load = 4.0, 1.0, 1.25, 2.5
+    histories = {}
+    for implicit in (False, True):
+        s, tau, history = 0.3, 0.0, []
+        for _ in range(200):
+            tau = implicit_robust(s, tau, d_bar, width, b) if implicit else d_bar * math.tanh(s / width)
+            history.append(tau)
+            s += b * (load - tau)
+        histories[implicit] = np.array(history)
+    assert np.sum(np.abs(np.diff(histories[False][150:]))) > 50.0
+    assert np.sum(np.abs(np.diff(histories[True][150:]))) < 1e-6
+    assert histories[True][-1] == pytest.approx(load, abs=1e-9)
+
+
 def test_gain_validation_names_the_rule():
     with pytest.raises(ParameterError, match="k p < 1 < k q"):
         FTPPSMCConfig.from_parameters({"ftppsmc.surface.k": 2.0})
@@ -241,7 +270,8 @@ def test_ftppsmc_config_refuses_a_broken_rule_when_built_directly():
     for change, rule in (({"rho_inf": (0.01,) * 5 + (0.0,)}, "rho_inf"), ({"phi_q": (0.01,) * 5}, "phi_q"),
                          ({"surface": (4.0, 2.0, 0.75, 1.2, 0.8, 0.05)}, "k p < 1 < k q"),
                          ({"reaching": (6.0, 1.2, 2.0, 1.4, 2.0)}, "0 < r1 < 1 < r2"),
-                         ({"conservatism": 0.0}, "0 < c <= 1")):
+                         ({"conservatism": 0.0}, "0 < c <= 1"),
+                         ({"implicit_above": math.nan}, "implicit_above")):
         with pytest.raises(ParameterError, match=rule):
             dataclasses.replace(config, **change)
     dataclasses.replace(config)      # the valid config itself rebuilds

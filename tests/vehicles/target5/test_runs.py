@@ -18,11 +18,11 @@ from marine_tools.runner import run_scenario
 from marine_tools.scenario import find_scenario, load_scenario
 from marine_vehicles.target5.evaluation import (
     TABLE2,
+    campaign_metrics,
     model_uncertainty,
     ratio_table,
     rbf_estimate,
     tracking_metrics,
-    tracking_series,
     unfolded_attitude,
 )
 from marine_vehicles.target5.report import format_tables, report
@@ -142,7 +142,8 @@ def test_report_writes_the_tables_and_plots(runs, tmp_path):
 
 def test_control_period_0_02_loses_tracking():
     """The reconstruction predicted it (README.md); measured: T_w, T_q, T_r go bang-bang at +-6000 from the
-    start, alpha stalls near -15 deg and leaves its funnel at 9.3 s, after which the vehicle tumbles."""
+    start and alpha stalls near -15 deg; its funnel, which it left at 9.3 s before the vehicle tumbled, is
+    widened instead (x2.0 from 1.4 s, README.md "Off the paper's script")."""
     with pytest.raises(ParameterError, match="control_period <= 0.01"):
         run_scenario("target_tracking", duration=1.0, overrides={"plant": {"control_period": 0.02}})
     r = run_scenario("target_tracking", duration=12.0,
@@ -153,7 +154,9 @@ def test_control_period_0_02_loses_tracking():
     t, t_ok = t_of(r, "wrench/command"), t_of(ok, "wrench/command")
     assert np.mean(np.abs(command[t > 2.0, 3]) >= 6000.0) > 0.5           # N at its limit most of the time
     assert np.mean(np.abs(command_ok[t_ok > 2.0, 3]) >= 6000.0) < 0.05
-    assert m.funnel_violations[2] > 0 and m_ok.funnel_violations == (0, 0, 0, 0)
+    assert m.funnel_violations == (0, 0, 0, 0) and m_ok.funnel_violations == (0, 0, 0, 0)
+    widened, widened_ok = (campaign_metrics(x, None)["peak_widening"] for x in (r, ok))
+    assert widened > 1.5 and widened_ok == 1.0
     alpha_10, alpha_10_ok = (abs(math.degrees(errors_of(x)[t_of(x, "target_tracking/errors") >= 10.0][0, 2]))
                              for x in (r, ok))
     assert alpha_10 > 10.0 and alpha_10 > 2.0 * alpha_10_ok        # measured 14.9 vs 5.1 deg
@@ -169,18 +172,16 @@ def test_unseen_initial_offset_tracks_with_the_shipped_gains():
     assert m.peak_pitch_deg < 30.0
 
 
-def test_unseen_straight_target_loses_the_vehicle_by_pitch_runaway():
-    """Not in the paper: a straight-line target (1.12 m/s heading 27 deg) from the paper's start.  The
-    shipped gains turn the vehicle and the unregulated pitch runs past 90 deg within 3 s (measured)."""
+def test_unseen_straight_target_is_held_by_the_pitch_envelope():
+    """Not in the paper: a straight-line target (1.12 m/s heading 27 deg) from the paper's start.  The shipped
+    gains turn the vehicle and the pitch, which ran past 90 deg within 3 s before the envelope, is held at the
+    paper scenario's envelope of 75 deg (measured 75.5 deg at 2.3 s); no error leaves its funnel."""
     r = run_scenario("target_tracking", duration=4.0,
                      overrides={"target": {"target.radius": 0.0, "target.centre": [2.0, 2.0, 100.0],
                                            "target.drift": [1.0, 0.5, -0.05]}})
     m = tracking_metrics(r)
-    assert m.peak_pitch_deg > 90.0
-    series = tracking_series(r)              # odom's pitch read back within +-90 deg, unfolded
-    k = int(np.argmax(np.abs(series.state[:, 3]) > math.radians(90.0)))
-    assert 1.5 < series.t[k] < 3.0
-    assert sum(m.funnel_violations) > 0
+    assert 70.0 < m.peak_pitch_deg < 77.0 and 1.5 < m.peak_pitch_time < 3.0
+    assert m.funnel_violations == (0, 0, 0, 0)
 
 
 def test_a_pitch_past_90_deg_is_unfolded_from_odom():

@@ -83,7 +83,9 @@ def test_aliases_are_the_generic_nodes_of_uvms():
 
 
 def test_controller_rejects_bad_joint_states_and_stamps(context):
-    n = node("controller", context, {"control_period": 0.002})
+    # the paper's integral (governor and saturation anti-windup off): e = q_d - q itself is integrated
+    n = node("controller", context, {"control_period": 0.002, "governor": False,
+                                     "msismc.saturation_anti_windup": False})
     try:
         sent = out(n, "force")
         out(n, "surface")

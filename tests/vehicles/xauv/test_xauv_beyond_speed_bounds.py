@@ -1,4 +1,5 @@
-"""Beyond the paper: u_d bounds relative to the path speed let a vehicle ahead of the reference fall back."""
+"""Beyond the paper: u_d bounds relative to the path speed (the default) let a vehicle ahead of the reference fall
+back; on paths faster than u_d_min / speed_ratio_min they are the absolute clip."""
 
 from __future__ import annotations
 
@@ -30,14 +31,16 @@ def test_vehicle_ahead_falls_back_on_slow_and_fast_paths(speed: float) -> None:
     x_e = errors[:, 0]
     assert x_e[0] == pytest.approx(5.0, abs=1e-6)
     assert abs(x_e[-1]) < 0.01                              # converged along the path
-    assert state[:, 5].min() >= 0.6 * speed - 0.05          # never slower than the relative floor allows
+    assert state[:, 5].min() >= min(1.0, 0.85 * speed) - 0.05   # never slower than the lower clip allows
     assert np.abs(errors[-500:, 1:3]).max() < 0.02          # cross-track and depth held meanwhile
 
 
 def test_relative_bounds_follow_the_path_speed_and_keep_the_fin_floor() -> None:
-    g = FTLOSGuidance(FTLOSGuidanceConfig.from_parameters({"speed_bounds": "relative_to_path"}))
-    assert g.relative_speed_bounds(1.0) == pytest.approx((0.6, 1.6))
-    assert g.relative_speed_bounds(1.8) == pytest.approx((1.08, 2.0))     # u_d_max caps the upper bound
+    g = FTLOSGuidance(FTLOSGuidanceConfig.from_parameters({}))
+    assert g.config.speed_bounds == "relative_to_path"                    # the default
+    assert g.relative_speed_bounds(1.0) == pytest.approx((0.85, 1.6))     # below u_d_min: a vehicle ahead falls back
+    assert g.relative_speed_bounds(1.2)[0] == 1.0                         # Case 1's path: the absolute lower clip
+    assert g.relative_speed_bounds(1.8) == pytest.approx((1.0, 2.0))      # u_d_max caps the upper bound
     assert g.relative_speed_bounds(0.3) == pytest.approx((0.5, 0.5))      # u_d_floor: fin authority
     with pytest.raises(ParameterError, match="speed_bounds"):
         FTLOSGuidanceConfig.from_parameters({"speed_bounds": "loose"})

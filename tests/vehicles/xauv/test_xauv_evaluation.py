@@ -78,8 +78,9 @@ def test_first_shipped_campaign_run_gives_its_row_exactly() -> None:
     row = next(r for r in read_rows(ROOT / "campaigns" / "results" / "xauv_case2_disturbance_200draws_results.csv")
                if int(r["run"]) == 0)
     metrics = campaign_metrics(run_scenario(merged_scenario(run)), (50.0, float("inf")))
-    assert set(metrics) == set(get_vehicle("xauv").campaign_metric_names) == set(spec.metrics)
-    assert metrics == {k: row[k] for k in spec.metrics}
+    assert set(metrics) == set(get_vehicle("xauv").campaign_metric_names) == {*spec.metrics, "feasible"}
+    assert {k: metrics[k] for k in spec.metrics} == {k: row[k] for k in spec.metrics}
+    assert metrics["feasible"] == 1.0        # the Case 2 path in still water is within the vehicle's limits
 
 
 def test_evaluation_gives_table6_the_actuator_figures_and_the_limits() -> None:
