@@ -77,8 +77,11 @@ def run_fleet_plants(plants: Sequence[tuple[str, str, str]], ros_args: Sequence[
 def main(argv: Sequence[str] | None = None) -> int:
     """Console-script entry point of ``plant_sim_node/fleet_plants``."""
     ours, ros_args = split_arguments(list(sys.argv[1:] if argv is None else argv))
-    parser = argparse.ArgumentParser(prog="ros2 run plant_sim_node fleet_plants", description=__doc__.split("\n\n")[0])
-    parser.add_argument("--plant", nargs=3, action="append", required=True,
+    parser = argparse.ArgumentParser(
+        prog="ros2 run plant_sim_node fleet_plants", description=__doc__.split("\n\n")[0],
+        epilog="parameters: each plant's, in its section of the params file (/NAMESPACE/plant), are those of its "
+               "vehicle's plant: ros2 run plant_sim_node plant --help --ros-args -p vehicle:=VEHICLE")
+    parser.add_argument("--plant", nargs=3, action="append", default=[],
                         metavar=("NAMESPACE", "VEHICLE", "EXECUTABLE"), help="one plant of the fleet (repeat)")
     parser.add_argument("--remap", nargs=2, action="append", default=[], metavar=("NAMESPACE", "RULE"),
                         help="a remap rule FROM:=TO of the plant of NAMESPACE (repeat)")
@@ -88,6 +91,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         from marine_msgs_py.build_info import version_line
         print(version_line("plant_sim_node/fleet_plants"))
         return 0
+    if not args.plant:
+        parser.error("the fleet needs at least one --plant NAMESPACE VEHICLE EXECUTABLE")
     problem = missing_ros()
     if problem is not None:
         print(f"fleet_plants: {problem}", file=sys.stderr)
