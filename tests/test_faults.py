@@ -209,9 +209,10 @@ def test_realtime_controller_kill_fail_safe_and_restart(tmp_path, probe):
     try:
         # the loop runs and this probe follows the controller (matched with its publisher: a process that
         # starts late on a loaded machine is discovered late), so it has the controller's last command
+        # and the allocator (each publisher is matched on its own: one can reach this probe seconds after another)
         wait_until(running(proc, lambda: sum(1 for _, thrust, _ in list(probe.applied) if thrust > 0.5) > 50
-                           and probe.commands > 50), timeout=90,
-                   what="closed-loop thrust and the controller's commands")
+                           and probe.commands > 50 and probe.last_thrust_command_ns > 0), timeout=90,
+                   what="closed-loop thrust, the controller's commands and the allocator's thrust commands")
         pid = node_pid(str(logs), "xauv_controller")
         cmdline = (Path(f"/proc/{pid}/cmdline").read_bytes().split(b"\0"))[:-1]
         environ = dict(kv.split(b"=", 1) for kv in Path(f"/proc/{pid}/environ").read_bytes().split(b"\0") if b"=" in kv)
