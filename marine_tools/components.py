@@ -14,7 +14,11 @@ from marine_tools.scenario import Scenario
 __all__ = ["build_components", "channels_of_scenario"]
 
 
-def build_components(scenario: Scenario) -> tuple[str, PlantComponent, dict[str, Component]]:
+#: What :func:`build_components` returns: (plant section, plant component, {section: component}).
+BuiltComponents = tuple[str, PlantComponent, dict[str, Component]]
+
+
+def build_components(scenario: Scenario) -> BuiltComponents:
     """(plant section, plant component, {section: component}) of every node the scenario starts."""
     plant: tuple[str, PlantComponent] | None = None
     others: dict[str, Component] = {}

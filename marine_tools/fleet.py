@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import os
 import re
-import sys
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -28,7 +27,7 @@ import yaml
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import flatten_parameters, unknown_parameters
 from marine_msgs_py.untrusted import load_untrusted_yaml, plain_name, read_untrusted_text
-from marine_tools.scenario import RECORDER_EXECUTABLE, Scenario, scenario_from_tree
+from marine_tools.scenario import RECORDER_EXECUTABLE, Scenario, files_by_name, scenario_from_tree, search_path
 
 __all__ = ["FLEET_KEYS", "Fleet", "Member", "fleet_dirs", "fleet_from_text", "fleet_of_bag", "is_fleet", "known_fleets",
            "load_fleet", "resolve_topic"]
@@ -114,20 +113,12 @@ class Fleet:
 
 def fleet_dirs() -> list[Path]:
     """Where fleet names are looked up, in order (``MARINE_FLEET_PATH`` first, then the shipped ``fleets/``)."""
-    dirs = [Path(p) for p in os.environ.get("MARINE_FLEET_PATH", "").split(os.pathsep) if p]
-    dirs.append(Path(__file__).resolve().parents[1] / "fleets")
-    dirs.append(Path(sys.prefix) / "share" / "marine_tools" / "fleets")
-    return dirs
+    return search_path("MARINE_FLEET_PATH", "fleets")
 
 
 def known_fleets() -> dict[str, Path]:
     """Every fleet name found in :func:`fleet_dirs` -> its file (the first folder wins)."""
-    found: dict[str, Path] = {}
-    for directory in fleet_dirs():
-        if directory.is_dir():
-            for path in sorted(directory.glob("*.yaml")):
-                found.setdefault(path.stem, path)
-    return found
+    return files_by_name(fleet_dirs(), recursive=False)
 
 
 def is_fleet(name_or_path: str | os.PathLike[str]) -> bool:

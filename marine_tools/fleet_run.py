@@ -17,10 +17,10 @@ from typing import Any
 
 from marine_msgs_py.channel import Channel
 from marine_tools.chain import Bus, Chain, StageTimes
-from marine_tools.components import build_components, channels_of_scenario
+from marine_tools.components import BuiltComponents, build_components, channels_of_scenario
 from marine_tools.fleet import Fleet, Member
 from marine_tools.record import RunRecord, series_of_topic
-from marine_tools.runner import ComponentStage, PlantStage
+from marine_tools.runner import ComponentStage, PlantStage, run_chain, step_chain
 
 __all__ = ["FleetPlants", "FleetRun", "fleet_record_from_bag", "member_record", "run_fleet", "view_key", "writers"]
 
@@ -58,8 +58,9 @@ class FleetRun:
         self.fleet = fleet
         sections = {m.section(s): p for m in fleet.members for s, p in m.scenario.all_parameters().items()}
         self.record: RunRecord | None = RunRecord("", fleet.name, sections) if record else None
+        recorded = self.record
         built = {m.namespace: build_components(m.scenario) for m in fleet.members}
-        writer_of = writers(fleet)
+        writer_of = writers(fleet, built)
         views: dict[str, dict[str, list[tuple[str, Channel]]]] = {m.namespace: {} for m in fleet.members}
         names: dict[str, dict[str, str]] = {}   # stage -> {channel topic: bus key}
         for member in fleet.members:
@@ -86,37 +87,29 @@ class FleetRun:
             section, plant, others = built[member.namespace]
             own = {t: member.topic(t) for t in channels_of_scenario(member.scenario)}
             member_views = {t: tuple(found) for t, found in views[member.namespace].items()}
-            plants.append(PlantStage(member.section(section), plant, self.record, bus_names=own, views=member_views))
+            plants.append(PlantStage(member.section(section), plant, recorded, bus_names=own, views=member_views))
             for name, component in others.items():
                 stage = member.section(name)
-                stages.append(ComponentStage(stage, component, self.record, written=written, soft_read=soft_read,
+                stages.append(ComponentStage(stage, component, recorded, written=written, soft_read=soft_read,
                                              bus_names={**own, **names[stage]}, views=member_views))
         self.plants = FleetPlants(plants)
         self.chain = Chain(self.plants, stages, times=times)
 
     def step(self) -> bool:
-        """One control step of every member; False once the final stamp has been answered."""
-        self.chain.compute()
-        if self.plants.finished:
-            return False
-        self.chain.apply()
-        return True
+        """One control step of every member (:func:`~marine_tools.runner.step_chain`)."""
+        return step_chain(self.chain)
 
     def run(self) -> RunRecord:
-        """Step to the plants' duration; the record (empty when built with ``record=False``)."""
-        while self.step():
-            pass
-        record = self.record if self.record is not None else RunRecord("", self.fleet.name, {})
-        if self.chain.times is not None:
-            record.stage_ns = {name: list(values) for name, values in self.chain.times.per_stage.items()}
-        return record
+        """Step to the plants' duration (:func:`~marine_tools.runner.run_chain`)."""
+        return run_chain(self.chain, self.record, "", self.fleet.name)
 
 
-def writers(fleet: Fleet) -> dict[str, str]:
-    """``{bus topic: namespace of the member whose node writes it}``."""
+def writers(fleet: Fleet, built: Mapping[str, BuiltComponents] | None = None) -> dict[str, str]:
+    """``{bus topic: namespace of the member whose node writes it}``; ``built`` = each member's
+    :func:`~marine_tools.components.build_components` by namespace (built here when not given)."""
     out: dict[str, str] = {}
     for member in fleet.members:
-        _, plant, others = build_components(member.scenario)
+        _, plant, others = built[member.namespace] if built is not None else build_components(member.scenario)
         for ch in (*plant.outputs.values(), *plant.applied.values(),
                    *(ch for c in others.values() for ch in c.outputs.values())):
             out[member.topic(ch.topic)] = member.namespace

@@ -36,7 +36,8 @@ from marine_tools.scenario import Scenario, load_scenario
 
 # mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 
-__all__ = ["ComponentStage", "InProcessRun", "PlantStage", "Views", "read_as", "run_scenario", "write_views"]
+__all__ = ["ComponentStage", "InProcessRun", "PlantStage", "Views", "read_as", "run_chain", "run_scenario",
+           "step_chain", "write_views"]
 
 
 #: How a stage reads a port: this step's value, the previous step's, a soft input's sample, no sample.
@@ -197,6 +198,27 @@ class PlantStage:
         self._write(stamp_ns, step_plant(self.core), self._applied, bus)
 
 
+def step_chain(chain: Chain) -> bool:
+    """One control step of ``chain`` (module docstring); False once the final stamp has been answered."""
+    chain.compute()
+    if chain.plant.finished:
+        return False
+    chain.apply()
+    return True
+
+
+def run_chain(chain: Chain, record: RunRecord | None, vehicle: str, name: str) -> RunRecord:
+    """Step ``chain`` to its plant's duration; ``record`` (an empty one labelled ``vehicle``, ``name`` when
+    None), with the wall time of each stage's steps when the chain was built with ``times``: the one loop of
+    a scenario's run and a fleet's."""
+    while step_chain(chain):
+        pass
+    out = record if record is not None else RunRecord(vehicle, name, {})
+    if chain.times is not None:
+        out.stage_ns = {stage: list(values) for stage, values in chain.times.per_stage.items()}
+    return out
+
+
 class InProcessRun:
     """One scenario's components on the one chain; :meth:`run` steps it to the plant's end."""
 
@@ -204,32 +226,23 @@ class InProcessRun:
         self.scenario = scenario
         self.record: RunRecord | None = RunRecord(scenario.vehicle, scenario.name, scenario.all_parameters()) \
             if record else None
+        recorded = self.record
         section, self.plant, self.components = build_components(scenario)
-        self.plant_stage = PlantStage(section, self.plant, self.record)
+        self.plant_stage = PlantStage(section, self.plant, recorded)
         written = frozenset((*self.plant_stage.outputs,
                              *(ch.topic for c in self.components.values() for ch in c.outputs.values())))
         soft_read = frozenset(p.channel.topic for c in self.components.values() for p in c.inputs.values() if p.soft)
-        stages = [ComponentStage(name, component, self.record, written=written, soft_read=soft_read)
+        stages = [ComponentStage(name, component, recorded, written=written, soft_read=soft_read)
                   for name, component in self.components.items()]
         self.chain = Chain(self.plant_stage, stages, times=times)
 
     def step(self) -> bool:
-        """One control step (module docstring); False once the final stamp has been answered."""
-        self.chain.compute()
-        if self.plant_stage.finished:
-            return False
-        self.chain.apply()
-        return True
+        """One control step (:func:`step_chain`)."""
+        return step_chain(self.chain)
 
     def run(self) -> RunRecord:
-        """Step to the plant's duration; the record (empty when built with ``record=False``), with the wall
-        time of each stage's steps when the run was built with ``times``."""
-        while self.step():
-            pass
-        record = self.record if self.record is not None else RunRecord(self.scenario.vehicle, self.scenario.name, {})
-        if self.chain.times is not None:
-            record.stage_ns = {name: list(values) for name, values in self.chain.times.per_stage.items()}
-        return record
+        """Step to the plant's duration (:func:`run_chain`)."""
+        return run_chain(self.chain, self.record, self.scenario.vehicle, self.scenario.name)
 
 
 def run_scenario(scenario: Scenario | str, *, overrides: Mapping[str, Mapping[str, Any]] | None = None,

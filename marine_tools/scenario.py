@@ -30,33 +30,44 @@ from marine_msgs_py.registry import Role, VehicleSpec, get_vehicle, known_vehicl
 from marine_msgs_py.untrusted import load_untrusted_yaml, plain_name, read_untrusted_text
 
 __all__ = [
-    "RECORDER_EXECUTABLE", "Scenario", "check_scenario", "check_section_parameters", "find_scenario", "known_scenarios",
-    "load_scenario", "scenario_dirs", "scenario_from_text", "scenario_from_tree", "scenario_of_bag",
-    "section_parameters",
+    "RECORDER_EXECUTABLE", "Scenario", "check_scenario", "check_section_parameters", "files_by_name", "find_scenario",
+    "known_scenarios", "load_scenario", "scenario_dirs", "scenario_from_text", "scenario_from_tree", "scenario_of_bag",
+    "search_path", "section_parameters",
 ]
 
 #: The recorder every scenario may start beside its vehicle's nodes.
 RECORDER_EXECUTABLE = "marine_bags/recorder"
 
 
-def scenario_dirs() -> list[Path]:
-    """Where scenario names are looked up, in order."""
-    dirs = []
-    if os.environ.get("MARINE_SCENARIO_PATH"):
-        dirs += [Path(p) for p in os.environ["MARINE_SCENARIO_PATH"].split(os.pathsep) if p]
-    dirs.append(Path(__file__).resolve().parents[1] / "scenarios")   # source tree / editable install
-    dirs.append(Path(sys.prefix) / "share" / "marine_tools" / "scenarios")
+def search_path(variable: str, folder: str) -> list[Path]:
+    """Where names of one kind of file are looked up, in order: the folders of the environment ``variable``
+    (``os.pathsep``-separated), then the source tree's ``folder`` (an editable install), then the install
+    prefix's ``share/marine_tools/<folder>``."""
+    dirs = [Path(p) for p in os.environ.get(variable, "").split(os.pathsep) if p]
+    dirs.append(Path(__file__).resolve().parents[1] / folder)
+    dirs.append(Path(sys.prefix) / "share" / "marine_tools" / folder)
     return dirs
 
 
-def known_scenarios() -> dict[str, Path]:
-    """Every scenario name found in :func:`scenario_dirs` -> its file (the first folder wins)."""
+def files_by_name(dirs: list[Path], *, recursive: bool) -> dict[str, Path]:
+    """Every ``*.yaml`` file in ``dirs`` (and their subfolders if ``recursive``), by name without the suffix
+    (the first folder wins)."""
     found: dict[str, Path] = {}
-    for directory in scenario_dirs():
+    for directory in dirs:
         if directory.is_dir():
-            for path in sorted(directory.rglob("*.yaml")):
+            for path in sorted(directory.rglob("*.yaml") if recursive else directory.glob("*.yaml")):
                 found.setdefault(path.stem, path)
     return found
+
+
+def scenario_dirs() -> list[Path]:
+    """Where scenario names are looked up, in order (``MARINE_SCENARIO_PATH`` first, then ``scenarios/``)."""
+    return search_path("MARINE_SCENARIO_PATH", "scenarios")
+
+
+def known_scenarios() -> dict[str, Path]:
+    """Every scenario name found in :func:`scenario_dirs` (vehicle subfolders included) -> its file."""
+    return files_by_name(scenario_dirs(), recursive=True)
 
 
 def find_scenario(name_or_path: str | os.PathLike[str]) -> Path:
