@@ -25,6 +25,7 @@ Prints figures only; no assertion.
 from __future__ import annotations
 
 import argparse
+import importlib
 import sys
 from collections.abc import Sequence
 from typing import Any
@@ -38,7 +39,6 @@ from marine_tools.campaign.spec import load_campaign, plan_runs
 from marine_tools.runner import run_scenario
 from marine_tools.scenario import load_scenario
 from marine_vehicles.xauv.evaluation import tracking_errors
-from marine_vehicles.xauv.situation import situation_feasible
 
 LOST = 0.5                 # m
 WINDOW_START = 50.0        # s: the error window is WINDOW_START .. end (Case 2's steady-state window starts at 50 s)
@@ -104,7 +104,9 @@ def loss_table(duration: float, step: float, top: float) -> None:
 
 def feasible_of(spec: Any, rows: Sequence[dict[str, str]]) -> dict[int, bool]:
     """Run index -> feasible: the row's metric, or for an error row (no metrics) its situation judged from the
-    campaign's scenario of that run (:func:`marine_vehicles.xauv.situation.situation_feasible`)."""
+    campaign's scenario of that run by the campaign's vehicle (``marine_vehicles.<vehicle>.situation``'s
+    ``situation_feasible``)."""
+    situation_feasible = importlib.import_module(f"marine_vehicles.{spec.vehicle}.situation").situation_feasible
     runs = {run.index: run for run in plan_runs(spec)}
     out = {}
     for row in rows:

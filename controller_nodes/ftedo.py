@@ -53,9 +53,13 @@ In a current (ours, ``current_compensation``, default on; :mod:`controller_nodes
 known parts of the u, q, r rows are f(nu_r_hat) with nu_r_hat = nu - (0, v_c_hat, w_c_hat, 0, 0), and the
 published D is Z1 + f(nu_r_hat) - f(nu) (that difference taken at the previous sample, so the outputs of
 t_k still depend on nothing measured then): the disturbance the laws see against their model on the
-ground velocity, as before, with the current's model part computed instead of differentiated.  While the
-current estimate is exactly 0 (no current: the dead zone holds it there) the observer is Table A1's, float
-for float.
+ground velocity, as before, with the current's model part computed instead of differentiated; nu_r_hat
+has the along-body part u_c too (the estimate is the NED current).  The fins stay on the ground surge in the
+known parts, as the laws and the allocator have them, so the gain the water speed adds to the fins is part
+of Z1 (the laws' tau_d reaches the fins through the allocator's B(u)).  When the current estimate changes,
+the change it makes to the known parts at the sample is taken out of Z1 (and P0): bumpless transfer, so
+the model and the differentiator never count the same part twice.  While the current estimate is exactly 0
+(no current: the dead zone holds it there) the observer is Table A1's, float for float.
 
 The vehicle's model (:class:`~controller_nodes.auv_models.FinnedAUVModel`: f, g, the fin rows of
 eq. (10), the inertias) is injected by the vehicle's roles.  No rclpy here.
@@ -264,15 +268,21 @@ class FTEDO:
         current = self.current
         saved_current = None if current is None else current.snapshot()
         offset = None
-        if current is not None and current.step(dt, state[5:10], fins) != (0.0, 0.0):
+        transfer = (0.0, 0.0, 0.0)
+        if current is not None and current.step(dt, state, fins) != (0.0, 0.0, 0.0):
             f_ground = self.model.drift(state[5:10])
-            f = self.model.drift(current.relative(state[5:10]))
+            nu_r = current.relative(state[5:10])
+            f = self.model.drift(nu_r)
             offset = (f[0] - f_ground[0], f[3] - f_ground[3], f[4] - f_ground[4])
+            ub, vb, wb = current.body_before
+            nu = state[5:10]
+            f_before = self.model.drift((nu[0] - ub, nu[1] - vb, nu[2] - wb, nu[3], nu[4]))
+            transfer = (f[0] - f_before[0], f[3] - f_before[3], f[4] - f_before[4])
         else:
             f = self.model.drift(state[5:10])
         gu, _, _, gq, gr = self.model.input_gains
         bq, br = self._bq, self._br
-        u2 = u * u
+        u2 = u * u   # the fins on the ground surge, as the laws and the allocator have them (README)
         tq = u2 * (bq[0] * fins[0] + bq[1] * fins[1] + bq[2] * fins[2] + bq[3] * fins[3])
         tr = u2 * (br[0] * fins[0] + br[1] * fins[1] + br[2] * fins[2] + br[3] * fins[3])
         # known parts at t_k without the thrust (thrust is the same at both ends of the interval)
@@ -310,6 +320,12 @@ class FTEDO:
                 current.restore(saved_current)
             msg = f"observer state would not be finite at {stamp_ns} ns (a sample far outside any motion): refused"
             raise MessageRejected(msg)
+        if transfer != (0.0, 0.0, 0.0) and dt > 0.0:
+            # bumpless transfer: what the new current estimate now explains in the model leaves the
+            # differentiators' disturbance state, so the two are never counted twice (README)
+            for ch, delta in zip((ch_u, ch_q, ch_r), transfer):
+                ch.z1 -= delta
+                ch.p0 -= delta
         self._prev_known = known
         self._stamps.accept(stamp_ns)
         result = self._output(stamp_ns, out)

@@ -19,7 +19,8 @@ from marine_tools.evaluate import VehicleEvaluation
 from marine_tools.plots import Figure, Panel
 from marine_tools.record import RunRecord
 
-__all__ = ["CAMPAIGN_METRICS", "CHANNELS", "TABLE1", "TIME_MS", "campaign_metrics", "evaluate", "pose_error"]
+__all__ = ["CAMPAIGN_METRICS", "CHANNELS", "PASS_CRITERIA", "TABLE1", "TIME_MS", "campaign_metrics", "evaluate",
+           "pose_error"]
 
 CHANNELS: tuple[str, ...] = ("x", "y", "z", "theta", "psi")
 DOFS = ("X", "Y", "Z", "M", "N")
@@ -94,13 +95,28 @@ def evaluate(record: RunRecord, *, window: tuple[float, float] | None = None) ->
 #: Metrics of one campaign run: RMSE and IAE of e1 = eta - eta_r over the window (m, rad),
 #: ``rmse_position`` = |(rmse_x, rmse_y, rmse_z)|, ``rmse_attitude`` = |(rmse_theta, rmse_psi)|, and over
 #: the whole run the peaks of the demanded wrench: ``peak_force`` max |X|, |Y|, |Z| (N), ``peak_moment``
-#: max |M|, |N| (N m).
+#: max |M|, |N| (N m).  Off the paper's script (README.md, "Off the paper's script"), over the window:
+#: ``late_position_error`` max |p - p_r| (m), ``late_attitude_error`` max |e_theta|, |e_psi| (rad),
+#: ``late_force_share`` max |tau_i| / rated_i of the demanded wrench (the rated wrench of
+#: :data:`marine_vehicles.rov5.situation.RATED_WRENCH`), ``passed`` (1.0: the pass criteria of
+#: :data:`PASS_CRITERIA` all hold) and ``feasible`` (1.0: the situation is,
+#: :func:`marine_vehicles.rov5.situation.run_feasible`, from the run's parameters only).
 CAMPAIGN_METRICS = (*(f"rmse_{c}" for c in CHANNELS), *(f"iae_{c}" for c in CHANNELS),
-                    "rmse_position", "rmse_attitude", "peak_force", "peak_moment")
+                    "rmse_position", "rmse_attitude", "peak_force", "peak_moment",
+                    "late_position_error", "late_attitude_error", "late_force_share", "passed", "feasible")
+
+#: The pass criteria off the paper's script, over the late window: metric -> its upper bound (README.md).
+PASS_CRITERIA: Mapping[str, float] = {
+    "late_position_error": 0.05,       # m
+    "late_attitude_error": 0.0175,     # rad (1 deg)
+    "late_force_share": 1.0,           # the demanded wrench within the rated wrench on every axis
+}
 
 
 def campaign_metrics(record: RunRecord, window: tuple[float, float] | None) -> dict[str, float]:
     """:data:`CAMPAIGN_METRICS` of one run."""
+    from marine_vehicles.rov5.situation import RATED_WRENCH, run_feasible
+
     t, e = pose_error(record)
     mask = ev.window_mask(t, window)
     rmse = ev.rmse(t[mask], e[mask])
@@ -112,4 +128,11 @@ def campaign_metrics(record: RunRecord, window: tuple[float, float] | None) -> d
     wrench = record.array(T.WRENCH_COMMAND)
     out["peak_force"] = float(np.abs(wrench[:, :3]).max())
     out["peak_moment"] = float(np.abs(wrench[:, 3:]).max())
+    out["late_position_error"] = float(np.linalg.norm(e[mask, :3], axis=1).max())
+    out["late_attitude_error"] = float(np.abs(e[mask, 3:]).max())
+    tw = record.t(T.WRENCH_COMMAND)
+    late = ev.window_mask(tw, window)
+    out["late_force_share"] = float((np.abs(wrench[late]) / np.asarray(RATED_WRENCH)).max())
+    out["passed"] = float(all(out[name] <= bound for name, bound in PASS_CRITERIA.items()))
+    out["feasible"] = float(run_feasible(record))
     return out

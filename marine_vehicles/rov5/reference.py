@@ -1,9 +1,13 @@
 """Reference generator core for seed 004: eta_r(t) of eq. (46) with analytic derivatives.
 
 Each channel i of eta_r = [x, y, z, theta, psi] is
-``offset_i + a_i sin(w_i t) + b_i cos(v_i t)``; eq. (46) is the default:
+``offset_i + a_i sin(w_i t + phi_i) + b_i cos(v_i t + chi_i) + r_i t``; eq. (46) is the default:
 x = sin(0.02 t), y = cos(0.01 t), z = sin(0.01 t) + 2 cos(0.01 t),
 theta = -0.1 cos(0.01 t) + 0.2 sin(0.01 t), psi = 0.1 cos(0.01 t) - 0.1 sin(0.01 t).
+The phases phi, chi and the rates r (a straight transit, a steady climb or turn) are beyond the paper (off
+its script: README.md, "Off the paper's script"); they default to 0, and a zero phase or rate is not
+computed at all, so eq. (46) is sampled float for float as before.  The pitch channel has no rate
+(|theta_r| must stay below pi/2).
 Velocity and acceleration are the exact derivatives (no differencing).  No rclpy here.
 """
 
@@ -27,9 +31,13 @@ REFERENCE_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("sin_frequency", [0.02, 0.01, 0.01, 0.01, 0.01], "w per channel (rad/s)"),
     ParameterSpec("cos_amplitude", [0.0, 1.0, 2.0, -0.1, 0.1], "amplitude of cos(v t) per channel"),
     ParameterSpec("cos_frequency", [0.01, 0.01, 0.01, 0.01, 0.01], "v per channel (rad/s)"),
+    ParameterSpec("sin_phase", [0.0] * 5, "phase phi of sin(w t + phi) per channel (rad; beyond the paper)"),
+    ParameterSpec("cos_phase", [0.0] * 5, "phase chi of cos(v t + chi) per channel (rad; beyond the paper)"),
+    ParameterSpec("rate", [0.0] * 5, "linear term r t per channel (m/s, rad/s; beyond the paper; pitch: 0)"),
 )
 
-_FIELDS = ("offset", "sin_amplitude", "sin_frequency", "cos_amplitude", "cos_frequency")
+_FIELDS = ("offset", "sin_amplitude", "sin_frequency", "cos_amplitude", "cos_frequency", "sin_phase",
+           "cos_phase", "rate")
 
 
 class ReferenceSample(NamedTuple):
@@ -50,6 +58,9 @@ class ROV5ReferenceConfig:
     sin_frequency: tuple[float, ...]
     cos_amplitude: tuple[float, ...]
     cos_frequency: tuple[float, ...]
+    sin_phase: tuple[float, ...] = (0.0,) * 5
+    cos_phase: tuple[float, ...] = (0.0,) * 5
+    rate: tuple[float, ...] = (0.0,) * 5
 
     def __post_init__(self) -> None:
         """Refuses a reference whose pitch can reach pi/2 (however the config is built)."""
@@ -59,6 +70,10 @@ class ROV5ReferenceConfig:
         if pitch_bound >= 0.5 * math.pi - 1e-3:
             msg = (f"parameters 'offset/sin_amplitude/cos_amplitude' allow |theta_r| up to {pitch_bound:.4f}, "
                    "breaking the rule |theta_r| < pi/2 (J of eq. (2) is singular)")
+            raise ParameterError(msg)
+        if self.rate[3] != 0.0:
+            msg = (f"parameter 'rate' = {list(self.rate)} has a pitch rate {self.rate[3]}, breaking the rule "
+                   "rate[theta] = 0 (|theta_r| < pi/2: J of eq. (2) is singular)")
             raise ParameterError(msg)
 
     @classmethod
@@ -85,8 +100,15 @@ class ROV5Reference:
         eta, vel, acc = [], [], []
         for i in range(5):
             a, w, b, v = c.sin_amplitude[i], c.sin_frequency[i], c.cos_amplitude[i], c.cos_frequency[i]
-            sw, cw, sv, cv = math.sin(w * t), math.cos(w * t), math.sin(v * t), math.cos(v * t)
-            eta.append(c.offset[i] + a * sw + b * cv)
-            vel.append(a * w * cw - b * v * sv)
+            phi, chi, r = c.sin_phase[i], c.cos_phase[i], c.rate[i]
+            wt = w * t if phi == 0.0 else w * t + phi        # a zero phase is not added: eq. (46) float for float
+            vt = v * t if chi == 0.0 else v * t + chi
+            sw, cw, sv, cv = math.sin(wt), math.cos(wt), math.sin(vt), math.cos(vt)
+            if r == 0.0:
+                eta.append(c.offset[i] + a * sw + b * cv)
+                vel.append(a * w * cw - b * v * sv)
+            else:
+                eta.append(c.offset[i] + a * sw + b * cv + r * t)
+                vel.append(a * w * cw - b * v * sv + r)
             acc.append(-a * w * w * sw - b * v * v * cv)
         return ReferenceSample(stamp_ns, tuple(eta), tuple(vel), tuple(acc))  # type: ignore[arg-type]

@@ -24,5 +24,6 @@ VEHICLE = VehicleSpec(
     report="marine_vehicles.rov5.report:report",
     campaign_metrics="marine_vehicles.rov5.evaluation:campaign_metrics",
     campaign_metric_names=("rmse_x", "rmse_y", "rmse_z", "rmse_theta", "rmse_psi", "iae_x", "iae_y", "iae_z",
-                           "iae_theta", "iae_psi", "rmse_position", "rmse_attitude", "peak_force", "peak_moment"),
+                           "iae_theta", "iae_psi", "rmse_position", "rmse_attitude", "peak_force", "peak_moment",
+                           "late_position_error", "late_attitude_error", "late_force_share", "passed", "feasible"),
 )

@@ -64,6 +64,39 @@ def test_path_held_in_a_half_metre_per_second_current(name: str, current: list[f
         assert state[-1, 4] == pytest.approx(crab, abs=0.05)
 
 
+@pytest.mark.parametrize(("speed", "current"), [(1.15, [-0.35, -0.42, 0.0]), (1.2, [-0.3, 0.4, 0.0])])
+def test_path_held_in_a_current_from_ahead_and_across(speed: float, current: list[float]) -> None:
+    # the defect class of the off-script campaign: a 0.55 / 0.5 m/s current with an along-path part (head) and a
+    # beam part on a straight line, the vehicle started 2 m off, moving with the water sideways.  Before the
+    # current was estimated in NED (its along-body part too) and from the first sample on, both runs lost the
+    # line by 66 m and 98 m (the Munk moments cancelled on the ground surge, the estimate's body-frame lag)
+    duration = 60.0
+    t, e, state, applied = _line(speed, [0.0, 12.0, 10.0, speed, current[1]], duration, current)
+    _assert_inside_limits_and_holding(t, e, applied, duration)
+    water = np.array([speed, 0.0]) - np.array(current[0:2])   # the water's velocity past a vehicle on the line
+    crab = -math.atan2(current[1], water[0])                   # heading into the beam part, course along the line
+    assert state[-1, 4] == pytest.approx(crab, abs=0.05)
+
+
+def test_current_estimate_in_ned_from_the_first_sample() -> None:
+    # the estimate is the NED current: started from the ground sway beyond the dead zone (no sideslip through the
+    # water), exactly 0 below it, and the same whatever the heading (a steady current is steady on the ground)
+    from controller_nodes.current_observer import CurrentObserver, CurrentObserverConfig
+    from marine_vehicles.xauv.model import XAUVModel
+    model = XAUVModel(load_xauv_description())
+    config = CurrentObserverConfig.from_parameters({}, model)
+    assert config is not None
+    fins = (0.0, 0.0, 0.0, 0.0)
+    obs = CurrentObserver(config)
+    obs.step(0.0, [0.0, 0.0, 10.0, 0.0, 0.0, 1.2, 0.01, 0.0, 0.0, 0.0], fins)
+    assert obs.estimate == (0.0, 0.0, 0.0)
+    obs = CurrentObserver(config)
+    psi = math.radians(30.0)
+    body = obs.step(0.0, [0.0, 0.0, 10.0, 0.0, psi, 1.2, 0.42, 0.0, 0.0, 0.0], fins)
+    assert body[1] == pytest.approx(0.4, abs=1e-12)                       # 0.42 less the 0.02 m/s dead zone
+    assert obs.estimate == pytest.approx((-0.4 * math.sin(psi), 0.4 * math.cos(psi), 0.0), abs=1e-12)
+
+
 def test_no_current_no_compensation() -> None:
     # without a current the estimate stays exactly 0 (the dead zone): the observer is the paper's, float for float
     def estimates(on: bool) -> list[tuple[float, ...]]:
