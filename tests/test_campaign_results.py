@@ -1,9 +1,9 @@
 """The shipped campaign results (campaigns/results/) are what the shipped campaigns and today's code give.
 
-The README and docs/CAMPAIGNS.md quote the summaries of the shipped campaigns:
+The README and docs/CAMPAIGNS.md quote the summaries of the shipped campaigns, every campaign of campaigns/:
 each summary must be what :func:`~marine_tools.campaign.report.format_summary` makes of the shipped
 result rows, and the first run of each campaign, simulated again in process, must give its row's
-metrics (the CSV keeps every float's repr): exactly for xauv and BlueROV2, to rtol 1e-12 for rov5 (see
+metrics (the CSV keeps every float's repr): exactly, but to rtol 1e-12 for rov5_model_error (see
 :data:`RTOL`), so a change of a law, a model or a metric that would make the quoted figures stale
 fails here.
 """
@@ -23,12 +23,23 @@ from marine_tools.campaign.spec import load_campaign, plan_runs
 CAMPAIGNS = Path(__file__).resolve().parents[1] / "campaigns"
 RESULTS = CAMPAIGNS / "results"
 
-#: campaign file -> (its shipped result rows, its shipped summary)
+#: campaign file -> (its shipped result rows, its shipped summary): every campaign of campaigns/
 SHIPPED_RESULTS = {
+    "arm6_off_script": ("arm6_off_script_200draws_results.csv", "arm6_off_script_200draws_summary.txt"),
+    "arm6_off_script_baselines": ("arm6_off_script_baselines_200draws_results.csv",
+                                  "arm6_off_script_baselines_200draws_summary.txt"),
+    "bluerov2_station": ("bluerov2_station_40draws_results.csv", "bluerov2_station_40draws_summary.txt"),
+    "rov5_model_error": ("rov5_model_error_200pi_results.csv", "rov5_model_error_200pi_summary.txt"),
+    "rov5_off_script": ("rov5_off_script_200draws_results.csv", "rov5_off_script_200draws_summary.txt"),
+    "rov5_off_script_saturated": ("rov5_off_script_saturated_200draws_results.csv",
+                                  "rov5_off_script_saturated_200draws_summary.txt"),
+    "target5_off_script": ("target5_off_script_200draws_results.csv", "target5_off_script_200draws_summary.txt"),
+    "uvms_off_script": ("uvms_off_script_200draws_results.csv", "uvms_off_script_200draws_summary.txt"),
     "xauv_case2_disturbance": ("xauv_case2_disturbance_200draws_results.csv",
                                "xauv_case2_disturbance_200draws_summary.txt"),
-    "rov5_model_error": ("rov5_model_error_200pi_results.csv", "rov5_model_error_200pi_summary.txt"),
-    "bluerov2_station": ("bluerov2_station_40draws_results.csv", "bluerov2_station_40draws_summary.txt"),
+    "xauv_off_script": ("xauv_off_script_200draws_results.csv", "xauv_off_script_200draws_summary.txt"),
+    "xauv_off_script_baselines": ("xauv_off_script_baselines_30draws_results.csv",
+                                  "xauv_off_script_baselines_30draws_summary.txt"),
 }
 
 #: Relative tolerance of a re-run's metrics against its shipped row (absent: exact).  The rov5 rows were
@@ -39,6 +50,10 @@ SHIPPED_RESULTS = {
 #: noise only: a 1 % change of a gain moves them by far more (bftsmc.k[0] 30 -> 30.3: rmse_x by 1.2e-5,
 #: rmse_z by 1.2e-9 relative).  The xauv rows are still exact.
 RTOL = {"rov5_model_error": 1e-12}
+
+
+def test_every_shipped_campaign_has_its_results_here() -> None:
+    assert sorted(path.stem for path in CAMPAIGNS.glob("*.yaml")) == sorted(SHIPPED_RESULTS)
 
 
 @pytest.mark.parametrize("name", sorted(SHIPPED_RESULTS))

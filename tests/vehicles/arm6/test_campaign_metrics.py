@@ -1,6 +1,6 @@
 """The arm's campaign hooks (marine_vehicles/arm6/README.md, "Off the paper's script"): the pass criteria and the
 feasibility check of marine_vehicles.arm6.evaluation, on short in-process runs, and the shipped campaign
-results (campaigns/results/arm6_off_script_*) are the summaries of their rows."""
+feasible-draw rates (campaigns/results/arm6_off_script_200draws_feasible.txt) are those of their rows."""
 
 from __future__ import annotations
 
@@ -8,10 +8,8 @@ from pathlib import Path
 
 import numpy as np
 
-from marine_tools.campaign import runners
-from marine_tools.campaign.report import format_summary
 from marine_tools.campaign.results import read_rows
-from marine_tools.campaign.spec import load_campaign, plan_runs
+from marine_tools.campaign.spec import load_campaign
 from marine_tools.runner import run_scenario
 from marine_vehicles.arm6.evaluation import campaign_metrics, worst_torque_variation
 from marine_vehicles.arm6.report import feasible_summary
@@ -43,23 +41,13 @@ def test_campaign_metrics_pass_the_paper_helix_and_flag_an_unreachable_one():
     assert far["ik_residual"] > 1.0 and far["feasible"] == 0.0
 
 
-def test_shipped_summaries_are_the_summaries_of_the_shipped_rows():
+def test_shipped_feasible_rates_are_those_of_the_shipped_rows():
+    """The feasible-draw rates (campaigns/results/arm6_off_script_200draws_feasible.txt) of both campaigns' rows;
+    the summaries and the first runs are checked with every campaign's, tests/test_campaign_results.py."""
     every, methods = [], []
     for name, stem in SHIPPED.items():
         spec = load_campaign(CAMPAIGNS / f"{name}.yaml")
-        rows = read_rows(RESULTS / f"{stem}_results.csv")
-        assert sorted(int(row["run"]) for row in rows) == list(range(len(rows)))
-        summary = (RESULTS / f"{stem}_summary.txt").read_text().split("\n", 1)[1]     # after the comment line
-        assert format_summary(rows, spec).strip() == summary.strip()
-        every += rows
+        every += read_rows(RESULTS / f"{stem}_results.csv")
         methods += list(spec.methods)
     feasible = (RESULTS / "arm6_off_script_200draws_feasible.txt").read_text().split("\n", 1)[1]
     assert feasible_summary(every, methods).strip() == feasible.strip()
-
-
-def test_first_shipped_run_is_reproduced():
-    spec = load_campaign(CAMPAIGNS / "arm6_off_script.yaml")
-    run = plan_runs(spec, 1)[0]
-    row = next(r for r in read_rows(RESULTS / "arm6_off_script_200draws_results.csv") if int(r["run"]) == 0)
-    assert {k: row[k] for k in run.variables} == run.variables
-    assert runners.run_one(run)["metrics"] == {k: row[k] for k in spec.metrics}

@@ -5,16 +5,11 @@ than eq. (46), a start offset) that NDOB-BFTSMC runs to the end within the pass 
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from marine_msgs_py.errors import ParameterError
-from marine_tools.campaign import runners
-from marine_tools.campaign.report import format_summary
-from marine_tools.campaign.results import read_rows
-from marine_tools.campaign.spec import load_campaign, plan_runs
 from marine_tools.runner import run_scenario
 from marine_tools.scenario import load_scenario
 from marine_vehicles.rov5.evaluation import PASS_CRITERIA, campaign_metrics
@@ -92,38 +87,3 @@ def test_ndob_bftsmc_holds_a_faster_path_in_a_half_metre_current() -> None:
     assert metrics["feasible"] == 1.0
     assert metrics["passed"] == 1.0, {k: metrics[k] for k in PASS_CRITERIA}
     assert metrics["late_position_error"] < 1e-3 * PASS_CRITERIA["late_position_error"]
-
-
-# --- the shipped campaigns (campaigns/rov5_off_script*.yaml, campaigns/results/rov5_off_script*_200draws_*) ---
-
-CAMPAIGN = Path(__file__).resolve().parents[3] / "campaigns" / "rov5_off_script.yaml"
-RESULTS = CAMPAIGN.parent / "results"
-
-
-#: campaign name -> the stem of its shipped results
-SHIPPED = {"rov5_off_script": "rov5_off_script_200draws",
-           "rov5_off_script_saturated": "rov5_off_script_saturated_200draws"}
-
-
-@pytest.mark.parametrize("name", sorted(SHIPPED))
-def test_shipped_summary_is_the_summary_of_the_shipped_rows(name: str) -> None:
-    spec = load_campaign(CAMPAIGN.parent / f"{name}.yaml")
-    rows = read_rows(RESULTS / f"{SHIPPED[name]}_results.csv")
-    assert sorted(int(row["run"]) for row in rows) == list(range(spec.total_runs))
-    summary = (RESULTS / f"{SHIPPED[name]}_summary.txt").read_text().split("\n", 1)[1]
-    assert format_summary(rows, spec).strip() == summary.strip()
-
-
-@pytest.mark.parametrize("name", sorted(SHIPPED))
-def test_first_shipped_runs_are_reproduced(name: str) -> None:
-    """Draw 0 of every method, simulated again in process, gives its row's metrics (rtol 1e-12: float noise only,
-    as for rov5_model_error in tests/test_campaign_results.py)."""
-    spec = load_campaign(CAMPAIGN.parent / f"{name}.yaml")
-    rows = {int(r["run"]): r for r in read_rows(RESULTS / f"{SHIPPED[name]}_results.csv")}
-    for run in plan_runs(spec, len(spec.methods)):
-        row = rows[run.index]
-        assert (row["draw"], row["method"]) == (run.draw, run.method)
-        assert {k: row[k] for k in run.variables} == run.variables
-        metrics = runners.run_one(run)["metrics"]
-        assert list(metrics) == list(spec.metrics)
-        np.testing.assert_allclose(list(metrics.values()), [row[k] for k in spec.metrics], rtol=1e-12, atol=0.0)
