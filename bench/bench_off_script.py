@@ -106,7 +106,6 @@ def feasible_of(spec: Any, rows: Sequence[dict[str, str]]) -> dict[int, bool]:
     """Run index -> feasible: the row's metric, or for an error row (no metrics) its situation judged from the
     campaign's scenario of that run by the campaign's vehicle (``marine_vehicles.<vehicle>.situation``'s
     ``situation_feasible``)."""
-    situation_feasible = importlib.import_module(f"marine_vehicles.{spec.vehicle}.situation").situation_feasible
     runs = {run.index: run for run in plan_runs(spec)}
     out = {}
     for row in rows:
@@ -114,6 +113,7 @@ def feasible_of(spec: Any, rows: Sequence[dict[str, str]]) -> dict[int, bool]:
         if row["feasible"] not in (None, ""):
             out[index] = float(row["feasible"]) == 1.0
             continue
+        situation_feasible = importlib.import_module(f"marine_vehicles.{spec.vehicle}.situation").situation_feasible
         scenario = merged_scenario(runs[index])
         plant = scenario.resolved("plant")
         steps = int(round(plant["duration"] / plant["control_period"]))

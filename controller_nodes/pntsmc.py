@@ -41,6 +41,21 @@ which a_b still stops the vehicle at the limit::
 Inside the envelope the law's torque passes unchanged (the same float); :attr:`PNTSMCLaw.envelope_steps`
 counts the steps it bounded, :attr:`PNTSMCLaw.envelope_active` tells whether the last one was.
 
+Sampled-gain limit (ours; ``sampled_gain.*``): at the control period dt the surface's rate term
+C sig(eps_dot)^(p/q) / k feeds eps_dot back with the one-step loop gain
+
+    lambda_j = dt C_j (p / (k_j q)) |eps_dot_j|^(p/q - 1)
+
+(nominally eps_dot_{n+1} - eps_dot_n = -lambda_j (eps_dot_n - ...)); above 2 the sampled loop oscillates, and
+with the actuator limit the oscillation is a limit cycle: the command flips between +-max_wrench on successive
+steps (alpha, k = 0.01, C = 10: lambda > 2 once |eps_dot| > 0.042).  Once a channel's clipped command flips
+from one limit to the other while its lambda_j > 2, that channel's rate term continues beyond the knee
+|eps_dot| = e* where lambda_j = ``sampled_gain.limit`` (1: one-step) with the slope limit / (dt C) instead
+of its power law (continuous at the knee), until |eps_dot| is back below the knee; the surface S_j the RBF
+adapts on and the published surfaces stay the paper's.  Without such a flip nothing changes, float for float
+(the paper scenarios never flip).  :attr:`PNTSMCLaw.chatter_events` counts the flips that engaged it,
+:attr:`PNTSMCLaw.limited_steps` the steps it acted on.
+
 :data:`PNTSMC_LAWS` is the registry keyed by the controller's ``method``; :func:`controller_step` is one
 step as the controller takes it (a zero wrench while the guidance reports zero thrust).  No rclpy here.
 """
@@ -98,6 +113,10 @@ LAW_PARAMETERS: tuple[ParameterSpec, ...] = (
                   1e-3, 1.0),
     ParameterSpec("pitch_envelope.gain", 30.0, "1/s: rate at which the pitch rate is pulled back to its bound",
                   1e-3, 1e3),
+    ParameterSpec("sampled_gain.enabled", True, "limit a channel's one-step loop gain once its command chatters "
+                  "between the limits (ours)"),
+    ParameterSpec("sampled_gain.limit", 1.0, "the one-step loop gain dt C (p/(k q)) |eps_dot|^(p/q-1) a chattering "
+                  "channel is held to (ours; the sampled loop oscillates above 2)", 1e-3, 2.0),
 )
 
 RBF_PARAMETERS: tuple[ParameterSpec, ...] = (
@@ -244,6 +263,7 @@ class PNTSMCLawConfig:
     kappa: tuple[float, ...]
     rbf: RBFNetwork | None
     envelope: PitchEnvelope | None = None
+    sampled_gain: float = 0.0      # the one-step loop gain a chattering channel is held to; 0 = off
 
     def __post_init__(self) -> None:
         """Table 1's rules (however the config is built): k, C, kappa > 0, p and q positive odd integers
@@ -285,7 +305,8 @@ class PNTSMCLawConfig:
         return cls(model=model, max_wrench=p["max_wrench"],
                    k=_four(p, "smc.k"), p=_four(p, "smc.p"), q=_four(p, "smc.q"),  # type: ignore[arg-type]
                    c=_four(p, "smc.c"), kappa=_four(p, "smc.kappa"),
-                   rbf=RBFNetwork.from_resolved(p) if cls.USES_RBF else None, envelope=envelope)
+                   rbf=RBFNetwork.from_resolved(p) if cls.USES_RBF else None, envelope=envelope,
+                   sampled_gain=float(p["sampled_gain.limit"]) if p["sampled_gain.enabled"] else 0.0)
 
 
 @dataclass(frozen=True)
@@ -390,6 +411,10 @@ class PNTSMCLaw:
         self._rate_pending = False
         self.envelope_steps = 0                       # steps whose pitch torque the envelope bounded
         self.envelope_active = False                  # the last step's pitch torque was bounded
+        self.limited = [False, False, False, False]   # per channel: its sampled loop gain is being limited
+        self.limited_steps = 0                        # steps on which some channel's gain was limited
+        self.chatter_events = 0                       # times a channel's command flipped between its limits
+        self._last_wrench = [0.0, 0.0, 0.0, 0.0]      # the last clipped command per channel
 
     def step(self, stamp_ns: int, *, eta: Sequence[float], nu: Sequence[float], los: Sequence[float],
              los_rate: Sequence[float], eps: Sequence[float], eps_dot: Sequence[float], zeta: Sequence[float],
@@ -427,12 +452,31 @@ class PNTSMCLaw:
         f = self.model.drift(eta, nu)
         minv = self.model.inverse_inertia
         demand, surfaces, coefficient = [0.0] * 4, [0.0] * 4, [0.0] * 4
+        limited = list(self.limited) if cfg.sampled_gain > 0.0 and dt is not None else None   # kept if accepted
+        any_limited = False
+        gains = [0.0] * 4
         for j, (kk, r, r_reach, r_rate, k, r_over_k, reach, c, kappa, minus_inv_gamma) in enumerate(self._channels):
             ed = eps_dot[j]
             s = eps[j] + sig(ed, r) / k
             gj = g[j] if abs(g[j]) >= _GAIN_FLOOR else math.copysign(_GAIN_FLOOR, g[j])
             gg = gj * minv[kk]
-            inner = (reach * sig(ed, r_reach) + c * s + kappa * sign(s) + g_dot[j] * nu[kk] + gj * f[kk])
+            knee = 0.0
+            if limited is not None:
+                gains[j] = dt * c * r_over_k * abs(ed) ** r_rate if dt is not None else 0.0     # lambda_j
+            if limited is not None and limited[j]:
+                assert dt is not None
+                knee = (cfg.sampled_gain / (dt * c * r_over_k)) ** (1.0 / r_rate)   # lambda_j(knee) = limit
+                if abs(ed) <= knee:
+                    knee = 0.0
+                    limited[j] = False            # the sampled loop is within its one-step gain again
+            if knee > 0.0:
+                assert dt is not None
+                any_limited = True                # the surface's rate term continues with the slope limit / (dt C)
+                s_lim = eps[j] + math.copysign(knee ** r / k + cfg.sampled_gain / (dt * c) * (abs(ed) - knee), ed)
+                inner = (reach * sig(ed, r_reach) + c * s_lim + kappa * sign(s_lim) + g_dot[j] * nu[kk]
+                         + gj * f[kk])
+            else:
+                inner = (reach * sig(ed, r_reach) + c * s + kappa * sign(s) + g_dot[j] * nu[kk] + gj * f[kk])
             demand[j] = -inner / gg + estimate[j]
             surfaces[j] = s
             coefficient[j] = minus_inv_gamma * (r_over_k * abs(ed) ** r_rate * gg * s)
@@ -449,7 +493,17 @@ class PNTSMCLaw:
         if h is not None:
             self._rate_coefficient[:, 0] = coefficient
             self._rate_pending = True
+        if limited is not None:
+            self.limited = limited
+        if cfg.sampled_gain > 0.0:
+            last = self._last_wrench
+            for j, now in enumerate((tu, tq, tr, tw)):
+                if abs(now) == lim and last[j] == -now and not self.limited[j] and gains[j] > 2.0:
+                    self.limited[j] = True        # a flip between the limits that the loop gain explains
+                    self.chatter_events += 1
+                last[j] = now
         self._stamps.accept(stamp_ns)
+        self.limited_steps += any_limited
         self.envelope_active = bounded
         self.envelope_steps += bounded
         ordered = (demand[0], demand[3], demand[1], demand[2])

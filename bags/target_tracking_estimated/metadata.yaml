@@ -5,7 +5,7 @@ rosbag2_bagfile_information:
     nanoseconds: 2000000000
   starting_time:
     nanoseconds_since_epoch: 0
-  message_count: 2311
+  message_count: 2310
   topics_with_message_count:
   - topic_metadata:
       name: /clock
@@ -395,38 +395,8 @@ rosbag2_bagfile_information:
           sec: 2147483647
           nsec: 4294967295
         avoid_ros_namespace_conventions: false
-      - history: unknown
-        depth: 0
-        reliability: reliable
-        durability: volatile
-        deadline:
-          sec: 2147483647
-          nsec: 4294967295
-        lifespan:
-          sec: 2147483647
-          nsec: 4294967295
-        liveliness: automatic
-        liveliness_lease_duration:
-          sec: 2147483647
-          nsec: 4294967295
-        avoid_ros_namespace_conventions: false
-      - history: unknown
-        depth: 0
-        reliability: reliable
-        durability: volatile
-        deadline:
-          sec: 2147483647
-          nsec: 4294967295
-        lifespan:
-          sec: 2147483647
-          nsec: 4294967295
-        liveliness: automatic
-        liveliness_lease_duration:
-          sec: 2147483647
-          nsec: 4294967295
-        avoid_ros_namespace_conventions: false
       type_description_hash: RIHS01_5a8a36efb05fb25070fa0fb3810290c0e6cd4862b54a8fb975a1ee8dc55a333e
-    message_count: 68
+    message_count: 67
   compression_format: ''
   compression_mode: ''
   relative_file_paths:
@@ -437,10 +407,10 @@ rosbag2_bagfile_information:
       nanoseconds_since_epoch: 0
     duration:
       nanoseconds: 2000000000
-    message_count: 2311
+    message_count: 2310
   custom_data:
     marine.package_version: 0.1.0
-    marine.git_commit: b4a2a5af1f13f271c9d711176c7177158e85c7fc-dirty
+    marine.git_commit: d430eaa56d97cc791f4571460b2714c702e97d7f-dirty
     marine.versions: python=3.11.7 numpy=2.4.6 scipy=1.17.1 pin=4.1.0 ros-jazzy-rclpy=7.1.6
     marine.scenario: "# scenario target_tracking_estimated with the run's overrides\n\
       scenario:\n  ros__parameters:\n    name: target_tracking_estimated\n    vehicle:\
@@ -481,23 +451,24 @@ rosbag2_bagfile_information:
       \    - recorder\ncontroller:\n  ros__parameters:\n    use_sim_time: true\n \
       \   odometry_topic: odometry/filtered\n    vehicle_file: ''\n    method: pntsmc\n\
       \    max_wrench: 6000.0\n    pitch_warning: 60.0\n    pitch_envelope:\n    \
-      \  enabled: true\n      limit: 75.0\n    smc:\n      k:\n      - 0.01\n    \
-      \  - 0.1\n      - 0.01\n      - 0.1\n      p:\n      - 5.0\n      - 5.0\n  \
-      \    - 5.0\n      - 5.0\n      q:\n      - 3.0\n      - 3.0\n      - 3.0\n \
-      \     - 3.0\n      c:\n      - 1.0\n      - 10.0\n      - 10.0\n      - 10.0\n\
-      \      kappa:\n      - 0.5\n      - 0.5\n      - 0.005\n      - 0.001\n    rbf:\n\
-      \      neurons: 100\n      centre_start:\n      - 0.0\n      - -0.5\n      -\
-      \ -0.1\n      - -0.5\n      centre_stop:\n      - 1.8\n      - 0.7\n      -\
-      \ 0.7\n      - 1.6\n      width:\n      - 0.5\n      - 1.5\n      - 0.4\n  \
-      \    - 1.0\n      gamma:\n      - 0.7\n      - 0.01\n      - 0.8\n      - 0.08\n\
+      \  enabled: true\n      limit: 75.0\n    sampled_gain:\n      enabled: false\n\
+      \    smc:\n      k:\n      - 0.01\n      - 0.1\n      - 0.01\n      - 0.1\n\
+      \      p:\n      - 5.0\n      - 5.0\n      - 5.0\n      - 5.0\n      q:\n  \
+      \    - 3.0\n      - 3.0\n      - 3.0\n      - 3.0\n      c:\n      - 1.0\n \
+      \     - 10.0\n      - 10.0\n      - 10.0\n      kappa:\n      - 0.5\n      -\
+      \ 0.5\n      - 0.005\n      - 0.001\n    rbf:\n      neurons: 100\n      centre_start:\n\
+      \      - 0.0\n      - -0.5\n      - -0.1\n      - -0.5\n      centre_stop:\n\
+      \      - 1.8\n      - 0.7\n      - 0.7\n      - 1.6\n      width:\n      - 0.5\n\
+      \      - 1.5\n      - 0.4\n      - 1.0\n      gamma:\n      - 0.7\n      - 0.01\n\
+      \      - 0.8\n      - 0.08\n    start_peers:\n    - plant\n    - sensors\n \
+      \   - estimator\n    - target\n    - guidance\n    - recorder\nrecorder:\n \
+      \ ros__parameters:\n    use_sim_time: true\n    topics:\n    - /clock\n    -\
+      \ odom\n    - target/odom\n    - target_tracking/errors\n    - target_tracking/funnel\n\
+      \    - target_tracking/transformed\n    - disturbance/truth\n    - wrench/command\n\
+      \    - wrench/applied\n    - imu\n    - dvl\n    - pressure\n    - position_fix\n\
+      \    - odometry/filtered\n    - diagnostics\n    durability: transient_local\n\
       \    start_peers:\n    - plant\n    - sensors\n    - estimator\n    - target\n\
-      \    - guidance\n    - recorder\nrecorder:\n  ros__parameters:\n    use_sim_time:\
-      \ true\n    topics:\n    - /clock\n    - odom\n    - target/odom\n    - target_tracking/errors\n\
-      \    - target_tracking/funnel\n    - target_tracking/transformed\n    - disturbance/truth\n\
-      \    - wrench/command\n    - wrench/applied\n    - imu\n    - dvl\n    - pressure\n\
-      \    - position_fix\n    - odometry/filtered\n    - diagnostics\n    durability:\
-      \ transient_local\n    start_peers:\n    - plant\n    - sensors\n    - estimator\n\
-      \    - target\n    - guidance\n    - controller\n    topic_types:\n    - dvl=geometry_msgs/msg/TwistWithCovarianceStamped\n\
+      \    - guidance\n    - controller\n    topic_types:\n    - dvl=geometry_msgs/msg/TwistWithCovarianceStamped\n\
       \    - imu=sensor_msgs/msg/Imu\n    - odometry/filtered=nav_msgs/msg/Odometry\n\
       \    - position_fix=geometry_msgs/msg/PoseWithCovarianceStamped\n    - pressure=sensor_msgs/msg/FluidPressure\n\
       \    - target_tracking/errors=sensor_msgs/msg/JointState\n    - target_tracking/funnel=sensor_msgs/msg/JointState\n\

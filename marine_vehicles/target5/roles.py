@@ -20,7 +20,8 @@
   on ``odom``, the errors and the transformed errors -> ``wrench/command`` (a zero wrench while the
   guidance reports zero thrust; real-time safe output: zero wrench).  WARN once the peak pitch passes
   ``pitch_warning`` or while the pitch envelope bounds the pitch torque, flags ``method``, ``wrench``,
-  ``saturated``, ``peak_pitch_deg`` and, once the envelope acted, ``pitch_envelope_steps``.
+  ``saturated``, ``peak_pitch_deg`` and, once the envelope acted, ``pitch_envelope_steps``; once a command
+  flipped between its limits, ``chatter_events`` and ``sampled_gain_steps`` (each flip logged as a WARN).
 
 The laws get the seed 004 vehicle's nominal model (:class:`~marine_vehicles.rov5.model.ROV5Model` of their
 ``vehicle_file``): seed 001 does not publish its vehicle's, the plant is the same model with seed 001's
@@ -321,6 +322,7 @@ class ControllerComponent(Component):
         self.outputs = {"wrench": wrench4_channel(T.WRENCH_COMMAND, frames)}
         self.actuators = ActuatorLimits.symmetric("wrench", ("T_u", "T_w", "T_q", "T_r"), (p["max_wrench"],) * 4,
                                                   _the_wrench)
+        self._chatter_events = 0
         self.last_output: PNTSMCOutput | None = None
         self._warned = False
         self._events: list[tuple[str, str]] = []
@@ -342,8 +344,15 @@ class ControllerComponent(Component):
         if self.law.envelope_active and self.law.envelope_steps == 1:
             self._events.append(("warn", f"pitch envelope bounds the pitch torque at {stamp_ns} ns "
                                          f"(pitch {math.degrees(state[3]):.1f} deg)"))
+        if self.law.chatter_events != self._chatter_events:
+            self._chatter_events = self.law.chatter_events
+            self._events.append(("warn", f"command chattering between its limits at {stamp_ns} ns: the sampled loop "
+                                         f"gain of {self._limited_channels()} is limited"))
         self.last_output = out
         return {"wrench": out.wrench}
+
+    def _limited_channels(self) -> str:
+        return " ".join(name for name, on in zip(CHANNELS, self.law.limited) if on) or "none"
 
     def safe_outputs(self, stamp_ns: int) -> Outputs:
         return {"wrench": _ZERO4}
@@ -356,6 +365,9 @@ class ControllerComponent(Component):
             out["peak_pitch_deg"] = f"{math.degrees(self.peak_pitch):.2f}"
         if self.law.envelope_steps:
             out["pitch_envelope_steps"] = str(self.law.envelope_steps)
+        if self.law.chatter_events:
+            out["chatter_events"] = str(self.law.chatter_events)
+            out["sampled_gain_steps"] = str(self.law.limited_steps)
         return out
 
     def condition(self) -> tuple[str, str] | None:

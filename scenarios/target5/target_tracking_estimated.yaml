@@ -76,6 +76,10 @@ controller:
     pitch_envelope:                 # ours (README.md, "Off the paper's script"): on, but at 75 deg instead of the
       enabled: true                 # node default 45 deg: the paper's start-up pitches to 70.7 deg, and Table 2
       limit: 75.0                   # is reproduced only with that transient (the envelope never acts here)
+    sampled_gain:                   # ours (README.md, "Off the paper's script"): off here. On the estimate the yaw
+      enabled: false                # command flips between its limits from 1.07 s (973 flips in 60 s); with the
+                                    # limit on, the 60 s run lost the target (RMSE delta 2.73 m, the estimate 29 m
+                                    # off): left for later, the figures of README.md are those without it
     smc:                            # Table 1, non-singular terminal sliding mode function
       k: [0.01, 0.1, 0.01, 0.1]
       p: [5.0, 5.0, 5.0, 5.0]

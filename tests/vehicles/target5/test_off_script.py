@@ -106,3 +106,38 @@ def test_the_paper_case_is_untouched_by_the_safeguards() -> None:
     assert "funnel_widened_steps" not in guidance.flags()
     assert "pitch_envelope_steps" not in controller.flags()
     assert controller.condition() == ("warn", "peak pitch above 60 deg (pitch is unregulated)")
+    assert "chatter_events" not in controller.flags()
+
+
+#: A situation of the chattering class (ours, not a campaign draw): the target circles clockwise at 0.35 rad/s
+#: (1.75 m/s on its 5 m circle), the vehicle starts 0.3 m south and 0.6 m west of the paper's start, heading
+#: 0.4 rad to the right of the paper's.  Before the sampled-gain limit the yaw command flipped
+#: between +-6000 N m on successive steps for most of the run (a limit cycle of the 0.01 s loop).
+CHATTER: dict[str, dict[str, Any]] = {"target": {"target.angular_rate": -0.35},
+           "plant": {"initial_state": [0.95, 0.65, 100.1, 0.0, 0.5 * math.pi + 0.4, 0.0, 0.0, 0.0, 0.0, 0.0]}}
+
+
+def _chatter_run(tmp_path: Path, *, guard: bool) -> tuple[Any, Any]:
+    overrides = {**CHATTER, "controller": {"sampled_gain.enabled": guard}}
+    scenario = load_scenario(off_script_scenario(tmp_path)).with_overrides(
+        {**overrides, "plant": {**CHATTER["plant"], "duration": DURATION}})
+    run = InProcessRun(scenario)
+    record = run.run()
+    return record, run.components["controller"]
+
+
+def test_a_chattering_command_is_limited_and_the_run_passes(tmp_path: Path) -> None:
+    """The sampled loop of the alpha channel (gain dt C (p/(k q)) |eps_dot|^(2/3) above 2) makes the yaw command
+    flip between its limits; the sampled-gain limit stops the flip, the run passes its criteria, the flags
+    say so; with the limit off the same situation saturates the yaw for most of the judged window."""
+    from marine_vehicles.target5.evaluation import campaign_metrics
+
+    record, controller = _chatter_run(tmp_path, guard=True)
+    verdict = campaign_metrics(record, AFTER_TRANSIENT)
+    assert verdict["feasible"] == 1.0 and verdict["passed"] == 1.0, verdict
+    assert verdict["late_saturated_share"] == 0.0 and verdict["final_range"] < 0.3, verdict
+    flags = controller.flags()
+    assert int(flags["chatter_events"]) >= 1 and int(flags["sampled_gain_steps"]) > 0
+    before, _ = _chatter_run(tmp_path, guard=False)
+    old = campaign_metrics(before, AFTER_TRANSIENT)
+    assert old["passed"] == 0.0 and old["late_saturated_share"] > 0.5, old

@@ -141,13 +141,20 @@ def test_report_writes_the_tables_and_plots(runs, tmp_path):
 
 
 def test_control_period_0_02_loses_tracking():
-    """The reconstruction predicted it (README.md); measured: T_w, T_q, T_r go bang-bang at +-6000 from the
-    start and alpha stalls near -15 deg; its funnel, which it left at 9.3 s before the vehicle tumbled, is
-    widened instead (x2.0 from 1.4 s, README.md "Off the paper's script")."""
+    """The reconstruction predicted it (README.md); measured without the sampled-gain limit: T_w, T_q, T_r go
+    bang-bang at +-6000 from the start and alpha stalls near -15 deg; its funnel, which it left at 9.3 s before
+    the vehicle tumbled, is widened instead (x2.0 from 1.4 s, README.md "Off the paper's script").  With the
+    limit (the default) the yaw no longer chatters: no command at its limit after 2 s, nothing widened."""
     with pytest.raises(ParameterError, match="control_period <= 0.01"):
         run_scenario("target_tracking", duration=1.0, overrides={"plant": {"control_period": 0.02}})
+    long_period = {"control_period": 0.02, "allow_long_control_period": True}
+    limited = run_scenario("target_tracking", duration=12.0, overrides={"plant": long_period})
+    command_limited = limited.array("wrench/command")
+    assert np.mean(np.abs(command_limited[t_of(limited, "wrench/command") > 2.0]) >= 6000.0) == 0.0
+    assert tracking_metrics(limited).funnel_violations == (0, 0, 0, 0)
+    assert campaign_metrics(limited, None)["peak_widening"] == 1.0
     r = run_scenario("target_tracking", duration=12.0,
-                     overrides={"plant": {"control_period": 0.02, "allow_long_control_period": True}})
+                     overrides={"plant": long_period, "controller": {"sampled_gain.enabled": False}})
     ok = run_scenario("target_tracking", duration=12.0)
     m, m_ok = tracking_metrics(r), tracking_metrics(ok)
     command, command_ok = r.array("wrench/command"), ok.array("wrench/command")
