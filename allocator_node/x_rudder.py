@@ -48,7 +48,7 @@ from typing import Any, NamedTuple, Protocol
 
 from allocator_node.box_qp import solve_box_qp
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.mathutils import all_finite, finite_scalar
+from marine_msgs_py.mathutils import all_finite, finite_scalar, named_tuple
 from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters
 from marine_msgs_py.stamps import StampOrder
 from marine_msgs_py.timeutil import ns_from_seconds
@@ -316,6 +316,6 @@ class XRudderAllocator:
             raise MessageRejected(msg)
         self._previous = fins
         self._stamps.accept(stamp_ns)
-        return AllocationResult(stamp_ns, fins, (achieved_q, achieved_r), (q_d - achieved_q, r_d - achieved_r),
-                                (active[0], active[1], active[2], active[3]), xi, dt, iterations, thrust,
-                                demand - thrust)   # positional: the field order of AllocationResult
+        return named_tuple(AllocationResult, stamp_ns, fins, (achieved_q, achieved_r),
+                           (q_d - achieved_q, r_d - achieved_r), (active[0], active[1], active[2], active[3]), xi,
+                           dt, iterations, thrust, demand - thrust)   # positional: the field order of AllocationResult

@@ -53,6 +53,8 @@ from controller_nodes.auv_models import FinnedAUVModel
 from marine_msgs_py.errors import ParameterError
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
 
+# mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
+
 __all__ = ["CURRENT_OBSERVER_PARAMETERS", "CurrentObserver", "CurrentObserverConfig", "body_image", "dead_zone"]
 
 CURRENT_OBSERVER_PARAMETERS: tuple[ParameterSpec, ...] = (

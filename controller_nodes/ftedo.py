@@ -74,9 +74,16 @@ from typing import Any, NamedTuple
 
 from controller_nodes.auv_models import FinnedAUVModel
 from controller_nodes.current_observer import CURRENT_OBSERVER_PARAMETERS, CurrentObserver, CurrentObserverConfig
-from marine_msgs_py.component import finite_state
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.mathutils import finite_scalar, finite_vector, ssa, stamp_ns_of
+from marine_msgs_py.mathutils import (
+    MAX_STATE_MAGNITUDE,
+    finite_scalar,
+    finite_state,
+    finite_vector,
+    named_tuple,
+    ssa,
+    stamp_ns_of,
+)
 from marine_msgs_py.parameters import (
     ParameterSpec,
     check_entries,
@@ -155,7 +162,9 @@ class FTEDOChannel:
 
     def finite(self) -> bool:
         """Whether every state of the channel is finite (and not far outside any motion: finite_state)."""
-        return finite_state(self.z0, self.z1, self.z2, self.p0, self.p1)
+        bound = MAX_STATE_MAGNITUDE     # not abs(x) <= bound: also a NaN
+        return (abs(self.z0) <= bound and abs(self.z1) <= bound and abs(self.z2) <= bound and abs(self.p0) <= bound
+                and abs(self.p1) <= bound)
 
     def reset(self) -> None:
         """Forget everything: the next :meth:`update` initialises."""
@@ -313,7 +322,8 @@ class FTEDO:
         saved = [ch.snapshot() for ch in channels]
         out = (ch_u.update(dt, m_u + gu * applied_thrust, u), ch_q.update(dt, m_q, q), ch_r.update(dt, m_r, r),
                ch_alpha.update(dt, m_alpha, theta_b), ch_beta.update(dt, m_beta, psi_b))
-        if not (finite_state(known) and all(ch.finite() for ch in channels)):
+        if not (finite_state(known) and ch_u.finite() and ch_q.finite() and ch_r.finite() and ch_alpha.finite()
+                and ch_beta.finite()):
             for ch, state in zip(channels, saved):     # a sample far outside any motion: refused, state kept
                 ch.restore(state)
             if current is not None and saved_current is not None:
@@ -350,4 +360,5 @@ class FTEDO:
         offset = self._current_offset
         if offset is not None:   # the current's model part, against the laws' model on the ground velocity
             du, dq, dr = du + offset[0], dq + offset[1], dr + offset[2]
-        return FTEDOOutput(stamp_ns, du, dq, dr, iu * du, iq * dq, ir * dr, da, db, ddu, ddq, ddr, dda, ddb)
+        return named_tuple(FTEDOOutput, stamp_ns, du, dq, dr, iu * du, iq * dq, ir * dr, da, db, ddu, ddq, ddr, dda,
+                           ddb)

@@ -51,9 +51,8 @@ from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from controller_nodes.auv_models import ControlOutput, FinnedAUVModel
-from marine_msgs_py.component import finite_state
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.mathutils import finite_vector, sig
+from marine_msgs_py.mathutils import finite_state, finite_vector, named_tuple, sig
 from marine_msgs_py.parameters import (
     ParameterSpec,
     check_entries,
@@ -290,4 +289,4 @@ class FTTSMCLaw:
         self._prev_thrust = thrust
         self._prev_surfaces = (s_u, s_q, s_r)
         self._stamps.accept(stamp_ns)
-        return ControlOutput(stamp_ns, thrust, tau_q, tau_r, s_u, s_q, s_r, dx_hat)
+        return named_tuple(ControlOutput, stamp_ns, thrust, tau_q, tau_r, s_u, s_q, s_r, dx_hat)

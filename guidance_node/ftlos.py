@@ -47,7 +47,7 @@ from dataclasses import dataclass
 from typing import Any, NamedTuple
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
-from marine_msgs_py.mathutils import all_finite, finite_scalar, finite_vector, require_finite, sig, ssa
+from marine_msgs_py.mathutils import all_finite, finite_scalar, finite_vector, named_tuple, require_finite, sig, ssa
 from marine_msgs_py.parameters import (
     ParameterSpec,
     check_in_open_unit_interval,
@@ -312,5 +312,5 @@ class FTLOSGuidance:
             raise MessageRejected(msg)
         self._lagged = lagged
         self._stamps.accept(stamp_ns)
-        return GuidanceOutput(stamp_ns, u_d, q_d, r_d, rates[0], rates[1], rates[2],
-                              e.theta_d + theta_los, e.psi_d + psi_los, e)
+        return named_tuple(GuidanceOutput, stamp_ns, u_d, q_d, r_d, rates[0], rates[1], rates[2],
+                           e.theta_d + theta_los, e.psi_d + psi_los, e)

@@ -36,6 +36,7 @@ from typing import Any
 import numpy as np
 
 from marine_msgs_py.errors import MessageRejected, ParameterError
+from marine_msgs_py.mathutils import named_tuple
 from marine_msgs_py.parameters import ParameterSpec, check_positive, resolve_parameters, vector_parameter
 from marine_msgs_py.serret_frenet import PathSample
 
@@ -260,7 +261,7 @@ class PathReference:
                 pos.append(origin + velocity * t)
                 vel.append(velocity)
                 acc.append(0.0)
-        return PathSample(pos[0], pos[1], pos[2], vel[0], vel[1], vel[2], acc[0], acc[1], acc[2])
+        return named_tuple(PathSample, pos[0], pos[1], pos[2], vel[0], vel[1], vel[2], acc[0], acc[1], acc[2])
 
     def _path(self, t: float) -> PathSample:
         knots, pts, tan = self._knots, self._points, self._tangents

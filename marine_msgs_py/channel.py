@@ -1,22 +1,26 @@
 """The data of the role contract (:mod:`marine_msgs_py.component`): a topic as the cores see it
-(:class:`Channel`), one input of a component (:class:`Port`), the samples of a soft input (:class:`SoftSamples`)
-and the check that no output carries a NaN or an Inf.  Their meaning is in that module's docstring; they live
-apart because the in-process runner calls them at every step and they compile (setup.py).  No rclpy here.
+(:class:`Channel`), one input of a component (:class:`Port`), the samples of a soft input (:class:`SoftSamples`),
+the check that no output carries a NaN or an Inf, and the step of a plant (:func:`step_plant`).  Their meaning is
+in that module's docstring; they live apart because the in-process runner calls them at every step and they
+compile (setup.py).  No rclpy here.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Collection
+from collections.abc import Callable, Collection, Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from marine_msgs_py.cdr import decoder_for
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.mathutils import first_non_finite
 
+if TYPE_CHECKING:
+    from marine_msgs_py.component import PlantComponent
+
 # mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 
-__all__ = ["Channel", "Port", "SoftSamples", "check_finite", "expected_at"]
+__all__ = ["Channel", "Port", "SoftSamples", "check_finite", "expected_at", "step_plant"]
 
 
 @dataclass(frozen=True)
@@ -114,3 +118,19 @@ def check_finite(values: Collection[float], what: str) -> None:
     if bad is not None:
         msg = f"{what} is not finite ({bad}): not published"
         raise MessageRejected(msg)
+
+
+def step_plant(core: PlantComponent) -> Mapping[str, Any]:
+    """``core.step()``, an integration that broke down on a state gone to infinity (math's domain and overflow
+    errors) raised as :class:`~marine_msgs_py.component.PlantDiverged`, so it ends the run as a diverged state
+    does; the node and the in-process runner both step a plant through here (re-exported by
+    :mod:`marine_msgs_py.component`)."""
+    try:
+        return core.step()
+    except MessageRejected:
+        raise
+    except (ArithmeticError, ValueError) as exc:
+        from marine_msgs_py.component import PlantDiverged  # here: component imports this module
+
+        msg = f"plant integration failed ({type(exc).__name__}: {exc}): the state is no longer finite"
+        raise PlantDiverged(msg) from exc

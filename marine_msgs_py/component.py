@@ -51,9 +51,10 @@ import copy
 from collections.abc import Iterable, Mapping
 from typing import Any, Protocol
 
-from marine_msgs_py.channel import Channel, Port
+from marine_msgs_py.channel import Channel, Port, step_plant  # step_plant compiled: a plant's every step
 from marine_msgs_py.errors import MessageRejected
 from marine_msgs_py.feasibility import ActuatorLimits
+from marine_msgs_py.mathutils import MAX_STATE_MAGNITUDE, finite_state  # compiled: every core checks every step
 
 __all__ = [
     "MAX_STATE_MAGNITUDE", "Checkpoint", "Component", "Outputs", "PlantComponent", "PlantDiverged", "SimClockLike",
@@ -82,43 +83,6 @@ class SimClockLike(Protocol):
 
 class PlantDiverged(MessageRejected):
     """The plant's state became non-finite: the run ends (a node exits with 1, an in-process run raises)."""
-
-
-def step_plant(core: PlantComponent) -> Outputs:
-    """``core.step()``, an integration that broke down on a state gone to infinity (math's domain and overflow
-    errors) raised as :class:`PlantDiverged`, so it ends the run as a diverged state does; the node and the
-    in-process runner both step a plant through here."""
-    try:
-        return core.step()
-    except MessageRejected:
-        raise
-    except (ArithmeticError, ValueError) as exc:
-        msg = f"plant integration failed ({type(exc).__name__}: {exc}): the state is no longer finite"
-        raise PlantDiverged(msg) from exc
-
-
-#: The largest |value| of a state (or of the truth a sensor model takes) that is not far outside any motion:
-#: a product of two such values stays finite, so a core's next step from it cannot overflow by one product.
-MAX_STATE_MAGNITUDE = 1e150
-
-
-def finite_state(*values: Any) -> bool:
-    """True when every float of ``values`` (numbers, sequences, mappings and arrays, nested) is finite and at most
-    :data:`MAX_STATE_MAGNITUDE` in magnitude: a finite value beyond it is as unusable as an infinite one."""
-    for value in values:
-        if isinstance(value, float):
-            if not abs(value) <= MAX_STATE_MAGNITUDE:      # also a NaN
-                return False
-        elif isinstance(value, (tuple, list)):
-            if not finite_state(*value):
-                return False
-        elif isinstance(value, Mapping):
-            if not finite_state(*value.values()):
-                return False
-        elif hasattr(value, "dtype"):    # a numpy array or scalar (a NaN makes the max a NaN)
-            if value.size and not float(abs(value).max()) <= MAX_STATE_MAGNITUDE:
-                return False
-    return True
 
 
 def require_finite_state(what: str, *values: Any) -> None:

@@ -149,6 +149,13 @@ def _euler_ned_of_enu_flu_quaternion(w: float, x: float, y: float, z: float, wha
     return euler_from_quaternion(ned_frd_quaternion_of_enu_flu(w, x, y, z, what))
 
 
+def _euler_ned_through_enu_flu(roll: float, pitch: float, yaw: float, what: str) -> tuple[float, float, float]:
+    """The NED/FRD zyx Euler angles a reader decodes from the ENU/FLU quaternion of ``(roll, pitch, yaw)``: an
+    attitude's round trip through a message, without the message (the ``*_as_read`` shortcuts)."""
+    w, x, y, z = _enu_flu_quaternion(roll, pitch, yaw)
+    return _euler_ned_of_enu_flu_quaternion(w, x, y, z, what)
+
+
 def ned_frd_quaternion_of_enu_flu(w: float, x: float, y: float, z: float, what: str) -> Quaternion:
     """The NED/FRD attitude (w, x, y, z) of a message's ENU/FLU quaternion (normalised first); MessageRejected
     unless its norm is 1 within :data:`QUATERNION_NORM_TOLERANCE`."""
@@ -235,7 +242,7 @@ def state5_as_read(state: Sequence[float]) -> tuple[float, ...]:
     (message or CDR bytes), without the message (module docstring): ``state`` with theta and psi
     through the Odometry's quaternion; MessageRejected on a NaN/Inf, as the reader."""
     require_finite(state, "odometry")
-    _, theta, psi = _euler_ned_of_enu_flu_quaternion(*_enu_flu_quaternion(0.0, state[3], state[4]), "odometry")
+    _, theta, psi = _euler_ned_through_enu_flu(0.0, state[3], state[4], "odometry")
     return (state[0], state[1], state[2], theta, psi, state[5], state[6], state[7], state[8], state[9])
 
 
@@ -518,7 +525,7 @@ def reference6_as_read(eta: Sequence[float], eta_dot: Sequence[float]) -> tuple[
         msg = f"6-DOF reference has {len(eta)} + {len(eta_dot)} values, expected 6 + 6"
         raise MessageRejected(msg)
     require_finite((*eta, *eta_dot), "odometry")
-    euler = _euler_ned_of_enu_flu_quaternion(*_enu_flu_quaternion(eta[3], eta[4], eta[5]), "odometry")
+    euler = _euler_ned_through_enu_flu(eta[3], eta[4], eta[5], "odometry")
     return (eta[0], eta[1], eta[2], *euler), tuple(eta_dot)
 
 
@@ -537,7 +544,7 @@ def reference_as_read(eta: Sequence[float], eta_dot: Sequence[float]) -> tuple[t
     without the message (module docstring): eta with theta and psi through the quaternion, eta_dot
     as given; MessageRejected on a NaN/Inf."""
     require_finite((*eta, *eta_dot), "odometry")
-    _, theta, psi = _euler_ned_of_enu_flu_quaternion(*_enu_flu_quaternion(0.0, eta[3], eta[4]), "odometry")
+    _, theta, psi = _euler_ned_through_enu_flu(0.0, eta[3], eta[4], "odometry")
     return (eta[0], eta[1], eta[2], theta, psi), (eta_dot[0], eta_dot[1], eta_dot[2], eta_dot[3], eta_dot[4])
 
 

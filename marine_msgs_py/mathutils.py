@@ -1,20 +1,29 @@
-"""Scalar helpers shared by laws and observers (seed 002 section 2.1 notation), and the input
+"""Scalar helpers shared by laws and observers (seed 002 section 2.1 notation), the input
 checks every core applies before it computes (:func:`finite_vector`, :func:`finite_scalar`,
-:func:`stamp_ns_of`: anything else than finite numbers of the right count is a MessageRejected)."""
+:func:`stamp_ns_of`: anything else than finite numbers of the right count is a MessageRejected), and the
+check of a step's new state before a core keeps it (:func:`finite_state`, the role contract's rule:
+:mod:`marine_msgs_py.component`, which re-exports it; it lives here because every core calls it at every
+step and this module compiles)."""
 
 from __future__ import annotations
 
 import math
-from collections.abc import Collection, Iterable
-from typing import Any, SupportsFloat
+from collections.abc import Collection, Iterable, Mapping
+from typing import Any, Final, SupportsFloat, TypeVar
 
 from marine_msgs_py.errors import MessageRejected
 
 # mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 __all__ = [
-    "all_finite", "finite_scalar", "finite_vector", "first_non_finite", "require_finite", "sat", "sig", "sign", "ssa",
-    "stamp_ns_of",
+    "MAX_STATE_MAGNITUDE", "all_finite", "finite_scalar", "finite_state", "finite_vector", "first_non_finite",
+    "named_tuple", "require_finite", "sat", "sig", "sign", "ssa", "stamp_ns_of",
 ]
+
+T = TypeVar("T", bound="tuple[Any, ...]")   # a NamedTuple class (named_tuple)
+
+#: The largest |value| of a state (or of the truth a sensor model takes) that is not far outside any motion:
+#: a product of two such values stays finite, so a core's next step from it cannot overflow by one product.
+MAX_STATE_MAGNITUDE: Final = 1e150
 
 
 def sign(x: float) -> float:
@@ -50,6 +59,16 @@ def ssa(angle: float) -> float:
     return (angle + math.pi) % (2.0 * math.pi) - math.pi
 
 
+def named_tuple(cls: type[T], *fields: Any) -> T:
+    """``cls(*fields)`` for a NamedTuple class ``cls``, every field given in order, without the interpreted
+    ``__new__`` every NamedTuple class has (one C call instead of a Python frame when compiled: a core's
+    per-step output).  TypeError unless there is one value per field."""
+    if len(fields) != len(cls._fields):  # type: ignore[attr-defined]
+        msg = f"{cls.__name__} takes {len(cls._fields)} fields, got {len(fields)}"  # type: ignore[attr-defined]
+        raise TypeError(msg)
+    return tuple.__new__(cls, fields)
+
+
 # --- input validation shared by every core (NaN/Inf, wrong sizes, wrong types -> MessageRejected) ---
 
 def all_finite(values: Iterable[float]) -> bool:
@@ -75,6 +94,34 @@ def require_finite(values: Collection[float], what: str) -> None:
     if bad is not None:
         msg = f"{what} contains a non-finite value ({bad})"
         raise MessageRejected(msg)
+
+
+def finite_state(*values: Any) -> bool:
+    """True when every float of ``values`` (numbers, sequences, mappings and arrays, nested) is finite and at most
+    :data:`MAX_STATE_MAGNITUDE` in magnitude: a finite value beyond it is as unusable as an infinite one.
+    Anything else (an int, a string, None, an object) is not a float of the state and passes."""
+    return bounded_state(values)
+
+
+def bounded_state(values: Iterable[Any]) -> bool:
+    """:func:`finite_state` of the items of ``values``: one typed loop when compiled (a float is unboxed and
+    compared, ``not abs(x) <= MAX_STATE_MAGNITUDE`` also for a NaN); tuples and lists (NamedTuples too) are
+    checked item by item, mappings by their values, numpy arrays and scalars by the largest |element|."""
+    for value in values:
+        if isinstance(value, float):
+            x: float = value
+            if not abs(x) <= MAX_STATE_MAGNITUDE:      # also a NaN
+                return False
+        elif isinstance(value, (tuple, list)):
+            if not bounded_state(value):
+                return False
+        elif isinstance(value, Mapping):
+            if not bounded_state(value.values()):
+                return False
+        elif hasattr(value, "dtype"):    # a numpy array (a NaN makes the max a NaN)
+            if value.size and not float(abs(value).max()) <= MAX_STATE_MAGNITUDE:
+                return False
+    return True
 
 
 def finite_vector(name: str, values: Any, size: int) -> tuple[float, ...]:

@@ -27,7 +27,7 @@ import math
 from collections.abc import Sequence
 from typing import NamedTuple
 
-from marine_msgs_py.mathutils import ssa
+from marine_msgs_py.mathutils import named_tuple, ssa
 
 # mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 __all__ = ["MIN_SURGE_FOR_ANGLES", "PathSample", "TrackingErrors", "path_angles", "tracking_errors"]
@@ -140,7 +140,7 @@ def tracking_errors(state: Sequence[float], ref: PathSample) -> TrackingErrors:
         cs2 = theta_d_dot / U_p
     else:
         cs1 = cs2 = 0.0
-    return TrackingErrors(
-        x_e, y_e, z_e, theta_e, psi_e, x_e_dot, y_e_dot, z_e_dot, alpha, beta, theta_b, psi_b, v_t,
+    return named_tuple(
+        TrackingErrors, x_e, y_e, z_e, theta_e, psi_e, x_e_dot, y_e_dot, z_e_dot, alpha, beta, theta_b, psi_b, v_t,
         theta_d, psi_d, theta_d_dot, psi_d_dot, U_p, cs1, cs2, math.sqrt(ex * ex + ey * ey + ez * ez),
     )

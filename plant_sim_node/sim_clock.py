@@ -34,34 +34,36 @@ def check_step_timing(control_period_ns: int, substeps: int, duration_ns: int) -
 class SimClock:
     """Step counter k with sim time t_k = k * control period (integer ns, never drifts) and the run's end.
 
-    Plant cores inherit it and call :meth:`advance` once per integrated control period.
+    Plant cores inherit it and call :meth:`advance` once per integrated control period.  :attr:`time_ns`,
+    :attr:`time` and :attr:`finished` are attributes that :meth:`advance` sets (the runner and the compiled
+    plant cores read them several times a step, where a property of this interpreted class costs a Python
+    frame each); nothing else assigns them.
     """
+
+    time_ns: int
+    """Sim time of the current state, in integer nanoseconds."""
+    time: float
+    """Sim time of the current state, in seconds (``time_ns * 1e-9``)."""
+    finished: bool
+    """True once the scenario duration is reached."""
 
     def __init__(self, control_period_ns: int, duration_ns: int) -> None:
         self._control_period_ns = control_period_ns
         self._duration_ns = duration_ns
         self._step = 0
+        self._set_time()
 
     @property
     def control_period_ns(self) -> int:
         """The control period, in integer nanoseconds."""
         return self._control_period_ns
 
-    @property
-    def time_ns(self) -> int:
-        """Sim time of the current state, in integer nanoseconds."""
-        return self._step * self._control_period_ns
-
-    @property
-    def time(self) -> float:
-        """Sim time of the current state, in seconds."""
-        return self.time_ns * 1e-9
-
-    @property
-    def finished(self) -> bool:
-        """True once the scenario duration is reached."""
-        return self.time_ns >= self._duration_ns
-
     def advance(self) -> None:
         """One control period has been integrated."""
         self._step += 1
+        self._set_time()
+
+    def _set_time(self) -> None:
+        self.time_ns = self._step * self._control_period_ns
+        self.time = self.time_ns * 1e-9
+        self.finished = self.time_ns >= self._duration_ns

@@ -16,7 +16,7 @@ from functools import cached_property
 from typing import Any, NamedTuple
 
 from marine_msgs_py.errors import ParameterError
-from marine_msgs_py.mathutils import finite_scalar, finite_vector
+from marine_msgs_py.mathutils import finite_scalar, finite_vector, named_tuple
 from marine_msgs_py.parameters import ParameterSpec, check_entries, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.state5 import initial_state
 from marine_msgs_py.timeutil import ns_from_seconds
@@ -332,9 +332,9 @@ class XAUVPlant(SimClock):
         limits = self._fins_limits
         max_angle, max_thrust = limits.max_angle, self._max_thrust
         start = self.fins
-        held = HeldCommand(self.time, start,   # start time, fins then, clipped commands minus them, rate, thrust
+        held = named_tuple(HeldCommand, self.time, start,   # start time, fins then, clipped commands minus them,
                            tuple([min(max(c, -max_angle), max_angle) - s for c, s in zip(commands, start)]),
-                           limits.max_rate, min(max(thrust, -max_thrust), max_thrust))
+                           limits.max_rate, min(max(thrust, -max_thrust), max_thrust))   # rate, thrust
         if self.current.active:
             self.state = rk4_integrate(derivative, 0.0, self.state, held, self.params,
                                        step=self._substep, steps=self.config.substeps)
