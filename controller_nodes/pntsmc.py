@@ -56,6 +56,15 @@ adapts on and the published surfaces stay the paper's.  Without such a flip noth
 (the paper scenarios never flip).  :attr:`PNTSMCLaw.chatter_events` counts the flips that engaged it,
 :attr:`PNTSMCLaw.limited_steps` the steps it acted on.
 
+Conditional integration of eq. (43) (ours; ``rbf.conditional_integration``, PNTSMC): on a step after one on
+which the pitch envelope bounded T_q, the Euler increment dt W_dot_k is dropped for each channel k whose last
+command was clipped (at +-max_wrench, or for beta by the envelope) and whose estimate it would push further into
+that bound (W_dot_k = coefficient_k h with h > 0: Delta_hat_k moves with the sign of coefficient_k and adds to the
+demand); increments that shrink the estimate out of the bound pass.  It stops the estimates learning the
+envelope as uncertainty (they wound up to 10^4 N m against it); while the envelope is inactive nothing changes,
+float for float (the paper scenarios never reach it).  :attr:`PNTSMCLaw.held_steps` counts the steps it held a
+channel.
+
 :data:`PNTSMC_LAWS` is the registry keyed by the controller's ``method``; :func:`controller_step` is one
 step as the controller takes it (a zero wrench while the guidance reports zero thrust).  No rclpy here.
 """
@@ -125,6 +134,9 @@ RBF_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("rbf.centre_stop", [1.8, 0.7, 0.7, 1.6], "last centre component per channel (Table 1 c_i)"),
     ParameterSpec("rbf.width", [0.5, 1.5, 0.4, 1.0], "b_i per channel (Table 1)"),
     ParameterSpec("rbf.gamma", [0.7, 0.01, 0.8, 0.08], "gamma_i of eq. (41)/(43) per channel (Table 1)"),
+    ParameterSpec("rbf.conditional_integration", True, "while the pitch envelope bounds the pitch torque, no "
+                  "channel's RBF weights move in the direction that drives its clipped command further into its "
+                  "bound (eq. (43); ours: anti-windup)"),
 )
 
 
@@ -264,6 +276,7 @@ class PNTSMCLawConfig:
     rbf: RBFNetwork | None
     envelope: PitchEnvelope | None = None
     sampled_gain: float = 0.0      # the one-step loop gain a chattering channel is held to; 0 = off
+    conditional_integration: bool = False   # eq. (43) held in a clip's growth direction while the envelope acts
 
     def __post_init__(self) -> None:
         """Table 1's rules (however the config is built): k, C, kappa > 0, p and q positive odd integers
@@ -306,7 +319,8 @@ class PNTSMCLawConfig:
                    k=_four(p, "smc.k"), p=_four(p, "smc.p"), q=_four(p, "smc.q"),  # type: ignore[arg-type]
                    c=_four(p, "smc.c"), kappa=_four(p, "smc.kappa"),
                    rbf=RBFNetwork.from_resolved(p) if cls.USES_RBF else None, envelope=envelope,
-                   sampled_gain=float(p["sampled_gain.limit"]) if p["sampled_gain.enabled"] else 0.0)
+                   sampled_gain=float(p["sampled_gain.limit"]) if p["sampled_gain.enabled"] else 0.0,
+                   conditional_integration=bool(cls.USES_RBF and p["rbf.conditional_integration"]))
 
 
 @dataclass(frozen=True)
@@ -415,6 +429,21 @@ class PNTSMCLaw:
         self.limited_steps = 0                        # steps on which some channel's gain was limited
         self.chatter_events = 0                       # times a channel's command flipped between its limits
         self._last_wrench = [0.0, 0.0, 0.0, 0.0]      # the last clipped command per channel
+        self.blocked = [0, 0, 0, 0]                   # per channel: +1/-1 the last command was clipped at its upper/
+        #                                               lower bound (actuator limit, or the envelope for beta), 0 not
+        self.held_steps = 0                           # steps on which conditional integration held some channel
+
+    def _hold_blocked_growth(self, increment: np.ndarray) -> bool:
+        """Conditional integration of eq. (43) (ours): zero the weight increment of each channel whose last
+        command was clipped and whose estimate the increment would push further into that bound (W_dot_k =
+        coefficient_k h with h > 0: the estimate moves with the sign of coefficient_k; Delta_hat_k adds to the
+        demand, eq. (39)).  Moves that shrink the estimate out of the bound pass.  True if it held a channel."""
+        held = False
+        for j in range(4):
+            if self.blocked[j] != 0 and self.blocked[j] * self._rate_coefficient[j, 0] > 0.0:
+                increment[j, :] = 0.0
+                held = True
+        return held
 
     def step(self, stamp_ns: int, *, eta: Sequence[float], nu: Sequence[float], los: Sequence[float],
              los_rate: Sequence[float], eps: Sequence[float], eps_dot: Sequence[float], zeta: Sequence[float],
@@ -436,12 +465,15 @@ class PNTSMCLaw:
             raise MessageRejected(msg)
         h = self._h
         checkpoint = Checkpoint(self, _RBF_STATE if h is not None else ())
+        held = False                                       # conditional integration held a channel this step
         if h is not None:
             weights, scratch = self.weights, self._scratch
             assert weights is not None and scratch is not None and self._activations is not None
             if self._rate_pending and dt is not None:      # explicit Euler step of eq. (43): W += dt W_dot
                 np.multiply(h, self._rate_coefficient, scratch)
                 np.multiply(scratch, dt, scratch)
+                if cfg.conditional_integration and self.envelope_active:
+                    held = self._hold_blocked_growth(scratch)
                 np.add(weights, scratch, weights)
             self._activations.into(nu, h)
             np.multiply(weights, h, scratch)
@@ -481,6 +513,7 @@ class PNTSMCLaw:
             surfaces[j] = s
             coefficient[j] = minus_inv_gamma * (r_over_k * abs(ed) ** r_rate * gg * s)
         envelope, bounded = cfg.envelope, False
+        unbounded_q = demand[1]
         if envelope is not None:
             t_min, t_max = envelope.torque_bounds(eta[3], nu[3], f[3], minv[3])
             bounded = not t_min <= demand[1] <= t_max
@@ -490,6 +523,9 @@ class PNTSMCLaw:
         lim = cfg.max_wrench
         tu, tq, tr, tw = (min(max(x, -lim), lim) for x in demand)
         wrench = (tu, tw, tq, tr)
+        if cfg.conditional_integration:
+            for j, (asked, got) in enumerate(((demand[0], tu), (unbounded_q, tq), (demand[2], tr), (demand[3], tw))):
+                self.blocked[j] = 1 if asked > got else (-1 if asked < got else 0)
         if h is not None:
             self._rate_coefficient[:, 0] = coefficient
             self._rate_pending = True
@@ -503,6 +539,7 @@ class PNTSMCLaw:
                     self.chatter_events += 1
                 last[j] = now
         self._stamps.accept(stamp_ns)
+        self.held_steps += held
         self.limited_steps += any_limited
         self.envelope_active = bounded
         self.envelope_steps += bounded

@@ -21,7 +21,8 @@
   guidance reports zero thrust; real-time safe output: zero wrench).  WARN once the peak pitch passes
   ``pitch_warning`` or while the pitch envelope bounds the pitch torque, flags ``method``, ``wrench``,
   ``saturated``, ``peak_pitch_deg`` and, once the envelope acted, ``pitch_envelope_steps``; once a command
-  flipped between its limits, ``chatter_events`` and ``sampled_gain_steps`` (each flip logged as a WARN).
+  flipped between its limits, ``chatter_events`` and ``sampled_gain_steps`` (each flip logged as a WARN);
+  once the RBF's conditional integration held a channel's weights, ``rbf_held_steps``.
 
 The laws get the seed 004 vehicle's nominal model (:class:`~marine_vehicles.rov5.model.ROV5Model` of their
 ``vehicle_file``): seed 001 does not publish its vehicle's, the plant is the same model with seed 001's
@@ -368,6 +369,8 @@ class ControllerComponent(Component):
         if self.law.chatter_events:
             out["chatter_events"] = str(self.law.chatter_events)
             out["sampled_gain_steps"] = str(self.law.limited_steps)
+        if self.law.held_steps:
+            out["rbf_held_steps"] = str(self.law.held_steps)
         return out
 
     def condition(self) -> tuple[str, str] | None:

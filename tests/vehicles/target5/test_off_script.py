@@ -107,6 +107,7 @@ def test_the_paper_case_is_untouched_by_the_safeguards() -> None:
     assert "pitch_envelope_steps" not in controller.flags()
     assert controller.condition() == ("warn", "peak pitch above 60 deg (pitch is unregulated)")
     assert "chatter_events" not in controller.flags()
+    assert "rbf_held_steps" not in controller.flags()
 
 
 #: A situation of the chattering class (ours, not a campaign draw): the target circles clockwise at 0.35 rad/s
@@ -141,3 +142,38 @@ def test_a_chattering_command_is_limited_and_the_run_passes(tmp_path: Path) -> N
     before, _ = _chatter_run(tmp_path, guard=False)
     old = campaign_metrics(before, AFTER_TRANSIENT)
     assert old["passed"] == 0.0 and old["late_saturated_share"] > 0.5, old
+
+
+#: A situation of the wind-up class (ours, not a campaign draw): the target circles counter-clockwise at 0.2 rad/s
+#: (1 m/s on its 5 m circle) and sinks at 0.15 m/s; the vehicle starts 1.2 m north, 1 m west and 0.2 m above the
+#: paper's start, heading 0.4 rad to the right of it.  30 s, judged from 25 s (the campaign's window).  Without the
+#: conditional integration the pitch envelope holds T_q while eq. (43) keeps integrating: the RBF pitch estimate
+#: winds up, and beta leaves its funnel for the whole judged window (501 samples).
+WIND_UP: dict[str, dict[str, Any]] = {
+    "target": {"target.angular_rate": 0.2, "target.drift": [0.0, 0.0, 0.15]},
+    "plant": {"duration": 30.0, "initial_state": [2.45, 0.25, 99.9, 0.0, 0.5 * math.pi + 0.4, 0.0, 0.0, 0.0, 0.0, 0.0]}}
+
+
+def _wind_up_run(tmp_path: Path, *, guard: bool) -> tuple[Any, Any]:
+    scenario = load_scenario(off_script_scenario(tmp_path)).with_overrides(
+        {**WIND_UP, "controller": {"rbf.conditional_integration": guard}})
+    run = InProcessRun(scenario)
+    record = run.run()
+    return record, run.components["controller"]
+
+
+def test_the_rbf_estimate_does_not_wind_up_against_the_envelope(tmp_path: Path) -> None:
+    """While the envelope bounds the pitch torque, eq. (43) does not move a clipped channel's weights further into
+    its bound: the run passes, the flag ``rbf_held_steps`` says so; with ``rbf.conditional_integration`` off the
+    same situation leaves the beta funnel after the transient (fails)."""
+    from marine_vehicles.target5.evaluation import campaign_metrics
+
+    window = (25.0, math.inf)
+    record, controller = _wind_up_run(tmp_path, guard=True)
+    verdict = campaign_metrics(record, window)
+    assert verdict["feasible"] == 1.0 and verdict["passed"] == 1.0, verdict
+    assert int(controller.flags()["rbf_held_steps"]) > 0
+    before, old_controller = _wind_up_run(tmp_path, guard=False)
+    old = campaign_metrics(before, window)
+    assert old["passed"] == 0.0 and old["late_funnel_violations"] > 0, old
+    assert "rbf_held_steps" not in old_controller.flags()
