@@ -11,8 +11,8 @@ to the law and to the observer, so both use the same one.  Nothing here knows a 
 * :class:`DiagonalModel5`: the 5-DOF diagonal-inertia interface the seed 001 laws read (``pntsmc.py``).
 * The DOF helpers every law and observer of the fully actuated family shares (one home each): which
   DOFs are angles (:func:`angle_mask`), where the pitch singularity of an Euler-angle J is
-  (:func:`pitch_index`), per-DOF defaults of the gain vectors (:func:`per_dof`) and M as a matrix from
-  ``inertia_times`` (:func:`inertia_matrix`).
+  (:func:`pitch_index`), per-DOF defaults of the gain vectors (:func:`per_dof`), M as a matrix from
+  ``inertia_times`` (:func:`inertia_matrix`) and the names of the wrench components (:func:`wrench_names`).
 
 No rclpy here.
 """
@@ -27,7 +27,7 @@ from marine_msgs_py.state5 import STATE_NAMES, Vector5
 
 __all__ = [
     "ANGLE_DOFS", "DOFS5", "DiagonalModel5", "FullyActuatedModel", "Vector", "angle_mask", "inertia_matrix",
-    "per_dof", "pitch_index",
+    "per_dof", "pitch_index", "wrench_names",
 ]
 
 #: An n-vector (eta, nu, a wrench, a gain per DOF) as a tuple of floats.
@@ -38,6 +38,14 @@ ANGLE_DOFS: tuple[str, ...] = ("phi", "theta", "psi")
 
 #: The DOFs of the 5-DOF vehicles of seed 001, 002 and 004: eta = [x, y, z, theta, psi] (docs/CONVENTIONS.md).
 DOFS5: tuple[str, ...] = STATE_NAMES[:5]
+
+#: SNAME's name of the force or moment along each DOF (docs/CONVENTIONS.md).
+WRENCH_OF_DOF: dict[str, str] = {"x": "X", "y": "Y", "z": "Z", "phi": "K", "theta": "M", "psi": "N"}
+
+
+def wrench_names(dofs: Sequence[str]) -> tuple[str, ...]:
+    """The wrench components (X, Y, Z, K, M, N) that go with the DOFs ``dofs`` (eta's names)."""
+    return tuple(WRENCH_OF_DOF[d] for d in dofs)
 
 
 class FullyActuatedModel(Protocol):

@@ -8,29 +8,38 @@ how its state splits into (eta, nu) and the zero wrench; and its nominal model (
 * observer: the NDO on ``odom`` (t_k) and the wrench the plant applied over [t_k-1, t_k) (``wrench/applied``,
   lag-one) -> ``disturbance/estimate``;
 * controller: the law on ``odom``, ``reference``, ``reference/acceleration`` and, for a law that uses it,
-  ``disturbance/estimate`` -> ``wrench/command``; real-time safe output: zero wrench.
+  ``disturbance/estimate`` -> ``wrench/command``; real-time safe output: zero wrench.  With a limit on every
+  DOF (``max_wrench``), the wrench is the command a driver receives: its DOFs are the actuators the
+  feasibility monitor watches (:mod:`marine_msgs_py.feasibility`).
 
 No rclpy here.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+import math
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from controller_nodes.models import FullyActuatedModel
+from controller_nodes.models import FullyActuatedModel, wrench_names
 from controller_nodes.ndo import NDO, NDOConfig
 from controller_nodes.tracking_laws import controller_config, make_controller
 from marine_msgs_py import topics as T
 from marine_msgs_py.channel import Channel, Port, check_finite
 from marine_msgs_py.component import Component, Outputs
+from marine_msgs_py.feasibility import ActuatorLimits
 from marine_msgs_py.topics import FrameIds, odometry_topic
 
 # mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 __all__ = ["ControllerComponent", "ObserverComponent", "TrackingTopics"]
 
 ChannelFactory = Callable[[str, FrameIds], Channel]
+
+
+def _the_wrench(wrench: Sequence[float]) -> Sequence[float]:
+    """The per-DOF commands of a controller output: the wrench itself."""
+    return wrench
 
 
 @dataclass(frozen=True)
@@ -84,6 +93,9 @@ class ControllerComponent(Component):
             inputs["estimate"] = Port(topics.wrench(T.DISTURBANCE_ESTIMATE, frames))
         self.inputs = inputs
         self.outputs = {"wrench": topics.wrench(T.WRENCH_COMMAND, frames)}
+        limits = self.config.max_wrench
+        if all(math.isfinite(x) for x in limits):
+            self.actuators = ActuatorLimits.symmetric("wrench", wrench_names(model.dofs), limits, _the_wrench)
         self.last: tuple[float, ...] | None = None
 
     def step(self, stamp_ns: int, inputs: Mapping[str, Any]) -> Outputs:

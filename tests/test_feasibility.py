@@ -75,3 +75,20 @@ def test_the_allocator_node_warns_naming_the_saturated_thrusters(context) -> Non
         assert node.health.flags["saturated_actuators"] != "none"
     finally:
         node.destroy_node()
+
+
+def test_a_wrench_controller_with_limits_names_its_dofs_and_its_start_up_is_flagged() -> None:
+    """Seed 004's vehicle has no allocator: with a limit on every DOF the controller's wrench is the command a
+    driver receives.  The paper gives none (the shipped scenarios: no actuators, no figures); at 500 N / N m the
+    start from the paper's 0.5 m error keeps an axis at its limit for more than the monitor's 1 s."""
+    from marine_tools.components import build_components
+
+    limited = {"plant": {"max_wrench": [500.0] * 5}, "controller": {"max_wrench": [500.0] * 5}}
+    _, _, components = build_components(load_scenario("rov5_ndob").with_overrides(limited))
+    actuators = components["controller"].actuators
+    assert actuators is not None and actuators.names == ("X", "Y", "Z", "M", "N") and actuators.upper == (500.0,) * 5
+    _, _, shipped = build_components(load_scenario("rov5_ndob"))
+    assert shipped["controller"].actuators is None
+    figures = evaluate_record(run_scenario("rov5_ndob", duration=4.0, overrides=limited)).feasibility
+    assert figures["sustained_saturation"] == 1.0 and figures["longest_saturation_s"] > 1.0
+    assert evaluate_record(run_scenario("rov5_ndob", duration=1.0)).feasibility == {}
