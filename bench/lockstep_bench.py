@@ -38,9 +38,10 @@ import sys
 import tempfile
 import threading
 import time
+from abc import ABC, abstractmethod
 from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, Self
 
 from marine_tools.launcher import executable_command, ros_environment, run_scenario
 
@@ -56,26 +57,38 @@ def _cpu_jiffies() -> tuple[int, int, int]:
     return sum(fields[:8]), fields[3] + fields[4], steal
 
 
-class ChildCPU:
-    """Samples the CPU time (utime + stime) of this process's children every ``period`` s in a
-    thread, so the CPU of the stepping window (step 0 to the last step, times from the plant's log)
-    can be read without the start-up and the shutdown."""
+class SamplingThread(ABC):
+    """A context manager that runs :meth:`_run` in a daemon thread from enter to exit (``_stop`` tells it to
+    end); a subclass samples ``/proc`` every ``period`` s in it (``_tick``: clock ticks per second)."""
 
-    def __init__(self, period: float = 0.05) -> None:
+    def __init__(self, period: float) -> None:
         self.period = period
-        self.samples: dict[int, list[tuple[float, float]]] = {}   # pid -> [(wall epoch s, cpu s)]
-        self.names: dict[int, str] = {}
+        self._tick = os.sysconf("SC_CLK_TCK")
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, daemon=True)
-        self._tick = os.sysconf("SC_CLK_TCK")
 
-    def __enter__(self) -> ChildCPU:
+    def __enter__(self) -> Self:
         self._thread.start()
         return self
 
     def __exit__(self, *exc: object) -> None:
         self._stop.set()
         self._thread.join()
+
+    @abstractmethod
+    def _run(self) -> None:
+        """The sampling loop: until ``_stop`` is set, sample, then wait ``period``."""
+
+
+class ChildCPU(SamplingThread):
+    """Samples the CPU time (utime + stime) of this process's children every ``period`` s in a
+    thread, so the CPU of the stepping window (step 0 to the last step, times from the plant's log)
+    can be read without the start-up and the shutdown."""
+
+    def __init__(self, period: float = 0.05) -> None:
+        self.samples: dict[int, list[tuple[float, float]]] = {}   # pid -> [(wall epoch s, cpu s)]
+        self.names: dict[int, str] = {}
+        super().__init__(period)
 
     def _run(self) -> None:
         children = Path(f"/proc/{os.getpid()}/task/{os.getpid()}/children")

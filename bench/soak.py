@@ -24,12 +24,11 @@ import argparse
 import os
 import sys
 import tempfile
-import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from lockstep_bench import PLANT_COUNT, _process_name
+from lockstep_bench import PLANT_COUNT, SamplingThread, _process_name
 
 from marine_tools.launcher import run_scenario
 from marine_tools.scenario import load_scenario
@@ -76,24 +75,13 @@ def _read(pid: int, tick: int) -> tuple[int, float] | None:
     return rss, (int(fields[11]) + int(fields[12])) / tick
 
 
-class Sampler:
+class Sampler(SamplingThread):
     """Samples this process and its node descendants every ``period`` s in a thread."""
 
     def __init__(self, period: float) -> None:
-        self.period = period
         self.series: dict[int, Series] = {os.getpid(): Series("launcher")}
         self._start = time.monotonic()
-        self._tick = os.sysconf("SC_CLK_TCK")
-        self._stop = threading.Event()
-        self._thread = threading.Thread(target=self._run, daemon=True)
-
-    def __enter__(self) -> Sampler:
-        self._thread.start()
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self._stop.set()
-        self._thread.join()
+        super().__init__(period)
 
     def _run(self) -> None:
         me = os.getpid()
