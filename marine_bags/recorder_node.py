@@ -9,7 +9,8 @@ history of transient-local publishers that DDS matched late, but misses volatile
 are all ours.  Before step 0 (lock-step; real time when the launcher names the recorder in the plant's
 ``start_after_nodes``) the plant's start gate waits for the recorder's readiness (every node of
 ``start_peers`` discovered, every topic's subscription matched to every publisher the ROS graph knows,
-those of incompatible QoS excepted), so the bag holds every step (docs/BAGS.md, "Recording").
+those of incompatible QoS excepted, and with ``use_sim_time`` a matched ``/clock`` publisher: the graph may
+know a peer node before its publishers), so the bag holds every step (docs/BAGS.md, "Recording").
 
 Every ``diagnostics_period`` wall seconds, and at once when its state changes, the recorder
 publishes its own ``diagnostics``: the number of topics, messages per topic, bytes written, chunk
@@ -238,8 +239,15 @@ class RecorderNode(MarineNode):
 
     def readiness(self) -> tuple[bool, str]:
         """Ready when every node of ``start_peers`` is discovered and every subscription matched
-        every publisher the ROS graph knows on its topic (those whose QoS it cannot match excepted)."""
+        every publisher the ROS graph knows on its topic (those whose QoS it cannot match excepted); with
+        ``use_sim_time`` also once ``/clock`` has a matched publisher: the graph can know a peer node before
+        any of its publishers, and the run's clock comes from the plant, whose other outputs DDS announces
+        with it."""
         missing = self.missing_peers()
+        if self._clock_follows_recorded:
+            clock_subscription, _ = self._subscriptions_by_topic[CLOCK]
+            if self.matched_publisher_count(clock_subscription) < 1:
+                missing.append(f"{CLOCK} (its publisher)")
         for sub, name in self._subscriptions_by_topic.values():
             known = self.count_publishers(name) - self.incompatible_publishers.get(sub.topic_name, 0)
             if (matched := self.matched_publisher_count(sub)) < known:
