@@ -36,7 +36,7 @@ from marine_msgs_py import topics as T
 from marine_tools.record import RunRecord
 from marine_vehicles.rov5.model import ROV5Model
 from marine_vehicles.rov5.plant import ROV5Plant, ROV5PlantConfig, derivative
-from marine_vehicles.rov5.reference import ROV5Reference, ROV5ReferenceConfig
+from marine_vehicles.rov5.reference import ReferenceSample, ROV5Reference, ROV5ReferenceConfig
 
 __all__ = ["FEED_FORWARD_SHARE", "FREQUENCY_MAX", "RATED_WRENCH", "THETA_MAX", "WINDOW_START",
            "feed_forward_wrench", "run_feasible", "situation_feasible"]
@@ -56,14 +56,22 @@ def feed_forward_wrench(plant: Mapping[str, Any], guidance: Mapping[str, Any],
                         times: Sequence[float]) -> np.ndarray:
     """(n, 5) the wrench (X, Y, Z, M, N) the true plant of ``plant`` needs to move exactly along the
     reference of ``guidance`` at ``times`` (s) (module docstring)."""
-    true = ROV5Plant(ROV5PlantConfig.from_parameters(plant))
+    return _feed_forward(ROV5Plant(ROV5PlantConfig.from_parameters(plant)), _samples(guidance, times))
+
+
+def _samples(guidance: Mapping[str, Any], times: Sequence[float]) -> list[ReferenceSample]:
+    """The reference of ``guidance`` at ``times`` (s)."""
     reference = ROV5Reference(ROV5ReferenceConfig.from_parameters(guidance))
+    return [reference.step(int(round(t * 1e9))) for t in times]
+
+
+def _feed_forward(true: ROV5Plant, samples: Sequence[ReferenceSample]) -> np.ndarray:
+    """:func:`feed_forward_wrench` of the plant ``true`` along the reference ``samples``."""
     model: ROV5Model = true.model
     m = model.inertia
     zero = (0.0,) * 5
-    out = np.empty((len(times), 5))
-    for k, t in enumerate(times):
-        s = reference.step(int(round(t * 1e9)))
+    out = np.empty((len(samples), 5))
+    for k, s in enumerate(samples):
         nu = model.body_from_world(s.eta, s.eta_dot)
         nu_dot = np.add(model.body_from_world_rate(s.eta, s.eta_dot, s.eta_dot),
                         model.body_from_world(s.eta, s.eta_ddot))
@@ -80,17 +88,16 @@ def situation_feasible(plant: Mapping[str, Any], guidance: Mapping[str, Any], ti
                                                                 getattr(ref, f"{name}_amplitude")) if a != 0.0]
     if any(abs(w) > FREQUENCY_MAX for w in frequencies):
         return False
-    reference = ROV5Reference(ref)
-    samples = [reference.step(int(round(t * 1e9))) for t in times]
+    samples = _samples(guidance, times)
     if max(abs(s.eta[3]) for s in samples) > THETA_MAX:
         return False
-    need = np.abs(feed_forward_wrench(plant, guidance, times)).max(axis=0)
+    true = ROV5Plant(ROV5PlantConfig.from_parameters(plant))
+    need = np.abs(_feed_forward(true, samples)).max(axis=0)
     if any(need[i] > FEED_FORWARD_SHARE * RATED_WRENCH[i] for i in range(5)):
         return False
-    config = ROV5PlantConfig.from_parameters(plant)
-    start, first = config.initial_state, samples[0].eta
+    start, first = true.config.initial_state, samples[0].eta
     offset = math.dist(start[0:3], first[0:3])
-    heaviest = max(ROV5Model(config.description).inertia[0:3])
+    heaviest = max(true.model.inertia[0:3])
     force = FEED_FORWARD_SHARE * min(RATED_WRENCH[0:3])
     if 2.0 * math.sqrt(offset * heaviest / force) > 0.25 * WINDOW_START:
         return False
