@@ -27,11 +27,13 @@ theta_FTLOS_dot and psi_FTLOS_dot are analytic (chain rule with the exact z_e_do
 baselines) drops the sig terms of eq. (22).
 
 Speed bounds (ours, ``marine_vehicles/xauv/README.md``): with ``speed_bounds = 'relative_to_path'`` (the
-default) u_d is clipped to [lo, max(lo, min(u_d_max, speed_ratio_max U_p))] with lo = min(u_d_min,
-max(u_d_floor, speed_ratio_min U_p)): the absolute clip [u_d_min, u_d_max] (the fins' u^2 authority), lowered
+default) u_d is clipped to [lo, max(lo, min(u_d_max, speed_ratio_max u_p))] with lo = min(u_d_min,
+max(u_d_floor, speed_ratio_min u_p)): the absolute clip [u_d_min, u_d_max] (the fins' u^2 authority), lowered
 on a path too slow for it, so a vehicle ahead of a path at or below u_d_min can still fall back; on paths
-faster than u_d_min / speed_ratio_min (all the paper cases) it is the absolute clip itself.
-``'absolute'`` keeps [u_d_min, u_d_max] on every path.
+faster than u_d_min / speed_ratio_min (all the paper cases) it is the absolute clip itself.  u_p = U_p cos(beta)
+cos(alpha) / (cos(psi_e) cos(theta_e)) is the surge eq. (20) asks to hold the path speed U_p: the ratios bound
+the speed along the path, so a vehicle crabbing across a current (its surge well below its speed over ground)
+can still fall back.  ``'absolute'`` keeps [u_d_min, u_d_max] on every path.
 
 Command derivatives (the paper never defines them): each command c_k goes through a first-order lag
 y_k = y_{k-1} + (1 - exp(-dt/T)) (c_k - y_{k-1}) and the derivative sent is (y_k - y_{k-1}) / dt,
@@ -99,9 +101,11 @@ GUIDANCE_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("speed_bounds", "relative_to_path",
                   "u_d bounds: 'relative_to_path' (u_d_min lowered on slow paths) or 'absolute' [u_d_min, u_d_max]"),
     ParameterSpec("speed_ratio_min", 0.85,
-                  "relative_to_path: the lower clip is at most this multiple of U_p (a vehicle ahead falls back)",
+                  "relative_to_path: the lower clip is at most this multiple of the surge that holds U_p (a vehicle "
+                  "ahead falls back)",
                   0.0, 1.0),
-    ParameterSpec("speed_ratio_max", 1.6, "relative_to_path: upper bound of u_d as a multiple of U_p", 1.0, 100.0),
+    ParameterSpec("speed_ratio_max", 1.6,
+                  "relative_to_path: upper bound of u_d as a multiple of the surge that holds U_p", 1.0, 100.0),
     ParameterSpec("u_d_floor", 0.5,
                   "relative_to_path: absolute lower bound of u_d (m/s): the fins' u^2 authority floor", 0.0, 100.0),
     ParameterSpec("use_kinematic_estimate", True,
@@ -224,14 +228,14 @@ class FTLOSGuidance:
         self._lagged: tuple[float, float, float] | None = None
         self._filter_gain = (math.nan, 1.0)   # (dt, 1 - exp(-dt / T)) of the last interval (T fixed)
 
-    def relative_speed_bounds(self, path_speed: float) -> tuple[float, float]:
-        """u_d bounds of ``speed_bounds = 'relative_to_path'`` at path speed U_p (m/s): lower min(u_d_min,
-        max(u_d_floor, speed_ratio_min U_p)) (the absolute clip, lowered where it would keep a vehicle
-        ahead from falling back, never below the fin-authority floor), upper min(u_d_max, speed_ratio_max U_p)
-        (upper >= lower)."""
+    def relative_speed_bounds(self, path_surge: float) -> tuple[float, float]:
+        """u_d bounds of ``speed_bounds = 'relative_to_path'`` for u_p (m/s), the surge that holds the path
+        speed (module docstring): lower min(u_d_min, max(u_d_floor, speed_ratio_min u_p)) (the absolute clip,
+        lowered where it would keep a vehicle ahead from falling back, never below the fin-authority floor),
+        upper min(u_d_max, speed_ratio_max u_p) (upper >= lower)."""
         c = self.config
-        lo = min(c.u_d_min, max(c.u_d_floor, c.speed_ratio_min * path_speed))
-        hi = min(c.u_d_max, c.speed_ratio_max * path_speed)
+        lo = min(c.u_d_min, max(c.u_d_floor, c.speed_ratio_min * path_surge))
+        hi = min(c.u_d_max, c.speed_ratio_max * path_surge)
         return lo, max(lo, hi)
 
     def _los(self, e: float, e_dot: float, r: float, delta: float) -> tuple[float, float]:
@@ -276,11 +280,12 @@ class FTLOSGuidance:
         denom = math.cos(e.psi_e) * cos_theta_e
         if denom < c.heading_cosine_floor:
             denom = c.heading_cosine_floor
-        u_d = (e.U_p - c.k1 * e.x_e - c.k2 * sig(e.x_e, c.r1)) * math.cos(e.beta) * math.cos(e.alpha) / denom
+        cos_beta, cos_alpha = math.cos(e.beta), math.cos(e.alpha)
+        u_d = (e.U_p - c.k1 * e.x_e - c.k2 * sig(e.x_e, c.r1)) * cos_beta * cos_alpha / denom
         if c.speed_bounds == "absolute":
             lo, hi = c.u_d_min, c.u_d_max
-        else:
-            lo, hi = self.relative_speed_bounds(e.U_p)
+        else:   # the surge that holds the path speed U_p in this crab and heading error (module docstring)
+            lo, hi = self.relative_speed_bounds(e.U_p * cos_beta * cos_alpha / denom)
         if u_d < lo:
             u_d = lo
         elif u_d > hi:
