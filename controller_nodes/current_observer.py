@@ -38,6 +38,12 @@ water to speak of (its sway and heave damping, Y_v|v| = -1310 kg/m, end any with
 second), so the estimate starts as the ground sway and heave beyond the dead zone, V_hat = y_b dz(v) +
 z_b dz(w) (0 when the vehicle starts with no ground sway and heave beyond e0: all the paper cases).
 
+Measured instead (:meth:`CurrentObserver.measure`): a vehicle whose DVL also gives its water track, the body
+velocity through the water nu_r, has the current itself, V = R (nu - nu_r) on the linear axes.  Without it the
+along-body part u_c is learnt only while the vehicle turns or deflects its fins (above), and on a straight path
+not at all: the surge row cannot tell a head or following current from a surge disturbance of the vehicle's
+own (seed 002's D_u is as large as the drag change a 0.3 m/s current makes).
+
 Discretisation: explicit Euler from the previous sample (dt from consecutive stamps; the first call only
 initialises x_hat = x and V_hat as above).  No rclpy here.
 """
@@ -182,6 +188,22 @@ class CurrentObserver:
             out.append((phi[0] / norm, phi[1] / norm, phi[2] / norm) if norm > 1e-9
                        else (fallback[0], fallback[1], fallback[2]))
         return out[0], out[1]
+
+    def measure(self, state: Sequence[float], water_velocity: Sequence[float]) -> tuple[float, float, float]:
+        """The current of a water-track sample (module docstring): V_hat = R (nu - nu_r) for ``state`` ([x, y, z,
+        theta, psi, u, v, w, q, r], ground velocity) and ``water_velocity`` (u_r, v_r, w_r), both at this sample;
+        returns its body image (u_c, v_c, w_c) = nu - nu_r.  The predictor restarts at the next :meth:`step`."""
+        theta, psi = state[3], state[4]
+        ct, st, cp, sp = math.cos(theta), math.sin(theta), math.cos(psi), math.sin(psi)
+        axes = ((ct * cp, ct * sp, -st), (-sp, cp, 0.0), (st * cp, st * sp, ct))
+        self.body_before = body_image(axes, self.estimate)
+        uc, vc, wc = state[5] - water_velocity[0], state[6] - water_velocity[1], state[7] - water_velocity[2]
+        x, y, z = axes
+        self.estimate = (x[0] * uc + y[0] * vc + z[0] * wc, x[1] * uc + y[1] * vc + z[1] * wc,
+                         x[2] * uc + y[2] * vc + z[2] * wc)
+        self.body = (uc, vc, wc)
+        self._last = None
+        return self.body
 
     def step(self, dt: float, state: Sequence[float], fins: Sequence[float]) -> tuple[float, float, float]:
         """Advance by ``dt`` (s; 0 on the first call) to the sample ``state`` ([x, y, z, theta, psi, u, v, w, q, r],

@@ -56,7 +56,9 @@ t_k still depend on nothing measured then): the disturbance the laws see against
 ground velocity, as before, with the current's model part computed instead of differentiated; nu_r_hat
 has the along-body part u_c too (the estimate is the NED current).  The fins stay on the ground surge in the
 known parts, as the laws and the allocator have them, so the gain the water speed adds to the fins is part
-of Z1 (the laws' tau_d reaches the fins through the allocator's B(u)).  When the current estimate changes,
+of Z1 (the laws' tau_d reaches the fins through the allocator's B(u)).  With a water-track sample (the body
+velocity through the water nu_r, ``water_velocity``) the current is measured, nu - nu_r, instead of estimated,
+and the fins' known parts use the measured u_r, as the allocator then does.  When the current estimate changes,
 the change it makes to the known parts at the sample is taken out of Z1 (and P0): bumpless transfer, so
 the model and the differentiator never count the same part twice.  While the current estimate is exactly 0
 (no current: the dead zone holds it there) the observer is Table A1's, float for float.
@@ -263,22 +265,26 @@ class FTEDO:
         if self.current is not None:
             self.current.reset()
 
-    def step(self, stamp_ns: Any, *, state: Sequence[float], fins: Sequence[float], thrust: Any) -> FTEDOOutput:
+    def step(self, stamp_ns: Any, *, state: Sequence[float], fins: Sequence[float], thrust: Any,
+             water_velocity: Sequence[float] | None = None) -> FTEDOOutput:
         """Estimates at ``stamp_ns`` from the state and the actuators the plant applied (fins at
-        t_k, thrust held over the last period).  Raises :class:`MessageRejected` (state unchanged)
-        on non-finite inputs or a stamp not later than the previous one (the stamp and the thrust
-        are typed Any because they are checked here)."""
+        t_k, thrust held over the last period), and the body velocity through the water (u_r, v_r, w_r)
+        where a DVL's water track gives it (module docstring).  Raises :class:`MessageRejected` (state
+        unchanged) on non-finite inputs or a stamp not later than the previous one (the stamp and the
+        thrust are typed Any because they are checked here)."""
         interval = self._stamps.check(stamp_ns)
         state = finite_vector("observer input state", state, 10)
         fins = finite_vector("observer input fins", fins, 4)
         applied_thrust = finite_scalar("observer input thrust", thrust)
+        water = None if water_velocity is None else finite_vector("observer input water velocity", water_velocity, 3)
         theta, psi, u, v, w, q, r = state[3], state[4], state[5], state[6], state[7], state[8], state[9]
         dt = 0.0 if interval is None else interval
         current = self.current
         saved_current = None if current is None else current.snapshot()
         offset = None
         transfer = (0.0, 0.0, 0.0)
-        if current is not None and current.step(dt, state, fins) != (0.0, 0.0, 0.0):
+        if current is not None and (current.step(dt, state, fins) if water is None
+                                    else current.measure(state, water)) != (0.0, 0.0, 0.0):
             f_ground = self.model.drift(state[5:10])
             nu_r = current.relative(state[5:10])
             f = self.model.drift(nu_r)
@@ -291,7 +297,9 @@ class FTEDO:
             f = self.model.drift(state[5:10])
         gu, _, _, gq, gr = self.model.input_gains
         bq, br = self._bq, self._br
-        u2 = u * u   # the fins on the ground surge, as the laws and the allocator have them (README)
+        # the fins on the surge the allocator schedules them on: through the water where measured, else the ground's
+        u_fins = u if water is None else water[0]
+        u2 = u_fins * u_fins
         tq = u2 * (bq[0] * fins[0] + bq[1] * fins[1] + bq[2] * fins[2] + bq[3] * fins[3])
         tr = u2 * (br[0] * fins[0] + br[1] * fins[1] + br[2] * fins[2] + br[3] * fins[3])
         # known parts at t_k without the thrust (thrust is the same at both ends of the interval)

@@ -55,12 +55,13 @@ from marine_msgs_py.mathutils import finite_vector, require_finite
 from marine_msgs_py.topics import FrameIds
 
 __all__ = [
-    "DVL", "IMU", "ODOMETRY_FILTERED", "POSITION_FIX", "PRESSURE", "body_covariance", "dvl_channel",
+    "DVL", "DVL_WATER_TRACK", "IMU", "ODOMETRY_FILTERED", "POSITION_FIX", "PRESSURE", "body_covariance", "dvl_channel",
     "filtered_odometry_channel", "imu_channel", "position_fix_channel", "pressure_channel", "world_covariance",
 ]
 
 IMU = "imu"
 DVL = "dvl"
+DVL_WATER_TRACK = "dvl/water_track"   # the body velocity through the water (a DVL's water-track mode)
 PRESSURE = "pressure"
 POSITION_FIX = "position_fix"
 ODOMETRY_FILTERED = "odometry/filtered"
@@ -178,7 +179,8 @@ def _dvl_reading(msg: TwistWithCovarianceStamped, body: str) -> tuple[Any, ...]:
 
 
 def dvl_channel(frames: FrameIds, topic: str = DVL) -> Channel:
-    """``dvl``: the body velocity over ground, in the body frame (first covariance entry -1: no bottom lock)."""
+    """``dvl``: the body velocity over ground, in the body frame (first covariance entry -1: no bottom lock); the
+    same message on ``dvl/water_track`` (:data:`DVL_WATER_TRACK`): the body velocity through the water."""
     body = frames.body
     return Channel(topic, TwistWithCovarianceStamped, encode=lambda stamp, reading: _dvl_message(stamp, reading, body),
                    decode=lambda msg: _dvl_reading(msg, body))

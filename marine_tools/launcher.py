@@ -304,8 +304,17 @@ def run_scenario(
     for node in nodes:   # and each waits until it has discovered every other node of the run
         all_overrides.setdefault(node, {}).setdefault("start_peers", [n for n in [plant_section, *nodes] if n != node])
     if bag is not None:   # the recorder takes the type of every topic of the scenario's nodes from their channels
-        given = [t for t in scenario.parameters("recorder").get("topic_types", []) if t]
-        all_overrides["recorder"]["topic_types"] = sorted(set(given) | set(_channel_types(scenario))) or [""]
+        run = scenario.with_overrides(overrides) if overrides else scenario   # the nodes as they will run
+        given = [t for t in run.parameters("recorder").get("topic_types", []) if t]
+        channel_types = _channel_types(run)
+        all_overrides["recorder"]["topic_types"] = sorted(set(given) | set(channel_types)) or [""]
+        if "topics" not in run.parameters("recorder"):
+            # the default list is the standard topics: a node's own topic (a switched-on sensor) is added, so
+            # the bag holds every input a node read
+            from marine_msgs_py.topics import ALL_TOPICS
+            extra = [entry.split("=", 1)[0] for entry in channel_types]
+            if extra:
+                all_overrides["recorder"]["topics"] = [*ALL_TOPICS, *sorted(set(extra) - set(ALL_TOPICS))]
         # the scenario the bag keeps: what to run again, or to play a node's inputs into
         recorded = _merged_scenario(scenario, all_overrides, logs, ".recorded")
         all_overrides["recorder"]["scenario_file"] = str(recorded)

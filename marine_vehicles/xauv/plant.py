@@ -23,7 +23,13 @@ from marine_msgs_py.timeutil import ns_from_seconds
 from marine_vehicles.xauv.description import XAUVDescription, load_xauv_description
 from marine_vehicles.xauv.model import XAUVModel
 from plant_sim_node.integration import rk4_integrate
-from plant_sim_node.ocean_current import CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig, current_at
+from plant_sim_node.ocean_current import (
+    CURRENT_PARAMETERS,
+    OceanCurrent,
+    OceanCurrentConfig,
+    current_at,
+    relative_velocity,
+)
 from plant_sim_node.sim_clock import SimClock, check_step_timing, substeps_per_period
 
 # mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
@@ -63,6 +69,9 @@ PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("disturbance.segment_ends", [1e9], "end time (s) of each disturbance segment; the last holds after"),
     *(spec for ch in CHANNELS for spec in _channel_specs(ch)),
     *CURRENT_PARAMETERS,
+    ParameterSpec("water_track", False,
+                  "publish dvl/water_track: the body velocity through the water (u_r, v_r, w_r), as a DVL's water "
+                  "track measures it (ours; README.md, \"Off the paper's script\")"),
 )
 
 
@@ -186,6 +195,7 @@ class XAUVPlantConfig:
     initial_fins: tuple[float, ...]
     disturbance: XAUVDisturbance
     current: OceanCurrentConfig | None = None
+    water_track: bool = False    # publish dvl/water_track (the plant component's output)
 
     def __post_init__(self) -> None:
         """The plant's rules, however the config is built (ParameterError naming the rule): a positive
@@ -235,6 +245,7 @@ class XAUVPlantConfig:
             initial_fins=tuple(p["initial_fins"]),
             disturbance=XAUVDisturbance(tuple(p["disturbance.segment_ends"]), tuple(channels), description.inertias),
             current=OceanCurrentConfig.from_parameters(p),
+            water_track=p["water_track"],
         )
 
 
@@ -321,6 +332,15 @@ class XAUVPlant(SimClock):
         """The ocean current V_c (NED, m/s) at the current time and the vehicle's depth: what ``current/truth``
         carries."""
         return self.current.velocity_at(self.time, self.state[2])
+
+    def water_velocity(self) -> tuple[float, float, float]:
+        """(u_r, v_r, w_r) (m/s, FRD): the body velocity relative to the water at the current time, nu - R^T V_c
+        (the ground velocity itself without a current)."""
+        state = self.state
+        if not self.current.active:
+            return state[5], state[6], state[7]
+        nu_r = relative_velocity(state, state[5:10], self.current_velocity())
+        return nu_r[0], nu_r[1], nu_r[2]
 
     def step(self, fin_commands: Sequence[float], thrust_command: Any) -> None:
         """Advance one control period holding ``fin_commands`` (rad) and ``thrust_command`` (N).

@@ -3,15 +3,16 @@
 * plant (node ``plant``): :class:`~marine_vehicles.xauv.plant.XAUVPlant` on ``actuators/command``
   (partial commands allowed: what a command leaves out stays held); publishes ``odom``,
   ``actuators/applied`` (fins at t_k, their rates over the last period, the thrust held over it) and
-  ``disturbance/truth`` (the disturbance forces of seed 002 Table 5 / Case 2); fail-safe: zero thrust,
-  fins commanded neutral.
+  ``disturbance/truth`` (the disturbance forces of seed 002 Table 5 / Case 2) and, with ``water_track``,
+  ``dvl/water_track`` (the body velocity through the water); fail-safe: zero thrust, fins commanded neutral.
 * guidance (node ``guidance``): the reference of :mod:`guidance_node.path_reference` sampled at the
   odometry stamp and the FTLOS / LOS guidance of :mod:`guidance_node.ftlos` on ``odom`` and
   ``disturbance/kinematic_estimate`` (not read with ``use_kinematic_estimate`` false) ->
   ``guidance/command``, ``guidance/command_rate``, ``reference``.  A ``guidance/path`` (side input)
   replaces the waypoints of a ``path`` reference.
 * observer (node ``observer``): the FTEDOs of :mod:`controller_nodes.ftedo` on ``odom`` and
-  ``actuators/applied`` -> ``disturbance/kinematic_estimate`` (D_alpha, D_beta) and
+  ``actuators/applied`` (and ``dvl/water_track`` with ``water_velocity_input``: the current measured, not
+  estimated) -> ``disturbance/kinematic_estimate`` (D_alpha, D_beta) and
   ``disturbance/estimate`` (F_u, 0, 0, M_q, M_r: inertia times D); the estimates of t_k+1 depend on
   nothing measured then, so a lock-step node publishes them ahead (:meth:`ObserverComponent.ahead`).
 * controller (node ``controller``): the law of ``method`` (:data:`LAWS`: fttsmc, ismc, fuzzy_pid,
@@ -21,8 +22,8 @@
   ``controller_nodes/standin_controller``) answers every ``odom`` with the constant command of
   :mod:`controller_nodes.standin` on ``actuators/command`` instead.
 * allocator (node ``allocator``): :mod:`allocator_node.x_rudder` on ``wrench/command``, ``odom`` and, for
-  the weight of eq. (51), ``reference`` -> ``actuators/command``; real-time safe output: fins neutral,
-  zero thrust.
+  the weight of eq. (51), ``reference`` (and ``dvl/water_track`` with ``water_velocity_input``: B(u) on the
+  surge through the water) -> ``actuators/command``; real-time safe output: fins neutral, zero thrust.
 
 Every core that needs the vehicle gets the one :class:`~marine_vehicles.xauv.model.XAUVModel` of its
 node's ``vehicle_file`` (the laws, the FTEDOs and the allocation read the same model; the allocator and
@@ -53,8 +54,9 @@ from marine_msgs_py.component import Component, Outputs, PlantComponent, PlantDi
 from marine_msgs_py.errors import MessageRejected, ParameterError
 from marine_msgs_py.feasibility import ActuatorLimits
 from marine_msgs_py.mathutils import all_finite
-from marine_msgs_py.parameters import ParameterSpec, choose, vehicle_file_parameter
+from marine_msgs_py.parameters import ParameterSpec, choose, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.registry import Role
+from marine_msgs_py.sensor_channels import DVL_WATER_TRACK, dvl_channel
 from marine_msgs_py.timeutil import ns_from_seconds, seconds_from_ns
 from marine_msgs_py.topics import FrameIds, odometry_topic
 from marine_vehicles.xauv.description import load_xauv_description
@@ -77,6 +79,23 @@ __all__ = [
 
 ZERO5 = (0.0, 0.0, 0.0, 0.0, 0.0)
 _VEHICLE_FILE = vehicle_file_parameter("xauv.yaml")
+
+
+#: The observer's and the allocator's switch for the plant's ``water_track`` (README.md, "Off the paper's script").
+WATER_VELOCITY_INPUT = ParameterSpec(
+    "water_velocity_input", False,
+    "read dvl/water_track (the body velocity through the water): the observer takes the current from it, the "
+    "observer and the allocator put the fins on the measured u_r (ours; needs a DVL with water track)")
+
+
+def _reads_water_track(p: Mapping[str, Any]) -> bool:
+    """The node's :data:`WATER_VELOCITY_INPUT` (its default where ``p`` does not give it)."""
+    return bool(resolve_parameters((WATER_VELOCITY_INPUT,), p)["water_velocity_input"])
+
+
+def _water_velocity(reading: Any) -> Any:
+    """(u_r, v_r, w_r) of a ``dvl/water_track`` reading, None without lock (the reading's valid flag false)."""
+    return reading[2] if reading[1] else None
 
 
 def model_of(p: Mapping[str, Any]) -> XAUVModel:
@@ -148,6 +167,9 @@ class XAUVPlantComponent(PlantComponent):
         self.command = Port(actuators_command_channel(names))
         self.outputs = {"odom": state5_channel(T.ODOM, frames), "applied": actuators_applied_channel(names),
                         "truth": wrench5_channel(T.DISTURBANCE_TRUTH, frames)}
+        self.water_track = self.config.water_track
+        if self.water_track:
+            self.outputs["water_track"] = dvl_channel(frames, DVL_WATER_TRACK)
         self.applied = {}
         self._fin_command = list(self.config.initial_fins)
         self._thrust_command = 0.0
@@ -169,8 +191,11 @@ class XAUVPlantComponent(PlantComponent):
             raise PlantDiverged(msg)
         period = self._period
         rates = [(a - b) / period for a, b in zip(plant.fins, self._previous_fins)]
-        return {"odom": plant.state, "applied": (*plant.fins, *rates, plant.thrust),
-                "truth": plant.disturbance_forces()}
+        out: dict[str, Any] = {"odom": plant.state, "applied": (*plant.fins, *rates, plant.thrust),
+                               "truth": plant.disturbance_forces()}
+        if self.water_track:   # a noise-free water track, always in lock
+            out["water_track"] = (plant.time_ns, True, plant.water_velocity(), (0.0, 0.0, 0.0))
+        return out
 
     def hold(self, command: Any) -> None:
         """Hold the parts of a (possibly partial) command: (delta_1 .. delta_4, X_T), None = unchanged."""
@@ -271,6 +296,8 @@ class ObserverComponent(Component):
         self.observer = FTEDO(FTEDOConfig.from_parameters(p, model))
         self.inputs = {"odom": Port(state5_channel(odometry_topic(p), frames)),
                        "applied": Port(actuators_applied_channel(model.description.actuator_names))}
+        if _reads_water_track(p):
+            self.inputs["water_track"] = Port(dvl_channel(frames, DVL_WATER_TRACK))
         # the kinematic estimate first: the guidance waits for it, the controller only later for the other
         self.outputs = {"kinematic": kinematic_estimate_channel(frames),
                         "estimate": wrench5_channel(T.DISTURBANCE_ESTIMATE, frames)}
@@ -278,7 +305,9 @@ class ObserverComponent(Component):
 
     def step(self, stamp_ns: int, inputs: Mapping[str, Any]) -> Outputs:
         applied = inputs["applied"]
-        out = self.observer.step(stamp_ns, state=inputs["odom"], fins=applied[0:4], thrust=applied[8])
+        water = inputs.get("water_track")
+        out = self.observer.step(stamp_ns, state=inputs["odom"], fins=applied[0:4], thrust=applied[8],
+                                 water_velocity=None if water is None else _water_velocity(water))
         check_finite(_published_values(out), "estimate")
         self.last = out
         return _estimates(out)
@@ -380,6 +409,8 @@ class AllocatorComponent(Component):
                   "odom": Port(state5_channel(odometry_topic(p), frames))}
         if self.needs_reference:   # |p - p_d| of eq. (51); otherwise the weight does not depend on it
             inputs["reference"] = Port(reference5_channel(T.REFERENCE, frames))
+        if _reads_water_track(p):   # B(u) on the surge through the water
+            inputs["water_track"] = Port(dvl_channel(frames, DVL_WATER_TRACK))
         self.inputs = inputs
         self.names = model.description.actuator_names
         self.outputs = {"command": actuators_command_channel(self.names)}
@@ -398,7 +429,10 @@ class AllocatorComponent(Component):
             error_norm = math.sqrt(ex * ex + ey * ey + ez * ez)
         else:
             error_norm = 0.0
-        result = self.allocator.allocate(stamp_ns, wrench[3], wrench[4], state[5], error_norm, thrust_demand=wrench[0])
+        water = inputs.get("water_track")
+        water_velocity = None if water is None else _water_velocity(water)
+        speed = state[5] if water_velocity is None else water_velocity[0]
+        result = self.allocator.allocate(stamp_ns, wrench[3], wrench[4], speed, error_norm, thrust_demand=wrench[0])
         check_finite(result.fins, "fin command")
         self.last = result
         self.steps += 1
@@ -443,6 +477,12 @@ def check_scenario(scenario: Any) -> None:
                    "use_kinematic_estimate false and the controller use_disturbance_estimate false "
                    "(nobody publishes the estimates)")
             raise ParameterError(msg)
+    readers = [role for role in ("observer", "allocator")
+               if role in sections and scenario.resolved(sections[role])["water_velocity_input"]]
+    if readers and "plant" in sections and not scenario.resolved(sections["plant"])["water_track"]:
+        msg = (f"the {' and the '.join(readers)} read dvl/water_track (water_velocity_input true) but the plant does "
+               "not publish it: set the plant's water_track true")
+        raise ParameterError(msg)
     if "allocator" in sections:
         plant = scenario.resolved(sections["plant"])
         alloc = scenario.resolved(sections["allocator"])
@@ -460,8 +500,10 @@ def _fixed(*specs: ParameterSpec) -> Any:
 
 PLANT = Role("plant", "plant", _fixed(*PLANT_PARAMETERS), XAUVPlantComponent)
 GUIDANCE = Role("guidance", "guidance", _fixed(*REFERENCE_PARAMETERS, *GUIDANCE_PARAMETERS), GuidanceComponent)
-OBSERVER = Role("observer", "observer", _fixed(_VEHICLE_FILE, *FTEDO_PARAMETERS), ObserverComponent)
+OBSERVER = Role("observer", "observer", _fixed(_VEHICLE_FILE, *FTEDO_PARAMETERS, WATER_VELOCITY_INPUT),
+                ObserverComponent)
 CONTROLLER = Role("controller", "controller", controller_parameters, _controller)
 ALLOCATOR = Role("allocator", "allocator",
-                 _fixed(vehicle_file_parameter("xauv.yaml", "fin geometry and limits"), *ALLOCATION_PARAMETERS),
+                 _fixed(vehicle_file_parameter("xauv.yaml", "fin geometry and limits"), *ALLOCATION_PARAMETERS,
+                        WATER_VELOCITY_INPUT),
                  AllocatorComponent)

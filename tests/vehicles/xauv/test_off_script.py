@@ -20,15 +20,25 @@ HOLD = 0.5           # m
 HOLD_WINDOW = 20.0   # s, at the end of the run
 
 
-def _line(speed: float, start: list[float], duration: float, current: list[float]) -> tuple[np.ndarray, np.ndarray,
-                                                                                         np.ndarray, np.ndarray]:
+#: The vehicle with a DVL that also gives its water track, read by the observer and the allocator.
+WATER_TRACK = {"plant": {"water_track": True}, "observer": {"water_velocity_input": True},
+               "allocator": {"water_velocity_input": True}}
+
+
+def _line(speed: float, start: list[float], duration: float, current: list[float], *, water_track: bool = False
+          ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """(t, errors, odom, applied actuators) of ``xauv_case2`` (its disturbance, gains and safeguards) on a line
-    north at ``speed`` from (0, 10, 10), started at ``start`` = (x, y, z, u, v), in the NED ``current``."""
+    north at ``speed`` from (0, 10, 10), started at ``start`` = (x, y, z, u, v), in the NED ``current``; with
+    ``water_track`` the vehicle measures its velocity through the water (:data:`WATER_TRACK`)."""
     x, y, z, u, v = start
-    record = run_scenario("xauv_case2", duration=duration, overrides={
+    overrides: dict[str, dict[str, object]] = {
         "guidance": {"reference.origin": [0.0, 10.0, 10.0], "reference.velocity": [speed, 0.0, 0.0],
                      "reference.amplitude": [0.0, 0.0, 0.0], "reference.frequency": [0.0, 0.0, 0.0]},
-        "plant": {"initial_state": [x, y, z, 0.0, 0.0, u, v, 0.0, 0.0, 0.0], "current.velocity": current}})
+        "plant": {"initial_state": [x, y, z, 0.0, 0.0, u, v, 0.0, 0.0, 0.0], "current.velocity": current}}
+    if water_track:
+        for section, values in WATER_TRACK.items():
+            overrides.setdefault(section, {}).update(values)
+    record = run_scenario("xauv_case2", duration=duration, overrides=overrides)
     t, e = tracking_errors(record)
     steps = control_steps(record)
     return t, e, steps.array(T.ODOM), steps.array(T.ACTUATORS_APPLIED)
@@ -78,6 +88,48 @@ def test_path_held_in_a_current_from_ahead_and_across(speed: float, current: lis
     assert state[-1, 4] == pytest.approx(crab, abs=0.05)
 
 
+@pytest.mark.parametrize(("speed", "start", "current"), [
+    (1.05, [1.4, 10.3, 12.2, 1.05, -0.33], [-0.5, -0.33, 0.0]),    # from ahead and across, 1.6 m/s through the water
+    (1.0, [2.0, 9.0, 8.5, 1.0, 0.47], [0.37, 0.47, 0.0]),          # from behind and across, 0.8 m/s through it
+    (0.9, [2.0, 9.0, 10.0, 0.9, -0.45], [0.36, -0.45, 0.0]),       # from behind and across, 0.7 m/s through it
+])
+def test_path_held_with_the_water_track_where_the_estimate_cannot_learn_the_along_path_current(
+        speed: float, start: list[float], current: list[float]) -> None:
+    # the campaign's two remaining classes, on a line that never turns, so the along-body current is not
+    # observable (README, "Off the paper's script"): without the water track the first run stops with a
+    # non-finite wrench (fins scheduled on the ground surge at 2.3 times their lift, the Munk moments of the
+    # wrong water speed) and the others miss by 0.62 and 1.23 m; the measured current holds all three
+    duration = 60.0
+    t, e, _, applied = _line(speed, start, duration, current, water_track=True)
+    _assert_inside_limits_and_holding(t, e, applied, duration)
+
+
+def test_water_track_without_a_current_is_the_paper_case() -> None:
+    # no current: the water track reads the ground velocity, the measured current is exactly 0 and every
+    # estimate and command is the paper case's, float for float
+    def run(water_track: bool) -> dict[str, list[object]]:
+        overrides = WATER_TRACK if water_track else {}
+        record = run_scenario("xauv_case2", duration=10.0, overrides=overrides)
+        return {topic: record.series(topic).values for topic in record.topics if topic != "dvl/water_track"}
+    assert run(True) == run(False)
+
+
+def test_current_measured_from_the_water_track() -> None:
+    # V = R (nu - nu_r): the NED current of one water-track sample, whatever the attitude
+    from controller_nodes.current_observer import CurrentObserver, CurrentObserverConfig
+    from marine_vehicles.xauv.model import XAUVModel
+    from plant_sim_node.ocean_current import relative_velocity
+    config = CurrentObserverConfig.from_parameters({}, XAUVModel(load_xauv_description()))
+    assert config is not None
+    current = (-0.4, 0.3, 0.05)
+    state = [0.0, 0.0, 10.0, 0.3, -2.0, 1.2, 0.1, -0.05, 0.02, 0.1]
+    nu_r = relative_velocity(state, state[5:10], current)
+    obs = CurrentObserver(config)
+    body = obs.measure(state, nu_r[0:3])
+    assert obs.estimate == pytest.approx(current, abs=1e-12)
+    assert body == pytest.approx(tuple(state[5 + i] - nu_r[i] for i in range(3)), abs=1e-15)
+
+
 def test_current_estimate_in_ned_from_the_first_sample() -> None:
     # the estimate is the NED current: started from the ground sway beyond the dead zone (no sideslip through the
     # water), exactly 0 below it, and the same whatever the heading (a steady current is steady on the ground)
@@ -103,3 +155,12 @@ def test_no_current_no_compensation() -> None:
         record = run_scenario("xauv_case2", duration=10.0, overrides={"observer": {"current_compensation": on}})
         return record.series(T.DISTURBANCE_ESTIMATE).values
     assert estimates(True) == estimates(False)
+
+
+@pytest.mark.parametrize("reader", ["observer", "allocator"])
+def test_reading_a_water_track_the_plant_does_not_publish_is_refused(reader: str) -> None:
+    # the reader would wait for dvl/water_track forever in lock-step: the scenario is refused when loaded
+    from marine_msgs_py.errors import ParameterError
+    from marine_tools.scenario import load_scenario
+    with pytest.raises(ParameterError, match=f"the {reader} read dvl/water_track .* set the plant's water_track"):
+        load_scenario("xauv_case2").with_overrides({reader: {"water_velocity_input": True}})

@@ -101,3 +101,24 @@ def test_every_reader_acknowledges_the_plants_last_outputs(tmp_path):
     assert result.returncode == 0, result.explain()
     plant_log = next(result.log_dir.glob("*xauv_plant.log")).read_text()
     assert "every reader acknowledged the last outputs" in plant_log, plant_log[-2000:]
+
+
+def test_water_track_run_is_the_in_process_run(tmp_path):
+    """The water track through DDS (dvl/water_track, read by the observer and the allocator) in a current: the
+    bag's record is the in-process record, value for value, and the current changed the run."""
+    overrides = {"plant": {"duration": 4.0, "water_track": True, "current.velocity": [-0.4, 0.3, 0.0],
+                           "initial_state": [1.4, 10.0, 10.0, 0.0, 0.0, 1.0, 0.3, 0.0, 0.0, 0.0]},
+                 "observer": {"water_velocity_input": True}, "allocator": {"water_velocity_input": True}}
+    result = launch("xauv_case2", bag_dir=tmp_path / "bag", overrides=overrides,
+                    domain_id=130 + (os.getpid() + 50) % 100, log_dir=tmp_path / "logs", progress=False)
+    assert result.returncode == 0, result.explain()
+    bag, ours = record_from_bag(result.bag_dir), run_scenario("xauv_case2", overrides=overrides)
+    end = ours.final_ns
+    keep = (*PLANT_TOPICS, "dvl/water_track")
+    a, b = bag.until(end, keep=keep), ours.until(end, keep=keep)
+    assert "dvl/water_track" in a.topics
+    assert sorted(a.topics) == sorted(b.topics)
+    for topic in a.topics:
+        assert a.topics[topic] == b.topics[topic], topic
+    water = [reading[2] for reading in a.values("dvl/water_track")]
+    assert water[0] == pytest.approx((1.4, 0.0, 0.0))          # 1.0 m/s over ground into a 0.4 m/s head current
