@@ -1,5 +1,6 @@
 """Off the paper's script: the steady current at which each path-following law loses its path, with the
-current compensation of the observer (:mod:`controller_nodes.current_observer`) off and on
+current compensation of the observer (:mod:`controller_nodes.current_observer`) off and on, and with the
+current measured by a DVL's water track
 (marine_vehicles/xauv/README.md, "Off the paper's script"); and the feasible-draw rates of the shipped
 off-script campaigns.
 
@@ -12,7 +13,8 @@ WINDOW_START s on), "> top" if none.  XAUV laws: seed 002 Case 2 (its path runs 
 toward the south, a following one toward the north, a beam one toward the east), each on its shipped
 scenario shortened to ``--duration`` s, the vehicle started as the scenario starts it but moving with the
 water (nu_0 = (1, 0, 0) + the current).  "off" is ``observer.current_compensation`` false: the code path of
-the laws before the compensation, float for float (the fuzzy PID ignores the estimate: "on" only).  The
+the laws before the compensation, float for float (the fuzzy PID ignores the estimate: "on" only); "water
+track" is "on" with the plant's ``water_track`` read by the observer and the allocator.  The
 described REMUS twin (fossen6, FTLOS guidance and the velocity-tracking law ``los_velocity``, no observer) on
 its lawnmower, whose first leg runs north, is scanned the same way for its whole 170 s; nothing of this work
 changes it.
@@ -48,15 +50,17 @@ XAUV = {"fttsmc": "xauv_case2", "ismc": "xauv_case2_ismc", "backstepping": "xauv
 REMUS = "remus100_twin_lawnmower"
 
 
-def xauv_lost(scenario: str, current: Sequence[float], compensation: bool, duration: float) -> bool:
+def xauv_lost(scenario: str, current: Sequence[float], compensation: bool, duration: float,
+              water_track: bool = False) -> bool:
     """True if the XAUV run of ``scenario`` in ``current`` (NED, m/s) loses the path (module docstring)."""
     base = load_scenario(scenario)
     start = list(base.resolved("plant")["initial_state"])
     start[5:8] = [1.0 + current[0], current[1], current[2]]
     try:
         record = run_scenario(base, duration=duration, overrides={
-            "plant": {"current.velocity": list(current), "initial_state": start},
-            "observer": {"current_compensation": compensation}})
+            "plant": {"current.velocity": list(current), "initial_state": start, "water_track": water_track},
+            "observer": {"current_compensation": compensation, "water_velocity_input": water_track},
+            "allocator": {"water_velocity_input": water_track}})
         t, e = tracking_errors(record)
     except Exception:  # noqa: BLE001 - a diverged run is a lost path, not the end of the scan
         return True
@@ -91,13 +95,15 @@ def loss_table(duration: float, step: float, top: float) -> None:
     """The loss speeds per law, direction and compensation (module docstring)."""
     print("| law (path) | compensation | head (m/s) | beam (m/s) | following (m/s) |")
     print("|---|---|---|---|---|")
+    modes = {"off": (False, False), "on": (True, False), "water track": (True, True)}
     for law, scenario in XAUV.items():
-        for compensation in (False, True) if law != "fuzzy_pid" else (True,):   # it ignores the estimate
-            cells = [scan(lambda s, d=d, n=scenario, on=compensation: xauv_lost(n, [s * c for c in d], on, duration),
-                          step, top)
+        for mode, (compensation, water) in modes.items():
+            if law == "fuzzy_pid" and mode == "off":   # it ignores the estimate
+                continue
+            cells = [scan(lambda s, d=d, n=scenario, on=compensation, w=water:
+                          xauv_lost(n, [s * c for c in d], on, duration, w), step, top)
                      for d in DIRECTIONS.values()]
-            print(f"| {law} (Case 2, {duration:g} s) | {'on' if compensation else 'off'} | " + " | ".join(cells) + " |",
-                  flush=True)
+            print(f"| {law} (Case 2, {duration:g} s) | {mode} | " + " | ".join(cells) + " |", flush=True)
     cells = [scan(lambda s, d=d: remus_lost([s * c for c in d]), step, top) for d in DIRECTIONS.values()]
     print("| los_velocity (fossen6 REMUS twin, lawnmower 170 s) | none (no observer) | " + " | ".join(cells) + " |")
 

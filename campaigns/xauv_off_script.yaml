@@ -9,6 +9,9 @@
 #   x0, y0, z0: the start, x0 U(-3, 3) m (up to 3 m ahead of p_d(0) = (0, 0, 10)), y0 U(-3, 3), z0 U(7, 13)
 #   cn, ce: the steady current north and east, U(-0.5, 0.5) m/s each (up to 0.71 m/s, any direction);
 #     the vehicle starts at surge `speed`, moving with the water sideways (v0 = ce)
+#   the vehicle carries a DVL with water track (plant.water_track; the observer and the allocator read it): the
+#     current is measured, not estimated (marine_vehicles/xauv/README.md, "Off the paper's script");
+#     campaigns/xauv_off_script_no_water_track.yaml is this file without it (the current estimated)
 # 60 s per run (shortened from the Case 2 scenarios' 300 s for the time budget; the window 35-60 s).
 # A draw is judged by the pass criteria (success) and by the feasibility of its situation (metric
 # `feasible`, marine_vehicles/xauv/situation.py); the README gives the rates over the feasible draws.
@@ -24,6 +27,9 @@ set:
   plant.duration: 60.0
   guidance.reference.origin: [0.0, 0.0, 10.0]
   guidance.reference.phase: [0.0, 0.0, 0.0]
+  plant.water_track: true
+  observer.water_velocity_input: true
+  allocator.water_velocity_input: true
 random:
   speed: {uniform: [0.8, 1.6]}
   climb: {uniform: [-0.1, 0.1]}

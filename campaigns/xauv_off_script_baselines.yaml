@@ -16,6 +16,9 @@ set:
   plant.duration: 60.0
   guidance.reference.origin: [0.0, 0.0, 10.0]
   guidance.reference.phase: [0.0, 0.0, 0.0]
+  plant.water_track: true
+  observer.water_velocity_input: true
+  allocator.water_velocity_input: true
 random:
   speed: {uniform: [0.8, 1.6]}
   climb: {uniform: [-0.1, 0.1]}

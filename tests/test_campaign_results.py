@@ -40,6 +40,8 @@ SHIPPED_RESULTS = {
     "xauv_off_script": ("xauv_off_script_200draws_results.csv", "xauv_off_script_200draws_summary.txt"),
     "xauv_off_script_baselines": ("xauv_off_script_baselines_30draws_results.csv",
                                   "xauv_off_script_baselines_30draws_summary.txt"),
+    "xauv_off_script_no_water_track": ("xauv_off_script_no_water_track_200draws_results.csv",
+                                       "xauv_off_script_no_water_track_200draws_summary.txt"),
 }
 
 #: Relative tolerance of a re-run's metrics against its shipped row (absent: exact).  The rov5 rows were
