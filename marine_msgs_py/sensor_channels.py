@@ -178,12 +178,23 @@ def _dvl_reading(msg: TwistWithCovarianceStamped, body: str) -> tuple[Any, ...]:
     return (stamp, True, flu_to_frd((lin.x, lin.y, lin.z)), _diagonal_of(linear, 3))
 
 
+def _dvl_as_read(stamp_ns: int, reading: Sequence[Any]) -> tuple[Any, ...]:
+    """What :func:`_dvl_reading` decodes from :func:`_dvl_message` of ``reading``, without the message: the frame
+    changes only negate, so the velocity and the variances come back exactly (the same checks, the same floats)."""
+    _, valid, v, var = reading
+    if not valid or var[0] == -1.0:
+        return (stamp_ns, False, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
+    require_finite(v, "dvl velocity")
+    check_covariance(_diagonal(body_covariance(_diagonal(var, 3))[::4], 6), "dvl covariance")
+    return (stamp_ns, True, flu_to_frd(frd_to_flu(v)), (var[0], var[1], var[2]))
+
+
 def dvl_channel(frames: FrameIds, topic: str = DVL) -> Channel:
     """``dvl``: the body velocity over ground, in the body frame (first covariance entry -1: no bottom lock); the
     same message on ``dvl/water_track`` (:data:`DVL_WATER_TRACK`): the body velocity through the water."""
     body = frames.body
     return Channel(topic, TwistWithCovarianceStamped, encode=lambda stamp, reading: _dvl_message(stamp, reading, body),
-                   decode=lambda msg: _dvl_reading(msg, body))
+                   decode=lambda msg: _dvl_reading(msg, body), as_read=_dvl_as_read)
 
 
 # --- pressure ---------------------------------------------------------------------------------------

@@ -187,3 +187,24 @@ def test_reference6_and_wrench6_as_read_equal_every_round_trip() -> None:
         reference6_as_read((0.0,) * 5, (0.0,) * 6)
     with pytest.raises(MessageRejected, match="non-finite"):
         reference6_acceleration_as_read((0.0, 0.0, math.nan, 0.0, 0.0, 0.0))
+
+
+def test_dvl_as_read_equals_the_dvl_round_trip() -> None:
+    # the channel of dvl and dvl/water_track: its shortcut against the message object and the CDR bytes, valid
+    # readings with zero and random variances, readings without lock; a NaN is refused as the reader refuses it
+    from marine_msgs_py.sensor_channels import DVL_WATER_TRACK, dvl_channel
+    from marine_msgs_py.topics import FrameIds
+    channel = dvl_channel(FrameIds("map", "base_link"), DVL_WATER_TRACK)
+    assert channel.as_read is not None
+    for k, state in enumerate(random_states(1000, 6)):
+        variances = (0.0, 0.0, 0.0) if k % 3 == 0 else tuple(abs(v) for v in state[5:8])
+        reading = (k, k % 7 != 0, state[0:3], variances)
+        fast = channel.as_read(k, reading)
+        for slow in (channel.decode(channel.encode(k, reading)), channel.decode(channel.message(k, reading))):
+            assert (fast[0], fast[1]) == (slow[0], slow[1])
+            assert bits(fast[2]) == bits(slow[2]) and bits(fast[3]) == bits(slow[3])
+    bad = (0, True, (math.nan, 0.0, 0.0), (0.0, 0.0, 0.0))
+    with pytest.raises(MessageRejected, match="non-finite"):
+        channel.as_read(0, bad)
+    with pytest.raises(MessageRejected, match="non-finite"):
+        channel.decode(channel.encode(0, bad))
