@@ -177,7 +177,9 @@ def test_guidance_fuzz():
                 lambda: guidance.step((k + 1) * DT, state, reference.sample((k + 1) * 0.02), da, db), "FTLOSGuidance")
             if out is not None:
                 assert all_finite((out.u_d, out.q_d, out.r_d, out.u_d_dot, out.q_d_dot, out.r_d_dot))
-                assert config.u_d_min <= out.u_d <= config.u_d_max
+                # the relative bounds (the default) lie in [u_d_floor, u_d_max]: u_d_min lowered on a slow path or
+                # where the vehicle's own sideslip and attack make the surge that holds the path small
+                assert config.u_d_floor <= out.u_d <= config.u_d_max
 
     @FUZZ
     @given(scalar_garbage, garbage_vector(10), st.one_of(scalar_garbage, st.just(reference.sample(1.0))),
