@@ -66,10 +66,10 @@ class SaturationMonitor:
         self._low = tuple(low + tolerance * s for low, s in zip(limits.lower, span))
         self._high = tuple(high - tolerance * s for high, s in zip(limits.upper, span))
         self._since: list[int | None] = [None] * len(limits.names)   # stamp each actuator reached its limit
-        self._last_ns: int | None = None
         self.warnings = 0                   # times an actuator became saturated
         self.longest_ns = [0] * len(limits.names)
         self._reported: frozenset[int] = frozenset()
+        self._saturated: tuple[int, ...] = ()     # :meth:`saturated` as of the last update
         self._events: list[tuple[str, str]] = []
 
     def update(self, stamp_ns: int, value: Any) -> None:
@@ -85,8 +85,11 @@ class SaturationMonitor:
             self._since[i] = since
             if since is not None:
                 self.longest_ns[i] = max(self.longest_ns[i], stamp_ns - since)
-        self._last_ns = stamp_ns
-        saturated = frozenset(self.saturated())
+        self._saturated = tuple(i for i, since in enumerate(self._since)
+                                if since is not None and stamp_ns - since >= self.sustain_ns)
+        saturated = frozenset(self._saturated)
+        if saturated == self._reported:
+            return
         for i in sorted(saturated - self._reported):
             self.warnings += 1
             self._events.append(("warn", self._describe(i)))
@@ -95,10 +98,9 @@ class SaturationMonitor:
         self._reported = saturated
 
     def saturated(self) -> list[int]:
-        """Indices of the actuators saturated now (at a limit for ``sustain_s`` or more)."""
-        now = self._last_ns
-        return [i for i, since in enumerate(self._since)
-                if since is not None and now is not None and now - since >= self.sustain_ns]
+        """Indices of the actuators saturated now (at a limit for ``sustain_s`` or more; found by :meth:`update`,
+        the node asks several times a step)."""
+        return list(self._saturated)
 
     def _describe(self, i: int) -> str:
         low, high = self.limits.lower[i], self.limits.upper[i]

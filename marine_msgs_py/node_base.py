@@ -188,6 +188,9 @@ class MarineNode(Node):
             raise ParameterError(msg)
         self.command_inputs: dict[str, _CommandInput] = {}      # resolved topic -> its arbitration
         self._arbitration_state: tuple[Any, ...] = ()
+        #: no command input has a priority source: each is its configured source's at all times, so a message
+        #: of that source changes no arbitration state and needs no decision (:meth:`_decide` would accept it)
+        self._sources_fixed = True
 
     # --- sim time from stamps the node already receives --------------------------------------
     def clock_from_received_stamps(self) -> bool:
@@ -292,7 +295,7 @@ class MarineNode(Node):
                 on_data(data)
 
         def on_local_command(data: bytes) -> None:   # composed: from a node of this process, i.e. of the run
-            if self._decide(command, command.arbiter.source, b""):
+            if self._sources_fixed or self._decide(command, command.arbiter.source, b""):
                 on_data(data)
         return self.create_subscription(msg_type, topic, on_command, qos_profile, raw=True,
                                         local_callback=on_local_command)
@@ -323,6 +326,7 @@ class MarineNode(Node):
                               clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.command_inputs[resolved] = command
         self._arbitration_state = self._command_state()
+        self._sources_fixed = self._sources_fixed and not arbiter.priority
         return command
 
     def _graph_publishers(self, topic: str) -> list[tuple[bytes, str]]:

@@ -48,6 +48,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 from waiting import wait_until
 
+from marine_msgs_py.intra_process import IntraProcessBus, using_bus
 from marine_msgs_py.node_base import MarineNode
 from marine_msgs_py.parameters import ARBITRATION_PARAMETERS
 
@@ -320,3 +321,34 @@ def test_node_passes_on_the_sources_messages_only(context: Context) -> None:
         node.destroy_node()
         rclpy.try_shutdown(context=others)
 
+
+def test_in_process_messages_of_the_source_are_decided_only_with_a_priority_source(context: Context) -> None:
+    """Composed, an in-process message is the source's: it passes at once while no command input of the node has
+    a priority source, and goes through the arbiter otherwise (overridden while the teleop holds the input)."""
+    bus = IntraProcessBus()
+    with using_bus(bus):
+        fixed = MarineNode("fixed", ARBITRATION_PARAMETERS, context=context,
+                           parameter_overrides=[Parameter("command_sources", value=["cmd=source"])])
+        held = MarineNode("held", ARBITRATION_PARAMETERS, context=context,
+                          parameter_overrides=[Parameter("command_sources", value=["cmd=source"]),
+                                               Parameter("priority_sources", value=["cmd=teleop"])])
+        source = MarineNode("source", (), context=context)
+    got: dict[str, list[str]] = {"fixed": [], "held": []}
+
+    def collect(taken: list[str]) -> Callable[[Any], None]:
+        return lambda msg: taken.append(msg.data)
+    fixed.create_decoded_subscription(String, "cmd", collect(got["fixed"]), DEFAULT_QOS)
+    held.create_decoded_subscription(String, "cmd", collect(got["held"]), DEFAULT_QOS)
+    publisher = source.create_publisher(String, "/cmd", DEFAULT_QOS)
+    try:
+        publisher.publish(String(data="s1"))
+        bus.drain()
+        assert got == {"fixed": ["s1"], "held": ["s1"]}
+        held.command_inputs["/cmd"].arbiter.admit("/teleop", time.monotonic())    # the teleop takes the input
+        publisher.publish(String(data="s2"))
+        bus.drain()
+        assert got == {"fixed": ["s1", "s2"], "held": ["s1"]}
+        assert held.command_inputs["/cmd"].arbiter.overridden == 1
+    finally:
+        for node in (fixed, held, source):
+            node.destroy_node()
