@@ -43,6 +43,12 @@ class Channel:
             return self.as_read(stamp_ns, value)
         return self.decode(self.message(stamp_ns, value))
 
+    @property
+    def reader(self) -> Callable[[int, Any], Any]:
+        """:meth:`read_back` as one callable: ``as_read`` itself when the channel has it (what the in-process
+        runner calls for every value it writes: one call fewer than through :meth:`read_back`)."""
+        return self.as_read if self.as_read is not None else self.read_back
+
     def message(self, stamp_ns: int, value: Any) -> Any:
         """The message a reader receives for ``encode(stamp_ns, value)`` (CDR bytes through the project's decoder,
         or the message itself), which any reader's channel of the topic decodes."""

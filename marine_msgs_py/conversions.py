@@ -524,7 +524,8 @@ def reference6_as_read(eta: Sequence[float], eta_dot: Sequence[float]) -> tuple[
     if len(eta) != 6 or len(eta_dot) != 6:
         msg = f"6-DOF reference has {len(eta)} + {len(eta_dot)} values, expected 6 + 6"
         raise MessageRejected(msg)
-    require_finite((*eta, *eta_dot), "odometry")
+    require_finite(eta, "odometry")           # eta first: the first NaN/Inf of (*eta, *eta_dot), no tuple built
+    require_finite(eta_dot, "odometry")
     euler = _euler_ned_through_enu_flu(eta[3], eta[4], eta[5], "odometry")
     return (eta[0], eta[1], eta[2], *euler), tuple(eta_dot)
 
@@ -543,7 +544,8 @@ def reference_as_read(eta: Sequence[float], eta_dot: Sequence[float]) -> tuple[t
     """What :func:`ned_from_reference` returns for ``reference_odometry_from_ned(stamp, eta, eta_dot)``,
     without the message (module docstring): eta with theta and psi through the quaternion, eta_dot
     as given; MessageRejected on a NaN/Inf."""
-    require_finite((*eta, *eta_dot), "odometry")
+    require_finite(eta, "odometry")           # eta first: the first NaN/Inf of (*eta, *eta_dot), no tuple built
+    require_finite(eta_dot, "odometry")
     _, theta, psi = _euler_ned_through_enu_flu(0.0, eta[3], eta[4], "odometry")
     return (eta[0], eta[1], eta[2], theta, psi), (eta_dot[0], eta_dot[1], eta_dot[2], eta_dot[3], eta_dot[4])
 

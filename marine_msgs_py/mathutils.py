@@ -74,10 +74,20 @@ def named_tuple(cls: type[T], *fields: Any) -> T:
 def all_finite(values: Iterable[float]) -> bool:
     """True when no value is a NaN or an Inf (an empty ``values`` included).  One typed loop when compiled:
     x * 0.0 is zero for every finite x and NaN for a NaN or an Inf, so the sum stays zero only if all are
-    finite (``math.isfinite`` per value is a generic call from compiled code, several times slower)."""
+    finite (``math.isfinite`` per value is a generic call from compiled code, several times slower); a tuple
+    or a list is indexed directly, anything else iterated."""
     total = 0.0
-    for x in values:
-        total += x * 0.0
+    if isinstance(values, tuple):
+        exact: tuple[float, ...] = values
+        for x in exact:
+            total += x * 0.0
+    elif isinstance(values, list):
+        listed: list[float] = values
+        for x in listed:
+            total += x * 0.0
+    else:
+        for x in values:
+            total += x * 0.0
     return total == 0.0
 
 
@@ -134,6 +144,8 @@ def finite_vector(name: str, values: Any, size: int) -> tuple[float, ...]:
     if n != size:
         msg = f"{name} has {n} values, expected {size}"
         raise MessageRejected(msg)
+    if type(values) is list:
+        values = tuple(values)    # a list (a core's held command) takes the tuple's fast path: the same floats
     if type(values) is tuple:
         # the common case: a tuple of finite Python floats is returned as it is (all_finite's sum, typed)
         exact: tuple[Any, ...] = values

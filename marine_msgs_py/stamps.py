@@ -48,16 +48,16 @@ class StampOrder:
 
         MessageRejected if ``stamp_ns`` is not an integer >= 0 or not later than the last accepted one.
         """
-        stamp_ns = stamp_ns_of(stamp_ns)
+        stamp = stamp_ns_of(stamp_ns)    # an int: compared and subtracted natively when compiled
         last = self.last_ns
         if last is None:
             return None
-        if stamp_ns <= last:
-            kind = "repeats it" if stamp_ns == last else "goes backwards"
+        if stamp <= last:
+            kind = "repeats it" if stamp == last else "goes backwards"
             prefix = f"{self.what} " if self.what else ""
-            msg = f"{prefix}stamp {stamp_ns} ns is not later than the previous one ({last} ns): it {kind}"
+            msg = f"{prefix}stamp {stamp} ns is not later than the previous one ({last} ns): it {kind}"
             raise MessageRejected(msg)
-        return (stamp_ns - last) * 1e-9
+        return (stamp - last) * 1e-9
 
     def accept(self, stamp_ns: int) -> None:
         """Record ``stamp_ns`` as the last accepted stamp (after every other check of the step passed)."""

@@ -18,7 +18,7 @@ the same numbers bit for bit (the conformance suite checks it for every vehicle)
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping, MutableMapping, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -28,8 +28,8 @@ from marine_msgs_py.errors import ParameterError
 
 __all__ = ["Bus", "Chain", "PlantStage", "Stage", "StageTimes", "order_stages"]
 
-#: topic -> value, as the consuming node's parser would return it.
-Bus = MutableMapping[str, Any]
+#: topic -> value, as the consuming node's parser would return it (a dict: the compiled stages index it directly).
+Bus = dict[str, Any]
 
 
 class Stage(Protocol):

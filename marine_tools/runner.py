@@ -23,7 +23,7 @@ whose source never answers, without the wait).  Samples a component refuses whil
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from typing import Any
 
 from marine_msgs_py.channel import Channel, SoftSamples
@@ -45,6 +45,8 @@ _SAME, _HELD, _SOFT, _ABSENT = range(4)
 _NO_SAMPLE = SoftSamples(late=True, silent=True)
 #: Per output topic of a writer: (bus key, reader channel) of each reader of another vehicle (:func:`read_as`).
 Views = Mapping[str, tuple[tuple[str, Channel], ...]]
+#: Per output name: (bus key, the channel's reader: :attr:`~marine_msgs_py.channel.Channel.reader`).
+Writers = dict[str, tuple[str, Callable[[int, Any], Any]]]
 
 
 class ComponentStage:
@@ -81,7 +83,7 @@ class ComponentStage:
         self._plain = tuple((name, topic) for name, topic, how, _ in self._ports) \
             if all(how == _SAME for _, _, how, _ in self._ports) else None
         self._reports_rejections = type(component).rejections is not Component.rejections
-        self._channels = {name: (bus_name(ch.topic), ch.read_back) for name, ch in component.outputs.items()}
+        self._channels: Writers = {name: (bus_name(ch.topic), ch.reader) for name, ch in component.outputs.items()}
         #: outputs whose messages carry their own stamp (Channel.stamp_of): recorded at it, as a bag has them
         self._own_stamps = {bus_name(ch.topic): ch.stamp_of for ch in component.outputs.values()
                             if ch.stamp_of is not None}
@@ -95,8 +97,11 @@ class ComponentStage:
         self.rejected: list[tuple[int, str, str]] = []
 
     def step(self, stamp_ns: int, bus: Bus, held: Mapping[str, Any]) -> None:
-        if self._plain is not None:
-            values = {name: bus[topic] for name, topic in self._plain}
+        plain = self._plain
+        if plain is not None:
+            values: dict[str, Any] = {}
+            for name, topic in plain:
+                values[name] = bus[topic]
         else:
             values = {name: (bus[topic] if how == _SAME else held.get(topic, extra) if how == _HELD
                              else _soft_samples(stamp_ns, bus, topic, extra) if how == _SOFT else _NO_SAMPLE)
@@ -110,8 +115,8 @@ class ComponentStage:
         else:
             outputs = self.component.step(stamp_ns, values)
         for name, value in outputs.items():
-            topic, read_back = self._channels[name]
-            read = bus[topic] = read_back(stamp_ns, value)
+            topic, reader = self._channels[name]
+            read = bus[topic] = reader(stamp_ns, value)
             if record is not None:
                 own = self._own_stamps.get(topic)
                 record.add(topic, stamp_ns if own is None else own(read), read)
@@ -165,8 +170,9 @@ class PlantStage:
         self.outputs = tuple((*(names.get(ch.topic, ch.topic) for ch in channels),
                               *(key for found in self._views.values() for key, _ in found)))
         self.inputs = (names.get(core.command.channel.topic, core.command.channel.topic),)
-        self._published = {name: (names.get(ch.topic, ch.topic), ch.read_back) for name, ch in core.outputs.items()}
-        self._applied = {name: (names.get(ch.topic, ch.topic), ch.read_back) for name, ch in core.applied.items()}
+        self._published: Writers = {name: (names.get(ch.topic, ch.topic), ch.reader)
+                                    for name, ch in core.outputs.items()}
+        self._applied: Writers = {name: (names.get(ch.topic, ch.topic), ch.reader) for name, ch in core.applied.items()}
         self._record = record
 
     @property
@@ -177,11 +183,11 @@ class PlantStage:
     def finished(self) -> bool:
         return self.clock.finished
 
-    def _write(self, stamp_ns: int, values: Mapping[str, Any], channels: Mapping[str, Any], bus: Bus) -> None:
+    def _write(self, stamp_ns: int, values: Mapping[str, Any], channels: Writers, bus: Bus) -> None:
         record = self._record
         for name, value in values.items():
-            topic, read_back = channels[name]
-            read = bus[topic] = read_back(stamp_ns, value)
+            topic, reader = channels[name]
+            read = bus[topic] = reader(stamp_ns, value)
             if record is not None:
                 record.add(topic, stamp_ns, read)
 
