@@ -1,8 +1,7 @@
 """Off the paper's script: the steady current at which each path-following law loses its path, with the
 current compensation of the observer (:mod:`controller_nodes.current_observer`) off and on, and with the
-current measured by a DVL's water track
-(marine_vehicles/xauv/README.md, "Off the paper's script"); and the feasible-draw rates of the shipped
-off-script campaigns.
+current measured by a DVL's water track (marine_vehicles/xauv/README.md, "Off the paper's script"); and the
+feasible-draw rates of the shipped off-script campaigns.
 
     python bench/bench_off_script.py loss [--duration 100] [--step 0.1] [--top 0.8]
     python bench/bench_off_script.py rates CAMPAIGN.yaml RESULTS.csv [CAMPAIGN.yaml RESULTS.csv ...]
