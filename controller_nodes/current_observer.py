@@ -61,7 +61,8 @@ from marine_msgs_py.parameters import ParameterSpec, resolve_parameters
 
 # mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 
-__all__ = ["CURRENT_OBSERVER_PARAMETERS", "CurrentObserver", "CurrentObserverConfig", "body_image", "dead_zone"]
+__all__ = ["CURRENT_OBSERVER_PARAMETERS", "CurrentObserver", "CurrentObserverConfig", "body_axes", "body_image",
+           "dead_zone"]
 
 CURRENT_OBSERVER_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("current_compensation", True,
@@ -83,6 +84,14 @@ def dead_zone(e: float, width: float) -> float:
     if e < -width:
         return e + width
     return 0.0
+
+
+def body_axes(theta: float, psi: float) -> tuple[tuple[float, float, float], tuple[float, float, float],
+                                                 tuple[float, float, float]]:
+    """The body x, y, z axes as unit NED vectors at pitch ``theta`` and yaw ``psi`` (R = R_z(psi) R_y(theta), no
+    roll)."""
+    ct, st, cp, sp = math.cos(theta), math.sin(theta), math.cos(psi), math.sin(psi)
+    return (ct * cp, ct * sp, -st), (-sp, cp, 0.0), (st * cp, st * sp, ct)
 
 
 def body_image(axes: Sequence[Sequence[float]], current: Sequence[float]) -> tuple[float, float, float]:
@@ -193,9 +202,7 @@ class CurrentObserver:
         """The current of a water-track sample (module docstring): V_hat = R (nu - nu_r) for ``state`` ([x, y, z,
         theta, psi, u, v, w, q, r], ground velocity) and ``water_velocity`` (u_r, v_r, w_r), both at this sample;
         returns its body image (u_c, v_c, w_c) = nu - nu_r.  The predictor restarts at the next :meth:`step`."""
-        theta, psi = state[3], state[4]
-        ct, st, cp, sp = math.cos(theta), math.sin(theta), math.cos(psi), math.sin(psi)
-        axes = ((ct * cp, ct * sp, -st), (-sp, cp, 0.0), (st * cp, st * sp, ct))
+        axes = body_axes(state[3], state[4])
         self.body_before = body_image(axes, self.estimate)
         uc, vc, wc = state[5] - water_velocity[0], state[6] - water_velocity[1], state[7] - water_velocity[2]
         x, y, z = axes
@@ -209,10 +216,8 @@ class CurrentObserver:
         """Advance by ``dt`` (s; 0 on the first call) to the sample ``state`` ([x, y, z, theta, psi, u, v, w, q, r],
         ground velocity) with the fins applied now; returns the new body image (u_c, v_c, w_c)."""
         c = self.config
-        theta, psi, v, w = state[3], state[4], state[6], state[7]
-        ct, st, cp, sp = math.cos(theta), math.sin(theta), math.cos(psi), math.sin(psi)
-        # body axes in NED (R = R_z(psi) R_y(theta), no roll)
-        axes = ((ct * cp, ct * sp, -st), (-sp, cp, 0.0), (st * cp, st * sp, ct))
+        v, w = state[6], state[7]
+        axes = body_axes(state[3], state[4])
         last = self._last
         if self.active():
             self.body_before = self.body = body_image(axes, self.estimate)

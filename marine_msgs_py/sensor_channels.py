@@ -151,6 +151,11 @@ def imu_channel(frames: FrameIds, topic: str = IMU) -> Channel:
 
 # --- DVL ------------------------------------------------------------------------------------------
 
+def _dvl_covariance(variances: Sequence[float]) -> list[float]:
+    """The 6x6 twist covariance (body FLU) of the FRD linear-velocity ``variances``."""
+    return _diagonal(body_covariance(_diagonal(variances, 3))[::4], 6)
+
+
 def _dvl_message(stamp_ns: int, reading: Sequence[Any], body: str) -> TwistWithCovarianceStamped:
     _, valid, v, var = reading
     msg = TwistWithCovarianceStamped()
@@ -158,7 +163,7 @@ def _dvl_message(stamp_ns: int, reading: Sequence[Any], body: str) -> TwistWithC
     msg.header.frame_id = body
     lin = msg.twist.twist.linear
     lin.x, lin.y, lin.z = frd_to_flu(v) if valid else (0.0, 0.0, 0.0)
-    cov = _diagonal(body_covariance(_diagonal(var, 3))[::4], 6) if valid else [0.0] * 36
+    cov = _dvl_covariance(var) if valid else [0.0] * 36
     if not valid:
         cov[0] = -1.0                      # REP 145: "not available" (no bottom lock)
     msg.twist.covariance = cov
@@ -185,7 +190,7 @@ def _dvl_as_read(stamp_ns: int, reading: Sequence[Any]) -> tuple[Any, ...]:
     if not valid or var[0] == -1.0:
         return (stamp_ns, False, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
     require_finite(v, "dvl velocity")
-    check_covariance(_diagonal(body_covariance(_diagonal(var, 3))[::4], 6), "dvl covariance")
+    check_covariance(_dvl_covariance(var), "dvl covariance")
     return (stamp_ns, True, flu_to_frd(frd_to_flu(v)), (var[0], var[1], var[2]))
 
 

@@ -56,12 +56,13 @@ def feed_forward_wrench(plant: Mapping[str, Any], guidance: Mapping[str, Any],
                         times: Sequence[float]) -> np.ndarray:
     """(n, 5) the wrench (X, Y, Z, M, N) the true plant of ``plant`` needs to move exactly along the
     reference of ``guidance`` at ``times`` (s) (module docstring)."""
-    return _feed_forward(ROV5Plant(ROV5PlantConfig.from_parameters(plant)), _samples(guidance, times))
+    return _feed_forward(ROV5Plant(ROV5PlantConfig.from_parameters(plant)),
+                         _samples(ROV5ReferenceConfig.from_parameters(guidance), times))
 
 
-def _samples(guidance: Mapping[str, Any], times: Sequence[float]) -> list[ReferenceSample]:
-    """The reference of ``guidance`` at ``times`` (s)."""
-    reference = ROV5Reference(ROV5ReferenceConfig.from_parameters(guidance))
+def _samples(config: ROV5ReferenceConfig, times: Sequence[float]) -> list[ReferenceSample]:
+    """The reference of ``config`` at ``times`` (s)."""
+    reference = ROV5Reference(config)
     return [reference.step(int(round(t * 1e9))) for t in times]
 
 
@@ -88,7 +89,7 @@ def situation_feasible(plant: Mapping[str, Any], guidance: Mapping[str, Any], ti
                                                                 getattr(ref, f"{name}_amplitude")) if a != 0.0]
     if any(abs(w) > FREQUENCY_MAX for w in frequencies):
         return False
-    samples = _samples(guidance, times)
+    samples = _samples(ref, times)
     if max(abs(s.eta[3]) for s in samples) > THETA_MAX:
         return False
     true = ROV5Plant(ROV5PlantConfig.from_parameters(plant))
