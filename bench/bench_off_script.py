@@ -15,8 +15,9 @@ water (nu_0 = (1, 0, 0) + the current).  "off" is ``observer.current_compensatio
 the laws before the compensation, float for float (the fuzzy PID ignores the estimate: "on" only); "water
 track" is "on" with the plant's ``water_track`` read by the observer and the allocator.  The
 described REMUS twin (fossen6, FTLOS guidance and the velocity-tracking law ``los_velocity``, no observer) on
-its lawnmower, whose first leg runs north, is scanned the same way for its whole 170 s; nothing of this work
-changes it.
+its lawnmower, whose first leg runs north, is scanned for its whole 170 s with its law on the ground velocity
+and on the water track (the shipped setting); its path is lost when the error is still >= LOST m over the last
+SETTLED s or reaches half the leg spacing (its turns' overshoot, bounded by its yaw authority, is not a loss).
 
 ``rates``: per method, the runs, the feasible draws (metric ``feasible``; for a run that ended in an error,
 judged from its scenario) and the share of those that passed.
@@ -47,6 +48,8 @@ DIRECTIONS = {"head": (-1.0, 0.0, 0.0), "beam": (0.0, 1.0, 0.0), "following": (1
 XAUV = {"fttsmc": "xauv_case2", "ismc": "xauv_case2_ismc", "backstepping": "xauv_case2_backstepping",
         "fuzzy_pid": "xauv_case2_fpid"}
 REMUS = "remus100_twin_lawnmower"
+SETTLED = 20.0             # s: the REMUS twin's last 20 s, the end of its last leg
+LEG_SPACING = 10.0         # m: between the lawnmower's legs
 
 
 def xauv_lost(scenario: str, current: Sequence[float], compensation: bool, duration: float,
@@ -67,18 +70,24 @@ def xauv_lost(scenario: str, current: Sequence[float], compensation: bool, durat
     return bool(np.linalg.norm(e[late], axis=1).max() >= LOST)
 
 
-def remus_lost(current: Sequence[float]) -> bool:
-    """True if the REMUS twin loses its lawnmower in ``current``: |p - p_d| >= LOST m after WINDOW_START."""
+def remus_lost(current: Sequence[float], water_track: bool) -> bool:
+    """True if the REMUS twin loses its lawnmower in ``current``: |p - p_d| >= LOST m over the last SETTLED s
+    (the end of the last leg) or >= LEG_SPACING / 2 anywhere from WINDOW_START on (it drifted toward a
+    neighbouring leg).  ``water_track``: the plant's water track read by the law (the shipped scenario's
+    setting), else the law on the ground velocity."""
     base = load_scenario(REMUS)
     start = list(base.resolved("plant")["initial_state"])
     start[6:9] = [start[6] + current[0], current[1], current[2]]
     try:
-        record = run_scenario(base, overrides={"plant": {"current.velocity": list(current), "initial_state": start}})
+        record = run_scenario(base, overrides={
+            "plant": {"current.velocity": list(current), "initial_state": start, "water_track": water_track},
+            "controller": {"water_velocity_input": water_track}})
         t, (state, reference) = record.aligned(T.ODOM, T.REFERENCE)
     except Exception:  # noqa: BLE001 - as above
         return True
-    late = t >= WINDOW_START
-    return bool(np.linalg.norm(state[late, 0:3] - reference[late, 0, 0:3], axis=1).max() >= LOST)
+    error = np.linalg.norm(state[:, 0:3] - reference[:, 0, 0:3], axis=1)
+    late, end = t >= WINDOW_START, t >= t[-1] - SETTLED
+    return bool(error[end].max() >= LOST or error[late].max() >= LEG_SPACING / 2)
 
 
 def scan(lost: Any, step: float, top: float) -> str:
@@ -103,8 +112,11 @@ def loss_table(duration: float, step: float, top: float) -> None:
                           xauv_lost(n, [s * c for c in d], on, duration, w), step, top)
                      for d in DIRECTIONS.values()]
             print(f"| {law} (Case 2, {duration:g} s) | {mode} | " + " | ".join(cells) + " |", flush=True)
-    cells = [scan(lambda s, d=d: remus_lost([s * c for c in d]), step, top) for d in DIRECTIONS.values()]
-    print("| los_velocity (fossen6 REMUS twin, lawnmower 170 s) | none (no observer) | " + " | ".join(cells) + " |")
+    for mode, water in (("none (ground velocity)", False), ("water track", True)):
+        cells = [scan(lambda s, d=d, w=water: remus_lost([s * c for c in d], w), step, top)
+                 for d in DIRECTIONS.values()]
+        print(f"| los_velocity (fossen6 REMUS twin, lawnmower 170 s) | {mode} | " + " | ".join(cells) + " |",
+              flush=True)
 
 
 def feasible_of(spec: Any, rows: Sequence[dict[str, str]]) -> dict[int, bool]:

@@ -11,6 +11,18 @@ velocities only::
     z_k = z_k-1 + h e_k-1                        (held while the axis is at max_wrench and e pushes it out)
     tau = S (M (nu_dot_d + Kp e + Ki z) + N(eta, nu))
 
+With a water-track reading (the body velocity through the water (u_r, v_r, w_r), ``water_velocity``) the model
+is taken on the velocity through the water, as the plant's is (the model's coefficients are for it): with
+nu_r = (u_r, v_r, w_r, p, q, r) and the current in the body v_c = (u, v, w) - (u_r, v_r, w_r), constant in the
+world, whose body rate is -omega x v_c,
+
+    tau = S (M (nu_dot_d + Kp e + Ki z + (omega x v_c, 0)) + N(eta, nu_r))
+
+which is the inverse of M nu_r_dot + N(eta, nu_r) = tau (Fossen 2011, Property 8.1) for nu to follow nu_d.  On
+the ground velocity instead, the model's Munk moment and damping are those of the wrong water speed: the error
+the PI must take changes with the heading, and in a 0.2 m/s current the REMUS twin's heading loop goes unstable
+(marine_vehicles/fossen6/README.md, "Currents").
+
 S the diagonal selection of the controlled DOFs (``los_velocity.controlled``: names of the body velocities,
 ``u``, ``v``, ``w``, ``p``, ``q``, ``r``; the others' entries of tau are 0, so the allocation is asked for no
 force it has no thruster for).  On a controlled axis, with the model exact and no coupling through M from the
@@ -105,12 +117,14 @@ class VelocityTracking:
         self._last_error: tuple[float, ...] | None = None
 
     def step(self, stamp_ns: Any, *, eta: Sequence[float], nu: Sequence[float], command: Sequence[float],
-             command_rate: Sequence[float]) -> VelocityTrackingOutput:
-        """The wrench for the sample at ``stamp_ns``: pose eta (x y z phi theta psi), body velocity nu,
-        ``command`` (u_d, q_d, r_d) and ``command_rate`` (their time derivatives).  MessageRejected (state
-        unchanged) on a non-finite input, a wrong size or a stamp not after the previous one."""
+             command_rate: Sequence[float], water_velocity: Sequence[float] | None = None) -> VelocityTrackingOutput:
+        """The wrench for the sample at ``stamp_ns``: pose eta (x y z phi theta psi), body velocity nu over
+        ground, ``command`` (u_d, q_d, r_d), ``command_rate`` (their time derivatives) and, if measured, the body
+        velocity through the water (u_r, v_r, w_r) (module docstring).  MessageRejected (state unchanged) on a
+        non-finite input, a wrong size or a stamp not after the previous one."""
         eta6, nu6 = finite_vector("eta", eta, 6), finite_vector("nu", nu, 6)
         c, cr = finite_vector("velocity command", command, 3), finite_vector("velocity command rate", command_rate, 3)
+        water = None if water_velocity is None else finite_vector("water velocity", water_velocity, 3)
         h = self._order.check(stamp_ns)
         stamp = stamp_ns_of(stamp_ns)
         nu_d = [0.0] * 6
@@ -127,8 +141,17 @@ class VelocityTracking:
         a = list(nu_dot_d)
         for k, i in enumerate(cfg.controlled):
             a[i] += cfg.kp[k] * error[k] + cfg.ki[k] * z[k]
+        if water is None:
+            nu_model = nu6
+        else:   # the current's transport: v_c = nu_linear - water, its body rate -omega x v_c
+            p, q, r = nu6[3], nu6[4], nu6[5]
+            c0, c1, c2 = nu6[0] - water[0], nu6[1] - water[1], nu6[2] - water[2]
+            a[0] += q * c2 - r * c1
+            a[1] += r * c0 - p * c2
+            a[2] += p * c1 - q * c0
+            nu_model = (water[0], water[1], water[2], p, q, r)
         m_a = self.model.inertia_times(a)
-        n = self.model.n_vector(eta6, nu6)
+        n = self.model.n_vector(eta6, nu_model)
         tau = [0.0] * 6
         for i in cfg.controlled:
             tau[i] = m_a[i] + n[i]

@@ -56,7 +56,8 @@ from marine_msgs_py.topics import FrameIds
 
 __all__ = [
     "DVL", "DVL_WATER_TRACK", "IMU", "ODOMETRY_FILTERED", "POSITION_FIX", "PRESSURE", "body_covariance", "dvl_channel",
-    "filtered_odometry_channel", "imu_channel", "position_fix_channel", "pressure_channel", "world_covariance",
+    "filtered_odometry_channel", "imu_channel", "position_fix_channel", "pressure_channel", "water_velocity_of",
+    "world_covariance",
 ]
 
 IMU = "imu"
@@ -200,6 +201,11 @@ def dvl_channel(frames: FrameIds, topic: str = DVL) -> Channel:
     body = frames.body
     return Channel(topic, TwistWithCovarianceStamped, encode=lambda stamp, reading: _dvl_message(stamp, reading, body),
                    decode=lambda msg: _dvl_reading(msg, body), as_read=_dvl_as_read)
+
+
+def water_velocity_of(reading: Sequence[Any]) -> Any:
+    """(u_r, v_r, w_r) of a ``dvl/water_track`` reading (:func:`dvl_channel`), None without lock (valid false)."""
+    return reading[2] if reading[1] else None
 
 
 # --- pressure ---------------------------------------------------------------------------------------

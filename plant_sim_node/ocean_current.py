@@ -65,8 +65,8 @@ from plant_sim_node.noise import SeededNormals
 
 # mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 __all__ = [
-    "CURRENT_PARAMETERS", "GaussMarkov", "OceanCurrent", "OceanCurrentConfig", "body_current", "body_current_rate",
-    "current_at", "current_transport", "relative_motion", "relative_velocity",
+    "CURRENT_PARAMETERS", "WATER_TRACK_PARAMETER", "GaussMarkov", "OceanCurrent", "OceanCurrentConfig", "body_current",
+    "body_current_rate", "current_at", "current_transport", "relative_motion", "relative_velocity",
 ]
 
 Vector3 = tuple[float, float, float]
@@ -93,6 +93,13 @@ CURRENT_PARAMETERS: tuple[ParameterSpec, ...] = (
                   "plant node: take V_c from the 'current' topic (TwistStamped, linear in map ENU), "
                   "held between messages"),
 )
+
+#: A plant's switch for ``dvl/water_track``: the body velocity through the water nu_r = nu - R^T V_c (linear part),
+#: as a DVL's water-track mode measures it (noise-free, always in lock).
+WATER_TRACK_PARAMETER = ParameterSpec(
+    "water_track", False,
+    "publish dvl/water_track: the body velocity through the water (u_r, v_r, w_r), as a DVL's water track "
+    "measures it (noise-free, always in lock)")
 
 
 def body_current(eta: Sequence[float], current_ned: Sequence[float]) -> Vector3:

@@ -87,3 +87,27 @@ def test_the_underactuated_auv_follows_its_lawnmower() -> None:
     limits = load_description("remus100_twin").thrusters
     assert all(np.all((thrust[:, i] >= th.min_thrust) & (thrust[:, i] <= th.max_thrust))
                for i, th in enumerate(limits))
+
+
+def test_with_a_water_track_the_model_is_taken_on_the_velocity_through_the_water() -> None:
+    core = law(["u", "q", "r"], [1.5, 2.0, 3.0], [0.1, 0.2, 0.3])
+    water = (0.7, 0.12, -0.05)                          # (u_r, v_r, w_r): a current of nu - water in the body
+    command, rate = (1.2, 0.01, 0.05), (0.1, 0.0, -0.02)
+    tau = core.step(0, eta=ETA, nu=NU, command=command, command_rate=rate, water_velocity=water).wrench
+    m = np.array(MODEL.inertia_matrix)
+    nu_r = np.array([*water, *NU[3:]])
+    v_c = np.array(NU[:3]) - np.array(water)
+    e = np.array([1.2 - 0.9, 0.0, 0.0, 0.0, 0.01 - 0.03, 0.05 + 0.04])
+    a = np.array([0.1, 0.0, 0.0, 0.0, 0.0, -0.02]) + np.array([1.5, 0, 0, 0, 2.0, 3.0]) * e
+    a[:3] += np.cross(np.array(NU[3:]), v_c)             # nu_r_dot = nu_dot + omega x v_c for a steady current
+    expected = m @ a + np.array(MODEL.n_vector(ETA, tuple(nu_r)))
+    for i in (0, 4, 5):
+        assert tau[i] == pytest.approx(expected[i], rel=1e-12)
+    ground = law(["u", "q", "r"], [1.5, 2.0, 3.0], [0.1, 0.2, 0.3]).step(
+        0, eta=ETA, nu=NU, command=command, command_rate=rate).wrench
+    assert abs(tau[5] - ground[5]) > 1e-3                  # the Munk moment and damping of the other water speed
+    still = law(["u", "q", "r"], [1.5, 2.0, 3.0], [0.1, 0.2, 0.3]).step(
+        0, eta=ETA, nu=NU, command=command, command_rate=rate, water_velocity=NU[:3]).wrench
+    assert still == ground                                 # no current: the ground-velocity law, float for float
+    with pytest.raises(MessageRejected, match="water velocity"):
+        core.step(10_000_000, eta=ETA, nu=NU, command=command, command_rate=rate, water_velocity=(0.7, math.inf, 0.0))

@@ -41,7 +41,7 @@ from marine_vehicles.fossen6.description import FossenDescription, load_descript
 from marine_vehicles.fossen6.model import Fossen6Model, quaternion_rate, rotation_of_quaternion
 from marine_vehicles.fossen6.thrusters import configuration_matrix, saturate, thrust_from_command, wrench_of
 from plant_sim_node.integration import rk4_integrate
-from plant_sim_node.ocean_current import CURRENT_PARAMETERS, OceanCurrent, OceanCurrentConfig
+from plant_sim_node.ocean_current import CURRENT_PARAMETERS, WATER_TRACK_PARAMETER, OceanCurrent, OceanCurrentConfig
 from plant_sim_node.sim_clock import SimClock, check_step_timing, substeps_per_period
 
 # mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
@@ -82,6 +82,7 @@ PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("model_error.buoyancy", 0.0, "the true plant's buoyancy error, kg of water: B_true = B + "
                   "model_error.buoyancy g0 (+: lighter than described)", -1e6, 1e6),
     *CURRENT_PARAMETERS,
+    WATER_TRACK_PARAMETER,
 )
 
 _ZERO6: Vector6 = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
@@ -104,6 +105,7 @@ class Fossen6PlantConfig:
     added_mass_scale: float = 1.0
     damping_scale: float = 1.0
     buoyancy_error_kg: float = 0.0
+    water_track: bool = False    # publish dvl/water_track (the plant component's output)
 
     def __post_init__(self) -> None:
         """The plant's rules, however the config is built (ParameterError naming the rule)."""
@@ -162,6 +164,7 @@ class Fossen6PlantConfig:
             added_mass_scale=p["model_error.added_mass"],
             damping_scale=p["model_error.damping"],
             buoyancy_error_kg=p["model_error.buoyancy"],
+            water_track=p["water_track"],
         )
 
     def true_description(self) -> FossenDescription:
@@ -335,6 +338,17 @@ class Fossen6Plant(SimClock):
     def current_velocity(self) -> tuple[float, float, float]:
         """V_c (NED, m/s) at the current time: what ``current/truth`` carries."""
         return self.current.velocity_at(self.time, self._x[2])
+
+    def water_velocity(self) -> tuple[float, float, float]:
+        """(u_r, v_r, w_r) (m/s, FRD): the body velocity relative to the water at the current time, nu - R^T V_c
+        (the ground velocity itself without a current)."""
+        x = self._x
+        if not self.current.active:
+            return x[7], x[8], x[9]
+        r0, r1, r2, r3, r4, r5, r6, r7, r8 = rotation_of_quaternion(x[3], x[4], x[5], x[6])
+        vc = self.current_velocity()
+        return (x[7] - (r0 * vc[0] + r3 * vc[1] + r6 * vc[2]), x[8] - (r1 * vc[0] + r4 * vc[1] + r7 * vc[2]),
+                x[9] - (r2 * vc[0] + r5 * vc[1] + r8 * vc[2]))
 
     def external_disturbance(self) -> Vector6:
         """tau_d at the current time and state, with the thrusters' wrench T f(t_k^-) (README.md,

@@ -5,7 +5,8 @@
   effort per thruster, partial commands allowed: a thruster left out keeps its command); publishes ``odom``
   (6-DOF, the attitude as a quaternion), ``disturbance/truth`` (tau_d, README.md "Disturbance truth") and, per
   integrated step, ``wrench/applied`` (T f, the mean over the period) and ``actuators/applied`` (the mean
-  thrusts), stamped t_k; fail-safe: zero thrust.  Steps whose command the thrust limits clipped are counted
+  thrusts), stamped t_k; with ``water_track``, also ``dvl/water_track`` (the body velocity through the water,
+  README.md "Currents"); fail-safe: zero thrust.  Steps whose command the thrust limits clipped are counted
   (``saturated_steps``).
 * reference (node ``reference``): :class:`~guidance_node.trajectory6.Trajectory6` at the odometry stamp (the
   odometry's pose anchors ``start_from_vehicle``) -> ``reference``, ``reference/acceleration``.
@@ -19,7 +20,8 @@
 * controller (node ``controller``): the tracking law of ``method`` (:mod:`controller_nodes.tracking_laws`) on
   ``odom``, the reference and, for ``ndob_bftsmc``, the estimate -> ``wrench/command`` (6-DOF); ``method``
   ``los_velocity`` instead tracks the guidance's commands (:mod:`controller_nodes.velocity_tracking`) on
-  ``odom``, ``guidance/command`` and ``guidance/command_rate``; real-time safe output: zero wrench.  A stack
+  ``odom``, ``guidance/command``, ``guidance/command_rate`` and, with ``water_velocity_input``,
+  ``dvl/water_track`` (its model on the velocity through the water); real-time safe output: zero wrench.  A stack
   with its own thrust allocation reads this topic and runs no allocator.
 * allocator (node ``allocator``): :class:`~allocator_node.thruster_allocation.ThrusterAllocator` with the
   description's thrust configuration matrix and limits on ``wrench/command`` -> ``actuators/command`` (one
@@ -66,6 +68,7 @@ from marine_msgs_py.frames import euler_from_quaternion
 from marine_msgs_py.mathutils import all_finite
 from marine_msgs_py.parameters import ParameterSpec
 from marine_msgs_py.registry import Role
+from marine_msgs_py.sensor_channels import DVL_WATER_TRACK, dvl_channel, water_velocity_of
 from marine_msgs_py.timeutil import seconds_from_ns
 from marine_msgs_py.topics import FrameIds, odometry_topic
 from marine_vehicles.fossen6.description import FossenDescription, load_description
@@ -92,6 +95,11 @@ THRUSTER_OUTPUTS = ("thrust", "command")
 _VEHICLE_FILE = ParameterSpec("vehicle_file", DEFAULT_VEHICLE,
                               "vehicle description: a name of marine_vehicles/fossen6/vehicles/ or a path to a YAML "
                               "file (empty: the default); the plant's", read_only=True)
+#: The ``los_velocity`` law's switch for the plant's ``water_track`` (README.md, "Currents").
+WATER_VELOCITY_INPUT = ParameterSpec(
+    "water_velocity_input", False,
+    "los_velocity: read dvl/water_track (the body velocity through the water) and take the model on it; needs a "
+    "DVL with water track (the plant's water_track in simulation)", read_only=True)
 
 
 def _description(p: Mapping[str, Any]) -> FossenDescription:
@@ -124,6 +132,8 @@ class Fossen6PlantComponent(PlantComponent):
         self.outputs = {"odom": state6_channel(T.ODOM, frames), "truth": wrench6_channel(T.DISTURBANCE_TRUTH, frames)}
         self.applied = {"applied": wrench6_channel(T.WRENCH_APPLIED, frames),
                         "thrust": thrusters_applied_channel(names)}
+        if self.config.water_track:
+            self.outputs["water_track"] = dvl_channel(frames, DVL_WATER_TRACK)
         self.held = [0.0] * len(names)
         self.saturated_steps = 0
 
@@ -140,7 +150,10 @@ class Fossen6PlantComponent(PlantComponent):
         if not all_finite(state):
             msg = "plant state became non-finite"
             raise PlantDiverged(msg)
-        return {"odom": state, "truth": self.plant.external_disturbance()}
+        out: dict[str, Any] = {"odom": state, "truth": self.plant.external_disturbance()}
+        if self.config.water_track:   # a noise-free water track, always in lock
+            out["water_track"] = (self.plant.time_ns, True, self.plant.water_velocity(), (0.0, 0.0, 0.0))
+        return out
 
     def hold(self, command: Any) -> None:
         """Hold the thrusters a (possibly partial) command sets; None = unchanged."""
@@ -229,13 +242,17 @@ class VelocityComponent(Component):
         self.inputs = {"odom": Port(state6_channel(odometry_topic(p), frames)),
                        "command": Port(command_channel(T.GUIDANCE_COMMAND, frames)),
                        "rate": Port(command_channel(T.GUIDANCE_COMMAND_RATE, frames))}
+        if p["water_velocity_input"]:
+            self.inputs["water_track"] = Port(dvl_channel(frames, DVL_WATER_TRACK))
         self.outputs = {"wrench": wrench6_channel(T.WRENCH_COMMAND, frames)}
         self.last: tuple[float, ...] | None = None
 
     def step(self, stamp_ns: int, inputs: Mapping[str, Any]) -> Outputs:
         state = inputs["odom"]
+        water = inputs.get("water_track")
         tau = self.law.step(stamp_ns, eta=pose_of(state), nu=state[7:13], command=inputs["command"],
-                            command_rate=inputs["rate"]).wrench
+                            command_rate=inputs["rate"],
+                            water_velocity=None if water is None else water_velocity_of(water)).wrench
         self.last = tau
         return {"wrench": tau}
 
@@ -347,7 +364,8 @@ def check_scenario(scenario: Any) -> None:
     """ParameterError unless the description file loads (one error naming the key and the rule) and the
     sections agree: every node's ``vehicle_file`` is the plant's, the allocator's ``thruster_output`` is the
     plant's ``thruster_input`` (each node reads only its own section), and the controller's inputs have their
-    writer: ``los_velocity`` the guidance node, the pose-tracking laws the reference node."""
+    writer: ``los_velocity`` the guidance node (and the plant's ``water_track`` for ``water_velocity_input``), the
+    pose-tracking laws the reference node."""
     sections = {role.role: section for section, (_, role, _) in scenario.nodes.items()}
     resolved = {role: scenario.resolved(section) for role, section in sections.items()}
     files = {role: str(values["vehicle_file"] or DEFAULT_VEHICLE) for role, values in resolved.items()
@@ -368,6 +386,11 @@ def check_scenario(scenario: Any) -> None:
             executable = f"guidance_node/{needed}"
             msg = (f"controller method {method!r} needs the {needed} node ({executable}): it writes the commands the "
                    "law tracks")
+            raise ParameterError(msg)
+        if (method == "los_velocity" and resolved["controller"]["water_velocity_input"] and "plant" in resolved
+                and not resolved["plant"]["water_track"]):
+            msg = ("the controller reads dvl/water_track (water_velocity_input true) but the plant does not publish "
+                   "it: set the plant's water_track true")
             raise ParameterError(msg)
     if "allocator" in sections and "plant" in sections:
         output = scenario.resolved(sections["allocator"])["thruster_output"]
@@ -392,6 +415,7 @@ GUIDANCE = Role("guidance", "guidance",
                 GuidanceComponent)
 OBSERVER = Role("observer", "observer", _fixed(_VEHICLE_FILE, *ndo_parameters(DOF_NAMES)), _observer)
 CONTROLLER = Role("controller", "controller",
-                  _fixed(_VEHICLE_FILE, *controller_parameters(DOF_NAMES), *VELOCITY_TRACKING_PARAMETERS), _controller)
+                  _fixed(_VEHICLE_FILE, *controller_parameters(DOF_NAMES), *VELOCITY_TRACKING_PARAMETERS,
+                         WATER_VELOCITY_INPUT), _controller)
 ALLOCATOR = Role("allocator", "allocator", _fixed(_VEHICLE_FILE, _THRUSTER_OUTPUT, *THRUSTER_ALLOCATION_PARAMETERS),
                  AllocatorComponent)

@@ -25,6 +25,7 @@ from marine_vehicles.xauv.model import XAUVModel
 from plant_sim_node.integration import rk4_integrate
 from plant_sim_node.ocean_current import (
     CURRENT_PARAMETERS,
+    WATER_TRACK_PARAMETER,
     OceanCurrent,
     OceanCurrentConfig,
     current_at,
@@ -69,9 +70,7 @@ PLANT_PARAMETERS: tuple[ParameterSpec, ...] = (
     ParameterSpec("disturbance.segment_ends", [1e9], "end time (s) of each disturbance segment; the last holds after"),
     *(spec for ch in CHANNELS for spec in _channel_specs(ch)),
     *CURRENT_PARAMETERS,
-    ParameterSpec("water_track", False,
-                  "publish dvl/water_track: the body velocity through the water (u_r, v_r, w_r), as a DVL's water "
-                  "track measures it (ours; README.md, \"Off the paper's script\")"),
+    WATER_TRACK_PARAMETER,
 )
 
 

@@ -2,7 +2,8 @@
 # thrusters and two vertical tunnel thrusters; no sway, heave or roll control) follows a lawnmower at 2 m depth:
 # three 40 m legs 10 m apart joined by half circles (guidance_node/path_reference.py lawnmower), at 1 m/s, by
 # FTLOS guidance (depth through pitch) and the velocity-tracking law on u, q and r; it starts 2 m off the first
-# leg (marine_vehicles/fossen6/README.md, "Scenarios").
+# leg (marine_vehicles/fossen6/README.md, "Scenarios").  The plant publishes a DVL's water track and the law takes its
+# model on it (README.md there, "Currents"): without it the law loses the path in a 0.2 m/s current.
 # ROS 2 params-file layout: one section per node; the in-process runner reads the same file.
 scenario:
   ros__parameters:
@@ -19,6 +20,7 @@ plant:
     integration_step: 0.005
     duration: 170.0
     initial_state: [0.0, -2.0, 2.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    water_track: true
 guidance:
   ros__parameters:
     use_sim_time: true
@@ -43,6 +45,7 @@ controller:
     use_sim_time: true
     vehicle_file: remus100_twin
     method: los_velocity
+    water_velocity_input: true
     los_velocity:
       controlled: [u, q, r]
       kp: [1.0, 2.0, 2.0]
@@ -55,4 +58,4 @@ allocator:
 recorder:
   ros__parameters:
     use_sim_time: true
-    topics: [/clock, odom, reference, guidance/command, guidance/command_rate, wrench/command, wrench/applied, actuators/command, actuators/applied, diagnostics]
+    topics: [/clock, odom, reference, guidance/command, guidance/command_rate, wrench/command, wrench/applied, actuators/command, actuators/applied, dvl/water_track, diagnostics]
