@@ -218,6 +218,13 @@ class PlantComponent(abc.ABC):
     Per step k the protocol publishes :meth:`publish` (stamped t_k), waits for the command stamped t_k
     (lock-step) and gives it to :meth:`hold`, then :meth:`step` integrates to t_k+1 and returns the
     :attr:`applied` outputs of the step (stamped t_k: what the plant applied over [t_k, t_k+1)).
+
+    **Unread outputs.**  A run may tell the plant which of its :attr:`outputs` nobody reads or records
+    (:meth:`skip_outputs`, kept on :attr:`unread_outputs`); :meth:`publish` may then leave them out of its dict
+    and not compute them (the XAUV's disturbance truth).  Only the in-process runner without a record does
+    (:class:`~marine_tools.runner.InProcessRun`, from the topics its components read, so an output some
+    component reads is never skipped); a ROS node and a recorded run never do: every output is published.
+    A plant that ignores it stays correct (it computes what nobody reads).
     """
 
     #: The command input (its channel's ``decode`` reads a command; partial commands are allowed).
@@ -232,6 +239,9 @@ class PlantComponent(abc.ABC):
     command_label: str = "command"
     #: The output every loop node reads (a lock-step start without node names waits for its subscribers).
     primary_output: str = "odom"
+    #: The names of the :attr:`outputs` nobody reads or records, which :meth:`publish` may leave out and need
+    #: not compute (class docstring); set by :meth:`skip_outputs`.  Empty (the default): publish every output.
+    unread_outputs: frozenset[str] = frozenset()
 
     @property
     @abc.abstractmethod
@@ -247,9 +257,21 @@ class PlantComponent(abc.ABC):
         """The command of a received message (default: the command channel's decoder)."""
         return self.command.channel.decode(msg)
 
+    def skip_outputs(self, names: Iterable[str]) -> None:
+        """Tell the plant that nobody reads or records its outputs ``names`` (keys of :attr:`outputs`): from now
+        on :meth:`publish` may leave them out (:attr:`unread_outputs`; empty ``names``: every output again).
+        ValueError for a name that is not an output."""
+        unread = frozenset(names)
+        unknown = sorted(unread.difference(self.outputs))
+        if unknown:
+            msg = f"skip_outputs: {unknown} are not outputs of the plant ({sorted(self.outputs)})"
+            raise ValueError(msg)
+        self.unread_outputs = unread
+
     @abc.abstractmethod
     def publish(self) -> Outputs:
-        """The outputs of the current step t_k; PlantDiverged when the state is no longer finite."""
+        """The outputs of the current step t_k, one per key of :attr:`outputs` (those of :attr:`unread_outputs`
+        may be left out); PlantDiverged when the state is no longer finite."""
 
     @abc.abstractmethod
     def hold(self, command: Any) -> None:

@@ -19,11 +19,17 @@ write; ``late`` if that step is one of the port's schedule, ``Port.expects``); w
 writer of its topic every step gets none (``SoftSamples(late=True, silent=True)``, as a lock-step node
 whose source never answers, without the wait).  Samples a component refuses while its step runs
 (:meth:`~marine_msgs_py.component.Component.rejections`) are kept on :attr:`ComponentStage.rejected`.  No rclpy.
+
+A run without a record (``record=False``: batches, benchmarks) tells the plant which of its outputs no
+component reads (:meth:`PlantStage.skip_unread`,
+:meth:`~marine_msgs_py.component.PlantComponent.skip_outputs`), so it need not compute them (the XAUV's
+disturbance truth) and they are not written; what the components read is the same bit for bit.  A
+recorded run keeps every output.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Collection, Mapping
 from typing import Any
 
 from marine_msgs_py.channel import Channel, SoftSamples
@@ -156,7 +162,7 @@ def _soft_samples(stamp_ns: int, bus: Bus, topic: str, port: Any) -> SoftSamples
 
 class PlantStage:
     """A plant component as the chain's plant (it owns the clock); ``bus_names`` and ``views`` as for
-    :class:`ComponentStage`."""
+    :class:`ComponentStage`.  After :meth:`skip_unread` (no record) the outputs nobody reads are not written."""
 
     def __init__(self, name: str, core: PlantComponent, record: RunRecord | None, *,
                  bus_names: Mapping[str, str] | None = None, views: Views | None = None) -> None:
@@ -174,6 +180,8 @@ class PlantStage:
                                     for name, ch in core.outputs.items()}
         self._applied: Writers = {name: (names.get(ch.topic, ch.topic), ch.reader) for name, ch in core.applied.items()}
         self._record = record
+        #: the outputs nobody reads (:meth:`skip_unread`): not written, also when the plant still returns them
+        self._unread: frozenset[str] = frozenset()
 
     @property
     def time_ns(self) -> int:
@@ -183,10 +191,30 @@ class PlantStage:
     def finished(self) -> bool:
         return self.clock.finished
 
+    def skip_unread(self, read: Collection[str]) -> frozenset[str]:
+        """Tell the plant (:meth:`~marine_msgs_py.component.PlantComponent.skip_outputs`) that nobody reads its
+        outputs whose bus key is not in ``read`` (the topics the other stages read) and that no other vehicle
+        views, and write them no more; the names skipped.  Only without a record (ValueError otherwise: a
+        record keeps every output)."""
+        if self._record is not None:
+            msg = "a recorded run keeps every output of the plant"
+            raise ValueError(msg)
+        unread = frozenset(name for name, (key, _) in self._published.items()
+                           if key not in read and name not in self._views)
+        self.core.skip_outputs(unread)
+        self._published = {name: found for name, found in self._published.items() if name not in unread}
+        self._unread = unread
+        return unread
+
     def _write(self, stamp_ns: int, values: Mapping[str, Any], channels: Writers, bus: Bus) -> None:
         record = self._record
         for name, value in values.items():
-            topic, reader = channels[name]
+            found = channels.get(name)
+            if found is None:
+                if name in self._unread:   # an unread output the plant computed anyway: nobody reads it
+                    continue
+                raise KeyError(name)
+            topic, reader = found
             read = bus[topic] = reader(stamp_ns, value)
             if record is not None:
                 record.add(topic, stamp_ns, read)
@@ -226,7 +254,8 @@ def run_chain(chain: Chain, record: RunRecord | None, vehicle: str, name: str) -
 
 
 class InProcessRun:
-    """One scenario's components on the one chain; :meth:`run` steps it to the plant's end."""
+    """One scenario's components on the one chain; :meth:`run` steps it to the plant's end.  With ``record``
+    false the plant is told which of its outputs no component reads (:meth:`PlantStage.skip_unread`)."""
 
     def __init__(self, scenario: Scenario, *, record: bool = True, times: StageTimes | None = None) -> None:
         self.scenario = scenario
@@ -235,6 +264,9 @@ class InProcessRun:
         recorded = self.record
         section, self.plant, self.components = build_components(scenario)
         self.plant_stage = PlantStage(section, self.plant, recorded)
+        if recorded is None:   # nothing kept: the plant need not compute what no component reads (module docstring)
+            self.plant_stage.skip_unread(frozenset(p.channel.topic for c in self.components.values()
+                                                   for p in c.inputs.values()))
         written = frozenset((*self.plant_stage.outputs,
                              *(ch.topic for c in self.components.values() for ch in c.outputs.values())))
         soft_read = frozenset(p.channel.topic for c in self.components.values() for p in c.inputs.values() if p.soft)

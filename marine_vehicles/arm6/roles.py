@@ -119,8 +119,14 @@ class Arm6PlantComponent(PlantComponent):
         if not all(math.isfinite(x) for x in plant.state):
             msg = "plant state became non-finite"
             raise PlantDiverged(msg)
-        return {"joint_states": (plant.position.tolist(), plant.velocity.tolist(), plant.applied_torque.tolist()),
-                "truth": plant.disturbance().tolist(), "ee_pose": plant.tool_pose()}
+        out: dict[str, Any] = {
+            "joint_states": (plant.position.tolist(), plant.velocity.tolist(), plant.applied_torque.tolist())}
+        unread = self.unread_outputs   # each computed only when some component reads it or the run records
+        if "truth" not in unread:
+            out["truth"] = plant.disturbance().tolist()
+        if "ee_pose" not in unread:
+            out["ee_pose"] = plant.tool_pose()
+        return out
 
     def hold(self, command: Any) -> None:
         self.held = command

@@ -150,7 +150,9 @@ class Fossen6PlantComponent(PlantComponent):
         if not all_finite(state):
             msg = "plant state became non-finite"
             raise PlantDiverged(msg)
-        out: dict[str, Any] = {"odom": state, "truth": self.plant.external_disturbance()}
+        out: dict[str, Any] = {"odom": state}
+        if "truth" not in self.unread_outputs:   # computed only when some component reads it or the run records
+            out["truth"] = self.plant.external_disturbance()
         if self.config.water_track:   # a noise-free water track, always in lock
             out["water_track"] = (self.plant.time_ns, True, self.plant.water_velocity(), (0.0, 0.0, 0.0))
         return out

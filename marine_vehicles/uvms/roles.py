@@ -108,6 +108,8 @@ class UVMSPlantComponent(PlantComponent):
             msg = "plant state became non-finite"
             raise PlantDiverged(msg)
         state = (x[0:5], x[5:10])
+        if "truth" in self.unread_outputs:   # computed only when some component reads it or the run records
+            return {"joint_states": state, "odom": state}
         return {"joint_states": state, "odom": state, "truth": np.full(5, self.plant.disturbance())}
 
     def hold(self, command: Any) -> None:

@@ -56,7 +56,7 @@ from marine_msgs_py.feasibility import ActuatorLimits
 from marine_msgs_py.mathutils import all_finite
 from marine_msgs_py.parameters import ParameterSpec, choose, resolve_parameters, vehicle_file_parameter
 from marine_msgs_py.registry import Role
-from marine_msgs_py.sensor_channels import DVL_WATER_TRACK, dvl_channel
+from marine_msgs_py.sensor_channels import DVL_WATER_TRACK, dvl_channel, water_velocity_of
 from marine_msgs_py.timeutil import ns_from_seconds, seconds_from_ns
 from marine_msgs_py.topics import FrameIds, odometry_topic
 from marine_vehicles.xauv.description import load_xauv_description
@@ -91,11 +91,6 @@ WATER_VELOCITY_INPUT = ParameterSpec(
 def _reads_water_track(p: Mapping[str, Any]) -> bool:
     """The node's :data:`WATER_VELOCITY_INPUT` (its default where ``p`` does not give it)."""
     return bool(resolve_parameters((WATER_VELOCITY_INPUT,), p)["water_velocity_input"])
-
-
-def _water_velocity(reading: Any) -> Any:
-    """(u_r, v_r, w_r) of a ``dvl/water_track`` reading, None without lock (the reading's valid flag false)."""
-    return reading[2] if reading[1] else None
 
 
 def model_of(p: Mapping[str, Any]) -> XAUVModel:
@@ -154,7 +149,8 @@ def controller_parameters(values: Mapping[str, Any]) -> tuple[ParameterSpec, ...
 # --- plant ---------------------------------------------------------------------------------------
 
 class XAUVPlantComponent(PlantComponent):
-    """The plant (module docstring)."""
+    """The plant (module docstring); the disturbance truth is not computed while ``truth`` is unread
+    (:attr:`~marine_msgs_py.component.PlantComponent.unread_outputs`: in process without a record)."""
 
     fail_safe_text = "zero thrust, fins neutral"
     command_label = "actuator command"
@@ -191,8 +187,9 @@ class XAUVPlantComponent(PlantComponent):
             raise PlantDiverged(msg)
         period = self._period
         rates = [(a - b) / period for a, b in zip(plant.fins, self._previous_fins)]
-        out: dict[str, Any] = {"odom": plant.state, "applied": (*plant.fins, *rates, plant.thrust),
-                               "truth": plant.disturbance_forces()}
+        out: dict[str, Any] = {"odom": plant.state, "applied": (*plant.fins, *rates, plant.thrust)}
+        if "truth" not in self.unread_outputs:   # computed only when some component reads it or the run records
+            out["truth"] = plant.disturbance_forces()
         if self.water_track:   # a noise-free water track, always in lock
             out["water_track"] = (plant.time_ns, True, plant.water_velocity(), (0.0, 0.0, 0.0))
         return out
@@ -307,7 +304,7 @@ class ObserverComponent(Component):
         applied = inputs["applied"]
         water = inputs.get("water_track")
         out = self.observer.step(stamp_ns, state=inputs["odom"], fins=applied[0:4], thrust=applied[8],
-                                 water_velocity=None if water is None else _water_velocity(water))
+                                 water_velocity=None if water is None else water_velocity_of(water))
         check_finite(_published_values(out), "estimate")
         self.last = out
         return _estimates(out)
@@ -430,7 +427,7 @@ class AllocatorComponent(Component):
         else:
             error_norm = 0.0
         water = inputs.get("water_track")
-        water_velocity = None if water is None else _water_velocity(water)
+        water_velocity = None if water is None else water_velocity_of(water)
         speed = state[5] if water_velocity is None else water_velocity[0]
         result = self.allocator.allocate(stamp_ns, wrench[3], wrench[4], speed, error_norm, thrust_demand=wrench[0])
         check_finite(result.fins, "fin command")
