@@ -248,15 +248,23 @@ class VelocityComponent(Component):
             self.inputs["water_track"] = Port(dvl_channel(frames, DVL_WATER_TRACK))
         self.outputs = {"wrench": wrench6_channel(T.WRENCH_COMMAND, frames)}
         self.last: tuple[float, ...] | None = None
+        #: A water-track reading without lock: the law's model falls back to the ground velocity (a WARN).
+        self.water_track_lost = False
 
     def step(self, stamp_ns: int, inputs: Mapping[str, Any]) -> Outputs:
         state = inputs["odom"]
-        water = inputs.get("water_track")
+        reading = inputs.get("water_track")
+        water = None if reading is None else water_velocity_of(reading)
         tau = self.law.step(stamp_ns, eta=pose_of(state), nu=state[7:13], command=inputs["command"],
-                            command_rate=inputs["rate"],
-                            water_velocity=None if water is None else water_velocity_of(water)).wrench
+                            command_rate=inputs["rate"], water_velocity=water).wrench
         self.last = tau
+        self.water_track_lost = reading is not None and water is None
         return {"wrench": tau}
+
+    def condition(self) -> tuple[str, str] | None:
+        if self.water_track_lost:
+            return ("warn", "dvl/water_track has no lock: the law's model is on the ground velocity")
+        return None
 
     def safe_outputs(self, stamp_ns: int) -> Outputs:
         return {"wrench": ZERO6}

@@ -5,15 +5,19 @@ the ground velocity it loses it."""
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 import pytest
 
+from controller_nodes.velocity_tracking import VelocityTracking
 from marine_msgs_py import topics as T
 from marine_msgs_py.errors import ParameterError
 from marine_tools.runner import run_scenario
 from marine_tools.scenario import load_scenario
 from marine_vehicles.fossen6.model import euler_rotation
 from marine_vehicles.fossen6.plant import Fossen6Plant, Fossen6PlantConfig
+from marine_vehicles.fossen6.roles import CONTROLLER, pose_of
 
 REMUS = "remus100_twin_lawnmower"
 
@@ -58,3 +62,21 @@ def test_the_lawnmower_is_held_in_a_current_with_the_water_track(current: list[f
     assert np.max(error[t >= 50.0]) < 5.0               # the turns' overshoot stays within half the leg spacing
     t, ground = _lawnmower(current, water_track=False)
     assert np.max(ground[t >= 50.0]) > 5.0              # the law on the ground velocity loses the path
+
+
+def test_a_water_track_without_lock_falls_back_to_the_ground_velocity_with_a_warning() -> None:
+    def controller() -> Any:
+        return CONTROLLER.build(load_scenario(REMUS).resolved("controller"))
+
+    state = (0.0, 0.0, 2.0, 1.0, 0.0, 0.0, 0.0, 1.1, 0.05, 0.0, 0.0, 0.01, 0.02)
+    inputs = {"odom": state, "command": (1.0, 0.0, 0.05), "rate": (0.0, 0.0, 0.0)}
+    locked, lost = controller(), controller()
+    ground = VelocityTracking(locked.law.config)
+    out = locked.step(0, {**inputs, "water_track": (0, True, (0.9, 0.05, 0.0), (0.0,) * 3)})
+    assert locked.condition() is None
+    assert out["wrench"] != ground.step(0, eta=pose_of(state), nu=state[7:13], command=inputs["command"],
+                                        command_rate=inputs["rate"]).wrench
+    out = lost.step(0, {**inputs, "water_track": (0, False, (0.0, 0.0, 0.0), (0.0,) * 3)})
+    assert lost.condition() == ("warn", "dvl/water_track has no lock: the law's model is on the ground velocity")
+    assert out["wrench"] == VelocityTracking(lost.law.config).step(
+        0, eta=pose_of(state), nu=state[7:13], command=inputs["command"], command_rate=inputs["rate"]).wrench
