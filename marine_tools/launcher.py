@@ -61,6 +61,11 @@ __all__ = ["LaunchResult", "executable_command", "main", "run_fleet", "run_scena
 
 RECORDER = "marine_bags/recorder"
 STOP_TIMEOUT_S = 15.0
+#: Python's ``-P``: a child started with ``-m`` or ``-c`` does not put the working directory first on its path.
+#: Started from a source checkout (the repository root) it would otherwise import the checkout's pure modules
+#: instead of the installed (compiled) ones the launcher runs, and a composed process would find the launcher's
+#: Fast DDS profile at another path and fall back to DDS between its own nodes.
+SAFE_PATH = ("-P",)
 
 
 @dataclass
@@ -121,7 +126,7 @@ def executable_command(package: str, executable: str) -> list[str]:
     for ep in metadata.entry_points(group="console_scripts"):
         if ep.name == executable:
             module, _, func = ep.value.partition(":")
-            return [sys.executable, "-c", f"import sys, {module} as m; sys.exit(m.{func}())"]
+            return [sys.executable, *SAFE_PATH, "-c", f"import sys, {module} as m; sys.exit(m.{func}())"]
     msg = f"executable '{package}/{executable}' not found (no ros2 CLI, no console script '{executable}')"
     raise ParameterError(msg)
 
@@ -348,7 +353,7 @@ def run_scenario(
     plant = plants[0]
     order = [e for e in executables if e == RECORDER] + [e for e in executables if e not in (RECORDER, plant)] + [plant]
     if composed:   # one process of every node (the launcher's order), under the plant's name
-        commands = {plant: [sys.executable, "-m", "marine_tools.composed", *order,
+        commands = {plant: [sys.executable, *SAFE_PATH, "-m", "marine_tools.composed", *order,
                             "--ros-args", "--params-file", str(params_file)]}
         order = [plant]
     duration = float(all_overrides.get(plant_section, {}).get("duration", scenario.duration))

@@ -133,3 +133,20 @@ def test_composed_entry_of_the_recorder_is_its_shared_executor_variant():
 def test_composed_real_time_run_is_refused(tmp_path):
     with pytest.raises(ParameterError, match="lock-step only"):
         run_scenario("xauv_case2", realtime=True, composed=True, log_dir=tmp_path, progress=False)
+
+
+def test_a_composed_run_started_in_a_source_checkout_runs_the_launchers_modules(tmp_path, monkeypatch):
+    # the composed process is started with -m: from a directory holding the project's packages (a checkout's
+    # root) it imported those instead of the installed ones, so an installed compiled build ran pure, and its
+    # Fast DDS profile path differed from the launcher's, so its nodes talked through DDS
+    checkout = tmp_path / "checkout"
+    decoy = checkout / "marine_tools"
+    decoy.mkdir(parents=True)
+    (decoy / "__init__.py").write_text("")
+    (decoy / "composed.py").write_text("raise SystemExit(7)\n")
+    monkeypatch.chdir(checkout)
+    result = run_scenario("xauv_case2", composed=True, overrides={"plant": {"duration": 0.2}},
+                          log_dir=tmp_path / "logs", bag_dir=tmp_path / "bag", progress=False)
+    assert result.returncode == 0, result.explain()
+    log = (result.log_dir / "composed.log").read_text()
+    assert re.findall(r"in-process deliveries: (\d+)", log) and "no in-process delivery" not in log, log[-2000:]
