@@ -70,19 +70,30 @@ _PARTICIPANT_PROFILE = """  <participant profile_name="marine_composed" is_defau
 """
 
 
+def _is_project_profile(path: Path, defaults: str) -> bool:
+    """Whether ``path`` is the project's Fast DDS defaults: this install's file, or another copy of the same text
+    (a launcher that imported a source checkout's modules while this process runs the installed ones)."""
+    if path.resolve() == FASTDDS_PROFILES_FILE.resolve():
+        return True
+    try:
+        return path.read_text() == defaults
+    except OSError:
+        return False
+
+
 def ignore_local_endpoints(environ: Any = os.environ) -> str:
     """Make this process's DDS participant ignore its own endpoints (call before ``rclpy.init``):
     the project's Fast DDS defaults (:data:`~marine_msgs_py.qos.FASTDDS_PROFILES_FILE`, which the
-    launcher sets) plus a default participant profile with that property, written to
-    ``<tmp>/marine_composed_profile.xml``, become ``FASTRTPS_DEFAULT_PROFILES_FILE``.  Returns ""
-    when done, else why not (another RMW, or a profile file of the user's)."""
+    launcher sets, from this install or another copy of the same file) plus a default participant profile with
+    that property, written to ``<tmp>/marine_composed_profile.xml``, become ``FASTRTPS_DEFAULT_PROFILES_FILE``.
+    Returns "" when done, else why not (another RMW, or a profile file of the user's)."""
     rmw = environ.get("RMW_IMPLEMENTATION", "") or FAST_DDS_RMWS[0]
     if rmw not in FAST_DDS_RMWS:
         return f"RMW {rmw} is not Fast DDS"
     given = environ.get(PROFILES_ENV, "")
-    if given and Path(given).resolve() != FASTDDS_PROFILES_FILE.resolve():
-        return f"{PROFILES_ENV} is set to {given!r} (the user's profile is kept)"
     defaults = FASTDDS_PROFILES_FILE.read_text()
+    if given and not _is_project_profile(Path(given), defaults):
+        return f"{PROFILES_ENV} is set to {given!r} (the user's profile is kept)"
     closing = defaults.rindex("</profiles>")
     profile = defaults[:closing] + _PARTICIPANT_PROFILE + defaults[closing:]
     path = Path(tempfile.gettempdir()) / PROFILE_NAME

@@ -132,13 +132,20 @@ def test_a_drain_stops_at_its_budget_and_rearms_the_wake_timer():
     assert timer.armed == 2                        # not re-armed once the queue is empty
 
 
-def test_the_profile_ignores_local_endpoints_on_top_of_the_project_defaults():
+def test_the_profile_ignores_local_endpoints_on_top_of_the_project_defaults(tmp_path):
     environ = {"RMW_IMPLEMENTATION": "rmw_fastrtps_cpp", PROFILES_ENV: str(FASTDDS_PROFILES_FILE)}
     assert ignore_local_endpoints(environ) == ""
     text = Path(environ[PROFILES_ENV]).read_text()
     assert "<name>fastdds.ignore_local_endpoints</name><value>true</value>" in text
     assert "marine_default_writer" in text         # the heartbeat period of the writers stays
     assert ignore_local_endpoints({}) == ""        # the launcher's defaults when nothing is set
+    copy = tmp_path / "checkout" / "fastdds_profiles.xml"      # the same file of another copy of the project
+    copy.parent.mkdir()
+    copy.write_text(FASTDDS_PROFILES_FILE.read_text())
+    assert ignore_local_endpoints({PROFILES_ENV: str(copy)}) == ""
+    edited = tmp_path / "edited.xml"
+    edited.write_text(FASTDDS_PROFILES_FILE.read_text().replace("</profiles>", "<!-- mine --></profiles>"))
+    assert "user's profile" in ignore_local_endpoints({PROFILES_ENV: str(edited)})
     users = {PROFILES_ENV: "/etc/mine.xml"}
     assert "user's profile" in ignore_local_endpoints(users)
     assert users[PROFILES_ENV] == "/etc/mine.xml"
