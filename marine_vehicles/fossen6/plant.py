@@ -38,7 +38,7 @@ from marine_msgs_py.mathutils import finite_vector
 from marine_msgs_py.parameters import ParameterSpec, resolve_parameters, vector_parameter
 from marine_msgs_py.timeutil import ns_from_seconds
 from marine_vehicles.fossen6.description import FossenDescription, load_description
-from marine_vehicles.fossen6.model import Fossen6Model, quaternion_rate, rotation_of_quaternion
+from marine_vehicles.fossen6.model import Fossen6Model, Rotation, quaternion_rate, rotation_of_quaternion
 from marine_vehicles.fossen6.thrusters import configuration_matrix, saturate, thrust_from_command, wrench_of
 from plant_sim_node.integration import rk4_integrate
 from plant_sim_node.ocean_current import CURRENT_PARAMETERS, WATER_TRACK_PARAMETER, OceanCurrent, OceanCurrentConfig
@@ -47,7 +47,7 @@ from plant_sim_node.sim_clock import SimClock, check_step_timing, substeps_per_p
 # mypyc: compile (a hot-path core: setup.py compiles it into the wheel when MARINE_MYPYC=1)
 __all__ = [
     "DEFAULT_VEHICLE", "INITIAL_STATE_NAMES", "PLANT_PARAMETERS", "STATE_NAMES", "THRUSTER_INPUTS", "Fossen6Plant",
-    "Fossen6PlantConfig", "Fossen6PlantParams", "HeldWrench", "derivative",
+    "Fossen6PlantConfig", "Fossen6PlantParams", "HeldWrench", "derivative", "in_body",
 ]
 
 Vector6 = tuple[float, float, float, float, float, float]
@@ -212,12 +212,19 @@ class Fossen6PlantParams(NamedTuple):
     current_velocity: tuple[float, float, float] | None = None
 
 
+def in_body(rotation: Rotation, v: Sequence[float]) -> tuple[float, float, float]:
+    """R^T v: a world (NED) vector in the body frame, R the body -> NED rotation given row by row."""
+    r0, r1, r2, r3, r4, r5, r6, r7, r8 = rotation
+    return (r0 * v[0] + r3 * v[1] + r6 * v[2], r1 * v[0] + r4 * v[1] + r7 * v[2], r2 * v[0] + r5 * v[1] + r8 * v[2])
+
+
 def derivative(t: float, x: Sequence[float], u: HeldWrench, params: Fossen6PlantParams) -> tuple[float, ...]:
     """x_dot = (p_dot, q_dot, nu_dot) of the true plant at time t, state x, wrench u (module docstring)."""
     model = params.model
     qw, qx, qy, qz = x[3], x[4], x[5], x[6]
     u_, v_, w_, p, q, r = x[7], x[8], x[9], x[10], x[11], x[12]
-    r0, r1, r2, r3, r4, r5, r6, r7, r8 = rotation_of_quaternion(qw, qx, qy, qz)
+    rotation = rotation_of_quaternion(qw, qx, qy, qz)
+    r0, r1, r2, r3, r4, r5, r6, r7, r8 = rotation
     tau = u.at(t) if u.groups else u.base
     current = params.current
     vc = params.current_velocity
@@ -229,10 +236,8 @@ def derivative(t: float, x: Sequence[float], u: HeldWrench, params: Fossen6Plant
             depth_rate = r6 * u_ + r7 * v_ + r8 * w_
             vc = current.velocity_at(t, x[2])
             ac = current.acceleration_at(t, x[2], depth_rate)
-            e0, e1, e2 = r0 * ac[0] + r3 * ac[1] + r6 * ac[2], r1 * ac[0] + r4 * ac[1] + r7 * ac[2], \
-                r2 * ac[0] + r5 * ac[1] + r8 * ac[2]
-            c0, c1, c2 = r0 * vc[0] + r3 * vc[1] + r6 * vc[2], r1 * vc[0] + r4 * vc[1] + r7 * vc[2], \
-                r2 * vc[0] + r5 * vc[1] + r8 * vc[2]
+            e0, e1, e2 = in_body(rotation, ac)
+            c0, c1, c2 = in_body(rotation, vc)
             n = model.generalized_forces((r6, r7, r8), (u_ - c0, v_ - c1, w_ - c2, p, q, r))
             m = model.rigid_body_times((e0, e1, e2, 0.0, 0.0, 0.0))
             a0, a1, a2, a3, a4, a5 = model.inverse_inertia_times(
@@ -240,8 +245,7 @@ def derivative(t: float, x: Sequence[float], u: HeldWrench, params: Fossen6Plant
                  tau[4] - n[4] - m[4], tau[5] - n[5] - m[5]))
         else:
             e0 = e1 = e2 = 0.0
-            c0, c1, c2 = r0 * vc[0] + r3 * vc[1] + r6 * vc[2], r1 * vc[0] + r4 * vc[1] + r7 * vc[2], \
-                r2 * vc[0] + r5 * vc[1] + r8 * vc[2]
+            c0, c1, c2 = in_body(rotation, vc)
             a0, a1, a2, a3, a4, a5 = model.acceleration((r6, r7, r8), (u_ - c0, v_ - c1, w_ - c2, p, q, r), tau)
         a0 += e0 - (q * c2 - r * c1)
         a1 += e1 - (r * c0 - p * c2)
@@ -345,10 +349,8 @@ class Fossen6Plant(SimClock):
         x = self._x
         if not self.current.active:
             return x[7], x[8], x[9]
-        r0, r1, r2, r3, r4, r5, r6, r7, r8 = rotation_of_quaternion(x[3], x[4], x[5], x[6])
-        vc = self.current_velocity()
-        return (x[7] - (r0 * vc[0] + r3 * vc[1] + r6 * vc[2]), x[8] - (r1 * vc[0] + r4 * vc[1] + r7 * vc[2]),
-                x[9] - (r2 * vc[0] + r5 * vc[1] + r8 * vc[2]))
+        c0, c1, c2 = in_body(rotation_of_quaternion(x[3], x[4], x[5], x[6]), self.current_velocity())
+        return x[7] - c0, x[8] - c1, x[9] - c2
 
     def external_disturbance(self) -> Vector6:
         """tau_d at the current time and state, with the thrusters' wrench T f(t_k^-) (README.md,
