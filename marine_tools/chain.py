@@ -139,6 +139,8 @@ class Chain:
         self.bus: dict[str, Any] = {}
         self._held_topics = tuple(dict.fromkeys(t for s in self.stages for t in s.held_inputs))
         self.held: dict[str, Any] = {}
+        #: the final stamp has been answered (:func:`~marine_tools.runner.step_chain` steps no more)
+        self.ended = False
 
     def compute(self) -> dict[str, Any]:
         """Steps 1-2 of the module docstring for the current stamp; returns the bus."""

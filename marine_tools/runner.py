@@ -233,9 +233,13 @@ class PlantStage:
 
 
 def step_chain(chain: Chain) -> bool:
-    """One control step of ``chain`` (module docstring); False once the final stamp has been answered."""
+    """One control step of ``chain`` (module docstring); False once the final stamp has been answered, and
+    from then on without stepping (the final stamp is answered once: its cores would refuse it again)."""
+    if chain.ended:
+        return False
     chain.compute()
     if chain.plant.finished:
+        chain.ended = True
         return False
     chain.apply()
     return True

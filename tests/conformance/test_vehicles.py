@@ -23,7 +23,7 @@ from marine_tools.evaluate import evaluate_bag, evaluate_record
 from marine_tools.golden import BAGS_DIR, golden_duration
 from marine_tools.record import RunRecord, record_from_bag
 from marine_tools.replay import replay_node, replayable_nodes
-from marine_tools.runner import run_scenario
+from marine_tools.runner import InProcessRun, run_scenario
 from marine_tools.scenario import known_scenarios, load_scenario, scenario_of_bag
 
 VEHICLES = known_vehicles()
@@ -115,6 +115,22 @@ def test_lockstep_run_equals_the_in_process_run(vehicle: str, tmp_path: Path) ->
                                                                     {"duration": duration}}, progress=False)
     assert result.returncode == 0, result.explain()
     _assert_same_record(record_from_bag(tmp_path / "bag"), run_scenario(scenario, duration=duration))
+
+
+@pytest.mark.parametrize("vehicle", VEHICLES)
+def test_an_in_process_run_stepped_past_its_end_stays_at_its_end(vehicle: str) -> None:
+    name = BY_VEHICLE[vehicle][0]
+    scenario = load_scenario(name)
+    run = InProcessRun(scenario.with_overrides({scenario.spec.role("plant").section: {"duration": 0.5}}))
+    steps = 0
+    while run.step():
+        steps += 1
+    ended_at = run.chain.plant.time_ns
+    samples = sum(len(v.stamps) for v in run.record.topics.values()) if run.record is not None else 0
+    assert steps > 0
+    assert [run.step() for _ in range(3)] == [False, False, False]     # no refused repeat of the final stamp
+    assert run.chain.plant.time_ns == ended_at
+    assert run.record is not None and sum(len(v.stamps) for v in run.record.topics.values()) == samples
 
 
 @pytest.mark.parametrize("vehicle", VEHICLES)
