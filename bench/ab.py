@@ -14,10 +14,17 @@ the script sits in.  Both sides import the project from a source tree, i.e. as p
 build is an installed wheel: README.md, "Compiled build"), so a revision A/B compares code, not builds.
 Baseline :data:`PURE` compares builds instead: this tree's sources against what the venv has installed
 (the compiled wheel after ``scripts/setup.sh``; the same sources again in an editable install).
+
+:func:`simultaneous` compares two *installed* projects (each side a Python whose environment holds one, e.g. the
+compiled wheel of another revision) by running both at once, each pinned to its own CPU and the CPUs swapped
+every round: on this shared VM the speed drifts by tens of percent within minutes, and two runs side by side see
+the same drift, so their ratio is far steadier than that of runs one after the other (the in-process XAUV loop:
+per-round ratios 0.91-1.16 side by side against 0.8-1.65 in sequence, the same day).
 """
 
 from __future__ import annotations
 
+import functools
 import json
 import os
 import statistics
@@ -25,13 +32,14 @@ import subprocess
 import sys
 import tarfile
 import tempfile
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 CACHE = Path(tempfile.gettempdir()) / "marine_ab_trees"
 
-__all__ = ["PURE", "REPO", "interleaved", "measure", "print_pairs", "revision_tree"]
+__all__ = ["PURE", "REPO", "Side", "interleaved", "measure", "print_pairs", "revision_tree", "simultaneous"]
 
 
 def revision_tree(ref: str, repo: Path = REPO) -> Path:
@@ -52,26 +60,67 @@ def revision_tree(ref: str, repo: Path = REPO) -> Path:
 
 def measure(script: Path, args: Sequence[str], tree: Path | None, env: dict[str, str] | None = None, *,
             python: str = sys.executable) -> dict[str, float]:
-    """Run ``script --json *args`` with ``python`` and the project imported from ``tree`` (None: the
+    """Run ``script *args --json`` with ``python`` and the project imported from ``tree`` (None: the
     installed project, ``PYTHONPATH`` cleared); its last stdout line, parsed (``python``: the environment
     whose node executables the tree's launcher starts)."""
     run_env = dict(os.environ if env is None else env)
-    if tree is None:
+    if tree is None:   # the installed project, from a directory with no source tree (no checkout on the path)
         run_env.pop("PYTHONPATH", None)
-        cwd = REPO
+        cwd = Path(tempfile.gettempdir())
     else:
         src = tree / "src"                    # the layout before the flat one kept the packages there
         run_env["PYTHONPATH"] = str(src if (src / "marine_msgs_py").is_dir() else tree)
         cwd = tree
-    proc = subprocess.run([python, str(script), "--json", *args], cwd=cwd, env=run_env,
+    proc = subprocess.run([python, str(script), *args, "--json"], cwd=cwd, env=run_env,
                           capture_output=True, text=True)
-    if proc.returncode != 0:
-        raise RuntimeError(f"{script.name} on {tree} failed ({proc.returncode}):\n{proc.stderr[-2000:]}")
-    lines = [line for line in proc.stdout.splitlines() if line.strip()]
+    return _figures(script, tree, proc.returncode, proc.stdout, proc.stderr)
+
+
+def _figures(script: Path, where: object, returncode: int, stdout: str, stderr: str) -> dict[str, float]:
+    """The figures of one bench run (its last stdout line, JSON); RuntimeError if it failed or printed nothing."""
+    if returncode != 0:
+        raise RuntimeError(f"{script.name} on {where} failed ({returncode}):\n{stderr[-2000:]}")
+    lines = [line for line in stdout.splitlines() if line.strip()]
     if not lines:
-        raise RuntimeError(f"{script.name} on {tree} printed nothing")
+        raise RuntimeError(f"{script.name} on {where} printed nothing")
     figures: dict[str, float] = json.loads(lines[-1])
     return figures
+
+
+@dataclass(frozen=True)
+class Side:
+    """One side of :func:`simultaneous`: ``python`` of an environment with the project installed, and the
+    variables its runs add to the environment (e.g. a revision's switch for its compiled build)."""
+
+    python: str
+    env: Mapping[str, str] = field(default_factory=dict)
+
+
+def simultaneous(script: Path, args: Sequence[str], baseline: Side, new: Side, *, rounds: int,
+                 domain_id: int = 80) -> list[tuple[dict[str, float], dict[str, float]]]:
+    """``rounds`` (baseline, new) measurements of ``script *args --json``, the two sides started together, each
+    pinned with its children to one of the first two CPUs (swapped every round), each on its own ROS domain
+    (``domain_id`` + 0, 1); both run the installed project from a directory with no source tree."""
+    cpus = sorted(os.sched_getaffinity(0))[:2]
+    if len(cpus) < 2:
+        msg = "a simultaneous A/B needs two CPUs"
+        raise RuntimeError(msg)
+    results = []
+    for k in range(rounds):
+        procs = []
+        for i, side in enumerate((baseline, new)):
+            cpu = cpus[(i + k) % 2]
+            env = {**os.environ, **side.env, "ROS_DOMAIN_ID": str(domain_id + i),
+                   "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST"}
+            env.pop("PYTHONPATH", None)
+            procs.append(subprocess.Popen([side.python, str(script), *args, "--json"], cwd=tempfile.gettempdir(),
+                                          env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                          preexec_fn=functools.partial(os.sched_setaffinity, 0, {cpu})))
+        outputs = [(p, *p.communicate()) for p in procs]
+        base, new_figures = (_figures(script, side.python, p.returncode, out, err)
+                             for (p, out, err), side in zip(outputs, (baseline, new), strict=True))
+        results.append((base, new_figures))
+    return results
 
 
 PURE = "pure"

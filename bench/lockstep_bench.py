@@ -228,6 +228,11 @@ def parser(description: str, default_duration: float) -> argparse.ArgumentParser
     p.add_argument("--ab-python", default=sys.executable,
                    help="with --ab: the Python of the environment where REV is installed (its node executables)")
     p.add_argument("--pairs", type=int, default=3, help="A/B rounds")
+    p.add_argument("--ab-installed", metavar="PY", help="A/B of two installed projects, both sides at once, each "
+                   "pinned to its own CPU (bench/ab.py, simultaneous): the project of PY's environment (e.g. the "
+                   "compiled wheel of another revision) against this Python's, multi-process then composed")
+    p.add_argument("--ab-env", metavar="KEY=VALUE", action="append", default=[],
+                   help="with --ab-installed: a variable for the baseline's runs (repeatable)")
     return p
 
 
@@ -257,6 +262,34 @@ def ab_main(script: Path, args: argparse.Namespace) -> None:
     print_ab(results, names[0])
 
 
+def ab_installed_main(script: Path, args: argparse.Namespace) -> None:
+    """Rounds of (baseline multi-process || new multi-process) and (baseline composed || new composed), each pair
+    side by side on its own CPUs; per figure the medians and the median of the per-round ratios new / baseline."""
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from ab import Side, simultaneous
+
+    env = dict(entry.split("=", 1) for entry in args.ab_env)
+    baseline, new = Side(args.ab_installed, env), Side(sys.executable)
+    common = ["--duration", str(args.duration), "--lockstep-only"] + (["--no-recorder"] if args.no_recorder else [])
+    scenario = [args.scenario] if getattr(args, "scenario", None) else []
+    print(f"A/B side by side, {args.pairs} rounds: baseline {baseline.python} {env or ''}, new {new.python}")
+    for layout, extra in (("multi-process", []), ("composed", ["--composed"])):
+        pairs = []
+        for k in range(args.pairs):
+            pairs.extend(simultaneous(script, [*scenario, *common, *extra], baseline, new, rounds=1,
+                                      domain_id=80 + 2 * (k % 10)))
+            base, side = pairs[-1]
+            print(f"  {layout} round {k + 1}: CPU us per step (stepping) baseline "
+                  f"{base['cpu_us_per_step_stepping/total']:.0f}, new {side['cpu_us_per_step_stepping/total']:.0f}")
+            sys.stdout.flush()
+        print(f"{layout}:")
+        for key in ("cpu_us_per_step_stepping/total", "wall_ms_per_step"):
+            ratios = [n[key] / b[key] for b, n in pairs if b.get(key)]
+            print(f"  {key:32s} baseline {statistics.median(b[key] for b, _ in pairs):9.1f}  new "
+                  f"{statistics.median(n[key] for _, n in pairs):9.1f}  new/baseline {statistics.median(ratios):.3f} "
+                  f"[{min(ratios):.2f}-{max(ratios):.2f}]")
+
+
 def print_ab(results: dict[str, list[dict[str, float]]], baseline: str) -> None:
     """Per figure: each side's median [min-max] and the median per-round ratio baseline/side."""
     base = results[baseline]
@@ -281,8 +314,12 @@ def run_main(script: Path, description: str, scenario: str, default_duration: fl
              in_process: Callable[[float], float] | None, argv: Sequence[str] | None = None) -> None:
     """The bench scripts' ``main``: one lock-step run (and the in-process figure), or --ab."""
     args = parser(description, default_duration).parse_args(argv)
+    args.scenario = scenario
     if args.ab:
         ab_main(script, args)
+        return
+    if args.ab_installed:
+        ab_installed_main(script, args)
         return
     figures: dict[str, float] = {}
     if in_process is not None and not args.lockstep_only:
