@@ -18,8 +18,9 @@ Baseline :data:`PURE` compares builds instead: this tree's sources against what 
 :func:`simultaneous` compares two *installed* projects (each side a Python whose environment holds one, e.g. the
 compiled wheel of another revision) by running both at once, each pinned to its own CPU and the CPUs swapped
 every round: on this shared VM the speed drifts by tens of percent within minutes, and two runs side by side see
-the same drift, so their ratio is far steadier than that of runs one after the other (the in-process XAUV loop:
-per-round ratios 0.91-1.16 side by side against 0.8-1.65 in sequence, the same day).
+the same drift, so their ratio is far steadier than that of runs one after the other (six lock-step processes of
+``xauv_case2``, the same two builds on the same day: per-round ratios 0.53-1.77 in sequence, 1.06-1.33 side by side;
+bench/results/bench_lockstep.md).
 """
 
 from __future__ import annotations

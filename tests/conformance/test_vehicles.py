@@ -119,18 +119,19 @@ def test_lockstep_run_equals_the_in_process_run(vehicle: str, tmp_path: Path) ->
 
 @pytest.mark.parametrize("vehicle", VEHICLES)
 def test_an_in_process_run_stepped_past_its_end_stays_at_its_end(vehicle: str) -> None:
-    name = BY_VEHICLE[vehicle][0]
-    scenario = load_scenario(name)
+    """Once ``step`` has said False, further calls say False again and record nothing (no core sees the final
+    stamp twice, which it would refuse as not later than the last)."""
+    scenario = load_scenario(BY_VEHICLE[vehicle][0])
     run = InProcessRun(scenario.with_overrides({scenario.spec.role("plant").section: {"duration": 0.5}}))
     steps = 0
     while run.step():
         steps += 1
+    assert steps > 0 and run.record is not None
     ended_at = run.chain.plant.time_ns
-    samples = sum(len(v.stamps) for v in run.record.topics.values()) if run.record is not None else 0
-    assert steps > 0
-    assert [run.step() for _ in range(3)] == [False, False, False]     # no refused repeat of the final stamp
+    samples = sum(len(series.stamps) for series in run.record.topics.values())
+    assert [run.step() for _ in range(3)] == [False, False, False]
     assert run.chain.plant.time_ns == ended_at
-    assert run.record is not None and sum(len(v.stamps) for v in run.record.topics.values()) == samples
+    assert sum(len(series.stamps) for series in run.record.topics.values()) == samples
 
 
 @pytest.mark.parametrize("vehicle", VEHICLES)
