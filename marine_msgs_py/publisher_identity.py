@@ -2,12 +2,18 @@
 
 rclpy 7.1 (Jazzy) hands a subscription callback no publisher GID (its message info has the timestamps
 and sequence numbers only), while rcl fills one in ``rmw_message_info_t`` on every take.  An
-:class:`IdentityReader` is a second subscription of the topic, with the node's QoS, that no executor
+:class:`IdentityReader` is a second subscription of the topic (:func:`identity_qos`), that no executor
 takes from: the node drains it with ``rcl_take_serialized_message`` (through ctypes, on the handle
 rclpy made) when its own subscription delivers, and gets ``(CDR bytes, publisher GID)`` pairs, which
 :class:`~marine_msgs_py.arbitration.IdentityQueue` matches with what the callback received.  The GIDs
 are those ``Node.get_publishers_info_by_topic`` lists (``endpoint_gid``).  Layouts: rcl 9 /
 rmw 7 (Jazzy), GID storage 16 bytes.
+
+The second reader is best-effort and volatile, with the subscription's history and depth: as a reliable reader
+it took part in the writer's protocol traffic a second time, and a six-process lock-step run took 1.17x the CPU
+(bench/results/bench_lockstep.md). A sample it drops leaves that message
+unidentified: taken as the command source's while the graph matches no other node's publisher, refused
+otherwise, so a drop never lets another node's message through.
 """
 
 from __future__ import annotations
@@ -17,11 +23,12 @@ import functools
 from typing import Any
 
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.type_support import check_is_valid_msg_type
 
 from marine_msgs_py.errors import MarineError
 
-__all__ = ["IdentityReader"]
+__all__ = ["IdentityReader", "identity_qos"]
 
 _GID_SIZE = 16                    # RMW_GID_STORAGE_SIZE of Jazzy
 _RCL_RET_OK = 0
@@ -67,15 +74,23 @@ def _libraries() -> tuple[Any, Any]:
     return rcl, rcutils
 
 
+def identity_qos(qos: QoSProfile) -> QoSProfile:
+    """The second reader's QoS for a subscription of ``qos`` (module docstring): its history and depth,
+    best-effort, volatile (it then matches every publisher the subscription matches)."""
+    return QoSProfile(history=qos.history, depth=qos.depth, reliability=ReliabilityPolicy.BEST_EFFORT,
+                      durability=DurabilityPolicy.VOLATILE)
+
+
 class IdentityReader:
-    """A second subscription of ``topic`` (``qos``: the node's subscription's) whose messages come with
-    their publisher's GID; only :meth:`take_all` takes from it.  ``topic_name`` (resolved), ``msg_type``
-and ``qos_profile`` are those of a subscription, so a composed process's bus counts it as one of its
-endpoints (the ROS graph does)."""
+    """A second subscription of ``topic`` (:func:`identity_qos` of ``qos``, the node's subscription's) whose
+    messages come with their publisher's GID; only :meth:`take_all` takes from it.  ``topic_name`` (resolved),
+    ``msg_type`` and ``qos_profile`` are those of a subscription, so a composed process's bus counts it as one
+    of its endpoints (the ROS graph does)."""
 
     def __init__(self, node: Any, msg_type: Any, topic: str, qos: Any) -> None:
         self._rcl, rcutils = _libraries()
         check_is_valid_msg_type(msg_type)        # loads the type support the subscription needs
+        qos = identity_qos(qos)
         with node.handle:
             self._handle = _rclpy.Subscription(node.handle, msg_type, topic, qos.get_c_qos_profile())
         self._buffer = _Uint8Array()

@@ -42,7 +42,7 @@ from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.experimental import EventsExecutor
 from rclpy.parameter import Parameter
-from rclpy.qos import QoSProfile
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import serialize_message
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
@@ -308,7 +308,8 @@ def test_node_passes_on_the_sources_messages_only(context: Context) -> None:
         assert command.arbiter.refused == {"/elsewhere/stranger": 1}
         level, text = node.health_level()
         assert level == DiagnosticStatus.ERROR and "/elsewhere/stranger" in text
-        sub.callback(serialize_message(String(data="direct")))     # whose? not the source's for sure: refused
+        # a message the second reader has no sample of (as one it dropped): whose? not the source's for sure: refused
+        sub.callback(serialize_message(String(data="direct")))
         assert got == ["s1", "s2"] and command.arbiter.refused["an unidentified publisher"] == 1
         stranger.destroy_publisher(pubs[stranger])
         wait_until(lambda: not command.arbiter.foreign, timeout=10, what="the stranger gone from the graph",
@@ -320,6 +321,25 @@ def test_node_passes_on_the_sources_messages_only(context: Context) -> None:
         executor.shutdown()
         node.destroy_node()
         rclpy.try_shutdown(context=others)
+
+
+def test_the_second_reader_is_best_effort_and_volatile_with_the_inputs_history(context: Context) -> None:
+    """The input's own subscription keeps its QoS; the second reader asks for no delivery guarantee (no protocol
+    traffic of its own with the writer) and no history, so it matches every writer the input matches."""
+    node = MarineNode("taker", ARBITRATION_PARAMETERS, context=context,
+                      parameter_overrides=[Parameter("command_sources", value=["cmd=source"])])
+    try:
+        asked = QoSProfile(depth=37, reliability=ReliabilityPolicy.RELIABLE,
+                           durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        node.create_decoded_subscription(String, "cmd", lambda m: None, asked)
+        profiles = sorted(((i.qos_profile.reliability, i.qos_profile.durability)      # the graph has no depth
+                           for i in node.get_subscriptions_info_by_topic("/cmd")), key=str)
+        assert profiles == sorted([(ReliabilityPolicy.RELIABLE, DurabilityPolicy.TRANSIENT_LOCAL),
+                                   (ReliabilityPolicy.BEST_EFFORT, DurabilityPolicy.VOLATILE)], key=str)
+        second = node.command_inputs["/cmd"].reader.qos_profile
+        assert (second.history, second.depth) == (asked.history, 37)
+    finally:
+        node.destroy_node()
 
 
 def test_in_process_messages_of_the_source_are_decided_only_with_a_priority_source(context: Context) -> None:
