@@ -11,9 +11,9 @@ rmw 7 (Jazzy), GID storage 16 bytes.
 
 The second reader is best-effort and volatile, with the subscription's history and depth: as a reliable reader
 it took part in the writer's protocol traffic a second time, and a six-process lock-step run took 1.17x the CPU
-(bench/results/bench_lockstep.md). A sample it drops leaves that message
-unidentified: taken as the command source's while the graph matches no other node's publisher, refused
-otherwise, so a drop never lets another node's message through.
+(bench/results/bench_lockstep.md). A message it does not get (a sample it dropped, or the history a
+transient-local subscription receives when it joins) is unidentified: taken as the command source's while the
+graph matches no other node's publisher, refused otherwise, so it never lets another node's message through.
 """
 
 from __future__ import annotations
