@@ -98,16 +98,17 @@ class Side:
 
 
 def simultaneous(script: Path, args: Sequence[str], baseline: Side, new: Side, *, rounds: int,
-                 domain_id: int = 80) -> list[tuple[dict[str, float], dict[str, float]]]:
+                 domain_id: int = 80, first_round: int = 0) -> list[tuple[dict[str, float], dict[str, float]]]:
     """``rounds`` (baseline, new) measurements of ``script *args --json``, the two sides started together, each
-    pinned with its children to one of the first two CPUs (swapped every round), each on its own ROS domain
-    (``domain_id`` + 0, 1); both run the installed project from a directory with no source tree."""
+    pinned with its children to one of the first two CPUs (swapped every round, counted from ``first_round``:
+    the baseline on the first CPU in even rounds), each on its own ROS domain (``domain_id`` + 0, 1); both run
+    the installed project from a directory with no source tree."""
     cpus = sorted(os.sched_getaffinity(0))[:2]
     if len(cpus) < 2:
         msg = "a simultaneous A/B needs two CPUs"
         raise RuntimeError(msg)
     results = []
-    for k in range(rounds):
+    for k in range(first_round, first_round + rounds):
         procs = []
         for i, side in enumerate((baseline, new)):
             cpu = cpus[(i + k) % 2]

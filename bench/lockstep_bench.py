@@ -277,7 +277,7 @@ def ab_installed_main(script: Path, args: argparse.Namespace) -> None:
         pairs = []
         for k in range(args.pairs):
             pairs.extend(simultaneous(script, [*scenario, *common, *extra], baseline, new, rounds=1,
-                                      domain_id=80 + 2 * (k % 10)))
+                                      domain_id=80 + 2 * (k % 10), first_round=k))
             base, side = pairs[-1]
             print(f"  {layout} round {k + 1}: CPU us per step (stepping) baseline "
                   f"{base['cpu_us_per_step_stepping/total']:.0f}, new {side['cpu_us_per_step_stepping/total']:.0f}")
