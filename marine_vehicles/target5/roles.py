@@ -145,9 +145,10 @@ class Target5PlantComponent(PlantComponent):
         if not all_finite(state):
             msg = "plant state became non-finite"
             raise PlantDiverged(msg)
-        if "truth" in self.unread_outputs:   # computed only when some component reads it or the run records
-            return {"odom": state}
-        return {"odom": state, "truth": self.plant.external_disturbance()}
+        out: dict[str, Any] = {"odom": state}
+        if "truth" not in self.unread_outputs:   # computed only when some component reads it or the run records
+            out["truth"] = self.plant.external_disturbance()
+        return out
 
     def hold(self, command: tuple[float, ...]) -> None:
         self.held = command

@@ -108,9 +108,10 @@ class UVMSPlantComponent(PlantComponent):
             msg = "plant state became non-finite"
             raise PlantDiverged(msg)
         state = (x[0:5], x[5:10])
-        if "truth" in self.unread_outputs:   # computed only when some component reads it or the run records
-            return {"joint_states": state, "odom": state}
-        return {"joint_states": state, "odom": state, "truth": np.full(5, self.plant.disturbance())}
+        out: dict[str, Any] = {"joint_states": state, "odom": state}
+        if "truth" not in self.unread_outputs:   # computed only when some component reads it or the run records
+            out["truth"] = np.full(5, self.plant.disturbance())
+        return out
 
     def hold(self, command: Any) -> None:
         self.held = command
